@@ -1,0 +1,1 @@
+# Benchmark programs: speed is measured by programs, not by timed tests.

@@ -1,0 +1,9 @@
+# The thin `rockshed` binary: one file per subcommand, each with setup_x / run_x.
+add_executable(rockshed
+  main.cpp
+  impact_command.cpp
+  list_command.cpp
+)
+target_include_directories(rockshed PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rockshed PRIVATE rockshed::io CLI11::CLI11 fmt::fmt rockshed::warnings)
+target_compile_definitions(rockshed PRIVATE ROCKSHED_VERSION="${PROJECT_VERSION}")

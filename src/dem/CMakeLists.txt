@@ -1,0 +1,9 @@
+# rockshed::dem — the embedded 2D DEM (issue 4). Depends on rockshed::core only.
+add_library(rockshed_dem STATIC
+  dem_placeholder.cpp
+)
+add_library(rockshed::dem ALIAS rockshed_dem)
+target_include_directories(rockshed_dem
+  PUBLIC ${PROJECT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rockshed_dem PUBLIC rockshed::core PRIVATE rockshed::warnings)

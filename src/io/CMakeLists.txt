@@ -1,0 +1,14 @@
+# rockshed::io — TOML case files in; text, Markdown, CSV and JSON out.
+add_library(rockshed_io STATIC
+  toml_reader.cpp
+  case_reader.cpp
+  report.cpp
+  output_file.cpp
+)
+add_library(rockshed::io ALIAS rockshed_io)
+target_include_directories(rockshed_io
+  PUBLIC ${PROJECT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rockshed_io
+  PUBLIC rockshed::core rockshed::dem tomlplusplus::tomlplusplus
+  PRIVATE fmt::fmt rockshed::warnings)

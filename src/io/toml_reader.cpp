@@ -1,0 +1,313 @@
+#include "rockshed/io/toml_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace rockshed::io {
+
+namespace {
+
+std::string location(const std::string& file, int line) {
+    return line > 0 ? fmt::format("{}:{}", file, line) : file;
+}
+
+std::string qualified(const std::string& path, const std::string& key) {
+    if (path.empty()) return key;
+    if (key.empty()) return fmt::format("[{}]", path);
+    return fmt::format("[{}] {}", path, key);
+}
+
+std::string compose(const std::string& file, int line, const std::string& key,
+                    const std::string& what) {
+    return fmt::format("{}: {}: {}", location(file, line), key, what);
+}
+
+// Levenshtein distance, for "did you mean" on unknown keys.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diag = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0u : 1u)});
+            diag = up;
+        }
+    }
+    return row[b.size()];
+}
+
+std::string format_number(double x) { return fmt::format("{:g}", x); }
+
+} // namespace
+
+InputError::InputError(std::string file, int line, std::string key, const std::string& what)
+    : std::runtime_error(compose(file, line, key, what)), file_(std::move(file)), line_(line),
+      key_(std::move(key)) {}
+
+bool Range::contains(double x) const {
+    const bool above = lo_inclusive ? x >= lo : x > lo;
+    const bool below = hi_inclusive ? x <= hi : x < hi;
+    return above && below;
+}
+
+std::string Range::describe(const std::string& unit) const {
+    const std::string u = unit.empty() ? "" : " " + unit;
+    const bool has_lo = std::isfinite(lo);
+    const bool has_hi = std::isfinite(hi);
+    if (has_lo && has_hi)
+        return fmt::format("in {}{}, {}{}{}", lo_inclusive ? "[" : "(", format_number(lo),
+                           format_number(hi), hi_inclusive ? "]" : ")", u);
+    if (has_lo) return fmt::format("{} {}{}", lo_inclusive ? ">=" : ">", format_number(lo), u);
+    if (has_hi) return fmt::format("{} {}{}", hi_inclusive ? "<=" : "<", format_number(hi), u);
+    return "a finite number" + u;
+}
+
+TomlDocument TomlDocument::from_file(const std::string& path) {
+    TomlDocument doc;
+    doc.file_ = path;
+    try {
+        doc.root_ = toml::parse_file(path);
+    } catch (const toml::parse_error& e) {
+        const auto line = static_cast<int>(e.source().begin.line);
+        throw InputError(path, line, "syntax", std::string(e.description()));
+    }
+    return doc;
+}
+
+TomlDocument TomlDocument::from_string(std::string_view text, const std::string& name) {
+    TomlDocument doc;
+    doc.file_ = name;
+    try {
+        doc.root_ = toml::parse(text, name);
+    } catch (const toml::parse_error& e) {
+        const auto line = static_cast<int>(e.source().begin.line);
+        throw InputError(name, line, "syntax", std::string(e.description()));
+    }
+    return doc;
+}
+
+TableReader::TableReader(const toml::table& table, std::string file, std::string path)
+    : table_(&table), file_(std::move(file)), path_(std::move(path)) {}
+
+int TableReader::line_of(const std::string& key) const {
+    if (const toml::node* node = table_->get(key)) {
+        const auto line = node->source().begin.line;
+        if (line > 0) return static_cast<int>(line);
+    }
+    return static_cast<int>(table_->source().begin.line);
+}
+
+InputError TableReader::error(const std::string& key, const std::string& what) const {
+    return InputError(file_, line_of(key), qualified(path_, key), what);
+}
+
+bool TableReader::has(const std::string& key) const { return table_->contains(key); }
+
+std::string TableReader::describe_type(const toml::node& node) const {
+    switch (node.type()) {
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a number";
+    case toml::node_type::boolean: return "a boolean";
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    default: return "a date or time";
+    }
+}
+
+const toml::node& TableReader::required(const std::string& key) {
+    read_.insert(key);
+    const toml::node* node = table_->get(key);
+    if (!node) {
+        throw InputError(file_, static_cast<int>(table_->source().begin.line),
+                         qualified(path_, key), "missing (required key)");
+    }
+    return *node;
+}
+
+double TableReader::checked_number(const std::string& key, const toml::node& node,
+                                   const std::string& unit, Range range) {
+    double x = 0.0;
+    if (auto f = node.value_exact<double>()) {
+        x = *f;
+    } else if (auto i = node.value_exact<int64_t>()) {
+        x = static_cast<double>(*i);
+    } else {
+        throw error(key, fmt::format("expected a number{}, got {}",
+                                     unit.empty() ? "" : " in " + unit, describe_type(node)));
+    }
+    if (!std::isfinite(x)) throw error(key, fmt::format("must be finite (got {})", x));
+    if (!range.contains(x))
+        throw error(key, fmt::format("must be {} (got {})", range.describe(unit), format_number(x)));
+    return x;
+}
+
+double TableReader::number(const std::string& key, const std::string& unit, Range range) {
+    return checked_number(key, required(key), unit, range);
+}
+
+std::optional<double> TableReader::optional_number(const std::string& key,
+                                                   const std::string& unit, Range range) {
+    read_.insert(key);
+    const toml::node* node = table_->get(key);
+    if (!node) return std::nullopt;
+    return checked_number(key, *node, unit, range);
+}
+
+double TableReader::number_or(const std::string& key, double fallback, const std::string& unit,
+                              Range range) {
+    return optional_number(key, unit, range).value_or(fallback);
+}
+
+long long TableReader::integer(const std::string& key, Range range) {
+    const toml::node& node = required(key);
+    auto i = node.value_exact<int64_t>();
+    if (!i) throw error(key, fmt::format("expected an integer, got {}", describe_type(node)));
+    if (!range.contains(static_cast<double>(*i)))
+        throw error(key, fmt::format("must be {} (got {})", range.describe(""), *i));
+    return *i;
+}
+
+long long TableReader::integer_or(const std::string& key, long long fallback, Range range) {
+    if (!has(key)) {
+        read_.insert(key);
+        return fallback;
+    }
+    return integer(key, range);
+}
+
+bool TableReader::boolean_or(const std::string& key, bool fallback) {
+    read_.insert(key);
+    const toml::node* node = table_->get(key);
+    if (!node) return fallback;
+    auto b = node->value_exact<bool>();
+    if (!b) throw error(key, fmt::format("expected true or false, got {}", describe_type(*node)));
+    return *b;
+}
+
+std::string TableReader::string(const std::string& key) {
+    const toml::node& node = required(key);
+    auto s = node.value_exact<std::string>();
+    if (!s) throw error(key, fmt::format("expected a string, got {}", describe_type(node)));
+    return *s;
+}
+
+std::optional<std::string> TableReader::optional_string(const std::string& key) {
+    if (!has(key)) {
+        read_.insert(key);
+        return std::nullopt;
+    }
+    return string(key);
+}
+
+std::string TableReader::one_of(const std::string& key, const std::vector<std::string>& allowed) {
+    std::string s = string(key);
+    if (std::find(allowed.begin(), allowed.end(), s) == allowed.end()) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
+        throw error(key, fmt::format("unknown value \"{}\"; expected one of {}", s, list));
+    }
+    return s;
+}
+
+std::optional<std::string> TableReader::optional_one_of(const std::string& key,
+                                                        const std::vector<std::string>& allowed) {
+    if (!has(key)) {
+        read_.insert(key);
+        return std::nullopt;
+    }
+    return one_of(key, allowed);
+}
+
+TableReader TableReader::table(const std::string& key) {
+    const toml::node& node = required(key);
+    const toml::table* t = node.as_table();
+    if (!t) throw error(key, fmt::format("expected a table, got {}", describe_type(node)));
+    return TableReader(*t, file_, path_.empty() ? key : path_ + "." + key);
+}
+
+std::optional<TableReader> TableReader::optional_table(const std::string& key) {
+    if (!has(key)) {
+        read_.insert(key);
+        return std::nullopt;
+    }
+    return table(key);
+}
+
+std::vector<std::vector<double>> TableReader::number_rows(const std::string& key,
+                                                          std::size_t row_length,
+                                                          const std::string& unit) {
+    const toml::node& node = required(key);
+    const toml::array* rows = node.as_array();
+    if (!rows)
+        throw error(key, fmt::format("expected an array of [{}] rows, got {}",
+                                     row_length, describe_type(node)));
+    std::vector<std::vector<double>> out;
+    for (std::size_t i = 0; i < rows->size(); ++i) {
+        const toml::array* row = (*rows)[i].as_array();
+        if (!row || row->size() != row_length)
+            throw error(key, fmt::format("row {} must be an array of {} numbers in {}", i + 1,
+                                         row_length, unit));
+        std::vector<double> values;
+        for (std::size_t j = 0; j < row->size(); ++j) {
+            const toml::node& cell = (*row)[j];
+            double x = 0.0;
+            if (auto f = cell.value_exact<double>()) x = *f;
+            else if (auto n = cell.value_exact<int64_t>()) x = static_cast<double>(*n);
+            else throw error(key, fmt::format("row {} item {}: expected a number, got {}", i + 1,
+                                              j + 1, describe_type(cell)));
+            if (!std::isfinite(x))
+                throw error(key, fmt::format("row {} item {}: must be finite", i + 1, j + 1));
+            values.push_back(x);
+        }
+        out.push_back(std::move(values));
+    }
+    return out;
+}
+
+std::vector<double> TableReader::number_list(const std::string& key, const std::string& unit,
+                                             Range range) {
+    const toml::node& node = required(key);
+    const toml::array* items = node.as_array();
+    if (!items) throw error(key, fmt::format("expected an array of numbers, got {}", describe_type(node)));
+    std::vector<double> out;
+    for (std::size_t i = 0; i < items->size(); ++i) {
+        const toml::node& cell = (*items)[i];
+        double x = 0.0;
+        if (auto f = cell.value_exact<double>()) x = *f;
+        else if (auto n = cell.value_exact<int64_t>()) x = static_cast<double>(*n);
+        else throw error(key, fmt::format("item {}: expected a number, got {}", i + 1, describe_type(cell)));
+        if (!std::isfinite(x) || !range.contains(x))
+            throw error(key, fmt::format("item {}: must be {} (got {})", i + 1, range.describe(unit),
+                                         format_number(x)));
+        out.push_back(x);
+    }
+    return out;
+}
+
+void TableReader::finish() const {
+    for (const auto& [k, node] : *table_) {
+        const std::string key(k.str());
+        if (read_.count(key)) continue;
+        std::string hint;
+        std::size_t best = 3;
+        for (const auto& known : read_) {
+            const std::size_t d = edit_distance(key, known);
+            if (d < best) {
+                best = d;
+                hint = fmt::format("; did you mean \"{}\"?", known);
+            }
+        }
+        std::string known_list;
+        for (const auto& known : read_) known_list += (known_list.empty() ? "" : ", ") + known;
+        throw InputError(file_, static_cast<int>(node.source().begin.line), qualified(path_, key),
+                         fmt::format("unknown key{} (known keys here: {})", hint, known_list));
+    }
+}
+
+} // namespace rockshed::io

@@ -1,0 +1,1 @@
+# Examples run as tests through the real binary (added with the CLI).

@@ -1,0 +1,1 @@
+# DEM test suite (issue 4) is added here by the DEM engine.
