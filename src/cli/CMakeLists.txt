@@ -3,6 +3,9 @@ add_executable(rockshed
   main.cpp
   impact_command.cpp
   list_command.cpp
+  dem_command.cpp
+  wave_speed_command.cpp
+  compare_command.cpp
 )
 target_include_directories(rockshed PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rockshed PRIVATE rockshed::io CLI11::CLI11 fmt::fmt rockshed::warnings)

@@ -1,1 +1,44 @@
-int main() { return 0; }
+// rockshed: impact force of falling rocks on the granular cushion of a rock shed.
+#include "commands.hpp"
+
+#include "rockshed/io/output_file.hpp"
+
+#include <fmt/core.h>
+
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+namespace rockshed::cli {
+
+void emit(const std::string& content, const std::string& path) {
+    if (path.empty() || path == "-") {
+        std::fwrite(content.data(), 1, content.size(), stdout);
+        std::fflush(stdout);
+    } else {
+        io::write_file_atomically(path, content);
+    }
+}
+
+} // namespace rockshed::cli
+
+int main(int argc, char** argv) {
+    CLI::App app{"rockshed: impact force of a falling rock on the granular cushion of a rock shed\n"
+                 "(analytical model of the seed paper, Sect. 5.1; embedded 2D DEM)"};
+    app.set_version_flag("--version", std::string("rockshed ") + ROCKSHED_VERSION);
+    app.require_subcommand(1);
+    rockshed::cli::setup_impact(app);
+    rockshed::cli::setup_list(app);
+    rockshed::cli::setup_wave_speed(app);
+    rockshed::cli::setup_compare(app);
+    rockshed::cli::setup_dem(app);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "rockshed: error: {}\n", e.what());
+        return 1;
+    }
+    return 0;
+}

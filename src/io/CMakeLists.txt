@@ -4,6 +4,8 @@ add_library(rockshed_io STATIC
   case_reader.cpp
   report.cpp
   output_file.cpp
+  cushion_sources.cpp
+  dem_case_reader.cpp
 )
 add_library(rockshed::io ALIAS rockshed_io)
 target_include_directories(rockshed_io

@@ -1,0 +1,1 @@
+int main() { return 0; } // bench_dem: lands with issue 4

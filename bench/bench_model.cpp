@@ -1,0 +1,1 @@
+int main() { return 0; } // bench_model: lands with issue 2

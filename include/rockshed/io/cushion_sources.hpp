@@ -1,0 +1,17 @@
+#pragma once
+// Readers for the case-file parts that issue 3 owns: the wave speed from a regression
+// on density ([cushion.wave_speed] as a table) and the design-formula inputs ([codes]).
+#include "rockshed/core/design_formulas.hpp"
+#include "rockshed/io/case.hpp"
+#include "rockshed/io/toml_reader.hpp"
+
+namespace rockshed::io {
+
+/// [cushion.wave_speed] given as a table: fit the regression named there and evaluate
+/// it. `case_dir` resolves relative data paths. Throws InputError.
+WaveSpeedSource read_wave_speed_regression(TableReader& table, const std::string& case_dir);
+
+/// [codes]: inputs of the design formulas. Throws InputError.
+core::DesignInputs read_design_inputs(TableReader& table);
+
+} // namespace rockshed::io

@@ -1,0 +1,1 @@
+// DEM case reader (issue 4)
