@@ -1,6 +1,7 @@
 # rockshed::io — TOML case files in; text, Markdown, CSV and JSON out.
 add_library(rockshed_io STATIC
   toml_reader.cpp
+  json_writer.cpp
   case_reader.cpp
   report.cpp
   output_file.cpp
