@@ -3,6 +3,7 @@
 add_library(rockshed_core STATIC
   geometry.cpp
   impact_model.cpp
+  wave_speed_regression.cpp
 )
 add_library(rockshed::core ALIAS rockshed_core)
 target_include_directories(rockshed_core
