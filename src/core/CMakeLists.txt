@@ -4,6 +4,7 @@ add_library(rockshed_core STATIC
   geometry.cpp
   impact_model.cpp
   wave_speed_regression.cpp
+  design_formulas.cpp
 )
 add_library(rockshed::core ALIAS rockshed_core)
 target_include_directories(rockshed_core

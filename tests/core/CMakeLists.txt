@@ -1,3 +1,3 @@
 rockshed_add_test_suite(test_core
-  SOURCES test_geometry.cpp test_impact_model.cpp test_wave_speed_regression.cpp
+  SOURCES test_geometry.cpp test_impact_model.cpp test_wave_speed_regression.cpp test_design_formulas.cpp
   LIBS rockshed::core)
