@@ -127,7 +127,7 @@ BlockProfile make_profile(const ShapeParameters& params);
 
 /// The block of a case: profile plus dimension.
 struct BlockGeometry {
-    BlockProfile profile;
+    BlockProfile profile = BlockProfile::flat(1.0); ///< default: a 1 m flat base
     Dimension dimension = Dimension::Plane2D;
     ContactGeometry at(double penetration) const { return profile.at(penetration, dimension); }
 };

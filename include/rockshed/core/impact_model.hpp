@@ -89,6 +89,7 @@ struct ImpactSummary {
     long steps = 0;                    ///< integration steps taken (accepted)
     long rejected_steps = 0;           ///< adaptive: rejected trial steps
     std::vector<std::string> warnings; ///< conditions the report must show
+    std::vector<std::string> notes;    ///< remarks on the validity of the result
 };
 
 struct ImpactResult {

@@ -1,0 +1,226 @@
+#pragma once
+// The DEM world: rigid bodies of discs, a Verlet neighbour list built from a cell
+// list, the contact law, and an explicit integrator. `step()` reads as named, timed
+// stages (style.md §4):
+//
+//   integrate_positions  half kick v += a Δt/2, drift x += v Δt (bodies), disc positions
+//   find_pairs           rebuild the neighbour list if a disc moved more than skin/2
+//   evaluate_contacts    geometry → kinematics → contact law → forces on bodies
+//   integrate_velocities second half kick v += a Δt/2 with the new forces
+//   check                non-finite state, runaway motion, overlap statistics
+//
+// The integrator is velocity Verlet (kick–drift–kick), i.e. the centred-difference
+// scheme of Cundall & Strack (1979) with velocities also kept at full steps. With
+// forces F_n at x_n: v_{n+½} = v_n + Δt F_n/(2m); x_{n+1} = x_n + Δt v_{n+½};
+// v_{n+1} = v_{n+½} + Δt F_{n+1}/(2m). The dashpots and the incremental shear spring
+// use the mid-step velocity v_{n+½}, so the shear increment v_slip Δt is exactly the
+// relative displacement of the contact points from x_n to x_{n+1}. Rotation is the
+// same scheme on (θ, ω) with the torque; in 2D it needs no quaternion.
+#include "rockshed/dem/body.hpp"
+#include "rockshed/dem/cell_list.hpp"
+#include "rockshed/dem/contact_law.hpp"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace rockshed::dem {
+
+struct WorldSettings {
+    double time_step = 2.0e-5;     ///< Δt [s] (seed paper Sect. 2.4)
+    double gravity_x = 0.0;        ///< [m/s²]
+    double gravity_y = -9.80665;   ///< [m/s²] (standard gravity, downwards)
+    ContactMaterial material;      ///< contact law parameters (seed paper Table 1)
+    /// Fraction of the single-contact stability limit allowed [-], in (0, 1]: a body
+    /// with several contacts is stiffer than one spring (docs/dem.md "Time step").
+    double time_step_safety = 0.5;
+    /// Verlet skin [m]: pairs closer than r_i + r_j + skin are listed; the list is
+    /// rebuilt when a disc has moved more than skin/2 since the last build. 0 = auto
+    /// (0.2 × the smallest disc radius).
+    double verlet_skin = 0.0;
+    /// Overlap / smaller radius above which a contact counts as an overlap warning [-]
+    /// (design.md, the hard case).
+    double overlap_warning_ratio = 0.5;
+    /// A free body moving more than this fraction of the smallest disc radius in one
+    /// step stops the run as unstable (runaway motion) [-].
+    double max_step_displacement_ratio = 0.5;
+    /// Optional cap on the total kinetic energy [J]; exceeding it stops the run. 0 = off.
+    double max_kinetic_energy = 0.0;
+};
+
+/// Throws ParameterError (key = field name) for non-physical settings.
+void validate(const WorldSettings& settings);
+
+/// Wall-clock seconds spent in each stage, accumulated over steps.
+struct StepProfile {
+    static constexpr int stage_count = 5;
+    static constexpr std::array<const char*, stage_count> stage_names{
+        "integrate_positions", "find_pairs", "evaluate_contacts", "integrate_velocities",
+        "check"};
+    std::array<double, stage_count> seconds{};  ///< [s] per stage
+    long long steps = 0;                        ///< steps profiled
+    long long neighbour_rebuilds = 0;           ///< Verlet list rebuilds
+    long long contact_evaluations = 0;          ///< Σ over steps of contacts in touch
+    double total() const;
+};
+
+/// Running statistics of the run (the hard case is reported from here).
+struct WorldStats {
+    double max_overlap_ratio = 0.0;      ///< largest δ / min(r_i, r_j) seen [-]
+    double max_overlap_ratio_time = 0.0; ///< when [s]
+    double last_step_max_overlap_ratio = 0.0; ///< largest δ / min(r_i, r_j) this step [-]
+    long long overlap_warnings = 0;      ///< contact-steps above overlap_warning_ratio
+    long long crossed_centres = 0;       ///< contact-steps whose centres had crossed
+    std::size_t contacts = 0;            ///< contacts in touch at the last step
+};
+
+/// One contact, as the visitor sees it (forces from the last evaluated step).
+struct ContactView {
+    std::uint32_t disc_i = 0, disc_j = 0; ///< disc indices
+    std::uint32_t body_i = 0, body_j = 0; ///< body indices
+    double nx = 0.0, ny = 0.0;            ///< unit normal from i to j [-]
+    double point_x = 0.0, point_y = 0.0;  ///< contact point [m]
+    double overlap = 0.0;                 ///< δ [m]
+    double normal_force = 0.0;            ///< F_n [N], >= 0 compressive
+    double shear_force = 0.0;             ///< F_s along t = (−n_y, n_x) [N]
+    bool sliding = false;                 ///< Coulomb slider active
+    /// Force on disc i: F = −F_n n + F_s t [N]; the force on disc j is −F.
+    double force_x() const { return -normal_force * nx - shear_force * ny; }
+    double force_y() const { return -normal_force * ny + shear_force * nx; }
+};
+
+/// A body's state as a plain struct (for tests, save/load and scene code).
+struct BodyState {
+    double x = 0.0, y = 0.0, angle = 0.0;   ///< centre of mass [m], rotation [rad]
+    double vx = 0.0, vy = 0.0, omega = 0.0; ///< [m/s], [rad/s]
+};
+
+class World {
+public:
+    explicit World(const WorldSettings& settings = {});
+
+    /// Adds a rigid body; returns its index. Mass, centre and inertia from its discs.
+    std::uint32_t add_body(const BodyDef& def);
+    /// Removes the bodies flagged in `remove` (size body_count()); indices of the
+    /// remaining bodies and discs are compacted in order. Contact history is kept.
+    void remove_bodies(const std::vector<bool>& remove);
+
+    /// One time step. Throws ComputationError on an unstable or non-finite state, and
+    /// ParameterError if Δt is above the stability limit (checked at the first step
+    /// after bodies were added or the settings changed).
+    void step();
+    void run(long long steps) {
+        for (long long s = 0; s < steps; ++s) step();
+    }
+
+    // --- settings ---------------------------------------------------------------
+    const WorldSettings& settings() const { return settings_; }
+    /// Changes the friction coefficient of every contact (packing deposition).
+    void set_friction_coefficient(double mu);
+    void set_gravity(double gx, double gy);
+    /// Stability limit of Δt for the current bodies and material [s]:
+    /// safety × (2/ω)(√(1+h²) − h), ω² = max(k_n/m_n, k_s/m_t) of the lightest pair
+    /// (docs/dem.md "Time step"). +inf without free bodies.
+    double stable_time_step() const;
+    /// The same without the safety factor [s].
+    double critical_time_step() const;
+
+    // --- bodies -----------------------------------------------------------------
+    std::size_t body_count() const { return mass_.size(); }
+    std::size_t disc_count() const { return disc_x_.size(); }
+    BodyState body_state(std::uint32_t b) const;
+    void set_body_velocity(std::uint32_t b, double vx, double vy, double omega);
+    Motion body_motion(std::uint32_t b) const { return motion_[b]; }
+    double body_mass(std::uint32_t b) const { return mass_[b]; }
+    double body_inertia(std::uint32_t b) const { return inertia_[b]; }
+    /// Sum of the contact forces on body b at the last step [N] and their torque about
+    /// its centre [N·m] (gravity excluded).
+    double body_contact_force_x(std::uint32_t b) const { return force_x_[b]; }
+    double body_contact_force_y(std::uint32_t b) const { return force_y_[b]; }
+    double body_contact_torque(std::uint32_t b) const { return torque_[b]; }
+    std::uint32_t body_first_disc(std::uint32_t b) const { return first_disc_[b]; }
+    std::uint32_t body_disc_count(std::uint32_t b) const { return first_disc_[b + 1] - first_disc_[b]; }
+
+    // --- discs ------------------------------------------------------------------
+    double disc_x(std::uint32_t d) const { return disc_x_[d]; }
+    double disc_y(std::uint32_t d) const { return disc_y_[d]; }
+    double disc_radius(std::uint32_t d) const { return disc_r_[d]; }
+    std::uint32_t disc_body(std::uint32_t d) const { return disc_body_[d]; }
+
+    // --- contacts ---------------------------------------------------------------
+    /// Visits every contact in touch at the last step, in a fixed order.
+    template <class F> void for_each_contact(F&& f) const {
+        for (std::size_t k = 0; k < pair_i_.size(); ++k)
+            if (pair_touch_[k]) f(contact_view(k));
+    }
+    /// Shear spring history of the contact between discs i < j (0 if none) [N].
+    double shear_history(std::uint32_t disc_i, std::uint32_t disc_j) const;
+    /// Restores a contact's history (normal and shear spring) for load/save.
+    void set_contact_history(std::uint32_t disc_i, std::uint32_t disc_j, double nx, double ny,
+                             double shear_spring_force);
+
+    // --- energies and state -----------------------------------------------------
+    double time() const { return time_; }
+    long long step_count() const { return steps_; }
+    double kinetic_energy() const;          ///< Σ ½ m v² + ½ I ω² of free bodies [J]
+    double gravitational_energy() const;    ///< Σ −m g·x of free bodies [J]
+    double elastic_energy() const;          ///< Σ ½ F_n,spring²/k_n + ½ F_s²/k_s [J]
+    /// FNV-1a hash of the bit patterns of all body states (determinism checks).
+    std::uint64_t state_hash() const;
+
+    const StepProfile& profile() const { return profile_; }
+    void reset_profile() { profile_ = {}; }
+    const WorldStats& stats() const { return stats_; }
+    void reset_stats() { stats_ = {}; }
+
+private:
+    void ensure_ready();
+    void prepare_pairs();
+    void integrate_positions();
+    void update_disc_positions();
+    bool needs_rebuild() const;
+    void rebuild_pairs();
+    void evaluate_contacts(double shear_time_step);
+    void integrate_velocities();
+    void check_state();
+    ContactView contact_view(std::size_t k) const;
+    std::size_t find_pair(std::uint32_t i, std::uint32_t j) const;
+
+    WorldSettings settings_;
+    double time_ = 0.0;
+    long long steps_ = 0;
+    bool ready_ = false;          // Δt checked, pairs and forces valid
+    bool pairs_built_ = false;    // neighbour list matches the bodies
+    double max_step_disp2_ = 0.0; // largest squared disc displacement this step [m²]
+    double max_ref_disp2_ = 0.0;  // largest squared displacement since the last build [m²]
+    double min_radius_ = 0.0;
+    double max_radius_ = 0.0;
+    double skin_ = 0.0;
+
+    // Bodies (structure of arrays).
+    std::vector<double> x_, y_, angle_, vx_, vy_, omega_;
+    std::vector<double> mass_, inertia_, inv_mass_, inv_inertia_;
+    std::vector<double> force_x_, force_y_, torque_;
+    std::vector<Motion> motion_;
+    std::vector<std::uint32_t> first_disc_{0};
+
+    // Discs.
+    std::vector<double> disc_x_, disc_y_, disc_r_, local_x_, local_y_;
+    std::vector<double> ref_x_, ref_y_; // positions at the last neighbour build
+    std::vector<std::uint32_t> disc_body_;
+
+    // Neighbour pairs (sorted by (i, j)), with per-contact history and last forces.
+    std::vector<std::uint32_t> pair_i_, pair_j_;
+    std::vector<double> pair_cn_, pair_cs_;          // dashpots for the pair's m_eff
+    std::vector<double> pair_shear_;                 // shear spring history [N]
+    std::vector<double> pair_nx_, pair_ny_;          // last normal (0, 0: not touching)
+    std::vector<double> pair_normal_force_, pair_shear_force_, pair_overlap_;
+    std::vector<std::uint8_t> pair_touch_, pair_sliding_;
+    CellList cells_;
+
+    StepProfile profile_;
+    WorldStats stats_;
+};
+
+} // namespace rockshed::dem
