@@ -1,6 +1,10 @@
-# rockshed::dem — the embedded 2D DEM (issue 4). Depends on rockshed::core only.
+# rockshed::dem — the embedded 2D DEM (issue 4). Depends on rockshed::core only:
+# it never parses TOML, prints or exits; it returns result structs and throws.
 add_library(rockshed_dem STATIC
-  dem_placeholder.cpp
+  body.cpp
+  cell_list.cpp
+  disc_geometry.cpp
+  world.cpp
 )
 add_library(rockshed::dem ALIAS rockshed_dem)
 target_include_directories(rockshed_dem

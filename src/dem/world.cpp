@@ -1,0 +1,624 @@
+#include "rockshed/dem/world.hpp"
+
+#include "rockshed/core/error.hpp"
+#include "rockshed/dem/disc_geometry.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <sstream>
+
+namespace rockshed::dem {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point& t0) {
+    const auto t1 = Clock::now();
+    const double s = std::chrono::duration<double>(t1 - t0).count();
+    t0 = t1;
+    return s;
+}
+
+std::string num(double x) {
+    std::ostringstream o;
+    o.precision(6);
+    o << x;
+    return o.str();
+}
+
+void require(bool ok, const char* key, const std::string& what) {
+    if (!ok) throw ParameterError(key, std::string(key) + ": " + what);
+}
+
+} // namespace
+
+double StepProfile::total() const {
+    double s = 0.0;
+    for (double x : seconds) s += x;
+    return s;
+}
+
+void validate(const ContactMaterial& m) {
+    require(std::isfinite(m.normal_stiffness) && m.normal_stiffness > 0.0, "normal_stiffness",
+            "must be > 0 N/m, got " + num(m.normal_stiffness));
+    require(std::isfinite(m.shear_stiffness) && m.shear_stiffness >= 0.0, "shear_stiffness",
+            "must be >= 0 N/m, got " + num(m.shear_stiffness));
+    require(std::isfinite(m.normal_damping_ratio) && m.normal_damping_ratio >= 0.0,
+            "normal_damping_ratio", "must be >= 0, got " + num(m.normal_damping_ratio));
+    require(std::isfinite(m.shear_damping_ratio) && m.shear_damping_ratio >= 0.0,
+            "shear_damping_ratio", "must be >= 0, got " + num(m.shear_damping_ratio));
+    require(std::isfinite(m.friction_coefficient) && m.friction_coefficient >= 0.0,
+            "friction_coefficient", "must be >= 0, got " + num(m.friction_coefficient));
+}
+
+ContactCoefficients make_coefficients(const ContactMaterial& m, double effective_mass_kg) {
+    ContactCoefficients c;
+    c.kn = m.normal_stiffness;
+    c.ks = m.shear_stiffness;
+    c.cn = dashpot_coefficient(m.normal_damping_ratio, effective_mass_kg, m.normal_stiffness);
+    c.cs = dashpot_coefficient(m.shear_damping_ratio, effective_mass_kg, m.shear_stiffness);
+    c.mu = m.friction_coefficient;
+    c.clamp_total = m.no_tension == NoTension::TotalForce;
+    return c;
+}
+
+void validate(const WorldSettings& s) {
+    require(std::isfinite(s.time_step) && s.time_step > 0.0, "time_step",
+            "must be > 0 s, got " + num(s.time_step));
+    require(std::isfinite(s.gravity_x) && std::isfinite(s.gravity_y), "gravity",
+            "must be finite");
+    require(s.time_step_safety > 0.0 && s.time_step_safety <= 1.0, "time_step_safety",
+            "must be in (0, 1], got " + num(s.time_step_safety));
+    require(std::isfinite(s.verlet_skin) && s.verlet_skin >= 0.0, "verlet_skin",
+            "must be >= 0 m, got " + num(s.verlet_skin));
+    require(std::isfinite(s.overlap_warning_ratio) && s.overlap_warning_ratio > 0.0,
+            "overlap_warning_ratio", "must be > 0, got " + num(s.overlap_warning_ratio));
+    require(s.max_step_displacement_ratio > 0.0 && s.max_step_displacement_ratio <= 1.0,
+            "max_step_displacement_ratio",
+            "must be in (0, 1], got " + num(s.max_step_displacement_ratio));
+    require(std::isfinite(s.max_kinetic_energy) && s.max_kinetic_energy >= 0.0,
+            "max_kinetic_energy", "must be >= 0 J, got " + num(s.max_kinetic_energy));
+    validate(s.material);
+}
+
+World::World(const WorldSettings& settings) : settings_(settings) { validate(settings_); }
+
+std::uint32_t World::add_body(const BodyDef& def) {
+    const MassProperties p = mass_properties(def.discs, def.density);
+    const auto b = static_cast<std::uint32_t>(mass_.size());
+    x_.push_back(p.cx);
+    y_.push_back(p.cy);
+    angle_.push_back(0.0);
+    vx_.push_back(def.vx);
+    vy_.push_back(def.vy);
+    omega_.push_back(def.omega);
+    mass_.push_back(p.mass);
+    inertia_.push_back(p.inertia);
+    const bool free = def.motion == Motion::Free;
+    inv_mass_.push_back(free ? 1.0 / p.mass : 0.0);     // fixed/kinematic: infinite mass
+    inv_inertia_.push_back(free ? 1.0 / p.inertia : 0.0);
+    force_x_.push_back(0.0);
+    force_y_.push_back(0.0);
+    torque_.push_back(0.0);
+    motion_.push_back(def.motion);
+    for (const DiscDef& d : def.discs) {
+        disc_x_.push_back(d.x);
+        disc_y_.push_back(d.y);
+        disc_r_.push_back(d.radius);
+        local_x_.push_back(d.x - p.cx);
+        local_y_.push_back(d.y - p.cy);
+        ref_x_.push_back(d.x);
+        ref_y_.push_back(d.y);
+        disc_body_.push_back(b);
+    }
+    first_disc_.push_back(static_cast<std::uint32_t>(disc_x_.size()));
+    ready_ = false;
+    pairs_built_ = false;
+    return b;
+}
+
+void World::remove_bodies(const std::vector<bool>& remove) {
+    if (remove.size() != body_count())
+        throw ParameterError("remove", "remove_bodies: one flag per body expected");
+    const auto invalid = std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::uint32_t> new_disc(disc_count(), invalid);
+    std::uint32_t nb = 0, nd = 0;
+    std::vector<std::uint32_t> new_first{0};
+    for (std::uint32_t b = 0; b < body_count(); ++b) {
+        if (remove[b]) continue;
+        x_[nb] = x_[b], y_[nb] = y_[b], angle_[nb] = angle_[b];
+        vx_[nb] = vx_[b], vy_[nb] = vy_[b], omega_[nb] = omega_[b];
+        mass_[nb] = mass_[b], inertia_[nb] = inertia_[b];
+        inv_mass_[nb] = inv_mass_[b], inv_inertia_[nb] = inv_inertia_[b];
+        force_x_[nb] = force_x_[b], force_y_[nb] = force_y_[b], torque_[nb] = torque_[b];
+        motion_[nb] = motion_[b];
+        for (std::uint32_t d = first_disc_[b]; d < first_disc_[b + 1]; ++d) {
+            new_disc[d] = nd;
+            disc_x_[nd] = disc_x_[d], disc_y_[nd] = disc_y_[d], disc_r_[nd] = disc_r_[d];
+            local_x_[nd] = local_x_[d], local_y_[nd] = local_y_[d];
+            ref_x_[nd] = ref_x_[d], ref_y_[nd] = ref_y_[d];
+            disc_body_[nd] = nb;
+            ++nd;
+        }
+        new_first.push_back(nd);
+        ++nb;
+    }
+    for (auto* v : {&x_, &y_, &angle_, &vx_, &vy_, &omega_, &mass_, &inertia_, &inv_mass_,
+                    &inv_inertia_, &force_x_, &force_y_, &torque_})
+        v->resize(nb);
+    motion_.resize(nb);
+    for (auto* v : {&disc_x_, &disc_y_, &disc_r_, &local_x_, &local_y_, &ref_x_, &ref_y_})
+        v->resize(nd);
+    disc_body_.resize(nd);
+    first_disc_ = std::move(new_first);
+    // Keep the history of surviving pairs; the monotone renumbering keeps them sorted.
+    std::size_t np = 0;
+    for (std::size_t k = 0; k < pair_i_.size(); ++k) {
+        const std::uint32_t i = new_disc[pair_i_[k]], j = new_disc[pair_j_[k]];
+        if (i == invalid || j == invalid) continue;
+        pair_i_[np] = i, pair_j_[np] = j;
+        pair_cn_[np] = pair_cn_[k], pair_cs_[np] = pair_cs_[k];
+        pair_shear_[np] = pair_shear_[k];
+        pair_nx_[np] = pair_nx_[k], pair_ny_[np] = pair_ny_[k];
+        pair_normal_force_[np] = pair_normal_force_[k];
+        pair_shear_force_[np] = pair_shear_force_[k];
+        pair_overlap_[np] = pair_overlap_[k];
+        pair_touch_[np] = pair_touch_[k], pair_sliding_[np] = pair_sliding_[k];
+        ++np;
+    }
+    for (auto* v : {&pair_i_, &pair_j_}) v->resize(np);
+    for (auto* v : {&pair_cn_, &pair_cs_, &pair_shear_, &pair_nx_, &pair_ny_,
+                    &pair_normal_force_, &pair_shear_force_, &pair_overlap_})
+        v->resize(np);
+    pair_touch_.resize(np);
+    pair_sliding_.resize(np);
+    ready_ = false;
+    pairs_built_ = false;
+}
+
+void World::set_friction_coefficient(double mu) {
+    ContactMaterial m = settings_.material;
+    m.friction_coefficient = mu;
+    validate(m);
+    settings_.material = m;
+}
+
+void World::set_gravity(double gx, double gy) {
+    require(std::isfinite(gx) && std::isfinite(gy), "gravity", "must be finite");
+    settings_.gravity_x = gx;
+    settings_.gravity_y = gy;
+}
+
+double World::critical_time_step() const {
+    // The stiffest single oscillator: a contact between two of the lightest bodies,
+    // each entering with its effective mass at a disc (1/m_n = 1/m + ρ²/I for the
+    // normal, whose line of action passes through the disc centre at distance ρ from
+    // the body centre; 1/m_t = 1/m + (ρ + r)²/I for the shear at the disc rim).
+    const ContactMaterial& m = settings_.material;
+    double omega2 = 0.0;
+    for (std::uint32_t b = 0; b < body_count(); ++b) {
+        if (motion_[b] != Motion::Free) continue;
+        double rho = 0.0, rim = 0.0;
+        for (std::uint32_t d = first_disc_[b]; d < first_disc_[b + 1]; ++d) {
+            const double l = std::hypot(local_x_[d], local_y_[d]);
+            rho = std::max(rho, l);
+            rim = std::max(rim, l + disc_r_[d]);
+        }
+        const double mn = 1.0 / (1.0 / mass_[b] + rho * rho / inertia_[b]);
+        const double mt = 1.0 / (1.0 / mass_[b] + rim * rim / inertia_[b]);
+        // Two such bodies in contact: m_eff = m/2.
+        omega2 = std::max({omega2, m.normal_stiffness / (0.5 * mn), m.shear_stiffness / (0.5 * mt)});
+    }
+    if (omega2 <= 0.0) return std::numeric_limits<double>::infinity();
+    const double h = std::max(m.normal_damping_ratio, m.shear_damping_ratio);
+    // Central difference with damping ratio ξ: Δt_crit = (2/ω)(√(1+ξ²) − ξ)
+    // (Belytschko, Liu & Moran 2000, Nonlinear Finite Elements, Sect. 6.2, eq. 6.2.12).
+    return 2.0 / std::sqrt(omega2) * (std::sqrt(1.0 + h * h) - h);
+}
+
+double World::stable_time_step() const {
+    return settings_.time_step_safety * critical_time_step();
+}
+
+BodyState World::body_state(std::uint32_t b) const {
+    return {x_[b], y_[b], angle_[b], vx_[b], vy_[b], omega_[b]};
+}
+
+void World::set_body_velocity(std::uint32_t b, double vx, double vy, double omega) {
+    require(std::isfinite(vx) && std::isfinite(vy) && std::isfinite(omega), "velocity",
+            "must be finite");
+    vx_[b] = vx;
+    vy_[b] = vy;
+    omega_[b] = omega;
+    ready_ = false; // dashpot forces depend on the velocities: re-evaluate
+}
+
+void World::prepare_pairs() {
+    if (pairs_built_) return;
+    min_radius_ = std::numeric_limits<double>::infinity();
+    max_radius_ = 0.0;
+    for (double r : disc_r_) {
+        min_radius_ = std::min(min_radius_, r);
+        max_radius_ = std::max(max_radius_, r);
+    }
+    if (disc_r_.empty()) min_radius_ = max_radius_ = 0.0;
+    skin_ = settings_.verlet_skin > 0.0 ? settings_.verlet_skin : 0.2 * min_radius_;
+    update_disc_positions();
+    rebuild_pairs();
+    pairs_built_ = true;
+}
+
+void World::ensure_ready() {
+    if (ready_) return;
+    validate(settings_);
+    const double limit = stable_time_step();
+    if (settings_.time_step > limit)
+        throw ParameterError(
+            "time_step",
+            "time_step: time step " + num(settings_.time_step) + " s exceeds the stability limit " +
+                num(limit) + " s (" + num(settings_.time_step_safety) +
+                " x (2/w)(sqrt(1+h^2)-h) with w = sqrt(k/m_eff) of the lightest body pair, "
+                "critical " + num(critical_time_step()) + " s)");
+    prepare_pairs();
+    max_ref_disp2_ = 0.0;
+    evaluate_contacts(0.0); // forces at the current state; no shear increment yet
+    ready_ = true;
+}
+
+void World::step() {
+    ensure_ready();
+    auto t0 = Clock::now();
+    integrate_positions();
+    profile_.seconds[0] += seconds_since(t0);
+    if (needs_rebuild()) {
+        rebuild_pairs();
+        ++profile_.neighbour_rebuilds;
+    }
+    profile_.seconds[1] += seconds_since(t0);
+    evaluate_contacts(settings_.time_step);
+    profile_.seconds[2] += seconds_since(t0);
+    integrate_velocities();
+    profile_.seconds[3] += seconds_since(t0);
+    check_state();
+    profile_.seconds[4] += seconds_since(t0);
+    ++profile_.steps;
+    ++steps_;
+    time_ += settings_.time_step;
+}
+
+void World::integrate_positions() {
+    const double dt = settings_.time_step, half = 0.5 * dt;
+    const double gx = settings_.gravity_x, gy = settings_.gravity_y;
+    const std::size_t n = body_count();
+    for (std::size_t b = 0; b < n; ++b) {
+        if (motion_[b] == Motion::Fixed) continue;
+        if (motion_[b] == Motion::Free) {
+            // First half kick with F_n (contact forces + gravity).
+            vx_[b] += half * (force_x_[b] * inv_mass_[b] + gx);
+            vy_[b] += half * (force_y_[b] * inv_mass_[b] + gy);
+            omega_[b] += half * torque_[b] * inv_inertia_[b];
+        }
+        // Drift with v_{n+1/2} (kinematic bodies: with the prescribed velocity).
+        x_[b] += dt * vx_[b];
+        y_[b] += dt * vy_[b];
+        angle_[b] += dt * omega_[b];
+    }
+    update_disc_positions();
+    const double limit = settings_.max_step_displacement_ratio * min_radius_;
+    if (!(max_step_disp2_ <= limit * limit)) {
+        // Cold path: name the body.
+        for (std::uint32_t d = 0; d < disc_count(); ++d) {
+            const std::uint32_t b = disc_body_[d];
+            const double v = std::hypot(vx_[b], vy_[b]) + std::abs(omega_[b]) *
+                                 std::hypot(local_x_[d], local_y_[d]);
+            if (!std::isfinite(disc_x_[d]) || !std::isfinite(disc_y_[d]) || !std::isfinite(v))
+                throw ComputationError("DEM state became non-finite at t = " + num(time_) +
+                                       " s (body " + std::to_string(b) +
+                                       "): the run is unstable; reduce the time step");
+            if (v * dt > limit)
+                throw ComputationError(
+                    "DEM run blew up at t = " + num(time_) + " s: body " + std::to_string(b) +
+                    " moves " + num(v * dt) + " m in one step (speed " + num(v) +
+                    " m/s), more than " + num(settings_.max_step_displacement_ratio) +
+                    " x the smallest disc radius " + num(min_radius_) +
+                    " m; reduce the time step or check the stiffness");
+        }
+        throw ComputationError("DEM run blew up at t = " + num(time_) + " s");
+    }
+}
+
+void World::update_disc_positions() {
+    double step2 = 0.0, ref2 = max_ref_disp2_;
+    const std::size_t n = body_count();
+    for (std::size_t b = 0; b < n; ++b) {
+        if (motion_[b] == Motion::Fixed && ready_) continue;
+        const double c = std::cos(angle_[b]), s = std::sin(angle_[b]);
+        for (std::uint32_t d = first_disc_[b]; d < first_disc_[b + 1]; ++d) {
+            const double nx = x_[b] + c * local_x_[d] - s * local_y_[d];
+            const double ny = y_[b] + s * local_x_[d] + c * local_y_[d];
+            const double sx = nx - disc_x_[d], sy = ny - disc_y_[d];
+            step2 = std::max(step2, sx * sx + sy * sy);
+            const double rx = nx - ref_x_[d], ry = ny - ref_y_[d];
+            ref2 = std::max(ref2, rx * rx + ry * ry);
+            disc_x_[d] = nx;
+            disc_y_[d] = ny;
+        }
+    }
+    // A NaN never compares greater: propagate it explicitly.
+    max_step_disp2_ = std::isfinite(step2) ? step2 : std::numeric_limits<double>::infinity();
+    max_ref_disp2_ = std::isfinite(ref2) ? ref2 : std::numeric_limits<double>::infinity();
+}
+
+bool World::needs_rebuild() const {
+    const double half_skin = 0.5 * skin_;
+    return max_ref_disp2_ > half_skin * half_skin;
+}
+
+void World::rebuild_pairs() {
+    const std::size_t nd = disc_count();
+    cells_.build(disc_x_, disc_y_, 2.0 * max_radius_ + skin_);
+    std::vector<std::uint32_t> ni, nj;
+    ni.reserve(pair_i_.size() + 16);
+    nj.reserve(pair_i_.size() + 16);
+    cells_.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) {
+        const std::uint32_t bi = disc_body_[i], bj = disc_body_[j];
+        if (bi == bj) return; // discs of one rigid body never touch
+        if (motion_[bi] != Motion::Free && motion_[bj] != Motion::Free) return;
+        const double dx = disc_x_[j] - disc_x_[i], dy = disc_y_[j] - disc_y_[i];
+        const double reach = disc_r_[i] + disc_r_[j] + skin_;
+        if (dx * dx + dy * dy < reach * reach) {
+            ni.push_back(i);
+            nj.push_back(j);
+        }
+    });
+    // Carry the history of pairs present in both lists (both sorted by (i, j)).
+    const std::size_t np = ni.size();
+    std::vector<double> cn(np), cs(np), shear(np, 0.0), pnx(np, 0.0), pny(np, 0.0);
+    std::vector<double> fnv(np, 0.0), fsv(np, 0.0), ov(np, 0.0);
+    std::vector<std::uint8_t> touch(np, 0), sliding(np, 0);
+    std::size_t o = 0;
+    const ContactMaterial& m = settings_.material;
+    for (std::size_t k = 0; k < np; ++k) {
+        const std::uint32_t i = ni[k], j = nj[k];
+        while (o < pair_i_.size() &&
+               (pair_i_[o] < i || (pair_i_[o] == i && pair_j_[o] < j)))
+            ++o;
+        if (o < pair_i_.size() && pair_i_[o] == i && pair_j_[o] == j) {
+            cn[k] = pair_cn_[o];
+            cs[k] = pair_cs_[o];
+            shear[k] = pair_shear_[o];
+            pnx[k] = pair_nx_[o];
+            pny[k] = pair_ny_[o];
+            fnv[k] = pair_normal_force_[o];
+            fsv[k] = pair_shear_force_[o];
+            ov[k] = pair_overlap_[o];
+            touch[k] = pair_touch_[o];
+            sliding[k] = pair_sliding_[o];
+        } else {
+            const double me =
+                effective_mass(inv_mass_[disc_body_[i]], inv_mass_[disc_body_[j]]);
+            cn[k] = dashpot_coefficient(m.normal_damping_ratio, me, m.normal_stiffness);
+            cs[k] = dashpot_coefficient(m.shear_damping_ratio, me, m.shear_stiffness);
+        }
+    }
+    pair_i_ = std::move(ni);
+    pair_j_ = std::move(nj);
+    pair_cn_ = std::move(cn);
+    pair_cs_ = std::move(cs);
+    pair_shear_ = std::move(shear);
+    pair_nx_ = std::move(pnx);
+    pair_ny_ = std::move(pny);
+    pair_normal_force_ = std::move(fnv);
+    pair_shear_force_ = std::move(fsv);
+    pair_overlap_ = std::move(ov);
+    pair_touch_ = std::move(touch);
+    pair_sliding_ = std::move(sliding);
+    for (std::size_t d = 0; d < nd; ++d) {
+        ref_x_[d] = disc_x_[d];
+        ref_y_[d] = disc_y_[d];
+    }
+    max_ref_disp2_ = 0.0;
+}
+
+void World::evaluate_contacts(double shear_time_step) {
+    std::fill(force_x_.begin(), force_x_.end(), 0.0);
+    std::fill(force_y_.begin(), force_y_.end(), 0.0);
+    std::fill(torque_.begin(), torque_.end(), 0.0);
+    const ContactMaterial& m = settings_.material;
+    ContactCoefficients c;
+    c.kn = m.normal_stiffness;
+    c.ks = m.shear_stiffness;
+    c.mu = m.friction_coefficient;
+    c.clamp_total = m.no_tension == NoTension::TotalForce;
+    const double warn = settings_.overlap_warning_ratio;
+    double step_max_ratio = 0.0;
+    long long warnings = 0, crossed = 0;
+    std::size_t touching = 0;
+    const std::size_t np = pair_i_.size();
+    for (std::size_t k = 0; k < np; ++k) {
+        const std::uint32_t i = pair_i_[k], j = pair_j_[k];
+        const double ri = disc_r_[i], rj = disc_r_[j];
+        const PairGeometry g = disc_pair_geometry(disc_x_[i], disc_y_[i], ri, disc_x_[j],
+                                                  disc_y_[j], rj, pair_nx_[k], pair_ny_[k]);
+        if (g.overlap <= 0.0) {
+            // Not touching: the contact (and its shear spring) is gone.
+            pair_touch_[k] = 0;
+            pair_shear_[k] = 0.0;
+            pair_nx_[k] = pair_ny_[k] = 0.0;
+            pair_normal_force_[k] = pair_shear_force_[k] = pair_overlap_[k] = 0.0;
+            pair_sliding_[k] = 0;
+            continue;
+        }
+        ++touching;
+        const double ratio = g.overlap / std::min(ri, rj);
+        step_max_ratio = std::max(step_max_ratio, ratio);
+        warnings += ratio > warn ? 1 : 0;
+        crossed += g.crossed ? 1 : 0;
+        const std::uint32_t bi = disc_body_[i], bj = disc_body_[j];
+        // Velocities of the two material points at the contact point.
+        const double aix = g.cx - x_[bi], aiy = g.cy - y_[bi];
+        const double ajx = g.cx - x_[bj], ajy = g.cy - y_[bj];
+        const double vix = vx_[bi] - omega_[bi] * aiy, viy = vy_[bi] + omega_[bi] * aix;
+        const double vjx = vx_[bj] - omega_[bj] * ajy, vjy = vy_[bj] + omega_[bj] * ajx;
+        const double rvx = vjx - vix, rvy = vjy - viy;
+        ContactKinematics kin;
+        kin.overlap = g.overlap;
+        kin.approach_velocity = -(rvx * g.nx + rvy * g.ny);
+        kin.slip_velocity = -rvx * g.ny + rvy * g.nx; // t = (−n_y, n_x)
+        kin.time_step = shear_time_step;
+        c.cn = pair_cn_[k];
+        c.cs = pair_cs_[k];
+        ContactHistory h{pair_shear_[k]};
+        const ContactForce f = linear_spring_dashpot(c, kin, h);
+        pair_shear_[k] = h.shear_spring_force;
+        pair_nx_[k] = g.nx;
+        pair_ny_[k] = g.ny;
+        pair_normal_force_[k] = f.normal;
+        pair_shear_force_[k] = f.shear;
+        pair_overlap_[k] = g.overlap;
+        pair_touch_[k] = 1;
+        pair_sliding_[k] = f.sliding ? 1 : 0;
+        // Force on disc i: −F_n n + F_s t.
+        const double fx = -f.normal * g.nx - f.shear * g.ny;
+        const double fy = -f.normal * g.ny + f.shear * g.nx;
+        force_x_[bi] += fx;
+        force_y_[bi] += fy;
+        torque_[bi] += aix * fy - aiy * fx;
+        force_x_[bj] -= fx;
+        force_y_[bj] -= fy;
+        torque_[bj] -= ajx * fy - ajy * fx;
+    }
+    profile_.contact_evaluations += static_cast<long long>(touching);
+    stats_.contacts = touching;
+    stats_.last_step_max_overlap_ratio = step_max_ratio;
+    if (step_max_ratio > stats_.max_overlap_ratio) {
+        stats_.max_overlap_ratio = step_max_ratio;
+        stats_.max_overlap_ratio_time = time_ + shear_time_step;
+    }
+    stats_.overlap_warnings += warnings;
+    stats_.crossed_centres += crossed;
+}
+
+void World::integrate_velocities() {
+    const double half = 0.5 * settings_.time_step;
+    const double gx = settings_.gravity_x, gy = settings_.gravity_y;
+    const std::size_t n = body_count();
+    for (std::size_t b = 0; b < n; ++b) {
+        if (motion_[b] != Motion::Free) continue;
+        vx_[b] += half * (force_x_[b] * inv_mass_[b] + gx);
+        vy_[b] += half * (force_y_[b] * inv_mass_[b] + gy);
+        omega_[b] += half * torque_[b] * inv_inertia_[b];
+    }
+}
+
+void World::check_state() {
+    if (settings_.max_kinetic_energy > 0.0) {
+        const double ke = kinetic_energy();
+        if (!(ke <= settings_.max_kinetic_energy))
+            throw ComputationError("DEM run stopped at t = " + num(time_) +
+                                   " s: kinetic energy " + num(ke) + " J exceeds the limit " +
+                                   num(settings_.max_kinetic_energy) + " J (runaway)");
+    }
+}
+
+double World::kinetic_energy() const {
+    double e = 0.0;
+    for (std::size_t b = 0; b < body_count(); ++b) {
+        if (motion_[b] != Motion::Free) continue;
+        e += 0.5 * mass_[b] * (vx_[b] * vx_[b] + vy_[b] * vy_[b]) +
+             0.5 * inertia_[b] * omega_[b] * omega_[b];
+    }
+    return e;
+}
+
+double World::gravitational_energy() const {
+    double e = 0.0;
+    for (std::size_t b = 0; b < body_count(); ++b) {
+        if (motion_[b] != Motion::Free) continue;
+        e -= mass_[b] * (settings_.gravity_x * x_[b] + settings_.gravity_y * y_[b]);
+    }
+    return e;
+}
+
+double World::elastic_energy() const {
+    const ContactMaterial& m = settings_.material;
+    double e = 0.0;
+    for (std::size_t k = 0; k < pair_i_.size(); ++k) {
+        if (!pair_touch_[k]) continue;
+        e += 0.5 * m.normal_stiffness * pair_overlap_[k] * pair_overlap_[k]; // ½ k_n δ²
+        if (m.shear_stiffness > 0.0)
+            e += 0.5 * pair_shear_[k] * pair_shear_[k] / m.shear_stiffness; // ½ F_s²/k_s
+    }
+    return e;
+}
+
+std::uint64_t World::state_hash() const {
+    std::uint64_t h = 1469598103934665603ull; // FNV-1a 64
+    const auto mix = [&h](const std::vector<double>& v) {
+        for (double x : v) {
+            std::uint64_t bits = 0;
+            std::memcpy(&bits, &x, sizeof bits);
+            for (int k = 0; k < 8; ++k) {
+                h ^= (bits >> (8 * k)) & 0xffu;
+                h *= 1099511628211ull;
+            }
+        }
+    };
+    mix(x_), mix(y_), mix(angle_), mix(vx_), mix(vy_), mix(omega_), mix(pair_shear_);
+    return h;
+}
+
+std::size_t World::find_pair(std::uint32_t i, std::uint32_t j) const {
+    if (i > j) std::swap(i, j);
+    std::size_t lo = 0, hi = pair_i_.size();
+    while (lo < hi) {
+        const std::size_t mid = (lo + hi) / 2;
+        if (pair_i_[mid] < i || (pair_i_[mid] == i && pair_j_[mid] < j))
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    if (lo < pair_i_.size() && pair_i_[lo] == i && pair_j_[lo] == j) return lo;
+    return pair_i_.size();
+}
+
+double World::shear_history(std::uint32_t disc_i, std::uint32_t disc_j) const {
+    const std::size_t k = find_pair(disc_i, disc_j);
+    return k < pair_i_.size() ? pair_shear_[k] : 0.0;
+}
+
+void World::set_contact_history(std::uint32_t disc_i, std::uint32_t disc_j, double nx, double ny,
+                                double shear_spring_force) {
+    prepare_pairs();
+    const std::size_t k = find_pair(disc_i, disc_j);
+    if (k == pair_i_.size()) return; // not within range: nothing to restore
+    const double sign = disc_i <= disc_j ? 1.0 : -1.0; // normal is stored from i to j
+    pair_nx_[k] = sign * nx;
+    pair_ny_[k] = sign * ny;
+    pair_shear_[k] = shear_spring_force;
+    ready_ = false;
+}
+
+ContactView World::contact_view(std::size_t k) const {
+    ContactView v;
+    v.disc_i = pair_i_[k];
+    v.disc_j = pair_j_[k];
+    v.body_i = disc_body_[v.disc_i];
+    v.body_j = disc_body_[v.disc_j];
+    v.nx = pair_nx_[k];
+    v.ny = pair_ny_[k];
+    v.overlap = pair_overlap_[k];
+    const double a = disc_r_[v.disc_i] - 0.5 * v.overlap;
+    v.point_x = disc_x_[v.disc_i] + a * v.nx;
+    v.point_y = disc_y_[v.disc_i] + a * v.ny;
+    v.normal_force = pair_normal_force_[k];
+    v.shear_force = pair_shear_force_[k];
+    v.sliding = pair_sliding_[k] != 0;
+    return v;
+}
+
+} // namespace rockshed::dem
