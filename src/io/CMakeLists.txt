@@ -7,6 +7,9 @@ add_library(rockshed_io STATIC
   output_file.cpp
   cushion_sources.cpp
   dem_case_reader.cpp
+  data_table.cpp
+  report_table.cpp
+  wave_speed_report.cpp
 )
 add_library(rockshed::io ALIAS rockshed_io)
 target_include_directories(rockshed_io
