@@ -34,8 +34,16 @@ int main(int argc, char** argv) {
     rockshed::cli::setup_dem(app);
     try {
         app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
+    } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        // One line on stderr, like every other failure (see `rockshed --help`).
+        fmt::print(stderr, "rockshed: error: {} (see --help)\n", e.what());
+        return 2;
     } catch (const std::exception& e) {
         fmt::print(stderr, "rockshed: error: {}\n", e.what());
         return 1;

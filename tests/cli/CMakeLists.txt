@@ -1,1 +1,53 @@
-# Examples run as tests through the real binary (added with the CLI).
+# Every example runs as a test through the real binary; error paths check the
+# one-line message and that no output file is left behind.
+set(EXAMPLES ${PROJECT_SOURCE_DIR}/examples)
+set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/cases)
+
+foreach(name paper_5_2_type1 paper_5_2_type2 paper_5_2_type3 paper_5_2_type2_paper_scheme
+             paper_3_flat_D0.5 paper_3_flat_D1.0 paper_3_flat_D1.5 paper_3_flat_D2.0
+             standard_2t_weight_3d)
+  add_test(NAME "example: impact ${name}"
+           COMMAND rockshed impact ${EXAMPLES}/${name}.toml --format json)
+  set_tests_properties("example: impact ${name}" PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"first_wave_complete\": true")
+endforeach()
+
+add_test(NAME "cli: impact text report in kN"
+         COMMAND rockshed impact ${EXAMPLES}/paper_5_2_type2.toml)
+set_tests_properties("cli: impact text report in kN" PROPERTIES
+  PASS_REGULAR_EXPRESSION "peak impact force +3707\\.[0-9] kN/m")
+
+add_test(NAME "cli: impact waveform file"
+         COMMAND sh -c "$<TARGET_FILE:rockshed> impact ${EXAMPLES}/paper_5_2_type1.toml --format csv --waveform wave.csv >/dev/null && head -1 wave.csv"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties("cli: impact waveform file" PROPERTIES
+  PASS_REGULAR_EXPRESSION "^t_s,penetration_m,velocity_m_s,stress_Pa,contact_area_m2,projected_area_m2,contact_angle_deg,force_N")
+
+add_test(NAME "cli: list shapes"
+         COMMAND rockshed list shapes)
+set_tests_properties("cli: list shapes" PROPERTIES PASS_REGULAR_EXPRESSION "cap +cylinder with a spherical-cap bottom")
+
+function(rockshed_expect_failure name regex)
+  cmake_parse_arguments(ARG "" "" "COMMAND;FILES" ${ARGN})
+  add_test(NAME "${name}"
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${ARG_COMMAND}" "-DEXPECT_STDERR=${regex}"
+                   "-DMUST_NOT_EXIST=${ARG_FILES}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
+endfunction()
+
+rockshed_expect_failure("cli: bad value is one line naming file, line and key"
+  "bad_mass\\.toml:2: \\[block\\] mass: must be > 0 kg \\(got -2000\\)"
+  COMMAND $<TARGET_FILE:rockshed> impact ${BAD}/bad_mass.toml --waveform ${CMAKE_CURRENT_BINARY_DIR}/bad.csv
+          -o ${CMAKE_CURRENT_BINARY_DIR}/bad.txt
+  FILES ${CMAKE_CURRENT_BINARY_DIR}/bad.csv ${CMAKE_CURRENT_BINARY_DIR}/bad.txt)
+
+rockshed_expect_failure("cli: unstable paper scheme is an error with the limit, not a result"
+  "unstable for this case: dt = 0\\.05 ms is not below the stability limit M/\\(ρ Vσ A'max\\) = 0\\.001166 ms"
+  COMMAND $<TARGET_FILE:rockshed> impact ${BAD}/unstable_paper.toml --waveform ${CMAKE_CURRENT_BINARY_DIR}/unstable.csv
+  FILES ${CMAKE_CURRENT_BINARY_DIR}/unstable.csv)
+
+rockshed_expect_failure("cli: missing case file"
+  "case: File does not exist"
+  COMMAND $<TARGET_FILE:rockshed> impact ${BAD}/no_such_case.toml)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/wave_speed.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/dem.cmake OPTIONAL)

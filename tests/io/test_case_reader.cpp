@@ -1,1 +1,148 @@
-// (in progress: issue 2)
+// Case files: every kind of bad input gives an error naming file, line and key.
+#include "rockshed/core/units.hpp"
+#include "rockshed/io/case.hpp"
+#include "rockshed/io/toml_reader.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <string>
+
+using rockshed::io::Case;
+using rockshed::io::InputError;
+using rockshed::io::read_case_file;
+using rockshed::io::read_case_string;
+using doctest::Approx;
+
+namespace {
+
+const std::string block_cap = R"([block]
+mass = 2000.0
+dimension = "2d"
+shape = "cap"
+diameter = 1.0
+cap_radius = 0.8
+cap_height = 0.175
+)";
+const std::string rest = R"(
+[impact]
+height = 40.0
+
+[cushion]
+density = 2145.0
+wave_speed = 98.3
+thickness = 0.9
+material = "sand"
+)";
+
+std::string with(const std::string& block, const std::string& more = rest) { return block + more; }
+
+} // namespace
+
+TEST_SUITE("io/case_reader") {
+
+TEST_CASE("a valid case reads into SI structs") {
+    const Case c = read_case_string(with(block_cap), "c.toml");
+    CHECK(c.model.mass == 2000.0);
+    CHECK(c.model.impact_velocity == Approx(std::sqrt(2 * rockshed::units::standard_gravity * 40.0)));
+    CHECK(c.fall_height.value() == 40.0);
+    CHECK(c.model.block.profile.kinks().size() == 1);
+    CHECK(c.model.gravity);
+    CHECK(c.solver.integrator == rockshed::core::Integrator::Adaptive);
+    CHECK(c.wave_speed.kind == "given");
+}
+
+TEST_CASE("solver keys") {
+    const Case c = read_case_string(with(block_cap, rest + "\n[solver]\nintegrator = \"paper\"\ndt = 1e-5\ngravity = false\n"), "c.toml");
+    CHECK(c.solver.integrator == rockshed::core::Integrator::Paper);
+    CHECK(c.solver.dt == 1e-5);
+    CHECK_FALSE(c.model.gravity);
+    CHECK_THROWS_WITH_AS(read_case_string(with(block_cap, rest + "\n[solver]\ndt = 1e-5\n"), "c.toml"),
+                         doctest::Contains("c.toml:19: [solver] dt: applies to integrator = \"paper\" only"), InputError);
+}
+
+TEST_CASE("unknown key, with a suggestion") {
+    CHECK_THROWS_WITH_AS(read_case_string(with(block_cap + "diamter = 2.0\n"), "c.toml"),
+                         doctest::Contains("c.toml:8: [block] diamter: unknown key; did you mean \"diameter\"?"),
+                         InputError);
+    CHECK_THROWS_WITH_AS(read_case_string(with(block_cap, rest + "[solvr]\n"), "c.toml"),
+                         doctest::Contains("c.toml:17: solvr: unknown key; did you mean \"solver\"?"), InputError);
+}
+
+TEST_CASE("missing key, wrong type, out of range, non-finite") {
+    CHECK_THROWS_WITH_AS(read_case_string("[block]\ndimension = \"2d\"\n" + rest, "c.toml"),
+                         "c.toml:1: [block] mass: missing (required key)", InputError);
+    CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = \"2 t\"\n"), "c.toml"),
+                         "c.toml:2: [block] mass: expected a number in kg, got a string", InputError);
+    CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = -5.0\n"), "c.toml"),
+                         "c.toml:2: [block] mass: must be > 0 kg (got -5)", InputError);
+    CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = nan\n"), "c.toml"),
+                         "c.toml:2: [block] mass: must be finite (got nan)", InputError);
+    CHECK_THROWS_WITH_AS(read_case_string(with(block_cap, "[impact]\nheight = inf\n"), "c.toml"),
+                         doctest::Contains("[impact] height: must be finite"), InputError);
+    CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = 1.0\ndimension = \"2D\"\n"), "c.toml"),
+                         "c.toml:3: [block] dimension: unknown value \"2D\"; expected one of \"2d\", \"3d\"",
+                         InputError);
+}
+
+TEST_CASE("both height and velocity, or neither") {
+    CHECK_THROWS_WITH_AS(read_case_string(with(block_cap, "[impact]\nheight = 4.0\nvelocity = 9.0\n"), "c.toml"),
+                         "c.toml:10: [impact] velocity: give either height or velocity, not both", InputError);
+    CHECK_THROWS_WITH_AS(read_case_string(with(block_cap, "[impact]\n"), "c.toml"),
+                         doctest::Contains("[impact]: missing: give height"), InputError);
+}
+
+TEST_CASE("inconsistent geometry points at the key") {
+    const std::string wide = R"([block]
+mass = 2000.0
+dimension = "2d"
+shape = "cap"
+diameter = 0.6
+cap_radius = 0.8
+cap_height = 0.175
+)";
+    CHECK_THROWS_WITH_AS(read_case_string(with(wide), "c.toml"),
+                         doctest::Contains("c.toml:7: [block] cap_height: the cap is wider than the block"),
+                         InputError);
+    const std::string mixed = R"([block]
+mass = 2000.0
+dimension = "2d"
+shape = "flat"
+diameter = 1.0
+cap_radius = 0.8
+)";
+    CHECK_THROWS_WITH_AS(read_case_string(with(mixed), "c.toml"),
+                         doctest::Contains("c.toml:6: [block] cap_radius: does not apply to shape \"flat\""),
+                         InputError);
+    const std::string poly = R"([block]
+mass = 2000.0
+dimension = "3d"
+shape = "profile"
+points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
+)";
+    CHECK_THROWS_WITH_AS(read_case_string(with(poly), "c.toml"),
+                         doctest::Contains("c.toml:5: [block] points: point 3: the profile must be monotone"),
+                         InputError);
+}
+
+TEST_CASE("cushion values out of range") {
+    const std::string bad = "\n[impact]\nvelocity = 10.0\n\n[cushion]\ndensity = 0.0\nwave_speed = 98.3\nthickness = 0.9\n";
+    CHECK_THROWS_WITH_AS(read_case_string(with(block_cap, bad), "c.toml"),
+                         "c.toml:13: [cushion] density: must be > 0 kg/m³ (got 0)", InputError);
+}
+
+TEST_CASE("syntax errors and missing files") {
+    CHECK_THROWS_WITH_AS(read_case_string("[block\nmass = 1\n", "c.toml"), doctest::Contains("c.toml:1: syntax"),
+                         InputError);
+    CHECK_THROWS_WITH_AS(read_case_file("/nonexistent/case.toml"), doctest::Contains("no such case file"), InputError);
+}
+
+TEST_CASE("every bundled example reads") {
+    for (const char* name : {"paper_5_2_type1", "paper_5_2_type2", "paper_5_2_type3", "paper_3_flat_D0.5",
+                             "standard_2t_weight_3d", "paper_5_2_type2_paper_scheme"}) {
+        CAPTURE(name);
+        CHECK_NOTHROW(read_case_file(std::string(ROCKSHED_SOURCE_DIR) + "/examples/" + name + ".toml"));
+    }
+}
+
+} // TEST_SUITE
