@@ -1,7 +1,11 @@
 # Benchmark programs: speed is measured by programs, not by timed tests.
 # Each writes its table (Markdown/CSV, with the machine named) for bench/results/.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
+set(ROCKSHED_BENCH_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}}")
+
 add_executable(bench_model bench_model.cpp)
-target_link_libraries(bench_model PRIVATE rockshed::core fmt::fmt rockshed::warnings)
+target_link_libraries(bench_model PRIVATE rockshed::io fmt::fmt rockshed::warnings)
+target_compile_definitions(bench_model PRIVATE ROCKSHED_BENCH_FLAGS="${ROCKSHED_BENCH_FLAGS}")
 
 add_executable(bench_dem bench_dem.cpp)
 target_link_libraries(bench_dem PRIVATE rockshed::dem fmt::fmt rockshed::warnings)

@@ -1,1 +1,119 @@
-int main() { return 0; } // bench_model: lands with issue 2
+// Speed against error of the analytical model's integrators, on the bundled examples.
+// For each case: µs per full waveform (median of repeated runs), steps, and the error
+// of the peak force, time to peak, first-wave duration and impulse against the
+// adaptive integrator at rtol = 1e-13.
+//
+//   bench_model [--repeat N] [--out FILE.md] EXAMPLE.toml...
+#include "rockshed/core/impact_model.hpp"
+#include "rockshed/io/case.hpp"
+#include "rockshed/io/output_file.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+using namespace rockshed;
+
+namespace {
+
+struct Method {
+    std::string name;
+    core::SolverSettings settings;
+};
+
+std::vector<Method> methods() {
+    std::vector<Method> out;
+    for (double rtol : {1e-6, 1e-8, 1e-10}) {
+        core::SolverSettings s;
+        s.rtol = rtol;
+        out.push_back({fmt::format("adaptive rtol {:g}", rtol), s});
+    }
+    for (double dt : {2e-4, 5e-5, 1e-5}) {
+        core::SolverSettings s;
+        s.integrator = core::Integrator::Paper;
+        s.dt = dt;
+        s.duration = 0.1; // the paper's 100 ms
+        out.push_back({fmt::format("paper dt {:g} ms", dt * 1e3), s});
+    }
+    return out;
+}
+
+std::string machine() {
+    std::ifstream cpu("/proc/cpuinfo");
+    std::string line, model = "unknown CPU";
+    while (std::getline(cpu, line))
+        if (line.rfind("model name", 0) == 0) {
+            model = line.substr(line.find(':') + 2);
+            break;
+        }
+    return fmt::format("{}, compiler {} {}, flags \"{}\"", model,
+#if defined(__clang__)
+                       "clang",
+#else
+                       "g++",
+#endif
+                       __VERSION__, ROCKSHED_BENCH_FLAGS);
+}
+
+double rel(double a, double b) { return b == 0.0 ? std::abs(a) : std::abs(a - b) / std::abs(b); }
+
+} // namespace
+
+int main(int argc, char** argv) {
+    int repeat = 201;
+    std::string out_file;
+    std::vector<std::string> cases;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--repeat" && i + 1 < argc) repeat = std::stoi(argv[++i]);
+        else if (a == "--out" && i + 1 < argc) out_file = argv[++i];
+        else cases.push_back(a);
+    }
+    if (cases.empty()) {
+        fmt::print(stderr, "usage: bench_model [--repeat N] [--out FILE.md] EXAMPLE.toml...\n");
+        return 2;
+    }
+    std::string md = "# Analytical model: speed against error\n\n";
+    md += fmt::format("Machine: {}. One core, median of {} runs of `simulate_impact` per cell "
+                      "(whole waveform, summary included). Errors are relative, against the adaptive "
+                      "integrator at rtol = 1e-13.\n\n", machine(), repeat);
+    md += "| case | method | µs/waveform | steps | peak force err | time-to-peak err | duration err | impulse err |\n";
+    md += "|---|---|---:|---:|---:|---:|---:|---:|\n";
+    for (const auto& path : cases) {
+        const io::Case c = io::read_case_file(path);
+        core::SolverSettings ref_settings;
+        ref_settings.rtol = 1e-13;
+        const auto ref = core::simulate_impact(c.model, ref_settings).summary;
+        const std::string name = std::filesystem::path(path).stem().string();
+        for (const auto& m : methods()) {
+            core::ImpactSummary s;
+            std::vector<double> us;
+            try {
+                for (int r = 0; r < repeat; ++r) {
+                    const auto t0 = std::chrono::steady_clock::now();
+                    auto result = core::simulate_impact(c.model, m.settings);
+                    const auto t1 = std::chrono::steady_clock::now();
+                    us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+                    s = std::move(result.summary);
+                }
+            } catch (const std::exception& e) {
+                md += fmt::format("| {} | {} | refused: {} | | | | | |\n", name, m.name, e.what());
+                continue;
+            }
+            std::nth_element(us.begin(), us.begin() + static_cast<long>(us.size() / 2), us.end());
+            md += fmt::format("| {} | {} | {:.1f} | {} | {:.1e} | {:.1e} | {:.1e} | {:.1e} |\n", name, m.name,
+                              us[us.size() / 2], s.steps, rel(s.peak_force, ref.peak_force),
+                              rel(s.time_to_peak, ref.time_to_peak),
+                              rel(s.first_wave_duration, ref.first_wave_duration), rel(s.impulse, ref.impulse));
+        }
+    }
+    fmt::print("{}", md);
+    if (!out_file.empty()) io::write_file_atomically(out_file, md);
+    return 0;
+}

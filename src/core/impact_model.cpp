@@ -6,17 +6,16 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <sstream>
+#include <cstdio>
 
 namespace rockshed::core {
 
 namespace {
 
 std::string num(double x) {
-    std::ostringstream s;
-    s.precision(4);
-    s << x;
-    return s.str();
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g", x);
+    return buf;
 }
 
 std::string ms(double seconds) { return num(units::to_ms(seconds)) + " ms"; }
@@ -43,12 +42,12 @@ public:
 
     /// Derivative on segment `seg` of the profile (one smooth piece per step).
     State rate(const State& y, std::size_t seg) const {
-        const double a_proj = model_.block.profile.at_segment(y.S, seg, model_.block.dimension).projected_area;
+        const double a_proj = model_.block.profile.projected_area_on_segment(y.S, seg, model_.block.dimension);
         const double force = c_ * y.v * a_proj; // F = σ A', σ = ρ Vσ v (Sect. 5.1)
         return {y.v, g_ - force / model_.mass, force};
     }
     double force(const State& y, std::size_t seg) const {
-        return c_ * y.v * model_.block.profile.at_segment(y.S, seg, model_.block.dimension).projected_area;
+        return c_ * y.v * model_.block.profile.projected_area_on_segment(y.S, seg, model_.block.dimension);
     }
     /// dF/dt = ρ Vσ (A' dv/dt + v² dA'/dS), on one segment.
     double force_rate(const State& y, std::size_t seg) const {

@@ -75,6 +75,9 @@ public:
     /// integrator evaluates one smooth piece per step.
     ContactGeometry at_segment(double penetration, std::size_t index, Dimension dim) const;
 
+    /// A' only (no trigonometry): the integrator's right-hand side.
+    double projected_area_on_segment(double penetration, std::size_t index, Dimension dim) const;
+
     /// Index of the segment containing S (the last one for S above the profile).
     std::size_t segment_index(double penetration) const;
     const std::vector<ProfileSegment>& segments() const { return segments_; }
