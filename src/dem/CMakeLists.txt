@@ -4,6 +4,8 @@ add_library(rockshed_dem STATIC
   body.cpp
   cell_list.cpp
   disc_geometry.cpp
+  packing.cpp
+  packing_io.cpp
   world.cpp
 )
 add_library(rockshed::dem ALIAS rockshed_dem)

@@ -55,14 +55,16 @@ BodyDef make_clump(double cx, double cy, double disc_diameter, double angle, dou
 
 std::vector<BodyDef> make_fixed_line(double x0, double y0, double x1, double y1, double diameter,
                                      double density) {
-    if (!(diameter > 0.0)) throw ParameterError("boundary_disc_diameter", "must be > 0 m");
+    if (!(diameter > 0.0) || !std::isfinite(diameter))
+        throw ParameterError("boundary_disc_diameter", "boundary disc diameter must be > 0 m");
     const double lx = x1 - x0, ly = y1 - y0;
     const double length = std::hypot(lx, ly);
-    const auto count = static_cast<long>(std::floor(length / diameter + 1e-9)) + 1;
+    // n intervals of length L/n <= d: neighbours touch or overlap slightly, never a gap.
+    const auto intervals = static_cast<long>(std::ceil(length / diameter - 1e-9));
     std::vector<BodyDef> out;
-    out.reserve(static_cast<std::size_t>(count));
-    for (long k = 0; k < count; ++k) {
-        const double s = length > 0.0 ? static_cast<double>(k) * diameter / length : 0.0;
+    out.reserve(static_cast<std::size_t>(intervals + 1));
+    for (long k = 0; k <= intervals; ++k) {
+        const double s = intervals > 0 ? static_cast<double>(k) / static_cast<double>(intervals) : 0.0;
         BodyDef b;
         b.density = density;
         b.motion = Motion::Fixed;

@@ -42,12 +42,16 @@ TEST_SUITE("dem/body") {
         CHECK(clump_circumradius(d) == Approx(d / std::sqrt(3.0) + r));
     }
 
-    TEST_CASE("a fixed line has no gap") {
+    TEST_CASE("a fixed line has no gap and ends at both points") {
         const auto line = make_fixed_line(0.0, 0.0, 1.0, 0.0, 0.02, 2650.0);
         CHECK(line.size() == 51);
         for (std::size_t k = 1; k < line.size(); ++k)
             CHECK(line[k].discs[0].x - line[k - 1].discs[0].x == Approx(0.02));
         CHECK(line.front().motion == Motion::Fixed);
+        const auto odd = make_fixed_line(0.0, 0.0, 0.0, 1.005, 0.02, 2650.0);
+        CHECK(odd.size() == 52); // 51 intervals of 1.005/51 < 0.02
+        CHECK(odd.back().discs[0].y == Approx(1.005));
+        CHECK(odd[1].discs[0].y - odd[0].discs[0].y <= 0.02);
     }
 
     TEST_CASE("bad bodies are refused with the field named") {

@@ -51,9 +51,9 @@ BodyDef make_clump(double cx, double cy, double disc_diameter, double angle, dou
 /// Radius of the circle through the outer edges of the clump: d/√3 + d/2 [m].
 double clump_circumradius(double disc_diameter);
 
-/// A straight line of touching discs (no gap) from (x0, y0) towards (x1, y1): as many
-/// discs of diameter `diameter` as fit, first centre at (x0, y0); each disc is one
-/// fixed body (boundary discs, seed paper Sect. 2.2, Fig. 3a).
+/// A straight line of discs without gap from (x0, y0) to (x1, y1), both ends included:
+/// centres spaced L/n <= `diameter` (touching, or overlapping slightly when L is not a
+/// multiple of d); each disc is one fixed body (boundary, seed paper Sect. 2.2, Fig. 3a).
 std::vector<BodyDef> make_fixed_line(double x0, double y0, double x1, double y1,
                                      double diameter, double density);
 

@@ -1,0 +1,132 @@
+#pragma once
+// The cushion of the paper's scene (seed paper Sect. 2.2, Fig. 3a; Sect. 2.4): clumps
+// deposited under gravity into a box of fixed boundary discs, with a lowered
+// interparticle friction during deposition to densify, trimmed to the thickness T,
+// settled to rest with the production friction. Packings are saved in a documented
+// text format (docs/dem.md "Packing file") and cached by a key of their parameters.
+#include "rockshed/dem/contact_law.hpp"
+#include "rockshed/dem/world.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace rockshed::dem {
+
+struct PackingParams {
+    double width = 5.0;              ///< W [m] (seed paper Sect. 2.2)
+    double thickness = 0.9;          ///< T [m] (seed paper Sect. 2.2)
+    double d_min = 0.02;             ///< smallest disc diameter of a clump [m] (Table 1)
+    double d_max = 0.04;             ///< largest disc diameter of a clump [m] (Table 1)
+    double density = 2650.0;         ///< ρ_s [kg/m³] (Table 1)
+    ContactMaterial material;        ///< production contact law (Table 1)
+    /// Friction coefficient during deposition [-]; lower packs denser (Sect. 2.4: the
+    /// void ratio is adjusted by the interparticle friction during packing).
+    double deposition_friction_coefficient = 0.06;
+    double boundary_disc_diameter = 0.02; ///< fixed boundary discs [m] (docs/dem.md)
+    double time_step = 5.0e-5;       ///< Δt during packing [s] (checked against the limit)
+    double target_void_ratio = 0.23; ///< sizes the number of clumps; reported against [-]
+    double fill_factor = 1.12;       ///< generated solid area / the target's [-], > 1: trimmed
+    double rest_speed = 0.01;        ///< settled when every clump is slower [m/s]
+    double max_deposition_time = 4.0;///< deposition stops here even if not at rest [s]
+    double max_settle_time = 1.0;    ///< settling stops here even if not at rest [s]
+    double interior_margin = 0.1;    ///< interior window: this far from sides, base, top [m]
+    std::uint64_t seed = 1;          ///< random sizes, orientations and positions
+};
+
+/// Throws ParameterError (key = field name) for impossible parameters.
+void validate(const PackingParams& params);
+
+/// Solid fraction of a window, from the exact disc ∩ rectangle areas.
+struct WindowMeasure {
+    double x0 = 0.0, x1 = 0.0, y0 = 0.0, y1 = 0.0; ///< window [m]
+    double solid_area = 0.0;  ///< [m²] per metre of depth
+    double void_ratio = 0.0;  ///< e = (A − A_s)/A_s [-]
+    double dry_density = 0.0; ///< ρ_s A_s / A [kg/m³] per metre of depth (2D)
+};
+
+struct PackingReport {
+    std::size_t clumps = 0;              ///< free clumps in the cushion
+    std::size_t discs = 0;               ///< all discs, boundary included
+    std::size_t boundary_discs = 0;      ///< fixed boundary discs
+    WindowMeasure interior;              ///< window interior_margin inside the box
+    WindowMeasure box;                   ///< [0, W] × [0, T]
+    double surface_height = 0.0;         ///< mean top of the cushion over columns of d_max [m]
+    double deposition_time = 0.0;        ///< simulated deposition time [s]
+    double settle_time = 0.0;            ///< simulated settling time [s]
+    bool deposition_at_rest = false;     ///< reached rest_speed before max_deposition_time
+    bool settled_at_rest = false;        ///< reached rest_speed before max_settle_time
+    double max_speed = 0.0;              ///< fastest clump at the end [m/s]
+    double max_overlap_ratio = 0.0;      ///< δ / r_min seen during packing [-]
+    double runtime_s = 0.0;              ///< wall clock of the generation [s]
+};
+
+struct PackedBody {
+    Motion motion = Motion::Free;
+    std::vector<DiscDef> discs;  ///< current world positions
+    double vx = 0.0, vy = 0.0, omega = 0.0; ///< [m/s], [rad/s]
+};
+
+struct PackedContact {
+    std::uint32_t disc_i = 0, disc_j = 0; ///< disc indices in body order, i < j
+    double nx = 0.0, ny = 0.0;            ///< normal from i to j [-]
+    double shear_spring_force = 0.0;      ///< [N]
+};
+
+struct Packing {
+    PackingParams params;
+    std::vector<PackedBody> bodies;      ///< boundary discs first, then clumps
+    std::vector<PackedContact> contacts; ///< shear history, so a load continues exactly
+    PackingReport report;
+};
+
+/// Progress of a long generation (for stderr in the CLI; the library never prints).
+struct PackingProgress {
+    const char* phase = "";      ///< "deposit" | "settle"
+    double time = 0.0;           ///< simulated time in the phase [s]
+    double max_speed = 0.0;      ///< fastest clump [m/s]
+    std::size_t clumps = 0;
+};
+using ProgressCallback = std::function<void(const PackingProgress&)>;
+
+/// Generates the packing. Deterministic for the same params (seed included).
+Packing generate_packing(const PackingParams& params, const ProgressCallback& progress = {});
+
+/// A world holding the packing (bodies, velocities and contact history), with the
+/// given settings (the production Δt and material, typically).
+World make_world(const Packing& packing, const WorldSettings& settings);
+/// The world's bodies and contacts as a packing (params and report copied from `like`).
+Packing extract_packing(const World& world, const Packing& like);
+
+/// Void ratio and dry density of the free discs of `world` in a window.
+WindowMeasure measure_window(const World& world, double density, double x0, double x1, double y0,
+                             double y1);
+
+/// Fills the counts and measures of `report` (clumps, discs, box, interior window,
+/// surface height) from the world.
+void measure_packing(const World& world, const PackingParams& params, PackingReport& report);
+
+/// Canonical text of every parameter that changes the packing (the cache key's input).
+std::string packing_key_text(const PackingParams& params);
+/// 16 hex digits of FNV-1a 64 of the key text.
+std::string packing_key(const PackingParams& params);
+
+/// Writes the packing file (format in docs/dem.md), atomically: a temporary file
+/// renamed over `path`. Throws ComputationError naming the path.
+void save_packing(const Packing& packing, const std::string& path);
+/// Reads a packing file. Throws ComputationError with path:line on a malformed file.
+Packing load_packing(const std::string& path);
+
+struct CachedPacking {
+    Packing packing;
+    bool from_cache = false;  ///< true: loaded, no generation
+    std::string path;         ///< the cache file
+};
+/// Loads `<cache_dir>/dem-packing-<key>.txt` if it exists with the same key text,
+/// else generates and saves it there (creating the directory). An empty cache_dir
+/// disables caching.
+CachedPacking load_or_generate_packing(const PackingParams& params, const std::string& cache_dir,
+                                       const ProgressCallback& progress = {});
+
+} // namespace rockshed::dem

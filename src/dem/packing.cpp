@@ -1,0 +1,309 @@
+#include "rockshed/dem/packing.hpp"
+
+#include "rockshed/core/error.hpp"
+#include "rockshed/core/units.hpp"
+#include "rockshed/dem/disc_geometry.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <sstream>
+
+namespace rockshed::dem {
+
+namespace {
+
+// Uniform in [0, 1) from the top 53 bits: std::uniform_real_distribution is not
+// specified bit-for-bit, so a seed would give other packings on other libraries.
+double uniform01(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1.0p-53; }
+
+void require(bool ok, const char* key, const std::string& what) {
+    if (!ok) throw ParameterError(key, std::string(key) + ": " + what);
+}
+
+std::string num(double x) {
+    std::ostringstream o;
+    o.precision(6);
+    o << x;
+    return o.str();
+}
+
+double max_clump_speed(const World& w) {
+    double vmax = 0.0;
+    for (std::uint32_t b = 0; b < w.body_count(); ++b) {
+        if (w.body_motion(b) != Motion::Free) continue;
+        const BodyState s = w.body_state(b);
+        double rim = 0.0;
+        const std::uint32_t d0 = w.body_first_disc(b);
+        for (std::uint32_t d = d0; d < d0 + w.body_disc_count(b); ++d)
+            rim = std::max(rim, std::hypot(w.disc_x(d) - s.x, w.disc_y(d) - s.y) + w.disc_radius(d));
+        vmax = std::max(vmax, std::hypot(s.vx, s.vy) + std::abs(s.omega) * rim);
+    }
+    return vmax;
+}
+
+// Runs until every clump is slower than rest_speed (checked every `interval` steps,
+// after t_min), or t_max. Returns {simulated time, at rest}.
+std::pair<double, bool> run_to_rest(World& w, const PackingParams& p, const char* phase,
+                                    double t_min, double t_max, const ProgressCallback& progress,
+                                    std::size_t clumps) {
+    const double t0 = w.time();
+    const int interval = 100;
+    double next_report = 0.0;
+    while (true) {
+        w.run(interval);
+        const double t = w.time() - t0;
+        const double v = max_clump_speed(w);
+        if (progress && t >= next_report) {
+            progress({phase, t, v, clumps});
+            next_report += 0.1;
+        }
+        if (t >= t_min && v < p.rest_speed) return {t, true};
+        if (t >= t_max) return {t, false};
+    }
+}
+
+} // namespace
+
+void validate(const PackingParams& p) {
+    require(std::isfinite(p.width) && p.width > 0.0, "width", "must be > 0 m, got " + num(p.width));
+    require(std::isfinite(p.thickness) && p.thickness > 0.0, "thickness",
+            "must be > 0 m, got " + num(p.thickness));
+    require(std::isfinite(p.d_min) && p.d_min > 0.0, "d_min", "must be > 0 m, got " + num(p.d_min));
+    require(std::isfinite(p.d_max) && p.d_max >= p.d_min, "d_max",
+            "must be >= d_min = " + num(p.d_min) + " m, got " + num(p.d_max));
+    require(p.width >= 4.0 * clump_circumradius(p.d_max), "width",
+            "must hold at least two of the largest clumps (>= " +
+                num(4.0 * clump_circumradius(p.d_max)) + " m), got " + num(p.width));
+    require(std::isfinite(p.density) && p.density > 0.0, "density",
+            "must be > 0 kg/m^3, got " + num(p.density));
+    validate(p.material);
+    require(std::isfinite(p.deposition_friction_coefficient) &&
+                p.deposition_friction_coefficient >= 0.0,
+            "deposition_friction_coefficient",
+            "must be >= 0, got " + num(p.deposition_friction_coefficient));
+    require(std::isfinite(p.boundary_disc_diameter) && p.boundary_disc_diameter > 0.0,
+            "boundary_disc_diameter", "must be > 0 m, got " + num(p.boundary_disc_diameter));
+    require(std::isfinite(p.time_step) && p.time_step > 0.0, "time_step",
+            "must be > 0 s, got " + num(p.time_step));
+    require(std::isfinite(p.target_void_ratio) && p.target_void_ratio > 0.0, "target_void_ratio",
+            "must be > 0, got " + num(p.target_void_ratio));
+    require(std::isfinite(p.fill_factor) && p.fill_factor >= 1.0 && p.fill_factor <= 3.0,
+            "fill_factor", "must be in [1, 3], got " + num(p.fill_factor));
+    require(std::isfinite(p.rest_speed) && p.rest_speed > 0.0, "rest_speed",
+            "must be > 0 m/s, got " + num(p.rest_speed));
+    require(std::isfinite(p.max_deposition_time) && p.max_deposition_time > 0.0,
+            "max_deposition_time", "must be > 0 s, got " + num(p.max_deposition_time));
+    require(std::isfinite(p.max_settle_time) && p.max_settle_time > 0.0, "max_settle_time",
+            "must be > 0 s, got " + num(p.max_settle_time));
+    require(std::isfinite(p.interior_margin) && p.interior_margin >= 0.0 &&
+                2.0 * p.interior_margin < std::min(p.width, p.thickness),
+            "interior_margin",
+            "must be >= 0 m and leave a window (< half of the smaller of W and T), got " +
+                num(p.interior_margin));
+}
+
+WindowMeasure measure_window(const World& w, double density, double x0, double x1, double y0,
+                             double y1) {
+    WindowMeasure m{x0, x1, y0, y1, 0.0, 0.0, 0.0};
+    for (std::uint32_t d = 0; d < w.disc_count(); ++d) {
+        if (w.body_motion(w.disc_body(d)) != Motion::Free) continue;
+        const double x = w.disc_x(d), y = w.disc_y(d), r = w.disc_radius(d);
+        if (x + r <= x0 || x - r >= x1 || y + r <= y0 || y - r >= y1) continue;
+        m.solid_area += disc_rectangle_area(x, y, r, x0, x1, y0, y1);
+    }
+    const double area = (x1 - x0) * (y1 - y0);
+    m.void_ratio = m.solid_area > 0.0 ? (area - m.solid_area) / m.solid_area : 0.0; // e = V_v/V_s
+    m.dry_density = density * m.solid_area / area; // ρ_d = ρ_s A_s / A per metre depth
+    return m;
+}
+
+void measure_packing(const World& w, const PackingParams& p, PackingReport& rep) {
+    rep.clumps = 0;
+    rep.boundary_discs = 0;
+    for (std::uint32_t b = 0; b < w.body_count(); ++b) {
+        if (w.body_motion(b) == Motion::Free) ++rep.clumps;
+        if (w.body_motion(b) == Motion::Fixed) rep.boundary_discs += w.body_disc_count(b);
+    }
+    rep.discs = w.disc_count();
+    const double m = p.interior_margin;
+    rep.box = measure_window(w, p.density, 0.0, p.width, 0.0, p.thickness);
+    rep.interior = measure_window(w, p.density, m, p.width - m, m, p.thickness - m);
+    // Surface: mean over columns of width d_max of the highest disc top.
+    const auto columns = static_cast<std::size_t>(std::max(1.0, std::floor(p.width / p.d_max)));
+    std::vector<double> top(columns, 0.0);
+    for (std::uint32_t d = 0; d < w.disc_count(); ++d) {
+        if (w.body_motion(w.disc_body(d)) != Motion::Free) continue;
+        const double c = std::clamp(w.disc_x(d) / p.width * static_cast<double>(columns), 0.0,
+                                    static_cast<double>(columns - 1));
+        const auto k = static_cast<std::size_t>(c);
+        top[k] = std::max(top[k], w.disc_y(d) + w.disc_radius(d));
+    }
+    rep.surface_height = std::accumulate(top.begin(), top.end(), 0.0) / static_cast<double>(columns);
+}
+
+Packing generate_packing(const PackingParams& p, const ProgressCallback& progress) {
+    validate(p);
+    const auto wall_start = std::chrono::steady_clock::now();
+    std::mt19937_64 rng(p.seed);
+
+    // Clumps: disc diameter uniform in [d_min, d_max], orientation uniform, until the
+    // solid area reaches fill_factor × W T / (1 + e_target) (docs/dem.md "Packing").
+    const double solid_needed = p.fill_factor * p.width * p.thickness / (1.0 + p.target_void_ratio);
+    struct Grain {
+        double d, angle;
+    };
+    std::vector<Grain> grains;
+    double solid = 0.0;
+    while (solid < solid_needed) {
+        const double d = p.d_min + (p.d_max - p.d_min) * uniform01(rng);
+        const double angle = 2.0 * units::pi * uniform01(rng);
+        grains.push_back({d, angle});
+        solid += 3.0 * units::pi * 0.25 * d * d; // three discs of area π d²/4
+    }
+
+    // Layout: rows of clumps, each in a slot of its circumscribed size plus a gap, above
+    // the base; they start at rest and fall under gravity.
+    struct Placed {
+        double x, y, d, angle;
+    };
+    std::vector<Placed> placed;
+    placed.reserve(grains.size());
+    const double gap = 0.1 * p.d_min;
+    double row_y = gap, cursor = gap, row_h = 0.0;
+    std::size_t row_first = 0;
+    for (const Grain& g : grains) {
+        const double size = 2.0 * clump_circumradius(g.d);
+        if (cursor + size > p.width - gap) {
+            for (std::size_t k = row_first; k < placed.size(); ++k) placed[k].y = row_y + 0.5 * row_h;
+            row_y += row_h + gap;
+            cursor = gap;
+            row_h = 0.0;
+            row_first = placed.size();
+        }
+        placed.push_back({cursor + 0.5 * size, 0.0, g.d, g.angle});
+        cursor += size + gap;
+        row_h = std::max(row_h, size);
+    }
+    for (std::size_t k = row_first; k < placed.size(); ++k) placed[k].y = row_y + 0.5 * row_h;
+    const double fill_height = row_y + row_h + gap;
+
+    WorldSettings ws;
+    ws.time_step = p.time_step;
+    ws.material = p.material;
+    ws.material.friction_coefficient = p.deposition_friction_coefficient;
+    World w(ws);
+    const double rb = 0.5 * p.boundary_disc_diameter;
+    const double wall_top = std::max(fill_height, p.thickness) + p.d_max;
+    std::vector<BodyDef> walls = make_fixed_line(-rb, -rb, p.width + rb, -rb, p.boundary_disc_diameter, p.density);
+    for (BodyDef& b : make_fixed_line(-rb, rb, -rb, wall_top, p.boundary_disc_diameter, p.density))
+        walls.push_back(std::move(b));
+    for (BodyDef& b : make_fixed_line(p.width + rb, rb, p.width + rb, wall_top, p.boundary_disc_diameter, p.density))
+        walls.push_back(std::move(b));
+    for (const BodyDef& b : walls) w.add_body(b);
+    for (const Placed& c : placed) w.add_body(make_clump(c.x, c.y, c.d, c.angle, p.density));
+
+    PackingReport rep;
+    // Deposition: at least the free-fall time of the top row to the base.
+    const double t_fall = std::sqrt(2.0 * fill_height / units::standard_gravity);
+    auto [t_dep, dep_rest] = run_to_rest(w, p, "deposit", t_fall, p.max_deposition_time, progress,
+                                         placed.size());
+    rep.deposition_time = t_dep;
+    rep.deposition_at_rest = dep_rest;
+
+    // Trim to T: clumps whose centre is above T go, and the side walls above T + d_max.
+    std::vector<bool> remove(w.body_count(), false);
+    for (std::uint32_t b = 0; b < w.body_count(); ++b) {
+        const BodyState s = w.body_state(b);
+        if (w.body_motion(b) == Motion::Free) remove[b] = s.y > p.thickness;
+        else remove[b] = s.y > p.thickness + p.d_max;
+    }
+    w.remove_bodies(remove);
+    std::size_t clumps = 0;
+    for (std::uint32_t b = 0; b < w.body_count(); ++b) clumps += w.body_motion(b) == Motion::Free;
+
+    // Settle with the production friction.
+    w.set_friction_coefficient(p.material.friction_coefficient);
+    auto [t_set, set_rest] = run_to_rest(w, p, "settle", 0.02, p.max_settle_time, progress, clumps);
+    rep.settle_time = t_set;
+    rep.settled_at_rest = set_rest;
+    rep.max_speed = max_clump_speed(w);
+    rep.max_overlap_ratio = w.stats().max_overlap_ratio;
+
+    Packing out;
+    out.params = p;
+    out = extract_packing(w, out);
+    measure_packing(make_world(out, ws), p, rep);
+    rep.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    out.report = rep;
+    return out;
+}
+
+World make_world(const Packing& packing, const WorldSettings& settings) {
+    World w(settings);
+    for (const PackedBody& pb : packing.bodies) {
+        BodyDef b;
+        b.discs = pb.discs;
+        b.density = packing.params.density;
+        b.motion = pb.motion;
+        b.vx = pb.vx;
+        b.vy = pb.vy;
+        b.omega = pb.omega;
+        w.add_body(b);
+    }
+    for (const PackedContact& c : packing.contacts)
+        w.set_contact_history(c.disc_i, c.disc_j, c.nx, c.ny, c.shear_spring_force);
+    return w;
+}
+
+Packing extract_packing(const World& w, const Packing& like) {
+    // Order: fixed bodies first (as they are), then clumps in horizontal bands of
+    // 2 d_max sorted by x, so that neighbours are near in memory (cache locality).
+    const double band = 2.0 * like.params.d_max;
+    std::vector<std::uint32_t> order(w.body_count());
+    std::iota(order.begin(), order.end(), 0u);
+    const auto key = [&](std::uint32_t b) {
+        const BodyState s = w.body_state(b);
+        const bool free = w.body_motion(b) == Motion::Free;
+        return std::tuple(free ? 1 : 0, free ? std::floor(s.y / band) : 0.0, free ? s.x : 0.0, b);
+    };
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
+    Packing out;
+    out.params = like.params;
+    out.report = like.report;
+    std::vector<std::uint32_t> new_disc(w.disc_count());
+    std::uint32_t next = 0;
+    for (std::uint32_t b : order) {
+        PackedBody pb;
+        pb.motion = w.body_motion(b);
+        const BodyState s = w.body_state(b);
+        pb.vx = s.vx, pb.vy = s.vy, pb.omega = s.omega;
+        const std::uint32_t d0 = w.body_first_disc(b);
+        for (std::uint32_t d = d0; d < d0 + w.body_disc_count(b); ++d) {
+            pb.discs.push_back({w.disc_x(d), w.disc_y(d), w.disc_radius(d)});
+            new_disc[d] = next++;
+        }
+        out.bodies.push_back(std::move(pb));
+    }
+    w.for_each_contact([&](const ContactView& c) {
+        PackedContact pc;
+        pc.disc_i = new_disc[c.disc_i];
+        pc.disc_j = new_disc[c.disc_j];
+        pc.nx = c.nx, pc.ny = c.ny;
+        pc.shear_spring_force = w.shear_history(c.disc_i, c.disc_j);
+        if (pc.disc_i > pc.disc_j) { // the normal points from the lower index
+            std::swap(pc.disc_i, pc.disc_j);
+            pc.nx = -pc.nx, pc.ny = -pc.ny;
+        }
+        out.contacts.push_back(pc);
+    });
+    std::sort(out.contacts.begin(), out.contacts.end(), [](const PackedContact& a, const PackedContact& b) {
+        return std::tie(a.disc_i, a.disc_j) < std::tie(b.disc_i, b.disc_j);
+    });
+    return out;
+}
+
+} // namespace rockshed::dem

@@ -1,0 +1,176 @@
+#include "rockshed/dem/packing.hpp"
+
+#include "rockshed/core/error.hpp"
+#include "rockshed/core/units.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+using namespace rockshed::dem;
+using doctest::Approx;
+
+namespace {
+
+// A small box (W = 0.6 m, T = 0.2 m, ~50 clumps) so the suite stays fast.
+PackingParams small_box(std::uint64_t seed = 1) {
+    PackingParams p;
+    p.width = 0.6;
+    p.thickness = 0.2;
+    p.interior_margin = 0.04;
+    p.seed = seed;
+    return p;
+}
+
+const Packing& small_packing() {
+    static const Packing pk = generate_packing(small_box());
+    return pk;
+}
+
+// The file without its wall-clock line (runtime_s differs from run to run).
+std::string file_text(const std::string& path) {
+    std::ifstream f(path);
+    std::string out;
+    for (std::string line; std::getline(f, line);)
+        if (line.rfind("report runtime_s", 0) != 0) out += line + "\n";
+    return out;
+}
+
+std::filesystem::path temp_dir(const char* name) {
+    const auto d = std::filesystem::temp_directory_path() / name;
+    std::filesystem::remove_all(d);
+    std::filesystem::create_directories(d);
+    return d;
+}
+
+} // namespace
+
+TEST_SUITE("dem/packing") {
+    TEST_CASE("a small packing: trimmed to T, at rest, measures consistent") {
+        const Packing& pk = small_packing();
+        const PackingReport& r = pk.report;
+        CHECK(r.clumps > 30);
+        CHECK(r.discs == 3 * r.clumps + r.boundary_discs);
+        CHECK(r.deposition_at_rest);
+        CHECK(r.settled_at_rest);
+        CHECK(r.max_speed < pk.params.rest_speed);
+        for (const PackedBody& b : pk.bodies) {
+            if (b.motion != Motion::Free) continue;
+            double cy = 0;
+            for (const DiscDef& d : b.discs) cy += d.y / 3.0;
+            CHECK(cy <= pk.params.thickness); // trimmed at T, then only settled down
+            for (const DiscDef& d : b.discs) {
+                CHECK(d.x > -d.radius);
+                CHECK(d.x < pk.params.width + d.radius);
+            }
+        }
+        // ρ_d = ρ_s / (1 + e) (identity of the two measures).
+        CHECK(r.interior.dry_density == Approx(2650.0 / (1.0 + r.interior.void_ratio)));
+        CHECK(r.box.dry_density == Approx(2650.0 / (1.0 + r.box.void_ratio)));
+        // A window around everything holds the whole solid area Σ π r².
+        const World w = make_world(pk, WorldSettings{});
+        double total = 0;
+        for (const PackedBody& b : pk.bodies)
+            if (b.motion == Motion::Free)
+                for (const DiscDef& d : b.discs) total += rockshed::units::pi * d.radius * d.radius;
+        CHECK(measure_window(w, 2650.0, -1, 1, -1, 1).solid_area == Approx(total));
+    }
+
+    TEST_CASE("the same seed gives the same packing, another seed another") {
+        const Packing again = generate_packing(small_box());
+        const auto dir = temp_dir("rockshed_test_packing_det");
+        save_packing(small_packing(), (dir / "a.txt").string());
+        save_packing(again, (dir / "b.txt").string());
+        CHECK(file_text((dir / "a.txt").string()) == file_text((dir / "b.txt").string()));
+        CHECK(packing_key(small_box(1)) != packing_key(small_box(2)));
+        std::filesystem::remove_all(dir);
+    }
+
+    TEST_CASE("save and load round-trip exactly and continue the same run") {
+        const Packing& pk = small_packing();
+        const auto dir = temp_dir("rockshed_test_packing_io");
+        const std::string path = (dir / "p.txt").string();
+        save_packing(pk, path);
+        const Packing back = load_packing(path);
+        REQUIRE(back.bodies.size() == pk.bodies.size());
+        REQUIRE(back.contacts.size() == pk.contacts.size());
+        for (std::size_t b = 0; b < pk.bodies.size(); ++b)
+            for (std::size_t d = 0; d < pk.bodies[b].discs.size(); ++d) {
+                CHECK(back.bodies[b].discs[d].x == pk.bodies[b].discs[d].x);
+                CHECK(back.bodies[b].discs[d].y == pk.bodies[b].discs[d].y);
+            }
+        CHECK(back.report.interior.void_ratio == Approx(pk.report.interior.void_ratio));
+        World w1 = make_world(pk, WorldSettings{});
+        World w2 = make_world(back, WorldSettings{});
+        w1.run(200);
+        w2.run(200);
+        CHECK(w1.state_hash() == w2.state_hash());
+        // The settled cushion stays at rest under the production parameters (the contact
+        // history is restored, so there is no jolt from reset shear springs).
+        double vmax = 0;
+        for (std::uint32_t b = 0; b < w1.body_count(); ++b)
+            vmax = std::max(vmax, std::hypot(w1.body_state(b).vx, w1.body_state(b).vy));
+        CHECK(vmax < 2 * pk.params.rest_speed);
+        std::filesystem::remove_all(dir);
+    }
+
+    TEST_CASE("the cache reuses a packing keyed by its parameters") {
+        const auto dir = temp_dir("rockshed_test_packing_cache");
+        PackingParams p = small_box(5);
+        const CachedPacking first = load_or_generate_packing(p, dir.string());
+        CHECK_FALSE(first.from_cache);
+        CHECK(std::filesystem::exists(first.path));
+        CHECK(first.path.find(packing_key(p)) != std::string::npos);
+        const CachedPacking second = load_or_generate_packing(p, dir.string());
+        CHECK(second.from_cache);
+        CHECK(second.packing.bodies.size() == first.packing.bodies.size());
+        std::filesystem::remove_all(dir);
+    }
+
+    TEST_CASE("malformed packing files are reported with path and line") {
+        const auto dir = temp_dir("rockshed_test_packing_bad");
+        const std::string path = (dir / "bad.txt").string();
+        {
+            std::ofstream f(path);
+            f << "rockshed-dem-packing 1\nkey 0123\nparam format 1\nparam width five\n";
+        }
+        CHECK_THROWS_WITH_AS(load_packing(path), doctest::Contains("bad.txt:4: packing file: bad value of width"),
+                             rockshed::ComputationError);
+        {
+            std::ofstream f(path);
+            f << "something else\n";
+        }
+        CHECK_THROWS_WITH_AS(load_packing(path),
+                             doctest::Contains("bad.txt:1: packing file: expected 'rockshed-dem-packing'"),
+                             rockshed::ComputationError);
+        CHECK_THROWS_WITH_AS(load_packing((dir / "missing.txt").string()),
+                             doctest::Contains("cannot read packing file"), rockshed::ComputationError);
+        std::filesystem::remove_all(dir);
+    }
+
+    TEST_CASE("bad packing parameters are refused with the field named") {
+        PackingParams p;
+        p.d_max = 0.01;
+        CHECK_THROWS_WITH_AS(generate_packing(p), doctest::Contains("d_max: must be >= d_min = 0.02 m"),
+                             rockshed::ParameterError);
+        p = {};
+        p.width = 0.1;
+        CHECK_THROWS_WITH_AS(generate_packing(p), doctest::Contains("width: must hold at least two"),
+                             rockshed::ParameterError);
+        p = {};
+        p.time_step = 1e-3;
+        CHECK_THROWS_WITH_AS(generate_packing(p), doctest::Contains("exceeds the stability limit"),
+                             rockshed::ParameterError);
+    }
+
+    TEST_CASE("lower deposition friction packs denser") {
+        PackingParams loose = small_box(3), dense = small_box(3);
+        loose.deposition_friction_coefficient = 0.3;
+        dense.deposition_friction_coefficient = 0.0;
+        CHECK(generate_packing(dense).report.box.void_ratio <
+              generate_packing(loose).report.box.void_ratio);
+    }
+}
