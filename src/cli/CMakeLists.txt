@@ -6,6 +6,10 @@ add_executable(rockshed
   dem_command.cpp
   wave_speed_command.cpp
   compare_command.cpp
+  check_command.cpp
+  batch_command.cpp
+  report_command.cpp
+  bench_command.cpp
 )
 target_include_directories(rockshed PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rockshed PRIVATE rockshed::io CLI11::CLI11 fmt::fmt rockshed::warnings)

@@ -154,8 +154,10 @@ Case read_case(const TomlDocument& doc) {
     if (auto codes = root.optional_table("codes")) {
         c.codes = read_design_inputs(*codes);
     }
-    // [dem] belongs to the DEM commands, whose own reader checks it.
-    if (root.has("dem")) (void)root.table("dem");
+    // Sections of other commands, checked by their own readers: [dem] (DEM runs,
+    // io/dem_case.hpp), [sweep] and [uncertainty] (parameter studies, io/study.hpp).
+    for (const char* section : {"dem", "sweep", "uncertainty"})
+        if (root.has(section)) (void)root.table(section);
     root.finish();
 
     // Cross-checks of the whole model, pointed at the key's own table.

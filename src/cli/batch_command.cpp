@@ -1,0 +1,8 @@
+#include "commands.hpp"
+
+namespace rockshed::cli {
+
+// Placeholder: the subcommand lands with its issue.
+void setup_batch(CLI::App&) {}
+
+} // namespace rockshed::cli
