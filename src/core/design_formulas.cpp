@@ -208,7 +208,7 @@ std::vector<FormulaOutcome> evaluate_design_formulas(const DesignScenario& s, co
             if (codes.alpha_rule == AlphaRule::Given) {
                 alpha = g.use({"α", codes.alpha, "-", "[codes] alpha"});
             } else if (codes.alpha_rule == AlphaRule::Default) {
-                out.inputs.push_back({"α", 1.0, "-", "the manual's default (thick cushion); [codes] alpha not given"});
+                out.inputs.push_back({"α", 1.0, "-", "manual default for a thick cushion; [codes] alpha not given"});
                 if (s.block_diameter.value && s.cushion_thickness.value &&
                     *s.cushion_thickness.value < *s.block_diameter.value)
                     out.notes.push_back("T/D < 1: the manual amplifies the force on a thin cushion (α > 1); "

@@ -10,6 +10,7 @@ add_library(rockshed_io STATIC
   data_table.cpp
   report_table.cpp
   wave_speed_report.cpp
+  compare_report.cpp
 )
 add_library(rockshed::io ALIAS rockshed_io)
 target_include_directories(rockshed_io

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <cctype>
 
 namespace rockshed::io::detail {
@@ -29,6 +30,11 @@ bool numeric(const std::string& s) {
 
 std::string fixed(double value, int decimals, const char* what) {
     return fmt::format("{:.{}f}", finite_or_throw(value, what), decimals);
+}
+
+void check_format(const std::string& format) {
+    if (format != "text" && format != "markdown" && format != "csv" && format != "json")
+        throw std::invalid_argument(fmt::format("unknown report format \"{}\"", format));
 }
 
 std::string csv_cell(const std::string& cell) {

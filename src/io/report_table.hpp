@@ -19,6 +19,9 @@ struct ReportTable {
 /// reach a report). `what` names the quantity in the error.
 std::string fixed(double value, int decimals, const char* what);
 
+/// Throws std::invalid_argument unless `format` is text, markdown, csv or json.
+void check_format(const std::string& format);
+
 /// Quotes a CSV cell if it holds a comma, quote or newline.
 std::string csv_cell(const std::string& cell);
 

@@ -12,15 +12,11 @@
 
 namespace rockshed::io {
 
+using detail::check_format;
 using detail::fixed;
 using detail::ReportTable;
 
 namespace {
-
-void check_format(const std::string& format) {
-    if (format != "text" && format != "markdown" && format != "csv" && format != "json")
-        throw std::invalid_argument(fmt::format("unknown report format \"{}\"", format));
-}
 
 std::string pct(double x) { return fixed(x, 1, "density"); }
 std::string speed(double x) { return fixed(x, 1, "wave speed"); }

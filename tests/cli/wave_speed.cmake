@@ -53,3 +53,25 @@ rockshed_expect_failure("cli: wave-speed fewer than 3 points"
   "material \"gravel\", predictor Dr: a line needs at least 3 points"
   COMMAND $<TARGET_FILE:rockshed> wave-speed fit ${CMAKE_CURRENT_SOURCE_DIR}/cases/bad_wave_speed.csv
           --material gravel --predictor Dr)
+
+# ---- rockshed compare ------------------------------------------------------------
+add_test(NAME "example: compare compare_standard_2t_weight"
+         COMMAND $<TARGET_FILE:rockshed> compare ${PROJECT_SOURCE_DIR}/examples/compare_standard_2t_weight.toml)
+set_tests_properties("example: compare compare_standard_2t_weight" PROPERTIES PASS_REGULAR_EXPRESSION
+  "seed paper model \\(3D axisymmetric\\) +[0-9]+\\.[0-9] kN.*Japan Road Association manual +[0-9]+\\.[0-9] kN .* checked.*FEDRO/ASTRA guideline +[0-9]+\\.[0-9] kN .* source not checked.*regression on Dc = 89\\.1 % of Sand")
+
+add_test(NAME "cli: compare json list of methods"
+         COMMAND $<TARGET_FILE:rockshed> compare ${PROJECT_SOURCE_DIR}/examples/compare_standard_2t_weight.toml --format json)
+set_tests_properties("cli: compare json list of methods" PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"methods\": \\[.*\"method\": .*\"peak_force_N\": [0-9].*\"confidence\": \"source not checked\".*\"inputs\": \\[")
+
+add_test(NAME "cli: compare 2D case is per metre and formulas need a 3D mass"
+         COMMAND $<TARGET_FILE:rockshed> compare ${PROJECT_SOURCE_DIR}/examples/paper_5_2_type2.toml)
+set_tests_properties("cli: compare 2D case is per metre and formulas need a 3D mass" PROPERTIES PASS_REGULAR_EXPRESSION
+  "seed paper model \\(2D, per metre of depth\\) +[0-9]+\\.[0-9] kN/m.*needs: m \\(\\[codes\\] block_mass.*not comparable number for number")
+
+rockshed_expect_failure("cli: compare unknown [codes] key, no output file"
+  "bad_codes\\.toml:16: \\[codes\\] lambda: unknown key"
+  COMMAND $<TARGET_FILE:rockshed> compare ${CMAKE_CURRENT_SOURCE_DIR}/cases/bad_codes.toml
+          -o ${_out}/compare_bad.txt
+  FILES ${_out}/compare_bad.txt)
