@@ -1,0 +1,101 @@
+#include "rockshed/io/dem_case.hpp"
+
+#include "rockshed/io/toml_reader.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstdlib>
+
+using rockshed::io::DemCase;
+using rockshed::io::InputError;
+using rockshed::io::read_dem_case_string;
+using doctest::Approx;
+
+TEST_SUITE("io/dem_case_reader") {
+    TEST_CASE("an empty [dem] gives the seed paper's Table 1 and scene") {
+        const DemCase c = read_dem_case_string("[dem]\n", "c.toml");
+        CHECK(c.world.time_step == 2e-5);
+        CHECK(c.packing.d_min == 0.02);
+        CHECK(c.packing.d_max == 0.04);
+        CHECK(c.packing.density == 2650.0);
+        CHECK(c.world.material.normal_stiffness == 2e7);
+        CHECK(c.world.material.shear_stiffness == 5e6);
+        CHECK(c.world.material.friction_coefficient == Approx(0.466).epsilon(1e-3));
+        CHECK(c.packing.width == 5.0);
+        CHECK(c.packing.thickness == 0.9);
+        CHECK(c.cache);
+    }
+
+    TEST_CASE("values are read in SI, angles in degrees") {
+        const DemCase c = read_dem_case_string(R"(
+[case]
+title = "t"
+[dem]
+time_step = 1.0e-5
+seed = 42
+cache = false
+[dem.particles]
+d_min = 0.025
+d_max = 0.035
+[dem.contact]
+friction_angle = 30.0
+no_tension = "spring_only"
+[dem.packing]
+width = 2.0
+thickness = 0.5
+deposition_friction_angle = 0.0
+)",
+                                               "c.toml");
+        CHECK(c.title == "t");
+        CHECK(c.world.time_step == 1e-5);
+        CHECK(c.packing.seed == 42);
+        CHECK_FALSE(c.cache);
+        CHECK(c.packing.d_min == 0.025);
+        CHECK(c.packing.material.friction_coefficient == Approx(std::tan(30.0 * M_PI / 180.0)));
+        CHECK(c.world.material.no_tension == rockshed::dem::NoTension::SpringOnly);
+        CHECK(c.packing.deposition_friction_coefficient == 0.0);
+        CHECK(c.packing.width == 2.0);
+    }
+
+    TEST_CASE("errors name file, line and key") {
+        CHECK_THROWS_WITH_AS(read_dem_case_string("[dem]\n[dem.particles]\nd_min = -0.02\n", "c.toml"),
+                             "c.toml:3: [dem.particles] d_min: must be > 0 m (got -0.02)", InputError);
+        CHECK_THROWS_WITH_AS(
+            read_dem_case_string("[dem]\n[dem.particles]\nd_min = 0.03\nd_max = 0.02\n", "c.toml"),
+            "c.toml:4: [dem.particles] d_max: must be >= d_min = 0.03 m (got 0.02)", InputError);
+        CHECK_THROWS_WITH_AS(read_dem_case_string("[dem]\n[dem.contact]\nfriction_angle = 95\n", "c.toml"),
+                             doctest::Contains("c.toml:3: [dem.contact] friction_angle: must be in [0, 90) deg"),
+                             InputError);
+        CHECK_THROWS_WITH_AS(read_dem_case_string("[dem]\n[dem.contact]\nkn = 1e7\n", "c.toml"),
+                             doctest::Contains("c.toml:3: [dem.contact] kn"), InputError);
+        CHECK_THROWS_WITH_AS(read_dem_case_string("[case]\n", "c.toml"),
+                             doctest::Contains("c.toml:1: dem: missing"), InputError);
+        CHECK_THROWS_WITH_AS(
+            read_dem_case_string("[dem]\n[dem.contact]\nno_tension = \"some\"\n", "c.toml"),
+            doctest::Contains("c.toml:3: [dem.contact] no_tension: unknown value"), InputError);
+    }
+
+    TEST_CASE("a time step above the stability limit is refused with the limit") {
+        CHECK_THROWS_WITH_AS(read_dem_case_string("[dem]\ntime_step = 1e-3\n", "c.toml"),
+                             doctest::Contains("c.toml:2: [dem] time_step: 0.001 s exceeds the stability limit 7.875e-05 s"),
+                             InputError);
+        CHECK_THROWS_WITH_AS(
+            read_dem_case_string("[dem]\n[dem.packing]\ntime_step = 2e-4\n", "c.toml"),
+            doctest::Contains("c.toml:3: [dem.packing] time_step: 0.0002 s exceeds the stability limit"),
+            InputError);
+    }
+
+    TEST_CASE("a box too narrow for the clumps is refused") {
+        CHECK_THROWS_WITH_AS(read_dem_case_string("[dem]\n[dem.packing]\nwidth = 0.1\n", "c.toml"),
+                             doctest::Contains("c.toml:3: [dem.packing] width: must hold at least two"),
+                             InputError);
+    }
+
+    TEST_CASE("the cache directory follows ROCKSHED_CACHE_DIR") {
+        setenv("ROCKSHED_CACHE_DIR", "/tmp/rockshed-cache-test", 1);
+        CHECK(rockshed::io::default_dem_cache_dir() == "/tmp/rockshed-cache-test");
+        unsetenv("ROCKSHED_CACHE_DIR");
+        CHECK(rockshed::io::default_dem_cache_dir() != "/tmp/rockshed-cache-test");
+    }
+}
