@@ -6,6 +6,7 @@ add_executable(rockshed
   dem_command.cpp
   wave_speed_command.cpp
   compare_command.cpp
+  dem_runs_command.cpp
   check_command.cpp
   batch_command.cpp
   report_command.cpp

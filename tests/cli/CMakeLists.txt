@@ -51,3 +51,6 @@ rockshed_expect_failure("cli: missing case file"
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/wave_speed.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/dem.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/dem_runs.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/studies.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/report.cmake OPTIONAL)
