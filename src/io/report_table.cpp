@@ -68,7 +68,11 @@ std::string ReportTable::text(const std::string& indent) const {
 std::string ReportTable::markdown() const {
     auto line = [](const std::vector<std::string>& cells) {
         std::string out = "|";
-        for (const auto& c : cells) out += " " + c + " |";
+        for (const auto& c : cells) {
+            out += ' ';
+            for (const char ch : c) out += ch == '|' ? std::string("\\|") : std::string(1, ch); // a pipe would split the cell
+            out += " |";
+        }
         return out + "\n";
     };
     std::string out = line(header) + "|";

@@ -210,7 +210,7 @@ ReportTable predictor_rows(const PredictorTable& t) {
 ReportTable summary_rows(const PredictorTable& t) {
     ReportTable r;
     r.header = {"material", "predictor", "n", "intercept [m/s]", "slope [m/s per %]", "R²", "residual SE [m/s]",
-                "RMS vs Vσmod [m/s]", "max |fit − Vσmod| [m/s]"};
+                "RMS vs Vσmod [m/s]", "max abs error vs Vσmod [m/s]"};
     for (const auto& s : t.fits)
         r.rows.push_back({s.material, std::string(keyword(s.predictor)), fmt::format("{}", s.fit.n),
                           fixed(s.fit.intercept, 2, "intercept"), fixed(s.fit.slope, 4, "slope"),
