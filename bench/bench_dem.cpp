@@ -1,17 +1,104 @@
-#include "rockshed/dem/packing.hpp"
+// bench_dem: the seed paper's DEM scene (Table 1, W = 5.0 m x T = 0.9 m, loose), timed.
+// Packing generation, then 5000 steps (100 ms) of the settled cushion under its own
+// weight; each scenario is repeated and the median reported, as a Markdown table with
+// the machine named (for bench/results/dem.md), or JSON.
+//
+//   bench_dem [--repeats N] [--steps N] [--format markdown|json]
+#include "rockshed/dem/benchmark.hpp"
+
 #include <fmt/core.h>
+
+#include <algorithm>
 #include <cstdlib>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
 using namespace rockshed::dem;
+
+namespace {
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string cpu_model() {
+    std::ifstream f("/proc/cpuinfo");
+    for (std::string line; std::getline(f, line);)
+        if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+    return "unknown";
+}
+
+} // namespace
+
 int main(int argc, char** argv) {
-    PackingParams p;
-    if (argc > 1) p.deposition_friction_coefficient = std::atof(argv[1]);
-    if (argc > 2) p.time_step = std::atof(argv[2]);
-    Packing pk = generate_packing(p, [](const PackingProgress& g) {
-        fmt::print(stderr, "{} t={:.2f} v={:.3f} n={}\n", g.phase, g.time, g.max_speed, g.clumps);
-    });
-    const auto& r = pk.report;
-    fmt::print("clumps {} discs {} e_int {:.4f} rho_int {:.1f} e_box {:.4f} surf {:.4f} dep {:.2f} {} set {:.2f} {} ovl {:.3f} runtime {:.2f}\n",
-               r.clumps, r.discs, r.interior.void_ratio, r.interior.dry_density, r.box.void_ratio,
-               r.surface_height, r.deposition_time, r.deposition_at_rest, r.settle_time, r.settled_at_rest,
-               r.max_overlap_ratio, r.runtime_s);
+    int repeats = 3;
+    long long steps = 5000;
+    std::string format = "markdown";
+    for (int k = 1; k < argc; ++k) {
+        const std::string a = argv[k];
+        if (a == "--repeats" && k + 1 < argc) repeats = std::max(1, std::atoi(argv[++k]));
+        else if (a == "--steps" && k + 1 < argc) steps = std::max(1LL, std::atoll(argv[++k]));
+        else if (a == "--format" && k + 1 < argc) format = argv[++k];
+        else {
+            fmt::print(stderr, "usage: bench_dem [--repeats N] [--steps N] [--format markdown|json]\n");
+            return 2;
+        }
+    }
+    BenchmarkSettings s; // Table 1 and the paper's scene
+    s.steps = steps;
+    std::vector<BenchmarkResult> runs;
+    for (int k = 0; k < repeats; ++k) {
+        runs.push_back(run_cushion_benchmark(s));
+        const BenchmarkResult& r = runs.back();
+        fmt::print(stderr, "run {}: pack {:.2f} s, {} steps {:.3f} s, {:.3g} disc-steps/s\n", k + 1,
+                   r.pack_runtime_s, r.steps, r.runtime_s, r.disc_steps_per_s);
+    }
+    const auto med = [&](auto f) {
+        std::vector<double> v;
+        for (const BenchmarkResult& r : runs) v.push_back(f(r));
+        return median(v);
+    };
+    const BenchmarkResult& r0 = runs.front(); // same scene every run (deterministic)
+    const double pack = med([](const BenchmarkResult& r) { return r.pack_runtime_s; });
+    const double run = med([](const BenchmarkResult& r) { return r.runtime_s; });
+    const double rate = med([](const BenchmarkResult& r) { return r.disc_steps_per_s; });
+    std::vector<double> stage(StepProfile::stage_count);
+    for (std::size_t k = 0; k < stage.size(); ++k)
+        stage[k] = med([k](const BenchmarkResult& r) { return r.profile.seconds[k]; });
+    if (format == "json") {
+        fmt::print("{{\"runtime_s\": {}, \"steps\": {}, \"discs\": {}, \"disc_steps_per_s\": {}, "
+                   "\"pack_runtime_s\": {}, \"contacts_per_step\": {}, \"repeats\": {}}}\n",
+                   run, r0.steps, r0.discs, rate, pack, r0.contacts_per_step, repeats);
+        return 0;
+    }
+    fmt::print("## DEM benchmark: seed paper scene (W = {:g} m x T = {:g} m, loose, Table 1)\n\n",
+               s.packing.width, s.packing.thickness);
+    fmt::print("Machine: {}, {} hardware threads (run on one core, single-threaded); compiler: "
+               "{} {}; median of {} runs.\n\n",
+               cpu_model(), std::thread::hardware_concurrency(),
+#if defined(__clang__)
+               "clang",
+#else
+               "gcc",
+#endif
+               __VERSION__, repeats);
+    fmt::print("| scenario | median | target |\n|---|---|---|\n");
+    fmt::print("| packing generation ({} clumps, {} discs, e interior {:.4f}) | {:.2f} s | < 10 s |\n",
+               r0.clumps, r0.discs, r0.packing.interior.void_ratio, pack);
+    fmt::print("| {} steps of {:g} s of the settled cushion | {:.3f} s | < 1.5 s |\n", r0.steps,
+               s.world.time_step, run);
+    fmt::print("| disc-steps per second | {:.4g} | |\n", rate);
+    fmt::print("| contacts per step | {:.1f} | |\n", r0.contacts_per_step);
+    fmt::print("| neighbour rebuilds in the run | {} | |\n\n", r0.profile.neighbour_rebuilds);
+    fmt::print("| stage | median time | share |\n|---|---|---|\n");
+    double total = 0;
+    for (double x : stage) total += x;
+    for (std::size_t k = 0; k < stage.size(); ++k)
+        fmt::print("| {} | {:.3f} s | {:.1f} % |\n", StepProfile::stage_names[k], stage[k],
+                   100.0 * stage[k] / total);
+    return 0;
 }

@@ -1,8 +1,236 @@
+// rockshed dem pack|bench: the embedded 2D DEM's cushion (seed paper Sect. 2,
+// Table 1; issue 4).
 #include "commands.hpp"
+
+#include "rockshed/dem/benchmark.hpp"
+#include "rockshed/dem/packing.hpp"
+#include "rockshed/io/dem_case.hpp"
+#include "rockshed/io/json_writer.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <string>
 
 namespace rockshed::cli {
 
-// Placeholder: the subcommand lands with its issue.
-void setup_dem(CLI::App&) {}
+namespace {
+
+const std::vector<std::string>& dem_formats() {
+    static const std::vector<std::string> formats{"text", "json"};
+    return formats;
+}
+
+struct PackOptions {
+    std::string case_file;
+    std::string format = "text";
+    std::string output;
+    std::string cache_dir;  ///< overrides the case and the default
+    bool no_cache = false;
+    std::string save;       ///< also write the packing file here
+    bool quiet = false;
+};
+
+struct BenchOptions {
+    std::string case_file;  ///< optional: the scene; default the paper's
+    std::string format = "text";
+    std::string output;
+    long long steps = 5000;
+    bool quiet = false;
+};
+
+dem::ProgressCallback progress_printer(bool quiet) {
+    if (quiet) return {};
+    return [](const dem::PackingProgress& p) {
+        fmt::print(stderr, "rockshed dem: {:7} t = {:5.2f} s  fastest clump {:7.3f} m/s  ({} clumps)\n",
+                   p.phase, p.time, p.max_speed, p.clumps);
+    };
+}
+
+void warn_packing(const dem::PackingReport& r, const dem::PackingParams& p) {
+    if (!r.deposition_at_rest)
+        fmt::print(stderr, "rockshed: warning: deposition stopped at max_deposition_time = {:g} s before "
+                           "rest (fastest clump {:.3g} m/s)\n", p.max_deposition_time, r.max_speed);
+    if (!r.settled_at_rest)
+        fmt::print(stderr, "rockshed: warning: settling stopped at max_settle_time = {:g} s before rest "
+                           "(fastest clump {:.3g} m/s > rest_speed {:g} m/s)\n",
+                   p.max_settle_time, r.max_speed, p.rest_speed);
+}
+
+void window_json(io::JsonWriter& j, const char* name, const dem::WindowMeasure& m) {
+    j.key(name).begin_object();
+    j.field("x0_m", m.x0).field("x1_m", m.x1).field("y0_m", m.y0).field("y1_m", m.y1);
+    j.field("solid_area_m2", m.solid_area).field("void_ratio", m.void_ratio);
+    j.field("dry_density_kg_m3", m.dry_density);
+    j.end_object();
+}
+
+std::string format_pack(const dem::CachedPacking& c, const io::DemCase& dc, double runtime_s,
+                        double stable_dt, const std::string& format) {
+    const dem::PackingReport& r = c.packing.report;
+    const dem::PackingParams& p = c.packing.params;
+    if (format == "json") {
+        io::JsonWriter j;
+        j.begin_object();
+        j.field("case", dc.file);
+        j.field("key", dem::packing_key(p));
+        j.field("from_cache", c.from_cache);
+        j.field("cache_file", c.path);
+        j.field("width_m", p.width).field("thickness_m", p.thickness);
+        j.field("discs", r.discs).field("clumps", r.clumps).field("boundary_discs", r.boundary_discs);
+        j.field("void_ratio_interior", r.interior.void_ratio);
+        j.field("dry_density_interior_kg_m3", r.interior.dry_density);
+        j.field("void_ratio_box", r.box.void_ratio);
+        j.field("dry_density_box_kg_m3", r.box.dry_density);
+        j.field("target_void_ratio", p.target_void_ratio);
+        j.field("surface_height_m", r.surface_height);
+        window_json(j, "interior", r.interior);
+        window_json(j, "box", r.box);
+        j.field("deposition_friction_coefficient", p.deposition_friction_coefficient);
+        j.field("friction_coefficient", p.material.friction_coefficient);
+        j.field("deposition_time_s", r.deposition_time).field("settle_time_s", r.settle_time);
+        j.field("deposition_at_rest", r.deposition_at_rest).field("settled_at_rest", r.settled_at_rest);
+        j.field("max_speed_m_s", r.max_speed);
+        j.field("max_overlap_ratio", r.max_overlap_ratio);
+        j.field("packing_time_step_s", p.time_step);
+        j.field("time_step_s", dc.world.time_step);
+        j.field("stable_time_step_s", stable_dt);
+        j.field("generation_runtime_s", r.runtime_s);
+        j.field("runtime_s", runtime_s);
+        j.end_object();
+        return j.str();
+    }
+    std::string out;
+    out += fmt::format("DEM packing of {} ({})\n", dc.file, c.from_cache ? "from the cache" : "generated");
+    out += fmt::format("  box                 W = {:g} m x T = {:g} m, clumps of 3 discs d in [{:g}, {:g}] m\n",
+                       p.width, p.thickness, p.d_min, p.d_max);
+    out += fmt::format("  discs               {} ({} clumps, {} boundary discs)\n", r.discs, r.clumps,
+                       r.boundary_discs);
+    out += fmt::format("  void ratio          interior {:.4f}, box {:.4f} (target {:g})\n",
+                       r.interior.void_ratio, r.box.void_ratio, p.target_void_ratio);
+    out += fmt::format("  dry density         interior {:.1f} kg/m3, box {:.1f} kg/m3 (2D, per metre depth)\n",
+                       r.interior.dry_density, r.box.dry_density);
+    out += fmt::format("  interior window     x in [{:g}, {:g}] m, y in [{:g}, {:g}] m\n", r.interior.x0,
+                       r.interior.x1, r.interior.y0, r.interior.y1);
+    out += fmt::format("  surface height      {:.4f} m (mean top over columns of d_max)\n", r.surface_height);
+    out += fmt::format("  friction            deposition mu = {:.4g}, production mu = {:.4g}\n",
+                       p.deposition_friction_coefficient, p.material.friction_coefficient);
+    out += fmt::format("  deposition          {:.3f} s simulated{}, settling {:.3f} s{}\n", r.deposition_time,
+                       r.deposition_at_rest ? "" : " (NOT at rest)", r.settle_time,
+                       r.settled_at_rest ? "" : " (NOT at rest)");
+    out += fmt::format("  largest overlap     {:.3f} x the smaller radius\n", r.max_overlap_ratio);
+    out += fmt::format("  time steps          packing {:g} s, run {:g} s (stable limit {:.4g} s)\n",
+                       p.time_step, dc.world.time_step, stable_dt);
+    out += fmt::format("  cache               {}\n", c.path.empty() ? "off" : c.path);
+    out += fmt::format("  runtime             {:.2f} s (generation {:.2f} s)\n", runtime_s, r.runtime_s);
+    return out;
+}
+
+void run_pack(const PackOptions& opt) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const io::DemCase dc = io::read_dem_case_file(opt.case_file);
+    std::string cache_dir;
+    if (!opt.no_cache && dc.cache)
+        cache_dir = !opt.cache_dir.empty() ? opt.cache_dir
+                    : !dc.cache_dir.empty() ? dc.cache_dir
+                                            : io::default_dem_cache_dir();
+    const dem::CachedPacking c =
+        dem::load_or_generate_packing(dc.packing, cache_dir, progress_printer(opt.quiet));
+    warn_packing(c.packing.report, c.packing.params);
+    if (!opt.save.empty()) dem::save_packing(c.packing, opt.save);
+    const dem::World w = dem::make_world(c.packing, dc.world);
+    const double runtime = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    emit(format_pack(c, dc, runtime, w.stable_time_step(), opt.format), opt.output);
+}
+
+std::string format_bench(const dem::BenchmarkResult& r, const dem::BenchmarkSettings& s,
+                         const std::string& format) {
+    const double total = r.profile.total();
+    if (format == "json") {
+        io::JsonWriter j;
+        j.begin_object();
+        j.field("runtime_s", r.runtime_s).field("steps", r.steps).field("discs", r.discs);
+        j.field("clumps", r.clumps);
+        j.field("disc_steps_per_s", r.disc_steps_per_s);
+        j.field("pack_runtime_s", r.pack_runtime_s);
+        j.field("contacts_per_step", r.contacts_per_step);
+        j.field("neighbour_rebuilds", r.profile.neighbour_rebuilds);
+        j.field("time_step_s", s.world.time_step);
+        j.field("simulated_time_s", static_cast<double>(r.steps) * s.world.time_step);
+        j.field("max_overlap_ratio", r.max_overlap_ratio);
+        j.field("void_ratio_interior", r.packing.interior.void_ratio);
+        j.field("dry_density_interior_kg_m3", r.packing.interior.dry_density);
+        j.field("void_ratio_box", r.packing.box.void_ratio);
+        j.key("stage_s").begin_object();
+        for (int k = 0; k < dem::StepProfile::stage_count; ++k)
+            j.field(dem::StepProfile::stage_names[static_cast<std::size_t>(k)],
+                    r.profile.seconds[static_cast<std::size_t>(k)]);
+        j.end_object();
+        j.end_object();
+        return j.str();
+    }
+    std::string out;
+    out += fmt::format("DEM benchmark: the seed paper's cushion W = {:g} m x T = {:g} m (Table 1)\n",
+                       s.packing.width, s.packing.thickness);
+    out += fmt::format("  packing             {:.2f} s ({} clumps, {} discs, e interior {:.4f})\n",
+                       r.pack_runtime_s, r.clumps, r.discs, r.packing.interior.void_ratio);
+    out += fmt::format("  run                 {} steps of {:g} s: {:.3f} s\n", r.steps, s.world.time_step,
+                       r.runtime_s);
+    out += fmt::format("  disc-steps/s        {:.4g}\n", r.disc_steps_per_s);
+    out += fmt::format("  contacts per step   {:.1f}\n", r.contacts_per_step);
+    out += fmt::format("  neighbour rebuilds  {}\n", r.profile.neighbour_rebuilds);
+    for (int k = 0; k < dem::StepProfile::stage_count; ++k) {
+        const double sec = r.profile.seconds[static_cast<std::size_t>(k)];
+        out += fmt::format("  {:20}{:.3f} s ({:.1f} %)\n", dem::StepProfile::stage_names[static_cast<std::size_t>(k)],
+                           sec, total > 0 ? 100.0 * sec / total : 0.0);
+    }
+    return out;
+}
+
+void run_bench(const BenchOptions& opt) {
+    dem::BenchmarkSettings s;
+    if (!opt.case_file.empty()) {
+        const io::DemCase dc = io::read_dem_case_file(opt.case_file);
+        s.packing = dc.packing;
+        s.world = dc.world;
+    }
+    s.steps = opt.steps;
+    const dem::BenchmarkResult r = dem::run_cushion_benchmark(s, progress_printer(opt.quiet));
+    warn_packing(r.packing, s.packing);
+    emit(format_bench(r, s, opt.format), opt.output);
+}
+
+} // namespace
+
+void setup_dem(CLI::App& app) {
+    auto* cmd = app.add_subcommand("dem", "The embedded 2D DEM: the cushion of clumps (seed paper Sect. 2, Table 1)");
+    cmd->require_subcommand(1);
+
+    auto pack_opt = std::make_shared<PackOptions>();
+    auto* pack = cmd->add_subcommand("pack", "Pack the cushion of a case (or reuse it from the cache) and report "
+                                             "its void ratio and 2D dry density");
+    pack->add_option("case", pack_opt->case_file, "Case file with a [dem] table")->required()->check(CLI::ExistingFile);
+    pack->add_option("--format", pack_opt->format, "Report format")->check(CLI::IsMember(dem_formats()))->capture_default_str();
+    pack->add_option("-o,--output", pack_opt->output, "Write the report to this file (atomically) instead of stdout");
+    pack->add_option("--cache-dir", pack_opt->cache_dir,
+                     "Packing cache directory (default: [dem] cache_dir, $ROCKSHED_CACHE_DIR, ~/.cache/rockshed)");
+    pack->add_flag("--no-cache", pack_opt->no_cache, "Always generate; do not read or write the cache");
+    pack->add_option("--save", pack_opt->save, "Also write the packing file (docs/dem.md) here");
+    pack->add_flag("-q,--quiet", pack_opt->quiet, "No progress on stderr");
+    pack->callback([pack_opt] { run_pack(*pack_opt); });
+
+    auto bench_opt = std::make_shared<BenchOptions>();
+    auto* bench = cmd->add_subcommand("bench", "Time the packing and 100 ms of the settled cushion "
+                                               "(disc-steps/s, contacts per step, time per stage)");
+    bench->add_option("--case", bench_opt->case_file, "Case file with a [dem] table (default: the paper's scene)")
+        ->check(CLI::ExistingFile);
+    bench->add_option("--format", bench_opt->format, "Report format")->check(CLI::IsMember(dem_formats()))->capture_default_str();
+    bench->add_option("-o,--output", bench_opt->output, "Write the report to this file (atomically) instead of stdout");
+    bench->add_option("--steps", bench_opt->steps, "Steps of the settled cushion")->check(CLI::PositiveNumber)->capture_default_str();
+    bench->add_flag("-q,--quiet", bench_opt->quiet, "No progress on stderr");
+    bench->callback([bench_opt] { run_bench(*bench_opt); });
+}
 
 } // namespace rockshed::cli
