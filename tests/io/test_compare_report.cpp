@@ -146,4 +146,22 @@ TEST_CASE("non-finite numbers never reach a compare report") {
     for (const char* f : {"text", "markdown", "csv", "json"}) CHECK_THROWS_AS(format_compare_report(r, f), std::runtime_error);
 }
 
+TEST_CASE("a case's wave speed from the regression drives the model and is shown with its origin") {
+    const std::string data = std::string(ROCKSHED_SOURCE_DIR) + "/data/seed_paper_table2.csv";
+    std::string toml = check_case;
+    toml.replace(toml.find("wave_speed = 150.0"), 18,
+                 "wave_speed = { data = \"" + data + "\", material = \"sand\", predictor = \"Dc\", value = 89.1 }");
+    const Case c = read_case_string(toml, "c.toml");
+    CHECK(c.wave_speed.kind == "regression");
+    CHECK(c.model.wave_speed == c.wave_speed.value);
+    CHECK(c.wave_speed.prediction_low < c.wave_speed.value);
+    CHECK(c.wave_speed.value < c.wave_speed.prediction_high);
+    const CompareReport r = build_compare_report(c, core::simulate_impact(c.model, c.solver));
+    bool shown = false;
+    for (const auto& q : row(r, "model").inputs)
+        if (q.symbol == "Vσ") shown = q.origin.find("regression on Dc = 89.1 % of Sand") != std::string::npos &&
+                                       q.origin.find("95 % prediction interval") != std::string::npos;
+    CHECK(shown);
+}
+
 } // TEST_SUITE
