@@ -46,7 +46,7 @@ double max_clump_speed(const World& w) {
 
 // Runs until every clump is slower than rest_speed (checked every `interval` steps,
 // after t_min), or t_max. Returns {simulated time, at rest}.
-std::pair<double, bool> run_to_rest(World& w, const PackingParams& p, const char* phase,
+std::pair<double, bool> run_to_rest(World& w, double rest_speed, const char* phase,
                                     double t_min, double t_max, const ProgressCallback& progress,
                                     std::size_t clumps) {
     const double t0 = w.time();
@@ -60,7 +60,7 @@ std::pair<double, bool> run_to_rest(World& w, const PackingParams& p, const char
             progress({phase, t, v, clumps});
             next_report += 0.1;
         }
-        if (t >= t_min && v < p.rest_speed) return {t, true};
+        if (t >= t_min && v < rest_speed) return {t, true};
         if (t >= t_max) return {t, false};
     }
 }
@@ -94,6 +94,8 @@ void validate(const PackingParams& p) {
             "fill_factor", "must be in [1, 3], got " + num(p.fill_factor));
     require(std::isfinite(p.rest_speed) && p.rest_speed > 0.0, "rest_speed",
             "must be > 0 m/s, got " + num(p.rest_speed));
+    require(std::isfinite(p.deposition_rest_speed) && p.deposition_rest_speed > 0.0,
+            "deposition_rest_speed", "must be > 0 m/s, got " + num(p.deposition_rest_speed));
     require(std::isfinite(p.max_deposition_time) && p.max_deposition_time > 0.0,
             "max_deposition_time", "must be > 0 s, got " + num(p.max_deposition_time));
     require(std::isfinite(p.max_settle_time) && p.max_settle_time > 0.0, "max_settle_time",
@@ -208,7 +210,7 @@ Packing generate_packing(const PackingParams& p, const ProgressCallback& progres
     PackingReport rep;
     // Deposition: at least the free-fall time of the top row to the base.
     const double t_fall = std::sqrt(2.0 * fill_height / units::standard_gravity);
-    auto [t_dep, dep_rest] = run_to_rest(w, p, "deposit", t_fall, p.max_deposition_time, progress,
+    auto [t_dep, dep_rest] = run_to_rest(w, p.deposition_rest_speed, "deposit", t_fall, p.max_deposition_time, progress,
                                          placed.size());
     rep.deposition_time = t_dep;
     rep.deposition_at_rest = dep_rest;
@@ -226,7 +228,7 @@ Packing generate_packing(const PackingParams& p, const ProgressCallback& progres
 
     // Settle with the production friction.
     w.set_friction_coefficient(p.material.friction_coefficient);
-    auto [t_set, set_rest] = run_to_rest(w, p, "settle", 0.02, p.max_settle_time, progress, clumps);
+    auto [t_set, set_rest] = run_to_rest(w, p.rest_speed, "settle", 0.02, p.max_settle_time, progress, clumps);
     rep.settle_time = t_set;
     rep.settled_at_rest = set_rest;
     rep.max_speed = max_clump_speed(w);

@@ -99,6 +99,7 @@ std::string packing_key_text(const PackingParams& p) {
       << "target_void_ratio " << exact(p.target_void_ratio) << "\n"
       << "fill_factor " << exact(p.fill_factor) << "\n"
       << "rest_speed " << exact(p.rest_speed) << "\n"
+      << "deposition_rest_speed " << exact(p.deposition_rest_speed) << "\n"
       << "max_deposition_time " << exact(p.max_deposition_time) << "\n"
       << "max_settle_time " << exact(p.max_settle_time) << "\n"
       << "interior_margin " << exact(p.interior_margin) << "\n"
@@ -207,6 +208,7 @@ Packing load_packing(const std::string& path) {
         else if (name == "target_void_ratio") p.target_void_ratio = d();
         else if (name == "fill_factor") p.fill_factor = d();
         else if (name == "rest_speed") p.rest_speed = d();
+        else if (name == "deposition_rest_speed") p.deposition_rest_speed = d();
         else if (name == "max_deposition_time") p.max_deposition_time = d();
         else if (name == "max_settle_time") p.max_settle_time = d();
         else if (name == "interior_margin") p.interior_margin = d();

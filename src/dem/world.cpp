@@ -23,6 +23,27 @@ double seconds_since(Clock::time_point& t0) {
     return s;
 }
 
+// Advances (c, s) = (cos θ, sin θ) by a rotation dθ. Small steps (every step of a
+// resting or slowly turning body) use the Taylor series, exact to double precision for
+// |dθ| < 1e-2 (next terms dθ⁷/5040, dθ⁸/40320 < 1e-18), instead of a sincos call; a
+// Newton step keeps c² + s² = 1.
+void rotate(double& c, double& s, double da) {
+    if (da == 0.0) return;
+    double cd, sd;
+    if (std::abs(da) < 1e-2) {
+        const double a2 = da * da;
+        sd = da * (1.0 - a2 / 6.0 * (1.0 - a2 / 20.0));
+        cd = 1.0 - a2 / 2.0 * (1.0 - a2 / 12.0 * (1.0 - a2 / 30.0));
+    } else {
+        sd = std::sin(da);
+        cd = std::cos(da);
+    }
+    const double nc = c * cd - s * sd, ns = s * cd + c * sd;
+    const double k = 0.5 * (3.0 - (nc * nc + ns * ns)); // 1/√(c²+s²) to first order
+    c = nc * k;
+    s = ns * k;
+}
+
 std::string num(double x) {
     std::ostringstream o;
     o.precision(6);
@@ -93,6 +114,8 @@ std::uint32_t World::add_body(const BodyDef& def) {
     x_.push_back(p.cx);
     y_.push_back(p.cy);
     angle_.push_back(0.0);
+    rot_c_.push_back(1.0);
+    rot_s_.push_back(0.0);
     vx_.push_back(def.vx);
     vy_.push_back(def.vy);
     omega_.push_back(def.omega);
@@ -131,6 +154,7 @@ void World::remove_bodies(const std::vector<bool>& remove) {
     for (std::uint32_t b = 0; b < body_count(); ++b) {
         if (remove[b]) continue;
         x_[nb] = x_[b], y_[nb] = y_[b], angle_[nb] = angle_[b];
+        rot_c_[nb] = rot_c_[b], rot_s_[nb] = rot_s_[b];
         vx_[nb] = vx_[b], vy_[nb] = vy_[b], omega_[nb] = omega_[b];
         mass_[nb] = mass_[b], inertia_[nb] = inertia_[b];
         inv_mass_[nb] = inv_mass_[b], inv_inertia_[nb] = inv_inertia_[b];
@@ -147,7 +171,7 @@ void World::remove_bodies(const std::vector<bool>& remove) {
         new_first.push_back(nd);
         ++nb;
     }
-    for (auto* v : {&x_, &y_, &angle_, &vx_, &vy_, &omega_, &mass_, &inertia_, &inv_mass_,
+    for (auto* v : {&x_, &y_, &angle_, &rot_c_, &rot_s_, &vx_, &vy_, &omega_, &mass_, &inertia_, &inv_mass_,
                     &inv_inertia_, &force_x_, &force_y_, &torque_})
         v->resize(nb);
     motion_.resize(nb);
@@ -305,7 +329,9 @@ void World::integrate_positions() {
         // Drift with v_{n+1/2} (kinematic bodies: with the prescribed velocity).
         x_[b] += dt * vx_[b];
         y_[b] += dt * vy_[b];
-        angle_[b] += dt * omega_[b];
+        const double da = dt * omega_[b];
+        angle_[b] += da;
+        rotate(rot_c_[b], rot_s_[b], da);
     }
     update_disc_positions();
     const double limit = settings_.max_step_displacement_ratio * min_radius_;
@@ -336,7 +362,7 @@ void World::update_disc_positions() {
     const std::size_t n = body_count();
     for (std::size_t b = 0; b < n; ++b) {
         if (motion_[b] == Motion::Fixed && ready_) continue;
-        const double c = std::cos(angle_[b]), s = std::sin(angle_[b]);
+        const double c = rot_c_[b], s = rot_s_[b];
         for (std::uint32_t d = first_disc_[b]; d < first_disc_[b + 1]; ++d) {
             const double nx = x_[b] + c * local_x_[d] - s * local_y_[d];
             const double ny = y_[b] + s * local_x_[d] + c * local_y_[d];
@@ -442,6 +468,22 @@ void World::evaluate_contacts(double shear_time_step) {
     for (std::size_t k = 0; k < np; ++k) {
         const std::uint32_t i = pair_i_[k], j = pair_j_[k];
         const double ri = disc_r_[i], rj = disc_r_[j];
+        {
+            // Cheap reject of a listed pair that is apart (no sqrt): unless its centres
+            // crossed (then it is pressed, on the far side of the previous normal).
+            const double dx = disc_x_[j] - disc_x_[i], dy = disc_y_[j] - disc_y_[i];
+            const double sum = ri + rj;
+            if (dx * dx + dy * dy >= sum * sum && dx * pair_nx_[k] + dy * pair_ny_[k] >= 0.0) {
+                if (pair_touch_[k]) {
+                    pair_touch_[k] = 0;
+                    pair_shear_[k] = 0.0;
+                    pair_nx_[k] = pair_ny_[k] = 0.0;
+                    pair_normal_force_[k] = pair_shear_force_[k] = pair_overlap_[k] = 0.0;
+                    pair_sliding_[k] = 0;
+                }
+                continue;
+            }
+        }
         const PairGeometry g = disc_pair_geometry(disc_x_[i], disc_y_[i], ri, disc_x_[j],
                                                   disc_y_[j], rj, pair_nx_[k], pair_ny_[k]);
         if (g.overlap <= 0.0) {

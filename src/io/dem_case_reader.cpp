@@ -53,6 +53,8 @@ void read_packing(TableReader& t, dem::PackingParams& p) {
     p.target_void_ratio = t.number_or("target_void_ratio", p.target_void_ratio, "", Range::open(0.0, 10.0));
     p.fill_factor = t.number_or("fill_factor", p.fill_factor, "", Range::closed(1.0, 3.0));
     p.rest_speed = t.number_or("rest_speed", p.rest_speed, "m/s", Range::positive());
+    p.deposition_rest_speed =
+        t.number_or("deposition_rest_speed", p.deposition_rest_speed, "m/s", Range::positive());
     p.max_deposition_time = t.number_or("max_deposition_time", p.max_deposition_time, "s", Range::positive());
     p.max_settle_time = t.number_or("max_settle_time", p.max_settle_time, "s", Range::positive());
     p.interior_margin = t.number_or("interior_margin", p.interior_margin, "m", Range::non_negative());

@@ -29,6 +29,9 @@ struct PackingParams {
     double target_void_ratio = 0.23; ///< sizes the number of clumps; reported against [-]
     double fill_factor = 1.12;       ///< generated solid area / the target's [-], > 1: trimmed
     double rest_speed = 0.01;        ///< settled when every clump is slower [m/s]
+    /// Deposition ends (and the trim happens) when every clump is slower [m/s]; looser
+    /// than rest_speed since the settling phase follows anyway.
+    double deposition_rest_speed = 0.05;
     double max_deposition_time = 4.0;///< deposition stops here even if not at rest [s]
     double max_settle_time = 1.0;    ///< settling stops here even if not at rest [s]
     double interior_margin = 0.1;    ///< interior window: this far from sides, base, top [m]
@@ -55,7 +58,7 @@ struct PackingReport {
     double surface_height = 0.0;         ///< mean top of the cushion over columns of d_max [m]
     double deposition_time = 0.0;        ///< simulated deposition time [s]
     double settle_time = 0.0;            ///< simulated settling time [s]
-    bool deposition_at_rest = false;     ///< reached rest_speed before max_deposition_time
+    bool deposition_at_rest = false;     ///< reached deposition_rest_speed in time
     bool settled_at_rest = false;        ///< reached rest_speed before max_settle_time
     double max_speed = 0.0;              ///< fastest clump at the end [m/s]
     double max_overlap_ratio = 0.0;      ///< δ / r_min seen during packing [-]

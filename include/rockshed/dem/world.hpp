@@ -200,6 +200,7 @@ private:
 
     // Bodies (structure of arrays).
     std::vector<double> x_, y_, angle_, vx_, vy_, omega_;
+    std::vector<double> rot_c_, rot_s_; // cos, sin of angle_, advanced incrementally
     std::vector<double> mass_, inertia_, inv_mass_, inv_inertia_;
     std::vector<double> force_x_, force_y_, torque_;
     std::vector<Motion> motion_;
