@@ -3,8 +3,10 @@
 
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/io/case.hpp"
+#include "rockshed/io/figures.hpp"
 #include "rockshed/io/output_file.hpp"
 #include "rockshed/io/report.hpp"
+#include "rockshed/plot/figure.hpp"
 
 namespace rockshed::cli {
 
@@ -15,6 +17,7 @@ struct ImpactOptions {
     std::string format = "text";
     std::string waveform_file; ///< waveform CSV (SI), optional
     std::string output_file;   ///< report file instead of stdout, optional
+    std::string plot_file;     ///< figure (.svg, .png, .pdf), optional
 };
 
 void run_impact(const ImpactOptions& opt) {
@@ -24,7 +27,9 @@ void run_impact(const ImpactOptions& opt) {
     const std::string report =
         io::impact_report(c, result, io::parse_report_format(opt.format), ROCKSHED_VERSION);
     const std::string waveform = opt.waveform_file.empty() ? "" : io::waveform_csv(result);
+    if (!opt.plot_file.empty()) plot::format_of(opt.plot_file); // refuse a bad name before writing
     if (!opt.waveform_file.empty()) io::write_file_atomically(opt.waveform_file, waveform);
+    if (!opt.plot_file.empty()) plot::write_figure(io::impact_figure(c, result), opt.plot_file);
     emit(report, opt.output_file);
 }
 
@@ -38,6 +43,7 @@ void setup_impact(CLI::App& app) {
         ->check(CLI::IsMember(report_formats()));
     sub->add_option("-w,--waveform", opt->waveform_file, "write the waveform as CSV (SI units) to this file");
     sub->add_option("-o,--output", opt->output_file, "write the report to this file instead of stdout");
+    sub->add_option("-p,--plot", opt->plot_file, "draw force, penetration and velocity against time (.svg, .png, .pdf)");
     sub->callback([opt] { run_impact(*opt); });
 }
 

@@ -5,6 +5,7 @@ add_library(rockshed_io STATIC
   case_reader.cpp
   report.cpp
   output_file.cpp
+  figures.cpp
   cushion_sources.cpp
   dem_case_reader.cpp
   data_table.cpp

@@ -54,3 +54,13 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/dem.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/dem_runs.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/studies.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/report.cmake OPTIONAL)
+
+add_test(NAME "cli: impact --plot writes an SVG figure"
+         COMMAND sh -c "rm -f wave.svg && $<TARGET_FILE:rockshed> impact ${EXAMPLES}/paper_5_2_type2.toml --plot wave.svg >/dev/null && grep -c '<svg' wave.svg"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties("cli: impact --plot writes an SVG figure" PROPERTIES PASS_REGULAR_EXPRESSION "^1")
+rockshed_expect_failure("cli: impact --plot with an unknown format writes nothing"
+  "use \\.svg, \\.png or \\.pdf"
+  COMMAND $<TARGET_FILE:rockshed> impact ${EXAMPLES}/paper_5_2_type2.toml --plot ${CMAKE_CURRENT_BINARY_DIR}/wave.gif
+          --waveform ${CMAKE_CURRENT_BINARY_DIR}/gif_wave.csv
+  FILES ${CMAKE_CURRENT_BINARY_DIR}/wave.gif ${CMAKE_CURRENT_BINARY_DIR}/gif_wave.csv)

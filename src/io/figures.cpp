@@ -1,0 +1,35 @@
+#include "rockshed/io/figures.hpp"
+
+#include "rockshed/core/units.hpp"
+#include "rockshed/io/report.hpp"
+
+#include <fmt/format.h>
+
+namespace rockshed::io {
+
+plot::Figure impact_figure(const Case& c, const core::ImpactResult& r) {
+    plot::Series force{"analytical model (first wave)", {}, {}, plot::Series::Style::Line};
+    plot::Series pen{"penetration S", {}, {}, plot::Series::Style::Line};
+    plot::Series vel{"velocity v", {}, {}, plot::Series::Style::Line};
+    for (const auto& w : r.waveform) {
+        const double t = units::to_ms(w.time);
+        force.x.push_back(t);
+        force.y.push_back(units::to_kN(w.force));
+        pen.x.push_back(t);
+        pen.y.push_back(w.penetration);
+        vel.x.push_back(t);
+        vel.y.push_back(w.velocity);
+    }
+    const std::string fu = force_unit(c.model.block.dimension);
+    const std::string title = c.title.empty() ? c.file : c.title;
+    plot::Figure f;
+    f.title = title;
+    f.panels.push_back({fmt::format("impact force on the block, peak {:.1f} {} at {:.2f} ms",
+                                    units::to_kN(r.summary.peak_force), fu, units::to_ms(r.summary.time_to_peak)),
+                        "time t [ms]", "force F [" + fu + "]", {force}, {}, false, false});
+    f.panels.push_back({"penetration", "time t [ms]", "penetration S [m]", {pen}, {}, false, false});
+    f.panels.push_back({"block velocity", "time t [ms]", "velocity v [m/s]", {vel}, {}, false, false});
+    return f;
+}
+
+} // namespace rockshed::io

@@ -1,0 +1,220 @@
+#include "rockshed/plot/figure.hpp"
+
+#include <plplot.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace rockshed::plot {
+
+namespace {
+
+// cmap0: 0 background, 1 axes and text, 2.. series colours (colour-blind safe, Okabe & Ito 2008).
+constexpr int palette[][3] = {{255, 255, 255}, {0, 0, 0},     {0, 114, 178},  {213, 94, 0},
+                              {0, 158, 115},   {204, 121, 167}, {230, 159, 0}, {86, 180, 233},
+                              {200, 200, 200}}; // the last one: grid lines
+constexpr int palette_size = static_cast<int>(sizeof palette / sizeof palette[0]);
+
+struct Range {
+    double lo = std::numeric_limits<double>::infinity();
+    double hi = -std::numeric_limits<double>::infinity();
+    void add(double v) {
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+    }
+    bool empty() const { return !(lo <= hi); }
+};
+
+double axis_value(double v, bool log) { return log ? std::log10(v) : v; }
+
+void pad(Range& r, bool from_zero) {
+    if (from_zero && r.lo > 0.0) r.lo = 0.0;
+    if (r.hi == r.lo) {
+        const double d = r.hi == 0.0 ? 1.0 : 0.05 * std::abs(r.hi);
+        r.lo -= d;
+        r.hi += d;
+    } else {
+        const double d = 0.04 * (r.hi - r.lo);
+        if (!(from_zero && r.lo == 0.0)) r.lo -= d;
+        r.hi += d;
+    }
+}
+
+void check_data(const Figure& f) {
+    if (f.panels.empty()) throw std::runtime_error("plot: the figure has no panels");
+    for (const auto& p : f.panels) {
+        if (p.series.empty() && p.bars.empty())
+            throw std::runtime_error("plot: panel \"" + p.title + "\" has nothing to draw");
+        for (const auto& s : p.series) {
+            if (s.x.size() != s.y.size() || s.x.empty())
+                throw std::runtime_error("plot: series \"" + s.label + "\" has mismatched or no data");
+            for (std::size_t i = 0; i < s.x.size(); ++i) {
+                if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]))
+                    throw std::runtime_error("plot: series \"" + s.label + "\" has a non-finite value");
+                if ((p.log_x && s.x[i] <= 0.0) || (p.log_y && s.y[i] <= 0.0))
+                    throw std::runtime_error("plot: series \"" + s.label + "\" has a value <= 0 on a log axis");
+            }
+        }
+        for (const auto& b : p.bars)
+            if (!std::isfinite(b.value)) throw std::runtime_error("plot: bar \"" + b.label + "\" is not finite");
+    }
+}
+
+void draw_series_panel(const Panel& p) {
+    Range rx, ry;
+    for (const auto& s : p.series)
+        for (std::size_t i = 0; i < s.x.size(); ++i) {
+            rx.add(axis_value(s.x[i], p.log_x));
+            ry.add(axis_value(s.y[i], p.log_y));
+        }
+    pad(rx, false);
+    pad(ry, !p.log_y && ry.lo >= 0.0);
+    plvpor(0.11, 0.97, 0.16, 0.88);
+    plwind(rx.lo, rx.hi, ry.lo, ry.hi);
+    plcol0(static_cast<PLINT>(palette_size - 1)); // light grid first, then the black frame
+    plwidth(0.5);
+    pllsty(1);
+    plbox(p.log_x ? "gl" : "g", 0.0, 0, p.log_y ? "gl" : "g", 0.0, 0);
+    plcol0(1);
+    plwidth(1.0);
+    plbox(p.log_x ? "bcnstl" : "bcnst", 0.0, 0, p.log_y ? "bcnstvl" : "bcnstv", 0.0, 0);
+    pllab(p.x_label.c_str(), p.y_label.c_str(), p.title.c_str());
+    for (std::size_t k = 0; k < p.series.size(); ++k) {
+        const Series& s = p.series[k];
+        const int colour = 2 + static_cast<int>(k % static_cast<std::size_t>(palette_size - 3));
+        std::vector<PLFLT> x(s.x.size()), y(s.y.size());
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            x[i] = axis_value(s.x[i], p.log_x);
+            y[i] = axis_value(s.y[i], p.log_y);
+        }
+        plcol0(colour);
+        plwidth(2.0);
+        const auto n = static_cast<PLINT>(x.size());
+        if (s.style == Series::Style::Points) {
+            plpoin(n, x.data(), y.data(), 4);
+        } else {
+            pllsty(s.style == Series::Style::Dashed ? 2 : 1);
+            plline(n, x.data(), y.data());
+        }
+        if (!s.label.empty()) {
+            plcol0(colour);
+            plmtex("t", -1.6 - 1.5 * static_cast<double>(k), 0.97, 1.0, s.label.c_str());
+        }
+    }
+    pllsty(1);
+    plwidth(1.0);
+}
+
+void draw_bar_panel(const Panel& p) {
+    Range rx;
+    rx.add(0.0);
+    for (const auto& b : p.bars) rx.add(b.value);
+    rx.hi += 0.45 * (rx.hi - rx.lo); // room for the labels right of the bars
+    pad(rx, true);
+    const double n = static_cast<double>(p.bars.size());
+    plvpor(0.06, 0.97, 0.16, 0.88);
+    plwind(rx.lo, rx.hi, 0.0, n);
+    plcol0(static_cast<PLINT>(palette_size - 1));
+    plwidth(0.5);
+    plbox("g", 0.0, 0, "", 0.0, 0);
+    plcol0(1);
+    plwidth(1.0);
+    plbox("bcnst", 0.0, 0, "bc", 0.0, 0);
+    pllab(p.x_label.c_str(), "", p.title.c_str());
+    for (std::size_t i = 0; i < p.bars.size(); ++i) {
+        const double y0 = n - 1.0 - static_cast<double>(i) + 0.15, y1 = y0 + 0.7;
+        const double v = p.bars[i].value;
+        PLFLT xs[4] = {0.0, v, v, 0.0}, ys[4] = {y0, y0, y1, y1};
+        plcol0(2 + static_cast<int>(i % static_cast<std::size_t>(palette_size - 3)));
+        plfill(4, xs, ys);
+        plcol0(1);
+        plptex(std::max(v, 0.0) + 0.01 * (rx.hi - rx.lo), 0.5 * (y0 + y1), 1.0, 0.0, 0.0,
+               p.bars[i].label.c_str());
+    }
+}
+
+const char* device_of(Format f) {
+    switch (f) {
+    case Format::Svg: return "svg";
+    case Format::Png: return "pngcairo";
+    case Format::Pdf: return "pdfcairo";
+    }
+    return "svg";
+}
+
+void draw(const Figure& f, Format format, const std::string& path) {
+    check_data(f);
+    plsdev(device_of(format));
+    plsfnam(path.c_str());
+    const int height = f.panel_height_px * static_cast<int>(f.panels.size());
+    const std::string geometry = std::to_string(f.width_px) + "x" + std::to_string(height);
+    plsetopt("geometry", geometry.c_str());
+    plscmap0n(palette_size);
+    for (int i = 0; i < palette_size; ++i) plscol0(i, palette[i][0], palette[i][1], palette[i][2]);
+    plssub(1, static_cast<PLINT>(f.panels.size()));
+    plinit();
+    plschr(0.0, 0.85);
+    for (std::size_t i = 0; i < f.panels.size(); ++i) {
+        pladv(0);
+        if (f.panels[i].bars.empty()) draw_series_panel(f.panels[i]);
+        else draw_bar_panel(f.panels[i]);
+    }
+    plend();
+}
+
+std::string temp_path_beside(const std::filesystem::path& target, const char* ext) {
+    return (target.parent_path() / ("." + target.filename().string() + ".tmp." +
+                                    std::to_string(::getpid()) + ext)).string();
+}
+
+} // namespace
+
+Format format_of(const std::string& path) {
+    const std::string ext = std::filesystem::path(path).extension().string();
+    if (ext == ".svg") return Format::Svg;
+    if (ext == ".png") return Format::Png;
+    if (ext == ".pdf") return Format::Pdf;
+    throw std::runtime_error("plot: cannot tell the format of \"" + path + "\" (use .svg, .png or .pdf)");
+}
+
+void write_figure(const Figure& figure, const std::string& path) {
+    const Format format = format_of(path);
+    check_data(figure);
+    const std::filesystem::path target(path);
+    const std::string ext = target.extension().string();
+    const std::string tmp = temp_path_beside(target, ext.c_str());
+    draw(figure, format, tmp);
+    std::error_code ec;
+    if (!std::filesystem::exists(tmp, ec) || std::filesystem::file_size(tmp, ec) == 0) {
+        std::filesystem::remove(tmp, ec);
+        throw std::runtime_error("plot: PLplot wrote nothing to " + path);
+    }
+    std::filesystem::rename(tmp, target, ec);
+    if (ec) {
+        std::filesystem::remove(tmp, ec);
+        throw std::runtime_error("cannot write " + path + ": " + ec.message());
+    }
+}
+
+std::string render_svg(const Figure& figure) {
+    const std::string tmp = (std::filesystem::temp_directory_path() /
+                             ("rockshed-plot-" + std::to_string(::getpid()) + ".svg")).string();
+    draw(figure, Format::Svg, tmp);
+    std::ifstream in(tmp);
+    std::stringstream s;
+    s << in.rdbuf();
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    const std::string svg = s.str();
+    if (svg.find("<svg") == std::string::npos) throw std::runtime_error("plot: PLplot produced no SVG");
+    return svg;
+}
+
+} // namespace rockshed::plot
