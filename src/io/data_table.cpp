@@ -76,6 +76,7 @@ DataTable DataTable::parse(std::string_view text, const std::string& name) {
     while (std::getline(in, raw)) {
         ++line_no;
         if (!raw.empty() && raw.back() == '\r') raw.pop_back();
+        if (line_no == 1 && raw.rfind("\xEF\xBB\xBF", 0) == 0) raw.erase(0, 3); // UTF-8 byte-order mark (spreadsheet exports)
         const std::string stripped = trim(raw);
         if (stripped.empty() || stripped.front() == '#') continue;
         auto cells = split_cells(raw, name, line_no);

@@ -44,6 +44,10 @@ TEST_CASE("quoted cells, comments and blank lines") {
     CHECK(t.text(1, 0) == "say \"hi\"");
     CHECK(t.number(1, 1) == 2.0);
     CHECK(t.line(1) == 5);
+    // A spreadsheet's UTF-8 byte-order mark is not part of the first column's name.
+    const DataTable bom = DataTable::parse("\xEF\xBB\xBFmaterial,x\r\nsand,1\r\n", "bom.csv");
+    CHECK(bom.columns().front() == "material");
+    CHECK(bom.text(0, 0) == "sand");
 }
 
 TEST_CASE("bad data: file, line and column in every message") {
