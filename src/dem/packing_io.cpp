@@ -287,11 +287,16 @@ CachedPacking load_or_generate_packing(const PackingParams& params, const std::s
     validate(params);
     out.path = (std::filesystem::path(cache_dir) / ("dem-packing-" + packing_key(params) + ".txt")).string();
     if (std::filesystem::exists(out.path)) {
-        Packing pk = load_packing(out.path);
-        if (packing_key_text(pk.params) == packing_key_text(params)) {
-            out.packing = std::move(pk);
-            out.from_cache = true;
-            return out;
+        try {
+            Packing pk = load_packing(out.path);
+            if (packing_key_text(pk.params) == packing_key_text(params)) {
+                out.packing = std::move(pk);
+                out.from_cache = true;
+                return out;
+            }
+        } catch (const ComputationError&) {
+            // An unreadable cache entry (truncated, older format) is regenerated and
+            // overwritten: the cache is never the only copy of anything.
         }
     }
     out.packing = generate_packing(params, progress);

@@ -127,6 +127,13 @@ TEST_SUITE("dem/packing") {
         const CachedPacking second = load_or_generate_packing(p, dir.string());
         CHECK(second.from_cache);
         CHECK(second.packing.bodies.size() == first.packing.bodies.size());
+        {
+            std::ofstream f(first.path); // a damaged cache entry is regenerated
+            f << "rockshed-dem-packing 1\ntruncated";
+        }
+        const CachedPacking third = load_or_generate_packing(p, dir.string());
+        CHECK_FALSE(third.from_cache);
+        CHECK(load_packing(third.path).bodies.size() == first.packing.bodies.size());
         std::filesystem::remove_all(dir);
     }
 
