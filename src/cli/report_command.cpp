@@ -1,8 +1,70 @@
+// rockshed report CASE.toml -o report.html: one self-contained page for a report.
 #include "commands.hpp"
+
+#include "rockshed/core/impact_model.hpp"
+#include "rockshed/io/case.hpp"
+#include "rockshed/io/compare_report.hpp"
+#include "rockshed/io/figures.hpp"
+#include "rockshed/io/html_report.hpp"
+#include "rockshed/io/output_file.hpp"
+#include "rockshed/plot/figure.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
 
 namespace rockshed::cli {
 
-// Placeholder: the subcommand lands with its issue.
-void setup_report(CLI::App&) {}
+namespace {
+
+struct ReportOptions {
+    std::string case_file;
+    std::string output_file;
+};
+
+std::string today() {
+    const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    std::tm tm{};
+    gmtime_r(&now, &tm);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M UTC", &tm);
+    return buf;
+}
+
+plot::Figure formula_figure(const io::CompareReport& cmp) {
+    plot::Panel bars{"peak impact force on a 3D block", "peak force [kN]", "", {}, {}, false, false};
+    for (const auto& row : cmp.rows)
+        if (row.peak_force) bars.bars.push_back({row.method, *row.peak_force / 1e3});
+    return plot::Figure{"design formulas", {bars}, 900, std::max(220, 80 + 50 * static_cast<int>(bars.bars.size()))};
+}
+
+void run_report(const ReportOptions& opt) {
+    const io::Case c = io::read_case_file(opt.case_file);
+    const core::ImpactResult result = core::simulate_impact(c.model, c.solver);
+    const io::CompareReport cmp = io::build_compare_report(c, result);
+    io::HtmlReportInputs in;
+    in.case_data = &c;
+    in.result = &result;
+    in.compare = &cmp;
+    in.version = ROCKSHED_VERSION;
+    in.date = today();
+    in.figures.push_back({"Impact force, penetration and velocity of the block against time (analytical model, first wave).",
+                          plot::render_svg(io::impact_figure(c, result))});
+    const plot::Figure bars = formula_figure(cmp);
+    if (!bars.panels[0].bars.empty())
+        in.figures.push_back({"Peak impact force of the design formulas that could be evaluated (3D block).",
+                              plot::render_svg(bars)});
+    io::write_file_atomically(opt.output_file, io::html_report(in));
+}
+
+} // namespace
+
+void setup_report(CLI::App& app) {
+    auto opt = std::make_shared<ReportOptions>();
+    CLI::App* sub = app.add_subcommand("report", "Self-contained HTML report of a case (prints to PDF from a browser)");
+    sub->add_option("case", opt->case_file, "case file (TOML, SI units)")->required()->check(CLI::ExistingFile);
+    sub->add_option("-o,--output", opt->output_file, "HTML file to write")->required();
+    sub->callback([opt] { run_report(*opt); });
+}
 
 } // namespace rockshed::cli

@@ -6,6 +6,7 @@ add_library(rockshed_io STATIC
   report.cpp
   output_file.cpp
   figures.cpp
+  html_report.cpp
   cushion_sources.cpp
   dem_case_reader.cpp
   data_table.cpp

@@ -38,10 +38,7 @@ std::string describe_shape(const core::ShapeParameters& p) {
     return std::string(e.keyword);
 }
 
-struct InputRow {
-    std::string label;
-    std::string text;
-};
+} // namespace
 
 std::vector<InputRow> input_rows(const Case& c) {
     const auto& m = c.model;
@@ -70,6 +67,8 @@ std::vector<InputRow> input_rows(const Case& c) {
     rows.push_back({"solver", solver});
     return rows;
 }
+
+namespace {
 
 std::string md_escape(const std::string& s) {
     std::string out;

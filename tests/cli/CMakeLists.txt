@@ -64,3 +64,16 @@ rockshed_expect_failure("cli: impact --plot with an unknown format writes nothin
   COMMAND $<TARGET_FILE:rockshed> impact ${EXAMPLES}/paper_5_2_type2.toml --plot ${CMAKE_CURRENT_BINARY_DIR}/wave.gif
           --waveform ${CMAKE_CURRENT_BINARY_DIR}/gif_wave.csv
   FILES ${CMAKE_CURRENT_BINARY_DIR}/wave.gif ${CMAKE_CURRENT_BINARY_DIR}/gif_wave.csv)
+
+# The HTML report in a real headless browser (Debian's chromium; .ci/run installs it).
+find_program(CHROMIUM_EXECUTABLE NAMES chromium chromium-browser)
+if(CHROMIUM_EXECUTABLE)
+  foreach(name paper_5_2_type2 standard_2t_weight_3d)
+    add_test(NAME "cli: report ${name} renders in chromium and matches the JSON"
+             COMMAND ${CMAKE_COMMAND} -DROCKSHED=$<TARGET_FILE:rockshed> -DCHROMIUM=${CHROMIUM_EXECUTABLE}
+                     -DCASE=${EXAMPLES}/${name}.toml -DWORK=${CMAKE_CURRENT_BINARY_DIR}/html_${name}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/html_report_check.cmake)
+  endforeach()
+else()
+  message(STATUS "chromium not found: the browser test of `rockshed report` is not registered")
+endif()

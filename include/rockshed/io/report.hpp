@@ -23,6 +23,14 @@ struct ResultRow {
     int decimals = 3;       ///< decimals in text/Markdown
 };
 
+/// One echoed input: a label and its value(s) with units, e.g. "cushion", "ρ = 2145 kg/m³, …".
+struct InputRow {
+    std::string label;
+    std::string text;
+};
+/// The inputs of a case as every report echoes them.
+std::vector<InputRow> input_rows(const Case& c);
+
 /// The rows of an impact summary (the unit of force and area depends on 2D/3D).
 std::vector<ResultRow> impact_rows(const core::ImpactSummary& s, core::Dimension dim);
 

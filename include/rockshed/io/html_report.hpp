@@ -1,0 +1,35 @@
+#pragma once
+// `rockshed report`: one self-contained HTML page an engineer can hand in (inputs with
+// units, results, design formulas, figures inline, assumptions and limits, version and
+// date). Prints to PDF from a browser (print stylesheet, A4). Every reported number
+// carries its SI value in data-key / data-si attributes, so a test can check the page
+// against the JSON report.
+#include "rockshed/core/impact_model.hpp"
+#include "rockshed/io/case.hpp"
+#include "rockshed/io/compare_report.hpp"
+
+#include <string>
+#include <vector>
+
+namespace rockshed::io {
+
+struct HtmlFigure {
+    std::string caption;
+    std::string svg; ///< an inline <svg> document
+};
+
+struct HtmlReportInputs {
+    const Case* case_data = nullptr;
+    const core::ImpactResult* result = nullptr;
+    const CompareReport* compare = nullptr; ///< optional: design formulas side by side
+    std::vector<HtmlFigure> figures;
+    std::string version;
+    std::string date; ///< ISO 8601, e.g. 2026-12-12
+};
+
+std::string html_report(const HtmlReportInputs& in);
+
+/// HTML text escaping (&, <, >, ").
+std::string html_escape(const std::string& s);
+
+} // namespace rockshed::io
