@@ -11,3 +11,4 @@ target_include_directories(rockshed_core
   PUBLIC ${PROJECT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rockshed_core PUBLIC Eigen3::Eigen PRIVATE rockshed::warnings)
+include(${CMAKE_CURRENT_SOURCE_DIR}/studies.cmake OPTIONAL) # issue 6: parameter studies, Monte Carlo
