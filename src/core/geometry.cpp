@@ -33,6 +33,11 @@ ProfileSegment line(double r_lo, double z_lo, double r_hi, double z_hi) {
 
 ProfileSegment wall(double r, double z_lo) { return line(r, z_lo, r, inf); }
 
+void require_positive_diameter(double diameter) {
+    if (!(diameter > 0.0) || !std::isfinite(diameter))
+        throw ParameterError("diameter", "must be > 0 m (got " + num(diameter) + ")");
+}
+
 // An arc of the circle centred (r_c, z_c) with radius rho, from its lowest point
 // (φ = 0) up to φ_hi; on it r = r_c + ρ sin φ, z = z_c − ρ cos φ, slope θ = φ.
 ProfileSegment arc_from_bottom(double r_c, double z_c, double rho, double phi_hi) {
@@ -193,8 +198,7 @@ double BlockProfile::max_projected_area(Dimension dim) const {
 // ---- shapes -------------------------------------------------------------------
 
 BlockProfile BlockProfile::flat(double diameter, double edge_radius) {
-    if (!(diameter > 0.0) || !std::isfinite(diameter))
-        throw ParameterError("diameter", "must be > 0 m (got " + num(diameter) + ")");
+    require_positive_diameter(diameter);
     if (!(edge_radius >= 0.0) || edge_radius > 0.5 * diameter)
         throw ParameterError("edge_radius", "must be in [0, diameter/2] = [0, " + num(0.5 * diameter) +
                                                 "] m (got " + num(edge_radius) + ")");
@@ -213,8 +217,7 @@ BlockProfile BlockProfile::flat(double diameter, double edge_radius) {
 }
 
 BlockProfile BlockProfile::capped_cylinder(double diameter, double cap_radius, double cap_height) {
-    if (!(diameter > 0.0) || !std::isfinite(diameter))
-        throw ParameterError("diameter", "must be > 0 m (got " + num(diameter) + ")");
+    require_positive_diameter(diameter);
     if (!(cap_radius > 0.0) || !std::isfinite(cap_radius))
         throw ParameterError("cap_radius", "must be > 0 m (got " + num(cap_radius) + ")");
     if (!(cap_height > 0.0) || cap_height > cap_radius)
@@ -238,14 +241,12 @@ BlockProfile BlockProfile::capped_cylinder(double diameter, double cap_radius, d
 }
 
 BlockProfile BlockProfile::hemisphere(double diameter) {
-    if (!(diameter > 0.0) || !std::isfinite(diameter))
-        throw ParameterError("diameter", "must be > 0 m (got " + num(diameter) + ")");
+    require_positive_diameter(diameter);
     return capped_cylinder(diameter, 0.5 * diameter, 0.5 * diameter);
 }
 
 BlockProfile BlockProfile::cone(double diameter, double apex_angle) {
-    if (!(diameter > 0.0) || !std::isfinite(diameter))
-        throw ParameterError("diameter", "must be > 0 m (got " + num(diameter) + ")");
+    require_positive_diameter(diameter);
     if (!(apex_angle > 0.0) || !(apex_angle < pi))
         throw ParameterError("apex_angle", "must be in (0, 180) deg (got " +
                                                num(units::rad_to_deg(apex_angle)) + ")");

@@ -43,6 +43,13 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 
 std::string format_number(double x) { return fmt::format("{:g}", x); }
 
+// A TOML float or integer as a double; empty for any other type.
+std::optional<double> as_number(const toml::node& node) {
+    if (auto f = node.value_exact<double>()) return *f;
+    if (auto i = node.value_exact<int64_t>()) return static_cast<double>(*i);
+    return std::nullopt;
+}
+
 } // namespace
 
 InputError::InputError(std::string file, int line, std::string key, const std::string& what)
@@ -132,15 +139,11 @@ const toml::node& TableReader::required(const std::string& key) {
 
 double TableReader::checked_number(const std::string& key, const toml::node& node,
                                    const std::string& unit, Range range) {
-    double x = 0.0;
-    if (auto f = node.value_exact<double>()) {
-        x = *f;
-    } else if (auto i = node.value_exact<int64_t>()) {
-        x = static_cast<double>(*i);
-    } else {
+    const std::optional<double> value = as_number(node);
+    if (!value)
         throw error(key, fmt::format("expected a number{}, got {}",
                                      unit.empty() ? "" : " in " + unit, describe_type(node)));
-    }
+    const double x = *value;
     if (!std::isfinite(x)) throw error(key, fmt::format("must be finite (got {})", x));
     if (!range.contains(x))
         throw error(key, fmt::format("must be {} (got {})", range.describe(unit), format_number(x)));
@@ -256,14 +259,13 @@ std::vector<std::vector<double>> TableReader::number_rows(const std::string& key
         std::vector<double> values;
         for (std::size_t j = 0; j < row->size(); ++j) {
             const toml::node& cell = (*row)[j];
-            double x = 0.0;
-            if (auto f = cell.value_exact<double>()) x = *f;
-            else if (auto n = cell.value_exact<int64_t>()) x = static_cast<double>(*n);
-            else throw error(key, fmt::format("row {} item {}: expected a number, got {}", i + 1,
-                                              j + 1, describe_type(cell)));
-            if (!std::isfinite(x))
+            const std::optional<double> x = as_number(cell);
+            if (!x)
+                throw error(key, fmt::format("row {} item {}: expected a number, got {}", i + 1,
+                                             j + 1, describe_type(cell)));
+            if (!std::isfinite(*x))
                 throw error(key, fmt::format("row {} item {}: must be finite", i + 1, j + 1));
-            values.push_back(x);
+            values.push_back(*x);
         }
         out.push_back(std::move(values));
     }
@@ -278,14 +280,12 @@ std::vector<double> TableReader::number_list(const std::string& key, const std::
     std::vector<double> out;
     for (std::size_t i = 0; i < items->size(); ++i) {
         const toml::node& cell = (*items)[i];
-        double x = 0.0;
-        if (auto f = cell.value_exact<double>()) x = *f;
-        else if (auto n = cell.value_exact<int64_t>()) x = static_cast<double>(*n);
-        else throw error(key, fmt::format("item {}: expected a number, got {}", i + 1, describe_type(cell)));
-        if (!std::isfinite(x) || !range.contains(x))
+        const std::optional<double> x = as_number(cell);
+        if (!x) throw error(key, fmt::format("item {}: expected a number, got {}", i + 1, describe_type(cell)));
+        if (!std::isfinite(*x) || !range.contains(*x))
             throw error(key, fmt::format("item {}: must be {} (got {})", i + 1, range.describe(unit),
-                                         format_number(x)));
-        out.push_back(x);
+                                         format_number(*x)));
+        out.push_back(*x);
     }
     return out;
 }

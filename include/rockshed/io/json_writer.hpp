@@ -41,6 +41,8 @@ public:
     std::string str() const;
 
 private:
+    JsonWriter& open(char bracket);
+    JsonWriter& close(char bracket);
     void before_value();
     void newline();
     std::string out_;
