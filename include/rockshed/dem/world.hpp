@@ -154,6 +154,8 @@ public:
         for (std::size_t k = 0; k < pair_i_.size(); ++k)
             if (pair_touch_[k]) f(contact_view(k));
     }
+    /// Pairs in the Verlet neighbour list (touching or within the skin).
+    std::size_t neighbour_pair_count() const { return pair_i_.size(); }
     /// Shear spring history of the contact between discs i < j (0 if none) [N].
     double shear_history(std::uint32_t disc_i, std::uint32_t disc_j) const;
     /// Restores a contact's history (normal and shear spring) for load/save.
