@@ -71,7 +71,8 @@ TEST_CASE("3D case: the formulas reproduce the reference's check values through 
 TEST_CASE("the Japanese check value through a case: 2 t, 10 m, λ = 1000 kN/m²") {
     std::string toml = check_case;
     toml.replace(toml.find("mass = 1000.0"), 13, "mass = 2000.0");
-    const CompareRow& japan = row(report_of(toml), "japan-manual");
+    const CompareReport r = report_of(toml);
+    const CompareRow& japan = row(r, "japan-manual");
     CHECK(std::fabs(units::to_kN(*japan.peak_force) - 967.0) <= 0.5);
     bool alpha_default = false;
     for (const auto& q : japan.inputs) alpha_default = alpha_default || (q.symbol == "α" && *q.value == 1.0);
