@@ -33,7 +33,7 @@ ReportTable residual_table(const WaveSpeedFitReport& r) {
     return t;
 }
 
-std::string prediction_sentence(const WaveSpeedFitReport& r) {
+std::string prediction_sentence(const WaveSpeedFitReport& r, bool markdown) {
     const auto& q = *r.prediction;
     const std::string p(keyword(r.points.predictor));
     std::string s = fmt::format("At {} = {} %: Vσ = {} m/s, {:.0f} % prediction interval [{}, {}] m/s "
@@ -46,6 +46,7 @@ std::string prediction_sentence(const WaveSpeedFitReport& r) {
                          p, pct(q.x), pct(r.fit.x_min), pct(r.fit.x_max));
     else
         s += fmt::format("{} is within the data range [{}, {}] %\n", p, pct(r.fit.x_min), pct(r.fit.x_max));
+    if (markdown) s.insert(s.find('\n'), "\n"); // two paragraphs, not one
     return s;
 }
 
@@ -72,7 +73,7 @@ std::string fit_text(const WaveSpeedFitReport& r, bool markdown) {
     out += markdown ? t.markdown() : t.text();
     if (r.prediction) {
         out += "\n";
-        out += prediction_sentence(r);
+        out += prediction_sentence(r, markdown);
     }
     return out;
 }
