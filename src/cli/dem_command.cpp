@@ -49,7 +49,11 @@ dem::ProgressCallback progress_printer(bool quiet) {
     };
 }
 
-void warn_packing(const dem::PackingReport& r, const dem::PackingParams& p) {
+void warn_packing(const dem::PackingReport& r, const dem::PackingParams& p, double overlap_warning_ratio) {
+    if (r.max_overlap_ratio > overlap_warning_ratio)
+        fmt::print(stderr, "rockshed: warning: overlaps reached {:.3g} x the smaller radius during packing "
+                           "(warning threshold {:g}; docs/dem.md \"the hard case\")\n",
+                   r.max_overlap_ratio, overlap_warning_ratio);
     if (!r.deposition_at_rest)
         fmt::print(stderr, "rockshed: warning: deposition stopped at max_deposition_time = {:g} s before "
                            "rest (fastest clump {:.3g} m/s)\n", p.max_deposition_time, r.max_speed);
@@ -138,7 +142,7 @@ void run_pack(const PackOptions& opt) {
                                             : io::default_dem_cache_dir();
     const dem::CachedPacking c =
         dem::load_or_generate_packing(dc.packing, cache_dir, progress_printer(opt.quiet));
-    warn_packing(c.packing.report, c.packing.params);
+    warn_packing(c.packing.report, c.packing.params, dc.world.overlap_warning_ratio);
     if (!opt.save.empty()) dem::save_packing(c.packing, opt.save);
     const dem::World w = dem::make_world(c.packing, dc.world);
     const double runtime = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -157,6 +161,7 @@ std::string format_bench(const dem::BenchmarkResult& r, const dem::BenchmarkSett
         j.field("pack_runtime_s", r.pack_runtime_s);
         j.field("contacts_per_step", r.contacts_per_step);
         j.field("neighbour_rebuilds", r.profile.neighbour_rebuilds);
+        j.field("neighbour_pairs", r.neighbour_pairs);
         j.field("time_step_s", s.world.time_step);
         j.field("simulated_time_s", static_cast<double>(r.steps) * s.world.time_step);
         j.field("max_overlap_ratio", r.max_overlap_ratio);
@@ -172,18 +177,18 @@ std::string format_bench(const dem::BenchmarkResult& r, const dem::BenchmarkSett
         return j.str();
     }
     std::string out;
-    out += fmt::format("DEM benchmark: the seed paper's cushion W = {:g} m x T = {:g} m (Table 1)\n",
+    out += fmt::format("DEM benchmark: cushion W = {:g} m x T = {:g} m (default: the seed paper scene, Table 1)\n",
                        s.packing.width, s.packing.thickness);
     out += fmt::format("  packing             {:.2f} s ({} clumps, {} discs, e interior {:.4f})\n",
                        r.pack_runtime_s, r.clumps, r.discs, r.packing.interior.void_ratio);
     out += fmt::format("  run                 {} steps of {:g} s: {:.3f} s\n", r.steps, s.world.time_step,
                        r.runtime_s);
     out += fmt::format("  disc-steps/s        {:.4g}\n", r.disc_steps_per_s);
-    out += fmt::format("  contacts per step   {:.1f}\n", r.contacts_per_step);
+    out += fmt::format("  contacts per step   {:.1f} (of {} listed pairs)\n", r.contacts_per_step, r.neighbour_pairs);
     out += fmt::format("  neighbour rebuilds  {}\n", r.profile.neighbour_rebuilds);
     for (int k = 0; k < dem::StepProfile::stage_count; ++k) {
         const double sec = r.profile.seconds[static_cast<std::size_t>(k)];
-        out += fmt::format("  {:20}{:.3f} s ({:.1f} %)\n", dem::StepProfile::stage_names[static_cast<std::size_t>(k)],
+        out += fmt::format("  {:22}{:.3f} s ({:.1f} %)\n", dem::StepProfile::stage_names[static_cast<std::size_t>(k)],
                            sec, total > 0 ? 100.0 * sec / total : 0.0);
     }
     return out;
@@ -198,7 +203,10 @@ void run_bench(const BenchOptions& opt) {
     }
     s.steps = opt.steps;
     const dem::BenchmarkResult r = dem::run_cushion_benchmark(s, progress_printer(opt.quiet));
-    warn_packing(r.packing, s.packing);
+    warn_packing(r.packing, s.packing, s.world.overlap_warning_ratio);
+    if (r.max_overlap_ratio > s.world.overlap_warning_ratio)
+        fmt::print(stderr, "rockshed: warning: overlaps reached {:.3g} x the smaller radius in the run\n",
+                   r.max_overlap_ratio);
     emit(format_bench(r, s, opt.format), opt.output);
 }
 

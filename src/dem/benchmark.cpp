@@ -23,6 +23,7 @@ BenchmarkResult run_cushion_benchmark(const BenchmarkSettings& s, const Progress
     r.profile = w.profile();
     r.contacts_per_step = static_cast<double>(r.profile.contact_evaluations) / static_cast<double>(r.steps);
     r.max_overlap_ratio = w.stats().max_overlap_ratio;
+    r.neighbour_pairs = w.neighbour_pair_count();
     return r;
 }
 

@@ -22,6 +22,7 @@ struct BenchmarkResult {
     std::size_t clumps = 0;
     double disc_steps_per_s = 0.0;   ///< discs × steps / runtime [1/s]
     double contacts_per_step = 0.0;  ///< mean contacts in touch per step
+    std::size_t neighbour_pairs = 0; ///< pairs in the Verlet list at the end
     StepProfile profile;             ///< time per stage of the run
     PackingReport packing;           ///< what was packed
     double max_overlap_ratio = 0.0;  ///< during the run [-]
