@@ -76,7 +76,8 @@ double japan_manual_force(double mass, double fall_height, double lame_constant,
     require_positive("alpha", alpha);
     const double weight_kN = units::to_t(mass) * g;     // m in t, so m·g is in kN (the reference §1)
     const double lame_kN_m2 = units::to_kPa(lame_constant); // Pa → kN/m²
-    // Japan Road Association manual (2000): P = 2.108 (m g)^(2/3) λ^(2/5) H^(3/5) α [kN]
+    // Japan Road Association manual (2000): P = 2.108 (m g)^(2/3) λ^(2/5) H^(3/5) α [kN] — checked
+    // (the reference §1: Hertz with E* = 8λ/3 and a 2.6 t/m³ sphere gives 2.108 in kN units)
     const double force_kN = 2.108 * std::pow(weight_kN, 2.0 / 3.0) * std::pow(lame_kN_m2, 0.4) *
                             std::pow(fall_height, 0.6) * alpha;
     return units::from_kN(force_kN);
@@ -100,7 +101,8 @@ double labiouse_force(double mass, double fall_height, double block_radius, doub
     require_positive("plate_load_modulus", plate_load_modulus);
     const double energy_kJ = to_kJ(mass * g * fall_height); // m g h in kJ
     const double modulus_kN_m2 = units::to_kPa(plate_load_modulus);
-    // Labiouse et al. (1996): F = 1.765 M_E^(2/5) R^(1/5) (m g h)^(3/5) [kN]
+    // Labiouse et al. (1996): F = 1.765 M_E^(2/5) R^(1/5) (m g h)^(3/5) [kN] — checked
+    // (the reference §2: 1.765 is the Hertz coefficient with E* = (π/4) M_E)
     const double force_kN = 1.765 * std::pow(modulus_kN_m2, 0.4) * std::pow(block_radius, 0.2) *
                             std::pow(energy_kJ, 0.6);
     return units::from_kN(force_kN);
@@ -116,7 +118,7 @@ double astra_force(double mass, double impact_velocity, double cushion_thickness
     require_positive("friction_angle", friction_angle);
     const double energy_kJ = to_kJ(0.5 * mass * impact_velocity * impact_velocity); // m v²/2 in kJ
     const double modulus_kN_m2 = units::to_kPa(plate_load_modulus);
-    // FEDRO/ASTRA 12 006 (2008), recalled — source not checked:
+    // FEDRO/ASTRA 12 006 (2008) (the reference §3), recalled — source not checked:
     // F_k = 2.8 e^−0.5 r^0.7 M_E^0.4 tan φ_k (m v²/2)^0.6 [kN]
     const double force_kN = 2.8 * std::pow(cushion_thickness, -0.5) * std::pow(block_radius, 0.7) *
                             std::pow(modulus_kN_m2, 0.4) * std::tan(friction_angle) * std::pow(energy_kJ, 0.6);
@@ -131,7 +133,8 @@ ImpactEstimate hertz_impact(double mass, double impact_velocity, double block_ra
     const double stiffness = 4.0 / 3.0 * contact_modulus * std::sqrt(block_radius); // P = k δ^(3/2), Hertz
     const double mv2 = mass * impact_velocity * impact_velocity;
     ImpactEstimate out;
-    // Energy balance ½ m v² = (2/5) k δ^(5/2) gives δ and P = k δ^(3/2) (the reference §1).
+    // General Hertz (the reference §1) — checked: the energy balance ½ m v² = (2/5) k δ^(5/2)
+    // gives δ, and P = k δ^(3/2).
     out.peak_force = std::pow(stiffness, 0.4) * std::pow(1.25 * mv2, 0.6);
     out.penetration = std::pow(15.0 * mv2 / (16.0 * contact_modulus * std::sqrt(block_radius)), 0.4);
     return out;
@@ -149,7 +152,7 @@ ImpactEstimate chinese_tunnel_impact(double mass, double impact_velocity, double
     const double passive = std::pow(std::tan(units::pi / 4.0 + 0.5 * friction_angle), 4); // tan⁴(45° + φ/2)
     const double k = 2.0 * passive - 1.0;
     ImpactEstimate out;
-    // Chinese tunnel manual, recalled — source not checked:
+    // Chinese tunnel manual (the reference §4), recalled — source not checked:
     // Z = v √(Q/(2 g γ F)) √(1/k),  P = 2 γ Z k F (homogeneous, so SI throughout)
     out.penetration = impact_velocity * std::sqrt(weight / (2.0 * g * unit_weight * area)) * std::sqrt(1.0 / k);
     out.peak_force = 2.0 * unit_weight * out.penetration * k * area;
