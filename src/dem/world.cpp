@@ -181,25 +181,15 @@ void World::remove_bodies(const std::vector<bool>& remove) {
     first_disc_ = std::move(new_first);
     // Keep the history of surviving pairs; the monotone renumbering keeps them sorted.
     std::size_t np = 0;
-    for (std::size_t k = 0; k < pair_i_.size(); ++k) {
-        const std::uint32_t i = new_disc[pair_i_[k]], j = new_disc[pair_j_[k]];
+    for (const Pair& p : pairs_) {
+        const std::uint32_t i = new_disc[p.i], j = new_disc[p.j];
         if (i == invalid || j == invalid) continue;
-        pair_i_[np] = i, pair_j_[np] = j;
-        pair_cn_[np] = pair_cn_[k], pair_cs_[np] = pair_cs_[k];
-        pair_shear_[np] = pair_shear_[k];
-        pair_nx_[np] = pair_nx_[k], pair_ny_[np] = pair_ny_[k];
-        pair_normal_force_[np] = pair_normal_force_[k];
-        pair_shear_force_[np] = pair_shear_force_[k];
-        pair_overlap_[np] = pair_overlap_[k];
-        pair_touch_[np] = pair_touch_[k], pair_sliding_[np] = pair_sliding_[k];
+        pairs_[np] = p;
+        pairs_[np].i = i;
+        pairs_[np].j = j;
         ++np;
     }
-    for (auto* v : {&pair_i_, &pair_j_}) v->resize(np);
-    for (auto* v : {&pair_cn_, &pair_cs_, &pair_shear_, &pair_nx_, &pair_ny_,
-                    &pair_normal_force_, &pair_shear_force_, &pair_overlap_})
-        v->resize(np);
-    pair_touch_.resize(np);
-    pair_sliding_.resize(np);
+    pairs_.resize(np);
     ready_ = false;
     pairs_built_ = false;
 }
@@ -387,9 +377,7 @@ bool World::needs_rebuild() const {
 void World::rebuild_pairs() {
     const std::size_t nd = disc_count();
     cells_.build(disc_x_, disc_y_, 2.0 * max_radius_ + skin_);
-    std::vector<std::uint32_t> ni, nj;
-    ni.reserve(pair_i_.size() + 16);
-    nj.reserve(pair_i_.size() + 16);
+    new_pairs_.clear();
     cells_.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) {
         const std::uint32_t bi = disc_body_[i], bj = disc_body_[j];
         if (bi == bj) return; // discs of one rigid body never touch
@@ -397,57 +385,40 @@ void World::rebuild_pairs() {
         const double dx = disc_x_[j] - disc_x_[i], dy = disc_y_[j] - disc_y_[i];
         const double reach = disc_r_[i] + disc_r_[j] + skin_;
         if (dx * dx + dy * dy < reach * reach) {
-            ni.push_back(i);
-            nj.push_back(j);
+            Pair p;
+            p.i = i;
+            p.j = j;
+            new_pairs_.push_back(p);
         }
     });
     // Carry the history of pairs present in both lists (both sorted by (i, j)).
-    const std::size_t np = ni.size();
-    std::vector<double> cn(np), cs(np), shear(np, 0.0), pnx(np, 0.0), pny(np, 0.0);
-    std::vector<double> fnv(np, 0.0), fsv(np, 0.0), ov(np, 0.0);
-    std::vector<std::uint8_t> touch(np, 0), sliding(np, 0);
     std::size_t o = 0;
     const ContactMaterial& m = settings_.material;
-    for (std::size_t k = 0; k < np; ++k) {
-        const std::uint32_t i = ni[k], j = nj[k];
-        while (o < pair_i_.size() &&
-               (pair_i_[o] < i || (pair_i_[o] == i && pair_j_[o] < j)))
+    for (Pair& p : new_pairs_) {
+        while (o < pairs_.size() && (pairs_[o].i < p.i || (pairs_[o].i == p.i && pairs_[o].j < p.j)))
             ++o;
-        if (o < pair_i_.size() && pair_i_[o] == i && pair_j_[o] == j) {
-            cn[k] = pair_cn_[o];
-            cs[k] = pair_cs_[o];
-            shear[k] = pair_shear_[o];
-            pnx[k] = pair_nx_[o];
-            pny[k] = pair_ny_[o];
-            fnv[k] = pair_normal_force_[o];
-            fsv[k] = pair_shear_force_[o];
-            ov[k] = pair_overlap_[o];
-            touch[k] = pair_touch_[o];
-            sliding[k] = pair_sliding_[o];
+        if (o < pairs_.size() && pairs_[o].i == p.i && pairs_[o].j == p.j) {
+            p = pairs_[o];
         } else {
-            const double me =
-                effective_mass(inv_mass_[disc_body_[i]], inv_mass_[disc_body_[j]]);
-            cn[k] = dashpot_coefficient(m.normal_damping_ratio, me, m.normal_stiffness);
-            cs[k] = dashpot_coefficient(m.shear_damping_ratio, me, m.shear_stiffness);
+            const double me = effective_mass(inv_mass_[disc_body_[p.i]], inv_mass_[disc_body_[p.j]]);
+            p.cn = dashpot_coefficient(m.normal_damping_ratio, me, m.normal_stiffness);
+            p.cs = dashpot_coefficient(m.shear_damping_ratio, me, m.shear_stiffness);
         }
     }
-    pair_i_ = std::move(ni);
-    pair_j_ = std::move(nj);
-    pair_cn_ = std::move(cn);
-    pair_cs_ = std::move(cs);
-    pair_shear_ = std::move(shear);
-    pair_nx_ = std::move(pnx);
-    pair_ny_ = std::move(pny);
-    pair_normal_force_ = std::move(fnv);
-    pair_shear_force_ = std::move(fsv);
-    pair_overlap_ = std::move(ov);
-    pair_touch_ = std::move(touch);
-    pair_sliding_ = std::move(sliding);
+    std::swap(pairs_, new_pairs_);
     for (std::size_t d = 0; d < nd; ++d) {
         ref_x_[d] = disc_x_[d];
         ref_y_[d] = disc_y_[d];
     }
     max_ref_disp2_ = 0.0;
+}
+
+void World::forget_contact(Pair& p) {
+    p.touch = 0;
+    p.sliding = 0;
+    p.shear = 0.0;
+    p.nx = p.ny = 0.0;
+    p.normal_force = p.shear_force = p.overlap = 0.0;
 }
 
 void World::evaluate_contacts(double shear_time_step) {
@@ -464,35 +435,23 @@ void World::evaluate_contacts(double shear_time_step) {
     double step_max_ratio = 0.0;
     long long warnings = 0, crossed = 0;
     std::size_t touching = 0;
-    const std::size_t np = pair_i_.size();
-    for (std::size_t k = 0; k < np; ++k) {
-        const std::uint32_t i = pair_i_[k], j = pair_j_[k];
+    for (Pair& p : pairs_) {
+        const std::uint32_t i = p.i, j = p.j;
         const double ri = disc_r_[i], rj = disc_r_[j];
         {
             // Cheap reject of a listed pair that is apart (no sqrt): unless its centres
             // crossed (then it is pressed, on the far side of the previous normal).
             const double dx = disc_x_[j] - disc_x_[i], dy = disc_y_[j] - disc_y_[i];
             const double sum = ri + rj;
-            if (dx * dx + dy * dy >= sum * sum && dx * pair_nx_[k] + dy * pair_ny_[k] >= 0.0) {
-                if (pair_touch_[k]) {
-                    pair_touch_[k] = 0;
-                    pair_shear_[k] = 0.0;
-                    pair_nx_[k] = pair_ny_[k] = 0.0;
-                    pair_normal_force_[k] = pair_shear_force_[k] = pair_overlap_[k] = 0.0;
-                    pair_sliding_[k] = 0;
-                }
+            if (dx * dx + dy * dy >= sum * sum && dx * p.nx + dy * p.ny >= 0.0) {
+                if (p.touch) forget_contact(p);
                 continue;
             }
         }
-        const PairGeometry g = disc_pair_geometry(disc_x_[i], disc_y_[i], ri, disc_x_[j],
-                                                  disc_y_[j], rj, pair_nx_[k], pair_ny_[k]);
+        const PairGeometry g =
+            disc_pair_geometry(disc_x_[i], disc_y_[i], ri, disc_x_[j], disc_y_[j], rj, p.nx, p.ny);
         if (g.overlap <= 0.0) {
-            // Not touching: the contact (and its shear spring) is gone.
-            pair_touch_[k] = 0;
-            pair_shear_[k] = 0.0;
-            pair_nx_[k] = pair_ny_[k] = 0.0;
-            pair_normal_force_[k] = pair_shear_force_[k] = pair_overlap_[k] = 0.0;
-            pair_sliding_[k] = 0;
+            forget_contact(p); // not touching: the contact (and its shear spring) is gone
             continue;
         }
         ++touching;
@@ -512,18 +471,18 @@ void World::evaluate_contacts(double shear_time_step) {
         kin.approach_velocity = -(rvx * g.nx + rvy * g.ny);
         kin.slip_velocity = -rvx * g.ny + rvy * g.nx; // t = (−n_y, n_x)
         kin.time_step = shear_time_step;
-        c.cn = pair_cn_[k];
-        c.cs = pair_cs_[k];
-        ContactHistory h{pair_shear_[k]};
+        c.cn = p.cn;
+        c.cs = p.cs;
+        ContactHistory h{p.shear};
         const ContactForce f = linear_spring_dashpot(c, kin, h);
-        pair_shear_[k] = h.shear_spring_force;
-        pair_nx_[k] = g.nx;
-        pair_ny_[k] = g.ny;
-        pair_normal_force_[k] = f.normal;
-        pair_shear_force_[k] = f.shear;
-        pair_overlap_[k] = g.overlap;
-        pair_touch_[k] = 1;
-        pair_sliding_[k] = f.sliding ? 1 : 0;
+        p.shear = h.shear_spring_force;
+        p.nx = g.nx;
+        p.ny = g.ny;
+        p.normal_force = f.normal;
+        p.shear_force = f.shear;
+        p.overlap = g.overlap;
+        p.touch = 1;
+        p.sliding = f.sliding ? 1 : 0;
         // Force on disc i: −F_n n + F_s t.
         const double fx = -f.normal * g.nx - f.shear * g.ny;
         const double fy = -f.normal * g.ny + f.shear * g.nx;
@@ -589,11 +548,10 @@ double World::gravitational_energy() const {
 double World::elastic_energy() const {
     const ContactMaterial& m = settings_.material;
     double e = 0.0;
-    for (std::size_t k = 0; k < pair_i_.size(); ++k) {
-        if (!pair_touch_[k]) continue;
-        e += 0.5 * m.normal_stiffness * pair_overlap_[k] * pair_overlap_[k]; // ½ k_n δ²
-        if (m.shear_stiffness > 0.0)
-            e += 0.5 * pair_shear_[k] * pair_shear_[k] / m.shear_stiffness; // ½ F_s²/k_s
+    for (const Pair& p : pairs_) {
+        if (!p.touch) continue;
+        e += 0.5 * m.normal_stiffness * p.overlap * p.overlap; // ½ k_n δ²
+        if (m.shear_stiffness > 0.0) e += 0.5 * p.shear * p.shear / m.shear_stiffness; // ½ F_s²/k_s
     }
     return e;
 }
@@ -610,56 +568,56 @@ std::uint64_t World::state_hash() const {
             }
         }
     };
-    mix(x_), mix(y_), mix(angle_), mix(vx_), mix(vy_), mix(omega_), mix(pair_shear_);
+    std::vector<double> shear;
+    shear.reserve(pairs_.size());
+    for (const Pair& p : pairs_) shear.push_back(p.shear);
+    mix(x_), mix(y_), mix(angle_), mix(vx_), mix(vy_), mix(omega_), mix(shear);
     return h;
 }
 
 std::size_t World::find_pair(std::uint32_t i, std::uint32_t j) const {
     if (i > j) std::swap(i, j);
-    std::size_t lo = 0, hi = pair_i_.size();
-    while (lo < hi) {
-        const std::size_t mid = (lo + hi) / 2;
-        if (pair_i_[mid] < i || (pair_i_[mid] == i && pair_j_[mid] < j))
-            lo = mid + 1;
-        else
-            hi = mid;
-    }
-    if (lo < pair_i_.size() && pair_i_[lo] == i && pair_j_[lo] == j) return lo;
-    return pair_i_.size();
+    const auto it = std::lower_bound(pairs_.begin(), pairs_.end(), std::pair(i, j),
+                                     [](const Pair& p, const std::pair<std::uint32_t, std::uint32_t>& key) {
+                                         return p.i < key.first || (p.i == key.first && p.j < key.second);
+                                     });
+    if (it != pairs_.end() && it->i == i && it->j == j) return static_cast<std::size_t>(it - pairs_.begin());
+    return pairs_.size();
 }
 
 double World::shear_history(std::uint32_t disc_i, std::uint32_t disc_j) const {
     const std::size_t k = find_pair(disc_i, disc_j);
-    return k < pair_i_.size() ? pair_shear_[k] : 0.0;
+    return k < pairs_.size() ? pairs_[k].shear : 0.0;
 }
 
 void World::set_contact_history(std::uint32_t disc_i, std::uint32_t disc_j, double nx, double ny,
                                 double shear_spring_force) {
     prepare_pairs();
     const std::size_t k = find_pair(disc_i, disc_j);
-    if (k == pair_i_.size()) return; // not within range: nothing to restore
+    if (k == pairs_.size()) return; // not within range: nothing to restore
     const double sign = disc_i <= disc_j ? 1.0 : -1.0; // normal is stored from i to j
-    pair_nx_[k] = sign * nx;
-    pair_ny_[k] = sign * ny;
-    pair_shear_[k] = shear_spring_force;
+    pairs_[k].nx = sign * nx;
+    pairs_[k].ny = sign * ny;
+    pairs_[k].shear = shear_spring_force;
     ready_ = false;
 }
 
 ContactView World::contact_view(std::size_t k) const {
+    const Pair& p = pairs_[k];
     ContactView v;
-    v.disc_i = pair_i_[k];
-    v.disc_j = pair_j_[k];
-    v.body_i = disc_body_[v.disc_i];
-    v.body_j = disc_body_[v.disc_j];
-    v.nx = pair_nx_[k];
-    v.ny = pair_ny_[k];
-    v.overlap = pair_overlap_[k];
-    const double a = disc_r_[v.disc_i] - 0.5 * v.overlap;
-    v.point_x = disc_x_[v.disc_i] + a * v.nx;
-    v.point_y = disc_y_[v.disc_i] + a * v.ny;
-    v.normal_force = pair_normal_force_[k];
-    v.shear_force = pair_shear_force_[k];
-    v.sliding = pair_sliding_[k] != 0;
+    v.disc_i = p.i;
+    v.disc_j = p.j;
+    v.body_i = disc_body_[p.i];
+    v.body_j = disc_body_[p.j];
+    v.nx = p.nx;
+    v.ny = p.ny;
+    v.overlap = p.overlap;
+    const double a = disc_r_[p.i] - 0.5 * p.overlap;
+    v.point_x = disc_x_[p.i] + a * p.nx;
+    v.point_y = disc_y_[p.i] + a * p.ny;
+    v.normal_force = p.normal_force;
+    v.shear_force = p.shear_force;
+    v.sliding = p.sliding != 0;
     return v;
 }
 

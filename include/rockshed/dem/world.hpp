@@ -151,11 +151,11 @@ public:
     // --- contacts ---------------------------------------------------------------
     /// Visits every contact in touch at the last step, in a fixed order.
     template <class F> void for_each_contact(F&& f) const {
-        for (std::size_t k = 0; k < pair_i_.size(); ++k)
-            if (pair_touch_[k]) f(contact_view(k));
+        for (std::size_t k = 0; k < pairs_.size(); ++k)
+            if (pairs_[k].touch) f(contact_view(k));
     }
     /// Pairs in the Verlet neighbour list (touching or within the skin).
-    std::size_t neighbour_pair_count() const { return pair_i_.size(); }
+    std::size_t neighbour_pair_count() const { return pairs_.size(); }
     /// Shear spring history of the contact between discs i < j (0 if none) [N].
     double shear_history(std::uint32_t disc_i, std::uint32_t disc_j) const;
     /// Restores a contact's history (normal and shear spring) for load/save.
@@ -184,6 +184,8 @@ private:
     bool needs_rebuild() const;
     void rebuild_pairs();
     void evaluate_contacts(double shear_time_step);
+    struct Pair;
+    static void forget_contact(Pair& p);
     void integrate_velocities();
     void check_state();
     ContactView contact_view(std::size_t k) const;
@@ -214,12 +216,17 @@ private:
     std::vector<std::uint32_t> disc_body_;
 
     // Neighbour pairs (sorted by (i, j)), with per-contact history and last forces.
-    std::vector<std::uint32_t> pair_i_, pair_j_;
-    std::vector<double> pair_cn_, pair_cs_;          // dashpots for the pair's m_eff
-    std::vector<double> pair_shear_;                 // shear spring history [N]
-    std::vector<double> pair_nx_, pair_ny_;          // last normal (0, 0: not touching)
-    std::vector<double> pair_normal_force_, pair_shear_force_, pair_overlap_;
-    std::vector<std::uint8_t> pair_touch_, pair_sliding_;
+    // One record per listed pair (a cache line or so: the contact loop touches all of
+    // it), sorted by (i, j); the scratch list is reused by rebuilds (no allocation).
+    struct Pair {
+        std::uint32_t i = 0, j = 0;        // disc indices, i < j
+        double cn = 0.0, cs = 0.0;         // dashpots for the pair's m_eff [N·s/m]
+        double shear = 0.0;                // shear spring history [N]
+        double nx = 0.0, ny = 0.0;         // last normal (0, 0: not touching)
+        double normal_force = 0.0, shear_force = 0.0, overlap = 0.0; // last step
+        std::uint8_t touch = 0, sliding = 0;
+    };
+    std::vector<Pair> pairs_, new_pairs_;
     CellList cells_;
 
     StepProfile profile_;
