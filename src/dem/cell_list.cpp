@@ -55,9 +55,9 @@ void CellList::build(std::span<const double> x, std::span<const double> y, doubl
     }
     for (std::size_t c = 0; c < ncell; ++c) start_[c + 1] += start_[c];
     sorted_.resize(n);
-    std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+    fill_.assign(start_.begin(), start_.end() - 1);
     for (std::size_t k = 0; k < n; ++k)
-        sorted_[fill[static_cast<std::size_t>(cell_of_[k])]++] = static_cast<std::uint32_t>(k);
+        sorted_[fill_[static_cast<std::size_t>(cell_of_[k])]++] = static_cast<std::uint32_t>(k);
 }
 
 } // namespace rockshed::dem

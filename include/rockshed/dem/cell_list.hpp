@@ -56,6 +56,7 @@ private:
     std::vector<std::int64_t> cell_of_;   // cell of each point
     std::vector<std::uint32_t> start_;    // start_[c] .. start_[c+1]: points of cell c in sorted_
     std::vector<std::uint32_t> sorted_;   // point indices sorted by cell
+    std::vector<std::uint32_t> fill_;     // build scratch (kept: no allocation per build)
     mutable std::vector<std::uint32_t> scratch_;
 };
 
