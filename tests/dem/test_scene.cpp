@@ -1,0 +1,159 @@
+#include "rockshed/dem/scene.hpp"
+
+#include "rockshed/core/error.hpp"
+#include "rockshed/core/units.hpp"
+#include "scene_fixtures.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+using namespace rockshed;
+using namespace rockshed::dem;
+using doctest::Approx;
+
+TEST_SUITE("dem/scene") {
+    TEST_CASE("block of discs: mass as given, inertia of the solid square, envelope = outline") {
+        BlockSpec spec;
+        spec.profile = core::BlockProfile::flat(1.0);
+        spec.mass = 3000.0;
+        spec.surface_disc_diameter = 0.05;
+        const BlockBody b = build_block(spec, 2.0, 0.5);
+        const double H = b.height;
+        CHECK(H == Approx(1.0)); // profile height 0 + D: the paper's square block
+        CHECK(b.mass == Approx(3000.0).epsilon(1e-12));
+        // Closed form: a D × H rectangle of mass M has I = M (D² + H²) / 12.
+        CHECK(b.solid_inertia == Approx(3000.0 * (1.0 + H * H) / 12.0).epsilon(1e-12));
+        CHECK(b.inertia == Approx(b.solid_inertia).epsilon(1e-6));
+        CHECK(b.edge_rounding == Approx(0.025));
+        double xmin = 1e9, xmax = -1e9, ymin = 1e9, ymax = -1e9;
+        for (const DiscDef& d : b.def.discs) {
+            xmin = std::min(xmin, d.x - d.radius), xmax = std::max(xmax, d.x + d.radius);
+            ymin = std::min(ymin, d.y - d.radius), ymax = std::max(ymax, d.y + d.radius);
+        }
+        CHECK(xmin == Approx(1.5).epsilon(1e-12));
+        CHECK(xmax == Approx(2.5).epsilon(1e-12));
+        CHECK(ymin == Approx(0.5).epsilon(1e-12));
+        CHECK(ymax == Approx(1.5).epsilon(1e-12));
+        // Spacing <= radius: the perimeter of the eroded square / r discs at least.
+        CHECK(static_cast<double>(b.surface_discs) >= 4.0 * (1.0 - 0.05) / 0.025 - 1e-9);
+    }
+
+    TEST_CASE("block of discs: the cap (type 2) keeps its lowest point and width") {
+        BlockSpec spec;
+        spec.profile = core::BlockProfile::capped_cylinder(1.0, 0.8, 0.175);
+        spec.mass = 2000.0;
+        const BlockBody b = build_block(spec, 0.0, 0.0);
+        double ymin = 1e9, xmax = -1e9;
+        for (const DiscDef& d : b.def.discs) ymin = std::min(ymin, d.y - d.radius), xmax = std::max(xmax, d.x + d.radius);
+        // The cap's arc is sampled at 1°: chords sit inside the arc by ρ(1 − cos 0.5°).
+        CHECK(std::abs(ymin) < (0.8 - 0.025) * (1.0 - std::cos(units::deg_to_rad(0.5))) + 1e-12);
+        CHECK(xmax == Approx(0.5).epsilon(1e-9));
+        CHECK(b.inertia == Approx(b.solid_inertia).epsilon(1e-6));
+    }
+
+    TEST_CASE("block of discs: bad input is a clear error") {
+        BlockSpec spec;
+        spec.mass = -5.0;
+        CHECK_THROWS_WITH_AS(build_block(spec, 0, 0), "block mass must be > 0 kg, got -5", ParameterError);
+        spec.mass = 100.0;
+        spec.profile = core::BlockProfile::polyline({{0.0, 0.0}, {0.1, 0.3}, {0.5, 0.4}});
+        CHECK_THROWS_WITH_AS(build_block(spec, 0, 0),
+                             doctest::Contains("the DEM block needs a convex outline"), ParameterError);
+    }
+
+    TEST_CASE("bad scenes: wider than the box, thinner than 3 particles, negative mass") {
+        PackingParams pk = test::small_cushion_params();
+        const WorldSettings ws;
+        SceneParams s = test::small_scene(LoadingMode::FreeFall, 5.0);
+        s.block.profile = core::BlockProfile::flat(1.2);
+        CHECK_THROWS_WITH_AS(check_scene(s, pk, ws),
+                             "width: the block (D = 1.2 m) is wider than the box W = 1 m minus two particles (0.92 m)",
+                             ParameterError);
+        s = test::small_scene(LoadingMode::FreeFall, 5.0);
+        pk.thickness = 0.1;
+        CHECK_THROWS_WITH_AS(check_scene(s, pk, ws),
+                             "thickness: the cushion T = 0.1 m is thinner than 3 particles (3 d_max = 0.12 m)",
+                             ParameterError);
+        pk = test::small_cushion_params();
+        s.block.mass = -150.0;
+        CHECK_THROWS_WITH_AS(check_scene(s, pk, ws), "mass: the block mass must be > 0 kg per metre, got -150",
+                             ParameterError);
+        s = test::small_scene(LoadingMode::FreeFall, 5.0);
+        s.min_size_ratio = 20.0;
+        CHECK_THROWS_WITH_AS(check_scene(s, pk, ws), doctest::Contains("D / d_max = 7.5 is below min_size_ratio = 20"),
+                             ParameterError);
+        s = test::small_scene(LoadingMode::FreeFall, 5.0);
+        const std::vector<std::string> w = check_scene(s, pk, ws); // W = 1.0 m < 4 D = 1.2 m
+        REQUIRE(w.size() == 1);
+        CHECK(w[0].find("narrower than 4 D = 1.2 m") != std::string::npos);
+    }
+
+    TEST_CASE("moving average: the mean over [t - w/2, t + w/2] of interval means") {
+        const std::vector<double> f{0.0, 2.0, 4.0, 6.0, 8.0};
+        const std::vector<double> a = centred_moving_average(f, 1);
+        // w = 2 intervals: samples j and j+1 (the last one truncated).
+        CHECK(a[0] == Approx(1.0));
+        CHECK(a[2] == Approx(5.0));
+        CHECK(a[4] == Approx(8.0));
+    }
+
+    TEST_CASE("constant-velocity mode holds the velocity exactly") {
+        const double v0 = 2.0;
+        SceneParams s = test::small_scene(LoadingMode::ConstantVelocity, v0);
+        s.duration = 0.02;
+        const DemRunResult r = run_scene(s, test::small_envelope(), test::small_cushion(), WorldSettings{});
+        REQUIRE(r.samples.size() == 40);
+        double f_max = 0.0;
+        for (std::size_t j = 0; j < r.samples.size(); ++j) {
+            CHECK(r.samples[j].velocity == v0); // exact: prescribed, never integrated
+            f_max = std::max(f_max, r.samples[j].impact_force);
+            if (j > 0) // the block drifts exactly v0 × interval (round-off of x += v Δt only)
+                CHECK(r.samples[j].penetration - r.samples[j - 1].penetration == Approx(v0 * 5e-4).epsilon(1e-9));
+        }
+        CHECK(f_max > 1.0e3); // it is loading the cushion
+        CHECK(r.summary.final_momentum == r.summary.initial_momentum);
+    }
+
+    TEST_CASE("momentum: impulse of the impact force = momentum change + weight impulse") {
+        SceneParams s = test::small_scene(LoadingMode::FreeFall, 4.0);
+        s.duration = 0.03;
+        const DemRunResult r = run_scene(s, test::small_envelope(), test::small_cushion(), WorldSettings{});
+        const DemRunSummary& m = r.summary;
+        REQUIRE(m.peak_impact_force > 0.0);
+        // ∫F dt = M (v0 − v_end) + M g t (velocity Verlet, trapezoid of the step forces).
+        const double rhs = m.initial_momentum - m.final_momentum + m.weight_impulse;
+        CHECK(m.impulse == Approx(rhs).epsilon(1e-9));
+        // The interval means carry the same impulse.
+        double sum = 0.0;
+        for (const DemSample& x : r.samples) sum += x.impact_force * 5e-4;
+        CHECK(sum == Approx(m.impulse).epsilon(1e-9));
+        CHECK(m.impulse > 0.3 * m.initial_momentum); // the cushion stopped a good part of it
+    }
+
+    TEST_CASE("a block resting on the cushion: at rest, base + walls carry block + sand") {
+        SceneParams s = test::small_scene(LoadingMode::FreeFall, 0.05);
+        s.duration = 1.0; // the heavy block rocks slowly: its dashpots see the grains' mass
+        const dem::Packing& pk = test::small_cushion();
+        const DemRunResult r = run_scene(s, test::small_envelope(), pk, WorldSettings{});
+        double sand = 0.0;
+        for (const PackedBody& b : pk.bodies)
+            if (b.motion == Motion::Free)
+                for (const DiscDef& d : b.discs) sand += pk.params.density * units::pi * d.radius * d.radius;
+        const double total = (sand + 150.0) * units::standard_gravity;
+        // The last 10 ms (20 samples).
+        double base = 0.0, walls = 0.0, vmax = 0.0;
+        for (std::size_t j = r.samples.size() - 20; j < r.samples.size(); ++j) {
+            base += r.samples[j].transmitted_force / 20.0;
+            walls += r.samples[j].wall_vertical_force / 20.0;
+            vmax = std::max(vmax, std::abs(r.samples[j].velocity));
+        }
+        CHECK(vmax < 1e-3);
+        // Vertical equilibrium of block + sand: the boundary carries the total weight.
+        CHECK(base + walls == Approx(total).epsilon(0.01));
+        // The base alone: the side walls hold a few % by friction (Janssen); printed so
+        // that a change is seen.
+        MESSAGE("base carries ", base / total, " of the total weight, side walls ", walls / total);
+        CHECK(base == Approx(total).epsilon(0.05));
+    }
+}
