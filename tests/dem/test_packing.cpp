@@ -173,6 +173,31 @@ TEST_SUITE("dem/packing") {
                              rockshed::ParameterError);
     }
 
+    TEST_CASE("energy of a small packing, released without damping, friction and gravity") {
+        // The settled packing stores elastic energy in its contacts; without gravity,
+        // damping and friction (μ = 0 drops the shear springs at the first step, so E0
+        // is taken after it) kinetic + elastic energy is conserved to 1e-4 over 1e4
+        // steps; ω0 Δt ≈ 0.01 for the lightest pair.
+        WorldSettings s;
+        s.gravity_y = 0.0;
+        s.material.normal_damping_ratio = 0.0;
+        s.material.shear_damping_ratio = 0.0;
+        s.material.friction_coefficient = 0.0;
+        s.time_step = 1.0e-6;
+        World w = make_world(small_packing(), s);
+        w.step();
+        const auto energy = [&] { return w.kinetic_energy() + w.elastic_energy(); };
+        const double e0 = energy();
+        REQUIRE(e0 > 0.0);
+        double worst = 0.0;
+        for (int k = 0; k < 10000; ++k) {
+            w.step();
+            worst = std::max(worst, std::abs(energy() - e0) / e0);
+        }
+        CHECK(w.kinetic_energy() > 0.1 * e0); // the released springs really moved it
+        CHECK(worst < 1e-4);
+    }
+
     TEST_CASE("lower deposition friction packs denser") {
         PackingParams loose = small_box(3), dense = small_box(3);
         loose.deposition_friction_coefficient = 0.3;
