@@ -5,8 +5,11 @@
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/io/case.hpp"
 #include "rockshed/io/compare_report.hpp"
+#include "rockshed/io/figures.hpp"
+#include "rockshed/plot/figure.hpp"
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 namespace rockshed::cli {
@@ -17,13 +20,22 @@ struct CompareOptions {
     std::string case_file;
     std::string format = "text";
     std::string output;
+    std::string plot_file; ///< bar chart of the peak forces (.svg, .png, .pdf), optional
 };
 
 void run_compare(const CompareOptions& opt) {
     const io::Case c = io::read_case_file(opt.case_file);
     const core::ImpactResult result = core::simulate_impact(c.model, c.solver);
     // The whole report is formatted (and checked finite) before anything is written.
-    emit(io::format_compare_report(io::build_compare_report(c, result), opt.format), opt.output);
+    const io::CompareReport report = io::build_compare_report(c, result);
+    const std::string text = io::format_compare_report(report, opt.format);
+    if (!opt.plot_file.empty()) {
+        const plot::Figure figure = io::compare_figure(report);
+        if (figure.panels[0].bars.empty())
+            throw std::runtime_error("--plot: no method gives a 3D peak force for this case (see the report)");
+        plot::write_figure(figure, opt.plot_file);
+    }
+    emit(text, opt.output);
 }
 
 } // namespace
@@ -39,6 +51,7 @@ void setup_compare(CLI::App& app) {
         ->check(CLI::IsMember(report_formats()))
         ->capture_default_str();
     cmd->add_option("-o,--output", opt->output, "Write the report to this file (atomically) instead of stdout");
+    cmd->add_option("-p,--plot", opt->plot_file, "Draw the peak forces as bars (.svg, .png, .pdf)");
     cmd->callback([opt] { run_compare(*opt); });
 }
 

@@ -9,7 +9,6 @@
 #include "rockshed/io/output_file.hpp"
 #include "rockshed/plot/figure.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <ctime>
 
@@ -31,13 +30,6 @@ std::string today() {
     return buf;
 }
 
-plot::Figure formula_figure(const io::CompareReport& cmp) {
-    plot::Panel bars{"peak impact force on a 3D block", "peak force [kN]", "", {}, {}, false, false};
-    for (const auto& row : cmp.rows)
-        if (row.peak_force) bars.bars.push_back({row.method, *row.peak_force / 1e3});
-    return plot::Figure{"design formulas", {bars}, 900, std::max(220, 80 + 50 * static_cast<int>(bars.bars.size()))};
-}
-
 void run_report(const ReportOptions& opt) {
     const io::Case c = io::read_case_file(opt.case_file);
     const core::ImpactResult result = core::simulate_impact(c.model, c.solver);
@@ -50,7 +42,7 @@ void run_report(const ReportOptions& opt) {
     in.date = today();
     in.figures.push_back({"Impact force, penetration and velocity of the block against time (analytical model, first wave).",
                           plot::render_svg(io::impact_figure(c, result))});
-    const plot::Figure bars = formula_figure(cmp);
+    const plot::Figure bars = io::compare_figure(cmp);
     if (!bars.panels[0].bars.empty())
         in.figures.push_back({"Peak impact force of the design formulas that could be evaluated (3D block).",
                               plot::render_svg(bars)});

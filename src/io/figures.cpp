@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 namespace rockshed::io {
 
 plot::Figure impact_figure(const Case& c, const core::ImpactResult& r) {
@@ -29,6 +31,18 @@ plot::Figure impact_figure(const Case& c, const core::ImpactResult& r) {
                         "time t [ms]", "force F [" + fu + "]", {force}, {}, false, false});
     f.panels.push_back({"penetration", "time t [ms]", "penetration S [m]", {pen}, {}, false, false});
     f.panels.push_back({"block velocity", "time t [ms]", "velocity v [m/s]", {vel}, {}, false, false});
+    return f;
+}
+
+plot::Figure compare_figure(const CompareReport& report) {
+    plot::Panel bars{"peak impact force on a 3D block (design formulas and, for a 3D case, the model)",
+                     "peak force [kN]", "", {}, {}, false, false};
+    for (const auto& row : report.rows)
+        if (row.peak_force) bars.bars.push_back({row.method + " [" + row.confidence + "]", units::to_kN(*row.peak_force)});
+    plot::Figure f;
+    f.title = report.title;
+    f.panels.push_back(bars);
+    f.panel_height_px = std::max(220, 80 + 50 * static_cast<int>(bars.bars.size()));
     return f;
 }
 

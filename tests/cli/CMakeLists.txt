@@ -77,3 +77,12 @@ if(CHROMIUM_EXECUTABLE)
 else()
   message(STATUS "chromium not found: the browser test of `rockshed report` is not registered")
 endif()
+
+add_test(NAME "cli: compare --plot draws the peak forces"
+         COMMAND sh -c "rm -f cmp.svg && $<TARGET_FILE:rockshed> compare ${EXAMPLES}/compare_standard_2t_weight.toml --plot cmp.svg >/dev/null && grep -c '<svg' cmp.svg"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties("cli: compare --plot draws the peak forces" PROPERTIES PASS_REGULAR_EXPRESSION "^1")
+add_test(NAME "cli: list formulas shows the confidence marks"
+         COMMAND rockshed list formulas)
+set_tests_properties("cli: list formulas shows the confidence marks" PROPERTIES
+  PASS_REGULAR_EXPRESSION "astra-2008 +FEDRO/ASTRA guideline \\[source not checked\\]")

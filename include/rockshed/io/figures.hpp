@@ -2,11 +2,16 @@
 // The figures of the reports, as data for rockshed::plot (axes in kN, ms, m).
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/io/case.hpp"
+#include "rockshed/io/compare_report.hpp"
 #include "rockshed/plot/figure.hpp"
 
 namespace rockshed::io {
 
 /// Force, penetration and velocity against time (three panels).
 plot::Figure impact_figure(const Case& c, const core::ImpactResult& r);
+
+/// Peak forces of the methods that could be evaluated, as horizontal bars [kN]. A 2D
+/// model result (per metre) is not drawn beside the 3D formulas.
+plot::Figure compare_figure(const CompareReport& report);
 
 } // namespace rockshed::io
