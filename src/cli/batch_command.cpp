@@ -1,8 +1,123 @@
+// rockshed batch CASE... | DIR: one table with a row per case (and per point of a
+// case's [sweep]), the cases run in parallel. rockshed uncertainty CASE: the Monte
+// Carlo of the case's [uncertainty] table. Both are registered here (setup_batch), as
+// they share the study readers of io/study.hpp.
 #include "commands.hpp"
+
+#include "rockshed/core/parallel.hpp"
+#include "rockshed/core/uncertainty.hpp"
+#include "rockshed/io/report.hpp"
+#include "rockshed/io/study.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <stdexcept>
 
 namespace rockshed::cli {
 
-// Placeholder: the subcommand lands with its issue.
-void setup_batch(CLI::App&) {}
+namespace {
+
+struct BatchOptions {
+    std::vector<std::string> inputs; ///< case files or directories of case files
+    std::string format = "text";
+    std::string output_file;
+    unsigned jobs = 0;  ///< 0 = all cores
+    std::string slice;  ///< "K/N": run only slice K (0-based) of N, for a job array
+};
+
+struct UncertaintyOptions {
+    std::string case_file;
+    std::string format = "text";
+    std::string output_file;
+    unsigned jobs = 0;
+    long long samples = 0; ///< 0 = the case's [uncertainty] samples
+    long long seed = -1;   ///< < 0 = the case's seed
+};
+
+std::pair<std::size_t, std::size_t> parse_slice(const std::string& s) {
+    const auto slash = s.find('/');
+    std::size_t k = 0, n = 0;
+    auto parse = [](std::string_view part, std::size_t& out) {
+        const auto r = std::from_chars(part.data(), part.data() + part.size(), out);
+        return r.ec == std::errc() && r.ptr == part.data() + part.size() && !part.empty();
+    };
+    const std::string_view v(s);
+    if (slash == std::string::npos || !parse(v.substr(0, slash), k) || !parse(v.substr(slash + 1), n) || n == 0 ||
+        k >= n)
+        throw std::invalid_argument(fmt::format("--slice {}: expected K/N with 0 <= K < N (e.g. --slice 0/4)", s));
+    return {k, n};
+}
+
+void run_batch_command(const BatchOptions& opt) {
+    const io::ReportFormat format = io::parse_report_format(opt.format);
+    std::vector<io::BatchRow> rows = io::plan_batch(opt.inputs);
+    if (!opt.slice.empty()) {
+        const auto [k, n] = parse_slice(opt.slice);
+        rows = io::slice_rows(std::move(rows), k, n);
+    }
+    io::run_batch(rows, opt.jobs);
+    emit(io::batch_report(rows, format, ROCKSHED_VERSION), opt.output_file);
+    const auto failed = static_cast<std::size_t>(
+        std::count_if(rows.begin(), rows.end(), [](const io::BatchRow& r) { return !r.ok(); }));
+    // The table is complete (failed rows carry their error); the exit status says that
+    // some rows failed.
+    if (failed > 0)
+        throw std::runtime_error(fmt::format("batch: {} of {} row{} failed (see the status column)", failed,
+                                             rows.size(), rows.size() == 1 ? "" : "s"));
+}
+
+void run_uncertainty_command(const UncertaintyOptions& opt) {
+    const io::ReportFormat format = io::parse_report_format(opt.format);
+    io::Study study = io::read_study_file(opt.case_file);
+    if (!study.uncertainty)
+        throw std::runtime_error(fmt::format("{}: no [uncertainty] table (docs/studies.md lists its keys)", opt.case_file));
+    auto& mc = *study.uncertainty;
+    if (opt.samples > 0) mc.settings.samples = static_cast<std::size_t>(opt.samples);
+    if (opt.seed >= 0) mc.settings.seed = static_cast<std::uint64_t>(opt.seed);
+    mc.settings.jobs = opt.jobs;
+    const core::MonteCarloResult result =
+        core::run_monte_carlo(study.base.model, study.base.shape, mc.solver, mc.inputs, mc.settings);
+    emit(io::uncertainty_report(study, result, format, ROCKSHED_VERSION), opt.output_file);
+}
+
+void setup_uncertainty(CLI::App& app) {
+    auto opt = std::make_shared<UncertaintyOptions>();
+    CLI::App* sub = app.add_subcommand(
+        "uncertainty", "Monte Carlo of a case's [uncertainty] inputs: mean, std and quantiles of the peak force, "
+                       "penetration and duration, with their sampling error");
+    sub->add_option("case", opt->case_file, "case file with an [uncertainty] table")->required()->check(CLI::ExistingFile);
+    sub->add_option("-f,--format", opt->format, "report format (text and markdown in kN, ms; csv and json in SI)")
+        ->check(CLI::IsMember(report_formats()));
+    sub->add_option("-o,--output", opt->output_file, "write the report to this file instead of stdout");
+    sub->add_option("-j,--jobs", opt->jobs, "threads (default: all cores); the result does not depend on it")
+        ->check(CLI::Range(1u, 4096u));
+    sub->add_option("-n,--samples", opt->samples, "number of samples instead of the case's")
+        ->check(CLI::Range(1000LL, 100000000LL));
+    sub->add_option("--seed", opt->seed, "seed instead of the case's")->check(CLI::NonNegativeNumber);
+    sub->callback([opt] { run_uncertainty_command(*opt); });
+}
+
+} // namespace
+
+void setup_batch(CLI::App& app) {
+    auto opt = std::make_shared<BatchOptions>();
+    CLI::App* sub = app.add_subcommand(
+        "batch", "Run many cases (and every point of a case's [sweep]) in parallel: one table, a row per case or "
+                 "point, in input order. Exit status 1 if any row failed; the table is still written.");
+    sub->add_option("inputs", opt->inputs, "case files, or directories of *.toml case files (sorted by name)")
+        ->required()
+        ->check(CLI::ExistingPath);
+    sub->add_option("-f,--format", opt->format, "report format (text and markdown in kN, ms; csv and json in SI)")
+        ->check(CLI::IsMember(report_formats()));
+    sub->add_option("-o,--output", opt->output_file, "write the table to this file instead of stdout");
+    sub->add_option("-j,--jobs", opt->jobs, "threads (default: all cores)")->check(CLI::Range(1u, 4096u));
+    sub->add_option("--slice", opt->slice,
+                    "K/N: run only the K-th (0-based) of N equal slices of the rows, e.g. for a Slurm array job "
+                    "(--slice $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT); row numbers stay global");
+    sub->callback([opt] { run_batch_command(*opt); });
+    setup_uncertainty(app);
+}
 
 } // namespace rockshed::cli

@@ -21,3 +21,5 @@ target_include_directories(rockshed_io
 target_link_libraries(rockshed_io
   PUBLIC rockshed::core rockshed::dem tomlplusplus::tomlplusplus
   PRIVATE fmt::fmt rockshed::warnings)
+include(${CMAKE_CURRENT_SOURCE_DIR}/studies.cmake OPTIONAL) # issue 6: parameter studies, Monte Carlo
+include(${CMAKE_CURRENT_SOURCE_DIR}/dem_runs.cmake OPTIONAL) # issue 5: DEM runs
