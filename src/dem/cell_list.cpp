@@ -9,18 +9,6 @@
 
 namespace rockshed::dem {
 
-void CellList::insertion_sort(std::vector<std::uint32_t>& v) {
-    for (std::size_t a = 1; a < v.size(); ++a) {
-        const std::uint32_t key = v[a];
-        std::size_t b = a;
-        while (b > 0 && v[b - 1] > key) {
-            v[b] = v[b - 1];
-            --b;
-        }
-        v[b] = key;
-    }
-}
-
 void CellList::build(std::span<const double> x, std::span<const double> y, double cell_size) {
     if (!(cell_size > 0.0) || !std::isfinite(cell_size))
         throw ComputationError("cell list: cell size must be finite and > 0, got " +

@@ -377,20 +377,34 @@ bool World::needs_rebuild() const {
 void World::rebuild_pairs() {
     const std::size_t nd = disc_count();
     cells_.build(disc_x_, disc_y_, 2.0 * max_radius_ + skin_);
-    new_pairs_.clear();
-    cells_.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) {
-        const std::uint32_t bi = disc_body_[i], bj = disc_body_[j];
-        if (bi == bj) return; // discs of one rigid body never touch
-        if (motion_[bi] != Motion::Free && motion_[bj] != Motion::Free) return;
-        const double dx = disc_x_[j] - disc_x_[i], dy = disc_y_[j] - disc_y_[i];
-        const double reach = disc_r_[i] + disc_r_[j] + skin_;
-        if (dx * dx + dy * dy < reach * reach) {
-            Pair p;
-            p.i = i;
-            p.j = j;
-            new_pairs_.push_back(p);
-        }
+    // Kept candidates as (min, max), then a counting sort by i and an insertion sort of
+    // each (short) group by j: the list is sorted by (i, j), a deterministic order
+    // that the history merge below relies on. O(N + pairs), no comparison sort.
+    candidates_.clear();
+    cells_.for_each_candidate_pair([&](std::uint32_t a, std::uint32_t b) {
+        const std::uint32_t ba = disc_body_[a], bb = disc_body_[b];
+        if (ba == bb) return; // discs of one rigid body never touch
+        if (motion_[ba] != Motion::Free && motion_[bb] != Motion::Free) return;
+        const double dx = disc_x_[b] - disc_x_[a], dy = disc_y_[b] - disc_y_[a];
+        const double reach = disc_r_[a] + disc_r_[b] + skin_;
+        if (dx * dx + dy * dy < reach * reach)
+            candidates_.push_back(a < b ? std::pair(a, b) : std::pair(b, a));
     });
+    group_start_.assign(nd + 1, 0);
+    for (const auto& c : candidates_) ++group_start_[c.first + 1];
+    for (std::size_t d = 0; d < nd; ++d) group_start_[d + 1] += group_start_[d];
+    new_pairs_.resize(candidates_.size());
+    group_fill_.assign(group_start_.begin(), group_start_.end() - 1);
+    for (const auto& c : candidates_) {
+        Pair& p = new_pairs_[group_fill_[c.first]++];
+        p = Pair{};
+        p.i = c.first;
+        p.j = c.second;
+    }
+    for (std::size_t d = 0; d < nd; ++d)
+        for (std::uint32_t a = group_start_[d] + 1; a < group_start_[d + 1]; ++a)
+            for (std::uint32_t b = a; b > group_start_[d] && new_pairs_[b - 1].j > new_pairs_[b].j; --b)
+                std::swap(new_pairs_[b - 1], new_pairs_[b]);
     // Carry the history of pairs present in both lists (both sorted by (i, j)).
     std::size_t o = 0;
     const ContactMaterial& m = settings_.material;

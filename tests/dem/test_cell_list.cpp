@@ -33,12 +33,11 @@ TEST_SUITE("dem/cell_list") {
             CellList cells;
             cells.build(x, y, 2 * rmax + skin);
             std::set<std::pair<std::uint32_t, std::uint32_t>> found;
-            std::pair<std::uint32_t, std::uint32_t> last{0, 0};
-            bool ordered = true, first = true;
-            cells.for_each_candidate_pair([&](std::uint32_t i, std::uint32_t j) {
-                if (!first && !(last < std::make_pair(i, j))) ordered = false;
-                first = false;
-                last = {i, j};
+            bool once = true;
+            std::set<std::pair<std::uint32_t, std::uint32_t>> seen;
+            cells.for_each_candidate_pair([&](std::uint32_t a, std::uint32_t b) {
+                const std::uint32_t i = std::min(a, b), j = std::max(a, b);
+                if (a == b || !seen.insert({i, j}).second) once = false; // each pair once
                 const double dx = x[j] - x[i], dy = y[j] - y[i], reach = r[i] + r[j] + skin;
                 if (dx * dx + dy * dy < reach * reach) found.insert({i, j});
             });
@@ -49,7 +48,7 @@ TEST_SUITE("dem/cell_list") {
                     if (dx * dx + dy * dy < reach * reach) brute.insert({i, j});
                 }
             CAPTURE(seed);
-            CHECK(ordered);
+            CHECK(once);
             CHECK(brute.size() > 100);
             CHECK(found == brute);
         }

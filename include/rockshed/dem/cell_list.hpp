@@ -16,32 +16,30 @@ public:
     /// points finite (throws ComputationError otherwise).
     void build(std::span<const double> x, std::span<const double> y, double cell_size);
 
-    /// Calls f(i, j) once for every pair i < j of points in the same or adjacent cells,
-    /// in increasing (i, j) order. The candidates still have to be checked against
-    /// the range.
+    /// Calls f(a, b) once for every unordered pair of points in the same or adjacent
+    /// cells (a ≠ b, in no particular but a fixed order: a half stencil, so each pair
+    /// is visited once without an index test). The candidates still have to be checked
+    /// against the range.
     template <class F> void for_each_candidate_pair(F&& f) const {
-        const std::uint32_t n = static_cast<std::uint32_t>(cell_of_.size());
-        for (std::uint32_t i = 0; i < n; ++i) {
-            const std::int64_t c = cell_of_[i];
-            const std::int64_t cx = c % nx_, cy = c / nx_;
-            scratch_.clear();
-            for (std::int64_t oy = -1; oy <= 1; ++oy) {
-                const std::int64_t yy = cy + oy;
-                if (yy < 0 || yy >= ny_) continue;
-                for (std::int64_t ox = -1; ox <= 1; ++ox) {
-                    const std::int64_t xx = cx + ox;
-                    if (xx < 0 || xx >= nx_) continue;
-                    const std::int64_t cc = yy * nx_ + xx;
-                    for (std::uint32_t s = start_[static_cast<std::size_t>(cc)];
-                         s < start_[static_cast<std::size_t>(cc) + 1]; ++s) {
-                        const std::uint32_t j = sorted_[s];
-                        if (j > i) scratch_.push_back(j);
-                    }
+        // Own cell (later points only) and the four forward neighbours E, NW, N, NE.
+        constexpr std::int64_t off_x[4] = {1, -1, 0, 1};
+        constexpr std::int64_t off_y[4] = {0, 1, 1, 1};
+        for (std::int64_t cy = 0; cy < ny_; ++cy)
+            for (std::int64_t cx = 0; cx < nx_; ++cx) {
+                const auto c = static_cast<std::size_t>(cy * nx_ + cx);
+                const std::uint32_t s0 = start_[c], s1 = start_[c + 1];
+                if (s0 == s1) continue;
+                for (std::uint32_t s = s0; s < s1; ++s)
+                    for (std::uint32_t t = s + 1; t < s1; ++t) f(sorted_[s], sorted_[t]);
+                for (int k = 0; k < 4; ++k) {
+                    const std::int64_t xx = cx + off_x[k], yy = cy + off_y[k];
+                    if (xx < 0 || xx >= nx_ || yy >= ny_) continue;
+                    const auto cc = static_cast<std::size_t>(yy * nx_ + xx);
+                    const std::uint32_t t0 = start_[cc], t1 = start_[cc + 1];
+                    for (std::uint32_t s = s0; s < s1; ++s)
+                        for (std::uint32_t t = t0; t < t1; ++t) f(sorted_[s], sorted_[t]);
                 }
             }
-            insertion_sort(scratch_);
-            for (std::uint32_t j : scratch_) f(i, j);
-        }
     }
 
     double cell_size() const { return cell_size_; }
@@ -49,15 +47,12 @@ public:
     std::int64_t cells_y() const { return ny_; }
 
 private:
-    static void insertion_sort(std::vector<std::uint32_t>& v);
-
     double cell_size_ = 0.0;
     std::int64_t nx_ = 0, ny_ = 0;
     std::vector<std::int64_t> cell_of_;   // cell of each point
     std::vector<std::uint32_t> start_;    // start_[c] .. start_[c+1]: points of cell c in sorted_
     std::vector<std::uint32_t> sorted_;   // point indices sorted by cell
     std::vector<std::uint32_t> fill_;     // build scratch (kept: no allocation per build)
-    mutable std::vector<std::uint32_t> scratch_;
 };
 
 } // namespace rockshed::dem

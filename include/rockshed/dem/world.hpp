@@ -23,6 +23,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rockshed::dem {
@@ -227,6 +228,8 @@ private:
         std::uint8_t touch = 0, sliding = 0;
     };
     std::vector<Pair> pairs_, new_pairs_;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> candidates_; // rebuild scratch
+    std::vector<std::uint32_t> group_start_, group_fill_;               // rebuild scratch
     CellList cells_;
 
     StepProfile profile_;
