@@ -1,0 +1,105 @@
+// Monte Carlo throughput: samples of the analytical model per second, for the
+// [uncertainty] examples, at the Monte Carlo's default rtol = 1e-6 and at the model's
+// default 1e-10, on 1 thread and on all cores (median of repeated runs). Also checks
+// that the fingerprint of the samples is the same for every thread count.
+//   bench_uncertainty [--samples N] [--repeat R] [--out FILE.md] CASE.toml...
+#include "rockshed/core/parallel.hpp"
+#include "rockshed/core/uncertainty.hpp"
+#include "rockshed/io/study.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+std::string machine() {
+    std::ifstream cpu("/proc/cpuinfo");
+    std::string line, model = "unknown CPU";
+    while (std::getline(cpu, line))
+        if (line.rfind("model name", 0) == 0) {
+            model = line.substr(line.find(':') + 2);
+            break;
+        }
+    return fmt::format("{}, {} hardware threads, compiler {} {}, flags \"{}\"", model, rockshed::core::default_jobs(),
+#if defined(__clang__)
+                       "clang",
+#else
+                       "g++",
+#endif
+                       __VERSION__, ROCKSHED_BENCH_FLAGS);
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    std::size_t samples = 1000000;
+    int repeat = 3;
+    std::string out_file;
+    std::vector<std::string> cases;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--samples" && i + 1 < argc) samples = std::stoul(argv[++i]);
+        else if (a == "--repeat" && i + 1 < argc) repeat = std::stoi(argv[++i]);
+        else if (a == "--out" && i + 1 < argc) out_file = argv[++i];
+        else cases.push_back(a);
+    }
+    if (cases.empty() || repeat < 1) {
+        fmt::print(stderr, "usage: bench_uncertainty [--samples N] [--repeat R] [--out FILE.md] CASE.toml...\n");
+        return 2;
+    }
+    const unsigned all = rockshed::core::default_jobs();
+    std::string md = "# Monte Carlo: samples of the analytical model per second\n\n";
+    md += fmt::format("Machine: {}. {} samples per run, median of {} runs per cell (wall clock, whole "
+                      "`run_monte_carlo`: sampling, model, statistics).\n\n",
+                      machine(), samples, repeat);
+    md += "| case | rtol | threads | s per run | samples/s | µs/sample·thread | fingerprint |\n|---|---:|---:|---:|---:|---:|---|\n";
+    bool consistent = true;
+    for (const auto& file : cases) {
+        const rockshed::io::Study study = rockshed::io::read_study_file(file);
+        if (!study.uncertainty) {
+            fmt::print(stderr, "{}: no [uncertainty] table\n", file);
+            return 1;
+        }
+        for (const double rtol : {1e-6, 1e-10}) {
+            std::uint64_t reference = 0;
+            for (const unsigned jobs : {1u, all}) {
+                if (jobs == all && all == 1) continue;
+                auto settings = study.uncertainty->settings;
+                settings.samples = samples;
+                settings.jobs = jobs;
+                auto solver = study.uncertainty->solver;
+                solver.rtol = rtol;
+                std::vector<double> times;
+                std::uint64_t fp = 0;
+                for (int r = 0; r < repeat; ++r) {
+                    const auto t0 = std::chrono::steady_clock::now();
+                    const auto res = rockshed::core::run_monte_carlo(study.base.model, study.base.shape, solver,
+                                                                     study.uncertainty->inputs, settings);
+                    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+                    fp = res.fingerprint;
+                }
+                if (jobs == 1) reference = fp;
+                consistent = consistent && fp == reference;
+                const double t = median(times);
+                const double rate = static_cast<double>(samples) / t;
+                md += fmt::format("| {} | {:g} | {} | {:.2f} | {:.0f} | {:.2f} | {:016x} |\n", file, rtol, jobs, t, rate,
+                                  1e6 * t * jobs / static_cast<double>(samples), fp);
+                fmt::print(stderr, "{} rtol {:g} threads {}: {:.2f} s, {:.0f} samples/s\n", file, rtol, jobs, t, rate);
+            }
+        }
+    }
+    md += fmt::format("\nFingerprints equal across thread counts: {}.\n", consistent ? "yes" : "NO");
+    if (out_file.empty()) fmt::print("{}", md);
+    else std::ofstream(out_file) << md;
+    return consistent ? 0 : 1;
+}
