@@ -1,8 +1,64 @@
+// rockshed check CASE.toml: the analytical model against the DEM on the same scene
+// (seed paper Sect. 5.2, Fig. 14; issue 5): speed against error.
 #include "commands.hpp"
+
+#include "rockshed/core/units.hpp"
+#include "rockshed/io/dem_run.hpp"
+#include "rockshed/io/output_file.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <memory>
 
 namespace rockshed::cli {
 
-// Placeholder: the subcommand lands with its issue.
-void setup_check(CLI::App&) {}
+namespace {
+
+struct CheckOptions {
+    std::string case_file;
+    std::string format = "text";
+    std::string output;
+    std::string cache_dir;
+    bool no_cache = false;
+    bool quiet = false;
+};
+
+void run_check(const CheckOptions& opt) {
+    const io::DemRunCase c = io::read_dem_run_case_file(opt.case_file);
+    const io::ReportFormat format = io::parse_report_format(opt.format);
+    if (!opt.quiet) {
+        for (const std::string& s : c.choices) fmt::print(stderr, "rockshed check: {}\n", s);
+        for (const std::string& w : c.warnings) fmt::print(stderr, "rockshed: warning: {}\n", w);
+    }
+    dem::ProgressCallback pack;
+    if (!opt.quiet)
+        pack = [](const dem::PackingProgress& p) {
+            fmt::print(stderr, "rockshed check: packing {:7} t = {:5.2f} s\n", p.phase, p.time);
+        };
+    const dem::CachedPacking pk = io::dem_run_packing(c, opt.cache_dir, opt.no_cache, pack);
+    dem::RunCallbacks cb;
+    if (!opt.quiet)
+        cb.progress = [](const dem::RunProgress& p) {
+            fmt::print(stderr, "rockshed check: DEM t = {:6.1f} ms  S = {:6.3f} m  v = {:7.2f} m/s\n", units::to_ms(p.time),
+                       p.penetration, p.velocity);
+        };
+    const io::CheckResult r = io::run_check(c, pk.packing, cb);
+    emit(io::check_report(c, r, format, ROCKSHED_VERSION), opt.output);
+}
+
+} // namespace
+
+void setup_check(CLI::App& app) {
+    auto opt = std::make_shared<CheckOptions>();
+    CLI::App* sub = app.add_subcommand("check", "Analytical model against the DEM on the same scene (Vsigma both ways)");
+    sub->add_option("case", opt->case_file, "case file (TOML, SI units) with [dem] tables")->required()->check(CLI::ExistingFile);
+    sub->add_option("-f,--format", opt->format, "report format")->check(CLI::IsMember(report_formats()));
+    sub->add_option("-o,--output", opt->output, "write the report to this file instead of stdout");
+    sub->add_option("--cache-dir", opt->cache_dir, "packing cache directory");
+    sub->add_flag("--no-cache", opt->no_cache, "generate the packing, do not read or write the cache");
+    sub->add_flag("-q,--quiet", opt->quiet, "no progress on stderr");
+    sub->callback([opt] { run_check(*opt); });
+}
 
 } // namespace rockshed::cli

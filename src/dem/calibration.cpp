@@ -22,19 +22,17 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// A loading run long enough for the wave reflected from the base to be back at the
-// block (2 t_p), with margin; never deeper than half the cushion.
-SceneParams loading_run(const SceneParams& base, double v, double thickness, double wave_speed_guess) {
+} // namespace
+
+SceneParams loading_scene(const SceneParams& base, double v, double thickness, double wave_speed_guess) {
     SceneParams p = base;
     p.mode = LoadingMode::ConstantVelocity;
     p.velocity = v;
-    const double t_reflect = 2.4 * thickness / wave_speed_guess;
+    const double t_reflect = 2.4 * thickness / wave_speed_guess; // 2 t_p with margin
     p.duration = std::min(t_reflect, 0.5 * thickness / v) + p.gap / v;
     p.duration = std::ceil(p.duration / p.output_interval) * p.output_interval;
     return p;
 }
-
-} // namespace
 
 StressVelocityFit fit_stress_velocity(const std::vector<double>& v, const std::vector<double>& s) {
     if (v.empty() || v.size() != s.size())
@@ -80,7 +78,7 @@ WaveSpeedCalibration calibrate_wave_speed(const CalibrationScenes& sc, const Pac
         if (cb.stage) cb.stage("constant velocity " + num(v) + " m/s (loading definition)");
         const auto t1 = std::chrono::steady_clock::now();
         const DemRunResult r =
-            run_scene(loading_run(sc.loading, v, packing.params.thickness, guess), sc.loading_envelope, packing,
+            run_scene(loading_scene(sc.loading, v, packing.params.thickness, guess), sc.loading_envelope, packing,
                       world, cb.run);
         LoadingPoint pt;
         pt.velocity = v;
@@ -140,7 +138,7 @@ double measure_wave_speed(double kn, WaveSpeedDefinition def, const CalibrationS
     const DemRunResult ff = run_scene(sc.free_fall, sc.free_fall_envelope, settled, ws, cb.run);
     const double guess = ff.summary.wave_speed_arrival > 0.0 ? ff.summary.wave_speed_arrival : 100.0;
     const DemRunResult r =
-        run_scene(loading_run(sc.loading, v, settled.params.thickness, guess), sc.loading_envelope, settled, ws, cb.run);
+        run_scene(loading_scene(sc.loading, v, settled.params.thickness, guess), sc.loading_envelope, settled, ws, cb.run);
     return r.summary.wave_speed_loading;
 }
 

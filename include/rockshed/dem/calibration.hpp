@@ -64,6 +64,11 @@ struct CalibrationCallbacks {
     RunCallbacks run;
 };
 
+/// A constant-velocity run at v on the loading scene, long enough for the wave
+/// reflected from the base to be back at the block (2.4 T / Vσ_guess), never deeper
+/// than T/2.
+SceneParams loading_scene(const SceneParams& base, double velocity, double thickness, double wave_speed_guess);
+
 /// Runs the free-fall run, then the loading runs, each only until the wave reflected
 /// from the base is back at the block (2.4 T / Vσ_arrival).
 WaveSpeedCalibration calibrate_wave_speed(const CalibrationScenes& scenes, const Packing& packing,

@@ -1,0 +1,91 @@
+// `rockshed check`: the analytical model (seed paper Sect. 5.1) against the DEM on the
+// same scene (Sect. 5.2, Fig. 14), with each definition of Vσ.
+#include "rockshed/io/dem_run.hpp"
+
+#include "rockshed/core/impact_model.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace rockshed::io {
+
+namespace {
+
+// The model's force at time t (linear between its samples; its last value beyond).
+double model_force(const core::ImpactResult& m, double t) {
+    const auto& w = m.waveform;
+    if (w.empty()) return 0.0;
+    if (t <= w.front().time) return w.front().force;
+    if (t >= w.back().time) return w.back().force;
+    const auto it = std::lower_bound(w.begin(), w.end(), t,
+                                     [](const core::WaveformSample& s, double x) { return s.time < x; });
+    const auto& b = *it;
+    const auto& a = *(it - 1);
+    const double f = (t - a.time) / (b.time - a.time);
+    return a.force + f * (b.force - a.force);
+}
+
+} // namespace
+
+CheckResult run_check(const DemRunCase& c, const dem::Packing& packing, const dem::RunCallbacks& cb) {
+    CheckResult r;
+    const dem::CalibrationScenes sc = calibration_scenes(c);
+    r.dem = dem::run_scene(sc.free_fall, sc.free_fall_envelope, packing, c.dem.world, cb);
+    const double guess = r.dem.summary.wave_speed_arrival > 0.0 ? r.dem.summary.wave_speed_arrival : 100.0;
+    r.loading = dem::run_scene(dem::loading_scene(sc.loading, sc.free_fall.velocity, packing.params.thickness, guess),
+                               sc.loading_envelope, packing, c.dem.world, cb);
+
+    // The DEM's first wave: until its moving average falls to 1 % of the peak after the
+    // peak, or the block leaves, or the run ends.
+    const dem::DemRunSummary& d = r.dem.summary;
+    r.first_wave_end = r.dem.samples.back().time;
+    for (const dem::DemSample& s : r.dem.samples)
+        if (s.time > d.time_to_peak && s.impact_force_avg <= 0.01 * d.peak_impact_force) {
+            r.first_wave_end = s.time;
+            break;
+        }
+
+    r.model = c.model.model;
+    r.model.block.profile = c.envelope;               // the disc envelope's A'(S)
+    r.model.density = r.dem.scene.density;            // the DEM cushion's ρ
+    r.model.impact_velocity = sc.free_fall.velocity;
+    core::SolverSettings solver = c.model.solver;
+    const std::vector<std::pair<std::string, double>> speeds{
+        {"arrival (DEM free fall, T/t_p)", d.wave_speed_arrival},
+        {"loading (DEM constant velocity, F/(rho v A'))", r.loading.summary.wave_speed_loading},
+        {"case [cushion] wave_speed", c.model.model.wave_speed},
+    };
+    double best = 1e300;
+    for (const auto& [name, vs] : speeds) {
+        if (!(vs > 0.0)) continue;
+        CheckRun run;
+        run.name = name;
+        run.wave_speed = vs;
+        core::ImpactModel m = r.model;
+        m.wave_speed = vs;
+        const auto t0 = std::chrono::steady_clock::now();
+        run.model = core::simulate_impact(m, solver);
+        run.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        run.peak_force_error = (run.model.summary.peak_force - d.peak_impact_force) / d.peak_impact_force;
+        run.time_to_peak_error = run.model.summary.time_to_peak - d.time_to_peak;
+        double num = 0.0, den = 0.0;
+        for (const dem::DemSample& s : r.dem.samples) {
+            if (s.time <= 0.0 || s.time > r.first_wave_end) continue;
+            const double e = model_force(run.model, s.time) - s.impact_force_avg;
+            num += e * e;
+            den += s.impact_force_avg * s.impact_force_avg;
+        }
+        run.first_wave_l2_error = den > 0.0 ? std::sqrt(num / den) : 0.0;
+        run.penetration_error = (run.model.summary.penetration_at_end - d.max_penetration) / d.max_penetration;
+        if (run.first_wave_l2_error < best) {
+            best = run.first_wave_l2_error;
+            r.best = r.runs.size();
+        }
+        r.runs.push_back(std::move(run));
+    }
+    if (r.runs.empty()) throw std::runtime_error("check: no wave speed to run the model with");
+    return r;
+}
+
+} // namespace rockshed::io
