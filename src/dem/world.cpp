@@ -469,9 +469,10 @@ void World::evaluate_contacts(double shear_time_step) {
             continue;
         }
         ++touching;
-        const double ratio = g.overlap / std::min(ri, rj);
-        step_max_ratio = std::max(step_max_ratio, ratio);
-        warnings += ratio > warn ? 1 : 0;
+        // δ / min(r_i, r_j) without a division per contact: compare δ with ratio × r.
+        const double r_small = std::min(ri, rj);
+        if (g.overlap > step_max_ratio * r_small) step_max_ratio = g.overlap / r_small;
+        warnings += g.overlap > warn * r_small ? 1 : 0;
         crossed += g.crossed ? 1 : 0;
         const std::uint32_t bi = disc_body_[i], bj = disc_body_[j];
         // Velocities of the two material points at the contact point.

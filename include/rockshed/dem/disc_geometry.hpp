@@ -47,8 +47,9 @@ inline PairGeometry disc_pair_geometry(double xi, double yi, double ri, double x
         }
         g.overlap = sum_r - d;
     } else {
-        double nx = dx / d;
-        double ny = dy / d;
+        const double inv_d = 1.0 / d;
+        double nx = dx * inv_d;
+        double ny = dy * inv_d;
         double signed_d = d;
         if (has_prev && nx * prev_nx + ny * prev_ny < 0.0) {
             // Centres crossed since the last step: stay on the previous side.
