@@ -220,8 +220,12 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
                 first_step = false;
             }
             if (!contact && f_block != 0.0) {
+                // t = 0 at the last state without contact; the sample grid starts there,
+                // so the interval restarts with this step (the free flight is not sampled).
                 contact = true;
-                t_contact = w.time();
+                t_contact = w.time() - dt;
+                acc_ff = acc_ft = acc_fw = acc_ov = 0.0;
+                k = 0;
             }
             // Trapezoid: velocity Verlet changes v by Δt (F_n + F_{n+1}) / 2m + g Δt.
             acc_ff += 0.5 * (prev_ff + f_block);
@@ -240,7 +244,12 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
             prev_step_ft = f_base;
             prev_step_time = w.time();
         }
-        const double t_rel = w.time() - (contact ? t_contact : 0.0);
+        if (!contact) {
+            acc_ff = acc_ft = acc_fw = acc_ov = 0.0;
+            if (w.time() >= p.max_duration - 1e-12) break;
+            continue;
+        }
+        const double t_rel = w.time() - t_contact;
         const BodyState bs = w.body_state(bk);
         const double v = -bs.vy;
         const double S = info.contact_level - lowest();

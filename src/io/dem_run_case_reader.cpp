@@ -191,6 +191,8 @@ DemRunCase read_dem_run_case_file(const std::string& path) {
             TableReader pt = dem.table("packing");
             if (pt.has(k)) throw pt.error(k, strip_key(k, e.what()));
         }
+        if (k == "thickness" && !thickness_given && c.model.model.thickness > 0.0)
+            throw root.table("cushion").error(k, strip_key(k, e.what()));
         if (k == "d_max") {
             if (auto pt = dem.optional_table("particles"); pt && pt->has(k)) throw pt->error(k, strip_key(k, e.what()));
         }

@@ -1,0 +1,49 @@
+# issue 5: rockshed dem impact | dem calibrate | check through the binary, on a small
+# scene (1.0 m x 0.2 m cushion, packed once into the build tree's cache).
+set(DEMC ${CMAKE_CURRENT_SOURCE_DIR}/cases)
+set(DEM_CACHE ${CMAKE_CURRENT_BINARY_DIR}/dem_runs_cache)
+
+add_test(NAME "cli: dem impact JSON summary keys"
+         COMMAND rockshed dem impact ${DEMC}/dem_small.toml -q -f json --cache-dir ${DEM_CACHE})
+set_tests_properties("cli: dem impact JSON summary keys" PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"peak_impact_force_N\": [0-9.e+]+,.*\"peak_transmitted_force_N\": [0-9.e+]+,.*\"max_penetration_m\": [0-9.e+-]+,.*\"rebound_velocity_m_s\": [0-9.e+-]+,.*\"wave_speed_arrival_m_s\": [0-9.e+]+,.*\"runtime_s\": [0-9.e+-]+"
+  RESOURCE_LOCK dem_runs_cache)
+
+add_test(NAME "cli: dem impact text says where the peaks come from and what was chosen"
+         COMMAND rockshed dem impact ${DEMC}/dem_small.toml -q --cache-dir ${DEM_CACHE})
+set_tests_properties("cli: dem impact text says where the peaks come from and what was chosen" PROPERTIES
+  PASS_REGULAR_EXPRESSION "D / d_max = 7\\.5 \\(required >= 5.*peaks are taken from the 1 ms moving average of the 0\\.5 ms interval means"
+  RESOURCE_LOCK dem_runs_cache)
+
+add_test(NAME "cli: dem impact --out writes the waveform CSV and VTK snapshots"
+         COMMAND sh -c "rm -rf out_small && $<TARGET_FILE:rockshed> dem impact ${DEMC}/dem_small.toml -q --cache-dir ${DEM_CACHE} --out out_small --snapshot-ms 5 >/dev/null && head -1 out_small/waveform.csv && ls out_small | grep -c vtu && grep -c '<VTKFile' out_small/snapshot_0005.00ms.vtu"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties("cli: dem impact --out writes the waveform CSV and VTK snapshots" PROPERTIES
+  PASS_REGULAR_EXPRESSION "^t_s,impact_force_N,impact_force_avg_N,transmitted_force_N,.*\n[1-9][0-9]*\n1\n$"
+  RESOURCE_LOCK dem_runs_cache)
+
+add_test(NAME "cli: dem calibrate fits sigma = rho Vsigma v with residuals"
+         COMMAND rockshed dem calibrate ${DEMC}/dem_small.toml -q -f json --cache-dir ${DEM_CACHE})
+set_tests_properties("cli: dem calibrate fits sigma = rho Vsigma v with residuals" PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"wave_speed_loading_m_s\": [0-9.e+]+,.*\"loading_runs\": \\[.*\"residual_Pa\""
+  RESOURCE_LOCK dem_runs_cache)
+
+add_test(NAME "cli: check runs the model beside the DEM and names the best Vsigma"
+         COMMAND rockshed check ${DEMC}/dem_small.toml -q --cache-dir ${DEM_CACHE})
+set_tests_properties("cli: check runs the model beside the DEM and names the best Vsigma" PROPERTIES
+  PASS_REGULAR_EXPRESSION "first-wave L2 error.*the DEM's first wave is reproduced best by Vsigma = [0-9.]+ m/s"
+  RESOURCE_LOCK dem_runs_cache)
+
+rockshed_expect_failure("cli: dem impact refuses a block wider than the box"
+  "dem_too_wide\\.toml:21: \\[dem\\.packing\\] width: the block \\(D = 1\\.2 m\\) is wider than the box W = 1 m minus two particles"
+  COMMAND $<TARGET_FILE:rockshed> dem impact ${DEMC}/dem_too_wide.toml -q --cache-dir ${DEM_CACHE} --out ${CMAKE_CURRENT_BINARY_DIR}/out_wide
+  FILES ${CMAKE_CURRENT_BINARY_DIR}/out_wide/waveform.csv)
+rockshed_expect_failure("cli: dem impact refuses a cushion thinner than 3 particles"
+  "dem_too_thin\\.toml:15: \\[cushion\\] thickness: the cushion T = 0\\.1 m is thinner than 3 particles \\(3 d_max = 0\\.12 m\\)"
+  COMMAND $<TARGET_FILE:rockshed> dem impact ${DEMC}/dem_too_thin.toml -q --cache-dir ${DEM_CACHE})
+rockshed_expect_failure("cli: dem impact refuses a negative mass"
+  "dem_negative_mass\\.toml:4: \\[block\\] mass: must be > 0 kg \\(got -150\\)"
+  COMMAND $<TARGET_FILE:rockshed> dem impact ${DEMC}/dem_negative_mass.toml -q --cache-dir ${DEM_CACHE})
+rockshed_expect_failure("cli: dem impact names a bad [dem.scene] value with its line"
+  "dem_bad_mode\\.toml:26: \\[dem\\.scene\\] mode: unknown value \"freefall\""
+  COMMAND $<TARGET_FILE:rockshed> dem impact ${DEMC}/dem_bad_mode.toml -q --cache-dir ${DEM_CACHE})
