@@ -17,6 +17,9 @@ namespace {
 
 constexpr const char* magic = "rockshed-dem-packing";
 constexpr int format_version = 1;
+// Bumped whenever the generator or the engine changes what a packing comes out as, so
+// that a cache never serves a packing of an older engine (part of the key).
+constexpr int generator_version = 2;
 
 // Shortest text that reads back to the same double (std::to_chars round trip).
 std::string exact(double x) {
@@ -84,6 +87,7 @@ std::string packing_key_text(const PackingParams& p) {
     std::ostringstream o;
     const ContactMaterial& m = p.material;
     o << "format " << format_version << "\n"
+      << "generator " << generator_version << "\n"
       << "width " << exact(p.width) << "\nthickness " << exact(p.thickness) << "\n"
       << "d_min " << exact(p.d_min) << "\nd_max " << exact(p.d_max) << "\n"
       << "density " << exact(p.density) << "\n"
@@ -189,7 +193,7 @@ Packing load_packing(const std::string& path) {
             if (r.ec != std::errc()) rd.fail("bad value of " + name);
             return x;
         };
-        if (name == "format") continue;
+        if (name == "format" || name == "generator") continue; // checked through the key text
         else if (name == "width") p.width = d();
         else if (name == "thickness") p.thickness = d();
         else if (name == "d_min") p.d_min = d();

@@ -260,7 +260,7 @@ void World::prepare_pairs() {
         max_radius_ = std::max(max_radius_, r);
     }
     if (disc_r_.empty()) min_radius_ = max_radius_ = 0.0;
-    skin_ = settings_.verlet_skin > 0.0 ? settings_.verlet_skin : 0.2 * min_radius_;
+    skin_ = settings_.verlet_skin > 0.0 ? settings_.verlet_skin : 0.5 * min_radius_;
     update_disc_positions();
     rebuild_pairs();
     pairs_built_ = true;
@@ -585,7 +585,8 @@ std::uint64_t World::state_hash() const {
     };
     std::vector<double> shear;
     shear.reserve(pairs_.size());
-    for (const Pair& p : pairs_) shear.push_back(p.shear);
+    for (const Pair& p : pairs_)
+        if (p.touch) shear.push_back(p.shear); // contacts only: the skin changes no hash
     mix(x_), mix(y_), mix(angle_), mix(vx_), mix(vy_), mix(omega_), mix(shear);
     return h;
 }

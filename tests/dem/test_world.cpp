@@ -202,6 +202,21 @@ TEST_SUITE("dem/world") {
         CHECK(h1 != h3);
     }
 
+    TEST_CASE("the Verlet skin changes the speed, not the results") {
+        const auto run = [](double skin) {
+            WorldSettings s;
+            s.verlet_skin = skin;
+            World w(s);
+            add_box(w, 0.3, 0.4, 0.02);
+            add_random_bodies(w, 9, 6, 7, 1.0);
+            w.run(1500);
+            return std::pair(w.state_hash(), w.profile().neighbour_rebuilds);
+        };
+        const auto thin = run(0.0005), thick = run(0.008);
+        CHECK(thin.first == thick.first);   // bit-identical states
+        CHECK(thin.second > thick.second);  // the thin skin rebuilt more often
+    }
+
     TEST_CASE("a time step above the stability limit is refused with the limit") {
         WorldSettings s;
         s.time_step = 1.0e-3;

@@ -38,7 +38,8 @@ struct WorldSettings {
     double time_step_safety = 0.5;
     /// Verlet skin [m]: pairs closer than r_i + r_j + skin are listed; the list is
     /// rebuilt when a disc has moved more than skin/2 since the last build. 0 = auto
-    /// (0.2 × the smallest disc radius).
+    /// (0.5 × the smallest disc radius: 5 mm for Table 1, a rebuild every ~5 steps at
+    /// 28 m/s; the skin changes the speed, never the results).
     double verlet_skin = 0.0;
     /// Overlap / smaller radius above which a contact counts as an overlap warning [-]
     /// (design.md, the hard case).
@@ -169,7 +170,8 @@ public:
     double kinetic_energy() const;          ///< Σ ½ m v² + ½ I ω² of free bodies [J]
     double gravitational_energy() const;    ///< Σ −m g·x of free bodies [J]
     double elastic_energy() const;          ///< Σ ½ F_n,spring²/k_n + ½ F_s²/k_s [J]
-    /// FNV-1a hash of the bit patterns of all body states (determinism checks).
+    /// FNV-1a hash of the bit patterns of all body states and contact shear springs
+    /// (determinism checks; independent of the neighbour list's skin).
     std::uint64_t state_hash() const;
 
     const StepProfile& profile() const { return profile_; }
