@@ -9,6 +9,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <string>
@@ -32,6 +33,40 @@ std::string cpu_model() {
     return "unknown";
 }
 
+// The hard case of design.md: a kinematic flat block of discs (1 m wide, three rows of
+// r = 0.025 m discs) driven at 28 m/s into the settled cushion to 0.2 m below its
+// surface. Reports the time and the largest overlap / radius.
+struct DriveResult {
+    double runtime_s = 0.0, max_overlap_ratio = 0.0;
+    long long steps = 0, rebuilds = 0, warnings = 0;
+};
+
+DriveResult drive_block(const Packing& pk, const WorldSettings& settings) {
+    World w = make_world(pk, settings);
+    const double x0 = 0.5 * pk.params.width - 0.5, r = 0.025;
+    double top = 0.0;
+    for (std::uint32_t d = 0; d < w.disc_count(); ++d)
+        if (w.body_motion(w.disc_body(d)) == Motion::Free && w.disc_x(d) > x0 && w.disc_x(d) < x0 + 1.0)
+            top = std::max(top, w.disc_y(d) + w.disc_radius(d));
+    BodyDef block;
+    block.motion = Motion::Kinematic;
+    block.vy = -28.0;
+    for (int row = 0; row < 3; ++row)
+        for (int k = 0; k < 20; ++k) block.discs.push_back({x0 + r + 2 * r * k, top + r + 1e-3 + 2 * r * row, r});
+    w.add_body(block);
+    w.step();
+    w.reset_profile();
+    const auto t0 = std::chrono::steady_clock::now();
+    while (w.time() < (0.2 + 1e-3) / 28.0) w.step();
+    DriveResult out;
+    out.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    out.max_overlap_ratio = w.stats().max_overlap_ratio;
+    out.steps = w.profile().steps;
+    out.rebuilds = w.profile().neighbour_rebuilds;
+    out.warnings = w.stats().overlap_warnings;
+    return out;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -51,7 +86,10 @@ int main(int argc, char** argv) {
     BenchmarkSettings s; // Table 1 and the paper's scene
     s.steps = steps;
     std::vector<BenchmarkResult> runs;
+    std::vector<DriveResult> drives;
+    const Packing settled = generate_packing(s.packing); // for the block drive
     for (int k = 0; k < repeats; ++k) {
+        drives.push_back(drive_block(settled, s.world));
         runs.push_back(run_cushion_benchmark(s));
         const BenchmarkResult& r = runs.back();
         fmt::print(stderr, "run {}: pack {:.2f} s, {} steps {:.3f} s, {:.3g} disc-steps/s\n", k + 1,
@@ -93,7 +131,14 @@ int main(int argc, char** argv) {
                s.world.time_step, run);
     fmt::print("| disc-steps per second | {:.4g} | |\n", rate);
     fmt::print("| contacts per step | {:.1f} | |\n", r0.contacts_per_step);
-    fmt::print("| neighbour rebuilds in the run | {} | |\n\n", r0.profile.neighbour_rebuilds);
+    fmt::print("| neighbour rebuilds in the run | {} | |\n", r0.profile.neighbour_rebuilds);
+    std::vector<double> drive_times;
+    for (const DriveResult& d : drives) drive_times.push_back(d.runtime_s);
+    const DriveResult& d0 = drives.front();
+    fmt::print("| hard case: flat block 1 m at 28 m/s, 0.2 m into the cushion ({} steps, {} rebuilds) "
+               "| {:.3f} s | |\n", d0.steps, d0.rebuilds, median(drive_times));
+    fmt::print("| hard case: largest overlap / smaller radius ({} contact-steps above 0.5) | {:.2f} | "
+               "1.2-1.9 in an established code |\n\n", d0.warnings, d0.max_overlap_ratio);
     fmt::print("| stage | median time | share |\n|---|---|---|\n");
     double total = 0;
     for (double x : stage) total += x;
