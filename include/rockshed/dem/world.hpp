@@ -3,11 +3,14 @@
 // list, the contact law, and an explicit integrator. `step()` reads as named, timed
 // stages (style.md §4):
 //
-//   integrate_positions  half kick v += a Δt/2, drift x += v Δt (bodies), disc positions
+//   integrate_positions  half kick v += a Δt/2, drift x += v Δt (bodies), disc positions;
+//                        stops on a non-finite position or a runaway step (a body moving
+//                        more than max_step_displacement_ratio × r_min in one step)
 //   find_pairs           rebuild the neighbour list if a disc moved more than skin/2
-//   evaluate_contacts    geometry → kinematics → contact law → forces on bodies
+//   evaluate_contacts    geometry → kinematics → contact law → forces on bodies, and the
+//                        overlap statistics (the hard case)
 //   integrate_velocities second half kick v += a Δt/2 with the new forces
-//   check                non-finite state, runaway motion, overlap statistics
+//   check                the optional kinetic-energy cap
 //
 // The integrator is velocity Verlet (kick–drift–kick), i.e. the centred-difference
 // scheme of Cundall & Strack (1979) with velocities also kept at full steps. With
