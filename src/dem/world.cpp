@@ -230,7 +230,8 @@ double World::critical_time_step() const {
     if (omega2 <= 0.0) return std::numeric_limits<double>::infinity();
     const double h = std::max(m.normal_damping_ratio, m.shear_damping_ratio);
     // Central difference with damping ratio ξ: Δt_crit = (2/ω)(√(1+ξ²) − ξ)
-    // (Belytschko, Liu & Moran 2000, Nonlinear Finite Elements, Sect. 6.2, eq. 6.2.12).
+    // (Belytschko, Liu & Moran 2000, Nonlinear Finite Elements for Continua and Structures,
+    // Sect. 6.2: stability of the central difference method with damping).
     return 2.0 / std::sqrt(omega2) * (std::sqrt(1.0 + h * h) - h);
 }
 

@@ -79,8 +79,8 @@ struct ContactHistory {
     /// Elastic shear force of the incremental tangential spring [N], as a component
     /// along the current t. In 2D the stored vector F_s t rotated by the rotation of
     /// the normal is F_s t_new, so keeping the component *is* the rotation of the
-    /// spring into the current contact frame (Cundall & Strack 1979, eq. 4 and the
-    /// rotation of the shear force vector).
+    /// spring into the current contact frame (Cundall & Strack 1979, force–displacement
+    /// law: the shear force is incremental and follows the rotating contact).
     double shear_spring_force = 0.0;
 };
 
@@ -95,16 +95,16 @@ struct ContactForce {
 inline ContactForce linear_spring_dashpot(const ContactCoefficients& c, const ContactKinematics& k,
                                           ContactHistory& history) {
     ContactForce f;
-    // Normal: linear spring + dashpot, F_n = k_n δ + c_n dδ/dt (C&S 1979 eq. 3 + damping).
+    // Normal: linear spring + dashpot, F_n = k_n δ + c_n dδ/dt (C&S 1979 force–displacement law; seed paper Fig. 2a).
     const double spring_n = c.kn * k.overlap;
     const double total_n = spring_n + c.cn * k.approach_velocity;
     // No-tension divider (seed paper Fig. 2a): the contact never pulls.
     f.normal = c.clamp_total ? std::max(total_n, 0.0) : total_n;
     const double coulomb_normal = std::max(f.normal, 0.0);
 
-    // Shear: incremental spring, ΔF_s = k_s Δu_s with Δu_s = v_slip Δt (C&S 1979 eq. 4).
+    // Shear: incremental spring, ΔF_s = k_s Δu_s with Δu_s = v_slip Δt (C&S 1979 force–displacement law; seed paper Fig. 2b).
     double spring_s = history.shear_spring_force + c.ks * k.slip_velocity * k.time_step;
-    const double cap = c.mu * coulomb_normal; // Coulomb slider: |F_s| <= μ F_n (C&S 1979 eq. 5)
+    const double cap = c.mu * coulomb_normal; // Coulomb slider: |F_s| <= μ F_n (C&S 1979 slip condition; seed paper Fig. 2b)
     if (std::abs(spring_s) > cap) {
         // Sliding: the stored spring is rescaled to the cap (not just the returned
         // force), so the history stays consistent with the slider: once sliding
