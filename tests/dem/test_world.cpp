@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <random>
+#include <set>
 
 using namespace rockshed::dem;
 using doctest::Approx;
@@ -200,6 +201,37 @@ TEST_SUITE("dem/world") {
         const std::uint64_t h1 = run(3), h2 = run(3), h3 = run(4);
         CHECK(h1 == h2);
         CHECK(h1 != h3);
+    }
+
+    TEST_CASE("the contacts the world finds are the brute-force touching pairs") {
+        // Random overlapping bodies of two discs each (the two overlap: never a
+        // contact), some fixed (fixed–fixed pairs are never contacts). Δt is tiny, so
+        // the positions of the step are those of the check.
+        WorldSettings s;
+        s.gravity_y = 0.0;
+        s.time_step = 1e-9;
+        World w(s);
+        std::mt19937_64 g(17);
+        for (int k = 0; k < 300; ++k) {
+            const double x = uniform(g), y = 0.5 * uniform(g), r = 0.01 + 0.01 * uniform(g);
+            BodyDef b;
+            b.discs = {{x, y, r}, {x + 0.8 * r, y, r}};
+            b.motion = k % 4 == 0 ? Motion::Fixed : Motion::Free;
+            w.add_body(b);
+        }
+        w.step();
+        std::set<std::pair<std::uint32_t, std::uint32_t>> found, brute;
+        w.for_each_contact([&](const ContactView& c) { found.insert({c.disc_i, c.disc_j}); });
+        for (std::uint32_t i = 0; i < w.disc_count(); ++i)
+            for (std::uint32_t j = i + 1; j < w.disc_count(); ++j) {
+                const std::uint32_t bi = w.disc_body(i), bj = w.disc_body(j);
+                if (bi == bj) continue;
+                if (w.body_motion(bi) == Motion::Fixed && w.body_motion(bj) == Motion::Fixed) continue;
+                const double d = std::hypot(w.disc_x(j) - w.disc_x(i), w.disc_y(j) - w.disc_y(i));
+                if (d < w.disc_radius(i) + w.disc_radius(j)) brute.insert({i, j});
+            }
+        CHECK(brute.size() > 50);
+        CHECK(found == brute);
     }
 
     TEST_CASE("the Verlet skin changes the speed, not the results") {
