@@ -10,3 +10,4 @@ target_compile_definitions(bench_model PRIVATE ROCKSHED_BENCH_FLAGS="${ROCKSHED_
 add_executable(bench_dem bench_dem.cpp)
 target_link_libraries(bench_dem PRIVATE rockshed::dem fmt::fmt rockshed::warnings)
 include(${CMAKE_CURRENT_SOURCE_DIR}/studies.cmake OPTIONAL) # issue 6: Monte Carlo throughput
+include(${CMAKE_CURRENT_SOURCE_DIR}/validation.cmake OPTIONAL) # issue 5: DEM validation runs, DEM impact benchmark

@@ -72,7 +72,7 @@ WaveSpeedCalibration calibrate_wave_speed(const CalibrationScenes& sc, const Pac
     if (cb.stage) cb.stage("free fall at " + num(sc.free_fall.velocity) + " m/s (arrival definition)");
     out.free_fall = run_scene(sc.free_fall, sc.free_fall_envelope, packing, world, cb.run);
     out.wave_speed_arrival = out.free_fall.summary.wave_speed_arrival;
-    const double guess = out.wave_speed_arrival > 0.0 ? out.wave_speed_arrival : 100.0;
+    const double guess = sc.wave_speed_guess;
     std::vector<double> vs, ss;
     for (double v : sc.velocities) {
         if (cb.stage) cb.stage("constant velocity " + num(v) + " m/s (loading definition)");
@@ -135,10 +135,8 @@ double measure_wave_speed(double kn, WaveSpeedDefinition def, const CalibrationS
         return r.summary.wave_speed_arrival;
     }
     const double v = sc.loading.velocity;
-    const DemRunResult ff = run_scene(sc.free_fall, sc.free_fall_envelope, settled, ws, cb.run);
-    const double guess = ff.summary.wave_speed_arrival > 0.0 ? ff.summary.wave_speed_arrival : 100.0;
-    const DemRunResult r =
-        run_scene(loading_scene(sc.loading, v, settled.params.thickness, guess), sc.loading_envelope, settled, ws, cb.run);
+    const DemRunResult r = run_scene(loading_scene(sc.loading, v, settled.params.thickness, sc.wave_speed_guess),
+                                     sc.loading_envelope, settled, ws, cb.run);
     return r.summary.wave_speed_loading;
 }
 

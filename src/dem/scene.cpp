@@ -373,8 +373,10 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
 
     // Loading definition: F / (ρ v A'(S)) on the plateau (Sects. 3–4), before the wave
     // reflected from the base is back at the block (t < 2 t_p).
-    const double t_reflect = sum.arrival_found ? 2.0 * sum.arrival_time - 0.5 * p.average_window
-                                               : std::numeric_limits<double>::infinity();
+    // The main front is slower than the precursor that sets t_p (docs/validation.md), so
+    // the return time is taken from the loading speed itself: t_r = 2 T / Vσ_loading,
+    // iterated from Vσ = 100 m/s (the paper's order of magnitude) to a fixed point.
+    double t_reflect = 2.0 * sum.layer_thickness / 100.0;
     const double S_full = envelope.profile_height() + pk.d_max;
     const auto window_mean = [&](double S_lo, double& stress, int& count, double& t0, double& t1) {
         double ratio = 0.0;
@@ -394,12 +396,23 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
         return ratio;
     };
     int count = 0;
-    sum.wave_speed_loading = window_mean(S_full, sum.loading_stress, count, sum.loading_window_start,
-                                         sum.loading_window_end);
-    sum.loading_plateau = count >= 2;
+    double S_lo = S_full;
+    for (int pass = 0; pass < 2; ++pass) {
+        for (int it = 0; it < 8; ++it) {
+            const double vs = window_mean(S_lo, sum.loading_stress, count, sum.loading_window_start,
+                                          sum.loading_window_end);
+            if (count == 0 || !(vs > 0.0)) break;
+            sum.wave_speed_loading = vs;
+            const double next = 2.0 * sum.layer_thickness / vs - 0.5 * p.average_window;
+            if (std::abs(next - t_reflect) < 0.5 * p.output_interval) break;
+            t_reflect = next;
+        }
+        sum.loading_plateau = pass == 0 && count >= 2;
+        if (count >= 2) break;
+        S_lo = 2.0 * pk.d_max; // no plateau: the rising part
+        t_reflect = 2.0 * sum.layer_thickness / 100.0;
+    }
     if (!sum.loading_plateau) {
-        sum.wave_speed_loading = window_mean(2.0 * pk.d_max, sum.loading_stress, count, sum.loading_window_start,
-                                             sum.loading_window_end);
         sum.notes.push_back("no plateau of full engagement before the reflected wave: the loading wave speed is "
                             "the mean of F/(rho v A'(S)) over the rising part (S >= 2 d_max)");
         if (count == 0) sum.wave_speed_loading = 0.0;

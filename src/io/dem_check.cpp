@@ -32,19 +32,31 @@ CheckResult run_check(const DemRunCase& c, const dem::Packing& packing, const de
     CheckResult r;
     const dem::CalibrationScenes sc = calibration_scenes(c);
     r.dem = dem::run_scene(sc.free_fall, sc.free_fall_envelope, packing, c.dem.world, cb);
-    const double guess = r.dem.summary.wave_speed_arrival > 0.0 ? r.dem.summary.wave_speed_arrival : 100.0;
+    // Run length of the loading run from the case's Vσ (the arrival T/t_p follows the
+    // fastest precursor, not the main front: docs/validation.md).
+    const double guess = c.model.model.wave_speed > 0.0 ? c.model.model.wave_speed : 100.0;
     r.loading = dem::run_scene(dem::loading_scene(sc.loading, sc.free_fall.velocity, packing.params.thickness, guess),
                                sc.loading_envelope, packing, c.dem.world, cb);
 
-    // The DEM's first wave: until its moving average falls to 1 % of the peak after the
-    // peak, or the block leaves, or the run ends.
+    // The DEM's first wave: from the contact to the trough before the second wave (the
+    // wave reflected from the base, seed paper Sect. 5.2.2), i.e. the first minimum of
+    // the moving average after the peak that is followed by a rise of 10 % of the peak;
+    // else until it falls to 1 % of the peak; else the end of the run.
     const dem::DemRunSummary& d = r.dem.summary;
     r.first_wave_end = r.dem.samples.back().time;
-    for (const dem::DemSample& s : r.dem.samples)
-        if (s.time > d.time_to_peak && s.impact_force_avg <= 0.01 * d.peak_impact_force) {
+    double trough = 1e300, trough_t = 0.0;
+    for (const dem::DemSample& s : r.dem.samples) {
+        if (s.time <= d.time_to_peak) continue;
+        if (s.impact_force_avg < trough) trough = s.impact_force_avg, trough_t = s.time;
+        if (s.impact_force_avg > trough + 0.1 * d.peak_impact_force) {
+            r.first_wave_end = trough_t;
+            break;
+        }
+        if (s.impact_force_avg <= 0.01 * d.peak_impact_force) {
             r.first_wave_end = s.time;
             break;
         }
+    }
 
     r.model = c.model.model;
     r.model.block.profile = c.envelope;               // the disc envelope's A'(S)

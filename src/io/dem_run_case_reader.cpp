@@ -223,6 +223,7 @@ dem::CalibrationScenes calibration_scenes(const DemRunCase& c) {
     s.loading.velocity = c.model.model.impact_velocity;
     s.loading_envelope = core::BlockProfile::flat(D, 0.5 * c.scene.block.surface_disc_diameter);
     s.velocities = c.calibration.velocities;
+    if (c.model.model.wave_speed > 0.0) s.wave_speed_guess = c.model.model.wave_speed;
     return s;
 }
 

@@ -299,8 +299,8 @@ std::string check_report(const DemRunCase& c, const CheckResult& r, ReportFormat
     std::vector<std::string> pre{fmt::format("case {}", c.model.file)};
     for (const std::string& ch : c.choices) pre.push_back(ch);
     std::vector<std::string> notes{
-        "errors are (model - DEM) / DEM; L2 over the DEM's first wave (until its 1 ms average falls to 1 % of the peak or "
-        "the block leaves), on the DEM's 0.5 ms samples; the model has no reflected wave (design.md)",
+        "errors are (model - DEM) / DEM; L2 over the DEM's first wave (to the trough before the second wave, the "
+        "wave reflected from the base; else until the 1 ms average falls to 1 % of the peak), on the DEM's 0.5 ms samples; the model has no reflected wave (design.md)",
         "the model uses the DEM cushion's density and the DEM block's edge rounding; penetration error: the model's S at "
         "the end of its first wave against the DEM's largest S",
         "peaks: the DEM's from the 1 ms moving average of 0.5 ms interval means (seed paper Sect. 2.3)"};

@@ -56,6 +56,9 @@ struct CalibrationScenes {
     SceneParams loading;                   ///< constant-velocity scene (a flat punch: A' constant after S = d/2)
     core::BlockProfile loading_envelope = core::BlockProfile::flat(1.0);
     std::vector<double> velocities;        ///< loading velocities [m/s]
+    /// Sizes the loading runs (2.4 T / guess): the main front's speed, e.g. the case's
+    /// Vσ. Not the arrival T/t_p, which follows a faster precursor (docs/validation.md).
+    double wave_speed_guess = 100.0;       ///< [m/s]
 };
 
 /// Progress of the calibration (which run, then the run's own progress).
@@ -70,7 +73,7 @@ struct CalibrationCallbacks {
 SceneParams loading_scene(const SceneParams& base, double velocity, double thickness, double wave_speed_guess);
 
 /// Runs the free-fall run, then the loading runs, each only until the wave reflected
-/// from the base is back at the block (2.4 T / Vσ_arrival).
+/// from the base is back at the block (2.4 T / wave_speed_guess).
 WaveSpeedCalibration calibrate_wave_speed(const CalibrationScenes& scenes, const Packing& packing,
                                           const WorldSettings& world, const CalibrationCallbacks& cb = {});
 
