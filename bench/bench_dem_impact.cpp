@@ -76,7 +76,20 @@ int main(int argc, char** argv) {
     std::string out;
     out += "# DEM impact run against the analytical model (bench/bench_dem_impact.cpp)\n\n";
     out += fmt::format("- machine: {}, one thread (the machine was shared with other jobs)\n", cpu_model());
-    out += fmt::format("- compiler: {} ; flags: `{}`\n", __VERSION__, ROCKSHED_BENCH_FLAGS);
+#if defined(__clang__)
+    const char* compiler = "Clang ";
+#elif defined(__GNUC__)
+    const char* compiler = "GCC ";
+#else
+    const char* compiler = "";
+#endif
+    out += fmt::format("- compiler: {}{}; flags: `{}`; load average at the end: {}\n", compiler, __VERSION__,
+                       ROCKSHED_BENCH_FLAGS, [] {
+                           std::ifstream f("/proc/loadavg");
+                           std::string a, b, c2;
+                           f >> a >> b >> c2;
+                           return a + " " + b + " " + c2;
+                       }());
     out += fmt::format("- scene: seed paper Sect. 5.2 type 2 (cap D = 1 m, 2000 kg/m, {:.2f} m/s) on the 5.0 m x 0.9 m "
                        "cushion ({} clumps, {} discs with boundary and block), packing {} ({:.2f} s)\n",
                        c.scene.velocity, last.scene.clumps, static_cast<long long>(discs),

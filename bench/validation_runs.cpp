@@ -230,7 +230,7 @@ int main(int argc, char** argv) {
                                   run.name, run.wave_speed, u::to_kN(r.dem.summary.peak_impact_force),
                                   u::to_kN(run.model.summary.peak_force), 100.0 * run.peak_force_error,
                                   u::to_ms(run.time_to_peak_error), 100.0 * run.first_wave_l2_error,
-                                  100.0 * run.penetration_error, r.dem.summary.runtime_s + r.loading.summary.runtime_s,
+                                  100.0 * run.penetration_error, r.dem.summary.runtime_s,
                                   u::to_ms(run.runtime_s));
                 std::vector<double> mt, mf;
                 for (const auto& w : run.model.waveform) {
@@ -244,7 +244,7 @@ int main(int argc, char** argv) {
             md += fmt::format("| {} | best: {} | | | | | | | | | |\n", type, r.runs[r.best].name);
             panels.push_back(p);
             fmt::print(stderr, "validation: type {}: DEM arrival {:.1f} m/s, loading {:.1f} m/s\n", type,
-                       r.dem.summary.wave_speed_arrival, r.loading.summary.wave_speed_loading);
+                       r.dem.summary.wave_speed_arrival, r.calibration.wave_speed_loading);
         }
         write("sect5_2_waveforms.csv", wave);
         plot::write_figure(plot::Figure{"Seed paper Fig. 14 reproduced: DEM against the analytical model", panels, 900, 300},

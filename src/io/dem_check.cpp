@@ -31,12 +31,10 @@ double model_force(const core::ImpactResult& m, double t) {
 CheckResult run_check(const DemRunCase& c, const dem::Packing& packing, const dem::RunCallbacks& cb) {
     CheckResult r;
     const dem::CalibrationScenes sc = calibration_scenes(c);
-    r.dem = dem::run_scene(sc.free_fall, sc.free_fall_envelope, packing, c.dem.world, cb);
-    // Run length of the loading run from the case's Vσ (the arrival T/t_p follows the
-    // fastest precursor, not the main front: docs/validation.md).
-    const double guess = c.model.model.wave_speed > 0.0 ? c.model.model.wave_speed : 100.0;
-    r.loading = dem::run_scene(dem::loading_scene(sc.loading, sc.free_fall.velocity, packing.params.thickness, guess),
-                               sc.loading_envelope, packing, c.dem.world, cb);
+    dem::CalibrationCallbacks ccb;
+    ccb.run = cb;
+    r.calibration = dem::calibrate_wave_speed(sc, packing, c.dem.world, ccb);
+    r.dem = r.calibration.free_fall;
 
     // The DEM's first wave: from the contact to the trough before the second wave (the
     // wave reflected from the base, seed paper Sect. 5.2.2), i.e. the first minimum of
@@ -63,11 +61,14 @@ CheckResult run_check(const DemRunCase& c, const dem::Packing& packing, const de
     r.model.density = r.dem.scene.density;            // the DEM cushion's ρ
     r.model.impact_velocity = sc.free_fall.velocity;
     core::SolverSettings solver = c.model.solver;
-    const std::vector<std::pair<std::string, double>> speeds{
+    std::vector<std::pair<std::string, double>> speeds{
         {"arrival (DEM free fall, T/t_p)", d.wave_speed_arrival},
-        {"loading (DEM constant velocity, F/(rho v A'))", r.loading.summary.wave_speed_loading},
-        {"case [cushion] wave_speed", c.model.model.wave_speed},
+        {"loading (DEM, fit sigma = rho Vsigma v over the velocities)", r.calibration.wave_speed_loading},
     };
+    for (const dem::LoadingPoint& p : r.calibration.loading)
+        if (std::abs(p.velocity - sc.free_fall.velocity) <= 1e-6 * sc.free_fall.velocity)
+            speeds.push_back({"loading (DEM, constant velocity at v0 only)", p.wave_speed});
+    speeds.push_back({"case [cushion] wave_speed", c.model.model.wave_speed});
     double best = 1e300;
     for (const auto& [name, vs] : speeds) {
         if (!(vs > 0.0)) continue;

@@ -278,9 +278,10 @@ std::string check_report(const DemRunCase& c, const CheckResult& r, ReportFormat
         time_row("dem_time_to_peak_s", "DEM: time to peak", d.time_to_peak),
         plain("dem_max_penetration_m", "DEM: max penetration", d.max_penetration, "m", 4),
         time_row("dem_first_wave_end_s", "DEM: end of the first wave", r.first_wave_end),
-        plain("dem_runtime_s", "DEM: runtime (free fall + loading run)", d.runtime_s + r.loading.summary.runtime_s, "s", 2),
+        plain("dem_free_fall_runtime_s", "DEM: runtime of the free-fall run", d.runtime_s, "s", 2),
+        plain("dem_runtime_s", "DEM: runtime of all runs (free fall + loading runs)", r.calibration.runtime_s, "s", 2),
         plain("wave_speed_arrival_m_s", "Vsigma arrival (DEM free fall)", d.wave_speed_arrival, "m/s", 1),
-        plain("wave_speed_loading_m_s", "Vsigma loading (DEM constant velocity at v0)", r.loading.summary.wave_speed_loading, "m/s", 1),
+        plain("wave_speed_loading_m_s", "Vsigma loading (DEM, fit over the loading velocities)", r.calibration.wave_speed_loading, "m/s", 1),
         plain("density_kg_m3", "rho (DEM cushion)", r.model.density, "kg/m3", 1),
     };
     detail::ReportTable t;
@@ -306,7 +307,7 @@ std::string check_report(const DemRunCase& c, const CheckResult& r, ReportFormat
         "peaks: the DEM's from the 1 ms moving average of 0.5 ms interval means (seed paper Sect. 2.3)"};
     std::vector<std::string> warnings = c.warnings;
     warnings.insert(warnings.end(), d.warnings.begin(), d.warnings.end());
-    for (const std::string& w : r.loading.summary.warnings) warnings.push_back("loading run: " + w);
+    for (const std::string& w : r.calibration.warnings) warnings.push_back("loading runs: " + w);
     return render("Analytical model vs DEM on the same scene", pre, rows, warnings, notes, f, version,
                   [&](JsonWriter& j) {
                       j.key("models").begin_array();

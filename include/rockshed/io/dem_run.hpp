@@ -76,13 +76,14 @@ struct CheckRun {
 };
 struct CheckResult {
     dem::DemRunResult dem;            ///< the free-fall run
-    dem::DemRunResult loading;        ///< the constant-velocity run at v0 (loading Vσ)
+    dem::WaveSpeedCalibration calibration; ///< loading runs over the case's velocity range (and the free fall)
     double first_wave_end = 0.0;      ///< end of the DEM's first wave [s]
     std::vector<CheckRun> runs;
     std::size_t best = 0;             ///< index of the run closest to the DEM (L2)
     core::ImpactModel model;          ///< the model as run (ρ of the DEM, block with the disc rounding)
 };
-/// Runs the DEM scene (free fall + one loading run at v0) and the model with each Vσ.
+/// Runs the DEM scene (the calibration: free fall + loading runs across the case's
+/// velocities) and the model with each Vσ: arrival, loading fit, loading at v0, the case's.
 CheckResult run_check(const DemRunCase& c, const dem::Packing& packing, const dem::RunCallbacks& cb = {});
 std::string check_report(const DemRunCase& c, const CheckResult& r, ReportFormat format, const std::string& version);
 
