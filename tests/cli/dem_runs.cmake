@@ -47,3 +47,16 @@ rockshed_expect_failure("cli: dem impact refuses a negative mass"
 rockshed_expect_failure("cli: dem impact names a bad [dem.scene] value with its line"
   "dem_bad_mode\\.toml:26: \\[dem\\.scene\\] mode: unknown value \"freefall\""
   COMMAND $<TARGET_FILE:rockshed> dem impact ${DEMC}/dem_bad_mode.toml -q --cache-dir ${DEM_CACHE})
+
+# The DEM examples: the analytical model reads them as any case; one runs through the
+# DEM on the paper's full cushion (packed once into the build tree's cache, ~10 s).
+foreach(name dem_paper_5_2_type1 dem_paper_5_2_type2 dem_paper_5_2_type3 dem_paper_4_type2
+             dem_paper_3_flat_D0.5 dem_paper_3_flat_D1.0 dem_paper_3_flat_D1.5 dem_paper_3_flat_D2.0)
+  add_test(NAME "example: impact ${name}" COMMAND rockshed impact ${EXAMPLES}/${name}.toml --format json)
+  set_tests_properties("example: impact ${name}" PROPERTIES PASS_REGULAR_EXPRESSION "\"first_wave_complete\": true")
+endforeach()
+add_test(NAME "example: dem impact dem_paper_5_2_type2 (paper scene, 2000 kg/m at 28 m/s)"
+         COMMAND rockshed dem impact ${EXAMPLES}/dem_paper_5_2_type2.toml -q -f json --cache-dir ${DEM_CACHE})
+set_tests_properties("example: dem impact dem_paper_5_2_type2 (paper scene, 2000 kg/m at 28 m/s)" PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"peak_impact_force_N\": [0-9.e+]+.*\"end_reason\": \"the block left the cushion\""
+  RESOURCE_LOCK dem_runs_cache)
