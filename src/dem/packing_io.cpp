@@ -11,6 +11,8 @@
 #include <sstream>
 #include <system_error>
 
+#include <unistd.h>
+
 namespace rockshed::dem {
 
 namespace {
@@ -149,7 +151,8 @@ void save_packing(const Packing& pk, const std::string& path) {
           << " " << exact(c.shear_spring_force) << "\n";
     o << "end\n";
     // Whole or nothing: write a temporary file beside the target, then rename.
-    const std::string tmp = path + ".tmp" + std::to_string(std::hash<std::string>{}(path) % 100000);
+    // The process id keeps two runs filling the same cache entry apart.
+    const std::string tmp = path + ".tmp" + std::to_string(static_cast<long>(::getpid()));
     {
         std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
         if (!f) throw ComputationError("cannot write packing file " + tmp);

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 
 namespace rockshed::io {
 
@@ -88,6 +89,8 @@ DemCase read(const TomlDocument& doc) {
         dem.integer_or("seed", static_cast<long long>(c.packing.seed), Range::non_negative()));
     c.cache = dem.boolean_or("cache", c.cache);
     c.cache_dir = dem.optional_string("cache_dir").value_or("");
+    if (!c.cache_dir.empty() && std::filesystem::path(c.cache_dir).is_relative())
+        c.cache_dir = (std::filesystem::path(doc.file()).parent_path() / c.cache_dir).string(); // relative to the case file
     c.world.overlap_warning_ratio =
         dem.number_or("overlap_warning_ratio", c.world.overlap_warning_ratio, "", Range::positive());
     if (auto t = dem.optional_table("particles")) read_particles(*t, c.packing);

@@ -92,6 +92,13 @@ deposition_friction_angle = 0.0
                              InputError);
     }
 
+    TEST_CASE("a relative cache_dir is taken relative to the case file") {
+        const DemCase c = read_dem_case_string("[dem]\ncache_dir = \"cache\"\n", "cases/c.toml");
+        CHECK(c.cache_dir == "cases/cache");
+        const DemCase a = read_dem_case_string("[dem]\ncache_dir = \"/var/cache/x\"\n", "cases/c.toml");
+        CHECK(a.cache_dir == "/var/cache/x");
+    }
+
     TEST_CASE("the cache directory follows ROCKSHED_CACHE_DIR") {
         setenv("ROCKSHED_CACHE_DIR", "/tmp/rockshed-cache-test", 1);
         CHECK(rockshed::io::default_dem_cache_dir() == "/tmp/rockshed-cache-test");

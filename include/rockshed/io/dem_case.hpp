@@ -26,7 +26,7 @@ struct DemCase {
     dem::PackingParams packing;       ///< the cushion and how it is packed (SI)
     dem::WorldSettings world;         ///< production run: Δt, material, gravity (SI)
     bool cache = true;                ///< reuse packings from the cache
-    std::string cache_dir;            ///< "" = default_dem_cache_dir()
+    std::string cache_dir;            ///< "" = default_dem_cache_dir(); relative to the case file
 };
 
 /// Reads and validates the [dem] tables. Throws InputError naming file, line and key.
