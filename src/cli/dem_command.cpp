@@ -54,6 +54,11 @@ void warn_packing(const dem::PackingReport& r, const dem::PackingParams& p, doub
         fmt::print(stderr, "rockshed: warning: overlaps reached {:.3g} x the smaller radius during packing "
                            "(warning threshold {:g}; docs/dem.md \"the hard case\")\n",
                    r.max_overlap_ratio, overlap_warning_ratio);
+    if (p.calibrate_deposition_friction && !r.target_reached)
+        fmt::print(stderr, "rockshed: warning: interior void ratio {:.4f} not within {:g} of the target {:g} "
+                           "after {} packings (closest kept; deposition mu = {:.4g})\n",
+                   r.interior.void_ratio, p.void_ratio_tolerance, p.target_void_ratio, r.calibration_runs,
+                   r.deposition_friction_used);
     if (!r.deposition_at_rest)
         fmt::print(stderr, "rockshed: warning: deposition stopped at max_deposition_time = {:g} s before "
                            "rest (fastest clump {:.3g} m/s)\n", p.max_deposition_time, r.max_speed);
@@ -92,7 +97,9 @@ std::string format_pack(const dem::CachedPacking& c, const io::DemCase& dc, doub
         j.field("surface_height_m", r.surface_height);
         window_json(j, "interior", r.interior);
         window_json(j, "box", r.box);
-        j.field("deposition_friction_coefficient", p.deposition_friction_coefficient);
+        j.field("deposition_friction_coefficient", r.deposition_friction_used);
+        j.field("calibration_runs", r.calibration_runs);
+        j.field("target_reached", r.target_reached);
         j.field("friction_coefficient", p.material.friction_coefficient);
         j.field("deposition_time_s", r.deposition_time).field("settle_time_s", r.settle_time);
         j.field("deposition_at_rest", r.deposition_at_rest).field("settled_at_rest", r.settled_at_rest);
@@ -120,7 +127,10 @@ std::string format_pack(const dem::CachedPacking& c, const io::DemCase& dc, doub
                        r.interior.x1, r.interior.y0, r.interior.y1);
     out += fmt::format("  surface height      {:.4f} m (mean top over columns of d_max)\n", r.surface_height);
     out += fmt::format("  friction            deposition mu = {:.4g}, production mu = {:.4g}\n",
-                       p.deposition_friction_coefficient, p.material.friction_coefficient);
+                       r.deposition_friction_used, p.material.friction_coefficient);
+    if (p.calibrate_deposition_friction)
+        out += fmt::format("  calibration         {} packing(s), target {}reached (tolerance {:g})\n",
+                           r.calibration_runs, r.target_reached ? "" : "NOT ", p.void_ratio_tolerance);
     out += fmt::format("  deposition          {:.3f} s simulated{}, settling {:.3f} s{}\n", r.deposition_time,
                        r.deposition_at_rest ? "" : " (NOT at rest)", r.settle_time,
                        r.settled_at_rest ? "" : " (NOT at rest)");

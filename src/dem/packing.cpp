@@ -90,6 +90,10 @@ void validate(const PackingParams& p) {
             "must be > 0 s, got " + num(p.time_step));
     require(std::isfinite(p.target_void_ratio) && p.target_void_ratio > 0.0, "target_void_ratio",
             "must be > 0, got " + num(p.target_void_ratio));
+    require(std::isfinite(p.void_ratio_tolerance) && p.void_ratio_tolerance > 0.0,
+            "void_ratio_tolerance", "must be > 0, got " + num(p.void_ratio_tolerance));
+    require(p.max_calibration_runs >= 1 && p.max_calibration_runs <= 50, "max_calibration_runs",
+            "must be in [1, 50], got " + std::to_string(p.max_calibration_runs));
     require(std::isfinite(p.fill_factor) && p.fill_factor >= 1.0 && p.fill_factor <= 3.0,
             "fill_factor", "must be in [1, 3], got " + num(p.fill_factor));
     require(std::isfinite(p.rest_speed) && p.rest_speed > 0.0, "rest_speed",
@@ -146,8 +150,9 @@ void measure_packing(const World& w, const PackingParams& p, PackingReport& rep)
     rep.surface_height = std::accumulate(top.begin(), top.end(), 0.0) / static_cast<double>(columns);
 }
 
-Packing generate_packing(const PackingParams& p, const ProgressCallback& progress) {
-    validate(p);
+namespace {
+
+Packing generate_once(const PackingParams& p, double deposition_mu, const ProgressCallback& progress) {
     const auto wall_start = std::chrono::steady_clock::now();
     std::mt19937_64 rng(p.seed);
 
@@ -195,7 +200,7 @@ Packing generate_packing(const PackingParams& p, const ProgressCallback& progres
     WorldSettings ws;
     ws.time_step = p.time_step;
     ws.material = p.material;
-    ws.material.friction_coefficient = p.deposition_friction_coefficient;
+    ws.material.friction_coefficient = deposition_mu;
     World w(ws);
     const double rb = 0.5 * p.boundary_disc_diameter;
     const double wall_top = std::max(fill_height, p.thickness) + p.d_max;
@@ -239,8 +244,42 @@ Packing generate_packing(const PackingParams& p, const ProgressCallback& progres
     out = extract_packing(w, out);
     measure_packing(make_world(out, ws), p, rep);
     rep.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    rep.deposition_friction_used = deposition_mu;
+    rep.target_reached = std::abs(rep.interior.void_ratio - p.target_void_ratio) <= p.void_ratio_tolerance;
     out.report = rep;
     return out;
+}
+
+} // namespace
+
+Packing generate_packing(const PackingParams& p, const ProgressCallback& progress) {
+    validate(p);
+    Packing best = generate_once(p, p.deposition_friction_coefficient, progress);
+    if (!p.calibrate_deposition_friction || best.report.target_reached) return best;
+    // e_interior grows with the deposition friction (docs/dem.md calibration table):
+    // a secant on μ, kept within [0, production μ]; the closest packing is kept.
+    const double mu_max = p.material.friction_coefficient, step = 0.05;
+    const double target = p.target_void_ratio;
+    double mu0 = p.deposition_friction_coefficient, e0 = best.report.interior.void_ratio;
+    double mu1 = std::clamp(e0 > target ? mu0 - step : mu0 + step, 0.0, mu_max);
+    double runtime = best.report.runtime_s;
+    int runs = 1;
+    while (runs < p.max_calibration_runs && mu1 != mu0) {
+        Packing next = generate_once(p, mu1, progress);
+        ++runs;
+        runtime += next.report.runtime_s;
+        const double e1 = next.report.interior.void_ratio;
+        if (std::abs(e1 - target) < std::abs(best.report.interior.void_ratio - target)) best = std::move(next);
+        if (best.report.target_reached) break;
+        if ((mu1 == 0.0 && e1 > target) || (mu1 == mu_max && e1 < target)) break; // out of reach
+        const double mu2 = e1 != e0 ? mu1 + (target - e1) * (mu1 - mu0) / (e1 - e0)
+                                    : mu1 + (e1 > target ? -step : step);
+        mu0 = mu1, e0 = e1;
+        mu1 = std::clamp(mu2, 0.0, mu_max);
+    }
+    best.report.runtime_s = runtime;
+    best.report.calibration_runs = runs;
+    return best;
 }
 
 World make_world(const Packing& packing, const WorldSettings& settings) {

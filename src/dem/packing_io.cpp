@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -21,7 +22,7 @@ constexpr const char* magic = "rockshed-dem-packing";
 constexpr int format_version = 1;
 // Bumped whenever the generator or the engine changes what a packing comes out as, so
 // that a cache never serves a packing of an older engine (part of the key).
-constexpr int generator_version = 2;
+constexpr int generator_version = 3;
 
 // Shortest text that reads back to the same double (std::to_chars round trip).
 std::string exact(double x) {
@@ -103,6 +104,9 @@ std::string packing_key_text(const PackingParams& p) {
       << "boundary_disc_diameter " << exact(p.boundary_disc_diameter) << "\n"
       << "time_step " << exact(p.time_step) << "\n"
       << "target_void_ratio " << exact(p.target_void_ratio) << "\n"
+      << "calibrate_deposition_friction " << (p.calibrate_deposition_friction ? 1 : 0) << "\n"
+      << "void_ratio_tolerance " << exact(p.void_ratio_tolerance) << "\n"
+      << "max_calibration_runs " << p.max_calibration_runs << "\n"
       << "fill_factor " << exact(p.fill_factor) << "\n"
       << "rest_speed " << exact(p.rest_speed) << "\n"
       << "deposition_rest_speed " << exact(p.deposition_rest_speed) << "\n"
@@ -137,7 +141,9 @@ void save_packing(const Packing& pk, const std::string& path) {
       << "report settled_at_rest " << (r.settled_at_rest ? 1 : 0) << "\n"
       << "report max_speed " << exact(r.max_speed) << "\n"
       << "report max_overlap_ratio " << exact(r.max_overlap_ratio) << "\n"
-      << "report runtime_s " << exact(r.runtime_s) << "\n";
+      << "report runtime_s " << exact(r.runtime_s) << "\n"
+      << "report deposition_friction_used " << exact(r.deposition_friction_used) << "\n"
+      << "report calibration_runs " << r.calibration_runs << "\n";
     o << "bodies " << pk.bodies.size() << "\n";
     for (const PackedBody& b : pk.bodies) {
         o << "body " << motion_name(b.motion) << " " << b.discs.size() << " " << exact(b.vx) << " "
@@ -213,6 +219,9 @@ Packing load_packing(const std::string& path) {
         else if (name == "boundary_disc_diameter") p.boundary_disc_diameter = d();
         else if (name == "time_step") p.time_step = d();
         else if (name == "target_void_ratio") p.target_void_ratio = d();
+        else if (name == "calibrate_deposition_friction") p.calibrate_deposition_friction = d() != 0.0;
+        else if (name == "void_ratio_tolerance") p.void_ratio_tolerance = d();
+        else if (name == "max_calibration_runs") p.max_calibration_runs = static_cast<int>(d());
         else if (name == "fill_factor") p.fill_factor = d();
         else if (name == "rest_speed") p.rest_speed = d();
         else if (name == "deposition_rest_speed") p.deposition_rest_speed = d();
@@ -239,6 +248,8 @@ Packing load_packing(const std::string& path) {
     r.max_speed = report("max_speed");
     r.max_overlap_ratio = report("max_overlap_ratio");
     r.runtime_s = report("runtime_s");
+    r.deposition_friction_used = report("deposition_friction_used");
+    r.calibration_runs = static_cast<int>(report("calibration_runs"));
     rd.expect("bodies");
     const auto nb = rd.count();
     std::size_t discs = 0;
@@ -281,6 +292,7 @@ Packing load_packing(const std::string& path) {
     ws.time_step = p.time_step;
     const World w = make_world(pk, ws);
     measure_packing(w, p, r);
+    r.target_reached = std::abs(r.interior.void_ratio - p.target_void_ratio) <= p.void_ratio_tolerance;
     return pk;
 }
 

@@ -53,6 +53,9 @@ void read_packing(TableReader& t, dem::PackingParams& p) {
     p.time_step = t.number_or("time_step", p.time_step, "s", Range::positive());
     p.target_void_ratio = t.number_or("target_void_ratio", p.target_void_ratio, "", Range::open(0.0, 10.0));
     p.fill_factor = t.number_or("fill_factor", p.fill_factor, "", Range::closed(1.0, 3.0));
+    p.calibrate_deposition_friction = t.boolean_or("calibrate_deposition_friction", p.calibrate_deposition_friction);
+    p.void_ratio_tolerance = t.number_or("void_ratio_tolerance", p.void_ratio_tolerance, "", Range::positive());
+    p.max_calibration_runs = static_cast<int>(t.integer_or("max_calibration_runs", p.max_calibration_runs, Range::closed(1, 50)));
     p.rest_speed = t.number_or("rest_speed", p.rest_speed, "m/s", Range::positive());
     p.deposition_rest_speed =
         t.number_or("deposition_rest_speed", p.deposition_rest_speed, "m/s", Range::positive());

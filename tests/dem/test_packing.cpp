@@ -198,6 +198,27 @@ TEST_SUITE("dem/packing") {
         CHECK(worst < 1e-4);
     }
 
+    TEST_CASE("calibration of the deposition friction toward a target void ratio") {
+        PackingParams p = small_box(2);
+        p.calibrate_deposition_friction = true;
+        p.void_ratio_tolerance = 0.01;
+        p.target_void_ratio = 0.27; // looser than the default deposition gives
+        const Packing pk = generate_packing(p);
+        CAPTURE(pk.report.interior.void_ratio);
+        CHECK(pk.report.calibration_runs >= 2);
+        CHECK(pk.report.deposition_friction_used > p.deposition_friction_coefficient);
+        if (pk.report.target_reached)
+            CHECK(std::abs(pk.report.interior.void_ratio - 0.27) <= 0.01);
+        else
+            CHECK(pk.report.calibration_runs == p.max_calibration_runs);
+        // Out of reach (denser than frictionless deposition): stops at μ = 0, says so.
+        p.target_void_ratio = 0.05;
+        const Packing dense = generate_packing(p);
+        CHECK_FALSE(dense.report.target_reached);
+        CHECK(dense.report.deposition_friction_used == 0.0);
+        CHECK(dense.report.calibration_runs < p.max_calibration_runs); // stopped at the bound
+    }
+
     TEST_CASE("lower deposition friction packs denser") {
         PackingParams loose = small_box(3), dense = small_box(3);
         loose.deposition_friction_coefficient = 0.3;

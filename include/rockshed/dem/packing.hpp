@@ -27,6 +27,12 @@ struct PackingParams {
     double boundary_disc_diameter = 0.02; ///< fixed boundary discs [m] (docs/dem.md)
     double time_step = 5.0e-5;       ///< Δt during packing [s] (checked against the limit)
     double target_void_ratio = 0.23; ///< sizes the number of clumps; reported against [-]
+    /// Regenerate with the deposition friction adjusted (secant on the interior void
+    /// ratio, within [0, production μ]) until e_interior is within
+    /// void_ratio_tolerance of the target, or max_calibration_runs.
+    bool calibrate_deposition_friction = false;
+    double void_ratio_tolerance = 0.005; ///< [-]
+    int max_calibration_runs = 5;        ///< packings generated at most when calibrating
     double fill_factor = 1.12;       ///< generated solid area / the target's [-], > 1: trimmed
     double rest_speed = 0.01;        ///< settled when every clump is slower [m/s]
     /// Deposition ends (and the trim happens) when every clump is slower [m/s]; looser
@@ -62,7 +68,10 @@ struct PackingReport {
     bool settled_at_rest = false;        ///< reached rest_speed before max_settle_time
     double max_speed = 0.0;              ///< fastest clump at the end [m/s]
     double max_overlap_ratio = 0.0;      ///< δ / r_min seen during packing [-]
-    double runtime_s = 0.0;              ///< wall clock of the generation [s]
+    double runtime_s = 0.0;              ///< wall clock of the generation [s], all runs
+    double deposition_friction_used = 0.0; ///< μ of the deposition of this packing [-]
+    int calibration_runs = 1;            ///< packings generated (1 without calibration)
+    bool target_reached = false;         ///< |e_interior − target| <= void_ratio_tolerance
 };
 
 struct PackedBody {

@@ -10,6 +10,7 @@
 //                    shear_damping_ratio, friction_angle (deg), no_tension
 //   [dem.packing]    width, thickness (m), deposition_friction_angle (deg),
 //                    boundary_disc_diameter (m), time_step (s), target_void_ratio,
+//                    calibrate_deposition_friction, void_ratio_tolerance, max_calibration_runs,
 //                    fill_factor, rest_speed, deposition_rest_speed (m/s), max_deposition_time,
 //                    max_settle_time (s), interior_margin (m)
 #include "rockshed/dem/packing.hpp"
