@@ -177,7 +177,7 @@ TEST_SUITE("dem/packing") {
         // The settled packing stores elastic energy in its contacts; without gravity,
         // damping and friction (μ = 0 drops the shear springs at the first step, so E0
         // is taken after it) kinetic + elastic energy is conserved to 1e-4 over 1e4
-        // steps; ω0 Δt ≈ 0.01 for the lightest pair.
+        // steps; ω0 Δt ≈ 0.005 for the lightest pair (ω0 = √(k_n/m_eff)).
         WorldSettings s;
         s.gravity_y = 0.0;
         s.material.normal_damping_ratio = 0.0;
