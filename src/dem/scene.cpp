@@ -378,12 +378,15 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
     // iterated from Vσ = 100 m/s (the paper's order of magnitude) to a fixed point.
     double t_reflect = 2.0 * sum.layer_thickness / 100.0;
     const double S_full = envelope.profile_height() + pk.d_max;
+    // In free fall only v >= v0/2: slower, the static bearing and the reflected wave
+    // dominate F and the ratio F/(ρ v A') is no longer the dynamic stress.
+    const double v_min = p.mode == LoadingMode::FreeFall ? 0.5 * p.velocity : 1e-12;
     const auto window_mean = [&](double S_lo, double& stress, int& count, double& t0, double& t1) {
         double ratio = 0.0;
         stress = 0.0;
         count = 0;
         for (const DemSample& s : res.samples) {
-            if (s.time <= 0.0 || s.time > t_reflect || s.penetration < S_lo || s.velocity <= 0.0) continue;
+            if (s.time <= 0.0 || s.time > t_reflect || s.penetration < S_lo || s.velocity < v_min) continue;
             const double a = envelope.at(s.penetration, core::Dimension::Plane2D).projected_area;
             if (!(a > 0.0)) continue;
             if (count == 0) t0 = s.time;
@@ -398,15 +401,21 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
     int count = 0;
     double S_lo = S_full;
     for (int pass = 0; pass < 2; ++pass) {
+        int good = 0;
         for (int it = 0; it < 8; ++it) {
-            const double vs = window_mean(S_lo, sum.loading_stress, count, sum.loading_window_start,
-                                          sum.loading_window_end);
-            if (count == 0 || !(vs > 0.0)) break;
+            double stress = 0.0, t0 = 0.0, t1 = 0.0;
+            const double vs = window_mean(S_lo, stress, count, t0, t1);
+            if (count < 2 || !(vs > 0.0)) break; // keep the last window with samples
+            good = count;
             sum.wave_speed_loading = vs;
+            sum.loading_stress = stress;
+            sum.loading_window_start = t0;
+            sum.loading_window_end = t1;
             const double next = 2.0 * sum.layer_thickness / vs - 0.5 * p.average_window;
             if (std::abs(next - t_reflect) < 0.5 * p.output_interval) break;
             t_reflect = next;
         }
+        count = good;
         sum.loading_plateau = pass == 0 && count >= 2;
         if (count >= 2) break;
         S_lo = 2.0 * pk.d_max; // no plateau: the rising part

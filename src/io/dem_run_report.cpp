@@ -228,7 +228,7 @@ std::string dem_calibration_report(const DemRunCase& c, const dem::WaveSpeedCali
     for (const std::string& ch : c.choices) pre.push_back(ch);
     std::vector<std::string> notes{
         "arrival: Vsigma = T / t_p, t_p from first contact to the transmitted force 1 kN/m over static (seed paper Sect. 2.4, Fig. 5)",
-        "loading: sigma = F/A' averaged from full engagement to the return of the wave reflected from the base (2 t_p), "
+        "loading: sigma = F/A' averaged from full engagement (S >= profile height + d_max) to the return of the wave reflected from the base (2T/Vsigma_loading, iterated), "
         "fitted by sigma = rho Vsigma v through the origin (seed paper Sects. 3-5.1)",
         "the two definitions need not agree (design.md); the model uses Vsigma in sigma = rho Vsigma v, so the loading "
         "one is the calibration for the model"};
