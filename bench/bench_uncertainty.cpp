@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -32,6 +33,14 @@ std::string machine() {
                        "g++",
 #endif
                        __VERSION__, ROCKSHED_BENCH_FLAGS);
+}
+
+// The machine is shared: the load average says how much of it the run had.
+std::string load_average() {
+    std::ifstream in("/proc/loadavg");
+    std::string one, five, fifteen;
+    in >> one >> five >> fifteen;
+    return one.empty() ? "unknown" : one + " " + five + " " + fifteen;
 }
 
 double median(std::vector<double> v) {
@@ -60,9 +69,11 @@ int main(int argc, char** argv) {
     const unsigned all = rockshed::core::default_jobs();
     std::string md = "# Monte Carlo: samples of the analytical model per second\n\n";
     md += fmt::format("Machine: {}. {} samples per run, median of {} runs per cell (wall clock, whole "
-                      "`run_monte_carlo`: sampling, model, statistics).\n\n",
-                      machine(), samples, repeat);
-    md += "| case | rtol | threads | s per run | samples/s | µs/sample·thread | fingerprint |\n|---|---:|---:|---:|---:|---:|---|\n";
+                      "`run_monte_carlo`: sampling, model, statistics; CPU time summed over its threads). Load "
+                      "average when started: {}.\n\n",
+                      machine(), samples, repeat, load_average());
+    md += "| case | rtol | threads | wall s per run | samples/s (wall) | CPU µs per sample | fingerprint |\n"
+          "|---|---:|---:|---:|---:|---:|---|\n";
     bool consistent = true;
     for (const auto& file : cases) {
         const rockshed::io::Study study = rockshed::io::read_study_file(file);
@@ -79,13 +90,15 @@ int main(int argc, char** argv) {
                 settings.jobs = jobs;
                 auto solver = study.uncertainty->solver;
                 solver.rtol = rtol;
-                std::vector<double> times;
+                std::vector<double> times, cpu;
                 std::uint64_t fp = 0;
                 for (int r = 0; r < repeat; ++r) {
+                    const std::clock_t c0 = std::clock(); // CPU time of all threads of the process
                     const auto t0 = std::chrono::steady_clock::now();
                     const auto res = rockshed::core::run_monte_carlo(study.base.model, study.base.shape, solver,
                                                                      study.uncertainty->inputs, settings);
                     times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+                    cpu.push_back(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
                     fp = res.fingerprint;
                 }
                 if (jobs == 1) reference = fp;
@@ -93,7 +106,7 @@ int main(int argc, char** argv) {
                 const double t = median(times);
                 const double rate = static_cast<double>(samples) / t;
                 md += fmt::format("| {} | {:g} | {} | {:.2f} | {:.0f} | {:.2f} | {:016x} |\n", file, rtol, jobs, t, rate,
-                                  1e6 * t * jobs / static_cast<double>(samples), fp);
+                                  1e6 * median(cpu) / static_cast<double>(samples), fp);
                 fmt::print(stderr, "{} rtol {:g} threads {}: {:.2f} s, {:.0f} samples/s\n", file, rtol, jobs, t, rate);
             }
         }
