@@ -297,6 +297,19 @@ std::string check_report(const DemRunCase& c, const CheckResult& r, ReportFormat
     const CheckRun& best = r.runs[r.best];
     extra += fmt::format("{}the DEM's first wave is reproduced best by Vsigma = {:.1f} m/s ({}): first-wave L2 error {:.1f} %\n",
                          md ? "\n" : "  ", best.wave_speed, best.name, 100.0 * best.first_wave_l2_error);
+    // Of the two DEM definitions, which one reproduces the DEM (design.md)?
+    const CheckRun* arrival = nullptr;
+    const CheckRun* loading = nullptr;
+    for (const CheckRun& run : r.runs) {
+        if (run.name.rfind("arrival", 0) == 0) arrival = &run;
+        if (run.name.rfind("loading (DEM, fit", 0) == 0) loading = &run;
+    }
+    if (arrival && loading) {
+        const CheckRun* w = loading->first_wave_l2_error <= arrival->first_wave_l2_error ? loading : arrival;
+        extra += fmt::format("{}of the two DEM definitions, the {} one reproduces the DEM better: L2 {:.1f} % against {:.1f} %\n",
+                             md ? "\n" : "  ", w == loading ? "loading" : "arrival", 100.0 * w->first_wave_l2_error,
+                             100.0 * (w == loading ? arrival : loading)->first_wave_l2_error);
+    }
     std::vector<std::string> pre{fmt::format("case {}", c.model.file)};
     for (const std::string& ch : c.choices) pre.push_back(ch);
     std::vector<std::string> notes{

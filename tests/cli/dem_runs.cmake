@@ -25,7 +25,7 @@ set_tests_properties("cli: dem impact --out writes the waveform CSV and VTK snap
 add_test(NAME "cli: dem calibrate fits sigma = rho Vsigma v with residuals"
          COMMAND rockshed dem calibrate ${DEMC}/dem_small.toml -q -f json --cache-dir ${DEM_CACHE})
 set_tests_properties("cli: dem calibrate fits sigma = rho Vsigma v with residuals" PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"wave_speed_loading_m_s\": [0-9.e+]+,.*\"loading_runs\": \\[.*\"residual_Pa\""
+  PASS_REGULAR_EXPRESSION "\"wave_speed_loading_m_s\": [1-9][0-9.e+]*,.*\"loading_runs\": \\[.*\"residual_Pa\""
   RESOURCE_LOCK dem_runs_cache)
 
 add_test(NAME "cli: check runs the model beside the DEM and names the best Vsigma"
@@ -60,3 +60,11 @@ add_test(NAME "example: dem impact dem_paper_5_2_type2 (paper scene, 2000 kg/m a
 set_tests_properties("example: dem impact dem_paper_5_2_type2 (paper scene, 2000 kg/m at 28 m/s)" PROPERTIES
   PASS_REGULAR_EXPRESSION "\"peak_impact_force_N\": [0-9.e+]+.*\"end_reason\": \"the block left the cushion\""
   RESOURCE_LOCK dem_runs_cache)
+
+add_test(NAME "cli: dem impact at constant velocity reports the loading wave speed"
+         COMMAND rockshed dem impact ${DEMC}/dem_small_loading.toml -q -f json --cache-dir ${DEM_CACHE})
+set_tests_properties("cli: dem impact at constant velocity reports the loading wave speed" PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"velocity_m_s\": 20,.*\"wave_speed_loading_m_s\": [1-9][0-9.e+]*,.*\"mode\": \"constant_velocity\",.*\"loading_plateau\": true"
+  RESOURCE_LOCK dem_runs_cache)
+set_tests_properties("cli: check runs the model beside the DEM and names the best Vsigma" PROPERTIES
+  PASS_REGULAR_EXPRESSION "first-wave L2 error.*the DEM's first wave is reproduced best by Vsigma = [0-9.]+ m/s.*of the two DEM definitions, the (loading|arrival) one reproduces the DEM better")
