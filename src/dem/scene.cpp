@@ -355,6 +355,7 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
         if (s.penetration > sum.max_penetration)
             sum.max_penetration = s.penetration, sum.time_of_max_penetration = s.time;
     }
+    // F_t / F_f (seed paper Sect. 1, Fig. 1), the transmitted force over its static value.
     sum.force_ratio = sum.peak_impact_force > 0.0 ? sum.peak_transmitted_dynamic / sum.peak_impact_force : 0.0;
     for (const DemSample& s : res.samples)
         if (s.time > sum.time_of_max_penetration) sum.rebound_velocity = std::max(sum.rebound_velocity, -s.velocity);
@@ -391,8 +392,8 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
             if (!(a > 0.0)) continue;
             if (count == 0) t0 = s.time;
             t1 = s.time;
-            stress += s.impact_force_avg / a;
-            ratio += s.impact_force_avg / (info.density * s.velocity * a);
+            stress += s.impact_force_avg / a;                              // σ = F / A' (seed paper Sect. 5.1)
+            ratio += s.impact_force_avg / (info.density * s.velocity * a); // Vσ = F / (ρ v A'), Sect. 5.1 inverted
             ++count;
         }
         if (count > 0) stress /= count, ratio /= count;
@@ -440,7 +441,7 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
         sum.observation_reached = true;
         sum.observation_velocity = lerp(a.velocity, b.velocity);
         sum.observation_mean_stress = lerp(a.cell_mean_stress, b.cell_mean_stress);
-        sum.observation_impact_stress = lerp(a.impact_force_avg, b.impact_force_avg) / block.width;
+        sum.observation_impact_stress = lerp(a.impact_force_avg, b.impact_force_avg) / block.width; // σf = F_f / D (Sect. 3.2)
         break;
     }
 
