@@ -94,7 +94,7 @@ void setup_uncertainty(CLI::App& app) {
     sub->add_option("-j,--jobs", opt->jobs, "threads (default: all cores); the result does not depend on it")
         ->check(CLI::Range(1u, 4096u));
     sub->add_option("-n,--samples", opt->samples, "number of samples instead of the case's")
-        ->check(CLI::Range(1000LL, 100000000LL));
+        ->check(CLI::Range(1000LL, 10000000LL));
     sub->add_option("--seed", opt->seed, "seed instead of the case's")->check(CLI::NonNegativeNumber);
     sub->callback([opt] { run_uncertainty_command(*opt); });
 }

@@ -21,7 +21,7 @@ using core::StudyParameter;
 constexpr std::size_t max_axis_points = 100000;
 constexpr std::size_t max_sweep_points = 1000000;
 constexpr long long min_samples = 1000; // below, the 99 % quantile has no 95 % interval (0.99^n > 2.5 %)
-constexpr long long max_samples = 100000000;
+constexpr long long max_samples = 10000000; // ~0.5 GB of per-sample outputs and sorted copies
 
 // A core error (naming its key) becomes an InputError at that key of `table`.
 template <class F> auto in_table(const TableReader& table, F&& f) {

@@ -185,7 +185,7 @@ std = 5.0
 
 TEST_CASE("uncertainty errors name file, line, table and key") {
     CHECK(error_of("[uncertainty]\nsamples = 10\n[uncertainty.mass]\ndistribution = \"normal\"\nstd = 1.0\n") ==
-          "s.toml:19: [uncertainty] samples: must be in [1000, 1e+08] (got 10)");
+          "s.toml:19: [uncertainty] samples: must be in [1000, 1e+07] (got 10)");
     CHECK(error_of("[uncertainty]\nsamples = 1000\n") ==
           "s.toml:18: [uncertainty]: no uncertain input: add a table [uncertainty.NAME] for one of mass, height, "
           "velocity, density, wave_speed, thickness, diameter, edge_radius, cap_radius, cap_height, apex_angle");
