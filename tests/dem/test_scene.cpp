@@ -157,3 +157,19 @@ TEST_SUITE("dem/scene") {
         CHECK(base == Approx(total).epsilon(0.05));
     }
 }
+
+TEST_SUITE("dem/scene") {
+    TEST_CASE("a run is deterministic: the same scene gives bit-identical samples") {
+        SceneParams s = test::small_scene(LoadingMode::FreeFall, 4.0);
+        s.duration = 0.01;
+        const DemRunResult a = run_scene(s, test::small_envelope(), test::small_cushion(), WorldSettings{});
+        const DemRunResult b = run_scene(s, test::small_envelope(), test::small_cushion(), WorldSettings{});
+        REQUIRE(a.samples.size() == b.samples.size());
+        for (std::size_t j = 0; j < a.samples.size(); ++j) {
+            CHECK(a.samples[j].impact_force == b.samples[j].impact_force);
+            CHECK(a.samples[j].transmitted_force == b.samples[j].transmitted_force);
+            CHECK(a.samples[j].penetration == b.samples[j].penetration);
+        }
+        CHECK(a.summary.arrival_time == b.summary.arrival_time);
+    }
+}
