@@ -173,3 +173,34 @@ TEST_SUITE("dem/scene") {
         CHECK(a.summary.arrival_time == b.summary.arrival_time);
     }
 }
+
+TEST_SUITE("dem/scene") {
+    TEST_CASE("block of discs: hemisphere (type 3), cone and a convex user profile") {
+        // A tip of slope β (to the horizontal) rounded by a disc of radius ρ tangent to
+        // both flanks: the disc's centre is ρ / cos β above the tip, its bottom
+        // ρ (1/cos β − 1) above it (hemisphere: β = 0).
+        const double rho = 0.025;
+        struct Shape {
+            core::BlockProfile profile;
+            double beta;
+        };
+        const std::vector<Shape> shapes{
+            {core::BlockProfile::hemisphere(1.0), 0.0},
+            {core::BlockProfile::cone(0.8, rockshed::units::deg_to_rad(120.0)), rockshed::units::deg_to_rad(30.0)},
+            {core::BlockProfile::polyline({{0.0, 0.0}, {0.3, 0.05}, {0.45, 0.2}, {0.5, 0.4}}), std::atan(0.05 / 0.3)}};
+        for (const Shape& sh : shapes) {
+            BlockSpec spec;
+            spec.profile = sh.profile;
+            spec.mass = 1500.0;
+            const BlockBody b = build_block(spec, 0.0, 0.0);
+            CHECK(b.mass == Approx(1500.0).epsilon(1e-12));
+            CHECK(b.inertia == Approx(b.solid_inertia).epsilon(1e-6));
+            double xmax = -1e9, ymin = 1e9;
+            for (const DiscDef& d : b.def.discs) xmax = std::max(xmax, d.x + d.radius), ymin = std::min(ymin, d.y - d.radius);
+            CHECK(xmax == Approx(sh.profile.max_radius()).epsilon(1e-9)); // the wall
+            // The hemisphere's arc is sampled at 1°: its chords lie inside by at most
+            // R (1 − cos 0.5°) = 1.9e-5 m.
+            CHECK(std::abs(ymin - rho * (1.0 / std::cos(sh.beta) - 1.0)) < 2e-5);
+        }
+    }
+}
