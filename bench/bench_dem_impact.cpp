@@ -102,6 +102,15 @@ int main(int argc, char** argv) {
     out += fmt::format("| model, adaptive DP5(4) (first wave) | first wave | {:.3f} ms | – | – | – |\n", model_s[0] * 1e3);
     out += fmt::format("| model, paper scheme (2000 steps) | 100 ms | {:.3f} ms | {:.3f} ms | – | – |\n", model_s[1] * 1e3,
                        model_s[1] * 1e3);
+    out += "\nTime per stage of the last DEM run (World::step's profile; the rest is the probes: forces every step,\n"
+           "stresses and samples every 0.5 ms):\n\n| stage | s | share |\n|---|---|---|\n";
+    const dem::StepProfile& pr = last.summary.profile;
+    for (int k = 0; k < dem::StepProfile::stage_count; ++k)
+        out += fmt::format("| {} | {:.3f} | {:.0f} % |\n", dem::StepProfile::stage_names[static_cast<std::size_t>(k)],
+                           pr.seconds[static_cast<std::size_t>(k)],
+                           100.0 * pr.seconds[static_cast<std::size_t>(k)] / last.summary.runtime_s);
+    out += fmt::format("| probes and bookkeeping | {:.3f} | {:.0f} % |\n", last.summary.runtime_s - pr.total(),
+                       100.0 * (last.summary.runtime_s - pr.total()) / last.summary.runtime_s);
     out += fmt::format("\nDEM / model (paper scheme) runtime ratio: {:.0f}x. Issue 5 target: the DEM's 100 ms under 2 s: {}.\n",
                        dm / model_s[1], dm * 0.1 / last.summary.duration < 2.0 ? "met" : "NOT met");
     fmt::print("{}", out);

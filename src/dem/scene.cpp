@@ -458,6 +458,7 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
                                std::to_string(stats.crossed_centres) +
                                " with crossed centres): the linear contact is far outside small overlaps");
     sum.steps = w.step_count();
+    sum.profile = w.profile();
     sum.end_reason = end_reason;
     sum.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     return res;

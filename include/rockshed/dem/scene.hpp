@@ -155,6 +155,7 @@ struct DemRunSummary {
     double contact_time = 0.0;            ///< first contact after the start [s]
     long long steps = 0;
     double runtime_s = 0.0;               ///< wall clock of the run [s]
+    StepProfile profile;                  ///< time per stage of World::step (the rest: probes)
     std::string end_reason;               ///< why the run stopped
     std::vector<std::string> warnings;
     std::vector<std::string> notes;       ///< what was chosen and why
