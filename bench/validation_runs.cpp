@@ -34,13 +34,15 @@ void write(const std::string& name, const std::string& text) {
 
 dem::DemRunResult run(const io::DemRunCase& c, const dem::Packing& pk, const dem::SceneParams& s) {
     dem::DemRunResult r = dem::run_scene(s, c.envelope, pk, c.dem.world);
-    fmt::print(stderr, "validation: {} v = {:.2f} m/s: peak {:.0f} kN/m, S_max {:.3f} m, {:.2f} s\n",
-               c.model.file, s.velocity, u::to_kN(r.summary.peak_impact_force), r.summary.max_penetration,
-               r.summary.runtime_s);
+    fmt::print(stderr,
+               "validation: {} v = {:.2f} m/s: peak {:.0f} kN/m, S_max {:.3f} m, {:.2f} s\n",
+               c.model.file, s.velocity, u::to_kN(r.summary.peak_impact_force),
+               r.summary.max_penetration, r.summary.runtime_s);
     return r;
 }
 
-plot::Series series(const std::string& label, const std::vector<double>& x, const std::vector<double>& y,
+plot::Series series(const std::string& label, const std::vector<double>& x,
+                    const std::vector<double>& y,
                     plot::Series::Style st = plot::Series::Style::Line) {
     plot::Series s;
     s.label = label;
@@ -53,7 +55,8 @@ plot::Series series(const std::string& label, const std::vector<double>& x, cons
 } // namespace
 
 int main(int argc, char** argv) {
-    if (argc > 1) out_dir = argv[1];
+    if (argc > 1)
+        out_dir = argv[1];
     cache_dir = argc > 2 ? argv[2] : io::default_dem_cache_dir();
     std::filesystem::create_directories(out_dir);
     const auto t0 = std::chrono::steady_clock::now();
@@ -70,37 +73,55 @@ int main(int argc, char** argv) {
         csv += fmt::format("void_ratio_box,{:.4f},0.23,-\n", rep.box.void_ratio);
         csv += fmt::format("dry_density_interior,{:.1f},2145,kg/m3\n", rep.interior.dry_density);
         csv += fmt::format("dry_density_box,{:.1f},2145,kg/m3\n", rep.box.dry_density);
-        csv += fmt::format("clumps,{},,-\ndiscs,{},,-\nsurface_height,{:.4f},0.9,m\n", rep.clumps, rep.discs,
-                           rep.surface_height);
+        csv += fmt::format("clumps,{},,-\ndiscs,{},,-\nsurface_height,{:.4f},0.9,m\n", rep.clumps,
+                           rep.discs, rep.surface_height);
         write("packing.csv", csv);
         md += "## Packing\n\n| quantity | ours | paper |\n|---|---|---|\n";
-        md += fmt::format("| void ratio e (interior window) | {:.3f} | 0.23 |\n| void ratio e (whole box) | {:.3f} | 0.23 |\n",
+        md += fmt::format("| void ratio e (interior window) | {:.3f} | 0.23 |\n| void ratio e "
+                          "(whole box) | {:.3f} | 0.23 |\n",
                           rep.interior.void_ratio, rep.box.void_ratio);
-        md += fmt::format("| dry density (interior) [kg/m³] | {:.0f} | 2145 |\n| dry density (box) [kg/m³] | {:.0f} | 2145 |\n",
+        md += fmt::format("| dry density (interior) [kg/m³] | {:.0f} | 2145 |\n| dry density (box) "
+                          "[kg/m³] | {:.0f} | 2145 |\n",
                           rep.interior.dry_density, rep.box.dry_density);
         md += fmt::format("| clumps / discs | {} / {} | – |\n\n", rep.clumps, rep.discs);
     }
 
     // --- Sect. 3: flat blocks D = 0.5 … 2.0 m, 3000 kg, H = 30 m -------------------
     {
-        std::string wave = "D_m,t_s,impact_force_avg_N,penetration_m,velocity_m_s,cell_mean_stress_Pa,impact_stress_Pa\n";
+        std::string wave = "D_m,t_s,impact_force_avg_N,penetration_m,velocity_m_s,cell_mean_stress_"
+                           "Pa,impact_stress_Pa\n";
         md += "## Sect. 3: flat blocks, 3000 kg/m, H = 30 m (Figs. 6, 7)\n\n";
-        md += "| D [m] | peak F_f [kN/m] | t_peak [ms] | S_max [m] | v at S = 0.1 m [m/s] | σm at S = 0.1 m [kPa] | "
-              "σf = F/D at S = 0.1 m [kPa] | F_t/F_f | max overlap/r | runtime [s] |\n|---|---|---|---|---|---|---|---|---|---|\n";
-        plot::Panel pf{"impact force (1 ms moving average)", "time t [ms]", "F_f [kN/m]", {}, {}, false, false};
+        md += "| D [m] | peak F_f [kN/m] | t_peak [ms] | S_max [m] | v at S = 0.1 m [m/s] | σm at "
+              "S = 0.1 m [kPa] | "
+              "σf = F/D at S = 0.1 m [kPa] | F_t/F_f | max overlap/r | runtime [s] "
+              "|\n|---|---|---|---|---|---|---|---|---|---|\n";
+        plot::Panel pf{"impact force (1 ms moving average)",
+                       "time t [ms]",
+                       "F_f [kN/m]",
+                       {},
+                       {},
+                       false,
+                       false};
         plot::Panel ps{"penetration", "time t [ms]", "S [m]", {}, {}, false, false};
-        plot::Panel pm{"mean principal stress under the block (second row of 0.1 m cells)", "time t [ms]", "σm [kPa]",
-                       {}, {}, false, false};
+        plot::Panel pm{"mean principal stress under the block (second row of 0.1 m cells)",
+                       "time t [ms]",
+                       "σm [kPa]",
+                       {},
+                       {},
+                       false,
+                       false};
         std::vector<double> v7, sm7, sf7;
         for (const char* d : {"0.5", "1.0", "1.5", "2.0"}) {
-            const io::DemRunCase c = io::read_dem_run_case_file(std::string("examples/dem_paper_3_flat_D") + d + ".toml");
+            const io::DemRunCase c = io::read_dem_run_case_file(
+                std::string("examples/dem_paper_3_flat_D") + d + ".toml");
             const dem::CachedPacking p = io::dem_run_packing(c, cache_dir, false);
             const dem::DemRunResult r = run(c, p.packing, c.scene);
             const auto& m = r.summary;
             std::vector<double> t, f, s, sig;
             for (const auto& x : r.samples) {
-                wave += fmt::format("{},{},{},{},{},{},{}\n", d, x.time, x.impact_force_avg, x.penetration, x.velocity,
-                                    x.cell_mean_stress, x.impact_force_avg / r.scene.block_width);
+                wave += fmt::format("{},{},{},{},{},{},{}\n", d, x.time, x.impact_force_avg,
+                                    x.penetration, x.velocity, x.cell_mean_stress,
+                                    x.impact_force_avg / r.scene.block_width);
                 t.push_back(u::to_ms(x.time));
                 f.push_back(u::to_kN(x.impact_force_avg));
                 s.push_back(x.penetration);
@@ -109,10 +130,13 @@ int main(int argc, char** argv) {
             pf.series.push_back(series(std::string("D = ") + d + " m", t, f));
             ps.series.push_back(series(std::string("D = ") + d + " m", t, s));
             pm.series.push_back(series(std::string("D = ") + d + " m", t, sig));
-            md += fmt::format("| {} | {:.0f} | {:.1f} | {:.3f} | {:.2f} | {:.0f} | {:.0f} | {:.2f} | {:.2f} | {:.1f} |\n", d,
-                              u::to_kN(m.peak_impact_force), u::to_ms(m.time_to_peak), m.max_penetration,
-                              m.observation_velocity, u::to_kPa(m.observation_mean_stress),
-                              u::to_kPa(m.observation_impact_stress), m.force_ratio, m.max_overlap_ratio, m.runtime_s);
+            md += fmt::format("| {} | {:.0f} | {:.1f} | {:.3f} | {:.2f} | {:.0f} | {:.0f} | {:.2f} "
+                              "| {:.2f} | {:.1f} |\n",
+                              d, u::to_kN(m.peak_impact_force), u::to_ms(m.time_to_peak),
+                              m.max_penetration, m.observation_velocity,
+                              u::to_kPa(m.observation_mean_stress),
+                              u::to_kPa(m.observation_impact_stress), m.force_ratio,
+                              m.max_overlap_ratio, m.runtime_s);
             if (m.observation_reached) {
                 v7.push_back(m.observation_velocity);
                 sm7.push_back(m.observation_mean_stress);
@@ -120,37 +144,68 @@ int main(int argc, char** argv) {
             }
         }
         write("sect3_waveforms.csv", wave);
-        plot::Figure f6{"Seed paper Fig. 6 reproduced: flat blocks, 3000 kg/m, H = 30 m (2D DEM)", {pf, ps, pm}, 900, 300};
+        plot::Figure f6{"Seed paper Fig. 6 reproduced: flat blocks, 3000 kg/m, H = 30 m (2D DEM)",
+                        {pf, ps, pm},
+                        900,
+                        300};
         plot::write_figure(f6, out_dir + "/fig6_flat_waveforms.svg");
         const dem::StressVelocityFit fm = dem::fit_stress_velocity(v7, sm7);
         const dem::StressVelocityFit ff = dem::fit_stress_velocity(v7, sf7);
         std::vector<double> vk, smk, sfk, vline{0.0, 25.0};
-        for (std::size_t i = 0; i < v7.size(); ++i) vk.push_back(v7[i]), smk.push_back(u::to_kPa(sm7[i])), sfk.push_back(u::to_kPa(sf7[i]));
-        plot::Panel p7{"at S = 0.1 m: stress against the block's velocity", "velocity v [m/s]", "stress [kPa]", {}, {}, false, false};
-        p7.series.push_back(series("σm of the cells under the block", vk, smk, plot::Series::Style::Points));
+        for (std::size_t i = 0; i < v7.size(); ++i)
+            vk.push_back(v7[i]), smk.push_back(u::to_kPa(sm7[i])), sfk.push_back(u::to_kPa(sf7[i]));
+        plot::Panel p7{"at S = 0.1 m: stress against the block's velocity",
+                       "velocity v [m/s]",
+                       "stress [kPa]",
+                       {},
+                       {},
+                       false,
+                       false};
+        p7.series.push_back(
+            series("σm of the cells under the block", vk, smk, plot::Series::Style::Points));
         p7.series.push_back(series("σf = F_f / D", vk, sfk, plot::Series::Style::Points));
-        p7.series.push_back(series(fmt::format("σm fit through 0: {:.0f} kPa s/m", fm.slope_origin / 1e3), vline,
-                                   {0.0, u::to_kPa(25.0 * fm.slope_origin)}, plot::Series::Style::Dashed));
-        p7.series.push_back(series(fmt::format("σf fit through 0: {:.0f} kPa s/m (ρ Vσ, Vσ = {:.0f} m/s)", ff.slope_origin / 1e3,
-                                               ff.slope_origin / rep.interior.dry_density),
-                                   vline, {0.0, u::to_kPa(25.0 * ff.slope_origin)}, plot::Series::Style::Dashed));
-        plot::write_figure(plot::Figure{"Seed paper Fig. 7 reproduced", {p7}, 900, 420}, out_dir + "/fig7_stress_velocity.svg");
-        md += fmt::format("\nFig. 7 fits through the origin: σm = {:.0f} kPa·s/m × v (R² of the line with intercept {:.3f}, "
-                          "intercept {:.0f} kPa); σf = {:.0f} kPa·s/m × v, i.e. Vσ = σf/(ρ v) = {:.1f} m/s with ρ = {:.0f} kg/m³; "
+        p7.series.push_back(
+            series(fmt::format("σm fit through 0: {:.0f} kPa s/m", fm.slope_origin / 1e3), vline,
+                   {0.0, u::to_kPa(25.0 * fm.slope_origin)}, plot::Series::Style::Dashed));
+        p7.series.push_back(
+            series(fmt::format("σf fit through 0: {:.0f} kPa s/m (ρ Vσ, Vσ = {:.0f} m/s)",
+                               ff.slope_origin / 1e3, ff.slope_origin / rep.interior.dry_density),
+                   vline, {0.0, u::to_kPa(25.0 * ff.slope_origin)}, plot::Series::Style::Dashed));
+        plot::write_figure(plot::Figure{"Seed paper Fig. 7 reproduced", {p7}, 900, 420},
+                           out_dir + "/fig7_stress_velocity.svg");
+        md += fmt::format("\nFig. 7 fits through the origin: σm = {:.0f} kPa·s/m × v (R² of the "
+                          "line with intercept {:.3f}, "
+                          "intercept {:.0f} kPa); σf = {:.0f} kPa·s/m × v, i.e. Vσ = σf/(ρ v) = "
+                          "{:.1f} m/s with ρ = {:.0f} kg/m³; "
                           "rms residuals {:.0f} and {:.0f} kPa.\n\n",
-                          fm.slope_origin / 1e3, fm.r_squared, u::to_kPa(fm.intercept), ff.slope_origin / 1e3,
-                          ff.slope_origin / rep.interior.dry_density, rep.interior.dry_density,
-                          u::to_kPa(fm.rms_residual_origin), u::to_kPa(ff.rms_residual_origin));
+                          fm.slope_origin / 1e3, fm.r_squared, u::to_kPa(fm.intercept),
+                          ff.slope_origin / 1e3, ff.slope_origin / rep.interior.dry_density,
+                          rep.interior.dry_density, u::to_kPa(fm.rms_residual_origin),
+                          u::to_kPa(ff.rms_residual_origin));
     }
 
     // --- Sect. 4: type 2 at constant V0 = 2 … 19.8 m/s; free fall from H = 20 m ------
     {
         const io::DemRunCase c = io::read_dem_run_case_file("examples/dem_paper_4_type2.toml");
         std::string curves = "V0_m_s,mode,penetration_m,loading_force_avg_N,velocity_m_s,t_s\n";
-        plot::Panel pF{"loading force against penetration", "penetration S [m]", "F [kN/m]", {}, {}, false, false};
-        plot::Panel pV{"loading velocity against penetration", "penetration S [m]", "v [m/s]", {}, {}, false, false};
-        md += "## Sect. 4: type 2 at constant velocity (Fig. 8)\n\n| V0 [m/s] | F at S = 0.10 m [kN/m] | F at S = 0.15 m [kN/m] | "
-              "F at S = 0.25 m [kN/m] | F/(ρ v A') rising part [m/s] | T/t_p [m/s] | max overlap/r | runtime [s] |\n"
+        plot::Panel pF{"loading force against penetration",
+                       "penetration S [m]",
+                       "F [kN/m]",
+                       {},
+                       {},
+                       false,
+                       false};
+        plot::Panel pV{"loading velocity against penetration",
+                       "penetration S [m]",
+                       "v [m/s]",
+                       {},
+                       {},
+                       false,
+                       false};
+        md += "## Sect. 4: type 2 at constant velocity (Fig. 8)\n\n| V0 [m/s] | F at S = 0.10 m "
+              "[kN/m] | F at S = 0.15 m [kN/m] | "
+              "F at S = 0.25 m [kN/m] | F/(ρ v A') rising part [m/s] | T/t_p [m/s] | max overlap/r "
+              "| runtime [s] |\n"
               "|---|---|---|---|---|---|---|---|\n";
         std::vector<double> vs, ss;
         for (double v0 : {2.0, 4.0, 6.0, 8.0, 10.0, 12.0, 14.0, 16.0, 18.0, 19.8}) {
@@ -162,62 +217,78 @@ int main(int argc, char** argv) {
             std::vector<double> S, F, V;
             const auto at = [&](double target) {
                 for (const auto& x : r.samples)
-                    if (x.penetration >= target) return u::to_kN(x.impact_force_avg);
+                    if (x.penetration >= target)
+                        return u::to_kN(x.impact_force_avg);
                 return 0.0;
             };
             for (const auto& x : r.samples) {
-                curves += fmt::format("{},constant,{},{},{},{}\n", v0, x.penetration, x.impact_force_avg, x.velocity, x.time);
+                curves += fmt::format("{},constant,{},{},{},{}\n", v0, x.penetration,
+                                      x.impact_force_avg, x.velocity, x.time);
                 S.push_back(x.penetration);
                 F.push_back(u::to_kN(x.impact_force_avg));
                 V.push_back(x.velocity);
             }
             pF.series.push_back(series(fmt::format("V0 = {:g} m/s", v0), S, F));
             pV.series.push_back(series(fmt::format("V0 = {:g} m/s", v0), S, V));
-            md += fmt::format("| {:g} | {:.0f} | {:.0f} | {:.0f} | {:.1f} | {:.0f} | {:.2f} | {:.1f} |\n", v0, at(0.10), at(0.15),
-                              at(0.25), r.summary.wave_speed_loading, r.summary.wave_speed_arrival, r.summary.max_overlap_ratio,
-                              r.summary.runtime_s);
+            md += fmt::format(
+                "| {:g} | {:.0f} | {:.0f} | {:.0f} | {:.1f} | {:.0f} | {:.2f} | {:.1f} |\n", v0,
+                at(0.10), at(0.15), at(0.25), r.summary.wave_speed_loading,
+                r.summary.wave_speed_arrival, r.summary.max_overlap_ratio, r.summary.runtime_s);
             vs.push_back(v0);
             ss.push_back(r.summary.loading_stress);
         }
         const dem::DemRunResult ffr = run(c, pk, c.scene);
         std::vector<double> S, F, V;
         for (const auto& x : ffr.samples) {
-            if (x.velocity < 0.0) break; // up to the maximum penetration
-            curves += fmt::format("{},free_fall,{},{},{},{}\n", c.scene.velocity, x.penetration, x.impact_force_avg,
-                                  x.velocity, x.time);
+            if (x.velocity < 0.0)
+                break; // up to the maximum penetration
+            curves += fmt::format("{},free_fall,{},{},{},{}\n", c.scene.velocity, x.penetration,
+                                  x.impact_force_avg, x.velocity, x.time);
             S.push_back(x.penetration);
             F.push_back(u::to_kN(x.impact_force_avg));
             V.push_back(x.velocity);
         }
-        pF.series.push_back(series(fmt::format("free fall, H = 20 m (v0 = {:.1f} m/s)", c.scene.velocity), S, F,
-                                   plot::Series::Style::Points));
+        pF.series.push_back(
+            series(fmt::format("free fall, H = 20 m (v0 = {:.1f} m/s)", c.scene.velocity), S, F,
+                   plot::Series::Style::Points));
         pV.series.push_back(series("free fall", S, V, plot::Series::Style::Points));
         write("sect4_loading_curves.csv", curves);
-        plot::write_figure(plot::Figure{"Seed paper Fig. 8 reproduced: type 2, constant velocity and free fall", {pF, pV}, 900, 380},
-                           out_dir + "/fig8_loading_curves.svg");
+        plot::write_figure(
+            plot::Figure{"Seed paper Fig. 8 reproduced: type 2, constant velocity and free fall",
+                         {pF, pV},
+                         900,
+                         380},
+            out_dir + "/fig8_loading_curves.svg");
         const dem::StressVelocityFit f = dem::fit_stress_velocity(vs, ss);
-        md += fmt::format("\nσ = F/A'(S) on the rising part (S >= 2 d_max, before 2 t_p) against V0, through the origin: "
-                          "{:.0f} kPa·s/m, Vσ = {:.1f} m/s (line with intercept: R² = {:.3f}). Free fall from H = 20 m: "
+        md += fmt::format("\nσ = F/A'(S) on the rising part (S >= 2 d_max, before 2 t_p) against "
+                          "V0, through the origin: "
+                          "{:.0f} kPa·s/m, Vσ = {:.1f} m/s (line with intercept: R² = {:.3f}). "
+                          "Free fall from H = 20 m: "
                           "peak {:.0f} kN/m at S = {:.3f} m.\n\n",
-                          f.slope_origin / 1e3, f.slope_origin / rep.interior.dry_density, f.r_squared,
-                          u::to_kN(ffr.summary.peak_impact_force), [&] {
+                          f.slope_origin / 1e3, f.slope_origin / rep.interior.dry_density,
+                          f.r_squared, u::to_kN(ffr.summary.peak_impact_force), [&] {
                               for (const auto& x : ffr.samples)
-                                  if (x.time >= ffr.summary.time_to_peak) return x.penetration;
+                                  if (x.time >= ffr.summary.time_to_peak)
+                                      return x.penetration;
                               return 0.0;
                           }());
     }
 
     // --- Sect. 5.2: types 1–3, 2000 kg/m, 28 m/s: model against DEM (Fig. 14) ---------
     {
-        md += "## Sect. 5.2: types 1-3, 2000 kg/m, 28 m/s (Fig. 14)\n\n| type | Vσ used | Vσ [m/s] | DEM peak [kN/m] | model peak "
-              "[kN/m] | peak error [%] | time-to-peak error [ms] | first-wave L2 error [%] | penetration error [%] | DEM "
+        md += "## Sect. 5.2: types 1-3, 2000 kg/m, 28 m/s (Fig. 14)\n\n| type | Vσ used | Vσ [m/s] "
+              "| DEM peak [kN/m] | model peak "
+              "[kN/m] | peak error [%] | time-to-peak error [ms] | first-wave L2 error [%] | "
+              "penetration error [%] | DEM "
               "runtime [s] | model runtime [ms] |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
         std::vector<plot::Panel> panels;
         std::string wave = "type,source,t_s,force_N\n";
         for (int type = 1; type <= 3; ++type) {
-            const io::DemRunCase c = io::read_dem_run_case_file(fmt::format("examples/dem_paper_5_2_type{}.toml", type));
+            const io::DemRunCase c =
+                io::read_dem_run_case_file(fmt::format("examples/dem_paper_5_2_type{}.toml", type));
             const io::CheckResult r = io::run_check(c, pk);
-            plot::Panel p{fmt::format("type {}", type), "time t [ms]", "F_f [kN/m]", {}, {}, false, false};
+            plot::Panel p{
+                fmt::format("type {}", type), "time t [ms]", "F_f [kN/m]", {}, {}, false, false};
             std::vector<double> t, f;
             for (const auto& x : r.dem.samples) {
                 t.push_back(u::to_ms(x.time));
@@ -226,29 +297,36 @@ int main(int argc, char** argv) {
             }
             p.series.push_back(series("DEM (1 ms moving average)", t, f));
             for (const io::CheckRun& run : r.runs) {
-                md += fmt::format("| {} | {} | {:.1f} | {:.0f} | {:.0f} | {:.1f} | {:.2f} | {:.1f} | {:.1f} | {:.2f} | {:.2f} |\n", type,
-                                  run.name, run.wave_speed, u::to_kN(r.dem.summary.peak_impact_force),
-                                  u::to_kN(run.model.summary.peak_force), 100.0 * run.peak_force_error,
-                                  u::to_ms(run.time_to_peak_error), 100.0 * run.first_wave_l2_error,
-                                  100.0 * run.penetration_error, r.dem.summary.runtime_s,
-                                  u::to_ms(run.runtime_s));
+                md += fmt::format("| {} | {} | {:.1f} | {:.0f} | {:.0f} | {:.1f} | {:.2f} | {:.1f} "
+                                  "| {:.1f} | {:.2f} | {:.2f} |\n",
+                                  type, run.name, run.wave_speed,
+                                  u::to_kN(r.dem.summary.peak_impact_force),
+                                  u::to_kN(run.model.summary.peak_force),
+                                  100.0 * run.peak_force_error, u::to_ms(run.time_to_peak_error),
+                                  100.0 * run.first_wave_l2_error, 100.0 * run.penetration_error,
+                                  r.dem.summary.runtime_s, u::to_ms(run.runtime_s));
                 std::vector<double> mt, mf;
                 for (const auto& w : run.model.waveform) {
-                    if (w.time > 0.06) break;
+                    if (w.time > 0.06)
+                        break;
                     mt.push_back(u::to_ms(w.time));
                     mf.push_back(u::to_kN(w.force));
-                    wave += fmt::format("{},model Vsigma={:.1f},{},{}\n", type, run.wave_speed, w.time, w.force);
+                    wave += fmt::format("{},model Vsigma={:.1f},{},{}\n", type, run.wave_speed,
+                                        w.time, w.force);
                 }
-                p.series.push_back(series(fmt::format("model, Vσ = {:.1f} m/s", run.wave_speed), mt, mf, plot::Series::Style::Dashed));
+                p.series.push_back(series(fmt::format("model, Vσ = {:.1f} m/s", run.wave_speed), mt,
+                                          mf, plot::Series::Style::Dashed));
             }
             md += fmt::format("| {} | best: {} | | | | | | | | | |\n", type, r.runs[r.best].name);
             panels.push_back(p);
-            fmt::print(stderr, "validation: type {}: DEM arrival {:.1f} m/s, loading {:.1f} m/s\n", type,
-                       r.dem.summary.wave_speed_arrival, r.calibration.wave_speed_loading);
+            fmt::print(stderr, "validation: type {}: DEM arrival {:.1f} m/s, loading {:.1f} m/s\n",
+                       type, r.dem.summary.wave_speed_arrival, r.calibration.wave_speed_loading);
         }
         write("sect5_2_waveforms.csv", wave);
-        plot::write_figure(plot::Figure{"Seed paper Fig. 14 reproduced: DEM against the analytical model", panels, 900, 300},
-                           out_dir + "/fig14_model_vs_dem.svg");
+        plot::write_figure(
+            plot::Figure{"Seed paper Fig. 14 reproduced: DEM against the analytical model", panels,
+                         900, 300},
+            out_dir + "/fig14_model_vs_dem.svg");
     }
     md += fmt::format("\nTotal runtime {:.0f} s.\n",
                       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());

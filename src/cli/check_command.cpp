@@ -28,8 +28,10 @@ void run_check(const CheckOptions& opt) {
     const io::DemRunCase c = io::read_dem_run_case_file(opt.case_file);
     const io::ReportFormat format = io::parse_report_format(opt.format);
     if (!opt.quiet) {
-        for (const std::string& s : c.choices) fmt::print(stderr, "rockshed check: {}\n", s);
-        for (const std::string& w : c.warnings) fmt::print(stderr, "rockshed: warning: {}\n", w);
+        for (const std::string& s : c.choices)
+            fmt::print(stderr, "rockshed check: {}\n", s);
+        for (const std::string& w : c.warnings)
+            fmt::print(stderr, "rockshed: warning: {}\n", w);
     }
     dem::ProgressCallback pack;
     if (!opt.quiet)
@@ -40,8 +42,9 @@ void run_check(const CheckOptions& opt) {
     dem::RunCallbacks cb;
     if (!opt.quiet)
         cb.progress = [](const dem::RunProgress& p) {
-            fmt::print(stderr, "rockshed check: DEM t = {:6.1f} ms  S = {:6.3f} m  v = {:7.2f} m/s\n", units::to_ms(p.time),
-                       p.penetration, p.velocity);
+            fmt::print(stderr,
+                       "rockshed check: DEM t = {:6.1f} ms  S = {:6.3f} m  v = {:7.2f} m/s\n",
+                       units::to_ms(p.time), p.penetration, p.velocity);
         };
     const io::CheckResult r = io::run_check(c, pk.packing, cb);
     emit(io::check_report(c, r, format, ROCKSHED_VERSION), opt.output);
@@ -51,12 +54,17 @@ void run_check(const CheckOptions& opt) {
 
 void setup_check(CLI::App& app) {
     auto opt = std::make_shared<CheckOptions>();
-    CLI::App* sub = app.add_subcommand("check", "Analytical model against the DEM on the same scene (Vsigma both ways)");
-    sub->add_option("case", opt->case_file, "case file (TOML, SI units) with [dem] tables")->required()->check(CLI::ExistingFile);
-    sub->add_option("-f,--format", opt->format, "report format")->check(CLI::IsMember(report_formats()));
+    CLI::App* sub = app.add_subcommand(
+        "check", "Analytical model against the DEM on the same scene (Vsigma both ways)");
+    sub->add_option("case", opt->case_file, "case file (TOML, SI units) with [dem] tables")
+        ->required()
+        ->check(CLI::ExistingFile);
+    sub->add_option("-f,--format", opt->format, "report format")
+        ->check(CLI::IsMember(report_formats()));
     sub->add_option("-o,--output", opt->output, "write the report to this file instead of stdout");
     sub->add_option("--cache-dir", opt->cache_dir, "packing cache directory");
-    sub->add_flag("--no-cache", opt->no_cache, "generate the packing, do not read or write the cache");
+    sub->add_flag("--no-cache", opt->no_cache,
+                  "generate the packing, do not read or write the cache");
     sub->add_flag("-q,--quiet", opt->quiet, "no progress on stderr");
     sub->callback([opt] { run_check(*opt); });
 }

@@ -2,10 +2,10 @@
 // the stress-wave velocity (seed paper Sects. 2–4; issue 5).
 #include "commands.hpp"
 
+#include "rockshed/core/units.hpp"
 #include "rockshed/dem/calibration.hpp"
 #include "rockshed/io/dem_run.hpp"
 #include "rockshed/io/output_file.hpp"
-#include "rockshed/core/units.hpp"
 
 #include <fmt/format.h>
 
@@ -19,12 +19,12 @@ namespace {
 
 struct DemImpactOptions {
     std::string case_file;
-    std::string out_dir;     ///< waveform.csv, report, snapshots
+    std::string out_dir; ///< waveform.csv, report, snapshots
     std::string format = "text";
-    std::string output;      ///< report file instead of stdout
+    std::string output; ///< report file instead of stdout
     std::string cache_dir;
     bool no_cache = false;
-    double snapshot_ms = 0;  ///< overrides [dem.scene] snapshot_interval
+    double snapshot_ms = 0; ///< overrides [dem.scene] snapshot_interval
     bool quiet = false;
 };
 
@@ -34,46 +34,57 @@ struct DemCalibrateOptions {
     std::string output;
     std::string cache_dir;
     bool no_cache = false;
-    double target = 0.0;     ///< [m/s]; 0 = none (or the case's)
-    std::string definition;  ///< arrival | loading (overrides the case)
+    double target = 0.0;    ///< [m/s]; 0 = none (or the case's)
+    std::string definition; ///< arrival | loading (overrides the case)
     bool quiet = false;
 };
 
 dem::ProgressCallback pack_progress(bool quiet) {
-    if (quiet) return {};
+    if (quiet)
+        return {};
     return [](const dem::PackingProgress& p) {
-        fmt::print(stderr, "rockshed dem: packing {:7} t = {:5.2f} s  fastest clump {:7.3f} m/s\n", p.phase, p.time,
-                   p.max_speed);
+        fmt::print(stderr, "rockshed dem: packing {:7} t = {:5.2f} s  fastest clump {:7.3f} m/s\n",
+                   p.phase, p.time, p.max_speed);
     };
 }
 
 void print_choices(const io::DemRunCase& c, bool quiet) {
-    if (quiet) return;
-    for (const std::string& s : c.choices) fmt::print(stderr, "rockshed dem: {}\n", s);
-    for (const std::string& w : c.warnings) fmt::print(stderr, "rockshed: warning: {}\n", w);
+    if (quiet)
+        return;
+    for (const std::string& s : c.choices)
+        fmt::print(stderr, "rockshed dem: {}\n", s);
+    for (const std::string& w : c.warnings)
+        fmt::print(stderr, "rockshed: warning: {}\n", w);
 }
 
 void run_dem_impact(const DemImpactOptions& opt) {
     io::DemRunCase c = io::read_dem_run_case_file(opt.case_file);
-    if (opt.snapshot_ms > 0.0) c.scene.snapshot_interval = opt.snapshot_ms / units::ms_per_s;
+    if (opt.snapshot_ms > 0.0)
+        c.scene.snapshot_interval = opt.snapshot_ms / units::ms_per_s;
     const io::ReportFormat format = io::parse_report_format(opt.format);
     print_choices(c, opt.quiet);
-    const dem::CachedPacking pk = io::dem_run_packing(c, opt.cache_dir, opt.no_cache, pack_progress(opt.quiet));
+    const dem::CachedPacking pk =
+        io::dem_run_packing(c, opt.cache_dir, opt.no_cache, pack_progress(opt.quiet));
     if (!opt.quiet)
         fmt::print(stderr, "rockshed dem: packing {} ({} clumps, e = {:.3f})\n",
-                   pk.from_cache ? "from the cache " + pk.path : "generated", pk.packing.report.clumps,
-                   pk.packing.report.interior.void_ratio);
+                   pk.from_cache ? "from the cache " + pk.path : "generated",
+                   pk.packing.report.clumps, pk.packing.report.interior.void_ratio);
     dem::RunCallbacks cb;
     if (!opt.quiet)
         cb.progress = [](const dem::RunProgress& p) {
-            fmt::print(stderr, "rockshed dem: t = {:6.1f} ms  S = {:6.3f} m  v = {:7.2f} m/s  F = {:8.1f} kN/m  overlap/r {:.2f}\n",
-                       units::to_ms(p.time), p.penetration, p.velocity, units::to_kN(p.impact_force), p.max_overlap_ratio);
+            fmt::print(stderr,
+                       "rockshed dem: t = {:6.1f} ms  S = {:6.3f} m  v = {:7.2f} m/s  F = {:8.1f} "
+                       "kN/m  overlap/r {:.2f}\n",
+                       units::to_ms(p.time), p.penetration, p.velocity,
+                       units::to_kN(p.impact_force), p.max_overlap_ratio);
         };
     std::vector<std::pair<std::string, std::string>> snapshots;
     if (c.scene.snapshot_interval > 0.0) {
-        if (opt.out_dir.empty()) throw std::runtime_error("--out DIR is needed for VTK snapshots");
+        if (opt.out_dir.empty())
+            throw std::runtime_error("--out DIR is needed for VTK snapshots");
         cb.snapshot = [&](const dem::ParticleSnapshot& s) {
-            snapshots.push_back({fmt::format("snapshot_{:07.2f}ms.vtu", units::to_ms(s.time)), io::vtk_unstructured_grid(s)});
+            snapshots.push_back({fmt::format("snapshot_{:07.2f}ms.vtu", units::to_ms(s.time)),
+                                 io::vtk_unstructured_grid(s)});
         };
     }
     const dem::DemRunResult r = dem::run_scene(c.scene, c.envelope, pk.packing, c.dem.world, cb);
@@ -81,31 +92,41 @@ void run_dem_impact(const DemImpactOptions& opt) {
     if (!opt.out_dir.empty()) {
         std::filesystem::create_directories(opt.out_dir);
         io::write_file_atomically(opt.out_dir + "/waveform.csv", io::dem_waveform_csv(r));
-        const char* ext = format == io::ReportFormat::Json ? "json" : format == io::ReportFormat::Csv ? "csv"
-                          : format == io::ReportFormat::Markdown ? "md" : "txt";
+        const char* ext = format == io::ReportFormat::Json       ? "json"
+                          : format == io::ReportFormat::Csv      ? "csv"
+                          : format == io::ReportFormat::Markdown ? "md"
+                                                                 : "txt";
         io::write_file_atomically(opt.out_dir + "/summary." + ext, report);
-        for (const auto& [name, text] : snapshots) io::write_file_atomically(opt.out_dir + "/" + name, text);
+        for (const auto& [name, text] : snapshots)
+            io::write_file_atomically(opt.out_dir + "/" + name, text);
     }
     emit(report, opt.output);
 }
 
 void run_dem_calibrate(const DemCalibrateOptions& opt) {
     io::DemRunCase c = io::read_dem_run_case_file(opt.case_file);
-    if (opt.target > 0.0) c.calibration.target_wave_speed = opt.target;
+    if (opt.target > 0.0)
+        c.calibration.target_wave_speed = opt.target;
     if (!opt.definition.empty())
-        c.calibration.definition =
-            opt.definition == "arrival" ? dem::WaveSpeedDefinition::Arrival : dem::WaveSpeedDefinition::Loading;
+        c.calibration.definition = opt.definition == "arrival" ? dem::WaveSpeedDefinition::Arrival
+                                                               : dem::WaveSpeedDefinition::Loading;
     const io::ReportFormat format = io::parse_report_format(opt.format);
     print_choices(c, opt.quiet);
-    const dem::CachedPacking pk = io::dem_run_packing(c, opt.cache_dir, opt.no_cache, pack_progress(opt.quiet));
+    const dem::CachedPacking pk =
+        io::dem_run_packing(c, opt.cache_dir, opt.no_cache, pack_progress(opt.quiet));
     dem::CalibrationCallbacks cb;
-    if (!opt.quiet) cb.stage = [](const std::string& s) { fmt::print(stderr, "rockshed dem calibrate: {}\n", s); };
+    if (!opt.quiet)
+        cb.stage = [](const std::string& s) {
+            fmt::print(stderr, "rockshed dem calibrate: {}\n", s);
+        };
     const dem::CalibrationScenes scenes = io::calibration_scenes(c);
-    const dem::WaveSpeedCalibration cal = dem::calibrate_wave_speed(scenes, pk.packing, c.dem.world, cb);
+    const dem::WaveSpeedCalibration cal =
+        dem::calibrate_wave_speed(scenes, pk.packing, c.dem.world, cb);
     std::optional<dem::StiffnessSearch> search;
     if (c.calibration.target_wave_speed)
-        search = dem::find_stiffness_for_wave_speed(*c.calibration.target_wave_speed, c.calibration.definition, scenes,
-                                                    pk.packing, c.dem.world, c.calibration.search, cb);
+        search = dem::find_stiffness_for_wave_speed(*c.calibration.target_wave_speed,
+                                                    c.calibration.definition, scenes, pk.packing,
+                                                    c.dem.world, c.calibration.search, cb);
     emit(io::dem_calibration_report(c, cal, search, format, ROCKSHED_VERSION), opt.output);
 }
 
@@ -115,31 +136,49 @@ void setup_dem_runs(CLI::App& app) {
     CLI::App* dem = app.get_subcommand("dem");
     {
         auto opt = std::make_shared<DemImpactOptions>();
-        CLI::App* sub = dem->add_subcommand("impact", "DEM impact (free fall) or constant-velocity loading run of a case");
-        sub->add_option("case", opt->case_file, "case file (TOML, SI units) with [dem] tables")->required()->check(CLI::ExistingFile);
-        sub->add_option("--out", opt->out_dir, "write waveform.csv, the summary and VTK snapshots into this directory");
-        sub->add_option("-f,--format", opt->format, "report format (text, markdown in kN/m, ms; csv, json in SI)")
+        CLI::App* sub = dem->add_subcommand(
+            "impact", "DEM impact (free fall) or constant-velocity loading run of a case");
+        sub->add_option("case", opt->case_file, "case file (TOML, SI units) with [dem] tables")
+            ->required()
+            ->check(CLI::ExistingFile);
+        sub->add_option("--out", opt->out_dir,
+                        "write waveform.csv, the summary and VTK snapshots into this directory");
+        sub->add_option("-f,--format", opt->format,
+                        "report format (text, markdown in kN/m, ms; csv, json in SI)")
             ->check(CLI::IsMember(report_formats()));
-        sub->add_option("-o,--output", opt->output, "write the report to this file instead of stdout");
-        sub->add_option("--cache-dir", opt->cache_dir, "packing cache directory (default: the case's, else ~/.cache/rockshed)");
-        sub->add_flag("--no-cache", opt->no_cache, "generate the packing, do not read or write the cache");
-        sub->add_option("--snapshot-ms", opt->snapshot_ms, "VTK snapshots (.vtu) every N ms into --out")->check(CLI::PositiveNumber);
+        sub->add_option("-o,--output", opt->output,
+                        "write the report to this file instead of stdout");
+        sub->add_option("--cache-dir", opt->cache_dir,
+                        "packing cache directory (default: the case's, else ~/.cache/rockshed)");
+        sub->add_flag("--no-cache", opt->no_cache,
+                      "generate the packing, do not read or write the cache");
+        sub->add_option("--snapshot-ms", opt->snapshot_ms,
+                        "VTK snapshots (.vtu) every N ms into --out")
+            ->check(CLI::PositiveNumber);
         sub->add_flag("-q,--quiet", opt->quiet, "no progress on stderr");
         sub->callback([opt] { run_dem_impact(*opt); });
     }
     {
         auto opt = std::make_shared<DemCalibrateOptions>();
-        CLI::App* sub = dem->add_subcommand("calibrate", "Stress-wave velocity of the case's DEM cushion, both definitions; "
-                                                         "with --target-wave-speed, the k_n that gives it");
-        sub->add_option("case", opt->case_file, "case file (TOML, SI units) with [dem] tables")->required()->check(CLI::ExistingFile);
-        sub->add_option("--target-wave-speed", opt->target, "target Vsigma [m/s]: iterate k_n (k_s at a fixed ratio)")
+        CLI::App* sub = dem->add_subcommand(
+            "calibrate", "Stress-wave velocity of the case's DEM cushion, both definitions; "
+                         "with --target-wave-speed, the k_n that gives it");
+        sub->add_option("case", opt->case_file, "case file (TOML, SI units) with [dem] tables")
+            ->required()
+            ->check(CLI::ExistingFile);
+        sub->add_option("--target-wave-speed", opt->target,
+                        "target Vsigma [m/s]: iterate k_n (k_s at a fixed ratio)")
             ->check(CLI::PositiveNumber);
-        sub->add_option("--definition", opt->definition, "which Vsigma the target means: arrival | loading")
+        sub->add_option("--definition", opt->definition,
+                        "which Vsigma the target means: arrival | loading")
             ->check(CLI::IsMember({"arrival", "loading"}));
-        sub->add_option("-f,--format", opt->format, "report format")->check(CLI::IsMember(report_formats()));
-        sub->add_option("-o,--output", opt->output, "write the report to this file instead of stdout");
+        sub->add_option("-f,--format", opt->format, "report format")
+            ->check(CLI::IsMember(report_formats()));
+        sub->add_option("-o,--output", opt->output,
+                        "write the report to this file instead of stdout");
         sub->add_option("--cache-dir", opt->cache_dir, "packing cache directory");
-        sub->add_flag("--no-cache", opt->no_cache, "generate the packing, do not read or write the cache");
+        sub->add_flag("--no-cache", opt->no_cache,
+                      "generate the packing, do not read or write the cache");
         sub->add_flag("-q,--quiet", opt->quiet, "no progress on stderr");
         sub->callback([opt] { run_dem_calibrate(*opt); });
     }

@@ -24,7 +24,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 } // namespace
 
-SceneParams loading_scene(const SceneParams& base, double v, double thickness, double wave_speed_guess) {
+SceneParams loading_scene(const SceneParams& base, double v, double thickness,
+                          double wave_speed_guess) {
     SceneParams p = base;
     p.mode = LoadingMode::ConstantVelocity;
     p.velocity = v;
@@ -39,7 +40,8 @@ StressVelocityFit fit_stress_velocity(const std::vector<double>& v, const std::v
         throw ParameterError("velocities", "the fit needs at least one (velocity, stress) pair");
     StressVelocityFit f;
     double svv = 0.0, svs = 0.0;
-    for (std::size_t i = 0; i < v.size(); ++i) svv += v[i] * v[i], svs += v[i] * s[i];
+    for (std::size_t i = 0; i < v.size(); ++i)
+        svv += v[i] * v[i], svs += v[i] * s[i];
     f.slope_origin = svs / svv; // least squares through the origin: s = Σ v σ / Σ v²
     double ss = 0.0;
     for (std::size_t i = 0; i < v.size(); ++i) {
@@ -50,10 +52,12 @@ StressVelocityFit fit_stress_velocity(const std::vector<double>& v, const std::v
     if (v.size() >= 2) {
         const double n = static_cast<double>(v.size());
         double mv = 0.0, ms = 0.0;
-        for (std::size_t i = 0; i < v.size(); ++i) mv += v[i] / n, ms += s[i] / n;
+        for (std::size_t i = 0; i < v.size(); ++i)
+            mv += v[i] / n, ms += s[i] / n;
         double cvv = 0.0, cvs = 0.0, css = 0.0;
         for (std::size_t i = 0; i < v.size(); ++i)
-            cvv += (v[i] - mv) * (v[i] - mv), cvs += (v[i] - mv) * (s[i] - ms), css += (s[i] - ms) * (s[i] - ms);
+            cvv += (v[i] - mv) * (v[i] - mv), cvs += (v[i] - mv) * (s[i] - ms),
+                css += (s[i] - ms) * (s[i] - ms);
         if (cvv > 0.0) {
             f.slope = cvs / cvv;
             f.intercept = ms - f.slope * mv;
@@ -64,22 +68,26 @@ StressVelocityFit fit_stress_velocity(const std::vector<double>& v, const std::v
 }
 
 WaveSpeedCalibration calibrate_wave_speed(const CalibrationScenes& sc, const Packing& packing,
-                                          const WorldSettings& world, const CalibrationCallbacks& cb) {
+                                          const WorldSettings& world,
+                                          const CalibrationCallbacks& cb) {
     const auto t0 = std::chrono::steady_clock::now();
-    if (sc.velocities.empty()) throw ParameterError("velocities", "velocities: at least one loading velocity");
+    if (sc.velocities.empty())
+        throw ParameterError("velocities", "velocities: at least one loading velocity");
     WaveSpeedCalibration out;
     out.density = packing.report.interior.dry_density;
-    if (cb.stage) cb.stage("free fall at " + num(sc.free_fall.velocity) + " m/s (arrival definition)");
+    if (cb.stage)
+        cb.stage("free fall at " + num(sc.free_fall.velocity) + " m/s (arrival definition)");
     out.free_fall = run_scene(sc.free_fall, sc.free_fall_envelope, packing, world, cb.run);
     out.wave_speed_arrival = out.free_fall.summary.wave_speed_arrival;
     const double guess = sc.wave_speed_guess;
     std::vector<double> vs, ss;
     for (double v : sc.velocities) {
-        if (cb.stage) cb.stage("constant velocity " + num(v) + " m/s (loading definition)");
+        if (cb.stage)
+            cb.stage("constant velocity " + num(v) + " m/s (loading definition)");
         const auto t1 = std::chrono::steady_clock::now();
         const DemRunResult r =
-            run_scene(loading_scene(sc.loading, v, packing.params.thickness, guess), sc.loading_envelope, packing,
-                      world, cb.run);
+            run_scene(loading_scene(sc.loading, v, packing.params.thickness, guess),
+                      sc.loading_envelope, packing, world, cb.run);
         LoadingPoint pt;
         pt.velocity = v;
         pt.stress = r.summary.loading_stress;
@@ -91,14 +99,17 @@ WaveSpeedCalibration calibrate_wave_speed(const CalibrationScenes& sc, const Pac
         pt.max_overlap_ratio = r.summary.max_overlap_ratio;
         pt.runtime_s = seconds_since(t1);
         if (!pt.plateau)
-            out.warnings.push_back("v = " + num(v) + " m/s: no plateau of full engagement before the reflected wave");
-        for (const std::string& wmsg : r.summary.warnings) out.warnings.push_back("v = " + num(v) + " m/s: " + wmsg);
+            out.warnings.push_back("v = " + num(v) +
+                                   " m/s: no plateau of full engagement before the reflected wave");
+        for (const std::string& wmsg : r.summary.warnings)
+            out.warnings.push_back("v = " + num(v) + " m/s: " + wmsg);
         out.loading.push_back(pt);
         vs.push_back(v);
         ss.push_back(pt.stress);
     }
     out.fit = fit_stress_velocity(vs, ss);
-    out.wave_speed_loading = out.fit.slope_origin / out.density; // σ = ρ Vσ v (seed paper Sect. 5.1)
+    out.wave_speed_loading =
+        out.fit.slope_origin / out.density; // σ = ρ Vσ v (seed paper Sect. 5.1)
     out.runtime_s = seconds_since(t0);
     return out;
 }
@@ -113,8 +124,9 @@ Packing resettle(const Packing& packing, const WorldSettings& world, double time
     return out;
 }
 
-double measure_wave_speed(double kn, WaveSpeedDefinition def, const CalibrationScenes& sc, const Packing& packing,
-                          const WorldSettings& world, double resettle_time, const CalibrationCallbacks& cb) {
+double measure_wave_speed(double kn, WaveSpeedDefinition def, const CalibrationScenes& sc,
+                          const Packing& packing, const WorldSettings& world, double resettle_time,
+                          const CalibrationCallbacks& cb) {
     WorldSettings ws = world;
     const double ratio = world.material.shear_stiffness / world.material.normal_stiffness;
     ws.material.normal_stiffness = kn;
@@ -124,27 +136,33 @@ double measure_wave_speed(double kn, WaveSpeedDefinition def, const CalibrationS
         World probe(ws);
         probe.add_body(make_clump(0.0, 0.0, packing.params.d_min, 0.0, packing.params.density));
         if (ws.time_step > probe.stable_time_step())
-            throw ParameterError("normal_stiffness", "k_n = " + num(kn) + " N/m needs a time step below " +
-                                                         num(probe.stable_time_step()) + " s (Δt = " +
-                                                         num(ws.time_step) + " s)");
+            throw ParameterError("normal_stiffness", "k_n = " + num(kn) +
+                                                         " N/m needs a time step below " +
+                                                         num(probe.stable_time_step()) +
+                                                         " s (Δt = " + num(ws.time_step) + " s)");
     }
     const Packing settled = resettle(packing, ws, resettle_time);
     if (def == WaveSpeedDefinition::Arrival) {
         const DemRunResult r = run_scene(sc.free_fall, sc.free_fall_envelope, settled, ws, cb.run);
-        if (!r.summary.arrival_found) throw ComputationError("k_n = " + num(kn) + " N/m: no arrival at the base");
+        if (!r.summary.arrival_found)
+            throw ComputationError("k_n = " + num(kn) + " N/m: no arrival at the base");
         return r.summary.wave_speed_arrival;
     }
     const double v = sc.loading.velocity;
-    const DemRunResult r = run_scene(loading_scene(sc.loading, v, settled.params.thickness, sc.wave_speed_guess),
-                                     sc.loading_envelope, settled, ws, cb.run);
+    const DemRunResult r =
+        run_scene(loading_scene(sc.loading, v, settled.params.thickness, sc.wave_speed_guess),
+                  sc.loading_envelope, settled, ws, cb.run);
     return r.summary.wave_speed_loading;
 }
 
-StiffnessSearch find_stiffness_for_wave_speed(double target, WaveSpeedDefinition def, const CalibrationScenes& sc,
-                                              const Packing& packing, const WorldSettings& world,
-                                              const StiffnessSearchSettings& set, const CalibrationCallbacks& cb) {
+StiffnessSearch find_stiffness_for_wave_speed(double target, WaveSpeedDefinition def,
+                                              const CalibrationScenes& sc, const Packing& packing,
+                                              const WorldSettings& world,
+                                              const StiffnessSearchSettings& set,
+                                              const CalibrationCallbacks& cb) {
     if (!(target > 0.0) || !std::isfinite(target))
-        throw ParameterError("target_wave_speed", "target wave speed must be > 0 m/s, got " + num(target));
+        throw ParameterError("target_wave_speed",
+                             "target wave speed must be > 0 m/s, got " + num(target));
     StiffnessSearch out;
     out.target = target;
     out.definition = def;
@@ -152,7 +170,8 @@ StiffnessSearch find_stiffness_for_wave_speed(double target, WaveSpeedDefinition
     double kn = world.material.normal_stiffness;
     for (int it = 0; it < set.max_iterations; ++it) {
         const auto t0 = std::chrono::steady_clock::now();
-        if (cb.stage) cb.stage("iteration " + std::to_string(it + 1) + ": k_n = " + num(kn) + " N/m");
+        if (cb.stage)
+            cb.stage("iteration " + std::to_string(it + 1) + ": k_n = " + num(kn) + " N/m");
         StiffnessIteration s;
         s.normal_stiffness = kn;
         s.shear_stiffness = ratio * kn;
@@ -171,8 +190,10 @@ StiffnessSearch find_stiffness_for_wave_speed(double target, WaveSpeedDefinition
         double beta = 0.5;
         if (out.iterations.size() >= 2) {
             const StiffnessIteration& a = out.iterations[out.iterations.size() - 2];
-            const double b = std::log(s.wave_speed / a.wave_speed) / std::log(s.normal_stiffness / a.normal_stiffness);
-            if (std::isfinite(b) && b > 0.05 && b < 2.0) beta = b;
+            const double b = std::log(s.wave_speed / a.wave_speed) /
+                             std::log(s.normal_stiffness / a.normal_stiffness);
+            if (std::isfinite(b) && b > 0.05 && b < 2.0)
+                beta = b;
         }
         kn *= std::pow(target / s.wave_speed, 1.0 / beta);
     }

@@ -42,9 +42,11 @@ CellStress cell_stress(const World& w, const ParticleStresses& s, double x0, dou
     CellStress c{x0, x1, y0, y1, 0.0, 0.0, 0.0, 0.0};
     for (std::uint32_t d = 0; d < w.disc_count(); ++d) {
         const std::uint32_t b = w.disc_body(d);
-        if (w.body_motion(b) != Motion::Free || static_cast<long long>(b) == exclude_body) continue;
+        if (w.body_motion(b) != Motion::Free || static_cast<long long>(b) == exclude_body)
+            continue;
         const double x = w.disc_x(d), y = w.disc_y(d), r = w.disc_radius(d);
-        if (x + r <= x0 || x - r >= x1 || y + r <= y0 || y - r >= y1) continue;
+        if (x + r <= x0 || x - r >= x1 || y + r <= y0 || y - r >= y1)
+            continue;
         const double a = disc_rectangle_area(x, y, r, x0, x1, y0, y1); // V^(p ∩ r)
         c.solid_area += a;
         c.sxx += s.sxx[b] * a;

@@ -23,7 +23,8 @@ std::string num(double x, int precision = 4) {
 }
 
 void require(bool ok, const char* key, const std::string& what) {
-    if (!ok) throw ParameterError(key, what);
+    if (!ok)
+        throw ParameterError(key, what);
 }
 
 } // namespace
@@ -35,13 +36,15 @@ std::vector<double> centred_moving_average(const std::vector<double>& v, int h) 
     for (long long j = 0; j < n; ++j) {
         const long long lo = std::max(0LL, j - h + 1), hi = std::min(n - 1, j + h);
         double s = 0.0;
-        for (long long k = lo; k <= hi; ++k) s += v[static_cast<std::size_t>(k)];
+        for (long long k = lo; k <= hi; ++k)
+            s += v[static_cast<std::size_t>(k)];
         out[static_cast<std::size_t>(j)] = s / static_cast<double>(hi - lo + 1);
     }
     return out;
 }
 
-std::vector<std::string> check_scene(const SceneParams& p, const PackingParams& pk, const WorldSettings& ws) {
+std::vector<std::string> check_scene(const SceneParams& p, const PackingParams& pk,
+                                     const WorldSettings& ws) {
     std::vector<std::string> warnings;
     const double D = 2.0 * p.block.profile.max_radius();
     require(p.block.mass > 0.0 && std::isfinite(p.block.mass), "mass",
@@ -52,22 +55,25 @@ std::vector<std::string> check_scene(const SceneParams& p, const PackingParams& 
             "width: the block (D = " + num(D) + " m) is wider than the box W = " + num(pk.width) +
                 " m minus two particles (" + num(pk.width - 2.0 * pk.d_max) + " m)");
     require(pk.thickness >= 3.0 * pk.d_max, "thickness",
-            "thickness: the cushion T = " + num(pk.thickness) + " m is thinner than 3 particles (3 d_max = " +
-                num(3.0 * pk.d_max) + " m)");
+            "thickness: the cushion T = " + num(pk.thickness) +
+                " m is thinner than 3 particles (3 d_max = " + num(3.0 * pk.d_max) + " m)");
     require(D / pk.d_max >= p.min_size_ratio, "d_max",
-            "d_max: D / d_max = " + num(D / pk.d_max) + " is below min_size_ratio = " + num(p.min_size_ratio) +
-                " (seed paper Sect. 2.4: the peak force converges once D/Dmax exceeds 10-20); use d_max <= " +
+            "d_max: D / d_max = " + num(D / pk.d_max) +
+                " is below min_size_ratio = " + num(p.min_size_ratio) +
+                " (seed paper Sect. 2.4: the peak force converges once D/Dmax exceeds 10-20); use "
+                "d_max <= " +
                 num(D / p.min_size_ratio) + " m or lower [dem.scene] min_size_ratio");
     require(p.output_interval > 0.0 && std::isfinite(p.output_interval), "output_interval",
             "output_interval: must be > 0 s");
     const double k = p.output_interval / ws.time_step;
     require(std::abs(k - std::round(k)) < 1e-6 * k && std::round(k) >= 1.0, "output_interval",
-            "output_interval: " + num(p.output_interval) + " s is not a multiple of the time step " +
-                num(ws.time_step) + " s");
+            "output_interval: " + num(p.output_interval) +
+                " s is not a multiple of the time step " + num(ws.time_step) + " s");
     const double h = p.average_window / (2.0 * p.output_interval);
-    require(p.average_window >= 0.0 && std::abs(h - std::round(h)) < 1e-6 * std::max(h, 1.0), "average_window",
-            "average_window: must be an even multiple of output_interval (" + num(2.0 * p.output_interval) +
-                " s), got " + num(p.average_window) + " s");
+    require(p.average_window >= 0.0 && std::abs(h - std::round(h)) < 1e-6 * std::max(h, 1.0),
+            "average_window",
+            "average_window: must be an even multiple of output_interval (" +
+                num(2.0 * p.output_interval) + " s), got " + num(p.average_window) + " s");
     require(p.cell_size > 0.0 && p.cell_size < pk.thickness, "cell_size",
             "cell_size: must be in (0, T) m, got " + num(p.cell_size));
     require(p.max_duration > 0.0, "max_duration", "max_duration: must be > 0 s");
@@ -75,14 +81,14 @@ std::vector<std::string> check_scene(const SceneParams& p, const PackingParams& 
     require(p.gap >= 0.0 && p.gap < 0.5 * pk.thickness, "gap", "gap: must be in [0, T/2) m");
     require(p.arrival_threshold > 0.0, "arrival_threshold", "arrival_threshold: must be > 0 N/m");
     if (pk.width < p.min_width_ratio * D)
-        warnings.push_back("the cushion W = " + num(pk.width) + " m is narrower than " + num(p.min_width_ratio) +
-                           " D = " + num(p.min_width_ratio * D) +
+        warnings.push_back("the cushion W = " + num(pk.width) + " m is narrower than " +
+                           num(p.min_width_ratio) + " D = " + num(p.min_width_ratio * D) +
                            " m: the side walls may affect the result (seed paper Sect. 2.2)");
     return warnings;
 }
 
-DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope, const Packing& packing,
-                       const WorldSettings& ws, const RunCallbacks& cb) {
+DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
+                       const Packing& packing, const WorldSettings& ws, const RunCallbacks& cb) {
     const auto wall0 = std::chrono::steady_clock::now();
     DemRunResult res;
     DemRunSummary& sum = res.summary;
@@ -116,9 +122,11 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
     double lift = 0.0;
     for (const DiscDef& bd : block.def.discs) {
         for (std::uint32_t d = 0; d < w.disc_count(); ++d) {
-            if (w.body_motion(w.disc_body(d)) != Motion::Free) continue;
+            if (w.body_motion(w.disc_body(d)) != Motion::Free)
+                continue;
             const double reach = bd.radius + w.disc_radius(d), dx = w.disc_x(d) - bd.x;
-            if (std::abs(dx) >= reach) continue;
+            if (std::abs(dx) >= reach)
+                continue;
             lift = std::max(lift, w.disc_y(d) + std::sqrt(reach * reach - dx * dx) - bd.y);
         }
     }
@@ -141,17 +149,20 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
 
     const auto lowest = [&] {
         double y = std::numeric_limits<double>::infinity();
-        for (std::uint32_t d = bd0; d < bd0 + bdn; ++d) y = std::min(y, w.disc_y(d) - w.disc_radius(d));
+        for (std::uint32_t d = bd0; d < bd0 + bdn; ++d)
+            y = std::min(y, w.disc_y(d) - w.disc_radius(d));
         return y;
     };
     const auto base_force = [&] {
         double f = 0.0;
-        for (std::uint32_t b : bottom) f -= w.body_contact_force_y(b); // downward on the base
+        for (std::uint32_t b : bottom)
+            f -= w.body_contact_force_y(b); // downward on the base
         return f;
     };
     const auto wall_force = [&] {
         double f = 0.0;
-        for (std::uint32_t b : walls) f -= w.body_contact_force_y(b);
+        for (std::uint32_t b : walls)
+            f -= w.body_contact_force_y(b);
         return f;
     };
     // Observation cells (Fig. 7): the row below the excluded uppermost row, the cells
@@ -161,7 +172,8 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
     const double obs_y0 = (rows - 2) * cs, obs_y1 = (rows - 1) * cs;
     std::vector<std::pair<double, double>> obs_cells;
     for (int i = 0; (i + 1) * cs <= pk.width + 1e-9; ++i)
-        if (i * cs >= xc - 0.5 * block.width - 1e-9 && (i + 1) * cs <= xc + 0.5 * block.width + 1e-9)
+        if (i * cs >= xc - 0.5 * block.width - 1e-9 &&
+            (i + 1) * cs <= xc + 0.5 * block.width + 1e-9)
             obs_cells.push_back({i * cs, (i + 1) * cs});
     if (obs_cells.empty()) {
         const double i = std::floor(xc / cs);
@@ -236,8 +248,10 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
             acc_ov = std::max(acc_ov, w.stats().last_step_max_overlap_ratio);
             // Arrival of the wave at the base (Sect. 2.4, Fig. 5), at step resolution.
             if (contact && !sum.arrival_found && f_base - static_ft >= p.arrival_threshold) {
-                const double a = (p.arrival_threshold - (prev_step_ft - static_ft)) / (f_base - prev_step_ft);
-                const double t_cross = prev_step_time + std::clamp(a, 0.0, 1.0) * (w.time() - prev_step_time);
+                const double a =
+                    (p.arrival_threshold - (prev_step_ft - static_ft)) / (f_base - prev_step_ft);
+                const double t_cross =
+                    prev_step_time + std::clamp(a, 0.0, 1.0) * (w.time() - prev_step_time);
                 sum.arrival_found = true;
                 sum.arrival_time = t_cross - t_contact;
             }
@@ -246,7 +260,8 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
         }
         if (!contact) {
             acc_ff = acc_ft = acc_fw = acc_ov = 0.0;
-            if (w.time() >= p.max_duration - 1e-12) break;
+            if (w.time() >= p.max_duration - 1e-12)
+                break;
             continue;
         }
         const double t_rel = w.time() - t_contact;
@@ -280,11 +295,14 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
 
         // When to stop.
         if (contact) {
-            if (S > max_S) max_S = S, t_max_S = t_rel;
-            if (v <= 0.0) reached_max = true;
+            if (S > max_S)
+                max_S = S, t_max_S = t_rel;
+            if (v <= 0.0)
+                reached_max = true;
             if (reached_max) {
                 min_v = std::min(min_v, v);
-                if (v < 0.0) moved_up = true;
+                if (v < 0.0)
+                    moved_up = true;
             }
         }
         const double t_run = w.time();
@@ -301,7 +319,8 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
                                    " s before its end criterion was met");
             break;
         }
-        if (!contact) continue;
+        if (!contact)
+            continue;
         if (p.mode == LoadingMode::ConstantVelocity) {
             if (S >= auto_end_S) {
                 end_reason = "the end penetration S = " + num(auto_end_S) + " m";
@@ -324,7 +343,8 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
             }
         }
     }
-    if (!contact) throw ComputationError("the block never touched the cushion within the run");
+    if (!contact)
+        throw ComputationError("the block never touched the cushion within the run");
 
     // Samples, with the paper's moving average (Sect. 2.3).
     const int h = static_cast<int>(std::lround(p.average_window / (2.0 * p.output_interval)));
@@ -350,15 +370,19 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
         if (s.impact_force_avg > sum.peak_impact_force)
             sum.peak_impact_force = s.impact_force_avg, sum.time_to_peak = s.time;
         if (s.transmitted_force_avg > sum.peak_transmitted_force)
-            sum.peak_transmitted_force = s.transmitted_force_avg, sum.time_to_peak_transmitted = s.time;
-        sum.peak_transmitted_dynamic = std::max(sum.peak_transmitted_dynamic, s.transmitted_dynamic_avg);
+            sum.peak_transmitted_force = s.transmitted_force_avg,
+            sum.time_to_peak_transmitted = s.time;
+        sum.peak_transmitted_dynamic =
+            std::max(sum.peak_transmitted_dynamic, s.transmitted_dynamic_avg);
         if (s.penetration > sum.max_penetration)
             sum.max_penetration = s.penetration, sum.time_of_max_penetration = s.time;
     }
     // F_t / F_f (seed paper Sect. 1, Fig. 1), the transmitted force over its static value.
-    sum.force_ratio = sum.peak_impact_force > 0.0 ? sum.peak_transmitted_dynamic / sum.peak_impact_force : 0.0;
+    sum.force_ratio =
+        sum.peak_impact_force > 0.0 ? sum.peak_transmitted_dynamic / sum.peak_impact_force : 0.0;
     for (const DemSample& s : res.samples)
-        if (s.time > sum.time_of_max_penetration) sum.rebound_velocity = std::max(sum.rebound_velocity, -s.velocity);
+        if (s.time > sum.time_of_max_penetration)
+            sum.rebound_velocity = std::max(sum.rebound_velocity, -s.velocity);
     sum.impulse = impulse;
     sum.initial_momentum = M * p.velocity;
     sum.final_momentum = M * (-w.body_state(bk).vy);
@@ -369,7 +393,8 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
     if (sum.arrival_found && sum.arrival_time > 0.0)
         sum.wave_speed_arrival = sum.layer_thickness / sum.arrival_time; // Vσ = T / t_p (Sect. 2.4)
     else
-        sum.warnings.push_back("the transmitted force never rose " + num(p.arrival_threshold / 1e3) +
+        sum.warnings.push_back("the transmitted force never rose " +
+                               num(p.arrival_threshold / 1e3) +
                                " kN/m over its static value: no arrival wave speed");
 
     // Loading definition: F / (ρ v A'(S)) on the plateau (Sects. 3–4), before the wave
@@ -387,16 +412,21 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
         stress = 0.0;
         count = 0;
         for (const DemSample& s : res.samples) {
-            if (s.time <= 0.0 || s.time > t_reflect || s.penetration < S_lo || s.velocity < v_min) continue;
+            if (s.time <= 0.0 || s.time > t_reflect || s.penetration < S_lo || s.velocity < v_min)
+                continue;
             const double a = envelope.at(s.penetration, core::Dimension::Plane2D).projected_area;
-            if (!(a > 0.0)) continue;
-            if (count == 0) t0 = s.time;
+            if (!(a > 0.0))
+                continue;
+            if (count == 0)
+                t0 = s.time;
             t1 = s.time;
-            stress += s.impact_force_avg / a;                              // σ = F / A' (seed paper Sect. 5.1)
-            ratio += s.impact_force_avg / (info.density * s.velocity * a); // Vσ = F / (ρ v A'), Sect. 5.1 inverted
+            stress += s.impact_force_avg / a; // σ = F / A' (seed paper Sect. 5.1)
+            ratio += s.impact_force_avg /
+                     (info.density * s.velocity * a); // Vσ = F / (ρ v A'), Sect. 5.1 inverted
             ++count;
         }
-        if (count > 0) stress /= count, ratio /= count;
+        if (count > 0)
+            stress /= count, ratio /= count;
         return ratio;
     };
     int count = 0;
@@ -406,42 +436,52 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
         for (int it = 0; it < 8; ++it) {
             double stress = 0.0, t0 = 0.0, t1 = 0.0;
             const double vs = window_mean(S_lo, stress, count, t0, t1);
-            if (count < 2 || !(vs > 0.0)) break; // keep the last window with samples
+            if (count < 2 || !(vs > 0.0))
+                break; // keep the last window with samples
             good = count;
             sum.wave_speed_loading = vs;
             sum.loading_stress = stress;
             sum.loading_window_start = t0;
             sum.loading_window_end = t1;
             const double next = 2.0 * sum.layer_thickness / vs - 0.5 * p.average_window;
-            if (std::abs(next - t_reflect) < 0.5 * p.output_interval) break;
+            if (std::abs(next - t_reflect) < 0.5 * p.output_interval)
+                break;
             t_reflect = next;
         }
         count = good;
         sum.loading_plateau = pass == 0 && count >= 2;
-        if (count >= 2) break;
+        if (count >= 2)
+            break;
         S_lo = 2.0 * pk.d_max; // no plateau: the rising part
         t_reflect = 2.0 * sum.layer_thickness / 100.0;
     }
     if (!sum.loading_plateau) {
-        sum.notes.push_back("no plateau of full engagement before the reflected wave: the loading wave speed is "
-                            "the mean of F/(rho v A'(S)) over the rising part (S >= 2 d_max)");
-        if (count == 0) sum.wave_speed_loading = 0.0;
+        sum.notes.push_back(
+            "no plateau of full engagement before the reflected wave: the loading wave speed is "
+            "the mean of F/(rho v A'(S)) over the rising part (S >= 2 d_max)");
+        if (count == 0)
+            sum.wave_speed_loading = 0.0;
     }
     if (p.mode == LoadingMode::FreeFall)
-        sum.notes.push_back("loading wave speed of a free-fall run: F/(rho v A'(S)) with the block's current velocity");
+        sum.notes.push_back("loading wave speed of a free-fall run: F/(rho v A'(S)) with the "
+                            "block's current velocity");
 
     // Fig. 7 read-out at S = observation_penetration.
     for (std::size_t j = 1; j < res.samples.size(); ++j) {
         const DemSample &a = res.samples[j - 1], &b = res.samples[j];
-        if (b.time <= 0.0 || b.penetration < p.observation_penetration) continue;
+        if (b.time <= 0.0 || b.penetration < p.observation_penetration)
+            continue;
         const double wgt = b.penetration > a.penetration
-                               ? std::clamp((p.observation_penetration - a.penetration) / (b.penetration - a.penetration), 0.0, 1.0)
+                               ? std::clamp((p.observation_penetration - a.penetration) /
+                                                (b.penetration - a.penetration),
+                                            0.0, 1.0)
                                : 1.0;
         const auto lerp = [&](double x, double y) { return x + wgt * (y - x); };
         sum.observation_reached = true;
         sum.observation_velocity = lerp(a.velocity, b.velocity);
         sum.observation_mean_stress = lerp(a.cell_mean_stress, b.cell_mean_stress);
-        sum.observation_impact_stress = lerp(a.impact_force_avg, b.impact_force_avg) / block.width; // σf = F_f / D (Sect. 3.2)
+        sum.observation_impact_stress =
+            lerp(a.impact_force_avg, b.impact_force_avg) / block.width; // σf = F_f / D (Sect. 3.2)
         break;
     }
 
@@ -451,12 +491,12 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
     sum.overlap_warnings = stats.overlap_warnings;
     sum.crossed_centres = stats.crossed_centres;
     if (stats.max_overlap_ratio > ws.overlap_warning_ratio)
-        sum.warnings.push_back("largest overlap " + num(stats.max_overlap_ratio, 3) + " x the smaller radius at t = " +
-                               num(units::to_ms(stats.max_overlap_ratio_time - t_contact), 3) +
-                               " ms (threshold " + num(ws.overlap_warning_ratio) + "; " +
-                               std::to_string(stats.overlap_warnings) + " contact-steps past it, " +
-                               std::to_string(stats.crossed_centres) +
-                               " with crossed centres): the linear contact is far outside small overlaps");
+        sum.warnings.push_back(
+            "largest overlap " + num(stats.max_overlap_ratio, 3) + " x the smaller radius at t = " +
+            num(units::to_ms(stats.max_overlap_ratio_time - t_contact), 3) + " ms (threshold " +
+            num(ws.overlap_warning_ratio) + "; " + std::to_string(stats.overlap_warnings) +
+            " contact-steps past it, " + std::to_string(stats.crossed_centres) +
+            " with crossed centres): the linear contact is far outside small overlaps");
     sum.steps = w.step_count();
     sum.profile = w.profile();
     sum.end_reason = end_reason;

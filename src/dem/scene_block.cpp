@@ -38,10 +38,13 @@ std::string num(double x) {
     return o.str();
 }
 
-double cross(P a, P b, P c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); }
+double cross(P a, P b, P c) {
+    return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
 
 void push_unique(std::vector<P>& v, P p) {
-    if (v.empty() || std::hypot(p.x - v.back().x, p.y - v.back().y) > 1e-12) v.push_back(p);
+    if (v.empty() || std::hypot(p.x - v.back().x, p.y - v.back().y) > 1e-12)
+        v.push_back(p);
 }
 
 // Counter-clockwise outline of the solid block, lowest point at (0, 0).
@@ -66,7 +69,8 @@ std::vector<P> solid_outline(const core::BlockProfile& profile, double height) {
     push_unique(right, {wall.r_lo, wall.z_lo});
     push_unique(right, {wall.r_lo, height});
     std::vector<P> poly = right;
-    for (std::size_t k = right.size(); k-- > 1;) push_unique(poly, {-right[k].x, right[k].y});
+    for (std::size_t k = right.size(); k-- > 1;)
+        push_unique(poly, {-right[k].x, right[k].y});
     return poly;
 }
 
@@ -78,7 +82,8 @@ std::vector<P> clip(const std::vector<P>& poly, P a, double nx, double ny, doubl
         const P p = poly[k], q = poly[(k + 1) % n];
         const double sp = nx * (p.x - a.x) + ny * (p.y - a.y) - d;
         const double sq = nx * (q.x - a.x) + ny * (q.y - a.y) - d;
-        if (sp >= 0.0) out.push_back(p);
+        if (sp >= 0.0)
+            out.push_back(p);
         if ((sp >= 0.0) != (sq >= 0.0)) {
             const double t = sp / (sp - sq);
             out.push_back({p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)});
@@ -93,11 +98,14 @@ std::vector<P> erode(const std::vector<P>& poly, double rho) {
     for (std::size_t k = 0; k < n && out.size() >= 3; ++k) {
         const P a = poly[k], b = poly[(k + 1) % n];
         const double len = std::hypot(b.x - a.x, b.y - a.y);
-        out = clip(out, a, -(b.y - a.y) / len, (b.x - a.x) / len, rho); // inward = left normal (CCW)
+        out =
+            clip(out, a, -(b.y - a.y) / len, (b.x - a.x) / len, rho); // inward = left normal (CCW)
     }
     std::vector<P> clean;
-    for (const P& p : out) push_unique(clean, p);
-    if (clean.size() > 1 && std::hypot(clean.front().x - clean.back().x, clean.front().y - clean.back().y) < 1e-12)
+    for (const P& p : out)
+        push_unique(clean, p);
+    if (clean.size() > 1 &&
+        std::hypot(clean.front().x - clean.back().x, clean.front().y - clean.back().y) < 1e-12)
         clean.pop_back();
     return clean;
 }
@@ -127,15 +135,18 @@ Moments polygon_moments(const std::vector<P>& v) {
 
 // Andrew's monotone chain, counter-clockwise, collinear points dropped.
 std::vector<P> convex_hull(std::vector<P> pts) {
-    std::sort(pts.begin(), pts.end(), [](P a, P b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+    std::sort(pts.begin(), pts.end(),
+              [](P a, P b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
     std::vector<P> h(2 * pts.size());
     std::size_t k = 0;
     for (std::size_t i = 0; i < pts.size(); ++i) {
-        while (k >= 2 && cross(h[k - 2], h[k - 1], pts[i]) <= 0.0) --k;
+        while (k >= 2 && cross(h[k - 2], h[k - 1], pts[i]) <= 0.0)
+            --k;
         h[k++] = pts[i];
     }
     for (std::size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
-        while (k >= t && cross(h[k - 2], h[k - 1], pts[i]) <= 0.0) --k;
+        while (k >= t && cross(h[k - 2], h[k - 1], pts[i]) <= 0.0)
+            --k;
         h[k++] = pts[i];
     }
     h.resize(k - 1);
@@ -144,7 +155,8 @@ std::vector<P> convex_hull(std::vector<P> pts) {
 
 bool inside(const std::vector<P>& convex, P p) {
     for (std::size_t k = 0; k < convex.size(); ++k)
-        if (cross(convex[k], convex[(k + 1) % convex.size()], p) < 0.0) return false;
+        if (cross(convex[k], convex[(k + 1) % convex.size()], p) < 0.0)
+            return false;
     return true;
 }
 
@@ -163,18 +175,20 @@ BlockBody build_block(const BlockSpec& spec, double x_centre, double y_bottom) {
     const double half = spec.profile.max_radius();
     if (!(rho > 0.0) || !std::isfinite(rho) || rho > 0.25 * half)
         throw ParameterError("surface_disc_diameter",
-                             "surface_disc_diameter must be in (0, D/4] = (0, " + num(0.5 * half) + "] m, got " +
-                                 num(spec.surface_disc_diameter));
+                             "surface_disc_diameter must be in (0, D/4] = (0, " + num(0.5 * half) +
+                                 "] m, got " + num(spec.surface_disc_diameter));
     if (!(spec.surface_spacing_ratio > 0.0) || spec.surface_spacing_ratio > 2.0)
         throw ParameterError("surface_spacing_ratio",
-                             "surface_spacing_ratio must be in (0, 2], got " + num(spec.surface_spacing_ratio));
+                             "surface_spacing_ratio must be in (0, 2], got " +
+                                 num(spec.surface_spacing_ratio));
     const double height =
         spec.block_height > 0.0 ? spec.block_height : spec.profile.profile_height() + 2.0 * half;
     if (!(height >= spec.profile.profile_height() + 2.0 * rho) || !std::isfinite(height))
-        throw ParameterError("block_height", "block_height must be >= the profile height + the surface "
-                                             "disc diameter (" +
-                                                 num(spec.profile.profile_height() + 2.0 * rho) + " m), got " +
-                                                 num(height));
+        throw ParameterError("block_height",
+                             "block_height must be >= the profile height + the surface "
+                             "disc diameter (" +
+                                 num(spec.profile.profile_height() + 2.0 * rho) + " m), got " +
+                                 num(height));
     const std::vector<P> raw = solid_outline(spec.profile, height);
     // The disc envelope needs a convex outline. A concave corner smaller than a quarter
     // of the disc radius (the cap's shoulder of 0.6 mm on the paper's type 2) is
@@ -205,13 +219,15 @@ BlockBody build_block(const BlockSpec& spec, double x_centre, double y_bottom) {
         const P a = core_poly[(k + n - 1) % n], b = core_poly[k], c = core_poly[(k + 1) % n];
         const double t1 = std::atan2(b.y - a.y, b.x - a.x), t2 = std::atan2(c.y - b.y, c.x - b.x);
         double turn = std::abs(std::remainder(t2 - t1, 2.0 * units::pi));
-        if (turn > units::deg_to_rad(10.0)) corners.push_back(k);
+        if (turn > units::deg_to_rad(10.0))
+            corners.push_back(k);
     }
     // The lowest vertex anchors a disc too, so that the block's lowest point is a disc's.
     std::size_t low = 0;
     for (std::size_t k = 1; k < n; ++k)
         if (core_poly[k].y < core_poly[low].y - 1e-12 ||
-            (std::abs(core_poly[k].y - core_poly[low].y) <= 1e-12 && std::abs(core_poly[k].x) < std::abs(core_poly[low].x)))
+            (std::abs(core_poly[k].y - core_poly[low].y) <= 1e-12 &&
+             std::abs(core_poly[k].x) < std::abs(core_poly[low].x)))
             low = k;
     if (std::find(corners.begin(), corners.end(), low) == corners.end()) {
         corners.push_back(low);
@@ -224,7 +240,8 @@ BlockBody build_block(const BlockSpec& spec, double x_centre, double y_bottom) {
         std::vector<P> chain{core_poly[k0]};
         for (std::size_t k = (k0 + 1) % n;; k = (k + 1) % n) {
             chain.push_back(core_poly[k]);
-            if (k == k1) break;
+            if (k == k1)
+                break;
         }
         double length = 0.0;
         for (std::size_t i = 0; i + 1 < chain.size(); ++i)
@@ -235,7 +252,8 @@ BlockBody build_block(const BlockSpec& spec, double x_centre, double y_bottom) {
         for (int j = 0; j < m; ++j) {
             const double s = length * j / m;
             while (i + 2 < chain.size() &&
-                   walked + std::hypot(chain[i + 1].x - chain[i].x, chain[i + 1].y - chain[i].y) < s) {
+                   walked + std::hypot(chain[i + 1].x - chain[i].x, chain[i + 1].y - chain[i].y) <
+                       s) {
                 walked += std::hypot(chain[i + 1].x - chain[i].x, chain[i + 1].y - chain[i].y);
                 ++i;
             }
@@ -265,18 +283,24 @@ BlockBody build_block(const BlockSpec& spec, double x_centre, double y_bottom) {
         for (const P& p : core_poly)
             xmin = std::min(xmin, p.x), xmax = std::max(xmax, p.x), ymin = std::min(ymin, p.y),
             ymax = std::max(ymax, p.y);
-        for (double y = solid.cy - std::floor((solid.cy - ymin) / lattice) * lattice; y <= ymax; y += lattice)
-            for (double x = solid.cx - std::floor((solid.cx - xmin) / lattice) * lattice; x <= xmax; x += lattice)
-                if (inside(core_poly, {x, y})) grid.push_back({x, y});
-        const double density_of = spec.mass / (static_cast<double>(discs.size() + grid.size()) * units::pi *
-                                               rho * rho * disc_thickness);
+        for (double y = solid.cy - std::floor((solid.cy - ymin) / lattice) * lattice; y <= ymax;
+             y += lattice)
+            for (double x = solid.cx - std::floor((solid.cx - xmin) / lattice) * lattice; x <= xmax;
+                 x += lattice)
+                if (inside(core_poly, {x, y}))
+                    grid.push_back({x, y});
+        const double density_of = spec.mass / (static_cast<double>(discs.size() + grid.size()) *
+                                               units::pi * rho * rho * disc_thickness);
         const auto with = [&](double lambda) {
             std::vector<DiscDef> all = discs;
             for (const P& g : grid)
-                all.push_back({solid.cx + lambda * (g.x - solid.cx), solid.cy + lambda * (g.y - solid.cy), rho});
+                all.push_back({solid.cx + lambda * (g.x - solid.cx),
+                               solid.cy + lambda * (g.y - solid.cy), rho});
             return all;
         };
-        const auto inertia = [&](double lambda) { return mass_properties(with(lambda), density_of).inertia; };
+        const auto inertia = [&](double lambda) {
+            return mass_properties(with(lambda), density_of).inertia;
+        };
         if (grid.empty() || inertia(0.05) > out.solid_inertia) {
             best = with(0.05);
             continue; // the surface carries too much: a denser lattice
@@ -294,7 +318,8 @@ BlockBody build_block(const BlockSpec& spec, double x_centre, double y_bottom) {
         break;
     }
     out.interior_discs = best.size() - out.surface_discs;
-    out.disc_density = spec.mass / (static_cast<double>(best.size()) * units::pi * rho * rho * disc_thickness);
+    out.disc_density =
+        spec.mass / (static_cast<double>(best.size()) * units::pi * rho * rho * disc_thickness);
     for (DiscDef& d : best) {
         d.x += x_centre;
         d.y += y_bottom;

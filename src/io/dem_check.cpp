@@ -15,11 +15,14 @@ namespace {
 // The model's force at time t (linear between its samples; its last value beyond).
 double model_force(const core::ImpactResult& m, double t) {
     const auto& w = m.waveform;
-    if (w.empty()) return 0.0;
-    if (t <= w.front().time) return w.front().force;
-    if (t >= w.back().time) return w.back().force;
-    const auto it = std::lower_bound(w.begin(), w.end(), t,
-                                     [](const core::WaveformSample& s, double x) { return s.time < x; });
+    if (w.empty())
+        return 0.0;
+    if (t <= w.front().time)
+        return w.front().force;
+    if (t >= w.back().time)
+        return w.back().force;
+    const auto it = std::lower_bound(
+        w.begin(), w.end(), t, [](const core::WaveformSample& s, double x) { return s.time < x; });
     const auto& b = *it;
     const auto& a = *(it - 1);
     const double f = (t - a.time) / (b.time - a.time);
@@ -28,7 +31,8 @@ double model_force(const core::ImpactResult& m, double t) {
 
 } // namespace
 
-CheckResult run_check(const DemRunCase& c, const dem::Packing& packing, const dem::RunCallbacks& cb) {
+CheckResult run_check(const DemRunCase& c, const dem::Packing& packing,
+                      const dem::RunCallbacks& cb) {
     CheckResult r;
     const dem::CalibrationScenes sc = calibration_scenes(c);
     dem::CalibrationCallbacks ccb;
@@ -44,8 +48,10 @@ CheckResult run_check(const DemRunCase& c, const dem::Packing& packing, const de
     r.first_wave_end = r.dem.samples.back().time;
     double trough = 1e300, trough_t = 0.0;
     for (const dem::DemSample& s : r.dem.samples) {
-        if (s.time <= d.time_to_peak) continue;
-        if (s.impact_force_avg < trough) trough = s.impact_force_avg, trough_t = s.time;
+        if (s.time <= d.time_to_peak)
+            continue;
+        if (s.impact_force_avg < trough)
+            trough = s.impact_force_avg, trough_t = s.time;
         if (s.impact_force_avg > trough + 0.1 * d.peak_impact_force) {
             r.first_wave_end = trough_t;
             break;
@@ -57,13 +63,14 @@ CheckResult run_check(const DemRunCase& c, const dem::Packing& packing, const de
     }
 
     r.model = c.model.model;
-    r.model.block.profile = c.envelope;               // the disc envelope's A'(S)
-    r.model.density = r.dem.scene.density;            // the DEM cushion's ρ
+    r.model.block.profile = c.envelope;    // the disc envelope's A'(S)
+    r.model.density = r.dem.scene.density; // the DEM cushion's ρ
     r.model.impact_velocity = sc.free_fall.velocity;
     core::SolverSettings solver = c.model.solver;
     std::vector<std::pair<std::string, double>> speeds{
         {"arrival (DEM free fall, T/t_p)", d.wave_speed_arrival},
-        {"loading (DEM, fit sigma = rho Vsigma v over the velocities)", r.calibration.wave_speed_loading},
+        {"loading (DEM, fit sigma = rho Vsigma v over the velocities)",
+         r.calibration.wave_speed_loading},
     };
     for (const dem::LoadingPoint& p : r.calibration.loading)
         if (std::abs(p.velocity - sc.free_fall.velocity) <= 1e-6 * sc.free_fall.velocity)
@@ -71,7 +78,8 @@ CheckResult run_check(const DemRunCase& c, const dem::Packing& packing, const de
     speeds.push_back({"case [cushion] wave_speed", c.model.model.wave_speed});
     double best = 1e300;
     for (const auto& [name, vs] : speeds) {
-        if (!(vs > 0.0)) continue;
+        if (!(vs > 0.0))
+            continue;
         CheckRun run;
         run.name = name;
         run.wave_speed = vs;
@@ -79,25 +87,30 @@ CheckResult run_check(const DemRunCase& c, const dem::Packing& packing, const de
         m.wave_speed = vs;
         const auto t0 = std::chrono::steady_clock::now();
         run.model = core::simulate_impact(m, solver);
-        run.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        run.peak_force_error = (run.model.summary.peak_force - d.peak_impact_force) / d.peak_impact_force;
+        run.runtime_s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        run.peak_force_error =
+            (run.model.summary.peak_force - d.peak_impact_force) / d.peak_impact_force;
         run.time_to_peak_error = run.model.summary.time_to_peak - d.time_to_peak;
         double num = 0.0, den = 0.0;
         for (const dem::DemSample& s : r.dem.samples) {
-            if (s.time <= 0.0 || s.time > r.first_wave_end) continue;
+            if (s.time <= 0.0 || s.time > r.first_wave_end)
+                continue;
             const double e = model_force(run.model, s.time) - s.impact_force_avg;
             num += e * e;
             den += s.impact_force_avg * s.impact_force_avg;
         }
         run.first_wave_l2_error = den > 0.0 ? std::sqrt(num / den) : 0.0;
-        run.penetration_error = (run.model.summary.penetration_at_end - d.max_penetration) / d.max_penetration;
+        run.penetration_error =
+            (run.model.summary.penetration_at_end - d.max_penetration) / d.max_penetration;
         if (run.first_wave_l2_error < best) {
             best = run.first_wave_l2_error;
             r.best = r.runs.size();
         }
         r.runs.push_back(std::move(run));
     }
-    if (r.runs.empty()) throw std::runtime_error("check: no wave speed to run the model with");
+    if (r.runs.empty())
+        throw std::runtime_error("check: no wave speed to run the model with");
     return r;
 }
 

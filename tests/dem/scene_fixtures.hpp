@@ -35,6 +35,8 @@ inline dem::SceneParams small_scene(dem::LoadingMode mode, double velocity) {
     return s;
 }
 
-inline core::BlockProfile small_envelope() { return core::BlockProfile::flat(0.3, 0.015); }
+inline core::BlockProfile small_envelope() {
+    return core::BlockProfile::flat(0.3, 0.015);
+}
 
 } // namespace rockshed::test

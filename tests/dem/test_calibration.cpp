@@ -12,7 +12,8 @@ TEST_SUITE("dem/calibration") {
     TEST_CASE("stress-velocity fit: exact line through the origin, and with an intercept") {
         const std::vector<double> v{2.0, 4.0, 8.0};
         std::vector<double> s;
-        for (double x : v) s.push_back(2145.0 * 98.3 * x);
+        for (double x : v)
+            s.push_back(2145.0 * 98.3 * x);
         const StressVelocityFit f = fit_stress_velocity(v, s);
         CHECK(f.slope_origin == Approx(2145.0 * 98.3));
         CHECK(f.rms_residual_origin == Approx(0.0).scale(1.0));
@@ -41,7 +42,8 @@ TEST_SUITE("dem/calibration") {
         ws.material = pk.params.material;
         const double kn0 = ws.material.normal_stiffness;
         const double resettle = 0.02;
-        const double v0 = measure_wave_speed(kn0, WaveSpeedDefinition::Arrival, sc, pk, ws, resettle);
+        const double v0 =
+            measure_wave_speed(kn0, WaveSpeedDefinition::Arrival, sc, pk, ws, resettle);
         REQUIRE(v0 > 0.0);
         // Start from half the stiffness; the first guess uses Vσ ∝ √k_n.
         WorldSettings start = ws;
@@ -51,12 +53,15 @@ TEST_SUITE("dem/calibration") {
         set.tolerance = 0.0025;
         set.resettle_time = resettle;
         set.max_iterations = 8;
-        const StiffnessSearch s = find_stiffness_for_wave_speed(v0, WaveSpeedDefinition::Arrival, sc, pk, start, set);
+        const StiffnessSearch s =
+            find_stiffness_for_wave_speed(v0, WaveSpeedDefinition::Arrival, sc, pk, start, set);
         REQUIRE(s.converged);
         // |Δk/k| <= tol / β with the measured exponent β >= 0.3 (β = 1/2 for a lattice):
         // 0.25 % on Vσ is at most 0.83 % on k_n.
         CHECK(s.normal_stiffness == Approx(kn0).epsilon(0.0083));
-        CHECK(s.shear_stiffness / s.normal_stiffness == Approx(ws.material.shear_stiffness / kn0)); // fixed ratio
-        MESSAGE("Vσ0 = ", v0, " m/s; iterations ", s.iterations.size(), ", k_n = ", s.normal_stiffness);
+        CHECK(s.shear_stiffness / s.normal_stiffness ==
+              Approx(ws.material.shear_stiffness / kn0)); // fixed ratio
+        MESSAGE("Vσ0 = ", v0, " m/s; iterations ", s.iterations.size(),
+                ", k_n = ", s.normal_stiffness);
     }
 }

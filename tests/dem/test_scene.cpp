@@ -45,7 +45,8 @@ TEST_SUITE("dem/scene") {
         spec.mass = 2000.0;
         const BlockBody b = build_block(spec, 0.0, 0.0);
         double ymin = 1e9, xmax = -1e9;
-        for (const DiscDef& d : b.def.discs) ymin = std::min(ymin, d.y - d.radius), xmax = std::max(xmax, d.x + d.radius);
+        for (const DiscDef& d : b.def.discs)
+            ymin = std::min(ymin, d.y - d.radius), xmax = std::max(xmax, d.x + d.radius);
         // The cap's arc is sampled at 1°: chords sit inside the arc by ρ(1 − cos 0.5°).
         CHECK(std::abs(ymin) < (0.8 - 0.025) * (1.0 - std::cos(units::deg_to_rad(0.5))) + 1e-12);
         CHECK(xmax == Approx(0.5).epsilon(1e-9));
@@ -55,11 +56,13 @@ TEST_SUITE("dem/scene") {
     TEST_CASE("block of discs: bad input is a clear error") {
         BlockSpec spec;
         spec.mass = -5.0;
-        CHECK_THROWS_WITH_AS(build_block(spec, 0, 0), "block mass must be > 0 kg, got -5", ParameterError);
+        CHECK_THROWS_WITH_AS(build_block(spec, 0, 0), "block mass must be > 0 kg, got -5",
+                             ParameterError);
         spec.mass = 100.0;
         spec.profile = core::BlockProfile::polyline({{0.0, 0.0}, {0.1, 0.3}, {0.5, 0.4}});
         CHECK_THROWS_WITH_AS(build_block(spec, 0, 0),
-                             doctest::Contains("the DEM block needs a convex outline"), ParameterError);
+                             doctest::Contains("the DEM block needs a convex outline"),
+                             ParameterError);
     }
 
     TEST_CASE("bad scenes: wider than the box, thinner than 3 particles, negative mass") {
@@ -68,20 +71,24 @@ TEST_SUITE("dem/scene") {
         SceneParams s = test::small_scene(LoadingMode::FreeFall, 5.0);
         s.block.profile = core::BlockProfile::flat(1.2);
         CHECK_THROWS_WITH_AS(check_scene(s, pk, ws),
-                             "width: the block (D = 1.2 m) is wider than the box W = 1 m minus two particles (0.92 m)",
+                             "width: the block (D = 1.2 m) is wider than the box W = 1 m minus two "
+                             "particles (0.92 m)",
                              ParameterError);
         s = test::small_scene(LoadingMode::FreeFall, 5.0);
         pk.thickness = 0.1;
-        CHECK_THROWS_WITH_AS(check_scene(s, pk, ws),
-                             "thickness: the cushion T = 0.1 m is thinner than 3 particles (3 d_max = 0.12 m)",
-                             ParameterError);
+        CHECK_THROWS_WITH_AS(
+            check_scene(s, pk, ws),
+            "thickness: the cushion T = 0.1 m is thinner than 3 particles (3 d_max = 0.12 m)",
+            ParameterError);
         pk = test::small_cushion_params();
         s.block.mass = -150.0;
-        CHECK_THROWS_WITH_AS(check_scene(s, pk, ws), "mass: the block mass must be > 0 kg per metre, got -150",
+        CHECK_THROWS_WITH_AS(check_scene(s, pk, ws),
+                             "mass: the block mass must be > 0 kg per metre, got -150",
                              ParameterError);
         s = test::small_scene(LoadingMode::FreeFall, 5.0);
         s.min_size_ratio = 20.0;
-        CHECK_THROWS_WITH_AS(check_scene(s, pk, ws), doctest::Contains("D / d_max = 7.5 is below min_size_ratio = 20"),
+        CHECK_THROWS_WITH_AS(check_scene(s, pk, ws),
+                             doctest::Contains("D / d_max = 7.5 is below min_size_ratio = 20"),
                              ParameterError);
         s = test::small_scene(LoadingMode::FreeFall, 5.0);
         const std::vector<std::string> w = check_scene(s, pk, ws); // W = 1.0 m < 4 D = 1.2 m
@@ -102,14 +109,16 @@ TEST_SUITE("dem/scene") {
         const double v0 = 2.0;
         SceneParams s = test::small_scene(LoadingMode::ConstantVelocity, v0);
         s.duration = 0.02;
-        const DemRunResult r = run_scene(s, test::small_envelope(), test::small_cushion(), WorldSettings{});
+        const DemRunResult r =
+            run_scene(s, test::small_envelope(), test::small_cushion(), WorldSettings{});
         REQUIRE(r.samples.size() >= 35);
         double f_max = 0.0;
         for (std::size_t j = 0; j < r.samples.size(); ++j) {
             CHECK(r.samples[j].velocity == v0); // exact: prescribed, never integrated
             f_max = std::max(f_max, r.samples[j].impact_force);
             if (j > 0) // the block drifts exactly v0 × interval (round-off of x += v Δt only)
-                CHECK(r.samples[j].penetration - r.samples[j - 1].penetration == Approx(v0 * 5e-4).epsilon(1e-9));
+                CHECK(r.samples[j].penetration - r.samples[j - 1].penetration ==
+                      Approx(v0 * 5e-4).epsilon(1e-9));
         }
         CHECK(f_max > 1.0e3); // it is loading the cushion
         CHECK(r.summary.final_momentum == r.summary.initial_momentum);
@@ -118,7 +127,8 @@ TEST_SUITE("dem/scene") {
     TEST_CASE("momentum: impulse of the impact force = momentum change + weight impulse") {
         SceneParams s = test::small_scene(LoadingMode::FreeFall, 4.0);
         s.duration = 0.03;
-        const DemRunResult r = run_scene(s, test::small_envelope(), test::small_cushion(), WorldSettings{});
+        const DemRunResult r =
+            run_scene(s, test::small_envelope(), test::small_cushion(), WorldSettings{});
         const DemRunSummary& m = r.summary;
         REQUIRE(m.peak_impact_force > 0.0);
         // ∫F dt = M (v0 − v_end) + M g t (velocity Verlet, trapezoid of the step forces).
@@ -126,7 +136,8 @@ TEST_SUITE("dem/scene") {
         CHECK(m.impulse == Approx(rhs).epsilon(1e-9));
         // The interval means carry the same impulse.
         double sum = 0.0;
-        for (const DemSample& x : r.samples) sum += x.impact_force * 5e-4;
+        for (const DemSample& x : r.samples)
+            sum += x.impact_force * 5e-4;
         CHECK(sum == Approx(m.impulse).epsilon(1e-9));
         CHECK(m.impulse > 0.3 * m.initial_momentum); // the cushion stopped a good part of it
     }
@@ -139,7 +150,8 @@ TEST_SUITE("dem/scene") {
         double sand = 0.0;
         for (const PackedBody& b : pk.bodies)
             if (b.motion == Motion::Free)
-                for (const DiscDef& d : b.discs) sand += pk.params.density * units::pi * d.radius * d.radius;
+                for (const DiscDef& d : b.discs)
+                    sand += pk.params.density * units::pi * d.radius * d.radius;
         const double total = (sand + 150.0) * units::standard_gravity;
         // The last 10 ms (20 samples).
         double base = 0.0, walls = 0.0, vmax = 0.0;
@@ -162,8 +174,10 @@ TEST_SUITE("dem/scene") {
     TEST_CASE("a run is deterministic: the same scene gives bit-identical samples") {
         SceneParams s = test::small_scene(LoadingMode::FreeFall, 4.0);
         s.duration = 0.01;
-        const DemRunResult a = run_scene(s, test::small_envelope(), test::small_cushion(), WorldSettings{});
-        const DemRunResult b = run_scene(s, test::small_envelope(), test::small_cushion(), WorldSettings{});
+        const DemRunResult a =
+            run_scene(s, test::small_envelope(), test::small_cushion(), WorldSettings{});
+        const DemRunResult b =
+            run_scene(s, test::small_envelope(), test::small_cushion(), WorldSettings{});
         REQUIRE(a.samples.size() == b.samples.size());
         for (std::size_t j = 0; j < a.samples.size(); ++j) {
             CHECK(a.samples[j].impact_force == b.samples[j].impact_force);
@@ -186,8 +200,10 @@ TEST_SUITE("dem/scene") {
         };
         const std::vector<Shape> shapes{
             {core::BlockProfile::hemisphere(1.0), 0.0},
-            {core::BlockProfile::cone(0.8, rockshed::units::deg_to_rad(120.0)), rockshed::units::deg_to_rad(30.0)},
-            {core::BlockProfile::polyline({{0.0, 0.0}, {0.3, 0.05}, {0.45, 0.2}, {0.5, 0.4}}), std::atan(0.05 / 0.3)}};
+            {core::BlockProfile::cone(0.8, rockshed::units::deg_to_rad(120.0)),
+             rockshed::units::deg_to_rad(30.0)},
+            {core::BlockProfile::polyline({{0.0, 0.0}, {0.3, 0.05}, {0.45, 0.2}, {0.5, 0.4}}),
+             std::atan(0.05 / 0.3)}};
         for (const Shape& sh : shapes) {
             BlockSpec spec;
             spec.profile = sh.profile;
@@ -196,7 +212,8 @@ TEST_SUITE("dem/scene") {
             CHECK(b.mass == Approx(1500.0).epsilon(1e-12));
             CHECK(b.inertia == Approx(b.solid_inertia).epsilon(1e-6));
             double xmax = -1e9, ymin = 1e9;
-            for (const DiscDef& d : b.def.discs) xmax = std::max(xmax, d.x + d.radius), ymin = std::min(ymin, d.y - d.radius);
+            for (const DiscDef& d : b.def.discs)
+                xmax = std::max(xmax, d.x + d.radius), ymin = std::min(ymin, d.y - d.radius);
             CHECK(xmax == Approx(sh.profile.max_radius()).epsilon(1e-9)); // the wall
             // The hemisphere's arc is sampled at 1°: its chords lie inside by at most
             // R (1 − cos 0.5°) = 1.9e-5 m.

@@ -24,7 +24,9 @@ ParticleStresses particle_stresses(const World& world);
 
 /// Mean principal stress in 2D: σm = (σ1 + σ2)/2 = (σxx + σyy)/2 [Pa] (the trace is
 /// invariant, so no eigenvalues are needed).
-inline double mean_principal_stress(double sxx, double syy) { return 0.5 * (sxx + syy); }
+inline double mean_principal_stress(double sxx, double syy) {
+    return 0.5 * (sxx + syy);
+}
 
 /// Stress of one rectangular cell: σ_ij^(r) = (1/V^(r)) Σ_p σ_ij^(p) V^(p ∩ r) (seed paper
 /// Sect. 2.3, eq. for σ^(r)), V^(r) the cell area, V^(p ∩ r) the exact area of the

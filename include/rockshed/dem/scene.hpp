@@ -21,7 +21,7 @@ namespace rockshed::dem {
 /// What the block of discs is made from (2D, per metre of depth).
 struct BlockSpec {
     core::BlockProfile profile = core::BlockProfile::flat(1.0); ///< the same outline the model uses
-    double mass = 2000.0;                 ///< M [kg] per metre of depth, > 0 (disc density adjusted)
+    double mass = 2000.0; ///< M [kg] per metre of depth, > 0 (disc density adjusted)
     /// Diameter of the surface discs [m]. The disc envelope rounds every convex corner
     /// of the outline with radius d/2: the flat block's contact width grows along that
     /// curvature up to S = d/2 (seed paper Sect. 5.2.1: 0.025 m, hence 0.05 m default).
@@ -40,17 +40,17 @@ struct BlockSpec {
 };
 
 struct BlockBody {
-    BodyDef def;                   ///< a free body (density set so its mass is M)
-    std::size_t surface_discs = 0; ///< discs on the outline
-    std::size_t interior_discs = 0;///< ballast lattice inside
-    double edge_rounding = 0.0;    ///< radius of the rounding of convex corners [m] = d/2
-    double width = 0.0;            ///< 2 × max half-width [m]
-    double height = 0.0;           ///< block height [m]
-    double solid_area = 0.0;       ///< area of the solid outline [m²] (per metre)
-    double solid_inertia = 0.0;    ///< I of the solid shape of mass M about its centroid [kg·m²]
-    double inertia = 0.0;          ///< I of the body of discs [kg·m²]
-    double mass = 0.0;             ///< of the body of discs [kg]
-    double disc_density = 0.0;     ///< adjusted disc density [kg/m³]
+    BodyDef def;                    ///< a free body (density set so its mass is M)
+    std::size_t surface_discs = 0;  ///< discs on the outline
+    std::size_t interior_discs = 0; ///< ballast lattice inside
+    double edge_rounding = 0.0;     ///< radius of the rounding of convex corners [m] = d/2
+    double width = 0.0;             ///< 2 × max half-width [m]
+    double height = 0.0;            ///< block height [m]
+    double solid_area = 0.0;        ///< area of the solid outline [m²] (per metre)
+    double solid_inertia = 0.0;     ///< I of the solid shape of mass M about its centroid [kg·m²]
+    double inertia = 0.0;           ///< I of the body of discs [kg·m²]
+    double mass = 0.0;              ///< of the body of discs [kg]
+    double disc_density = 0.0;      ///< adjusted disc density [kg/m³]
 };
 
 /// Builds the block with its lowest point at (x_centre, y_bottom). Throws
@@ -66,99 +66,100 @@ core::BlockProfile envelope_profile(const core::ShapeParameters& shape, double e
 // --- the run ---------------------------------------------------------------------
 
 enum class LoadingMode {
-    FreeFall,          ///< starts just above the surface at v0 under gravity (Sects. 3, 5.2)
-    ConstantVelocity,  ///< the block's velocity prescribed at v0 throughout (Sect. 4)
+    FreeFall,         ///< starts just above the surface at v0 under gravity (Sects. 3, 5.2)
+    ConstantVelocity, ///< the block's velocity prescribed at v0 throughout (Sect. 4)
 };
 
 struct SceneParams {
     BlockSpec block;
     LoadingMode mode = LoadingMode::FreeFall;
-    double velocity = 0.0;              ///< v0 [m/s], downward positive, > 0
-    double gap = 1.0e-3;                ///< initial clearance below the block [m]
-    double min_size_ratio = 20.0;       ///< required D / d_max [-] (Sect. 2.4: converges beyond 10–20)
-    double min_width_ratio = 4.0;       ///< W / D below which a warning is given [-] (Sect. 2.2)
-    double duration = 0.0;              ///< simulated time [s]; 0 = until the first wave and rebound end
-    double max_duration = 0.2;          ///< cap of the automatic length [s]
-    double end_penetration = 0.0;       ///< constant velocity: stop at this S [m]; 0 = auto
-    double output_interval = 5.0e-4;    ///< sampling [s] (Sect. 2.3: 0.5 ms)
-    double average_window = 1.0e-3;     ///< moving average width [s] (Sect. 2.3: 1 ms)
-    double cell_size = 0.1;             ///< stress cells [m] (Sect. 2.2, Fig. 3b)
+    double velocity = 0.0;        ///< v0 [m/s], downward positive, > 0
+    double gap = 1.0e-3;          ///< initial clearance below the block [m]
+    double min_size_ratio = 20.0; ///< required D / d_max [-] (Sect. 2.4: converges beyond 10–20)
+    double min_width_ratio = 4.0; ///< W / D below which a warning is given [-] (Sect. 2.2)
+    double duration = 0.0;        ///< simulated time [s]; 0 = until the first wave and rebound end
+    double max_duration = 0.2;    ///< cap of the automatic length [s]
+    double end_penetration = 0.0; ///< constant velocity: stop at this S [m]; 0 = auto
+    double output_interval = 5.0e-4;      ///< sampling [s] (Sect. 2.3: 0.5 ms)
+    double average_window = 1.0e-3;       ///< moving average width [s] (Sect. 2.3: 1 ms)
+    double cell_size = 0.1;               ///< stress cells [m] (Sect. 2.2, Fig. 3b)
     double observation_penetration = 0.1; ///< S of the Fig. 7 stress read-out [m]
-    double arrival_threshold = 1.0e3;   ///< transmitted force over static for t_p [N/m] (Sect. 2.4)
-    double snapshot_interval = 0.0;     ///< particle snapshots every this [s]; 0 = none
+    double arrival_threshold = 1.0e3; ///< transmitted force over static for t_p [N/m] (Sect. 2.4)
+    double snapshot_interval = 0.0;   ///< particle snapshots every this [s]; 0 = none
 };
 
 /// One output sample (every output_interval). Forces per metre of depth; "mean" is
 /// the mean over the interval ending at `time` (trapezoid over the steps, so that
 /// Σ mean × interval is the exact impulse of the integrator).
 struct DemSample {
-    double time = 0.0;              ///< from the first contact [s] (end of the interval)
-    double impact_force = 0.0;      ///< F_f: upward contact force on the block [N/m], interval mean
-    double impact_force_avg = 0.0;  ///< the same, 1 ms moving average, centred [N/m]
-    double transmitted_force = 0.0; ///< F_t: downward force on the bottom boundary [N/m], interval mean
-    double transmitted_force_avg = 0.0; ///< moving average [N/m]
+    double time = 0.0;             ///< from the first contact [s] (end of the interval)
+    double impact_force = 0.0;     ///< F_f: upward contact force on the block [N/m], interval mean
+    double impact_force_avg = 0.0; ///< the same, 1 ms moving average, centred [N/m]
+    double transmitted_force =
+        0.0; ///< F_t: downward force on the bottom boundary [N/m], interval mean
+    double transmitted_force_avg = 0.0;   ///< moving average [N/m]
     double transmitted_dynamic_avg = 0.0; ///< moving average minus the static value [N/m]
-    double wall_vertical_force = 0.0;///< downward force on the side walls [N/m], interval mean
-    double penetration = 0.0;       ///< S: contact level − lowest point of the block [m]
-    double velocity = 0.0;          ///< block velocity, downward positive [m/s]
-    double cell_mean_stress = 0.0;  ///< σm of the observation cells under the block [Pa]
-    double max_overlap_ratio = 0.0; ///< largest δ / r_min in the interval [-]
+    double wall_vertical_force = 0.0;     ///< downward force on the side walls [N/m], interval mean
+    double penetration = 0.0;             ///< S: contact level − lowest point of the block [m]
+    double velocity = 0.0;                ///< block velocity, downward positive [m/s]
+    double cell_mean_stress = 0.0;        ///< σm of the observation cells under the block [Pa]
+    double max_overlap_ratio = 0.0;       ///< largest δ / r_min in the interval [-]
 };
 
 /// One particle state for a snapshot (VTK).
 struct ParticleSnapshot {
-    double time = 0.0;                      ///< [s] from the first contact
-    std::vector<double> x, y, radius;       ///< discs [m]
-    std::vector<double> vx, vy;             ///< disc velocity [m/s]
-    std::vector<std::int32_t> body;         ///< body index
-    std::vector<std::int32_t> kind;         ///< 0 sand, 1 block, 2 boundary
+    double time = 0.0;                              ///< [s] from the first contact
+    std::vector<double> x, y, radius;               ///< discs [m]
+    std::vector<double> vx, vy;                     ///< disc velocity [m/s]
+    std::vector<std::int32_t> body;                 ///< body index
+    std::vector<std::int32_t> kind;                 ///< 0 sand, 1 block, 2 boundary
     std::vector<double> sxx, syy, sxy, mean_stress; ///< particle stress of the disc's body [Pa]
 };
 
 struct DemRunSummary {
     // Peaks: from the moving average of the interval samples (seed paper Sect. 2.3).
-    double peak_impact_force = 0.0;       ///< [N/m]
-    double time_to_peak = 0.0;            ///< [s] from the first contact
-    double peak_transmitted_force = 0.0;  ///< [N/m], static value included
-    double peak_transmitted_dynamic = 0.0;///< [N/m], minus the static value
-    double time_to_peak_transmitted = 0.0;///< [s]
-    double static_transmitted_force = 0.0;///< before the impact [N/m]
-    double force_ratio = 0.0;             ///< F_t,dyn peak / F_f peak [-]
-    double max_penetration = 0.0;         ///< [m]
-    double time_of_max_penetration = 0.0; ///< [s]
-    double rebound_velocity = 0.0;        ///< largest upward speed after max penetration [m/s]
-    double impulse = 0.0;                 ///< ∫ F_f dt over the run [N·s/m]
-    double initial_momentum = 0.0;        ///< M v at the start (downward) [N·s/m]
-    double final_momentum = 0.0;          ///< M v at the end (downward) [N·s/m]
-    double weight_impulse = 0.0;          ///< M g × run time [N·s/m]
+    double peak_impact_force = 0.0;        ///< [N/m]
+    double time_to_peak = 0.0;             ///< [s] from the first contact
+    double peak_transmitted_force = 0.0;   ///< [N/m], static value included
+    double peak_transmitted_dynamic = 0.0; ///< [N/m], minus the static value
+    double time_to_peak_transmitted = 0.0; ///< [s]
+    double static_transmitted_force = 0.0; ///< before the impact [N/m]
+    double force_ratio = 0.0;              ///< F_t,dyn peak / F_f peak [-]
+    double max_penetration = 0.0;          ///< [m]
+    double time_of_max_penetration = 0.0;  ///< [s]
+    double rebound_velocity = 0.0;         ///< largest upward speed after max penetration [m/s]
+    double impulse = 0.0;                  ///< ∫ F_f dt over the run [N·s/m]
+    double initial_momentum = 0.0;         ///< M v at the start (downward) [N·s/m]
+    double final_momentum = 0.0;           ///< M v at the end (downward) [N·s/m]
+    double weight_impulse = 0.0;           ///< M g × run time [N·s/m]
     // Stress-wave velocity (seed paper Sect. 2.4, Fig. 5 and Sects. 3–4).
-    double arrival_time = 0.0;            ///< t_p: first contact → F_t = static + threshold [s]
+    double arrival_time = 0.0; ///< t_p: first contact → F_t = static + threshold [s]
     bool arrival_found = false;
-    double layer_thickness = 0.0;         ///< contact level above the base [m]
-    double wave_speed_arrival = 0.0;      ///< T / t_p [m/s]
-    double wave_speed_loading = 0.0;      ///< mean F/(ρ v A'(S)) on the window [m/s]
-    bool loading_plateau = false;         ///< window past full engagement (else rising part)
-    double loading_window_start = 0.0;    ///< [s]
-    double loading_window_end = 0.0;      ///< [s]
-    double loading_stress = 0.0;          ///< mean F/A' on the window [Pa]
+    double layer_thickness = 0.0;      ///< contact level above the base [m]
+    double wave_speed_arrival = 0.0;   ///< T / t_p [m/s]
+    double wave_speed_loading = 0.0;   ///< mean F/(ρ v A'(S)) on the window [m/s]
+    bool loading_plateau = false;      ///< window past full engagement (else rising part)
+    double loading_window_start = 0.0; ///< [s]
+    double loading_window_end = 0.0;   ///< [s]
+    double loading_stress = 0.0;       ///< mean F/A' on the window [Pa]
     // Fig. 7 read-out.
-    double observation_velocity = 0.0;    ///< v at S = observation_penetration [m/s]
-    double observation_mean_stress = 0.0; ///< σm of the cells under the block there [Pa]
+    double observation_velocity = 0.0;      ///< v at S = observation_penetration [m/s]
+    double observation_mean_stress = 0.0;   ///< σm of the cells under the block there [Pa]
     double observation_impact_stress = 0.0; ///< F_f / D there [Pa]
     bool observation_reached = false;
     // Hard case and bookkeeping.
-    double max_overlap_ratio = 0.0;       ///< largest δ / r_min of the run [-]
-    double max_overlap_time = 0.0;        ///< [s] from the start
-    long long overlap_warnings = 0;       ///< contact-steps past the threshold
+    double max_overlap_ratio = 0.0; ///< largest δ / r_min of the run [-]
+    double max_overlap_time = 0.0;  ///< [s] from the start
+    long long overlap_warnings = 0; ///< contact-steps past the threshold
     long long crossed_centres = 0;
-    double duration = 0.0;                ///< simulated [s] from the start
-    double contact_time = 0.0;            ///< first contact after the start [s]
+    double duration = 0.0;     ///< simulated [s] from the start
+    double contact_time = 0.0; ///< first contact after the start [s]
     long long steps = 0;
-    double runtime_s = 0.0;               ///< wall clock of the run [s]
-    StepProfile profile;                  ///< time per stage of World::step (the rest: probes)
-    std::string end_reason;               ///< why the run stopped
+    double runtime_s = 0.0; ///< wall clock of the run [s]
+    StepProfile profile;    ///< time per stage of World::step (the rest: probes)
+    std::string end_reason; ///< why the run stopped
     std::vector<std::string> warnings;
-    std::vector<std::string> notes;       ///< what was chosen and why
+    std::vector<std::string> notes; ///< what was chosen and why
 };
 
 /// How the scene was sized and built (printed by the CLI).
@@ -189,8 +190,8 @@ struct RunProgress {
 };
 
 struct RunCallbacks {
-    std::function<void(const RunProgress&)> progress;        ///< every ~5 ms simulated
-    std::function<void(const ParticleSnapshot&)> snapshot;   ///< every snapshot_interval
+    std::function<void(const RunProgress&)> progress;      ///< every ~5 ms simulated
+    std::function<void(const ParticleSnapshot&)> snapshot; ///< every snapshot_interval
 };
 
 /// Checks a scene against its cushion before anything runs: block wider than the box,
@@ -209,6 +210,7 @@ DemRunResult run_scene(const SceneParams& params, const core::BlockProfile& enve
 
 /// The paper's moving average: the mean over [t − w/2, t + w/2] of interval means
 /// (w = 2h intervals: the h samples on either side), truncated at the ends.
-std::vector<double> centred_moving_average(const std::vector<double>& interval_means, int half_width);
+std::vector<double> centred_moving_average(const std::vector<double>& interval_means,
+                                           int half_width);
 
 } // namespace rockshed::dem
