@@ -1,8 +1,62 @@
+// rockshed bench CASE...: speed against error of every method on a set of scenes.
 #include "commands.hpp"
+
+#include "rockshed/io/speed_error.hpp"
+#include "rockshed/plot/figure.hpp"
+
+#include <fmt/core.h>
 
 namespace rockshed::cli {
 
-// Placeholder: the subcommand lands with its issue.
-void setup_bench(CLI::App&) {}
+namespace {
+
+struct BenchOptions {
+    std::vector<std::string> cases;
+    std::string format = "text";
+    std::string output;
+    std::string plot_file;
+    std::string cache_dir;
+    bool no_dem = false;
+    bool no_fine_dem = false;
+    int repeats = 101;
+    bool quiet = false;
+};
+
+void run_bench(const BenchOptions& opt) {
+    if (!opt.plot_file.empty()) plot::format_of(opt.plot_file);
+    io::SpeedErrorOptions o;
+    o.dem = !opt.no_dem;
+    o.finest_dem = !opt.no_fine_dem;
+    o.repeats = opt.repeats;
+    o.cache_dir = opt.cache_dir;
+    if (!opt.quiet) o.progress = [](const std::string& line) { fmt::print(stderr, "rockshed bench: {}\n", line); };
+    const io::SpeedErrorTable table = io::run_speed_error(opt.cases, o);
+    const std::string text = io::format_speed_error(table, opt.format, io::machine_description());
+    if (!opt.plot_file.empty()) plot::write_figure(io::speed_error_figure(table), opt.plot_file);
+    emit(text, opt.output);
+}
+
+} // namespace
+
+void setup_bench(CLI::App& app) {
+    auto opt = std::make_shared<BenchOptions>();
+    CLI::App* sub = app.add_subcommand(
+        "bench", "Speed against error: runtime and peak-force error of the design formulas, the model's integrators "
+                 "and the DEM at two resolutions, against the finest DEM and the model at rtol 1e-13");
+    sub->add_option("cases", opt->cases, "scene case files (2D cases with [dem] get DEM rows; cases with [codes] "
+                                         "get formula rows)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    sub->add_option("-f,--format", opt->format, "report format")->check(CLI::IsMember(report_formats()));
+    sub->add_option("-o,--output", opt->output, "write the table to this file instead of stdout");
+    sub->add_option("-p,--plot", opt->plot_file, "error against runtime, log–log (.svg, .png, .pdf)");
+    sub->add_option("--cache-dir", opt->cache_dir, "packing cache directory (default: the case's)");
+    sub->add_option("--repeats", opt->repeats, "timing repeats of the analytical methods (median)")
+        ->check(CLI::Range(1, 100000));
+    sub->add_flag("--no-dem", opt->no_dem, "skip the DEM rows");
+    sub->add_flag("--no-fine-dem", opt->no_fine_dem, "skip the finest DEM (the case's resolution becomes the reference)");
+    sub->add_flag("-q,--quiet", opt->quiet, "no progress on stderr");
+    sub->callback([opt] { run_bench(*opt); });
+}
 
 } // namespace rockshed::cli

@@ -7,6 +7,7 @@ add_library(rockshed_io STATIC
   output_file.cpp
   figures.cpp
   html_report.cpp
+  speed_error.cpp
   cushion_sources.cpp
   dem_case_reader.cpp
   data_table.cpp
@@ -23,3 +24,4 @@ target_link_libraries(rockshed_io
   PRIVATE fmt::fmt rockshed::warnings)
 include(${CMAKE_CURRENT_SOURCE_DIR}/studies.cmake OPTIONAL) # issue 6: parameter studies, Monte Carlo
 include(${CMAKE_CURRENT_SOURCE_DIR}/dem_runs.cmake OPTIONAL) # issue 5: DEM runs
+target_compile_definitions(rockshed_io PRIVATE ROCKSHED_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
