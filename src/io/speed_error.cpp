@@ -194,6 +194,8 @@ SpeedErrorTable run_speed_error(const std::vector<std::string>& case_files, cons
     table.notes.push_back("error_vs_tight: against the adaptive integrator at rtol = 1e-13 on the same model");
     table.notes.push_back("error_vs_finest_dem: against the finest DEM of the scene (peak of the 1 ms moving average); "
                           "for the model rows that is the model's error, for the DEM rows the resolution's");
+    table.notes.push_back("one packing per DEM resolution (the case's seed): the differences between resolutions "
+                          "include the packing-to-packing scatter of one realisation, which this table does not estimate");
     table.notes.push_back("runtimes: median wall clock of one evaluation in this process (DEM: one run, packing "
                           "from the cache excluded); the machine is shared: compare ratios within one run");
     return table;
@@ -265,7 +267,7 @@ plot::Figure speed_error_figure(const SpeedErrorTable& t) {
             add(formulas, r.error_vs_tight);
         }
     }
-    plot::Panel p{"peak force: error against runtime", "runtime [s]", "relative error of the peak force [-]", {}, {}, true, true};
+    plot::Panel p{"peak force: error against runtime", "runtime [s]", "relative error of the peak force [-]", {}, {}, true, true, true};
     for (auto* s : {&model_tight, &model_dem, &dem_dem, &formulas})
         if (!s->x.empty()) p.series.push_back(*s);
     plot::Figure f;

@@ -105,7 +105,8 @@ void draw_series_panel(const Panel& p) {
         }
         if (!s.label.empty()) {
             plcol0(colour);
-            plmtex("t", -1.6 - 1.5 * static_cast<double>(k), 0.97, 1.0, s.label.c_str());
+            const double line = static_cast<double>(p.legend_bottom ? p.series.size() - 1 - k : k);
+            plmtex(p.legend_bottom ? "b" : "t", -1.6 - 1.5 * line, 0.97, 1.0, s.label.c_str());
         }
     }
     pllsty(1);

@@ -28,6 +28,7 @@ struct Panel {
     std::vector<Bar> bars; ///< horizontal bars instead of series (x_label is the value axis)
     bool log_x = false;
     bool log_y = false;
+    bool legend_bottom = false; ///< legend at the lower right instead of the upper right
 };
 
 struct Figure {
