@@ -4,7 +4,9 @@
 
 #include "rockshed/core/units.hpp"
 #include "rockshed/io/dem_run.hpp"
+#include "rockshed/io/figures.hpp"
 #include "rockshed/io/output_file.hpp"
+#include "rockshed/plot/figure.hpp"
 
 #include <fmt/format.h>
 
@@ -22,9 +24,11 @@ struct CheckOptions {
     std::string cache_dir;
     bool no_cache = false;
     bool quiet = false;
+    std::string plot_file; ///< overlay of the waveforms (.svg, .png, .pdf), optional
 };
 
 void run_check(const CheckOptions& opt) {
+    if (!opt.plot_file.empty()) plot::format_of(opt.plot_file); // refuse a bad name before running
     const io::DemRunCase c = io::read_dem_run_case_file(opt.case_file);
     const io::ReportFormat format = io::parse_report_format(opt.format);
     if (!opt.quiet) {
@@ -47,7 +51,9 @@ void run_check(const CheckOptions& opt) {
                        units::to_ms(p.time), p.penetration, p.velocity);
         };
     const io::CheckResult r = io::run_check(c, pk.packing, cb);
-    emit(io::check_report(c, r, format, ROCKSHED_VERSION), opt.output);
+    const std::string report = io::check_report(c, r, format, ROCKSHED_VERSION);
+    if (!opt.plot_file.empty()) plot::write_figure(io::check_figure(r), opt.plot_file);
+    emit(report, opt.output);
 }
 
 } // namespace
@@ -66,6 +72,7 @@ void setup_check(CLI::App& app) {
     sub->add_flag("--no-cache", opt->no_cache,
                   "generate the packing, do not read or write the cache");
     sub->add_flag("-q,--quiet", opt->quiet, "no progress on stderr");
+    sub->add_option("-p,--plot", opt->plot_file, "overlay of the DEM's and the model's waveforms (.svg, .png, .pdf)");
     sub->callback([opt] { run_check(*opt); });
 }
 

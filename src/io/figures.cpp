@@ -46,4 +46,35 @@ plot::Figure compare_figure(const CompareReport& report) {
     return f;
 }
 
+plot::Figure check_figure(const CheckResult& r) {
+    plot::Series dem_force{"DEM (1 ms moving average)", {}, {}, plot::Series::Style::Line};
+    plot::Series dem_pen{"DEM", {}, {}, plot::Series::Style::Line};
+    for (const auto& s : r.dem.samples) {
+        dem_force.x.push_back(units::to_ms(s.time));
+        dem_force.y.push_back(units::to_kN(s.impact_force_avg));
+        dem_pen.x.push_back(units::to_ms(s.time));
+        dem_pen.y.push_back(s.penetration);
+    }
+    plot::Panel force{"impact force on the block: analytical model against the DEM", "time t [ms]",
+                      "force F [kN/m]", {dem_force}, {}, false, false};
+    plot::Panel pen{"penetration", "time t [ms]", "penetration S [m]", {dem_pen}, {}, false, false, true};
+    for (const auto& run : r.runs) {
+        plot::Series f{fmt::format("model, Vσ = {:.1f} m/s ({})", run.wave_speed, run.name), {}, {},
+                       plot::Series::Style::Dashed};
+        plot::Series p{f.label, {}, {}, plot::Series::Style::Dashed};
+        for (const auto& w : run.model.waveform) {
+            f.x.push_back(units::to_ms(w.time));
+            f.y.push_back(units::to_kN(w.force));
+            p.x.push_back(units::to_ms(w.time));
+            p.y.push_back(w.penetration);
+        }
+        force.series.push_back(std::move(f));
+        pen.series.push_back(std::move(p));
+    }
+    plot::Figure fig;
+    fig.title = "check";
+    fig.panels = {force, pen};
+    return fig;
+}
+
 } // namespace rockshed::io

@@ -92,3 +92,10 @@ add_test(NAME "cli: bench without the DEM: model and formulas with their errors"
                  --no-dem --repeats 3 -q --format json)
 set_tests_properties("cli: bench without the DEM: model and formulas with their errors" PROPERTIES
   PASS_REGULAR_EXPRESSION "\"method\": \"paper scheme dt 0.05 ms \\(the paper's\\)\"")
+
+# check --plot on the small DEM scene of dem_runs.cmake (its cache in the build tree).
+add_test(NAME "cli: check --plot overlays the DEM and the model"
+         COMMAND sh -c "rm -f check.svg && $<TARGET_FILE:rockshed> check ${CMAKE_CURRENT_SOURCE_DIR}/cases/dem_small.toml -q --cache-dir ${CMAKE_CURRENT_BINARY_DIR}/dem_runs_cache --plot check.svg >/dev/null && grep -c '<svg' check.svg"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties("cli: check --plot overlays the DEM and the model" PROPERTIES
+  PASS_REGULAR_EXPRESSION "^1" RESOURCE_LOCK dem_runs_cache)

@@ -3,6 +3,7 @@
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/io/case.hpp"
 #include "rockshed/io/compare_report.hpp"
+#include "rockshed/io/dem_run.hpp"
 #include "rockshed/plot/figure.hpp"
 
 namespace rockshed::io {
@@ -13,5 +14,9 @@ plot::Figure impact_figure(const Case& c, const core::ImpactResult& r);
 /// Peak forces of the methods that could be evaluated, as horizontal bars [kN]. A 2D
 /// model result (per metre) is not drawn beside the 3D formulas.
 plot::Figure compare_figure(const CompareReport& report);
+
+/// `rockshed check`: the DEM's impact force (1 ms moving average) and the model's with
+/// each Vσ against time, and the penetrations (seed paper Fig. 14).
+plot::Figure check_figure(const CheckResult& r);
 
 } // namespace rockshed::io
