@@ -26,7 +26,8 @@ std::string machine() {
             model = line.substr(line.find(':') + 2);
             break;
         }
-    return fmt::format("{}, {} hardware threads, compiler {} {}, flags \"{}\"", model, rockshed::core::default_jobs(),
+    return fmt::format("{}, {} hardware threads, compiler {} {}, flags \"{}\"", model,
+                       rockshed::core::default_jobs(),
 #if defined(__clang__)
                        "clang",
 #else
@@ -57,22 +58,30 @@ int main(int argc, char** argv) {
     std::vector<std::string> cases;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        if (a == "--samples" && i + 1 < argc) samples = std::stoul(argv[++i]);
-        else if (a == "--repeat" && i + 1 < argc) repeat = std::stoi(argv[++i]);
-        else if (a == "--out" && i + 1 < argc) out_file = argv[++i];
-        else cases.push_back(a);
+        if (a == "--samples" && i + 1 < argc)
+            samples = std::stoul(argv[++i]);
+        else if (a == "--repeat" && i + 1 < argc)
+            repeat = std::stoi(argv[++i]);
+        else if (a == "--out" && i + 1 < argc)
+            out_file = argv[++i];
+        else
+            cases.push_back(a);
     }
     if (cases.empty() || repeat < 1) {
-        fmt::print(stderr, "usage: bench_uncertainty [--samples N] [--repeat R] [--out FILE.md] CASE.toml...\n");
+        fmt::print(
+            stderr,
+            "usage: bench_uncertainty [--samples N] [--repeat R] [--out FILE.md] CASE.toml...\n");
         return 2;
     }
     const unsigned all = rockshed::core::default_jobs();
     std::string md = "# Monte Carlo: samples of the analytical model per second\n\n";
-    md += fmt::format("Machine: {}. {} samples per run, median of {} runs per cell (wall clock, whole "
-                      "`run_monte_carlo`: sampling, model, statistics; CPU time summed over its threads). Load "
-                      "average when started: {}.\n\n",
-                      machine(), samples, repeat, load_average());
-    md += "| case | rtol | threads | wall s per run | samples/s (wall) | CPU µs per sample | fingerprint |\n"
+    md += fmt::format(
+        "Machine: {}. {} samples per run, median of {} runs per cell (wall clock, whole "
+        "`run_monte_carlo`: sampling, model, statistics; CPU time summed over its threads). Load "
+        "average when started: {}.\n\n",
+        machine(), samples, repeat, load_average());
+    md += "| case | rtol | threads | wall s per run | samples/s (wall) | CPU µs per sample | "
+          "fingerprint |\n"
           "|---|---:|---:|---:|---:|---:|---|\n";
     bool consistent = true;
     for (const auto& file : cases) {
@@ -84,7 +93,8 @@ int main(int argc, char** argv) {
         for (const double rtol : {1e-6, 1e-10}) {
             std::uint64_t reference = 0;
             for (const unsigned jobs : {1u, all}) {
-                if (jobs == all && all == 1) continue;
+                if (jobs == all && all == 1)
+                    continue;
                 auto settings = study.uncertainty->settings;
                 settings.samples = samples;
                 settings.jobs = jobs;
@@ -95,24 +105,33 @@ int main(int argc, char** argv) {
                 for (int r = 0; r < repeat; ++r) {
                     const std::clock_t c0 = std::clock(); // CPU time of all threads of the process
                     const auto t0 = std::chrono::steady_clock::now();
-                    const auto res = rockshed::core::run_monte_carlo(study.base.model, study.base.shape, solver,
-                                                                     study.uncertainty->inputs, settings);
-                    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+                    const auto res =
+                        rockshed::core::run_monte_carlo(study.base.model, study.base.shape, solver,
+                                                        study.uncertainty->inputs, settings);
+                    times.push_back(
+                        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
+                            .count());
                     cpu.push_back(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
                     fp = res.fingerprint;
                 }
-                if (jobs == 1) reference = fp;
+                if (jobs == 1)
+                    reference = fp;
                 consistent = consistent && fp == reference;
                 const double t = median(times);
                 const double rate = static_cast<double>(samples) / t;
-                md += fmt::format("| {} | {:g} | {} | {:.2f} | {:.0f} | {:.2f} | {:016x} |\n", file, rtol, jobs, t, rate,
+                md += fmt::format("| {} | {:g} | {} | {:.2f} | {:.0f} | {:.2f} | {:016x} |\n", file,
+                                  rtol, jobs, t, rate,
                                   1e6 * median(cpu) / static_cast<double>(samples), fp);
-                fmt::print(stderr, "{} rtol {:g} threads {}: {:.2f} s, {:.0f} samples/s\n", file, rtol, jobs, t, rate);
+                fmt::print(stderr, "{} rtol {:g} threads {}: {:.2f} s, {:.0f} samples/s\n", file,
+                           rtol, jobs, t, rate);
             }
         }
     }
-    md += fmt::format("\nFingerprints equal across thread counts: {}.\n", consistent ? "yes" : "NO");
-    if (out_file.empty()) fmt::print("{}", md);
-    else std::ofstream(out_file) << md;
+    md +=
+        fmt::format("\nFingerprints equal across thread counts: {}.\n", consistent ? "yes" : "NO");
+    if (out_file.empty())
+        fmt::print("{}", md);
+    else
+        std::ofstream(out_file) << md;
     return consistent ? 0 : 1;
 }

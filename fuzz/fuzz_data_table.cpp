@@ -24,9 +24,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                 }
             }
         for (const auto& material : rockshed::io::materials(table)) {
-            for (const auto predictor : {rockshed::io::DensityPredictor::Dr, rockshed::io::DensityPredictor::Dc}) {
+            for (const auto predictor :
+                 {rockshed::io::DensityPredictor::Dr, rockshed::io::DensityPredictor::Dc}) {
                 try {
-                    (void)rockshed::io::fit_points(rockshed::io::select_points(table, material, predictor));
+                    (void)rockshed::io::fit_points(
+                        rockshed::io::select_points(table, material, predictor));
                 } catch (const InputError&) {
                 }
             }

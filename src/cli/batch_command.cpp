@@ -23,8 +23,8 @@ struct BatchOptions {
     std::vector<std::string> inputs; ///< case files or directories of case files
     std::string format = "text";
     std::string output_file;
-    unsigned jobs = 0;  ///< 0 = all cores
-    std::string slice;  ///< "K/N": run only slice K (0-based) of N, for a job array
+    unsigned jobs = 0; ///< 0 = all cores
+    std::string slice; ///< "K/N": run only slice K (0-based) of N, for a job array
 };
 
 struct UncertaintyOptions {
@@ -44,9 +44,10 @@ std::pair<std::size_t, std::size_t> parse_slice(const std::string& s) {
         return r.ec == std::errc() && r.ptr == part.data() + part.size() && !part.empty();
     };
     const std::string_view v(s);
-    if (slash == std::string::npos || !parse(v.substr(0, slash), k) || !parse(v.substr(slash + 1), n) || n == 0 ||
-        k >= n)
-        throw std::invalid_argument(fmt::format("--slice {}: expected K/N with 0 <= K < N (e.g. --slice 0/4)", s));
+    if (slash == std::string::npos || !parse(v.substr(0, slash), k) ||
+        !parse(v.substr(slash + 1), n) || n == 0 || k >= n)
+        throw std::invalid_argument(
+            fmt::format("--slice {}: expected K/N with 0 <= K < N (e.g. --slice 0/4)", s));
     return {k, n};
 }
 
@@ -64,38 +65,48 @@ void run_batch_command(const BatchOptions& opt) {
     // The table is complete (failed rows carry their error); the exit status says that
     // some rows failed.
     if (failed > 0)
-        throw std::runtime_error(fmt::format("batch: {} of {} row{} failed (see the status column)", failed,
-                                             rows.size(), rows.size() == 1 ? "" : "s"));
+        throw std::runtime_error(fmt::format("batch: {} of {} row{} failed (see the status column)",
+                                             failed, rows.size(), rows.size() == 1 ? "" : "s"));
 }
 
 void run_uncertainty_command(const UncertaintyOptions& opt) {
     const io::ReportFormat format = io::parse_report_format(opt.format);
     io::Study study = io::read_study_file(opt.case_file);
     if (!study.uncertainty)
-        throw std::runtime_error(fmt::format("{}: no [uncertainty] table (docs/studies.md lists its keys)", opt.case_file));
+        throw std::runtime_error(fmt::format(
+            "{}: no [uncertainty] table (docs/studies.md lists its keys)", opt.case_file));
     auto& mc = *study.uncertainty;
-    if (opt.samples > 0) mc.settings.samples = static_cast<std::size_t>(opt.samples);
-    if (opt.seed >= 0) mc.settings.seed = static_cast<std::uint64_t>(opt.seed);
+    if (opt.samples > 0)
+        mc.settings.samples = static_cast<std::size_t>(opt.samples);
+    if (opt.seed >= 0)
+        mc.settings.seed = static_cast<std::uint64_t>(opt.seed);
     mc.settings.jobs = opt.jobs;
-    const core::MonteCarloResult result =
-        core::run_monte_carlo(study.base.model, study.base.shape, mc.solver, mc.inputs, mc.settings);
+    const core::MonteCarloResult result = core::run_monte_carlo(study.base.model, study.base.shape,
+                                                                mc.solver, mc.inputs, mc.settings);
     emit(io::uncertainty_report(study, result, format, ROCKSHED_VERSION), opt.output_file);
 }
 
 void setup_uncertainty(CLI::App& app) {
     auto opt = std::make_shared<UncertaintyOptions>();
     CLI::App* sub = app.add_subcommand(
-        "uncertainty", "Monte Carlo of a case's [uncertainty] inputs: mean, std and quantiles of the peak force, "
-                       "penetration and duration, with their sampling error");
-    sub->add_option("case", opt->case_file, "case file with an [uncertainty] table")->required()->check(CLI::ExistingFile);
-    sub->add_option("-f,--format", opt->format, "report format (text and markdown in kN, ms; csv and json in SI)")
+        "uncertainty",
+        "Monte Carlo of a case's [uncertainty] inputs: mean, std and quantiles of the peak force, "
+        "penetration and duration, with their sampling error");
+    sub->add_option("case", opt->case_file, "case file with an [uncertainty] table")
+        ->required()
+        ->check(CLI::ExistingFile);
+    sub->add_option("-f,--format", opt->format,
+                    "report format (text and markdown in kN, ms; csv and json in SI)")
         ->check(CLI::IsMember(report_formats()));
-    sub->add_option("-o,--output", opt->output_file, "write the report to this file instead of stdout");
-    sub->add_option("-j,--jobs", opt->jobs, "threads (default: all cores); the result does not depend on it")
+    sub->add_option("-o,--output", opt->output_file,
+                    "write the report to this file instead of stdout");
+    sub->add_option("-j,--jobs", opt->jobs,
+                    "threads (default: all cores); the result does not depend on it")
         ->check(CLI::Range(1u, 4096u));
     sub->add_option("-n,--samples", opt->samples, "number of samples instead of the case's")
         ->check(CLI::Range(1000LL, 10000000LL));
-    sub->add_option("--seed", opt->seed, "seed instead of the case's")->check(CLI::NonNegativeNumber);
+    sub->add_option("--seed", opt->seed, "seed instead of the case's")
+        ->check(CLI::NonNegativeNumber);
     sub->callback([opt] { run_uncertainty_command(*opt); });
 }
 
@@ -104,18 +115,26 @@ void setup_uncertainty(CLI::App& app) {
 void setup_batch(CLI::App& app) {
     auto opt = std::make_shared<BatchOptions>();
     CLI::App* sub = app.add_subcommand(
-        "batch", "Run many cases (and every point of a case's [sweep]) in parallel: one table, a row per case or "
-                 "point, in input order. Exit status 1 if any row failed; the table is still written.");
-    sub->add_option("inputs", opt->inputs, "case files, or directories of *.toml case files (sorted by name)")
+        "batch",
+        "Run many cases (and every point of a case's [sweep]) in parallel: one table, a row per "
+        "case or "
+        "point, in input order. Exit status 1 if any row failed; the table is still written.");
+    sub->add_option("inputs", opt->inputs,
+                    "case files, or directories of *.toml case files (sorted by name)")
         ->required()
         ->check(CLI::ExistingPath);
-    sub->add_option("-f,--format", opt->format, "report format (text and markdown in kN, ms; csv and json in SI)")
+    sub->add_option("-f,--format", opt->format,
+                    "report format (text and markdown in kN, ms; csv and json in SI)")
         ->check(CLI::IsMember(report_formats()));
-    sub->add_option("-o,--output", opt->output_file, "write the table to this file instead of stdout");
-    sub->add_option("-j,--jobs", opt->jobs, "threads (default: all cores)")->check(CLI::Range(1u, 4096u));
-    sub->add_option("--slice", opt->slice,
-                    "K/N: run only the K-th (0-based) of N equal slices of the rows, e.g. for a Slurm array job "
-                    "(--slice $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT); row numbers stay global");
+    sub->add_option("-o,--output", opt->output_file,
+                    "write the table to this file instead of stdout");
+    sub->add_option("-j,--jobs", opt->jobs, "threads (default: all cores)")
+        ->check(CLI::Range(1u, 4096u));
+    sub->add_option(
+        "--slice", opt->slice,
+        "K/N: run only the K-th (0-based) of N equal slices of the rows, e.g. for a Slurm array "
+        "job "
+        "(--slice $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT); row numbers stay global");
     sub->callback([opt] { run_batch_command(*opt); });
     setup_uncertainty(app);
 }

@@ -24,34 +24,47 @@ std::string num(double x) {
 // Horner on ascending coefficients c[0] + c[1] x + … + c[7] x⁷.
 double horner(const std::array<double, 8>& c, double x) {
     double acc = c[7];
-    for (int k = 6; k >= 0; --k) acc = acc * x + c[static_cast<std::size_t>(k)];
+    for (int k = 6; k >= 0; --k)
+        acc = acc * x + c[static_cast<std::size_t>(k)];
     return acc;
 }
 
 // AS241 (PPND16) coefficients, Wichura 1988, ascending powers.
-constexpr std::array<double, 8> as241_a{3.3871328727963666080e0, 1.3314166789178437745e+2,
+constexpr std::array<double, 8> as241_a{3.3871328727963666080e0,  1.3314166789178437745e+2,
                                         1.9715909503065514427e+3, 1.3731693765509461125e+4,
                                         4.5921953931549871457e+4, 6.7265770927008700853e+4,
                                         3.3430575583588128105e+4, 2.5090809287301226727e+3};
-constexpr std::array<double, 8> as241_b{1.0, 4.2313330701600911252e+1, 6.8718700749205790830e+2,
-                                        5.3941960214247511077e+3, 2.1213794301586595867e+4,
-                                        3.9307895800092710610e+4, 2.8729085735721942674e+4,
+constexpr std::array<double, 8> as241_b{1.0,
+                                        4.2313330701600911252e+1,
+                                        6.8718700749205790830e+2,
+                                        5.3941960214247511077e+3,
+                                        2.1213794301586595867e+4,
+                                        3.9307895800092710610e+4,
+                                        2.8729085735721942674e+4,
                                         5.2264952788528545610e+3};
-constexpr std::array<double, 8> as241_c{1.42343711074968357734e0, 4.63033784615654529590e0,
-                                        5.76949722146069140550e0, 3.64784832476320460504e0,
-                                        1.27045825245236838258e0, 2.41780725177450611770e-1,
+constexpr std::array<double, 8> as241_c{1.42343711074968357734e0,  4.63033784615654529590e0,
+                                        5.76949722146069140550e0,  3.64784832476320460504e0,
+                                        1.27045825245236838258e0,  2.41780725177450611770e-1,
                                         2.27238449892691845833e-2, 7.74545014278341407640e-4};
-constexpr std::array<double, 8> as241_d{1.0, 2.05319162663775882187e0, 1.67638483018380384940e0,
-                                        6.89767334985100004550e-1, 1.48103976427480074590e-1,
-                                        1.51986665636164571966e-2, 5.47593808499534494600e-4,
+constexpr std::array<double, 8> as241_d{1.0,
+                                        2.05319162663775882187e0,
+                                        1.67638483018380384940e0,
+                                        6.89767334985100004550e-1,
+                                        1.48103976427480074590e-1,
+                                        1.51986665636164571966e-2,
+                                        5.47593808499534494600e-4,
                                         1.05075007164441684324e-9};
-constexpr std::array<double, 8> as241_e{6.65790464350110377720e0, 5.46378491116411436990e0,
-                                        1.78482653991729133580e0, 2.96560571828504891230e-1,
+constexpr std::array<double, 8> as241_e{6.65790464350110377720e0,  5.46378491116411436990e0,
+                                        1.78482653991729133580e0,  2.96560571828504891230e-1,
                                         2.65321895265761230930e-2, 1.24266094738807843860e-3,
                                         2.71155556874348757815e-5, 2.01033439929228813265e-7};
-constexpr std::array<double, 8> as241_f{1.0, 5.99832206555887937690e-1, 1.36929880922735805310e-1,
-                                        1.48753612908506148525e-2, 7.86869131145613259100e-4,
-                                        1.84631831751005468180e-5, 1.42151175831644588870e-7,
+constexpr std::array<double, 8> as241_f{1.0,
+                                        5.99832206555887937690e-1,
+                                        1.36929880922735805310e-1,
+                                        1.48753612908506148525e-2,
+                                        7.86869131145613259100e-4,
+                                        1.84631831751005468180e-5,
+                                        1.42151175831644588870e-7,
                                         2.04426310338993978564e-15};
 
 // Ranks (1-based) l and u of the order statistics with P(l <= B <= u-1) >= confidence,
@@ -75,30 +88,38 @@ Ranks binomial_ranks(std::size_t n, double p, double confidence) {
     std::vector<double> pmf(k1 - k0 + 1);
     for (std::size_t k = k0; k <= k1; ++k) {
         const double kd = static_cast<double>(k);
-        pmf[k - k0] = std::exp(log_n_fact - std::lgamma(kd + 1.0) - std::lgamma(nd - kd + 1.0) + kd * lp +
-                               (nd - kd) * lq);
+        pmf[k - k0] = std::exp(log_n_fact - std::lgamma(kd + 1.0) - std::lgamma(nd - kd + 1.0) +
+                               kd * lp + (nd - kd) * lq);
     }
-    const std::string what = "too few samples (" + std::to_string(n) + ") for a " + num(100.0 * confidence) +
-                             " % interval of the " + num(100.0 * p) + " % quantile";
+    const std::string what = "too few samples (" + std::to_string(n) + ") for a " +
+                             num(100.0 * confidence) + " % interval of the " + num(100.0 * p) +
+                             " % quantile";
     // Lower rank: cumulative from the left.
     double below = 0.0; // P(B <= k)
     std::size_t l = 0;
     for (std::size_t k = k0; k <= k1; ++k) {
         below += pmf[k - k0];
-        if (below <= alpha) l = k + 1; // P(B <= (k+1) - 1) <= alpha
-        else break;
+        if (below <= alpha)
+            l = k + 1; // P(B <= (k+1) - 1) <= alpha
+        else
+            break;
     }
-    if (l == 0) throw ParameterError("samples", what);
+    if (l == 0)
+        throw ParameterError("samples", what);
     // Upper rank: cumulative from the right.
     double above = 0.0; // P(B >= k)
     std::size_t u = 0;
     for (std::size_t k = k1; k >= k0 && k >= 1; --k) {
         above += pmf[k - k0];
-        if (above <= alpha) u = k;
-        else break;
-        if (k == k0) break;
+        if (above <= alpha)
+            u = k;
+        else
+            break;
+        if (k == k0)
+            break;
     }
-    if (u == 0 || u > n) throw ParameterError("samples", what);
+    if (u == 0 || u > n)
+        throw ParameterError("samples", what);
     return {l, u};
 }
 
@@ -129,17 +150,21 @@ std::uint64_t splitmix64_next(std::uint64_t& state) {
 // The start of sample i's sequence: the seed and the index mixed separately, so that
 // neighbouring indices (and neighbouring seeds) start far apart in the state space.
 SampleStream::SampleStream(std::uint64_t seed, std::uint64_t sample_index)
-    : state_(splitmix64_mix(seed ^ 0x6A09E667F3BCC909ULL) ^ splitmix64_mix(sample_index + 0xBB67AE8584CAA73BULL)) {}
+    : state_(splitmix64_mix(seed ^ 0x6A09E667F3BCC909ULL) ^
+             splitmix64_mix(sample_index + 0xBB67AE8584CAA73BULL)) {}
 
 double SampleStream::uniform() {
     const std::uint64_t u = next_u64() >> 11; // 53 bits
     return (static_cast<double>(u) + 0.5) * 0x1.0p-53;
 }
 
-double SampleStream::standard_normal() { return normal_quantile(uniform()); }
+double SampleStream::standard_normal() {
+    return normal_quantile(uniform());
+}
 
 double normal_quantile(double p) {
-    if (!(p > 0.0 && p < 1.0)) throw ParameterError("p", "the normal quantile needs p in (0, 1) (got " + num(p) + ")");
+    if (!(p > 0.0 && p < 1.0))
+        throw ParameterError("p", "the normal quantile needs p in (0, 1) (got " + num(p) + ")");
     const double q = p - 0.5;
     if (std::fabs(q) <= 0.425) {
         const double r = 0.180625 - q * q;
@@ -157,10 +182,13 @@ double normal_quantile(double p) {
     return q < 0.0 ? -z : z;
 }
 
-double normal_cdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
+double normal_cdf(double x) {
+    return 0.5 * std::erfc(-x / std::sqrt(2.0));
+}
 
 Distribution Distribution::normal(double mean, double stddev) {
-    if (!std::isfinite(mean)) throw ParameterError("mean", "must be finite (got " + num(mean) + ")");
+    if (!std::isfinite(mean))
+        throw ParameterError("mean", "must be finite (got " + num(mean) + ")");
     if (!(stddev >= 0.0) || !std::isfinite(stddev))
         throw ParameterError("std", "must be >= 0 (got " + num(stddev) + ")");
     Distribution d;
@@ -186,7 +214,8 @@ Distribution Distribution::lognormal(double mean, double stddev) {
 
 Distribution Distribution::uniform(double low, double high) {
     if (!std::isfinite(low) || !std::isfinite(high) || !(high > low))
-        throw ParameterError("high", "a uniform needs finite low < high (got [" + num(low) + ", " + num(high) + "])");
+        throw ParameterError("high", "a uniform needs finite low < high (got [" + num(low) + ", " +
+                                         num(high) + "])");
     Distribution d;
     d.kind = DistributionKind::Uniform;
     d.low = low;
@@ -195,9 +224,13 @@ Distribution Distribution::uniform(double low, double high) {
 }
 
 Distribution Distribution::student_t(double location, double scale, int dof) {
-    if (!std::isfinite(location)) throw ParameterError("mean", "must be finite (got " + num(location) + ")");
-    if (!(scale >= 0.0) || !std::isfinite(scale)) throw ParameterError("scale", "must be >= 0 (got " + num(scale) + ")");
-    if (dof < 1) throw ParameterError("dof", "Student's t needs >= 1 degree of freedom (got " + std::to_string(dof) + ")");
+    if (!std::isfinite(location))
+        throw ParameterError("mean", "must be finite (got " + num(location) + ")");
+    if (!(scale >= 0.0) || !std::isfinite(scale))
+        throw ParameterError("scale", "must be >= 0 (got " + num(scale) + ")");
+    if (dof < 1)
+        throw ParameterError("dof", "Student's t needs >= 1 degree of freedom (got " +
+                                        std::to_string(dof) + ")");
     Distribution d;
     d.kind = DistributionKind::StudentT;
     d.location = location;
@@ -208,9 +241,12 @@ Distribution Distribution::student_t(double location, double scale, int dof) {
 
 double Distribution::sample(SampleStream& rng) const {
     switch (kind) {
-    case DistributionKind::Normal: return location + scale * rng.standard_normal();
-    case DistributionKind::LogNormal: return std::exp(location + scale * rng.standard_normal());
-    case DistributionKind::Uniform: return low + (high - low) * rng.uniform();
+    case DistributionKind::Normal:
+        return location + scale * rng.standard_normal();
+    case DistributionKind::LogNormal:
+        return std::exp(location + scale * rng.standard_normal());
+    case DistributionKind::Uniform:
+        return low + (high - low) * rng.uniform();
     case DistributionKind::StudentT: {
         // Bailey's polar method: (u, v) uniform in the unit disc, w = u² + v²;
         // T = u · sqrt(ν (w^(−2/ν) − 1) / w) is exactly t-distributed with ν dof.
@@ -219,7 +255,8 @@ double Distribution::sample(SampleStream& rng) const {
             const double u = 2.0 * rng.uniform() - 1.0;
             const double v = 2.0 * rng.uniform() - 1.0;
             const double w = u * u + v * v;
-            if (w > 1.0 || w <= 0.0) continue;
+            if (w > 1.0 || w <= 0.0)
+                continue;
             const double t = u * std::sqrt(nu * (std::pow(w, -2.0 / nu) - 1.0) / w);
             return location + scale * t;
         }
@@ -230,11 +267,15 @@ double Distribution::sample(SampleStream& rng) const {
 
 double Distribution::mean() const {
     switch (kind) {
-    case DistributionKind::Normal: return location;
-    case DistributionKind::LogNormal: return std::exp(location + 0.5 * scale * scale);
-    case DistributionKind::Uniform: return 0.5 * (low + high);
+    case DistributionKind::Normal:
+        return location;
+    case DistributionKind::LogNormal:
+        return std::exp(location + 0.5 * scale * scale);
+    case DistributionKind::Uniform:
+        return 0.5 * (low + high);
     case DistributionKind::StudentT:
-        if (dof <= 1) throw ParameterError("dof", "Student's t with 1 degree of freedom has no mean");
+        if (dof <= 1)
+            throw ParameterError("dof", "Student's t with 1 degree of freedom has no mean");
         return location;
     }
     return location;
@@ -242,26 +283,35 @@ double Distribution::mean() const {
 
 double Distribution::stddev() const {
     switch (kind) {
-    case DistributionKind::Normal: return scale;
+    case DistributionKind::Normal:
+        return scale;
     case DistributionKind::LogNormal: {
         const double s2 = scale * scale;
         return std::exp(location + 0.5 * s2) * std::sqrt(std::expm1(s2));
     }
-    case DistributionKind::Uniform: return (high - low) / std::sqrt(12.0);
+    case DistributionKind::Uniform:
+        return (high - low) / std::sqrt(12.0);
     case DistributionKind::StudentT:
-        if (dof <= 2) throw ParameterError("dof", "Student's t with <= 2 degrees of freedom has no finite variance");
+        if (dof <= 2)
+            throw ParameterError("dof",
+                                 "Student's t with <= 2 degrees of freedom has no finite variance");
         return scale * std::sqrt(static_cast<double>(dof) / static_cast<double>(dof - 2));
     }
     return scale;
 }
 
 double Distribution::quantile(double p) const {
-    if (!(p > 0.0 && p < 1.0)) throw ParameterError("p", "a quantile needs p in (0, 1) (got " + num(p) + ")");
+    if (!(p > 0.0 && p < 1.0))
+        throw ParameterError("p", "a quantile needs p in (0, 1) (got " + num(p) + ")");
     switch (kind) {
-    case DistributionKind::Normal: return location + scale * normal_quantile(p);
-    case DistributionKind::LogNormal: return std::exp(location + scale * normal_quantile(p));
-    case DistributionKind::Uniform: return low + (high - low) * p;
-    case DistributionKind::StudentT: return location + scale * student_t_quantile(p, static_cast<double>(dof));
+    case DistributionKind::Normal:
+        return location + scale * normal_quantile(p);
+    case DistributionKind::LogNormal:
+        return std::exp(location + scale * normal_quantile(p));
+    case DistributionKind::Uniform:
+        return low + (high - low) * p;
+    case DistributionKind::StudentT:
+        return location + scale * student_t_quantile(p, static_cast<double>(dof));
     }
     return location;
 }
@@ -274,22 +324,30 @@ double WaveSpeedRegressionInput::sample(SampleStream& rng, double& x_out) const 
     const double se = fit.residual_se * std::sqrt(1.0 + 1.0 / n + dx * dx / fit.sxx);
     double e = 0.0;
     switch (scatter) {
-    case Scatter::None: break;
-    case Scatter::Normal: e = rng.standard_normal(); break;
+    case Scatter::None:
+        break;
+    case Scatter::Normal:
+        e = rng.standard_normal();
+        break;
     case Scatter::StudentT:
-        e = Distribution::student_t(0.0, 1.0, static_cast<int>(fit.degrees_of_freedom())).sample(rng);
+        e = Distribution::student_t(0.0, 1.0, static_cast<int>(fit.degrees_of_freedom()))
+                .sample(rng);
         break;
     }
     return fit.at(x) + se * e;
 }
 
-SampleStatistics summarize(std::vector<double> v, const std::vector<double>& probabilities, double confidence) {
+SampleStatistics summarize(std::vector<double> v, const std::vector<double>& probabilities,
+                           double confidence) {
     const std::size_t n = v.size();
-    if (n < 2) throw ParameterError("samples", "statistics need at least 2 samples (got " + std::to_string(n) + ")");
+    if (n < 2)
+        throw ParameterError("samples",
+                             "statistics need at least 2 samples (got " + std::to_string(n) + ")");
     if (!(confidence > 0.0 && confidence < 1.0))
         throw ParameterError("confidence", "must be in (0, 1) (got " + num(confidence) + ")");
     for (const double x : v)
-        if (!std::isfinite(x)) throw ComputationError("a Monte Carlo sample is not finite; no statistics are given");
+        if (!std::isfinite(x))
+            throw ComputationError("a Monte Carlo sample is not finite; no statistics are given");
     std::sort(v.begin(), v.end());
     SampleStatistics s;
     s.count = n;
@@ -312,7 +370,8 @@ SampleStatistics summarize(std::vector<double> v, const std::vector<double>& pro
     const double m4 = compensated([&](double x) {
                           const double d = (x - s.mean) * (x - s.mean);
                           return d * d;
-                      }) / nd;
+                      }) /
+                      nd;
     const double var = m2 * nd / (nd - 1.0);
     s.stddev = std::sqrt(var);
     s.mean_standard_error = s.stddev / std::sqrt(nd);
@@ -321,7 +380,9 @@ SampleStatistics summarize(std::vector<double> v, const std::vector<double>& pro
         s.stddev_standard_error = std::sqrt(std::max(var_of_var, 0.0)) / (2.0 * s.stddev);
     }
     for (const double p : probabilities) {
-        if (!(p > 0.0 && p < 1.0)) throw ParameterError("probabilities", "a quantile needs p in (0, 1) (got " + num(p) + ")");
+        if (!(p > 0.0 && p < 1.0))
+            throw ParameterError("probabilities",
+                                 "a quantile needs p in (0, 1) (got " + num(p) + ")");
         QuantileEstimate q;
         q.probability = p;
         const double h = (nd - 1.0) * p;
@@ -340,24 +401,31 @@ SampleStatistics summarize(std::vector<double> v, const std::vector<double>& pro
     return s;
 }
 
-MonteCarloResult run_monte_carlo(const ImpactModel& base, const ShapeParameters& shape, const SolverSettings& solver,
-                                 const UncertaintyModel& inputs, const MonteCarloSettings& settings) {
+MonteCarloResult run_monte_carlo(const ImpactModel& base, const ShapeParameters& shape,
+                                 const SolverSettings& solver, const UncertaintyModel& inputs,
+                                 const MonteCarloSettings& settings) {
     const std::size_t n = settings.samples;
-    if (n < 2) throw ParameterError("samples", "a Monte Carlo needs at least 2 samples (got " + std::to_string(n) + ")");
+    if (n < 2)
+        throw ParameterError("samples", "a Monte Carlo needs at least 2 samples (got " +
+                                            std::to_string(n) + ")");
     for (std::size_t a = 0; a < inputs.inputs.size(); ++a) {
         const StudyParameter pa = inputs.inputs[a].parameter;
         const auto& ea = study_parameter_entry(pa);
         if (!applies_to(pa, shape.kind))
-            throw ParameterError(std::string(ea.keyword), "is not a parameter of shape \"" +
-                                                              std::string(shape_entry(shape.kind).keyword) + "\"");
+            throw ParameterError(std::string(ea.keyword),
+                                 "is not a parameter of shape \"" +
+                                     std::string(shape_entry(shape.kind).keyword) + "\"");
         if (pa == StudyParameter::WaveSpeed && inputs.wave_speed_regression)
-            throw ParameterError("wave_speed", "is given both as a distribution and by the regression");
+            throw ParameterError("wave_speed",
+                                 "is given both as a distribution and by the regression");
         for (std::size_t b = a + 1; b < inputs.inputs.size(); ++b) {
             const StudyParameter pb = inputs.inputs[b].parameter;
-            if (pb == pa) throw ParameterError(std::string(ea.keyword), "is given twice");
+            if (pb == pa)
+                throw ParameterError(std::string(ea.keyword), "is given twice");
             const bool vh = (pa == StudyParameter::Height && pb == StudyParameter::Velocity) ||
                             (pa == StudyParameter::Velocity && pb == StudyParameter::Height);
-            if (vh) throw ParameterError("velocity", "give height or velocity as uncertain, not both");
+            if (vh)
+                throw ParameterError("velocity", "give height or velocity as uncertain, not both");
         }
     }
 
@@ -389,11 +457,13 @@ MonteCarloResult run_monte_carlo(const ImpactModel& base, const ShapeParameters&
                 for (;; ++attempt) {
                     if (attempt == max_attempts)
                         throw ParameterError(std::string(e.keyword),
-                                             "Monte Carlo sample " + std::to_string(i) + ": no draw of " +
-                                                 std::string(e.keyword) + " within its physical range in " +
+                                             "Monte Carlo sample " + std::to_string(i) +
+                                                 ": no draw of " + std::string(e.keyword) +
+                                                 " within its physical range in " +
                                                  std::to_string(max_attempts) + " attempts");
                     x = in.distribution.sample(rng);
-                    if (e.contains(x / e.si_per_case_unit)) break;
+                    if (e.contains(x / e.si_per_case_unit))
+                        break;
                 }
                 rejected[i] += static_cast<std::uint32_t>(attempt);
                 values.push_back({in.parameter, x});
@@ -404,14 +474,17 @@ MonteCarloResult run_monte_carlo(const ImpactModel& base, const ShapeParameters&
                 int attempt = 0;
                 for (;; ++attempt) {
                     if (attempt == max_attempts)
-                        throw ParameterError("wave_speed", "Monte Carlo sample " + std::to_string(i) +
-                                                               ": no draw of the regression's Vσ > 0 in " +
-                                                               std::to_string(max_attempts) + " attempts");
+                        throw ParameterError("wave_speed",
+                                             "Monte Carlo sample " + std::to_string(i) +
+                                                 ": no draw of the regression's Vσ > 0 in " +
+                                                 std::to_string(max_attempts) + " attempts");
                     vs = reg.sample(rng, x);
-                    if (vs > 0.0 && std::isfinite(vs)) break;
+                    if (vs > 0.0 && std::isfinite(vs))
+                        break;
                 }
                 rejected[i] += static_cast<std::uint32_t>(attempt);
-                if (x < reg.fit.x_min || x > reg.fit.x_max) flags[i] |= extrapolated;
+                if (x < reg.fit.x_min || x > reg.fit.x_max)
+                    flags[i] |= extrapolated;
                 values.push_back({StudyParameter::WaveSpeed, vs});
             }
             ImpactResult r;
@@ -419,15 +492,18 @@ MonteCarloResult run_monte_carlo(const ImpactModel& base, const ShapeParameters&
                 const ImpactModel m = with_parameters(base, shape_i, values);
                 r = simulate_impact(m, solver);
             } catch (const ParameterError& e) {
-                throw ParameterError(e.key(), "Monte Carlo sample " + std::to_string(i) + " (" + describe() +
-                                                  "): " + e.what());
+                throw ParameterError(e.key(), "Monte Carlo sample " + std::to_string(i) + " (" +
+                                                  describe() + "): " + e.what());
             } catch (const ComputationError& e) {
-                throw ComputationError("Monte Carlo sample " + std::to_string(i) + " (" + describe() + "): " +
-                                       e.what());
+                throw ComputationError("Monte Carlo sample " + std::to_string(i) + " (" +
+                                       describe() + "): " + e.what());
             }
-            out[i] = {r.summary.peak_force, r.summary.penetration_at_end, r.summary.first_wave_duration};
-            if (!r.summary.first_wave_complete) flags[i] |= incomplete;
-            if (!r.summary.warnings.empty()) flags[i] |= warned;
+            out[i] = {r.summary.peak_force, r.summary.penetration_at_end,
+                      r.summary.first_wave_duration};
+            if (!r.summary.first_wave_complete)
+                flags[i] |= incomplete;
+            if (!r.summary.warnings.empty())
+                flags[i] |= warned;
         },
         64);
 
@@ -444,15 +520,20 @@ MonteCarloResult run_monte_carlo(const ImpactModel& base, const ShapeParameters&
         fnv1a(h, pen[i]);
         fnv1a(h, dur[i]);
         res.rejected_draws += rejected[i];
-        if (flags[i] & incomplete) ++res.incomplete_waves;
-        if (flags[i] & warned) ++res.samples_with_warnings;
-        if (flags[i] & extrapolated) ++res.extrapolated_predictor;
+        if (flags[i] & incomplete)
+            ++res.incomplete_waves;
+        if (flags[i] & warned)
+            ++res.samples_with_warnings;
+        if (flags[i] & extrapolated)
+            ++res.extrapolated_predictor;
     }
     res.fingerprint = h;
     res.peak_force = summarize(std::move(force), settings.probabilities, settings.confidence);
     res.penetration = summarize(std::move(pen), settings.probabilities, settings.confidence);
-    res.first_wave_duration = summarize(std::move(dur), settings.probabilities, settings.confidence);
-    if (settings.keep_samples) res.outputs = std::move(out);
+    res.first_wave_duration =
+        summarize(std::move(dur), settings.probabilities, settings.confidence);
+    if (settings.keep_samples)
+        res.outputs = std::move(out);
     return res;
 }
 

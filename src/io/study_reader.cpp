@@ -20,7 +20,8 @@ using core::StudyParameter;
 
 constexpr std::size_t max_axis_points = 100000;
 constexpr std::size_t max_sweep_points = 1000000;
-constexpr long long min_samples = 1000; // below, the 99 % quantile has no 95 % interval (0.99^n > 2.5 %)
+constexpr long long min_samples =
+    1000; // below, the 99 % quantile has no 95 % interval (0.99^n > 2.5 %)
 constexpr long long max_samples = 10000000; // ~0.5 GB of per-sample outputs and sorted copies
 
 // A core error (naming its key) becomes an InputError at that key of `table`.
@@ -38,23 +39,26 @@ Range physical_range(const core::StudyParameterEntry& e) {
 
 std::vector<std::string> parameter_keywords() {
     std::vector<std::string> out;
-    for (const auto& e : core::study_parameter_table()) out.emplace_back(e.keyword);
+    for (const auto& e : core::study_parameter_table())
+        out.emplace_back(e.keyword);
     return out;
 }
 
 const core::StudyParameterEntry& entry_of(const std::string& keyword) {
     for (const auto& e : core::study_parameter_table())
-        if (e.keyword == keyword) return e;
+        if (e.keyword == keyword)
+            return e;
     throw std::logic_error("unknown study parameter " + keyword);
 }
 
 // A parameter must exist for the case's block.
-void check_applies(const TableReader& table, const std::string& key, const core::StudyParameterEntry& e,
-                   const Case& c) {
-    if (core::applies_to(e.kind, c.shape.kind)) return;
+void check_applies(const TableReader& table, const std::string& key,
+                   const core::StudyParameterEntry& e, const Case& c) {
+    if (core::applies_to(e.kind, c.shape.kind))
+        return;
     const auto& shape = core::shape_entry(c.shape.kind);
-    throw table.error(key, fmt::format("\"{}\" is not a parameter of shape \"{}\" (it reads: {})", e.keyword,
-                                       shape.keyword, fmt::join(shape.keys, ", ")));
+    throw table.error(key, fmt::format("\"{}\" is not a parameter of shape \"{}\" (it reads: {})",
+                                       e.keyword, shape.keyword, fmt::join(shape.keys, ", ")));
 }
 
 // ---------------------------------------------------------------- [sweep]
@@ -68,25 +72,31 @@ SweepAxis read_axis(TableReader& t, const Case& c) {
     const Range range = physical_range(e);
     const bool listed = t.has("values");
     const bool ranged = t.has("from") || t.has("to") || t.has("steps");
-    if (listed && ranged) throw t.error("values", "give either values or from/to/steps, not both");
+    if (listed && ranged)
+        throw t.error("values", "give either values or from/to/steps, not both");
     if (listed) {
         axis.values = t.number_list("values", unit, range);
-        if (axis.values.empty()) throw t.error("values", "needs at least one value");
+        if (axis.values.empty())
+            throw t.error("values", "needs at least one value");
         if (axis.values.size() > max_axis_points)
             throw t.error("values", fmt::format("at most {} values", max_axis_points));
     } else if (ranged) {
         const double from = t.number("from", unit, range);
         const double to = t.number("to", unit, range);
-        const long long steps = t.integer("steps", Range::closed(2, static_cast<double>(max_axis_points)));
-        const std::string spacing = t.optional_one_of("spacing", {"linear", "log"}).value_or("linear");
-        if (from == to) throw t.error("to", fmt::format("must differ from from = {} {}", from, unit));
+        const long long steps =
+            t.integer("steps", Range::closed(2, static_cast<double>(max_axis_points)));
+        const std::string spacing =
+            t.optional_one_of("spacing", {"linear", "log"}).value_or("linear");
+        if (from == to)
+            throw t.error("to", fmt::format("must differ from from = {} {}", from, unit));
         if (spacing == "log" && !(from > 0.0 && to > 0.0))
             throw t.error("spacing", "\"log\" needs from and to > 0");
         for (long long i = 0; i < steps; ++i) {
             const double f = static_cast<double>(i) / static_cast<double>(steps - 1);
             // Ends exact; log spacing is geometric between them.
             double x = spacing == "log" ? from * std::pow(to / from, f) : from + (to - from) * f;
-            if (i == steps - 1) x = to;
+            if (i == steps - 1)
+                x = to;
             axis.values.push_back(x);
         }
     } else {
@@ -101,12 +111,14 @@ Sweep read_sweep(TableReader& sweep, const Case& c) {
     if (auto second = sweep.optional_table("second")) {
         s.axes.push_back(read_axis(*second, c));
         const auto a = s.axes[0].parameter, b = s.axes[1].parameter;
-        if (a == b) throw second->error("parameter", "sweeps the same parameter as [sweep]");
+        if (a == b)
+            throw second->error("parameter", "sweeps the same parameter as [sweep]");
         if ((a == StudyParameter::Height && b == StudyParameter::Velocity) ||
             (a == StudyParameter::Velocity && b == StudyParameter::Height))
             throw second->error("parameter", "height and velocity both set v0: sweep one of them");
         if (s.size() > max_sweep_points)
-            throw second->error("", fmt::format("the grid has {} points; at most {}", s.size(), max_sweep_points));
+            throw second->error(
+                "", fmt::format("the grid has {} points; at most {}", s.size(), max_sweep_points));
         second->finish();
     }
     sweep.finish();
@@ -116,13 +128,15 @@ Sweep read_sweep(TableReader& sweep, const Case& c) {
 // ---------------------------------------------------------------- [uncertainty]
 
 // normal | lognormal | uniform over a value in `unit` (case units), converted to SI by `si`.
-core::Distribution read_distribution(TableReader& t, const std::string& unit, Range range, double si,
-                                     std::optional<double> nominal, UncertainInputDescription& d) {
+core::Distribution read_distribution(TableReader& t, const std::string& unit, Range range,
+                                     double si, std::optional<double> nominal,
+                                     UncertainInputDescription& d) {
     const std::string kind = t.one_of("distribution", {"normal", "lognormal", "uniform"});
     if (kind == "uniform") {
         const double lo = t.number("low", unit, range);
         const double hi = t.number("high", unit, range);
-        if (!(hi > lo)) throw t.error("high", fmt::format("must be > low = {} {}", lo, unit));
+        if (!(hi > lo))
+            throw t.error("high", fmt::format("must be > low = {} {}", lo, unit));
         d.distribution = fmt::format("uniform on [{}, {}] {}", lo, hi, unit);
         return core::Distribution::uniform(lo * si, hi * si);
     }
@@ -131,7 +145,9 @@ core::Distribution read_distribution(TableReader& t, const std::string& unit, Ra
         throw t.error("mean", "missing: the case gives no value to centre the distribution on");
     const double mean = mean_given.value_or(nominal.value_or(0.0));
     const bool has_std = t.has("std"), has_cov = t.has("cov");
-    if (has_std == has_cov) throw t.error(has_cov ? "cov" : "std", "give either std (in " + unit + ") or cov (std/mean), one of them");
+    if (has_std == has_cov)
+        throw t.error(has_cov ? "cov" : "std",
+                      "give either std (in " + unit + ") or cov (std/mean), one of them");
     const double sd = has_std ? t.number("std", unit, Range::positive())
                               : t.number("cov", "", Range::positive()) * std::fabs(mean);
     d.distribution = fmt::format("{}(mean {:g}, std {:g}) {}{}", kind, mean, sd, unit,
@@ -143,13 +159,15 @@ core::Distribution read_distribution(TableReader& t, const std::string& unit, Ra
 }
 
 // Vσ from the case's own regression ([cushion] wave_speed = { data, material, predictor, value }).
-core::WaveSpeedRegressionInput read_regression(TableReader& t, const TomlDocument& doc, const Case& c,
-                                               UncertainInputDescription& d) {
+core::WaveSpeedRegressionInput read_regression(TableReader& t, const TomlDocument& doc,
+                                               const Case& c, UncertainInputDescription& d) {
     if (c.wave_speed.kind != "regression")
-        throw t.error("distribution", "\"regression\" needs [cushion] wave_speed given as a regression table "
-                                      "(data, material, predictor, value)");
+        throw t.error("distribution",
+                      "\"regression\" needs [cushion] wave_speed given as a regression table "
+                      "(data, material, predictor, value)");
     core::WaveSpeedRegressionInput reg;
-    const std::string scatter = t.optional_one_of("scatter", {"student_t", "normal", "none"}).value_or("student_t");
+    const std::string scatter =
+        t.optional_one_of("scatter", {"student_t", "normal", "none"}).value_or("student_t");
     reg.scatter = scatter == "normal" ? core::WaveSpeedRegressionInput::Scatter::Normal
                   : scatter == "none" ? core::WaveSpeedRegressionInput::Scatter::None
                                       : core::WaveSpeedRegressionInput::Scatter::StudentT;
@@ -183,15 +201,16 @@ core::WaveSpeedRegressionInput read_regression(TableReader& t, const TomlDocumen
                               : fmt::format("Student t scatter (ν = {}), s_pred = {:.2f} m/s",
                                             reg.fit.degrees_of_freedom(), se);
     d.distribution = fmt::format("regression Vσ = {:.2f} + {:.4f}·{} m/s ({} points, {}), {}; {}",
-                                 reg.fit.intercept, reg.fit.slope, c.wave_speed.predictor, reg.fit.n,
-                                 c.wave_speed.data_file, scatter_text, predictor_text);
+                                 reg.fit.intercept, reg.fit.slope, c.wave_speed.predictor,
+                                 reg.fit.n, c.wave_speed.data_file, scatter_text, predictor_text);
     return reg;
 }
 
 UncertaintyStudy read_uncertainty(TableReader& u, const TomlDocument& doc, const Case& c) {
     UncertaintyStudy s;
     s.settings.samples = static_cast<std::size_t>(
-        u.integer("samples", Range::closed(static_cast<double>(min_samples), static_cast<double>(max_samples))));
+        u.integer("samples", Range::closed(static_cast<double>(min_samples),
+                                           static_cast<double>(max_samples))));
     s.settings.seed = static_cast<std::uint64_t>(u.integer_or("seed", 1, Range::non_negative()));
     s.settings.confidence = u.number_or("confidence", 0.95, "", Range::closed(0.5, 0.999));
     s.solver = c.solver;
@@ -206,7 +225,8 @@ UncertaintyStudy read_uncertainty(TableReader& u, const TomlDocument& doc, const
     for (const auto& e : core::study_parameter_table()) {
         const std::string key(e.keyword);
         auto t = u.optional_table(key);
-        if (!t) continue;
+        if (!t)
+            continue;
         check_applies(u, key, e, c);
         UncertainInputDescription d;
         d.keyword = key;
@@ -216,8 +236,8 @@ UncertaintyStudy read_uncertainty(TableReader& u, const TomlDocument& doc, const
             s.inputs.wave_speed_regression = read_regression(*t, doc, c, d);
         } else {
             const std::string unit(e.case_unit);
-            const core::Distribution dist =
-                read_distribution(*t, unit, physical_range(e), e.si_per_case_unit, case_value(c, e.kind), d);
+            const core::Distribution dist = read_distribution(
+                *t, unit, physical_range(e), e.si_per_case_unit, case_value(c, e.kind), d);
             d.mean = dist.mean() / e.si_per_case_unit;
             d.stddev = dist.stddev() / e.si_per_case_unit;
             s.inputs.inputs.push_back({e.kind, dist});
@@ -226,19 +246,23 @@ UncertaintyStudy read_uncertainty(TableReader& u, const TomlDocument& doc, const
         s.described.push_back(std::move(d));
     }
     const bool h = u.has("height"), v = u.has("velocity");
-    if (h && v) throw u.error("velocity", "height and velocity both set v0: give one of them");
+    if (h && v)
+        throw u.error("velocity", "height and velocity both set v0: give one of them");
     u.finish(); // a misspelt input table is an unknown key, reported before "no input"
     if (s.described.empty())
-        throw u.error("", fmt::format("no uncertain input: add a table [uncertainty.NAME] for one of {}",
-                                      fmt::join(parameter_keywords(), ", ")));
+        throw u.error(
+            "", fmt::format("no uncertain input: add a table [uncertainty.NAME] for one of {}",
+                            fmt::join(parameter_keywords(), ", ")));
     return s;
 }
 
 Study read_study(const TomlDocument& doc, Case c) {
     Study s;
     TableReader root(doc.root(), doc.file(), "");
-    if (auto sweep = root.optional_table("sweep")) s.sweep = read_sweep(*sweep, c);
-    if (auto u = root.optional_table("uncertainty")) s.uncertainty = read_uncertainty(*u, doc, c);
+    if (auto sweep = root.optional_table("sweep"))
+        s.sweep = read_sweep(*sweep, c);
+    if (auto u = root.optional_table("uncertainty"))
+        s.uncertainty = read_uncertainty(*u, doc, c);
     s.base = std::move(c);
     return s;
 }
@@ -247,7 +271,8 @@ Study read_study(const TomlDocument& doc, Case c) {
 
 std::size_t Sweep::size() const {
     std::size_t n = axes.empty() ? 0 : 1;
-    for (const auto& a : axes) n *= a.values.size();
+    for (const auto& a : axes)
+        n *= a.values.size();
     return n;
 }
 
@@ -255,17 +280,28 @@ std::optional<double> case_value(const Case& c, StudyParameter p) {
     const auto& m = c.model;
     const auto& s = c.shape;
     switch (p) {
-    case StudyParameter::Mass: return m.mass;
-    case StudyParameter::Height: return c.fall_height;
-    case StudyParameter::Velocity: return m.impact_velocity;
-    case StudyParameter::Density: return m.density;
-    case StudyParameter::WaveSpeed: return m.wave_speed;
-    case StudyParameter::Thickness: return m.thickness;
-    case StudyParameter::Diameter: return s.diameter;
-    case StudyParameter::EdgeRadius: return s.edge_radius;
-    case StudyParameter::CapRadius: return s.cap_radius;
-    case StudyParameter::CapHeight: return s.cap_height;
-    case StudyParameter::ApexAngle: return units::rad_to_deg(s.apex_angle);
+    case StudyParameter::Mass:
+        return m.mass;
+    case StudyParameter::Height:
+        return c.fall_height;
+    case StudyParameter::Velocity:
+        return m.impact_velocity;
+    case StudyParameter::Density:
+        return m.density;
+    case StudyParameter::WaveSpeed:
+        return m.wave_speed;
+    case StudyParameter::Thickness:
+        return m.thickness;
+    case StudyParameter::Diameter:
+        return s.diameter;
+    case StudyParameter::EdgeRadius:
+        return s.edge_radius;
+    case StudyParameter::CapRadius:
+        return s.cap_radius;
+    case StudyParameter::CapHeight:
+        return s.cap_height;
+    case StudyParameter::ApexAngle:
+        return units::rad_to_deg(s.apex_angle);
     }
     return std::nullopt;
 }

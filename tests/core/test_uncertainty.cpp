@@ -12,22 +12,25 @@
 #include <vector>
 
 using namespace rockshed::core;
+using doctest::Approx;
 using rockshed::ComputationError;
 using rockshed::ParameterError;
-using doctest::Approx;
 
 namespace {
 
 // Fraction of `values` at or below x.
 double fraction_below(const std::vector<double>& values, double x) {
     std::size_t k = 0;
-    for (const double v : values) k += v <= x ? 1 : 0;
+    for (const double v : values)
+        k += v <= x ? 1 : 0;
     return static_cast<double>(k) / static_cast<double>(values.size());
 }
 
 // 4 standard errors of an empirical cdf at probability p: the count below the true
 // quantile is Binomial(n, p).
-double cdf_tolerance(double p, std::size_t n) { return 4.0 * std::sqrt(p * (1.0 - p) / static_cast<double>(n)); }
+double cdf_tolerance(double p, std::size_t n) {
+    return 4.0 * std::sqrt(p * (1.0 - p) / static_cast<double>(n));
+}
 
 std::vector<double> draws(const Distribution& d, std::size_t n, std::uint64_t seed) {
     std::vector<double> out(n);
@@ -64,318 +67,343 @@ ShapeParameters flat_shape() {
 
 TEST_SUITE("uncertainty") {
 
-TEST_CASE("SplitMix64 reproduces the published sequence from state 0") {
-    std::uint64_t state = 0;
-    CHECK(splitmix64_next(state) == 0xE220A8397B1DCDAFULL);
-    CHECK(splitmix64_next(state) == 0x6E789E6AA1B965F4ULL);
-}
-
-TEST_CASE("a sample's stream depends on (seed, index) only") {
-    SampleStream a(7, 12345), b(7, 12345), c(7, 12346), d(8, 12345);
-    const double a1 = a.uniform();
-    CHECK(a1 == b.uniform());
-    CHECK(a1 != c.uniform());
-    CHECK(a1 != d.uniform());
-}
-
-TEST_CASE("uniform draws lie in the open unit interval with mean 1/2") {
-    const std::size_t n = 100000;
-    double sum = 0.0;
-    bool open_interval = true;
-    for (std::size_t i = 0; i < n; ++i) {
-        SampleStream rng(3, i);
-        const double u = rng.uniform();
-        open_interval = open_interval && u > 0.0 && u < 1.0;
-        sum += u;
+    TEST_CASE("SplitMix64 reproduces the published sequence from state 0") {
+        std::uint64_t state = 0;
+        CHECK(splitmix64_next(state) == 0xE220A8397B1DCDAFULL);
+        CHECK(splitmix64_next(state) == 0x6E789E6AA1B965F4ULL);
     }
-    CHECK(open_interval);
-    // Var(U) = 1/12.
-    CHECK(std::fabs(sum / static_cast<double>(n) - 0.5) < 4.0 * std::sqrt(1.0 / 12.0 / static_cast<double>(n)));
-}
 
-TEST_CASE("AS241 inverts the normal cdf (erfc) to near machine precision, tails included") {
-    for (double p : {1e-300, 1e-50, 1e-12, 1e-6, 0.001, 0.01, 0.05, 0.075, 0.1, 0.3, 0.5, 0.7, 0.9, 0.95, 0.99}) {
-        const double z = normal_quantile(p);
-        // Relative error of the cdf at z; the cdf of the upper half is taken from the
-        // lower tail to keep the comparison free of cancellation.
-        const double back = p < 0.5 ? normal_cdf(z) : 1.0 - normal_cdf(-z);
-        CHECK(std::fabs(back - p) <= 1e-13 * p);
-        if (p >= 1e-3) CHECK(normal_quantile(1.0 - p) == Approx(-z).epsilon(1e-12)); // symmetry (1 − p exact enough)
+    TEST_CASE("a sample's stream depends on (seed, index) only") {
+        SampleStream a(7, 12345), b(7, 12345), c(7, 12346), d(8, 12345);
+        const double a1 = a.uniform();
+        CHECK(a1 == b.uniform());
+        CHECK(a1 != c.uniform());
+        CHECK(a1 != d.uniform());
     }
-    CHECK(normal_quantile(0.975) == Approx(1.959963984540054).epsilon(1e-15));
-    CHECK(normal_quantile(0.5) == 0.0);
-    CHECK_THROWS_AS(normal_quantile(0.0), ParameterError);
-    CHECK_THROWS_AS(normal_quantile(1.0), ParameterError);
-}
 
-TEST_CASE("each sampler matches its closed-form mean, std and quantiles within the sampling error") {
-    const std::size_t n = 200000;
-    const std::vector<double> ps{0.01, 0.05, 0.5, 0.95, 0.99};
-    const std::vector<Distribution> dists{
-        Distribution::normal(2000.0, 150.0),
-        Distribution::lognormal(98.3, 20.0),
-        Distribution::uniform(35.0, 45.0),
-        Distribution::student_t(90.0, 5.0, 8),
-        Distribution::student_t(0.0, 1.0, 3),
-    };
-    std::uint64_t seed = 11;
-    for (const auto& d : dists) {
-        CAPTURE(static_cast<int>(d.kind));
-        CAPTURE(d.dof);
-        const auto x = draws(d, n, seed++);
-        const SampleStatistics s = summarize(x, {0.5});
-        if (!(d.kind == DistributionKind::StudentT && d.dof <= 4)) { // ν = 3: infinite 4th moment
-            CHECK(std::fabs(s.mean - d.mean()) < 4.0 * d.stddev() / std::sqrt(static_cast<double>(n)));
-            CHECK(std::fabs(s.stddev - d.stddev()) < 4.0 * s.stddev_standard_error);
-        }
-        for (const double p : ps) {
-            CAPTURE(p);
-            CHECK(std::fabs(fraction_below(x, d.quantile(p)) - p) < cdf_tolerance(p, n));
-        }
-    }
-}
-
-TEST_CASE("the lognormal is parametrised by the mean and std of the variable itself") {
-    const Distribution d = Distribution::lognormal(100.0, 30.0);
-    CHECK(d.mean() == Approx(100.0).epsilon(1e-14));
-    CHECK(d.stddev() == Approx(30.0).epsilon(1e-14));
-    CHECK(d.quantile(0.5) == Approx(100.0 / std::sqrt(1.09)).epsilon(1e-14)); // median e^μ = m/√(1+cv²)
-}
-
-TEST_CASE("summary statistics of a known sample") {
-    // 1..5: mean 3, s² = 2.5; type-7 quantiles interpolate the order statistics.
-    const auto s = summarize({5.0, 1.0, 4.0, 2.0, 3.0}, {0.5, 0.25}, 0.5);
-    CHECK(s.mean == 3.0);
-    CHECK(s.stddev == Approx(std::sqrt(2.5)).epsilon(1e-15));
-    CHECK(s.mean_standard_error == Approx(std::sqrt(2.5 / 5.0)).epsilon(1e-15));
-    CHECK(s.min == 1.0);
-    CHECK(s.max == 5.0);
-    CHECK(s.quantiles[0].value == 3.0);
-    CHECK(s.quantiles[1].value == 2.0);
-    CHECK_THROWS_AS(summarize({1.0}, {0.5}), ParameterError);
-}
-
-TEST_CASE("quantile interval ranks are the exact binomial ones (independent check by the incomplete beta)") {
-    // With the data 1..n the interval's ends are the ranks l and u themselves.
-    const std::size_t n = 1000;
-    std::vector<double> v(n);
-    for (std::size_t i = 0; i < n; ++i) v[i] = static_cast<double>(i + 1);
-    for (const double p : {0.05, 0.5, 0.95, 0.99}) {
-        CAPTURE(p);
-        const auto q = summarize(v, {p}).quantiles[0];
-        const auto l = static_cast<double>(q.low), u = static_cast<double>(q.high);
-        const double nd = static_cast<double>(n);
-        // P(B <= k) = I_{1-p}(n - k, k + 1).
-        auto cdf = [&](double k) { return k < 0 ? 0.0 : regularized_incomplete_beta(nd - k, k + 1.0, 1.0 - p); };
-        CHECK(cdf(l - 1.0) <= 0.025);           // lower tail within α
-        CHECK(cdf(l) > 0.025);                  // and l is the largest such rank
-        CHECK(1.0 - cdf(u - 1.0) <= 0.025);     // upper tail within α
-        CHECK(1.0 - cdf(u - 2.0) > 0.025);      // and u is the smallest such rank
-        CHECK(cdf(u - 1.0) - cdf(l - 1.0) >= 0.95);
-    }
-    CHECK_THROWS_WITH_AS(summarize(std::vector<double>(v.begin(), v.begin() + 100), {0.99}),
-                         "too few samples (100) for a 95 % interval of the 99 % quantile", ParameterError);
-}
-
-TEST_CASE("the quantile intervals cover the true quantile in about 95 % of repeated experiments") {
-    const std::size_t n = 1000, repeats = 400;
-    const Distribution d = Distribution::normal(0.0, 1.0);
-    const std::vector<double> ps{0.05, 0.5, 0.95, 0.99};
-    std::vector<int> covered(ps.size(), 0);
-    for (std::size_t r = 0; r < repeats; ++r) {
-        const auto s = summarize(draws(d, n, 1000 + r), ps);
-        for (std::size_t k = 0; k < ps.size(); ++k) {
-            const double xi = d.quantile(ps[k]);
-            covered[k] += (s.quantiles[k].low <= xi && xi < s.quantiles[k].high) ? 1 : 0;
-        }
-    }
-    // The intervals are conservative (coverage >= 95 % by construction, slightly more
-    // from the discreteness); 3 binomial standard errors of 400 trials below 0.95.
-    for (std::size_t k = 0; k < ps.size(); ++k) {
-        CAPTURE(ps[k]);
-        const double coverage = covered[k] / static_cast<double>(repeats);
-        CHECK(coverage >= 0.95 - 3.0 * std::sqrt(0.95 * 0.05 / repeats));
-        CHECK(coverage <= 0.995);
-    }
-}
-
-TEST_CASE("the flat block without gravity follows the closed form (deterministic run)") {
-    const ImpactModel m = flat_without_gravity();
-    const auto r = simulate_impact(m, SolverSettings{});
-    const double k = m.density * m.wave_speed * 1.0; // ρ Vσ D
-    CHECK(r.summary.peak_force == Approx(k * 28.0).epsilon(1e-12));
-    CHECK(r.summary.penetration_at_end == Approx(0.99 * m.mass * 28.0 / k).epsilon(1e-8));
-}
-
-TEST_CASE("Monte Carlo: a normal velocity gives a normal peak force and penetration (closed form)") {
-    const ImpactModel m = flat_without_gravity();
-    UncertaintyModel u;
-    u.inputs.push_back({StudyParameter::Velocity, Distribution::normal(28.0, 1.5)});
-    MonteCarloSettings s;
-    s.samples = 20000;
-    s.seed = 2026;
-    s.keep_samples = true;
-    const auto r = run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s);
-    const double k = m.density * m.wave_speed;
-    const double nd = static_cast<double>(s.samples);
-    const Distribution force = Distribution::normal(k * 28.0, k * 1.5);
-    const Distribution pen = Distribution::normal(0.99 * m.mass * 28.0 / k, 0.99 * m.mass * 1.5 / k);
-    CHECK(std::fabs(r.peak_force.mean - force.mean()) < 4.0 * force.stddev() / std::sqrt(nd));
-    CHECK(std::fabs(r.peak_force.stddev - force.stddev()) < 4.0 * r.peak_force.stddev_standard_error);
-    CHECK(std::fabs(r.penetration.mean - pen.mean()) < 4.0 * pen.stddev() / std::sqrt(nd));
-    std::vector<double> f, p;
-    for (const auto& o : r.outputs) {
-        f.push_back(o.peak_force);
-        p.push_back(o.penetration);
-    }
-    for (std::size_t q = 0; q < s.probabilities.size(); ++q) {
-        const double pr = s.probabilities[q];
-        CAPTURE(pr);
-        CHECK(std::fabs(fraction_below(f, force.quantile(pr)) - pr) < cdf_tolerance(pr, s.samples));
-        CHECK(std::fabs(fraction_below(p, pen.quantile(pr)) - pr) < cdf_tolerance(pr, s.samples));
-        // The reported interval is consistent with the estimate.
-        CHECK(r.peak_force.quantiles[q].low <= r.peak_force.quantiles[q].value);
-        CHECK(r.peak_force.quantiles[q].value <= r.peak_force.quantiles[q].high);
-    }
-    CHECK(r.rejected_draws == 0);
-    CHECK(r.incomplete_waves == 0);
-}
-
-TEST_CASE("Monte Carlo: a lognormal mass gives a lognormal penetration and a fixed peak force") {
-    const ImpactModel m = flat_without_gravity();
-    UncertaintyModel u;
-    u.inputs.push_back({StudyParameter::Mass, Distribution::lognormal(2000.0, 400.0)});
-    MonteCarloSettings s;
-    s.samples = 10000;
-    s.seed = 5;
-    s.keep_samples = true;
-    const auto r = run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s);
-    const double k = m.density * m.wave_speed;
-    CHECK(r.peak_force.stddev == Approx(0.0).epsilon(1e-9 * k * 28.0));
-    CHECK(r.peak_force.mean == Approx(k * 28.0).epsilon(1e-12));
-    const Distribution mass = Distribution::lognormal(2000.0, 400.0);
-    std::vector<double> p;
-    for (const auto& o : r.outputs) p.push_back(o.penetration);
-    for (const double pr : s.probabilities) {
-        CAPTURE(pr);
-        const double closed = 0.99 * mass.quantile(pr) * 28.0 / k;
-        CHECK(std::fabs(fraction_below(p, closed) - pr) < cdf_tolerance(pr, s.samples));
-    }
-}
-
-TEST_CASE("Monte Carlo is bit-identical for any number of threads, and the seed matters") {
-    ImpactModel m = flat_without_gravity();
-    m.gravity = true;
-    m.block.profile = BlockProfile::capped_cylinder(1.0, 0.8, 0.175);
-    ShapeParameters shape;
-    shape.kind = ShapeKind::Cap;
-    shape.diameter = 1.0;
-    shape.cap_radius = 0.8;
-    shape.cap_height = 0.175;
-    UncertaintyModel u;
-    u.inputs.push_back({StudyParameter::Mass, Distribution::normal(2000.0, 200.0)});
-    u.inputs.push_back({StudyParameter::Height, Distribution::uniform(35.0, 45.0)});
-    u.inputs.push_back({StudyParameter::CapRadius, Distribution::uniform(0.6, 0.8)}); // R > 0.8: cap wider than D
-    MonteCarloSettings s;
-    s.samples = 3001; // not a multiple of the chunk size
-    s.seed = 42;
-    s.keep_samples = true;
-    s.jobs = 1;
-    const auto one = run_monte_carlo(m, shape, SolverSettings{}, u, s);
-    for (unsigned jobs : {2u, 3u, 8u}) {
-        CAPTURE(jobs);
-        s.jobs = jobs;
-        const auto many = run_monte_carlo(m, shape, SolverSettings{}, u, s);
-        CHECK(many.fingerprint == one.fingerprint);
-        REQUIRE(many.outputs.size() == one.outputs.size());
-        bool identical = true;
-        for (std::size_t i = 0; i < one.outputs.size(); ++i)
-            identical = identical && many.outputs[i].peak_force == one.outputs[i].peak_force &&
-                        many.outputs[i].penetration == one.outputs[i].penetration;
-        CHECK(identical);
-        CHECK(many.peak_force.quantiles[3].value == one.peak_force.quantiles[3].value);
-    }
-    s.seed = 43;
-    CHECK(run_monte_carlo(m, shape, SolverSettings{}, u, s).fingerprint != one.fingerprint);
-}
-
-TEST_CASE("draws outside the physical range are redrawn and counted (truncation)") {
-    const ImpactModel m = flat_without_gravity();
-    UncertaintyModel u;
-    u.inputs.push_back({StudyParameter::Mass, Distribution::normal(1000.0, 1000.0)}); // P(M <= 0) = Φ(−1)
-    MonteCarloSettings s;
-    s.samples = 20000;
-    s.seed = 9;
-    const auto r = run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s);
-    const double draws_total = static_cast<double>(s.samples + r.rejected_draws);
-    const double p = normal_cdf(-1.0);
-    CHECK(std::fabs(static_cast<double>(r.rejected_draws) / draws_total - p) <
-          4.0 * std::sqrt(p * (1.0 - p) / draws_total));
-    CHECK(r.penetration.min > 0.0);
-}
-
-TEST_CASE("a sample the model rejects is an error naming the sample and its inputs") {
-    ImpactModel m = flat_without_gravity();
-    UncertaintyModel u;
-    // An edge rounding up to 0.9 m on a 1 m wide base: above D/2 the shape cannot be built.
-    u.inputs.push_back({StudyParameter::EdgeRadius, Distribution::uniform(0.0, 0.9)});
-    MonteCarloSettings s;
-    s.samples = 100;
-    try {
-        run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s);
-        FAIL("expected an error");
-    } catch (const ParameterError& e) {
-        CHECK(e.key() == "edge_radius");
-        CHECK(std::string(e.what()).find("Monte Carlo sample ") == 0);
-        CHECK(std::string(e.what()).find("edge_radius = ") != std::string::npos);
-    }
-    // Inputs that do not fit the case.
-    UncertaintyModel wrong;
-    wrong.inputs.push_back({StudyParameter::CapRadius, Distribution::uniform(0.7, 0.9)});
-    CHECK_THROWS_WITH_AS(run_monte_carlo(m, flat_shape(), SolverSettings{}, wrong, s),
-                         "is not a parameter of shape \"flat\"", ParameterError);
-    UncertaintyModel both;
-    both.inputs.push_back({StudyParameter::Height, Distribution::uniform(1.0, 2.0)});
-    both.inputs.push_back({StudyParameter::Velocity, Distribution::uniform(1.0, 2.0)});
-    CHECK_THROWS_AS(run_monte_carlo(m, flat_shape(), SolverSettings{}, both, s), ParameterError);
-}
-
-TEST_CASE("the regression's scatter reproduces its own 95 % prediction interval") {
-    // A line through 6 points; the prediction interval from core::predict (Student t
-    // quantile by bisection of the incomplete beta) is independent of the sampler.
-    const std::vector<double> x{80.0, 84.0, 86.0, 89.0, 92.0, 95.0};
-    const std::vector<double> y{70.0, 84.0, 83.0, 97.0, 101.0, 118.0};
-    WaveSpeedRegressionInput reg;
-    reg.fit = fit_line(x, y);
-    reg.predictor = 89.1;
-    const LinePrediction pi = predict(reg.fit, 89.1, false);
-    const std::size_t n = 100000;
-    for (auto scatter : {WaveSpeedRegressionInput::Scatter::StudentT, WaveSpeedRegressionInput::Scatter::Normal}) {
-        reg.scatter = scatter;
-        std::vector<double> v(n);
-        double xo = 0.0;
+    TEST_CASE("uniform draws lie in the open unit interval with mean 1/2") {
+        const std::size_t n = 100000;
+        double sum = 0.0;
+        bool open_interval = true;
         for (std::size_t i = 0; i < n; ++i) {
-            SampleStream rng(77, i);
-            v[i] = reg.sample(rng, xo);
+            SampleStream rng(3, i);
+            const double u = rng.uniform();
+            open_interval = open_interval && u > 0.0 && u < 1.0;
+            sum += u;
         }
-        const double below = fraction_below(v, pi.low), above = 1.0 - fraction_below(v, pi.high);
-        if (scatter == WaveSpeedRegressionInput::Scatter::StudentT) {
-            CHECK(std::fabs(below - 0.025) < cdf_tolerance(0.025, n));
-            CHECK(std::fabs(above - 0.025) < cdf_tolerance(0.025, n));
-        } else {
-            // A normal scatter is narrower than the t interval: the tails beyond it hold
-            // 2 Φ(−t_{0.975, 4}) = 2 Φ(−2.776) in total.
-            const double tail = normal_cdf(-pi.t_quantile);
-            CHECK(std::fabs(below - tail) < cdf_tolerance(tail, n));
-            CHECK(std::fabs(above - tail) < cdf_tolerance(tail, n));
+        CHECK(open_interval);
+        // Var(U) = 1/12.
+        CHECK(std::fabs(sum / static_cast<double>(n) - 0.5) <
+              4.0 * std::sqrt(1.0 / 12.0 / static_cast<double>(n)));
+    }
+
+    TEST_CASE("AS241 inverts the normal cdf (erfc) to near machine precision, tails included") {
+        for (double p : {1e-300, 1e-50, 1e-12, 1e-6, 0.001, 0.01, 0.05, 0.075, 0.1, 0.3, 0.5, 0.7,
+                         0.9, 0.95, 0.99}) {
+            const double z = normal_quantile(p);
+            // Relative error of the cdf at z; the cdf of the upper half is taken from the
+            // lower tail to keep the comparison free of cancellation.
+            const double back = p < 0.5 ? normal_cdf(z) : 1.0 - normal_cdf(-z);
+            CHECK(std::fabs(back - p) <= 1e-13 * p);
+            if (p >= 1e-3)
+                CHECK(normal_quantile(1.0 - p) ==
+                      Approx(-z).epsilon(1e-12)); // symmetry (1 − p exact enough)
+        }
+        CHECK(normal_quantile(0.975) == Approx(1.959963984540054).epsilon(1e-15));
+        CHECK(normal_quantile(0.5) == 0.0);
+        CHECK_THROWS_AS(normal_quantile(0.0), ParameterError);
+        CHECK_THROWS_AS(normal_quantile(1.0), ParameterError);
+    }
+
+    TEST_CASE(
+        "each sampler matches its closed-form mean, std and quantiles within the sampling error") {
+        const std::size_t n = 200000;
+        const std::vector<double> ps{0.01, 0.05, 0.5, 0.95, 0.99};
+        const std::vector<Distribution> dists{
+            Distribution::normal(2000.0, 150.0),  Distribution::lognormal(98.3, 20.0),
+            Distribution::uniform(35.0, 45.0),    Distribution::student_t(90.0, 5.0, 8),
+            Distribution::student_t(0.0, 1.0, 3),
+        };
+        std::uint64_t seed = 11;
+        for (const auto& d : dists) {
+            CAPTURE(static_cast<int>(d.kind));
+            CAPTURE(d.dof);
+            const auto x = draws(d, n, seed++);
+            const SampleStatistics s = summarize(x, {0.5});
+            if (!(d.kind == DistributionKind::StudentT &&
+                  d.dof <= 4)) { // ν = 3: infinite 4th moment
+                CHECK(std::fabs(s.mean - d.mean()) <
+                      4.0 * d.stddev() / std::sqrt(static_cast<double>(n)));
+                CHECK(std::fabs(s.stddev - d.stddev()) < 4.0 * s.stddev_standard_error);
+            }
+            for (const double p : ps) {
+                CAPTURE(p);
+                CHECK(std::fabs(fraction_below(x, d.quantile(p)) - p) < cdf_tolerance(p, n));
+            }
         }
     }
-    reg.scatter = WaveSpeedRegressionInput::Scatter::None;
-    reg.predictor_distribution = Distribution::normal(89.1, 1.0);
-    SampleStream rng(1, 1);
-    double xo = 0.0;
-    const double vs = reg.sample(rng, xo);
-    CHECK(vs == Approx(reg.fit.at(xo)).epsilon(1e-15)); // no scatter: on the line at the drawn x
-}
+
+    TEST_CASE("the lognormal is parametrised by the mean and std of the variable itself") {
+        const Distribution d = Distribution::lognormal(100.0, 30.0);
+        CHECK(d.mean() == Approx(100.0).epsilon(1e-14));
+        CHECK(d.stddev() == Approx(30.0).epsilon(1e-14));
+        CHECK(d.quantile(0.5) ==
+              Approx(100.0 / std::sqrt(1.09)).epsilon(1e-14)); // median e^μ = m/√(1+cv²)
+    }
+
+    TEST_CASE("summary statistics of a known sample") {
+        // 1..5: mean 3, s² = 2.5; type-7 quantiles interpolate the order statistics.
+        const auto s = summarize({5.0, 1.0, 4.0, 2.0, 3.0}, {0.5, 0.25}, 0.5);
+        CHECK(s.mean == 3.0);
+        CHECK(s.stddev == Approx(std::sqrt(2.5)).epsilon(1e-15));
+        CHECK(s.mean_standard_error == Approx(std::sqrt(2.5 / 5.0)).epsilon(1e-15));
+        CHECK(s.min == 1.0);
+        CHECK(s.max == 5.0);
+        CHECK(s.quantiles[0].value == 3.0);
+        CHECK(s.quantiles[1].value == 2.0);
+        CHECK_THROWS_AS(summarize({1.0}, {0.5}), ParameterError);
+    }
+
+    TEST_CASE("quantile interval ranks are the exact binomial ones (independent check by the "
+              "incomplete beta)") {
+        // With the data 1..n the interval's ends are the ranks l and u themselves.
+        const std::size_t n = 1000;
+        std::vector<double> v(n);
+        for (std::size_t i = 0; i < n; ++i)
+            v[i] = static_cast<double>(i + 1);
+        for (const double p : {0.05, 0.5, 0.95, 0.99}) {
+            CAPTURE(p);
+            const auto q = summarize(v, {p}).quantiles[0];
+            const auto l = static_cast<double>(q.low), u = static_cast<double>(q.high);
+            const double nd = static_cast<double>(n);
+            // P(B <= k) = I_{1-p}(n - k, k + 1).
+            auto cdf = [&](double k) {
+                return k < 0 ? 0.0 : regularized_incomplete_beta(nd - k, k + 1.0, 1.0 - p);
+            };
+            CHECK(cdf(l - 1.0) <= 0.025);       // lower tail within α
+            CHECK(cdf(l) > 0.025);              // and l is the largest such rank
+            CHECK(1.0 - cdf(u - 1.0) <= 0.025); // upper tail within α
+            CHECK(1.0 - cdf(u - 2.0) > 0.025);  // and u is the smallest such rank
+            CHECK(cdf(u - 1.0) - cdf(l - 1.0) >= 0.95);
+        }
+        CHECK_THROWS_WITH_AS(summarize(std::vector<double>(v.begin(), v.begin() + 100), {0.99}),
+                             "too few samples (100) for a 95 % interval of the 99 % quantile",
+                             ParameterError);
+    }
+
+    TEST_CASE(
+        "the quantile intervals cover the true quantile in about 95 % of repeated experiments") {
+        const std::size_t n = 1000, repeats = 400;
+        const Distribution d = Distribution::normal(0.0, 1.0);
+        const std::vector<double> ps{0.05, 0.5, 0.95, 0.99};
+        std::vector<int> covered(ps.size(), 0);
+        for (std::size_t r = 0; r < repeats; ++r) {
+            const auto s = summarize(draws(d, n, 1000 + r), ps);
+            for (std::size_t k = 0; k < ps.size(); ++k) {
+                const double xi = d.quantile(ps[k]);
+                covered[k] += (s.quantiles[k].low <= xi && xi < s.quantiles[k].high) ? 1 : 0;
+            }
+        }
+        // The intervals are conservative (coverage >= 95 % by construction, slightly more
+        // from the discreteness); 3 binomial standard errors of 400 trials below 0.95.
+        for (std::size_t k = 0; k < ps.size(); ++k) {
+            CAPTURE(ps[k]);
+            const double coverage = covered[k] / static_cast<double>(repeats);
+            CHECK(coverage >= 0.95 - 3.0 * std::sqrt(0.95 * 0.05 / repeats));
+            CHECK(coverage <= 0.995);
+        }
+    }
+
+    TEST_CASE("the flat block without gravity follows the closed form (deterministic run)") {
+        const ImpactModel m = flat_without_gravity();
+        const auto r = simulate_impact(m, SolverSettings{});
+        const double k = m.density * m.wave_speed * 1.0; // ρ Vσ D
+        CHECK(r.summary.peak_force == Approx(k * 28.0).epsilon(1e-12));
+        CHECK(r.summary.penetration_at_end == Approx(0.99 * m.mass * 28.0 / k).epsilon(1e-8));
+    }
+
+    TEST_CASE(
+        "Monte Carlo: a normal velocity gives a normal peak force and penetration (closed form)") {
+        const ImpactModel m = flat_without_gravity();
+        UncertaintyModel u;
+        u.inputs.push_back({StudyParameter::Velocity, Distribution::normal(28.0, 1.5)});
+        MonteCarloSettings s;
+        s.samples = 20000;
+        s.seed = 2026;
+        s.keep_samples = true;
+        const auto r = run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s);
+        const double k = m.density * m.wave_speed;
+        const double nd = static_cast<double>(s.samples);
+        const Distribution force = Distribution::normal(k * 28.0, k * 1.5);
+        const Distribution pen =
+            Distribution::normal(0.99 * m.mass * 28.0 / k, 0.99 * m.mass * 1.5 / k);
+        CHECK(std::fabs(r.peak_force.mean - force.mean()) < 4.0 * force.stddev() / std::sqrt(nd));
+        CHECK(std::fabs(r.peak_force.stddev - force.stddev()) <
+              4.0 * r.peak_force.stddev_standard_error);
+        CHECK(std::fabs(r.penetration.mean - pen.mean()) < 4.0 * pen.stddev() / std::sqrt(nd));
+        std::vector<double> f, p;
+        for (const auto& o : r.outputs) {
+            f.push_back(o.peak_force);
+            p.push_back(o.penetration);
+        }
+        for (std::size_t q = 0; q < s.probabilities.size(); ++q) {
+            const double pr = s.probabilities[q];
+            CAPTURE(pr);
+            CHECK(std::fabs(fraction_below(f, force.quantile(pr)) - pr) <
+                  cdf_tolerance(pr, s.samples));
+            CHECK(std::fabs(fraction_below(p, pen.quantile(pr)) - pr) <
+                  cdf_tolerance(pr, s.samples));
+            // The reported interval is consistent with the estimate.
+            CHECK(r.peak_force.quantiles[q].low <= r.peak_force.quantiles[q].value);
+            CHECK(r.peak_force.quantiles[q].value <= r.peak_force.quantiles[q].high);
+        }
+        CHECK(r.rejected_draws == 0);
+        CHECK(r.incomplete_waves == 0);
+    }
+
+    TEST_CASE(
+        "Monte Carlo: a lognormal mass gives a lognormal penetration and a fixed peak force") {
+        const ImpactModel m = flat_without_gravity();
+        UncertaintyModel u;
+        u.inputs.push_back({StudyParameter::Mass, Distribution::lognormal(2000.0, 400.0)});
+        MonteCarloSettings s;
+        s.samples = 10000;
+        s.seed = 5;
+        s.keep_samples = true;
+        const auto r = run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s);
+        const double k = m.density * m.wave_speed;
+        CHECK(r.peak_force.stddev == Approx(0.0).epsilon(1e-9 * k * 28.0));
+        CHECK(r.peak_force.mean == Approx(k * 28.0).epsilon(1e-12));
+        const Distribution mass = Distribution::lognormal(2000.0, 400.0);
+        std::vector<double> p;
+        for (const auto& o : r.outputs)
+            p.push_back(o.penetration);
+        for (const double pr : s.probabilities) {
+            CAPTURE(pr);
+            const double closed = 0.99 * mass.quantile(pr) * 28.0 / k;
+            CHECK(std::fabs(fraction_below(p, closed) - pr) < cdf_tolerance(pr, s.samples));
+        }
+    }
+
+    TEST_CASE("Monte Carlo is bit-identical for any number of threads, and the seed matters") {
+        ImpactModel m = flat_without_gravity();
+        m.gravity = true;
+        m.block.profile = BlockProfile::capped_cylinder(1.0, 0.8, 0.175);
+        ShapeParameters shape;
+        shape.kind = ShapeKind::Cap;
+        shape.diameter = 1.0;
+        shape.cap_radius = 0.8;
+        shape.cap_height = 0.175;
+        UncertaintyModel u;
+        u.inputs.push_back({StudyParameter::Mass, Distribution::normal(2000.0, 200.0)});
+        u.inputs.push_back({StudyParameter::Height, Distribution::uniform(35.0, 45.0)});
+        u.inputs.push_back({StudyParameter::CapRadius,
+                            Distribution::uniform(0.6, 0.8)}); // R > 0.8: cap wider than D
+        MonteCarloSettings s;
+        s.samples = 3001; // not a multiple of the chunk size
+        s.seed = 42;
+        s.keep_samples = true;
+        s.jobs = 1;
+        const auto one = run_monte_carlo(m, shape, SolverSettings{}, u, s);
+        for (unsigned jobs : {2u, 3u, 8u}) {
+            CAPTURE(jobs);
+            s.jobs = jobs;
+            const auto many = run_monte_carlo(m, shape, SolverSettings{}, u, s);
+            CHECK(many.fingerprint == one.fingerprint);
+            REQUIRE(many.outputs.size() == one.outputs.size());
+            bool identical = true;
+            for (std::size_t i = 0; i < one.outputs.size(); ++i)
+                identical = identical && many.outputs[i].peak_force == one.outputs[i].peak_force &&
+                            many.outputs[i].penetration == one.outputs[i].penetration;
+            CHECK(identical);
+            CHECK(many.peak_force.quantiles[3].value == one.peak_force.quantiles[3].value);
+        }
+        s.seed = 43;
+        CHECK(run_monte_carlo(m, shape, SolverSettings{}, u, s).fingerprint != one.fingerprint);
+    }
+
+    TEST_CASE("draws outside the physical range are redrawn and counted (truncation)") {
+        const ImpactModel m = flat_without_gravity();
+        UncertaintyModel u;
+        u.inputs.push_back(
+            {StudyParameter::Mass, Distribution::normal(1000.0, 1000.0)}); // P(M <= 0) = Φ(−1)
+        MonteCarloSettings s;
+        s.samples = 20000;
+        s.seed = 9;
+        const auto r = run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s);
+        const double draws_total = static_cast<double>(s.samples + r.rejected_draws);
+        const double p = normal_cdf(-1.0);
+        CHECK(std::fabs(static_cast<double>(r.rejected_draws) / draws_total - p) <
+              4.0 * std::sqrt(p * (1.0 - p) / draws_total));
+        CHECK(r.penetration.min > 0.0);
+    }
+
+    TEST_CASE("a sample the model rejects is an error naming the sample and its inputs") {
+        ImpactModel m = flat_without_gravity();
+        UncertaintyModel u;
+        // An edge rounding up to 0.9 m on a 1 m wide base: above D/2 the shape cannot be built.
+        u.inputs.push_back({StudyParameter::EdgeRadius, Distribution::uniform(0.0, 0.9)});
+        MonteCarloSettings s;
+        s.samples = 100;
+        try {
+            run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s);
+            FAIL("expected an error");
+        } catch (const ParameterError& e) {
+            CHECK(e.key() == "edge_radius");
+            CHECK(std::string(e.what()).find("Monte Carlo sample ") == 0);
+            CHECK(std::string(e.what()).find("edge_radius = ") != std::string::npos);
+        }
+        // Inputs that do not fit the case.
+        UncertaintyModel wrong;
+        wrong.inputs.push_back({StudyParameter::CapRadius, Distribution::uniform(0.7, 0.9)});
+        CHECK_THROWS_WITH_AS(run_monte_carlo(m, flat_shape(), SolverSettings{}, wrong, s),
+                             "is not a parameter of shape \"flat\"", ParameterError);
+        UncertaintyModel both;
+        both.inputs.push_back({StudyParameter::Height, Distribution::uniform(1.0, 2.0)});
+        both.inputs.push_back({StudyParameter::Velocity, Distribution::uniform(1.0, 2.0)});
+        CHECK_THROWS_AS(run_monte_carlo(m, flat_shape(), SolverSettings{}, both, s),
+                        ParameterError);
+    }
+
+    TEST_CASE("the regression's scatter reproduces its own 95 % prediction interval") {
+        // A line through 6 points; the prediction interval from core::predict (Student t
+        // quantile by bisection of the incomplete beta) is independent of the sampler.
+        const std::vector<double> x{80.0, 84.0, 86.0, 89.0, 92.0, 95.0};
+        const std::vector<double> y{70.0, 84.0, 83.0, 97.0, 101.0, 118.0};
+        WaveSpeedRegressionInput reg;
+        reg.fit = fit_line(x, y);
+        reg.predictor = 89.1;
+        const LinePrediction pi = predict(reg.fit, 89.1, false);
+        const std::size_t n = 100000;
+        for (auto scatter : {WaveSpeedRegressionInput::Scatter::StudentT,
+                             WaveSpeedRegressionInput::Scatter::Normal}) {
+            reg.scatter = scatter;
+            std::vector<double> v(n);
+            double xo = 0.0;
+            for (std::size_t i = 0; i < n; ++i) {
+                SampleStream rng(77, i);
+                v[i] = reg.sample(rng, xo);
+            }
+            const double below = fraction_below(v, pi.low),
+                         above = 1.0 - fraction_below(v, pi.high);
+            if (scatter == WaveSpeedRegressionInput::Scatter::StudentT) {
+                CHECK(std::fabs(below - 0.025) < cdf_tolerance(0.025, n));
+                CHECK(std::fabs(above - 0.025) < cdf_tolerance(0.025, n));
+            } else {
+                // A normal scatter is narrower than the t interval: the tails beyond it hold
+                // 2 Φ(−t_{0.975, 4}) = 2 Φ(−2.776) in total.
+                const double tail = normal_cdf(-pi.t_quantile);
+                CHECK(std::fabs(below - tail) < cdf_tolerance(tail, n));
+                CHECK(std::fabs(above - tail) < cdf_tolerance(tail, n));
+            }
+        }
+        reg.scatter = WaveSpeedRegressionInput::Scatter::None;
+        reg.predictor_distribution = Distribution::normal(89.1, 1.0);
+        SampleStream rng(1, 1);
+        double xo = 0.0;
+        const double vs = reg.sample(rng, xo);
+        CHECK(vs ==
+              Approx(reg.fit.at(xo)).epsilon(1e-15)); // no scatter: on the line at the drawn x
+    }
 
 } // TEST_SUITE

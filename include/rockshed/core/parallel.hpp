@@ -28,8 +28,10 @@ inline unsigned default_jobs() {
 /// items after a failing chunk may or may not have run.
 template <class Body>
 void parallel_for(std::size_t count, unsigned jobs, Body&& body, std::size_t chunk = 1) {
-    if (count == 0) return;
-    if (jobs == 0) jobs = default_jobs();
+    if (count == 0)
+        return;
+    if (jobs == 0)
+        jobs = default_jobs();
     chunk = std::max<std::size_t>(chunk, 1);
     const std::size_t chunks = (count + chunk - 1) / chunk;
     const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(jobs, chunks));
@@ -42,9 +44,11 @@ void parallel_for(std::size_t count, unsigned jobs, Body&& body, std::size_t chu
 
     auto worker = [&] {
         for (;;) {
-            if (failed.load(std::memory_order_relaxed)) return;
+            if (failed.load(std::memory_order_relaxed))
+                return;
             const std::size_t c = next.fetch_add(1, std::memory_order_relaxed);
-            if (c >= chunks) return;
+            if (c >= chunks)
+                return;
             const std::size_t begin = c * chunk;
             const std::size_t end = std::min(count, begin + chunk);
             for (std::size_t i = begin; i < end; ++i) {
@@ -68,11 +72,14 @@ void parallel_for(std::size_t count, unsigned jobs, Body&& body, std::size_t chu
     } else {
         std::vector<std::thread> pool;
         pool.reserve(threads - 1);
-        for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+        for (unsigned t = 1; t < threads; ++t)
+            pool.emplace_back(worker);
         worker();
-        for (auto& th : pool) th.join();
+        for (auto& th : pool)
+            th.join();
     }
-    if (first_error) std::rethrow_exception(first_error);
+    if (first_error)
+        std::rethrow_exception(first_error);
 }
 
 } // namespace rockshed::core

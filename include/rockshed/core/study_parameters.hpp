@@ -29,12 +29,12 @@ enum class StudyParameter {
 
 struct StudyParameterEntry {
     StudyParameter kind;
-    std::string_view keyword;     ///< case-file key, e.g. "cap_radius"
-    std::string_view table;       ///< case-file table it belongs to: "block" | "impact" | "cushion"
-    std::string_view name;        ///< human name with symbol, e.g. "cap radius R"
-    std::string_view case_unit;   ///< unit in the case file, e.g. "m", "deg"
+    std::string_view keyword;   ///< case-file key, e.g. "cap_radius"
+    std::string_view table;     ///< case-file table it belongs to: "block" | "impact" | "cushion"
+    std::string_view name;      ///< human name with symbol, e.g. "cap radius R"
+    std::string_view case_unit; ///< unit in the case file, e.g. "m", "deg"
     double si_per_case_unit = 1.0; ///< SI value = case value × this (deg → rad)
-    double lower = 0.0;           ///< physical range in case units
+    double lower = 0.0;            ///< physical range in case units
     bool lower_inclusive = false;
     double upper = std::numeric_limits<double>::infinity();
     bool upper_inclusive = false;

@@ -29,7 +29,7 @@ std::uint64_t splitmix64_mix(std::uint64_t x);
 /// seed and the sample index, so sample i draws the same numbers whichever thread runs
 /// it and whatever ran before.
 class SampleStream {
-public:
+  public:
     SampleStream(std::uint64_t seed, std::uint64_t sample_index);
     std::uint64_t next_u64() { return splitmix64_next(state_); }
     /// Uniform on the open interval (0, 1): ((u >> 11) + 0.5) · 2⁻⁵³, never 0 or 1.
@@ -37,7 +37,7 @@ public:
     /// Standard normal deviate: normal_quantile(uniform()).
     double standard_normal();
 
-private:
+  private:
     std::uint64_t state_;
 };
 
@@ -88,8 +88,8 @@ struct UncertainInput {
 /// freedom (the exact predictive distribution of the ordinary least-squares line).
 struct WaveSpeedRegressionInput {
     enum class Scatter { None, Normal, StudentT };
-    LinearFit fit;                                   ///< Vσ = a + b x [m/s], x [%]
-    double predictor = 0.0;                          ///< the case's x [%]
+    LinearFit fit;                                      ///< Vσ = a + b x [m/s], x [%]
+    double predictor = 0.0;                             ///< the case's x [%]
     std::optional<Distribution> predictor_distribution; ///< uncertain x [%], if any
     Scatter scatter = Scatter::StudentT;
 
@@ -103,12 +103,12 @@ struct UncertaintyModel {
 };
 
 struct MonteCarloSettings {
-    std::size_t samples = 10000;  ///< number of samples
-    std::uint64_t seed = 1;       ///< the same seed gives the same samples, bit for bit
-    unsigned jobs = 0;            ///< threads; 0 = all cores
-    double confidence = 0.95;     ///< level of the quantiles' intervals
+    std::size_t samples = 10000; ///< number of samples
+    std::uint64_t seed = 1;      ///< the same seed gives the same samples, bit for bit
+    unsigned jobs = 0;           ///< threads; 0 = all cores
+    double confidence = 0.95;    ///< level of the quantiles' intervals
     std::vector<double> probabilities{0.05, 0.50, 0.95, 0.99}; ///< quantiles to report
-    bool keep_samples = false;    ///< return every sample's outputs (tests, CSV dumps)
+    bool keep_samples = false; ///< return every sample's outputs (tests, CSV dumps)
 };
 
 /// A p-quantile with a distribution-free confidence interval from order statistics:
@@ -127,9 +127,9 @@ struct QuantileEstimate {
 struct SampleStatistics {
     std::size_t count = 0;
     double mean = 0.0;
-    double stddev = 0.0;                 ///< s, with n − 1
-    double mean_standard_error = 0.0;    ///< s / √n
-    double stddev_standard_error = 0.0;  ///< delta method: sqrt((m4 − s⁴ (n−3)/(n−1)) / n) / (2 s)
+    double stddev = 0.0;              ///< s, with n − 1
+    double mean_standard_error = 0.0; ///< s / √n
+    double stddev_standard_error = 0.0; ///< delta method: sqrt((m4 − s⁴ (n−3)/(n−1)) / n) / (2 s)
     double min = 0.0;
     double max = 0.0;
     std::vector<QuantileEstimate> quantiles;
@@ -153,12 +153,12 @@ struct MonteCarloResult {
     SampleStatistics peak_force;
     SampleStatistics penetration;
     SampleStatistics first_wave_duration;
-    std::size_t rejected_draws = 0;       ///< draws outside an input's physical range, redrawn
-    std::size_t incomplete_waves = 0;     ///< samples whose first wave did not end
-    std::size_t samples_with_warnings = 0; ///< samples whose run carried a model warning
+    std::size_t rejected_draws = 0;         ///< draws outside an input's physical range, redrawn
+    std::size_t incomplete_waves = 0;       ///< samples whose first wave did not end
+    std::size_t samples_with_warnings = 0;  ///< samples whose run carried a model warning
     std::size_t extrapolated_predictor = 0; ///< samples with x outside the regression's data
-    std::uint64_t fingerprint = 0;        ///< FNV-1a of every sample's outputs, in index order
-    std::vector<SampleOutput> outputs;    ///< every sample, if keep_samples
+    std::uint64_t fingerprint = 0;          ///< FNV-1a of every sample's outputs, in index order
+    std::vector<SampleOutput> outputs;      ///< every sample, if keep_samples
 };
 
 /// Runs the model on `settings.samples` draws of the inputs around `base` (whose

@@ -34,8 +34,8 @@ struct Sweep {
 
 /// One input of the Monte Carlo as the case file gave it, for the report.
 struct UncertainInputDescription {
-    std::string keyword;      ///< "mass", "wave_speed", "Dc" ...
-    std::string distribution; ///< e.g. "normal(mean 2000, std 100) kg"
+    std::string keyword;          ///< "mass", "wave_speed", "Dc" ...
+    std::string distribution;     ///< e.g. "normal(mean 2000, std 100) kg"
     std::optional<double> mean;   ///< of the input, case units (none for the regression)
     std::optional<double> stddev; ///< case units (none where it does not exist)
 };
@@ -69,11 +69,11 @@ std::optional<double> case_value(const Case& c, core::StudyParameter p);
 
 /// One row of a batch: a case, or one point of a case's sweep.
 struct BatchRow {
-    std::size_t index = 0;                     ///< 1-based position in the whole batch (stable under --slice)
-    std::string case_file;                     ///< path as given (or found in a directory)
-    std::shared_ptr<const Study> study;        ///< null if the file could not be read
-    std::vector<core::ParameterValue> varied;  ///< the sweep point, SI
-    std::string error;                         ///< why the row failed ("" if it ran)
+    std::size_t index = 0; ///< 1-based position in the whole batch (stable under --slice)
+    std::string case_file; ///< path as given (or found in a directory)
+    std::shared_ptr<const Study> study;         ///< null if the file could not be read
+    std::vector<core::ParameterValue> varied;   ///< the sweep point, SI
+    std::string error;                          ///< why the row failed ("" if it ran)
     std::optional<core::ImpactSummary> summary; ///< the result, if it ran
     core::Dimension dimension = core::Dimension::Plane2D;
     bool ok() const { return error.empty() && summary.has_value(); }
@@ -96,11 +96,12 @@ void run_batch(std::vector<BatchRow>& rows, unsigned jobs);
 std::string describe_point(const std::vector<core::ParameterValue>& varied);
 
 /// The batch table: a row per case or sweep point (text, Markdown: kN, ms; CSV, JSON: SI).
-std::string batch_report(const std::vector<BatchRow>& rows, ReportFormat format, const std::string& version);
+std::string batch_report(const std::vector<BatchRow>& rows, ReportFormat format,
+                         const std::string& version);
 
 /// The Monte Carlo report: inputs, settings, and for peak force, penetration and
 /// first-wave duration the mean, std, quantiles with their sampling error.
-std::string uncertainty_report(const Study& study, const core::MonteCarloResult& result, ReportFormat format,
-                               const std::string& version);
+std::string uncertainty_report(const Study& study, const core::MonteCarloResult& result,
+                               ReportFormat format, const std::string& version);
 
 } // namespace rockshed::io
