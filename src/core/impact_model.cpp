@@ -157,6 +157,9 @@ struct FirstWave {
     double peak_time = 0.0;
     State peak_state;
     bool no_wave = false; ///< v0 <= creep velocity: the force only rises towards the weight
+    EndCriterion criterion = EndCriterion::Force;
+    double impact_velocity = 0.0; ///< v0 [m/s]
+    double creep_velocity = 0.0;  ///< v_c [m/s]
     bool has_peak() const { return peak_force > weight; }
     void offer(double t, const State& y, double force) {
         if (force > peak_force) {
@@ -166,10 +169,20 @@ struct FirstWave {
         }
     }
     /// > 0 while the wave lasts; crosses zero at its end.
-    double end_function(double force) const {
+    double end_function(double force, double velocity) const {
         if (no_wave) return (1.0 - end_fraction) * weight - force; // settles into creep
         if (!has_peak()) return 1.0;                                // still rising
+        if (criterion == EndCriterion::Velocity)
+            return (velocity - creep_velocity) - end_fraction * (impact_velocity - creep_velocity);
         return (force - weight) - end_fraction * (peak_force - weight);
+    }
+    void configure(const ImpactModel& m, const SolverSettings& s) {
+        weight = m.mass * m.gravity_acceleration();
+        end_fraction = s.end_fraction;
+        criterion = s.end_criterion;
+        impact_velocity = m.impact_velocity;
+        creep_velocity = m.creep_velocity();
+        no_wave = m.impact_velocity <= creep_velocity;
     }
 };
 
@@ -231,9 +244,7 @@ class AdaptiveRun {
 public:
     AdaptiveRun(const ImpactModel& m, const SolverSettings& s)
         : m_(m), set_(s), eq_(m), profile_(m.block.profile) {
-        wave_.weight = eq_.weight();
-        wave_.end_fraction = s.end_fraction;
-        wave_.no_wave = m.impact_velocity <= m.creep_velocity();
+        wave_.configure(m, s);
         t_max_ = s.duration > 0.0 ? s.duration : std::numeric_limits<double>::infinity();
         const double v_scale = std::max({m.impact_velocity, m.creep_velocity(), 1e-6});
         atol_ = {s.rtol * std::max(profile_.max_radius(), 1e-6), s.rtol * v_scale,
@@ -329,12 +340,15 @@ private:
             // Event 3: the end of the first wave (or, without an impact wave, the
             // force reaching (1 − f) of the weight: the block has settled into creep).
             if (wave_.no_wave || (wave_.has_peak() && t + h > wave_.peak_time)) {
-                const double g0 = wave_.end_function(eq_.force(y, seg));
-                const double g1 = wave_.end_function(f1);
+                const double g0 = wave_.end_function(eq_.force(y, seg), y.v);
+                const double g1 = wave_.end_function(f1, st.y.v);
                 if (g1 <= 0.0) {
                     double he = h;
                     if (g0 > 0.0)
-                        he = locate([&](double hh) { return wave_.end_function(eq_.force(step_to(hh), seg)); }, g0, h, g1);
+                        he = locate([&](double hh) {
+                            const State yh = step_to(hh);
+                            return wave_.end_function(eq_.force(yh, seg), yh.v);
+                        }, g0, h, g1);
                     y = step_to(he);
                     t += he;
                     record(t, y, seg);
@@ -355,12 +369,14 @@ private:
     // One constant-area segment (a wall), in closed form. Returns true when the first
     // wave ended there. The wall is the last segment, so it never ends by itself.
     bool exact_segment(double& t, State& y, std::size_t seg) {
+        const ProfileSegment& s = profile_.segments()[seg];
         const ContactGeometry cg = profile_.at_segment(y.S, seg, m_.block.dimension);
         const double c_area = eq_.c() * cg.projected_area; // ρ Vσ A'
         const double tau = m_.mass / c_area;               // time constant [s]
-        const double v_c = eq_.g() * tau;                  // creep velocity [m/s]
+        const double v_c = eq_.g() * tau;                  // creep velocity on this segment [m/s]
         const State y0 = y;
         const double t0 = t;
+        constexpr double never = std::numeric_limits<double>::infinity();
         auto exact = [&](double dt) {
             const double decay = std::exp(-dt / tau);
             State out;
@@ -370,39 +386,59 @@ private:
             return out;
         };
         ++steps_;
-        // The force c_area·v is monotone on a wall: its peak, if any, is at the start
-        // (already offered). End: (F − Mg) = c_area (v − v_c) falls to
-        // f (F_peak − Mg), i.e. t = τ ln(c_area (v_s − v_c) / (f (F_peak − Mg))).
-        double dt_end = std::numeric_limits<double>::infinity();
-        bool wave_event = false;
-        if (!wave_.no_wave && wave_.has_peak()) {
-            const double excess0 = c_area * (y0.v - v_c);
-            const double target = wave_.end_fraction * (wave_.peak_force - wave_.weight);
-            dt_end = excess0 > target ? tau * std::log(excess0 / target) : 0.0;
-            wave_event = true;
-        } else {
-            // No impact wave (v <= v_c): the block speeds up towards creep; stop when the
-            // force is within end_fraction of the weight.
-            const double deficit = v_c - y0.v;
-            const double target = wave_.end_fraction * v_c;
-            dt_end = deficit > target ? tau * std::log(deficit / target) : 0.0;
-            wave_event = true;
+        // F = c_area v is monotone here: its peak, if any, is at the start (offered by the
+        // caller). The end of the wave in closed form, v − v_c = (v_s − v_c) e^{−t/τ}:
+        auto decay_time = [&](double from, double to) { return from > to ? tau * std::log(from / to) : 0.0; };
+        double dt_end = never;
+        if (wave_.no_wave) {
+            // No impact wave: the force rises to within end_fraction of M g = c_area v_c.
+            dt_end = decay_time(v_c - y0.v, wave_.end_fraction * v_c);
+        } else if (wave_.has_peak() && wave_.criterion == EndCriterion::Force) {
+            // F − M g = c_area (v − v_c) falls to f (F_peak − M g).
+            dt_end = decay_time(c_area * (y0.v - v_c), wave_.end_fraction * (wave_.peak_force - wave_.weight));
+        } else if (wave_.has_peak()) {
+            // v − v_c,max = (v_c − v_c,max) + (v_s − v_c) e^{−t/τ} falls to f (v0 − v_c,max).
+            const double target = wave_.end_fraction * (wave_.impact_velocity - wave_.creep_velocity);
+            const double room = target - (v_c - wave_.creep_velocity);
+            if (y0.v - wave_.creep_velocity <= target) dt_end = 0.0;
+            else if (room > 0.0 && y0.v > v_c) dt_end = decay_time(y0.v - v_c, room);
         }
-        const double dt_stop = std::min(dt_end, t_max_ - t0);
+        // Leaving the segment (a vertical part of a user profile below its last point).
+        double dt_exit = never;
+        if (std::isfinite(s.z_hi)) {
+            const bool reaches = v_c > 0.0 || y0.S + y0.v * tau > s.z_hi;
+            if (reaches) {
+                double lo = 0.0, hi = (s.z_hi - y0.S) / std::max({y0.v, v_c, 1e-300});
+                while (exact(hi).S < s.z_hi) hi *= 2.0;
+                for (int i = 0; i < 200 && hi - lo > 4.0 * std::numeric_limits<double>::epsilon() * hi; ++i) {
+                    const double mid = 0.5 * (lo + hi);
+                    (exact(mid).S < s.z_hi ? lo : hi) = mid;
+                }
+                dt_exit = hi;
+            }
+        }
+        const double dt_stop = std::min({dt_end, dt_exit, t_max_ - t0});
+        if (!std::isfinite(dt_stop))
+            throw ComputationError("the block creeps on a constant-area part of the profile without end; "
+                                   "give [solver] duration");
         // Samples on the exact solution, for the waveform.
         const double spacing = set_.output_interval > 0.0 ? set_.output_interval : tau / 10.0;
         const int n = static_cast<int>(std::min(1.0e6, std::ceil(dt_stop / spacing)));
-        for (int i = 1; i <= n; ++i) {
-            const double dt = std::min(dt_stop, i * spacing);
-            const State yi = exact(dt);
-            record(t0 + dt, yi, seg);
-            if (!wave_.has_peak()) wave_.offer(t0 + dt, yi, c_area * yi.v);
+        for (int i = 1; i < n; ++i) {
+            const State yi = exact(i * spacing);
+            record(t0 + i * spacing, yi, seg);
+            if (!wave_.has_peak()) wave_.offer(t0 + i * spacing, yi, c_area * yi.v);
         }
         y = exact(dt_stop);
         t = t0 + dt_stop;
-        if (n == 0) record(t, y, seg);
         require_finite(y, t);
-        return wave_event && dt_end <= t_max_ - t0;
+        const bool ended = dt_end <= dt_stop;
+        if (!ended && dt_stop == dt_exit) {
+            y.S = s.z_hi; // exactly on the kink; the caller records it
+            return false;
+        }
+        record(t, y, seg);
+        return ended;
     }
 
     const ImpactModel& m_;
@@ -441,9 +477,7 @@ ImpactResult run_paper(const ImpactModel& m, const SolverSettings& s) {
     ImpactResult r;
     r.waveform.reserve(static_cast<std::size_t>(n_steps) + 1);
     FirstWave wave;
-    wave.weight = m.mass * g;
-    wave.end_fraction = s.end_fraction;
-    wave.no_wave = m.impact_velocity <= m.creep_velocity();
+    wave.configure(m, s);
     double momentum = m.mass * m.impact_velocity; // I(0)
     State y{0.0, m.impact_velocity, 0.0};
     r.waveform.push_back(sample_at(m, 0.0, 0.0, m.impact_velocity));
@@ -467,7 +501,7 @@ ImpactResult run_paper(const ImpactModel& m, const SolverSettings& s) {
         if (!ended) {
             wave.offer(t, y, w.force);
             const bool after_peak = wave.no_wave || (wave.has_peak() && t > wave.peak_time);
-            if (after_peak && wave.end_function(w.force) <= 0.0) {
+            if (after_peak && wave.end_function(w.force, w.velocity) <= 0.0) {
                 ended = true;
                 t_end = t;
                 at_end = y;

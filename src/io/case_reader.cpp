@@ -120,6 +120,8 @@ void read_solver(std::optional<TableReader> solver, Case& c) {
     s.rtol = solver->number_or("rtol", s.rtol, "", Range::closed(1e-14, 1e-2));
     s.end_fraction = solver->number_or("end_fraction", s.end_fraction, "", Range::open(0.0, 1.0));
     s.output_interval = solver->number_or("output_interval", s.output_interval, "s", Range::non_negative());
+    if (solver->optional_one_of("end_criterion", {"force", "velocity"}).value_or("force") == "velocity")
+        s.end_criterion = core::EndCriterion::Velocity;
     c.model.gravity = solver->boolean_or("gravity", true);
     if (s.integrator == core::Integrator::Paper && solver->has("rtol"))
         throw solver->error("rtol", "applies to integrator = \"adaptive\" only");

@@ -62,8 +62,11 @@ std::vector<InputRow> input_rows(const Case& c) {
     std::string solver = std::string(integ.keyword);
     if (s.integrator == core::Integrator::Paper) solver += fmt::format(", dt = {} ms", u::to_ms(s.dt));
     else solver += fmt::format(", rtol = {:g}", s.rtol);
-    solver += fmt::format(", gravity {}, first wave ends at {:g} % of the peak excess over M g",
-                          m.gravity ? "on" : "off", 100.0 * s.end_fraction);
+    solver += s.end_criterion == core::EndCriterion::Velocity
+                  ? fmt::format(", gravity {}, first wave ends when v − v_c falls to {:g} % of v0 − v_c",
+                                m.gravity ? "on" : "off", 100.0 * s.end_fraction)
+                  : fmt::format(", gravity {}, first wave ends at {:g} % of the peak excess over M g",
+                                m.gravity ? "on" : "off", 100.0 * s.end_fraction);
     rows.push_back({"solver", solver});
     return rows;
 }
@@ -168,6 +171,7 @@ std::string json_report(const Case& c, const core::ImpactResult& r, const std::s
     if (c.solver.integrator == core::Integrator::Paper) j.field("dt_s", c.solver.dt);
     else j.field("rtol", c.solver.rtol);
     j.field("end_fraction", c.solver.end_fraction);
+    j.field("end_criterion", c.solver.end_criterion == core::EndCriterion::Velocity ? "velocity" : "force");
     j.end_object();
     for (const auto& row : impact_rows(s, dim)) j.field(row.key, row.si_value);
     j.field("steps", s.steps);

@@ -238,6 +238,35 @@ TEST_CASE("hard case: a block much wider than the cushion is thick") {
     CHECK(warned);
 }
 
+TEST_CASE("a vertical part of a user profile is crossed in closed form") {
+    // Flat bottom r = 0.2, vertical sides up to 0.05 m, then a chamfer to r = 0.5 at 0.1 m.
+    ImpactModel m = paper_scene(BlockProfile::polyline({{0.2, 0.0}, {0.2, 0.05}, {0.5, 0.1}}), false);
+    const auto r = simulate_impact(m, adaptive());
+    CHECK(r.summary.first_wave_complete);
+    CHECK(r.summary.penetration_at_end > 0.1); // through both kinks (2000 kg/m at 28 m/s)
+    for (const auto& w : r.waveform)
+        CHECK(std::abs(w.velocity - velocity_without_gravity(m, w.penetration)) < 1e-8 * m.impact_velocity);
+}
+
+TEST_CASE("end criterion on the velocity: v − v_c falls to end_fraction of v0 − v_c") {
+    // Flat base: F − M g and v − v_c decay together, so both criteria end at the same time.
+    const ImpactModel flat = paper_scene(BlockProfile::flat(1.0), true);
+    auto by_velocity = adaptive();
+    by_velocity.end_criterion = EndCriterion::Velocity;
+    CHECK(simulate_impact(flat, by_velocity).summary.first_wave_duration ==
+          Approx(simulate_impact(flat, adaptive()).summary.first_wave_duration).epsilon(1e-9));
+    // A cap narrower than the block: the end condition holds exactly for each criterion.
+    ImpactModel cap = paper_scene(BlockProfile::capped_cylinder(1.0, 0.65, 0.175), true);
+    cap.block.dimension = Dimension::Axisymmetric3D;
+    cap.impact_velocity = 6.26;
+    cap.density = 1600.0;
+    cap.wave_speed = 154.0;
+    const auto sv = simulate_impact(cap, by_velocity).summary;
+    const double vc = cap.creep_velocity();
+    CHECK(sv.velocity_at_end - vc == Approx(0.01 * (cap.impact_velocity - vc)).epsilon(1e-6));
+    CHECK(sv.impulse == Approx(cap.mass * (cap.impact_velocity - sv.velocity_at_end) + cap.mass * cap.g * sv.first_wave_duration).epsilon(1e-9));
+}
+
 TEST_CASE("invalid inputs name the key") {
     ImpactModel m = paper_scene(BlockProfile::flat(1.0));
     m.mass = -1.0;

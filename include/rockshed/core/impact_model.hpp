@@ -47,6 +47,12 @@ struct IntegratorEntry {
 const std::vector<IntegratorEntry>& integrator_table();
 const IntegratorEntry& integrator_entry(Integrator kind);
 
+/// When the first wave ends (after the peak; design.md, docs/model.md):
+enum class EndCriterion {
+    Force,    ///< F − M g has fallen to end_fraction of F_peak − M g
+    Velocity, ///< v − v_c has fallen to end_fraction of v0 − v_c (continuous across steps of A')
+};
+
 struct SolverSettings {
     Integrator integrator = Integrator::Adaptive;
     double dt = 5.0e-5;          ///< [s] paper scheme step δt (paper: 0.05 ms)
@@ -55,6 +61,7 @@ struct SolverSettings {
     double rtol = 1.0e-10;       ///< adaptive: relative error tolerance per step
     double end_fraction = 0.01;  ///< first wave ends when F − Mg falls to this fraction
                                  ///<     of its peak (after the peak), non-dimensional
+    EndCriterion end_criterion = EndCriterion::Force; ///< what end_fraction applies to
     double output_interval = 0.0; ///< [s] waveform sampling; 0 = every step
 };
 
