@@ -4,6 +4,9 @@
 // they share the study readers of io/study.hpp.
 #include "commands.hpp"
 
+#include "rockshed/io/figures.hpp"
+#include "rockshed/plot/figure.hpp"
+
 #include "rockshed/core/parallel.hpp"
 #include "rockshed/core/uncertainty.hpp"
 #include "rockshed/io/report.hpp"
@@ -25,6 +28,7 @@ struct BatchOptions {
     std::string output_file;
     unsigned jobs = 0; ///< 0 = all cores
     std::string slice; ///< "K/N": run only slice K (0-based) of N, for a job array
+    std::string plot_file; ///< sweep curves or bars, optional
 };
 
 struct UncertaintyOptions {
@@ -58,8 +62,11 @@ void run_batch_command(const BatchOptions& opt) {
         const auto [k, n] = parse_slice(opt.slice);
         rows = io::slice_rows(std::move(rows), k, n);
     }
+    if (!opt.plot_file.empty()) plot::format_of(opt.plot_file); // refuse a bad name before running
     io::run_batch(rows, opt.jobs);
-    emit(io::batch_report(rows, format, ROCKSHED_VERSION), opt.output_file);
+    const std::string report = io::batch_report(rows, format, ROCKSHED_VERSION);
+    if (!opt.plot_file.empty()) plot::write_figure(io::batch_figure(rows), opt.plot_file);
+    emit(report, opt.output_file);
     const auto failed = static_cast<std::size_t>(
         std::count_if(rows.begin(), rows.end(), [](const io::BatchRow& r) { return !r.ok(); }));
     // The table is complete (failed rows carry their error); the exit status says that
@@ -135,6 +142,8 @@ void setup_batch(CLI::App& app) {
         "K/N: run only the K-th (0-based) of N equal slices of the rows, e.g. for a Slurm array "
         "job "
         "(--slice $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT); row numbers stay global");
+    sub->add_option("-p,--plot", opt->plot_file,
+                    "sweep curves (or the peak force of each case as bars): .svg, .png, .pdf");
     sub->callback([opt] { run_batch_command(*opt); });
     setup_uncertainty(app);
 }

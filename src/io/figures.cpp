@@ -1,11 +1,14 @@
 #include "rockshed/io/figures.hpp"
 
 #include "rockshed/core/units.hpp"
+#include "rockshed/core/study_parameters.hpp"
 #include "rockshed/io/report.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <stdexcept>
 
 namespace rockshed::io {
 
@@ -75,6 +78,63 @@ plot::Figure check_figure(const CheckResult& r) {
     fig.title = "check";
     fig.panels = {force, pen};
     return fig;
+}
+
+plot::Figure batch_figure(const std::vector<BatchRow>& rows) {
+    std::vector<const BatchRow*> ok;
+    for (const auto& r : rows)
+        if (r.ok()) ok.push_back(&r);
+    if (ok.empty()) throw std::runtime_error("--plot: no row of the batch ran");
+    plot::Figure f;
+    f.title = "batch";
+    const bool swept = std::all_of(ok.begin(), ok.end(), [&](const BatchRow* r) {
+        return !r->varied.empty() && r->varied.front().parameter == ok.front()->varied.front().parameter;
+    });
+    if (!swept) {
+        plot::Panel bars{"peak impact force of each case (2D cases per metre)", "peak force [kN or kN/m]", "", {}, {},
+                         false, false};
+        for (const BatchRow* r : ok)
+            bars.bars.push_back({fmt::format("{}: {}", r->index, std::filesystem::path(r->case_file).stem().string()),
+                                 units::to_kN(r->summary->peak_force)});
+        f.panels.push_back(bars);
+        f.panel_height_px = std::max(220, 80 + 40 * static_cast<int>(bars.bars.size()));
+        return f;
+    }
+    const auto& first = core::study_parameter_entry(ok.front()->varied.front().parameter);
+    const std::string x_label = fmt::format("{} [{}]", first.name, first.case_unit);
+    // One curve per value of the second input (or one curve without it).
+    std::vector<std::pair<std::string, std::vector<const BatchRow*>>> curves;
+    for (const BatchRow* r : ok) {
+        std::string key;
+        if (r->varied.size() > 1) {
+            const auto& e = core::study_parameter_entry(r->varied[1].parameter);
+            key = fmt::format("{} = {:g} {}", e.keyword, r->varied[1].value / e.si_per_case_unit, e.case_unit);
+        }
+        auto it = std::find_if(curves.begin(), curves.end(), [&](const auto& c) { return c.first == key; });
+        if (it == curves.end()) curves.push_back({key, {r}});
+        else it->second.push_back(r);
+    }
+    const std::string fu = force_unit(ok.front()->dimension);
+    plot::Panel force{"peak impact force", x_label, "peak force [" + fu + "]", {}, {}, false, false, true};
+    plot::Panel pen{"penetration at the end of the first wave", x_label, "penetration [m]", {}, {}, false, false, true};
+    plot::Panel dur{"first-wave duration", x_label, "duration [ms]", {}, {}, false, false, true};
+    for (const auto& [label, members] : curves) {
+        plot::Series a{label, {}, {}, plot::Series::Style::Line}, b = a, c = a;
+        for (const BatchRow* r : members) {
+            const double x = r->varied.front().value / first.si_per_case_unit;
+            a.x.push_back(x);
+            a.y.push_back(units::to_kN(r->summary->peak_force));
+            b.x.push_back(x);
+            b.y.push_back(r->summary->penetration_at_end);
+            c.x.push_back(x);
+            c.y.push_back(units::to_ms(r->summary->first_wave_duration));
+        }
+        force.series.push_back(a);
+        pen.series.push_back(b);
+        dur.series.push_back(c);
+    }
+    f.panels = {force, pen, dur};
+    return f;
 }
 
 } // namespace rockshed::io

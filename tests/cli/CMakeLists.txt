@@ -99,3 +99,8 @@ add_test(NAME "cli: check --plot overlays the DEM and the model"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties("cli: check --plot overlays the DEM and the model" PROPERTIES
   PASS_REGULAR_EXPRESSION "^1" RESOURCE_LOCK dem_runs_cache)
+
+add_test(NAME "cli: batch --plot draws the sweep curves"
+         COMMAND sh -c "rm -f sweep.svg && $<TARGET_FILE:rockshed> batch ${EXAMPLES}/sweep_type2_mass_height.toml --plot sweep.svg >/dev/null && grep -c '<svg' sweep.svg"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties("cli: batch --plot draws the sweep curves" PROPERTIES PASS_REGULAR_EXPRESSION "^1")

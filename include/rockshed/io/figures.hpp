@@ -4,6 +4,7 @@
 #include "rockshed/io/case.hpp"
 #include "rockshed/io/compare_report.hpp"
 #include "rockshed/io/dem_run.hpp"
+#include "rockshed/io/study.hpp"
 #include "rockshed/plot/figure.hpp"
 
 namespace rockshed::io {
@@ -18,5 +19,10 @@ plot::Figure compare_figure(const CompareReport& report);
 /// `rockshed check`: the DEM's impact force (1 ms moving average) and the model's with
 /// each Vσ against time, and the penetrations (seed paper Fig. 14).
 plot::Figure check_figure(const CheckResult& r);
+
+/// `rockshed batch`: sweep curves (peak force, penetration, duration against the first
+/// varied input; one curve per value of the second) or, without a sweep, the peak force
+/// of each case as bars. Failed rows are left out. Throws if no row ran.
+plot::Figure batch_figure(const std::vector<BatchRow>& rows);
 
 } // namespace rockshed::io
