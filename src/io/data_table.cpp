@@ -8,6 +8,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -103,6 +104,15 @@ DataTable DataTable::parse(std::string_view text, const std::string& name) {
 }
 
 DataTable DataTable::read(const std::string& path) {
+    // Only a regular file of sane size: a device (/dev/zero) or a FIFO would never end.
+    constexpr std::uintmax_t max_bytes = 64u << 20; // 64 MiB: far above any test table
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+        throw InputError(path, 0, "file", std::filesystem::exists(path, ec)
+                                              ? "not a regular file (a device or a pipe is not a data table)"
+                                              : "cannot open the data file");
+    if (std::filesystem::file_size(path, ec) > max_bytes)
+        throw InputError(path, 0, "file", "larger than 64 MiB: not a data table");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, 0, "file", "cannot open the data file");
     std::ostringstream buf;

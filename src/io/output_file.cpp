@@ -16,6 +16,19 @@ namespace rockshed::io {
 void write_file_atomically(const std::string& path, const std::string& content) {
     namespace fs = std::filesystem;
     const fs::path target(path);
+    std::error_code status_ec;
+    const fs::file_status status = fs::status(target, status_ec);
+    if (fs::is_directory(status))
+        throw std::runtime_error(fmt::format("cannot write {}: it is a directory", path));
+    if (fs::exists(status) && !fs::is_regular_file(status)) {
+        // A device or a pipe (/dev/null, /dev/stdout, a FIFO): written in place, never
+        // replaced by a rename (which would turn /dev/null into a regular file).
+        std::ofstream out(target, std::ios::binary);
+        out << content;
+        out.flush();
+        if (!out) throw std::runtime_error(fmt::format("cannot write {}: write failed", path));
+        return;
+    }
     const fs::path tmp = target.parent_path() /
                          fmt::format(".{}.tmp.{}", target.filename().string(), ::getpid());
     {

@@ -66,6 +66,8 @@ TEST_CASE("bad data: file, line and column in every message") {
     CHECK_THROWS_WITH_AS(DataTable::parse("", "e.csv"), "e.csv: header: no header row (the file is empty)", InputError);
     CHECK_THROWS_WITH_AS(DataTable::parse("a,b\n", "h.csv"), "h.csv:1: rows: the file has a header but no data rows",
                          InputError);
+    CHECK_THROWS_WITH_AS(DataTable::read("/dev/zero"), doctest::Contains("/dev/zero: file: not a regular file"),
+                         InputError); // would never end
     CHECK_THROWS_WITH_AS(DataTable::read("/nonexistent/x.csv"), "/nonexistent/x.csv: file: cannot open the data file",
                          InputError);
     CHECK_THROWS_WITH_AS(t.column("Dc_percent"),
