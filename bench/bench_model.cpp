@@ -8,6 +8,8 @@
 #include "rockshed/io/case.hpp"
 #include "rockshed/io/output_file.hpp"
 
+#include "rockshed/io/speed_error.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -45,20 +47,7 @@ std::vector<Method> methods() {
 }
 
 std::string machine() {
-    std::ifstream cpu("/proc/cpuinfo");
-    std::string line, model = "unknown CPU";
-    while (std::getline(cpu, line))
-        if (line.rfind("model name", 0) == 0) {
-            model = line.substr(line.find(':') + 2);
-            break;
-        }
-    return fmt::format("{}, compiler {} {}, flags \"{}\"", model,
-#if defined(__clang__)
-                       "clang",
-#else
-                       "g++",
-#endif
-                       __VERSION__, ROCKSHED_BENCH_FLAGS);
+    return fmt::format("{}, flags \"{}\"", rockshed::io::machine_description(), ROCKSHED_BENCH_FLAGS);
 }
 
 double rel(double a, double b) { return b == 0.0 ? std::abs(a) : std::abs(a - b) / std::abs(b); }

@@ -5,6 +5,7 @@
 //   bench_uncertainty [--samples N] [--repeat R] [--out FILE.md] CASE.toml...
 #include "rockshed/core/parallel.hpp"
 #include "rockshed/core/uncertainty.hpp"
+#include "rockshed/io/speed_error.hpp"
 #include "rockshed/io/study.hpp"
 
 #include <fmt/format.h>
@@ -19,21 +20,7 @@
 namespace {
 
 std::string machine() {
-    std::ifstream cpu("/proc/cpuinfo");
-    std::string line, model = "unknown CPU";
-    while (std::getline(cpu, line))
-        if (line.rfind("model name", 0) == 0) {
-            model = line.substr(line.find(':') + 2);
-            break;
-        }
-    return fmt::format("{}, {} hardware threads, compiler {} {}, flags \"{}\"", model,
-                       rockshed::core::default_jobs(),
-#if defined(__clang__)
-                       "clang",
-#else
-                       "g++",
-#endif
-                       __VERSION__, ROCKSHED_BENCH_FLAGS);
+    return fmt::format("{}, flags \"{}\"", rockshed::io::machine_description(), ROCKSHED_BENCH_FLAGS);
 }
 
 // The machine is shared: the load average says how much of it the run had.
