@@ -4,6 +4,7 @@
 // the machine named (for bench/results/dem.md), or JSON.
 //
 //   bench_dem [--repeats N] [--steps N] [--format markdown|json]
+#include "bench_common.hpp"
 #include "rockshed/dem/benchmark.hpp"
 
 #include <fmt/core.h>
@@ -20,18 +21,8 @@ using namespace rockshed::dem;
 
 namespace {
 
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-std::string cpu_model() {
-    std::ifstream f("/proc/cpuinfo");
-    for (std::string line; std::getline(f, line);)
-        if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-    return "unknown";
-}
+using rockshed::bench::cpu_model;
+using rockshed::bench::median;
 
 // The hard case of design.md: a kinematic flat block of discs (1 m wide, three rows of
 // r = 0.025 m discs) driven at 28 m/s into the settled cushion to 0.2 m below its

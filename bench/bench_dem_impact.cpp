@@ -4,6 +4,7 @@
 // repeated runs, with the machine, compiler and flags named, as Markdown.
 //
 //   bench_dem_impact [REPEATS=5] [CACHE_DIR]   (from the repository root)
+#include "bench_common.hpp"
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/io/dem_run.hpp"
 
@@ -24,19 +25,8 @@ using namespace rockshed;
 
 namespace {
 
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-std::string cpu_model() {
-    std::ifstream f("/proc/cpuinfo");
-    for (std::string line; std::getline(f, line);)
-        if (line.rfind("model name", 0) == 0)
-            return line.substr(line.find(':') + 2);
-    return "unknown CPU";
-}
+using rockshed::bench::cpu_model;
+using rockshed::bench::median;
 
 } // namespace
 
