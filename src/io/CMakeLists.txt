@@ -2,6 +2,8 @@
 add_library(rockshed_io STATIC
   toml_reader.cpp
   json_writer.cpp
+  case_schema.cpp
+  case_file.cpp
   case_reader.cpp
   report.cpp
   output_file.cpp

@@ -1,159 +1,66 @@
-// The [dem.scene] and [dem.calibration] tables of a case (issue 5), on top of the
-// analytical case and the [dem] cushion tables.
+// The DEM run part of a case: [dem.scene] and [dem.calibration], on top of the
+// analytical case and the DEM cushion read from the same document.
 #include "rockshed/io/dem_run.hpp"
 
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/units.hpp"
+#include "rockshed/io/case_file.hpp"
 #include "rockshed/io/toml_reader.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 namespace rockshed::io {
 
 namespace {
 
-long max_line(const toml::node& n) {
-    long line = static_cast<long>(n.source().end.line);
-    if (const toml::table* t = n.as_table())
-        for (auto&& [k, v] : *t)
-            line = std::max(line, max_line(v));
-    if (const toml::array* a = n.as_array())
-        for (const toml::node& v : *a)
-            line = std::max(line, max_line(v));
-    return line;
-}
-
-// The [dem] reader of issue 4 knows only its own tables and rejects others; the text
-// it reads has the lines of [dem.scene] and [dem.calibration] blanked, so that its
-// line numbers stay those of the file.
-std::string without_run_tables(const std::string& text, const toml::table& root) {
-    std::vector<std::string> lines;
-    {
-        std::istringstream in(text);
-        for (std::string l; std::getline(in, l);)
-            lines.push_back(l);
-    }
-    const toml::table* dem = root["dem"].as_table();
-    if (!dem)
-        return text;
-    for (const char* name : {"scene", "calibration"}) {
-        const toml::node* n = dem->get(name);
-        if (!n)
-            continue;
-        long first = static_cast<long>(n->source().begin.line), last = max_line(*n);
-        if (const toml::table* t = n->as_table())
-            for (auto&& [k, v] : *t)
-                first = std::min(first, static_cast<long>(v.source().begin.line));
-        for (long l = std::max(1L, first); l <= last && l <= static_cast<long>(lines.size()); ++l)
-            lines[static_cast<std::size_t>(l - 1)].clear();
-        // The header line "[dem.scene]" itself.
-        const long h = static_cast<long>(n->source().begin.line);
-        if (h >= 1 && h <= static_cast<long>(lines.size()) &&
-            lines[static_cast<std::size_t>(h - 1)].find(std::string("[dem.") + name) !=
-                std::string::npos)
-            lines[static_cast<std::size_t>(h - 1)].clear();
-    }
-    std::string out;
-    for (const std::string& l : lines)
-        out += l + "\n";
-    return out;
-}
-
-std::string read_text(const std::string& path) {
-    std::ifstream f(path, std::ios::binary);
-    std::ostringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
-
-// "key: message" from the DEM library → the message alone (InputError names the key).
-std::string strip_key(const std::string& key, const std::string& msg) {
-    const std::string prefix = key + ": ";
-    return msg.rfind(prefix, 0) == 0 ? msg.substr(prefix.size()) : msg;
-}
-
 void read_scene(TableReader& t, dem::SceneParams& s) {
-    if (auto mode = t.optional_one_of("mode", {"free_fall", "constant_velocity"}))
+    if (auto mode = t.optional_one_of("mode"))
         s.mode =
             *mode == "free_fall" ? dem::LoadingMode::FreeFall : dem::LoadingMode::ConstantVelocity;
-    if (auto v = t.optional_number("velocity", "m/s", Range::positive()))
+    if (auto v = t.optional_number("velocity"))
         s.velocity = *v;
     s.block.surface_disc_diameter =
-        t.number_or("surface_disc_diameter", s.block.surface_disc_diameter, "m", Range::positive());
-    s.block.surface_spacing_ratio = t.number_or(
-        "surface_spacing_ratio", s.block.surface_spacing_ratio, "", Range{0.0, 2.0, false, true});
-    s.block.block_height =
-        t.number_or("block_height", s.block.block_height, "m", Range::non_negative());
-    s.block.interior_spacing =
-        t.number_or("interior_spacing", s.block.interior_spacing, "m", Range::non_negative());
-    s.min_size_ratio = t.number_or("min_size_ratio", s.min_size_ratio, "", Range::positive());
-    s.min_width_ratio = t.number_or("min_width_ratio", s.min_width_ratio, "", Range::positive());
-    s.duration = t.number_or("duration", s.duration, "s", Range::non_negative());
-    s.max_duration = t.number_or("max_duration", s.max_duration, "s", Range::positive());
-    s.end_penetration =
-        t.number_or("end_penetration", s.end_penetration, "m", Range::non_negative());
-    s.output_interval = t.number_or("output_interval", s.output_interval, "s", Range::positive());
-    s.average_window = t.number_or("average_window", s.average_window, "s", Range::non_negative());
-    s.cell_size = t.number_or("cell_size", s.cell_size, "m", Range::positive());
-    s.observation_penetration =
-        t.number_or("observation_penetration", s.observation_penetration, "m", Range::positive());
-    s.gap = t.number_or("gap", s.gap, "m", Range::non_negative());
-    s.arrival_threshold =
-        t.number_or("arrival_threshold", s.arrival_threshold, "N/m", Range::positive());
-    s.snapshot_interval =
-        t.number_or("snapshot_interval", s.snapshot_interval, "s", Range::non_negative());
+        t.number_or("surface_disc_diameter", s.block.surface_disc_diameter);
+    s.block.surface_spacing_ratio =
+        t.number_or("surface_spacing_ratio", s.block.surface_spacing_ratio);
+    s.block.block_height = t.number_or("block_height", s.block.block_height);
+    s.block.interior_spacing = t.number_or("interior_spacing", s.block.interior_spacing);
+    s.min_size_ratio = t.number_or("min_size_ratio", s.min_size_ratio);
+    s.min_width_ratio = t.number_or("min_width_ratio", s.min_width_ratio);
+    s.duration = t.number_or("duration", s.duration);
+    s.max_duration = t.number_or("max_duration", s.max_duration);
+    s.end_penetration = t.number_or("end_penetration", s.end_penetration);
+    s.output_interval = t.number_or("output_interval", s.output_interval);
+    s.average_window = t.number_or("average_window", s.average_window);
+    s.cell_size = t.number_or("cell_size", s.cell_size);
+    s.observation_penetration = t.number_or("observation_penetration", s.observation_penetration);
+    s.gap = t.number_or("gap", s.gap);
+    s.arrival_threshold = t.number_or("arrival_threshold", s.arrival_threshold);
+    s.snapshot_interval = t.number_or("snapshot_interval", s.snapshot_interval);
     t.finish();
 }
 
 void read_calibration(TableReader& t, DemCalibrationSettings& c) {
     if (t.has("velocities"))
-        c.velocities = t.number_list("velocities", "m/s", Range::positive());
+        c.velocities = t.number_list("velocities");
     if (t.has("velocities") && c.velocities.empty())
         throw t.error("velocities", "needs at least one velocity");
-    c.target_wave_speed = t.optional_number("target_wave_speed", "m/s", Range::positive());
-    if (auto d = t.optional_one_of("definition", {"arrival", "loading"}))
+    c.target_wave_speed = t.optional_number("target_wave_speed");
+    if (auto d = t.optional_one_of("definition"))
         c.definition =
             *d == "arrival" ? dem::WaveSpeedDefinition::Arrival : dem::WaveSpeedDefinition::Loading;
-    c.search.tolerance = t.number_or("tolerance", c.search.tolerance, "", Range::open(0.0, 1.0));
-    c.search.max_iterations = static_cast<int>(
-        t.integer_or("max_iterations", c.search.max_iterations, Range::closed(1, 50)));
-    c.search.resettle_time =
-        t.number_or("resettle_time", c.search.resettle_time, "s", Range::positive());
+    c.search.tolerance = t.number_or("tolerance", c.search.tolerance);
+    c.search.max_iterations =
+        static_cast<int>(t.integer_or("max_iterations", c.search.max_iterations));
+    c.search.resettle_time = t.number_or("resettle_time", c.search.resettle_time);
     t.finish();
 }
 
-} // namespace
-
-DemRunCase read_dem_run_case_file(const std::string& path) {
-    DemRunCase c;
-    c.model = read_case_file(path);
-    const TomlDocument doc = TomlDocument::from_file(path);
-    c.dem = read_dem_case_string(without_run_tables(read_text(path), doc.root()), path);
-    TableReader root(doc.root(), doc.file(), "");
-    TableReader block = root.table("block");
-    if (c.model.model.block.dimension != core::Dimension::Plane2D)
-        throw block.error("dimension",
-                          "the embedded DEM is 2D (per metre of depth): dimension must be \"2d\"");
-    TableReader dem = root.table("dem");
-    std::optional<TableReader> scene = dem.optional_table("scene");
-    dem::SceneParams& s = c.scene;
-    s.block.profile = c.model.model.block.profile;
-    s.block.mass = c.model.model.mass;
-    s.velocity = c.model.model.impact_velocity;
-    if (scene)
-        read_scene(*scene, s);
-    if (auto cal = dem.optional_table("calibration"))
-        read_calibration(*cal, c.calibration);
-    TableReader& where = scene ? *scene : dem;
-
-    const double D = 2.0 * s.block.profile.max_radius();
-    const double r = 0.5 * s.block.surface_disc_diameter;
-    c.envelope = dem::envelope_profile(c.model.shape, r);
+// The model's block as the DEM builds it, in discs of diameter 2 r.
+void describe_block(DemRunCase& c, double r) {
     if (c.model.shape.kind == core::ShapeKind::Flat && c.model.shape.edge_radius < r)
         c.choices.push_back(fmt::format(
             "flat block: its discs round the edge with r = {:g} m (the case's edge_radius "
@@ -162,11 +69,13 @@ DemRunCase read_dem_run_case_file(const std::string& path) {
     if (c.model.shape.kind == core::ShapeKind::Hemisphere)
         c.choices.push_back(
             "type 3 is taken as a hemisphere (the paper's Fig. 3a gives no dimensions)");
+}
 
+// The run's cushion: [dem.packing] width and thickness, else taken from the block (D)
+// and [cushion].
+// derived in dem after the merge
+void derive_cushion(DemRunCase& c, double D, bool width_given, bool thickness_given) {
     // Width: 5 m (seed paper Sect. 2.2) and at least 4 D, unless the case says.
-    const toml::table* pk = doc.root()["dem"]["packing"].as_table();
-    const bool width_given = pk && pk->contains("width");
-    const bool thickness_given = pk && pk->contains("thickness");
     if (!width_given) {
         const double w = std::max(5.0, std::ceil(4.0 * D * 10.0 - 1e-9) / 10.0);
         c.dem.packing.width = w;
@@ -183,6 +92,11 @@ DemRunCase read_dem_run_case_file(const std::string& path) {
         c.choices.push_back(fmt::format("cushion thickness T = {:g} m from [cushion] thickness",
                                         c.model.model.thickness));
     }
+}
+
+// What the run will do, as the commands print it before they start.
+void describe_run(DemRunCase& c, double D, double r) {
+    const dem::SceneParams& s = c.scene;
     c.choices.push_back(fmt::format(
         "particles d in [{:g}, {:g}] m: D / d_max = {:.1f} (required >= {:g}; the peak force "
         "converges beyond 10-20, seed paper Sect. 2.4)",
@@ -197,7 +111,7 @@ DemRunCase read_dem_run_case_file(const std::string& path) {
         c.choices.push_back(
             fmt::format("run length: until the first wave and the rebound are over (cap {:g} ms)",
                         units::to_ms(s.max_duration)));
-    else
+    else // derived in dem after the merge (the automatic end penetration)
         c.choices.push_back(fmt::format(
             "run length: until S = {:g} m (cap {:g} ms)",
             s.end_penetration > 0.0
@@ -208,35 +122,71 @@ DemRunCase read_dem_run_case_file(const std::string& path) {
         "outputs every {:g} ms (means over the interval), peaks from the {:g} ms moving "
         "average (seed paper Sect. 2.3)",
         units::to_ms(s.output_interval), units::to_ms(s.average_window)));
+}
+
+} // namespace
+
+DemRunCase read_dem_run_case(const CaseDocument& doc, Case model, DemCase cushion) {
+    DemRunCase c;
+    c.model = std::move(model);
+    c.dem = std::move(cushion);
+    TableReader root = doc.root();
+    TableReader block = root.table("block");
+    if (c.model.model.block.dimension != core::Dimension::Plane2D)
+        throw block.error("dimension",
+                          "the embedded DEM is 2D (per metre of depth): dimension must be \"2d\"");
+    TableReader dem = root.table("dem");
+    std::optional<TableReader> scene = dem.optional_table("scene");
+    dem::SceneParams& s = c.scene;
+    s.block.profile = c.model.model.block.profile;
+    s.block.mass = c.model.model.mass;
+    s.velocity = c.model.model.impact_velocity;
+    if (scene)
+        read_scene(*scene, s);
+    if (auto cal = dem.optional_table("calibration"))
+        read_calibration(*cal, c.calibration);
+
+    const double D = 2.0 * s.block.profile.max_radius();
+    const double r = 0.5 * s.block.surface_disc_diameter;
+    c.envelope = dem::envelope_profile(c.model.shape, r);
+    describe_block(c, r);
+    const std::optional<TableReader> packing = dem.optional_table("packing");
+    const bool width_given = packing && packing->has("width");
+    const bool thickness_given = packing && packing->has("thickness");
+    derive_cushion(c, D, width_given, thickness_given);
+    describe_run(c, D, r);
     if (c.calibration.velocities.empty()) {
         const double v0 = s.velocity;
         c.calibration.velocities = {0.25 * v0, 0.5 * v0, 0.75 * v0, v0};
     }
-    try {
+
+    // The DEM names the offending value by its key: the table that gave it, or the one
+    // it was taken from ([block] mass, [impact] velocity, [cushion] thickness).
+    const TableReader impact = root.table("impact");
+    const TableReader cushion_table = root.table("cushion");
+    const std::optional<TableReader> particles = dem.optional_table("particles");
+    KeyOrigins origins(scene ? *scene : dem);
+    origins.given_in(scene).given_in(packing).given_in(particles);
+    origins.taken_from("mass", block).taken_from("velocity", impact);
+    if (!thickness_given && c.model.model.thickness > 0.0)
+        origins.taken_from("thickness", cushion_table);
+    in_tables(origins, [&] {
         dem::validate(c.dem.packing);
         c.warnings = dem::check_scene(s, c.dem.packing, c.dem.world);
-    } catch (const ParameterError& e) {
-        const std::string& k = e.key();
-        if (scene && scene->has(k))
-            throw scene->error(k, strip_key(k, e.what()));
-        if (k == "mass")
-            throw block.error(k, strip_key(k, e.what()));
-        if (k == "velocity")
-            throw root.table("impact").error(k, strip_key(k, e.what()));
-        if (pk && (k == "width" || k == "thickness")) {
-            TableReader pt = dem.table("packing");
-            if (pt.has(k))
-                throw pt.error(k, strip_key(k, e.what()));
-        }
-        if (k == "thickness" && !thickness_given && c.model.model.thickness > 0.0)
-            throw root.table("cushion").error(k, strip_key(k, e.what()));
-        if (k == "d_max") {
-            if (auto pt = dem.optional_table("particles"); pt && pt->has(k))
-                throw pt->error(k, strip_key(k, e.what()));
-        }
-        throw where.error(k, strip_key(k, e.what()));
-    }
+    });
     return c;
+}
+
+DemRunCase read_dem_run_case(const CaseDocument& doc) {
+    return read_dem_run_case(doc, read_case(doc), read_dem_case(doc));
+}
+
+DemRunCase read_dem_run_case_file(const std::string& path) {
+    return read_dem_run_case(CaseDocument::from_file(path));
+}
+
+DemRunCase read_dem_run_case_string(std::string_view text, const std::string& name) {
+    return read_dem_run_case(CaseDocument::from_string(text, name));
 }
 
 dem::CachedPacking dem_run_packing(const DemRunCase& c, const std::string& cache_dir, bool no_cache,

@@ -1,16 +1,16 @@
-// [sweep] and [uncertainty] of a case file. The case itself is read by case_reader.cpp
-// (which leaves these two tables to us); here the same document is read again for them.
+// [sweep] and [uncertainty] of a case file, on the model part read from the same
+// document (case_reader.cpp).
 #include "rockshed/io/study.hpp"
 
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/units.hpp"
-#include "rockshed/io/data_table.hpp"
+#include "rockshed/io/case_file.hpp"
+#include "rockshed/io/case_schema.hpp"
 #include "rockshed/io/toml_reader.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
-#include <filesystem>
 
 namespace rockshed::io {
 
@@ -18,24 +18,8 @@ namespace {
 
 using core::StudyParameter;
 
-constexpr std::size_t max_axis_points = 100000;
+constexpr auto max_axis_points = static_cast<std::size_t>(max_sweep_axis_points);
 constexpr std::size_t max_sweep_points = 1000000;
-constexpr long long min_samples =
-    1000; // below, the 99 % quantile has no 95 % interval (0.99^n > 2.5 %)
-constexpr long long max_samples = 10000000; // ~0.5 GB of per-sample outputs and sorted copies
-
-// A core error (naming its key) becomes an InputError at that key of `table`.
-template <class F> auto in_table(const TableReader& table, F&& f) {
-    try {
-        return f();
-    } catch (const ParameterError& e) {
-        throw table.error(e.key(), e.what());
-    }
-}
-
-Range physical_range(const core::StudyParameterEntry& e) {
-    return Range{e.lower, e.upper, e.lower_inclusive, e.upper_inclusive};
-}
 
 std::vector<std::string> parameter_keywords() {
     std::vector<std::string> out;
@@ -65,7 +49,7 @@ void check_applies(const TableReader& table, const std::string& key,
 
 SweepAxis read_axis(TableReader& t, const Case& c) {
     SweepAxis axis;
-    const auto& e = entry_of(t.one_of("parameter", parameter_keywords()));
+    const auto& e = entry_of(t.one_of("parameter"));
     check_applies(t, "parameter", e, c);
     axis.parameter = e.kind;
     const std::string unit(e.case_unit);
@@ -83,10 +67,8 @@ SweepAxis read_axis(TableReader& t, const Case& c) {
     } else if (ranged) {
         const double from = t.number("from", unit, range);
         const double to = t.number("to", unit, range);
-        const long long steps =
-            t.integer("steps", Range::closed(2, static_cast<double>(max_axis_points)));
-        const std::string spacing =
-            t.optional_one_of("spacing", {"linear", "log"}).value_or("linear");
+        const long long steps = t.integer("steps");
+        const std::string spacing = t.optional_one_of("spacing").value_or("linear");
         if (from == to)
             throw t.error("to", fmt::format("must differ from from = {} {}", from, unit));
         if (spacing == "log" && !(from > 0.0 && to > 0.0))
@@ -102,13 +84,15 @@ SweepAxis read_axis(TableReader& t, const Case& c) {
     } else {
         throw t.error("", "missing: give values = [...] or from, to and steps");
     }
+    t.finish(listed ? "with values = [...]" : "with from, to and steps");
     return axis;
 }
 
-Sweep read_sweep(TableReader& sweep, const Case& c) {
+Sweep read_axes(TableReader& sweep, const Case& c) {
     Sweep s;
+    auto second = sweep.optional_table("second");
     s.axes.push_back(read_axis(sweep, c));
-    if (auto second = sweep.optional_table("second")) {
+    if (second) {
         s.axes.push_back(read_axis(*second, c));
         const auto a = s.axes[0].parameter, b = s.axes[1].parameter;
         if (a == b)
@@ -119,28 +103,29 @@ Sweep read_sweep(TableReader& sweep, const Case& c) {
         if (s.size() > max_sweep_points)
             throw second->error(
                 "", fmt::format("the grid has {} points; at most {}", s.size(), max_sweep_points));
-        second->finish();
     }
-    sweep.finish();
     return s;
 }
 
 // ---------------------------------------------------------------- [uncertainty]
 
-// normal | lognormal | uniform over a value in `unit` (case units), converted to SI by `si`.
-core::Distribution read_distribution(TableReader& t, const std::string& unit, Range range,
-                                     double si, std::optional<double> nominal,
+// normal | lognormal | uniform over a value in the table's unit (case units, the schema's
+// unit of "mean"), converted to SI by `si`.
+core::Distribution read_distribution(TableReader& t, double si, std::optional<double> nominal,
                                      UncertainInputDescription& d) {
-    const std::string kind = t.one_of("distribution", {"normal", "lognormal", "uniform"});
+    const std::string unit(t.spec()->key("mean")->unit());
+    const std::string kind = t.one_of("distribution");
+    const std::string context = fmt::format("with distribution = \"{}\"", kind);
     if (kind == "uniform") {
-        const double lo = t.number("low", unit, range);
-        const double hi = t.number("high", unit, range);
+        const double lo = t.number("low");
+        const double hi = t.number("high");
         if (!(hi > lo))
             throw t.error("high", fmt::format("must be > low = {} {}", lo, unit));
         d.distribution = fmt::format("uniform on [{}, {}] {}", lo, hi, unit);
+        t.finish(context);
         return core::Distribution::uniform(lo * si, hi * si);
     }
-    const auto mean_given = t.optional_number("mean", unit, range);
+    const auto mean_given = t.optional_number("mean");
     if (!mean_given && !nominal)
         throw t.error("mean", "missing: the case gives no value to centre the distribution on");
     const double mean = mean_given.value_or(nominal.value_or(0.0));
@@ -148,10 +133,10 @@ core::Distribution read_distribution(TableReader& t, const std::string& unit, Ra
     if (has_std == has_cov)
         throw t.error(has_cov ? "cov" : "std",
                       "give either std (in " + unit + ") or cov (std/mean), one of them");
-    const double sd = has_std ? t.number("std", unit, Range::positive())
-                              : t.number("cov", "", Range::positive()) * std::fabs(mean);
+    const double sd = has_std ? t.number("std") : t.number("cov") * std::fabs(mean);
     d.distribution = fmt::format("{}(mean {:g}, std {:g}) {}{}", kind, mean, sd, unit,
                                  mean_given ? "" : " (mean: the case's value)");
+    t.finish(context);
     return in_table(t, [&] {
         return kind == "normal" ? core::Distribution::normal(mean * si, sd * si)
                                 : core::Distribution::lognormal(mean * si, sd * si);
@@ -159,15 +144,14 @@ core::Distribution read_distribution(TableReader& t, const std::string& unit, Ra
 }
 
 // Vσ from the case's own regression ([cushion] wave_speed = { data, material, predictor, value }).
-core::WaveSpeedRegressionInput read_regression(TableReader& t, const TomlDocument& doc,
-                                               const Case& c, UncertainInputDescription& d) {
+core::WaveSpeedRegressionInput read_regression(TableReader& t, const Case& c,
+                                               UncertainInputDescription& d) {
     if (c.wave_speed.kind != "regression")
         throw t.error("distribution",
                       "\"regression\" needs [cushion] wave_speed given as a regression table "
                       "(data, material, predictor, value)");
     core::WaveSpeedRegressionInput reg;
-    const std::string scatter =
-        t.optional_one_of("scatter", {"student_t", "normal", "none"}).value_or("student_t");
+    const std::string scatter = t.optional_one_of("scatter").value_or("student_t");
     reg.scatter = scatter == "normal" ? core::WaveSpeedRegressionInput::Scatter::Normal
                   : scatter == "none" ? core::WaveSpeedRegressionInput::Scatter::None
                                       : core::WaveSpeedRegressionInput::Scatter::StudentT;
@@ -175,23 +159,12 @@ core::WaveSpeedRegressionInput read_regression(TableReader& t, const TomlDocumen
     std::string predictor_text = fmt::format("{} = {:g} %", c.wave_speed.predictor, reg.predictor);
     if (auto x = t.optional_table("predictor")) {
         UncertainInputDescription xd;
-        reg.predictor_distribution =
-            read_distribution(*x, "%", Range::any(), 1.0, c.wave_speed.predictor_value, xd);
+        reg.predictor_distribution = read_distribution(*x, 1.0, c.wave_speed.predictor_value, xd);
         predictor_text = fmt::format("{} ~ {}", c.wave_speed.predictor, xd.distribution);
-        x->finish();
     }
-    // The line itself: fitted again from the data file the case reader already checked.
-    TableReader root(doc.root(), doc.file(), "");
-    TableReader cushion = root.table("cushion");
-    TableReader fit_table = cushion.table("wave_speed");
-    namespace fs = std::filesystem;
-    const std::string data = fit_table.string("data");
-    const fs::path case_dir = fs::path(doc.file()).parent_path();
-    const fs::path data_path = fs::path(data).is_absolute() ? fs::path(data) : case_dir / data;
-    const DataTable table = DataTable::read(data_path.lexically_normal().string());
-    const auto points = select_points(table, fit_table.string("material"),
-                                      parse_density_predictor(fit_table.string("predictor")));
-    reg.fit = fit_points(points);
+    t.finish("with distribution = \"regression\"");
+    // The line the case reader fitted to the case's data file.
+    reg.fit = c.wave_speed.fit;
     const double dx = reg.predictor - reg.fit.x_mean;
     const double se = reg.fit.residual_se *
                       std::sqrt(1.0 + 1.0 / static_cast<double>(reg.fit.n) + dx * dx / reg.fit.sxx);
@@ -206,18 +179,16 @@ core::WaveSpeedRegressionInput read_regression(TableReader& t, const TomlDocumen
     return reg;
 }
 
-UncertaintyStudy read_uncertainty(TableReader& u, const TomlDocument& doc, const Case& c) {
+UncertaintyStudy read_inputs(TableReader& u, const Case& c) {
     UncertaintyStudy s;
-    s.settings.samples = static_cast<std::size_t>(
-        u.integer("samples", Range::closed(static_cast<double>(min_samples),
-                                           static_cast<double>(max_samples))));
-    s.settings.seed = static_cast<std::uint64_t>(u.integer_or("seed", 1, Range::non_negative()));
-    s.settings.confidence = u.number_or("confidence", 0.95, "", Range::closed(0.5, 0.999));
+    s.settings.samples = static_cast<std::size_t>(u.integer("samples"));
+    s.settings.seed = static_cast<std::uint64_t>(u.integer_or("seed", 1));
+    s.settings.confidence = u.number_or("confidence", 0.95);
     s.solver = c.solver;
     if (c.solver.integrator == core::Integrator::Adaptive) {
         // 1e-6 gives the peak force to ~1e-6 (bench/results/model.md), far below the
         // sampling error of any Monte Carlo here, at about half the cost of 1e-10.
-        s.solver.rtol = u.number_or("rtol", 1e-6, "", Range::closed(1e-14, 1e-2));
+        s.solver.rtol = u.number_or("rtol", 1e-6);
     } else if (u.has("rtol")) {
         throw u.error("rtol", "applies to integrator = \"adaptive\" only");
     }
@@ -233,37 +204,24 @@ UncertaintyStudy read_uncertainty(TableReader& u, const TomlDocument& doc, const
         if (e.kind == StudyParameter::WaveSpeed && t->has("distribution") &&
             t->raw().get("distribution")->value_or(std::string()) == "regression") {
             (void)t->string("distribution");
-            s.inputs.wave_speed_regression = read_regression(*t, doc, c, d);
+            s.inputs.wave_speed_regression = read_regression(*t, c, d);
         } else {
-            const std::string unit(e.case_unit);
-            const core::Distribution dist = read_distribution(
-                *t, unit, physical_range(e), e.si_per_case_unit, case_value(c, e.kind), d);
+            const core::Distribution dist =
+                read_distribution(*t, e.si_per_case_unit, case_value(c, e.kind), d);
             d.mean = dist.mean() / e.si_per_case_unit;
             d.stddev = dist.stddev() / e.si_per_case_unit;
             s.inputs.inputs.push_back({e.kind, dist});
         }
-        t->finish();
         s.described.push_back(std::move(d));
     }
     const bool h = u.has("height"), v = u.has("velocity");
     if (h && v)
         throw u.error("velocity", "height and velocity both set v0: give one of them");
-    u.finish(); // a misspelt input table is an unknown key, reported before "no input"
+    u.finish();
     if (s.described.empty())
         throw u.error(
             "", fmt::format("no uncertain input: add a table [uncertainty.NAME] for one of {}",
                             fmt::join(parameter_keywords(), ", ")));
-    return s;
-}
-
-Study read_study(const TomlDocument& doc, Case c) {
-    Study s;
-    TableReader root(doc.root(), doc.file(), "");
-    if (auto sweep = root.optional_table("sweep"))
-        s.sweep = read_sweep(*sweep, c);
-    if (auto u = root.optional_table("uncertainty"))
-        s.uncertainty = read_uncertainty(*u, doc, c);
-    s.base = std::move(c);
     return s;
 }
 
@@ -306,14 +264,36 @@ std::optional<double> case_value(const Case& c, StudyParameter p) {
     return std::nullopt;
 }
 
+std::optional<Sweep> read_sweep(const CaseDocument& doc, const Case& c) {
+    TableReader root = doc.root();
+    auto sweep = root.optional_table("sweep");
+    if (!sweep)
+        return std::nullopt;
+    return read_axes(*sweep, c);
+}
+
+std::optional<UncertaintyStudy> read_uncertainty(const CaseDocument& doc, const Case& c) {
+    TableReader root = doc.root();
+    auto u = root.optional_table("uncertainty");
+    if (!u)
+        return std::nullopt;
+    return read_inputs(*u, c);
+}
+
+Study read_study(const CaseDocument& doc) {
+    Study s;
+    s.base = read_case(doc);
+    s.sweep = read_sweep(doc, s.base);
+    s.uncertainty = read_uncertainty(doc, s.base);
+    return s;
+}
+
 Study read_study_file(const std::string& path) {
-    Case c = read_case_file(path);
-    return read_study(TomlDocument::from_file(path), std::move(c));
+    return read_study(CaseDocument::from_file(path));
 }
 
 Study read_study_string(std::string_view text, const std::string& name) {
-    Case c = read_case_string(text, name);
-    return read_study(TomlDocument::from_string(text, name), std::move(c));
+    return read_study(CaseDocument::from_string(text, name));
 }
 
 } // namespace rockshed::io

@@ -1,5 +1,7 @@
 #include "rockshed/io/toml_reader.hpp"
 
+#include "rockshed/io/case_schema.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -15,8 +17,10 @@ std::string location(const std::string& file, int line) {
 }
 
 std::string qualified(const std::string& path, const std::string& key) {
-    if (path.empty()) return key;
-    if (key.empty()) return fmt::format("[{}]", path);
+    if (path.empty())
+        return key;
+    if (key.empty())
+        return fmt::format("[{}]", path);
     return fmt::format("[{}] {}", path, key);
 }
 
@@ -28,29 +32,49 @@ std::string compose(const std::string& file, int line, const std::string& key,
 // Levenshtein distance, for "did you mean" on unknown keys.
 std::size_t edit_distance(const std::string& a, const std::string& b) {
     std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t j = 0; j <= b.size(); ++j)
+        row[j] = j;
     for (std::size_t i = 1; i <= a.size(); ++i) {
         std::size_t diag = row[0];
         row[0] = i;
         for (std::size_t j = 1; j <= b.size(); ++j) {
             const std::size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0u : 1u)});
+            row[j] =
+                std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0u : 1u)});
             diag = up;
         }
     }
     return row[b.size()];
 }
 
-std::string format_number(double x) { return fmt::format("{:g}", x); }
+std::string format_number(double x) {
+    return fmt::format("{:g}", x);
+}
 
 // A TOML float or integer as a double; empty for any other type.
 std::optional<double> as_number(const toml::node& node) {
-    if (auto f = node.value_exact<double>()) return *f;
-    if (auto i = node.value_exact<int64_t>()) return static_cast<double>(*i);
+    if (auto f = node.value_exact<double>())
+        return *f;
+    if (auto i = node.value_exact<int64_t>())
+        return static_cast<double>(*i);
     return std::nullopt;
 }
 
 } // namespace
+
+std::optional<std::string> near_miss(const std::string& name,
+                                     const std::vector<std::string>& candidates) {
+    std::optional<std::string> best;
+    std::size_t best_distance = 3; // two edits at most: a typo, not another word
+    for (const auto& c : candidates) {
+        const std::size_t d = edit_distance(name, c);
+        if (d < best_distance) {
+            best_distance = d;
+            best = c;
+        }
+    }
+    return best;
+}
 
 InputError::InputError(std::string file, int line, std::string key, const std::string& what)
     : std::runtime_error(compose(file, line, key, what)), file_(std::move(file)), line_(line),
@@ -69,8 +93,10 @@ std::string Range::describe(const std::string& unit) const {
     if (has_lo && has_hi)
         return fmt::format("in {}{}, {}{}{}", lo_inclusive ? "[" : "(", format_number(lo),
                            format_number(hi), hi_inclusive ? "]" : ")", u);
-    if (has_lo) return fmt::format("{} {}{}", lo_inclusive ? ">=" : ">", format_number(lo), u);
-    if (has_hi) return fmt::format("{} {}{}", hi_inclusive ? "<=" : "<", format_number(hi), u);
+    if (has_lo)
+        return fmt::format("{} {}{}", lo_inclusive ? ">=" : ">", format_number(lo), u);
+    if (has_hi)
+        return fmt::format("{} {}{}", hi_inclusive ? "<=" : "<", format_number(hi), u);
     return "a finite number" + u;
 }
 
@@ -98,13 +124,35 @@ TomlDocument TomlDocument::from_string(std::string_view text, const std::string&
     return doc;
 }
 
-TableReader::TableReader(const toml::table& table, std::string file, std::string path)
-    : table_(&table), file_(std::move(file)), path_(std::move(path)) {}
+TableReader::TableReader(const toml::table& table, std::string file, std::string path,
+                         const CaseSchema* schema)
+    : table_(&table), file_(std::move(file)), path_(std::move(path)), schema_(schema) {
+    if (schema_) {
+        spec_ = schema_->table(path_);
+        if (!spec_)
+            throw std::logic_error("the case schema has no table [" + path_ + "]");
+    }
+}
+
+void TableReader::mark_read(const std::string& key) {
+    if (spec_ && !spec_->key(key) && !schema_->table(path_.empty() ? key : path_ + "." + key))
+        throw std::logic_error(fmt::format("the case schema has no key {}", qualified(path_, key)));
+    read_.insert(key);
+}
+
+const KeySpec& TableReader::spec_of(const std::string& key) const {
+    const KeySpec* k = spec_ ? spec_->key(key) : nullptr;
+    if (!k)
+        throw std::logic_error(
+            fmt::format("{}: the case schema gives no unit or range", qualified(path_, key)));
+    return *k;
+}
 
 int TableReader::line_of(const std::string& key) const {
     if (const toml::node* node = table_->get(key)) {
         const auto line = node->source().begin.line;
-        if (line > 0) return static_cast<int>(line);
+        if (line > 0)
+            return static_cast<int>(line);
     }
     return static_cast<int>(table_->source().begin.line);
 }
@@ -113,22 +161,31 @@ InputError TableReader::error(const std::string& key, const std::string& what) c
     return InputError(file_, line_of(key), qualified(path_, key), what);
 }
 
-bool TableReader::has(const std::string& key) const { return table_->contains(key); }
+bool TableReader::has(const std::string& key) const {
+    return table_->contains(key);
+}
 
 std::string TableReader::describe_type(const toml::node& node) const {
     switch (node.type()) {
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a number";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    default: return "a date or time";
+    case toml::node_type::string:
+        return "a string";
+    case toml::node_type::integer:
+        return "an integer";
+    case toml::node_type::floating_point:
+        return "a number";
+    case toml::node_type::boolean:
+        return "a boolean";
+    case toml::node_type::table:
+        return "a table";
+    case toml::node_type::array:
+        return "an array";
+    default:
+        return "a date or time";
     }
 }
 
 const toml::node& TableReader::required(const std::string& key) {
-    read_.insert(key);
+    mark_read(key);
     const toml::node* node = table_->get(key);
     if (!node) {
         throw InputError(file_, static_cast<int>(table_->source().begin.line),
@@ -144,9 +201,11 @@ double TableReader::checked_number(const std::string& key, const toml::node& nod
         throw error(key, fmt::format("expected a number{}, got {}",
                                      unit.empty() ? "" : " in " + unit, describe_type(node)));
     const double x = *value;
-    if (!std::isfinite(x)) throw error(key, fmt::format("must be finite (got {})", x));
+    if (!std::isfinite(x))
+        throw error(key, fmt::format("must be finite (got {})", x));
     if (!range.contains(x))
-        throw error(key, fmt::format("must be {} (got {})", range.describe(unit), format_number(x)));
+        throw error(key,
+                    fmt::format("must be {} (got {})", range.describe(unit), format_number(x)));
     return x;
 }
 
@@ -154,11 +213,12 @@ double TableReader::number(const std::string& key, const std::string& unit, Rang
     return checked_number(key, required(key), unit, range);
 }
 
-std::optional<double> TableReader::optional_number(const std::string& key,
-                                                   const std::string& unit, Range range) {
-    read_.insert(key);
+std::optional<double> TableReader::optional_number(const std::string& key, const std::string& unit,
+                                                   Range range) {
+    mark_read(key);
     const toml::node* node = table_->get(key);
-    if (!node) return std::nullopt;
+    if (!node)
+        return std::nullopt;
     return checked_number(key, *node, unit, range);
 }
 
@@ -170,7 +230,8 @@ double TableReader::number_or(const std::string& key, double fallback, const std
 long long TableReader::integer(const std::string& key, Range range) {
     const toml::node& node = required(key);
     auto i = node.value_exact<int64_t>();
-    if (!i) throw error(key, fmt::format("expected an integer, got {}", describe_type(node)));
+    if (!i)
+        throw error(key, fmt::format("expected an integer, got {}", describe_type(node)));
     if (!range.contains(static_cast<double>(*i)))
         throw error(key, fmt::format("must be {} (got {})", range.describe(""), *i));
     return *i;
@@ -178,31 +239,34 @@ long long TableReader::integer(const std::string& key, Range range) {
 
 long long TableReader::integer_or(const std::string& key, long long fallback, Range range) {
     if (!has(key)) {
-        read_.insert(key);
+        mark_read(key);
         return fallback;
     }
     return integer(key, range);
 }
 
 bool TableReader::boolean_or(const std::string& key, bool fallback) {
-    read_.insert(key);
+    mark_read(key);
     const toml::node* node = table_->get(key);
-    if (!node) return fallback;
+    if (!node)
+        return fallback;
     auto b = node->value_exact<bool>();
-    if (!b) throw error(key, fmt::format("expected true or false, got {}", describe_type(*node)));
+    if (!b)
+        throw error(key, fmt::format("expected true or false, got {}", describe_type(*node)));
     return *b;
 }
 
 std::string TableReader::string(const std::string& key) {
     const toml::node& node = required(key);
     auto s = node.value_exact<std::string>();
-    if (!s) throw error(key, fmt::format("expected a string, got {}", describe_type(node)));
+    if (!s)
+        throw error(key, fmt::format("expected a string, got {}", describe_type(node)));
     return *s;
 }
 
 std::optional<std::string> TableReader::optional_string(const std::string& key) {
     if (!has(key)) {
-        read_.insert(key);
+        mark_read(key);
         return std::nullopt;
     }
     return string(key);
@@ -212,7 +276,8 @@ std::string TableReader::one_of(const std::string& key, const std::vector<std::s
     std::string s = string(key);
     if (std::find(allowed.begin(), allowed.end(), s) == allowed.end()) {
         std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
+        for (const auto& a : allowed)
+            list += (list.empty() ? "\"" : ", \"") + a + "\"";
         throw error(key, fmt::format("unknown value \"{}\"; expected one of {}", s, list));
     }
     return s;
@@ -221,7 +286,7 @@ std::string TableReader::one_of(const std::string& key, const std::vector<std::s
 std::optional<std::string> TableReader::optional_one_of(const std::string& key,
                                                         const std::vector<std::string>& allowed) {
     if (!has(key)) {
-        read_.insert(key);
+        mark_read(key);
         return std::nullopt;
     }
     return one_of(key, allowed);
@@ -230,26 +295,26 @@ std::optional<std::string> TableReader::optional_one_of(const std::string& key,
 TableReader TableReader::table(const std::string& key) {
     const toml::node& node = required(key);
     const toml::table* t = node.as_table();
-    if (!t) throw error(key, fmt::format("expected a table, got {}", describe_type(node)));
-    return TableReader(*t, file_, path_.empty() ? key : path_ + "." + key);
+    if (!t)
+        throw error(key, fmt::format("expected a table, got {}", describe_type(node)));
+    return TableReader(*t, file_, path_.empty() ? key : path_ + "." + key, schema_);
 }
 
 std::optional<TableReader> TableReader::optional_table(const std::string& key) {
     if (!has(key)) {
-        read_.insert(key);
+        mark_read(key);
         return std::nullopt;
     }
     return table(key);
 }
 
-std::vector<std::vector<double>> TableReader::number_rows(const std::string& key,
-                                                          std::size_t row_length,
-                                                          const std::string& unit) {
+std::vector<std::vector<double>>
+TableReader::number_rows(const std::string& key, std::size_t row_length, const std::string& unit) {
     const toml::node& node = required(key);
     const toml::array* rows = node.as_array();
     if (!rows)
-        throw error(key, fmt::format("expected an array of [{}] rows, got {}",
-                                     row_length, describe_type(node)));
+        throw error(key, fmt::format("expected an array of [{}] rows, got {}", row_length,
+                                     describe_type(node)));
     std::vector<std::vector<double>> out;
     for (std::size_t i = 0; i < rows->size(); ++i) {
         const toml::array* row = (*rows)[i].as_array();
@@ -276,38 +341,137 @@ std::vector<double> TableReader::number_list(const std::string& key, const std::
                                              Range range) {
     const toml::node& node = required(key);
     const toml::array* items = node.as_array();
-    if (!items) throw error(key, fmt::format("expected an array of numbers, got {}", describe_type(node)));
+    if (!items)
+        throw error(key, fmt::format("expected an array of numbers, got {}", describe_type(node)));
     std::vector<double> out;
     for (std::size_t i = 0; i < items->size(); ++i) {
         const toml::node& cell = (*items)[i];
         const std::optional<double> x = as_number(cell);
-        if (!x) throw error(key, fmt::format("item {}: expected a number, got {}", i + 1, describe_type(cell)));
+        if (!x)
+            throw error(
+                key, fmt::format("item {}: expected a number, got {}", i + 1, describe_type(cell)));
         if (!std::isfinite(*x) || !range.contains(*x))
-            throw error(key, fmt::format("item {}: must be {} (got {})", i + 1, range.describe(unit),
-                                         format_number(*x)));
+            throw error(key, fmt::format("item {}: must be {} (got {})", i + 1,
+                                         range.describe(unit), format_number(*x)));
         out.push_back(*x);
     }
     return out;
 }
 
-void TableReader::finish() const {
+// ---------------------------------------------------------------- schema-backed reads
+
+double TableReader::number(const std::string& key) {
+    const KeySpec& k = spec_of(key);
+    return number(key, std::string(k.unit()), k.range);
+}
+
+std::optional<double> TableReader::optional_number(const std::string& key) {
+    const KeySpec& k = spec_of(key);
+    return optional_number(key, std::string(k.unit()), k.range);
+}
+
+double TableReader::number_or(const std::string& key, double fallback) {
+    return optional_number(key).value_or(fallback);
+}
+
+long long TableReader::integer(const std::string& key) {
+    return integer(key, spec_of(key).range);
+}
+
+long long TableReader::integer_or(const std::string& key, long long fallback) {
+    return integer_or(key, fallback, spec_of(key).range);
+}
+
+std::string TableReader::one_of(const std::string& key) {
+    return one_of(key, spec_of(key).choices);
+}
+
+std::optional<std::string> TableReader::optional_one_of(const std::string& key) {
+    return optional_one_of(key, spec_of(key).choices);
+}
+
+std::vector<double> TableReader::number_list(const std::string& key) {
+    const KeySpec& k = spec_of(key);
+    return number_list(key, std::string(k.unit()), k.range);
+}
+
+std::vector<std::vector<double>> TableReader::number_rows(const std::string& key,
+                                                          std::size_t row_length) {
+    return number_rows(key, row_length, std::string(spec_of(key).unit()));
+}
+
+// ---------------------------------------------------------------- finish
+
+void TableReader::finish(std::string_view context) const {
+    std::vector<std::string> read; // the keys read (with a schema: not the sub-tables)
+    for (const auto& k : read_)
+        if (!spec_ || spec_->key(k))
+            read.push_back(k);
     for (const auto& [k, node] : *table_) {
         const std::string key(k.str());
-        if (read_.count(key)) continue;
-        std::string hint;
-        std::size_t best = 3;
-        for (const auto& known : read_) {
-            const std::size_t d = edit_distance(key, known);
-            if (d < best) {
-                best = d;
-                hint = fmt::format("; did you mean \"{}\"?", known);
+        if (read_.count(key))
+            continue;
+        const int line = static_cast<int>(node.source().begin.line);
+        if (spec_) {
+            const std::string child = path_.empty() ? key : path_ + "." + key;
+            const TableSpec* sub = schema_->table(child);
+            if (sub && node.is_table() && !spec_->key(key)) {
+                if (sub->part != spec_->part)
+                    continue; // another part's reader reads it
+                throw InputError(file_, line, qualified(child, ""),
+                                 fmt::format("does not apply {} (read here: {})",
+                                             context.empty() ? "here" : context,
+                                             fmt::join(read, ", ")));
             }
+            if (spec_->key(key))
+                throw InputError(file_, line, qualified(path_, key),
+                                 fmt::format("does not apply {} (read here: {})",
+                                             context.empty() ? "here" : context,
+                                             fmt::join(read, ", ")));
         }
-        std::string known_list;
-        for (const auto& known : read_) known_list += (known_list.empty() ? "" : ", ") + known;
-        throw InputError(file_, static_cast<int>(node.source().begin.line), qualified(path_, key),
-                         fmt::format("unknown key{} (known keys here: {})", hint, known_list));
+        const auto near = near_miss(key, read);
+        const std::string hint = near ? fmt::format("; did you mean \"{}\"?", *near) : "";
+        throw InputError(
+            file_, line, qualified(path_, key),
+            fmt::format("unknown key{} (known keys here: {})", hint, fmt::join(read, ", ")));
     }
+}
+
+// ---------------------------------------------------------------- KeyOrigins
+
+KeyOrigins& KeyOrigins::given_in(const TableReader& table) {
+    given_.push_back(&table);
+    return *this;
+}
+
+KeyOrigins& KeyOrigins::given_in(const std::optional<TableReader>& table) {
+    if (table)
+        given_.push_back(&*table);
+    return *this;
+}
+
+KeyOrigins& KeyOrigins::taken_from(const std::string& key, const TableReader& table) {
+    taken_.emplace_back(key, &table);
+    return *this;
+}
+
+InputError KeyOrigins::error(const ParameterError& e) const {
+    const std::string& key = e.key();
+    // The DEM library's validators start their messages with the key ("width: ..."),
+    // which the location already names; it is not repeated.
+    const std::string what = e.what();
+    const std::string message = what.rfind(key + ": ", 0) == 0 ? what.substr(key.size() + 2) : what;
+    for (const TableReader* t : given_)
+        if (t->has(key))
+            return t->error(key, message);
+    for (const auto& [k, t] : taken_)
+        if (k == key)
+            return t->error(key, message);
+    // A default: the table that would hold the key.
+    for (const TableReader* t : given_)
+        if (t->spec() && t->spec()->key(key))
+            return t->error(key, message);
+    return fallback_->error(key, message);
 }
 
 } // namespace rockshed::io

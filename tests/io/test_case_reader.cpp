@@ -6,13 +6,14 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 
+using doctest::Approx;
 using rockshed::io::Case;
 using rockshed::io::InputError;
 using rockshed::io::read_case_file;
 using rockshed::io::read_case_string;
-using doctest::Approx;
 
 namespace {
 
@@ -35,65 +36,137 @@ thickness = 0.9
 material = "sand"
 )";
 
-std::string with(const std::string& block, const std::string& more = rest) { return block + more; }
+std::string with(const std::string& block, const std::string& more = rest) {
+    return block + more;
+}
 
 } // namespace
 
 TEST_SUITE("io/case_reader") {
 
-TEST_CASE("a valid case reads into SI structs") {
-    const Case c = read_case_string(with(block_cap), "c.toml");
-    CHECK(c.model.mass == 2000.0);
-    CHECK(c.model.impact_velocity == Approx(std::sqrt(2 * rockshed::units::standard_gravity * 40.0)));
-    CHECK(c.fall_height.value() == 40.0);
-    CHECK(c.model.block.profile.kinks().size() == 1);
-    CHECK(c.model.gravity);
-    CHECK(c.solver.integrator == rockshed::core::Integrator::Adaptive);
-    CHECK(c.wave_speed.kind == "given");
-}
+    TEST_CASE("a valid case reads into SI structs") {
+        const Case c = read_case_string(with(block_cap), "c.toml");
+        CHECK(c.model.mass == 2000.0);
+        CHECK(c.model.impact_velocity ==
+              Approx(std::sqrt(2 * rockshed::units::standard_gravity * 40.0)));
+        CHECK(c.fall_height.value() == 40.0);
+        CHECK(c.model.block.profile.kinks().size() == 1);
+        CHECK(c.model.gravity);
+        CHECK(c.solver.integrator == rockshed::core::Integrator::Adaptive);
+        CHECK(c.wave_speed.kind == "given");
+    }
 
-TEST_CASE("solver keys") {
-    const Case c = read_case_string(with(block_cap, rest + "\n[solver]\nintegrator = \"paper\"\ndt = 1e-5\ngravity = false\n"), "c.toml");
-    CHECK(c.solver.integrator == rockshed::core::Integrator::Paper);
-    CHECK(c.solver.dt == 1e-5);
-    CHECK_FALSE(c.model.gravity);
-    CHECK_THROWS_WITH_AS(read_case_string(with(block_cap, rest + "\n[solver]\ndt = 1e-5\n"), "c.toml"),
-                         doctest::Contains("c.toml:19: [solver] dt: applies to integrator = \"paper\" only"), InputError);
-}
+    TEST_CASE("solver keys") {
+        const Case c = read_case_string(
+            with(block_cap,
+                 rest + "\n[solver]\nintegrator = \"paper\"\ndt = 1e-5\ngravity = false\n"),
+            "c.toml");
+        CHECK(c.solver.integrator == rockshed::core::Integrator::Paper);
+        CHECK(c.solver.dt == 1e-5);
+        CHECK_FALSE(c.model.gravity);
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(block_cap, rest + "\n[solver]\ndt = 1e-5\n"), "c.toml"),
+            doctest::Contains("c.toml:19: [solver] dt: applies to integrator = \"paper\" only"),
+            InputError);
+    }
 
-TEST_CASE("unknown key, with a suggestion") {
-    CHECK_THROWS_WITH_AS(read_case_string(with(block_cap + "diamter = 2.0\n"), "c.toml"),
-                         doctest::Contains("c.toml:8: [block] diamter: unknown key; did you mean \"diameter\"?"),
-                         InputError);
-    CHECK_THROWS_WITH_AS(read_case_string(with(block_cap, rest + "[solvr]\n"), "c.toml"),
-                         doctest::Contains("c.toml:17: solvr: unknown key; did you mean \"solver\"?"), InputError);
-}
+    TEST_CASE("unknown key, with a suggestion and every key of the table") {
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(block_cap + "diamter = 2.0\n"), "c.toml"),
+            "c.toml:8: [block] diamter: unknown key; did you mean \"diameter\"? (known keys here: "
+            "mass, dimension, shape, diameter, edge_radius, cap_radius, cap_height, apex_angle, "
+            "points)",
+            InputError);
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(block_cap, "[impact]\nhieght = 40.0\n"), "c.toml"),
+            "c.toml:9: [impact] hieght: unknown key; did you mean \"height\"? (known keys here: "
+            "height, velocity)",
+            InputError);
+    }
 
-TEST_CASE("missing key, wrong type, out of range, non-finite") {
-    CHECK_THROWS_WITH_AS(read_case_string("[block]\ndimension = \"2d\"\n" + rest, "c.toml"),
-                         "c.toml:1: [block] mass: missing (required key)", InputError);
-    CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = \"2 t\"\n"), "c.toml"),
-                         "c.toml:2: [block] mass: expected a number in kg, got a string", InputError);
-    CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = -5.0\n"), "c.toml"),
-                         "c.toml:2: [block] mass: must be > 0 kg (got -5)", InputError);
-    CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = nan\n"), "c.toml"),
-                         "c.toml:2: [block] mass: must be finite (got nan)", InputError);
-    CHECK_THROWS_WITH_AS(read_case_string(with(block_cap, "[impact]\nheight = inf\n"), "c.toml"),
-                         doctest::Contains("[impact] height: must be finite"), InputError);
-    CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = 1.0\ndimension = \"2D\"\n"), "c.toml"),
-                         "c.toml:3: [block] dimension: unknown value \"2D\"; expected one of \"2d\", \"3d\"",
-                         InputError);
-}
+    TEST_CASE("a misspelt required key is an unknown key that names the missing one") {
+        CHECK_THROWS_WITH_AS(
+            read_case_string("[block]\nmas = 2000.0\ndimension = \"2d\"\n" + rest, "c.toml"),
+            doctest::Contains("c.toml:2: [block] mas: unknown key; did you mean \"mass\"? "
+                              "(\"mass\" is required and missing)"),
+            InputError);
+    }
 
-TEST_CASE("both height and velocity, or neither") {
-    CHECK_THROWS_WITH_AS(read_case_string(with(block_cap, "[impact]\nheight = 4.0\nvelocity = 9.0\n"), "c.toml"),
-                         "c.toml:10: [impact] velocity: give either height or velocity, not both", InputError);
-    CHECK_THROWS_WITH_AS(read_case_string(with(block_cap, "[impact]\n"), "c.toml"),
-                         doctest::Contains("[impact]: missing: give height"), InputError);
-}
+    TEST_CASE("unknown table, with a suggestion") {
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(block_cap, rest + "[solvr]\n"), "c.toml"),
+            doctest::Contains("c.toml:17: [solvr]: unknown table; did you mean [solver]? (known "
+                              "tables here: [case], [block],"),
+            InputError);
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(block_cap, rest + "[scene]\nmode = \"free_fall\"\n"), "c.toml"),
+            doctest::Contains("c.toml:17: [scene]: unknown table; did you mean [dem.scene]?"),
+            InputError);
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(block_cap, rest + "[block.extra]\n"), "c.toml"),
+            doctest::Contains(
+                "c.toml:17: [block.extra]: unknown table ([block] has no sub-tables)"),
+            InputError);
+    }
 
-TEST_CASE("inconsistent geometry points at the key") {
-    const std::string wide = R"([block]
+    TEST_CASE("a misplaced key names the table it belongs to") {
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(block_cap, "[impact]\nheight = 40.0\nthickness = 0.9\n"),
+                             "c.toml"),
+            doctest::Contains(
+                "c.toml:10: [impact] thickness: unknown key; it is a key of [cushion], "
+                "[dem.packing] (known keys here: height, velocity)"),
+            InputError);
+        CHECK_THROWS_WITH_AS(
+            read_case_string("mass = 2.0\n" + with(block_cap), "c.toml"),
+            doctest::Contains("c.toml:1: mass: unknown key; it is a key of [block] (the top level "
+                              "holds tables only: [case], [block]"),
+            InputError);
+    }
+
+    TEST_CASE("the tables of other parts are accepted and left to their readers") {
+        const Case c = read_case_string(
+            with(block_cap, rest + "[dem]\nseed = 3\n[dem.scene]\nmode = \"free_fall\"\n"
+                                   "[sweep]\nparameter = \"mass\"\nvalues = [1.0]\n"),
+            "c.toml");
+        CHECK(c.model.mass == 2000.0);
+        // ...but their names are checked all the same.
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(block_cap, rest + "[dem.scene]\nmod = \"free_fall\"\n"),
+                             "c.toml"),
+            doctest::Contains("c.toml:18: [dem.scene] mod: unknown key; did you mean \"mode\"?"),
+            InputError);
+    }
+
+    TEST_CASE("missing key, wrong type, out of range, non-finite") {
+        CHECK_THROWS_WITH_AS(read_case_string("[block]\ndimension = \"2d\"\n" + rest, "c.toml"),
+                             "c.toml:1: [block] mass: missing (required key)", InputError);
+        CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = \"2 t\"\n"), "c.toml"),
+                             "c.toml:2: [block] mass: expected a number in kg, got a string",
+                             InputError);
+        CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = -5.0\n"), "c.toml"),
+                             "c.toml:2: [block] mass: must be > 0 kg (got -5)", InputError);
+        CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = nan\n"), "c.toml"),
+                             "c.toml:2: [block] mass: must be finite (got nan)", InputError);
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(block_cap, "[impact]\nheight = inf\n"), "c.toml"),
+            doctest::Contains("[impact] height: must be finite"), InputError);
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with("[block]\nmass = 1.0\ndimension = \"2D\"\n"), "c.toml"),
+            "c.toml:3: [block] dimension: unknown value \"2D\"; expected one of \"2d\", \"3d\"",
+            InputError);
+    }
+
+    TEST_CASE("both height and velocity, or neither") {
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(block_cap, "[impact]\nheight = 4.0\nvelocity = 9.0\n"), "c.toml"),
+            "c.toml:10: [impact] velocity: give either height or velocity, not both", InputError);
+        CHECK_THROWS_WITH_AS(read_case_string(with(block_cap, "[impact]\n"), "c.toml"),
+                             doctest::Contains("[impact]: missing: give height"), InputError);
+    }
+
+    TEST_CASE("inconsistent geometry points at the key") {
+        const std::string wide = R"([block]
 mass = 2000.0
 dimension = "2d"
 shape = "cap"
@@ -101,48 +174,60 @@ diameter = 0.6
 cap_radius = 0.8
 cap_height = 0.175
 )";
-    CHECK_THROWS_WITH_AS(read_case_string(with(wide), "c.toml"),
-                         doctest::Contains("c.toml:7: [block] cap_height: the cap is wider than the block"),
-                         InputError);
-    const std::string mixed = R"([block]
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(wide), "c.toml"),
+            doctest::Contains("c.toml:7: [block] cap_height: the cap is wider than the block"),
+            InputError);
+        const std::string mixed = R"([block]
 mass = 2000.0
 dimension = "2d"
 shape = "flat"
 diameter = 1.0
 cap_radius = 0.8
 )";
-    CHECK_THROWS_WITH_AS(read_case_string(with(mixed), "c.toml"),
-                         doctest::Contains("c.toml:6: [block] cap_radius: does not apply to shape \"flat\""),
-                         InputError);
-    const std::string poly = R"([block]
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(mixed), "c.toml"),
+            doctest::Contains("c.toml:6: [block] cap_radius: does not apply to shape \"flat\""),
+            InputError);
+        const std::string poly = R"([block]
 mass = 2000.0
 dimension = "3d"
 shape = "profile"
 points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
 )";
-    CHECK_THROWS_WITH_AS(read_case_string(with(poly), "c.toml"),
-                         doctest::Contains("c.toml:5: [block] points: point 3: the profile must be monotone"),
-                         InputError);
-}
-
-TEST_CASE("cushion values out of range") {
-    const std::string bad = "\n[impact]\nvelocity = 10.0\n\n[cushion]\ndensity = 0.0\nwave_speed = 98.3\nthickness = 0.9\n";
-    CHECK_THROWS_WITH_AS(read_case_string(with(block_cap, bad), "c.toml"),
-                         "c.toml:13: [cushion] density: must be > 0 kg/m³ (got 0)", InputError);
-}
-
-TEST_CASE("syntax errors and missing files") {
-    CHECK_THROWS_WITH_AS(read_case_string("[block\nmass = 1\n", "c.toml"), doctest::Contains("c.toml:1: syntax"),
-                         InputError);
-    CHECK_THROWS_WITH_AS(read_case_file("/nonexistent/case.toml"), doctest::Contains("no such case file"), InputError);
-}
-
-TEST_CASE("every bundled example reads") {
-    for (const char* name : {"paper_5_2_type1", "paper_5_2_type2", "paper_5_2_type3", "paper_3_flat_D0.5",
-                             "standard_2t_weight_3d", "paper_5_2_type2_paper_scheme"}) {
-        CAPTURE(name);
-        CHECK_NOTHROW(read_case_file(std::string(ROCKSHED_SOURCE_DIR) + "/examples/" + name + ".toml"));
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(poly), "c.toml"),
+            doctest::Contains("c.toml:5: [block] points: point 3: the profile must be monotone"),
+            InputError);
     }
-}
+
+    TEST_CASE("cushion values out of range") {
+        const std::string bad = "\n[impact]\nvelocity = 10.0\n\n[cushion]\ndensity = "
+                                "0.0\nwave_speed = 98.3\nthickness = 0.9\n";
+        CHECK_THROWS_WITH_AS(read_case_string(with(block_cap, bad), "c.toml"),
+                             "c.toml:13: [cushion] density: must be > 0 kg/m³ (got 0)", InputError);
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(block_cap, rest + "\n[solver]\nend_fraction = 1.5\n"), "c.toml"),
+            "c.toml:19: [solver] end_fraction: must be in (0, 1) (got 1.5)", InputError);
+    }
+
+    TEST_CASE("syntax errors and missing files") {
+        CHECK_THROWS_WITH_AS(read_case_string("[block\nmass = 1\n", "c.toml"),
+                             doctest::Contains("c.toml:1: syntax"), InputError);
+        CHECK_THROWS_WITH_AS(read_case_file("/nonexistent/case.toml"),
+                             doctest::Contains("no such case file"), InputError);
+    }
+
+    TEST_CASE("every bundled example with a block reads") {
+        for (const auto& entry :
+             std::filesystem::directory_iterator(std::string(ROCKSHED_SOURCE_DIR) + "/examples")) {
+            const std::string name = entry.path().filename().string();
+            if (entry.path().extension() != ".toml" || name == "dem_paper_cushion.toml" ||
+                name == "dem_small_box.toml")
+                continue;
+            CAPTURE(name);
+            CHECK_NOTHROW(read_case_file(entry.path().string()));
+        }
+    }
 
 } // TEST_SUITE

@@ -242,7 +242,44 @@ std = 5.0
             0);
         CHECK(error_of("[uncertainty]\nsamples = 1000\n[uncertainty.mas]\ndistribution = "
                        "\"normal\"\nstd = 1\n")
-                  .find("s.toml:20: [uncertainty] mas: unknown key; did you mean \"mass\"?") == 0);
+                  .find("s.toml:20: [uncertainty.mas]: unknown table; did you mean "
+                        "[uncertainty.mass]?") == 0);
+    }
+
+    TEST_CASE("keys that the distribution or the axis does not read are errors that say why") {
+        CHECK(error_of("[uncertainty]\nsamples = 1000\n[uncertainty.mass]\ndistribution = "
+                       "\"normal\"\nstd = 1\nlow = 2\n") ==
+              "s.toml:23: [uncertainty.mass] low: does not apply with distribution = \"normal\" "
+              "(read "
+              "here: distribution, mean, std)");
+        CHECK(error_of("[uncertainty]\nsamples = 1000\n[uncertainty.wave_speed]\ndistribution = "
+                       "\"uniform\"\nlow = 50\nhigh = 150\nscatter = \"none\"\n") ==
+              "s.toml:24: [uncertainty.wave_speed] scatter: does not apply with distribution = "
+              "\"uniform\" (read here: distribution, high, low)");
+        CHECK(error_of("[uncertainty]\nsamples = 1000\n[uncertainty.wave_speed]\ndistribution = "
+                       "\"normal\"\nstd = 5\n[uncertainty.wave_speed.predictor]\ndistribution = "
+                       "\"normal\"\nstd = 1\n") ==
+              "s.toml:23: [uncertainty.wave_speed.predictor]: does not apply with distribution = "
+              "\"normal\" (read here: distribution, mean, std)");
+        CHECK(
+            error_of("[sweep]\nparameter = \"mass\"\nvalues = [1000]\nspacing = \"log\"\n") ==
+            "s.toml:21: [sweep] spacing: does not apply with values = [...] (read here: parameter, "
+            "values)");
+    }
+
+    TEST_CASE("a misplaced study key names the table it belongs to") {
+        CHECK(error_of("[uncertainty]\nsamples = 1000\ndistribution = \"normal\"\n") ==
+              "s.toml:20: [uncertainty] distribution: unknown key; it is a key of "
+              "[uncertainty.mass], "
+              "[uncertainty.height], [uncertainty.velocity], [uncertainty.density], "
+              "[uncertainty.wave_speed], [uncertainty.wave_speed.predictor], "
+              "[uncertainty.thickness], "
+              "[uncertainty.diameter], [uncertainty.edge_radius], [uncertainty.cap_radius], "
+              "[uncertainty.cap_height], [uncertainty.apex_angle] (known keys here: samples, seed, "
+              "confidence, rtol)");
+        CHECK(error_of("[sweep]\nparameter = \"mass\"\nvalues = [1000]\nsamples = 1000\n")
+                  .find("s.toml:21: [sweep] samples: unknown key; it is a key of [uncertainty]") ==
+              0);
     }
 
     TEST_CASE("uncertainty: the wave speed from the case's regression, with an uncertain Dc") {

@@ -1,63 +1,111 @@
 #include "rockshed/io/toml_reader.hpp"
 
+#include "rockshed/core/error.hpp"
+
 #include <doctest/doctest.h>
 
+using rockshed::ParameterError;
 using rockshed::io::InputError;
+using rockshed::io::KeyOrigins;
 using rockshed::io::Range;
 using rockshed::io::TableReader;
 using rockshed::io::TomlDocument;
 
 TEST_SUITE("io/toml_reader") {
 
-TEST_CASE("syntax errors name the file and the line") {
-    CHECK_THROWS_WITH_AS(TomlDocument::from_string("a = 1\nb = = 2\n", "case.toml"),
-                         doctest::Contains("case.toml:2: syntax"), InputError);
-}
+    TEST_CASE("syntax errors name the file and the line") {
+        CHECK_THROWS_WITH_AS(TomlDocument::from_string("a = 1\nb = = 2\n", "case.toml"),
+                             doctest::Contains("case.toml:2: syntax"), InputError);
+    }
 
-TEST_CASE("numbers: range, type, missing, integer accepted as float") {
-    auto doc = TomlDocument::from_string("[block]\nmass = -3.0\nwidth = \"big\"\nn = 2\n", "c.toml");
-    TableReader root(doc.root(), doc.file(), "");
-    auto block = root.table("block");
-    CHECK_THROWS_WITH_AS(block.number("mass", "kg", Range::positive()),
-                         "c.toml:2: [block] mass: must be > 0 kg (got -3)", InputError);
-    CHECK_THROWS_WITH_AS(block.number("width", "m"),
-                         "c.toml:3: [block] width: expected a number in m, got a string", InputError);
-    CHECK_THROWS_WITH_AS(block.number("height", "m"),
-                         "c.toml:1: [block] height: missing (required key)", InputError);
-    CHECK(block.number("n", "") == 2.0);
-}
+    TEST_CASE("numbers: range, type, missing, integer accepted as float") {
+        auto doc =
+            TomlDocument::from_string("[block]\nmass = -3.0\nwidth = \"big\"\nn = 2\n", "c.toml");
+        TableReader root(doc.root(), doc.file(), "");
+        auto block = root.table("block");
+        CHECK_THROWS_WITH_AS(block.number("mass", "kg", Range::positive()),
+                             "c.toml:2: [block] mass: must be > 0 kg (got -3)", InputError);
+        CHECK_THROWS_WITH_AS(block.number("width", "m"),
+                             "c.toml:3: [block] width: expected a number in m, got a string",
+                             InputError);
+        CHECK_THROWS_WITH_AS(block.number("height", "m"),
+                             "c.toml:1: [block] height: missing (required key)", InputError);
+        CHECK(block.number("n", "") == 2.0);
+    }
 
-TEST_CASE("non-finite values are rejected") {
-    auto doc = TomlDocument::from_string("x = inf\ny = nan\n", "c.toml");
-    TableReader root(doc.root(), doc.file(), "");
-    CHECK_THROWS_WITH_AS(root.number("x", "m"), doctest::Contains("must be finite"), InputError);
-    CHECK_THROWS_WITH_AS(root.number("y", "m"), doctest::Contains("must be finite"), InputError);
-}
+    TEST_CASE("non-finite values are rejected") {
+        auto doc = TomlDocument::from_string("x = inf\ny = nan\n", "c.toml");
+        TableReader root(doc.root(), doc.file(), "");
+        CHECK_THROWS_WITH_AS(root.number("x", "m"), doctest::Contains("must be finite"),
+                             InputError);
+        CHECK_THROWS_WITH_AS(root.number("y", "m"), doctest::Contains("must be finite"),
+                             InputError);
+    }
 
-TEST_CASE("unknown keys are errors, with a suggestion for typos") {
-    auto doc = TomlDocument::from_string("[block]\nmass = 1.0\nmas = 2.0\n", "c.toml");
-    TableReader root(doc.root(), doc.file(), "");
-    auto block = root.table("block");
-    CHECK(block.number("mass", "kg") == 1.0);
-    CHECK_THROWS_WITH_AS(block.finish(),
-                         doctest::Contains("c.toml:3: [block] mas: unknown key; did you mean \"mass\"?"),
-                         InputError);
-}
+    TEST_CASE("unknown keys are errors, with a suggestion for typos") {
+        auto doc = TomlDocument::from_string("[block]\nmass = 1.0\nmas = 2.0\n", "c.toml");
+        TableReader root(doc.root(), doc.file(), "");
+        auto block = root.table("block");
+        CHECK(block.number("mass", "kg") == 1.0);
+        CHECK_THROWS_WITH_AS(
+            block.finish(),
+            doctest::Contains("c.toml:3: [block] mas: unknown key; did you mean \"mass\"?"),
+            InputError);
+    }
 
-TEST_CASE("one_of lists the valid values") {
-    auto doc = TomlDocument::from_string("dimension = \"4d\"\n", "c.toml");
-    TableReader root(doc.root(), doc.file(), "");
-    CHECK_THROWS_WITH_AS(root.one_of("dimension", {"2d", "3d"}),
-                         "c.toml:1: dimension: unknown value \"4d\"; expected one of \"2d\", \"3d\"",
-                         InputError);
-}
+    TEST_CASE("one_of lists the valid values") {
+        auto doc = TomlDocument::from_string("dimension = \"4d\"\n", "c.toml");
+        TableReader root(doc.root(), doc.file(), "");
+        CHECK_THROWS_WITH_AS(
+            root.one_of("dimension", {"2d", "3d"}),
+            "c.toml:1: dimension: unknown value \"4d\"; expected one of \"2d\", \"3d\"",
+            InputError);
+    }
 
-TEST_CASE("range descriptions") {
-    CHECK(Range::positive().describe("kg") == "> 0 kg");
-    CHECK(Range::closed(0, 1).describe("") == "in [0, 1]");
-    CHECK(Range{0, 180, false, false}.describe("deg") == "in (0, 180) deg");
-    CHECK(Range::positive().contains(1e-300));
-    CHECK_FALSE(Range::positive().contains(0.0));
-}
+    TEST_CASE("near misses: at most two edits") {
+        using rockshed::io::near_miss;
+        CHECK(near_miss("mas", {"mass", "shape"}) == "mass");
+        CHECK(near_miss("diamter", {"diameter", "dimension"}) == "diameter");
+        CHECK(near_miss("velocty", {"height", "velocity"}) == "velocity");
+        CHECK_FALSE(near_miss("speed", {"height", "velocity"}));
+        CHECK_FALSE(near_miss("x", {}));
+    }
+
+    TEST_CASE("a core or dem error names the table its key came from") {
+        auto doc = TomlDocument::from_string("[block]\nmass = 5.0\n[impact]\nheight = 2.0\n"
+                                             "[dem.scene]\ngap = 0.1\n",
+                                             "c.toml");
+        TableReader root(doc.root(), doc.file(), "");
+        const TableReader block = root.table("block");
+        const TableReader impact = root.table("impact");
+        TableReader dem = root.table("dem");
+        const TableReader scene = dem.table("scene");
+        KeyOrigins origins(scene);
+        origins.given_in(block).taken_from("velocity", impact);
+        // Given in a table: that table's line of the key.
+        CHECK(std::string(origins.error(ParameterError("mass", "must be > 1 kg")).what()) ==
+              "c.toml:2: [block] mass: must be > 1 kg");
+        // Taken from another table under the same key: that table (its header line, as the
+        // key is not written there).
+        CHECK(std::string(origins.error(ParameterError("velocity", "must be > 0 m/s")).what()) ==
+              "c.toml:3: [impact] velocity: must be > 0 m/s");
+        // Anything else: the fallback table.
+        CHECK(std::string(origins.error(ParameterError("gap", "must be < T/2")).what()) ==
+              "c.toml:6: [dem.scene] gap: must be < T/2");
+        // A message that repeats its key does not repeat it after the location.
+        CHECK(std::string(origins.error(ParameterError("gap", "gap: must be < T/2")).what()) ==
+              "c.toml:6: [dem.scene] gap: must be < T/2");
+        CHECK_THROWS_WITH_AS(
+            rockshed::io::in_tables(origins, [] { throw ParameterError("mass", "too light"); }),
+            "c.toml:2: [block] mass: too light", InputError);
+    }
+
+    TEST_CASE("range descriptions") {
+        CHECK(Range::positive().describe("kg") == "> 0 kg");
+        CHECK(Range::closed(0, 1).describe("") == "in [0, 1]");
+        CHECK(Range{0, 180, false, false}.describe("deg") == "in (0, 180) deg");
+        CHECK(Range::positive().contains(1e-300));
+        CHECK_FALSE(Range::positive().contains(0.0));
+    }
 
 } // TEST_SUITE

@@ -1,6 +1,7 @@
 #pragma once
-// Readers for the case-file parts that issue 3 owns: the wave speed from a regression
-// on density ([cushion.wave_speed] as a table) and the design-formula inputs ([codes]).
+// Readers of two model tables with sources of their own: the wave speed from a regression
+// on density ([cushion.wave_speed] as a table, fitted to a data file) and the inputs of
+// the design formulas ([codes]). Both take a TableReader on the case schema.
 #include "rockshed/core/design_formulas.hpp"
 #include "rockshed/io/case.hpp"
 #include "rockshed/io/toml_reader.hpp"

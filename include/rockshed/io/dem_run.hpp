@@ -1,7 +1,7 @@
 #pragma once
-// DEM impact and loading runs from a case file (issue 5): the analytical case
-// ([block], [impact], [cushion]), the DEM cushion ([dem], [dem.particles],
-// [dem.contact], [dem.packing]; io/dem_case.hpp) and the run itself:
+// DEM impact and loading runs from a case file: the analytical case ([block],
+// [impact], [cushion]), the DEM cushion ([dem], [dem.particles], [dem.contact],
+// [dem.packing]; io/dem_case.hpp) and the run itself (docs/case-keys.md):
 //
 //   [dem.scene]        mode ("free_fall" | "constant_velocity"), velocity (m/s),
 //                      surface_disc_diameter (m), block_height (m), interior_spacing (m),
@@ -21,6 +21,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace rockshed::io {
@@ -42,8 +43,18 @@ struct DemRunCase {
     std::vector<std::string> warnings;
 };
 
-/// Reads and checks the whole DEM run case; throws InputError naming file, line, key.
+class CaseDocument; // io/case_file.hpp
+
+/// The DEM run part of a parsed case file, on the model and the DEM cushion read from
+/// the same document (read_case, read_dem_case); the run's cushion takes the width and
+/// thickness the run needs when [dem.packing] does not give them. Throws InputError
+/// naming file, line and key.
+DemRunCase read_dem_run_case(const CaseDocument& doc, Case model, DemCase cushion);
+/// The same, reading the model and the DEM cushion too.
+DemRunCase read_dem_run_case(const CaseDocument& doc);
+/// Parses a case file and reads the whole DEM run case.
 DemRunCase read_dem_run_case_file(const std::string& path);
+DemRunCase read_dem_run_case_string(std::string_view text, const std::string& name = "<string>");
 
 /// The packing of the case: from the cache (or generated); `cache_dir` "" = the case's.
 dem::CachedPacking dem_run_packing(const DemRunCase& c, const std::string& cache_dir, bool no_cache,

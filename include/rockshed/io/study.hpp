@@ -1,6 +1,6 @@
 #pragma once
-// Parameter studies of a case file (issue 6): the [sweep] and [uncertainty] tables,
-// the batch of cases (and sweep points) run in parallel, and their reports.
+// Parameter studies of a case file: the [sweep] and [uncertainty] tables, the batch of
+// cases (and sweep points) run in parallel, and their reports.
 //
 //   [sweep]            one input over a list or a range; [sweep.second] makes a grid
 //   [uncertainty]      Monte Carlo: sample count, seed, and one sub-table per
@@ -55,8 +55,17 @@ struct Study {
     std::optional<UncertaintyStudy> uncertainty;
 };
 
-/// Reads a case file and its [sweep] and [uncertainty] tables. Throws InputError
-/// naming file, line and key.
+class CaseDocument; // io/case_file.hpp
+
+/// [sweep] of a parsed case file on its model part; nullopt if the file has none.
+/// Throws InputError naming file, line and key.
+std::optional<Sweep> read_sweep(const CaseDocument& doc, const Case& c);
+/// [uncertainty] of a parsed case file on its model part; nullopt if the file has none.
+std::optional<UncertaintyStudy> read_uncertainty(const CaseDocument& doc, const Case& c);
+/// The model part and both studies.
+Study read_study(const CaseDocument& doc);
+
+/// Parses a case file and reads its model and its [sweep] and [uncertainty] tables.
 Study read_study_file(const std::string& path);
 /// The same from text; `name` stands for the file in messages.
 Study read_study_string(std::string_view text, const std::string& name = "<string>");
