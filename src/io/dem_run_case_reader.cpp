@@ -148,7 +148,16 @@ DemRunCase read_dem_run_case(const CaseDocument& doc, Case model, DemCase cushio
 
     const double D = 2.0 * s.block.profile.max_radius();
     const double r = 0.5 * s.block.surface_disc_diameter;
-    c.envelope = dem::envelope_profile(c.model.shape, r);
+    try {
+        c.envelope = dem::envelope_profile(c.model.shape, r);
+    } catch (const ParameterError& e) {
+        // The discs round the block's edge with their radius: the rounding is the disc's.
+        const TableReader& where = scene ? *scene : dem;
+        throw where.error(
+            "surface_disc_diameter",
+            fmt::format("discs of radius {:g} m cannot round the block's edge ({} {})", r, e.key(),
+                        e.what()));
+    }
     describe_block(c, r);
     const std::optional<TableReader> packing = dem.optional_table("packing");
     const bool width_given = packing && packing->has("width");

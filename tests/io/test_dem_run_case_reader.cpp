@@ -140,6 +140,15 @@ TEST_SUITE("io/dem_run_case_reader") {
                                     "min_size_ratio = 10") == 0);
     }
 
+    TEST_CASE("discs too large to round the block name the disc diameter") {
+        std::string large = model + scene;
+        large.replace(large.find("surface_disc_diameter = 0.03"), 28,
+                      "surface_disc_diameter = 0.50");
+        CHECK(error_of(large) ==
+              "r.toml:18: [dem.scene] surface_disc_diameter: discs of radius 0.25 m cannot round "
+              "the block's edge (edge_radius must be in [0, diameter/2] = [0, 0.15] m (got 0.25))");
+    }
+
     TEST_CASE("a default the run cannot use names the table that would hold the key") {
         std::string margin = model;
         margin.replace(margin.find("interior_margin = 0.04\n"), 23, "");
