@@ -1,9 +1,9 @@
-// libFuzzer target: the case-file reader (the case, its [sweep] and [uncertainty]
-// tables, and the [dem] table) on arbitrary text. Bad input must end in an InputError
-// (file, line, key); anything else — a crash, a hang, a sanitizer report, another
-// exception type — is a finding.
-#include "rockshed/io/dem_case.hpp"
-#include "rockshed/io/study.hpp"
+// libFuzzer target: the case-file readers on arbitrary text: one parse checked against
+// the case schema, then every part (the model, its [sweep] and [uncertainty], the DEM
+// cushion and the DEM run). Bad input must end in an InputError (file, line, key);
+// anything else — a crash, a hang, a sanitizer report, another exception type (a key
+// a reader asks for that the schema lacks is a std::logic_error) — is a finding.
+#include "rockshed/io/case_file.hpp"
 #include "rockshed/io/toml_reader.hpp"
 
 #include <cstdint>
@@ -29,7 +29,14 @@ template <class F> void expect_clear_error(F&& f) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);
-    expect_clear_error([&] { (void)rockshed::io::read_study_string(text, "fuzz.toml"); });
-    expect_clear_error([&] { (void)rockshed::io::read_dem_case_string(text, "fuzz.toml"); });
+    namespace io = rockshed::io;
+    expect_clear_error([&] {
+        const io::CaseDocument doc = io::CaseDocument::from_string(text, "fuzz.toml");
+        expect_clear_error([&] {
+            (void)io::read_case_parts(doc, {.model = true, .sweep = true, .uncertainty = true});
+        });
+        expect_clear_error([&] { (void)io::read_case_parts(doc, {.dem_cushion = true}); });
+        expect_clear_error([&] { (void)io::read_case_parts(doc, {.dem_run = true}); });
+    });
     return 0;
 }

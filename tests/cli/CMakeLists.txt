@@ -48,6 +48,7 @@ rockshed_expect_failure("cli: unstable paper scheme is an error with the limit, 
 rockshed_expect_failure("cli: missing case file"
   "case: File does not exist"
   COMMAND $<TARGET_FILE:rockshed> impact ${BAD}/no_such_case.toml)
+include(${CMAKE_CURRENT_SOURCE_DIR}/case_files.cmake)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/wave_speed.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/dem.cmake OPTIONAL)

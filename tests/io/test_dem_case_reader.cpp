@@ -7,10 +7,10 @@
 #include <cmath>
 #include <cstdlib>
 
+using doctest::Approx;
 using rockshed::io::DemCase;
 using rockshed::io::InputError;
 using rockshed::io::read_dem_case_string;
-using doctest::Approx;
 
 TEST_SUITE("io/dem_case_reader") {
     TEST_CASE("an empty [dem] gives the seed paper's Table 1 and scene") {
@@ -59,14 +59,16 @@ deposition_friction_angle = 0.0
     }
 
     TEST_CASE("errors name file, line and key") {
-        CHECK_THROWS_WITH_AS(read_dem_case_string("[dem]\n[dem.particles]\nd_min = -0.02\n", "c.toml"),
-                             "c.toml:3: [dem.particles] d_min: must be > 0 m (got -0.02)", InputError);
+        CHECK_THROWS_WITH_AS(
+            read_dem_case_string("[dem]\n[dem.particles]\nd_min = -0.02\n", "c.toml"),
+            "c.toml:3: [dem.particles] d_min: must be > 0 m (got -0.02)", InputError);
         CHECK_THROWS_WITH_AS(
             read_dem_case_string("[dem]\n[dem.particles]\nd_min = 0.03\nd_max = 0.02\n", "c.toml"),
             "c.toml:4: [dem.particles] d_max: must be >= d_min = 0.03 m (got 0.02)", InputError);
-        CHECK_THROWS_WITH_AS(read_dem_case_string("[dem]\n[dem.contact]\nfriction_angle = 95\n", "c.toml"),
-                             doctest::Contains("c.toml:3: [dem.contact] friction_angle: must be in [0, 90) deg"),
-                             InputError);
+        CHECK_THROWS_WITH_AS(
+            read_dem_case_string("[dem]\n[dem.contact]\nfriction_angle = 95\n", "c.toml"),
+            doctest::Contains("c.toml:3: [dem.contact] friction_angle: must be in [0, 90) deg"),
+            InputError);
         CHECK_THROWS_WITH_AS(read_dem_case_string("[dem]\n[dem.contact]\nkn = 1e7\n", "c.toml"),
                              doctest::Contains("c.toml:3: [dem.contact] kn"), InputError);
         CHECK_THROWS_WITH_AS(read_dem_case_string("[case]\n", "c.toml"),
@@ -76,26 +78,94 @@ deposition_friction_angle = 0.0
             doctest::Contains("c.toml:3: [dem.contact] no_tension: unknown value"), InputError);
     }
 
+    TEST_CASE("the cushion is read from a whole case file; the other parts are left alone") {
+        // The tables of the model and of a DEM run are other parts: dem pack reads the
+        // cushion of every DEM case file.
+        const DemCase c = read_dem_case_string(R"([block]
+mass = 2000.0
+dimension = "2d"
+shape = "flat"
+diameter = 1.0
+[impact]
+height = 30.0
+[cushion]
+density = 2145.0
+wave_speed = 98.3
+thickness = 1.2
+[dem]
+seed = 7
+[dem.packing]
+width = 3.0
+[dem.scene]
+mode = "free_fall"
+[dem.calibration]
+velocities = [7.0, 14.0]
+)",
+                                               "c.toml");
+        CHECK(c.packing.seed == 7);
+        CHECK(c.packing.width == 3.0);
+        CHECK(c.packing.thickness == 0.9); // as [dem.packing] gives it (Table 1): not [cushion]
+        for (const char* name : {"dem_paper_cushion", "dem_small_box", "dem_paper_5_2_type2",
+                                 "dem_paper_3_flat_D1.0", "dem_paper_4_type2"}) {
+            CAPTURE(name);
+            CHECK_NOTHROW(rockshed::io::read_dem_case_file(std::string(ROCKSHED_SOURCE_DIR) +
+                                                           "/examples/" + name + ".toml"));
+        }
+    }
+
+    TEST_CASE("unknown key with a hint, unknown table, misplaced key") {
+        CHECK_THROWS_WITH_AS(
+            read_dem_case_string("[dem]\n[dem.particles]\nd_mn = 0.03\n", "c.toml"),
+            "c.toml:3: [dem.particles] d_mn: unknown key; did you mean \"d_min\"? (known keys "
+            "here: d_min, d_max, density)",
+            InputError);
+        CHECK_THROWS_WITH_AS(
+            read_dem_case_string("[dem]\n[dem.partcles]\nd_min = 0.03\n", "c.toml"),
+            doctest::Contains("c.toml:2: [dem.partcles]: unknown table; did you "
+                              "mean [dem.particles]?"),
+            InputError);
+        CHECK_THROWS_WITH_AS(
+            read_dem_case_string("[dem]\nnormal_stiffness = 1e7\n", "c.toml"),
+            doctest::Contains("c.toml:2: [dem] normal_stiffness: unknown key; it is "
+                              "a key of [dem.contact]"),
+            InputError);
+    }
+
+    TEST_CASE("bad values state the range, on the key's line") {
+        CHECK_THROWS_WITH_AS(
+            read_dem_case_string("[dem]\n[dem.packing]\nfill_factor = 5\n", "c.toml"),
+            "c.toml:3: [dem.packing] fill_factor: must be in [1, 3] (got 5)", InputError);
+        CHECK_THROWS_WITH_AS(read_dem_case_string("[dem]\nseed = -1\n", "c.toml"),
+                             "c.toml:2: [dem] seed: must be >= 0 (got -1)", InputError);
+        CHECK_THROWS_WITH_AS(
+            read_dem_case_string("[dem]\n[dem.packing]\nmax_calibration_runs = 0\n", "c.toml"),
+            "c.toml:3: [dem.packing] max_calibration_runs: must be in [1, 50] (got 0)", InputError);
+    }
+
     TEST_CASE("a time step above the stability limit is refused with the limit") {
-        CHECK_THROWS_WITH_AS(read_dem_case_string("[dem]\ntime_step = 1e-3\n", "c.toml"),
-                             doctest::Contains("c.toml:2: [dem] time_step: 0.001 s exceeds the stability limit 7.875e-05 s"),
-                             InputError);
+        CHECK_THROWS_WITH_AS(
+            read_dem_case_string("[dem]\ntime_step = 1e-3\n", "c.toml"),
+            doctest::Contains(
+                "c.toml:2: [dem] time_step: 0.001 s exceeds the stability limit 7.875e-05 s"),
+            InputError);
         CHECK_THROWS_WITH_AS(
             read_dem_case_string("[dem]\n[dem.packing]\ntime_step = 2e-4\n", "c.toml"),
-            doctest::Contains("c.toml:3: [dem.packing] time_step: 0.0002 s exceeds the stability limit"),
+            doctest::Contains(
+                "c.toml:3: [dem.packing] time_step: 0.0002 s exceeds the stability limit"),
             InputError);
     }
 
     TEST_CASE("a box too narrow for the clumps is refused") {
-        CHECK_THROWS_WITH_AS(read_dem_case_string("[dem]\n[dem.packing]\nwidth = 0.1\n", "c.toml"),
-                             doctest::Contains("c.toml:3: [dem.packing] width: must hold at least two"),
-                             InputError);
+        CHECK_THROWS_WITH_AS(
+            read_dem_case_string("[dem]\n[dem.packing]\nwidth = 0.1\n", "c.toml"),
+            doctest::Contains("c.toml:3: [dem.packing] width: must hold at least two"), InputError);
     }
 
     TEST_CASE("a relative cache_dir is taken relative to the case file") {
         const DemCase c = read_dem_case_string("[dem]\ncache_dir = \"cache\"\n", "cases/c.toml");
         CHECK(c.cache_dir == "cases/cache");
-        const DemCase a = read_dem_case_string("[dem]\ncache_dir = \"/var/cache/x\"\n", "cases/c.toml");
+        const DemCase a =
+            read_dem_case_string("[dem]\ncache_dir = \"/var/cache/x\"\n", "cases/c.toml");
         CHECK(a.cache_dir == "/var/cache/x");
     }
 
