@@ -3,6 +3,7 @@ add_library(rockshed_io STATIC
   toml_reader.cpp
   json_writer.cpp
   case_schema.cpp
+  case_schema_check.cpp
   case_file.cpp
   case_reader.cpp
   report.cpp
