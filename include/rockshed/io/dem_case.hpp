@@ -1,19 +1,10 @@
 #pragma once
-// The DEM cushion part of a case file: the embedded DEM's particles, contact law, time
-// step and the packing of the cushion (seed paper Sect. 2, Table 1). Every value is read
-// through TableReader (errors name file, line and key) and checked where it is read;
-// the derived stability limit of Δt is checked here too, with the limit in the message.
-// docs/case-keys.md lists every key with its unit and range:
-//
-//   [dem]            time_step (s), seed, cache (bool), cache_dir, overlap_warning_ratio
-//   [dem.particles]  d_min, d_max (m), density (kg/m³)
-//   [dem.contact]    normal_stiffness, shear_stiffness (N/m), normal_damping_ratio,
-//                    shear_damping_ratio, friction_angle (deg), no_tension
-//   [dem.packing]    width, thickness (m), deposition_friction_angle (deg),
-//                    boundary_disc_diameter (m), time_step (s), target_void_ratio,
-//                    calibrate_deposition_friction, void_ratio_tolerance, max_calibration_runs,
-//                    fill_factor, rest_speed, deposition_rest_speed (m/s), max_deposition_time,
-//                    max_settle_time (s), interior_margin (m)
+// The DEM cushion part of a case file: [dem] (time step, seed, cache), [dem.particles],
+// [dem.contact] and [dem.packing] — the embedded DEM's grains, contact law and the
+// packing of the cushion (seed paper Sect. 2, Table 1; docs/case-keys.md lists every key
+// with its unit and range). Every value is read through TableReader (errors name file,
+// line and key) and checked where it is read; the stability limit of both time steps
+// is checked here too, with the limit in the message.
 #include "rockshed/dem/packing.hpp"
 #include "rockshed/dem/world.hpp"
 

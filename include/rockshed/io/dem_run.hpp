@@ -1,18 +1,10 @@
 #pragma once
 // DEM impact and loading runs from a case file: the analytical case ([block],
 // [impact], [cushion]), the DEM cushion ([dem], [dem.particles], [dem.contact],
-// [dem.packing]; io/dem_case.hpp) and the run itself (docs/case-keys.md):
-//
-//   [dem.scene]        mode ("free_fall" | "constant_velocity"), velocity (m/s),
-//                      surface_disc_diameter (m), block_height (m), interior_spacing (m),
-//                      min_size_ratio, min_width_ratio, duration, max_duration (s),
-//                      end_penetration (m), output_interval, average_window (s),
-//                      cell_size, observation_penetration, gap (m), arrival_threshold (N/m),
-//                      snapshot_interval (s)
-//   [dem.calibration]  velocities (m/s list), target_wave_speed (m/s), definition
-//                      ("arrival" | "loading"), tolerance, max_iterations, resettle_time (s)
-//
-// Every value goes through TableReader (errors: file:line: [table] key: what).
+// [dem.packing]; io/dem_case.hpp) and the run itself: [dem.scene] (how the block of
+// discs is built and moves, how long the run lasts, what is sampled) and
+// [dem.calibration] (the loading velocities and the Vσ search). docs/case-keys.md lists
+// every key with its unit and range. Errors: "FILE:LINE: [table] key: what".
 #include "rockshed/dem/calibration.hpp"
 #include "rockshed/dem/scene.hpp"
 #include "rockshed/io/case.hpp"
