@@ -12,6 +12,8 @@ add_library(rockshed_io STATIC
   dem_case_reader.cpp
   data_table.cpp
   report_table.cpp
+  report_format.cpp
+  number_format.cpp
   wave_speed_report.cpp
   compare_report.cpp
 )
