@@ -299,7 +299,7 @@ int main(int argc, char** argv) {
             for (const io::CheckRun& run : r.runs) {
                 md += fmt::format("| {} | {} | {:.1f} | {:.0f} | {:.0f} | {:.1f} | {:.2f} | {:.1f} "
                                   "| {:.1f} | {:.2f} | {:.2f} |\n",
-                                  type, run.name, run.wave_speed,
+                                  type, io::check_run_name(run.kind), run.wave_speed,
                                   u::to_kN(r.dem.summary.peak_impact_force),
                                   u::to_kN(run.model.summary.peak_force),
                                   100.0 * run.peak_force_error, u::to_ms(run.time_to_peak_error),
@@ -317,7 +317,8 @@ int main(int argc, char** argv) {
                 p.series.push_back(series(fmt::format("model, Vσ = {:.1f} m/s", run.wave_speed), mt,
                                           mf, plot::Series::Style::Dashed));
             }
-            md += fmt::format("| {} | best: {} | | | | | | | | | |\n", type, r.runs[r.best].name);
+            md += fmt::format("| {} | best: {} | | | | | | | | | |\n", type,
+                              io::check_run_name(r.runs[r.best].kind));
             panels.push_back(p);
             fmt::print(stderr, "validation: type {}: DEM arrival {:.1f} m/s, loading {:.1f} m/s\n",
                        type, r.dem.summary.wave_speed_arrival, r.calibration.wave_speed_loading);

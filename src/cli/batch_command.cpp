@@ -24,7 +24,7 @@ namespace {
 
 struct BatchOptions {
     std::vector<std::string> inputs; ///< case files or directories of case files
-    std::string format = "text";
+    io::ReportFormat format = io::ReportFormat::Text;
     std::string output_file;
     unsigned jobs = 0; ///< 0 = all cores
     std::string slice; ///< "K/N": run only slice K (0-based) of N, for a job array
@@ -33,7 +33,7 @@ struct BatchOptions {
 
 struct UncertaintyOptions {
     std::string case_file;
-    std::string format = "text";
+    io::ReportFormat format = io::ReportFormat::Text;
     std::string output_file;
     unsigned jobs = 0;
     long long samples = 0; ///< 0 = the case's [uncertainty] samples
@@ -56,7 +56,6 @@ std::pair<std::size_t, std::size_t> parse_slice(const std::string& s) {
 }
 
 void run_batch_command(const BatchOptions& opt) {
-    const io::ReportFormat format = io::parse_report_format(opt.format);
     std::vector<io::BatchRow> rows = io::plan_batch(opt.inputs);
     if (!opt.slice.empty()) {
         const auto [k, n] = parse_slice(opt.slice);
@@ -64,7 +63,7 @@ void run_batch_command(const BatchOptions& opt) {
     }
     if (!opt.plot_file.empty()) plot::format_of(opt.plot_file); // refuse a bad name before running
     io::run_batch(rows, opt.jobs);
-    const std::string report = io::batch_report(rows, format, ROCKSHED_VERSION);
+    const std::string report = io::batch_report(rows, opt.format, ROCKSHED_VERSION);
     if (!opt.plot_file.empty()) plot::write_figure(io::batch_figure(rows), opt.plot_file);
     emit(report, opt.output_file);
     const auto failed = static_cast<std::size_t>(
@@ -77,7 +76,6 @@ void run_batch_command(const BatchOptions& opt) {
 }
 
 void run_uncertainty_command(const UncertaintyOptions& opt) {
-    const io::ReportFormat format = io::parse_report_format(opt.format);
     io::Study study = io::read_study_file(opt.case_file);
     if (!study.uncertainty)
         throw std::runtime_error(fmt::format(
@@ -90,7 +88,7 @@ void run_uncertainty_command(const UncertaintyOptions& opt) {
     mc.settings.jobs = opt.jobs;
     const core::MonteCarloResult result = core::run_monte_carlo(study.base.model, study.base.shape,
                                                                 mc.solver, mc.inputs, mc.settings);
-    emit(io::uncertainty_report(study, result, format, ROCKSHED_VERSION), opt.output_file);
+    emit(io::uncertainty_report(study, result, opt.format, ROCKSHED_VERSION), opt.output_file);
 }
 
 void setup_uncertainty(CLI::App& app) {
@@ -102,9 +100,7 @@ void setup_uncertainty(CLI::App& app) {
     sub->add_option("case", opt->case_file, "case file with an [uncertainty] table")
         ->required()
         ->check(CLI::ExistingFile);
-    sub->add_option("-f,--format", opt->format,
-                    "report format (text and markdown in kN, ms; csv and json in SI)")
-        ->check(CLI::IsMember(report_formats()));
+    add_format_option(*sub, opt->format);
     sub->add_option("-o,--output", opt->output_file,
                     "write the report to this file instead of stdout");
     sub->add_option("-j,--jobs", opt->jobs,
@@ -130,9 +126,7 @@ void setup_batch(CLI::App& app) {
                     "case files, or directories of *.toml case files (sorted by name)")
         ->required()
         ->check(CLI::ExistingPath);
-    sub->add_option("-f,--format", opt->format,
-                    "report format (text and markdown in kN, ms; csv and json in SI)")
-        ->check(CLI::IsMember(report_formats()));
+    add_format_option(*sub, opt->format);
     sub->add_option("-o,--output", opt->output_file,
                     "write the table to this file instead of stdout");
     sub->add_option("-j,--jobs", opt->jobs, "threads (default: all cores)")

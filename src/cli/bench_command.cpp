@@ -12,7 +12,7 @@ namespace {
 
 struct BenchOptions {
     std::vector<std::string> cases;
-    std::string format = "text";
+    io::ReportFormat format = io::ReportFormat::Text;
     std::string output;
     std::string plot_file;
     std::string cache_dir;
@@ -47,7 +47,7 @@ void setup_bench(CLI::App& app) {
                                          "get formula rows)")
         ->required()
         ->check(CLI::ExistingFile);
-    sub->add_option("-f,--format", opt->format, "report format")->check(CLI::IsMember(report_formats()));
+    add_format_option(*sub, opt->format);
     sub->add_option("-o,--output", opt->output, "write the table to this file instead of stdout");
     sub->add_option("-p,--plot", opt->plot_file, "error against runtime, log–log (.svg, .png, .pdf)");
     sub->add_option("--cache-dir", opt->cache_dir, "packing cache directory (default: the case's)");

@@ -1,5 +1,5 @@
 // rockshed check CASE.toml: the analytical model against the DEM on the same scene
-// (seed paper Sect. 5.2, Fig. 14; issue 5): speed against error.
+// (seed paper Sect. 5.2, Fig. 14): speed against error.
 #include "commands.hpp"
 
 #include "rockshed/core/units.hpp"
@@ -19,7 +19,7 @@ namespace {
 
 struct CheckOptions {
     std::string case_file;
-    std::string format = "text";
+    io::ReportFormat format = io::ReportFormat::Text;
     std::string output;
     std::string cache_dir;
     bool no_cache = false;
@@ -30,7 +30,6 @@ struct CheckOptions {
 void run_check(const CheckOptions& opt) {
     if (!opt.plot_file.empty()) plot::format_of(opt.plot_file); // refuse a bad name before running
     const io::DemRunCase c = io::read_dem_run_case_file(opt.case_file);
-    const io::ReportFormat format = io::parse_report_format(opt.format);
     if (!opt.quiet) {
         for (const std::string& s : c.choices)
             fmt::print(stderr, "rockshed check: {}\n", s);
@@ -51,8 +50,9 @@ void run_check(const CheckOptions& opt) {
                        units::to_ms(p.time), p.penetration, p.velocity);
         };
     const io::CheckResult r = io::run_check(c, pk.packing, cb);
-    const std::string report = io::check_report(c, r, format, ROCKSHED_VERSION);
-    if (!opt.plot_file.empty()) plot::write_figure(io::check_figure(r), opt.plot_file);
+    const std::string report = io::check_report(c, r, opt.format, ROCKSHED_VERSION);
+    if (!opt.plot_file.empty())
+        plot::write_figure(io::check_figure(c, r), opt.plot_file);
     emit(report, opt.output);
 }
 
@@ -65,8 +65,7 @@ void setup_check(CLI::App& app) {
     sub->add_option("case", opt->case_file, "case file (TOML, SI units) with [dem] tables")
         ->required()
         ->check(CLI::ExistingFile);
-    sub->add_option("-f,--format", opt->format, "report format")
-        ->check(CLI::IsMember(report_formats()));
+    add_format_option(*sub, opt->format);
     sub->add_option("-o,--output", opt->output, "write the report to this file instead of stdout");
     sub->add_option("--cache-dir", opt->cache_dir, "packing cache directory");
     sub->add_flag("--no-cache", opt->no_cache,

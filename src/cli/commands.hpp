@@ -2,25 +2,38 @@
 // Each subcommand lives in its own file and registers itself on the app:
 // setup_x(app) adds the subcommand, its options and a callback that runs it.
 // Callbacks throw on failure; main() turns that into one line on stderr and exit 1.
+#include "rockshed/io/report_format.hpp"
+
 #include <CLI/CLI.hpp>
+
+#include <string>
 
 namespace rockshed::cli {
 
-void setup_impact(CLI::App& app);     // impact_command.cpp   (issue 2)
-void setup_list(CLI::App& app);       // list_command.cpp     (issue 2)
-void setup_wave_speed(CLI::App& app); // wave_speed_command.cpp (issue 3)
-void setup_compare(CLI::App& app);    // compare_command.cpp  (issue 3)
-void setup_dem(CLI::App& app);        // dem_command.cpp      (issue 4; dem impact/calibrate: issue 5)
-void setup_dem_runs(CLI::App& app);   // dem_runs_command.cpp: `dem impact`, `dem calibrate` (issue 5)
-void setup_check(CLI::App& app);      // check_command.cpp    (issue 5)
-void setup_batch(CLI::App& app);      // batch_command.cpp    (issue 6)
-void setup_report(CLI::App& app);     // report_command.cpp   (issue 6)
-void setup_bench(CLI::App& app);      // bench_command.cpp    (issue 6)
+void setup_impact(CLI::App& app);     // impact_command.cpp
+void setup_list(CLI::App& app);       // list_command.cpp
+void setup_wave_speed(CLI::App& app); // wave_speed_command.cpp
+void setup_compare(CLI::App& app);    // compare_command.cpp
+void setup_dem(CLI::App& app);        // dem_command.cpp: `dem pack`, `dem bench`
+void setup_dem_runs(CLI::App& app);   // dem_runs_command.cpp: `dem impact`, `dem calibrate`
+void setup_check(CLI::App& app);      // check_command.cpp
+void setup_batch(CLI::App& app);      // batch_command.cpp: `batch`, `uncertainty`
+void setup_report(CLI::App& app);     // report_command.cpp
+void setup_bench(CLI::App& app);      // bench_command.cpp
 
-/// The report formats every subcommand offers.
-inline const std::vector<std::string>& report_formats() {
-    static const std::vector<std::string> formats{"text", "markdown", "csv", "json"};
-    return formats;
+/// The -f,--format option of every subcommand that writes a report, from the table of
+/// formats (io/report_format.hpp); the default is text.
+inline CLI::Option* add_format_option(CLI::App& sub, io::ReportFormat& format) {
+    std::string help = "report format:";
+    for (const auto& e : io::report_format_table())
+        help += std::string(e.format == io::ReportFormat::Text ? " " : "; ") +
+                std::string(e.keyword) + " (" + std::string(e.description) + ")";
+    return sub
+        .add_option_function<std::string>(
+            "-f,--format", [&format](const std::string& k) { format = io::parse_report_format(k); },
+            help)
+        ->check(CLI::IsMember(io::report_format_keywords()))
+        ->default_str("text");
 }
 
 /// Prints `content` to stdout, or writes it atomically to `path` if not empty.

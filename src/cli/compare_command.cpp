@@ -1,5 +1,5 @@
 // rockshed compare CASE.toml: the seed paper's model and the design formulas side by
-// side (issue 3).
+// side.
 #include "commands.hpp"
 
 #include "rockshed/core/impact_model.hpp"
@@ -18,7 +18,7 @@ namespace {
 
 struct CompareOptions {
     std::string case_file;
-    std::string format = "text";
+    io::ReportFormat format = io::ReportFormat::Text;
     std::string output;
     std::string plot_file; ///< bar chart of the peak forces (.svg, .png, .pdf), optional
 };
@@ -47,9 +47,7 @@ void setup_compare(CLI::App& app) {
     cmd->add_option("case", opt->case_file, "Case file (TOML); design-formula inputs under [codes]")
         ->required()
         ->check(CLI::ExistingFile);
-    cmd->add_option("--format", opt->format, "Report format")
-        ->check(CLI::IsMember(report_formats()))
-        ->capture_default_str();
+    add_format_option(*cmd, opt->format);
     cmd->add_option("-o,--output", opt->output, "Write the report to this file (atomically) instead of stdout");
     cmd->add_option("-p,--plot", opt->plot_file, "Draw the peak forces as bars (.svg, .png, .pdf)");
     cmd->callback([opt] { run_compare(*opt); });

@@ -1,10 +1,11 @@
 // rockshed dem pack|bench: the embedded 2D DEM's cushion (seed paper Sect. 2,
-// Table 1; issue 4).
+// Table 1).
 #include "commands.hpp"
 
 #include "rockshed/dem/benchmark.hpp"
 #include "rockshed/dem/packing.hpp"
 #include "rockshed/io/dem_case.hpp"
+#include "rockshed/io/dem_pack_report.hpp"
 #include "rockshed/io/json_writer.hpp"
 
 #include <fmt/format.h>
@@ -25,7 +26,7 @@ const std::vector<std::string>& dem_formats() {
 
 struct PackOptions {
     std::string case_file;
-    std::string format = "text";
+    io::ReportFormat format = io::ReportFormat::Text;
     std::string output;
     std::string cache_dir;  ///< overrides the case and the default
     bool no_cache = false;
@@ -68,78 +69,9 @@ void warn_packing(const dem::PackingReport& r, const dem::PackingParams& p, doub
                    p.max_settle_time, r.max_speed, p.rest_speed);
 }
 
-void window_json(io::JsonWriter& j, const char* name, const dem::WindowMeasure& m) {
-    j.key(name).begin_object();
-    j.field("x0_m", m.x0).field("x1_m", m.x1).field("y0_m", m.y0).field("y1_m", m.y1);
-    j.field("solid_area_m2", m.solid_area).field("void_ratio", m.void_ratio);
-    j.field("dry_density_kg_m3", m.dry_density);
-    j.end_object();
-}
-
 std::string format_pack(const dem::CachedPacking& c, const io::DemCase& dc, double runtime_s,
-                        double stable_dt, const std::string& format) {
-    const dem::PackingReport& r = c.packing.report;
-    const dem::PackingParams& p = c.packing.params;
-    if (format == "json") {
-        io::JsonWriter j;
-        j.begin_object();
-        j.field("case", dc.file);
-        j.field("key", dem::packing_key(p));
-        j.field("from_cache", c.from_cache);
-        j.field("cache_file", c.path);
-        j.field("width_m", p.width).field("thickness_m", p.thickness);
-        j.field("discs", r.discs).field("clumps", r.clumps).field("boundary_discs", r.boundary_discs);
-        j.field("void_ratio_interior", r.interior.void_ratio);
-        j.field("dry_density_interior_kg_m3", r.interior.dry_density);
-        j.field("void_ratio_box", r.box.void_ratio);
-        j.field("dry_density_box_kg_m3", r.box.dry_density);
-        j.field("target_void_ratio", p.target_void_ratio);
-        j.field("surface_height_m", r.surface_height);
-        window_json(j, "interior", r.interior);
-        window_json(j, "box", r.box);
-        j.field("deposition_friction_coefficient", r.deposition_friction_used);
-        j.field("calibration_runs", r.calibration_runs);
-        j.field("target_reached", r.target_reached);
-        j.field("friction_coefficient", p.material.friction_coefficient);
-        j.field("deposition_time_s", r.deposition_time).field("settle_time_s", r.settle_time);
-        j.field("deposition_at_rest", r.deposition_at_rest).field("settled_at_rest", r.settled_at_rest);
-        j.field("max_speed_m_s", r.max_speed);
-        j.field("max_overlap_ratio", r.max_overlap_ratio);
-        j.field("packing_time_step_s", p.time_step);
-        j.field("time_step_s", dc.world.time_step);
-        j.field("stable_time_step_s", stable_dt);
-        j.field("generation_runtime_s", r.runtime_s);
-        j.field("runtime_s", runtime_s);
-        j.end_object();
-        return j.str();
-    }
-    std::string out;
-    out += fmt::format("DEM packing of {} ({})\n", dc.file, c.from_cache ? "from the cache" : "generated");
-    out += fmt::format("  box                 W = {:g} m x T = {:g} m, clumps of 3 discs d in [{:g}, {:g}] m\n",
-                       p.width, p.thickness, p.d_min, p.d_max);
-    out += fmt::format("  discs               {} ({} clumps, {} boundary discs)\n", r.discs, r.clumps,
-                       r.boundary_discs);
-    out += fmt::format("  void ratio          interior {:.4f}, box {:.4f} (target {:g})\n",
-                       r.interior.void_ratio, r.box.void_ratio, p.target_void_ratio);
-    out += fmt::format("  dry density         interior {:.1f} kg/m3, box {:.1f} kg/m3 (2D, per metre depth)\n",
-                       r.interior.dry_density, r.box.dry_density);
-    out += fmt::format("  interior window     x in [{:g}, {:g}] m, y in [{:g}, {:g}] m\n", r.interior.x0,
-                       r.interior.x1, r.interior.y0, r.interior.y1);
-    out += fmt::format("  surface height      {:.4f} m (mean top over columns of d_max)\n", r.surface_height);
-    out += fmt::format("  friction            deposition mu = {:.4g}, production mu = {:.4g}\n",
-                       r.deposition_friction_used, p.material.friction_coefficient);
-    if (p.calibrate_deposition_friction)
-        out += fmt::format("  calibration         {} packing(s), target {}reached (tolerance {:g})\n",
-                           r.calibration_runs, r.target_reached ? "" : "NOT ", p.void_ratio_tolerance);
-    out += fmt::format("  deposition          {:.3f} s simulated{}, settling {:.3f} s{}\n", r.deposition_time,
-                       r.deposition_at_rest ? "" : " (NOT at rest)", r.settle_time,
-                       r.settled_at_rest ? "" : " (NOT at rest)");
-    out += fmt::format("  largest overlap     {:.3f} x the smaller radius\n", r.max_overlap_ratio);
-    out += fmt::format("  time steps          packing {:g} s, run {:g} s (stable limit {:.4g} s)\n",
-                       p.time_step, dc.world.time_step, stable_dt);
-    out += fmt::format("  cache               {}\n", c.path.empty() ? "off" : c.path);
-    out += fmt::format("  runtime             {:.2f} s (generation {:.2f} s)\n", runtime_s, r.runtime_s);
-    return out;
+                        double stable_dt, io::ReportFormat format) {
+    return io::report::render(io::dem_pack_document(c, dc, runtime_s, stable_dt), format);
 }
 
 void run_pack(const PackOptions& opt) {
@@ -230,7 +162,7 @@ void setup_dem(CLI::App& app) {
     auto* pack = cmd->add_subcommand("pack", "Pack the cushion of a case (or reuse it from the cache) and report "
                                              "its void ratio and 2D dry density");
     pack->add_option("case", pack_opt->case_file, "Case file with a [dem] table")->required()->check(CLI::ExistingFile);
-    pack->add_option("--format", pack_opt->format, "Report format")->check(CLI::IsMember(dem_formats()))->capture_default_str();
+    add_format_option(*pack, pack_opt->format);
     pack->add_option("-o,--output", pack_opt->output, "Write the report to this file (atomically) instead of stdout");
     pack->add_option("--cache-dir", pack_opt->cache_dir,
                      "Packing cache directory (default: [dem] cache_dir, $ROCKSHED_CACHE_DIR, ~/.cache/rockshed)");

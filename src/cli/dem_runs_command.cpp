@@ -1,10 +1,11 @@
 // rockshed dem impact|calibrate: DEM impact and loading runs and the calibration of
-// the stress-wave velocity (seed paper Sects. 2–4; issue 5).
+// the stress-wave velocity (seed paper Sects. 2–4).
 #include "commands.hpp"
 
 #include "rockshed/core/units.hpp"
 #include "rockshed/dem/calibration.hpp"
 #include "rockshed/io/dem_run.hpp"
+#include "rockshed/io/dem_run_report.hpp"
 #include "rockshed/io/output_file.hpp"
 
 #include <fmt/format.h>
@@ -20,7 +21,7 @@ namespace {
 struct DemImpactOptions {
     std::string case_file;
     std::string out_dir; ///< waveform.csv, report, snapshots
-    std::string format = "text";
+    io::ReportFormat format = io::ReportFormat::Text;
     std::string output; ///< report file instead of stdout
     std::string cache_dir;
     bool no_cache = false;
@@ -30,7 +31,7 @@ struct DemImpactOptions {
 
 struct DemCalibrateOptions {
     std::string case_file;
-    std::string format = "text";
+    io::ReportFormat format = io::ReportFormat::Text;
     std::string output;
     std::string cache_dir;
     bool no_cache = false;
@@ -61,7 +62,6 @@ void run_dem_impact(const DemImpactOptions& opt) {
     io::DemRunCase c = io::read_dem_run_case_file(opt.case_file);
     if (opt.snapshot_ms > 0.0)
         c.scene.snapshot_interval = opt.snapshot_ms / units::ms_per_s;
-    const io::ReportFormat format = io::parse_report_format(opt.format);
     print_choices(c, opt.quiet);
     const dem::CachedPacking pk =
         io::dem_run_packing(c, opt.cache_dir, opt.no_cache, pack_progress(opt.quiet));
@@ -88,15 +88,13 @@ void run_dem_impact(const DemImpactOptions& opt) {
         };
     }
     const dem::DemRunResult r = dem::run_scene(c.scene, c.envelope, pk.packing, c.dem.world, cb);
-    const std::string report = io::dem_run_report(c, r, pk, format, ROCKSHED_VERSION);
+    const std::string report = io::dem_run_report(c, r, pk, opt.format, ROCKSHED_VERSION);
     if (!opt.out_dir.empty()) {
         std::filesystem::create_directories(opt.out_dir);
         io::write_file_atomically(opt.out_dir + "/waveform.csv", io::dem_waveform_csv(r));
-        const char* ext = format == io::ReportFormat::Json       ? "json"
-                          : format == io::ReportFormat::Csv      ? "csv"
-                          : format == io::ReportFormat::Markdown ? "md"
-                                                                 : "txt";
-        io::write_file_atomically(opt.out_dir + "/summary." + ext, report);
+        io::write_file_atomically(opt.out_dir + "/summary." +
+                                      std::string(io::report_format_entry(opt.format).extension),
+                                  report);
         for (const auto& [name, text] : snapshots)
             io::write_file_atomically(opt.out_dir + "/" + name, text);
     }
@@ -110,7 +108,6 @@ void run_dem_calibrate(const DemCalibrateOptions& opt) {
     if (!opt.definition.empty())
         c.calibration.definition = opt.definition == "arrival" ? dem::WaveSpeedDefinition::Arrival
                                                                : dem::WaveSpeedDefinition::Loading;
-    const io::ReportFormat format = io::parse_report_format(opt.format);
     print_choices(c, opt.quiet);
     const dem::CachedPacking pk =
         io::dem_run_packing(c, opt.cache_dir, opt.no_cache, pack_progress(opt.quiet));
@@ -127,7 +124,7 @@ void run_dem_calibrate(const DemCalibrateOptions& opt) {
         search = dem::find_stiffness_for_wave_speed(*c.calibration.target_wave_speed,
                                                     c.calibration.definition, scenes, pk.packing,
                                                     c.dem.world, c.calibration.search, cb);
-    emit(io::dem_calibration_report(c, cal, search, format, ROCKSHED_VERSION), opt.output);
+    emit(io::dem_calibration_report(c, cal, search, opt.format, ROCKSHED_VERSION), opt.output);
 }
 
 } // namespace
@@ -143,9 +140,7 @@ void setup_dem_runs(CLI::App& app) {
             ->check(CLI::ExistingFile);
         sub->add_option("--out", opt->out_dir,
                         "write waveform.csv, the summary and VTK snapshots into this directory");
-        sub->add_option("-f,--format", opt->format,
-                        "report format (text, markdown in kN/m, ms; csv, json in SI)")
-            ->check(CLI::IsMember(report_formats()));
+        add_format_option(*sub, opt->format);
         sub->add_option("-o,--output", opt->output,
                         "write the report to this file instead of stdout");
         sub->add_option("--cache-dir", opt->cache_dir,
@@ -172,8 +167,7 @@ void setup_dem_runs(CLI::App& app) {
         sub->add_option("--definition", opt->definition,
                         "which Vsigma the target means: arrival | loading")
             ->check(CLI::IsMember({"arrival", "loading"}));
-        sub->add_option("-f,--format", opt->format, "report format")
-            ->check(CLI::IsMember(report_formats()));
+        add_format_option(*sub, opt->format);
         sub->add_option("-o,--output", opt->output,
                         "write the report to this file instead of stdout");
         sub->add_option("--cache-dir", opt->cache_dir, "packing cache directory");

@@ -14,7 +14,7 @@ namespace {
 
 struct ImpactOptions {
     std::string case_file;
-    std::string format = "text";
+    io::ReportFormat format = io::ReportFormat::Text;
     std::string waveform_file; ///< waveform CSV (SI), optional
     std::string output_file;   ///< report file instead of stdout, optional
     std::string plot_file;     ///< figure (.svg, .png, .pdf), optional
@@ -24,8 +24,7 @@ void run_impact(const ImpactOptions& opt) {
     const io::Case c = io::read_case_file(opt.case_file);
     const core::ImpactResult result = core::simulate_impact(c.model, c.solver);
     // Everything is rendered before anything is written: a failure leaves no file.
-    const std::string report =
-        io::impact_report(c, result, io::parse_report_format(opt.format), ROCKSHED_VERSION);
+    const std::string report = io::impact_report(c, result, opt.format, ROCKSHED_VERSION);
     const std::string waveform = opt.waveform_file.empty() ? "" : io::waveform_csv(result);
     if (!opt.plot_file.empty()) plot::format_of(opt.plot_file); // refuse a bad name before writing
     if (!opt.waveform_file.empty()) io::write_file_atomically(opt.waveform_file, waveform);
@@ -39,8 +38,7 @@ void setup_impact(CLI::App& app) {
     auto opt = std::make_shared<ImpactOptions>();
     CLI::App* sub = app.add_subcommand("impact", "Impact-force waveform of the analytical model for a case file");
     sub->add_option("case", opt->case_file, "case file (TOML, SI units)")->required()->check(CLI::ExistingFile);
-    sub->add_option("-f,--format", opt->format, "report format (text and markdown in kN, ms; csv and json in SI)")
-        ->check(CLI::IsMember(report_formats()));
+    add_format_option(*sub, opt->format);
     sub->add_option("-w,--waveform", opt->waveform_file, "write the waveform as CSV (SI units) to this file");
     sub->add_option("-o,--output", opt->output_file, "write the report to this file instead of stdout");
     sub->add_option("-p,--plot", opt->plot_file, "draw force, penetration and velocity against time (.svg, .png, .pdf)");

@@ -1,5 +1,5 @@
 // rockshed wave-speed fit|table: the cushion's Vσ from its density (seed paper
-// Sect. 5.3, Fig. 17; issue 3).
+// Sect. 5.3, Fig. 17).
 #include "commands.hpp"
 
 #include "rockshed/core/error.hpp"
@@ -21,13 +21,13 @@ struct FitOptions {
     std::string predictor = "Dr";
     std::optional<double> at;          ///< query [%]
     bool allow_extrapolation = false;
-    std::string format = "text";
+    io::ReportFormat format = io::ReportFormat::Text;
     std::string output;
 };
 
 struct TableOptions {
     std::string data;
-    std::string format = "text";
+    io::ReportFormat format = io::ReportFormat::Text;
     std::string output;
 };
 
@@ -74,9 +74,7 @@ void setup_wave_speed(CLI::App& app) {
     fit->add_option("--at", fit_opt->at, "Predictor value [%] at which to give Vσ and its prediction interval");
     fit->add_flag("--allow-extrapolation", fit_opt->allow_extrapolation,
                   "Allow --at outside the data range (the output says it is extrapolated)");
-    fit->add_option("--format", fit_opt->format, "Report format")
-        ->check(CLI::IsMember(report_formats()))
-        ->capture_default_str();
+    add_format_option(*fit, fit_opt->format);
     fit->add_option("-o,--output", fit_opt->output, "Write the report to this file (atomically) instead of stdout");
     fit->callback([fit_opt] { run_fit(*fit_opt); });
 
@@ -86,9 +84,7 @@ void setup_wave_speed(CLI::App& app) {
     table->add_option("data", table_opt->data, "Data file with modified_wave_speed_m_s (data/seed_paper_table2.csv)")
         ->required()
         ->check(CLI::ExistingFile);
-    table->add_option("--format", table_opt->format, "Report format")
-        ->check(CLI::IsMember(report_formats()))
-        ->capture_default_str();
+    add_format_option(*table, table_opt->format);
     table->add_option("-o,--output", table_opt->output, "Write the report to this file (atomically) instead of stdout");
     table->callback([table_opt] { run_table(*table_opt); });
 }

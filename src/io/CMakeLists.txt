@@ -13,6 +13,7 @@ add_library(rockshed_io STATIC
   data_table.cpp
   report_table.cpp
   report_format.cpp
+  dem_pack_report.cpp
   number_format.cpp
   wave_speed_report.cpp
   compare_report.cpp

@@ -1,5 +1,7 @@
 // `rockshed check`: the analytical model (seed paper Sect. 5.1) against the DEM on the
 // same scene (Sect. 5.2, Fig. 14), with each definition of Vσ.
+#include "rockshed/io/dem_check.hpp"
+
 #include "rockshed/io/dem_run.hpp"
 
 #include "rockshed/core/impact_model.hpp"
@@ -7,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 namespace rockshed::io {
 
@@ -30,6 +33,27 @@ double model_force(const core::ImpactResult& m, double t) {
 }
 
 } // namespace
+
+std::string_view check_run_name(CheckRunKind kind) {
+    switch (kind) {
+    case CheckRunKind::Arrival:
+        return "arrival (DEM free fall, T/t_p)";
+    case CheckRunKind::LoadingFit:
+        return "loading (DEM, fit sigma = rho Vsigma v over the velocities)";
+    case CheckRunKind::LoadingAtImpact:
+        return "loading (DEM, constant velocity at v0 only)";
+    case CheckRunKind::Case:
+        return "case [cushion] wave_speed";
+    }
+    throw std::logic_error("check_run_name: unknown kind");
+}
+
+const CheckRun* CheckResult::run(CheckRunKind kind) const {
+    for (const CheckRun& r : runs)
+        if (r.kind == kind)
+            return &r;
+    return nullptr;
+}
 
 CheckResult run_check(const DemRunCase& c, const dem::Packing& packing,
                       const dem::RunCallbacks& cb) {
@@ -67,21 +91,20 @@ CheckResult run_check(const DemRunCase& c, const dem::Packing& packing,
     r.model.density = r.dem.scene.density; // the DEM cushion's ρ
     r.model.impact_velocity = sc.free_fall.velocity;
     core::SolverSettings solver = c.model.solver;
-    std::vector<std::pair<std::string, double>> speeds{
-        {"arrival (DEM free fall, T/t_p)", d.wave_speed_arrival},
-        {"loading (DEM, fit sigma = rho Vsigma v over the velocities)",
-         r.calibration.wave_speed_loading},
+    std::vector<std::pair<CheckRunKind, double>> speeds{
+        {CheckRunKind::Arrival, d.wave_speed_arrival},
+        {CheckRunKind::LoadingFit, r.calibration.wave_speed_loading},
     };
     for (const dem::LoadingPoint& p : r.calibration.loading)
         if (std::abs(p.velocity - sc.free_fall.velocity) <= 1e-6 * sc.free_fall.velocity)
-            speeds.push_back({"loading (DEM, constant velocity at v0 only)", p.wave_speed});
-    speeds.push_back({"case [cushion] wave_speed", c.model.model.wave_speed});
+            speeds.push_back({CheckRunKind::LoadingAtImpact, p.wave_speed});
+    speeds.push_back({CheckRunKind::Case, c.model.model.wave_speed});
     double best = 1e300;
-    for (const auto& [name, vs] : speeds) {
+    for (const auto& [kind, vs] : speeds) {
         if (!(vs > 0.0))
             continue;
         CheckRun run;
-        run.name = name;
+        run.kind = kind;
         run.wave_speed = vs;
         core::ImpactModel m = r.model;
         m.wave_speed = vs;

@@ -1,439 +1,446 @@
-// Reports of the DEM runs (issue 5): `dem impact`, `dem calibrate`, `check`. Text and
-// Markdown in kN/m and ms, CSV and JSON in SI with unit-suffixed keys; every format
-// renders the same rows.
+// The DEM runs (`dem impact`, `dem calibrate`, `check`) mapped to report documents.
+#include "rockshed/io/dem_run_report.hpp"
+
+#include "rockshed/core/units.hpp"
 #include "rockshed/io/dem_run.hpp"
 
-#include "report_table.hpp"
-#include "rockshed/core/units.hpp"
-#include "rockshed/io/json_writer.hpp"
-#include "rockshed/io/output_file.hpp"
-
 #include <fmt/format.h>
-
-#include <stdexcept>
 
 namespace rockshed::io {
 
 namespace {
 
 namespace u = units;
-using detail::fixed;
+namespace show = report::show;
+using report::Cell;
+using report::quantity;
+using report::text_column;
 
-struct Row {
-    std::string key;   ///< SI key (JSON, CSV)
-    std::string label; ///< human label
-    double si = 0.0;
-    double eng = 0.0;
-    std::string unit; ///< engineering unit
-    int decimals = 3;
+// The quantities of one DEM run, as label, SI key and display unit (2D: per metre).
+class Quantities {
+  public:
+    explicit Quantities(std::string caption) : record_{std::move(caption), {}, show::all} {}
+    Quantities& force(const char* key, const std::string& label, double n) {
+        return add(quantity(label, "kN/m", key, 1, u::to_kN), n);
+    }
+    Quantities& time(const char* key, const std::string& label, double s) {
+        return add(quantity(label, "ms", key, 2, u::to_ms), s);
+    }
+    Quantities& stress(const char* key, const std::string& label, double pa) {
+        return add(quantity(label, "kPa", key, 1, u::to_kPa), pa);
+    }
+    Quantities& plain(const char* key, const std::string& label, double v, const char* unit,
+                      int decimals) {
+        return add(quantity(label, unit, key, decimals), v);
+    }
+    Quantities& add(report::Column c, double si) {
+        record_.add(std::move(c), Cell::number(si));
+        return *this;
+    }
+    report::Record record() const { return record_; }
+
+  private:
+    report::Record record_;
 };
 
-Row force_row(const std::string& key, const std::string& label, double n) {
-    return {key, label, n, u::to_kN(n), "kN/m", 1};
-}
-Row time_row(const std::string& key, const std::string& label, double s) {
-    return {key, label, s, u::to_ms(s), "ms", 2};
-}
-Row plain(const std::string& key, const std::string& label, double v, const std::string& unit,
-          int dec) {
-    return {key, label, v, v, unit, dec};
+std::string ms_text(double seconds) {
+    return format_significant(u::to_ms(seconds));
 }
 
-std::string render(const std::string& title, const std::vector<std::string>& preamble,
-                   const std::vector<Row>& rows, const std::vector<std::string>& warnings,
-                   const std::vector<std::string>& notes, ReportFormat f,
-                   const std::string& version,
-                   const std::function<void(JsonWriter&)>& extra_json = {},
-                   const std::string& extra_text = "") {
-    if (f == ReportFormat::Json) {
-        JsonWriter j;
-        j.begin_object();
-        j.field("rockshed_version", version);
-        j.field("title", title);
-        for (const Row& r : rows)
-            j.field(r.key, r.si);
-        if (extra_json)
-            extra_json(j);
-        j.string_array("choices", preamble);
-        j.string_array("warnings", warnings);
-        j.string_array("notes", notes);
-        j.end_object();
-        return j.str();
-    }
-    detail::ReportTable t;
-    if (f == ReportFormat::Csv) {
-        t.header = {"key", "value"};
-        for (const Row& r : rows)
-            t.rows.push_back({r.key, fmt::format("{}", finite_or_throw(r.si, r.key.c_str()))});
-        return t.csv();
-    }
-    t.header = {"quantity", "value", "unit"};
-    for (const Row& r : rows)
-        t.rows.push_back({r.label, fixed(r.eng, r.decimals, r.key.c_str()), r.unit});
-    std::string out;
-    const bool md = f == ReportFormat::Markdown;
-    out += md ? "# " + title + "\n\n" : title + "\n\n";
-    for (const std::string& p : preamble)
-        out += (md ? "- " : "  ") + p + "\n";
-    out += "\n";
-    out += md ? t.markdown() : t.text();
-    if (!extra_text.empty())
-        out += "\n" + extra_text;
-    if (!warnings.empty()) {
-        out += md ? "\n## Warnings\n\n" : "\nWarnings\n";
-        for (const std::string& w : warnings)
-            out += (md ? "- " : "  ! ") + w + "\n";
-    }
-    if (!notes.empty()) {
-        out += md ? "\n## Notes\n\n" : "\nNotes\n";
-        for (const std::string& n : notes)
-            out += (md ? "- " : "  ") + n + "\n";
-    }
-    return out;
+// "static + 1 kN/m": the transmitted force that marks the wave's arrival.
+std::string arrival_level(const dem::SceneParams& s) {
+    return fmt::format("static + {} kN/m", format_significant(u::to_kN(s.arrival_threshold)));
+}
+
+std::string definition_keyword(dem::WaveSpeedDefinition d) {
+    return d == dem::WaveSpeedDefinition::Arrival ? "arrival" : "loading";
+}
+
+report::Record version_and_title(const std::string& version, const std::string& title) {
+    report::Record r{"", {}, show::json};
+    r.add(text_column("", "rockshed_version"), Cell::text(version))
+        .add(text_column("", "title"), Cell::text(title));
+    return r;
+}
+
+// The common frame of the DEM reports: title, version, the run's results first.
+report::Document frame(const std::string& title, const std::string& version,
+                       report::Record results) {
+    report::Document doc;
+    doc.title = title;
+    doc.meta = {"rockshed " + version};
+    doc.csv_fields = report::CsvFields::KeyValueRows;
+    doc.add(version_and_title(version, title));
+    doc.add(std::move(results));
+    return doc;
+}
+
+void add_lists(report::Document& doc, std::vector<std::string> choices,
+               std::vector<std::string> warnings, std::vector<std::string> notes) {
+    doc.add(report::List{"choices", "Scene and choices", std::move(choices), show::all});
+    doc.add(report::warnings_list(std::move(warnings)));
+    doc.add(report::notes_list(std::move(notes)));
+}
+
+std::vector<std::string> case_and_choices(const DemRunCase& c) {
+    std::vector<std::string> l{fmt::format("case {}", c.model.file)};
+    l.insert(l.end(), c.choices.begin(), c.choices.end());
+    return l;
 }
 
 std::vector<std::string> scene_lines(const DemRunCase& c, const dem::SceneInfo& s,
                                      const dem::CachedPacking& pk) {
-    std::vector<std::string> l;
     const auto& p = pk.packing.params;
+    auto g = [](double x) { return format_significant(x); };
+    std::vector<std::string> l;
     l.push_back(
         fmt::format("case {}{}", c.model.file, c.model.title.empty() ? "" : " — " + c.model.title));
     l.push_back(fmt::format(
-        "2D DEM, per metre of depth; cushion W = {:g} m x T = {:g} m, {} clumps ({} discs), "
-        "e = {:.3f}, rho = {:.0f} kg/m3 (interior window); packing {}",
-        p.width, p.thickness, s.clumps, s.sand_discs, s.void_ratio, s.density,
+        "2D DEM, per metre of depth; cushion W = {} m x T = {} m, {} clumps ({} discs), "
+        "e = {}, rho = {} kg/m3 (interior window); packing {}",
+        g(p.width), g(p.thickness), s.clumps, s.sand_discs,
+        format_number(s.void_ratio, 3, "void ratio"), format_number(s.density, 0, "density"),
         pk.from_cache ? "from the cache " + pk.path
                       : "generated" + (pk.path.empty() ? "" : " and cached in " + pk.path)));
     l.push_back(fmt::format(
-        "block of discs: D = {:g} m, height {:g} m, {} surface + {} interior discs, edge rounding "
-        "{:g} m, M = {:g} kg/m, I = {:.4g} kg m2 (solid shape {:.4g})",
-        s.block_width, s.block.height, s.block.surface_discs, s.block.interior_discs,
-        s.block.edge_rounding, s.block.mass, s.block.inertia, s.block.solid_inertia));
-    l.push_back(fmt::format("time step {:g} s (stable limit {:.3g} s), {} steps per sample",
-                            s.time_step, s.stable_time_step, s.steps_per_sample));
-    for (const std::string& ch : c.choices)
-        l.push_back(ch);
+        "block of discs: D = {} m, height {} m, {} surface + {} interior discs, edge rounding "
+        "{} m, M = {} kg/m, I = {} kg m2 (solid shape {})",
+        g(s.block_width), g(s.block.height), s.block.surface_discs, s.block.interior_discs,
+        g(s.block.edge_rounding), g(s.block.mass), format_significant(s.block.inertia, 4),
+        format_significant(s.block.solid_inertia, 4)));
+    l.push_back(fmt::format("time step {} s (stable limit {} s), {} steps per sample",
+                            g(s.time_step), format_significant(s.stable_time_step, 3),
+                            s.steps_per_sample));
+    l.insert(l.end(), c.choices.begin(), c.choices.end());
     return l;
+}
+
+report::Record dem_run_results(const DemRunCase& c, const dem::DemRunResult& r) {
+    const dem::DemRunSummary& m = r.summary;
+    const dem::SceneParams& sc = c.scene;
+    const bool cv = sc.mode == dem::LoadingMode::ConstantVelocity;
+    Quantities q("Results");
+    q.plain("velocity_m_s", cv ? "prescribed velocity" : "impact velocity v0", sc.velocity, "m/s",
+            2)
+        .force("peak_impact_force_N", "peak impact force F_f (" + dem_smoothing(sc) + ")",
+               m.peak_impact_force)
+        .time("time_to_peak_s", "time to peak (from first contact)", m.time_to_peak)
+        .force("peak_transmitted_force_N", "peak transmitted force F_t (static included)",
+               m.peak_transmitted_force)
+        .force("peak_transmitted_dynamic_N", "peak transmitted force over static",
+               m.peak_transmitted_dynamic)
+        .force("static_transmitted_force_N", "static transmitted force (before impact)",
+               m.static_transmitted_force)
+        .time("time_to_peak_transmitted_s", "time to peak transmitted force",
+              m.time_to_peak_transmitted)
+        .plain("force_ratio", "F_t (over static) / F_f", m.force_ratio, "-", 3)
+        .plain("max_penetration_m", "max penetration", m.max_penetration, "m", 4)
+        .time("time_of_max_penetration_s", "time of max penetration", m.time_of_max_penetration)
+        .plain("rebound_velocity_m_s",
+               "rebound velocity (largest upward speed after max penetration)", m.rebound_velocity,
+               "m/s", 3)
+        .add(quantity("impulse of the impact force", "kN s/m", "impulse_N_s", 3, u::to_kNs),
+             m.impulse)
+        .time("arrival_time_s", "t_p: first contact to F_t = " + arrival_level(sc), m.arrival_time)
+        .plain("layer_thickness_m", "layer crossed (contact level above the base)",
+               m.layer_thickness, "m", 4)
+        .plain("wave_speed_arrival_m_s", "wave speed, arrival T/t_p (Sect. 2.4)",
+               m.wave_speed_arrival, "m/s", 1)
+        .plain("wave_speed_loading_m_s", "wave speed, loading F/(rho v A') (Sects. 3-4)",
+               m.wave_speed_loading, "m/s", 1)
+        .stress("loading_stress_Pa", "loading stress F/A' on the window", m.loading_stress)
+        .plain("observation_velocity_m_s", "velocity at S = observation penetration",
+               m.observation_velocity, "m/s", 3)
+        .stress("observation_mean_stress_Pa",
+                "mean principal stress of the cells under the block there",
+                m.observation_mean_stress)
+        .stress("observation_impact_stress_Pa", "impact stress F_f / D there",
+                m.observation_impact_stress)
+        .plain("max_overlap_ratio", "largest overlap / smaller radius", m.max_overlap_ratio, "-", 3)
+        .plain("overlap_warning_steps", "contact-steps past the overlap threshold",
+               static_cast<double>(m.overlap_warnings), "-", 0)
+        .time("duration_s", "simulated time", m.duration)
+        .plain("steps", "time steps", static_cast<double>(m.steps), "-", 0)
+        .plain("runtime_s", "runtime (wall clock)", m.runtime_s, "s", 2);
+    return q.record();
+}
+
+report::Table loading_runs_table(const dem::WaveSpeedCalibration& cal) {
+    report::Table t{"loading_runs",
+                    "Constant-velocity runs (flat punch of the case's width)",
+                    {quantity("v", "m/s", "velocity_m_s", 2),
+                     quantity("sigma = F/A'", "kPa", "stress_Pa", 1, u::to_kPa),
+                     quantity("F/(rho v A')", "m/s", "wave_speed_m_s", 1),
+                     quantity("residual", "kPa", "residual_Pa", 1, u::to_kPa),
+                     text_column("plateau (else the rising part)", "plateau"),
+                     quantity("window from", "ms", "window_start_s", 1, u::to_ms),
+                     quantity("window to", "ms", "window_end_s", 1, u::to_ms),
+                     quantity("T/t_p", "m/s", "wave_speed_arrival_m_s", 1),
+                     quantity("max overlap/r", "", "max_overlap_ratio", 2),
+                     quantity("runtime", "s", "runtime_s", 1)}};
+    for (std::size_t i = 0; i < cal.loading.size(); ++i) {
+        const dem::LoadingPoint& p = cal.loading[i];
+        t.add_row({Cell::number(p.velocity), Cell::number(p.stress), Cell::number(p.wave_speed),
+                   Cell::number(cal.fit.residuals_origin[i]), Cell::flag(p.plateau),
+                   Cell::number(p.window_start), Cell::number(p.window_end),
+                   Cell::number(p.wave_speed_arrival), Cell::number(p.max_overlap_ratio),
+                   Cell::number(p.runtime_s)});
+    }
+    return t;
+}
+
+report::Object stiffness_search(const dem::StiffnessSearch& s) {
+    const std::string definition = definition_keyword(s.definition);
+    report::Column kn = quantity("k_n", "N/m", "normal_stiffness_N_m", 0);
+    kn.precision = Precision::significant(4);
+    report::Column ks = kn;
+    ks.label = "k_s", ks.key = "shear_stiffness_N_m";
+    report::Record settings{"", {}, show::all};
+    settings
+        .add(quantity("target Vsigma", "m/s", "target_wave_speed_m_s", 1), Cell::number(s.target))
+        .add(text_column("definition", "definition"), Cell::text(definition))
+        .add(text_column("converged", "converged"), Cell::flag(s.converged))
+        .add(kn, Cell::number(s.normal_stiffness))
+        .add(ks, Cell::number(s.shear_stiffness));
+    report::Table its{"iterations",
+                      "",
+                      {text_column("iteration", "", show::human), kn, ks,
+                       quantity("Vsigma", "m/s", "wave_speed_m_s", 1),
+                       quantity("error", "%", "relative_error", 2, report::percent),
+                       quantity("runtime", "s", "runtime_s", 1)}};
+    for (std::size_t i = 0; i < s.iterations.size(); ++i) {
+        const auto& it = s.iterations[i];
+        its.add_row({Cell::integer(static_cast<long long>(i + 1)),
+                     Cell::number(it.normal_stiffness), Cell::number(it.shear_stiffness),
+                     Cell::number(it.wave_speed), Cell::number(it.relative_error),
+                     Cell::number(it.runtime_s)});
+    }
+    const std::string outcome = s.converged ? fmt::format("converged: k_n = {} N/m, k_s = {} N/m",
+                                                          format_significant(s.normal_stiffness, 4),
+                                                          format_significant(s.shear_stiffness, 4))
+                                            : "NOT converged within max_iterations";
+    return {
+        "stiffness_search",
+        fmt::format(
+            "k_n for the target Vsigma = {} m/s ({} definition; first guess Vsigma ~ sqrt(k_n))",
+            format_significant(s.target), definition),
+        {settings, its, report::Paragraph{outcome}},
+        show::all};
+}
+
+report::Table models_table(const CheckResult& r) {
+    report::Table t{
+        "models",
+        "Analytical model against the DEM",
+        {text_column("model with Vsigma", "name"), quantity("Vsigma", "m/s", "wave_speed_m_s", 1),
+         quantity("peak", "kN/m", "peak_force_N", 1, u::to_kN),
+         quantity("peak error", "%", "peak_force_error", 1, report::percent),
+         quantity("time-to-peak error", "ms", "time_to_peak_error_s", 2, u::to_ms),
+         quantity("first-wave L2 error", "%", "first_wave_l2_error", 1, report::percent),
+         quantity("penetration error", "%", "penetration_error", 1, report::percent),
+         quantity("runtime", "ms", "runtime_s", 2, u::to_ms)}};
+    for (const CheckRun& run : r.runs)
+        t.add_row({Cell::text(std::string(check_run_name(run.kind))), Cell::number(run.wave_speed),
+                   Cell::number(run.model.summary.peak_force), Cell::number(run.peak_force_error),
+                   Cell::number(run.time_to_peak_error), Cell::number(run.first_wave_l2_error),
+                   Cell::number(run.penetration_error), Cell::number(run.runtime_s)});
+    return t;
+}
+
+std::string l2_percent(const CheckRun& run) {
+    return format_number(100.0 * run.first_wave_l2_error, 1, "first-wave L2 error");
+}
+
+// Which DEM definition of Vσ reproduces the DEM's force (docs/validation.md, "Stress-wave
+// velocity: the two definitions do not agree").
+std::vector<std::string> check_findings(const CheckResult& r) {
+    const CheckRun& best = r.runs.at(r.best);
+    std::vector<std::string> out{fmt::format(
+        "the DEM's first wave is reproduced best by Vsigma = {} m/s ({}): first-wave L2 error {} %",
+        format_number(best.wave_speed, 1, "Vsigma"), check_run_name(best.kind), l2_percent(best))};
+    const CheckRun* arrival = r.run(CheckRunKind::Arrival);
+    const CheckRun* loading = r.run(CheckRunKind::LoadingFit);
+    if (arrival && loading) {
+        const bool loading_wins = loading->first_wave_l2_error <= arrival->first_wave_l2_error;
+        out.push_back(fmt::format("of the two DEM definitions, the {} one reproduces the DEM "
+                                  "better: L2 {} % against {} %",
+                                  loading_wins ? "loading" : "arrival",
+                                  l2_percent(loading_wins ? *loading : *arrival),
+                                  l2_percent(loading_wins ? *arrival : *loading)));
+    }
+    return out;
 }
 
 } // namespace
 
+std::string dem_smoothing(const dem::SceneParams& s) {
+    if (s.average_window > 0.0)
+        return ms_text(s.average_window) + " ms moving average";
+    return ms_text(s.output_interval) + " ms interval means";
+}
+
+std::string dem_smoothing_sentence(const dem::SceneParams& s) {
+    if (s.average_window > 0.0)
+        return fmt::format("the {} ms moving average of the {} ms interval means",
+                           ms_text(s.average_window), ms_text(s.output_interval));
+    return fmt::format("the {} ms interval means (no moving average)", ms_text(s.output_interval));
+}
+
 std::string dem_waveform_csv(const dem::DemRunResult& r) {
     std::string out =
         "t_s,impact_force_N,impact_force_avg_N,transmitted_force_N,transmitted_force_avg_N,"
-        "transmitted_dynamic_avg_N,wall_vertical_force_N,penetration_m,velocity_m_s,cell_mean_"
-        "stress_Pa,"
-        "max_overlap_ratio\n";
+        "transmitted_dynamic_avg_N,wall_vertical_force_N,penetration_m,velocity_m_s,"
+        "cell_mean_stress_Pa,max_overlap_ratio\n";
     for (const dem::DemSample& s : r.samples)
-        out += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", finite_or_throw(s.time, "t"),
-                           finite_or_throw(s.impact_force, "impact force"), s.impact_force_avg,
-                           s.transmitted_force, s.transmitted_force_avg, s.transmitted_dynamic_avg,
-                           s.wall_vertical_force, finite_or_throw(s.penetration, "penetration"),
-                           finite_or_throw(s.velocity, "velocity"), s.cell_mean_stress,
-                           s.max_overlap_ratio);
+        out += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", format_exact(s.time, "t"),
+                           format_exact(s.impact_force, "impact force"),
+                           format_exact(s.impact_force_avg, "impact force average"),
+                           format_exact(s.transmitted_force, "transmitted force"),
+                           format_exact(s.transmitted_force_avg, "transmitted force average"),
+                           format_exact(s.transmitted_dynamic_avg, "transmitted force over static"),
+                           format_exact(s.wall_vertical_force, "wall force"),
+                           format_exact(s.penetration, "penetration"),
+                           format_exact(s.velocity, "velocity"),
+                           format_exact(s.cell_mean_stress, "cell mean stress"),
+                           format_exact(s.max_overlap_ratio, "overlap ratio"));
     return out;
 }
 
-std::string dem_run_report(const DemRunCase& c, const dem::DemRunResult& r,
-                           const dem::CachedPacking& pk, ReportFormat f,
-                           const std::string& version) {
+report::Document dem_run_document(const DemRunCase& c, const dem::DemRunResult& r,
+                                  const dem::CachedPacking& pk, const std::string& version) {
     const dem::DemRunSummary& m = r.summary;
     const bool cv = c.scene.mode == dem::LoadingMode::ConstantVelocity;
-    std::vector<Row> rows{
-        plain("velocity_m_s", cv ? "prescribed velocity" : "impact velocity v0", c.scene.velocity,
-              "m/s", 2),
-        force_row("peak_impact_force_N", "peak impact force F_f (1 ms moving average)",
-                  m.peak_impact_force),
-        time_row("time_to_peak_s", "time to peak (from first contact)", m.time_to_peak),
-        force_row("peak_transmitted_force_N", "peak transmitted force F_t (static included)",
-                  m.peak_transmitted_force),
-        force_row("peak_transmitted_dynamic_N", "peak transmitted force over static",
-                  m.peak_transmitted_dynamic),
-        force_row("static_transmitted_force_N", "static transmitted force (before impact)",
-                  m.static_transmitted_force),
-        time_row("time_to_peak_transmitted_s", "time to peak transmitted force",
-                 m.time_to_peak_transmitted),
-        plain("force_ratio", "F_t (over static) / F_f", m.force_ratio, "-", 3),
-        plain("max_penetration_m", "max penetration", m.max_penetration, "m", 4),
-        time_row("time_of_max_penetration_s", "time of max penetration", m.time_of_max_penetration),
-        plain("rebound_velocity_m_s",
-              "rebound velocity (largest upward speed after max penetration)", m.rebound_velocity,
-              "m/s", 3),
-        {"impulse_N_s", "impulse of the impact force", m.impulse, u::to_kNs(m.impulse), "kN s/m",
-         3},
-        time_row("arrival_time_s", "t_p: first contact to F_t = static + 1 kN/m", m.arrival_time),
-        plain("layer_thickness_m", "layer crossed (contact level above the base)",
-              m.layer_thickness, "m", 4),
-        plain("wave_speed_arrival_m_s", "wave speed, arrival T/t_p (Sect. 2.4)",
-              m.wave_speed_arrival, "m/s", 1),
-        plain("wave_speed_loading_m_s", "wave speed, loading F/(rho v A') (Sects. 3-4)",
-              m.wave_speed_loading, "m/s", 1),
-        {"loading_stress_Pa", "loading stress F/A' on the window", m.loading_stress,
-         u::to_kPa(m.loading_stress), "kPa", 1},
-        plain("observation_velocity_m_s", "velocity at S = observation penetration",
-              m.observation_velocity, "m/s", 3),
-        {"observation_mean_stress_Pa", "mean principal stress of the cells under the block there",
-         m.observation_mean_stress, u::to_kPa(m.observation_mean_stress), "kPa", 1},
-        {"observation_impact_stress_Pa", "impact stress F_f / D there", m.observation_impact_stress,
-         u::to_kPa(m.observation_impact_stress), "kPa", 1},
-        plain("max_overlap_ratio", "largest overlap / smaller radius", m.max_overlap_ratio, "-", 3),
-        plain("overlap_warning_steps", "contact-steps past the overlap threshold",
-              static_cast<double>(m.overlap_warnings), "-", 0),
-        time_row("duration_s", "simulated time", m.duration),
-        plain("steps", "time steps", static_cast<double>(m.steps), "-", 0),
-        plain("runtime_s", "runtime (wall clock)", m.runtime_s, "s", 2),
-    };
+    report::Document doc = frame(
+        std::string("DEM ") + (cv ? "constant-velocity loading" : "free-fall impact") + " run",
+        version, dem_run_results(c, r));
+    report::Record extra{"", {}, show::json};
+    extra.add(text_column("", "mode"), Cell::text(cv ? "constant_velocity" : "free_fall"))
+        .add(text_column("", "loading_plateau"), Cell::flag(m.loading_plateau))
+        .add(text_column("", "arrival_found"), Cell::flag(m.arrival_found))
+        .add(quantity("", "m", "edge_rounding_m", 3), Cell::number(r.scene.block.edge_rounding))
+        .add(quantity("", "", "void_ratio", 3), Cell::number(r.scene.void_ratio))
+        .add(quantity("", "kg/m3", "density_kg_m3", 0), Cell::number(r.scene.density))
+        .add(text_column("", "packing_from_cache"), Cell::flag(pk.from_cache))
+        .add(text_column("", "end_reason"), Cell::text(m.end_reason));
+    doc.add(extra);
     std::vector<std::string> notes = m.notes;
-    notes.push_back("peaks are taken from the 1 ms moving average of the 0.5 ms interval means "
-                    "(seed paper Sect. 2.3)");
+    notes.push_back("peaks are taken from " + dem_smoothing_sentence(c.scene) +
+                    " (seed paper Sect. 2.3)");
     notes.push_back("stopped at " + m.end_reason);
     notes.push_back(
         "stress: sigma_ij = -(1/V) sum x_i F_j per particle, compression positive; cells of " +
-        fmt::format("{:g}", c.scene.cell_size) +
+        format_significant(c.scene.cell_size) +
         " m, the uppermost row excluded (seed paper Sect. 2.3)");
     std::vector<std::string> warnings = c.warnings;
     warnings.insert(warnings.end(), m.warnings.begin(), m.warnings.end());
-    const std::string title =
-        std::string("DEM ") + (cv ? "constant-velocity loading" : "free-fall impact") + " run";
-    return render(title, scene_lines(c, r.scene, pk), rows, warnings, notes, f, version,
-                  [&](JsonWriter& j) {
-                      j.field("mode", cv ? "constant_velocity" : "free_fall");
-                      j.field("loading_plateau", m.loading_plateau);
-                      j.field("arrival_found", m.arrival_found);
-                      j.field("edge_rounding_m", r.scene.block.edge_rounding);
-                      j.field("void_ratio", r.scene.void_ratio);
-                      j.field("density_kg_m3", r.scene.density);
-                      j.field("packing_from_cache", pk.from_cache);
-                      j.field("end_reason", m.end_reason);
-                  });
+    add_lists(doc, scene_lines(c, r.scene, pk), std::move(warnings), std::move(notes));
+    return doc;
+}
+
+std::string dem_run_report(const DemRunCase& c, const dem::DemRunResult& r,
+                           const dem::CachedPacking& pk, ReportFormat format,
+                           const std::string& version) {
+    return report::render(dem_run_document(c, r, pk, version), format);
+}
+
+report::Document dem_calibration_document(const DemRunCase& c, const dem::WaveSpeedCalibration& cal,
+                                          const std::optional<dem::StiffnessSearch>& search,
+                                          const std::string& version) {
+    const dem::DemRunSummary& ff = cal.free_fall.summary;
+    Quantities q("Results");
+    q.plain("density_kg_m3", "cushion density rho (DEM, interior window)", cal.density, "kg/m3", 1)
+        .plain("wave_speed_arrival_m_s", "Vsigma, arrival T/t_p (free fall)",
+               cal.wave_speed_arrival, "m/s", 1)
+        .time("arrival_time_s", "t_p of the free-fall run", ff.arrival_time)
+        .plain("wave_speed_loading_m_s", "Vsigma, loading: fit sigma = rho Vsigma v",
+               cal.wave_speed_loading, "m/s", 1)
+        .add(quantity("fitted slope rho Vsigma (through the origin)", "kPa s/m", "fit_slope_Pa_s_m",
+                      1, u::to_kPa),
+             cal.fit.slope_origin)
+        .stress("fit_rms_residual_Pa", "rms residual of the fit", cal.fit.rms_residual_origin)
+        .stress("line_intercept_Pa", "line with intercept: intercept", cal.fit.intercept)
+        .plain("line_wave_speed_m_s", "line with intercept: slope / rho",
+               cal.fit.slope / cal.density, "m/s", 1)
+        .plain("line_r_squared", "line with intercept: R^2", cal.fit.r_squared, "-", 4)
+        .force("free_fall_peak_impact_force_N", "free fall: peak impact force",
+               ff.peak_impact_force)
+        .plain("runtime_s", "runtime of all runs", cal.runtime_s, "s", 1);
+    report::Document doc =
+        frame("DEM calibration of the stress-wave velocity", version, q.record());
+    doc.add(loading_runs_table(cal));
+    if (search)
+        doc.add(stiffness_search(*search));
+    std::vector<std::string> notes{
+        fmt::format(
+            "arrival: Vsigma = T / t_p, t_p from first contact to the transmitted force {} kN/m "
+            "over static (seed paper Sect. 2.4, Fig. 5)",
+            format_significant(u::to_kN(c.scene.arrival_threshold))),
+        "loading: sigma = F/A' averaged from full engagement (S >= profile height + d_max) to the "
+        "return of the "
+        "wave reflected from the base (2T/Vsigma_loading, iterated), fitted by sigma = rho Vsigma "
+        "v through the "
+        "origin (seed paper Sects. 3-5.1)",
+        "the two definitions need not agree (docs/validation.md); the model uses Vsigma in sigma = "
+        "rho Vsigma v, "
+        "so the loading one is the calibration for the model"};
+    add_lists(doc, case_and_choices(c), cal.warnings, std::move(notes));
+    return doc;
 }
 
 std::string dem_calibration_report(const DemRunCase& c, const dem::WaveSpeedCalibration& cal,
                                    const std::optional<dem::StiffnessSearch>& search,
-                                   ReportFormat f, const std::string& version) {
-    const dem::DemRunSummary& ff = cal.free_fall.summary;
-    std::vector<Row> rows{
-        plain("density_kg_m3", "cushion density rho (DEM, interior window)", cal.density, "kg/m3",
-              1),
-        plain("wave_speed_arrival_m_s", "Vsigma, arrival T/t_p (free fall)", cal.wave_speed_arrival,
-              "m/s", 1),
-        time_row("arrival_time_s", "t_p of the free-fall run", ff.arrival_time),
-        plain("wave_speed_loading_m_s", "Vsigma, loading: fit sigma = rho Vsigma v",
-              cal.wave_speed_loading, "m/s", 1),
-        {"fit_slope_Pa_s_m", "fitted slope rho Vsigma (through the origin)", cal.fit.slope_origin,
-         cal.fit.slope_origin / 1e3, "kPa s/m", 1},
-        {"fit_rms_residual_Pa", "rms residual of the fit", cal.fit.rms_residual_origin,
-         u::to_kPa(cal.fit.rms_residual_origin), "kPa", 1},
-        {"line_intercept_Pa", "line with intercept: intercept", cal.fit.intercept,
-         u::to_kPa(cal.fit.intercept), "kPa", 1},
-        plain("line_wave_speed_m_s", "line with intercept: slope / rho",
-              cal.fit.slope / cal.density, "m/s", 1),
-        plain("line_r_squared", "line with intercept: R^2", cal.fit.r_squared, "-", 4),
-        force_row("free_fall_peak_impact_force_N", "free fall: peak impact force",
-                  ff.peak_impact_force),
-        plain("runtime_s", "runtime of all runs", cal.runtime_s, "s", 1),
-    };
-    detail::ReportTable pts;
-    pts.header = {"v [m/s]",    "sigma = F/A' [kPa]", "F/(rho v A') [m/s]", "residual [kPa]",
-                  "plateau",    "window [ms]",        "T/t_p [m/s]",        "max overlap/r",
-                  "runtime [s]"};
-    for (std::size_t i = 0; i < cal.loading.size(); ++i) {
-        const dem::LoadingPoint& p = cal.loading[i];
-        pts.rows.push_back(
-            {fixed(p.velocity, 2, "v"), fixed(u::to_kPa(p.stress), 1, "stress"),
-             fixed(p.wave_speed, 1, "Vs"),
-             fixed(u::to_kPa(cal.fit.residuals_origin[i]), 1, "residual"),
-             p.plateau ? "yes" : "no (rising part)",
-             fmt::format("{:.1f}-{:.1f}", u::to_ms(p.window_start), u::to_ms(p.window_end)),
-             fixed(p.wave_speed_arrival, 1, "arrival"), fixed(p.max_overlap_ratio, 2, "overlap"),
-             fixed(p.runtime_s, 1, "runtime")});
-    }
-    detail::ReportTable its;
-    if (search) {
-        its.header = {"iteration",    "k_n [N/m]", "k_s [N/m]",
-                      "Vsigma [m/s]", "error [%]", "runtime [s]"};
-        for (std::size_t i = 0; i < search->iterations.size(); ++i) {
-            const auto& it = search->iterations[i];
-            its.rows.push_back(
-                {std::to_string(i + 1), fmt::format("{:.4g}", it.normal_stiffness),
-                 fmt::format("{:.4g}", it.shear_stiffness), fixed(it.wave_speed, 1, "Vs"),
-                 fixed(100.0 * it.relative_error, 2, "error"), fixed(it.runtime_s, 1, "runtime")});
-        }
-    }
-    const bool md = f == ReportFormat::Markdown;
-    std::string extra = (md ? "## Constant-velocity runs (flat punch of the case's width)\n\n"
-                            : "Constant-velocity runs (flat punch of the case's width)\n");
-    extra += md ? pts.markdown() : pts.text();
-    if (search) {
-        extra +=
-            md ? fmt::format("\n## k_n for the target Vsigma = {:g} m/s ({})\n\n", search->target,
-                             search->definition == dem::WaveSpeedDefinition::Arrival ? "arrival"
-                                                                                     : "loading")
-               : fmt::format("\nk_n for the target Vsigma = {:g} m/s ({} definition; first guess "
-                             "Vsigma ~ sqrt(k_n))\n",
-                             search->target,
-                             search->definition == dem::WaveSpeedDefinition::Arrival ? "arrival"
-                                                                                     : "loading");
-        extra += md ? its.markdown() : its.text();
-        extra += fmt::format("{}{}\n", md ? "\n" : "  ",
-                             search->converged
-                                 ? fmt::format("converged: k_n = {:.4g} N/m, k_s = {:.4g} N/m",
-                                               search->normal_stiffness, search->shear_stiffness)
-                                 : "NOT converged within max_iterations");
-    }
-    std::vector<std::string> pre{fmt::format("case {}", c.model.file)};
-    for (const std::string& ch : c.choices)
-        pre.push_back(ch);
-    std::vector<std::string> notes{
-        "arrival: Vsigma = T / t_p, t_p from first contact to the transmitted force 1 kN/m over "
-        "static (seed paper Sect. 2.4, Fig. 5)",
-        "loading: sigma = F/A' averaged from full engagement (S >= profile height + d_max) to the "
-        "return of the wave reflected from the base (2T/Vsigma_loading, iterated), "
-        "fitted by sigma = rho Vsigma v through the origin (seed paper Sects. 3-5.1)",
-        "the two definitions need not agree (design.md); the model uses Vsigma in sigma = rho "
-        "Vsigma v, so the loading "
-        "one is the calibration for the model"};
-    std::vector<std::string> warnings = cal.warnings;
-    return render(
-        "DEM calibration of the stress-wave velocity", pre, rows, warnings, notes, f, version,
-        [&](JsonWriter& j) {
-            j.key("loading_runs").begin_array();
-            for (std::size_t i = 0; i < cal.loading.size(); ++i) {
-                const auto& p = cal.loading[i];
-                j.begin_object();
-                j.field("velocity_m_s", p.velocity).field("stress_Pa", p.stress);
-                j.field("wave_speed_m_s", p.wave_speed)
-                    .field("residual_Pa", cal.fit.residuals_origin[i]);
-                j.field("plateau", p.plateau).field("window_start_s", p.window_start);
-                j.field("window_end_s", p.window_end)
-                    .field("wave_speed_arrival_m_s", p.wave_speed_arrival);
-                j.field("max_overlap_ratio", p.max_overlap_ratio).field("runtime_s", p.runtime_s);
-                j.end_object();
-            }
-            j.end_array();
-            if (search) {
-                j.key("stiffness_search").begin_object();
-                j.field("target_wave_speed_m_s", search->target);
-                j.field("definition", search->definition == dem::WaveSpeedDefinition::Arrival
-                                          ? "arrival"
-                                          : "loading");
-                j.field("converged", search->converged);
-                j.field("normal_stiffness_N_m", search->normal_stiffness);
-                j.field("shear_stiffness_N_m", search->shear_stiffness);
-                j.key("iterations").begin_array();
-                for (const auto& it : search->iterations) {
-                    j.begin_object();
-                    j.field("normal_stiffness_N_m", it.normal_stiffness);
-                    j.field("shear_stiffness_N_m", it.shear_stiffness);
-                    j.field("wave_speed_m_s", it.wave_speed);
-                    j.field("relative_error", it.relative_error);
-                    j.field("runtime_s", it.runtime_s);
-                    j.end_object();
-                }
-                j.end_array();
-                j.end_object();
-            }
-        },
-        extra);
+                                   ReportFormat format, const std::string& version) {
+    return report::render(dem_calibration_document(c, cal, search, version), format);
 }
 
-std::string check_report(const DemRunCase& c, const CheckResult& r, ReportFormat f,
-                         const std::string& version) {
+report::Document check_document(const DemRunCase& c, const CheckResult& r,
+                                const std::string& version) {
     const dem::DemRunSummary& d = r.dem.summary;
-    std::vector<Row> rows{
-        force_row("dem_peak_impact_force_N", "DEM: peak impact force (1 ms moving average)",
-                  d.peak_impact_force),
-        time_row("dem_time_to_peak_s", "DEM: time to peak", d.time_to_peak),
-        plain("dem_max_penetration_m", "DEM: max penetration", d.max_penetration, "m", 4),
-        time_row("dem_first_wave_end_s", "DEM: end of the first wave", r.first_wave_end),
-        plain("dem_free_fall_runtime_s", "DEM: runtime of the free-fall run", d.runtime_s, "s", 2),
-        plain("dem_runtime_s", "DEM: runtime of all runs (free fall + loading runs)",
-              r.calibration.runtime_s, "s", 2),
-        plain("wave_speed_arrival_m_s", "Vsigma arrival (DEM free fall)", d.wave_speed_arrival,
-              "m/s", 1),
-        plain("wave_speed_loading_m_s", "Vsigma loading (DEM, fit over the loading velocities)",
-              r.calibration.wave_speed_loading, "m/s", 1),
-        plain("density_kg_m3", "rho (DEM cushion)", r.model.density, "kg/m3", 1),
-    };
-    detail::ReportTable t;
-    t.header = {"model with Vsigma",
-                "Vsigma [m/s]",
-                "peak [kN/m]",
-                "peak error [%]",
-                "time-to-peak error [ms]",
-                "first-wave L2 error [%]",
-                "penetration error [%]",
-                "runtime [ms]"};
-    for (const CheckRun& run : r.runs)
-        t.rows.push_back({run.name, fixed(run.wave_speed, 1, "Vs"),
-                          fixed(u::to_kN(run.model.summary.peak_force), 1, "peak"),
-                          fixed(100.0 * run.peak_force_error, 1, "peak error"),
-                          fixed(u::to_ms(run.time_to_peak_error), 2, "t error"),
-                          fixed(100.0 * run.first_wave_l2_error, 1, "L2"),
-                          fixed(100.0 * run.penetration_error, 1, "S error"),
-                          fixed(u::to_ms(run.runtime_s), 2, "runtime")});
-    const bool md = f == ReportFormat::Markdown;
-    std::string extra = md ? "## Analytical model against the DEM\n\n" + t.markdown()
-                           : "Analytical model against the DEM\n" + t.text();
-    const CheckRun& best = r.runs[r.best];
-    extra +=
-        fmt::format("{}the DEM's first wave is reproduced best by Vsigma = {:.1f} m/s ({}): "
-                    "first-wave L2 error {:.1f} %\n",
-                    md ? "\n" : "  ", best.wave_speed, best.name, 100.0 * best.first_wave_l2_error);
-    // Of the two DEM definitions, which one reproduces the DEM (design.md)?
-    const CheckRun* arrival = nullptr;
-    const CheckRun* loading = nullptr;
-    for (const CheckRun& run : r.runs) {
-        if (run.name.rfind("arrival", 0) == 0)
-            arrival = &run;
-        if (run.name.rfind("loading (DEM, fit", 0) == 0)
-            loading = &run;
-    }
-    if (arrival && loading) {
-        const CheckRun* w =
-            loading->first_wave_l2_error <= arrival->first_wave_l2_error ? loading : arrival;
-        extra += fmt::format("{}of the two DEM definitions, the {} one reproduces the DEM better: "
-                             "L2 {:.1f} % against {:.1f} %\n",
-                             md ? "\n" : "  ", w == loading ? "loading" : "arrival",
-                             100.0 * w->first_wave_l2_error,
-                             100.0 * (w == loading ? arrival : loading)->first_wave_l2_error);
-    }
-    std::vector<std::string> pre{fmt::format("case {}", c.model.file)};
-    for (const std::string& ch : c.choices)
-        pre.push_back(ch);
+    Quantities q("DEM and the Vsigma it gives");
+    q.force("dem_peak_impact_force_N", "DEM: peak impact force (" + dem_smoothing(c.scene) + ")",
+            d.peak_impact_force)
+        .time("dem_time_to_peak_s", "DEM: time to peak", d.time_to_peak)
+        .plain("dem_max_penetration_m", "DEM: max penetration", d.max_penetration, "m", 4)
+        .time("dem_first_wave_end_s", "DEM: end of the first wave", r.first_wave_end)
+        .plain("dem_free_fall_runtime_s", "DEM: runtime of the free-fall run", d.runtime_s, "s", 2)
+        .plain("dem_runtime_s", "DEM: runtime of all runs (free fall + loading runs)",
+               r.calibration.runtime_s, "s", 2)
+        .plain("wave_speed_arrival_m_s", "Vsigma arrival (DEM free fall)", d.wave_speed_arrival,
+               "m/s", 1)
+        .plain("wave_speed_loading_m_s", "Vsigma loading (DEM, fit over the loading velocities)",
+               r.calibration.wave_speed_loading, "m/s", 1)
+        .plain("density_kg_m3", "rho (DEM cushion)", r.model.density, "kg/m3", 1);
+    report::Document doc = frame("Analytical model vs DEM on the same scene", version, q.record());
+    doc.add(models_table(r));
+    doc.add(report::Record{"",
+                           {{text_column("", "best"),
+                             Cell::text(std::string(check_run_name(r.runs.at(r.best).kind)))}},
+                           show::json});
+    for (const std::string& finding : check_findings(r))
+        doc.add(report::Paragraph{finding});
+    const std::string samples = format_significant(u::to_ms(c.scene.output_interval));
     std::vector<std::string> notes{
-        "errors are (model - DEM) / DEM; L2 over the DEM's first wave (to the trough before the "
-        "second wave, the "
-        "wave reflected from the base; else until the 1 ms average falls to 1 % of the peak), on "
-        "the DEM's 0.5 ms samples; the model has no reflected wave (design.md)",
+        fmt::format("errors are (model - DEM) / DEM; L2 over the DEM's first wave (to the trough "
+                    "before the second "
+                    "wave, the wave reflected from the base; else until the {} falls to 1 % of the "
+                    "peak), on the "
+                    "DEM's {} ms samples; the model has no reflected wave (docs/model.md)",
+                    dem_smoothing(c.scene), samples),
         "the model uses the DEM cushion's density and the DEM block's edge rounding; penetration "
-        "error: the model's S at "
-        "the end of its first wave against the DEM's largest S",
-        "peaks: the DEM's from the 1 ms moving average of 0.5 ms interval means (seed paper Sect. "
-        "2.3)"};
+        "error: the "
+        "model's S at the end of its first wave against the DEM's largest S",
+        "peaks: the DEM's from " + dem_smoothing_sentence(c.scene) + " (seed paper Sect. 2.3)"};
     std::vector<std::string> warnings = c.warnings;
     warnings.insert(warnings.end(), d.warnings.begin(), d.warnings.end());
     for (const std::string& w : r.calibration.warnings)
         warnings.push_back("loading runs: " + w);
-    return render(
-        "Analytical model vs DEM on the same scene", pre, rows, warnings, notes, f, version,
-        [&](JsonWriter& j) {
-            j.key("models").begin_array();
-            for (const CheckRun& run : r.runs) {
-                j.begin_object();
-                j.field("name", run.name).field("wave_speed_m_s", run.wave_speed);
-                j.field("peak_force_N", run.model.summary.peak_force);
-                j.field("peak_force_error", run.peak_force_error);
-                j.field("time_to_peak_error_s", run.time_to_peak_error);
-                j.field("first_wave_l2_error", run.first_wave_l2_error);
-                j.field("penetration_error", run.penetration_error);
-                j.field("runtime_s", run.runtime_s);
-                j.end_object();
-            }
-            j.end_array();
-            j.field("best", r.runs[r.best].name);
-        },
-        extra);
+    add_lists(doc, case_and_choices(c), std::move(warnings), std::move(notes));
+    return doc;
+}
+
+std::string check_report(const DemRunCase& c, const CheckResult& r, ReportFormat format,
+                         const std::string& version) {
+    return report::render(check_document(c, r, version), format);
 }
 
 } // namespace rockshed::io

@@ -1,7 +1,9 @@
 #include "rockshed/io/figures.hpp"
 
-#include "rockshed/core/units.hpp"
 #include "rockshed/core/study_parameters.hpp"
+#include "rockshed/core/units.hpp"
+#include "rockshed/io/dem_run_report.hpp"
+#include "rockshed/io/number_format.hpp"
 #include "rockshed/io/report.hpp"
 
 #include <fmt/format.h>
@@ -29,19 +31,36 @@ plot::Figure impact_figure(const Case& c, const core::ImpactResult& r) {
     const std::string title = c.title.empty() ? c.file : c.title;
     plot::Figure f;
     f.title = title;
-    f.panels.push_back({fmt::format("impact force on the block, peak {:.1f} {} at {:.2f} ms",
-                                    units::to_kN(r.summary.peak_force), fu, units::to_ms(r.summary.time_to_peak)),
-                        "time t [ms]", "force F [" + fu + "]", {force}, {}, false, false});
-    f.panels.push_back({"penetration", "time t [ms]", "penetration S [m]", {pen}, {}, false, false});
-    f.panels.push_back({"block velocity", "time t [ms]", "velocity v [m/s]", {vel}, {}, false, false});
+    f.panels.push_back(
+        {fmt::format("impact force on the block, peak {} {} at {} ms",
+                     format_number(units::to_kN(r.summary.peak_force), 1, "peak force"), fu,
+                     format_number(units::to_ms(r.summary.time_to_peak), 2, "time to peak")),
+         "time t [ms]",
+         "force F [" + fu + "]",
+         {force},
+         {},
+         false,
+         false});
+    f.panels.push_back(
+        {"penetration", "time t [ms]", "penetration S [m]", {pen}, {}, false, false});
+    f.panels.push_back(
+        {"block velocity", "time t [ms]", "velocity v [m/s]", {vel}, {}, false, false});
     return f;
 }
 
 plot::Figure compare_figure(const CompareReport& report) {
-    plot::Panel bars{"peak impact force on a 3D block (design formulas and, for a 3D case, the model)",
-                     "peak force [kN]", "", {}, {}, false, false};
+    plot::Panel bars{
+        "peak impact force on a 3D block (design formulas and, for a 3D case, the model)",
+        "peak force [kN]",
+        "",
+        {},
+        {},
+        false,
+        false};
     for (const auto& row : report.rows)
-        if (row.peak_force) bars.bars.push_back({row.method + " [" + row.confidence + "]", units::to_kN(*row.peak_force)});
+        if (row.peak_force)
+            bars.bars.push_back(
+                {row.method + " [" + row.confidence + "]", units::to_kN(*row.peak_force)});
     plot::Figure f;
     f.title = report.title;
     f.panels.push_back(bars);
@@ -49,8 +68,9 @@ plot::Figure compare_figure(const CompareReport& report) {
     return f;
 }
 
-plot::Figure check_figure(const CheckResult& r) {
-    plot::Series dem_force{"DEM (1 ms moving average)", {}, {}, plot::Series::Style::Line};
+plot::Figure check_figure(const DemRunCase& c, const CheckResult& r) {
+    plot::Series dem_force{
+        "DEM (" + dem_smoothing(c.scene) + ")", {}, {}, plot::Series::Style::Line};
     plot::Series dem_pen{"DEM", {}, {}, plot::Series::Style::Line};
     for (const auto& s : r.dem.samples) {
         dem_force.x.push_back(units::to_ms(s.time));
@@ -58,11 +78,21 @@ plot::Figure check_figure(const CheckResult& r) {
         dem_pen.x.push_back(units::to_ms(s.time));
         dem_pen.y.push_back(s.penetration);
     }
-    plot::Panel force{"impact force on the block: analytical model against the DEM", "time t [ms]",
-                      "force F [kN/m]", {dem_force}, {}, false, false};
-    plot::Panel pen{"penetration", "time t [ms]", "penetration S [m]", {dem_pen}, {}, false, false, true};
+    plot::Panel force{"impact force on the block: analytical model against the DEM",
+                      "time t [ms]",
+                      "force F [kN/m]",
+                      {dem_force},
+                      {},
+                      false,
+                      false};
+    plot::Panel pen{"penetration", "time t [ms]", "penetration S [m]", {dem_pen}, {}, false,
+                    false,         true};
     for (const auto& run : r.runs) {
-        plot::Series f{fmt::format("model, Vσ = {:.1f} m/s ({})", run.wave_speed, run.name), {}, {},
+        plot::Series f{fmt::format("model, Vσ = {} m/s ({})",
+                                   format_number(run.wave_speed, 1, "Vσ"),
+                                   check_run_name(run.kind)),
+                       {},
+                       {},
                        plot::Series::Style::Dashed};
         plot::Series p{f.label, {}, {}, plot::Series::Style::Dashed};
         for (const auto& w : run.model.waveform) {
@@ -83,18 +113,27 @@ plot::Figure check_figure(const CheckResult& r) {
 plot::Figure batch_figure(const std::vector<BatchRow>& rows) {
     std::vector<const BatchRow*> ok;
     for (const auto& r : rows)
-        if (r.ok()) ok.push_back(&r);
-    if (ok.empty()) throw std::runtime_error("--plot: no row of the batch ran");
+        if (r.ok())
+            ok.push_back(&r);
+    if (ok.empty())
+        throw std::runtime_error("--plot: no row of the batch ran");
     plot::Figure f;
     f.title = "batch";
     const bool swept = std::all_of(ok.begin(), ok.end(), [&](const BatchRow* r) {
-        return !r->varied.empty() && r->varied.front().parameter == ok.front()->varied.front().parameter;
+        return !r->varied.empty() &&
+               r->varied.front().parameter == ok.front()->varied.front().parameter;
     });
     if (!swept) {
-        plot::Panel bars{"peak impact force of each case (2D cases per metre)", "peak force [kN or kN/m]", "", {}, {},
-                         false, false};
+        plot::Panel bars{"peak impact force of each case (2D cases per metre)",
+                         "peak force [kN or kN/m]",
+                         "",
+                         {},
+                         {},
+                         false,
+                         false};
         for (const BatchRow* r : ok)
-            bars.bars.push_back({fmt::format("{}: {}", r->index, std::filesystem::path(r->case_file).stem().string()),
+            bars.bars.push_back({fmt::format("{}: {}", r->index,
+                                             std::filesystem::path(r->case_file).stem().string()),
                                  units::to_kN(r->summary->peak_force)});
         f.panels.push_back(bars);
         f.panel_height_px = std::max(220, 80 + 40 * static_cast<int>(bars.bars.size()));
@@ -108,15 +147,28 @@ plot::Figure batch_figure(const std::vector<BatchRow>& rows) {
         std::string key;
         if (r->varied.size() > 1) {
             const auto& e = core::study_parameter_entry(r->varied[1].parameter);
-            key = fmt::format("{} = {:g} {}", e.keyword, r->varied[1].value / e.si_per_case_unit, e.case_unit);
+            key = fmt::format("{} = {} {}", e.keyword,
+                              format_significant(r->varied[1].value / e.si_per_case_unit),
+                              e.case_unit);
         }
-        auto it = std::find_if(curves.begin(), curves.end(), [&](const auto& c) { return c.first == key; });
-        if (it == curves.end()) curves.push_back({key, {r}});
-        else it->second.push_back(r);
+        auto it = std::find_if(curves.begin(), curves.end(),
+                               [&](const auto& c) { return c.first == key; });
+        if (it == curves.end())
+            curves.push_back({key, {r}});
+        else
+            it->second.push_back(r);
     }
     const std::string fu = force_unit(ok.front()->dimension);
-    plot::Panel force{"peak impact force", x_label, "peak force [" + fu + "]", {}, {}, false, false, true};
-    plot::Panel pen{"penetration at the end of the first wave", x_label, "penetration [m]", {}, {}, false, false, true};
+    plot::Panel force{
+        "peak impact force", x_label, "peak force [" + fu + "]", {}, {}, false, false, true};
+    plot::Panel pen{"penetration at the end of the first wave",
+                    x_label,
+                    "penetration [m]",
+                    {},
+                    {},
+                    false,
+                    false,
+                    true};
     plot::Panel dur{"first-wave duration", x_label, "duration [ms]", {}, {}, false, false, true};
     for (const auto& [label, members] : curves) {
         plot::Series a{label, {}, {}, plot::Series::Style::Line}, b = a, c = a;

@@ -1,11 +1,10 @@
 #include "rockshed/io/html_report.hpp"
 
-#include "rockshed/core/units.hpp"
-#include "rockshed/io/output_file.hpp"
 #include "rockshed/io/report.hpp"
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace rockshed::io {
@@ -44,7 +43,8 @@ constexpr const char* self_check = R"js(
 std::string svg_body(const std::string& svg) {
     // Drop any XML prolog / doctype: the <svg> element is embedded as is.
     const auto at = svg.find("<svg");
-    if (at == std::string::npos) throw std::runtime_error("report: a figure is not SVG");
+    if (at == std::string::npos)
+        throw std::runtime_error("report: a figure is not SVG");
     return svg.substr(at);
 }
 
@@ -54,91 +54,221 @@ std::string html_escape(const std::string& s) {
     std::string out;
     for (char ch : s) {
         switch (ch) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        default: out += ch;
+        case '&':
+            out += "&amp;";
+            break;
+        case '<':
+            out += "&lt;";
+            break;
+        case '>':
+            out += "&gt;";
+            break;
+        case '"':
+            out += "&quot;";
+            break;
+        default:
+            out += ch;
         }
     }
     return out;
 }
 
+namespace {
+
+namespace show = report::show;
+using report::Cell;
+
+bool for_reader(report::Show s) {
+    return (s & show::markdown) != 0;
+}
+
+// A number carries its SI value and key, so that a test can hold the page against the
+// JSON report.
+std::string html_cell(const report::Column& c, const Cell& cell, bool row_ok,
+                      const std::string& id) {
+    if (cell.kind() == Cell::Kind::Number && row_ok) {
+        const double shown = c.to_display ? c.to_display(cell.number()) : cell.number();
+        return fmt::format("<td class=\"num\" data-key=\"{}\" data-si=\"{}\">{}</td>",
+                           html_escape(id + c.key), format_exact(cell.number(), c.key),
+                           format_number(shown, c.precision, c.key));
+    }
+    switch (cell.kind()) {
+    case Cell::Kind::Integer:
+        return fmt::format("<td class=\"num\">{}</td>", cell.integer());
+    case Cell::Kind::Text:
+        return "<td>" + html_escape(cell.text()) + "</td>";
+    case Cell::Kind::Flag:
+        return cell.flag() ? "<td>yes</td>" : "<td>no</td>";
+    default:
+        return "<td class=\"num\">–</td>";
+    }
+}
+
+std::string header_of(const report::Column& c) {
+    return html_escape(c.unit.empty() ? c.label : c.label + " [" + c.unit + "]");
+}
+
+std::string html_part(const report::Node& n);
+
+std::string html_record(const report::Record& r) {
+    std::string h = "<table>\n<tr><th>quantity</th><th>value</th><th>unit</th></tr>\n";
+    for (const auto& f : r.fields)
+        if (for_reader(f.column.show))
+            h += "<tr><td>" + html_escape(f.column.label) + "</td>" +
+                 html_cell(f.column, f.value, true, "") + "<td>" + html_escape(f.column.unit) +
+                 "</td></tr>\n";
+    return h + "</table>\n";
+}
+
+// A table for a reader; `id_key` names the column whose text prefixes the data-key of
+// the row's numbers ("japan-manual_peak_force_N").
+std::string html_table(const report::Table& t, const std::string& id_key) {
+    std::vector<std::size_t> cols;
+    for (std::size_t k = 0; k < t.columns.size(); ++k) {
+        if (!for_reader(t.columns[k].show))
+            continue;
+        const bool any = std::any_of(t.rows.begin(), t.rows.end(), [&](const report::Row& r) {
+            return r.cells.at(k).kind() != Cell::Kind::Absent &&
+                   r.cells[k].kind() != Cell::Kind::Nested;
+        });
+        if (any)
+            cols.push_back(k);
+    }
+    std::string h = "<table>\n<tr>";
+    for (const std::size_t k : cols)
+        h += "<th>" + header_of(t.columns[k]) + "</th>";
+    if (t.status)
+        h += "<th>" + html_escape(t.status->label) + "</th>";
+    h += "</tr>\n";
+    std::string details;
+    for (const report::Row& r : t.rows) {
+        if (!for_reader(r.show))
+            continue;
+        std::string id, title;
+        for (std::size_t k = 0; k < t.columns.size(); ++k) {
+            if (t.columns[k].key == id_key && r.cells[k].kind() == Cell::Kind::Text)
+                id = r.cells[k].text() + "_";
+            if (title.empty() && for_reader(t.columns[k].show) &&
+                r.cells[k].kind() == Cell::Kind::Text)
+                title = r.cells[k].text();
+            if (for_reader(t.columns[k].show) && r.cells[k].kind() == Cell::Kind::Nested) {
+                const std::string part = html_part(r.cells[k].nested());
+                if (!part.empty())
+                    details +=
+                        "<h3>" + html_escape(title + ": " + t.columns[k].label) + "</h3>\n" + part;
+            }
+        }
+        h += "<tr>";
+        for (const std::size_t k : cols)
+            h += html_cell(t.columns[k], r.cells[k], r.status.ok(), id);
+        if (t.status) {
+            const std::string word(report::outcome_word(r.status.outcome));
+            h += "<td>" +
+                 html_escape(r.status.reason.empty() ? word : word + " (" + r.status.reason + ")") +
+                 "</td>";
+        }
+        h += "</tr>\n";
+    }
+    return h + "</table>\n" + details;
+}
+
+std::string html_list(const report::List& l) {
+    if (l.items.empty())
+        return "";
+    std::string h = "<ul>\n";
+    for (const auto& item : l.items)
+        h += (l.warnings ? "<li class=\"warning\">" : "<li>") + html_escape(item) + "</li>\n";
+    return h + "</ul>\n";
+}
+
+// The parts of a report document a reader sees, in order, without their captions
+// (the page gives its own headings).
+std::string html_part(const report::Node& n) {
+    if (const auto* r = std::get_if<report::Record>(&n.part))
+        return for_reader(r->show) ? html_record(*r) : "";
+    if (const auto* t = std::get_if<report::Table>(&n.part))
+        return for_reader(t->show) ? html_table(*t, "keyword") : "";
+    if (const auto* l = std::get_if<report::List>(&n.part))
+        return for_reader(l->show) ? html_list(*l) : "";
+    if (const auto* p = std::get_if<report::Paragraph>(&n.part))
+        return for_reader(p->show) ? "<p>" + html_escape(p->text) + "</p>\n" : "";
+    const auto& o = std::get<report::Object>(n.part);
+    std::string h;
+    if (for_reader(o.show))
+        for (const auto& part : o.parts)
+            h += html_part(part);
+    return h;
+}
+
+// The part of `doc` under `key` (a list's, table's or object's key; a record's caption).
+const report::Node& part_of(const report::Document& doc, const std::string& key) {
+    for (const auto& n : doc.body) {
+        if (const auto* r = std::get_if<report::Record>(&n.part); r && r->caption == key)
+            return n;
+        if (const auto* t = std::get_if<report::Table>(&n.part); t && t->key == key)
+            return n;
+        if (const auto* l = std::get_if<report::List>(&n.part); l && l->key == key)
+            return n;
+        if (const auto* o = std::get_if<report::Object>(&n.part); o && o->key == key)
+            return n;
+    }
+    throw std::logic_error("html_report: the report has no part " + key);
+}
+
+std::string end_of_wave(const Case& c) {
+    const std::string percent = format_significant(100.0 * c.solver.end_fraction);
+    return c.solver.end_criterion == core::EndCriterion::Velocity
+               ? "The first wave ends when v − v_c has fallen to " + percent + " % of v0 − v_c"
+               : "The first wave ends when F − M·g has fallen to " + percent +
+                     " % of its peak value";
+}
+
+} // namespace
+
 std::string html_report(const HtmlReportInputs& in) {
-    if (!in.case_data || !in.result) throw std::logic_error("html_report: case and result are required");
+    if (!in.case_data || !in.result)
+        throw std::logic_error("html_report: case and result are required");
     const Case& c = *in.case_data;
-    const core::ImpactSummary& s = in.result->summary;
     const core::Dimension dim = c.model.block.dimension;
+    const report::Document doc = impact_document(c, *in.result, in.version);
+    report::check_finite(doc);
     const std::string title = c.title.empty() ? c.file : c.title;
     std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
-    h += fmt::format("<title>{}</title>\n<style>{}</style>\n</head>\n<body>\n", html_escape("rockshed — " + title), style);
+    h += fmt::format("<title>{}</title>\n<style>{}</style>\n</head>\n<body>\n",
+                     html_escape("rockshed — " + title), style);
     h += fmt::format("<h1>Impact force on the block: {}</h1>\n", html_escape(title));
-    h += fmt::format("<p class=\"meta\">rockshed {} · {} · case file <code>{}</code> · {} · model of the seed paper "
+    h += fmt::format("<p class=\"meta\">rockshed {} · {} · case file <code>{}</code> · {} · model "
+                     "of the seed paper "
                      "(Sect. 5.1): σ = ρ·Vσ·v, F = σ·A′(S)</p>\n",
-                     html_escape(in.version), html_escape(in.date), html_escape(c.file), html_escape(dimension_phrase(dim)));
-
-    h += "<h2>Inputs</h2>\n<table>\n";
-    for (const auto& row : input_rows(c))
-        h += fmt::format("<tr><th>{}</th><td>{}</td></tr>\n", html_escape(row.label), html_escape(row.text));
-    h += "</table>\n";
-
-    h += "<h2>Results (first wave)</h2>\n<table>\n<tr><th>quantity</th><th>value</th><th>unit</th></tr>\n";
-    for (const auto& row : impact_rows(s, dim))
-        h += fmt::format("<tr><td>{}</td><td class=\"num\" data-key=\"{}\" data-si=\"{}\">{:.{}f}</td><td>{}</td></tr>\n",
-                         html_escape(row.label), row.key, finite_or_throw(row.si_value, row.key.c_str()),
-                         row.eng_value, row.decimals, html_escape(row.eng_unit));
-    h += fmt::format("<tr><td>integration steps</td><td class=\"num\" data-key=\"steps\">{}</td><td>–</td></tr>\n", s.steps);
-    h += "</table>\n";
-    if (!s.warnings.empty()) {
-        h += "<h2>Warnings</h2>\n<ul>\n";
-        for (const auto& w : s.warnings) h += "<li class=\"warning\">" + html_escape(w) + "</li>\n";
-        h += "</ul>\n";
-    }
+                     html_escape(in.version), html_escape(in.date), html_escape(c.file),
+                     html_escape(dimension_phrase(dim)));
+    h += "<h2>Inputs</h2>\n" + html_part(part_of(doc, "inputs"));
+    h += "<h2>Results (first wave)</h2>\n" + html_part(part_of(doc, "Results (first wave)"));
+    h += fmt::format("<p>integration steps: <span data-key=\"steps\">{}</span></p>\n",
+                     in.result->summary.steps);
+    if (const std::string w = html_part(part_of(doc, "warnings")); !w.empty())
+        h += "<h2>Warnings</h2>\n" + w;
 
     for (std::size_t i = 0; i < in.figures.size(); ++i)
-        h += fmt::format("<figure>{}<figcaption>Figure {}. {}</figcaption></figure>\n", svg_body(in.figures[i].svg),
-                         i + 1, html_escape(in.figures[i].caption));
+        h += fmt::format("<figure>{}<figcaption>Figure {}. {}</figcaption></figure>\n",
+                         svg_body(in.figures[i].svg), i + 1, html_escape(in.figures[i].caption));
 
     if (in.compare) {
-        h += "<h2>Design formulas side by side</h2>\n";
-        if (dim == core::Dimension::Plane2D)
-            h += "<p>The model's result is a force per metre of depth (2D); the design formulas give the force on "
-                 "a 3D block. They are listed together, not compared.</p>\n";
-        h += "<table>\n<tr><th>method</th><th>peak force</th><th>penetration</th><th>confidence</th><th>inputs used / needed</th></tr>\n";
-        for (const auto& row : in.compare->rows) {
-            std::string force = "–", pen = "–", inputs;
-            if (row.peak_force)
-                force = fmt::format("<span data-key=\"{}_peak_force_N\" data-si=\"{}\">{:.1f}</span> kN", row.keyword,
-                                    finite_or_throw(*row.peak_force, "peak force"), units::to_kN(*row.peak_force));
-            else if (row.peak_force_per_m)
-                force = fmt::format("<span data-key=\"{}_peak_force_N_per_m\" data-si=\"{}\">{:.1f}</span> kN/m", row.keyword,
-                                    finite_or_throw(*row.peak_force_per_m, "peak force"), units::to_kN(*row.peak_force_per_m));
-            if (row.penetration) pen = fmt::format("{:.3f} m", *row.penetration);
-            for (const auto& q : row.inputs) {
-                if (!inputs.empty()) inputs += "; ";
-                inputs += q.value ? fmt::format("{} = {:.4g} {} ({})", q.symbol, *q.value, q.unit, q.origin)
-                                  : fmt::format("{} missing ({})", q.symbol, q.origin);
-            }
-            if (!row.evaluated && !row.needs.empty()) {
-                std::string needs;
-                for (const auto& n : row.needs) needs += (needs.empty() ? "" : ", ") + n;
-                inputs = "needs: " + needs;
-            }
-            h += fmt::format("<tr><td>{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td><td>{}</td><td>{}</td></tr>\n",
-                             html_escape(row.method), force, pen, html_escape(row.confidence), html_escape(inputs));
-        }
-        h += "</table>\n";
-        for (const auto& n : in.compare->notes) h += "<p>" + html_escape(n) + "</p>\n";
+        const report::Document cmp = compare_document(*in.compare);
+        h += "<h2>Design formulas side by side</h2>\n" + html_part(part_of(cmp, "methods")) +
+             html_part(part_of(cmp, "notes"));
     }
 
-    h += "<h2>Assumptions and limits</h2>\n<ul>\n";
-    for (const auto& n : s.notes) h += "<li>" + html_escape(n) + "</li>\n";
-    h += "<li>The stress under the block is σ = ρ·Vσ·v (one-dimensional stress wave, seed paper Sect. 5.1); only the "
-         "normal stress on the contact surface and only its upward component are counted (Figs. 11–12).</li>\n";
-    h += "<li>Vσ is an effective property of the cushion under this kind of loading (measured, fitted to density, or "
+    h += "<h2>Assumptions and limits</h2>\n" + html_part(part_of(doc, "notes")) + "<ul>\n";
+    h += "<li>The stress under the block is σ = ρ·Vσ·v (one-dimensional stress wave, seed paper "
+         "Sect. 5.1); only the "
+         "normal stress on the contact surface and only its upward component are counted (Figs. "
+         "11–12).</li>\n";
+    h += "<li>Vσ is an effective property of the cushion under this kind of loading (measured, "
+         "fitted to density, or "
          "calibrated with the DEM), not a small-strain wave speed.</li>\n";
-    h += "<li>The first wave ends when F − M·g has fallen to " + fmt::format("{:g}", 100.0 * c.solver.end_fraction) +
-         " % of its peak value; durations depend on that choice, peaks do not.</li>\n";
+    h += "<li>" + html_escape(end_of_wave(c)) +
+         "; durations depend on that choice, peaks do not.</li>\n";
     if (dim == core::Dimension::Plane2D)
         h += "<li>2D plane strain: mass, force, impulse and areas are per metre of depth.</li>\n";
     h += "</ul>\n";

@@ -8,8 +8,6 @@
 #include "rockshed/io/case.hpp"
 #include "rockshed/io/compare_report.hpp"
 #include "rockshed/io/dem_run.hpp"
-#include "rockshed/io/json_writer.hpp"
-#include "rockshed/io/output_file.hpp"
 #include "rockshed/io/toml_reader.hpp"
 
 #include <fmt/format.h>
@@ -48,14 +46,18 @@ std::vector<ModelMethod> model_methods() {
     for (double rtol : {1e-6, 1e-10}) {
         core::SolverSettings s;
         s.rtol = rtol;
-        out.push_back({fmt::format("adaptive rtol {:g}{}", rtol, rtol == 1e-10 ? " (default)" : ""), s});
+        out.push_back({fmt::format("adaptive rtol {}{}", format_significant(rtol),
+                                   rtol == 1e-10 ? " (default)" : ""),
+                       s});
     }
     for (double dt : {2e-4, 5e-5, 1e-5}) {
         core::SolverSettings s;
         s.integrator = core::Integrator::Paper;
         s.dt = dt;
         s.duration = 0.1; // the paper's 100 ms
-        out.push_back({fmt::format("paper scheme dt {:g} ms{}", units::to_ms(dt), dt == 5e-5 ? " (the paper's)" : ""), s});
+        out.push_back({fmt::format("paper scheme dt {} ms{}", format_significant(units::to_ms(dt)),
+                                   dt == 5e-5 ? " (the paper's)" : ""),
+                       s});
     }
     return out;
 }
@@ -67,7 +69,8 @@ void add_model_rows(const std::string& scene, const core::ImpactModel& model, co
     tight.rtol = 1e-13;
     const core::ImpactSummary ref = core::simulate_impact(model, tight).summary;
     for (const auto& m : model_methods()) {
-        SpeedErrorRow row{scene, "model", m.name + label, 0.0, 0.0, 0.0, std::nullopt, std::nullopt, ""};
+        SpeedErrorRow row{scene, "model",      m.name + label, 0.0, 0.0,
+                          0.0,   std::nullopt, std::nullopt,   "",  {}};
         try {
             core::ImpactSummary s;
             row.runtime_s = median_runtime(opt.repeats, [&] { s = core::simulate_impact(model, m.settings).summary; });
@@ -75,7 +78,7 @@ void add_model_rows(const std::string& scene, const core::ImpactModel& model, co
             row.time_to_peak = s.time_to_peak;
             row.error_vs_tight = rel(s.peak_force, ref.peak_force);
         } catch (const ComputationError& e) {
-            row.note = std::string("refused: ") + e.what();
+            row.status = {report::Outcome::Refused, e.what()};
         }
         table.rows.push_back(row);
     }
@@ -91,9 +94,12 @@ void add_formula_rows(const std::string& scene, const Case& c, const core::Impac
     const bool comparable = c.model.block.dimension == core::Dimension::Axisymmetric3D;
     for (const auto& o : outcomes) {
         const auto& entry = core::design_formula_entry(o.kind);
-        SpeedErrorRow row{scene, "formula", std::string(entry.name), 0.0, 0.0, 0.0, std::nullopt, std::nullopt, ""};
+        SpeedErrorRow row{
+            scene, "formula", std::string(entry.name), 0.0, 0.0, 0.0, std::nullopt, std::nullopt,
+            "",    {}};
         if (!o.evaluated) {
-            row.note = "not run: needs " + (o.needs.empty() ? std::string("inputs") : o.needs.front());
+            row.status = {report::Outcome::NotRun,
+                          "needs " + (o.needs.empty() ? std::string("inputs") : o.needs.front())};
         } else {
             row.runtime_s = all / static_cast<double>(std::max<std::size_t>(evaluated, 1));
             row.peak_force = o.peak_force;
@@ -135,23 +141,35 @@ void add_dem_rows(const std::string& scene, const std::string& path, const Speed
         std::string note;
         if (block_width / c.dem.packing.d_max < c.scene.min_size_ratio) {
             c.scene.min_size_ratio = block_width / c.dem.packing.d_max;
-            note = fmt::format("D/d_max = {:.1f}, below the converged 10–20 of seed paper Sect. 2.4 (deliberately coarse)",
-                               c.scene.min_size_ratio);
+            note = fmt::format("D/d_max = {}, below the converged 10–20 of seed paper Sect. 2.4 "
+                               "(deliberately coarse)",
+                               format_number(c.scene.min_size_ratio, 1, "D/d_max"));
         }
         if (opt.progress)
-            opt.progress(fmt::format("{}: DEM {} (d {:.3f}–{:.3f} m): packing", scene, res.name,
-                                     c.dem.packing.d_min, c.dem.packing.d_max));
+            opt.progress(fmt::format("{}: DEM {} (d {}–{} m): packing", scene, res.name,
+                                     format_number(c.dem.packing.d_min, 3, "d_min"),
+                                     format_number(c.dem.packing.d_max, 3, "d_max")));
         const dem::CachedPacking pk = dem_run_packing(c, opt.cache_dir, false);
         if (opt.progress) opt.progress(fmt::format("{}: DEM {}: impact run", scene, res.name));
         const dem::DemRunResult r = dem::run_scene(c.scene, c.envelope, pk.packing, c.dem.world);
-        SpeedErrorRow row{scene, "dem",
-                          fmt::format("DEM {}, d {:.3f}–{:.3f} m, {} discs", res.name, c.dem.packing.d_min,
-                                      c.dem.packing.d_max, r.scene.sand_discs),
-                          r.summary.runtime_s, r.summary.peak_impact_force, r.summary.time_to_peak,
-                          std::nullopt, std::nullopt, note};
+        SpeedErrorRow row{scene,
+                          "dem",
+                          fmt::format("DEM {}, d {}–{} m, {} discs", res.name,
+                                      format_number(c.dem.packing.d_min, 3, "d_min"),
+                                      format_number(c.dem.packing.d_max, 3, "d_max"),
+                                      r.scene.sand_discs),
+                          r.summary.runtime_s,
+                          r.summary.peak_impact_force,
+                          r.summary.time_to_peak,
+                          std::nullopt,
+                          std::nullopt,
+                          note,
+                          {}};
         if (!row.note.empty()) row.note += "; ";
-        row.note += fmt::format("{:.0f} ms simulated; packing {}", units::to_ms(r.summary.duration),
-                                pk.from_cache ? "from the cache" : "generated");
+        row.note +=
+            fmt::format("{} ms simulated; packing {}",
+                        format_number(units::to_ms(r.summary.duration), 0, "simulated time"),
+                        pk.from_cache ? "from the cache" : "generated");
         rows.push_back(row);
         finest = r;
     }
@@ -166,14 +184,14 @@ void add_dem_rows(const std::string& scene, const std::string& path, const Speed
     model.block.profile = base.envelope;
     model.density = finest.scene.density;
     const std::size_t first = table.rows.size();
-    add_model_rows(scene, model, fmt::format(", DEM scene (ρ = {:.0f} kg/m³, Vσ = {:.1f} m/s)", model.density,
-                                             model.wave_speed),
+    add_model_rows(scene, model,
+                   fmt::format(", DEM scene (ρ = {} kg/m³, Vσ = {} m/s)",
+                               format_number(model.density, 0, "ρ"),
+                               format_number(model.wave_speed, 1, "Vσ")),
                    opt, table);
     for (std::size_t i = first; i < table.rows.size(); ++i)
         if (table.rows[i].peak_force > 0.0) table.rows[i].error_vs_finest_dem = rel(table.rows[i].peak_force, reference);
 }
-
-std::string opt_num(const std::optional<double>& x) { return x ? fmt::format("{:.2e}", *x) : "–"; }
 
 } // namespace
 
@@ -192,8 +210,9 @@ SpeedErrorTable run_speed_error(const std::vector<std::string>& case_files, cons
             add_dem_rows(scene, path, opt, table);
     }
     table.notes.push_back("error_vs_tight: against the adaptive integrator at rtol = 1e-13 on the same model");
-    table.notes.push_back("error_vs_finest_dem: against the finest DEM of the scene (peak of the 1 ms moving average); "
-                          "for the model rows that is the model's error, for the DEM rows the resolution's");
+    table.notes.push_back(
+        "error_vs_finest_dem: against the finest DEM of the scene (peak of its moving average); "
+        "for the model rows that is the model's error, for the DEM rows the resolution's");
     table.notes.push_back("one packing per DEM resolution (the case's seed): the differences between resolutions "
                           "include the packing-to-packing scatter of one realisation, which this table does not estimate");
     table.notes.push_back("runtimes: median wall clock of one evaluation in this process (DEM: one run, packing "
@@ -201,48 +220,46 @@ SpeedErrorTable run_speed_error(const std::vector<std::string>& case_files, cons
     return table;
 }
 
-std::string format_speed_error(const SpeedErrorTable& t, const std::string& format, const std::string& machine) {
-    if (format == "json") {
-        JsonWriter j;
-        j.begin_object().field("machine", machine).key("rows").begin_array();
-        for (const auto& r : t.rows) {
-            j.begin_object().field("scene", r.scene).field("family", r.family).field("method", r.method);
-            j.field("runtime_s", r.runtime_s).field("peak_force_N", r.peak_force).field("time_to_peak_s", r.time_to_peak);
-            j.key("error_vs_tight");
-            if (r.error_vs_tight) j.value(*r.error_vs_tight); else j.null();
-            j.key("error_vs_finest_dem");
-            if (r.error_vs_finest_dem) j.value(*r.error_vs_finest_dem); else j.null();
-            j.field("note", r.note).end_object();
-        }
-        j.end_array().string_array("notes", t.notes).end_object();
-        return j.str();
-    }
-    if (format == "csv") {
-        std::string out = "scene,family,method,runtime_s,peak_force_N,time_to_peak_s,error_vs_tight,error_vs_finest_dem\n";
-        for (const auto& r : t.rows)
-            out += fmt::format("{},{},\"{}\",{},{},{},{},{}\n", r.scene, r.family, r.method, r.runtime_s,
-                               finite_or_throw(r.peak_force, "peak force"), r.time_to_peak,
-                               r.error_vs_tight ? fmt::format("{}", *r.error_vs_tight) : "",
-                               r.error_vs_finest_dem ? fmt::format("{}", *r.error_vs_finest_dem) : "");
-        return out;
-    }
-    const bool md = format == "markdown";
-    std::string out = md ? "# Speed against error\n\n" : "Speed against error\n";
-    out += (md ? "Machine: " : "machine: ") + machine + "\n\n";
-    if (md) out += "| scene | method | runtime | peak force [kN or kN/m] | error vs tight model | error vs finest DEM | note |\n|---|---|---:|---:|---:|---:|---|\n";
-    for (const auto& r : t.rows) {
-        const std::string runtime = r.runtime_s > 0.0 ? fmt::format("{:.3g} s", r.runtime_s) : "–";
-        const std::string force = r.peak_force > 0.0 ? fmt::format("{:.1f}", units::to_kN(r.peak_force)) : "–";
-        if (md)
-            out += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", r.scene, r.method, runtime, force,
-                               opt_num(r.error_vs_tight), opt_num(r.error_vs_finest_dem), r.note);
-        else
-            out += fmt::format("  {:<24} {:<62} {:>10} {:>10} {:>9} {:>9}  {}\n", r.scene, r.method, runtime, force,
-                               opt_num(r.error_vs_tight), opt_num(r.error_vs_finest_dem), r.note);
-    }
-    out += "\n";
-    for (const auto& n : t.notes) out += (md ? "- " : "  - ") + n + "\n";
-    return out;
+report::Document speed_error_document(const SpeedErrorTable& t, const std::string& machine) {
+    using report::Cell;
+    using report::quantity;
+    using report::text_column;
+    namespace show = report::show;
+    report::Document doc;
+    doc.title = "Speed against error";
+    doc.meta = {"machine: " + machine};
+    doc.add(report::Record{"", {{text_column("", "machine"), Cell::text(machine)}}, show::json});
+    report::Column runtime = quantity("runtime", "s", "runtime_s", 0);
+    runtime.precision = Precision::significant(3);
+    report::Column vs_tight = quantity("error vs tight model", "", "error_vs_tight", 0);
+    vs_tight.precision = Precision::scientific(2);
+    vs_tight.null_if_absent = true;
+    report::Column vs_dem = vs_tight;
+    vs_dem.label = "error vs finest DEM", vs_dem.key = "error_vs_finest_dem";
+    report::Table rows{
+        "rows",
+        "",
+        {text_column("scene", "scene"), text_column("family", "family", show::machine),
+         text_column("method", "method"), runtime,
+         quantity("peak force", "kN or kN/m", "peak_force_N", 1, units::to_kN),
+         quantity("time to peak", "ms", "time_to_peak_s", 3, units::to_ms, show::machine), vs_tight,
+         vs_dem, text_column("note", "note", show::human | show::json)},
+        {},
+        report::StatusColumn{"status", "status", "status_reason", ""}};
+    for (const auto& r : t.rows)
+        rows.add_row({Cell::text(r.scene), Cell::text(r.family), Cell::text(r.method),
+                      Cell::number(r.runtime_s), Cell::number(r.peak_force),
+                      Cell::number(r.time_to_peak), Cell::number(r.error_vs_tight),
+                      Cell::number(r.error_vs_finest_dem), Cell::text(r.note)},
+                     r.status);
+    doc.add(rows);
+    doc.add(report::notes_list(t.notes));
+    return doc;
+}
+
+std::string format_speed_error(const SpeedErrorTable& t, ReportFormat format,
+                               const std::string& machine) {
+    return report::render(speed_error_document(t, machine), format);
 }
 
 plot::Figure speed_error_figure(const SpeedErrorTable& t) {

@@ -1,196 +1,158 @@
-// Reports of the parameter studies: the batch table and the Monte Carlo summary.
-// Text and Markdown in engineering units (kN, ms); CSV and JSON in SI with
-// unit-suffixed keys. Every number passes finite_or_throw: no NaN reaches a report.
-#include "report_table.hpp"
+// The parameter studies (batch, Monte Carlo) mapped to report documents.
+#include "rockshed/io/study_report.hpp"
 
 #include "rockshed/core/units.hpp"
-#include "rockshed/io/json_writer.hpp"
-#include "rockshed/io/output_file.hpp"
+#include "rockshed/io/report.hpp"
 #include "rockshed/io/study.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <map>
 #include <stdexcept>
 
 namespace rockshed::io {
 
 namespace {
 
-using detail::fixed;
 namespace u = units;
+namespace show = report::show;
+using report::Cell;
+using report::quantity;
+using report::text_column;
 
 const char* model_line =
     "seed paper Sect. 5.1: sigma = rho*Vsigma*v, F = sigma*A'(S); first (main) wave only";
 
-// The columns of a batch row: impact_rows() keys, with short labels for the table.
-struct Column {
+// ---------------------------------------------------------------- batch
+
+// The result columns of the batch's text and CSV (keys of impact_results), with
+// short labels.
+struct ShortColumn {
     const char* key;
     const char* label;
 };
-constexpr Column batch_columns[] = {
+constexpr ShortColumn batch_columns[] = {
     {"peak_force_N", "peak force"},         {"time_to_peak_s", "time to peak"},
     {"penetration_at_peak_m", "S at peak"}, {"max_penetration_m", "max penetration"},
     {"first_wave_duration_s", "duration"},  {"impulse_Ns", "impulse"},
     {"impact_velocity_m_s", "v0"},
 };
 
-std::map<std::string, ResultRow> rows_by_key(const BatchRow& r) {
-    std::map<std::string, ResultRow> out;
-    for (auto& row : impact_rows(*r.summary, r.dimension))
-        out.emplace(row.key, row);
-    return out;
-}
-
-std::string dim_keyword(core::Dimension d) {
-    return d == core::Dimension::Plane2D ? "2d" : "3d";
-}
-
-std::string status(const BatchRow& r) {
-    if (!r.ok())
-        return "error: " + r.error;
-    const std::size_t w = r.summary->warnings.size();
-    if (w == 0)
-        return r.summary->first_wave_complete ? "ok" : "ok (first wave incomplete)";
-    return fmt::format("ok, {} warning{}", w, w == 1 ? "" : "s");
-}
-
-// The engineering unit of a column over all rows that ran: one unit, or "kN | kN/m"
-// when 2D and 3D rows are mixed.
-std::string column_unit(const std::vector<BatchRow>& rows, const char* key) {
-    std::vector<std::string> units_seen;
-    for (const auto& r : rows) {
-        if (!r.ok())
-            continue;
-        const std::string unit = rows_by_key(r).at(key).eng_unit;
-        if (std::find(units_seen.begin(), units_seen.end(), unit) == units_seen.end())
-            units_seen.push_back(unit);
-    }
-    std::string out;
-    for (const auto& s : units_seen)
-        out += (out.empty() ? "" : " | ") + s;
-    return out;
-}
-
-detail::ReportTable batch_table(const std::vector<BatchRow>& rows) {
-    detail::ReportTable t;
-    t.header = {"#", "case", "varied", "dim"};
-    for (const auto& c : batch_columns) {
-        const std::string unit = column_unit(rows, c.key);
-        t.header.push_back(unit.empty() ? c.label : fmt::format("{} [{}]", c.label, unit));
-    }
-    t.header.push_back("status");
-    for (const auto& r : rows) {
-        std::vector<std::string> cells{std::to_string(r.index), r.case_file,
-                                       describe_point(r.varied),
-                                       r.study ? dim_keyword(r.dimension) : ""};
-        if (r.ok()) {
-            const auto by_key = rows_by_key(r);
-            for (const auto& c : batch_columns) {
-                const ResultRow& v = by_key.at(c.key);
-                cells.push_back(fixed(v.eng_value, v.decimals, c.key));
-            }
-        } else {
-            for (std::size_t i = 0; i < std::size(batch_columns); ++i)
-                cells.emplace_back("");
-        }
-        cells.push_back(status(r));
-        t.rows.push_back(std::move(cells));
-    }
-    return t;
-}
-
 std::size_t failures(const std::vector<BatchRow>& rows) {
     return static_cast<std::size_t>(
         std::count_if(rows.begin(), rows.end(), [](const BatchRow& r) { return !r.ok(); }));
 }
 
-std::string batch_csv(const std::vector<BatchRow>& rows) {
-    detail::ReportTable t;
-    t.header = {"row", "case", "dimension"};
-    for (int k = 1; k <= 2; ++k)
-        for (const char* f : {"parameter", "value", "unit"})
-            t.header.push_back(fmt::format("sweep_{}_{}", k, f));
-    for (const auto& c : batch_columns)
-        t.header.emplace_back(c.key);
-    for (const char* h : {"first_wave_complete", "warnings", "status", "error"})
-        t.header.emplace_back(h);
+// The display unit of a result over all rows that ran: one unit, or "kN | kN/m" when
+// 2D and 3D rows are mixed.
+std::string column_unit(const std::vector<BatchRow>& rows, std::size_t field) {
+    std::vector<std::string> seen;
     for (const auto& r : rows) {
-        std::vector<std::string> cells{std::to_string(r.index), r.case_file,
-                                       r.study ? dim_keyword(r.dimension) : ""};
+        if (!r.ok())
+            continue;
+        const std::string unit = impact_results(*r.summary, r.dimension).fields[field].column.unit;
+        if (std::find(seen.begin(), seen.end(), unit) == seen.end())
+            seen.push_back(unit);
+    }
+    std::string out;
+    for (const auto& s : seen)
+        out += (out.empty() ? "" : " | ") + s;
+    return out;
+}
+
+report::Table sweep_table(const BatchRow& r) {
+    report::Table t{"",
+                    "",
+                    {text_column("parameter", "parameter"), quantity("value", "", "value", 3),
+                     text_column("unit", "unit")}};
+    for (const auto& pv : r.varied) {
+        const auto& e = core::study_parameter_entry(pv.parameter);
+        t.add_row({Cell::text(std::string(e.keyword)), Cell::number(pv.value / e.si_per_case_unit),
+                   Cell::text(std::string(e.case_unit))});
+    }
+    return t;
+}
+
+// JSON: every result of impact_results after the status; text and CSV: the short
+// columns, then whether the first wave ended and the count of warnings, then the status.
+report::Table batch_table(const std::vector<BatchRow>& rows) {
+    const report::Record layout = impact_results(core::ImpactSummary{}, core::Dimension::Plane2D);
+    report::Table t{"rows",
+                    "",
+                    {},
+                    {},
+                    report::StatusColumn{"status", "status", "error", layout.fields[0].column.key}};
+    auto col = [&](report::Column c) { t.columns.push_back(std::move(c)); };
+    col(text_column("#", "row"));
+    col(text_column("case", "case"));
+    col(text_column("title", "title", show::json));
+    col(text_column("varied", "", show::human));
+    col(text_column("dim", "dimension"));
+    col(text_column("per metre of depth", "per_metre_depth", show::json));
+    for (int k = 1; k <= 2; ++k)
+        for (const char* f : {"parameter", "value", "unit"}) {
+            report::Column c = text_column("", fmt::format("sweep_{}_{}", k, f), show::csv);
+            col(c);
+        }
+    col(text_column("sweep", "sweep", show::json));
+    for (const report::Field& f : layout.fields) {
+        report::Column c = f.column;
+        c.show = show::json;
+        col(c);
+    }
+    col(text_column("first wave complete", "first_wave_complete", show::json));
+    col(text_column("warnings", "warnings", show::json));
+    std::vector<std::size_t> short_fields;
+    for (const auto& s : batch_columns) {
+        const auto it = std::find_if(layout.fields.begin(), layout.fields.end(),
+                                     [&](const report::Field& f) { return f.column.key == s.key; });
+        short_fields.push_back(static_cast<std::size_t>(it - layout.fields.begin()));
+        report::Column c = it->column;
+        c.label = s.label;
+        c.unit = column_unit(rows, short_fields.back());
+        c.show = show::human | show::csv;
+        col(c);
+    }
+    col(text_column("first wave complete", "first_wave_complete", show::human | show::csv));
+    col(text_column("warnings", "warnings", show::human | show::csv));
+
+    for (const auto& r : rows) {
+        std::vector<Cell> cells{Cell::integer(static_cast<long long>(r.index)),
+                                Cell::text(r.case_file)};
+        cells.push_back(r.study ? Cell::text(r.study->base.title) : Cell());
+        cells.push_back(Cell::text(describe_point(r.varied)));
+        cells.push_back(r.study ? Cell::text(dimension_keyword(r.dimension)) : Cell());
+        cells.push_back(r.study ? Cell::flag(r.dimension == core::Dimension::Plane2D) : Cell());
         for (std::size_t k = 0; k < 2; ++k) {
             if (k < r.varied.size()) {
                 const auto& e = core::study_parameter_entry(r.varied[k].parameter);
-                cells.emplace_back(e.keyword);
-                cells.push_back(fmt::format(
-                    "{}", finite_or_throw(r.varied[k].value / e.si_per_case_unit, "sweep value")));
-                cells.emplace_back(e.case_unit);
+                cells.push_back(Cell::text(std::string(e.keyword)));
+                cells.push_back(Cell::number(r.varied[k].value / e.si_per_case_unit));
+                cells.push_back(Cell::text(std::string(e.case_unit)));
             } else {
-                cells.insert(cells.end(), {"", "", ""});
+                cells.insert(cells.end(), 3, Cell());
             }
         }
-        if (r.ok()) {
-            const auto by_key = rows_by_key(r);
-            for (const auto& c : batch_columns)
-                cells.push_back(
-                    fmt::format("{}", finite_or_throw(by_key.at(c.key).si_value, c.key)));
-            cells.emplace_back(r.summary->first_wave_complete ? "true" : "false");
-            cells.push_back(std::to_string(r.summary->warnings.size()));
-            cells.emplace_back("ok");
-            cells.emplace_back("");
-        } else {
-            for (std::size_t i = 0; i < std::size(batch_columns) + 2; ++i)
-                cells.emplace_back("");
-            cells.emplace_back("error");
-            cells.push_back(r.error);
+        cells.push_back(Cell::nested(sweep_table(r)));
+        const std::size_t results = layout.fields.size() + 2 + short_fields.size() + 2;
+        if (!r.ok()) {
+            cells.insert(cells.end(), results, Cell());
+            t.add_row(std::move(cells), {report::Outcome::Failed, r.error});
+            continue;
         }
-        t.rows.push_back(std::move(cells));
+        const report::Record values = impact_results(*r.summary, r.dimension);
+        for (const report::Field& f : values.fields)
+            cells.push_back(f.value);
+        const Cell complete = Cell::flag(r.summary->first_wave_complete);
+        cells.push_back(complete);
+        cells.push_back(Cell::nested(report::List{"", "", r.summary->warnings, show::json}));
+        for (const std::size_t k : short_fields)
+            cells.push_back(values.fields[k].value);
+        cells.push_back(complete);
+        cells.push_back(Cell::integer(static_cast<long long>(r.summary->warnings.size())));
+        t.add_row(std::move(cells));
     }
-    return t.csv();
-}
-
-std::string batch_json(const std::vector<BatchRow>& rows, const std::string& version) {
-    JsonWriter j;
-    j.begin_object();
-    j.field("rockshed_version", version);
-    j.field("model", model_line);
-    j.field("rows_total", rows.size());
-    j.field("rows_failed", failures(rows));
-    j.key("rows").begin_array();
-    for (const auto& r : rows) {
-        j.begin_object();
-        j.field("row", r.index);
-        j.field("case", r.case_file);
-        if (r.study) {
-            j.field("title", r.study->base.title);
-            j.field("dimension", dim_keyword(r.dimension));
-            j.field("per_metre_depth", r.dimension == core::Dimension::Plane2D);
-        }
-        j.key("sweep").begin_array();
-        for (const auto& pv : r.varied) {
-            const auto& e = core::study_parameter_entry(pv.parameter);
-            j.begin_object();
-            j.field("parameter", std::string(e.keyword));
-            j.field("value", pv.value / e.si_per_case_unit);
-            j.field("unit", std::string(e.case_unit));
-            j.end_object();
-        }
-        j.end_array();
-        j.field("status", r.ok() ? "ok" : "error");
-        if (r.ok()) {
-            for (const auto& row : impact_rows(*r.summary, r.dimension))
-                j.field(row.key, row.si_value);
-            j.field("first_wave_complete", r.summary->first_wave_complete);
-            j.string_array("warnings", r.summary->warnings);
-        } else {
-            j.field("error", r.error);
-        }
-        j.end_object();
-    }
-    j.end_array();
-    j.end_object();
-    return j.str();
+    return t;
 }
 
 // ---------------------------------------------------------------- Monte Carlo
@@ -199,101 +161,157 @@ struct Quantity {
     const char* key; ///< SI key
     const char* label;
     const core::SampleStatistics* stats;
-    double (*eng)(double);
+    report::Conversion to_display;
     std::string unit;
     int decimals;
 };
 
-double identity(double x) {
-    return x;
-}
-double kn(double x) {
-    return u::to_kN(x);
-}
-double ms(double x) {
-    return u::to_ms(x);
-}
-
 std::vector<Quantity> quantities(const core::MonteCarloResult& r, core::Dimension dim) {
-    return {{"peak_force_N", "peak force", &r.peak_force, &kn, force_unit(dim), 1},
-            {"max_penetration_m", "penetration at the end of the wave", &r.penetration, &identity,
+    return {{"peak_force_N", "peak force", &r.peak_force, u::to_kN, force_unit(dim), 1},
+            {"max_penetration_m", "penetration at the end of the wave", &r.penetration, nullptr,
              "m", 4},
-            {"first_wave_duration_s", "first-wave duration", &r.first_wave_duration, &ms, "ms", 3}};
+            {"first_wave_duration_s", "first-wave duration", &r.first_wave_duration, u::to_ms, "ms",
+             3}};
 }
 
-std::string percent(double p) {
-    return fmt::format("{:g}", 100.0 * p);
+std::string percent_text(double p) {
+    return format_significant(100.0 * p);
 }
 
 std::string method_line(const UncertaintyStudy& s) {
     const auto& integ = core::integrator_entry(s.solver.integrator);
     const std::string solver =
         s.solver.integrator == core::Integrator::Adaptive
-            ? fmt::format("{} rtol = {:g}", integ.keyword, s.solver.rtol)
-            : fmt::format("{} dt = {:g} ms", integ.keyword, u::to_ms(s.solver.dt));
+            ? fmt::format("{} rtol = {}", integ.keyword, format_significant(s.solver.rtol))
+            : fmt::format("{} dt = {} ms", integ.keyword,
+                          format_significant(u::to_ms(s.solver.dt)));
     return fmt::format("{} samples, seed {}, {}; quantile intervals at {} % (order statistics)",
-                       s.settings.samples, s.settings.seed, solver, percent(s.settings.confidence));
+                       s.settings.samples, s.settings.seed, solver,
+                       percent_text(s.settings.confidence));
 }
 
-std::vector<std::string> counts(const core::MonteCarloResult& r) {
-    std::vector<std::string> out;
-    const double draws = static_cast<double>(r.samples + r.rejected_draws);
-    out.push_back(
-        fmt::format("draws outside an input's physical range, redrawn: {} ({:.3f} % of draws){}",
-                    r.rejected_draws, 100.0 * static_cast<double>(r.rejected_draws) / draws,
-                    r.rejected_draws ? " — the inputs are truncated distributions" : ""));
-    out.push_back(fmt::format("samples whose first wave did not end: {}", r.incomplete_waves));
-    out.push_back(
-        fmt::format("samples with a model warning (e.g. penetration beyond the cushion): {}",
-                    r.samples_with_warnings));
-    out.push_back(fmt::format("samples with the density measure outside the regression's data: {}",
-                              r.extrapolated_predictor));
-    out.push_back(fmt::format(
-        "fingerprint of all samples (FNV-1a, same for any thread count): {:016x}", r.fingerprint));
-    return out;
+report::Table inputs_table(const UncertaintyStudy& s) {
+    report::Column mean = quantity("mean", "", "mean", 0);
+    mean.precision = Precision::significant(6);
+    report::Column std = mean;
+    std.label = std.key = "std";
+    report::Table t{
+        "inputs",
+        "Uncertain inputs (case units)",
+        {text_column("input", "parameter"), text_column("distribution", "distribution"), mean, std},
+        {},
+        {},
+        show::human | show::json};
+    for (const auto& d : s.described)
+        t.add_row({Cell::text(d.keyword), Cell::text(d.distribution), Cell::number(d.mean),
+                   Cell::number(d.stddev)});
+    return t;
 }
 
-detail::ReportTable statistics_table(const core::MonteCarloResult& r, core::Dimension dim,
-                                     double confidence) {
+report::Object results_object(const core::MonteCarloResult& r, core::Dimension dim) {
+    report::Object results{"results", "", {}, show::json};
+    for (const auto& q : quantities(r, dim)) {
+        const auto& s = *q.stats;
+        report::Record stats{"", {}, show::json};
+        for (const auto& [key, v] : {std::pair{"mean", s.mean},
+                                     {"mean_standard_error", s.mean_standard_error},
+                                     {"std", s.stddev},
+                                     {"std_standard_error", s.stddev_standard_error},
+                                     {"min", s.min},
+                                     {"max", s.max}})
+            stats.add(quantity("", "", key, 3), Cell::number(v));
+        report::Table quantiles{"quantiles",
+                                "",
+                                {quantity("", "", "probability", 3), quantity("", "", "value", 3),
+                                 quantity("", "", "interval_low", 3),
+                                 quantity("", "", "interval_high", 3)}};
+        for (const auto& e : s.quantiles)
+            quantiles.add_row({Cell::number(e.probability), Cell::number(e.value),
+                               Cell::number(e.low), Cell::number(e.high)});
+        results.parts.push_back(report::Object{q.key, "", {stats, quantiles}, show::json});
+    }
+    return results;
+}
+
+// For a reader: a row per statistic, a column per quantity, with the sampling error.
+report::Table statistics_table(const core::MonteCarloResult& r, core::Dimension dim,
+                               double confidence) {
     const auto qs = quantities(r, dim);
-    detail::ReportTable t;
-    t.header = {"statistic"};
+    report::Table t{"",         "Results (first wave)", {text_column("statistic", "")}, {}, {},
+                    show::human};
     for (const auto& q : qs)
-        t.header.push_back(fmt::format("{} [{}]", q.label, q.unit));
+        t.columns.push_back(text_column(fmt::format("{} [{}]", q.label, q.unit), ""));
     auto row = [&](std::string label, auto cell) {
-        std::vector<std::string> cells{std::move(label)};
+        std::vector<Cell> cells{Cell::text(std::move(label))};
         for (const auto& q : qs)
-            cells.push_back(cell(q));
-        t.rows.push_back(std::move(cells));
+            cells.push_back(Cell::text(cell(q)));
+        t.add_row(std::move(cells));
     };
-    auto f = [](const Quantity& q, double v) { return fixed(q.eng(v), q.decimals + 1, q.key); };
+    // One decimal more than a single run: the statistics resolve it.
+    auto f = [](const Quantity& q, double v) {
+        return format_number(q.to_display ? q.to_display(v) : v, q.decimals + 1, q.key);
+    };
     row("mean ± standard error", [&](const Quantity& q) {
         return f(q, q.stats->mean) + " ± " + f(q, q.stats->mean_standard_error);
     });
     row("std ± standard error", [&](const Quantity& q) {
         return f(q, q.stats->stddev) + " ± " + f(q, q.stats->stddev_standard_error);
     });
-    for (std::size_t k = 0; k < r.peak_force.quantiles.size(); ++k) {
+    for (std::size_t k = 0; k < r.peak_force.quantiles.size(); ++k)
         row(fmt::format("{} % quantile [{} % interval]",
-                        percent(r.peak_force.quantiles[k].probability), percent(confidence)),
+                        percent_text(r.peak_force.quantiles[k].probability),
+                        percent_text(confidence)),
             [&](const Quantity& q) {
                 const auto& e = q.stats->quantiles[k];
                 return f(q, e.value) + " [" + f(q, e.low) + ", " + f(q, e.high) + "]";
             });
-    }
     row("min", [&](const Quantity& q) { return f(q, q.stats->min); });
     row("max", [&](const Quantity& q) { return f(q, q.stats->max); });
     return t;
 }
 
-detail::ReportTable inputs_table(const UncertaintyStudy& s) {
-    detail::ReportTable t;
-    t.header = {"input", "distribution", "mean", "std"};
-    for (const auto& d : s.described)
-        t.rows.push_back({d.keyword, d.distribution,
-                          d.mean ? fmt::format("{:g}", finite_or_throw(*d.mean, "mean")) : "",
-                          d.stddev ? fmt::format("{:g}", finite_or_throw(*d.stddev, "std")) : ""});
+report::Table statistics_csv(const core::MonteCarloResult& r, core::Dimension dim) {
+    report::Table t{"", "", {text_column("", "quantity"), text_column("", "samples")},
+                    {}, {}, show::csv};
+    for (const char* k : {"mean", "mean_standard_error", "std", "std_standard_error", "min", "max"})
+        t.columns.push_back(quantity("", "", k, 3));
+    for (const auto& q : r.peak_force.quantiles)
+        for (const char* suffix : {"", "_low", "_high"})
+            t.columns.push_back(quantity("", "", "q" + percent_text(q.probability) + suffix, 3));
+    for (const auto& q : quantities(r, dim)) {
+        const auto& s = *q.stats;
+        std::vector<Cell> cells{Cell::text(q.key), Cell::integer(static_cast<long long>(s.count))};
+        for (double v :
+             {s.mean, s.mean_standard_error, s.stddev, s.stddev_standard_error, s.min, s.max})
+            cells.push_back(Cell::number(v));
+        for (const auto& e : s.quantiles)
+            for (double v : {e.value, e.low, e.high})
+                cells.push_back(Cell::number(v));
+        t.add_row(std::move(cells));
+    }
     return t;
+}
+
+report::Record sample_counts(const core::MonteCarloResult& r) {
+    const double draws = static_cast<double>(r.samples + r.rejected_draws);
+    auto count = [](std::size_t n) { return Cell::integer(static_cast<long long>(n)); };
+    report::Record rec{"Samples", {}, show::all};
+    rec.add(text_column("draws outside an input's physical range, redrawn", "rejected_draws"),
+            count(r.rejected_draws))
+        .add(quantity("share of the draws redrawn", "%", "", 3, nullptr, show::human),
+             Cell::number(100.0 * static_cast<double>(r.rejected_draws) / draws))
+        .add(text_column("samples whose first wave did not end", "incomplete_waves"),
+             count(r.incomplete_waves))
+        .add(text_column("samples with a model warning (e.g. penetration beyond the cushion)",
+                         "samples_with_warnings"),
+             count(r.samples_with_warnings))
+        .add(text_column("samples with the density measure outside the regression's data",
+                         "extrapolated_predictor"),
+             count(r.extrapolated_predictor))
+        .add(text_column("fingerprint of all samples (FNV-1a, same for any thread count)",
+                         "fingerprint"),
+             Cell::text(fmt::format("{:016x}", r.fingerprint)));
+    return rec;
 }
 
 const char* sampling_note =
@@ -301,178 +319,74 @@ const char* sampling_note =
     "for the std); "
     "quantile intervals are distribution-free, from the order statistics with exact binomial ranks";
 
-std::string mc_text(const Study& st, const core::MonteCarloResult& r, const std::string& version) {
-    const auto& s = *st.uncertainty;
-    const Case& c = st.base;
-    std::string out = fmt::format(
-        "rockshed {} — Monte Carlo of the impact force (seed paper Sect. 5.1 model)\n", version);
-    out += fmt::format("case: {}{}\n{}\n", c.file, c.title.empty() ? "" : " — " + c.title,
-                       dimension_phrase(c.model.block.dimension));
-    out += fmt::format("{}\n\nUncertain inputs (case units)\n", method_line(s));
-    out += inputs_table(s).text();
-    out += "\nResults (first wave)\n";
-    out += statistics_table(r, c.model.block.dimension, s.settings.confidence).text();
-    out += "\nSamples\n";
-    for (const auto& line : counts(r))
-        out += "  " + line + "\n";
-    out += fmt::format("\nNotes\n  - {}\n  - first (main) wave only: no static bearing, no "
-                       "reflected wave (seed paper "
-                       "Sect. 5.2.2)\n",
-                       sampling_note);
-    return out;
-}
-
-std::string mc_markdown(const Study& st, const core::MonteCarloResult& r,
-                        const std::string& version) {
-    const auto& s = *st.uncertainty;
-    const Case& c = st.base;
-    std::string out = fmt::format("## Monte Carlo of the impact force — {}\n\n",
-                                  c.title.empty() ? c.file : c.title);
-    out += fmt::format("rockshed {}, seed paper Sect. 5.1 model; case `{}`; {}; {}.\n\n", version,
-                       c.file, dimension_phrase(c.model.block.dimension), method_line(s));
-    out += inputs_table(s).markdown();
-    out += "\n" + statistics_table(r, c.model.block.dimension, s.settings.confidence).markdown() +
-           "\n";
-    for (const auto& line : counts(r))
-        out += "- " + line + "\n";
-    out += fmt::format("- {}\n- first (main) wave only: no static bearing, no reflected wave (seed "
-                       "paper Sect. 5.2.2)\n",
-                       sampling_note);
-    return out;
-}
-
-std::string q_key(double p) {
-    return "q" + percent(p);
-}
-
-std::string mc_csv(const core::MonteCarloResult& r, core::Dimension dim) {
-    detail::ReportTable t;
-    t.header = {"quantity",           "samples", "mean", "mean_standard_error", "std",
-                "std_standard_error", "min",     "max"};
-    for (const auto& q : r.peak_force.quantiles)
-        for (const char* suffix : {"", "_low", "_high"})
-            t.header.push_back(q_key(q.probability) + suffix);
-    for (const auto& q : quantities(r, dim)) {
-        const auto& s = *q.stats;
-        auto v = [&](double x) { return fmt::format("{}", finite_or_throw(x, q.key)); };
-        std::vector<std::string> cells{
-            q.key,       std::to_string(s.count),    v(s.mean), v(s.mean_standard_error),
-            v(s.stddev), v(s.stddev_standard_error), v(s.min),  v(s.max)};
-        for (const auto& e : s.quantiles)
-            cells.insert(cells.end(), {v(e.value), v(e.low), v(e.high)});
-        t.rows.push_back(std::move(cells));
-    }
-    return t.csv();
-}
-
-std::string mc_json(const Study& st, const core::MonteCarloResult& r, const std::string& version) {
-    const auto& s = *st.uncertainty;
-    const Case& c = st.base;
-    const core::Dimension dim = c.model.block.dimension;
-    JsonWriter j;
-    j.begin_object();
-    j.field("rockshed_version", version);
-    j.field("model", model_line);
-    j.field("case", c.file);
-    j.field("title", c.title);
-    j.field("dimension", dim_keyword(dim));
-    j.field("per_metre_depth", dim == core::Dimension::Plane2D);
-    j.field("samples", r.samples);
-    j.field("seed", static_cast<long long>(r.seed));
-    j.field("confidence", s.settings.confidence);
-    j.field("integrator", std::string(core::integrator_entry(s.solver.integrator).keyword));
-    if (s.solver.integrator == core::Integrator::Adaptive)
-        j.field("rtol", s.solver.rtol);
-    else
-        j.field("dt_s", s.solver.dt);
-    j.key("inputs").begin_array();
-    for (const auto& d : s.described) {
-        j.begin_object();
-        j.field("parameter", d.keyword);
-        j.field("distribution", d.distribution);
-        if (d.mean)
-            j.field("mean", *d.mean);
-        if (d.stddev)
-            j.field("std", *d.stddev);
-        j.end_object();
-    }
-    j.end_array();
-    j.key("results").begin_object();
-    for (const auto& q : quantities(r, dim)) {
-        const auto& st2 = *q.stats;
-        j.key(q.key).begin_object();
-        j.field("mean", st2.mean);
-        j.field("mean_standard_error", st2.mean_standard_error);
-        j.field("std", st2.stddev);
-        j.field("std_standard_error", st2.stddev_standard_error);
-        j.field("min", st2.min);
-        j.field("max", st2.max);
-        j.key("quantiles").begin_array();
-        for (const auto& e : st2.quantiles) {
-            j.begin_object();
-            j.field("probability", e.probability);
-            j.field("value", e.value);
-            j.field("interval_low", e.low);
-            j.field("interval_high", e.high);
-            j.end_object();
-        }
-        j.end_array();
-        j.end_object();
-    }
-    j.end_object();
-    j.field("rejected_draws", r.rejected_draws);
-    j.field("incomplete_waves", r.incomplete_waves);
-    j.field("samples_with_warnings", r.samples_with_warnings);
-    j.field("extrapolated_predictor", r.extrapolated_predictor);
-    j.field("fingerprint", fmt::format("{:016x}", r.fingerprint));
-    j.string_array("notes",
-                   {sampling_note, "first (main) wave only: no static bearing, no reflected wave"});
-    j.end_object();
-    return j.str();
-}
-
 } // namespace
+
+report::Document batch_document(const std::vector<BatchRow>& rows, const std::string& version) {
+    report::Document doc;
+    doc.title =
+        fmt::format("rockshed batch: {} row{}, {} failed (seed paper Sect. 5.1 model, first wave)",
+                    rows.size(), rows.size() == 1 ? "" : "s", failures(rows));
+    doc.meta = {"rockshed " + version, "2d rows are per metre of depth"};
+    report::Record head{"", {}, show::json};
+    head.add(text_column("", "rockshed_version"), Cell::text(version))
+        .add(text_column("", "model"), Cell::text(model_line))
+        .add(text_column("", "rows_total"), Cell::integer(static_cast<long long>(rows.size())))
+        .add(text_column("", "rows_failed"), Cell::integer(static_cast<long long>(failures(rows))));
+    doc.add(head);
+    doc.add(batch_table(rows));
+    return doc;
+}
 
 std::string batch_report(const std::vector<BatchRow>& rows, ReportFormat format,
                          const std::string& version) {
-    switch (format) {
-    case ReportFormat::Text: {
-        std::string out = fmt::format(
-            "rockshed {} — batch: {} row{}, {} failed (seed paper Sect. 5.1 model, first wave)\n",
-            version, rows.size(), rows.size() == 1 ? "" : "s", failures(rows));
-        out += "2d rows are per metre of depth.\n\n";
-        return out + batch_table(rows).text();
-    }
-    case ReportFormat::Markdown: {
-        std::string out = fmt::format(
-            "## Batch — {} row{}, {} failed\n\nrockshed {}, seed paper Sect. 5.1 model, "
-            "first (main) wave; 2d rows are per metre of depth.\n\n",
-            rows.size(), rows.size() == 1 ? "" : "s", failures(rows), version);
-        return out + batch_table(rows).markdown();
-    }
-    case ReportFormat::Csv:
-        return batch_csv(rows);
-    case ReportFormat::Json:
-        return batch_json(rows, version);
-    }
-    throw std::logic_error("unknown report format");
+    return report::render(batch_document(rows, version), format);
+}
+
+report::Document uncertainty_document(const Study& study, const core::MonteCarloResult& r,
+                                      const std::string& version) {
+    if (!study.uncertainty)
+        throw std::invalid_argument(study.base.file + ": the case has no [uncertainty] table");
+    const auto& s = *study.uncertainty;
+    const Case& c = study.base;
+    const core::Dimension dim = c.model.block.dimension;
+    report::Document doc;
+    doc.title = "Monte Carlo of the impact force (seed paper Sect. 5.1 model)";
+    doc.meta = {"rockshed " + version, "case: " + c.file + (c.title.empty() ? "" : " — " + c.title),
+                dimension_phrase(dim), method_line(s)};
+    report::Record head{"", {}, show::json};
+    head.add(text_column("", "rockshed_version"), Cell::text(version))
+        .add(text_column("", "model"), Cell::text(model_line))
+        .add(text_column("", "case"), Cell::text(c.file))
+        .add(text_column("", "title"), Cell::text(c.title))
+        .add(text_column("", "dimension"), Cell::text(dimension_keyword(dim)))
+        .add(text_column("", "per_metre_depth"), Cell::flag(dim == core::Dimension::Plane2D))
+        .add(text_column("", "samples"), Cell::integer(static_cast<long long>(r.samples)))
+        .add(text_column("", "seed"), Cell::integer(static_cast<long long>(r.seed)))
+        .add(quantity("", "", "confidence", 2), Cell::number(s.settings.confidence))
+        .add(text_column("", "integrator"),
+             Cell::text(std::string(core::integrator_entry(s.solver.integrator).keyword)));
+    if (s.solver.integrator == core::Integrator::Adaptive)
+        head.add(quantity("", "", "rtol", 3), Cell::number(s.solver.rtol));
+    else
+        head.add(quantity("", "", "dt_s", 3), Cell::number(s.solver.dt));
+    doc.add(head);
+    doc.add(inputs_table(s));
+    doc.add(results_object(r, dim));
+    doc.add(statistics_table(r, dim, s.settings.confidence));
+    doc.add(statistics_csv(r, dim));
+    doc.add(sample_counts(r));
+    if (r.rejected_draws)
+        doc.add(report::Paragraph{
+            "the inputs are truncated distributions: draws outside an input's physical "
+            "range were redrawn"});
+    doc.add(report::notes_list(
+        {sampling_note, "first (main) wave only: no static bearing, no reflected wave"}));
+    return doc;
 }
 
 std::string uncertainty_report(const Study& study, const core::MonteCarloResult& result,
                                ReportFormat format, const std::string& version) {
-    if (!study.uncertainty)
-        throw std::invalid_argument(study.base.file + ": the case has no [uncertainty] table");
-    switch (format) {
-    case ReportFormat::Text:
-        return mc_text(study, result, version);
-    case ReportFormat::Markdown:
-        return mc_markdown(study, result, version);
-    case ReportFormat::Csv:
-        return mc_csv(result, study.base.model.block.dimension);
-    case ReportFormat::Json:
-        return mc_json(study, result, version);
-    }
-    throw std::logic_error("unknown report format");
+    return report::render(uncertainty_document(study, result, version), format);
 }
 
 } // namespace rockshed::io

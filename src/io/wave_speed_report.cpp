@@ -1,153 +1,167 @@
 #include "rockshed/io/wave_speed_report.hpp"
 
-#include "report_table.hpp"
-#include "rockshed/io/json_writer.hpp"
-#include "rockshed/io/output_file.hpp"
-
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 namespace rockshed::io {
 
-using detail::check_format;
-using detail::fixed;
-using detail::ReportTable;
-
 namespace {
 
-std::string pct(double x) { return fixed(x, 1, "density"); }
-std::string speed(double x) { return fixed(x, 1, "wave speed"); }
-// CSV cells in SI: shortest round-trip representation, finite only.
-std::string si(double x) { return fmt::format("{}", finite_or_throw(x, "CSV value")); }
+using report::Cell;
+using report::quantity;
+using report::text_column;
+namespace show = report::show;
 
-ReportTable residual_table(const WaveSpeedFitReport& r) {
+std::string pct(double x) {
+    return format_number(x, 1, "density measure");
+}
+std::string speed(double x) {
+    return format_number(x, 1, "wave speed");
+}
+
+// The line's parameters, as the fit report and the table of fits give them.
+std::vector<report::Column> fit_columns(report::Show range_shown) {
+    return {text_column("points", "n"),
+            quantity("intercept", "m/s", "intercept_m_s", 2),
+            quantity("slope", "m/s per %", "slope_m_s_per_percent", 4),
+            quantity("R²", "", "r2", 4),
+            quantity("residual SE", "m/s", "residual_se_m_s", 2),
+            text_column("degrees of freedom", "degrees_of_freedom", range_shown),
+            quantity("lowest in the data", "%", "predictor_min_percent", 1, nullptr, range_shown),
+            quantity("highest in the data", "%", "predictor_max_percent", 1, nullptr, range_shown)};
+}
+
+std::vector<Cell> fit_cells(const core::LinearFit& f) {
+    return {Cell::integer(static_cast<long long>(f.n)),
+            Cell::number(f.intercept),
+            Cell::number(f.slope),
+            Cell::number(f.r2),
+            Cell::number(f.residual_se),
+            Cell::integer(static_cast<long long>(f.degrees_of_freedom())),
+            Cell::number(f.x_min),
+            Cell::number(f.x_max)};
+}
+
+report::Table points_table(const WaveSpeedFitReport& r) {
     const std::string p(keyword(r.points.predictor));
-    ReportTable t;
-    t.header = {"specimen", p + " [%]", "Vσ measured [m/s]", "Vσ fitted [m/s]", "residual [m/s]"};
-    for (std::size_t i = 0; i < r.fit.n; ++i)
-        t.rows.push_back({r.points.specimens[i].empty() ? fmt::format("line {}", r.points.lines[i]) : r.points.specimens[i],
-                          pct(r.fit.x[i]), speed(r.fit.y[i]), speed(r.fit.fitted[i]), speed(r.fit.residuals[i])});
+    report::Table t{
+        "points",
+        "Points and residuals",
+        {text_column("kind", "kind", show::csv), text_column("specimen", "specimen", show::machine),
+         text_column("specimen", "", show::human), text_column("line", "line", show::json),
+         text_column("material", "material", show::csv),
+         text_column("predictor", "predictor", show::csv), quantity(p, "%", "predictor_percent", 1),
+         quantity("Vσ measured", "m/s", "wave_speed_m_s", 1),
+         quantity("Vσ fitted", "m/s", "fitted_m_s", 1),
+         quantity("residual", "m/s", "residual_m_s", 1),
+         quantity("prediction low", "m/s", "prediction_low_m_s", 1, nullptr, show::csv),
+         quantity("prediction high", "m/s", "prediction_high_m_s", 1, nullptr, show::csv),
+         text_column("extrapolated", "extrapolated", show::csv)}};
+    const auto& f = r.fit;
+    for (std::size_t i = 0; i < f.n; ++i) {
+        const std::string& specimen = r.points.specimens[i];
+        t.add_row(
+            {Cell::text("point"),
+             Cell::text(specimen),
+             Cell::text(specimen.empty() ? fmt::format("line {}", r.points.lines[i]) : specimen),
+             Cell::integer(r.points.lines[i]),
+             Cell::text(r.points.material),
+             Cell::text(p),
+             Cell::number(f.x[i]),
+             Cell::number(f.y[i]),
+             Cell::number(f.fitted[i]),
+             Cell::number(f.residuals[i]),
+             {},
+             {},
+             {}});
+    }
+    if (r.prediction) { // CSV: a last row "query" carries the prediction
+        const auto& q = *r.prediction;
+        t.add_row({Cell::text("query"),
+                   Cell::text(""),
+                   {},
+                   {},
+                   Cell::text(r.points.material),
+                   Cell::text(p),
+                   Cell::number(q.x),
+                   {},
+                   Cell::number(q.value),
+                   {},
+                   Cell::number(q.low),
+                   Cell::number(q.high),
+                   Cell::flag(q.extrapolated)},
+                  {}, show::csv);
+    }
     return t;
 }
 
-std::string prediction_sentence(const WaveSpeedFitReport& r, bool markdown) {
+void add_prediction(report::Document& doc, const WaveSpeedFitReport& r) {
     const auto& q = *r.prediction;
     const std::string p(keyword(r.points.predictor));
-    std::string s = fmt::format("At {} = {} %: Vσ = {} m/s, {:.0f} % prediction interval [{}, {}] m/s "
-                                "(Student t = {}, {} degrees of freedom)\n",
-                                p, pct(q.x), speed(q.value), 100.0 * q.confidence, speed(q.low), speed(q.high),
-                                fixed(q.t_quantile, 3, "t quantile"), r.fit.degrees_of_freedom());
+    report::Record fields{"", {}, show::json};
+    fields.add(quantity("", "", "query_percent", 1), Cell::number(q.x))
+        .add(quantity("", "", "wave_speed_m_s", 1), Cell::number(q.value))
+        .add(quantity("", "", "prediction_low_m_s", 1), Cell::number(q.low))
+        .add(quantity("", "", "prediction_high_m_s", 1), Cell::number(q.high))
+        .add(quantity("", "", "confidence", 2), Cell::number(q.confidence))
+        .add(quantity("", "", "t_quantile", 3), Cell::number(q.t_quantile))
+        .add(text_column("", "extrapolated"), Cell::flag(q.extrapolated));
+    doc.add(fields);
+    doc.add(report::Paragraph{fmt::format(
+        "At {} = {} %: Vσ = {} m/s, {} % prediction interval [{}, {}] m/s (Student t = {}, {} "
+        "degrees "
+        "of freedom)",
+        p, pct(q.x), speed(q.value), format_number(100.0 * q.confidence, 0, "confidence"),
+        speed(q.low), speed(q.high), format_number(q.t_quantile, 3, "t quantile"),
+        r.fit.degrees_of_freedom())});
+    const std::string range = fmt::format("[{}, {}] %", pct(r.fit.x_min), pct(r.fit.x_max));
     if (q.extrapolated)
-        s += fmt::format("WARNING: {} = {} % is outside the data range [{}, {}] %: the line is EXTRAPOLATED "
-                         "(allowed by --allow-extrapolation); the interval assumes the line holds there\n",
-                         p, pct(q.x), pct(r.fit.x_min), pct(r.fit.x_max));
+        doc.add(report::warnings_list(
+            {fmt::format(
+                "{} = {} % is outside the data range {}: the line is EXTRAPOLATED (allowed by "
+                "--allow-extrapolation); the interval assumes the line holds there",
+                p, pct(q.x), range)},
+            show::human));
     else
-        s += fmt::format("{} is within the data range [{}, {}] %\n", p, pct(r.fit.x_min), pct(r.fit.x_max));
-    if (markdown) s.insert(s.find('\n'), "\n"); // two paragraphs, not one
-    return s;
-}
-
-std::string fit_text(const WaveSpeedFitReport& r, bool markdown) {
-    const std::string p(keyword(r.points.predictor));
-    const auto& f = r.fit;
-    std::string out;
-    const std::string title = "Wave-speed regression of Vσ on " + std::string(describe(r.points.predictor)) +
-                              " (seed paper Sect. 5.3, Fig. 17)";
-    out += markdown ? fmt::format("## {}\n\n", title) : fmt::format("{}\n", title);
-    const std::vector<std::pair<std::string, std::string>> lines{
-        {"data", r.points.file},
-        {"material", fmt::format("{} ({} points)", r.points.material, f.n)},
-        {"line", fmt::format("Vσ = {} + {} · {}  [m/s, {} in %]", fixed(f.intercept, 2, "intercept"),
-                             fixed(f.slope, 4, "slope"), p, p)},
-        {"R²", fixed(f.r2, 4, "R2")},
-        {"residual SE", fmt::format("{} m/s ({} degrees of freedom)", fixed(f.residual_se, 2, "residual SE"),
-                                    f.degrees_of_freedom())},
-        {"data range", fmt::format("{} = {} to {} %", p, pct(f.x_min), pct(f.x_max))},
-    };
-    for (const auto& [k, v] : lines) out += markdown ? fmt::format("- {}: {}\n", k, v) : fmt::format("  {:<12} {}\n", k, v);
-    out += "\n";
-    const ReportTable t = residual_table(r);
-    out += markdown ? t.markdown() : t.text();
-    if (r.prediction) {
-        out += "\n";
-        out += prediction_sentence(r, markdown);
-    }
-    return out;
-}
-
-std::string fit_csv(const WaveSpeedFitReport& r) {
-    // One row per point; with --at a last row "query" carries the prediction.
-    ReportTable t;
-    t.header = {"kind", "specimen", "material", "predictor", "predictor_percent", "wave_speed_m_s",
-                "fitted_m_s", "residual_m_s", "prediction_low_m_s", "prediction_high_m_s", "extrapolated"};
-    const std::string p(keyword(r.points.predictor));
-    for (std::size_t i = 0; i < r.fit.n; ++i)
-        t.rows.push_back({"point", r.points.specimens[i], r.points.material, p, si(r.fit.x[i]), si(r.fit.y[i]),
-                          si(r.fit.fitted[i]), si(r.fit.residuals[i]), "", "", ""});
-    if (r.prediction) {
-        const auto& q = *r.prediction;
-        t.rows.push_back({"query", "", r.points.material, p, si(q.x), "", si(q.value), "", si(q.low), si(q.high),
-                          q.extrapolated ? "true" : "false"});
-    }
-    return t.csv();
-}
-
-void fit_json_body(JsonWriter& j, const PredictorFitSummary* summary, const core::LinearFit& f) {
-    j.field("n", f.n)
-        .field("intercept_m_s", f.intercept)
-        .field("slope_m_s_per_percent", f.slope)
-        .field("r2", f.r2)
-        .field("residual_se_m_s", f.residual_se)
-        .field("degrees_of_freedom", f.degrees_of_freedom())
-        .field("predictor_min_percent", f.x_min)
-        .field("predictor_max_percent", f.x_max);
-    if (summary)
-        j.field("rms_error_vs_modified_m_s", summary->rms_error)
-            .field("max_abs_error_vs_modified_m_s", summary->max_abs_error);
-}
-
-std::string fit_json(const WaveSpeedFitReport& r) {
-    JsonWriter j;
-    j.begin_object()
-        .field("data_file", r.points.file)
-        .field("material", r.points.material)
-        .field("predictor", std::string(keyword(r.points.predictor)));
-    fit_json_body(j, nullptr, r.fit);
-    j.key("points").begin_array();
-    for (std::size_t i = 0; i < r.fit.n; ++i)
-        j.begin_object()
-            .field("specimen", r.points.specimens[i])
-            .field("line", r.points.lines[i])
-            .field("predictor_percent", r.fit.x[i])
-            .field("wave_speed_m_s", r.fit.y[i])
-            .field("fitted_m_s", r.fit.fitted[i])
-            .field("residual_m_s", r.fit.residuals[i])
-            .end_object();
-    j.end_array();
-    if (r.prediction) {
-        const auto& q = *r.prediction;
-        j.field("query_percent", q.x)
-            .field("wave_speed_m_s", q.value)
-            .field("prediction_low_m_s", q.low)
-            .field("prediction_high_m_s", q.high)
-            .field("confidence", q.confidence)
-            .field("t_quantile", q.t_quantile)
-            .field("extrapolated", q.extrapolated);
-    }
-    j.end_object();
-    return j.str();
+        doc.add(report::Paragraph{fmt::format("{} is within the data range {}", p, range)});
 }
 
 } // namespace
 
-std::string format_wave_speed_fit(const WaveSpeedFitReport& report, const std::string& format) {
-    check_format(format);
-    if (format == "json") return fit_json(report);
-    if (format == "csv") return fit_csv(report);
-    return fit_text(report, format == "markdown");
+report::Document wave_speed_fit_document(const WaveSpeedFitReport& r) {
+    const std::string p(keyword(r.points.predictor));
+    const auto& f = r.fit;
+    report::Document doc;
+    doc.title = "Wave-speed regression of Vσ on " + std::string(describe(r.points.predictor)) +
+                " (seed paper Sect. 5.3, Fig. 17)";
+    doc.meta = {"data: " + r.points.file,
+                fmt::format("material: {} ({} points)", r.points.material, f.n)};
+    report::Record head{"", {}, show::json};
+    head.add(text_column("", "data_file"), Cell::text(r.points.file))
+        .add(text_column("", "material"), Cell::text(r.points.material))
+        .add(text_column("", "predictor"), Cell::text(p));
+    doc.add(head);
+    doc.add(report::Paragraph{fmt::format("line: Vσ = {} + {} · {}  [m/s, {} in %]",
+                                          format_number(f.intercept, 2, "intercept"),
+                                          format_number(f.slope, 4, "slope"), p, p)});
+    report::Record fit{"Fit", {}, show::all};
+    const auto columns = fit_columns(show::all);
+    const auto cells = fit_cells(f);
+    for (std::size_t k = 0; k < columns.size(); ++k)
+        fit.add(columns[k], cells[k]);
+    fit.fields[6].column.label = p + " " + fit.fields[6].column.label;
+    fit.fields[7].column.label = p + " " + fit.fields[7].column.label;
+    doc.add(fit);
+    doc.add(points_table(r));
+    if (r.prediction)
+        add_prediction(doc, r);
+    return doc;
+}
+
+std::string format_wave_speed_fit(const WaveSpeedFitReport& report, ReportFormat format) {
+    return report::render(wave_speed_fit_document(report), format);
 }
 
 PredictorTable build_predictor_table(const DataTable& table) {
@@ -180,7 +194,8 @@ PredictorTable build_predictor_table(const DataTable& table) {
             double sum2 = 0.0;
             std::size_t count = 0;
             for (auto& row : out.rows) {
-                if (row.material != pts.material) continue;
+                if (row.material != pts.material)
+                    continue;
                 const double fitted = s.fit.at(p == DensityPredictor::Dr ? row.dr : row.dc);
                 (p == DensityPredictor::Dr ? row.fitted_dr : row.fitted_dc) = fitted;
                 const double err = fitted - row.modified;
@@ -197,85 +212,66 @@ PredictorTable build_predictor_table(const DataTable& table) {
 
 namespace {
 
-ReportTable predictor_rows(const PredictorTable& t) {
-    ReportTable r;
-    r.header = {"test", "material", "Dr [%]", "Dc [%]", "Vσ measured [m/s]", "Vσmod paper [m/s]",
-                "fitted by Dr [m/s]", "fitted by Dc [m/s]", "Dr − mod [m/s]", "Dc − mod [m/s]"};
-    for (const auto& row : t.rows)
-        r.rows.push_back({row.specimen, row.material, pct(row.dr), pct(row.dc), speed(row.measured),
-                          speed(row.modified), speed(row.fitted_dr), speed(row.fitted_dc),
-                          speed(row.fitted_dr - row.modified), speed(row.fitted_dc - row.modified)});
-    return r;
-}
-
-ReportTable summary_rows(const PredictorTable& t) {
-    ReportTable r;
-    r.header = {"material", "predictor", "n", "intercept [m/s]", "slope [m/s per %]", "R²", "residual SE [m/s]",
-                "RMS vs Vσmod [m/s]", "max abs error vs Vσmod [m/s]"};
-    for (const auto& s : t.fits)
-        r.rows.push_back({s.material, std::string(keyword(s.predictor)), fmt::format("{}", s.fit.n),
-                          fixed(s.fit.intercept, 2, "intercept"), fixed(s.fit.slope, 4, "slope"),
-                          fixed(s.fit.r2, 4, "R2"), fixed(s.fit.residual_se, 2, "residual SE"),
-                          fixed(s.rms_error, 2, "RMS error"), fixed(s.max_abs_error, 2, "max error")});
-    return r;
-}
-
-std::string predictor_text(const PredictorTable& t, bool markdown) {
-    std::string out;
-    const std::string title = "How each density measure reproduces the paper's modified Vσ (seed paper Table 2)";
-    out += markdown ? fmt::format("## {}\n\n", title) : fmt::format("{}\n", title);
-    out += markdown ? fmt::format("Data: `{}`. Lines fitted per material to the measured Vσ.\n\n", t.file)
-                    : fmt::format("  data: {}; lines fitted per material to the measured Vσ\n\n", t.file);
-    const ReportTable rows = predictor_rows(t), summary = summary_rows(t);
-    out += markdown ? rows.markdown() : rows.text();
-    out += "\n";
-    out += markdown ? summary.markdown() : summary.text();
-    const std::string note = "Vσmod is printed in whole m/s (±0.5 m/s of rounding); Dr and Dc to 0.1 %.";
-    out += "\n" + (markdown ? note : "  " + note) + "\n";
+report::Table fits_table(const PredictorTable& t) {
+    report::Table out{"fits",
+                      "Lines per material and predictor",
+                      {text_column("material", "material"), text_column("predictor", "predictor")},
+                      {},
+                      {},
+                      show::human | show::json};
+    for (const auto& c : fit_columns(show::json))
+        out.columns.push_back(c);
+    out.columns.push_back(quantity("RMS vs Vσmod", "m/s", "rms_error_vs_modified_m_s", 2));
+    out.columns.push_back(
+        quantity("max abs error vs Vσmod", "m/s", "max_abs_error_vs_modified_m_s", 2));
+    for (const auto& s : t.fits) {
+        std::vector<Cell> cells{Cell::text(s.material),
+                                Cell::text(std::string(keyword(s.predictor)))};
+        for (auto& c : fit_cells(s.fit))
+            cells.push_back(std::move(c));
+        cells.push_back(Cell::number(s.rms_error));
+        cells.push_back(Cell::number(s.max_abs_error));
+        out.add_row(std::move(cells));
+    }
     return out;
 }
 
-std::string predictor_csv(const PredictorTable& t) {
-    ReportTable r;
-    r.header = {"specimen", "material", "Dr_percent", "Dc_percent", "wave_speed_m_s", "modified_wave_speed_m_s",
-                "fitted_by_Dr_m_s", "fitted_by_Dc_m_s"};
+report::Table tests_table(const PredictorTable& t) {
+    report::Table out{"tests",
+                      "Tests",
+                      {text_column("test", "specimen"), text_column("material", "material"),
+                       quantity("Dr", "%", "Dr_percent", 1), quantity("Dc", "%", "Dc_percent", 1),
+                       quantity("Vσ measured", "m/s", "wave_speed_m_s", 1),
+                       quantity("Vσmod paper", "m/s", "modified_wave_speed_m_s", 1),
+                       quantity("fitted by Dr", "m/s", "fitted_by_Dr_m_s", 1),
+                       quantity("fitted by Dc", "m/s", "fitted_by_Dc_m_s", 1),
+                       quantity("Dr − mod", "m/s", "", 1, nullptr, show::human),
+                       quantity("Dc − mod", "m/s", "", 1, nullptr, show::human)}};
     for (const auto& row : t.rows)
-        r.rows.push_back({row.specimen, row.material, si(row.dr), si(row.dc), si(row.measured), si(row.modified),
-                          si(row.fitted_dr), si(row.fitted_dc)});
-    return r.csv();
-}
-
-std::string predictor_json(const PredictorTable& t) {
-    JsonWriter j;
-    j.begin_object().field("data_file", t.file).key("fits").begin_array();
-    for (const auto& s : t.fits) {
-        j.begin_object().field("material", s.material).field("predictor", std::string(keyword(s.predictor)));
-        fit_json_body(j, &s, s.fit);
-        j.end_object();
-    }
-    j.end_array().key("tests").begin_array();
-    for (const auto& row : t.rows)
-        j.begin_object()
-            .field("specimen", row.specimen)
-            .field("material", row.material)
-            .field("Dr_percent", row.dr)
-            .field("Dc_percent", row.dc)
-            .field("wave_speed_m_s", row.measured)
-            .field("modified_wave_speed_m_s", row.modified)
-            .field("fitted_by_Dr_m_s", row.fitted_dr)
-            .field("fitted_by_Dc_m_s", row.fitted_dc)
-            .end_object();
-    j.end_array().end_object();
-    return j.str();
+        out.add_row({Cell::text(row.specimen), Cell::text(row.material), Cell::number(row.dr),
+                     Cell::number(row.dc), Cell::number(row.measured), Cell::number(row.modified),
+                     Cell::number(row.fitted_dr), Cell::number(row.fitted_dc),
+                     Cell::number(row.fitted_dr - row.modified),
+                     Cell::number(row.fitted_dc - row.modified)});
+    return out;
 }
 
 } // namespace
 
-std::string format_predictor_table(const PredictorTable& table, const std::string& format) {
-    check_format(format);
-    if (format == "json") return predictor_json(table);
-    if (format == "csv") return predictor_csv(table);
-    return predictor_text(table, format == "markdown");
+report::Document predictor_table_document(const PredictorTable& t) {
+    report::Document doc;
+    doc.title = "How each density measure reproduces the paper's modified Vσ (seed paper Table 2)";
+    doc.meta = {"data: " + t.file + "; lines fitted per material to the measured Vσ"};
+    doc.add(report::Record{"", {{text_column("", "data_file"), Cell::text(t.file)}}, show::json});
+    doc.add(fits_table(t));
+    doc.add(tests_table(t));
+    doc.add(report::Paragraph{
+        "Vσmod is printed in whole m/s (±0.5 m/s of rounding); Dr and Dc to 0.1 %."});
+    return doc;
+}
+
+std::string format_predictor_table(const PredictorTable& table, ReportFormat format) {
+    return report::render(predictor_table_document(table), format);
 }
 
 } // namespace rockshed::io

@@ -1,5 +1,5 @@
-# CLI checks of `rockshed wave-speed` and `rockshed compare` (issue 3), through the
-# real binary. Included from tests/cli/CMakeLists.txt, after rockshed_expect_failure().
+# CLI checks of `rockshed wave-speed` and `rockshed compare`, through the real binary.
+# Included from tests/cli/CMakeLists.txt, after rockshed_expect_failure().
 set(_table2 ${PROJECT_SOURCE_DIR}/data/seed_paper_table2.csv)
 set(_out ${CMAKE_CURRENT_BINARY_DIR})
 
@@ -58,7 +58,7 @@ rockshed_expect_failure("cli: wave-speed fewer than 3 points"
 add_test(NAME "example: compare compare_standard_2t_weight"
          COMMAND $<TARGET_FILE:rockshed> compare ${PROJECT_SOURCE_DIR}/examples/compare_standard_2t_weight.toml)
 set_tests_properties("example: compare compare_standard_2t_weight" PROPERTIES PASS_REGULAR_EXPRESSION
-  "seed paper model \\(3D axisymmetric\\) +[0-9]+\\.[0-9] kN.*Japan Road Association manual +[0-9]+\\.[0-9] kN .* checked.*FEDRO/ASTRA guideline +[0-9]+\\.[0-9] kN .* source not checked.*regression on Dc = 89\\.1 % of Sand")
+  "peak force \\[kN\\].*seed paper model \\(3D axisymmetric\\) +[0-9]+\\.[0-9] .*Japan Road Association manual +[0-9]+\\.[0-9] .* checked.*FEDRO/ASTRA guideline +[0-9]+\\.[0-9] .* source not checked.*regression on Dc = 89\\.1 % of Sand")
 
 add_test(NAME "cli: compare json list of methods"
          COMMAND $<TARGET_FILE:rockshed> compare ${PROJECT_SOURCE_DIR}/examples/compare_standard_2t_weight.toml --format json)
@@ -68,7 +68,7 @@ set_tests_properties("cli: compare json list of methods" PROPERTIES PASS_REGULAR
 add_test(NAME "cli: compare 2D case is per metre and formulas need a 3D mass"
          COMMAND $<TARGET_FILE:rockshed> compare ${PROJECT_SOURCE_DIR}/examples/paper_5_2_type2.toml)
 set_tests_properties("cli: compare 2D case is per metre and formulas need a 3D mass" PROPERTIES PASS_REGULAR_EXPRESSION
-  "seed paper model \\(2D, per metre of depth\\) +[0-9]+\\.[0-9] kN/m.*needs: m \\(\\[codes\\] block_mass.*not comparable number for number")
+  "peak force \\[kN/m\\].*seed paper model \\(2D, per metre of depth\\) +[0-9]+\\.[0-9] .*needs: m \\(\\[codes\\] block_mass.*not comparable number for number")
 
 rockshed_expect_failure("cli: compare unknown [codes] key, no output file"
   "bad_codes\\.toml:16: \\[codes\\] lambda: unknown key"

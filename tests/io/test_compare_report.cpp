@@ -103,9 +103,9 @@ lame_constant = 1.0e6
     CHECK_FALSE(row(r, "japan-manual").evaluated);
     CHECK(row(r, "japan-manual").needs ==
           std::vector<std::string>{"m ([codes] block_mass: the case is 2D, its [block] mass is per metre)"});
-    const std::string json = format_compare_report(r, "json");
+    const std::string json = format_compare_report(r, ReportFormat::Json);
     CHECK(json.find("\"peak_force_N\": null,\n      \"peak_force_N_per_m\":") != std::string::npos);
-    const std::string text = format_compare_report(r, "text");
+    const std::string text = format_compare_report(r, ReportFormat::Text);
     CHECK(text.find("kN/m") != std::string::npos);
     CHECK(text.find("not comparable number for number") != std::string::npos);
 
@@ -128,23 +128,27 @@ TEST_CASE("design scenario: radius from the block unless [codes] gives one") {
 
 TEST_CASE("JSON: a list of {method, peak_force_N, confidence, inputs}; confidence in every format") {
     const CompareReport r = report_of(check_case);
-    const std::string json = format_compare_report(r, "json");
+    const std::string json = format_compare_report(r, ReportFormat::Json);
     for (const char* key : {"\"methods\": [", "\"method\": \"Labiouse, Descoeudres & Montani\"", "\"peak_force_N\":",
                             "\"confidence\": \"source not checked\"", "\"inputs\": [", "\"unit\": \"Pa\""})
         CHECK_MESSAGE(json.find(key) != std::string::npos, key);
     for (const char* f : {"text", "markdown", "csv"}) {
-        const std::string out = format_compare_report(r, f);
+        const std::string out = format_compare_report(r, parse_report_format(f));
         CHECK(out.find("source not checked") != std::string::npos);
         CHECK(out.find("checked") != std::string::npos);
     }
-    CHECK(format_compare_report(r, "text").find("needs: E* ([codes] contact_modulus)") != std::string::npos);
-    CHECK(format_compare_report(r, "csv").rfind("method,keyword,evaluated,peak_force_N,peak_force_N_per_m,", 0) == 0);
+    CHECK(
+        format_compare_report(r, ReportFormat::Text).find("needs: E* ([codes] contact_modulus)") !=
+        std::string::npos);
+    CHECK(format_compare_report(r, ReportFormat::Csv)
+              .rfind("method,keyword,evaluated,peak_force_N,peak_force_N_per_m,", 0) == 0);
 }
 
 TEST_CASE("non-finite numbers never reach a compare report") {
     CompareReport r = report_of(check_case);
     r.rows[1].peak_force = std::nan("");
-    for (const char* f : {"text", "markdown", "csv", "json"}) CHECK_THROWS_AS(format_compare_report(r, f), std::runtime_error);
+    for (const char* f : {"text", "markdown", "csv", "json"})
+        CHECK_THROWS_AS(format_compare_report(r, parse_report_format(f)), std::runtime_error);
 }
 
 TEST_CASE("a case's wave speed from the regression drives the model and is shown with its origin") {

@@ -24,22 +24,27 @@ WaveSpeedFitReport sand_report(DensityPredictor p, std::optional<double> at, boo
 TEST_SUITE("io/wave_speed_report") {
 
 TEST_CASE("JSON carries the required keys, in SI") {
-    const std::string json = format_wave_speed_fit(sand_report(DensityPredictor::Dr, 27.6), "json");
+    const std::string json =
+        format_wave_speed_fit(sand_report(DensityPredictor::Dr, 27.6), ReportFormat::Json);
     for (const char* key : {"\"intercept_m_s\"", "\"slope_m_s_per_percent\"", "\"r2\"", "\"n\": 6",
                             "\"residual_se_m_s\"", "\"wave_speed_m_s\"", "\"prediction_low_m_s\"",
                             "\"prediction_high_m_s\"", "\"residual_m_s\"", "\"extrapolated\": false"})
         CHECK_MESSAGE(json.find(key) != std::string::npos, key);
-    const std::string no_at = format_wave_speed_fit(sand_report(DensityPredictor::Dr, std::nullopt), "json");
+    const std::string no_at =
+        format_wave_speed_fit(sand_report(DensityPredictor::Dr, std::nullopt), ReportFormat::Json);
     CHECK(no_at.find("prediction_low_m_s") == std::string::npos);
 }
 
 TEST_CASE("text says when the query is extrapolated, and when it is not") {
-    const std::string inside = format_wave_speed_fit(sand_report(DensityPredictor::Dr, 30.0), "text");
+    const std::string inside =
+        format_wave_speed_fit(sand_report(DensityPredictor::Dr, 30.0), ReportFormat::Text);
     CHECK(inside.find("Dr is within the data range [2.7, 74.0] %") != std::string::npos);
     CHECK(inside.find("95 % prediction interval") != std::string::npos);
-    const std::string outside = format_wave_speed_fit(sand_report(DensityPredictor::Dr, 90.0, true), "markdown");
+    const std::string outside = format_wave_speed_fit(sand_report(DensityPredictor::Dr, 90.0, true),
+                                                      ReportFormat::Markdown);
     CHECK(outside.find("EXTRAPOLATED") != std::string::npos);
-    const std::string csv = format_wave_speed_fit(sand_report(DensityPredictor::Dc, 90.0), "csv");
+    const std::string csv =
+        format_wave_speed_fit(sand_report(DensityPredictor::Dc, 90.0), ReportFormat::Csv);
     CHECK(csv.rfind("kind,specimen,material,predictor,predictor_percent,wave_speed_m_s,fitted_m_s,residual_m_s,", 0) == 0);
     CHECK(csv.find("\nquery,,Sand,Dc,90,") != std::string::npos);
 }
@@ -47,11 +52,12 @@ TEST_CASE("text says when the query is extrapolated, and when it is not") {
 TEST_CASE("non-finite numbers never reach a report") {
     WaveSpeedFitReport r = sand_report(DensityPredictor::Dr, std::nullopt);
     r.fit.intercept = std::nan("");
-    for (const char* f : {"text", "markdown", "json"}) CHECK_THROWS_AS(format_wave_speed_fit(r, f), std::runtime_error);
+    for (const char* f : {"text", "markdown", "json"})
+        CHECK_THROWS_AS(format_wave_speed_fit(r, parse_report_format(f)), std::runtime_error);
     r = sand_report(DensityPredictor::Dr, std::nullopt);
     r.fit.residuals[2] = INFINITY;
-    CHECK_THROWS_AS(format_wave_speed_fit(r, "csv"), std::runtime_error);
-    CHECK_THROWS_AS(format_wave_speed_fit(r, "xml"), std::invalid_argument);
+    CHECK_THROWS_AS(format_wave_speed_fit(r, ReportFormat::Csv), std::runtime_error);
+    CHECK_THROWS_AS(parse_report_format("xml"), std::invalid_argument);
 }
 
 TEST_CASE("Dr vs Dc table: fits are per material and per predictor, evaluated at each test") {
@@ -73,11 +79,13 @@ TEST_CASE("Dr vs Dc table: fits are per material and per predictor, evaluated at
         if (s.predictor == DensityPredictor::Dc) CHECK(s.rms_error < 1.0);
         else CHECK(s.rms_error > 5.0);
     }
-    const std::string md = format_predictor_table(t, "markdown");
+    const std::string md = format_predictor_table(t, ReportFormat::Markdown);
     CHECK(md.find("| test | material | Dr [%] | Dc [%] | Vσ measured [m/s] | Vσmod paper [m/s] | fitted by Dr [m/s] "
                   "| fitted by Dc [m/s] |") != std::string::npos);
-    CHECK(format_predictor_table(t, "csv").rfind("specimen,material,Dr_percent,Dc_percent,", 0) == 0);
-    CHECK(format_predictor_table(t, "json").find("\"rms_error_vs_modified_m_s\"") != std::string::npos);
+    CHECK(format_predictor_table(t, ReportFormat::Csv)
+              .rfind("specimen,material,Dr_percent,Dc_percent,", 0) == 0);
+    CHECK(format_predictor_table(t, ReportFormat::Json).find("\"rms_error_vs_modified_m_s\"") !=
+          std::string::npos);
 }
 
 TEST_CASE("Dr vs Dc table needs the modified column") {

@@ -6,6 +6,8 @@
 #include "rockshed/core/design_formulas.hpp"
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/io/case.hpp"
+#include "rockshed/io/report_format.hpp"
+#include "rockshed/io/report_table.hpp"
 
 #include <optional>
 #include <string>
@@ -14,13 +16,13 @@
 namespace rockshed::io {
 
 struct CompareRow {
-    std::string method;                      ///< human name
-    std::string keyword;                     ///< "model" or the formula's keyword
-    bool evaluated = false;                  ///< false: `needs` says what is missing
-    std::optional<double> peak_force;        ///< [N], on a 3D block
-    std::optional<double> peak_force_per_m;  ///< [N/m], 2D model only
-    std::optional<double> penetration;       ///< [m], where the method gives one
-    std::string confidence;                  ///< "checked" | "source not checked" | "analytical model"
+    std::string method;                     ///< human name
+    std::string keyword;                    ///< "model" or the formula's keyword
+    bool evaluated = false;                 ///< false: `needs` says what is missing
+    std::optional<double> peak_force;       ///< [N], on a 3D block
+    std::optional<double> peak_force_per_m; ///< [N/m], 2D model only
+    std::optional<double> penetration;      ///< [m], where the method gives one
+    std::string confidence; ///< "checked" | "source not checked" | "analytical model"
     std::vector<core::DesignQuantity> inputs;
     std::vector<std::string> needs;
     std::vector<std::string> notes;
@@ -41,8 +43,11 @@ core::DesignScenario design_scenario(const Case& c);
 /// Builds the comparison from a case and its model result.
 CompareReport build_compare_report(const Case& c, const core::ImpactResult& model);
 
-/// `format`: "text" | "markdown" | "csv" | "json". JSON: {case_file, dimension, methods:
-/// [{method, keyword, peak_force_N, confidence, inputs, …}], notes}. Non-finite numbers throw.
-std::string format_compare_report(const CompareReport& report, const std::string& format);
+/// The comparison as a report document. JSON: {case_file, title, dimension, methods:
+/// [{method, keyword, evaluated, peak_force_N, confidence, inputs, needs, notes}], notes};
+/// a method not evaluated says why in every format.
+report::Document compare_document(const CompareReport& report);
+/// compare_document() rendered; non-finite numbers throw.
+std::string format_compare_report(const CompareReport& report, ReportFormat format);
 
 } // namespace rockshed::io

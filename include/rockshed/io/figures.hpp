@@ -16,9 +16,9 @@ plot::Figure impact_figure(const Case& c, const core::ImpactResult& r);
 /// model result (per metre) is not drawn beside the 3D formulas.
 plot::Figure compare_figure(const CompareReport& report);
 
-/// `rockshed check`: the DEM's impact force (1 ms moving average) and the model's with
-/// each Vσ against time, and the penetrations (seed paper Fig. 14).
-plot::Figure check_figure(const CheckResult& r);
+/// `rockshed check`: the DEM's impact force (smoothed as the case's scene says) and the
+/// model's with each Vσ against time, and the penetrations (seed paper Fig. 14).
+plot::Figure check_figure(const DemRunCase& c, const CheckResult& r);
 
 /// `rockshed batch`: sweep curves (peak force, penetration, duration against the first
 /// varied input; one curve per value of the second) or, without a sweep, the peak force

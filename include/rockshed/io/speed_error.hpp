@@ -1,5 +1,5 @@
 #pragma once
-// Speed against error (issue 6): on a set of scenes, the runtime and the error of each
+// Speed against error: on a set of scenes, the runtime and the error of each
 // method — the design formulas, the analytical model (the paper's scheme at several δt,
 // the adaptive integrator), the DEM at two resolutions — against the finest DEM of the
 // scene and against the adaptive integrator at a tight tolerance (rtol 1e-13).
@@ -9,6 +9,8 @@
 // formula rows. For the formulas and for the model against the DEM the "error" is a
 // difference between models, not a numerical error; the table says which reference
 // each row is measured against.
+#include "rockshed/io/report_format.hpp"
+#include "rockshed/io/report_table.hpp"
 #include "rockshed/plot/figure.hpp"
 
 #include <functional>
@@ -36,6 +38,7 @@ struct SpeedErrorRow {
     std::optional<double> error_vs_tight;       ///< |F − F_tight| / F_tight
     std::optional<double> error_vs_finest_dem;  ///< |F − F_DEM,finest| / F_DEM,finest
     std::string note;
+    report::Status status; ///< refused (unstable scheme) or not run (an input missing): no numbers
 };
 
 struct SpeedErrorTable {
@@ -45,8 +48,9 @@ struct SpeedErrorTable {
 
 SpeedErrorTable run_speed_error(const std::vector<std::string>& case_files, const SpeedErrorOptions& options);
 
-/// "text" | "markdown" | "csv" | "json".
-std::string format_speed_error(const SpeedErrorTable& table, const std::string& format,
+/// The table as a report document; a refused or not-run method says so in every format.
+report::Document speed_error_document(const SpeedErrorTable& table, const std::string& machine);
+std::string format_speed_error(const SpeedErrorTable& table, ReportFormat format,
                                const std::string& machine);
 
 /// Error against runtime, log–log, one series per method family and reference.

@@ -11,7 +11,6 @@
 #include "rockshed/core/study_parameters.hpp"
 #include "rockshed/core/uncertainty.hpp"
 #include "rockshed/io/case.hpp"
-#include "rockshed/io/report.hpp"
 
 #include <memory>
 #include <optional>
@@ -95,13 +94,7 @@ void run_batch(std::vector<BatchRow>& rows, unsigned jobs);
 /// "mass = 1500 kg, height = 20 m" (case units).
 std::string describe_point(const std::vector<core::ParameterValue>& varied);
 
-/// The batch table: a row per case or sweep point (text, Markdown: kN, ms; CSV, JSON: SI).
-std::string batch_report(const std::vector<BatchRow>& rows, ReportFormat format,
-                         const std::string& version);
-
-/// The Monte Carlo report: inputs, settings, and for peak force, penetration and
-/// first-wave duration the mean, std, quantiles with their sampling error.
-std::string uncertainty_report(const Study& study, const core::MonteCarloResult& result,
-                               ReportFormat format, const std::string& version);
-
 } // namespace rockshed::io
+
+// The reports of the batch and the Monte Carlo.
+#include "rockshed/io/study_report.hpp"

@@ -5,6 +5,8 @@
 // with unit-suffixed keys. Non-finite numbers never reach a report (they throw).
 #include "rockshed/core/wave_speed_regression.hpp"
 #include "rockshed/io/data_table.hpp"
+#include "rockshed/io/report_format.hpp"
+#include "rockshed/io/report_table.hpp"
 
 #include <optional>
 #include <string>
@@ -18,19 +20,20 @@ struct WaveSpeedFitReport {
     std::optional<core::LinePrediction> prediction; ///< with --at
 };
 
-/// `format`: "text" | "markdown" | "csv" | "json" (throws std::invalid_argument otherwise).
-std::string format_wave_speed_fit(const WaveSpeedFitReport& report, const std::string& format);
+/// The fit as a report document: the line, its points and residuals, the prediction.
+report::Document wave_speed_fit_document(const WaveSpeedFitReport& report);
+std::string format_wave_speed_fit(const WaveSpeedFitReport& report, ReportFormat format);
 
 /// One test of the data, with both fits evaluated at its Dr and Dc.
 struct PredictorTableRow {
     std::string specimen;
     std::string material;
-    double dr = 0.0;          ///< [%]
-    double dc = 0.0;          ///< [%]
-    double measured = 0.0;    ///< Vσ [m/s]
-    double modified = 0.0;    ///< the paper's Vσmod [m/s]
-    double fitted_dr = 0.0;   ///< line on Dr at this Dr [m/s]
-    double fitted_dc = 0.0;   ///< line on Dc at this Dc [m/s]
+    double dr = 0.0;        ///< [%]
+    double dc = 0.0;        ///< [%]
+    double measured = 0.0;  ///< Vσ [m/s]
+    double modified = 0.0;  ///< the paper's Vσmod [m/s]
+    double fitted_dr = 0.0; ///< line on Dr at this Dr [m/s]
+    double fitted_dc = 0.0; ///< line on Dc at this Dc [m/s]
 };
 
 /// A fit of one material on one predictor and how it reproduces Vσmod.
@@ -44,13 +47,15 @@ struct PredictorFitSummary {
 
 struct PredictorTable {
     std::string file;
-    std::vector<PredictorTableRow> rows;      ///< file order
-    std::vector<PredictorFitSummary> fits;    ///< per material: Dr then Dc
+    std::vector<PredictorTableRow> rows;   ///< file order
+    std::vector<PredictorFitSummary> fits; ///< per material: Dr then Dc
 };
 
 /// Needs the columns material, Dr_percent, Dc_percent, wave_speed_m_s and
 /// modified_wave_speed_m_s (the seed paper's Table 2 layout). Throws InputError.
 PredictorTable build_predictor_table(const DataTable& table);
-std::string format_predictor_table(const PredictorTable& table, const std::string& format);
+/// The table as a report document: the fits, then the tests.
+report::Document predictor_table_document(const PredictorTable& table);
+std::string format_predictor_table(const PredictorTable& table, ReportFormat format);
 
 } // namespace rockshed::io

@@ -1,0 +1,50 @@
+#pragma once
+// Reports of the DEM runs as report documents (io/report_table.hpp): `dem impact`,
+// `dem calibrate`, `check`. Text and Markdown in kN/m and ms, CSV and JSON in SI with
+// unit-suffixed keys. Labels name the case's own settings (moving-average window,
+// output interval, arrival threshold).
+#include "rockshed/dem/calibration.hpp"
+#include "rockshed/dem/packing.hpp"
+#include "rockshed/dem/scene.hpp"
+#include "rockshed/io/dem_check.hpp"
+#include "rockshed/io/report_format.hpp"
+#include "rockshed/io/report_table.hpp"
+
+#include <optional>
+#include <string>
+
+namespace rockshed::io {
+
+struct DemRunCase;
+
+/// Report of `dem impact`.
+report::Document dem_run_document(const DemRunCase& c, const dem::DemRunResult& r,
+                                  const dem::CachedPacking& pk, const std::string& version);
+std::string dem_run_report(const DemRunCase& c, const dem::DemRunResult& r,
+                           const dem::CachedPacking& pk, ReportFormat format,
+                           const std::string& version);
+
+/// Waveform CSV in SI (one row per output interval).
+std::string dem_waveform_csv(const dem::DemRunResult& r);
+
+/// Report of `dem calibrate`.
+report::Document dem_calibration_document(const DemRunCase& c, const dem::WaveSpeedCalibration& cal,
+                                          const std::optional<dem::StiffnessSearch>& search,
+                                          const std::string& version);
+std::string dem_calibration_report(const DemRunCase& c, const dem::WaveSpeedCalibration& cal,
+                                   const std::optional<dem::StiffnessSearch>& search,
+                                   ReportFormat format, const std::string& version);
+
+/// Report of `rockshed check`.
+report::Document check_document(const DemRunCase& c, const CheckResult& r,
+                                const std::string& version);
+std::string check_report(const DemRunCase& c, const CheckResult& r, ReportFormat format,
+                         const std::string& version);
+
+/// How the case's DEM forces are smoothed, for labels: "1 ms moving average" (or
+/// "0.5 ms interval means" without a moving average).
+std::string dem_smoothing(const dem::SceneParams& scene);
+/// "the 1 ms moving average of the 0.5 ms interval means", for sentences.
+std::string dem_smoothing_sentence(const dem::SceneParams& scene);
+
+} // namespace rockshed::io

@@ -1,0 +1,32 @@
+#pragma once
+// Reports of the parameter studies as report documents (io/report_table.hpp): the
+// batch table (a row per case or sweep point, each with its status) and the Monte
+// Carlo summary. Text and Markdown in kN, ms; CSV and JSON in SI with unit-suffixed
+// keys.
+#include "rockshed/core/uncertainty.hpp"
+#include "rockshed/io/report_format.hpp"
+#include "rockshed/io/report_table.hpp"
+
+#include <string>
+#include <vector>
+
+namespace rockshed::io {
+
+struct BatchRow;
+struct Study;
+
+/// The batch table: a row per case or sweep point; a failed row says why in every
+/// format and shows no number.
+report::Document batch_document(const std::vector<BatchRow>& rows, const std::string& version);
+std::string batch_report(const std::vector<BatchRow>& rows, ReportFormat format,
+                         const std::string& version);
+
+/// The Monte Carlo report: inputs, settings, and for peak force, penetration and
+/// first-wave duration the mean, std, quantiles with their sampling error. Throws
+/// std::invalid_argument if the study has no [uncertainty] table.
+report::Document uncertainty_document(const Study& study, const core::MonteCarloResult& result,
+                                      const std::string& version);
+std::string uncertainty_report(const Study& study, const core::MonteCarloResult& result,
+                               ReportFormat format, const std::string& version);
+
+} // namespace rockshed::io
