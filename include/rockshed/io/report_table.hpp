@@ -134,8 +134,8 @@ struct Table {
     std::string key;     ///< JSON key of the array of row objects
     std::string caption; ///< section heading in text and Markdown ("": none)
     std::vector<Column> columns;
-    std::vector<Row> rows;
-    std::optional<StatusColumn> status; ///< set for rows that can be refused or fail
+    std::vector<Row> rows{};
+    std::optional<StatusColumn> status{}; ///< set for rows that can be refused or fail
     Show show = show::all;
 
     /// Adds a row; throws std::logic_error unless there is one cell per column.
