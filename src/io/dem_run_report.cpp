@@ -133,7 +133,7 @@ report::Record dem_run_results(const DemRunCase& c, const dem::DemRunResult& r) 
                m.static_transmitted_force)
         .time("time_to_peak_transmitted_s", "time to peak transmitted force",
               m.time_to_peak_transmitted)
-        .plain("force_ratio", "F_t (over static) / F_f", m.force_ratio, "-", 3)
+        .plain("force_ratio", "F_t (over static) / F_f", m.force_ratio, "", 3)
         .plain("max_penetration_m", "max penetration", m.max_penetration, "m", 4)
         .time("time_of_max_penetration_s", "time of max penetration", m.time_of_max_penetration)
         .plain("rebound_velocity_m_s",
@@ -156,11 +156,11 @@ report::Record dem_run_results(const DemRunCase& c, const dem::DemRunResult& r) 
                 m.observation_mean_stress)
         .stress("observation_impact_stress_Pa", "impact stress F_f / D there",
                 m.observation_impact_stress)
-        .plain("max_overlap_ratio", "largest overlap / smaller radius", m.max_overlap_ratio, "-", 3)
+        .plain("max_overlap_ratio", "largest overlap / smaller radius", m.max_overlap_ratio, "", 3)
         .plain("overlap_warning_steps", "contact-steps past the overlap threshold",
-               static_cast<double>(m.overlap_warnings), "-", 0)
+               static_cast<double>(m.overlap_warnings), "", 0)
         .time("duration_s", "simulated time", m.duration)
-        .plain("steps", "time steps", static_cast<double>(m.steps), "-", 0)
+        .plain("steps", "time steps", static_cast<double>(m.steps), "", 0)
         .plain("runtime_s", "runtime (wall clock)", m.runtime_s, "s", 2);
     return q.record();
 }
@@ -361,7 +361,7 @@ report::Document dem_calibration_document(const DemRunCase& c, const dem::WaveSp
         .stress("line_intercept_Pa", "line with intercept: intercept", cal.fit.intercept)
         .plain("line_wave_speed_m_s", "line with intercept: slope / rho",
                cal.fit.slope / cal.density, "m/s", 1)
-        .plain("line_r_squared", "line with intercept: R^2", cal.fit.r_squared, "-", 4)
+        .plain("line_r_squared", "line with intercept: R^2", cal.fit.r_squared, "", 4)
         .force("free_fall_peak_impact_force_N", "free fall: peak impact force",
                ff.peak_impact_force)
         .plain("runtime_s", "runtime of all runs", cal.runtime_s, "s", 1);

@@ -1,5 +1,5 @@
-# issue 5: rockshed dem impact | dem calibrate | check through the binary, on a small
-# scene (1.0 m x 0.2 m cushion, packed once into the build tree's cache).
+# rockshed dem impact | dem calibrate | check through the binary, on a small scene
+# (1.0 m x 0.2 m cushion, packed once into the build tree's cache).
 set(DEMC ${CMAKE_CURRENT_SOURCE_DIR}/cases)
 set(DEM_CACHE ${CMAKE_CURRENT_BINARY_DIR}/dem_runs_cache)
 
@@ -13,6 +13,21 @@ add_test(NAME "cli: dem impact text says where the peaks come from and what was 
          COMMAND rockshed dem impact ${DEMC}/dem_small.toml -q --cache-dir ${DEM_CACHE})
 set_tests_properties("cli: dem impact text says where the peaks come from and what was chosen" PROPERTIES
   PASS_REGULAR_EXPRESSION "D / d_max = 7\\.5 \\(required >= 5.*peaks are taken from the 1 ms moving average of the 0\\.5 ms interval means"
+  RESOURCE_LOCK dem_runs_cache)
+
+# The labels name the case's own output interval, moving-average window and arrival
+# threshold (dem_small_settings.toml: 1 ms, 4 ms, 2.5 kN/m), never the paper's defaults.
+add_test(NAME "cli: dem impact labels follow the case's output settings"
+         COMMAND rockshed dem impact ${DEMC}/dem_small_settings.toml -q --cache-dir ${DEM_CACHE})
+set_tests_properties("cli: dem impact labels follow the case's output settings" PROPERTIES
+  PASS_REGULAR_EXPRESSION "peak impact force F_f \\(4 ms moving average\\).*F_t = static \\+ 2\\.5 kN/m.*outputs every 1 ms \\(means over the interval\\), peaks from the 4 ms moving average.*peaks are taken from the 4 ms moving average of the 1 ms interval means"
+  FAIL_REGULAR_EXPRESSION "1 ms moving average|0\\.5 ms|static \\+ 1 kN/m"
+  RESOURCE_LOCK dem_runs_cache)
+add_test(NAME "cli: check labels follow the case's output settings"
+         COMMAND rockshed check ${DEMC}/dem_small_settings.toml -q --cache-dir ${DEM_CACHE} -f markdown)
+set_tests_properties("cli: check labels follow the case's output settings" PROPERTIES
+  PASS_REGULAR_EXPRESSION "DEM: peak impact force \\(4 ms moving average\\).*on the DEM's 1 ms samples.*peaks: the DEM's from the 4 ms moving average of the 1 ms interval means"
+  FAIL_REGULAR_EXPRESSION "1 ms moving average|0\\.5 ms|1 kN/m over static|design\\.md"
   RESOURCE_LOCK dem_runs_cache)
 
 add_test(NAME "cli: dem impact --out writes the waveform CSV and VTK snapshots"

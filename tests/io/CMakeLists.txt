@@ -5,4 +5,5 @@ rockshed_add_test_suite(test_io
 include(${CMAKE_CURRENT_SOURCE_DIR}/studies.cmake OPTIONAL) # issue 6: parameter studies, Monte Carlo
 # The reports: the number formatter, the table of formats, the report document and its
 # renderer, and each report's mapping from its result struct.
-target_sources(test_io PRIVATE test_number_format.cpp test_report_format.cpp test_report_table.cpp)
+target_sources(test_io PRIVATE test_number_format.cpp test_report_format.cpp test_report_table.cpp
+  test_dem_run_report.cpp test_study_report.cpp)
