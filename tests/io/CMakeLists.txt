@@ -6,4 +6,5 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/studies.cmake OPTIONAL) # issue 6: parameter
 # The reports: the number formatter, the table of formats, the report document and its
 # renderer, and each report's mapping from its result struct.
 target_sources(test_io PRIVATE test_number_format.cpp test_report_format.cpp test_report_table.cpp
-  test_dem_run_report.cpp test_study_report.cpp)
+  test_dem_run_report.cpp test_study_report.cpp test_figures.cpp test_html_report.cpp
+  test_dem_pack_report.cpp test_speed_error.cpp)
