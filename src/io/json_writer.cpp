@@ -1,8 +1,9 @@
 #include "rockshed/io/json_writer.hpp"
 
+#include "rockshed/io/number_format.hpp"
+
 #include <fmt/format.h>
 
-#include <cmath>
 #include <stdexcept>
 
 namespace rockshed::io {
@@ -70,10 +71,9 @@ JsonWriter& JsonWriter::key(std::string_view name) {
 }
 
 JsonWriter& JsonWriter::value(double x) {
-    if (!std::isfinite(x)) throw std::runtime_error("internal error: a non-finite number reached a JSON report");
+    const std::string text = format_exact(x, "a number of the JSON report"); // NaN, inf throw
     before_value();
-    // Shortest representation that reads back to the same double.
-    out_ += fmt::format("{}", x);
+    out_ += text;
     return *this;
 }
 

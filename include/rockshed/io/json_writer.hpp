@@ -17,7 +17,7 @@ public:
     JsonWriter& end_array();
     JsonWriter& key(std::string_view name);
 
-    JsonWriter& value(double x);       ///< throws std::runtime_error if not finite
+    JsonWriter& value(double x); ///< shortest round-trip text; throws std::runtime_error if not finite
     JsonWriter& value(long long x);
     JsonWriter& value(int x) { return value(static_cast<long long>(x)); }
     JsonWriter& value(long x) { return value(static_cast<long long>(x)); }
