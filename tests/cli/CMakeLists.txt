@@ -49,11 +49,11 @@ rockshed_expect_failure("cli: missing case file"
   "case: File does not exist"
   COMMAND $<TARGET_FILE:rockshed> impact ${BAD}/no_such_case.toml)
 
-include(${CMAKE_CURRENT_SOURCE_DIR}/wave_speed.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/dem.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/dem_runs.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/studies.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/report.cmake OPTIONAL)
+# The commands by concept: the wave speed and the design formulas, the DEM runs, the
+# parameter studies (each file uses rockshed_expect_failure above).
+include(${CMAKE_CURRENT_SOURCE_DIR}/wave_speed.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/dem_runs.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/studies.cmake)
 
 add_test(NAME "cli: impact --plot writes an SVG figure"
          COMMAND sh -c "rm -f wave.svg && $<TARGET_FILE:rockshed> impact ${EXAMPLES}/paper_5_2_type2.toml --plot wave.svg >/dev/null && grep -c '<svg' wave.svg"
@@ -104,3 +104,18 @@ add_test(NAME "cli: batch --plot draws the sweep curves"
          COMMAND sh -c "rm -f sweep.svg && $<TARGET_FILE:rockshed> batch ${EXAMPLES}/sweep_type2_mass_height.toml --plot sweep.svg >/dev/null && grep -c '<svg' sweep.svg"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties("cli: batch --plot draws the sweep curves" PROPERTIES PASS_REGULAR_EXPRESSION "^1")
+
+# One -f,--format option, from the table of formats, on every subcommand that writes a report.
+foreach(sub "impact" "compare" "wave-speed;fit" "wave-speed;table" "dem;pack" "dem;impact" "dem;calibrate"
+            "check" "batch" "uncertainty" "bench")
+  string(REPLACE ";" " " name "${sub}")
+  add_test(NAME "cli: ${name} has -f,--format with every report format" COMMAND rockshed ${sub} --help)
+  set_tests_properties("cli: ${name} has -f,--format with every report format" PROPERTIES
+    PASS_REGULAR_EXPRESSION "-f,--format TEXT:\\{text,markdown,csv,json\\}=text")
+endforeach()
+add_test(NAME "cli: dem pack writes Markdown (a format from the table)"
+         COMMAND ${CMAKE_COMMAND} -E env ROCKSHED_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/dem_runs_cache
+                 $<TARGET_FILE:rockshed> dem pack ${EXAMPLES}/dem_small_box.toml -q -f markdown)
+set_tests_properties("cli: dem pack writes Markdown (a format from the table)" PROPERTIES
+  PASS_REGULAR_EXPRESSION "^# DEM packing of .*\\| void ratio, interior window \\| 0\\.[0-9]+ \\|"
+  RESOURCE_LOCK dem_runs_cache)

@@ -1,4 +1,4 @@
-# Issue 6 through the real binary: batch (cases, a directory with a failing case,
+# batch and uncertainty through the real binary: batch (cases, a directory with a failing case,
 # sweeps, slices), uncertainty (Monte Carlo), and their error paths.
 set(STUDIES_OUT ${CMAKE_CURRENT_BINARY_DIR}/studies)
 file(MAKE_DIRECTORY ${STUDIES_OUT})
