@@ -5,12 +5,67 @@
 #include "rockshed/core/geometry.hpp"
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/io/case.hpp"
+#include "rockshed/io/compare_report.hpp"
 #include "rockshed/io/dem_run.hpp"
 
 #include <cmath>
 #include <string>
 
 namespace rockshed::test {
+
+inline bool has(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
+
+/// A comparison on a 3D block: the model, two formulas that ran, one that needs an input.
+inline io::CompareReport compare_3d() {
+    using io::CompareRow;
+    io::CompareReport r;
+    r.case_file = "c.toml";
+    r.dimension = core::Dimension::Axisymmetric3D;
+    r.rows = {CompareRow{"seed paper model (3D axisymmetric)",
+                         "model",
+                         true,
+                         425600.0,
+                         std::nullopt,
+                         0.154,
+                         "analytical model",
+                         {{"m", 2000.0, "kg", "[block] mass"}},
+                         {},
+                         {"first wave only"}},
+              CompareRow{"Japan Road Association manual",
+                         "japan-manual",
+                         true,
+                         368300.0,
+                         std::nullopt,
+                         std::nullopt,
+                         "checked",
+                         {{"λ", 1.0e6, "Pa", "[codes] lame_constant"}},
+                         {},
+                         {}},
+              CompareRow{"Labiouse",
+                         "labiouse-1996",
+                         true,
+                         9.38e5,
+                         std::nullopt,
+                         std::nullopt,
+                         "checked",
+                         {{"M_E", 1.0e7, "Pa", "[codes] plate_load_modulus"}},
+                         {},
+                         {}},
+              CompareRow{"General Hertz contact",
+                         "hertz",
+                         false,
+                         std::nullopt,
+                         std::nullopt,
+                         std::nullopt,
+                         "checked",
+                         {},
+                         {"E* ([codes] contact_modulus)"},
+                         {}}};
+    r.notes = {"the formulas give the force on the block"};
+    return r;
+}
 
 /// A flat block of 1 m, 2000 kg/m at 28 m/s on the paper's loose cushion (2D), or the
 /// same block in 3D.
@@ -35,15 +90,15 @@ inline io::Case flat_case(core::Dimension dim = core::Dimension::Plane2D) {
 inline core::ImpactResult model_result() {
     core::ImpactResult r;
     auto& s = r.summary;
-    s.peak_force = 3707120.94;      // 3707.1 kN/m
-    s.time_to_peak = 0.0045338;     // 4.534 ms
+    s.peak_force = 3707120.94;  // 3707.1 kN/m
+    s.time_to_peak = 0.0045338; // 4.534 ms
     s.penetration_at_peak = 0.11411;
-    s.stress_at_peak = 4501482.3;   // 4501.5 kPa
+    s.stress_at_peak = 4501482.3; // 4501.5 kPa
     s.contact_area_at_peak = 0.8651;
     s.projected_area_at_peak = 0.8235;
     s.contact_angle_at_peak = 0.5; // rad: 28.65 deg
     s.first_wave_duration = 0.050332;
-    s.impulse = 56470.4;            // 56.470 kN·s/m
+    s.impulse = 56470.4; // 56.470 kN·s/m
     s.penetration_at_end = 0.3235;
     s.velocity_at_end = 0.2679;
     s.impact_velocity = 28.0;

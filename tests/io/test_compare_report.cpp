@@ -19,7 +19,7 @@ namespace test = rockshed::test;
 
 namespace {
 
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using test::has;
 
 // The reference's check inputs as a 3D case: m = 1 t, H = 10 m, R = 0.45 m (flat block
 // of diameter 0.9 m), e = 1.0 m, M_E = 10 000 kN/m², φ = 35°.
@@ -41,133 +41,133 @@ Case check_case(double mass = 1000.0) {
 
 const CompareRow& row(const CompareReport& r, const std::string& keyword) {
     for (const auto& x : r.rows)
-        if (x.keyword == keyword) return x;
+        if (x.keyword == keyword)
+            return x;
     throw std::logic_error("no row " + keyword);
 }
 
-CompareReport report_of(const Case& c) { return build_compare_report(c, core::simulate_impact(c.model, c.solver)); }
+CompareReport report_of(const Case& c) {
+    return build_compare_report(c, core::simulate_impact(c.model, c.solver));
+}
 
 } // namespace
 
 TEST_SUITE("io/compare_report") {
 
-TEST_CASE("3D case: the formulas reproduce the reference's check values") {
-    const CompareReport r = report_of(check_case());
-    CHECK(r.rows.size() == 6);
-    CHECK(r.rows.front().keyword == "model");
-    CHECK(std::fabs(units::to_kN(*row(r, "labiouse-1996").peak_force) - 938.0) <= 0.5);
-    CHECK(std::fabs(units::to_kN(*row(r, "astra-2008").peak_force) - 699.0) <= 0.5);
-    CHECK(row(r, "astra-2008").confidence == "source not checked");
-    CHECK(row(r, "labiouse-1996").confidence == "checked");
-    // Not given in [codes]: listed as needs, not run.
-    CHECK_FALSE(row(r, "hertz").evaluated);
-    CHECK(row(r, "hertz").needs == std::vector<std::string>{"E* ([codes] contact_modulus)"});
-    CHECK_FALSE(row(r, "chinese-tunnel").evaluated);
-    // The model's row is the model's result, in N on the 3D block.
-    const Case c = check_case();
-    CHECK(*row(r, "model").peak_force == core::simulate_impact(c.model, c.solver).summary.peak_force);
-    CHECK_FALSE(row(r, "model").peak_force_per_m);
-}
+    TEST_CASE("3D case: the formulas reproduce the reference's check values") {
+        const CompareReport r = report_of(check_case());
+        CHECK(r.rows.size() == 6);
+        CHECK(r.rows.front().keyword == "model");
+        CHECK(std::fabs(units::to_kN(*row(r, "labiouse-1996").peak_force) - 938.0) <= 0.5);
+        CHECK(std::fabs(units::to_kN(*row(r, "astra-2008").peak_force) - 699.0) <= 0.5);
+        CHECK(row(r, "astra-2008").confidence == "source not checked");
+        CHECK(row(r, "labiouse-1996").confidence == "checked");
+        // Not given in [codes]: listed as needs, not run.
+        CHECK_FALSE(row(r, "hertz").evaluated);
+        CHECK(row(r, "hertz").needs == std::vector<std::string>{"E* ([codes] contact_modulus)"});
+        CHECK_FALSE(row(r, "chinese-tunnel").evaluated);
+        // The model's row is the model's result, in N on the 3D block.
+        const Case c = check_case();
+        CHECK(*row(r, "model").peak_force ==
+              core::simulate_impact(c.model, c.solver).summary.peak_force);
+        CHECK_FALSE(row(r, "model").peak_force_per_m);
+    }
 
-TEST_CASE("the Japanese check value: 2 t, 10 m, λ = 1000 kN/m², α = 1 by default") {
-    const CompareReport r = report_of(check_case(2000.0));
-    const CompareRow& japan = row(r, "japan-manual");
-    CHECK(std::fabs(units::to_kN(*japan.peak_force) - 967.0) <= 0.5);
-    bool alpha_default = false;
-    for (const auto& q : japan.inputs) alpha_default = alpha_default || (q.symbol == "α" && *q.value == 1.0);
-    CHECK(alpha_default);
-}
+    TEST_CASE("the Japanese check value: 2 t, 10 m, λ = 1000 kN/m², α = 1 by default") {
+        const CompareReport r = report_of(check_case(2000.0));
+        const CompareRow& japan = row(r, "japan-manual");
+        CHECK(std::fabs(units::to_kN(*japan.peak_force) - 967.0) <= 0.5);
+        bool alpha_default = false;
+        for (const auto& q : japan.inputs)
+            alpha_default = alpha_default || (q.symbol == "α" && *q.value == 1.0);
+        CHECK(alpha_default);
+    }
 
-TEST_CASE("2D case: the model is per metre, the formulas need a 3D block mass") {
-    Case c = test::flat_case();
-    c.codes.lame_constant = 1.0e6;
-    const CompareReport r = report_of(c);
-    const CompareRow& model = row(r, "model");
-    CHECK_FALSE(model.peak_force);
-    CHECK(model.peak_force_per_m);
-    CHECK(has(model.method, "per metre"));
-    CHECK_FALSE(row(r, "japan-manual").evaluated);
-    CHECK(row(r, "japan-manual").needs ==
-          std::vector<std::string>{"m ([codes] block_mass: the case is 2D, its [block] mass is per metre)"});
-    const std::string json = format_compare_report(r, ReportFormat::Json);
-    CHECK(has(json, "\"peak_force_N\": null,\n      \"peak_force_N_per_m\":"));
-    const std::string text = format_compare_report(r, ReportFormat::Text);
-    CHECK(has(text, "peak force [kN/m]"));
-    CHECK(has(text, "not comparable number for number"));
-    // With [codes] block_mass the formulas run on the real block.
-    c.codes.block_mass = 2000.0;
-    CHECK(row(report_of(c), "japan-manual").evaluated);
-}
+    TEST_CASE("2D case: the model is per metre, the formulas need a 3D block mass") {
+        Case c = test::flat_case();
+        c.codes.lame_constant = 1.0e6;
+        const CompareReport r = report_of(c);
+        const CompareRow& model = row(r, "model");
+        CHECK_FALSE(model.peak_force);
+        CHECK(model.peak_force_per_m);
+        CHECK(has(model.method, "per metre"));
+        CHECK_FALSE(row(r, "japan-manual").evaluated);
+        CHECK(row(r, "japan-manual").needs ==
+              std::vector<std::string>{
+                  "m ([codes] block_mass: the case is 2D, its [block] mass is per metre)"});
+        const std::string json = format_compare_report(r, ReportFormat::Json);
+        CHECK(has(json, "\"peak_force_N\": null,\n      \"peak_force_N_per_m\":"));
+        const std::string text = format_compare_report(r, ReportFormat::Text);
+        CHECK(has(text, "peak force [kN/m]"));
+        CHECK(has(text, "not comparable number for number"));
+        // With [codes] block_mass the formulas run on the real block.
+        c.codes.block_mass = 2000.0;
+        CHECK(row(report_of(c), "japan-manual").evaluated);
+    }
 
-TEST_CASE("design scenario: radius from the block unless [codes] gives one") {
-    Case c = check_case();
-    const core::DesignScenario s = design_scenario(c);
-    CHECK(*s.block_radius.value == doctest::Approx(0.45));
-    CHECK(s.block_radius.origin == "[block] diameter / 2");
-    CHECK(*s.mass.value == 1000.0);
-    CHECK(*s.impact_velocity.value == doctest::Approx(std::sqrt(2 * units::standard_gravity * 10.0)));
-    CHECK(s.impact_velocity.origin == "[impact] height, v = √(2 g H)");
-    c.codes.block_radius = 0.8;
-    CHECK(*design_scenario(c).block_radius.value == 0.8);
-    CHECK(design_scenario(c).block_radius.origin == "[codes] block_radius");
-}
+    TEST_CASE("design scenario: radius from the block unless [codes] gives one") {
+        Case c = check_case();
+        const core::DesignScenario s = design_scenario(c);
+        CHECK(*s.block_radius.value == doctest::Approx(0.45));
+        CHECK(s.block_radius.origin == "[block] diameter / 2");
+        CHECK(*s.mass.value == 1000.0);
+        CHECK(*s.impact_velocity.value ==
+              doctest::Approx(std::sqrt(2 * units::standard_gravity * 10.0)));
+        CHECK(s.impact_velocity.origin == "[impact] height, v = √(2 g H)");
+        c.codes.block_radius = 0.8;
+        CHECK(*design_scenario(c).block_radius.value == 0.8);
+        CHECK(design_scenario(c).block_radius.origin == "[codes] block_radius");
+    }
 
-// A comparison built by hand: one model row, one formula run, one not run.
-CompareReport hand_built() {
-    CompareReport r;
-    r.case_file = "c.toml";
-    r.dimension = core::Dimension::Axisymmetric3D;
-    CompareRow model{"seed paper model (3D axisymmetric)", "model", true, 425600.0, std::nullopt, 0.154,
-                     "analytical model", {{"m", 2000.0, "kg", "[block] mass"}}, {}, {"first wave only"}};
-    CompareRow japan{"Japan Road Association manual", "japan-manual", true, 368300.0, std::nullopt, std::nullopt,
-                     "checked", {{"λ", 1.0e6, "Pa", "[codes] lame_constant"}}, {}, {}};
-    CompareRow hertz{"General Hertz contact", "hertz", false, std::nullopt, std::nullopt, std::nullopt,
-                     "checked", {}, {"E* ([codes] contact_modulus)"}, {}};
-    r.rows = {model, japan, hertz};
-    r.notes = {"the formulas give the force on the block"};
-    return r;
-}
+    TEST_CASE("every format: confidence, the status of a method not run, inputs in display and SI "
+              "units") {
+        const CompareReport r = test::compare_3d();
+        const std::string text = format_compare_report(r, ReportFormat::Text);
+        CHECK(has(text, "peak force [kN]"));
+        CHECK(has(text, " 425.6 "));
+        CHECK(has(text, "not run (needs: E* ([codes] contact_modulus))"));
+        CHECK(has(text, "Japan Road Association manual: inputs"));
+        CHECK(has(text, "1000 kN/m²")); // λ = 1e6 Pa for a reader
+        const std::string csv = format_compare_report(r, ReportFormat::Csv);
+        CHECK(csv.rfind("method,keyword,evaluated,peak_force_N,peak_force_N_per_m,penetration_m,"
+                        "confidence,needs,"
+                        "inputs\n",
+                        0) == 0);
+        CHECK(has(csv, "\nJapan Road Association "
+                       "manual,japan-manual,true,368300,,,checked,,λ=1000000 Pa ([codes] "
+                       "lame_constant)\n"));
+        CHECK(has(
+            csv, "\nGeneral Hertz contact,hertz,false,,,,checked,E* ([codes] contact_modulus),\n"));
+        const std::string json = format_compare_report(r, ReportFormat::Json);
+        for (const char* part :
+             {"\"case_file\": \"c.toml\"", "\"dimension\": \"3d\"", "\"methods\": [",
+              "\"evaluated\": false", "\"unit\": \"Pa\"", "\"needs\": [\n        \"E*"})
+            CHECK_MESSAGE(has(json, part), part);
+        for (const auto& e : report_format_table())
+            CHECK(has(format_compare_report(r, e.format), "checked"));
+    }
 
-TEST_CASE("every format: confidence, the status of a method not run, inputs in display and SI units") {
-    const CompareReport r = hand_built();
-    const std::string text = format_compare_report(r, ReportFormat::Text);
-    CHECK(has(text, "peak force [kN]"));
-    CHECK(has(text, " 425.6 "));
-    CHECK(has(text, "not run (needs: E* ([codes] contact_modulus))"));
-    CHECK(has(text, "Japan Road Association manual: inputs"));
-    CHECK(has(text, "1000 kN/m²")); // λ = 1e6 Pa for a reader
-    const std::string csv = format_compare_report(r, ReportFormat::Csv);
-    CHECK(csv.rfind("method,keyword,evaluated,peak_force_N,peak_force_N_per_m,penetration_m,confidence,needs,"
-                    "inputs\n",
-                    0) == 0);
-    CHECK(has(csv, "\nJapan Road Association manual,japan-manual,true,368300,,,checked,,λ=1000000 Pa ([codes] "
-                   "lame_constant)\n"));
-    CHECK(has(csv, "\nGeneral Hertz contact,hertz,false,,,,checked,E* ([codes] contact_modulus),\n"));
-    const std::string json = format_compare_report(r, ReportFormat::Json);
-    for (const char* part : {"\"case_file\": \"c.toml\"", "\"dimension\": \"3d\"", "\"methods\": [",
-                             "\"evaluated\": false", "\"unit\": \"Pa\"", "\"needs\": [\n        \"E*"})
-        CHECK_MESSAGE(has(json, part), part);
-    for (const auto& e : report_format_table()) CHECK(has(format_compare_report(r, e.format), "checked"));
-}
+    TEST_CASE("non-finite numbers never reach a compare report") {
+        CompareReport r = test::compare_3d();
+        r.rows[1].peak_force = std::numeric_limits<double>::quiet_NaN();
+        for (const auto& e : report_format_table())
+            CHECK_THROWS_WITH_AS(format_compare_report(r, e.format),
+                                 doctest::Contains("peak_force_N"), std::runtime_error);
+    }
 
-TEST_CASE("non-finite numbers never reach a compare report") {
-    CompareReport r = hand_built();
-    r.rows[1].peak_force = std::numeric_limits<double>::quiet_NaN();
-    for (const auto& e : report_format_table())
-        CHECK_THROWS_WITH_AS(format_compare_report(r, e.format), doctest::Contains("peak_force_N"),
-                             std::runtime_error);
-}
-
-TEST_CASE("a wave speed from the regression is shown with its origin and interval") {
-    Case c = check_case();
-    c.wave_speed = {"regression", 155.0, "data/seed_paper_table2.csv", "Sand", "Dc", 89.1, 94.9, 215.0, false};
-    c.model.wave_speed = 155.0;
-    const CompareReport r = report_of(c);
-    std::string origin;
-    for (const auto& q : row(r, "model").inputs)
-        if (q.symbol == "Vσ") origin = q.origin;
-    CHECK(origin == "regression on Dc = 89.1 % of Sand in data/seed_paper_table2.csv; 95 % prediction interval "
-                    "[94.9, 215.0] m/s");
-}
+    TEST_CASE("a wave speed from the regression is shown with its origin and interval") {
+        Case c = check_case();
+        c.wave_speed = {"regression", 155.0, "data/seed_paper_table2.csv", "Sand", "Dc", 89.1, 94.9,
+                        215.0,        false};
+        c.model.wave_speed = 155.0;
+        const CompareReport r = report_of(c);
+        std::string origin;
+        for (const auto& q : row(r, "model").inputs)
+            if (q.symbol == "Vσ")
+                origin = q.origin;
+        CHECK(origin == "regression on Dc = 89.1 % of Sand in data/seed_paper_table2.csv; 95 % "
+                        "prediction interval "
+                        "[94.9, 215.0] m/s");
+    }
 
 } // TEST_SUITE

@@ -10,7 +10,9 @@ using io::ReportFormat;
 
 namespace {
 
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool has(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
 
 dem::CachedPacking packing() {
     dem::CachedPacking c;
@@ -27,33 +29,36 @@ dem::CachedPacking packing() {
     return c;
 }
 
+std::string pack_report(ReportFormat f) {
+    io::DemCase dc;
+    dc.file = "cushion.toml";
+    return io::report::render(io::dem_pack_document(packing(), dc, 0.5, 7.9e-5), f);
+}
+
 } // namespace
 
 TEST_SUITE("io/dem_pack_report") {
 
-TEST_CASE("text: the void ratio of the interior and of the box against the target") {
-    io::DemCase dc;
-    dc.file = "cushion.toml";
-    const std::string text = io::report::render(io::dem_pack_document(packing(), dc, 0.5, 7.9e-5), ReportFormat::Text);
-    CHECK(text.rfind("DEM packing of cushion.toml (from the cache)\n", 0) == 0);
-    CHECK(has(text, "void ratio interior 0.2342, box 0.2496 (target 0.23)"));
-    CHECK(has(text, " 2147.1 kg/m3\n"));
-    CHECK(has(text, "stable limit of the run's time step"));
-}
+    TEST_CASE("text: the void ratio of the interior and of the box against the target") {
+        const std::string text = pack_report(ReportFormat::Text);
+        CHECK(text.rfind("DEM packing of cushion.toml (from the cache)\n", 0) == 0);
+        CHECK(has(text, "void ratio interior 0.2342, box 0.2496 (target 0.23)"));
+        CHECK(has(text, " 2147.1 kg/m3\n"));
+        CHECK(has(text, "stable limit of the run's time step"));
+    }
 
-TEST_CASE("JSON: the cache, the cushion, then each window as an object") {
-    io::DemCase dc;
-    dc.file = "cushion.toml";
-    const std::string json = io::report::render(io::dem_pack_document(packing(), dc, 0.5, 7.9e-5), ReportFormat::Json);
-    CHECK(json.rfind("{\n  \"case\": \"cushion.toml\",\n  \"key\": ", 0) == 0);
-    CHECK(has(json, "\"from_cache\": true,\n  \"cache_file\": \"/cache/dem-packing-x.txt\",\n  \"width_m\": 5,"));
-    CHECK(has(json, "\"interior\": {\n    \"x0_m\": 0.1,"));
-    CHECK(has(json, "\"stable_time_step_s\": 7.9e-05"));
-    CHECK(json.find("\"surface_height_m\"") < json.find("\"interior\""));
-    CHECK(json.find("\"box\": {") < json.find("\"deposition_friction_coefficient\""));
-    const std::string csv = io::report::render(io::dem_pack_document(packing(), dc, 0.5, 7.9e-5), ReportFormat::Csv);
-    CHECK(csv.rfind("key,value\ncase,cushion.toml\n", 0) == 0);
-    CHECK_FALSE(has(csv, "x0_m")); // the windows' keys repeat: not in the key,value rows
-}
+    TEST_CASE("JSON: the cache, the cushion, then each window as an object") {
+        const std::string json = pack_report(ReportFormat::Json);
+        CHECK(json.rfind("{\n  \"case\": \"cushion.toml\",\n  \"key\": ", 0) == 0);
+        CHECK(has(json, "\"from_cache\": true,\n  \"cache_file\": \"/cache/dem-packing-x.txt\",\n  "
+                        "\"width_m\": 5,"));
+        CHECK(has(json, "\"interior\": {\n    \"x0_m\": 0.1,"));
+        CHECK(has(json, "\"stable_time_step_s\": 7.9e-05"));
+        CHECK(json.find("\"surface_height_m\"") < json.find("\"interior\""));
+        CHECK(json.find("\"box\": {") < json.find("\"deposition_friction_coefficient\""));
+        const std::string csv = pack_report(ReportFormat::Csv);
+        CHECK(csv.rfind("key,value\ncase,cushion.toml\n", 0) == 0);
+        CHECK_FALSE(has(csv, "x0_m")); // the windows' keys repeat: not in the key,value rows
+    }
 
 } // TEST_SUITE

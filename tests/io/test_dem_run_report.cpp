@@ -14,7 +14,7 @@ using io::ReportFormat;
 
 namespace {
 
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using test::has;
 
 std::string impact_text(const io::DemRunCase& c, ReportFormat f = ReportFormat::Text) {
     return io::dem_run_report(c, test::dem_result(), dem::CachedPacking{}, f, "9.9");
@@ -48,7 +48,8 @@ io::CheckResult check_result() {
     r.dem = test::dem_result();
     r.calibration = calibration();
     r.model.density = 2147.0;
-    r.runs = {run(io::CheckRunKind::Arrival, 326.3, 1.06), run(io::CheckRunKind::LoadingFit, 122.0, 0.265),
+    r.runs = {run(io::CheckRunKind::Arrival, 326.3, 1.06),
+              run(io::CheckRunKind::LoadingFit, 122.0, 0.265),
               run(io::CheckRunKind::Case, 98.3, 0.131)};
     r.best = 2;
     return r;
@@ -58,108 +59,121 @@ io::CheckResult check_result() {
 
 TEST_SUITE("io/dem_run_report") {
 
-TEST_CASE("labels of the paper's settings: 1 ms moving average, 0.5 ms means, static + 1 kN/m") {
-    const std::string text = impact_text(test::dem_case());
-    CHECK(has(text, "peak impact force F_f (1 ms moving average)"));
-    CHECK(has(text, "t_p: first contact to F_t = static + 1 kN/m"));
-    CHECK(has(text, "peaks are taken from the 1 ms moving average of the 0.5 ms interval means"));
-}
+    TEST_CASE(
+        "labels of the paper's settings: 1 ms moving average, 0.5 ms means, static + 1 kN/m") {
+        const std::string text = impact_text(test::dem_case());
+        CHECK(has(text, "peak impact force F_f (1 ms moving average)"));
+        CHECK(has(text, "t_p: first contact to F_t = static + 1 kN/m"));
+        CHECK(
+            has(text, "peaks are taken from the 1 ms moving average of the 0.5 ms interval means"));
+    }
 
-TEST_CASE("labels follow the case's settings, not the paper's") {
-    io::DemRunCase c = test::dem_case();
-    c.scene.output_interval = 1.0e-3;
-    c.scene.average_window = 4.0e-3;
-    c.scene.arrival_threshold = 2500.0;
-    const std::string text = impact_text(c);
-    CHECK(has(text, "peak impact force F_f (4 ms moving average)"));
-    CHECK(has(text, "F_t = static + 2.5 kN/m"));
-    CHECK(has(text, "peaks are taken from the 4 ms moving average of the 1 ms interval means"));
-    CHECK_FALSE(has(text, "1 ms moving average"));
-    CHECK_FALSE(has(text, "0.5 ms"));
-    CHECK_FALSE(has(text, "1 kN/m"));
-    c.scene.average_window = 0.0; // no moving average: the interval means themselves
-    const std::string raw = impact_text(c);
-    CHECK(has(raw, "peak impact force F_f (1 ms interval means)"));
-    CHECK(has(raw, "peaks are taken from the 1 ms interval means (no moving average)"));
-    CHECK(io::dem_smoothing(c.scene) == "1 ms interval means");
-}
+    TEST_CASE("labels follow the case's settings, not the paper's") {
+        io::DemRunCase c = test::dem_case();
+        c.scene.output_interval = 1.0e-3;
+        c.scene.average_window = 4.0e-3;
+        c.scene.arrival_threshold = 2500.0;
+        const std::string text = impact_text(c);
+        CHECK(has(text, "peak impact force F_f (4 ms moving average)"));
+        CHECK(has(text, "F_t = static + 2.5 kN/m"));
+        CHECK(has(text, "peaks are taken from the 4 ms moving average of the 1 ms interval means"));
+        CHECK_FALSE(has(text, "1 ms moving average"));
+        CHECK_FALSE(has(text, "0.5 ms"));
+        CHECK_FALSE(has(text, "1 kN/m"));
+        c.scene.average_window = 0.0; // no moving average: the interval means themselves
+        const std::string raw = impact_text(c);
+        CHECK(has(raw, "peak impact force F_f (1 ms interval means)"));
+        CHECK(has(raw, "peaks are taken from the 1 ms interval means (no moving average)"));
+        CHECK(io::dem_smoothing(c.scene) == "1 ms interval means");
+    }
 
-TEST_CASE("dem impact: JSON in SI with the scene's choices; CSV as key,value rows") {
-    const std::string json = impact_text(test::dem_case(), ReportFormat::Json);
-    CHECK(json.rfind("{\n  \"rockshed_version\": \"9.9\",\n  \"title\": \"DEM free-fall impact run\",\n"
-                     "  \"velocity_m_s\": 28,\n  \"peak_impact_force_N\": 3387697.5,",
-                     0) == 0);
-    for (const char* part : {"\"mode\": \"free_fall\"", "\"end_reason\": \"the block left the cushion\"",
-                             "\"choices\": [", "cushion width W = 5 m from [dem.packing] (5.00 D)"})
-        CHECK_MESSAGE(has(json, part), part);
-    CHECK(json.find("\"steps\"") < json.find("\"mode\""));
-    const std::string csv = impact_text(test::dem_case(), ReportFormat::Csv);
-    CHECK(csv.rfind("key,value\nvelocity_m_s,28\npeak_impact_force_N,3387697.5\n", 0) == 0);
-    CHECK(has(impact_text(test::dem_case(), ReportFormat::Text), " 3387.7 kN/m\n"));
-}
+    TEST_CASE("dem impact: JSON in SI with the scene's choices; CSV as key,value rows") {
+        const std::string json = impact_text(test::dem_case(), ReportFormat::Json);
+        CHECK(
+            json.rfind(
+                "{\n  \"rockshed_version\": \"9.9\",\n  \"title\": \"DEM free-fall impact run\",\n"
+                "  \"velocity_m_s\": 28,\n  \"peak_impact_force_N\": 3387697.5,",
+                0) == 0);
+        for (const char* part :
+             {"\"mode\": \"free_fall\"", "\"end_reason\": \"the block left the cushion\"",
+              "\"choices\": [", "cushion width W = 5 m from [dem.packing] (5.00 D)"})
+            CHECK_MESSAGE(has(json, part), part);
+        CHECK(json.find("\"steps\"") < json.find("\"mode\""));
+        const std::string csv = impact_text(test::dem_case(), ReportFormat::Csv);
+        CHECK(csv.rfind("key,value\nvelocity_m_s,28\npeak_impact_force_N,3387697.5\n", 0) == 0);
+        CHECK(has(impact_text(test::dem_case(), ReportFormat::Text), " 3387.7 kN/m\n"));
+    }
 
-TEST_CASE("dem impact: a non-finite result is refused naming its key") {
-    dem::DemRunResult r = test::dem_result();
-    r.summary.force_ratio = std::numeric_limits<double>::quiet_NaN();
-    CHECK_THROWS_WITH_AS(io::dem_run_report(test::dem_case(), r, {}, ReportFormat::Markdown, "9.9"),
-                         doctest::Contains("force_ratio"), std::runtime_error);
-}
+    TEST_CASE("dem impact: a non-finite result is refused naming its key") {
+        dem::DemRunResult r = test::dem_result();
+        r.summary.force_ratio = std::numeric_limits<double>::quiet_NaN();
+        CHECK_THROWS_WITH_AS(
+            io::dem_run_report(test::dem_case(), r, {}, ReportFormat::Markdown, "9.9"),
+            doctest::Contains("force_ratio"), std::runtime_error);
+    }
 
-TEST_CASE("the DEM waveform CSV: one row per sample, SI") {
-    const std::string csv = io::dem_waveform_csv(test::dem_result());
-    CHECK(csv.rfind("t_s,impact_force_N,impact_force_avg_N,transmitted_force_N,", 0) == 0);
-    CHECK(has(csv, "\n0.0005,100000,90000,94000,94000,0,0,0.01,27.9,200000,0.1\n"));
-}
+    TEST_CASE("the DEM waveform CSV: one row per sample, SI") {
+        const std::string csv = io::dem_waveform_csv(test::dem_result());
+        CHECK(csv.rfind("t_s,impact_force_N,impact_force_avg_N,transmitted_force_N,", 0) == 0);
+        CHECK(has(csv, "\n0.0005,100000,90000,94000,94000,0,0,0.01,27.9,200000,0.1\n"));
+    }
 
-TEST_CASE("dem calibrate: the loading runs, the stiffness search only when asked") {
-    const io::DemRunCase c = test::dem_case();
-    const std::string json = io::dem_calibration_report(c, calibration(), std::nullopt, ReportFormat::Json, "9.9");
-    CHECK(has(json, "\"loading_runs\": [\n    {\n      \"velocity_m_s\": 14,\n      \"stress_Pa\": 3600000,"));
-    CHECK(has(json, "\"residual_Pa\": -20000"));
-    CHECK_FALSE(has(json, "stiffness_search"));
-    CHECK(has(json, "need not agree (docs/validation.md)"));
-    dem::StiffnessSearch search;
-    search.target = 98.3;
-    search.definition = dem::WaveSpeedDefinition::Loading;
-    search.converged = true;
-    search.normal_stiffness = 1.2e7;
-    search.iterations = {{2e7, 5e6, 122.0, 0.241, 30.0}, {1.2e7, 3e6, 98.0, -0.003, 31.0}};
-    const std::string text = io::dem_calibration_report(c, calibration(), search, ReportFormat::Text, "9.9");
-    CHECK(has(text, "k_n for the target Vsigma = 98.3 m/s (loading definition"));
-    CHECK(has(text, "converged: k_n = 1.2e+07 N/m"));
-    CHECK(has(text, "24.10")); // the first iteration's error in %
-    CHECK(has(text, "plateau (else the rising part)"));
-    io::DemRunCase slow = c;
-    slow.scene.arrival_threshold = 500.0;
-    CHECK(has(io::dem_calibration_report(slow, calibration(), std::nullopt, ReportFormat::Text, "9.9"),
-              "the transmitted force 0.5 kN/m over static"));
-}
+    TEST_CASE("dem calibrate: the loading runs, the stiffness search only when asked") {
+        const io::DemRunCase c = test::dem_case();
+        const std::string json =
+            io::dem_calibration_report(c, calibration(), std::nullopt, ReportFormat::Json, "9.9");
+        CHECK(has(json, "\"loading_runs\": [\n    {\n      \"velocity_m_s\": 14,\n      "
+                        "\"stress_Pa\": 3600000,"));
+        CHECK(has(json, "\"residual_Pa\": -20000"));
+        CHECK_FALSE(has(json, "stiffness_search"));
+        CHECK(has(json, "need not agree (docs/validation.md)"));
+        dem::StiffnessSearch search;
+        search.target = 98.3;
+        search.definition = dem::WaveSpeedDefinition::Loading;
+        search.converged = true;
+        search.normal_stiffness = 1.2e7;
+        search.iterations = {{2e7, 5e6, 122.0, 0.241, 30.0}, {1.2e7, 3e6, 98.0, -0.003, 31.0}};
+        const std::string text =
+            io::dem_calibration_report(c, calibration(), search, ReportFormat::Text, "9.9");
+        CHECK(has(text, "k_n for the target Vsigma = 98.3 m/s (loading definition"));
+        CHECK(has(text, "converged: k_n = 1.2e+07 N/m"));
+        CHECK(has(text, "24.10")); // the first iteration's error in %
+        CHECK(has(text, "plateau (else the rising part)"));
+        io::DemRunCase slow = c;
+        slow.scene.arrival_threshold = 500.0;
+        CHECK(has(io::dem_calibration_report(slow, calibration(), std::nullopt, ReportFormat::Text,
+                                             "9.9"),
+                  "the transmitted force 0.5 kN/m over static"));
+    }
 
-TEST_CASE("check: the runs by kind; the better of the two DEM definitions by L2") {
-    const io::DemRunCase c = test::dem_case();
-    const std::string text = io::check_report(c, check_result(), ReportFormat::Text, "9.9");
-    CHECK(has(text, "the DEM's first wave is reproduced best by Vsigma = 98.3 m/s (case [cushion] wave_speed): "
-                    "first-wave L2 error 13.1 %"));
-    CHECK(has(text, "of the two DEM definitions, the loading one reproduces the DEM better: L2 26.5 % against 106.0 %"));
-    CHECK(has(text, "DEM: peak impact force (1 ms moving average)"));
-    const std::string json = io::check_report(c, check_result(), ReportFormat::Json, "9.9");
-    CHECK(has(json, "\"name\": \"arrival (DEM free fall, T/t_p)\""));
-    CHECK(has(json, "\"best\": \"case [cushion] wave_speed\""));
-    CHECK(has(json, "the model has no reflected wave (docs/model.md)"));
-    CHECK_FALSE(has(json, "design.md\""));
+    TEST_CASE("check: the runs by kind; the better of the two DEM definitions by L2") {
+        const io::DemRunCase c = test::dem_case();
+        const std::string text = io::check_report(c, check_result(), ReportFormat::Text, "9.9");
+        CHECK(has(text, "the DEM's first wave is reproduced best by Vsigma = 98.3 m/s (case "
+                        "[cushion] wave_speed): "
+                        "first-wave L2 error 13.1 %"));
+        CHECK(has(text, "of the two DEM definitions, the loading one reproduces the DEM better: L2 "
+                        "26.5 % against 106.0 %"));
+        CHECK(has(text, "DEM: peak impact force (1 ms moving average)"));
+        const std::string json = io::check_report(c, check_result(), ReportFormat::Json, "9.9");
+        CHECK(has(json, "\"name\": \"arrival (DEM free fall, T/t_p)\""));
+        CHECK(has(json, "\"best\": \"case [cushion] wave_speed\""));
+        CHECK(has(json, "the model has no reflected wave (docs/model.md)"));
+        CHECK_FALSE(has(json, "design.md\""));
 
-    io::CheckResult no_arrival = check_result(); // e.g. the arrival was not found
-    no_arrival.runs.erase(no_arrival.runs.begin());
-    no_arrival.best = 1;
-    CHECK(no_arrival.run(io::CheckRunKind::Arrival) == nullptr);
-    CHECK_FALSE(has(io::check_report(c, no_arrival, ReportFormat::Text, "9.9"), "of the two DEM definitions"));
-}
+        io::CheckResult no_arrival = check_result(); // e.g. the arrival was not found
+        no_arrival.runs.erase(no_arrival.runs.begin());
+        no_arrival.best = 1;
+        CHECK(no_arrival.run(io::CheckRunKind::Arrival) == nullptr);
+        CHECK_FALSE(has(io::check_report(c, no_arrival, ReportFormat::Text, "9.9"),
+                        "of the two DEM definitions"));
+    }
 
-TEST_CASE("every run kind has its own name") {
-    using K = io::CheckRunKind;
-    CHECK(io::check_run_name(K::Arrival) == "arrival (DEM free fall, T/t_p)");
-    CHECK(io::check_run_name(K::LoadingFit) != io::check_run_name(K::LoadingAtImpact));
-    CHECK(io::check_run_name(K::Case) == "case [cushion] wave_speed");
-}
+    TEST_CASE("every run kind has its own name") {
+        using K = io::CheckRunKind;
+        CHECK(io::check_run_name(K::Arrival) == "arrival (DEM free fall, T/t_p)");
+        CHECK(io::check_run_name(K::LoadingFit) != io::check_run_name(K::LoadingAtImpact));
+        CHECK(io::check_run_name(K::Case) == "case [cushion] wave_speed");
+    }
 
 } // TEST_SUITE

@@ -13,75 +13,79 @@ using namespace rockshed;
 
 TEST_SUITE("io/figures") {
 
-TEST_CASE("impact: force, penetration and velocity against time in kN/m, m, m/s and ms") {
-    const core::ImpactResult r = test::model_result();
-    const plot::Figure f = io::impact_figure(test::flat_case(), r);
-    REQUIRE(f.panels.size() == 3);
-    CHECK(f.title == "Flat block");
-    CHECK(f.panels[0].title == "impact force on the block, peak 3707.1 kN/m at 4.53 ms");
-    CHECK(f.panels[0].y_label == "force F [kN/m]");
-    const auto& force = f.panels[0].series.at(0);
-    REQUIRE(force.x.size() == r.waveform.size());
-    CHECK(force.x[1] == doctest::Approx(1.0)); // 0.001 s
-    CHECK(force.y[1] == doctest::Approx(480.0)); // 4.8e5 N/m
-    CHECK(f.panels[1].series.at(0).y[1] == doctest::Approx(0.028));
-    CHECK(io::impact_figure(test::flat_case(core::Dimension::Axisymmetric3D), r).panels[0].y_label ==
-          "force F [kN]");
-}
+    TEST_CASE("impact: force, penetration and velocity against time in kN/m, m, m/s and ms") {
+        const core::ImpactResult r = test::model_result();
+        const plot::Figure f = io::impact_figure(test::flat_case(), r);
+        REQUIRE(f.panels.size() == 3);
+        CHECK(f.title == "Flat block");
+        CHECK(f.panels[0].title == "impact force on the block, peak 3707.1 kN/m at 4.53 ms");
+        CHECK(f.panels[0].y_label == "force F [kN/m]");
+        const auto& force = f.panels[0].series.at(0);
+        REQUIRE(force.x.size() == r.waveform.size());
+        CHECK(force.x[1] == doctest::Approx(1.0));   // 0.001 s
+        CHECK(force.y[1] == doctest::Approx(480.0)); // 4.8e5 N/m
+        CHECK(f.panels[1].series.at(0).y[1] == doctest::Approx(0.028));
+        CHECK(io::impact_figure(test::flat_case(core::Dimension::Axisymmetric3D), r)
+                  .panels[0]
+                  .y_label == "force F [kN]");
+    }
 
-TEST_CASE("compare: a bar per 3D peak force; a 2D model's force per metre is not drawn") {
-    io::CompareReport c;
-    c.rows.push_back({"model (2D)", "model", true, std::nullopt, 3.7e6, 0.32, "analytical model", {}, {}, {}});
-    c.rows.push_back({"Labiouse", "labiouse-1996", true, 9.38e5, std::nullopt, std::nullopt, "checked", {}, {}, {}});
-    c.rows.push_back({"Hertz", "hertz", false, std::nullopt, std::nullopt, std::nullopt, "checked", {}, {"E*"}, {}});
-    const plot::Figure f = io::compare_figure(c);
-    REQUIRE(f.panels.at(0).bars.size() == 1);
-    CHECK(f.panels[0].bars[0].label == "Labiouse [checked]");
-    CHECK(f.panels[0].bars[0].value == doctest::Approx(938.0));
-}
+    TEST_CASE("compare: a bar per 3D peak force; a 2D model's force per metre is not drawn") {
+        io::CompareReport c = test::compare_3d();
+        c.rows[0].peak_force.reset(); // the model of a 2D case: per metre, not drawn
+        c.rows[0].peak_force_per_m = 3.7e6;
+        const plot::Figure f = io::compare_figure(c);
+        REQUIRE(f.panels.at(0).bars.size() == 2);
+        CHECK(f.panels[0].bars[1].label == "Labiouse [checked]");
+        CHECK(f.panels[0].bars[1].value == doctest::Approx(938.0));
+    }
 
-TEST_CASE("check: the DEM force labelled with the case's smoothing, one model curve per run") {
-    io::DemRunCase c = test::dem_case();
-    c.scene.average_window = 4.0e-3;
-    c.scene.output_interval = 1.0e-3;
-    io::CheckResult r;
-    r.dem = test::dem_result();
-    io::CheckRun run;
-    run.kind = io::CheckRunKind::LoadingFit;
-    run.wave_speed = 122.04;
-    run.model = test::model_result();
-    r.runs = {run};
-    const plot::Figure f = io::check_figure(c, r);
-    REQUIRE(f.panels.size() == 2);
-    REQUIRE(f.panels[0].series.size() == 2);
-    CHECK(f.panels[0].series[0].label == "DEM (4 ms moving average)");
-    CHECK(f.panels[0].series[0].y.at(0) == doctest::Approx(90.0)); // the average, 9e4 N/m
-    CHECK(f.panels[0].series[1].label ==
-          "model, Vσ = 122.0 m/s (loading (DEM, fit sigma = rho Vsigma v over the velocities))");
-}
+    TEST_CASE("check: the DEM force labelled with the case's smoothing, one model curve per run") {
+        io::DemRunCase c = test::dem_case();
+        c.scene.average_window = 4.0e-3;
+        c.scene.output_interval = 1.0e-3;
+        io::CheckResult r;
+        r.dem = test::dem_result();
+        io::CheckRun run;
+        run.kind = io::CheckRunKind::LoadingFit;
+        run.wave_speed = 122.04;
+        run.model = test::model_result();
+        r.runs = {run};
+        const plot::Figure f = io::check_figure(c, r);
+        REQUIRE(f.panels.size() == 2);
+        REQUIRE(f.panels[0].series.size() == 2);
+        CHECK(f.panels[0].series[0].label == "DEM (4 ms moving average)");
+        CHECK(f.panels[0].series[0].y.at(0) == doctest::Approx(90.0)); // the average, 9e4 N/m
+        CHECK(
+            f.panels[0].series[1].label ==
+            "model, Vσ = 122.0 m/s (loading (DEM, fit sigma = rho Vsigma v over the velocities))");
+    }
 
-TEST_CASE("batch: curves against the first swept input, one per value of the second") {
-    auto study = std::make_shared<io::Study>(io::Study{test::flat_case(), std::nullopt, std::nullopt});
-    std::vector<io::BatchRow> rows;
-    for (const double mass : {1000.0, 2000.0})
-        for (const double height : {10.0, 20.0}) {
-            io::BatchRow r;
-            r.index = rows.size() + 1;
-            r.study = study;
-            r.varied = {{core::StudyParameter::Mass, mass}, {core::StudyParameter::Height, height}};
-            r.summary = test::model_result().summary;
-            r.summary->peak_force = mass * height;
-            rows.push_back(r);
-        }
-    const plot::Figure f = io::batch_figure(rows);
-    REQUIRE(f.panels.size() == 3);
-    REQUIRE(f.panels[0].series.size() == 2);
-    CHECK(f.panels[0].series[0].label == "height = 10 m");
-    CHECK(f.panels[0].series[0].x == std::vector<double>{1000.0, 2000.0});
-    CHECK(f.panels[0].series[1].y[1] == doctest::Approx(40.0)); // 2000 kg × 20 m in kN
-    CHECK(f.panels[0].x_label.find("[kg]") != std::string::npos);
-    for (auto& r : rows) r.error = "failed";
-    CHECK_THROWS_AS(io::batch_figure(rows), std::runtime_error);
-}
+    TEST_CASE("batch: curves against the first swept input, one per value of the second") {
+        auto study =
+            std::make_shared<io::Study>(io::Study{test::flat_case(), std::nullopt, std::nullopt});
+        std::vector<io::BatchRow> rows;
+        for (const double mass : {1000.0, 2000.0})
+            for (const double height : {10.0, 20.0}) {
+                io::BatchRow r;
+                r.index = rows.size() + 1;
+                r.study = study;
+                r.varied = {{core::StudyParameter::Mass, mass},
+                            {core::StudyParameter::Height, height}};
+                r.summary = test::model_result().summary;
+                r.summary->peak_force = mass * height;
+                rows.push_back(r);
+            }
+        const plot::Figure f = io::batch_figure(rows);
+        REQUIRE(f.panels.size() == 3);
+        REQUIRE(f.panels[0].series.size() == 2);
+        CHECK(f.panels[0].series[0].label == "height = 10 m");
+        CHECK(f.panels[0].series[0].x == std::vector<double>{1000.0, 2000.0});
+        CHECK(f.panels[0].series[1].y[1] == doctest::Approx(40.0)); // 2000 kg × 20 m in kN
+        CHECK(f.panels[0].x_label.find("[kg]") != std::string::npos);
+        for (auto& r : rows)
+            r.error = "failed";
+        CHECK_THROWS_AS(io::batch_figure(rows), std::runtime_error);
+    }
 
 } // TEST_SUITE

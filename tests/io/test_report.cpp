@@ -15,13 +15,14 @@ using doctest::Approx;
 
 namespace {
 
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using test::has;
 
 std::vector<std::string> split(const std::string& s, char sep) {
     std::vector<std::string> out;
     std::stringstream in(s);
     std::string item;
-    while (std::getline(in, item, sep)) out.push_back(item);
+    while (std::getline(in, item, sep))
+        out.push_back(item);
     return out;
 }
 
@@ -33,97 +34,107 @@ std::string report(const io::Case& c, const core::ImpactResult& r, io::ReportFor
 
 TEST_SUITE("io/report") {
 
-TEST_CASE("JSON: the inputs in SI, then the results under unit-suffixed keys, in order") {
-    const std::string json = report(test::flat_case(), test::model_result(), io::ReportFormat::Json);
-    CHECK(json.rfind("{\n  \"rockshed_version\": \"9.9\",\n  \"model\": ", 0) == 0);
-    for (const char* part : {"\"case\": \"cases/flat.toml\"", "\"dimension\": \"2d\"", "\"per_metre_depth\": true",
-                             "\"mass_kg\": 2000", "\"wave_speed_source\": \"given\"", "\"peak_force_N\": 3707120.94",
-                             "\"contact_angle_at_peak_deg\": 28.64788", "\"steps\": 47",
-                             "\"first_wave_complete\": true", "\"warnings\": []"})
-        CHECK_MESSAGE(has(json, part), part);
-    // inputs, then the results, then the bookkeeping, warnings and notes
-    CHECK(json.find("\"inputs\"") < json.find("\"peak_force_N\""));
-    CHECK(json.find("\"time_constant_s\"") < json.find("\"steps\""));
-    CHECK(json.find("\"warnings\"") < json.find("\"notes\""));
-}
-
-TEST_CASE("CSV: one header row and one data row in SI") {
-    const auto lines = split(report(test::flat_case(), test::model_result(), io::ReportFormat::Csv), '\n');
-    REQUIRE(lines.size() == 2);
-    const auto head = split(lines[0], ','), row = split(lines[1], ',');
-    REQUIRE(head.size() == row.size());
-    CHECK(head.front() == "case");
-    CHECK(head.back() == "warnings");
-    for (std::size_t i = 0; i < head.size(); ++i) {
-        if (head[i] == "peak_force_N") CHECK(std::stod(row[i]) == 3707120.94);
-        if (head[i] == "time_to_peak_s") CHECK(std::stod(row[i]) == 0.0045338);
-        if (head[i] == "warnings") CHECK(row[i] == "0");
+    TEST_CASE("JSON: the inputs in SI, then the results under unit-suffixed keys, in order") {
+        const std::string json =
+            report(test::flat_case(), test::model_result(), io::ReportFormat::Json);
+        CHECK(json.rfind("{\n  \"rockshed_version\": \"9.9\",\n  \"model\": ", 0) == 0);
+        for (const char* part :
+             {"\"case\": \"cases/flat.toml\"", "\"dimension\": \"2d\"", "\"per_metre_depth\": true",
+              "\"mass_kg\": 2000", "\"wave_speed_source\": \"given\"",
+              "\"peak_force_N\": 3707120.94", "\"contact_angle_at_peak_deg\": 28.64788",
+              "\"steps\": 47", "\"first_wave_complete\": true", "\"warnings\": []"})
+            CHECK_MESSAGE(has(json, part), part);
+        // inputs, then the results, then the bookkeeping, warnings and notes
+        CHECK(json.find("\"inputs\"") < json.find("\"peak_force_N\""));
+        CHECK(json.find("\"time_constant_s\"") < json.find("\"steps\""));
+        CHECK(json.find("\"warnings\"") < json.find("\"notes\""));
     }
-}
 
-TEST_CASE("text and Markdown in kN per metre and ms for a 2D case, kN for a 3D one") {
-    const core::ImpactResult r = test::model_result();
-    const std::string text = report(test::flat_case(), r, io::ReportFormat::Text);
-    CHECK(has(text, "peak impact force"));
-    CHECK(has(text, " 3707.1 kN/m\n"));
-    CHECK(has(text, " 4.534 ms\n"));
-    CHECK(has(text, " 56.470 kN·s/m\n"));
-    CHECK(has(text, " 28.65 deg\n"));
-    CHECK(has(text, "per metre of depth"));
-    CHECK(has(text, "first (main) wave only"));
-    const std::string md = report(test::flat_case(), r, io::ReportFormat::Markdown);
-    CHECK(has(md, "| peak impact force | 3707.1 | kN/m |"));
-    const std::string text3d = report(test::flat_case(core::Dimension::Axisymmetric3D), r, io::ReportFormat::Text);
-    CHECK(has(text3d, " 3707.1 kN\n"));
-    CHECK(has(text3d, " 56.470 kN·s\n"));
-    CHECK_FALSE(has(text3d, "kN/m"));
-}
+    TEST_CASE("CSV: one header row and one data row in SI") {
+        const auto lines =
+            split(report(test::flat_case(), test::model_result(), io::ReportFormat::Csv), '\n');
+        REQUIRE(lines.size() == 2);
+        const auto head = split(lines[0], ','), row = split(lines[1], ',');
+        REQUIRE(head.size() == row.size());
+        CHECK(head.front() == "case");
+        CHECK(head.back() == "warnings");
+        for (std::size_t i = 0; i < head.size(); ++i) {
+            if (head[i] == "peak_force_N")
+                CHECK(std::stod(row[i]) == 3707120.94);
+            if (head[i] == "time_to_peak_s")
+                CHECK(std::stod(row[i]) == 0.0045338);
+            if (head[i] == "warnings")
+                CHECK(row[i] == "0");
+        }
+    }
 
-TEST_CASE("the input echo: block, impact (with the fall height), cushion, solver") {
-    io::Case c = test::flat_case();
-    c.fall_height = 40.0;
-    const auto rows = io::input_rows(c);
-    REQUIRE(rows.size() == 5);
-    CHECK(rows[0].text == "flat: D = 1.000 m, edge radius 0.000 m; M = 2.000 t per metre of depth");
-    CHECK(rows[2].text == "v0 = 28.000 m/s (free fall from H = 40.000 m)");
-    CHECK(rows[3].text == "ρ = 2145 kg/m³, Vσ = 98.3 m/s (given), T = 0.900 m, material sand");
-    CHECK(has(rows[4].text, "rtol = 1e-10"));
-    CHECK(has(report(c, test::model_result(), io::ReportFormat::Json), "\"fall_height_m\": 40"));
-}
+    TEST_CASE("text and Markdown in kN per metre and ms for a 2D case, kN for a 3D one") {
+        const core::ImpactResult r = test::model_result();
+        const std::string text = report(test::flat_case(), r, io::ReportFormat::Text);
+        CHECK(has(text, "peak impact force"));
+        CHECK(has(text, " 3707.1 kN/m\n"));
+        CHECK(has(text, " 4.534 ms\n"));
+        CHECK(has(text, " 56.470 kN·s/m\n"));
+        CHECK(has(text, " 28.65 deg\n"));
+        CHECK(has(text, "per metre of depth"));
+        CHECK(has(text, "first (main) wave only"));
+        const std::string md = report(test::flat_case(), r, io::ReportFormat::Markdown);
+        CHECK(has(md, "| peak impact force | 3707.1 | kN/m |"));
+        const std::string text3d =
+            report(test::flat_case(core::Dimension::Axisymmetric3D), r, io::ReportFormat::Text);
+        CHECK(has(text3d, " 3707.1 kN\n"));
+        CHECK(has(text3d, " 56.470 kN·s\n"));
+        CHECK_FALSE(has(text3d, "kN/m"));
+    }
 
-TEST_CASE("warnings appear in every format, marked for a reader") {
-    core::ImpactResult r = test::model_result();
-    r.summary.warnings = {"penetration beyond the cushion"};
-    CHECK(has(report(test::flat_case(), r, io::ReportFormat::Text), "Warnings\n  ! penetration beyond the cushion\n"));
-    CHECK(has(report(test::flat_case(), r, io::ReportFormat::Json),
-              "\"warnings\": [\n    \"penetration beyond the cushion\"\n  ]"));
-    CHECK(split(report(test::flat_case(), r, io::ReportFormat::Csv), '\n')[1].back() == '1');
-}
+    TEST_CASE("the input echo: block, impact (with the fall height), cushion, solver") {
+        io::Case c = test::flat_case();
+        c.fall_height = 40.0;
+        const auto rows = io::input_rows(c);
+        REQUIRE(rows.size() == 5);
+        CHECK(rows[0].text ==
+              "flat: D = 1.000 m, edge radius 0.000 m; M = 2.000 t per metre of depth");
+        CHECK(rows[2].text == "v0 = 28.000 m/s (free fall from H = 40.000 m)");
+        CHECK(rows[3].text == "ρ = 2145 kg/m³, Vσ = 98.3 m/s (given), T = 0.900 m, material sand");
+        CHECK(has(rows[4].text, "rtol = 1e-10"));
+        CHECK(
+            has(report(c, test::model_result(), io::ReportFormat::Json), "\"fall_height_m\": 40"));
+    }
 
-TEST_CASE("a non-finite result is refused in every format, naming its key") {
-    core::ImpactResult r = test::model_result();
-    r.summary.peak_force = std::numeric_limits<double>::quiet_NaN();
-    for (const auto& e : io::report_format_table())
-        CHECK_THROWS_WITH_AS(report(test::flat_case(), r, e.format), doctest::Contains("peak_force_N"),
-                             std::runtime_error);
-}
+    TEST_CASE("warnings appear in every format, marked for a reader") {
+        core::ImpactResult r = test::model_result();
+        r.summary.warnings = {"penetration beyond the cushion"};
+        CHECK(has(report(test::flat_case(), r, io::ReportFormat::Text),
+                  "Warnings\n  ! penetration beyond the cushion\n"));
+        CHECK(has(report(test::flat_case(), r, io::ReportFormat::Json),
+                  "\"warnings\": [\n    \"penetration beyond the cushion\"\n  ]"));
+        CHECK(split(report(test::flat_case(), r, io::ReportFormat::Csv), '\n')[1].back() == '1');
+    }
 
-TEST_CASE("waveform CSV: one row per sample, SI, the angle in degrees") {
-    const core::ImpactResult r = test::model_result();
-    const auto lines = split(io::waveform_csv(r), '\n');
-    CHECK(lines[0] ==
-          "t_s,penetration_m,velocity_m_s,stress_Pa,contact_area_m2,projected_area_m2,contact_angle_deg,force_N");
-    REQUIRE(lines.size() == r.waveform.size() + 1);
-    const auto last = split(lines.back(), ',');
-    CHECK(std::stod(last[6]) == Approx(0.25 * 180.0 / M_PI));
-    CHECK(std::stod(last[7]) == 4.8e5);
-}
+    TEST_CASE("a non-finite result is refused in every format, naming its key") {
+        core::ImpactResult r = test::model_result();
+        r.summary.peak_force = std::numeric_limits<double>::quiet_NaN();
+        for (const auto& e : io::report_format_table())
+            CHECK_THROWS_WITH_AS(report(test::flat_case(), r, e.format),
+                                 doctest::Contains("peak_force_N"), std::runtime_error);
+    }
 
-TEST_CASE("dimension words") {
-    CHECK(io::dimension_keyword(core::Dimension::Plane2D) == "2d");
-    CHECK(io::dimension_keyword(core::Dimension::Axisymmetric3D) == "3d");
-    CHECK(io::force_unit(core::Dimension::Plane2D) == "kN/m");
-    CHECK(io::dimension_phrase(core::Dimension::Axisymmetric3D) == "3D axisymmetric");
-}
+    TEST_CASE("waveform CSV: one row per sample, SI, the angle in degrees") {
+        const core::ImpactResult r = test::model_result();
+        const auto lines = split(io::waveform_csv(r), '\n');
+        CHECK(lines[0] == "t_s,penetration_m,velocity_m_s,stress_Pa,contact_area_m2,projected_area_"
+                          "m2,contact_angle_deg,force_N");
+        REQUIRE(lines.size() == r.waveform.size() + 1);
+        const auto last = split(lines.back(), ',');
+        CHECK(std::stod(last[6]) == Approx(0.25 * 180.0 / M_PI));
+        CHECK(std::stod(last[7]) == 4.8e5);
+    }
+
+    TEST_CASE("dimension words") {
+        CHECK(io::dimension_keyword(core::Dimension::Plane2D) == "2d");
+        CHECK(io::dimension_keyword(core::Dimension::Axisymmetric3D) == "3d");
+        CHECK(io::force_unit(core::Dimension::Plane2D) == "kN/m");
+        CHECK(io::dimension_phrase(core::Dimension::Axisymmetric3D) == "3D axisymmetric");
+    }
 
 } // TEST_SUITE

@@ -16,13 +16,14 @@ using io::ReportFormat;
 
 namespace {
 
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using test::has;
 
 io::BatchRow ok_row(std::size_t index, core::Dimension dim, double peak_force) {
     io::BatchRow r;
     r.index = index;
     r.case_file = "cases/c" + std::to_string(index) + ".toml";
-    r.study = std::make_shared<io::Study>(io::Study{test::flat_case(dim), std::nullopt, std::nullopt});
+    r.study =
+        std::make_shared<io::Study>(io::Study{test::flat_case(dim), std::nullopt, std::nullopt});
     r.dimension = dim;
     core::ImpactSummary s = test::model_result().summary;
     s.peak_force = peak_force;
@@ -60,7 +61,8 @@ core::SampleStatistics stats(double mean) {
     s.stddev_standard_error = 0.01 * mean;
     s.min = 0.5 * mean;
     s.max = 1.5 * mean;
-    s.quantiles = {{0.05, 0.8 * mean, 0.79 * mean, 0.81 * mean}, {0.5, mean, 0.99 * mean, 1.01 * mean}};
+    s.quantiles = {{0.05, 0.8 * mean, 0.79 * mean, 0.81 * mean},
+                   {0.5, mean, 0.99 * mean, 1.01 * mean}};
     return s;
 }
 
@@ -79,89 +81,116 @@ core::MonteCarloResult mc_result() {
 
 TEST_SUITE("io/study_report") {
 
-TEST_CASE("batch text: a row per case in kN/m and ms; a failed row shows its error, no number") {
-    const std::string text = io::batch_report(rows(), ReportFormat::Text, "9.9");
-    CHECK(text.rfind("rockshed batch: 3 rows, 1 failed", 0) == 0);
-    CHECK(has(text, "peak force [kN/m]"));
-    CHECK(has(text, "mass = 1500 kg, height = 20 m"));
-    CHECK(has(text, " 3707.1 "));
-    CHECK(has(text, "error (the paper scheme is unstable for this case)"));
-    CHECK_FALSE(has(text, " 0.0 "));
-}
+    TEST_CASE(
+        "batch text: a row per case in kN/m and ms; a failed row shows its error, no number") {
+        const std::string text = io::batch_report(rows(), ReportFormat::Text, "9.9");
+        CHECK(text.rfind("rockshed batch: 3 rows, 1 failed", 0) == 0);
+        CHECK(has(text, "peak force [kN/m]"));
+        CHECK(has(text, "mass = 1500 kg, height = 20 m"));
+        CHECK(has(text, " 3707.1 "));
+        CHECK(has(text, "error (the paper scheme is unstable for this case)"));
+        CHECK_FALSE(has(text, " 0.0 "));
+    }
 
-TEST_CASE("batch units: one unit, or both when 2D and 3D rows are mixed") {
-    std::vector<io::BatchRow> mixed = rows();
-    mixed.push_back(ok_row(4, core::Dimension::Axisymmetric3D, 4.2e5));
-    CHECK(has(io::batch_report(mixed, ReportFormat::Text, "9.9"), "peak force [kN/m | kN]"));
-    CHECK(has(io::batch_report(mixed, ReportFormat::Markdown, "9.9"), "peak force [kN/m \\| kN]"));
-}
+    TEST_CASE("batch units: one unit, or both when 2D and 3D rows are mixed") {
+        std::vector<io::BatchRow> mixed = rows();
+        mixed.push_back(ok_row(4, core::Dimension::Axisymmetric3D, 4.2e5));
+        CHECK(has(io::batch_report(mixed, ReportFormat::Text, "9.9"), "peak force [kN/m | kN]"));
+        CHECK(has(io::batch_report(mixed, ReportFormat::Markdown, "9.9"),
+                  "peak force [kN/m \\| kN]"));
+    }
 
-TEST_CASE("batch CSV: the sweep columns, SI values, the status and error last") {
-    const std::string csv = io::batch_report(rows(), ReportFormat::Csv, "9.9");
-    CHECK(csv.rfind("row,case,dimension,sweep_1_parameter,sweep_1_value,sweep_1_unit,sweep_2_parameter,"
-                    "sweep_2_value,sweep_2_unit,peak_force_N,time_to_peak_s,penetration_at_peak_m,max_penetration_m,"
-                    "first_wave_duration_s,impulse_Ns,impact_velocity_m_s,first_wave_complete,warnings,status,error\n",
-                    0) == 0);
-    CHECK(has(csv, "\n1,cases/c1.toml,2d,,,,,,,3707120.94,0.0045338,"));
-    CHECK(has(csv, "\n2,cases/c2.toml,2d,mass,1500,kg,height,20,m,3000000,"));
-    CHECK(has(csv, "\n3,cases/c3.toml,2d,,,,,,,,,,,,,,,,error,the paper scheme is unstable for this case\n"));
-    CHECK(has(csv, ",true,0,ok,\n"));
-}
+    TEST_CASE("batch CSV: the sweep columns, SI values, the status and error last") {
+        const std::string csv = io::batch_report(rows(), ReportFormat::Csv, "9.9");
+        CHECK(
+            csv.rfind(
+                "row,case,dimension,sweep_1_parameter,sweep_1_value,sweep_1_unit,sweep_2_parameter,"
+                "sweep_2_value,sweep_2_unit,peak_force_N,time_to_peak_s,penetration_at_peak_m,max_"
+                "penetration_m,"
+                "first_wave_duration_s,impulse_Ns,impact_velocity_m_s,first_wave_complete,warnings,"
+                "status,error\n",
+                0) == 0);
+        CHECK(has(csv, "\n1,cases/c1.toml,2d,,,,,,,3707120.94,0.0045338,"));
+        CHECK(has(csv, "\n2,cases/c2.toml,2d,mass,1500,kg,height,20,m,3000000,"));
+        CHECK(has(csv, "\n3,cases/c3.toml,2d,,,,,,,,,,,,,,,,error,the paper scheme is unstable for "
+                       "this case\n"));
+        CHECK(has(csv, ",true,0,ok,\n"));
+    }
 
-TEST_CASE("batch JSON: every result after the status; a failed row carries its error") {
-    const std::string json = io::batch_report(rows(), ReportFormat::Json, "9.9");
-    CHECK(has(json, "\"rows_total\": 3,\n  \"rows_failed\": 1,"));
-    CHECK(has(json, "\"sweep\": [],\n      \"status\": \"ok\",\n      \"peak_force_N\": 3707120.94,"));
-    CHECK(has(json, "\"parameter\": \"mass\",\n          \"value\": 1500,\n          \"unit\": \"kg\""));
-    CHECK(has(json, "\"status\": \"error\",\n      \"error\": \"the paper scheme is unstable for this case\"\n    }"));
-    CHECK(has(json, "\"time_constant_s\": 0.0094853,\n      \"first_wave_complete\": true,\n      \"warnings\": []"));
-}
+    TEST_CASE("batch JSON: every result after the status; a failed row carries its error") {
+        const std::string json = io::batch_report(rows(), ReportFormat::Json, "9.9");
+        CHECK(has(json, "\"rows_total\": 3,\n  \"rows_failed\": 1,"));
+        CHECK(
+            has(json,
+                "\"sweep\": [],\n      \"status\": \"ok\",\n      \"peak_force_N\": 3707120.94,"));
+        CHECK(has(
+            json,
+            "\"parameter\": \"mass\",\n          \"value\": 1500,\n          \"unit\": \"kg\""));
+        CHECK(has(json, "\"status\": \"error\",\n      \"error\": \"the paper scheme is unstable "
+                        "for this case\"\n    }"));
+        CHECK(has(json, "\"time_constant_s\": 0.0094853,\n      \"first_wave_complete\": true,\n   "
+                        "   \"warnings\": []"));
+    }
 
-TEST_CASE("batch: a row whose file could not be read has no dimension") {
-    io::BatchRow unreadable;
-    unreadable.index = 1;
-    unreadable.case_file = "missing.toml";
-    unreadable.error = "cannot open";
-    const std::string csv = io::batch_report({unreadable}, ReportFormat::Csv, "9.9");
-    CHECK(has(csv, "\n1,missing.toml,,,,,,,,,,,,,,,,,error,cannot open\n"));
-    CHECK_FALSE(has(io::batch_report({unreadable}, ReportFormat::Json, "9.9"), "\"dimension\""));
-}
+    TEST_CASE("batch: a row whose file could not be read has no dimension") {
+        io::BatchRow unreadable;
+        unreadable.index = 1;
+        unreadable.case_file = "missing.toml";
+        unreadable.error = "cannot open";
+        const std::string csv = io::batch_report({unreadable}, ReportFormat::Csv, "9.9");
+        CHECK(has(csv, "\n1,missing.toml,,,,,,,,,,,,,,,,,error,cannot open\n"));
+        CHECK_FALSE(
+            has(io::batch_report({unreadable}, ReportFormat::Json, "9.9"), "\"dimension\""));
+    }
 
-TEST_CASE("Monte Carlo text: the method, the inputs, the statistics with their sampling error") {
-    const std::string text = io::uncertainty_report(mc_study(), mc_result(), ReportFormat::Text, "9.9");
-    CHECK(has(text, "1000 samples, seed 3, adaptive rtol = 1e-06; quantile intervals at 95 %"));
-    CHECK(has(text, "normal(mean 2000, std 100) kg"));
-    CHECK(has(text, "peak force [kN/m]"));
-    CHECK(has(text, "3700.00 ± 11.71")); // one decimal more than a single run
-    CHECK(has(text, "5 % quantile [95 % interval]"));
-    CHECK(has(text, "2960.00 [2923.00, 2997.00]"));
-    CHECK(has(text, "abcdef0123456789"));
-    CHECK_FALSE(has(text, "truncated distributions")); // nothing was redrawn
-}
+    TEST_CASE(
+        "Monte Carlo text: the method, the inputs, the statistics with their sampling error") {
+        const std::string text =
+            io::uncertainty_report(mc_study(), mc_result(), ReportFormat::Text, "9.9");
+        CHECK(has(text, "1000 samples, seed 3, adaptive rtol = 1e-06; quantile intervals at 95 %"));
+        CHECK(has(text, "normal(mean 2000, std 100) kg"));
+        CHECK(has(text, "peak force [kN/m]"));
+        CHECK(has(text, "3700.00 ± 11.71")); // one decimal more than a single run
+        CHECK(has(text, "5 % quantile [95 % interval]"));
+        CHECK(has(text, "2960.00 [2923.00, 2997.00]"));
+        CHECK(has(text, "abcdef0123456789"));
+        CHECK_FALSE(has(text, "truncated distributions")); // nothing was redrawn
+    }
 
-TEST_CASE("Monte Carlo CSV: a row per quantity; JSON: results per quantity with the quantiles") {
-    const std::string csv = io::uncertainty_report(mc_study(), mc_result(), ReportFormat::Csv, "9.9");
-    CHECK(csv.rfind("quantity,samples,mean,mean_standard_error,std,std_standard_error,min,max,q5,q5_low,q5_high,"
-                    "q50,q50_low,q50_high\npeak_force_N,1000,3700000,",
-                    0) == 0);
-    const std::string json = io::uncertainty_report(mc_study(), mc_result(), ReportFormat::Json, "9.9");
-    CHECK(has(json, "\"seed\": 3,\n  \"confidence\": 0.95,\n  \"integrator\": \"adaptive\",\n  \"rtol\": 1e-06,"));
-    CHECK(has(json, "\"parameter\": \"wave_speed\",\n      \"distribution\": \"regression on Dc\"\n    }"));
-    CHECK(has(json, "\"results\": {\n    \"peak_force_N\": {\n      \"mean\": 3700000,"));
-    CHECK(has(json, "\"probability\": 0.05,\n          \"value\": 2960000,"));
-    CHECK(has(json, "\"fingerprint\": \"abcdef0123456789\""));
-}
+    TEST_CASE(
+        "Monte Carlo CSV: a row per quantity; JSON: results per quantity with the quantiles") {
+        const std::string csv =
+            io::uncertainty_report(mc_study(), mc_result(), ReportFormat::Csv, "9.9");
+        CHECK(csv.rfind("quantity,samples,mean,mean_standard_error,std,std_standard_error,min,max,"
+                        "q5,q5_low,q5_high,"
+                        "q50,q50_low,q50_high\npeak_force_N,1000,3700000,",
+                        0) == 0);
+        const std::string json =
+            io::uncertainty_report(mc_study(), mc_result(), ReportFormat::Json, "9.9");
+        CHECK(has(json, "\"seed\": 3,\n  \"confidence\": 0.95,\n  \"integrator\": \"adaptive\",\n  "
+                        "\"rtol\": 1e-06,"));
+        CHECK(has(
+            json,
+            "\"parameter\": \"wave_speed\",\n      \"distribution\": \"regression on Dc\"\n    }"));
+        CHECK(has(json, "\"results\": {\n    \"peak_force_N\": {\n      \"mean\": 3700000,"));
+        CHECK(has(json, "\"probability\": 0.05,\n          \"value\": 2960000,"));
+        CHECK(has(json, "\"fingerprint\": \"abcdef0123456789\""));
+    }
 
-TEST_CASE("Monte Carlo: redrawn inputs are said; NaN refused; a study without [uncertainty] refused") {
-    core::MonteCarloResult r = mc_result();
-    r.rejected_draws = 10;
-    CHECK(has(io::uncertainty_report(mc_study(), r, ReportFormat::Text, "9.9"), "truncated distributions"));
-    r.penetration.max = std::numeric_limits<double>::infinity();
-    for (const auto& e : io::report_format_table())
-        CHECK_THROWS_AS(io::uncertainty_report(mc_study(), r, e.format, "9.9"), std::runtime_error);
-    io::Study none = mc_study();
-    none.uncertainty.reset();
-    CHECK_THROWS_AS(io::uncertainty_report(none, mc_result(), ReportFormat::Text, "9.9"), std::invalid_argument);
-}
+    TEST_CASE("Monte Carlo: redrawn inputs are said; NaN refused; a study without [uncertainty] "
+              "refused") {
+        core::MonteCarloResult r = mc_result();
+        r.rejected_draws = 10;
+        CHECK(has(io::uncertainty_report(mc_study(), r, ReportFormat::Text, "9.9"),
+                  "truncated distributions"));
+        r.penetration.max = std::numeric_limits<double>::infinity();
+        for (const auto& e : io::report_format_table())
+            CHECK_THROWS_AS(io::uncertainty_report(mc_study(), r, e.format, "9.9"),
+                            std::runtime_error);
+        io::Study none = mc_study();
+        none.uncertainty.reset();
+        CHECK_THROWS_AS(io::uncertainty_report(none, mc_result(), ReportFormat::Text, "9.9"),
+                        std::invalid_argument);
+    }
 
 } // TEST_SUITE
