@@ -345,7 +345,9 @@ class HumanWriter {
             bool any = false, is_nested = false;
             for (const Row* r : rows) {
                 check_cells(t, *r);
-                any = any || printable(r->cells[k], r->status.ok());
+                const Cell& cell = r->cells[k];
+                any = any || (printable(cell, r->status.ok()) &&
+                              !(cell.kind() == Cell::Kind::Text && cell.text().empty()));
                 is_nested = is_nested || r->cells[k].kind() == Cell::Kind::Nested;
             }
             if (is_nested)

@@ -229,23 +229,28 @@ report::Document speed_error_document(const SpeedErrorTable& t, const std::strin
     doc.title = "Speed against error";
     doc.meta = {"machine: " + machine};
     doc.add(report::Record{"", {{text_column("", "machine"), Cell::text(machine)}}, show::json});
+    // A method that did not run has null numbers in JSON, never 0.
     report::Column runtime = quantity("runtime", "s", "runtime_s", 0);
     runtime.precision = Precision::significant(3);
+    runtime.null_if_absent = true;
+    report::Column peak = quantity("peak force", "kN or kN/m", "peak_force_N", 1, units::to_kN);
+    peak.null_if_absent = true;
+    report::Column time_to_peak =
+        quantity("time to peak", "ms", "time_to_peak_s", 3, units::to_ms, show::machine);
+    time_to_peak.null_if_absent = true;
     report::Column vs_tight = quantity("error vs tight model", "", "error_vs_tight", 0);
     vs_tight.precision = Precision::scientific(2);
     vs_tight.null_if_absent = true;
     report::Column vs_dem = vs_tight;
     vs_dem.label = "error vs finest DEM", vs_dem.key = "error_vs_finest_dem";
-    report::Table rows{
-        "rows",
-        "",
-        {text_column("scene", "scene"), text_column("family", "family", show::machine),
-         text_column("method", "method"), runtime,
-         quantity("peak force", "kN or kN/m", "peak_force_N", 1, units::to_kN),
-         quantity("time to peak", "ms", "time_to_peak_s", 3, units::to_ms, show::machine), vs_tight,
-         vs_dem, text_column("note", "note", show::human | show::json)},
-        {},
-        report::StatusColumn{"status", "status", "status_reason", ""}};
+    report::Table rows{"rows",
+                       "",
+                       {text_column("scene", "scene"),
+                        text_column("family", "family", show::machine),
+                        text_column("method", "method"), runtime, peak, time_to_peak, vs_tight,
+                        vs_dem, text_column("note", "note", show::human | show::json)},
+                       {},
+                       report::StatusColumn{"status", "status", "status_reason", ""}};
     for (const auto& r : t.rows)
         rows.add_row({Cell::text(r.scene), Cell::text(r.family), Cell::text(r.method),
                       Cell::number(r.runtime_s), Cell::number(r.peak_force),

@@ -71,6 +71,8 @@ TEST_SUITE("io/speed_error") {
             json,
             "\"status\": \"refused\",\n      \"status_reason\": \"unstable: dt above the limit\""));
         CHECK_FALSE(has(json, "\"peak_force_N\": 0"));
+        CHECK(has(json, "\"method\": \"paper scheme dt 0.2 ms\",\n      \"runtime_s\": null,\n     "
+                        " \"peak_force_N\": null,"));
     }
 
 } // TEST_SUITE
