@@ -24,7 +24,7 @@ namespace {
 using rockshed::bench::cpu_model;
 using rockshed::bench::median;
 
-// The hard case of design.md: a kinematic flat block of discs (1 m wide, three rows of
+// The hard case (docs/dem.md "Geometry and the hard case"): a kinematic flat block of discs (1 m wide, three rows of
 // r = 0.025 m discs) driven at 28 m/s into the settled cushion to 0.2 m below its
 // surface. Reports the time and the largest overlap / radius.
 struct DriveResult {

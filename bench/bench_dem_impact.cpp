@@ -1,4 +1,4 @@
-// DEM impact run against the analytical model (issue 5 "Performance"): the seed paper's
+// DEM impact run against the analytical model (docs/validation.md "Runtime"): the seed paper's
 // type-2 free-fall scene (Sect. 5.2: cap D = 1 m, 2000 kg/m, 28 m/s onto the 5.0 m x
 // 0.9 m cushion, packing from the cache), 100 ms simulated, one thread; medians of
 // repeated runs, with the machine, compiler and flags named, as Markdown.
@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
     out += fmt::format("| probes and bookkeeping | {:.3f} | {:.0f} % |\n",
                        last.summary.runtime_s - pr.total(),
                        100.0 * (last.summary.runtime_s - pr.total()) / last.summary.runtime_s);
-    out += fmt::format("\nDEM / model (paper scheme) runtime ratio: {:.0f}x. Issue 5 target: the "
+    out += fmt::format("\nDEM / model (paper scheme) runtime ratio: {:.0f}x. Target: the "
                        "DEM's 100 ms under 2 s: {}.\n",
                        dm / model_s[1], dm * 0.1 / last.summary.duration < 2.0 ? "met" : "NOT met");
     fmt::print("{}", out);

@@ -1,4 +1,4 @@
-// DEM impact and loading runs (issue 5; seed paper Sects. 2.3–2.4, 3, 4, 5.2).
+// DEM impact and loading runs (seed paper Sects. 2.3–2.4, 3, 4, 5.2).
 #include "rockshed/dem/scene.hpp"
 
 #include "rockshed/core/error.hpp"

@@ -1,4 +1,4 @@
-// The falling block as a rigid body of discs (issue 5; seed paper Sect. 2.2: "the
+// The falling block as a rigid body of discs (seed paper Sect. 2.2: "the
 // density of the elements that constituted the falling mass was adjusted according to
 // the predetermined total mass"; Sect. 5.2.1: the contact of the block of discs grows
 // along the disc curvature).

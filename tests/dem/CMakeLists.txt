@@ -1,9 +1,10 @@
-# DEM test suite (issue 4): one file per source unit.
+# The DEM test suite: one file per source unit. The scene tests use small cushions,
+# coarse particles and short runs (scene_fixtures.hpp).
 rockshed_add_test_suite(test_dem
   SOURCES test_contact_law.cpp test_disc_geometry.cpp test_body.cpp test_cell_list.cpp
           test_world.cpp test_packing.cpp
+          test_scene.cpp test_probes.cpp test_calibration.cpp
   LIBS rockshed::dem)
-include(${CMAKE_CURRENT_SOURCE_DIR}/scenes.cmake OPTIONAL) # issue 5 tests
 
 # The DEM examples and error paths through the real binary (progress off with -q).
 set(EXAMPLES ${PROJECT_SOURCE_DIR}/examples)

@@ -120,7 +120,7 @@ TEST_SUITE("dem/world") {
 
     TEST_CASE("energy is conserved to 1e-4 without damping and friction") {
         // ω0 Δt ≈ 0.005 for the lightest pair (ω0 = √(k_n/m_eff)), so velocity Verlet's O((ω0 Δt)²) energy
-        // error on the contact energy stays well under the 1e-4 of the issue.
+        // error on the contact energy stays well under the 1e-4 asserted here.
         WorldSettings s;
         s.gravity_y = 0.0;
         s.material.normal_damping_ratio = 0.0;

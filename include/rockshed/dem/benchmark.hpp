@@ -1,5 +1,5 @@
 #pragma once
-// The paper's scene as a benchmark (issue 4 "Performance"): generate the packing
+// The paper's scene as a benchmark (docs/dem.md "Performance"): generate the packing
 // (timed), then run `steps` steps of the settled cushion under its own weight with the
 // production settings, and report disc-steps per second, contacts per step and the
 // time per stage. Used by bench/bench_dem.cpp and `rockshed dem bench`.

@@ -1,6 +1,6 @@
 #pragma once
 // Rigid bodies made of discs. 2D discs of unit thickness: a disc of radius r and
-// density ρ has mass ρ π r² · 1 m and inertia m r²/2 about its centre (issue 4);
+// density ρ has mass ρ π r² · 1 m and inertia m r²/2 about its centre;
 // a body's mass, centre and inertia come from its discs (parallel-axis theorem).
 #include <vector>
 

@@ -1,6 +1,6 @@
 #pragma once
-// Calibration of the cushion's stress-wave velocity Vσ with the DEM (issue 5;
-// design.md "The stress-wave velocity Vσ"): both definitions, which need not agree.
+// Calibration of the cushion's stress-wave velocity Vσ with the DEM (docs/validation.md
+// "Stress-wave velocity: the two definitions do not agree"): both definitions.
 //   arrival: Vσ = T / t_p from a free-fall run (seed paper Sect. 2.4, Fig. 5);
 //   loading: σ = F / A' on the plateau of constant-velocity runs across a velocity
 //            range, fitted by σ = ρ Vσ v (Sects. 3–4, Figs. 7–8; model Sect. 5.1).

@@ -1,5 +1,5 @@
 #pragma once
-// A cell list for the neighbour search (style.md §3: it never sees forces). Points are
+// A cell list for the neighbour search (it never sees forces). Points are
 // binned into square cells of side >= the interaction range; every pair of points
 // closer than the range then lies in the same or in adjacent cells. Build is O(N) by a
 // counting sort; the cell count is capped at a few per point so that a stray point

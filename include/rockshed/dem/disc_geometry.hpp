@@ -1,8 +1,8 @@
 #pragma once
 // Geometry of two discs in contact (overlap, normal, contact point), kept apart from
-// the contact law and the neighbour search (style.md §3).
+// the contact law and the neighbour search.
 //
-// The hard case (design.md, "The embedded DEM"): at 28 m/s with k_n = 2e7 N/m the
+// The hard case (docs/dem.md "Geometry and the hard case"): at 28 m/s with k_n = 2e7 N/m the
 // discs under the block overlap by more than their smaller radius. Centre–centre
 // geometry stays well-defined for any distance d > 0, but
 //   * at d = 0 (coincident centres) the normal is undefined, and

@@ -1,5 +1,5 @@
 #pragma once
-// DEM impact and loading runs (issue 5; seed paper Sects. 2–5): the falling block as a
+// DEM impact and loading runs (seed paper Sects. 2–5): the falling block as a
 // rigid body of discs built from the analytical model's BlockProfile, placed on a
 // packed cushion, run in free fall or at a prescribed constant velocity, and probed
 // every output interval (impact force, transmitted force, penetration, velocity,

@@ -1,7 +1,7 @@
 #pragma once
 // The DEM world: rigid bodies of discs, a Verlet neighbour list built from a cell
 // list, the contact law, and an explicit integrator. `step()` reads as named, timed
-// stages (style.md §4):
+// stages:
 //
 //   integrate_positions  half kick v += a Δt/2, drift x += v Δt (bodies), disc positions;
 //                        stops on a non-finite position or a runaway step (a body moving
@@ -45,7 +45,7 @@ struct WorldSettings {
     /// 28 m/s; the skin changes the speed, never the results).
     double verlet_skin = 0.0;
     /// Overlap / smaller radius above which a contact counts as an overlap warning [-]
-    /// (design.md, the hard case).
+    /// (docs/dem.md "Geometry and the hard case").
     double overlap_warning_ratio = 0.5;
     /// A free body moving more than this fraction of the smallest disc radius in one
     /// step stops the run as unstable (runaway motion) [-].
