@@ -95,9 +95,9 @@ int main(int argc, char** argv) {
     const double pack = med([](const BenchmarkResult& r) { return r.pack_runtime_s; });
     const double run = med([](const BenchmarkResult& r) { return r.runtime_s; });
     const double rate = med([](const BenchmarkResult& r) { return r.disc_steps_per_s; });
-    std::vector<double> stage(StepProfile::stage_count);
-    for (std::size_t k = 0; k < stage.size(); ++k)
-        stage[k] = med([k](const BenchmarkResult& r) { return r.profile.seconds[k]; });
+    std::vector<double> stage;
+    for (StepStage st : StepProfile::stages)
+        stage.push_back(med([st](const BenchmarkResult& r) { return r.profile[st]; }));
     if (format == "json") {
         fmt::print("{{\"runtime_s\": {}, \"steps\": {}, \"discs\": {}, \"disc_steps_per_s\": {}, "
                    "\"pack_runtime_s\": {}, \"contacts_per_step\": {}, \"repeats\": {}}}\n",
@@ -134,7 +134,7 @@ int main(int argc, char** argv) {
     double total = 0;
     for (double x : stage) total += x;
     for (std::size_t k = 0; k < stage.size(); ++k)
-        fmt::print("| {} | {:.3f} s | {:.1f} % |\n", StepProfile::stage_names[k], stage[k],
-                   100.0 * stage[k] / total);
+        fmt::print("| {} | {:.3f} s | {:.1f} % |\n", StepProfile::name(StepProfile::stages[k]),
+                   stage[k], 100.0 * stage[k] / total);
     return 0;
 }

@@ -112,12 +112,9 @@ int main(int argc, char** argv) {
            "forces every step,\n"
            "stresses and samples every 0.5 ms):\n\n| stage | s | share |\n|---|---|---|\n";
     const dem::StepProfile& pr = last.summary.profile;
-    for (int k = 0; k < dem::StepProfile::stage_count; ++k)
-        out +=
-            fmt::format("| {} | {:.3f} | {:.0f} % |\n",
-                        dem::StepProfile::stage_names[static_cast<std::size_t>(k)],
-                        pr.seconds[static_cast<std::size_t>(k)],
-                        100.0 * pr.seconds[static_cast<std::size_t>(k)] / last.summary.runtime_s);
+    for (dem::StepStage st : dem::StepProfile::stages)
+        out += fmt::format("| {} | {:.3f} | {:.0f} % |\n", dem::StepProfile::name(st), pr[st],
+                           100.0 * pr[st] / last.summary.runtime_s);
     out += fmt::format("| probes and bookkeeping | {:.3f} | {:.0f} % |\n",
                        last.summary.runtime_s - pr.total(),
                        100.0 * (last.summary.runtime_s - pr.total()) / last.summary.runtime_s);

@@ -5,6 +5,7 @@ add_library(rockshed_dem STATIC
   body.cpp
   cell_list.cpp
   disc_geometry.cpp
+  time_step.cpp
   world.cpp
   # the cushion: deposition, and the packing as text
   packing.cpp

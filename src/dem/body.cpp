@@ -54,7 +54,7 @@ BodyDef make_clump(double cx, double cy, double disc_diameter, double angle, dou
 }
 
 std::vector<BodyDef> make_fixed_line(double x0, double y0, double x1, double y1, double diameter,
-                                     double density) {
+                                     double density, BoundaryRole role) {
     if (!(diameter > 0.0) || !std::isfinite(diameter))
         throw ParameterError("boundary_disc_diameter", "boundary disc diameter must be > 0 m");
     const double lx = x1 - x0, ly = y1 - y0;
@@ -68,6 +68,7 @@ std::vector<BodyDef> make_fixed_line(double x0, double y0, double x1, double y1,
         BodyDef b;
         b.density = density;
         b.motion = Motion::Fixed;
+        b.role = role;
         b.discs.push_back({x0 + s * lx, y0 + s * ly, 0.5 * diameter});
         out.push_back(std::move(b));
     }

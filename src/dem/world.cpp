@@ -2,6 +2,7 @@
 
 #include "rockshed/core/error.hpp"
 #include "rockshed/dem/disc_geometry.hpp"
+#include "rockshed/dem/time_step.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -16,11 +17,29 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point& t0) {
-    const auto t1 = Clock::now();
-    const double s = std::chrono::duration<double>(t1 - t0).count();
-    t0 = t1;
-    return s;
+// Times the stages of one step: each lap adds the time since the previous one to its
+// stage.
+class StageClock {
+public:
+    explicit StageClock(StepProfile& profile) : profile_(profile), t0_(Clock::now()) {}
+    void lap(StepStage stage) {
+        const auto t1 = Clock::now();
+        profile_[stage] += std::chrono::duration<double>(t1 - t0_).count();
+        t0_ = t1;
+    }
+
+private:
+    StepProfile& profile_;
+    Clock::time_point t0_;
+};
+
+// Keeps, in every array of a structure of arrays, the entries `kept` (increasing), in
+// order: entry k becomes the old entry kept[k].
+template <class Arrays> void keep_entries(Arrays& arrays, const std::vector<std::uint32_t>& kept) {
+    arrays.for_each_array([&kept](auto& column) {
+        for (std::size_t k = 0; k < kept.size(); ++k) column[k] = column[kept[k]];
+        column.resize(kept.size());
+    });
 }
 
 // Advances (c, s) = (cos θ, sin θ) by a rotation dθ. Small steps (every step of a
@@ -110,35 +129,37 @@ World::World(const WorldSettings& settings) : settings_(settings) { validate(set
 
 std::uint32_t World::add_body(const BodyDef& def) {
     const MassProperties p = mass_properties(def.discs, def.density);
-    const auto b = static_cast<std::uint32_t>(mass_.size());
-    x_.push_back(p.cx);
-    y_.push_back(p.cy);
-    angle_.push_back(0.0);
-    rot_c_.push_back(1.0);
-    rot_s_.push_back(0.0);
-    vx_.push_back(def.vx);
-    vy_.push_back(def.vy);
-    omega_.push_back(def.omega);
-    mass_.push_back(p.mass);
-    inertia_.push_back(p.inertia);
+    const auto b = static_cast<std::uint32_t>(body_count());
+    BodyArrays& a = bodies_;
+    a.x.push_back(p.cx);
+    a.y.push_back(p.cy);
+    a.angle.push_back(0.0);
+    a.rot_c.push_back(1.0);
+    a.rot_s.push_back(0.0);
+    a.vx.push_back(def.vx);
+    a.vy.push_back(def.vy);
+    a.omega.push_back(def.omega);
+    a.mass.push_back(p.mass);
+    a.inertia.push_back(p.inertia);
     const bool free = def.motion == Motion::Free;
-    inv_mass_.push_back(free ? 1.0 / p.mass : 0.0);     // fixed/kinematic: infinite mass
-    inv_inertia_.push_back(free ? 1.0 / p.inertia : 0.0);
-    force_x_.push_back(0.0);
-    force_y_.push_back(0.0);
-    torque_.push_back(0.0);
-    motion_.push_back(def.motion);
+    a.inv_mass.push_back(free ? 1.0 / p.mass : 0.0); // fixed/kinematic: infinite mass
+    a.inv_inertia.push_back(free ? 1.0 / p.inertia : 0.0);
+    a.force_x.push_back(0.0);
+    a.force_y.push_back(0.0);
+    a.torque.push_back(0.0);
+    a.motion.push_back(def.motion);
+    a.role.push_back(def.role);
     for (const DiscDef& d : def.discs) {
-        disc_x_.push_back(d.x);
-        disc_y_.push_back(d.y);
-        disc_r_.push_back(d.radius);
-        local_x_.push_back(d.x - p.cx);
-        local_y_.push_back(d.y - p.cy);
-        ref_x_.push_back(d.x);
-        ref_y_.push_back(d.y);
-        disc_body_.push_back(b);
+        discs_.x.push_back(d.x);
+        discs_.y.push_back(d.y);
+        discs_.r.push_back(d.radius);
+        discs_.local_x.push_back(d.x - p.cx);
+        discs_.local_y.push_back(d.y - p.cy);
+        discs_.ref_x.push_back(d.x);
+        discs_.ref_y.push_back(d.y);
+        discs_.body.push_back(b);
     }
-    first_disc_.push_back(static_cast<std::uint32_t>(disc_x_.size()));
+    a.first_disc.push_back(static_cast<std::uint32_t>(disc_count()));
     ready_ = false;
     pairs_built_ = false;
     return b;
@@ -148,37 +169,21 @@ void World::remove_bodies(const std::vector<bool>& remove) {
     if (remove.size() != body_count())
         throw ParameterError("remove", "remove_bodies: one flag per body expected");
     const auto invalid = std::numeric_limits<std::uint32_t>::max();
-    std::vector<std::uint32_t> new_disc(disc_count(), invalid);
-    std::uint32_t nb = 0, nd = 0;
+    std::vector<std::uint32_t> kept_bodies, kept_discs, new_disc(disc_count(), invalid);
     std::vector<std::uint32_t> new_first{0};
     for (std::uint32_t b = 0; b < body_count(); ++b) {
         if (remove[b]) continue;
-        x_[nb] = x_[b], y_[nb] = y_[b], angle_[nb] = angle_[b];
-        rot_c_[nb] = rot_c_[b], rot_s_[nb] = rot_s_[b];
-        vx_[nb] = vx_[b], vy_[nb] = vy_[b], omega_[nb] = omega_[b];
-        mass_[nb] = mass_[b], inertia_[nb] = inertia_[b];
-        inv_mass_[nb] = inv_mass_[b], inv_inertia_[nb] = inv_inertia_[b];
-        force_x_[nb] = force_x_[b], force_y_[nb] = force_y_[b], torque_[nb] = torque_[b];
-        motion_[nb] = motion_[b];
-        for (std::uint32_t d = first_disc_[b]; d < first_disc_[b + 1]; ++d) {
-            new_disc[d] = nd;
-            disc_x_[nd] = disc_x_[d], disc_y_[nd] = disc_y_[d], disc_r_[nd] = disc_r_[d];
-            local_x_[nd] = local_x_[d], local_y_[nd] = local_y_[d];
-            ref_x_[nd] = ref_x_[d], ref_y_[nd] = ref_y_[d];
-            disc_body_[nd] = nb;
-            ++nd;
+        for (std::uint32_t d = bodies_.first_disc[b]; d < bodies_.first_disc[b + 1]; ++d) {
+            new_disc[d] = static_cast<std::uint32_t>(kept_discs.size());
+            kept_discs.push_back(d);
+            discs_.body[d] = static_cast<std::uint32_t>(kept_bodies.size());
         }
-        new_first.push_back(nd);
-        ++nb;
+        kept_bodies.push_back(b);
+        new_first.push_back(static_cast<std::uint32_t>(kept_discs.size()));
     }
-    for (auto* v : {&x_, &y_, &angle_, &rot_c_, &rot_s_, &vx_, &vy_, &omega_, &mass_, &inertia_, &inv_mass_,
-                    &inv_inertia_, &force_x_, &force_y_, &torque_})
-        v->resize(nb);
-    motion_.resize(nb);
-    for (auto* v : {&disc_x_, &disc_y_, &disc_r_, &local_x_, &local_y_, &ref_x_, &ref_y_})
-        v->resize(nd);
-    disc_body_.resize(nd);
-    first_disc_ = std::move(new_first);
+    keep_entries(bodies_, kept_bodies);
+    keep_entries(discs_, kept_discs);
+    bodies_.first_disc = std::move(new_first);
     // Keep the history of surviving pairs; the monotone renumbering keeps them sorted.
     std::size_t np = 0;
     for (const Pair& p : pairs_) {
@@ -209,30 +214,21 @@ void World::set_gravity(double gx, double gy) {
 
 double World::critical_time_step() const {
     // The stiffest single oscillator: a contact between two of the lightest bodies,
-    // each entering with its effective mass at a disc (1/m_n = 1/m + ρ²/I for the
-    // normal, whose line of action passes through the disc centre at distance ρ from
-    // the body centre; 1/m_t = 1/m + (ρ + r)²/I for the shear at the disc rim).
-    const ContactMaterial& m = settings_.material;
-    double omega2 = 0.0;
+    // each with its contact masses at its discs (time_step.hpp). Δt_crit decreases
+    // with ω², so the smallest over the bodies is that of the largest ω².
+    double limit = std::numeric_limits<double>::infinity();
     for (std::uint32_t b = 0; b < body_count(); ++b) {
-        if (motion_[b] != Motion::Free) continue;
+        if (bodies_.motion[b] != Motion::Free) continue;
         double rho = 0.0, rim = 0.0;
-        for (std::uint32_t d = first_disc_[b]; d < first_disc_[b + 1]; ++d) {
-            const double l = std::hypot(local_x_[d], local_y_[d]);
+        for (std::uint32_t d = bodies_.first_disc[b]; d < bodies_.first_disc[b + 1]; ++d) {
+            const double l = std::hypot(discs_.local_x[d], discs_.local_y[d]);
             rho = std::max(rho, l);
-            rim = std::max(rim, l + disc_r_[d]);
+            rim = std::max(rim, l + discs_.r[d]);
         }
-        const double mn = 1.0 / (1.0 / mass_[b] + rho * rho / inertia_[b]);
-        const double mt = 1.0 / (1.0 / mass_[b] + rim * rim / inertia_[b]);
-        // Two such bodies in contact: m_eff = m/2.
-        omega2 = std::max({omega2, m.normal_stiffness / (0.5 * mn), m.shear_stiffness / (0.5 * mt)});
+        const ContactMass cm = contact_mass(bodies_.mass[b], bodies_.inertia[b], rho, rim);
+        limit = std::min(limit, dem::critical_time_step(settings_.material, cm));
     }
-    if (omega2 <= 0.0) return std::numeric_limits<double>::infinity();
-    const double h = std::max(m.normal_damping_ratio, m.shear_damping_ratio);
-    // Central difference with damping ratio ξ: Δt_crit = (2/ω)(√(1+ξ²) − ξ)
-    // (Belytschko, Liu & Moran 2000, Nonlinear Finite Elements for Continua and Structures,
-    // Sect. 6.2: stability of the central difference method with damping).
-    return 2.0 / std::sqrt(omega2) * (std::sqrt(1.0 + h * h) - h);
+    return limit;
 }
 
 double World::stable_time_step() const {
@@ -240,15 +236,29 @@ double World::stable_time_step() const {
 }
 
 BodyState World::body_state(std::uint32_t b) const {
-    return {x_[b], y_[b], angle_[b], vx_[b], vy_[b], omega_[b]};
+    const BodyArrays& a = bodies_;
+    return {a.x[b], a.y[b], a.angle[b], a.vx[b], a.vy[b], a.omega[b]};
+}
+
+BodyDef World::body_def(std::uint32_t b, double density) const {
+    BodyDef def;
+    def.density = density;
+    def.motion = bodies_.motion[b];
+    def.role = bodies_.role[b];
+    def.vx = bodies_.vx[b];
+    def.vy = bodies_.vy[b];
+    def.omega = bodies_.omega[b];
+    for (std::uint32_t d = bodies_.first_disc[b]; d < bodies_.first_disc[b + 1]; ++d)
+        def.discs.push_back({discs_.x[d], discs_.y[d], discs_.r[d]});
+    return def;
 }
 
 void World::set_body_velocity(std::uint32_t b, double vx, double vy, double omega) {
     require(std::isfinite(vx) && std::isfinite(vy) && std::isfinite(omega), "velocity",
             "must be finite");
-    vx_[b] = vx;
-    vy_[b] = vy;
-    omega_[b] = omega;
+    bodies_.vx[b] = vx;
+    bodies_.vy[b] = vy;
+    bodies_.omega[b] = omega;
     ready_ = false; // dashpot forces depend on the velocities: re-evaluate
 }
 
@@ -256,11 +266,11 @@ void World::prepare_pairs() {
     if (pairs_built_) return;
     min_radius_ = std::numeric_limits<double>::infinity();
     max_radius_ = 0.0;
-    for (double r : disc_r_) {
+    for (double r : discs_.r) {
         min_radius_ = std::min(min_radius_, r);
         max_radius_ = std::max(max_radius_, r);
     }
-    if (disc_r_.empty()) min_radius_ = max_radius_ = 0.0;
+    if (discs_.r.empty()) min_radius_ = max_radius_ = 0.0;
     skin_ = settings_.verlet_skin > 0.0 ? settings_.verlet_skin : 0.5 * min_radius_;
     update_disc_positions();
     rebuild_pairs();
@@ -286,20 +296,20 @@ void World::ensure_ready() {
 
 void World::step() {
     ensure_ready();
-    auto t0 = Clock::now();
+    StageClock clock(profile_);
     integrate_positions();
-    profile_.seconds[0] += seconds_since(t0);
+    clock.lap(StepStage::IntegratePositions);
     if (needs_rebuild()) {
         rebuild_pairs();
         ++profile_.neighbour_rebuilds;
     }
-    profile_.seconds[1] += seconds_since(t0);
+    clock.lap(StepStage::FindPairs);
     evaluate_contacts(settings_.time_step);
-    profile_.seconds[2] += seconds_since(t0);
+    clock.lap(StepStage::EvaluateContacts);
     integrate_velocities();
-    profile_.seconds[3] += seconds_since(t0);
+    clock.lap(StepStage::IntegrateVelocities);
     check_state();
-    profile_.seconds[4] += seconds_since(t0);
+    clock.lap(StepStage::Check);
     ++profile_.steps;
     ++steps_;
     time_ += settings_.time_step;
@@ -308,61 +318,66 @@ void World::step() {
 void World::integrate_positions() {
     const double dt = settings_.time_step, half = 0.5 * dt;
     const double gx = settings_.gravity_x, gy = settings_.gravity_y;
+    BodyArrays& a = bodies_;
     const std::size_t n = body_count();
     for (std::size_t b = 0; b < n; ++b) {
-        if (motion_[b] == Motion::Fixed) continue;
-        if (motion_[b] == Motion::Free) {
+        if (a.motion[b] == Motion::Fixed) continue;
+        if (a.motion[b] == Motion::Free) {
             // First half kick with F_n (contact forces + gravity).
-            vx_[b] += half * (force_x_[b] * inv_mass_[b] + gx);
-            vy_[b] += half * (force_y_[b] * inv_mass_[b] + gy);
-            omega_[b] += half * torque_[b] * inv_inertia_[b];
+            a.vx[b] += half * (a.force_x[b] * a.inv_mass[b] + gx);
+            a.vy[b] += half * (a.force_y[b] * a.inv_mass[b] + gy);
+            a.omega[b] += half * a.torque[b] * a.inv_inertia[b];
         }
         // Drift with v_{n+1/2} (kinematic bodies: with the prescribed velocity).
-        x_[b] += dt * vx_[b];
-        y_[b] += dt * vy_[b];
-        const double da = dt * omega_[b];
-        angle_[b] += da;
-        rotate(rot_c_[b], rot_s_[b], da);
+        a.x[b] += dt * a.vx[b];
+        a.y[b] += dt * a.vy[b];
+        const double da = dt * a.omega[b];
+        a.angle[b] += da;
+        rotate(a.rot_c[b], a.rot_s[b], da);
     }
     update_disc_positions();
     const double limit = settings_.max_step_displacement_ratio * min_radius_;
-    if (!(max_step_disp2_ <= limit * limit)) {
-        // Cold path: name the body.
-        for (std::uint32_t d = 0; d < disc_count(); ++d) {
-            const std::uint32_t b = disc_body_[d];
-            const double v = std::hypot(vx_[b], vy_[b]) + std::abs(omega_[b]) *
-                                 std::hypot(local_x_[d], local_y_[d]);
-            if (!std::isfinite(disc_x_[d]) || !std::isfinite(disc_y_[d]) || !std::isfinite(v))
-                throw ComputationError("DEM state became non-finite at t = " + num(time_) +
-                                       " s (body " + std::to_string(b) +
-                                       "): the run is unstable; reduce the time step");
-            if (v * dt > limit)
-                throw ComputationError(
-                    "DEM run blew up at t = " + num(time_) + " s: body " + std::to_string(b) +
-                    " moves " + num(v * dt) + " m in one step (speed " + num(v) +
-                    " m/s), more than " + num(settings_.max_step_displacement_ratio) +
-                    " x the smallest disc radius " + num(min_radius_) +
-                    " m; reduce the time step or check the stiffness");
-        }
-        throw ComputationError("DEM run blew up at t = " + num(time_) + " s");
+    if (!(max_step_disp2_ <= limit * limit)) throw_runaway();
+}
+
+void World::throw_runaway() const {
+    // Cold path: name the body.
+    const double dt = settings_.time_step;
+    const double limit = settings_.max_step_displacement_ratio * min_radius_;
+    for (std::uint32_t d = 0; d < disc_count(); ++d) {
+        const std::uint32_t b = discs_.body[d];
+        const double v = std::hypot(bodies_.vx[b], bodies_.vy[b]) +
+                         std::abs(bodies_.omega[b]) * std::hypot(discs_.local_x[d], discs_.local_y[d]);
+        if (!std::isfinite(discs_.x[d]) || !std::isfinite(discs_.y[d]) || !std::isfinite(v))
+            throw ComputationError("DEM state became non-finite at t = " + num(time_) +
+                                   " s (body " + std::to_string(b) +
+                                   "): the run is unstable; reduce the time step");
+        if (v * dt > limit)
+            throw ComputationError("DEM run blew up at t = " + num(time_) + " s: body " +
+                                   std::to_string(b) + " moves " + num(v * dt) +
+                                   " m in one step (speed " + num(v) + " m/s), more than " +
+                                   num(settings_.max_step_displacement_ratio) +
+                                   " x the smallest disc radius " + num(min_radius_) +
+                                   " m; reduce the time step or check the stiffness");
     }
+    throw ComputationError("DEM run blew up at t = " + num(time_) + " s");
 }
 
 void World::update_disc_positions() {
     double step2 = 0.0, ref2 = max_ref_disp2_;
     const std::size_t n = body_count();
     for (std::size_t b = 0; b < n; ++b) {
-        if (motion_[b] == Motion::Fixed && ready_) continue;
-        const double c = rot_c_[b], s = rot_s_[b];
-        for (std::uint32_t d = first_disc_[b]; d < first_disc_[b + 1]; ++d) {
-            const double nx = x_[b] + c * local_x_[d] - s * local_y_[d];
-            const double ny = y_[b] + s * local_x_[d] + c * local_y_[d];
-            const double sx = nx - disc_x_[d], sy = ny - disc_y_[d];
+        if (bodies_.motion[b] == Motion::Fixed && ready_) continue;
+        const double c = bodies_.rot_c[b], s = bodies_.rot_s[b];
+        for (std::uint32_t d = bodies_.first_disc[b]; d < bodies_.first_disc[b + 1]; ++d) {
+            const double nx = bodies_.x[b] + c * discs_.local_x[d] - s * discs_.local_y[d];
+            const double ny = bodies_.y[b] + s * discs_.local_x[d] + c * discs_.local_y[d];
+            const double sx = nx - discs_.x[d], sy = ny - discs_.y[d];
             step2 = std::max(step2, sx * sx + sy * sy);
-            const double rx = nx - ref_x_[d], ry = ny - ref_y_[d];
+            const double rx = nx - discs_.ref_x[d], ry = ny - discs_.ref_y[d];
             ref2 = std::max(ref2, rx * rx + ry * ry);
-            disc_x_[d] = nx;
-            disc_y_[d] = ny;
+            discs_.x[d] = nx;
+            discs_.y[d] = ny;
         }
     }
     // A NaN never compares greater: propagate it explicitly.
@@ -377,17 +392,17 @@ bool World::needs_rebuild() const {
 
 void World::rebuild_pairs() {
     const std::size_t nd = disc_count();
-    cells_.build(disc_x_, disc_y_, 2.0 * max_radius_ + skin_);
+    cells_.build(discs_.x, discs_.y, 2.0 * max_radius_ + skin_);
     // Kept candidates as (min, max), then a counting sort by i and an insertion sort of
     // each (short) group by j: the list is sorted by (i, j), a deterministic order
     // that the history merge below relies on. O(N + pairs), no comparison sort.
     candidates_.clear();
     cells_.for_each_candidate_pair([&](std::uint32_t a, std::uint32_t b) {
-        const std::uint32_t ba = disc_body_[a], bb = disc_body_[b];
+        const std::uint32_t ba = discs_.body[a], bb = discs_.body[b];
         if (ba == bb) return; // discs of one rigid body never touch
-        if (motion_[ba] != Motion::Free && motion_[bb] != Motion::Free) return;
-        const double dx = disc_x_[b] - disc_x_[a], dy = disc_y_[b] - disc_y_[a];
-        const double reach = disc_r_[a] + disc_r_[b] + skin_;
+        if (bodies_.motion[ba] != Motion::Free && bodies_.motion[bb] != Motion::Free) return;
+        const double dx = discs_.x[b] - discs_.x[a], dy = discs_.y[b] - discs_.y[a];
+        const double reach = discs_.r[a] + discs_.r[b] + skin_;
         if (dx * dx + dy * dy < reach * reach)
             candidates_.push_back(a < b ? std::pair(a, b) : std::pair(b, a));
     });
@@ -415,15 +430,17 @@ void World::rebuild_pairs() {
         if (o < pairs_.size() && pairs_[o].i == p.i && pairs_[o].j == p.j) {
             p = pairs_[o];
         } else {
-            const double me = effective_mass(inv_mass_[disc_body_[p.i]], inv_mass_[disc_body_[p.j]]);
-            p.cn = dashpot_coefficient(m.normal_damping_ratio, me, m.normal_stiffness);
-            p.cs = dashpot_coefficient(m.shear_damping_ratio, me, m.shear_stiffness);
+            const double me = effective_mass(bodies_.inv_mass[discs_.body[p.i]],
+                                             bodies_.inv_mass[discs_.body[p.j]]);
+            const ContactCoefficients c = make_coefficients(m, me);
+            p.cn = c.cn;
+            p.cs = c.cs;
         }
     }
     std::swap(pairs_, new_pairs_);
     for (std::size_t d = 0; d < nd; ++d) {
-        ref_x_[d] = disc_x_[d];
-        ref_y_[d] = disc_y_[d];
+        discs_.ref_x[d] = discs_.x[d];
+        discs_.ref_y[d] = discs_.y[d];
     }
     max_ref_disp2_ = 0.0;
 }
@@ -437,26 +454,23 @@ void World::forget_contact(Pair& p) {
 }
 
 void World::evaluate_contacts(double shear_time_step) {
-    std::fill(force_x_.begin(), force_x_.end(), 0.0);
-    std::fill(force_y_.begin(), force_y_.end(), 0.0);
-    std::fill(torque_.begin(), torque_.end(), 0.0);
-    const ContactMaterial& m = settings_.material;
-    ContactCoefficients c;
-    c.kn = m.normal_stiffness;
-    c.ks = m.shear_stiffness;
-    c.mu = m.friction_coefficient;
-    c.clamp_total = m.no_tension == NoTension::TotalForce;
+    std::fill(bodies_.force_x.begin(), bodies_.force_x.end(), 0.0);
+    std::fill(bodies_.force_y.begin(), bodies_.force_y.end(), 0.0);
+    std::fill(bodies_.torque.begin(), bodies_.torque.end(), 0.0);
+    // The material's constants; the dashpots are the pair's (made for its m_eff when it
+    // entered the neighbour list).
+    ContactCoefficients c = make_coefficients(settings_.material, 0.0);
     const double warn = settings_.overlap_warning_ratio;
     double step_max_ratio = 0.0;
     long long warnings = 0, crossed = 0;
     std::size_t touching = 0;
     for (Pair& p : pairs_) {
         const std::uint32_t i = p.i, j = p.j;
-        const double ri = disc_r_[i], rj = disc_r_[j];
+        const double ri = discs_.r[i], rj = discs_.r[j];
         {
             // Cheap reject of a listed pair that is apart (no sqrt): unless its centres
             // crossed (then it is pressed, on the far side of the previous normal).
-            const double dx = disc_x_[j] - disc_x_[i], dy = disc_y_[j] - disc_y_[i];
+            const double dx = discs_.x[j] - discs_.x[i], dy = discs_.y[j] - discs_.y[i];
             const double sum = ri + rj;
             if (dx * dx + dy * dy >= sum * sum && dx * p.nx + dy * p.ny >= 0.0) {
                 if (p.touch) forget_contact(p);
@@ -464,7 +478,7 @@ void World::evaluate_contacts(double shear_time_step) {
             }
         }
         const PairGeometry g =
-            disc_pair_geometry(disc_x_[i], disc_y_[i], ri, disc_x_[j], disc_y_[j], rj, p.nx, p.ny);
+            disc_pair_geometry(discs_.x[i], discs_.y[i], ri, discs_.x[j], discs_.y[j], rj, p.nx, p.ny);
         if (g.overlap <= 0.0) {
             forget_contact(p); // not touching: the contact (and its shear spring) is gone
             continue;
@@ -475,12 +489,12 @@ void World::evaluate_contacts(double shear_time_step) {
         if (g.overlap > step_max_ratio * r_small) step_max_ratio = g.overlap / r_small;
         warnings += g.overlap > warn * r_small ? 1 : 0;
         crossed += g.crossed ? 1 : 0;
-        const std::uint32_t bi = disc_body_[i], bj = disc_body_[j];
+        const std::uint32_t bi = discs_.body[i], bj = discs_.body[j];
         // Velocities of the two material points at the contact point.
-        const double aix = g.cx - x_[bi], aiy = g.cy - y_[bi];
-        const double ajx = g.cx - x_[bj], ajy = g.cy - y_[bj];
-        const double vix = vx_[bi] - omega_[bi] * aiy, viy = vy_[bi] + omega_[bi] * aix;
-        const double vjx = vx_[bj] - omega_[bj] * ajy, vjy = vy_[bj] + omega_[bj] * ajx;
+        const double aix = g.cx - bodies_.x[bi], aiy = g.cy - bodies_.y[bi];
+        const double ajx = g.cx - bodies_.x[bj], ajy = g.cy - bodies_.y[bj];
+        const double vix = bodies_.vx[bi] - bodies_.omega[bi] * aiy, viy = bodies_.vy[bi] + bodies_.omega[bi] * aix;
+        const double vjx = bodies_.vx[bj] - bodies_.omega[bj] * ajy, vjy = bodies_.vy[bj] + bodies_.omega[bj] * ajx;
         const double rvx = vjx - vix, rvy = vjy - viy;
         ContactKinematics kin;
         kin.overlap = g.overlap;
@@ -502,12 +516,12 @@ void World::evaluate_contacts(double shear_time_step) {
         // Force on disc i: −F_n n + F_s t.
         const double fx = -f.normal * g.nx - f.shear * g.ny;
         const double fy = -f.normal * g.ny + f.shear * g.nx;
-        force_x_[bi] += fx;
-        force_y_[bi] += fy;
-        torque_[bi] += aix * fy - aiy * fx;
-        force_x_[bj] -= fx;
-        force_y_[bj] -= fy;
-        torque_[bj] -= ajx * fy - ajy * fx;
+        bodies_.force_x[bi] += fx;
+        bodies_.force_y[bi] += fy;
+        bodies_.torque[bi] += aix * fy - aiy * fx;
+        bodies_.force_x[bj] -= fx;
+        bodies_.force_y[bj] -= fy;
+        bodies_.torque[bj] -= ajx * fy - ajy * fx;
     }
     profile_.contact_evaluations += static_cast<long long>(touching);
     stats_.contacts = touching;
@@ -525,10 +539,10 @@ void World::integrate_velocities() {
     const double gx = settings_.gravity_x, gy = settings_.gravity_y;
     const std::size_t n = body_count();
     for (std::size_t b = 0; b < n; ++b) {
-        if (motion_[b] != Motion::Free) continue;
-        vx_[b] += half * (force_x_[b] * inv_mass_[b] + gx);
-        vy_[b] += half * (force_y_[b] * inv_mass_[b] + gy);
-        omega_[b] += half * torque_[b] * inv_inertia_[b];
+        if (bodies_.motion[b] != Motion::Free) continue;
+        bodies_.vx[b] += half * (bodies_.force_x[b] * bodies_.inv_mass[b] + gx);
+        bodies_.vy[b] += half * (bodies_.force_y[b] * bodies_.inv_mass[b] + gy);
+        bodies_.omega[b] += half * bodies_.torque[b] * bodies_.inv_inertia[b];
     }
 }
 
@@ -545,9 +559,9 @@ void World::check_state() {
 double World::kinetic_energy() const {
     double e = 0.0;
     for (std::size_t b = 0; b < body_count(); ++b) {
-        if (motion_[b] != Motion::Free) continue;
-        e += 0.5 * mass_[b] * (vx_[b] * vx_[b] + vy_[b] * vy_[b]) +
-             0.5 * inertia_[b] * omega_[b] * omega_[b];
+        if (bodies_.motion[b] != Motion::Free) continue;
+        e += 0.5 * bodies_.mass[b] * (bodies_.vx[b] * bodies_.vx[b] + bodies_.vy[b] * bodies_.vy[b]) +
+             0.5 * bodies_.inertia[b] * bodies_.omega[b] * bodies_.omega[b];
     }
     return e;
 }
@@ -555,8 +569,8 @@ double World::kinetic_energy() const {
 double World::gravitational_energy() const {
     double e = 0.0;
     for (std::size_t b = 0; b < body_count(); ++b) {
-        if (motion_[b] != Motion::Free) continue;
-        e -= mass_[b] * (settings_.gravity_x * x_[b] + settings_.gravity_y * y_[b]);
+        if (bodies_.motion[b] != Motion::Free) continue;
+        e -= bodies_.mass[b] * (settings_.gravity_x * bodies_.x[b] + settings_.gravity_y * bodies_.y[b]);
     }
     return e;
 }
@@ -588,7 +602,7 @@ std::uint64_t World::state_hash() const {
     shear.reserve(pairs_.size());
     for (const Pair& p : pairs_)
         if (p.touch) shear.push_back(p.shear); // contacts only: the skin changes no hash
-    mix(x_), mix(y_), mix(angle_), mix(vx_), mix(vy_), mix(omega_), mix(shear);
+    mix(bodies_.x), mix(bodies_.y), mix(bodies_.angle), mix(bodies_.vx), mix(bodies_.vy), mix(bodies_.omega), mix(shear);
     return h;
 }
 
@@ -624,14 +638,14 @@ ContactView World::contact_view(std::size_t k) const {
     ContactView v;
     v.disc_i = p.i;
     v.disc_j = p.j;
-    v.body_i = disc_body_[p.i];
-    v.body_j = disc_body_[p.j];
+    v.body_i = discs_.body[p.i];
+    v.body_j = discs_.body[p.j];
     v.nx = p.nx;
     v.ny = p.ny;
     v.overlap = p.overlap;
-    const double a = disc_r_[p.i] - 0.5 * p.overlap;
-    v.point_x = disc_x_[p.i] + a * p.nx;
-    v.point_y = disc_y_[p.i] + a * p.ny;
+    const double a = discs_.r[p.i] - 0.5 * p.overlap;
+    v.point_x = discs_.x[p.i] + a * p.nx;
+    v.point_y = discs_.y[p.i] + a * p.ny;
     v.normal_force = p.normal_force;
     v.shear_force = p.shear_force;
     v.sliding = p.sliding != 0;

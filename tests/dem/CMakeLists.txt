@@ -2,7 +2,7 @@
 # coarse particles and short runs (scene_fixtures.hpp).
 rockshed_add_test_suite(test_dem
   SOURCES test_contact_law.cpp test_disc_geometry.cpp test_body.cpp test_cell_list.cpp
-          test_world.cpp test_packing.cpp
+          test_time_step.cpp test_world.cpp test_packing.cpp
           test_scene.cpp test_probes.cpp test_calibration.cpp
   LIBS rockshed::dem)
 

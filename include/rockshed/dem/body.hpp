@@ -9,6 +9,16 @@ namespace rockshed::dem {
 /// Out-of-plane thickness of every disc [m]: 2D, per metre of depth.
 inline constexpr double disc_thickness = 1.0;
 
+/// Which part of the box a fixed boundary body belongs to (seed paper Sect. 2.2, Fig. 3a):
+/// the transmitted force is the force on the base, the wall force that on the sides.
+/// The world carries it with the body and never uses it.
+enum class BoundaryRole : unsigned char {
+    None,      ///< not a boundary body (a grain, the block)
+    Base,      ///< the bottom line of fixed discs
+    LeftWall,  ///< the line at x = 0
+    RightWall, ///< the line at x = W
+};
+
 /// How a body moves.
 enum class Motion {
     Free,      ///< integrated under contact forces and gravity
@@ -29,6 +39,7 @@ struct BodyDef {
     double vx = 0.0;               ///< initial (or prescribed) velocity of the centre [m/s]
     double vy = 0.0;               ///< [m/s]
     double omega = 0.0;            ///< initial (or prescribed) angular velocity [rad/s]
+    BoundaryRole role = BoundaryRole::None; ///< base or wall of the box, for fixed bodies
 };
 
 struct MassProperties {
@@ -53,8 +64,10 @@ double clump_circumradius(double disc_diameter);
 
 /// A straight line of discs without gap from (x0, y0) to (x1, y1), both ends included:
 /// centres spaced L/n <= `diameter` (touching, or overlapping slightly when L is not a
-/// multiple of d); each disc is one fixed body (boundary, seed paper Sect. 2.2, Fig. 3a).
+/// multiple of d); each disc is one fixed body with the given role (boundary, seed paper
+/// Sect. 2.2, Fig. 3a).
 std::vector<BodyDef> make_fixed_line(double x0, double y0, double x1, double y1,
-                                     double diameter, double density);
+                                     double diameter, double density,
+                                     BoundaryRole role = BoundaryRole::None);
 
 } // namespace rockshed::dem

@@ -57,16 +57,34 @@ struct WorldSettings {
 /// Throws ParameterError (key = field name) for non-physical settings.
 void validate(const WorldSettings& settings);
 
+/// The stages of World::step, in the order they run; each is timed into StepProfile.
+enum class StepStage : unsigned char {
+    IntegratePositions,  ///< half kick, drift, disc positions, runaway check
+    FindPairs,           ///< Verlet list rebuild when a disc moved more than skin/2
+    EvaluateContacts,    ///< geometry → kinematics → contact law → body sums
+    IntegrateVelocities, ///< second half kick
+    Check,               ///< the optional kinetic-energy cap
+};
+
 /// Wall-clock seconds spent in each stage, accumulated over steps.
 struct StepProfile {
     static constexpr int stage_count = 5;
+    /// Every stage, in step order (for tables of the profile).
+    static constexpr std::array<StepStage, stage_count> stages{
+        StepStage::IntegratePositions, StepStage::FindPairs, StepStage::EvaluateContacts,
+        StepStage::IntegrateVelocities, StepStage::Check};
+    /// Names in StepStage order, as the benchmark and `dem bench` print them.
     static constexpr std::array<const char*, stage_count> stage_names{
         "integrate_positions", "find_pairs", "evaluate_contacts", "integrate_velocities",
         "check"};
-    std::array<double, stage_count> seconds{};  ///< [s] per stage
+    std::array<double, stage_count> seconds{};  ///< [s] per stage, in StepStage order
     long long steps = 0;                        ///< steps profiled
     long long neighbour_rebuilds = 0;           ///< Verlet list rebuilds
     long long contact_evaluations = 0;          ///< Σ over steps of contacts in touch
+
+    double& operator[](StepStage s) { return seconds[static_cast<std::size_t>(s)]; }
+    double operator[](StepStage s) const { return seconds[static_cast<std::size_t>(s)]; }
+    static const char* name(StepStage s) { return stage_names[static_cast<std::size_t>(s)]; }
     double total() const;
 };
 
@@ -95,7 +113,7 @@ struct ContactView {
     double force_y() const { return -normal_force * ny + shear_force * nx; }
 };
 
-/// A body's state as a plain struct (for tests, save/load and scene code).
+/// One body's kinematic state, as a value (the world keeps it as arrays).
 struct BodyState {
     double x = 0.0, y = 0.0, angle = 0.0;   ///< centre of mass [m], rotation [rad]
     double vx = 0.0, vy = 0.0, omega = 0.0; ///< [m/s], [rad/s]
@@ -124,34 +142,39 @@ public:
     /// Changes the friction coefficient of every contact (packing deposition).
     void set_friction_coefficient(double mu);
     void set_gravity(double gx, double gy);
-    /// Stability limit of Δt for the current bodies and material [s]:
-    /// safety × (2/ω)(√(1+h²) − h), ω² = max(k_n/m_n, k_s/m_t) of the lightest pair
-    /// (docs/dem.md "Time step"). +inf without free bodies.
+    /// Stability limit of Δt for the current bodies and material [s]: safety × the
+    /// critical time step of the stiffest free body (time_step.hpp, docs/dem.md
+    /// "Time step"). +inf without free bodies.
     double stable_time_step() const;
     /// The same without the safety factor [s].
     double critical_time_step() const;
 
     // --- bodies -----------------------------------------------------------------
-    std::size_t body_count() const { return mass_.size(); }
-    std::size_t disc_count() const { return disc_x_.size(); }
+    std::size_t body_count() const { return bodies_.mass.size(); }
+    std::size_t disc_count() const { return discs_.x.size(); }
     BodyState body_state(std::uint32_t b) const;
     void set_body_velocity(std::uint32_t b, double vx, double vy, double omega);
-    Motion body_motion(std::uint32_t b) const { return motion_[b]; }
-    double body_mass(std::uint32_t b) const { return mass_[b]; }
-    double body_inertia(std::uint32_t b) const { return inertia_[b]; }
+    Motion body_motion(std::uint32_t b) const { return bodies_.motion[b]; }
+    BoundaryRole body_role(std::uint32_t b) const { return bodies_.role[b]; }
+    double body_mass(std::uint32_t b) const { return bodies_.mass[b]; }
     /// Sum of the contact forces on body b at the last step [N] and their torque about
     /// its centre [N·m] (gravity excluded).
-    double body_contact_force_x(std::uint32_t b) const { return force_x_[b]; }
-    double body_contact_force_y(std::uint32_t b) const { return force_y_[b]; }
-    double body_contact_torque(std::uint32_t b) const { return torque_[b]; }
-    std::uint32_t body_first_disc(std::uint32_t b) const { return first_disc_[b]; }
-    std::uint32_t body_disc_count(std::uint32_t b) const { return first_disc_[b + 1] - first_disc_[b]; }
+    double body_contact_force_x(std::uint32_t b) const { return bodies_.force_x[b]; }
+    double body_contact_force_y(std::uint32_t b) const { return bodies_.force_y[b]; }
+    double body_contact_torque(std::uint32_t b) const { return bodies_.torque[b]; }
+    std::uint32_t body_first_disc(std::uint32_t b) const { return bodies_.first_disc[b]; }
+    std::uint32_t body_disc_count(std::uint32_t b) const {
+        return bodies_.first_disc[b + 1] - bodies_.first_disc[b];
+    }
+    /// Body b as a definition: its discs at their current positions, its motion, role
+    /// and velocity (`density` is the caller's: the world keeps masses, not densities).
+    BodyDef body_def(std::uint32_t b, double density) const;
 
     // --- discs ------------------------------------------------------------------
-    double disc_x(std::uint32_t d) const { return disc_x_[d]; }
-    double disc_y(std::uint32_t d) const { return disc_y_[d]; }
-    double disc_radius(std::uint32_t d) const { return disc_r_[d]; }
-    std::uint32_t disc_body(std::uint32_t d) const { return disc_body_[d]; }
+    double disc_x(std::uint32_t d) const { return discs_.x[d]; }
+    double disc_y(std::uint32_t d) const { return discs_.y[d]; }
+    double disc_radius(std::uint32_t d) const { return discs_.r[d]; }
+    std::uint32_t disc_body(std::uint32_t d) const { return discs_.body[d]; }
 
     // --- contacts ---------------------------------------------------------------
     /// Visits every contact in touch at the last step, in a fixed order.
@@ -186,6 +209,7 @@ private:
     void ensure_ready();
     void prepare_pairs();
     void integrate_positions();
+    [[noreturn]] void throw_runaway() const;
     void update_disc_positions();
     bool needs_rebuild() const;
     void rebuild_pairs();
@@ -208,18 +232,38 @@ private:
     double max_radius_ = 0.0;
     double skin_ = 0.0;
 
-    // Bodies (structure of arrays).
-    std::vector<double> x_, y_, angle_, vx_, vy_, omega_;
-    std::vector<double> rot_c_, rot_s_; // cos, sin of angle_, advanced incrementally
-    std::vector<double> mass_, inertia_, inv_mass_, inv_inertia_;
-    std::vector<double> force_x_, force_y_, torque_;
-    std::vector<Motion> motion_;
-    std::vector<std::uint32_t> first_disc_{0};
+    // The bodies as a structure of arrays: the integration loops stream through a few
+    // arrays of all bodies. Every array is listed once, in for_each_array, which is
+    // what removing bodies (and any future whole-array operation) walks.
+    struct BodyArrays {
+        std::vector<double> x, y, angle;     // centre of mass [m], rotation [rad]
+        std::vector<double> vx, vy, omega;   // [m/s], [rad/s]
+        std::vector<double> rot_c, rot_s;    // cos, sin of angle, advanced incrementally
+        std::vector<double> mass, inertia, inv_mass, inv_inertia; // inverse 0: immovable
+        std::vector<double> force_x, force_y, torque; // contact sums of the last step
+        std::vector<Motion> motion;
+        std::vector<BoundaryRole> role;
+        std::vector<std::uint32_t> first_disc{0}; // discs of b: [first_disc[b], first_disc[b+1])
 
-    // Discs.
-    std::vector<double> disc_x_, disc_y_, disc_r_, local_x_, local_y_;
-    std::vector<double> ref_x_, ref_y_; // positions at the last neighbour build
-    std::vector<std::uint32_t> disc_body_;
+        template <class F> void for_each_array(F&& f) {
+            f(x), f(y), f(angle), f(vx), f(vy), f(omega), f(rot_c), f(rot_s);
+            f(mass), f(inertia), f(inv_mass), f(inv_inertia), f(force_x), f(force_y), f(torque);
+            f(motion), f(role); // first_disc: one longer, rebuilt by remove_bodies
+        }
+    };
+    // The discs of all bodies, in body order (the discs of body b are contiguous).
+    struct DiscArrays {
+        std::vector<double> x, y, r;         // world position [m], radius [m]
+        std::vector<double> local_x, local_y; // offset from the body centre at angle 0 [m]
+        std::vector<double> ref_x, ref_y;    // positions at the last neighbour build [m]
+        std::vector<std::uint32_t> body;
+
+        template <class F> void for_each_array(F&& f) {
+            f(x), f(y), f(r), f(local_x), f(local_y), f(ref_x), f(ref_y), f(body);
+        }
+    };
+    BodyArrays bodies_;
+    DiscArrays discs_;
 
     // Neighbour pairs (sorted by (i, j)), with per-contact history and last forces.
     // One record per listed pair (a cache line or so: the contact loop touches all of
