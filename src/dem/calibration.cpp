@@ -1,5 +1,6 @@
 #include "rockshed/dem/calibration.hpp"
 
+#include "message_text.hpp"
 #include "rockshed/core/error.hpp"
 
 #include <algorithm>
@@ -11,12 +12,7 @@ namespace rockshed::dem {
 
 namespace {
 
-std::string num(double x) {
-    std::ostringstream o;
-    o.precision(4);
-    o << x;
-    return o.str();
-}
+std::string num(double x) { return detail::num(x, 4); }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

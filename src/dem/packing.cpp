@@ -2,6 +2,7 @@
 
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/units.hpp"
+#include "message_text.hpp"
 #include "rockshed/dem/disc_geometry.hpp"
 
 #include <algorithm>
@@ -19,15 +20,10 @@ namespace {
 // specified bit-for-bit, so a seed would give other packings on other libraries.
 double uniform01(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1.0p-53; }
 
-void require(bool ok, const char* key, const std::string& what) {
-    if (!ok) throw ParameterError(key, std::string(key) + ": " + what);
-}
+using detail::num;
 
-std::string num(double x) {
-    std::ostringstream o;
-    o.precision(6);
-    o << x;
-    return o.str();
+void require(bool ok, const char* key, const std::string& what) {
+    detail::require_field(ok, key, what);
 }
 
 double max_clump_speed(const World& w) {

@@ -1,6 +1,7 @@
 // DEM impact and loading runs (seed paper Sects. 2.3–2.4, 3, 4, 5.2).
 #include "rockshed/dem/scene.hpp"
 
+#include "message_text.hpp"
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/units.hpp"
 #include "rockshed/dem/probes.hpp"
@@ -15,12 +16,7 @@ namespace rockshed::dem {
 
 namespace {
 
-std::string num(double x, int precision = 4) {
-    std::ostringstream o;
-    o.precision(precision);
-    o << x;
-    return o.str();
-}
+std::string num(double x, int significant = 4) { return detail::num(x, significant); }
 
 void require(bool ok, const char* key, const std::string& what) {
     if (!ok)

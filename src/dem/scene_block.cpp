@@ -16,6 +16,7 @@
 //      M / (N π ρ² × 1 m).
 #include "rockshed/dem/scene.hpp"
 
+#include "message_text.hpp"
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/units.hpp"
 
@@ -31,12 +32,7 @@ struct P {
     double x, y;
 };
 
-std::string num(double x) {
-    std::ostringstream o;
-    o.precision(6);
-    o << x;
-    return o.str();
-}
+using detail::num;
 
 double cross(P a, P b, P c) {
     return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);

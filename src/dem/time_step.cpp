@@ -1,5 +1,6 @@
 #include "rockshed/dem/time_step.hpp"
 
+#include "message_text.hpp"
 #include "rockshed/core/error.hpp"
 
 #include <algorithm>
@@ -9,16 +10,7 @@
 
 namespace rockshed::dem {
 
-namespace {
-
-std::string num(double x) {
-    std::ostringstream o;
-    o.precision(6);
-    o << x;
-    return o.str();
-}
-
-} // namespace
+using detail::num;
 
 ContactMass contact_mass(double mass, double inertia, double centre_distance,
                          double rim_distance) {

@@ -1,6 +1,7 @@
 #include "rockshed/dem/world.hpp"
 
 #include "rockshed/core/error.hpp"
+#include "message_text.hpp"
 #include "rockshed/dem/disc_geometry.hpp"
 #include "rockshed/dem/time_step.hpp"
 
@@ -63,15 +64,10 @@ void rotate(double& c, double& s, double da) {
     s = ns * k;
 }
 
-std::string num(double x) {
-    std::ostringstream o;
-    o.precision(6);
-    o << x;
-    return o.str();
-}
+using detail::num;
 
 void require(bool ok, const char* key, const std::string& what) {
-    if (!ok) throw ParameterError(key, std::string(key) + ": " + what);
+    detail::require_field(ok, key, what);
 }
 
 } // namespace
