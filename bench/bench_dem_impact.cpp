@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
     io::DemRunCase c = io::read_dem_run_case_file("examples/dem_paper_5_2_type2.toml");
     c.scene.duration = 0.1; // 100 ms, the paper's analytical run length (Sect. 5.1)
     const auto tp = std::chrono::steady_clock::now();
-    const dem::CachedPacking pk = io::dem_run_packing(c, cache, false);
+    const io::CachedPacking pk = io::dem_run_packing(c, cache, false);
     const double pack_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - tp).count();
 

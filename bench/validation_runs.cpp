@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
 
     // --- packing statistics ------------------------------------------------------
     const io::DemRunCase type2 = io::read_dem_run_case_file("examples/dem_paper_5_2_type2.toml");
-    const dem::CachedPacking cp = io::dem_run_packing(type2, cache_dir, false);
+    const io::CachedPacking cp = io::dem_run_packing(type2, cache_dir, false);
     const dem::Packing& pk = cp.packing;
     const auto& rep = pk.report;
     {
@@ -114,7 +114,7 @@ int main(int argc, char** argv) {
         for (const char* d : {"0.5", "1.0", "1.5", "2.0"}) {
             const io::DemRunCase c = io::read_dem_run_case_file(
                 std::string("examples/dem_paper_3_flat_D") + d + ".toml");
-            const dem::CachedPacking p = io::dem_run_packing(c, cache_dir, false);
+            const io::CachedPacking p = io::dem_run_packing(c, cache_dir, false);
             const dem::DemRunResult r = run(c, p.packing, c.scene);
             const auto& m = r.summary;
             std::vector<double> t, f, s, sig;

@@ -42,7 +42,7 @@ void run_check(const CheckOptions& opt) {
         pack = [](const dem::PackingProgress& p) {
             fmt::print(stderr, "rockshed check: packing {:7} t = {:5.2f} s\n", p.phase, p.time);
         };
-    const dem::CachedPacking pk = io::dem_run_packing(c, opt.cache_dir, opt.no_cache, pack);
+    const io::CachedPacking pk = io::dem_run_packing(c, opt.cache_dir, opt.no_cache, pack);
     dem::RunCallbacks cb;
     if (!opt.quiet)
         cb.progress = [](const dem::RunProgress& p) {

@@ -6,6 +6,7 @@
 #include "rockshed/dem/packing.hpp"
 #include "rockshed/io/dem_case.hpp"
 #include "rockshed/io/json_writer.hpp"
+#include "rockshed/io/packing_cache.hpp"
 
 #include <fmt/format.h>
 
@@ -76,7 +77,7 @@ void window_json(io::JsonWriter& j, const char* name, const dem::WindowMeasure& 
     j.end_object();
 }
 
-std::string format_pack(const dem::CachedPacking& c, const io::DemCase& dc, double runtime_s,
+std::string format_pack(const io::CachedPacking& c, const io::DemCase& dc, double runtime_s,
                         double stable_dt, const std::string& format) {
     const dem::PackingReport& r = c.packing.report;
     const dem::PackingParams& p = c.packing.params;
@@ -150,10 +151,10 @@ void run_pack(const PackOptions& opt) {
         cache_dir = !opt.cache_dir.empty() ? opt.cache_dir
                     : !dc.cache_dir.empty() ? dc.cache_dir
                                             : io::default_dem_cache_dir();
-    const dem::CachedPacking c =
-        dem::load_or_generate_packing(dc.packing, cache_dir, progress_printer(opt.quiet));
+    const io::CachedPacking c =
+        io::load_or_generate_packing(dc.packing, cache_dir, progress_printer(opt.quiet));
     warn_packing(c.packing.report, c.packing.params, dc.world.overlap_warning_ratio);
-    if (!opt.save.empty()) dem::save_packing(c.packing, opt.save);
+    if (!opt.save.empty()) io::save_packing(c.packing, opt.save);
     const dem::World w = dem::make_world(c.packing, dc.world);
     const double runtime = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     emit(format_pack(c, dc, runtime, w.stable_time_step(), opt.format), opt.output);

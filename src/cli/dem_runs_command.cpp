@@ -63,7 +63,7 @@ void run_dem_impact(const DemImpactOptions& opt) {
         c.scene.snapshot_interval = opt.snapshot_ms / units::ms_per_s;
     const io::ReportFormat format = io::parse_report_format(opt.format);
     print_choices(c, opt.quiet);
-    const dem::CachedPacking pk =
+    const io::CachedPacking pk =
         io::dem_run_packing(c, opt.cache_dir, opt.no_cache, pack_progress(opt.quiet));
     if (!opt.quiet)
         fmt::print(stderr, "rockshed dem: packing {} ({} clumps, e = {:.3f})\n",
@@ -112,7 +112,7 @@ void run_dem_calibrate(const DemCalibrateOptions& opt) {
                                                                : dem::WaveSpeedDefinition::Loading;
     const io::ReportFormat format = io::parse_report_format(opt.format);
     print_choices(c, opt.quiet);
-    const dem::CachedPacking pk =
+    const io::CachedPacking pk =
         io::dem_run_packing(c, opt.cache_dir, opt.no_cache, pack_progress(opt.quiet));
     dem::CalibrationCallbacks cb;
     if (!opt.quiet)

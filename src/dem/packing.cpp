@@ -148,16 +148,14 @@ void measure_packing(const World& w, const PackingParams& p, PackingReport& rep)
 
 namespace {
 
-Packing generate_once(const PackingParams& p, double deposition_mu, const ProgressCallback& progress) {
-    const auto wall_start = std::chrono::steady_clock::now();
-    std::mt19937_64 rng(p.seed);
+struct Grain {
+    double d, angle; // disc diameter [m], orientation [rad]
+};
 
-    // Clumps: disc diameter uniform in [d_min, d_max], orientation uniform, until the
-    // solid area reaches fill_factor × W T / (1 + e_target) (docs/dem.md "Packing").
+// Clumps: disc diameter uniform in [d_min, d_max], orientation uniform, until the
+// solid area reaches fill_factor × W T / (1 + e_target) (docs/dem.md "Packing").
+std::vector<Grain> draw_grains(const PackingParams& p, std::mt19937_64& rng) {
     const double solid_needed = p.fill_factor * p.width * p.thickness / (1.0 + p.target_void_ratio);
-    struct Grain {
-        double d, angle;
-    };
     std::vector<Grain> grains;
     double solid = 0.0;
     while (solid < solid_needed) {
@@ -166,21 +164,33 @@ Packing generate_once(const PackingParams& p, double deposition_mu, const Progre
         grains.push_back({d, angle});
         solid += 3.0 * units::pi * 0.25 * d * d; // three discs of area π d²/4
     }
+    return grains;
+}
 
-    // Layout: rows of clumps, each in a slot of its circumscribed size plus a gap, above
-    // the base; they start at rest and fall under gravity.
+struct Layout {
     struct Placed {
-        double x, y, d, angle;
+        double x, y, d, angle; // centre [m], disc diameter [m], orientation [rad]
     };
-    std::vector<Placed> placed;
+    std::vector<Placed> clumps;
+    double fill_height = 0.0; // top of the highest row [m]
+};
+
+// Rows of clumps, each in a slot of its circumscribed size plus a gap, above the base;
+// they start at rest and fall under gravity.
+Layout lay_out_in_rows(const std::vector<Grain>& grains, const PackingParams& p) {
+    Layout out;
+    std::vector<Layout::Placed>& placed = out.clumps;
     placed.reserve(grains.size());
     const double gap = 0.1 * p.d_min;
     double row_y = gap, cursor = gap, row_h = 0.0;
     std::size_t row_first = 0;
+    const auto close_row = [&] {
+        for (std::size_t k = row_first; k < placed.size(); ++k) placed[k].y = row_y + 0.5 * row_h;
+    };
     for (const Grain& g : grains) {
         const double size = 2.0 * clump_circumradius(g.d);
         if (cursor + size > p.width - gap) {
-            for (std::size_t k = row_first; k < placed.size(); ++k) placed[k].y = row_y + 0.5 * row_h;
+            close_row();
             row_y += row_h + gap;
             cursor = gap;
             row_h = 0.0;
@@ -190,33 +200,31 @@ Packing generate_once(const PackingParams& p, double deposition_mu, const Progre
         cursor += size + gap;
         row_h = std::max(row_h, size);
     }
-    for (std::size_t k = row_first; k < placed.size(); ++k) placed[k].y = row_y + 0.5 * row_h;
-    const double fill_height = row_y + row_h + gap;
+    close_row();
+    out.fill_height = row_y + row_h + gap;
+    return out;
+}
 
-    WorldSettings ws;
-    ws.time_step = p.time_step;
-    ws.material = p.material;
-    ws.material.friction_coefficient = deposition_mu;
-    World w(ws);
-    const double rb = 0.5 * p.boundary_disc_diameter;
-    const double wall_top = std::max(fill_height, p.thickness) + p.d_max;
-    std::vector<BodyDef> walls = make_fixed_line(-rb, -rb, p.width + rb, -rb, p.boundary_disc_diameter, p.density);
-    for (BodyDef& b : make_fixed_line(-rb, rb, -rb, wall_top, p.boundary_disc_diameter, p.density))
-        walls.push_back(std::move(b));
-    for (BodyDef& b : make_fixed_line(p.width + rb, rb, p.width + rb, wall_top, p.boundary_disc_diameter, p.density))
-        walls.push_back(std::move(b));
-    for (const BodyDef& b : walls) w.add_body(b);
-    for (const Placed& c : placed) w.add_body(make_clump(c.x, c.y, c.d, c.angle, p.density));
+// The box of fixed boundary discs (seed paper Sect. 2.2, Fig. 3a): the base below
+// y = 0 from wall to wall, the side walls outside x = 0 and x = W up to `wall_top`.
+std::vector<BodyDef> make_box(const PackingParams& p, double wall_top) {
+    const double d = p.boundary_disc_diameter, rb = 0.5 * d, w = p.width;
+    std::vector<BodyDef> box = make_fixed_line(-rb, -rb, w + rb, -rb, d, p.density, BoundaryRole::Base);
+    for (BodyDef& b : make_fixed_line(-rb, rb, -rb, wall_top, d, p.density, BoundaryRole::LeftWall))
+        box.push_back(std::move(b));
+    for (BodyDef& b : make_fixed_line(w + rb, rb, w + rb, wall_top, d, p.density, BoundaryRole::RightWall))
+        box.push_back(std::move(b));
+    return box;
+}
 
-    PackingReport rep;
-    // Deposition: at least the free-fall time of the top row to the base.
-    const double t_fall = std::sqrt(2.0 * fill_height / units::standard_gravity);
-    auto [t_dep, dep_rest] = run_to_rest(w, p.deposition_rest_speed, "deposit", t_fall, p.max_deposition_time, progress,
-                                         placed.size());
-    rep.deposition_time = t_dep;
-    rep.deposition_at_rest = dep_rest;
+std::size_t count_clumps(const World& w) {
+    std::size_t clumps = 0;
+    for (std::uint32_t b = 0; b < w.body_count(); ++b) clumps += w.body_motion(b) == Motion::Free;
+    return clumps;
+}
 
-    // Trim to T: clumps whose centre is above T go, and the side walls above T + d_max.
+// Trim to T: clumps whose centre is above T go, and the side walls above T + d_max.
+void trim_to_thickness(World& w, const PackingParams& p) {
     std::vector<bool> remove(w.body_count(), false);
     for (std::uint32_t b = 0; b < w.body_count(); ++b) {
         const BodyState s = w.body_state(b);
@@ -224,12 +232,34 @@ Packing generate_once(const PackingParams& p, double deposition_mu, const Progre
         else remove[b] = s.y > p.thickness + p.d_max;
     }
     w.remove_bodies(remove);
-    std::size_t clumps = 0;
-    for (std::uint32_t b = 0; b < w.body_count(); ++b) clumps += w.body_motion(b) == Motion::Free;
+}
+
+Packing generate_once(const PackingParams& p, double deposition_mu, const ProgressCallback& progress) {
+    const auto wall_start = std::chrono::steady_clock::now();
+    std::mt19937_64 rng(p.seed);
+    const Layout layout = lay_out_in_rows(draw_grains(p, rng), p);
+
+    WorldSettings ws;
+    ws.time_step = p.time_step;
+    ws.material = p.material;
+    ws.material.friction_coefficient = deposition_mu;
+    World w(ws);
+    for (const BodyDef& b : make_box(p, std::max(layout.fill_height, p.thickness) + p.d_max))
+        w.add_body(b);
+    for (const Layout::Placed& c : layout.clumps) w.add_body(make_clump(c.x, c.y, c.d, c.angle, p.density));
+
+    PackingReport rep;
+    // Deposition: at least the free-fall time of the top row to the base.
+    const double t_fall = std::sqrt(2.0 * layout.fill_height / units::standard_gravity);
+    auto [t_dep, dep_rest] = run_to_rest(w, p.deposition_rest_speed, "deposit", t_fall,
+                                         p.max_deposition_time, progress, layout.clumps.size());
+    rep.deposition_time = t_dep;
+    rep.deposition_at_rest = dep_rest;
+    trim_to_thickness(w, p);
 
     // Settle with the production friction.
     w.set_friction_coefficient(p.material.friction_coefficient);
-    auto [t_set, set_rest] = run_to_rest(w, p.rest_speed, "settle", 0.02, p.max_settle_time, progress, clumps);
+    auto [t_set, set_rest] = run_to_rest(w, p.rest_speed, "settle", 0.02, p.max_settle_time, progress, count_clumps(w));
     rep.settle_time = t_set;
     rep.settled_at_rest = set_rest;
     rep.max_speed = max_clump_speed(w);
@@ -280,19 +310,14 @@ Packing generate_packing(const PackingParams& p, const ProgressCallback& progres
 
 World make_world(const Packing& packing, const WorldSettings& settings) {
     World w(settings);
-    for (const PackedBody& pb : packing.bodies) {
-        BodyDef b;
-        b.discs = pb.discs;
-        b.density = packing.params.density;
-        b.motion = pb.motion;
-        b.vx = pb.vx;
-        b.vy = pb.vy;
-        b.omega = pb.omega;
-        w.add_body(b);
-    }
+    for (const BodyDef& b : packing.bodies) w.add_body(b);
     for (const PackedContact& c : packing.contacts)
         w.set_contact_history(c.disc_i, c.disc_j, c.nx, c.ny, c.shear_spring_force);
     return w;
+}
+
+ContactMass lightest_clump(const PackingParams& p) {
+    return contact_mass(make_clump(0.0, 0.0, p.d_min, 0.0, p.density));
 }
 
 Packing extract_packing(const World& w, const Packing& like) {
@@ -314,16 +339,9 @@ Packing extract_packing(const World& w, const Packing& like) {
     std::vector<std::uint32_t> new_disc(w.disc_count());
     std::uint32_t next = 0;
     for (std::uint32_t b : order) {
-        PackedBody pb;
-        pb.motion = w.body_motion(b);
-        const BodyState s = w.body_state(b);
-        pb.vx = s.vx, pb.vy = s.vy, pb.omega = s.omega;
         const std::uint32_t d0 = w.body_first_disc(b);
-        for (std::uint32_t d = d0; d < d0 + w.body_disc_count(b); ++d) {
-            pb.discs.push_back({w.disc_x(d), w.disc_y(d), w.disc_radius(d)});
-            new_disc[d] = next++;
-        }
-        out.bodies.push_back(std::move(pb));
+        for (std::uint32_t d = d0; d < d0 + w.body_disc_count(b); ++d) new_disc[d] = next++;
+        out.bodies.push_back(w.body_def(b, like.params.density));
     }
     w.for_each_contact([&](const ContactView& c) {
         PackedContact pc;

@@ -1,4 +1,5 @@
-// The packing file (docs/dem.md "Packing file") and the packing cache.
+// The packing as text (docs/dem.md "Packing file") and the key of its parameters.
+// Bytes in, bytes out: files and the cache are the io library's (io/packing_cache).
 #include "rockshed/dem/packing.hpp"
 
 #include "rockshed/core/error.hpp"
@@ -7,19 +8,17 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <system_error>
-
-#include <unistd.h>
 
 namespace rockshed::dem {
 
 namespace {
 
 constexpr const char* magic = "rockshed-dem-packing";
-constexpr int format_version = 1;
+// Version 2: each body line carries its boundary role. Part of the key, so a cache
+// never serves a file of another version; a file of another version is refused.
+constexpr int format_version = 2;
 // Bumped whenever the generator or the engine changes what a packing comes out as, so
 // that a cache never serves a packing of an older engine (part of the key).
 constexpr int generator_version = 3;
@@ -40,36 +39,46 @@ const char* motion_name(Motion m) {
     return "free";
 }
 
+const char* role_name(BoundaryRole r) {
+    switch (r) {
+    case BoundaryRole::None: return "none";
+    case BoundaryRole::Base: return "base";
+    case BoundaryRole::LeftWall: return "left_wall";
+    case BoundaryRole::RightWall: return "right_wall";
+    }
+    return "none";
+}
+
 const char* no_tension_name(NoTension n) {
     return n == NoTension::TotalForce ? "total_force" : "spring_only";
 }
 
-struct Reader {
-    std::istream& in;
-    std::string path;
-    int line_no = 0;
-    std::istringstream line;
+// Reads the text line by line; every error names the source and the line.
+class LineReader {
+public:
+    LineReader(std::string_view text, std::string source) : text_(text), source_(std::move(source)) {}
 
     [[noreturn]] void fail(const std::string& what) const {
-        throw ComputationError(path + ":" + std::to_string(line_no) + ": packing file: " + what);
+        throw ComputationError(source_ + ":" + std::to_string(line_no_) + ": packing file: " + what);
     }
     // Next line, which must start with `word`.
     void expect(const std::string& word) {
-        std::string text;
-        if (!std::getline(in, text)) fail("unexpected end of file, expected '" + word + "'");
-        ++line_no;
-        line = std::istringstream(text);
+        if (pos_ >= text_.size()) fail("unexpected end of file, expected '" + word + "'");
+        const std::size_t end = std::min(text_.find('\n', pos_), text_.size());
+        line_ = std::istringstream(std::string(text_.substr(pos_, end - pos_)));
+        pos_ = end + 1;
+        ++line_no_;
         std::string w;
-        line >> w;
+        line_ >> w;
         if (w != word) fail("expected '" + word + "', found '" + w + "'");
     }
     std::string word() {
         std::string w;
-        if (!(line >> w)) fail("missing field");
+        if (!(line_ >> w)) fail("missing field");
         return w;
     }
-    double number() {
-        const std::string w = word();
+    double number() { return to_number(word()); }
+    double to_number(const std::string& w) const {
         double x = 0.0;
         const auto r = std::from_chars(w.data(), w.data() + w.size(), x);
         if (r.ec != std::errc() || r.ptr != w.data() + w.size()) fail("not a number: '" + w + "'");
@@ -82,7 +91,160 @@ struct Reader {
         if (r.ec != std::errc() || r.ptr != w.data() + w.size()) fail("not a count: '" + w + "'");
         return n;
     }
+
+private:
+    std::string_view text_;
+    std::string source_;
+    std::size_t pos_ = 0;
+    int line_no_ = 0;
+    std::istringstream line_;
 };
+
+// One `param <name> <value>` line into the parameters; false for an unknown name.
+bool set_param(PackingParams& p, const std::string& name, const std::string& value,
+               const LineReader& rd) {
+    const auto d = [&] {
+        double x = 0.0;
+        const auto r = std::from_chars(value.data(), value.data() + value.size(), x);
+        if (r.ec != std::errc()) rd.fail("bad value of " + name);
+        return x;
+    };
+    ContactMaterial& m = p.material;
+    if (name == "format" || name == "generator") return true; // checked through the key text
+    if (name == "width") p.width = d();
+    else if (name == "thickness") p.thickness = d();
+    else if (name == "d_min") p.d_min = d();
+    else if (name == "d_max") p.d_max = d();
+    else if (name == "density") p.density = d();
+    else if (name == "normal_stiffness") m.normal_stiffness = d();
+    else if (name == "shear_stiffness") m.shear_stiffness = d();
+    else if (name == "normal_damping_ratio") m.normal_damping_ratio = d();
+    else if (name == "shear_damping_ratio") m.shear_damping_ratio = d();
+    else if (name == "friction_coefficient") m.friction_coefficient = d();
+    else if (name == "no_tension")
+        m.no_tension = value == "spring_only" ? NoTension::SpringOnly : NoTension::TotalForce;
+    else if (name == "deposition_friction_coefficient") p.deposition_friction_coefficient = d();
+    else if (name == "boundary_disc_diameter") p.boundary_disc_diameter = d();
+    else if (name == "time_step") p.time_step = d();
+    else if (name == "target_void_ratio") p.target_void_ratio = d();
+    else if (name == "calibrate_deposition_friction") p.calibrate_deposition_friction = d() != 0.0;
+    else if (name == "void_ratio_tolerance") p.void_ratio_tolerance = d();
+    else if (name == "max_calibration_runs") p.max_calibration_runs = static_cast<int>(d());
+    else if (name == "fill_factor") p.fill_factor = d();
+    else if (name == "rest_speed") p.rest_speed = d();
+    else if (name == "deposition_rest_speed") p.deposition_rest_speed = d();
+    else if (name == "max_deposition_time") p.max_deposition_time = d();
+    else if (name == "max_settle_time") p.max_settle_time = d();
+    else if (name == "interior_margin") p.interior_margin = d();
+    else if (name == "seed") {
+        const auto r = std::from_chars(value.data(), value.data() + value.size(), p.seed);
+        if (r.ec != std::errc()) rd.fail("bad seed");
+    } else return false;
+    return true;
+}
+
+void read_header(LineReader& rd) {
+    rd.expect(magic);
+    const auto version = rd.count();
+    if (version != static_cast<unsigned long long>(format_version))
+        rd.fail("format version " + std::to_string(version) + " is not read by this program (it reads " +
+                std::to_string(format_version) +
+                ", whose bodies carry their boundary role); generate the packing again");
+}
+
+// The parameter lines, checked against the key they were saved with.
+PackingParams read_params(LineReader& rd) {
+    rd.expect("key");
+    const std::string key = rd.word();
+    PackingParams p;
+    std::string key_text;
+    const std::string defaults = packing_key_text(PackingParams{});
+    const auto param_lines = std::count(defaults.begin(), defaults.end(), '\n');
+    for (long k = 0; k < param_lines; ++k) {
+        rd.expect("param");
+        const std::string name = rd.word();
+        const std::string value = rd.word();
+        key_text += name + " " + value + "\n";
+        if (!set_param(p, name, value, rd)) rd.fail("unknown parameter '" + name + "'");
+    }
+    if (key_text != packing_key_text(p) || key != packing_key(p))
+        rd.fail("parameters do not match the key (edited or from another version)");
+    return p;
+}
+
+void read_report(LineReader& rd, PackingReport& r) {
+    const auto report = [&](const char* name) {
+        rd.expect("report");
+        if (rd.word() != name) rd.fail(std::string("expected report ") + name);
+        return rd.number();
+    };
+    r.deposition_time = report("deposition_time");
+    r.settle_time = report("settle_time");
+    r.deposition_at_rest = report("deposition_at_rest") != 0.0;
+    r.settled_at_rest = report("settled_at_rest") != 0.0;
+    r.max_speed = report("max_speed");
+    r.max_overlap_ratio = report("max_overlap_ratio");
+    r.runtime_s = report("runtime_s");
+    r.deposition_friction_used = report("deposition_friction_used");
+    r.calibration_runs = static_cast<int>(report("calibration_runs"));
+}
+
+Motion read_motion(LineReader& rd) {
+    const std::string m = rd.word();
+    for (Motion x : {Motion::Free, Motion::Fixed, Motion::Kinematic})
+        if (m == motion_name(x)) return x;
+    rd.fail("unknown motion '" + m + "'");
+}
+
+BoundaryRole read_role(LineReader& rd) {
+    const std::string r = rd.word();
+    for (BoundaryRole x : {BoundaryRole::None, BoundaryRole::Base, BoundaryRole::LeftWall,
+                           BoundaryRole::RightWall})
+        if (r == role_name(x)) return x;
+    rd.fail("unknown boundary role '" + r + "' (none, base, left_wall or right_wall)");
+}
+
+// The body lines; returns the number of discs.
+std::size_t read_bodies(LineReader& rd, Packing& pk) {
+    rd.expect("bodies");
+    const auto nb = rd.count();
+    std::size_t discs = 0;
+    pk.bodies.reserve(nb);
+    for (unsigned long long b = 0; b < nb; ++b) {
+        rd.expect("body");
+        BodyDef body;
+        body.density = pk.params.density;
+        body.motion = read_motion(rd);
+        body.role = read_role(rd);
+        const auto nd = rd.count();
+        body.vx = rd.number(), body.vy = rd.number(), body.omega = rd.number();
+        for (unsigned long long k = 0; k < nd; ++k) {
+            rd.expect("disc");
+            DiscDef d;
+            d.x = rd.number(), d.y = rd.number(), d.radius = rd.number();
+            if (!(d.radius > 0.0)) rd.fail("disc radius must be > 0");
+            body.discs.push_back(d);
+        }
+        discs += body.discs.size();
+        pk.bodies.push_back(std::move(body));
+    }
+    return discs;
+}
+
+void read_contacts(LineReader& rd, Packing& pk, std::size_t discs) {
+    rd.expect("contacts");
+    const auto nc = rd.count();
+    for (unsigned long long k = 0; k < nc; ++k) {
+        rd.expect("contact");
+        PackedContact c;
+        const auto i = rd.count(), j = rd.count();
+        if (i >= discs || j >= discs || i >= j) rd.fail("bad disc indices of a contact");
+        c.disc_i = static_cast<std::uint32_t>(i);
+        c.disc_j = static_cast<std::uint32_t>(j);
+        c.nx = rd.number(), c.ny = rd.number(), c.shear_spring_force = rd.number();
+        pk.contacts.push_back(c);
+    }
+}
 
 } // namespace
 
@@ -128,7 +290,7 @@ std::string packing_key(const PackingParams& p) {
     return buf;
 }
 
-void save_packing(const Packing& pk, const std::string& path) {
+std::string packing_to_text(const Packing& pk) {
     std::ostringstream o;
     o << magic << " " << format_version << "\n";
     o << "key " << packing_key(pk.params) << "\n";
@@ -145,9 +307,9 @@ void save_packing(const Packing& pk, const std::string& path) {
       << "report deposition_friction_used " << exact(r.deposition_friction_used) << "\n"
       << "report calibration_runs " << r.calibration_runs << "\n";
     o << "bodies " << pk.bodies.size() << "\n";
-    for (const PackedBody& b : pk.bodies) {
-        o << "body " << motion_name(b.motion) << " " << b.discs.size() << " " << exact(b.vx) << " "
-          << exact(b.vy) << " " << exact(b.omega) << "\n";
+    for (const BodyDef& b : pk.bodies) {
+        o << "body " << motion_name(b.motion) << " " << role_name(b.role) << " " << b.discs.size()
+          << " " << exact(b.vx) << " " << exact(b.vy) << " " << exact(b.omega) << "\n";
         for (const DiscDef& d : b.discs)
             o << "disc " << exact(d.x) << " " << exact(d.y) << " " << exact(d.radius) << "\n";
     }
@@ -156,174 +318,26 @@ void save_packing(const Packing& pk, const std::string& path) {
         o << "contact " << c.disc_i << " " << c.disc_j << " " << exact(c.nx) << " " << exact(c.ny)
           << " " << exact(c.shear_spring_force) << "\n";
     o << "end\n";
-    // Whole or nothing: write a temporary file beside the target, then rename.
-    // The process id keeps two runs filling the same cache entry apart.
-    const std::string tmp = path + ".tmp" + std::to_string(static_cast<long>(::getpid()));
-    {
-        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-        if (!f) throw ComputationError("cannot write packing file " + tmp);
-        const std::string s = o.str();
-        f.write(s.data(), static_cast<std::streamsize>(s.size()));
-        f.flush();
-        if (!f) throw ComputationError("cannot write packing file " + tmp);
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) {
-        std::filesystem::remove(tmp, ec);
-        throw ComputationError("cannot write packing file " + path);
-    }
+    return o.str();
 }
 
-Packing load_packing(const std::string& path) {
-    std::ifstream f(path, std::ios::binary);
-    if (!f) throw ComputationError("cannot read packing file " + path);
-    Reader rd{f, path, 0, {}};
-    rd.expect(magic);
-    if (rd.count() != static_cast<unsigned long long>(format_version))
-        rd.fail("unsupported format version");
+Packing packing_from_text(std::string_view text, const std::string& source) {
+    LineReader rd(text, source);
+    read_header(rd);
     Packing pk;
-    rd.expect("key");
-    const std::string key = rd.word();
-    // Parameters: read back by name.
-    PackingParams& p = pk.params;
-    std::string key_text;
-    const std::string defaults = packing_key_text(PackingParams{});
-    const auto param_lines = std::count(defaults.begin(), defaults.end(), '\n');
-    for (long k = 0; k < param_lines; ++k) {
-        rd.expect("param");
-        const std::string name = rd.word();
-        const std::string value = rd.word();
-        key_text += name + " " + value + "\n";
-        std::istringstream v(value);
-        const auto d = [&]() {
-            double x = 0.0;
-            const auto r = std::from_chars(value.data(), value.data() + value.size(), x);
-            if (r.ec != std::errc()) rd.fail("bad value of " + name);
-            return x;
-        };
-        if (name == "format" || name == "generator") continue; // checked through the key text
-        else if (name == "width") p.width = d();
-        else if (name == "thickness") p.thickness = d();
-        else if (name == "d_min") p.d_min = d();
-        else if (name == "d_max") p.d_max = d();
-        else if (name == "density") p.density = d();
-        else if (name == "normal_stiffness") p.material.normal_stiffness = d();
-        else if (name == "shear_stiffness") p.material.shear_stiffness = d();
-        else if (name == "normal_damping_ratio") p.material.normal_damping_ratio = d();
-        else if (name == "shear_damping_ratio") p.material.shear_damping_ratio = d();
-        else if (name == "friction_coefficient") p.material.friction_coefficient = d();
-        else if (name == "no_tension")
-            p.material.no_tension = value == "spring_only" ? NoTension::SpringOnly : NoTension::TotalForce;
-        else if (name == "deposition_friction_coefficient") p.deposition_friction_coefficient = d();
-        else if (name == "boundary_disc_diameter") p.boundary_disc_diameter = d();
-        else if (name == "time_step") p.time_step = d();
-        else if (name == "target_void_ratio") p.target_void_ratio = d();
-        else if (name == "calibrate_deposition_friction") p.calibrate_deposition_friction = d() != 0.0;
-        else if (name == "void_ratio_tolerance") p.void_ratio_tolerance = d();
-        else if (name == "max_calibration_runs") p.max_calibration_runs = static_cast<int>(d());
-        else if (name == "fill_factor") p.fill_factor = d();
-        else if (name == "rest_speed") p.rest_speed = d();
-        else if (name == "deposition_rest_speed") p.deposition_rest_speed = d();
-        else if (name == "max_deposition_time") p.max_deposition_time = d();
-        else if (name == "max_settle_time") p.max_settle_time = d();
-        else if (name == "interior_margin") p.interior_margin = d();
-        else if (name == "seed") {
-            const auto r = std::from_chars(value.data(), value.data() + value.size(), p.seed);
-            if (r.ec != std::errc()) rd.fail("bad seed");
-        } else rd.fail("unknown parameter '" + name + "'");
-    }
-    if (key_text != packing_key_text(p) || key != packing_key(p))
-        rd.fail("parameters do not match the key (edited or from another version)");
-    PackingReport& r = pk.report;
-    const auto report = [&](const char* name) {
-        rd.expect("report");
-        if (rd.word() != name) rd.fail(std::string("expected report ") + name);
-        return rd.number();
-    };
-    r.deposition_time = report("deposition_time");
-    r.settle_time = report("settle_time");
-    r.deposition_at_rest = report("deposition_at_rest") != 0.0;
-    r.settled_at_rest = report("settled_at_rest") != 0.0;
-    r.max_speed = report("max_speed");
-    r.max_overlap_ratio = report("max_overlap_ratio");
-    r.runtime_s = report("runtime_s");
-    r.deposition_friction_used = report("deposition_friction_used");
-    r.calibration_runs = static_cast<int>(report("calibration_runs"));
-    rd.expect("bodies");
-    const auto nb = rd.count();
-    std::size_t discs = 0;
-    pk.bodies.reserve(nb);
-    for (unsigned long long b = 0; b < nb; ++b) {
-        rd.expect("body");
-        PackedBody pb;
-        const std::string m = rd.word();
-        if (m == "free") pb.motion = Motion::Free;
-        else if (m == "fixed") pb.motion = Motion::Fixed;
-        else if (m == "kinematic") pb.motion = Motion::Kinematic;
-        else rd.fail("unknown motion '" + m + "'");
-        const auto nd = rd.count();
-        pb.vx = rd.number(), pb.vy = rd.number(), pb.omega = rd.number();
-        for (unsigned long long k = 0; k < nd; ++k) {
-            rd.expect("disc");
-            DiscDef d;
-            d.x = rd.number(), d.y = rd.number(), d.radius = rd.number();
-            if (!(d.radius > 0.0)) rd.fail("disc radius must be > 0");
-            pb.discs.push_back(d);
-        }
-        discs += pb.discs.size();
-        pk.bodies.push_back(std::move(pb));
-    }
-    rd.expect("contacts");
-    const auto nc = rd.count();
-    for (unsigned long long k = 0; k < nc; ++k) {
-        rd.expect("contact");
-        PackedContact c;
-        const auto i = rd.count(), j = rd.count();
-        if (i >= discs || j >= discs || i >= j) rd.fail("bad disc indices of a contact");
-        c.disc_i = static_cast<std::uint32_t>(i);
-        c.disc_j = static_cast<std::uint32_t>(j);
-        c.nx = rd.number(), c.ny = rd.number(), c.shear_spring_force = rd.number();
-        pk.contacts.push_back(c);
-    }
+    pk.params = read_params(rd);
+    read_report(rd, pk.report);
+    const std::size_t discs = read_bodies(rd, pk);
+    read_contacts(rd, pk, discs);
     rd.expect("end");
     // The measures follow from the bodies: recompute them.
+    const PackingParams& p = pk.params;
     WorldSettings ws;
     ws.time_step = p.time_step;
-    const World w = make_world(pk, ws);
-    measure_packing(w, p, r);
-    r.target_reached = std::abs(r.interior.void_ratio - p.target_void_ratio) <= p.void_ratio_tolerance;
+    measure_packing(make_world(pk, ws), p, pk.report);
+    pk.report.target_reached =
+        std::abs(pk.report.interior.void_ratio - p.target_void_ratio) <= p.void_ratio_tolerance;
     return pk;
-}
-
-CachedPacking load_or_generate_packing(const PackingParams& params, const std::string& cache_dir,
-                                       const ProgressCallback& progress) {
-    CachedPacking out;
-    if (cache_dir.empty()) {
-        out.packing = generate_packing(params, progress);
-        return out;
-    }
-    validate(params);
-    out.path = (std::filesystem::path(cache_dir) / ("dem-packing-" + packing_key(params) + ".txt")).string();
-    if (std::filesystem::exists(out.path)) {
-        try {
-            Packing pk = load_packing(out.path);
-            if (packing_key_text(pk.params) == packing_key_text(params)) {
-                out.packing = std::move(pk);
-                out.from_cache = true;
-                return out;
-            }
-        } catch (const ComputationError&) {
-            // An unreadable cache entry (truncated, older format) is regenerated and
-            // overwritten: the cache is never the only copy of anything.
-        }
-    }
-    out.packing = generate_packing(params, progress);
-    std::error_code ec;
-    std::filesystem::create_directories(cache_dir, ec);
-    if (ec) throw ComputationError("cannot create the packing cache directory " + cache_dir + ": " + ec.message());
-    save_packing(out.packing, out.path);
-    return out;
 }
 
 } // namespace rockshed::dem

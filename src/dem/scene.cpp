@@ -103,14 +103,14 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
         if (w.body_motion(b) == Motion::Free) {
             ++info.clumps;
             info.sand_discs += w.body_disc_count(b);
-        } else if (w.body_state(b).y < 0.0) {
-            bottom.push_back(b); // the base line of fixed discs lies below y = 0
-        } else {
+        } else if (w.body_role(b) == BoundaryRole::Base) {
+            bottom.push_back(b);
+        } else if (w.body_role(b) != BoundaryRole::None) {
             walls.push_back(b);
         }
     }
     info.bottom_bodies = bottom.size();
-    require(!bottom.empty(), "packing", "packing: no bottom boundary found");
+    require(!bottom.empty(), "packing", "packing: no base (no body with the role base)");
 
     // The block, just above the highest grain under it (no initial overlap).
     const double xc = 0.5 * pk.width;

@@ -5,6 +5,7 @@ add_library(rockshed_io STATIC
   case_reader.cpp
   report.cpp
   output_file.cpp
+  packing_cache.cpp
   figures.cpp
   html_report.cpp
   speed_error.cpp

@@ -239,14 +239,14 @@ DemRunCase read_dem_run_case_file(const std::string& path) {
     return c;
 }
 
-dem::CachedPacking dem_run_packing(const DemRunCase& c, const std::string& cache_dir, bool no_cache,
+CachedPacking dem_run_packing(const DemRunCase& c, const std::string& cache_dir, bool no_cache,
                                    const dem::ProgressCallback& progress) {
     std::string dir;
     if (!no_cache && c.dem.cache)
         dir = !cache_dir.empty()         ? cache_dir
               : !c.dem.cache_dir.empty() ? c.dem.cache_dir
                                          : default_dem_cache_dir();
-    return dem::load_or_generate_packing(c.dem.packing, dir, progress);
+    return load_or_generate_packing(c.dem.packing, dir, progress);
 }
 
 dem::CalibrationScenes calibration_scenes(const DemRunCase& c) {

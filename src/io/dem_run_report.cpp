@@ -93,7 +93,7 @@ std::string render(const std::string& title, const std::vector<std::string>& pre
 }
 
 std::vector<std::string> scene_lines(const DemRunCase& c, const dem::SceneInfo& s,
-                                     const dem::CachedPacking& pk) {
+                                     const CachedPacking& pk) {
     std::vector<std::string> l;
     const auto& p = pk.packing.params;
     l.push_back(
@@ -135,7 +135,7 @@ std::string dem_waveform_csv(const dem::DemRunResult& r) {
 }
 
 std::string dem_run_report(const DemRunCase& c, const dem::DemRunResult& r,
-                           const dem::CachedPacking& pk, ReportFormat f,
+                           const CachedPacking& pk, ReportFormat f,
                            const std::string& version) {
     const dem::DemRunSummary& m = r.summary;
     const bool cv = c.scene.mode == dem::LoadingMode::ConstantVelocity;

@@ -141,7 +141,7 @@ void add_dem_rows(const std::string& scene, const std::string& path, const Speed
         if (opt.progress)
             opt.progress(fmt::format("{}: DEM {} (d {:.3f}–{:.3f} m): packing", scene, res.name,
                                      c.dem.packing.d_min, c.dem.packing.d_max));
-        const dem::CachedPacking pk = dem_run_packing(c, opt.cache_dir, false);
+        const CachedPacking pk = dem_run_packing(c, opt.cache_dir, false);
         if (opt.progress) opt.progress(fmt::format("{}: DEM {}: impact run", scene, res.name));
         const dem::DemRunResult r = dem::run_scene(c.scene, c.envelope, pk.packing, c.dem.world);
         SpeedErrorRow row{scene, "dem",

@@ -5,9 +5,8 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 
 using namespace rockshed::dem;
@@ -30,20 +29,22 @@ const Packing& small_packing() {
     return pk;
 }
 
-// The file without its wall-clock line (runtime_s differs from run to run).
-std::string file_text(const std::string& path) {
-    std::ifstream f(path);
+// The packing's text without its wall-clock line (runtime_s differs from run to run).
+std::string text_without_runtime(const Packing& pk) {
+    std::istringstream in(packing_to_text(pk));
     std::string out;
-    for (std::string line; std::getline(f, line);)
+    for (std::string line; std::getline(in, line);)
         if (line.rfind("report runtime_s", 0) != 0) out += line + "\n";
     return out;
 }
 
-std::filesystem::path temp_dir(const char* name) {
-    const auto d = std::filesystem::temp_directory_path() / name;
-    std::filesystem::remove_all(d);
-    std::filesystem::create_directories(d);
-    return d;
+// The packing's text with line `n` (1-based) replaced.
+std::string with_line(const Packing& pk, int n, const std::string& line) {
+    std::istringstream in(packing_to_text(pk));
+    std::string out;
+    int k = 0;
+    for (std::string l; std::getline(in, l);) out += (++k == n ? line : l) + "\n";
+    return out;
 }
 
 } // namespace
@@ -57,7 +58,7 @@ TEST_SUITE("dem/packing") {
         CHECK(r.deposition_at_rest);
         CHECK(r.settled_at_rest);
         CHECK(r.max_speed < pk.params.rest_speed);
-        for (const PackedBody& b : pk.bodies) {
+        for (const BodyDef& b : pk.bodies) {
             if (b.motion != Motion::Free) continue;
             double cy = 0;
             for (const DiscDef& d : b.discs) cy += d.y / 3.0;
@@ -73,36 +74,63 @@ TEST_SUITE("dem/packing") {
         // A window around everything holds the whole solid area Σ π r².
         const World w = make_world(pk, WorldSettings{});
         double total = 0;
-        for (const PackedBody& b : pk.bodies)
+        for (const BodyDef& b : pk.bodies)
             if (b.motion == Motion::Free)
                 for (const DiscDef& d : b.discs) total += rockshed::units::pi * d.radius * d.radius;
         CHECK(measure_window(w, 2650.0, -1, 1, -1, 1).solid_area == Approx(total));
     }
 
-    TEST_CASE("the same seed gives the same packing, another seed another") {
-        const Packing again = generate_packing(small_box());
-        const auto dir = temp_dir("rockshed_test_packing_det");
-        save_packing(small_packing(), (dir / "a.txt").string());
-        save_packing(again, (dir / "b.txt").string());
-        CHECK(file_text((dir / "a.txt").string()) == file_text((dir / "b.txt").string()));
-        CHECK(packing_key(small_box(1)) != packing_key(small_box(2)));
-        std::filesystem::remove_all(dir);
+    TEST_CASE("every boundary body knows whether it is the base or a wall") {
+        const Packing& pk = small_packing();
+        const double W = pk.params.width, d = pk.params.boundary_disc_diameter;
+        std::size_t base = 0, left = 0, right = 0;
+        for (const BodyDef& b : pk.bodies) {
+            if (b.motion == Motion::Free) {
+                CHECK(b.role == BoundaryRole::None);
+                continue;
+            }
+            const DiscDef& c = b.discs.front();
+            CAPTURE(c.x);
+            CAPTURE(c.y);
+            CHECK(b.role != BoundaryRole::None);
+            if (b.role == BoundaryRole::Base) {
+                ++base;
+                CHECK(c.y < 0.0);
+            } else {
+                ++(b.role == BoundaryRole::LeftWall ? left : right);
+                CHECK(c.y > 0.0);
+                CHECK((b.role == BoundaryRole::LeftWall ? c.x < 0.0 : c.x > W));
+            }
+        }
+        // The base's centres run from −d/2 to W + d/2, spaced <= d: at least (W + d)/d + 1
+        // discs; the walls are alike, trimmed to the same height.
+        CHECK(static_cast<double>(base) >= (W + d) / d + 1.0 - 1e-9);
+        CHECK(left == right);
+        CHECK(left > 0);
+        CHECK(base + left + right == pk.report.boundary_discs);
     }
 
-    TEST_CASE("save and load round-trip exactly and continue the same run") {
+    TEST_CASE("the same seed gives the same packing, another seed another") {
+        const Packing again = generate_packing(small_box());
+        CHECK(text_without_runtime(small_packing()) == text_without_runtime(again));
+        CHECK(packing_key(small_box(1)) != packing_key(small_box(2)));
+    }
+
+    TEST_CASE("text round trip: exact, roles kept, and the same run continues") {
         const Packing& pk = small_packing();
-        const auto dir = temp_dir("rockshed_test_packing_io");
-        const std::string path = (dir / "p.txt").string();
-        save_packing(pk, path);
-        const Packing back = load_packing(path);
+        const Packing back = packing_from_text(packing_to_text(pk), "p.txt");
         REQUIRE(back.bodies.size() == pk.bodies.size());
         REQUIRE(back.contacts.size() == pk.contacts.size());
-        for (std::size_t b = 0; b < pk.bodies.size(); ++b)
+        for (std::size_t b = 0; b < pk.bodies.size(); ++b) {
+            CHECK(back.bodies[b].role == pk.bodies[b].role);
+            CHECK(back.bodies[b].motion == pk.bodies[b].motion);
             for (std::size_t d = 0; d < pk.bodies[b].discs.size(); ++d) {
                 CHECK(back.bodies[b].discs[d].x == pk.bodies[b].discs[d].x);
                 CHECK(back.bodies[b].discs[d].y == pk.bodies[b].discs[d].y);
             }
-        CHECK(back.report.interior.void_ratio == Approx(pk.report.interior.void_ratio));
+        }
+        CHECK(back.report.interior.void_ratio == pk.report.interior.void_ratio);
+        CHECK(packing_to_text(back) == packing_to_text(pk));
         World w1 = make_world(pk, WorldSettings{});
         World w2 = make_world(back, WorldSettings{});
         w1.run(200);
@@ -114,48 +142,44 @@ TEST_SUITE("dem/packing") {
         for (std::uint32_t b = 0; b < w1.body_count(); ++b)
             vmax = std::max(vmax, std::hypot(w1.body_state(b).vx, w1.body_state(b).vy));
         CHECK(vmax < 2 * pk.params.rest_speed);
-        std::filesystem::remove_all(dir);
     }
 
-    TEST_CASE("the cache reuses a packing keyed by its parameters") {
-        const auto dir = temp_dir("rockshed_test_packing_cache");
-        PackingParams p = small_box(5);
-        const CachedPacking first = load_or_generate_packing(p, dir.string());
-        CHECK_FALSE(first.from_cache);
-        CHECK(std::filesystem::exists(first.path));
-        CHECK(first.path.find(packing_key(p)) != std::string::npos);
-        const CachedPacking second = load_or_generate_packing(p, dir.string());
-        CHECK(second.from_cache);
-        CHECK(second.packing.bodies.size() == first.packing.bodies.size());
-        {
-            std::ofstream f(first.path); // a damaged cache entry is regenerated
-            f << "rockshed-dem-packing 1\ntruncated";
-        }
-        const CachedPacking third = load_or_generate_packing(p, dir.string());
-        CHECK_FALSE(third.from_cache);
-        CHECK(load_packing(third.path).bodies.size() == first.packing.bodies.size());
-        std::filesystem::remove_all(dir);
-    }
-
-    TEST_CASE("malformed packing files are reported with path and line") {
-        const auto dir = temp_dir("rockshed_test_packing_bad");
-        const std::string path = (dir / "bad.txt").string();
-        {
-            std::ofstream f(path);
-            f << "rockshed-dem-packing 1\nkey 0123\nparam format 1\nparam width five\n";
-        }
-        CHECK_THROWS_WITH_AS(load_packing(path), doctest::Contains("bad.txt:4: packing file: bad value of width"),
+    TEST_CASE("malformed packing texts are refused naming the source and the line") {
+        const Packing& pk = small_packing();
+        CHECK_THROWS_WITH_AS(packing_from_text("rockshed-dem-packing 2\nkey 0123\nparam format 2\n"
+                                               "param width five\n",
+                                               "bad.txt"),
+                             "bad.txt:4: packing file: bad value of width",
                              rockshed::ComputationError);
-        {
-            std::ofstream f(path);
-            f << "something else\n";
-        }
-        CHECK_THROWS_WITH_AS(load_packing(path),
-                             doctest::Contains("bad.txt:1: packing file: expected 'rockshed-dem-packing'"),
+        CHECK_THROWS_WITH_AS(packing_from_text("something else\n", "bad.txt"),
+                             "bad.txt:1: packing file: expected 'rockshed-dem-packing', found "
+                             "'something'",
                              rockshed::ComputationError);
-        CHECK_THROWS_WITH_AS(load_packing((dir / "missing.txt").string()),
-                             doctest::Contains("cannot read packing file"), rockshed::ComputationError);
-        std::filesystem::remove_all(dir);
+        CHECK_THROWS_WITH_AS(packing_from_text("", "empty.txt"),
+                             "empty.txt:0: packing file: unexpected end of file, expected "
+                             "'rockshed-dem-packing'",
+                             rockshed::ComputationError);
+        // A file of format 1 (bodies without roles) is never read as if it had them.
+        CHECK_THROWS_WITH_AS(packing_from_text(with_line(pk, 1, "rockshed-dem-packing 1"), "old.txt"),
+                             doctest::Contains("old.txt:1: packing file: format version 1 is not "
+                                               "read by this program (it reads 2"),
+                             rockshed::ComputationError);
+        // The first body follows the magic, the key, a line per parameter, 9 reports and
+        // the body count.
+        const std::string params = packing_key_text({});
+        const int first_body =
+            2 + static_cast<int>(std::count(params.begin(), params.end(), '\n')) + 9 + 2;
+        const std::string bad_role = "p.txt:" + std::to_string(first_body) +
+                                     ": packing file: unknown boundary role 'bottom' (none, "
+                                     "base, left_wall or right_wall)";
+        CHECK_THROWS_WITH_AS(
+            packing_from_text(with_line(pk, first_body, "body fixed bottom 1 0 0 0"), "p.txt"),
+            bad_role.c_str(), rockshed::ComputationError);
+        const std::string bad_key = "p.txt:" + std::to_string(first_body - 11) +
+                                    ": packing file: parameters do not match the key (edited "
+                                    "or from another version)";
+        CHECK_THROWS_WITH_AS(packing_from_text(with_line(pk, 3, "param format 7"), "p.txt"),
+                             bad_key.c_str(), rockshed::ComputationError);
     }
 
     TEST_CASE("bad packing parameters are refused with the field named") {

@@ -148,7 +148,7 @@ TEST_SUITE("dem/scene") {
         const dem::Packing& pk = test::small_cushion();
         const DemRunResult r = run_scene(s, test::small_envelope(), pk, WorldSettings{});
         double sand = 0.0;
-        for (const PackedBody& b : pk.bodies)
+        for (const BodyDef& b : pk.bodies)
             if (b.motion == Motion::Free)
                 for (const DiscDef& d : b.discs)
                     sand += pk.params.density * units::pi * d.radius * d.radius;

@@ -2,14 +2,16 @@
 // The cushion of the paper's scene (seed paper Sect. 2.2, Fig. 3a; Sect. 2.4): clumps
 // deposited under gravity into a box of fixed boundary discs, with a lowered
 // interparticle friction during deposition to densify, trimmed to the thickness T,
-// settled to rest with the production friction. Packings are saved in a documented
-// text format (docs/dem.md "Packing file") and cached by a key of their parameters.
+// settled to rest with the production friction. A packing is turned into a documented
+// text (docs/dem.md "Packing file") and back; files and the cache are the io library's.
 #include "rockshed/dem/contact_law.hpp"
+#include "rockshed/dem/time_step.hpp"
 #include "rockshed/dem/world.hpp"
 
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace rockshed::dem {
@@ -74,12 +76,6 @@ struct PackingReport {
     bool target_reached = false;         ///< |e_interior − target| <= void_ratio_tolerance
 };
 
-struct PackedBody {
-    Motion motion = Motion::Free;
-    std::vector<DiscDef> discs;  ///< current world positions
-    double vx = 0.0, vy = 0.0, omega = 0.0; ///< [m/s], [rad/s]
-};
-
 struct PackedContact {
     std::uint32_t disc_i = 0, disc_j = 0; ///< disc indices in body order, i < j
     double nx = 0.0, ny = 0.0;            ///< normal from i to j [-]
@@ -88,7 +84,9 @@ struct PackedContact {
 
 struct Packing {
     PackingParams params;
-    std::vector<PackedBody> bodies;      ///< boundary discs first, then clumps
+    /// Boundary discs first (role Base, LeftWall or RightWall), then clumps; discs at
+    /// their world positions, density params.density.
+    std::vector<BodyDef> bodies;
     std::vector<PackedContact> contacts; ///< shear history, so a load continues exactly
     PackingReport report;
 };
@@ -124,21 +122,18 @@ std::string packing_key_text(const PackingParams& params);
 /// 16 hex digits of FNV-1a 64 of the key text.
 std::string packing_key(const PackingParams& params);
 
-/// Writes the packing file (format in docs/dem.md), atomically: a temporary file
-/// renamed over `path`. Throws ComputationError naming the path.
-void save_packing(const Packing& packing, const std::string& path);
-/// Reads a packing file. Throws ComputationError with path:line on a malformed file.
-Packing load_packing(const std::string& path);
+/// The packing file's text (docs/dem.md "Packing file"): exact round trip of every
+/// number, the parameters with their key, the report, bodies with their boundary
+/// role, and the contact history.
+std::string packing_to_text(const Packing& packing);
+/// Parses a packing file's text; `source` names it in errors. Throws ComputationError
+/// "source:line: packing file: ..." on a malformed text, an unknown format version
+/// (files of another version are never read as this one) or parameters that do not
+/// match their key. The measures of the report are recomputed from the bodies.
+Packing packing_from_text(std::string_view text, const std::string& source);
 
-struct CachedPacking {
-    Packing packing;
-    bool from_cache = false;  ///< true: loaded, no generation
-    std::string path;         ///< the cache file
-};
-/// Loads `<cache_dir>/dem-packing-<key>.txt` if it exists with the same key text,
-/// else generates and saves it there (creating the directory). An empty cache_dir
-/// disables caching.
-CachedPacking load_or_generate_packing(const PackingParams& params, const std::string& cache_dir,
-                                       const ProgressCallback& progress = {});
+/// The lightest body of a cushion, a clump of d_min: its contact masses set the
+/// stability limit before any packing exists (time_step.hpp).
+ContactMass lightest_clump(const PackingParams& params);
 
 } // namespace rockshed::dem

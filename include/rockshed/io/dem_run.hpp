@@ -17,6 +17,7 @@
 #include "rockshed/dem/scene.hpp"
 #include "rockshed/io/case.hpp"
 #include "rockshed/io/dem_case.hpp"
+#include "rockshed/io/packing_cache.hpp"
 #include "rockshed/io/report.hpp"
 
 #include <optional>
@@ -46,7 +47,7 @@ struct DemRunCase {
 DemRunCase read_dem_run_case_file(const std::string& path);
 
 /// The packing of the case: from the cache (or generated); `cache_dir` "" = the case's.
-dem::CachedPacking dem_run_packing(const DemRunCase& c, const std::string& cache_dir, bool no_cache,
+CachedPacking dem_run_packing(const DemRunCase& c, const std::string& cache_dir, bool no_cache,
                                    const dem::ProgressCallback& progress = {});
 
 /// The scenes of `dem calibrate`: the case's block in free fall, and a flat punch of the
@@ -55,7 +56,7 @@ dem::CalibrationScenes calibration_scenes(const DemRunCase& c);
 
 /// Report of `dem impact`.
 std::string dem_run_report(const DemRunCase& c, const dem::DemRunResult& r,
-                           const dem::CachedPacking& pk, ReportFormat format,
+                           const CachedPacking& pk, ReportFormat format,
                            const std::string& version);
 /// Waveform CSV in SI (one row per 0.5 ms sample).
 std::string dem_waveform_csv(const dem::DemRunResult& r);
