@@ -4,6 +4,7 @@ add_library(rockshed_dem STATIC
   # the engine: bodies of discs, contact law, neighbour search, the world's step
   body.cpp
   cell_list.cpp
+  contact_law.cpp
   disc_geometry.cpp
   time_step.cpp
   world.cpp
@@ -13,6 +14,8 @@ add_library(rockshed_dem STATIC
   benchmark.cpp
   # block scenes: the block of discs, the runs and their read-outs, Vσ calibration
   scene.cpp
+  scene_run.cpp
+  scene_samples.cpp
   scene_block.cpp
   probes.cpp
   calibration.cpp

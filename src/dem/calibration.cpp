@@ -128,15 +128,12 @@ double measure_wave_speed(double kn, WaveSpeedDefinition def, const CalibrationS
     ws.material.normal_stiffness = kn;
     ws.material.shear_stiffness = ratio * kn; // k_s at the fixed ratio
     validate(ws);
-    {
-        World probe(ws);
-        probe.add_body(make_clump(0.0, 0.0, packing.params.d_min, 0.0, packing.params.density));
-        if (ws.time_step > probe.stable_time_step())
-            throw ParameterError("normal_stiffness", "k_n = " + num(kn) +
-                                                         " N/m needs a time step below " +
-                                                         num(probe.stable_time_step()) +
-                                                         " s (Δt = " + num(ws.time_step) + " s)");
-    }
+    const double limit =
+        stable_time_step(ws.material, lightest_clump(packing.params), ws.time_step_safety);
+    if (ws.time_step > limit)
+        throw ParameterError("normal_stiffness", "k_n = " + num(kn) +
+                                                     " N/m needs a time step below " + num(limit) +
+                                                     " s (Δt = " + num(ws.time_step) + " s)");
     const Packing settled = resettle(packing, ws, resettle_time);
     if (def == WaveSpeedDefinition::Arrival) {
         const DemRunResult r = run_scene(sc.free_fall, sc.free_fall_envelope, settled, ws, cb.run);

@@ -96,13 +96,21 @@ TEST_SUITE("dem/scene") {
         CHECK(w[0].find("narrower than 4 D = 1.2 m") != std::string::npos);
     }
 
-    TEST_CASE("moving average: the mean over [t - w/2, t + w/2] of interval means") {
-        const std::vector<double> f{0.0, 2.0, 4.0, 6.0, 8.0};
-        const std::vector<double> a = centred_moving_average(f, 1);
-        // w = 2 intervals: samples j and j+1 (the last one truncated).
-        CHECK(a[0] == Approx(1.0));
-        CHECK(a[2] == Approx(5.0));
-        CHECK(a[4] == Approx(8.0));
+    TEST_CASE("scene defaults: W = max(5 m, 4 D) in 0.1 m, the end penetration") {
+        CHECK(default_cushion_width(1.0) == 5.0);
+        CHECK(default_cushion_width(1.26) == Approx(5.1)); // 4 D = 5.04 m, rounded up
+        CHECK(default_cushion_width(2.0) == Approx(8.0));  // 4 D exactly: not rounded up
+        CHECK_THROWS_WITH_AS(default_cushion_width(0.0),
+                             "width: the block width D must be > 0 m, got 0", ParameterError);
+        // Profile height + 0.15 m, at most T/2.
+        const core::BlockProfile cap = core::BlockProfile::capped_cylinder(1.0, 0.8, 0.175);
+        CHECK(default_end_penetration(cap, 0.9) == Approx(cap.profile_height() + 0.15));
+        CHECK(default_end_penetration(cap, 0.4) == Approx(0.2));
+        CHECK_THROWS_AS(default_end_penetration(cap, -1.0), ParameterError);
+        SceneParams p;
+        CHECK(end_penetration(p, cap, 0.9) == default_end_penetration(cap, 0.9));
+        p.end_penetration = 0.12;
+        CHECK(end_penetration(p, cap, 0.9) == 0.12);
     }
 
     TEST_CASE("constant-velocity mode holds the velocity exactly") {
@@ -122,6 +130,28 @@ TEST_SUITE("dem/scene") {
         }
         CHECK(f_max > 1.0e3); // it is loading the cushion
         CHECK(r.summary.final_momentum == r.summary.initial_momentum);
+    }
+
+    TEST_CASE("the derived values of a run: time steps, dashpots, the end penetration") {
+        const double v0 = 2.0;
+        SceneParams s = test::small_scene(LoadingMode::ConstantVelocity, v0);
+        const WorldSettings ws;
+        const DemRunResult r = run_scene(s, test::small_envelope(), test::small_cushion(), ws);
+        const DerivedParameters& d = r.scene.derived;
+        CHECK(r.scene.stable_time_step == Approx(ws.time_step_safety * d.critical_time_step));
+        CHECK(d.critical_time_step > ws.time_step);
+        // The lightest body is a clump of three discs of at least d_min.
+        const double d_min = test::small_cushion_params().d_min;
+        CHECK(d.lightest_body_mass >= 3.0 * 2650.0 * units::pi * 0.25 * d_min * d_min);
+        CHECK(d.normal_dashpot ==
+              Approx(2.0 * std::sqrt(0.5 * d.lightest_body_mass * ws.material.normal_stiffness)));
+        CHECK(d.shear_dashpot ==
+              Approx(2.0 * std::sqrt(0.5 * d.lightest_body_mass * ws.material.shear_stiffness)));
+        // Constant velocity without an end penetration: min(profile height + 0.15, T/2).
+        CHECK(d.end_penetration_automatic);
+        CHECK(d.end_penetration == Approx(0.1)); // T/2 = 0.1 m < 0.15 m
+        CHECK(r.summary.end_reason == "the end penetration S = 0.1 m");
+        CHECK(r.samples.back().penetration >= d.end_penetration);
     }
 
     TEST_CASE("momentum: impulse of the impact force = momentum change + weight impulse") {

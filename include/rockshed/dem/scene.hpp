@@ -3,10 +3,11 @@
 // rigid body of discs built from the analytical model's BlockProfile, placed on a
 // packed cushion, run in free fall or at a prescribed constant velocity, and probed
 // every output interval (impact force, transmitted force, penetration, velocity,
-// stress under the block). The library never prints: it returns result structs and
-// reports progress through a callback.
+// stress under the block; scene_samples.hpp). The library never prints: it returns
+// result structs and reports progress through a callback.
 #include "rockshed/core/geometry.hpp"
 #include "rockshed/dem/packing.hpp"
+#include "rockshed/dem/scene_samples.hpp"
 #include "rockshed/dem/world.hpp"
 
 #include <cstdint>
@@ -88,24 +89,6 @@ struct SceneParams {
     double snapshot_interval = 0.0;   ///< particle snapshots every this [s]; 0 = none
 };
 
-/// One output sample (every output_interval). Forces per metre of depth; "mean" is
-/// the mean over the interval ending at `time` (trapezoid over the steps, so that
-/// Σ mean × interval is the exact impulse of the integrator).
-struct DemSample {
-    double time = 0.0;             ///< from the first contact [s] (end of the interval)
-    double impact_force = 0.0;     ///< F_f: upward contact force on the block [N/m], interval mean
-    double impact_force_avg = 0.0; ///< the same, 1 ms moving average, centred [N/m]
-    double transmitted_force =
-        0.0; ///< F_t: downward force on the bottom boundary [N/m], interval mean
-    double transmitted_force_avg = 0.0;   ///< moving average [N/m]
-    double transmitted_dynamic_avg = 0.0; ///< moving average minus the static value [N/m]
-    double wall_vertical_force = 0.0;     ///< downward force on the side walls [N/m], interval mean
-    double penetration = 0.0;             ///< S: contact level − lowest point of the block [m]
-    double velocity = 0.0;                ///< block velocity, downward positive [m/s]
-    double cell_mean_stress = 0.0;        ///< σm of the observation cells under the block [Pa]
-    double max_overlap_ratio = 0.0;       ///< largest δ / r_min in the interval [-]
-};
-
 /// One particle state for a snapshot (VTK).
 struct ParticleSnapshot {
     double time = 0.0;                              ///< [s] from the first contact
@@ -162,6 +145,21 @@ struct DemRunSummary {
     std::vector<std::string> notes; ///< what was chosen and why
 };
 
+/// What the run derived from the parameters rather than took from them, to be reported
+/// as such (docs/dem.md "Time step"; SceneInfo::stable_time_step is the allowed Δt).
+struct DerivedParameters {
+    double critical_time_step = 0.0; ///< Δt_crit of the stiffest free body pair [s]
+    double lightest_body_mass = 0.0; ///< the lightest free body (a clump) [kg]
+    /// Dashpots of a pair of the lightest bodies, c = 2 h √(m_eff k) with m_eff = m/2
+    /// (seed paper Table 1 note) [N·s/m]; heavier pairs are damped more.
+    double normal_dashpot = 0.0;
+    double shear_dashpot = 0.0; ///< [N·s/m]
+    /// Constant velocity: the S where the run stops [m] (0 in free fall), and whether
+    /// it is the automatic one (default_end_penetration) rather than the given one.
+    double end_penetration = 0.0;
+    bool end_penetration_automatic = false;
+};
+
 /// How the scene was sized and built (printed by the CLI).
 struct SceneInfo {
     BlockBody block;
@@ -175,6 +173,7 @@ struct SceneInfo {
     double time_step = 0.0, stable_time_step = 0.0; ///< [s]
     int steps_per_sample = 0;
     double projected_area_full = 0.0; ///< A'max of the envelope profile [m]
+    DerivedParameters derived;
 };
 
 struct DemRunResult {
@@ -194,6 +193,20 @@ struct RunCallbacks {
     std::function<void(const ParticleSnapshot&)> snapshot; ///< every snapshot_interval
 };
 
+/// The cushion width W when the case gives none [m]: 5 m and at least 4 D, rounded up
+/// to 0.1 m (seed paper Sect. 2.2: the side walls do not matter beyond about 4 D).
+/// Throws ParameterError (key "width") unless D is finite and > 0.
+double default_cushion_width(double block_width);
+
+/// Where a constant-velocity run stops when the case gives no end penetration [m]:
+/// 0.15 m past the envelope's profile height (the curved part fully engaged), at most
+/// T/2 (docs/validation.md "Commands and case keys"). Throws ParameterError (key
+/// "thickness") unless T is finite and > 0.
+double default_end_penetration(const core::BlockProfile& envelope, double cushion_thickness);
+/// The end penetration of a run: the given one, or the default.
+double end_penetration(const SceneParams& params, const core::BlockProfile& envelope,
+                       double cushion_thickness);
+
 /// Checks a scene against its cushion before anything runs: block wider than the box,
 /// cushion thinner than 3 particles, D / d_max below min_size_ratio, bad velocities,
 /// output interval not a multiple of Δt. Throws ParameterError naming the key and why.
@@ -207,10 +220,5 @@ std::vector<std::string> check_scene(const SceneParams& params, const PackingPar
 DemRunResult run_scene(const SceneParams& params, const core::BlockProfile& envelope,
                        const Packing& packing, const WorldSettings& world,
                        const RunCallbacks& callbacks = {});
-
-/// The paper's moving average: the mean over [t − w/2, t + w/2] of interval means
-/// (w = 2h intervals: the h samples on either side), truncated at the ends.
-std::vector<double> centred_moving_average(const std::vector<double>& interval_means,
-                                           int half_width);
 
 } // namespace rockshed::dem

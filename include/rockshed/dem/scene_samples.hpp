@@ -1,0 +1,145 @@
+#pragma once
+// What a block scene measures and what is read from it. The run steps the world with a
+// probe that emits one StepForces per step and one DemSample per output interval
+// (scene.cpp); every result of the run is a read-out, a pure function over those
+// series, each tested on series whose answer is known by construction
+// (tests/dem/test_scene_samples.cpp).
+//
+// A new measurement is one more field of DemSample (or of StepForces), filled where the
+// probe closes an interval (src/dem/scene_run.cpp), and a read-out of it is one more
+// function here: e.g. the base force along x at the time of the peak transmitted force
+// (a per-sample profile picked at read_peaks().time_to_peak_transmitted), the second
+// impact-force peak after the first trough, or a loading window that ends before the
+// reflected wave returns at the arrival speed (loading_window_mean with that end).
+#include "rockshed/core/geometry.hpp"
+
+#include <cstddef>
+#include <vector>
+
+namespace rockshed::dem {
+
+/// The forces of one step (every Δt), per metre of depth.
+struct StepForces {
+    double time = 0.0;  ///< run time at the end of the step [s]
+    double block = 0.0; ///< upward contact force on the block [N/m]
+    double base = 0.0;  ///< downward force on the base (role Base) [N/m]
+    double wall = 0.0;  ///< downward force on the side walls [N/m]
+};
+
+/// One output sample (every output_interval). Forces per metre of depth; "mean" is
+/// the mean over the interval ending at `time` (trapezoid over the steps, so that
+/// Σ mean × interval is the exact impulse of the integrator).
+struct DemSample {
+    double time = 0.0;             ///< from the first contact [s] (end of the interval)
+    double impact_force = 0.0;     ///< F_f: upward contact force on the block [N/m], interval mean
+    double impact_force_avg = 0.0; ///< the same, moving average over average_window, centred [N/m]
+    double transmitted_force =
+        0.0; ///< F_t: downward force on the bottom boundary [N/m], interval mean
+    double transmitted_force_avg = 0.0;   ///< moving average [N/m]
+    double transmitted_dynamic_avg = 0.0; ///< moving average minus the static value [N/m]
+    double wall_vertical_force = 0.0;     ///< downward force on the side walls [N/m], interval mean
+    double penetration = 0.0;             ///< S: contact level − lowest point of the block [m]
+    double velocity = 0.0;                ///< block velocity, downward positive [m/s]
+    double cell_mean_stress = 0.0;        ///< σm of the observation cells under the block [Pa]
+    double max_overlap_ratio = 0.0;       ///< largest δ / r_min in the interval [-]
+};
+
+/// The paper's moving average: the mean over [t − w/2, t + w/2] of interval means
+/// (w = 2h intervals: the h samples on either side), truncated at the ends.
+std::vector<double> centred_moving_average(const std::vector<double>& interval_means,
+                                           int half_width);
+
+/// Fills the moving averages of the samples from their interval means (seed paper
+/// Sect. 2.3: outputs every 0.5 ms averaged over 1 ms), and the transmitted force
+/// over its static value. half_width 0: the averages are the interval means.
+void apply_moving_average(std::vector<DemSample>& samples, int half_width,
+                          double static_transmitted_force);
+
+/// Peaks of the moving averages (seed paper Sect. 2.3), the deepest penetration and
+/// the rebound after it.
+struct PeakReadout {
+    double peak_impact_force = 0.0;        ///< [N/m]
+    double time_to_peak = 0.0;             ///< [s] from the first contact
+    double peak_transmitted_force = 0.0;   ///< [N/m], static value included
+    double time_to_peak_transmitted = 0.0; ///< [s]
+    double peak_transmitted_dynamic = 0.0; ///< [N/m], minus the static value
+    double force_ratio = 0.0;              ///< F_t,dyn peak / F_f peak [-] (Sect. 1, Fig. 1)
+    double max_penetration = 0.0;          ///< [m]
+    double time_of_max_penetration = 0.0;  ///< [s]
+    double rebound_velocity = 0.0;         ///< largest upward speed after max penetration [m/s]
+};
+PeakReadout read_peaks(const std::vector<DemSample>& samples);
+
+/// How the arrival of the wave at the base is found (seed paper Sect. 2.4, Fig. 5).
+struct ArrivalSpec {
+    std::size_t contact_step = 0; ///< index of the first step with a contact on the block
+    double contact_time = 0.0;    ///< run time of the first contact (t = 0) [s]
+    double start_time = 0.0;      ///< run time before the first step [s]
+    double threshold = 1.0e3;     ///< rise of the base force over its static value [N/m]
+};
+struct ArrivalReadout {
+    bool found = false;
+    double time = 0.0; ///< t_p from the first contact [s]
+};
+/// t_p: the first time after the first contact at which the base force exceeds its
+/// static value (that of the first step, before the block touches) by the threshold,
+/// interpolated linearly between steps.
+ArrivalReadout read_arrival(const std::vector<StepForces>& steps, const ArrivalSpec& spec);
+
+/// Vσ = T / t_p (seed paper Sect. 2.4); 0 without an arrival.
+double arrival_wave_speed(const ArrivalReadout& arrival, double layer_thickness);
+
+/// The loading definition of Vσ (seed paper Sects. 3–4, Figs. 7–8): the mean of
+/// F / (ρ v A'(S)) over a window of samples.
+struct LoadingWindow {
+    double min_penetration = 0.0; ///< samples with S below are left out [m]
+    double end_time = 0.0;        ///< samples after are left out [s]
+    double min_velocity = 0.0;    ///< samples slower are left out [m/s]
+};
+struct LoadingWindowMean {
+    int count = 0;            ///< samples in the window
+    double wave_speed = 0.0;  ///< mean F/(ρ v A') [m/s]
+    double stress = 0.0;      ///< mean F/A' [Pa]
+    double start = 0.0;       ///< first sample in the window [s]
+    double end = 0.0;         ///< last sample in the window [s]
+};
+/// The means over the samples inside `window` with A'(S) > 0, from the moving
+/// average of the impact force; all zero without samples.
+LoadingWindowMean loading_window_mean(const std::vector<DemSample>& samples,
+                                      const core::BlockProfile& envelope, double density,
+                                      const LoadingWindow& window);
+
+/// The run's loading window: on the plateau of full engagement (S >= profile height
+/// + d_max), before the wave reflected from the base is back at the block,
+/// t_r = 2 T / Vσ − w/2, iterated from Vσ = 100 m/s (the paper's order of magnitude)
+/// to a fixed point since the main front is slower than the precursor that sets t_p
+/// (docs/validation.md); without two samples there, the rising part (S >= 2 d_max).
+struct LoadingSpec {
+    double density = 0.0;           ///< ρ of the cushion [kg/m³]
+    double layer_thickness = 0.0;   ///< T above the base [m]
+    double full_engagement = 0.0;   ///< S of full engagement [m]
+    double rising_start = 0.0;      ///< S where the rising part starts [m]
+    double min_velocity = 0.0;      ///< slower samples are left out [m/s]
+    double average_window = 1e-3;   ///< of the moving average [s]
+    double output_interval = 5e-4;  ///< between samples [s]
+    double initial_wave_speed = 100.0; ///< first guess of Vσ for the reflection [m/s]
+};
+struct LoadingReadout {
+    LoadingWindowMean mean; ///< the window chosen (count 0: none)
+    bool plateau = false;   ///< on the plateau of full engagement (else the rising part)
+};
+LoadingReadout read_loading(const std::vector<DemSample>& samples,
+                            const core::BlockProfile& envelope, const LoadingSpec& spec);
+
+/// The read-out of seed paper Fig. 7 at one penetration, interpolated linearly
+/// between the two samples around it.
+struct ObservationReadout {
+    bool reached = false;
+    double velocity = 0.0;       ///< v there [m/s]
+    double mean_stress = 0.0;    ///< σm of the cells under the block [Pa]
+    double impact_stress = 0.0;  ///< σf = F_f / D from the moving average (Sect. 3.2) [Pa]
+};
+ObservationReadout read_observation(const std::vector<DemSample>& samples, double penetration,
+                                    double block_width);
+
+} // namespace rockshed::dem
