@@ -17,6 +17,7 @@ add_library(rockshed_dem STATIC
   scene_run.cpp
   scene_samples.cpp
   scene_block.cpp
+  polygon.cpp
   probes.cpp
   calibration.cpp
 )

@@ -30,15 +30,4 @@ void validate(const ContactMaterial& m) {
             "friction_coefficient", "must be >= 0, got " + num(m.friction_coefficient));
 }
 
-ContactCoefficients make_coefficients(const ContactMaterial& m, double effective_mass_kg) {
-    ContactCoefficients c;
-    c.kn = m.normal_stiffness;
-    c.ks = m.shear_stiffness;
-    c.cn = dashpot_coefficient(m.normal_damping_ratio, effective_mass_kg, m.normal_stiffness);
-    c.cs = dashpot_coefficient(m.shear_damping_ratio, effective_mass_kg, m.shear_stiffness);
-    c.mu = m.friction_coefficient;
-    c.clamp_total = m.no_tension == NoTension::TotalForce;
-    return c;
-}
-
 } // namespace rockshed::dem

@@ -53,7 +53,8 @@ const char* no_tension_name(NoTension n) {
     return n == NoTension::TotalForce ? "total_force" : "spring_only";
 }
 
-// Reads the text line by line; every error names the source and the line.
+// Reads the text line by line, each line as words separated by blanks; every error
+// names the source and the line.
 class LineReader {
 public:
     LineReader(std::string_view text, std::string source) : text_(text), source_(std::move(source)) {}
@@ -65,17 +66,16 @@ public:
     void expect(const std::string& word) {
         if (pos_ >= text_.size()) fail("unexpected end of file, expected '" + word + "'");
         const std::size_t end = std::min(text_.find('\n', pos_), text_.size());
-        line_ = std::istringstream(std::string(text_.substr(pos_, end - pos_)));
+        line_ = text_.substr(pos_, end - pos_);
         pos_ = end + 1;
         ++line_no_;
-        std::string w;
-        line_ >> w;
-        if (w != word) fail("expected '" + word + "', found '" + w + "'");
+        const std::string_view w = next_word();
+        if (w != word) fail("expected '" + word + "', found '" + std::string(w) + "'");
     }
     std::string word() {
-        std::string w;
-        if (!(line_ >> w)) fail("missing field");
-        return w;
+        const std::string_view w = next_word();
+        if (w.empty()) fail("missing field");
+        return std::string(w);
     }
     double number() { return to_number(word()); }
     double to_number(const std::string& w) const {
@@ -93,11 +93,20 @@ public:
     }
 
 private:
+    std::string_view next_word() {
+        constexpr std::string_view blanks = " \t\r\v\f";
+        const std::size_t first = std::min(line_.find_first_not_of(blanks), line_.size());
+        const std::size_t last = std::min(line_.find_first_of(blanks, first), line_.size());
+        const std::string_view w = line_.substr(first, last - first);
+        line_.remove_prefix(last);
+        return w;
+    }
+
     std::string_view text_;
     std::string source_;
     std::size_t pos_ = 0;
     int line_no_ = 0;
-    std::istringstream line_;
+    std::string_view line_; // the rest of the current line
 };
 
 // One `param <name> <value>` line into the parameters; false for an unknown name.

@@ -429,6 +429,15 @@ void World::evaluate_contacts(double shear_time_step) {
     std::fill(bodies_.force_x.begin(), bodies_.force_x.end(), 0.0);
     std::fill(bodies_.force_y.begin(), bodies_.force_y.end(), 0.0);
     std::fill(bodies_.torque.begin(), bodies_.torque.end(), 0.0);
+    // The arrays as local pointers: the byte-sized stores to a pair's flags may alias
+    // anything, and would otherwise make the compiler reload each vector's data.
+    const double *const dx = discs_.x.data(), *const dy = discs_.y.data(), *const dr = discs_.r.data();
+    const std::uint32_t* const dbody = discs_.body.data();
+    const double *const bx = bodies_.x.data(), *const by = bodies_.y.data();
+    const double *const bvx = bodies_.vx.data(), *const bvy = bodies_.vy.data();
+    const double* const bomega = bodies_.omega.data();
+    double *const force_x = bodies_.force_x.data(), *const force_y = bodies_.force_y.data();
+    double* const torque = bodies_.torque.data();
     // The material's constants; the dashpots are the pair's (made for its m_eff when it
     // entered the neighbour list).
     ContactCoefficients c = make_coefficients(settings_.material, 0.0);
@@ -438,19 +447,19 @@ void World::evaluate_contacts(double shear_time_step) {
     std::size_t touching = 0;
     for (Pair& p : pairs_) {
         const std::uint32_t i = p.i, j = p.j;
-        const double ri = discs_.r[i], rj = discs_.r[j];
+        const double ri = dr[i], rj = dr[j];
         {
             // Cheap reject of a listed pair that is apart (no sqrt): unless its centres
             // crossed (then it is pressed, on the far side of the previous normal).
-            const double dx = discs_.x[j] - discs_.x[i], dy = discs_.y[j] - discs_.y[i];
+            const double ex = dx[j] - dx[i], ey = dy[j] - dy[i];
             const double sum = ri + rj;
-            if (dx * dx + dy * dy >= sum * sum && dx * p.nx + dy * p.ny >= 0.0) {
+            if (ex * ex + ey * ey >= sum * sum && ex * p.nx + ey * p.ny >= 0.0) {
                 if (p.touch) forget_contact(p);
                 continue;
             }
         }
         const PairGeometry g =
-            disc_pair_geometry(discs_.x[i], discs_.y[i], ri, discs_.x[j], discs_.y[j], rj, p.nx, p.ny);
+            disc_pair_geometry(dx[i], dy[i], ri, dx[j], dy[j], rj, p.nx, p.ny);
         if (g.overlap <= 0.0) {
             forget_contact(p); // not touching: the contact (and its shear spring) is gone
             continue;
@@ -461,12 +470,12 @@ void World::evaluate_contacts(double shear_time_step) {
         if (g.overlap > step_max_ratio * r_small) step_max_ratio = g.overlap / r_small;
         warnings += g.overlap > warn * r_small ? 1 : 0;
         crossed += g.crossed ? 1 : 0;
-        const std::uint32_t bi = discs_.body[i], bj = discs_.body[j];
+        const std::uint32_t bi = dbody[i], bj = dbody[j];
         // Velocities of the two material points at the contact point.
-        const double aix = g.cx - bodies_.x[bi], aiy = g.cy - bodies_.y[bi];
-        const double ajx = g.cx - bodies_.x[bj], ajy = g.cy - bodies_.y[bj];
-        const double vix = bodies_.vx[bi] - bodies_.omega[bi] * aiy, viy = bodies_.vy[bi] + bodies_.omega[bi] * aix;
-        const double vjx = bodies_.vx[bj] - bodies_.omega[bj] * ajy, vjy = bodies_.vy[bj] + bodies_.omega[bj] * ajx;
+        const double aix = g.cx - bx[bi], aiy = g.cy - by[bi];
+        const double ajx = g.cx - bx[bj], ajy = g.cy - by[bj];
+        const double vix = bvx[bi] - bomega[bi] * aiy, viy = bvy[bi] + bomega[bi] * aix;
+        const double vjx = bvx[bj] - bomega[bj] * ajy, vjy = bvy[bj] + bomega[bj] * ajx;
         const double rvx = vjx - vix, rvy = vjy - viy;
         ContactKinematics kin;
         kin.overlap = g.overlap;
@@ -488,12 +497,12 @@ void World::evaluate_contacts(double shear_time_step) {
         // Force on disc i: −F_n n + F_s t.
         const double fx = -f.normal * g.nx - f.shear * g.ny;
         const double fy = -f.normal * g.ny + f.shear * g.nx;
-        bodies_.force_x[bi] += fx;
-        bodies_.force_y[bi] += fy;
-        bodies_.torque[bi] += aix * fy - aiy * fx;
-        bodies_.force_x[bj] -= fx;
-        bodies_.force_y[bj] -= fy;
-        bodies_.torque[bj] -= ajx * fy - ajy * fx;
+        force_x[bi] += fx;
+        force_y[bi] += fy;
+        torque[bi] += aix * fy - aiy * fx;
+        force_x[bj] -= fx;
+        force_y[bj] -= fy;
+        torque[bj] -= ajx * fy - ajy * fx;
     }
     profile_.contact_evaluations += static_cast<long long>(touching);
     stats_.contacts = touching;

@@ -3,7 +3,8 @@
 rockshed_add_test_suite(test_dem
   SOURCES test_contact_law.cpp test_disc_geometry.cpp test_body.cpp test_cell_list.cpp
           test_time_step.cpp test_world.cpp test_packing.cpp
-          test_scene.cpp test_scene_run.cpp test_scene_samples.cpp test_probes.cpp
+          test_scene.cpp test_scene_run.cpp test_scene_samples.cpp test_polygon.cpp
+          test_probes.cpp
           test_calibration.cpp
   LIBS rockshed::dem)
 

@@ -64,7 +64,18 @@ inline double dashpot_coefficient(double damping_ratio, double effective_mass_kg
     return 2.0 * damping_ratio * std::sqrt(effective_mass_kg * stiffness);
 }
 
-ContactCoefficients make_coefficients(const ContactMaterial& material, double effective_mass_kg);
+/// The coefficients of a pair of effective mass m_eff [kg] (0: the material's constants
+/// with no dashpots).
+inline ContactCoefficients make_coefficients(const ContactMaterial& m, double effective_mass_kg) {
+    ContactCoefficients c;
+    c.kn = m.normal_stiffness;
+    c.ks = m.shear_stiffness;
+    c.cn = dashpot_coefficient(m.normal_damping_ratio, effective_mass_kg, m.normal_stiffness);
+    c.cs = dashpot_coefficient(m.shear_damping_ratio, effective_mass_kg, m.shear_stiffness);
+    c.mu = m.friction_coefficient;
+    c.clamp_total = m.no_tension == NoTension::TotalForce;
+    return c;
+}
 
 /// Per-contact inputs at this step.
 struct ContactKinematics {
