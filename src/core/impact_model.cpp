@@ -56,7 +56,6 @@ public:
         const double geometric = y.v == 0.0 ? 0.0 : y.v * y.v * cg.projected_area_slope;
         return c_ * (cg.projected_area * accel + geometric);
     }
-    double weight() const { return model_.mass * g_; }
     double c() const { return c_; }
     double g() const { return g_; }
 
