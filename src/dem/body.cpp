@@ -9,10 +9,11 @@
 namespace rockshed::dem {
 
 MassProperties mass_properties(const std::vector<DiscDef>& discs, double density) {
-    if (discs.empty()) throw ParameterError("discs", "a body needs at least one disc");
+    if (discs.empty())
+        throw ParameterError("discs", "a body needs at least one disc");
     if (!(density > 0.0) || !std::isfinite(density))
-        throw ParameterError("density", "disc density must be > 0 kg/m^3, got " +
-                                            std::to_string(density));
+        throw ParameterError("density",
+                             "disc density must be > 0 kg/m^3, got " + std::to_string(density));
     MassProperties p;
     double sx = 0.0, sy = 0.0;
     for (const DiscDef& d : discs) {
@@ -30,7 +31,8 @@ MassProperties mass_properties(const std::vector<DiscDef>& discs, double density
     for (const DiscDef& d : discs) {
         const double m = density * units::pi * d.radius * d.radius * disc_thickness;
         const double ex = d.x - p.cx, ey = d.y - p.cy;
-        p.inertia += m * (0.5 * d.radius * d.radius + ex * ex + ey * ey); // disc m r²/2 + parallel axis
+        p.inertia +=
+            m * (0.5 * d.radius * d.radius + ex * ex + ey * ey); // disc m r²/2 + parallel axis
     }
     return p;
 }
@@ -64,7 +66,8 @@ std::vector<BodyDef> make_fixed_line(double x0, double y0, double x1, double y1,
     std::vector<BodyDef> out;
     out.reserve(static_cast<std::size_t>(intervals + 1));
     for (long k = 0; k <= intervals; ++k) {
-        const double s = intervals > 0 ? static_cast<double>(k) / static_cast<double>(intervals) : 0.0;
+        const double s =
+            intervals > 0 ? static_cast<double>(k) / static_cast<double>(intervals) : 0.0;
         BodyDef b;
         b.density = density;
         b.motion = Motion::Fixed;

@@ -12,7 +12,9 @@ namespace rockshed::dem {
 
 namespace {
 
-std::string num(double x) { return detail::num(x, 4); }
+std::string num(double x) {
+    return detail::num(x, 4);
+}
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -17,7 +17,8 @@ inline std::string num(double x, int significant = 6) {
 
 /// Throws ParameterError(key, "key: what") unless `ok`: the message names the field.
 inline void require_field(bool ok, const char* key, const std::string& what) {
-    if (!ok) throw ParameterError(key, std::string(key) + ": " + what);
+    if (!ok)
+        throw ParameterError(key, std::string(key) + ": " + what);
 }
 
 } // namespace rockshed::dem::detail

@@ -1,8 +1,8 @@
 #include "rockshed/dem/packing.hpp"
 
+#include "message_text.hpp"
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/units.hpp"
-#include "message_text.hpp"
 #include "rockshed/dem/disc_geometry.hpp"
 
 #include <algorithm>
@@ -18,7 +18,9 @@ namespace {
 
 // Uniform in [0, 1) from the top 53 bits: std::uniform_real_distribution is not
 // specified bit-for-bit, so a seed would give other packings on other libraries.
-double uniform01(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1.0p-53; }
+double uniform01(std::mt19937_64& g) {
+    return static_cast<double>(g() >> 11) * 0x1.0p-53;
+}
 
 using detail::num;
 
@@ -29,12 +31,14 @@ void require(bool ok, const char* key, const std::string& what) {
 double max_clump_speed(const World& w) {
     double vmax = 0.0;
     for (std::uint32_t b = 0; b < w.body_count(); ++b) {
-        if (w.body_motion(b) != Motion::Free) continue;
+        if (w.body_motion(b) != Motion::Free)
+            continue;
         const BodyState s = w.body_state(b);
         double rim = 0.0;
         const std::uint32_t d0 = w.body_first_disc(b);
         for (std::uint32_t d = d0; d < d0 + w.body_disc_count(b); ++d)
-            rim = std::max(rim, std::hypot(w.disc_x(d) - s.x, w.disc_y(d) - s.y) + w.disc_radius(d));
+            rim =
+                std::max(rim, std::hypot(w.disc_x(d) - s.x, w.disc_y(d) - s.y) + w.disc_radius(d));
         vmax = std::max(vmax, std::hypot(s.vx, s.vy) + std::abs(s.omega) * rim);
     }
     return vmax;
@@ -42,8 +46,8 @@ double max_clump_speed(const World& w) {
 
 // Runs until every clump is slower than rest_speed (checked every `interval` steps,
 // after t_min), or t_max. Returns {simulated time, at rest}.
-std::pair<double, bool> run_to_rest(World& w, double rest_speed, const char* phase,
-                                    double t_min, double t_max, const ProgressCallback& progress,
+std::pair<double, bool> run_to_rest(World& w, double rest_speed, const char* phase, double t_min,
+                                    double t_max, const ProgressCallback& progress,
                                     std::size_t clumps) {
     const double t0 = w.time();
     const int interval = 100;
@@ -56,8 +60,10 @@ std::pair<double, bool> run_to_rest(World& w, double rest_speed, const char* pha
             progress({phase, t, v, clumps});
             next_report += 0.1;
         }
-        if (t >= t_min && v < rest_speed) return {t, true};
-        if (t >= t_max) return {t, false};
+        if (t >= t_min && v < rest_speed)
+            return {t, true};
+        if (t >= t_max)
+            return {t, false};
     }
 }
 
@@ -111,9 +117,11 @@ WindowMeasure measure_window(const World& w, double density, double x0, double x
                              double y1) {
     WindowMeasure m{x0, x1, y0, y1, 0.0, 0.0, 0.0};
     for (std::uint32_t d = 0; d < w.disc_count(); ++d) {
-        if (w.body_motion(w.disc_body(d)) != Motion::Free) continue;
+        if (w.body_motion(w.disc_body(d)) != Motion::Free)
+            continue;
         const double x = w.disc_x(d), y = w.disc_y(d), r = w.disc_radius(d);
-        if (x + r <= x0 || x - r >= x1 || y + r <= y0 || y - r >= y1) continue;
+        if (x + r <= x0 || x - r >= x1 || y + r <= y0 || y - r >= y1)
+            continue;
         m.solid_area += disc_rectangle_area(x, y, r, x0, x1, y0, y1);
     }
     const double area = (x1 - x0) * (y1 - y0);
@@ -126,8 +134,10 @@ void measure_packing(const World& w, const PackingParams& p, PackingReport& rep)
     rep.clumps = 0;
     rep.boundary_discs = 0;
     for (std::uint32_t b = 0; b < w.body_count(); ++b) {
-        if (w.body_motion(b) == Motion::Free) ++rep.clumps;
-        if (w.body_motion(b) == Motion::Fixed) rep.boundary_discs += w.body_disc_count(b);
+        if (w.body_motion(b) == Motion::Free)
+            ++rep.clumps;
+        if (w.body_motion(b) == Motion::Fixed)
+            rep.boundary_discs += w.body_disc_count(b);
     }
     rep.discs = w.disc_count();
     const double m = p.interior_margin;
@@ -137,13 +147,15 @@ void measure_packing(const World& w, const PackingParams& p, PackingReport& rep)
     const auto columns = static_cast<std::size_t>(std::max(1.0, std::floor(p.width / p.d_max)));
     std::vector<double> top(columns, 0.0);
     for (std::uint32_t d = 0; d < w.disc_count(); ++d) {
-        if (w.body_motion(w.disc_body(d)) != Motion::Free) continue;
+        if (w.body_motion(w.disc_body(d)) != Motion::Free)
+            continue;
         const double c = std::clamp(w.disc_x(d) / p.width * static_cast<double>(columns), 0.0,
                                     static_cast<double>(columns - 1));
         const auto k = static_cast<std::size_t>(c);
         top[k] = std::max(top[k], w.disc_y(d) + w.disc_radius(d));
     }
-    rep.surface_height = std::accumulate(top.begin(), top.end(), 0.0) / static_cast<double>(columns);
+    rep.surface_height =
+        std::accumulate(top.begin(), top.end(), 0.0) / static_cast<double>(columns);
 }
 
 namespace {
@@ -185,7 +197,8 @@ Layout lay_out_in_rows(const std::vector<Grain>& grains, const PackingParams& p)
     double row_y = gap, cursor = gap, row_h = 0.0;
     std::size_t row_first = 0;
     const auto close_row = [&] {
-        for (std::size_t k = row_first; k < placed.size(); ++k) placed[k].y = row_y + 0.5 * row_h;
+        for (std::size_t k = row_first; k < placed.size(); ++k)
+            placed[k].y = row_y + 0.5 * row_h;
     };
     for (const Grain& g : grains) {
         const double size = 2.0 * clump_circumradius(g.d);
@@ -209,17 +222,20 @@ Layout lay_out_in_rows(const std::vector<Grain>& grains, const PackingParams& p)
 // y = 0 from wall to wall, the side walls outside x = 0 and x = W up to `wall_top`.
 std::vector<BodyDef> make_box(const PackingParams& p, double wall_top) {
     const double d = p.boundary_disc_diameter, rb = 0.5 * d, w = p.width;
-    std::vector<BodyDef> box = make_fixed_line(-rb, -rb, w + rb, -rb, d, p.density, BoundaryRole::Base);
+    std::vector<BodyDef> box =
+        make_fixed_line(-rb, -rb, w + rb, -rb, d, p.density, BoundaryRole::Base);
     for (BodyDef& b : make_fixed_line(-rb, rb, -rb, wall_top, d, p.density, BoundaryRole::LeftWall))
         box.push_back(std::move(b));
-    for (BodyDef& b : make_fixed_line(w + rb, rb, w + rb, wall_top, d, p.density, BoundaryRole::RightWall))
+    for (BodyDef& b :
+         make_fixed_line(w + rb, rb, w + rb, wall_top, d, p.density, BoundaryRole::RightWall))
         box.push_back(std::move(b));
     return box;
 }
 
 std::size_t count_clumps(const World& w) {
     std::size_t clumps = 0;
-    for (std::uint32_t b = 0; b < w.body_count(); ++b) clumps += w.body_motion(b) == Motion::Free;
+    for (std::uint32_t b = 0; b < w.body_count(); ++b)
+        clumps += w.body_motion(b) == Motion::Free;
     return clumps;
 }
 
@@ -228,13 +244,16 @@ void trim_to_thickness(World& w, const PackingParams& p) {
     std::vector<bool> remove(w.body_count(), false);
     for (std::uint32_t b = 0; b < w.body_count(); ++b) {
         const BodyState s = w.body_state(b);
-        if (w.body_motion(b) == Motion::Free) remove[b] = s.y > p.thickness;
-        else remove[b] = s.y > p.thickness + p.d_max;
+        if (w.body_motion(b) == Motion::Free)
+            remove[b] = s.y > p.thickness;
+        else
+            remove[b] = s.y > p.thickness + p.d_max;
     }
     w.remove_bodies(remove);
 }
 
-Packing generate_once(const PackingParams& p, double deposition_mu, const ProgressCallback& progress) {
+Packing generate_once(const PackingParams& p, double deposition_mu,
+                      const ProgressCallback& progress) {
     const auto wall_start = std::chrono::steady_clock::now();
     std::mt19937_64 rng(p.seed);
     const Layout layout = lay_out_in_rows(draw_grains(p, rng), p);
@@ -246,7 +265,8 @@ Packing generate_once(const PackingParams& p, double deposition_mu, const Progre
     World w(ws);
     for (const BodyDef& b : make_box(p, std::max(layout.fill_height, p.thickness) + p.d_max))
         w.add_body(b);
-    for (const Layout::Placed& c : layout.clumps) w.add_body(make_clump(c.x, c.y, c.d, c.angle, p.density));
+    for (const Layout::Placed& c : layout.clumps)
+        w.add_body(make_clump(c.x, c.y, c.d, c.angle, p.density));
 
     PackingReport rep;
     // Deposition: at least the free-fall time of the top row to the base.
@@ -259,7 +279,8 @@ Packing generate_once(const PackingParams& p, double deposition_mu, const Progre
 
     // Settle with the production friction.
     w.set_friction_coefficient(p.material.friction_coefficient);
-    auto [t_set, set_rest] = run_to_rest(w, p.rest_speed, "settle", 0.02, p.max_settle_time, progress, count_clumps(w));
+    auto [t_set, set_rest] =
+        run_to_rest(w, p.rest_speed, "settle", 0.02, p.max_settle_time, progress, count_clumps(w));
     rep.settle_time = t_set;
     rep.settled_at_rest = set_rest;
     rep.max_speed = max_clump_speed(w);
@@ -269,9 +290,11 @@ Packing generate_once(const PackingParams& p, double deposition_mu, const Progre
     out.params = p;
     out = extract_packing(w, out);
     measure_packing(make_world(out, ws), p, rep);
-    rep.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    rep.runtime_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     rep.deposition_friction_used = deposition_mu;
-    rep.target_reached = std::abs(rep.interior.void_ratio - p.target_void_ratio) <= p.void_ratio_tolerance;
+    rep.target_reached =
+        std::abs(rep.interior.void_ratio - p.target_void_ratio) <= p.void_ratio_tolerance;
     out.report = rep;
     return out;
 }
@@ -281,7 +304,8 @@ Packing generate_once(const PackingParams& p, double deposition_mu, const Progre
 Packing generate_packing(const PackingParams& p, const ProgressCallback& progress) {
     validate(p);
     Packing best = generate_once(p, p.deposition_friction_coefficient, progress);
-    if (!p.calibrate_deposition_friction || best.report.target_reached) return best;
+    if (!p.calibrate_deposition_friction || best.report.target_reached)
+        return best;
     // e_interior grows with the deposition friction (docs/dem.md calibration table):
     // a secant on μ, kept within [0, production μ]; the closest packing is kept.
     const double mu_max = p.material.friction_coefficient, step = 0.05;
@@ -295,9 +319,12 @@ Packing generate_packing(const PackingParams& p, const ProgressCallback& progres
         ++runs;
         runtime += next.report.runtime_s;
         const double e1 = next.report.interior.void_ratio;
-        if (std::abs(e1 - target) < std::abs(best.report.interior.void_ratio - target)) best = std::move(next);
-        if (best.report.target_reached) break;
-        if ((mu1 == 0.0 && e1 > target) || (mu1 == mu_max && e1 < target)) break; // out of reach
+        if (std::abs(e1 - target) < std::abs(best.report.interior.void_ratio - target))
+            best = std::move(next);
+        if (best.report.target_reached)
+            break;
+        if ((mu1 == 0.0 && e1 > target) || (mu1 == mu_max && e1 < target))
+            break; // out of reach
         const double mu2 = e1 != e0 ? mu1 + (target - e1) * (mu1 - mu0) / (e1 - e0)
                                     : mu1 + (e1 > target ? -step : step);
         mu0 = mu1, e0 = e1;
@@ -310,7 +337,8 @@ Packing generate_packing(const PackingParams& p, const ProgressCallback& progres
 
 World make_world(const Packing& packing, const WorldSettings& settings) {
     World w(settings);
-    for (const BodyDef& b : packing.bodies) w.add_body(b);
+    for (const BodyDef& b : packing.bodies)
+        w.add_body(b);
     for (const PackedContact& c : packing.contacts)
         w.set_contact_history(c.disc_i, c.disc_j, c.nx, c.ny, c.shear_spring_force);
     return w;
@@ -340,7 +368,8 @@ Packing extract_packing(const World& w, const Packing& like) {
     std::uint32_t next = 0;
     for (std::uint32_t b : order) {
         const std::uint32_t d0 = w.body_first_disc(b);
-        for (std::uint32_t d = d0; d < d0 + w.body_disc_count(b); ++d) new_disc[d] = next++;
+        for (std::uint32_t d = d0; d < d0 + w.body_disc_count(b); ++d)
+            new_disc[d] = next++;
         out.bodies.push_back(w.body_def(b, like.params.density));
     }
     w.for_each_contact([&](const ContactView& c) {
@@ -355,9 +384,10 @@ Packing extract_packing(const World& w, const Packing& like) {
         }
         out.contacts.push_back(pc);
     });
-    std::sort(out.contacts.begin(), out.contacts.end(), [](const PackedContact& a, const PackedContact& b) {
-        return std::tie(a.disc_i, a.disc_j) < std::tie(b.disc_i, b.disc_j);
-    });
+    std::sort(out.contacts.begin(), out.contacts.end(),
+              [](const PackedContact& a, const PackedContact& b) {
+                  return std::tie(a.disc_i, a.disc_j) < std::tie(b.disc_i, b.disc_j);
+              });
     return out;
 }
 

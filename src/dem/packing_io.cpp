@@ -32,19 +32,26 @@ std::string exact(double x) {
 
 const char* motion_name(Motion m) {
     switch (m) {
-    case Motion::Free: return "free";
-    case Motion::Fixed: return "fixed";
-    case Motion::Kinematic: return "kinematic";
+    case Motion::Free:
+        return "free";
+    case Motion::Fixed:
+        return "fixed";
+    case Motion::Kinematic:
+        return "kinematic";
     }
     return "free";
 }
 
 const char* role_name(BoundaryRole r) {
     switch (r) {
-    case BoundaryRole::None: return "none";
-    case BoundaryRole::Base: return "base";
-    case BoundaryRole::LeftWall: return "left_wall";
-    case BoundaryRole::RightWall: return "right_wall";
+    case BoundaryRole::None:
+        return "none";
+    case BoundaryRole::Base:
+        return "base";
+    case BoundaryRole::LeftWall:
+        return "left_wall";
+    case BoundaryRole::RightWall:
+        return "right_wall";
     }
     return "none";
 }
@@ -56,43 +63,50 @@ const char* no_tension_name(NoTension n) {
 // Reads the text line by line, each line as words separated by blanks; every error
 // names the source and the line.
 class LineReader {
-public:
-    LineReader(std::string_view text, std::string source) : text_(text), source_(std::move(source)) {}
+  public:
+    LineReader(std::string_view text, std::string source)
+        : text_(text), source_(std::move(source)) {}
 
     [[noreturn]] void fail(const std::string& what) const {
-        throw ComputationError(source_ + ":" + std::to_string(line_no_) + ": packing file: " + what);
+        throw ComputationError(source_ + ":" + std::to_string(line_no_) +
+                               ": packing file: " + what);
     }
     // Next line, which must start with `word`.
     void expect(const std::string& word) {
-        if (pos_ >= text_.size()) fail("unexpected end of file, expected '" + word + "'");
+        if (pos_ >= text_.size())
+            fail("unexpected end of file, expected '" + word + "'");
         const std::size_t end = std::min(text_.find('\n', pos_), text_.size());
         line_ = text_.substr(pos_, end - pos_);
         pos_ = end + 1;
         ++line_no_;
         const std::string_view w = next_word();
-        if (w != word) fail("expected '" + word + "', found '" + std::string(w) + "'");
+        if (w != word)
+            fail("expected '" + word + "', found '" + std::string(w) + "'");
     }
     std::string word() {
         const std::string_view w = next_word();
-        if (w.empty()) fail("missing field");
+        if (w.empty())
+            fail("missing field");
         return std::string(w);
     }
     double number() { return to_number(word()); }
     double to_number(const std::string& w) const {
         double x = 0.0;
         const auto r = std::from_chars(w.data(), w.data() + w.size(), x);
-        if (r.ec != std::errc() || r.ptr != w.data() + w.size()) fail("not a number: '" + w + "'");
+        if (r.ec != std::errc() || r.ptr != w.data() + w.size())
+            fail("not a number: '" + w + "'");
         return x;
     }
     unsigned long long count() {
         const std::string w = word();
         unsigned long long n = 0;
         const auto r = std::from_chars(w.data(), w.data() + w.size(), n);
-        if (r.ec != std::errc() || r.ptr != w.data() + w.size()) fail("not a count: '" + w + "'");
+        if (r.ec != std::errc() || r.ptr != w.data() + w.size())
+            fail("not a count: '" + w + "'");
         return n;
     }
 
-private:
+  private:
     std::string_view next_word() {
         constexpr std::string_view blanks = " \t\r\v\f";
         const std::size_t first = std::min(line_.find_first_not_of(blanks), line_.size());
@@ -115,40 +129,67 @@ bool set_param(PackingParams& p, const std::string& name, const std::string& val
     const auto d = [&] {
         double x = 0.0;
         const auto r = std::from_chars(value.data(), value.data() + value.size(), x);
-        if (r.ec != std::errc()) rd.fail("bad value of " + name);
+        if (r.ec != std::errc())
+            rd.fail("bad value of " + name);
         return x;
     };
     ContactMaterial& m = p.material;
-    if (name == "format" || name == "generator") return true; // checked through the key text
-    if (name == "width") p.width = d();
-    else if (name == "thickness") p.thickness = d();
-    else if (name == "d_min") p.d_min = d();
-    else if (name == "d_max") p.d_max = d();
-    else if (name == "density") p.density = d();
-    else if (name == "normal_stiffness") m.normal_stiffness = d();
-    else if (name == "shear_stiffness") m.shear_stiffness = d();
-    else if (name == "normal_damping_ratio") m.normal_damping_ratio = d();
-    else if (name == "shear_damping_ratio") m.shear_damping_ratio = d();
-    else if (name == "friction_coefficient") m.friction_coefficient = d();
+    if (name == "format" || name == "generator")
+        return true; // checked through the key text
+    if (name == "width")
+        p.width = d();
+    else if (name == "thickness")
+        p.thickness = d();
+    else if (name == "d_min")
+        p.d_min = d();
+    else if (name == "d_max")
+        p.d_max = d();
+    else if (name == "density")
+        p.density = d();
+    else if (name == "normal_stiffness")
+        m.normal_stiffness = d();
+    else if (name == "shear_stiffness")
+        m.shear_stiffness = d();
+    else if (name == "normal_damping_ratio")
+        m.normal_damping_ratio = d();
+    else if (name == "shear_damping_ratio")
+        m.shear_damping_ratio = d();
+    else if (name == "friction_coefficient")
+        m.friction_coefficient = d();
     else if (name == "no_tension")
         m.no_tension = value == "spring_only" ? NoTension::SpringOnly : NoTension::TotalForce;
-    else if (name == "deposition_friction_coefficient") p.deposition_friction_coefficient = d();
-    else if (name == "boundary_disc_diameter") p.boundary_disc_diameter = d();
-    else if (name == "time_step") p.time_step = d();
-    else if (name == "target_void_ratio") p.target_void_ratio = d();
-    else if (name == "calibrate_deposition_friction") p.calibrate_deposition_friction = d() != 0.0;
-    else if (name == "void_ratio_tolerance") p.void_ratio_tolerance = d();
-    else if (name == "max_calibration_runs") p.max_calibration_runs = static_cast<int>(d());
-    else if (name == "fill_factor") p.fill_factor = d();
-    else if (name == "rest_speed") p.rest_speed = d();
-    else if (name == "deposition_rest_speed") p.deposition_rest_speed = d();
-    else if (name == "max_deposition_time") p.max_deposition_time = d();
-    else if (name == "max_settle_time") p.max_settle_time = d();
-    else if (name == "interior_margin") p.interior_margin = d();
+    else if (name == "deposition_friction_coefficient")
+        p.deposition_friction_coefficient = d();
+    else if (name == "boundary_disc_diameter")
+        p.boundary_disc_diameter = d();
+    else if (name == "time_step")
+        p.time_step = d();
+    else if (name == "target_void_ratio")
+        p.target_void_ratio = d();
+    else if (name == "calibrate_deposition_friction")
+        p.calibrate_deposition_friction = d() != 0.0;
+    else if (name == "void_ratio_tolerance")
+        p.void_ratio_tolerance = d();
+    else if (name == "max_calibration_runs")
+        p.max_calibration_runs = static_cast<int>(d());
+    else if (name == "fill_factor")
+        p.fill_factor = d();
+    else if (name == "rest_speed")
+        p.rest_speed = d();
+    else if (name == "deposition_rest_speed")
+        p.deposition_rest_speed = d();
+    else if (name == "max_deposition_time")
+        p.max_deposition_time = d();
+    else if (name == "max_settle_time")
+        p.max_settle_time = d();
+    else if (name == "interior_margin")
+        p.interior_margin = d();
     else if (name == "seed") {
         const auto r = std::from_chars(value.data(), value.data() + value.size(), p.seed);
-        if (r.ec != std::errc()) rd.fail("bad seed");
-    } else return false;
+        if (r.ec != std::errc())
+            rd.fail("bad seed");
+    } else
+        return false;
     return true;
 }
 
@@ -156,8 +197,8 @@ void read_header(LineReader& rd) {
     rd.expect(magic);
     const auto version = rd.count();
     if (version != static_cast<unsigned long long>(format_version))
-        rd.fail("format version " + std::to_string(version) + " is not read by this program (it reads " +
-                std::to_string(format_version) +
+        rd.fail("format version " + std::to_string(version) +
+                " is not read by this program (it reads " + std::to_string(format_version) +
                 ", whose bodies carry their boundary role); generate the packing again");
 }
 
@@ -174,7 +215,8 @@ PackingParams read_params(LineReader& rd) {
         const std::string name = rd.word();
         const std::string value = rd.word();
         key_text += name + " " + value + "\n";
-        if (!set_param(p, name, value, rd)) rd.fail("unknown parameter '" + name + "'");
+        if (!set_param(p, name, value, rd))
+            rd.fail("unknown parameter '" + name + "'");
     }
     if (key_text != packing_key_text(p) || key != packing_key(p))
         rd.fail("parameters do not match the key (edited or from another version)");
@@ -184,7 +226,8 @@ PackingParams read_params(LineReader& rd) {
 void read_report(LineReader& rd, PackingReport& r) {
     const auto report = [&](const char* name) {
         rd.expect("report");
-        if (rd.word() != name) rd.fail(std::string("expected report ") + name);
+        if (rd.word() != name)
+            rd.fail(std::string("expected report ") + name);
         return rd.number();
     };
     r.deposition_time = report("deposition_time");
@@ -201,15 +244,17 @@ void read_report(LineReader& rd, PackingReport& r) {
 Motion read_motion(LineReader& rd) {
     const std::string m = rd.word();
     for (Motion x : {Motion::Free, Motion::Fixed, Motion::Kinematic})
-        if (m == motion_name(x)) return x;
+        if (m == motion_name(x))
+            return x;
     rd.fail("unknown motion '" + m + "'");
 }
 
 BoundaryRole read_role(LineReader& rd) {
     const std::string r = rd.word();
-    for (BoundaryRole x : {BoundaryRole::None, BoundaryRole::Base, BoundaryRole::LeftWall,
-                           BoundaryRole::RightWall})
-        if (r == role_name(x)) return x;
+    for (BoundaryRole x :
+         {BoundaryRole::None, BoundaryRole::Base, BoundaryRole::LeftWall, BoundaryRole::RightWall})
+        if (r == role_name(x))
+            return x;
     rd.fail("unknown boundary role '" + r + "' (none, base, left_wall or right_wall)");
 }
 
@@ -231,7 +276,8 @@ std::size_t read_bodies(LineReader& rd, Packing& pk) {
             rd.expect("disc");
             DiscDef d;
             d.x = rd.number(), d.y = rd.number(), d.radius = rd.number();
-            if (!(d.radius > 0.0)) rd.fail("disc radius must be > 0");
+            if (!(d.radius > 0.0))
+                rd.fail("disc radius must be > 0");
             body.discs.push_back(d);
         }
         discs += body.discs.size();
@@ -247,7 +293,8 @@ void read_contacts(LineReader& rd, Packing& pk, std::size_t discs) {
         rd.expect("contact");
         PackedContact c;
         const auto i = rd.count(), j = rd.count();
-        if (i >= discs || j >= discs || i >= j) rd.fail("bad disc indices of a contact");
+        if (i >= discs || j >= discs || i >= j)
+            rd.fail("bad disc indices of a contact");
         c.disc_i = static_cast<std::uint32_t>(i);
         c.disc_j = static_cast<std::uint32_t>(j);
         c.nx = rd.number(), c.ny = rd.number(), c.shear_spring_force = rd.number();
@@ -304,7 +351,8 @@ std::string packing_to_text(const Packing& pk) {
     o << magic << " " << format_version << "\n";
     o << "key " << packing_key(pk.params) << "\n";
     std::istringstream params(packing_key_text(pk.params));
-    for (std::string l; std::getline(params, l);) o << "param " << l << "\n";
+    for (std::string l; std::getline(params, l);)
+        o << "param " << l << "\n";
     const PackingReport& r = pk.report;
     o << "report deposition_time " << exact(r.deposition_time) << "\n"
       << "report settle_time " << exact(r.settle_time) << "\n"

@@ -141,7 +141,9 @@ std::vector<Point> points_along(const std::vector<Point>& c, int count) {
     std::vector<Point> out;
     std::size_t i = 0;
     double walked = 0.0;
-    const auto segment = [&](std::size_t k) { return std::hypot(c[k + 1].x - c[k].x, c[k + 1].y - c[k].y); };
+    const auto segment = [&](std::size_t k) {
+        return std::hypot(c[k + 1].x - c[k].x, c[k + 1].y - c[k].y);
+    };
     for (int j = 0; j < count; ++j) {
         const double s = total * j / count;
         while (i + 2 < c.size() && walked + segment(i) < s) {

@@ -16,7 +16,9 @@ namespace rockshed::dem {
 
 namespace {
 
-std::string num(double x, int significant = 4) { return detail::num(x, significant); }
+std::string num(double x, int significant = 4) {
+    return detail::num(x, significant);
+}
 
 void require(bool ok, const char* key, const std::string& what) {
     if (!ok)
@@ -117,7 +119,8 @@ void describe_derived(SceneInfo& info, const World& w, const SceneParams& p, dou
         if (w.body_motion(b) == Motion::Free)
             d.lightest_body_mass = std::min(d.lightest_body_mass, w.body_mass(b));
     if (std::isfinite(d.lightest_body_mass)) {
-        const ContactCoefficients c = pair_coefficients(w.settings().material, d.lightest_body_mass);
+        const ContactCoefficients c =
+            pair_coefficients(w.settings().material, d.lightest_body_mass);
         d.normal_dashpot = c.cn;
         d.shear_dashpot = c.cs;
     } else {
@@ -130,7 +133,8 @@ void describe_derived(SceneInfo& info, const World& w, const SceneParams& p, dou
 }
 
 // The block placed on the cushion and added to the world; the layout the probe reads.
-detail::SceneLayout add_block(World& w, const SceneParams& p, const Packing& packing, SceneInfo& info) {
+detail::SceneLayout add_block(World& w, const SceneParams& p, const Packing& packing,
+                              SceneInfo& info) {
     const PackingParams& pk = packing.params;
     detail::SceneLayout layout;
     detail::find_boundary(w, layout);
@@ -173,7 +177,8 @@ void read_wave_speeds(DemRunSummary& sum, const detail::SteppedRun& run,
     sum.arrival_time = arrival.time;
     sum.wave_speed_arrival = arrival_wave_speed(arrival, sum.layer_thickness);
     if (!(sum.arrival_found && sum.arrival_time > 0.0))
-        sum.warnings.push_back("the transmitted force never rose " + num(p.arrival_threshold / 1e3) +
+        sum.warnings.push_back("the transmitted force never rose " +
+                               num(p.arrival_threshold / 1e3) +
                                " kN/m over its static value: no arrival wave speed");
     LoadingSpec spec;
     spec.density = info.density;
@@ -249,10 +254,11 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
 
     // The read-outs over the samples, with the paper's moving average (Sect. 2.3).
     res.samples = run.samples;
-    const double static_ft = run.steps.front().base; // the packing at rest, before the block touches
-    apply_moving_average(res.samples,
-                         static_cast<int>(std::lround(p.average_window / (2.0 * p.output_interval))),
-                         static_ft);
+    const double static_ft =
+        run.steps.front().base; // the packing at rest, before the block touches
+    apply_moving_average(
+        res.samples, static_cast<int>(std::lround(p.average_window / (2.0 * p.output_interval))),
+        static_ft);
     sum.static_transmitted_force = static_ft;
     copy_peaks(sum, read_peaks(res.samples));
     const double M = w.body_mass(layout.block), v_end = -w.body_state(layout.block).vy;

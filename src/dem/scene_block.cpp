@@ -120,7 +120,8 @@ std::vector<DiscDef> surface_discs(const Polygon& core_poly, double rho, double 
     for (std::size_t c = 0; c < corners.size(); ++c) {
         const std::vector<Point> edge =
             polygon::chain(core_poly, corners[c], corners[(c + 1) % corners.size()]);
-        const int m = std::max(1, static_cast<int>(std::ceil(polygon::length(edge) / spacing - 1e-9)));
+        const int m =
+            std::max(1, static_cast<int>(std::ceil(polygon::length(edge) / spacing - 1e-9)));
         for (const Point& p : polygon::points_along(edge, m))
             discs.push_back({p.x, p.y, rho});
     }
@@ -149,8 +150,8 @@ std::vector<Point> lattice_points(const Polygon& core_poly, const polygon::Momen
 // the body's inertia I(λ) equals that of the solid shape (bisection on λ); a denser
 // lattice when even λ = 0.05 carries too much.
 std::vector<DiscDef> with_interior(const std::vector<DiscDef>& surface, const Polygon& core_poly,
-                                   const polygon::Moments& solid, double solid_inertia,
-                                   double mass, double rho, double lattice) {
+                                   const polygon::Moments& solid, double solid_inertia, double mass,
+                                   double rho, double lattice) {
     std::vector<DiscDef> best = surface;
     for (int attempt = 0; attempt < 6; ++attempt, lattice /= std::sqrt(2.0)) {
         const std::vector<Point> grid = lattice_points(core_poly, solid, lattice);

@@ -17,11 +17,13 @@ ObservationCells observation_cells(double cs, double width, double thickness, do
     ObservationCells out;
     const int rows = static_cast<int>(std::floor(thickness / cs + 1e-9));
     if (rows < 2)
-        throw ParameterError("cell_size", "cell_size: the cushion holds fewer than two rows of cells");
+        throw ParameterError("cell_size",
+                             "cell_size: the cushion holds fewer than two rows of cells");
     out.y0 = (rows - 2) * cs; // the uppermost row is excluded (seed paper Sect. 2.3)
     out.y1 = (rows - 1) * cs;
     for (int i = 0; (i + 1) * cs <= width + 1e-9; ++i)
-        if (i * cs >= xc - 0.5 * block_width - 1e-9 && (i + 1) * cs <= xc + 0.5 * block_width + 1e-9)
+        if (i * cs >= xc - 0.5 * block_width - 1e-9 &&
+            (i + 1) * cs <= xc + 0.5 * block_width + 1e-9)
             out.x.push_back({i * cs, (i + 1) * cs});
     if (out.x.empty()) {
         const double i = std::floor(xc / cs);
@@ -106,7 +108,8 @@ void SceneProbe::discard_interval() {
 
 double SceneProbe::penetration(const World& w) const {
     double lowest = std::numeric_limits<double>::infinity();
-    for (std::uint32_t d = layout_.block_first_disc; d < layout_.block_first_disc + layout_.block_discs; ++d)
+    for (std::uint32_t d = layout_.block_first_disc;
+         d < layout_.block_first_disc + layout_.block_discs; ++d)
         lowest = std::min(lowest, w.disc_y(d) - w.disc_radius(d));
     return layout_.contact_level - lowest;
 }
@@ -137,13 +140,20 @@ const DemSample& SceneProbe::close_interval(const World& w) {
 
 std::string end_reason_text(EndReason reason, double end_penetration) {
     switch (reason) {
-    case EndReason::None: return "";
-    case EndReason::Duration: return "the requested duration";
-    case EndReason::MaxDuration: return "max_duration";
-    case EndReason::EndPenetration: return "the end penetration S = " + num(end_penetration, 4) + " m";
-    case EndReason::ReboundOver: return "the rebound is over (the block moves down again)";
-    case EndReason::LeftCushion: return "the block left the cushion";
-    case EndReason::AtRest: return "the block is at rest";
+    case EndReason::None:
+        return "";
+    case EndReason::Duration:
+        return "the requested duration";
+    case EndReason::MaxDuration:
+        return "max_duration";
+    case EndReason::EndPenetration:
+        return "the end penetration S = " + num(end_penetration, 4) + " m";
+    case EndReason::ReboundOver:
+        return "the rebound is over (the block moves down again)";
+    case EndReason::LeftCushion:
+        return "the block left the cushion";
+    case EndReason::AtRest:
+        return "the block is at rest";
     }
     return "";
 }
@@ -173,8 +183,8 @@ EndReason stop_rule(const DemSample& s, double run_time, const SceneParams& p,
     return EndReason::None;
 }
 
-EndReason step_until_stop(SceneProbe& probe, World& w, const SceneParams& p,
-                          double end_penetration, const RunCallbacks& cb) {
+EndReason step_until_stop(SceneProbe& probe, World& w, const SceneParams& p, double end_penetration,
+                          const RunCallbacks& cb) {
     StopState stop;
     double next_progress = 0.0, next_snapshot = 0.0;
     while (true) {
@@ -191,7 +201,8 @@ EndReason step_until_stop(SceneProbe& probe, World& w, const SceneParams& p,
         }
         const DemSample& s = probe.close_interval(w);
         if (cb.progress && w.time() >= next_progress) {
-            cb.progress({s.time, s.penetration, s.velocity, s.impact_force, w.stats().max_overlap_ratio});
+            cb.progress(
+                {s.time, s.penetration, s.velocity, s.impact_force, w.stats().max_overlap_ratio});
             next_progress += 0.005;
         }
         if (cb.snapshot && p.snapshot_interval > 0.0 && s.time >= next_snapshot - 1e-12) {

@@ -20,17 +20,16 @@ namespace rockshed::dem::detail {
 /// The cells of seed paper Fig. 7 under the block: the row below the excluded
 /// uppermost row, the cells lying wholly under the block (or the one under its centre).
 struct ObservationCells {
-    double y0 = 0.0, y1 = 0.0;                 ///< the row [m]
-    std::vector<std::pair<double, double>> x;  ///< [x0, x1] of each cell [m]
+    double y0 = 0.0, y1 = 0.0;                ///< the row [m]
+    std::vector<std::pair<double, double>> x; ///< [x0, x1] of each cell [m]
 };
 /// Throws ParameterError (key cell_size) if the cushion holds fewer than two rows.
-ObservationCells observation_cells(double cell_size, double cushion_width,
-                                   double cushion_thickness, double x_centre,
-                                   double block_width);
+ObservationCells observation_cells(double cell_size, double cushion_width, double cushion_thickness,
+                                   double x_centre, double block_width);
 
 /// Which bodies the probe reads.
 struct SceneLayout {
-    std::uint32_t block = 0;                ///< the block's body
+    std::uint32_t block = 0; ///< the block's body
     std::uint32_t block_first_disc = 0, block_discs = 0;
     std::vector<std::uint32_t> base, walls; ///< bodies with the role Base, LeftWall/RightWall
     double contact_level = 0.0;             ///< y where S = 0 [m]
@@ -42,8 +41,8 @@ struct SceneLayout {
 void find_boundary(const World& world, SceneLayout& layout);
 
 struct PlacedBlock {
-    BlockBody block;             ///< as built (a free body), lowest point at contact_level + gap
-    double contact_level = 0.0;  ///< top of the grains under the block [m]
+    BlockBody block;            ///< as built (a free body), lowest point at contact_level + gap
+    double contact_level = 0.0; ///< top of the grains under the block [m]
 };
 /// The block centred at x_centre, its lowest point `gap` above the highest free disc
 /// under it (no initial overlap).
@@ -54,11 +53,11 @@ StepForces read_step_forces(const World& world, const SceneLayout& layout);
 
 /// Everything the stepping loop measured.
 struct SteppedRun {
-    std::vector<DemSample> samples;  ///< interval means and states; averages not yet filled
-    std::vector<StepForces> steps;   ///< every step from the start
-    std::size_t contact_step = 0;    ///< index in `steps` of the first contact
-    double contact_time = 0.0;       ///< run time of the first contact (t = 0) [s]
-    double impulse = 0.0;            ///< ∫ F_f dt by the trapezoid [N·s/m]
+    std::vector<DemSample> samples; ///< interval means and states; averages not yet filled
+    std::vector<StepForces> steps;  ///< every step from the start
+    std::size_t contact_step = 0;   ///< index in `steps` of the first contact
+    double contact_time = 0.0;      ///< run time of the first contact (t = 0) [s]
+    double impulse = 0.0;           ///< ∫ F_f dt by the trapezoid [N·s/m]
 };
 
 /// The probe: fed after every step, it keeps the step series, detects the first
@@ -66,7 +65,7 @@ struct SteppedRun {
 /// trapezoid (velocity Verlet changes v by Δt (F_n + F_{n+1}) / 2m + g Δt, so the
 /// interval means carry the integrator's exact impulse).
 class SceneProbe {
-public:
+  public:
     SceneProbe(const SceneLayout& layout, int steps_per_sample, double time_step);
 
     /// After each step; true at the step of the first contact, where the sample grid
@@ -84,7 +83,7 @@ public:
     const SteppedRun& run() const { return run_; }
     SteppedRun take_run() { return std::move(run_); }
 
-private:
+  private:
     double penetration(const World& world) const;
     double observation_stress(const World& world) const;
 
@@ -92,7 +91,7 @@ private:
     int steps_per_sample_;
     double time_step_;
     bool contact_ = false;
-    StepForces prev_;                              // the previous step's forces
+    StepForces prev_;                                          // the previous step's forces
     double sum_block_ = 0.0, sum_base_ = 0.0, sum_wall_ = 0.0; // trapezoid sums of the interval
     double interval_max_overlap_ = 0.0;
     SteppedRun run_;

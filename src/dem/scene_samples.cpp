@@ -44,14 +44,15 @@ PeakReadout read_peaks(const std::vector<DemSample>& samples) {
         if (s.impact_force_avg > r.peak_impact_force)
             r.peak_impact_force = s.impact_force_avg, r.time_to_peak = s.time;
         if (s.transmitted_force_avg > r.peak_transmitted_force)
-            r.peak_transmitted_force = s.transmitted_force_avg,
-            r.time_to_peak_transmitted = s.time;
-        r.peak_transmitted_dynamic = std::max(r.peak_transmitted_dynamic, s.transmitted_dynamic_avg);
+            r.peak_transmitted_force = s.transmitted_force_avg, r.time_to_peak_transmitted = s.time;
+        r.peak_transmitted_dynamic =
+            std::max(r.peak_transmitted_dynamic, s.transmitted_dynamic_avg);
         if (s.penetration > r.max_penetration)
             r.max_penetration = s.penetration, r.time_of_max_penetration = s.time;
     }
     // F_t / F_f (seed paper Sect. 1, Fig. 1), the transmitted force over its static value.
-    r.force_ratio = r.peak_impact_force > 0.0 ? r.peak_transmitted_dynamic / r.peak_impact_force : 0.0;
+    r.force_ratio =
+        r.peak_impact_force > 0.0 ? r.peak_transmitted_dynamic / r.peak_impact_force : 0.0;
     for (const DemSample& s : samples)
         if (s.time > r.time_of_max_penetration)
             r.rebound_velocity = std::max(r.rebound_velocity, -s.velocity);
@@ -60,11 +61,13 @@ PeakReadout read_peaks(const std::vector<DemSample>& samples) {
 
 ArrivalReadout read_arrival(const std::vector<StepForces>& steps, const ArrivalSpec& spec) {
     ArrivalReadout r;
-    if (steps.empty()) return r;
+    if (steps.empty())
+        return r;
     const double static_force = steps.front().base; // the packing at rest, before the block touches
     for (std::size_t k = spec.contact_step; k < steps.size(); ++k) {
         const StepForces& now = steps[k];
-        if (!(now.base - static_force >= spec.threshold)) continue;
+        if (!(now.base - static_force >= spec.threshold))
+            continue;
         const double prev_time = k > 0 ? steps[k - 1].time : spec.start_time;
         const double prev_base = k > 0 ? steps[k - 1].base : static_force;
         // Linear between the two steps around the crossing (seed paper Fig. 5).
@@ -78,7 +81,8 @@ ArrivalReadout read_arrival(const std::vector<StepForces>& steps, const ArrivalS
 }
 
 double arrival_wave_speed(const ArrivalReadout& arrival, double layer_thickness) {
-    if (!arrival.found || !(arrival.time > 0.0)) return 0.0;
+    if (!arrival.found || !(arrival.time > 0.0))
+        return 0.0;
     return layer_thickness / arrival.time; // Vσ = T / t_p (seed paper Sect. 2.4)
 }
 
@@ -98,7 +102,8 @@ LoadingWindowMean loading_window_mean(const std::vector<DemSample>& samples,
             m.start = s.time;
         m.end = s.time;
         stress += s.impact_force_avg / a; // σ = F / A' (seed paper Sect. 5.1)
-        ratio += s.impact_force_avg / (density * s.velocity * a); // Vσ = F / (ρ v A'), Sect. 5.1 inverted
+        ratio += s.impact_force_avg /
+                 (density * s.velocity * a); // Vσ = F / (ρ v A'), Sect. 5.1 inverted
         ++m.count;
     }
     if (m.count > 0)
@@ -123,7 +128,8 @@ LoadingReadout read_loading(const std::vector<DemSample>& samples,
             r.mean = m;
             // The reflected wave is back at t_r = 2 T / Vσ; the moving average reaches
             // half a window ahead.
-            const double next = 2.0 * spec.layer_thickness / m.wave_speed - 0.5 * spec.average_window;
+            const double next =
+                2.0 * spec.layer_thickness / m.wave_speed - 0.5 * spec.average_window;
             if (std::abs(next - w.end_time) < 0.5 * spec.output_interval)
                 break;
             w.end_time = next;
@@ -145,13 +151,15 @@ ObservationReadout read_observation(const std::vector<DemSample>& samples, doubl
             continue;
         const double wgt =
             b.penetration > a.penetration
-                ? std::clamp((penetration - a.penetration) / (b.penetration - a.penetration), 0.0, 1.0)
+                ? std::clamp((penetration - a.penetration) / (b.penetration - a.penetration), 0.0,
+                             1.0)
                 : 1.0;
         const auto lerp = [&](double x, double y) { return x + wgt * (y - x); };
         r.reached = true;
         r.velocity = lerp(a.velocity, b.velocity);
         r.mean_stress = lerp(a.cell_mean_stress, b.cell_mean_stress);
-        r.impact_stress = lerp(a.impact_force_avg, b.impact_force_avg) / block_width; // σf = F_f / D (Sect. 3.2)
+        r.impact_stress =
+            lerp(a.impact_force_avg, b.impact_force_avg) / block_width; // σf = F_f / D (Sect. 3.2)
         break;
     }
     return r;

@@ -12,11 +12,10 @@ namespace rockshed::dem {
 
 using detail::num;
 
-ContactMass contact_mass(double mass, double inertia, double centre_distance,
-                         double rim_distance) {
+ContactMass contact_mass(double mass, double inertia, double centre_distance, double rim_distance) {
     if (!(mass > 0.0) || !(inertia > 0.0) || !std::isfinite(mass) || !std::isfinite(inertia))
-        throw ParameterError("mass", "mass: a body needs a mass and an inertia > 0, got m = " +
-                                         num(mass) + " kg");
+        throw ParameterError(
+            "mass", "mass: a body needs a mass and an inertia > 0, got m = " + num(mass) + " kg");
     ContactMass c;
     c.normal = 1.0 / (1.0 / mass + centre_distance * centre_distance / inertia);
     c.shear = 1.0 / (1.0 / mass + rim_distance * rim_distance / inertia);

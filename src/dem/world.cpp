@@ -1,7 +1,7 @@
 #include "rockshed/dem/world.hpp"
 
-#include "rockshed/core/error.hpp"
 #include "message_text.hpp"
+#include "rockshed/core/error.hpp"
 #include "rockshed/dem/disc_geometry.hpp"
 #include "rockshed/dem/time_step.hpp"
 
@@ -21,7 +21,7 @@ using Clock = std::chrono::steady_clock;
 // Times the stages of one step: each lap adds the time since the previous one to its
 // stage.
 class StageClock {
-public:
+  public:
     explicit StageClock(StepProfile& profile) : profile_(profile), t0_(Clock::now()) {}
     void lap(StepStage stage) {
         const auto t1 = Clock::now();
@@ -29,7 +29,7 @@ public:
         t0_ = t1;
     }
 
-private:
+  private:
     StepProfile& profile_;
     Clock::time_point t0_;
 };
@@ -38,7 +38,8 @@ private:
 // order: entry k becomes the old entry kept[k].
 template <class Arrays> void keep_entries(Arrays& arrays, const std::vector<std::uint32_t>& kept) {
     arrays.for_each_array([&kept](auto& column) {
-        for (std::size_t k = 0; k < kept.size(); ++k) column[k] = column[kept[k]];
+        for (std::size_t k = 0; k < kept.size(); ++k)
+            column[k] = column[kept[k]];
         column.resize(kept.size());
     });
 }
@@ -48,7 +49,8 @@ template <class Arrays> void keep_entries(Arrays& arrays, const std::vector<std:
 // |dθ| < 1e-2 (next terms dθ⁷/5040, dθ⁸/40320 < 1e-18), instead of a sincos call; a
 // Newton step keeps c² + s² = 1.
 void rotate(double& c, double& s, double da) {
-    if (da == 0.0) return;
+    if (da == 0.0)
+        return;
     double cd, sd;
     if (std::abs(da) < 1e-2) {
         const double a2 = da * da;
@@ -74,15 +76,15 @@ void require(bool ok, const char* key, const std::string& what) {
 
 double StepProfile::total() const {
     double s = 0.0;
-    for (double x : seconds) s += x;
+    for (double x : seconds)
+        s += x;
     return s;
 }
 
 void validate(const WorldSettings& s) {
     require(std::isfinite(s.time_step) && s.time_step > 0.0, "time_step",
             "must be > 0 s, got " + num(s.time_step));
-    require(std::isfinite(s.gravity_x) && std::isfinite(s.gravity_y), "gravity",
-            "must be finite");
+    require(std::isfinite(s.gravity_x) && std::isfinite(s.gravity_y), "gravity", "must be finite");
     require(s.time_step_safety > 0.0 && s.time_step_safety <= 1.0, "time_step_safety",
             "must be in (0, 1], got " + num(s.time_step_safety));
     require(std::isfinite(s.verlet_skin) && s.verlet_skin >= 0.0, "verlet_skin",
@@ -97,7 +99,9 @@ void validate(const WorldSettings& s) {
     validate(s.material);
 }
 
-World::World(const WorldSettings& settings) : settings_(settings) { validate(settings_); }
+World::World(const WorldSettings& settings) : settings_(settings) {
+    validate(settings_);
+}
 
 std::uint32_t World::add_body(const BodyDef& def) {
     const MassProperties p = mass_properties(def.discs, def.density);
@@ -144,7 +148,8 @@ void World::remove_bodies(const std::vector<bool>& remove) {
     std::vector<std::uint32_t> kept_bodies, kept_discs, new_disc(disc_count(), invalid);
     std::vector<std::uint32_t> new_first{0};
     for (std::uint32_t b = 0; b < body_count(); ++b) {
-        if (remove[b]) continue;
+        if (remove[b])
+            continue;
         for (std::uint32_t d = bodies_.first_disc[b]; d < bodies_.first_disc[b + 1]; ++d) {
             new_disc[d] = static_cast<std::uint32_t>(kept_discs.size());
             kept_discs.push_back(d);
@@ -160,7 +165,8 @@ void World::remove_bodies(const std::vector<bool>& remove) {
     std::size_t np = 0;
     for (const Pair& p : pairs_) {
         const std::uint32_t i = new_disc[p.i], j = new_disc[p.j];
-        if (i == invalid || j == invalid) continue;
+        if (i == invalid || j == invalid)
+            continue;
         pairs_[np] = p;
         pairs_[np].i = i;
         pairs_[np].j = j;
@@ -190,7 +196,8 @@ double World::critical_time_step() const {
     // with ω², so the smallest over the bodies is that of the largest ω².
     double limit = std::numeric_limits<double>::infinity();
     for (std::uint32_t b = 0; b < body_count(); ++b) {
-        if (bodies_.motion[b] != Motion::Free) continue;
+        if (bodies_.motion[b] != Motion::Free)
+            continue;
         double rho = 0.0, rim = 0.0;
         for (std::uint32_t d = bodies_.first_disc[b]; d < bodies_.first_disc[b + 1]; ++d) {
             const double l = std::hypot(discs_.local_x[d], discs_.local_y[d]);
@@ -235,14 +242,16 @@ void World::set_body_velocity(std::uint32_t b, double vx, double vy, double omeg
 }
 
 void World::prepare_pairs() {
-    if (pairs_built_) return;
+    if (pairs_built_)
+        return;
     min_radius_ = std::numeric_limits<double>::infinity();
     max_radius_ = 0.0;
     for (double r : discs_.r) {
         min_radius_ = std::min(min_radius_, r);
         max_radius_ = std::max(max_radius_, r);
     }
-    if (discs_.r.empty()) min_radius_ = max_radius_ = 0.0;
+    if (discs_.r.empty())
+        min_radius_ = max_radius_ = 0.0;
     skin_ = settings_.verlet_skin > 0.0 ? settings_.verlet_skin : 0.5 * min_radius_;
     update_disc_positions();
     rebuild_pairs();
@@ -250,7 +259,8 @@ void World::prepare_pairs() {
 }
 
 void World::ensure_ready() {
-    if (ready_) return;
+    if (ready_)
+        return;
     validate(settings_);
     const double limit = stable_time_step();
     if (settings_.time_step > limit)
@@ -259,7 +269,8 @@ void World::ensure_ready() {
             "time_step: time step " + num(settings_.time_step) + " s exceeds the stability limit " +
                 num(limit) + " s (" + num(settings_.time_step_safety) +
                 " x (2/w)(sqrt(1+h^2)-h) with w = sqrt(k/m_eff) of the lightest body pair, "
-                "critical " + num(critical_time_step()) + " s)");
+                "critical " +
+                num(critical_time_step()) + " s)");
     prepare_pairs();
     max_ref_disp2_ = 0.0;
     evaluate_contacts(0.0); // forces at the current state; no shear increment yet
@@ -293,7 +304,8 @@ void World::integrate_positions() {
     BodyArrays& a = bodies_;
     const std::size_t n = body_count();
     for (std::size_t b = 0; b < n; ++b) {
-        if (a.motion[b] == Motion::Fixed) continue;
+        if (a.motion[b] == Motion::Fixed)
+            continue;
         if (a.motion[b] == Motion::Free) {
             // First half kick with F_n (contact forces + gravity).
             a.vx[b] += half * (a.force_x[b] * a.inv_mass[b] + gx);
@@ -309,7 +321,8 @@ void World::integrate_positions() {
     }
     update_disc_positions();
     const double limit = settings_.max_step_displacement_ratio * min_radius_;
-    if (!(max_step_disp2_ <= limit * limit)) throw_runaway();
+    if (!(max_step_disp2_ <= limit * limit))
+        throw_runaway();
 }
 
 void World::throw_runaway() const {
@@ -318,19 +331,19 @@ void World::throw_runaway() const {
     const double limit = settings_.max_step_displacement_ratio * min_radius_;
     for (std::uint32_t d = 0; d < disc_count(); ++d) {
         const std::uint32_t b = discs_.body[d];
-        const double v = std::hypot(bodies_.vx[b], bodies_.vy[b]) +
-                         std::abs(bodies_.omega[b]) * std::hypot(discs_.local_x[d], discs_.local_y[d]);
+        const double v =
+            std::hypot(bodies_.vx[b], bodies_.vy[b]) +
+            std::abs(bodies_.omega[b]) * std::hypot(discs_.local_x[d], discs_.local_y[d]);
         if (!std::isfinite(discs_.x[d]) || !std::isfinite(discs_.y[d]) || !std::isfinite(v))
             throw ComputationError("DEM state became non-finite at t = " + num(time_) +
                                    " s (body " + std::to_string(b) +
                                    "): the run is unstable; reduce the time step");
         if (v * dt > limit)
-            throw ComputationError("DEM run blew up at t = " + num(time_) + " s: body " +
-                                   std::to_string(b) + " moves " + num(v * dt) +
-                                   " m in one step (speed " + num(v) + " m/s), more than " +
-                                   num(settings_.max_step_displacement_ratio) +
-                                   " x the smallest disc radius " + num(min_radius_) +
-                                   " m; reduce the time step or check the stiffness");
+            throw ComputationError(
+                "DEM run blew up at t = " + num(time_) + " s: body " + std::to_string(b) +
+                " moves " + num(v * dt) + " m in one step (speed " + num(v) + " m/s), more than " +
+                num(settings_.max_step_displacement_ratio) + " x the smallest disc radius " +
+                num(min_radius_) + " m; reduce the time step or check the stiffness");
     }
     throw ComputationError("DEM run blew up at t = " + num(time_) + " s");
 }
@@ -339,7 +352,8 @@ void World::update_disc_positions() {
     double step2 = 0.0, ref2 = max_ref_disp2_;
     const std::size_t n = body_count();
     for (std::size_t b = 0; b < n; ++b) {
-        if (bodies_.motion[b] == Motion::Fixed && ready_) continue;
+        if (bodies_.motion[b] == Motion::Fixed && ready_)
+            continue;
         const double c = bodies_.rot_c[b], s = bodies_.rot_s[b];
         for (std::uint32_t d = bodies_.first_disc[b]; d < bodies_.first_disc[b + 1]; ++d) {
             const double nx = bodies_.x[b] + c * discs_.local_x[d] - s * discs_.local_y[d];
@@ -371,16 +385,20 @@ void World::rebuild_pairs() {
     candidates_.clear();
     cells_.for_each_candidate_pair([&](std::uint32_t a, std::uint32_t b) {
         const std::uint32_t ba = discs_.body[a], bb = discs_.body[b];
-        if (ba == bb) return; // discs of one rigid body never touch
-        if (bodies_.motion[ba] != Motion::Free && bodies_.motion[bb] != Motion::Free) return;
+        if (ba == bb)
+            return; // discs of one rigid body never touch
+        if (bodies_.motion[ba] != Motion::Free && bodies_.motion[bb] != Motion::Free)
+            return;
         const double dx = discs_.x[b] - discs_.x[a], dy = discs_.y[b] - discs_.y[a];
         const double reach = discs_.r[a] + discs_.r[b] + skin_;
         if (dx * dx + dy * dy < reach * reach)
             candidates_.push_back(a < b ? std::pair(a, b) : std::pair(b, a));
     });
     group_start_.assign(nd + 1, 0);
-    for (const auto& c : candidates_) ++group_start_[c.first + 1];
-    for (std::size_t d = 0; d < nd; ++d) group_start_[d + 1] += group_start_[d];
+    for (const auto& c : candidates_)
+        ++group_start_[c.first + 1];
+    for (std::size_t d = 0; d < nd; ++d)
+        group_start_[d + 1] += group_start_[d];
     new_pairs_.resize(candidates_.size());
     group_fill_.assign(group_start_.begin(), group_start_.end() - 1);
     for (const auto& c : candidates_) {
@@ -391,13 +409,15 @@ void World::rebuild_pairs() {
     }
     for (std::size_t d = 0; d < nd; ++d)
         for (std::uint32_t a = group_start_[d] + 1; a < group_start_[d + 1]; ++a)
-            for (std::uint32_t b = a; b > group_start_[d] && new_pairs_[b - 1].j > new_pairs_[b].j; --b)
+            for (std::uint32_t b = a; b > group_start_[d] && new_pairs_[b - 1].j > new_pairs_[b].j;
+                 --b)
                 std::swap(new_pairs_[b - 1], new_pairs_[b]);
     // Carry the history of pairs present in both lists (both sorted by (i, j)).
     std::size_t o = 0;
     const ContactMaterial& m = settings_.material;
     for (Pair& p : new_pairs_) {
-        while (o < pairs_.size() && (pairs_[o].i < p.i || (pairs_[o].i == p.i && pairs_[o].j < p.j)))
+        while (o < pairs_.size() &&
+               (pairs_[o].i < p.i || (pairs_[o].i == p.i && pairs_[o].j < p.j)))
             ++o;
         if (o < pairs_.size() && pairs_[o].i == p.i && pairs_[o].j == p.j) {
             p = pairs_[o];
@@ -431,7 +451,8 @@ void World::evaluate_contacts(double shear_time_step) {
     std::fill(bodies_.torque.begin(), bodies_.torque.end(), 0.0);
     // The arrays as local pointers: the byte-sized stores to a pair's flags may alias
     // anything, and would otherwise make the compiler reload each vector's data.
-    const double *const dx = discs_.x.data(), *const dy = discs_.y.data(), *const dr = discs_.r.data();
+    const double *const dx = discs_.x.data(), *const dy = discs_.y.data(),
+                        *const dr = discs_.r.data();
     const std::uint32_t* const dbody = discs_.body.data();
     const double *const bx = bodies_.x.data(), *const by = bodies_.y.data();
     const double *const bvx = bodies_.vx.data(), *const bvy = bodies_.vy.data();
@@ -454,12 +475,12 @@ void World::evaluate_contacts(double shear_time_step) {
             const double ex = dx[j] - dx[i], ey = dy[j] - dy[i];
             const double sum = ri + rj;
             if (ex * ex + ey * ey >= sum * sum && ex * p.nx + ey * p.ny >= 0.0) {
-                if (p.touch) forget_contact(p);
+                if (p.touch)
+                    forget_contact(p);
                 continue;
             }
         }
-        const PairGeometry g =
-            disc_pair_geometry(dx[i], dy[i], ri, dx[j], dy[j], rj, p.nx, p.ny);
+        const PairGeometry g = disc_pair_geometry(dx[i], dy[i], ri, dx[j], dy[j], rj, p.nx, p.ny);
         if (g.overlap <= 0.0) {
             forget_contact(p); // not touching: the contact (and its shear spring) is gone
             continue;
@@ -467,7 +488,8 @@ void World::evaluate_contacts(double shear_time_step) {
         ++touching;
         // δ / min(r_i, r_j) without a division per contact: compare δ with ratio × r.
         const double r_small = std::min(ri, rj);
-        if (g.overlap > step_max_ratio * r_small) step_max_ratio = g.overlap / r_small;
+        if (g.overlap > step_max_ratio * r_small)
+            step_max_ratio = g.overlap / r_small;
         warnings += g.overlap > warn * r_small ? 1 : 0;
         crossed += g.crossed ? 1 : 0;
         const std::uint32_t bi = dbody[i], bj = dbody[j];
@@ -520,7 +542,8 @@ void World::integrate_velocities() {
     const double gx = settings_.gravity_x, gy = settings_.gravity_y;
     const std::size_t n = body_count();
     for (std::size_t b = 0; b < n; ++b) {
-        if (bodies_.motion[b] != Motion::Free) continue;
+        if (bodies_.motion[b] != Motion::Free)
+            continue;
         bodies_.vx[b] += half * (bodies_.force_x[b] * bodies_.inv_mass[b] + gx);
         bodies_.vy[b] += half * (bodies_.force_y[b] * bodies_.inv_mass[b] + gy);
         bodies_.omega[b] += half * bodies_.torque[b] * bodies_.inv_inertia[b];
@@ -531,8 +554,8 @@ void World::check_state() {
     if (settings_.max_kinetic_energy > 0.0) {
         const double ke = kinetic_energy();
         if (!(ke <= settings_.max_kinetic_energy))
-            throw ComputationError("DEM run stopped at t = " + num(time_) +
-                                   " s: kinetic energy " + num(ke) + " J exceeds the limit " +
+            throw ComputationError("DEM run stopped at t = " + num(time_) + " s: kinetic energy " +
+                                   num(ke) + " J exceeds the limit " +
                                    num(settings_.max_kinetic_energy) + " J (runaway)");
     }
 }
@@ -540,8 +563,10 @@ void World::check_state() {
 double World::kinetic_energy() const {
     double e = 0.0;
     for (std::size_t b = 0; b < body_count(); ++b) {
-        if (bodies_.motion[b] != Motion::Free) continue;
-        e += 0.5 * bodies_.mass[b] * (bodies_.vx[b] * bodies_.vx[b] + bodies_.vy[b] * bodies_.vy[b]) +
+        if (bodies_.motion[b] != Motion::Free)
+            continue;
+        e += 0.5 * bodies_.mass[b] *
+                 (bodies_.vx[b] * bodies_.vx[b] + bodies_.vy[b] * bodies_.vy[b]) +
              0.5 * bodies_.inertia[b] * bodies_.omega[b] * bodies_.omega[b];
     }
     return e;
@@ -550,8 +575,10 @@ double World::kinetic_energy() const {
 double World::gravitational_energy() const {
     double e = 0.0;
     for (std::size_t b = 0; b < body_count(); ++b) {
-        if (bodies_.motion[b] != Motion::Free) continue;
-        e -= bodies_.mass[b] * (settings_.gravity_x * bodies_.x[b] + settings_.gravity_y * bodies_.y[b]);
+        if (bodies_.motion[b] != Motion::Free)
+            continue;
+        e -= bodies_.mass[b] *
+             (settings_.gravity_x * bodies_.x[b] + settings_.gravity_y * bodies_.y[b]);
     }
     return e;
 }
@@ -560,9 +587,11 @@ double World::elastic_energy() const {
     const ContactMaterial& m = settings_.material;
     double e = 0.0;
     for (const Pair& p : pairs_) {
-        if (!p.touch) continue;
+        if (!p.touch)
+            continue;
         e += 0.5 * m.normal_stiffness * p.overlap * p.overlap; // ½ k_n δ²
-        if (m.shear_stiffness > 0.0) e += 0.5 * p.shear * p.shear / m.shear_stiffness; // ½ F_s²/k_s
+        if (m.shear_stiffness > 0.0)
+            e += 0.5 * p.shear * p.shear / m.shear_stiffness; // ½ F_s²/k_s
     }
     return e;
 }
@@ -582,18 +611,23 @@ std::uint64_t World::state_hash() const {
     std::vector<double> shear;
     shear.reserve(pairs_.size());
     for (const Pair& p : pairs_)
-        if (p.touch) shear.push_back(p.shear); // contacts only: the skin changes no hash
-    mix(bodies_.x), mix(bodies_.y), mix(bodies_.angle), mix(bodies_.vx), mix(bodies_.vy), mix(bodies_.omega), mix(shear);
+        if (p.touch)
+            shear.push_back(p.shear); // contacts only: the skin changes no hash
+    mix(bodies_.x), mix(bodies_.y), mix(bodies_.angle), mix(bodies_.vx), mix(bodies_.vy),
+        mix(bodies_.omega), mix(shear);
     return h;
 }
 
 std::size_t World::find_pair(std::uint32_t i, std::uint32_t j) const {
-    if (i > j) std::swap(i, j);
-    const auto it = std::lower_bound(pairs_.begin(), pairs_.end(), std::pair(i, j),
-                                     [](const Pair& p, const std::pair<std::uint32_t, std::uint32_t>& key) {
-                                         return p.i < key.first || (p.i == key.first && p.j < key.second);
-                                     });
-    if (it != pairs_.end() && it->i == i && it->j == j) return static_cast<std::size_t>(it - pairs_.begin());
+    if (i > j)
+        std::swap(i, j);
+    const auto it =
+        std::lower_bound(pairs_.begin(), pairs_.end(), std::pair(i, j),
+                         [](const Pair& p, const std::pair<std::uint32_t, std::uint32_t>& key) {
+                             return p.i < key.first || (p.i == key.first && p.j < key.second);
+                         });
+    if (it != pairs_.end() && it->i == i && it->j == j)
+        return static_cast<std::size_t>(it - pairs_.begin());
     return pairs_.size();
 }
 
@@ -606,7 +640,8 @@ void World::set_contact_history(std::uint32_t disc_i, std::uint32_t disc_j, doub
                                 double shear_spring_force) {
     prepare_pairs();
     const std::size_t k = find_pair(disc_i, disc_j);
-    if (k == pairs_.size()) return; // not within range: nothing to restore
+    if (k == pairs_.size())
+        return;                                        // not within range: nothing to restore
     const double sign = disc_i <= disc_j ? 1.0 : -1.0; // normal is stored from i to j
     pairs_[k].nx = sign * nx;
     pairs_[k].ny = sign * ny;

@@ -22,7 +22,8 @@ dem::Packing load_packing(const std::string& path) {
     std::ifstream f(path, std::ios::binary);
     std::ostringstream text;
     text << f.rdbuf();
-    if (!f) throw ComputationError("cannot read packing file " + path);
+    if (!f)
+        throw ComputationError("cannot read packing file " + path);
     return dem::packing_from_text(text.str(), path);
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// Small scenes shared by the scene, probe and calibration tests: a 1.0 m × 0.2 m cushion of the paper's
-// grains (about 80 clumps) packed once per test executable, and a light flat block.
+// Small scenes shared by the scene, probe and calibration tests: a 1.0 m × 0.2 m cushion of the
+// paper's grains (about 80 clumps) packed once per test executable, and a light flat block.
 #include "rockshed/dem/packing.hpp"
 #include "rockshed/dem/scene.hpp"
 

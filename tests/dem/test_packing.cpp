@@ -34,7 +34,8 @@ std::string text_without_runtime(const Packing& pk) {
     std::istringstream in(packing_to_text(pk));
     std::string out;
     for (std::string line; std::getline(in, line);)
-        if (line.rfind("report runtime_s", 0) != 0) out += line + "\n";
+        if (line.rfind("report runtime_s", 0) != 0)
+            out += line + "\n";
     return out;
 }
 
@@ -43,7 +44,8 @@ std::string with_line(const Packing& pk, int n, const std::string& line) {
     std::istringstream in(packing_to_text(pk));
     std::string out;
     int k = 0;
-    for (std::string l; std::getline(in, l);) out += (++k == n ? line : l) + "\n";
+    for (std::string l; std::getline(in, l);)
+        out += (++k == n ? line : l) + "\n";
     return out;
 }
 
@@ -59,9 +61,11 @@ TEST_SUITE("dem/packing") {
         CHECK(r.settled_at_rest);
         CHECK(r.max_speed < pk.params.rest_speed);
         for (const BodyDef& b : pk.bodies) {
-            if (b.motion != Motion::Free) continue;
+            if (b.motion != Motion::Free)
+                continue;
             double cy = 0;
-            for (const DiscDef& d : b.discs) cy += d.y / 3.0;
+            for (const DiscDef& d : b.discs)
+                cy += d.y / 3.0;
             CHECK(cy <= pk.params.thickness); // trimmed at T, then only settled down
             for (const DiscDef& d : b.discs) {
                 CHECK(d.x > -d.radius);
@@ -76,7 +80,8 @@ TEST_SUITE("dem/packing") {
         double total = 0;
         for (const BodyDef& b : pk.bodies)
             if (b.motion == Motion::Free)
-                for (const DiscDef& d : b.discs) total += rockshed::units::pi * d.radius * d.radius;
+                for (const DiscDef& d : b.discs)
+                    total += rockshed::units::pi * d.radius * d.radius;
         CHECK(measure_window(w, 2650.0, -1, 1, -1, 1).solid_area == Approx(total));
     }
 
@@ -160,10 +165,11 @@ TEST_SUITE("dem/packing") {
                              "'rockshed-dem-packing'",
                              rockshed::ComputationError);
         // A file of format 1 (bodies without roles) is never read as if it had them.
-        CHECK_THROWS_WITH_AS(packing_from_text(with_line(pk, 1, "rockshed-dem-packing 1"), "old.txt"),
-                             doctest::Contains("old.txt:1: packing file: format version 1 is not "
-                                               "read by this program (it reads 2"),
-                             rockshed::ComputationError);
+        CHECK_THROWS_WITH_AS(
+            packing_from_text(with_line(pk, 1, "rockshed-dem-packing 1"), "old.txt"),
+            doctest::Contains("old.txt:1: packing file: format version 1 is not "
+                              "read by this program (it reads 2"),
+            rockshed::ComputationError);
         // The first body follows the magic, the key, a line per parameter, 9 reports and
         // the body count.
         const std::string params = packing_key_text({});
@@ -185,11 +191,13 @@ TEST_SUITE("dem/packing") {
     TEST_CASE("bad packing parameters are refused with the field named") {
         PackingParams p;
         p.d_max = 0.01;
-        CHECK_THROWS_WITH_AS(generate_packing(p), doctest::Contains("d_max: must be >= d_min = 0.02 m"),
+        CHECK_THROWS_WITH_AS(generate_packing(p),
+                             doctest::Contains("d_max: must be >= d_min = 0.02 m"),
                              rockshed::ParameterError);
         p = {};
         p.width = 0.1;
-        CHECK_THROWS_WITH_AS(generate_packing(p), doctest::Contains("width: must hold at least two"),
+        CHECK_THROWS_WITH_AS(generate_packing(p),
+                             doctest::Contains("width: must hold at least two"),
                              rockshed::ParameterError);
         p = {};
         p.time_step = 1e-3;

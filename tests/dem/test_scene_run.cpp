@@ -79,8 +79,9 @@ TEST_SUITE("dem/scene_run") {
             lowest = std::min(lowest, b.y - b.radius);
             for (std::uint32_t d = 0; d < w.disc_count(); ++d)
                 if (w.body_motion(w.disc_body(d)) == Motion::Free)
-                    clearance = std::min(clearance, std::hypot(w.disc_x(d) - b.x, w.disc_y(d) - b.y) -
-                                                        b.radius - w.disc_radius(d));
+                    clearance =
+                        std::min(clearance, std::hypot(w.disc_x(d) - b.x, w.disc_y(d) - b.y) -
+                                                b.radius - w.disc_radius(d));
         }
         // Lifted vertically by the gap from touching: the closest pair is gap apart
         // along y, slightly less along their line of centres.
@@ -168,7 +169,8 @@ TEST_SUITE("dem/scene_run") {
         CHECK(stop_rule(sample(0.021, 0.086, 0.5), 0.021, p, 0.0, st) == EndReason::ReboundOver);
         // Still moving up but no force on the block: it left the cushion.
         StopState up = st;
-        CHECK(stop_rule(sample(0.021, 0.08, -1.0, 0.0), 0.021, p, 0.0, up) == EndReason::LeftCushion);
+        CHECK(stop_rule(sample(0.021, 0.08, -1.0, 0.0), 0.021, p, 0.0, up) ==
+              EndReason::LeftCushion);
         // Never moved up, nearly still: at rest (|v| < 1 % of v0).
         StopState rest;
         CHECK(stop_rule(sample(0.010, 0.10, 0.0), 0.01, p, 0.0, rest) == EndReason::None);

@@ -169,6 +169,6 @@ TEST_SUITE("dem/scene_samples") {
         CHECK(r.velocity == Approx(5.0 - 100.0 * 0.00246));
         CHECK(r.mean_stress == Approx(1e6 * 0.0123));
         CHECK(r.impact_stress == Approx(2e6 * 0.0123 / 0.5)); // σf = F / D
-        CHECK_FALSE(read_observation(s, 0.1, 0.5).reached);    // never that deep
+        CHECK_FALSE(read_observation(s, 0.1, 0.5).reached);   // never that deep
     }
 }

@@ -42,7 +42,8 @@ TEST_SUITE("dem/time_step") {
         const double critical = 2.0 / omega * (std::sqrt(2.0) - 1.0);
         CHECK(critical_time_step(ContactMaterial{}, cm) == Approx(critical).epsilon(1e-12));
         CHECK(critical == Approx(1.575e-4).epsilon(1e-3)); // docs/dem.md "Time step"
-        CHECK(stable_time_step(ContactMaterial{}, cm, 0.5) == Approx(0.5 * critical).epsilon(1e-12));
+        CHECK(stable_time_step(ContactMaterial{}, cm, 0.5) ==
+              Approx(0.5 * critical).epsilon(1e-12));
     }
 
     TEST_CASE("the world's limit is the free function's for its stiffest body, bit for bit") {

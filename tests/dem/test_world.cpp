@@ -15,9 +15,13 @@ using rockshed::units::pi;
 
 namespace {
 
-double uniform(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1.0p-53; }
+double uniform(std::mt19937_64& g) {
+    return static_cast<double>(g() >> 11) * 0x1.0p-53;
+}
 
-double disc_mass(double r) { return 2650.0 * pi * r * r; }
+double disc_mass(double r) {
+    return 2650.0 * pi * r * r;
+}
 
 BodyDef disc(double x, double y, double r, Motion motion = Motion::Free) {
     BodyDef b;
@@ -29,10 +33,12 @@ BodyDef disc(double x, double y, double r, Motion motion = Motion::Free) {
 // A closed box of fixed discs (bottom, top, sides), inner size w × h from (0, 0).
 void add_box(World& w, double width, double height, double d) {
     const double r = 0.5 * d;
-    for (const BodyDef& b : make_fixed_line(-r, -r, width + r, -r, d, 2650.0)) w.add_body(b);
+    for (const BodyDef& b : make_fixed_line(-r, -r, width + r, -r, d, 2650.0))
+        w.add_body(b);
     for (const BodyDef& b : make_fixed_line(-r, height + r, width + r, height + r, d, 2650.0))
         w.add_body(b);
-    for (const BodyDef& b : make_fixed_line(-r, r, -r, height, d, 2650.0)) w.add_body(b);
+    for (const BodyDef& b : make_fixed_line(-r, r, -r, height, d, 2650.0))
+        w.add_body(b);
     for (const BodyDef& b : make_fixed_line(width + r, r, width + r, height, d, 2650.0))
         w.add_body(b);
 }
@@ -46,9 +52,9 @@ void add_random_bodies(World& w, std::uint64_t seed, int nx, int ny, double spee
         for (int j = 0; j < ny; ++j) {
             const double cx = cell * (i + 0.5) + 0.004 * (uniform(g) - 0.5);
             const double cy = cell * (j + 0.5) + 0.004 * (uniform(g) - 0.5);
-            BodyDef b = (i + j) % 3 == 0
-                            ? make_clump(cx, cy, 0.018 + 0.004 * uniform(g), 2 * pi * uniform(g), 2650.0)
-                            : disc(cx, cy, 0.015 + 0.008 * uniform(g));
+            BodyDef b = (i + j) % 3 == 0 ? make_clump(cx, cy, 0.018 + 0.004 * uniform(g),
+                                                      2 * pi * uniform(g), 2650.0)
+                                         : disc(cx, cy, 0.015 + 0.008 * uniform(g));
             b.vx = speed * (2 * uniform(g) - 1);
             b.vy = speed * (2 * uniform(g) - 1);
             w.add_body(b);
@@ -119,8 +125,8 @@ TEST_SUITE("dem/world") {
     }
 
     TEST_CASE("energy is conserved to 1e-4 without damping and friction") {
-        // ω0 Δt ≈ 0.005 for the lightest pair (ω0 = √(k_n/m_eff)), so velocity Verlet's O((ω0 Δt)²) energy
-        // error on the contact energy stays well under the 1e-4 asserted here.
+        // ω0 Δt ≈ 0.005 for the lightest pair (ω0 = √(k_n/m_eff)), so velocity Verlet's O((ω0 Δt)²)
+        // energy error on the contact energy stays well under the 1e-4 asserted here.
         WorldSettings s;
         s.gravity_y = 0.0;
         s.material.normal_damping_ratio = 0.0;
@@ -157,7 +163,8 @@ TEST_SUITE("dem/world") {
         for (int k = 0; k < 10000; ++k) {
             w.step();
             const double en = total_energy(w);
-            if (en > e + 1e-12 * std::abs(e0)) ++increases;
+            if (en > e + 1e-12 * std::abs(e0))
+                ++increases;
             e = en;
         }
         CHECK(increases == 0);
@@ -176,14 +183,17 @@ TEST_SUITE("dem/world") {
         piston.vx = v0;
         w.add_body(piston);
         const int n = 200;
-        for (int k = 1; k <= n; ++k) w.add_body(disc(k * d, 0.0, r));
+        for (int k = 1; k <= n; ++k)
+            w.add_body(disc(k * d, 0.0, r));
         // Arrival: the first time a disc's velocity exceeds v0/2.
         const std::uint32_t a = 50, b = 150;
         double ta = -1, tb = -1;
         while (tb < 0 && w.time() < 0.05) {
             w.step();
-            if (ta < 0 && w.body_state(a).vx > 0.5 * v0) ta = w.time();
-            if (tb < 0 && w.body_state(b).vx > 0.5 * v0) tb = w.time();
+            if (ta < 0 && w.body_state(a).vx > 0.5 * v0)
+                ta = w.time();
+            if (tb < 0 && w.body_state(b).vx > 0.5 * v0)
+                tb = w.time();
         }
         REQUIRE(tb > 0);
         const double c = (b - a) * d / (tb - ta);
@@ -225,10 +235,13 @@ TEST_SUITE("dem/world") {
         for (std::uint32_t i = 0; i < w.disc_count(); ++i)
             for (std::uint32_t j = i + 1; j < w.disc_count(); ++j) {
                 const std::uint32_t bi = w.disc_body(i), bj = w.disc_body(j);
-                if (bi == bj) continue;
-                if (w.body_motion(bi) == Motion::Fixed && w.body_motion(bj) == Motion::Fixed) continue;
+                if (bi == bj)
+                    continue;
+                if (w.body_motion(bi) == Motion::Fixed && w.body_motion(bj) == Motion::Fixed)
+                    continue;
                 const double d = std::hypot(w.disc_x(j) - w.disc_x(i), w.disc_y(j) - w.disc_y(i));
-                if (d < w.disc_radius(i) + w.disc_radius(j)) brute.insert({i, j});
+                if (d < w.disc_radius(i) + w.disc_radius(j))
+                    brute.insert({i, j});
             }
         CHECK(brute.size() > 50);
         CHECK(found == brute);
@@ -245,8 +258,8 @@ TEST_SUITE("dem/world") {
             return std::pair(w.state_hash(), w.profile().neighbour_rebuilds);
         };
         const auto thin = run(0.0005), thick = run(0.008);
-        CHECK(thin.first == thick.first);   // bit-identical states
-        CHECK(thin.second > thick.second);  // the thin skin rebuilt more often
+        CHECK(thin.first == thick.first);  // bit-identical states
+        CHECK(thin.second > thick.second); // the thin skin rebuilt more often
     }
 
     TEST_CASE("a time step above the stability limit is refused with the limit") {
@@ -257,7 +270,8 @@ TEST_SUITE("dem/world") {
         const double limit = w.stable_time_step();
         CHECK(limit > 2e-5); // the paper's Δt is allowed
         CHECK(limit < 1e-3);
-        CHECK_THROWS_WITH_AS(w.step(), doctest::Contains("time step 0.001 s exceeds the stability limit"),
+        CHECK_THROWS_WITH_AS(w.step(),
+                             doctest::Contains("time step 0.001 s exceeds the stability limit"),
                              rockshed::ParameterError);
         CHECK_THROWS_WITH_AS(w.step(), doctest::Contains("time_step"), rockshed::ParameterError);
     }
@@ -279,7 +293,8 @@ TEST_SUITE("dem/world") {
         s.time_step = 0.999 * probe.critical_time_step();
         World w(s);
         for (int k = 0; k < 5; ++k) {
-            BodyDef b = disc(k * (2 * r - 1e-4), 0.0, r, k == 0 || k == 4 ? Motion::Fixed : Motion::Free);
+            BodyDef b =
+                disc(k * (2 * r - 1e-4), 0.0, r, k == 0 || k == 4 ? Motion::Fixed : Motion::Free);
             b.vx = k == 2 ? 1e-3 : 0.0; // excite the (unstable) modes
             w.add_body(b);
         }
@@ -307,7 +322,8 @@ TEST_SUITE("dem/world") {
             finite = finite && std::isfinite(f) && std::isfinite(w.body_state(grain).y);
             never_pulls = never_pulls && f >= 0.0;
             // Once past the radius, the force grows with the overlap: no flip, no drop.
-            if (w.stats().last_step_max_overlap_ratio > 1.0 && f < prev_force) monotone = false;
+            if (w.stats().last_step_max_overlap_ratio > 1.0 && f < prev_force)
+                monotone = false;
             prev_force = f;
             REQUIRE(w.time() < 0.01);
         }
@@ -324,7 +340,8 @@ TEST_SUITE("dem/world") {
         add_box(w, 0.3, 0.4, 0.02);
         add_random_bodies(w, 5, 6, 4, 0.0);
         BodyDef block;
-        for (int k = 0; k < 10; ++k) block.discs.push_back({0.03 + 0.025 * k, 0.21, 0.0125});
+        for (int k = 0; k < 10; ++k)
+            block.discs.push_back({0.03 + 0.025 * k, 0.21, 0.0125});
         block.motion = Motion::Kinematic;
         block.vy = -1.0;
         const auto blk = w.add_body(block);
@@ -333,8 +350,10 @@ TEST_SUITE("dem/world") {
         CHECK(w.body_state(blk).y == Approx(0.21 - 2000 * 2e-5).epsilon(1e-9));
         double fx = 0, fy = 0;
         w.for_each_contact([&](const ContactView& c) {
-            if (c.body_i == blk) fx += c.force_x(), fy += c.force_y();
-            if (c.body_j == blk) fx -= c.force_x(), fy -= c.force_y();
+            if (c.body_i == blk)
+                fx += c.force_x(), fy += c.force_y();
+            if (c.body_j == blk)
+                fx -= c.force_x(), fy -= c.force_y();
         });
         CHECK(fy > 0.0);
         CHECK(fy == Approx(w.body_contact_force_y(blk)).epsilon(1e-12));

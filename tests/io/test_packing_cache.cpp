@@ -44,7 +44,8 @@ std::string without_runtime(const std::string& text) {
     std::istringstream in(text);
     std::string out;
     for (std::string line; std::getline(in, line);)
-        if (line.rfind("report runtime_s", 0) != 0) out += line + "\n";
+        if (line.rfind("report runtime_s", 0) != 0)
+            out += line + "\n";
     return out;
 }
 
@@ -65,7 +66,8 @@ TEST_SUITE("io/packing_cache") {
         const dem::Packing back = io::load_packing(path);
         CHECK(dem::packing_to_text(back) == dem::packing_to_text(pk));
         int files = 0; // no temporary left beside it
-        for ([[maybe_unused]] const auto& e : fs::directory_iterator(d)) ++files;
+        for ([[maybe_unused]] const auto& e : fs::directory_iterator(d))
+            ++files;
         CHECK(files == 1);
         io::save_packing(pk, "/dev/null"); // a device is written in place, never replaced
         CHECK_FALSE(fs::is_regular_file("/dev/null"));
@@ -76,8 +78,8 @@ TEST_SUITE("io/packing_cache") {
         const fs::path d = temp_dir("rockshed-test-packing-bad");
         CHECK_THROWS_WITH_AS(io::load_packing((d / "missing.txt").string()),
                              doctest::Contains("cannot read packing file"), ComputationError);
-        CHECK_THROWS_WITH_AS(io::load_packing(d.string()),
-                             doctest::Contains("not a regular file"), ComputationError);
+        CHECK_THROWS_WITH_AS(io::load_packing(d.string()), doctest::Contains("not a regular file"),
+                             ComputationError);
         const std::string path = (d / "bad.txt").string();
         overwrite(path, "something else\n");
         const std::string message =

@@ -9,16 +9,16 @@
 namespace rockshed::dem {
 
 struct BenchmarkSettings {
-    PackingParams packing;   ///< the scene (seed paper: 5.0 m × 0.9 m, loose, Table 1)
-    WorldSettings world;     ///< production Δt = 2e-5 s and material (Table 1)
-    long long steps = 5000;  ///< 100 ms at Δt = 2e-5 s
+    PackingParams packing;  ///< the scene (seed paper: 5.0 m × 0.9 m, loose, Table 1)
+    WorldSettings world;    ///< production Δt = 2e-5 s and material (Table 1)
+    long long steps = 5000; ///< 100 ms at Δt = 2e-5 s
 };
 
 struct BenchmarkResult {
-    double pack_runtime_s = 0.0;     ///< packing generation, wall clock [s]
-    double runtime_s = 0.0;          ///< the `steps` steps, wall clock [s]
+    double pack_runtime_s = 0.0; ///< packing generation, wall clock [s]
+    double runtime_s = 0.0;      ///< the `steps` steps, wall clock [s]
     long long steps = 0;
-    std::size_t discs = 0;           ///< all discs, boundary included
+    std::size_t discs = 0; ///< all discs, boundary included
     std::size_t clumps = 0;
     double disc_steps_per_s = 0.0;   ///< discs × steps / runtime [1/s]
     double contacts_per_step = 0.0;  ///< mean contacts in touch per step

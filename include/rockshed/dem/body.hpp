@@ -33,12 +33,12 @@ struct DiscDef {
 };
 
 struct BodyDef {
-    std::vector<DiscDef> discs;    ///< at least one; discs of a body never interact
-    double density = 2650.0;       ///< ρ_s of the discs [kg/m³] (seed paper Table 1)
-    Motion motion = Motion::Free;  ///< free, fixed or kinematic
-    double vx = 0.0;               ///< initial (or prescribed) velocity of the centre [m/s]
-    double vy = 0.0;               ///< [m/s]
-    double omega = 0.0;            ///< initial (or prescribed) angular velocity [rad/s]
+    std::vector<DiscDef> discs;   ///< at least one; discs of a body never interact
+    double density = 2650.0;      ///< ρ_s of the discs [kg/m³] (seed paper Table 1)
+    Motion motion = Motion::Free; ///< free, fixed or kinematic
+    double vx = 0.0;              ///< initial (or prescribed) velocity of the centre [m/s]
+    double vy = 0.0;              ///< [m/s]
+    double omega = 0.0;           ///< initial (or prescribed) angular velocity [rad/s]
     BoundaryRole role = BoundaryRole::None; ///< base or wall of the box, for fixed bodies
 };
 
@@ -66,8 +66,7 @@ double clump_circumradius(double disc_diameter);
 /// centres spaced L/n <= `diameter` (touching, or overlapping slightly when L is not a
 /// multiple of d); each disc is one fixed body with the given role (boundary, seed paper
 /// Sect. 2.2, Fig. 3a).
-std::vector<BodyDef> make_fixed_line(double x0, double y0, double x1, double y1,
-                                     double diameter, double density,
-                                     BoundaryRole role = BoundaryRole::None);
+std::vector<BodyDef> make_fixed_line(double x0, double y0, double x1, double y1, double diameter,
+                                     double density, BoundaryRole role = BoundaryRole::None);
 
 } // namespace rockshed::dem

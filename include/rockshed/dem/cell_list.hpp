@@ -11,7 +11,7 @@
 namespace rockshed::dem {
 
 class CellList {
-public:
+  public:
     /// Bins the points (x[k], y[k]); `cell_size` [m] must be > 0 and finite, and the
     /// points finite (throws ComputationError otherwise).
     void build(std::span<const double> x, std::span<const double> y, double cell_size);
@@ -28,16 +28,20 @@ public:
             for (std::int64_t cx = 0; cx < nx_; ++cx) {
                 const auto c = static_cast<std::size_t>(cy * nx_ + cx);
                 const std::uint32_t s0 = start_[c], s1 = start_[c + 1];
-                if (s0 == s1) continue;
+                if (s0 == s1)
+                    continue;
                 for (std::uint32_t s = s0; s < s1; ++s)
-                    for (std::uint32_t t = s + 1; t < s1; ++t) f(sorted_[s], sorted_[t]);
+                    for (std::uint32_t t = s + 1; t < s1; ++t)
+                        f(sorted_[s], sorted_[t]);
                 for (int k = 0; k < 4; ++k) {
                     const std::int64_t xx = cx + off_x[k], yy = cy + off_y[k];
-                    if (xx < 0 || xx >= nx_ || yy >= ny_) continue;
+                    if (xx < 0 || xx >= nx_ || yy >= ny_)
+                        continue;
                     const auto cc = static_cast<std::size_t>(yy * nx_ + xx);
                     const std::uint32_t t0 = start_[cc], t1 = start_[cc + 1];
                     for (std::uint32_t s = s0; s < s1; ++s)
-                        for (std::uint32_t t = t0; t < t1; ++t) f(sorted_[s], sorted_[t]);
+                        for (std::uint32_t t = t0; t < t1; ++t)
+                            f(sorted_[s], sorted_[t]);
                 }
             }
     }
@@ -46,13 +50,13 @@ public:
     std::int64_t cells_x() const { return nx_; }
     std::int64_t cells_y() const { return ny_; }
 
-private:
+  private:
     double cell_size_ = 0.0;
     std::int64_t nx_ = 0, ny_ = 0;
-    std::vector<std::int64_t> cell_of_;   // cell of each point
-    std::vector<std::uint32_t> start_;    // start_[c] .. start_[c+1]: points of cell c in sorted_
-    std::vector<std::uint32_t> sorted_;   // point indices sorted by cell
-    std::vector<std::uint32_t> fill_;     // build scratch (kept: no allocation per build)
+    std::vector<std::int64_t> cell_of_; // cell of each point
+    std::vector<std::uint32_t> start_;  // start_[c] .. start_[c+1]: points of cell c in sorted_
+    std::vector<std::uint32_t> sorted_; // point indices sorted by cell
+    std::vector<std::uint32_t> fill_;   // build scratch (kept: no allocation per build)
 };
 
 } // namespace rockshed::dem

@@ -20,19 +20,19 @@ namespace rockshed::dem {
 /// How the no-tension divider of Fig. 2a acts (a choice the paper leaves open; see
 /// docs/dem.md "No tension").
 enum class NoTension {
-    TotalForce,  ///< spring + dashpot clamped at >= 0 (divider in series with both)
-    SpringOnly,  ///< only the spring is clamped (contact exists while overlap > 0);
-                 ///< the normal dashpot may pull while the discs separate
+    TotalForce, ///< spring + dashpot clamped at >= 0 (divider in series with both)
+    SpringOnly, ///< only the spring is clamped (contact exists while overlap > 0);
+                ///< the normal dashpot may pull while the discs separate
 };
 
 /// The contact material: what the user gives (seed paper Table 1 defaults).
 struct ContactMaterial {
-    double normal_stiffness = 2.0e7;         ///< k_n [N/m] (seed paper Table 1)
-    double shear_stiffness = 5.0e6;          ///< k_s [N/m] (seed paper Table 1)
-    double normal_damping_ratio = 1.0;       ///< h_n [-], c_n = 2 h_n √(m_eff k_n) (Table 1)
-    double shear_damping_ratio = 1.0;        ///< h_s [-], c_s = 2 h_s √(m_eff k_s) (Table 1)
+    double normal_stiffness = 2.0e7;   ///< k_n [N/m] (seed paper Table 1)
+    double shear_stiffness = 5.0e6;    ///< k_s [N/m] (seed paper Table 1)
+    double normal_damping_ratio = 1.0; ///< h_n [-], c_n = 2 h_n √(m_eff k_n) (Table 1)
+    double shear_damping_ratio = 1.0;  ///< h_s [-], c_s = 2 h_s √(m_eff k_s) (Table 1)
     double friction_coefficient = 0.46630765815499858; ///< μ = tan 25° [-] (Table 1, Sect. 2.4)
-    NoTension no_tension = NoTension::TotalForce; ///< see docs/dem.md
+    NoTension no_tension = NoTension::TotalForce;      ///< see docs/dem.md
 };
 
 /// Throws rockshed::ParameterError (key = the field name) if a field is not physical.
@@ -41,11 +41,11 @@ void validate(const ContactMaterial& material);
 /// Run constants of one contact: the material with the dashpots made dimensional for
 /// the pair's effective mass. Computed once when a pair enters the neighbour list.
 struct ContactCoefficients {
-    double kn = 0.0;  ///< normal stiffness [N/m]
-    double ks = 0.0;  ///< shear stiffness [N/m]
-    double cn = 0.0;  ///< normal dashpot [N·s/m]
-    double cs = 0.0;  ///< shear dashpot [N·s/m]
-    double mu = 0.0;  ///< Coulomb friction coefficient [-]
+    double kn = 0.0;         ///< normal stiffness [N/m]
+    double ks = 0.0;         ///< shear stiffness [N/m]
+    double cn = 0.0;         ///< normal dashpot [N·s/m]
+    double cs = 0.0;         ///< shear dashpot [N·s/m]
+    double mu = 0.0;         ///< Coulomb friction coefficient [-]
     bool clamp_total = true; ///< NoTension::TotalForce
 };
 
@@ -79,10 +79,10 @@ inline ContactCoefficients make_coefficients(const ContactMaterial& m, double ef
 
 /// Per-contact inputs at this step.
 struct ContactKinematics {
-    double overlap = 0.0;             ///< δ = r_i + r_j − |x_j − x_i| > 0 [m]
-    double approach_velocity = 0.0;   ///< dδ/dt = −(v_j − v_i)·n at the contact [m/s]
-    double slip_velocity = 0.0;       ///< (v_j − v_i)·t at the contact point [m/s]
-    double time_step = 0.0;           ///< Δt [s]
+    double overlap = 0.0;           ///< δ = r_i + r_j − |x_j − x_i| > 0 [m]
+    double approach_velocity = 0.0; ///< dδ/dt = −(v_j − v_i)·n at the contact [m/s]
+    double slip_velocity = 0.0;     ///< (v_j − v_i)·t at the contact point [m/s]
+    double time_step = 0.0;         ///< Δt [s]
 };
 
 /// What a contact remembers between steps.
@@ -97,25 +97,28 @@ struct ContactHistory {
 
 /// Forces on disc i, and whether the slider is active.
 struct ContactForce {
-    double normal = 0.0;      ///< F_n >= 0 (TotalForce) [N], compressive
-    double shear = 0.0;       ///< F_s along t [N]
-    bool sliding = false;     ///< Coulomb slider active this step
+    double normal = 0.0;  ///< F_n >= 0 (TotalForce) [N], compressive
+    double shear = 0.0;   ///< F_s along t [N]
+    bool sliding = false; ///< Coulomb slider active this step
 };
 
 /// One step of the linear contact. `history` is updated in place.
 inline ContactForce linear_spring_dashpot(const ContactCoefficients& c, const ContactKinematics& k,
                                           ContactHistory& history) {
     ContactForce f;
-    // Normal: linear spring + dashpot, F_n = k_n δ + c_n dδ/dt (C&S 1979 force–displacement law; seed paper Fig. 2a).
+    // Normal: linear spring + dashpot, F_n = k_n δ + c_n dδ/dt (C&S 1979 force–displacement law;
+    // seed paper Fig. 2a).
     const double spring_n = c.kn * k.overlap;
     const double total_n = spring_n + c.cn * k.approach_velocity;
     // No-tension divider (seed paper Fig. 2a): the contact never pulls.
     f.normal = c.clamp_total ? std::max(total_n, 0.0) : total_n;
     const double coulomb_normal = std::max(f.normal, 0.0);
 
-    // Shear: incremental spring, ΔF_s = k_s Δu_s with Δu_s = v_slip Δt (C&S 1979 force–displacement law; seed paper Fig. 2b).
+    // Shear: incremental spring, ΔF_s = k_s Δu_s with Δu_s = v_slip Δt (C&S 1979 force–displacement
+    // law; seed paper Fig. 2b).
     double spring_s = history.shear_spring_force + c.ks * k.slip_velocity * k.time_step;
-    const double cap = c.mu * coulomb_normal; // Coulomb slider: |F_s| <= μ F_n (C&S 1979 slip condition; seed paper Fig. 2b)
+    const double cap = c.mu * coulomb_normal; // Coulomb slider: |F_s| <= μ F_n (C&S 1979 slip
+                                              // condition; seed paper Fig. 2b)
     if (std::abs(spring_s) > cap) {
         // Sliding: the stored spring is rescaled to the cap (not just the returned
         // force), so the history stays consistent with the slider: once sliding

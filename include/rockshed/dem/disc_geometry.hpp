@@ -17,12 +17,12 @@
 namespace rockshed::dem {
 
 struct PairGeometry {
-    double overlap = 0.0;  ///< δ [m]; > 0 in contact
-    double nx = 1.0;       ///< unit normal from disc i to disc j [-]
-    double ny = 0.0;       ///< [-]
-    double cx = 0.0;       ///< contact point [m]: middle of the overlap region on the
-    double cy = 0.0;       ///< line of centres (x_i + (r_i − δ/2) n)
-    bool crossed = false;  ///< the centres have passed each other (normal kept)
+    double overlap = 0.0; ///< δ [m]; > 0 in contact
+    double nx = 1.0;      ///< unit normal from disc i to disc j [-]
+    double ny = 0.0;      ///< [-]
+    double cx = 0.0;      ///< contact point [m]: middle of the overlap region on the
+    double cy = 0.0;      ///< line of centres (x_i + (r_i − δ/2) n)
+    bool crossed = false; ///< the centres have passed each other (normal kept)
 };
 
 /// Below this centre distance relative to r_i + r_j, the centres count as coincident.

@@ -17,33 +17,33 @@
 namespace rockshed::dem {
 
 struct PackingParams {
-    double width = 5.0;              ///< W [m] (seed paper Sect. 2.2)
-    double thickness = 0.9;          ///< T [m] (seed paper Sect. 2.2)
-    double d_min = 0.02;             ///< smallest disc diameter of a clump [m] (Table 1)
-    double d_max = 0.04;             ///< largest disc diameter of a clump [m] (Table 1)
-    double density = 2650.0;         ///< ρ_s [kg/m³] (Table 1)
-    ContactMaterial material;        ///< production contact law (Table 1)
+    double width = 5.0;       ///< W [m] (seed paper Sect. 2.2)
+    double thickness = 0.9;   ///< T [m] (seed paper Sect. 2.2)
+    double d_min = 0.02;      ///< smallest disc diameter of a clump [m] (Table 1)
+    double d_max = 0.04;      ///< largest disc diameter of a clump [m] (Table 1)
+    double density = 2650.0;  ///< ρ_s [kg/m³] (Table 1)
+    ContactMaterial material; ///< production contact law (Table 1)
     /// Friction coefficient during deposition [-]; lower packs denser (Sect. 2.4: the
     /// void ratio is adjusted by the interparticle friction during packing).
     double deposition_friction_coefficient = 0.06;
     double boundary_disc_diameter = 0.02; ///< fixed boundary discs [m] (docs/dem.md)
-    double time_step = 5.0e-5;       ///< Δt during packing [s] (checked against the limit)
-    double target_void_ratio = 0.23; ///< sizes the number of clumps; reported against [-]
+    double time_step = 5.0e-5;            ///< Δt during packing [s] (checked against the limit)
+    double target_void_ratio = 0.23;      ///< sizes the number of clumps; reported against [-]
     /// Regenerate with the deposition friction adjusted (secant on the interior void
     /// ratio, within [0, production μ]) until e_interior is within
     /// void_ratio_tolerance of the target, or max_calibration_runs.
     bool calibrate_deposition_friction = false;
     double void_ratio_tolerance = 0.005; ///< [-]
     int max_calibration_runs = 5;        ///< packings generated at most when calibrating
-    double fill_factor = 1.12;       ///< generated solid area / the target's [-], > 1: trimmed
-    double rest_speed = 0.01;        ///< settled when every clump is slower [m/s]
+    double fill_factor = 1.12;           ///< generated solid area / the target's [-], > 1: trimmed
+    double rest_speed = 0.01;            ///< settled when every clump is slower [m/s]
     /// Deposition ends (and the trim happens) when every clump is slower [m/s]; looser
     /// than rest_speed since the settling phase follows anyway.
     double deposition_rest_speed = 0.05;
-    double max_deposition_time = 4.0;///< deposition stops here even if not at rest [s]
-    double max_settle_time = 1.0;    ///< settling stops here even if not at rest [s]
-    double interior_margin = 0.1;    ///< interior window: this far from sides, base, top [m]
-    std::uint64_t seed = 1;          ///< random sizes, orientations and positions
+    double max_deposition_time = 4.0; ///< deposition stops here even if not at rest [s]
+    double max_settle_time = 1.0;     ///< settling stops here even if not at rest [s]
+    double interior_margin = 0.1;     ///< interior window: this far from sides, base, top [m]
+    std::uint64_t seed = 1;           ///< random sizes, orientations and positions
 };
 
 /// Throws ParameterError (key = field name) for impossible parameters.
@@ -52,28 +52,28 @@ void validate(const PackingParams& params);
 /// Solid fraction of a window, from the exact disc ∩ rectangle areas.
 struct WindowMeasure {
     double x0 = 0.0, x1 = 0.0, y0 = 0.0, y1 = 0.0; ///< window [m]
-    double solid_area = 0.0;  ///< [m²] per metre of depth
-    double void_ratio = 0.0;  ///< e = (A − A_s)/A_s [-]
+    double solid_area = 0.0;                       ///< [m²] per metre of depth
+    double void_ratio = 0.0;                       ///< e = (A − A_s)/A_s [-]
     double dry_density = 0.0; ///< ρ_s A_s / A [kg/m³] per metre of depth (2D)
 };
 
 struct PackingReport {
-    std::size_t clumps = 0;              ///< free clumps in the cushion
-    std::size_t discs = 0;               ///< all discs, boundary included
-    std::size_t boundary_discs = 0;      ///< fixed boundary discs
-    WindowMeasure interior;              ///< window interior_margin inside the box
-    WindowMeasure box;                   ///< [0, W] × [0, T]
-    double surface_height = 0.0;         ///< mean top of the cushion over columns of d_max [m]
-    double deposition_time = 0.0;        ///< simulated deposition time [s]
-    double settle_time = 0.0;            ///< simulated settling time [s]
-    bool deposition_at_rest = false;     ///< reached deposition_rest_speed in time
-    bool settled_at_rest = false;        ///< reached rest_speed before max_settle_time
-    double max_speed = 0.0;              ///< fastest clump at the end [m/s]
-    double max_overlap_ratio = 0.0;      ///< δ / r_min seen during packing [-]
-    double runtime_s = 0.0;              ///< wall clock of the generation [s], all runs
+    std::size_t clumps = 0;                ///< free clumps in the cushion
+    std::size_t discs = 0;                 ///< all discs, boundary included
+    std::size_t boundary_discs = 0;        ///< fixed boundary discs
+    WindowMeasure interior;                ///< window interior_margin inside the box
+    WindowMeasure box;                     ///< [0, W] × [0, T]
+    double surface_height = 0.0;           ///< mean top of the cushion over columns of d_max [m]
+    double deposition_time = 0.0;          ///< simulated deposition time [s]
+    double settle_time = 0.0;              ///< simulated settling time [s]
+    bool deposition_at_rest = false;       ///< reached deposition_rest_speed in time
+    bool settled_at_rest = false;          ///< reached rest_speed before max_settle_time
+    double max_speed = 0.0;                ///< fastest clump at the end [m/s]
+    double max_overlap_ratio = 0.0;        ///< δ / r_min seen during packing [-]
+    double runtime_s = 0.0;                ///< wall clock of the generation [s], all runs
     double deposition_friction_used = 0.0; ///< μ of the deposition of this packing [-]
-    int calibration_runs = 1;            ///< packings generated (1 without calibration)
-    bool target_reached = false;         ///< |e_interior − target| <= void_ratio_tolerance
+    int calibration_runs = 1;              ///< packings generated (1 without calibration)
+    bool target_reached = false;           ///< |e_interior − target| <= void_ratio_tolerance
 };
 
 struct PackedContact {
@@ -93,9 +93,9 @@ struct Packing {
 
 /// Progress of a long generation (for stderr in the CLI; the library never prints).
 struct PackingProgress {
-    const char* phase = "";      ///< "deposit" | "settle"
-    double time = 0.0;           ///< simulated time in the phase [s]
-    double max_speed = 0.0;      ///< fastest clump [m/s]
+    const char* phase = ""; ///< "deposit" | "settle"
+    double time = 0.0;      ///< simulated time in the phase [s]
+    double max_speed = 0.0; ///< fastest clump [m/s]
     std::size_t clumps = 0;
 };
 using ProgressCallback = std::function<void(const PackingProgress&)>;

@@ -97,11 +97,11 @@ struct LoadingWindow {
     double min_velocity = 0.0;    ///< samples slower are left out [m/s]
 };
 struct LoadingWindowMean {
-    int count = 0;            ///< samples in the window
-    double wave_speed = 0.0;  ///< mean F/(ρ v A') [m/s]
-    double stress = 0.0;      ///< mean F/A' [Pa]
-    double start = 0.0;       ///< first sample in the window [s]
-    double end = 0.0;         ///< last sample in the window [s]
+    int count = 0;           ///< samples in the window
+    double wave_speed = 0.0; ///< mean F/(ρ v A') [m/s]
+    double stress = 0.0;     ///< mean F/A' [Pa]
+    double start = 0.0;      ///< first sample in the window [s]
+    double end = 0.0;        ///< last sample in the window [s]
 };
 /// The means over the samples inside `window` with A'(S) > 0, from the moving
 /// average of the impact force; all zero without samples.
@@ -115,13 +115,13 @@ LoadingWindowMean loading_window_mean(const std::vector<DemSample>& samples,
 /// to a fixed point since the main front is slower than the precursor that sets t_p
 /// (docs/validation.md); without two samples there, the rising part (S >= 2 d_max).
 struct LoadingSpec {
-    double density = 0.0;           ///< ρ of the cushion [kg/m³]
-    double layer_thickness = 0.0;   ///< T above the base [m]
-    double full_engagement = 0.0;   ///< S of full engagement [m]
-    double rising_start = 0.0;      ///< S where the rising part starts [m]
-    double min_velocity = 0.0;      ///< slower samples are left out [m/s]
-    double average_window = 1e-3;   ///< of the moving average [s]
-    double output_interval = 5e-4;  ///< between samples [s]
+    double density = 0.0;              ///< ρ of the cushion [kg/m³]
+    double layer_thickness = 0.0;      ///< T above the base [m]
+    double full_engagement = 0.0;      ///< S of full engagement [m]
+    double rising_start = 0.0;         ///< S where the rising part starts [m]
+    double min_velocity = 0.0;         ///< slower samples are left out [m/s]
+    double average_window = 1e-3;      ///< of the moving average [s]
+    double output_interval = 5e-4;     ///< between samples [s]
     double initial_wave_speed = 100.0; ///< first guess of Vσ for the reflection [m/s]
 };
 struct LoadingReadout {
@@ -135,9 +135,9 @@ LoadingReadout read_loading(const std::vector<DemSample>& samples,
 /// between the two samples around it.
 struct ObservationReadout {
     bool reached = false;
-    double velocity = 0.0;       ///< v there [m/s]
-    double mean_stress = 0.0;    ///< σm of the cells under the block [Pa]
-    double impact_stress = 0.0;  ///< σf = F_f / D from the moving average (Sect. 3.2) [Pa]
+    double velocity = 0.0;      ///< v there [m/s]
+    double mean_stress = 0.0;   ///< σm of the cells under the block [Pa]
+    double impact_stress = 0.0; ///< σf = F_f / D from the moving average (Sect. 3.2) [Pa]
 };
 ObservationReadout read_observation(const std::vector<DemSample>& samples, double penetration,
                                     double block_width);

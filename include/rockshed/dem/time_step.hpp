@@ -18,8 +18,7 @@ struct ContactMass {
 
 /// From the body's mass m [kg], inertia I [kg·m²], the largest distance of a disc
 /// centre from its centre of mass ρ [m] and the largest distance of a disc rim [m].
-ContactMass contact_mass(double mass, double inertia, double centre_distance,
-                         double rim_distance);
+ContactMass contact_mass(double mass, double inertia, double centre_distance, double rim_distance);
 /// The same for a body definition (mass properties from its discs and density).
 ContactMass contact_mass(const BodyDef& body);
 
@@ -33,8 +32,7 @@ double critical_time_step(const ContactMaterial& material, const ContactMass& bo
 
 /// The allowed time step [s]: safety × Δt_crit, safety in (0, 1] (a body with several
 /// contacts is stiffer than one spring; docs/dem.md "Time step").
-double stable_time_step(const ContactMaterial& material, const ContactMass& body,
-                        double safety);
+double stable_time_step(const ContactMaterial& material, const ContactMass& body, double safety);
 
 /// The dashpots of a pair of two bodies of mass m each (m_eff = m/2), c = 2 h √(m_eff k)
 /// (seed paper Table 1 note): the derived damping of the lightest pair of a cushion.

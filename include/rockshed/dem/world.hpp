@@ -32,10 +32,10 @@
 namespace rockshed::dem {
 
 struct WorldSettings {
-    double time_step = 2.0e-5;     ///< Δt [s] (seed paper Sect. 2.4)
-    double gravity_x = 0.0;        ///< [m/s²]
-    double gravity_y = -9.80665;   ///< [m/s²] (standard gravity, downwards)
-    ContactMaterial material;      ///< contact law parameters (seed paper Table 1)
+    double time_step = 2.0e-5;   ///< Δt [s] (seed paper Sect. 2.4)
+    double gravity_x = 0.0;      ///< [m/s²]
+    double gravity_y = -9.80665; ///< [m/s²] (standard gravity, downwards)
+    ContactMaterial material;    ///< contact law parameters (seed paper Table 1)
     /// Fraction of the single-contact stability limit allowed [-], in (0, 1]: a body
     /// with several contacts is stiffer than one spring (docs/dem.md "Time step").
     double time_step_safety = 0.5;
@@ -75,12 +75,11 @@ struct StepProfile {
         StepStage::IntegrateVelocities, StepStage::Check};
     /// Names in StepStage order, as the benchmark and `dem bench` print them.
     static constexpr std::array<const char*, stage_count> stage_names{
-        "integrate_positions", "find_pairs", "evaluate_contacts", "integrate_velocities",
-        "check"};
-    std::array<double, stage_count> seconds{};  ///< [s] per stage, in StepStage order
-    long long steps = 0;                        ///< steps profiled
-    long long neighbour_rebuilds = 0;           ///< Verlet list rebuilds
-    long long contact_evaluations = 0;          ///< Σ over steps of contacts in touch
+        "integrate_positions", "find_pairs", "evaluate_contacts", "integrate_velocities", "check"};
+    std::array<double, stage_count> seconds{}; ///< [s] per stage, in StepStage order
+    long long steps = 0;                       ///< steps profiled
+    long long neighbour_rebuilds = 0;          ///< Verlet list rebuilds
+    long long contact_evaluations = 0;         ///< Σ over steps of contacts in touch
 
     double& operator[](StepStage s) { return seconds[static_cast<std::size_t>(s)]; }
     double operator[](StepStage s) const { return seconds[static_cast<std::size_t>(s)]; }
@@ -90,12 +89,12 @@ struct StepProfile {
 
 /// Running statistics of the run (the hard case is reported from here).
 struct WorldStats {
-    double max_overlap_ratio = 0.0;      ///< largest δ / min(r_i, r_j) seen [-]
-    double max_overlap_ratio_time = 0.0; ///< when [s]
+    double max_overlap_ratio = 0.0;           ///< largest δ / min(r_i, r_j) seen [-]
+    double max_overlap_ratio_time = 0.0;      ///< when [s]
     double last_step_max_overlap_ratio = 0.0; ///< largest δ / min(r_i, r_j) this step [-]
-    long long overlap_warnings = 0;      ///< contact-steps above overlap_warning_ratio
-    long long crossed_centres = 0;       ///< contact-steps whose centres had crossed
-    std::size_t contacts = 0;            ///< contacts in touch at the last step
+    long long overlap_warnings = 0;           ///< contact-steps above overlap_warning_ratio
+    long long crossed_centres = 0;            ///< contact-steps whose centres had crossed
+    std::size_t contacts = 0;                 ///< contacts in touch at the last step
 };
 
 /// One contact, as the visitor sees it (forces from the last evaluated step).
@@ -120,7 +119,7 @@ struct BodyState {
 };
 
 class World {
-public:
+  public:
     explicit World(const WorldSettings& settings = {});
 
     /// Adds a rigid body; returns its index. Mass, centre and inertia from its discs.
@@ -134,7 +133,8 @@ public:
     /// after bodies were added or the settings changed).
     void step();
     void run(long long steps) {
-        for (long long s = 0; s < steps; ++s) step();
+        for (long long s = 0; s < steps; ++s)
+            step();
     }
 
     // --- settings ---------------------------------------------------------------
@@ -180,7 +180,8 @@ public:
     /// Visits every contact in touch at the last step, in a fixed order.
     template <class F> void for_each_contact(F&& f) const {
         for (std::size_t k = 0; k < pairs_.size(); ++k)
-            if (pairs_[k].touch) f(contact_view(k));
+            if (pairs_[k].touch)
+                f(contact_view(k));
     }
     /// Pairs in the Verlet neighbour list (touching or within the skin).
     std::size_t neighbour_pair_count() const { return pairs_.size(); }
@@ -193,9 +194,9 @@ public:
     // --- energies and state -----------------------------------------------------
     double time() const { return time_; }
     long long step_count() const { return steps_; }
-    double kinetic_energy() const;          ///< Σ ½ m v² + ½ I ω² of free bodies [J]
-    double gravitational_energy() const;    ///< Σ −m g·x of free bodies [J]
-    double elastic_energy() const;          ///< Σ ½ F_n,spring²/k_n + ½ F_s²/k_s [J]
+    double kinetic_energy() const;       ///< Σ ½ m v² + ½ I ω² of free bodies [J]
+    double gravitational_energy() const; ///< Σ −m g·x of free bodies [J]
+    double elastic_energy() const;       ///< Σ ½ F_n,spring²/k_n + ½ F_s²/k_s [J]
     /// FNV-1a hash of the bit patterns of all body states and contact shear springs
     /// (determinism checks; independent of the neighbour list's skin).
     std::uint64_t state_hash() const;
@@ -205,7 +206,7 @@ public:
     const WorldStats& stats() const { return stats_; }
     void reset_stats() { stats_ = {}; }
 
-private:
+  private:
     void ensure_ready();
     void prepare_pairs();
     void integrate_positions();
@@ -236,11 +237,11 @@ private:
     // arrays of all bodies. Every array is listed once, in for_each_array, which is
     // what removing bodies (and any future whole-array operation) walks.
     struct BodyArrays {
-        std::vector<double> x, y, angle;     // centre of mass [m], rotation [rad]
-        std::vector<double> vx, vy, omega;   // [m/s], [rad/s]
-        std::vector<double> rot_c, rot_s;    // cos, sin of angle, advanced incrementally
+        std::vector<double> x, y, angle;   // centre of mass [m], rotation [rad]
+        std::vector<double> vx, vy, omega; // [m/s], [rad/s]
+        std::vector<double> rot_c, rot_s;  // cos, sin of angle, advanced incrementally
         std::vector<double> mass, inertia, inv_mass, inv_inertia; // inverse 0: immovable
-        std::vector<double> force_x, force_y, torque; // contact sums of the last step
+        std::vector<double> force_x, force_y, torque;             // contact sums of the last step
         std::vector<Motion> motion;
         std::vector<BoundaryRole> role;
         std::vector<std::uint32_t> first_disc{0}; // discs of b: [first_disc[b], first_disc[b+1])
@@ -253,9 +254,9 @@ private:
     };
     // The discs of all bodies, in body order (the discs of body b are contiguous).
     struct DiscArrays {
-        std::vector<double> x, y, r;         // world position [m], radius [m]
+        std::vector<double> x, y, r;          // world position [m], radius [m]
         std::vector<double> local_x, local_y; // offset from the body centre at angle 0 [m]
-        std::vector<double> ref_x, ref_y;    // positions at the last neighbour build [m]
+        std::vector<double> ref_x, ref_y;     // positions at the last neighbour build [m]
         std::vector<std::uint32_t> body;
 
         template <class F> void for_each_array(F&& f) {
@@ -269,16 +270,16 @@ private:
     // One record per listed pair (a cache line or so: the contact loop touches all of
     // it), sorted by (i, j); the scratch list is reused by rebuilds (no allocation).
     struct Pair {
-        std::uint32_t i = 0, j = 0;        // disc indices, i < j
-        double cn = 0.0, cs = 0.0;         // dashpots for the pair's m_eff [N·s/m]
-        double shear = 0.0;                // shear spring history [N]
-        double nx = 0.0, ny = 0.0;         // last normal (0, 0: not touching)
+        std::uint32_t i = 0, j = 0; // disc indices, i < j
+        double cn = 0.0, cs = 0.0;  // dashpots for the pair's m_eff [N·s/m]
+        double shear = 0.0;         // shear spring history [N]
+        double nx = 0.0, ny = 0.0;  // last normal (0, 0: not touching)
         double normal_force = 0.0, shear_force = 0.0, overlap = 0.0; // last step
         std::uint8_t touch = 0, sliding = 0;
     };
     std::vector<Pair> pairs_, new_pairs_;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> candidates_; // rebuild scratch
-    std::vector<std::uint32_t> group_start_, group_fill_;               // rebuild scratch
+    std::vector<std::uint32_t> group_start_, group_fill_;             // rebuild scratch
     CellList cells_;
 
     StepProfile profile_;
