@@ -21,4 +21,11 @@ inline void require_field(bool ok, const char* key, const std::string& what) {
         throw ParameterError(key, std::string(key) + ": " + what);
 }
 
+/// The same, the message "key: what<value>" made only when the check fails (checks on
+/// hot paths, e.g. the material for every body of a stability limit).
+inline void require_field(bool ok, const char* key, const char* what, double value) {
+    if (!ok)
+        throw ParameterError(key, std::string(key) + ": " + what + num(value));
+}
+
 } // namespace rockshed::dem::detail
