@@ -1,4 +1,4 @@
-// DEM impact run against the analytical model (issue 5 "Performance"): the seed paper's
+// DEM impact run against the analytical model (docs/validation.md "Runtime"): the seed paper's
 // type-2 free-fall scene (Sect. 5.2: cap D = 1 m, 2000 kg/m, 28 m/s onto the 5.0 m x
 // 0.9 m cushion, packing from the cache), 100 ms simulated, one thread; medians of
 // repeated runs, with the machine, compiler and flags named, as Markdown.
@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
     io::DemRunCase c = io::read_dem_run_case_file("examples/dem_paper_5_2_type2.toml");
     c.scene.duration = 0.1; // 100 ms, the paper's analytical run length (Sect. 5.1)
     const auto tp = std::chrono::steady_clock::now();
-    const dem::CachedPacking pk = io::dem_run_packing(c, cache, false);
+    const io::CachedPacking pk = io::dem_run_packing(c, cache, false);
     const double pack_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - tp).count();
 
@@ -112,16 +112,13 @@ int main(int argc, char** argv) {
            "forces every step,\n"
            "stresses and samples every 0.5 ms):\n\n| stage | s | share |\n|---|---|---|\n";
     const dem::StepProfile& pr = last.summary.profile;
-    for (int k = 0; k < dem::StepProfile::stage_count; ++k)
-        out +=
-            fmt::format("| {} | {:.3f} | {:.0f} % |\n",
-                        dem::StepProfile::stage_names[static_cast<std::size_t>(k)],
-                        pr.seconds[static_cast<std::size_t>(k)],
-                        100.0 * pr.seconds[static_cast<std::size_t>(k)] / last.summary.runtime_s);
+    for (dem::StepStage st : dem::StepProfile::stages)
+        out += fmt::format("| {} | {:.3f} | {:.0f} % |\n", dem::StepProfile::name(st), pr[st],
+                           100.0 * pr[st] / last.summary.runtime_s);
     out += fmt::format("| probes and bookkeeping | {:.3f} | {:.0f} % |\n",
                        last.summary.runtime_s - pr.total(),
                        100.0 * (last.summary.runtime_s - pr.total()) / last.summary.runtime_s);
-    out += fmt::format("\nDEM / model (paper scheme) runtime ratio: {:.0f}x. Issue 5 target: the "
+    out += fmt::format("\nDEM / model (paper scheme) runtime ratio: {:.0f}x. Target: the "
                        "DEM's 100 ms under 2 s: {}.\n",
                        dm / model_s[1], dm * 0.1 / last.summary.duration < 2.0 ? "met" : "NOT met");
     fmt::print("{}", out);

@@ -7,6 +7,7 @@
 #include "rockshed/io/dem_case.hpp"
 #include "rockshed/io/dem_pack_report.hpp"
 #include "rockshed/io/json_writer.hpp"
+#include "rockshed/io/packing_cache.hpp"
 
 #include <fmt/format.h>
 
@@ -69,7 +70,7 @@ void warn_packing(const dem::PackingReport& r, const dem::PackingParams& p, doub
                    p.max_settle_time, r.max_speed, p.rest_speed);
 }
 
-std::string format_pack(const dem::CachedPacking& c, const io::DemCase& dc, double runtime_s,
+std::string format_pack(const io::CachedPacking& c, const io::DemCase& dc, double runtime_s,
                         double stable_dt, io::ReportFormat format) {
     return io::report::render(io::dem_pack_document(c, dc, runtime_s, stable_dt), format);
 }
@@ -82,10 +83,10 @@ void run_pack(const PackOptions& opt) {
         cache_dir = !opt.cache_dir.empty() ? opt.cache_dir
                     : !dc.cache_dir.empty() ? dc.cache_dir
                                             : io::default_dem_cache_dir();
-    const dem::CachedPacking c =
-        dem::load_or_generate_packing(dc.packing, cache_dir, progress_printer(opt.quiet));
+    const io::CachedPacking c =
+        io::load_or_generate_packing(dc.packing, cache_dir, progress_printer(opt.quiet));
     warn_packing(c.packing.report, c.packing.params, dc.world.overlap_warning_ratio);
-    if (!opt.save.empty()) dem::save_packing(c.packing, opt.save);
+    if (!opt.save.empty()) io::save_packing(c.packing, opt.save);
     const dem::World w = dem::make_world(c.packing, dc.world);
     const double runtime = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     emit(format_pack(c, dc, runtime, w.stable_time_step(), opt.format), opt.output);

@@ -63,7 +63,7 @@ void run_dem_impact(const DemImpactOptions& opt) {
     if (opt.snapshot_ms > 0.0)
         c.scene.snapshot_interval = opt.snapshot_ms / units::ms_per_s;
     print_choices(c, opt.quiet);
-    const dem::CachedPacking pk =
+    const io::CachedPacking pk =
         io::dem_run_packing(c, opt.cache_dir, opt.no_cache, pack_progress(opt.quiet));
     if (!opt.quiet)
         fmt::print(stderr, "rockshed dem: packing {} ({} clumps, e = {:.3f})\n",
@@ -109,7 +109,7 @@ void run_dem_calibrate(const DemCalibrateOptions& opt) {
         c.calibration.definition = opt.definition == "arrival" ? dem::WaveSpeedDefinition::Arrival
                                                                : dem::WaveSpeedDefinition::Loading;
     print_choices(c, opt.quiet);
-    const dem::CachedPacking pk =
+    const io::CachedPacking pk =
         io::dem_run_packing(c, opt.cache_dir, opt.no_cache, pack_progress(opt.quiet));
     dem::CalibrationCallbacks cb;
     if (!opt.quiet)

@@ -41,7 +41,7 @@ report::Object window(const char* key, const char* caption, const dem::WindowMea
 
 } // namespace
 
-report::Document dem_pack_document(const dem::CachedPacking& c, const DemCase& dc, double runtime_s,
+report::Document dem_pack_document(const CachedPacking& c, const DemCase& dc, double runtime_s,
                                    double stable_time_step) {
     const dem::PackingReport& r = c.packing.report;
     const dem::PackingParams& p = c.packing.params;

@@ -89,7 +89,7 @@ std::vector<std::string> case_and_choices(const DemRunCase& c) {
 }
 
 std::vector<std::string> scene_lines(const DemRunCase& c, const dem::SceneInfo& s,
-                                     const dem::CachedPacking& pk) {
+                                     const CachedPacking& pk) {
     const auto& p = pk.packing.params;
     auto g = [](double x) { return format_significant(x); };
     std::vector<std::string> l;
@@ -307,7 +307,7 @@ std::string dem_waveform_csv(const dem::DemRunResult& r) {
 }
 
 report::Document dem_run_document(const DemRunCase& c, const dem::DemRunResult& r,
-                                  const dem::CachedPacking& pk, const std::string& version) {
+                                  const CachedPacking& pk, const std::string& version) {
     const dem::DemRunSummary& m = r.summary;
     const bool cv = c.scene.mode == dem::LoadingMode::ConstantVelocity;
     report::Document doc = frame(
@@ -338,7 +338,7 @@ report::Document dem_run_document(const DemRunCase& c, const dem::DemRunResult& 
 }
 
 std::string dem_run_report(const DemRunCase& c, const dem::DemRunResult& r,
-                           const dem::CachedPacking& pk, ReportFormat format,
+                           const CachedPacking& pk, ReportFormat format,
                            const std::string& version) {
     return report::render(dem_run_document(c, r, pk, version), format);
 }

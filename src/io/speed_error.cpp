@@ -149,7 +149,7 @@ void add_dem_rows(const std::string& scene, const std::string& path, const Speed
             opt.progress(fmt::format("{}: DEM {} (d {}–{} m): packing", scene, res.name,
                                      format_number(c.dem.packing.d_min, 3, "d_min"),
                                      format_number(c.dem.packing.d_max, 3, "d_max")));
-        const dem::CachedPacking pk = dem_run_packing(c, opt.cache_dir, false);
+        const CachedPacking pk = dem_run_packing(c, opt.cache_dir, false);
         if (opt.progress) opt.progress(fmt::format("{}: DEM {}: impact run", scene, res.name));
         const dem::DemRunResult r = dem::run_scene(c.scene, c.envelope, pk.packing, c.dem.world);
         SpeedErrorRow row{scene,

@@ -14,8 +14,8 @@ bool has(const std::string& text, const std::string& part) {
     return text.find(part) != std::string::npos;
 }
 
-dem::CachedPacking packing() {
-    dem::CachedPacking c;
+io::CachedPacking packing() {
+    io::CachedPacking c;
     c.from_cache = true;
     c.path = "/cache/dem-packing-x.txt";
     c.packing.params.width = 5.0;

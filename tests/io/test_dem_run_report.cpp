@@ -17,7 +17,7 @@ namespace {
 using test::has;
 
 std::string impact_text(const io::DemRunCase& c, ReportFormat f = ReportFormat::Text) {
-    return io::dem_run_report(c, test::dem_result(), dem::CachedPacking{}, f, "9.9");
+    return io::dem_run_report(c, test::dem_result(), io::CachedPacking{}, f, "9.9");
 }
 
 dem::WaveSpeedCalibration calibration() {

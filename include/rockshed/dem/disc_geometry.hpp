@@ -1,8 +1,8 @@
 #pragma once
 // Geometry of two discs in contact (overlap, normal, contact point), kept apart from
-// the contact law and the neighbour search (style.md §3).
+// the contact law and the neighbour search.
 //
-// The hard case (design.md, "The embedded DEM"): at 28 m/s with k_n = 2e7 N/m the
+// The hard case (docs/dem.md "Geometry and the hard case"): at 28 m/s with k_n = 2e7 N/m the
 // discs under the block overlap by more than their smaller radius. Centre–centre
 // geometry stays well-defined for any distance d > 0, but
 //   * at d = 0 (coincident centres) the normal is undefined, and
@@ -17,12 +17,12 @@
 namespace rockshed::dem {
 
 struct PairGeometry {
-    double overlap = 0.0;  ///< δ [m]; > 0 in contact
-    double nx = 1.0;       ///< unit normal from disc i to disc j [-]
-    double ny = 0.0;       ///< [-]
-    double cx = 0.0;       ///< contact point [m]: middle of the overlap region on the
-    double cy = 0.0;       ///< line of centres (x_i + (r_i − δ/2) n)
-    bool crossed = false;  ///< the centres have passed each other (normal kept)
+    double overlap = 0.0; ///< δ [m]; > 0 in contact
+    double nx = 1.0;      ///< unit normal from disc i to disc j [-]
+    double ny = 0.0;      ///< [-]
+    double cx = 0.0;      ///< contact point [m]: middle of the overlap region on the
+    double cy = 0.0;      ///< line of centres (x_i + (r_i − δ/2) n)
+    bool crossed = false; ///< the centres have passed each other (normal kept)
 };
 
 /// Below this centre distance relative to r_i + r_j, the centres count as coincident.

@@ -9,6 +9,7 @@
 #include "rockshed/dem/scene.hpp"
 #include "rockshed/io/case.hpp"
 #include "rockshed/io/dem_case.hpp"
+#include "rockshed/io/packing_cache.hpp"
 
 #include <optional>
 #include <string>
@@ -48,7 +49,7 @@ DemRunCase read_dem_run_case_file(const std::string& path);
 DemRunCase read_dem_run_case_string(std::string_view text, const std::string& name = "<string>");
 
 /// The packing of the case: from the cache (or generated); `cache_dir` "" = the case's.
-dem::CachedPacking dem_run_packing(const DemRunCase& c, const std::string& cache_dir, bool no_cache,
+CachedPacking dem_run_packing(const DemRunCase& c, const std::string& cache_dir, bool no_cache,
                                    const dem::ProgressCallback& progress = {});
 
 /// The scenes of `dem calibrate`: the case's block in free fall, and a flat punch of the

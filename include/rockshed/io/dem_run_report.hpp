@@ -7,6 +7,7 @@
 #include "rockshed/dem/packing.hpp"
 #include "rockshed/dem/scene.hpp"
 #include "rockshed/io/dem_check.hpp"
+#include "rockshed/io/packing_cache.hpp"
 #include "rockshed/io/report_format.hpp"
 #include "rockshed/io/report_table.hpp"
 
@@ -19,9 +20,9 @@ struct DemRunCase;
 
 /// Report of `dem impact`.
 report::Document dem_run_document(const DemRunCase& c, const dem::DemRunResult& r,
-                                  const dem::CachedPacking& pk, const std::string& version);
+                                  const CachedPacking& pk, const std::string& version);
 std::string dem_run_report(const DemRunCase& c, const dem::DemRunResult& r,
-                           const dem::CachedPacking& pk, ReportFormat format,
+                           const CachedPacking& pk, ReportFormat format,
                            const std::string& version);
 
 /// Waveform CSV in SI (one row per output interval).
