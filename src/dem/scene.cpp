@@ -38,6 +38,13 @@ std::vector<std::string> check_scene(const SceneParams& p, const PackingParams& 
     require(D <= pk.width - 2.0 * pk.d_max, "width",
             "width: the block (D = " + num(D) + " m) is wider than the box W = " + num(pk.width) +
                 " m minus two particles (" + num(pk.width - 2.0 * pk.d_max) + " m)");
+    require(std::isfinite(p.block_offset) &&
+                std::abs(p.block_offset) <= 0.5 * (pk.width - D) - pk.d_max + 1e-12,
+            "block_offset",
+            "block_offset: the block (D = " + num(D) + " m) centred " + num(p.block_offset) +
+                " m from the middle reaches past the box W = " + num(pk.width) +
+                " m minus a particle; |block_offset| <= " +
+                num(std::max(0.0, 0.5 * (pk.width - D) - pk.d_max)) + " m");
     require(pk.thickness >= 3.0 * pk.d_max, "thickness",
             "thickness: the cushion T = " + num(pk.thickness) +
                 " m is thinner than 3 particles (3 d_max = " + num(3.0 * pk.d_max) + " m)");
@@ -64,6 +71,9 @@ std::vector<std::string> check_scene(const SceneParams& p, const PackingParams& 
     require(p.duration >= 0.0, "duration", "duration: must be >= 0 s");
     require(p.gap >= 0.0 && p.gap < 0.5 * pk.thickness, "gap", "gap: must be in [0, T/2) m");
     require(p.arrival_threshold > 0.0, "arrival_threshold", "arrival_threshold: must be > 0 N/m");
+    require(p.base_bin_width > 0.0 && p.base_bin_width <= pk.width, "base_bin_width",
+            "base_bin_width: must be in (0, W] = (0, " + num(pk.width) + "] m, got " +
+                num(p.base_bin_width));
     if (pk.width < p.min_width_ratio * D)
         warnings.push_back("the cushion W = " + num(pk.width) + " m is narrower than " +
                            num(p.min_width_ratio) + " D = " + num(p.min_width_ratio * D) +
@@ -138,8 +148,9 @@ detail::SceneLayout add_block(World& w, const SceneParams& p, const Packing& pac
     const PackingParams& pk = packing.params;
     detail::SceneLayout layout;
     detail::find_boundary(w, layout);
+    detail::bin_base(w, pk.width, p.base_bin_width, layout);
     info.bottom_bodies = layout.base.size();
-    const double xc = 0.5 * pk.width;
+    const double xc = 0.5 * pk.width + p.block_offset;
     detail::PlacedBlock placed = detail::place_block(w, p.block, xc, p.gap);
     BlockBody& block = placed.block;
     info.block = block;
@@ -205,6 +216,28 @@ void read_wave_speeds(DemRunSummary& sum, const detail::SteppedRun& run,
                             "block's current velocity");
 }
 
+// The second wave on the block and the base force along x at the time of the peak
+// transmitted force (docs/dem.md "Base force and its spread").
+void read_second_wave_and_spread(DemRunSummary& sum, const DemRunResult& res, double impact_x) {
+    const FirstWaveReadout first =
+        read_first_wave(res.samples, sum.peak_impact_force, sum.time_to_peak);
+    const SecondWaveReadout second = read_second_wave(res.samples, first, sum.peak_impact_force);
+    sum.first_wave_end = first.end;
+    sum.second_wave_found = second.found;
+    sum.second_wave_time = second.time;
+    sum.second_wave_peak_force = second.peak_force;
+    sum.impact_point_x = impact_x;
+    sum.base_bin_width = res.base_force.bin_width;
+    const BaseProfile at_peak = base_profile_at(
+        res.base_force, res.samples, nearest_sample(res.samples, sum.time_to_peak_transmitted));
+    const LoadSpreadReadout spread = read_load_spread(at_peak, impact_x);
+    sum.load_spread_found = spread.found;
+    sum.load_spread_half_width_50 = spread.half_width_50;
+    sum.load_spread_half_width_90 = spread.half_width_90;
+    sum.peak_line_pressure = spread.peak_pressure;
+    sum.peak_line_pressure_dynamic = spread.peak_pressure_dynamic;
+}
+
 // The hard case (docs/dem.md "Geometry and the hard case") and the bookkeeping.
 void copy_world_stats(DemRunSummary& sum, const World& w, const WorldSettings& ws,
                       double t_contact) {
@@ -254,13 +287,16 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
 
     // The read-outs over the samples, with the paper's moving average (Sect. 2.3).
     res.samples = run.samples;
+    res.base_force = run.base_force;
     const double static_ft =
         run.steps.front().base; // the packing at rest, before the block touches
-    apply_moving_average(
-        res.samples, static_cast<int>(std::lround(p.average_window / (2.0 * p.output_interval))),
-        static_ft);
+    const int half_width =
+        static_cast<int>(std::lround(p.average_window / (2.0 * p.output_interval)));
+    apply_moving_average(res.samples, half_width, static_ft);
+    res.base_force.average_half_width = half_width;
     sum.static_transmitted_force = static_ft;
     copy_peaks(sum, read_peaks(res.samples));
+    read_second_wave_and_spread(sum, res, run.impact_x);
     const double M = w.body_mass(layout.block), v_end = -w.body_state(layout.block).vy;
     sum.impulse = run.impulse;
     sum.initial_momentum = M * p.velocity;

@@ -44,6 +44,19 @@ void find_boundary(const World& w, SceneLayout& layout) {
         throw ParameterError("packing", "packing: no base (no body with the role base)");
 }
 
+void bin_base(const World& w, double width, double bin_width, SceneLayout& layout) {
+    detail::require_field(bin_width > 0.0 && bin_width <= width, "base_bin_width",
+                          "the bins of the base force must be in (0, W] m, got ", bin_width);
+    const double n = std::max(1.0, std::round(width / bin_width));
+    layout.base_bins = static_cast<std::size_t>(n);
+    layout.base_bin_width = width / n;
+    layout.base_bin.clear();
+    for (std::uint32_t b : layout.base) {
+        const double u = std::floor(w.body_state(b).x / layout.base_bin_width);
+        layout.base_bin.push_back(static_cast<std::uint32_t>(std::clamp(u, 0.0, n - 1.0)));
+    }
+}
+
 PlacedBlock place_block(const World& w, const BlockSpec& spec, double xc, double gap) {
     const BlockBody probe = build_block(spec, xc, 0.0);
     double lift = 0.0;
@@ -76,25 +89,43 @@ StepForces read_step_forces(const World& w, const SceneLayout& layout) {
 }
 
 SceneProbe::SceneProbe(const SceneLayout& layout, int steps_per_sample, double time_step)
-    : layout_(layout), steps_per_sample_(steps_per_sample), time_step_(time_step) {}
+    : layout_(layout), steps_per_sample_(steps_per_sample), time_step_(time_step),
+      bin_now_(layout.base_bins, 0.0), bin_prev_(layout.base_bins, 0.0),
+      bin_sum_(layout.base_bins, 0.0) {
+    run_.base_force.bin_width = layout.base_bin_width;
+    run_.base_force.count = layout.base_bins;
+}
+
+void SceneProbe::read_base_bins(const World& w) {
+    std::fill(bin_now_.begin(), bin_now_.end(), 0.0);
+    for (std::size_t k = 0; k < layout_.base_bin.size(); ++k) // none without bin_base
+        bin_now_[layout_.base_bin[k]] -= w.body_contact_force_y(layout_.base[k]); // downward
+}
 
 bool SceneProbe::after_step(const World& w) {
     const StepForces f = read_step_forces(w, layout_);
+    read_base_bins(w);
     if (run_.steps.empty()) {
         prev_.base = f.base; // the trapezoid starts from the packing at rest
         prev_.wall = f.wall;
+        bin_prev_ = bin_now_;
+        run_.base_force.static_force = bin_now_;
     }
     bool started = false;
     if (!contact_ && f.block != 0.0) {
         contact_ = started = true;
         run_.contact_step = run_.steps.size();
         run_.contact_time = w.time() - time_step_;
+        run_.impact_x = w.body_state(layout_.block).x;
         discard_interval();
     }
     // Trapezoid: velocity Verlet changes v by Δt (F_n + F_{n+1}) / 2m + g Δt.
     sum_block_ += 0.5 * (prev_.block + f.block);
     sum_base_ += 0.5 * (prev_.base + f.base);
     sum_wall_ += 0.5 * (prev_.wall + f.wall);
+    for (std::size_t i = 0; i < bin_sum_.size(); ++i)
+        bin_sum_[i] += 0.5 * (bin_prev_[i] + bin_now_[i]);
+    std::swap(bin_prev_, bin_now_);
     run_.impulse += 0.5 * (prev_.block + f.block) * time_step_;
     prev_ = f;
     interval_max_overlap_ = std::max(interval_max_overlap_, w.stats().last_step_max_overlap_ratio);
@@ -104,6 +135,7 @@ bool SceneProbe::after_step(const World& w) {
 
 void SceneProbe::discard_interval() {
     sum_block_ = sum_base_ = sum_wall_ = interval_max_overlap_ = 0.0;
+    std::fill(bin_sum_.begin(), bin_sum_.end(), 0.0);
 }
 
 double SceneProbe::penetration(const World& w) const {
@@ -133,6 +165,8 @@ const DemSample& SceneProbe::close_interval(const World& w) {
     s.velocity = -w.body_state(layout_.block).vy; // y up, v downward positive
     s.cell_mean_stress = observation_stress(w);
     s.max_overlap_ratio = interval_max_overlap_;
+    for (double sum : bin_sum_)
+        run_.base_force.interval_force.push_back(sum / steps_per_sample_);
     discard_interval();
     run_.samples.push_back(s);
     return run_.samples.back();

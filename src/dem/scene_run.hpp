@@ -3,8 +3,9 @@
 //   place_block     the block of discs just above the highest grain under it
 //   SceneLayout     which bodies are the block, the base and the walls (by role), and
 //                   the observation cells of Fig. 7
-//   SceneProbe     every step: the forces (StepForces) and their trapezoid over the
-//                   interval; every interval: one DemSample
+//   SceneProbe      every step: the forces (StepForces, and the base force in bins
+//                   along x) and their trapezoid over the interval; every interval: one
+//                   DemSample and one row of BaseForceBins
 //   stop_rule       after each sample: whether the run is over, and why
 //   step_until_stop the loop of the three, with the callbacks
 // The read-outs over the samples are in rockshed/dem/scene_samples.hpp.
@@ -32,6 +33,9 @@ struct SceneLayout {
     std::uint32_t block = 0; ///< the block's body
     std::uint32_t block_first_disc = 0, block_discs = 0;
     std::vector<std::uint32_t> base, walls; ///< bodies with the role Base, LeftWall/RightWall
+    std::vector<std::uint32_t> base_bin;    ///< the bin of each base body (as `base`)
+    std::size_t base_bins = 0;              ///< bins along x
+    double base_bin_width = 0.0;            ///< [m], the first bin from x = 0
     double contact_level = 0.0;             ///< y where S = 0 [m]
     ObservationCells cells;
 };
@@ -39,6 +43,11 @@ struct SceneLayout {
 /// The base and wall bodies of the world, by their role; throws ParameterError (key
 /// packing) without a base.
 void find_boundary(const World& world, SceneLayout& layout);
+
+/// The bins of the base force: [0, W] cut into round(W / bin_width) (at least one) equal
+/// bins, each base body in the bin of its centre, the corner discs outside [0, W] in the
+/// end bins. Throws ParameterError (key base_bin_width) unless 0 < bin_width <= W.
+void bin_base(const World& world, double cushion_width, double bin_width, SceneLayout& layout);
 
 struct PlacedBlock {
     BlockBody block;            ///< as built (a free body), lowest point at contact_level + gap
@@ -55,8 +64,10 @@ StepForces read_step_forces(const World& world, const SceneLayout& layout);
 struct SteppedRun {
     std::vector<DemSample> samples; ///< interval means and states; averages not yet filled
     std::vector<StepForces> steps;  ///< every step from the start
+    BaseForceBins base_force;       ///< one row per sample; average_half_width not set
     std::size_t contact_step = 0;   ///< index in `steps` of the first contact
     double contact_time = 0.0;      ///< run time of the first contact (t = 0) [s]
+    double impact_x = 0.0;          ///< the block's centre x at the first contact [m]
     double impulse = 0.0;           ///< ∫ F_f dt by the trapezoid [N·s/m]
 };
 
@@ -86,6 +97,7 @@ class SceneProbe {
   private:
     double penetration(const World& world) const;
     double observation_stress(const World& world) const;
+    void read_base_bins(const World& world); // into bin_now_
 
     const SceneLayout& layout_;
     int steps_per_sample_;
@@ -94,6 +106,9 @@ class SceneProbe {
     StepForces prev_;                                          // the previous step's forces
     double sum_block_ = 0.0, sum_base_ = 0.0, sum_wall_ = 0.0; // trapezoid sums of the interval
     double interval_max_overlap_ = 0.0;
+    // The base bins: this step's forces, the previous step's and the interval's trapezoid
+    // sums, per bin [N/m].
+    std::vector<double> bin_now_, bin_prev_, bin_sum_;
     SteppedRun run_;
 };
 

@@ -1,21 +1,41 @@
 // Read-outs over the samples of a block scene (seed paper Sects. 2.3–2.4, 3, 4).
 #include "rockshed/dem/scene_samples.hpp"
 
+#include "message_text.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace rockshed::dem {
 
+namespace {
+
+// The samples of the centred moving average at sample j (of n): the window
+// [t_j − w/2, t_j + w/2] with w = 2h intervals holds interval means j−h+1 … j+h,
+// truncated at the ends; h <= 0 is sample j alone.
+struct AverageWindow {
+    std::size_t lo = 0, hi = 0; ///< first and last sample, inclusive
+    double count() const { return static_cast<double>(hi - lo + 1); }
+};
+AverageWindow average_window(std::size_t j, std::size_t n, int h) {
+    if (h <= 0)
+        return {j, j};
+    const long long jj = static_cast<long long>(j), nn = static_cast<long long>(n);
+    return {static_cast<std::size_t>(std::max(0LL, jj - h + 1)),
+            static_cast<std::size_t>(std::min(nn - 1, jj + h))};
+}
+
+} // namespace
+
 std::vector<double> centred_moving_average(const std::vector<double>& v, int h) {
-    // Window [t_j − w/2, t_j + w/2] with w = 2h intervals: interval means j−h+1 … j+h.
     std::vector<double> out(v.size(), 0.0);
-    const long long n = static_cast<long long>(v.size());
-    for (long long j = 0; j < n; ++j) {
-        const long long lo = std::max(0LL, j - h + 1), hi = std::min(n - 1, j + h);
+    for (std::size_t j = 0; j < v.size(); ++j) {
+        const AverageWindow win = average_window(j, v.size(), h);
         double s = 0.0;
-        for (long long k = lo; k <= hi; ++k)
-            s += v[static_cast<std::size_t>(k)];
-        out[static_cast<std::size_t>(j)] = s / static_cast<double>(hi - lo + 1);
+        for (std::size_t k = win.lo; k <= win.hi; ++k)
+            s += v[k];
+        out[j] = s / win.count();
     }
     return out;
 }
@@ -161,6 +181,156 @@ ObservationReadout read_observation(const std::vector<DemSample>& samples, doubl
         r.impact_stress =
             lerp(a.impact_force_avg, b.impact_force_avg) / block_width; // σf = F_f / D (Sect. 3.2)
         break;
+    }
+    return r;
+}
+
+std::size_t nearest_sample(const std::vector<DemSample>& samples, double time) {
+    std::size_t best = 0;
+    for (std::size_t j = 1; j < samples.size(); ++j)
+        if (std::abs(samples[j].time - time) < std::abs(samples[best].time - time))
+            best = j;
+    return best;
+}
+
+namespace {
+
+// A rise of this fraction of the peak after a minimum marks the second wave, and the
+// same fall after the second peak ends it (the definition of the `check` comparison,
+// docs/dem.md "Base force and its spread").
+constexpr double second_wave_rise = 0.1;
+// Without a second wave, the first wave ends where the force falls to this fraction
+// of the peak.
+constexpr double first_wave_floor = 0.01;
+
+} // namespace
+
+FirstWaveReadout read_first_wave(const std::vector<DemSample>& samples, double peak_force,
+                                 double time_to_peak) {
+    FirstWaveReadout r;
+    r.end = samples.empty() ? 0.0 : samples.back().time;
+    double trough = 1e300, trough_t = 0.0;
+    for (const DemSample& s : samples) {
+        if (s.time <= time_to_peak)
+            continue;
+        if (s.impact_force_avg < trough)
+            trough = s.impact_force_avg, trough_t = s.time;
+        if (s.impact_force_avg > trough + second_wave_rise * peak_force) {
+            r.trough_found = true;
+            r.trough_time = trough_t;
+            r.trough_force = trough;
+            r.end = trough_t;
+            break;
+        }
+        if (s.impact_force_avg <= first_wave_floor * peak_force) {
+            r.end = s.time;
+            break;
+        }
+    }
+    return r;
+}
+
+SecondWaveReadout read_second_wave(const std::vector<DemSample>& samples,
+                                   const FirstWaveReadout& first_wave, double peak_force) {
+    SecondWaveReadout r;
+    if (!first_wave.trough_found)
+        return r;
+    r.found = true;
+    r.time = first_wave.trough_time;
+    r.peak_force = first_wave.trough_force;
+    for (const DemSample& s : samples) {
+        if (s.time <= first_wave.trough_time)
+            continue;
+        if (s.impact_force_avg > r.peak_force)
+            r.peak_force = s.impact_force_avg, r.time = s.time;
+        else if (s.impact_force_avg < r.peak_force - second_wave_rise * peak_force)
+            break;
+    }
+    return r;
+}
+
+double LinePressure::force() const {
+    double f = 0.0;
+    for (double p : pressure)
+        f += p * bin_width;
+    return f;
+}
+
+double LinePressure::peak() const {
+    return pressure.empty() ? 0.0 : *std::max_element(pressure.begin(), pressure.end());
+}
+
+BaseProfile base_profile_at(const BaseForceBins& bins, const std::vector<DemSample>& samples,
+                            std::size_t sample) {
+    const std::size_t rows = bins.count > 0 ? bins.interval_force.size() / bins.count : 0;
+    if (sample >= samples.size() || sample >= rows)
+        throw ParameterError(
+            "sample", "base profile: sample " + std::to_string(sample) + " is past the last one (" +
+                          std::to_string(std::min(samples.size(), rows)) + " samples)");
+    BaseProfile out;
+    out.time = samples[sample].time;
+    out.total = {bins.x0, bins.bin_width, std::vector<double>(bins.count, 0.0)};
+    out.dynamic = out.total;
+    const AverageWindow win = average_window(sample, rows, bins.average_half_width);
+    for (std::size_t i = 0; i < bins.count; ++i) {
+        double s = 0.0;
+        for (std::size_t k = win.lo; k <= win.hi; ++k)
+            s += bins.interval_force[k * bins.count + i];
+        const double mean = s / win.count(); // the samples' moving average (Sect. 2.3)
+        out.total.pressure[i] = mean / bins.bin_width;
+        out.dynamic.pressure[i] = (mean - bins.static_force[i]) / bins.bin_width;
+    }
+    return out;
+}
+
+std::optional<double> spread_half_width(const LinePressure& profile, double centre,
+                                        double fraction) {
+    detail::require_field(fraction > 0.0 && fraction < 1.0, "fraction",
+                          "the share of the force held must be in (0, 1), got ", fraction);
+    const std::size_t n = profile.pressure.size();
+    const double w = profile.bin_width, total = profile.force();
+    if (n == 0 || !(w > 0.0) || !(total > 0.0))
+        return std::nullopt;
+    // G(x) = ∫ p from the left end to x: piecewise linear, exact at the bin edges.
+    std::vector<double> cumulative(n + 1, 0.0);
+    for (std::size_t i = 0; i < n; ++i)
+        cumulative[i + 1] = cumulative[i] + profile.pressure[i] * w;
+    const auto G = [&](double x) {
+        const double u = std::clamp((x - profile.x0) / w, 0.0, static_cast<double>(n));
+        const std::size_t i = std::min(static_cast<std::size_t>(u), n - 1);
+        return cumulative[i] + profile.pressure[i] * w * (u - static_cast<double>(i));
+    };
+    const auto held = [&](double a) { return G(centre + a) - G(centre - a); };
+    // Between two distances from the centre to bin edges both ends of [c − a, c + a]
+    // stay within one bin each, so the force held is linear in a there.
+    std::vector<double> breaks;
+    breaks.reserve(n + 1);
+    for (std::size_t k = 0; k <= n; ++k)
+        breaks.push_back(std::abs(profile.x0 + static_cast<double>(k) * w - centre));
+    std::sort(breaks.begin(), breaks.end());
+    const double target = fraction * total;
+    double a_prev = 0.0, f_prev = 0.0;
+    for (double a : breaks) {
+        if (!(a > a_prev))
+            continue;
+        const double f = held(a);
+        if (f >= target)
+            return a_prev + (target - f_prev) / (f - f_prev) * (a - a_prev);
+        a_prev = a, f_prev = f;
+    }
+    return a_prev; // the whole profile holds it (reached only through round-off)
+}
+
+LoadSpreadReadout read_load_spread(const BaseProfile& profile, double impact_x) {
+    LoadSpreadReadout r;
+    r.peak_pressure = profile.total.peak();
+    r.peak_pressure_dynamic = profile.dynamic.peak();
+    const std::optional<double> a50 = spread_half_width(profile.dynamic, impact_x, 0.5);
+    const std::optional<double> a90 = spread_half_width(profile.dynamic, impact_x, 0.9);
+    if (a50 && a90) {
+        r.found = true;
+        r.half_width_50 = *a50;
+        r.half_width_90 = *a90;
     }
     return r;
 }

@@ -251,3 +251,85 @@ TEST_SUITE("dem/scene") {
         }
     }
 }
+
+namespace {
+
+// The small scene in free fall at 4 m/s for 20 ms, the block `offset` right of the middle.
+SceneParams small_impact(double offset) {
+    SceneParams s = test::small_scene(LoadingMode::FreeFall, 4.0);
+    s.duration = 0.02;
+    s.block_offset = offset;
+    return s;
+}
+
+DemRunResult run_small(const SceneParams& s) {
+    return run_scene(s, test::small_envelope(), test::small_cushion(), WorldSettings{});
+}
+
+} // namespace
+
+TEST_SUITE("dem/scene") {
+    TEST_CASE("base force along x: the bins add up to the transmitted force at every sample") {
+        const DemRunResult r = run_small(small_impact(0.0));
+        const BaseForceBins& bins = r.base_force;
+        // W = 1 m in bins of 0.1 m; every base body in one bin, read by role.
+        REQUIRE(bins.count == 10);
+        CHECK(bins.bin_width == Approx(0.1));
+        CHECK(r.summary.base_bin_width == bins.bin_width);
+        REQUIRE(bins.interval_force.size() == bins.count * r.samples.size());
+        double at_rest = 0.0;
+        for (double f : bins.static_force)
+            at_rest += f;
+        CHECK(at_rest == Approx(r.summary.static_transmitted_force).epsilon(1e-12));
+        for (std::size_t j = 0; j < r.samples.size(); ++j) {
+            double row = 0.0;
+            for (std::size_t i = 0; i < bins.count; ++i)
+                row += bins.interval_force[j * bins.count + i];
+            CHECK(row == Approx(r.samples[j].transmitted_force).epsilon(1e-12));
+            // Σ p Δx of the profile = F_t over the same averaging window.
+            const BaseProfile p = base_profile_at(bins, r.samples, j);
+            CHECK(p.total.force() == Approx(r.samples[j].transmitted_force_avg).epsilon(1e-12));
+            CHECK(p.dynamic.force() == Approx(r.samples[j].transmitted_dynamic_avg)
+                                           .epsilon(1e-12)
+                                           .scale(r.summary.static_transmitted_force));
+        }
+        // At the peak: the peak line pressures are those of that profile.
+        const BaseProfile peak = base_profile_at(
+            bins, r.samples, nearest_sample(r.samples, r.summary.time_to_peak_transmitted));
+        CHECK(peak.total.force() == Approx(r.summary.peak_transmitted_force).epsilon(1e-12));
+        CHECK(r.summary.peak_line_pressure == peak.total.peak());
+        CHECK(r.summary.peak_line_pressure_dynamic == peak.dynamic.peak());
+        CHECK(r.summary.peak_line_pressure * bins.bin_width <= r.summary.peak_transmitted_force);
+        REQUIRE(r.summary.load_spread_found);
+        CHECK(r.summary.load_spread_half_width_50 < r.summary.load_spread_half_width_90);
+    }
+
+    TEST_CASE("base force along x: a block falling off-centre spreads around its impact point") {
+        // The 0.3 m block centred 0.25 m right of the middle of the 1 m box.
+        SceneParams s = small_impact(0.25);
+        const DemRunResult r = run_small(s);
+        const DemRunSummary& m = r.summary;
+        CHECK(m.impact_point_x == Approx(0.75).epsilon(1e-9));
+        REQUIRE(m.load_spread_found);
+        const BaseProfile peak = base_profile_at(
+            r.base_force, r.samples, nearest_sample(r.samples, m.time_to_peak_transmitted));
+        // The force over static lies under the block: its centroid right of the middle,
+        // and an interval around the middle must be wider to hold half of it.
+        double moment = 0.0;
+        for (std::size_t i = 0; i < peak.dynamic.pressure.size(); ++i)
+            moment +=
+                peak.dynamic.pressure[i] * peak.dynamic.bin_width * peak.dynamic.bin_centre(i);
+        CHECK(moment / peak.dynamic.force() > 0.5);
+        CHECK(*spread_half_width(peak.dynamic, 0.5, 0.5) > m.load_spread_half_width_50);
+        CHECK(m.load_spread_half_width_50 ==
+              *spread_half_width(peak.dynamic, m.impact_point_x, 0.5));
+        CHECK(m.load_spread_half_width_90 ==
+              *spread_half_width(peak.dynamic, m.impact_point_x, 0.9));
+        // Too far right: the block would reach the wall.
+        s.block_offset = 0.32;
+        CHECK_THROWS_WITH_AS(check_scene(s, test::small_cushion_params(), WorldSettings{}),
+                             doctest::Contains("block_offset: the block (D = 0.3 m) centred 0.32 "
+                                               "m from the middle reaches past the box"),
+                             ParameterError);
+    }
+}

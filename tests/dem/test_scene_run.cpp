@@ -69,6 +69,34 @@ TEST_SUITE("dem/scene_run") {
                              "packing: no base (no body with the role base)", ParameterError);
     }
 
+    TEST_CASE("the base bins: W in equal bins, each base body in the bin of its centre") {
+        // Base discs at x = -0.01 … 1.01 (the corners outside [0, W] = [0, 1]); bins of
+        // 0.3 m asked: round(1 / 0.3) = 3 bins of 1/3 m.
+        World w;
+        for (const BodyDef& b :
+             make_fixed_line(-0.01, -0.01, 1.01, -0.01, 0.02, 2650.0, BoundaryRole::Base))
+            w.add_body(b);
+        SceneLayout layout;
+        find_boundary(w, layout);
+        bin_base(w, 1.0, 0.3, layout);
+        CHECK(layout.base_bins == 3);
+        CHECK(layout.base_bin_width == Approx(1.0 / 3.0));
+        REQUIRE(layout.base_bin.size() == 52);
+        CHECK(layout.base_bin.front() == 0); // the corner disc at x = -0.01
+        CHECK(layout.base_bin[17] == 0);     // x = 0.33 < 1/3
+        CHECK(layout.base_bin[18] == 1);     // x = 0.35
+        CHECK(layout.base_bin.back() == 2);  // the corner disc at x = 1.01
+        for (std::size_t k = 1; k + 1 < layout.base.size(); ++k) {
+            const double x = w.body_state(layout.base[k]).x;
+            CHECK(x >= layout.base_bin[k] / 3.0);
+            CHECK(x < (layout.base_bin[k] + 1) / 3.0);
+        }
+        CHECK_THROWS_WITH_AS(
+            bin_base(w, 1.0, 0.0, layout),
+            "base_bin_width: the bins of the base force must be in (0, W] m, got 0",
+            ParameterError);
+    }
+
     TEST_CASE("the block is placed `gap` above the highest grain under it, without overlap") {
         const Packing& pk = test::small_cushion();
         const World w = make_world(pk, WorldSettings{});

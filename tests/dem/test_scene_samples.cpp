@@ -1,9 +1,13 @@
 // The read-outs of a block scene on series whose answer is known by construction.
 #include "rockshed/dem/scene_samples.hpp"
 
+#include "rockshed/core/error.hpp"
+
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 using namespace rockshed;
@@ -170,5 +174,179 @@ TEST_SUITE("dem/scene_samples") {
         CHECK(r.mean_stress == Approx(1e6 * 0.0123));
         CHECK(r.impact_stress == Approx(2e6 * 0.0123 / 0.5)); // σf = F / D
         CHECK_FALSE(read_observation(s, 0.1, 0.5).reached);   // never that deep
+    }
+}
+
+namespace {
+
+// Piecewise linear through (t, F) knots [s, N/m]: the moving average of the impact force.
+std::vector<DemSample> impact_series(double end, const std::vector<std::pair<double, double>>& k) {
+    return series(end, [&](DemSample& x, double t) {
+        for (std::size_t i = 1; i < k.size(); ++i)
+            if (t <= k[i].first + 1e-12) {
+                const double a = (t - k[i - 1].first) / (k[i].first - k[i - 1].first);
+                x.impact_force_avg = k[i - 1].second + a * (k[i].second - k[i - 1].second);
+                return;
+            }
+    });
+}
+
+// Bins of width w on [x0, x0 + n w] holding the exact bin means of a distribution whose
+// integral from x0 is `integral(x)`, so that the force held at bin edges is exact.
+template <class I> LinePressure binned(double x0, double w, std::size_t n, I&& integral) {
+    LinePressure p{x0, w, std::vector<double>(n, 0.0)};
+    for (std::size_t i = 0; i < n; ++i) {
+        const double a = x0 + static_cast<double>(i) * w;
+        p.pressure[i] = (integral(a + w) - integral(a)) / w;
+    }
+    return p;
+}
+
+} // namespace
+
+TEST_SUITE("dem/scene_samples") {
+    TEST_CASE("second wave: the trough after the peak, then the second peak and its time") {
+        // 10 kN/m at 5 ms, down to 2 at 8 ms, up to 6 at 12 ms, down to 0 at 16 ms: the
+        // rise passes 2 + 10 % of 10 after 8 ms, so 8 ms is the trough; after 12 ms the
+        // force falls 1 kN/m below 6 by 13 ms, so 12 ms is the second peak.
+        const std::vector<DemSample> s = impact_series(
+            0.02, {{0.0, 0.0}, {0.005, 1e4}, {0.008, 2e3}, {0.012, 6e3}, {0.016, 0.0}, {1, 0.0}});
+        const PeakReadout peaks = read_peaks(s);
+        REQUIRE(peaks.time_to_peak == Approx(0.005));
+        const FirstWaveReadout first = read_first_wave(s, peaks.peak_impact_force, 0.005);
+        CHECK(first.trough_found);
+        CHECK(first.trough_time == Approx(0.008));
+        CHECK(first.trough_force == Approx(2e3));
+        CHECK(first.end == Approx(0.008));
+        const SecondWaveReadout second = read_second_wave(s, first, peaks.peak_impact_force);
+        CHECK(second.found);
+        CHECK(second.time == Approx(0.012));
+        CHECK(second.peak_force == Approx(6e3));
+        // The run ends while the second wave still rises: its largest value so far.
+        const std::vector<DemSample> cut =
+            impact_series(0.01, {{0.0, 0.0}, {0.005, 1e4}, {0.008, 2e3}, {0.01, 7e3}});
+        const SecondWaveReadout rising =
+            read_second_wave(cut, read_first_wave(cut, 1e4, 0.005), 1e4);
+        CHECK(rising.found);
+        CHECK(rising.time == Approx(0.01));
+        CHECK(rising.peak_force == Approx(7e3));
+    }
+
+    TEST_CASE("second wave: none after a bump below 10 % of the peak, or a single wave") {
+        // 10 kN/m at 5 ms, 5 at 8 ms, back up by 0.8 (< 1) at 10 ms, 0 at 15 ms: no
+        // trough; the first wave ends at the first sample at or below 1 % of the peak,
+        // 15 ms (0.1 kN/m is crossed at 14.91 ms).
+        const std::vector<DemSample> s = impact_series(
+            0.02, {{0.0, 0.0}, {0.005, 1e4}, {0.008, 5e3}, {0.01, 5.8e3}, {0.015, 0.0}, {1, 0.0}});
+        const FirstWaveReadout first = read_first_wave(s, 1e4, 0.005);
+        CHECK_FALSE(first.trough_found);
+        CHECK(first.end == Approx(0.015));
+        const SecondWaveReadout second = read_second_wave(s, first, 1e4);
+        CHECK_FALSE(second.found);
+        CHECK(second.time == 0.0);
+        CHECK(second.peak_force == 0.0);
+        // Never below 1 %: the first wave lasts to the last sample.
+        const std::vector<DemSample> held =
+            impact_series(0.01, {{0.0, 0.0}, {0.005, 1e4}, {0.01, 5e3}});
+        CHECK(read_first_wave(held, 1e4, 0.005).end == Approx(0.01));
+        CHECK(read_first_wave({}, 1e4, 0.005).end == 0.0);
+    }
+
+    TEST_CASE("nearest sample to a time") {
+        const std::vector<DemSample> s = series(0.005, [](DemSample&, double) {});
+        CHECK(nearest_sample(s, 0.0022) == 3); // 2.0 ms
+        CHECK(nearest_sample(s, 0.0) == 0);    // 0.5 ms, the first
+        CHECK(nearest_sample(s, 1.0) == s.size() - 1);
+        CHECK(nearest_sample({}, 1.0) == 0);
+    }
+
+    TEST_CASE("base profile: the bins' moving average over the samples' window, per Δx") {
+        // 3 bins of 0.5 m, 4 samples, the moving average over w = 2 intervals (h = 1):
+        // sample j averages rows j and j+1 (the last one alone).
+        BaseForceBins bins;
+        bins.bin_width = 0.5;
+        bins.count = 3;
+        bins.average_half_width = 1;
+        bins.static_force = {10.0, 20.0, 30.0};
+        bins.interval_force = {10, 20, 30, 12, 40, 30, 14, 60, 30, 16, 80, 30};
+        std::vector<DemSample> s = series(0.002, [&](DemSample& x, double t) {
+            const auto j = static_cast<std::size_t>(std::lround(t / 5e-4)) - 1;
+            for (std::size_t i = 0; i < 3; ++i)
+                x.transmitted_force += bins.interval_force[3 * j + i];
+        });
+        apply_moving_average(s, 1, 60.0);
+        const BaseProfile p = base_profile_at(bins, s, 1);
+        CHECK(p.time == Approx(0.001));
+        CHECK(p.total.pressure[0] == Approx(13.0 / 0.5)); // (12 + 14) / 2 per 0.5 m
+        CHECK(p.total.pressure[1] == Approx(50.0 / 0.5));
+        CHECK(p.dynamic.pressure[1] == Approx(30.0 / 0.5));
+        CHECK(p.dynamic.pressure[2] == Approx(0.0));
+        CHECK(p.total.bin_centre(2) == Approx(1.25));
+        // Σ p Δx: the sample's transmitted force, with and over static.
+        CHECK(p.total.force() == Approx(s[1].transmitted_force_avg).epsilon(1e-14));
+        CHECK(p.dynamic.force() == Approx(s[1].transmitted_dynamic_avg).epsilon(1e-14));
+        CHECK(base_profile_at(bins, s, 3).total.pressure[1] == Approx(80.0 / 0.5));
+        CHECK_THROWS_WITH_AS(base_profile_at(bins, s, 4),
+                             "base profile: sample 4 is past the last one (4 samples)",
+                             ParameterError);
+    }
+
+    TEST_CASE("load spread: half-widths of a uniform strip, a triangle, a two-sided exponential") {
+        // Uniform strip of half-width b around c: a = q b.
+        const double c = 2.0, b = 0.3;
+        const LinePressure strip =
+            binned(0.0, 0.1, 40, [&](double x) { return std::clamp(x - (c - b), 0.0, 2.0 * b); });
+        CHECK(*spread_half_width(strip, c, 0.5) == Approx(0.5 * b).epsilon(1e-12));
+        CHECK(*spread_half_width(strip, c, 0.9) == Approx(0.9 * b).epsilon(1e-12));
+        // Triangle p = 1 − |x − c| / b: held 1 − (1 − a/b)², a = b (1 − √(1 − q)).
+        // Exact at bin edges; linear in between, off by at most Δx² |F''| / 8 = 2.5e-7.
+        const double ct = 1.0, bt = 0.5;
+        const auto tri = [&](double x) {
+            const double u = std::clamp((x - ct) / bt, -1.0, 1.0);
+            return bt * (u < 0.0 ? 0.5 * (1.0 + u) * (1.0 + u) : 1.0 - 0.5 * (1.0 - u) * (1.0 - u));
+        };
+        const LinePressure triangle = binned(0.0, 5e-4, 4000, tri);
+        for (double q : {0.5, 0.9})
+            CHECK(*spread_half_width(triangle, ct, q) ==
+                  Approx(bt * (1.0 - std::sqrt(1.0 - q))).epsilon(1e-5));
+        // Two-sided exponential p = exp(−|x − c| / λ): held 1 − exp(−a/λ), a = −λ ln(1 − q)
+        // (λ ln 2 and λ ln 10); cut at 15 λ each side, the tail left out is 3e-7.
+        const double ce = 3.0, lambda = 0.2;
+        const auto expo = [&](double x) {
+            const double u = (x - ce) / lambda;
+            return lambda * (u < 0.0 ? std::exp(u) : 2.0 - std::exp(-u));
+        };
+        const LinePressure exponential = binned(0.0, 2e-4, 30000, expo);
+        CHECK(*spread_half_width(exponential, ce, 0.5) ==
+              Approx(lambda * std::log(2.0)).epsilon(1e-5));
+        CHECK(*spread_half_width(exponential, ce, 0.9) ==
+              Approx(lambda * std::log(10.0)).epsilon(1e-5));
+    }
+
+    TEST_CASE("load spread: around an impact point inside a bin, cut at the end of the base") {
+        // p = 1 on [0, 1] in bins of 0.1 m, centred at 0.35: held 2a while a <= 0.35, then
+        // 0.35 + a (the left end reached): 50 % at a = 0.25, 90 % at a = 0.55.
+        const LinePressure p{0.0, 0.1, std::vector<double>(10, 1.0)};
+        CHECK(*spread_half_width(p, 0.35, 0.5) == Approx(0.25).epsilon(1e-12));
+        CHECK(*spread_half_width(p, 0.35, 0.9) == Approx(0.55).epsilon(1e-12));
+        // Nothing to spread: no half-width.
+        CHECK_FALSE(spread_half_width({0.0, 0.1, {0.0, 0.0}}, 0.1, 0.5));
+        CHECK_FALSE(spread_half_width({0.0, 0.1, {1.0, -1.0}}, 0.1, 0.5));
+        CHECK_THROWS_WITH_AS(spread_half_width(p, 0.35, 1.0),
+                             "fraction: the share of the force held must be in (0, 1), got 1",
+                             ParameterError);
+        // The read-out: both half-widths of the force over static, both peak pressures.
+        BaseProfile profile;
+        profile.dynamic = p;
+        profile.total = {0.0, 0.1, std::vector<double>(10, 3.0)};
+        profile.total.pressure[4] = 5.0;
+        const LoadSpreadReadout r = read_load_spread(profile, 0.35);
+        CHECK(r.found);
+        CHECK(r.half_width_50 == Approx(0.25));
+        CHECK(r.half_width_90 == Approx(0.55));
+        CHECK(r.peak_pressure == 5.0);
+        CHECK(r.peak_pressure_dynamic == 1.0);
+        profile.dynamic.pressure.assign(10, 0.0);
+        CHECK_FALSE(read_load_spread(profile, 0.35).found);
     }
 }

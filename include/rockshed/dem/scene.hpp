@@ -74,8 +74,11 @@ enum class LoadingMode {
 struct SceneParams {
     BlockSpec block;
     LoadingMode mode = LoadingMode::FreeFall;
-    double velocity = 0.0;        ///< v0 [m/s], downward positive, > 0
-    double gap = 1.0e-3;          ///< initial clearance below the block [m]
+    double velocity = 0.0; ///< v0 [m/s], downward positive, > 0
+    double gap = 1.0e-3;   ///< initial clearance below the block [m]
+    /// Block centre from the middle of the cushion, along x [m]: 0 falls centred; the
+    /// block must stay a particle clear of the side walls.
+    double block_offset = 0.0;
     double min_size_ratio = 20.0; ///< required D / d_max [-] (Sect. 2.4: converges beyond 10–20)
     double min_width_ratio = 4.0; ///< W / D below which a warning is given [-] (Sect. 2.2)
     double duration = 0.0;        ///< simulated time [s]; 0 = until the first wave and rebound end
@@ -87,6 +90,11 @@ struct SceneParams {
     double observation_penetration = 0.1; ///< S of the Fig. 7 stress read-out [m]
     double arrival_threshold = 1.0e3; ///< transmitted force over static for t_p [N/m] (Sect. 2.4)
     double snapshot_interval = 0.0;   ///< particle snapshots every this [s]; 0 = none
+    /// Bins of the base force along x [m], > 0: W is cut into round(W / this) equal bins
+    /// (BaseForceBins). 0.1 m is the paper's cell (Sect. 2.2, Fig. 3b): 2.5 to 5 grain
+    /// diameters, so a bin holds several force chains (docs/dem.md "Base force and its
+    /// spread").
+    double base_bin_width = 0.1;
 };
 
 /// One particle state for a snapshot (VTK).
@@ -125,6 +133,20 @@ struct DemRunSummary {
     double loading_window_start = 0.0; ///< [s]
     double loading_window_end = 0.0;   ///< [s]
     double loading_stress = 0.0;       ///< mean F/A' on the window [Pa]
+    // The first wave's end and the second wave: the wave reflected from the base back at
+    // the block (seed paper Sect. 5.2.2; read_first_wave, read_second_wave).
+    double first_wave_end = 0.0;         ///< the trough, else F_f at 1 % of the peak [s]
+    bool second_wave_found = false;      ///< else time and force are 0, not results
+    double second_wave_time = 0.0;       ///< of the second impact-force peak [s]
+    double second_wave_peak_force = 0.0; ///< moving average there [N/m]
+    // The base force along x at the time of the peak transmitted force (read_load_spread).
+    double impact_point_x = 0.0;             ///< the block's centre x at first contact [m]
+    double base_bin_width = 0.0;             ///< Δx of the bins [m]
+    bool load_spread_found = false;          ///< a force over static at the peak (> 0)
+    double load_spread_half_width_50 = 0.0;  ///< holds 50 % of the force over static [m]
+    double load_spread_half_width_90 = 0.0;  ///< holds 90 % [m]
+    double peak_line_pressure = 0.0;         ///< largest p(x), static included [Pa]
+    double peak_line_pressure_dynamic = 0.0; ///< largest p(x) over static [Pa]
     // Fig. 7 read-out.
     double observation_velocity = 0.0;      ///< v at S = observation_penetration [m/s]
     double observation_mean_stress = 0.0;   ///< σm of the cells under the block there [Pa]
@@ -179,6 +201,7 @@ struct SceneInfo {
 struct DemRunResult {
     SceneInfo scene;
     std::vector<DemSample> samples;
+    BaseForceBins base_force; ///< the base force along x, one row per sample
     DemRunSummary summary;
 };
 

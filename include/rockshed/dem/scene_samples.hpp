@@ -5,15 +5,15 @@
 // series, each tested on series whose answer is known by construction
 // (tests/dem/test_scene_samples.cpp).
 //
-// A new measurement is one more field of DemSample (or of StepForces), filled where the
-// probe closes an interval (src/dem/scene_run.cpp), and a read-out of it is one more
-// function here: e.g. the base force along x at the time of the peak transmitted force
-// (a per-sample profile picked at read_peaks().time_to_peak_transmitted), the second
-// impact-force peak after the first trough, or a loading window that ends before the
-// reflected wave returns at the arrival speed (loading_window_mean with that end).
+// A new measurement is one more field of DemSample (or of StepForces, or a series beside
+// the samples like BaseForceBins), filled where the probe closes an interval
+// (src/dem/scene_run.cpp), and a read-out of it is one more function here: e.g. a
+// loading window that ends before the reflected wave returns at the arrival speed
+// (loading_window_mean with that end).
 #include "rockshed/core/geometry.hpp"
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace rockshed::dem {
@@ -141,5 +141,92 @@ struct ObservationReadout {
 };
 ObservationReadout read_observation(const std::vector<DemSample>& samples, double penetration,
                                     double block_width);
+
+/// The sample whose time is nearest to `time` [s] (the first of two as near); 0 without
+/// samples.
+std::size_t nearest_sample(const std::vector<DemSample>& samples, double time);
+
+// --- the first wave and the second (seed paper Sect. 5.2.2) -----------------------
+
+/// The end of the block's first wave. The trough before the second wave (the wave
+/// reflected from the base back at the block) is the first minimum of the moving
+/// average after the peak that is followed by a rise of 10 % of the peak; without
+/// one, the first wave ends where the moving average falls to 1 % of the peak, else
+/// at the last sample.
+struct FirstWaveReadout {
+    bool trough_found = false; ///< a trough followed by the 10 % rise
+    double trough_time = 0.0;  ///< [s] from the first contact
+    double trough_force = 0.0; ///< moving average there [N/m]
+    double end = 0.0;          ///< end of the first wave [s]
+};
+/// `peak_force` and `time_to_peak`: those of read_peaks (the largest moving average).
+FirstWaveReadout read_first_wave(const std::vector<DemSample>& samples, double peak_force,
+                                 double time_to_peak);
+
+/// The second impact-force peak: after the trough, the largest moving average up to
+/// the first fall of 10 % of the first peak below it (or the end of the run). Without
+/// a trough there is no second wave (found false, time and force 0).
+struct SecondWaveReadout {
+    bool found = false;
+    double time = 0.0;       ///< of the second peak [s] from the first contact
+    double peak_force = 0.0; ///< moving average there [N/m]
+};
+SecondWaveReadout read_second_wave(const std::vector<DemSample>& samples,
+                                   const FirstWaveReadout& first_wave, double peak_force);
+
+// --- the base force along x ---------------------------------------------------------
+
+/// The downward force on the base binned along x, beside the samples: each body with
+/// the role Base in the bin of its centre (the corner discs outside [0, W] in the end
+/// bins), so the bins of a row add up to the sample's transmitted force.
+struct BaseForceBins {
+    double x0 = 0.0;                    ///< left edge of the first bin [m]
+    double bin_width = 0.0;             ///< Δx [m]
+    std::size_t count = 0;              ///< bins
+    int average_half_width = 0;         ///< of the samples' moving average (intervals each side)
+    std::vector<double> static_force;   ///< per bin, the packing at rest (first step) [N/m]
+    std::vector<double> interval_force; ///< row j (count values): sample j's interval mean [N/m]
+};
+
+/// A line pressure in bins along x: bin i is [x0 + i Δx, x0 + (i+1) Δx], uniform inside.
+/// In 2D, force per unit length along x per metre of depth [Pa].
+struct LinePressure {
+    double x0 = 0.0;              ///< [m]
+    double bin_width = 0.0;       ///< Δx [m]
+    std::vector<double> pressure; ///< p per bin [Pa]
+    double bin_centre(std::size_t i) const {
+        return x0 + (static_cast<double>(i) + 0.5) * bin_width;
+    }
+    double force() const; ///< Σ p Δx [N/m]
+    double peak() const;  ///< the largest p [Pa] (0 without bins)
+};
+
+/// The base profile at one sample.
+struct BaseProfile {
+    double time = 0.0;    ///< of the sample [s] from the first contact
+    LinePressure total;   ///< p(x), static included: Σ p Δx = the sample's F_t moving average
+    LinePressure dynamic; ///< p(x) − p_static(x): Σ p Δx = F_t over static
+};
+/// p(x) at sample j, averaged over the same window as the samples' transmitted force
+/// (the moving average of the interval means, seed paper Sect. 2.3).
+BaseProfile base_profile_at(const BaseForceBins& bins, const std::vector<DemSample>& samples,
+                            std::size_t sample);
+
+/// The half-width a of the interval [c − a, c + a] around `centre` that holds `fraction`
+/// (in (0, 1)) of the profile's force: the smallest a with ∫ p over it = fraction × Σ p Δx,
+/// interpolated within a bin (p uniform in each bin), the interval cut at the ends of
+/// the profile. nullopt unless the profile's force is > 0.
+std::optional<double> spread_half_width(const LinePressure& profile, double centre,
+                                        double fraction);
+
+/// How the force over static spreads along the base around the impact point.
+struct LoadSpreadReadout {
+    bool found = false;                 ///< a force over static to spread (> 0)
+    double half_width_50 = 0.0;         ///< holds 50 % of the force over static [m]
+    double half_width_90 = 0.0;         ///< holds 90 % [m]
+    double peak_pressure = 0.0;         ///< largest p, static included [Pa]
+    double peak_pressure_dynamic = 0.0; ///< largest p over static [Pa]
+};
+LoadSpreadReadout read_load_spread(const BaseProfile& profile, double impact_x);
 
 } // namespace rockshed::dem
