@@ -65,26 +65,9 @@ CheckResult run_check(const DemRunCase& c, const dem::Packing& packing,
     r.dem = r.calibration.free_fall;
 
     // The DEM's first wave: from the contact to the trough before the second wave (the
-    // wave reflected from the base, seed paper Sect. 5.2.2), i.e. the first minimum of
-    // the moving average after the peak that is followed by a rise of 10 % of the peak;
-    // else until it falls to 1 % of the peak; else the end of the run.
+    // wave reflected from the base, seed paper Sect. 5.2.2; dem::read_first_wave).
     const dem::DemRunSummary& d = r.dem.summary;
-    r.first_wave_end = r.dem.samples.back().time;
-    double trough = 1e300, trough_t = 0.0;
-    for (const dem::DemSample& s : r.dem.samples) {
-        if (s.time <= d.time_to_peak)
-            continue;
-        if (s.impact_force_avg < trough)
-            trough = s.impact_force_avg, trough_t = s.time;
-        if (s.impact_force_avg > trough + 0.1 * d.peak_impact_force) {
-            r.first_wave_end = trough_t;
-            break;
-        }
-        if (s.impact_force_avg <= 0.01 * d.peak_impact_force) {
-            r.first_wave_end = s.time;
-            break;
-        }
-    }
+    r.first_wave_end = d.first_wave_end;
 
     r.model = c.model.model;
     r.model.block.profile = c.envelope;    // the disc envelope's A'(S)
