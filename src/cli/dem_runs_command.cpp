@@ -10,9 +10,12 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
+#include <vector>
 
 namespace rockshed::cli {
 
@@ -25,7 +28,9 @@ struct DemImpactOptions {
     std::string output; ///< report file instead of stdout
     std::string cache_dir;
     bool no_cache = false;
-    double snapshot_ms = 0; ///< overrides [dem.scene] snapshot_interval
+    double snapshot_ms = 0;              ///< overrides [dem.scene] snapshot_interval
+    std::string base_profile;            ///< CSV of the base's p(x, t)
+    std::vector<double> base_profile_ms; ///< its times [ms]; empty: the default times
     bool quiet = false;
 };
 
@@ -56,6 +61,31 @@ void print_choices(const io::DemRunCase& c, bool quiet) {
         fmt::print(stderr, "rockshed dem: {}\n", s);
     for (const std::string& w : c.warnings)
         fmt::print(stderr, "rockshed: warning: {}\n", w);
+}
+
+// A time of --base-profile-ms: finite and >= 0 ms from the first contact.
+const CLI::Validator base_profile_time(
+    [](std::string& text) -> std::string {
+        double ms = 0.0;
+        if (!CLI::detail::lexical_cast(text, ms) || !std::isfinite(ms) || ms < 0.0)
+            return "a time must be a finite number of ms >= 0 (from the first contact), got " +
+                   text;
+        return "";
+    },
+    "MS>=0");
+
+// The base profile at the given times [ms], or the default ones.
+std::string base_profile_csv(const dem::DemRunResult& r, const std::vector<double>& ms) {
+    if (ms.empty())
+        return io::dem_base_profile_csv(r, io::default_base_profile_times(r));
+    std::vector<double> seconds;
+    for (double t : ms)
+        seconds.push_back(t / units::ms_per_s);
+    try {
+        return io::dem_base_profile_csv(r, seconds);
+    } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(std::string("--base-profile-ms: ") + e.what());
+    }
 }
 
 void run_dem_impact(const DemImpactOptions& opt) {
@@ -89,9 +119,16 @@ void run_dem_impact(const DemImpactOptions& opt) {
     }
     const dem::DemRunResult r = dem::run_scene(c.scene, c.envelope, pk.packing, c.dem.world, cb);
     const std::string report = io::dem_run_report(c, r, pk, opt.format, ROCKSHED_VERSION);
+    // Every file's text is made before any is written: a refused time writes nothing.
+    std::string base_profile;
+    if (!opt.base_profile.empty() || !opt.out_dir.empty())
+        base_profile = base_profile_csv(r, opt.base_profile_ms);
+    if (!opt.base_profile.empty())
+        io::write_file_atomically(opt.base_profile, base_profile);
     if (!opt.out_dir.empty()) {
         std::filesystem::create_directories(opt.out_dir);
         io::write_file_atomically(opt.out_dir + "/waveform.csv", io::dem_waveform_csv(r));
+        io::write_file_atomically(opt.out_dir + "/base_profile.csv", base_profile);
         io::write_file_atomically(opt.out_dir + "/summary." +
                                       std::string(io::report_format_entry(opt.format).extension),
                                   report);
@@ -150,8 +187,21 @@ void setup_dem_runs(CLI::App& app) {
         sub->add_option("--snapshot-ms", opt->snapshot_ms,
                         "VTK snapshots (.vtu) every N ms into --out")
             ->check(CLI::PositiveNumber);
+        sub->add_option("--base-profile", opt->base_profile,
+                        "write the base's line pressure p(x, t) as CSV in SI to this file "
+                        "(t_s, x_m, p_Pa with static, p_dynamic_Pa over static)");
+        sub->add_option("--base-profile-ms", opt->base_profile_ms,
+                        "times of the base profile, ms from the first contact, comma-separated "
+                        "(default: the peak transmitted force and every 2 ms to the end)")
+            ->delimiter(',')
+            ->check(base_profile_time);
         sub->add_flag("-q,--quiet", opt->quiet, "no progress on stderr");
-        sub->callback([opt] { run_dem_impact(*opt); });
+        sub->callback([opt] {
+            if (!opt->base_profile_ms.empty() && opt->base_profile.empty() && opt->out_dir.empty())
+                throw CLI::ValidationError("--base-profile-ms",
+                                           "needs --base-profile FILE or --out DIR");
+            run_dem_impact(*opt);
+        });
     }
     {
         auto opt = std::make_shared<DemCalibrateOptions>();

@@ -6,6 +6,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
 namespace rockshed::io {
 
 namespace {
@@ -165,6 +169,44 @@ report::Record dem_run_results(const DemRunCase& c, const dem::DemRunResult& r) 
     return q.record();
 }
 
+// The load on the slab: the second wave on the block and the spread of the transmitted
+// force along the base at its peak (docs/dem.md "Base force and its spread"). A value
+// that was not found is null in JSON and "–" in text, never a 0.
+report::Record base_force_results(const dem::DemRunSummary& m) {
+    const auto found = [](bool ok, double si) { return ok ? Cell::number(si) : Cell(); };
+    const auto or_null = [](report::Column c) {
+        c.null_if_absent = true;
+        return c;
+    };
+    report::Record r{"Base force and its spread", {}, show::all};
+    r.add(text_column("second wave on the block (a rise after the first trough)",
+                      "second_wave_found"),
+          Cell::flag(m.second_wave_found))
+        .add(or_null(quantity("time of the second impact-force peak", "ms", "second_wave_time_s", 2,
+                              u::to_ms)),
+             found(m.second_wave_found, m.second_wave_time))
+        .add(or_null(quantity("second impact-force peak", "kN/m", "second_wave_peak_force_N", 1,
+                              u::to_kN)),
+             found(m.second_wave_found, m.second_wave_peak_force))
+        .add(quantity("impact point x (block centre at first contact)", "m", "impact_point_x_m", 3),
+             Cell::number(m.impact_point_x))
+        .add(or_null(quantity("half-width around it holding 50 % of F_t over static at its peak",
+                              "m", "load_spread_half_width_50_m", 3)),
+             found(m.load_spread_found, m.load_spread_half_width_50))
+        .add(or_null(quantity("half-width around it holding 90 % of F_t over static at its peak",
+                              "m", "load_spread_half_width_m", 3)),
+             found(m.load_spread_found, m.load_spread_half_width_90))
+        .add(quantity("peak line pressure on the base at the peak of F_t (static included)", "kPa",
+                      "peak_line_pressure_Pa", 1, u::to_kPa),
+             Cell::number(m.peak_line_pressure))
+        .add(quantity("peak line pressure on the base over static", "kPa",
+                      "peak_line_pressure_dynamic_Pa", 1, u::to_kPa),
+             Cell::number(m.peak_line_pressure_dynamic))
+        .add(quantity("bins of the base force along x", "m", "base_profile_bin_width_m", 3),
+             Cell::number(m.base_bin_width));
+    return r;
+}
+
 report::Table loading_runs_table(const dem::WaveSpeedCalibration& cal) {
     report::Table t{"loading_runs",
                     "Constant-velocity runs (flat punch of the case's width)",
@@ -306,6 +348,41 @@ std::string dem_waveform_csv(const dem::DemRunResult& r) {
     return out;
 }
 
+std::vector<double> default_base_profile_times(const dem::DemRunResult& r) {
+    std::vector<double> times{r.summary.time_to_peak_transmitted};
+    const double end = r.samples.empty() ? 0.0 : r.samples.back().time;
+    for (int k = 0; k * base_profile_step <= end + 1e-12; ++k)
+        times.push_back(k * base_profile_step);
+    return times;
+}
+
+std::string dem_base_profile_csv(const dem::DemRunResult& r, const std::vector<double>& times) {
+    if (r.samples.empty())
+        throw std::runtime_error("base profile: the run has no samples");
+    const double last = r.samples.back().time;
+    std::vector<std::size_t> picked;
+    for (double t : times) {
+        if (!(std::isfinite(t) && t >= 0.0 && t <= last + 1e-12))
+            throw std::invalid_argument(fmt::format(
+                "base profile time {} ms is outside the run: times from the first contact in "
+                "[0, {}] ms",
+                format_significant(u::to_ms(t)), format_significant(u::to_ms(last))));
+        picked.push_back(dem::nearest_sample(r.samples, t));
+    }
+    std::sort(picked.begin(), picked.end());
+    picked.erase(std::unique(picked.begin(), picked.end()), picked.end());
+    std::string out = "t_s,x_m,p_Pa,p_dynamic_Pa\n";
+    for (std::size_t j : picked) {
+        const dem::BaseProfile p = dem::base_profile_at(r.base_force, r.samples, j);
+        for (std::size_t i = 0; i < p.total.pressure.size(); ++i)
+            out += fmt::format("{},{},{},{}\n", format_exact(p.time, "t"),
+                               format_exact(p.total.bin_centre(i), "x"),
+                               format_exact(p.total.pressure[i], "line pressure"),
+                               format_exact(p.dynamic.pressure[i], "line pressure over static"));
+    }
+    return out;
+}
+
 report::Document dem_run_document(const DemRunCase& c, const dem::DemRunResult& r,
                                   const CachedPacking& pk, const std::string& version) {
     const dem::DemRunSummary& m = r.summary;
@@ -313,6 +390,7 @@ report::Document dem_run_document(const DemRunCase& c, const dem::DemRunResult& 
     report::Document doc = frame(
         std::string("DEM ") + (cv ? "constant-velocity loading" : "free-fall impact") + " run",
         version, dem_run_results(c, r));
+    doc.add(base_force_results(m));
     report::Record extra{"", {}, show::json};
     extra.add(text_column("", "mode"), Cell::text(cv ? "constant_velocity" : "free_fall"))
         .add(text_column("", "loading_plateau"), Cell::flag(m.loading_plateau))
@@ -337,9 +415,8 @@ report::Document dem_run_document(const DemRunCase& c, const dem::DemRunResult& 
     return doc;
 }
 
-std::string dem_run_report(const DemRunCase& c, const dem::DemRunResult& r,
-                           const CachedPacking& pk, ReportFormat format,
-                           const std::string& version) {
+std::string dem_run_report(const DemRunCase& c, const dem::DemRunResult& r, const CachedPacking& pk,
+                           ReportFormat format, const std::string& version) {
     return report::render(dem_run_document(c, r, pk, version), format);
 }
 

@@ -37,6 +37,45 @@ set_tests_properties("cli: dem impact --out writes the waveform CSV and VTK snap
   PASS_REGULAR_EXPRESSION "^t_s,impact_force_N,impact_force_avg_N,transmitted_force_N,.*\n[1-9][0-9]*\n1\n$"
   RESOURCE_LOCK dem_runs_cache)
 
+# The base force along x (docs/dem.md "Base force and its spread"): the summary keys, the
+# line pressure p(x, t) at the chosen times (10 bins of 0.1 m on the 1 m box), the
+# default times in --out (the first at t = 0, the sample at 0.5 ms), and refused times
+# that write nothing.
+add_test(NAME "cli: dem impact JSON has the second wave and the load spread"
+         COMMAND rockshed dem impact ${DEMC}/dem_small.toml -q -f json --cache-dir ${DEM_CACHE})
+set_tests_properties("cli: dem impact JSON has the second wave and the load spread" PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"second_wave_found\": (true|false),.*\"impact_point_x_m\": 0\.5[0-9]*,.*\"load_spread_half_width_50_m\": [0-9.e+-]+,.*\"load_spread_half_width_m\": [0-9.e+-]+,.*\"peak_line_pressure_Pa\": [1-9][0-9.e+]*,.*\"peak_line_pressure_dynamic_Pa\": [1-9][0-9.e+]*,.*\"base_profile_bin_width_m\": 0\.1,"
+  RESOURCE_LOCK dem_runs_cache)
+add_test(NAME "cli: dem impact --base-profile writes p(x, t) at the chosen times"
+         COMMAND sh -c "rm -f bp_small.csv && $<TARGET_FILE:rockshed> dem impact ${DEMC}/dem_small.toml -q --cache-dir ${DEM_CACHE} --base-profile bp_small.csv --base-profile-ms 2,4 >/dev/null && head -2 bp_small.csv && wc -l < bp_small.csv"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties("cli: dem impact --base-profile writes p(x, t) at the chosen times" PROPERTIES
+  PASS_REGULAR_EXPRESSION "^t_s,x_m,p_Pa,p_dynamic_Pa\n0\\.002[0-9]*,0\\.05,[0-9.e+-]+,[0-9.e+-]+\n *21\n$"
+  RESOURCE_LOCK dem_runs_cache)
+add_test(NAME "cli: dem impact --out writes base_profile.csv at the default times"
+         COMMAND sh -c "rm -rf out_bp && $<TARGET_FILE:rockshed> dem impact ${DEMC}/dem_small.toml -q --cache-dir ${DEM_CACHE} --out out_bp >/dev/null && head -2 out_bp/base_profile.csv"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties("cli: dem impact --out writes base_profile.csv at the default times" PROPERTIES
+  PASS_REGULAR_EXPRESSION "^t_s,x_m,p_Pa,p_dynamic_Pa\n0\\.0005[0-9]*,0\\.05,"
+  RESOURCE_LOCK dem_runs_cache)
+rockshed_expect_failure("cli: dem impact --base-profile-ms refuses NaN with the range"
+  "--base-profile-ms: a time must be a finite number of ms >= 0 \\(from the first contact\\), got nan"
+  COMMAND $<TARGET_FILE:rockshed> dem impact ${DEMC}/dem_small.toml -q --cache-dir ${DEM_CACHE} --base-profile ${CMAKE_CURRENT_BINARY_DIR}/bp_nan.csv --base-profile-ms 2,nan
+  FILES ${CMAKE_CURRENT_BINARY_DIR}/bp_nan.csv)
+rockshed_expect_failure("cli: dem impact --base-profile-ms refuses a negative time"
+  "--base-profile-ms: a time must be a finite number of ms >= 0 \\(from the first contact\\), got -1"
+  COMMAND $<TARGET_FILE:rockshed> dem impact ${DEMC}/dem_small.toml -q --cache-dir ${DEM_CACHE} --base-profile ${CMAKE_CURRENT_BINARY_DIR}/bp_negative.csv --base-profile-ms -1
+  FILES ${CMAKE_CURRENT_BINARY_DIR}/bp_negative.csv)
+rockshed_expect_failure("cli: dem impact --base-profile-ms after the run writes nothing"
+  "--base-profile-ms: base profile time 500 ms is outside the run: times from the first contact in \\[0, [0-9.]+\\] ms"
+  COMMAND $<TARGET_FILE:rockshed> dem impact ${DEMC}/dem_small.toml -q --cache-dir ${DEM_CACHE} --base-profile ${CMAKE_CURRENT_BINARY_DIR}/bp_late.csv --base-profile-ms 500 --out ${CMAKE_CURRENT_BINARY_DIR}/out_late
+  FILES ${CMAKE_CURRENT_BINARY_DIR}/bp_late.csv ${CMAKE_CURRENT_BINARY_DIR}/out_late/waveform.csv ${CMAKE_CURRENT_BINARY_DIR}/out_late/base_profile.csv ${CMAKE_CURRENT_BINARY_DIR}/out_late/summary.txt)
+set_tests_properties("cli: dem impact --base-profile-ms after the run writes nothing" PROPERTIES
+  RESOURCE_LOCK dem_runs_cache)
+rockshed_expect_failure("cli: dem impact --base-profile-ms needs a file to write"
+  "--base-profile-ms: needs --base-profile FILE or --out DIR"
+  COMMAND $<TARGET_FILE:rockshed> dem impact ${DEMC}/dem_small.toml -q --cache-dir ${DEM_CACHE} --base-profile-ms 2)
+
 add_test(NAME "cli: dem calibrate fits sigma = rho Vsigma v with residuals"
          COMMAND rockshed dem calibrate ${DEMC}/dem_small.toml -q -f json --cache-dir ${DEM_CACHE})
 set_tests_properties("cli: dem calibrate fits sigma = rho Vsigma v with residuals" PROPERTIES

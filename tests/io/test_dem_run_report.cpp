@@ -8,8 +8,10 @@
 
 #include <limits>
 #include <string>
+#include <vector>
 
 using namespace rockshed;
+using doctest::Approx;
 using io::ReportFormat;
 
 namespace {
@@ -55,9 +57,114 @@ io::CheckResult check_result() {
     return r;
 }
 
+// A run with the base force and its spread measured, and a second wave.
+dem::DemRunResult spread_result() {
+    dem::DemRunResult r = test::dem_result();
+    dem::DemRunSummary& m = r.summary;
+    m.second_wave_found = true;
+    m.second_wave_time = 0.0125;
+    m.second_wave_peak_force = 1.25e6;
+    m.impact_point_x = 2.5;
+    m.load_spread_found = true;
+    m.load_spread_half_width_50 = 0.375;
+    m.load_spread_half_width_90 = 1.25;
+    m.peak_line_pressure = 2.5e6;
+    m.peak_line_pressure_dynamic = 2.25e6;
+    m.base_bin_width = 0.1;
+    return r;
+}
+
+// Three samples (0.5, 1, 1.5 ms) over two bins of 0.5 m, no moving average.
+dem::DemRunResult profile_result() {
+    dem::DemRunResult r;
+    for (int j = 1; j <= 3; ++j) {
+        dem::DemSample s;
+        s.time = j * 5e-4;
+        r.samples.push_back(s);
+    }
+    r.base_force.bin_width = 0.5;
+    r.base_force.count = 2;
+    r.base_force.static_force = {100.0, 200.0};
+    r.base_force.interval_force = {100.0, 200.0, 150.0, 400.0, 100.0, 300.0};
+    r.summary.time_to_peak_transmitted = 1e-3;
+    return r;
+}
+
 } // namespace
 
 TEST_SUITE("io/dem_run_report") {
+    TEST_CASE("dem impact: the base force and its spread in their own block, SI keys") {
+        const io::DemRunCase c = test::dem_case();
+        const std::string json =
+            io::dem_run_report(c, spread_result(), {}, ReportFormat::Json, "9.9");
+        for (const char* part :
+             {"\"second_wave_found\": true", "\"second_wave_time_s\": 0.0125",
+              "\"second_wave_peak_force_N\": 1250000", "\"impact_point_x_m\": 2.5",
+              "\"load_spread_half_width_50_m\": 0.375", "\"load_spread_half_width_m\": 1.25",
+              "\"peak_line_pressure_Pa\": 2500000", "\"peak_line_pressure_dynamic_Pa\": 2250000",
+              "\"base_profile_bin_width_m\": 0.1"})
+            CHECK_MESSAGE(has(json, part), part);
+        // Added after the results, before the run's other keys, which keep their order.
+        CHECK(json.find("\"runtime_s\"") < json.find("\"second_wave_found\""));
+        CHECK(json.find("\"base_profile_bin_width_m\"") < json.find("\"mode\""));
+        const std::string text =
+            io::dem_run_report(c, spread_result(), {}, ReportFormat::Text, "9.9");
+        CHECK(has(text, "\nBase force and its spread\n"));
+        CHECK(has(text, "12.50 ms\n"));    // the second peak's time
+        CHECK(has(text, "1250.0 kN/m\n")); // and force
+        CHECK(has(text, "2500.0 kPa\n"));  // the peak line pressure
+        CHECK(has(io::dem_run_report(c, spread_result(), {}, ReportFormat::Csv, "9.9"),
+                  "\nload_spread_half_width_m,1.25\n"));
+    }
+
+    TEST_CASE("dem impact: no second wave and no spread are a flag and nulls, not zeros") {
+        dem::DemRunResult r = spread_result();
+        r.summary.second_wave_found = false;
+        r.summary.load_spread_found = false;
+        const io::DemRunCase c = test::dem_case();
+        const std::string json = io::dem_run_report(c, r, {}, ReportFormat::Json, "9.9");
+        for (const char* part :
+             {"\"second_wave_found\": false", "\"second_wave_time_s\": null",
+              "\"second_wave_peak_force_N\": null", "\"load_spread_half_width_50_m\": null",
+              "\"load_spread_half_width_m\": null"})
+            CHECK_MESSAGE(has(json, part), part);
+        CHECK_FALSE(has(json, "\"second_wave_time_s\": 0"));
+        const std::string csv = io::dem_run_report(c, r, {}, ReportFormat::Csv, "9.9");
+        CHECK(has(csv, "\nsecond_wave_time_s,\n"));
+        CHECK(has(csv, "\nsecond_wave_found,false\n"));
+    }
+
+    TEST_CASE("base profile CSV: the samples nearest the times, once each, in time order") {
+        const dem::DemRunResult r = profile_result();
+        // 1.1 ms and 1 ms are the same sample; 0 is the first (0.5 ms).
+        const std::string csv = io::dem_base_profile_csv(r, {1.1e-3, 1e-3, 0.0});
+        CHECK(csv == "t_s,x_m,p_Pa,p_dynamic_Pa\n"
+                     "0.0005,0.25,200,0\n0.0005,0.75,400,0\n"
+                     "0.001,0.25,300,100\n0.001,0.75,800,400\n");
+        CHECK_THROWS_WITH_AS(io::dem_base_profile_csv(r, {2e-3}),
+                             "base profile time 2 ms is outside the run: times from the first "
+                             "contact in [0, 1.5] ms",
+                             std::invalid_argument);
+        CHECK_THROWS_AS(io::dem_base_profile_csv(r, {-1e-3}), std::invalid_argument);
+        CHECK_THROWS_AS(io::dem_base_profile_csv(r, {std::numeric_limits<double>::quiet_NaN()}),
+                        std::invalid_argument);
+    }
+
+    TEST_CASE("base profile: the default times are the peak of F_t and every 2 ms") {
+        dem::DemRunResult r = profile_result();
+        for (int j = 4; j <= 10; ++j) { // samples to 5 ms
+            dem::DemSample s;
+            s.time = j * 5e-4;
+            r.samples.push_back(s);
+        }
+        r.summary.time_to_peak_transmitted = 3.5e-3;
+        const std::vector<double> t = io::default_base_profile_times(r);
+        REQUIRE(t.size() == 4);
+        CHECK(t[0] == 3.5e-3);
+        CHECK(t[1] == 0.0);
+        CHECK(t[2] == Approx(2e-3));
+        CHECK(t[3] == Approx(4e-3));
+    }
 
     TEST_CASE(
         "labels of the paper's settings: 1 ms moving average, 0.5 ms means, static + 1 kN/m") {

@@ -13,6 +13,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace rockshed::io {
 
@@ -21,12 +22,23 @@ struct DemRunCase;
 /// Report of `dem impact`.
 report::Document dem_run_document(const DemRunCase& c, const dem::DemRunResult& r,
                                   const CachedPacking& pk, const std::string& version);
-std::string dem_run_report(const DemRunCase& c, const dem::DemRunResult& r,
-                           const CachedPacking& pk, ReportFormat format,
-                           const std::string& version);
+std::string dem_run_report(const DemRunCase& c, const dem::DemRunResult& r, const CachedPacking& pk,
+                           ReportFormat format, const std::string& version);
 
 /// Waveform CSV in SI (one row per output interval).
 std::string dem_waveform_csv(const dem::DemRunResult& r);
+
+/// The base's line pressure p(x, t) as CSV in SI, `t_s,x_m,p_Pa,p_dynamic_Pa` (x the
+/// centre of a bin, p with and over the static profile, averaged like F_t), one block of
+/// rows per time at the sample nearest to it, in time order, each sample once. Throws
+/// std::invalid_argument naming the range if a time [s from the first contact] is
+/// negative, not finite or after the run.
+std::string dem_base_profile_csv(const dem::DemRunResult& r, const std::vector<double>& times);
+/// The spacing of the default times of the base profile [s].
+inline constexpr double base_profile_step = 2.0e-3;
+/// The default times: the peak transmitted force, and every base_profile_step from the
+/// first contact to the end of the run [s].
+std::vector<double> default_base_profile_times(const dem::DemRunResult& r);
 
 /// Report of `dem calibrate`.
 report::Document dem_calibration_document(const DemRunCase& c, const dem::WaveSpeedCalibration& cal,
