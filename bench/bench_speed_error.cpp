@@ -22,10 +22,12 @@ int main(int argc, char** argv) {
         {examples + "dem_paper_5_2_type2.toml", examples + "compare_standard_2t_weight.toml"}, opt);
     const std::string md =
         io::format_speed_error(table, io::ReportFormat::Markdown, io::machine_description());
-    io::write_file_atomically(out + "/speed_error.md", md);
-    io::write_file_atomically(out + "/speed_error.csv",
-                              io::format_speed_error(table, io::ReportFormat::Csv, ""));
-    plot::write_figure(io::speed_error_figure(table), out + "/speed_error.svg");
+    io::OutputSet outputs; // the three files of one run together or none
+    outputs.add(out + "/speed_error.md", md);
+    outputs.add(out + "/speed_error.csv", io::format_speed_error(table, io::ReportFormat::Csv, ""));
+    outputs.add(out + "/speed_error.svg",
+                plot::render(io::speed_error_figure(table), plot::Format::Svg));
+    outputs.commit();
     fmt::print("{}", md);
     return 0;
 }

@@ -5,6 +5,7 @@
 //   bench_uncertainty [--samples N] [--repeat R] [--out FILE.md] CASE.toml...
 #include "rockshed/core/parallel.hpp"
 #include "rockshed/core/uncertainty.hpp"
+#include "rockshed/io/output_file.hpp"
 #include "rockshed/io/speed_error.hpp"
 #include "rockshed/io/study.hpp"
 
@@ -119,6 +120,6 @@ int main(int argc, char** argv) {
     if (out_file.empty())
         fmt::print("{}", md);
     else
-        std::ofstream(out_file) << md;
+        rockshed::io::write_file_atomically(out_file, md);
     return consistent ? 0 : 1;
 }

@@ -32,6 +32,10 @@ void write(const std::string& name, const std::string& text) {
     fmt::print(stderr, "validation: wrote {}/{}\n", out_dir, name);
 }
 
+void write_figure(const plot::Figure& figure, const std::string& path) {
+    io::write_file_atomically(path, plot::render(figure, plot::format_of(path)));
+}
+
 dem::DemRunResult run(const io::DemRunCase& c, const dem::Packing& pk, const dem::SceneParams& s) {
     dem::DemRunResult r = dem::run_scene(s, c.envelope, pk, c.dem.world);
     fmt::print(stderr,
@@ -148,7 +152,7 @@ int main(int argc, char** argv) {
                         {pf, ps, pm},
                         900,
                         300};
-        plot::write_figure(f6, out_dir + "/fig6_flat_waveforms.svg");
+        write_figure(f6, out_dir + "/fig6_flat_waveforms.svg");
         const dem::StressVelocityFit fm = dem::fit_stress_velocity(v7, sm7);
         const dem::StressVelocityFit ff = dem::fit_stress_velocity(v7, sf7);
         std::vector<double> vk, smk, sfk, vline{0.0, 25.0};
@@ -171,8 +175,8 @@ int main(int argc, char** argv) {
             series(fmt::format("σf fit through 0: {:.0f} kPa s/m (ρ Vσ, Vσ = {:.0f} m/s)",
                                ff.slope_origin / 1e3, ff.slope_origin / rep.interior.dry_density),
                    vline, {0.0, u::to_kPa(25.0 * ff.slope_origin)}, plot::Series::Style::Dashed));
-        plot::write_figure(plot::Figure{"Seed paper Fig. 7 reproduced", {p7}, 900, 420},
-                           out_dir + "/fig7_stress_velocity.svg");
+        write_figure(plot::Figure{"Seed paper Fig. 7 reproduced", {p7}, 900, 420},
+                     out_dir + "/fig7_stress_velocity.svg");
         md += fmt::format("\nFig. 7 fits through the origin: σm = {:.0f} kPa·s/m × v (R² of the "
                           "line with intercept {:.3f}, "
                           "intercept {:.0f} kPa); σf = {:.0f} kPa·s/m × v, i.e. Vσ = σf/(ρ v) = "
@@ -253,7 +257,7 @@ int main(int argc, char** argv) {
                    plot::Series::Style::Points));
         pV.series.push_back(series("free fall", S, V, plot::Series::Style::Points));
         write("sect4_loading_curves.csv", curves);
-        plot::write_figure(
+        write_figure(
             plot::Figure{"Seed paper Fig. 8 reproduced: type 2, constant velocity and free fall",
                          {pF, pV},
                          900,
@@ -324,10 +328,9 @@ int main(int argc, char** argv) {
                        type, r.dem.summary.wave_speed_arrival, r.calibration.wave_speed_loading);
         }
         write("sect5_2_waveforms.csv", wave);
-        plot::write_figure(
-            plot::Figure{"Seed paper Fig. 14 reproduced: DEM against the analytical model", panels,
-                         900, 300},
-            out_dir + "/fig14_model_vs_dem.svg");
+        write_figure(plot::Figure{"Seed paper Fig. 14 reproduced: DEM against the analytical model",
+                                  panels, 900, 300},
+                     out_dir + "/fig14_model_vs_dem.svg");
     }
     md += fmt::format("\nTotal runtime {:.0f} s.\n",
                       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());

@@ -63,9 +63,11 @@ void run_batch_command(const BatchOptions& opt) {
     }
     if (!opt.plot_file.empty()) plot::format_of(opt.plot_file); // refuse a bad name before running
     io::run_batch(rows, opt.jobs);
-    const std::string report = io::batch_report(rows, opt.format, ROCKSHED_VERSION);
-    if (!opt.plot_file.empty()) plot::write_figure(io::batch_figure(rows), opt.plot_file);
-    emit(report, opt.output_file);
+    io::OutputSet outputs;
+    if (!opt.plot_file.empty())
+        add_figure(outputs, io::batch_figure(rows), opt.plot_file);
+    outputs.add(opt.output_file, io::batch_report(rows, opt.format, ROCKSHED_VERSION));
+    outputs.commit();
     const auto failed = static_cast<std::size_t>(
         std::count_if(rows.begin(), rows.end(), [](const io::BatchRow& r) { return !r.ok(); }));
     // The table is complete (failed rows carry their error); the exit status says that

@@ -31,9 +31,11 @@ void run_bench(const BenchOptions& opt) {
     o.cache_dir = opt.cache_dir;
     if (!opt.quiet) o.progress = [](const std::string& line) { fmt::print(stderr, "rockshed bench: {}\n", line); };
     const io::SpeedErrorTable table = io::run_speed_error(opt.cases, o);
-    const std::string text = io::format_speed_error(table, opt.format, io::machine_description());
-    if (!opt.plot_file.empty()) plot::write_figure(io::speed_error_figure(table), opt.plot_file);
-    emit(text, opt.output);
+    io::OutputSet outputs;
+    if (!opt.plot_file.empty())
+        add_figure(outputs, io::speed_error_figure(table), opt.plot_file);
+    outputs.add(opt.output, io::format_speed_error(table, opt.format, io::machine_description()));
+    outputs.commit();
 }
 
 } // namespace

@@ -50,10 +50,11 @@ void run_check(const CheckOptions& opt) {
                        units::to_ms(p.time), p.penetration, p.velocity);
         };
     const io::CheckResult r = io::run_check(c, pk.packing, cb);
-    const std::string report = io::check_report(c, r, opt.format, ROCKSHED_VERSION);
+    io::OutputSet outputs;
     if (!opt.plot_file.empty())
-        plot::write_figure(io::check_figure(c, r), opt.plot_file);
-    emit(report, opt.output);
+        add_figure(outputs, io::check_figure(c, r), opt.plot_file);
+    outputs.add(opt.output, io::check_report(c, r, opt.format, ROCKSHED_VERSION));
+    outputs.commit();
 }
 
 } // namespace

@@ -2,7 +2,9 @@
 // Each subcommand lives in its own file and registers itself on the app:
 // setup_x(app) adds the subcommand, its options and a callback that runs it.
 // Callbacks throw on failure; main() turns that into one line on stderr and exit 1.
+#include "rockshed/io/output_file.hpp"
 #include "rockshed/io/report_format.hpp"
+#include "rockshed/plot/figure.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -36,7 +38,11 @@ inline CLI::Option* add_format_option(CLI::App& sub, io::ReportFormat& format) {
         ->default_str("text");
 }
 
-/// Prints `content` to stdout, or writes it atomically to `path` if not empty.
+/// Prints `content` to stdout, or writes it atomically to `path` if not empty: a set of
+/// one output (io/output_file.hpp).
 void emit(const std::string& content, const std::string& path);
+
+/// Stages the figure in the format `path` names (.svg, .png, .pdf) in `outputs`.
+void add_figure(io::OutputSet& outputs, const plot::Figure& figure, const std::string& path);
 
 } // namespace rockshed::cli

@@ -6,7 +6,6 @@
 #include "rockshed/io/case.hpp"
 #include "rockshed/io/compare_report.hpp"
 #include "rockshed/io/figures.hpp"
-#include "rockshed/plot/figure.hpp"
 
 #include <memory>
 #include <stdexcept>
@@ -29,13 +28,15 @@ void run_compare(const CompareOptions& opt) {
     // The whole report is formatted (and checked finite) before anything is written.
     const io::CompareReport report = io::build_compare_report(c, result);
     const std::string text = io::format_compare_report(report, opt.format);
+    io::OutputSet outputs;
     if (!opt.plot_file.empty()) {
         const plot::Figure figure = io::compare_figure(report);
         if (figure.panels[0].bars.empty())
             throw std::runtime_error("--plot: no method gives a 3D peak force for this case (see the report)");
-        plot::write_figure(figure, opt.plot_file);
+        add_figure(outputs, figure, opt.plot_file);
     }
-    emit(text, opt.output);
+    outputs.add(opt.output, text);
+    outputs.commit();
 }
 
 } // namespace

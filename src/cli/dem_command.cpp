@@ -86,10 +86,14 @@ void run_pack(const PackOptions& opt) {
     const io::CachedPacking c =
         io::load_or_generate_packing(dc.packing, cache_dir, progress_printer(opt.quiet));
     warn_packing(c.packing.report, c.packing.params, dc.world.overlap_warning_ratio);
-    if (!opt.save.empty()) io::save_packing(c.packing, opt.save);
     const dem::World w = dem::make_world(c.packing, dc.world);
     const double runtime = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    emit(format_pack(c, dc, runtime, w.stable_time_step(), opt.format), opt.output);
+    // The packing file and the report: committed together or none.
+    io::OutputSet outputs;
+    if (!opt.save.empty())
+        outputs.add(opt.save, dem::packing_to_text(c.packing));
+    outputs.add(opt.output, format_pack(c, dc, runtime, w.stable_time_step(), opt.format));
+    outputs.commit();
 }
 
 std::string format_bench(const dem::BenchmarkResult& r, const dem::BenchmarkSettings& s,

@@ -11,7 +11,6 @@
 #include <fmt/format.h>
 
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 
 namespace rockshed::cli {
@@ -89,16 +88,19 @@ void run_dem_impact(const DemImpactOptions& opt) {
     }
     const dem::DemRunResult r = dem::run_scene(c.scene, c.envelope, pk.packing, c.dem.world, cb);
     const std::string report = io::dem_run_report(c, r, pk, opt.format, ROCKSHED_VERSION);
+    // The folder, its files and the report: committed together or none.
+    io::OutputSet outputs;
     if (!opt.out_dir.empty()) {
-        std::filesystem::create_directories(opt.out_dir);
-        io::write_file_atomically(opt.out_dir + "/waveform.csv", io::dem_waveform_csv(r));
-        io::write_file_atomically(opt.out_dir + "/summary." +
-                                      std::string(io::report_format_entry(opt.format).extension),
-                                  report);
-        for (const auto& [name, text] : snapshots)
-            io::write_file_atomically(opt.out_dir + "/" + name, text);
+        outputs.add_folder(opt.out_dir);
+        outputs.add(opt.out_dir + "/waveform.csv", io::dem_waveform_csv(r));
+        outputs.add(opt.out_dir + "/summary." +
+                        std::string(io::report_format_entry(opt.format).extension),
+                    report);
+        for (auto& [name, text] : snapshots)
+            outputs.add(opt.out_dir + "/" + name, std::move(text));
     }
-    emit(report, opt.output);
+    outputs.add(opt.output, report);
+    outputs.commit();
 }
 
 void run_dem_calibrate(const DemCalibrateOptions& opt) {

@@ -4,9 +4,7 @@
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/io/case.hpp"
 #include "rockshed/io/figures.hpp"
-#include "rockshed/io/output_file.hpp"
 #include "rockshed/io/report.hpp"
-#include "rockshed/plot/figure.hpp"
 
 namespace rockshed::cli {
 
@@ -23,13 +21,15 @@ struct ImpactOptions {
 void run_impact(const ImpactOptions& opt) {
     const io::Case c = io::read_case_file(opt.case_file);
     const core::ImpactResult result = core::simulate_impact(c.model, c.solver);
-    // Everything is rendered before anything is written: a failure leaves no file.
-    const std::string report = io::impact_report(c, result, opt.format, ROCKSHED_VERSION);
-    const std::string waveform = opt.waveform_file.empty() ? "" : io::waveform_csv(result);
-    if (!opt.plot_file.empty()) plot::format_of(opt.plot_file); // refuse a bad name before writing
-    if (!opt.waveform_file.empty()) io::write_file_atomically(opt.waveform_file, waveform);
-    if (!opt.plot_file.empty()) plot::write_figure(io::impact_figure(c, result), opt.plot_file);
-    emit(report, opt.output_file);
+    // Everything is rendered before anything is written, and the report, the waveform
+    // and the figure are committed together or none.
+    io::OutputSet outputs;
+    if (!opt.waveform_file.empty())
+        outputs.add(opt.waveform_file, io::waveform_csv(result));
+    if (!opt.plot_file.empty())
+        add_figure(outputs, io::impact_figure(c, result), opt.plot_file);
+    outputs.add(opt.output_file, io::impact_report(c, result, opt.format, ROCKSHED_VERSION));
+    outputs.commit();
 }
 
 } // namespace

@@ -7,17 +7,16 @@
 
 #include <cstdio>
 #include <exception>
-#include <iostream>
+#include <filesystem>
 
 namespace rockshed::cli {
 
 void emit(const std::string& content, const std::string& path) {
-    if (path.empty() || path == "-") {
-        std::fwrite(content.data(), 1, content.size(), stdout);
-        std::fflush(stdout);
-    } else {
-        io::write_file_atomically(path, content);
-    }
+    io::write_file_atomically(path, content);
+}
+
+void add_figure(io::OutputSet& outputs, const plot::Figure& figure, const std::string& path) {
+    outputs.add(path, plot::render(figure, plot::format_of(path)));
 }
 
 } // namespace rockshed::cli
@@ -49,6 +48,10 @@ int main(int argc, char** argv) {
         // One line on stderr, like every other failure (see `rockshed --help`).
         fmt::print(stderr, "rockshed: error: {} (see --help)\n", e.what());
         return 2;
+    } catch (const std::filesystem::filesystem_error& e) {
+        // One line naming the path, not the library's "filesystem error: ... [path]".
+        fmt::print(stderr, "rockshed: error: {}: {}\n", e.path1().string(), e.code().message());
+        return 1;
     } catch (const std::exception& e) {
         fmt::print(stderr, "rockshed: error: {}\n", e.what());
         return 1;

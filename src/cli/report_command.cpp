@@ -6,8 +6,6 @@
 #include "rockshed/io/compare_report.hpp"
 #include "rockshed/io/figures.hpp"
 #include "rockshed/io/html_report.hpp"
-#include "rockshed/io/output_file.hpp"
-#include "rockshed/plot/figure.hpp"
 
 #include <chrono>
 #include <ctime>
@@ -46,7 +44,9 @@ void run_report(const ReportOptions& opt) {
     if (!bars.panels[0].bars.empty())
         in.figures.push_back({"Peak impact force of the design formulas that could be evaluated (3D block).",
                               plot::render_svg(bars)});
-    io::write_file_atomically(opt.output_file, io::html_report(in));
+    io::OutputSet outputs;
+    outputs.add(opt.output_file, io::html_report(in));
+    outputs.commit();
 }
 
 } // namespace

@@ -3,14 +3,16 @@
 #include <plplot.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace rockshed::plot {
 
@@ -170,9 +172,35 @@ void draw(const Figure& f, Format format, const std::string& path) {
     plend();
 }
 
-std::string temp_path_beside(const std::filesystem::path& target, const char* ext) {
-    return (target.parent_path() / ("." + target.filename().string() + ".tmp." +
-                                    std::to_string(::getpid()) + ext)).string();
+/// A folder only this process can use (mkdtemp: created exclusively, mode 0700, an
+/// unpredictable name), removed with its contents when the render is done.
+class PrivateFolder {
+  public:
+    PrivateFolder() {
+        std::string pattern =
+            (std::filesystem::temp_directory_path() / "rockshed-plot-XXXXXX").string();
+        if (::mkdtemp(pattern.data()) == nullptr)
+            throw std::runtime_error(std::string("plot: cannot create a temporary folder: ") +
+                                     std::strerror(errno));
+        path_ = pattern;
+    }
+    PrivateFolder(const PrivateFolder&) = delete;
+    PrivateFolder& operator=(const PrivateFolder&) = delete;
+    ~PrivateFolder() {
+        std::error_code ec;
+        std::filesystem::remove_all(path_, ec);
+    }
+    const std::filesystem::path& path() const { return path_; }
+
+  private:
+    std::filesystem::path path_;
+};
+
+std::string read_whole(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
 }
 
 } // namespace
@@ -185,37 +213,21 @@ Format format_of(const std::string& path) {
     throw std::runtime_error("plot: cannot tell the format of \"" + path + "\" (use .svg, .png or .pdf)");
 }
 
-void write_figure(const Figure& figure, const std::string& path) {
-    const Format format = format_of(path);
+std::string render(const Figure& figure, Format format) {
     check_data(figure);
-    const std::filesystem::path target(path);
-    const std::string ext = target.extension().string();
-    const std::string tmp = temp_path_beside(target, ext.c_str());
-    draw(figure, format, tmp);
-    std::error_code ec;
-    if (!std::filesystem::exists(tmp, ec) || std::filesystem::file_size(tmp, ec) == 0) {
-        std::filesystem::remove(tmp, ec);
-        throw std::runtime_error("plot: PLplot wrote nothing to " + path);
-    }
-    std::filesystem::rename(tmp, target, ec);
-    if (ec) {
-        std::filesystem::remove(tmp, ec);
-        throw std::runtime_error("cannot write " + path + ": " + ec.message());
-    }
+    const PrivateFolder folder;
+    const std::filesystem::path file = folder.path() / "figure";
+    draw(figure, format, file.string());
+    std::string bytes = read_whole(file);
+    if (bytes.empty())
+        throw std::runtime_error("plot: PLplot wrote nothing");
+    if (format == Format::Svg && bytes.find("<svg") == std::string::npos)
+        throw std::runtime_error("plot: PLplot produced no SVG");
+    return bytes;
 }
 
 std::string render_svg(const Figure& figure) {
-    const std::string tmp = (std::filesystem::temp_directory_path() /
-                             ("rockshed-plot-" + std::to_string(::getpid()) + ".svg")).string();
-    draw(figure, Format::Svg, tmp);
-    std::ifstream in(tmp);
-    std::stringstream s;
-    s << in.rdbuf();
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    const std::string svg = s.str();
-    if (svg.find("<svg") == std::string::npos) throw std::runtime_error("plot: PLplot produced no SVG");
-    return svg;
+    return render(figure, Format::Svg);
 }
 
 } // namespace rockshed::plot

@@ -4,9 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
-#include <sstream>
 
 using namespace rockshed::plot;
 namespace fs = std::filesystem;
@@ -24,36 +22,30 @@ Figure sample_figure() {
     return Figure{"test", {force, bars}};
 }
 
-std::string read(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-fs::path scratch() {
-    const fs::path d = fs::temp_directory_path() / "rockshed-test-plot";
-    fs::create_directories(d);
-    return d;
+/// The private temporary folders of render() in the temporary directory.
+int plot_folders() {
+    int n = 0;
+    for (const auto& e : fs::directory_iterator(fs::temp_directory_path()))
+        n += e.path().filename().string().rfind("rockshed-plot-", 0) == 0;
+    return n;
 }
 
 } // namespace
 
 TEST_SUITE("plot/figure") {
 
-TEST_CASE("SVG, PNG and PDF files are written, with axis labels") {
-    const fs::path d = scratch();
-    write_figure(sample_figure(), (d / "f.svg").string());
-    write_figure(sample_figure(), (d / "f.png").string());
-    write_figure(sample_figure(), (d / "f.pdf").string());
-    const std::string svg = read(d / "f.svg");
-    CHECK(svg.find("<svg") != std::string::npos);
-    const std::string png = read(d / "f.png");
-    REQUIRE(png.size() > 8);
-    CHECK(png.substr(1, 3) == "PNG");
-    CHECK(read(d / "f.pdf").substr(0, 5) == "%PDF-");
-    for (const auto& e : fs::directory_iterator(d)) CHECK(e.path().filename().string()[0] != '.'); // no temp left
-}
+    TEST_CASE("SVG, PNG and PDF are rendered to bytes; no temporary is left") {
+        const int before = plot_folders();
+        const std::string svg = render(sample_figure(), Format::Svg);
+        CHECK(svg.find("<svg") != std::string::npos);
+        // 900 px wide, two panels of 330 px (the Figure defaults)
+        CHECK(svg.find("viewBox=\"0 0 900 660\"") != std::string::npos);
+        const std::string png = render(sample_figure(), Format::Png);
+        REQUIRE(png.size() > 8);
+        CHECK(png.substr(1, 3) == "PNG");
+        CHECK(render(sample_figure(), Format::Pdf).substr(0, 5) == "%PDF-");
+        CHECK(plot_folders() == before);
+    }
 
 TEST_CASE("inline SVG for HTML") {
     const std::string svg = render_svg(sample_figure());
@@ -61,20 +53,25 @@ TEST_CASE("inline SVG for HTML") {
     CHECK(svg.find("</svg>") != std::string::npos);
 }
 
-TEST_CASE("bad figures are refused before anything is written") {
-    const fs::path d = scratch();
+TEST_CASE("the format is the file's extension") {
+    CHECK(format_of("a/b.svg") == Format::Svg);
+    CHECK(format_of("b.png") == Format::Png);
+    CHECK(format_of("b.pdf") == Format::Pdf);
     CHECK_THROWS_WITH_AS(format_of("f.gif"), doctest::Contains("use .svg, .png or .pdf"), std::runtime_error);
+}
+
+TEST_CASE("bad figures are refused") {
     Figure f = sample_figure();
     f.panels[0].series[0].y[3] = std::numeric_limits<double>::quiet_NaN();
-    fs::remove(d / "nan.svg");
-    CHECK_THROWS_WITH_AS(write_figure(f, (d / "nan.svg").string()), doctest::Contains("non-finite"), std::runtime_error);
-    CHECK_FALSE(fs::exists(d / "nan.svg"));
+    CHECK_THROWS_WITH_AS(render(f, Format::Svg), doctest::Contains("non-finite"),
+                         std::runtime_error);
     Figure empty;
-    CHECK_THROWS_AS(write_figure(empty, (d / "empty.svg").string()), std::runtime_error);
+    CHECK_THROWS_AS(render(empty, Format::Png), std::runtime_error);
     Figure logf = sample_figure();
     logf.panels[0].log_y = true;
     logf.panels[0].series[0].y[0] = 0.0;
-    CHECK_THROWS_WITH_AS(write_figure(logf, (d / "log.svg").string()), doctest::Contains("log axis"), std::runtime_error);
+    CHECK_THROWS_WITH_AS(render(logf, Format::Svg), doctest::Contains("log axis"),
+                         std::runtime_error);
 }
 
 } // TEST_SUITE

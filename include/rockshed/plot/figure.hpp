@@ -43,11 +43,14 @@ enum class Format { Svg, Png, Pdf };
 /// The format named by the file's extension (.svg, .png, .pdf); throws otherwise.
 Format format_of(const std::string& path);
 
-/// Draws `figure` into `path` (format from the extension). The file is written whole
-/// or not at all. Throws std::runtime_error for an empty figure or non-finite data.
-void write_figure(const Figure& figure, const std::string& path);
+/// The figure as the bytes of a document in `format`. This module writes no file the
+/// user sees: PLplot draws into a private temporary folder (created exclusively, mode
+/// 0700, an unpredictable name), the document is read back and the folder removed; the
+/// caller writes the bytes (io/output_file.hpp). Throws std::runtime_error for an empty
+/// figure, non-finite data, or a driver that wrote nothing.
+std::string render(const Figure& figure, Format format);
 
-/// The figure as an SVG document (for inline use in HTML).
+/// The figure as an SVG document (for inline use in HTML): render(figure, Format::Svg).
 std::string render_svg(const Figure& figure);
 
 } // namespace rockshed::plot
