@@ -1,17 +1,12 @@
 #pragma once
-// Shared by the benchmark programs: the median of repeated timings and the CPU model.
-#include <algorithm>
+// Shared by the benchmark programs: the CPU model (the median of repeated timings is
+// core's, rockshed/core/statistics.hpp).
+#include "rockshed/core/statistics.hpp"
+
 #include <fstream>
 #include <string>
-#include <vector>
 
 namespace rockshed::bench {
-
-inline double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 inline std::string cpu_model() {
     std::ifstream f("/proc/cpuinfo");

@@ -22,7 +22,7 @@ using namespace rockshed::dem;
 namespace {
 
 using rockshed::bench::cpu_model;
-using rockshed::bench::median;
+using rockshed::core::median;
 
 // The hard case (docs/dem.md "Geometry and the hard case"): a kinematic flat block of discs (1 m
 // wide, three rows of r = 0.025 m discs) driven at 28 m/s into the settled cushion to 0.2 m below

@@ -26,7 +26,7 @@ using namespace rockshed;
 namespace {
 
 using rockshed::bench::cpu_model;
-using rockshed::bench::median;
+using rockshed::core::median;
 
 } // namespace
 

@@ -5,6 +5,7 @@
 //
 //   bench_model [--repeat N] [--out FILE.md] EXAMPLE.toml...
 #include "rockshed/core/impact_model.hpp"
+#include "rockshed/core/statistics.hpp"
 #include "rockshed/io/case.hpp"
 #include "rockshed/io/output_file.hpp"
 
@@ -95,9 +96,8 @@ int main(int argc, char** argv) {
                 md += fmt::format("| {} | {} | refused: {} | | | | | |\n", name, m.name, e.what());
                 continue;
             }
-            std::nth_element(us.begin(), us.begin() + static_cast<long>(us.size() / 2), us.end());
             md += fmt::format("| {} | {} | {:.1f} | {} | {:.1e} | {:.1e} | {:.1e} | {:.1e} |\n", name, m.name,
-                              us[us.size() / 2], s.steps, rel(s.peak_force, ref.peak_force),
+                              core::median(us), s.steps, rel(s.peak_force, ref.peak_force),
                               rel(s.time_to_peak, ref.time_to_peak),
                               rel(s.first_wave_duration, ref.first_wave_duration), rel(s.impulse, ref.impulse));
         }

@@ -4,6 +4,7 @@
 // that the fingerprint of the samples is the same for every thread count.
 //   bench_uncertainty [--samples N] [--repeat R] [--out FILE.md] CASE.toml...
 #include "rockshed/core/parallel.hpp"
+#include "rockshed/core/statistics.hpp"
 #include "rockshed/core/uncertainty.hpp"
 #include "rockshed/io/output_file.hpp"
 #include "rockshed/io/speed_error.hpp"
@@ -30,11 +31,6 @@ std::string load_average() {
     std::string one, five, fifteen;
     in >> one >> five >> fifteen;
     return one.empty() ? "unknown" : one + " " + five + " " + fifteen;
-}
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
 }
 
 } // namespace
@@ -105,11 +101,11 @@ int main(int argc, char** argv) {
                 if (jobs == 1)
                     reference = fp;
                 consistent = consistent && fp == reference;
-                const double t = median(times);
+                const double t = rockshed::core::median(times);
                 const double rate = static_cast<double>(samples) / t;
                 md += fmt::format("| {} | {:g} | {} | {:.2f} | {:.0f} | {:.2f} | {:016x} |\n", file,
                                   rtol, jobs, t, rate,
-                                  1e6 * median(cpu) / static_cast<double>(samples), fp);
+                                  1e6 * rockshed::core::median(cpu) / static_cast<double>(samples), fp);
                 fmt::print(stderr, "{} rtol {:g} threads {}: {:.2f} s, {:.0f} samples/s\n", file,
                            rtol, jobs, t, rate);
             }

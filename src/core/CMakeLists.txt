@@ -1,14 +1,22 @@
-# rockshed::core — the analytical model, block geometry, wave-speed regression,
-# design formulas. Depends on nothing but Eigen: it never parses, prints or exits.
+# rockshed::core — the analytical model, block geometry, wave-speed regression, design
+# formulas, parameter studies and the Monte Carlo, and the one hash and median of the
+# program. It never parses, prints or exits. Eigen is private: no public header uses it.
+find_package(Threads REQUIRED)
 add_library(rockshed_core STATIC
+  # the model and its inputs
   geometry.cpp
   impact_model.cpp
   wave_speed_regression.cpp
   design_formulas.cpp
+  # parameter studies over the model
+  study_parameters.cpp
+  uncertainty.cpp
+  statistics.cpp
 )
 add_library(rockshed::core ALIAS rockshed_core)
 target_include_directories(rockshed_core
   PUBLIC ${PROJECT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rockshed_core PUBLIC Eigen3::Eigen PRIVATE rockshed::warnings)
-include(${CMAKE_CURRENT_SOURCE_DIR}/studies.cmake OPTIONAL) # issue 6: parameter studies, Monte Carlo
+target_link_libraries(rockshed_core
+  PUBLIC Threads::Threads
+  PRIVATE Eigen3::Eigen rockshed::warnings)

@@ -1,13 +1,13 @@
 #include "rockshed/core/uncertainty.hpp"
 
 #include "rockshed/core/error.hpp"
+#include "rockshed/core/hash.hpp"
 #include "rockshed/core/parallel.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <limits>
 #include <string>
 
@@ -121,15 +121,6 @@ Ranks binomial_ranks(std::size_t n, double p, double confidence) {
     if (u == 0 || u > n)
         throw ParameterError("samples", what);
     return {l, u};
-}
-
-void fnv1a(std::uint64_t& h, double x) {
-    std::uint64_t bits = 0;
-    std::memcpy(&bits, &x, sizeof bits);
-    for (int b = 0; b < 8; ++b) {
-        h ^= (bits >> (8 * b)) & 0xFFu;
-        h *= 0x100000001B3ULL;
-    }
 }
 
 constexpr int max_attempts = 1000; // redraws of one input before the sample is an error
@@ -510,15 +501,15 @@ MonteCarloResult run_monte_carlo(const ImpactModel& base, const ShapeParameters&
     MonteCarloResult res;
     res.samples = n;
     res.seed = settings.seed;
-    std::uint64_t h = 0xCBF29CE484222325ULL;
+    Fnv1a h;
     std::vector<double> force(n), pen(n), dur(n);
     for (std::size_t i = 0; i < n; ++i) {
         force[i] = out[i].peak_force;
         pen[i] = out[i].penetration;
         dur[i] = out[i].first_wave_duration;
-        fnv1a(h, force[i]);
-        fnv1a(h, pen[i]);
-        fnv1a(h, dur[i]);
+        h.add(force[i]);
+        h.add(pen[i]);
+        h.add(dur[i]);
         res.rejected_draws += rejected[i];
         if (flags[i] & incomplete)
             ++res.incomplete_waves;
@@ -527,7 +518,7 @@ MonteCarloResult run_monte_carlo(const ImpactModel& base, const ShapeParameters&
         if (flags[i] & extrapolated)
             ++res.extrapolated_predictor;
     }
-    res.fingerprint = h;
+    res.fingerprint = h.value();
     res.peak_force = summarize(std::move(force), settings.probabilities, settings.confidence);
     res.penetration = summarize(std::move(pen), settings.probabilities, settings.confidence);
     res.first_wave_duration =

@@ -3,6 +3,7 @@
 #include "rockshed/dem/packing.hpp"
 
 #include "rockshed/core/error.hpp"
+#include "rockshed/core/hash.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -336,11 +337,7 @@ std::string packing_key_text(const PackingParams& p) {
 }
 
 std::string packing_key(const PackingParams& p) {
-    std::uint64_t h = 1469598103934665603ull; // FNV-1a 64
-    for (unsigned char c : packing_key_text(p)) {
-        h ^= c;
-        h *= 1099511628211ull;
-    }
+    const std::uint64_t h = core::fnv1a(packing_key_text(p), core::Fnv1a::dem_basis);
     char buf[17];
     std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
     return buf;

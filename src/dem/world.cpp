@@ -2,13 +2,13 @@
 
 #include "message_text.hpp"
 #include "rockshed/core/error.hpp"
+#include "rockshed/core/hash.hpp"
 #include "rockshed/dem/disc_geometry.hpp"
 #include "rockshed/dem/time_step.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <sstream>
 
@@ -597,25 +597,14 @@ double World::elastic_energy() const {
 }
 
 std::uint64_t World::state_hash() const {
-    std::uint64_t h = 1469598103934665603ull; // FNV-1a 64
-    const auto mix = [&h](const std::vector<double>& v) {
-        for (double x : v) {
-            std::uint64_t bits = 0;
-            std::memcpy(&bits, &x, sizeof bits);
-            for (int k = 0; k < 8; ++k) {
-                h ^= (bits >> (8 * k)) & 0xffu;
-                h *= 1099511628211ull;
-            }
-        }
-    };
-    std::vector<double> shear;
-    shear.reserve(pairs_.size());
+    core::Fnv1a h(core::Fnv1a::dem_basis);
+    for (const std::vector<double>* v : {&bodies_.x, &bodies_.y, &bodies_.angle, &bodies_.vx,
+                                         &bodies_.vy, &bodies_.omega})
+        h.add(*v);
     for (const Pair& p : pairs_)
         if (p.touch)
-            shear.push_back(p.shear); // contacts only: the skin changes no hash
-    mix(bodies_.x), mix(bodies_.y), mix(bodies_.angle), mix(bodies_.vx), mix(bodies_.vy),
-        mix(bodies_.omega), mix(shear);
-    return h;
+            h.add(p.shear); // contacts only: the skin changes no hash
+    return h.value();
 }
 
 std::size_t World::find_pair(std::uint32_t i, std::uint32_t j) const {

@@ -1,26 +1,39 @@
-# rockshed::io — TOML case files in; text, Markdown, CSV and JSON out.
+# rockshed::io — readers (TOML case files, data tables, packing files) and renderers
+# (the report document as text, Markdown, CSV, JSON and HTML), and the one writer of
+# output files. fmt and toml++ are used here and in the CLI only.
 add_library(rockshed_io STATIC
+  # case files: one parse, the schema, the readers of each part
   toml_reader.cpp
-  json_writer.cpp
   case_schema.cpp
   case_schema_check.cpp
   case_file.cpp
   case_reader.cpp
-  report.cpp
-  output_file.cpp
-  packing_cache.cpp
-  figures.cpp
-  html_report.cpp
-  speed_error.cpp
   cushion_sources.cpp
   dem_case_reader.cpp
+  dem_run_case_reader.cpp
+  study_reader.cpp
   data_table.cpp
-  report_table.cpp
-  report_format.cpp
-  dem_pack_report.cpp
+  # reports: the document and its renderer, and each report's mapping
   number_format.cpp
-  wave_speed_report.cpp
+  json_writer.cpp
+  report_format.cpp
+  report_table.cpp
+  report.cpp
   compare_report.cpp
+  wave_speed_report.cpp
+  dem_pack_report.cpp
+  dem_run_report.cpp
+  study_report.cpp
+  figures.cpp
+  html_report.cpp
+  vtk_writer.cpp
+  # workflows still in io (moving to rockshed::studies)
+  dem_check.cpp
+  study_batch.cpp
+  speed_error.cpp
+  # files: the atomic writer and output sets, the packing cache
+  output_file.cpp
+  packing_cache.cpp
 )
 add_library(rockshed::io ALIAS rockshed_io)
 target_include_directories(rockshed_io
@@ -29,6 +42,4 @@ target_include_directories(rockshed_io
 target_link_libraries(rockshed_io
   PUBLIC rockshed::core rockshed::dem tomlplusplus::tomlplusplus
   PRIVATE fmt::fmt rockshed::warnings)
-include(${CMAKE_CURRENT_SOURCE_DIR}/studies.cmake OPTIONAL) # issue 6: parameter studies, Monte Carlo
-include(${CMAKE_CURRENT_SOURCE_DIR}/dem_runs.cmake OPTIONAL) # issue 5: DEM runs
 target_compile_definitions(rockshed_io PRIVATE ROCKSHED_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

@@ -1,4 +1,14 @@
+# The core test suite: one file per source unit, and the reference-data regressions
+# (tests/data/) of the model and the design formulas.
 rockshed_add_test_suite(test_core
-  SOURCES test_geometry.cpp test_impact_model.cpp test_wave_speed_regression.cpp test_design_formulas.cpp
+  SOURCES
+    test_geometry.cpp
+    test_impact_model.cpp
+    test_wave_speed_regression.cpp
+    test_design_formulas.cpp
+    test_study_parameters.cpp
+    test_uncertainty.cpp
+    test_parallel.cpp
+    test_hash.cpp
+    test_statistics.cpp
   LIBS rockshed::core)
-include(${CMAKE_CURRENT_SOURCE_DIR}/studies.cmake OPTIONAL) # issue 6: parameter studies, Monte Carlo
