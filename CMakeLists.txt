@@ -15,7 +15,7 @@ option(ROCKSHED_BUILD_BENCHMARKS "Build the benchmark programs in bench/" ON)
 option(ROCKSHED_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ROCKSHED_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 
-# The design card's libraries, all from Debian packages (no vendored copies, no downloads).
+# The libraries, all from Debian packages (no vendored copies, no downloads).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 2.1 REQUIRED)
 find_package(tomlplusplus 3.3 REQUIRED)

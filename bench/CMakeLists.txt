@@ -1,18 +1,25 @@
-# Benchmark programs: speed is measured by programs, not by timed tests.
-# Each writes its table (Markdown/CSV, with the machine named) for bench/results/.
+# Benchmark programs: speed is measured by programs, not by timed tests. Each writes its
+# table (Markdown/CSV, with the machine named) for bench/results/.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
 set(ROCKSHED_BENCH_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}}")
 
-add_executable(bench_model bench_model.cpp)
-target_link_libraries(bench_model PRIVATE rockshed::io fmt::fmt rockshed::warnings)
-target_compile_definitions(bench_model PRIVATE ROCKSHED_BENCH_FLAGS="${ROCKSHED_BENCH_FLAGS}")
+# rockshed_add_benchmark(NAME LIBS libs...) — NAME.cpp linked with the given libraries.
+function(rockshed_add_benchmark name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} fmt::fmt rockshed::warnings)
+  target_compile_definitions(${name} PRIVATE
+    ROCKSHED_BENCH_FLAGS="${ROCKSHED_BENCH_FLAGS}" ROCKSHED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
 
-add_executable(bench_dem bench_dem.cpp)
-target_link_libraries(bench_dem PRIVATE rockshed::dem fmt::fmt rockshed::warnings)
-include(${CMAKE_CURRENT_SOURCE_DIR}/studies.cmake OPTIONAL) # issue 6: Monte Carlo throughput
-include(${CMAKE_CURRENT_SOURCE_DIR}/validation.cmake OPTIONAL) # issue 5: DEM validation runs, DEM impact benchmark
-
-# Speed against error of every method (issue 6): results in bench/results/speed_error.*
-add_executable(bench_speed_error bench_speed_error.cpp)
-target_link_libraries(bench_speed_error PRIVATE rockshed::io rockshed::plot fmt::fmt rockshed::warnings)
-target_compile_definitions(bench_speed_error PRIVATE ROCKSHED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The analytical model: µs per waveform and the error of each integrator.
+rockshed_add_benchmark(bench_model LIBS rockshed::io)
+# The Monte Carlo: samples per second on 1 thread and on all cores.
+rockshed_add_benchmark(bench_uncertainty LIBS rockshed::io)
+# The DEM: the settled cushion's step, and the 100 ms impact of the paper's scene.
+rockshed_add_benchmark(bench_dem LIBS rockshed::dem)
+rockshed_add_benchmark(bench_dem_impact LIBS rockshed::io)
+# Speed against error of every method (bench/results/speed_error.*).
+rockshed_add_benchmark(bench_speed_error LIBS rockshed::io rockshed::plot)
+# The DEM validation runs of docs/validation.md (its tables and figures).
+rockshed_add_benchmark(validation_runs LIBS rockshed::io rockshed::plot)

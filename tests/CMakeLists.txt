@@ -1,4 +1,6 @@
-include(/usr/lib/cmake/doctest/doctest.cmake OPTIONAL RESULT_VARIABLE _doctest_cmake)
+# doctest's package (found in the top-level CMakeLists.txt) ships doctest_discover_tests
+# in the module beside its config file.
+include(${doctest_DIR}/doctest.cmake)
 
 # rockshed_add_test_suite(NAME sources... LIBS libs...) — one doctest executable per
 # module, each test case registered with CTest.

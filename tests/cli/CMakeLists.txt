@@ -80,7 +80,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/case_files.cmake)
 # parameter studies (each file uses rockshed_expect_failure above).
 include(${CMAKE_CURRENT_SOURCE_DIR}/wave_speed.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/dem_runs.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/studies.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/batch_uncertainty.cmake)
 
 add_test(NAME "cli: impact --plot writes an SVG figure"
          COMMAND sh -c "rm -f wave.svg && $<TARGET_FILE:rockshed> impact ${EXAMPLES}/paper_5_2_type2.toml --plot wave.svg >/dev/null && grep -c '<svg' wave.svg"
