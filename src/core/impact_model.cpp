@@ -607,7 +607,7 @@ const IntegratorEntry& integrator_entry(Integrator kind) {
 double paper_scheme_step_limit(const ImpactModel& model) { return model.time_constant(); }
 
 double velocity_without_gravity(const ImpactModel& model, double penetration) {
-    // M dv = −ρ Vσ A'(S) dS  ⇒  v(S) = v0 − ρ Vσ Vd(S)/M  (design.md, "The analytical model")
+    // M dv = −ρ Vσ A'(S) dS  ⇒  v(S) = v0 − ρ Vσ Vd(S)/M  (seed paper Sect. 5.1; docs/model.md)
     return model.impact_velocity -
            model.density * model.wave_speed * model.block.at(penetration).displaced_volume / model.mass;
 }

@@ -1,4 +1,4 @@
-// The analytical model against closed forms (seed paper Sect. 5.1; design.md).
+// The analytical model against closed forms (seed paper Sect. 5.1; docs/model.md).
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/impact_model.hpp"
 

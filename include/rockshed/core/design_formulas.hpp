@@ -1,7 +1,7 @@
 #pragma once
 // Design formulas of practice for the maximum impact force of a block on a granular
-// cushion (reference: ../shared/reference/design-formulas.md, "the reference" below),
-// printed beside the seed paper's model by `rockshed compare`.
+// cushion (the manuals and papers named in the table, "the reference" below; the
+// derivations and check values are in docs/wave-speed-and-design-formulas.md), printed beside the seed paper's model by `rockshed compare`.
 //
 // Every formula function takes SI and returns SI; each converts to the formula's own
 // units (t, kN, kN/m², kJ) inside, on the line that needs it. One table lists them

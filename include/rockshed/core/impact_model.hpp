@@ -47,7 +47,7 @@ struct IntegratorEntry {
 const std::vector<IntegratorEntry>& integrator_table();
 const IntegratorEntry& integrator_entry(Integrator kind);
 
-/// When the first wave ends (after the peak; design.md, docs/model.md):
+/// When the first wave ends (after the peak; docs/model.md):
 enum class EndCriterion {
     Force,    ///< F − M g has fallen to end_fraction of F_peak − M g
     Velocity, ///< v − v_c has fallen to end_fraction of v0 − v_c (continuous across steps of A')
