@@ -6,6 +6,7 @@ add_library(rockshed_core STATIC
   # the model and its inputs
   geometry.cpp
   impact_model.cpp
+  adaptive_integrator.cpp
   wave_speed_regression.cpp
   design_formulas.cpp
   # parameter studies over the model

@@ -392,13 +392,11 @@ SampleStatistics summarize(std::vector<double> v, const std::vector<double>& pro
     return s;
 }
 
-MonteCarloResult run_monte_carlo(const ImpactModel& base, const ShapeParameters& shape,
-                                 const SolverSettings& solver, const UncertaintyModel& inputs,
-                                 const MonteCarloSettings& settings) {
-    const std::size_t n = settings.samples;
-    if (n < 2)
-        throw ParameterError("samples", "a Monte Carlo needs at least 2 samples (got " +
-                                            std::to_string(n) + ")");
+namespace {
+
+/// The uncertain inputs must be parameters of the shape, each given once, Vσ either
+/// as a distribution or by the regression, and not both height and velocity.
+void check_uncertain_inputs(const ShapeParameters& shape, const UncertaintyModel& inputs) {
     for (std::size_t a = 0; a < inputs.inputs.size(); ++a) {
         const StudyParameter pa = inputs.inputs[a].parameter;
         const auto& ea = study_parameter_entry(pa);
@@ -419,113 +417,146 @@ MonteCarloResult run_monte_carlo(const ImpactModel& base, const ShapeParameters&
                 throw ParameterError("velocity", "give height or velocity as uncertain, not both");
         }
     }
+}
 
-    std::vector<SampleOutput> out(n);
-    std::vector<std::uint32_t> rejected(n, 0);
-    std::vector<std::uint8_t> flags(n, 0); // bit 0 incomplete, 1 warnings, 2 extrapolated
-    constexpr std::uint8_t incomplete = 1, warned = 2, extrapolated = 4;
+/// One sample's outputs and what happened on the way.
+struct SampleRun {
+    SampleOutput output;
+    std::uint32_t rejected = 0; ///< draws refused (outside the physical range) before the kept one
+    bool incomplete = false;    ///< the first wave did not end within the duration
+    bool warned = false;        ///< the model gave warnings
+    bool extrapolated = false;  ///< the regression's predictor was outside its data range
+};
 
-    parallel_for(
-        n, settings.jobs,
-        [&](std::size_t i) {
-            SampleStream rng(settings.seed, i);
-            ShapeParameters shape_i = shape;
-            std::vector<ParameterValue> values;
-            values.reserve(inputs.inputs.size() + 1);
-            auto describe = [&] {
-                std::string s;
-                for (const auto& pv : values) {
-                    const auto& e = study_parameter_entry(pv.parameter);
-                    s += (s.empty() ? "" : ", ") + std::string(e.keyword) + " = " +
-                         num(pv.value / e.si_per_case_unit) + " " + std::string(e.case_unit);
-                }
-                return s;
-            };
-            for (const auto& in : inputs.inputs) {
-                const auto& e = study_parameter_entry(in.parameter);
-                double x = 0.0;
-                int attempt = 0;
-                for (;; ++attempt) {
-                    if (attempt == max_attempts)
-                        throw ParameterError(std::string(e.keyword),
-                                             "Monte Carlo sample " + std::to_string(i) +
-                                                 ": no draw of " + std::string(e.keyword) +
-                                                 " within its physical range in " +
-                                                 std::to_string(max_attempts) + " attempts");
-                    x = in.distribution.sample(rng);
-                    if (e.contains(x / e.si_per_case_unit))
-                        break;
-                }
-                rejected[i] += static_cast<std::uint32_t>(attempt);
-                values.push_back({in.parameter, x});
-            }
-            if (inputs.wave_speed_regression) {
-                const auto& reg = *inputs.wave_speed_regression;
-                double vs = 0.0, x = 0.0;
-                int attempt = 0;
-                for (;; ++attempt) {
-                    if (attempt == max_attempts)
-                        throw ParameterError("wave_speed",
-                                             "Monte Carlo sample " + std::to_string(i) +
-                                                 ": no draw of the regression's Vσ > 0 in " +
-                                                 std::to_string(max_attempts) + " attempts");
-                    vs = reg.sample(rng, x);
-                    if (vs > 0.0 && std::isfinite(vs))
-                        break;
-                }
-                rejected[i] += static_cast<std::uint32_t>(attempt);
-                if (x < reg.fit.x_min || x > reg.fit.x_max)
-                    flags[i] |= extrapolated;
-                values.push_back({StudyParameter::WaveSpeed, vs});
-            }
-            ImpactResult r;
-            try {
-                const ImpactModel m = with_parameters(base, shape_i, values);
-                r = simulate_impact(m, solver);
-            } catch (const ParameterError& e) {
-                throw ParameterError(e.key(), "Monte Carlo sample " + std::to_string(i) + " (" +
-                                                  describe() + "): " + e.what());
-            } catch (const ComputationError& e) {
-                throw ComputationError("Monte Carlo sample " + std::to_string(i) + " (" +
-                                       describe() + "): " + e.what());
-            }
-            out[i] = {r.summary.peak_force, r.summary.penetration_at_end,
-                      r.summary.first_wave_duration};
-            if (!r.summary.first_wave_complete)
-                flags[i] |= incomplete;
-            if (!r.summary.warnings.empty())
-                flags[i] |= warned;
-        },
-        64);
+/// A draw of `in` within its parameter's physical range (redrawn up to max_attempts).
+double draw_in_range(const UncertainInput& in, SampleStream& rng, std::size_t sample,
+                     std::uint32_t& rejected) {
+    const auto& e = study_parameter_entry(in.parameter);
+    for (int attempt = 0;; ++attempt) {
+        if (attempt == max_attempts)
+            throw ParameterError(std::string(e.keyword),
+                                 "Monte Carlo sample " + std::to_string(sample) + ": no draw of " +
+                                     std::string(e.keyword) + " within its physical range in " +
+                                     std::to_string(max_attempts) + " attempts");
+        const double x = in.distribution.sample(rng);
+        if (e.contains(x / e.si_per_case_unit)) {
+            rejected += static_cast<std::uint32_t>(attempt);
+            return x;
+        }
+    }
+}
 
+/// A draw of Vσ from the regression (its predictor drawn first), redrawn while not > 0.
+double draw_regression_wave_speed(const WaveSpeedRegressionInput& reg, SampleStream& rng,
+                                  std::size_t sample, SampleRun& run) {
+    double vs = 0.0, x = 0.0;
+    for (int attempt = 0;; ++attempt) {
+        if (attempt == max_attempts)
+            throw ParameterError("wave_speed", "Monte Carlo sample " + std::to_string(sample) +
+                                                   ": no draw of the regression's Vσ > 0 in " +
+                                                   std::to_string(max_attempts) + " attempts");
+        vs = reg.sample(rng, x);
+        if (vs > 0.0 && std::isfinite(vs)) {
+            run.rejected += static_cast<std::uint32_t>(attempt);
+            break;
+        }
+    }
+    run.extrapolated = x < reg.fit.x_min || x > reg.fit.x_max;
+    return vs;
+}
+
+/// "mass = 2000 kg, height = 40 m": the drawn values in the case file's units.
+std::string describe(const std::vector<ParameterValue>& values) {
+    std::string s;
+    for (const auto& pv : values) {
+        const auto& e = study_parameter_entry(pv.parameter);
+        s += (s.empty() ? "" : ", ") + std::string(e.keyword) + " = " +
+             num(pv.value / e.si_per_case_unit) + " " + std::string(e.case_unit);
+    }
+    return s;
+}
+
+/// Sample `i`: its own random stream (seed, i), the draws in input order, the model.
+SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
+                     const SolverSettings& solver, const UncertaintyModel& inputs,
+                     std::uint64_t seed, std::size_t i) {
+    SampleRun run;
+    SampleStream rng(seed, i);
+    std::vector<ParameterValue> values;
+    values.reserve(inputs.inputs.size() + 1);
+    for (const auto& in : inputs.inputs)
+        values.push_back({in.parameter, draw_in_range(in, rng, i, run.rejected)});
+    if (inputs.wave_speed_regression)
+        values.push_back({StudyParameter::WaveSpeed,
+                          draw_regression_wave_speed(*inputs.wave_speed_regression, rng, i, run)});
+    ShapeParameters shape_i = shape; // with_parameters sets the drawn shape parameters here
+    ImpactResult r;
+    try {
+        r = simulate_impact(with_parameters(base, shape_i, values), solver);
+    } catch (const ParameterError& e) {
+        throw ParameterError(e.key(), "Monte Carlo sample " + std::to_string(i) + " (" +
+                                          describe(values) + "): " + e.what());
+    } catch (const ComputationError& e) {
+        throw ComputationError("Monte Carlo sample " + std::to_string(i) + " (" + describe(values) +
+                               "): " + e.what());
+    }
+    run.output = {r.summary.peak_force, r.summary.penetration_at_end,
+                  r.summary.first_wave_duration};
+    run.incomplete = !r.summary.first_wave_complete;
+    run.warned = !r.summary.warnings.empty();
+    return run;
+}
+
+/// The counts, the fingerprint (in index order) and the statistics of the samples.
+MonteCarloResult collect(std::vector<SampleRun> runs, const MonteCarloSettings& settings) {
+    const std::size_t n = runs.size();
     MonteCarloResult res;
     res.samples = n;
     res.seed = settings.seed;
     Fnv1a h;
     std::vector<double> force(n), pen(n), dur(n);
     for (std::size_t i = 0; i < n; ++i) {
-        force[i] = out[i].peak_force;
-        pen[i] = out[i].penetration;
-        dur[i] = out[i].first_wave_duration;
+        const SampleRun& r = runs[i];
+        force[i] = r.output.peak_force;
+        pen[i] = r.output.penetration;
+        dur[i] = r.output.first_wave_duration;
         h.add(force[i]);
         h.add(pen[i]);
         h.add(dur[i]);
-        res.rejected_draws += rejected[i];
-        if (flags[i] & incomplete)
-            ++res.incomplete_waves;
-        if (flags[i] & warned)
-            ++res.samples_with_warnings;
-        if (flags[i] & extrapolated)
-            ++res.extrapolated_predictor;
+        res.rejected_draws += r.rejected;
+        res.incomplete_waves += r.incomplete;
+        res.samples_with_warnings += r.warned;
+        res.extrapolated_predictor += r.extrapolated;
     }
     res.fingerprint = h.value();
     res.peak_force = summarize(std::move(force), settings.probabilities, settings.confidence);
     res.penetration = summarize(std::move(pen), settings.probabilities, settings.confidence);
     res.first_wave_duration =
         summarize(std::move(dur), settings.probabilities, settings.confidence);
-    if (settings.keep_samples)
-        res.outputs = std::move(out);
+    if (settings.keep_samples) {
+        res.outputs.reserve(n);
+        for (const SampleRun& r : runs)
+            res.outputs.push_back(r.output);
+    }
     return res;
+}
+
+} // namespace
+
+MonteCarloResult run_monte_carlo(const ImpactModel& base, const ShapeParameters& shape,
+                                 const SolverSettings& solver, const UncertaintyModel& inputs,
+                                 const MonteCarloSettings& settings) {
+    const std::size_t n = settings.samples;
+    if (n < 2)
+        throw ParameterError("samples", "a Monte Carlo needs at least 2 samples (got " +
+                                            std::to_string(n) + ")");
+    check_uncertain_inputs(shape, inputs);
+    std::vector<SampleRun> runs(n);
+    parallel_for(
+        n, settings.jobs,
+        [&](std::size_t i) { runs[i] = run_sample(base, shape, solver, inputs, settings.seed, i); },
+        64);
+    return collect(std::move(runs), settings);
 }
 
 } // namespace rockshed::core

@@ -4,6 +4,7 @@ rockshed_add_test_suite(test_core
   SOURCES
     test_geometry.cpp
     test_impact_model.cpp
+    test_adaptive_integrator.cpp
     test_wave_speed_regression.cpp
     test_design_formulas.cpp
     test_study_parameters.cpp

@@ -2,6 +2,8 @@
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/impact_model.hpp"
 
+#include "model_fixtures.hpp"
+
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -9,40 +11,14 @@
 #include <functional>
 
 using namespace rockshed::core;
+using doctest::Approx;
 using rockshed::ComputationError;
 using rockshed::ParameterError;
-using doctest::Approx;
+using rockshed::test::adaptive;
+using rockshed::test::paper_scene;
+using rockshed::test::paper_scheme;
 
 namespace {
-
-// The paper's Sect. 5.2 scene (2D, per metre): D = 1.0 m, M = 2000 kg, v0 = 28 m/s,
-// ρ = 2145 kg/m³, Vσ = 98.3 m/s.
-ImpactModel paper_scene(BlockProfile profile, bool gravity = true) {
-    ImpactModel m;
-    m.block.profile = std::move(profile);
-    m.block.dimension = Dimension::Plane2D;
-    m.mass = 2000.0;
-    m.impact_velocity = 28.0;
-    m.density = 2145.0;
-    m.wave_speed = 98.3;
-    m.thickness = 0.9;
-    m.gravity = gravity;
-    return m;
-}
-
-SolverSettings adaptive(double rtol = 1e-10) {
-    SolverSettings s;
-    s.rtol = rtol;
-    return s;
-}
-
-SolverSettings paper_scheme(double dt = 5e-5, double duration = 0.0) {
-    SolverSettings s;
-    s.integrator = Integrator::Paper;
-    s.dt = dt;
-    s.duration = duration;
-    return s;
-}
 
 // Golden-section maximum of f on [a, b].
 double argmax(const std::function<double(double)>& f, double a, double b) {
@@ -133,15 +109,6 @@ TEST_CASE("impulse balance over the first wave: ∫F dt = M (v0 − v_end) + M g
         const double end_force = m.density * m.wave_speed * s.velocity_at_end * m.block.at(s.penetration_at_end).projected_area;
         CHECK(end_force - m.mass * m.g == Approx(0.01 * (s.peak_force - m.mass * m.g)).epsilon(1e-6));
     }
-}
-
-TEST_CASE("the adaptive integrator converges with its tolerance") {
-    const ImpactModel m = paper_scene(BlockProfile::capped_cylinder(1.0, 0.8, 0.175), true);
-    const auto fine = simulate_impact(m, adaptive(1e-13)).summary;
-    const auto loose = simulate_impact(m, adaptive(1e-6)).summary;
-    CHECK(loose.peak_force == Approx(fine.peak_force).epsilon(1e-5));
-    CHECK(loose.first_wave_duration == Approx(fine.first_wave_duration).epsilon(1e-5));
-    CHECK(loose.steps < fine.steps);
 }
 
 TEST_CASE("the paper scheme: 2000 steps of 0.05 ms, first order in dt") {
@@ -238,16 +205,6 @@ TEST_CASE("hard case: a block much wider than the cushion is thick") {
     CHECK(warned);
 }
 
-TEST_CASE("a vertical part of a user profile is crossed in closed form") {
-    // Flat bottom r = 0.2, vertical sides up to 0.05 m, then a chamfer to r = 0.5 at 0.1 m.
-    ImpactModel m = paper_scene(BlockProfile::polyline({{0.2, 0.0}, {0.2, 0.05}, {0.5, 0.1}}), false);
-    const auto r = simulate_impact(m, adaptive());
-    CHECK(r.summary.first_wave_complete);
-    CHECK(r.summary.penetration_at_end > 0.1); // through both kinks (2000 kg/m at 28 m/s)
-    for (const auto& w : r.waveform)
-        CHECK(std::abs(w.velocity - velocity_without_gravity(m, w.penetration)) < 1e-8 * m.impact_velocity);
-}
-
 TEST_CASE("end criterion on the velocity: v − v_c falls to end_fraction of v0 − v_c") {
     // Flat base: F − M g and v − v_c decay together, so both criteria end at the same time.
     const ImpactModel flat = paper_scene(BlockProfile::flat(1.0), true);
@@ -278,17 +235,6 @@ TEST_CASE("invalid inputs name the key") {
     auto s = adaptive();
     s.end_fraction = 1.5;
     CHECK_THROWS_WITH_AS(simulate_impact(m, s), "must be in (0, 1) (got 1.5)", ParameterError);
-}
-
-TEST_CASE("uniform output sampling interpolates the adaptive steps") {
-    const ImpactModel m = paper_scene(BlockProfile::capped_cylinder(1.0, 0.8, 0.175), false);
-    auto s = adaptive();
-    s.output_interval = 1e-4;
-    const auto r = simulate_impact(m, s);
-    REQUIRE(r.waveform.size() > 100);
-    CHECK(r.waveform[1].time == Approx(1e-4));
-    for (const auto& w : r.waveform)
-        CHECK(w.velocity == Approx(velocity_without_gravity(m, w.penetration)).epsilon(1e-5));
 }
 
 } // TEST_SUITE

@@ -5,6 +5,8 @@
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/uncertainty.hpp"
 
+#include "model_fixtures.hpp"
+
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -44,15 +46,8 @@ std::vector<double> draws(const Distribution& d, std::size_t n, std::uint64_t se
 // The flat block without gravity: F(0) = ρ Vσ v0 D is the peak (v only decreases), and
 // v(S) = v0 − ρ Vσ D S / M ends the wave (F = 1 % of the peak) at S = 0.99 M v0 /(ρ Vσ D).
 ImpactModel flat_without_gravity() {
-    ImpactModel m;
-    m.block.profile = BlockProfile::flat(1.0, 0.0);
-    m.block.dimension = Dimension::Plane2D;
-    m.mass = 2000.0;
-    m.impact_velocity = 28.0;
-    m.density = 2145.0;
-    m.wave_speed = 98.3;
+    ImpactModel m = rockshed::test::paper_scene(BlockProfile::flat(1.0, 0.0), false);
     m.thickness = 0.0;
-    m.gravity = false;
     return m;
 }
 

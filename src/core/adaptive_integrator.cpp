@@ -1,0 +1,375 @@
+// The analytical model's adaptive integrator: Dormand–Prince 5(4) with event location,
+// exact on the segments of constant projected area (seed paper Sect. 5.1 equations,
+// impact_equations.hpp).
+#include "impact_equations.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace rockshed::core::model_detail {
+
+namespace {
+
+// ---------------------------------------------------------------------------------
+// Dormand–Prince 5(4) (Dormand & Prince 1980, J. Comp. Appl. Math. 6:19–26; tableau
+// as in Hairer, Nørsett & Wanner, Solving ODEs I, Table II.5.2). The 5th-order
+// solution is propagated; the embedded 4th-order one gives the error estimate.
+// ---------------------------------------------------------------------------------
+struct DpStep {
+    State y;
+    State err;
+};
+
+DpStep dormand_prince(const Equations& eq, const State& y, double h, std::size_t seg) {
+    static constexpr double a21 = 1.0 / 5.0;
+    static constexpr double a31 = 3.0 / 40.0, a32 = 9.0 / 40.0;
+    static constexpr double a41 = 44.0 / 45.0, a42 = -56.0 / 15.0, a43 = 32.0 / 9.0;
+    static constexpr double a51 = 19372.0 / 6561.0, a52 = -25360.0 / 2187.0, a53 = 64448.0 / 6561.0,
+                            a54 = -212.0 / 729.0;
+    static constexpr double a61 = 9017.0 / 3168.0, a62 = -355.0 / 33.0, a63 = 46732.0 / 5247.0,
+                            a64 = 49.0 / 176.0, a65 = -5103.0 / 18656.0;
+    static constexpr double b1 = 35.0 / 384.0, b3 = 500.0 / 1113.0, b4 = 125.0 / 192.0,
+                            b5 = -2187.0 / 6784.0, b6 = 11.0 / 84.0;
+    // e = b(5th) − b(4th)
+    static constexpr double e1 = 71.0 / 57600.0, e3 = -71.0 / 16695.0, e4 = 71.0 / 1920.0,
+                            e5 = -17253.0 / 339200.0, e6 = 22.0 / 525.0, e7 = -1.0 / 40.0;
+    const State k1 = eq.rate(y, seg);
+    const State k2 = eq.rate(y + (h * a21) * k1, seg);
+    const State k3 = eq.rate(y + (h * a31) * k1 + (h * a32) * k2, seg);
+    const State k4 = eq.rate(y + (h * a41) * k1 + (h * a42) * k2 + (h * a43) * k3, seg);
+    const State k5 =
+        eq.rate(y + (h * a51) * k1 + (h * a52) * k2 + (h * a53) * k3 + (h * a54) * k4, seg);
+    const State k6 = eq.rate(y + (h * a61) * k1 + (h * a62) * k2 + (h * a63) * k3 + (h * a64) * k4 +
+                                 (h * a65) * k5,
+                             seg);
+    const State y5 =
+        y + (h * b1) * k1 + (h * b3) * k3 + (h * b4) * k4 + (h * b5) * k5 + (h * b6) * k6;
+    const State k7 = eq.rate(y5, seg);
+    const State err = (h * e1) * k1 + (h * e3) * k3 + (h * e4) * k4 + (h * e5) * k5 +
+                      (h * e6) * k6 + (h * e7) * k7;
+    return {y5, err};
+}
+
+/// Finds h in (0, h_hi] where g(step(h)) = 0, given g(0) and g(h_hi) of opposite
+/// signs (Illinois variant of regula falsi; Dahlquist & Björck, Sect. 6.2).
+template <class G> double locate(G&& g, double g_lo, double h_hi, double g_hi) {
+    double lo = 0.0, hi = h_hi;
+    int side = 0;
+    for (int it = 0; it < 100; ++it) {
+        double h = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+        if (!(h > lo && h < hi))
+            h = 0.5 * (lo + hi);
+        const double gh = g(h);
+        if (gh == 0.0)
+            return h;
+        if ((gh > 0.0) == (g_lo > 0.0)) {
+            lo = h;
+            g_lo = gh;
+            if (side == -1)
+                g_hi *= 0.5;
+            side = -1;
+        } else {
+            hi = h;
+            g_hi = gh;
+            if (side == 1)
+                g_lo *= 0.5;
+            side = 1;
+        }
+        if (hi - lo <= 4.0 * std::numeric_limits<double>::epsilon() * hi)
+            break;
+    }
+    return hi; // the end of the final bracket: the event has happened at or before it
+}
+
+// ---------------------------------------------------------------------------------
+// The adaptive integrator. The profile is walked segment by segment; the end of each
+// segment (a kink of A') is located exactly, so no step straddles a kink.
+//   - On segments where A' is constant (vertical walls, which include the whole
+//     flat base), the equations are linear with constant coefficients and are solved
+//     in closed form: v = v_c + (v_s − v_c) e^{−t/τ}, τ = M/(ρVσA'), v_c = g τ.
+//   - Elsewhere, Dormand–Prince 5(4) with error control and event location for the
+//     segment end, the force peak (dF/dt = 0) and the end of the first wave.
+// ---------------------------------------------------------------------------------
+class AdaptiveRun {
+  public:
+    AdaptiveRun(const ImpactModel& m, const SolverSettings& s)
+        : m_(m), set_(s), eq_(m), profile_(m.block.profile) {
+        wave_.configure(m, s);
+        t_max_ = s.duration > 0.0 ? s.duration : std::numeric_limits<double>::infinity();
+        const double v_scale = std::max({m.impact_velocity, m.creep_velocity(), 1e-6});
+        atol_ = {s.rtol * std::max(profile_.max_radius(), 1e-6), s.rtol * v_scale,
+                 s.rtol * m.mass * v_scale};
+    }
+
+    ImpactResult run() {
+        State y{0.0, m_.impact_velocity, 0.0};
+        double t = 0.0;
+        std::size_t seg = 0;
+        record(t, y, seg);
+        wave_.offer(t, y, eq_.force(y, seg)); // a flat base peaks at the instant of impact
+        bool ended = false;
+        while (!ended && t < t_max_) {
+            const ProfileSegment& s = profile_.segments()[seg];
+            const bool constant_area = s.kind == ProfileSegment::Kind::Line && s.r_hi == s.r_lo;
+            ended = constant_area ? exact_segment(t, y, seg) : rk_segment(t, y, seg);
+            if (!ended && t < t_max_) {
+                if (seg + 1 >= profile_.segments().size())
+                    break;
+                ++seg;
+                y.S = profile_.segments()[seg].z_lo;  // exactly on the kink
+                wave_.offer(t, y, eq_.force(y, seg)); // the peak may sit on a kink
+                record(t, y, seg);
+            }
+        }
+        result_.summary.first_wave_complete = ended;
+        result_.summary.steps = steps_;
+        result_.summary.rejected_steps = rejected_;
+        finish_summary(m_, wave_, t, y, result_.summary);
+        add_physics_notes(m_, result_.summary);
+        return std::move(result_);
+    }
+
+  private:
+    void record(double t, const State& y, std::size_t seg) {
+        (void)seg;
+        result_.waveform.push_back(sample_at(m_, t, y.S, y.v));
+    }
+
+    double error_norm(const State& y0, const DpStep& st) const {
+        const double rt = set_.rtol;
+        const double eS =
+            std::abs(st.err.S) / (atol_[0] + rt * std::max(std::abs(y0.S), std::abs(st.y.S)));
+        const double ev =
+            std::abs(st.err.v) / (atol_[1] + rt * std::max(std::abs(y0.v), std::abs(st.y.v)));
+        const double eJ =
+            std::abs(st.err.J) / (atol_[2] + rt * std::max(std::abs(y0.J), std::abs(st.y.J)));
+        return std::max({eS, ev, eJ});
+    }
+
+    // One segment with Dormand–Prince. Returns true when the first wave ended.
+    bool rk_segment(double& t, State& y, std::size_t seg) {
+        const ProfileSegment& s = profile_.segments()[seg];
+        const double z_end = s.z_hi;
+        const double tau = m_.time_constant();
+        if (h_ <= 0.0) {
+            const double traverse = y.v > 0.0 ? (z_end - y.S) / y.v : tau;
+            h_ = 1e-3 * std::min(tau, traverse);
+            if (!(h_ > 0.0))
+                h_ = 1e-3 * tau;
+        }
+        double dfdt0 = eq_.force_rate(y, seg);
+        for (;;) {
+            if (t >= t_max_)
+                return false;
+            double h = std::min(h_, t_max_ - t);
+            DpStep st = dormand_prince(eq_, y, h, seg);
+            const double err = error_norm(y, st);
+            if (!(err <= 1.0)) {
+                ++rejected_;
+                if (!std::isfinite(err) && h < 1e-300)
+                    throw ComputationError(
+                        "the adaptive integrator failed (non-finite error) at t = " + ms(t));
+                h_ = h * std::max(0.2, 0.9 * std::pow(std::max(err, 1e-300), -0.2));
+                if (h_ < 1e-14 * std::max(t, tau))
+                    throw ComputationError(
+                        "the adaptive integrator's step fell below round-off at t = " + ms(t));
+                continue;
+            }
+            ++steps_;
+            h_ = h * std::min(5.0, 0.9 * std::pow(std::max(err, 1e-300), -0.2));
+            require_finite(st.y, t + h);
+            auto step_to = [&](double hh) { return dormand_prince(eq_, y, hh, seg).y; };
+
+            // Event 1: the end of the segment (a kink of A').
+            bool leaves = st.y.S >= z_end;
+            if (leaves) {
+                h = locate([&](double hh) { return step_to(hh).S - z_end; }, y.S - z_end, h,
+                           st.y.S - z_end);
+                st.y = step_to(h);
+            }
+            // Event 2: the force peak inside the step (dF/dt from + to −).
+            const double dfdt1 = eq_.force_rate(st.y, seg);
+            if (dfdt0 > 0.0 && dfdt1 < 0.0) {
+                const double hp = locate(
+                    [&](double hh) { return eq_.force_rate(step_to(hh), seg); }, dfdt0, h, dfdt1);
+                const State yp = step_to(hp);
+                wave_.offer(t + hp, yp, eq_.force(yp, seg));
+            }
+            const double f1 = eq_.force(st.y, seg);
+            wave_.offer(t + h, st.y, f1);
+            // Event 3: the end of the first wave (or, without an impact wave, the
+            // force reaching (1 − f) of the weight: the block has settled into creep).
+            if (wave_.no_wave || (wave_.has_peak() && t + h > wave_.peak_time)) {
+                const double g0 = wave_.end_function(eq_.force(y, seg), y.v);
+                const double g1 = wave_.end_function(f1, st.y.v);
+                if (g1 <= 0.0) {
+                    double he = h;
+                    if (g0 > 0.0)
+                        he = locate(
+                            [&](double hh) {
+                                const State yh = step_to(hh);
+                                return wave_.end_function(eq_.force(yh, seg), yh.v);
+                            },
+                            g0, h, g1);
+                    y = step_to(he);
+                    t += he;
+                    record(t, y, seg);
+                    return true;
+                }
+            }
+            t += h;
+            y = st.y;
+            if (leaves) {
+                y.S = z_end;
+                return false; // the caller records the kink
+            }
+            record(t, y, seg);
+            dfdt0 = dfdt1;
+        }
+    }
+
+    // One constant-area segment (a wall), in closed form. Returns true when the first
+    // wave ended there. The wall is the last segment, so it never ends by itself.
+    bool exact_segment(double& t, State& y, std::size_t seg) {
+        const ProfileSegment& s = profile_.segments()[seg];
+        const ContactGeometry cg = profile_.at_segment(y.S, seg, m_.block.dimension);
+        const double c_area = eq_.c() * cg.projected_area; // ρ Vσ A'
+        const double tau = m_.mass / c_area;               // time constant [s]
+        const double v_c = eq_.g() * tau;                  // creep velocity on this segment [m/s]
+        const State y0 = y;
+        const double t0 = t;
+        constexpr double never = std::numeric_limits<double>::infinity();
+        auto exact = [&](double dt) {
+            const double decay = std::exp(-dt / tau);
+            State out;
+            out.v = v_c + (y0.v - v_c) * decay;
+            out.S = y0.S + v_c * dt + (y0.v - v_c) * tau * -std::expm1(-dt / tau);
+            out.J = y0.J + c_area * (out.S - y0.S); // ∫ρVσA' v dt = ρVσA' ΔS
+            return out;
+        };
+        ++steps_;
+        // F = c_area v is monotone here: its peak, if any, is at the start (offered by the
+        // caller). The end of the wave in closed form, v − v_c = (v_s − v_c) e^{−t/τ}:
+        auto decay_time = [&](double from, double to) {
+            return from > to ? tau * std::log(from / to) : 0.0;
+        };
+        double dt_end = never;
+        if (wave_.no_wave) {
+            // No impact wave: the force rises to within end_fraction of M g = c_area v_c.
+            dt_end = decay_time(v_c - y0.v, wave_.end_fraction * v_c);
+        } else if (wave_.has_peak() && wave_.criterion == EndCriterion::Force) {
+            // F − M g = c_area (v − v_c) falls to f (F_peak − M g).
+            dt_end = decay_time(c_area * (y0.v - v_c),
+                                wave_.end_fraction * (wave_.peak_force - wave_.weight));
+        } else if (wave_.has_peak()) {
+            // v − v_c,max = (v_c − v_c,max) + (v_s − v_c) e^{−t/τ} falls to f (v0 − v_c,max).
+            const double target =
+                wave_.end_fraction * (wave_.impact_velocity - wave_.creep_velocity);
+            const double room = target - (v_c - wave_.creep_velocity);
+            if (y0.v - wave_.creep_velocity <= target)
+                dt_end = 0.0;
+            else if (room > 0.0 && y0.v > v_c)
+                dt_end = decay_time(y0.v - v_c, room);
+        }
+        // Leaving the segment (a vertical part of a user profile below its last point).
+        double dt_exit = never;
+        if (std::isfinite(s.z_hi)) {
+            const bool reaches = v_c > 0.0 || y0.S + y0.v * tau > s.z_hi;
+            if (reaches) {
+                double lo = 0.0, hi = (s.z_hi - y0.S) / std::max({y0.v, v_c, 1e-300});
+                while (exact(hi).S < s.z_hi)
+                    hi *= 2.0;
+                for (int i = 0;
+                     i < 200 && hi - lo > 4.0 * std::numeric_limits<double>::epsilon() * hi; ++i) {
+                    const double mid = 0.5 * (lo + hi);
+                    (exact(mid).S < s.z_hi ? lo : hi) = mid;
+                }
+                dt_exit = hi;
+            }
+        }
+        const double dt_stop = std::min({dt_end, dt_exit, t_max_ - t0});
+        if (!std::isfinite(dt_stop))
+            throw ComputationError(
+                "the block creeps on a constant-area part of the profile without end; "
+                "give [solver] duration");
+        // Samples on the exact solution, for the waveform.
+        const double spacing = set_.output_interval > 0.0 ? set_.output_interval : tau / 10.0;
+        const int n = static_cast<int>(std::min(1.0e6, std::ceil(dt_stop / spacing)));
+        for (int i = 1; i < n; ++i) {
+            const State yi = exact(i * spacing);
+            record(t0 + i * spacing, yi, seg);
+            if (!wave_.has_peak())
+                wave_.offer(t0 + i * spacing, yi, c_area * yi.v);
+        }
+        y = exact(dt_stop);
+        t = t0 + dt_stop;
+        require_finite(y, t);
+        const bool ended = dt_end <= dt_stop;
+        if (!ended && dt_stop == dt_exit) {
+            y.S = s.z_hi; // exactly on the kink; the caller records it
+            return false;
+        }
+        record(t, y, seg);
+        return ended;
+    }
+
+    const ImpactModel& m_;
+    const SolverSettings& set_;
+    Equations eq_;
+    const BlockProfile& profile_;
+    FirstWave wave_;
+    ImpactResult result_;
+    std::array<double, 3> atol_{};
+    double t_max_ = 0.0;
+    double h_ = 0.0;
+    long steps_ = 0;
+    long rejected_ = 0;
+};
+
+// Uniform resampling of the adaptive waveform by cubic Hermite interpolation of S(t)
+// (with dS/dt = v) and of v(t) (with dv/dt from the equations); the summary figures
+// come from the integrator itself, not from these samples.
+std::vector<WaveformSample> resample(const ImpactModel& m, const std::vector<WaveformSample>& w,
+                                     double interval) {
+    if (w.size() < 2 || interval <= 0.0)
+        return w;
+    const double g = m.gravity_acceleration();
+    auto accel = [&](const WaveformSample& p) { return g - p.force / m.mass; };
+    std::vector<WaveformSample> out;
+    const double t_end = w.back().time;
+    std::size_t k = 0;
+    for (long i = 0;; ++i) {
+        const double t = std::min(static_cast<double>(i) * interval, t_end);
+        while (k + 2 < w.size() && w[k + 1].time < t)
+            ++k;
+        const WaveformSample& a = w[k];
+        const WaveformSample& b = w[k + 1];
+        const double h = b.time - a.time;
+        double S = a.penetration, v = a.velocity;
+        if (h > 0.0) {
+            const double u = std::clamp((t - a.time) / h, 0.0, 1.0);
+            const double h00 = (1 + 2 * u) * (1 - u) * (1 - u), h10 = u * (1 - u) * (1 - u);
+            const double h01 = u * u * (3 - 2 * u), h11 = u * u * (u - 1);
+            S = h00 * a.penetration + h10 * h * a.velocity + h01 * b.penetration +
+                h11 * h * b.velocity;
+            v = h00 * a.velocity + h10 * h * accel(a) + h01 * b.velocity + h11 * h * accel(b);
+        }
+        out.push_back(sample_at(m, t, S, v));
+        if (t >= t_end)
+            break;
+    }
+    return out;
+}
+
+} // namespace
+
+ImpactResult run_adaptive(const ImpactModel& m, const SolverSettings& s) {
+    ImpactResult r = AdaptiveRun(m, s).run();
+    if (s.output_interval > 0.0)
+        r.waveform = resample(m, r.waveform, s.output_interval);
+    return r;
+}
+
+} // namespace rockshed::core::model_detail

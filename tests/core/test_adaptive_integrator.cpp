@@ -1,0 +1,50 @@
+// The adaptive integrator of the analytical model: its tolerance, the closed form on
+// constant-area segments, the uniform resampling (seed paper Sect. 5.1; docs/model.md).
+#include "rockshed/core/impact_model.hpp"
+
+#include "model_fixtures.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+using namespace rockshed::core;
+using doctest::Approx;
+using rockshed::test::adaptive;
+using rockshed::test::paper_scene;
+
+TEST_SUITE("core/adaptive_integrator") {
+
+    TEST_CASE("the adaptive integrator converges with its tolerance") {
+        const ImpactModel m = paper_scene(BlockProfile::capped_cylinder(1.0, 0.8, 0.175), true);
+        const auto fine = simulate_impact(m, adaptive(1e-13)).summary;
+        const auto loose = simulate_impact(m, adaptive(1e-6)).summary;
+        CHECK(loose.peak_force == Approx(fine.peak_force).epsilon(1e-5));
+        CHECK(loose.first_wave_duration == Approx(fine.first_wave_duration).epsilon(1e-5));
+        CHECK(loose.steps < fine.steps);
+    }
+
+    TEST_CASE("a vertical part of a user profile is crossed in closed form") {
+        // Flat bottom r = 0.2, vertical sides up to 0.05 m, then a chamfer to r = 0.5 at 0.1 m.
+        ImpactModel m =
+            paper_scene(BlockProfile::polyline({{0.2, 0.0}, {0.2, 0.05}, {0.5, 0.1}}), false);
+        const auto r = simulate_impact(m, adaptive());
+        CHECK(r.summary.first_wave_complete);
+        CHECK(r.summary.penetration_at_end > 0.1); // through both kinks (2000 kg/m at 28 m/s)
+        for (const auto& w : r.waveform)
+            CHECK(std::abs(w.velocity - velocity_without_gravity(m, w.penetration)) <
+                  1e-8 * m.impact_velocity);
+    }
+
+    TEST_CASE("uniform output sampling interpolates the adaptive steps") {
+        const ImpactModel m = paper_scene(BlockProfile::capped_cylinder(1.0, 0.8, 0.175), false);
+        auto s = adaptive();
+        s.output_interval = 1e-4;
+        const auto r = simulate_impact(m, s);
+        REQUIRE(r.waveform.size() > 100);
+        CHECK(r.waveform[1].time == Approx(1e-4));
+        for (const auto& w : r.waveform)
+            CHECK(w.velocity == Approx(velocity_without_gravity(m, w.penetration)).epsilon(1e-5));
+    }
+
+} // TEST_SUITE
