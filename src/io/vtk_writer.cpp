@@ -19,7 +19,7 @@ std::string vtk_unstructured_grid(const dem::ParticleSnapshot& s) {
                      n);
     o += "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
     for (std::size_t i = 0; i < n; ++i)
-        o += fmt::format("{} {} 0\n", s.x[i], s.y[i]);
+        o += fmt::format("{} {} 0\n", finite_or_throw(s.x[i], "x"), finite_or_throw(s.y[i], "y"));
     o += "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" "
          "format=\"ascii\">\n";
     for (std::size_t i = 0; i < n; ++i)
@@ -41,11 +41,13 @@ std::string vtk_unstructured_grid(const dem::ParticleSnapshot& s) {
     o += "<DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" "
          "format=\"ascii\">\n";
     for (std::size_t i = 0; i < n; ++i)
-        o += fmt::format("{} {} 0\n", s.vx[i], s.vy[i]);
+        o += fmt::format("{} {} 0\n", finite_or_throw(s.vx[i], "velocity"),
+                         finite_or_throw(s.vy[i], "velocity"));
     o += "</DataArray>\n";
     o += "<DataArray type=\"Float64\" Name=\"stress\" NumberOfComponents=\"3\" format=\"ascii\">\n";
     for (std::size_t i = 0; i < n; ++i)
-        o += fmt::format("{} {} {}\n", s.sxx[i], s.syy[i], s.sxy[i]);
+        o += fmt::format("{} {} {}\n", finite_or_throw(s.sxx[i], "stress"),
+                         finite_or_throw(s.syy[i], "stress"), finite_or_throw(s.sxy[i], "stress"));
     o += "</DataArray>\n";
     scalars("mean_stress", s.mean_stress);
     o += "<DataArray type=\"Int32\" Name=\"body\" format=\"ascii\">\n";

@@ -3,6 +3,8 @@
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/units.hpp"
 
+#include "reference_data.hpp"
+
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -234,6 +236,40 @@ TEST_CASE("bad arguments to the formula functions are parameter errors") {
     CHECK_THROWS_AS(japan_manual_force(2000.0, 10.0, -1.0, 1.0), rockshed::ParameterError);
     CHECK_THROWS_AS(labiouse_force(-1.0, 10.0, 0.45, 1e7), rockshed::ParameterError);
     CHECK(hertz_impact(1000.0, 0.0, 0.5, 1e6).peak_force == 0.0); // no velocity, no force
+}
+
+TEST_CASE("reference data: the check values of tests/data/design_formula_check_values.csv") {
+    const auto rows = rockshed::test::read_reference("tests/data/design_formula_check_values.csv");
+    CHECK(rows.size() == 5);
+    for (const auto& row : rows) {
+        CAPTURE(row.where());
+        const std::string formula = row.text("formula");
+        const double mass = row.has("mass_kg") ? row.number("mass_kg") : row.number("weight_N") / g;
+        const double v = row.has("velocity_m_s") ? row.number("velocity_m_s")
+                                                 : std::sqrt(2.0 * g * row.number("fall_height_m"));
+        const auto phi = [&] { return units::deg_to_rad(row.number("friction_angle_deg")); };
+        ImpactEstimate est;
+        if (formula == "japan-manual")
+            est.peak_force =
+                japan_manual_force(mass, row.number("fall_height_m"),
+                                   row.number("lame_constant_Pa"), row.number("alpha"), g);
+        else if (formula == "labiouse-1996")
+            est.peak_force =
+                labiouse_force(mass, row.number("fall_height_m"), row.number("radius_m"),
+                               row.number("plate_load_modulus_Pa"), g);
+        else if (formula == "astra-2008")
+            est.peak_force = astra_force(mass, v, row.number("thickness_m"), row.number("radius_m"),
+                                         row.number("plate_load_modulus_Pa"), phi());
+        else if (formula == "chinese-tunnel")
+            est = chinese_tunnel_impact(mass, v, row.number("unit_weight_N_m3"), phi(),
+                                        row.number("radius_m"), g);
+        else
+            FAIL("unknown formula " << formula);
+        const std::string quantity = row.text("quantity");
+        const double value = quantity == "penetration" ? est.penetration : est.peak_force;
+        const double in_unit = row.text("unit") == "kN" ? units::to_kN(value) : value;
+        check_printed(in_unit, row.number("expected"), row.number("tolerance"));
+    }
 }
 
 } // TEST_SUITE

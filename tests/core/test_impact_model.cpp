@@ -3,6 +3,7 @@
 #include "rockshed/core/impact_model.hpp"
 
 #include "model_fixtures.hpp"
+#include "reference_data.hpp"
 
 #include <doctest/doctest.h>
 
@@ -235,6 +236,56 @@ TEST_CASE("invalid inputs name the key") {
     auto s = adaptive();
     s.end_fraction = 1.5;
     CHECK_THROWS_WITH_AS(simulate_impact(m, s), "must be in (0, 1) (got 1.5)", ParameterError);
+}
+
+TEST_CASE(
+    "reference data: the gravity-free model's closed form (tests/data/gravity_free_model.csv)") {
+    const auto rows = rockshed::test::read_reference("tests/data/gravity_free_model.csv");
+    CHECK(rows.size() == 12);
+    for (const auto& row : rows) {
+        CAPTURE(row.where());
+        CAPTURE(row.text("case"));
+        ImpactModel m;
+        m.block.dimension =
+            row.text("dimension") == "3d" ? Dimension::Axisymmetric3D : Dimension::Plane2D;
+        const std::string shape = row.text("shape");
+        const double d = row.number("diameter_m");
+        if (shape == "flat")
+            m.block.profile =
+                BlockProfile::flat(d, row.has("edge_radius_m") ? row.number("edge_radius_m") : 0.0);
+        else if (shape == "cap")
+            m.block.profile = BlockProfile::capped_cylinder(d, row.number("cap_radius_m"),
+                                                            row.number("cap_height_m"));
+        else if (shape == "hemisphere")
+            m.block.profile = BlockProfile::hemisphere(d);
+        else if (shape == "cone")
+            m.block.profile =
+                BlockProfile::cone(d, row.number("apex_angle_deg") * std::acos(-1.0) / 180.0);
+        else
+            FAIL("unknown shape " << shape);
+        m.mass = row.number("mass_kg");
+        m.impact_velocity = row.number("velocity_m_s");
+        m.density = row.number("density_kg_m3");
+        m.wave_speed = row.number("wave_speed_m_s");
+        m.gravity = false;
+        const ImpactResult r = simulate_impact(m, adaptive());
+        CHECK(r.summary.first_wave_complete);
+        if (row.has("expected_peak_force_N")) {
+            CHECK(r.summary.peak_force ==
+                  Approx(row.number("expected_peak_force_N")).epsilon(row.number("peak_rtol")));
+            CHECK(r.summary.time_to_peak == 0.0);
+        }
+        // v(S) = v0 − ρ Vσ Vd(S)/M at every output sample, Vd from the geometry.
+        const double tol = row.number("velocity_rtol") * m.impact_velocity;
+        double worst = 0.0;
+        for (const auto& w : r.waveform) {
+            const double vd = m.block.at(w.penetration).displaced_volume;
+            const double v = m.impact_velocity - m.density * m.wave_speed * vd / m.mass;
+            worst = std::max(worst, std::abs(w.velocity - v));
+        }
+        CAPTURE(worst);
+        CHECK(worst <= tol);
+    }
 }
 
 } // TEST_SUITE

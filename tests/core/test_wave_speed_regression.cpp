@@ -2,6 +2,8 @@
 
 #include "rockshed/core/error.hpp"
 
+#include "reference_data.hpp"
+
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -177,6 +179,43 @@ TEST_CASE("bad data: too few points, constant predictor, lengths, non-finite") {
         fit_line({1, 2}, {3, 4});
     } catch (const ParameterError& e) {
         CHECK(e.key() == "data");
+    }
+}
+
+TEST_CASE("reference data: the paper's modified Vσ against our lines "
+          "(tests/data/table2_regression_lines.csv)") {
+    using rockshed::test::read_reference;
+    const auto table2 = read_reference("data/seed_paper_table2.csv");
+    const auto bounds = read_reference("tests/data/table2_regression_lines.csv");
+    CHECK(bounds.size() == 4);
+    for (const auto& b : bounds) {
+        CAPTURE(b.where());
+        const std::string column = b.text("predictor") + "_percent";
+        std::vector<double> x, measured, modified;
+        for (const auto& row : table2)
+            if (row.text("material") == b.text("material")) {
+                x.push_back(row.number(column));
+                measured.push_back(row.number("wave_speed_m_s"));
+                modified.push_back(row.number("modified_wave_speed_m_s"));
+            }
+        REQUIRE(x.size() == 6);
+        const LinearFit fit = fit_line(x, measured);
+        double max_abs = 0.0, sum_sq = 0.0;
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            const double r = fit.at(x[i]) - modified[i];
+            max_abs = std::max(max_abs, std::abs(r));
+            sum_sq += r * r;
+        }
+        const double rms = std::sqrt(sum_sq / static_cast<double>(x.size()));
+        CAPTURE(max_abs);
+        CAPTURE(rms);
+        if (b.text("bound") == "at_most") {
+            CHECK(max_abs <= b.number("max_abs_residual_m_s"));
+            CHECK(rms <= b.number("rms_residual_m_s"));
+        } else {
+            REQUIRE(b.text("bound") == "at_least");
+            CHECK(max_abs >= b.number("max_abs_residual_m_s"));
+        }
     }
 }
 

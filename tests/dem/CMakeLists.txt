@@ -1,11 +1,16 @@
 # The DEM test suite: one file per source unit. The scene tests use small cushions,
 # coarse particles and short runs (scene_fixtures.hpp).
 rockshed_add_test_suite(test_dem
-  SOURCES test_contact_law.cpp test_disc_geometry.cpp test_body.cpp test_cell_list.cpp
-          test_time_step.cpp test_world.cpp test_packing.cpp
-          test_scene.cpp test_scene_run.cpp test_scene_samples.cpp test_polygon.cpp
-          test_probes.cpp
-          test_calibration.cpp
+  SOURCES
+    # the engine
+    test_contact_law.cpp test_disc_geometry.cpp test_body.cpp test_cell_list.cpp
+    test_time_step.cpp test_world.cpp
+    # the cushion
+    test_packing.cpp test_packing_io.cpp test_benchmark.cpp
+    # block scenes
+    test_scene.cpp test_scene_run.cpp test_scene_samples.cpp test_polygon.cpp
+    test_probes.cpp
+    test_calibration.cpp
   LIBS rockshed::dem)
 
 # The DEM examples and error paths through the real binary (progress off with -q).

@@ -26,8 +26,11 @@ rockshed_add_test_suite(test_io
     test_study_report.cpp
     test_figures.cpp
     test_html_report.cpp
+    test_vtk_writer.cpp
     test_speed_error.cpp
     # files
     test_output_file.cpp
     test_packing_cache.cpp
+    # reference data: the paper's case files against its tables
+    test_paper_examples.cpp
   LIBS rockshed::io)
