@@ -12,7 +12,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -119,23 +118,26 @@ void run_dem_impact(const DemImpactOptions& opt) {
     }
     const dem::DemRunResult r = dem::run_scene(c.scene, c.envelope, pk.packing, c.dem.world, cb);
     const std::string report = io::dem_run_report(c, r, pk, opt.format, ROCKSHED_VERSION);
-    // Every file's text is made before any is written: a refused time writes nothing.
+    // Every file's text is made before any is written (a refused time writes nothing);
+    // the folder, its files, the base profile and the report: committed together or none.
     std::string base_profile;
     if (!opt.base_profile.empty() || !opt.out_dir.empty())
         base_profile = base_profile_csv(r, opt.base_profile_ms);
+    io::OutputSet outputs;
     if (!opt.base_profile.empty())
-        io::write_file_atomically(opt.base_profile, base_profile);
+        outputs.add(opt.base_profile, base_profile);
     if (!opt.out_dir.empty()) {
-        std::filesystem::create_directories(opt.out_dir);
-        io::write_file_atomically(opt.out_dir + "/waveform.csv", io::dem_waveform_csv(r));
-        io::write_file_atomically(opt.out_dir + "/base_profile.csv", base_profile);
-        io::write_file_atomically(opt.out_dir + "/summary." +
-                                      std::string(io::report_format_entry(opt.format).extension),
-                                  report);
-        for (const auto& [name, text] : snapshots)
-            io::write_file_atomically(opt.out_dir + "/" + name, text);
+        outputs.add_folder(opt.out_dir);
+        outputs.add(opt.out_dir + "/waveform.csv", io::dem_waveform_csv(r));
+        outputs.add(opt.out_dir + "/base_profile.csv", base_profile);
+        outputs.add(opt.out_dir + "/summary." +
+                        std::string(io::report_format_entry(opt.format).extension),
+                    report);
+        for (auto& [name, text] : snapshots)
+            outputs.add(opt.out_dir + "/" + name, std::move(text));
     }
-    emit(report, opt.output);
+    outputs.add(opt.output, report);
+    outputs.commit();
 }
 
 void run_dem_calibrate(const DemCalibrateOptions& opt) {
