@@ -14,6 +14,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(dem)
+add_subdirectory(studies)
 add_subdirectory(io)
 add_subdirectory(plot)
 add_subdirectory(cli)

@@ -1,0 +1,73 @@
+#pragma once
+// The batch: many cases, and every point of a case's sweep, planned into rows and run
+// in parallel on the analytical model. Rows keep their order; a row that fails carries
+// its error and the others still run; the results do not depend on the thread count.
+#include "rockshed/core/impact_model.hpp"
+#include "rockshed/core/study_parameters.hpp"
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rockshed::studies {
+
+/// One swept input: its values in case units (as a case file writes them; the cone's
+/// apex angle in degrees). core::study_parameter_entry converts them to SI.
+struct SweepAxis {
+    core::StudyParameter parameter = core::StudyParameter::Mass;
+    std::vector<double> values;
+};
+
+/// One axis, or two for a grid, the first axis outermost.
+struct Sweep {
+    std::vector<SweepAxis> axes;
+    std::size_t size() const; ///< number of points (the product of the axes' lengths)
+};
+
+/// One case of a batch as it was read.
+struct BatchCase {
+    std::string name;  ///< how the reports name the case (its file, as given)
+    std::string title; ///< "" if none
+    core::ShapeParameters shape;
+    core::ImpactModel model; ///< block, impact and cushion in SI
+    core::SolverSettings solver;
+    std::optional<Sweep> sweep;
+    /// Why the case could not be read ("" if it was): its one row fails with this error.
+    std::string read_error;
+    bool readable() const { return read_error.empty(); }
+};
+
+/// One row of a batch: a case, or one point of a case's sweep.
+struct BatchRow {
+    std::size_t index = 0;                      ///< 1-based position in the whole batch
+    std::shared_ptr<const BatchCase> source;    ///< the row's case
+    std::vector<core::ParameterValue> varied;   ///< the sweep point, SI
+    std::string error;                          ///< why the row failed ("" if it ran)
+    std::optional<core::ImpactSummary> summary; ///< the result, if it ran
+    bool ok() const { return error.empty() && summary.has_value(); }
+    /// Whether the row's case was read (a row of an unreadable case has no model).
+    bool readable() const { return source && source->readable(); }
+    /// The case's dimension (2D results are per metre of depth); 2D without a case.
+    core::Dimension dimension() const {
+        return source ? source->model.block.dimension : core::Dimension::Plane2D;
+    }
+};
+
+/// The rows of the cases in their order, numbered from 1: one per case, or one per
+/// point of its sweep (the second axis innermost). A case that could not be read gives
+/// one row carrying its read error.
+std::vector<BatchRow> plan_batch(std::vector<BatchCase> cases);
+
+/// Keeps rows [k·n/N, (k+1)·n/N) of the n rows (0 <= k < N): slice k of N, for a job
+/// array; the rows keep their batch-wide index. Throws std::invalid_argument for a bad
+/// slice.
+std::vector<BatchRow> slice_rows(std::vector<BatchRow> rows, std::size_t k, std::size_t n);
+
+/// Runs every row of a readable case on `jobs` threads (0 = all cores): the case's
+/// model with the row's point, by the case's solver. A row whose model throws gets the
+/// message in `error` ("key: what" for a parameter); the others still run.
+void run_batch(std::vector<BatchRow>& rows, unsigned jobs);
+
+} // namespace rockshed::studies

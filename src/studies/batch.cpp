@@ -1,0 +1,87 @@
+// The batch: cases and sweep points expanded into rows, run in parallel, in order.
+#include "rockshed/studies/batch.hpp"
+
+#include "rockshed/core/error.hpp"
+#include "rockshed/core/parallel.hpp"
+
+#include <iterator>
+#include <stdexcept>
+#include <string>
+
+namespace rockshed::studies {
+
+namespace {
+
+core::ParameterValue si_value(const SweepAxis& a, double case_value) {
+    return {a.parameter, case_value * core::study_parameter_entry(a.parameter).si_per_case_unit};
+}
+
+void add_case_rows(const std::shared_ptr<const BatchCase>& c, std::vector<BatchRow>& rows) {
+    BatchRow row;
+    row.source = c;
+    row.error = c->read_error;
+    if (!c->readable() || !c->sweep || c->sweep->axes.empty()) {
+        rows.push_back(std::move(row));
+        return;
+    }
+    const auto& axes = c->sweep->axes;
+    for (const double a : axes[0].values) {
+        if (axes.size() == 1) {
+            rows.push_back(row);
+            rows.back().varied = {si_value(axes[0], a)};
+            continue;
+        }
+        for (const double b : axes[1].values) {
+            rows.push_back(row);
+            rows.back().varied = {si_value(axes[0], a), si_value(axes[1], b)};
+        }
+    }
+}
+
+} // namespace
+
+std::size_t Sweep::size() const {
+    std::size_t n = axes.empty() ? 0 : 1;
+    for (const auto& a : axes)
+        n *= a.values.size();
+    return n;
+}
+
+std::vector<BatchRow> plan_batch(std::vector<BatchCase> cases) {
+    std::vector<BatchRow> rows;
+    for (BatchCase& c : cases)
+        add_case_rows(std::make_shared<const BatchCase>(std::move(c)), rows);
+    for (std::size_t i = 0; i < rows.size(); ++i)
+        rows[i].index = i + 1;
+    return rows;
+}
+
+std::vector<BatchRow> slice_rows(std::vector<BatchRow> rows, std::size_t k, std::size_t n) {
+    if (n == 0 || k >= n)
+        throw std::invalid_argument("slice " + std::to_string(k) + "/" + std::to_string(n) +
+                                    ": need 0 <= K < N (K is the 0-based slice index)");
+    const std::size_t total = rows.size();
+    const std::size_t begin = k * total / n, end = (k + 1) * total / n;
+    return {std::make_move_iterator(rows.begin() + static_cast<std::ptrdiff_t>(begin)),
+            std::make_move_iterator(rows.begin() + static_cast<std::ptrdiff_t>(end))};
+}
+
+void run_batch(std::vector<BatchRow>& rows, unsigned jobs) {
+    // Each row writes its own slot and catches its own error: no exception leaves a body.
+    core::parallel_for(rows.size(), jobs, [&](std::size_t i) {
+        BatchRow& row = rows[i];
+        if (!row.source || !row.source->readable())
+            return;
+        try {
+            core::ShapeParameters shape = row.source->shape;
+            const core::ImpactModel m = core::with_parameters(row.source->model, shape, row.varied);
+            row.summary = core::simulate_impact(m, row.source->solver).summary;
+        } catch (const ParameterError& e) {
+            row.error = e.key() + ": " + e.what();
+        } catch (const std::exception& e) {
+            row.error = e.what();
+        }
+    });
+}
+
+} // namespace rockshed::studies

@@ -1,0 +1,6 @@
+# The workflows without case files: cases built as structs, the DEM ones on a small
+# cushion (1.0 m × 0.2 m, the paper's grains) packed once per executable.
+rockshed_add_test_suite(test_studies
+  SOURCES test_scene_case.cpp test_check.cpp test_calibration.cpp test_batch.cpp
+          test_speed_error.cpp
+  LIBS rockshed::studies)

@@ -1,0 +1,139 @@
+#include "rockshed/studies/batch.hpp"
+
+#include "rockshed/core/geometry.hpp"
+#include "rockshed/core/units.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+using namespace rockshed;
+using core::StudyParameter;
+using doctest::Approx;
+
+namespace {
+
+// The paper's type-2 block (cap R = 0.8 m, h = 0.175 m, D = 1 m), 2000 kg/m at 28 m/s.
+studies::BatchCase cap_case(std::string name) {
+    studies::BatchCase c;
+    c.name = std::move(name);
+    c.title = "type 2";
+    c.shape.kind = core::ShapeKind::Cap;
+    c.shape.diameter = 1.0;
+    c.shape.cap_radius = 0.8;
+    c.shape.cap_height = 0.175;
+    c.model.block = {core::make_profile(c.shape), core::Dimension::Plane2D};
+    c.model.mass = 2000.0;
+    c.model.impact_velocity = 28.0;
+    c.model.density = 2145.0;
+    c.model.wave_speed = 98.3;
+    return c;
+}
+
+studies::BatchCase unreadable(std::string name) {
+    studies::BatchCase c;
+    c.name = std::move(name);
+    c.read_error = c.name + ": no such case file";
+    return c;
+}
+
+std::vector<studies::BatchCase> three_cases() {
+    studies::BatchCase grid = cap_case("grid.toml");
+    grid.sweep = studies::Sweep{
+        {{StudyParameter::Mass, {1000.0, 2000.0}}, {StudyParameter::Velocity, {10.0, 20.0, 28.0}}}};
+    return {cap_case("plain.toml"), unreadable("missing.toml"), grid};
+}
+
+} // namespace
+
+TEST_SUITE("studies/batch") {
+    TEST_CASE("plan: rows in input order, numbered from 1, a grid with its second axis inner") {
+        const auto rows = studies::plan_batch(three_cases());
+        REQUIRE(rows.size() == 1 + 1 + 2 * 3);
+        for (std::size_t i = 0; i < rows.size(); ++i)
+            CHECK(rows[i].index == i + 1);
+        CHECK(rows[0].source->name == "plain.toml");
+        CHECK(rows[0].varied.empty());
+        CHECK(rows[1].source->name == "missing.toml");
+        CHECK(rows[1].error == "missing.toml: no such case file");
+        CHECK(rows[2].source->name == "grid.toml");
+        CHECK(rows[2].varied[0].value == 1000.0);
+        CHECK(rows[2].varied[1].value == 10.0);
+        CHECK(rows[3].varied[1].value == 20.0); // the second axis innermost
+        CHECK(rows[5].varied[0].value == 2000.0);
+        CHECK(studies::Sweep{
+                  {{StudyParameter::Mass, {1.0, 2.0}}, {StudyParameter::Height, {1.0, 2.0, 3.0}}}}
+                  .size() == 6);
+        CHECK(studies::Sweep{}.size() == 0);
+    }
+
+    TEST_CASE("plan: values in case units become SI (the cone's apex angle in degrees)") {
+        studies::BatchCase c = cap_case("cone.toml");
+        c.sweep = studies::Sweep{{{StudyParameter::ApexAngle, {90.0}}}};
+        std::vector<studies::BatchCase> cases;
+        cases.push_back(c);
+        const auto rows = studies::plan_batch(std::move(cases));
+        REQUIRE(rows.size() == 1);
+        CHECK(rows[0].varied[0].value == Approx(M_PI / 2.0));
+    }
+
+    TEST_CASE("run: the same results on 1 and 3 threads; an unreadable case stays failed") {
+        auto serial = studies::plan_batch(three_cases());
+        auto parallel = serial;
+        studies::run_batch(serial, 1);
+        studies::run_batch(parallel, 3);
+        REQUIRE(serial.size() == parallel.size());
+        for (std::size_t i = 0; i < serial.size(); ++i) {
+            CAPTURE(i);
+            CHECK(serial[i].ok() == parallel[i].ok());
+            CHECK(serial[i].error == parallel[i].error);
+            if (serial[i].ok())
+                CHECK(serial[i].summary->peak_force == parallel[i].summary->peak_force);
+        }
+        CHECK_FALSE(serial[1].ok());
+        CHECK_FALSE(serial[1].summary.has_value());
+        // The grid point with the case's own values equals the case run alone.
+        CHECK(serial[7].varied[0].value == 2000.0);
+        CHECK(serial[7].varied[1].value == 28.0);
+        REQUIRE(serial[7].ok());
+        const auto alone = core::simulate_impact(cap_case("x").model, core::SolverSettings{});
+        CHECK(serial[7].summary->peak_force == Approx(alone.summary.peak_force).epsilon(1e-12));
+        CHECK(serial[0].summary->peak_force == Approx(alone.summary.peak_force).epsilon(1e-12));
+        // A lighter block at a lower velocity: a smaller peak force.
+        CHECK(serial[2].summary->peak_force < serial[7].summary->peak_force);
+    }
+
+    TEST_CASE(
+        "run: a point that cannot be built fails in its row, naming the key; the others run") {
+        studies::BatchCase c = cap_case("caps.toml");
+        c.sweep = studies::Sweep{
+            {{StudyParameter::CapRadius, {0.7, 2.0}}, {StudyParameter::CapHeight, {0.175, 0.9}}}};
+        std::vector<studies::BatchCase> cases;
+        cases.push_back(c);
+        auto rows = studies::plan_batch(std::move(cases));
+        studies::run_batch(rows, 2);
+        REQUIRE(rows.size() == 4);
+        CHECK(rows[0].ok());                                // R 0.7, h 0.175
+        CHECK(rows[3].error.rfind("cap_height: ", 0) == 0); // R 2.0, h 0.9: taller than wide
+        CHECK_FALSE(rows[3].summary.has_value());
+    }
+
+    TEST_CASE("slices of a batch cover every row once, in order, for any count of slices") {
+        const auto rows = studies::plan_batch(three_cases());
+        for (std::size_t n = 1; n <= 10; ++n) {
+            CAPTURE(n);
+            std::vector<std::size_t> seen;
+            for (std::size_t k = 0; k < n; ++k)
+                for (const auto& r : studies::slice_rows(rows, k, n))
+                    seen.push_back(r.index);
+            REQUIRE(seen.size() == rows.size());
+            for (std::size_t i = 0; i < seen.size(); ++i)
+                CHECK(seen[i] == i + 1);
+        }
+        CHECK_THROWS_WITH_AS(studies::slice_rows(rows, 3, 3),
+                             "slice 3/3: need 0 <= K < N (K is the 0-based slice index)",
+                             std::invalid_argument);
+        CHECK_THROWS_AS(studies::slice_rows(rows, 0, 0), std::invalid_argument);
+    }
+}
