@@ -18,14 +18,14 @@ int main(int argc, char** argv) {
     if (argc > 2) opt.cache_dir = argv[2];
     opt.progress = [](const std::string& line) { fmt::print(stderr, "bench_speed_error: {}\n", line); };
     const std::string examples = std::string(ROCKSHED_SOURCE_DIR) + "/examples/";
-    const io::SpeedErrorTable table = io::run_speed_error(
+    const io::SpeedErrorReport result = io::run_speed_error(
         {examples + "dem_paper_5_2_type2.toml", examples + "compare_standard_2t_weight.toml"}, opt);
     const std::string md =
-        io::format_speed_error(table, io::ReportFormat::Markdown, io::machine_description());
+        io::format_speed_error(result, io::ReportFormat::Markdown, io::machine_description());
     io::write_file_atomically(out + "/speed_error.md", md);
     io::write_file_atomically(out + "/speed_error.csv",
-                              io::format_speed_error(table, io::ReportFormat::Csv, ""));
-    plot::write_figure(io::speed_error_figure(table), out + "/speed_error.svg");
+                              io::format_speed_error(result, io::ReportFormat::Csv, ""));
+    plot::write_figure(io::speed_error_figure(result.table), out + "/speed_error.svg");
     fmt::print("{}", md);
     return 0;
 }

@@ -9,6 +9,7 @@
 #include "rockshed/io/dem_run.hpp"
 #include "rockshed/io/output_file.hpp"
 #include "rockshed/plot/figure.hpp"
+#include "rockshed/studies/check.hpp"
 
 #include <fmt/format.h>
 
@@ -286,7 +287,8 @@ int main(int argc, char** argv) {
         for (int type = 1; type <= 3; ++type) {
             const io::DemRunCase c =
                 io::read_dem_run_case_file(fmt::format("examples/dem_paper_5_2_type{}.toml", type));
-            const io::CheckResult r = io::run_check(c, pk);
+            const studies::CheckResult r =
+                studies::run_check(io::scene_case(c), studies::fixed_packing(pk));
             plot::Panel p{
                 fmt::format("type {}", type), "time t [ms]", "F_f [kN/m]", {}, {}, false, false};
             std::vector<double> t, f;
@@ -296,10 +298,10 @@ int main(int argc, char** argv) {
                 wave += fmt::format("{},DEM,{},{}\n", type, x.time, x.impact_force_avg);
             }
             p.series.push_back(series("DEM (1 ms moving average)", t, f));
-            for (const io::CheckRun& run : r.runs) {
+            for (const studies::CheckRun& run : r.runs) {
                 md += fmt::format("| {} | {} | {:.1f} | {:.0f} | {:.0f} | {:.1f} | {:.2f} | {:.1f} "
                                   "| {:.1f} | {:.2f} | {:.2f} |\n",
-                                  type, io::check_run_name(run.kind), run.wave_speed,
+                                  type, studies::check_run_name(run.kind), run.wave_speed,
                                   u::to_kN(r.dem.summary.peak_impact_force),
                                   u::to_kN(run.model.summary.peak_force),
                                   100.0 * run.peak_force_error, u::to_ms(run.time_to_peak_error),
@@ -318,7 +320,7 @@ int main(int argc, char** argv) {
                                           mf, plot::Series::Style::Dashed));
             }
             md += fmt::format("| {} | best: {} | | | | | | | | | |\n", type,
-                              io::check_run_name(r.runs[r.best].kind));
+                              studies::check_run_name(r.runs[r.best].kind));
             panels.push_back(p);
             fmt::print(stderr, "validation: type {}: DEM arrival {:.1f} m/s, loading {:.1f} m/s\n",
                        type, r.dem.summary.wave_speed_arrival, r.calibration.wave_speed_loading);

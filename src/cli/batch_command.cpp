@@ -11,6 +11,7 @@
 #include "rockshed/core/uncertainty.hpp"
 #include "rockshed/io/report.hpp"
 #include "rockshed/io/study.hpp"
+#include "rockshed/studies/batch.hpp"
 
 #include <fmt/format.h>
 
@@ -56,18 +57,18 @@ std::pair<std::size_t, std::size_t> parse_slice(const std::string& s) {
 }
 
 void run_batch_command(const BatchOptions& opt) {
-    std::vector<io::BatchRow> rows = io::plan_batch(opt.inputs);
+    std::vector<studies::BatchRow> rows = studies::plan_batch(io::read_batch_cases(opt.inputs));
     if (!opt.slice.empty()) {
         const auto [k, n] = parse_slice(opt.slice);
-        rows = io::slice_rows(std::move(rows), k, n);
+        rows = studies::slice_rows(std::move(rows), k, n);
     }
     if (!opt.plot_file.empty()) plot::format_of(opt.plot_file); // refuse a bad name before running
-    io::run_batch(rows, opt.jobs);
+    studies::run_batch(rows, opt.jobs);
     const std::string report = io::batch_report(rows, opt.format, ROCKSHED_VERSION);
     if (!opt.plot_file.empty()) plot::write_figure(io::batch_figure(rows), opt.plot_file);
     emit(report, opt.output_file);
-    const auto failed = static_cast<std::size_t>(
-        std::count_if(rows.begin(), rows.end(), [](const io::BatchRow& r) { return !r.ok(); }));
+    const auto failed = static_cast<std::size_t>(std::count_if(
+        rows.begin(), rows.end(), [](const studies::BatchRow& r) { return !r.ok(); }));
     // The table is complete (failed rows carry their error); the exit status says that
     // some rows failed.
     if (failed > 0)

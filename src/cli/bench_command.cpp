@@ -30,9 +30,10 @@ void run_bench(const BenchOptions& opt) {
     o.repeats = opt.repeats;
     o.cache_dir = opt.cache_dir;
     if (!opt.quiet) o.progress = [](const std::string& line) { fmt::print(stderr, "rockshed bench: {}\n", line); };
-    const io::SpeedErrorTable table = io::run_speed_error(opt.cases, o);
-    const std::string text = io::format_speed_error(table, opt.format, io::machine_description());
-    if (!opt.plot_file.empty()) plot::write_figure(io::speed_error_figure(table), opt.plot_file);
+    const io::SpeedErrorReport result = io::run_speed_error(opt.cases, o);
+    const std::string text = io::format_speed_error(result, opt.format, io::machine_description());
+    if (!opt.plot_file.empty())
+        plot::write_figure(io::speed_error_figure(result.table), opt.plot_file);
     emit(text, opt.output);
 }
 

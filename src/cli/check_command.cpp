@@ -7,6 +7,7 @@
 #include "rockshed/io/figures.hpp"
 #include "rockshed/io/output_file.hpp"
 #include "rockshed/plot/figure.hpp"
+#include "rockshed/studies/check.hpp"
 
 #include <fmt/format.h>
 
@@ -41,7 +42,6 @@ void run_check(const CheckOptions& opt) {
         pack = [](const dem::PackingProgress& p) {
             fmt::print(stderr, "rockshed check: packing {:7} t = {:5.2f} s\n", p.phase, p.time);
         };
-    const io::CachedPacking pk = io::dem_run_packing(c, opt.cache_dir, opt.no_cache, pack);
     dem::RunCallbacks cb;
     if (!opt.quiet)
         cb.progress = [](const dem::RunProgress& p) {
@@ -49,7 +49,8 @@ void run_check(const CheckOptions& opt) {
                        "rockshed check: DEM t = {:6.1f} ms  S = {:6.3f} m  v = {:7.2f} m/s\n",
                        units::to_ms(p.time), p.penetration, p.velocity);
         };
-    const io::CheckResult r = io::run_check(c, pk.packing, cb);
+    const studies::CheckResult r = studies::run_check(
+        io::scene_case(c), io::packing_source(c, opt.cache_dir, opt.no_cache, pack), cb);
     const std::string report = io::check_report(c, r, opt.format, ROCKSHED_VERSION);
     if (!opt.plot_file.empty())
         plot::write_figure(io::check_figure(c, r), opt.plot_file);

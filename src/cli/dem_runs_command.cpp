@@ -7,6 +7,7 @@
 #include "rockshed/io/dem_run.hpp"
 #include "rockshed/io/dem_run_report.hpp"
 #include "rockshed/io/output_file.hpp"
+#include "rockshed/studies/calibration.hpp"
 
 #include <fmt/format.h>
 
@@ -109,22 +110,16 @@ void run_dem_calibrate(const DemCalibrateOptions& opt) {
         c.calibration.definition = opt.definition == "arrival" ? dem::WaveSpeedDefinition::Arrival
                                                                : dem::WaveSpeedDefinition::Loading;
     print_choices(c, opt.quiet);
-    const io::CachedPacking pk =
-        io::dem_run_packing(c, opt.cache_dir, opt.no_cache, pack_progress(opt.quiet));
     dem::CalibrationCallbacks cb;
     if (!opt.quiet)
         cb.stage = [](const std::string& s) {
             fmt::print(stderr, "rockshed dem calibrate: {}\n", s);
         };
-    const dem::CalibrationScenes scenes = io::calibration_scenes(c);
-    const dem::WaveSpeedCalibration cal =
-        dem::calibrate_wave_speed(scenes, pk.packing, c.dem.world, cb);
-    std::optional<dem::StiffnessSearch> search;
-    if (c.calibration.target_wave_speed)
-        search = dem::find_stiffness_for_wave_speed(*c.calibration.target_wave_speed,
-                                                    c.calibration.definition, scenes, pk.packing,
-                                                    c.dem.world, c.calibration.search, cb);
-    emit(io::dem_calibration_report(c, cal, search, opt.format, ROCKSHED_VERSION), opt.output);
+    const studies::CalibrationResult r = studies::run_calibration(
+        io::scene_case(c),
+        io::packing_source(c, opt.cache_dir, opt.no_cache, pack_progress(opt.quiet)), cb);
+    emit(io::dem_calibration_report(c, r.calibration, r.search, opt.format, ROCKSHED_VERSION),
+         opt.output);
 }
 
 } // namespace

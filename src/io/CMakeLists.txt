@@ -32,3 +32,5 @@ target_link_libraries(rockshed_io
 include(${CMAKE_CURRENT_SOURCE_DIR}/studies.cmake OPTIONAL) # issue 6: parameter studies, Monte Carlo
 include(${CMAKE_CURRENT_SOURCE_DIR}/dem_runs.cmake OPTIONAL) # issue 5: DEM runs
 target_compile_definitions(rockshed_io PRIVATE ROCKSHED_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+# The workflows io reads the cases of and renders the results of.
+target_link_libraries(rockshed_io PUBLIC rockshed::studies)

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace rockshed::io {
 
@@ -164,10 +165,8 @@ DemRunCase read_dem_run_case(const CaseDocument& doc, Case model, DemCase cushio
     const bool thickness_given = packing && packing->has("thickness");
     derive_cushion(c, D, width_given, thickness_given);
     describe_run(c, D, r);
-    if (c.calibration.velocities.empty()) {
-        const double v0 = s.velocity;
-        c.calibration.velocities = {0.25 * v0, 0.5 * v0, 0.75 * v0, v0};
-    }
+    if (c.calibration.velocities.empty())
+        c.calibration.velocities = studies::default_loading_velocities(s.velocity);
 
     // The DEM names the offending value by its key: the table that gave it, or the one
     // it was taken from ([block] mass, [impact] velocity, [cushion] thickness).
@@ -208,23 +207,32 @@ CachedPacking dem_run_packing(const DemRunCase& c, const std::string& cache_dir,
     return load_or_generate_packing(c.dem.packing, dir, progress);
 }
 
-dem::CalibrationScenes calibration_scenes(const DemRunCase& c) {
-    dem::CalibrationScenes s;
-    s.free_fall = c.scene;
-    s.free_fall.mode = dem::LoadingMode::FreeFall;
-    s.free_fall.velocity = c.model.model.impact_velocity;
-    s.free_fall.duration = 0.0;
-    s.free_fall_envelope = c.envelope;
-    s.loading = c.scene;
-    const double D = 2.0 * c.scene.block.profile.max_radius();
-    s.loading.block.profile = core::BlockProfile::flat(D);
-    s.loading.mode = dem::LoadingMode::ConstantVelocity;
-    s.loading.velocity = c.model.model.impact_velocity;
-    s.loading_envelope = core::BlockProfile::flat(D, 0.5 * c.scene.block.surface_disc_diameter);
-    s.velocities = c.calibration.velocities;
-    if (c.model.model.wave_speed > 0.0)
-        s.wave_speed_guess = c.model.model.wave_speed;
+studies::SceneCase scene_case(const DemRunCase& c) {
+    studies::SceneCase s;
+    s.model = c.model.model;
+    s.solver = c.model.solver;
+    s.scene = c.scene;
+    s.envelope = c.envelope;
+    s.packing = c.dem.packing;
+    s.world = c.dem.world;
+    s.calibration = c.calibration;
     return s;
+}
+
+studies::PackingSource packing_source(const DemRunCase& c, const std::string& cache_dir,
+                                      bool no_cache, const dem::ProgressCallback& progress,
+                                      std::function<void(const CachedPacking&)> loaded) {
+    std::string dir;
+    if (!no_cache && c.dem.cache)
+        dir = !cache_dir.empty()         ? cache_dir
+              : !c.dem.cache_dir.empty() ? c.dem.cache_dir
+                                         : default_dem_cache_dir();
+    return [dir, progress, loaded = std::move(loaded)](const dem::PackingParams& params) {
+        CachedPacking pk = load_or_generate_packing(params, dir, progress);
+        if (loaded)
+            loaded(pk);
+        return std::move(pk.packing);
+    };
 }
 
 } // namespace rockshed::io

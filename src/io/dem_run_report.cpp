@@ -10,6 +10,10 @@ namespace rockshed::io {
 
 namespace {
 
+using studies::check_run_name;
+using studies::CheckResult;
+using studies::CheckRun;
+using studies::CheckRunKind;
 namespace u = units;
 namespace show = report::show;
 using report::Cell;
@@ -393,7 +397,7 @@ std::string dem_calibration_report(const DemRunCase& c, const dem::WaveSpeedCali
     return report::render(dem_calibration_document(c, cal, search, version), format);
 }
 
-report::Document check_document(const DemRunCase& c, const CheckResult& r,
+report::Document check_document(const DemRunCase& c, const studies::CheckResult& r,
                                 const std::string& version) {
     const dem::DemRunSummary& d = r.dem.summary;
     Quantities q("DEM and the Vsigma it gives");
@@ -438,7 +442,7 @@ report::Document check_document(const DemRunCase& c, const CheckResult& r,
     return doc;
 }
 
-std::string check_report(const DemRunCase& c, const CheckResult& r, ReportFormat format,
+std::string check_report(const DemRunCase& c, const studies::CheckResult& r, ReportFormat format,
                          const std::string& version) {
     return report::render(check_document(c, r, version), format);
 }

@@ -68,7 +68,7 @@ plot::Figure compare_figure(const CompareReport& report) {
     return f;
 }
 
-plot::Figure check_figure(const DemRunCase& c, const CheckResult& r) {
+plot::Figure check_figure(const DemRunCase& c, const studies::CheckResult& r) {
     plot::Series dem_force{
         "DEM (" + dem_smoothing(c.scene) + ")", {}, {}, plot::Series::Style::Line};
     plot::Series dem_pen{"DEM", {}, {}, plot::Series::Style::Line};
@@ -90,7 +90,7 @@ plot::Figure check_figure(const DemRunCase& c, const CheckResult& r) {
     for (const auto& run : r.runs) {
         plot::Series f{fmt::format("model, Vσ = {} m/s ({})",
                                    format_number(run.wave_speed, 1, "Vσ"),
-                                   check_run_name(run.kind)),
+                                   studies::check_run_name(run.kind)),
                        {},
                        {},
                        plot::Series::Style::Dashed};
@@ -110,7 +110,8 @@ plot::Figure check_figure(const DemRunCase& c, const CheckResult& r) {
     return fig;
 }
 
-plot::Figure batch_figure(const std::vector<BatchRow>& rows) {
+plot::Figure batch_figure(const std::vector<studies::BatchRow>& rows) {
+    using studies::BatchRow;
     std::vector<const BatchRow*> ok;
     for (const auto& r : rows)
         if (r.ok())
@@ -132,9 +133,10 @@ plot::Figure batch_figure(const std::vector<BatchRow>& rows) {
                          false,
                          false};
         for (const BatchRow* r : ok)
-            bars.bars.push_back({fmt::format("{}: {}", r->index,
-                                             std::filesystem::path(r->case_file).stem().string()),
-                                 units::to_kN(r->summary->peak_force)});
+            bars.bars.push_back(
+                {fmt::format("{}: {}", r->index,
+                             std::filesystem::path(r->source->name).stem().string()),
+                 units::to_kN(r->summary->peak_force)});
         f.panels.push_back(bars);
         f.panel_height_px = std::max(220, 80 + 40 * static_cast<int>(bars.bars.size()));
         return f;
@@ -158,7 +160,7 @@ plot::Figure batch_figure(const std::vector<BatchRow>& rows) {
         else
             it->second.push_back(r);
     }
-    const std::string fu = force_unit(ok.front()->dimension);
+    const std::string fu = force_unit(ok.front()->dimension());
     plot::Panel force{
         "peak impact force", x_label, "peak force [" + fu + "]", {}, {}, false, false, true};
     plot::Panel pen{"penetration at the end of the first wave",

@@ -1,226 +1,179 @@
+// Speed against error from case files: each file read once into its scene, the table
+// run by rockshed::studies, and the table's report.
 #include "rockshed/io/speed_error.hpp"
 
 #include "rockshed/core/design_formulas.hpp"
-#include "rockshed/core/error.hpp"
-#include "rockshed/core/impact_model.hpp"
 #include "rockshed/core/units.hpp"
-#include "rockshed/dem/scene.hpp"
 #include "rockshed/io/case.hpp"
+#include "rockshed/io/case_file.hpp"
 #include "rockshed/io/compare_report.hpp"
 #include "rockshed/io/dem_run.hpp"
-#include "rockshed/io/toml_reader.hpp"
 
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <chrono>
-#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <thread>
 
 namespace rockshed::io {
 
 namespace {
 
-template <class F> double median_runtime(int repeats, F&& f) {
-    std::vector<double> t;
-    for (int i = 0; i < std::max(1, repeats); ++i) {
-        const auto t0 = std::chrono::steady_clock::now();
-        f();
-        t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+using studies::DemMethod;
+using studies::DemResolution;
+using studies::FormulaMethod;
+using studies::ModelMethod;
+using studies::SpeedErrorRow;
+
+std::string resolution_name(DemResolution r) {
+    switch (r) {
+    case DemResolution::Coarse:
+        return "coarse";
+    case DemResolution::Case:
+        return "case";
+    case DemResolution::Fine:
+        return "fine (reference)";
     }
-    std::nth_element(t.begin(), t.begin() + static_cast<long>(t.size() / 2), t.end());
-    return t[t.size() / 2];
+    return "";
 }
 
-double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
+std::string particle_range(const dem::PackingParams& p) {
+    return fmt::format("d {}–{} m", format_number(p.d_min, 3, "d_min"),
+                       format_number(p.d_max, 3, "d_max"));
+}
 
-struct ModelMethod {
-    std::string name;
-    core::SolverSettings settings;
+std::string progress_line(const studies::SpeedErrorProgress& p) {
+    using Stage = studies::SpeedErrorProgress::Stage;
+    switch (p.stage) {
+    case Stage::Analytical:
+        return p.scene + ": analytical model and design formulas";
+    case Stage::DemPacking: {
+        dem::PackingParams d;
+        d.d_min = p.d_min, d.d_max = p.d_max;
+        return fmt::format("{}: DEM {} ({}): packing", p.scene, resolution_name(p.resolution),
+                           particle_range(d));
+    }
+    case Stage::DemRun:
+        return fmt::format("{}: DEM {}: impact run", p.scene, resolution_name(p.resolution));
+    }
+    return p.scene;
+}
+
+std::string family_keyword(const SpeedErrorRow& r) {
+    if (std::holds_alternative<FormulaMethod>(r.method))
+        return "formula";
+    return std::holds_alternative<DemMethod>(r.method) ? "dem" : "model";
+}
+
+// "adaptive rtol 1e-10 (default)", "paper scheme dt 0.05 ms (the paper's)", and on the
+// DEM's scene the ρ and Vσ the model ran with.
+std::string model_label(const ModelMethod& m) {
+    const core::SolverSettings defaults;
+    std::string label =
+        m.solver.integrator == core::Integrator::Adaptive
+            ? fmt::format("adaptive rtol {}{}", format_significant(m.solver.rtol),
+                          m.solver.rtol == defaults.rtol ? " (default)" : "")
+            : fmt::format("paper scheme dt {} ms{}", format_significant(units::to_ms(m.solver.dt)),
+                          m.solver.dt == defaults.dt ? " (the paper's)" : "");
+    if (m.on_dem_scene)
+        label +=
+            fmt::format(", DEM scene (ρ = {} kg/m³, Vσ = {} m/s)", format_number(m.density, 0, "ρ"),
+                        format_number(m.wave_speed, 1, "Vσ"));
+    return label;
+}
+
+struct Labels {
+    std::string method, note;
 };
 
-std::vector<ModelMethod> model_methods() {
-    std::vector<ModelMethod> out;
-    for (double rtol : {1e-6, 1e-10}) {
-        core::SolverSettings s;
-        s.rtol = rtol;
-        out.push_back({fmt::format("adaptive rtol {}{}", format_significant(rtol),
-                                   rtol == 1e-10 ? " (default)" : ""),
-                       s});
+Labels labels(const SpeedErrorRow& r, const std::set<std::string>& from_cache) {
+    if (const auto* m = std::get_if<ModelMethod>(&r.method))
+        return {model_label(*m), ""};
+    if (const auto* f = std::get_if<FormulaMethod>(&r.method)) {
+        Labels l{std::string(core::design_formula_entry(f->formula).name), ""};
+        if (r.outcome == studies::MethodOutcome::Ran)
+            l.note = std::string(core::confidence_label(f->confidence)) +
+                     "; difference from the model, not a numerical error; runtime = one call of "
+                     "all formulas / " +
+                     std::to_string(f->formulas_evaluated);
+        return l;
     }
-    for (double dt : {2e-4, 5e-5, 1e-5}) {
-        core::SolverSettings s;
-        s.integrator = core::Integrator::Paper;
-        s.dt = dt;
-        s.duration = 0.1; // the paper's 100 ms
-        out.push_back({fmt::format("paper scheme dt {} ms{}", format_significant(units::to_ms(dt)),
-                                   dt == 5e-5 ? " (the paper's)" : ""),
-                       s});
-    }
-    return out;
+    const auto& d = std::get<DemMethod>(r.method);
+    Labels l{fmt::format("DEM {}, {}, {} discs", resolution_name(d.resolution),
+                         particle_range(d.packing), d.discs),
+             ""};
+    if (d.coarse_size_ratio)
+        l.note = fmt::format("D/d_max = {}, below the converged 10–20 of seed paper Sect. 2.4 "
+                             "(deliberately coarse); ",
+                             format_number(*d.coarse_size_ratio, 1, "D/d_max"));
+    l.note +=
+        fmt::format("{} ms simulated; packing {}",
+                    format_number(units::to_ms(d.simulated_time), 0, "simulated time"),
+                    from_cache.count(dem::packing_key(d.packing)) ? "from the cache" : "generated");
+    return l;
 }
 
-// The model rows of one scene: every method, timed, against the tight reference.
-void add_model_rows(const std::string& scene, const core::ImpactModel& model, const std::string& label,
-                    const SpeedErrorOptions& opt, SpeedErrorTable& table) {
-    core::SolverSettings tight;
-    tight.rtol = 1e-13;
-    const core::ImpactSummary ref = core::simulate_impact(model, tight).summary;
-    for (const auto& m : model_methods()) {
-        SpeedErrorRow row{scene, "model",      m.name + label, 0.0, 0.0,
-                          0.0,   std::nullopt, std::nullopt,   "",  {}};
-        try {
-            core::ImpactSummary s;
-            row.runtime_s = median_runtime(opt.repeats, [&] { s = core::simulate_impact(model, m.settings).summary; });
-            row.peak_force = s.peak_force;
-            row.time_to_peak = s.time_to_peak;
-            row.error_vs_tight = rel(s.peak_force, ref.peak_force);
-        } catch (const ComputationError& e) {
-            row.status = {report::Outcome::Refused, e.what()};
-        }
-        table.rows.push_back(row);
+report::Status status(const SpeedErrorRow& r) {
+    switch (r.outcome) {
+    case studies::MethodOutcome::Ran:
+        return {};
+    case studies::MethodOutcome::Refused:
+        return {report::Outcome::Refused, r.reason};
+    case studies::MethodOutcome::NotRun:
+        return {report::Outcome::NotRun, r.reason};
     }
-}
-
-void add_formula_rows(const std::string& scene, const Case& c, const core::ImpactSummary& tight,
-                      const SpeedErrorOptions& opt, SpeedErrorTable& table) {
-    const core::DesignScenario scenario = design_scenario(c);
-    std::vector<core::FormulaOutcome> outcomes;
-    const double all = median_runtime(opt.repeats, [&] { outcomes = core::evaluate_design_formulas(scenario, c.codes); });
-    std::size_t evaluated = 0;
-    for (const auto& o : outcomes) evaluated += o.evaluated ? 1 : 0;
-    const bool comparable = c.model.block.dimension == core::Dimension::Axisymmetric3D;
-    for (const auto& o : outcomes) {
-        const auto& entry = core::design_formula_entry(o.kind);
-        SpeedErrorRow row{
-            scene, "formula", std::string(entry.name), 0.0, 0.0, 0.0, std::nullopt, std::nullopt,
-            "",    {}};
-        if (!o.evaluated) {
-            row.status = {report::Outcome::NotRun,
-                          "needs " + (o.needs.empty() ? std::string("inputs") : o.needs.front())};
-        } else {
-            row.runtime_s = all / static_cast<double>(std::max<std::size_t>(evaluated, 1));
-            row.peak_force = o.peak_force;
-            if (comparable) row.error_vs_tight = rel(o.peak_force, tight.peak_force);
-            row.note = std::string(core::confidence_label(o.confidence)) +
-                       "; difference from the model, not a numerical error; runtime = one call of all formulas / " +
-                       std::to_string(evaluated);
-        }
-        table.rows.push_back(row);
-    }
-}
-
-bool has_dem_tables(const std::string& path) { return TomlDocument::from_file(path).root().contains("dem"); }
-
-struct Resolution {
-    std::string name;
-    double scale; ///< of the particle diameters and the time steps
-};
-
-// The DEM rows of a 2D scene at its own resolution, twice as coarse, and (the
-// reference) twice as fine. Each resolution has its own packing (cached).
-void add_dem_rows(const std::string& scene, const std::string& path, const SpeedErrorOptions& opt,
-                  SpeedErrorTable& table) {
-    const DemRunCase base = read_dem_run_case_file(path);
-    std::vector<Resolution> resolutions{{"coarse", 2.0}, {"case", 1.0}};
-    if (opt.finest_dem) resolutions.push_back({"fine (reference)", 0.5});
-    std::vector<SpeedErrorRow> rows;
-    dem::DemRunResult finest;
-    for (const auto& res : resolutions) {
-        DemRunCase c = base;
-        c.dem.packing.d_min *= res.scale;
-        c.dem.packing.d_max *= res.scale;
-        c.dem.packing.time_step *= res.scale; // Δt_crit ∝ √(m/k) ∝ d at fixed k (2D discs)
-        // The production step scales too, rounded down to a whole fraction of the output
-        // interval (the probes sample every output_interval).
-        const double steps_per_sample = std::ceil(c.scene.output_interval / (c.dem.world.time_step * res.scale) - 1e-9);
-        c.dem.world.time_step = c.scene.output_interval / steps_per_sample;
-        const double block_width = 2.0 * c.envelope.max_radius();
-        std::string note;
-        if (block_width / c.dem.packing.d_max < c.scene.min_size_ratio) {
-            c.scene.min_size_ratio = block_width / c.dem.packing.d_max;
-            note = fmt::format("D/d_max = {}, below the converged 10–20 of seed paper Sect. 2.4 "
-                               "(deliberately coarse)",
-                               format_number(c.scene.min_size_ratio, 1, "D/d_max"));
-        }
-        if (opt.progress)
-            opt.progress(fmt::format("{}: DEM {} (d {}–{} m): packing", scene, res.name,
-                                     format_number(c.dem.packing.d_min, 3, "d_min"),
-                                     format_number(c.dem.packing.d_max, 3, "d_max")));
-        const CachedPacking pk = dem_run_packing(c, opt.cache_dir, false);
-        if (opt.progress) opt.progress(fmt::format("{}: DEM {}: impact run", scene, res.name));
-        const dem::DemRunResult r = dem::run_scene(c.scene, c.envelope, pk.packing, c.dem.world);
-        SpeedErrorRow row{scene,
-                          "dem",
-                          fmt::format("DEM {}, d {}–{} m, {} discs", res.name,
-                                      format_number(c.dem.packing.d_min, 3, "d_min"),
-                                      format_number(c.dem.packing.d_max, 3, "d_max"),
-                                      r.scene.sand_discs),
-                          r.summary.runtime_s,
-                          r.summary.peak_impact_force,
-                          r.summary.time_to_peak,
-                          std::nullopt,
-                          std::nullopt,
-                          note,
-                          {}};
-        if (!row.note.empty()) row.note += "; ";
-        row.note +=
-            fmt::format("{} ms simulated; packing {}",
-                        format_number(units::to_ms(r.summary.duration), 0, "simulated time"),
-                        pk.from_cache ? "from the cache" : "generated");
-        rows.push_back(row);
-        finest = r;
-    }
-    const double reference = finest.summary.peak_impact_force;
-    for (auto& row : rows) {
-        row.error_vs_finest_dem = rel(row.peak_force, reference);
-        table.rows.push_back(row);
-    }
-    // The model on the DEM's scene (its density, the block of discs' rounding) against
-    // the finest DEM: model error, not numerical error.
-    core::ImpactModel model = base.model.model;
-    model.block.profile = base.envelope;
-    model.density = finest.scene.density;
-    const std::size_t first = table.rows.size();
-    add_model_rows(scene, model,
-                   fmt::format(", DEM scene (ρ = {} kg/m³, Vσ = {} m/s)",
-                               format_number(model.density, 0, "ρ"),
-                               format_number(model.wave_speed, 1, "Vσ")),
-                   opt, table);
-    for (std::size_t i = first; i < table.rows.size(); ++i)
-        if (table.rows[i].peak_force > 0.0) table.rows[i].error_vs_finest_dem = rel(table.rows[i].peak_force, reference);
+    return {};
 }
 
 } // namespace
 
-SpeedErrorTable run_speed_error(const std::vector<std::string>& case_files, const SpeedErrorOptions& opt) {
-    SpeedErrorTable table;
+std::vector<studies::SpeedErrorScene>
+read_speed_error_scenes(const std::vector<std::string>& case_files,
+                        const SpeedErrorOptions& options,
+                        std::function<void(const CachedPacking&)> loaded) {
+    std::vector<studies::SpeedErrorScene> scenes;
     for (const auto& path : case_files) {
-        const Case c = read_case_file(path);
-        const std::string scene = std::filesystem::path(path).stem().string();
-        if (opt.progress) opt.progress(scene + ": analytical model and design formulas");
-        core::SolverSettings tight;
-        tight.rtol = 1e-13;
-        const core::ImpactSummary ref = core::simulate_impact(c.model, tight).summary;
-        add_model_rows(scene, c.model, "", opt, table);
-        add_formula_rows(scene, c, ref, opt, table);
-        if (opt.dem && c.model.block.dimension == core::Dimension::Plane2D && has_dem_tables(path))
-            add_dem_rows(scene, path, opt, table);
+        const CaseDocument doc = CaseDocument::from_file(path);
+        const Case c = read_case(doc);
+        studies::SpeedErrorScene s;
+        s.name = std::filesystem::path(path).stem().string();
+        s.model = c.model;
+        s.formulas = design_scenario(c);
+        s.codes = c.codes;
+        if (options.dem && c.model.block.dimension == core::Dimension::Plane2D &&
+            doc.has_table("dem")) {
+            const DemRunCase run = read_dem_run_case(doc, c, read_dem_case(doc));
+            s.dem = scene_case(run);
+            s.packings = packing_source(run, options.cache_dir, false, {}, loaded);
+        }
+        scenes.push_back(std::move(s));
     }
-    table.notes.push_back("error_vs_tight: against the adaptive integrator at rtol = 1e-13 on the same model");
-    table.notes.push_back(
-        "error_vs_finest_dem: against the finest DEM of the scene (peak of its moving average); "
-        "for the model rows that is the model's error, for the DEM rows the resolution's");
-    table.notes.push_back("one packing per DEM resolution (the case's seed): the differences between resolutions "
-                          "include the packing-to-packing scatter of one realisation, which this table does not estimate");
-    table.notes.push_back("runtimes: median wall clock of one evaluation in this process (DEM: one run, packing "
-                          "from the cache excluded); the machine is shared: compare ratios within one run");
-    return table;
+    return scenes;
 }
 
-report::Document speed_error_document(const SpeedErrorTable& t, const std::string& machine) {
+SpeedErrorReport run_speed_error(const std::vector<std::string>& case_files,
+                                 const SpeedErrorOptions& options) {
+    SpeedErrorReport out;
+    std::mutex m;
+    const auto scenes = read_speed_error_scenes(case_files, options, [&](const CachedPacking& pk) {
+        const std::lock_guard<std::mutex> lock(m);
+        if (pk.from_cache)
+            out.packings_from_cache.insert(dem::packing_key(pk.packing.params));
+    });
+    studies::SpeedErrorSettings settings;
+    settings.dem = options.dem;
+    settings.finest_dem = options.finest_dem;
+    settings.repeats = options.repeats;
+    if (options.progress)
+        settings.progress = [&](const studies::SpeedErrorProgress& p) {
+            options.progress(progress_line(p));
+        };
+    out.table = studies::run_speed_error(scenes, settings);
+    return out;
+}
+
+report::Document speed_error_document(const SpeedErrorReport& result, const std::string& machine) {
     using report::Cell;
     using report::quantity;
     using report::text_column;
@@ -251,47 +204,67 @@ report::Document speed_error_document(const SpeedErrorTable& t, const std::strin
                         vs_dem, text_column("note", "note", show::human | show::json)},
                        {},
                        report::StatusColumn{"status", "status", "status_reason", ""}};
-    for (const auto& r : t.rows)
-        rows.add_row({Cell::text(r.scene), Cell::text(r.family), Cell::text(r.method),
+    for (const auto& r : result.table.rows) {
+        const Labels l = labels(r, result.packings_from_cache);
+        rows.add_row({Cell::text(r.scene), Cell::text(family_keyword(r)), Cell::text(l.method),
                       Cell::number(r.runtime_s), Cell::number(r.peak_force),
                       Cell::number(r.time_to_peak), Cell::number(r.error_vs_tight),
-                      Cell::number(r.error_vs_finest_dem), Cell::text(r.note)},
-                     r.status);
+                      Cell::number(r.error_vs_finest_dem), Cell::text(l.note)},
+                     status(r));
+    }
     doc.add(rows);
-    doc.add(report::notes_list(t.notes));
+    doc.add(report::notes_list(
+        {"error_vs_tight: against the adaptive integrator at rtol = " +
+             format_significant(studies::tight_rtol) + " on the same model",
+         "error_vs_finest_dem: against the finest DEM of the scene (peak of its moving average); "
+         "for the model rows that is the model's error, for the DEM rows the resolution's",
+         "one packing per DEM resolution (the case's seed): the differences between resolutions "
+         "include the packing-to-packing scatter of one realisation, which this table does not "
+         "estimate",
+         "runtimes: median wall clock of one evaluation in this process (DEM: one run, packing "
+         "from the cache excluded); the machine is shared: compare ratios within one run"}));
     return doc;
 }
 
-std::string format_speed_error(const SpeedErrorTable& t, ReportFormat format,
+std::string format_speed_error(const SpeedErrorReport& result, ReportFormat format,
                                const std::string& machine) {
-    return report::render(speed_error_document(t, machine), format);
+    return report::render(speed_error_document(result, machine), format);
 }
 
-plot::Figure speed_error_figure(const SpeedErrorTable& t) {
+plot::Figure speed_error_figure(const studies::SpeedErrorTable& t) {
     plot::Series model_tight{"model vs tight model", {}, {}, plot::Series::Style::Points};
     plot::Series model_dem{"model vs finest DEM", {}, {}, plot::Series::Style::Points};
     plot::Series dem_dem{"DEM vs finest DEM", {}, {}, plot::Series::Style::Points};
     plot::Series formulas{"formulas vs model (3D)", {}, {}, plot::Series::Style::Points};
     for (const auto& r : t.rows) {
-        if (!(r.runtime_s > 0.0)) continue;
+        if (!(r.runtime_s > 0.0))
+            continue;
         auto add = [&](plot::Series& s, const std::optional<double>& e) {
             if (e && *e > 0.0) {
                 s.x.push_back(r.runtime_s);
                 s.y.push_back(*e);
             }
         };
-        if (r.family == "model") {
+        if (std::holds_alternative<ModelMethod>(r.method)) {
             add(model_tight, r.error_vs_tight);
             add(model_dem, r.error_vs_finest_dem);
-        } else if (r.family == "dem") {
+        } else if (std::holds_alternative<DemMethod>(r.method)) {
             add(dem_dem, r.error_vs_finest_dem);
         } else {
             add(formulas, r.error_vs_tight);
         }
     }
-    plot::Panel p{"peak force: error against runtime", "runtime [s]", "relative error of the peak force [-]", {}, {}, true, true, true};
+    plot::Panel p{"peak force: error against runtime",
+                  "runtime [s]",
+                  "relative error of the peak force [-]",
+                  {},
+                  {},
+                  true,
+                  true,
+                  true};
     for (auto* s : {&model_tight, &model_dem, &dem_dem, &formulas})
-        if (!s->x.empty()) p.series.push_back(*s);
+        if (!s->x.empty())
+            p.series.push_back(*s);
     plot::Figure f;
     f.title = "speed against error";
     f.panels.push_back(p);
@@ -307,7 +280,8 @@ std::string machine_description() {
             model = line.substr(line.find(':') + 2);
             break;
         }
-    return fmt::format("{}, {} online cores, {} {}, build type {}", model, std::thread::hardware_concurrency(),
+    return fmt::format("{}, {} online cores, {} {}, build type {}", model,
+                       std::thread::hardware_concurrency(),
 #if defined(__clang__)
                        "clang",
 #else

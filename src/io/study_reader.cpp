@@ -227,13 +227,6 @@ UncertaintyStudy read_inputs(TableReader& u, const Case& c) {
 
 } // namespace
 
-std::size_t Sweep::size() const {
-    std::size_t n = axes.empty() ? 0 : 1;
-    for (const auto& a : axes)
-        n *= a.values.size();
-    return n;
-}
-
 std::optional<double> case_value(const Case& c, StudyParameter p) {
     const auto& m = c.model;
     const auto& s = c.shape;

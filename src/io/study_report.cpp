@@ -14,6 +14,7 @@ namespace rockshed::io {
 
 namespace {
 
+using studies::BatchRow;
 namespace u = units;
 namespace show = report::show;
 using report::Cell;
@@ -50,7 +51,8 @@ std::string column_unit(const std::vector<BatchRow>& rows, std::size_t field) {
     for (const auto& r : rows) {
         if (!r.ok())
             continue;
-        const std::string unit = impact_results(*r.summary, r.dimension).fields[field].column.unit;
+        const std::string unit =
+            impact_results(*r.summary, r.dimension()).fields[field].column.unit;
         if (std::find(seen.begin(), seen.end(), unit) == seen.end())
             seen.push_back(unit);
     }
@@ -118,11 +120,12 @@ report::Table batch_table(const std::vector<BatchRow>& rows) {
 
     for (const auto& r : rows) {
         std::vector<Cell> cells{Cell::integer(static_cast<long long>(r.index)),
-                                Cell::text(r.case_file)};
-        cells.push_back(r.study ? Cell::text(r.study->base.title) : Cell());
+                                Cell::text(r.source ? r.source->name : std::string())};
+        cells.push_back(r.readable() ? Cell::text(r.source->title) : Cell());
         cells.push_back(Cell::text(describe_point(r.varied)));
-        cells.push_back(r.study ? Cell::text(dimension_keyword(r.dimension)) : Cell());
-        cells.push_back(r.study ? Cell::flag(r.dimension == core::Dimension::Plane2D) : Cell());
+        cells.push_back(r.readable() ? Cell::text(dimension_keyword(r.dimension())) : Cell());
+        cells.push_back(r.readable() ? Cell::flag(r.dimension() == core::Dimension::Plane2D)
+                                     : Cell());
         for (std::size_t k = 0; k < 2; ++k) {
             if (k < r.varied.size()) {
                 const auto& e = core::study_parameter_entry(r.varied[k].parameter);
@@ -140,7 +143,7 @@ report::Table batch_table(const std::vector<BatchRow>& rows) {
             t.add_row(std::move(cells), {report::Outcome::Failed, r.error});
             continue;
         }
-        const report::Record values = impact_results(*r.summary, r.dimension);
+        const report::Record values = impact_results(*r.summary, r.dimension());
         for (const report::Field& f : values.fields)
             cells.push_back(f.value);
         const Cell complete = Cell::flag(r.summary->first_wave_complete);
@@ -321,7 +324,8 @@ const char* sampling_note =
 
 } // namespace
 
-report::Document batch_document(const std::vector<BatchRow>& rows, const std::string& version) {
+report::Document batch_document(const std::vector<studies::BatchRow>& rows,
+                                const std::string& version) {
     report::Document doc;
     doc.title =
         fmt::format("rockshed batch: {} row{}, {} failed (seed paper Sect. 5.1 model, first wave)",
@@ -337,7 +341,7 @@ report::Document batch_document(const std::vector<BatchRow>& rows, const std::st
     return doc;
 }
 
-std::string batch_report(const std::vector<BatchRow>& rows, ReportFormat format,
+std::string batch_report(const std::vector<studies::BatchRow>& rows, ReportFormat format,
                          const std::string& version) {
     return report::render(batch_document(rows, version), format);
 }

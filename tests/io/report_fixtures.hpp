@@ -7,8 +7,10 @@
 #include "rockshed/io/case.hpp"
 #include "rockshed/io/compare_report.hpp"
 #include "rockshed/io/dem_run.hpp"
+#include "rockshed/studies/batch.hpp"
 
 #include <cmath>
+#include <memory>
 #include <string>
 
 namespace rockshed::test {
@@ -84,6 +86,18 @@ inline io::Case flat_case(core::Dimension dim = core::Dimension::Plane2D) {
     c.material = "sand";
     c.wave_speed.value = 98.3;
     return c;
+}
+
+/// A case of a batch as io reads it: the flat case under the file name `name`.
+inline std::shared_ptr<const studies::BatchCase> batch_case(std::string name, core::Dimension dim) {
+    const io::Case c = flat_case(dim);
+    studies::BatchCase b;
+    b.name = std::move(name);
+    b.title = c.title;
+    b.shape = c.shape;
+    b.model = c.model;
+    b.solver = c.solver;
+    return std::make_shared<const studies::BatchCase>(std::move(b));
 }
 
 /// A model result with round numbers: every displayed value is known.

@@ -175,14 +175,17 @@ TEST_SUITE("io/dem_run_case_reader") {
         }
     }
 
-    TEST_CASE("the calibration scenes: the case's block in free fall, a flat punch at v0") {
-        const io::DemRunCase c = run("");
-        const dem::CalibrationScenes s = io::calibration_scenes(c);
-        CHECK(s.free_fall.mode == dem::LoadingMode::FreeFall);
-        CHECK(s.loading.mode == dem::LoadingMode::ConstantVelocity);
-        CHECK(s.loading.velocity == 4.0);
-        CHECK(s.loading.block.profile.max_radius() == doctest::Approx(0.15));
-        CHECK(s.velocities == c.calibration.velocities);
-        CHECK(s.wave_speed_guess == 98.3);
+    TEST_CASE("the scene as the workflows take it: the case's model, scene, cushion, velocities") {
+        const io::DemRunCase c = run("mode = \"constant_velocity\"\nvelocity = 2.5\n");
+        const rockshed::studies::SceneCase s = io::scene_case(c);
+        CHECK(s.model.impact_velocity == 4.0);
+        CHECK(s.model.wave_speed == 98.3);
+        CHECK(s.scene.velocity == 2.5);
+        CHECK(s.scene.mode == dem::LoadingMode::ConstantVelocity);
+        CHECK(s.envelope.max_radius() == c.envelope.max_radius());
+        CHECK(dem::packing_key(s.packing) == dem::packing_key(c.dem.packing));
+        CHECK(s.world.time_step == c.dem.world.time_step);
+        CHECK(s.calibration.velocities == c.calibration.velocities);
+        CHECK(s.solver.rtol == c.model.solver.rtol);
     }
 }

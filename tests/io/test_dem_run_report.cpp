@@ -34,8 +34,8 @@ dem::WaveSpeedCalibration calibration() {
     return cal;
 }
 
-io::CheckRun run(io::CheckRunKind kind, double wave_speed, double l2) {
-    io::CheckRun r;
+studies::CheckRun run(studies::CheckRunKind kind, double wave_speed, double l2) {
+    studies::CheckRun r;
     r.kind = kind;
     r.wave_speed = wave_speed;
     r.model.summary.peak_force = 3.0e6;
@@ -43,14 +43,14 @@ io::CheckRun run(io::CheckRunKind kind, double wave_speed, double l2) {
     return r;
 }
 
-io::CheckResult check_result() {
-    io::CheckResult r;
+studies::CheckResult check_result() {
+    studies::CheckResult r;
     r.dem = test::dem_result();
     r.calibration = calibration();
     r.model.density = 2147.0;
-    r.runs = {run(io::CheckRunKind::Arrival, 326.3, 1.06),
-              run(io::CheckRunKind::LoadingFit, 122.0, 0.265),
-              run(io::CheckRunKind::Case, 98.3, 0.131)};
+    r.runs = {run(studies::CheckRunKind::Arrival, 326.3, 1.06),
+              run(studies::CheckRunKind::LoadingFit, 122.0, 0.265),
+              run(studies::CheckRunKind::Case, 98.3, 0.131)};
     r.best = 2;
     return r;
 }
@@ -161,19 +161,12 @@ TEST_SUITE("io/dem_run_report") {
         CHECK(has(json, "the model has no reflected wave (docs/model.md)"));
         CHECK_FALSE(has(json, "design.md\""));
 
-        io::CheckResult no_arrival = check_result(); // e.g. the arrival was not found
+        studies::CheckResult no_arrival = check_result(); // e.g. the arrival was not found
         no_arrival.runs.erase(no_arrival.runs.begin());
         no_arrival.best = 1;
-        CHECK(no_arrival.run(io::CheckRunKind::Arrival) == nullptr);
+        CHECK(no_arrival.run(studies::CheckRunKind::Arrival) == nullptr);
         CHECK_FALSE(has(io::check_report(c, no_arrival, ReportFormat::Text, "9.9"),
                         "of the two DEM definitions"));
-    }
-
-    TEST_CASE("every run kind has its own name") {
-        using K = io::CheckRunKind;
-        CHECK(io::check_run_name(K::Arrival) == "arrival (DEM free fall, T/t_p)");
-        CHECK(io::check_run_name(K::LoadingFit) != io::check_run_name(K::LoadingAtImpact));
-        CHECK(io::check_run_name(K::Case) == "case [cushion] wave_speed");
     }
 
 } // TEST_SUITE

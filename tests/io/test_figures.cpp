@@ -44,10 +44,10 @@ TEST_SUITE("io/figures") {
         io::DemRunCase c = test::dem_case();
         c.scene.average_window = 4.0e-3;
         c.scene.output_interval = 1.0e-3;
-        io::CheckResult r;
+        studies::CheckResult r;
         r.dem = test::dem_result();
-        io::CheckRun run;
-        run.kind = io::CheckRunKind::LoadingFit;
+        studies::CheckRun run;
+        run.kind = studies::CheckRunKind::LoadingFit;
         run.wave_speed = 122.04;
         run.model = test::model_result();
         r.runs = {run};
@@ -62,14 +62,13 @@ TEST_SUITE("io/figures") {
     }
 
     TEST_CASE("batch: curves against the first swept input, one per value of the second") {
-        auto study =
-            std::make_shared<io::Study>(io::Study{test::flat_case(), std::nullopt, std::nullopt});
-        std::vector<io::BatchRow> rows;
+        const auto source = test::batch_case("flat.toml", core::Dimension::Plane2D);
+        std::vector<studies::BatchRow> rows;
         for (const double mass : {1000.0, 2000.0})
             for (const double height : {10.0, 20.0}) {
-                io::BatchRow r;
+                studies::BatchRow r;
                 r.index = rows.size() + 1;
-                r.study = study;
+                r.source = source;
                 r.varied = {{core::StudyParameter::Mass, mass},
                             {core::StudyParameter::Height, height}};
                 r.summary = test::model_result().summary;

@@ -11,6 +11,7 @@
 
 namespace io = rockshed::io;
 namespace core = rockshed::core;
+namespace studies = rockshed::studies;
 using doctest::Approx;
 using io::InputError;
 using io::read_study_string;
@@ -307,11 +308,11 @@ std = 1.0
 
     TEST_CASE("batch: rows in input order, a failing case in its own row, sweeps expanded") {
         const std::string ex = source_dir + "/examples/";
-        auto rows = io::plan_batch(
-            {ex + "batch", ex + "no_such_case.toml", ex + "sweep_type2_mass_height.toml"});
+        auto rows = studies::plan_batch(io::read_batch_cases(
+            {ex + "batch", ex + "no_such_case.toml", ex + "sweep_type2_mass_height.toml"}));
         REQUIRE(rows.size() == 4 + 1 + 15);
-        CHECK(rows[0].case_file == ex + "batch/a_type1_flat.toml"); // directory: sorted by name
-        CHECK(rows[3].case_file == ex + "batch/d_fails_unstable_paper_scheme.toml");
+        CHECK(rows[0].source->name == ex + "batch/a_type1_flat.toml"); // directory: sorted by name
+        CHECK(rows[3].source->name == ex + "batch/d_fails_unstable_paper_scheme.toml");
         CHECK(rows[4].error == ex + "no_such_case.toml: file: no such case file");
         CHECK(rows[5].varied.size() == 2);
         CHECK(io::describe_point(rows[5].varied) == "mass = 1000 kg, height = 10 m");
@@ -321,8 +322,8 @@ std = 1.0
             CHECK(rows[i].index == i + 1);
 
         auto serial = rows;
-        io::run_batch(serial, 1);
-        io::run_batch(rows, 3);
+        studies::run_batch(serial, 1);
+        studies::run_batch(rows, 3);
         for (std::size_t i = 0; i < rows.size(); ++i) {
             CAPTURE(i);
             CHECK(rows[i].ok() == serial[i].ok());
@@ -335,8 +336,8 @@ std = 1.0
         CHECK(rows[3].error.find("the paper scheme is unstable for this case") == 0);
         CHECK_FALSE(rows[4].ok());
         // The sweep point with the case's own values equals the case run alone.
-        auto alone = io::plan_batch({ex + "paper_5_2_type2.toml"});
-        io::run_batch(alone, 1);
+        auto alone = studies::plan_batch(io::read_batch_cases({ex + "paper_5_2_type2.toml"}));
+        studies::run_batch(alone, 1);
         const auto& point = rows[5 + 5 + 3]; // mass 2000 kg (second value), height 40 m (fourth)
         CHECK(io::describe_point(point.varied) == "mass = 2000 kg, height = 40 m");
         CHECK(point.summary->peak_force == Approx(alone[0].summary->peak_force).epsilon(1e-12));
@@ -352,30 +353,10 @@ std = 1.0
         CHECK(json.find("\"rows_failed\": 2") != std::string::npos);
     }
 
-    TEST_CASE("a point that cannot be built fails in its row; the others run") {
-        auto s = std::make_shared<io::Study>(study(""));
-        std::vector<io::BatchRow> rows(2);
-        for (auto& r : rows)
-            r.study = s;
-        rows[0].varied = {{core::StudyParameter::CapRadius, 0.7}};
-        rows[1].varied = {{core::StudyParameter::CapRadius, 2.0},
-                          {core::StudyParameter::CapHeight, 0.9}};
-        io::run_batch(rows, 2);
-        CHECK(rows[0].ok());
-        CHECK(rows[1].error.rfind("cap_height: the cap is wider than the block", 0) == 0);
-    }
-
-    TEST_CASE("slices of a batch partition its rows, in order") {
-        std::vector<io::BatchRow> rows(10);
-        for (std::size_t i = 0; i < rows.size(); ++i)
-            rows[i].index = i + 1;
-        std::vector<std::size_t> seen;
-        for (std::size_t k = 0; k < 3; ++k)
-            for (const auto& r : io::slice_rows(rows, k, 3))
-                seen.push_back(r.index);
-        CHECK(seen == std::vector<std::size_t>{1, 2, 3, 4, 5, 6, 7, 8, 9, 10});
-        CHECK(io::slice_rows(rows, 0, 20).empty()); // more slices than rows: some are empty
-        CHECK_THROWS_AS(io::slice_rows(rows, 3, 3), std::invalid_argument);
+    TEST_CASE("a directory without case files, or one that cannot be listed, is an error") {
+        CHECK_THROWS_WITH_AS(io::read_batch_cases({source_dir + "/data"}),
+                             doctest::Contains("no *.toml case files in the directory"),
+                             std::runtime_error);
     }
 
     TEST_CASE("the Monte Carlo report renders every format, without NaN") {

@@ -18,24 +18,21 @@ namespace {
 
 using test::has;
 
-io::BatchRow ok_row(std::size_t index, core::Dimension dim, double peak_force) {
-    io::BatchRow r;
+studies::BatchRow ok_row(std::size_t index, core::Dimension dim, double peak_force) {
+    studies::BatchRow r;
     r.index = index;
-    r.case_file = "cases/c" + std::to_string(index) + ".toml";
-    r.study =
-        std::make_shared<io::Study>(io::Study{test::flat_case(dim), std::nullopt, std::nullopt});
-    r.dimension = dim;
+    r.source = test::batch_case("cases/c" + std::to_string(index) + ".toml", dim);
     core::ImpactSummary s = test::model_result().summary;
     s.peak_force = peak_force;
     r.summary = s;
     return r;
 }
 
-std::vector<io::BatchRow> rows() {
-    std::vector<io::BatchRow> out{ok_row(1, core::Dimension::Plane2D, 3707120.94),
-                                  ok_row(2, core::Dimension::Plane2D, 3.0e6)};
+std::vector<studies::BatchRow> rows() {
+    std::vector<studies::BatchRow> out{ok_row(1, core::Dimension::Plane2D, 3707120.94),
+                                       ok_row(2, core::Dimension::Plane2D, 3.0e6)};
     out[1].varied = {{core::StudyParameter::Mass, 1500.0}, {core::StudyParameter::Height, 20.0}};
-    io::BatchRow failed = ok_row(3, core::Dimension::Plane2D, 0.0);
+    studies::BatchRow failed = ok_row(3, core::Dimension::Plane2D, 0.0);
     failed.summary.reset();
     failed.error = "the paper scheme is unstable for this case";
     out.push_back(failed);
@@ -93,7 +90,7 @@ TEST_SUITE("io/study_report") {
     }
 
     TEST_CASE("batch units: one unit, or both when 2D and 3D rows are mixed") {
-        std::vector<io::BatchRow> mixed = rows();
+        std::vector<studies::BatchRow> mixed = rows();
         mixed.push_back(ok_row(4, core::Dimension::Axisymmetric3D, 4.2e5));
         CHECK(has(io::batch_report(mixed, ReportFormat::Text, "9.9"), "peak force [kN/m | kN]"));
         CHECK(has(io::batch_report(mixed, ReportFormat::Markdown, "9.9"),
@@ -133,10 +130,13 @@ TEST_SUITE("io/study_report") {
     }
 
     TEST_CASE("batch: a row whose file could not be read has no dimension") {
-        io::BatchRow unreadable;
+        studies::BatchCase missing;
+        missing.name = "missing.toml";
+        missing.read_error = "cannot open";
+        studies::BatchRow unreadable;
         unreadable.index = 1;
-        unreadable.case_file = "missing.toml";
-        unreadable.error = "cannot open";
+        unreadable.source = std::make_shared<const studies::BatchCase>(missing);
+        unreadable.error = missing.read_error;
         const std::string csv = io::batch_report({unreadable}, ReportFormat::Csv, "9.9");
         CHECK(has(csv, "\n1,missing.toml,,,,,,,,,,,,,,,,,error,cannot open\n"));
         CHECK_FALSE(

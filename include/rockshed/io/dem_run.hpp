@@ -10,7 +10,9 @@
 #include "rockshed/io/case.hpp"
 #include "rockshed/io/dem_case.hpp"
 #include "rockshed/io/packing_cache.hpp"
+#include "rockshed/studies/scene_case.hpp"
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -18,12 +20,8 @@
 
 namespace rockshed::io {
 
-struct DemCalibrationSettings {
-    std::vector<double> velocities;          ///< loading velocities [m/s]
-    std::optional<double> target_wave_speed; ///< [m/s]
-    dem::WaveSpeedDefinition definition = dem::WaveSpeedDefinition::Arrival;
-    dem::StiffnessSearchSettings search;
-};
+/// [dem.calibration]: the loading velocities (the defaults filled in) and the k_n search.
+using DemCalibrationSettings = studies::CalibrationSettings;
 
 struct DemRunCase {
     Case model;             ///< the analytical case (same block, impact, cushion)
@@ -38,9 +36,8 @@ struct DemRunCase {
 class CaseDocument; // io/case_file.hpp
 
 /// The DEM run part of a parsed case file, on the model and the DEM cushion read from
-/// the same document (read_case, read_dem_case); the run's cushion takes the width and
-/// thickness the run needs when [dem.packing] does not give them. Throws InputError
-/// naming file, line and key.
+/// the same document (read_case, and read_dem_case on that model, which sizes the
+/// cushion for the block). Throws InputError naming file, line and key.
 DemRunCase read_dem_run_case(const CaseDocument& doc, Case model, DemCase cushion);
 /// The same, reading the model and the DEM cushion too.
 DemRunCase read_dem_run_case(const CaseDocument& doc);
@@ -50,11 +47,18 @@ DemRunCase read_dem_run_case_string(std::string_view text, const std::string& na
 
 /// The packing of the case: from the cache (or generated); `cache_dir` "" = the case's.
 CachedPacking dem_run_packing(const DemRunCase& c, const std::string& cache_dir, bool no_cache,
-                                   const dem::ProgressCallback& progress = {});
+                              const dem::ProgressCallback& progress = {});
 
-/// The scenes of `dem calibrate`: the case's block in free fall, and a flat punch of the
-/// same width at constant velocity (A' constant past S = d/2: a plateau).
-dem::CalibrationScenes calibration_scenes(const DemRunCase& c);
+/// The DEM scene and its model as the workflows take them (rockshed::studies).
+studies::SceneCase scene_case(const DemRunCase& c);
+
+/// The packings a workflow asks for, from the case's cache by dem_run_packing's rules
+/// (generated and cached when absent); `loaded`, if set, is told of each one (whether
+/// it came from the cache, and its file). Several threads may ask at once for packings
+/// of different parameters (each has its own cache file).
+studies::PackingSource packing_source(const DemRunCase& c, const std::string& cache_dir,
+                                      bool no_cache, const dem::ProgressCallback& progress = {},
+                                      std::function<void(const CachedPacking&)> loaded = {});
 
 /// A particle snapshot as a VTK XML UnstructuredGrid (.vtu): one vertex cell per disc,
 /// point data radius, velocity (vector), stress (σxx, σyy, σxy), mean_stress, body, kind.
@@ -62,6 +66,5 @@ std::string vtk_unstructured_grid(const dem::ParticleSnapshot& snap);
 
 } // namespace rockshed::io
 
-// The model-against-DEM check and the reports of the DEM runs.
-#include "rockshed/io/dem_check.hpp"
+// The reports of the DEM runs.
 #include "rockshed/io/dem_run_report.hpp"

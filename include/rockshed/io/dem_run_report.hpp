@@ -6,10 +6,10 @@
 #include "rockshed/dem/calibration.hpp"
 #include "rockshed/dem/packing.hpp"
 #include "rockshed/dem/scene.hpp"
-#include "rockshed/io/dem_check.hpp"
 #include "rockshed/io/packing_cache.hpp"
 #include "rockshed/io/report_format.hpp"
 #include "rockshed/io/report_table.hpp"
+#include "rockshed/studies/check.hpp"
 
 #include <optional>
 #include <string>
@@ -37,9 +37,9 @@ std::string dem_calibration_report(const DemRunCase& c, const dem::WaveSpeedCali
                                    ReportFormat format, const std::string& version);
 
 /// Report of `rockshed check`.
-report::Document check_document(const DemRunCase& c, const CheckResult& r,
+report::Document check_document(const DemRunCase& c, const studies::CheckResult& r,
                                 const std::string& version);
-std::string check_report(const DemRunCase& c, const CheckResult& r, ReportFormat format,
+std::string check_report(const DemRunCase& c, const studies::CheckResult& r, ReportFormat format,
                          const std::string& version);
 
 /// How the case's DEM forces are smoothed, for labels: "1 ms moving average" (or

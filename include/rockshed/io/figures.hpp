@@ -6,6 +6,8 @@
 #include "rockshed/io/dem_run.hpp"
 #include "rockshed/io/study.hpp"
 #include "rockshed/plot/figure.hpp"
+#include "rockshed/studies/batch.hpp"
+#include "rockshed/studies/check.hpp"
 
 namespace rockshed::io {
 
@@ -18,11 +20,11 @@ plot::Figure compare_figure(const CompareReport& report);
 
 /// `rockshed check`: the DEM's impact force (smoothed as the case's scene says) and the
 /// model's with each Vσ against time, and the penetrations (seed paper Fig. 14).
-plot::Figure check_figure(const DemRunCase& c, const CheckResult& r);
+plot::Figure check_figure(const DemRunCase& c, const studies::CheckResult& r);
 
 /// `rockshed batch`: sweep curves (peak force, penetration, duration against the first
 /// varied input; one curve per value of the second) or, without a sweep, the peak force
 /// of each case as bars. Failed rows are left out. Throws if no row ran.
-plot::Figure batch_figure(const std::vector<BatchRow>& rows);
+plot::Figure batch_figure(const std::vector<studies::BatchRow>& rows);
 
 } // namespace rockshed::io

@@ -1,6 +1,6 @@
 #pragma once
-// Parameter studies of a case file: the [sweep] and [uncertainty] tables, the batch of
-// cases (and sweep points) run in parallel, and their reports.
+// Parameter studies of a case file: the [sweep] and [uncertainty] tables, the cases of
+// a batch (run by rockshed::studies), and their reports.
 //
 //   [sweep]            one input over a list or a range; [sweep.second] makes a grid
 //   [uncertainty]      Monte Carlo: sample count, seed, and one sub-table per
@@ -11,25 +11,18 @@
 #include "rockshed/core/study_parameters.hpp"
 #include "rockshed/core/uncertainty.hpp"
 #include "rockshed/io/case.hpp"
+#include "rockshed/studies/batch.hpp"
 
-#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace rockshed::io {
 
-/// One swept input: its values in case units (as written in the file).
-struct SweepAxis {
-    core::StudyParameter parameter = core::StudyParameter::Mass;
-    std::vector<double> values;
-};
-
-/// [sweep]: one axis, or two ([sweep.second]) for a grid, the first axis outermost.
-struct Sweep {
-    std::vector<SweepAxis> axes;
-    std::size_t size() const; ///< number of points (the product of the axes' lengths)
-};
+/// [sweep]: one axis, or two ([sweep.second]) for a grid, the first axis outermost;
+/// values in case units (as written in the file).
+using studies::Sweep;
+using studies::SweepAxis;
 
 /// One input of the Monte Carlo as the case file gave it, for the report.
 struct UncertainInputDescription {
@@ -75,30 +68,11 @@ std::optional<double> case_value(const Case& c, core::StudyParameter p);
 
 // ---------------------------------------------------------------- batch
 
-/// One row of a batch: a case, or one point of a case's sweep.
-struct BatchRow {
-    std::size_t index = 0; ///< 1-based position in the whole batch (stable under --slice)
-    std::string case_file; ///< path as given (or found in a directory)
-    std::shared_ptr<const Study> study;         ///< null if the file could not be read
-    std::vector<core::ParameterValue> varied;   ///< the sweep point, SI
-    std::string error;                          ///< why the row failed ("" if it ran)
-    std::optional<core::ImpactSummary> summary; ///< the result, if it ran
-    core::Dimension dimension = core::Dimension::Plane2D;
-    bool ok() const { return error.empty() && summary.has_value(); }
-};
-
-/// The rows of a batch, in input order: each argument is a case file or a directory
-/// (its *.toml files, sorted by name); a case with [sweep] gives one row per point.
-/// A file that cannot be read gives one row carrying the error.
-std::vector<BatchRow> plan_batch(const std::vector<std::string>& inputs);
-
-/// Keeps rows [k·n/N, (k+1)·n/N) of the n rows (0 <= k < N): slice k of N, for a job
-/// array. Throws std::invalid_argument for a bad slice.
-std::vector<BatchRow> slice_rows(std::vector<BatchRow> rows, std::size_t k, std::size_t n);
-
-/// Runs every row that has a study, on `jobs` threads (0 = all cores). A row whose
-/// model throws gets the message in `error`; the others still run. Rows keep their order.
-void run_batch(std::vector<BatchRow>& rows, unsigned jobs);
+/// The cases of a batch, in input order: each argument is a case file or a directory
+/// (its *.toml files, sorted by name). A file that cannot be read gives a case carrying
+/// the error (studies::BatchCase::read_error). Throws std::runtime_error for a
+/// directory that cannot be listed or holds no case file.
+std::vector<studies::BatchCase> read_batch_cases(const std::vector<std::string>& inputs);
 
 /// "mass = 1500 kg, height = 20 m" (case units).
 std::string describe_point(const std::vector<core::ParameterValue>& varied);

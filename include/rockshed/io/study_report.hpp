@@ -6,19 +6,20 @@
 #include "rockshed/core/uncertainty.hpp"
 #include "rockshed/io/report_format.hpp"
 #include "rockshed/io/report_table.hpp"
+#include "rockshed/studies/batch.hpp"
 
 #include <string>
 #include <vector>
 
 namespace rockshed::io {
 
-struct BatchRow;
 struct Study;
 
 /// The batch table: a row per case or sweep point; a failed row says why in every
 /// format and shows no number.
-report::Document batch_document(const std::vector<BatchRow>& rows, const std::string& version);
-std::string batch_report(const std::vector<BatchRow>& rows, ReportFormat format,
+report::Document batch_document(const std::vector<studies::BatchRow>& rows,
+                                const std::string& version);
+std::string batch_report(const std::vector<studies::BatchRow>& rows, ReportFormat format,
                          const std::string& version);
 
 /// The Monte Carlo report: inputs, settings, and for peak force, penetration and
