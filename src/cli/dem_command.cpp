@@ -78,13 +78,9 @@ std::string format_pack(const io::CachedPacking& c, const io::DemCase& dc, doubl
 void run_pack(const PackOptions& opt) {
     const auto t0 = std::chrono::steady_clock::now();
     const io::DemCase dc = io::read_dem_case_file(opt.case_file);
-    std::string cache_dir;
-    if (!opt.no_cache && dc.cache)
-        cache_dir = !opt.cache_dir.empty() ? opt.cache_dir
-                    : !dc.cache_dir.empty() ? dc.cache_dir
-                                            : io::default_dem_cache_dir();
-    const io::CachedPacking c =
-        io::load_or_generate_packing(dc.packing, cache_dir, progress_printer(opt.quiet));
+    const io::CachedPacking c = io::load_or_generate_packing(
+        dc.packing, io::packing_cache_dir(dc, opt.cache_dir, opt.no_cache),
+        progress_printer(opt.quiet));
     warn_packing(c.packing.report, c.packing.params, dc.world.overlap_warning_ratio);
     if (!opt.save.empty()) io::save_packing(c.packing, opt.save);
     const dem::World w = dem::make_world(c.packing, dc.world);

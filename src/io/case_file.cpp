@@ -57,7 +57,7 @@ CaseFile read_case_parts(const CaseDocument& doc, CaseParts parts) {
     if (parts.model || parts.dem_run || parts.sweep || parts.uncertainty)
         f.model = read_case(doc);
     if (parts.dem_cushion || parts.dem_run)
-        f.dem_cushion = read_dem_case(doc);
+        f.dem_cushion = f.model ? read_dem_case(doc, *f.model) : read_dem_case(doc);
     if (parts.dem_run)
         f.dem_run = read_dem_run_case(doc, *f.model, *f.dem_cushion);
     if (parts.sweep)

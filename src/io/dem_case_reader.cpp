@@ -4,6 +4,8 @@
 
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/units.hpp"
+#include "rockshed/dem/scene.hpp"
+#include "rockshed/io/case.hpp"
 #include "rockshed/io/case_file.hpp"
 #include "rockshed/io/toml_reader.hpp"
 
@@ -12,6 +14,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 
 namespace rockshed::io {
 
@@ -24,9 +27,6 @@ double angle_or(TableReader& t, const std::string& key, double fallback_rad) {
 void read_particles(TableReader& t, dem::PackingParams& p) {
     p.d_min = t.number_or("d_min", p.d_min);
     p.d_max = t.number_or("d_max", p.d_max);
-    if (p.d_max < p.d_min)
-        throw t.error("d_max",
-                      fmt::format("must be >= d_min = {:g} m (got {:g})", p.d_min, p.d_max));
     p.density = t.number_or("density", p.density);
     t.finish();
 }
@@ -68,14 +68,10 @@ void read_packing(TableReader& t, dem::PackingParams& p) {
 }
 
 // Δt against the stability limit of the lightest clump (d_min), where it is read.
-// derived in dem after the merge
 void check_time_step(TableReader& t, const std::string& key, double dt, const dem::PackingParams& p,
-                     const dem::WorldSettings& base) {
-    dem::WorldSettings s = base;
-    s.time_step = dt;
-    dem::World probe(s);
-    probe.add_body(dem::make_clump(0.0, 0.0, p.d_min, 0.0, p.density));
-    const double limit = probe.stable_time_step();
+                     const dem::WorldSettings& world) {
+    const double limit =
+        dem::stable_time_step(world.material, dem::lightest_clump(p), world.time_step_safety);
     if (dt > limit)
         throw t.error(key,
                       fmt::format("{:g} s exceeds the stability limit {:.4g} s of the lightest "
@@ -83,9 +79,21 @@ void check_time_step(TableReader& t, const std::string& key, double dt, const de
                                   dt, limit, p.d_min));
 }
 
-} // namespace
+// The size of the cushion a run on the case's block needs, where [dem.packing] does
+// not give it: W from the block's width D (dem::default_cushion_width), T from
+// [cushion] thickness (when the case gives one).
+void size_cushion(DemCase& c, const Case& model, const std::optional<TableReader>& packing) {
+    if (!(packing && packing->has("width"))) {
+        c.packing.width = dem::default_cushion_width(2.0 * model.model.block.profile.max_radius());
+        c.width_derived = true;
+    }
+    if (!(packing && packing->has("thickness")) && model.model.thickness > 0.0) {
+        c.packing.thickness = model.model.thickness;
+        c.thickness_from_cushion = true;
+    }
+}
 
-DemCase read_dem_case(const CaseDocument& doc) {
+DemCase read_cushion(const CaseDocument& doc, const Case* model) {
     DemCase c;
     c.file = doc.file();
     c.title = read_case_title(doc);
@@ -100,31 +108,45 @@ DemCase read_dem_case(const CaseDocument& doc) {
         c.cache_dir = (std::filesystem::path(doc.directory()) / c.cache_dir).string();
     c.world.overlap_warning_ratio =
         dem.number_or("overlap_warning_ratio", c.world.overlap_warning_ratio);
+    std::optional<TableReader> particles = dem.optional_table("particles");
+    if (particles)
+        read_particles(*particles, c.packing);
     std::optional<TableReader> contact = dem.optional_table("contact");
-    if (auto t = dem.optional_table("particles"))
-        read_particles(*t, c.packing);
     if (contact)
         read_contact(*contact, c.packing.material);
-    in_tables(KeyOrigins(dem).given_in(contact), [&] { dem::validate(c.packing.material); });
     c.world.material = c.packing.material;
     std::optional<TableReader> packing = dem.optional_table("packing");
     if (packing)
         read_packing(*packing, c.packing);
-    if (4.0 * dem::clump_circumradius(c.packing.d_max) > c.packing.width) {
-        TableReader& t = packing ? *packing : dem;
-        throw t.error("width",
-                      fmt::format("must hold at least two of the largest clumps (>= {:.4g} m)",
-                                  4.0 * dem::clump_circumradius(c.packing.d_max)));
+    if (model)
+        size_cushion(c, *model, packing);
+
+    // dem validates the cushion; its errors name the table that gave the value.
+    KeyOrigins origins(dem);
+    origins.given_in(particles).given_in(contact).given_in(packing);
+    std::optional<TableReader> cushion;
+    if (c.thickness_from_cushion) {
+        cushion = root.table("cushion");
+        origins.taken_from("thickness", *cushion);
     }
-    if (2.0 * c.packing.interior_margin >= std::min(c.packing.width, c.packing.thickness)) {
-        TableReader& t = packing ? *packing : dem;
-        throw t.error("interior_margin", "leaves no interior window (must be < half of min(W, T))");
-    }
+    in_tables(origins, [&] { dem::validate(c.packing); });
     check_time_step(dem, "time_step", c.world.time_step, c.packing, c.world);
     if (packing)
         check_time_step(*packing, "time_step", c.packing.time_step, c.packing, c.world);
     dem.finish();
     return c;
+}
+
+} // namespace
+
+DemCase read_dem_case(const CaseDocument& doc) {
+    if (doc.has_table("block"))
+        return read_dem_case(doc, read_case(doc));
+    return read_cushion(doc, nullptr);
+}
+
+DemCase read_dem_case(const CaseDocument& doc, const Case& model) {
+    return read_cushion(doc, &model);
 }
 
 DemCase read_dem_case_file(const std::string& path) {
@@ -143,6 +165,14 @@ std::string default_dem_cache_dir() {
     if (const char* h = std::getenv("HOME"); h && *h)
         return std::string(h) + "/.cache/rockshed";
     return "";
+}
+
+std::string packing_cache_dir(const DemCase& c, const std::string& cache_dir, bool no_cache) {
+    if (no_cache || !c.cache)
+        return "";
+    if (!cache_dir.empty())
+        return cache_dir;
+    return !c.cache_dir.empty() ? c.cache_dir : default_dem_cache_dir();
 }
 
 } // namespace rockshed::io

@@ -72,27 +72,19 @@ void describe_block(DemRunCase& c, double r) {
             "type 3 is taken as a hemisphere (the paper's Fig. 3a gives no dimensions)");
 }
 
-// The run's cushion: [dem.packing] width and thickness, else taken from the block (D)
-// and [cushion].
-// derived in dem after the merge
-void derive_cushion(DemRunCase& c, double D, bool width_given, bool thickness_given) {
-    // Width: 5 m (seed paper Sect. 2.2) and at least 4 D, unless the case says.
-    if (!width_given) {
-        const double w = std::max(5.0, std::ceil(4.0 * D * 10.0 - 1e-9) / 10.0);
-        c.dem.packing.width = w;
+// How the run's cushion was sized (read_dem_case derived what [dem.packing] omits).
+void describe_cushion(DemRunCase& c, double D) {
+    if (c.dem.width_derived)
         c.choices.push_back(fmt::format(
             "cushion width W = {:g} m: 5 m and at least 4 D = {:g} m (seed paper Sect. 2.2: "
             "the side walls do not matter beyond about 4 D)",
-            w, 4.0 * D));
-    } else {
+            c.dem.packing.width, 4.0 * D));
+    else
         c.choices.push_back(fmt::format("cushion width W = {:g} m from [dem.packing] ({:.2f} D)",
                                         c.dem.packing.width, c.dem.packing.width / D));
-    }
-    if (!thickness_given && c.model.model.thickness > 0.0) {
-        c.dem.packing.thickness = c.model.model.thickness;
+    if (c.dem.thickness_from_cushion)
         c.choices.push_back(fmt::format("cushion thickness T = {:g} m from [cushion] thickness",
-                                        c.model.model.thickness));
-    }
+                                        c.dem.packing.thickness));
 }
 
 // What the run will do, as the commands print it before they start.
@@ -112,13 +104,11 @@ void describe_run(DemRunCase& c, double D, double r) {
         c.choices.push_back(
             fmt::format("run length: until the first wave and the rebound are over (cap {:g} ms)",
                         units::to_ms(s.max_duration)));
-    else // derived in dem after the merge (the automatic end penetration)
-        c.choices.push_back(fmt::format(
-            "run length: until S = {:g} m (cap {:g} ms)",
-            s.end_penetration > 0.0
-                ? s.end_penetration
-                : std::min(c.envelope.profile_height() + 0.15, 0.5 * c.dem.packing.thickness),
-            units::to_ms(s.max_duration)));
+    else
+        c.choices.push_back(
+            fmt::format("run length: until S = {:g} m (cap {:g} ms)",
+                        dem::end_penetration(s, c.envelope, c.dem.packing.thickness),
+                        units::to_ms(s.max_duration)));
     c.choices.push_back(fmt::format(
         "outputs every {:g} ms (means over the interval), peaks from the {:g} ms moving "
         "average (seed paper Sect. 2.3)",
@@ -160,10 +150,7 @@ DemRunCase read_dem_run_case(const CaseDocument& doc, Case model, DemCase cushio
                         e.what()));
     }
     describe_block(c, r);
-    const std::optional<TableReader> packing = dem.optional_table("packing");
-    const bool width_given = packing && packing->has("width");
-    const bool thickness_given = packing && packing->has("thickness");
-    derive_cushion(c, D, width_given, thickness_given);
+    describe_cushion(c, D);
     describe_run(c, D, r);
     if (c.calibration.velocities.empty())
         c.calibration.velocities = studies::default_loading_velocities(s.velocity);
@@ -172,21 +159,21 @@ DemRunCase read_dem_run_case(const CaseDocument& doc, Case model, DemCase cushio
     // it was taken from ([block] mass, [impact] velocity, [cushion] thickness).
     const TableReader impact = root.table("impact");
     const TableReader cushion_table = root.table("cushion");
+    const std::optional<TableReader> packing = dem.optional_table("packing");
     const std::optional<TableReader> particles = dem.optional_table("particles");
     KeyOrigins origins(scene ? *scene : dem);
     origins.given_in(scene).given_in(packing).given_in(particles);
     origins.taken_from("mass", block).taken_from("velocity", impact);
-    if (!thickness_given && c.model.model.thickness > 0.0)
+    if (c.dem.thickness_from_cushion)
         origins.taken_from("thickness", cushion_table);
-    in_tables(origins, [&] {
-        dem::validate(c.dem.packing);
-        c.warnings = dem::check_scene(s, c.dem.packing, c.dem.world);
-    });
+    in_tables(origins, [&] { c.warnings = dem::check_scene(s, c.dem.packing, c.dem.world); });
     return c;
 }
 
 DemRunCase read_dem_run_case(const CaseDocument& doc) {
-    return read_dem_run_case(doc, read_case(doc), read_dem_case(doc));
+    Case model = read_case(doc);
+    DemCase cushion = read_dem_case(doc, model);
+    return read_dem_run_case(doc, std::move(model), std::move(cushion));
 }
 
 DemRunCase read_dem_run_case_file(const std::string& path) {
@@ -198,13 +185,9 @@ DemRunCase read_dem_run_case_string(std::string_view text, const std::string& na
 }
 
 CachedPacking dem_run_packing(const DemRunCase& c, const std::string& cache_dir, bool no_cache,
-                                   const dem::ProgressCallback& progress) {
-    std::string dir;
-    if (!no_cache && c.dem.cache)
-        dir = !cache_dir.empty()         ? cache_dir
-              : !c.dem.cache_dir.empty() ? c.dem.cache_dir
-                                         : default_dem_cache_dir();
-    return load_or_generate_packing(c.dem.packing, dir, progress);
+                              const dem::ProgressCallback& progress) {
+    return load_or_generate_packing(c.dem.packing, packing_cache_dir(c.dem, cache_dir, no_cache),
+                                    progress);
 }
 
 studies::SceneCase scene_case(const DemRunCase& c) {
@@ -222,12 +205,8 @@ studies::SceneCase scene_case(const DemRunCase& c) {
 studies::PackingSource packing_source(const DemRunCase& c, const std::string& cache_dir,
                                       bool no_cache, const dem::ProgressCallback& progress,
                                       std::function<void(const CachedPacking&)> loaded) {
-    std::string dir;
-    if (!no_cache && c.dem.cache)
-        dir = !cache_dir.empty()         ? cache_dir
-              : !c.dem.cache_dir.empty() ? c.dem.cache_dir
-                                         : default_dem_cache_dir();
-    return [dir, progress, loaded = std::move(loaded)](const dem::PackingParams& params) {
+    return [dir = packing_cache_dir(c.dem, cache_dir, no_cache), progress,
+            loaded = std::move(loaded)](const dem::PackingParams& params) {
         CachedPacking pk = load_or_generate_packing(params, dir, progress);
         if (loaded)
             loaded(pk);

@@ -143,7 +143,7 @@ read_speed_error_scenes(const std::vector<std::string>& case_files,
         s.codes = c.codes;
         if (options.dem && c.model.block.dimension == core::Dimension::Plane2D &&
             doc.has_table("dem")) {
-            const DemRunCase run = read_dem_run_case(doc, c, read_dem_case(doc));
+            const DemRunCase run = read_dem_run_case(doc, c, read_dem_case(doc, c));
             s.dem = scene_case(run);
             s.packings = packing_source(run, options.cache_dir, false, {}, loaded);
         }

@@ -11,6 +11,7 @@
 #include <string>
 
 namespace io = rockshed::io;
+namespace dem = rockshed::dem;
 using io::CaseDocument;
 using io::CaseParts;
 using io::InputError;
@@ -56,18 +57,19 @@ TEST_SUITE("io/case_file") {
         CHECK_FALSE(model.dem_cushion);
         CHECK_FALSE(model.sweep);
         CHECK(model.model->model.mass == 150.0);
-        // dem pack: the DEM cushion only, as the file gives it.
+        // dem pack: the DEM cushion only, sized for the block as the runs size it.
         const io::CaseFile pack = io::read_case_parts(doc, {.dem_cushion = true});
         CHECK_FALSE(pack.model);
         REQUIRE(pack.dem_cushion);
         CHECK(pack.dem_cushion->packing.width == 1.0);
-        CHECK(pack.dem_cushion->packing.thickness == 0.9); // [dem.packing] gives none: Table 1
+        CHECK(pack.dem_cushion->packing.thickness == 0.2); // [dem.packing] gives none: [cushion]
         // dem impact, check: the run, on the model and the cushion it needs.
         const io::CaseFile run = io::read_case_parts(doc, {.dem_run = true});
         REQUIRE(run.dem_run);
         REQUIRE(run.model);
         REQUIRE(run.dem_cushion);
-        CHECK(run.dem_run->dem.packing.thickness == 0.2); // the run takes [cushion] thickness
+        CHECK(dem::packing_key(run.dem_run->dem.packing) ==
+              dem::packing_key(pack.dem_cushion->packing)); // the cushion dem pack packs
         CHECK(run.dem_run->scene.block.mass == 150.0);
         CHECK(run.dem_run->calibration.velocities == std::vector<double>{15.0, 20.0});
         // batch, uncertainty: the model and its studies.

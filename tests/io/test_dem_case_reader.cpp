@@ -64,7 +64,7 @@ deposition_friction_angle = 0.0
             "c.toml:3: [dem.particles] d_min: must be > 0 m (got -0.02)", InputError);
         CHECK_THROWS_WITH_AS(
             read_dem_case_string("[dem]\n[dem.particles]\nd_min = 0.03\nd_max = 0.02\n", "c.toml"),
-            "c.toml:4: [dem.particles] d_max: must be >= d_min = 0.03 m (got 0.02)", InputError);
+            "c.toml:4: [dem.particles] d_max: must be >= d_min = 0.03 m, got 0.02", InputError);
         CHECK_THROWS_WITH_AS(
             read_dem_case_string("[dem]\n[dem.contact]\nfriction_angle = 95\n", "c.toml"),
             doctest::Contains("c.toml:3: [dem.contact] friction_angle: must be in [0, 90) deg"),
@@ -78,9 +78,9 @@ deposition_friction_angle = 0.0
             doctest::Contains("c.toml:3: [dem.contact] no_tension: unknown value"), InputError);
     }
 
-    TEST_CASE("the cushion is read from a whole case file; the other parts are left alone") {
-        // The tables of the model and of a DEM run are other parts: dem pack reads the
-        // cushion of every DEM case file.
+    TEST_CASE("the cushion of a whole case file is sized for its block, as the runs size it") {
+        // The tables of a DEM run are another part: dem pack reads the cushion of every
+        // DEM case file.
         const DemCase c = read_dem_case_string(R"([block]
 mass = 2000.0
 dimension = "2d"
@@ -104,7 +104,9 @@ velocities = [7.0, 14.0]
                                                "c.toml");
         CHECK(c.packing.seed == 7);
         CHECK(c.packing.width == 3.0);
-        CHECK(c.packing.thickness == 0.9); // as [dem.packing] gives it (Table 1): not [cushion]
+        CHECK_FALSE(c.width_derived);
+        CHECK(c.packing.thickness == 1.2); // [dem.packing] gives none: [cushion] thickness
+        CHECK(c.thickness_from_cushion);
         for (const char* name : {"dem_paper_cushion", "dem_small_box", "dem_paper_5_2_type2",
                                  "dem_paper_3_flat_D1.0", "dem_paper_4_type2"}) {
             CAPTURE(name);

@@ -188,4 +188,19 @@ TEST_SUITE("io/dem_run_case_reader") {
         CHECK(s.calibration.velocities == c.calibration.velocities);
         CHECK(s.solver.rtol == c.model.solver.rtol);
     }
+
+    TEST_CASE("dem pack and the runs size the same cushion: W and T from the block") {
+        std::string wide = model;
+        wide.replace(wide.find("diameter = 0.3"), 14, "diameter = 1.6");
+        wide.replace(wide.find("width = 1.0\n"), 12, "");
+        const std::string text =
+            wide + "[dem.scene]\nsurface_disc_diameter = 0.03\ncell_size = 0.05\n";
+        const io::DemCase cushion = io::read_dem_case_string(text, "w.toml");
+        const io::DemRunCase run_case = read_dem_run_case_string(text, "w.toml");
+        CHECK(dem::packing_key(cushion.packing) == dem::packing_key(run_case.dem.packing));
+        CHECK(cushion.width_derived);
+        CHECK(cushion.thickness_from_cushion);
+        CHECK(cushion.packing.width == doctest::Approx(6.4));
+        CHECK(cushion.packing.thickness == 0.2);
+    }
 }

@@ -68,8 +68,8 @@ struct CaseFile {
     std::string file;                            ///< path of the case file
     std::string title;                           ///< [case] title ("" if none)
     std::optional<Case> model;                   ///< the analytical model
-    std::optional<DemCase> dem_cushion;          ///< the DEM cushion, as `dem pack` packs it
-    std::optional<DemRunCase> dem_run;           ///< a DEM run: model and cushion as it uses them
+    std::optional<DemCase> dem_cushion;          ///< the DEM cushion, sized for the block if any
+    std::optional<DemRunCase> dem_run;           ///< a DEM run on that cushion
     std::optional<Sweep> sweep;                  ///< [sweep], if in the file and asked for
     std::optional<UncertaintyStudy> uncertainty; ///< [uncertainty], if in the file and asked for
 

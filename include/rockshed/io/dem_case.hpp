@@ -20,14 +20,23 @@ struct DemCase {
     dem::WorldSettings world;   ///< production run: Δt, material, gravity (SI)
     bool cache = true;          ///< reuse packings from the cache
     std::string cache_dir;      ///< "" = default_dem_cache_dir(); relative to the case file
+    /// W derived from the block (dem::default_cushion_width), not given in [dem.packing].
+    bool width_derived = false;
+    /// T taken from [cushion] thickness, not given in [dem.packing].
+    bool thickness_from_cushion = false;
 };
 
+struct Case;        // io/case.hpp
 class CaseDocument; // io/case_file.hpp
 
 /// Reads and validates the DEM cushion tables of a parsed case file (other tables, a
-/// [dem.scene] for instance, are other parts' and left to their readers). Throws
-/// InputError naming file, line and key.
+/// [dem.scene] for instance, are other parts' and left to their readers). When the file
+/// has a block ([block]), the cushion is sized from it as every DEM command runs it:
+/// the width and thickness [dem.packing] omits are W = dem::default_cushion_width(D)
+/// and T = [cushion] thickness. Throws InputError naming file, line and key.
 DemCase read_dem_case(const CaseDocument& doc);
+/// The same, sized from the model part already read from the document.
+DemCase read_dem_case(const CaseDocument& doc, const Case& model);
 /// Parses a case file and reads its DEM cushion.
 DemCase read_dem_case_file(const std::string& path);
 DemCase read_dem_case_string(std::string_view text, const std::string& name = "<string>");
@@ -35,5 +44,9 @@ DemCase read_dem_case_string(std::string_view text, const std::string& name = "<
 /// $ROCKSHED_CACHE_DIR, else $XDG_CACHE_HOME/rockshed, else $HOME/.cache/rockshed,
 /// else "" (no cache).
 std::string default_dem_cache_dir();
+
+/// The packing cache of a case: "" (no cache) with `no_cache` or [dem] cache = false,
+/// else `cache_dir` if given, else the case's cache_dir, else default_dem_cache_dir().
+std::string packing_cache_dir(const DemCase& c, const std::string& cache_dir, bool no_cache);
 
 } // namespace rockshed::io
