@@ -70,7 +70,7 @@ WaveSpeedCalibration calibrate_wave_speed(const CalibrationScenes& sc, const Pac
                                           const CalibrationCallbacks& cb) {
     const auto t0 = std::chrono::steady_clock::now();
     if (sc.velocities.empty())
-        throw ParameterError("velocities", "velocities: at least one loading velocity");
+        throw ParameterError("velocities", "at least one loading velocity");
     WaveSpeedCalibration out;
     out.density = packing.report.interior.dry_density;
     if (cb.stage)

@@ -15,17 +15,18 @@ inline std::string num(double x, int significant = 6) {
     return o.str();
 }
 
-/// Throws ParameterError(key, "key: what") unless `ok`: the message names the field.
+/// Throws ParameterError(key, what) unless `ok`: the error carries the field's key, the
+/// message says what is wrong with it (the caller places the key: a file line, a label).
 inline void require_field(bool ok, const char* key, const std::string& what) {
     if (!ok)
-        throw ParameterError(key, std::string(key) + ": " + what);
+        throw ParameterError(key, what);
 }
 
-/// The same, the message "key: what<value>" made only when the check fails (checks on
-/// hot paths, e.g. the material for every body of a stability limit).
+/// The same, the message "what<value>" made only when the check fails (checks on hot
+/// paths, e.g. the material for every body of a stability limit).
 inline void require_field(bool ok, const char* key, const char* what, double value) {
     if (!ok)
-        throw ParameterError(key, std::string(key) + ": " + what + num(value));
+        throw ParameterError(key, what + num(value));
 }
 
 } // namespace rockshed::dem::detail

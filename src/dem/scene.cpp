@@ -32,38 +32,38 @@ std::vector<std::string> check_scene(const SceneParams& p, const PackingParams& 
     std::vector<std::string> warnings;
     const double D = 2.0 * p.block.profile.max_radius();
     require(p.block.mass > 0.0 && std::isfinite(p.block.mass), "mass",
-            "mass: the block mass must be > 0 kg per metre, got " + num(p.block.mass));
+            "the block mass must be > 0 kg per metre, got " + num(p.block.mass));
     require(std::isfinite(p.velocity) && p.velocity > 0.0, "velocity",
-            "velocity: the impact (or loading) velocity must be > 0 m/s, got " + num(p.velocity));
+            "the impact (or loading) velocity must be > 0 m/s, got " + num(p.velocity));
     require(D <= pk.width - 2.0 * pk.d_max, "width",
-            "width: the block (D = " + num(D) + " m) is wider than the box W = " + num(pk.width) +
+            "the block (D = " + num(D) + " m) is wider than the box W = " + num(pk.width) +
                 " m minus two particles (" + num(pk.width - 2.0 * pk.d_max) + " m)");
     require(pk.thickness >= 3.0 * pk.d_max, "thickness",
-            "thickness: the cushion T = " + num(pk.thickness) +
+            "the cushion T = " + num(pk.thickness) +
                 " m is thinner than 3 particles (3 d_max = " + num(3.0 * pk.d_max) + " m)");
     require(D / pk.d_max >= p.min_size_ratio, "d_max",
-            "d_max: D / d_max = " + num(D / pk.d_max) +
+            "D / d_max = " + num(D / pk.d_max) +
                 " is below min_size_ratio = " + num(p.min_size_ratio) +
                 " (seed paper Sect. 2.4: the peak force converges once D/Dmax exceeds 10-20); use "
                 "d_max <= " +
                 num(D / p.min_size_ratio) + " m or lower [dem.scene] min_size_ratio");
     require(p.output_interval > 0.0 && std::isfinite(p.output_interval), "output_interval",
-            "output_interval: must be > 0 s");
+            "must be > 0 s");
     const double k = p.output_interval / ws.time_step;
     require(std::abs(k - std::round(k)) < 1e-6 * k && std::round(k) >= 1.0, "output_interval",
-            "output_interval: " + num(p.output_interval) +
-                " s is not a multiple of the time step " + num(ws.time_step) + " s");
+            num(p.output_interval) + " s is not a multiple of the time step " + num(ws.time_step) +
+                " s");
     const double h = p.average_window / (2.0 * p.output_interval);
     require(p.average_window >= 0.0 && std::abs(h - std::round(h)) < 1e-6 * std::max(h, 1.0),
             "average_window",
-            "average_window: must be an even multiple of output_interval (" +
-                num(2.0 * p.output_interval) + " s), got " + num(p.average_window) + " s");
+            "must be an even multiple of output_interval (" + num(2.0 * p.output_interval) +
+                " s), got " + num(p.average_window) + " s");
     require(p.cell_size > 0.0 && p.cell_size < pk.thickness, "cell_size",
-            "cell_size: must be in (0, T) m, got " + num(p.cell_size));
-    require(p.max_duration > 0.0, "max_duration", "max_duration: must be > 0 s");
-    require(p.duration >= 0.0, "duration", "duration: must be >= 0 s");
-    require(p.gap >= 0.0 && p.gap < 0.5 * pk.thickness, "gap", "gap: must be in [0, T/2) m");
-    require(p.arrival_threshold > 0.0, "arrival_threshold", "arrival_threshold: must be > 0 N/m");
+            "must be in (0, T) m, got " + num(p.cell_size));
+    require(p.max_duration > 0.0, "max_duration", "must be > 0 s");
+    require(p.duration >= 0.0, "duration", "must be >= 0 s");
+    require(p.gap >= 0.0 && p.gap < 0.5 * pk.thickness, "gap", "must be in [0, T/2) m");
+    require(p.arrival_threshold > 0.0, "arrival_threshold", "must be > 0 N/m");
     if (pk.width < p.min_width_ratio * D)
         warnings.push_back("the cushion W = " + num(pk.width) + " m is narrower than " +
                            num(p.min_width_ratio) + " D = " + num(p.min_width_ratio * D) +
@@ -73,14 +73,14 @@ std::vector<std::string> check_scene(const SceneParams& p, const PackingParams& 
 
 double default_cushion_width(double block_width) {
     require(std::isfinite(block_width) && block_width > 0.0, "width",
-            "width: the block width D must be > 0 m, got " + num(block_width));
+            "the block width D must be > 0 m, got " + num(block_width));
     // W = max(5 m, 4 D) rounded up to 0.1 m (seed paper Sect. 2.2).
     return std::max(5.0, std::ceil(4.0 * block_width * 10.0 - 1e-9) / 10.0);
 }
 
 double default_end_penetration(const core::BlockProfile& envelope, double cushion_thickness) {
     require(std::isfinite(cushion_thickness) && cushion_thickness > 0.0, "thickness",
-            "thickness: the cushion thickness T must be > 0 m, got " + num(cushion_thickness));
+            "the cushion thickness T must be > 0 m, got " + num(cushion_thickness));
     return std::min(envelope.profile_height() + 0.15, 0.5 * cushion_thickness);
 }
 

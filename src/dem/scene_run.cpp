@@ -17,8 +17,7 @@ ObservationCells observation_cells(double cs, double width, double thickness, do
     ObservationCells out;
     const int rows = static_cast<int>(std::floor(thickness / cs + 1e-9));
     if (rows < 2)
-        throw ParameterError("cell_size",
-                             "cell_size: the cushion holds fewer than two rows of cells");
+        throw ParameterError("cell_size", "the cushion holds fewer than two rows of cells");
     out.y0 = (rows - 2) * cs; // the uppermost row is excluded (seed paper Sect. 2.3)
     out.y1 = (rows - 1) * cs;
     for (int i = 0; (i + 1) * cs <= width + 1e-9; ++i)
@@ -41,7 +40,7 @@ void find_boundary(const World& w, SceneLayout& layout) {
             layout.walls.push_back(b);
     }
     if (layout.base.empty())
-        throw ParameterError("packing", "packing: no base (no body with the role base)");
+        throw ParameterError("packing", "no base (no body with the role base)");
 }
 
 PlacedBlock place_block(const World& w, const BlockSpec& spec, double xc, double gap) {

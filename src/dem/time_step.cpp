@@ -15,7 +15,7 @@ using detail::num;
 ContactMass contact_mass(double mass, double inertia, double centre_distance, double rim_distance) {
     if (!(mass > 0.0) || !(inertia > 0.0) || !std::isfinite(mass) || !std::isfinite(inertia))
         throw ParameterError(
-            "mass", "mass: a body needs a mass and an inertia > 0, got m = " + num(mass) + " kg");
+            "mass", "a body needs a mass and an inertia > 0, got m = " + num(mass) + " kg");
     ContactMass c;
     c.normal = 1.0 / (1.0 / mass + centre_distance * centre_distance / inertia);
     c.shear = 1.0 / (1.0 / mass + rim_distance * rim_distance / inertia);
@@ -36,7 +36,7 @@ ContactMass contact_mass(const BodyDef& body) {
 double critical_time_step(const ContactMaterial& m, const ContactMass& body) {
     validate(m);
     if (!(body.normal > 0.0) || !(body.shear > 0.0))
-        throw ParameterError("mass", "mass: the contact masses must be > 0 kg");
+        throw ParameterError("mass", "the contact masses must be > 0 kg");
     // Two such bodies in contact: m_eff = m/2.
     const double omega2 =
         std::max(m.normal_stiffness / (0.5 * body.normal), m.shear_stiffness / (0.5 * body.shear));
@@ -49,14 +49,13 @@ double critical_time_step(const ContactMaterial& m, const ContactMass& body) {
 
 double stable_time_step(const ContactMaterial& m, const ContactMass& body, double safety) {
     if (!(safety > 0.0 && safety <= 1.0))
-        throw ParameterError("time_step_safety",
-                             "time_step_safety: must be in (0, 1], got " + num(safety));
+        throw ParameterError("time_step_safety", "must be in (0, 1], got " + num(safety));
     return safety * critical_time_step(m, body);
 }
 
 ContactCoefficients pair_coefficients(const ContactMaterial& m, double body_mass) {
     if (!(body_mass > 0.0) || !std::isfinite(body_mass))
-        throw ParameterError("mass", "mass: a body mass must be > 0 kg");
+        throw ParameterError("mass", "a body mass must be > 0 kg");
     return make_coefficients(m, effective_mass(1.0 / body_mass, 1.0 / body_mass));
 }
 

@@ -266,7 +266,7 @@ void World::ensure_ready() {
     if (settings_.time_step > limit)
         throw ParameterError(
             "time_step",
-            "time_step: time step " + num(settings_.time_step) + " s exceeds the stability limit " +
+            "time step " + num(settings_.time_step) + " s exceeds the stability limit " +
                 num(limit) + " s (" + num(settings_.time_step_safety) +
                 " x (2/w)(sqrt(1+h^2)-h) with w = sqrt(k/m_eff) of the lightest body pair, "
                 "critical " +

@@ -457,10 +457,7 @@ KeyOrigins& KeyOrigins::taken_from(const std::string& key, const TableReader& ta
 
 InputError KeyOrigins::error(const ParameterError& e) const {
     const std::string& key = e.key();
-    // The DEM library's validators start their messages with the key ("width: ..."),
-    // which the location already names; it is not repeated.
-    const std::string what = e.what();
-    const std::string message = what.rfind(key + ": ", 0) == 0 ? what.substr(key.size() + 2) : what;
+    const std::string message = e.what(); // the location names the key
     for (const TableReader* t : given_)
         if (t->has(key))
             return t->error(key, message);

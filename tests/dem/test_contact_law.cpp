@@ -3,6 +3,7 @@
 #include "rockshed/dem/contact_law.hpp"
 #include "rockshed/dem/world.hpp"
 
+#include "error_key.hpp"
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/units.hpp"
 
@@ -75,12 +76,11 @@ TEST_SUITE("dem/contact_law") {
     TEST_CASE("material validation names the field") {
         ContactMaterial m;
         m.normal_stiffness = -1.0;
-        CHECK_THROWS_WITH_AS(validate(m), doctest::Contains("normal_stiffness: must be > 0 N/m"),
-                             rockshed::ParameterError);
+        CHECK_THROWS_WITH_AS(validate(m), "must be > 0 N/m, got -1", rockshed::ParameterError);
+        CHECK(rockshed::test::error_key([&] { validate(m); }) == "normal_stiffness");
         m = {};
         m.friction_coefficient = -0.1;
-        CHECK_THROWS_WITH_AS(validate(m), doctest::Contains("friction_coefficient"),
-                             rockshed::ParameterError);
+        CHECK(rockshed::test::error_key([&] { validate(m); }) == "friction_coefficient");
     }
 }
 

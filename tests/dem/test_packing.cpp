@@ -1,5 +1,6 @@
 #include "rockshed/dem/packing.hpp"
 
+#include "error_key.hpp"
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/units.hpp"
 
@@ -191,14 +192,14 @@ TEST_SUITE("dem/packing") {
     TEST_CASE("bad packing parameters are refused with the field named") {
         PackingParams p;
         p.d_max = 0.01;
-        CHECK_THROWS_WITH_AS(generate_packing(p),
-                             doctest::Contains("d_max: must be >= d_min = 0.02 m"),
+        CHECK_THROWS_WITH_AS(generate_packing(p), "must be >= d_min = 0.02 m, got 0.01",
                              rockshed::ParameterError);
+        CHECK(rockshed::test::error_key([&] { generate_packing(p); }) == "d_max");
         p = {};
         p.width = 0.1;
-        CHECK_THROWS_WITH_AS(generate_packing(p),
-                             doctest::Contains("width: must hold at least two"),
+        CHECK_THROWS_WITH_AS(generate_packing(p), doctest::Contains("must hold at least two"),
                              rockshed::ParameterError);
+        CHECK(rockshed::test::error_key([&] { generate_packing(p); }) == "width");
         p = {};
         p.time_step = 1e-3;
         CHECK_THROWS_WITH_AS(generate_packing(p), doctest::Contains("exceeds the stability limit"),

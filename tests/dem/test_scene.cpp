@@ -1,5 +1,6 @@
 #include "rockshed/dem/scene.hpp"
 
+#include "error_key.hpp"
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/units.hpp"
 #include "scene_fixtures.hpp"
@@ -71,25 +72,27 @@ TEST_SUITE("dem/scene") {
         SceneParams s = test::small_scene(LoadingMode::FreeFall, 5.0);
         s.block.profile = core::BlockProfile::flat(1.2);
         CHECK_THROWS_WITH_AS(check_scene(s, pk, ws),
-                             "width: the block (D = 1.2 m) is wider than the box W = 1 m minus two "
+                             "the block (D = 1.2 m) is wider than the box W = 1 m minus two "
                              "particles (0.92 m)",
                              ParameterError);
+        CHECK(test::error_key([&] { check_scene(s, pk, ws); }) == "width");
         s = test::small_scene(LoadingMode::FreeFall, 5.0);
         pk.thickness = 0.1;
-        CHECK_THROWS_WITH_AS(
-            check_scene(s, pk, ws),
-            "thickness: the cushion T = 0.1 m is thinner than 3 particles (3 d_max = 0.12 m)",
-            ParameterError);
+        CHECK_THROWS_WITH_AS(check_scene(s, pk, ws),
+                             "the cushion T = 0.1 m is thinner than 3 particles (3 d_max = 0.12 m)",
+                             ParameterError);
+        CHECK(test::error_key([&] { check_scene(s, pk, ws); }) == "thickness");
         pk = test::small_cushion_params();
         s.block.mass = -150.0;
         CHECK_THROWS_WITH_AS(check_scene(s, pk, ws),
-                             "mass: the block mass must be > 0 kg per metre, got -150",
-                             ParameterError);
+                             "the block mass must be > 0 kg per metre, got -150", ParameterError);
+        CHECK(test::error_key([&] { check_scene(s, pk, ws); }) == "mass");
         s = test::small_scene(LoadingMode::FreeFall, 5.0);
         s.min_size_ratio = 20.0;
         CHECK_THROWS_WITH_AS(check_scene(s, pk, ws),
                              doctest::Contains("D / d_max = 7.5 is below min_size_ratio = 20"),
                              ParameterError);
+        CHECK(test::error_key([&] { check_scene(s, pk, ws); }) == "d_max");
         s = test::small_scene(LoadingMode::FreeFall, 5.0);
         const std::vector<std::string> w = check_scene(s, pk, ws); // W = 1.0 m < 4 D = 1.2 m
         REQUIRE(w.size() == 1);
@@ -100,8 +103,9 @@ TEST_SUITE("dem/scene") {
         CHECK(default_cushion_width(1.0) == 5.0);
         CHECK(default_cushion_width(1.26) == Approx(5.1)); // 4 D = 5.04 m, rounded up
         CHECK(default_cushion_width(2.0) == Approx(8.0));  // 4 D exactly: not rounded up
-        CHECK_THROWS_WITH_AS(default_cushion_width(0.0),
-                             "width: the block width D must be > 0 m, got 0", ParameterError);
+        CHECK_THROWS_WITH_AS(default_cushion_width(0.0), "the block width D must be > 0 m, got 0",
+                             ParameterError);
+        CHECK(test::error_key([] { default_cushion_width(0.0); }) == "width");
         // Profile height + 0.15 m, at most T/2.
         const core::BlockProfile cap = core::BlockProfile::capped_cylinder(1.0, 0.8, 0.175);
         CHECK(default_end_penetration(cap, 0.9) == Approx(cap.profile_height() + 0.15));

@@ -1,6 +1,7 @@
 // The stages of a block scene: cells, boundary, placing the block, the probe, the stop rule.
 #include "dem/scene_run.hpp"
 
+#include "error_key.hpp"
 #include "rockshed/core/error.hpp"
 #include "scene_fixtures.hpp"
 
@@ -41,8 +42,8 @@ TEST_SUITE("dem/scene_run") {
         REQUIRE(n.x.size() == 1);
         CHECK(n.x[0].first == Approx(0.5));
         CHECK_THROWS_WITH_AS(observation_cells(0.15, 1.0, 0.2, 0.5, 0.3),
-                             "cell_size: the cushion holds fewer than two rows of cells",
-                             ParameterError);
+                             "the cushion holds fewer than two rows of cells", ParameterError);
+        CHECK(test::error_key([] { observation_cells(0.15, 1.0, 0.2, 0.5, 0.3); }) == "cell_size");
     }
 
     TEST_CASE("the boundary is found by role, whatever the positions") {
@@ -65,8 +66,9 @@ TEST_SUITE("dem/scene_run") {
         World none;
         none.add_body(grain);
         SceneLayout empty;
-        CHECK_THROWS_WITH_AS(find_boundary(none, empty),
-                             "packing: no base (no body with the role base)", ParameterError);
+        CHECK_THROWS_WITH_AS(find_boundary(none, empty), "no base (no body with the role base)",
+                             ParameterError);
+        CHECK(test::error_key([&] { find_boundary(none, empty); }) == "packing");
     }
 
     TEST_CASE("the block is placed `gap` above the highest grain under it, without overlap") {

@@ -1,5 +1,6 @@
 #include "rockshed/dem/time_step.hpp"
 
+#include "error_key.hpp"
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/units.hpp"
 #include "rockshed/dem/world.hpp"
@@ -73,16 +74,19 @@ TEST_SUITE("dem/time_step") {
     TEST_CASE("bad input is refused with the key named") {
         const ContactMass cm = contact_mass(make_clump(0.0, 0.0, 0.02, 0.0, 2650.0));
         CHECK_THROWS_WITH_AS(stable_time_step(ContactMaterial{}, cm, 1.5),
-                             "time_step_safety: must be in (0, 1], got 1.5",
-                             rockshed::ParameterError);
+                             "must be in (0, 1], got 1.5", rockshed::ParameterError);
+        CHECK(rockshed::test::error_key([&] { stable_time_step(ContactMaterial{}, cm, 1.5); }) ==
+              "time_step_safety");
         ContactMaterial bad;
         bad.normal_stiffness = 0.0;
-        CHECK_THROWS_WITH_AS(critical_time_step(bad, cm),
-                             doctest::Contains("normal_stiffness: must be > 0 N/m"),
+        CHECK_THROWS_WITH_AS(critical_time_step(bad, cm), doctest::Contains("must be > 0 N/m"),
                              rockshed::ParameterError);
+        CHECK(rockshed::test::error_key([&] { critical_time_step(bad, cm); }) ==
+              "normal_stiffness");
         CHECK_THROWS_WITH_AS(contact_mass(0.0, 1.0, 0.0, 0.01),
-                             doctest::Contains("mass: a body needs a mass and an inertia > 0"),
+                             doctest::Contains("a body needs a mass and an inertia > 0"),
                              rockshed::ParameterError);
+        CHECK(rockshed::test::error_key([] { contact_mass(0.0, 1.0, 0.0, 0.01); }) == "mass");
         CHECK_THROWS_AS(pair_coefficients(ContactMaterial{}, -1.0), rockshed::ParameterError);
     }
 }

@@ -1,5 +1,6 @@
 #include "rockshed/dem/world.hpp"
 
+#include "error_key.hpp"
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/units.hpp"
 
@@ -273,7 +274,7 @@ TEST_SUITE("dem/world") {
         CHECK_THROWS_WITH_AS(w.step(),
                              doctest::Contains("time step 0.001 s exceeds the stability limit"),
                              rockshed::ParameterError);
-        CHECK_THROWS_WITH_AS(w.step(), doctest::Contains("time_step"), rockshed::ParameterError);
+        CHECK(rockshed::test::error_key([&] { w.step(); }) == "time_step");
     }
 
     TEST_CASE("a blown-up run stops with a clear error") {
@@ -379,11 +380,10 @@ TEST_SUITE("dem/world") {
     TEST_CASE("bad settings are refused with the field named") {
         WorldSettings s;
         s.time_step = -1.0;
-        CHECK_THROWS_WITH_AS(World{s}, doctest::Contains("time_step: must be > 0 s"),
-                             rockshed::ParameterError);
+        CHECK_THROWS_WITH_AS(World{s}, "must be > 0 s, got -1", rockshed::ParameterError);
+        CHECK(rockshed::test::error_key([&] { World{s}; }) == "time_step");
         s = {};
         s.time_step_safety = 2.0;
-        CHECK_THROWS_WITH_AS(World{s}, doctest::Contains("time_step_safety"),
-                             rockshed::ParameterError);
+        CHECK(rockshed::test::error_key([&] { World{s}; }) == "time_step_safety");
     }
 }

@@ -92,9 +92,6 @@ TEST_SUITE("io/toml_reader") {
         // Anything else: the fallback table.
         CHECK(std::string(origins.error(ParameterError("gap", "must be < T/2")).what()) ==
               "c.toml:6: [dem.scene] gap: must be < T/2");
-        // A message that repeats its key does not repeat it after the location.
-        CHECK(std::string(origins.error(ParameterError("gap", "gap: must be < T/2")).what()) ==
-              "c.toml:6: [dem.scene] gap: must be < T/2");
         CHECK_THROWS_WITH_AS(
             rockshed::io::in_tables(origins, [] { throw ParameterError("mass", "too light"); }),
             "c.toml:2: [block] mass: too light", InputError);
