@@ -86,6 +86,44 @@ void add_lists(report::Document& doc, std::vector<std::string> choices,
     doc.add(report::notes_list(std::move(notes)));
 }
 
+// What the run derived rather than took from the case (docs/dem.md "Time step"): the
+// stability limit and the dashpots of the lightest pair of bodies, where a
+// constant-velocity run stops, and the cushion's size. `s` is the run's scene (the
+// free-fall run of a check or a calibration).
+report::Record derived_values(const DemRunCase& c, const dem::SceneInfo& s) {
+    const dem::DerivedParameters& d = s.derived;
+    auto significant = [](std::string label, const char* unit, const char* key) {
+        report::Column col = quantity(std::move(label), unit, key, 0);
+        col.precision = Precision::significant(4);
+        return col;
+    };
+    report::Record r{"Derived values", {}, show::all};
+    r.add(significant("critical time step of the lightest pair", "s", "critical_time_step_s"),
+          Cell::number(d.critical_time_step))
+        .add(significant("allowed time step (safety x critical)", "s", "stable_time_step_s"),
+             Cell::number(s.stable_time_step))
+        .add(significant("lightest free body", "kg", "lightest_body_mass_kg"),
+             Cell::number(d.lightest_body_mass))
+        .add(significant("normal dashpot c_n of the lightest pair", "N s/m",
+                         "normal_dashpot_N_s_m"),
+             Cell::number(d.normal_dashpot))
+        .add(significant("shear dashpot c_s of the lightest pair", "N s/m", "shear_dashpot_N_s_m"),
+             Cell::number(d.shear_dashpot));
+    if (d.end_penetration > 0.0)
+        r.add(quantity("end penetration of the constant-velocity run", "m", "end_penetration_m", 4),
+              Cell::number(d.end_penetration))
+            .add(text_column("end penetration automatic", "end_penetration_automatic"),
+                 Cell::flag(d.end_penetration_automatic));
+    r.add(quantity("cushion width W", "m", "cushion_width_m", 2), Cell::number(s.cushion_width))
+        .add(text_column("cushion width derived from D", "cushion_width_derived"),
+             Cell::flag(c.dem.width_derived))
+        .add(quantity("cushion thickness T", "m", "cushion_thickness_m", 3),
+             Cell::number(s.cushion_thickness))
+        .add(text_column("cushion thickness from [cushion]", "cushion_thickness_from_cushion"),
+             Cell::flag(c.dem.thickness_from_cushion));
+    return r;
+}
+
 std::vector<std::string> case_and_choices(const DemRunCase& c) {
     std::vector<std::string> l{fmt::format("case {}", c.model.file)};
     l.insert(l.end(), c.choices.begin(), c.choices.end());
@@ -327,6 +365,7 @@ report::Document dem_run_document(const DemRunCase& c, const dem::DemRunResult& 
         .add(text_column("", "packing_from_cache"), Cell::flag(pk.from_cache))
         .add(text_column("", "end_reason"), Cell::text(m.end_reason));
     doc.add(extra);
+    doc.add(derived_values(c, r.scene));
     std::vector<std::string> notes = m.notes;
     notes.push_back("peaks are taken from " + dem_smoothing_sentence(c.scene) +
                     " (seed paper Sect. 2.3)");
@@ -371,6 +410,7 @@ report::Document dem_calibration_document(const DemRunCase& c, const dem::WaveSp
         .plain("runtime_s", "runtime of all runs", cal.runtime_s, "s", 1);
     report::Document doc =
         frame("DEM calibration of the stress-wave velocity", version, q.record());
+    doc.add(derived_values(c, cal.free_fall.scene));
     doc.add(loading_runs_table(cal));
     if (search)
         doc.add(stiffness_search(*search));
@@ -415,6 +455,7 @@ report::Document check_document(const DemRunCase& c, const studies::CheckResult&
                r.calibration.wave_speed_loading, "m/s", 1)
         .plain("density_kg_m3", "rho (DEM cushion)", r.model.density, "kg/m3", 1);
     report::Document doc = frame("Analytical model vs DEM on the same scene", version, q.record());
+    doc.add(derived_values(c, r.dem.scene));
     doc.add(models_table(r));
     doc.add(report::Record{"",
                            {{text_column("", "best"),

@@ -104,6 +104,37 @@ TEST_SUITE("io/dem_run_report") {
         CHECK(has(impact_text(test::dem_case(), ReportFormat::Text), " 3387.7 kN/m\n"));
     }
 
+    TEST_CASE("derived values: time steps, dashpots, end penetration, how the cushion was sized") {
+        io::DemRunCase c = test::dem_case();
+        c.dem.width_derived = true;
+        dem::DemRunResult r = test::dem_result();
+        r.scene.cushion_width = 6.4;
+        r.scene.cushion_thickness = 0.9;
+        r.scene.derived.critical_time_step = 1.577e-4;
+        r.scene.derived.lightest_body_mass = 2.503;
+        r.scene.derived.normal_dashpot = 10010.0;
+        r.scene.derived.shear_dashpot = 5003.0;
+        const std::string json = io::dem_run_report(c, r, {}, ReportFormat::Json, "9.9");
+        CHECK(has(json, "\"critical_time_step_s\": 0.0001577,\n  \"stable_time_step_s\": 7.88e-05,"));
+        CHECK(has(json, "\"normal_dashpot_N_s_m\": 10010,\n  \"shear_dashpot_N_s_m\": 5003,"));
+        CHECK(has(json, "\"cushion_width_m\": 6.4,\n  \"cushion_width_derived\": true,"));
+        CHECK(has(json, "\"cushion_thickness_from_cushion\": false"));
+        CHECK_FALSE(has(json, "end_penetration")); // a free fall has none
+        const std::string text = io::dem_run_report(c, r, {}, ReportFormat::Text, "9.9");
+        CHECK(has(text, "Derived values\n  critical time step of the lightest pair"));
+        CHECK(has(text, "0.0001577 s\n"));
+        // A constant-velocity run: where it stops, and whether that was the automatic S.
+        c.scene.mode = dem::LoadingMode::ConstantVelocity;
+        r.scene.derived.end_penetration = 0.325;
+        r.scene.derived.end_penetration_automatic = true;
+        const std::string cv = io::dem_run_report(c, r, {}, ReportFormat::Json, "9.9");
+        CHECK(has(cv, "\"end_penetration_m\": 0.325,\n  \"end_penetration_automatic\": true,"));
+        // check and calibrate report those of their free-fall run.
+        CHECK(has(io::dem_calibration_report(c, calibration(), std::nullopt, ReportFormat::Json,
+                                             "9.9"),
+                  "\"critical_time_step_s\": 0,"));
+    }
+
     TEST_CASE("dem impact: a non-finite result is refused naming its key") {
         dem::DemRunResult r = test::dem_result();
         r.summary.force_ratio = std::numeric_limits<double>::quiet_NaN();
