@@ -1,4 +1,4 @@
-// Speed against error on the fixed set of scenes (issue 6), recorded in
+// Speed against error on the fixed set of scenes, recorded in
 // bench/results/speed_error.md and speed_error.svg:
 //   - the paper's type-2 scene, 2D, with the DEM at 2×, 1× and ½× the paper's grain size;
 //   - the standard 2 t weight, 3D, with the design formulas.

@@ -1,4 +1,4 @@
-// The DEM validation runs of docs/validation.md (issue 5): the seed paper's Sects. 3, 4
+// The DEM validation runs of docs/validation.md: the seed paper's Sects. 3, 4
 // and 5.2 reproduced on our cushion, written as CSV and Markdown tables and SVG
 // figures into docs/validation/. A program, not a test: the runs take about a minute.
 //
