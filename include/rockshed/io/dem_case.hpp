@@ -3,8 +3,9 @@
 // [dem.contact] and [dem.packing] — the embedded DEM's grains, contact law and the
 // packing of the cushion (seed paper Sect. 2, Table 1; docs/case-keys.md lists every key
 // with its unit and range). Every value is read through TableReader (errors name file,
-// line and key) and checked where it is read; the stability limit of both time steps
-// is checked here too, with the limit in the message.
+// line and key) against the schema's range; the cushion as a whole is checked by
+// dem::validate, its errors placed at the key's table; the stability limit of both
+// time steps (dem::stable_time_step) is checked here too, with the limit in the message.
 #include "rockshed/dem/packing.hpp"
 #include "rockshed/dem/world.hpp"
 

@@ -31,8 +31,9 @@ struct CalibrationSettings {
 
 /// One DEM scene with its analytical counterpart (SI).
 struct SceneCase {
-    /// The analytical model of the same block, impact velocity and cushion (the model's
-    /// density and Vσ are the case's; the check replaces them by the DEM's).
+    /// The analytical model of the same block, impact velocity and cushion, with the
+    /// case's density and Vσ (the check runs it on the DEM packing's density and with
+    /// each Vσ the DEM gives, beside this one).
     core::ImpactModel model;
     core::SolverSettings solver; ///< the model's integrator
     dem::SceneParams scene;      ///< the DEM run: block of discs, mode, velocity, read-outs
