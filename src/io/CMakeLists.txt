@@ -27,8 +27,7 @@ add_library(rockshed_io STATIC
   figures.cpp
   html_report.cpp
   vtk_writer.cpp
-  # workflows still in io (moving to rockshed::studies)
-  dem_check.cpp
+  # the files of the workflows (rockshed::studies): batch cases and speed-against-error scenes
   study_batch.cpp
   speed_error.cpp
   # files: the atomic writer and output sets, the packing cache
@@ -40,6 +39,6 @@ target_include_directories(rockshed_io
   PUBLIC ${PROJECT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rockshed_io
-  PUBLIC rockshed::core rockshed::dem tomlplusplus::tomlplusplus
+  PUBLIC rockshed::core rockshed::dem rockshed::studies tomlplusplus::tomlplusplus
   PRIVATE fmt::fmt rockshed::warnings)
 target_compile_definitions(rockshed_io PRIVATE ROCKSHED_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

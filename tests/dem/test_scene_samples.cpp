@@ -1,4 +1,5 @@
 // The read-outs of a block scene on series whose answer is known by construction.
+#include "error_key.hpp"
 #include "rockshed/dem/scene_samples.hpp"
 
 #include "rockshed/core/error.hpp"
@@ -333,8 +334,9 @@ TEST_SUITE("dem/scene_samples") {
         CHECK_FALSE(spread_half_width({0.0, 0.1, {0.0, 0.0}}, 0.1, 0.5));
         CHECK_FALSE(spread_half_width({0.0, 0.1, {1.0, -1.0}}, 0.1, 0.5));
         CHECK_THROWS_WITH_AS(spread_half_width(p, 0.35, 1.0),
-                             "fraction: the share of the force held must be in (0, 1), got 1",
+                             "the share of the force held must be in (0, 1), got 1",
                              ParameterError);
+        CHECK(test::error_key([&] { (void)spread_half_width(p, 0.35, 1.0); }) == "fraction");
         // The read-out: both half-widths of the force over static, both peak pressures.
         BaseProfile profile;
         profile.dynamic = p;

@@ -158,7 +158,7 @@ TEST_SUITE("io/compare_report") {
     TEST_CASE("a wave speed from the regression is shown with its origin and interval") {
         Case c = check_case();
         c.wave_speed = {"regression", 155.0, "data/seed_paper_table2.csv", "Sand", "Dc", 89.1, 94.9,
-                        215.0,        false};
+                        215.0,        false,    {}};
         c.model.wave_speed = 155.0;
         const CompareReport r = report_of(c);
         std::string origin;

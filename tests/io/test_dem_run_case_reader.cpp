@@ -175,14 +175,32 @@ TEST_SUITE("io/dem_run_case_reader") {
         }
     }
 
-    TEST_CASE("the calibration scenes: the case's block in free fall, a flat punch at v0") {
-        const io::DemRunCase c = run("");
-        const dem::CalibrationScenes s = io::calibration_scenes(c);
-        CHECK(s.free_fall.mode == dem::LoadingMode::FreeFall);
-        CHECK(s.loading.mode == dem::LoadingMode::ConstantVelocity);
-        CHECK(s.loading.velocity == 4.0);
-        CHECK(s.loading.block.profile.max_radius() == doctest::Approx(0.15));
-        CHECK(s.velocities == c.calibration.velocities);
-        CHECK(s.wave_speed_guess == 98.3);
+    TEST_CASE("the scene as the workflows take it: the case's model, scene, cushion, velocities") {
+        const io::DemRunCase c = run("mode = \"constant_velocity\"\nvelocity = 2.5\n");
+        const rockshed::studies::SceneCase s = io::scene_case(c);
+        CHECK(s.model.impact_velocity == 4.0);
+        CHECK(s.model.wave_speed == 98.3);
+        CHECK(s.scene.velocity == 2.5);
+        CHECK(s.scene.mode == dem::LoadingMode::ConstantVelocity);
+        CHECK(s.envelope.max_radius() == c.envelope.max_radius());
+        CHECK(dem::packing_key(s.packing) == dem::packing_key(c.dem.packing));
+        CHECK(s.world.time_step == c.dem.world.time_step);
+        CHECK(s.calibration.velocities == c.calibration.velocities);
+        CHECK(s.solver.rtol == c.model.solver.rtol);
+    }
+
+    TEST_CASE("dem pack and the runs size the same cushion: W and T from the block") {
+        std::string wide = model;
+        wide.replace(wide.find("diameter = 0.3"), 14, "diameter = 1.6");
+        wide.replace(wide.find("width = 1.0\n"), 12, "");
+        const std::string text =
+            wide + "[dem.scene]\nsurface_disc_diameter = 0.03\ncell_size = 0.05\n";
+        const io::DemCase cushion = io::read_dem_case_string(text, "w.toml");
+        const io::DemRunCase run_case = read_dem_run_case_string(text, "w.toml");
+        CHECK(dem::packing_key(cushion.packing) == dem::packing_key(run_case.dem.packing));
+        CHECK(cushion.width_derived);
+        CHECK(cushion.thickness_from_cushion);
+        CHECK(cushion.packing.width == doctest::Approx(6.4));
+        CHECK(cushion.packing.thickness == 0.2);
     }
 }

@@ -36,8 +36,8 @@ dem::WaveSpeedCalibration calibration() {
     return cal;
 }
 
-io::CheckRun run(io::CheckRunKind kind, double wave_speed, double l2) {
-    io::CheckRun r;
+studies::CheckRun run(studies::CheckRunKind kind, double wave_speed, double l2) {
+    studies::CheckRun r;
     r.kind = kind;
     r.wave_speed = wave_speed;
     r.model.summary.peak_force = 3.0e6;
@@ -45,14 +45,14 @@ io::CheckRun run(io::CheckRunKind kind, double wave_speed, double l2) {
     return r;
 }
 
-io::CheckResult check_result() {
-    io::CheckResult r;
+studies::CheckResult check_result() {
+    studies::CheckResult r;
     r.dem = test::dem_result();
     r.calibration = calibration();
     r.model.density = 2147.0;
-    r.runs = {run(io::CheckRunKind::Arrival, 326.3, 1.06),
-              run(io::CheckRunKind::LoadingFit, 122.0, 0.265),
-              run(io::CheckRunKind::Case, 98.3, 0.131)};
+    r.runs = {run(studies::CheckRunKind::Arrival, 326.3, 1.06),
+              run(studies::CheckRunKind::LoadingFit, 122.0, 0.265),
+              run(studies::CheckRunKind::Case, 98.3, 0.131)};
     r.best = 2;
     return r;
 }
@@ -211,6 +211,37 @@ TEST_SUITE("io/dem_run_report") {
         CHECK(has(impact_text(test::dem_case(), ReportFormat::Text), " 3387.7 kN/m\n"));
     }
 
+    TEST_CASE("derived values: time steps, dashpots, end penetration, how the cushion was sized") {
+        io::DemRunCase c = test::dem_case();
+        c.dem.width_derived = true;
+        dem::DemRunResult r = test::dem_result();
+        r.scene.cushion_width = 6.4;
+        r.scene.cushion_thickness = 0.9;
+        r.scene.derived.critical_time_step = 1.577e-4;
+        r.scene.derived.lightest_body_mass = 2.503;
+        r.scene.derived.normal_dashpot = 10010.0;
+        r.scene.derived.shear_dashpot = 5003.0;
+        const std::string json = io::dem_run_report(c, r, {}, ReportFormat::Json, "9.9");
+        CHECK(has(json, "\"critical_time_step_s\": 0.0001577,\n  \"stable_time_step_s\": 7.88e-05,"));
+        CHECK(has(json, "\"normal_dashpot_N_s_m\": 10010,\n  \"shear_dashpot_N_s_m\": 5003,"));
+        CHECK(has(json, "\"cushion_width_m\": 6.4,\n  \"cushion_width_derived\": true,"));
+        CHECK(has(json, "\"cushion_thickness_from_cushion\": false"));
+        CHECK_FALSE(has(json, "end_penetration")); // a free fall has none
+        const std::string text = io::dem_run_report(c, r, {}, ReportFormat::Text, "9.9");
+        CHECK(has(text, "Derived values\n  critical time step of the lightest pair"));
+        CHECK(has(text, "0.0001577 s\n"));
+        // A constant-velocity run: where it stops, and whether that was the automatic S.
+        c.scene.mode = dem::LoadingMode::ConstantVelocity;
+        r.scene.derived.end_penetration = 0.325;
+        r.scene.derived.end_penetration_automatic = true;
+        const std::string cv = io::dem_run_report(c, r, {}, ReportFormat::Json, "9.9");
+        CHECK(has(cv, "\"end_penetration_m\": 0.325,\n  \"end_penetration_automatic\": true,"));
+        // check and calibrate report those of their free-fall run.
+        CHECK(has(io::dem_calibration_report(c, calibration(), std::nullopt, ReportFormat::Json,
+                                             "9.9"),
+                  "\"critical_time_step_s\": 0,"));
+    }
+
     TEST_CASE("dem impact: a non-finite result is refused naming its key") {
         dem::DemRunResult r = test::dem_result();
         r.summary.force_ratio = std::numeric_limits<double>::quiet_NaN();
@@ -268,19 +299,12 @@ TEST_SUITE("io/dem_run_report") {
         CHECK(has(json, "the model has no reflected wave (docs/model.md)"));
         CHECK_FALSE(has(json, "design.md\""));
 
-        io::CheckResult no_arrival = check_result(); // e.g. the arrival was not found
+        studies::CheckResult no_arrival = check_result(); // e.g. the arrival was not found
         no_arrival.runs.erase(no_arrival.runs.begin());
         no_arrival.best = 1;
-        CHECK(no_arrival.run(io::CheckRunKind::Arrival) == nullptr);
+        CHECK(no_arrival.run(studies::CheckRunKind::Arrival) == nullptr);
         CHECK_FALSE(has(io::check_report(c, no_arrival, ReportFormat::Text, "9.9"),
                         "of the two DEM definitions"));
-    }
-
-    TEST_CASE("every run kind has its own name") {
-        using K = io::CheckRunKind;
-        CHECK(io::check_run_name(K::Arrival) == "arrival (DEM free fall, T/t_p)");
-        CHECK(io::check_run_name(K::LoadingFit) != io::check_run_name(K::LoadingAtImpact));
-        CHECK(io::check_run_name(K::Case) == "case [cushion] wave_speed");
     }
 
 } // TEST_SUITE
