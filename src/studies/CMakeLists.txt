@@ -8,6 +8,7 @@ add_library(rockshed_studies STATIC
   calibration.cpp
   batch.cpp
   speed_error.cpp
+  ensemble.cpp
 )
 add_library(rockshed::studies ALIAS rockshed_studies)
 target_include_directories(rockshed_studies
