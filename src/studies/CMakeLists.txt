@@ -1,5 +1,6 @@
 # rockshed::studies — the workflows over the model and the DEM (the model-against-DEM
-# check, the Vσ calibration, the batch and its sweeps, speed against error) as
+# check, the Vσ calibration, the batch and its sweeps, speed against error, the
+# thickness study of the slab load) as
 # functions over structs that return result structs. Depends on core and dem only: it
 # never parses, prints, writes files or exits.
 add_library(rockshed_studies STATIC
@@ -9,6 +10,7 @@ add_library(rockshed_studies STATIC
   batch.cpp
   speed_error.cpp
   ensemble.cpp
+  slab_study.cpp
 )
 add_library(rockshed::studies ALIAS rockshed_studies)
 target_include_directories(rockshed_studies

@@ -2,5 +2,5 @@
 # cushion (1.0 m × 0.2 m, the paper's grains) packed once per executable.
 rockshed_add_test_suite(test_studies
   SOURCES test_scene_case.cpp test_check.cpp test_calibration.cpp test_batch.cpp
-          test_speed_error.cpp test_ensemble.cpp
+          test_speed_error.cpp test_ensemble.cpp test_slab_study.cpp
   LIBS rockshed::studies)
