@@ -23,3 +23,5 @@ rockshed_add_benchmark(bench_dem_impact LIBS rockshed::io)
 rockshed_add_benchmark(bench_speed_error LIBS rockshed::io rockshed::plot)
 # The DEM validation runs of docs/validation.md (its tables and figures).
 rockshed_add_benchmark(validation_runs LIBS rockshed::io rockshed::plot)
+# The thickness study of the load on the slab (docs/slab-load.md, docs/slab/).
+rockshed_add_benchmark(slab_study LIBS rockshed::io rockshed::plot CLI11::CLI11)
