@@ -63,7 +63,7 @@ TEST_SUITE("studies/slab_study") {
         CHECK(studies::slab_study_scenes(true).size() == 4);
     }
 
-    TEST_CASE("the pulse ratio spans short to long; the added blocks penetrate less than T/2") {
+    TEST_CASE("the pulse ratio spans short to long, and the added blocks penetrate less than T/2") {
         const studies::SlabStudySettings settings;
         double lowest = 1e9, highest = 0.0;
         for (const auto& s : studies::slab_study_scenes()) {
