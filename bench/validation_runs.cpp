@@ -10,6 +10,7 @@
 #include "rockshed/io/output_file.hpp"
 #include "rockshed/plot/figure.hpp"
 #include "rockshed/studies/check.hpp"
+#include "rockshed/studies/ensemble.hpp"
 
 #include <fmt/format.h>
 
@@ -235,10 +236,14 @@ int main(int argc, char** argv) {
             }
             pF.series.push_back(series(fmt::format("V0 = {:g} m/s", v0), S, F));
             pV.series.push_back(series(fmt::format("V0 = {:g} m/s", v0), S, V));
+            const bool window = r.summary.loading_samples > 0; // before the reflection
             md += fmt::format(
-                "| {:g} | {:.0f} | {:.0f} | {:.0f} | {:.1f} | {:.0f} | {:.2f} | {:.1f} |\n", v0,
-                at(0.10), at(0.15), at(0.25), r.summary.wave_speed_loading,
+                "| {:g} | {:.0f} | {:.0f} | {:.0f} | {} | {:.0f} | {:.2f} | {:.1f} |\n", v0,
+                at(0.10), at(0.15), at(0.25),
+                window ? fmt::format("{:.1f}", r.summary.wave_speed_loading) : "– (none)",
                 r.summary.wave_speed_arrival, r.summary.max_overlap_ratio, r.summary.runtime_s);
+            if (!window)
+                continue;
             vs.push_back(v0);
             ss.push_back(r.summary.loading_stress);
         }
@@ -265,12 +270,13 @@ int main(int argc, char** argv) {
                          380},
             out_dir + "/fig8_loading_curves.svg");
         const dem::StressVelocityFit f = dem::fit_stress_velocity(vs, ss);
-        md += fmt::format("\nσ = F/A'(S) on the rising part (S >= 2 d_max, before 2 t_p) against "
-                          "V0, through the origin: "
+        md += fmt::format("\nσ = F/A'(S) on the rising part (S >= 2 d_max, before the return "
+                          "of the reflected wave 2T/(T/t_p) − w/2) against V0, through the "
+                          "origin, over the {} runs with a window: "
                           "{:.0f} kPa·s/m, Vσ = {:.1f} m/s (line with intercept: R² = {:.3f}). "
                           "Free fall from H = 20 m: "
                           "peak {:.0f} kN/m at S = {:.3f} m.\n\n",
-                          f.slope_origin / 1e3, f.slope_origin / rep.interior.dry_density,
+                          vs.size(), f.slope_origin / 1e3, f.slope_origin / rep.interior.dry_density,
                           f.r_squared, u::to_kN(ffr.summary.peak_impact_force), [&] {
                               for (const auto& x : ffr.samples)
                                   if (x.time >= ffr.summary.time_to_peak)
@@ -279,60 +285,126 @@ int main(int argc, char** argv) {
                           }());
     }
 
-    // --- Sect. 5.2: types 1–3, 2000 kg/m, 28 m/s: model against DEM (Fig. 14) ---------
+    // --- Sect. 5.2: calibrate on type 2 at 28 m/s over seeds, predict the others -------
     {
-        md += "## Sect. 5.2: types 1-3, 2000 kg/m, 28 m/s (Fig. 14)\n\n| type | Vσ used | Vσ [m/s] "
-              "| DEM peak [kN/m] | model peak "
-              "[kN/m] | peak error [%] | time-to-peak error [ms] | first-wave L2 error [%] | "
-              "penetration error [%] | DEM "
-              "runtime [s] | model runtime [ms] |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+        const studies::PackingSource packings = io::packing_source(type2, cache_dir, false);
+        const auto progress = [](const std::string& s) {
+            fmt::print(stderr, "validation: {}\n", s);
+        };
+        const studies::CheckResult chk =
+            studies::run_check(io::scene_case(type2), packings, 0, progress);
+        const studies::CalibrationResult& cal = chk.calibration;
+        md += fmt::format("## Sect. 5.2: Vσ of type 2 at 28 m/s over {} packing seeds\n\n| "
+                          "definition | Vσ mean ± sd [m/s] | 95 % interval [m/s] | seeds [m/s] | "
+                          "score [%] | peak error vs mean DEM [%] | L2 vs mean DEM [%] "
+                          "|\n|---|---|---|---|---|---|---|\n",
+                          cal.seeds.size());
+        for (const studies::DefinitionScore& d : cal.definitions) {
+            std::string values;
+            for (const double v : d.wave_speed.values)
+                values += fmt::format("{}{:.1f}", values.empty() ? "" : " / ", v);
+            md += fmt::format("| {}{} | {:.1f} ± {:.1f} | {:.1f}–{:.1f} | {} | {:.1f} | {:+.1f} | "
+                              "{:.1f} |\n",
+                              dem::definition_keyword(d.definition),
+                              &d == &cal.recommendation() ? " (recommended)" : "",
+                              d.wave_speed.mean, d.wave_speed.stddev, d.wave_speed.interval_low,
+                              d.wave_speed.interval_high, values, 100.0 * d.score,
+                              100.0 * d.against_mean.peak_force_error,
+                              100.0 * d.against_mean.first_wave_l2_error);
+        }
+        md += fmt::format("\nDEM peak over the seeds: {:.0f} ± {:.0f} kN/m (seeds {}). Waveform "
+                          "fits per seed (Vσ, L2 at the optimum, at −10 % and +10 %):",
+                          u::to_kN(cal.peak_force.mean), u::to_kN(cal.peak_force.stddev), [&] {
+                              std::string v;
+                              for (const double x : cal.peak_force.values)
+                                  v += fmt::format("{}{:.0f}", v.empty() ? "" : " / ", u::to_kN(x));
+                              return v;
+                          }());
+        for (const studies::SeedCalibration& sd : cal.runs)
+            md += fmt::format(" seed {}: {:.1f} m/s, {:.1f} / {:.1f} / {:.1f} %;", sd.seed,
+                              sd.waveform.wave_speed, 100.0 * sd.waveform.l2_error,
+                              100.0 * sd.waveform.l2_below, 100.0 * sd.waveform.l2_above);
+        md += "\n\nLoading runs (flat punch), per seed: v, window, Vσ, S range:";
+        for (const studies::SeedCalibration& sd : cal.runs)
+            for (const dem::LoadingPoint& lp : sd.calibration.loading)
+                md +=
+                    lp.samples > 0
+                        ? fmt::format(" s{} {:.0f} m/s {} {:.1f} m/s S {:.3f}–{:.3f} m;", sd.seed,
+                                      lp.velocity, lp.plateau ? "plateau" : "rising", lp.wave_speed,
+                                      lp.window_start_penetration, lp.window_end_penetration)
+                        : fmt::format(" s{} {:.0f} m/s none;", sd.seed, lp.velocity);
+        md += "\n\n";
+
+        const std::vector<std::string> files{
+            "examples/dem_paper_5_2_type1.toml",     "examples/dem_paper_5_2_type2.toml",
+            "examples/dem_paper_5_2_type3.toml",     "examples/dem_paper_3_flat_D0.5.toml",
+            "examples/dem_paper_3_flat_D1.0.toml",   "examples/dem_paper_3_flat_D1.5.toml",
+            "examples/dem_paper_3_flat_D2.0.toml",   "docs/validation/cases/type2_v14.toml",
+            "docs/validation/cases/type2_v20.toml",  "docs/validation/cases/type2_m1000.toml",
+            "docs/validation/cases/type2_m4000.toml"};
+        std::vector<io::DemRunCase> cases;
+        std::vector<studies::SceneCase> scenes;
+        for (const std::string& f : files) {
+            cases.push_back(io::read_dem_run_case_file(f));
+            scenes.push_back(io::scene_case(cases.back()));
+        }
+        const double vs = cal.recommendation().wave_speed.mean;
+        const std::vector<studies::Prediction> pred =
+            studies::predict_scenes(scenes, vs, cal.seeds.size(), packings, 0, progress);
+        md += fmt::format(
+            "## Cross-validation: Vσ = {:.1f} m/s ({}, calibrated on type 2 at 28 m/s) "
+            "predicting each scene's DEM (mean over {} seeds)\n\n| scene | v0 [m/s] | M [kg/m] | "
+            "DEM peak mean ± sd [kN/m] | model peak [kN/m] | peak error [%] | first-wave L2 [%] "
+            "| time-to-peak error [ms] | DEM second wave "
+            "|\n|---|---|---|---|---|---|---|---|---|\n",
+            vs, dem::definition_keyword(cal.recommendation().definition), cal.seeds.size());
         std::vector<plot::Panel> panels;
-        std::string wave = "type,source,t_s,force_N\n";
-        for (int type = 1; type <= 3; ++type) {
-            const io::DemRunCase c =
-                io::read_dem_run_case_file(fmt::format("examples/dem_paper_5_2_type{}.toml", type));
-            const studies::CheckResult r =
-                studies::run_check(io::scene_case(c), studies::fixed_packing(pk));
-            plot::Panel p{
-                fmt::format("type {}", type), "time t [ms]", "F_f [kN/m]", {}, {}, false, false};
-            std::vector<double> t, f;
-            for (const auto& x : r.dem.samples) {
+        std::string wave = "scene,source,t_s,force_N\n";
+        for (std::size_t i = 0; i < pred.size(); ++i) {
+            const studies::Prediction& p = pred[i];
+            const std::string name = std::filesystem::path(files[i]).stem().string();
+            md += fmt::format(
+                "| {} | {:.1f} | {:.0f} | {:.0f} ± {:.0f} | {:.0f} | {:+.1f} | {:.1f} | {:+.2f} | "
+                "{} |\n",
+                name, scenes[i].scene.velocity, scenes[i].model.mass,
+                u::to_kN(p.dem.peak_force.mean), u::to_kN(p.dem.peak_force.stddev),
+                u::to_kN(p.model.model.summary.peak_force), 100.0 * p.model.peak_force_error,
+                100.0 * p.model.first_wave_l2_error, u::to_ms(p.model.time_to_peak_error),
+                p.second_wave_seeds > 0
+                    ? fmt::format("{:.0f} kN/m at {:.1f} ms ({}/{} seeds)",
+                                  u::to_kN(p.second_wave_peak), u::to_ms(p.second_wave_time),
+                                  p.second_wave_seeds, p.dem.runs.size())
+                    : "none");
+            if (i > 2)
+                continue; // Fig. 14: types 1–3
+            plot::Panel panel{
+                fmt::format("type {}", i + 1), "time t [ms]", "F_f [kN/m]", {}, {}, false, false};
+            std::vector<double> t, f, mt, mf;
+            for (const auto& x : p.dem.mean.samples) {
                 t.push_back(u::to_ms(x.time));
                 f.push_back(u::to_kN(x.impact_force_avg));
-                wave += fmt::format("{},DEM,{},{}\n", type, x.time, x.impact_force_avg);
+                wave += fmt::format("{},DEM mean,{},{}\n", name, x.time, x.impact_force_avg);
             }
-            p.series.push_back(series("DEM (1 ms moving average)", t, f));
-            for (const studies::CheckRun& run : r.runs) {
-                md += fmt::format("| {} | {} | {:.1f} | {:.0f} | {:.0f} | {:.1f} | {:.2f} | {:.1f} "
-                                  "| {:.1f} | {:.2f} | {:.2f} |\n",
-                                  type, studies::check_run_name(run.kind), run.wave_speed,
-                                  u::to_kN(r.dem.summary.peak_impact_force),
-                                  u::to_kN(run.model.summary.peak_force),
-                                  100.0 * run.peak_force_error, u::to_ms(run.time_to_peak_error),
-                                  100.0 * run.first_wave_l2_error, 100.0 * run.penetration_error,
-                                  r.dem.summary.runtime_s, u::to_ms(run.runtime_s));
-                std::vector<double> mt, mf;
-                for (const auto& w : run.model.waveform) {
-                    if (w.time > 0.06)
-                        break;
-                    mt.push_back(u::to_ms(w.time));
-                    mf.push_back(u::to_kN(w.force));
-                    wave += fmt::format("{},model Vsigma={:.1f},{},{}\n", type, run.wave_speed,
-                                        w.time, w.force);
-                }
-                p.series.push_back(series(fmt::format("model, Vσ = {:.1f} m/s", run.wave_speed), mt,
-                                          mf, plot::Series::Style::Dashed));
+            for (const auto& w : p.model.model.waveform) {
+                if (w.time > 0.06)
+                    break;
+                mt.push_back(u::to_ms(w.time));
+                mf.push_back(u::to_kN(w.force));
+                wave += fmt::format("{},model Vsigma={:.1f},{},{}\n", name, vs, w.time, w.force);
             }
-            md += fmt::format("| {} | best: {} | | | | | | | | | |\n", type,
-                              studies::check_run_name(r.runs[r.best].kind));
-            panels.push_back(p);
-            fmt::print(stderr, "validation: type {}: DEM arrival {:.1f} m/s, loading {:.1f} m/s\n",
-                       type, r.dem.summary.wave_speed_arrival, r.calibration.wave_speed_loading);
+            panel.series.push_back(series(
+                fmt::format("DEM, mean of {} seeds (1 ms moving average)", p.dem.runs.size()), t,
+                f));
+            panel.series.push_back(series(fmt::format("model, Vσ = {:.1f} m/s", vs), mt, mf,
+                                          plot::Series::Style::Dashed));
+            panels.push_back(panel);
         }
         write("sect5_2_waveforms.csv", wave);
-        write_figure(plot::Figure{"Seed paper Fig. 14 reproduced: DEM against the analytical model",
-                                  panels, 900, 300},
-                     out_dir + "/fig14_model_vs_dem.svg");
+        write_figure(
+            plot::Figure{"Seed paper Fig. 14 reproduced: the DEM (mean over seeds) against "
+                         "the model calibrated on type 2",
+                         panels, 900, 300},
+            out_dir + "/fig14_model_vs_dem.svg");
     }
     md += fmt::format("\nTotal runtime {:.0f} s.\n",
                       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());

@@ -1,9 +1,11 @@
-// rockshed check CASE.toml: the analytical model against the DEM on the same scene
-// (seed paper Sect. 5.2, Fig. 14): speed against error.
+// rockshed check CASE.toml [--against CASE2 ...]: the analytical model against the DEM
+// on the same scene (seed paper Sect. 5.2, Fig. 14) with each definition of Vσ over
+// packing seeds, and the recommended Vσ of CASE predicting the DEM of other scenes.
 #include "commands.hpp"
 
 #include "rockshed/core/units.hpp"
 #include "rockshed/io/dem_run.hpp"
+#include "rockshed/io/dem_run_report.hpp"
 #include "rockshed/io/figures.hpp"
 #include "rockshed/io/output_file.hpp"
 #include "rockshed/plot/figure.hpp"
@@ -13,6 +15,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <vector>
 
 namespace rockshed::cli {
 
@@ -25,36 +28,62 @@ struct CheckOptions {
     std::string cache_dir;
     bool no_cache = false;
     bool quiet = false;
-    std::string plot_file; ///< overlay of the waveforms (.svg, .png, .pdf), optional
+    std::string plot_file;            ///< overlay of the waveforms (.svg, .png, .pdf), optional
+    std::size_t seeds = 0;            ///< packing seeds; 0 = the case's ([dem.calibration] seeds)
+    unsigned jobs = 0;                ///< threads; 0 = all cores
+    std::vector<std::string> against; ///< cases predicted by the recommended Vσ
 };
 
+void print_case_notes(const io::DemRunCase& c, bool quiet) {
+    if (quiet)
+        return;
+    for (const std::string& s : c.choices)
+        fmt::print(stderr, "rockshed check: {}\n", s);
+    for (const std::string& w : c.warnings)
+        fmt::print(stderr, "rockshed: warning: {}: {}\n", c.model.file, w);
+}
+
 void run_check(const CheckOptions& opt) {
-    if (!opt.plot_file.empty()) plot::format_of(opt.plot_file); // refuse a bad name before running
-    const io::DemRunCase c = io::read_dem_run_case_file(opt.case_file);
-    if (!opt.quiet) {
-        for (const std::string& s : c.choices)
-            fmt::print(stderr, "rockshed check: {}\n", s);
-        for (const std::string& w : c.warnings)
-            fmt::print(stderr, "rockshed: warning: {}\n", w);
+    if (!opt.plot_file.empty())
+        plot::format_of(opt.plot_file); // refuse a bad name before running
+    io::DemRunCase c = io::read_dem_run_case_file(opt.case_file);
+    if (opt.seeds > 0)
+        c.calibration.seeds = opt.seeds;
+    print_case_notes(c, opt.quiet);
+    // Every case is read (and refused) before any run starts.
+    std::vector<io::DemRunCase> others;
+    for (const std::string& path : opt.against) {
+        others.push_back(io::read_dem_run_case_file(path));
+        print_case_notes(others.back(), opt.quiet);
     }
     dem::ProgressCallback pack;
-    if (!opt.quiet)
+    studies::StudyProgress progress;
+    if (!opt.quiet) {
         pack = [](const dem::PackingProgress& p) {
             fmt::print(stderr, "rockshed check: packing {:7} t = {:5.2f} s\n", p.phase, p.time);
         };
-    dem::RunCallbacks cb;
-    if (!opt.quiet)
-        cb.progress = [](const dem::RunProgress& p) {
-            fmt::print(stderr,
-                       "rockshed check: DEM t = {:6.1f} ms  S = {:6.3f} m  v = {:7.2f} m/s\n",
-                       units::to_ms(p.time), p.penetration, p.velocity);
-        };
-    const studies::CheckResult r = studies::run_check(
-        io::scene_case(c), io::packing_source(c, opt.cache_dir, opt.no_cache, pack), cb);
+        progress = [](const std::string& s) { fmt::print(stderr, "rockshed check: {}\n", s); };
+    }
+    // The packings of every scene come through the first case's cache.
+    const studies::PackingSource packings =
+        io::packing_source(c, opt.cache_dir, opt.no_cache, pack);
+    const studies::CheckResult r =
+        studies::run_check(io::scene_case(c), packings, opt.jobs, progress);
+    std::vector<io::NamedPrediction> predicted;
+    if (!others.empty()) {
+        std::vector<studies::SceneCase> scenes;
+        for (const io::DemRunCase& o : others)
+            scenes.push_back(io::scene_case(o));
+        std::vector<studies::Prediction> p =
+            studies::predict_scenes(scenes, r.calibration.recommendation().wave_speed.mean,
+                                    c.calibration.seeds, packings, opt.jobs, progress);
+        for (std::size_t i = 0; i < p.size(); ++i)
+            predicted.push_back({others[i].model.file, std::move(p[i])});
+    }
     io::OutputSet outputs;
     if (!opt.plot_file.empty())
         add_figure(outputs, io::check_figure(c, r), opt.plot_file);
-    outputs.add(opt.output, io::check_report(c, r, opt.format, ROCKSHED_VERSION));
+    outputs.add(opt.output, io::check_report(c, r, opt.format, ROCKSHED_VERSION, predicted));
     outputs.commit();
 }
 
@@ -63,7 +92,8 @@ void run_check(const CheckOptions& opt) {
 void setup_check(CLI::App& app) {
     auto opt = std::make_shared<CheckOptions>();
     CLI::App* sub = app.add_subcommand(
-        "check", "Analytical model against the DEM on the same scene (Vsigma both ways)");
+        "check", "Analytical model against the DEM on the same scene (Vsigma by three "
+                 "definitions over packing seeds; --against: cross-validation)");
     sub->add_option("case", opt->case_file, "case file (TOML, SI units) with [dem] tables")
         ->required()
         ->check(CLI::ExistingFile);
@@ -73,7 +103,18 @@ void setup_check(CLI::App& app) {
     sub->add_flag("--no-cache", opt->no_cache,
                   "generate the packing, do not read or write the cache");
     sub->add_flag("-q,--quiet", opt->quiet, "no progress on stderr");
-    sub->add_option("-p,--plot", opt->plot_file, "overlay of the DEM's and the model's waveforms (.svg, .png, .pdf)");
+    sub->add_option("-p,--plot", opt->plot_file,
+                    "overlay of the DEM's and the model's waveforms (.svg, .png, .pdf)");
+    sub->add_option("--seeds", opt->seeds,
+                    "packing seeds from [dem] seed (default: [dem.calibration] seeds, 3)")
+        ->check(CLI::Range(std::size_t{1}, std::size_t{100}));
+    sub->add_option("-j,--jobs", opt->jobs,
+                    "threads (default: all cores); any gives the same "
+                    "results")
+        ->check(CLI::Range(0u, 1024u));
+    sub->add_option("--against", opt->against,
+                    "cross-validation: predict these cases' DEM with the recommended Vsigma")
+        ->check(CLI::ExistingFile);
     sub->callback([opt] { run_check(*opt); });
 }
 

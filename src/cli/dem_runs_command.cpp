@@ -41,7 +41,10 @@ struct DemCalibrateOptions {
     std::string cache_dir;
     bool no_cache = false;
     double target = 0.0;    ///< [m/s]; 0 = none (or the case's)
-    std::string definition; ///< arrival | loading (overrides the case)
+    std::string definition; ///< arrival | loading | waveform (overrides the case)
+    std::size_t seeds = 0;  ///< packing seeds; 0 = the case's ([dem.calibration] seeds)
+    unsigned jobs = 0;      ///< threads; 0 = all cores
+    std::string emit_toml;  ///< the [cushion] wave_speed line to this file
     bool quiet = false;
 };
 
@@ -146,19 +149,29 @@ void run_dem_calibrate(const DemCalibrateOptions& opt) {
     if (opt.target > 0.0)
         c.calibration.target_wave_speed = opt.target;
     if (!opt.definition.empty())
-        c.calibration.definition = opt.definition == "arrival" ? dem::WaveSpeedDefinition::Arrival
-                                                               : dem::WaveSpeedDefinition::Loading;
+        c.calibration.definition = io::wave_speed_definition(opt.definition);
+    if (opt.seeds > 0)
+        c.calibration.seeds = opt.seeds;
     print_choices(c, opt.quiet);
     dem::CalibrationCallbacks cb;
-    if (!opt.quiet)
+    studies::StudyProgress progress;
+    if (!opt.quiet) {
         cb.stage = [](const std::string& s) {
+            fmt::print(stderr, "rockshed dem calibrate: k_n search: {}\n", s);
+        };
+        progress = [](const std::string& s) {
             fmt::print(stderr, "rockshed dem calibrate: {}\n", s);
         };
+    }
     const studies::CalibrationResult r = studies::run_calibration(
         io::scene_case(c),
-        io::packing_source(c, opt.cache_dir, opt.no_cache, pack_progress(opt.quiet)), cb);
-    emit(io::dem_calibration_report(c, r.calibration, r.search, opt.format, ROCKSHED_VERSION),
-         opt.output);
+        io::packing_source(c, opt.cache_dir, opt.no_cache, pack_progress(opt.quiet)), opt.jobs,
+        progress, cb);
+    io::OutputSet outputs;
+    if (!opt.emit_toml.empty())
+        outputs.add(opt.emit_toml, io::calibration_toml(c, r, ROCKSHED_VERSION));
+    outputs.add(opt.output, io::dem_calibration_report(c, r, opt.format, ROCKSHED_VERSION));
+    outputs.commit();
 }
 
 } // namespace
@@ -203,8 +216,9 @@ void setup_dem_runs(CLI::App& app) {
     {
         auto opt = std::make_shared<DemCalibrateOptions>();
         CLI::App* sub = dem->add_subcommand(
-            "calibrate", "Stress-wave velocity of the case's DEM cushion, both definitions; "
-                         "with --target-wave-speed, the k_n that gives it");
+            "calibrate", "Stress-wave velocity of the case's DEM cushion by three definitions "
+                         "over packing seeds, and the one recommended for the model; with "
+                         "--target-wave-speed, the k_n that gives it");
         sub->add_option("case", opt->case_file, "case file (TOML, SI units) with [dem] tables")
             ->required()
             ->check(CLI::ExistingFile);
@@ -212,8 +226,17 @@ void setup_dem_runs(CLI::App& app) {
                         "target Vsigma [m/s]: iterate k_n (k_s at a fixed ratio)")
             ->check(CLI::PositiveNumber);
         sub->add_option("--definition", opt->definition,
-                        "which Vsigma the target means: arrival | loading")
-            ->check(CLI::IsMember({"arrival", "loading"}));
+                        "which Vsigma the target means: arrival | loading | waveform")
+            ->check(CLI::IsMember({"arrival", "loading", "waveform"}));
+        sub->add_option("--seeds", opt->seeds,
+                        "packing seeds from [dem] seed (default: [dem.calibration] seeds, 3)")
+            ->check(CLI::Range(std::size_t{1}, std::size_t{100}));
+        sub->add_option("-j,--jobs", opt->jobs,
+                        "threads (default: all cores); any gives the same results")
+            ->check(CLI::Range(0u, 1024u));
+        sub->add_option("--emit-toml", opt->emit_toml,
+                        "write the recommended [cushion] wave_speed line, with its provenance, "
+                        "to this file");
         add_format_option(*sub, opt->format);
         sub->add_option("-o,--output", opt->output,
                         "write the report to this file instead of stdout");

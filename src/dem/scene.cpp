@@ -177,6 +177,33 @@ void copy_peaks(DemRunSummary& sum, const PeakReadout& r) {
     sum.rebound_velocity = r.rebound_velocity;
 }
 
+// Why a run has no plateau of full engagement, for its warning.
+std::string loading_shortfall_text(const DemRunSummary& sum, double full_engagement) {
+    const std::string bound = "the wave reflected from the base is back at t = 2T/c - w/2 = " +
+                              num(units::to_ms(sum.loading_return_time), 3) +
+                              " ms (c = T/t_p = " + num(sum.wave_speed_arrival, 4) + " m/s)";
+    switch (sum.loading_shortfall) {
+    case LoadingShortfall::None:
+        return "";
+    case LoadingShortfall::NoArrival:
+        return "no arrival at the base: the loading window cannot be closed before the "
+               "reflected wave, no loading wave speed";
+    case LoadingShortfall::EngagedLate:
+        return "no plateau: full engagement (S >= " + num(full_engagement, 3) +
+               " m) at t = " + num(units::to_ms(sum.loading_engagement_time), 3) + " ms, " + bound +
+               "; the loading wave speed is the mean over the rising part (S >= 2 d_max)";
+    case LoadingShortfall::NeverEngaged:
+        return "no plateau: S never reached full engagement (" + num(full_engagement, 3) +
+               " m) before " + bound +
+               "; the loading wave speed is the mean over the rising part (S >= 2 d_max)";
+    case LoadingShortfall::NoSamples:
+        return "no loading wave speed: not even the rising part (S >= 2 d_max) is reached "
+               "before " +
+               bound;
+    }
+    return "";
+}
+
 // Both definitions of Vσ (seed paper Sect. 2.4 and Sects. 3–4), with what they say.
 void read_wave_speeds(DemRunSummary& sum, const detail::SteppedRun& run,
                       const std::vector<DemSample>& samples, const SceneParams& p,
@@ -186,6 +213,7 @@ void read_wave_speeds(DemRunSummary& sum, const detail::SteppedRun& run,
     sum.arrival_found = arrival.found;
     sum.arrival_time = arrival.time;
     sum.wave_speed_arrival = arrival_wave_speed(arrival, sum.layer_thickness);
+    sum.wave_speed_arrival_contact_level = arrival_wave_speed(arrival, sum.contact_level);
     if (!(sum.arrival_found && sum.arrival_time > 0.0))
         sum.warnings.push_back("the transmitted force never rose " +
                                num(p.arrival_threshold / 1e3) +
@@ -193,26 +221,36 @@ void read_wave_speeds(DemRunSummary& sum, const detail::SteppedRun& run,
     LoadingSpec spec;
     spec.density = info.density;
     spec.layer_thickness = sum.layer_thickness;
+    spec.reflection_speed = sum.wave_speed_arrival; // the reflection crosses at the arrival speed
     spec.full_engagement = envelope.profile_height() + d_max;
     spec.rising_start = 2.0 * d_max;
     // In free fall only v >= v0/2: slower, the static bearing and the reflected wave
     // dominate F and the ratio F/(ρ v A') is no longer the dynamic stress.
     spec.min_velocity = p.mode == LoadingMode::FreeFall ? 0.5 * p.velocity : 1e-12;
     spec.average_window = p.average_window;
-    spec.output_interval = p.output_interval;
     const LoadingReadout loading = read_loading(samples, envelope, spec);
     sum.wave_speed_loading = loading.mean.wave_speed;
     sum.loading_stress = loading.mean.stress;
+    sum.loading_samples = loading.mean.count;
     sum.loading_window_start = loading.mean.start;
     sum.loading_window_end = loading.mean.end;
+    sum.loading_window_start_penetration = loading.mean.start_penetration;
+    sum.loading_window_end_penetration = loading.mean.end_penetration;
+    sum.loading_return_time = loading.return_time;
+    sum.loading_engagement_time = loading.engagement_time;
     sum.loading_plateau = loading.plateau;
-    if (!sum.loading_plateau)
-        sum.notes.push_back(
-            "no plateau of full engagement before the reflected wave: the loading wave speed is "
-            "the mean of F/(rho v A'(S)) over the rising part (S >= 2 d_max)");
+    sum.loading_shortfall = loading.shortfall;
+    if (!sum.loading_plateau && p.mode == LoadingMode::ConstantVelocity)
+        sum.warnings.push_back(loading_shortfall_text(sum, spec.full_engagement));
+    else if (!sum.loading_plateau)
+        sum.notes.push_back(loading_shortfall_text(sum, spec.full_engagement));
+    if (loading.cut_by_run_end)
+        sum.warnings.push_back("the run ends before the reflected wave is back (t = " +
+                               num(units::to_ms(loading.return_time), 3) +
+                               " ms): the loading window is cut by the run's end");
     if (p.mode == LoadingMode::FreeFall)
         sum.notes.push_back("loading wave speed of a free-fall run: F/(rho v A'(S)) with the "
-                            "block's current velocity");
+                            "block's current velocity, v >= v0/2");
 }
 
 // The second wave on the block and the base force along x at the time of the peak
@@ -303,7 +341,8 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
     sum.duration = w.time();
     sum.weight_impulse = p.mode == LoadingMode::FreeFall ? M * -ws.gravity_y * w.time() : 0.0;
     sum.contact_time = run.contact_time;
-    sum.layer_thickness = info.contact_level; // base top at y = 0
+    sum.layer_thickness = info.cushion_thickness; // T of the paper's T/t_p (Sect. 2.4)
+    sum.contact_level = info.contact_level;       // base top at y = 0
     read_wave_speeds(sum, run, res.samples, p, envelope, info, packing.params.d_max);
     const ObservationReadout obs =
         read_observation(res.samples, p.observation_penetration, info.block.width);

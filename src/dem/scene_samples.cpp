@@ -119,8 +119,8 @@ LoadingWindowMean loading_window_mean(const std::vector<DemSample>& samples,
         if (!(a > 0.0))
             continue;
         if (m.count == 0)
-            m.start = s.time;
-        m.end = s.time;
+            m.start = s.time, m.start_penetration = s.penetration;
+        m.end = s.time, m.end_penetration = s.penetration;
         stress += s.impact_force_avg / a; // σ = F / A' (seed paper Sect. 5.1)
         ratio += s.impact_force_avg /
                  (density * s.velocity * a); // Vσ = F / (ρ v A'), Sect. 5.1 inverted
@@ -136,29 +136,33 @@ LoadingWindowMean loading_window_mean(const std::vector<DemSample>& samples,
 LoadingReadout read_loading(const std::vector<DemSample>& samples,
                             const core::BlockProfile& envelope, const LoadingSpec& spec) {
     LoadingReadout r;
-    const double first_reflection = 2.0 * spec.layer_thickness / spec.initial_wave_speed;
-    LoadingWindow w{spec.full_engagement, first_reflection, spec.min_velocity};
-    for (int pass = 0; pass < 2; ++pass) {
-        int good = 0;
-        for (int it = 0; it < 8; ++it) {
-            const LoadingWindowMean m = loading_window_mean(samples, envelope, spec.density, w);
-            if (m.count < 2 || !(m.wave_speed > 0.0))
-                break; // keep the last window with samples
-            good = m.count;
-            r.mean = m;
-            // The reflected wave is back at t_r = 2 T / Vσ; the moving average reaches
-            // half a window ahead.
-            const double next =
-                2.0 * spec.layer_thickness / m.wave_speed - 0.5 * spec.average_window;
-            if (std::abs(next - w.end_time) < 0.5 * spec.output_interval)
-                break;
-            w.end_time = next;
-        }
-        r.plateau = pass == 0 && good >= 2;
-        if (good >= 2)
-            break;
-        w = {spec.rising_start, first_reflection, spec.min_velocity}; // no plateau: the rising part
+    if (!(spec.reflection_speed > 0.0)) {
+        r.shortfall = LoadingShortfall::NoArrival;
+        return r;
     }
+    // The reflected wave crosses the layer twice (seed paper Sect. 4.2); the centred
+    // moving average at t reaches w/2 ahead (Sect. 2.3).
+    r.return_time = 2.0 * spec.layer_thickness / spec.reflection_speed - 0.5 * spec.average_window;
+    for (const DemSample& s : samples) {
+        if (s.time <= 0.0)
+            continue;
+        if (s.time <= r.return_time)
+            r.return_penetration = s.penetration;
+        if (r.engagement_time == 0.0 && s.penetration >= spec.full_engagement)
+            r.engagement_time = s.time;
+    }
+    r.cut_by_run_end = !samples.empty() && samples.back().time <= r.return_time;
+    r.mean = loading_window_mean(samples, envelope, spec.density,
+                                 {spec.full_engagement, r.return_time, spec.min_velocity});
+    r.plateau = r.mean.count >= 2 && r.mean.wave_speed > 0.0;
+    if (r.plateau)
+        return r;
+    r.shortfall =
+        r.engagement_time > 0.0 ? LoadingShortfall::EngagedLate : LoadingShortfall::NeverEngaged;
+    r.mean = loading_window_mean(samples, envelope, spec.density,
+                                 {spec.rising_start, r.return_time, spec.min_velocity});
+    if (r.mean.count == 0)
+        r.shortfall = LoadingShortfall::NoSamples;
     return r;
 }
 

@@ -23,6 +23,7 @@ add_library(rockshed_io STATIC
   wave_speed_report.cpp
   dem_pack_report.cpp
   dem_run_report.cpp
+  calibration_report.cpp
   study_report.cpp
   figures.cpp
   html_report.cpp

@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace rockshed::io {
@@ -51,8 +53,8 @@ void read_calibration(TableReader& t, DemCalibrationSettings& c) {
         throw t.error("velocities", "needs at least one velocity");
     c.target_wave_speed = t.optional_number("target_wave_speed");
     if (auto d = t.optional_one_of("definition"))
-        c.definition =
-            *d == "arrival" ? dem::WaveSpeedDefinition::Arrival : dem::WaveSpeedDefinition::Loading;
+        c.definition = wave_speed_definition(*d);
+    c.seeds = static_cast<std::size_t>(t.integer_or("seeds", static_cast<long long>(c.seeds)));
     c.search.tolerance = t.number_or("tolerance", c.search.tolerance);
     c.search.max_iterations =
         static_cast<int>(t.integer_or("max_iterations", c.search.max_iterations));
@@ -116,6 +118,15 @@ void describe_run(DemRunCase& c, double D, double r) {
 }
 
 } // namespace
+
+dem::WaveSpeedDefinition wave_speed_definition(std::string_view keyword) {
+    for (const auto d : {dem::WaveSpeedDefinition::Arrival, dem::WaveSpeedDefinition::Loading,
+                         dem::WaveSpeedDefinition::Waveform})
+        if (keyword == dem::definition_keyword(d))
+            return d;
+    throw std::invalid_argument("unknown Vsigma definition \"" + std::string(keyword) +
+                                "\": arrival, loading or waveform");
+}
 
 DemRunCase read_dem_run_case(const CaseDocument& doc, Case model, DemCase cushion) {
     DemRunCase c;

@@ -69,10 +69,13 @@ plot::Figure compare_figure(const CompareReport& report) {
 }
 
 plot::Figure check_figure(const DemRunCase& c, const studies::CheckResult& r) {
-    plot::Series dem_force{
-        "DEM (" + dem_smoothing(c.scene) + ")", {}, {}, plot::Series::Style::Line};
-    plot::Series dem_pen{"DEM", {}, {}, plot::Series::Style::Line};
-    for (const auto& s : r.dem.samples) {
+    const std::string seeds = std::to_string(r.calibration.seeds.size());
+    plot::Series dem_force{"DEM, mean of " + seeds + " seeds (" + dem_smoothing(c.scene) + ")",
+                           {},
+                           {},
+                           plot::Series::Style::Line};
+    plot::Series dem_pen{"DEM, mean of " + seeds + " seeds", {}, {}, plot::Series::Style::Line};
+    for (const auto& s : r.dem().samples) {
         dem_force.x.push_back(units::to_ms(s.time));
         dem_force.y.push_back(units::to_kN(s.impact_force_avg));
         dem_pen.x.push_back(units::to_ms(s.time));

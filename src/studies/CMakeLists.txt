@@ -5,6 +5,7 @@
 # never parses, prints, writes files or exits.
 add_library(rockshed_studies STATIC
   scene_case.cpp
+  model_vs_dem.cpp
   check.cpp
   calibration.cpp
   batch.cpp

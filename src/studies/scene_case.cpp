@@ -32,14 +32,14 @@ dem::CalibrationScenes calibration_scenes(const SceneCase& c) {
     dem::CalibrationScenes s;
     s.free_fall = c.scene;
     s.free_fall.mode = dem::LoadingMode::FreeFall;
-    s.free_fall.velocity = c.model.impact_velocity;
+    s.free_fall.velocity = c.scene.velocity;
     s.free_fall.duration = 0.0;
     s.free_fall_envelope = c.envelope;
     s.loading = c.scene;
     const double D = 2.0 * c.scene.block.profile.max_radius();
     s.loading.block.profile = core::BlockProfile::flat(D);
     s.loading.mode = dem::LoadingMode::ConstantVelocity;
-    s.loading.velocity = c.model.impact_velocity;
+    s.loading.velocity = c.scene.velocity;
     // The punch's discs round its edge with their radius (dem::envelope_profile).
     s.loading_envelope = core::BlockProfile::flat(D, 0.5 * c.scene.block.surface_disc_diameter);
     s.velocities = c.calibration.velocities.empty() ? default_loading_velocities(c.scene.velocity)
@@ -52,6 +52,7 @@ dem::CalibrationScenes calibration_scenes(const SceneCase& c) {
 core::ImpactModel model_on_dem_scene(const SceneCase& c, double density) {
     core::ImpactModel m = c.model;
     m.block.profile = c.envelope;
+    m.impact_velocity = c.scene.velocity; // the DEM's, which [dem.scene] velocity may set
     m.density = density;
     return m;
 }

@@ -26,7 +26,7 @@ set_tests_properties("cli: dem impact labels follow the case's output settings" 
 add_test(NAME "cli: check labels follow the case's output settings"
          COMMAND rockshed check ${DEMC}/dem_small_settings.toml -q --cache-dir ${DEM_CACHE} -f markdown)
 set_tests_properties("cli: check labels follow the case's output settings" PROPERTIES
-  PASS_REGULAR_EXPRESSION "DEM: peak impact force \\(4 ms moving average\\).*on the DEM's 1 ms samples.*peaks: the DEM's from the 4 ms moving average of the 1 ms interval means"
+  PASS_REGULAR_EXPRESSION "DEM: peak impact force \\(4 ms moving average\\) \\(mean over seeds\\).*on the DEM's 1 ms samples.*peaks: the DEM's from the 4 ms moving average of the 1 ms interval means"
   FAIL_REGULAR_EXPRESSION "1 ms moving average|0\\.5 ms|1 kN/m over static|design\\.md"
   RESOURCE_LOCK dem_runs_cache)
 
@@ -76,17 +76,33 @@ rockshed_expect_failure("cli: dem impact --base-profile-ms needs a file to write
   "--base-profile-ms: needs --base-profile FILE or --out DIR"
   COMMAND $<TARGET_FILE:rockshed> dem impact ${DEMC}/dem_small.toml -q --cache-dir ${DEM_CACHE} --base-profile-ms 2)
 
-add_test(NAME "cli: dem calibrate fits sigma = rho Vsigma v with residuals"
-         COMMAND rockshed dem calibrate ${DEMC}/dem_small.toml -q -f json --cache-dir ${DEM_CACHE})
-set_tests_properties("cli: dem calibrate fits sigma = rho Vsigma v with residuals" PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"wave_speed_loading_m_s\": [1-9][0-9.e+]*,.*\"loading_runs\": \\[.*\"residual_Pa\""
+# On the small case's 0.2 m cushion the reflected wave is back (2T/c - w/2, about 1 ms)
+# before the punch is engaged: no loading definition, and the report says why per run.
+add_test(NAME "cli: dem calibrate over seeds: each definition, the recommendation, the seeds"
+         COMMAND rockshed dem calibrate ${DEMC}/dem_small.toml -q -f json --cache-dir ${DEM_CACHE} -j 2)
+set_tests_properties("cli: dem calibrate over seeds: each definition, the recommendation, the seeds" PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"wave_speed_arrival_m_s\": [1-9][0-9.e+]*,\n  \"wave_speed_arrival_sd_m_s\": [0-9.e+-]+,.*\"wave_speed_waveform_m_s\": [1-9][0-9.e+]*,\n  \"wave_speed_waveform_sd_m_s\": [0-9.e+-]+,.*\"wave_speed_recommended_m_s\": [1-9][0-9.e+]*,\n  \"wave_speed_recommended_definition\": \"(arrival|waveform)\",\n  \"free_fall_peak_impact_force_N\": [1-9][0-9.e+]*,\n  \"free_fall_peak_impact_force_sd_N\": [0-9.e+-]+,.*\"seeds\": \\[\n    {\n      \"seed\": 5,.*\"seed\": 6,.*\"seed\": 7,.*seed 5, v = 15 m/s: no loading wave speed: not even the rising part"
   RESOURCE_LOCK dem_runs_cache)
 
-add_test(NAME "cli: check runs the model beside the DEM and names the best Vsigma"
-         COMMAND rockshed check ${DEMC}/dem_small.toml -q --cache-dir ${DEM_CACHE})
-set_tests_properties("cli: check runs the model beside the DEM and names the best Vsigma" PROPERTIES
-  PASS_REGULAR_EXPRESSION "first-wave L2 error.*the DEM's first wave is reproduced best by Vsigma = [0-9.]+ m/s"
+add_test(NAME "cli: dem calibrate --emit-toml writes the wave_speed line with its provenance"
+         COMMAND sh -c "rm -f emitted.toml && $<TARGET_FILE:rockshed> dem calibrate ${DEMC}/dem_small.toml -q --seeds 2 --cache-dir ${DEM_CACHE} --emit-toml emitted.toml -o calibrate.txt && cat emitted.toml"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties("cli: dem calibrate --emit-toml writes the wave_speed line with its provenance" PROPERTIES
+  PASS_REGULAR_EXPRESSION "^\\[cushion\\]\nwave_speed = [1-9][0-9]*\\.[0-9]  # m/s, DEM calibration \\((arrival|waveform) definition, seeds 5–6, 95 % interval -?[0-9.]+–[0-9.]+ m/s\\), rockshed [0-9.]+, .*dem_small\\.toml\n$"
   RESOURCE_LOCK dem_runs_cache)
+
+add_test(NAME "cli: check runs the model beside the DEM and names the recommended Vsigma"
+         COMMAND rockshed check ${DEMC}/dem_small.toml -q --cache-dir ${DEM_CACHE} --seeds 2)
+set_tests_properties("cli: check runs the model beside the DEM and names the recommended Vsigma" PROPERTIES
+  PASS_REGULAR_EXPRESSION "first-wave L2 error.*recommended Vsigma = [0-9.]+ m/s \\((arrival|waveform) definition\\): with it the model reproduces the DEM's free fall best"
+  RESOURCE_LOCK dem_runs_cache)
+
+add_test(NAME "cli: check --against predicts another case with the recommended Vsigma"
+         COMMAND rockshed check ${DEMC}/dem_small.toml -q --cache-dir ${DEM_CACHE} --seeds 1 -f json --against ${DEMC}/dem_small_loading.toml)
+set_tests_properties("cli: check --against predicts another case with the recommended Vsigma" PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"cross_validation\": \\[\n    {\n      \"scene\": \"[^\"]*dem_small_loading\\.toml\",\n      \"dem_peak_impact_force_N\": [1-9]"
+  RESOURCE_LOCK dem_runs_cache)
+
 
 rockshed_expect_failure("cli: dem impact refuses a block wider than the box"
   "dem_too_wide\\.toml:21: \\[dem\\.packing\\] width: the block \\(D = 1\\.2 m\\) is wider than the box W = 1 m minus two particles"
@@ -115,10 +131,8 @@ set_tests_properties("example: dem impact dem_paper_5_2_type2 (paper scene, 2000
   PASS_REGULAR_EXPRESSION "\"peak_impact_force_N\": [0-9.e+]+.*\"end_reason\": \"the block left the cushion\""
   RESOURCE_LOCK dem_runs_cache)
 
-add_test(NAME "cli: dem impact at constant velocity reports the loading wave speed"
+add_test(NAME "cli: dem impact at constant velocity says why it has no loading window"
          COMMAND rockshed dem impact ${DEMC}/dem_small_loading.toml -q -f json --cache-dir ${DEM_CACHE})
-set_tests_properties("cli: dem impact at constant velocity reports the loading wave speed" PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"velocity_m_s\": 20,.*\"wave_speed_loading_m_s\": [1-9][0-9.e+]*,.*\"mode\": \"constant_velocity\",.*\"loading_plateau\": true"
+set_tests_properties("cli: dem impact at constant velocity says why it has no loading window" PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"velocity_m_s\": 20,.*\"wave_speed_arrival_m_s\": [1-9][0-9.e+]*,.*\"loading_return_time_s\": [0-9.e+-]+,.*\"mode\": \"constant_velocity\",.*\"loading_plateau\": false,.*no loading wave speed: not even the rising part \\(S >= 2 d_max\\) is reached before the wave reflected from the base is back at t = 2T/c - w/2 = [0-9.]+ ms \\(c = T/t_p = [0-9.]+ m/s\\)"
   RESOURCE_LOCK dem_runs_cache)
-set_tests_properties("cli: check runs the model beside the DEM and names the best Vsigma" PROPERTIES
-  PASS_REGULAR_EXPRESSION "first-wave L2 error.*the DEM's first wave is reproduced best by Vsigma = [0-9.]+ m/s.*of the two DEM definitions, the (loading|arrival) one reproduces the DEM better")

@@ -97,7 +97,7 @@ TEST_SUITE("dem/scene_samples") {
         const ArrivalReadout r = read_arrival(steps, spec);
         REQUIRE(r.found);
         CHECK(r.time == Approx(0.0035).epsilon(1e-9));
-        CHECK(arrival_wave_speed(r, 0.7) == Approx(0.7 / 0.0035));
+        CHECK(arrival_wave_speed(r, 0.7) == Approx(0.7 / 0.0035)); // T / t_p (Sect. 2.4)
         // A rise before the first contact does not count; none at all: not found.
         std::vector<StepForces> early = steps;
         early[10].base = 5000.0;
@@ -126,39 +126,63 @@ TEST_SUITE("dem/scene_samples") {
         CHECK(loading_window_mean(s, punch, rho, {0.009, 0.01025, 5.0}).count == 0); // too slow
     }
 
-    TEST_CASE("loading read-out: the window closes before the reflected wave, by iteration") {
-        // Vσ = 160 m/s until the wave reflected from the base (T = 0.9 m) is back at
-        // t_r = 2 T / Vσ − w/2 = 10.75 ms, twice that after: the iteration from 100 m/s
-        // (a first window to 18 ms, mean 243 m/s, then to 6.9 ms) must end with the
-        // window closed at the last sample before 10.75 ms and Vσ = 160 m/s.
+    TEST_CASE("loading read-out: from full engagement to the return of the reflected wave") {
+        // Vσ = 160 m/s on the block until the wave reflected from the base (T = 0.9 m)
+        // crossing at c = 300 m/s (the run's arrival T/t_p) is back: t_r = 2 T / c − w/2
+        // = 6 − 0.5 = 5.5 ms; twice that from the next sample. The window must close at the
+        // sample at 5.5 ms and give 160 m/s.
         const double rho = 2145.0, v = 10.0, D = 1.0;
         const core::BlockProfile punch = core::BlockProfile::flat(D);
         const std::vector<DemSample> s = series(0.03, [&](DemSample& x, double t) {
             x.penetration = v * t;
             x.velocity = v;
-            x.impact_force_avg = rho * (t < 0.01075 ? 160.0 : 320.0) * v * D;
+            x.impact_force_avg = rho * (t < 0.00575 ? 160.0 : 320.0) * v * D;
         });
         LoadingSpec spec;
         spec.density = rho;
         spec.layer_thickness = 0.9;
+        spec.reflection_speed = 300.0;
         spec.full_engagement = 0.037;
         spec.rising_start = 0.017;
         spec.min_velocity = 1e-12;
         const LoadingReadout r = read_loading(s, punch, spec);
         CHECK(r.plateau);
+        CHECK(r.shortfall == LoadingShortfall::None);
+        CHECK(r.return_time == Approx(0.0055));
         CHECK(r.mean.wave_speed == Approx(160.0));
-        CHECK(r.mean.end == Approx(0.0105));
         CHECK(r.mean.start == Approx(0.004)); // S >= 0.037 m
-        // Never fully engaged (S below 1 m throughout): the rising part, S >= 0.017 m.
+        CHECK(r.mean.end == Approx(0.0055));
+        CHECK(r.mean.count == 4);
+        CHECK(r.mean.start_penetration == Approx(0.04));
+        CHECK(r.mean.end_penetration == Approx(0.055));
+        CHECK(r.engagement_time == Approx(0.004));
+        CHECK_FALSE(r.cut_by_run_end);
+        // Engaged only at S = 0.052 m (5.5 ms): one sample before the return, no plateau;
+        // the rising part from S = 0.017 m instead.
+        spec.full_engagement = 0.052;
+        const LoadingReadout late = read_loading(s, punch, spec);
+        CHECK_FALSE(late.plateau);
+        CHECK(late.shortfall == LoadingShortfall::EngagedLate);
+        CHECK(late.mean.start == Approx(0.002));
+        CHECK(late.mean.end == Approx(0.0055));
+        CHECK(late.mean.wave_speed == Approx(160.0));
+        // Never engaged in the run: the rising part, said so.
         spec.full_engagement = 1.0;
-        const LoadingReadout rising = read_loading(s, punch, spec);
-        CHECK_FALSE(rising.plateau);
-        CHECK(rising.mean.wave_speed == Approx(160.0));
-        CHECK(rising.mean.start == Approx(0.002));
-        CHECK(rising.mean.end == Approx(0.0105));
-        // No sample anywhere: nothing.
-        spec.rising_start = 1.0;
+        CHECK(read_loading(s, punch, spec).shortfall == LoadingShortfall::NeverEngaged);
+        // Not even the rising part before the return: no value.
+        spec.rising_start = 0.06;
+        const LoadingReadout none = read_loading(s, punch, spec);
+        CHECK(none.shortfall == LoadingShortfall::NoSamples);
+        CHECK(none.mean.count == 0);
+        CHECK(none.return_penetration == Approx(0.055));
+        // Without an arrival the window cannot be closed.
+        spec.reflection_speed = 0.0;
+        CHECK(read_loading(s, punch, spec).shortfall == LoadingShortfall::NoArrival);
         CHECK(read_loading(s, punch, spec).mean.count == 0);
+        // A run shorter than the return: the window is cut by its end.
+        spec = LoadingSpec{rho, 0.9, 100.0, 0.037, 0.017, 1e-12, 1e-3};    // t_r = 17.5 ms
+        const std::vector<DemSample> short_run(s.begin(), s.begin() + 20); // to 10 ms
+        CHECK(read_loading(short_run, punch, spec).cut_by_run_end);
     }
 
     TEST_CASE("observation read-out: linear between the samples around the penetration") {

@@ -4,6 +4,8 @@
 
 #include <doctest/doctest.h>
 
+#include <filesystem>
+
 #include <cmath>
 #include <cstdlib>
 
@@ -107,12 +109,22 @@ velocities = [7.0, 14.0]
         CHECK_FALSE(c.width_derived);
         CHECK(c.packing.thickness == 1.2); // [dem.packing] gives none: [cushion] thickness
         CHECK(c.thickness_from_cushion);
-        for (const char* name : {"dem_paper_cushion", "dem_small_box", "dem_paper_5_2_type2",
-                                 "dem_paper_3_flat_D1.0", "dem_paper_4_type2"}) {
-            CAPTURE(name);
-            CHECK_NOTHROW(rockshed::io::read_dem_case_file(std::string(ROCKSHED_SOURCE_DIR) +
-                                                           "/examples/" + name + ".toml"));
-        }
+        // `dem pack` reads every shipped DEM case: examples/dem_*.toml and the
+        // cross-validation scenes of docs/validation/cases/, [dem.scene] and
+        // [dem.calibration] included.
+        const std::string root = ROCKSHED_SOURCE_DIR;
+        int read = 0;
+        for (const char* dir : {"/examples", "/docs/validation/cases"})
+            for (const auto& entry : std::filesystem::directory_iterator(root + dir)) {
+                const std::string name = entry.path().filename().string();
+                if (entry.path().extension() != ".toml" ||
+                    (std::string(dir) == "/examples" && name.rfind("dem_", 0) != 0))
+                    continue;
+                CAPTURE(name);
+                CHECK_NOTHROW(rockshed::io::read_dem_case_file(entry.path().string()));
+                ++read;
+            }
+        CHECK(read >= 14); // 10 examples, 4 cross-validation scenes
     }
 
     TEST_CASE("unknown key with a hint, unknown table, misplaced key") {

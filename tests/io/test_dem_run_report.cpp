@@ -22,18 +22,65 @@ std::string impact_text(const io::DemRunCase& c, ReportFormat f = ReportFormat::
     return io::dem_run_report(c, test::dem_result(), io::CachedPacking{}, f, "9.9");
 }
 
-dem::WaveSpeedCalibration calibration() {
+dem::LoadingPoint loading_point(double v, double stress, double vs, bool plateau) {
+    dem::LoadingPoint p;
+    p.velocity = v;
+    p.stress = stress;
+    p.wave_speed = vs;
+    p.plateau = plateau;
+    p.shortfall = plateau ? dem::LoadingShortfall::None : dem::LoadingShortfall::EngagedLate;
+    p.samples = 4;
+    p.in_fit = plateau;
+    p.window_start = 0.0025, p.window_end = 0.005;
+    p.window_start_penetration = 0.07, p.window_end_penetration = 0.14;
+    p.return_time = 0.00525;
+    p.wave_speed_arrival = 300.0;
+    return p;
+}
+
+dem::WaveSpeedCalibration seed_calibration() {
     dem::WaveSpeedCalibration cal;
     cal.density = 2147.0;
     cal.wave_speed_loading = 122.0;
     cal.wave_speed_arrival = 326.0;
     cal.fit.slope_origin = 2147.0 * 122.0;
-    cal.fit.residuals_origin = {1.0e4, -2.0e4};
-    cal.fit.slope = 2.6e5;
+    cal.fit_runs = 1;
     cal.free_fall = test::dem_result();
-    cal.loading = {{14.0, 3.6e6, 120.0, true, 0.005, 0.012, 300.0, 1.36, 2.0},
-                   {28.0, 7.4e6, 123.0, false, 0.004, 0.010, 310.0, 2.13, 2.5}};
+    cal.loading = {loading_point(14.0, 3.6e6, 120.0, false),
+                   loading_point(28.0, 7.4e6, 123.0, true)};
     return cal;
+}
+
+studies::DefinitionScore score(dem::WaveSpeedDefinition d, std::vector<double> values, double s) {
+    studies::DefinitionScore out;
+    out.definition = d;
+    out.wave_speed = studies::seed_statistics(std::move(values));
+    out.score = s;
+    out.against_mean.peak_force_error = -0.03;
+    out.against_mean.first_wave_l2_error = 0.05;
+    return out;
+}
+
+// Two seeds; Vσ of the waveform definition 95 and 97 m/s: mean 96, sd √2, and the 95 %
+// interval 96 ± t(0.975, 1) √2/√2 = 96 ± 12.706 (Student's t, one degree of freedom).
+studies::CalibrationResult calibration() {
+    studies::CalibrationResult r;
+    r.seeds = {1, 2};
+    for (const std::uint64_t seed : r.seeds) {
+        studies::SeedCalibration s;
+        s.seed = seed;
+        s.calibration = seed_calibration();
+        s.waveform.wave_speed = seed == 1 ? 95.0 : 97.0;
+        r.runs.push_back(s);
+    }
+    r.peak_force = studies::seed_statistics({3.4e6, 3.6e6});
+    r.density = studies::seed_statistics({2147.0, 2147.0});
+    r.mean_dem = test::dem_result();
+    r.definitions = {score(dem::WaveSpeedDefinition::Arrival, {326.0, 330.0}, 2.0),
+                     score(dem::WaveSpeedDefinition::Loading, {122.0, 120.0}, 0.3),
+                     score(dem::WaveSpeedDefinition::Waveform, {95.0, 97.0}, 0.1)};
+    r.recommended = 2;
+    return r;
 }
 
 studies::CheckRun run(studies::CheckRunKind kind, double wave_speed, double l2) {
@@ -47,11 +94,10 @@ studies::CheckRun run(studies::CheckRunKind kind, double wave_speed, double l2) 
 
 studies::CheckResult check_result() {
     studies::CheckResult r;
-    r.dem = test::dem_result();
     r.calibration = calibration();
-    r.model.density = 2147.0;
-    r.runs = {run(studies::CheckRunKind::Arrival, 326.3, 1.06),
-              run(studies::CheckRunKind::LoadingFit, 122.0, 0.265),
+    r.runs = {run(studies::CheckRunKind::Arrival, 328.0, 1.06),
+              run(studies::CheckRunKind::LoadingFit, 121.0, 0.265),
+              run(studies::CheckRunKind::Waveform, 96.0, 0.05),
               run(studies::CheckRunKind::Case, 98.3, 0.131)};
     r.best = 2;
     return r;
@@ -222,7 +268,8 @@ TEST_SUITE("io/dem_run_report") {
         r.scene.derived.normal_dashpot = 10010.0;
         r.scene.derived.shear_dashpot = 5003.0;
         const std::string json = io::dem_run_report(c, r, {}, ReportFormat::Json, "9.9");
-        CHECK(has(json, "\"critical_time_step_s\": 0.0001577,\n  \"stable_time_step_s\": 7.88e-05,"));
+        CHECK(
+            has(json, "\"critical_time_step_s\": 0.0001577,\n  \"stable_time_step_s\": 7.88e-05,"));
         CHECK(has(json, "\"normal_dashpot_N_s_m\": 10010,\n  \"shear_dashpot_N_s_m\": 5003,"));
         CHECK(has(json, "\"cushion_width_m\": 6.4,\n  \"cushion_width_derived\": true,"));
         CHECK(has(json, "\"cushion_thickness_from_cushion\": false"));
@@ -236,9 +283,8 @@ TEST_SUITE("io/dem_run_report") {
         r.scene.derived.end_penetration_automatic = true;
         const std::string cv = io::dem_run_report(c, r, {}, ReportFormat::Json, "9.9");
         CHECK(has(cv, "\"end_penetration_m\": 0.325,\n  \"end_penetration_automatic\": true,"));
-        // check and calibrate report those of their free-fall run.
-        CHECK(has(io::dem_calibration_report(c, calibration(), std::nullopt, ReportFormat::Json,
-                                             "9.9"),
+        // check and calibrate report those of their (first seed's) free-fall run.
+        CHECK(has(io::dem_calibration_report(c, calibration(), ReportFormat::Json, "9.9"),
                   "\"critical_time_step_s\": 0,"));
     }
 
@@ -256,55 +302,72 @@ TEST_SUITE("io/dem_run_report") {
         CHECK(has(csv, "\n0.0005,100000,90000,94000,94000,0,0,0.01,27.9,200000,0.1\n"));
     }
 
-    TEST_CASE("dem calibrate: the loading runs, the stiffness search only when asked") {
+    TEST_CASE("dem calibrate: the keys of each definition, the recommendation, the seeds") {
         const io::DemRunCase c = test::dem_case();
         const std::string json =
-            io::dem_calibration_report(c, calibration(), std::nullopt, ReportFormat::Json, "9.9");
-        CHECK(has(json, "\"loading_runs\": [\n    {\n      \"velocity_m_s\": 14,\n      "
-                        "\"stress_Pa\": 3600000,"));
-        CHECK(has(json, "\"residual_Pa\": -20000"));
+            io::dem_calibration_report(c, calibration(), ReportFormat::Json, "9.9");
+        CHECK(has(json, "\"wave_speed_arrival_m_s\": 328,\n  \"wave_speed_arrival_sd_m_s\": "));
+        CHECK(has(json, "\"wave_speed_loading_m_s\": 121,"));
+        CHECK(has(json, "\"wave_speed_waveform_m_s\": 96,\n  \"wave_speed_waveform_sd_m_s\": "
+                        "1.414"));
+        CHECK(has(json, "\"wave_speed_recommended_m_s\": 96,\n  "
+                        "\"wave_speed_recommended_definition\": \"waveform\","));
+        CHECK(has(json, "\"free_fall_peak_impact_force_N\": 3500000,\n  "
+                        "\"free_fall_peak_impact_force_sd_N\": 141421"));
+        CHECK(has(json, "\"seeds\": [\n    {\n      \"seed\": 1,"));
+        CHECK(has(json, "\"loading_runs\": [\n    {\n      \"seed\": 1,\n      "
+                        "\"velocity_m_s\": 14,\n      \"window\": \"engaged after the return\","));
+        CHECK(has(json, "\"window_S_end_m\": 0.14,"));
         CHECK_FALSE(has(json, "stiffness_search"));
-        CHECK(has(json, "need not agree (docs/validation.md)"));
-        dem::StiffnessSearch search;
+        // The line to paste, with its provenance.
+        CHECK(io::calibration_toml(c, calibration(), "9.9") ==
+              "[cushion]\nwave_speed = 96.0  # m/s, DEM calibration (waveform definition, seeds "
+              "1–2, 95 % interval 83.3–108.7 m/s), rockshed 9.9, " +
+                  c.model.file + "\n");
+        studies::CalibrationResult with_search = calibration();
+        dem::StiffnessSearch& search = with_search.search.emplace();
         search.target = 98.3;
-        search.definition = dem::WaveSpeedDefinition::Loading;
+        search.definition = dem::WaveSpeedDefinition::Waveform;
         search.converged = true;
         search.normal_stiffness = 1.2e7;
         search.iterations = {{2e7, 5e6, 122.0, 0.241, 30.0}, {1.2e7, 3e6, 98.0, -0.003, 31.0}};
         const std::string text =
-            io::dem_calibration_report(c, calibration(), search, ReportFormat::Text, "9.9");
-        CHECK(has(text, "k_n for the target Vsigma = 98.3 m/s (loading definition"));
+            io::dem_calibration_report(c, with_search, ReportFormat::Text, "9.9");
+        CHECK(has(text, "k_n for the target Vsigma = 98.3 m/s (waveform definition"));
         CHECK(has(text, "converged: k_n = 1.2e+07 N/m"));
         CHECK(has(text, "24.10")); // the first iteration's error in %
-        CHECK(has(text, "plateau (else the rising part)"));
+        CHECK(has(text, "recommended Vsigma = 96.0 m/s (waveform definition)"));
+        CHECK(has(text, "arrival 200.0 %, loading 30.0 %"));
         io::DemRunCase slow = c;
         slow.scene.arrival_threshold = 500.0;
-        CHECK(has(io::dem_calibration_report(slow, calibration(), std::nullopt, ReportFormat::Text,
-                                             "9.9"),
+        CHECK(has(io::dem_calibration_report(slow, calibration(), ReportFormat::Text, "9.9"),
                   "the transmitted force 0.5 kN/m over static"));
     }
 
-    TEST_CASE("check: the runs by kind; the better of the two DEM definitions by L2") {
+    TEST_CASE("check: the runs by kind, the recommended one, the cross-validation table") {
         const io::DemRunCase c = test::dem_case();
         const std::string text = io::check_report(c, check_result(), ReportFormat::Text, "9.9");
-        CHECK(has(text, "the DEM's first wave is reproduced best by Vsigma = 98.3 m/s (case "
-                        "[cushion] wave_speed): "
-                        "first-wave L2 error 13.1 %"));
-        CHECK(has(text, "of the two DEM definitions, the loading one reproduces the DEM better: L2 "
-                        "26.5 % against 106.0 %"));
-        CHECK(has(text, "DEM: peak impact force (1 ms moving average)"));
+        CHECK(has(text, "recommended Vsigma = 96.0 m/s (waveform definition)"));
+        CHECK(has(text, "the case's own Vsigma = 98.3 m/s"));
         const std::string json = io::check_report(c, check_result(), ReportFormat::Json, "9.9");
         CHECK(has(json, "\"name\": \"arrival (DEM free fall, T/t_p)\""));
-        CHECK(has(json, "\"best\": \"case [cushion] wave_speed\""));
+        CHECK(has(json, "\"best\": \"waveform (model's first wave closest to the DEM's)\""));
         CHECK(has(json, "the model has no reflected wave (docs/model.md)"));
-        CHECK_FALSE(has(json, "design.md\""));
-
-        studies::CheckResult no_arrival = check_result(); // e.g. the arrival was not found
-        no_arrival.runs.erase(no_arrival.runs.begin());
-        no_arrival.best = 1;
-        CHECK(no_arrival.run(studies::CheckRunKind::Arrival) == nullptr);
-        CHECK_FALSE(has(io::check_report(c, no_arrival, ReportFormat::Text, "9.9"),
-                        "of the two DEM definitions"));
+        CHECK_FALSE(has(json, "cross_validation"));
+        io::NamedPrediction p{"other.toml", {}};
+        p.prediction.dem.runs.resize(3);
+        p.prediction.dem.peak_force = studies::seed_statistics({2.0e6, 2.2e6, 2.4e6});
+        p.prediction.model.model.summary.peak_force = 2.31e6;
+        p.prediction.model.peak_force_error = 0.05;
+        p.prediction.model.first_wave_l2_error = 0.12;
+        p.prediction.second_wave_seeds = 2;
+        p.prediction.second_wave_peak = 1.5e6;
+        p.prediction.second_wave_time = 0.019;
+        const std::string cv = io::check_report(c, check_result(), ReportFormat::Json, "9.9", {p});
+        CHECK(has(cv, "\"cross_validation\": [\n    {\n      \"scene\": \"other.toml\",\n      "
+                      "\"dem_peak_impact_force_N\": 2200000,\n      "
+                      "\"dem_peak_impact_force_sd_N\": 200000,"));
+        CHECK(has(cv, "\"second_wave\": \"DEM: 1500 kN/m at 19.0 ms (2/3 seeds); model: none"));
     }
 
 } // TEST_SUITE

@@ -45,7 +45,8 @@ TEST_SUITE("io/figures") {
         c.scene.average_window = 4.0e-3;
         c.scene.output_interval = 1.0e-3;
         studies::CheckResult r;
-        r.dem = test::dem_result();
+        r.calibration.mean_dem = test::dem_result();
+        r.calibration.seeds = {1, 2, 3};
         studies::CheckRun run;
         run.kind = studies::CheckRunKind::LoadingFit;
         run.wave_speed = 122.04;
@@ -54,11 +55,10 @@ TEST_SUITE("io/figures") {
         const plot::Figure f = io::check_figure(c, r);
         REQUIRE(f.panels.size() == 2);
         REQUIRE(f.panels[0].series.size() == 2);
-        CHECK(f.panels[0].series[0].label == "DEM (4 ms moving average)");
+        CHECK(f.panels[0].series[0].label == "DEM, mean of 3 seeds (4 ms moving average)");
         CHECK(f.panels[0].series[0].y.at(0) == doctest::Approx(90.0)); // the average, 9e4 N/m
-        CHECK(
-            f.panels[0].series[1].label ==
-            "model, Vσ = 122.0 m/s (loading (DEM, fit sigma = rho Vsigma v over the velocities))");
+        CHECK(f.panels[0].series[1].label ==
+              "model, Vσ = 122.0 m/s (loading (DEM, fit sigma = rho Vsigma v on the plateaus))");
     }
 
     TEST_CASE("batch: curves against the first swept input, one per value of the second") {

@@ -1,9 +1,9 @@
 #pragma once
 // A small DEM scene with its analytical model, built in code: the 0.3 m flat block of
 // the DEM tests (150 kg/m, here at 20 m/s) on their 1.0 m × 0.2 m cushion, short runs.
-// On so thin a cushion the wave reflected from the base is back after about 4 ms: at
-// 15 and 20 m/s the punch is fully engaged (S > d_max + its rounding = 0.055 m) before,
-// so both loading runs have a plateau.
+// On so thin a cushion the wave reflected from the base is back (2T/c − w/2 at the
+// arrival speed c) after about 1 ms, before the punch at 15 or 20 m/s reaches even
+// S = 2 d_max: the loading runs have no window, the other definitions do.
 #include "dem/scene_fixtures.hpp"
 #include "rockshed/core/geometry.hpp"
 #include "rockshed/studies/scene_case.hpp"

@@ -13,148 +13,94 @@ using studies::CheckRunKind;
 
 namespace {
 
-// A DEM result whose moving average follows `force(t)` at the given sample times.
-template <class F> dem::DemRunResult dem_samples(const std::vector<double>& times, F&& force) {
-    dem::DemRunResult r;
-    for (const double t : times) {
-        dem::DemSample s;
-        s.time = t;
-        s.impact_force_avg = force(t);
-        r.samples.push_back(s);
-    }
-    const auto peak = std::max_element(r.samples.begin(), r.samples.end(), [](auto& a, auto& b) {
-        return a.impact_force_avg < b.impact_force_avg;
-    });
-    r.summary.peak_impact_force = peak->impact_force_avg;
-    r.summary.time_to_peak = peak->time;
-    return r;
-}
-
-std::vector<double> times(double dt, int n) {
-    std::vector<double> t;
-    for (int i = 0; i < n; ++i)
-        t.push_back(dt * i);
-    return t;
+studies::SceneCase one_seed_case() {
+    studies::SceneCase c = test::small_scene_case();
+    c.calibration.seeds = 1; // the fixed packing is of the case's seed only
+    return c;
 }
 
 // The check of the small scene, run once for the test cases that read it.
 const studies::CheckResult& small_check() {
-    static const studies::CheckResult r = [] {
-        const studies::SceneCase c = test::small_scene_case();
-        return studies::run_check(c, studies::fixed_packing(test::small_cushion()));
-    }();
+    static const studies::CheckResult r =
+        studies::run_check(one_seed_case(), studies::fixed_packing(test::small_cushion()));
     return r;
 }
 
 } // namespace
 
 TEST_SUITE("studies/check") {
-    TEST_CASE("first wave: to the trough before the second wave rises by 10 % of the peak") {
-        // A first wave peaking at 2 ms, a trough at 6 ms, a second wave after it.
-        const auto r = dem_samples(times(5e-4, 30), [](double t) {
-            return t <= 6e-3 ? 100.0 * std::sin(M_PI * t / 4e-3) * std::sin(M_PI * t / 4e-3) + 10.0
-                             : 10.0 + 5e3 * (t - 6e-3);
-        });
-        CHECK(studies::first_wave_end(r) == Approx(4e-3)); // the first minimum, sin² = 0
-    }
-
-    TEST_CASE("first wave: else until it falls to 1 % of the peak; else to the run's end") {
-        const auto falls =
-            dem_samples(times(1e-3, 20), [](double t) { return std::exp(-t / 2e-3); });
-        // The peak at t = 0; exp(−t/τ) <= 0.01 first at t >= τ ln 100 = 9.2 ms.
-        CHECK(studies::first_wave_end(falls) == Approx(10e-3));
-        const auto flat =
-            dem_samples(times(1e-3, 5), [](double t) { return t < 1e-3 ? 1.0 : 0.5; });
-        CHECK(studies::first_wave_end(flat) == Approx(4e-3));
-    }
-
-    TEST_CASE("L2 error: 0 for the same force, 1 for twice it, samples past the end ignored") {
-        core::ImpactResult model;
-        for (const double t : times(1e-3, 11))
-            model.waveform.push_back({t, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1e3 * t});
-        // The DEM's samples fall between the model's: the model is interpolated.
-        const auto same = dem_samples(times(2.5e-4, 40), [](double t) { return 1e3 * t; });
-        CHECK(studies::first_wave_l2_error(model, same.samples, 5e-3) == Approx(0.0).scale(1.0));
-        const auto half = dem_samples(times(2.5e-4, 40), [](double t) {
-            return t <= 5e-3 ? 0.5e3 * t : 1e9; // past the end: ignored
-        });
-        CHECK(studies::first_wave_l2_error(model, half.samples, 5e-3) == Approx(1.0));
-    }
-
-    TEST_CASE("a DEM that is the model itself: every error of the check run is zero") {
-        const studies::SceneCase c = test::small_scene_case();
-        const core::ImpactResult m = core::simulate_impact(c.model, c.solver);
-        dem::DemRunResult dem;
-        for (const core::WaveformSample& w : m.waveform) {
-            dem::DemSample s;
-            s.time = w.time;
-            s.impact_force_avg = w.force;
-            dem.samples.push_back(s);
-        }
-        dem.summary.peak_impact_force = m.summary.peak_force;
-        dem.summary.time_to_peak = m.summary.time_to_peak;
-        dem.summary.max_penetration = m.summary.penetration_at_end;
-        const studies::CheckRun run = studies::check_run(
-            CheckRunKind::Case, c.model.wave_speed, c.model, c.solver, dem, m.waveform.back().time);
-        CHECK(run.wave_speed == c.model.wave_speed);
-        CHECK(run.peak_force_error == Approx(0.0).scale(1.0));
-        CHECK(run.time_to_peak_error == Approx(0.0).scale(1.0));
-        CHECK(run.first_wave_l2_error == Approx(0.0).scale(1.0));
-        CHECK(run.penetration_error == Approx(0.0).scale(1.0));
-        // Twice the Vσ: the model's force rises faster, so the errors are no longer zero.
-        const studies::CheckRun stiff =
-            studies::check_run(CheckRunKind::Case, 2.0 * c.model.wave_speed, c.model, c.solver, dem,
-                               m.waveform.back().time);
-        CHECK(stiff.peak_force_error > 0.05);
-        CHECK(stiff.first_wave_l2_error > 0.05);
-    }
-
-    TEST_CASE("the check of a small scene: every Vσ run, the best is the smallest L2") {
+    TEST_CASE("the check of a small scene: every Vσ run, the best is the recommended one") {
         const studies::CheckResult& r = small_check();
         REQUIRE(!r.runs.empty());
-        const auto smallest = std::min_element(r.runs.begin(), r.runs.end(), [](auto& a, auto& b) {
-            return a.first_wave_l2_error < b.first_wave_l2_error;
-        });
-        CHECK(r.best == static_cast<std::size_t>(smallest - r.runs.begin()));
-        // Runs in the order of the kinds; the loading run at v0 = 20 m/s is among the
-        // velocities, so it is there, with the Vσ of that loading point.
         for (std::size_t i = 1; i < r.runs.size(); ++i)
             CHECK(static_cast<int>(r.runs[i - 1].kind) < static_cast<int>(r.runs[i].kind));
+        // The recommended definition has the lowest score, and it is the check's best.
+        const studies::CalibrationResult& cal = r.calibration;
+        for (const studies::DefinitionScore& d : cal.definitions)
+            CHECK(cal.recommendation().score <= d.score);
+        CHECK(r.runs.at(r.best).kind == cal.recommendation().against_mean.kind);
+        CHECK(r.runs.at(r.best).wave_speed == cal.recommendation().wave_speed.mean);
+        // The loading run at v0 = 20 m/s is among the velocities: its Vσ (one seed).
         const studies::CheckRun* at_v0 = r.run(CheckRunKind::LoadingAtImpact);
-        REQUIRE(at_v0 != nullptr);
-        REQUIRE(r.calibration.loading.size() == 2);
-        CHECK(at_v0->wave_speed == r.calibration.loading[1].wave_speed);
+        const dem::WaveSpeedCalibration& seed1 = cal.runs.front().calibration;
+        REQUIRE(seed1.loading.size() == 2);
+        if (seed1.loading[1].samples > 0) {
+            REQUIRE(at_v0 != nullptr);
+            CHECK(at_v0->wave_speed == seed1.loading[1].wave_speed);
+        }
         const studies::CheckRun* given = r.run(CheckRunKind::Case);
         REQUIRE(given != nullptr);
         CHECK(given->wave_speed == 40.0);
-        const studies::CheckRun* fit = r.run(CheckRunKind::LoadingFit);
-        REQUIRE(fit != nullptr);
-        CHECK(fit->wave_speed == r.calibration.wave_speed_loading);
-        for (const studies::CheckRun& run : r.runs) {
-            CHECK(run.wave_speed > 0.0);
+        // On the 0.2 m cushion the reflected wave is back before any punch is engaged: no
+        // loading definition, hence no run with it.
+        CHECK(seed1.wave_speed_loading == 0.0);
+        CHECK(r.run(CheckRunKind::LoadingFit) == nullptr);
+        CHECK(r.run(CheckRunKind::Waveform) != nullptr);
+        for (const studies::CheckRun& run : r.runs)
             CHECK(run.peak_force_error ==
-                  Approx(run.model.summary.peak_force / r.dem.summary.peak_impact_force - 1.0));
-        }
+                  Approx(run.model.summary.peak_force / r.dem().summary.peak_impact_force - 1.0));
     }
 
-    TEST_CASE("the check's model: the DEM's density, the disc envelope, the free fall's v0") {
+    TEST_CASE("the check's model: the DEM's density, the disc envelope, the scene's velocity") {
         const studies::CheckResult& r = small_check();
-        CHECK(r.model.density == r.dem.scene.density);
-        CHECK(r.model.density != 2145.0); // the case's is replaced
-        CHECK(r.model.impact_velocity == 20.0);
-        CHECK(r.dem.summary.peak_impact_force > 0.0);
-        CHECK(r.first_wave_end > r.dem.summary.time_to_peak);
-        CHECK(r.first_wave_end <= r.dem.samples.back().time);
+        CHECK(r.calibration.model.density == r.dem().scene.density);
+        CHECK(r.calibration.model.density != 2145.0); // the case's is replaced
+        CHECK(r.calibration.model.impact_velocity == 20.0);
+        CHECK(r.first_wave_end() > r.dem().summary.time_to_peak);
+        CHECK(r.first_wave_end() <= r.dem().samples.back().time);
+    }
+
+    TEST_CASE("[dem.scene] velocity: the DEM free fall and the model both run at it") {
+        studies::SceneCase c = one_seed_case();
+        c.scene.velocity = 15.0; // the model's impact velocity stays 20 m/s
+        const studies::CheckResult r =
+            studies::run_check(c, studies::fixed_packing(test::small_cushion()));
+        CHECK(r.calibration.model.impact_velocity == 15.0);
+        const dem::DemRunSummary& ff = r.calibration.runs.front().calibration.free_fall.summary;
+        CHECK(ff.initial_momentum == Approx(c.scene.block.mass * 15.0)); // M v0 of the DEM
     }
 
     TEST_CASE("without the impact velocity among the loading velocities: no run at v0 alone") {
-        studies::SceneCase c = test::small_scene_case();
+        studies::SceneCase c = one_seed_case();
         c.calibration.velocities = {15.0};
         const studies::CheckResult r =
             studies::run_check(c, studies::fixed_packing(test::small_cushion()));
         CHECK(r.run(CheckRunKind::LoadingAtImpact) == nullptr);
         CHECK(r.run(CheckRunKind::Case) != nullptr);
-        CHECK(r.dem.summary.peak_impact_force == small_check().dem.summary.peak_impact_force);
+        CHECK(r.dem().summary.peak_impact_force == small_check().dem().summary.peak_impact_force);
+    }
+
+    TEST_CASE("cross-validation: the scene itself, predicted by its own Vσ, as in the check") {
+        const studies::CheckResult& r = small_check();
+        const double vs = r.calibration.recommendation().wave_speed.mean;
+        const std::vector<studies::Prediction> p = studies::predict_scenes(
+            {one_seed_case()}, vs, 1, studies::fixed_packing(test::small_cushion()), 2);
+        REQUIRE(p.size() == 1);
+        CHECK(p[0].model.kind == CheckRunKind::Calibrated);
+        CHECK(p[0].model.wave_speed == vs);
+        CHECK(p[0].dem.peak_force.mean == r.dem().summary.peak_impact_force);
+        CHECK(p[0].model.peak_force_error == r.runs.at(r.best).peak_force_error);
+        CHECK(p[0].model.first_wave_l2_error == r.runs.at(r.best).first_wave_l2_error);
     }
 
     TEST_CASE("run names for the reports") {

@@ -10,14 +10,16 @@ using namespace rockshed;
 using doctest::Approx;
 
 TEST_SUITE("studies/scene_case") {
-    TEST_CASE("calibration scenes: the block in free fall at the model's v0, a flat punch of D") {
+    TEST_CASE("calibration scenes: the block in free fall at the scene's v, a flat punch of D") {
         studies::SceneCase c = test::small_scene_case();
         c.scene.mode = dem::LoadingMode::ConstantVelocity;
-        c.scene.velocity = 3.0; // the scene's own velocity; the free fall keeps the model's
+        c.scene.velocity = 3.0; // [dem.scene] velocity: the free fall runs at it, not the model's
         c.scene.duration = 0.5;
         const dem::CalibrationScenes s = studies::calibration_scenes(c);
         CHECK(s.free_fall.mode == dem::LoadingMode::FreeFall);
-        CHECK(s.free_fall.velocity == 20.0);
+        CHECK(s.free_fall.velocity == 3.0);
+        CHECK(s.loading.velocity == 3.0);
+        CHECK(studies::model_on_dem_scene(c, 2000.0).impact_velocity == 3.0);
         CHECK(s.free_fall.duration == 0.0); // automatic: until the first wave is over
         CHECK(s.free_fall_envelope.max_radius() == c.envelope.max_radius());
         CHECK(s.loading.mode == dem::LoadingMode::ConstantVelocity);

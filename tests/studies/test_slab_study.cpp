@@ -118,6 +118,7 @@ TEST_SUITE("studies/slab_study") {
         c.model.block = {c.envelope, core::Dimension::Plane2D};
         c.model.mass = 2000.0;
         c.model.impact_velocity = 28.0;
+        c.scene.velocity = 28.0; // the model runs at the DEM scene's velocity
         c.model.density = settings.density;
         c.model.wave_speed = settings.wave_speed;
         c.model.thickness = 0.9;

@@ -126,13 +126,22 @@ struct DemRunSummary {
     // Stress-wave velocity (seed paper Sect. 2.4, Fig. 5 and Sects. 3–4).
     double arrival_time = 0.0; ///< t_p: first contact → F_t = static + threshold [s]
     bool arrival_found = false;
-    double layer_thickness = 0.0;      ///< contact level above the base [m]
-    double wave_speed_arrival = 0.0;   ///< T / t_p [m/s]
-    double wave_speed_loading = 0.0;   ///< mean F/(ρ v A'(S)) on the window [m/s]
-    bool loading_plateau = false;      ///< window past full engagement (else rising part)
-    double loading_window_start = 0.0; ///< [s]
-    double loading_window_end = 0.0;   ///< [s]
-    double loading_stress = 0.0;       ///< mean F/A' on the window [Pa]
+    double layer_thickness = 0.0;    ///< T: the cushion's thickness (Sect. 2.4) [m]
+    double wave_speed_arrival = 0.0; ///< T / t_p (seed paper Sect. 2.4) [m/s]
+    double contact_level = 0.0; ///< the block's lowest point at first contact above the base [m]
+    /// Contact level / t_p: the variant over the height the wave actually crosses [m/s]
+    double wave_speed_arrival_contact_level = 0.0;
+    double wave_speed_loading = 0.0; ///< mean F/(ρ v A'(S)) on the window [m/s]
+    bool loading_plateau = false;    ///< window past full engagement (else rising part)
+    LoadingShortfall loading_shortfall = LoadingShortfall::None; ///< why no plateau
+    double loading_window_start = 0.0;                           ///< [s]
+    double loading_window_end = 0.0;                             ///< [s]
+    double loading_window_start_penetration = 0.0;               ///< S at the window's start [m]
+    double loading_window_end_penetration = 0.0;                 ///< S at the window's end [m]
+    double loading_return_time = 0.0;     ///< 2T/(T/t_p) − w/2: the window's end bound [s]
+    double loading_engagement_time = 0.0; ///< full engagement [s] (0: not reached)
+    int loading_samples = 0;              ///< samples in the window
+    double loading_stress = 0.0;          ///< mean F/A' on the window [Pa]
     // The first wave's end and the second wave: the wave reflected from the base back at
     // the block (seed paper Sect. 5.2.2; read_first_wave, read_second_wave).
     double first_wave_end = 0.0;         ///< the trough, else F_f at 1 % of the peak [s]

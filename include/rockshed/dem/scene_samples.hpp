@@ -7,9 +7,7 @@
 //
 // A new measurement is one more field of DemSample (or of StepForces, or a series beside
 // the samples like BaseForceBins), filled where the probe closes an interval
-// (src/dem/scene_run.cpp), and a read-out of it is one more function here: e.g. a
-// loading window that ends before the reflected wave returns at the arrival speed
-// (loading_window_mean with that end).
+// (src/dem/scene_run.cpp), and a read-out of it is one more function here.
 #include "rockshed/core/geometry.hpp"
 
 #include <cstddef>
@@ -86,7 +84,9 @@ struct ArrivalReadout {
 /// interpolated linearly between steps.
 ArrivalReadout read_arrival(const std::vector<StepForces>& steps, const ArrivalSpec& spec);
 
-/// Vσ = T / t_p (seed paper Sect. 2.4); 0 without an arrival.
+/// Vσ = T / t_p (seed paper Sect. 2.4, Fig. 5: T the initial thickness of the cushion
+/// layer); 0 without an arrival. Another height (the contact level) gives the variant
+/// the caller labels as such.
 double arrival_wave_speed(const ArrivalReadout& arrival, double layer_thickness);
 
 /// The loading definition of Vσ (seed paper Sects. 3–4, Figs. 7–8): the mean of
@@ -97,11 +97,13 @@ struct LoadingWindow {
     double min_velocity = 0.0;    ///< samples slower are left out [m/s]
 };
 struct LoadingWindowMean {
-    int count = 0;           ///< samples in the window
-    double wave_speed = 0.0; ///< mean F/(ρ v A') [m/s]
-    double stress = 0.0;     ///< mean F/A' [Pa]
-    double start = 0.0;      ///< first sample in the window [s]
-    double end = 0.0;        ///< last sample in the window [s]
+    int count = 0;                  ///< samples in the window
+    double wave_speed = 0.0;        ///< mean F/(ρ v A') [m/s]
+    double stress = 0.0;            ///< mean F/A' [Pa]
+    double start = 0.0;             ///< first sample in the window [s]
+    double end = 0.0;               ///< last sample in the window [s]
+    double start_penetration = 0.0; ///< S at the first sample [m]
+    double end_penetration = 0.0;   ///< S at the last sample [m]
 };
 /// The means over the samples inside `window` with A'(S) > 0, from the moving
 /// average of the impact force; all zero without samples.
@@ -109,24 +111,38 @@ LoadingWindowMean loading_window_mean(const std::vector<DemSample>& samples,
                                       const core::BlockProfile& envelope, double density,
                                       const LoadingWindow& window);
 
-/// The run's loading window: on the plateau of full engagement (S >= profile height
-/// + d_max), before the wave reflected from the base is back at the block,
-/// t_r = 2 T / Vσ − w/2, iterated from Vσ = 100 m/s (the paper's order of magnitude)
-/// to a fixed point since the main front is slower than the precursor that sets t_p
-/// (docs/validation.md); without two samples there, the rising part (S >= 2 d_max).
+/// The run's loading window (seed paper Sect. 4.2, Fig. 8a: the force is a plateau
+/// once the block is engaged, until the wave reflected from the base is back at it):
+/// from full engagement (S >= profile height + d_max) to the return of the reflected
+/// wave, t_r = 2 T / c − w/2, c the speed the wave crosses the layer with (the run's
+/// arrival T/t_p) and w/2 the reach of the centred moving average. Without two samples
+/// there, the rising part (S >= 2 d_max) before t_r, not a plateau.
 struct LoadingSpec {
-    double density = 0.0;              ///< ρ of the cushion [kg/m³]
-    double layer_thickness = 0.0;      ///< T above the base [m]
-    double full_engagement = 0.0;      ///< S of full engagement [m]
-    double rising_start = 0.0;         ///< S where the rising part starts [m]
-    double min_velocity = 0.0;         ///< slower samples are left out [m/s]
-    double average_window = 1e-3;      ///< of the moving average [s]
-    double output_interval = 5e-4;     ///< between samples [s]
-    double initial_wave_speed = 100.0; ///< first guess of Vσ for the reflection [m/s]
+    double density = 0.0;          ///< ρ of the cushion [kg/m³]
+    double layer_thickness = 0.0;  ///< T, the cushion's thickness above the base [m]
+    double reflection_speed = 0.0; ///< c of the reflected wave [m/s]; 0 = unknown (no window)
+    double full_engagement = 0.0;  ///< S of full engagement [m]
+    double rising_start = 0.0;     ///< S where the rising part starts [m]
+    double min_velocity = 0.0;     ///< slower samples are left out [m/s]
+    double average_window = 1e-3;  ///< of the moving average [s]
+};
+/// Why a run has no plateau.
+enum class LoadingShortfall {
+    None,         ///< a plateau
+    NoArrival,    ///< no reflection speed: the window cannot be closed (no value)
+    EngagedLate,  ///< full engagement at or after the return (fewer than two samples)
+    NeverEngaged, ///< S never reached full engagement in the run
+    NoSamples,    ///< not even the rising part has a sample before the return (no value)
 };
 struct LoadingReadout {
     LoadingWindowMean mean; ///< the window chosen (count 0: none)
     bool plateau = false;   ///< on the plateau of full engagement (else the rising part)
+    LoadingShortfall shortfall = LoadingShortfall::None;
+    double return_time = 0.0;        ///< t_r, the window's end bound [s] (0 without c)
+    double return_penetration = 0.0; ///< S of the last sample before t_r [m]
+    double engagement_time = 0.0;    ///< first sample with S >= full engagement [s] (0: none)
+    /// The window reaches the run's last sample before t_r: the run may be too short.
+    bool cut_by_run_end = false;
 };
 LoadingReadout read_loading(const std::vector<DemSample>& samples,
                             const core::BlockProfile& envelope, const LoadingSpec& spec);

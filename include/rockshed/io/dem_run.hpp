@@ -45,6 +45,10 @@ DemRunCase read_dem_run_case(const CaseDocument& doc);
 DemRunCase read_dem_run_case_file(const std::string& path);
 DemRunCase read_dem_run_case_string(std::string_view text, const std::string& name = "<string>");
 
+/// The definition of a keyword ("arrival", "loading", "waveform"); throws
+/// std::invalid_argument for another.
+dem::WaveSpeedDefinition wave_speed_definition(std::string_view keyword);
+
 /// The packing of the case: from the cache (or generated); `cache_dir` "" = the case's.
 CachedPacking dem_run_packing(const DemRunCase& c, const std::string& cache_dir, bool no_cache,
                               const dem::ProgressCallback& progress = {});

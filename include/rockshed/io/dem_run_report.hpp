@@ -9,6 +9,7 @@
 #include "rockshed/io/packing_cache.hpp"
 #include "rockshed/io/report_format.hpp"
 #include "rockshed/io/report_table.hpp"
+#include "rockshed/studies/calibration.hpp"
 #include "rockshed/studies/check.hpp"
 
 #include <optional>
@@ -40,19 +41,33 @@ inline constexpr double base_profile_step = 2.0e-3;
 /// first contact to the end of the run [s].
 std::vector<double> default_base_profile_times(const dem::DemRunResult& r);
 
-/// Report of `dem calibrate`.
-report::Document dem_calibration_document(const DemRunCase& c, const dem::WaveSpeedCalibration& cal,
-                                          const std::optional<dem::StiffnessSearch>& search,
+/// Report of `dem calibrate`: the three definitions over the seeds, each seed's values,
+/// the loading runs and their windows, the waveform fits, the scores and the
+/// recommended Vσ, the k_n search.
+report::Document dem_calibration_document(const DemRunCase& c, const studies::CalibrationResult& r,
                                           const std::string& version);
-std::string dem_calibration_report(const DemRunCase& c, const dem::WaveSpeedCalibration& cal,
-                                   const std::optional<dem::StiffnessSearch>& search,
+std::string dem_calibration_report(const DemRunCase& c, const studies::CalibrationResult& r,
                                    ReportFormat format, const std::string& version);
 
-/// Report of `rockshed check`.
+/// The `[cushion] wave_speed = …` lines to paste into a case: the recommended Vσ with its
+/// definition, seeds, 95 % interval, the rockshed version and the case file.
+std::string calibration_toml(const DemRunCase& c, const studies::CalibrationResult& r,
+                             const std::string& version);
+
+/// A scene predicted by the check's recommended Vσ (`check --against`), named as the
+/// report names it (its case file).
+struct NamedPrediction {
+    std::string scene;
+    studies::Prediction prediction;
+};
+
+/// Report of `rockshed check` (and of its cross-validation on `against`).
 report::Document check_document(const DemRunCase& c, const studies::CheckResult& r,
-                                const std::string& version);
+                                const std::string& version,
+                                const std::vector<NamedPrediction>& against = {});
 std::string check_report(const DemRunCase& c, const studies::CheckResult& r, ReportFormat format,
-                         const std::string& version);
+                         const std::string& version,
+                         const std::vector<NamedPrediction>& against = {});
 
 /// How the case's DEM forces are smoothed, for labels: "1 ms moving average" (or
 /// "0.5 ms interval means" without a moving average).

@@ -13,6 +13,7 @@
 #include "rockshed/dem/scene.hpp"
 #include "rockshed/dem/world.hpp"
 
+#include <cstddef>
 #include <functional>
 #include <optional>
 #include <vector>
@@ -27,6 +28,9 @@ struct CalibrationSettings {
     std::optional<double> target_wave_speed; ///< [m/s]; none = no k_n search
     dem::WaveSpeedDefinition definition = dem::WaveSpeedDefinition::Arrival; ///< of the target
     dem::StiffnessSearchSettings search;
+    /// Packing seeds of the calibration and the check: the case's seed and the next ones
+    /// (studies::packing_seeds) [-], >= 1.
+    std::size_t seeds = 3;
 };
 
 /// One DEM scene with its analytical counterpart (SI).
@@ -62,16 +66,17 @@ PackingSource generated_packings(const dem::ProgressCallback& progress = {});
 /// that the fit σ = ρ Vσ v spans the impact's velocities down from v.
 std::vector<double> default_loading_velocities(double velocity);
 
-/// The scenes of the Vσ calibration: the case's block in free fall at the model's
-/// impact velocity, and a flat punch of the same width D at constant velocity (A'
-/// constant past S = d/2: a plateau) over the calibration's velocities (else the
-/// defaults of the scene's velocity). The case's Vσ, when it has one, sizes the
-/// loading runs.
+/// The scenes of the Vσ calibration: the case's block in free fall at the scene's
+/// velocity ([dem.scene] velocity, by default the model's impact velocity), and a flat punch of the
+/// same width D at constant velocity (A' constant past S = d/2: a plateau) over the calibration's
+/// velocities (else the defaults of the scene's velocity). The case's Vσ, when it has one, sizes
+/// the loading runs.
 dem::CalibrationScenes calibration_scenes(const SceneCase& c);
 
 /// The analytical model on the DEM's scene: the block's A'(S) is the envelope of the
-/// block of discs and the cushion's ρ the DEM packing's (`density`, kg/m³); the rest is
-/// the case's. What the model must reproduce when it is compared with the DEM.
+/// block of discs, the impact velocity the scene's and the cushion's ρ the DEM
+/// packing's (`density`, kg/m³); the rest is the case's. What the model must reproduce when it is
+/// compared with the DEM.
 core::ImpactModel model_on_dem_scene(const SceneCase& c, double density);
 
 } // namespace rockshed::studies
