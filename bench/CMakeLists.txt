@@ -25,3 +25,5 @@ rockshed_add_benchmark(bench_speed_error LIBS rockshed::io rockshed::plot)
 rockshed_add_benchmark(validation_runs LIBS rockshed::io rockshed::plot)
 # The thickness study of the load on the slab (docs/slab-load.md, docs/slab/).
 rockshed_add_benchmark(slab_study LIBS rockshed::io rockshed::plot CLI11::CLI11)
+# The transmitted-force model against that study: calibration and validation table.
+rockshed_add_benchmark(slab_model_fit LIBS rockshed::studies rockshed::io CLI11::CLI11)

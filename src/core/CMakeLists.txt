@@ -7,6 +7,7 @@ add_library(rockshed_core STATIC
   geometry.cpp
   impact_model.cpp
   adaptive_integrator.cpp
+  transmitted_force.cpp
   wave_speed_regression.cpp
   design_formulas.cpp
   # parameter studies over the model

@@ -12,4 +12,5 @@ rockshed_add_test_suite(test_core
     test_parallel.cpp
     test_hash.cpp
     test_statistics.cpp
+    test_transmitted_force.cpp
   LIBS rockshed::core)

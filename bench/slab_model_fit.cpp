@@ -1,0 +1,350 @@
+// The transmitted-force model against the DEM thickness study: calibrates the model's
+// constants (core::TransmissionConstants) on docs/slab/scenes.csv and writes the
+// validation table of docs/slab-load.md and docs/validation.md.
+//
+//   slab_model_fit [--scenes docs/slab/scenes.csv] [--fit] [--out FILE.md] [--csv FILE.csv]
+//                  [--kc X --kappa X --lambda X --tan-beta X]
+//
+// Without --fit the model runs with the program's constants (or those given) on every
+// scene; --fit searches k_c, κ, λ (Nelder–Mead) and tan β (bisection on the load-spread
+// half-widths) and prints the constants found. The model needs no DEM run: the DEM's
+// figures are read from the study's CSV (bench/slab_study writes it).
+#include "rockshed/core/statistics.hpp"
+#include "rockshed/core/transmitted_force.hpp"
+#include "rockshed/core/units.hpp"
+#include "rockshed/io/output_file.hpp"
+#include "rockshed/studies/slab_study.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+using namespace rockshed;
+
+namespace {
+
+/// The DEM's figures of one scene (docs/slab/scenes.csv, SI).
+struct DemFigures {
+    double peak_transmitted = 0.0;  ///< over static [N/m]
+    double time_transmitted = 0.0;  ///< [s]
+    bool second_wave = false;
+    double second_wave_time = 0.0;  ///< [s]
+    double second_wave_peak = 0.0;  ///< [N/m]
+    double half_width_50 = 0.0;     ///< [m]
+    double half_width_90 = 0.0;     ///< [m]
+    bool converged = false;
+};
+
+std::map<std::string, DemFigures> read_scenes_csv(const std::string& path) {
+    std::ifstream in(path);
+    if (!in)
+        throw std::runtime_error(path + ": cannot be read");
+    const auto split = [](const std::string& line) {
+        std::vector<std::string> cells;
+        std::stringstream ss(line);
+        std::string cell;
+        while (std::getline(ss, cell, ','))
+            cells.push_back(cell);
+        if (!line.empty() && line.back() == ',')
+            cells.emplace_back();
+        return cells;
+    };
+    std::string line;
+    std::getline(in, line);
+    const std::vector<std::string> header = split(line);
+    const auto column = [&](const std::string& key) {
+        const auto it = std::find(header.begin(), header.end(), key);
+        if (it == header.end())
+            throw std::runtime_error(path + ": no column " + key);
+        return static_cast<std::size_t>(it - header.begin());
+    };
+    const std::size_t id = column("id"), ft = column("dem_peak_transmitted_dynamic_N"),
+                      tft = column("dem_time_to_peak_transmitted_s"),
+                      sw = column("second_wave_found"), swt = column("second_wave_time_s"),
+                      swp = column("second_wave_peak_N"), a50 = column("load_spread_half_width_50_m"),
+                      a90 = column("load_spread_half_width_90_m"), conv = column("converged");
+    std::map<std::string, DemFigures> out;
+    int row = 1;
+    while (std::getline(in, line)) {
+        ++row;
+        const std::vector<std::string> c = split(line);
+        if (c.size() != header.size())
+            throw std::runtime_error(fmt::format("{}:{}: {} cells, the header has {}", path, row,
+                                                 c.size(), header.size()));
+        DemFigures d;
+        d.peak_transmitted = std::stod(c[ft]);
+        d.time_transmitted = std::stod(c[tft]);
+        d.second_wave = c[sw] == "1";
+        if (d.second_wave)
+            d.second_wave_time = std::stod(c[swt]), d.second_wave_peak = std::stod(c[swp]);
+        d.half_width_50 = std::stod(c[a50]);
+        d.half_width_90 = std::stod(c[a90]);
+        d.converged = c[conv] == "1";
+        out[c[id]] = d;
+    }
+    return out;
+}
+
+/// One scene: its model (first wave included) and the DEM's figures.
+struct FitScene {
+    studies::SlabScene scene;
+    core::ImpactModel model;
+    core::ImpactSummary first_wave;
+    DemFigures dem;
+    double penetration_ratio = 0.0; ///< the model's S_end / T
+};
+
+struct SceneError {
+    core::TransmissionResult model;
+    bool in_range = false;
+    double peak_error = 0.0;        ///< (model − DEM) / DEM [-]
+    double time_error = 0.0;        ///< of the peak of F_t [-]
+    bool second_wave_compared = false;
+    double second_wave_time_error = 0.0;
+    double second_wave_peak_error = 0.0;
+    double half_width_90_error = 0.0;
+};
+
+bool in_validity_range(const FitScene& s, const core::TransmissionResult& m) {
+    const core::TransmissionValidity v = core::transmission_validity();
+    return s.dem.converged && s.penetration_ratio <= v.max_penetration_ratio &&
+           m.pulse_ratio >= v.min_pulse_ratio && m.pulse_ratio <= v.max_pulse_ratio &&
+           m.size_ratio >= v.min_size_ratio && m.size_ratio <= v.max_size_ratio &&
+           s.first_wave.impulse / s.first_wave.peak_force >= v.min_pulse_duration &&
+           s.model.impact_velocity >= v.min_impact_velocity;
+}
+
+SceneError evaluate(const FitScene& s, const core::TransmissionConstants& k) {
+    core::TransmissionSettings settings;
+    settings.keep_waveform = false;
+    SceneError e;
+    e.model = core::simulate_transmission(s.model, s.first_wave, k, settings);
+    e.in_range = in_validity_range(s, e.model);
+    e.peak_error = e.model.peak_transmitted_force / s.dem.peak_transmitted - 1.0;
+    e.time_error = e.model.time_to_peak_transmitted / s.dem.time_transmitted - 1.0;
+    e.second_wave_compared = s.dem.second_wave && e.model.second_wave_found;
+    if (e.second_wave_compared) {
+        e.second_wave_time_error = e.model.second_wave_time / s.dem.second_wave_time - 1.0;
+        e.second_wave_peak_error = e.model.second_wave_peak_force / s.dem.second_wave_peak - 1.0;
+    }
+    e.half_width_90_error = e.model.spread.half_width_90 / s.dem.half_width_90 - 1.0;
+    return e;
+}
+
+/// The calibration's objective on the scenes inside the validity range: mean squared
+/// peak error, the largest squared peak error, and a quarter of the mean squared error
+/// of the second wave's time.
+double objective(const std::vector<FitScene>& scenes, const core::TransmissionConstants& k) {
+    double sum = 0.0, worst = 0.0, sw = 0.0;
+    int n = 0, nsw = 0;
+    for (const FitScene& s : scenes) {
+        const SceneError e = evaluate(s, k);
+        if (!e.in_range)
+            continue;
+        sum += e.peak_error * e.peak_error, ++n;
+        worst = std::max(worst, e.peak_error * e.peak_error);
+        if (e.second_wave_compared)
+            sw += e.second_wave_time_error * e.second_wave_time_error, ++nsw;
+    }
+    return (n ? sum / n : 0.0) + worst + 0.25 * (nsw ? sw / nsw : 0.0);
+}
+
+/// Nelder–Mead on (k_c, κ, λ) in log coordinates (Nelder & Mead 1965, standard
+/// coefficients 1, 2, 0.5, 0.5).
+core::TransmissionConstants fit(const std::vector<FitScene>& scenes,
+                                core::TransmissionConstants start) {
+    using P = std::array<double, 3>;
+    const auto make = [&](const P& p) {
+        core::TransmissionConstants k = start;
+        k.travel_speed_ratio = std::exp(p[0]);
+        k.dispersion = std::min(0.49, std::exp(p[1]));
+        k.damping_length = std::exp(p[2]);
+        return k;
+    };
+    const auto f = [&](const P& p) { return objective(scenes, make(p)); };
+    std::array<P, 4> x;
+    x[0] = {std::log(start.travel_speed_ratio), std::log(start.dispersion),
+            std::log(start.damping_length)};
+    for (int i = 1; i < 4; ++i) {
+        x[i] = x[0];
+        x[i][i - 1] += 0.2;
+    }
+    std::array<double, 4> fx;
+    for (int i = 0; i < 4; ++i)
+        fx[i] = f(x[i]);
+    for (int iter = 0; iter < 300; ++iter) {
+        std::array<int, 4> order = {0, 1, 2, 3};
+        std::sort(order.begin(), order.end(), [&](int a, int b) { return fx[a] < fx[b]; });
+        std::array<P, 4> xs;
+        std::array<double, 4> fs;
+        for (int i = 0; i < 4; ++i)
+            xs[i] = x[order[i]], fs[i] = fx[order[i]];
+        x = xs, fx = fs;
+        if (fx[3] - fx[0] < 1e-9)
+            break;
+        P centre{};
+        for (int i = 0; i < 3; ++i)
+            for (int d = 0; d < 3; ++d)
+                centre[d] += x[i][d] / 3.0;
+        const auto along = [&](double t) {
+            P p;
+            for (int d = 0; d < 3; ++d)
+                p[d] = centre[d] + t * (x[3][d] - centre[d]);
+            return p;
+        };
+        const P r = along(-1.0);
+        const double fr = f(r);
+        if (fr < fx[0]) {
+            const P e = along(-2.0);
+            const double fe = f(e);
+            x[3] = fe < fr ? e : r, fx[3] = std::min(fe, fr);
+        } else if (fr < fx[2]) {
+            x[3] = r, fx[3] = fr;
+        } else {
+            const P ct = along(0.5);
+            const double fc = f(ct);
+            if (fc < fx[3]) {
+                x[3] = ct, fx[3] = fc;
+            } else {
+                for (int i = 1; i < 4; ++i) {
+                    for (int d = 0; d < 3; ++d)
+                        x[i][d] = x[0][d] + 0.5 * (x[i][d] - x[0][d]);
+                    fx[i] = f(x[i]);
+                }
+            }
+        }
+    }
+    const int best = static_cast<int>(std::min_element(fx.begin(), fx.end()) - fx.begin());
+    return make(x[best]);
+}
+
+/// tan β from the DEM's 90 % half-widths (median of the scenes' tan β that match each).
+double fit_spread(const std::vector<FitScene>& scenes) {
+    std::vector<double> per_scene;
+    for (const FitScene& s : scenes) {
+        double lo = 0.01, hi = 3.0;
+        for (int i = 0; i < 60; ++i) {
+            const double mid = 0.5 * (lo + hi);
+            const core::LoadSpread sp = core::load_spread(
+                0.5 * s.first_wave.projected_area_at_peak, s.model.thickness * mid, 1.0,
+                s.model.block.dimension);
+            (sp.half_width_90 < s.dem.half_width_90 ? lo : hi) = mid;
+        }
+        per_scene.push_back(0.5 * (lo + hi));
+    }
+    return core::median(per_scene);
+}
+
+std::string pct(double x) { return fmt::format("{:+.1f}", 100.0 * x); }
+
+std::string report(const std::vector<FitScene>& scenes, const core::TransmissionConstants& k) {
+    std::string out;
+    out += fmt::format("Constants: k_c = {:.3f}, kappa = {:.3f}, lambda = {:.2f} m, "
+                       "tan beta = {:.3f} (beta = {:.1f} deg).\n\n",
+                       k.travel_speed_ratio, k.dispersion, k.damping_length,
+                       std::tan(k.spread_angle), k.spread_angle * 180.0 / 3.14159265358979);
+    out += "| scene | Pi | D/T | in range | DEM F_t [kN/m] | model F_t [kN/m] | error [%] | "
+           "DEM t(F_t) [ms] | model t(F_t) [ms] | DEM 2nd wave [ms] | model 2nd wave [ms] | "
+           "time error [%] | DEM 2nd peak [kN/m] | model 2nd peak [kN/m] | DEM a90 [m] | "
+           "model a90 [m] |\n";
+    out += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    std::vector<double> in_peak, in_abs, sw_time;
+    double worst = 0.0;
+    std::string worst_id;
+    for (const FitScene& s : scenes) {
+        const SceneError e = evaluate(s, k);
+        const auto kn = [](double x) { return fmt::format("{:.0f}", units::to_kN(x)); };
+        const auto msv = [](double x) { return fmt::format("{:.1f}", units::to_ms(x)); };
+        out += fmt::format(
+            "| {} | {:.2f} | {:.2f} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | "
+            "{:.2f} | {:.2f} |\n",
+            s.scene.id, e.model.pulse_ratio, e.model.size_ratio, e.in_range ? "yes" : "no",
+            kn(s.dem.peak_transmitted), kn(e.model.peak_transmitted_force), pct(e.peak_error),
+            msv(s.dem.time_transmitted), msv(e.model.time_to_peak_transmitted),
+            s.dem.second_wave ? msv(s.dem.second_wave_time) : "–",
+            e.model.second_wave_found ? msv(e.model.second_wave_time) : "–",
+            e.second_wave_compared ? pct(e.second_wave_time_error) : "–",
+            s.dem.second_wave ? kn(s.dem.second_wave_peak) : "–",
+            e.model.second_wave_found ? kn(e.model.second_wave_peak_force) : "–",
+            s.dem.half_width_90, e.model.spread.half_width_90);
+        if (e.in_range) {
+            in_peak.push_back(e.peak_error);
+            in_abs.push_back(std::abs(e.peak_error));
+            if (std::abs(e.peak_error) > worst)
+                worst = std::abs(e.peak_error), worst_id = s.scene.id;
+            if (e.second_wave_compared)
+                sw_time.push_back(std::abs(e.second_wave_time_error));
+        }
+    }
+    out += fmt::format(
+        "\nInside the validity range: {} scenes; peak F_t error median |e| = {:.1f} %, largest "
+        "{:.1f} % ({}); second-wave time: {} scenes compared, median |e| = {:.1f} %, largest "
+        "{:.1f} %.\n",
+        in_abs.size(), in_abs.empty() ? 0.0 : 100.0 * core::median(in_abs), 100.0 * worst,
+        worst_id, sw_time.size(), sw_time.empty() ? 0.0 : 100.0 * core::median(sw_time),
+        sw_time.empty() ? 0.0 : 100.0 * *std::max_element(sw_time.begin(), sw_time.end()));
+    return out;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"The transmitted-force model against the DEM thickness study"};
+    std::string scenes_path = std::string(ROCKSHED_SOURCE_DIR) + "/docs/slab/scenes.csv";
+    std::string out_md;
+    bool do_fit = false;
+    core::TransmissionConstants k = core::calibrated_transmission_constants();
+    double tan_beta = std::tan(k.spread_angle);
+    app.add_option("--scenes", scenes_path, "the study's scenes.csv")->check(CLI::ExistingFile);
+    app.add_option("--out", out_md, "write the validation table (Markdown) to this file");
+    app.add_flag("--fit", do_fit, "calibrate the constants on the scenes");
+    app.add_option("--kc", k.travel_speed_ratio, "k_c")->check(CLI::PositiveNumber);
+    app.add_option("--kappa", k.dispersion, "kappa")->check(CLI::Range(1e-6, 0.49));
+    app.add_option("--lambda", k.damping_length, "lambda [m]")->check(CLI::PositiveNumber);
+    app.add_option("--tan-beta", tan_beta, "tan beta")->check(CLI::PositiveNumber);
+    CLI11_PARSE(app, argc, argv);
+    k.spread_angle = std::atan(tan_beta);
+    try {
+        const std::map<std::string, DemFigures> dem = read_scenes_csv(scenes_path);
+        const studies::SlabStudySettings settings;
+        std::vector<FitScene> scenes;
+        for (const studies::SlabScene& sc : studies::slab_study_scenes()) {
+            const auto it = dem.find(sc.id);
+            if (it == dem.end())
+                throw std::runtime_error(scenes_path + ": no row for scene " + sc.id);
+            const studies::SceneCase c = studies::slab_scene_case(sc, settings);
+            FitScene s;
+            s.scene = sc;
+            s.model = studies::model_on_dem_scene(c, settings.density);
+            s.first_wave = core::simulate_impact(s.model, c.solver).summary;
+            s.dem = it->second;
+            s.penetration_ratio = s.first_wave.penetration_at_end / s.model.thickness;
+            scenes.push_back(std::move(s));
+        }
+        if (do_fit) {
+            k.spread_angle = std::atan(fit_spread(scenes));
+            k = fit(scenes, k);
+            fmt::print("fit: objective {:.5f}\n", objective(scenes, k));
+        }
+        const std::string table = report(scenes, k);
+        fmt::print("{}", table);
+        if (!out_md.empty()) {
+            io::OutputSet outputs;
+            outputs.add(out_md, "<!-- generated by bench/slab_model_fit.cpp -->\n" + table);
+            outputs.commit();
+        }
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "slab_model_fit: error: {}\n", e.what());
+        return 1;
+    }
+    return 0;
+}

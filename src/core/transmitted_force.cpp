@@ -1,0 +1,375 @@
+#include "rockshed/core/transmitted_force.hpp"
+
+#include "impact_equations.hpp"
+#include "rockshed/core/error.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <mutex>
+
+namespace rockshed::core {
+
+using model_detail::num;
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+constexpr int lag_stages = 4; // the travel kernel's lag: an Erlang distribution of 4 stages
+
+double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
+double normal_pdf(double z) { return std::exp(-0.5 * z * z) / std::sqrt(2.0 * pi); }
+/// ∫Φ(z) dz = z Φ(z) + ϕ(z) (the antiderivative of the normal distribution function).
+double normal_cdf_integral(double z) { return z * normal_cdf(z) + normal_pdf(z); }
+
+/// 2D: the share of a strip |x| ≤ b, uniformly loaded and smeared with a Gaussian of sd
+/// s, that lies in |x| ≤ R: (1/2b) ∫_{−b}^{b} [Φ((R−x)/s) − Φ((−R−x)/s)] dx, in closed
+/// form through ∫Φ.
+double strip_share_within(double b, double s, double R) {
+    if (s <= 0.0)
+        return std::min(R / b, 1.0);
+    if (b <= 0.0)
+        return 2.0 * normal_cdf(R / s) - 1.0;
+    return s / (2.0 * b) *
+           (normal_cdf_integral((R + b) / s) - normal_cdf_integral((R - b) / s) -
+            normal_cdf_integral((b - R) / s) + normal_cdf_integral((-R - b) / s));
+}
+
+/// 3D: the share of a disc of radius b, uniformly loaded and smeared with an isotropic
+/// Gaussian of sd s, that lands back on the disc, as a function of u = b/s:
+/// φ(u) = (2/b²) ∫_0^b r P(r) dr, P(r) = ∫_0^b (ρ/s²) e^{−(ρ²+r²)/2s²} I0(rρ/s²) dρ
+/// (the Rice distribution of the landing radius). Tabulated once by Gauss–Legendre
+/// quadrature on u in [0, 12]; above, the edge loss 2/(√(2π) u) (the strip's too).
+constexpr int disc_table_points = 97;
+constexpr double disc_table_max = 12.0;
+
+double disc_return_share_quadrature(double u) {
+    // 24-point Gauss–Legendre on [0, 1] in each of r/b and ρ/b (s = 1, b = u).
+    static const std::array<double, 12> x = {
+        0.0640568928626056, 0.1911188674736163, 0.3150426796961634, 0.4337935076260451,
+        0.5454214713888396, 0.6480936519369755, 0.7401241915785544, 0.8200019859739029,
+        0.8864155270044011, 0.9382745520027328, 0.9747285559713095, 0.9951872199970214};
+    static const std::array<double, 12> w = {
+        0.1279381953467522, 0.1258374563468283, 0.1216704729278034, 0.1155056680537256,
+        0.1074442701159656, 0.0976186521041139, 0.0861901615319533, 0.0733464814110803,
+        0.0592985849154368, 0.0442774388174198, 0.0285313886289337, 0.0123412297999872};
+    std::array<double, 24> node{}, weight{};
+    for (int i = 0; i < 12; ++i) {
+        node[2 * i] = 0.5 * (1.0 - x[i]), node[2 * i + 1] = 0.5 * (1.0 + x[i]);
+        weight[2 * i] = weight[2 * i + 1] = 0.5 * w[i];
+    }
+    double phi = 0.0;
+    for (int i = 0; i < 24; ++i) {
+        const double r = u * node[i];
+        double P = 0.0;
+        for (int j = 0; j < 24; ++j) {
+            const double rho = u * node[j], arg = r * rho;
+            // e^{−(ρ²+r²)/2} I0(rρ) = e^{−(ρ−r)²/2} · [I0(rρ) e^{−rρ}]
+            const double scaled_i0 = std::cyl_bessel_i(0.0, arg) * std::exp(-arg);
+            P += weight[j] * u * rho * std::exp(-0.5 * (rho - r) * (rho - r)) * scaled_i0;
+        }
+        phi += weight[i] * u * r * P;
+    }
+    return std::clamp(2.0 / (u * u) * phi, 0.0, 1.0);
+}
+
+double disc_return_share(double u) {
+    static std::array<double, disc_table_points> table{};
+    static std::once_flag once;
+    std::call_once(once, [] {
+        for (int k = 0; k < disc_table_points; ++k) {
+            const double uk = disc_table_max * k / (disc_table_points - 1);
+            table[k] = k == 0 ? 0.0 : disc_return_share_quadrature(uk);
+        }
+    });
+    if (u >= disc_table_max)
+        return std::max(0.0, 1.0 - 2.0 / (std::sqrt(2.0 * pi) * u));
+    const double pos = u / disc_table_max * (disc_table_points - 1);
+    const int k = std::min(static_cast<int>(pos), disc_table_points - 2);
+    const double f = pos - k;
+    return (1.0 - f) * table[k] + f * table[k + 1];
+}
+
+/// The footprint's half-width (3D: radius) from the projected area A'.
+double footprint_half_width(double projected_area, Dimension dim) {
+    return dim == Dimension::Plane2D ? 0.5 * projected_area : std::sqrt(projected_area / pi);
+}
+
+/// A first-order lag chain and a delay line on a fixed step: the travel kernel K.
+class TravelKernel {
+  public:
+    TravelKernel(double delay, double lag_time, double dt, std::size_t capacity)
+        : decay_(std::exp(-dt / lag_time)), delay_steps_(delay / dt) {
+        history_.reserve(capacity);
+    }
+    /// Feed the input at step n, after reading `delayed`.
+    void push(double input) {
+        // Exact for an input held over the step (zero-order hold), stage by stage.
+        for (double& y : stage_) {
+            y = input + (y - input) * decay_;
+            input = y;
+        }
+        history_.push_back(input);
+    }
+    /// The kernel's output at step n (the lag's output delay/dt steps ago, interpolated).
+    double delayed(std::size_t n) const {
+        const double pos = static_cast<double>(n) - delay_steps_;
+        if (pos < 0.0 || history_.empty())
+            return 0.0;
+        const std::size_t k = static_cast<std::size_t>(pos);
+        if (k + 1 >= history_.size())
+            return history_.back();
+        const double f = pos - static_cast<double>(k);
+        return (1.0 - f) * history_[k] + f * history_[k + 1];
+    }
+
+  private:
+    double decay_;
+    double delay_steps_;
+    std::array<double, lag_stages> stage_{};
+    std::vector<double> history_;
+};
+
+void check_range(const char* key, double v, double lo, double hi, const char* what) {
+    if (!(v > lo && v < hi))
+        throw ParameterError(key, std::string("transmission constant ") + key + " (" + what +
+                                      ") = " + num(v) + " must be in (" + num(lo) + ", " +
+                                      num(hi) + ")");
+}
+
+} // namespace
+
+void TransmissionConstants::validate() const {
+    check_range("travel_speed_ratio", travel_speed_ratio, 0.0, 100.0, "k_c");
+    check_range("dispersion", dispersion, 0.0, 0.5, "kappa");
+    check_range("damping_length", damping_length, 0.0, 1e6, "lambda [m]");
+    check_range("spread_angle", spread_angle, 0.0, 0.5 * pi, "beta [rad]");
+}
+
+TransmissionConstants calibrated_transmission_constants() {
+    TransmissionConstants c; // bench/slab_model_fit on docs/slab/scenes.csv (docs/slab-load.md)
+    c.travel_speed_ratio = 1.089;       // k_c
+    c.dispersion = 0.275;               // κ
+    c.damping_length = 29.6;            // λ [m]
+    c.spread_angle = std::atan(0.548);  // β = 28.7°
+    return c;
+}
+
+TransmissionValidity transmission_validity() {
+    TransmissionValidity v; // the calibrated scenes' ranges (docs/slab-load.md)
+    v.min_pulse_ratio = 0.2;
+    v.max_pulse_ratio = 1.7;
+    v.min_size_ratio = 0.5;
+    v.max_size_ratio = 4.0;
+    v.min_pulse_duration = 5e-3;
+    v.min_impact_velocity = 10.0;
+    v.max_penetration_ratio = 0.5;
+    return v;
+}
+
+double returning_share(double b, double s, Dimension dim) {
+    if (b <= 0.0)
+        return 0.0;
+    if (s <= 0.0)
+        return 1.0;
+    if (dim == Dimension::Plane2D)
+        return std::clamp(strip_share_within(b, s, b), 0.0, 1.0);
+    return disc_return_share(b / s);
+}
+
+LoadSpread load_spread(double b, double s, double force, Dimension dim) {
+    LoadSpread out;
+    out.footprint_half_width = b;
+    out.spread_sd = s;
+    if (dim == Dimension::Plane2D) {
+        const auto radius_holding = [&](double q) {
+            double lo = 0.0, hi = b + 10.0 * s + 1e-12; // share(hi) > 1 − 1e-20
+            for (int i = 0; i < 80; ++i) {
+                const double mid = 0.5 * (lo + hi);
+                (strip_share_within(b, s, mid) < q ? lo : hi) = mid;
+            }
+            return 0.5 * (lo + hi);
+        };
+        out.half_width_50 = radius_holding(0.5);
+        out.half_width_90 = radius_holding(0.9);
+        // p(0) = F [Φ(b/s) − Φ(−b/s)] / (2b): the strip's load smeared, at its centre.
+        if (b <= 0.0)
+            out.axis_pressure = force * normal_pdf(0.0) / s;
+        else
+            out.axis_pressure =
+                force * (s > 0.0 ? std::erf(b / (s * std::sqrt(2.0))) : 1.0) / (2.0 * b);
+        return out;
+    }
+    // 3D: the disc ⊛ Gaussian replaced by the Gaussian of the same second moment,
+    // s_eq² = s² + b²/4 (a uniform disc has b²/4 per axis): share within R is
+    // 1 − exp(−R²/2 s_eq²) (docs/model.md states this approximation and its error).
+    const double s_eq = std::sqrt(s * s + 0.25 * b * b);
+    out.half_width_50 = s_eq * std::sqrt(-2.0 * std::log(0.5));
+    out.half_width_90 = s_eq * std::sqrt(-2.0 * std::log(0.1));
+    out.axis_pressure = force / (2.0 * pi * s_eq * s_eq);
+    return out;
+}
+
+SecondWave find_second_wave(const std::vector<double>& time, const std::vector<double>& force) {
+    SecondWave w;
+    const std::size_t n = std::min(time.size(), force.size());
+    if (n < 3)
+        return w;
+    const std::size_t peak =
+        static_cast<std::size_t>(std::max_element(force.begin(), force.begin() + n) - force.begin());
+    const double rise = 0.1 * force[peak]; // 10 % of the first peak (docs/dem.md)
+    // The trough: the running minimum after the peak, confirmed by a rise of `rise`.
+    std::size_t low = peak;
+    std::size_t trough = n;
+    for (std::size_t i = peak + 1; i < n; ++i) {
+        if (force[i] < force[low])
+            low = i;
+        else if (force[i] >= force[low] + rise) {
+            trough = low;
+            break;
+        }
+    }
+    if (trough == n)
+        return w;
+    w.found = true;
+    w.trough_time = time[trough];
+    w.time = time[trough];
+    w.peak_force = force[trough];
+    for (std::size_t i = trough + 1; i < n; ++i) {
+        if (force[i] > w.peak_force)
+            w.peak_force = force[i], w.time = time[i];
+        else if (force[i] < w.peak_force - rise)
+            break;
+    }
+    return w;
+}
+
+TransmissionResult simulate_transmission(const ImpactModel& model,
+                                         const ImpactSummary& first_wave,
+                                         const TransmissionConstants& k,
+                                         const TransmissionSettings& settings) {
+    k.validate();
+    if (!(model.thickness > 0.0 && std::isfinite(model.thickness)))
+        throw ParameterError("thickness", "the transmitted force needs the cushion thickness T "
+                                          "(cushion.thickness), a number > 0 m; got " +
+                                              num(model.thickness));
+    if (!(settings.steps_per_travel >= 10.0))
+        throw ParameterError("steps_per_travel", "steps_per_travel must be >= 10");
+    if (!(first_wave.peak_force > 0.0))
+        throw ParameterError("mass", "the transmitted force needs a first wave with a peak > 0");
+
+    const double T = model.thickness;
+    const Dimension dim = model.block.dimension;
+    TransmissionResult r;
+    r.travel_time = T / (k.travel_speed_ratio * model.wave_speed); // τ = T/(k_c Vσ)
+    const double round_trip = 2.0 * T / model.wave_speed;           // 2T/Vσ, the Π of the study
+    r.pulse_ratio = first_wave.impulse / first_wave.peak_force / round_trip;
+    const double width = 2.0 * footprint_half_width(model.block.profile.max_projected_area(dim), dim);
+    r.size_ratio = width / T;
+
+    // The travel kernel: delay d and four lags θ; mean d + 4θ = τ, sd 2θ = κ τ.
+    const double lag_time = 0.5 * k.dispersion * r.travel_time;
+    const double delay = r.travel_time - 4.0 * lag_time;
+    const double amplitude = std::exp(-T / k.damping_length); // a = e^{−T/λ} per crossing
+    const double spread = T * std::tan(k.spread_angle);        // sd at the slab [m]
+
+    const double dt = std::min({r.travel_time / settings.steps_per_travel, 0.25 * lag_time,
+                                0.1 * std::max(first_wave.time_constant, 1e-9)});
+    const double t_end = first_wave.first_wave_duration +
+                         settings.round_trips_after_first_wave * 2.0 * r.travel_time;
+    const double steps_needed = std::ceil(t_end / dt);
+    if (!(steps_needed <= static_cast<double>(settings.max_steps)))
+        throw ComputationError("the transmitted-force run would take " + num(steps_needed) +
+                               " steps (bound " + std::to_string(settings.max_steps) +
+                               "): the first wave (" + num(units::to_ms(t_end)) +
+                               " ms) is too long against the block's time constant");
+    const std::size_t steps = static_cast<std::size_t>(steps_needed);
+    TravelKernel down(delay, lag_time, dt, steps + 1), up(delay, lag_time, dt, steps + 1);
+
+    const double c = model.density * model.wave_speed; // ρ Vσ: σ = ρ Vσ v (Sect. 5.1)
+    const double g = model.gravity_acceleration();
+    const double M = model.mass;
+    double S = 0.0, v = model.impact_velocity;
+    std::vector<double> times, block_forces;
+    times.reserve(steps + 1), block_forces.reserve(steps + 1);
+    if (settings.keep_waveform)
+        r.waveform.reserve(steps + 1);
+    for (std::size_t n = 0; n <= steps; ++n) {
+        const double t = static_cast<double>(n) * dt;
+        const ContactGeometry cg = model.block.at(S);
+        const double Z = c * cg.projected_area;                    // impedance [N s/m | N s/m²]
+        const double Ft = 2.0 * amplitude * down.delayed(n);       // rigid slab: stress doubled
+        const double phi = returning_share(footprint_half_width(cg.projected_area, dim),
+                                           2.0 * spread, dim);     // down and back: sd 2T tan β
+        const double Nu = phi * amplitude * up.delayed(n);         // the returning wave
+        const double Ff = std::max(0.0, Z * v + 2.0 * Nu);         // no tension at the block
+        const double Nd = std::max(0.0, Ff - Nu);
+        down.push(Nd);
+        up.push(0.5 * Ft);
+        times.push_back(t);
+        block_forces.push_back(Ff);
+        if (settings.keep_waveform)
+            r.waveform.push_back({t, Ff, Ft, S, v});
+        if (Ft > r.peak_transmitted_force)
+            r.peak_transmitted_force = Ft, r.time_to_peak_transmitted = t;
+        // The block: M dv/dt = M g − Z v − 2 N_u, exact over the step for Z, N_u held.
+        const double v_old = v;
+        if (Ff > 0.0 && Z > 0.0) {
+            const double v_inf = (M * g - 2.0 * Nu) / Z;
+            v = v_inf + (v - v_inf) * std::exp(-Z * dt / M);
+        } else {
+            v += g * dt;
+        }
+        S += 0.5 * (v_old + v) * dt;
+        if (!std::isfinite(v) || !std::isfinite(S))
+            throw ComputationError("the transmitted-force run became non-finite at t = " +
+                                   num(units::to_ms(t)) + " ms");
+    }
+    r.transmitted_to_impact_ratio = r.peak_transmitted_force / first_wave.peak_force;
+    r.spread = load_spread(footprint_half_width(first_wave.projected_area_at_peak, dim), spread,
+                           r.peak_transmitted_force, dim);
+    const SecondWave second = find_second_wave(times, block_forces);
+    r.second_wave_found = second.found;
+    if (second.found)
+        r.second_wave_time = second.time, r.second_wave_peak_force = second.peak_force;
+
+    // Validity (docs/slab-load.md): the block must stay off the slab; outside the
+    // calibrated ranges the figures are extrapolated and say so.
+    if (first_wave.penetration_at_end >= T) {
+        r.valid = false;
+        r.warnings.push_back("the block reaches the slab (penetration " +
+                             num(first_wave.penetration_at_end) + " m >= T = " + num(T) +
+                             " m): no transmitted force is computed for a block striking the slab");
+    }
+    const TransmissionValidity range = transmission_validity();
+    const auto outside = [&](const std::string& what, double x, double lo, double hi) {
+        if (x < lo || x > hi)
+            r.warnings.push_back("transmitted force extrapolated: " + what + " = " + num(x) +
+                                 " is outside the calibrated range [" + num(lo) + ", " + num(hi) +
+                                 "] (docs/slab-load.md)");
+    };
+    outside("the pulse ratio Pi = t_pulse/(2T/Vsigma)", r.pulse_ratio, range.min_pulse_ratio,
+            range.max_pulse_ratio);
+    outside("D/T", r.size_ratio, range.min_size_ratio, range.max_size_ratio);
+    const double pulse = first_wave.impulse / first_wave.peak_force;
+    if (pulse < range.min_pulse_duration)
+        r.warnings.push_back("transmitted force extrapolated: the pulse t_pulse = " +
+                             num(units::to_ms(pulse)) + " ms is shorter than " +
+                             num(units::to_ms(range.min_pulse_duration)) +
+                             " ms, where the calibration could not be checked (docs/slab-load.md)");
+    if (model.impact_velocity < range.min_impact_velocity)
+        r.warnings.push_back("transmitted force extrapolated: the impact velocity " +
+                             num(model.impact_velocity) + " m/s is below " +
+                             num(range.min_impact_velocity) +
+                             " m/s, where the first-wave model misses the cushion's bearing "
+                             "(docs/slab-load.md)");
+    if (r.valid && first_wave.penetration_at_end > range.max_penetration_ratio * T)
+        r.warnings.push_back("transmitted force extrapolated: the penetration exceeds " +
+                             num(range.max_penetration_ratio) + " T");
+    if (dim == Dimension::Axisymmetric3D)
+        r.warnings.push_back("3D transmitted force: the axisymmetric form of the 2D calibration, "
+                             "a plausibility estimate (docs/model.md)");
+    return r;
+}
+
+} // namespace rockshed::core

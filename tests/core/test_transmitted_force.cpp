@@ -1,0 +1,244 @@
+#include "rockshed/core/transmitted_force.hpp"
+
+#include "model_fixtures.hpp"
+#include "rockshed/core/error.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <vector>
+
+using namespace rockshed;
+using doctest::Approx;
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+/// Constants that isolate the 1D column: no damping, almost no dispersion, no spread.
+core::TransmissionConstants ideal_column() {
+    core::TransmissionConstants k;
+    k.travel_speed_ratio = 1.0;
+    k.dispersion = 0.001;
+    k.damping_length = 1e5;
+    k.spread_angle = 1e-6;
+    return k;
+}
+
+/// A flat block without gravity: F_f = ρ Vσ D v0 e^{−t/τ_b}, τ_b = M/(ρ Vσ D).
+core::ImpactModel flat_block(double mass, double thickness) {
+    core::ImpactModel m = test::paper_scene(core::BlockProfile::flat(1.0), false);
+    m.mass = mass;
+    m.thickness = thickness;
+    return m;
+}
+
+core::ImpactSummary first_wave(const core::ImpactModel& m) {
+    return core::simulate_impact(m, test::adaptive()).summary;
+}
+
+/// Brute-force midpoint rule for the strip's share within |x| ≤ R (2D), the reference
+/// for the closed form.
+double strip_share_brute(double b, double s, double R) {
+    const int n = 4000;
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) {
+        const double x = -b + (i + 0.5) * 2.0 * b / n; // a point of the footprint
+        sum += 0.5 * (std::erf((R - x) / (s * std::sqrt(2.0))) -
+                      std::erf((-R - x) / (s * std::sqrt(2.0))));
+    }
+    return sum / n;
+}
+
+} // namespace
+
+TEST_SUITE("core/transmitted_force") {
+    TEST_CASE("2D returning share: the closed form against a brute-force integral, and its limits") {
+        for (double b : {0.1, 0.5, 1.0})
+            for (double s : {0.05, 0.5, 2.0})
+                CHECK(core::returning_share(b, s, core::Dimension::Plane2D) ==
+                      Approx(strip_share_brute(b, s, b)).epsilon(1e-5));
+        CHECK(core::returning_share(1.0, 1e-9, core::Dimension::Plane2D) == Approx(1.0));
+        // s ≫ b: the share is the footprint 2b times the Gaussian's peak 1/(s√(2π)).
+        CHECK(core::returning_share(0.01, 10.0, core::Dimension::Plane2D) ==
+              Approx(0.02 / (10.0 * std::sqrt(2.0 * pi))).epsilon(1e-3));
+    }
+
+    TEST_CASE("3D returning share: πb² over 2πs² for a small disc, towards 1 for a wide one, monotone") {
+        CHECK(core::returning_share(0.1, 1.0, core::Dimension::Axisymmetric3D) ==
+              Approx(0.5 * 0.01).epsilon(0.02));
+        CHECK(core::returning_share(20.0, 1.0, core::Dimension::Axisymmetric3D) > 0.95);
+        double last = 0.0;
+        for (double u = 0.25; u < 14.0; u += 0.25) {
+            const double phi = core::returning_share(u, 1.0, core::Dimension::Axisymmetric3D);
+            CHECK(phi > last);
+            CHECK(phi <= 1.0);
+            last = phi;
+        }
+    }
+
+    TEST_CASE("2D load spread: the half-widths hold 50 and 90 percent, the axis pressure closed form") {
+        const double b = 0.4, s = 0.5, F = 1.0e6;
+        const core::LoadSpread sp = core::load_spread(b, s, F, core::Dimension::Plane2D);
+        CHECK(strip_share_brute(b, s, sp.half_width_50) == Approx(0.5).epsilon(1e-4));
+        CHECK(strip_share_brute(b, s, sp.half_width_90) == Approx(0.9).epsilon(1e-4));
+        // p(0) = (F/2b) P(|x − ξ| ≤ b), ξ ~ N(0, s): F erf(b/(s√2)) / (2b).
+        CHECK(sp.axis_pressure == Approx(F * std::erf(b / (s * std::sqrt(2.0))) / (2.0 * b)));
+        // No spread: the footprint itself.
+        const core::LoadSpread none = core::load_spread(b, 1e-12, F, core::Dimension::Plane2D);
+        CHECK(none.half_width_90 == Approx(0.9 * b).epsilon(1e-6));
+        CHECK(none.axis_pressure == Approx(F / (2.0 * b)));
+    }
+
+    TEST_CASE("3D load spread: the Gaussian of the same second moment") {
+        const double b = 0.6, s = 0.8, F = 2.0e6;
+        const core::LoadSpread sp = core::load_spread(b, s, F, core::Dimension::Axisymmetric3D);
+        const double s_eq2 = s * s + b * b / 4.0;
+        CHECK(1.0 - std::exp(-sp.half_width_90 * sp.half_width_90 / (2.0 * s_eq2)) ==
+              Approx(0.9));
+        CHECK(sp.axis_pressure == Approx(F / (2.0 * pi * s_eq2)));
+    }
+
+    TEST_CASE("a pulse short against the round trip arrives doubled after one travel time") {
+        // τ_b = M/(ρ Vσ D) = 300/(2145·98.3) = 1.4 ms against τ = T/Vσ = 15 ms.
+        const core::ImpactModel m = flat_block(300.0, 1.5);
+        const core::ImpactSummary fw = first_wave(m);
+        const core::TransmissionResult r = core::simulate_transmission(m, fw, ideal_column());
+        CHECK(r.transmitted_to_impact_ratio == Approx(2.0).epsilon(0.03));
+        CHECK(r.time_to_peak_transmitted == Approx(1.5 / 98.3).epsilon(0.03));
+        CHECK(r.travel_time == Approx(1.5 / 98.3).epsilon(1e-12));
+        CHECK(r.valid);
+    }
+
+    TEST_CASE("nothing reaches the slab before the kernel's pure delay τ (1 − 2κ)") {
+        const core::ImpactModel m = flat_block(2000.0, 0.9);
+        core::TransmissionConstants k = core::calibrated_transmission_constants();
+        const core::TransmissionResult r = core::simulate_transmission(m, first_wave(m), k);
+        const double delay = r.travel_time * (1.0 - 2.0 * k.dispersion);
+        bool reached_early = false;
+        for (const core::TransmissionSample& s : r.waveform)
+            if (s.time < delay * 0.999 && s.transmitted_force > 0.0)
+                reached_early = true;
+        CHECK_FALSE(reached_early);
+        CHECK(r.peak_transmitted_force > 0.0);
+    }
+
+    TEST_CASE("a pulse long against the round trip: a mass on a short rod, F_t = F_f") {
+        // M ≫ the column's mass m = ρ D T: the longitudinal impact of a mass on a bar fixed
+        // at its far end, largest stress σ0 (1 + √(M/m)) with σ0 = ρ c v0 (Timoshenko &
+        // Goodier, Theory of Elasticity, longitudinal impact of bars: the approximation for
+        // a large M/m); on the slab as on the block.
+        const core::ImpactModel m = flat_block(200000.0, 0.5);
+        core::TransmissionConstants k = ideal_column();
+        k.dispersion = 0.01; // the 1 ms pulse of the short case is not needed here
+        const core::TransmissionResult r = core::simulate_transmission(m, first_wave(m), k);
+        const double column_mass = m.density * 1.0 * m.thickness;
+        const double sigma0_force = m.density * m.wave_speed * m.impact_velocity * 1.0;
+        CHECK(r.peak_transmitted_force ==
+              Approx(sigma0_force * (1.0 + std::sqrt(m.mass / column_mass))).epsilon(0.02));
+        double peak_block = 0.0;
+        for (const core::TransmissionSample& s : r.waveform)
+            peak_block = std::max(peak_block, s.block_force);
+        CHECK(r.peak_transmitted_force / peak_block == Approx(1.0).epsilon(0.05));
+        CHECK(r.pulse_ratio > 10.0);
+    }
+
+    TEST_CASE("the travel time scales with T, the load spreads with T tan β") {
+        const core::TransmissionConstants k = core::calibrated_transmission_constants();
+        const core::ImpactModel a = flat_block(2000.0, 0.6), b = flat_block(2000.0, 1.2);
+        const core::TransmissionResult ra = core::simulate_transmission(a, first_wave(a), k);
+        const core::TransmissionResult rb = core::simulate_transmission(b, first_wave(b), k);
+        CHECK(rb.travel_time == Approx(2.0 * ra.travel_time));
+        CHECK(rb.spread.spread_sd == Approx(2.0 * ra.spread.spread_sd));
+        CHECK(rb.spread.spread_sd == Approx(1.2 * std::tan(k.spread_angle)));
+        CHECK(rb.spread.half_width_90 > ra.spread.half_width_90);
+        CHECK(rb.time_to_peak_transmitted > ra.time_to_peak_transmitted);
+    }
+
+    TEST_CASE("the second wave on the block after the returning wave, about one round trip 2τ") {
+        // The seed paper's Sect. 3 flat block: D = 1.5 m, 3000 kg/m from 30 m (24.3 m/s).
+        core::ImpactModel m = test::paper_scene(core::BlockProfile::flat(1.5), true);
+        m.mass = 3000.0;
+        m.impact_velocity = 24.3;
+        const core::TransmissionResult r =
+            core::simulate_transmission(m, first_wave(m), core::calibrated_transmission_constants());
+        REQUIRE(r.second_wave_found);
+        CHECK(r.second_wave_time == Approx(2.0 * r.travel_time).epsilon(0.1));
+        CHECK(r.second_wave_peak_force > 0.0);
+        CHECK(r.second_wave_peak_force < first_wave(m).peak_force);
+    }
+
+    TEST_CASE("find_second_wave: the DEM's rule on a sampled force") {
+        //            peak  trough (confirmed by +10 %)  second peak, then the fall
+        const std::vector<double> t = {0, 1, 2, 3, 4, 5, 6, 7, 8};
+        const std::vector<double> f = {0, 100, 50, 30, 45, 60, 55, 40, 70};
+        const core::SecondWave w = core::find_second_wave(t, f);
+        REQUIRE(w.found);
+        CHECK(w.trough_time == 3.0);
+        CHECK(w.time == 5.0);
+        CHECK(w.peak_force == 60.0);
+        // A rise below 10 % of the peak is no second wave.
+        const core::SecondWave none = core::find_second_wave(t, {0, 100, 50, 30, 35, 38, 30, 20, 10});
+        CHECK_FALSE(none.found);
+    }
+
+    TEST_CASE("bad input: T <= 0 and constants out of range are refused with the range") {
+        core::ImpactModel m = flat_block(2000.0, 0.9);
+        const core::ImpactSummary fw = first_wave(m);
+        m.thickness = 0.0;
+        CHECK_THROWS_AS(core::simulate_transmission(m, fw, ideal_column()), ParameterError);
+        try {
+            core::simulate_transmission(m, fw, ideal_column());
+        } catch (const ParameterError& e) {
+            CHECK(e.key() == "thickness");
+        }
+        m.thickness = 0.9;
+        core::TransmissionConstants k = ideal_column();
+        k.dispersion = 0.5;
+        CHECK_THROWS_AS(core::simulate_transmission(m, fw, k), ParameterError);
+        k = ideal_column();
+        k.damping_length = std::nan("");
+        CHECK_THROWS_AS(core::simulate_transmission(m, fw, k), ParameterError);
+    }
+
+    TEST_CASE("a block that reaches the slab gives no valid transmitted force") {
+        core::ImpactModel m = flat_block(20000.0, 0.3); // heavy on a thin cushion
+        m.gravity = true;
+        const core::ImpactSummary fw = first_wave(m);
+        REQUIRE(fw.penetration_at_end >= m.thickness);
+        const core::TransmissionResult r =
+            core::simulate_transmission(m, fw, core::calibrated_transmission_constants());
+        CHECK_FALSE(r.valid);
+        REQUIRE_FALSE(r.warnings.empty());
+        CHECK(r.warnings.front().find("reaches the slab") != std::string::npos);
+    }
+
+    TEST_CASE("outside the calibrated range a warning says extrapolated") {
+        const core::ImpactModel m = flat_block(100.0, 1.5); // Π ≈ 0.02, t_pulse ≈ 0.5 ms
+        const core::TransmissionResult r = core::simulate_transmission(
+            m, first_wave(m), core::calibrated_transmission_constants());
+        bool pulse_warned = false;
+        for (const std::string& w : r.warnings)
+            if (w.find("extrapolated") != std::string::npos && w.find("Pi") != std::string::npos)
+                pulse_warned = true;
+        CHECK(pulse_warned);
+        CHECK(r.valid);
+    }
+
+    TEST_CASE("3D: the axisymmetric form runs and says it is a plausibility estimate") {
+        core::ImpactModel m = test::paper_scene(core::BlockProfile::flat(1.0), true);
+        m.block.dimension = core::Dimension::Axisymmetric3D;
+        m.mass = 2000.0;
+        m.impact_velocity = 14.0;
+        m.thickness = 0.9;
+        const core::TransmissionResult r = core::simulate_transmission(
+            m, first_wave(m), core::calibrated_transmission_constants());
+        CHECK(r.peak_transmitted_force > 0.0);
+        CHECK(r.transmitted_to_impact_ratio > 0.5);
+        CHECK(r.transmitted_to_impact_ratio < 2.0);
+        bool noted = false;
+        for (const std::string& w : r.warnings)
+            noted = noted || w.find("3D") != std::string::npos;
+        CHECK(noted);
+    }
+}
