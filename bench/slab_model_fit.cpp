@@ -295,18 +295,60 @@ std::string report(const std::vector<FitScene>& scenes, const core::Transmission
     return out;
 }
 
+/// The 3D axisymmetric form on full-scale drop-weight tests (coarse evidence,
+/// ../shared/reference/slab-load-observations.md): weights of 2, 3 and 5 t with a
+/// spherical-cap base (assumed: R = 0.8 D, h = 0.175 D, as the paper's type 2 scaled),
+/// on sand (assumed ρ = 1600 kg/m³, Vσ = 100 m/s) over a rigid base.
+std::string plausibility_3d() {
+    std::string out = "| weight [t] | D [m] | H [m] | T [m] | F_f [kN] | F_t [kN] | F_t/F_f | "
+                      "Π | a90 [m] | valid |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    const core::TransmissionConstants k = core::calibrated_transmission_constants();
+    struct Weight {
+        double mass, diameter;
+    };
+    for (const Weight w : {Weight{2000.0, 1.0}, Weight{3000.0, 1.0}, Weight{5000.0, 1.25}})
+        for (double H : {10.0, 20.0, 30.0})
+            for (double T : {0.5, 0.7, 0.9}) {
+                core::ShapeParameters p;
+                p.kind = core::ShapeKind::Cap;
+                p.diameter = w.diameter;
+                p.cap_radius = 0.8 * w.diameter;
+                p.cap_height = 0.175 * w.diameter;
+                core::ImpactModel m;
+                m.block = {core::make_profile(p), core::Dimension::Axisymmetric3D};
+                m.mass = w.mass;
+                m.impact_velocity = std::sqrt(2.0 * m.g * H);
+                m.density = 1600.0;
+                m.wave_speed = 100.0;
+                m.thickness = T;
+                const core::ImpactSummary fw = core::simulate_impact(m, {}).summary;
+                core::TransmissionSettings settings;
+                settings.keep_waveform = false;
+                const core::TransmissionResult r = core::simulate_transmission(m, fw, k, settings);
+                out += fmt::format("| {:.0f} | {:.2f} | {:.0f} | {:.1f} | {:.0f} | {:.0f} | {:.2f} | "
+                                   "{:.2f} | {:.2f} | {} |\n",
+                                   units::to_t(w.mass), w.diameter, H, T, units::to_kN(fw.peak_force),
+                                   units::to_kN(r.peak_transmitted_force),
+                                   r.transmitted_to_impact_ratio, r.pulse_ratio,
+                                   r.spread.half_width_90, r.valid ? "yes" : "no (reaches the slab)");
+            }
+    return out;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"The transmitted-force model against the DEM thickness study"};
     std::string scenes_path = std::string(ROCKSHED_SOURCE_DIR) + "/docs/slab/scenes.csv";
     std::string out_md;
-    bool do_fit = false;
+    bool do_fit = false, plausibility = false;
     core::TransmissionConstants k = core::calibrated_transmission_constants();
     double tan_beta = std::tan(k.spread_angle);
     app.add_option("--scenes", scenes_path, "the study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--out", out_md, "write the validation table (Markdown) to this file");
     app.add_flag("--fit", do_fit, "calibrate the constants on the scenes");
+    app.add_flag("--plausibility-3d", plausibility,
+                 "also the 3D form on the full-scale drop-weight tests' set-ups");
     app.add_option("--kc", k.travel_speed_ratio, "k_c")->check(CLI::PositiveNumber);
     app.add_option("--kappa", k.dispersion, "kappa")->check(CLI::Range(1e-6, 0.49));
     app.add_option("--lambda", k.damping_length, "lambda [m]")->check(CLI::PositiveNumber);
@@ -335,7 +377,9 @@ int main(int argc, char** argv) {
             k = fit(scenes, k);
             fmt::print("fit: objective {:.5f}\n", objective(scenes, k));
         }
-        const std::string table = report(scenes, k);
+        std::string table = report(scenes, k);
+        if (plausibility)
+            table += "\n## 3D plausibility (full-scale drop weights)\n\n" + plausibility_3d();
         fmt::print("{}", table);
         if (!out_md.empty()) {
             io::OutputSet outputs;

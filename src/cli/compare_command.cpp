@@ -6,6 +6,7 @@
 #include "rockshed/io/case.hpp"
 #include "rockshed/io/compare_report.hpp"
 #include "rockshed/io/figures.hpp"
+#include "rockshed/io/report.hpp"
 
 #include <memory>
 #include <stdexcept>
@@ -26,7 +27,7 @@ void run_compare(const CompareOptions& opt) {
     const io::Case c = io::read_case_file(opt.case_file);
     const core::ImpactResult result = core::simulate_impact(c.model, c.solver);
     // The whole report is formatted (and checked finite) before anything is written.
-    const io::CompareReport report = io::build_compare_report(c, result);
+    const io::CompareReport report = io::build_compare_report(c, result, io::slab_load(c, result, false));
     const std::string text = io::format_compare_report(report, opt.format);
     io::OutputSet outputs;
     if (!opt.plot_file.empty()) {

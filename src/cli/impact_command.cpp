@@ -21,14 +21,15 @@ struct ImpactOptions {
 void run_impact(const ImpactOptions& opt) {
     const io::Case c = io::read_case_file(opt.case_file);
     const core::ImpactResult result = core::simulate_impact(c.model, c.solver);
+    const std::optional<core::TransmissionResult> slab = io::slab_load(c, result);
     // Everything is rendered before anything is written, and the report, the waveform
     // and the figure are committed together or none.
     io::OutputSet outputs;
     if (!opt.waveform_file.empty())
-        outputs.add(opt.waveform_file, io::waveform_csv(result));
+        outputs.add(opt.waveform_file, io::waveform_csv(result, slab));
     if (!opt.plot_file.empty())
-        add_figure(outputs, io::impact_figure(c, result), opt.plot_file);
-    outputs.add(opt.output_file, io::impact_report(c, result, opt.format, ROCKSHED_VERSION));
+        add_figure(outputs, io::impact_figure(c, result, slab), opt.plot_file);
+    outputs.add(opt.output_file, io::impact_report(c, result, opt.format, ROCKSHED_VERSION, slab));
     outputs.commit();
 }
 

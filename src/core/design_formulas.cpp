@@ -25,6 +25,10 @@ constexpr double to_kJ(double joule) { return units::to_kN(joule); }
 
 } // namespace
 
+std::string_view load_target_label(LoadTarget t) {
+    return t == LoadTarget::Block ? "force on the block" : "load on the slab";
+}
+
 std::string_view confidence_label(Confidence c) {
     return c == Confidence::Checked ? "checked" : "source not checked";
 }

@@ -53,7 +53,8 @@ void add_physics_notes(const ImpactModel& m, ImpactSummary& s) {
         if (reflection < s.first_wave_duration)
             s.notes.push_back("the stress wave reflected from the base returns at 2T/Vσ = " +
                               ms(reflection) + ", within the first wave (" + ms(s.first_wave_duration) +
-                              "); the model does not include that reflected wave (seed paper Sect. 5.2.2)");
+                              "); the paper's first-wave model does not include that reflected wave (seed paper "
+                              "Sect. 5.2.2); the load on the slab does (core/transmitted_force, docs/model.md)");
     }
     s.notes.push_back("first (main) wave only: no static bearing, no reflected wave (seed paper Sect. 5.2.2)");
 }

@@ -210,6 +210,19 @@ LoadSpread load_spread(double b, double s, double force, Dimension dim) {
     return out;
 }
 
+double slab_pressure(const LoadSpread& sp, double force, double x, Dimension dim) {
+    const double b = sp.footprint_half_width, s = sp.spread_sd;
+    if (dim == Dimension::Plane2D) {
+        if (b <= 0.0)
+            return force * normal_pdf(x / s) / s;
+        if (s <= 0.0)
+            return std::abs(x) <= b ? force / (2.0 * b) : 0.0;
+        return force / (2.0 * b) * (normal_cdf((b - x) / s) - normal_cdf((-b - x) / s));
+    }
+    const double s_eq2 = s * s + 0.25 * b * b;
+    return force / (2.0 * pi * s_eq2) * std::exp(-0.5 * x * x / s_eq2);
+}
+
 SecondWave find_second_wave(const std::vector<double>& time, const std::vector<double>& force) {
     SecondWave w;
     const std::size_t n = std::min(time.size(), force.size());

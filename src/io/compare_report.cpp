@@ -52,7 +52,8 @@ core::DesignScenario design_scenario(const Case& c) {
     return s;
 }
 
-CompareReport build_compare_report(const Case& c, const core::ImpactResult& model) {
+CompareReport build_compare_report(const Case& c, const core::ImpactResult& model,
+                                   const std::optional<core::TransmissionResult>& slab) {
     CompareReport r;
     r.case_file = c.file;
     r.title = c.title;
@@ -92,6 +93,30 @@ CompareReport build_compare_report(const Case& c, const core::ImpactResult& mode
         m.notes.push_back(w);
     r.rows.push_back(m);
 
+    // The load on the slab: the model's transmitted force (docs/model.md).
+    CompareRow t;
+    t.keyword = "model-slab";
+    t.method = "transmitted-force model (load on the slab)";
+    t.gives = core::LoadTarget::Slab;
+    t.confidence = "analytical model, calibrated on the 2D DEM";
+    t.inputs = m.inputs;
+    t.evaluated = slab && slab->valid;
+    if (!slab)
+        t.needs.push_back("T ([cushion] thickness)");
+    else if (!slab->valid)
+        t.needs.push_back("a block that stays off the slab (its penetration reaches T)");
+    if (t.evaluated) {
+        if (is_2d(c))
+            t.peak_force_per_m = slab->peak_transmitted_force;
+        else
+            t.peak_force = slab->peak_transmitted_force;
+        t.notes.push_back(fmt::format("F_t / F_f = {} (first-wave peak)",
+                                      format_number(slab->transmitted_to_impact_ratio, 2, "ratio")));
+    }
+    if (slab)
+        t.notes.insert(t.notes.end(), slab->warnings.begin(), slab->warnings.end());
+    r.rows.push_back(t);
+
     for (const core::FormulaOutcome& o :
          core::evaluate_design_formulas(design_scenario(c), c.codes)) {
         const auto& entry = core::design_formula_entry(o.kind);
@@ -104,6 +129,7 @@ CompareReport build_compare_report(const Case& c, const core::ImpactResult& mode
         if (o.evaluated)
             row.penetration = o.penetration;
         row.confidence = std::string(core::confidence_label(o.confidence));
+        row.gives = entry.gives;
         row.inputs = o.inputs;
         row.needs = o.needs;
         row.notes = o.notes;
@@ -114,7 +140,9 @@ CompareReport build_compare_report(const Case& c, const core::ImpactResult& mode
 
     r.notes.push_back(
         "The design formulas give the maximum impact force on the block, not the force on the slab "
-        "(measured slab/block ratios are about 1 to 2).");
+        "(measured slab/block ratios are about 1 to 2); the transmitted-force model gives the load "
+        "on the slab (column \"gives\"). ASTRA's static-equivalent slab force is not available "
+        "(its rules were not at hand).");
     if (is_2d(c))
         r.notes.push_back(
             "This case is 2D: the model's force is per metre of depth, the formulas' forces act on "
@@ -177,7 +205,8 @@ report::Table methods_table(const CompareReport& r) {
     report::Table t{
         "methods",
         "Methods",
-        {text_column("method", "method"), text_column("keyword", "keyword", show::machine),
+        {text_column("method", "method"), text_column("gives", "gives"),
+         text_column("keyword", "keyword", show::machine),
          text_column("evaluated", "evaluated", show::machine), force,
          // A 2D model's force per metre has its own key: peak_force_N is on a 3D block.
          quantity("peak force", "kN/m", "peak_force_N_per_m", 1, units::to_kN), penetration,
@@ -196,7 +225,8 @@ report::Table methods_table(const CompareReport& r) {
         if (!row.evaluated)
             status = {report::Outcome::NotRun,
                       fmt::format("needs: {}", fmt::join(row.needs, ", "))};
-        t.add_row({Cell::text(row.method), Cell::text(row.keyword), Cell::flag(row.evaluated),
+        t.add_row({Cell::text(row.method), Cell::text(std::string(core::load_target_label(row.gives))),
+                   Cell::text(row.keyword), Cell::flag(row.evaluated),
                    Cell::number(row.peak_force), Cell::number(row.peak_force_per_m),
                    Cell::number(row.penetration), Cell::text(row.confidence),
                    Cell::text(fmt::format("{}", fmt::join(row.needs, "; "))),

@@ -14,7 +14,8 @@
 
 namespace rockshed::io {
 
-plot::Figure impact_figure(const Case& c, const core::ImpactResult& r) {
+plot::Figure impact_figure(const Case& c, const core::ImpactResult& r,
+                           const std::optional<core::TransmissionResult>& slab) {
     plot::Series force{"analytical model (first wave)", {}, {}, plot::Series::Style::Line};
     plot::Series pen{"penetration S", {}, {}, plot::Series::Style::Line};
     plot::Series vel{"velocity v", {}, {}, plot::Series::Style::Line};
@@ -41,10 +42,50 @@ plot::Figure impact_figure(const Case& c, const core::ImpactResult& r) {
          {},
          false,
          false});
+    if (slab && slab->valid && !slab->waveform.empty()) {
+        plot::Series with_return{"block, with the returning wave", {}, {}, plot::Series::Style::Dashed};
+        plot::Series on_slab{"transmitted to the slab F_t", {}, {}, plot::Series::Style::Line};
+        for (const auto& w : slab->waveform) {
+            with_return.x.push_back(units::to_ms(w.time));
+            with_return.y.push_back(units::to_kN(w.block_force));
+            on_slab.x.push_back(units::to_ms(w.time));
+            on_slab.y.push_back(units::to_kN(w.transmitted_force));
+        }
+        plot::Panel& p = f.panels.back();
+        p.title = fmt::format("force on the block (peak {} {}) and on the slab (peak {} {} at {} ms)",
+                              format_number(units::to_kN(r.summary.peak_force), 1, "peak force"), fu,
+                              format_number(units::to_kN(slab->peak_transmitted_force), 1, "F_t"),
+                              fu,
+                              format_number(units::to_ms(slab->time_to_peak_transmitted), 2, "t"));
+        p.series.push_back(with_return);
+        p.series.push_back(on_slab);
+    }
     f.panels.push_back(
         {"penetration", "time t [ms]", "penetration S [m]", {pen}, {}, false, false});
     f.panels.push_back(
         {"block velocity", "time t [ms]", "velocity v [m/s]", {vel}, {}, false, false});
+    if (slab && slab->valid) {
+        const core::Dimension dim = c.model.block.dimension;
+        const bool plane = dim == core::Dimension::Plane2D;
+        plot::Series p{"at the peak of F_t", {}, {}, plot::Series::Style::Line};
+        const double reach = slab->spread.footprint_half_width + 3.0 * slab->spread.spread_sd;
+        for (int i = -100; i <= 100; ++i) {
+            const double x = reach * i / 100.0;
+            p.x.push_back(x);
+            p.y.push_back(units::to_kPa(core::slab_pressure(slab->spread,
+                                                            slab->peak_transmitted_force, x, dim)));
+        }
+        f.panels.push_back({fmt::format("pressure on the slab ({} holding 90 %: {} m)",
+                                        plane ? "half-width" : "radius",
+                                        format_number(slab->spread.half_width_90, 2, "a90")),
+                            plane ? "distance from the impact point x [m]"
+                                  : "distance from the axis r [m]",
+                            plane ? "line pressure [kPa] (kN/m per m)" : "pressure [kPa]",
+                            {p},
+                            {},
+                            false,
+                            false});
+    }
     return f;
 }
 
@@ -175,8 +216,10 @@ plot::Figure batch_figure(const std::vector<studies::BatchRow>& rows) {
                     false,
                     true};
     plot::Panel dur{"first-wave duration", x_label, "duration [ms]", {}, {}, false, false, true};
+    plot::Panel slab{"peak force transmitted to the slab F_t (where the model applies)",
+                     x_label, "F_t [" + fu + "]", {}, {}, false, false, true};
     for (const auto& [label, members] : curves) {
-        plot::Series a{label, {}, {}, plot::Series::Style::Line}, b = a, c = a;
+        plot::Series a{label, {}, {}, plot::Series::Style::Line}, b = a, c = a, d = a;
         for (const BatchRow* r : members) {
             const double x = r->varied.front().value / first.si_per_case_unit;
             a.x.push_back(x);
@@ -185,12 +228,20 @@ plot::Figure batch_figure(const std::vector<studies::BatchRow>& rows) {
             b.y.push_back(r->summary->penetration_at_end);
             c.x.push_back(x);
             c.y.push_back(units::to_ms(r->summary->first_wave_duration));
+            if (r->slab && r->slab->valid) {
+                d.x.push_back(x);
+                d.y.push_back(units::to_kN(r->slab->peak_transmitted_force));
+            }
         }
+        if (!d.x.empty())
+            slab.series.push_back(d);
         force.series.push_back(a);
         pen.series.push_back(b);
         dur.series.push_back(c);
     }
     f.panels = {force, pen, dur};
+    if (!slab.series.empty())
+        f.panels.push_back(slab);
     return f;
 }
 

@@ -5,6 +5,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <utility>
+
 namespace rockshed::io {
 
 namespace {
@@ -190,8 +193,59 @@ report::Record impact_results(const core::ImpactSummary& s, Dimension dim) {
     return r;
 }
 
+std::optional<core::TransmissionResult> slab_load(const Case& c, const core::ImpactResult& r,
+                                                  bool keep_waveform) {
+    if (!(c.model.thickness > 0.0))
+        return std::nullopt; // the model needs T: "not run (needs: cushion.thickness)"
+    core::TransmissionSettings settings;
+    settings.keep_waveform = keep_waveform;
+    return core::simulate_transmission(c.model, r.summary,
+                                       core::calibrated_transmission_constants(), settings);
+}
+
+report::Record slab_results(const std::optional<core::TransmissionResult>& slab,
+                            Dimension dim) {
+    const std::string fu = force_unit(dim);
+    report::Record r{"Results (load on the slab: transmitted force, docs/model.md)", {}, show::all};
+    const bool ok = slab && slab->valid;
+    auto add = [&](const char* key, const char* label, bool has, double si,
+                   const std::string& unit, int decimals, report::Conversion to = nullptr) {
+        report::Column col = quantity(label, unit, key, decimals, to);
+        col.null_if_absent = true;
+        r.add(col, has ? Cell::number(si) : Cell());
+    };
+    const core::TransmissionResult t = slab ? *slab : core::TransmissionResult{};
+    add("peak_transmitted_force_N", "peak transmitted force F_t", ok, t.peak_transmitted_force,
+        fu, 1, u::to_kN);
+    add("time_to_peak_transmitted_s", "time to peak F_t", ok, t.time_to_peak_transmitted, "ms", 3,
+        u::to_ms);
+    add("transmitted_to_impact_ratio", "F_t / F_f (first-wave peak)", ok,
+        t.transmitted_to_impact_ratio, "", 3);
+    add("load_spread_half_width_m",
+        plane(dim) ? "half-width holding 90 % of F_t" : "radius holding 90 % of F_t", ok,
+        t.spread.half_width_90, "m", 3);
+    add("load_spread_half_width_50_m",
+        plane(dim) ? "half-width holding 50 % of F_t" : "radius holding 50 % of F_t", ok,
+        t.spread.half_width_50, "m", 3);
+    add("slab_axis_pressure_Pa", "pressure on the slab under the impact", ok,
+        t.spread.axis_pressure, "kPa", 1, u::to_kPa);
+    add("second_wave_time_s", "second wave on the block: time", ok && t.second_wave_found,
+        t.second_wave_time, "ms", 3, u::to_ms);
+    add("second_wave_peak_force_N", "second wave on the block: peak", ok && t.second_wave_found,
+        t.second_wave_peak_force, fu, 1, u::to_kN);
+    add("travel_time_s", "travel time through the cushion T/(k_c Vσ)", slab.has_value(),
+        t.travel_time, "ms", 3, u::to_ms);
+    add("pulse_ratio", "pulse ratio Π = t_pulse/(2T/Vσ)", slab.has_value(), t.pulse_ratio, "", 3);
+    const std::string status = !slab       ? "not run (needs: cushion.thickness)"
+                               : !t.valid ? "invalid (the block reaches the slab)"
+                                          : "ok";
+    r.add(text_column("load on the slab", "slab_load_status"), Cell::text(status));
+    return r;
+}
+
 report::Document impact_document(const Case& c, const core::ImpactResult& r,
-                                 const std::string& version) {
+                                 const std::string& version,
+                                 const std::optional<core::TransmissionResult>& slab) {
     const auto& s = r.summary;
     const Dimension dim = c.model.block.dimension;
     report::Document doc;
@@ -210,6 +264,7 @@ report::Document impact_document(const Case& c, const core::ImpactResult& r,
     doc.add(head);
     doc.add(report::Object{"inputs", "Inputs", {input_fields(c), input_echo(c)}, show::all});
     doc.add(impact_results(s, dim));
+    doc.add(slab_results(slab, dim));
     report::Record tail{"", {}, show::machine};
     tail.add(text_column("", "steps"), Cell::integer(static_cast<long long>(s.steps)))
         .add(text_column("", "rejected_steps", show::json),
@@ -218,27 +273,78 @@ report::Document impact_document(const Case& c, const core::ImpactResult& r,
         .add(text_column("", "warnings", show::csv),
              Cell::integer(static_cast<long long>(s.warnings.size())));
     doc.add(tail);
-    doc.add(report::warnings_list(s.warnings));
-    doc.add(report::notes_list(s.notes));
+    std::vector<std::string> warnings = s.warnings, notes = s.notes;
+    if (slab) {
+        warnings.insert(warnings.end(), slab->warnings.begin(), slab->warnings.end());
+        if (slab->valid && !slab->second_wave_found)
+            notes.push_back("second wave on the block: none rises by 10 % of the peak after the "
+                            "first trough (the DEM's rule, docs/dem.md)");
+    }
+    else
+        notes.push_back("load on the slab: not computed (needs: cushion.thickness, the cushion "
+                        "thickness T)");
+    doc.add(report::warnings_list(warnings));
+    doc.add(report::notes_list(notes));
     return doc;
 }
 
 std::string impact_report(const Case& c, const core::ImpactResult& r, ReportFormat format,
-                          const std::string& version) {
-    return report::render(impact_document(c, r, version), format);
+                          const std::string& version,
+                          const std::optional<core::TransmissionResult>& slab) {
+    return report::render(impact_document(c, r, version, slab), format);
 }
 
-std::string waveform_csv(const core::ImpactResult& r) {
+namespace {
+
+/// The coupled run's (block force, transmitted force) at time t, linear between samples.
+std::pair<double, double> coupled_at(const std::vector<core::TransmissionSample>& w, double t) {
+    if (w.empty())
+        return {0.0, 0.0};
+    const auto it = std::lower_bound(w.begin(), w.end(), t,
+                                     [](const core::TransmissionSample& s, double x) { return s.time < x; });
+    if (it == w.begin())
+        return {it->block_force, it->transmitted_force};
+    if (it == w.end())
+        return {w.back().block_force, w.back().transmitted_force};
+    const auto& a = *(it - 1);
+    const auto& b = *it;
+    const double f = (t - a.time) / (b.time - a.time);
+    return {a.block_force + f * (b.block_force - a.block_force),
+            a.transmitted_force + f * (b.transmitted_force - a.transmitted_force)};
+}
+
+} // namespace
+
+std::string waveform_csv(const core::ImpactResult& r,
+                         const std::optional<core::TransmissionResult>& slab) {
+    const bool coupled = slab && slab->valid && !slab->waveform.empty();
     std::string out = "t_s,penetration_m,velocity_m_s,stress_Pa,contact_area_m2,projected_area_m2,"
-                      "contact_angle_deg,force_N\n";
-    for (const auto& w : r.waveform)
-        out += fmt::format("{},{},{},{},{},{},{},{}\n", format_exact(w.time, "t"),
+                      "contact_angle_deg,force_N";
+    out += coupled ? ",block_force_with_return_N,transmitted_force_N\n" : "\n";
+    for (const auto& w : r.waveform) {
+        out += fmt::format("{},{},{},{},{},{},{},{}", format_exact(w.time, "t"),
                            format_exact(w.penetration, "penetration"),
                            format_exact(w.velocity, "velocity"), format_exact(w.stress, "stress"),
                            format_exact(w.contact_area, "contact area"),
                            format_exact(w.projected_area, "projected area"),
                            format_exact(u::rad_to_deg(w.contact_angle), "contact angle"),
                            format_exact(w.force, "force"));
+        if (coupled) {
+            const auto [ff, ft] = coupled_at(slab->waveform, w.time);
+            out += fmt::format(",{},{}", format_exact(ff, "block force"),
+                               format_exact(ft, "transmitted force"));
+        }
+        out += "\n";
+    }
+    if (coupled) {
+        // After the first wave: the coupled run alone, every step, first-wave columns empty.
+        const double end = r.waveform.empty() ? 0.0 : r.waveform.back().time;
+        for (const auto& w : slab->waveform)
+            if (w.time > end)
+                out += fmt::format("{},,,,,,,,{},{}\n", format_exact(w.time, "t"),
+                                   format_exact(w.block_force, "block force"),
+                                   format_exact(w.transmitted_force, "transmitted force"));
+    }
     return out;
 }
 

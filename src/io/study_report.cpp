@@ -38,6 +38,12 @@ constexpr ShortColumn batch_columns[] = {
     {"first_wave_duration_s", "duration"},  {"impulse_Ns", "impulse"},
     {"impact_velocity_m_s", "v0"},
 };
+// The same for the load on the slab (keys of slab_results).
+constexpr ShortColumn batch_slab_columns[] = {
+    {"peak_transmitted_force_N", "F_t"},
+    {"transmitted_to_impact_ratio", "F_t/F_f"},
+    {"slab_load_status", "slab load"},
+};
 
 std::size_t failures(const std::vector<BatchRow>& rows) {
     return static_cast<std::size_t>(
@@ -102,9 +108,16 @@ report::Table batch_table(const std::vector<BatchRow>& rows) {
         c.show = show::json;
         col(c);
     }
+    const report::Record slab_layout = slab_results(std::nullopt, core::Dimension::Plane2D);
+    for (const report::Field& f : slab_layout.fields) {
+        report::Column c = f.column;
+        c.show = show::json;
+        c.null_if_absent = false; // as the first wave's: a value not computed is left out
+        col(c);
+    }
     col(text_column("first wave complete", "first_wave_complete", show::json));
     col(text_column("warnings", "warnings", show::json));
-    std::vector<std::size_t> short_fields;
+    std::vector<std::size_t> short_fields, short_slab_fields;
     for (const auto& s : batch_columns) {
         const auto it = std::find_if(layout.fields.begin(), layout.fields.end(),
                                      [&](const report::Field& f) { return f.column.key == s.key; });
@@ -112,6 +125,18 @@ report::Table batch_table(const std::vector<BatchRow>& rows) {
         report::Column c = it->column;
         c.label = s.label;
         c.unit = column_unit(rows, short_fields.back());
+        c.show = show::human | show::csv;
+        col(c);
+    }
+    for (const auto& s : batch_slab_columns) {
+        const auto it =
+            std::find_if(slab_layout.fields.begin(), slab_layout.fields.end(),
+                         [&](const report::Field& f) { return f.column.key == s.key; });
+        short_slab_fields.push_back(static_cast<std::size_t>(it - slab_layout.fields.begin()));
+        report::Column c = it->column;
+        c.label = s.label;
+        if (c.key == "peak_transmitted_force_N")
+            c.unit = column_unit(rows, short_fields.front()); // the unit of the peak force
         c.show = show::human | show::csv;
         col(c);
     }
@@ -137,7 +162,8 @@ report::Table batch_table(const std::vector<BatchRow>& rows) {
             }
         }
         cells.push_back(Cell::nested(sweep_table(r)));
-        const std::size_t results = layout.fields.size() + 2 + short_fields.size() + 2;
+        const std::size_t results = layout.fields.size() + slab_layout.fields.size() + 2 +
+                                    short_fields.size() + short_slab_fields.size() + 2;
         if (!r.ok()) {
             cells.insert(cells.end(), results, Cell());
             t.add_row(std::move(cells), {report::Outcome::Failed, r.error});
@@ -146,13 +172,21 @@ report::Table batch_table(const std::vector<BatchRow>& rows) {
         const report::Record values = impact_results(*r.summary, r.dimension());
         for (const report::Field& f : values.fields)
             cells.push_back(f.value);
+        const report::Record slab = slab_results(r.slab, r.dimension());
+        for (const report::Field& f : slab.fields)
+            cells.push_back(f.value);
+        std::vector<std::string> warnings = r.summary->warnings;
+        if (r.slab)
+            warnings.insert(warnings.end(), r.slab->warnings.begin(), r.slab->warnings.end());
         const Cell complete = Cell::flag(r.summary->first_wave_complete);
         cells.push_back(complete);
-        cells.push_back(Cell::nested(report::List{"", "", r.summary->warnings, show::json}));
+        cells.push_back(Cell::nested(report::List{"", "", warnings, show::json}));
         for (const std::size_t k : short_fields)
             cells.push_back(values.fields[k].value);
+        for (const std::size_t k : short_slab_fields)
+            cells.push_back(slab.fields[k].value);
         cells.push_back(complete);
-        cells.push_back(Cell::integer(static_cast<long long>(r.summary->warnings.size())));
+        cells.push_back(Cell::integer(static_cast<long long>(warnings.size())));
         t.add_row(std::move(cells));
     }
     return t;

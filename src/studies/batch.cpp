@@ -76,6 +76,12 @@ void run_batch(std::vector<BatchRow>& rows, unsigned jobs) {
             core::ShapeParameters shape = row.source->shape;
             const core::ImpactModel m = core::with_parameters(row.source->model, shape, row.varied);
             row.summary = core::simulate_impact(m, row.source->solver).summary;
+            if (m.thickness > 0.0) { // the load on the slab needs T (docs/model.md)
+                core::TransmissionSettings settings;
+                settings.keep_waveform = false;
+                row.slab = core::simulate_transmission(
+                    m, *row.summary, core::calibrated_transmission_constants(), settings);
+            }
         } catch (const ParameterError& e) {
             row.error = e.key() + ": " + e.what();
         } catch (const std::exception& e) {

@@ -58,7 +58,7 @@ rockshed_expect_failure("cli: wave-speed fewer than 3 points"
 add_test(NAME "example: compare compare_standard_2t_weight"
          COMMAND $<TARGET_FILE:rockshed> compare ${PROJECT_SOURCE_DIR}/examples/compare_standard_2t_weight.toml)
 set_tests_properties("example: compare compare_standard_2t_weight" PROPERTIES PASS_REGULAR_EXPRESSION
-  "peak force \\[kN\\].*seed paper model \\(3D axisymmetric\\) +[0-9]+\\.[0-9] .*Japan Road Association manual +[0-9]+\\.[0-9] .* checked.*FEDRO/ASTRA guideline +[0-9]+\\.[0-9] .* source not checked.*regression on Dc = 89\\.1 % of Sand")
+  "peak force \\[kN\\].*seed paper model \\(3D axisymmetric\\) +force on the block +[0-9]+\\.[0-9] .*transmitted-force model \\(load on the slab\\) +load on the slab +[0-9]+\\.[0-9] .*Japan Road Association manual +force on the block +[0-9]+\\.[0-9] .* checked.*FEDRO/ASTRA guideline +force on the block +[0-9]+\\.[0-9] .* source not checked.*regression on Dc = 89\\.1 % of Sand")
 
 add_test(NAME "cli: compare json list of methods"
          COMMAND $<TARGET_FILE:rockshed> compare ${PROJECT_SOURCE_DIR}/examples/compare_standard_2t_weight.toml --format json)
@@ -68,10 +68,16 @@ set_tests_properties("cli: compare json list of methods" PROPERTIES PASS_REGULAR
 add_test(NAME "cli: compare 2D case is per metre and formulas need a 3D mass"
          COMMAND $<TARGET_FILE:rockshed> compare ${PROJECT_SOURCE_DIR}/examples/paper_5_2_type2.toml)
 set_tests_properties("cli: compare 2D case is per metre and formulas need a 3D mass" PROPERTIES PASS_REGULAR_EXPRESSION
-  "peak force \\[kN/m\\].*seed paper model \\(2D, per metre of depth\\) +[0-9]+\\.[0-9] .*needs: m \\(\\[codes\\] block_mass.*not comparable number for number")
+  "peak force \\[kN/m\\].*seed paper model \\(2D, per metre of depth\\) +force on the block +[0-9]+\\.[0-9] .*needs: m \\(\\[codes\\] block_mass.*not comparable number for number")
 
 rockshed_expect_failure("cli: compare unknown [codes] key, no output file"
   "bad_codes\\.toml:16: \\[codes\\] lambda: unknown key"
   COMMAND $<TARGET_FILE:rockshed> compare ${CMAKE_CURRENT_SOURCE_DIR}/cases/bad_codes.toml
           -o ${_out}/compare_bad.txt
   FILES ${_out}/compare_bad.txt)
+
+# ---- the load on the slab (docs/model.md) -------------------------------------------
+add_test(NAME "cli: impact json has the load on the slab"
+         COMMAND $<TARGET_FILE:rockshed> impact ${PROJECT_SOURCE_DIR}/examples/paper_5_2_type2.toml --format json)
+set_tests_properties("cli: impact json has the load on the slab" PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"peak_transmitted_force_N\": [0-9.e+]+,.*\"transmitted_to_impact_ratio\": 1\\.[0-9]+,.*\"load_spread_half_width_m\": 0\\.[0-9]+,.*\"slab_load_status\": \"ok\"")

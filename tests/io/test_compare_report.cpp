@@ -56,8 +56,14 @@ TEST_SUITE("io/compare_report") {
 
     TEST_CASE("3D case: the formulas reproduce the reference's check values") {
         const CompareReport r = report_of(check_case());
-        CHECK(r.rows.size() == 6);
+        CHECK(r.rows.size() == 7); // the model, its load on the slab, the five formulas
         CHECK(r.rows.front().keyword == "model");
+        CHECK(r.rows[1].keyword == "model-slab");
+        CHECK(r.rows[1].gives == core::LoadTarget::Slab);
+        CHECK_FALSE(r.rows[1].evaluated); // no slab load given: it says what it needs
+        CHECK(r.rows[1].needs == std::vector<std::string>{"T ([cushion] thickness)"});
+        for (std::size_t i = 2; i < r.rows.size(); ++i)
+            CHECK(r.rows[i].gives == core::LoadTarget::Block); // the reference: block forces
         CHECK(std::fabs(units::to_kN(*row(r, "labiouse-1996").peak_force) - 938.0) <= 0.5);
         CHECK(std::fabs(units::to_kN(*row(r, "astra-2008").peak_force) - 699.0) <= 0.5);
         CHECK(row(r, "astra-2008").confidence == "source not checked");
@@ -129,15 +135,16 @@ TEST_SUITE("io/compare_report") {
         CHECK(has(text, "Japan Road Association manual: inputs"));
         CHECK(has(text, "1000 kN/m²")); // λ = 1e6 Pa for a reader
         const std::string csv = format_compare_report(r, ReportFormat::Csv);
-        CHECK(csv.rfind("method,keyword,evaluated,peak_force_N,peak_force_N_per_m,penetration_m,"
+        CHECK(csv.rfind("method,gives,keyword,evaluated,peak_force_N,peak_force_N_per_m,penetration_m,"
                         "confidence,needs,"
                         "inputs\n",
                         0) == 0);
         CHECK(has(csv, "\nJapan Road Association "
-                       "manual,japan-manual,true,368300,,,checked,,λ=1000000 Pa ([codes] "
+                       "manual,force on the block,japan-manual,true,368300,,,checked,,λ=1000000 Pa ([codes] "
                        "lame_constant)\n"));
         CHECK(has(
-            csv, "\nGeneral Hertz contact,hertz,false,,,,checked,E* ([codes] contact_modulus),\n"));
+            csv, "\nGeneral Hertz contact,force on the block,hertz,false,,,,checked,E* ([codes] "
+                 "contact_modulus),\n"));
         const std::string json = format_compare_report(r, ReportFormat::Json);
         for (const char* part :
              {"\"case_file\": \"c.toml\"", "\"dimension\": \"3d\"", "\"methods\": [",

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 using namespace rockshed;
@@ -128,6 +129,73 @@ TEST_SUITE("io/report") {
         const auto last = split(lines.back(), ',');
         CHECK(std::stod(last[6]) == Approx(0.25 * 180.0 / M_PI));
         CHECK(std::stod(last[7]) == 4.8e5);
+    }
+
+    TEST_CASE("the load on the slab: every key in JSON and CSV, finite, the same as the core's") {
+        const io::Case c = test::flat_case();
+        const core::ImpactResult r = core::simulate_impact(c.model, c.solver);
+        const std::optional<core::TransmissionResult> slab = io::slab_load(c, r);
+        REQUIRE(slab.has_value());
+        REQUIRE(slab->valid);
+        const std::string json = io::impact_report(c, r, io::ReportFormat::Json, "9.9", slab);
+        for (const char* key :
+             {"peak_transmitted_force_N", "time_to_peak_transmitted_s",
+              "transmitted_to_impact_ratio", "load_spread_half_width_m", "second_wave_time_s",
+              "second_wave_peak_force_N", "slab_load_status"})
+            CHECK_MESSAGE(has(json, std::string("\"") + key + "\": "), key);
+        CHECK(has(json, "\"slab_load_status\": \"ok\""));
+        const std::string csv = io::impact_report(c, r, io::ReportFormat::Csv, "9.9", slab);
+        const auto rows = split(csv, '\n');
+        REQUIRE(rows.size() >= 2);
+        const auto keys = split(rows[0], ','), values = split(rows[1], ',');
+        REQUIRE(keys.size() == values.size());
+        for (std::size_t i = 0; i < keys.size(); ++i)
+            if (keys[i] == "peak_transmitted_force_N")
+                CHECK(std::stod(values[i]) == Approx(slab->peak_transmitted_force).epsilon(1e-6));
+        const std::string text = io::impact_report(c, r, io::ReportFormat::Text, "9.9", slab);
+        CHECK(has(text, "peak transmitted force F_t"));
+        CHECK(has(text, "kN/m"));
+    }
+
+    TEST_CASE("the load on the slab needs T and is not a result when the block reaches the slab") {
+        io::Case c = test::flat_case();
+        c.model.thickness = 0.0;
+        core::ImpactResult r = core::simulate_impact(c.model, c.solver);
+        CHECK_FALSE(io::slab_load(c, r).has_value());
+        std::string json = io::impact_report(c, r, io::ReportFormat::Json, "9.9", std::nullopt);
+        CHECK(has(json, "\"peak_transmitted_force_N\": null"));
+        CHECK(has(json, "not run (needs: cushion.thickness)"));
+        c.model.thickness = 0.05; // thinner than the first wave's penetration
+        r = core::simulate_impact(c.model, c.solver);
+        const auto slab = io::slab_load(c, r);
+        REQUIRE(slab.has_value());
+        CHECK_FALSE(slab->valid);
+        json = io::impact_report(c, r, io::ReportFormat::Json, "9.9", slab);
+        CHECK(has(json, "\"peak_transmitted_force_N\": null"));
+        CHECK(has(json, "invalid (the block reaches the slab)"));
+        CHECK(has(json, "reaches the slab"));
+        // The waveform then has no transmitted-force column.
+        CHECK_FALSE(has(io::waveform_csv(r, slab), "transmitted_force_N"));
+    }
+
+    TEST_CASE("waveform CSV with the load on the slab: two columns more, rows after the first wave") {
+        const io::Case c = test::flat_case();
+        const core::ImpactResult r = core::simulate_impact(c.model, c.solver);
+        const auto slab = io::slab_load(c, r);
+        REQUIRE(slab.has_value());
+        const auto lines = split(io::waveform_csv(r, slab), '\n');
+        CHECK(lines[0] == "t_s,penetration_m,velocity_m_s,stress_Pa,contact_area_m2,projected_area_"
+                          "m2,contact_angle_deg,force_N,block_force_with_return_N,"
+                          "transmitted_force_N");
+        REQUIRE(lines.size() > r.waveform.size() + 1);
+        const auto after = split(lines.back(), ',');
+        REQUIRE(after.size() == 10);
+        CHECK(after[1].empty()); // the first wave's columns are empty after it
+        CHECK(std::stod(after[0]) > r.waveform.back().time);
+        double peak = 0.0;
+        for (std::size_t i = 1; i < lines.size(); ++i)
+            peak = std::max(peak, std::stod(split(lines[i], ',')[9]));
+        CHECK(peak == Approx(slab->peak_transmitted_force).epsilon(0.01));
     }
 
     TEST_CASE("dimension words") {

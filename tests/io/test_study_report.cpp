@@ -104,14 +104,17 @@ TEST_SUITE("io/study_report") {
                 "row,case,dimension,sweep_1_parameter,sweep_1_value,sweep_1_unit,sweep_2_parameter,"
                 "sweep_2_value,sweep_2_unit,peak_force_N,time_to_peak_s,penetration_at_peak_m,max_"
                 "penetration_m,"
-                "first_wave_duration_s,impulse_Ns,impact_velocity_m_s,first_wave_complete,warnings,"
+                "first_wave_duration_s,impulse_Ns,impact_velocity_m_s,peak_transmitted_force_N,"
+                "transmitted_to_impact_ratio,slab_load_status,first_wave_complete,warnings,"
                 "status,error\n",
                 0) == 0);
         CHECK(has(csv, "\n1,cases/c1.toml,2d,,,,,,,3707120.94,0.0045338,"));
         CHECK(has(csv, "\n2,cases/c2.toml,2d,mass,1500,kg,height,20,m,3000000,"));
-        CHECK(has(csv, "\n3,cases/c3.toml,2d,,,,,,,,,,,,,,,,error,the paper scheme is unstable for "
+        CHECK(has(csv, "\n3,cases/c3.toml,2d,,,,,,,,,,,,,,,,,,,error,the paper scheme is unstable for "
                        "this case\n"));
         CHECK(has(csv, ",true,0,ok,\n"));
+        // The fixture's rows carry no load on the slab: the row says what it needs.
+        CHECK(has(csv, ",not run (needs: cushion.thickness),true,0,ok,\n"));
     }
 
     TEST_CASE("batch JSON: every result after the status; a failed row carries its error") {
@@ -125,8 +128,9 @@ TEST_SUITE("io/study_report") {
             "\"parameter\": \"mass\",\n          \"value\": 1500,\n          \"unit\": \"kg\""));
         CHECK(has(json, "\"status\": \"error\",\n      \"error\": \"the paper scheme is unstable "
                         "for this case\"\n    }"));
-        CHECK(has(json, "\"time_constant_s\": 0.0094853,\n      \"first_wave_complete\": true,\n   "
-                        "   \"warnings\": []"));
+        CHECK(has(json, "\"time_constant_s\": 0.0094853,\n"));
+        CHECK(has(json, "\"slab_load_status\": \"not run (needs: cushion.thickness)\",\n      "
+                        "\"first_wave_complete\": true,\n      \"warnings\": []"));
     }
 
     TEST_CASE("batch: a row whose file could not be read has no dimension") {
@@ -138,7 +142,7 @@ TEST_SUITE("io/study_report") {
         unreadable.source = std::make_shared<const studies::BatchCase>(missing);
         unreadable.error = missing.read_error;
         const std::string csv = io::batch_report({unreadable}, ReportFormat::Csv, "9.9");
-        CHECK(has(csv, "\n1,missing.toml,,,,,,,,,,,,,,,,,error,cannot open\n"));
+        CHECK(has(csv, "\n1,missing.toml,,,,,,,,,,,,,,,,,,,,error,cannot open\n"));
         CHECK_FALSE(
             has(io::batch_report({unreadable}, ReportFormat::Json, "9.9"), "\"dimension\""));
     }

@@ -67,6 +67,13 @@ std::string_view confidence_label(Confidence c); ///< "checked" | "source not ch
 
 enum class DesignFormula { JapanManual, Labiouse1996, Astra2008, Hertz, ChineseTunnel };
 
+/// What a method's force acts on: the block on top of the cushion, or the slab below it.
+enum class LoadTarget {
+    Block, ///< the maximum impact force on the block ("weight impact force")
+    Slab,  ///< the force transmitted to the slab (the program's transmitted-force model)
+};
+std::string_view load_target_label(LoadTarget t); ///< "force on the block" | "load on the slab"
+
 struct DesignFormulaEntry {
     DesignFormula kind;
     std::string_view keyword;          ///< "japan-manual" …
@@ -76,6 +83,10 @@ struct DesignFormulaEntry {
     Confidence confidence;             ///< of the formula itself
     std::string_view confidence_note;  ///< why
     std::vector<std::string_view> keys; ///< [codes] keys it reads
+    /// Every formula of the table gives the force on the block
+    /// (../shared/reference/design-formulas.md, its opening paragraph; ASTRA's static
+    /// equivalent force on the slab was not at hand, its Sect. 3).
+    LoadTarget gives = LoadTarget::Block;
 };
 
 /// The one table of design formulas.

@@ -99,6 +99,11 @@ TransmissionResult simulate_transmission(const ImpactModel& model,
 /// over the slab, for a force F [N | N/m].
 LoadSpread load_spread(double b, double s, double force, Dimension dim);
 
+/// The pressure on the slab at distance x [m] from the impact point, for the spread `s`
+/// of a force F: 2D the smeared strip, F/(2b) [Φ((b−x)/sd) − Φ((−b−x)/sd)] [Pa]; 3D the
+/// Gaussian of the same second moment, F/(2π s_eq²) e^{−x²/2s_eq²} [Pa].
+double slab_pressure(const LoadSpread& s, double force, double x, Dimension dim);
+
 /// The share of a footprint's load, smeared with sd s, that falls back on the footprint
 /// (φ of the returning wave) [-], in [0, 1].
 double returning_share(double b, double s, Dimension dim);

@@ -1,4 +1,5 @@
 #pragma once
+#include "rockshed/core/transmitted_force.hpp"
 // `rockshed compare`: the seed paper's analytical model and every design formula of
 // the table, side by side, with the inputs each used. A 2D model result is a force per
 // metre of depth and is reported as such, never converted to or ranked against the
@@ -26,6 +27,7 @@ struct CompareRow {
     std::vector<core::DesignQuantity> inputs;
     std::vector<std::string> needs;
     std::vector<std::string> notes;
+    core::LoadTarget gives = core::LoadTarget::Block; ///< what the force acts on
 };
 
 struct CompareReport {
@@ -41,7 +43,11 @@ struct CompareReport {
 core::DesignScenario design_scenario(const Case& c);
 
 /// Builds the comparison from a case and its model result.
-CompareReport build_compare_report(const Case& c, const core::ImpactResult& model);
+/// `slab`: the load on the slab of the case (io::slab_load), listed as the method
+/// "model-slab" beside the formulas' forces on the block; without it that row says what
+/// it needs.
+CompareReport build_compare_report(const Case& c, const core::ImpactResult& model,
+                                   const std::optional<core::TransmissionResult>& slab = {});
 
 /// The comparison as a report document. JSON: {case_file, title, dimension, methods:
 /// [{method, keyword, evaluated, peak_force_N, confidence, inputs, needs, notes}], notes};

@@ -1,4 +1,7 @@
 #pragma once
+#include <optional>
+
+#include "rockshed/core/transmitted_force.hpp"
 // The figures of the reports, as data for rockshed::plot (axes in kN, ms, m).
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/io/case.hpp"
@@ -12,7 +15,10 @@
 namespace rockshed::io {
 
 /// Force, penetration and velocity against time (three panels).
-plot::Figure impact_figure(const Case& c, const core::ImpactResult& r);
+/// With the load on the slab: F_t and the block force with the returning wave beside the
+/// first wave, and a panel of the pressure on the slab at the peak of F_t.
+plot::Figure impact_figure(const Case& c, const core::ImpactResult& r,
+                           const std::optional<core::TransmissionResult>& slab = {});
 
 /// Peak forces of the methods that could be evaluated, as horizontal bars [kN]. A 2D
 /// model result (per metre) is not drawn beside the 3D formulas.

@@ -4,10 +4,12 @@
 // (io/report_table.hpp). Text and Markdown in kN, ms, m, kN·s; CSV and JSON in SI with
 // unit-suffixed keys.
 #include "rockshed/core/impact_model.hpp"
+#include "rockshed/core/transmitted_force.hpp"
 #include "rockshed/io/case.hpp"
 #include "rockshed/io/report_format.hpp"
 #include "rockshed/io/report_table.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,15 +29,36 @@ report::Table input_echo(const Case& c);
 /// reports (the units of force and area depend on 2D/3D).
 report::Record impact_results(const core::ImpactSummary& s, core::Dimension dim);
 
-/// The report of `rockshed impact`.
+/// The load on the slab of a case (core/transmitted_force.hpp): none when the case
+/// gives no cushion thickness T (the model needs it). Computed with the program's
+/// calibrated constants.
+std::optional<core::TransmissionResult> slab_load(const Case& c, const core::ImpactResult& r,
+                                                  bool keep_waveform = true);
+
+/// The results of the load on the slab, one field per quantity: peak_transmitted_force_N,
+/// time_to_peak_transmitted_s, transmitted_to_impact_ratio, load_spread_half_width_m
+/// (90 % of F_t), load_spread_half_width_50_m, slab_axis_pressure_Pa, second_wave_time_s,
+/// second_wave_peak_force_N, travel_time_s, pulse_ratio, size_ratio and slab_load_status
+/// ("ok", "not run (needs: cushion.thickness)" or "invalid (...)"). No number is shown
+/// when the model does not apply.
+report::Record slab_results(const std::optional<core::TransmissionResult>& slab,
+                            core::Dimension dim);
+
+/// The report of `rockshed impact`: the first wave, and the load on the slab when given.
 report::Document impact_document(const Case& c, const core::ImpactResult& r,
-                                 const std::string& version);
+                                 const std::string& version,
+                                 const std::optional<core::TransmissionResult>& slab = {});
 std::string impact_report(const Case& c, const core::ImpactResult& r, ReportFormat format,
-                          const std::string& version);
+                          const std::string& version,
+                          const std::optional<core::TransmissionResult>& slab = {});
 
 /// Waveform CSV in SI: t_s, penetration_m, velocity_m_s, stress_Pa, contact_area_m2,
-/// projected_area_m2, contact_angle_deg, force_N.
-std::string waveform_csv(const core::ImpactResult& r);
+/// projected_area_m2, contact_angle_deg, force_N (the paper's first wave). With the load
+/// on the slab, two columns more from the coupled run, block_force_with_return_N and
+/// transmitted_force_N (interpolated at the first wave's times), and rows after the first
+/// wave up to the end of the coupled run in which the first wave's columns are empty.
+std::string waveform_csv(const core::ImpactResult& r,
+                         const std::optional<core::TransmissionResult>& slab = {});
 
 /// "2D plane strain, per metre of depth" or "3D axisymmetric".
 std::string dimension_phrase(core::Dimension dim);

@@ -4,6 +4,7 @@
 // its error and the others still run; the results do not depend on the thread count.
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/core/study_parameters.hpp"
+#include "rockshed/core/transmitted_force.hpp"
 
 #include <cstddef>
 #include <memory>
@@ -46,6 +47,8 @@ struct BatchRow {
     std::vector<core::ParameterValue> varied;   ///< the sweep point, SI
     std::string error;                          ///< why the row failed ("" if it ran)
     std::optional<core::ImpactSummary> summary; ///< the result, if it ran
+    /// The load on the slab (no waveform), when the row's case gives T > 0.
+    std::optional<core::TransmissionResult> slab;
     bool ok() const { return error.empty() && summary.has_value(); }
     /// Whether the row's case was read (a row of an unreadable case has no model).
     bool readable() const { return source && source->readable(); }
