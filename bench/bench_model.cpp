@@ -6,6 +6,7 @@
 //   bench_model [--repeat N] [--out FILE.md] EXAMPLE.toml...
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/core/statistics.hpp"
+#include "rockshed/core/transmitted_force.hpp"
 #include "rockshed/io/case.hpp"
 #include "rockshed/io/output_file.hpp"
 
@@ -100,6 +101,55 @@ int main(int argc, char** argv) {
                               core::median(us), s.steps, rel(s.peak_force, ref.peak_force),
                               rel(s.time_to_peak, ref.time_to_peak),
                               rel(s.first_wave_duration, ref.first_wave_duration), rel(s.impulse, ref.impulse));
+        }
+    }
+    // The load on the slab (core/transmitted_force): µs per case after the first wave,
+    // and its peak error at the program's step (τ/60) against a step ten times finer.
+    md += "\n## The load on the slab: transmitted force and second wave\n\n";
+    md += fmt::format("Median of {} runs of `simulate_transmission` (no waveform kept) after the "
+                      "first wave (adaptive rtol 1e-10), with the calibrated constants; the error "
+                      "of the peak F_t and of its time at steps_per_travel = 60 (the program's) "
+                      "and 30 against 600.\n\n", repeat);
+    md += "| case | first wave µs | F_t µs (60) | total µs | steps | F_t peak err (60) | t(F_t) err (60) | F_t peak err (30) |\n";
+    md += "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const auto& path : cases) {
+        const io::Case c = io::read_case_file(path);
+        if (!(c.model.thickness > 0.0))
+            continue;
+        const std::string name = std::filesystem::path(path).stem().string();
+        const core::TransmissionConstants k = core::calibrated_transmission_constants();
+        core::TransmissionSettings fine, coarse, program;
+        fine.keep_waveform = coarse.keep_waveform = program.keep_waveform = false;
+        fine.steps_per_travel = 600.0;
+        coarse.steps_per_travel = 30.0; // half the program's steps
+        std::vector<double> us_first, us_slab;
+        core::ImpactSummary s;
+        core::TransmissionResult t;
+        try {
+            for (int r = 0; r < repeat; ++r) {
+                const auto t0 = std::chrono::steady_clock::now();
+                s = core::simulate_impact(c.model, {}).summary;
+                const auto t1 = std::chrono::steady_clock::now();
+                t = core::simulate_transmission(c.model, s, k, program);
+                const auto t2 = std::chrono::steady_clock::now();
+                us_first.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+                us_slab.push_back(std::chrono::duration<double, std::micro>(t2 - t1).count());
+            }
+            const auto ref = core::simulate_transmission(c.model, s, k, fine);
+            const auto rough = core::simulate_transmission(c.model, s, k, coarse);
+            std::vector<double> total(us_first.size());
+            for (std::size_t i = 0; i < total.size(); ++i)
+                total[i] = us_first[i] + us_slab[i];
+            const double dt = t.travel_time / program.steps_per_travel;
+            md += fmt::format("| {} | {:.1f} | {:.1f} | {:.1f} | ~{:.0f} | {:.1e} | {:.1e} | {:.1e} |\n",
+                              name, core::median(us_first), core::median(us_slab),
+                              core::median(total),
+                              (s.first_wave_duration + 4.0 * t.travel_time) / dt,
+                              rel(t.peak_transmitted_force, ref.peak_transmitted_force),
+                              rel(t.time_to_peak_transmitted, ref.time_to_peak_transmitted),
+                              rel(rough.peak_transmitted_force, ref.peak_transmitted_force));
+        } catch (const std::exception& e) {
+            md += fmt::format("| {} | refused: {} | | | | | | |\n", name, e.what());
         }
     }
     fmt::print("{}", md);

@@ -73,21 +73,50 @@ double disc_return_share_quadrature(double u) {
     return std::clamp(2.0 / (u * u) * phi, 0.0, 1.0);
 }
 
-double disc_return_share(double u) {
-    static std::array<double, disc_table_points> table{};
-    static std::once_flag once;
-    std::call_once(once, [] {
-        for (int k = 0; k < disc_table_points; ++k) {
-            const double uk = disc_table_max * k / (disc_table_points - 1);
-            table[k] = k == 0 ? 0.0 : disc_return_share_quadrature(uk);
-        }
+/// A share tabulated once on u in [0, table_max] (linear interpolation), with the disc's
+/// edge loss 2/(√(2π) u) beyond (its perimeter 2πb times s/√(2π) over its area πb²).
+template <int Points, typename F>
+double tabulated_share(double u, std::array<double, Points>& table, std::once_flag& once, F exact) {
+    std::call_once(once, [&] {
+        for (int k = 0; k < Points; ++k)
+            table[k] = exact(disc_table_max * k / (Points - 1));
     });
     if (u >= disc_table_max)
         return std::max(0.0, 1.0 - 2.0 / (std::sqrt(2.0 * pi) * u));
-    const double pos = u / disc_table_max * (disc_table_points - 1);
-    const int k = std::min(static_cast<int>(pos), disc_table_points - 2);
+    const double pos = u / disc_table_max * (Points - 1);
+    const int k = std::min(static_cast<int>(pos), Points - 2);
     const double f = pos - k;
     return (1.0 - f) * table[k] + f * table[k + 1];
+}
+
+double disc_return_share(double u) {
+    static std::array<double, disc_table_points> table{};
+    static std::once_flag once;
+    return tabulated_share<disc_table_points>(u, table, once, [](double x) {
+        return x == 0.0 ? 0.0 : disc_return_share_quadrature(x);
+    });
+}
+
+/// 2D, u = b/s: strip_share_within(b, s, b) in closed form, with w = 2b/s = 2u:
+/// φ = erf(w/√2) − 2 (1 − e^{−w²/2}) / (w √(2π)) (docs/model.md); tabulated on 8193
+/// points (interpolation error below 3e-6 of φ), with the strip's edge loss
+/// 1/(√(2π) u) beyond the table.
+double strip_return_share_exact(double u) {
+    if (u <= 0.0)
+        return 0.0;
+    const double w = 2.0 * u;
+    return std::clamp(std::erf(w / std::sqrt(2.0)) -
+                          2.0 * (1.0 - std::exp(-0.5 * w * w)) / (w * std::sqrt(2.0 * pi)),
+                      0.0, 1.0);
+}
+
+double strip_return_share(double u) {
+    constexpr int points = 8193;
+    static std::array<double, points> table{};
+    static std::once_flag once;
+    if (u >= disc_table_max)
+        return strip_return_share_exact(u);
+    return tabulated_share<points>(u, table, once, strip_return_share_exact);
 }
 
 /// The footprint's half-width (3D: radius) from the projected area A'.
@@ -173,7 +202,7 @@ double returning_share(double b, double s, Dimension dim) {
     if (s <= 0.0)
         return 1.0;
     if (dim == Dimension::Plane2D)
-        return std::clamp(strip_share_within(b, s, b), 0.0, 1.0);
+        return strip_return_share(b / s);
     return disc_return_share(b / s);
 }
 
@@ -184,7 +213,7 @@ LoadSpread load_spread(double b, double s, double force, Dimension dim) {
     if (dim == Dimension::Plane2D) {
         const auto radius_holding = [&](double q) {
             double lo = 0.0, hi = b + 10.0 * s + 1e-12; // share(hi) > 1 − 1e-20
-            for (int i = 0; i < 80; ++i) {
+            for (int i = 0; i < 32; ++i) { // (b + 10 s) / 2^32: below 1e-8 m
                 const double mid = 0.5 * (lo + hi);
                 (strip_share_within(b, s, mid) < q ? lo : hi) = mid;
             }
@@ -307,13 +336,20 @@ TransmissionResult simulate_transmission(const ImpactModel& model,
     times.reserve(steps + 1), block_forces.reserve(steps + 1);
     if (settings.keep_waveform)
         r.waveform.reserve(steps + 1);
+    double area = -1.0, phi = 0.0, decay = 1.0; // A' of the last step and what follows from it
     for (std::size_t n = 0; n <= steps; ++n) {
         const double t = static_cast<double>(n) * dt;
-        const ContactGeometry cg = model.block.at(S);
-        const double Z = c * cg.projected_area;                    // impedance [N s/m | N s/m²]
+        const BlockProfile& profile = model.block.profile; // A' only: no trigonometry
+        const double a_proj =
+            profile.projected_area_on_segment(S, profile.segment_index(S), dim);
+        if (a_proj != area) { // φ and the velocity's decay change with A' only
+            area = a_proj;
+            phi = returning_share(footprint_half_width(area, dim), 2.0 * spread,
+                                  dim); // down and back: sd 2T tan β
+            decay = std::exp(-c * area * dt / M);
+        }
+        const double Z = c * area;                                 // impedance [N s/m | N s/m²]
         const double Ft = 2.0 * amplitude * down.delayed(n);       // rigid slab: stress doubled
-        const double phi = returning_share(footprint_half_width(cg.projected_area, dim),
-                                           2.0 * spread, dim);     // down and back: sd 2T tan β
         const double Nu = phi * amplitude * up.delayed(n);         // the returning wave
         const double Ff = std::max(0.0, Z * v + 2.0 * Nu);         // no tension at the block
         const double Nd = std::max(0.0, Ff - Nu);
@@ -329,7 +365,7 @@ TransmissionResult simulate_transmission(const ImpactModel& model,
         const double v_old = v;
         if (Ff > 0.0 && Z > 0.0) {
             const double v_inf = (M * g - 2.0 * Nu) / Z;
-            v = v_inf + (v - v_inf) * std::exp(-Z * dt / M);
+            v = v_inf + (v - v_inf) * decay; // decay = e^{−Z dt/M}
         } else {
             v += g * dt;
         }
