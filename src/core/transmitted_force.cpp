@@ -315,7 +315,9 @@ TransmissionResult simulate_transmission(const ImpactModel& model,
     const double amplitude = std::exp(-T / k.damping_length); // a = e^{−T/λ} per crossing
     const double spread = T * std::tan(k.spread_angle);        // sd at the slab [m]
 
-    const double dt = std::min({r.travel_time / settings.steps_per_travel, 0.25 * lag_time,
+    // N steps per travel time τ and N/15 per lag time θ (N = 60: θ/4), and τ_b/10.
+    const double N = settings.steps_per_travel;
+    const double dt = std::min({r.travel_time / N, 15.0 * lag_time / N,
                                 0.1 * std::max(first_wave.time_constant, 1e-9)});
     const double t_end = first_wave.first_wave_duration +
                          settings.round_trips_after_first_wave * 2.0 * r.travel_time;

@@ -330,27 +330,48 @@ report::Table models_table(const CheckResult& r) {
          quantity("first-wave L2 error", "%", "first_wave_l2_error", 1, report::percent),
          quantity("penetration error", "%", "penetration_error", 1, report::percent),
          quantity("score over seeds", "%", "score", 1, report::percent),
+         quantity("F_t", "kN/m", "peak_transmitted_force_N", 1, u::to_kN),
+         quantity("F_t peak error", "%", "transmitted_peak_error", 1, report::percent),
+         quantity("F_t L2 error", "%", "transmitted_l2_error", 1, report::percent),
+         quantity("2nd wave time error", "%", "second_wave_time_error", 1, report::percent),
+         quantity("2nd wave peak error", "%", "second_wave_peak_error", 1, report::percent),
          quantity("runtime", "ms", "runtime_s", 2, u::to_ms)}};
+    for (std::size_t k = 9; k <= 13; ++k)
+        t.columns[k].null_if_absent = true;
     for (const CheckRun& run : r.runs) {
         Cell score;
         for (const DefinitionScore& d : r.calibration.definitions)
             if (d.against_mean.kind == run.kind)
                 score = Cell::number(d.score);
+        const bool slab = run.slab && run.slab->valid;
+        const auto if_slab = [&](bool has, double x) { return has ? Cell::number(x) : Cell(); };
         t.add_row({Cell::text(std::string(check_run_name(run.kind))), Cell::number(run.wave_speed),
                    Cell::number(run.model.summary.peak_force), Cell::number(run.peak_force_error),
                    Cell::number(run.time_to_peak_error), Cell::number(run.first_wave_l2_error),
-                   Cell::number(run.penetration_error), score, Cell::number(run.runtime_s)});
+                   Cell::number(run.penetration_error), score,
+                   if_slab(slab, slab ? run.slab->peak_transmitted_force : 0.0),
+                   if_slab(slab, run.transmitted_peak_error), if_slab(slab, run.transmitted_l2_error),
+                   if_slab(run.second_wave_compared, run.second_wave_time_error),
+                   if_slab(run.second_wave_compared, run.second_wave_peak_error),
+                   Cell::number(run.runtime_s)});
     }
     return t;
 }
 
 std::string second_wave_note(const studies::Prediction& p) {
+    const auto& slab = p.model.slab;
+    const std::string model =
+        slab && slab->valid && slab->second_wave_found
+            ? fmt::format("model: {} kN/m at {} ms",
+                          format_number(u::to_kN(slab->second_wave_peak_force), 0, "second wave"),
+                          format_number(u::to_ms(slab->second_wave_time), 1, "second wave time"))
+            : "model: none";
     if (p.second_wave_seeds == 0)
-        return "DEM: none; model: none";
-    return fmt::format("DEM: {} kN/m at {} ms ({}/{} seeds); model: none (no reflected wave)",
+        return "DEM: none; " + model;
+    return fmt::format("DEM: {} kN/m at {} ms ({}/{} seeds); {}",
                        format_number(u::to_kN(p.second_wave_peak), 0, "second wave"),
                        format_number(u::to_ms(p.second_wave_time), 1, "second wave time"),
-                       p.second_wave_seeds, p.dem.runs.size());
+                       p.second_wave_seeds, p.dem.runs.size(), model);
 }
 
 report::Table cross_validation_table(const CheckResult& r,

@@ -45,9 +45,55 @@ dem::DemSample sample_at(const std::vector<dem::DemSample>& s, double t) {
     dem::DemSample out;
     out.time = t;
     out.impact_force_avg = lerp(a.impact_force_avg, b.impact_force_avg);
+    out.transmitted_dynamic_avg = lerp(a.transmitted_dynamic_avg, b.transmitted_dynamic_avg);
     out.penetration = lerp(a.penetration, b.penetration);
     out.velocity = lerp(a.velocity, b.velocity);
     return out;
+}
+
+// The model's F_t at time t (linear between its samples; 0 past its run).
+double model_transmitted(const core::TransmissionResult& r, double t) {
+    const auto& w = r.waveform;
+    if (w.empty() || t > w.back().time)
+        return 0.0;
+    const auto it = std::lower_bound(w.begin(), w.end(), t, [](const core::TransmissionSample& s,
+                                                               double x) { return s.time < x; });
+    if (it == w.begin())
+        return it->transmitted_force;
+    const auto& b = *it;
+    const auto& a = *(it - 1);
+    return a.transmitted_force +
+           (t - a.time) / (b.time - a.time) * (b.transmitted_force - a.transmitted_force);
+}
+
+// The load on the slab of a check run against the DEM's (docs/validation.md).
+void compare_slab(CheckRun& run, const core::ImpactModel& m, const dem::DemRunResult& dem) {
+    const dem::DemRunSummary& d = dem.summary;
+    if (!(m.thickness > 0.0) || !(d.peak_transmitted_dynamic > 0.0))
+        return;
+    run.slab = core::simulate_transmission(m, run.model.summary,
+                                           core::calibrated_transmission_constants());
+    if (!run.slab->valid)
+        return;
+    run.transmitted_peak_error =
+        (run.slab->peak_transmitted_force - d.peak_transmitted_dynamic) / d.peak_transmitted_dynamic;
+    double num = 0.0, den = 0.0;
+    const double end = run.slab->waveform.empty() ? 0.0 : run.slab->waveform.back().time;
+    for (const dem::DemSample& s : dem.samples) {
+        if (s.time <= 0.0 || s.time > end)
+            continue;
+        const double e = model_transmitted(*run.slab, s.time) - s.transmitted_dynamic_avg;
+        num += e * e;
+        den += s.transmitted_dynamic_avg * s.transmitted_dynamic_avg;
+    }
+    run.transmitted_l2_error = den > 0.0 ? std::sqrt(num / den) : 0.0;
+    run.second_wave_compared = d.second_wave_found && run.slab->second_wave_found;
+    if (run.second_wave_compared) {
+        run.second_wave_time_error =
+            (run.slab->second_wave_time - d.second_wave_time) / d.second_wave_time;
+        run.second_wave_peak_error =
+            (run.slab->second_wave_peak_force - d.second_wave_peak_force) / d.second_wave_peak_force;
+    }
 }
 
 } // namespace
@@ -113,6 +159,7 @@ CheckRun check_run(CheckRunKind kind, double wave_speed, const core::ImpactModel
     run.first_wave_l2_error = first_wave_l2_error(run.model, dem.samples, first_wave_end);
     run.penetration_error =
         (run.model.summary.penetration_at_end - d.max_penetration) / d.max_penetration;
+    compare_slab(run, m, dem);
     return run;
 }
 
@@ -136,6 +183,7 @@ dem::DemRunResult mean_free_fall(const std::vector<dem::DemRunResult>& runs) {
         for (const dem::DemRunResult& r : runs) {
             const dem::DemSample s = sample_at(r.samples, s0.time);
             m.impact_force_avg += s.impact_force_avg / n;
+            m.transmitted_dynamic_avg += s.transmitted_dynamic_avg / n;
             m.penetration += s.penetration / n;
             m.velocity += s.velocity / n;
         }
@@ -147,7 +195,18 @@ dem::DemRunResult mean_free_fall(const std::vector<dem::DemRunResult>& runs) {
         sum.peak_impact_force += r.summary.peak_impact_force / n;
         sum.time_to_peak += r.summary.time_to_peak / n;
         sum.max_penetration += r.summary.max_penetration / n;
+        sum.peak_transmitted_dynamic += r.summary.peak_transmitted_dynamic / n;
+        sum.time_to_peak_transmitted += r.summary.time_to_peak_transmitted / n;
     }
+    // The mean waveform's own second wave (the DEM's rule on the mean moving average).
+    const dem::PeakReadout own = dem::read_peaks(mean.samples);
+    const dem::FirstWaveReadout first =
+        dem::read_first_wave(mean.samples, own.peak_impact_force, own.time_to_peak);
+    const dem::SecondWaveReadout second =
+        dem::read_second_wave(mean.samples, first, own.peak_impact_force);
+    sum.second_wave_found = second.found;
+    sum.second_wave_time = second.time;
+    sum.second_wave_peak_force = second.peak_force;
     return mean;
 }
 

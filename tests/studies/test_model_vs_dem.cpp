@@ -108,6 +108,44 @@ TEST_SUITE("studies/model_vs_dem") {
         CHECK(stiff.first_wave_l2_error > 0.05);
     }
 
+    TEST_CASE("the load on the slab: a DEM whose F_t is the model's gives zero errors, half of it +100 %") {
+        studies::SceneCase c = test::small_scene_case();
+        REQUIRE(c.model.thickness > 0.0);
+        const core::ImpactResult m = core::simulate_impact(c.model, c.solver);
+        const core::TransmissionResult slab = core::simulate_transmission(
+            c.model, m.summary, core::calibrated_transmission_constants());
+        REQUIRE(slab.valid);
+        // The DEM's samples: the model's F_t at every tenth step of its coupled run.
+        dem::DemRunResult dem = dem_of(m);
+        dem.samples.clear();
+        for (std::size_t i = 0; i < slab.waveform.size(); i += 10) {
+            dem::DemSample s;
+            s.time = slab.waveform[i].time;
+            s.impact_force_avg = slab.waveform[i].block_force;
+            s.transmitted_dynamic_avg = slab.waveform[i].transmitted_force;
+            dem.samples.push_back(s);
+        }
+        dem.summary.peak_transmitted_dynamic = slab.peak_transmitted_force;
+        const studies::CheckRun run = studies::check_run(
+            CheckRunKind::Case, c.model.wave_speed, c.model, c.solver, dem, m.waveform.back().time);
+        REQUIRE(run.slab.has_value());
+        CHECK(run.transmitted_peak_error == Approx(0.0).scale(1.0));
+        CHECK(run.transmitted_l2_error < 1e-9);
+        // The DEM's F_t halved: the model is 100 % high, and the L2 error is 1.
+        for (dem::DemSample& s : dem.samples)
+            s.transmitted_dynamic_avg *= 0.5;
+        dem.summary.peak_transmitted_dynamic *= 0.5;
+        const studies::CheckRun high = studies::check_run(
+            CheckRunKind::Case, c.model.wave_speed, c.model, c.solver, dem, m.waveform.back().time);
+        CHECK(high.transmitted_peak_error == Approx(1.0));
+        CHECK(high.transmitted_l2_error == Approx(1.0).epsilon(1e-9));
+        // No transmitted force in the DEM: nothing is compared.
+        dem.summary.peak_transmitted_dynamic = 0.0;
+        CHECK_FALSE(studies::check_run(CheckRunKind::Case, c.model.wave_speed, c.model, c.solver,
+                                       dem, m.waveform.back().time)
+                        .slab.has_value());
+    }
+
     TEST_CASE("waveform fit: a DEM that is the model at Vsigma = 55 m/s gives 55 m/s back") {
         studies::SceneCase c = test::small_scene_case();
         core::ImpactModel m = c.model;

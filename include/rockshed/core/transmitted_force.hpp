@@ -47,7 +47,7 @@ struct TransmissionValidity {
 TransmissionValidity transmission_validity();
 
 struct TransmissionSettings {
-    double steps_per_travel = 60.0; ///< time step ≤ τ / this [-], ≥ 10 (bench/results/model.md)
+    double steps_per_travel = 60.0; ///< N: step ≤ τ/N and ≤ 15 θ/N [-], ≥ 10 (bench/results/model.md)
     double round_trips_after_first_wave = 2.0; ///< run on for this many 2τ after it [-]
     long max_steps = 2'000'000;     ///< bound on the steps (a longer run is refused)
     bool keep_waveform = true;      ///< store the samples (off in Monte Carlo)

@@ -5,8 +5,10 @@
 // which the model's first wave is closest to the DEM's (docs/validation.md,
 // "Stress-wave velocity: three definitions").
 #include "rockshed/core/impact_model.hpp"
+#include "rockshed/core/transmitted_force.hpp"
 #include "rockshed/dem/scene.hpp"
 
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -36,6 +38,15 @@ struct CheckRun {
     double first_wave_l2_error = 0.0;
     double penetration_error = 0.0; ///< (S_model,end − S_DEM,max)/S_DEM,max [-]
     double runtime_s = 0.0;         ///< wall clock of the model run [s]
+    /// The load on the slab (core/transmitted_force) against the DEM's F_t over static,
+    /// when the scene has a thickness and the DEM a transmitted force.
+    std::optional<core::TransmissionResult> slab;
+    double transmitted_peak_error = 0.0; ///< (F_t,model − F_t,DEM)/F_t,DEM [-]
+    /// ‖F_t,model − F_t,DEM‖₂ / ‖F_t,DEM‖₂ over the DEM's samples up to the model's run end [-]
+    double transmitted_l2_error = 0.0;
+    bool second_wave_compared = false;   ///< both show a second wave on the block
+    double second_wave_time_error = 0.0; ///< (t_model − t_DEM)/t_DEM [-]
+    double second_wave_peak_error = 0.0; ///< (F_model − F_DEM)/F_DEM [-]
     /// How the run is ranked: |peak error| + first-wave L2 [-] (docs/validation.md).
     double score() const;
 };
