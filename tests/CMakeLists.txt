@@ -20,3 +20,10 @@ add_subdirectory(studies)
 add_subdirectory(io)
 add_subdirectory(plot)
 add_subdirectory(cli)
+
+# CTest splits a test's name at ';': a doctest case named with one would be registered
+# under broken names and never run. Every suite's case names are checked here.
+add_test(NAME "test case names have no semicolon"
+         COMMAND sh -c "for b in \"$@\"; do \"$b\" --list-test-cases --no-intro=true --no-version=true | grep -n ';' && exit 1; done; exit 0"
+                 sh $<TARGET_FILE:test_core> $<TARGET_FILE:test_dem> $<TARGET_FILE:test_studies>
+                    $<TARGET_FILE:test_io> $<TARGET_FILE:test_plot>)

@@ -56,7 +56,7 @@ TEST_CASE("Japan manual: the reference's check value, in N, m in kg inside SI") 
     CHECK(japan_manual_force(units::from_t(2.0), 10.0, 1000.0e3, 1.3, g) == doctest::Approx(1.3 * p));
 }
 
-TEST_CASE("Japan manual: 2.108 derived from Hertz (ν = 1/4, 2.6 t/m³ sphere); 2.455 in tf units") {
+TEST_CASE("Japan manual: 2.108 derived from Hertz (ν = 1/4, 2.6 t/m³ sphere), 2.455 in tf units") {
     // ν = 1/4: E = λ (1 + ν)(1 − 2ν)/ν = 2.5 λ, E* = E/(1 − ν²) = 8λ/3.
     const double nu = 0.25;
     const double e_over_lambda = (1 + nu) * (1 - 2 * nu) / nu;

@@ -142,7 +142,7 @@ TEST_CASE("a polyline that samples a cap reproduces the cap") {
     }
 }
 
-TEST_CASE("a polyline is exact between its points; steps are flat annuli") {
+TEST_CASE("a polyline is exact between its points, steps are flat annuli") {
     // Flat bottom of radius 0.2, a 45° chamfer to 0.5 at height 0.3, then the wall.
     const BlockProfile p = BlockProfile::polyline({{0.2, 0.0}, {0.5, 0.3}});
     const double S = 0.1;

@@ -220,7 +220,7 @@ TEST_SUITE("dem/contact_law") {
         }
     }
 
-    TEST_CASE("h >= 1: no rebound without tension clamp; the clamp's small rebound") {
+    TEST_CASE("h >= 1: no rebound without tension clamp, the clamp's small rebound") {
         // With the dashpot allowed to pull (SpringOnly), an over/critically damped pair
         // never separates: the relative velocity decays to zero in contact.
         for (double h : {1.0, 2.0}) {

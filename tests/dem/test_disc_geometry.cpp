@@ -28,7 +28,7 @@ TEST_SUITE("dem/disc_geometry") {
         CHECK_FALSE(g.crossed);
     }
 
-    TEST_CASE("crossed centres keep the previous normal; overlap measured along it") {
+    TEST_CASE("crossed centres keep the previous normal, overlap measured along it") {
         // j was above i (previous normal +y); now it is 0.003 m below i.
         const PairGeometry g = disc_pair_geometry(0.0, 0.0, 0.01, 0.0, -0.003, 0.01, 0.0, 1.0);
         CHECK(g.crossed);

@@ -336,7 +336,7 @@ TEST_SUITE("dem/world") {
         CHECK(w.stats().overlap_warnings > 0);
     }
 
-    TEST_CASE("kinematic bodies keep their velocity; per-body sums equal the contact sums") {
+    TEST_CASE("kinematic bodies keep their velocity, per-body sums equal the contact sums") {
         World w;
         add_box(w, 0.3, 0.4, 0.02);
         add_random_bodies(w, 5, 6, 4, 0.0);

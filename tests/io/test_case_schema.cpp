@@ -55,7 +55,7 @@ TEST_SUITE("io/case_schema") {
               5); // particles, contact, packing, scene, calibration
     }
 
-    TEST_CASE("every number has a quantity with a unit; angles are in degrees") {
+    TEST_CASE("every number has a quantity with a unit, angles are in degrees") {
         CHECK(rockshed::io::unit_of(Quantity::Mass) == "kg");
         CHECK(rockshed::io::unit_of(Quantity::Density) == "kg/m³");
         CHECK(rockshed::io::unit_of(Quantity::Angle) == "deg");

@@ -240,7 +240,7 @@ TEST_SUITE("io/dem_run_report") {
         CHECK(io::dem_smoothing(c.scene) == "1 ms interval means");
     }
 
-    TEST_CASE("dem impact: JSON in SI with the scene's choices; CSV as key,value rows") {
+    TEST_CASE("dem impact: JSON in SI with the scene's choices, CSV as key,value rows") {
         const std::string json = impact_text(test::dem_case(), ReportFormat::Json);
         CHECK(
             json.rfind(

@@ -30,7 +30,7 @@ TEST_SUITE("io/figures") {
                   .y_label == "force F [kN]");
     }
 
-    TEST_CASE("compare: a bar per 3D peak force; a 2D model's force per metre is not drawn") {
+    TEST_CASE("compare: a bar per 3D peak force, a 2D model's force per metre is not drawn") {
         io::CompareReport c = test::compare_3d();
         c.rows[0].peak_force.reset(); // the model of a 2D case: per metre, not drawn
         c.rows[0].peak_force_per_m = 3.7e6;

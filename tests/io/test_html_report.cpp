@@ -72,7 +72,7 @@ TEST_SUITE("io/html_report") {
         CHECK(has(h, "<li>the formulas give the force on the block</li>"));
     }
 
-    TEST_CASE("figures inline; a non-SVG figure and a non-finite number are refused") {
+    TEST_CASE("figures inline, a non-SVG figure and a non-finite number are refused") {
         const std::string svg =
             "<?xml version=\"1.0\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\"></svg>";
         const std::string h =

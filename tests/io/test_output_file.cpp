@@ -60,7 +60,7 @@ struct Unprivileged {
 
 TEST_SUITE("io/output_file") {
 
-TEST_CASE("a file is written, then replaced whole; no temporary is left") {
+TEST_CASE("a file is written, then replaced whole, no temporary is left") {
     const fs::path d = fresh("replace");
     write_file_atomically((d / "a.txt").string(), "first\n");
     write_file_atomically((d / "a.txt").string(), "second\n");
@@ -68,7 +68,7 @@ TEST_CASE("a file is written, then replaced whole; no temporary is left") {
     CHECK(names_in(d) == std::vector<std::string>{"a.txt"});
 }
 
-TEST_CASE("errors: a directory, or a missing folder; nothing is created") {
+TEST_CASE("errors: a directory, or a missing folder, nothing is created") {
     const fs::path d = fresh("errors");
     CHECK_THROWS_WITH_AS(write_file_atomically(d.string(), "x"),
                          doctest::Contains("it is a directory"), std::runtime_error);

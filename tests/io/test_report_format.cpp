@@ -28,7 +28,7 @@ TEST_SUITE("io/report_format") {
         CHECK_THROWS_AS(parse_report_format("Text"), std::invalid_argument);
     }
 
-    TEST_CASE("only CSV is one table; text and Markdown are in engineering units") {
+    TEST_CASE("only CSV is one table, text and Markdown are in engineering units") {
         for (const auto& e : report_format_table()) {
             CHECK(e.tabular == (e.format == ReportFormat::Csv));
             CHECK(e.engineering_units ==

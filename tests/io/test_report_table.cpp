@@ -133,7 +133,7 @@ TEST_SUITE("io/report_table") {
     }
 
     TEST_CASE(
-        "JSON places the status before the named column; a missing value is null or left out") {
+        "JSON places the status before the named column, a missing value is null or left out") {
         Column a = quantity("a", "", "a", 1);
         a.null_if_absent = true;
         Document doc;
@@ -214,7 +214,7 @@ TEST_SUITE("io/report_table") {
         CHECK_THROWS_AS(render(doc, ReportFormat::Csv), std::logic_error);
     }
 
-    TEST_CASE("an empty list is not printed for a reader; JSON still has the key") {
+    TEST_CASE("an empty list is not printed for a reader, JSON still has the key") {
         Document doc;
         doc.title = "t";
         doc.add(warnings_list({}));
@@ -232,7 +232,7 @@ TEST_SUITE("io/report_table") {
         CHECK_THROWS_AS(render(doc, ReportFormat::Csv), std::logic_error);
     }
 
-    TEST_CASE("yes/no for a reader, true/false for a program; integers as they are") {
+    TEST_CASE("yes/no for a reader, true/false for a program, integers as they are") {
         Document doc;
         doc.title = "t";
         Record r{"", {}, show::all};

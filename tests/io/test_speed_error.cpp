@@ -52,7 +52,7 @@ TEST_SUITE("io/speed_error") {
         CHECK(has(text, "refused (unstable: dt above the limit)"));
     }
 
-    TEST_CASE("CSV and JSON carry the status; a refused method has no number") {
+    TEST_CASE("CSV and JSON carry the status, a refused method has no number") {
         const std::string csv = io::format_speed_error(table(), ReportFormat::Csv, "m");
         CHECK(csv.rfind("scene,family,method,runtime_s,peak_force_N,time_to_peak_s,error_vs_tight,"
                         "error_vs_finest_dem,"

@@ -79,7 +79,7 @@ core::MonteCarloResult mc_result() {
 TEST_SUITE("io/study_report") {
 
     TEST_CASE(
-        "batch text: a row per case in kN/m and ms; a failed row shows its error, no number") {
+        "batch text: a row per case in kN/m and ms, a failed row shows its error, no number") {
         const std::string text = io::batch_report(rows(), ReportFormat::Text, "9.9");
         CHECK(text.rfind("rockshed batch: 3 rows, 1 failed", 0) == 0);
         CHECK(has(text, "peak force [kN/m]"));
@@ -117,7 +117,7 @@ TEST_SUITE("io/study_report") {
         CHECK(has(csv, ",not run (needs: cushion.thickness),true,0,ok,\n"));
     }
 
-    TEST_CASE("batch JSON: every result after the status; a failed row carries its error") {
+    TEST_CASE("batch JSON: every result after the status, a failed row carries its error") {
         const std::string json = io::batch_report(rows(), ReportFormat::Json, "9.9");
         CHECK(has(json, "\"rows_total\": 3,\n  \"rows_failed\": 1,"));
         CHECK(
@@ -162,7 +162,7 @@ TEST_SUITE("io/study_report") {
     }
 
     TEST_CASE(
-        "Monte Carlo CSV: a row per quantity; JSON: results per quantity with the quantiles") {
+        "Monte Carlo CSV: a row per quantity, JSON: results per quantity with the quantiles") {
         const std::string csv =
             io::uncertainty_report(mc_study(), mc_result(), ReportFormat::Csv, "9.9");
         CHECK(csv.rfind("quantity,samples,mean,mean_standard_error,std,std_standard_error,min,max,"
@@ -181,7 +181,7 @@ TEST_SUITE("io/study_report") {
         CHECK(has(json, "\"fingerprint\": \"abcdef0123456789\""));
     }
 
-    TEST_CASE("Monte Carlo: redrawn inputs are said; NaN refused; a study without [uncertainty] "
+    TEST_CASE("Monte Carlo: redrawn inputs are said, NaN refused, a study without [uncertainty] "
               "refused") {
         core::MonteCarloResult r = mc_result();
         r.rejected_draws = 10;

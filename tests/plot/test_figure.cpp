@@ -34,7 +34,7 @@ int plot_folders() {
 
 TEST_SUITE("plot/figure") {
 
-    TEST_CASE("SVG, PNG and PDF are rendered to bytes; no temporary is left") {
+    TEST_CASE("SVG, PNG and PDF are rendered to bytes, no temporary is left") {
         const int before = plot_folders();
         const std::string svg = render(sample_figure(), Format::Svg);
         CHECK(svg.find("<svg") != std::string::npos);

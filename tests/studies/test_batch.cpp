@@ -78,7 +78,7 @@ TEST_SUITE("studies/batch") {
         CHECK(rows[0].varied[0].value == Approx(M_PI / 2.0));
     }
 
-    TEST_CASE("run: the same results on 1 and 3 threads; an unreadable case stays failed") {
+    TEST_CASE("run: the same results on 1 and 3 threads, an unreadable case stays failed") {
         auto serial = studies::plan_batch(three_cases());
         auto parallel = serial;
         studies::run_batch(serial, 1);
@@ -105,7 +105,7 @@ TEST_SUITE("studies/batch") {
     }
 
     TEST_CASE(
-        "run: a point that cannot be built fails in its row, naming the key; the others run") {
+        "run: a point that cannot be built fails in its row, naming the key, the others run") {
         studies::BatchCase c = cap_case("caps.toml");
         c.sweep = studies::Sweep{
             {{StudyParameter::CapRadius, {0.7, 2.0}}, {StudyParameter::CapHeight, {0.175, 0.9}}}};

@@ -43,7 +43,7 @@ bool same_samples(const dem::DemRunResult& a, const dem::DemRunResult& b) {
 } // namespace
 
 TEST_SUITE("studies/calibration") {
-    TEST_CASE("the definitions on the calibration scenes; no target, no k_n search") {
+    TEST_CASE("the definitions on the calibration scenes, no target, no k_n search") {
         studies::SceneCase c = test::small_scene_case();
         c.calibration.seeds = 1;
         std::vector<std::string> stages;
@@ -121,7 +121,7 @@ TEST_SUITE("studies/calibration") {
               Approx(c.world.material.shear_stiffness / c.world.material.normal_stiffness));
     }
 
-    TEST_CASE("the packing asked for is the case's cushion; at least one seed") {
+    TEST_CASE("the packing asked for is the case's cushion, at least one seed") {
         studies::SceneCase c = test::small_scene_case();
         c.calibration.seeds = 1;
         c.packing.seed += 1; // the fixed packing is of seed 5: refused

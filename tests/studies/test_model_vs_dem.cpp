@@ -66,7 +66,7 @@ TEST_SUITE("studies/model_vs_dem") {
         CHECK(studies::first_wave_end(r) == Approx(4e-3)); // the first minimum, sin² = 0
     }
 
-    TEST_CASE("first wave: else until it falls to 1 % of the peak; else to the run's end") {
+    TEST_CASE("first wave: else until it falls to 1 % of the peak, else to the run's end") {
         const auto falls =
             dem_samples(times(1e-3, 20), [](double t) { return std::exp(-t / 2e-3); });
         // The peak at t = 0; exp(−t/τ) <= 0.01 first at t >= τ ln 100 = 9.2 ms.

@@ -32,7 +32,7 @@ TEST_SUITE("studies/scene_case") {
         CHECK(s.wave_speed_guess == 40.0);
     }
 
-    TEST_CASE("without velocities: 1/4 to 1 x the scene's velocity; no Vσ: the default guess") {
+    TEST_CASE("without velocities: 1/4 to 1 x the scene's velocity, no Vσ: the default guess") {
         studies::SceneCase c = test::small_scene_case();
         c.calibration.velocities.clear();
         c.scene.velocity = 8.0;

@@ -58,7 +58,7 @@ TEST_SUITE("studies/speed_error") {
         CHECK(solvers[3].dt == core::SolverSettings{}.dt); // the paper's 0.05 ms
     }
 
-    TEST_CASE("model rows: a refused scheme carries its status and no number; errors vs tight") {
+    TEST_CASE("model rows: a refused scheme carries its status and no number, errors vs tight") {
         const studies::SpeedErrorTable t =
             studies::run_speed_error({analytical_scene(core::Dimension::Plane2D)}, quick());
         REQUIRE(t.rows.size() >= 5);
@@ -87,7 +87,7 @@ TEST_SUITE("studies/speed_error") {
         CHECK(*t.rows[1].error_vs_tight < 1e-8);
     }
 
-    TEST_CASE("formula rows: 2D leaves out what needs a mass; 3D is measured against the model") {
+    TEST_CASE("formula rows: 2D leaves out what needs a mass, 3D is measured against the model") {
         const auto t2 =
             studies::run_speed_error({analytical_scene(core::Dimension::Plane2D)}, quick());
         bool not_run = false;
@@ -137,7 +137,7 @@ TEST_SUITE("studies/speed_error") {
         CHECK(fine.scene.min_size_ratio == c.scene.min_size_ratio);
     }
 
-    TEST_CASE("DEM rows: each resolution on its own packing; the finest is the reference") {
+    TEST_CASE("DEM rows: each resolution on its own packing, the finest is the reference") {
         studies::SpeedErrorScene s;
         s.name = "small";
         studies::SceneCase c = test::small_scene_case();
