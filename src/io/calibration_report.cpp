@@ -458,9 +458,13 @@ report::Document check_document(const DemRunCase& c, const CheckResult& r,
                     seed_range(r.calibration.seeds), dem_smoothing(c.scene)),
         fmt::format("errors are (model - DEM) / DEM; L2 over the DEM's first wave (to the trough "
                     "before the second wave, the wave reflected from the base; else until the {} "
-                    "falls to 1 % of the peak), on the DEM's {} ms samples; the model has no "
-                    "reflected wave (docs/model.md)",
+                    "falls to 1 % of the peak), on the DEM's {} ms samples; the model's first "
+                    "wave has no reflected wave (docs/model.md)",
                     dem_smoothing(c.scene), samples),
+        "load on the slab (F_t columns): the transmitted-force model (docs/model.md) driven by "
+        "each run's first wave, against the mean DEM's transmitted force over static (the mean "
+        "of the seeds' peaks); L2 over the DEM's samples up to the end of the model's run; the "
+        "second wave's errors where both the model and the mean DEM show one (a dash: not both)",
         "the model uses the DEM cushion's density, the DEM block's edge rounding and the scene's "
         "velocity; penetration error: the model's S at the end of its first wave against the "
         "DEM's largest S",
