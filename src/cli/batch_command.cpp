@@ -39,6 +39,7 @@ struct UncertaintyOptions {
     unsigned jobs = 0;
     long long samples = 0; ///< 0 = the case's [uncertainty] samples
     long long seed = -1;   ///< < 0 = the case's seed
+    std::string samples_file; ///< every sample's inputs and outputs as CSV, optional
 };
 
 std::pair<std::size_t, std::size_t> parse_slice(const std::string& s) {
@@ -89,9 +90,14 @@ void run_uncertainty_command(const UncertaintyOptions& opt) {
     if (opt.seed >= 0)
         mc.settings.seed = static_cast<std::uint64_t>(opt.seed);
     mc.settings.jobs = opt.jobs;
+    mc.settings.keep_samples = !opt.samples_file.empty();
     const core::MonteCarloResult result = core::run_monte_carlo(study.base.model, study.base.shape,
                                                                 mc.solver, mc.inputs, mc.settings);
-    emit(io::uncertainty_report(study, result, opt.format, ROCKSHED_VERSION), opt.output_file);
+    io::OutputSet outputs;
+    if (!opt.samples_file.empty())
+        outputs.add(opt.samples_file, io::uncertainty_samples_csv(study, result));
+    outputs.add(opt.output_file, io::uncertainty_report(study, result, opt.format, ROCKSHED_VERSION));
+    outputs.commit();
 }
 
 void setup_uncertainty(CLI::App& app) {
@@ -109,10 +115,19 @@ void setup_uncertainty(CLI::App& app) {
     sub->add_option("-j,--jobs", opt->jobs,
                     "threads (default: all cores); the result does not depend on it")
         ->check(CLI::Range(1u, 4096u));
-    sub->add_option("-n,--samples", opt->samples, "number of samples instead of the case's")
+    sub->add_option("-n,--sample-count", opt->samples, "number of samples instead of the case's")
         ->check(CLI::Range(1000LL, 10000000LL));
     sub->add_option("--seed", opt->seed, "seed instead of the case's")
         ->check(CLI::NonNegativeNumber);
+    sub->add_option("--samples", opt->samples_file,
+                    "also write every sample's inputs and outputs (SI) to this .csv file")
+        ->check(
+            [](const std::string& path) {
+                const bool csv = path.size() > 4 && path.compare(path.size() - 4, 4, ".csv") == 0;
+                return csv ? std::string()
+                           : "--samples takes a .csv file name (the number of samples is -n)";
+            },
+            "FILE.csv");
     sub->callback([opt] { run_uncertainty_command(*opt); });
 }
 

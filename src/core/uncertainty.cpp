@@ -3,6 +3,7 @@
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/hash.hpp"
 #include "rockshed/core/parallel.hpp"
+#include "rockshed/core/units.hpp"
 
 #include <algorithm>
 #include <array>
@@ -366,6 +367,10 @@ SampleStatistics summarize(std::vector<double> v, const std::vector<double>& pro
     const double var = m2 * nd / (nd - 1.0);
     s.stddev = std::sqrt(var);
     s.mean_standard_error = s.stddev / std::sqrt(nd);
+    if (m2 > 0.0) {
+        s.kurtosis = m4 / (m2 * m2);
+        s.heavy_tailed = s.kurtosis > heavy_tail_kurtosis;
+    }
     if (s.stddev > 0.0 && n > 3) {
         const double var_of_var = (m4 - var * var * (nd - 3.0) / (nd - 1.0)) / nd;
         s.stddev_standard_error = std::sqrt(std::max(var_of_var, 0.0)) / (2.0 * s.stddev);
@@ -390,6 +395,30 @@ SampleStatistics summarize(std::vector<double> v, const std::vector<double>& pro
         s.quantiles.push_back(q);
     }
     return s;
+}
+
+ProbabilityEstimate wilson_interval(std::size_t count, std::size_t samples, double confidence) {
+    if (samples == 0 || count > samples)
+        throw ParameterError("samples", "a probability needs 0 <= count <= samples > 0 (got " +
+                                            std::to_string(count) + " of " +
+                                            std::to_string(samples) + ")");
+    if (!(confidence > 0.0 && confidence < 1.0))
+        throw ParameterError("confidence", "must be in (0, 1) (got " + num(confidence) + ")");
+    const double n = static_cast<double>(samples);
+    const double p = static_cast<double>(count) / n;
+    const double z = normal_quantile(1.0 - 0.5 * (1.0 - confidence));
+    const double z2n = z * z / n;
+    // Wilson 1927: the p with |p̂ − p| = z sqrt(p(1 − p)/n), solved for p.
+    const double centre = (p + 0.5 * z2n) / (1.0 + z2n);
+    const double half = z / (1.0 + z2n) * std::sqrt(p * (1.0 - p) / n + 0.25 * z2n / n);
+    ProbabilityEstimate e;
+    e.count = count;
+    e.samples = samples;
+    e.value = p;
+    // At p̂ = 0 (or 1) the bound is exactly 0 (1); rounding would leave 1e-19.
+    e.low = count == 0 ? 0.0 : std::max(0.0, centre - half);
+    e.high = count == samples ? 1.0 : std::min(1.0, centre + half);
+    return e;
 }
 
 namespace {
@@ -422,10 +451,8 @@ void check_uncertain_inputs(const ShapeParameters& shape, const UncertaintyModel
 /// One sample's outputs and what happened on the way.
 struct SampleRun {
     SampleOutput output;
-    std::uint32_t rejected = 0; ///< draws refused (outside the physical range) before the kept one
-    bool incomplete = false;    ///< the first wave did not end within the duration
-    bool warned = false;        ///< the model gave warnings
-    bool extrapolated = false;  ///< the regression's predictor was outside its data range
+    std::uint32_t rejected = 0;    ///< draws refused (outside the physical range) before the kept one
+    std::uint32_t below_floor = 0; ///< Vσ draws at or below the floor, redrawn
 };
 
 /// A draw of `in` within its parameter's physical range (redrawn up to max_attempts).
@@ -446,23 +473,40 @@ double draw_in_range(const UncertainInput& in, SampleStream& rng, std::size_t sa
     }
 }
 
-/// A draw of Vσ from the regression (its predictor drawn first), redrawn while not > 0.
+std::string floor_failure(std::size_t sample, double floor) {
+    return "Monte Carlo sample " + std::to_string(sample) + ": no draw of Vσ above the floor " +
+           num(floor) + " m/s in " + std::to_string(max_attempts) + " attempts";
+}
+
+/// A draw of Vσ from the regression (its predictor drawn first), redrawn while not above
+/// the floor.
 double draw_regression_wave_speed(const WaveSpeedRegressionInput& reg, SampleStream& rng,
-                                  std::size_t sample, SampleRun& run) {
+                                  std::size_t sample, double floor, SampleRun& run) {
     double vs = 0.0, x = 0.0;
     for (int attempt = 0;; ++attempt) {
         if (attempt == max_attempts)
-            throw ParameterError("wave_speed", "Monte Carlo sample " + std::to_string(sample) +
-                                                   ": no draw of the regression's Vσ > 0 in " +
-                                                   std::to_string(max_attempts) + " attempts");
+            throw ParameterError("wave_speed", floor_failure(sample, floor));
         vs = reg.sample(rng, x);
-        if (vs > 0.0 && std::isfinite(vs)) {
-            run.rejected += static_cast<std::uint32_t>(attempt);
+        if (vs > floor && std::isfinite(vs)) {
+            run.below_floor += static_cast<std::uint32_t>(attempt);
             break;
         }
     }
-    run.extrapolated = x < reg.fit.x_min || x > reg.fit.x_max;
+    run.output.predictor = x;
+    run.output.extrapolated = x < reg.fit.x_min || x > reg.fit.x_max;
     return vs;
+}
+
+/// v0 of a sample: the last drawn height or velocity, else the case's.
+double sample_impact_velocity(const ImpactModel& base, const std::vector<ParameterValue>& values) {
+    double v0 = base.impact_velocity;
+    for (const auto& pv : values) {
+        if (pv.parameter == StudyParameter::Height)
+            v0 = std::sqrt(2.0 * units::standard_gravity * pv.value); // as with_parameters
+        else if (pv.parameter == StudyParameter::Velocity)
+            v0 = pv.value;
+    }
+    return v0;
 }
 
 /// "mass = 2000 kg, height = 40 m": the drawn values in the case file's units.
@@ -476,23 +520,39 @@ std::string describe(const std::vector<ParameterValue>& values) {
     return s;
 }
 
-/// Sample `i`: its own random stream (seed, i), the draws in input order, the model.
+/// Sample `i`: its own random stream (seed, i), the draws in input order, then Vσ
+/// above the floor (a plain Vσ input redrawn, or the regression), the model.
 SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
                      const SolverSettings& solver, const UncertaintyModel& inputs,
-                     std::uint64_t seed, std::size_t i) {
+                     const MonteCarloSettings& settings, std::size_t i) {
     SampleRun run;
-    SampleStream rng(seed, i);
+    SampleStream rng(settings.seed, i);
     std::vector<ParameterValue> values;
     values.reserve(inputs.inputs.size() + 1);
     for (const auto& in : inputs.inputs)
         values.push_back({in.parameter, draw_in_range(in, rng, i, run.rejected)});
+    // The model's front σ = ρ Vσ v runs ahead of the block only while Vσ > v (docs/studies.md).
+    const double floor = std::max(sample_impact_velocity(base, values), inputs.wave_speed_floor);
+    for (std::size_t k = 0; k < inputs.inputs.size(); ++k) {
+        if (inputs.inputs[k].parameter != StudyParameter::WaveSpeed)
+            continue;
+        for (int attempt = 0; values[k].value <= floor; ++attempt) {
+            if (attempt == max_attempts)
+                throw ParameterError("wave_speed", floor_failure(i, floor));
+            ++run.below_floor;
+            values[k].value = draw_in_range(inputs.inputs[k], rng, i, run.rejected);
+        }
+    }
     if (inputs.wave_speed_regression)
         values.push_back({StudyParameter::WaveSpeed,
-                          draw_regression_wave_speed(*inputs.wave_speed_regression, rng, i, run)});
+                          draw_regression_wave_speed(*inputs.wave_speed_regression, rng, i, floor,
+                                                     run)});
     ShapeParameters shape_i = shape; // with_parameters sets the drawn shape parameters here
+    ImpactModel model;
     ImpactResult r;
     try {
-        r = simulate_impact(with_parameters(base, shape_i, values), solver);
+        model = with_parameters(base, shape_i, values);
+        r = simulate_impact(model, solver);
     } catch (const ParameterError& e) {
         throw ParameterError(e.key(), "Monte Carlo sample " + std::to_string(i) + " (" +
                                           describe(values) + "): " + e.what());
@@ -500,43 +560,72 @@ SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
         throw ComputationError("Monte Carlo sample " + std::to_string(i) + " (" + describe(values) +
                                "): " + e.what());
     }
-    run.output = {r.summary.peak_force, r.summary.penetration_at_end,
-                  r.summary.first_wave_duration};
-    run.incomplete = !r.summary.first_wave_complete;
-    run.warned = !r.summary.warnings.empty();
+    SampleOutput& o = run.output;
+    o.peak_force = r.summary.peak_force;
+    o.penetration = r.summary.penetration_at_end;
+    o.first_wave_duration = r.summary.first_wave_duration;
+    o.wave_speed = model.wave_speed;
+    o.impact_velocity = model.impact_velocity;
+    o.thickness = model.thickness;
+    o.first_wave_complete = r.summary.first_wave_complete;
+    o.warned = !r.summary.warnings.empty();
+    if (settings.keep_samples)
+        for (std::size_t k = 0; k < inputs.inputs.size(); ++k)
+            o.inputs.push_back(values[k].value);
     return run;
 }
 
 /// The counts, the fingerprint (in index order) and the statistics of the samples.
-MonteCarloResult collect(std::vector<SampleRun> runs, const MonteCarloSettings& settings) {
+MonteCarloResult collect(std::vector<SampleRun> runs, const UncertaintyModel& inputs,
+                         const MonteCarloSettings& settings) {
     const std::size_t n = runs.size();
     MonteCarloResult res;
     res.samples = n;
     res.seed = settings.seed;
+    const auto* reg = inputs.wave_speed_regression ? &*inputs.wave_speed_regression : nullptr;
+    res.extrapolation_allowed = reg && reg->allow_extrapolation;
     Fnv1a h;
     std::vector<double> force(n), pen(n), dur(n);
+    std::size_t over_half = 0, over_full = 0;
+    bool thickness_given = n > 0;
     for (std::size_t i = 0; i < n; ++i) {
-        const SampleRun& r = runs[i];
-        force[i] = r.output.peak_force;
-        pen[i] = r.output.penetration;
-        dur[i] = r.output.first_wave_duration;
+        const SampleOutput& o = runs[i].output;
+        force[i] = o.peak_force;
+        pen[i] = o.penetration;
+        dur[i] = o.first_wave_duration;
         h.add(force[i]);
         h.add(pen[i]);
         h.add(dur[i]);
-        res.rejected_draws += r.rejected;
-        res.incomplete_waves += r.incomplete;
-        res.samples_with_warnings += r.warned;
-        res.extrapolated_predictor += r.extrapolated;
+        res.rejected_draws += runs[i].rejected;
+        res.wave_speed_below_floor += runs[i].below_floor;
+        res.incomplete_waves += !o.first_wave_complete;
+        res.samples_with_warnings += o.warned;
+        res.extrapolated_predictor += o.extrapolated;
+        thickness_given = thickness_given && o.thickness > 0.0;
+        over_half += o.penetration > 0.5 * o.thickness;
+        over_full += o.penetration > o.thickness;
     }
+    if (reg && res.extrapolated_predictor > 0 && !reg->allow_extrapolation)
+        throw ParameterError(
+            "wave_speed",
+            std::to_string(res.extrapolated_predictor) + " of " + std::to_string(n) +
+                " Monte Carlo samples draw " + reg->predictor_name + " outside the regression's " +
+                "data [" + num(reg->fit.x_min) + ", " + num(reg->fit.x_max) +
+                "] %, where the deterministic run refuses to extrapolate the line: narrow the " +
+                "predictor's distribution or set allow_extrapolation = true");
     res.fingerprint = h.value();
+    if (thickness_given) {
+        res.p_penetration_over_half_thickness = wilson_interval(over_half, n, settings.confidence);
+        res.p_penetration_over_thickness = wilson_interval(over_full, n, settings.confidence);
+    }
     res.peak_force = summarize(std::move(force), settings.probabilities, settings.confidence);
     res.penetration = summarize(std::move(pen), settings.probabilities, settings.confidence);
     res.first_wave_duration =
         summarize(std::move(dur), settings.probabilities, settings.confidence);
     if (settings.keep_samples) {
         res.outputs.reserve(n);
-        for (const SampleRun& r : runs)
-            res.outputs.push_back(r.output);
+        for (SampleRun& r : runs)
+            res.outputs.push_back(std::move(r.output));
     }
     return res;
 }
@@ -554,9 +643,9 @@ MonteCarloResult run_monte_carlo(const ImpactModel& base, const ShapeParameters&
     std::vector<SampleRun> runs(n);
     parallel_for(
         n, settings.jobs,
-        [&](std::size_t i) { runs[i] = run_sample(base, shape, solver, inputs, settings.seed, i); },
+        [&](std::size_t i) { runs[i] = run_sample(base, shape, solver, inputs, settings, i); },
         64);
-    return collect(std::move(runs), settings);
+    return collect(std::move(runs), inputs, settings);
 }
 
 } // namespace rockshed::core

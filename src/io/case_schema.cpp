@@ -358,9 +358,13 @@ TableSpec distribution_table(std::string path, Quantity q, Range range, bool reg
                     number("low", q, range, "uniform: lower end", cond),
                     number("high", q, range, "uniform: upper end", cond),
                 }};
-    if (regression)
+    if (regression) {
         t.keys.push_back(choice("scatter", {"student_t", "normal", "none"},
                                 "regression: scatter of Vσ about the line"));
+        t.keys.push_back(number("floor", q, Range::non_negative(),
+                                "Vσ samples at or below max(v0, floor) are redrawn (default 0: "
+                                "the sample's v0)"));
+    }
     return t;
 }
 

@@ -66,6 +66,7 @@ WaveSpeedSource read_wave_speed_regression(TableReader& table, const std::string
     src.prediction_low = p.low;
     src.prediction_high = p.high;
     src.extrapolated = p.extrapolated;
+    src.allow_extrapolation = allow_extrapolation;
     src.fit = std::move(fit);
     return src;
 }

@@ -56,6 +56,17 @@ std::vector<studies::BatchCase> read_batch_cases(const std::vector<std::string>&
     return cases;
 }
 
+std::string study_parameter_si_key(core::StudyParameter p) {
+    const auto& e = core::study_parameter_entry(p);
+    const std::string_view unit = e.case_unit;
+    // The SI unit of the value (the case file's degrees are radians inside).
+    const std::string si = unit == "m/s"     ? "m_s"
+                           : unit == "kg/m³" ? "kg_m3"
+                           : unit == "deg"   ? "rad"
+                                             : std::string(unit);
+    return fmt::format("{}_{}", e.keyword, si);
+}
+
 std::string describe_point(const std::vector<core::ParameterValue>& varied) {
     std::string out;
     for (const auto& pv : varied) {

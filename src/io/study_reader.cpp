@@ -156,6 +156,8 @@ core::WaveSpeedRegressionInput read_regression(TableReader& t, const Case& c,
                   : scatter == "none" ? core::WaveSpeedRegressionInput::Scatter::None
                                       : core::WaveSpeedRegressionInput::Scatter::StudentT;
     reg.predictor = c.wave_speed.predictor_value;
+    reg.allow_extrapolation = c.wave_speed.allow_extrapolation;
+    reg.predictor_name = c.wave_speed.predictor;
     std::string predictor_text = fmt::format("{} = {:g} %", c.wave_speed.predictor, reg.predictor);
     if (auto x = t.optional_table("predictor")) {
         UncertainInputDescription xd;
@@ -201,6 +203,8 @@ UncertaintyStudy read_inputs(TableReader& u, const Case& c) {
         check_applies(u, key, e, c);
         UncertainInputDescription d;
         d.keyword = key;
+        if (e.kind == StudyParameter::WaveSpeed && t->has("floor"))
+            s.inputs.wave_speed_floor = t->number("floor");
         if (e.kind == StudyParameter::WaveSpeed && t->has("distribution") &&
             t->raw().get("distribution")->value_or(std::string()) == "regression") {
             (void)t->string("distribution");

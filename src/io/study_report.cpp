@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace rockshed::io {
@@ -177,6 +178,27 @@ std::vector<Quantity> quantities(const core::MonteCarloResult& r, core::Dimensio
              3}};
 }
 
+// The events whose probability the report gives (one table: add a row here).
+struct Event {
+    const char* key;
+    const char* label;
+    const std::optional<core::ProbabilityEstimate>* estimate;
+};
+
+std::vector<Event> events(const core::MonteCarloResult& r) {
+    std::vector<Event> all{
+        {"p_penetration_over_half_thickness", "penetration S > T/2",
+         &r.p_penetration_over_half_thickness},
+        {"p_penetration_over_thickness", "penetration S > T (the block reaches the slab)",
+         &r.p_penetration_over_thickness},
+    };
+    std::vector<Event> given;
+    for (const auto& e : all)
+        if (e.estimate->has_value())
+            given.push_back(e);
+    return given;
+}
+
 std::string percent_text(double p) {
     return format_significant(100.0 * p);
 }
@@ -221,8 +243,10 @@ report::Object results_object(const core::MonteCarloResult& r, core::Dimension d
                                      {"std", s.stddev},
                                      {"std_standard_error", s.stddev_standard_error},
                                      {"min", s.min},
-                                     {"max", s.max}})
+                                     {"max", s.max},
+                                     {"kurtosis", s.kurtosis}})
             stats.add(quantity("", "", key, 3), Cell::number(v));
+        stats.add(text_column("", "heavy_tailed"), Cell::flag(s.heavy_tailed));
         report::Table quantiles{"quantiles",
                                 "",
                                 {quantity("", "", "probability", 3), quantity("", "", "value", 3),
@@ -254,11 +278,17 @@ report::Table statistics_table(const core::MonteCarloResult& r, core::Dimension 
     auto f = [](const Quantity& q, double v) {
         return format_number(q.to_display ? q.to_display(v) : v, q.decimals + 1, q.key);
     };
+    // A heavy-tailed output's mean and std are carried by a few samples: quantiles only.
+    const std::string heavy = "heavy-tailed: quote the quantiles";
     row("mean ± standard error", [&](const Quantity& q) {
-        return f(q, q.stats->mean) + " ± " + f(q, q.stats->mean_standard_error);
+        return q.stats->heavy_tailed
+                   ? heavy
+                   : f(q, q.stats->mean) + " ± " + f(q, q.stats->mean_standard_error);
     });
     row("std ± standard error", [&](const Quantity& q) {
-        return f(q, q.stats->stddev) + " ± " + f(q, q.stats->stddev_standard_error);
+        return q.stats->heavy_tailed
+                   ? heavy
+                   : f(q, q.stats->stddev) + " ± " + f(q, q.stats->stddev_standard_error);
     });
     for (std::size_t k = 0; k < r.peak_force.quantiles.size(); ++k)
         row(fmt::format("{} % quantile [{} % interval]",
@@ -270,27 +300,76 @@ report::Table statistics_table(const core::MonteCarloResult& r, core::Dimension 
             });
     row("min", [&](const Quantity& q) { return f(q, q.stats->min); });
     row("max", [&](const Quantity& q) { return f(q, q.stats->max); });
+    row("kurtosis m4/m2² (normal: 3)", [&](const Quantity& q) {
+        return format_significant(q.stats->kurtosis, 3) +
+               (q.stats->heavy_tailed ? " (heavy-tailed)" : "");
+    });
     return t;
 }
 
+// CSV: a row per output, then a row per probability (the mean of the event's indicator,
+// with its Wilson interval).
 report::Table statistics_csv(const core::MonteCarloResult& r, core::Dimension dim) {
     report::Table t{"", "", {text_column("", "quantity"), text_column("", "samples")},
                     {}, {}, show::csv};
-    for (const char* k : {"mean", "mean_standard_error", "std", "std_standard_error", "min", "max"})
+    for (const char* k : {"mean", "mean_standard_error", "std", "std_standard_error", "min", "max",
+                          "kurtosis"})
         t.columns.push_back(quantity("", "", k, 3));
+    t.columns.push_back(text_column("", "heavy_tailed"));
     for (const auto& q : r.peak_force.quantiles)
         for (const char* suffix : {"", "_low", "_high"})
             t.columns.push_back(quantity("", "", "q" + percent_text(q.probability) + suffix, 3));
+    for (const char* k : {"count", "wilson_low", "wilson_high"})
+        t.columns.push_back(quantity("", "", k, 3));
+    const std::size_t quantile_cells = 3 * r.peak_force.quantiles.size();
     for (const auto& q : quantities(r, dim)) {
         const auto& s = *q.stats;
         std::vector<Cell> cells{Cell::text(q.key), Cell::integer(static_cast<long long>(s.count))};
-        for (double v :
-             {s.mean, s.mean_standard_error, s.stddev, s.stddev_standard_error, s.min, s.max})
+        for (double v : {s.mean, s.mean_standard_error, s.stddev, s.stddev_standard_error, s.min,
+                         s.max, s.kurtosis})
             cells.push_back(Cell::number(v));
+        cells.push_back(Cell::flag(s.heavy_tailed));
         for (const auto& e : s.quantiles)
             for (double v : {e.value, e.low, e.high})
                 cells.push_back(Cell::number(v));
+        cells.insert(cells.end(), 3, Cell());
         t.add_row(std::move(cells));
+    }
+    for (const auto& e : events(r)) {
+        const core::ProbabilityEstimate& p = **e.estimate;
+        const double nd = static_cast<double>(p.samples);
+        std::vector<Cell> cells{Cell::text(e.key), Cell::integer(static_cast<long long>(p.samples)),
+                                Cell::number(p.value),
+                                Cell::number(std::sqrt(p.value * (1.0 - p.value) / nd))};
+        cells.insert(cells.end(), 5, Cell());
+        cells.push_back(Cell());
+        cells.insert(cells.end(), quantile_cells, Cell());
+        cells.push_back(Cell::integer(static_cast<long long>(p.count)));
+        cells.push_back(Cell::number(p.low));
+        cells.push_back(Cell::number(p.high));
+        t.add_row(std::move(cells));
+    }
+    return t;
+}
+
+// The probabilities for a reader and for JSON: one row per event.
+report::Table probabilities_table(const core::MonteCarloResult& r, double confidence) {
+    report::Table t{"probabilities",
+                    fmt::format("Probability that the block reaches deep into the cushion "
+                                "({} % Wilson intervals)",
+                                percent_text(confidence)),
+                    {text_column("event", "event"), text_column("", "key", show::json),
+                     text_column("samples", "count"),
+                     quantity("probability", "%", "probability", 2, report::percent),
+                     quantity("low", "%", "interval_low", 2, report::percent),
+                     quantity("high", "%", "interval_high", 2, report::percent)},
+                    {},
+                    {},
+                    show::human | show::json};
+    for (const auto& e : events(r)) {
+        const core::ProbabilityEstimate& p = **e.estimate;
+        t.add_row({Cell::text(e.label), Cell::text(e.key), Cell::integer(static_cast<long long>(p.count)),
+                   Cell::number(p.value), Cell::number(p.low), Cell::number(p.high)});
     }
     return t;
 }
@@ -303,6 +382,9 @@ report::Record sample_counts(const core::MonteCarloResult& r) {
             count(r.rejected_draws))
         .add(quantity("share of the draws redrawn", "%", "", 3, nullptr, show::human),
              Cell::number(100.0 * static_cast<double>(r.rejected_draws) / draws))
+        .add(text_column("Vσ draws at or below the floor max(v0, floor), redrawn",
+                         "wave_speed_below_floor"),
+             count(r.wave_speed_below_floor))
         .add(text_column("samples whose first wave did not end", "incomplete_waves"),
              count(r.incomplete_waves))
         .add(text_column("samples with a model warning (e.g. penetration beyond the cushion)",
@@ -315,6 +397,37 @@ report::Record sample_counts(const core::MonteCarloResult& r) {
                          "fingerprint"),
              Cell::text(fmt::format("{:016x}", r.fingerprint)));
     return rec;
+}
+
+// What a reader must not miss: heavy tails, extrapolation, samples through the cushion.
+std::vector<std::string> uncertainty_warnings(const core::MonteCarloResult& r,
+                                              core::Dimension dim) {
+    std::vector<std::string> out;
+    const auto share = [&](std::size_t k) {
+        return format_significant(100.0 * static_cast<double>(k) / static_cast<double>(r.samples),
+                                  3);
+    };
+    for (const auto& q : quantities(r, dim))
+        if (q.stats->heavy_tailed)
+            out.push_back(fmt::format(
+                "{} is heavy-tailed (kurtosis {} > {}): its mean and std rest on a few samples; "
+                "quote its quantiles",
+                q.label, format_significant(q.stats->kurtosis, 3),
+                format_significant(core::heavy_tail_kurtosis, 3)));
+    if (r.extrapolated_predictor > 0)
+        out.push_back(fmt::format(
+            "{} samples ({} %) used the wave-speed regression outside its data range "
+            "(allow_extrapolation = true): their Vσ assumes the line holds there",
+            r.extrapolated_predictor, share(r.extrapolated_predictor)));
+    if (r.p_penetration_over_thickness && r.p_penetration_over_thickness->count > 0)
+        out.push_back(fmt::format("{} samples ({} %) penetrate deeper than the cushion (S > T): "
+                                  "the block reaches the slab, outside the model",
+                                  r.p_penetration_over_thickness->count,
+                                  share(r.p_penetration_over_thickness->count)));
+    if (r.incomplete_waves > 0)
+        out.push_back(fmt::format("{} samples ({} %) did not end their first wave",
+                                  r.incomplete_waves, share(r.incomplete_waves)));
+    return out;
 }
 
 const char* sampling_note =
@@ -378,7 +491,9 @@ report::Document uncertainty_document(const Study& study, const core::MonteCarlo
     doc.add(results_object(r, dim));
     doc.add(statistics_table(r, dim, s.settings.confidence));
     doc.add(statistics_csv(r, dim));
+    doc.add(probabilities_table(r, s.settings.confidence));
     doc.add(sample_counts(r));
+    doc.add(report::warnings_list(uncertainty_warnings(r, dim)));
     if (r.rejected_draws)
         doc.add(report::Paragraph{
             "the inputs are truncated distributions: draws outside an input's physical "
@@ -391,6 +506,43 @@ report::Document uncertainty_document(const Study& study, const core::MonteCarlo
 std::string uncertainty_report(const Study& study, const core::MonteCarloResult& result,
                                ReportFormat format, const std::string& version) {
     return report::render(uncertainty_document(study, result, version), format);
+}
+
+std::string uncertainty_samples_csv(const Study& study, const core::MonteCarloResult& r) {
+    if (!study.uncertainty)
+        throw std::invalid_argument(study.base.file + ": the case has no [uncertainty] table");
+    const auto& model = study.uncertainty->inputs;
+    if (r.outputs.size() != r.samples)
+        throw std::invalid_argument("the Monte Carlo kept no samples (keep_samples)");
+    const auto& reg = model.wave_speed_regression;
+    report::Table t{"samples", "", {text_column("", "sample")}, {}, {}, show::csv};
+    for (const auto& in : model.inputs)
+        t.columns.push_back(quantity("", "", study_parameter_si_key(in.parameter), 6));
+    if (reg)
+        t.columns.push_back(quantity("", "", reg->predictor_name + "_percent", 6));
+    // The model's values of the sample (drawn or the case's), then its outputs.
+    for (const char* k : {"wave_speed_m_s", "impact_velocity_m_s", "thickness_m", "peak_force_N",
+                          "max_penetration_m", "first_wave_duration_s"})
+        t.columns.push_back(quantity("", "", k, 6));
+    for (const char* k : {"first_wave_complete", "model_warning", "extrapolated"})
+        t.columns.push_back(text_column("", k));
+    for (std::size_t i = 0; i < r.outputs.size(); ++i) {
+        const core::SampleOutput& o = r.outputs[i];
+        std::vector<Cell> cells{Cell::integer(static_cast<long long>(i))};
+        for (const double x : o.inputs)
+            cells.push_back(Cell::number(x));
+        if (reg)
+            cells.push_back(Cell::number(o.predictor));
+        for (const double x : {o.wave_speed, o.impact_velocity, o.thickness, o.peak_force,
+                               o.penetration, o.first_wave_duration})
+            cells.push_back(Cell::number(x));
+        for (const bool b : {o.first_wave_complete, o.warned, o.extrapolated})
+            cells.push_back(Cell::flag(b));
+        t.add_row(std::move(cells));
+    }
+    report::Document doc;
+    doc.add(std::move(t));
+    return report::render(doc, ReportFormat::Csv);
 }
 
 } // namespace rockshed::io

@@ -59,7 +59,7 @@ set_tests_properties("example: uncertainty paper type 2 (2D)" PROPERTIES
   PASS_REGULAR_EXPRESSION "\"samples\": 20000,.*\"rtol\": 1e-06,.*\"peak_force_N\": \\{.*\"probability\": 0.99,.*\"rejected_draws\": 0,")
 
 add_test(NAME "example: uncertainty standard 2 t weight (3D, Vσ regression on Dc)"
-         COMMAND rockshed uncertainty ${EXAMPLES}/uncertainty_standard_2t_weight.toml --samples 20000)
+         COMMAND rockshed uncertainty ${EXAMPLES}/uncertainty_standard_2t_weight.toml -n 20000)
 set_tests_properties("example: uncertainty standard 2 t weight (3D, Vσ regression on Dc)" PROPERTIES
   PASS_REGULAR_EXPRESSION "20000 samples, seed 20261212, adaptive rtol = 1e-06.*wave_speed +regression Vσ = .*Student t scatter \\(ν = 4\\).*99 % quantile \\[95 % interval\\]")
 
@@ -76,3 +76,55 @@ rockshed_expect_failure("cli: uncertainty on a case without [uncertainty]"
   "paper_5_2_type2\\.toml: no \\[uncertainty\\] table"
   COMMAND $<TARGET_FILE:rockshed> uncertainty ${EXAMPLES}/paper_5_2_type2.toml -o ${STUDIES_OUT}/none.txt
   FILES ${STUDIES_OUT}/none.txt)
+
+# --- uncertainty: what an engineer quotes (issue 12 item 5)
+
+# Dc ~ N(89.1, 3) % draws outside the data's [85.8, 95.8] %: refused as the deterministic
+# run would refuse, unless the case allows extrapolation.
+set(_sand_regression "[block]\nmass = 2000.0\ndimension = \"3d\"\nshape = \"hemisphere\"\ndiameter = 1.0\n[impact]\nheight = 2.0\n[cushion]\ndensity = 1600.0\nthickness = 0.9\nwave_speed = { data = \"${PROJECT_SOURCE_DIR}/data/seed_paper_table2.csv\", material = \"sand\", predictor = \"Dc\", value = 89.1")
+set(_sand_mc "[uncertainty]\nsamples = 2000\n[uncertainty.wave_speed]\ndistribution = \"regression\"\n[uncertainty.wave_speed.predictor]\ndistribution = \"normal\"\nstd = 3.0\n")
+file(WRITE ${STUDIES_OUT}/mc_extrapolates.toml "${_sand_regression} }\n${_sand_mc}")
+file(WRITE ${STUDIES_OUT}/mc_extrapolation_allowed.toml "${_sand_regression}, allow_extrapolation = true }\n${_sand_mc}")
+
+rockshed_expect_failure("cli: uncertainty refuses samples that extrapolate the regression, nothing written"
+  "rockshed: error: [0-9]+ of 2000 Monte Carlo samples draw Dc outside the regression's data \\[85\\.8, 95\\.8\\] %"
+  COMMAND $<TARGET_FILE:rockshed> uncertainty ${STUDIES_OUT}/mc_extrapolates.toml -o ${STUDIES_OUT}/mc_refused.txt --samples ${STUDIES_OUT}/mc_refused.csv
+  FILES ${STUDIES_OUT}/mc_refused.txt ${STUDIES_OUT}/mc_refused.csv)
+
+add_test(NAME "cli: uncertainty with allow_extrapolation counts and flags the extrapolated samples"
+         COMMAND rockshed uncertainty ${STUDIES_OUT}/mc_extrapolation_allowed.toml)
+set_tests_properties("cli: uncertainty with allow_extrapolation counts and flags the extrapolated samples" PROPERTIES
+  PASS_REGULAR_EXPRESSION "samples with the density measure outside the regression's data +[1-9][0-9]*\n.*! [1-9][0-9]* samples \\([0-9.]+ %\\) used the wave-speed regression outside its data range")
+
+add_test(NAME "cli: uncertainty gives P(S > T) and P(S > T/2) with Wilson intervals in text"
+         COMMAND rockshed uncertainty ${EXAMPLES}/uncertainty_standard_2t_weight.toml -n 20000)
+set_tests_properties("cli: uncertainty gives P(S > T) and P(S > T/2) with Wilson intervals in text" PROPERTIES
+  PASS_REGULAR_EXPRESSION "95 % Wilson intervals\\)\n +event +samples +probability \\[%\\] +low \\[%\\] +high \\[%\\]\n +penetration S > T/2 +[0-9]+ +[0-9.]+ +[0-9.]+ +[0-9.]+\n +penetration S > T \\(the block reaches the slab\\) +[0-9]+ ")
+add_test(NAME "cli: uncertainty gives the probabilities in markdown"
+         COMMAND rockshed uncertainty ${EXAMPLES}/uncertainty_standard_2t_weight.toml -n 2000 -f markdown)
+set_tests_properties("cli: uncertainty gives the probabilities in markdown" PROPERTIES
+  PASS_REGULAR_EXPRESSION "\\| penetration S > T/2 \\| [0-9]+ \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\|")
+add_test(NAME "cli: uncertainty gives the probabilities in JSON"
+         COMMAND rockshed uncertainty ${EXAMPLES}/uncertainty_standard_2t_weight.toml -n 2000 -f json)
+set_tests_properties("cli: uncertainty gives the probabilities in JSON" PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"probabilities\": \\[[ \n]*\\{[ \n]*\"event\": \"penetration S > T/2\",[ \n]*\"key\": \"p_penetration_over_half_thickness\",[ \n]*\"count\": [0-9]+,[ \n]*\"probability\": [0-9.e-]+,[ \n]*\"interval_low\": [0-9.e-]+,[ \n]*\"interval_high\": [0-9.e-]+")
+add_test(NAME "cli: uncertainty gives the probabilities in CSV"
+         COMMAND rockshed uncertainty ${EXAMPLES}/uncertainty_standard_2t_weight.toml -n 2000 -f csv)
+set_tests_properties("cli: uncertainty gives the probabilities in CSV" PROPERTIES
+  PASS_REGULAR_EXPRESSION "count,wilson_low,wilson_high\n.*\np_penetration_over_half_thickness,2000,[0-9.e-]+,[0-9.e-]+,,,,,,,[^\n]*,[0-9]+,[0-9.e-]+,[0-9.e-]+\np_penetration_over_thickness,2000,")
+add_test(NAME "cli: uncertainty flags heavy-tailed outputs and prints their quantiles only"
+         COMMAND rockshed uncertainty ${EXAMPLES}/uncertainty_standard_2t_weight.toml -n 20000)
+set_tests_properties("cli: uncertainty flags heavy-tailed outputs and prints their quantiles only" PROPERTIES
+  PASS_REGULAR_EXPRESSION "mean ± standard error +[0-9.]+ ± [0-9.]+ +heavy-tailed: quote the quantiles.*! penetration at the end of the wave is heavy-tailed \\(kurtosis [0-9.]+ > 20\\)")
+
+# --samples FILE.csv: a row per sample with the drawn inputs and the outputs, written with
+# the report; the same rows for any thread count.
+add_test(NAME "cli: uncertainty --samples exports every sample's inputs and outputs"
+         COMMAND sh -c "rm -f s1.csv s2.csv; $<TARGET_FILE:rockshed> uncertainty ${EXAMPLES}/uncertainty_standard_2t_weight.toml -n 2000 -j 1 --samples s1.csv -o r1.json -f json && $<TARGET_FILE:rockshed> uncertainty ${EXAMPLES}/uncertainty_standard_2t_weight.toml -n 2000 -j 2 --samples s2.csv > /dev/null && cmp s1.csv s2.csv && echo identical && wc -l < s1.csv && head -2 s1.csv"
+         WORKING_DIRECTORY ${STUDIES_OUT})
+set_tests_properties("cli: uncertainty --samples exports every sample's inputs and outputs" PROPERTIES
+  PASS_REGULAR_EXPRESSION "^identical\n2001\nsample,height_m,density_kg_m3,Dc_percent,wave_speed_m_s,impact_velocity_m_s,thickness_m,peak_force_N,max_penetration_m,first_wave_duration_s,first_wave_complete,model_warning,extrapolated\n0,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,0\\.9,[0-9.]+,[0-9.]+,[0-9.]+,true,(true|false),(true|false)\n$")
+rockshed_expect_failure("cli: uncertainty --samples needs a .csv name"
+  "--samples takes a \\.csv file name"
+  COMMAND $<TARGET_FILE:rockshed> uncertainty ${EXAMPLES}/uncertainty_standard_2t_weight.toml --samples 20000
+  FILES ${STUDIES_OUT}/20000)

@@ -401,4 +401,131 @@ TEST_SUITE("uncertainty") {
               Approx(reg.fit.at(xo)).epsilon(1e-15)); // no scatter: on the line at the drawn x
     }
 
+    TEST_CASE("the Wilson interval solves its quadratic and stays in [0, 1]") {
+        const double z = normal_quantile(0.975);
+        for (const auto& [k, n] : {std::pair<std::size_t, std::size_t>{7, 50}, {0, 1000},
+                                   {1000, 1000}, {312, 10000}}) {
+            CAPTURE(k);
+            CAPTURE(n);
+            const ProbabilityEstimate e = wilson_interval(k, n, 0.95);
+            const double nd = static_cast<double>(n);
+            const double ph = static_cast<double>(k) / nd;
+            CHECK(e.value == ph);
+            CHECK(e.low <= ph);
+            CHECK(ph <= e.high);
+            // Each bound p satisfies (p̂ − p)² = z² p (1 − p) / n, unless clamped at 0 or 1.
+            for (const double b : {e.low, e.high})
+                if (b > 0.0 && b < 1.0)
+                    CHECK((ph - b) * (ph - b) == Approx(z * z * b * (1.0 - b) / nd).epsilon(1e-9));
+        }
+        // No event in n samples: the upper bound is z²/(n + z²), not 0.
+        const ProbabilityEstimate none = wilson_interval(0, 1000, 0.95);
+        CHECK(none.low == 0.0);
+        CHECK(none.high == Approx(z * z / (1000.0 + z * z)).epsilon(1e-12));
+        CHECK_THROWS_AS(wilson_interval(3, 2, 0.95), ParameterError);
+        CHECK_THROWS_AS(wilson_interval(0, 0, 0.95), ParameterError);
+    }
+
+    TEST_CASE("kurtosis flags a heavy-tailed sample and not a normal one") {
+        const std::size_t n = 20000;
+        const auto normal = summarize(draws(Distribution::normal(0.0, 1.0), n, 3), {0.5});
+        CHECK(std::fabs(normal.kurtosis - 3.0) < 4.0 * std::sqrt(24.0 / static_cast<double>(n)));
+        CHECK_FALSE(normal.heavy_tailed);
+        // Cauchy (t with 1 dof): no finite moment at all.
+        const auto cauchy = summarize(draws(Distribution::student_t(0.0, 1.0, 1), n, 3), {0.5});
+        CHECK(cauchy.kurtosis > heavy_tail_kurtosis);
+        CHECK(cauchy.heavy_tailed);
+    }
+
+    TEST_CASE("Vσ draws at or below max(v0, floor) are redrawn and counted") {
+        const ImpactModel m = flat_without_gravity(); // v0 = 28 m/s
+        const Distribution vs = Distribution::lognormal(40.0, 20.0);
+        UncertaintyModel u;
+        u.inputs.push_back({StudyParameter::WaveSpeed, vs});
+        MonteCarloSettings s;
+        s.samples = 20000;
+        s.seed = 11;
+        s.keep_samples = true;
+        for (const double floor : {0.0, 35.0}) {
+            CAPTURE(floor);
+            u.wave_speed_floor = floor;
+            const auto r = run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s);
+            const double bound = std::max(28.0, floor);
+            double lowest = 1e300;
+            for (const auto& o : r.outputs) {
+                lowest = std::min(lowest, o.wave_speed);
+                REQUIRE(o.inputs.size() == 1);
+                CHECK(o.inputs[0] == o.wave_speed);
+            }
+            CHECK(lowest > bound);
+            // The share of the draws refused is the lognormal's P(Vσ <= bound).
+            const double draws_total = static_cast<double>(s.samples + r.wave_speed_below_floor);
+            const double p = normal_cdf((std::log(bound) - vs.location) / vs.scale);
+            CHECK(std::fabs(static_cast<double>(r.wave_speed_below_floor) / draws_total - p) <
+                  4.0 * std::sqrt(p * (1.0 - p) / draws_total));
+        }
+    }
+
+    TEST_CASE("samples drawing the density measure outside the data are refused unless allowed") {
+        const std::vector<double> x{80.0, 84.0, 86.0, 89.0, 92.0, 95.0};
+        const std::vector<double> y{170.0, 184.0, 183.0, 197.0, 201.0, 218.0};
+        ImpactModel m = flat_without_gravity();
+        UncertaintyModel u;
+        WaveSpeedRegressionInput reg;
+        reg.fit = fit_line(x, y);
+        reg.predictor = 93.0;
+        reg.predictor_name = "Dc";
+        reg.scatter = WaveSpeedRegressionInput::Scatter::None;
+        reg.predictor_distribution = Distribution::normal(93.0, 2.0); // P(x > 95) = Φ(−1)
+        u.wave_speed_regression = reg;
+        MonteCarloSettings s;
+        s.samples = 4000;
+        s.seed = 8;
+        CHECK_THROWS_WITH_AS(run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s),
+                             doctest::Contains("Monte Carlo samples draw Dc outside the "
+                                               "regression's data [80, 95] %"),
+                             ParameterError);
+        u.wave_speed_regression->allow_extrapolation = true;
+        s.keep_samples = true;
+        const auto r = run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s);
+        CHECK(r.extrapolation_allowed);
+        std::size_t outside = 0;
+        for (const auto& o : r.outputs) {
+            REQUIRE(o.predictor.has_value());
+            outside += (*o.predictor < 80.0 || *o.predictor > 95.0) ? 1 : 0;
+            CHECK(o.extrapolated == (*o.predictor < 80.0 || *o.predictor > 95.0));
+        }
+        CHECK(r.extrapolated_predictor == outside);
+        const double p = normal_cdf(-1.0) + normal_cdf(-6.5);
+        CHECK(std::fabs(static_cast<double>(outside) / 4000.0 - p) < cdf_tolerance(p, 4000));
+    }
+
+    TEST_CASE("P(S > T) and P(S > T/2) follow the closed form, with their Wilson intervals") {
+        ImpactModel m = flat_without_gravity();
+        const double k = m.density * m.wave_speed; // ρ Vσ D, D = 1 m
+        // S = 0.99 M v0 / k: S > T for v0 > v* = T k / (0.99 M); choose T so that v* = 29.5.
+        m.thickness = 29.5 * 0.99 * m.mass / k;
+        UncertaintyModel u;
+        const Distribution v0 = Distribution::normal(28.0, 1.5);
+        u.inputs.push_back({StudyParameter::Velocity, v0});
+        MonteCarloSettings s;
+        s.samples = 20000;
+        s.seed = 21;
+        const auto r = run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s);
+        REQUIRE(r.p_penetration_over_thickness.has_value());
+        REQUIRE(r.p_penetration_over_half_thickness.has_value());
+        const auto& full = *r.p_penetration_over_thickness;
+        const double p = 1.0 - normal_cdf((29.5 - 28.0) / 1.5);
+        CHECK(std::fabs(full.value - p) < cdf_tolerance(p, s.samples));
+        CHECK(full.low < full.value);
+        CHECK(full.value < full.high);
+        CHECK(full.count == static_cast<std::size_t>(std::lround(full.value * 20000.0)));
+        // v0 > 14.75 m/s is almost sure for N(28, 1.5).
+        const auto& half = *r.p_penetration_over_half_thickness;
+        CHECK(half.value == Approx(1.0 - normal_cdf((14.75 - 28.0) / 1.5)).epsilon(1e-6));
+        // No thickness: no probability.
+        const auto none = run_monte_carlo(flat_without_gravity(), flat_shape(), SolverSettings{}, u, s);
+        CHECK_FALSE(none.p_penetration_over_thickness.has_value());
+    }
+
 } // TEST_SUITE

@@ -304,6 +304,29 @@ std = 1.0
         REQUIRE(reg.predictor_distribution);
         CHECK(reg.predictor_distribution->mean() == 89.1);
         CHECK(u.inputs.inputs.empty());
+        CHECK(reg.predictor_name == "Dc");
+        CHECK_FALSE(reg.allow_extrapolation); // as the case's [cushion] wave_speed
+        CHECK(u.inputs.wave_speed_floor == 0.0);
+    }
+
+    TEST_CASE("uncertainty: a floor for Vσ in m/s, with any distribution of wave_speed") {
+        const auto s = read_study_string(regression_case(R"([uncertainty]
+samples = 1000
+[uncertainty.wave_speed]
+distribution = "regression"
+floor = 80.0
+)"),
+                                         "r.toml");
+        CHECK(s.uncertainty->inputs.wave_speed_floor == 80.0);
+        CHECK_THROWS_WITH_AS(read_study_string(regression_case(R"([uncertainty]
+samples = 1000
+[uncertainty.wave_speed]
+distribution = "regression"
+floor = -1.0
+)"),
+                                               "r.toml"),
+                             doctest::Contains("[uncertainty.wave_speed] floor: must be >= 0"),
+                             InputError);
     }
 
     TEST_CASE("batch: rows in input order, a failing case in its own row, sweeps expanded") {
@@ -372,7 +395,7 @@ std = 1.0
         }
         const std::string csv = io::uncertainty_report(s, r, io::ReportFormat::Csv, "test");
         CHECK(csv.rfind("quantity,samples,mean,mean_standard_error,std,std_standard_error,min,max,"
-                        "q5,q5_low,q5_high,q50,",
+                        "kurtosis,heavy_tailed,q5,q5_low,q5_high,q50,",
                         0) == 0);
         CHECK(csv.find("\npeak_force_N,1000,") != std::string::npos);
         const std::string text = io::uncertainty_report(s, r, io::ReportFormat::Text, "test");

@@ -7,6 +7,8 @@
 
 #include <doctest/doctest.h>
 
+#include <fmt/format.h>
+
 #include <limits>
 #include <memory>
 #include <string>
@@ -162,8 +164,9 @@ TEST_SUITE("io/study_report") {
         const std::string csv =
             io::uncertainty_report(mc_study(), mc_result(), ReportFormat::Csv, "9.9");
         CHECK(csv.rfind("quantity,samples,mean,mean_standard_error,std,std_standard_error,min,max,"
-                        "q5,q5_low,q5_high,"
-                        "q50,q50_low,q50_high\npeak_force_N,1000,3700000,",
+                        "kurtosis,heavy_tailed,q5,q5_low,q5_high,"
+                        "q50,q50_low,q50_high,count,wilson_low,wilson_high\npeak_force_N,1000,"
+                        "3700000,",
                         0) == 0);
         const std::string json =
             io::uncertainty_report(mc_study(), mc_result(), ReportFormat::Json, "9.9");
@@ -191,6 +194,71 @@ TEST_SUITE("io/study_report") {
         none.uncertainty.reset();
         CHECK_THROWS_AS(io::uncertainty_report(none, mc_result(), ReportFormat::Text, "9.9"),
                         std::invalid_argument);
+    }
+
+    TEST_CASE("Monte Carlo: a heavy-tailed output is flagged and given by its quantiles only") {
+        core::MonteCarloResult r = mc_result();
+        r.penetration.kurtosis = 662.0;
+        r.penetration.heavy_tailed = true;
+        const std::string text = io::uncertainty_report(mc_study(), r, ReportFormat::Text, "9.9");
+        CHECK(has(text, "3700.00 ± 11.71")); // the force is not heavy-tailed
+        CHECK(has(text, "heavy-tailed: quote the quantiles"));
+        CHECK_FALSE(has(text, "0.32000 ± ")); // no mean of the penetration
+        CHECK(has(text, "! penetration at the end of the wave is heavy-tailed (kurtosis 662 > 20)"));
+        CHECK(has(io::uncertainty_report(mc_study(), r, ReportFormat::Json, "9.9"),
+                  "\"kurtosis\": 662,\n      \"heavy_tailed\": true"));
+        CHECK(has(io::uncertainty_report(mc_study(), r, ReportFormat::Csv, "9.9"), "662,true,"));
+    }
+
+    TEST_CASE("Monte Carlo: the probabilities of reaching T/2 and T in every format") {
+        core::MonteCarloResult r = mc_result();
+        r.p_penetration_over_half_thickness = core::wilson_interval(40, 1000, 0.95);
+        r.p_penetration_over_thickness = core::wilson_interval(0, 1000, 0.95);
+        const auto& half = *r.p_penetration_over_half_thickness;
+        const std::string text = io::uncertainty_report(mc_study(), r, ReportFormat::Text, "9.9");
+        CHECK(has(text, "(95 % Wilson intervals)"));
+        CHECK(has(text, fmt::format("penetration S > T/2                                  40  "
+                                    "           4.00     {:.2f}      {:.2f}",
+                                    100.0 * half.low, 100.0 * half.high)));
+        CHECK_FALSE(has(text, "penetrate deeper than the cushion")); // no sample did
+        const std::string md = io::uncertainty_report(mc_study(), r, ReportFormat::Markdown, "9.9");
+        CHECK(has(md, "| penetration S > T (the block reaches the slab) | 0 | 0.00 | 0.00 |"));
+        const std::string json = io::uncertainty_report(mc_study(), r, ReportFormat::Json, "9.9");
+        CHECK(has(json, "\"key\": \"p_penetration_over_thickness\",\n      \"count\": 0,\n      "
+                        "\"probability\": 0,\n      \"interval_low\": 0,"));
+        const std::string csv = io::uncertainty_report(mc_study(), r, ReportFormat::Csv, "9.9");
+        CHECK(has(csv, "\np_penetration_over_half_thickness,1000,0.04,"));
+        CHECK(has(csv, fmt::format(",40,{},{}\n", io::format_exact(half.low, "wilson_low"),
+                                   io::format_exact(half.high, "wilson_high"))));
+        // Without a thickness there is no probability, and no table.
+        CHECK_FALSE(has(io::uncertainty_report(mc_study(), mc_result(), ReportFormat::Text, "9.9"),
+                        "Wilson"));
+    }
+
+    TEST_CASE("Monte Carlo: the samples as CSV, a row per sample with its inputs") {
+        io::Study study = mc_study();
+        study.uncertainty->inputs.inputs.push_back(
+            {core::StudyParameter::Mass, core::Distribution::normal(2000.0, 100.0)});
+        core::MonteCarloResult r = mc_result();
+        r.samples = 2;
+        core::SampleOutput o;
+        o.peak_force = 3.5e6;
+        o.penetration = 0.3;
+        o.first_wave_duration = 0.05;
+        o.inputs = {1990.5};
+        o.wave_speed = 98.3;
+        o.impact_velocity = 28.0;
+        o.thickness = 0.9;
+        r.outputs = {o, o};
+        r.outputs[1].warned = true;
+        const std::string csv = io::uncertainty_samples_csv(study, r);
+        CHECK(csv == "sample,mass_kg,wave_speed_m_s,impact_velocity_m_s,thickness_m,peak_force_N,"
+                     "max_penetration_m,first_wave_duration_s,first_wave_complete,model_warning,"
+                     "extrapolated\n"
+                     "0,1990.5,98.3,28,0.9,3500000,0.3,0.05,true,false,false\n"
+                     "1,1990.5,98.3,28,0.9,3500000,0.3,0.05,true,true,false\n");
+        r.outputs.clear();
+        CHECK_THROWS_AS(io::uncertainty_samples_csv(study, r), std::invalid_argument);
     }
 
 } // TEST_SUITE

@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace rockshed::core {
@@ -92,6 +93,10 @@ struct WaveSpeedRegressionInput {
     double predictor = 0.0;                             ///< the case's x [%]
     std::optional<Distribution> predictor_distribution; ///< uncertain x [%], if any
     Scatter scatter = Scatter::StudentT;
+    /// As in the deterministic run ([cushion] wave_speed allow_extrapolation): without
+    /// it, a Monte Carlo whose samples draw x outside the data range is refused.
+    bool allow_extrapolation = false;
+    std::string predictor_name = "x"; ///< "Dc" | "Dr", for messages
 
     /// Vσ for one sample (x drawn first, then the scatter). Sets `x_out` to the x used.
     double sample(SampleStream& rng, double& x_out) const;
@@ -100,7 +105,17 @@ struct WaveSpeedRegressionInput {
 struct UncertaintyModel {
     std::vector<UncertainInput> inputs;
     std::optional<WaveSpeedRegressionInput> wave_speed_regression; ///< instead of a WaveSpeed input
+    /// Lower bound of the Vσ samples [m/s] besides the sample's own impact velocity v0:
+    /// a Vσ draw (plain distribution or regression) at or below max(v0, this) is redrawn
+    /// and counted (docs/studies.md: the model's stress wave must run ahead of the block).
+    double wave_speed_floor = 0.0;
 };
+
+/// Sample excess over which an output's distribution counts as heavy-tailed: the
+/// kurtosis m4/m2² (3 for a normal, 9 for an exponential, 41 for a lognormal with
+/// cov 1). Its mean and std are then carried by a few samples and the human reports
+/// give its quantiles only (docs/studies.md).
+inline constexpr double heavy_tail_kurtosis = 20.0;
 
 struct MonteCarloSettings {
     std::size_t samples = 10000; ///< number of samples
@@ -132,19 +147,43 @@ struct SampleStatistics {
     double stddev_standard_error = 0.0; ///< delta method: sqrt((m4 − s⁴ (n−3)/(n−1)) / n) / (2 s)
     double min = 0.0;
     double max = 0.0;
+    double kurtosis = 0.0;     ///< m4 / m2² (0 for a constant sample)
+    bool heavy_tailed = false; ///< kurtosis > heavy_tail_kurtosis
     std::vector<QuantileEstimate> quantiles;
 };
+
+/// A probability estimated from `count` of `samples` with its Wilson score interval
+/// (Wilson 1927, JASA 22, 209–212; Brown, Cai & DasGupta 2001, Statist. Sci. 16, 101):
+/// p̃ = (p̂ + z²/2n)/(1 + z²/n), half-width z/(1 + z²/n)·sqrt(p̂(1 − p̂)/n + z²/4n²),
+/// z = Φ⁻¹(1 − (1 − confidence)/2). Unlike p̂ ± z·SE it stays in [0, 1] and does not
+/// collapse to a zero width when no sample (or every sample) counts.
+struct ProbabilityEstimate {
+    std::size_t count = 0;   ///< samples for which the event occurred
+    std::size_t samples = 0; ///< n
+    double value = 0.0;      ///< p̂ = count / n
+    double low = 0.0;        ///< Wilson interval
+    double high = 0.0;
+};
+ProbabilityEstimate wilson_interval(std::size_t count, std::size_t samples, double confidence);
 
 /// Statistics of `values` (sorted inside; at least 2 values). Throws ParameterError
 /// (key "samples") when the sample is too small for an interval of a quantile.
 SampleStatistics summarize(std::vector<double> values, const std::vector<double>& probabilities,
                            double confidence = 0.95);
 
-/// The outputs of one sample, SI.
+/// The outputs of one sample, SI, with the inputs it ran on (kept for an export).
 struct SampleOutput {
     double peak_force = 0.0;          ///< [N | N/m]
     double penetration = 0.0;         ///< at the end of the first wave [m]
     double first_wave_duration = 0.0; ///< [s]
+    std::vector<double> inputs;       ///< the drawn inputs, SI, in UncertaintyModel::inputs order
+    std::optional<double> predictor;  ///< the regression's x [%], if Vσ came from it
+    double wave_speed = 0.0;          ///< Vσ the sample ran with [m/s]
+    double impact_velocity = 0.0;     ///< v0 [m/s]
+    double thickness = 0.0;           ///< T [m] (0: not given)
+    bool first_wave_complete = true;
+    bool warned = false;       ///< the run carried a model warning
+    bool extrapolated = false; ///< x outside the regression's data
 };
 
 struct MonteCarloResult {
@@ -157,6 +196,12 @@ struct MonteCarloResult {
     std::size_t incomplete_waves = 0;       ///< samples whose first wave did not end
     std::size_t samples_with_warnings = 0;  ///< samples whose run carried a model warning
     std::size_t extrapolated_predictor = 0; ///< samples with x outside the regression's data
+    bool extrapolation_allowed = false;     ///< the case allowed it (else such a run is refused)
+    std::size_t wave_speed_below_floor = 0; ///< Vσ draws at or below the floor, redrawn
+    /// P(S > T/2) and P(S > T), S the penetration at the end of the first wave and T the
+    /// sample's cushion thickness (absent when the case gives no thickness).
+    std::optional<ProbabilityEstimate> p_penetration_over_half_thickness;
+    std::optional<ProbabilityEstimate> p_penetration_over_thickness;
     std::uint64_t fingerprint = 0;          ///< FNV-1a of every sample's outputs, in index order
     std::vector<SampleOutput> outputs;      ///< every sample, if keep_samples
 };
@@ -164,8 +209,12 @@ struct MonteCarloResult {
 /// Runs the model on `settings.samples` draws of the inputs around `base` (whose
 /// block was built from `shape`). A draw outside an input's physical range (e.g. a
 /// negative mass from a wide normal) is redrawn and counted: the inputs are then the
-/// distributions truncated to their physical range. A sample the model rejects throws
-/// ParameterError or ComputationError naming the sample and its inputs.
+/// distributions truncated to their physical range; so is a Vσ at or below the floor
+/// (UncertaintyModel::wave_speed_floor). A sample the model rejects throws
+/// ParameterError or ComputationError naming the sample and its inputs. Samples whose
+/// density measure falls outside the regression's data make the run throw
+/// ParameterError (key "wave_speed", with their count) unless the regression allows
+/// extrapolation; then they are counted.
 MonteCarloResult run_monte_carlo(const ImpactModel& base, const ShapeParameters& shape,
                                  const SolverSettings& solver, const UncertaintyModel& inputs,
                                  const MonteCarloSettings& settings);

@@ -24,6 +24,7 @@ struct WaveSpeedSource {
     double prediction_low = 0.0;  ///< 95 % prediction interval [m/s]
     double prediction_high = 0.0; ///< [m/s]
     bool extrapolated = false;    ///< query outside the data range (allowed by the case)
+    bool allow_extrapolation = false; ///< the case allows the line outside its data range
     core::LinearFit fit;          ///< the fitted line (Vσ in m/s against the predictor in %)
 };
 

@@ -30,4 +30,10 @@ report::Document uncertainty_document(const Study& study, const core::MonteCarlo
 std::string uncertainty_report(const Study& study, const core::MonteCarloResult& result,
                                ReportFormat format, const std::string& version);
 
+/// Every sample of a Monte Carlo run with keep_samples, as CSV in SI: the sample index,
+/// the drawn inputs (keys of study_parameter_si_key), the regression's density measure,
+/// Vσ, v0 and T the sample ran with, its outputs and its flags. Throws
+/// std::invalid_argument if the result kept no samples.
+std::string uncertainty_samples_csv(const Study& study, const core::MonteCarloResult& result);
+
 } // namespace rockshed::io
