@@ -6,6 +6,8 @@
 #include "rockshed/io/compare_report.hpp"
 #include "rockshed/io/figures.hpp"
 #include "rockshed/io/html_report.hpp"
+#include "rockshed/io/study.hpp"
+#include "rockshed/studies/batch.hpp"
 
 #include <chrono>
 #include <ctime>
@@ -17,6 +19,7 @@ namespace {
 struct ReportOptions {
     std::string case_file;
     std::string output_file;
+    unsigned jobs = 0; ///< threads of the sweep and the Monte Carlo; 0 = all cores
 };
 
 std::string today() {
@@ -28,8 +31,31 @@ std::string today() {
     return buf;
 }
 
+// The case's [sweep] (its curves and rows) and [uncertainty] (the Monte Carlo's
+// statistics), when it has them, as they would be run by `batch` and `uncertainty`.
+void add_studies(io::Study& study, const ReportOptions& opt, io::HtmlReportInputs& in) {
+    if (study.sweep) {
+        std::vector<studies::BatchRow> rows =
+            studies::plan_batch({io::batch_case_of(study, opt.case_file)});
+        studies::run_batch(rows, opt.jobs);
+        in.figures.push_back({"The case's [sweep]: peak impact force over the swept input "
+                              "(analytical model, first wave).",
+                              plot::render_svg(io::batch_figure(rows))});
+        in.sections.push_back({"Parameter sweep ([sweep])", io::batch_document(rows, ROCKSHED_VERSION)});
+    }
+    if (study.uncertainty) {
+        auto& mc = *study.uncertainty;
+        mc.settings.jobs = opt.jobs;
+        const core::MonteCarloResult r = core::run_monte_carlo(study.base.model, study.base.shape,
+                                                               mc.solver, mc.inputs, mc.settings);
+        in.sections.push_back({"Monte Carlo ([uncertainty])",
+                               io::uncertainty_document(study, r, ROCKSHED_VERSION)});
+    }
+}
+
 void run_report(const ReportOptions& opt) {
-    const io::Case c = io::read_case_file(opt.case_file);
+    io::Study study = io::read_study_file(opt.case_file);
+    const io::Case& c = study.base;
     const core::ImpactResult result = core::simulate_impact(c.model, c.solver);
     const io::CompareReport cmp = io::build_compare_report(c, result);
     io::HtmlReportInputs in;
@@ -44,6 +70,7 @@ void run_report(const ReportOptions& opt) {
     if (!bars.panels[0].bars.empty())
         in.figures.push_back({"Peak impact force of the design formulas that could be evaluated (3D block).",
                               plot::render_svg(bars)});
+    add_studies(study, opt, in);
     io::OutputSet outputs;
     outputs.add(opt.output_file, io::html_report(in));
     outputs.commit();
@@ -56,6 +83,9 @@ void setup_report(CLI::App& app) {
     CLI::App* sub = app.add_subcommand("report", "Self-contained HTML report of a case (prints to PDF from a browser)");
     sub->add_option("case", opt->case_file, "case file (TOML, SI units)")->required()->check(CLI::ExistingFile);
     sub->add_option("-o,--output", opt->output_file, "HTML file to write")->required();
+    sub->add_option("-j,--jobs", opt->jobs,
+                    "threads of the case's [sweep] and [uncertainty] (default: all cores)")
+        ->check(CLI::Range(1u, 4096u));
     sub->callback([opt] { run_report(*opt); });
 }
 

@@ -3,6 +3,7 @@
 #include "rockshed/core/error.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace rockshed::core {
@@ -22,6 +23,13 @@ void require_non_negative(const char* key, double x) {
 
 // J → kJ (= kN·m): energies enter the manuals in kJ.
 constexpr double to_kJ(double joule) { return units::to_kN(joule); }
+
+// T/D for a message, two decimals ("0.80").
+std::string format_ratio(double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2f", x);
+    return buf;
+}
 
 } // namespace
 
@@ -211,9 +219,16 @@ std::vector<FormulaOutcome> evaluate_design_formulas(const DesignScenario& s, co
             if (codes.alpha_rule == AlphaRule::Given) {
                 alpha = g.use({"α", codes.alpha, "-", "[codes] alpha"});
             } else if (codes.alpha_rule == AlphaRule::Default) {
-                out.inputs.push_back({"α", 1.0, "-", "manual default for a thick cushion; [codes] alpha not given"});
-                if (s.block_diameter.value && s.cushion_thickness.value &&
-                    *s.cushion_thickness.value < *s.block_diameter.value)
+                // α = 1 is the manual's value for a thick cushion (T/D >= 1) only: on a thin
+                // one it is not a default but an unset amplification (the reference §1).
+                const bool thin = s.block_diameter.value && s.cushion_thickness.value &&
+                                  *s.cushion_thickness.value < *s.block_diameter.value;
+                out.inputs.push_back(
+                    {"α", 1.0, "-",
+                     thin ? "[codes] alpha not given: α = 1 is the thick-cushion value, "
+                            "here T/D = " + format_ratio(*s.cushion_thickness.value / *s.block_diameter.value) + " < 1"
+                          : "manual default for a thick cushion (T/D >= 1 or T not given); [codes] alpha not given"});
+                if (thin)
                     out.notes.push_back("T/D < 1: the manual amplifies the force on a thin cushion (α > 1); "
                                         "set [codes] alpha or alpha_form");
             } else {

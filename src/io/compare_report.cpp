@@ -64,6 +64,8 @@ CompareReport build_compare_report(const Case& c, const core::ImpactResult& mode
                         : "seed paper model (3D axisymmetric)";
     m.evaluated = true;
     m.confidence = "analytical model";
+    m.equation = "σ = ρ Vσ v, F = σ A'(S), M dv/dt = M g − F, dS/dt = v (SI)";
+    m.source = "seed paper Sect. 5.1 (Fig. 10)";
     if (is_2d(c))
         m.peak_force_per_m = model.summary.peak_force;
     else
@@ -104,6 +106,8 @@ CompareReport build_compare_report(const Case& c, const core::ImpactResult& mode
         if (o.evaluated)
             row.penetration = o.penetration;
         row.confidence = std::string(core::confidence_label(o.confidence));
+        row.equation = std::string(entry.formula);
+        row.source = std::string(entry.source);
         row.inputs = o.inputs;
         row.needs = o.needs;
         row.notes = o.notes;
@@ -112,6 +116,8 @@ CompareReport build_compare_report(const Case& c, const core::ImpactResult& mode
         r.rows.push_back(row);
     }
 
+    if (c.model.thickness > 0.0)
+        r.thickness = c.model.thickness;
     r.notes.push_back(
         "The design formulas give the maximum impact force on the block, not the force on the slab "
         "(measured slab/block ratios are about 1 to 2).");
@@ -209,7 +215,36 @@ report::Table methods_table(const CompareReport& r) {
     return t;
 }
 
+// Each method's equation and source (one row per method of the methods table).
+report::Table formulas_table(const CompareReport& r) {
+    report::Table t{"formulas",
+                    "Equations and sources",
+                    {text_column("method", "method"), text_column("keyword", "keyword", show::json),
+                     text_column("equation", "equation"), text_column("source", "source")},
+                    {},
+                    {},
+                    show::human | show::json};
+    for (const auto& row : r.rows)
+        t.add_row({Cell::text(row.method), Cell::text(row.keyword), Cell::text(row.equation),
+                   Cell::text(row.source)});
+    return t;
+}
+
 } // namespace
+
+std::vector<std::string> penetration_warnings(const CompareReport& r) {
+    std::vector<std::string> out;
+    if (!r.thickness)
+        return out;
+    for (const auto& row : r.rows)
+        if (row.evaluated && row.penetration && *row.penetration > *r.thickness)
+            out.push_back(fmt::format(
+                "{}: penetration {} m exceeds the cushion thickness T = {} m: the block reaches "
+                "the slab, outside what the method covers",
+                row.method, format_number(*row.penetration, 3, "penetration"),
+                format_number(*r.thickness, 3, "thickness")));
+    return out;
+}
 
 report::Document compare_document(const CompareReport& r) {
     report::Document doc;
@@ -221,6 +256,8 @@ report::Document compare_document(const CompareReport& r) {
         .add(text_column("", "dimension"), Cell::text(dimension_keyword(r.dimension)));
     doc.add(head);
     doc.add(methods_table(r));
+    doc.add(formulas_table(r));
+    doc.add(report::warnings_list(penetration_warnings(r)));
     doc.add(report::notes_list(r.notes));
     return doc;
 }

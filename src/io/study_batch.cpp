@@ -13,22 +13,28 @@ namespace rockshed::io {
 namespace {
 
 studies::BatchCase read_batch_case(const std::string& file) {
-    studies::BatchCase c;
-    c.name = file;
     try {
-        Study study = read_study_file(file);
-        c.title = std::move(study.base.title);
-        c.shape = std::move(study.base.shape);
-        c.model = std::move(study.base.model);
-        c.solver = study.base.solver;
-        c.sweep = std::move(study.sweep);
+        return batch_case_of(read_study_file(file), file);
     } catch (const std::exception& e) {
+        studies::BatchCase c;
+        c.name = file;
         c.read_error = e.what();
+        return c;
     }
-    return c;
 }
 
 } // namespace
+
+studies::BatchCase batch_case_of(const Study& study, const std::string& name) {
+    studies::BatchCase c;
+    c.name = name;
+    c.title = study.base.title;
+    c.shape = study.base.shape;
+    c.model = study.base.model;
+    c.solver = study.base.solver;
+    c.sweep = study.sweep;
+    return c;
+}
 
 std::vector<studies::BatchCase> read_batch_cases(const std::vector<std::string>& inputs) {
     namespace fs = std::filesystem;

@@ -95,15 +95,36 @@ rockshed_expect_failure("cli: impact --plot with an unknown format writes nothin
 # The HTML report in a real headless browser (Debian's chromium; .ci/run installs it).
 find_program(CHROMIUM_EXECUTABLE NAMES chromium chromium-browser)
 if(CHROMIUM_EXECUTABLE)
-  foreach(name paper_5_2_type2 standard_2t_weight_3d)
-    add_test(NAME "cli: report ${name} renders in chromium and matches the JSON"
+  # The case, the figures it has at least, a regex the page must match.
+  function(rockshed_report_test name figures expect)
+    add_test(NAME "cli: report ${name} renders in chromium, every figure's text drawn, matches the JSON"
              COMMAND ${CMAKE_COMMAND} -DROCKSHED=$<TARGET_FILE:rockshed> -DCHROMIUM=${CHROMIUM_EXECUTABLE}
                      -DCASE=${EXAMPLES}/${name}.toml -DWORK=${CMAKE_CURRENT_BINARY_DIR}/html_${name}
+                     -DFIGURES=${figures} "-DEXPECT=${expect}"
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/html_report_check.cmake)
-  endforeach()
+  endfunction()
+  rockshed_report_test(paper_5_2_type2 1 "Equations and sources")
+  rockshed_report_test(standard_2t_weight_3d 2 "σ = ρ Vσ v, F = σ A'")
+  rockshed_report_test(compare_standard_2t_weight 2 "P = 2.108 .m g...2/3.*Japan Road Association, Rockfall Countermeasures Manual")
+  rockshed_report_test(sweep_type2_mass_height 2 "<h2>Parameter sweep ..sweep..</h2>.*mass = 4000 kg, height = 50 m")
+  rockshed_report_test(uncertainty_standard_2t_weight 1 "<h2>Monte Carlo ..uncertainty..</h2>.*99 % quantile .95 % interval.*penetration S &gt; T .the block reaches the slab.")
 else()
   message(STATUS "chromium not found: the browser test of `rockshed report` is not registered")
 endif()
+
+# A thin cushion (T = 0.25 m): the Hertz and Chinese penetrations (0.27, 0.33 m) go
+# deeper than T and are flagged in compare's text and in the HTML report.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/thin_cushion_compare.toml
+  "[block]\nmass = 2000.0\ndimension = \"3d\"\nshape = \"cap\"\ndiameter = 1.0\ncap_radius = 0.8\ncap_height = 0.175\n[impact]\nheight = 2.0\n[cushion]\ndensity = 1600.0\nthickness = 0.25\nwave_speed = 155.0\n[codes]\nfriction_angle = 35.0\nunit_weight = 18.0e3\ncontact_modulus = 2.667e6\n")
+add_test(NAME "cli: compare flags every method whose penetration exceeds the cushion"
+         COMMAND rockshed compare ${CMAKE_CURRENT_BINARY_DIR}/thin_cushion_compare.toml)
+set_tests_properties("cli: compare flags every method whose penetration exceeds the cushion" PROPERTIES
+  PASS_REGULAR_EXPRESSION "Warnings\n  ! General Hertz contact: penetration 0\\.273 m exceeds the cushion thickness T = 0\\.250 m: the block reaches the slab[^\n]*\n  ! Chinese tunnel-manual method: penetration 0\\.325 m exceeds the cushion thickness T = 0\\.250 m")
+add_test(NAME "cli: report flags every method whose penetration exceeds the cushion"
+         COMMAND sh -c "$<TARGET_FILE:rockshed> report ${CMAKE_CURRENT_BINARY_DIR}/thin_cushion_compare.toml -o thin.html && tr -d '\\n' < thin.html"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties("cli: report flags every method whose penetration exceeds the cushion" PROPERTIES
+  PASS_REGULAR_EXPRESSION "<h2>Warnings</h2>.*<li class=\"warning\">General Hertz contact: penetration 0\\.273 m exceeds the cushion thickness T = 0\\.250 m.*<li class=\"warning\">Chinese tunnel-manual method: penetration 0\\.325 m exceeds.*<figure")
 
 add_test(NAME "cli: compare --plot draws the peak forces"
          COMMAND sh -c "rm -f cmp.svg && $<TARGET_FILE:rockshed> compare ${EXAMPLES}/compare_standard_2t_weight.toml --plot cmp.svg >/dev/null && grep -c '<svg' cmp.svg"

@@ -1,7 +1,11 @@
 # Browser test of `rockshed report`: the page renders in headless Chromium, its
-# self-check passes with no console errors, it prints to PDF, and every number on the
-# page (data-key / data-si) equals the same key of `rockshed impact --format json`.
-# Usage: cmake -DROCKSHED=… -DCHROMIUM=… -DCASE=… -DWORK=… -P html_report_check.cmake
+# self-check passes with no console errors (finite numbers, unique element ids, every
+# text of every figure drawn inside its own clip path), every figure has labels (not
+# only numbers) and all its texts drawn, the page holds EXPECT (a regex, optional), it
+# prints to PDF, and every number on the page (data-key / data-si) equals the same key
+# of `rockshed impact --format json`.
+# Usage: cmake -DROCKSHED=… -DCHROMIUM=… -DCASE=… -DWORK=… [-DFIGURES=n] [-DEXPECT=regex]
+#        -P html_report_check.cmake
 file(MAKE_DIRECTORY "${WORK}")
 set(html "${WORK}/report.html")
 file(REMOVE "${html}")
@@ -25,6 +29,28 @@ if(NOT dom MATCHES "data-checked=\"ok\"")
 endif()
 if(log MATCHES "CONSOLE|Uncaught")
   message(FATAL_ERROR "console messages: ${log}")
+endif()
+# Every figure: labels and numbers, all drawn.
+string(REGEX MATCHALL "<figure data-texts=\"[0-9]+\" data-texts-shown=\"[0-9]+\" data-labels=\"[0-9]+\" data-labels-shown=\"[0-9]+\"" figures "${dom}")
+list(LENGTH figures nfig)
+if(NOT DEFINED FIGURES)
+  set(FIGURES 1)
+endif()
+if(nfig LESS FIGURES)
+  message(FATAL_ERROR "expected at least ${FIGURES} checked figures, found ${nfig}")
+endif()
+foreach(f IN LISTS figures)
+  string(REGEX REPLACE ".*data-texts=\"([0-9]+)\" data-texts-shown=\"([0-9]+)\" data-labels=\"([0-9]+)\" data-labels-shown=\"([0-9]+)\"" "\\1;\\2;\\3;\\4" counts "${f}")
+  list(GET counts 0 texts)
+  list(GET counts 1 shown)
+  list(GET counts 2 labels)
+  list(GET counts 3 labels_shown)
+  if(NOT texts EQUAL shown OR NOT labels EQUAL labels_shown OR labels LESS 3 OR texts LESS 6)
+    message(FATAL_ERROR "a figure's texts are not all drawn: ${f}")
+  endif()
+endforeach()
+if(DEFINED EXPECT AND NOT dom MATCHES "${EXPECT}")
+  message(FATAL_ERROR "the page does not match '${EXPECT}'")
 endif()
 # Every number on the page against the JSON.
 string(REGEX MATCHALL "data-key=\"[a-z_0-9]+\" data-si=\"[^\"]+\"" pairs "${dom}")
@@ -57,4 +83,4 @@ endif()
 if(NOT head STREQUAL "25504446") # "%PDF"
   message(FATAL_ERROR "printing to PDF failed: ${log}")
 endif()
-message(STATUS "page renders, self-check ok, ${checked} numbers equal the JSON, prints to PDF")
+message(STATUS "page renders, self-check ok, ${nfig} figures with every text drawn, ${checked} numbers equal the JSON, prints to PDF")

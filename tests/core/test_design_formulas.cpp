@@ -212,6 +212,12 @@ TEST_CASE("all inputs given: every formula runs on the reference's check inputs"
     CHECK(outcome(thin, DesignFormula::JapanManual).notes ==
           std::vector<std::string>{"T/D < 1: the manual amplifies the force on a thin cushion (α > 1); "
                                    "set [codes] alpha or alpha_form"});
+    // ... and α = 1 is not called the thick-cushion default there.
+    for (const auto& q : outcome(thin, DesignFormula::JapanManual).inputs)
+        if (q.symbol == "α") {
+            CHECK(q.origin == "[codes] alpha not given: α = 1 is the thick-cushion value, here T/D = 0.56 < 1");
+            CHECK(q.origin.find("default") == std::string::npos);
+        }
 }
 
 TEST_CASE("a named α form flags the Japanese result as source not checked") {

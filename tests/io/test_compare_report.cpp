@@ -170,4 +170,25 @@ TEST_SUITE("io/compare_report") {
                         "[94.9, 215.0] m/s");
     }
 
+
+    TEST_CASE("compare: equations and sources of every method, penetrations deeper than T warned") {
+        CompareReport cmp = test::compare_3d();
+        cmp.rows[0].equation = "σ = ρ Vσ v";
+        cmp.rows[0].source = "seed paper Sect. 5.1";
+        const std::string text = format_compare_report(cmp, ReportFormat::Text);
+        CHECK(has(text, "Equations and sources"));
+        CHECK(has(text, "σ = ρ Vσ v"));
+        CHECK(has(text, "seed paper Sect. 5.1"));
+        CHECK(penetration_warnings(cmp).empty()); // no thickness: nothing to compare with
+        cmp.thickness = 0.1;
+        const auto w = penetration_warnings(cmp);
+        REQUIRE(w.size() == 1);
+        CHECK(w[0] == "seed paper model (3D axisymmetric): penetration 0.154 m exceeds the cushion "
+                      "thickness T = 0.100 m: the block reaches the slab, outside what the method "
+                      "covers");
+        CHECK(has(format_compare_report(cmp, ReportFormat::Text), "! " + w[0]));
+        CHECK(has(format_compare_report(cmp, ReportFormat::Json), "\"warnings\": [\n    \"" + w[0]));
+        cmp.thickness = 0.2;
+        CHECK(penetration_warnings(cmp).empty());
+    }
 } // TEST_SUITE

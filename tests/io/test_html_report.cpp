@@ -8,6 +8,7 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -86,6 +87,76 @@ TEST_SUITE("io/html_report") {
         bad.summary.impulse = std::numeric_limits<double>::infinity();
         CHECK_THROWS_WITH_AS(page(test::flat_case(), bad), doctest::Contains("impulse_Ns"),
                              std::runtime_error);
+    }
+
+    TEST_CASE("figures never share an element id: each figure's ids are prefixed") {
+        // Two figures of the plotting library both name a clip path "text-clipping0".
+        const std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\"><clipPath\n      "
+                                "id=\"text-clipping0\"><polygon points=\"0,0 1,1\"/></clipPath>"
+                                "<g clip-path=\"url(#text-clipping0)\"><use href=\"#mark\"/>"
+                                "<text>x</text></g></svg>";
+        const std::string h = page(test::flat_case(), test::model_result(), nullptr,
+                                   {{"one", svg}, {"two", svg}});
+        CHECK(has(h, "id=\"fig1-text-clipping0\""));
+        CHECK(has(h, "id=\"fig2-text-clipping0\""));
+        CHECK(has(h, "clip-path=\"url(#fig2-text-clipping0)\""));
+        CHECK(has(h, "href=\"#fig2-mark\""));
+        CHECK_FALSE(has(h, "\"text-clipping0\""));
+        CHECK_FALSE(has(h, "url(#text-clipping0)"));
+        // The page checks itself in the browser: unique ids and every figure text drawn.
+        CHECK(has(h, "duplicate element id"));
+        CHECK(has(h, "data-labels-shown"));
+    }
+
+    TEST_CASE("the design formulas: each equation and source, inputs keep their SI value") {
+        io::CompareReport cmp = test::compare_3d();
+        cmp.rows[1].equation = "P = 2.108 (m g)^(2/3) λ^(2/5) H^(3/5) α";
+        cmp.rows[1].source = "Japan Road Association (2000)";
+        const std::string h =
+            page(test::flat_case(core::Dimension::Axisymmetric3D), test::model_result(), &cmp);
+        CHECK(has(h, "<h3>Equations and sources</h3>"));
+        CHECK(has(h, "<td>Japan Road Association manual</td><td>P = 2.108 (m g)^(2/3) λ^(2/5) "
+                     "H^(3/5) α</td><td>Japan Road Association (2000)</td>"));
+        // "1000 kN/m²" for the reader, 1e6 Pa in data-si.
+        CHECK(has(h, "data-key=\"si-λ\" data-si=\"1000000\">1000 kN/m²</td>"));
+        CHECK(has(h, "data-key=\"si-m\" data-si=\"2000\">2 t</td>"));
+    }
+
+    TEST_CASE("a penetration deeper than the cushion is flagged for every method") {
+        io::CompareReport cmp = test::compare_3d();
+        cmp.thickness = 0.1;
+        cmp.rows[2].penetration = 0.05; // within T: no warning
+        const std::string h =
+            page(test::flat_case(core::Dimension::Axisymmetric3D), test::model_result(), &cmp);
+        CHECK(has(h, "<li class=\"warning\">seed paper model (3D axisymmetric): penetration 0.154 m "
+                     "exceeds the cushion thickness T = 0.100 m"));
+        CHECK_FALSE(has(h, "Labiouse: penetration"));
+        CHECK(h.find("<h2>Warnings</h2>") < h.find("seed paper model (3D axisymmetric): penetration"));
+    }
+
+    TEST_CASE("further sections: every part a reader sees, numbers keyed apart from the case's") {
+        io::HtmlReportInputs in;
+        const io::Case c = test::flat_case();
+        const core::ImpactResult r = test::model_result();
+        in.case_data = &c;
+        in.result = &r;
+        io::report::Document d;
+        io::report::Record rec{"Results of the study", {}, io::report::show::all};
+        rec.add(io::report::quantity("peak force", "kN", "peak_force_N", 1, units::to_kN),
+                io::report::Cell::number(2.5e6));
+        d.add(rec);
+        d.add(io::report::warnings_list({"a warning of the study"}));
+        d.add(io::report::Paragraph{"a sentence for the reader"});
+        in.sections.push_back({"Monte Carlo ([uncertainty])", d});
+        const std::string h = io::html_report(in);
+        CHECK(has(h, "<h2>Monte Carlo ([uncertainty])</h2>\n<h3>Results of the study</h3>"));
+        CHECK(has(h, "data-key=\"section1-peak_force_N\" data-si=\"2500000\">2500.0</td>"));
+        CHECK(has(h, "<li class=\"warning\">a warning of the study</li>"));
+        CHECK(has(h, "<p>a sentence for the reader</p>"));
+        d.add(io::report::Record{"", {{io::report::quantity("x", "", "x", 1),
+                                       io::report::Cell::number(std::nan(""))}}});
+        in.sections[0].document = d;
+        CHECK_THROWS_AS(io::html_report(in), std::runtime_error);
     }
 
     TEST_CASE("escaping") {

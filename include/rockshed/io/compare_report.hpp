@@ -26,6 +26,8 @@ struct CompareRow {
     std::vector<core::DesignQuantity> inputs;
     std::vector<std::string> needs;
     std::vector<std::string> notes;
+    std::string equation = {}; ///< the method's formula as printed, in its own units
+    std::string source = {};   ///< document and clause
 };
 
 struct CompareReport {
@@ -33,6 +35,7 @@ struct CompareReport {
     std::string title;
     core::Dimension dimension = core::Dimension::Axisymmetric3D;
     std::vector<CompareRow> rows; ///< the model first, then the formulas in table order
+    std::optional<double> thickness; ///< T [m] of the cushion, if the case gives it
     std::vector<std::string> notes;
 };
 
@@ -44,9 +47,15 @@ core::DesignScenario design_scenario(const Case& c);
 CompareReport build_compare_report(const Case& c, const core::ImpactResult& model);
 
 /// The comparison as a report document. JSON: {case_file, title, dimension, methods:
-/// [{method, keyword, evaluated, peak_force_N, confidence, inputs, needs, notes}], notes};
-/// a method not evaluated says why in every format.
+/// [{method, keyword, evaluated, peak_force_N, confidence, inputs, needs, notes}],
+/// formulas: [{method, keyword, equation, source}], warnings, notes}; a method not
+/// evaluated says why in every format; a method whose penetration exceeds the cushion's
+/// thickness is a warning in every format.
 report::Document compare_document(const CompareReport& report);
+/// "FEDRO/ASTRA guideline: penetration 1.2 m exceeds the cushion thickness T = 0.9 m ..."
+/// for every evaluated method whose penetration exceeds T (none without a thickness).
+std::vector<std::string> penetration_warnings(const CompareReport& report);
+
 /// compare_document() rendered; non-finite numbers throw.
 std::string format_compare_report(const CompareReport& report, ReportFormat format);
 

@@ -7,6 +7,7 @@
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/io/case.hpp"
 #include "rockshed/io/compare_report.hpp"
+#include "rockshed/io/report_table.hpp"
 
 #include <string>
 #include <vector>
@@ -18,11 +19,19 @@ struct HtmlFigure {
     std::string svg; ///< an inline <svg> document
 };
 
+/// A further section of the page: every part of the document a reader sees, under its
+/// captions (the case's [sweep] rows, its Monte Carlo).
+struct HtmlSection {
+    std::string heading;
+    report::Document document;
+};
+
 struct HtmlReportInputs {
     const Case* case_data = nullptr;
     const core::ImpactResult* result = nullptr;
     const CompareReport* compare = nullptr; ///< optional: design formulas side by side
     std::vector<HtmlFigure> figures;
+    std::vector<HtmlSection> sections; ///< after the design formulas, in order
     std::string version;
     std::string date; ///< ISO 8601, e.g. 2026-12-12
 };

@@ -74,6 +74,9 @@ std::optional<double> case_value(const Case& c, core::StudyParameter p);
 /// directory that cannot be listed or holds no case file.
 std::vector<studies::BatchCase> read_batch_cases(const std::vector<std::string>& inputs);
 
+/// The batch case of a study read elsewhere (`rockshed report` runs the case's sweep).
+studies::BatchCase batch_case_of(const Study& study, const std::string& name);
+
 /// The CSV/JSON key of a study parameter's SI value: "mass_kg", "wave_speed_m_s",
 /// "apex_angle_rad".
 std::string study_parameter_si_key(core::StudyParameter p);
