@@ -32,6 +32,8 @@ studies::BatchCase batch_case_of(const Study& study, const std::string& name) {
     c.shape = study.base.shape;
     c.model = study.base.model;
     c.solver = study.base.solver;
+    c.fall_height = study.base.fall_height;
+    c.codes = study.base.codes;
     c.sweep = study.sweep;
     return c;
 }

@@ -2,6 +2,7 @@
 #include "rockshed/io/study_report.hpp"
 
 #include "rockshed/core/units.hpp"
+#include "rockshed/io/compare_report.hpp"
 #include "rockshed/io/report.hpp"
 #include "rockshed/io/study.hpp"
 
@@ -76,8 +77,114 @@ report::Table sweep_table(const BatchRow& r) {
     return t;
 }
 
+// ---- the inputs that vary and the design formulas, per row
+
+// The inputs a batch echoes when they differ between rows, in display units (one table:
+// add a row here). v0 is a result column already.
+struct InputDisplay {
+    core::StudyParameter parameter;
+    const char* unit;
+    report::Conversion to_display;
+    int decimals;
+};
+constexpr InputDisplay batch_inputs[] = {
+    {core::StudyParameter::Mass, "t", u::to_t, 3},
+    {core::StudyParameter::Height, "m", nullptr, 3},
+    {core::StudyParameter::Density, "kg/m³", nullptr, 0},
+    {core::StudyParameter::WaveSpeed, "m/s", nullptr, 1},
+    {core::StudyParameter::Thickness, "m", nullptr, 3},
+    {core::StudyParameter::Diameter, "m", nullptr, 3},
+    {core::StudyParameter::EdgeRadius, "m", nullptr, 3},
+    {core::StudyParameter::CapRadius, "m", nullptr, 3},
+    {core::StudyParameter::CapHeight, "m", nullptr, 3},
+    {core::StudyParameter::ApexAngle, "deg", u::rad_to_deg, 1},
+};
+
+// The value of an input in a row (SI): the sweep point's, else the case's.
+std::optional<double> row_input(const BatchRow& r, core::StudyParameter p) {
+    using core::StudyParameter;
+    if (!r.readable())
+        return std::nullopt;
+    for (const auto& pv : r.varied)
+        if (pv.parameter == p)
+            return pv.value;
+    const studies::BatchCase& c = *r.source;
+    if (!core::applies_to(p, c.shape.kind))
+        return std::nullopt;
+    switch (p) {
+    case StudyParameter::Mass:
+        return c.model.mass;
+    case StudyParameter::Height:
+        for (const auto& pv : r.varied) // a swept v0 replaces the case's height
+            if (pv.parameter == StudyParameter::Velocity)
+                return std::nullopt;
+        return c.fall_height;
+    case StudyParameter::Velocity:
+        return c.model.impact_velocity;
+    case StudyParameter::Density:
+        return c.model.density;
+    case StudyParameter::WaveSpeed:
+        return c.model.wave_speed;
+    case StudyParameter::Thickness:
+        return c.model.thickness > 0.0 ? std::optional<double>(c.model.thickness) : std::nullopt;
+    case StudyParameter::Diameter:
+        return c.shape.diameter;
+    case StudyParameter::EdgeRadius:
+        return c.shape.edge_radius;
+    case StudyParameter::CapRadius:
+        return c.shape.cap_radius;
+    case StudyParameter::CapHeight:
+        return c.shape.cap_height;
+    case StudyParameter::ApexAngle:
+        return c.shape.apex_angle;
+    }
+    return std::nullopt;
+}
+
+// Whether an input's value is not the same in every row.
+bool varies(const std::vector<BatchRow>& rows, const InputDisplay& in) {
+    std::optional<std::optional<double>> first;
+    for (const auto& r : rows) {
+        if (!r.readable())
+            continue;
+        const auto v = row_input(r, in.parameter);
+        if (!first)
+            first = v;
+        else if (*first != v)
+            return true;
+    }
+    return false;
+}
+
+// The peak force of each design formula of the table on the row's inputs (absent where
+// a formula needs an input the case does not give, or the row did not run).
+std::vector<std::optional<double>> formula_forces(const BatchRow& r) {
+    const auto& table = core::design_formula_table();
+    std::vector<std::optional<double>> out(table.size());
+    if (!r.ok())
+        return out;
+    Case c;
+    c.shape = r.source->shape;
+    c.model = core::with_parameters(r.source->model, c.shape, r.varied);
+    c.codes = r.source->codes;
+    c.fall_height = row_input(r, core::StudyParameter::Height);
+    const auto outcomes = core::evaluate_design_formulas(design_scenario(c), c.codes);
+    for (std::size_t k = 0; k < outcomes.size() && k < out.size(); ++k)
+        if (outcomes[k].evaluated)
+            out[k] = outcomes[k].peak_force;
+    return out;
+}
+
+std::string joined(const std::vector<std::string>& items) {
+    std::string out;
+    for (const auto& s : items)
+        out += (out.empty() ? "" : "; ") + s;
+    return out;
+}
+
 // JSON: every result of impact_results after the status; text and CSV: the short
-// columns, then whether the first wave ended and the count of warnings, then the status.
+// columns, then whether the first wave ended and the warnings, then the status. Every
+// format: the inputs that vary between rows and the design formulas' peak forces.
 report::Table batch_table(const std::vector<BatchRow>& rows) {
     const report::Record layout = impact_results(core::ImpactSummary{}, core::Dimension::Plane2D);
     report::Table t{"rows",
@@ -98,6 +205,13 @@ report::Table batch_table(const std::vector<BatchRow>& rows) {
             col(c);
         }
     col(text_column("sweep", "sweep", show::json));
+    // Every input in CSV and JSON (the same columns for every slice of a batch); for a
+    // reader, those that vary.
+    for (const auto& in : batch_inputs) {
+        const auto& e = core::study_parameter_entry(in.parameter);
+        col(quantity(std::string(e.keyword), in.unit, study_parameter_si_key(in.parameter),
+                     in.decimals, in.to_display, varies(rows, in) ? show::all : show::machine));
+    }
     for (const report::Field& f : layout.fields) {
         report::Column c = f.column;
         c.show = show::json;
@@ -116,10 +230,23 @@ report::Table batch_table(const std::vector<BatchRow>& rows) {
         c.show = show::human | show::csv;
         col(c);
     }
+    // The formulas' forces act on a 3D block (a 2D row has them only with [codes] block_mass).
+    std::vector<std::vector<std::optional<double>>> forces;
+    for (const auto& r : rows)
+        forces.push_back(formula_forces(r));
+    const auto& formulas = core::design_formula_table();
+    for (std::size_t k = 0; k < formulas.size(); ++k) {
+        const bool any = std::any_of(forces.begin(), forces.end(),
+                                     [&](const auto& f) { return f[k].has_value(); });
+        col(quantity(std::string(formulas[k].keyword), "kN",
+                     std::string(formulas[k].keyword) + "_peak_force_N", 1, u::to_kN,
+                     any ? show::all : show::machine));
+    }
     col(text_column("first wave complete", "first_wave_complete", show::human | show::csv));
     col(text_column("warnings", "warnings", show::human | show::csv));
 
-    for (const auto& r : rows) {
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const BatchRow& r = rows[i];
         std::vector<Cell> cells{Cell::integer(static_cast<long long>(r.index)),
                                 Cell::text(r.source ? r.source->name : std::string())};
         cells.push_back(r.readable() ? Cell::text(r.source->title) : Cell());
@@ -138,7 +265,10 @@ report::Table batch_table(const std::vector<BatchRow>& rows) {
             }
         }
         cells.push_back(Cell::nested(sweep_table(r)));
-        const std::size_t results = layout.fields.size() + 2 + short_fields.size() + 2;
+        for (const auto& in : batch_inputs)
+            cells.push_back(Cell::number(row_input(r, in.parameter)));
+        const std::size_t results =
+            layout.fields.size() + 2 + short_fields.size() + formulas.size() + 2;
         if (!r.ok()) {
             cells.insert(cells.end(), results, Cell());
             t.add_row(std::move(cells), {report::Outcome::Failed, r.error});
@@ -152,8 +282,10 @@ report::Table batch_table(const std::vector<BatchRow>& rows) {
         cells.push_back(Cell::nested(report::List{"", "", r.summary->warnings, show::json}));
         for (const std::size_t k : short_fields)
             cells.push_back(values.fields[k].value);
+        for (const auto& f : forces[i])
+            cells.push_back(Cell::number(f));
         cells.push_back(complete);
-        cells.push_back(Cell::integer(static_cast<long long>(r.summary->warnings.size())));
+        cells.push_back(Cell::text(joined(r.summary->warnings)));
         t.add_row(std::move(cells));
     }
     return t;

@@ -99,21 +99,55 @@ TEST_SUITE("io/study_report") {
                   "peak force [kN/m \\| kN]"));
     }
 
-    TEST_CASE("batch CSV: the sweep columns, SI values, the status and error last") {
+    TEST_CASE("batch CSV: the sweep columns, every input, SI values, the formulas, the status "
+              "and error last") {
         const std::string csv = io::batch_report(rows(), ReportFormat::Csv, "9.9");
         CHECK(
             csv.rfind(
                 "row,case,dimension,sweep_1_parameter,sweep_1_value,sweep_1_unit,sweep_2_parameter,"
-                "sweep_2_value,sweep_2_unit,peak_force_N,time_to_peak_s,penetration_at_peak_m,max_"
+                "sweep_2_value,sweep_2_unit,mass_kg,height_m,density_kg_m3,wave_speed_m_s,"
+                "thickness_m,diameter_m,edge_radius_m,cap_radius_m,cap_height_m,apex_angle_rad,"
+                "peak_force_N,time_to_peak_s,penetration_at_peak_m,max_"
                 "penetration_m,"
-                "first_wave_duration_s,impulse_Ns,impact_velocity_m_s,first_wave_complete,warnings,"
+                "first_wave_duration_s,impulse_Ns,impact_velocity_m_s,japan-manual_peak_force_N,"
+                "labiouse-1996_peak_force_N,astra-2008_peak_force_N,hertz_peak_force_N,"
+                "chinese-tunnel_peak_force_N,first_wave_complete,warnings,"
                 "status,error\n",
                 0) == 0);
-        CHECK(has(csv, "\n1,cases/c1.toml,2d,,,,,,,3707120.94,0.0045338,"));
-        CHECK(has(csv, "\n2,cases/c2.toml,2d,mass,1500,kg,height,20,m,3000000,"));
-        CHECK(has(csv, "\n3,cases/c3.toml,2d,,,,,,,,,,,,,,,,error,the paper scheme is unstable for "
-                       "this case\n"));
-        CHECK(has(csv, ",true,0,ok,\n"));
+        // The flat block of the fixture: mass, no height (a velocity), ρ, Vσ, T, D, edge.
+        CHECK(has(csv, "\n1,cases/c1.toml,2d,,,,,,,2000,,2145,98.3,0.9,1,0,,,,3707120.94,0.0045338,"));
+        CHECK(has(csv, "\n2,cases/c2.toml,2d,mass,1500,kg,height,20,m,1500,20,2145,98.3,0.9,1,0,,,,"
+                       "3000000,"));
+        CHECK(has(csv, "\n3,cases/c3.toml,2d,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,the paper scheme is "
+                       "unstable for this case\n"));
+        // A 2D case without [codes] block_mass: no formula runs.
+        CHECK(has(csv, ",28,,,,,,true,,ok,\n"));
+    }
+
+    TEST_CASE("batch text: the inputs that vary, the formulas that ran, the warnings as text") {
+        std::vector<studies::BatchRow> r = rows();
+        auto c3d = std::make_shared<studies::BatchCase>(
+            *test::batch_case("cases/c4.toml", core::Dimension::Axisymmetric3D));
+        c3d->codes.lame_constant = 1.0e6;
+        c3d->fall_height = 40.0;
+        studies::BatchRow row = ok_row(4, core::Dimension::Axisymmetric3D, 2.0e6);
+        row.source = c3d;
+        row.summary->warnings = {"penetration beyond the cushion", "another"};
+        r.push_back(row);
+        const std::string text = io::batch_report(r, ReportFormat::Text, "9.9");
+        // mass and height vary (the sweep point of row 2, the height of row 4); ρ does not.
+        CHECK(has(text, "mass [t]  height [m]  peak force"));
+        CHECK_FALSE(has(text, "density [kg/m³]"));
+        CHECK(has(text, "japan-manual [kN]"));
+        CHECK_FALSE(has(text, "hertz [kN]"));
+        // The formulas take v0 (28 m/s in the fixture): H = v0²/(2 g).
+        const double japan = core::japan_manual_force(
+            2000.0, 28.0 * 28.0 / (2.0 * units::standard_gravity), 1.0e6, 1.0);
+        CHECK(has(text, fmt::format("{:.1f}", units::to_kN(japan))));
+        CHECK(has(text, "penetration beyond the cushion; another"));
+        const std::string csv = io::batch_report(r, ReportFormat::Csv, "9.9");
+        CHECK(has(csv, io::format_exact(japan, "japan-manual_peak_force_N") + ",,,,,true,"
+                       "penetration beyond the cushion; another,ok,\n"));
     }
 
     TEST_CASE("batch JSON: every result after the status; a failed row carries its error") {
@@ -121,7 +155,7 @@ TEST_SUITE("io/study_report") {
         CHECK(has(json, "\"rows_total\": 3,\n  \"rows_failed\": 1,"));
         CHECK(
             has(json,
-                "\"sweep\": [],\n      \"status\": \"ok\",\n      \"peak_force_N\": 3707120.94,"));
+                "\"edge_radius_m\": 0,\n      \"status\": \"ok\",\n      \"peak_force_N\": 3707120.94,"));
         CHECK(has(
             json,
             "\"parameter\": \"mass\",\n          \"value\": 1500,\n          \"unit\": \"kg\""));
@@ -140,7 +174,7 @@ TEST_SUITE("io/study_report") {
         unreadable.source = std::make_shared<const studies::BatchCase>(missing);
         unreadable.error = missing.read_error;
         const std::string csv = io::batch_report({unreadable}, ReportFormat::Csv, "9.9");
-        CHECK(has(csv, "\n1,missing.toml,,,,,,,,,,,,,,,,,error,cannot open\n"));
+        CHECK(has(csv, "\n1,missing.toml,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,cannot open\n"));
         CHECK_FALSE(
             has(io::batch_report({unreadable}, ReportFormat::Json, "9.9"), "\"dimension\""));
     }

@@ -2,6 +2,7 @@
 // The batch: many cases, and every point of a case's sweep, planned into rows and run
 // in parallel on the analytical model. Rows keep their order; a row that fails carries
 // its error and the others still run; the results do not depend on the thread count.
+#include "rockshed/core/design_formulas.hpp"
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/core/study_parameters.hpp"
 
@@ -33,6 +34,8 @@ struct BatchCase {
     core::ShapeParameters shape;
     core::ImpactModel model; ///< block, impact and cushion in SI
     core::SolverSettings solver;
+    std::optional<double> fall_height; ///< [impact] height [m], if the case gives it
+    core::DesignInputs codes;          ///< [codes], for the design formulas of each row
     std::optional<Sweep> sweep;
     /// Why the case could not be read ("" if it was): its one row fails with this error.
     std::string read_error;
