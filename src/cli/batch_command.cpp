@@ -4,6 +4,7 @@
 // they share the study readers of io/study.hpp.
 #include "commands.hpp"
 
+#include "rockshed/io/case_table.hpp"
 #include "rockshed/io/figures.hpp"
 #include "rockshed/plot/figure.hpp"
 
@@ -17,6 +18,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <filesystem>
 #include <stdexcept>
 
 namespace rockshed::cli {
@@ -30,6 +32,7 @@ struct BatchOptions {
     unsigned jobs = 0; ///< 0 = all cores
     std::string slice; ///< "K/N": run only slice K (0-based) of N, for a job array
     std::string plot_file; ///< sweep curves or bars, optional
+    std::string table_file; ///< one case per row applied to the one template input
 };
 
 struct UncertaintyOptions {
@@ -58,7 +61,11 @@ std::pair<std::size_t, std::size_t> parse_slice(const std::string& s) {
 }
 
 void run_batch_command(const BatchOptions& opt) {
-    std::vector<studies::BatchRow> rows = studies::plan_batch(io::read_batch_cases(opt.inputs));
+    if (!opt.table_file.empty() && (opt.inputs.size() != 1 || std::filesystem::is_directory(opt.inputs[0])))
+        throw std::invalid_argument("--table: give one template case file (TEMPLATE.toml --table cases.csv)");
+    std::vector<studies::BatchRow> rows = studies::plan_batch(
+        opt.table_file.empty() ? io::read_batch_cases(opt.inputs)
+                               : io::read_case_table(opt.inputs[0], opt.table_file));
     if (!opt.slice.empty()) {
         const auto [k, n] = parse_slice(opt.slice);
         rows = studies::slice_rows(std::move(rows), k, n);
@@ -154,6 +161,10 @@ void setup_batch(CLI::App& app) {
         "K/N: run only the K-th (0-based) of N equal slices of the rows, e.g. for a Slurm array "
         "job "
         "(--slice $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT); row numbers stay global");
+    sub->add_option("--table", opt->table_file,
+                    "cases.csv: one case per row on the one template case file; each column a "
+                    "case key (block.mass, impact.height, ...), a unit allowed: \"block.mass [t]\"")
+        ->check(CLI::ExistingFile);
     sub->add_option("-p,--plot", opt->plot_file,
                     "sweep curves (or the peak force of each case as bars): .svg, .png, .pdf");
     sub->callback([opt] { run_batch_command(*opt); });

@@ -30,6 +30,7 @@ add_library(rockshed_io STATIC
   vtk_writer.cpp
   # the files of the workflows (rockshed::studies): batch cases and speed-against-error scenes
   study_batch.cpp
+  case_table.cpp
   speed_error.cpp
   # files: the atomic writer and output sets, the packing cache
   output_file.cpp

@@ -128,3 +128,23 @@ rockshed_expect_failure("cli: uncertainty --samples needs a .csv name"
   "--samples takes a \\.csv file name"
   COMMAND $<TARGET_FILE:rockshed> uncertainty ${EXAMPLES}/uncertainty_standard_2t_weight.toml --samples 20000
   FILES ${STUDIES_OUT}/20000)
+
+# --- batch --table: one case per row of a spreadsheet table on a template (issue 12 item 7)
+
+add_test(NAME "example: batch --table runs a case per row, units in the header"
+         COMMAND rockshed batch ${EXAMPLES}/table/template.toml --table ${EXAMPLES}/table/cases.csv -f csv)
+set_tests_properties("example: batch --table runs a case per row, units in the header" PROPERTIES
+  PASS_REGULAR_EXPRESSION "\n1,[^\n]*cases\\.csv:3,3d,,,,,,,5000,30,1600,[0-9.]+,1\\.2,1\\.5,[^\n]*,ok,\n2,[^\n]*cases\\.csv:4,3d,,,,,,,10000,20,[^\n]*\n3,[^\n]*cases\\.csv:5,3d,,,,,,,2000,10,")
+file(WRITE ${STUDIES_OUT}/table_bad_unit.csv "block.mass [m]\n5\n")
+rockshed_expect_failure("cli: batch --table refuses a unit of another quantity, nothing written"
+  "table_bad_unit\\.csv:1: column \"block\\.mass \\[m\\]\": m is not a unit of \\[block\\] mass \\(kg\\); accepted: kg, t"
+  COMMAND $<TARGET_FILE:rockshed> batch ${EXAMPLES}/table/template.toml --table ${STUDIES_OUT}/table_bad_unit.csv -o ${STUDIES_OUT}/table_bad.txt
+  FILES ${STUDIES_OUT}/table_bad.txt)
+file(WRITE ${STUDIES_OUT}/table_bad_row.csv "block.mass [t],impact.height\n5,30\n-2,10\n")
+add_test(NAME "cli: batch --table: a bad row fails alone, naming the template's line"
+         COMMAND rockshed batch ${EXAMPLES}/table/template.toml --table ${STUDIES_OUT}/table_bad_row.csv)
+set_tests_properties("cli: batch --table: a bad row fails alone, naming the template's line" PROPERTIES
+  PASS_REGULAR_EXPRESSION "batch: 2 rows, 1 failed.* 1 [^\n]*table_bad_row\\.csv:2 [^\n]* ok\n +2 [^\n]*table_bad_row\\.csv:3 [^\n]*error \\([^\n]*template\\.toml \\(row 3 of table_bad_row\\.csv\\):9: \\[block\\] mass: must be > 0")
+rockshed_expect_failure("cli: batch --table needs one template file"
+  "--table: give one template case file"
+  COMMAND $<TARGET_FILE:rockshed> batch ${EXAMPLES}/table/template.toml ${EXAMPLES}/paper_5_2_type2.toml --table ${EXAMPLES}/table/cases.csv)

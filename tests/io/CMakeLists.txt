@@ -13,6 +13,7 @@ rockshed_add_test_suite(test_io
     test_dem_run_case_reader.cpp
     test_study_reader.cpp
     test_data_table.cpp
+    test_case_table.cpp
     # reports
     test_number_format.cpp
     test_json_writer.cpp
