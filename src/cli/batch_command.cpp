@@ -4,6 +4,7 @@
 // they share the study readers of io/study.hpp.
 #include "commands.hpp"
 
+#include "rockshed/io/case_table.hpp"
 #include "rockshed/io/figures.hpp"
 #include "rockshed/plot/figure.hpp"
 
@@ -17,6 +18,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <filesystem>
 #include <stdexcept>
 
 namespace rockshed::cli {
@@ -30,6 +32,7 @@ struct BatchOptions {
     unsigned jobs = 0; ///< 0 = all cores
     std::string slice; ///< "K/N": run only slice K (0-based) of N, for a job array
     std::string plot_file; ///< sweep curves or bars, optional
+    std::string table_file; ///< one case per row applied to the one template input
 };
 
 struct UncertaintyOptions {
@@ -39,6 +42,7 @@ struct UncertaintyOptions {
     unsigned jobs = 0;
     long long samples = 0; ///< 0 = the case's [uncertainty] samples
     long long seed = -1;   ///< < 0 = the case's seed
+    std::string samples_file; ///< every sample's inputs and outputs as CSV, optional
 };
 
 std::pair<std::size_t, std::size_t> parse_slice(const std::string& s) {
@@ -57,7 +61,11 @@ std::pair<std::size_t, std::size_t> parse_slice(const std::string& s) {
 }
 
 void run_batch_command(const BatchOptions& opt) {
-    std::vector<studies::BatchRow> rows = studies::plan_batch(io::read_batch_cases(opt.inputs));
+    if (!opt.table_file.empty() && (opt.inputs.size() != 1 || std::filesystem::is_directory(opt.inputs[0])))
+        throw std::invalid_argument("--table: give one template case file (TEMPLATE.toml --table cases.csv)");
+    std::vector<studies::BatchRow> rows = studies::plan_batch(
+        opt.table_file.empty() ? io::read_batch_cases(opt.inputs)
+                               : io::read_case_table(opt.inputs[0], opt.table_file));
     if (!opt.slice.empty()) {
         const auto [k, n] = parse_slice(opt.slice);
         rows = studies::slice_rows(std::move(rows), k, n);
@@ -89,9 +97,14 @@ void run_uncertainty_command(const UncertaintyOptions& opt) {
     if (opt.seed >= 0)
         mc.settings.seed = static_cast<std::uint64_t>(opt.seed);
     mc.settings.jobs = opt.jobs;
+    mc.settings.keep_samples = !opt.samples_file.empty();
     const core::MonteCarloResult result = core::run_monte_carlo(study.base.model, study.base.shape,
                                                                 mc.solver, mc.inputs, mc.settings);
-    emit(io::uncertainty_report(study, result, opt.format, ROCKSHED_VERSION), opt.output_file);
+    io::OutputSet outputs;
+    if (!opt.samples_file.empty())
+        outputs.add(opt.samples_file, io::uncertainty_samples_csv(study, result));
+    outputs.add(opt.output_file, io::uncertainty_report(study, result, opt.format, ROCKSHED_VERSION));
+    outputs.commit();
 }
 
 void setup_uncertainty(CLI::App& app) {
@@ -109,10 +122,19 @@ void setup_uncertainty(CLI::App& app) {
     sub->add_option("-j,--jobs", opt->jobs,
                     "threads (default: all cores); the result does not depend on it")
         ->check(CLI::Range(1u, 4096u));
-    sub->add_option("-n,--samples", opt->samples, "number of samples instead of the case's")
+    sub->add_option("-n,--sample-count", opt->samples, "number of samples instead of the case's")
         ->check(CLI::Range(1000LL, 10000000LL));
     sub->add_option("--seed", opt->seed, "seed instead of the case's")
         ->check(CLI::NonNegativeNumber);
+    sub->add_option("--samples", opt->samples_file,
+                    "also write every sample's inputs and outputs (SI) to this .csv file")
+        ->check(
+            [](const std::string& path) {
+                const bool csv = path.size() > 4 && path.compare(path.size() - 4, 4, ".csv") == 0;
+                return csv ? std::string()
+                           : "--samples takes a .csv file name (the number of samples is -n)";
+            },
+            "FILE.csv");
     sub->callback([opt] { run_uncertainty_command(*opt); });
 }
 
@@ -139,6 +161,10 @@ void setup_batch(CLI::App& app) {
         "K/N: run only the K-th (0-based) of N equal slices of the rows, e.g. for a Slurm array "
         "job "
         "(--slice $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT); row numbers stay global");
+    sub->add_option("--table", opt->table_file,
+                    "cases.csv: one case per row on the one template case file; each column a "
+                    "case key (block.mass, impact.height, ...), a unit allowed: \"block.mass [t]\"")
+        ->check(CLI::ExistingFile);
     sub->add_option("-p,--plot", opt->plot_file,
                     "sweep curves (or the peak force of each case as bars): .svg, .png, .pdf");
     sub->callback([opt] { run_batch_command(*opt); });

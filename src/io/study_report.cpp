@@ -2,12 +2,14 @@
 #include "rockshed/io/study_report.hpp"
 
 #include "rockshed/core/units.hpp"
+#include "rockshed/io/compare_report.hpp"
 #include "rockshed/io/report.hpp"
 #include "rockshed/io/study.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace rockshed::io {
@@ -81,8 +83,114 @@ report::Table sweep_table(const BatchRow& r) {
     return t;
 }
 
+// ---- the inputs that vary and the design formulas, per row
+
+// The inputs a batch echoes when they differ between rows, in display units (one table:
+// add a row here). v0 is a result column already.
+struct InputDisplay {
+    core::StudyParameter parameter;
+    const char* unit;
+    report::Conversion to_display;
+    int decimals;
+};
+constexpr InputDisplay batch_inputs[] = {
+    {core::StudyParameter::Mass, "t", u::to_t, 3},
+    {core::StudyParameter::Height, "m", nullptr, 3},
+    {core::StudyParameter::Density, "kg/m³", nullptr, 0},
+    {core::StudyParameter::WaveSpeed, "m/s", nullptr, 1},
+    {core::StudyParameter::Thickness, "m", nullptr, 3},
+    {core::StudyParameter::Diameter, "m", nullptr, 3},
+    {core::StudyParameter::EdgeRadius, "m", nullptr, 3},
+    {core::StudyParameter::CapRadius, "m", nullptr, 3},
+    {core::StudyParameter::CapHeight, "m", nullptr, 3},
+    {core::StudyParameter::ApexAngle, "deg", u::rad_to_deg, 1},
+};
+
+// The value of an input in a row (SI): the sweep point's, else the case's.
+std::optional<double> row_input(const BatchRow& r, core::StudyParameter p) {
+    using core::StudyParameter;
+    if (!r.readable())
+        return std::nullopt;
+    for (const auto& pv : r.varied)
+        if (pv.parameter == p)
+            return pv.value;
+    const studies::BatchCase& c = *r.source;
+    if (!core::applies_to(p, c.shape.kind))
+        return std::nullopt;
+    switch (p) {
+    case StudyParameter::Mass:
+        return c.model.mass;
+    case StudyParameter::Height:
+        for (const auto& pv : r.varied) // a swept v0 replaces the case's height
+            if (pv.parameter == StudyParameter::Velocity)
+                return std::nullopt;
+        return c.fall_height;
+    case StudyParameter::Velocity:
+        return c.model.impact_velocity;
+    case StudyParameter::Density:
+        return c.model.density;
+    case StudyParameter::WaveSpeed:
+        return c.model.wave_speed;
+    case StudyParameter::Thickness:
+        return c.model.thickness > 0.0 ? std::optional<double>(c.model.thickness) : std::nullopt;
+    case StudyParameter::Diameter:
+        return c.shape.diameter;
+    case StudyParameter::EdgeRadius:
+        return c.shape.edge_radius;
+    case StudyParameter::CapRadius:
+        return c.shape.cap_radius;
+    case StudyParameter::CapHeight:
+        return c.shape.cap_height;
+    case StudyParameter::ApexAngle:
+        return c.shape.apex_angle;
+    }
+    return std::nullopt;
+}
+
+// Whether an input's value is not the same in every row.
+bool varies(const std::vector<BatchRow>& rows, const InputDisplay& in) {
+    std::optional<std::optional<double>> first;
+    for (const auto& r : rows) {
+        if (!r.readable())
+            continue;
+        const auto v = row_input(r, in.parameter);
+        if (!first)
+            first = v;
+        else if (*first != v)
+            return true;
+    }
+    return false;
+}
+
+// The peak force of each design formula of the table on the row's inputs (absent where
+// a formula needs an input the case does not give, or the row did not run).
+std::vector<std::optional<double>> formula_forces(const BatchRow& r) {
+    const auto& table = core::design_formula_table();
+    std::vector<std::optional<double>> out(table.size());
+    if (!r.ok())
+        return out;
+    Case c;
+    c.shape = r.source->shape;
+    c.model = core::with_parameters(r.source->model, c.shape, r.varied);
+    c.codes = r.source->codes;
+    c.fall_height = row_input(r, core::StudyParameter::Height);
+    const auto outcomes = core::evaluate_design_formulas(design_scenario(c), c.codes);
+    for (std::size_t k = 0; k < outcomes.size() && k < out.size(); ++k)
+        if (outcomes[k].evaluated)
+            out[k] = outcomes[k].peak_force;
+    return out;
+}
+
+std::string joined(const std::vector<std::string>& items) {
+    std::string out;
+    for (const auto& s : items)
+        out += (out.empty() ? "" : "; ") + s;
+    return out;
+}
+
 // JSON: every result of impact_results after the status; text and CSV: the short
-// columns, then whether the first wave ended and the count of warnings, then the status.
+// columns, then whether the first wave ended and the warnings, then the status. Every
+// format: the inputs that vary between rows and the design formulas' peak forces.
 report::Table batch_table(const std::vector<BatchRow>& rows) {
     const report::Record layout = impact_results(core::ImpactSummary{}, core::Dimension::Plane2D);
     report::Table t{"rows",
@@ -103,6 +211,13 @@ report::Table batch_table(const std::vector<BatchRow>& rows) {
             col(c);
         }
     col(text_column("sweep", "sweep", show::json));
+    // Every input in CSV and JSON (the same columns for every slice of a batch); for a
+    // reader, those that vary.
+    for (const auto& in : batch_inputs) {
+        const auto& e = core::study_parameter_entry(in.parameter);
+        col(quantity(std::string(e.keyword), in.unit, study_parameter_si_key(in.parameter),
+                     in.decimals, in.to_display, varies(rows, in) ? show::all : show::machine));
+    }
     for (const report::Field& f : layout.fields) {
         report::Column c = f.column;
         c.show = show::json;
@@ -140,10 +255,23 @@ report::Table batch_table(const std::vector<BatchRow>& rows) {
         c.show = show::human | show::csv;
         col(c);
     }
+    // The formulas' forces act on a 3D block (a 2D row has them only with [codes] block_mass).
+    std::vector<std::vector<std::optional<double>>> forces;
+    for (const auto& r : rows)
+        forces.push_back(formula_forces(r));
+    const auto& formulas = core::design_formula_table();
+    for (std::size_t k = 0; k < formulas.size(); ++k) {
+        const bool any = std::any_of(forces.begin(), forces.end(),
+                                     [&](const auto& f) { return f[k].has_value(); });
+        col(quantity(std::string(formulas[k].keyword), "kN",
+                     std::string(formulas[k].keyword) + "_peak_force_N", 1, u::to_kN,
+                     any ? show::all : show::machine));
+    }
     col(text_column("first wave complete", "first_wave_complete", show::human | show::csv));
     col(text_column("warnings", "warnings", show::human | show::csv));
 
-    for (const auto& r : rows) {
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const BatchRow& r = rows[i];
         std::vector<Cell> cells{Cell::integer(static_cast<long long>(r.index)),
                                 Cell::text(r.source ? r.source->name : std::string())};
         cells.push_back(r.readable() ? Cell::text(r.source->title) : Cell());
@@ -162,8 +290,11 @@ report::Table batch_table(const std::vector<BatchRow>& rows) {
             }
         }
         cells.push_back(Cell::nested(sweep_table(r)));
+        for (const auto& in : batch_inputs)
+            cells.push_back(Cell::number(row_input(r, in.parameter)));
         const std::size_t results = layout.fields.size() + slab_layout.fields.size() + 2 +
-                                    short_fields.size() + short_slab_fields.size() + 2;
+                                    short_fields.size() + short_slab_fields.size() +
+                                    formulas.size() + 2;
         if (!r.ok()) {
             cells.insert(cells.end(), results, Cell());
             t.add_row(std::move(cells), {report::Outcome::Failed, r.error});
@@ -185,8 +316,10 @@ report::Table batch_table(const std::vector<BatchRow>& rows) {
             cells.push_back(values.fields[k].value);
         for (const std::size_t k : short_slab_fields)
             cells.push_back(slab.fields[k].value);
+        for (const auto& f : forces[i])
+            cells.push_back(Cell::number(f));
         cells.push_back(complete);
-        cells.push_back(Cell::integer(static_cast<long long>(warnings.size())));
+        cells.push_back(Cell::text(joined(warnings)));
         t.add_row(std::move(cells));
     }
     return t;
@@ -209,6 +342,27 @@ std::vector<Quantity> quantities(const core::MonteCarloResult& r, core::Dimensio
              "m", 4},
             {"first_wave_duration_s", "first-wave duration", &r.first_wave_duration, u::to_ms, "ms",
              3}};
+}
+
+// The events whose probability the report gives (one table: add a row here).
+struct Event {
+    const char* key;
+    const char* label;
+    const std::optional<core::ProbabilityEstimate>* estimate;
+};
+
+std::vector<Event> events(const core::MonteCarloResult& r) {
+    std::vector<Event> all{
+        {"p_penetration_over_half_thickness", "penetration S > T/2",
+         &r.p_penetration_over_half_thickness},
+        {"p_penetration_over_thickness", "penetration S > T (the block reaches the slab)",
+         &r.p_penetration_over_thickness},
+    };
+    std::vector<Event> given;
+    for (const auto& e : all)
+        if (e.estimate->has_value())
+            given.push_back(e);
+    return given;
 }
 
 std::string percent_text(double p) {
@@ -255,8 +409,10 @@ report::Object results_object(const core::MonteCarloResult& r, core::Dimension d
                                      {"std", s.stddev},
                                      {"std_standard_error", s.stddev_standard_error},
                                      {"min", s.min},
-                                     {"max", s.max}})
+                                     {"max", s.max},
+                                     {"kurtosis", s.kurtosis}})
             stats.add(quantity("", "", key, 3), Cell::number(v));
+        stats.add(text_column("", "heavy_tailed"), Cell::flag(s.heavy_tailed));
         report::Table quantiles{"quantiles",
                                 "",
                                 {quantity("", "", "probability", 3), quantity("", "", "value", 3),
@@ -288,11 +444,17 @@ report::Table statistics_table(const core::MonteCarloResult& r, core::Dimension 
     auto f = [](const Quantity& q, double v) {
         return format_number(q.to_display ? q.to_display(v) : v, q.decimals + 1, q.key);
     };
+    // A heavy-tailed output's mean and std are carried by a few samples: quantiles only.
+    const std::string heavy = "heavy-tailed: quote the quantiles";
     row("mean ± standard error", [&](const Quantity& q) {
-        return f(q, q.stats->mean) + " ± " + f(q, q.stats->mean_standard_error);
+        return q.stats->heavy_tailed
+                   ? heavy
+                   : f(q, q.stats->mean) + " ± " + f(q, q.stats->mean_standard_error);
     });
     row("std ± standard error", [&](const Quantity& q) {
-        return f(q, q.stats->stddev) + " ± " + f(q, q.stats->stddev_standard_error);
+        return q.stats->heavy_tailed
+                   ? heavy
+                   : f(q, q.stats->stddev) + " ± " + f(q, q.stats->stddev_standard_error);
     });
     for (std::size_t k = 0; k < r.peak_force.quantiles.size(); ++k)
         row(fmt::format("{} % quantile [{} % interval]",
@@ -304,27 +466,76 @@ report::Table statistics_table(const core::MonteCarloResult& r, core::Dimension 
             });
     row("min", [&](const Quantity& q) { return f(q, q.stats->min); });
     row("max", [&](const Quantity& q) { return f(q, q.stats->max); });
+    row("kurtosis m4/m2² (normal: 3)", [&](const Quantity& q) {
+        return format_significant(q.stats->kurtosis, 3) +
+               (q.stats->heavy_tailed ? " (heavy-tailed)" : "");
+    });
     return t;
 }
 
+// CSV: a row per output, then a row per probability (the mean of the event's indicator,
+// with its Wilson interval).
 report::Table statistics_csv(const core::MonteCarloResult& r, core::Dimension dim) {
     report::Table t{"", "", {text_column("", "quantity"), text_column("", "samples")},
                     {}, {}, show::csv};
-    for (const char* k : {"mean", "mean_standard_error", "std", "std_standard_error", "min", "max"})
+    for (const char* k : {"mean", "mean_standard_error", "std", "std_standard_error", "min", "max",
+                          "kurtosis"})
         t.columns.push_back(quantity("", "", k, 3));
+    t.columns.push_back(text_column("", "heavy_tailed"));
     for (const auto& q : r.peak_force.quantiles)
         for (const char* suffix : {"", "_low", "_high"})
             t.columns.push_back(quantity("", "", "q" + percent_text(q.probability) + suffix, 3));
+    for (const char* k : {"count", "wilson_low", "wilson_high"})
+        t.columns.push_back(quantity("", "", k, 3));
+    const std::size_t quantile_cells = 3 * r.peak_force.quantiles.size();
     for (const auto& q : quantities(r, dim)) {
         const auto& s = *q.stats;
         std::vector<Cell> cells{Cell::text(q.key), Cell::integer(static_cast<long long>(s.count))};
-        for (double v :
-             {s.mean, s.mean_standard_error, s.stddev, s.stddev_standard_error, s.min, s.max})
+        for (double v : {s.mean, s.mean_standard_error, s.stddev, s.stddev_standard_error, s.min,
+                         s.max, s.kurtosis})
             cells.push_back(Cell::number(v));
+        cells.push_back(Cell::flag(s.heavy_tailed));
         for (const auto& e : s.quantiles)
             for (double v : {e.value, e.low, e.high})
                 cells.push_back(Cell::number(v));
+        cells.insert(cells.end(), 3, Cell());
         t.add_row(std::move(cells));
+    }
+    for (const auto& e : events(r)) {
+        const core::ProbabilityEstimate& p = **e.estimate;
+        const double nd = static_cast<double>(p.samples);
+        std::vector<Cell> cells{Cell::text(e.key), Cell::integer(static_cast<long long>(p.samples)),
+                                Cell::number(p.value),
+                                Cell::number(std::sqrt(p.value * (1.0 - p.value) / nd))};
+        cells.insert(cells.end(), 5, Cell());
+        cells.push_back(Cell());
+        cells.insert(cells.end(), quantile_cells, Cell());
+        cells.push_back(Cell::integer(static_cast<long long>(p.count)));
+        cells.push_back(Cell::number(p.low));
+        cells.push_back(Cell::number(p.high));
+        t.add_row(std::move(cells));
+    }
+    return t;
+}
+
+// The probabilities for a reader and for JSON: one row per event.
+report::Table probabilities_table(const core::MonteCarloResult& r, double confidence) {
+    report::Table t{"probabilities",
+                    fmt::format("Probability that the block reaches deep into the cushion "
+                                "({} % Wilson intervals)",
+                                percent_text(confidence)),
+                    {text_column("event", "event"), text_column("", "key", show::json),
+                     text_column("samples", "count"),
+                     quantity("probability", "%", "probability", 2, report::percent),
+                     quantity("low", "%", "interval_low", 2, report::percent),
+                     quantity("high", "%", "interval_high", 2, report::percent)},
+                    {},
+                    {},
+                    show::human | show::json};
+    for (const auto& e : events(r)) {
+        const core::ProbabilityEstimate& p = **e.estimate;
+        t.add_row({Cell::text(e.label), Cell::text(e.key), Cell::integer(static_cast<long long>(p.count)),
+                   Cell::number(p.value), Cell::number(p.low), Cell::number(p.high)});
     }
     return t;
 }
@@ -337,6 +548,9 @@ report::Record sample_counts(const core::MonteCarloResult& r) {
             count(r.rejected_draws))
         .add(quantity("share of the draws redrawn", "%", "", 3, nullptr, show::human),
              Cell::number(100.0 * static_cast<double>(r.rejected_draws) / draws))
+        .add(text_column("Vσ draws at or below the floor max(v0, floor), redrawn",
+                         "wave_speed_below_floor"),
+             count(r.wave_speed_below_floor))
         .add(text_column("samples whose first wave did not end", "incomplete_waves"),
              count(r.incomplete_waves))
         .add(text_column("samples with a model warning (e.g. penetration beyond the cushion)",
@@ -349,6 +563,37 @@ report::Record sample_counts(const core::MonteCarloResult& r) {
                          "fingerprint"),
              Cell::text(fmt::format("{:016x}", r.fingerprint)));
     return rec;
+}
+
+// What a reader must not miss: heavy tails, extrapolation, samples through the cushion.
+std::vector<std::string> uncertainty_warnings(const core::MonteCarloResult& r,
+                                              core::Dimension dim) {
+    std::vector<std::string> out;
+    const auto share = [&](std::size_t k) {
+        return format_significant(100.0 * static_cast<double>(k) / static_cast<double>(r.samples),
+                                  3);
+    };
+    for (const auto& q : quantities(r, dim))
+        if (q.stats->heavy_tailed)
+            out.push_back(fmt::format(
+                "{} is heavy-tailed (kurtosis {} > {}): its mean and std rest on a few samples; "
+                "quote its quantiles",
+                q.label, format_significant(q.stats->kurtosis, 3),
+                format_significant(core::heavy_tail_kurtosis, 3)));
+    if (r.extrapolated_predictor > 0)
+        out.push_back(fmt::format(
+            "{} samples ({} %) used the wave-speed regression outside its data range "
+            "(allow_extrapolation = true): their Vσ assumes the line holds there",
+            r.extrapolated_predictor, share(r.extrapolated_predictor)));
+    if (r.p_penetration_over_thickness && r.p_penetration_over_thickness->count > 0)
+        out.push_back(fmt::format("{} samples ({} %) penetrate deeper than the cushion (S > T): "
+                                  "the block reaches the slab, outside the model",
+                                  r.p_penetration_over_thickness->count,
+                                  share(r.p_penetration_over_thickness->count)));
+    if (r.incomplete_waves > 0)
+        out.push_back(fmt::format("{} samples ({} %) did not end their first wave",
+                                  r.incomplete_waves, share(r.incomplete_waves)));
+    return out;
 }
 
 const char* sampling_note =
@@ -412,7 +657,9 @@ report::Document uncertainty_document(const Study& study, const core::MonteCarlo
     doc.add(results_object(r, dim));
     doc.add(statistics_table(r, dim, s.settings.confidence));
     doc.add(statistics_csv(r, dim));
+    doc.add(probabilities_table(r, s.settings.confidence));
     doc.add(sample_counts(r));
+    doc.add(report::warnings_list(uncertainty_warnings(r, dim)));
     if (r.rejected_draws)
         doc.add(report::Paragraph{
             "the inputs are truncated distributions: draws outside an input's physical "
@@ -425,6 +672,43 @@ report::Document uncertainty_document(const Study& study, const core::MonteCarlo
 std::string uncertainty_report(const Study& study, const core::MonteCarloResult& result,
                                ReportFormat format, const std::string& version) {
     return report::render(uncertainty_document(study, result, version), format);
+}
+
+std::string uncertainty_samples_csv(const Study& study, const core::MonteCarloResult& r) {
+    if (!study.uncertainty)
+        throw std::invalid_argument(study.base.file + ": the case has no [uncertainty] table");
+    const auto& model = study.uncertainty->inputs;
+    if (r.outputs.size() != r.samples)
+        throw std::invalid_argument("the Monte Carlo kept no samples (keep_samples)");
+    const auto& reg = model.wave_speed_regression;
+    report::Table t{"samples", "", {text_column("", "sample")}, {}, {}, show::csv};
+    for (const auto& in : model.inputs)
+        t.columns.push_back(quantity("", "", study_parameter_si_key(in.parameter), 6));
+    if (reg)
+        t.columns.push_back(quantity("", "", reg->predictor_name + "_percent", 6));
+    // The model's values of the sample (drawn or the case's), then its outputs.
+    for (const char* k : {"wave_speed_m_s", "impact_velocity_m_s", "thickness_m", "peak_force_N",
+                          "max_penetration_m", "first_wave_duration_s"})
+        t.columns.push_back(quantity("", "", k, 6));
+    for (const char* k : {"first_wave_complete", "model_warning", "extrapolated"})
+        t.columns.push_back(text_column("", k));
+    for (std::size_t i = 0; i < r.outputs.size(); ++i) {
+        const core::SampleOutput& o = r.outputs[i];
+        std::vector<Cell> cells{Cell::integer(static_cast<long long>(i))};
+        for (const double x : o.inputs)
+            cells.push_back(Cell::number(x));
+        if (reg)
+            cells.push_back(Cell::number(o.predictor));
+        for (const double x : {o.wave_speed, o.impact_velocity, o.thickness, o.peak_force,
+                               o.penetration, o.first_wave_duration})
+            cells.push_back(Cell::number(x));
+        for (const bool b : {o.first_wave_complete, o.warned, o.extrapolated})
+            cells.push_back(Cell::flag(b));
+        t.add_row(std::move(cells));
+    }
+    report::Document doc;
+    doc.add(std::move(t));
+    return report::render(doc, ReportFormat::Csv);
 }
 
 } // namespace rockshed::io

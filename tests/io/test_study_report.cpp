@@ -7,6 +7,8 @@
 
 #include <doctest/doctest.h>
 
+#include <fmt/format.h>
+
 #include <limits>
 #include <memory>
 #include <string>
@@ -97,24 +99,57 @@ TEST_SUITE("io/study_report") {
                   "peak force [kN/m \\| kN]"));
     }
 
-    TEST_CASE("batch CSV: the sweep columns, SI values, the status and error last") {
+    TEST_CASE("batch CSV: the sweep columns, every input, SI values, the formulas, the status "
+              "and error last") {
         const std::string csv = io::batch_report(rows(), ReportFormat::Csv, "9.9");
         CHECK(
             csv.rfind(
                 "row,case,dimension,sweep_1_parameter,sweep_1_value,sweep_1_unit,sweep_2_parameter,"
-                "sweep_2_value,sweep_2_unit,peak_force_N,time_to_peak_s,penetration_at_peak_m,max_"
+                "sweep_2_value,sweep_2_unit,mass_kg,height_m,density_kg_m3,wave_speed_m_s,"
+                "thickness_m,diameter_m,edge_radius_m,cap_radius_m,cap_height_m,apex_angle_rad,"
+                "peak_force_N,time_to_peak_s,penetration_at_peak_m,max_"
                 "penetration_m,"
                 "first_wave_duration_s,impulse_Ns,impact_velocity_m_s,peak_transmitted_force_N,"
-                "transmitted_to_impact_ratio,slab_load_status,first_wave_complete,warnings,"
+                "transmitted_to_impact_ratio,slab_load_status,japan-manual_peak_force_N,"
+                "labiouse-1996_peak_force_N,astra-2008_peak_force_N,hertz_peak_force_N,"
+                "chinese-tunnel_peak_force_N,first_wave_complete,warnings,"
                 "status,error\n",
                 0) == 0);
-        CHECK(has(csv, "\n1,cases/c1.toml,2d,,,,,,,3707120.94,0.0045338,"));
-        CHECK(has(csv, "\n2,cases/c2.toml,2d,mass,1500,kg,height,20,m,3000000,"));
-        CHECK(has(csv, "\n3,cases/c3.toml,2d,,,,,,,,,,,,,,,,,,,error,the paper scheme is unstable for "
-                       "this case\n"));
-        CHECK(has(csv, ",true,0,ok,\n"));
+        // The flat block of the fixture: mass, no height (a velocity), ρ, Vσ, T, D, edge.
+        CHECK(has(csv, "\n1,cases/c1.toml,2d,,,,,,,2000,,2145,98.3,0.9,1,0,,,,3707120.94,0.0045338,"));
+        CHECK(has(csv, "\n2,cases/c2.toml,2d,mass,1500,kg,height,20,m,1500,20,2145,98.3,0.9,1,0,,,,"
+                       "3000000,"));
+        CHECK(has(csv, "\n3,cases/c3.toml,2d,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,the paper scheme is "
+                       "unstable for this case\n"));
+        // A 2D case without [codes] block_mass: no formula runs.
         // The fixture's rows carry no load on the slab: the row says what it needs.
-        CHECK(has(csv, ",not run (needs: cushion.thickness),true,0,ok,\n"));
+        CHECK(has(csv, ",28,,,not run (needs: cushion.thickness),,,,,,true,,ok,\n"));
+    }
+
+    TEST_CASE("batch text: the inputs that vary, the formulas that ran, the warnings as text") {
+        std::vector<studies::BatchRow> r = rows();
+        auto c3d = std::make_shared<studies::BatchCase>(
+            *test::batch_case("cases/c4.toml", core::Dimension::Axisymmetric3D));
+        c3d->codes.lame_constant = 1.0e6;
+        c3d->fall_height = 40.0;
+        studies::BatchRow row = ok_row(4, core::Dimension::Axisymmetric3D, 2.0e6);
+        row.source = c3d;
+        row.summary->warnings = {"penetration beyond the cushion", "another"};
+        r.push_back(row);
+        const std::string text = io::batch_report(r, ReportFormat::Text, "9.9");
+        // mass and height vary (the sweep point of row 2, the height of row 4); ρ does not.
+        CHECK(has(text, "mass [t]  height [m]  peak force"));
+        CHECK_FALSE(has(text, "density [kg/m³]"));
+        CHECK(has(text, "japan-manual [kN]"));
+        CHECK_FALSE(has(text, "hertz [kN]"));
+        // The formulas take v0 (28 m/s in the fixture): H = v0²/(2 g).
+        const double japan = core::japan_manual_force(
+            2000.0, 28.0 * 28.0 / (2.0 * units::standard_gravity), 1.0e6, 1.0);
+        CHECK(has(text, fmt::format("{:.1f}", units::to_kN(japan))));
+        CHECK(has(text, "penetration beyond the cushion; another"));
+        const std::string csv = io::batch_report(r, ReportFormat::Csv, "9.9");
+        CHECK(has(csv, io::format_exact(japan, "japan-manual_peak_force_N") + ",,,,,true,"
+                       "penetration beyond the cushion; another,ok,\n"));
     }
 
     TEST_CASE("batch JSON: every result after the status, a failed row carries its error") {
@@ -122,7 +157,7 @@ TEST_SUITE("io/study_report") {
         CHECK(has(json, "\"rows_total\": 3,\n  \"rows_failed\": 1,"));
         CHECK(
             has(json,
-                "\"sweep\": [],\n      \"status\": \"ok\",\n      \"peak_force_N\": 3707120.94,"));
+                "\"edge_radius_m\": 0,\n      \"status\": \"ok\",\n      \"peak_force_N\": 3707120.94,"));
         CHECK(has(
             json,
             "\"parameter\": \"mass\",\n          \"value\": 1500,\n          \"unit\": \"kg\""));
@@ -142,7 +177,7 @@ TEST_SUITE("io/study_report") {
         unreadable.source = std::make_shared<const studies::BatchCase>(missing);
         unreadable.error = missing.read_error;
         const std::string csv = io::batch_report({unreadable}, ReportFormat::Csv, "9.9");
-        CHECK(has(csv, "\n1,missing.toml,,,,,,,,,,,,,,,,,,,,error,cannot open\n"));
+        CHECK(has(csv, "\n1,missing.toml,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,cannot open\n"));
         CHECK_FALSE(
             has(io::batch_report({unreadable}, ReportFormat::Json, "9.9"), "\"dimension\""));
     }
@@ -166,8 +201,9 @@ TEST_SUITE("io/study_report") {
         const std::string csv =
             io::uncertainty_report(mc_study(), mc_result(), ReportFormat::Csv, "9.9");
         CHECK(csv.rfind("quantity,samples,mean,mean_standard_error,std,std_standard_error,min,max,"
-                        "q5,q5_low,q5_high,"
-                        "q50,q50_low,q50_high\npeak_force_N,1000,3700000,",
+                        "kurtosis,heavy_tailed,q5,q5_low,q5_high,"
+                        "q50,q50_low,q50_high,count,wilson_low,wilson_high\npeak_force_N,1000,"
+                        "3700000,",
                         0) == 0);
         const std::string json =
             io::uncertainty_report(mc_study(), mc_result(), ReportFormat::Json, "9.9");
@@ -195,6 +231,71 @@ TEST_SUITE("io/study_report") {
         none.uncertainty.reset();
         CHECK_THROWS_AS(io::uncertainty_report(none, mc_result(), ReportFormat::Text, "9.9"),
                         std::invalid_argument);
+    }
+
+    TEST_CASE("Monte Carlo: a heavy-tailed output is flagged and given by its quantiles only") {
+        core::MonteCarloResult r = mc_result();
+        r.penetration.kurtosis = 662.0;
+        r.penetration.heavy_tailed = true;
+        const std::string text = io::uncertainty_report(mc_study(), r, ReportFormat::Text, "9.9");
+        CHECK(has(text, "3700.00 ± 11.71")); // the force is not heavy-tailed
+        CHECK(has(text, "heavy-tailed: quote the quantiles"));
+        CHECK_FALSE(has(text, "0.32000 ± ")); // no mean of the penetration
+        CHECK(has(text, "! penetration at the end of the wave is heavy-tailed (kurtosis 662 > 20)"));
+        CHECK(has(io::uncertainty_report(mc_study(), r, ReportFormat::Json, "9.9"),
+                  "\"kurtosis\": 662,\n      \"heavy_tailed\": true"));
+        CHECK(has(io::uncertainty_report(mc_study(), r, ReportFormat::Csv, "9.9"), "662,true,"));
+    }
+
+    TEST_CASE("Monte Carlo: the probabilities of reaching T/2 and T in every format") {
+        core::MonteCarloResult r = mc_result();
+        r.p_penetration_over_half_thickness = core::wilson_interval(40, 1000, 0.95);
+        r.p_penetration_over_thickness = core::wilson_interval(0, 1000, 0.95);
+        const auto& half = *r.p_penetration_over_half_thickness;
+        const std::string text = io::uncertainty_report(mc_study(), r, ReportFormat::Text, "9.9");
+        CHECK(has(text, "(95 % Wilson intervals)"));
+        CHECK(has(text, fmt::format("penetration S > T/2                                  40  "
+                                    "           4.00     {:.2f}      {:.2f}",
+                                    100.0 * half.low, 100.0 * half.high)));
+        CHECK_FALSE(has(text, "penetrate deeper than the cushion")); // no sample did
+        const std::string md = io::uncertainty_report(mc_study(), r, ReportFormat::Markdown, "9.9");
+        CHECK(has(md, "| penetration S > T (the block reaches the slab) | 0 | 0.00 | 0.00 |"));
+        const std::string json = io::uncertainty_report(mc_study(), r, ReportFormat::Json, "9.9");
+        CHECK(has(json, "\"key\": \"p_penetration_over_thickness\",\n      \"count\": 0,\n      "
+                        "\"probability\": 0,\n      \"interval_low\": 0,"));
+        const std::string csv = io::uncertainty_report(mc_study(), r, ReportFormat::Csv, "9.9");
+        CHECK(has(csv, "\np_penetration_over_half_thickness,1000,0.04,"));
+        CHECK(has(csv, fmt::format(",40,{},{}\n", io::format_exact(half.low, "wilson_low"),
+                                   io::format_exact(half.high, "wilson_high"))));
+        // Without a thickness there is no probability, and no table.
+        CHECK_FALSE(has(io::uncertainty_report(mc_study(), mc_result(), ReportFormat::Text, "9.9"),
+                        "Wilson"));
+    }
+
+    TEST_CASE("Monte Carlo: the samples as CSV, a row per sample with its inputs") {
+        io::Study study = mc_study();
+        study.uncertainty->inputs.inputs.push_back(
+            {core::StudyParameter::Mass, core::Distribution::normal(2000.0, 100.0)});
+        core::MonteCarloResult r = mc_result();
+        r.samples = 2;
+        core::SampleOutput o;
+        o.peak_force = 3.5e6;
+        o.penetration = 0.3;
+        o.first_wave_duration = 0.05;
+        o.inputs = {1990.5};
+        o.wave_speed = 98.3;
+        o.impact_velocity = 28.0;
+        o.thickness = 0.9;
+        r.outputs = {o, o};
+        r.outputs[1].warned = true;
+        const std::string csv = io::uncertainty_samples_csv(study, r);
+        CHECK(csv == "sample,mass_kg,wave_speed_m_s,impact_velocity_m_s,thickness_m,peak_force_N,"
+                     "max_penetration_m,first_wave_duration_s,first_wave_complete,model_warning,"
+                     "extrapolated\n"
+                     "0,1990.5,98.3,28,0.9,3500000,0.3,0.05,true,false,false\n"
+                     "1,1990.5,98.3,28,0.9,3500000,0.3,0.05,true,true,false\n");
+        r.outputs.clear();
+        CHECK_THROWS_AS(io::uncertainty_samples_csv(study, r), std::invalid_argument);
     }
 
 } // TEST_SUITE
