@@ -335,7 +335,8 @@ TransmissionResult simulate_transmission(const ImpactModel& model,
     const double M = model.mass;
     double S = 0.0, v = model.impact_velocity;
     std::vector<double> times, block_forces;
-    times.reserve(steps + 1), block_forces.reserve(steps + 1);
+    if (!settings.peak_only)
+        times.reserve(steps + 1), block_forces.reserve(steps + 1);
     if (settings.keep_waveform)
         r.waveform.reserve(steps + 1);
     double area = -1.0, phi = 0.0, decay = 1.0; // A' of the last step and what follows from it
@@ -357,12 +358,16 @@ TransmissionResult simulate_transmission(const ImpactModel& model,
         const double Nd = std::max(0.0, Ff - Nu);
         down.push(Nd);
         up.push(0.5 * Ft);
-        times.push_back(t);
-        block_forces.push_back(Ff);
+        if (!settings.peak_only)
+            times.push_back(t), block_forces.push_back(Ff);
         if (settings.keep_waveform)
             r.waveform.push_back({t, Ff, Ft, S, v});
         if (Ft > r.peak_transmitted_force)
             r.peak_transmitted_force = Ft, r.time_to_peak_transmitted = t;
+        else if (settings.peak_only && Ft < 0.5 * r.peak_transmitted_force &&
+                 t > std::max(r.time_to_peak_transmitted, first_wave.time_to_peak) +
+                         2.0 * r.travel_time)
+            break;
         // The block: M dv/dt = M g − Z v − 2 N_u, exact over the step for Z, N_u held.
         const double v_old = v;
         if (Ff > 0.0 && Z > 0.0) {
@@ -377,12 +382,14 @@ TransmissionResult simulate_transmission(const ImpactModel& model,
                                    num(units::to_ms(t)) + " ms");
     }
     r.transmitted_to_impact_ratio = r.peak_transmitted_force / first_wave.peak_force;
-    r.spread = load_spread(footprint_half_width(first_wave.projected_area_at_peak, dim), spread,
-                           r.peak_transmitted_force, dim);
-    const SecondWave second = find_second_wave(times, block_forces);
-    r.second_wave_found = second.found;
-    if (second.found)
-        r.second_wave_time = second.time, r.second_wave_peak_force = second.peak_force;
+    if (!settings.peak_only) {
+        r.spread = load_spread(footprint_half_width(first_wave.projected_area_at_peak, dim),
+                               spread, r.peak_transmitted_force, dim);
+        const SecondWave second = find_second_wave(times, block_forces);
+        r.second_wave_found = second.found;
+        if (second.found)
+            r.second_wave_time = second.time, r.second_wave_peak_force = second.peak_force;
+    }
 
     // Validity (docs/slab-load.md): the block must stay off the slab; outside the
     // calibrated ranges the figures are extrapolated and say so.

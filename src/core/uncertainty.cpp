@@ -453,6 +453,7 @@ struct SampleRun {
     SampleOutput output;
     std::uint32_t rejected = 0;    ///< draws refused (outside the physical range) before the kept one
     std::uint32_t below_floor = 0; ///< Vσ draws at or below the floor, redrawn
+    bool reaches_slab = false;     ///< the block reaches the slab: no F_t
 };
 
 /// A draw of `in` within its parameter's physical range (redrawn up to max_attempts).
@@ -561,6 +562,18 @@ SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
                                "): " + e.what());
     }
     SampleOutput& o = run.output;
+    if (settings.transmitted_force && model.thickness > 0.0) {
+        TransmissionSettings ts;
+        ts.keep_waveform = false;
+        ts.peak_only = true; // the statistics need the peak only
+        ts.steps_per_travel = settings.transmission_steps_per_travel;
+        const TransmissionResult t =
+            simulate_transmission(model, r.summary, calibrated_transmission_constants(), ts);
+        if (t.valid)
+            o.peak_transmitted_force = t.peak_transmitted_force;
+        else
+            run.reaches_slab = true;
+    }
     o.peak_force = r.summary.peak_force;
     o.penetration = r.summary.penetration_at_end;
     o.first_wave_duration = r.summary.first_wave_duration;
@@ -585,7 +598,7 @@ MonteCarloResult collect(std::vector<SampleRun> runs, const UncertaintyModel& in
     const auto* reg = inputs.wave_speed_regression ? &*inputs.wave_speed_regression : nullptr;
     res.extrapolation_allowed = reg && reg->allow_extrapolation;
     Fnv1a h;
-    std::vector<double> force(n), pen(n), dur(n);
+    std::vector<double> force(n), pen(n), dur(n), transmitted;
     std::size_t over_half = 0, over_full = 0;
     bool thickness_given = n > 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -596,6 +609,11 @@ MonteCarloResult collect(std::vector<SampleRun> runs, const UncertaintyModel& in
         h.add(force[i]);
         h.add(pen[i]);
         h.add(dur[i]);
+        if (o.peak_transmitted_force) {
+            transmitted.push_back(*o.peak_transmitted_force);
+            h.add(*o.peak_transmitted_force);
+        }
+        res.samples_reaching_slab += runs[i].reaches_slab;
         res.rejected_draws += runs[i].rejected;
         res.wave_speed_below_floor += runs[i].below_floor;
         res.incomplete_waves += !o.first_wave_complete;
@@ -622,6 +640,9 @@ MonteCarloResult collect(std::vector<SampleRun> runs, const UncertaintyModel& in
     res.penetration = summarize(std::move(pen), settings.probabilities, settings.confidence);
     res.first_wave_duration =
         summarize(std::move(dur), settings.probabilities, settings.confidence);
+    if (transmitted.size() >= 2)
+        res.peak_transmitted_force =
+            summarize(std::move(transmitted), settings.probabilities, settings.confidence);
     if (settings.keep_samples) {
         res.outputs.reserve(n);
         for (SampleRun& r : runs)

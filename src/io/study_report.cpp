@@ -337,11 +337,16 @@ struct Quantity {
 };
 
 std::vector<Quantity> quantities(const core::MonteCarloResult& r, core::Dimension dim) {
-    return {{"peak_force_N", "peak force", &r.peak_force, u::to_kN, force_unit(dim), 1},
-            {"max_penetration_m", "penetration at the end of the wave", &r.penetration, nullptr,
-             "m", 4},
-            {"first_wave_duration_s", "first-wave duration", &r.first_wave_duration, u::to_ms, "ms",
-             3}};
+    std::vector<Quantity> q = {
+        {"peak_force_N", "peak force", &r.peak_force, u::to_kN, force_unit(dim), 1},
+        {"max_penetration_m", "penetration at the end of the wave", &r.penetration, nullptr, "m",
+         4},
+        {"first_wave_duration_s", "first-wave duration", &r.first_wave_duration, u::to_ms, "ms",
+         3}};
+    if (r.peak_transmitted_force) // the load on the slab, over the samples that have one
+        q.push_back({"peak_transmitted_force_N", "force on the slab F_t", &*r.peak_transmitted_force,
+                     u::to_kN, force_unit(dim), 1});
+    return q;
 }
 
 // The events whose probability the report gives (one table: add a row here).
@@ -430,7 +435,7 @@ report::Object results_object(const core::MonteCarloResult& r, core::Dimension d
 report::Table statistics_table(const core::MonteCarloResult& r, core::Dimension dim,
                                double confidence) {
     const auto qs = quantities(r, dim);
-    report::Table t{"",         "Results (first wave)", {text_column("statistic", "")}, {}, {},
+    report::Table t{"",         "Results (first wave, and the force on the slab F_t when T is given)", {text_column("statistic", "")}, {}, {},
                     show::human};
     for (const auto& q : qs)
         t.columns.push_back(text_column(fmt::format("{} [{}]", q.label, q.unit), ""));
@@ -559,6 +564,8 @@ report::Record sample_counts(const core::MonteCarloResult& r) {
         .add(text_column("samples with the density measure outside the regression's data",
                          "extrapolated_predictor"),
              count(r.extrapolated_predictor))
+        .add(text_column("samples whose block reaches the slab (no F_t)", "samples_reaching_slab"),
+             count(r.samples_reaching_slab))
         .add(text_column("fingerprint of all samples (FNV-1a, same for any thread count)",
                          "fingerprint"),
              Cell::text(fmt::format("{:016x}", r.fingerprint)));
@@ -590,6 +597,11 @@ std::vector<std::string> uncertainty_warnings(const core::MonteCarloResult& r,
                                   "the block reaches the slab, outside the model",
                                   r.p_penetration_over_thickness->count,
                                   share(r.p_penetration_over_thickness->count)));
+    if (r.peak_transmitted_force && r.samples_reaching_slab > 0)
+        out.push_back(fmt::format("the force on the slab F_t is over the {} samples whose block "
+                                  "stays off the slab; {} ({} %) reach it and have none",
+                                  r.peak_transmitted_force->count, r.samples_reaching_slab,
+                                  share(r.samples_reaching_slab)));
     if (r.incomplete_waves > 0)
         out.push_back(fmt::format("{} samples ({} %) did not end their first wave",
                                   r.incomplete_waves, share(r.incomplete_waves)));
@@ -688,7 +700,7 @@ std::string uncertainty_samples_csv(const Study& study, const core::MonteCarloRe
         t.columns.push_back(quantity("", "", reg->predictor_name + "_percent", 6));
     // The model's values of the sample (drawn or the case's), then its outputs.
     for (const char* k : {"wave_speed_m_s", "impact_velocity_m_s", "thickness_m", "peak_force_N",
-                          "max_penetration_m", "first_wave_duration_s"})
+                          "max_penetration_m", "first_wave_duration_s", "peak_transmitted_force_N"})
         t.columns.push_back(quantity("", "", k, 6));
     for (const char* k : {"first_wave_complete", "model_warning", "extrapolated"})
         t.columns.push_back(text_column("", k));
@@ -702,6 +714,7 @@ std::string uncertainty_samples_csv(const Study& study, const core::MonteCarloRe
         for (const double x : {o.wave_speed, o.impact_velocity, o.thickness, o.peak_force,
                                o.penetration, o.first_wave_duration})
             cells.push_back(Cell::number(x));
+        cells.push_back(Cell::number(o.peak_transmitted_force)); // empty: none (no T, or the slab)
         for (const bool b : {o.first_wave_complete, o.warned, o.extrapolated})
             cells.push_back(Cell::flag(b));
         t.add_row(std::move(cells));

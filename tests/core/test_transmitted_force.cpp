@@ -168,6 +168,40 @@ TEST_SUITE("core/transmitted_force") {
         CHECK(r.second_wave_peak_force < first_wave(m).peak_force);
     }
 
+    TEST_CASE("peak only (Monte Carlo): the same peak of F_t and time as the full run") {
+        const core::TransmissionConstants k = core::calibrated_transmission_constants();
+        int compared = 0;
+        for (const core::Dimension dim :
+             {core::Dimension::Plane2D, core::Dimension::Axisymmetric3D})
+            for (const bool cap : {false, true})
+                for (const double mass : {300.0, 2000.0, 8000.0})
+                    for (const double v0 : {5.0, 14.0, 28.0})
+                        for (const double T : {0.5, 0.9, 1.5}) {
+                            core::ImpactModel m = test::paper_scene(
+                                cap ? core::BlockProfile::capped_cylinder(1.0, 0.8, 0.175)
+                                    : core::BlockProfile::flat(1.0, 0.025),
+                                true);
+                            m.block.dimension = dim;
+                            m.mass = mass;
+                            m.impact_velocity = v0;
+                            m.thickness = T;
+                            const core::ImpactSummary fw = first_wave(m);
+                            core::TransmissionSettings full, quick;
+                            full.keep_waveform = quick.keep_waveform = false;
+                            quick.peak_only = true;
+                            const auto a = core::simulate_transmission(m, fw, k, full);
+                            const auto b = core::simulate_transmission(m, fw, k, quick);
+                            CAPTURE(mass);
+                            CAPTURE(v0);
+                            CAPTURE(T);
+                            CAPTURE(cap);
+                            CHECK(b.peak_transmitted_force == a.peak_transmitted_force);
+                            CHECK(b.time_to_peak_transmitted == a.time_to_peak_transmitted);
+                            ++compared;
+                        }
+        CHECK(compared == 108);
+    }
+
     TEST_CASE("find_second_wave: the DEM's rule on a sampled force") {
         //            peak  trough (confirmed by +10 %)  second peak, then the fall
         const std::vector<double> t = {0, 1, 2, 3, 4, 5, 6, 7, 8};

@@ -317,6 +317,51 @@ TEST_SUITE("uncertainty") {
         CHECK(run_monte_carlo(m, shape, SolverSettings{}, u, s).fingerprint != one.fingerprint);
     }
 
+    TEST_CASE("Monte Carlo of the force on the slab: linear in v0 without gravity, so k_t v0 per sample") {
+        ImpactModel m = flat_without_gravity();
+        m.thickness = 0.9;
+        UncertaintyModel u;
+        u.inputs.push_back({StudyParameter::Velocity, Distribution::normal(28.0, 1.5)});
+        MonteCarloSettings s;
+        s.samples = 2000;
+        s.seed = 7;
+        s.keep_samples = true;
+        const auto r = run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s);
+        REQUIRE(r.peak_transmitted_force.has_value());
+        CHECK(r.peak_transmitted_force->count == s.samples);
+        CHECK(r.samples_reaching_slab == 0);
+        // F_t at v0 = 1 m/s with the Monte Carlo's step: every sample is that times its v0.
+        ImpactModel unit = m;
+        unit.impact_velocity = 1.0;
+        TransmissionSettings ts;
+        ts.steps_per_travel = s.transmission_steps_per_travel;
+        const double k_t = simulate_transmission(unit, simulate_impact(unit, SolverSettings{}).summary,
+                                                 calibrated_transmission_constants(), ts)
+                               .peak_transmitted_force;
+        bool proportional = true;
+        for (const SampleOutput& o : r.outputs)
+            proportional = proportional && o.peak_transmitted_force &&
+                           std::fabs(*o.peak_transmitted_force / (k_t * o.impact_velocity) - 1.0) < 1e-6;
+        CHECK(proportional);
+        const double nd = static_cast<double>(s.samples);
+        CHECK(std::fabs(r.peak_transmitted_force->mean - k_t * 28.0) < 4.0 * k_t * 1.5 / std::sqrt(nd));
+        // Off: no statistics of F_t.
+        s.transmitted_force = false;
+        CHECK_FALSE(run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s).peak_transmitted_force);
+    }
+
+    TEST_CASE("Monte Carlo of the force on the slab: samples whose block reaches the slab have none") {
+        ImpactModel m = flat_without_gravity();
+        m.thickness = 0.05; // the penetration is about 0.26 m
+        UncertaintyModel u;
+        u.inputs.push_back({StudyParameter::Velocity, Distribution::normal(28.0, 1.5)});
+        MonteCarloSettings s;
+        s.samples = 500;
+        const auto r = run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s);
+        CHECK_FALSE(r.peak_transmitted_force.has_value());
+        CHECK(r.samples_reaching_slab == s.samples);
+    }
+
     TEST_CASE("draws outside the physical range are redrawn and counted (truncation)") {
         const ImpactModel m = flat_without_gravity();
         UncertaintyModel u;

@@ -288,12 +288,13 @@ TEST_SUITE("io/study_report") {
         o.thickness = 0.9;
         r.outputs = {o, o};
         r.outputs[1].warned = true;
+        r.outputs[1].peak_transmitted_force = 6.0e6; // the first has none (e.g. on the slab)
         const std::string csv = io::uncertainty_samples_csv(study, r);
         CHECK(csv == "sample,mass_kg,wave_speed_m_s,impact_velocity_m_s,thickness_m,peak_force_N,"
-                     "max_penetration_m,first_wave_duration_s,first_wave_complete,model_warning,"
-                     "extrapolated\n"
-                     "0,1990.5,98.3,28,0.9,3500000,0.3,0.05,true,false,false\n"
-                     "1,1990.5,98.3,28,0.9,3500000,0.3,0.05,true,true,false\n");
+                     "max_penetration_m,first_wave_duration_s,peak_transmitted_force_N,"
+                     "first_wave_complete,model_warning,extrapolated\n"
+                     "0,1990.5,98.3,28,0.9,3500000,0.3,0.05,,true,false,false\n"
+                     "1,1990.5,98.3,28,0.9,3500000,0.3,0.05,6000000,true,true,false\n");
         r.outputs.clear();
         CHECK_THROWS_AS(io::uncertainty_samples_csv(study, r), std::invalid_argument);
     }

@@ -51,6 +51,10 @@ struct TransmissionSettings {
     double round_trips_after_first_wave = 2.0; ///< run on for this many 2τ after it [-]
     long max_steps = 2'000'000;     ///< bound on the steps (a longer run is refused)
     bool keep_waveform = true;      ///< store the samples (off in Monte Carlo)
+    /// Only the peak of F_t and its time (Monte Carlo): no load spread, no second wave, and
+    /// the run stops once F_t has fallen below half its peak 2τ after both the peak of F_t
+    /// and the first wave's peak (the same peak as the full run: tests).
+    bool peak_only = false;
 };
 
 /// One instant of the coupled run. 2D values are per metre of depth.

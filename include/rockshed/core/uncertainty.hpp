@@ -11,6 +11,7 @@
 // differ between standard libraries.
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/core/study_parameters.hpp"
+#include "rockshed/core/transmitted_force.hpp"
 #include "rockshed/core/wave_speed_regression.hpp"
 
 #include <cstdint>
@@ -124,6 +125,12 @@ struct MonteCarloSettings {
     double confidence = 0.95;    ///< level of the quantiles' intervals
     std::vector<double> probabilities{0.05, 0.50, 0.95, 0.99}; ///< quantiles to report
     bool keep_samples = false; ///< return every sample's outputs (tests, CSV dumps)
+    /// The load on the slab of every sample when the case gives T (docs/model.md), with
+    /// `transmission_steps_per_travel` steps per travel time: 30 keeps 1e6 samples within
+    /// 10 s on 2 cores, with the peak F_t within 1.6 % of a ten times finer step
+    /// (bench/results/model.md); the single run uses 60.
+    bool transmitted_force = true;
+    double transmission_steps_per_travel = 30.0;
 };
 
 /// A p-quantile with a distribution-free confidence interval from order statistics:
@@ -176,6 +183,9 @@ struct SampleOutput {
     double peak_force = 0.0;          ///< [N | N/m]
     double penetration = 0.0;         ///< at the end of the first wave [m]
     double first_wave_duration = 0.0; ///< [s]
+    /// The peak force on the slab F_t [N | N/m]; absent without T or when the block
+    /// reaches the slab (then no F_t is a result).
+    std::optional<double> peak_transmitted_force;
     std::vector<double> inputs;       ///< the drawn inputs, SI, in UncertaintyModel::inputs order
     std::optional<double> predictor;  ///< the regression's x [%], if Vσ came from it
     double wave_speed = 0.0;          ///< Vσ the sample ran with [m/s]
@@ -192,6 +202,9 @@ struct MonteCarloResult {
     SampleStatistics peak_force;
     SampleStatistics penetration;
     SampleStatistics first_wave_duration;
+    /// F_t over the samples that have one (count = those samples), when any has one.
+    std::optional<SampleStatistics> peak_transmitted_force;
+    std::size_t samples_reaching_slab = 0;  ///< samples whose block reaches the slab: no F_t
     std::size_t rejected_draws = 0;         ///< draws outside an input's physical range, redrawn
     std::size_t incomplete_waves = 0;       ///< samples whose first wave did not end
     std::size_t samples_with_warnings = 0;  ///< samples whose run carried a model warning
