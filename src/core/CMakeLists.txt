@@ -5,6 +5,7 @@ find_package(Threads REQUIRED)
 add_library(rockshed_core STATIC
   # the model and its inputs
   geometry.cpp
+  postures.cpp
   impact_model.cpp
   adaptive_integrator.cpp
   wave_speed_regression.cpp

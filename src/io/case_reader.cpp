@@ -2,6 +2,7 @@
 #include "rockshed/io/case.hpp"
 
 #include "rockshed/core/error.hpp"
+#include "rockshed/core/postures.hpp"
 #include "rockshed/core/units.hpp"
 #include "rockshed/io/case_file.hpp"
 #include "rockshed/io/cushion_sources.hpp"
@@ -137,7 +138,24 @@ Case read_case(const CaseDocument& doc) {
     TableReader block = root.table("block");
     c.model.mass = block.number("mass");
     c.model.block.dimension = read_dimension(block);
-    c.shape = read_shape(block);
+    if (block.optional_one_of("posture").value_or("given") == "envelope") {
+        // A natural block of unknown shape: its postures are evaluated by compare and
+        // report; every other command runs the sphere of its volume.
+        if (block.has("shape"))
+            throw block.error("shape", "posture = \"envelope\" derives the block's shapes from "
+                                       "its mass and rock_density: remove shape and its keys");
+        if (c.model.block.dimension != core::Dimension::Axisymmetric3D)
+            throw block.error("posture", "\"envelope\" is for a 3D block (dimension = \"3d\"): a "
+                                         "2D block has no corner");
+        c.rock_density = block.number("rock_density");
+        c.shape = in_table(block, [&] {
+            return core::posture_shape(core::Posture::Sphere, c.model.mass, *c.rock_density);
+        });
+    } else {
+        if (block.has("rock_density"))
+            throw block.error("rock_density", "applies to posture = \"envelope\" only");
+        c.shape = read_shape(block);
+    }
     c.model.block.profile = in_table(block, [&] { return core::make_profile(c.shape); });
     block.finish();
 

@@ -112,7 +112,14 @@ std::vector<TableSpec> model_tables() {
              choice("dimension", {"2d", "3d"},
                     "2d: plane strain, per metre of depth; 3d: axisymmetric", Need::Required),
              choice("shape", keywords(core::shape_table()),
-                    "shape of the lower surface (`rockshed list shapes`)", Need::Required),
+                    "shape of the lower surface (`rockshed list shapes`); required unless "
+                    "posture = \"envelope\"",
+                    cond),
+             choice("posture", {"given", "envelope"},
+                    "given: the shape as written (default); envelope: a natural block of "
+                    "mass and rock_density as a sphere, a flat face and a corner (docs/model.md)"),
+             number("rock_density", Quantity::Density, Range::positive(),
+                    "posture envelope: density of the rock", cond),
              shape_key(StudyParameter::Diameter, "block diameter (2D: width) D", cond),
              shape_key(StudyParameter::EdgeRadius, "rounding of the flat base's edge",
                        Need::Optional),

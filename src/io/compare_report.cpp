@@ -1,10 +1,13 @@
 #include "rockshed/io/compare_report.hpp"
 
+#include "rockshed/core/postures.hpp"
 #include "rockshed/core/units.hpp"
 #include "rockshed/io/report.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+
+#include <algorithm>
 
 namespace rockshed::io {
 
@@ -21,6 +24,39 @@ double block_diameter(const Case& c) {
 
 std::string velocity_origin(const Case& c) {
     return c.fall_height ? "[impact] height, v = √(2 g H)" : "[impact] velocity";
+}
+
+// "hemisphere: D = 1.533 m" — the equivalent shape for a reader.
+std::string describe_posture_shape(const core::ShapeParameters& p) {
+    const std::string d = format_number(p.diameter, 3, "posture diameter");
+    if (p.kind == core::ShapeKind::Cone)
+        return fmt::format("cone: D = {} m, apex angle {}°", d,
+                           format_number(units::rad_to_deg(p.apex_angle), 2, "apex angle"));
+    return fmt::format("{}: D = {} m", core::shape_entry(p.kind).keyword, d);
+}
+
+// The model on each posture's equivalent shape, the case's cushion and solver.
+std::vector<PostureRow> evaluate_postures(const Case& c) {
+    std::vector<PostureRow> rows;
+    for (const auto& e : core::posture_table()) {
+        PostureRow row;
+        row.keyword = std::string(e.keyword);
+        row.name = std::string(e.name);
+        row.equivalence = std::string(e.equivalence);
+        row.parameters = core::posture_shape(e.kind, c.model.mass, *c.rock_density);
+        row.shape = describe_posture_shape(row.parameters);
+        core::ImpactModel m = c.model;
+        m.block.profile = core::make_profile(row.parameters);
+        const core::ImpactResult result = core::simulate_impact(m, c.solver);
+        row.peak_force = result.summary.peak_force;
+        row.penetration = result.summary.penetration_at_end;
+        rows.push_back(std::move(row));
+    }
+    const auto top = std::max_element(rows.begin(), rows.end(), [](const auto& a, const auto& b) {
+        return a.peak_force < b.peak_force;
+    });
+    top->governing = true;
+    return rows;
 }
 
 } // namespace
@@ -118,6 +154,11 @@ CompareReport build_compare_report(const Case& c, const core::ImpactResult& mode
 
     if (c.model.thickness > 0.0)
         r.thickness = c.model.thickness;
+    if (c.rock_density) {
+        r.block_mass = c.model.mass;
+        r.rock_density = c.rock_density;
+        r.postures = evaluate_postures(c);
+    }
     r.notes.push_back(
         "The design formulas give the maximum impact force on the block, not the force on the slab "
         "(measured slab/block ratios are about 1 to 2).");
@@ -230,6 +271,46 @@ report::Table formulas_table(const CompareReport& r) {
     return t;
 }
 
+// The postures of a natural block, the governing one marked.
+report::Table postures_table(const CompareReport& r) {
+    report::Table t{"postures",
+                    fmt::format("Block postures: a natural block of M = {} t, ρ_rock = {} kg/m³ "
+                                "(the model on each equivalent shape, docs/model.md)",
+                                format_significant(units::to_t(r.block_mass.value_or(0.0)), 4),
+                                format_significant(r.rock_density.value_or(0.0), 4)),
+                    {text_column("posture", "posture"), text_column("equivalent shape", "shape"),
+                     text_column("", "shape_keyword", show::json),
+                     quantity("", "", "diameter_m", 4, nullptr, show::json),
+                     quantity("peak force", "kN", "peak_force_N", 1, units::to_kN),
+                     quantity("penetration", "m", "penetration_m", 3),
+                     text_column("governing", "governing")},
+                    {},
+                    {},
+                    show::human | show::json};
+    for (const auto& p : r.postures)
+        t.add_row({Cell::text(p.name), Cell::text(p.shape),
+                   Cell::text(std::string(core::shape_entry(p.parameters.kind).keyword)),
+                   Cell::number(p.parameters.diameter), Cell::number(p.peak_force),
+                   Cell::number(p.penetration), Cell::flag(p.governing)});
+    return t;
+}
+
+// "governing: flat face, 21 000 kN; range 5 900 – 21 000 kN (× 3.5 between postures)".
+report::Record posture_range(const CompareReport& r) {
+    const auto [lo, hi] = std::minmax_element(
+        r.postures.begin(), r.postures.end(),
+        [](const auto& a, const auto& b) { return a.peak_force < b.peak_force; });
+    report::Record rec{"Range over the postures", {}, show::human | show::json};
+    rec.add(text_column("governing posture", "governing_posture"), Cell::text(hi->name))
+        .add(quantity("governing peak force", "kN", "governing_peak_force_N", 1, units::to_kN),
+             Cell::number(hi->peak_force))
+        .add(quantity("smallest peak force", "kN", "smallest_peak_force_N", 1, units::to_kN),
+             Cell::number(lo->peak_force))
+        .add(quantity("ratio largest / smallest", "", "posture_force_ratio", 2),
+             Cell::number(hi->peak_force / lo->peak_force));
+    return rec;
+}
+
 } // namespace
 
 std::vector<std::string> penetration_warnings(const CompareReport& r) {
@@ -242,6 +323,13 @@ std::vector<std::string> penetration_warnings(const CompareReport& r) {
                 "{}: penetration {} m exceeds the cushion thickness T = {} m: the block reaches "
                 "the slab, outside what the method covers",
                 row.method, format_number(*row.penetration, 3, "penetration"),
+                format_number(*r.thickness, 3, "thickness")));
+    for (const auto& p : r.postures)
+        if (p.penetration > *r.thickness)
+            out.push_back(fmt::format(
+                "seed paper model, posture {}: penetration {} m exceeds the cushion thickness T = "
+                "{} m: the block reaches the slab, outside what the model covers",
+                p.name, format_number(p.penetration, 3, "penetration"),
                 format_number(*r.thickness, 3, "thickness")));
     return out;
 }
@@ -257,6 +345,10 @@ report::Document compare_document(const CompareReport& r) {
     doc.add(head);
     doc.add(methods_table(r));
     doc.add(formulas_table(r));
+    if (!r.postures.empty()) {
+        doc.add(postures_table(r));
+        doc.add(posture_range(r));
+    }
     doc.add(report::warnings_list(penetration_warnings(r)));
     doc.add(report::notes_list(r.notes));
     return doc;

@@ -382,6 +382,12 @@ std::string html_report(const HtmlReportInputs& in) {
         h += "<h2>Design formulas side by side</h2>\n" + html_part(part_of(*cmp, "methods")) +
              "<h3>Equations and sources</h3>\n" + html_part(part_of(*cmp, "formulas")) +
              html_part(part_of(*cmp, "notes"));
+    if (cmp && !in.compare->postures.empty()) {
+        const auto& postures = std::get<report::Table>(part_of(*cmp, "postures").part);
+        h += "<h2>" + html_escape(postures.caption) + "</h2>\n" +
+             html_part(part_of(*cmp, "postures"), "posture-") +
+             html_part(part_of(*cmp, "Range over the postures"), "posture-");
+    }
 
     for (std::size_t i = 0; i < in.sections.size(); ++i) {
         report::check_finite(in.sections[i].document);

@@ -107,6 +107,7 @@ if(CHROMIUM_EXECUTABLE)
   rockshed_report_test(standard_2t_weight_3d 2 "σ = ρ Vσ v, F = σ A'")
   rockshed_report_test(compare_standard_2t_weight 2 "P = 2.108 .m g...2/3.*Japan Road Association, Rockfall Countermeasures Manual")
   rockshed_report_test(sweep_type2_mass_height 2 "<h2>Parameter sweep ..sweep..</h2>.*mass = 4000 kg, height = 50 m")
+  rockshed_report_test(compare_natural_block_envelope 2 "<h2>Block postures: a natural block of M = 10 t.*flat face.*governing posture")
   rockshed_report_test(uncertainty_standard_2t_weight 1 "<h2>Monte Carlo ..uncertainty..</h2>.*99 % quantile .95 % interval.*penetration S &gt; T .the block reaches the slab.")
 else()
   message(STATUS "chromium not found: the browser test of `rockshed report` is not registered")
@@ -125,6 +126,14 @@ add_test(NAME "cli: report flags every method whose penetration exceeds the cush
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties("cli: report flags every method whose penetration exceeds the cushion" PROPERTIES
   PASS_REGULAR_EXPRESSION "<h2>Warnings</h2>.*<li class=\"warning\">General Hertz contact: penetration 0\\.273 m exceeds the cushion thickness T = 0\\.250 m.*<li class=\"warning\">Chinese tunnel-manual method: penetration 0\\.325 m exceeds.*<figure")
+
+add_test(NAME "example: compare a natural block as a sphere, a flat face and a corner"
+         COMMAND rockshed compare ${EXAMPLES}/compare_natural_block_envelope.toml)
+set_tests_properties("example: compare a natural block as a sphere, a flat face and a corner" PROPERTIES
+  PASS_REGULAR_EXPRESSION "Block postures: a natural block of M = 10 t, ρ_rock = 2700 kg/m³[^\n]*\n[^\n]*\n  rounded side \\(sphere\\) +hemisphere: D = 1\\.920 m +[0-9.]+ +[0-9.]+ +no\n  flat face +flat: D = 1\\.746 m +[0-9.]+ +[0-9.]+ +yes\n  corner +cone: D = 1\\.990 m, apex angle 84\\.57° +[0-9.]+ +[0-9.]+ +no\n.*governing posture +flat face\n  governing peak force +[0-9.]+ kN\n  smallest peak force +[0-9.]+ kN\n  ratio largest / smallest +[0-9.]+")
+rockshed_expect_failure("cli: posture envelope on a 2D block is refused"
+  "\\[block\\] posture: \"envelope\" is for a 3D block"
+  COMMAND sh -c "sed 's/dimension = \"3d\"/dimension = \"2d\"/' ${EXAMPLES}/compare_natural_block_envelope.toml > ${CMAKE_CURRENT_BINARY_DIR}/natural_2d.toml && $<TARGET_FILE:rockshed> compare ${CMAKE_CURRENT_BINARY_DIR}/natural_2d.toml")
 
 add_test(NAME "cli: compare --plot draws the peak forces"
          COMMAND sh -c "rm -f cmp.svg && $<TARGET_FILE:rockshed> compare ${EXAMPLES}/compare_standard_2t_weight.toml --plot cmp.svg >/dev/null && grep -c '<svg' cmp.svg"

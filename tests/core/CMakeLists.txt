@@ -3,6 +3,7 @@
 rockshed_add_test_suite(test_core
   SOURCES
     test_geometry.cpp
+    test_postures.cpp
     test_impact_model.cpp
     test_adaptive_integrator.cpp
     test_wave_speed_regression.cpp

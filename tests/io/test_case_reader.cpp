@@ -74,7 +74,8 @@ TEST_SUITE("io/case_reader") {
         CHECK_THROWS_WITH_AS(
             read_case_string(with(block_cap + "diamter = 2.0\n"), "c.toml"),
             "c.toml:8: [block] diamter: unknown key; did you mean \"diameter\"? (known keys here: "
-            "mass, dimension, shape, diameter, edge_radius, cap_radius, cap_height, apex_angle, "
+            "mass, dimension, shape, posture, rock_density, diameter, edge_radius, cap_radius, "
+            "cap_height, apex_angle, "
             "points)",
             InputError);
         CHECK_THROWS_WITH_AS(
@@ -230,4 +231,35 @@ points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
         }
     }
 
+
+    TEST_CASE("posture envelope: a natural block of mass and rock density, the sphere as its base") {
+        const std::string natural = "[block]\nmass = 10000.0\ndimension = \"3d\"\nposture = "
+                                    "\"envelope\"\nrock_density = 2700.0\n";
+        const Case c = read_case_string(with(natural), "n.toml");
+        REQUIRE(c.rock_density.has_value());
+        CHECK(*c.rock_density == 2700.0);
+        CHECK(c.shape.kind == rockshed::core::ShapeKind::Hemisphere);
+        CHECK(c.shape.diameter ==
+              Approx(std::cbrt(6.0 * 10000.0 / 2700.0 / rockshed::units::pi)).epsilon(1e-14));
+        CHECK_FALSE(read_case_string(with(block_cap), "c.toml").rock_density.has_value());
+        auto error_of = [](const std::string& text) {
+            try {
+                read_case_string(text, "n.toml");
+            } catch (const rockshed::io::InputError& e) {
+                return std::string(e.what());
+            }
+            return std::string("no error");
+        };
+        CHECK(error_of(with(natural + "shape = \"flat\"\n")) ==
+              "n.toml:6: [block] shape: posture = \"envelope\" derives the block's shapes from its "
+              "mass and rock_density: remove shape and its keys");
+        CHECK(error_of(with("[block]\nmass = 100.0\ndimension = \"2d\"\nposture = \"envelope\"\n"
+                            "rock_density = 2700.0\n")) ==
+              "n.toml:4: [block] posture: \"envelope\" is for a 3D block (dimension = \"3d\"): a 2D "
+              "block has no corner");
+        CHECK(error_of(with(block_cap + "rock_density = 2700.0\n")) ==
+              "n.toml:8: [block] rock_density: applies to posture = \"envelope\" only");
+        CHECK(error_of(with("[block]\nmass = 10000.0\ndimension = \"3d\"\nposture = \"envelope\"\n"))
+                  .find("[block] rock_density: missing") != std::string::npos);
+    }
 } // TEST_SUITE

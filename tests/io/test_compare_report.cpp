@@ -4,6 +4,9 @@
 
 #include "report_fixtures.hpp"
 #include "rockshed/core/units.hpp"
+#include "rockshed/io/case.hpp"
+
+#include <fmt/format.h>
 
 #include <doctest/doctest.h>
 
@@ -190,5 +193,51 @@ TEST_SUITE("io/compare_report") {
         CHECK(has(format_compare_report(cmp, ReportFormat::Json), "\"warnings\": [\n    \"" + w[0]));
         cmp.thickness = 0.2;
         CHECK(penetration_warnings(cmp).empty());
+    }
+
+    TEST_CASE("compare: the postures of a natural block, the governing force and the range") {
+        const Case c = read_case_string(R"([block]
+mass = 10000.0
+dimension = "3d"
+posture = "envelope"
+rock_density = 2700.0
+[impact]
+height = 20.0
+[cushion]
+density = 1700.0
+thickness = 0.5
+wave_speed = 350.0
+)",
+                                        "n.toml");
+        const auto model = rockshed::core::simulate_impact(c.model, c.solver);
+        const CompareReport r = build_compare_report(c, model);
+        REQUIRE(r.postures.size() == 3);
+        // Each posture is the model on its equivalent shape; the sphere is the case's own.
+        CHECK(r.postures[0].keyword == "sphere");
+        CHECK(r.postures[0].peak_force == model.summary.peak_force);
+        for (const auto& p : r.postures) {
+            rockshed::core::ImpactModel m = c.model;
+            m.block.profile = rockshed::core::make_profile(p.parameters);
+            CHECK(p.peak_force == rockshed::core::simulate_impact(m, c.solver).summary.peak_force);
+        }
+        // A flat face engages its whole area at once: the largest force; a corner the smallest.
+        CHECK(r.postures[1].governing);
+        CHECK_FALSE(r.postures[0].governing);
+        CHECK(r.postures[2].peak_force < r.postures[0].peak_force);
+        const std::string text = format_compare_report(r, ReportFormat::Text);
+        CHECK(has(text, "Block postures: a natural block of M = 10 t, ρ_rock = 2700 kg/m³"));
+        CHECK(has(text, "cone: D = 1.990 m, apex angle 84.57°"));
+        CHECK(has(text, "governing posture         flat face"));
+        const auto ratio_at = text.find("ratio largest / smallest");
+        REQUIRE(ratio_at != std::string::npos);
+        const std::string ratio_line = text.substr(ratio_at, text.find('\n', ratio_at) - ratio_at);
+        CHECK(ratio_line.substr(ratio_line.find_last_of(' ') + 1) ==
+              fmt::format("{:.2f}", r.postures[1].peak_force / r.postures[2].peak_force));
+        // The corner goes deeper than T = 0.5 m: warned.
+        CHECK(r.postures[2].penetration > 0.5);
+        CHECK(has(text, "! seed paper model, posture corner: penetration"));
+        const std::string json = format_compare_report(r, ReportFormat::Json);
+        CHECK(has(json, "\"postures\": ["));
+        CHECK(has(json, "\"governing_posture\": \"flat face\""));
     }
 } // TEST_SUITE

@@ -31,7 +31,9 @@ struct WaveSpeedSource {
 struct Case {
     std::string file;                  ///< path of the case file
     std::string title;                 ///< optional [case] title
-    core::ShapeParameters shape;       ///< [block] shape and its parameters
+    core::ShapeParameters shape;       ///< [block] shape and its parameters (posture
+                                       ///< "envelope": the sphere of the block's volume)
+    std::optional<double> rock_density; ///< [kg/m³] [block] posture = "envelope" only
     core::ImpactModel model;           ///< block, impact and cushion in SI
     std::string material;              ///< [cushion] material: "sand" | "gravel" | "other"
     std::optional<double> fall_height; ///< [impact] height [m], if given instead of velocity

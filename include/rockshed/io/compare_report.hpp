@@ -30,12 +30,28 @@ struct CompareRow {
     std::string source = {};   ///< document and clause
 };
 
+/// One posture of a natural block ([block] posture = "envelope"): the model on its
+/// equivalent shape (core/postures.hpp).
+struct PostureRow {
+    std::string keyword;     ///< "sphere" | "flat-face" | "corner"
+    std::string name;        ///< human name
+    std::string shape;       ///< the equivalent shape with its dimensions, for a reader
+    std::string equivalence; ///< how the shape is derived
+    core::ShapeParameters parameters;
+    double peak_force = 0.0;  ///< [N] the model's
+    double penetration = 0.0; ///< [m] at the end of the first wave
+    bool governing = false;   ///< the largest peak force of the postures
+};
+
 struct CompareReport {
     std::string case_file;
     std::string title;
     core::Dimension dimension = core::Dimension::Axisymmetric3D;
     std::vector<CompareRow> rows; ///< the model first, then the formulas in table order
     std::optional<double> thickness; ///< T [m] of the cushion, if the case gives it
+    std::optional<double> block_mass;   ///< M [kg] of a natural block (posture envelope)
+    std::optional<double> rock_density; ///< ρ_r [kg/m³] (posture envelope)
+    std::vector<PostureRow> postures;   ///< posture envelope: one row per posture
     std::vector<std::string> notes;
 };
 

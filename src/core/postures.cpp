@@ -1,0 +1,63 @@
+#include "rockshed/core/postures.hpp"
+
+#include "rockshed/core/error.hpp"
+#include "rockshed/core/units.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace rockshed::core {
+
+const std::vector<PostureEntry>& posture_table() {
+    static const std::vector<PostureEntry> table{
+        {Posture::Sphere, "sphere", "rounded side (sphere)",
+         "hemisphere: the sphere of the block's volume, D = (6V/π)^(1/3)"},
+        {Posture::FlatFace, "flat-face", "flat face",
+         "flat: the disc of a face of the cube of the block's volume, D = 2a/√π"},
+        {Posture::Corner, "corner", "corner",
+         "cone: the cube's vertex along its diagonal, apex 84.57°, D = a·√(3√3/π)"},
+    };
+    return table;
+}
+
+const PostureEntry& posture_entry(Posture kind) {
+    for (const auto& e : posture_table())
+        if (e.kind == kind)
+            return e;
+    throw ParameterError("posture", "unknown posture");
+}
+
+double cube_corner_apex_angle() {
+    // Section of a cube's corner at depth h along the diagonal: (3√3/2) h²; of a cone of
+    // half-angle α: π h² tan²α. Equal: tan²α = 3√3/(2π).
+    return 2.0 * std::atan(std::sqrt(3.0 * std::sqrt(3.0) / (2.0 * units::pi)));
+}
+
+ShapeParameters posture_shape(Posture posture, double mass, double rock_density) {
+    if (!(mass > 0.0) || !std::isfinite(mass))
+        throw ParameterError("mass", "a natural block needs a mass > 0 kg");
+    if (!(rock_density > 0.0) || !std::isfinite(rock_density))
+        throw ParameterError("rock_density", "a natural block needs a rock density > 0 kg/m³");
+    const double volume = mass / rock_density;
+    const double edge = std::cbrt(volume); // the cube of the same volume
+    ShapeParameters s;
+    switch (posture) {
+    case Posture::Sphere:
+        s.kind = ShapeKind::Hemisphere;
+        s.diameter = std::cbrt(6.0 * volume / units::pi); // V = π D³ / 6
+        break;
+    case Posture::FlatFace:
+        s.kind = ShapeKind::Flat;
+        s.diameter = 2.0 * edge / std::sqrt(units::pi); // π D²/4 = a²
+        break;
+    case Posture::Corner:
+        s.kind = ShapeKind::Cone;
+        s.apex_angle = cube_corner_apex_angle();
+        // π D²/4 = (3√3/4) a², the regular hexagon of side a/√2 (the largest diagonal section).
+        s.diameter = edge * std::sqrt(3.0 * std::sqrt(3.0) / units::pi);
+        break;
+    }
+    return s;
+}
+
+} // namespace rockshed::core
