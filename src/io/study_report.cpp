@@ -562,6 +562,30 @@ std::vector<std::string> uncertainty_warnings(const core::MonteCarloResult& r,
     return out;
 }
 
+// The columns of the samples' CSV after the drawn inputs (one table each: add a row):
+// the model's values of the sample (drawn or the case's), its outputs, its flags.
+struct SampleNumber {
+    const char* key;
+    double core::SampleOutput::*field;
+};
+constexpr SampleNumber sample_numbers[] = {
+    {"wave_speed_m_s", &core::SampleOutput::wave_speed},
+    {"impact_velocity_m_s", &core::SampleOutput::impact_velocity},
+    {"thickness_m", &core::SampleOutput::thickness},
+    {"peak_force_N", &core::SampleOutput::peak_force},
+    {"max_penetration_m", &core::SampleOutput::penetration},
+    {"first_wave_duration_s", &core::SampleOutput::first_wave_duration},
+};
+struct SampleFlag {
+    const char* key;
+    bool core::SampleOutput::*field;
+};
+constexpr SampleFlag sample_flags[] = {
+    {"first_wave_complete", &core::SampleOutput::first_wave_complete},
+    {"model_warning", &core::SampleOutput::warned},
+    {"extrapolated", &core::SampleOutput::extrapolated},
+};
+
 const char* sampling_note =
     "sampling error: ± is the standard error (s/√n for the mean; delta method with the 4th moment "
     "for the std); "
@@ -652,12 +676,10 @@ std::string uncertainty_samples_csv(const Study& study, const core::MonteCarloRe
         t.columns.push_back(quantity("", "", study_parameter_si_key(in.parameter), 6));
     if (reg)
         t.columns.push_back(quantity("", "", reg->predictor_name + "_percent", 6));
-    // The model's values of the sample (drawn or the case's), then its outputs.
-    for (const char* k : {"wave_speed_m_s", "impact_velocity_m_s", "thickness_m", "peak_force_N",
-                          "max_penetration_m", "first_wave_duration_s"})
-        t.columns.push_back(quantity("", "", k, 6));
-    for (const char* k : {"first_wave_complete", "model_warning", "extrapolated"})
-        t.columns.push_back(text_column("", k));
+    for (const auto& c : sample_numbers)
+        t.columns.push_back(quantity("", "", c.key, 6));
+    for (const auto& c : sample_flags)
+        t.columns.push_back(text_column("", c.key));
     for (std::size_t i = 0; i < r.outputs.size(); ++i) {
         const core::SampleOutput& o = r.outputs[i];
         std::vector<Cell> cells{Cell::integer(static_cast<long long>(i))};
@@ -665,11 +687,10 @@ std::string uncertainty_samples_csv(const Study& study, const core::MonteCarloRe
             cells.push_back(Cell::number(x));
         if (reg)
             cells.push_back(Cell::number(o.predictor));
-        for (const double x : {o.wave_speed, o.impact_velocity, o.thickness, o.peak_force,
-                               o.penetration, o.first_wave_duration})
-            cells.push_back(Cell::number(x));
-        for (const bool b : {o.first_wave_complete, o.warned, o.extrapolated})
-            cells.push_back(Cell::flag(b));
+        for (const auto& c : sample_numbers)
+            cells.push_back(Cell::number(o.*c.field));
+        for (const auto& c : sample_flags)
+            cells.push_back(Cell::flag(o.*c.field));
         t.add_row(std::move(cells));
     }
     report::Document doc;
