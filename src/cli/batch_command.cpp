@@ -61,8 +61,10 @@ std::pair<std::size_t, std::size_t> parse_slice(const std::string& s) {
 }
 
 void run_batch_command(const BatchOptions& opt) {
-    if (!opt.table_file.empty() && (opt.inputs.size() != 1 || std::filesystem::is_directory(opt.inputs[0])))
-        throw std::invalid_argument("--table: give one template case file (TEMPLATE.toml --table cases.csv)");
+    if (!opt.table_file.empty() &&
+        (opt.inputs.size() != 1 || std::filesystem::is_directory(opt.inputs[0])))
+        throw std::invalid_argument(
+            "--table: give one template case file (TEMPLATE.toml --table cases.csv)");
     std::vector<studies::BatchRow> rows = studies::plan_batch(
         opt.table_file.empty() ? io::read_batch_cases(opt.inputs)
                                : io::read_case_table(opt.inputs[0], opt.table_file));
@@ -103,7 +105,8 @@ void run_uncertainty_command(const UncertaintyOptions& opt) {
     io::OutputSet outputs;
     if (!opt.samples_file.empty())
         outputs.add(opt.samples_file, io::uncertainty_samples_csv(study, result));
-    outputs.add(opt.output_file, io::uncertainty_report(study, result, opt.format, ROCKSHED_VERSION));
+    outputs.add(opt.output_file,
+                io::uncertainty_report(study, result, opt.format, ROCKSHED_VERSION));
     outputs.commit();
 }
 

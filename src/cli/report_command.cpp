@@ -41,15 +41,16 @@ void add_studies(io::Study& study, const ReportOptions& opt, io::HtmlReportInput
         in.figures.push_back({"The case's [sweep]: peak impact force over the swept input "
                               "(analytical model, first wave).",
                               plot::render_svg(io::batch_figure(rows))});
-        in.sections.push_back({"Parameter sweep ([sweep])", io::batch_document(rows, ROCKSHED_VERSION)});
+        in.sections.push_back(
+            {"Parameter sweep ([sweep])", io::batch_document(rows, ROCKSHED_VERSION)});
     }
     if (study.uncertainty) {
         auto& mc = *study.uncertainty;
         mc.settings.jobs = opt.jobs;
         const core::MonteCarloResult r = core::run_monte_carlo(study.base.model, study.base.shape,
                                                                mc.solver, mc.inputs, mc.settings);
-        in.sections.push_back({"Monte Carlo ([uncertainty])",
-                               io::uncertainty_document(study, r, ROCKSHED_VERSION)});
+        in.sections.push_back(
+            {"Monte Carlo ([uncertainty])", io::uncertainty_document(study, r, ROCKSHED_VERSION)});
     }
 }
 

@@ -226,8 +226,11 @@ std::vector<FormulaOutcome> evaluate_design_formulas(const DesignScenario& s, co
                 out.inputs.push_back(
                     {"α", 1.0, "-",
                      thin ? "[codes] alpha not given: α = 1 is the thick-cushion value, "
-                            "here T/D = " + format_ratio(*s.cushion_thickness.value / *s.block_diameter.value) + " < 1"
-                          : "manual default for a thick cushion (T/D >= 1 or T not given); [codes] alpha not given"});
+                            "here T/D = " +
+                                format_ratio(*s.cushion_thickness.value / *s.block_diameter.value) +
+                                " < 1"
+                          : "manual default for a thick cushion (T/D >= 1 or T not given); [codes] "
+                            "alpha not given"});
                 if (thin)
                     out.notes.push_back("T/D < 1: the manual amplifies the force on a thin cushion (α > 1); "
                                         "set [codes] alpha or alpha_form");

@@ -451,7 +451,7 @@ void check_uncertain_inputs(const ShapeParameters& shape, const UncertaintyModel
 /// One sample's outputs and what happened on the way.
 struct SampleRun {
     SampleOutput output;
-    std::uint32_t rejected = 0;    ///< draws refused (outside the physical range) before the kept one
+    std::uint32_t rejected = 0; ///< draws refused (outside the physical range) before the kept one
     std::uint32_t below_floor = 0; ///< Vσ draws at or below the floor, redrawn
 };
 
@@ -544,9 +544,9 @@ SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
         }
     }
     if (inputs.wave_speed_regression)
-        values.push_back({StudyParameter::WaveSpeed,
-                          draw_regression_wave_speed(*inputs.wave_speed_regression, rng, i, floor,
-                                                     run)});
+        values.push_back(
+            {StudyParameter::WaveSpeed,
+             draw_regression_wave_speed(*inputs.wave_speed_regression, rng, i, floor, run)});
     ShapeParameters shape_i = shape; // with_parameters sets the drawn shape parameters here
     ImpactModel model;
     ImpactResult r;
@@ -643,8 +643,7 @@ MonteCarloResult run_monte_carlo(const ImpactModel& base, const ShapeParameters&
     std::vector<SampleRun> runs(n);
     parallel_for(
         n, settings.jobs,
-        [&](std::size_t i) { runs[i] = run_sample(base, shape, solver, inputs, settings, i); },
-        64);
+        [&](std::size_t i) { runs[i] = run_sample(base, shape, solver, inputs, settings, i); }, 64);
     return collect(std::move(runs), inputs, settings);
 }
 

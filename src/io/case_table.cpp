@@ -108,9 +108,10 @@ CaseTableColumn read_column(const DataTable& t, std::size_t k, int header_line) 
             return c;
         }
     }
-    throw error(fmt::format("{} is not a unit of [{}] {} ({}); accepted: {}", c.unit, c.table, c.key,
-                              case_unit.empty() ? "no unit" : std::string(case_unit),
-                              accepted.empty() ? "none" : fmt::format("{}", fmt::join(accepted, ", "))));
+    throw error(
+        fmt::format("{} is not a unit of [{}] {} ({}); accepted: {}", c.unit, c.table, c.key,
+                    case_unit.empty() ? "no unit" : std::string(case_unit),
+                    accepted.empty() ? "none" : fmt::format("{}", fmt::join(accepted, ", "))));
 }
 
 // Byte offset of (line, column) in `text`, both 1-based, columns in code points (toml++).
@@ -143,9 +144,7 @@ std::string toml_string(std::string_view s) {
 // The TOML text of a cell for the column's key.
 std::string toml_value(const CaseTableColumn& c, const std::string& cell, const std::string& file,
                        int line) {
-    auto fail = [&](const std::string& what) {
-        return InputError(file, line, c.header, what);
-    };
+    auto fail = [&](const std::string& what) { return InputError(file, line, c.header, what); };
     switch (c.spec->type) {
     case ValueType::Number:
     case ValueType::NumberOrTable: {

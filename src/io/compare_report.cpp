@@ -297,9 +297,10 @@ report::Table postures_table(const CompareReport& r) {
 
 // "governing: flat face, 21 000 kN; range 5 900 – 21 000 kN (× 3.5 between postures)".
 report::Record posture_range(const CompareReport& r) {
-    const auto [lo, hi] = std::minmax_element(
-        r.postures.begin(), r.postures.end(),
-        [](const auto& a, const auto& b) { return a.peak_force < b.peak_force; });
+    const auto [lo, hi] =
+        std::minmax_element(r.postures.begin(), r.postures.end(), [](const auto& a, const auto& b) {
+            return a.peak_force < b.peak_force;
+        });
     report::Record rec{"Range over the postures", {}, show::human | show::json};
     rec.add(text_column("governing posture", "governing_posture"), Cell::text(hi->name))
         .add(quantity("governing peak force", "kN", "governing_peak_force_N", 1, units::to_kN),

@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <optional>
-#include <string_view>
 #include <stdexcept>
+#include <string_view>
 
 namespace rockshed::io {
 

@@ -444,8 +444,8 @@ report::Table statistics_table(const core::MonteCarloResult& r, core::Dimension 
 report::Table statistics_csv(const core::MonteCarloResult& r, core::Dimension dim) {
     report::Table t{"", "", {text_column("", "quantity"), text_column("", "samples")},
                     {}, {}, show::csv};
-    for (const char* k : {"mean", "mean_standard_error", "std", "std_standard_error", "min", "max",
-                          "kurtosis"})
+    for (const char* k :
+         {"mean", "mean_standard_error", "std", "std_standard_error", "min", "max", "kurtosis"})
         t.columns.push_back(quantity("", "", k, 3));
     t.columns.push_back(text_column("", "heavy_tailed"));
     for (const auto& q : r.peak_force.quantiles)
@@ -500,8 +500,9 @@ report::Table probabilities_table(const core::MonteCarloResult& r, double confid
                     show::human | show::json};
     for (const auto& e : events(r)) {
         const core::ProbabilityEstimate& p = **e.estimate;
-        t.add_row({Cell::text(e.label), Cell::text(e.key), Cell::integer(static_cast<long long>(p.count)),
-                   Cell::number(p.value), Cell::number(p.low), Cell::number(p.high)});
+        t.add_row({Cell::text(e.label), Cell::text(e.key),
+                   Cell::integer(static_cast<long long>(p.count)), Cell::number(p.value),
+                   Cell::number(p.low), Cell::number(p.high)});
     }
     return t;
 }
@@ -547,10 +548,10 @@ std::vector<std::string> uncertainty_warnings(const core::MonteCarloResult& r,
                 q.label, format_significant(q.stats->kurtosis, 3),
                 format_significant(core::heavy_tail_kurtosis, 3)));
     if (r.extrapolated_predictor > 0)
-        out.push_back(fmt::format(
-            "{} samples ({} %) used the wave-speed regression outside its data range "
-            "(allow_extrapolation = true): their Vσ assumes the line holds there",
-            r.extrapolated_predictor, share(r.extrapolated_predictor)));
+        out.push_back(
+            fmt::format("{} samples ({} %) used the wave-speed regression outside its data range "
+                        "(allow_extrapolation = true): their Vσ assumes the line holds there",
+                        r.extrapolated_predictor, share(r.extrapolated_predictor)));
     if (r.p_penetration_over_thickness && r.p_penetration_over_thickness->count > 0)
         out.push_back(fmt::format("{} samples ({} %) penetrate deeper than the cushion (S > T): "
                                   "the block reaches the slab, outside the model",

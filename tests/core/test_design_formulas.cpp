@@ -215,7 +215,8 @@ TEST_CASE("all inputs given: every formula runs on the reference's check inputs"
     // ... and α = 1 is not called the thick-cushion default there.
     for (const auto& q : outcome(thin, DesignFormula::JapanManual).inputs)
         if (q.symbol == "α") {
-            CHECK(q.origin == "[codes] alpha not given: α = 1 is the thick-cushion value, here T/D = 0.56 < 1");
+            CHECK(q.origin ==
+                  "[codes] alpha not given: α = 1 is the thick-cushion value, here T/D = 0.56 < 1");
             CHECK(q.origin.find("default") == std::string::npos);
         }
 }

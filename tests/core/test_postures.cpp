@@ -34,7 +34,8 @@ TEST_SUITE("postures") {
         const double a = std::cbrt(10000.0 / 2700.0);
         const ShapeParameters s = posture_shape(Posture::Corner, 10000.0, 2700.0);
         CHECK(s.kind == ShapeKind::Cone);
-        CHECK(std::fabs(units::rad_to_deg(s.apex_angle) - 84.57) < 0.005); // as docs/model.md prints it
+        CHECK(std::fabs(units::rad_to_deg(s.apex_angle) - 84.57) <
+              0.005); // as docs/model.md prints it
         const BlockProfile p = make_profile(s);
         // The plane x + y + z = t cuts the cube's octant corner in an equilateral triangle
         // of side t√2; at depth h = t/√3 along the diagonal, before the far vertices.

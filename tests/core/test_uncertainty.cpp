@@ -403,8 +403,8 @@ TEST_SUITE("uncertainty") {
 
     TEST_CASE("the Wilson interval solves its quadratic and stays in [0, 1]") {
         const double z = normal_quantile(0.975);
-        for (const auto& [k, n] : {std::pair<std::size_t, std::size_t>{7, 50}, {0, 1000},
-                                   {1000, 1000}, {312, 10000}}) {
+        for (const auto& [k, n] :
+             {std::pair<std::size_t, std::size_t>{7, 50}, {0, 1000}, {1000, 1000}, {312, 10000}}) {
             CAPTURE(k);
             CAPTURE(n);
             const ProbabilityEstimate e = wilson_interval(k, n, 0.95);
@@ -524,7 +524,8 @@ TEST_SUITE("uncertainty") {
         const auto& half = *r.p_penetration_over_half_thickness;
         CHECK(half.value == Approx(1.0 - normal_cdf((14.75 - 28.0) / 1.5)).epsilon(1e-6));
         // No thickness: no probability.
-        const auto none = run_monte_carlo(flat_without_gravity(), flat_shape(), SolverSettings{}, u, s);
+        const auto none =
+            run_monte_carlo(flat_without_gravity(), flat_shape(), SolverSettings{}, u, s);
         CHECK_FALSE(none.p_penetration_over_thickness.has_value());
     }
 

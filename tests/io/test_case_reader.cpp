@@ -231,8 +231,8 @@ points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
         }
     }
 
-
-    TEST_CASE("posture envelope: a natural block of mass and rock density, the sphere as its base") {
+    TEST_CASE(
+        "posture envelope: a natural block of mass and rock density, the sphere as its base") {
         const std::string natural = "[block]\nmass = 10000.0\ndimension = \"3d\"\nposture = "
                                     "\"envelope\"\nrock_density = 2700.0\n";
         const Case c = read_case_string(with(natural), "n.toml");
@@ -253,13 +253,15 @@ points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
         CHECK(error_of(with(natural + "shape = \"flat\"\n")) ==
               "n.toml:6: [block] shape: posture = \"envelope\" derives the block's shapes from its "
               "mass and rock_density: remove shape and its keys");
-        CHECK(error_of(with("[block]\nmass = 100.0\ndimension = \"2d\"\nposture = \"envelope\"\n"
-                            "rock_density = 2700.0\n")) ==
-              "n.toml:4: [block] posture: \"envelope\" is for a 3D block (dimension = \"3d\"): a 2D "
-              "block has no corner");
+        CHECK(
+            error_of(with("[block]\nmass = 100.0\ndimension = \"2d\"\nposture = \"envelope\"\n"
+                          "rock_density = 2700.0\n")) ==
+            "n.toml:4: [block] posture: \"envelope\" is for a 3D block (dimension = \"3d\"): a 2D "
+            "block has no corner");
         CHECK(error_of(with(block_cap + "rock_density = 2700.0\n")) ==
               "n.toml:8: [block] rock_density: applies to posture = \"envelope\" only");
-        CHECK(error_of(with("[block]\nmass = 10000.0\ndimension = \"3d\"\nposture = \"envelope\"\n"))
-                  .find("[block] rock_density: missing") != std::string::npos);
+        CHECK(
+            error_of(with("[block]\nmass = 10000.0\ndimension = \"3d\"\nposture = \"envelope\"\n"))
+                .find("[block] rock_density: missing") != std::string::npos);
     }
 } // TEST_SUITE

@@ -55,11 +55,20 @@ TEST_SUITE("io/case_table") {
 
     TEST_CASE("a row replaces the template's values in place, in the case file's unit") {
         std::vector<io::CaseTableColumn> cols(3);
-        cols[0] = {"block.mass [t]", "block", "mass", "t", 1000.0,
-                   io::case_schema().table("block")->key("mass")};
-        cols[1] = {"impact.height", "impact", "height", "", 1.0,
+        cols[0] = {"block.mass [t]", "block",
+                   "mass",           "t",
+                   1000.0,           io::case_schema().table("block")->key("mass")};
+        cols[1] = {"impact.height",
+                   "impact",
+                   "height",
+                   "",
+                   1.0,
                    io::case_schema().table("impact")->key("height")};
-        cols[2] = {"cushion.wave_speed.value", "cushion.wave_speed", "value", "", 1.0,
+        cols[2] = {"cushion.wave_speed.value",
+                   "cushion.wave_speed",
+                   "value",
+                   "",
+                   1.0,
                    io::case_schema().table("cushion.wave_speed")->key("value")};
         const std::string out =
             io::apply_case_row(template_text, "t.toml", cols, {"5", "", "92.5"}, "c.csv", 3);
@@ -78,10 +87,11 @@ TEST_SUITE("io/case_table") {
     TEST_CASE("the table's cases: units, every row read as a case file, a bad row fails alone") {
         const std::string tpl = write("template.toml", case_head + "wave_speed = 150.0\n");
 
-        const std::string csv = write("cases.csv", "block.mass [t],cushion.density [t/m3],impact.height\n"
-                                                   "5,1.7,30\n"
-                                                   "2,,\n"
-                                                   "-1,,\n");
+        const std::string csv =
+            write("cases.csv", "block.mass [t],cushion.density [t/m3],impact.height\n"
+                               "5,1.7,30\n"
+                               "2,,\n"
+                               "-1,,\n");
         const auto cases = io::read_case_table(tpl, csv);
         REQUIRE(cases.size() == 3);
         CHECK(cases[0].readable());
@@ -94,27 +104,32 @@ TEST_SUITE("io/case_table") {
         CHECK(cases[1].model.density == 1600.0); // the template's
         // A negative mass fails in its own row, at the template's line of [block] mass.
         CHECK_FALSE(cases[2].readable());
-        CHECK(cases[2].read_error.find("template.toml (row 4 of cases.csv):2: [block] mass: must be > 0") !=
+        CHECK(cases[2].read_error.find(
+                  "template.toml (row 4 of cases.csv):2: [block] mass: must be > 0") !=
               std::string::npos);
     }
 
-    TEST_CASE("header errors: an unknown key, a unit of another quantity, a key the template lacks") {
-        const std::string tpl = write("t2.toml", "[block]\nmass = 2000.0\ndimension = \"3d\"\nshape = "
-                                                 "\"hemisphere\"\ndiameter = 1.0\n[impact]\nheight = 10.0\n"
-                                                 "[cushion]\ndensity = 1600.0\nwave_speed = 150.0\n");
-        CHECK_THROWS_WITH_AS(io::read_case_table(tpl, write("a.csv", "block.mas\n5\n")),
-                             doctest::Contains("column \"block.mas\": [block] mas is not a case key"),
-                             InputError);
-        CHECK_THROWS_WITH_AS(io::read_case_table(tpl, write("b.csv", "block.mass [m]\n5\n")),
-                             doctest::Contains("column \"block.mass [m]\": m is not a unit of [block] mass "
-                                               "(kg); accepted: kg, t"),
-                             InputError);
+    TEST_CASE(
+        "header errors: an unknown key, a unit of another quantity, a key the template lacks") {
+        const std::string tpl =
+            write("t2.toml", "[block]\nmass = 2000.0\ndimension = \"3d\"\nshape = "
+                             "\"hemisphere\"\ndiameter = 1.0\n[impact]\nheight = 10.0\n"
+                             "[cushion]\ndensity = 1600.0\nwave_speed = 150.0\n");
+        CHECK_THROWS_WITH_AS(
+            io::read_case_table(tpl, write("a.csv", "block.mas\n5\n")),
+            doctest::Contains("column \"block.mas\": [block] mas is not a case key"), InputError);
+        CHECK_THROWS_WITH_AS(
+            io::read_case_table(tpl, write("b.csv", "block.mass [m]\n5\n")),
+            doctest::Contains("column \"block.mass [m]\": m is not a unit of [block] mass "
+                              "(kg); accepted: kg, t"),
+            InputError);
         const auto lacking = io::read_case_table(tpl, write("c.csv", "cushion.thickness\n1.0\n"));
         REQUIRE(lacking.size() == 1);
         CHECK(lacking[0].read_error.find("c.csv:2: cushion.thickness: the template " + tpl +
                                          " gives no [cushion] thickness") != std::string::npos);
-        CHECK_THROWS_WITH_AS(io::read_case_table(tpl, write("d.csv", "block.mass\n")),
-                             doctest::Contains("d.csv:1: rows: the file has a header but no data rows"), InputError);
+        CHECK_THROWS_WITH_AS(
+            io::read_case_table(tpl, write("d.csv", "block.mass\n")),
+            doctest::Contains("d.csv:1: rows: the file has a header but no data rows"), InputError);
     }
 
     TEST_CASE("the example table runs on its template with relative data paths") {
@@ -131,7 +146,8 @@ TEST_SUITE("io/case_table") {
 TEST_SUITE("io/case_table") {
     TEST_CASE("docs/studies.md lists every unit of the table") {
         std::ifstream in(source_dir + "/docs/studies.md");
-        const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const std::string doc((std::istreambuf_iterator<char>(in)),
+                              std::istreambuf_iterator<char>());
         const auto at = doc.find("The units\n  are a table local to this feature");
         REQUIRE(at != std::string::npos);
         const auto end = doc.find("(The unit strings", at);

@@ -173,7 +173,6 @@ TEST_SUITE("io/compare_report") {
                         "[94.9, 215.0] m/s");
     }
 
-
     TEST_CASE("compare: equations and sources of every method, penetrations deeper than T warned") {
         CompareReport cmp = test::compare_3d();
         cmp.rows[0].equation = "σ = ρ Vσ v";
@@ -190,7 +189,8 @@ TEST_SUITE("io/compare_report") {
                       "thickness T = 0.100 m: the block reaches the slab, outside what the method "
                       "covers");
         CHECK(has(format_compare_report(cmp, ReportFormat::Text), "! " + w[0]));
-        CHECK(has(format_compare_report(cmp, ReportFormat::Json), "\"warnings\": [\n    \"" + w[0]));
+        CHECK(
+            has(format_compare_report(cmp, ReportFormat::Json), "\"warnings\": [\n    \"" + w[0]));
         cmp.thickness = 0.2;
         CHECK(penetration_warnings(cmp).empty());
     }

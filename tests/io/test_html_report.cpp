@@ -95,8 +95,8 @@ TEST_SUITE("io/html_report") {
                                 "id=\"text-clipping0\"><polygon points=\"0,0 1,1\"/></clipPath>"
                                 "<g clip-path=\"url(#text-clipping0)\"><use href=\"#mark\"/>"
                                 "<text>x</text></g></svg>";
-        const std::string h = page(test::flat_case(), test::model_result(), nullptr,
-                                   {{"one", svg}, {"two", svg}});
+        const std::string h =
+            page(test::flat_case(), test::model_result(), nullptr, {{"one", svg}, {"two", svg}});
         CHECK(has(h, "id=\"fig1-text-clipping0\""));
         CHECK(has(h, "id=\"fig2-text-clipping0\""));
         CHECK(has(h, "clip-path=\"url(#fig2-text-clipping0)\""));
@@ -128,10 +128,12 @@ TEST_SUITE("io/html_report") {
         cmp.rows[2].penetration = 0.05; // within T: no warning
         const std::string h =
             page(test::flat_case(core::Dimension::Axisymmetric3D), test::model_result(), &cmp);
-        CHECK(has(h, "<li class=\"warning\">seed paper model (3D axisymmetric): penetration 0.154 m "
-                     "exceeds the cushion thickness T = 0.100 m"));
+        CHECK(has(h,
+                  "<li class=\"warning\">seed paper model (3D axisymmetric): penetration 0.154 m "
+                  "exceeds the cushion thickness T = 0.100 m"));
         CHECK_FALSE(has(h, "Labiouse: penetration"));
-        CHECK(h.find("<h2>Warnings</h2>") < h.find("seed paper model (3D axisymmetric): penetration"));
+        CHECK(h.find("<h2>Warnings</h2>") <
+              h.find("seed paper model (3D axisymmetric): penetration"));
     }
 
     TEST_CASE("further sections: every part a reader sees, numbers keyed apart from the case's") {
@@ -153,8 +155,8 @@ TEST_SUITE("io/html_report") {
         CHECK(has(h, "data-key=\"section1-peak_force_N\" data-si=\"2500000\">2500.0</td>"));
         CHECK(has(h, "<li class=\"warning\">a warning of the study</li>"));
         CHECK(has(h, "<p>a sentence for the reader</p>"));
-        d.add(io::report::Record{"", {{io::report::quantity("x", "", "x", 1),
-                                       io::report::Cell::number(std::nan(""))}}});
+        d.add(io::report::Record{
+            "", {{io::report::quantity("x", "", "x", 1), io::report::Cell::number(std::nan(""))}}});
         in.sections[0].document = d;
         CHECK_THROWS_AS(io::html_report(in), std::runtime_error);
     }

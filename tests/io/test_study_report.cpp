@@ -115,11 +115,13 @@ TEST_SUITE("io/study_report") {
                 "status,error\n",
                 0) == 0);
         // The flat block of the fixture: mass, no height (a velocity), ρ, Vσ, T, D, edge.
-        CHECK(has(csv, "\n1,cases/c1.toml,2d,,,,,,,2000,,2145,98.3,0.9,1,0,,,,3707120.94,0.0045338,"));
+        CHECK(has(csv,
+                  "\n1,cases/c1.toml,2d,,,,,,,2000,,2145,98.3,0.9,1,0,,,,3707120.94,0.0045338,"));
         CHECK(has(csv, "\n2,cases/c2.toml,2d,mass,1500,kg,height,20,m,1500,20,2145,98.3,0.9,1,0,,,,"
                        "3000000,"));
-        CHECK(has(csv, "\n3,cases/c3.toml,2d,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,the paper scheme is "
-                       "unstable for this case\n"));
+        CHECK(has(csv,
+                  "\n3,cases/c3.toml,2d,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,the paper scheme is "
+                  "unstable for this case\n"));
         // A 2D case without [codes] block_mass: no formula runs.
         CHECK(has(csv, ",28,,,,,,true,,ok,\n"));
     }
@@ -146,16 +148,16 @@ TEST_SUITE("io/study_report") {
         CHECK(has(text, fmt::format("{:.1f}", units::to_kN(japan))));
         CHECK(has(text, "penetration beyond the cushion; another"));
         const std::string csv = io::batch_report(r, ReportFormat::Csv, "9.9");
-        CHECK(has(csv, io::format_exact(japan, "japan-manual_peak_force_N") + ",,,,,true,"
-                       "penetration beyond the cushion; another,ok,\n"));
+        CHECK(has(csv, io::format_exact(japan, "japan-manual_peak_force_N") +
+                           ",,,,,true,"
+                           "penetration beyond the cushion; another,ok,\n"));
     }
 
     TEST_CASE("batch JSON: every result after the status; a failed row carries its error") {
         const std::string json = io::batch_report(rows(), ReportFormat::Json, "9.9");
         CHECK(has(json, "\"rows_total\": 3,\n  \"rows_failed\": 1,"));
-        CHECK(
-            has(json,
-                "\"edge_radius_m\": 0,\n      \"status\": \"ok\",\n      \"peak_force_N\": 3707120.94,"));
+        CHECK(has(json, "\"edge_radius_m\": 0,\n      \"status\": \"ok\",\n      \"peak_force_N\": "
+                        "3707120.94,"));
         CHECK(has(
             json,
             "\"parameter\": \"mass\",\n          \"value\": 1500,\n          \"unit\": \"kg\""));
@@ -238,7 +240,8 @@ TEST_SUITE("io/study_report") {
         CHECK(has(text, "3700.00 ± 11.71")); // the force is not heavy-tailed
         CHECK(has(text, "heavy-tailed: quote the quantiles"));
         CHECK_FALSE(has(text, "0.32000 ± ")); // no mean of the penetration
-        CHECK(has(text, "! penetration at the end of the wave is heavy-tailed (kurtosis 662 > 20)"));
+        CHECK(
+            has(text, "! penetration at the end of the wave is heavy-tailed (kurtosis 662 > 20)"));
         CHECK(has(io::uncertainty_report(mc_study(), r, ReportFormat::Json, "9.9"),
                   "\"kurtosis\": 662,\n      \"heavy_tailed\": true"));
         CHECK(has(io::uncertainty_report(mc_study(), r, ReportFormat::Csv, "9.9"), "662,true,"));

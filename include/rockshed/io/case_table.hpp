@@ -27,18 +27,18 @@ namespace rockshed::io {
 /// A unit a table header may give: value in the case file's unit = value × factor.
 struct TableUnit {
     Quantity quantity;
-    std::string_view unit;  ///< as written in the header: "t", "kN/m2"
-    double factor;          ///< to the case file's unit of the quantity (kg, Pa, deg, ...)
+    std::string_view unit; ///< as written in the header: "t", "kN/m2"
+    double factor;         ///< to the case file's unit of the quantity (kg, Pa, deg, ...)
 };
 const std::vector<TableUnit>& table_unit_table();
 
 /// One column of a case table: the key it sets and the factor of its unit.
 struct CaseTableColumn {
-    std::string header;   ///< as written: "block.mass [t]"
-    std::string table;    ///< "block"
-    std::string key;      ///< "mass"
-    std::string unit;     ///< "t" ("" : the case file's unit)
-    double factor = 1.0;  ///< to the case file's unit
+    std::string header;  ///< as written: "block.mass [t]"
+    std::string table;   ///< "block"
+    std::string key;     ///< "mass"
+    std::string unit;    ///< "t" ("" : the case file's unit)
+    double factor = 1.0; ///< to the case file's unit
     const KeySpec* spec = nullptr;
 };
 

@@ -48,7 +48,7 @@ struct CompareReport {
     std::string title;
     core::Dimension dimension = core::Dimension::Axisymmetric3D;
     std::vector<CompareRow> rows; ///< the model first, then the formulas in table order
-    std::optional<double> thickness; ///< T [m] of the cushion, if the case gives it
+    std::optional<double> thickness;    ///< T [m] of the cushion, if the case gives it
     std::optional<double> block_mass;   ///< M [kg] of a natural block (posture envelope)
     std::optional<double> rock_density; ///< ρ_r [kg/m³] (posture envelope)
     std::vector<PostureRow> postures;   ///< posture envelope: one row per posture
