@@ -33,6 +33,10 @@ std::string format_ratio(double x) {
 
 } // namespace
 
+std::string_view load_target_label(LoadTarget t) {
+    return t == LoadTarget::Block ? "force on the block" : "load on the slab";
+}
+
 std::string_view confidence_label(Confidence c) {
     return c == Confidence::Checked ? "checked" : "source not checked";
 }

@@ -240,7 +240,7 @@ TEST_SUITE("io/dem_run_report") {
         CHECK(io::dem_smoothing(c.scene) == "1 ms interval means");
     }
 
-    TEST_CASE("dem impact: JSON in SI with the scene's choices; CSV as key,value rows") {
+    TEST_CASE("dem impact: JSON in SI with the scene's choices, CSV as key,value rows") {
         const std::string json = impact_text(test::dem_case(), ReportFormat::Json);
         CHECK(
             json.rfind(
@@ -352,7 +352,8 @@ TEST_SUITE("io/dem_run_report") {
         const std::string json = io::check_report(c, check_result(), ReportFormat::Json, "9.9");
         CHECK(has(json, "\"name\": \"arrival (DEM free fall, T/t_p)\""));
         CHECK(has(json, "\"best\": \"waveform (model's first wave closest to the DEM's)\""));
-        CHECK(has(json, "the model has no reflected wave (docs/model.md)"));
+        CHECK(has(json, "the model's first wave has no reflected wave (docs/model.md)"));
+        CHECK(has(json, "load on the slab (F_t columns)"));
         CHECK_FALSE(has(json, "cross_validation"));
         io::NamedPrediction p{"other.toml", {}};
         p.prediction.dem.runs.resize(3);

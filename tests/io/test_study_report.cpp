@@ -81,7 +81,7 @@ core::MonteCarloResult mc_result() {
 TEST_SUITE("io/study_report") {
 
     TEST_CASE(
-        "batch text: a row per case in kN/m and ms; a failed row shows its error, no number") {
+        "batch text: a row per case in kN/m and ms, a failed row shows its error, no number") {
         const std::string text = io::batch_report(rows(), ReportFormat::Text, "9.9");
         CHECK(text.rfind("rockshed batch: 3 rows, 1 failed", 0) == 0);
         CHECK(has(text, "peak force [kN/m]"));
@@ -109,7 +109,8 @@ TEST_SUITE("io/study_report") {
                 "thickness_m,diameter_m,edge_radius_m,cap_radius_m,cap_height_m,apex_angle_rad,"
                 "peak_force_N,time_to_peak_s,penetration_at_peak_m,max_"
                 "penetration_m,"
-                "first_wave_duration_s,impulse_Ns,impact_velocity_m_s,japan-manual_peak_force_N,"
+                "first_wave_duration_s,impulse_Ns,impact_velocity_m_s,peak_transmitted_force_N,"
+                "transmitted_to_impact_ratio,slab_load_status,japan-manual_peak_force_N,"
                 "labiouse-1996_peak_force_N,astra-2008_peak_force_N,hertz_peak_force_N,"
                 "chinese-tunnel_peak_force_N,first_wave_complete,warnings,"
                 "status,error\n",
@@ -119,11 +120,11 @@ TEST_SUITE("io/study_report") {
                   "\n1,cases/c1.toml,2d,,,,,,,2000,,2145,98.3,0.9,1,0,,,,3707120.94,0.0045338,"));
         CHECK(has(csv, "\n2,cases/c2.toml,2d,mass,1500,kg,height,20,m,1500,20,2145,98.3,0.9,1,0,,,,"
                        "3000000,"));
-        CHECK(has(csv,
-                  "\n3,cases/c3.toml,2d,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,the paper scheme is "
-                  "unstable for this case\n"));
+        CHECK(has(csv, "\n3,cases/c3.toml,2d,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,the paper scheme is "
+                       "unstable for this case\n"));
         // A 2D case without [codes] block_mass: no formula runs.
-        CHECK(has(csv, ",28,,,,,,true,,ok,\n"));
+        // The fixture's rows carry no load on the slab: the row says what it needs.
+        CHECK(has(csv, ",28,,,not run (needs: cushion.thickness),,,,,,true,,ok,\n"));
     }
 
     TEST_CASE("batch text: the inputs that vary, the formulas that ran, the warnings as text") {
@@ -153,7 +154,7 @@ TEST_SUITE("io/study_report") {
                            "penetration beyond the cushion; another,ok,\n"));
     }
 
-    TEST_CASE("batch JSON: every result after the status; a failed row carries its error") {
+    TEST_CASE("batch JSON: every result after the status, a failed row carries its error") {
         const std::string json = io::batch_report(rows(), ReportFormat::Json, "9.9");
         CHECK(has(json, "\"rows_total\": 3,\n  \"rows_failed\": 1,"));
         CHECK(has(json, "\"edge_radius_m\": 0,\n      \"status\": \"ok\",\n      \"peak_force_N\": "
@@ -163,8 +164,9 @@ TEST_SUITE("io/study_report") {
             "\"parameter\": \"mass\",\n          \"value\": 1500,\n          \"unit\": \"kg\""));
         CHECK(has(json, "\"status\": \"error\",\n      \"error\": \"the paper scheme is unstable "
                         "for this case\"\n    }"));
-        CHECK(has(json, "\"time_constant_s\": 0.0094853,\n      \"first_wave_complete\": true,\n   "
-                        "   \"warnings\": []"));
+        CHECK(has(json, "\"time_constant_s\": 0.0094853,\n"));
+        CHECK(has(json, "\"slab_load_status\": \"not run (needs: cushion.thickness)\",\n      "
+                        "\"first_wave_complete\": true,\n      \"warnings\": []"));
     }
 
     TEST_CASE("batch: a row whose file could not be read has no dimension") {
@@ -176,7 +178,7 @@ TEST_SUITE("io/study_report") {
         unreadable.source = std::make_shared<const studies::BatchCase>(missing);
         unreadable.error = missing.read_error;
         const std::string csv = io::batch_report({unreadable}, ReportFormat::Csv, "9.9");
-        CHECK(has(csv, "\n1,missing.toml,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,cannot open\n"));
+        CHECK(has(csv, "\n1,missing.toml,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,cannot open\n"));
         CHECK_FALSE(
             has(io::batch_report({unreadable}, ReportFormat::Json, "9.9"), "\"dimension\""));
     }
@@ -196,7 +198,7 @@ TEST_SUITE("io/study_report") {
     }
 
     TEST_CASE(
-        "Monte Carlo CSV: a row per quantity; JSON: results per quantity with the quantiles") {
+        "Monte Carlo CSV: a row per quantity, JSON: results per quantity with the quantiles") {
         const std::string csv =
             io::uncertainty_report(mc_study(), mc_result(), ReportFormat::Csv, "9.9");
         CHECK(csv.rfind("quantity,samples,mean,mean_standard_error,std,std_standard_error,min,max,"
@@ -216,7 +218,7 @@ TEST_SUITE("io/study_report") {
         CHECK(has(json, "\"fingerprint\": \"abcdef0123456789\""));
     }
 
-    TEST_CASE("Monte Carlo: redrawn inputs are said; NaN refused; a study without [uncertainty] "
+    TEST_CASE("Monte Carlo: redrawn inputs are said, NaN refused, a study without [uncertainty] "
               "refused") {
         core::MonteCarloResult r = mc_result();
         r.rejected_draws = 10;
