@@ -483,8 +483,8 @@ report::Table statistics_table(const core::MonteCarloResult& r, core::Dimension 
 report::Table statistics_csv(const core::MonteCarloResult& r, core::Dimension dim) {
     report::Table t{"", "", {text_column("", "quantity"), text_column("", "samples")},
                     {}, {}, show::csv};
-    for (const char* k : {"mean", "mean_standard_error", "std", "std_standard_error", "min", "max",
-                          "kurtosis"})
+    for (const char* k :
+         {"mean", "mean_standard_error", "std", "std_standard_error", "min", "max", "kurtosis"})
         t.columns.push_back(quantity("", "", k, 3));
     t.columns.push_back(text_column("", "heavy_tailed"));
     for (const auto& q : r.peak_force.quantiles)
@@ -539,8 +539,9 @@ report::Table probabilities_table(const core::MonteCarloResult& r, double confid
                     show::human | show::json};
     for (const auto& e : events(r)) {
         const core::ProbabilityEstimate& p = **e.estimate;
-        t.add_row({Cell::text(e.label), Cell::text(e.key), Cell::integer(static_cast<long long>(p.count)),
-                   Cell::number(p.value), Cell::number(p.low), Cell::number(p.high)});
+        t.add_row({Cell::text(e.label), Cell::text(e.key),
+                   Cell::integer(static_cast<long long>(p.count)), Cell::number(p.value),
+                   Cell::number(p.low), Cell::number(p.high)});
     }
     return t;
 }
@@ -588,10 +589,10 @@ std::vector<std::string> uncertainty_warnings(const core::MonteCarloResult& r,
                 q.label, format_significant(q.stats->kurtosis, 3),
                 format_significant(core::heavy_tail_kurtosis, 3)));
     if (r.extrapolated_predictor > 0)
-        out.push_back(fmt::format(
-            "{} samples ({} %) used the wave-speed regression outside its data range "
-            "(allow_extrapolation = true): their Vσ assumes the line holds there",
-            r.extrapolated_predictor, share(r.extrapolated_predictor)));
+        out.push_back(
+            fmt::format("{} samples ({} %) used the wave-speed regression outside its data range "
+                        "(allow_extrapolation = true): their Vσ assumes the line holds there",
+                        r.extrapolated_predictor, share(r.extrapolated_predictor)));
     if (r.p_penetration_over_thickness && r.p_penetration_over_thickness->count > 0)
         out.push_back(fmt::format("{} samples ({} %) penetrate deeper than the cushion (S > T): "
                                   "the block reaches the slab, outside the model",
@@ -607,6 +608,30 @@ std::vector<std::string> uncertainty_warnings(const core::MonteCarloResult& r,
                                   r.incomplete_waves, share(r.incomplete_waves)));
     return out;
 }
+
+// The columns of the samples' CSV after the drawn inputs (one table each: add a row):
+// the model's values of the sample (drawn or the case's), its outputs, its flags.
+struct SampleNumber {
+    const char* key;
+    double core::SampleOutput::*field;
+};
+constexpr SampleNumber sample_numbers[] = {
+    {"wave_speed_m_s", &core::SampleOutput::wave_speed},
+    {"impact_velocity_m_s", &core::SampleOutput::impact_velocity},
+    {"thickness_m", &core::SampleOutput::thickness},
+    {"peak_force_N", &core::SampleOutput::peak_force},
+    {"max_penetration_m", &core::SampleOutput::penetration},
+    {"first_wave_duration_s", &core::SampleOutput::first_wave_duration},
+};
+struct SampleFlag {
+    const char* key;
+    bool core::SampleOutput::*field;
+};
+constexpr SampleFlag sample_flags[] = {
+    {"first_wave_complete", &core::SampleOutput::first_wave_complete},
+    {"model_warning", &core::SampleOutput::warned},
+    {"extrapolated", &core::SampleOutput::extrapolated},
+};
 
 const char* sampling_note =
     "sampling error: ± is the standard error (s/√n for the mean; delta method with the 4th moment "
@@ -698,12 +723,11 @@ std::string uncertainty_samples_csv(const Study& study, const core::MonteCarloRe
         t.columns.push_back(quantity("", "", study_parameter_si_key(in.parameter), 6));
     if (reg)
         t.columns.push_back(quantity("", "", reg->predictor_name + "_percent", 6));
-    // The model's values of the sample (drawn or the case's), then its outputs.
-    for (const char* k : {"wave_speed_m_s", "impact_velocity_m_s", "thickness_m", "peak_force_N",
-                          "max_penetration_m", "first_wave_duration_s", "peak_transmitted_force_N"})
-        t.columns.push_back(quantity("", "", k, 6));
-    for (const char* k : {"first_wave_complete", "model_warning", "extrapolated"})
-        t.columns.push_back(text_column("", k));
+    for (const auto& c : sample_numbers)
+        t.columns.push_back(quantity("", "", c.key, 6));
+    t.columns.push_back(quantity("", "", "peak_transmitted_force_N", 6)); // empty: none
+    for (const auto& c : sample_flags)
+        t.columns.push_back(text_column("", c.key));
     for (std::size_t i = 0; i < r.outputs.size(); ++i) {
         const core::SampleOutput& o = r.outputs[i];
         std::vector<Cell> cells{Cell::integer(static_cast<long long>(i))};
@@ -711,12 +735,11 @@ std::string uncertainty_samples_csv(const Study& study, const core::MonteCarloRe
             cells.push_back(Cell::number(x));
         if (reg)
             cells.push_back(Cell::number(o.predictor));
-        for (const double x : {o.wave_speed, o.impact_velocity, o.thickness, o.peak_force,
-                               o.penetration, o.first_wave_duration})
-            cells.push_back(Cell::number(x));
-        cells.push_back(Cell::number(o.peak_transmitted_force)); // empty: none (no T, or the slab)
-        for (const bool b : {o.first_wave_complete, o.warned, o.extrapolated})
-            cells.push_back(Cell::flag(b));
+        for (const auto& c : sample_numbers)
+            cells.push_back(Cell::number(o.*c.field));
+        cells.push_back(Cell::number(o.peak_transmitted_force)); // none: no T, or on the slab
+        for (const auto& c : sample_flags)
+            cells.push_back(Cell::flag(o.*c.field));
         t.add_row(std::move(cells));
     }
     report::Document doc;
