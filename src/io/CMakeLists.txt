@@ -9,6 +9,7 @@ add_library(rockshed_io STATIC
   case_file.cpp
   case_reader.cpp
   cushion_sources.cpp
+  plausibility.cpp
   dem_case_reader.cpp
   dem_run_case_reader.cpp
   study_reader.cpp

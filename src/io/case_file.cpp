@@ -2,6 +2,7 @@
 #include "rockshed/io/case_file.hpp"
 
 #include "rockshed/io/case_schema.hpp"
+#include "rockshed/io/plausibility.hpp"
 
 #include <filesystem>
 #include <stdexcept>
@@ -32,6 +33,14 @@ TableReader CaseDocument::root() const {
 
 bool CaseDocument::has_table(std::string_view path) const {
     return toml_.root().at_path(path).is_table();
+}
+
+std::vector<GivenQuantity> CaseDocument::given_with_units(CasePart part) const {
+    return case_schema().given_with_units(toml_.root(), part);
+}
+
+std::vector<std::string> CaseDocument::plausibility_warnings(CasePart part) const {
+    return io::plausibility_warnings(toml_.root(), part);
 }
 
 CaseParts parts_present(const CaseDocument& doc) {

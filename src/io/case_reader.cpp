@@ -81,9 +81,10 @@ void read_cushion(TableReader& cushion, const std::string& case_dir, Case& c) {
     c.model.density = cushion.number("density");
     c.model.thickness = cushion.number("thickness");
     c.material = cushion.optional_one_of("material").value_or("other");
+    c.density_measures = read_density_measures(cushion, c.model.density);
     if (cushion.has("wave_speed") && cushion.raw().get("wave_speed")->is_table()) {
         TableReader fit = cushion.table("wave_speed");
-        c.wave_speed = read_wave_speed_regression(fit, case_dir);
+        c.wave_speed = read_wave_speed_regression(fit, case_dir, c.density_measures, c.warnings);
     } else {
         c.wave_speed.kind = "given";
         c.wave_speed.value = cushion.number("wave_speed");
@@ -133,6 +134,7 @@ Case read_case(const CaseDocument& doc) {
     Case c;
     c.file = doc.file();
     c.title = read_case_title(doc);
+    c.given_with_units = doc.given_with_units(CasePart::Model);
     TableReader root = doc.root();
     TableReader block = root.table("block");
     c.model.mass = block.number("mass");
@@ -153,6 +155,9 @@ Case read_case(const CaseDocument& doc) {
     KeyOrigins origins(cushion);
     origins.given_in(block).given_in(impact).taken_from("velocity", impact);
     in_tables(origins, [&] { c.model.validate(); });
+    // After the reads, which checked every value: the plausible ones pass silently.
+    const std::vector<std::string> implausible = doc.plausibility_warnings(CasePart::Model);
+    c.warnings.insert(c.warnings.begin(), implausible.begin(), implausible.end());
     return c;
 }
 

@@ -12,6 +12,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -139,18 +141,32 @@ std::vector<TableSpec> model_tables() {
                        "stress-wave velocity Vσ, or a regression table [cushion.wave_speed]",
                        Need::Required, ValueType::NumberOrTable),
              choice("material", {"sand", "gravel", "other"}, "cushion material"),
+             number("max_dry_density", Quantity::Density, positive,
+                    "maximum dry density ρ_max of the Proctor test: Dc = ρ/ρ_max for "
+                    "[cushion.wave_speed] without a value"),
+             number("min_void_ratio", Quantity::Dimensionless, positive,
+                    "e_min of the relative-density tests (with max_void_ratio and "
+                    "grain_density: Dr for [cushion.wave_speed] without a value)"),
+             number("max_void_ratio", Quantity::Dimensionless, positive,
+                    "e_max of the relative-density tests"),
+             number("grain_density", Quantity::Density, positive,
+                    "grain (particle) density ρ_s: void ratio e = ρ_s/ρ − 1"),
          }},
         {"cushion.wave_speed",
          CasePart::Model,
          "Vσ from a regression on the cushion's density (docs/wave-speed-and-design-formulas.md)",
          {
-             text("data", "data file of the tests, relative to the case file's folder",
+             text("data",
+                  "data file of the tests (data/seed_paper_table2.csv or a site's own table "
+                  "with the same columns), relative to the case file's folder",
                   Need::Required),
              text("material", "material of the data file's rows to fit", Need::Required),
              choice("predictor", density_predictor_keywords(), "density measure of the fit",
                     Need::Required),
-             number("value", Quantity::Percent, Range::any(), "the cushion's Dr or Dc",
-                    Need::Required),
+             number("value", Quantity::Percent, Range::any(),
+                    "the cushion's Dr or Dc; without it, derived from [cushion] density and "
+                    "max_dry_density (Dc) or min_void_ratio, max_void_ratio, grain_density (Dr)",
+                    Need::Conditional),
              flag("allow_extrapolation", "use the line outside the data's range"),
          }},
         {"solver",
@@ -479,30 +495,130 @@ std::string_view read_by(CasePart p) {
 // ---------------------------------------------------------------- public
 
 const std::vector<QuantityEntry>& quantity_table() {
+    // The factors are exact SI prefixes and definitions (BIPM, The International System
+    // of Units, 9th ed., 2019): 1 t = 1000 kg, 1 km/h = 1/3.6 m/s, 1 rad = 180/π deg.
+    constexpr double deg_per_rad = 180.0 / 3.14159265358979323846;
     static const std::vector<QuantityEntry> table{
-        {Quantity::Dimensionless, "dimensionless", ""},
-        {Quantity::Count, "count", ""},
-        {Quantity::Percent, "density measure", "%"},
-        {Quantity::Length, "length", "m"},
-        {Quantity::Mass, "mass", "kg"},
-        {Quantity::Time, "time", "s"},
-        {Quantity::Speed, "speed", "m/s"},
-        {Quantity::Density, "density", "kg/m³"},
-        {Quantity::UnitWeight, "unit weight", "N/m³"},
-        {Quantity::Pressure, "pressure", "Pa"},
-        {Quantity::Stiffness, "stiffness", "N/m"},
-        {Quantity::LineForce, "force per metre", "N/m"},
-        {Quantity::Angle, "angle", "deg"},
-        {Quantity::OfParameter, "the parameter's", "the parameter's unit"},
+        {Quantity::Dimensionless, "dimensionless", "", {}},
+        {Quantity::Count, "count", "", {}},
+        {Quantity::Percent, "density measure", "%", {{"%", 1.0}}},
+        {Quantity::Length, "length", "m", {{"m", 1.0}, {"mm", 1e-3}, {"cm", 1e-2}, {"km", 1e3}}},
+        {Quantity::Mass, "mass", "kg", {{"kg", 1.0}, {"t", 1e3}, {"g", 1e-3}}},
+        {Quantity::Time,
+         "time",
+         "s",
+         {{"s", 1.0}, {"ms", 1e-3}, {"us", 1e-6}, {"µs", 1e-6}, {"min", 60.0}}},
+        {Quantity::Speed, "speed", "m/s", {{"m/s", 1.0}, {"km/h", 1.0 / 3.6}}},
+        {Quantity::Density,
+         "density",
+         "kg/m³",
+         {{"kg/m3", 1.0},
+          {"kg/m³", 1.0},
+          {"t/m3", 1e3},
+          {"t/m³", 1e3},
+          {"g/cm3", 1e3},
+          {"g/cm³", 1e3}}},
+        {Quantity::UnitWeight,
+         "unit weight",
+         "N/m³",
+         {{"N/m3", 1.0}, {"N/m³", 1.0}, {"kN/m3", 1e3}, {"kN/m³", 1e3}}},
+        {Quantity::Pressure,
+         "pressure",
+         "Pa",
+         {{"Pa", 1.0},
+          {"kPa", 1e3},
+          {"MPa", 1e6},
+          {"GPa", 1e9},
+          {"N/m2", 1.0},
+          {"N/m²", 1.0},
+          {"kN/m2", 1e3},
+          {"kN/m²", 1e3},
+          {"MN/m2", 1e6},
+          {"MN/m²", 1e6},
+          {"N/mm2", 1e6},
+          {"N/mm²", 1e6}}},
+        {Quantity::Stiffness, "stiffness", "N/m", {{"N/m", 1.0}, {"kN/m", 1e3}, {"MN/m", 1e6}}},
+        {Quantity::LineForce,
+         "force per metre",
+         "N/m",
+         {{"N/m", 1.0}, {"kN/m", 1e3}, {"MN/m", 1e6}}},
+        {Quantity::Angle, "angle", "deg", {{"deg", 1.0}, {"°", 1.0}, {"rad", deg_per_rad}}},
+        {Quantity::OfParameter, "the parameter's", "the parameter's unit", {}},
     };
     return table;
 }
 
-std::string_view unit_of(Quantity q) {
+const QuantityEntry& quantity_entry(Quantity q) {
     for (const auto& e : quantity_table())
         if (e.quantity == q)
-            return e.unit;
+            return e;
     throw std::logic_error("quantity missing from quantity_table()");
+}
+
+std::string_view unit_of(Quantity q) {
+    return quantity_entry(q).unit;
+}
+
+std::optional<Quantity> quantity_with_unit(std::string_view unit) {
+    if (unit.empty())
+        return std::nullopt;
+    for (const auto& e : quantity_table())
+        if (e.unit == unit && !e.accepted.empty())
+            return e.quantity;
+    return std::nullopt;
+}
+
+std::string accepted_units(Quantity q) {
+    std::vector<std::string> symbols;
+    for (const auto& u : quantity_entry(q).accepted)
+        symbols.emplace_back(u.symbol);
+    return fmt::format("{}", fmt::join(symbols, ", "));
+}
+
+double parse_quantity(std::string_view text, Quantity q) {
+    const QuantityEntry& e = quantity_entry(q);
+    if (e.accepted.empty())
+        throw std::invalid_argument(fmt::format(
+            "\"{}\": a {} number takes no unit; write a plain number", text, e.name));
+    auto trim = [](std::string_view v) {
+        while (!v.empty() && std::isspace(static_cast<unsigned char>(v.front())))
+            v.remove_prefix(1);
+        while (!v.empty() && std::isspace(static_cast<unsigned char>(v.back())))
+            v.remove_suffix(1);
+        return v;
+    };
+    const std::string_view t = trim(text);
+    double x = 0.0;
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), x);
+    if (ec != std::errc())
+        throw std::invalid_argument(
+            fmt::format("\"{}\": expected a number and a unit of {} ({})", text, e.name,
+                        accepted_units(q)));
+    const std::string_view unit = trim(t.substr(static_cast<std::size_t>(end - t.data())));
+    if (unit.empty())
+        throw std::invalid_argument(fmt::format(
+            "\"{}\": a number in a string needs its unit ({}); a plain number {} is in {}", text,
+            accepted_units(q), t, e.unit));
+    for (const auto& u : e.accepted)
+        if (u.symbol == unit) {
+            const double value = x * u.factor;
+            if (!std::isfinite(value))
+                throw std::invalid_argument(fmt::format("\"{}\": must be finite", text));
+            return value;
+        }
+    std::vector<std::string> symbols;
+    for (const auto& u : e.accepted)
+        symbols.emplace_back(u.symbol);
+    std::string hint; // the quantity the unit belongs to, else a near miss ("kn/m2")
+    for (const auto& other : quantity_table())
+        for (const auto& u : other.accepted)
+            if (u.symbol == unit && hint.empty())
+                hint = fmt::format("; {} is a unit of {}", unit, other.name);
+    if (hint.empty())
+        if (auto near = near_miss(std::string(unit), symbols))
+            hint = fmt::format("; did you mean \"{}\"?", *near);
+    throw std::invalid_argument(fmt::format("\"{}\": {} is not a unit of {} (accepted: {}){}",
+                                            text, unit, e.name, accepted_units(q), hint));
 }
 
 const KeySpec* TableSpec::key(std::string_view name) const {
@@ -545,9 +661,27 @@ std::string CaseSchema::markdown() const {
         "# Case-file tables and keys\n\n"
         "Generated from the schema in `src/io/case_schema.cpp` (a test keeps this file equal to "
         "it). A case file holds only these tables and keys: any other is an error that names its "
-        "file, line and key. Numbers are in the unit given (SI; angles in degrees); defaults are "
+        "file, line and key. A plain number is in the unit of the key's column (SI; angles in "
+        "degrees); a string carries its unit, one of the units of the key's quantity listed "
+        "under [Units](#units): `mass = \"5 t\"`, `density = \"1.6 t/m3\"`, "
+        "`friction_angle = \"35 deg\"`. A unit of another quantity is an error naming the key, "
+        "the unit given and the units accepted; the reports echo a value given with a unit as "
+        "given and in SI. Defaults are "
         "those of the seed paper and are described in docs/model.md, docs/dem.md and "
         "docs/studies.md. A conditional key is needed by some settings: its meaning says which.\n";
+    out += "\n## Units\n\nThe units a string may carry, by quantity, with the value of one of "
+           "them in the unit of a plain number (generated from `quantity_table()`).\n\n"
+           "| quantity | plain number in | accepted units |\n|---|---|---|\n";
+    for (const auto& q : quantity_table()) {
+        if (q.accepted.empty())
+            continue;
+        std::vector<std::string> units;
+        for (const auto& u : q.accepted)
+            units.push_back(u.factor == 1.0
+                                ? fmt::format("`{}`", u.symbol)
+                                : fmt::format("`{}` (= {:.6g} {})", u.symbol, u.factor, q.unit));
+        out += fmt::format("| {} | {} | {} |\n", q.name, q.unit, fmt::join(units, ", "));
+    }
     for (const auto& t : tables_) {
         if (t.path.empty())
             continue;
@@ -564,6 +698,41 @@ std::string CaseSchema::markdown() const {
                                numeric ? k.unit() : "", valid_values(k), need_name(k.need), k.doc);
         }
     }
+    return out;
+}
+
+std::vector<GivenQuantity> CaseSchema::given_with_units(const toml::table& root,
+                                                        CasePart part) const {
+    std::vector<std::pair<int, GivenQuantity>> found;
+    for (const auto& t : tables_) {
+        if (t.part != part)
+            continue;
+        const toml::table* table = t.path.empty() ? &root : root.at_path(t.path).as_table();
+        if (!table)
+            continue;
+        for (const auto& k : t.keys) {
+            const auto unit = quantity_with_unit(k.unit());
+            const toml::node* node = table->get(k.key);
+            if (!unit || !node)
+                continue;
+            const auto text = node->value_exact<std::string>();
+            if (!text)
+                continue;
+            GivenQuantity g{fmt::format("[{}] {}", t.path, k.key), *text, 0.0,
+                            std::string(k.unit())};
+            try {
+                g.value = parse_quantity(*text, *unit);
+            } catch (const std::invalid_argument&) {
+                continue; // the reader of the key reports it
+            }
+            found.emplace_back(static_cast<int>(node->source().begin.line), std::move(g));
+        }
+    }
+    std::stable_sort(found.begin(), found.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<GivenQuantity> out;
+    for (auto& f : found)
+        out.push_back(std::move(f.second));
     return out;
 }
 

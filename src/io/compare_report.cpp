@@ -57,6 +57,7 @@ CompareReport build_compare_report(const Case& c, const core::ImpactResult& mode
     r.case_file = c.file;
     r.title = c.title;
     r.dimension = c.model.block.dimension;
+    r.warnings = c.warnings;
 
     CompareRow m;
     m.keyword = "model";
@@ -221,6 +222,7 @@ report::Document compare_document(const CompareReport& r) {
         .add(text_column("", "dimension"), Cell::text(dimension_keyword(r.dimension)));
     doc.add(head);
     doc.add(methods_table(r));
+    doc.add(report::warnings_list(r.warnings));
     doc.add(report::notes_list(r.notes));
     return doc;
 }

@@ -6,24 +6,120 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
+#include <optional>
 
 namespace rockshed::io {
 
-WaveSpeedSource read_wave_speed_regression(TableReader& table, const std::string& case_dir) {
+DensityMeasures read_density_measures(TableReader& cushion, double density) {
+    DensityMeasures m;
+    if ((m.max_dry_density = cushion.optional_number("max_dry_density")))
+        // Degree of compaction (relative compaction) Dc = ρ_d/ρ_d,max with ρ_d,max from
+        // the Proctor test (JIS A 1210; Das, Principles of Geotechnical Engineering, Sect.
+        // "Relative compaction", R = γ_d(field)/γ_d,max(lab)).
+        m.degree_of_compaction = 100.0 * density / *m.max_dry_density;
+
+    const auto e_min = cushion.optional_number("min_void_ratio");
+    const auto e_max = cushion.optional_number("max_void_ratio");
+    const auto rho_s = cushion.optional_number("grain_density");
+    if (!e_min && !e_max && !rho_s)
+        return m;
+    for (const char* key : {"min_void_ratio", "max_void_ratio", "grain_density"})
+        if (!cushion.has(key))
+            throw cushion.error(key, "missing: min_void_ratio, max_void_ratio and grain_density "
+                                     "give Dr together");
+    if (!(*e_max > *e_min))
+        throw cushion.error("max_void_ratio",
+                            fmt::format("must be greater than min_void_ratio = {:g} (got {:g})",
+                                        *e_min, *e_max));
+    if (!(*rho_s > density))
+        throw cushion.error("grain_density",
+                            fmt::format("must be greater than the dry density {:g} kg/m³ (got "
+                                        "{:g} kg/m³): the void ratio would not be positive",
+                                        density, *rho_s));
+    // Phase relation of a dry soil: e = ρ_s/ρ_d − 1 (Das, Principles of Geotechnical
+    // Engineering, "Weight-volume relationships": γ_d = G_s γ_w/(1 + e)).
+    m.void_ratio = *rho_s / density - 1.0;
+    // Relative density Dr = (e_max − e)/(e_max − e_min) (ASTM D4254-16 Sect. 3; Das,
+    // Principles of Geotechnical Engineering, "Relative density").
+    m.relative_density = 100.0 * (*e_max - *m.void_ratio) / (*e_max - *e_min);
+    return m;
+}
+
+namespace {
+
+// What a weak fit means for the Vσ a case uses: the warning of a regression with
+// R² < 0.5 or fewer than 5 points.
+std::optional<std::string> weak_fit_warning(const WaveSpeedSource& s) {
+    const core::LinearFit& f = s.fit;
+    const bool low_r2 = f.r2 < 0.5;
+    const bool few = f.n < 5;
+    if (!low_r2 && !few)
+        return std::nullopt;
+    std::string why;
+    if (low_r2)
+        why = fmt::format("R² = {:.2f}: {} explains only {:.0f} % of the scatter of Vσ", f.r2,
+                          s.predictor, 100.0 * f.r2);
+    if (few)
+        why += fmt::format("{}only {} points (Student t with {} degrees of freedom)",
+                           why.empty() ? "" : "; ", f.n, f.degrees_of_freedom());
+    return fmt::format(
+        "the Vσ regression of {} on {} ({}) is weak: {}. Vσ = {:.1f} m/s is the line's value; "
+        "Vσ itself is only known to its 95 % prediction interval [{:.1f}, {:.1f}] m/s, which is "
+        "about the scatter of the data and no narrower for knowing {}: check the design at both "
+        "ends of that interval ([sweep] of wave_speed, or [uncertainty.wave_speed] distribution "
+        "= \"regression\"), or measure Vσ with a drop test on this cushion",
+        s.material, s.predictor, s.data_file, why, s.value, s.prediction_low, s.prediction_high,
+        s.predictor);
+}
+
+} // namespace
+
+WaveSpeedSource read_wave_speed_regression(TableReader& table, const std::string& case_dir,
+                                           const DensityMeasures& measures,
+                                           std::vector<std::string>& warnings) {
     // [cushion] wave_speed = { data = "...", material = "sand", predictor = "Dr", value = 27.6,
     //                          allow_extrapolation = false }
     const std::string data = table.string("data");
     const std::string material = table.string("material");
     const std::string predictor_key = table.one_of("predictor");
-    const double value = table.number("value");
+    const std::optional<double> given = table.optional_number("value");
     const bool allow_extrapolation = table.boolean_or("allow_extrapolation", false);
     table.finish();
 
     namespace fs = std::filesystem;
+    const DensityPredictor predictor = parse_density_predictor(predictor_key);
+    const bool dc = predictor == DensityPredictor::Dc;
+    const std::optional<double> derived =
+        dc ? measures.degree_of_compaction : measures.relative_density;
+    const char* derived_from =
+        dc ? "[cushion] density and max_dry_density (Dc = ρ/ρ_max)"
+           : "[cushion] density, min_void_ratio, max_void_ratio and grain_density (Dr)";
+    if (!given && !derived)
+        throw table.error("value", fmt::format("missing: give value ({} in %), or {} to derive it",
+                                               predictor_key, dc ? "[cushion] max_dry_density"
+                                                                 : "[cushion] min_void_ratio, "
+                                                                   "max_void_ratio and "
+                                                                   "grain_density"));
+    // One decimal is how Dc and Dr are printed (seed paper Table 2): a closer value is the same.
+    if (given && derived && std::fabs(*given - *derived) > 0.05)
+        throw table.error("value",
+                          fmt::format("{} = {:g} % contradicts {} = {:.2f} % from {}; give one of them",
+                                      predictor_key, *given, predictor_key, *derived,
+                                      derived_from));
+    const double value = given ? *given : *derived;
+
     const fs::path data_path =
         fs::path(data).is_absolute() ? fs::path(data) : fs::path(case_dir) / data;
-    const DensityPredictor predictor = parse_density_predictor(predictor_key);
+    std::error_code ec;
+    if (!fs::is_regular_file(data_path, ec))
+        throw table.error(
+            "data", fs::path(data).is_absolute()
+                        ? fmt::format("no such data file {}", data)
+                        : fmt::format("no such data file \"{}\" (a relative path is relative to "
+                                      "the case file's folder: {})",
+                                      data, data_path.lexically_normal().string()));
 
     // Errors inside the data file name the data file, its line and column; errors of
     // the case's choices point at the case key.
@@ -49,8 +145,10 @@ WaveSpeedSource read_wave_speed_regression(TableReader& table, const std::string
         p = core::predict(fit, value, allow_extrapolation);
     } catch (const ParameterError& e) {
         throw table.error(
-            "value", fmt::format("{} ({} of {} in {}); set allow_extrapolation = true to use it",
-                                 e.what(), predictor_key, points.material, points.file));
+            "value", fmt::format("{} ({} of {} in {}{}); set allow_extrapolation = true to use it",
+                                 e.what(), predictor_key, points.material, points.file,
+                                 given ? "" : fmt::format(", {} = {:.1f} % from {}", predictor_key,
+                                                          value, derived_from)));
     }
     if (!(p.value > 0.0))
         throw table.error("value", fmt::format("the fitted Vσ at {} = {} % is {:.1f} m/s, not > 0",
@@ -63,10 +161,13 @@ WaveSpeedSource read_wave_speed_regression(TableReader& table, const std::string
     src.material = points.material;
     src.predictor = predictor_key;
     src.predictor_value = value;
+    src.predictor_origin = given ? "given" : dc ? "max_dry_density" : "void_ratios";
     src.prediction_low = p.low;
     src.prediction_high = p.high;
     src.extrapolated = p.extrapolated;
     src.fit = std::move(fit);
+    if (auto w = weak_fit_warning(src))
+        warnings.push_back(std::move(*w));
     return src;
 }
 

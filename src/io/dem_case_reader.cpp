@@ -134,6 +134,7 @@ DemCase read_cushion(const CaseDocument& doc, const Case* model) {
     if (packing)
         check_time_step(*packing, "time_step", c.packing.time_step, c.packing, c.world);
     dem.finish();
+    c.warnings = doc.plausibility_warnings(CasePart::DemCushion);
     return c;
 }
 

@@ -63,6 +63,20 @@ std::string describe_wave_speed(const Case& c) {
     return vs;
 }
 
+// " (Dc = 88.9 % of ρ_max = 1800 kg/m³; Dr = 61.2 % at e = 0.656)", or "".
+std::string describe_density_measures(const DensityMeasures& dm) {
+    std::vector<std::string> parts;
+    if (dm.degree_of_compaction)
+        parts.push_back(fmt::format("Dc = ρ/ρ_max = {} % with ρ_max = {} kg/m³",
+                                    format_number(*dm.degree_of_compaction, 1, "Dc"),
+                                    format_number(*dm.max_dry_density, 0, "max dry density")));
+    if (dm.relative_density)
+        parts.push_back(fmt::format("Dr = {} % at e = {}",
+                                    format_number(*dm.relative_density, 1, "Dr"),
+                                    format_number(*dm.void_ratio, 3, "void ratio")));
+    return parts.empty() ? "" : fmt::format(" ({})", fmt::join(parts, "; "));
+}
+
 std::string describe_solver(const Case& c) {
     const auto& s = c.solver;
     std::string solver(core::integrator_entry(s.integrator).keyword);
@@ -97,6 +111,15 @@ report::Record input_fields(const Case& c) {
     if (c.fall_height)
         num("fall_height_m", *c.fall_height);
     num("density_kg_m3", m.density);
+    const auto& dm = c.density_measures;
+    if (dm.max_dry_density)
+        num("max_dry_density_kg_m3", *dm.max_dry_density);
+    if (dm.degree_of_compaction)
+        num("degree_of_compaction_percent", *dm.degree_of_compaction);
+    if (dm.void_ratio)
+        num("void_ratio", *dm.void_ratio);
+    if (dm.relative_density)
+        num("relative_density_percent", *dm.relative_density);
     num("wave_speed_m_s", m.wave_speed);
     text("wave_speed_source", w.kind);
     if (w.kind == "regression") {
@@ -104,6 +127,7 @@ report::Record input_fields(const Case& c) {
         text("wave_speed_material", w.material);
         text("wave_speed_predictor", w.predictor);
         num("wave_speed_predictor_value_percent", w.predictor_value);
+        text("wave_speed_predictor_origin", w.predictor_origin);
         num("wave_speed_prediction_low_m_s", w.prediction_low);
         num("wave_speed_prediction_high_m_s", w.prediction_high);
         flag("wave_speed_extrapolated", w.extrapolated);
@@ -135,8 +159,9 @@ std::vector<InputRow> input_rows(const Case& c) {
     rows.push_back({"impact", c.fall_height ? fmt::format("v0 = {} m/s (free fall from H = {} m)",
                                                           v0, m3(*c.fall_height))
                                             : fmt::format("v0 = {} m/s", v0)});
-    rows.push_back({"cushion", fmt::format("ρ = {} kg/m³, {}, T = {} m, material {}",
+    rows.push_back({"cushion", fmt::format("ρ = {} kg/m³{}, {}, T = {} m, material {}",
                                            format_number(m.density, 0, "density"),
+                                           describe_density_measures(c.density_measures),
                                            describe_wave_speed(c), m3(m.thickness), c.material)});
     rows.push_back({"solver", describe_solver(c)});
     return rows;
@@ -148,6 +173,27 @@ report::Table input_echo(const Case& c) {
     for (const auto& row : input_rows(c))
         t.add_row({Cell::text(row.label), Cell::text(row.text)});
     return t;
+}
+
+report::Table given_with_units_table(const std::vector<GivenQuantity>& given) {
+    report::Table t{"given_with_units",
+                    "Given with units",
+                    {text_column("key", "key"), text_column("as given", "given"),
+                     report::Column{"value", "", "value", Precision::significant(6)},
+                     text_column("unit", "unit")},
+                    {},
+                    {},
+                    show::human | show::json};
+    for (const auto& g : given)
+        t.add_row({Cell::text(g.key), Cell::text("\"" + g.text + "\""), Cell::number(g.value),
+                   Cell::text(g.unit)});
+    return t;
+}
+
+std::vector<std::string> case_and_run_warnings(const Case& c, const core::ImpactSummary& s) {
+    std::vector<std::string> w = c.warnings;
+    w.insert(w.end(), s.warnings.begin(), s.warnings.end());
+    return w;
 }
 
 std::string dimension_phrase(Dimension dim) {
@@ -208,7 +254,10 @@ report::Document impact_document(const Case& c, const core::ImpactResult& r,
         .add(text_column("", "dimension"), Cell::text(dimension_keyword(dim)))
         .add(text_column("", "per_metre_depth", show::json), Cell::flag(plane(dim)));
     doc.add(head);
-    doc.add(report::Object{"inputs", "Inputs", {input_fields(c), input_echo(c)}, show::all});
+    report::Object inputs{"inputs", "Inputs", {input_fields(c), input_echo(c)}, show::all};
+    if (!c.given_with_units.empty())
+        inputs.parts.push_back(given_with_units_table(c.given_with_units));
+    doc.add(std::move(inputs));
     doc.add(impact_results(s, dim));
     report::Record tail{"", {}, show::machine};
     tail.add(text_column("", "steps"), Cell::integer(static_cast<long long>(s.steps)))
@@ -216,9 +265,9 @@ report::Document impact_document(const Case& c, const core::ImpactResult& r,
              Cell::integer(static_cast<long long>(s.rejected_steps)))
         .add(text_column("", "first_wave_complete"), Cell::flag(s.first_wave_complete))
         .add(text_column("", "warnings", show::csv),
-             Cell::integer(static_cast<long long>(s.warnings.size())));
+             Cell::integer(static_cast<long long>(c.warnings.size() + s.warnings.size())));
     doc.add(tail);
-    doc.add(report::warnings_list(s.warnings));
+    doc.add(report::warnings_list(case_and_run_warnings(c, s)));
     doc.add(report::notes_list(s.notes));
     return doc;
 }

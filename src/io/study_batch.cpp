@@ -22,6 +22,7 @@ studies::BatchCase read_batch_case(const std::string& file) {
         c.model = std::move(study.base.model);
         c.solver = study.base.solver;
         c.sweep = std::move(study.sweep);
+        c.input_warnings = std::move(study.base.warnings);
     } catch (const std::exception& e) {
         c.read_error = e.what();
     }

@@ -383,6 +383,7 @@ report::Document uncertainty_document(const Study& study, const core::MonteCarlo
         doc.add(report::Paragraph{
             "the inputs are truncated distributions: draws outside an input's physical "
             "range were redrawn"});
+    doc.add(report::warnings_list(c.warnings));
     doc.add(report::notes_list(
         {sampling_note, "first (main) wave only: no static bearing, no reflected wave"}));
     return doc;

@@ -194,12 +194,34 @@ const toml::node& TableReader::required(const std::string& key) {
     return *node;
 }
 
+std::optional<double> TableReader::number_or_quantity(const std::string& key,
+                                                      const toml::node& node,
+                                                      const std::string& unit,
+                                                      const std::string& item) const {
+    if (auto x = as_number(node))
+        return x;
+    const auto text = node.value_exact<std::string>();
+    const auto quantity = quantity_with_unit(unit);
+    if (!text || !quantity)
+        return std::nullopt;
+    try {
+        return parse_quantity(*text, *quantity);
+    } catch (const std::invalid_argument& e) {
+        throw error(key, item + e.what());
+    }
+}
+
 double TableReader::checked_number(const std::string& key, const toml::node& node,
                                    const std::string& unit, Range range) {
-    const std::optional<double> value = as_number(node);
-    if (!value)
+    const std::optional<double> value = number_or_quantity(key, node, unit, "");
+    if (!value) {
+        const auto quantity = quantity_with_unit(unit);
         throw error(key, fmt::format("expected a number{}, got {}",
-                                     unit.empty() ? "" : " in " + unit, describe_type(node)));
+                                     quantity ? fmt::format(" in {}, or a string with its unit ({})",
+                                                            unit, accepted_units(*quantity))
+                                              : std::string(unit.empty() ? "" : " in " + unit),
+                                     describe_type(node)));
+    }
     const double x = *value;
     if (!std::isfinite(x))
         throw error(key, fmt::format("must be finite (got {})", x));
@@ -324,7 +346,8 @@ TableReader::number_rows(const std::string& key, std::size_t row_length, const s
         std::vector<double> values;
         for (std::size_t j = 0; j < row->size(); ++j) {
             const toml::node& cell = (*row)[j];
-            const std::optional<double> x = as_number(cell);
+            const std::optional<double> x =
+                number_or_quantity(key, cell, unit, fmt::format("row {} item {}: ", i + 1, j + 1));
             if (!x)
                 throw error(key, fmt::format("row {} item {}: expected a number, got {}", i + 1,
                                              j + 1, describe_type(cell)));
@@ -346,7 +369,8 @@ std::vector<double> TableReader::number_list(const std::string& key, const std::
     std::vector<double> out;
     for (std::size_t i = 0; i < items->size(); ++i) {
         const toml::node& cell = (*items)[i];
-        const std::optional<double> x = as_number(cell);
+        const std::optional<double> x =
+            number_or_quantity(key, cell, unit, fmt::format("item {}: ", i + 1));
         if (!x)
             throw error(
                 key, fmt::format("item {}: expected a number, got {}", i + 1, describe_type(cell)));

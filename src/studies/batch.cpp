@@ -76,6 +76,10 @@ void run_batch(std::vector<BatchRow>& rows, unsigned jobs) {
             core::ShapeParameters shape = row.source->shape;
             const core::ImpactModel m = core::with_parameters(row.source->model, shape, row.varied);
             row.summary = core::simulate_impact(m, row.source->solver).summary;
+            // The case's input warnings first: every row of the case shows them.
+            auto& w = row.summary->warnings;
+            w.insert(w.begin(), row.source->input_warnings.begin(),
+                     row.source->input_warnings.end());
         } catch (const ParameterError& e) {
             row.error = e.key() + ": " + e.what();
         } catch (const std::exception& e) {

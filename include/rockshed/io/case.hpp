@@ -4,10 +4,12 @@
 #include "rockshed/core/design_formulas.hpp"
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/core/wave_speed_regression.hpp"
+#include "rockshed/io/case_schema.hpp"
 
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace rockshed::io {
 
@@ -21,10 +23,22 @@ struct WaveSpeedSource {
     std::string material;         ///< "sand" | "gravel"
     std::string predictor;        ///< "Dr" | "Dc"
     double predictor_value = 0.0; ///< [%]
+    /// Where the predictor came from: "given" ([cushion.wave_speed] value), or derived
+    /// from the cushion's densities: "max_dry_density" (Dc), "void_ratios" (Dr).
+    std::string predictor_origin = "given";
     double prediction_low = 0.0;  ///< 95 % prediction interval [m/s]
     double prediction_high = 0.0; ///< [m/s]
     bool extrapolated = false;    ///< query outside the data range (allowed by the case)
     core::LinearFit fit;          ///< the fitted line (Vσ in m/s against the predictor in %)
+};
+
+/// The cushion's density measures derived from what was measured ([cushion]
+/// max_dry_density; min_void_ratio, max_void_ratio, grain_density); absent when not given.
+struct DensityMeasures {
+    std::optional<double> degree_of_compaction; ///< Dc = ρ/ρ_max [%]
+    std::optional<double> relative_density;     ///< Dr = (e_max − e)/(e_max − e_min) [%]
+    std::optional<double> max_dry_density;      ///< ρ_max [kg/m³]
+    std::optional<double> void_ratio;           ///< e = ρ_s/ρ − 1 [-]
 };
 
 struct Case {
@@ -37,6 +51,10 @@ struct Case {
     WaveSpeedSource wave_speed;        ///< provenance of Vσ
     core::SolverSettings solver;       ///< [solver]
     core::DesignInputs codes;          ///< [codes] inputs of the design formulas
+    DensityMeasures density_measures;  ///< Dc, Dr derived from the cushion's densities
+    std::vector<GivenQuantity> given_with_units; ///< numbers the file gave with a unit
+    /// Warnings about the inputs (implausible values, a weak Vσ regression), in every report.
+    std::vector<std::string> warnings;
 };
 
 class CaseDocument; // io/case_file.hpp

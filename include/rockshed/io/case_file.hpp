@@ -41,6 +41,10 @@ class CaseDocument {
     TableReader root() const;
     /// Whether the table at a dotted path ("dem.scene") is in the file.
     bool has_table(std::string_view path) const;
+    /// The numbers of one part's tables given as strings with a unit, in file order.
+    std::vector<GivenQuantity> given_with_units(CasePart part) const;
+    /// The warnings of the plausibility rules (io/plausibility.hpp) on one part's tables.
+    std::vector<std::string> plausibility_warnings(CasePart part) const;
 
   private:
     explicit CaseDocument(TomlDocument toml);

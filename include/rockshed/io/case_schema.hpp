@@ -10,6 +10,7 @@
 #include "rockshed/core/study_parameters.hpp"
 #include "rockshed/io/toml_reader.hpp"
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -42,14 +43,32 @@ enum class Quantity {
     OfParameter, ///< the unit of the study parameter the table names ([sweep] values)
 };
 
+/// A unit a case file may write a quantity in, as a string after the number:
+/// `mass = "5 t"` is 5 × 1000 kg.
+struct UnitEntry {
+    std::string_view symbol; ///< as written after the number: "t", "kN/m2"
+    double factor;           ///< case units (the quantity's `unit`) per one of this unit
+};
+
 struct QuantityEntry {
     Quantity quantity;
-    std::string_view name; ///< "length"
-    std::string_view unit; ///< unit in the case file and in messages: "m"
+    std::string_view name;         ///< "length"
+    std::string_view unit;         ///< unit of a plain number in the case file and in messages: "m"
+    std::vector<UnitEntry> accepted; ///< units a string may carry (empty: a plain number only)
 };
-/// Every quantity with its unit (the place later unit strings hang on).
+/// Every quantity with its unit and the units a case file may write it in: the one
+/// table of units (docs/case-keys.md lists it, generated from here).
 const std::vector<QuantityEntry>& quantity_table();
 std::string_view unit_of(Quantity q);
+const QuantityEntry& quantity_entry(Quantity q);
+/// The quantity whose case unit is `unit` ("kg" -> Mass); nullopt for "" and unknown units.
+std::optional<Quantity> quantity_with_unit(std::string_view unit);
+/// "kg, t, g": the units accepted for a quantity, for messages.
+std::string accepted_units(Quantity q);
+/// A quantity written with its unit ("5 t", "35 deg", "1.6 t/m3") in the quantity's case
+/// unit (5000, 35, 1600). Throws std::invalid_argument with a message naming the unit
+/// given and the units accepted.
+double parse_quantity(std::string_view text, Quantity q);
 
 /// The parts of a case file. Each command reads the parts it needs; [case] goes with
 /// every part.
@@ -101,6 +120,14 @@ struct TableSpec {
     bool has_required_key(std::string_view name) const;
 };
 
+/// A number the case file gave as a string with its unit ("5 t"), echoed by the reports.
+struct GivenQuantity {
+    std::string key;    ///< "[block] mass"
+    std::string text;   ///< as written: "5 t"
+    double value = 0.0; ///< in the key's case unit (SI; angles in degrees): 5000
+    std::string unit;   ///< that unit: "kg"
+};
+
 class CaseSchema {
   public:
     explicit CaseSchema(std::vector<TableSpec> tables);
@@ -116,8 +143,13 @@ class CaseSchema {
     /// table, and a near miss or the table a misplaced key belongs to.
     void check(const toml::table& root, const std::string& file) const;
 
-    /// The Markdown reference of every table and key (docs/case-keys.md).
+    /// The Markdown reference of every table and key (docs/case-keys.md), with the
+    /// table of units.
     std::string markdown() const;
+
+    /// The keys of one part's tables whose number the file gives as a string with a unit,
+    /// in file order (for the reports' echo of the inputs as given).
+    std::vector<GivenQuantity> given_with_units(const toml::table& root, CasePart part) const;
 
   private:
     std::vector<TableSpec> tables_;

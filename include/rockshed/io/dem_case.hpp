@@ -10,6 +10,7 @@
 #include "rockshed/dem/world.hpp"
 
 #include <string>
+#include <vector>
 #include <string_view>
 
 namespace rockshed::io {
@@ -25,6 +26,7 @@ struct DemCase {
     bool width_derived = false;
     /// T taken from [cushion] thickness, not given in [dem.packing].
     bool thickness_from_cushion = false;
+    std::vector<std::string> warnings; ///< implausible values of the DEM tables (io/plausibility.hpp)
 };
 
 struct Case;        // io/case.hpp

@@ -23,6 +23,12 @@ std::vector<InputRow> input_rows(const Case& c);
 /// The same as a table for a reader (columns "input", "value"), in text and Markdown.
 report::Table input_echo(const Case& c);
 
+/// The numbers the case gave with a unit: key, as given, value and unit of the key (SI;
+/// angles in degrees). Text, Markdown and JSON (`inputs.given_with_units`).
+report::Table given_with_units_table(const std::vector<GivenQuantity>& given);
+/// The case's input warnings, then the run's: what every report of the run shows.
+std::vector<std::string> case_and_run_warnings(const Case& c, const core::ImpactSummary& s);
+
 /// The results of an impact summary, one field per quantity, in the order of the
 /// reports (the units of force and area depend on 2D/3D).
 report::Record impact_results(const core::ImpactSummary& s, core::Dimension dim);

@@ -83,8 +83,10 @@ class TableReader {
 
     // Reads whose unit, range and choices come from the schema (a key the schema does not
     // list for this table is a programming error: std::logic_error). Integers are accepted
-    // where a float is asked; non-finite values and values outside the range are errors
-    // that state the valid range.
+    // where a float is asked, and so is a string with a unit of the key's quantity
+    // ("5 t", io/case_schema.hpp quantity_table()), converted to the key's unit; a unit of
+    // another quantity, non-finite values and values outside the range are errors that
+    // state the units accepted or the valid range.
     double number(const std::string& key);
     std::optional<double> optional_number(const std::string& key);
     double number_or(const std::string& key, double fallback);
@@ -145,6 +147,12 @@ class TableReader {
     std::string describe_type(const toml::node& node) const;
     double checked_number(const std::string& key, const toml::node& node, const std::string& unit,
                           Range range);
+    /// A TOML number, or a string with a unit of the quantity whose case unit is `unit`
+    /// ("5 t" for "kg") in that unit; nullopt for any other value. A string whose unit
+    /// does not fit is an error at `key`, prefixed with `item` ("item 2: ").
+    std::optional<double> number_or_quantity(const std::string& key, const toml::node& node,
+                                             const std::string& unit,
+                                             const std::string& item) const;
 
     const toml::table* table_;
     std::string file_;

@@ -34,6 +34,9 @@ struct BatchCase {
     core::ImpactModel model; ///< block, impact and cushion in SI
     core::SolverSettings solver;
     std::optional<Sweep> sweep;
+    /// Warnings about the case's inputs (implausible values, a weak Vσ regression): every
+    /// row of the case carries them before its run's warnings.
+    std::vector<std::string> input_warnings;
     /// Why the case could not be read ("" if it was): its one row fails with this error.
     std::string read_error;
     bool readable() const { return read_error.empty(); }
