@@ -188,8 +188,25 @@ const toml::node& TableReader::required(const std::string& key) {
     mark_read(key);
     const toml::node* node = table_->get(key);
     if (!node) {
+        // A near miss among the keys the table has and nobody reads (with a schema: that it
+        // does not know) is most likely the required key misspelt: point at its line.
+        std::vector<std::string> strangers;
+        for (const auto& [k, v] : *table_) {
+            const std::string name(k.str());
+            if (read_.count(name) || (spec_ && spec_->key(name)) ||
+                (schema_ && schema_->table(path_.empty() ? name : path_ + "." + name)))
+                continue;
+            strangers.push_back(name);
+        }
+        const std::string what = schema_ && schema_->table(path_.empty() ? key : path_ + "." + key)
+                                     ? fmt::format("missing (required table [{}])",
+                                                   path_.empty() ? key : path_ + "." + key)
+                                     : std::string("missing (required key)");
+        if (auto near = near_miss(key, strangers))
+            throw InputError(file_, line_of(*near), qualified(path_, key),
+                             fmt::format("{}; \"{}\" here: did you mean \"{}\"?", what, *near, key));
         throw InputError(file_, static_cast<int>(table_->source().begin.line),
-                         qualified(path_, key), "missing (required key)");
+                         qualified(path_, key), what);
     }
     return *node;
 }
@@ -453,11 +470,18 @@ void TableReader::finish(std::string_view context) const {
                                              context.empty() ? "here" : context,
                                              fmt::join(read, ", ")));
         }
-        const auto near = near_miss(key, read);
+        // The known keys: with a schema every key of the table, else the keys read.
+        std::vector<std::string> known = read;
+        if (spec_) {
+            known.clear();
+            for (const auto& k : spec_->keys)
+                known.push_back(k.key);
+        }
+        const auto near = near_miss(key, known);
         const std::string hint = near ? fmt::format("; did you mean \"{}\"?", *near) : "";
         throw InputError(
             file_, line, qualified(path_, key),
-            fmt::format("unknown key{} (known keys here: {})", hint, fmt::join(read, ", ")));
+            fmt::format("unknown key{} (known keys here: {})", hint, fmt::join(known, ", ")));
     }
 }
 

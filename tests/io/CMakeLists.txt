@@ -9,6 +9,7 @@ rockshed_add_test_suite(test_io
     test_case_file.cpp
     test_case_reader.cpp
     test_cushion_sources.cpp
+    test_plausibility.cpp
     test_dem_case_reader.cpp
     test_dem_run_case_reader.cpp
     test_study_reader.cpp

@@ -103,7 +103,7 @@ TEST_SUITE("io/case_file") {
         CHECK_FALSE(f.sweep);
         CHECK_FALSE(f.uncertainty);
         CHECK_THROWS_WITH_AS(io::read_case_parts(doc, {.dem_cushion = true}),
-                             doctest::Contains("m.toml:1: dem: missing (required key)"),
+                             doctest::Contains("m.toml:1: dem: missing (required table [dem])"),
                              InputError);
         CHECK_THROWS_AS(io::CaseFile{}.study(), std::logic_error);
     }

@@ -141,8 +141,9 @@ TEST_SUITE("io/case_reader") {
     TEST_CASE("missing key, wrong type, out of range, non-finite") {
         CHECK_THROWS_WITH_AS(read_case_string("[block]\ndimension = \"2d\"\n" + rest, "c.toml"),
                              "c.toml:1: [block] mass: missing (required key)", InputError);
-        CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = \"2 t\"\n"), "c.toml"),
-                             "c.toml:2: [block] mass: expected a number in kg, got a string",
+        CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = true\n"), "c.toml"),
+                             "c.toml:2: [block] mass: expected a number in kg, or a string with "
+                             "its unit (kg, t, g), got a boolean",
                              InputError);
         CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = -5.0\n"), "c.toml"),
                              "c.toml:2: [block] mass: must be > 0 kg (got -5)", InputError);
@@ -231,3 +232,101 @@ points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
     }
 
 } // TEST_SUITE
+
+TEST_SUITE("io/case_reader units") {
+
+    const std::string boulder = R"([block]
+mass = "5 t"
+dimension = "3d"
+shape = "hemisphere"
+diameter = "150 cm"
+
+[impact]
+height = "30 m"
+
+[cushion]
+density = "1.6 t/m3"
+wave_speed = "540 km/h"
+thickness = "1200 mm"
+
+[codes]
+lame_constant = "1000 kN/m2"
+friction_angle = "35 deg"
+)";
+
+    TEST_CASE("a string carries its unit: the case reads the same SI values as plain numbers") {
+        const Case c = read_case_string(boulder, "u.toml");
+        const Case si = read_case_string(R"([block]
+mass = 5000
+dimension = "3d"
+shape = "hemisphere"
+diameter = 1.5
+[impact]
+height = 30
+[cushion]
+density = 1600
+wave_speed = 150
+thickness = 1.2
+[codes]
+lame_constant = 1e6
+friction_angle = 35
+)",
+                                         "si.toml");
+        CHECK(c.model.mass == Approx(si.model.mass));
+        CHECK(c.shape.diameter == Approx(si.shape.diameter));
+        CHECK(c.model.impact_velocity == Approx(si.model.impact_velocity));
+        CHECK(c.model.density == Approx(si.model.density));
+        CHECK(c.model.wave_speed == Approx(si.model.wave_speed));
+        CHECK(c.model.thickness == Approx(si.model.thickness));
+        CHECK(c.codes.lame_constant.value() == Approx(*si.codes.lame_constant));
+        CHECK(c.codes.friction_angle.value() == Approx(*si.codes.friction_angle));
+        // The echo: as given, in file order, in the key's unit.
+        REQUIRE(c.given_with_units.size() == 8);
+        CHECK(c.given_with_units[0].key == "[block] mass");
+        CHECK(c.given_with_units[0].text == "5 t");
+        CHECK(c.given_with_units[4].key == "[cushion] wave_speed");
+        CHECK(c.given_with_units[4].value == Approx(150.0));
+        CHECK(si.given_with_units.empty());
+        CHECK(c.warnings.empty());
+        CHECK(si.warnings.empty());
+    }
+
+    TEST_CASE("a unit of another quantity is an error naming file, line, key, unit and units") {
+        CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = \"2 m\"\n"), "c.toml"),
+                             "c.toml:2: [block] mass: \"2 m\": m is not a unit of mass (accepted: "
+                             "kg, t, g); m is a unit of length",
+                             InputError);
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(block_cap, rest + "[codes]\nfriction_angle = \"35 kPa\"\n"),
+                             "c.toml"),
+            "c.toml:18: [codes] friction_angle: \"35 kPa\": kPa is not a unit of angle (accepted: "
+            "deg, °, rad); kPa is a unit of pressure",
+            InputError);
+        // The range is checked on the converted value, in the key's unit.
+        CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = \"-2 t\"\n"), "c.toml"),
+                             "c.toml:2: [block] mass: must be > 0 kg (got -2000)", InputError);
+    }
+
+    TEST_CASE("implausible values are warnings with the likely slip, not errors") {
+        std::string slips = with(block_cap, rest);
+        slips.replace(slips.find("mass = 2000.0"), 13, "mass = 5");
+        slips.replace(slips.find("density = 2145.0"), 16, "density = 1.6");
+        const Case c = read_case_string(slips + "[codes]\nlame_constant = 1000\n", "c.toml");
+        REQUIRE(c.warnings.size() == 3);
+        CHECK(c.warnings[0] ==
+              "[block] mass 5 kg is unusually small for a rockfall block (did you mean \"5 t\"?)");
+        CHECK(c.warnings[1].find("(did you mean \"1.6 t/m3\"?)") != std::string::npos);
+        CHECK(c.warnings[2].find("(did you mean \"1000 kN/m2\"?)") != std::string::npos);
+        CHECK(c.model.mass == 5.0); // used as given
+    }
+
+    TEST_CASE("a misspelt required key: did you mean, at the misspelling's line") {
+        // [impact] is read without a schema check error here: `heigt` is unknown to the
+        // schema, so the check names it first, with the known keys and the near miss.
+        CHECK_THROWS_WITH_AS(read_case_string(with(block_cap, "\n[impact]\nheigt = 40.0\n"),
+                                              "c.toml"),
+                             "c.toml:10: [impact] heigt: unknown key; did you mean \"height\"? "
+                             "(known keys here: height, velocity)",
+                             InputError);
+    }
+}

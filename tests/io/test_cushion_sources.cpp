@@ -7,7 +7,11 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <fmt/format.h>
 #include <string>
+#include <vector>
 
 using namespace rockshed::io;
 namespace core = rockshed::core;
@@ -17,12 +21,15 @@ namespace {
 const std::string source_dir = ROCKSHED_SOURCE_DIR;
 
 // The readers on a document checked against the case schema, as read_case gives them.
-WaveSpeedSource regression(const std::string& toml) {
+WaveSpeedSource regression(const std::string& toml, std::vector<std::string>* warnings = nullptr,
+                           double density = 1600.0) {
     const CaseDocument doc = CaseDocument::from_string(toml, "case.toml");
     TableReader root = doc.root();
     TableReader cushion = root.table("cushion");
+    const DensityMeasures measures = read_density_measures(cushion, density);
     TableReader ws = cushion.table("wave_speed");
-    return read_wave_speed_regression(ws, source_dir);
+    std::vector<std::string> ignored;
+    return read_wave_speed_regression(ws, source_dir, measures, warnings ? *warnings : ignored);
 }
 
 core::DesignInputs codes(const std::string& toml) {
@@ -61,6 +68,114 @@ TEST_SUITE("io/cushion_sources") {
         CHECK(s.fit.n == 6);
     }
 
+    TEST_CASE("Dc from the dry density and the Proctor maximum: the regression at Dc = rho/rho_max") {
+        std::vector<std::string> warnings;
+        const WaveSpeedSource s = regression(
+            "[cushion]\nmax_dry_density = \"1.8 t/m3\"\nwave_speed = { data = "
+            "\"data/seed_paper_table2.csv\", material = \"sand\", predictor = \"Dc\" }\n",
+            &warnings, 1600.0);
+        const double dc = 100.0 * 1600.0 / 1800.0;
+        const core::LinearFit fit =
+            core::fit_line({89.1, 85.8, 95.8, 88.2, 94.9, 88.2}, {180, 106, 214, 129, 237, 150});
+        CHECK(s.predictor_value == doctest::Approx(dc));
+        CHECK(s.predictor_origin == "max_dry_density");
+        CHECK(s.value == doctest::Approx(core::predict(fit, dc, false).value));
+        CHECK(warnings.empty()); // sand: R² = 0.88 on 6 points
+        // A value that says the same is accepted; one that contradicts the densities is not.
+        CHECK(regression("[cushion]\nmax_dry_density = 1800\nwave_speed = { data = "
+                         "\"data/seed_paper_table2.csv\", material = \"sand\", predictor = "
+                         "\"Dc\", value = 88.9 }\n",
+                         nullptr, 1600.0)
+                  .predictor_origin == "given");
+        CHECK_THROWS_WITH_AS(
+            regression("[cushion]\nmax_dry_density = 1800\nwave_speed = { data = "
+                       "\"data/seed_paper_table2.csv\", material = \"sand\", predictor = "
+                       "\"Dc\", value = 92 }\n",
+                       nullptr, 1600.0),
+            "case.toml:3: [cushion.wave_speed] value: Dc = 92 % contradicts Dc = 88.89 % from "
+            "[cushion] density and max_dry_density (Dc = ρ/ρ_max); give one of them",
+            InputError);
+        CHECK_THROWS_WITH_AS(
+            regression("[cushion]\nwave_speed = { data = \"data/seed_paper_table2.csv\", material "
+                       "= \"sand\", predictor = \"Dc\" }\n"),
+            "case.toml:2: [cushion.wave_speed] value: missing: give value (Dc in %), or [cushion] "
+            "max_dry_density to derive it",
+            InputError);
+    }
+
+    TEST_CASE("Dr from the void ratios and the grain density") {
+        // e = rho_s/rho_d - 1 = 2650/1600 - 1 = 0.65625; Dr = (0.9 - e)/(0.9 - 0.5) = 60.9 %.
+        const std::string cushion =
+            "[cushion]\nmin_void_ratio = 0.5\nmax_void_ratio = 0.9\ngrain_density = 2650\n";
+        const CaseDocument doc = CaseDocument::from_string(cushion, "case.toml");
+        TableReader root = doc.root();
+        TableReader t = root.table("cushion");
+        const DensityMeasures m = read_density_measures(t, 1600.0);
+        CHECK(m.void_ratio.value() == doctest::Approx(2650.0 / 1600.0 - 1.0));
+        CHECK(m.relative_density.value() ==
+              doctest::Approx(100.0 * (0.9 - (2650.0 / 1600.0 - 1.0)) / (0.9 - 0.5)));
+        CHECK_FALSE(m.degree_of_compaction);
+        std::vector<std::string> warnings;
+        const WaveSpeedSource s = regression(
+            cushion + "wave_speed = { data = \"data/seed_paper_table2.csv\", material = \"sand\", "
+                      "predictor = \"Dr\" }\n",
+            &warnings, 1600.0);
+        CHECK(s.predictor_value == doctest::Approx(*m.relative_density));
+        CHECK(s.predictor_origin == "void_ratios");
+        // Incomplete or inconsistent inputs are errors at their key.
+        CHECK_THROWS_WITH_AS(regression("[cushion]\nmin_void_ratio = 0.5\nwave_speed = 100\n"),
+                             doctest::Contains("[cushion] max_void_ratio: missing: min_void_ratio, "
+                                               "max_void_ratio and grain_density give Dr together"),
+                             InputError);
+        CHECK_THROWS_WITH_AS(
+            regression("[cushion]\nmin_void_ratio = 0.9\nmax_void_ratio = 0.5\ngrain_density = "
+                       "2650\nwave_speed = { data = \"x\", material = \"sand\", predictor = "
+                       "\"Dr\" }\n"),
+            "case.toml:3: [cushion] max_void_ratio: must be greater than min_void_ratio = 0.9 "
+            "(got 0.5)",
+            InputError);
+    }
+
+    TEST_CASE("a weak regression is warned with what it means for the interval of Vsigma") {
+        // The gravel points of Table 2 on Dc: R² ≈ 0.01.
+        std::vector<std::string> warnings;
+        const WaveSpeedSource s = regression(
+            "[cushion]\nwave_speed = { data = \"data/seed_paper_table2.csv\", material = "
+            "\"gravel\", predictor = \"Dc\", value = 88 }\n",
+            &warnings);
+        REQUIRE(s.fit.r2 < 0.5);
+        REQUIRE(warnings.size() == 1);
+        CHECK(warnings[0].find(fmt::format("R² = {:.2f}", s.fit.r2)) != std::string::npos);
+        CHECK(warnings[0].find(fmt::format("[{:.1f}, {:.1f}] m/s", s.prediction_low,
+                                           s.prediction_high)) != std::string::npos);
+        CHECK(warnings[0].find("check the design at both ends of that interval") !=
+              std::string::npos);
+    }
+
+    TEST_CASE("a site's own drop-test table with the same columns works as data, few points warned") {
+        const std::string dir = std::filesystem::temp_directory_path() / "rockshed_site_table";
+        std::filesystem::create_directories(dir);
+        std::ofstream(dir + "/site.csv")
+            << "specimen,material,Dc_percent,Dr_percent,wave_speed_m_s\n"
+               "A,site sand,86,30,120\nB,site sand,90,45,160\nC,site sand,94,60,205\n";
+        const CaseDocument doc = CaseDocument::from_string(
+            "[cushion]\nwave_speed = { data = \"site.csv\", material = \"site sand\", "
+            "predictor = \"Dc\", value = 90 }\n",
+            dir + "/case.toml");
+        TableReader root = doc.root();
+        TableReader cushion = root.table("cushion");
+        TableReader ws = cushion.table("wave_speed");
+        std::vector<std::string> warnings;
+        const WaveSpeedSource s = read_wave_speed_regression(ws, doc.directory(), {}, warnings);
+        const core::LinearFit fit = core::fit_line({86, 90, 94}, {120, 160, 205});
+        CHECK(s.value == doctest::Approx(fit.at(90.0)));
+        CHECK(s.material == "site sand");
+        REQUIRE(warnings.size() == 1);
+        CHECK(warnings[0].find("only 3 points (Student t with 1 degrees of freedom)") !=
+              std::string::npos);
+        std::filesystem::remove_all(dir);
+    }
+
     TEST_CASE("wave speed regression: extrapolation refused unless allowed") {
         const std::string head =
             "[cushion]\nwave_speed = { data = \"data/seed_paper_table2.csv\", material = \"Sand\", "
@@ -94,11 +209,15 @@ TEST_SUITE("io/cushion_sources") {
                                         "predictor = \"Dr\", value = 20, extrapolate = true }\n"),
                              doctest::Contains("[cushion.wave_speed] extrapolate: unknown key"),
                              InputError);
+        const std::string no_file =
+            "case.toml:2: [cushion.wave_speed] data: no such data file \"data/missing.csv\" (a "
+            "relative path is relative to the case file's folder: " +
+            source_dir + "/data/missing.csv)";
         CHECK_THROWS_WITH_AS(
             regression(
                 "[cushion]\nwave_speed = { data = \"data/missing.csv\", material = \"sand\", "
                 "predictor = \"Dr\", value = 20 }\n"),
-            doctest::Contains("missing.csv: file: cannot open the data file"), InputError);
+            no_file.c_str(), InputError);
         CHECK_THROWS_WITH_AS(regression("[cushion]\nwave_speed = { material = \"sand\", predictor "
                                         "= \"Dr\", value = 20 }\n"),
                              doctest::Contains("[cushion.wave_speed] data: missing (required key)"),
@@ -145,8 +264,10 @@ TEST_SUITE("io/cushion_sources") {
                              doctest::Contains("case.toml:2: [codes] lambda: unknown key"),
                              InputError);
         CHECK_THROWS_WITH_AS(
-            codes("[codes]\nlame_constant = \"1000 kN/m2\"\n"),
-            "case.toml:2: [codes] lame_constant: expected a number in Pa, got a string",
+            codes("[codes]\nlame_constant = \"1000 kN/m\"\n"),
+            "case.toml:2: [codes] lame_constant: \"1000 kN/m\": kN/m is not a unit of pressure "
+            "(accepted: Pa, kPa, MPa, GPa, N/m2, N/m², kN/m2, kN/m², MN/m2, MN/m², N/mm2, N/mm²); "
+            "kN/m is a unit of stiffness",
             InputError);
         CHECK_THROWS_WITH_AS(
             codes("[codes]\nblock_mas = 2000\n"),

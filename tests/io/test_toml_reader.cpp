@@ -1,10 +1,12 @@
 #include "rockshed/io/toml_reader.hpp"
+#include "rockshed/io/case_schema.hpp"
 
 #include "rockshed/core/error.hpp"
 
 #include <doctest/doctest.h>
 
 using rockshed::ParameterError;
+using rockshed::io::case_schema;
 using rockshed::io::InputError;
 using rockshed::io::KeyOrigins;
 using rockshed::io::Range;
@@ -12,6 +14,35 @@ using rockshed::io::TableReader;
 using rockshed::io::TomlDocument;
 
 TEST_SUITE("io/toml_reader") {
+
+    TEST_CASE("a missing required key or table with a near miss in the table: did you mean") {
+        auto doc = TomlDocument::from_string("[block]\nmas = 3.0\n[cushon]\nx = 1\n", "c.toml");
+        TableReader root(doc.root(), doc.file(), "");
+        auto block = root.table("block");
+        CHECK_THROWS_WITH_AS(block.number("mass", "kg", Range::positive()),
+                             "c.toml:2: [block] mass: missing (required key); \"mas\" here: did "
+                             "you mean \"mass\"?",
+                             InputError);
+        CHECK_THROWS_WITH_AS(root.table("cushion"),
+                             "c.toml:3: cushion: missing (required key); \"cushon\" here: did "
+                             "you mean \"cushion\"?",
+                             InputError);
+        CHECK_THROWS_WITH_AS(root.table("impact"), "c.toml:1: impact: missing (required key)",
+                             InputError);
+    }
+
+    TEST_CASE("finish: with a schema, an unknown key lists every key of the table") {
+        // Keys the reader did not read are still known: the list is the schema's.
+        auto doc = TomlDocument::from_string("[impact]\nheight = 3.0\nspeed = 2\n", "c.toml");
+        TableReader root(doc.root(), doc.file(), "", &case_schema());
+        auto impact = root.table("impact");
+        CHECK(impact.number("height") == 3.0);
+        CHECK_THROWS_WITH_AS(impact.finish(),
+                             "c.toml:3: [impact] speed: unknown key (known keys here: height, "
+                             "velocity)",
+                             InputError);
+    }
+
 
     TEST_CASE("syntax errors name the file and the line") {
         CHECK_THROWS_WITH_AS(TomlDocument::from_string("a = 1\nb = = 2\n", "case.toml"),
@@ -26,7 +57,8 @@ TEST_SUITE("io/toml_reader") {
         CHECK_THROWS_WITH_AS(block.number("mass", "kg", Range::positive()),
                              "c.toml:2: [block] mass: must be > 0 kg (got -3)", InputError);
         CHECK_THROWS_WITH_AS(block.number("width", "m"),
-                             "c.toml:3: [block] width: expected a number in m, got a string",
+                             "c.toml:3: [block] width: \"big\": expected a number and a unit "
+                             "of length (m, mm, cm, km)",
                              InputError);
         CHECK_THROWS_WITH_AS(block.number("height", "m"),
                              "c.toml:1: [block] height: missing (required key)", InputError);

@@ -23,13 +23,13 @@ struct WaveSpeedSource {
     std::string material;         ///< "sand" | "gravel"
     std::string predictor;        ///< "Dr" | "Dc"
     double predictor_value = 0.0; ///< [%]
-    /// Where the predictor came from: "given" ([cushion.wave_speed] value), or derived
-    /// from the cushion's densities: "max_dry_density" (Dc), "void_ratios" (Dr).
-    std::string predictor_origin = "given";
     double prediction_low = 0.0;  ///< 95 % prediction interval [m/s]
     double prediction_high = 0.0; ///< [m/s]
     bool extrapolated = false;    ///< query outside the data range (allowed by the case)
     core::LinearFit fit;          ///< the fitted line (Vσ in m/s against the predictor in %)
+    /// Where the predictor came from: "given" ([cushion.wave_speed] value), or derived
+    /// from the cushion's densities: "max_dry_density" (Dc), "void_ratios" (Dr).
+    std::string predictor_origin = "given";
 };
 
 /// The cushion's density measures derived from what was measured ([cushion]
