@@ -177,7 +177,7 @@ void setup_dem(CLI::App& app) {
                                                "(disc-steps/s, contacts per step, time per stage)");
     bench->add_option("--case", bench_opt->case_file, "Case file with a [dem] table (default: the paper's scene)")
         ->check(CLI::ExistingFile);
-    bench->add_option("--format", bench_opt->format, "Report format")->check(CLI::IsMember(dem_formats()))->capture_default_str();
+    bench->add_option("-f,--format", bench_opt->format, "Report format")->check(CLI::IsMember(dem_formats()))->capture_default_str();
     bench->add_option("-o,--output", bench_opt->output, "Write the report to this file (atomically) instead of stdout");
     bench->add_option("--steps", bench_opt->steps, "Steps of the settled cushion")->check(CLI::PositiveNumber)->capture_default_str();
     bench->add_flag("-q,--quiet", bench_opt->quiet, "No progress on stderr");

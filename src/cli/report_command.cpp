@@ -17,6 +17,7 @@ namespace {
 struct ReportOptions {
     std::string case_file;
     std::string output_file;
+    std::string format = "html";
 };
 
 std::string today() {
@@ -55,6 +56,10 @@ void setup_report(CLI::App& app) {
     auto opt = std::make_shared<ReportOptions>();
     CLI::App* sub = app.add_subcommand("report", "Self-contained HTML report of a case (prints to PDF from a browser)");
     sub->add_option("case", opt->case_file, "case file (TOML, SI units)")->required()->check(CLI::ExistingFile);
+    // -f as on every command: the page is HTML (the other formats: impact, compare).
+    sub->add_option("-f,--format", opt->format, "report format: html (one self-contained page)")
+        ->check(CLI::IsMember({"html"}))
+        ->default_str("html");
     sub->add_option("-o,--output", opt->output_file, "HTML file to write")->required();
     sub->callback([opt] { run_report(*opt); });
 }
