@@ -75,6 +75,7 @@ rockshed_expect_failure("cli: missing case file"
   "case: File does not exist"
   COMMAND $<TARGET_FILE:rockshed> impact ${BAD}/no_such_case.toml)
 include(${CMAKE_CURRENT_SOURCE_DIR}/case_files.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/case_inputs.cmake)
 
 # The commands by concept: the wave speed and the design formulas, the DEM runs, the
 # parameter studies (each file uses rockshed_expect_failure above).
