@@ -7,6 +7,7 @@
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/core/study_parameters.hpp"
 #include "rockshed/io/data_table.hpp"
+#include "rockshed/io/plausibility.hpp"
 
 #include <fmt/format.h>
 
@@ -681,6 +682,18 @@ std::string CaseSchema::markdown() const {
                                 ? fmt::format("`{}`", u.symbol)
                                 : fmt::format("`{}` (= {:.6g} {})", u.symbol, u.factor, q.unit));
         out += fmt::format("| {} | {} | {} |\n", q.name, q.unit, fmt::join(units, ", "));
+    }
+    out += "\n## Plausibility warnings\n\nA value outside these bounds (in the key's unit) is "
+           "used as given, with a warning in every report that names the likely unit slip "
+           "(generated from `plausibility_rules()`, src/io/plausibility.cpp).\n\n"
+           "| key | warned below | warned above | |\n|---|---|---|---|\n";
+    for (const auto& r : plausibility_rules()) {
+        const std::string unit(table(r.table)->key(r.key)->unit());
+        auto bound = [&](double x) {
+            return std::isfinite(x) && x > 0.0 ? fmt::format("{:g} {}", x, unit) : std::string("–");
+        };
+        out += fmt::format("| `[{}] {}` | {} | {} | {} |\n", r.table, r.key, bound(r.low),
+                           bound(r.high), r.what);
     }
     for (const auto& t : tables_) {
         if (t.path.empty())
