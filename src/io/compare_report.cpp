@@ -78,7 +78,13 @@ CompareReport build_compare_report(const Case& c, const core::ImpactResult& mode
          c.wave_speed.kind == "regression"
              ? fmt::format(
                    "regression on {} = {} % of {} in {}; 95 % prediction interval [{}, {}] m/s{}",
-                   c.wave_speed.predictor, format_exact(c.wave_speed.predictor_value, "predictor"),
+                   c.wave_speed.predictor,
+                   c.wave_speed.predictor_origin == "given"
+                       ? format_exact(c.wave_speed.predictor_value, "predictor")
+                       : format_number(c.wave_speed.predictor_value, 1, "predictor") +
+                             (c.wave_speed.predictor_origin == "max_dry_density"
+                                  ? " (ρ/ρ_max)"
+                                  : " (from the void ratios)"),
                    c.wave_speed.material, c.wave_speed.data_file,
                    format_number(c.wave_speed.prediction_low, 1, "prediction low"),
                    format_number(c.wave_speed.prediction_high, 1, "prediction high"),

@@ -113,3 +113,9 @@ add_test(NAME "cli: list -f json -o writes the shapes from the table"
          COMMAND sh -c "$<TARGET_FILE:rockshed> list shapes -f json -o ${INPUTS_OUT}/shapes.json && cat ${INPUTS_OUT}/shapes.json")
 set_tests_properties("cli: list -f json -o writes the shapes from the table" PROPERTIES
   PASS_REGULAR_EXPRESSION "\"shapes\": \\[.*\"keyword\": \"hemisphere\"")
+
+# The README prints the worked example's report as the binary prints it.
+add_test(NAME "example: the README shows the output of the boulder_5t_sand_dry_density example"
+  COMMAND ${CMAKE_COMMAND} -DROCKSHED=$<TARGET_FILE:rockshed> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          "-DARGS=impact;examples/boulder_5t_sand_dry_density.toml"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_example.cmake)
