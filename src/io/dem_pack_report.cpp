@@ -111,6 +111,8 @@ report::Document dem_pack_document(const CachedPacking& c, const DemCase& dc, do
              Cell::number(r.runtime_s))
         .add(quantity("runtime", "s", "runtime_s", 2), Cell::number(runtime_s));
     doc.add(how);
+    if (!dc.warnings.empty())
+        doc.add(report::warnings_list(dc.warnings));
     return doc;
 }
 

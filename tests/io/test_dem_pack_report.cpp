@@ -39,6 +39,18 @@ std::string pack_report(ReportFormat f) {
 
 TEST_SUITE("io/dem_pack_report") {
 
+    TEST_CASE("the DEM case's plausibility warnings are in every format") {
+        io::DemCase dc;
+        dc.file = "cushion.toml";
+        dc.warnings = {"[dem.particles] density 2.65 kg/m³ is unusually small"};
+        for (auto f : {ReportFormat::Text, ReportFormat::Markdown, ReportFormat::Json}) {
+            const std::string out =
+                io::report::render(io::dem_pack_document(packing(), dc, 0.5, 7.9e-5), f);
+            CHECK(has(out, "[dem.particles] density 2.65 kg/m³ is unusually small"));
+        }
+        CHECK_FALSE(has(pack_report(ReportFormat::Json), "\"warnings\""));
+    }
+
     TEST_CASE("text: the void ratio of the interior and of the box against the target") {
         const std::string text = pack_report(ReportFormat::Text);
         CHECK(text.rfind("DEM packing of cushion.toml (from the cache)\n", 0) == 0);

@@ -34,6 +34,30 @@ std::string report(const io::Case& c, const core::ImpactResult& r, io::ReportFor
 
 TEST_SUITE("io/report") {
 
+    TEST_CASE("inputs given with units, derived Dc and the input warnings reach every format") {
+        io::Case c = test::flat_case();
+        c.given_with_units = {{"[block] mass", "2 t", 2000.0, "kg"}};
+        c.density_measures.max_dry_density = 2400.0;
+        c.density_measures.degree_of_compaction = 100.0 * c.model.density / 2400.0;
+        c.warnings = {"[codes] lame_constant 1000 Pa is unusually small"};
+        const std::string json = report(c, test::model_result(), io::ReportFormat::Json);
+        CHECK(has(json, "\"degree_of_compaction_percent\": 89.375"));
+        CHECK(has(json, "\"max_dry_density_kg_m3\": 2400"));
+        CHECK(has(json, "\"given_with_units\": [\n"));
+        CHECK(has(json, "\"given\": \"\\\"2 t\\\"\""));
+        CHECK(has(json, "\"value\": 2000"));
+        CHECK(has(json, "\"warnings\": [\n    \"[codes] lame_constant 1000 Pa is unusually small\""));
+        const std::string text = report(c, test::model_result(), io::ReportFormat::Text);
+        CHECK(has(text, "Dc = ρ/ρ_max = 89.4 % with ρ_max = 2400 kg/m³"));
+        CHECK(has(text, "[block] mass  \"2 t\""));
+        CHECK(has(text, "! [codes] lame_constant 1000 Pa is unusually small"));
+        const std::string md = report(c, test::model_result(), io::ReportFormat::Markdown);
+        CHECK(has(md, "[codes] lame_constant 1000 Pa is unusually small"));
+        CHECK(has(md, "\"2 t\""));
+        const std::string csv = report(c, test::model_result(), io::ReportFormat::Csv);
+        CHECK_FALSE(has(csv, "2 t")); // CSV: one row of SI fields, the warnings counted
+    }
+
     TEST_CASE("JSON: the inputs in SI, then the results under unit-suffixed keys, in order") {
         const std::string json =
             report(test::flat_case(), test::model_result(), io::ReportFormat::Json);

@@ -119,6 +119,24 @@ TEST_SUITE("studies/batch") {
         CHECK_FALSE(rows[3].summary.has_value());
     }
 
+    TEST_CASE("run: every row of a case carries the case's input warnings before its own") {
+        studies::BatchCase warned = cap_case("warned.toml");
+        warned.input_warnings = {"[block] mass 5 kg is unusually small"};
+        warned.sweep = studies::Sweep{{{StudyParameter::Mass, {1500.0, 2500.0}}}};
+        std::vector<studies::BatchCase> cases{warned, cap_case("plain.toml")};
+        auto rows = studies::plan_batch(std::move(cases));
+        studies::run_batch(rows, 2);
+        REQUIRE(rows.size() == 3);
+        for (std::size_t i = 0; i < 2; ++i) {
+            REQUIRE(rows[i].ok());
+            REQUIRE_FALSE(rows[i].summary->warnings.empty());
+            CHECK(rows[i].summary->warnings.front() == "[block] mass 5 kg is unusually small");
+        }
+        REQUIRE(rows[2].ok());
+        for (const auto& w : rows[2].summary->warnings)
+            CHECK(w != "[block] mass 5 kg is unusually small");
+    }
+
     TEST_CASE("slices of a batch cover every row once, in order, for any count of slices") {
         const auto rows = studies::plan_batch(three_cases());
         for (std::size_t n = 1; n <= 10; ++n) {
