@@ -113,7 +113,7 @@ set_tests_properties("cli: compare --plot draws the peak forces" PROPERTIES PASS
 add_test(NAME "cli: list formulas shows the confidence marks"
          COMMAND rockshed list formulas)
 set_tests_properties("cli: list formulas shows the confidence marks" PROPERTIES
-  PASS_REGULAR_EXPRESSION "astra-2008 +FEDRO/ASTRA guideline \\[source not checked\\]")
+  PASS_REGULAR_EXPRESSION "astra-2008 +FEDRO/ASTRA guideline +source not checked")
 
 add_test(NAME "cli: bench without the DEM: model and formulas with their errors"
          COMMAND rockshed bench ${EXAMPLES}/paper_5_2_type2.toml ${EXAMPLES}/compare_standard_2t_weight.toml
