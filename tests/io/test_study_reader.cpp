@@ -380,3 +380,21 @@ std = 1.0
     }
 
 } // TEST_SUITE
+
+TEST_SUITE("io/study_reader units") {
+    TEST_CASE("sweep values and distribution parameters may carry units of the parameter") {
+        const io::Study s = study("[sweep]\nparameter = \"mass\"\nvalues = [\"1.5 t\", 2500.0]\n"
+                                  "[uncertainty]\nsamples = 1000\n[uncertainty.mass]\n"
+                                  "distribution = \"normal\"\nmean = \"2 t\"\nstd = \"100 kg\"\n");
+        REQUIRE(s.sweep);
+        REQUIRE(s.sweep->axes.size() == 1);
+        CHECK(s.sweep->axes[0].values == std::vector<double>{1500.0, 2500.0});
+        REQUIRE(s.uncertainty);
+        REQUIRE(s.uncertainty->described.size() == 1);
+        CHECK(s.uncertainty->described[0].mean.value() == Approx(2000.0));
+        CHECK(s.uncertainty->described[0].stddev.value() == Approx(100.0));
+        CHECK(error_of("[sweep]\nparameter = \"mass\"\nfrom = \"1 m\"\nto = 2000\nsteps = 3\n") ==
+              "s.toml:20: [sweep] from: \"1 m\": m is not a unit of mass (accepted: kg, t, g); m "
+              "is a unit of length");
+    }
+}
