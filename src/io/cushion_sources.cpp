@@ -52,25 +52,16 @@ namespace {
 // What a weak fit means for the Vσ a case uses: the warning of a regression with
 // R² < 0.5 or fewer than 5 points.
 std::optional<std::string> weak_fit_warning(const WaveSpeedSource& s) {
-    const core::LinearFit& f = s.fit;
-    const bool low_r2 = f.r2 < 0.5;
-    const bool few = f.n < 5;
-    if (!low_r2 && !few)
+    const auto why = weak_fit_reason(s.fit, parse_density_predictor(s.predictor));
+    if (!why)
         return std::nullopt;
-    std::string why;
-    if (low_r2)
-        why = fmt::format("R² = {:.2f}: {} explains only {:.0f} % of the scatter of Vσ", f.r2,
-                          s.predictor, 100.0 * f.r2);
-    if (few)
-        why += fmt::format("{}only {} points (Student t with {} degrees of freedom)",
-                           why.empty() ? "" : "; ", f.n, f.degrees_of_freedom());
     return fmt::format(
         "the Vσ regression of {} on {} ({}) is weak: {}. Vσ = {:.1f} m/s is the line's value; "
         "Vσ itself is only known to its 95 % prediction interval [{:.1f}, {:.1f}] m/s, which is "
         "about the scatter of the data and no narrower for knowing {}: check the design at both "
         "ends of that interval ([sweep] of wave_speed, or [uncertainty.wave_speed] distribution "
         "= \"regression\"), or measure Vσ with a drop test on this cushion",
-        s.material, s.predictor, s.data_file, why, s.value, s.prediction_low, s.prediction_high,
+        s.material, s.predictor, s.data_file, *why, s.value, s.prediction_low, s.prediction_high,
         s.predictor);
 }
 

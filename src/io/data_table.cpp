@@ -216,4 +216,19 @@ core::LinearFit fit_points(const WaveSpeedPoints& points) {
     }
 }
 
+std::optional<std::string> weak_fit_reason(const core::LinearFit& f, DensityPredictor p) {
+    const bool low_r2 = f.r2 < weak_fit_r2;
+    const bool few = f.n < weak_fit_points;
+    if (!low_r2 && !few)
+        return std::nullopt;
+    std::string why;
+    if (low_r2)
+        why = fmt::format("R² = {:.2f}: {} explains only {:.0f} % of the scatter of Vσ", f.r2,
+                          keyword(p), 100.0 * f.r2);
+    if (few)
+        why += fmt::format("{}only {} points (Student t with {} degrees of freedom)",
+                           why.empty() ? "" : "; ", f.n, f.degrees_of_freedom());
+    return why;
+}
+
 } // namespace rockshed::io

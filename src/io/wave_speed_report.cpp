@@ -97,7 +97,8 @@ report::Table points_table(const WaveSpeedFitReport& r) {
     return t;
 }
 
-void add_prediction(report::Document& doc, const WaveSpeedFitReport& r) {
+void add_prediction(report::Document& doc, const WaveSpeedFitReport& r,
+                    std::vector<std::string>& warnings) {
     const auto& q = *r.prediction;
     const std::string p(keyword(r.points.predictor));
     report::Record fields{"", {}, show::json};
@@ -118,12 +119,10 @@ void add_prediction(report::Document& doc, const WaveSpeedFitReport& r) {
         r.fit.degrees_of_freedom())});
     const std::string range = fmt::format("[{}, {}] %", pct(r.fit.x_min), pct(r.fit.x_max));
     if (q.extrapolated)
-        doc.add(report::warnings_list(
-            {fmt::format(
-                "{} = {} % is outside the data range {}: the line is EXTRAPOLATED (allowed by "
-                "--allow-extrapolation); the interval assumes the line holds there",
-                p, pct(q.x), range)},
-            show::human));
+        warnings.push_back(fmt::format(
+            "{} = {} % is outside the data range {}: the line is EXTRAPOLATED (allowed by "
+            "--allow-extrapolation); the interval assumes the line holds there",
+            p, pct(q.x), range));
     else
         doc.add(report::Paragraph{fmt::format("{} is within the data range {}", p, range)});
 }
@@ -155,8 +154,16 @@ report::Document wave_speed_fit_document(const WaveSpeedFitReport& r) {
     fit.fields[7].column.label = p + " " + fit.fields[7].column.label;
     doc.add(fit);
     doc.add(points_table(r));
+    std::vector<std::string> warnings;
+    if (const auto why = weak_fit_reason(f, r.points.predictor))
+        warnings.push_back(fmt::format(
+            "the fit is weak: {}; a prediction's 95 % interval is then about the scatter of the "
+            "data, and a case using this line should be checked at both ends of it",
+            *why));
     if (r.prediction)
-        add_prediction(doc, r);
+        add_prediction(doc, r, warnings);
+    if (!warnings.empty())
+        doc.add(report::warnings_list(std::move(warnings)));
     return doc;
 }
 

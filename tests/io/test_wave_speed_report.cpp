@@ -40,6 +40,28 @@ const std::string table2 = std::string(ROCKSHED_SOURCE_DIR) + "/data/seed_paper_
 
 TEST_SUITE("io/wave_speed_report") {
 
+    TEST_CASE("a weak fit is warned: fewer than 5 points, or R² below 0.5") {
+        const WaveSpeedFitReport few = three_points(25.0, false);
+        for (auto f : {ReportFormat::Text, ReportFormat::Markdown, ReportFormat::Json})
+            CHECK(has(format_wave_speed_fit(few, f),
+                      "the fit is weak: only 3 points (Student t with 1 degrees of freedom)"));
+        // Five points with no trend: R² = 0.
+        WaveSpeedFitReport flat = three_points();
+        flat.points.density = {10.0, 20.0, 30.0, 40.0, 50.0};
+        flat.points.wave_speed = {150.0, 100.0, 125.0, 100.0, 150.0};
+        flat.points.specimens = {"", "", "", "", ""};
+        flat.points.lines = {2, 3, 4, 5, 6};
+        flat.fit = core::fit_line(flat.points.density, flat.points.wave_speed);
+        REQUIRE(flat.fit.r2 < 0.5);
+        CHECK(has(format_wave_speed_fit(flat, ReportFormat::Text),
+                  "! the fit is weak: R² = 0.00: Dr explains only 0 % of the scatter of Vσ"));
+        // Five points on a line: no warning.
+        WaveSpeedFitReport good = flat;
+        good.points.wave_speed = {120.0, 141.0, 160.0, 181.0, 199.0};
+        good.fit = core::fit_line(good.points.density, good.points.wave_speed);
+        CHECK_FALSE(has(format_wave_speed_fit(good, ReportFormat::Json), "\"warnings\""));
+    }
+
     TEST_CASE("the fit for a reader: the line, its points and residuals") {
         const WaveSpeedFitReport r = three_points();
         REQUIRE(r.fit.slope == doctest::Approx(2.0));

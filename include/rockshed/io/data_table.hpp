@@ -75,6 +75,13 @@ std::vector<std::string> materials(const DataTable& table);
 bool has_material(const DataTable& table, const std::string& material);
 /// The points of `material`. Unknown material: an InputError listing the materials.
 WaveSpeedPoints select_points(const DataTable& table, const std::string& material, DensityPredictor predictor);
+/// A fit with R² below this, or on fewer points, is weak: warned wherever it is used.
+inline constexpr double weak_fit_r2 = 0.5;
+inline constexpr std::size_t weak_fit_points = 5;
+/// Why a fit is weak ("R² = 0.01: Dc explains only 1 % of the scatter of Vσ; only 3
+/// points (...)"), nullopt if it is not.
+std::optional<std::string> weak_fit_reason(const core::LinearFit& fit, DensityPredictor p);
+
 /// Fits the line to the points; core's errors (too few points, constant predictor)
 /// become InputErrors naming the file and the material.
 core::LinearFit fit_points(const WaveSpeedPoints& points);
