@@ -6,6 +6,7 @@
 #include "rockshed/core/geometry.hpp"
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/core/study_parameters.hpp"
+#include "rockshed/core/units.hpp"
 #include "rockshed/io/data_table.hpp"
 #include "rockshed/io/plausibility.hpp"
 
@@ -498,13 +499,13 @@ std::string_view read_by(CasePart p) {
 const std::vector<QuantityEntry>& quantity_table() {
     // The factors are exact SI prefixes and definitions (BIPM, The International System
     // of Units, 9th ed., 2019): 1 t = 1000 kg, 1 km/h = 1/3.6 m/s, 1 rad = 180/π deg.
-    constexpr double deg_per_rad = 180.0 / 3.14159265358979323846;
+    constexpr double deg_per_rad = units::rad_to_deg(1.0);
     static const std::vector<QuantityEntry> table{
         {Quantity::Dimensionless, "dimensionless", "", {}},
         {Quantity::Count, "count", "", {}},
         {Quantity::Percent, "density measure", "%", {{"%", 1.0}}},
         {Quantity::Length, "length", "m", {{"m", 1.0}, {"mm", 1e-3}, {"cm", 1e-2}, {"km", 1e3}}},
-        {Quantity::Mass, "mass", "kg", {{"kg", 1.0}, {"t", 1e3}, {"g", 1e-3}}},
+        {Quantity::Mass, "mass", "kg", {{"kg", 1.0}, {"t", units::kg_per_t}, {"g", 1e-3}}},
         {Quantity::Time,
          "time",
          "s",

@@ -126,6 +126,12 @@ CompareReport build_compare_report(const Case& c, const core::ImpactResult& mode
         r.notes.push_back(
             "This case is 2D: the model's force is per metre of depth, the formulas' forces act on "
             "a 3D block; they are listed side by side, not comparable number for number.");
+    // An input the case gave with a unit says so beside its origin: "[block] mass (given "5 t")".
+    for (auto& row : r.rows)
+        for (auto& q : row.inputs)
+            for (const auto& g : c.given_with_units)
+                if (q.origin == g.key || q.origin.rfind(g.key + ",", 0) == 0)
+                    q.origin += fmt::format(" (given \"{}\")", g.text);
     return r;
 }
 

@@ -155,6 +155,21 @@ TEST_SUITE("io/compare_report") {
                                  doctest::Contains("peak_force_N"), std::runtime_error);
     }
 
+    TEST_CASE("inputs given with units say so beside their origin, and the case's warnings show") {
+        Case c = check_case();
+        c.given_with_units = {{"[block] mass", "2 t", 2000.0, "kg"}};
+        c.warnings = {"[codes] friction_angle 0.61 deg is unusually small"};
+        const CompareReport r = report_of(c);
+        std::string origin;
+        for (const auto& q : row(r, "model").inputs)
+            if (q.symbol == "m")
+                origin = q.origin;
+        CHECK(origin == "[block] mass (given \"2 t\")");
+        for (auto f : {ReportFormat::Text, ReportFormat::Markdown, ReportFormat::Json})
+            CHECK(format_compare_report(r, f).find(
+                      "[codes] friction_angle 0.61 deg is unusually small") != std::string::npos);
+    }
+
     TEST_CASE("a wave speed from the regression is shown with its origin and interval") {
         Case c = check_case();
         c.wave_speed = {"regression", 155.0, "data/seed_paper_table2.csv", "Sand", "Dc", 89.1, 94.9,
