@@ -119,3 +119,19 @@ add_test(NAME "example: the README shows the output of the boulder_5t_sand_dry_d
   COMMAND ${CMAKE_COMMAND} -DROCKSHED=$<TARGET_FILE:rockshed> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           "-DARGS=impact;examples/boulder_5t_sand_dry_density.toml"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_example.cmake)
+
+# The Monte Carlo's report shows the case's input warnings too, and runs on a Dc derived
+# from the densities.
+file(READ ${INPUTS_OUT}/slips.toml _slips)
+file(WRITE ${INPUTS_OUT}/slips_uncertainty.toml "${_slips}[uncertainty]\nsamples = 1000\n[uncertainty.mass]\ndistribution = \"uniform\"\nlow = \"4 kg\"\nhigh = \"6 kg\"\n")
+add_test(NAME "cli: uncertainty shows the plausibility warnings"
+         COMMAND rockshed uncertainty ${INPUTS_OUT}/slips_uncertainty.toml -f json)
+set_tests_properties("cli: uncertainty shows the plausibility warnings" PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"warnings\": \\[[^]]*${_slip}")
+file(READ ${EXAMPLES}/boulder_5t_sand_dry_density.toml _boulder)
+string(REPLACE "../data/" "${PROJECT_SOURCE_DIR}/data/" _boulder "${_boulder}")
+file(WRITE ${INPUTS_OUT}/boulder_uncertainty.toml "${_boulder}[uncertainty]\nsamples = 1000\n[uncertainty.wave_speed]\ndistribution = \"regression\"\n")
+add_test(NAME "cli: uncertainty of the regression at a Dc derived from the densities"
+         COMMAND rockshed uncertainty ${INPUTS_OUT}/boulder_uncertainty.toml)
+set_tests_properties("cli: uncertainty of the regression at a Dc derived from the densities" PROPERTIES
+  PASS_REGULAR_EXPRESSION "Dc = 88\\.8889 %")
