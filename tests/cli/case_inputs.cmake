@@ -135,3 +135,17 @@ add_test(NAME "cli: uncertainty of the regression at a Dc derived from the densi
          COMMAND rockshed uncertainty ${INPUTS_OUT}/boulder_uncertainty.toml)
 set_tests_properties("cli: uncertainty of the regression at a Dc derived from the densities" PROPERTIES
   PASS_REGULAR_EXPRESSION "Dc = 88\\.8889 %")
+
+# A site's own drop-test table with the columns of data/seed_paper_table2.csv works as
+# `data`, relative to the case file's folder; four points are warned as too few.
+file(WRITE ${INPUTS_OUT}/site_drop_tests.csv
+  "specimen,material,Dc_percent,Dr_percent,wave_speed_m_s\n"
+  "T1,site sand,86.0,30,121\nT2,site sand,89.0,42,150\nT3,site sand,92.0,55,181\nT4,site sand,95.0,66,208\n")
+file(WRITE ${INPUTS_OUT}/site_table.toml
+  "[block]\nmass = \"5 t\"\ndimension = \"3d\"\nshape = \"hemisphere\"\ndiameter = 1.5\n"
+  "[impact]\nheight = 30\n[cushion]\ndensity = 1600\nmax_dry_density = 1780\nthickness = 1.2\nmaterial = \"sand\"\n"
+  "wave_speed = { data = \"site_drop_tests.csv\", material = \"site sand\", predictor = \"Dc\" }\n")
+add_test(NAME "cli: a site's own drop-test table works as data, few points warned"
+         COMMAND rockshed impact ${INPUTS_OUT}/site_table.toml)
+set_tests_properties("cli: a site's own drop-test table works as data, few points warned" PROPERTIES
+  PASS_REGULAR_EXPRESSION "site sand regression on Dc = 89\\.9 %.*site_drop_tests\\.csv.*! the Vσ regression of site sand on Dc [^\n]* is weak: only 4 points \\(Student t with 2 degrees of freedom\\)")
