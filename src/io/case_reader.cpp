@@ -82,6 +82,19 @@ void read_cushion(TableReader& cushion, const std::string& case_dir, Case& c) {
     c.model.thickness = cushion.number("thickness");
     c.material = cushion.optional_one_of("material").value_or("other");
     c.density_measures = read_density_measures(cushion, c.model.density);
+    const DensityMeasures& dm = c.density_measures;
+    if (dm.degree_of_compaction && *dm.degree_of_compaction > 100.0)
+        c.warnings.push_back(fmt::format(
+            "[cushion] density {:g} kg/m³ is above max_dry_density {:g} kg/m³ (Dc = {:.1f} %): "
+            "denser than the Proctor maximum; check both densities",
+            c.model.density, *dm.max_dry_density, *dm.degree_of_compaction));
+    if (dm.relative_density && (*dm.relative_density < 0.0 || *dm.relative_density > 100.0))
+        c.warnings.push_back(fmt::format(
+            "[cushion] Dr = {:.1f} % from the void ratios is outside [0, 100] % (e = {:.3f}): "
+            "the cushion is {} than the limit states of the tests; check density, "
+            "grain_density, min_void_ratio and max_void_ratio",
+            *dm.relative_density, *dm.void_ratio,
+            *dm.relative_density > 100.0 ? "denser" : "looser"));
     if (cushion.has("wave_speed") && cushion.raw().get("wave_speed")->is_table()) {
         TableReader fit = cushion.table("wave_speed");
         c.wave_speed = read_wave_speed_regression(fit, case_dir, c.density_measures, c.warnings);

@@ -330,3 +330,26 @@ friction_angle = 35
                              InputError);
     }
 }
+
+TEST_SUITE("io/case_reader density measures") {
+    TEST_CASE("a dry density beyond the Proctor maximum or the limit void ratios is warned") {
+        const std::string head = "[block]\nmass = 2000.0\ndimension = \"3d\"\nshape = \"flat\"\n"
+                                 "diameter = 1.0\n[impact]\nheight = 10.0\n[cushion]\n"
+                                 "wave_speed = 150\nthickness = 1.0\n";
+        const Case dense = read_case_string(head + "density = 1900\nmax_dry_density = 1800\n");
+        REQUIRE(dense.warnings.size() == 1);
+        CHECK(dense.warnings[0].find("denser than the Proctor maximum") != std::string::npos);
+        CHECK(dense.density_measures.degree_of_compaction.value() ==
+              Approx(100.0 * 1900.0 / 1800.0));
+        // e = 2650/1900 - 1 = 0.395 < e_min = 0.5: Dr > 100 %.
+        const Case beyond = read_case_string(
+            head + "density = 1900\nmin_void_ratio = 0.5\nmax_void_ratio = 0.9\ngrain_density = 2650\n");
+        REQUIRE(beyond.warnings.size() == 1);
+        CHECK(beyond.warnings[0].find("is outside [0, 100] %") != std::string::npos);
+        CHECK(beyond.warnings[0].find("denser") != std::string::npos);
+        const Case inside = read_case_string(
+            head + "density = 1600\nmax_dry_density = 1800\nmin_void_ratio = 0.5\n"
+                   "max_void_ratio = 0.9\ngrain_density = 2650\n");
+        CHECK(inside.warnings.empty());
+    }
+}
