@@ -580,8 +580,8 @@ std::string accepted_units(Quantity q) {
 double parse_quantity(std::string_view text, Quantity q) {
     const QuantityEntry& e = quantity_entry(q);
     if (e.accepted.empty())
-        throw std::invalid_argument(fmt::format(
-            "\"{}\": a {} number takes no unit; write a plain number", text, e.name));
+        throw std::invalid_argument(
+            fmt::format("\"{}\": a {} number takes no unit; write a plain number", text, e.name));
     auto trim = [](std::string_view v) {
         while (!v.empty() && std::isspace(static_cast<unsigned char>(v.front())))
             v.remove_prefix(1);
@@ -593,9 +593,8 @@ double parse_quantity(std::string_view text, Quantity q) {
     double x = 0.0;
     const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), x);
     if (ec != std::errc())
-        throw std::invalid_argument(
-            fmt::format("\"{}\": expected a number and a unit of {} ({})", text, e.name,
-                        accepted_units(q)));
+        throw std::invalid_argument(fmt::format("\"{}\": expected a number and a unit of {} ({})",
+                                                text, e.name, accepted_units(q)));
     const std::string_view unit = trim(t.substr(static_cast<std::size_t>(end - t.data())));
     if (unit.empty())
         throw std::invalid_argument(fmt::format(
@@ -619,8 +618,8 @@ double parse_quantity(std::string_view text, Quantity q) {
     if (hint.empty())
         if (auto near = near_miss(std::string(unit), symbols))
             hint = fmt::format("; did you mean \"{}\"?", *near);
-    throw std::invalid_argument(fmt::format("\"{}\": {} is not a unit of {} (accepted: {}){}",
-                                            text, unit, e.name, accepted_units(q), hint));
+    throw std::invalid_argument(fmt::format("\"{}\": {} is not a unit of {} (accepted: {}){}", text,
+                                            unit, e.name, accepted_units(q), hint));
 }
 
 const KeySpec* TableSpec::key(std::string_view name) const {

@@ -30,9 +30,9 @@ DensityMeasures read_density_measures(TableReader& cushion, double density) {
             throw cushion.error(key, "missing: min_void_ratio, max_void_ratio and grain_density "
                                      "give Dr together");
     if (!(*e_max > *e_min))
-        throw cushion.error("max_void_ratio",
-                            fmt::format("must be greater than min_void_ratio = {:g} (got {:g})",
-                                        *e_min, *e_max));
+        throw cushion.error(
+            "max_void_ratio",
+            fmt::format("must be greater than min_void_ratio = {:g} (got {:g})", *e_min, *e_max));
     if (!(*rho_s > density))
         throw cushion.error("grain_density",
                             fmt::format("must be greater than the dry density {:g} kg/m³ (got "
@@ -89,16 +89,16 @@ WaveSpeedSource read_wave_speed_regression(TableReader& table, const std::string
            : "[cushion] density, min_void_ratio, max_void_ratio and grain_density (Dr)";
     if (!given && !derived)
         throw table.error("value", fmt::format("missing: give value ({} in %), or {} to derive it",
-                                               predictor_key, dc ? "[cushion] max_dry_density"
-                                                                 : "[cushion] min_void_ratio, "
-                                                                   "max_void_ratio and "
-                                                                   "grain_density"));
+                                               predictor_key,
+                                               dc ? "[cushion] max_dry_density"
+                                                  : "[cushion] min_void_ratio, "
+                                                    "max_void_ratio and "
+                                                    "grain_density"));
     // One decimal is how Dc and Dr are printed (seed paper Table 2): a closer value is the same.
     if (given && derived && std::fabs(*given - *derived) > 0.05)
-        throw table.error("value",
-                          fmt::format("{} = {:g} % contradicts {} = {:.2f} % from {}; give one of them",
-                                      predictor_key, *given, predictor_key, *derived,
-                                      derived_from));
+        throw table.error(
+            "value", fmt::format("{} = {:g} % contradicts {} = {:.2f} % from {}; give one of them",
+                                 predictor_key, *given, predictor_key, *derived, derived_from));
     const double value = given ? *given : *derived;
 
     const fs::path data_path =
@@ -138,8 +138,9 @@ WaveSpeedSource read_wave_speed_regression(TableReader& table, const std::string
         throw table.error(
             "value", fmt::format("{} ({} of {} in {}{}); set allow_extrapolation = true to use it",
                                  e.what(), predictor_key, points.material, points.file,
-                                 given ? "" : fmt::format(", {} = {:.1f} % from {}", predictor_key,
-                                                          value, derived_from)));
+                                 given ? ""
+                                       : fmt::format(", {} = {:.1f} % from {}", predictor_key,
+                                                     value, derived_from)));
     }
     if (!(p.value > 0.0))
         throw table.error("value", fmt::format("the fitted Vσ at {} = {} % is {:.1f} m/s, not > 0",

@@ -32,8 +32,8 @@ std::string likely_slip(const PlausibilityRule& r, double x, bool small) {
         if (x < 10.0)
             return fmt::format(" (did you mean \"{} t/m3\"?)", g(x));
         if (x < 30.0)
-            return fmt::format(" (a unit weight in kN/m³? {} kN/m³ is a density of {} kg/m³)",
-                               g(x), g(x * 1e3 / units::standard_gravity));
+            return fmt::format(" (a unit weight in kN/m³? {} kN/m³ is a density of {} kg/m³)", g(x),
+                               g(x * 1e3 / units::standard_gravity));
         return "";
     }
     if (key == "lame_constant" || key == "plate_load_modulus" || key == "contact_modulus")
@@ -41,9 +41,9 @@ std::string likely_slip(const PlausibilityRule& r, double x, bool small) {
     if (key == "unit_weight")
         return small ? fmt::format(" (did you mean \"{} kN/m3\"?)", g(x)) : "";
     if (key == "friction_angle")
-        return small ? fmt::format(" (radians? \"{} rad\" is {} deg)", g(x),
-                                   g(units::rad_to_deg(x)))
-                     : "";
+        return small
+                   ? fmt::format(" (radians? \"{} rad\" is {} deg)", g(x), g(units::rad_to_deg(x)))
+                   : "";
     if (key == "thickness")
         return small ? "" : fmt::format(" (did you mean \"{} mm\"?)", g(x));
     if (key == "velocity")
@@ -93,7 +93,8 @@ std::vector<std::string> plausibility_warnings(const toml::table& root, CasePart
         const TableSpec* t = case_schema().table(r.table);
         if (t->part != part)
             continue;
-        const toml::node* node = root.at_path(std::string(r.table) + "." + std::string(r.key)).node();
+        const toml::node* node =
+            root.at_path(std::string(r.table) + "." + std::string(r.key)).node();
         if (!node)
             continue;
         double x = 0.0;

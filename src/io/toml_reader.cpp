@@ -203,8 +203,9 @@ const toml::node& TableReader::required(const std::string& key) {
                                                    path_.empty() ? key : path_ + "." + key)
                                      : std::string("missing (required key)");
         if (auto near = near_miss(key, strangers))
-            throw InputError(file_, line_of(*near), qualified(path_, key),
-                             fmt::format("{}; \"{}\" here: did you mean \"{}\"?", what, *near, key));
+            throw InputError(
+                file_, line_of(*near), qualified(path_, key),
+                fmt::format("{}; \"{}\" here: did you mean \"{}\"?", what, *near, key));
         throw InputError(file_, static_cast<int>(table_->source().begin.line),
                          qualified(path_, key), what);
     }
@@ -233,11 +234,12 @@ double TableReader::checked_number(const std::string& key, const toml::node& nod
     const std::optional<double> value = number_or_quantity(key, node, unit, "");
     if (!value) {
         const auto quantity = quantity_with_unit(unit);
-        throw error(key, fmt::format("expected a number{}, got {}",
-                                     quantity ? fmt::format(" in {}, or a string with its unit ({})",
-                                                            unit, accepted_units(*quantity))
-                                              : std::string(unit.empty() ? "" : " in " + unit),
-                                     describe_type(node)));
+        throw error(key,
+                    fmt::format("expected a number{}, got {}",
+                                quantity ? fmt::format(" in {}, or a string with its unit ({})",
+                                                       unit, accepted_units(*quantity))
+                                         : std::string(unit.empty() ? "" : " in " + unit),
+                                describe_type(node)));
     }
     const double x = *value;
     if (!std::isfinite(x))

@@ -323,11 +323,11 @@ friction_angle = 35
     TEST_CASE("a misspelt required key: did you mean, at the misspelling's line") {
         // [impact] is read without a schema check error here: `heigt` is unknown to the
         // schema, so the check names it first, with the known keys and the near miss.
-        CHECK_THROWS_WITH_AS(read_case_string(with(block_cap, "\n[impact]\nheigt = 40.0\n"),
-                                              "c.toml"),
-                             "c.toml:10: [impact] heigt: unknown key; did you mean \"height\"? "
-                             "(known keys here: height, velocity)",
-                             InputError);
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(block_cap, "\n[impact]\nheigt = 40.0\n"), "c.toml"),
+            "c.toml:10: [impact] heigt: unknown key; did you mean \"height\"? "
+            "(known keys here: height, velocity)",
+            InputError);
     }
 }
 
@@ -343,13 +343,14 @@ TEST_SUITE("io/case_reader density measures") {
               Approx(100.0 * 1900.0 / 1800.0));
         // e = 2650/1900 - 1 = 0.395 < e_min = 0.5: Dr > 100 %.
         const Case beyond = read_case_string(
-            head + "density = 1900\nmin_void_ratio = 0.5\nmax_void_ratio = 0.9\ngrain_density = 2650\n");
+            head +
+            "density = 1900\nmin_void_ratio = 0.5\nmax_void_ratio = 0.9\ngrain_density = 2650\n");
         REQUIRE(beyond.warnings.size() == 1);
         CHECK(beyond.warnings[0].find("is outside [0, 100] %") != std::string::npos);
         CHECK(beyond.warnings[0].find("denser") != std::string::npos);
-        const Case inside = read_case_string(
-            head + "density = 1600\nmax_dry_density = 1800\nmin_void_ratio = 0.5\n"
-                   "max_void_ratio = 0.9\ngrain_density = 2650\n");
+        const Case inside =
+            read_case_string(head + "density = 1600\nmax_dry_density = 1800\nmin_void_ratio = 0.5\n"
+                                    "max_void_ratio = 0.9\ngrain_density = 2650\n");
         CHECK(inside.warnings.empty());
     }
 }

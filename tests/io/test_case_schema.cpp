@@ -9,9 +9,9 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
-#include <stdexcept>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 using rockshed::io::case_schema;
@@ -112,8 +112,8 @@ TEST_SUITE("io/case_schema") {
         CHECK_THROWS_WITH_AS(parse_quantity("heavy", Quantity::Mass),
                              "\"heavy\": expected a number and a unit of mass (kg, t, g)",
                              std::invalid_argument);
-        CHECK_THROWS_WITH_AS(parse_quantity("inf t", Quantity::Mass),
-                             "\"inf t\": must be finite", std::invalid_argument);
+        CHECK_THROWS_WITH_AS(parse_quantity("inf t", Quantity::Mass), "\"inf t\": must be finite",
+                             std::invalid_argument);
         CHECK_THROWS_WITH_AS(parse_quantity("0.5 m", Quantity::Dimensionless),
                              doctest::Contains("a dimensionless number takes no unit"),
                              std::invalid_argument);

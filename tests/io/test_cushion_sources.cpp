@@ -8,8 +8,8 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <fmt/format.h>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -68,7 +68,8 @@ TEST_SUITE("io/cushion_sources") {
         CHECK(s.fit.n == 6);
     }
 
-    TEST_CASE("Dc from the dry density and the Proctor maximum: the regression at Dc = rho/rho_max") {
+    TEST_CASE(
+        "Dc from the dry density and the Proctor maximum: the regression at Dc = rho/rho_max") {
         std::vector<std::string> warnings;
         const WaveSpeedSource s = regression(
             "[cushion]\nmax_dry_density = \"1.8 t/m3\"\nwave_speed = { data = "
@@ -152,7 +153,8 @@ TEST_SUITE("io/cushion_sources") {
               std::string::npos);
     }
 
-    TEST_CASE("a site's own drop-test table with the same columns works as data, few points warned") {
+    TEST_CASE(
+        "a site's own drop-test table with the same columns works as data, few points warned") {
         const std::string dir = std::filesystem::temp_directory_path() / "rockshed_site_table";
         std::filesystem::create_directories(dir);
         std::ofstream(dir + "/site.csv")

@@ -193,10 +193,14 @@ velocities = [7.0, 14.0]
 
 TEST_SUITE("io/dem_case_reader plausibility") {
     TEST_CASE("a grain density in t/m3 written as kg/m3 is warned, a unit string is read") {
-        const auto slip = rockshed::io::read_dem_case_string("[dem]\nseed = 1\ntime_step = \"0.5 us\"\n[dem.particles]\ndensity = 2.65\n", "d.toml");
+        const auto slip = rockshed::io::read_dem_case_string(
+            "[dem]\nseed = 1\ntime_step = \"0.5 us\"\n[dem.particles]\ndensity = 2.65\n", "d.toml");
         REQUIRE(slip.warnings.size() == 1);
         CHECK(slip.warnings[0].find("[dem.particles] density 2.65 kg/m³ is unusually small") == 0);
-        const auto units = rockshed::io::read_dem_case_string("[dem]\nseed = 1\ntime_step = \"0.5 us\"\n[dem.particles]\ndensity = \"2.65 t/m3\"\nd_min = \"8 mm\"\nd_max = \"12 mm\"\n", "d.toml");
+        const auto units = rockshed::io::read_dem_case_string(
+            "[dem]\nseed = 1\ntime_step = \"0.5 us\"\n[dem.particles]\ndensity = \"2.65 "
+            "t/m3\"\nd_min = \"8 mm\"\nd_max = \"12 mm\"\n",
+            "d.toml");
         CHECK(units.warnings.empty());
         CHECK(units.packing.density == doctest::Approx(2650.0));
         CHECK(units.packing.d_min == doctest::Approx(0.008));

@@ -41,8 +41,8 @@ TEST_SUITE("io/plausibility") {
         CHECK(plausibility_warning(rule("cushion", "density"), 1.6) ==
               "[cushion] density 1.6 kg/m³ is unusually small for the dry density of a sand or "
               "gravel cushion (did you mean \"1.6 t/m3\"?)");
-        CHECK(plausibility_warning(rule("cushion", "density"), 16.0).find(
-                  "a unit weight in kN/m³? 16 kN/m³ is a density of 1632 kg/m³") !=
+        CHECK(plausibility_warning(rule("cushion", "density"), 16.0)
+                  .find("a unit weight in kN/m³? 16 kN/m³ is a density of 1632 kg/m³") !=
               std::string::npos);
         CHECK(plausibility_warning(rule("cushion", "density"), 2800.0).find("unusually large") !=
               std::string::npos);

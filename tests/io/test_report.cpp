@@ -46,7 +46,8 @@ TEST_SUITE("io/report") {
         CHECK(has(json, "\"given_with_units\": [\n"));
         CHECK(has(json, "\"given\": \"\\\"2 t\\\"\""));
         CHECK(has(json, "\"value\": 2000"));
-        CHECK(has(json, "\"warnings\": [\n    \"[codes] lame_constant 1000 Pa is unusually small\""));
+        CHECK(
+            has(json, "\"warnings\": [\n    \"[codes] lame_constant 1000 Pa is unusually small\""));
         const std::string text = report(c, test::model_result(), io::ReportFormat::Text);
         CHECK(has(text, "Dc = ρ/ρ_max = 89.4 % with ρ_max = 2400 kg/m³"));
         CHECK(has(text, "[block] mass  \"2 t\""));

@@ -1,5 +1,5 @@
-#include "rockshed/io/toml_reader.hpp"
 #include "rockshed/io/case_schema.hpp"
+#include "rockshed/io/toml_reader.hpp"
 
 #include "rockshed/core/error.hpp"
 
@@ -42,7 +42,6 @@ TEST_SUITE("io/toml_reader") {
                              "velocity)",
                              InputError);
     }
-
 
     TEST_CASE("syntax errors name the file and the line") {
         CHECK_THROWS_WITH_AS(TomlDocument::from_string("a = 1\nb = = 2\n", "case.toml"),

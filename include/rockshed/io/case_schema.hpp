@@ -52,8 +52,8 @@ struct UnitEntry {
 
 struct QuantityEntry {
     Quantity quantity;
-    std::string_view name;         ///< "length"
-    std::string_view unit;         ///< unit of a plain number in the case file and in messages: "m"
+    std::string_view name; ///< "length"
+    std::string_view unit; ///< unit of a plain number in the case file and in messages: "m"
     std::vector<UnitEntry> accepted; ///< units a string may carry (empty: a plain number only)
 };
 /// Every quantity with its unit and the units a case file may write it in: the one

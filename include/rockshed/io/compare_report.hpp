@@ -32,7 +32,7 @@ struct CompareReport {
     std::string case_file;
     std::string title;
     core::Dimension dimension = core::Dimension::Axisymmetric3D;
-    std::vector<CompareRow> rows; ///< the model first, then the formulas in table order
+    std::vector<CompareRow> rows;      ///< the model first, then the formulas in table order
     std::vector<std::string> warnings; ///< the case's input warnings (implausible values, weak fit)
     std::vector<std::string> notes;
 };

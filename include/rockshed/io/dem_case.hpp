@@ -10,8 +10,8 @@
 #include "rockshed/dem/world.hpp"
 
 #include <string>
-#include <vector>
 #include <string_view>
+#include <vector>
 
 namespace rockshed::io {
 
@@ -26,7 +26,8 @@ struct DemCase {
     bool width_derived = false;
     /// T taken from [cushion] thickness, not given in [dem.packing].
     bool thickness_from_cushion = false;
-    std::vector<std::string> warnings; ///< implausible values of the DEM tables (io/plausibility.hpp)
+    /// Implausible values of the DEM tables (io/plausibility.hpp).
+    std::vector<std::string> warnings;
 };
 
 struct Case;        // io/case.hpp
