@@ -160,7 +160,7 @@ std::vector<InputRow> input_rows(const Case& c) {
                                                           v0, m3(*c.fall_height))
                                             : fmt::format("v0 = {} m/s", v0)});
     rows.push_back({"cushion", fmt::format("ρ = {} kg/m³{}, {}, T = {} m, material {}",
-                                           format_number(m.density, 0, "density"),
+                                           format_number(m.density, Precision::significant(6), "density"),
                                            describe_density_measures(c.density_measures),
                                            describe_wave_speed(c), m3(m.thickness), c.material)});
     rows.push_back({"solver", describe_solver(c)});

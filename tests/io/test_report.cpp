@@ -57,6 +57,9 @@ TEST_SUITE("io/report") {
         CHECK(has(md, "\"2 t\""));
         const std::string csv = report(c, test::model_result(), io::ReportFormat::Csv);
         CHECK_FALSE(has(csv, "2 t")); // CSV: one row of SI fields, the warnings counted
+        // A density slip is echoed as given, not rounded to "2 kg/m³".
+        c.model.density = 1.6;
+        CHECK(has(report(c, test::model_result(), io::ReportFormat::Text), "ρ = 1.6 kg/m³"));
     }
 
     TEST_CASE("JSON: the inputs in SI, then the results under unit-suffixed keys, in order") {
