@@ -41,8 +41,8 @@ DensityMeasures read_density_measures(TableReader& cushion, double density) {
     // Phase relation of a dry soil: e = ρ_s/ρ_d − 1 (Das, Principles of Geotechnical
     // Engineering, "Weight-volume relationships": γ_d = G_s γ_w/(1 + e)).
     m.void_ratio = *rho_s / density - 1.0;
-    // Relative density Dr = (e_max − e)/(e_max − e_min) (ASTM D4254-16 Sect. 3; Das,
-    // Principles of Geotechnical Engineering, "Relative density").
+    // Relative density Dr = (e_max − e)/(e_max − e_min) (ASTM D4254, calculation of the
+    // relative density; Das, Principles of Geotechnical Engineering, "Relative density").
     m.relative_density = 100.0 * (*e_max - *m.void_ratio) / (*e_max - *e_min);
     return m;
 }
@@ -55,14 +55,19 @@ std::optional<std::string> weak_fit_warning(const WaveSpeedSource& s) {
     const auto why = weak_fit_reason(s.fit, parse_density_predictor(s.predictor));
     if (!why)
         return std::nullopt;
+    const std::string width = s.fit.r2 < weak_fit_r2
+                                  ? fmt::format("about the scatter of the data whatever {} is",
+                                                s.predictor)
+                                  : std::string("widened by the Student t factor of so few "
+                                                "points, and the line itself barely tested");
     return fmt::format(
         "the Vσ regression of {} on {} ({}) is weak: {}. Vσ = {:.1f} m/s is the line's value; "
-        "Vσ itself is only known to its 95 % prediction interval [{:.1f}, {:.1f}] m/s, which is "
-        "about the scatter of the data and no narrower for knowing {}: check the design at both "
-        "ends of that interval ([sweep] of wave_speed, or [uncertainty.wave_speed] distribution "
-        "= \"regression\"), or measure Vσ with a drop test on this cushion",
+        "Vσ itself is only known to its 95 % prediction interval [{:.1f}, {:.1f}] m/s, {}: "
+        "check the design at both ends of that interval ([sweep] of wave_speed, or "
+        "[uncertainty.wave_speed] distribution = \"regression\"), or measure Vσ with a drop "
+        "test on this cushion",
         s.material, s.predictor, s.data_file, *why, s.value, s.prediction_low, s.prediction_high,
-        s.predictor);
+        width);
 }
 
 } // namespace
