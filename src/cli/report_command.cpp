@@ -20,6 +20,7 @@ struct ReportOptions {
     std::string case_file;
     std::string output_file;
     unsigned jobs = 0; ///< threads of the sweep and the Monte Carlo; 0 = all cores
+    std::string format = "html";
 };
 
 std::string today() {
@@ -83,6 +84,10 @@ void setup_report(CLI::App& app) {
     auto opt = std::make_shared<ReportOptions>();
     CLI::App* sub = app.add_subcommand("report", "Self-contained HTML report of a case (prints to PDF from a browser)");
     sub->add_option("case", opt->case_file, "case file (TOML, SI units)")->required()->check(CLI::ExistingFile);
+    // -f as on every command: the page is HTML (the other formats: impact, compare).
+    sub->add_option("-f,--format", opt->format, "report format: html (one self-contained page)")
+        ->check(CLI::IsMember({"html"}))
+        ->default_str("html");
     sub->add_option("-o,--output", opt->output_file, "HTML file to write")->required();
     sub->add_option("-j,--jobs", opt->jobs,
                     "threads of the case's [sweep] and [uncertainty] (default: all cores)")

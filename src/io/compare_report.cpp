@@ -94,6 +94,7 @@ CompareReport build_compare_report(const Case& c, const core::ImpactResult& mode
     r.case_file = c.file;
     r.title = c.title;
     r.dimension = c.model.block.dimension;
+    r.warnings = c.warnings;
 
     CompareRow m;
     m.keyword = "model";
@@ -116,7 +117,13 @@ CompareReport build_compare_report(const Case& c, const core::ImpactResult& mode
          c.wave_speed.kind == "regression"
              ? fmt::format(
                    "regression on {} = {} % of {} in {}; 95 % prediction interval [{}, {}] m/s{}",
-                   c.wave_speed.predictor, format_exact(c.wave_speed.predictor_value, "predictor"),
+                   c.wave_speed.predictor,
+                   c.wave_speed.predictor_origin == "given"
+                       ? format_exact(c.wave_speed.predictor_value, "predictor")
+                       : format_number(c.wave_speed.predictor_value, 1, "predictor") +
+                             (c.wave_speed.predictor_origin == "max_dry_density"
+                                  ? " (ρ/ρ_max)"
+                                  : " (from the void ratios)"),
                    c.wave_speed.material, c.wave_speed.data_file,
                    format_number(c.wave_speed.prediction_low, 1, "prediction low"),
                    format_number(c.wave_speed.prediction_high, 1, "prediction high"),
@@ -194,6 +201,12 @@ CompareReport build_compare_report(const Case& c, const core::ImpactResult& mode
         r.notes.push_back(
             "This case is 2D: the model's force is per metre of depth, the formulas' forces act on "
             "a 3D block; they are listed side by side, not comparable number for number.");
+    // An input the case gave with a unit says so beside its origin: "[block] mass (given "5 t")".
+    for (auto& row : r.rows)
+        for (auto& q : row.inputs)
+            for (const auto& g : c.given_with_units)
+                if (q.origin == g.key || q.origin.rfind(g.key + ",", 0) == 0)
+                    q.origin += fmt::format(" (given \"{}\")", g.text);
     return r;
 }
 
@@ -380,7 +393,10 @@ report::Document compare_document(const CompareReport& r) {
         doc.add(postures_table(r));
         doc.add(posture_range(r));
     }
-    doc.add(report::warnings_list(penetration_warnings(r)));
+    std::vector<std::string> warnings = r.warnings; // the case's inputs, then the penetrations
+    for (std::string& w : penetration_warnings(r))
+        warnings.push_back(std::move(w));
+    doc.add(report::warnings_list(warnings));
     doc.add(report::notes_list(r.notes));
     return doc;
 }

@@ -35,6 +35,7 @@ studies::BatchCase batch_case_of(const Study& study, const std::string& name) {
     c.fall_height = study.base.fall_height;
     c.codes = study.base.codes;
     c.sweep = study.sweep;
+    c.input_warnings = study.base.warnings;
     return c;
 }
 

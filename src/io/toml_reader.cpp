@@ -188,18 +188,59 @@ const toml::node& TableReader::required(const std::string& key) {
     mark_read(key);
     const toml::node* node = table_->get(key);
     if (!node) {
+        // A near miss among the keys the table has and nobody reads (with a schema: that it
+        // does not know) is most likely the required key misspelt: point at its line.
+        std::vector<std::string> strangers;
+        for (const auto& [k, v] : *table_) {
+            const std::string name(k.str());
+            if (read_.count(name) || (spec_ && spec_->key(name)) ||
+                (schema_ && schema_->table(path_.empty() ? name : path_ + "." + name)))
+                continue;
+            strangers.push_back(name);
+        }
+        const std::string what = schema_ && schema_->table(path_.empty() ? key : path_ + "." + key)
+                                     ? fmt::format("missing (required table [{}])",
+                                                   path_.empty() ? key : path_ + "." + key)
+                                     : std::string("missing (required key)");
+        if (auto near = near_miss(key, strangers))
+            throw InputError(
+                file_, line_of(*near), qualified(path_, key),
+                fmt::format("{}; \"{}\" here: did you mean \"{}\"?", what, *near, key));
         throw InputError(file_, static_cast<int>(table_->source().begin.line),
-                         qualified(path_, key), "missing (required key)");
+                         qualified(path_, key), what);
     }
     return *node;
 }
 
+std::optional<double> TableReader::number_or_quantity(const std::string& key,
+                                                      const toml::node& node,
+                                                      const std::string& unit,
+                                                      const std::string& item) const {
+    if (auto x = as_number(node))
+        return x;
+    const auto text = node.value_exact<std::string>();
+    const auto quantity = quantity_with_unit(unit);
+    if (!text || !quantity)
+        return std::nullopt;
+    try {
+        return parse_quantity(*text, *quantity);
+    } catch (const std::invalid_argument& e) {
+        throw error(key, item + e.what());
+    }
+}
+
 double TableReader::checked_number(const std::string& key, const toml::node& node,
                                    const std::string& unit, Range range) {
-    const std::optional<double> value = as_number(node);
-    if (!value)
-        throw error(key, fmt::format("expected a number{}, got {}",
-                                     unit.empty() ? "" : " in " + unit, describe_type(node)));
+    const std::optional<double> value = number_or_quantity(key, node, unit, "");
+    if (!value) {
+        const auto quantity = quantity_with_unit(unit);
+        throw error(key,
+                    fmt::format("expected a number{}, got {}",
+                                quantity ? fmt::format(" in {}, or a string with its unit ({})",
+                                                       unit, accepted_units(*quantity))
+                                         : std::string(unit.empty() ? "" : " in " + unit),
+                                describe_type(node)));
+    }
     const double x = *value;
     if (!std::isfinite(x))
         throw error(key, fmt::format("must be finite (got {})", x));
@@ -324,7 +365,8 @@ TableReader::number_rows(const std::string& key, std::size_t row_length, const s
         std::vector<double> values;
         for (std::size_t j = 0; j < row->size(); ++j) {
             const toml::node& cell = (*row)[j];
-            const std::optional<double> x = as_number(cell);
+            const std::optional<double> x =
+                number_or_quantity(key, cell, unit, fmt::format("row {} item {}: ", i + 1, j + 1));
             if (!x)
                 throw error(key, fmt::format("row {} item {}: expected a number, got {}", i + 1,
                                              j + 1, describe_type(cell)));
@@ -346,7 +388,8 @@ std::vector<double> TableReader::number_list(const std::string& key, const std::
     std::vector<double> out;
     for (std::size_t i = 0; i < items->size(); ++i) {
         const toml::node& cell = (*items)[i];
-        const std::optional<double> x = as_number(cell);
+        const std::optional<double> x =
+            number_or_quantity(key, cell, unit, fmt::format("item {}: ", i + 1));
         if (!x)
             throw error(
                 key, fmt::format("item {}: expected a number, got {}", i + 1, describe_type(cell)));
@@ -429,11 +472,18 @@ void TableReader::finish(std::string_view context) const {
                                              context.empty() ? "here" : context,
                                              fmt::join(read, ", ")));
         }
-        const auto near = near_miss(key, read);
+        // The known keys: with a schema every key of the table, else the keys read.
+        std::vector<std::string> known = read;
+        if (spec_) {
+            known.clear();
+            for (const auto& k : spec_->keys)
+                known.push_back(k.key);
+        }
+        const auto near = near_miss(key, known);
         const std::string hint = near ? fmt::format("; did you mean \"{}\"?", *near) : "";
         throw InputError(
             file_, line, qualified(path_, key),
-            fmt::format("unknown key{} (known keys here: {})", hint, fmt::join(read, ", ")));
+            fmt::format("unknown key{} (known keys here: {})", hint, fmt::join(known, ", ")));
     }
 }
 

@@ -75,6 +75,7 @@ rockshed_expect_failure("cli: missing case file"
   "case: File does not exist"
   COMMAND $<TARGET_FILE:rockshed> impact ${BAD}/no_such_case.toml)
 include(${CMAKE_CURRENT_SOURCE_DIR}/case_files.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/case_inputs.cmake)
 
 # The commands by concept: the wave speed and the design formulas, the DEM runs, the
 # parameter studies (each file uses rockshed_expect_failure above).
@@ -142,7 +143,7 @@ set_tests_properties("cli: compare --plot draws the peak forces" PROPERTIES PASS
 add_test(NAME "cli: list formulas shows the confidence marks"
          COMMAND rockshed list formulas)
 set_tests_properties("cli: list formulas shows the confidence marks" PROPERTIES
-  PASS_REGULAR_EXPRESSION "astra-2008 +FEDRO/ASTRA guideline \\[source not checked\\]")
+  PASS_REGULAR_EXPRESSION "astra-2008 +FEDRO/ASTRA guideline +source not checked")
 
 add_test(NAME "cli: bench without the DEM: model and formulas with their errors"
          COMMAND rockshed bench ${EXAMPLES}/paper_5_2_type2.toml ${EXAMPLES}/compare_standard_2t_weight.toml

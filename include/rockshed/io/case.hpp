@@ -4,10 +4,12 @@
 #include "rockshed/core/design_formulas.hpp"
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/core/wave_speed_regression.hpp"
+#include "rockshed/io/case_schema.hpp"
 
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace rockshed::io {
 
@@ -26,6 +28,18 @@ struct WaveSpeedSource {
     bool extrapolated = false;    ///< query outside the data range (allowed by the case)
     bool allow_extrapolation = false; ///< the case allows the line outside its data range
     core::LinearFit fit;          ///< the fitted line (Vσ in m/s against the predictor in %)
+    /// Where the predictor came from: "given" ([cushion.wave_speed] value), or derived
+    /// from the cushion's densities: "max_dry_density" (Dc), "void_ratios" (Dr).
+    std::string predictor_origin = "given";
+};
+
+/// The cushion's density measures derived from what was measured ([cushion]
+/// max_dry_density; min_void_ratio, max_void_ratio, grain_density); absent when not given.
+struct DensityMeasures {
+    std::optional<double> degree_of_compaction; ///< Dc = ρ/ρ_max [%]
+    std::optional<double> relative_density;     ///< Dr = (e_max − e)/(e_max − e_min) [%]
+    std::optional<double> max_dry_density;      ///< ρ_max [kg/m³]
+    std::optional<double> void_ratio;           ///< e = ρ_s/ρ − 1 [-]
 };
 
 struct Case {
@@ -40,6 +54,10 @@ struct Case {
     WaveSpeedSource wave_speed;        ///< provenance of Vσ
     core::SolverSettings solver;       ///< [solver]
     core::DesignInputs codes;          ///< [codes] inputs of the design formulas
+    DensityMeasures density_measures;  ///< Dc, Dr derived from the cushion's densities
+    std::vector<GivenQuantity> given_with_units; ///< numbers the file gave with a unit
+    /// Warnings about the inputs (implausible values, a weak Vσ regression), in every report.
+    std::vector<std::string> warnings;
 };
 
 class CaseDocument; // io/case_file.hpp

@@ -54,6 +54,7 @@ struct CompareReport {
     std::optional<double> block_mass;   ///< M [kg] of a natural block (posture envelope)
     std::optional<double> rock_density; ///< ρ_r [kg/m³] (posture envelope)
     std::vector<PostureRow> postures;   ///< posture envelope: one row per posture
+    std::vector<std::string> warnings;  ///< the case's input warnings (implausible values, weak fit)
     std::vector<std::string> notes;
 };
 

@@ -11,6 +11,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace rockshed::io {
 
@@ -25,6 +26,8 @@ struct DemCase {
     bool width_derived = false;
     /// T taken from [cushion] thickness, not given in [dem.packing].
     bool thickness_from_cushion = false;
+    /// Implausible values of the DEM tables (io/plausibility.hpp).
+    std::vector<std::string> warnings;
 };
 
 struct Case;        // io/case.hpp

@@ -38,6 +38,9 @@ struct BatchCase {
     std::optional<double> fall_height; ///< [impact] height [m], if the case gives it
     core::DesignInputs codes;          ///< [codes], for the design formulas of each row
     std::optional<Sweep> sweep;
+    /// Warnings about the case's inputs (implausible values, a weak Vσ regression): every
+    /// row of the case carries them before its run's warnings.
+    std::vector<std::string> input_warnings;
     /// Why the case could not be read ("" if it was): its one row fails with this error.
     std::string read_error;
     bool readable() const { return read_error.empty(); }
