@@ -5,7 +5,11 @@
 
 #include <fmt/core.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <new>
 #include <exception>
 #include <filesystem>
 
@@ -18,6 +22,24 @@ void emit(const std::string& content, const std::string& path) {
 void add_figure(io::OutputSet& outputs, const plot::Figure& figure, const std::string& path) {
     outputs.add(path, plot::render(figure, plot::format_of(path)));
 }
+
+namespace {
+
+/// Standard output flushed and checked: a full disk under `> results.txt` (or
+/// /dev/full) is one error line and exit 1, never a silent success.
+int finish(int status) {
+    errno = 0;
+    std::cout.flush(); // through stdout (synchronised with stdio)
+    const bool cout_failed = !std::cout;
+    if (std::fflush(stdout) != 0 || std::ferror(stdout) != 0 || cout_failed) {
+        const int err = errno != 0 ? errno : EIO;
+        fmt::print(stderr, "rockshed: error: cannot write standard output: {}\n", std::strerror(err));
+        return status == 0 ? 1 : status;
+    }
+    return status;
+}
+
+} // namespace
 
 } // namespace rockshed::cli
 
@@ -36,14 +58,20 @@ int main(int argc, char** argv) {
     rockshed::cli::setup_batch(app);
     rockshed::cli::setup_report(app);
     rockshed::cli::setup_bench(app);
+    using rockshed::cli::finish;
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
+        return finish(app.exit(e));
     } catch (const CLI::CallForAllHelp& e) {
-        return app.exit(e);
+        return finish(app.exit(e));
     } catch (const CLI::CallForVersion& e) {
-        return app.exit(e);
+        return finish(app.exit(e));
+    } catch (const std::bad_alloc&) {
+        // A size the bounds did not foresee: one line, never the library's text.
+        fmt::print(stderr, "rockshed: error: out of memory (an input asks for more than this "
+                           "machine has; see \"What happens on bad input\" in README.md)\n");
+        return 1;
     } catch (const CLI::ParseError& e) {
         // One line on stderr, like every other failure (see `rockshed --help`).
         fmt::print(stderr, "rockshed: error: {} (see --help)\n", e.what());
@@ -56,5 +84,5 @@ int main(int argc, char** argv) {
         fmt::print(stderr, "rockshed: error: {}\n", e.what());
         return 1;
     }
-    return 0;
+    return finish(0);
 }

@@ -13,6 +13,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace rockshed::plot {
 
@@ -152,8 +153,60 @@ const char* device_of(Format f) {
     return "svg";
 }
 
+// PLplot reports a failure by printing to stderr and calling exit() (plexit) or by
+// printing and going on (plabort). Its abort messages are kept (plsError) for our one
+// error line; an exit is turned into one error line, after removing the private folder
+// of the render.
+PLINT plplot_error_code = 0;
+char plplot_error_text[1024] = {}; // PLplot copies at most 256 characters into it
+
+std::string plplot_abort_message() {
+    std::string why = plplot_error_text;
+    while (!why.empty() && (why.back() == '\n' || why.back() == ' '))
+        why.pop_back();
+    return why;
+}
+std::string& render_folder() {
+    static std::string folder;
+    return folder;
+}
+
+int on_plplot_exit(PLCHAR_VECTOR message) {
+    std::string why = message != nullptr ? message : "";
+    if (why.empty())
+        why = plplot_abort_message();
+    std::fprintf(stderr, "rockshed: error: plot: PLplot failed: %s\n", why.c_str());
+    std::fflush(stderr);
+    if (!render_folder().empty()) {
+        std::error_code ec;
+        std::filesystem::remove_all(render_folder(), ec);
+    }
+    std::_Exit(1); // nothing was written: every output is committed after the render
+}
+
+/// Throws unless PLplot has the driver `device` (its drivers folder may be missing).
+void require_device(const char* device) {
+    plsexit(on_plplot_exit);
+    plplot_error_code = 0;
+    plplot_error_text[0] = '\0';
+    plsError(&plplot_error_code, plplot_error_text);
+    std::vector<PLCHAR_VECTOR> menu_list(128, nullptr), name_list(128, nullptr);
+    PLCHAR_VECTOR* menus = menu_list.data();
+    PLCHAR_VECTOR* names = name_list.data();
+    int n = static_cast<int>(name_list.size());
+    plgDevs(&menus, &names, &n); // n: in, the room; out, the drivers found
+    for (int i = 0; i < n; ++i)
+        if (names[i] != nullptr && std::strcmp(names[i], device) == 0)
+            return;
+    const std::string why = plplot_abort_message();
+    throw std::runtime_error(std::string("plot: PLplot has no \"") + device + "\" driver" +
+                             (why.empty() ? "" : " (" + why + ")") +
+                             "; install plplot-driver-cairo or set PLPLOT_DRV_DIR");
+}
+
 void draw(const Figure& f, Format format, const std::string& path) {
     check_data(f);
+    require_device(device_of(format));
     plsdev(device_of(format));
     plsfnam(path.c_str());
     const int height = f.panel_height_px * static_cast<int>(f.panels.size());
@@ -170,6 +223,8 @@ void draw(const Figure& f, Format format, const std::string& path) {
         else draw_bar_panel(f.panels[i]);
     }
     plend();
+    if (plplot_error_code != 0)
+        throw std::runtime_error("plot: PLplot failed: " + plplot_abort_message());
 }
 
 /// A folder only this process can use (mkdtemp: created exclusively, mode 0700, an
@@ -183,10 +238,12 @@ class PrivateFolder {
             throw std::runtime_error(std::string("plot: cannot create a temporary folder: ") +
                                      std::strerror(errno));
         path_ = pattern;
+        render_folder() = pattern;
     }
     PrivateFolder(const PrivateFolder&) = delete;
     PrivateFolder& operator=(const PrivateFolder&) = delete;
     ~PrivateFolder() {
+        render_folder().clear();
         std::error_code ec;
         std::filesystem::remove_all(path_, ec);
     }

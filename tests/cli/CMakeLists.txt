@@ -92,6 +92,14 @@ rockshed_expect_failure("cli: impact --plot with an unknown format writes nothin
           --waveform ${CMAKE_CURRENT_BINARY_DIR}/gif_wave.csv
   FILES ${CMAKE_CURRENT_BINARY_DIR}/wave.gif ${CMAKE_CURRENT_BINARY_DIR}/gif_wave.csv)
 
+# PLplot without its drivers: one error line (not PLplot's dozen and an abort), no file.
+rockshed_expect_failure("cli: impact --plot without PLplot drivers is one error line"
+  "plot: PLplot has no \"pngcairo\" driver"
+  COMMAND ${CMAKE_COMMAND} -E env PLPLOT_DRV_DIR=${CMAKE_CURRENT_BINARY_DIR}/no_plplot_drivers
+          $<TARGET_FILE:rockshed> impact ${EXAMPLES}/paper_5_2_type2.toml
+          --plot ${CMAKE_CURRENT_BINARY_DIR}/nodriver.png -w ${CMAKE_CURRENT_BINARY_DIR}/nodriver.csv
+  FILES ${CMAKE_CURRENT_BINARY_DIR}/nodriver.png ${CMAKE_CURRENT_BINARY_DIR}/nodriver.csv)
+
 # The HTML report in a real headless browser (Debian's chromium; .ci/run installs it).
 find_program(CHROMIUM_EXECUTABLE NAMES chromium chromium-browser)
 if(CHROMIUM_EXECUTABLE)
@@ -146,3 +154,14 @@ add_test(NAME "cli: dem pack writes Markdown (a format from the table)"
 set_tests_properties("cli: dem pack writes Markdown (a format from the table)" PROPERTIES
   PASS_REGULAR_EXPRESSION "^# DEM packing of .*\\| void ratio, interior window \\| 0\\.[0-9]+ \\|"
   RESOURCE_LOCK dem_runs_cache)
+
+# Hostile environments for the outputs (README "What happens on bad input"): a planted
+# symbolic link, a device or a pipe as the target, a full disk on stdout, a read-only folder.
+foreach(case symlink-report symlink-waveform symlink-save device-save fifo-waveform full-stdout
+             full-report-with-files read-only-folder replace-keeps-old-on-failure)
+  add_test(NAME "cli: hostile outputs ${case}"
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/hostile_outputs.sh $<TARGET_FILE:rockshed>
+                   ${EXAMPLES} ${CMAKE_CURRENT_BINARY_DIR}/hostile ${case})
+  set_tests_properties("cli: hostile outputs ${case}" PROPERTIES SKIP_RETURN_CODE 77
+                       RESOURCE_LOCK hostile_cache)
+endforeach()
