@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <limits>
 #include <stdexcept>
 
 namespace rockshed::cli {
@@ -108,11 +109,11 @@ void setup_uncertainty(CLI::App& app) {
                     "write the report to this file instead of stdout");
     sub->add_option("-j,--jobs", opt->jobs,
                     "threads (default: all cores); the result does not depend on it")
-        ->check(CLI::Range(1u, 4096u));
+        ->check(integer_in(1u, 4096u));
     sub->add_option("-n,--samples", opt->samples, "number of samples instead of the case's")
-        ->check(CLI::Range(1000LL, 10000000LL));
+        ->check(integer_in(1000LL, 10000000LL));
     sub->add_option("--seed", opt->seed, "seed instead of the case's")
-        ->check(CLI::NonNegativeNumber);
+        ->check(integer_in(0LL, std::numeric_limits<long long>::max()));
     sub->callback([opt] { run_uncertainty_command(*opt); });
 }
 
@@ -133,7 +134,7 @@ void setup_batch(CLI::App& app) {
     sub->add_option("-o,--output", opt->output_file,
                     "write the table to this file instead of stdout");
     sub->add_option("-j,--jobs", opt->jobs, "threads (default: all cores)")
-        ->check(CLI::Range(1u, 4096u));
+        ->check(integer_in(1u, 4096u));
     sub->add_option(
         "--slice", opt->slice,
         "K/N: run only the K-th (0-based) of N equal slices of the rows, e.g. for a Slurm array "

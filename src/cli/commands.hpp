@@ -2,6 +2,7 @@
 // Each subcommand lives in its own file and registers itself on the app:
 // setup_x(app) adds the subcommand, its options and a callback that runs it.
 // Callbacks throw on failure; main() turns that into one line on stderr and exit 1.
+#include "number_option.hpp"
 #include "rockshed/io/output_file.hpp"
 #include "rockshed/io/report_format.hpp"
 #include "rockshed/plot/figure.hpp"

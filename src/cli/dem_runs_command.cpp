@@ -66,16 +66,8 @@ void print_choices(const io::DemRunCase& c, bool quiet) {
         fmt::print(stderr, "rockshed: warning: {}\n", w);
 }
 
-// A time of --base-profile-ms: finite and >= 0 ms from the first contact.
-const CLI::Validator base_profile_time(
-    [](std::string& text) -> std::string {
-        double ms = 0.0;
-        if (!CLI::detail::lexical_cast(text, ms) || !std::isfinite(ms) || ms < 0.0)
-            return "a time must be a finite number of ms >= 0 (from the first contact), got " +
-                   text;
-        return "";
-    },
-    "MS>=0");
+// The longest time an option may name [ms]: 1000 s, past any DEM run's length.
+constexpr double max_time_ms = 1.0e6;
 
 // The base profile at the given times [ms], or the default ones.
 std::string base_profile_csv(const dem::DemRunResult& r, const std::vector<double>& ms) {
@@ -196,7 +188,7 @@ void setup_dem_runs(CLI::App& app) {
                       "generate the packing, do not read or write the cache");
         sub->add_option("--snapshot-ms", opt->snapshot_ms,
                         "VTK snapshots (.vtu) every N ms into --out")
-            ->check(CLI::PositiveNumber);
+            ->check(number_in(0.0, max_time_ms, false, "ms"));
         sub->add_option("--base-profile", opt->base_profile,
                         "write the base's line pressure p(x, t) as CSV in SI to this file "
                         "(t_s, x_m, p_Pa with static, p_dynamic_Pa over static)");
@@ -204,7 +196,7 @@ void setup_dem_runs(CLI::App& app) {
                         "times of the base profile, ms from the first contact, comma-separated "
                         "(default: the peak transmitted force and every 2 ms to the end)")
             ->delimiter(',')
-            ->check(base_profile_time);
+            ->check(number_in(0.0, max_time_ms, true, "ms from the first contact"));
         sub->add_flag("-q,--quiet", opt->quiet, "no progress on stderr");
         sub->callback([opt] {
             if (!opt->base_profile_ms.empty() && opt->base_profile.empty() && opt->out_dir.empty())
@@ -224,16 +216,16 @@ void setup_dem_runs(CLI::App& app) {
             ->check(CLI::ExistingFile);
         sub->add_option("--target-wave-speed", opt->target,
                         "target Vsigma [m/s]: iterate k_n (k_s at a fixed ratio)")
-            ->check(CLI::PositiveNumber);
+            ->check(number_in(0.0, 1.0e4, false, "m/s"));
         sub->add_option("--definition", opt->definition,
                         "which Vsigma the target means: arrival | loading | waveform")
             ->check(CLI::IsMember({"arrival", "loading", "waveform"}));
         sub->add_option("--seeds", opt->seeds,
                         "packing seeds from [dem] seed (default: [dem.calibration] seeds, 3)")
-            ->check(CLI::Range(std::size_t{1}, std::size_t{100}));
+            ->check(integer_in(std::size_t{1}, std::size_t{100}));
         sub->add_option("-j,--jobs", opt->jobs,
                         "threads (default: all cores); any gives the same results")
-            ->check(CLI::Range(0u, 1024u));
+            ->check(integer_in(0u, 1024u));
         sub->add_option("--emit-toml", opt->emit_toml,
                         "write the recommended [cushion] wave_speed line, with its provenance, "
                         "to this file");

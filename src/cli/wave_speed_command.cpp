@@ -71,7 +71,8 @@ void setup_wave_speed(CLI::App& app) {
                                                        "Dc (degree of compaction, %)")
         ->check(CLI::IsMember(io::density_predictor_keywords()))
         ->capture_default_str();
-    fit->add_option("--at", fit_opt->at, "Predictor value [%] at which to give Vσ and its prediction interval");
+    fit->add_option("--at", fit_opt->at, "Predictor value [%] at which to give Vσ and its prediction interval")
+        ->check(number_in(0.0, 200.0, true, "%"));
     fit->add_flag("--allow-extrapolation", fit_opt->allow_extrapolation,
                   "Allow --at outside the data range (the output says it is extrapolated)");
     add_format_option(*fit, fit_opt->format);

@@ -59,11 +59,11 @@ set_tests_properties("cli: dem impact --out writes base_profile.csv at the defau
   PASS_REGULAR_EXPRESSION "^t_s,x_m,p_Pa,p_dynamic_Pa\n0\\.0005[0-9]*,0\\.05,"
   RESOURCE_LOCK dem_runs_cache)
 rockshed_expect_failure("cli: dem impact --base-profile-ms refuses NaN with the range"
-  "--base-profile-ms: a time must be a finite number of ms >= 0 \\(from the first contact\\), got nan"
+  "--base-profile-ms: must be a finite number >= 0 and <= 1e\\+06 ms from the first contact, got nan"
   COMMAND $<TARGET_FILE:rockshed> dem impact ${DEMC}/dem_small.toml -q --cache-dir ${DEM_CACHE} --base-profile ${CMAKE_CURRENT_BINARY_DIR}/bp_nan.csv --base-profile-ms 2,nan
   FILES ${CMAKE_CURRENT_BINARY_DIR}/bp_nan.csv)
 rockshed_expect_failure("cli: dem impact --base-profile-ms refuses a negative time"
-  "--base-profile-ms: a time must be a finite number of ms >= 0 \\(from the first contact\\), got -1"
+  "--base-profile-ms: -1 is out of range: >= 0 and <= 1e\\+06 ms from the first contact"
   COMMAND $<TARGET_FILE:rockshed> dem impact ${DEMC}/dem_small.toml -q --cache-dir ${DEM_CACHE} --base-profile ${CMAKE_CURRENT_BINARY_DIR}/bp_negative.csv --base-profile-ms -1
   FILES ${CMAKE_CURRENT_BINARY_DIR}/bp_negative.csv)
 rockshed_expect_failure("cli: dem impact --base-profile-ms after the run writes nothing"

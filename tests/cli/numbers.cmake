@@ -1,0 +1,33 @@
+# Numeric options (README "What happens on bad input"): NaN, inf, a text that is not a
+# whole number, and values past the option's range or its type's are refused with the
+# range, before anything runs.
+set(_num_dem ${CMAKE_CURRENT_SOURCE_DIR}/cases/dem_small.toml)
+set(_num_unc ${EXAMPLES}/uncertainty_paper_type2.toml)
+function(rockshed_number_refused name regex)
+  rockshed_expect_failure("cli: numeric option ${name} is refused with its range" "${regex}"
+    COMMAND $<TARGET_FILE:rockshed> ${ARGN})
+endfunction()
+rockshed_number_refused("snapshot-ms NaN" "--snapshot-ms: must be a finite number > 0 and <= 1e\\+06 ms, got nan"
+  dem impact ${_num_dem} --snapshot-ms nan)
+rockshed_number_refused("snapshot-ms inf" "--snapshot-ms: must be a finite number > 0 and <= 1e\\+06 ms, got inf"
+  dem impact ${_num_dem} --snapshot-ms inf)
+rockshed_number_refused("snapshot-ms 0" "--snapshot-ms: 0 is out of range: > 0 and <= 1e\\+06 ms"
+  dem impact ${_num_dem} --snapshot-ms 0)
+rockshed_number_refused("target-wave-speed NaN" "--target-wave-speed: must be a finite number > 0 and <= 10000 m/s, got nan"
+  dem calibrate ${_num_dem} --target-wave-speed nan)
+rockshed_number_refused("target-wave-speed 1e300" "--target-wave-speed: 1e300 is out of range"
+  dem calibrate ${_num_dem} --target-wave-speed 1e300)
+rockshed_number_refused("wave-speed fit --at inf" "--at: must be a finite number >= 0 and <= 200 %, got inf"
+  wave-speed fit ${PROJECT_SOURCE_DIR}/data/seed_paper_table2.csv --material sand --at inf)
+rockshed_number_refused("samples 1e4 is not a whole number" "--samples: must be a whole number from 1000 to 10000000, got 1e4"
+  uncertainty ${_num_unc} -n 1e4)
+rockshed_number_refused("seed past its type" "--seed: 18446744073709551617 is out of range: a whole number from 0 to 9223372036854775807"
+  uncertainty ${_num_unc} --seed 18446744073709551617)
+rockshed_number_refused("jobs past unsigned" "--jobs: 4294967297 is out of range: a whole number from 1 to 4096"
+  uncertainty ${_num_unc} -j 4294967297)
+rockshed_number_refused("dem bench steps 1e9" "--steps: must be a whole number from 1 to 100000000, got 1e9"
+  dem bench --steps 1e9)
+rockshed_number_refused("bench repeats 2.5" "--repeats: must be a whole number from 1 to 100000, got 2.5"
+  bench ${EXAMPLES}/paper_5_2_type2.toml --repeats 2.5)
+rockshed_number_refused("check seeds 101" "--seeds: 101 is out of range: a whole number from 1 to 100"
+  check ${_num_dem} --seeds 101)
