@@ -2,6 +2,7 @@
 // side.
 #include "commands.hpp"
 
+#include "rockshed/core/error.hpp"
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/io/case.hpp"
 #include "rockshed/io/compare_report.hpp"
@@ -24,9 +25,15 @@ struct CompareOptions {
 
 void run_compare(const CompareOptions& opt) {
     const io::Case c = io::read_case_file(opt.case_file);
-    const core::ImpactResult result = core::simulate_impact(c.model, c.solver);
+    // A model that refuses the case (an unstable paper scheme) is a row with the status
+    // "refused" beside the formulas, not the end of the comparison.
+    io::CompareReport report;
+    try {
+        report = io::build_compare_report(c, core::simulate_impact(c.model, c.solver));
+    } catch (const ComputationError& e) {
+        report = io::build_compare_report_model_refused(c, e.what());
+    }
     // The whole report is formatted (and checked finite) before anything is written.
-    const io::CompareReport report = io::build_compare_report(c, result);
     const std::string text = io::format_compare_report(report, opt.format);
     io::OutputSet outputs;
     if (!opt.plot_file.empty()) {
@@ -37,6 +44,10 @@ void run_compare(const CompareOptions& opt) {
     }
     outputs.add(opt.output, text);
     outputs.commit();
+    // The report is complete (the refused model carries its reason); the exit status
+    // says that the model gave no result, as batch does for a failed row.
+    if (!report.rows.empty() && !report.rows.front().refused.empty())
+        throw std::runtime_error("compare: the model refused this case (see the status column)");
 }
 
 } // namespace

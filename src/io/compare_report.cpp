@@ -52,7 +52,11 @@ core::DesignScenario design_scenario(const Case& c) {
     return s;
 }
 
-CompareReport build_compare_report(const Case& c, const core::ImpactResult& model) {
+namespace {
+
+/// The comparison with the model's row from its result, or refused (`model` null).
+CompareReport build_report(const Case& c, const core::ImpactResult* model,
+                           const std::string& refusal) {
     CompareReport r;
     r.case_file = c.file;
     r.title = c.title;
@@ -62,13 +66,15 @@ CompareReport build_compare_report(const Case& c, const core::ImpactResult& mode
     m.keyword = "model";
     m.method = is_2d(c) ? "seed paper model (2D, per metre of depth)"
                         : "seed paper model (3D axisymmetric)";
-    m.evaluated = true;
+    m.evaluated = model != nullptr;
+    m.refused = refusal;
     m.confidence = "analytical model";
-    if (is_2d(c))
-        m.peak_force_per_m = model.summary.peak_force;
-    else
-        m.peak_force = model.summary.peak_force;
-    m.penetration = model.summary.penetration_at_end;
+    if (model != nullptr && is_2d(c))
+        m.peak_force_per_m = model->summary.peak_force;
+    else if (model != nullptr)
+        m.peak_force = model->summary.peak_force;
+    if (model != nullptr)
+        m.penetration = model->summary.penetration_at_end;
     m.inputs = {
         {"m", c.model.mass, is_2d(c) ? "kg/m" : "kg", "[block] mass"},
         {"v", c.model.impact_velocity, "m/s", velocity_origin(c)},
@@ -86,10 +92,11 @@ CompareReport build_compare_report(const Case& c, const core::ImpactResult& mode
         {"T", c.model.thickness, "m", "[cushion] thickness"}};
     m.notes.push_back("first (main) wave only: no static bearing, no wave reflected from the base");
     m.notes.push_back("penetration: at the end of the first wave");
-    if (!model.summary.first_wave_complete)
+    if (model != nullptr && !model->summary.first_wave_complete)
         m.notes.push_back("the run stopped before the end of the first wave");
-    for (const auto& w : model.summary.warnings)
-        m.notes.push_back(w);
+    if (model != nullptr)
+        for (const auto& w : model->summary.warnings)
+            m.notes.push_back(w);
     r.rows.push_back(m);
 
     for (const core::FormulaOutcome& o :
@@ -120,6 +127,16 @@ CompareReport build_compare_report(const Case& c, const core::ImpactResult& mode
             "This case is 2D: the model's force is per metre of depth, the formulas' forces act on "
             "a 3D block; they are listed side by side, not comparable number for number.");
     return r;
+}
+
+} // namespace
+
+CompareReport build_compare_report(const Case& c, const core::ImpactResult& model) {
+    return build_report(c, &model, "");
+}
+
+CompareReport build_compare_report_model_refused(const Case& c, const std::string& why) {
+    return build_report(c, nullptr, why);
 }
 
 namespace {
@@ -187,13 +204,15 @@ report::Table methods_table(const CompareReport& r) {
          text_column("needs", "needs", show::json),
          text_column("notes", "notes", show::all & ~show::csv)},
         {},
-        report::StatusColumn{"status", "", "", ""}};
+        report::StatusColumn{"status", "status", "status_reason", ""}};
     for (const auto& row : r.rows) {
         std::vector<std::string> inputs;
         for (const auto& q : row.inputs)
             inputs.push_back(si_input(q));
         report::Status status;
-        if (!row.evaluated)
+        if (!row.refused.empty())
+            status = {report::Outcome::Refused, row.refused};
+        else if (!row.evaluated)
             status = {report::Outcome::NotRun,
                       fmt::format("needs: {}", fmt::join(row.needs, ", "))};
         t.add_row({Cell::text(row.method), Cell::text(row.keyword), Cell::flag(row.evaluated),

@@ -76,3 +76,16 @@ rockshed_expect_failure("cli: uncertainty on a case without [uncertainty]"
   "paper_5_2_type2\\.toml: no \\[uncertainty\\] table"
   COMMAND $<TARGET_FILE:rockshed> uncertainty ${EXAMPLES}/paper_5_2_type2.toml -o ${STUDIES_OUT}/none.txt
   FILES ${STUDIES_OUT}/none.txt)
+
+# Status everywhere: a method that refused the case has a status in every format.
+add_test(NAME "cli: compare -f csv: a refused model is a status with its reason, not a number"
+         COMMAND sh -c "$<TARGET_FILE:rockshed> compare ${BAD}/unstable_paper.toml -f csv 2>/dev/null | grep '^\"seed paper model'")
+set_tests_properties("cli: compare -f csv: a refused model is a status with its reason, not a number" PROPERTIES
+  PASS_REGULAR_EXPRESSION ",model,false,,,,analytical model,.*,refused,\"the paper scheme is unstable")
+rockshed_expect_failure("cli: compare with a refused model exits non-zero with one line"
+  "compare: the model refused this case \\(see the status column\\)"
+  COMMAND sh -c "$<TARGET_FILE:rockshed> compare ${BAD}/unstable_paper.toml -f json >/dev/null")
+add_test(NAME "cli: bench -f csv: a refused paper scheme has the status refused"
+         COMMAND rockshed bench ${BAD}/unstable_paper.toml --no-dem --repeats 1 -q -f csv)
+set_tests_properties("cli: bench -f csv: a refused paper scheme has the status refused" PROPERTIES
+  PASS_REGULAR_EXPRESSION "unstable_paper,model,paper scheme dt 0.05 ms \\(the paper's\\),,,,,,refused,")

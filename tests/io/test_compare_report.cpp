@@ -131,13 +131,14 @@ TEST_SUITE("io/compare_report") {
         const std::string csv = format_compare_report(r, ReportFormat::Csv);
         CHECK(csv.rfind("method,keyword,evaluated,peak_force_N,peak_force_N_per_m,penetration_m,"
                         "confidence,needs,"
-                        "inputs\n",
+                        "inputs,status,status_reason\n",
                         0) == 0);
         CHECK(has(csv, "\nJapan Road Association "
                        "manual,japan-manual,true,368300,,,checked,,λ=1000000 Pa ([codes] "
-                       "lame_constant)\n"));
+                       "lame_constant),ok,\n"));
         CHECK(has(
-            csv, "\nGeneral Hertz contact,hertz,false,,,,checked,E* ([codes] contact_modulus),\n"));
+            csv, "\nGeneral Hertz contact,hertz,false,,,,checked,E* ([codes] contact_modulus),,"
+                 "not run,needs: E* ([codes] contact_modulus)\n"));
         const std::string json = format_compare_report(r, ReportFormat::Json);
         for (const char* part :
              {"\"case_file\": \"c.toml\"", "\"dimension\": \"3d\"", "\"methods\": [",
@@ -168,6 +169,27 @@ TEST_SUITE("io/compare_report") {
         CHECK(origin == "regression on Dc = 89.1 % of Sand in data/seed_paper_table2.csv; 95 % "
                         "prediction interval "
                         "[94.9, 215.0] m/s");
+    }
+
+    TEST_CASE("a model that refused the case has the status refused in every format, no number") {
+        const CompareReport r =
+            build_compare_report_model_refused(check_case(), "the paper scheme is unstable");
+        const CompareRow& m = row(r, "model");
+        CHECK_FALSE(m.evaluated);
+        CHECK_FALSE(m.peak_force.has_value());
+        CHECK(r.rows.size() > 1); // the formulas are still compared
+        const std::string csv = format_compare_report(r, ReportFormat::Csv);
+        const auto line_start = csv.find("\nseed paper model");
+        REQUIRE(line_start != std::string::npos);
+        const std::string line = csv.substr(line_start + 1, csv.find('\n', line_start + 1) - line_start - 1);
+        CHECK(has(line, ",model,false,,,,analytical model,"));
+        CHECK(has(line, ",refused,the paper scheme is unstable"));
+        const std::string json = format_compare_report(r, ReportFormat::Json);
+        CHECK(has(json, "\"status\": \"refused\""));
+        CHECK(has(json, "\"peak_force_N\": null"));
+        CHECK(has(format_compare_report(r, ReportFormat::Text),
+                  "refused (the paper scheme is unstable)"));
+        CHECK(has(format_compare_report(r, ReportFormat::Markdown), "refused"));
     }
 
 } // TEST_SUITE

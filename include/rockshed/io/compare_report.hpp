@@ -18,7 +18,7 @@ namespace rockshed::io {
 struct CompareRow {
     std::string method;                     ///< human name
     std::string keyword;                    ///< "model" or the formula's keyword
-    bool evaluated = false;                 ///< false: `needs` says what is missing
+    bool evaluated = false;                 ///< false: `needs` (or `refused`) says why
     std::optional<double> peak_force;       ///< [N], on a 3D block
     std::optional<double> peak_force_per_m; ///< [N/m], 2D model only
     std::optional<double> penetration;      ///< [m], where the method gives one
@@ -26,6 +26,7 @@ struct CompareRow {
     std::vector<core::DesignQuantity> inputs;
     std::vector<std::string> needs;
     std::vector<std::string> notes;
+    std::string refused{}; ///< why the method refused the case ("": it ran, or it needs inputs)
 };
 
 struct CompareReport {
@@ -42,10 +43,14 @@ core::DesignScenario design_scenario(const Case& c);
 
 /// Builds the comparison from a case and its model result.
 CompareReport build_compare_report(const Case& c, const core::ImpactResult& model);
+/// The comparison when the model refused the case (a core::ComputationError, e.g. an
+/// unstable paper scheme): its row has no numbers, the status "refused" and `why`.
+CompareReport build_compare_report_model_refused(const Case& c, const std::string& why);
 
 /// The comparison as a report document. JSON: {case_file, title, dimension, methods:
 /// [{method, keyword, evaluated, peak_force_N, confidence, inputs, needs, notes}], notes};
-/// a method not evaluated says why in every format.
+/// a method not evaluated says why in every format: status ("ok" | "not run" |
+/// "refused") and status_reason, also in CSV.
 report::Document compare_document(const CompareReport& report);
 /// compare_document() rendered; non-finite numbers throw.
 std::string format_compare_report(const CompareReport& report, ReportFormat format);
