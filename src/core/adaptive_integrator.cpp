@@ -134,6 +134,15 @@ class AdaptiveRun {
   private:
     void record(double t, const State& y, std::size_t seg) {
         (void)seg;
+        if (result_.waveform.size() >= max_waveform_samples) {
+            if (set_.output_interval > 0.0)
+                require_sample_bound(static_cast<double>(max_waveform_samples) + 1.0,
+                                     "output_interval",
+                                     "output_interval = " + num(set_.output_interval) +
+                                         " s over the first wave");
+            require_sample_bound(static_cast<double>(max_waveform_samples) + 1.0, "duration",
+                                 "one per adaptive step up to t = " + ms(t));
+        }
         result_.waveform.push_back(sample_at(m_, t, y.S, y.v));
     }
 
@@ -339,6 +348,8 @@ std::vector<WaveformSample> resample(const ImpactModel& m, const std::vector<Wav
     auto accel = [&](const WaveformSample& p) { return g - p.force / m.mass; };
     std::vector<WaveformSample> out;
     const double t_end = w.back().time;
+    require_sample_bound(std::floor(t_end / interval) + 2.0, "output_interval",
+                         "output_interval = " + num(interval) + " s over " + ms(t_end));
     std::size_t k = 0;
     for (long i = 0;; ++i) {
         const double t = std::min(static_cast<double>(i) * interval, t_end);

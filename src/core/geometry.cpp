@@ -36,6 +36,10 @@ ProfileSegment wall(double r, double z_lo) { return line(r, z_lo, r, inf); }
 void require_positive_diameter(double diameter) {
     if (!(diameter > 0.0) || !std::isfinite(diameter))
         throw ParameterError("diameter", "must be > 0 m (got " + num(diameter) + ")");
+    if (diameter > 2.0 * max_block_extent)
+        throw ParameterError("diameter", "must be <= " + num(2.0 * max_block_extent) +
+                                             " m, the bound of a block's size (got " +
+                                             num(diameter) + ")");
 }
 
 // An arc of the circle centred (r_c, z_c) with radius rho, from its lowest point
@@ -258,6 +262,11 @@ BlockProfile BlockProfile::cone(double diameter, double apex_angle) {
 
 BlockProfile BlockProfile::polyline(std::vector<ProfilePoint> points) {
     if (points.empty()) throw ParameterError("points", "needs at least one (radius, height) point");
+    if (points.size() > max_profile_points)
+        throw ParameterError("points", "has " + std::to_string(points.size()) +
+                                           " points, more than the bound of " +
+                                           std::to_string(max_profile_points) +
+                                           " (the run's time grows with the count)");
     if (points.front().height != 0.0)
         throw ParameterError("points", "the first point must be at height 0 (the lowest point of the "
                                        "block); got " + num(points.front().height) + " m");
@@ -266,6 +275,11 @@ BlockProfile BlockProfile::polyline(std::vector<ProfilePoint> points) {
         if (!std::isfinite(p.radius) || !std::isfinite(p.height) || p.radius < 0.0)
             throw ParameterError("points", "point " + std::to_string(i + 1) +
                                                ": radius must be finite and >= 0 m");
+        if (p.radius > max_block_extent || std::abs(p.height) > max_block_extent)
+            throw ParameterError("points", "point " + std::to_string(i + 1) + ": (" +
+                                               num(p.radius) + ", " + num(p.height) +
+                                               ") m is past the bound of a block's size, " +
+                                               num(max_block_extent) + " m");
         if (i > 0 && (p.height < points[i - 1].height || p.radius < points[i - 1].radius))
             throw ParameterError("points", "point " + std::to_string(i + 1) +
                                                ": the profile must be monotone (radius and height "

@@ -89,6 +89,17 @@ inline WaveformSample sample_at(const ImpactModel& m, double t, double S, double
     return w;
 }
 
+/// Throws ParameterError(key) if a waveform of `samples` samples is past
+/// max_waveform_samples; `why` says which inputs make that many.
+inline void require_sample_bound(double samples, const char* key, const std::string& why) {
+    if (!(samples <= static_cast<double>(max_waveform_samples)))
+        throw ParameterError(
+            key, "the waveform would have " + (std::isfinite(samples) ? num(samples) : "> 1e308") +
+                     " samples (" + why +
+                     "), more than the bound of " + num(static_cast<double>(max_waveform_samples)) +
+                     " (about 0.4 GB with its CSV; README \"What happens on bad input\")");
+}
+
 inline void require_finite(const State& y, double t) {
     if (!std::isfinite(y.S) || !std::isfinite(y.v) || !std::isfinite(y.J))
         throw ComputationError("the integration produced a non-finite state at t = " + ms(t));

@@ -134,6 +134,8 @@ ImpactResult run_paper(const ImpactModel& m, const SolverSettings& s) {
     return r;
 }
 
+} // namespace
+
 void validate_settings(const SolverSettings& s) {
     if (!(s.dt > 0.0) || !std::isfinite(s.dt)) throw ParameterError("dt", "must be > 0 s (got " + num(s.dt) + ")");
     if (!(s.duration >= 0.0) || !std::isfinite(s.duration))
@@ -144,9 +146,15 @@ void validate_settings(const SolverSettings& s) {
         throw ParameterError("end_fraction", "must be in (0, 1) (got " + num(s.end_fraction) + ")");
     if (!(s.output_interval >= 0.0) || !std::isfinite(s.output_interval))
         throw ParameterError("output_interval", "must be >= 0 s (got " + num(s.output_interval) + ")");
+    if (s.integrator == Integrator::Adaptive && s.duration > 0.0 && s.output_interval > 0.0)
+        require_sample_bound(std::floor(s.duration / s.output_interval) + 2.0, "output_interval",
+                             "duration / output_interval = " + num(s.duration) + " s / " +
+                                 num(s.output_interval) + " s");
+    if (s.integrator == Integrator::Paper && s.duration > 0.0)
+        require_sample_bound(std::ceil(s.duration / s.dt) + 1.0, "duration",
+                             "one per step: duration / dt = " + num(s.duration) + " s / " +
+                                 ms(s.dt));
 }
-
-} // namespace
 
 double ImpactModel::time_constant() const {
     return mass / (density * wave_speed * block.profile.max_projected_area(block.dimension));

@@ -111,6 +111,22 @@ void validate(const PackingParams& p) {
             "interior_margin",
             "must be >= 0 m and leave a window (< half of the smaller of W and T), got " +
                 num(p.interior_margin));
+    const double discs = packing_disc_estimate(p);
+    require(discs <= max_packing_discs, "width",
+            "the cushion W x T = " + num(p.width) + " m x " + num(p.thickness) +
+                " m of discs d >= d_min = " + num(p.d_min) + " m needs up to " + num(discs) +
+                " discs, more than the bound of " + num(max_packing_discs) +
+                " (README \"What happens on bad input\"); use a smaller W or T or a larger "
+                "d_min");
+}
+
+double packing_disc_estimate(const PackingParams& p) {
+    // The clumps of draw_grains (below), each of area >= 3 π d_min²/4, plus one.
+    const double solid_needed = p.fill_factor * p.width * p.thickness / (1.0 + p.target_void_ratio);
+    const double clumps = solid_needed / (3.0 * units::pi * 0.25 * p.d_min * p.d_min) + 1.0;
+    // The boundary: a line of discs along the base and up both sides to the fill height.
+    const double boundary = (p.width + 2.0 * p.fill_factor * p.thickness) / p.boundary_disc_diameter;
+    return 3.0 * clumps + boundary;
 }
 
 WindowMeasure measure_window(const World& w, double density, double x0, double x1, double y0,

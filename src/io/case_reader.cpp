@@ -114,6 +114,7 @@ void read_solver(std::optional<TableReader> solver, Case& c) {
         throw solver->error("dt",
                             "applies to integrator = \"paper\" only (the adaptive integrator "
                             "chooses its steps; use output_interval for the waveform spacing)");
+    in_table(*solver, [&] { core::validate_settings(s); });
     solver->finish();
 }
 

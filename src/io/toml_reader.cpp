@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <sstream>
 
 namespace rockshed::io {
@@ -103,6 +105,18 @@ std::string Range::describe(const std::string& unit) const {
 TomlDocument TomlDocument::from_file(const std::string& path) {
     TomlDocument doc;
     doc.file_ = path;
+    // The bound of a case file, before parsing: 1 MiB holds a profile of the most points
+    // (10 000, ~0.3 MB) three times over and parses in about a quarter of a second.
+    constexpr std::uintmax_t max_case_file_bytes = 1u << 20;
+    std::error_code ec;
+    const std::uintmax_t bytes = std::filesystem::is_regular_file(path, ec)
+                                     ? std::filesystem::file_size(path, ec)
+                                     : 0;
+    if (!ec && bytes > max_case_file_bytes)
+        throw InputError(path, 0, "size",
+                         fmt::format("the file has {} bytes, more than the bound of {} for a case "
+                                     "file (README \"What happens on bad input\")",
+                                     bytes, max_case_file_bytes));
     try {
         doc.root_ = toml::parse_file(path);
     } catch (const toml::parse_error& e) {

@@ -31,3 +31,23 @@ rockshed_number_refused("bench repeats 2.5" "--repeats: must be a whole number f
   bench ${EXAMPLES}/paper_5_2_type2.toml --repeats 2.5)
 rockshed_number_refused("check seeds 101" "--seeds: 101 is out of range: a whole number from 1 to 100"
   check ${_num_dem} --seeds 101)
+
+# Sizes (README "What happens on bad input"): an input that drives a size past its bound
+# is refused before anything is allocated, with the bound and the key, in well under a
+# second (TIMEOUT 2 s even on a loaded machine).
+function(rockshed_size_refused name regex)
+  rockshed_expect_failure("cli: size bound ${name}" "${regex}" COMMAND $<TARGET_FILE:rockshed> ${ARGN})
+  set_tests_properties("cli: size bound ${name}" PROPERTIES TIMEOUT 2)
+endfunction()
+rockshed_size_refused("waveform samples from output_interval"
+  "the waveform would have 5\\.0[0-9]*e\\+07 samples \\(output_interval = 1e-09 s over .* ms\\), more than the bound of 2e\\+06"
+  impact ${BAD}/bound_output_interval.toml)
+rockshed_size_refused("paper-scheme steps from duration"
+  "bound_paper_duration\\.toml:[0-9]+: \\[solver\\] duration: the waveform would have 2e\\+08 samples"
+  impact ${BAD}/bound_paper_duration.toml)
+rockshed_size_refused("profile coordinates"
+  "bound_profile\\.toml:6: \\[block\\] points: point 2: \\(1e\\+306, 1e\\+306\\) m is past the bound of a block's size, 100 m"
+  impact ${BAD}/bound_profile.toml)
+rockshed_size_refused("DEM discs from the box and d_min"
+  "dem_bound_width\\.toml:[0-9]+: \\[dem\\.packing\\] width: .* needs up to 6\\.29686e\\+08 discs, more than the bound of 200000"
+  dem pack ${BAD}/dem_bound_width.toml --no-cache)

@@ -121,6 +121,19 @@ TEST_CASE("cone") {
     CHECK(p.profile_height() == Approx(0.5 / tb));
 }
 
+TEST_CASE("a polyline past the bounds of points and size is refused with the key") {
+    CHECK_THROWS_WITH_AS(BlockProfile::polyline({{0.0, 0.0}, {1e306, 1e306}}),
+                         doctest::Contains("past the bound of a block's size, 100 m"),
+                         ParameterError);
+    std::vector<ProfilePoint> many;
+    for (std::size_t i = 0; i <= max_profile_points; ++i)
+        many.push_back({0.5 + 1e-6 * static_cast<double>(i), 1e-6 * static_cast<double>(i)});
+    CHECK_THROWS_WITH_AS(BlockProfile::polyline(many),
+                         doctest::Contains("more than the bound of 10000"), ParameterError);
+    many.pop_back(); // at the bound: accepted
+    CHECK(BlockProfile::polyline(many).max_radius() > 0.5);
+}
+
 TEST_CASE("a polyline that samples a cap reproduces the cap") {
     const double D = 1.0, R = 0.8, h = 0.175;
     std::vector<ProfilePoint> pts;

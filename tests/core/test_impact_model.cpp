@@ -161,6 +161,35 @@ TEST_CASE("hard case: the paper scheme past its limit on a cap is refused, not p
     CHECK_THROWS_AS(simulate_impact(m, paper_scheme()), ComputationError);
 }
 
+TEST_CASE("hard case: waveforms past the bound of samples are refused before they are made") {
+    const ImpactModel m = paper_scene(BlockProfile::capped_cylinder(1.0, 0.8, 0.175));
+    // The paper scheme: one sample per step, duration / dt known before running.
+    try {
+        rockshed::core::simulate_impact(m, paper_scheme(5e-5, 1e4));
+        FAIL("a paper scheme of 2e8 steps ran");
+    } catch (const ParameterError& e) {
+        CHECK(e.key() == "duration");
+        CHECK(std::string(e.what()).find("2e+08 samples") != std::string::npos);
+    }
+    CHECK_THROWS_AS(rockshed::core::validate_settings(paper_scheme(5e-5, 1e306)), ParameterError);
+    CHECK_NOTHROW(rockshed::core::validate_settings(paper_scheme(5e-5, 0.1)));
+    // The adaptive integrator: output_interval over a given duration, or over the first
+    // wave found while running (its length is not known before).
+    SolverSettings s = adaptive();
+    s.output_interval = 1e-9;
+    s.duration = 1.0;
+    CHECK_THROWS_AS(rockshed::core::validate_settings(s), ParameterError);
+    s.duration = 0.0;
+    try {
+        rockshed::core::simulate_impact(m, s);
+        FAIL("a waveform of 5e7 samples was made");
+    } catch (const ParameterError& e) {
+        CHECK(e.key() == "output_interval");
+    }
+    s.output_interval = 1e-5; // ~5000 samples: fine
+    CHECK(rockshed::core::simulate_impact(m, s).waveform.size() < max_waveform_samples);
+}
+
 TEST_CASE("hard case: v0 = 0 — the block settles, no impact wave") {
     for (auto profile : {BlockProfile::flat(1.0), BlockProfile::capped_cylinder(1.0, 0.8, 0.175)}) {
         ImpactModel m = paper_scene(profile, true);

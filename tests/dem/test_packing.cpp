@@ -106,6 +106,21 @@ TEST_SUITE("dem/packing") {
                              rockshed::ParameterError);
     }
 
+    TEST_CASE("a cushion past the bound of discs is refused before anything is allocated") {
+        PackingParams p;
+        CHECK(packing_disc_estimate(p) < max_packing_discs);
+        p.width = 1.0e6; // the case: 6e8 discs
+        CHECK(packing_disc_estimate(p) > 1.0e8);
+        CHECK_THROWS_WITH_AS(validate(p), doctest::Contains("more than the bound of 200000"),
+                             rockshed::ParameterError);
+        CHECK(rockshed::test::error_key([&] { generate_packing(p); }) == "width");
+        // A smaller d_min makes more discs: the bound is on the count, not the size.
+        p = {};
+        p.d_min = p.d_max = 0.001;
+        p.boundary_disc_diameter = 0.001;
+        CHECK(rockshed::test::error_key([&] { validate(p); }) == "width");
+    }
+
     TEST_CASE("energy of a small packing, released without damping, friction and gravity") {
         // The settled packing stores elastic energy in its contacts; without gravity,
         // damping and friction (μ = 0 drops the shear springs at the first step, so E0

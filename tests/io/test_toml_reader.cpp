@@ -4,6 +4,13 @@
 
 #include <doctest/doctest.h>
 
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
 using rockshed::ParameterError;
 using rockshed::io::InputError;
 using rockshed::io::KeyOrigins;
@@ -16,6 +23,26 @@ TEST_SUITE("io/toml_reader") {
     TEST_CASE("syntax errors name the file and the line") {
         CHECK_THROWS_WITH_AS(TomlDocument::from_string("a = 1\nb = = 2\n", "case.toml"),
                              doctest::Contains("case.toml:2: syntax"), InputError);
+    }
+
+    TEST_CASE("a case file past the bound of its size is refused before it is parsed") {
+        const auto file = std::filesystem::temp_directory_path() /
+                          ("rockshed-test-large-" + std::to_string(::getpid()) + ".toml");
+        {
+            std::ofstream out(file);
+            out << "a = [";
+            for (int i = 0; i < 200000; ++i) // 200 000 x 8 bytes: past 1 MiB
+                out << "1.00000,";
+            out << "1.0]\n";
+        }
+        const auto t0 = std::chrono::steady_clock::now();
+        CHECK_THROWS_WITH_AS(TomlDocument::from_file(file.string()),
+                             doctest::Contains("more than the bound of 1048576 for a case file"),
+                             InputError);
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        CHECK(seconds < 0.1); // refused from its size, not after parsing
+        std::filesystem::remove(file);
     }
 
     TEST_CASE("numbers: range, type, missing, integer accepted as float") {

@@ -12,6 +12,7 @@
 //          edge z = S (0 on a flat base, 90° on a vertical wall; Fig. 11)
 //   Vd(S)  displaced area (2D, m² per metre) or volume (3D, m³): ∫₀^S A'(s) ds
 // All are closed form on every segment kind, so they are exact for every shape.
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -34,6 +35,13 @@ struct ContactGeometry {
 
 /// One point of a user profile: radius (half-width in 2D) at a height above the
 /// lowest point of the block.
+/// The bounds of a block's outline (README "What happens on bad input"). Size: 100 m of
+/// radius or height, past any rockfall block (the largest design blocks are a few metres)
+/// and small enough that the integrator's steps resolve it. Points: 10 000, a profile of
+/// them runs in about 0.2 s; the run's time grows with the count (100 000: ~10 s).
+inline constexpr double max_block_extent = 100.0;            // [m]
+inline constexpr std::size_t max_profile_points = 10'000;
+
 struct ProfilePoint {
     double radius = 0.0; ///< [m], >= 0
     double height = 0.0; ///< [m], >= 0, measured up from the lowest point

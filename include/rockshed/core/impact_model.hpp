@@ -8,6 +8,7 @@
 #include "rockshed/core/geometry.hpp"
 #include "rockshed/core/units.hpp"
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -65,6 +66,13 @@ struct SolverSettings {
     double output_interval = 0.0; ///< [s] waveform sampling; 0 = every step
 };
 
+/// The most waveform samples a run may keep: 2 million. From memory and time: a sample
+/// is 64 bytes in memory and about 150 bytes as a CSV row, so 2e6 samples are ~0.4 GB
+/// in all and take about a second to write; the seed paper's waveforms have 2000
+/// (Fig. 10). A paper-scheme duration / dt or an output_interval past it is refused
+/// before the samples are made (ParameterError naming the key).
+inline constexpr std::size_t max_waveform_samples = 2'000'000;
+
 /// One point of the waveform. SI units; 2D values are per metre of depth.
 struct WaveformSample {
     double time = 0.0;            ///< t [s]
@@ -108,6 +116,10 @@ struct ImpactResult {
 /// chosen scheme cannot give a trustworthy result (e.g. the paper scheme past its
 /// stability limit): an unstable run is never returned as a result.
 ImpactResult simulate_impact(const ImpactModel& model, const SolverSettings& settings);
+
+/// Throws ParameterError naming the key of a setting out of its range, or a paper-scheme
+/// duration / dt past max_waveform_samples (simulate_impact checks it too).
+void validate_settings(const SolverSettings& settings);
 
 /// Stability limit of the paper scheme: δt < τ = M /(ρ Vσ A'max) keeps the momentum
 /// update 1 − δt/τ positive (no sign-flipping oscillation) [s].

@@ -46,7 +46,19 @@ struct PackingParams {
     std::uint64_t seed = 1;           ///< random sizes, orientations and positions
 };
 
-/// Throws ParameterError (key = field name) for impossible parameters.
+/// The most discs a packing may have: 200 000, about 40 times the seed paper's cushion
+/// (5 270 discs, docs/dem.md). From memory and time: a disc with its contacts and
+/// neighbour pairs is about 0.5 kB, so 200 000 are ~0.1 GB, and packing them takes of
+/// the order of an hour on one core. Checked before anything is allocated.
+inline constexpr double max_packing_discs = 2.0e5;
+
+/// The number of discs a packing will have at most: the clumps drawn until their solid
+/// area reaches fill_factor W T / (1 + e_target), each of three discs of at least d_min
+/// (docs/dem.md "Packing"), and the boundary's line of discs (base and both sides).
+double packing_disc_estimate(const PackingParams& params);
+
+/// Throws ParameterError (key = field name) for impossible parameters, and (key
+/// "width") for a cushion past max_packing_discs.
 void validate(const PackingParams& params);
 
 /// Solid fraction of a window, from the exact disc ∩ rectangle areas.
