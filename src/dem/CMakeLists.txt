@@ -8,6 +8,7 @@ add_library(rockshed_dem STATIC
   disc_geometry.cpp
   time_step.cpp
   world.cpp
+  guards.cpp
   # the cushion: deposition, and the packing as text
   packing.cpp
   packing_io.cpp

@@ -4,6 +4,7 @@
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/units.hpp"
 #include "rockshed/dem/disc_geometry.hpp"
+#include "rockshed/dem/guards.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -52,8 +53,10 @@ std::pair<double, bool> run_to_rest(World& w, double rest_speed, const char* pha
     const double t0 = w.time();
     const int interval = 100;
     double next_report = 0.0;
+    const PhysicsGuard guard(w);
     while (true) {
         w.run(interval);
+        guard.check(w, std::string("packing (") + phase + ")");
         const double t = w.time() - t0;
         const double v = max_clump_speed(w);
         if (progress && t >= next_report) {
@@ -306,6 +309,12 @@ Packing generate_once(const PackingParams& p, double deposition_mu,
     out.params = p;
     out = extract_packing(w, out);
     measure_packing(make_world(out, ws), p, rep);
+    if (!(rep.interior.dry_density > 0.0))
+        throw ComputationError(
+            "packing: no grains in the interior window (" + num(rep.interior.x1 - rep.interior.x0) +
+            " m x " + num(rep.interior.y1 - rep.interior.y0) +
+            " m): not a physical result; the grains fell through the base or did not deposit; " +
+            likely_causes(w));
     rep.runtime_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     rep.deposition_friction_used = deposition_mu;

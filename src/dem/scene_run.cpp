@@ -2,6 +2,8 @@
 // of every step and interval, the stop rule, and the loop that joins them.
 #include "scene_run.hpp"
 
+#include "rockshed/dem/guards.hpp"
+
 #include "message_text.hpp"
 #include "rockshed/core/error.hpp"
 #include "rockshed/dem/probes.hpp"
@@ -220,12 +222,14 @@ EndReason step_until_stop(SceneProbe& probe, World& w, const SceneParams& p, dou
                           const RunCallbacks& cb) {
     StopState stop;
     double next_progress = 0.0, next_snapshot = 0.0;
+    const PhysicsGuard guard(w); // checked once a sample, not every step
     while (true) {
         for (int k = 0; k < probe.steps_per_sample(); ++k) {
             w.step();
             if (probe.after_step(w))
                 k = 0; // the interval restarts with the contact step
         }
+        guard.check(w, "DEM run");
         if (!probe.in_contact()) {
             probe.discard_interval();
             if (w.time() >= p.max_duration - 1e-12)

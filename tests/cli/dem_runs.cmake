@@ -136,3 +136,11 @@ add_test(NAME "cli: dem impact at constant velocity says why it has no loading w
 set_tests_properties("cli: dem impact at constant velocity says why it has no loading window" PROPERTIES
   PASS_REGULAR_EXPRESSION "\"velocity_m_s\": 20,.*\"wave_speed_arrival_m_s\": [1-9][0-9.e+]*,.*\"loading_return_time_s\": [0-9.e+-]+,.*\"mode\": \"constant_velocity\",.*\"loading_plateau\": false,.*no loading wave speed: not even the rising part \\(S >= 2 d_max\\) is reached before the wave reflected from the base is back at t = 2T/c - w/2 = [0-9.]+ ms \\(c = T/t_p = [0-9.]+ m/s\\)"
   RESOURCE_LOCK dem_runs_cache)
+
+# Physics guards (docs/dem.md "Physics guards"): grains through a soft base stop the
+# packing with the likely cause; nothing is cached or written.
+rockshed_expect_failure("cli: dem pack with grains through the base is refused, nothing cached"
+  "packing \\(deposit\\): .* likely causes: normal_stiffness k_n = 0\\.001 N/m too low"
+  COMMAND $<TARGET_FILE:rockshed> dem pack ${DEMC}/dem_soft_base.toml -q
+          --cache-dir ${CMAKE_CURRENT_BINARY_DIR}/guard_cache --save ${CMAKE_CURRENT_BINARY_DIR}/guard_packing.txt
+  FILES ${CMAKE_CURRENT_BINARY_DIR}/guard_cache ${CMAKE_CURRENT_BINARY_DIR}/guard_packing.txt)
