@@ -17,6 +17,8 @@ PhysicsGuard::PhysicsGuard(const World& w, GuardLimits limits) : limits_(limits)
         const std::uint32_t d0 = w.body_first_disc(b);
         for (std::uint32_t d = d0; d < d0 + w.body_disc_count(b); ++d)
             d_max = std::max(d_max, 2.0 * w.disc_radius(d));
+        if (w.body_motion(b) == Motion::Kinematic)
+            energy_source_ = true;
         if (w.body_motion(b) == Motion::Free)
             continue;
         const BodyState s = w.body_state(b);
@@ -29,6 +31,24 @@ PhysicsGuard::PhysicsGuard(const World& w, GuardLimits limits) : limits_(limits)
     x_hi_ = hi;
     y_lo_ = bottom;
     margin_ = limits_.box_margin_diameters * d_max;
+    energy0_ = energy(w);
+}
+
+// Σ over free bodies of m v²/2 + m g (y − floor), the floor below the box's lowest
+// fixed body by the margin [J per metre of depth].
+double PhysicsGuard::energy(const World& w) const {
+    const WorldSettings& ws = w.settings();
+    const double floor = has_box_ ? y_lo_ - margin_ : 0.0;
+    double e = 0.0;
+    for (std::uint32_t b = 0; b < w.body_count(); ++b) {
+        if (w.body_motion(b) != Motion::Free)
+            continue;
+        const BodyState s = w.body_state(b);
+        const double m = w.body_mass(b);
+        e += 0.5 * m * (s.vx * s.vx + s.vy * s.vy) - m * ws.gravity_y * (s.y - floor) -
+             m * ws.gravity_x * s.x;
+    }
+    return e;
 }
 
 std::string likely_causes(const World& w) {
@@ -47,6 +67,15 @@ void PhysicsGuard::check(const World& w, const std::string& stage) const {
                                " s (limit " + num(limits_.max_overlap_ratio) +
                                ", past crossed centres): not a physical result; " +
                                likely_causes(w));
+    if (!energy_source_ && energy0_ > 0.0) {
+        const double e = energy(w);
+        if (!(e <= limits_.max_energy_growth * energy0_))
+            throw ComputationError(stage + ": the energy of the free bodies grew from " +
+                                   num(energy0_, 4) + " to " + num(e, 4) + " J/m at t = " +
+                                   num(w.time(), 4) + " s without a source (limit " +
+                                   num(limits_.max_energy_growth) +
+                                   " x): not a physical result; " + likely_causes(w));
+    }
     if (!has_box_)
         return;
     for (std::uint32_t b = 0; b < w.body_count(); ++b) {

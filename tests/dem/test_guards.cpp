@@ -39,6 +39,18 @@ TEST_SUITE("dem/guards") {
                              ComputationError);
     }
 
+    TEST_CASE("energy that grows without a source is refused, energy that stays passes") {
+        World w = base_and_clump(0.05);
+        const PhysicsGuard guard(w);
+        const auto clump = static_cast<std::uint32_t>(w.body_count() - 1);
+        w.set_body_velocity(clump, 0.1, 0.0, 0.0); // m v²/2 small against m g h
+        CHECK_NOTHROW(guard.check(w, "test"));
+        w.set_body_velocity(clump, 10.0, 0.0, 0.0); // 50 J/kg against ~1 J/kg
+        CHECK_THROWS_WITH_AS(guard.check(w, "test"),
+                             doctest::Contains("test: the energy of the free bodies grew"),
+                             ComputationError);
+    }
+
     TEST_CASE("grains through a soft base: the packing is refused, naming the stiffness") {
         PackingParams p = rockshed::test::small_box();
         p.material.normal_stiffness = 1e-3; // the case: every grain falls through

@@ -19,6 +19,10 @@ struct GuardLimits {
     /// How far (in the largest disc diameters) a free body's centre may be outside the
     /// box of fixed bodies (below the base, beyond a wall) before it has left it.
     double box_margin_diameters = 2.0;
+    /// How many times its value when the guard was made the free bodies' mechanical
+    /// energy (translational kinetic plus potential above the box's floor) may reach
+    /// without a source. Off when a kinematic body (a driven block) feeds energy in.
+    double max_energy_growth = 2.0;
 };
 
 /// The box of a world's fixed bodies, taken once; check() then looks at the free
@@ -26,14 +30,19 @@ struct GuardLimits {
 class PhysicsGuard {
   public:
     explicit PhysicsGuard(const World& world, GuardLimits limits = {});
-    /// Throws if a free body left the box or a contact passed max_overlap_ratio (the
-    /// largest since the world's stats were reset). O(bodies): call it at sample intervals.
+    /// Throws if a free body left the box, a contact passed max_overlap_ratio (the
+    /// largest since the world's stats were reset) or the energy grew past
+    /// max_energy_growth. O(bodies): call it at sample intervals.
     void check(const World& world, const std::string& stage) const;
 
   private:
+    double energy(const World& world) const;
+
     GuardLimits limits_;
     double x_lo_ = 0.0, x_hi_ = 0.0, y_lo_ = 0.0, margin_ = 0.0;
     bool has_box_ = false;
+    bool energy_source_ = false; ///< a kinematic body: the energy guard is off
+    double energy0_ = 0.0;       ///< [J/m] when the guard was made
 };
 
 /// The likely causes of a non-physical state, with the world's values: the normal
