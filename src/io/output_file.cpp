@@ -270,7 +270,7 @@ void write_file_atomically(const std::string& path, std::string_view content) {
 
 double finite_or_throw(double value, const char* what) {
     if (!std::isfinite(value))
-        throw std::runtime_error(fmt::format("internal error: {} is not finite; no report written", what));
+        throw std::runtime_error(fmt::format("{} is not finite (NaN or infinity from the inputs); no report written", what));
     return value;
 }
 
