@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <optional>
 #include <random>
+#include <set>
 #include <stdexcept>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -236,11 +237,18 @@ void OutputSet::commit() {
     for (const std::string& folder : folders_)
         c.create_folder(folder);
     std::vector<const Staged*> in_place;
+    std::set<fs::path> targets; // one file per output: the second would replace the first
     for (const Staged& s : files_) {
         if (own_stream(s.path) || classify(s.path) == Target::InPlace) {
             in_place.push_back(&s);
             continue;
         }
+        std::error_code ec;
+        fs::path same = fs::weakly_canonical(fs::absolute(s.path), ec);
+        if (ec)
+            same = fs::absolute(s.path).lexically_normal();
+        if (!targets.insert(same).second)
+            fail(s.path, "it is named for two outputs of this command (each needs its own file)");
         c.files.push_back({s.path, write_temporary(s.path, s.content, s.path), {}, false});
     }
     for (const Staged* s : in_place) {

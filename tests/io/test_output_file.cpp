@@ -129,6 +129,21 @@ TEST_CASE("a set is committed together") {
     CHECK(set.size() == 0);
 }
 
+TEST_CASE("one file named for two outputs is refused, nothing written") {
+    const fs::path d = fresh("twice");
+    OutputSet set;
+    set.add((d / "a.csv").string(), "waveform\n");
+    set.add((d / "b.txt").string(), "other\n");
+    set.add((d / "." / "a.csv").string(), "report\n"); // the same file, spelt another way
+    CHECK_THROWS_WITH_AS(set.commit(), doctest::Contains("a.csv: it is named for two outputs"),
+                         std::runtime_error);
+    CHECK(names_in(d).empty());
+    OutputSet devices; // a device twice is written in place twice: allowed
+    devices.add("/dev/null", "a");
+    devices.add("/dev/null", "b");
+    CHECK_NOTHROW(devices.commit());
+}
+
 TEST_CASE("a failing commit leaves nothing: no new file, no folder, the old file intact") {
     const fs::path d = fresh("rollback");
     { std::ofstream(d / "old.txt") << "old\n"; }

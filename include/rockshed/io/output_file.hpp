@@ -8,7 +8,8 @@
 // symbolic link at the target is never followed nor replaced (refused); a device or a
 // pipe (/dev/null, a FIFO) is written in place, never replaced by a regular file. "-"
 // (or an empty path) is standard output, as are /dev/stdout, /dev/stderr and /dev/fd/N
-// (the process's own streams): written and flushed, a failure is an error.
+// (the process's own streams): written and flushed, a failure is an error. One file
+// named for two outputs of a set is refused (the second would replace the first).
 #include <cstddef>
 #include <string>
 #include <string_view>
