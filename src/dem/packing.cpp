@@ -4,6 +4,7 @@
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/units.hpp"
 #include "rockshed/dem/disc_geometry.hpp"
+#include "rockshed/dem/guards.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -52,8 +53,10 @@ std::pair<double, bool> run_to_rest(World& w, double rest_speed, const char* pha
     const double t0 = w.time();
     const int interval = 100;
     double next_report = 0.0;
+    const PhysicsGuard guard(w);
     while (true) {
         w.run(interval);
+        guard.check(w, std::string("packing (") + phase + ")");
         const double t = w.time() - t0;
         const double v = max_clump_speed(w);
         if (progress && t >= next_report) {
@@ -111,6 +114,22 @@ void validate(const PackingParams& p) {
             "interior_margin",
             "must be >= 0 m and leave a window (< half of the smaller of W and T), got " +
                 num(p.interior_margin));
+    const double discs = packing_disc_estimate(p);
+    require(discs <= max_packing_discs, "width",
+            "the cushion W x T = " + num(p.width) + " m x " + num(p.thickness) +
+                " m of discs d >= d_min = " + num(p.d_min) + " m needs up to " + num(discs) +
+                " discs, more than the bound of " + num(max_packing_discs) +
+                " (README \"What happens on bad input\"); use a smaller W or T or a larger "
+                "d_min");
+}
+
+double packing_disc_estimate(const PackingParams& p) {
+    // The clumps of draw_grains (below), each of area >= 3 π d_min²/4, plus one.
+    const double solid_needed = p.fill_factor * p.width * p.thickness / (1.0 + p.target_void_ratio);
+    const double clumps = solid_needed / (3.0 * units::pi * 0.25 * p.d_min * p.d_min) + 1.0;
+    // The boundary: a line of discs along the base and up both sides to the fill height.
+    const double boundary = (p.width + 2.0 * p.fill_factor * p.thickness) / p.boundary_disc_diameter;
+    return 3.0 * clumps + boundary;
 }
 
 WindowMeasure measure_window(const World& w, double density, double x0, double x1, double y0,
@@ -290,6 +309,12 @@ Packing generate_once(const PackingParams& p, double deposition_mu,
     out.params = p;
     out = extract_packing(w, out);
     measure_packing(make_world(out, ws), p, rep);
+    if (!(rep.interior.dry_density > 0.0))
+        throw ComputationError(
+            "packing: no grains in the interior window (" + num(rep.interior.x1 - rep.interior.x0) +
+            " m x " + num(rep.interior.y1 - rep.interior.y0) +
+            " m): not a physical result; the grains fell through the base or did not deposit; " +
+            likely_causes(w));
     rep.runtime_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     rep.deposition_friction_used = deposition_mu;

@@ -88,8 +88,12 @@ core::DesignScenario design_scenario(const Case& c) {
     return s;
 }
 
-CompareReport build_compare_report(const Case& c, const core::ImpactResult& model,
-                                   const std::optional<core::TransmissionResult>& slab) {
+namespace {
+
+/// The comparison with the model's row from its result, or refused (`model` null).
+CompareReport build_report(const Case& c, const core::ImpactResult* model,
+                           const std::string& refusal,
+                           const std::optional<core::TransmissionResult>& slab) {
     CompareReport r;
     r.case_file = c.file;
     r.title = c.title;
@@ -100,15 +104,17 @@ CompareReport build_compare_report(const Case& c, const core::ImpactResult& mode
     m.keyword = "model";
     m.method = is_2d(c) ? "seed paper model (2D, per metre of depth)"
                         : "seed paper model (3D axisymmetric)";
-    m.evaluated = true;
+    m.evaluated = model != nullptr;
+    m.refused = refusal;
     m.confidence = "analytical model";
     m.equation = "σ = ρ Vσ v, F = σ A'(S), M dv/dt = M g − F, dS/dt = v (SI)";
     m.source = "seed paper Sect. 5.1 (Fig. 10)";
-    if (is_2d(c))
-        m.peak_force_per_m = model.summary.peak_force;
-    else
-        m.peak_force = model.summary.peak_force;
-    m.penetration = model.summary.penetration_at_end;
+    if (model != nullptr && is_2d(c))
+        m.peak_force_per_m = model->summary.peak_force;
+    else if (model != nullptr)
+        m.peak_force = model->summary.peak_force;
+    if (model != nullptr)
+        m.penetration = model->summary.penetration_at_end;
     m.inputs = {
         {"m", c.model.mass, is_2d(c) ? "kg/m" : "kg", "[block] mass"},
         {"v", c.model.impact_velocity, "m/s", velocity_origin(c)},
@@ -132,10 +138,11 @@ CompareReport build_compare_report(const Case& c, const core::ImpactResult& mode
         {"T", c.model.thickness, "m", "[cushion] thickness"}};
     m.notes.push_back("first (main) wave only: no static bearing, no wave reflected from the base");
     m.notes.push_back("penetration: at the end of the first wave");
-    if (!model.summary.first_wave_complete)
+    if (model != nullptr && !model->summary.first_wave_complete)
         m.notes.push_back("the run stopped before the end of the first wave");
-    for (const auto& w : model.summary.warnings)
-        m.notes.push_back(w);
+    if (model != nullptr)
+        for (const auto& w : model->summary.warnings)
+            m.notes.push_back(w);
     r.rows.push_back(m);
 
     // The load on the slab: the model's transmitted force (docs/model.md).
@@ -145,8 +152,10 @@ CompareReport build_compare_report(const Case& c, const core::ImpactResult& mode
     t.gives = core::LoadTarget::Slab;
     t.confidence = "analytical model, calibrated on the 2D DEM";
     t.inputs = m.inputs;
-    t.evaluated = slab && slab->valid;
-    if (!slab)
+    t.evaluated = model != nullptr && slab && slab->valid;
+    if (model == nullptr)
+        t.needs.push_back("the model's first wave (the model refused the case)");
+    else if (!slab)
         t.needs.push_back("T ([cushion] thickness)");
     else if (!slab->valid)
         t.needs.push_back("a block that stays off the slab (its penetration reaches T)");
@@ -208,6 +217,17 @@ CompareReport build_compare_report(const Case& c, const core::ImpactResult& mode
                 if (q.origin == g.key || q.origin.rfind(g.key + ",", 0) == 0)
                     q.origin += fmt::format(" (given \"{}\")", g.text);
     return r;
+}
+
+} // namespace
+
+CompareReport build_compare_report(const Case& c, const core::ImpactResult& model,
+                                   const std::optional<core::TransmissionResult>& slab) {
+    return build_report(c, &model, "", slab);
+}
+
+CompareReport build_compare_report_model_refused(const Case& c, const std::string& why) {
+    return build_report(c, nullptr, why, std::nullopt);
 }
 
 namespace {
@@ -276,13 +296,15 @@ report::Table methods_table(const CompareReport& r) {
          text_column("needs", "needs", show::json),
          text_column("notes", "notes", show::all & ~show::csv)},
         {},
-        report::StatusColumn{"status", "", "", ""}};
+        report::StatusColumn{"status", "status", "status_reason", ""}};
     for (const auto& row : r.rows) {
         std::vector<std::string> inputs;
         for (const auto& q : row.inputs)
             inputs.push_back(si_input(q));
         report::Status status;
-        if (!row.evaluated)
+        if (!row.refused.empty())
+            status = {report::Outcome::Refused, row.refused};
+        else if (!row.evaluated)
             status = {report::Outcome::NotRun,
                       fmt::format("needs: {}", fmt::join(row.needs, ", "))};
         t.add_row({Cell::text(row.method), Cell::text(std::string(core::load_target_label(row.gives))),

@@ -59,11 +59,11 @@ set_tests_properties("cli: dem impact --out writes base_profile.csv at the defau
   PASS_REGULAR_EXPRESSION "^t_s,x_m,p_Pa,p_dynamic_Pa\n0\\.0005[0-9]*,0\\.05,"
   RESOURCE_LOCK dem_runs_cache)
 rockshed_expect_failure("cli: dem impact --base-profile-ms refuses NaN with the range"
-  "--base-profile-ms: a time must be a finite number of ms >= 0 \\(from the first contact\\), got nan"
+  "--base-profile-ms: must be a finite number >= 0 and <= 1e\\+06 ms from the first contact, got nan"
   COMMAND $<TARGET_FILE:rockshed> dem impact ${DEMC}/dem_small.toml -q --cache-dir ${DEM_CACHE} --base-profile ${CMAKE_CURRENT_BINARY_DIR}/bp_nan.csv --base-profile-ms 2,nan
   FILES ${CMAKE_CURRENT_BINARY_DIR}/bp_nan.csv)
 rockshed_expect_failure("cli: dem impact --base-profile-ms refuses a negative time"
-  "--base-profile-ms: a time must be a finite number of ms >= 0 \\(from the first contact\\), got -1"
+  "--base-profile-ms: -1 is out of range: >= 0 and <= 1e\\+06 ms from the first contact"
   COMMAND $<TARGET_FILE:rockshed> dem impact ${DEMC}/dem_small.toml -q --cache-dir ${DEM_CACHE} --base-profile ${CMAKE_CURRENT_BINARY_DIR}/bp_negative.csv --base-profile-ms -1
   FILES ${CMAKE_CURRENT_BINARY_DIR}/bp_negative.csv)
 rockshed_expect_failure("cli: dem impact --base-profile-ms after the run writes nothing"
@@ -136,3 +136,11 @@ add_test(NAME "cli: dem impact at constant velocity says why it has no loading w
 set_tests_properties("cli: dem impact at constant velocity says why it has no loading window" PROPERTIES
   PASS_REGULAR_EXPRESSION "\"velocity_m_s\": 20,.*\"wave_speed_arrival_m_s\": [1-9][0-9.e+]*,.*\"loading_return_time_s\": [0-9.e+-]+,.*\"mode\": \"constant_velocity\",.*\"loading_plateau\": false,.*no loading wave speed: not even the rising part \\(S >= 2 d_max\\) is reached before the wave reflected from the base is back at t = 2T/c - w/2 = [0-9.]+ ms \\(c = T/t_p = [0-9.]+ m/s\\)"
   RESOURCE_LOCK dem_runs_cache)
+
+# Physics guards (docs/dem.md "Physics guards"): grains through a soft base stop the
+# packing with the likely cause; nothing is cached or written.
+rockshed_expect_failure("cli: dem pack with grains through the base is refused, nothing cached"
+  "packing \\(deposit\\): .* likely causes: normal_stiffness k_n = 0\\.001 N/m too low"
+  COMMAND $<TARGET_FILE:rockshed> dem pack ${DEMC}/dem_soft_base.toml -q
+          --cache-dir ${CMAKE_CURRENT_BINARY_DIR}/guard_cache --save ${CMAKE_CURRENT_BINARY_DIR}/guard_packing.txt
+  FILES ${CMAKE_CURRENT_BINARY_DIR}/guard_cache ${CMAKE_CURRENT_BINARY_DIR}/guard_packing.txt)

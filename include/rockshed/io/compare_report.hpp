@@ -19,7 +19,7 @@ namespace rockshed::io {
 struct CompareRow {
     std::string method;                     ///< human name
     std::string keyword;                    ///< "model" or the formula's keyword
-    bool evaluated = false;                 ///< false: `needs` says what is missing
+    bool evaluated = false;                 ///< false: `needs` (or `refused`) says why
     std::optional<double> peak_force;       ///< [N], on a 3D block
     std::optional<double> peak_force_per_m; ///< [N/m], 2D model only
     std::optional<double> penetration;      ///< [m], where the method gives one
@@ -30,6 +30,7 @@ struct CompareRow {
     std::string equation = {}; ///< the method's formula as printed, in its own units
     std::string source = {};   ///< document and clause
     core::LoadTarget gives = core::LoadTarget::Block; ///< what the force acts on
+    std::string refused{}; ///< why the method refused the case ("": it ran, or it needs inputs)
 };
 
 /// One posture of a natural block ([block] posture = "envelope"): the model on its
@@ -68,11 +69,15 @@ core::DesignScenario design_scenario(const Case& c);
 /// it needs.
 CompareReport build_compare_report(const Case& c, const core::ImpactResult& model,
                                    const std::optional<core::TransmissionResult>& slab = {});
+/// The comparison when the model refused the case (a core::ComputationError, e.g. an
+/// unstable paper scheme): its row has no numbers, the status "refused" and `why`.
+CompareReport build_compare_report_model_refused(const Case& c, const std::string& why);
 
 /// The comparison as a report document. JSON: {case_file, title, dimension, methods:
 /// [{method, keyword, evaluated, peak_force_N, confidence, inputs, needs, notes}],
 /// formulas: [{method, keyword, equation, source}], warnings, notes}; a method not
-/// evaluated says why in every format; a method whose penetration exceeds the cushion's
+/// evaluated says why in every format: status ("ok" | "not run" | "refused") and
+/// status_reason, also in CSV; a method whose penetration exceeds the cushion's
 /// thickness is a warning in every format.
 report::Document compare_document(const CompareReport& report);
 /// "FEDRO/ASTRA guideline: penetration 1.2 m exceeds the cushion thickness T = 0.9 m ..."
