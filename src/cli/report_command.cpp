@@ -6,6 +6,7 @@
 #include "rockshed/io/compare_report.hpp"
 #include "rockshed/io/figures.hpp"
 #include "rockshed/io/html_report.hpp"
+#include "rockshed/io/report.hpp"
 #include "rockshed/io/study.hpp"
 #include "rockshed/studies/batch.hpp"
 
@@ -59,15 +60,22 @@ void run_report(const ReportOptions& opt) {
     io::Study study = io::read_study_file(opt.case_file);
     const io::Case& c = study.base;
     const core::ImpactResult result = core::simulate_impact(c.model, c.solver);
-    const io::CompareReport cmp = io::build_compare_report(c, result);
+    const std::optional<core::TransmissionResult> slab = io::slab_load(c, result);
+    const io::CompareReport cmp = io::build_compare_report(c, result, io::slab_load(c, result, false));
     io::HtmlReportInputs in;
     in.case_data = &c;
     in.result = &result;
+    in.slab = &slab;
     in.compare = &cmp;
     in.version = ROCKSHED_VERSION;
     in.date = today();
-    in.figures.push_back({"Impact force, penetration and velocity of the block against time (analytical model, first wave).",
-                          plot::render_svg(io::impact_figure(c, result))});
+    in.figures.push_back({slab && slab->valid
+                              ? "Force on the block (first wave, and with the returning wave) and on the slab, "
+                                "penetration and velocity against time, and the pressure on the slab at the peak "
+                                "of F_t (analytical model, docs/model.md)."
+                              : "Impact force, penetration and velocity of the block against time (analytical "
+                                "model, first wave).",
+                          plot::render_svg(io::impact_figure(c, result, slab))});
     const plot::Figure bars = io::compare_figure(cmp);
     if (!bars.panels[0].bars.empty())
         in.figures.push_back({"Peak impact force of the design formulas that could be evaluated (3D block).",

@@ -98,13 +98,22 @@ plot::Figure compare_figure(const CompareReport& report) {
         {},
         false,
         false};
-    for (const auto& row : report.rows)
-        if (row.peak_force)
+    plot::Panel slab{"load on the slab (3D case: the transmitted-force model)", "peak force [kN]",
+                     "", {}, {}, false, false};
+    for (const auto& row : report.rows) {
+        if (!row.peak_force)
+            continue;
+        if (row.gives == core::LoadTarget::Block)
             bars.bars.push_back(
                 {row.method + " [" + row.confidence + "]", units::to_kN(*row.peak_force)});
+        else
+            slab.bars.push_back({"F_t, transmitted-force model", units::to_kN(*row.peak_force)});
+    }
     plot::Figure f;
     f.title = report.title;
     f.panels.push_back(bars);
+    if (!slab.bars.empty() && !bars.bars.empty())
+        f.panels.push_back(slab);
     f.panel_height_px = std::max(220, 80 + 50 * static_cast<int>(bars.bars.size()));
     return f;
 }

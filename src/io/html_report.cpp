@@ -345,7 +345,9 @@ std::string html_report(const HtmlReportInputs& in) {
         throw std::logic_error("html_report: case and result are required");
     const Case& c = *in.case_data;
     const core::Dimension dim = c.model.block.dimension;
-    const report::Document doc = impact_document(c, *in.result, in.version);
+    const std::optional<core::TransmissionResult> no_slab;
+    const std::optional<core::TransmissionResult>& slab = in.slab ? *in.slab : no_slab;
+    const report::Document doc = impact_document(c, *in.result, in.version, slab);
     report::check_finite(doc);
     const std::string title = c.title.empty() ? c.file : c.title;
     std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
@@ -361,6 +363,9 @@ std::string html_report(const HtmlReportInputs& in) {
     h += "<h2>Results (first wave)</h2>\n" + html_part(part_of(doc, "Results (first wave)"));
     h += fmt::format("<p>integration steps: <span data-key=\"steps\">{}</span></p>\n",
                      in.result->summary.steps);
+    // The load on the slab (docs/model.md): what the slab is designed for.
+    h += "<h2>Results (load on the slab)</h2>\n" +
+         html_part(part_of(doc, "Results (load on the slab: transmitted force, docs/model.md)"));
     std::optional<report::Document> cmp;
     if (in.compare) {
         cmp = compare_document(*in.compare);

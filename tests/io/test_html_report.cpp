@@ -44,6 +44,26 @@ TEST_SUITE("io/html_report") {
                      "material sand</td>"));
     }
 
+    TEST_CASE("the load on the slab: its section, each number with its SI value and key") {
+        const io::Case c = test::flat_case();
+        const core::ImpactResult r = core::simulate_impact(c.model, c.solver);
+        const std::optional<core::TransmissionResult> slab = io::slab_load(c, r);
+        REQUIRE(slab.has_value());
+        io::HtmlReportInputs in;
+        in.case_data = &c;
+        in.result = &r;
+        in.slab = &slab;
+        in.version = "9.9";
+        in.date = "2026-12-12";
+        const std::string h = io::html_report(in);
+        CHECK(has(h, "<h2>Results (load on the slab)</h2>"));
+        CHECK(has(h, "data-key=\"peak_transmitted_force_N\" data-si=\"" +
+                         io::format_exact(slab->peak_transmitted_force, "F_t") + "\""));
+        CHECK(has(h, "data-key=\"load_spread_half_width_m\""));
+        // Without it, the section says what it needs.
+        CHECK(has(page(c, r), "not run (needs: cushion.thickness)"));
+    }
+
     TEST_CASE("every warning and note of the text report is on the page") {
         core::ImpactResult r = test::model_result();
         r.summary.warnings = {"penetration <beyond> the cushion"};

@@ -9,6 +9,7 @@
 #include "rockshed/io/compare_report.hpp"
 #include "rockshed/io/report_table.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,8 @@ struct HtmlSection {
 struct HtmlReportInputs {
     const Case* case_data = nullptr;
     const core::ImpactResult* result = nullptr;
+    /// optional: the load on the slab (io::slab_load), a section after the first wave
+    const std::optional<core::TransmissionResult>* slab = nullptr;
     const CompareReport* compare = nullptr; ///< optional: design formulas side by side
     std::vector<HtmlFigure> figures;
     std::vector<HtmlSection> sections; ///< after the design formulas, in order
