@@ -252,6 +252,28 @@ double slab_pressure(const LoadSpread& sp, double force, double x, Dimension dim
     return force / (2.0 * pi * s_eq2) * std::exp(-0.5 * x * x / s_eq2);
 }
 
+std::optional<TransmissionResult> slab_load(const ImpactModel& model,
+                                            const ImpactSummary& first_wave,
+                                            const TransmissionSettings& settings) {
+    if (!(model.thickness > 0.0))
+        return std::nullopt; // "not run (needs: cushion.thickness)"
+    return simulate_transmission(model, first_wave, calibrated_transmission_constants(), settings);
+}
+
+TransmissionSample sample_at(const std::vector<TransmissionSample>& w, double t) {
+    const auto it = std::lower_bound(w.begin(), w.end(), t, [](const TransmissionSample& s,
+                                                               double x) { return s.time < x; });
+    if (it == w.begin())
+        return w.front();
+    if (it == w.end())
+        return w.back();
+    const TransmissionSample &a = *(it - 1), &b = *it;
+    const double f = (t - a.time) / (b.time - a.time);
+    const auto lerp = [f](double x, double y) { return x + f * (y - x); };
+    return {t, lerp(a.block_force, b.block_force), lerp(a.transmitted_force, b.transmitted_force),
+            lerp(a.penetration, b.penetration), lerp(a.velocity, b.velocity)};
+}
+
 SecondWave find_second_wave(const std::vector<double>& time, const std::vector<double>& force) {
     SecondWave w;
     const std::size_t n = std::min(time.size(), force.size());

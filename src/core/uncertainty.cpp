@@ -562,17 +562,17 @@ SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
                                "): " + e.what());
     }
     SampleOutput& o = run.output;
-    if (settings.transmitted_force && model.thickness > 0.0) {
+    if (settings.transmitted_force) {
         TransmissionSettings ts;
         ts.keep_waveform = false;
         ts.peak_only = true; // the statistics need the peak only
         ts.steps_per_travel = settings.transmission_steps_per_travel;
-        const TransmissionResult t =
-            simulate_transmission(model, r.summary, calibrated_transmission_constants(), ts);
-        if (t.valid)
-            o.peak_transmitted_force = t.peak_transmitted_force;
-        else
-            run.reaches_slab = true;
+        if (const auto t = slab_load(model, r.summary, ts)) {
+            if (t->valid)
+                o.peak_transmitted_force = t->peak_transmitted_force;
+            else
+                run.reaches_slab = true;
+        }
     }
     o.peak_force = r.summary.peak_force;
     o.penetration = r.summary.penetration_at_end;

@@ -5,9 +5,6 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <utility>
-
 namespace rockshed::io {
 
 namespace {
@@ -241,12 +238,9 @@ report::Record impact_results(const core::ImpactSummary& s, Dimension dim) {
 
 std::optional<core::TransmissionResult> slab_load(const Case& c, const core::ImpactResult& r,
                                                   bool keep_waveform) {
-    if (!(c.model.thickness > 0.0))
-        return std::nullopt; // the model needs T: "not run (needs: cushion.thickness)"
     core::TransmissionSettings settings;
     settings.keep_waveform = keep_waveform;
-    return core::simulate_transmission(c.model, r.summary,
-                                       core::calibrated_transmission_constants(), settings);
+    return core::slab_load(c.model, r.summary, settings);
 }
 
 report::Record slab_results(const std::optional<core::TransmissionResult>& slab,
@@ -343,27 +337,6 @@ std::string impact_report(const Case& c, const core::ImpactResult& r, ReportForm
     return report::render(impact_document(c, r, version, slab), format);
 }
 
-namespace {
-
-/// The coupled run's (block force, transmitted force) at time t, linear between samples.
-std::pair<double, double> coupled_at(const std::vector<core::TransmissionSample>& w, double t) {
-    if (w.empty())
-        return {0.0, 0.0};
-    const auto it = std::lower_bound(w.begin(), w.end(), t,
-                                     [](const core::TransmissionSample& s, double x) { return s.time < x; });
-    if (it == w.begin())
-        return {it->block_force, it->transmitted_force};
-    if (it == w.end())
-        return {w.back().block_force, w.back().transmitted_force};
-    const auto& a = *(it - 1);
-    const auto& b = *it;
-    const double f = (t - a.time) / (b.time - a.time);
-    return {a.block_force + f * (b.block_force - a.block_force),
-            a.transmitted_force + f * (b.transmitted_force - a.transmitted_force)};
-}
-
-} // namespace
-
 std::string waveform_csv(const core::ImpactResult& r,
                          const std::optional<core::TransmissionResult>& slab) {
     const bool coupled = slab && slab->valid && !slab->waveform.empty();
@@ -379,9 +352,9 @@ std::string waveform_csv(const core::ImpactResult& r,
                            format_exact(u::rad_to_deg(w.contact_angle), "contact angle"),
                            format_exact(w.force, "force"));
         if (coupled) {
-            const auto [ff, ft] = coupled_at(slab->waveform, w.time);
-            out += fmt::format(",{},{}", format_exact(ff, "block force"),
-                               format_exact(ft, "transmitted force"));
+            const core::TransmissionSample x = core::sample_at(slab->waveform, w.time);
+            out += fmt::format(",{},{}", format_exact(x.block_force, "block force"),
+                               format_exact(x.transmitted_force, "transmitted force"));
         }
         out += "\n";
     }

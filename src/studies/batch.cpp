@@ -80,12 +80,9 @@ void run_batch(std::vector<BatchRow>& rows, unsigned jobs) {
             auto& w = row.summary->warnings;
             w.insert(w.begin(), row.source->input_warnings.begin(),
                      row.source->input_warnings.end());
-            if (m.thickness > 0.0) { // the load on the slab needs T (docs/model.md)
-                core::TransmissionSettings settings;
-                settings.keep_waveform = false;
-                row.slab = core::simulate_transmission(
-                    m, *row.summary, core::calibrated_transmission_constants(), settings);
-            }
+            core::TransmissionSettings settings; // the load on the slab, when T is given
+            settings.keep_waveform = false;
+            row.slab = core::slab_load(m, *row.summary, settings);
         } catch (const ParameterError& e) {
             row.error = e.key() + ": " + e.what();
         } catch (const std::exception& e) {

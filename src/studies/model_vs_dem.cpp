@@ -51,29 +51,13 @@ dem::DemSample sample_at(const std::vector<dem::DemSample>& s, double t) {
     return out;
 }
 
-// The model's F_t at time t (linear between its samples; 0 past its run).
-double model_transmitted(const core::TransmissionResult& r, double t) {
-    const auto& w = r.waveform;
-    if (w.empty() || t > w.back().time)
-        return 0.0;
-    const auto it = std::lower_bound(w.begin(), w.end(), t, [](const core::TransmissionSample& s,
-                                                               double x) { return s.time < x; });
-    if (it == w.begin())
-        return it->transmitted_force;
-    const auto& b = *it;
-    const auto& a = *(it - 1);
-    return a.transmitted_force +
-           (t - a.time) / (b.time - a.time) * (b.transmitted_force - a.transmitted_force);
-}
-
 // The load on the slab of a check run against the DEM's (docs/validation.md).
 void compare_slab(CheckRun& run, const core::ImpactModel& m, const dem::DemRunResult& dem) {
     const dem::DemRunSummary& d = dem.summary;
-    if (!(m.thickness > 0.0) || !(d.peak_transmitted_dynamic > 0.0))
+    if (!(d.peak_transmitted_dynamic > 0.0))
         return;
-    run.slab = core::simulate_transmission(m, run.model.summary,
-                                           core::calibrated_transmission_constants());
-    if (!run.slab->valid)
+    run.slab = core::slab_load(m, run.model.summary); // none without T
+    if (!run.slab || !run.slab->valid)
         return;
     run.transmitted_peak_error =
         (run.slab->peak_transmitted_force - d.peak_transmitted_dynamic) / d.peak_transmitted_dynamic;
@@ -82,7 +66,9 @@ void compare_slab(CheckRun& run, const core::ImpactModel& m, const dem::DemRunRe
     for (const dem::DemSample& s : dem.samples) {
         if (s.time <= 0.0 || s.time > end)
             continue;
-        const double e = model_transmitted(*run.slab, s.time) - s.transmitted_dynamic_avg;
+        // The model's F_t there (s.time <= end: inside its run).
+        const double e =
+            core::sample_at(run.slab->waveform, s.time).transmitted_force - s.transmitted_dynamic_avg;
         num += e * e;
         den += s.transmitted_dynamic_avg * s.transmitted_dynamic_avg;
     }

@@ -202,6 +202,31 @@ TEST_SUITE("core/transmitted_force") {
         CHECK(compared == 108);
     }
 
+    TEST_CASE("slab_load: none without T, else the run with the calibrated constants") {
+        core::ImpactModel m = flat_block(2000.0, 0.9);
+        const core::ImpactSummary fw = first_wave(m);
+        const auto with_t = core::slab_load(m, fw);
+        REQUIRE(with_t.has_value());
+        CHECK(with_t->peak_transmitted_force ==
+              core::simulate_transmission(m, fw, core::calibrated_transmission_constants())
+                  .peak_transmitted_force);
+        m.thickness = 0.0;
+        CHECK_FALSE(core::slab_load(m, fw).has_value());
+    }
+
+    TEST_CASE("sample_at: linear between samples, the end samples outside") {
+        const std::vector<core::TransmissionSample> w = {{0.0, 10.0, 0.0, 0.0, 2.0},
+                                                         {1.0, 20.0, 4.0, 1.0, 1.0}};
+        const core::TransmissionSample x = core::sample_at(w, 0.25);
+        CHECK(x.time == 0.25);
+        CHECK(x.block_force == Approx(12.5));
+        CHECK(x.transmitted_force == Approx(1.0));
+        CHECK(x.penetration == Approx(0.25));
+        CHECK(x.velocity == Approx(1.75));
+        CHECK(core::sample_at(w, -1.0).block_force == 10.0);
+        CHECK(core::sample_at(w, 5.0).transmitted_force == 4.0);
+    }
+
     TEST_CASE("find_second_wave: the DEM's rule on a sampled force") {
         //            peak  trough (confirmed by +10 %)  second peak, then the fall
         const std::vector<double> t = {0, 1, 2, 3, 4, 5, 6, 7, 8};

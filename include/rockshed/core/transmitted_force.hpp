@@ -16,6 +16,7 @@
 // deviation z tan β). Before the return (t < 2τ) F_f is the seed paper's first wave.
 #include "rockshed/core/impact_model.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -98,6 +99,17 @@ TransmissionResult simulate_transmission(const ImpactModel& model,
                                          const ImpactSummary& first_wave,
                                          const TransmissionConstants& constants,
                                          const TransmissionSettings& settings = {});
+
+/// The load on the slab of `model` with the calibrated constants, when the model gives a
+/// cushion thickness T > 0 (else none: the model needs T). The one place the program's
+/// commands (impact, compare, batch, check, uncertainty) run it from.
+std::optional<TransmissionResult> slab_load(const ImpactModel& model,
+                                            const ImpactSummary& first_wave,
+                                            const TransmissionSettings& settings = {});
+
+/// The coupled run's sample at time t, linear between its samples, the first or last one
+/// outside them (t in s; the waveform must not be empty).
+TransmissionSample sample_at(const std::vector<TransmissionSample>& waveform, double t);
 
 /// The load spread of a footprint of half-width (3D: radius) b [m] smeared with sd s [m]
 /// over the slab, for a force F [N | N/m].
