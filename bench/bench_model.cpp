@@ -7,6 +7,7 @@
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/core/statistics.hpp"
 #include "rockshed/core/transmitted_force.hpp"
+#include "rockshed/core/uncertainty.hpp"
 #include "rockshed/io/case.hpp"
 #include "rockshed/io/output_file.hpp"
 
@@ -108,9 +109,10 @@ int main(int argc, char** argv) {
     md += "\n## The load on the slab: transmitted force and second wave\n\n";
     md += fmt::format("Median of {} runs of `simulate_transmission` (no waveform kept) after the "
                       "first wave (adaptive rtol 1e-10), with the calibrated constants; the error "
-                      "of the peak F_t and of its time at steps_per_travel = 60 (the program's) "
-                      "and 30 against 600.\n\n", repeat);
-    md += "| case | first wave µs | F_t µs (60) | total µs | steps | F_t peak err (60) | t(F_t) err (60) | F_t peak err (30) |\n";
+                      "of the peak F_t and of its time at steps_per_travel = 24 (the program's) "
+                      "and 15 (the Monte Carlo's) against 1200; steps as taken (the run without "
+                      "a waveform stops once its results are settled).\n\n", repeat);
+    md += "| case | first wave µs | F_t µs (24) | total µs | steps | F_t peak err (24) | t(F_t) err (24) | F_t peak err (15) |\n";
     md += "|---|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& path : cases) {
         const io::Case c = io::read_case_file(path);
@@ -120,8 +122,8 @@ int main(int argc, char** argv) {
         const core::TransmissionConstants k = core::calibrated_transmission_constants();
         core::TransmissionSettings fine, coarse, program;
         fine.keep_waveform = coarse.keep_waveform = program.keep_waveform = false;
-        fine.steps_per_travel = 600.0;
-        coarse.steps_per_travel = 30.0; // half the program's steps
+        fine.steps_per_travel = 1200.0;
+        coarse.steps_per_travel = core::MonteCarloSettings{}.transmission_steps_per_travel;
         std::vector<double> us_first, us_slab;
         core::ImpactSummary s;
         core::TransmissionResult t;
@@ -140,11 +142,10 @@ int main(int argc, char** argv) {
             std::vector<double> total(us_first.size());
             for (std::size_t i = 0; i < total.size(); ++i)
                 total[i] = us_first[i] + us_slab[i];
-            const double dt = t.travel_time / program.steps_per_travel;
-            md += fmt::format("| {} | {:.1f} | {:.1f} | {:.1f} | ~{:.0f} | {:.1e} | {:.1e} | {:.1e} |\n",
+            md += fmt::format("| {} | {:.1f} | {:.1f} | {:.1f} | {} | {:.1e} | {:.1e} | {:.1e} |\n",
                               name, core::median(us_first), core::median(us_slab),
                               core::median(total),
-                              (s.first_wave_duration + 4.0 * t.travel_time) / dt,
+                              t.steps,
                               rel(t.peak_transmitted_force, ref.peak_transmitted_force),
                               rel(t.time_to_peak_transmitted, ref.time_to_peak_transmitted),
                               rel(rough.peak_transmitted_force, ref.peak_transmitted_force));

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <mutex>
 
 namespace rockshed::core {
 
@@ -75,26 +74,32 @@ double disc_return_share_quadrature(double u) {
 
 /// A share tabulated once on u in [0, table_max] (linear interpolation), with the disc's
 /// edge loss 2/(√(2π) u) beyond (its perimeter 2πb times s/√(2π) over its area πb²).
-template <int Points, typename F>
-double tabulated_share(double u, std::array<double, Points>& table, std::once_flag& once, F exact) {
-    std::call_once(once, [&] {
+/// Built on first use as a function-local static (thread-safe, no lock afterwards).
+template <int Points>
+class ShareTable {
+  public:
+    template <typename F>
+    explicit ShareTable(F exact) {
         for (int k = 0; k < Points; ++k)
-            table[k] = exact(disc_table_max * k / (Points - 1));
-    });
-    if (u >= disc_table_max)
-        return std::max(0.0, 1.0 - 2.0 / (std::sqrt(2.0 * pi) * u));
-    const double pos = u / disc_table_max * (Points - 1);
-    const int k = std::min(static_cast<int>(pos), Points - 2);
-    const double f = pos - k;
-    return (1.0 - f) * table[k] + f * table[k + 1];
-}
+            value_[k] = exact(disc_table_max * k / (Points - 1));
+    }
+    double operator()(double u) const {
+        if (u >= disc_table_max)
+            return std::max(0.0, 1.0 - 2.0 / (std::sqrt(2.0 * pi) * u));
+        const double pos = u * ((Points - 1) / disc_table_max);
+        const int k = std::min(static_cast<int>(pos), Points - 2);
+        const double f = pos - k;
+        return (1.0 - f) * value_[k] + f * value_[k + 1];
+    }
+
+  private:
+    std::array<double, Points> value_{};
+};
 
 double disc_return_share(double u) {
-    static std::array<double, disc_table_points> table{};
-    static std::once_flag once;
-    return tabulated_share<disc_table_points>(u, table, once, [](double x) {
-        return x == 0.0 ? 0.0 : disc_return_share_quadrature(x);
-    });
+    static const ShareTable<disc_table_points> table(
+        [](double x) { return x == 0.0 ? 0.0 : disc_return_share_quadrature(x); });
+    return table(u);
 }
 
 /// 2D, u = b/s: strip_share_within(b, s, b) in closed form, with w = 2b/s = 2u:
@@ -112,11 +117,10 @@ double strip_return_share_exact(double u) {
 
 double strip_return_share(double u) {
     constexpr int points = 8193;
-    static std::array<double, points> table{};
-    static std::once_flag once;
+    static const ShareTable<points> table(strip_return_share_exact);
     if (u >= disc_table_max)
         return strip_return_share_exact(u);
-    return tabulated_share<points>(u, table, once, strip_return_share_exact);
+    return table(u);
 }
 
 /// The footprint's half-width (3D: radius) from the projected area A'.
@@ -125,37 +129,52 @@ double footprint_half_width(double projected_area, Dimension dim) {
 }
 
 /// A first-order lag chain and a delay line on a fixed step: the travel kernel K.
+/// Second order in the step: each stage is integrated exactly for an input linear between
+/// its samples (first-order hold), and the delay line interpolates linearly.
 class TravelKernel {
   public:
     TravelKernel(double delay, double lag_time, double dt, std::size_t capacity)
-        : decay_(std::exp(-dt / lag_time)), delay_steps_(delay / dt) {
+        : decay_(std::exp(-dt / lag_time)),
+          // −expm1(−x)/x, x = dt/θ: the hold's weight (θ/dt)(1 − e^{−dt/θ})
+          hold_(-std::expm1(-dt / lag_time) * lag_time / dt), delay_steps_(delay / dt) {
         history_.reserve(capacity);
     }
-    /// Feed the input at step n, after reading `delayed`.
+    /// Feed the input at step n (time n dt); the output at step n joins the history.
     void push(double input) {
-        // Exact for an input held over the step (zero-order hold), stage by stage.
-        for (double& y : stage_) {
-            y = input + (y - input) * decay_;
+        if (history_.empty()) { // at rest before the first sample (t < 0: no input)
+            last_input_[0] = input;
+            history_.push_back(0.0);
+            return;
+        }
+        // y' = (u − y)/θ with u linear from u_prev to u over the step, exactly:
+        // y_n = e y_{n−1} + (1 − h) u_n + (h − e) u_{n−1}, e = e^{−dt/θ}, h = (θ/dt)(1 − e).
+        for (int k = 0; k < lag_stages; ++k) {
+            const double y = decay_ * stage_[k] + (1.0 - hold_) * input + (hold_ - decay_) * last_input_[k];
+            last_input_[k] = input;
+            stage_[k] = y;
             input = y;
         }
         history_.push_back(input);
     }
-    /// The kernel's output at step n (the lag's output delay/dt steps ago, interpolated).
-    double delayed(std::size_t n) const {
-        const double pos = static_cast<double>(n) - delay_steps_;
+    /// The kernel's output at step position n (fractional), i.e. the lag's output
+    /// delay/dt steps earlier, linear between samples; 0 before the input began.
+    double delayed(double n) const {
+        const double pos = n - delay_steps_;
         if (pos < 0.0 || history_.empty())
             return 0.0;
         const std::size_t k = static_cast<std::size_t>(pos);
         if (k + 1 >= history_.size())
-            return history_.back();
+            return history_.back(); // a delay shorter than a step (κ near 1/2)
         const double f = pos - static_cast<double>(k);
         return (1.0 - f) * history_[k] + f * history_[k + 1];
     }
 
   private:
     double decay_;
+    double hold_;
     double delay_steps_;
     std::array<double, lag_stages> stage_{};
+    std::array<double, lag_stages> last_input_{};
     std::vector<double> history_;
 };
 
@@ -177,9 +196,9 @@ void TransmissionConstants::validate() const {
 
 TransmissionConstants calibrated_transmission_constants() {
     TransmissionConstants c; // bench/slab_model_fit on docs/slab/scenes.csv (docs/slab-load.md)
-    c.travel_speed_ratio = 1.089;       // k_c
+    c.travel_speed_ratio = 1.112;       // k_c
     c.dispersion = 0.275;               // κ
-    c.damping_length = 29.6;            // λ [m]
+    c.damping_length = 33.09;           // λ [m]
     c.spread_angle = std::atan(0.548);  // β = 28.7°
     return c;
 }
@@ -211,16 +230,31 @@ LoadSpread load_spread(double b, double s, double force, Dimension dim) {
     out.footprint_half_width = b;
     out.spread_sd = s;
     if (dim == Dimension::Plane2D) {
-        const auto radius_holding = [&](double q) {
-            double lo = 0.0, hi = b + 10.0 * s + 1e-12; // share(hi) > 1 − 1e-20
-            for (int i = 0; i < 32; ++i) { // (b + 10 s) / 2^32: below 1e-8 m
-                const double mid = 0.5 * (lo + hi);
-                (strip_share_within(b, s, mid) < q ? lo : hi) = mid;
+        // The half-width R holding a share q: Newton on share(R) − q, whose slope is
+        // [Φ((R+b)/s) − Φ((R−b)/s)] / b (the smeared strip's pressure over F/2), kept inside
+        // a bracket that bisects where a Newton step would leave it; started from the
+        // Gaussian of the same variance s² + b²/3 (a uniform strip has b²/3).
+        const auto radius_holding = [&](double q, double z_q) { // z_q = Φ⁻¹((1+q)/2)
+            if (s <= 0.0)
+                return q * b;
+            double lo = 0.0, hi = b + 10.0 * s; // share(hi) > 1 − 1e-20
+            double R = z_q * std::sqrt(s * s + b * b / 3.0);
+            for (int i = 0; i < 60; ++i) {
+                const double f = strip_share_within(b, s, R) - q;
+                (f < 0.0 ? lo : hi) = R;
+                const double slope =
+                    b > 0.0 ? (normal_cdf((R + b) / s) - normal_cdf((R - b) / s)) / b
+                            : 2.0 * normal_pdf(R / s) / s;
+                const double next = slope > 0.0 ? R - f / slope : 0.5 * (lo + hi);
+                const double R_new = next > lo && next < hi ? next : 0.5 * (lo + hi);
+                if (std::abs(R_new - R) <= 1e-12 * (b + s))
+                    return R_new;
+                R = R_new;
             }
-            return 0.5 * (lo + hi);
+            return R;
         };
-        out.half_width_50 = radius_holding(0.5);
-        out.half_width_90 = radius_holding(0.9);
+        out.half_width_50 = radius_holding(0.5, 0.6744897501960817);
+        out.half_width_90 = radius_holding(0.9, 1.6448536269514722);
         // p(0) = F [Φ(b/s) − Φ(−b/s)] / (2b): the strip's load smeared, at its centre.
         if (b <= 0.0)
             out.axis_pressure = force * normal_pdf(0.0) / s;
@@ -337,10 +371,11 @@ TransmissionResult simulate_transmission(const ImpactModel& model,
     const double amplitude = std::exp(-T / k.damping_length); // a = e^{−T/λ} per crossing
     const double spread = T * std::tan(k.spread_angle);        // sd at the slab [m]
 
-    // N steps per travel time τ and N/15 per lag time θ (N = 60: θ/4), and τ_b/10.
+    // N steps per travel time τ, at least N/15 per lag time θ, and 20 per block time
+    // constant τ_b (the short pulse of a light block); tests/core: the convergence order.
     const double N = settings.steps_per_travel;
     const double dt = std::min({r.travel_time / N, 15.0 * lag_time / N,
-                                0.1 * std::max(first_wave.time_constant, 1e-9)});
+                                0.05 * std::max(first_wave.time_constant, 1e-9)});
     const double t_end = first_wave.first_wave_duration +
                          settings.round_trips_after_first_wave * 2.0 * r.travel_time;
     const double steps_needed = std::ceil(t_end / dt);
@@ -361,40 +396,54 @@ TransmissionResult simulate_transmission(const ImpactModel& model,
         times.reserve(steps + 1), block_forces.reserve(steps + 1);
     if (settings.keep_waveform)
         r.waveform.reserve(steps + 1);
-    double area = -1.0, phi = 0.0, decay = 1.0; // A' of the last step and what follows from it
+    // What the cushion offers the block at penetration S: Z = ρ Vσ A'(S), and the share φ
+    // of the returning wave that meets its footprint (down and back: sd 2 T tan β), needed
+    // only once a returning wave is there (Nu_raw > 0).
+    const BlockProfile& profile = model.block.profile; // A' only: no trigonometry
+    const double inverse_mass = 1.0 / M;
+    const auto area_at = [&](double depth) {
+        return profile.projected_area_on_segment(depth, profile.segment_index(depth), dim);
+    };
+    const auto share_at = [&](double area) {
+        return returning_share(footprint_half_width(area, dim), 2.0 * spread, dim);
+    };
+    // The second wave is the first reflection's return: searched from the first wave's peak
+    // to 4τ after it (the round trip 2τ, and 2τ more for its spread and the pulse's length).
+    const double second_wave_end = first_wave.time_to_peak + 4.0 * r.travel_time;
     for (std::size_t n = 0; n <= steps; ++n) {
         const double t = static_cast<double>(n) * dt;
-        const BlockProfile& profile = model.block.profile; // A' only: no trigonometry
-        const double a_proj =
-            profile.projected_area_on_segment(S, profile.segment_index(S), dim);
-        if (a_proj != area) { // φ and the velocity's decay change with A' only
-            area = a_proj;
-            phi = returning_share(footprint_half_width(area, dim), 2.0 * spread,
-                                  dim); // down and back: sd 2T tan β
-            decay = std::exp(-c * area * dt / M);
-        }
-        const double Z = c * area;                                 // impedance [N s/m | N s/m²]
-        const double Ft = 2.0 * amplitude * down.delayed(n);       // rigid slab: stress doubled
-        const double Nu = phi * amplitude * up.delayed(n);         // the returning wave
-        const double Ff = std::max(0.0, Z * v + 2.0 * Nu);         // no tension at the block
+        const double step = static_cast<double>(n);
+        const double area = area_at(S);
+        const double Ft = 2.0 * amplitude * down.delayed(step); // rigid slab: stress doubled
+        r.steps = static_cast<long>(n) + 1;
+        const double Nu_raw = amplitude * up.delayed(step);
+        const double Nu = Nu_raw > 0.0 ? share_at(area) * Nu_raw : 0.0; // the returning wave
+        const double Ff = std::max(0.0, c * area * v + 2.0 * Nu);        // no tension at the block
         const double Nd = std::max(0.0, Ff - Nu);
         down.push(Nd);
         up.push(0.5 * Ft);
-        if (!settings.peak_only)
+        if (!settings.peak_only && t <= second_wave_end)
             times.push_back(t), block_forces.push_back(Ff);
         if (settings.keep_waveform)
             r.waveform.push_back({t, Ff, Ft, S, v});
-        if (Ft > r.peak_transmitted_force)
+        if (Ft > r.peak_transmitted_force) {
             r.peak_transmitted_force = Ft, r.time_to_peak_transmitted = t;
-        else if (settings.peak_only && Ft < 0.5 * r.peak_transmitted_force &&
-                 t > std::max(r.time_to_peak_transmitted, first_wave.time_to_peak) +
-                         2.0 * r.travel_time)
-            break;
-        // The block: M dv/dt = M g − Z v − 2 N_u, exact over the step for Z, N_u held.
+        } else if (!settings.keep_waveform && Ft < 0.5 * r.peak_transmitted_force &&
+                   t > std::max(r.time_to_peak_transmitted, first_wave.time_to_peak) +
+                           2.0 * r.travel_time &&
+                   (settings.peak_only || t > second_wave_end)) {
+                    break; // nothing reported changes after this (tests: the same as the full run)
+        }
+        // The block: M dv/dt = M g − Z v − 2 N_u, exact over the step for Z and N_u held at
+        // the step's midpoint (S + v dt/2, t + dt/2): second order in dt.
         const double v_old = v;
-        if (Ff > 0.0 && Z > 0.0) {
-            const double v_inf = (M * g - 2.0 * Nu) / Z;
-            v = v_inf + (v - v_inf) * decay; // decay = e^{−Z dt/M}
+        const double area_mid = area_at(S + 0.5 * v * dt);
+        const double Z_mid = c * area_mid;
+        if (Ff > 0.0 && Z_mid > 0.0) {
+            const double Nu_mid_raw = amplitude * up.delayed(step + 0.5);
+            const double Nu_mid = Nu_mid_raw > 0.0 ? share_at(area_mid) * Nu_mid_raw : 0.0;
+            const double v_inf = (M * g - 2.0 * Nu_mid) / Z_mid;
+            v = v_inf + (v - v_inf) * std::exp(-Z_mid * dt * inverse_mass);
         } else {
             v += g * dt;
         }

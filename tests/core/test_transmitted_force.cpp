@@ -2,9 +2,11 @@
 
 #include "model_fixtures.hpp"
 #include "rockshed/core/error.hpp"
+#include "rockshed/core/uncertainty.hpp"
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -48,6 +50,32 @@ double strip_share_brute(double b, double s, double R) {
                       std::erf((-R - x) / (s * std::sqrt(2.0))));
     }
     return sum / n;
+}
+
+/// The 108 scenes of the step tests: flat and capped blocks, 2D and 3D, 300–8000 kg,
+/// 5–28 m/s, T = 0.5–1.5 m.
+template <typename F>
+void for_each_grid_scene(F visit) {
+    for (const core::Dimension dim : {core::Dimension::Plane2D, core::Dimension::Axisymmetric3D})
+        for (const bool cap : {false, true})
+            for (const double mass : {300.0, 2000.0, 8000.0})
+                for (const double v0 : {5.0, 14.0, 28.0})
+                    for (const double T : {0.5, 0.9, 1.5}) {
+                        core::ImpactModel m = test::paper_scene(
+                            cap ? core::BlockProfile::capped_cylinder(1.0, 0.8, 0.175)
+                                : core::BlockProfile::flat(1.0, 0.025),
+                            true);
+                        m.block.dimension = dim;
+                        m.mass = mass;
+                        m.impact_velocity = v0;
+                        m.thickness = T;
+                        CAPTURE(static_cast<int>(dim));
+                        CAPTURE(cap);
+                        CAPTURE(mass);
+                        CAPTURE(v0);
+                        CAPTURE(T);
+                        visit(m, first_wave(m));
+                    }
 }
 
 } // namespace
@@ -168,38 +196,62 @@ TEST_SUITE("core/transmitted_force") {
         CHECK(r.second_wave_peak_force < first_wave(m).peak_force);
     }
 
-    TEST_CASE("peak only (Monte Carlo): the same peak of F_t and time as the full run") {
+    TEST_CASE("without the waveform, and peak only: the same results as the full run") {
         const core::TransmissionConstants k = core::calibrated_transmission_constants();
-        int compared = 0;
-        for (const core::Dimension dim :
-             {core::Dimension::Plane2D, core::Dimension::Axisymmetric3D})
-            for (const bool cap : {false, true})
-                for (const double mass : {300.0, 2000.0, 8000.0})
-                    for (const double v0 : {5.0, 14.0, 28.0})
-                        for (const double T : {0.5, 0.9, 1.5}) {
-                            core::ImpactModel m = test::paper_scene(
-                                cap ? core::BlockProfile::capped_cylinder(1.0, 0.8, 0.175)
-                                    : core::BlockProfile::flat(1.0, 0.025),
-                                true);
-                            m.block.dimension = dim;
-                            m.mass = mass;
-                            m.impact_velocity = v0;
-                            m.thickness = T;
-                            const core::ImpactSummary fw = first_wave(m);
-                            core::TransmissionSettings full, quick;
-                            full.keep_waveform = quick.keep_waveform = false;
-                            quick.peak_only = true;
-                            const auto a = core::simulate_transmission(m, fw, k, full);
-                            const auto b = core::simulate_transmission(m, fw, k, quick);
-                            CAPTURE(mass);
-                            CAPTURE(v0);
-                            CAPTURE(T);
-                            CAPTURE(cap);
-                            CHECK(b.peak_transmitted_force == a.peak_transmitted_force);
-                            CHECK(b.time_to_peak_transmitted == a.time_to_peak_transmitted);
-                            ++compared;
-                        }
+        int compared = 0, with_second_wave = 0;
+        for_each_grid_scene([&](const core::ImpactModel& m, const core::ImpactSummary& fw) {
+            core::TransmissionSettings full, summary, quick;
+            summary.keep_waveform = quick.keep_waveform = false;
+            quick.peak_only = true;
+            const auto a = core::simulate_transmission(m, fw, k, full);
+            const auto b = core::simulate_transmission(m, fw, k, summary);
+            const auto c = core::simulate_transmission(m, fw, k, quick);
+            CHECK(b.peak_transmitted_force == a.peak_transmitted_force);
+            CHECK(b.time_to_peak_transmitted == a.time_to_peak_transmitted);
+            CHECK(b.second_wave_found == a.second_wave_found);
+            CHECK(b.second_wave_time == a.second_wave_time);
+            CHECK(b.second_wave_peak_force == a.second_wave_peak_force);
+            CHECK(b.spread.half_width_90 == a.spread.half_width_90);
+            CHECK(c.peak_transmitted_force == a.peak_transmitted_force);
+            CHECK(c.time_to_peak_transmitted == a.time_to_peak_transmitted);
+            // the early stops really stop early where the first wave is long
+            CHECK(a.steps == static_cast<long>(a.waveform.size()));
+            CHECK(c.steps <= b.steps);
+            if (fw.first_wave_duration > 8.0 * a.travel_time)
+                CHECK(b.steps < a.steps);
+            with_second_wave += a.second_wave_found ? 1 : 0;
+            ++compared;
+        });
         CHECK(compared == 108);
+        CHECK(with_second_wave >= 10); // the second wave's comparison is not empty
+    }
+
+    TEST_CASE("the program's step: peak F_t and the second wave close to a 50 times finer step") {
+        // The coupled run is second order (first-order hold in the lags, midpoint block
+        // step); at N = 24 (the program) and 15 (Monte Carlo) the peak of F_t stays within
+        // 1 % of N = 1200 on every scene of the grid, the second wave's time within 1.5 %.
+        const core::TransmissionConstants k = core::calibrated_transmission_constants();
+        double worst_program = 0.0, worst_monte_carlo = 0.0, worst_second = 0.0;
+        for_each_grid_scene([&](const core::ImpactModel& m, const core::ImpactSummary& fw) {
+            core::TransmissionSettings fine, program, monte_carlo;
+            fine.keep_waveform = program.keep_waveform = monte_carlo.keep_waveform = false;
+            fine.steps_per_travel = 1200.0;
+            monte_carlo.steps_per_travel = core::MonteCarloSettings{}.transmission_steps_per_travel;
+            const auto ref = core::simulate_transmission(m, fw, k, fine);
+            const auto a = core::simulate_transmission(m, fw, k, program);
+            const auto b = core::simulate_transmission(m, fw, k, monte_carlo);
+            const auto rel = [](double x, double y) { return std::abs(x / y - 1.0); };
+            worst_program = std::max(worst_program, rel(a.peak_transmitted_force, ref.peak_transmitted_force));
+            worst_monte_carlo =
+                std::max(worst_monte_carlo, rel(b.peak_transmitted_force, ref.peak_transmitted_force));
+            CHECK(a.second_wave_found == ref.second_wave_found);
+            if (a.second_wave_found && ref.second_wave_found)
+                worst_second = std::max(worst_second, rel(a.second_wave_time, ref.second_wave_time));
+        });
+        CHECK(core::TransmissionSettings{}.steps_per_travel == 24.0);
+        CHECK(worst_program < 0.01);
+        CHECK(worst_monte_carlo < 0.01);
+        CHECK(worst_second < 0.015);
     }
 
     TEST_CASE("slab_load: none without T, else the run with the calibrated constants") {

@@ -48,13 +48,15 @@ struct TransmissionValidity {
 TransmissionValidity transmission_validity();
 
 struct TransmissionSettings {
-    double steps_per_travel = 60.0; ///< N: step ≤ τ/N and ≤ 15 θ/N [-], ≥ 10 (bench/results/model.md)
+    double steps_per_travel = 24.0; ///< N: step ≤ τ/N, ≤ 15 θ/N and ≤ τ_b/20 [-], ≥ 10 (bench/results/model.md)
     double round_trips_after_first_wave = 2.0; ///< run on for this many 2τ after it [-]
     long max_steps = 2'000'000;     ///< bound on the steps (a longer run is refused)
-    bool keep_waveform = true;      ///< store the samples (off in Monte Carlo)
+    /// Store the samples. Without them the run stops once nothing it reports can change:
+    /// F_t below half its peak 2τ after both the peak of F_t and the first wave's peak, and
+    /// past the second wave's window (the same results as the full run: tests).
+    bool keep_waveform = true;
     /// Only the peak of F_t and its time (Monte Carlo): no load spread, no second wave, and
-    /// the run stops once F_t has fallen below half its peak 2τ after both the peak of F_t
-    /// and the first wave's peak (the same peak as the full run: tests).
+    /// the run stops at the first of the conditions above.
     bool peak_only = false;
 };
 
@@ -88,6 +90,7 @@ struct TransmissionResult {
     double travel_time = 0.0;              ///< τ = T/(k_c Vσ) [s]
     double pulse_ratio = 0.0;              ///< Π = (impulse / peak) / (2T/Vσ) [-]
     double size_ratio = 0.0;               ///< D/T [-]
+    long steps = 0;                        ///< steps the run took [-]
     bool valid = true;                     ///< false: not a slab load (the block reaches the slab)
     std::vector<std::string> warnings;     ///< conditions the report must show
     std::vector<TransmissionSample> waveform;
@@ -124,7 +127,8 @@ double slab_pressure(const LoadSpread& s, double force, double x, Dimension dim)
 /// (φ of the returning wave) [-], in [0, 1].
 double returning_share(double b, double s, Dimension dim);
 
-/// The second wave on a sampled block force (the rule of the DEM's read-out, docs/dem.md):
+/// The second wave on a sampled block force (the rule of the DEM's read-out, docs/dem.md;
+/// the coupled run reads it up to 4τ after the first wave's peak: the first reflection):
 /// after the peak, the first minimum followed by a rise of 10 % of the peak is the trough;
 /// the second peak is the largest force after it up to the first fall of 10 % of the peak
 /// below it. Times in s, forces in N or N/m.

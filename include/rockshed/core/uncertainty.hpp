@@ -126,11 +126,11 @@ struct MonteCarloSettings {
     std::vector<double> probabilities{0.05, 0.50, 0.95, 0.99}; ///< quantiles to report
     bool keep_samples = false; ///< return every sample's outputs (tests, CSV dumps)
     /// The load on the slab of every sample when the case gives T (docs/model.md), with
-    /// `transmission_steps_per_travel` steps per travel time: 30 keeps 1e6 samples within
-    /// 10 s on 2 cores, with the peak F_t within 1.6 % of a ten times finer step
-    /// (bench/results/model.md); the single run uses 60.
+    /// `transmission_steps_per_travel` steps per travel time: 15 keeps 1e6 samples within
+    /// 10 s on 2 cores, with the peak F_t within 0.8 % of a step 80 times finer on the
+    /// 95 scenes of tests/core (bench/results/model.md); the single run uses 24.
     bool transmitted_force = true;
-    double transmission_steps_per_travel = 30.0;
+    double transmission_steps_per_travel = 15.0;
 };
 
 /// A p-quantile with a distribution-free confidence interval from order statistics:
