@@ -8,6 +8,7 @@
 #include "rockshed/dem/calibration.hpp"
 #include "rockshed/io/dem_run.hpp"
 #include "rockshed/io/output_file.hpp"
+#include "rockshed/io/report.hpp"
 #include "rockshed/plot/figure.hpp"
 #include "rockshed/studies/check.hpp"
 #include "rockshed/studies/ensemble.hpp"
@@ -355,21 +356,30 @@ int main(int argc, char** argv) {
             "## Cross-validation: Vσ = {:.1f} m/s ({}, calibrated on type 2 at 28 m/s) "
             "predicting each scene's DEM (mean over {} seeds)\n\n| scene | v0 [m/s] | M [kg/m] | "
             "DEM peak mean ± sd [kN/m] | model peak [kN/m] | peak error [%] | first-wave L2 [%] "
+            "| peak error with the returning wave [%] | L2 with the returning wave [%] "
             "| time-to-peak error [ms] | DEM second wave "
-            "|\n|---|---|---|---|---|---|---|---|---|\n",
+            "|\n|---|---|---|---|---|---|---|---|---|---|---|\n",
             vs, dem::definition_keyword(cal.recommendation().definition), cal.seeds.size());
         std::vector<plot::Panel> panels;
         std::string wave = "scene,source,t_s,force_N\n";
         for (std::size_t i = 0; i < pred.size(); ++i) {
             const studies::Prediction& p = pred[i];
             const std::string name = std::filesystem::path(files[i]).stem().string();
+            // With the returning wave: the coupled run's block force (the slab load).
+            const auto with_return = [&](double fraction, const char* spec) {
+                return p.model.return_compared ? fmt::format(fmt::runtime(spec), 100.0 * fraction)
+                                               : io::slab_load_status(p.model.slab);
+            };
             md += fmt::format(
-                "| {} | {:.1f} | {:.0f} | {:.0f} ± {:.0f} | {:.0f} | {:+.1f} | {:.1f} | {:+.2f} | "
-                "{} |\n",
+                "| {} | {:.1f} | {:.0f} | {:.0f} ± {:.0f} | {:.0f} | {:+.1f} | {:.1f} | {} | {} | "
+                "{:+.2f} | {} |\n",
                 name, scenes[i].scene.velocity, scenes[i].model.mass,
                 u::to_kN(p.dem.peak_force.mean), u::to_kN(p.dem.peak_force.stddev),
                 u::to_kN(p.model.model.summary.peak_force), 100.0 * p.model.peak_force_error,
-                100.0 * p.model.first_wave_l2_error, u::to_ms(p.model.time_to_peak_error),
+                100.0 * p.model.first_wave_l2_error,
+                with_return(p.model.peak_force_error_with_return, "{:+.1f}"),
+                with_return(p.model.first_wave_l2_error_with_return, "{:.1f}"),
+                u::to_ms(p.model.time_to_peak_error),
                 p.second_wave_seeds > 0
                     ? fmt::format("{:.0f} kN/m at {:.1f} ms ({}/{} seeds)",
                                   u::to_kN(p.second_wave_peak), u::to_ms(p.second_wave_time),
@@ -397,6 +407,19 @@ int main(int argc, char** argv) {
                 f));
             panel.series.push_back(series(fmt::format("model, Vσ = {:.1f} m/s", vs), mt, mf,
                                           plot::Series::Style::Dashed));
+            if (p.model.return_compared) { // the coupled run's block force (the slab load)
+                std::vector<double> ct, cf;
+                for (const core::TransmissionSample& w : p.model.slab->waveform) {
+                    if (w.time > 0.06)
+                        break;
+                    ct.push_back(u::to_ms(w.time));
+                    cf.push_back(u::to_kN(w.block_force));
+                    wave += fmt::format("{},model with the returning wave Vsigma={:.1f},{},{}\n",
+                                        name, vs, w.time, w.block_force);
+                }
+                panel.series.push_back(
+                    series("model with the returning wave", ct, cf, plot::Series::Style::Line));
+            }
             panels.push_back(panel);
         }
         write("sect5_2_waveforms.csv", wave);

@@ -4,6 +4,7 @@
 #include "dem_report_parts.hpp"
 #include "rockshed/io/dem_run.hpp"
 #include "rockshed/io/dem_run_report.hpp"
+#include "rockshed/io/report.hpp"
 
 #include <fmt/format.h>
 
@@ -319,6 +320,27 @@ std::string calibration_toml(const DemRunCase& c, const CalibrationResult& r,
 
 namespace {
 
+// A value a run may not have (no load on the slab, nothing to compare): "–", JSON null.
+report::Column absent_null(report::Column c) {
+    c.null_if_absent = true;
+    return c;
+}
+
+Cell if_present(bool has, double si) {
+    return has ? Cell::number(si) : Cell();
+}
+
+// The block force with the returning wave (the slab model's coupled run) over the first
+// wave's window: its peak error and its L2.
+report::Column peak_error_with_return() {
+    return absent_null(quantity("peak error with the returning wave", "%",
+                                "peak_force_error_with_return", 1, report::percent));
+}
+report::Column l2_with_return() {
+    return absent_null(quantity("L2 with the returning wave", "%",
+                                "first_wave_l2_error_with_return", 1, report::percent));
+}
+
 report::Table models_table(const CheckResult& r) {
     report::Table t{
         "models",
@@ -328,32 +350,36 @@ report::Table models_table(const CheckResult& r) {
          quantity("peak error", "%", "peak_force_error", 1, report::percent),
          quantity("time-to-peak error", "ms", "time_to_peak_error_s", 2, u::to_ms),
          quantity("first-wave L2 error", "%", "first_wave_l2_error", 1, report::percent),
+         peak_error_with_return(), l2_with_return(),
          quantity("penetration error", "%", "penetration_error", 1, report::percent),
          quantity("score over seeds", "%", "score", 1, report::percent),
-         quantity("F_t", "kN/m", "peak_transmitted_force_N", 1, u::to_kN),
-         quantity("F_t peak error", "%", "transmitted_peak_error", 1, report::percent),
-         quantity("F_t L2 error", "%", "transmitted_l2_error", 1, report::percent),
-         quantity("2nd wave time error", "%", "second_wave_time_error", 1, report::percent),
-         quantity("2nd wave peak error", "%", "second_wave_peak_error", 1, report::percent),
-         quantity("runtime", "ms", "runtime_s", 2, u::to_ms)}};
-    for (std::size_t k = 9; k <= 13; ++k)
-        t.columns[k].null_if_absent = true;
+         absent_null(quantity("F_t", "kN/m", "peak_transmitted_force_N", 1, u::to_kN)),
+         absent_null(quantity("F_t peak error", "%", "transmitted_peak_error", 1, report::percent)),
+         absent_null(quantity("F_t L2 error", "%", "transmitted_l2_error", 1, report::percent)),
+         absent_null(
+             quantity("2nd wave time error", "%", "second_wave_time_error", 1, report::percent)),
+         absent_null(
+             quantity("2nd wave peak error", "%", "second_wave_peak_error", 1, report::percent)),
+         quantity("runtime", "ms", "runtime_s", 2, u::to_ms),
+         text_column("load on the slab", "slab_load_status")}};
     for (const CheckRun& run : r.runs) {
         Cell score;
         for (const DefinitionScore& d : r.calibration.definitions)
             if (d.against_mean.kind == run.kind)
                 score = Cell::number(d.score);
         const bool slab = run.slab && run.slab->valid;
-        const auto if_slab = [&](bool has, double x) { return has ? Cell::number(x) : Cell(); };
         t.add_row({Cell::text(std::string(check_run_name(run.kind))), Cell::number(run.wave_speed),
                    Cell::number(run.model.summary.peak_force), Cell::number(run.peak_force_error),
                    Cell::number(run.time_to_peak_error), Cell::number(run.first_wave_l2_error),
+                   if_present(run.return_compared, run.peak_force_error_with_return),
+                   if_present(run.return_compared, run.first_wave_l2_error_with_return),
                    Cell::number(run.penetration_error), score,
-                   if_slab(slab, slab ? run.slab->peak_transmitted_force : 0.0),
-                   if_slab(slab, run.transmitted_peak_error), if_slab(slab, run.transmitted_l2_error),
-                   if_slab(run.second_wave_compared, run.second_wave_time_error),
-                   if_slab(run.second_wave_compared, run.second_wave_peak_error),
-                   Cell::number(run.runtime_s)});
+                   if_present(slab, slab ? run.slab->peak_transmitted_force : 0.0),
+                   if_present(run.transmitted_compared, run.transmitted_peak_error),
+                   if_present(run.transmitted_compared, run.transmitted_l2_error),
+                   if_present(run.second_wave_compared, run.second_wave_time_error),
+                   if_present(run.second_wave_compared, run.second_wave_peak_error),
+                   Cell::number(run.runtime_s), Cell::text(slab_load_status(run.slab))});
     }
     return t;
 }
@@ -389,15 +415,20 @@ report::Table cross_validation_table(const CheckResult& r,
          quantity("model peak", "kN/m", "model_peak_force_N", 1, u::to_kN),
          quantity("peak error", "%", "peak_force_error", 1, report::percent),
          quantity("first-wave L2", "%", "first_wave_l2_error", 1, report::percent),
+         peak_error_with_return(), l2_with_return(),
          quantity("time-to-peak error", "ms", "time_to_peak_error_s", 2, u::to_ms),
-         text_column("second wave", "second_wave")}};
+         text_column("second wave", "second_wave"),
+         text_column("load on the slab", "slab_load_status")}};
     for (const NamedPrediction& n : against) {
         const studies::Prediction& p = n.prediction;
-        t.add_row(
-            {Cell::text(n.scene), Cell::number(p.dem.peak_force.mean),
-             Cell::number(p.dem.peak_force.stddev), Cell::number(p.model.model.summary.peak_force),
-             Cell::number(p.model.peak_force_error), Cell::number(p.model.first_wave_l2_error),
-             Cell::number(p.model.time_to_peak_error), Cell::text(second_wave_note(p))});
+        const CheckRun& m = p.model;
+        t.add_row({Cell::text(n.scene), Cell::number(p.dem.peak_force.mean),
+                   Cell::number(p.dem.peak_force.stddev), Cell::number(m.model.summary.peak_force),
+                   Cell::number(m.peak_force_error), Cell::number(m.first_wave_l2_error),
+                   if_present(m.return_compared, m.peak_force_error_with_return),
+                   if_present(m.return_compared, m.first_wave_l2_error_with_return),
+                   Cell::number(m.time_to_peak_error), Cell::text(second_wave_note(p)),
+                   Cell::text(slab_load_status(m.slab))});
     }
     return t;
 }
@@ -429,6 +460,14 @@ std::vector<std::string> check_findings(const CheckResult& r) {
                                   percent1(c->first_wave_l2_error), v1(best.wave_speed),
                                   percent1(best.peak_force_error),
                                   percent1(best.first_wave_l2_error)));
+    if (best.return_compared)
+        out.push_back(fmt::format(
+            "with the returning wave (the block force of the load on the slab), the recommended "
+            "{} m/s gives: peak error {} %, L2 {} % over the same first-wave window (the first "
+            "wave alone: {} %, {} %)",
+            v1(best.wave_speed), percent1(best.peak_force_error_with_return),
+            percent1(best.first_wave_l2_error_with_return), percent1(best.peak_force_error),
+            percent1(best.first_wave_l2_error)));
     return out;
 }
 
@@ -461,6 +500,13 @@ report::Document check_document(const DemRunCase& c, const CheckResult& r,
                     "falls to 1 % of the peak), on the DEM's {} ms samples; the model's first "
                     "wave has no reflected wave (docs/model.md)",
                     dem_smoothing(c.scene), samples),
+        "with the returning wave: the block force F_f of the load-on-the-slab model's coupled "
+        "run (docs/model.md, \"The transmitted force\"), the paper's first wave until the wave "
+        "reflected from the slab is back and the two together after; its peak error takes its "
+        "largest F_f from the first contact to the end of the DEM's first wave, its L2 the same "
+        "DEM samples as the first-wave L2 (the coupled run's last value past its end); a dash "
+        "where the load on the slab did not run (its status says why); the recommendation "
+        "scores the first wave alone",
         "load on the slab (F_t columns): the transmitted-force model (docs/model.md) driven by "
         "each run's first wave, against the mean DEM's transmitted force over static (the mean "
         "of the seeds' peaks); L2 over the DEM's samples up to the end of the model's run; the "

@@ -243,6 +243,12 @@ std::optional<core::TransmissionResult> slab_load(const Case& c, const core::Imp
     return core::slab_load(c.model, r.summary, settings);
 }
 
+std::string slab_load_status(const std::optional<core::TransmissionResult>& slab) {
+    return !slab          ? "not run (needs: cushion.thickness)"
+           : !slab->valid ? "invalid (the block reaches the slab)"
+                          : "ok";
+}
+
 report::Record slab_results(const std::optional<core::TransmissionResult>& slab,
                             Dimension dim) {
     const std::string fu = force_unit(dim);
@@ -276,10 +282,7 @@ report::Record slab_results(const std::optional<core::TransmissionResult>& slab,
     add("travel_time_s", "travel time through the cushion T/(k_c Vσ)", slab.has_value(),
         t.travel_time, "ms", 3, u::to_ms);
     add("pulse_ratio", "pulse ratio Π = t_pulse/(2T/Vσ)", slab.has_value(), t.pulse_ratio, "", 3);
-    const std::string status = !slab       ? "not run (needs: cushion.thickness)"
-                               : !t.valid ? "invalid (the block reaches the slab)"
-                                          : "ok";
-    r.add(text_column("load on the slab", "slab_load_status"), Cell::text(status));
+    r.add(text_column("load on the slab", "slab_load_status"), Cell::text(slab_load_status(slab)));
     return r;
 }
 

@@ -51,24 +51,45 @@ dem::DemSample sample_at(const std::vector<dem::DemSample>& s, double t) {
     return out;
 }
 
-// The load on the slab of a check run against the DEM's (docs/validation.md).
-void compare_slab(CheckRun& run, const core::ImpactModel& m, const dem::DemRunResult& dem) {
+// ‖F − F_DEM‖₂ / ‖F_DEM‖₂ over the DEM samples in (0, end], `force(t)` the model's [-].
+template <class Force>
+double l2_over_first_wave(const std::vector<dem::DemSample>& dem, double end, Force&& force) {
+    double num = 0.0, den = 0.0;
+    for (const dem::DemSample& s : dem) {
+        if (s.time <= 0.0 || s.time > end)
+            continue;
+        const double e = force(s.time) - s.impact_force_avg;
+        num += e * e;
+        den += s.impact_force_avg * s.impact_force_avg;
+    }
+    return den > 0.0 ? std::sqrt(num / den) : 0.0;
+}
+
+// The load on the slab of a check run against the DEM's (docs/validation.md): the block
+// force with the returning wave over the first wave's window, and F_t.
+void compare_slab(CheckRun& run, const core::ImpactModel& m, const dem::DemRunResult& dem,
+                  double first_wave_end) {
     const dem::DemRunSummary& d = dem.summary;
+    run.slab = core::slab_load(m, run.model.summary); // none without T
+    if (!run.slab || !run.slab->valid || run.slab->waveform.empty())
+        return;
+    const std::vector<core::TransmissionSample>& w = run.slab->waveform;
+    run.return_compared = true;
+    run.peak_force_error_with_return =
+        (peak_block_force(w, first_wave_end) - d.peak_impact_force) / d.peak_impact_force;
+    run.first_wave_l2_error_with_return = first_wave_l2_error(w, dem.samples, first_wave_end);
     if (!(d.peak_transmitted_dynamic > 0.0))
         return;
-    run.slab = core::slab_load(m, run.model.summary); // none without T
-    if (!run.slab || !run.slab->valid)
-        return;
+    run.transmitted_compared = true;
     run.transmitted_peak_error =
         (run.slab->peak_transmitted_force - d.peak_transmitted_dynamic) / d.peak_transmitted_dynamic;
     double num = 0.0, den = 0.0;
-    const double end = run.slab->waveform.empty() ? 0.0 : run.slab->waveform.back().time;
+    const double end = w.back().time;
     for (const dem::DemSample& s : dem.samples) {
         if (s.time <= 0.0 || s.time > end)
             continue;
         // The model's F_t there (s.time <= end: inside its run).
-        const double e =
-            core::sample_at(run.slab->waveform, s.time).transmitted_force - s.transmitted_dynamic_avg;
+        const double e = core::sample_at(w, s.time).transmitted_force - s.transmitted_dynamic_avg;
         num += e * e;
         den += s.transmitted_dynamic_avg * s.transmitted_dynamic_avg;
     }
@@ -116,15 +137,23 @@ double first_wave_end(const dem::DemRunResult& dem) {
 
 double first_wave_l2_error(const core::ImpactResult& model, const std::vector<dem::DemSample>& dem,
                            double end) {
-    double num = 0.0, den = 0.0;
-    for (const dem::DemSample& s : dem) {
-        if (s.time <= 0.0 || s.time > end)
-            continue;
-        const double e = model_force(model, s.time) - s.impact_force_avg;
-        num += e * e;
-        den += s.impact_force_avg * s.impact_force_avg;
+    return l2_over_first_wave(dem, end, [&](double t) { return model_force(model, t); });
+}
+
+double first_wave_l2_error(const std::vector<core::TransmissionSample>& coupled,
+                           const std::vector<dem::DemSample>& dem, double end) {
+    return l2_over_first_wave(
+        dem, end, [&](double t) { return core::sample_at(coupled, t).block_force; });
+}
+
+double peak_block_force(const std::vector<core::TransmissionSample>& coupled, double end) {
+    double peak = core::sample_at(coupled, end).block_force;
+    for (const core::TransmissionSample& s : coupled) {
+        if (s.time > end)
+            break;
+        peak = std::max(peak, s.block_force);
     }
-    return den > 0.0 ? std::sqrt(num / den) : 0.0;
+    return peak;
 }
 
 CheckRun check_run(CheckRunKind kind, double wave_speed, const core::ImpactModel& model,
@@ -145,7 +174,7 @@ CheckRun check_run(CheckRunKind kind, double wave_speed, const core::ImpactModel
     run.first_wave_l2_error = first_wave_l2_error(run.model, dem.samples, first_wave_end);
     run.penetration_error =
         (run.model.summary.penetration_at_end - d.max_penetration) / d.max_penetration;
-    compare_slab(run, m, dem);
+    compare_slab(run, m, dem, first_wave_end);
     return run;
 }
 

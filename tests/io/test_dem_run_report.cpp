@@ -371,4 +371,49 @@ TEST_SUITE("io/dem_run_report") {
         CHECK(has(cv, "\"second_wave\": \"DEM: 1500 kN/m at 19.0 ms (2/3 seeds); model: none"));
     }
 
+    TEST_CASE("check: the errors with the returning wave where the slab load ran, else not run") {
+        const io::DemRunCase c = test::dem_case();
+        studies::CheckResult r = check_result();
+        // The recommended run with its slab load; the others have none (no thickness).
+        studies::CheckRun& best = r.runs[r.best];
+        best.slab = core::TransmissionResult{};
+        best.return_compared = true;
+        best.peak_force_error_with_return = 0.125;
+        best.first_wave_l2_error_with_return = 0.0375;
+        const std::string json = io::check_report(c, r, ReportFormat::Json, "9.9");
+        CHECK(has(json, "\"first_wave_l2_error\": 0.05,\n      "
+                        "\"peak_force_error_with_return\": 0.125,\n      "
+                        "\"first_wave_l2_error_with_return\": 0.0375,"));
+        CHECK(has(json, "\"first_wave_l2_error\": 1.06,\n      "
+                        "\"peak_force_error_with_return\": null,\n      "
+                        "\"first_wave_l2_error_with_return\": null,"));
+        CHECK(has(json, "\"slab_load_status\": \"not run (needs: cushion.thickness)\""));
+        CHECK(has(json, "\"slab_load_status\": \"ok\""));
+        const std::string text = io::check_report(c, r, ReportFormat::Text, "9.9");
+        CHECK(has(text, "L2 with the returning wave"));
+        CHECK(has(text, "with the returning wave (the block force of the load on the slab), the "
+                        "recommended 96.0 m/s gives: peak error 12.5 %, L2 3.8 %"));
+        // The slab load invalid: its status says so, and no number is shown.
+        best.slab->valid = false;
+        best.return_compared = false;
+        const std::string invalid = io::check_report(c, r, ReportFormat::Json, "9.9");
+        CHECK(has(invalid, "\"slab_load_status\": \"invalid (the block reaches the slab)\""));
+        CHECK_FALSE(has(invalid, "0.0375"));
+        CHECK_FALSE(has(io::check_report(c, r, ReportFormat::Text, "9.9"),
+                        "with the returning wave (the block force"));
+        // The cross-validation table carries the same two columns.
+        io::NamedPrediction p{"other.toml", {}};
+        p.prediction.dem.runs.resize(3);
+        p.prediction.dem.peak_force = studies::seed_statistics({2.0e6, 2.2e6, 2.4e6});
+        p.prediction.model.first_wave_l2_error = 0.12;
+        p.prediction.model.slab = core::TransmissionResult{};
+        p.prediction.model.return_compared = true;
+        p.prediction.model.peak_force_error_with_return = -0.25;
+        p.prediction.model.first_wave_l2_error_with_return = 0.0625;
+        const std::string cv = io::check_report(c, r, ReportFormat::Json, "9.9", {p});
+        CHECK(has(cv, "\"first_wave_l2_error\": 0.12,\n      "
+                      "\"peak_force_error_with_return\": -0.25,\n      "
+                      "\"first_wave_l2_error_with_return\": 0.0625,"));
+    }
+
 } // TEST_SUITE

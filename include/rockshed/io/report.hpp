@@ -41,6 +41,10 @@ report::Record impact_results(const core::ImpactSummary& s, core::Dimension dim)
 std::optional<core::TransmissionResult> slab_load(const Case& c, const core::ImpactResult& r,
                                                   bool keep_waveform = true);
 
+/// The state of a load on the slab, as every report words it: "ok", "not run (needs:
+/// cushion.thickness)" (none: the model has no T) or "invalid (the block reaches the slab)".
+std::string slab_load_status(const std::optional<core::TransmissionResult>& slab);
+
 /// The results of the load on the slab, one field per quantity: peak_transmitted_force_N,
 /// time_to_peak_transmitted_s, transmitted_to_impact_ratio, load_spread_half_width_m
 /// (90 % of F_t), load_spread_half_width_50_m, slab_axis_pressure_Pa, second_wave_time_s,

@@ -38,9 +38,21 @@ struct CheckRun {
     double first_wave_l2_error = 0.0;
     double penetration_error = 0.0; ///< (S_model,end − S_DEM,max)/S_DEM,max [-]
     double runtime_s = 0.0;         ///< wall clock of the model run [s]
-    /// The load on the slab (core/transmitted_force) against the DEM's F_t over static,
-    /// when the scene has a thickness and the DEM a transmitted force.
+    /// The load on the slab (core::slab_load, the coupled run with the returning wave),
+    /// when the model has a thickness T (none without).
     std::optional<core::TransmissionResult> slab;
+    /// The coupled run's block force F_f (the first wave with the wave returning from
+    /// the slab) against the DEM over the same first-wave window as first_wave_l2_error;
+    /// when `slab` ran and is valid, else the two below are 0, not results.
+    bool return_compared = false;
+    /// (max F_f,coupled over [0, first-wave end] − DEM peak)/DEM peak [-]
+    double peak_force_error_with_return = 0.0;
+    /// ‖F_f,coupled − F_DEM‖₂ / ‖F_DEM‖₂ over the DEM's first wave (first_wave_l2_error's
+    /// samples; the coupled run's last value past its end) [-]
+    double first_wave_l2_error_with_return = 0.0;
+    /// The DEM's F_t compared (the slab load is valid and the DEM has an F_t over static);
+    /// else the F_t and second-wave errors below are 0, not results.
+    bool transmitted_compared = false;
     double transmitted_peak_error = 0.0; ///< (F_t,model − F_t,DEM)/F_t,DEM [-]
     /// ‖F_t,model − F_t,DEM‖₂ / ‖F_t,DEM‖₂ over the DEM's samples up to the model's run end [-]
     double transmitted_l2_error = 0.0;
@@ -63,8 +75,20 @@ double first_wave_end(const dem::DemRunResult& dem);
 double first_wave_l2_error(const core::ImpactResult& model, const std::vector<dem::DemSample>& dem,
                            double end);
 
+/// ‖F_f − F_DEM‖₂ / ‖F_DEM‖₂ of the coupled run's block force (core::sample_at on its
+/// waveform; its last value past its end) over the DEM samples in (0, end] [-]; 0 if the
+/// DEM force is zero there. The waveform must not be empty.
+double first_wave_l2_error(const std::vector<core::TransmissionSample>& coupled,
+                           const std::vector<dem::DemSample>& dem, double end);
+
+/// The largest block force F_f of the coupled run over [0, end] (its samples there and
+/// its value at `end`) [N | N/m]. The waveform must not be empty.
+double peak_block_force(const std::vector<core::TransmissionSample>& coupled, double end);
+
 /// The model run with Vσ = `wave_speed` on `model`, scored against the DEM free fall
-/// (its summary's peak, time to peak and largest penetration; L2 on its samples).
+/// (its summary's peak, time to peak and largest penetration; L2 on its samples), and,
+/// when the model has a thickness, its load on the slab (core::slab_load): its block
+/// force with the returning wave over the same window, its F_t against the DEM's.
 CheckRun check_run(CheckRunKind kind, double wave_speed, const core::ImpactModel& model,
                    const core::SolverSettings& solver, const dem::DemRunResult& dem,
                    double first_wave_end);
