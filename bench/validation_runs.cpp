@@ -357,8 +357,9 @@ int main(int argc, char** argv) {
             "predicting each scene's DEM (mean over {} seeds)\n\n| scene | v0 [m/s] | M [kg/m] | "
             "DEM peak mean ± sd [kN/m] | model peak [kN/m] | peak error [%] | first-wave L2 [%] "
             "| peak error with the returning wave [%] | L2 with the returning wave [%] "
-            "| time-to-peak error [ms] | DEM second wave "
-            "|\n|---|---|---|---|---|---|---|---|---|---|---|\n",
+            "| time-to-peak error [ms] | DEM first-wave end [ms] | DEM second wave "
+            "| model's second wave (with the returning wave) "
+            "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
             vs, dem::definition_keyword(cal.recommendation().definition), cal.seeds.size());
         std::vector<plot::Panel> panels;
         std::string wave = "scene,source,t_s,force_N\n";
@@ -370,21 +371,29 @@ int main(int argc, char** argv) {
                 return p.model.return_compared ? fmt::format(fmt::runtime(spec), 100.0 * fraction)
                                                : io::slab_load_status(p.model.slab);
             };
+            const auto& slab = p.model.slab;
+            const std::string model_second =
+                !p.model.return_compared  ? io::slab_load_status(slab)
+                : slab->second_wave_found ? fmt::format("{:.0f} kN/m at {:.1f} ms",
+                                                        u::to_kN(slab->second_wave_peak_force),
+                                                        u::to_ms(slab->second_wave_time))
+                                          : "none";
             md += fmt::format(
                 "| {} | {:.1f} | {:.0f} | {:.0f} ± {:.0f} | {:.0f} | {:+.1f} | {:.1f} | {} | {} | "
-                "{:+.2f} | {} |\n",
+                "{:+.2f} | {:.1f} | {} | {} |\n",
                 name, scenes[i].scene.velocity, scenes[i].model.mass,
                 u::to_kN(p.dem.peak_force.mean), u::to_kN(p.dem.peak_force.stddev),
                 u::to_kN(p.model.model.summary.peak_force), 100.0 * p.model.peak_force_error,
                 100.0 * p.model.first_wave_l2_error,
                 with_return(p.model.peak_force_error_with_return, "{:+.1f}"),
                 with_return(p.model.first_wave_l2_error_with_return, "{:.1f}"),
-                u::to_ms(p.model.time_to_peak_error),
+                u::to_ms(p.model.time_to_peak_error), u::to_ms(p.dem.mean_first_wave_end),
                 p.second_wave_seeds > 0
                     ? fmt::format("{:.0f} kN/m at {:.1f} ms ({}/{} seeds)",
                                   u::to_kN(p.second_wave_peak), u::to_ms(p.second_wave_time),
                                   p.second_wave_seeds, p.dem.runs.size())
-                    : "none");
+                    : "none",
+                model_second);
             if (i > 2)
                 continue; // Fig. 14: types 1–3
             plot::Panel panel{

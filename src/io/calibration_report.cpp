@@ -417,6 +417,7 @@ report::Table cross_validation_table(const CheckResult& r,
          quantity("first-wave L2", "%", "first_wave_l2_error", 1, report::percent),
          peak_error_with_return(), l2_with_return(),
          quantity("time-to-peak error", "ms", "time_to_peak_error_s", 2, u::to_ms),
+         quantity("DEM first-wave end", "ms", "dem_first_wave_end_s", 1, u::to_ms),
          text_column("second wave", "second_wave"),
          text_column("load on the slab", "slab_load_status")}};
     for (const NamedPrediction& n : against) {
@@ -427,7 +428,8 @@ report::Table cross_validation_table(const CheckResult& r,
                    Cell::number(m.peak_force_error), Cell::number(m.first_wave_l2_error),
                    if_present(m.return_compared, m.peak_force_error_with_return),
                    if_present(m.return_compared, m.first_wave_l2_error_with_return),
-                   Cell::number(m.time_to_peak_error), Cell::text(second_wave_note(p)),
+                   Cell::number(m.time_to_peak_error), Cell::number(p.dem.mean_first_wave_end),
+                   Cell::text(second_wave_note(p)),
                    Cell::text(slab_load_status(m.slab))});
     }
     return t;

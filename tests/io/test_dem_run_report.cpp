@@ -410,10 +410,13 @@ TEST_SUITE("io/dem_run_report") {
         p.prediction.model.return_compared = true;
         p.prediction.model.peak_force_error_with_return = -0.25;
         p.prediction.model.first_wave_l2_error_with_return = 0.0625;
+        p.prediction.dem.mean_first_wave_end = 0.0125;
         const std::string cv = io::check_report(c, r, ReportFormat::Json, "9.9", {p});
         CHECK(has(cv, "\"first_wave_l2_error\": 0.12,\n      "
                       "\"peak_force_error_with_return\": -0.25,\n      "
                       "\"first_wave_l2_error_with_return\": 0.0625,"));
+        CHECK(has(cv, "\"dem_first_wave_end_s\": 0.0125,"));
+        CHECK(has(io::check_report(c, r, ReportFormat::Text, "9.9", {p}), "DEM first-wave end"));
     }
 
 } // TEST_SUITE
