@@ -196,7 +196,8 @@ TEST_SUITE("studies/model_vs_dem") {
             if (s.block_force == peak)
                 t_peak = s.time;
         const double early = 0.5 * t_peak;
-        double early_peak = 0.0;
+        // the window's end is read between samples too (on the rise: above the last sample)
+        double early_peak = core::sample_at(w, early).block_force;
         for (const core::TransmissionSample& s : w)
             if (s.time <= early)
                 early_peak = std::max(early_peak, s.block_force);
