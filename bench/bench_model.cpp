@@ -108,7 +108,8 @@ int main(int argc, char** argv) {
     // and its peak error at the program's step (τ/60) against a step ten times finer.
     md += "\n## The load on the slab: transmitted force and second wave\n\n";
     md += fmt::format("Median of {} runs of `simulate_transmission` (no waveform kept) after the "
-                      "first wave (adaptive rtol 1e-10), with the calibrated constants; the error "
+                      "first wave (adaptive rtol 1e-10, summary only, as batch and the Monte Carlo "
+                      "run it), with the calibrated constants; the error "
                       "of the peak F_t and of its time at steps_per_travel = 24 (the program's) "
                       "and 15 (the Monte Carlo's) against 1200; steps as taken (the run without "
                       "a waveform stops once its results are settled).\n\n", repeat);
@@ -125,12 +126,14 @@ int main(int argc, char** argv) {
         fine.steps_per_travel = 1200.0;
         coarse.steps_per_travel = core::MonteCarloSettings{}.transmission_steps_per_travel;
         std::vector<double> us_first, us_slab;
+        core::SolverSettings summary_only; // adaptive rtol 1e-10, no samples kept
+        summary_only.keep_waveform = false;
         core::ImpactSummary s;
         core::TransmissionResult t;
         try {
             for (int r = 0; r < repeat; ++r) {
                 const auto t0 = std::chrono::steady_clock::now();
-                s = core::simulate_impact(c.model, {}).summary;
+                s = core::simulate_impact(c.model, summary_only).summary;
                 const auto t1 = std::chrono::steady_clock::now();
                 t = core::simulate_transmission(c.model, s, k, program);
                 const auto t2 = std::chrono::steady_clock::now();

@@ -134,6 +134,8 @@ class AdaptiveRun {
   private:
     void record(double t, const State& y, std::size_t seg) {
         (void)seg;
+        if (!set_.keep_waveform)
+            return; // the summary comes from wave_, not from the samples
         if (result_.waveform.size() >= max_waveform_samples) {
             if (set_.output_interval > 0.0)
                 require_sample_bound(static_cast<double>(max_waveform_samples) + 1.0,

@@ -173,16 +173,18 @@ ContactGeometry BlockProfile::at_segment(double penetration, std::size_t index, 
     return evaluate(s, base_[index], z, dim);
 }
 
-double BlockProfile::projected_area_on_segment(double penetration, std::size_t index, Dimension dim) const {
+double BlockProfile::radius_on_segment(double penetration, std::size_t index) const {
     const ProfileSegment& s = segments_[index];
     const double z = std::clamp(penetration, s.z_lo, s.z_hi);
-    double r = s.r_lo;
-    if (s.kind == ProfileSegment::Kind::Line) {
-        if (std::isfinite(s.z_hi)) r += (s.r_hi - s.r_lo) / (s.z_hi - s.z_lo) * (z - s.z_lo);
-    } else {
-        const double u = std::clamp(z - (s.centre_z - s.arc_radius), 0.0, s.arc_radius);
-        r = s.centre_r + std::sqrt(u * (2.0 * s.arc_radius - u)); // r_c + ρ sin φ
-    }
+    if (s.kind == ProfileSegment::Kind::Line)
+        return std::isfinite(s.z_hi) ? s.r_lo + (s.r_hi - s.r_lo) / (s.z_hi - s.z_lo) * (z - s.z_lo)
+                                     : s.r_lo;
+    const double u = std::clamp(z - (s.centre_z - s.arc_radius), 0.0, s.arc_radius);
+    return s.centre_r + std::sqrt(u * (2.0 * s.arc_radius - u)); // r_c + ρ sin φ
+}
+
+double BlockProfile::projected_area_on_segment(double penetration, std::size_t index, Dimension dim) const {
+    const double r = radius_on_segment(penetration, index);
     return dim == Dimension::Plane2D ? 2.0 * r : pi * r * r;
 }
 

@@ -223,6 +223,11 @@ ImpactResult simulate_impact(const ImpactModel& model, const SolverSettings& set
     for (const auto& w : r.waveform)
         if (!std::isfinite(w.force) || !std::isfinite(w.penetration) || !std::isfinite(w.velocity))
             throw ComputationError("the waveform contains a non-finite value; no result is given");
+    const ImpactSummary& s = r.summary; // without the samples: the summary's own figures
+    for (const double x : {s.peak_force, s.time_to_peak, s.penetration_at_peak, s.penetration_at_end,
+                           s.first_wave_duration, s.impulse})
+        if (!std::isfinite(x))
+            throw ComputationError("the summary contains a non-finite value; no result is given");
     return r;
 }
 

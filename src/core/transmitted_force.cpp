@@ -399,13 +399,20 @@ TransmissionResult simulate_transmission(const ImpactModel& model,
     // What the cushion offers the block at penetration S: Z = ρ Vσ A'(S), and the share φ
     // of the returning wave that meets its footprint (down and back: sd 2 T tan β), needed
     // only once a returning wave is there (Nu_raw > 0).
-    const BlockProfile& profile = model.block.profile; // A' only: no trigonometry
+    const BlockProfile& profile = model.block.profile; // r only: no trigonometry
+    const double inverse_return_sd = 1.0 / (2.0 * spread);
     const double inverse_mass = 1.0 / M;
-    const auto area_at = [&](double depth) {
-        return profile.projected_area_on_segment(depth, profile.segment_index(depth), dim);
+    struct Contact {
+        double impedance; // Z = ρ Vσ A' [N s/m | N s/m²]
+        double radius;    // r: the footprint's half-width (3D: radius) b [m]
     };
-    const auto share_at = [&](double area) {
-        return returning_share(footprint_half_width(area, dim), 2.0 * spread, dim);
+    const auto contact_at = [&](double depth) {
+        const double r = profile.radius_on_segment(depth, profile.segment_index(depth));
+        return Contact{c * (dim == Dimension::Plane2D ? 2.0 * r : pi * r * r), r};
+    };
+    const auto share_at = [&](double radius) { // returning_share(b, 2 T tan β, dim)
+        const double u = radius * inverse_return_sd;
+        return dim == Dimension::Plane2D ? strip_return_share(u) : disc_return_share(u);
     };
     // The second wave is the first reflection's return: searched from the first wave's peak
     // to 4τ after it (the round trip 2τ, and 2τ more for its spread and the pulse's length).
@@ -413,12 +420,12 @@ TransmissionResult simulate_transmission(const ImpactModel& model,
     for (std::size_t n = 0; n <= steps; ++n) {
         const double t = static_cast<double>(n) * dt;
         const double step = static_cast<double>(n);
-        const double area = area_at(S);
+        const Contact here = contact_at(S);
         const double Ft = 2.0 * amplitude * down.delayed(step); // rigid slab: stress doubled
         r.steps = static_cast<long>(n) + 1;
         const double Nu_raw = amplitude * up.delayed(step);
-        const double Nu = Nu_raw > 0.0 ? share_at(area) * Nu_raw : 0.0; // the returning wave
-        const double Ff = std::max(0.0, c * area * v + 2.0 * Nu);        // no tension at the block
+        const double Nu = Nu_raw > 0.0 ? share_at(here.radius) * Nu_raw : 0.0; // the returning wave
+        const double Ff = std::max(0.0, here.impedance * v + 2.0 * Nu); // no tension at the block
         const double Nd = std::max(0.0, Ff - Nu);
         down.push(Nd);
         up.push(0.5 * Ft);
@@ -437,13 +444,12 @@ TransmissionResult simulate_transmission(const ImpactModel& model,
         // The block: M dv/dt = M g − Z v − 2 N_u, exact over the step for Z and N_u held at
         // the step's midpoint (S + v dt/2, t + dt/2): second order in dt.
         const double v_old = v;
-        const double area_mid = area_at(S + 0.5 * v * dt);
-        const double Z_mid = c * area_mid;
-        if (Ff > 0.0 && Z_mid > 0.0) {
+        const Contact mid = contact_at(S + 0.5 * v * dt);
+        if (Ff > 0.0 && mid.impedance > 0.0) {
             const double Nu_mid_raw = amplitude * up.delayed(step + 0.5);
-            const double Nu_mid = Nu_mid_raw > 0.0 ? share_at(area_mid) * Nu_mid_raw : 0.0;
-            const double v_inf = (M * g - 2.0 * Nu_mid) / Z_mid;
-            v = v_inf + (v - v_inf) * std::exp(-Z_mid * dt * inverse_mass);
+            const double Nu_mid = Nu_mid_raw > 0.0 ? share_at(mid.radius) * Nu_mid_raw : 0.0;
+            const double v_inf = (M * g - 2.0 * Nu_mid) / mid.impedance;
+            v = v_inf + (v - v_inf) * std::exp(-mid.impedance * dt * inverse_mass);
         } else {
             v += g * dt;
         }

@@ -553,7 +553,9 @@ SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
     ImpactResult r;
     try {
         model = with_parameters(base, shape_i, values);
-        r = simulate_impact(model, solver);
+        SolverSettings summary_only = solver; // a sample is a summary
+        summary_only.keep_waveform = false;
+        r = simulate_impact(model, summary_only);
     } catch (const ParameterError& e) {
         throw ParameterError(e.key(), "Monte Carlo sample " + std::to_string(i) + " (" +
                                           describe(values) + "): " + e.what());

@@ -75,7 +75,9 @@ void run_batch(std::vector<BatchRow>& rows, unsigned jobs) {
         try {
             core::ShapeParameters shape = row.source->shape;
             const core::ImpactModel m = core::with_parameters(row.source->model, shape, row.varied);
-            row.summary = core::simulate_impact(m, row.source->solver).summary;
+            core::SolverSettings solver = row.source->solver;
+            solver.keep_waveform = false; // a row is a summary
+            row.summary = core::simulate_impact(m, solver).summary;
             // The case's input warnings first: every row of the case shows them.
             auto& w = row.summary->warnings;
             w.insert(w.begin(), row.source->input_warnings.begin(),

@@ -7,6 +7,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <vector>
 
 using namespace rockshed::core;
 using doctest::Approx;
@@ -45,6 +46,44 @@ TEST_SUITE("core/adaptive_integrator") {
         CHECK(r.waveform[1].time == Approx(1e-4));
         for (const auto& w : r.waveform)
             CHECK(w.velocity == Approx(velocity_without_gravity(m, w.penetration)).epsilon(1e-5));
+    }
+
+    TEST_CASE("without the waveform: the same summary, bit for bit, and no samples") {
+        // Shapes with curved parts, kinks, a flat wall crossed in closed form, a user polyline;
+        // 2D and 3D; with and without gravity; the end criterion's two forms.
+        const std::vector<BlockProfile> profiles = {
+            BlockProfile::capped_cylinder(1.0, 0.8, 0.175), BlockProfile::flat(1.0, 0.025),
+            BlockProfile::flat(1.0), BlockProfile::polyline({{0.2, 0.0}, {0.2, 0.05}, {0.5, 0.1}})};
+        int compared = 0;
+        for (const BlockProfile& profile : profiles)
+            for (const Dimension dim : {Dimension::Plane2D, Dimension::Axisymmetric3D})
+                for (const bool gravity : {false, true})
+                    for (const EndCriterion end : {EndCriterion::Force, EndCriterion::Velocity}) {
+                        ImpactModel m = paper_scene(profile, gravity);
+                        m.block.dimension = dim;
+                        SolverSettings full = adaptive(), summary = adaptive();
+                        full.end_criterion = summary.end_criterion = end;
+                        summary.keep_waveform = false;
+                        const ImpactResult a = simulate_impact(m, full);
+                        const ImpactResult b = simulate_impact(m, summary);
+                        CAPTURE(compared);
+                        CHECK(b.waveform.empty());
+                        CHECK_FALSE(a.waveform.empty());
+                        const ImpactSummary &x = a.summary, &y = b.summary;
+                        CHECK(y.peak_force == x.peak_force);
+                        CHECK(y.time_to_peak == x.time_to_peak);
+                        CHECK(y.penetration_at_peak == x.penetration_at_peak);
+                        CHECK(y.projected_area_at_peak == x.projected_area_at_peak);
+                        CHECK(y.first_wave_duration == x.first_wave_duration);
+                        CHECK(y.impulse == x.impulse);
+                        CHECK(y.penetration_at_end == x.penetration_at_end);
+                        CHECK(y.velocity_at_end == x.velocity_at_end);
+                        CHECK(y.steps == x.steps);
+                        CHECK(y.warnings == x.warnings);
+                        CHECK(y.notes == x.notes);
+                        ++compared;
+                    }
+        CHECK(compared == 32);
     }
 
 } // TEST_SUITE

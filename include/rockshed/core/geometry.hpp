@@ -85,6 +85,8 @@ public:
 
     /// A' only (no trigonometry): the integrator's right-hand side.
     double projected_area_on_segment(double penetration, std::size_t index, Dimension dim) const;
+    /// The contact's radius r (2D: half-width) there, A' = 2r (2D) or πr² (3D) [m].
+    double radius_on_segment(double penetration, std::size_t index) const;
 
     /// Index of the segment containing S (the last one for S above the profile).
     std::size_t segment_index(double penetration) const;

@@ -64,6 +64,10 @@ struct SolverSettings {
                                  ///<     of its peak (after the peak), non-dimensional
     EndCriterion end_criterion = EndCriterion::Force; ///< what end_fraction applies to
     double output_interval = 0.0; ///< [s] waveform sampling; 0 = every step
+    /// Adaptive: keep the waveform's samples. Off, the run gives its summary only (the
+    /// same, bit for bit: tests), without a sample's geometry per step (batch, Monte
+    /// Carlo). The paper scheme always keeps them.
+    bool keep_waveform = true;
 };
 
 /// The most waveform samples a run may keep: 2 million. From memory and time: a sample
