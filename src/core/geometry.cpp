@@ -72,6 +72,28 @@ ArcPoint arc_point(const ProfileSegment& s, double z) {
     return {sin_phi, cos_phi, std::atan2(sin_phi, cos_phi)};
 }
 
+/// A' and dA'/dS at z on segment s (z within its range), without trigonometry: the
+/// integrator's dF/dt (seed paper Sect. 5.1) and evaluate() share it.
+AreaSlope area_and_slope(const ProfileSegment& s, double z, Dimension dim) {
+    const bool plane = dim == Dimension::Plane2D;
+    if (s.kind == ProfileSegment::Kind::Line) {
+        const double m = std::isfinite(s.z_hi) ? (s.r_hi - s.r_lo) / (s.z_hi - s.z_lo) : 0.0; // dr/dz
+        const double r = s.r_lo + m * (z - s.z_lo);
+        return plane ? AreaSlope{2.0 * r, 2.0 * m} : AreaSlope{pi * r * r, 2.0 * pi * r * m};
+    }
+    // Arc: r = r_c + ρ sin φ, dr/dz = cot φ, with sin φ and cos φ from the height alone.
+    const double rho = s.arc_radius, rc = s.centre_r;
+    const double u = std::clamp(z - (s.centre_z - rho), 0.0, rho);
+    const double sin_phi = std::sqrt(u * (2.0 * rho - u)) / rho;
+    const double cos_phi = (rho - u) / rho;
+    const double r = rc + rho * sin_phi;
+    const double cot = sin_phi > 0.0 ? cos_phi / sin_phi : inf;
+    if (plane)
+        return {2.0 * r, 2.0 * cot};
+    // dA'/dS = 2π r cot φ; at the apex of a cap (r_c = 0) that is 2πρ cos φ → 2πρ.
+    return {pi * r * r, rc == 0.0 ? 2.0 * pi * rho * cos_phi : 2.0 * pi * r * cot};
+}
+
 } // namespace
 
 BlockProfile::BlockProfile(std::vector<ProfileSegment> segments) : segments_(std::move(segments)) {
@@ -104,22 +126,21 @@ ContactGeometry BlockProfile::evaluate(const ProfileSegment& s, const Accumulate
     g.contact_area = plane ? base.contact_area_2d : base.contact_area_3d;
     g.displaced_volume = plane ? base.displaced_2d : base.displaced_3d;
     z = std::max(z, s.z_lo);
+    const AreaSlope a = area_and_slope(s, z, dim);
+    g.projected_area = a.area;
+    g.projected_area_slope = a.slope;
     if (s.kind == ProfileSegment::Kind::Line) {
         const double t = z - s.z_lo;
         const double m = std::isfinite(s.z_hi) ? (s.r_hi - s.r_lo) / (s.z_hi - s.z_lo) : 0.0; // dr/dz
         const double r = s.r_lo + m * t;
         const double slant = t * std::sqrt(1.0 + m * m);
         g.contact_angle = std::atan2(1.0, m); // tan θ = dz/dr (Fig. 11); 90° on a wall
-        if (plane) {
-            g.projected_area = 2.0 * r;                          // A' = 2r per metre
+        if (plane) { // A' = 2r per metre
             g.contact_area += 2.0 * slant;                       // both flanks
             g.displaced_volume += (s.r_lo + r) * t;              // ∫ 2r dz, r linear
-            g.projected_area_slope = 2.0 * m;
-        } else {
-            g.projected_area = pi * r * r;                       // A' = π r²
+        } else { // A' = π r²
             g.contact_area += pi * (s.r_lo + r) * slant;         // frustum lateral area
             g.displaced_volume += pi * t * (s.r_lo * s.r_lo + s.r_lo * r + r * r) / 3.0; // frustum
-            g.projected_area_slope = 2.0 * pi * r * m;
         }
         return g;
     }
@@ -131,22 +152,15 @@ ContactGeometry BlockProfile::evaluate(const ProfileSegment& s, const Accumulate
     const double dphi = p.phi - s.phi_lo;
     const double dcos = cos_lo - p.cos_phi;                          // cos φ_lo − cos φ
     const double dhalf = 0.5 * dphi - 0.25 * (2.0 * p.sin_phi * p.cos_phi - 2.0 * sin_lo * cos_lo); // ∫ sin² φ dφ
-    const double r = rc + rho * p.sin_phi;
-    const double cot = p.sin_phi > 0.0 ? p.cos_phi / p.sin_phi : inf; // dr/dz = cot φ
     g.contact_angle = p.phi;                                         // θ = φ on the arc
     if (plane) {
-        g.projected_area = 2.0 * r;
         g.contact_area += 2.0 * rho * dphi;                          // two arcs of length ρ Δφ
         g.displaced_volume += 2.0 * rho * (rc * dcos + rho * dhalf); // ∫ 2 r ρ sin φ dφ
-        g.projected_area_slope = 2.0 * cot;
     } else {
-        g.projected_area = pi * r * r;
         g.contact_area += 2.0 * pi * rho * (rc * dphi + rho * dcos); // ∫ 2π r ρ dφ
         const double cube = (-p.cos_phi + p.cos_phi * p.cos_phi * p.cos_phi / 3.0) -
                             (-cos_lo + cos_lo * cos_lo * cos_lo / 3.0); // ∫ sin³ φ dφ
         g.displaced_volume += pi * rho * (rc * rc * dcos + 2.0 * rc * rho * dhalf + rho * rho * cube);
-        // dA'/dS = 2π r cot φ; at the apex of a cap (r_c = 0) that is 2πρ cos φ → 2πρ.
-        g.projected_area_slope = rc == 0.0 ? 2.0 * pi * rho * p.cos_phi : 2.0 * pi * r * cot;
     }
     return g;
 }
@@ -181,6 +195,12 @@ double BlockProfile::radius_on_segment(double penetration, std::size_t index) co
                                      : s.r_lo;
     const double u = std::clamp(z - (s.centre_z - s.arc_radius), 0.0, s.arc_radius);
     return s.centre_r + std::sqrt(u * (2.0 * s.arc_radius - u)); // r_c + ρ sin φ
+}
+
+AreaSlope BlockProfile::projected_area_and_slope_on_segment(double penetration, std::size_t index,
+                                                            Dimension dim) const {
+    const ProfileSegment& s = segments_[index];
+    return area_and_slope(s, std::clamp(penetration, s.z_lo, s.z_hi), dim);
 }
 
 double BlockProfile::projected_area_on_segment(double penetration, std::size_t index, Dimension dim) const {

@@ -60,11 +60,11 @@ class Equations {
     }
     /// dF/dt = ρ Vσ (A' dv/dt + v² dA'/dS), on one segment.
     double force_rate(const State& y, std::size_t seg) const {
-        const ContactGeometry cg =
-            model_.block.profile.at_segment(y.S, seg, model_.block.dimension);
-        const double accel = g_ - c_ * y.v * cg.projected_area / model_.mass;
-        const double geometric = y.v == 0.0 ? 0.0 : y.v * y.v * cg.projected_area_slope;
-        return c_ * (cg.projected_area * accel + geometric);
+        const AreaSlope a =
+            model_.block.profile.projected_area_and_slope_on_segment(y.S, seg, model_.block.dimension);
+        const double accel = g_ - c_ * y.v * a.area / model_.mass;
+        const double geometric = y.v == 0.0 ? 0.0 : y.v * y.v * a.slope;
+        return c_ * (a.area * accel + geometric);
     }
     double c() const { return c_; }
     double g() const { return g_; }

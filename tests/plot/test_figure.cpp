@@ -4,7 +4,12 @@
 
 #include <cmath>
 #include <filesystem>
+#include <cstdlib>
 #include <limits>
+#include <optional>
+#include <string>
+
+#include <stdlib.h>
 
 using namespace rockshed::plot;
 namespace fs = std::filesystem;
@@ -30,11 +35,41 @@ int plot_folders() {
     return n;
 }
 
+/// TMPDIR set to a folder of this test's own while it lives (other tests that render at
+/// the same time, in other processes, keep their temporaries out of the count).
+class PrivateTemporaryDirectory {
+  public:
+    PrivateTemporaryDirectory() {
+        std::string pattern = (fs::temp_directory_path() / "rockshed-test-tmp-XXXXXX").string();
+        REQUIRE(::mkdtemp(pattern.data()) != nullptr);
+        path_ = pattern;
+        if (const char* old = std::getenv("TMPDIR"))
+            old_ = old;
+        ::setenv("TMPDIR", path_.c_str(), 1);
+    }
+    ~PrivateTemporaryDirectory() {
+        if (old_)
+            ::setenv("TMPDIR", old_->c_str(), 1);
+        else
+            ::unsetenv("TMPDIR");
+        std::error_code ec;
+        fs::remove_all(path_, ec);
+    }
+    PrivateTemporaryDirectory(const PrivateTemporaryDirectory&) = delete;
+    PrivateTemporaryDirectory& operator=(const PrivateTemporaryDirectory&) = delete;
+
+  private:
+    std::string path_;
+    std::optional<std::string> old_;
+};
+
 } // namespace
 
 TEST_SUITE("plot/figure") {
 
     TEST_CASE("SVG, PNG and PDF are rendered to bytes, no temporary is left") {
+        const PrivateTemporaryDirectory private_tmp;
+        REQUIRE(plot_folders() == 0);
         const int before = plot_folders();
         const std::string svg = render(sample_figure(), Format::Svg);
         CHECK(svg.find("<svg") != std::string::npos);

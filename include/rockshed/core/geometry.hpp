@@ -33,6 +33,12 @@ struct ContactGeometry {
     double projected_area_slope = 0.0; ///< dA'/dS [m (3D) or 1 (2D)], right derivative
 };
 
+/// A' and its slope dA'/dS at one penetration.
+struct AreaSlope {
+    double area = 0.0;  ///< A' [m² (3D) or m (2D)]
+    double slope = 0.0; ///< dA'/dS [m (3D) or 1 (2D)]
+};
+
 /// One point of a user profile: radius (half-width in 2D) at a height above the
 /// lowest point of the block.
 /// The bounds of a block's outline (README "What happens on bad input"). Size: 100 m of
@@ -85,6 +91,9 @@ public:
 
     /// A' only (no trigonometry): the integrator's right-hand side.
     double projected_area_on_segment(double penetration, std::size_t index, Dimension dim) const;
+    /// A' and dA'/dS only (no trigonometry), the same numbers as at_segment: dF/dt.
+    AreaSlope projected_area_and_slope_on_segment(double penetration, std::size_t index,
+                                                  Dimension dim) const;
     /// The contact's radius r (2D: half-width) there, A' = 2r (2D) or πr² (3D) [m].
     double radius_on_segment(double penetration, std::size_t index) const;
 
