@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <vector>
 
 using namespace rockshed::core;
 using rockshed::ParameterError;
@@ -195,6 +196,30 @@ TEST_CASE("the shape table names every shape with its keys") {
         CHECK(!e.source.empty());
         CHECK(&shape_entry(e.kind) == &e);
     }
+}
+
+TEST_CASE("A' and dA'/dS without trigonometry: the same numbers as at_segment, and the radius") {
+    const std::vector<BlockProfile> profiles = {
+        BlockProfile::capped_cylinder(1.0, 0.8, 0.175), BlockProfile::hemisphere(1.0),
+        BlockProfile::flat(1.0, 0.025), BlockProfile::cone(1.0, 2.0),
+        BlockProfile::polyline({{0.2, 0.0}, {0.2, 0.05}, {0.5, 0.1}})};
+    int compared = 0;
+    for (const BlockProfile& p : profiles)
+        for (const Dimension dim : {Dimension::Plane2D, Dimension::Axisymmetric3D})
+            for (int k = 0; k <= 200; ++k) {
+                const double S = 0.6 * k / 200.0;
+                const std::size_t seg = p.segment_index(S);
+                const ContactGeometry g = p.at_segment(S, seg, dim);
+                const AreaSlope a = p.projected_area_and_slope_on_segment(S, seg, dim);
+                CAPTURE(S);
+                CHECK(a.area == g.projected_area);
+                CHECK(a.slope == g.projected_area_slope);
+                const double r = p.radius_on_segment(S, seg);
+                CHECK((dim == Dimension::Plane2D ? 2.0 * r : pi * r * r) ==
+                      Approx(g.projected_area).epsilon(1e-13));
+                ++compared;
+            }
+    CHECK(compared == 2010);
 }
 
 } // TEST_SUITE
