@@ -110,10 +110,12 @@ int main(int argc, char** argv) {
     md += fmt::format("Median of {} runs of `simulate_transmission` (no waveform kept) after the "
                       "first wave (adaptive rtol 1e-10, summary only, as batch and the Monte Carlo "
                       "run it), with the calibrated constants; the error "
-                      "of the peak F_t and of its time at steps_per_travel = 24 (the program's) "
-                      "and 15 (the Monte Carlo's) against 1200; steps as taken (the run without "
-                      "a waveform stops once its results are settled).\n\n", repeat);
-    md += "| case | first wave µs | F_t µs (24) | total µs | steps | F_t peak err (24) | t(F_t) err (24) | F_t peak err (15) |\n";
+                      "of the peak F_t and of its time at steps_per_travel = {} (the program's) "
+                      "and {} (the Monte Carlo's) against 1200; steps as taken (the run without "
+                      "a waveform stops once its results are settled).\n\n",
+                      repeat, core::TransmissionSettings{}.steps_per_travel,
+                      core::MonteCarloSettings{}.transmission_steps_per_travel);
+    md += "| case | first wave µs | F_t µs | total µs | steps | F_t peak err | t(F_t) err | F_t peak err (Monte Carlo's N) |\n";
     md += "|---|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& path : cases) {
         const io::Case c = io::read_case_file(path);

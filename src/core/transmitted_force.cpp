@@ -178,6 +178,18 @@ class TravelKernel {
     std::vector<double> history_;
 };
 
+/// q(x) = (1 − e^{−x})/x: for x ≤ 0.1 (the step keeps x = Z dt/M ≤ dt/τ_b ≤ 1/20) its
+/// Taylor series Σ (−x)^k/(k+1)! to k = 8, truncated below 3e-16 relative; else exactly.
+double relaxation_weight(double x) {
+    if (!(x <= 0.1))
+        return -std::expm1(-x) / x;
+    double q = 1.0 / 362880.0; // 1/9!
+    for (const double inverse_factorial : {1.0 / 40320.0, 1.0 / 5040.0, 1.0 / 720.0, 1.0 / 120.0,
+                                           1.0 / 24.0, 1.0 / 6.0, 1.0 / 2.0, 1.0})
+        q = inverse_factorial - x * q; // Horner in −x
+    return q;
+}
+
 void check_range(const char* key, double v, double lo, double hi, const char* what) {
     if (!(v > lo && v < hi))
         throw ParameterError(key, std::string("transmission constant ") + key + " (" + what +
@@ -448,8 +460,11 @@ TransmissionResult simulate_transmission(const ImpactModel& model,
         if (Ff > 0.0 && mid.impedance > 0.0) {
             const double Nu_mid_raw = amplitude * up.delayed(step + 0.5);
             const double Nu_mid = Nu_mid_raw > 0.0 ? share_at(mid.radius) * Nu_mid_raw : 0.0;
-            const double v_inf = (M * g - 2.0 * Nu_mid) / mid.impedance;
-            v = v_inf + (v - v_inf) * std::exp(-mid.impedance * dt * inverse_mass);
+            // v relaxes to (M g − 2 N_u)/Z: v' = v e^{−x} + (g − 2 N_u/M) dt q, x = Z dt/M,
+            // q = (1 − e^{−x})/x, e^{−x} = 1 − x q.
+            const double x = mid.impedance * dt * inverse_mass;
+            const double q = relaxation_weight(x);
+            v = v * (1.0 - x * q) + (g - 2.0 * Nu_mid * inverse_mass) * dt * q;
         } else {
             v += g * dt;
         }

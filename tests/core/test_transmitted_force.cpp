@@ -228,7 +228,7 @@ TEST_SUITE("core/transmitted_force") {
 
     TEST_CASE("the program's step: peak F_t and the second wave close to a 50 times finer step") {
         // The coupled run is second order (first-order hold in the lags, midpoint block
-        // step); at N = 24 (the program) and 15 (Monte Carlo) the peak of F_t stays within
+        // step); at N = 20 (the program) and 15 (Monte Carlo) the peak of F_t stays within
         // 1 % of N = 1200 on every scene of the grid, the second wave's time within 1.5 %.
         const core::TransmissionConstants k = core::calibrated_transmission_constants();
         double worst_program = 0.0, worst_monte_carlo = 0.0, worst_second = 0.0;
@@ -248,7 +248,7 @@ TEST_SUITE("core/transmitted_force") {
             if (a.second_wave_found && ref.second_wave_found)
                 worst_second = std::max(worst_second, rel(a.second_wave_time, ref.second_wave_time));
         });
-        CHECK(core::TransmissionSettings{}.steps_per_travel == 24.0);
+        CHECK(core::TransmissionSettings{}.steps_per_travel == 20.0);
         CHECK(worst_program < 0.01);
         CHECK(worst_monte_carlo < 0.01);
         CHECK(worst_second < 0.015);

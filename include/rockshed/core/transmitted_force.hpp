@@ -48,7 +48,7 @@ struct TransmissionValidity {
 TransmissionValidity transmission_validity();
 
 struct TransmissionSettings {
-    double steps_per_travel = 24.0; ///< N: step ≤ τ/N, ≤ 15 θ/N and ≤ τ_b/20 [-], ≥ 10 (bench/results/model.md)
+    double steps_per_travel = 20.0; ///< N: step ≤ τ/N, ≤ 15 θ/N and ≤ τ_b/20 [-], ≥ 10 (bench/results/model.md)
     double round_trips_after_first_wave = 2.0; ///< run on for this many 2τ after it [-]
     long max_steps = 2'000'000;     ///< bound on the steps (a longer run is refused)
     /// Store the samples. Without them the run stops once nothing it reports can change:

@@ -127,8 +127,8 @@ struct MonteCarloSettings {
     bool keep_samples = false; ///< return every sample's outputs (tests, CSV dumps)
     /// The load on the slab of every sample when the case gives T (docs/model.md), with
     /// `transmission_steps_per_travel` steps per travel time: 15 keeps 1e6 samples within
-    /// 10 s on 2 cores, with the peak F_t within 0.8 % of a step 80 times finer on the
-    /// 95 scenes of tests/core (bench/results/model.md); the single run uses 24.
+    /// 10 s on 2 cores, with the peak F_t within 0.7 % of a step 80 times finer on the
+    /// 95 scenes of tests/core (bench/results/model.md); the single run uses 20.
     bool transmitted_force = true;
     double transmission_steps_per_travel = 15.0;
 };
