@@ -13,6 +13,7 @@
 // NAME -->") by the same tables. --plan prints the scene table with the model's Π and
 // runs no DEM.
 #include "rockshed/studies/slab_study.hpp"
+#include "rockshed/core/transmitted_force.hpp"
 #include "rockshed/core/units.hpp"
 #include "rockshed/io/dem_case.hpp"
 #include "rockshed/io/output_file.hpp"
@@ -31,6 +32,7 @@
 #include <exception>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -47,17 +49,29 @@ namespace {
 
 // --- the transmitted-force model's place -------------------------------------------
 
-/// The predictions of a transmitted-force model for one scene, as extra columns of
-/// scenes.csv (after the DEM's): return {key in SI with its unit suffix, value} pairs,
-/// e.g. {"model_peak_transmitted_N", F_t}, {"model_second_wave_time_s", t}, the same keys
-/// for every scene. Called once per scene after its DEM run, with the scene's model and
-/// DEM case (c.model, c.envelope) and its results (r.model: the first wave and Π; r.dem:
-/// the DEM's read-outs).
-std::vector<studies::SlabColumn>
-transmitted_force_model_columns(const studies::SceneCase& c, const studies::SlabSceneResult& r) {
-    (void)c;
-    (void)r;
-    return {};
+/// The transmitted-force model's predictions for one scene, as the last columns of
+/// scenes.csv (after the DEM's): the program's model (core::slab_load, the calibrated
+/// constants) on the scene's model block (the envelope of its discs, the study's density),
+/// as `bench/slab_model_fit` runs it. The same keys on every scene: a quantity the model
+/// has not (no second wave, a block reaching the slab) is 0 with its flag 0.
+std::vector<studies::SlabColumn> transmitted_force_model_columns(const studies::SceneCase& c,
+                                                                 double density) {
+    const core::ImpactModel m = studies::model_on_dem_scene(c, density);
+    core::SolverSettings solver = c.solver;
+    solver.keep_waveform = false;
+    const core::ImpactSummary first_wave = core::simulate_impact(m, solver).summary;
+    core::TransmissionSettings summary;
+    summary.keep_waveform = false;
+    const std::optional<core::TransmissionResult> t = core::slab_load(m, first_wave, summary);
+    const bool valid = t && t->valid;
+    const bool second = valid && t->second_wave_found;
+    return {{"model_slab_load_valid", valid ? 1.0 : 0.0},
+            {"model_peak_transmitted_N", valid ? t->peak_transmitted_force : 0.0},
+            {"model_time_to_peak_transmitted_s", valid ? t->time_to_peak_transmitted : 0.0},
+            {"model_load_spread_half_width_90_m", valid ? t->spread.half_width_90 : 0.0},
+            {"model_second_wave_found", second ? 1.0 : 0.0},
+            {"model_second_wave_time_s", second ? t->second_wave_time : 0.0},
+            {"model_second_wave_peak_N", second ? t->second_wave_peak_force : 0.0}};
 }
 
 // --- formatting ----------------------------------------------------------------------
@@ -560,7 +574,10 @@ int run(const Options& opt) {
                    scenes.size(), scenes[i].id, stage);
     };
     const studies::SlabStudyResult study = studies::run_slab_study(
-        scenes, settings, packings, opt.jobs, progress, transmitted_force_model_columns);
+        scenes, settings, packings, opt.jobs, progress,
+        [&settings](const studies::SceneCase& c, const studies::SlabSceneResult&) {
+            return transmitted_force_model_columns(c, settings.density);
+        });
 
     const std::string scene_md = scene_table_md(study), seed_md = seed_table_md(study),
                       packing_md = packings_md(timing.packings);
