@@ -451,7 +451,7 @@ TransmissionResult simulate_transmission(const ImpactModel& model,
                    t > std::max(r.time_to_peak_transmitted, first_wave.time_to_peak) +
                            2.0 * r.travel_time &&
                    (settings.peak_only || t > second_wave_end)) {
-                    break; // nothing reported changes after this (tests: the same as the full run)
+            break; // nothing reported changes after this (tests: the same as the full run)
         }
         // The block: M dv/dt = M g − Z v − 2 N_u, exact over the step for Z and N_u held at
         // the step's midpoint (S + v dt/2, t + dt/2): second order in dt.
