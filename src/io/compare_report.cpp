@@ -294,9 +294,16 @@ report::Table methods_table(const CompareReport& r) {
          text_column("inputs", "inputs", show::csv),
          text_column("inputs", "inputs", show::human | show::json),
          text_column("needs", "needs", show::json),
-         text_column("notes", "notes", show::all & ~show::csv)},
+         text_column("notes", "notes", show::all & ~show::csv),
+         // A spreadsheet keeps what the report's lists say: the method's notes and
+         // warnings, and the case's warnings (the same on every row).
+         text_column("notes", "notes", show::csv), text_column("case_warnings", "case_warnings", show::csv)},
         {},
         report::StatusColumn{"status", "status", "status_reason", ""}};
+    std::vector<std::string> case_warnings = r.warnings;
+    for (std::string& w : penetration_warnings(r))
+        case_warnings.push_back(std::move(w));
+    const std::string case_warnings_text = fmt::format("{}", fmt::join(case_warnings, "; "));
     for (const auto& row : r.rows) {
         std::vector<std::string> inputs;
         for (const auto& q : row.inputs)
@@ -315,7 +322,9 @@ report::Table methods_table(const CompareReport& r) {
                    Cell::text(fmt::format("{}", fmt::join(inputs, "; "))),
                    Cell::nested(inputs_table(row)),
                    Cell::nested(report::List{"", "", row.needs, show::json}),
-                   Cell::nested(report::List{"", "", row.notes, show::all})},
+                   Cell::nested(report::List{"", "", row.notes, show::all}),
+                   Cell::text(fmt::format("{}", fmt::join(row.notes, "; "))),
+                   Cell::text(case_warnings_text)},
                   status);
     }
     return t;

@@ -140,14 +140,16 @@ TEST_SUITE("io/compare_report") {
         const std::string csv = format_compare_report(r, ReportFormat::Csv);
         CHECK(csv.rfind("method,gives,keyword,evaluated,peak_force_N,peak_force_N_per_m,penetration_m,"
                         "confidence,needs,"
-                        "inputs,status,status_reason\n",
+                        "inputs,notes,case_warnings,status,status_reason\n",
                         0) == 0);
         CHECK(has(csv, "\nJapan Road Association "
                        "manual,force on the block,japan-manual,true,368300,,,checked,,λ=1000000 Pa ([codes] "
-                       "lame_constant),ok,\n"));
+                       "lame_constant),,,ok,\n"));
         CHECK(has(
             csv, "\nGeneral Hertz contact,force on the block,hertz,false,,,,checked,E* ([codes] "
-                 "contact_modulus),,not run,needs: E* ([codes] contact_modulus)\n"));
+                 "contact_modulus),,,,not run,needs: E* ([codes] contact_modulus)\n"));
+        // the method's notes in their own column (the other formats list them)
+        CHECK(has(csv, ",m=2000 kg ([block] mass),first wave only,,ok,\n"));
         const std::string json = format_compare_report(r, ReportFormat::Json);
         for (const char* part :
              {"\"case_file\": \"c.toml\"", "\"dimension\": \"3d\"", "\"methods\": [",
@@ -155,6 +157,24 @@ TEST_SUITE("io/compare_report") {
             CHECK_MESSAGE(has(json, part), part);
         for (const auto& e : report_format_table())
             CHECK(has(format_compare_report(r, e.format), "checked"));
+    }
+
+    TEST_CASE("CSV: the case's warnings on every row, beside each method's notes") {
+        CompareReport r = test::compare_3d();
+        r.warnings = {"density 900 kg/m³ is implausibly low", "a weak fit"};
+        const std::string csv = format_compare_report(r, ReportFormat::Csv);
+        std::size_t rows = 0, with_warnings = 0;
+        for (std::size_t at = csv.find('\n'); at != std::string::npos && at + 1 < csv.size();
+             at = csv.find('\n', at + 1)) {
+            const std::string line = csv.substr(at + 1, csv.find('\n', at + 1) - at - 1);
+            ++rows;
+            with_warnings += has(line, ",density 900 kg/m³ is implausibly low; a weak fit,") ? 1 : 0;
+        }
+        CHECK(rows == r.rows.size());
+        CHECK(with_warnings == rows);
+        // the human formats keep them in the warnings list, not in a column
+        CHECK_FALSE(has(format_compare_report(r, ReportFormat::Text), "low; a weak fit"));
+        CHECK(has(format_compare_report(r, ReportFormat::Text), "a weak fit"));
     }
 
     TEST_CASE("non-finite numbers never reach a compare report") {
