@@ -311,17 +311,19 @@ report::Document impact_document(const Case& c, const core::ImpactResult& r,
     doc.add(std::move(inputs));
     doc.add(impact_results(s, dim));
     doc.add(slab_results(slab, dim));
+    std::vector<std::string> warnings = case_and_run_warnings(c, s), notes = s.notes;
+    if (slab)
+        warnings.insert(warnings.end(), slab->warnings.begin(), slab->warnings.end());
     report::Record tail{"", {}, show::machine};
     tail.add(text_column("", "steps"), Cell::integer(static_cast<long long>(s.steps)))
         .add(text_column("", "rejected_steps", show::json),
              Cell::integer(static_cast<long long>(s.rejected_steps)))
         .add(text_column("", "first_wave_complete"), Cell::flag(s.first_wave_complete))
+        // the CSV row carries the warnings' text (the other formats list them)
         .add(text_column("", "warnings", show::csv),
-             Cell::integer(static_cast<long long>(c.warnings.size() + s.warnings.size())));
+             Cell::text(fmt::format("{}", fmt::join(warnings, "; "))));
     doc.add(tail);
-    std::vector<std::string> warnings = case_and_run_warnings(c, s), notes = s.notes;
     if (slab) {
-        warnings.insert(warnings.end(), slab->warnings.begin(), slab->warnings.end());
         if (slab->valid && !slab->second_wave_found)
             notes.push_back("second wave on the block: none rises by 10 % of the peak after the "
                             "first trough (the DEM's rule, docs/dem.md)");

@@ -55,10 +55,13 @@ foreach(cmd "impact" "compare")
       PASS_REGULAR_EXPRESSION "${_slip}.*did you mean \\\\?\"1000 kN/m2\\\\?\".*radians\\? \\\\?\"0\\.61 rad\\\\?\" is 34\\.95 deg")
   endforeach()
 endforeach()
-add_test(NAME "cli: impact -f csv counts the plausibility warnings"
-         COMMAND rockshed impact ${INPUTS_OUT}/slips.toml -f csv)
-set_tests_properties("cli: impact -f csv counts the plausibility warnings" PROPERTIES
-  PASS_REGULAR_EXPRESSION "warnings\n.*,3\n$")
+# CSV: the warnings' text in the row (quotes doubled), the three slips in it.
+foreach(cmd "impact" "compare")
+  add_test(NAME "cli: ${cmd} -f csv carries the plausibility warnings' text"
+           COMMAND rockshed ${cmd} ${INPUTS_OUT}/slips.toml -f csv)
+  set_tests_properties("cli: ${cmd} -f csv carries the plausibility warnings' text" PROPERTIES
+    PASS_REGULAR_EXPRESSION "warnings.*\n.*mass 5 kg is unusually small.*1000 kN/m2.*0\\.61 rad")
+endforeach()
 add_test(NAME "cli: batch rows carry the case's plausibility warnings"
          COMMAND rockshed batch ${INPUTS_OUT}/slips.toml -f json)
 set_tests_properties("cli: batch rows carry the case's plausibility warnings" PROPERTIES

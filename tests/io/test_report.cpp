@@ -27,6 +27,24 @@ std::vector<std::string> split(const std::string& s, char sep) {
     return out;
 }
 
+/// The fields of one CSV row (RFC 4180: quoted fields, doubled quotes, empty last field).
+std::vector<std::string> csv_fields(const std::string& line) {
+    std::vector<std::string> out(1);
+    bool quoted = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+        const char ch = line[i];
+        if (quoted && ch == '"' && i + 1 < line.size() && line[i + 1] == '"')
+            out.back() += '"', ++i;
+        else if (ch == '"')
+            quoted = !quoted;
+        else if (ch == ',' && !quoted)
+            out.emplace_back();
+        else
+            out.back() += ch;
+    }
+    return out;
+}
+
 std::string report(const io::Case& c, const core::ImpactResult& r, io::ReportFormat f) {
     return io::impact_report(c, r, f, "9.9");
 }
@@ -83,7 +101,7 @@ TEST_SUITE("io/report") {
         const auto lines =
             split(report(test::flat_case(), test::model_result(), io::ReportFormat::Csv), '\n');
         REQUIRE(lines.size() == 2);
-        const auto head = split(lines[0], ','), row = split(lines[1], ',');
+        const auto head = csv_fields(lines[0]), row = csv_fields(lines[1]);
         REQUIRE(head.size() == row.size());
         CHECK(head.front() == "case");
         CHECK(head.back() == "warnings");
@@ -93,7 +111,7 @@ TEST_SUITE("io/report") {
             if (head[i] == "time_to_peak_s")
                 CHECK(std::stod(row[i]) == 0.0045338);
             if (head[i] == "warnings")
-                CHECK(row[i] == "0");
+                CHECK(row[i] == ""); // none
         }
     }
 
@@ -137,7 +155,11 @@ TEST_SUITE("io/report") {
                   "Warnings\n  ! penetration beyond the cushion\n"));
         CHECK(has(report(test::flat_case(), r, io::ReportFormat::Json),
                   "\"warnings\": [\n    \"penetration beyond the cushion\"\n  ]"));
-        CHECK(split(report(test::flat_case(), r, io::ReportFormat::Csv), '\n')[1].back() == '1');
+        r.summary.warnings.push_back("a second one, with a comma and \"quotes\"");
+        const auto csv_row =
+            csv_fields(split(report(test::flat_case(), r, io::ReportFormat::Csv), '\n')[1]);
+        CHECK(csv_row.back() ==
+              "penetration beyond the cushion; a second one, with a comma and \"quotes\"");
     }
 
     TEST_CASE("a non-finite result is refused in every format, naming its key") {
@@ -175,7 +197,7 @@ TEST_SUITE("io/report") {
         const std::string csv = io::impact_report(c, r, io::ReportFormat::Csv, "9.9", slab);
         const auto rows = split(csv, '\n');
         REQUIRE(rows.size() >= 2);
-        const auto keys = split(rows[0], ','), values = split(rows[1], ',');
+        const auto keys = csv_fields(rows[0]), values = csv_fields(rows[1]);
         REQUIRE(keys.size() == values.size());
         for (std::size_t i = 0; i < keys.size(); ++i)
             if (keys[i] == "peak_transmitted_force_N")
