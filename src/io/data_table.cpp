@@ -28,8 +28,15 @@ std::string lower(std::string s) {
     return s;
 }
 
-// Splits one CSV line; a quoted cell may hold commas and "" for a quote.
-std::vector<std::string> split_cells(std::string_view line, const std::string& file, int line_no) {
+std::string list_quoted(const std::vector<std::string>& items) {
+    std::string out;
+    for (const auto& s : items) out += (out.empty() ? "" : ", ") + fmt::format("\"{}\"", s);
+    return out;
+}
+
+} // namespace
+
+std::vector<std::string> split_csv_line(std::string_view line, const std::string& file, int line_no) {
     std::vector<std::string> cells;
     std::string cell;
     bool quoted = false, was_quoted = false;
@@ -60,14 +67,6 @@ std::vector<std::string> split_cells(std::string_view line, const std::string& f
     return cells;
 }
 
-std::string list_quoted(const std::vector<std::string>& items) {
-    std::string out;
-    for (const auto& s : items) out += (out.empty() ? "" : ", ") + fmt::format("\"{}\"", s);
-    return out;
-}
-
-} // namespace
-
 DataTable DataTable::parse(std::string_view text, const std::string& name) {
     DataTable t;
     t.file_ = name;
@@ -80,7 +79,7 @@ DataTable DataTable::parse(std::string_view text, const std::string& name) {
         if (line_no == 1 && raw.rfind("\xEF\xBB\xBF", 0) == 0) raw.erase(0, 3); // UTF-8 byte-order mark (spreadsheet exports)
         const std::string stripped = trim(raw);
         if (stripped.empty() || stripped.front() == '#') continue;
-        auto cells = split_cells(raw, name, line_no);
+        auto cells = split_csv_line(raw, name, line_no);
         if (t.columns_.empty()) {
             for (std::size_t c = 0; c < cells.size(); ++c) {
                 if (cells[c].empty())

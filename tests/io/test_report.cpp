@@ -3,6 +3,7 @@
 #include "rockshed/io/report.hpp"
 
 #include "report_fixtures.hpp"
+#include "rockshed/io/data_table.hpp"
 
 #include <doctest/doctest.h>
 
@@ -27,22 +28,9 @@ std::vector<std::string> split(const std::string& s, char sep) {
     return out;
 }
 
-/// The fields of one CSV row (RFC 4180: quoted fields, doubled quotes, empty last field).
+/// The fields of one CSV row, read as the program reads its data files.
 std::vector<std::string> csv_fields(const std::string& line) {
-    std::vector<std::string> out(1);
-    bool quoted = false;
-    for (std::size_t i = 0; i < line.size(); ++i) {
-        const char ch = line[i];
-        if (quoted && ch == '"' && i + 1 < line.size() && line[i + 1] == '"')
-            out.back() += '"', ++i;
-        else if (ch == '"')
-            quoted = !quoted;
-        else if (ch == ',' && !quoted)
-            out.emplace_back();
-        else
-            out.back() += ch;
-    }
-    return out;
+    return io::split_csv_line(line, "report.csv", 1);
 }
 
 std::string report(const io::Case& c, const core::ImpactResult& r, io::ReportFormat f) {

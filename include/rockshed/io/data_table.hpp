@@ -13,6 +13,10 @@
 
 namespace rockshed::io {
 
+/// The cells of one CSV line: a quoted cell may hold commas and "" for a quote; unquoted
+/// cells are trimmed. Throws InputError naming `file` and `line_no` on an open quote.
+std::vector<std::string> split_csv_line(std::string_view line, const std::string& file, int line_no);
+
 class DataTable {
 public:
     /// Parses CSV text; `name` stands for the file in messages.
