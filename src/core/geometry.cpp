@@ -72,26 +72,34 @@ ArcPoint arc_point(const ProfileSegment& s, double z) {
     return {sin_phi, cos_phi, std::atan2(sin_phi, cos_phi)};
 }
 
-/// A' and dA'/dS at z on segment s (z within its range), without trigonometry: the
-/// integrator's dF/dt (seed paper Sect. 5.1) and evaluate() share it.
-AreaSlope area_and_slope(const ProfileSegment& s, double z, Dimension dim) {
-    const bool plane = dim == Dimension::Plane2D;
+/// The contact's radius r and dr/dz at z on segment s (z within its range), without
+/// trigonometry; r dr/dz too, which stays finite at the apex of a cap (r_c = 0).
+struct RadiusSlope {
+    double r, dr_dz, r_dr_dz;
+};
+RadiusSlope radius_and_slope(const ProfileSegment& s, double z) {
     if (s.kind == ProfileSegment::Kind::Line) {
-        const double m = std::isfinite(s.z_hi) ? (s.r_hi - s.r_lo) / (s.z_hi - s.z_lo) : 0.0; // dr/dz
+        const double m = std::isfinite(s.z_hi) ? (s.r_hi - s.r_lo) / (s.z_hi - s.z_lo) : 0.0;
         const double r = s.r_lo + m * (z - s.z_lo);
-        return plane ? AreaSlope{2.0 * r, 2.0 * m} : AreaSlope{pi * r * r, 2.0 * pi * r * m};
+        return {r, m, r * m};
     }
-    // Arc: r = r_c + ρ sin φ, dr/dz = cot φ, with sin φ and cos φ from the height alone.
+    // Arc: r = r_c + ρ sin φ, dr/dz = cot φ, with ρ sin φ = √(u (2ρ − u)) and
+    // ρ cos φ = ρ − u from the height u above the circle's lowest point.
     const double rho = s.arc_radius, rc = s.centre_r;
     const double u = std::clamp(z - (s.centre_z - rho), 0.0, rho);
-    const double sin_phi = std::sqrt(u * (2.0 * rho - u)) / rho;
-    const double cos_phi = (rho - u) / rho;
-    const double r = rc + rho * sin_phi;
-    const double cot = sin_phi > 0.0 ? cos_phi / sin_phi : inf;
-    if (plane)
-        return {2.0 * r, 2.0 * cot};
-    // dA'/dS = 2π r cot φ; at the apex of a cap (r_c = 0) that is 2πρ cos φ → 2πρ.
-    return {pi * r * r, rc == 0.0 ? 2.0 * pi * rho * cos_phi : 2.0 * pi * r * cot};
+    const double root = std::sqrt(u * (2.0 * rho - u));
+    const double r = rc + root;
+    const double cot = root > 0.0 ? (rho - u) / root : inf;
+    return {r, cot, rc == 0.0 ? rho - u : r * cot}; // apex: r cot φ = ρ cos φ → ρ
+}
+
+/// A' and dA'/dS at z on segment s: the integrator's dF/dt (seed paper Sect. 5.1) and
+/// evaluate() share it.
+AreaSlope area_and_slope(const ProfileSegment& s, double z, Dimension dim) {
+    const RadiusSlope g = radius_and_slope(s, z);
+    if (dim == Dimension::Plane2D)
+        return {2.0 * g.r, 2.0 * g.dr_dz};                   // A' = 2r per metre
+    return {pi * g.r * g.r, 2.0 * pi * g.r_dr_dz};            // A' = π r², dA'/dS = 2π r dr/dz
 }
 
 } // namespace
@@ -189,12 +197,7 @@ ContactGeometry BlockProfile::at_segment(double penetration, std::size_t index, 
 
 double BlockProfile::radius_on_segment(double penetration, std::size_t index) const {
     const ProfileSegment& s = segments_[index];
-    const double z = std::clamp(penetration, s.z_lo, s.z_hi);
-    if (s.kind == ProfileSegment::Kind::Line)
-        return std::isfinite(s.z_hi) ? s.r_lo + (s.r_hi - s.r_lo) / (s.z_hi - s.z_lo) * (z - s.z_lo)
-                                     : s.r_lo;
-    const double u = std::clamp(z - (s.centre_z - s.arc_radius), 0.0, s.arc_radius);
-    return s.centre_r + std::sqrt(u * (2.0 * s.arc_radius - u)); // r_c + ρ sin φ
+    return radius_and_slope(s, std::clamp(penetration, s.z_lo, s.z_hi)).r;
 }
 
 AreaSlope BlockProfile::projected_area_and_slope_on_segment(double penetration, std::size_t index,
