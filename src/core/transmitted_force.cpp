@@ -123,6 +123,11 @@ double strip_return_share(double u) {
     return table(u);
 }
 
+/// φ as a function of u = b/s ≥ 0 (the coupled run's per-step form, without the checks).
+double returning_share_of(double u, Dimension dim) {
+    return dim == Dimension::Plane2D ? strip_return_share(u) : disc_return_share(u);
+}
+
 /// The footprint's half-width (3D: radius) from the projected area A'.
 double footprint_half_width(double projected_area, Dimension dim) {
     return dim == Dimension::Plane2D ? 0.5 * projected_area : std::sqrt(projected_area / pi);
@@ -232,9 +237,7 @@ double returning_share(double b, double s, Dimension dim) {
         return 0.0;
     if (s <= 0.0)
         return 1.0;
-    if (dim == Dimension::Plane2D)
-        return strip_return_share(b / s);
-    return disc_return_share(b / s);
+    return returning_share_of(b / s, dim);
 }
 
 LoadSpread load_spread(double b, double s, double force, Dimension dim) {
@@ -419,12 +422,11 @@ TransmissionResult simulate_transmission(const ImpactModel& model,
         double radius;    // r: the footprint's half-width (3D: radius) b [m]
     };
     const auto contact_at = [&](double depth) {
-        const double r = profile.radius_on_segment(depth, profile.segment_index(depth));
-        return Contact{c * (dim == Dimension::Plane2D ? 2.0 * r : pi * r * r), r};
+        const double b = profile.radius_on_segment(depth, profile.segment_index(depth));
+        return Contact{c * (dim == Dimension::Plane2D ? 2.0 * b : pi * b * b), b};
     };
     const auto share_at = [&](double radius) { // returning_share(b, 2 T tan β, dim)
-        const double u = radius * inverse_return_sd;
-        return dim == Dimension::Plane2D ? strip_return_share(u) : disc_return_share(u);
+        return returning_share_of(radius * inverse_return_sd, dim);
     };
     // The second wave is the first reflection's return: searched from the first wave's peak
     // to 4τ after it (the round trip 2τ, and 2τ more for its spread and the pulse's length).
