@@ -51,16 +51,18 @@ dem::DemSample sample_at(const std::vector<dem::DemSample>& s, double t) {
     return out;
 }
 
-// ‖F − F_DEM‖₂ / ‖F_DEM‖₂ over the DEM samples in (0, end], `force(t)` the model's [-].
+// ‖F − F_DEM‖₂ / ‖F_DEM‖₂ over the DEM samples in (0, end], F_DEM the samples' `field`,
+// `force(t)` the model's [-].
 template <class Force>
-double l2_over_first_wave(const std::vector<dem::DemSample>& dem, double end, Force&& force) {
+double l2_error(const std::vector<dem::DemSample>& dem, double end, double dem::DemSample::*field,
+                Force&& force) {
     double num = 0.0, den = 0.0;
     for (const dem::DemSample& s : dem) {
         if (s.time <= 0.0 || s.time > end)
             continue;
-        const double e = force(s.time) - s.impact_force_avg;
+        const double e = force(s.time) - s.*field;
         num += e * e;
-        den += s.impact_force_avg * s.impact_force_avg;
+        den += s.*field * s.*field;
     }
     return den > 0.0 ? std::sqrt(num / den) : 0.0;
 }
@@ -83,17 +85,10 @@ void compare_slab(CheckRun& run, const core::ImpactModel& m, const dem::DemRunRe
     run.transmitted_compared = true;
     run.transmitted_peak_error =
         (run.slab->peak_transmitted_force - d.peak_transmitted_dynamic) / d.peak_transmitted_dynamic;
-    double num = 0.0, den = 0.0;
-    const double end = w.back().time;
-    for (const dem::DemSample& s : dem.samples) {
-        if (s.time <= 0.0 || s.time > end)
-            continue;
-        // The model's F_t there (s.time <= end: inside its run).
-        const double e = core::sample_at(w, s.time).transmitted_force - s.transmitted_dynamic_avg;
-        num += e * e;
-        den += s.transmitted_dynamic_avg * s.transmitted_dynamic_avg;
-    }
-    run.transmitted_l2_error = den > 0.0 ? std::sqrt(num / den) : 0.0;
+    // over the model's run (to its last sample), against the DEM's F_t over static
+    run.transmitted_l2_error =
+        l2_error(dem.samples, w.back().time, &dem::DemSample::transmitted_dynamic_avg,
+                 [&](double t) { return core::sample_at(w, t).transmitted_force; });
     run.second_wave_compared = d.second_wave_found && run.slab->second_wave_found;
     if (run.second_wave_compared) {
         run.second_wave_time_error =
@@ -137,13 +132,14 @@ double first_wave_end(const dem::DemRunResult& dem) {
 
 double first_wave_l2_error(const core::ImpactResult& model, const std::vector<dem::DemSample>& dem,
                            double end) {
-    return l2_over_first_wave(dem, end, [&](double t) { return model_force(model, t); });
+    return l2_error(dem, end, &dem::DemSample::impact_force_avg,
+                    [&](double t) { return model_force(model, t); });
 }
 
 double first_wave_l2_error(const std::vector<core::TransmissionSample>& coupled,
                            const std::vector<dem::DemSample>& dem, double end) {
-    return l2_over_first_wave(
-        dem, end, [&](double t) { return core::sample_at(coupled, t).block_force; });
+    return l2_error(dem, end, &dem::DemSample::impact_force_avg,
+                    [&](double t) { return core::sample_at(coupled, t).block_force; });
 }
 
 double peak_block_force(const std::vector<core::TransmissionSample>& coupled, double end) {
