@@ -13,17 +13,17 @@ function(rockshed_add_benchmark name)
 endfunction()
 
 # The analytical model: µs per waveform and the error of each integrator.
-rockshed_add_benchmark(bench_model LIBS rockshed::io)
+rockshed_add_benchmark(bench_model LIBS rockshed::report)
 # The Monte Carlo: samples per second on 1 thread and on all cores.
-rockshed_add_benchmark(bench_uncertainty LIBS rockshed::io)
+rockshed_add_benchmark(bench_uncertainty LIBS rockshed::report)
 # The DEM: the settled cushion's step, and the 100 ms impact of the paper's scene.
 rockshed_add_benchmark(bench_dem LIBS rockshed::dem)
-rockshed_add_benchmark(bench_dem_impact LIBS rockshed::io)
+rockshed_add_benchmark(bench_dem_impact LIBS rockshed::report)
 # Speed against error of every method (bench/results/speed_error.*).
-rockshed_add_benchmark(bench_speed_error LIBS rockshed::io rockshed::plot)
+rockshed_add_benchmark(bench_speed_error LIBS rockshed::report rockshed::plot)
 # The DEM validation runs of docs/validation.md (its tables and figures).
-rockshed_add_benchmark(validation_runs LIBS rockshed::io rockshed::plot)
+rockshed_add_benchmark(validation_runs LIBS rockshed::report rockshed::plot)
 # The thickness study of the load on the slab (docs/slab-load.md, docs/slab/).
-rockshed_add_benchmark(slab_study LIBS rockshed::io rockshed::plot CLI11::CLI11)
+rockshed_add_benchmark(slab_study LIBS rockshed::report rockshed::plot CLI11::CLI11)
 # The transmitted-force model against that study: calibration and validation table.
-rockshed_add_benchmark(slab_model_fit LIBS rockshed::studies rockshed::io CLI11::CLI11)
+rockshed_add_benchmark(slab_model_fit LIBS rockshed::studies rockshed::report CLI11::CLI11)

@@ -8,10 +8,10 @@
 #include "rockshed/core/statistics.hpp"
 #include "rockshed/core/transmitted_force.hpp"
 #include "rockshed/core/uncertainty.hpp"
-#include "rockshed/io/case.hpp"
-#include "rockshed/io/output_file.hpp"
+#include "rockshed/input/case.hpp"
+#include "rockshed/files/output_file.hpp"
 
-#include "rockshed/io/speed_error.hpp"
+#include "rockshed/report/speed_error.hpp"
 
 #include <fmt/format.h>
 
@@ -50,7 +50,7 @@ std::vector<Method> methods() {
 }
 
 std::string machine() {
-    return fmt::format("{}, flags \"{}\"", rockshed::io::machine_description(), ROCKSHED_BENCH_FLAGS);
+    return fmt::format("{}, flags \"{}\"", rockshed::report::machine_description(), ROCKSHED_BENCH_FLAGS);
 }
 
 double rel(double a, double b) { return b == 0.0 ? std::abs(a) : std::abs(a - b) / std::abs(b); }
@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
     md += "| case | method | µs/waveform | steps | peak force err | time-to-peak err | duration err | impulse err |\n";
     md += "|---|---|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& path : cases) {
-        const io::Case c = io::read_case_file(path);
+        const input::Case c = input::read_case_file(path);
         core::SolverSettings ref_settings;
         ref_settings.rtol = 1e-13;
         const auto ref = core::simulate_impact(c.model, ref_settings).summary;
@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
     md += "| case | first wave µs | F_t µs | total µs | steps | F_t peak err | t(F_t) err | F_t peak err (Monte Carlo's N) |\n";
     md += "|---|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& path : cases) {
-        const io::Case c = io::read_case_file(path);
+        const input::Case c = input::read_case_file(path);
         if (!(c.model.thickness > 0.0))
             continue;
         const std::string name = std::filesystem::path(path).stem().string();
@@ -159,6 +159,6 @@ int main(int argc, char** argv) {
         }
     }
     fmt::print("{}", md);
-    if (!out_file.empty()) io::write_file_atomically(out_file, md);
+    if (!out_file.empty()) files::write_file_atomically(out_file, md);
     return 0;
 }

@@ -6,9 +6,9 @@
 #include "rockshed/core/parallel.hpp"
 #include "rockshed/core/statistics.hpp"
 #include "rockshed/core/uncertainty.hpp"
-#include "rockshed/io/output_file.hpp"
-#include "rockshed/io/speed_error.hpp"
-#include "rockshed/io/study.hpp"
+#include "rockshed/files/output_file.hpp"
+#include "rockshed/report/speed_error.hpp"
+#include "rockshed/input/study.hpp"
 
 #include <fmt/format.h>
 
@@ -22,7 +22,7 @@
 namespace {
 
 std::string machine() {
-    return fmt::format("{}, flags \"{}\"", rockshed::io::machine_description(), ROCKSHED_BENCH_FLAGS);
+    return fmt::format("{}, flags \"{}\"", rockshed::report::machine_description(), ROCKSHED_BENCH_FLAGS);
 }
 
 // The machine is shared: the load average says how much of it the run had.
@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
           "|---|---:|---:|---:|---:|---:|---|\n";
     bool consistent = true;
     for (const auto& file : cases) {
-        const rockshed::io::Study study = rockshed::io::read_study_file(file);
+        const rockshed::input::Study study = rockshed::input::read_study_file(file);
         if (!study.uncertainty) {
             fmt::print(stderr, "{}: no [uncertainty] table\n", file);
             return 1;
@@ -116,6 +116,6 @@ int main(int argc, char** argv) {
     if (out_file.empty())
         fmt::print("{}", md);
     else
-        rockshed::io::write_file_atomically(out_file, md);
+        rockshed::files::write_file_atomically(out_file, md);
     return consistent ? 0 : 1;
 }

@@ -15,10 +15,10 @@
 #include "rockshed/studies/slab_study.hpp"
 #include "rockshed/core/transmitted_force.hpp"
 #include "rockshed/core/units.hpp"
-#include "rockshed/io/dem_case.hpp"
-#include "rockshed/io/output_file.hpp"
-#include "rockshed/io/packing_cache.hpp"
-#include "rockshed/io/speed_error.hpp"
+#include "rockshed/input/dem_case.hpp"
+#include "rockshed/files/output_file.hpp"
+#include "rockshed/files/packing_cache.hpp"
+#include "rockshed/report/speed_error.hpp"
 #include "rockshed/plot/figure.hpp"
 
 #include <CLI/CLI.hpp>
@@ -78,7 +78,7 @@ std::vector<studies::SlabColumn> transmitted_force_model_columns(const studies::
 
 // A number for the CSV: round-trip precision, so that two runs compare exactly.
 std::string si(double x) {
-    return fmt::format("{:.10g}", io::finite_or_throw(x, "slab study value"));
+    return fmt::format("{:.10g}", files::finite_or_throw(x, "slab study value"));
 }
 
 std::string optional_si(bool found, double x) {
@@ -536,7 +536,7 @@ std::string timing_md(const studies::SlabStudyResult& study, const Options& opt,
     for (const auto& r : study.scenes)
         run_sum += r.dem.runtime_s;
     std::string md = "# Slab study: timing of the last run (bench/slab_study.cpp)\n\n";
-    md += fmt::format("- machine: {}\n- flags: {}\n- threads (-j): {}\n", io::machine_description(),
+    md += fmt::format("- machine: {}\n- flags: {}\n- threads (-j): {}\n", report::machine_description(),
                       ROCKSHED_BENCH_FLAGS,
                       opt.jobs == 0 ? std::string("all cores") : std::to_string(opt.jobs));
     md += fmt::format("- packings: {} from the cache, {} generated; all there after {:.1f} s\n",
@@ -559,9 +559,9 @@ int run(const Options& opt) {
         return 0;
     }
     Timing timing;
-    const std::string cache = opt.cache_dir.empty() ? io::default_dem_cache_dir() : opt.cache_dir;
+    const std::string cache = opt.cache_dir.empty() ? input::default_dem_cache_dir() : opt.cache_dir;
     const studies::PackingSource packings = [&](const dem::PackingParams& p) {
-        io::CachedPacking pk = io::load_or_generate_packing(p, cache);
+        files::CachedPacking pk = files::load_or_generate_packing(p, cache);
         ++(pk.from_cache ? timing.from_cache : timing.generated);
         const std::lock_guard<std::mutex> lock(timing.mutex);
         timing.packings.push_back({pk.packing.params, {}, {}, pk.packing.report});
@@ -581,7 +581,7 @@ int run(const Options& opt) {
 
     const std::string scene_md = scene_table_md(study), seed_md = seed_table_md(study),
                       packing_md = packings_md(timing.packings);
-    io::OutputSet outputs; // every file of the study together or none
+    files::OutputSet outputs; // every file of the study together or none
     outputs.add_folder(opt.out);
     outputs.add(opt.out + "/scenes.csv", scenes_csv(study));
     outputs.add(opt.out + "/waveforms.csv", waveforms_csv(study));

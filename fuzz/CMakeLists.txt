@@ -12,6 +12,6 @@ target_link_options(rockshed_warnings INTERFACE -fsanitize=address,undefined)
 
 foreach(target fuzz_case_reader fuzz_data_table)
   add_executable(${target} ${target}.cpp)
-  target_link_libraries(${target} PRIVATE rockshed::io rockshed::warnings)
+  target_link_libraries(${target} PRIVATE rockshed::input rockshed::warnings)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()

@@ -3,8 +3,8 @@
 // cushion and the DEM run). Bad input must end in an InputError (file, line, key);
 // anything else — a crash, a hang, a sanitizer report, another exception type (a key
 // a reader asks for that the schema lacks is a std::logic_error) — is a finding.
-#include "rockshed/io/case_file.hpp"
-#include "rockshed/io/toml_reader.hpp"
+#include "rockshed/input/case_file.hpp"
+#include "rockshed/input/toml_reader.hpp"
 
 #include <cstdint>
 #include <cstdio>
@@ -17,7 +17,7 @@ namespace {
 template <class F> void expect_clear_error(F&& f) {
     try {
         f();
-    } catch (const rockshed::io::InputError&) {
+    } catch (const rockshed::input::InputError&) {
         // The expected outcome for bad input.
     } catch (const std::exception& e) {
         std::fprintf(stderr, "not an InputError: %s\n", e.what());
@@ -29,14 +29,14 @@ template <class F> void expect_clear_error(F&& f) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);
-    namespace io = rockshed::io;
+    namespace input = rockshed::input;
     expect_clear_error([&] {
-        const io::CaseDocument doc = io::CaseDocument::from_string(text, "fuzz.toml");
+        const input::CaseDocument doc = input::CaseDocument::from_string(text, "fuzz.toml");
         expect_clear_error([&] {
-            (void)io::read_case_parts(doc, {.model = true, .sweep = true, .uncertainty = true});
+            (void)input::read_case_parts(doc, {.model = true, .sweep = true, .uncertainty = true});
         });
-        expect_clear_error([&] { (void)io::read_case_parts(doc, {.dem_cushion = true}); });
-        expect_clear_error([&] { (void)io::read_case_parts(doc, {.dem_run = true}); });
+        expect_clear_error([&] { (void)input::read_case_parts(doc, {.dem_cushion = true}); });
+        expect_clear_error([&] { (void)input::read_case_parts(doc, {.dem_run = true}); });
     });
     return 0;
 }

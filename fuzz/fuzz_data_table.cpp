@@ -1,8 +1,8 @@
 // libFuzzer target: the reference-data CSV reader (io/data_table.hpp) on arbitrary
 // bytes, then every cell read as a number and the wave-speed points selected and
 // fitted. Bad input must end in an InputError (file, line, column).
-#include "rockshed/io/data_table.hpp"
-#include "rockshed/io/toml_reader.hpp"
+#include "rockshed/input/data_table.hpp"
+#include "rockshed/input/toml_reader.hpp"
 
 #include <cstdint>
 #include <cstdio>
@@ -12,9 +12,9 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);
-    using rockshed::io::InputError;
+    using rockshed::input::InputError;
     try {
-        const auto table = rockshed::io::DataTable::parse(text, "fuzz.csv");
+        const auto table = rockshed::input::DataTable::parse(text, "fuzz.csv");
         for (std::size_t r = 0; r < table.size(); ++r)
             for (std::size_t c = 0; c < table.columns().size(); ++c) {
                 (void)table.text(r, c);
@@ -23,12 +23,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                 } catch (const InputError&) {
                 }
             }
-        for (const auto& material : rockshed::io::materials(table)) {
+        for (const auto& material : rockshed::input::materials(table)) {
             for (const auto predictor :
-                 {rockshed::io::DensityPredictor::Dr, rockshed::io::DensityPredictor::Dc}) {
+                 {rockshed::input::DensityPredictor::Dr, rockshed::input::DensityPredictor::Dc}) {
                 try {
-                    (void)rockshed::io::fit_points(
-                        rockshed::io::select_points(table, material, predictor));
+                    (void)rockshed::input::fit_points(
+                        rockshed::input::select_points(table, material, predictor));
                 } catch (const InputError&) {
                 }
             }

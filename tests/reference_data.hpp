@@ -2,7 +2,7 @@
 // Reference data for the regression tests: a CSV file with a header row, one case per
 // row; lines starting with '#' are comments (where the values come from, why the
 // tolerance is what it is). Cells may be double-quoted (a quote inside doubled).
-// Deliberately independent of rockshed::io, so that core tests read it too.
+// Deliberately independent of rockshed::input, so that core tests read it too.
 #include <doctest/doctest.h>
 
 #include <cstdlib>

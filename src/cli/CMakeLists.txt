@@ -13,5 +13,5 @@ add_executable(rockshed
   bench_command.cpp
 )
 target_include_directories(rockshed PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rockshed PRIVATE rockshed::io rockshed::plot CLI11::CLI11 fmt::fmt rockshed::warnings)
+target_link_libraries(rockshed PRIVATE rockshed::report rockshed::plot CLI11::CLI11 fmt::fmt rockshed::warnings)
 target_compile_definitions(rockshed PRIVATE ROCKSHED_VERSION="${PROJECT_VERSION}")

@@ -4,14 +4,15 @@
 // they share the study readers of io/study.hpp.
 #include "commands.hpp"
 
-#include "rockshed/io/case_table.hpp"
-#include "rockshed/io/figures.hpp"
+#include "rockshed/input/case_table.hpp"
+#include "rockshed/report/figures.hpp"
 #include "rockshed/plot/figure.hpp"
 
 #include "rockshed/core/parallel.hpp"
 #include "rockshed/core/uncertainty.hpp"
-#include "rockshed/io/report.hpp"
-#include "rockshed/io/study.hpp"
+#include "rockshed/report/report.hpp"
+#include "rockshed/input/study.hpp"
+#include "rockshed/report/study_report.hpp"
 #include "rockshed/studies/batch.hpp"
 
 #include <fmt/format.h>
@@ -28,7 +29,7 @@ namespace {
 
 struct BatchOptions {
     std::vector<std::string> inputs; ///< case files or directories of case files
-    io::ReportFormat format = io::ReportFormat::Text;
+    report::ReportFormat format = report::ReportFormat::Text;
     std::string output_file;
     unsigned jobs = 0; ///< 0 = all cores
     std::string slice; ///< "K/N": run only slice K (0-based) of N, for a job array
@@ -38,7 +39,7 @@ struct BatchOptions {
 
 struct UncertaintyOptions {
     std::string case_file;
-    io::ReportFormat format = io::ReportFormat::Text;
+    report::ReportFormat format = report::ReportFormat::Text;
     std::string output_file;
     unsigned jobs = 0;
     long long samples = 0; ///< 0 = the case's [uncertainty] samples
@@ -67,18 +68,18 @@ void run_batch_command(const BatchOptions& opt) {
         throw std::invalid_argument(
             "--table: give one template case file (TEMPLATE.toml --table cases.csv)");
     std::vector<studies::BatchRow> rows = studies::plan_batch(
-        opt.table_file.empty() ? io::read_batch_cases(opt.inputs)
-                               : io::read_case_table(opt.inputs[0], opt.table_file));
+        opt.table_file.empty() ? input::read_batch_cases(opt.inputs)
+                               : input::read_case_table(opt.inputs[0], opt.table_file));
     if (!opt.slice.empty()) {
         const auto [k, n] = parse_slice(opt.slice);
         rows = studies::slice_rows(std::move(rows), k, n);
     }
     if (!opt.plot_file.empty()) plot::format_of(opt.plot_file); // refuse a bad name before running
     studies::run_batch(rows, opt.jobs);
-    io::OutputSet outputs;
+    files::OutputSet outputs;
     if (!opt.plot_file.empty())
-        add_figure(outputs, io::batch_figure(rows), opt.plot_file);
-    outputs.add(opt.output_file, io::batch_report(rows, opt.format, ROCKSHED_VERSION));
+        add_figure(outputs, report::batch_figure(rows), opt.plot_file);
+    outputs.add(opt.output_file, report::batch_report(rows, opt.format, ROCKSHED_VERSION));
     outputs.commit();
     const auto failed = static_cast<std::size_t>(std::count_if(
         rows.begin(), rows.end(), [](const studies::BatchRow& r) { return !r.ok(); }));
@@ -90,7 +91,7 @@ void run_batch_command(const BatchOptions& opt) {
 }
 
 void run_uncertainty_command(const UncertaintyOptions& opt) {
-    io::Study study = io::read_study_file(opt.case_file);
+    input::Study study = input::read_study_file(opt.case_file);
     if (!study.uncertainty)
         throw std::runtime_error(fmt::format(
             "{}: no [uncertainty] table (docs/studies.md lists its keys)", opt.case_file));
@@ -103,11 +104,11 @@ void run_uncertainty_command(const UncertaintyOptions& opt) {
     mc.settings.keep_samples = !opt.samples_file.empty();
     const core::MonteCarloResult result = core::run_monte_carlo(study.base.model, study.base.shape,
                                                                 mc.solver, mc.inputs, mc.settings);
-    io::OutputSet outputs;
+    files::OutputSet outputs;
     if (!opt.samples_file.empty())
-        outputs.add(opt.samples_file, io::uncertainty_samples_csv(study, result));
+        outputs.add(opt.samples_file, report::uncertainty_samples_csv(study, result));
     outputs.add(opt.output_file,
-                io::uncertainty_report(study, result, opt.format, ROCKSHED_VERSION));
+                report::uncertainty_report(study, result, opt.format, ROCKSHED_VERSION));
     outputs.commit();
 }
 

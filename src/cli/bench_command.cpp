@@ -1,7 +1,7 @@
 // rockshed bench CASE...: speed against error of every method on a set of scenes.
 #include "commands.hpp"
 
-#include "rockshed/io/speed_error.hpp"
+#include "rockshed/report/speed_error.hpp"
 #include "rockshed/plot/figure.hpp"
 
 #include <fmt/core.h>
@@ -12,7 +12,7 @@ namespace {
 
 struct BenchOptions {
     std::vector<std::string> cases;
-    io::ReportFormat format = io::ReportFormat::Text;
+    report::ReportFormat format = report::ReportFormat::Text;
     std::string output;
     std::string plot_file;
     std::string cache_dir;
@@ -24,17 +24,17 @@ struct BenchOptions {
 
 void run_bench(const BenchOptions& opt) {
     if (!opt.plot_file.empty()) plot::format_of(opt.plot_file);
-    io::SpeedErrorOptions o;
+    report::SpeedErrorOptions o;
     o.dem = !opt.no_dem;
     o.finest_dem = !opt.no_fine_dem;
     o.repeats = opt.repeats;
     o.cache_dir = opt.cache_dir;
     if (!opt.quiet) o.progress = [](const std::string& line) { fmt::print(stderr, "rockshed bench: {}\n", line); };
-    const io::SpeedErrorReport result = io::run_speed_error(opt.cases, o);
-    io::OutputSet outputs;
+    const report::SpeedErrorReport result = report::run_speed_error(opt.cases, o);
+    files::OutputSet outputs;
     if (!opt.plot_file.empty())
-        add_figure(outputs, io::speed_error_figure(result.table), opt.plot_file);
-    outputs.add(opt.output, io::format_speed_error(result, opt.format, io::machine_description()));
+        add_figure(outputs, report::speed_error_figure(result.table), opt.plot_file);
+    outputs.add(opt.output, report::format_speed_error(result, opt.format, report::machine_description()));
     outputs.commit();
 }
 

@@ -4,10 +4,10 @@
 #include "commands.hpp"
 
 #include "rockshed/core/units.hpp"
-#include "rockshed/io/dem_run.hpp"
-#include "rockshed/io/dem_run_report.hpp"
-#include "rockshed/io/figures.hpp"
-#include "rockshed/io/output_file.hpp"
+#include "rockshed/input/dem_run.hpp"
+#include "rockshed/report/dem_run_report.hpp"
+#include "rockshed/report/figures.hpp"
+#include "rockshed/files/output_file.hpp"
 #include "rockshed/plot/figure.hpp"
 #include "rockshed/studies/check.hpp"
 
@@ -23,7 +23,7 @@ namespace {
 
 struct CheckOptions {
     std::string case_file;
-    io::ReportFormat format = io::ReportFormat::Text;
+    report::ReportFormat format = report::ReportFormat::Text;
     std::string output;
     std::string cache_dir;
     bool no_cache = false;
@@ -34,7 +34,7 @@ struct CheckOptions {
     std::vector<std::string> against; ///< cases predicted by the recommended Vσ
 };
 
-void print_case_notes(const io::DemRunCase& c, bool quiet) {
+void print_case_notes(const input::DemRunCase& c, bool quiet) {
     if (quiet)
         return;
     for (const std::string& s : c.choices)
@@ -46,14 +46,14 @@ void print_case_notes(const io::DemRunCase& c, bool quiet) {
 void run_check(const CheckOptions& opt) {
     if (!opt.plot_file.empty())
         plot::format_of(opt.plot_file); // refuse a bad name before running
-    io::DemRunCase c = io::read_dem_run_case_file(opt.case_file);
+    input::DemRunCase c = input::read_dem_run_case_file(opt.case_file);
     if (opt.seeds > 0)
         c.calibration.seeds = opt.seeds;
     print_case_notes(c, opt.quiet);
     // Every case is read (and refused) before any run starts.
-    std::vector<io::DemRunCase> others;
+    std::vector<input::DemRunCase> others;
     for (const std::string& path : opt.against) {
-        others.push_back(io::read_dem_run_case_file(path));
+        others.push_back(input::read_dem_run_case_file(path));
         print_case_notes(others.back(), opt.quiet);
     }
     dem::ProgressCallback pack;
@@ -66,24 +66,24 @@ void run_check(const CheckOptions& opt) {
     }
     // The packings of every scene come through the first case's cache.
     const studies::PackingSource packings =
-        io::packing_source(c, opt.cache_dir, opt.no_cache, pack);
+        input::packing_source(c, opt.cache_dir, opt.no_cache, pack);
     const studies::CheckResult r =
-        studies::run_check(io::scene_case(c), packings, opt.jobs, progress);
-    std::vector<io::NamedPrediction> predicted;
+        studies::run_check(input::scene_case(c), packings, opt.jobs, progress);
+    std::vector<report::NamedPrediction> predicted;
     if (!others.empty()) {
         std::vector<studies::SceneCase> scenes;
-        for (const io::DemRunCase& o : others)
-            scenes.push_back(io::scene_case(o));
+        for (const input::DemRunCase& o : others)
+            scenes.push_back(input::scene_case(o));
         std::vector<studies::Prediction> p =
             studies::predict_scenes(scenes, r.calibration.recommendation().wave_speed.mean,
                                     c.calibration.seeds, packings, opt.jobs, progress);
         for (std::size_t i = 0; i < p.size(); ++i)
             predicted.push_back({others[i].model.file, std::move(p[i])});
     }
-    io::OutputSet outputs;
+    files::OutputSet outputs;
     if (!opt.plot_file.empty())
-        add_figure(outputs, io::check_figure(c, r), opt.plot_file);
-    outputs.add(opt.output, io::check_report(c, r, opt.format, ROCKSHED_VERSION, predicted));
+        add_figure(outputs, report::check_figure(c, r), opt.plot_file);
+    outputs.add(opt.output, report::check_report(c, r, opt.format, ROCKSHED_VERSION, predicted));
     outputs.commit();
 }
 

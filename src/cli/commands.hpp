@@ -3,8 +3,8 @@
 // setup_x(app) adds the subcommand, its options and a callback that runs it.
 // Callbacks throw on failure; main() turns that into one line on stderr and exit 1.
 #include "number_option.hpp"
-#include "rockshed/io/output_file.hpp"
-#include "rockshed/io/report_format.hpp"
+#include "rockshed/files/output_file.hpp"
+#include "rockshed/report/report_format.hpp"
 #include "rockshed/plot/figure.hpp"
 
 #include <CLI/CLI.hpp>
@@ -26,16 +26,16 @@ void setup_bench(CLI::App& app);      // bench_command.cpp
 
 /// The -f,--format option of every subcommand that writes a report, from the table of
 /// formats (io/report_format.hpp); the default is text.
-inline CLI::Option* add_format_option(CLI::App& sub, io::ReportFormat& format) {
+inline CLI::Option* add_format_option(CLI::App& sub, report::ReportFormat& format) {
     std::string help = "report format:";
-    for (const auto& e : io::report_format_table())
-        help += std::string(e.format == io::ReportFormat::Text ? " " : "; ") +
+    for (const auto& e : report::report_format_table())
+        help += std::string(e.format == report::ReportFormat::Text ? " " : "; ") +
                 std::string(e.keyword) + " (" + std::string(e.description) + ")";
     return sub
         .add_option_function<std::string>(
-            "-f,--format", [&format](const std::string& k) { format = io::parse_report_format(k); },
+            "-f,--format", [&format](const std::string& k) { format = report::parse_report_format(k); },
             help)
-        ->check(CLI::IsMember(io::report_format_keywords()))
+        ->check(CLI::IsMember(report::report_format_keywords()))
         ->default_str("text");
 }
 
@@ -44,6 +44,6 @@ inline CLI::Option* add_format_option(CLI::App& sub, io::ReportFormat& format) {
 void emit(const std::string& content, const std::string& path);
 
 /// Stages the figure in the format `path` names (.svg, .png, .pdf) in `outputs`.
-void add_figure(io::OutputSet& outputs, const plot::Figure& figure, const std::string& path);
+void add_figure(files::OutputSet& outputs, const plot::Figure& figure, const std::string& path);
 
 } // namespace rockshed::cli

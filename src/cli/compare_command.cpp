@@ -4,10 +4,10 @@
 
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/impact_model.hpp"
-#include "rockshed/io/case.hpp"
-#include "rockshed/io/compare_report.hpp"
-#include "rockshed/io/figures.hpp"
-#include "rockshed/io/report.hpp"
+#include "rockshed/input/case.hpp"
+#include "rockshed/report/compare_report.hpp"
+#include "rockshed/report/figures.hpp"
+#include "rockshed/report/report.hpp"
 
 #include <memory>
 #include <stdexcept>
@@ -19,27 +19,27 @@ namespace {
 
 struct CompareOptions {
     std::string case_file;
-    io::ReportFormat format = io::ReportFormat::Text;
+    report::ReportFormat format = report::ReportFormat::Text;
     std::string output;
     std::string plot_file; ///< bar chart of the peak forces (.svg, .png, .pdf), optional
 };
 
 void run_compare(const CompareOptions& opt) {
-    const io::Case c = io::read_case_file(opt.case_file);
+    const input::Case c = input::read_case_file(opt.case_file);
     // A model that refuses the case (an unstable paper scheme) is a row with the status
     // "refused" beside the formulas, not the end of the comparison.
-    io::CompareReport report;
+    report::CompareReport report;
     try {
         const core::ImpactResult result = core::simulate_impact(c.model, c.solver);
-        report = io::build_compare_report(c, result, io::slab_load(c, result, false));
+        report = report::build_compare_report(c, result, report::slab_load(c, result, false));
     } catch (const ComputationError& e) {
-        report = io::build_compare_report_model_refused(c, e.what());
+        report = report::build_compare_report_model_refused(c, e.what());
     }
     // The whole report is formatted (and checked finite) before anything is written.
-    const std::string text = io::format_compare_report(report, opt.format);
-    io::OutputSet outputs;
+    const std::string text = report::format_compare_report(report, opt.format);
+    files::OutputSet outputs;
     if (!opt.plot_file.empty()) {
-        const plot::Figure figure = io::compare_figure(report);
+        const plot::Figure figure = report::compare_figure(report);
         if (figure.panels[0].bars.empty())
             throw std::runtime_error("--plot: no method gives a 3D peak force for this case (see the report)");
         add_figure(outputs, figure, opt.plot_file);

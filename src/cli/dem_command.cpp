@@ -4,10 +4,10 @@
 
 #include "rockshed/dem/benchmark.hpp"
 #include "rockshed/dem/packing.hpp"
-#include "rockshed/io/dem_case.hpp"
-#include "rockshed/io/dem_pack_report.hpp"
-#include "rockshed/io/json_writer.hpp"
-#include "rockshed/io/packing_cache.hpp"
+#include "rockshed/input/dem_case.hpp"
+#include "rockshed/report/dem_pack_report.hpp"
+#include "rockshed/report/json_writer.hpp"
+#include "rockshed/files/packing_cache.hpp"
 
 #include <fmt/format.h>
 
@@ -27,7 +27,7 @@ const std::vector<std::string>& dem_formats() {
 
 struct PackOptions {
     std::string case_file;
-    io::ReportFormat format = io::ReportFormat::Text;
+    report::ReportFormat format = report::ReportFormat::Text;
     std::string output;
     std::string cache_dir;  ///< overrides the case and the default
     bool no_cache = false;
@@ -70,22 +70,22 @@ void warn_packing(const dem::PackingReport& r, const dem::PackingParams& p, doub
                    p.max_settle_time, r.max_speed, p.rest_speed);
 }
 
-std::string format_pack(const io::CachedPacking& c, const io::DemCase& dc, double runtime_s,
-                        double stable_dt, io::ReportFormat format) {
-    return io::report::render(io::dem_pack_document(c, dc, runtime_s, stable_dt), format);
+std::string format_pack(const files::CachedPacking& c, const input::DemCase& dc, double runtime_s,
+                        double stable_dt, report::ReportFormat format) {
+    return report::render(report::dem_pack_document(c, dc, runtime_s, stable_dt), format);
 }
 
 void run_pack(const PackOptions& opt) {
     const auto t0 = std::chrono::steady_clock::now();
-    const io::DemCase dc = io::read_dem_case_file(opt.case_file);
-    const io::CachedPacking c = io::load_or_generate_packing(
-        dc.packing, io::packing_cache_dir(dc, opt.cache_dir, opt.no_cache),
+    const input::DemCase dc = input::read_dem_case_file(opt.case_file);
+    const files::CachedPacking c = files::load_or_generate_packing(
+        dc.packing, input::packing_cache_dir(dc, opt.cache_dir, opt.no_cache),
         progress_printer(opt.quiet));
     warn_packing(c.packing.report, c.packing.params, dc.world.overlap_warning_ratio);
     const dem::World w = dem::make_world(c.packing, dc.world);
     const double runtime = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     // The packing file and the report: committed together or none.
-    io::OutputSet outputs;
+    files::OutputSet outputs;
     if (!opt.save.empty())
         outputs.add(opt.save, dem::packing_to_text(c.packing));
     outputs.add(opt.output, format_pack(c, dc, runtime, w.stable_time_step(), opt.format));
@@ -96,7 +96,7 @@ std::string format_bench(const dem::BenchmarkResult& r, const dem::BenchmarkSett
                          const std::string& format) {
     const double total = r.profile.total();
     if (format == "json") {
-        io::JsonWriter j;
+        report::JsonWriter j;
         j.begin_object();
         j.field("runtime_s", r.runtime_s).field("steps", r.steps).field("discs", r.discs);
         j.field("clumps", r.clumps);
@@ -140,7 +140,7 @@ std::string format_bench(const dem::BenchmarkResult& r, const dem::BenchmarkSett
 void run_bench(const BenchOptions& opt) {
     dem::BenchmarkSettings s;
     if (!opt.case_file.empty()) {
-        const io::DemCase dc = io::read_dem_case_file(opt.case_file);
+        const input::DemCase dc = input::read_dem_case_file(opt.case_file);
         s.packing = dc.packing;
         s.world = dc.world;
     }

@@ -4,9 +4,10 @@
 
 #include "rockshed/core/units.hpp"
 #include "rockshed/dem/calibration.hpp"
-#include "rockshed/io/dem_run.hpp"
-#include "rockshed/io/dem_run_report.hpp"
-#include "rockshed/io/output_file.hpp"
+#include "rockshed/input/dem_run.hpp"
+#include "rockshed/report/dem_run_report.hpp"
+#include "rockshed/report/vtk_writer.hpp"
+#include "rockshed/files/output_file.hpp"
 #include "rockshed/studies/calibration.hpp"
 
 #include <fmt/format.h>
@@ -24,7 +25,7 @@ namespace {
 struct DemImpactOptions {
     std::string case_file;
     std::string out_dir; ///< waveform.csv, report, snapshots
-    io::ReportFormat format = io::ReportFormat::Text;
+    report::ReportFormat format = report::ReportFormat::Text;
     std::string output; ///< report file instead of stdout
     std::string cache_dir;
     bool no_cache = false;
@@ -36,7 +37,7 @@ struct DemImpactOptions {
 
 struct DemCalibrateOptions {
     std::string case_file;
-    io::ReportFormat format = io::ReportFormat::Text;
+    report::ReportFormat format = report::ReportFormat::Text;
     std::string output;
     std::string cache_dir;
     bool no_cache = false;
@@ -57,7 +58,7 @@ dem::ProgressCallback pack_progress(bool quiet) {
     };
 }
 
-void print_choices(const io::DemRunCase& c, bool quiet) {
+void print_choices(const input::DemRunCase& c, bool quiet) {
     if (quiet)
         return;
     for (const std::string& s : c.choices)
@@ -72,24 +73,24 @@ constexpr double max_time_ms = 1.0e6;
 // The base profile at the given times [ms], or the default ones.
 std::string base_profile_csv(const dem::DemRunResult& r, const std::vector<double>& ms) {
     if (ms.empty())
-        return io::dem_base_profile_csv(r, io::default_base_profile_times(r));
+        return report::dem_base_profile_csv(r, report::default_base_profile_times(r));
     std::vector<double> seconds;
     for (double t : ms)
         seconds.push_back(t / units::ms_per_s);
     try {
-        return io::dem_base_profile_csv(r, seconds);
+        return report::dem_base_profile_csv(r, seconds);
     } catch (const std::invalid_argument& e) {
         throw std::invalid_argument(std::string("--base-profile-ms: ") + e.what());
     }
 }
 
 void run_dem_impact(const DemImpactOptions& opt) {
-    io::DemRunCase c = io::read_dem_run_case_file(opt.case_file);
+    input::DemRunCase c = input::read_dem_run_case_file(opt.case_file);
     if (opt.snapshot_ms > 0.0)
         c.scene.snapshot_interval = opt.snapshot_ms / units::ms_per_s;
     print_choices(c, opt.quiet);
-    const io::CachedPacking pk =
-        io::dem_run_packing(c, opt.cache_dir, opt.no_cache, pack_progress(opt.quiet));
+    const files::CachedPacking pk =
+        input::dem_run_packing(c, opt.cache_dir, opt.no_cache, pack_progress(opt.quiet));
     if (!opt.quiet)
         fmt::print(stderr, "rockshed dem: packing {} ({} clumps, e = {:.3f})\n",
                    pk.from_cache ? "from the cache " + pk.path : "generated",
@@ -109,25 +110,25 @@ void run_dem_impact(const DemImpactOptions& opt) {
             throw std::runtime_error("--out DIR is needed for VTK snapshots");
         cb.snapshot = [&](const dem::ParticleSnapshot& s) {
             snapshots.push_back({fmt::format("snapshot_{:07.2f}ms.vtu", units::to_ms(s.time)),
-                                 io::vtk_unstructured_grid(s)});
+                                 report::vtk_unstructured_grid(s)});
         };
     }
     const dem::DemRunResult r = dem::run_scene(c.scene, c.envelope, pk.packing, c.dem.world, cb);
-    const std::string report = io::dem_run_report(c, r, pk, opt.format, ROCKSHED_VERSION);
+    const std::string report = report::dem_run_report(c, r, pk, opt.format, ROCKSHED_VERSION);
     // Every file's text is made before any is written (a refused time writes nothing);
     // the folder, its files, the base profile and the report: committed together or none.
     std::string base_profile;
     if (!opt.base_profile.empty() || !opt.out_dir.empty())
         base_profile = base_profile_csv(r, opt.base_profile_ms);
-    io::OutputSet outputs;
+    files::OutputSet outputs;
     if (!opt.base_profile.empty())
         outputs.add(opt.base_profile, base_profile);
     if (!opt.out_dir.empty()) {
         outputs.add_folder(opt.out_dir);
-        outputs.add(opt.out_dir + "/waveform.csv", io::dem_waveform_csv(r));
+        outputs.add(opt.out_dir + "/waveform.csv", report::dem_waveform_csv(r));
         outputs.add(opt.out_dir + "/base_profile.csv", base_profile);
         outputs.add(opt.out_dir + "/summary." +
-                        std::string(io::report_format_entry(opt.format).extension),
+                        std::string(report::report_format_entry(opt.format).extension),
                     report);
         for (auto& [name, text] : snapshots)
             outputs.add(opt.out_dir + "/" + name, std::move(text));
@@ -137,11 +138,11 @@ void run_dem_impact(const DemImpactOptions& opt) {
 }
 
 void run_dem_calibrate(const DemCalibrateOptions& opt) {
-    io::DemRunCase c = io::read_dem_run_case_file(opt.case_file);
+    input::DemRunCase c = input::read_dem_run_case_file(opt.case_file);
     if (opt.target > 0.0)
         c.calibration.target_wave_speed = opt.target;
     if (!opt.definition.empty())
-        c.calibration.definition = io::wave_speed_definition(opt.definition);
+        c.calibration.definition = input::wave_speed_definition(opt.definition);
     if (opt.seeds > 0)
         c.calibration.seeds = opt.seeds;
     print_choices(c, opt.quiet);
@@ -156,13 +157,13 @@ void run_dem_calibrate(const DemCalibrateOptions& opt) {
         };
     }
     const studies::CalibrationResult r = studies::run_calibration(
-        io::scene_case(c),
-        io::packing_source(c, opt.cache_dir, opt.no_cache, pack_progress(opt.quiet)), opt.jobs,
+        input::scene_case(c),
+        input::packing_source(c, opt.cache_dir, opt.no_cache, pack_progress(opt.quiet)), opt.jobs,
         progress, cb);
-    io::OutputSet outputs;
+    files::OutputSet outputs;
     if (!opt.emit_toml.empty())
-        outputs.add(opt.emit_toml, io::calibration_toml(c, r, ROCKSHED_VERSION));
-    outputs.add(opt.output, io::dem_calibration_report(c, r, opt.format, ROCKSHED_VERSION));
+        outputs.add(opt.emit_toml, report::calibration_toml(c, r, ROCKSHED_VERSION));
+    outputs.add(opt.output, report::dem_calibration_report(c, r, opt.format, ROCKSHED_VERSION));
     outputs.commit();
 }
 

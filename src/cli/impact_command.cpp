@@ -2,9 +2,9 @@
 #include "commands.hpp"
 
 #include "rockshed/core/impact_model.hpp"
-#include "rockshed/io/case.hpp"
-#include "rockshed/io/figures.hpp"
-#include "rockshed/io/report.hpp"
+#include "rockshed/input/case.hpp"
+#include "rockshed/report/figures.hpp"
+#include "rockshed/report/report.hpp"
 
 namespace rockshed::cli {
 
@@ -12,24 +12,24 @@ namespace {
 
 struct ImpactOptions {
     std::string case_file;
-    io::ReportFormat format = io::ReportFormat::Text;
+    report::ReportFormat format = report::ReportFormat::Text;
     std::string waveform_file; ///< waveform CSV (SI), optional
     std::string output_file;   ///< report file instead of stdout, optional
     std::string plot_file;     ///< figure (.svg, .png, .pdf), optional
 };
 
 void run_impact(const ImpactOptions& opt) {
-    const io::Case c = io::read_case_file(opt.case_file);
+    const input::Case c = input::read_case_file(opt.case_file);
     const core::ImpactResult result = core::simulate_impact(c.model, c.solver);
-    const std::optional<core::TransmissionResult> slab = io::slab_load(c, result);
+    const std::optional<core::TransmissionResult> slab = report::slab_load(c, result);
     // Everything is rendered before anything is written, and the report, the waveform
     // and the figure are committed together or none.
-    io::OutputSet outputs;
+    files::OutputSet outputs;
     if (!opt.waveform_file.empty())
-        outputs.add(opt.waveform_file, io::waveform_csv(result, slab));
+        outputs.add(opt.waveform_file, report::waveform_csv(result, slab));
     if (!opt.plot_file.empty())
-        add_figure(outputs, io::impact_figure(c, result, slab), opt.plot_file);
-    outputs.add(opt.output_file, io::impact_report(c, result, opt.format, ROCKSHED_VERSION, slab));
+        add_figure(outputs, report::impact_figure(c, result, slab), opt.plot_file);
+    outputs.add(opt.output_file, report::impact_report(c, result, opt.format, ROCKSHED_VERSION, slab));
     outputs.commit();
 }
 

@@ -5,7 +5,7 @@
 #include "rockshed/core/design_formulas.hpp"
 #include "rockshed/core/geometry.hpp"
 #include "rockshed/core/impact_model.hpp"
-#include "rockshed/io/report_table.hpp"
+#include "rockshed/report/report_table.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -17,13 +17,12 @@ namespace rockshed::cli {
 
 namespace {
 
-namespace report = io::report;
 using report::Cell;
 using report::text_column;
 
 struct ListOptions {
     std::string what = "all";
-    io::ReportFormat format = io::ReportFormat::Text;
+    report::ReportFormat format = report::ReportFormat::Text;
     std::string output;
 };
 
@@ -68,7 +67,7 @@ report::Table formulas() {
 
 void run_list(const ListOptions& opt) {
     const bool all = opt.what == "all";
-    if (all && opt.format == io::ReportFormat::Csv)
+    if (all && opt.format == report::ReportFormat::Csv)
         throw std::runtime_error(
             "list -f csv: a CSV file holds one table; ask for shapes, integrators or formulas");
     report::Document doc;

@@ -1,7 +1,7 @@
 // rockshed: impact force of falling rocks on the granular cushion of a rock shed.
 #include "commands.hpp"
 
-#include "rockshed/io/output_file.hpp"
+#include "rockshed/files/output_file.hpp"
 
 #include <fmt/core.h>
 
@@ -16,10 +16,10 @@
 namespace rockshed::cli {
 
 void emit(const std::string& content, const std::string& path) {
-    io::write_file_atomically(path, content);
+    files::write_file_atomically(path, content);
 }
 
-void add_figure(io::OutputSet& outputs, const plot::Figure& figure, const std::string& path) {
+void add_figure(files::OutputSet& outputs, const plot::Figure& figure, const std::string& path) {
     outputs.add(path, plot::render(figure, plot::format_of(path)));
 }
 

@@ -2,12 +2,13 @@
 #include "commands.hpp"
 
 #include "rockshed/core/impact_model.hpp"
-#include "rockshed/io/case.hpp"
-#include "rockshed/io/compare_report.hpp"
-#include "rockshed/io/figures.hpp"
-#include "rockshed/io/html_report.hpp"
-#include "rockshed/io/report.hpp"
-#include "rockshed/io/study.hpp"
+#include "rockshed/input/case.hpp"
+#include "rockshed/report/compare_report.hpp"
+#include "rockshed/report/figures.hpp"
+#include "rockshed/report/html_report.hpp"
+#include "rockshed/report/report.hpp"
+#include "rockshed/input/study.hpp"
+#include "rockshed/report/study_report.hpp"
 #include "rockshed/studies/batch.hpp"
 
 #include <chrono>
@@ -35,16 +36,16 @@ std::string today() {
 
 // The case's [sweep] (its curves and rows) and [uncertainty] (the Monte Carlo's
 // statistics), when it has them, as they would be run by `batch` and `uncertainty`.
-void add_studies(io::Study& study, const ReportOptions& opt, io::HtmlReportInputs& in) {
+void add_studies(input::Study& study, const ReportOptions& opt, report::HtmlReportInputs& in) {
     if (study.sweep) {
         std::vector<studies::BatchRow> rows =
-            studies::plan_batch({io::batch_case_of(study, opt.case_file)});
+            studies::plan_batch({input::batch_case_of(study, opt.case_file)});
         studies::run_batch(rows, opt.jobs);
         in.figures.push_back({"The case's [sweep]: peak impact force over the swept input "
                               "(analytical model, first wave).",
-                              plot::render_svg(io::batch_figure(rows))});
+                              plot::render_svg(report::batch_figure(rows))});
         in.sections.push_back(
-            {"Parameter sweep ([sweep])", io::batch_document(rows, ROCKSHED_VERSION)});
+            {"Parameter sweep ([sweep])", report::batch_document(rows, ROCKSHED_VERSION)});
     }
     if (study.uncertainty) {
         auto& mc = *study.uncertainty;
@@ -52,17 +53,17 @@ void add_studies(io::Study& study, const ReportOptions& opt, io::HtmlReportInput
         const core::MonteCarloResult r = core::run_monte_carlo(study.base.model, study.base.shape,
                                                                mc.solver, mc.inputs, mc.settings);
         in.sections.push_back(
-            {"Monte Carlo ([uncertainty])", io::uncertainty_document(study, r, ROCKSHED_VERSION)});
+            {"Monte Carlo ([uncertainty])", report::uncertainty_document(study, r, ROCKSHED_VERSION)});
     }
 }
 
 void run_report(const ReportOptions& opt) {
-    io::Study study = io::read_study_file(opt.case_file);
-    const io::Case& c = study.base;
+    input::Study study = input::read_study_file(opt.case_file);
+    const input::Case& c = study.base;
     const core::ImpactResult result = core::simulate_impact(c.model, c.solver);
-    const std::optional<core::TransmissionResult> slab = io::slab_load(c, result);
-    const io::CompareReport cmp = io::build_compare_report(c, result, io::slab_load(c, result, false));
-    io::HtmlReportInputs in;
+    const std::optional<core::TransmissionResult> slab = report::slab_load(c, result);
+    const report::CompareReport cmp = report::build_compare_report(c, result, report::slab_load(c, result, false));
+    report::HtmlReportInputs in;
     in.case_data = &c;
     in.result = &result;
     in.slab = &slab;
@@ -75,14 +76,14 @@ void run_report(const ReportOptions& opt) {
                                 "of F_t (analytical model, docs/model.md)."
                               : "Impact force, penetration and velocity of the block against time (analytical "
                                 "model, first wave).",
-                          plot::render_svg(io::impact_figure(c, result, slab))});
-    const plot::Figure bars = io::compare_figure(cmp);
+                          plot::render_svg(report::impact_figure(c, result, slab))});
+    const plot::Figure bars = report::compare_figure(cmp);
     if (!bars.panels[0].bars.empty())
         in.figures.push_back({"Peak impact force of the design formulas that could be evaluated (3D block).",
                               plot::render_svg(bars)});
     add_studies(study, opt, in);
-    io::OutputSet outputs;
-    outputs.add(opt.output_file, io::html_report(in));
+    files::OutputSet outputs;
+    outputs.add(opt.output_file, report::html_report(in));
     outputs.commit();
 }
 

@@ -3,8 +3,8 @@
 #include "commands.hpp"
 
 #include "rockshed/core/error.hpp"
-#include "rockshed/io/data_table.hpp"
-#include "rockshed/io/wave_speed_report.hpp"
+#include "rockshed/input/data_table.hpp"
+#include "rockshed/report/wave_speed_report.hpp"
 
 #include <fmt/format.h>
 
@@ -21,21 +21,21 @@ struct FitOptions {
     std::string predictor = "Dr";
     std::optional<double> at;          ///< query [%]
     bool allow_extrapolation = false;
-    io::ReportFormat format = io::ReportFormat::Text;
+    report::ReportFormat format = report::ReportFormat::Text;
     std::string output;
 };
 
 struct TableOptions {
     std::string data;
-    io::ReportFormat format = io::ReportFormat::Text;
+    report::ReportFormat format = report::ReportFormat::Text;
     std::string output;
 };
 
 void run_fit(const FitOptions& opt) {
-    const io::DataTable table = io::DataTable::read(opt.data);
-    io::WaveSpeedFitReport report;
-    report.points = io::select_points(table, opt.material, io::parse_density_predictor(opt.predictor));
-    report.fit = io::fit_points(report.points);
+    const input::DataTable table = input::DataTable::read(opt.data);
+    report::WaveSpeedFitReport report;
+    report.points = input::select_points(table, opt.material, input::parse_density_predictor(opt.predictor));
+    report.fit = input::fit_points(report.points);
     if (opt.at) {
         try {
             report.prediction = core::predict(report.fit, *opt.at, opt.allow_extrapolation);
@@ -43,12 +43,12 @@ void run_fit(const FitOptions& opt) {
             throw std::runtime_error(fmt::format("--at: {} (use --allow-extrapolation to extrapolate)", e.what()));
         }
     }
-    emit(io::format_wave_speed_fit(report, opt.format), opt.output); // formatted whole before anything is written
+    emit(report::format_wave_speed_fit(report, opt.format), opt.output); // formatted whole before anything is written
 }
 
 void run_table(const TableOptions& opt) {
-    const io::DataTable table = io::DataTable::read(opt.data);
-    emit(io::format_predictor_table(io::build_predictor_table(table), opt.format), opt.output);
+    const input::DataTable table = input::DataTable::read(opt.data);
+    emit(report::format_predictor_table(report::build_predictor_table(table), opt.format), opt.output);
 }
 
 } // namespace
@@ -69,7 +69,7 @@ void setup_wave_speed(CLI::App& app) {
         ->required();
     fit->add_option("--predictor", fit_opt->predictor, "Density measure: Dr (relative density, %) or "
                                                        "Dc (degree of compaction, %)")
-        ->check(CLI::IsMember(io::density_predictor_keywords()))
+        ->check(CLI::IsMember(input::density_predictor_keywords()))
         ->capture_default_str();
     fit->add_option("--at", fit_opt->at, "Predictor value [%] at which to give Vσ and its prediction interval")
         ->check(number_in(0.0, 200.0, true, "%"));

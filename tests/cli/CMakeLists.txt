@@ -197,3 +197,16 @@ foreach(case symlink-report symlink-waveform symlink-save device-save fifo-wavef
   set_tests_properties("cli: hostile outputs ${case}" PROPERTIES SKIP_RETURN_CODE 77
                        RESOURCE_LOCK hostile_cache)
 endforeach()
+
+# Every report of every example, in every format, byte for byte as recorded (wall clock,
+# date and paths removed): a change to a report must be deliberate. After an intended
+# change: ROCKSHED_WRITE_SNAPSHOT=1 scripts/report_snapshot.sh build/release/src/cli/rockshed
+# /tmp/snapshot tests/data/report_snapshot.sha256, and say why in the commit. Release
+# builds only: the list was made with -O3 and other flags may round the last digit apart.
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_test(NAME "cli: every example's reports unchanged (report snapshot)"
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/report_snapshot.sh $<TARGET_FILE:rockshed>
+                   ${CMAKE_CURRENT_BINARY_DIR}/report_snapshot ${PROJECT_SOURCE_DIR}/tests/data/report_snapshot.sha256)
+  set_tests_properties("cli: every example's reports unchanged (report snapshot)" PROPERTIES
+    PASS_REGULAR_EXPRESSION "reports unchanged" TIMEOUT 300)
+endif()

@@ -1,7 +1,7 @@
 #pragma once
 // A DEM scene and the analytical model of the same impact: what the workflows over the
 // DEM take (the model-against-DEM check, the Vσ calibration, speed against error).
-// io reads it from a case file (io::scene_case); tests and studies build it in code.
+// io reads it from a case file (input::scene_case); tests and studies build it in code.
 //
 // The packing a workflow runs on is asked for by its parameters through a
 // PackingSource, so that a caller decides where packings come from (io: the packing

@@ -1,0 +1,56 @@
+#pragma once
+// Every file the program writes goes through here: whole or not at all, and every
+// output of one command together or none.
+//
+// A regular file is written to a temporary created exclusively (O_EXCL | O_NOFOLLOW,
+// an unpredictable name) in the target's own folder and renamed over the target once
+// complete, so a reader never sees a partial file and a failed run leaves none. A
+// symbolic link at the target is never followed nor replaced (refused); a device or a
+// pipe (/dev/null, a FIFO) is written in place, never replaced by a regular file. "-"
+// (or an empty path) is standard output, as are /dev/stdout, /dev/stderr and /dev/fd/N
+// (the process's own streams): written and flushed, a failure is an error. One file
+// named for two outputs of a set is refused (the second would replace the first).
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace rockshed::files {
+
+/// The path that means standard output.
+inline constexpr std::string_view standard_output = "-";
+
+/// The outputs of one command, staged in memory and committed together or none. On a
+/// failure of any of them, commit() removes every temporary, every file it had already
+/// put in place (restoring the file that was there before) and every folder it created,
+/// and throws std::runtime_error with one line naming the path.
+class OutputSet {
+  public:
+    /// Stages `content` for `path` ("-" or "" = standard output). Nothing is written yet.
+    void add(std::string path, std::string content);
+    /// Stages a folder to create, with its parents, before the files in it (`--out DIR`).
+    void add_folder(std::string path);
+    /// Writes every staged output: temporaries of the regular files first, then the
+    /// streams and devices in place, then the renames. Empties the set on success.
+    void commit();
+
+    std::size_t size() const { return files_.size(); }
+
+  private:
+    struct Staged {
+        std::string path;
+        std::string content;
+    };
+    std::vector<Staged> files_;
+    std::vector<std::string> folders_;
+};
+
+/// Writes `content` to `path` as a set of one (see OutputSet). Throws
+/// std::runtime_error naming the path.
+void write_file_atomically(const std::string& path, std::string_view content);
+
+/// Throws std::runtime_error if a number meant for a report is NaN or infinite:
+/// non-finite values never reach a report. `what` names the quantity.
+double finite_or_throw(double value, const char* what);
+
+} // namespace rockshed::files

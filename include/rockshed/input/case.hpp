@@ -1,0 +1,75 @@
+#pragma once
+// The model part of a case file, read and validated: [case], [block], [impact],
+// [cushion], [solver], [codes]; everything in SI, plus where each value came from.
+#include "rockshed/core/design_formulas.hpp"
+#include "rockshed/core/impact_model.hpp"
+#include "rockshed/core/wave_speed_regression.hpp"
+#include "rockshed/input/case_schema.hpp"
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace rockshed::input {
+
+/// Where the cushion's stress-wave velocity came from (given, or a regression on the
+/// cushion's density, docs/wave-speed-and-design-formulas.md).
+struct WaveSpeedSource {
+    std::string kind = "given"; ///< "given" | "regression"
+    double value = 0.0;         ///< Vσ used by the model [m/s]
+    // Regression only:
+    std::string data_file;        ///< data file the line was fitted to
+    std::string material;         ///< "sand" | "gravel"
+    std::string predictor;        ///< "Dr" | "Dc"
+    double predictor_value = 0.0; ///< [%]
+    double prediction_low = 0.0;  ///< 95 % prediction interval [m/s]
+    double prediction_high = 0.0; ///< [m/s]
+    bool extrapolated = false;    ///< query outside the data range (allowed by the case)
+    bool allow_extrapolation = false; ///< the case allows the line outside its data range
+    core::LinearFit fit;          ///< the fitted line (Vσ in m/s against the predictor in %)
+    /// Where the predictor came from: "given" ([cushion.wave_speed] value), or derived
+    /// from the cushion's densities: "max_dry_density" (Dc), "void_ratios" (Dr).
+    std::string predictor_origin = "given";
+};
+
+/// The cushion's density measures derived from what was measured ([cushion]
+/// max_dry_density; min_void_ratio, max_void_ratio, grain_density); absent when not given.
+struct DensityMeasures {
+    std::optional<double> degree_of_compaction; ///< Dc = ρ/ρ_max [%]
+    std::optional<double> relative_density;     ///< Dr = (e_max − e)/(e_max − e_min) [%]
+    std::optional<double> max_dry_density;      ///< ρ_max [kg/m³]
+    std::optional<double> void_ratio;           ///< e = ρ_s/ρ − 1 [-]
+};
+
+struct Case {
+    std::string file;                  ///< path of the case file
+    std::string title;                 ///< optional [case] title
+    core::ShapeParameters shape;       ///< [block] shape and its parameters (posture
+                                       ///< "envelope": the sphere of the block's volume)
+    std::optional<double> rock_density; ///< [kg/m³] [block] posture = "envelope" only
+    core::ImpactModel model;           ///< block, impact and cushion in SI
+    std::string material;              ///< [cushion] material: "sand" | "gravel" | "other"
+    std::optional<double> fall_height; ///< [impact] height [m], if given instead of velocity
+    WaveSpeedSource wave_speed;        ///< provenance of Vσ
+    core::SolverSettings solver;       ///< [solver]
+    core::DesignInputs codes;          ///< [codes] inputs of the design formulas
+    DensityMeasures density_measures;  ///< Dc, Dr derived from the cushion's densities
+    std::vector<GivenQuantity> given_with_units; ///< numbers the file gave with a unit
+    /// Warnings about the inputs (implausible values, a weak Vσ regression), in every report.
+    std::vector<std::string> warnings;
+};
+
+class CaseDocument; // io/case_file.hpp
+
+/// The model part of a parsed case file. Throws InputError naming file, line and key.
+Case read_case(const CaseDocument& doc);
+/// [case] title, "" if none.
+std::string read_case_title(const CaseDocument& doc);
+
+/// Parses a case file and reads its model part.
+Case read_case_file(const std::string& path);
+/// The same from text (tests feed TOML inline); `name` stands for the file in messages.
+Case read_case_string(std::string_view text, const std::string& name = "<string>");
+
+} // namespace rockshed::input

@@ -1,0 +1,90 @@
+#pragma once
+#include "rockshed/core/transmitted_force.hpp"
+// `rockshed compare`: the seed paper's analytical model and every design formula of
+// the table, side by side, with the inputs each used. A 2D model result is a force per
+// metre of depth and is reported as such, never converted to or ranked against the
+// forces on a 3D block that the design formulas give.
+#include "rockshed/core/design_formulas.hpp"
+#include "rockshed/core/impact_model.hpp"
+#include "rockshed/input/case.hpp"
+#include "rockshed/report/report_format.hpp"
+#include "rockshed/report/report_table.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rockshed::report {
+
+struct CompareRow {
+    std::string method;                     ///< human name
+    std::string keyword;                    ///< "model" or the formula's keyword
+    bool evaluated = false;                 ///< false: `needs` (or `refused`) says why
+    std::optional<double> peak_force;       ///< [N], on a 3D block
+    std::optional<double> peak_force_per_m; ///< [N/m], 2D model only
+    std::optional<double> penetration;      ///< [m], where the method gives one
+    std::string confidence; ///< "checked" | "source not checked" | "analytical model"
+    std::vector<core::DesignQuantity> inputs;
+    std::vector<std::string> needs;
+    std::vector<std::string> notes;
+    std::string equation = {}; ///< the method's formula as printed, in its own units
+    std::string source = {};   ///< document and clause
+    core::LoadTarget gives = core::LoadTarget::Block; ///< what the force acts on
+    std::string refused{}; ///< why the method refused the case ("": it ran, or it needs inputs)
+};
+
+/// One posture of a natural block ([block] posture = "envelope"): the model on its
+/// equivalent shape (core/postures.hpp).
+struct PostureRow {
+    std::string keyword;     ///< "sphere" | "flat-face" | "corner"
+    std::string name;        ///< human name
+    std::string shape;       ///< the equivalent shape with its dimensions, for a reader
+    std::string equivalence; ///< how the shape is derived
+    core::ShapeParameters parameters;
+    double peak_force = 0.0;  ///< [N] the model's
+    double penetration = 0.0; ///< [m] at the end of the first wave
+    bool governing = false;   ///< the largest peak force of the postures
+};
+
+struct CompareReport {
+    std::string case_file;
+    std::string title;
+    core::Dimension dimension = core::Dimension::Axisymmetric3D;
+    std::vector<CompareRow> rows; ///< the model first, then the formulas in table order
+    std::optional<double> thickness;    ///< T [m] of the cushion, if the case gives it
+    std::optional<double> block_mass;   ///< M [kg] of a natural block (posture envelope)
+    std::optional<double> rock_density; ///< ρ_r [kg/m³] (posture envelope)
+    std::vector<PostureRow> postures;   ///< posture envelope: one row per posture
+    std::vector<std::string> warnings;  ///< the case's input warnings (implausible values, weak fit)
+    std::vector<std::string> notes;
+};
+
+/// What the design formulas take from a case: SI values with their origins. A 2D case
+/// has no 3D block mass unless [codes] block_mass gives one.
+core::DesignScenario design_scenario(const input::Case& c);
+
+/// Builds the comparison from a case and its model result.
+/// `slab`: the load on the slab of the case (report::slab_load), listed as the method
+/// "model-slab" beside the formulas' forces on the block; without it that row says what
+/// it needs.
+CompareReport build_compare_report(const input::Case& c, const core::ImpactResult& model,
+                                   const std::optional<core::TransmissionResult>& slab = {});
+/// The comparison when the model refused the case (a core::ComputationError, e.g. an
+/// unstable paper scheme): its row has no numbers, the status "refused" and `why`.
+CompareReport build_compare_report_model_refused(const input::Case& c, const std::string& why);
+
+/// The comparison as a report document. JSON: {case_file, title, dimension, methods:
+/// [{method, keyword, evaluated, peak_force_N, confidence, inputs, needs, notes}],
+/// formulas: [{method, keyword, equation, source}], warnings, notes}; a method not
+/// evaluated says why in every format: status ("ok" | "not run" | "refused") and
+/// status_reason, also in CSV; a method whose penetration exceeds the cushion's
+/// thickness is a warning in every format.
+report::Document compare_document(const CompareReport& report);
+/// "FEDRO/ASTRA guideline: penetration 1.2 m exceeds the cushion thickness T = 0.9 m ..."
+/// for every evaluated method whose penetration exceeds T (none without a thickness).
+std::vector<std::string> penetration_warnings(const CompareReport& report);
+
+/// compare_document() rendered; non-finite numbers throw.
+std::string format_compare_report(const CompareReport& report, ReportFormat format);
+
+} // namespace rockshed::report

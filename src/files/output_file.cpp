@@ -1,0 +1,285 @@
+#include "rockshed/files/output_file.hpp"
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <optional>
+#include <random>
+#include <set>
+#include <stdexcept>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace rockshed::files {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+[[noreturn]] void fail(const std::string& path, const std::string& why) {
+    throw std::runtime_error(fmt::format("cannot write {}: {}", path, why));
+}
+
+[[noreturn]] void fail_errno(const std::string& path, int err) {
+    fail(path, std::strerror(err));
+}
+
+/// The file descriptor a path names when it is one of the process's own streams:
+/// "-" and "" (standard output), /dev/stdout, /dev/stderr, /dev/fd/N, /proc/self/fd/N.
+/// These are links the kernel keeps, never planted ones.
+std::optional<int> own_stream(const std::string& path) {
+    if (path.empty() || path == standard_output || path == "/dev/stdout")
+        return STDOUT_FILENO;
+    if (path == "/dev/stderr")
+        return STDERR_FILENO;
+    for (std::string_view prefix :
+         {std::string_view("/dev/fd/"), std::string_view("/proc/self/fd/")}) {
+        if (path.rfind(prefix, 0) != 0)
+            continue;
+        const std::string_view n = std::string_view(path).substr(prefix.size());
+        int fd = -1;
+        const auto r = std::from_chars(n.data(), n.data() + n.size(), fd);
+        if (!n.empty() && r.ec == std::errc() && r.ptr == n.data() + n.size())
+            return fd;
+    }
+    return std::nullopt;
+}
+
+void write_all(int fd, std::string_view content, const std::string& path) {
+    const char* p = content.data();
+    std::size_t left = content.size();
+    while (left > 0) {
+        const ssize_t n = ::write(fd, p, left);
+        if (n < 0) {
+            if (errno == EINTR)
+                continue;
+            fail_errno(path, errno);
+        }
+        p += n;
+        left -= static_cast<std::size_t>(n);
+    }
+}
+
+/// A name no other process can guess: the target's, hidden, with 12 random characters.
+std::string temporary_name(const fs::path& target) {
+    static constexpr char chars[] =
+        "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
+    static std::random_device entropy; // the kernel's random source
+    std::uniform_int_distribution<std::size_t> pick(0, sizeof chars - 2);
+    std::string suffix(12, 'x');
+    for (char& c : suffix)
+        c = chars[pick(entropy)];
+    return "." + target.filename().string() + ".tmp-" + suffix;
+}
+
+/// Creates a temporary beside `target` exclusively (never an existing file or link)
+/// and writes `content` to it. Returns its path; on failure nothing is left.
+fs::path write_temporary(const fs::path& target, std::string_view content,
+                         const std::string& path) {
+    const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    for (int attempt = 0; attempt < 100; ++attempt) {
+        const fs::path tmp = folder / temporary_name(target);
+        // 0666 less the umask: the permissions a plain new file of the user gets.
+        const int fd =
+            ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+        if (fd < 0) {
+            if (errno == EEXIST)
+                continue;
+            fail_errno(path, errno);
+        }
+        try {
+            write_all(fd, content, path);
+        } catch (...) {
+            ::close(fd);
+            ::unlink(tmp.c_str());
+            throw;
+        }
+        if (::close(fd) != 0) {
+            const int err = errno;
+            ::unlink(tmp.c_str());
+            fail_errno(path, err);
+        }
+        return tmp;
+    }
+    fail(path, "no unused temporary name in its folder");
+}
+
+/// A device or a pipe the user named: written in place, never replaced or truncated.
+void write_in_place(const std::string& path, std::string_view content) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_NOFOLLOW | O_NOCTTY | O_CLOEXEC);
+    if (fd < 0)
+        fail_errno(path, errno);
+    struct stat st {};
+    if (::fstat(fd, &st) != 0 || S_ISREG(st.st_mode) || S_ISDIR(st.st_mode)) {
+        ::close(fd);
+        fail(path, "it changed while being written");
+    }
+    try {
+        write_all(fd, content, path);
+    } catch (...) {
+        ::close(fd);
+        throw;
+    }
+    if (::close(fd) != 0)
+        fail_errno(path, errno);
+}
+
+void write_stream(int fd, std::string_view content, const std::string& path) {
+    const std::string name = fd == STDOUT_FILENO ? "standard output" : path;
+    // What was printed through stdio comes first.
+    if (std::fflush(stdout) != 0 || std::fflush(stderr) != 0)
+        fail_errno(name, errno);
+    write_all(fd, content, name);
+}
+
+enum class Target { NewFile, ReplaceFile, InPlace };
+
+Target classify(const std::string& path) {
+    struct stat st {};
+    if (::lstat(path.c_str(), &st) != 0) {
+        if (errno == ENOENT)
+            return Target::NewFile; // a missing folder is reported by the temporary's open
+        fail_errno(path, errno);
+    }
+    if (S_ISLNK(st.st_mode))
+        fail(path, "it is a symbolic link (never followed nor replaced)");
+    if (S_ISDIR(st.st_mode))
+        fail(path, "it is a directory");
+    if (S_ISREG(st.st_mode))
+        return Target::ReplaceFile;
+    return Target::InPlace; // a device, a FIFO or a socket
+}
+
+/// One commit's files on disk, removed again unless the commit completes.
+struct Commit {
+    struct File {
+        std::string path;
+        fs::path temporary;  ///< "" once renamed
+        fs::path backup;     ///< a hard link to the file it replaced, "" if none
+        bool placed = false; ///< renamed over the target
+    };
+    std::vector<File> files;
+    std::vector<fs::path> created_folders; ///< in creation order
+    bool done = false;
+
+    ~Commit() {
+        if (done) {
+            for (const File& f : files)
+                if (!f.backup.empty())
+                    ::unlink(f.backup.c_str());
+            return;
+        }
+        for (auto it = files.rbegin(); it != files.rend(); ++it) {
+            if (!it->temporary.empty())
+                ::unlink(it->temporary.c_str());
+            if (it->placed && !it->backup.empty())
+                ::rename(it->backup.c_str(), it->path.c_str()); // the file that was there
+            else if (it->placed)
+                ::unlink(it->path.c_str());
+            else if (!it->backup.empty())
+                ::unlink(it->backup.c_str());
+        }
+        for (auto it = created_folders.rbegin(); it != created_folders.rend(); ++it)
+            ::rmdir(it->c_str()); // only if still empty
+    }
+
+    void create_folder(const std::string& path) {
+        fs::path partial;
+        for (const fs::path& part : fs::path(path)) {
+            partial /= part;
+            if (::mkdir(partial.c_str(), 0777) == 0) {
+                created_folders.push_back(partial);
+                continue;
+            }
+            const int err = errno;
+            struct stat st {};
+            if (err == EEXIST && ::stat(partial.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+                continue;
+            throw std::runtime_error(
+                fmt::format("cannot create the folder {}: {}", partial.string(),
+                            err == EEXIST ? "a file of that name exists" : std::strerror(err)));
+        }
+    }
+
+    /// A hard link to the file about to be replaced, so that a later failure restores it.
+    static fs::path backup_of(const std::string& path) {
+        const fs::path target(path);
+        const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+        for (int attempt = 0; attempt < 100; ++attempt) {
+            const fs::path b = folder / temporary_name(target);
+            if (::link(path.c_str(), b.c_str()) == 0)
+                return b;
+            if (errno != EEXIST)
+                return {}; // no hard links here: replaced without a way back
+        }
+        return {};
+    }
+};
+
+} // namespace
+
+void OutputSet::add(std::string path, std::string content) {
+    files_.push_back({std::move(path), std::move(content)});
+}
+
+void OutputSet::add_folder(std::string path) {
+    folders_.push_back(std::move(path));
+}
+
+void OutputSet::commit() {
+    Commit c;
+    for (const std::string& folder : folders_)
+        c.create_folder(folder);
+    std::vector<const Staged*> in_place;
+    std::set<fs::path> targets; // one file per output: the second would replace the first
+    for (const Staged& s : files_) {
+        if (own_stream(s.path) || classify(s.path) == Target::InPlace) {
+            in_place.push_back(&s);
+            continue;
+        }
+        std::error_code ec;
+        fs::path same = fs::weakly_canonical(fs::absolute(s.path), ec);
+        if (ec)
+            same = fs::absolute(s.path).lexically_normal();
+        if (!targets.insert(same).second)
+            fail(s.path, "it is named for two outputs of this command (each needs its own file)");
+        c.files.push_back({s.path, write_temporary(s.path, s.content, s.path), {}, false});
+    }
+    for (const Staged* s : in_place) {
+        if (const auto fd = own_stream(s->path))
+            write_stream(*fd, s->content, s->path);
+        else
+            write_in_place(s->path, s->content);
+    }
+    for (Commit::File& f : c.files) {
+        if (classify(f.path) == Target::ReplaceFile)
+            f.backup = Commit::backup_of(f.path);
+        if (::rename(f.temporary.c_str(), f.path.c_str()) != 0)
+            fail_errno(f.path, errno);
+        f.temporary.clear();
+        f.placed = true;
+    }
+    c.done = true;
+    files_.clear();
+    folders_.clear();
+}
+
+void write_file_atomically(const std::string& path, std::string_view content) {
+    OutputSet set;
+    set.add(path, std::string(content));
+    set.commit();
+}
+
+double finite_or_throw(double value, const char* what) {
+    if (!std::isfinite(value))
+        throw std::runtime_error(fmt::format("{} is not finite (NaN or infinity from the inputs); no report written", what));
+    return value;
+}
+
+} // namespace rockshed::files

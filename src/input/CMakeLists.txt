@@ -1,0 +1,26 @@
+# rockshed::input — the case file (one parse, the schema that knows every table and key,
+# units, plausibility, a reader per part), the data tables and the case tables. toml++ is
+# used here only.
+add_library(rockshed_input STATIC
+  toml_reader.cpp
+  case_schema.cpp
+  case_schema_check.cpp
+  case_file.cpp
+  case_reader.cpp
+  cushion_sources.cpp
+  plausibility.cpp
+  dem_case_reader.cpp
+  dem_run_case_reader.cpp
+  study_reader.cpp
+  data_table.cpp
+  # the inputs of the workflows (rockshed::studies): batch cases and case tables
+  study_batch.cpp
+  case_table.cpp
+)
+add_library(rockshed::input ALIAS rockshed_input)
+target_include_directories(rockshed_input
+  PUBLIC ${PROJECT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rockshed_input
+  PUBLIC rockshed::core rockshed::dem rockshed::studies rockshed::files tomlplusplus::tomlplusplus
+  PRIVATE fmt::fmt rockshed::warnings)

@@ -1,0 +1,204 @@
+// The model part of a case file: [block], [impact], [cushion], [solver], [codes].
+#include "rockshed/input/case.hpp"
+
+#include "rockshed/core/error.hpp"
+#include "rockshed/core/postures.hpp"
+#include "rockshed/core/units.hpp"
+#include "rockshed/input/case_file.hpp"
+#include "rockshed/input/cushion_sources.hpp"
+#include "rockshed/input/toml_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+namespace rockshed::input {
+
+namespace {
+
+core::ShapeParameters read_shape(TableReader& block) {
+    const std::string keyword = block.one_of("shape");
+    const auto& table = core::shape_table();
+    const auto entry = std::find_if(table.begin(), table.end(),
+                                    [&](const auto& e) { return e.keyword == keyword; });
+    core::ShapeParameters p;
+    p.kind = entry->kind;
+    auto uses = [&](std::string_view key) {
+        return std::find(entry->keys.begin(), entry->keys.end(), key) != entry->keys.end();
+    };
+    // A key of another shape is an error that says which shape it belongs to.
+    for (const auto& other : table) {
+        for (const auto key : other.keys) {
+            if (!uses(key) && block.has(std::string(key)))
+                throw block.error(
+                    std::string(key),
+                    fmt::format("does not apply to shape \"{}\" (it is a key of shape \"{}\"; "
+                                "\"{}\" reads: {})",
+                                keyword, other.keyword, keyword, fmt::join(entry->keys, ", ")));
+        }
+    }
+    if (uses("diameter"))
+        p.diameter = block.number("diameter");
+    if (uses("edge_radius"))
+        p.edge_radius = block.number_or("edge_radius", 0.0);
+    if (uses("cap_radius"))
+        p.cap_radius = block.number("cap_radius");
+    if (uses("cap_height"))
+        p.cap_height = block.number("cap_height");
+    if (uses("apex_angle"))
+        p.apex_angle = units::deg_to_rad(block.number("apex_angle"));
+    if (uses("points")) {
+        for (const auto& row : block.number_rows("points", 2))
+            p.points.push_back({row[0], row[1]});
+    }
+    return p;
+}
+
+core::Dimension read_dimension(TableReader& block) {
+    return block.one_of("dimension") == "2d" ? core::Dimension::Plane2D
+                                             : core::Dimension::Axisymmetric3D;
+}
+
+void read_impact(TableReader& impact, Case& c) {
+    const bool has_height = impact.has("height");
+    const bool has_velocity = impact.has("velocity");
+    if (has_height && has_velocity)
+        throw impact.error("velocity", "give either height or velocity, not both");
+    if (!has_height && !has_velocity)
+        throw impact.error("", "missing: give height (m, free fall) or velocity (m/s)");
+    if (has_height) {
+        c.fall_height = impact.number("height");
+        // Free fall without air resistance: v0 = sqrt(2 g H).
+        c.model.impact_velocity = std::sqrt(2.0 * units::standard_gravity * *c.fall_height);
+    } else {
+        c.model.impact_velocity = impact.number("velocity");
+    }
+    impact.finish();
+}
+
+void read_cushion(TableReader& cushion, const std::string& case_dir, Case& c) {
+    c.model.density = cushion.number("density");
+    c.model.thickness = cushion.number("thickness");
+    c.material = cushion.optional_one_of("material").value_or("other");
+    c.density_measures = read_density_measures(cushion, c.model.density);
+    const DensityMeasures& dm = c.density_measures;
+    if (dm.degree_of_compaction && *dm.degree_of_compaction > 100.0)
+        c.warnings.push_back(fmt::format(
+            "[cushion] density {:g} kg/m³ is above max_dry_density {:g} kg/m³ (Dc = {:.1f} %): "
+            "denser than the Proctor maximum; check both densities",
+            c.model.density, *dm.max_dry_density, *dm.degree_of_compaction));
+    if (dm.relative_density && (*dm.relative_density < 0.0 || *dm.relative_density > 100.0))
+        c.warnings.push_back(fmt::format(
+            "[cushion] Dr = {:.1f} % from the void ratios is outside [0, 100] % (e = {:.3f}): "
+            "the cushion is {} than the limit states of the tests; check density, "
+            "grain_density, min_void_ratio and max_void_ratio",
+            *dm.relative_density, *dm.void_ratio,
+            *dm.relative_density > 100.0 ? "denser" : "looser"));
+    if (cushion.has("wave_speed") && cushion.raw().get("wave_speed")->is_table()) {
+        TableReader fit = cushion.table("wave_speed");
+        c.wave_speed = read_wave_speed_regression(fit, case_dir, c.density_measures, c.warnings);
+    } else {
+        c.wave_speed.kind = "given";
+        c.wave_speed.value = cushion.number("wave_speed");
+    }
+    c.model.wave_speed = c.wave_speed.value;
+    cushion.finish();
+}
+
+void read_solver(std::optional<TableReader> solver, Case& c) {
+    core::SolverSettings& s = c.solver;
+    if (!solver)
+        return;
+    const std::string integrator = solver->optional_one_of("integrator").value_or("adaptive");
+    for (const auto& e : core::integrator_table())
+        if (e.keyword == integrator)
+            s.integrator = e.kind;
+    s.dt = solver->number_or("dt", s.dt);
+    s.duration = solver->number_or("duration", s.duration);
+    s.rtol = solver->number_or("rtol", s.rtol);
+    s.end_fraction = solver->number_or("end_fraction", s.end_fraction);
+    s.output_interval = solver->number_or("output_interval", s.output_interval);
+    if (solver->optional_one_of("end_criterion").value_or("force") == "velocity")
+        s.end_criterion = core::EndCriterion::Velocity;
+    c.model.gravity = solver->boolean_or("gravity", true);
+    if (s.integrator == core::Integrator::Paper && solver->has("rtol"))
+        throw solver->error("rtol", "applies to integrator = \"adaptive\" only");
+    if (s.integrator == core::Integrator::Adaptive && solver->has("dt"))
+        throw solver->error("dt",
+                            "applies to integrator = \"paper\" only (the adaptive integrator "
+                            "chooses its steps; use output_interval for the waveform spacing)");
+    in_table(*solver, [&] { core::validate_settings(s); });
+    solver->finish();
+}
+
+} // namespace
+
+std::string read_case_title(const CaseDocument& doc) {
+    TableReader root = doc.root();
+    auto meta = root.optional_table("case");
+    if (!meta)
+        return "";
+    std::string title = meta->optional_string("title").value_or("");
+    meta->finish();
+    return title;
+}
+
+Case read_case(const CaseDocument& doc) {
+    Case c;
+    c.file = doc.file();
+    c.title = read_case_title(doc);
+    c.given_with_units = doc.given_with_units(CasePart::Model);
+    TableReader root = doc.root();
+    TableReader block = root.table("block");
+    c.model.mass = block.number("mass");
+    c.model.block.dimension = read_dimension(block);
+    if (block.optional_one_of("posture").value_or("given") == "envelope") {
+        // A natural block of unknown shape: its postures are evaluated by compare and
+        // report; every other command runs the sphere of its volume.
+        if (block.has("shape"))
+            throw block.error("shape", "posture = \"envelope\" derives the block's shapes from "
+                                       "its mass and rock_density: remove shape and its keys");
+        if (c.model.block.dimension != core::Dimension::Axisymmetric3D)
+            throw block.error("posture", "\"envelope\" is for a 3D block (dimension = \"3d\"): a "
+                                         "2D block has no corner");
+        c.rock_density = block.number("rock_density");
+        c.shape = in_table(block, [&] {
+            return core::posture_shape(core::Posture::Sphere, c.model.mass, *c.rock_density);
+        });
+    } else {
+        if (block.has("rock_density"))
+            throw block.error("rock_density", "applies to posture = \"envelope\" only");
+        c.shape = read_shape(block);
+    }
+    c.model.block.profile = in_table(block, [&] { return core::make_profile(c.shape); });
+    block.finish();
+
+    TableReader impact = root.table("impact");
+    read_impact(impact, c);
+    TableReader cushion = root.table("cushion");
+    read_cushion(cushion, doc.directory(), c);
+    read_solver(root.optional_table("solver"), c);
+    if (auto codes = root.optional_table("codes"))
+        c.codes = read_design_inputs(*codes);
+
+    // Cross-checks of the whole model, pointed at the key's own table.
+    KeyOrigins origins(cushion);
+    origins.given_in(block).given_in(impact).taken_from("velocity", impact);
+    in_tables(origins, [&] { c.model.validate(); });
+    // After the reads, which checked every value: the plausible ones pass silently.
+    const std::vector<std::string> implausible = doc.plausibility_warnings(CasePart::Model);
+    c.warnings.insert(c.warnings.begin(), implausible.begin(), implausible.end());
+    return c;
+}
+
+Case read_case_file(const std::string& path) {
+    return read_case(CaseDocument::from_file(path));
+}
+
+Case read_case_string(std::string_view text, const std::string& name) {
+    return read_case(CaseDocument::from_string(text, name));
+}
+
+} // namespace rockshed::input

@@ -1,0 +1,779 @@
+// The tables and keys of a case file, and their Markdown reference. Defaults are not
+// repeated here: they are the in-class defaults of the structs the readers fill (core,
+// dem), described in the docs. The check of a document is in case_schema_check.cpp.
+#include "rockshed/input/case_schema.hpp"
+
+#include "rockshed/core/geometry.hpp"
+#include "rockshed/core/impact_model.hpp"
+#include "rockshed/core/study_parameters.hpp"
+#include "rockshed/core/units.hpp"
+#include "rockshed/input/data_table.hpp"
+#include "rockshed/input/plausibility.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+
+namespace rockshed::input {
+
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+// ---------------------------------------------------------------- key builders
+
+KeySpec number(std::string key, Quantity q, Range range, std::string doc,
+               Need need = Need::Optional) {
+    return {std::move(key), ValueType::Number, q, range, need, {}, std::move(doc)};
+}
+
+KeySpec integer(std::string key, Range range, std::string doc, Need need = Need::Optional) {
+    return {std::move(key), ValueType::Integer, Quantity::Count, range, need, {}, std::move(doc)};
+}
+
+KeySpec flag(std::string key, std::string doc) {
+    return {std::move(key), ValueType::Boolean, Quantity::Dimensionless, {}, Need::Optional, {},
+            std::move(doc)};
+}
+
+KeySpec text(std::string key, std::string doc, Need need = Need::Optional) {
+    return {std::move(key), ValueType::String, Quantity::Dimensionless, {}, need, {},
+            std::move(doc)};
+}
+
+KeySpec choice(std::string key, std::vector<std::string> choices, std::string doc,
+               Need need = Need::Optional) {
+    return {std::move(key), ValueType::Choice,  Quantity::Dimensionless, {},
+            need,           std::move(choices), std::move(doc)};
+}
+
+template <class Table> std::vector<std::string> keywords(const Table& table) {
+    std::vector<std::string> out;
+    for (const auto& e : table)
+        out.emplace_back(e.keyword);
+    return out;
+}
+
+Quantity quantity_of_unit(std::string_view unit) {
+    for (const auto& e : quantity_table())
+        if (e.unit == unit && e.quantity != Quantity::Count)
+            return e.quantity;
+    throw std::logic_error(fmt::format("no quantity has the unit \"{}\"", unit));
+}
+
+// A key of [block], [impact] or [cushion] that parameter studies vary: its unit and
+// range are those of core::study_parameter_table(), so that a study and a case agree.
+KeySpec study_key(core::StudyParameter p, std::string doc, Need need = Need::Optional,
+                  ValueType type = ValueType::Number) {
+    const auto& e = core::study_parameter_entry(p);
+    return {std::string(e.keyword), type, quantity_of_unit(e.case_unit),
+            physical_range(e),      need, {},
+            std::move(doc)};
+}
+
+// "diameter" -> "shapes flat, cap, hemisphere, cone" (from core::shape_table()).
+std::string shapes_reading(std::string_view key) {
+    std::vector<std::string> shapes;
+    for (const auto& s : core::shape_table())
+        if (std::find(s.keys.begin(), s.keys.end(), key) != s.keys.end())
+            shapes.emplace_back(s.keyword);
+    return fmt::format("shape{} {}", shapes.size() == 1 ? "" : "s", fmt::join(shapes, ", "));
+}
+
+KeySpec shape_key(core::StudyParameter p, std::string doc, Need need) {
+    KeySpec k = study_key(p, std::move(doc), need);
+    k.doc += fmt::format(" ({})", shapes_reading(k.key));
+    return k;
+}
+
+// ---------------------------------------------------------------- the tables
+
+std::vector<TableSpec> model_tables() {
+    using core::StudyParameter;
+    const Range positive = Range::positive(), non_negative = Range::non_negative();
+    const Need cond = Need::Conditional;
+    KeySpec points{"points",
+                   ValueType::NumberRows,
+                   Quantity::Length,
+                   {},
+                   cond,
+                   {},
+                   "outline as [radius, height] rows from the lowest point, monotone"};
+    points.doc += fmt::format(" ({})", shapes_reading("points"));
+    return {
+        {"case", CasePart::Title, "what the case is", {text("title", "title of the reports")}},
+        {"block",
+         CasePart::Model,
+         "the falling block",
+         {
+             study_key(StudyParameter::Mass, "block mass (2D: per metre of depth)", Need::Required),
+             choice("dimension", {"2d", "3d"},
+                    "2d: plane strain, per metre of depth; 3d: axisymmetric", Need::Required),
+             choice("shape", keywords(core::shape_table()),
+                    "shape of the lower surface (`rockshed list shapes`); required unless "
+                    "posture = \"envelope\"",
+                    cond),
+             choice("posture", {"given", "envelope"},
+                    "given: the shape as written (default); envelope: a natural block of "
+                    "mass and rock_density as a sphere, a flat face and a corner (docs/model.md)"),
+             number("rock_density", Quantity::Density, Range::positive(),
+                    "posture envelope: density of the rock", cond),
+             shape_key(StudyParameter::Diameter, "block diameter (2D: width) D", cond),
+             shape_key(StudyParameter::EdgeRadius, "rounding of the flat base's edge",
+                       Need::Optional),
+             shape_key(StudyParameter::CapRadius, "radius of curvature R of the cap", cond),
+             shape_key(StudyParameter::CapHeight, "height h of the cap", cond),
+             shape_key(StudyParameter::ApexAngle, "apex angle of the cone", cond),
+             points,
+         }},
+        {"impact",
+         CasePart::Model,
+         "how the block arrives: height or velocity, one of them",
+         {
+             study_key(StudyParameter::Height, "free-fall height H: v0 = √(2 g H)", cond),
+             study_key(StudyParameter::Velocity, "impact velocity v0", cond),
+         }},
+        {"cushion",
+         CasePart::Model,
+         "the sand or gravel cushion",
+         {
+             study_key(StudyParameter::Density, "dry density ρ (2D DEM: area density × 1 m)",
+                       Need::Required),
+             study_key(StudyParameter::Thickness, "cushion thickness T", Need::Required),
+             study_key(StudyParameter::WaveSpeed,
+                       "stress-wave velocity Vσ, or a regression table [cushion.wave_speed]",
+                       Need::Required, ValueType::NumberOrTable),
+             choice("material", {"sand", "gravel", "other"}, "cushion material"),
+             number("max_dry_density", Quantity::Density, positive,
+                    "maximum dry density ρ_max of the Proctor test: Dc = ρ/ρ_max for "
+                    "[cushion.wave_speed] without a value"),
+             number("min_void_ratio", Quantity::Dimensionless, positive,
+                    "e_min of the relative-density tests (with max_void_ratio and "
+                    "grain_density: Dr for [cushion.wave_speed] without a value)"),
+             number("max_void_ratio", Quantity::Dimensionless, positive,
+                    "e_max of the relative-density tests"),
+             number("grain_density", Quantity::Density, positive,
+                    "grain (particle) density ρ_s: void ratio e = ρ_s/ρ − 1"),
+         }},
+        {"cushion.wave_speed",
+         CasePart::Model,
+         "Vσ from a regression on the cushion's density (docs/wave-speed-and-design-formulas.md)",
+         {
+             text("data",
+                  "data file of the tests (data/seed_paper_table2.csv or a site's own table "
+                  "with the same columns), relative to the case file's folder",
+                  Need::Required),
+             text("material", "material of the data file's rows to fit", Need::Required),
+             choice("predictor", density_predictor_keywords(), "density measure of the fit",
+                    Need::Required),
+             number("value", Quantity::Percent, Range::any(),
+                    "the cushion's Dr or Dc; without it, derived from [cushion] density and "
+                    "max_dry_density (Dc) or min_void_ratio, max_void_ratio, grain_density (Dr)",
+                    Need::Conditional),
+             flag("allow_extrapolation", "use the line outside the data's range"),
+         }},
+        {"solver",
+         CasePart::Model,
+         "time integration of the model",
+         {
+             choice("integrator", keywords(core::integrator_table()),
+                    "adaptive (default) or the paper's fixed-step scheme"),
+             number("dt", Quantity::Time, positive, "step of integrator = \"paper\""),
+             number("duration", Quantity::Time, non_negative, "simulated time (0: default)"),
+             number("rtol", Quantity::Dimensionless, Range::closed(1e-14, 1e-2),
+                    "relative tolerance of integrator = \"adaptive\""),
+             number("end_fraction", Quantity::Dimensionless, Range::open(0.0, 1.0),
+                    "the first wave ends when F falls below this fraction of the peak"),
+             number("output_interval", Quantity::Time, non_negative,
+                    "waveform spacing (0: the integrator's steps)"),
+             choice("end_criterion", {"force", "velocity"}, "what ends the first wave"),
+             flag("gravity", "include M g"),
+         }},
+        {"codes",
+         CasePart::Model,
+         "inputs of the design formulas (`rockshed compare`)",
+         {
+             number("lame_constant", Quantity::Pressure, positive, "Lamé constant λ"),
+             number("plate_load_modulus", Quantity::Pressure, positive,
+                    "modulus from a plate load test"),
+             number("friction_angle", Quantity::Angle, Range::open(0.0, 90.0),
+                    "internal friction angle of the cushion"),
+             number("unit_weight", Quantity::UnitWeight, positive, "unit weight of the cushion"),
+             number("contact_modulus", Quantity::Pressure, positive, "contact modulus"),
+             number("block_radius", Quantity::Length, positive, "block radius (3D formulas)"),
+             number("block_mass", Quantity::Mass, positive, "block mass (3D formulas)"),
+             number("alpha", Quantity::Dimensionless, Range::closed(1.0, inf),
+                    "cushion thickness factor α, given"),
+             choice("alpha_form", {"D_over_T_pow_0.5", "T_over_D_pow_-0.58"},
+                    "rule for α instead of a value"),
+         }},
+    };
+}
+
+std::vector<TableSpec> dem_cushion_tables() {
+    const Range positive = Range::positive(), non_negative = Range::non_negative();
+    const Range friction{0.0, 90.0, true, false};
+    return {
+        {"dem",
+         CasePart::DemCushion,
+         "the embedded 2D DEM (docs/dem.md); defaults: seed paper Table 1",
+         {
+             number("time_step", Quantity::Time, positive, "time step of the runs"),
+             integer("seed", non_negative, "seed of the packing"),
+             flag("cache", "reuse packings from the cache"),
+             text("cache_dir", "packing cache, relative to the case file's folder"),
+             number("overlap_warning_ratio", Quantity::Dimensionless, positive,
+                    "warn when an overlap exceeds this fraction of the smaller radius"),
+         }},
+        {"dem.particles",
+         CasePart::DemCushion,
+         "the grains: clumps of three discs",
+         {
+             number("d_min", Quantity::Length, positive, "smallest disc diameter"),
+             number("d_max", Quantity::Length, positive, "largest disc diameter (>= d_min)"),
+             number("density", Quantity::Density, positive, "grain density"),
+         }},
+        {"dem.contact",
+         CasePart::DemCushion,
+         "the linear contact law",
+         {
+             number("normal_stiffness", Quantity::Stiffness, positive, "k_n"),
+             number("shear_stiffness", Quantity::Stiffness, non_negative, "k_s"),
+             number("normal_damping_ratio", Quantity::Dimensionless, non_negative, "h_n"),
+             number("shear_damping_ratio", Quantity::Dimensionless, non_negative, "h_s"),
+             number("friction_angle", Quantity::Angle, friction, "Coulomb slider: μ = tan φ"),
+             choice("no_tension", {"total_force", "spring_only"}, "what may not pull"),
+         }},
+        {"dem.packing",
+         CasePart::DemCushion,
+         "the box and how the cushion is packed",
+         {
+             number("width", Quantity::Length, positive, "box width W"),
+             number("thickness", Quantity::Length, positive, "cushion thickness T"),
+             number("deposition_friction_angle", Quantity::Angle, friction,
+                    "friction during deposition (densifies the packing)"),
+             number("boundary_disc_diameter", Quantity::Length, positive,
+                    "discs of the base and the walls"),
+             number("time_step", Quantity::Time, positive, "time step of the packing"),
+             number("target_void_ratio", Quantity::Dimensionless, Range::open(0.0, 10.0),
+                    "void ratio the deposition friction is calibrated to"),
+             number("fill_factor", Quantity::Dimensionless, Range::closed(1.0, 3.0),
+                    "grains generated per grain that fits"),
+             flag("calibrate_deposition_friction", "search the friction for target_void_ratio"),
+             number("void_ratio_tolerance", Quantity::Dimensionless, positive,
+                    "tolerance of that search"),
+             integer("max_calibration_runs", Range::closed(1, 50), "packings the search may make"),
+             number("rest_speed", Quantity::Speed, positive, "at rest below this speed"),
+             number("deposition_rest_speed", Quantity::Speed, positive,
+                    "deposition over below this speed"),
+             number("max_deposition_time", Quantity::Time, positive, "deposition time cap"),
+             number("max_settle_time", Quantity::Time, positive, "settling time cap"),
+             number("interior_margin", Quantity::Length, non_negative,
+                    "margin of the window the void ratio is measured in"),
+         }},
+    };
+}
+
+std::vector<TableSpec> dem_run_tables() {
+    const Range positive = Range::positive(), non_negative = Range::non_negative();
+    return {
+        {"dem.scene",
+         CasePart::DemRun,
+         "a DEM run on the case's block (docs/validation.md)",
+         {
+             choice("mode", {"free_fall", "constant_velocity"}, "how the block moves"),
+             number("velocity", Quantity::Speed, positive, "impact or loading velocity"),
+             number("surface_disc_diameter", Quantity::Length, positive,
+                    "discs of the block's outline (round its edges)"),
+             number("surface_spacing_ratio", Quantity::Dimensionless, Range{0.0, 2.0, false, true},
+                    "spacing of the outline discs over their diameter"),
+             number("block_height", Quantity::Length, non_negative, "height of the block of discs"),
+             number("interior_spacing", Quantity::Length, non_negative,
+                    "spacing of the block's inner discs"),
+             number("min_size_ratio", Quantity::Dimensionless, positive, "least D / d_max"),
+             number("min_width_ratio", Quantity::Dimensionless, positive,
+                    "warn when W / D is smaller"),
+             number("duration", Quantity::Time, non_negative, "run length (0: automatic)"),
+             number("max_duration", Quantity::Time, positive, "cap of an automatic run length"),
+             number("end_penetration", Quantity::Length, non_negative,
+                    "constant velocity: stop at this S (0: automatic)"),
+             number("output_interval", Quantity::Time, positive, "sample interval"),
+             number("average_window", Quantity::Time, non_negative,
+                    "moving average the peaks are read from"),
+             number("cell_size", Quantity::Length, positive, "stress cells"),
+             number("observation_penetration", Quantity::Length, positive,
+                    "S at which stresses are read"),
+             number("gap", Quantity::Length, non_negative, "initial gap above the grains"),
+             number("arrival_threshold", Quantity::LineForce, positive,
+                    "base force rise that marks the wave's arrival"),
+             number("snapshot_interval", Quantity::Time, non_negative, "VTK snapshots (0: none)"),
+         }},
+        {"dem.calibration",
+         CasePart::DemRun,
+         "the Vσ calibration (`rockshed dem calibrate`, `check`)",
+         {
+             {"velocities",
+              ValueType::NumberList,
+              Quantity::Speed,
+              positive,
+              Need::Optional,
+              {},
+              "loading velocities (default: 1/4 to 1 of v0)"},
+             number("target_wave_speed", Quantity::Speed, positive, "search k_n for this Vσ"),
+             choice("definition", {"arrival", "loading", "waveform"},
+                    "Vσ definition of the search"),
+             integer("seeds", Range::closed(1, 100),
+                     "packing seeds of the calibration and the check, from [dem] seed (default 3)"),
+             number("tolerance", Quantity::Dimensionless, Range::open(0.0, 1.0),
+                    "relative tolerance of the search"),
+             integer("max_iterations", Range::closed(1, 50), "runs the search may make"),
+             number("resettle_time", Quantity::Time, positive, "settling after a stiffness change"),
+         }},
+    };
+}
+
+std::vector<TableSpec> sweep_tables() {
+    const Range steps = Range::closed(2, static_cast<double>(max_sweep_axis_points));
+    auto axis = [&](std::string path, std::string doc) {
+        const Need cond = Need::Conditional;
+        return TableSpec{std::move(path),
+                         CasePart::Sweep,
+                         std::move(doc),
+                         {
+                             choice("parameter", keywords(core::study_parameter_table()),
+                                    "the swept input", Need::Required),
+                             {"values",
+                              ValueType::NumberList,
+                              Quantity::OfParameter,
+                              {},
+                              cond,
+                              {},
+                              "the values (or from, to, steps)"},
+                             number("from", Quantity::OfParameter, {}, "first value", cond),
+                             number("to", Quantity::OfParameter, {}, "last value", cond),
+                             integer("steps", steps, "number of values, both ends included", cond),
+                             choice("spacing", {"linear", "log"}, "spacing from `from` to `to`"),
+                         }};
+    };
+    return {axis("sweep", "one input over a list or a range (docs/studies.md)"),
+            axis("sweep.second", "a second input: the sweep becomes a grid")};
+}
+
+// [uncertainty.NAME]: one distribution per study parameter, in the parameter's unit.
+TableSpec distribution_table(std::string path, Quantity q, Range range, bool regression) {
+    std::vector<std::string> kinds{"normal", "lognormal", "uniform"};
+    if (regression)
+        kinds.emplace_back("regression");
+    const Need cond = Need::Conditional;
+    TableSpec t{std::move(path),
+                CasePart::Uncertainty,
+                "",
+                {
+                    choice("distribution", kinds, "distribution of the input", Need::Required),
+                    number("mean", q, range, "normal, lognormal: mean (default: the case's value)"),
+                    number("std", q, Range::positive(), "normal, lognormal: std (or cov)", cond),
+                    number("cov", Quantity::Dimensionless, Range::positive(),
+                           "normal, lognormal: std / mean (or std)", cond),
+                    number("low", q, range, "uniform: lower end", cond),
+                    number("high", q, range, "uniform: upper end", cond),
+                }};
+    if (regression) {
+        t.keys.push_back(choice("scatter", {"student_t", "normal", "none"},
+                                "regression: scatter of Vσ about the line"));
+        t.keys.push_back(number("floor", q, Range::non_negative(),
+                                "Vσ samples at or below max(v0, floor) are redrawn (default 0: "
+                                "the sample's v0)"));
+    }
+    return t;
+}
+
+std::vector<TableSpec> uncertainty_tables() {
+    std::vector<TableSpec> out{
+        {"uncertainty",
+         CasePart::Uncertainty,
+         "Monte Carlo of the case: one sub-table per uncertain input (docs/studies.md)",
+         {
+             integer("samples",
+                     Range::closed(static_cast<double>(min_monte_carlo_samples),
+                                   static_cast<double>(max_monte_carlo_samples)),
+                     "number of samples", Need::Required),
+             integer("seed", Range::non_negative(), "seed of the samples"),
+             number("confidence", Quantity::Dimensionless, Range::closed(0.5, 0.999),
+                    "confidence of the intervals"),
+             number("rtol", Quantity::Dimensionless, Range::closed(1e-14, 1e-2),
+                    "relative tolerance of the adaptive integrator"),
+         }}};
+    for (const auto& e : core::study_parameter_table()) {
+        const bool wave_speed = e.kind == core::StudyParameter::WaveSpeed;
+        TableSpec t =
+            distribution_table("uncertainty." + std::string(e.keyword),
+                               quantity_of_unit(e.case_unit), physical_range(e), wave_speed);
+        t.doc = fmt::format("{} as a distribution", e.name);
+        out.push_back(std::move(t));
+        if (wave_speed) {
+            TableSpec x = distribution_table("uncertainty.wave_speed.predictor", Quantity::Percent,
+                                             Range::any(), false);
+            x.doc = "regression: the density measure as a distribution";
+            out.push_back(std::move(x));
+        }
+    }
+    return out;
+}
+
+std::string parent_of(std::string_view path) {
+    const auto dot = path.rfind('.');
+    return dot == std::string_view::npos ? "" : std::string(path.substr(0, dot));
+}
+
+// ---------------------------------------------------------------- markdown
+
+std::string_view type_name(ValueType t) {
+    switch (t) {
+    case ValueType::Number:
+        return "number";
+    case ValueType::Integer:
+        return "integer";
+    case ValueType::Boolean:
+        return "true/false";
+    case ValueType::String:
+        return "string";
+    case ValueType::Choice:
+        return "choice";
+    case ValueType::NumberList:
+        return "list of numbers";
+    case ValueType::NumberRows:
+        return "rows of numbers";
+    case ValueType::NumberOrTable:
+        return "number or table";
+    }
+    return "";
+}
+
+std::string_view need_name(Need n) {
+    switch (n) {
+    case Need::Optional:
+        return "optional";
+    case Need::Required:
+        return "required";
+    case Need::Conditional:
+        return "conditional";
+    }
+    return "";
+}
+
+std::string valid_values(const KeySpec& k) {
+    if (k.type == ValueType::Choice) {
+        std::vector<std::string> quoted;
+        for (const auto& c : k.choices)
+            quoted.push_back("`" + c + "`");
+        return fmt::format("{}", fmt::join(quoted, ", "));
+    }
+    const bool numeric = k.type == ValueType::Number || k.type == ValueType::Integer ||
+                         k.type == ValueType::NumberList || k.type == ValueType::NumberOrTable;
+    if (!numeric)
+        return "";
+    if (k.quantity == Quantity::OfParameter)
+        return "the parameter's range";
+    const std::string d = k.range.describe("");
+    return d == "a finite number" ? "any" : d;
+}
+
+std::string_view read_by(CasePart p) {
+    switch (p) {
+    case CasePart::Title:
+        return "every command";
+    case CasePart::Model:
+        return "impact, compare, report, batch, uncertainty, bench, dem impact, dem calibrate, "
+               "check";
+    case CasePart::DemCushion:
+        return "dem pack, dem bench, dem impact, dem calibrate, check";
+    case CasePart::DemRun:
+        return "dem impact, dem calibrate, check";
+    case CasePart::Sweep:
+        return "batch";
+    case CasePart::Uncertainty:
+        return "uncertainty";
+    }
+    return "";
+}
+
+} // namespace
+
+// ---------------------------------------------------------------- public
+
+const std::vector<QuantityEntry>& quantity_table() {
+    // The factors are exact SI prefixes and definitions (BIPM, The International System
+    // of Units, 9th ed., 2019): 1 t = 1000 kg, 1 km/h = 1/3.6 m/s, 1 rad = 180/π deg.
+    constexpr double deg_per_rad = units::rad_to_deg(1.0);
+    static const std::vector<QuantityEntry> table{
+        {Quantity::Dimensionless, "dimensionless", "", {}},
+        {Quantity::Count, "count", "", {}},
+        {Quantity::Percent, "density measure", "%", {{"%", 1.0}}},
+        {Quantity::Length, "length", "m", {{"m", 1.0}, {"mm", 1e-3}, {"cm", 1e-2}, {"km", 1e3}}},
+        {Quantity::Mass, "mass", "kg", {{"kg", 1.0}, {"t", units::kg_per_t}, {"g", 1e-3}}},
+        {Quantity::Time,
+         "time",
+         "s",
+         {{"s", 1.0}, {"ms", 1e-3}, {"us", 1e-6}, {"µs", 1e-6}, {"min", 60.0}}},
+        {Quantity::Speed, "speed", "m/s", {{"m/s", 1.0}, {"km/h", 1.0 / 3.6}}},
+        {Quantity::Density,
+         "density",
+         "kg/m³",
+         {{"kg/m3", 1.0},
+          {"kg/m³", 1.0},
+          {"t/m3", 1e3},
+          {"t/m³", 1e3},
+          {"g/cm3", 1e3},
+          {"g/cm³", 1e3}}},
+        {Quantity::UnitWeight,
+         "unit weight",
+         "N/m³",
+         {{"N/m3", 1.0}, {"N/m³", 1.0}, {"kN/m3", 1e3}, {"kN/m³", 1e3}}},
+        {Quantity::Pressure,
+         "pressure",
+         "Pa",
+         {{"Pa", 1.0},
+          {"kPa", 1e3},
+          {"MPa", 1e6},
+          {"GPa", 1e9},
+          {"N/m2", 1.0},
+          {"N/m²", 1.0},
+          {"kN/m2", 1e3},
+          {"kN/m²", 1e3},
+          {"MN/m2", 1e6},
+          {"MN/m²", 1e6},
+          {"N/mm2", 1e6},
+          {"N/mm²", 1e6}}},
+        {Quantity::Stiffness, "stiffness", "N/m", {{"N/m", 1.0}, {"kN/m", 1e3}, {"MN/m", 1e6}}},
+        {Quantity::LineForce,
+         "force per metre",
+         "N/m",
+         {{"N/m", 1.0}, {"kN/m", 1e3}, {"MN/m", 1e6}}},
+        {Quantity::Angle, "angle", "deg", {{"deg", 1.0}, {"°", 1.0}, {"rad", deg_per_rad}}},
+        {Quantity::OfParameter, "the parameter's", "the parameter's unit", {}},
+    };
+    return table;
+}
+
+const QuantityEntry& quantity_entry(Quantity q) {
+    for (const auto& e : quantity_table())
+        if (e.quantity == q)
+            return e;
+    throw std::logic_error("quantity missing from quantity_table()");
+}
+
+std::string_view unit_of(Quantity q) {
+    return quantity_entry(q).unit;
+}
+
+std::optional<Quantity> quantity_with_unit(std::string_view unit) {
+    if (unit.empty())
+        return std::nullopt;
+    for (const auto& e : quantity_table())
+        if (e.unit == unit && !e.accepted.empty())
+            return e.quantity;
+    return std::nullopt;
+}
+
+std::string accepted_units(Quantity q) {
+    std::vector<std::string> symbols;
+    for (const auto& u : quantity_entry(q).accepted)
+        symbols.emplace_back(u.symbol);
+    return fmt::format("{}", fmt::join(symbols, ", "));
+}
+
+double parse_quantity(std::string_view text, Quantity q) {
+    const QuantityEntry& e = quantity_entry(q);
+    if (e.accepted.empty())
+        throw std::invalid_argument(
+            fmt::format("\"{}\": a {} number takes no unit; write a plain number", text, e.name));
+    auto trim = [](std::string_view v) {
+        while (!v.empty() && std::isspace(static_cast<unsigned char>(v.front())))
+            v.remove_prefix(1);
+        while (!v.empty() && std::isspace(static_cast<unsigned char>(v.back())))
+            v.remove_suffix(1);
+        return v;
+    };
+    const std::string_view t = trim(text);
+    double x = 0.0;
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), x);
+    if (ec != std::errc())
+        throw std::invalid_argument(fmt::format("\"{}\": expected a number and a unit of {} ({})",
+                                                text, e.name, accepted_units(q)));
+    const std::string_view unit = trim(t.substr(static_cast<std::size_t>(end - t.data())));
+    if (unit.empty())
+        throw std::invalid_argument(fmt::format(
+            "\"{}\": a number in a string needs its unit ({}); a plain number {} is in {}", text,
+            accepted_units(q), t, e.unit));
+    for (const auto& u : e.accepted)
+        if (u.symbol == unit) {
+            const double value = x * u.factor;
+            if (!std::isfinite(value))
+                throw std::invalid_argument(fmt::format("\"{}\": must be finite", text));
+            return value;
+        }
+    std::vector<std::string> symbols;
+    for (const auto& u : e.accepted)
+        symbols.emplace_back(u.symbol);
+    std::string hint; // the quantity the unit belongs to, else a near miss ("kn/m2")
+    for (const auto& other : quantity_table())
+        for (const auto& u : other.accepted)
+            if (u.symbol == unit && hint.empty())
+                hint = fmt::format("; {} is a unit of {}", unit, other.name);
+    if (hint.empty())
+        if (auto near = near_miss(std::string(unit), symbols))
+            hint = fmt::format("; did you mean \"{}\"?", *near);
+    throw std::invalid_argument(fmt::format("\"{}\": {} is not a unit of {} (accepted: {}){}", text,
+                                            unit, e.name, accepted_units(q), hint));
+}
+
+const KeySpec* TableSpec::key(std::string_view name) const {
+    for (const auto& k : keys)
+        if (k.key == name)
+            return &k;
+    return nullptr;
+}
+
+bool TableSpec::has_required_key(std::string_view name) const {
+    const KeySpec* k = key(name);
+    return k && k->need == Need::Required;
+}
+
+CaseSchema::CaseSchema(std::vector<TableSpec> tables) : tables_(std::move(tables)) {
+    if (!table(""))
+        tables_.insert(tables_.begin(), TableSpec{"", CasePart::Title, "the case file", {}});
+    for (const auto& t : tables_)
+        if (!t.path.empty() && !table(parent_of(t.path)))
+            throw std::logic_error("schema table [" + t.path + "] has no parent table");
+}
+
+const TableSpec* CaseSchema::table(std::string_view path) const {
+    for (const auto& t : tables_)
+        if (t.path == path)
+            return &t;
+    return nullptr;
+}
+
+std::vector<const TableSpec*> CaseSchema::children(std::string_view path) const {
+    std::vector<const TableSpec*> out;
+    for (const auto& t : tables_)
+        if (!t.path.empty() && parent_of(t.path) == path)
+            out.push_back(&t);
+    return out;
+}
+
+std::string CaseSchema::markdown() const {
+    std::string out =
+        "# Case-file tables and keys\n\n"
+        "Generated from the schema in `src/input/case_schema.cpp` (a test keeps this file equal to "
+        "it). A case file holds only these tables and keys: any other is an error that names its "
+        "file, line and key. A plain number is in the unit of the key's column (SI; angles in "
+        "degrees); a string carries its unit, one of the units of the key's quantity listed "
+        "under [Units](#units): `mass = \"5 t\"`, `density = \"1.6 t/m3\"`, "
+        "`friction_angle = \"35 deg\"`. A unit of another quantity is an error naming the key, "
+        "the unit given and the units accepted; the reports echo a value given with a unit as "
+        "given and in SI. Defaults are "
+        "those of the seed paper and are described in docs/model.md, docs/dem.md and "
+        "docs/studies.md. A conditional key is needed by some settings: its meaning says which.\n";
+    out += "\n## Units\n\nThe units a string may carry, by quantity, with the value of one of "
+           "them in the unit of a plain number (generated from `quantity_table()`).\n\n"
+           "| quantity | plain number in | accepted units |\n|---|---|---|\n";
+    for (const auto& q : quantity_table()) {
+        if (q.accepted.empty())
+            continue;
+        std::vector<std::string> units;
+        for (const auto& u : q.accepted)
+            units.push_back(u.factor == 1.0
+                                ? fmt::format("`{}`", u.symbol)
+                                : fmt::format("`{}` (= {:.6g} {})", u.symbol, u.factor, q.unit));
+        out += fmt::format("| {} | {} | {} |\n", q.name, q.unit, fmt::join(units, ", "));
+    }
+    out += "\n## Plausibility warnings\n\nA value outside these bounds (in the key's unit) is "
+           "used as given, with a warning in every report that names the likely unit slip "
+           "(generated from `plausibility_rules()`, src/input/plausibility.cpp).\n\n"
+           "| key | warned below | warned above | |\n|---|---|---|---|\n";
+    for (const auto& r : plausibility_rules()) {
+        const std::string unit(table(r.table)->key(r.key)->unit());
+        auto bound = [&](double x) {
+            return std::isfinite(x) && x > 0.0 ? fmt::format("{:g} {}", x, unit) : std::string("–");
+        };
+        out += fmt::format("| `[{}] {}` | {} | {} | {} |\n", r.table, r.key, bound(r.low),
+                           bound(r.high), r.what);
+    }
+    for (const auto& t : tables_) {
+        if (t.path.empty())
+            continue;
+        std::string doc = t.doc;
+        doc[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(doc[0])));
+        out += fmt::format("\n## [{}]\n\n{}. Read by: {}.\n\n", t.path, doc, read_by(t.part));
+        if (t.keys.empty())
+            continue;
+        out += "| key | value | unit | valid | needed | meaning |\n|---|---|---|---|---|---|\n";
+        for (const auto& k : t.keys) {
+            const bool numeric = k.type != ValueType::Boolean && k.type != ValueType::String &&
+                                 k.type != ValueType::Choice;
+            out += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", k.key, type_name(k.type),
+                               numeric ? k.unit() : "", valid_values(k), need_name(k.need), k.doc);
+        }
+    }
+    return out;
+}
+
+std::vector<GivenQuantity> CaseSchema::given_with_units(const toml::table& root,
+                                                        CasePart part) const {
+    std::vector<std::pair<int, GivenQuantity>> found;
+    for (const auto& t : tables_) {
+        if (t.part != part)
+            continue;
+        const toml::table* table = t.path.empty() ? &root : root.at_path(t.path).as_table();
+        if (!table)
+            continue;
+        for (const auto& k : t.keys) {
+            const auto unit = quantity_with_unit(k.unit());
+            const toml::node* node = table->get(k.key);
+            if (!unit || !node)
+                continue;
+            const auto text = node->value_exact<std::string>();
+            if (!text)
+                continue;
+            GivenQuantity g{fmt::format("[{}] {}", t.path, k.key), *text, 0.0,
+                            std::string(k.unit())};
+            try {
+                g.value = parse_quantity(*text, *unit);
+            } catch (const std::invalid_argument&) {
+                continue; // the reader of the key reports it
+            }
+            found.emplace_back(static_cast<int>(node->source().begin.line), std::move(g));
+        }
+    }
+    std::stable_sort(found.begin(), found.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<GivenQuantity> out;
+    for (auto& f : found)
+        out.push_back(std::move(f.second));
+    return out;
+}
+
+Range physical_range(const core::StudyParameterEntry& e) {
+    return Range{e.lower, e.upper, e.lower_inclusive, e.upper_inclusive};
+}
+
+const CaseSchema& case_schema() {
+    static const CaseSchema schema = [] {
+        std::vector<TableSpec> tables;
+        for (auto part : {model_tables(), dem_cushion_tables(), dem_run_tables(), sweep_tables(),
+                          uncertainty_tables()})
+            for (auto& t : part)
+                tables.push_back(std::move(t));
+        return CaseSchema(std::move(tables));
+    }();
+    return schema;
+}
+
+} // namespace rockshed::input

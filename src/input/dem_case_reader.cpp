@@ -1,0 +1,179 @@
+// The DEM cushion tables of a case file. Defaults are the seed paper's Table 1 (the
+// in-class defaults of dem::PackingParams and dem::WorldSettings).
+#include "rockshed/input/dem_case.hpp"
+
+#include "rockshed/core/error.hpp"
+#include "rockshed/core/units.hpp"
+#include "rockshed/dem/scene.hpp"
+#include "rockshed/input/case.hpp"
+#include "rockshed/input/case_file.hpp"
+#include "rockshed/input/toml_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+
+namespace rockshed::input {
+
+namespace {
+
+double angle_or(TableReader& t, const std::string& key, double fallback_rad) {
+    return units::deg_to_rad(t.number_or(key, units::rad_to_deg(fallback_rad)));
+}
+
+void read_particles(TableReader& t, dem::PackingParams& p) {
+    p.d_min = t.number_or("d_min", p.d_min);
+    p.d_max = t.number_or("d_max", p.d_max);
+    p.density = t.number_or("density", p.density);
+    t.finish();
+}
+
+void read_contact(TableReader& t, dem::ContactMaterial& m) {
+    m.normal_stiffness = t.number_or("normal_stiffness", m.normal_stiffness);
+    m.shear_stiffness = t.number_or("shear_stiffness", m.shear_stiffness);
+    m.normal_damping_ratio = t.number_or("normal_damping_ratio", m.normal_damping_ratio);
+    m.shear_damping_ratio = t.number_or("shear_damping_ratio", m.shear_damping_ratio);
+    // μ = tan φ_μ (seed paper Sect. 2.4: tan 25° = 0.466).
+    m.friction_coefficient =
+        std::tan(angle_or(t, "friction_angle", std::atan(m.friction_coefficient)));
+    if (auto mode = t.optional_one_of("no_tension"))
+        m.no_tension =
+            *mode == "total_force" ? dem::NoTension::TotalForce : dem::NoTension::SpringOnly;
+    t.finish();
+}
+
+void read_packing(TableReader& t, dem::PackingParams& p) {
+    p.width = t.number_or("width", p.width);
+    p.thickness = t.number_or("thickness", p.thickness);
+    p.deposition_friction_coefficient = std::tan(
+        angle_or(t, "deposition_friction_angle", std::atan(p.deposition_friction_coefficient)));
+    p.boundary_disc_diameter = t.number_or("boundary_disc_diameter", p.boundary_disc_diameter);
+    p.time_step = t.number_or("time_step", p.time_step);
+    p.target_void_ratio = t.number_or("target_void_ratio", p.target_void_ratio);
+    p.fill_factor = t.number_or("fill_factor", p.fill_factor);
+    p.calibrate_deposition_friction =
+        t.boolean_or("calibrate_deposition_friction", p.calibrate_deposition_friction);
+    p.void_ratio_tolerance = t.number_or("void_ratio_tolerance", p.void_ratio_tolerance);
+    p.max_calibration_runs =
+        static_cast<int>(t.integer_or("max_calibration_runs", p.max_calibration_runs));
+    p.rest_speed = t.number_or("rest_speed", p.rest_speed);
+    p.deposition_rest_speed = t.number_or("deposition_rest_speed", p.deposition_rest_speed);
+    p.max_deposition_time = t.number_or("max_deposition_time", p.max_deposition_time);
+    p.max_settle_time = t.number_or("max_settle_time", p.max_settle_time);
+    p.interior_margin = t.number_or("interior_margin", p.interior_margin);
+    t.finish();
+}
+
+// Δt against the stability limit of the lightest clump (d_min), where it is read.
+void check_time_step(TableReader& t, const std::string& key, double dt, const dem::PackingParams& p,
+                     const dem::WorldSettings& world) {
+    const double limit =
+        dem::stable_time_step(world.material, dem::lightest_clump(p), world.time_step_safety);
+    if (dt > limit)
+        throw t.error(key,
+                      fmt::format("{:g} s exceeds the stability limit {:.4g} s of the lightest "
+                                  "clump (d_min = {:g} m; docs/dem.md \"Time step\")",
+                                  dt, limit, p.d_min));
+}
+
+// The size of the cushion a run on the case's block needs, where [dem.packing] does
+// not give it: W from the block's width D (dem::default_cushion_width), T from
+// [cushion] thickness (when the case gives one).
+void size_cushion(DemCase& c, const Case& model, const std::optional<TableReader>& packing) {
+    if (!(packing && packing->has("width"))) {
+        c.packing.width = dem::default_cushion_width(2.0 * model.model.block.profile.max_radius());
+        c.width_derived = true;
+    }
+    if (!(packing && packing->has("thickness")) && model.model.thickness > 0.0) {
+        c.packing.thickness = model.model.thickness;
+        c.thickness_from_cushion = true;
+    }
+}
+
+DemCase read_cushion(const CaseDocument& doc, const Case* model) {
+    DemCase c;
+    c.file = doc.file();
+    c.title = read_case_title(doc);
+    TableReader root = doc.root();
+    TableReader dem = root.table("dem");
+    c.world.time_step = dem.number_or("time_step", c.world.time_step);
+    c.packing.seed =
+        static_cast<std::uint64_t>(dem.integer_or("seed", static_cast<long long>(c.packing.seed)));
+    c.cache = dem.boolean_or("cache", c.cache);
+    c.cache_dir = dem.optional_string("cache_dir").value_or("");
+    if (!c.cache_dir.empty() && std::filesystem::path(c.cache_dir).is_relative())
+        c.cache_dir = (std::filesystem::path(doc.directory()) / c.cache_dir).string();
+    c.world.overlap_warning_ratio =
+        dem.number_or("overlap_warning_ratio", c.world.overlap_warning_ratio);
+    std::optional<TableReader> particles = dem.optional_table("particles");
+    if (particles)
+        read_particles(*particles, c.packing);
+    std::optional<TableReader> contact = dem.optional_table("contact");
+    if (contact)
+        read_contact(*contact, c.packing.material);
+    c.world.material = c.packing.material;
+    std::optional<TableReader> packing = dem.optional_table("packing");
+    if (packing)
+        read_packing(*packing, c.packing);
+    if (model)
+        size_cushion(c, *model, packing);
+
+    // dem validates the cushion; its errors name the table that gave the value.
+    KeyOrigins origins(dem);
+    origins.given_in(particles).given_in(contact).given_in(packing);
+    std::optional<TableReader> cushion;
+    if (c.thickness_from_cushion) {
+        cushion = root.table("cushion");
+        origins.taken_from("thickness", *cushion);
+    }
+    in_tables(origins, [&] { dem::validate(c.packing); });
+    check_time_step(dem, "time_step", c.world.time_step, c.packing, c.world);
+    if (packing)
+        check_time_step(*packing, "time_step", c.packing.time_step, c.packing, c.world);
+    dem.finish();
+    c.warnings = doc.plausibility_warnings(CasePart::DemCushion);
+    return c;
+}
+
+} // namespace
+
+DemCase read_dem_case(const CaseDocument& doc) {
+    if (doc.has_table("block"))
+        return read_dem_case(doc, read_case(doc));
+    return read_cushion(doc, nullptr);
+}
+
+DemCase read_dem_case(const CaseDocument& doc, const Case& model) {
+    return read_cushion(doc, &model);
+}
+
+DemCase read_dem_case_file(const std::string& path) {
+    return read_dem_case(CaseDocument::from_file(path));
+}
+
+DemCase read_dem_case_string(std::string_view text, const std::string& name) {
+    return read_dem_case(CaseDocument::from_string(text, name));
+}
+
+std::string default_dem_cache_dir() {
+    if (const char* d = std::getenv("ROCKSHED_CACHE_DIR"); d && *d)
+        return d;
+    if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x)
+        return std::string(x) + "/rockshed";
+    if (const char* h = std::getenv("HOME"); h && *h)
+        return std::string(h) + "/.cache/rockshed";
+    return "";
+}
+
+std::string packing_cache_dir(const DemCase& c, const std::string& cache_dir, bool no_cache) {
+    if (no_cache || !c.cache)
+        return "";
+    if (!cache_dir.empty())
+        return cache_dir;
+    return !c.cache_dir.empty() ? c.cache_dir : default_dem_cache_dir();
+}
+
+} // namespace rockshed::input

@@ -1,0 +1,232 @@
+// The DEM run part of a case: [dem.scene] and [dem.calibration], on top of the
+// analytical case and the DEM cushion read from the same document.
+#include "rockshed/input/dem_run.hpp"
+
+#include "rockshed/core/error.hpp"
+#include "rockshed/core/units.hpp"
+#include "rockshed/input/case_file.hpp"
+#include "rockshed/input/toml_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace rockshed::input {
+
+namespace {
+
+void read_scene(TableReader& t, dem::SceneParams& s) {
+    if (auto mode = t.optional_one_of("mode"))
+        s.mode =
+            *mode == "free_fall" ? dem::LoadingMode::FreeFall : dem::LoadingMode::ConstantVelocity;
+    if (auto v = t.optional_number("velocity"))
+        s.velocity = *v;
+    s.block.surface_disc_diameter =
+        t.number_or("surface_disc_diameter", s.block.surface_disc_diameter);
+    s.block.surface_spacing_ratio =
+        t.number_or("surface_spacing_ratio", s.block.surface_spacing_ratio);
+    s.block.block_height = t.number_or("block_height", s.block.block_height);
+    s.block.interior_spacing = t.number_or("interior_spacing", s.block.interior_spacing);
+    s.min_size_ratio = t.number_or("min_size_ratio", s.min_size_ratio);
+    s.min_width_ratio = t.number_or("min_width_ratio", s.min_width_ratio);
+    s.duration = t.number_or("duration", s.duration);
+    s.max_duration = t.number_or("max_duration", s.max_duration);
+    s.end_penetration = t.number_or("end_penetration", s.end_penetration);
+    s.output_interval = t.number_or("output_interval", s.output_interval);
+    s.average_window = t.number_or("average_window", s.average_window);
+    s.cell_size = t.number_or("cell_size", s.cell_size);
+    s.observation_penetration = t.number_or("observation_penetration", s.observation_penetration);
+    s.gap = t.number_or("gap", s.gap);
+    s.arrival_threshold = t.number_or("arrival_threshold", s.arrival_threshold);
+    s.snapshot_interval = t.number_or("snapshot_interval", s.snapshot_interval);
+    t.finish();
+}
+
+void read_calibration(TableReader& t, DemCalibrationSettings& c) {
+    if (t.has("velocities"))
+        c.velocities = t.number_list("velocities");
+    if (t.has("velocities") && c.velocities.empty())
+        throw t.error("velocities", "needs at least one velocity");
+    c.target_wave_speed = t.optional_number("target_wave_speed");
+    if (auto d = t.optional_one_of("definition"))
+        c.definition = wave_speed_definition(*d);
+    c.seeds = static_cast<std::size_t>(t.integer_or("seeds", static_cast<long long>(c.seeds)));
+    c.search.tolerance = t.number_or("tolerance", c.search.tolerance);
+    c.search.max_iterations =
+        static_cast<int>(t.integer_or("max_iterations", c.search.max_iterations));
+    c.search.resettle_time = t.number_or("resettle_time", c.search.resettle_time);
+    t.finish();
+}
+
+// The model's block as the DEM builds it, in discs of diameter 2 r.
+void describe_block(DemRunCase& c, double r) {
+    if (c.model.shape.kind == core::ShapeKind::Flat && c.model.shape.edge_radius < r)
+        c.choices.push_back(fmt::format(
+            "flat block: its discs round the edge with r = {:g} m (the case's edge_radius "
+            "{:g} m); the model's A'(S) uses r (seed paper Sect. 5.2.1)",
+            r, c.model.shape.edge_radius));
+    if (c.model.shape.kind == core::ShapeKind::Hemisphere)
+        c.choices.push_back(
+            "type 3 is taken as a hemisphere (the paper's Fig. 3a gives no dimensions)");
+}
+
+// How the run's cushion was sized (read_dem_case derived what [dem.packing] omits).
+void describe_cushion(DemRunCase& c, double D) {
+    if (c.dem.width_derived)
+        c.choices.push_back(fmt::format(
+            "cushion width W = {:g} m: 5 m and at least 4 D = {:g} m (seed paper Sect. 2.2: "
+            "the side walls do not matter beyond about 4 D)",
+            c.dem.packing.width, 4.0 * D));
+    else
+        c.choices.push_back(fmt::format("cushion width W = {:g} m from [dem.packing] ({:.2f} D)",
+                                        c.dem.packing.width, c.dem.packing.width / D));
+    if (c.dem.thickness_from_cushion)
+        c.choices.push_back(fmt::format("cushion thickness T = {:g} m from [cushion] thickness",
+                                        c.dem.packing.thickness));
+}
+
+// What the run will do, as the commands print it before they start.
+void describe_run(DemRunCase& c, double D, double r) {
+    const dem::SceneParams& s = c.scene;
+    c.choices.push_back(fmt::format(
+        "particles d in [{:g}, {:g}] m: D / d_max = {:.1f} (required >= {:g}; the peak force "
+        "converges beyond 10-20, seed paper Sect. 2.4)",
+        c.dem.packing.d_min, c.dem.packing.d_max, D / c.dem.packing.d_max, s.min_size_ratio));
+    c.choices.push_back(fmt::format(
+        "block of discs: surface discs d = {:g} m (edge rounding {:g} m), mass {:g} kg/m by "
+        "the disc density, inertia of the solid shape",
+        s.block.surface_disc_diameter, r, s.block.mass));
+    if (s.duration > 0.0)
+        c.choices.push_back(fmt::format("run length {:g} ms (asked)", units::to_ms(s.duration)));
+    else if (s.mode == dem::LoadingMode::FreeFall)
+        c.choices.push_back(
+            fmt::format("run length: until the first wave and the rebound are over (cap {:g} ms)",
+                        units::to_ms(s.max_duration)));
+    else
+        c.choices.push_back(
+            fmt::format("run length: until S = {:g} m (cap {:g} ms)",
+                        dem::end_penetration(s, c.envelope, c.dem.packing.thickness),
+                        units::to_ms(s.max_duration)));
+    c.choices.push_back(fmt::format(
+        "outputs every {:g} ms (means over the interval), peaks from the {:g} ms moving "
+        "average (seed paper Sect. 2.3)",
+        units::to_ms(s.output_interval), units::to_ms(s.average_window)));
+}
+
+} // namespace
+
+dem::WaveSpeedDefinition wave_speed_definition(std::string_view keyword) {
+    for (const auto d : {dem::WaveSpeedDefinition::Arrival, dem::WaveSpeedDefinition::Loading,
+                         dem::WaveSpeedDefinition::Waveform})
+        if (keyword == dem::definition_keyword(d))
+            return d;
+    throw std::invalid_argument("unknown Vsigma definition \"" + std::string(keyword) +
+                                "\": arrival, loading or waveform");
+}
+
+DemRunCase read_dem_run_case(const CaseDocument& doc, Case model, DemCase cushion) {
+    DemRunCase c;
+    c.model = std::move(model);
+    c.dem = std::move(cushion);
+    TableReader root = doc.root();
+    TableReader block = root.table("block");
+    if (c.model.model.block.dimension != core::Dimension::Plane2D)
+        throw block.error("dimension",
+                          "the embedded DEM is 2D (per metre of depth): dimension must be \"2d\"");
+    TableReader dem = root.table("dem");
+    std::optional<TableReader> scene = dem.optional_table("scene");
+    dem::SceneParams& s = c.scene;
+    s.block.profile = c.model.model.block.profile;
+    s.block.mass = c.model.model.mass;
+    s.velocity = c.model.model.impact_velocity;
+    if (scene)
+        read_scene(*scene, s);
+    if (auto cal = dem.optional_table("calibration"))
+        read_calibration(*cal, c.calibration);
+
+    const double D = 2.0 * s.block.profile.max_radius();
+    const double r = 0.5 * s.block.surface_disc_diameter;
+    try {
+        c.envelope = dem::envelope_profile(c.model.shape, r);
+    } catch (const ParameterError& e) {
+        // The discs round the block's edge with their radius: the rounding is the disc's.
+        const TableReader& where = scene ? *scene : dem;
+        throw where.error(
+            "surface_disc_diameter",
+            fmt::format("discs of radius {:g} m cannot round the block's edge ({} {})", r, e.key(),
+                        e.what()));
+    }
+    describe_block(c, r);
+    describe_cushion(c, D);
+    describe_run(c, D, r);
+    if (c.calibration.velocities.empty())
+        c.calibration.velocities = studies::default_loading_velocities(s.velocity);
+
+    // The DEM names the offending value by its key: the table that gave it, or the one
+    // it was taken from ([block] mass, [impact] velocity, [cushion] thickness).
+    const TableReader impact = root.table("impact");
+    const TableReader cushion_table = root.table("cushion");
+    const std::optional<TableReader> packing = dem.optional_table("packing");
+    const std::optional<TableReader> particles = dem.optional_table("particles");
+    KeyOrigins origins(scene ? *scene : dem);
+    origins.given_in(scene).given_in(packing).given_in(particles);
+    origins.taken_from("mass", block).taken_from("velocity", impact);
+    if (c.dem.thickness_from_cushion)
+        origins.taken_from("thickness", cushion_table);
+    in_tables(origins, [&] { c.warnings = dem::check_scene(s, c.dem.packing, c.dem.world); });
+    // The inputs' warnings (implausible values) before the scene's.
+    std::vector<std::string> inputs = model.warnings;
+    inputs.insert(inputs.end(), c.dem.warnings.begin(), c.dem.warnings.end());
+    c.warnings.insert(c.warnings.begin(), inputs.begin(), inputs.end());
+    return c;
+}
+
+DemRunCase read_dem_run_case(const CaseDocument& doc) {
+    Case model = read_case(doc);
+    DemCase cushion = read_dem_case(doc, model);
+    return read_dem_run_case(doc, std::move(model), std::move(cushion));
+}
+
+DemRunCase read_dem_run_case_file(const std::string& path) {
+    return read_dem_run_case(CaseDocument::from_file(path));
+}
+
+DemRunCase read_dem_run_case_string(std::string_view text, const std::string& name) {
+    return read_dem_run_case(CaseDocument::from_string(text, name));
+}
+
+files::CachedPacking dem_run_packing(const DemRunCase& c, const std::string& cache_dir, bool no_cache,
+                              const dem::ProgressCallback& progress) {
+    return files::load_or_generate_packing(c.dem.packing, packing_cache_dir(c.dem, cache_dir, no_cache),
+                                    progress);
+}
+
+studies::SceneCase scene_case(const DemRunCase& c) {
+    studies::SceneCase s;
+    s.model = c.model.model;
+    s.solver = c.model.solver;
+    s.scene = c.scene;
+    s.envelope = c.envelope;
+    s.packing = c.dem.packing;
+    s.world = c.dem.world;
+    s.calibration = c.calibration;
+    return s;
+}
+
+studies::PackingSource packing_source(const DemRunCase& c, const std::string& cache_dir,
+                                      bool no_cache, const dem::ProgressCallback& progress,
+                                      std::function<void(const files::CachedPacking&)> loaded) {
+    return [dir = packing_cache_dir(c.dem, cache_dir, no_cache), progress,
+            loaded = std::move(loaded)](const dem::PackingParams& params) {
+        files::CachedPacking pk = files::load_or_generate_packing(params, dir, progress);
+        if (loaded)
+            loaded(pk);
+        return std::move(pk.packing);
+    };
+}
+
+} // namespace rockshed::input

@@ -1,0 +1,296 @@
+// [sweep] and [uncertainty] of a case file, on the model part read from the same
+// document (case_reader.cpp).
+#include "rockshed/input/study.hpp"
+
+#include "rockshed/core/error.hpp"
+#include "rockshed/core/units.hpp"
+#include "rockshed/input/case_file.hpp"
+#include "rockshed/input/case_schema.hpp"
+#include "rockshed/input/toml_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace rockshed::input {
+
+namespace {
+
+using core::StudyParameter;
+
+constexpr auto max_axis_points = static_cast<std::size_t>(max_sweep_axis_points);
+constexpr std::size_t max_sweep_points = 1000000;
+
+std::vector<std::string> parameter_keywords() {
+    std::vector<std::string> out;
+    for (const auto& e : core::study_parameter_table())
+        out.emplace_back(e.keyword);
+    return out;
+}
+
+const core::StudyParameterEntry& entry_of(const std::string& keyword) {
+    for (const auto& e : core::study_parameter_table())
+        if (e.keyword == keyword)
+            return e;
+    throw std::logic_error("unknown study parameter " + keyword);
+}
+
+// A parameter must exist for the case's block.
+void check_applies(const TableReader& table, const std::string& key,
+                   const core::StudyParameterEntry& e, const Case& c) {
+    if (core::applies_to(e.kind, c.shape.kind))
+        return;
+    const auto& shape = core::shape_entry(c.shape.kind);
+    throw table.error(key, fmt::format("\"{}\" is not a parameter of shape \"{}\" (it reads: {})",
+                                       e.keyword, shape.keyword, fmt::join(shape.keys, ", ")));
+}
+
+// ---------------------------------------------------------------- [sweep]
+
+SweepAxis read_axis(TableReader& t, const Case& c) {
+    SweepAxis axis;
+    const auto& e = entry_of(t.one_of("parameter"));
+    check_applies(t, "parameter", e, c);
+    axis.parameter = e.kind;
+    const std::string unit(e.case_unit);
+    const Range range = physical_range(e);
+    const bool listed = t.has("values");
+    const bool ranged = t.has("from") || t.has("to") || t.has("steps");
+    if (listed && ranged)
+        throw t.error("values", "give either values or from/to/steps, not both");
+    if (listed) {
+        axis.values = t.number_list("values", unit, range);
+        if (axis.values.empty())
+            throw t.error("values", "needs at least one value");
+        if (axis.values.size() > max_axis_points)
+            throw t.error("values", fmt::format("at most {} values", max_axis_points));
+    } else if (ranged) {
+        const double from = t.number("from", unit, range);
+        const double to = t.number("to", unit, range);
+        const long long steps = t.integer("steps");
+        const std::string spacing = t.optional_one_of("spacing").value_or("linear");
+        if (from == to)
+            throw t.error("to", fmt::format("must differ from from = {} {}", from, unit));
+        if (spacing == "log" && !(from > 0.0 && to > 0.0))
+            throw t.error("spacing", "\"log\" needs from and to > 0");
+        for (long long i = 0; i < steps; ++i) {
+            const double f = static_cast<double>(i) / static_cast<double>(steps - 1);
+            // Ends exact; log spacing is geometric between them.
+            double x = spacing == "log" ? from * std::pow(to / from, f) : from + (to - from) * f;
+            if (i == steps - 1)
+                x = to;
+            axis.values.push_back(x);
+        }
+    } else {
+        throw t.error("", "missing: give values = [...] or from, to and steps");
+    }
+    t.finish(listed ? "with values = [...]" : "with from, to and steps");
+    return axis;
+}
+
+Sweep read_axes(TableReader& sweep, const Case& c) {
+    Sweep s;
+    auto second = sweep.optional_table("second");
+    s.axes.push_back(read_axis(sweep, c));
+    if (second) {
+        s.axes.push_back(read_axis(*second, c));
+        const auto a = s.axes[0].parameter, b = s.axes[1].parameter;
+        if (a == b)
+            throw second->error("parameter", "sweeps the same parameter as [sweep]");
+        if ((a == StudyParameter::Height && b == StudyParameter::Velocity) ||
+            (a == StudyParameter::Velocity && b == StudyParameter::Height))
+            throw second->error("parameter", "height and velocity both set v0: sweep one of them");
+        if (s.size() > max_sweep_points)
+            throw second->error(
+                "", fmt::format("the grid has {} points; at most {}", s.size(), max_sweep_points));
+    }
+    return s;
+}
+
+// ---------------------------------------------------------------- [uncertainty]
+
+// normal | lognormal | uniform over a value in the table's unit (case units, the schema's
+// unit of "mean"), converted to SI by `si`.
+core::Distribution read_distribution(TableReader& t, double si, std::optional<double> nominal,
+                                     UncertainInputDescription& d) {
+    const std::string unit(t.spec()->key("mean")->unit());
+    const std::string kind = t.one_of("distribution");
+    const std::string context = fmt::format("with distribution = \"{}\"", kind);
+    if (kind == "uniform") {
+        const double lo = t.number("low");
+        const double hi = t.number("high");
+        if (!(hi > lo))
+            throw t.error("high", fmt::format("must be > low = {} {}", lo, unit));
+        d.distribution = fmt::format("uniform on [{}, {}] {}", lo, hi, unit);
+        t.finish(context);
+        return core::Distribution::uniform(lo * si, hi * si);
+    }
+    const auto mean_given = t.optional_number("mean");
+    if (!mean_given && !nominal)
+        throw t.error("mean", "missing: the case gives no value to centre the distribution on");
+    const double mean = mean_given.value_or(nominal.value_or(0.0));
+    const bool has_std = t.has("std"), has_cov = t.has("cov");
+    if (has_std == has_cov)
+        throw t.error(has_cov ? "cov" : "std",
+                      "give either std (in " + unit + ") or cov (std/mean), one of them");
+    const double sd = has_std ? t.number("std") : t.number("cov") * std::fabs(mean);
+    d.distribution = fmt::format("{}(mean {:g}, std {:g}) {}{}", kind, mean, sd, unit,
+                                 mean_given ? "" : " (mean: the case's value)");
+    t.finish(context);
+    return in_table(t, [&] {
+        return kind == "normal" ? core::Distribution::normal(mean * si, sd * si)
+                                : core::Distribution::lognormal(mean * si, sd * si);
+    });
+}
+
+// Vσ from the case's own regression ([cushion] wave_speed = { data, material, predictor, value }).
+core::WaveSpeedRegressionInput read_regression(TableReader& t, const Case& c,
+                                               UncertainInputDescription& d) {
+    if (c.wave_speed.kind != "regression")
+        throw t.error("distribution",
+                      "\"regression\" needs [cushion] wave_speed given as a regression table "
+                      "(data, material, predictor, value)");
+    core::WaveSpeedRegressionInput reg;
+    const std::string scatter = t.optional_one_of("scatter").value_or("student_t");
+    reg.scatter = scatter == "normal" ? core::WaveSpeedRegressionInput::Scatter::Normal
+                  : scatter == "none" ? core::WaveSpeedRegressionInput::Scatter::None
+                                      : core::WaveSpeedRegressionInput::Scatter::StudentT;
+    reg.predictor = c.wave_speed.predictor_value;
+    reg.allow_extrapolation = c.wave_speed.allow_extrapolation;
+    reg.predictor_name = c.wave_speed.predictor;
+    std::string predictor_text = fmt::format("{} = {:g} %", c.wave_speed.predictor, reg.predictor);
+    if (auto x = t.optional_table("predictor")) {
+        UncertainInputDescription xd;
+        reg.predictor_distribution = read_distribution(*x, 1.0, c.wave_speed.predictor_value, xd);
+        predictor_text = fmt::format("{} ~ {}", c.wave_speed.predictor, xd.distribution);
+    }
+    t.finish("with distribution = \"regression\"");
+    // The line the case reader fitted to the case's data file.
+    reg.fit = c.wave_speed.fit;
+    const double dx = reg.predictor - reg.fit.x_mean;
+    const double se = reg.fit.residual_se *
+                      std::sqrt(1.0 + 1.0 / static_cast<double>(reg.fit.n) + dx * dx / reg.fit.sxx);
+    const std::string scatter_text =
+        scatter == "none"     ? "no scatter"
+        : scatter == "normal" ? fmt::format("normal scatter, s_pred = {:.2f} m/s", se)
+                              : fmt::format("Student t scatter (ν = {}), s_pred = {:.2f} m/s",
+                                            reg.fit.degrees_of_freedom(), se);
+    d.distribution = fmt::format("regression Vσ = {:.2f} + {:.4f}·{} m/s ({} points, {}), {}; {}",
+                                 reg.fit.intercept, reg.fit.slope, c.wave_speed.predictor,
+                                 reg.fit.n, c.wave_speed.data_file, scatter_text, predictor_text);
+    return reg;
+}
+
+UncertaintyStudy read_inputs(TableReader& u, const Case& c) {
+    UncertaintyStudy s;
+    s.settings.samples = static_cast<std::size_t>(u.integer("samples"));
+    s.settings.seed = static_cast<std::uint64_t>(u.integer_or("seed", 1));
+    s.settings.confidence = u.number_or("confidence", 0.95);
+    s.solver = c.solver;
+    if (c.solver.integrator == core::Integrator::Adaptive) {
+        // 1e-6 gives the peak force to ~1e-6 (bench/results/model.md), far below the
+        // sampling error of any Monte Carlo here, at about half the cost of 1e-10.
+        s.solver.rtol = u.number_or("rtol", 1e-6);
+    } else if (u.has("rtol")) {
+        throw u.error("rtol", "applies to integrator = \"adaptive\" only");
+    }
+    s.solver.output_interval = 0.0;
+    for (const auto& e : core::study_parameter_table()) {
+        const std::string key(e.keyword);
+        auto t = u.optional_table(key);
+        if (!t)
+            continue;
+        check_applies(u, key, e, c);
+        UncertainInputDescription d;
+        d.keyword = key;
+        if (e.kind == StudyParameter::WaveSpeed && t->has("floor"))
+            s.inputs.wave_speed_floor = t->number("floor");
+        if (e.kind == StudyParameter::WaveSpeed && t->has("distribution") &&
+            t->raw().get("distribution")->value_or(std::string()) == "regression") {
+            (void)t->string("distribution");
+            s.inputs.wave_speed_regression = read_regression(*t, c, d);
+        } else {
+            const core::Distribution dist =
+                read_distribution(*t, e.si_per_case_unit, case_value(c, e.kind), d);
+            d.mean = dist.mean() / e.si_per_case_unit;
+            d.stddev = dist.stddev() / e.si_per_case_unit;
+            s.inputs.inputs.push_back({e.kind, dist});
+        }
+        s.described.push_back(std::move(d));
+    }
+    const bool h = u.has("height"), v = u.has("velocity");
+    if (h && v)
+        throw u.error("velocity", "height and velocity both set v0: give one of them");
+    u.finish();
+    if (s.described.empty())
+        throw u.error(
+            "", fmt::format("no uncertain input: add a table [uncertainty.NAME] for one of {}",
+                            fmt::join(parameter_keywords(), ", ")));
+    return s;
+}
+
+} // namespace
+
+std::optional<double> case_value(const Case& c, StudyParameter p) {
+    const auto& m = c.model;
+    const auto& s = c.shape;
+    switch (p) {
+    case StudyParameter::Mass:
+        return m.mass;
+    case StudyParameter::Height:
+        return c.fall_height;
+    case StudyParameter::Velocity:
+        return m.impact_velocity;
+    case StudyParameter::Density:
+        return m.density;
+    case StudyParameter::WaveSpeed:
+        return m.wave_speed;
+    case StudyParameter::Thickness:
+        return m.thickness;
+    case StudyParameter::Diameter:
+        return s.diameter;
+    case StudyParameter::EdgeRadius:
+        return s.edge_radius;
+    case StudyParameter::CapRadius:
+        return s.cap_radius;
+    case StudyParameter::CapHeight:
+        return s.cap_height;
+    case StudyParameter::ApexAngle:
+        return units::rad_to_deg(s.apex_angle);
+    }
+    return std::nullopt;
+}
+
+std::optional<Sweep> read_sweep(const CaseDocument& doc, const Case& c) {
+    TableReader root = doc.root();
+    auto sweep = root.optional_table("sweep");
+    if (!sweep)
+        return std::nullopt;
+    return read_axes(*sweep, c);
+}
+
+std::optional<UncertaintyStudy> read_uncertainty(const CaseDocument& doc, const Case& c) {
+    TableReader root = doc.root();
+    auto u = root.optional_table("uncertainty");
+    if (!u)
+        return std::nullopt;
+    return read_inputs(*u, c);
+}
+
+Study read_study(const CaseDocument& doc) {
+    Study s;
+    s.base = read_case(doc);
+    s.sweep = read_sweep(doc, s.base);
+    s.uncertainty = read_uncertainty(doc, s.base);
+    return s;
+}
+
+Study read_study_file(const std::string& path) {
+    return read_study(CaseDocument::from_file(path));
+}
+
+Study read_study_string(std::string_view text, const std::string& name) {
+    return read_study(CaseDocument::from_string(text, name));
+}
+
+} // namespace rockshed::input

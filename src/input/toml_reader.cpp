@@ -1,0 +1,538 @@
+#include "rockshed/input/toml_reader.hpp"
+
+#include "rockshed/input/case_schema.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <sstream>
+
+namespace rockshed::input {
+
+namespace {
+
+std::string location(const std::string& file, int line) {
+    return line > 0 ? fmt::format("{}:{}", file, line) : file;
+}
+
+std::string qualified(const std::string& path, const std::string& key) {
+    if (path.empty())
+        return key;
+    if (key.empty())
+        return fmt::format("[{}]", path);
+    return fmt::format("[{}] {}", path, key);
+}
+
+std::string compose(const std::string& file, int line, const std::string& key,
+                    const std::string& what) {
+    return fmt::format("{}: {}: {}", location(file, line), key, what);
+}
+
+// Levenshtein distance, for "did you mean" on unknown keys.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j)
+        row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diag = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t up = row[j];
+            row[j] =
+                std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0u : 1u)});
+            diag = up;
+        }
+    }
+    return row[b.size()];
+}
+
+std::string format_number(double x) {
+    return fmt::format("{:g}", x);
+}
+
+// A TOML float or integer as a double; empty for any other type.
+std::optional<double> as_number(const toml::node& node) {
+    if (auto f = node.value_exact<double>())
+        return *f;
+    if (auto i = node.value_exact<int64_t>())
+        return static_cast<double>(*i);
+    return std::nullopt;
+}
+
+} // namespace
+
+std::optional<std::string> near_miss(const std::string& name,
+                                     const std::vector<std::string>& candidates) {
+    std::optional<std::string> best;
+    std::size_t best_distance = 3; // two edits at most: a typo, not another word
+    for (const auto& c : candidates) {
+        const std::size_t d = edit_distance(name, c);
+        if (d < best_distance) {
+            best_distance = d;
+            best = c;
+        }
+    }
+    return best;
+}
+
+InputError::InputError(std::string file, int line, std::string key, const std::string& what)
+    : std::runtime_error(compose(file, line, key, what)), file_(std::move(file)), line_(line),
+      key_(std::move(key)) {}
+
+bool Range::contains(double x) const {
+    const bool above = lo_inclusive ? x >= lo : x > lo;
+    const bool below = hi_inclusive ? x <= hi : x < hi;
+    return above && below;
+}
+
+std::string Range::describe(const std::string& unit) const {
+    const std::string u = unit.empty() ? "" : " " + unit;
+    const bool has_lo = std::isfinite(lo);
+    const bool has_hi = std::isfinite(hi);
+    if (has_lo && has_hi)
+        return fmt::format("in {}{}, {}{}{}", lo_inclusive ? "[" : "(", format_number(lo),
+                           format_number(hi), hi_inclusive ? "]" : ")", u);
+    if (has_lo)
+        return fmt::format("{} {}{}", lo_inclusive ? ">=" : ">", format_number(lo), u);
+    if (has_hi)
+        return fmt::format("{} {}{}", hi_inclusive ? "<=" : "<", format_number(hi), u);
+    return "a finite number" + u;
+}
+
+TomlDocument TomlDocument::from_file(const std::string& path) {
+    TomlDocument doc;
+    doc.file_ = path;
+    // The bound of a case file, before parsing: 1 MiB holds a profile of the most points
+    // (10 000, ~0.3 MB) three times over and parses in about a quarter of a second.
+    constexpr std::uintmax_t max_case_file_bytes = 1u << 20;
+    std::error_code ec;
+    const std::uintmax_t bytes = std::filesystem::is_regular_file(path, ec)
+                                     ? std::filesystem::file_size(path, ec)
+                                     : 0;
+    if (!ec && bytes > max_case_file_bytes)
+        throw InputError(path, 0, "size",
+                         fmt::format("the file has {} bytes, more than the bound of {} for a case "
+                                     "file (README \"What happens on bad input\")",
+                                     bytes, max_case_file_bytes));
+    try {
+        doc.root_ = toml::parse_file(path);
+    } catch (const toml::parse_error& e) {
+        const auto line = static_cast<int>(e.source().begin.line);
+        throw InputError(path, line, "syntax", std::string(e.description()));
+    }
+    return doc;
+}
+
+TomlDocument TomlDocument::from_string(std::string_view text, const std::string& name) {
+    TomlDocument doc;
+    doc.file_ = name;
+    try {
+        doc.root_ = toml::parse(text, name);
+    } catch (const toml::parse_error& e) {
+        const auto line = static_cast<int>(e.source().begin.line);
+        throw InputError(name, line, "syntax", std::string(e.description()));
+    }
+    return doc;
+}
+
+TableReader::TableReader(const toml::table& table, std::string file, std::string path,
+                         const CaseSchema* schema)
+    : table_(&table), file_(std::move(file)), path_(std::move(path)), schema_(schema) {
+    if (schema_) {
+        spec_ = schema_->table(path_);
+        if (!spec_)
+            throw std::logic_error("the case schema has no table [" + path_ + "]");
+    }
+}
+
+void TableReader::mark_read(const std::string& key) {
+    if (spec_ && !spec_->key(key) && !schema_->table(path_.empty() ? key : path_ + "." + key))
+        throw std::logic_error(fmt::format("the case schema has no key {}", qualified(path_, key)));
+    read_.insert(key);
+}
+
+const KeySpec& TableReader::spec_of(const std::string& key) const {
+    const KeySpec* k = spec_ ? spec_->key(key) : nullptr;
+    if (!k)
+        throw std::logic_error(
+            fmt::format("{}: the case schema gives no unit or range", qualified(path_, key)));
+    return *k;
+}
+
+int TableReader::line_of(const std::string& key) const {
+    if (const toml::node* node = table_->get(key)) {
+        const auto line = node->source().begin.line;
+        if (line > 0)
+            return static_cast<int>(line);
+    }
+    return static_cast<int>(table_->source().begin.line);
+}
+
+InputError TableReader::error(const std::string& key, const std::string& what) const {
+    return InputError(file_, line_of(key), qualified(path_, key), what);
+}
+
+bool TableReader::has(const std::string& key) const {
+    return table_->contains(key);
+}
+
+std::string TableReader::describe_type(const toml::node& node) const {
+    switch (node.type()) {
+    case toml::node_type::string:
+        return "a string";
+    case toml::node_type::integer:
+        return "an integer";
+    case toml::node_type::floating_point:
+        return "a number";
+    case toml::node_type::boolean:
+        return "a boolean";
+    case toml::node_type::table:
+        return "a table";
+    case toml::node_type::array:
+        return "an array";
+    default:
+        return "a date or time";
+    }
+}
+
+const toml::node& TableReader::required(const std::string& key) {
+    mark_read(key);
+    const toml::node* node = table_->get(key);
+    if (!node) {
+        // A near miss among the keys the table has and nobody reads (with a schema: that it
+        // does not know) is most likely the required key misspelt: point at its line.
+        std::vector<std::string> strangers;
+        for (const auto& [k, v] : *table_) {
+            const std::string name(k.str());
+            if (read_.count(name) || (spec_ && spec_->key(name)) ||
+                (schema_ && schema_->table(path_.empty() ? name : path_ + "." + name)))
+                continue;
+            strangers.push_back(name);
+        }
+        const std::string what = schema_ && schema_->table(path_.empty() ? key : path_ + "." + key)
+                                     ? fmt::format("missing (required table [{}])",
+                                                   path_.empty() ? key : path_ + "." + key)
+                                     : std::string("missing (required key)");
+        if (auto near = near_miss(key, strangers))
+            throw InputError(
+                file_, line_of(*near), qualified(path_, key),
+                fmt::format("{}; \"{}\" here: did you mean \"{}\"?", what, *near, key));
+        throw InputError(file_, static_cast<int>(table_->source().begin.line),
+                         qualified(path_, key), what);
+    }
+    return *node;
+}
+
+std::optional<double> TableReader::number_or_quantity(const std::string& key,
+                                                      const toml::node& node,
+                                                      const std::string& unit,
+                                                      const std::string& item) const {
+    if (auto x = as_number(node))
+        return x;
+    const auto text = node.value_exact<std::string>();
+    const auto quantity = quantity_with_unit(unit);
+    if (!text || !quantity)
+        return std::nullopt;
+    try {
+        return parse_quantity(*text, *quantity);
+    } catch (const std::invalid_argument& e) {
+        throw error(key, item + e.what());
+    }
+}
+
+double TableReader::checked_number(const std::string& key, const toml::node& node,
+                                   const std::string& unit, Range range) {
+    const std::optional<double> value = number_or_quantity(key, node, unit, "");
+    if (!value) {
+        const auto quantity = quantity_with_unit(unit);
+        throw error(key,
+                    fmt::format("expected a number{}, got {}",
+                                quantity ? fmt::format(" in {}, or a string with its unit ({})",
+                                                       unit, accepted_units(*quantity))
+                                         : std::string(unit.empty() ? "" : " in " + unit),
+                                describe_type(node)));
+    }
+    const double x = *value;
+    if (!std::isfinite(x))
+        throw error(key, fmt::format("must be finite (got {})", x));
+    if (!range.contains(x))
+        throw error(key,
+                    fmt::format("must be {} (got {})", range.describe(unit), format_number(x)));
+    return x;
+}
+
+double TableReader::number(const std::string& key, const std::string& unit, Range range) {
+    return checked_number(key, required(key), unit, range);
+}
+
+std::optional<double> TableReader::optional_number(const std::string& key, const std::string& unit,
+                                                   Range range) {
+    mark_read(key);
+    const toml::node* node = table_->get(key);
+    if (!node)
+        return std::nullopt;
+    return checked_number(key, *node, unit, range);
+}
+
+double TableReader::number_or(const std::string& key, double fallback, const std::string& unit,
+                              Range range) {
+    return optional_number(key, unit, range).value_or(fallback);
+}
+
+long long TableReader::integer(const std::string& key, Range range) {
+    const toml::node& node = required(key);
+    auto i = node.value_exact<int64_t>();
+    if (!i)
+        throw error(key, fmt::format("expected an integer, got {}", describe_type(node)));
+    if (!range.contains(static_cast<double>(*i)))
+        throw error(key, fmt::format("must be {} (got {})", range.describe(""), *i));
+    return *i;
+}
+
+long long TableReader::integer_or(const std::string& key, long long fallback, Range range) {
+    if (!has(key)) {
+        mark_read(key);
+        return fallback;
+    }
+    return integer(key, range);
+}
+
+bool TableReader::boolean_or(const std::string& key, bool fallback) {
+    mark_read(key);
+    const toml::node* node = table_->get(key);
+    if (!node)
+        return fallback;
+    auto b = node->value_exact<bool>();
+    if (!b)
+        throw error(key, fmt::format("expected true or false, got {}", describe_type(*node)));
+    return *b;
+}
+
+std::string TableReader::string(const std::string& key) {
+    const toml::node& node = required(key);
+    auto s = node.value_exact<std::string>();
+    if (!s)
+        throw error(key, fmt::format("expected a string, got {}", describe_type(node)));
+    return *s;
+}
+
+std::optional<std::string> TableReader::optional_string(const std::string& key) {
+    if (!has(key)) {
+        mark_read(key);
+        return std::nullopt;
+    }
+    return string(key);
+}
+
+std::string TableReader::one_of(const std::string& key, const std::vector<std::string>& allowed) {
+    std::string s = string(key);
+    if (std::find(allowed.begin(), allowed.end(), s) == allowed.end()) {
+        std::string list;
+        for (const auto& a : allowed)
+            list += (list.empty() ? "\"" : ", \"") + a + "\"";
+        throw error(key, fmt::format("unknown value \"{}\"; expected one of {}", s, list));
+    }
+    return s;
+}
+
+std::optional<std::string> TableReader::optional_one_of(const std::string& key,
+                                                        const std::vector<std::string>& allowed) {
+    if (!has(key)) {
+        mark_read(key);
+        return std::nullopt;
+    }
+    return one_of(key, allowed);
+}
+
+TableReader TableReader::table(const std::string& key) {
+    const toml::node& node = required(key);
+    const toml::table* t = node.as_table();
+    if (!t)
+        throw error(key, fmt::format("expected a table, got {}", describe_type(node)));
+    return TableReader(*t, file_, path_.empty() ? key : path_ + "." + key, schema_);
+}
+
+std::optional<TableReader> TableReader::optional_table(const std::string& key) {
+    if (!has(key)) {
+        mark_read(key);
+        return std::nullopt;
+    }
+    return table(key);
+}
+
+std::vector<std::vector<double>>
+TableReader::number_rows(const std::string& key, std::size_t row_length, const std::string& unit) {
+    const toml::node& node = required(key);
+    const toml::array* rows = node.as_array();
+    if (!rows)
+        throw error(key, fmt::format("expected an array of [{}] rows, got {}", row_length,
+                                     describe_type(node)));
+    std::vector<std::vector<double>> out;
+    for (std::size_t i = 0; i < rows->size(); ++i) {
+        const toml::array* row = (*rows)[i].as_array();
+        if (!row || row->size() != row_length)
+            throw error(key, fmt::format("row {} must be an array of {} numbers in {}", i + 1,
+                                         row_length, unit));
+        std::vector<double> values;
+        for (std::size_t j = 0; j < row->size(); ++j) {
+            const toml::node& cell = (*row)[j];
+            const std::optional<double> x =
+                number_or_quantity(key, cell, unit, fmt::format("row {} item {}: ", i + 1, j + 1));
+            if (!x)
+                throw error(key, fmt::format("row {} item {}: expected a number, got {}", i + 1,
+                                             j + 1, describe_type(cell)));
+            if (!std::isfinite(*x))
+                throw error(key, fmt::format("row {} item {}: must be finite", i + 1, j + 1));
+            values.push_back(*x);
+        }
+        out.push_back(std::move(values));
+    }
+    return out;
+}
+
+std::vector<double> TableReader::number_list(const std::string& key, const std::string& unit,
+                                             Range range) {
+    const toml::node& node = required(key);
+    const toml::array* items = node.as_array();
+    if (!items)
+        throw error(key, fmt::format("expected an array of numbers, got {}", describe_type(node)));
+    std::vector<double> out;
+    for (std::size_t i = 0; i < items->size(); ++i) {
+        const toml::node& cell = (*items)[i];
+        const std::optional<double> x =
+            number_or_quantity(key, cell, unit, fmt::format("item {}: ", i + 1));
+        if (!x)
+            throw error(
+                key, fmt::format("item {}: expected a number, got {}", i + 1, describe_type(cell)));
+        if (!std::isfinite(*x) || !range.contains(*x))
+            throw error(key, fmt::format("item {}: must be {} (got {})", i + 1,
+                                         range.describe(unit), format_number(*x)));
+        out.push_back(*x);
+    }
+    return out;
+}
+
+// ---------------------------------------------------------------- schema-backed reads
+
+double TableReader::number(const std::string& key) {
+    const KeySpec& k = spec_of(key);
+    return number(key, std::string(k.unit()), k.range);
+}
+
+std::optional<double> TableReader::optional_number(const std::string& key) {
+    const KeySpec& k = spec_of(key);
+    return optional_number(key, std::string(k.unit()), k.range);
+}
+
+double TableReader::number_or(const std::string& key, double fallback) {
+    return optional_number(key).value_or(fallback);
+}
+
+long long TableReader::integer(const std::string& key) {
+    return integer(key, spec_of(key).range);
+}
+
+long long TableReader::integer_or(const std::string& key, long long fallback) {
+    return integer_or(key, fallback, spec_of(key).range);
+}
+
+std::string TableReader::one_of(const std::string& key) {
+    return one_of(key, spec_of(key).choices);
+}
+
+std::optional<std::string> TableReader::optional_one_of(const std::string& key) {
+    return optional_one_of(key, spec_of(key).choices);
+}
+
+std::vector<double> TableReader::number_list(const std::string& key) {
+    const KeySpec& k = spec_of(key);
+    return number_list(key, std::string(k.unit()), k.range);
+}
+
+std::vector<std::vector<double>> TableReader::number_rows(const std::string& key,
+                                                          std::size_t row_length) {
+    return number_rows(key, row_length, std::string(spec_of(key).unit()));
+}
+
+// ---------------------------------------------------------------- finish
+
+void TableReader::finish(std::string_view context) const {
+    std::vector<std::string> read; // the keys read (with a schema: not the sub-tables)
+    for (const auto& k : read_)
+        if (!spec_ || spec_->key(k))
+            read.push_back(k);
+    for (const auto& [k, node] : *table_) {
+        const std::string key(k.str());
+        if (read_.count(key))
+            continue;
+        const int line = static_cast<int>(node.source().begin.line);
+        if (spec_) {
+            const std::string child = path_.empty() ? key : path_ + "." + key;
+            const TableSpec* sub = schema_->table(child);
+            if (sub && node.is_table() && !spec_->key(key)) {
+                if (sub->part != spec_->part)
+                    continue; // another part's reader reads it
+                throw InputError(file_, line, qualified(child, ""),
+                                 fmt::format("does not apply {} (read here: {})",
+                                             context.empty() ? "here" : context,
+                                             fmt::join(read, ", ")));
+            }
+            if (spec_->key(key))
+                throw InputError(file_, line, qualified(path_, key),
+                                 fmt::format("does not apply {} (read here: {})",
+                                             context.empty() ? "here" : context,
+                                             fmt::join(read, ", ")));
+        }
+        // The known keys: with a schema every key of the table, else the keys read.
+        std::vector<std::string> known = read;
+        if (spec_) {
+            known.clear();
+            for (const auto& k : spec_->keys)
+                known.push_back(k.key);
+        }
+        const auto near = near_miss(key, known);
+        const std::string hint = near ? fmt::format("; did you mean \"{}\"?", *near) : "";
+        throw InputError(
+            file_, line, qualified(path_, key),
+            fmt::format("unknown key{} (known keys here: {})", hint, fmt::join(known, ", ")));
+    }
+}
+
+// ---------------------------------------------------------------- KeyOrigins
+
+KeyOrigins& KeyOrigins::given_in(const TableReader& table) {
+    given_.push_back(&table);
+    return *this;
+}
+
+KeyOrigins& KeyOrigins::given_in(const std::optional<TableReader>& table) {
+    if (table)
+        given_.push_back(&*table);
+    return *this;
+}
+
+KeyOrigins& KeyOrigins::taken_from(const std::string& key, const TableReader& table) {
+    taken_.emplace_back(key, &table);
+    return *this;
+}
+
+InputError KeyOrigins::error(const ParameterError& e) const {
+    const std::string& key = e.key();
+    const std::string message = e.what(); // the location names the key
+    for (const TableReader* t : given_)
+        if (t->has(key))
+            return t->error(key, message);
+    for (const auto& [k, t] : taken_)
+        if (k == key)
+            return t->error(key, message);
+    // A default: the table that would hold the key.
+    for (const TableReader* t : given_)
+        if (t->spec() && t->spec()->key(key))
+            return t->error(key, message);
+    return fallback_->error(key, message);
+}
+
+} // namespace rockshed::input

@@ -1,0 +1,439 @@
+#include "rockshed/report/compare_report.hpp"
+
+#include "rockshed/core/postures.hpp"
+#include "rockshed/core/units.hpp"
+#include "rockshed/report/report.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+
+namespace rockshed::report {
+
+namespace {
+
+bool is_2d(const input::Case& c) {
+    return c.model.block.dimension == core::Dimension::Plane2D;
+}
+
+double block_diameter(const input::Case& c) {
+    // A user profile has no diameter key: its widest point is the wall above it.
+    return c.shape.diameter > 0.0 ? c.shape.diameter : 2.0 * c.model.block.profile.max_radius();
+}
+
+std::string velocity_origin(const input::Case& c) {
+    return c.fall_height ? "[impact] height, v = √(2 g H)" : "[impact] velocity";
+}
+
+// "hemisphere: D = 1.533 m" — the equivalent shape for a reader.
+std::string describe_posture_shape(const core::ShapeParameters& p) {
+    const std::string d = format_number(p.diameter, 3, "posture diameter");
+    if (p.kind == core::ShapeKind::Cone)
+        return fmt::format("cone: D = {} m, apex angle {}°", d,
+                           format_number(units::rad_to_deg(p.apex_angle), 2, "apex angle"));
+    return fmt::format("{}: D = {} m", core::shape_entry(p.kind).keyword, d);
+}
+
+// The model on each posture's equivalent shape, the case's cushion and solver.
+std::vector<PostureRow> evaluate_postures(const input::Case& c) {
+    std::vector<PostureRow> rows;
+    for (const auto& e : core::posture_table()) {
+        PostureRow row;
+        row.keyword = std::string(e.keyword);
+        row.name = std::string(e.name);
+        row.equivalence = std::string(e.equivalence);
+        row.parameters = core::posture_shape(e.kind, c.model.mass, *c.rock_density);
+        row.shape = describe_posture_shape(row.parameters);
+        core::ImpactModel m = c.model;
+        m.block.profile = core::make_profile(row.parameters);
+        const core::ImpactResult result = core::simulate_impact(m, c.solver);
+        row.peak_force = result.summary.peak_force;
+        row.penetration = result.summary.penetration_at_end;
+        rows.push_back(std::move(row));
+    }
+    const auto top = std::max_element(rows.begin(), rows.end(), [](const auto& a, const auto& b) {
+        return a.peak_force < b.peak_force;
+    });
+    top->governing = true;
+    return rows;
+}
+
+} // namespace
+
+core::DesignScenario design_scenario(const input::Case& c) {
+    core::DesignScenario s;
+    s.g = c.model.g;
+    if (c.codes.block_mass) {
+        s.mass = {"m", c.codes.block_mass, "kg", "[codes] block_mass"};
+    } else if (is_2d(c)) {
+        s.mass = {"m", std::nullopt, "kg",
+                  "[codes] block_mass: the case is 2D, its [block] mass is per metre"};
+    } else {
+        s.mass = {"m", c.model.mass, "kg", "[block] mass"};
+    }
+    s.impact_velocity = {"v", c.model.impact_velocity, "m/s", velocity_origin(c)};
+    const double d = block_diameter(c);
+    s.block_diameter = {
+        "D", d, "m", c.shape.diameter > 0.0 ? "[block] diameter" : "[block] profile, widest point"};
+    if (c.codes.block_radius)
+        s.block_radius = {"R", c.codes.block_radius, "m", "[codes] block_radius"};
+    else
+        s.block_radius = {"R", 0.5 * d, "m",
+                          is_2d(c) ? "[block] half-width (2D case)" : "[block] diameter / 2"};
+    if (c.model.thickness > 0.0)
+        s.cushion_thickness = {"T", c.model.thickness, "m", "[cushion] thickness"};
+    else
+        s.cushion_thickness = {"T", std::nullopt, "m", "[cushion] thickness"};
+    return s;
+}
+
+namespace {
+
+/// The comparison with the model's row from its result, or refused (`model` null).
+CompareReport build_report(const input::Case& c, const core::ImpactResult* model,
+                           const std::string& refusal,
+                           const std::optional<core::TransmissionResult>& slab) {
+    CompareReport r;
+    r.case_file = c.file;
+    r.title = c.title;
+    r.dimension = c.model.block.dimension;
+    r.warnings = c.warnings;
+
+    CompareRow m;
+    m.keyword = "model";
+    m.method = is_2d(c) ? "seed paper model (2D, per metre of depth)"
+                        : "seed paper model (3D axisymmetric)";
+    m.evaluated = model != nullptr;
+    m.refused = refusal;
+    m.confidence = "analytical model";
+    m.equation = "σ = ρ Vσ v, F = σ A'(S), M dv/dt = M g − F, dS/dt = v (SI)";
+    m.source = "seed paper Sect. 5.1 (Fig. 10)";
+    if (model != nullptr && is_2d(c))
+        m.peak_force_per_m = model->summary.peak_force;
+    else if (model != nullptr)
+        m.peak_force = model->summary.peak_force;
+    if (model != nullptr)
+        m.penetration = model->summary.penetration_at_end;
+    m.inputs = {
+        {"m", c.model.mass, is_2d(c) ? "kg/m" : "kg", "[block] mass"},
+        {"v", c.model.impact_velocity, "m/s", velocity_origin(c)},
+        {"ρ", c.model.density, "kg/m³", "[cushion] density"},
+        {"Vσ", c.model.wave_speed, "m/s",
+         c.wave_speed.kind == "regression"
+             ? fmt::format(
+                   "regression on {} = {} % of {} in {}; 95 % prediction interval [{}, {}] m/s{}",
+                   c.wave_speed.predictor,
+                   c.wave_speed.predictor_origin == "given"
+                       ? format_exact(c.wave_speed.predictor_value, "predictor")
+                       : format_number(c.wave_speed.predictor_value, 1, "predictor") +
+                             (c.wave_speed.predictor_origin == "max_dry_density"
+                                  ? " (ρ/ρ_max)"
+                                  : " (from the void ratios)"),
+                   c.wave_speed.material, c.wave_speed.data_file,
+                   format_number(c.wave_speed.prediction_low, 1, "prediction low"),
+                   format_number(c.wave_speed.prediction_high, 1, "prediction high"),
+                   c.wave_speed.extrapolated ? ", EXTRAPOLATED beyond the data range" : "")
+             : "[cushion] wave_speed"},
+        {"T", c.model.thickness, "m", "[cushion] thickness"}};
+    m.notes.push_back("first (main) wave only: no static bearing, no wave reflected from the base");
+    m.notes.push_back("penetration: at the end of the first wave");
+    if (model != nullptr && !model->summary.first_wave_complete)
+        m.notes.push_back("the run stopped before the end of the first wave");
+    if (model != nullptr)
+        for (const auto& w : model->summary.warnings)
+            m.notes.push_back(w);
+    r.rows.push_back(m);
+
+    // The load on the slab: the model's transmitted force (docs/model.md).
+    CompareRow t;
+    t.keyword = "model-slab";
+    t.method = "transmitted-force model (load on the slab)";
+    t.gives = core::LoadTarget::Slab;
+    t.confidence = "analytical model, calibrated on the 2D DEM";
+    t.inputs = m.inputs;
+    t.evaluated = model != nullptr && slab && slab->valid;
+    if (model == nullptr)
+        t.needs.push_back("the model's first wave (the model refused the case)");
+    else if (!slab)
+        t.needs.push_back("T ([cushion] thickness)");
+    else if (!slab->valid)
+        t.needs.push_back("a block that stays off the slab (its penetration reaches T)");
+    if (t.evaluated) {
+        if (is_2d(c))
+            t.peak_force_per_m = slab->peak_transmitted_force;
+        else
+            t.peak_force = slab->peak_transmitted_force;
+        t.notes.push_back(fmt::format("F_t / F_f = {} (first-wave peak)",
+                                      format_number(slab->transmitted_to_impact_ratio, 2, "ratio")));
+    }
+    if (slab)
+        t.notes.insert(t.notes.end(), slab->warnings.begin(), slab->warnings.end());
+    r.rows.push_back(t);
+
+    for (const core::FormulaOutcome& o :
+         core::evaluate_design_formulas(design_scenario(c), c.codes)) {
+        const auto& entry = core::design_formula_entry(o.kind);
+        CompareRow row;
+        row.keyword = std::string(entry.keyword);
+        row.method = std::string(entry.name);
+        row.evaluated = o.evaluated;
+        if (o.evaluated)
+            row.peak_force = o.peak_force;
+        if (o.evaluated)
+            row.penetration = o.penetration;
+        row.confidence = std::string(core::confidence_label(o.confidence));
+        row.gives = entry.gives;
+        row.equation = std::string(entry.formula);
+        row.source = std::string(entry.source);
+        row.inputs = o.inputs;
+        row.needs = o.needs;
+        row.notes = o.notes;
+        if (o.penetration)
+            row.notes.push_back("penetration: the method's maximum penetration of the block");
+        r.rows.push_back(row);
+    }
+
+    if (c.model.thickness > 0.0)
+        r.thickness = c.model.thickness;
+    if (c.rock_density) {
+        r.block_mass = c.model.mass;
+        r.rock_density = c.rock_density;
+        r.postures = evaluate_postures(c);
+    }
+    r.notes.push_back(
+        "The design formulas give the maximum impact force on the block, not the force on the slab "
+        "(measured slab/block ratios are about 1 to 2); the transmitted-force model gives the load "
+        "on the slab (column \"gives\"). ASTRA's static-equivalent slab force is not available "
+        "(its rules were not at hand).");
+    if (is_2d(c))
+        r.notes.push_back(
+            "This case is 2D: the model's force is per metre of depth, the formulas' forces act on "
+            "a 3D block; they are listed side by side, not comparable number for number.");
+    // An input the case gave with a unit says so beside its origin: "[block] mass (given "5 t")".
+    for (auto& row : r.rows)
+        for (auto& q : row.inputs)
+            for (const auto& g : c.given_with_units)
+                if (q.origin == g.key || q.origin.rfind(g.key + ",", 0) == 0)
+                    q.origin += fmt::format(" (given \"{}\")", g.text);
+    return r;
+}
+
+} // namespace
+
+CompareReport build_compare_report(const input::Case& c, const core::ImpactResult& model,
+                                   const std::optional<core::TransmissionResult>& slab) {
+    return build_report(c, &model, "", slab);
+}
+
+CompareReport build_compare_report_model_refused(const input::Case& c, const std::string& why) {
+    return build_report(c, nullptr, why, std::nullopt);
+}
+
+namespace {
+
+using report::Cell;
+using report::quantity;
+using report::text_column;
+namespace show = report::show;
+
+// An input in the units an engineer reads (t, kN/m², kN/m³, °); SI stays in JSON/CSV.
+std::string display_value(const core::DesignQuantity& q) {
+    if (!q.value)
+        return "missing";
+    const double v = *q.value;
+    const std::string what = "formula input " + q.symbol;
+    if (q.unit == "Pa")
+        return format_number(units::to_kPa(v), Precision::significant(6), what) + " kN/m²";
+    if (q.unit == "kg")
+        return format_number(units::to_t(v), Precision::significant(6), what) + " t";
+    if (q.unit == "kg/m")
+        return format_number(units::to_t(v), Precision::significant(6), what) + " t/m";
+    if (q.unit == "N/m³")
+        return format_number(units::to_kN(v), Precision::significant(6), what) + " kN/m³";
+    if (q.unit == "rad")
+        return format_number(units::rad_to_deg(v), Precision::significant(6), what) + "°";
+    if (q.unit == "-")
+        return format_number(v, Precision::significant(4), what);
+    return format_number(v, Precision::significant(4), what) + " " + q.unit;
+}
+
+std::string si_input(const core::DesignQuantity& q) {
+    const std::string v = q.value ? format_exact(*q.value, "formula input " + q.symbol) : "missing";
+    return fmt::format("{}={} {} ({})", q.symbol, v, q.unit, q.origin);
+}
+
+report::Table inputs_table(const CompareRow& row) {
+    report::Table t{"",
+                    "",
+                    {text_column("symbol", "symbol"),
+                     {"value", "", "value", Precision::significant(6), nullptr, show::json, true},
+                     text_column("unit", "unit", show::json),
+                     text_column("value", "", show::human),
+                     text_column("origin", "origin")}};
+    for (const auto& q : row.inputs)
+        t.add_row({Cell::text(q.symbol), Cell::number(q.value), Cell::text(q.unit),
+                   Cell::text(display_value(q)), Cell::text(q.origin)});
+    return t;
+}
+
+report::Table methods_table(const CompareReport& r) {
+    report::Column force = quantity("peak force", "kN", "peak_force_N", 1, units::to_kN);
+    force.null_if_absent = true;
+    report::Column penetration = quantity("penetration", "m", "penetration_m", 3);
+    penetration.null_if_absent = true;
+    report::Table t{
+        "methods",
+        "Methods",
+        {text_column("method", "method"), text_column("gives", "gives"),
+         text_column("keyword", "keyword", show::machine),
+         text_column("evaluated", "evaluated", show::machine), force,
+         // A 2D model's force per metre has its own key: peak_force_N is on a 3D block.
+         quantity("peak force", "kN/m", "peak_force_N_per_m", 1, units::to_kN), penetration,
+         text_column("confidence", "confidence"), text_column("needs", "needs", show::csv),
+         text_column("inputs", "inputs", show::csv),
+         text_column("inputs", "inputs", show::human | show::json),
+         text_column("needs", "needs", show::json),
+         text_column("notes", "notes", show::all & ~show::csv),
+         // A spreadsheet keeps what the report's lists say: the method's notes and
+         // warnings, and the case's warnings (the same on every row).
+         text_column("notes", "notes", show::csv), text_column("case_warnings", "case_warnings", show::csv)},
+        {},
+        report::StatusColumn{"status", "status", "status_reason", ""}};
+    std::vector<std::string> case_warnings = r.warnings;
+    for (std::string& w : penetration_warnings(r))
+        case_warnings.push_back(std::move(w));
+    const std::string case_warnings_text = fmt::format("{}", fmt::join(case_warnings, "; "));
+    for (const auto& row : r.rows) {
+        std::vector<std::string> inputs;
+        for (const auto& q : row.inputs)
+            inputs.push_back(si_input(q));
+        report::Status status;
+        if (!row.refused.empty())
+            status = {report::Outcome::Refused, row.refused};
+        else if (!row.evaluated)
+            status = {report::Outcome::NotRun,
+                      fmt::format("needs: {}", fmt::join(row.needs, ", "))};
+        t.add_row({Cell::text(row.method), Cell::text(std::string(core::load_target_label(row.gives))),
+                   Cell::text(row.keyword), Cell::flag(row.evaluated),
+                   Cell::number(row.peak_force), Cell::number(row.peak_force_per_m),
+                   Cell::number(row.penetration), Cell::text(row.confidence),
+                   Cell::text(fmt::format("{}", fmt::join(row.needs, "; "))),
+                   Cell::text(fmt::format("{}", fmt::join(inputs, "; "))),
+                   Cell::nested(inputs_table(row)),
+                   Cell::nested(report::List{"", "", row.needs, show::json}),
+                   Cell::nested(report::List{"", "", row.notes, show::all}),
+                   Cell::text(fmt::format("{}", fmt::join(row.notes, "; "))),
+                   Cell::text(case_warnings_text)},
+                  status);
+    }
+    return t;
+}
+
+// Each method's equation and source (one row per method of the methods table).
+report::Table formulas_table(const CompareReport& r) {
+    report::Table t{"formulas",
+                    "Equations and sources",
+                    {text_column("method", "method"), text_column("keyword", "keyword", show::json),
+                     text_column("equation", "equation"), text_column("source", "source")},
+                    {},
+                    {},
+                    show::human | show::json};
+    for (const auto& row : r.rows)
+        t.add_row({Cell::text(row.method), Cell::text(row.keyword), Cell::text(row.equation),
+                   Cell::text(row.source)});
+    return t;
+}
+
+// The postures of a natural block, the governing one marked.
+report::Table postures_table(const CompareReport& r) {
+    report::Table t{"postures",
+                    fmt::format("Block postures: a natural block of M = {} t, ρ_rock = {} kg/m³ "
+                                "(the model on each equivalent shape, docs/model.md)",
+                                format_significant(units::to_t(r.block_mass.value_or(0.0)), 4),
+                                format_significant(r.rock_density.value_or(0.0), 4)),
+                    {text_column("posture", "posture"), text_column("equivalent shape", "shape"),
+                     text_column("", "shape_keyword", show::json),
+                     quantity("", "", "diameter_m", 4, nullptr, show::json),
+                     quantity("peak force", "kN", "peak_force_N", 1, units::to_kN),
+                     quantity("penetration", "m", "penetration_m", 3),
+                     text_column("governing", "governing")},
+                    {},
+                    {},
+                    show::human | show::json};
+    for (const auto& p : r.postures)
+        t.add_row({Cell::text(p.name), Cell::text(p.shape),
+                   Cell::text(std::string(core::shape_entry(p.parameters.kind).keyword)),
+                   Cell::number(p.parameters.diameter), Cell::number(p.peak_force),
+                   Cell::number(p.penetration), Cell::flag(p.governing)});
+    return t;
+}
+
+// "governing: flat face, 21 000 kN; range 5 900 – 21 000 kN (× 3.5 between postures)".
+report::Record posture_range(const CompareReport& r) {
+    const auto [lo, hi] =
+        std::minmax_element(r.postures.begin(), r.postures.end(), [](const auto& a, const auto& b) {
+            return a.peak_force < b.peak_force;
+        });
+    report::Record rec{"Range over the postures", {}, show::human | show::json};
+    rec.add(text_column("governing posture", "governing_posture"), Cell::text(hi->name))
+        .add(quantity("governing peak force", "kN", "governing_peak_force_N", 1, units::to_kN),
+             Cell::number(hi->peak_force))
+        .add(quantity("smallest peak force", "kN", "smallest_peak_force_N", 1, units::to_kN),
+             Cell::number(lo->peak_force))
+        .add(quantity("ratio largest / smallest", "", "posture_force_ratio", 2),
+             Cell::number(hi->peak_force / lo->peak_force));
+    return rec;
+}
+
+} // namespace
+
+std::vector<std::string> penetration_warnings(const CompareReport& r) {
+    std::vector<std::string> out;
+    if (!r.thickness)
+        return out;
+    for (const auto& row : r.rows)
+        if (row.evaluated && row.penetration && *row.penetration > *r.thickness)
+            out.push_back(fmt::format(
+                "{}: penetration {} m exceeds the cushion thickness T = {} m: the block reaches "
+                "the slab, outside what the method covers",
+                row.method, format_number(*row.penetration, 3, "penetration"),
+                format_number(*r.thickness, 3, "thickness")));
+    for (const auto& p : r.postures)
+        if (p.penetration > *r.thickness)
+            out.push_back(fmt::format(
+                "seed paper model, posture {}: penetration {} m exceeds the cushion thickness T = "
+                "{} m: the block reaches the slab, outside what the model covers",
+                p.name, format_number(p.penetration, 3, "penetration"),
+                format_number(*r.thickness, 3, "thickness")));
+    return out;
+}
+
+report::Document compare_document(const CompareReport& r) {
+    report::Document doc;
+    doc.title = "Impact force on the block: the seed paper's model and the design formulas";
+    doc.meta = {fmt::format("case: {}{}", r.case_file, r.title.empty() ? "" : " — " + r.title)};
+    report::Record head{"", {}, show::json};
+    head.add(text_column("", "case_file"), Cell::text(r.case_file))
+        .add(text_column("", "title"), Cell::text(r.title))
+        .add(text_column("", "dimension"), Cell::text(dimension_keyword(r.dimension)));
+    doc.add(head);
+    doc.add(methods_table(r));
+    doc.add(formulas_table(r));
+    if (!r.postures.empty()) {
+        doc.add(postures_table(r));
+        doc.add(posture_range(r));
+    }
+    std::vector<std::string> warnings = r.warnings; // the case's inputs, then the penetrations
+    for (std::string& w : penetration_warnings(r))
+        warnings.push_back(std::move(w));
+    doc.add(report::warnings_list(warnings));
+    doc.add(report::notes_list(r.notes));
+    return doc;
+}
+
+std::string format_compare_report(const CompareReport& report, ReportFormat format) {
+    return report::render(compare_document(report), format);
+}
+
+} // namespace rockshed::report

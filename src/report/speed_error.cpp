@@ -1,0 +1,293 @@
+// Speed against error from case files: each file read once into its scene, the table
+// run by rockshed::studies, and the table's report.
+#include "rockshed/report/speed_error.hpp"
+
+#include "rockshed/core/design_formulas.hpp"
+#include "rockshed/core/units.hpp"
+#include "rockshed/input/case.hpp"
+#include "rockshed/input/case_file.hpp"
+#include "rockshed/report/compare_report.hpp"
+#include "rockshed/input/dem_run.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <thread>
+
+namespace rockshed::report {
+
+namespace {
+
+using studies::DemMethod;
+using studies::DemResolution;
+using studies::FormulaMethod;
+using studies::ModelMethod;
+using studies::SpeedErrorRow;
+
+std::string resolution_name(DemResolution r) {
+    switch (r) {
+    case DemResolution::Coarse:
+        return "coarse";
+    case DemResolution::Case:
+        return "case";
+    case DemResolution::Fine:
+        return "fine (reference)";
+    }
+    return "";
+}
+
+std::string particle_range(const dem::PackingParams& p) {
+    return fmt::format("d {}–{} m", format_number(p.d_min, 3, "d_min"),
+                       format_number(p.d_max, 3, "d_max"));
+}
+
+std::string progress_line(const studies::SpeedErrorProgress& p) {
+    using Stage = studies::SpeedErrorProgress::Stage;
+    switch (p.stage) {
+    case Stage::Analytical:
+        return p.scene + ": analytical model and design formulas";
+    case Stage::DemPacking: {
+        dem::PackingParams d;
+        d.d_min = p.d_min, d.d_max = p.d_max;
+        return fmt::format("{}: DEM {} ({}): packing", p.scene, resolution_name(p.resolution),
+                           particle_range(d));
+    }
+    case Stage::DemRun:
+        return fmt::format("{}: DEM {}: impact run", p.scene, resolution_name(p.resolution));
+    }
+    return p.scene;
+}
+
+std::string family_keyword(const SpeedErrorRow& r) {
+    if (std::holds_alternative<FormulaMethod>(r.method))
+        return "formula";
+    return std::holds_alternative<DemMethod>(r.method) ? "dem" : "model";
+}
+
+// "adaptive rtol 1e-10 (default)", "paper scheme dt 0.05 ms (the paper's)", and on the
+// DEM's scene the ρ and Vσ the model ran with.
+std::string model_label(const ModelMethod& m) {
+    const core::SolverSettings defaults;
+    std::string label =
+        m.solver.integrator == core::Integrator::Adaptive
+            ? fmt::format("adaptive rtol {}{}", format_significant(m.solver.rtol),
+                          m.solver.rtol == defaults.rtol ? " (default)" : "")
+            : fmt::format("paper scheme dt {} ms{}", format_significant(units::to_ms(m.solver.dt)),
+                          m.solver.dt == defaults.dt ? " (the paper's)" : "");
+    if (m.on_dem_scene)
+        label +=
+            fmt::format(", DEM scene (ρ = {} kg/m³, Vσ = {} m/s)", format_number(m.density, 0, "ρ"),
+                        format_number(m.wave_speed, 1, "Vσ"));
+    return label;
+}
+
+struct Labels {
+    std::string method, note;
+};
+
+Labels labels(const SpeedErrorRow& r, const std::set<std::string>& from_cache) {
+    if (const auto* m = std::get_if<ModelMethod>(&r.method))
+        return {model_label(*m), ""};
+    if (const auto* f = std::get_if<FormulaMethod>(&r.method)) {
+        Labels l{std::string(core::design_formula_entry(f->formula).name), ""};
+        if (r.outcome == studies::MethodOutcome::Ran)
+            l.note = std::string(core::confidence_label(f->confidence)) +
+                     "; difference from the model, not a numerical error; runtime = one call of "
+                     "all formulas / " +
+                     std::to_string(f->formulas_evaluated);
+        return l;
+    }
+    const auto& d = std::get<DemMethod>(r.method);
+    Labels l{fmt::format("DEM {}, {}, {} discs", resolution_name(d.resolution),
+                         particle_range(d.packing), d.discs),
+             ""};
+    if (d.coarse_size_ratio)
+        l.note = fmt::format("D/d_max = {}, below the converged 10–20 of seed paper Sect. 2.4 "
+                             "(deliberately coarse); ",
+                             format_number(*d.coarse_size_ratio, 1, "D/d_max"));
+    l.note +=
+        fmt::format("{} ms simulated; packing {}",
+                    format_number(units::to_ms(d.simulated_time), 0, "simulated time"),
+                    from_cache.count(dem::packing_key(d.packing)) ? "from the cache" : "generated");
+    return l;
+}
+
+report::Status status(const SpeedErrorRow& r) {
+    switch (r.outcome) {
+    case studies::MethodOutcome::Ran:
+        return {};
+    case studies::MethodOutcome::Refused:
+        return {report::Outcome::Refused, r.reason};
+    case studies::MethodOutcome::NotRun:
+        return {report::Outcome::NotRun, r.reason};
+    }
+    return {};
+}
+
+} // namespace
+
+std::vector<studies::SpeedErrorScene>
+read_speed_error_scenes(const std::vector<std::string>& case_files,
+                        const SpeedErrorOptions& options,
+                        std::function<void(const files::CachedPacking&)> loaded) {
+    std::vector<studies::SpeedErrorScene> scenes;
+    for (const auto& path : case_files) {
+        const input::CaseDocument doc = input::CaseDocument::from_file(path);
+        const input::Case c = read_case(doc);
+        studies::SpeedErrorScene s;
+        s.name = std::filesystem::path(path).stem().string();
+        s.model = c.model;
+        s.formulas = design_scenario(c);
+        s.codes = c.codes;
+        if (options.dem && c.model.block.dimension == core::Dimension::Plane2D &&
+            doc.has_table("dem")) {
+            const input::DemRunCase run = read_dem_run_case(doc, c, read_dem_case(doc, c));
+            s.dem = scene_case(run);
+            s.packings = packing_source(run, options.cache_dir, false, {}, loaded);
+        }
+        scenes.push_back(std::move(s));
+    }
+    return scenes;
+}
+
+SpeedErrorReport run_speed_error(const std::vector<std::string>& case_files,
+                                 const SpeedErrorOptions& options) {
+    SpeedErrorReport out;
+    std::mutex m;
+    const auto scenes = read_speed_error_scenes(case_files, options, [&](const files::CachedPacking& pk) {
+        const std::lock_guard<std::mutex> lock(m);
+        if (pk.from_cache)
+            out.packings_from_cache.insert(dem::packing_key(pk.packing.params));
+    });
+    studies::SpeedErrorSettings settings;
+    settings.dem = options.dem;
+    settings.finest_dem = options.finest_dem;
+    settings.repeats = options.repeats;
+    if (options.progress)
+        settings.progress = [&](const studies::SpeedErrorProgress& p) {
+            options.progress(progress_line(p));
+        };
+    out.table = studies::run_speed_error(scenes, settings);
+    return out;
+}
+
+report::Document speed_error_document(const SpeedErrorReport& result, const std::string& machine) {
+    using report::Cell;
+    using report::quantity;
+    using report::text_column;
+    namespace show = report::show;
+    report::Document doc;
+    doc.title = "Speed against error";
+    doc.meta = {"machine: " + machine};
+    doc.add(report::Record{"", {{text_column("", "machine"), Cell::text(machine)}}, show::json});
+    // A method that did not run has null numbers in JSON, never 0.
+    report::Column runtime = quantity("runtime", "s", "runtime_s", 0);
+    runtime.precision = Precision::significant(3);
+    runtime.null_if_absent = true;
+    report::Column peak = quantity("peak force", "kN or kN/m", "peak_force_N", 1, units::to_kN);
+    peak.null_if_absent = true;
+    report::Column time_to_peak =
+        quantity("time to peak", "ms", "time_to_peak_s", 3, units::to_ms, show::machine);
+    time_to_peak.null_if_absent = true;
+    report::Column vs_tight = quantity("error vs tight model", "", "error_vs_tight", 0);
+    vs_tight.precision = Precision::scientific(2);
+    vs_tight.null_if_absent = true;
+    report::Column vs_dem = vs_tight;
+    vs_dem.label = "error vs finest DEM", vs_dem.key = "error_vs_finest_dem";
+    report::Table rows{"rows",
+                       "",
+                       {text_column("scene", "scene"),
+                        text_column("family", "family", show::machine),
+                        text_column("method", "method"), runtime, peak, time_to_peak, vs_tight,
+                        vs_dem, text_column("note", "note", show::human | show::json)},
+                       {},
+                       report::StatusColumn{"status", "status", "status_reason", ""}};
+    for (const auto& r : result.table.rows) {
+        const Labels l = labels(r, result.packings_from_cache);
+        rows.add_row({Cell::text(r.scene), Cell::text(family_keyword(r)), Cell::text(l.method),
+                      Cell::number(r.runtime_s), Cell::number(r.peak_force),
+                      Cell::number(r.time_to_peak), Cell::number(r.error_vs_tight),
+                      Cell::number(r.error_vs_finest_dem), Cell::text(l.note)},
+                     status(r));
+    }
+    doc.add(rows);
+    doc.add(report::notes_list(
+        {"error_vs_tight: against the adaptive integrator at rtol = " +
+             format_significant(studies::tight_rtol) + " on the same model",
+         "error_vs_finest_dem: against the finest DEM of the scene (peak of its moving average); "
+         "for the model rows that is the model's error, for the DEM rows the resolution's",
+         "one packing per DEM resolution (the case's seed): the differences between resolutions "
+         "include the packing-to-packing scatter of one realisation, which this table does not "
+         "estimate",
+         "runtimes: median wall clock of one evaluation in this process (DEM: one run, packing "
+         "from the cache excluded); the machine is shared: compare ratios within one run"}));
+    return doc;
+}
+
+std::string format_speed_error(const SpeedErrorReport& result, ReportFormat format,
+                               const std::string& machine) {
+    return report::render(speed_error_document(result, machine), format);
+}
+
+plot::Figure speed_error_figure(const studies::SpeedErrorTable& t) {
+    plot::Series model_tight{"model vs tight model", {}, {}, plot::Series::Style::Points};
+    plot::Series model_dem{"model vs finest DEM", {}, {}, plot::Series::Style::Points};
+    plot::Series dem_dem{"DEM vs finest DEM", {}, {}, plot::Series::Style::Points};
+    plot::Series formulas{"formulas vs model (3D)", {}, {}, plot::Series::Style::Points};
+    for (const auto& r : t.rows) {
+        if (!(r.runtime_s > 0.0))
+            continue;
+        auto add = [&](plot::Series& s, const std::optional<double>& e) {
+            if (e && *e > 0.0) {
+                s.x.push_back(r.runtime_s);
+                s.y.push_back(*e);
+            }
+        };
+        if (std::holds_alternative<ModelMethod>(r.method)) {
+            add(model_tight, r.error_vs_tight);
+            add(model_dem, r.error_vs_finest_dem);
+        } else if (std::holds_alternative<DemMethod>(r.method)) {
+            add(dem_dem, r.error_vs_finest_dem);
+        } else {
+            add(formulas, r.error_vs_tight);
+        }
+    }
+    plot::Panel p{"peak force: error against runtime",
+                  "runtime [s]",
+                  "relative error of the peak force [-]",
+                  {},
+                  {},
+                  true,
+                  true,
+                  true};
+    for (auto* s : {&model_tight, &model_dem, &dem_dem, &formulas})
+        if (!s->x.empty())
+            p.series.push_back(*s);
+    plot::Figure f;
+    f.title = "speed against error";
+    f.panels.push_back(p);
+    f.panel_height_px = 520;
+    return f;
+}
+
+std::string machine_description() {
+    std::ifstream cpu("/proc/cpuinfo");
+    std::string line, model = "unknown CPU";
+    while (std::getline(cpu, line))
+        if (line.rfind("model name", 0) == 0) {
+            model = line.substr(line.find(':') + 2);
+            break;
+        }
+    return fmt::format("{}, {} online cores, {} {}, build type {}", model,
+                       std::thread::hardware_concurrency(),
+#if defined(__clang__)
+                       "clang",
+#else
+                       "g++",
+#endif
+                       __VERSION__, ROCKSHED_BUILD_TYPE);
+}
+
+} // namespace rockshed::report

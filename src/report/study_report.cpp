@@ -1,0 +1,751 @@
+// The parameter studies (batch, Monte Carlo) mapped to report documents.
+#include "rockshed/report/study_report.hpp"
+
+#include "rockshed/core/units.hpp"
+#include "rockshed/report/compare_report.hpp"
+#include "rockshed/report/report.hpp"
+#include "rockshed/input/study.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace rockshed::report {
+
+namespace {
+
+using studies::BatchRow;
+namespace u = units;
+namespace show = report::show;
+using report::Cell;
+using report::quantity;
+using report::text_column;
+
+const char* model_line =
+    "seed paper Sect. 5.1: sigma = rho*Vsigma*v, F = sigma*A'(S); first (main) wave only";
+
+// ---------------------------------------------------------------- batch
+
+// The result columns of the batch's text and CSV (keys of impact_results), with
+// short labels.
+struct ShortColumn {
+    const char* key;
+    const char* label;
+};
+constexpr ShortColumn batch_columns[] = {
+    {"peak_force_N", "peak force"},         {"time_to_peak_s", "time to peak"},
+    {"penetration_at_peak_m", "S at peak"}, {"max_penetration_m", "max penetration"},
+    {"first_wave_duration_s", "duration"},  {"impulse_Ns", "impulse"},
+    {"impact_velocity_m_s", "v0"},
+};
+// The same for the load on the slab (keys of slab_results).
+constexpr ShortColumn batch_slab_columns[] = {
+    {"peak_transmitted_force_N", "F_t"},
+    {"transmitted_to_impact_ratio", "F_t/F_f"},
+    {"slab_load_status", "slab load"},
+};
+
+std::size_t failures(const std::vector<BatchRow>& rows) {
+    return static_cast<std::size_t>(
+        std::count_if(rows.begin(), rows.end(), [](const BatchRow& r) { return !r.ok(); }));
+}
+
+// The display unit of a result over all rows that ran: one unit, or "kN | kN/m" when
+// 2D and 3D rows are mixed.
+std::string column_unit(const std::vector<BatchRow>& rows, std::size_t field) {
+    std::vector<std::string> seen;
+    for (const auto& r : rows) {
+        if (!r.ok())
+            continue;
+        const std::string unit =
+            impact_results(*r.summary, r.dimension()).fields[field].column.unit;
+        if (std::find(seen.begin(), seen.end(), unit) == seen.end())
+            seen.push_back(unit);
+    }
+    std::string out;
+    for (const auto& s : seen)
+        out += (out.empty() ? "" : " | ") + s;
+    return out;
+}
+
+report::Table sweep_table(const BatchRow& r) {
+    report::Table t{"",
+                    "",
+                    {text_column("parameter", "parameter"), quantity("value", "", "value", 3),
+                     text_column("unit", "unit")}};
+    for (const auto& pv : r.varied) {
+        const auto& e = core::study_parameter_entry(pv.parameter);
+        t.add_row({Cell::text(std::string(e.keyword)), Cell::number(pv.value / e.si_per_case_unit),
+                   Cell::text(std::string(e.case_unit))});
+    }
+    return t;
+}
+
+// ---- the inputs that vary and the design formulas, per row
+
+// The inputs a batch echoes when they differ between rows, in display units (one table:
+// add a row here). v0 is a result column already.
+struct InputDisplay {
+    core::StudyParameter parameter;
+    const char* unit;
+    report::Conversion to_display;
+    int decimals;
+};
+constexpr InputDisplay batch_inputs[] = {
+    {core::StudyParameter::Mass, "t", u::to_t, 3},
+    {core::StudyParameter::Height, "m", nullptr, 3},
+    {core::StudyParameter::Density, "kg/m³", nullptr, 0},
+    {core::StudyParameter::WaveSpeed, "m/s", nullptr, 1},
+    {core::StudyParameter::Thickness, "m", nullptr, 3},
+    {core::StudyParameter::Diameter, "m", nullptr, 3},
+    {core::StudyParameter::EdgeRadius, "m", nullptr, 3},
+    {core::StudyParameter::CapRadius, "m", nullptr, 3},
+    {core::StudyParameter::CapHeight, "m", nullptr, 3},
+    {core::StudyParameter::ApexAngle, "deg", u::rad_to_deg, 1},
+};
+
+// The value of an input in a row (SI): the sweep point's, else the case's.
+std::optional<double> row_input(const BatchRow& r, core::StudyParameter p) {
+    using core::StudyParameter;
+    if (!r.readable())
+        return std::nullopt;
+    for (const auto& pv : r.varied)
+        if (pv.parameter == p)
+            return pv.value;
+    const studies::BatchCase& c = *r.source;
+    if (!core::applies_to(p, c.shape.kind))
+        return std::nullopt;
+    switch (p) {
+    case StudyParameter::Mass:
+        return c.model.mass;
+    case StudyParameter::Height:
+        for (const auto& pv : r.varied) // a swept v0 replaces the case's height
+            if (pv.parameter == StudyParameter::Velocity)
+                return std::nullopt;
+        return c.fall_height;
+    case StudyParameter::Velocity:
+        return c.model.impact_velocity;
+    case StudyParameter::Density:
+        return c.model.density;
+    case StudyParameter::WaveSpeed:
+        return c.model.wave_speed;
+    case StudyParameter::Thickness:
+        return c.model.thickness > 0.0 ? std::optional<double>(c.model.thickness) : std::nullopt;
+    case StudyParameter::Diameter:
+        return c.shape.diameter;
+    case StudyParameter::EdgeRadius:
+        return c.shape.edge_radius;
+    case StudyParameter::CapRadius:
+        return c.shape.cap_radius;
+    case StudyParameter::CapHeight:
+        return c.shape.cap_height;
+    case StudyParameter::ApexAngle:
+        return c.shape.apex_angle;
+    }
+    return std::nullopt;
+}
+
+// Whether an input's value is not the same in every row.
+bool varies(const std::vector<BatchRow>& rows, const InputDisplay& in) {
+    std::optional<std::optional<double>> first;
+    for (const auto& r : rows) {
+        if (!r.readable())
+            continue;
+        const auto v = row_input(r, in.parameter);
+        if (!first)
+            first = v;
+        else if (*first != v)
+            return true;
+    }
+    return false;
+}
+
+// The peak force of each design formula of the table on the row's inputs (absent where
+// a formula needs an input the case does not give, or the row did not run).
+std::vector<std::optional<double>> formula_forces(const BatchRow& r) {
+    const auto& table = core::design_formula_table();
+    std::vector<std::optional<double>> out(table.size());
+    if (!r.ok())
+        return out;
+    input::Case c;
+    c.shape = r.source->shape;
+    c.model = core::with_parameters(r.source->model, c.shape, r.varied);
+    c.codes = r.source->codes;
+    c.fall_height = row_input(r, core::StudyParameter::Height);
+    const auto outcomes = core::evaluate_design_formulas(design_scenario(c), c.codes);
+    for (std::size_t k = 0; k < outcomes.size() && k < out.size(); ++k)
+        if (outcomes[k].evaluated)
+            out[k] = outcomes[k].peak_force;
+    return out;
+}
+
+std::string joined(const std::vector<std::string>& items) {
+    std::string out;
+    for (const auto& s : items)
+        out += (out.empty() ? "" : "; ") + s;
+    return out;
+}
+
+// JSON: every result of impact_results after the status; text and CSV: the short
+// columns, then whether the first wave ended and the warnings, then the status. Every
+// format: the inputs that vary between rows and the design formulas' peak forces.
+report::Table batch_table(const std::vector<BatchRow>& rows) {
+    const report::Record layout = impact_results(core::ImpactSummary{}, core::Dimension::Plane2D);
+    report::Table t{"rows",
+                    "",
+                    {},
+                    {},
+                    report::StatusColumn{"status", "status", "error", layout.fields[0].column.key}};
+    auto col = [&](report::Column c) { t.columns.push_back(std::move(c)); };
+    col(text_column("#", "row"));
+    col(text_column("case", "case"));
+    col(text_column("title", "title", show::json));
+    col(text_column("varied", "", show::human));
+    col(text_column("dim", "dimension"));
+    col(text_column("per metre of depth", "per_metre_depth", show::json));
+    for (int k = 1; k <= 2; ++k)
+        for (const char* f : {"parameter", "value", "unit"}) {
+            report::Column c = text_column("", fmt::format("sweep_{}_{}", k, f), show::csv);
+            col(c);
+        }
+    col(text_column("sweep", "sweep", show::json));
+    // Every input in CSV and JSON (the same columns for every slice of a batch); for a
+    // reader, those that vary.
+    for (const auto& in : batch_inputs) {
+        const auto& e = core::study_parameter_entry(in.parameter);
+        col(quantity(std::string(e.keyword), in.unit, input::study_parameter_si_key(in.parameter),
+                     in.decimals, in.to_display, varies(rows, in) ? show::all : show::machine));
+    }
+    for (const report::Field& f : layout.fields) {
+        report::Column c = f.column;
+        c.show = show::json;
+        col(c);
+    }
+    const report::Record slab_layout = slab_results(std::nullopt, core::Dimension::Plane2D);
+    for (const report::Field& f : slab_layout.fields) {
+        report::Column c = f.column;
+        c.show = show::json;
+        c.null_if_absent = false; // as the first wave's: a value not computed is left out
+        col(c);
+    }
+    col(text_column("first wave complete", "first_wave_complete", show::json));
+    col(text_column("warnings", "warnings", show::json));
+    std::vector<std::size_t> short_fields, short_slab_fields;
+    for (const auto& s : batch_columns) {
+        const auto it = std::find_if(layout.fields.begin(), layout.fields.end(),
+                                     [&](const report::Field& f) { return f.column.key == s.key; });
+        short_fields.push_back(static_cast<std::size_t>(it - layout.fields.begin()));
+        report::Column c = it->column;
+        c.label = s.label;
+        c.unit = column_unit(rows, short_fields.back());
+        c.show = show::human | show::csv;
+        col(c);
+    }
+    for (const auto& s : batch_slab_columns) {
+        const auto it =
+            std::find_if(slab_layout.fields.begin(), slab_layout.fields.end(),
+                         [&](const report::Field& f) { return f.column.key == s.key; });
+        short_slab_fields.push_back(static_cast<std::size_t>(it - slab_layout.fields.begin()));
+        report::Column c = it->column;
+        c.label = s.label;
+        if (c.key == "peak_transmitted_force_N")
+            c.unit = column_unit(rows, short_fields.front()); // the unit of the peak force
+        c.show = show::human | show::csv;
+        col(c);
+    }
+    // The formulas' forces act on a 3D block (a 2D row has them only with [codes] block_mass).
+    std::vector<std::vector<std::optional<double>>> forces;
+    for (const auto& r : rows)
+        forces.push_back(formula_forces(r));
+    const auto& formulas = core::design_formula_table();
+    for (std::size_t k = 0; k < formulas.size(); ++k) {
+        const bool any = std::any_of(forces.begin(), forces.end(),
+                                     [&](const auto& f) { return f[k].has_value(); });
+        col(quantity(std::string(formulas[k].keyword), "kN",
+                     std::string(formulas[k].keyword) + "_peak_force_N", 1, u::to_kN,
+                     any ? show::all : show::machine));
+    }
+    col(text_column("first wave complete", "first_wave_complete", show::human | show::csv));
+    col(text_column("warnings", "warnings", show::human | show::csv));
+
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const BatchRow& r = rows[i];
+        std::vector<Cell> cells{Cell::integer(static_cast<long long>(r.index)),
+                                Cell::text(r.source ? r.source->name : std::string())};
+        cells.push_back(r.readable() ? Cell::text(r.source->title) : Cell());
+        cells.push_back(Cell::text(input::describe_point(r.varied)));
+        cells.push_back(r.readable() ? Cell::text(dimension_keyword(r.dimension())) : Cell());
+        cells.push_back(r.readable() ? Cell::flag(r.dimension() == core::Dimension::Plane2D)
+                                     : Cell());
+        for (std::size_t k = 0; k < 2; ++k) {
+            if (k < r.varied.size()) {
+                const auto& e = core::study_parameter_entry(r.varied[k].parameter);
+                cells.push_back(Cell::text(std::string(e.keyword)));
+                cells.push_back(Cell::number(r.varied[k].value / e.si_per_case_unit));
+                cells.push_back(Cell::text(std::string(e.case_unit)));
+            } else {
+                cells.insert(cells.end(), 3, Cell());
+            }
+        }
+        cells.push_back(Cell::nested(sweep_table(r)));
+        for (const auto& in : batch_inputs)
+            cells.push_back(Cell::number(row_input(r, in.parameter)));
+        const std::size_t results = layout.fields.size() + slab_layout.fields.size() + 2 +
+                                    short_fields.size() + short_slab_fields.size() +
+                                    formulas.size() + 2;
+        if (!r.ok()) {
+            cells.insert(cells.end(), results, Cell());
+            t.add_row(std::move(cells), {report::Outcome::Failed, r.error});
+            continue;
+        }
+        const report::Record values = impact_results(*r.summary, r.dimension());
+        for (const report::Field& f : values.fields)
+            cells.push_back(f.value);
+        const report::Record slab = slab_results(r.slab, r.dimension());
+        for (const report::Field& f : slab.fields)
+            cells.push_back(f.value);
+        std::vector<std::string> warnings = r.summary->warnings;
+        if (r.slab)
+            warnings.insert(warnings.end(), r.slab->warnings.begin(), r.slab->warnings.end());
+        const Cell complete = Cell::flag(r.summary->first_wave_complete);
+        cells.push_back(complete);
+        cells.push_back(Cell::nested(report::List{"", "", warnings, show::json}));
+        for (const std::size_t k : short_fields)
+            cells.push_back(values.fields[k].value);
+        for (const std::size_t k : short_slab_fields)
+            cells.push_back(slab.fields[k].value);
+        for (const auto& f : forces[i])
+            cells.push_back(Cell::number(f));
+        cells.push_back(complete);
+        cells.push_back(Cell::text(joined(warnings)));
+        t.add_row(std::move(cells));
+    }
+    return t;
+}
+
+// ---------------------------------------------------------------- Monte Carlo
+
+struct Quantity {
+    const char* key; ///< SI key
+    const char* label;
+    const core::SampleStatistics* stats;
+    report::Conversion to_display;
+    std::string unit;
+    int decimals;
+};
+
+std::vector<Quantity> quantities(const core::MonteCarloResult& r, core::Dimension dim) {
+    std::vector<Quantity> q = {
+        {"peak_force_N", "peak force", &r.peak_force, u::to_kN, force_unit(dim), 1},
+        {"max_penetration_m", "penetration at the end of the wave", &r.penetration, nullptr, "m",
+         4},
+        {"first_wave_duration_s", "first-wave duration", &r.first_wave_duration, u::to_ms, "ms",
+         3}};
+    if (r.peak_transmitted_force) // the load on the slab, over the samples that have one
+        q.push_back({"peak_transmitted_force_N", "force on the slab F_t", &*r.peak_transmitted_force,
+                     u::to_kN, force_unit(dim), 1});
+    return q;
+}
+
+// The events whose probability the report gives (one table: add a row here).
+struct Event {
+    const char* key;
+    const char* label;
+    const std::optional<core::ProbabilityEstimate>* estimate;
+};
+
+std::vector<Event> events(const core::MonteCarloResult& r) {
+    std::vector<Event> all{
+        {"p_penetration_over_half_thickness", "penetration S > T/2",
+         &r.p_penetration_over_half_thickness},
+        {"p_penetration_over_thickness", "penetration S > T (the block reaches the slab)",
+         &r.p_penetration_over_thickness},
+    };
+    std::vector<Event> given;
+    for (const auto& e : all)
+        if (e.estimate->has_value())
+            given.push_back(e);
+    return given;
+}
+
+std::string percent_text(double p) {
+    return format_significant(100.0 * p);
+}
+
+std::string method_line(const input::UncertaintyStudy& s) {
+    const auto& integ = core::integrator_entry(s.solver.integrator);
+    const std::string solver =
+        s.solver.integrator == core::Integrator::Adaptive
+            ? fmt::format("{} rtol = {}", integ.keyword, format_significant(s.solver.rtol))
+            : fmt::format("{} dt = {} ms", integ.keyword,
+                          format_significant(u::to_ms(s.solver.dt)));
+    return fmt::format("{} samples, seed {}, {}; quantile intervals at {} % (order statistics)",
+                       s.settings.samples, s.settings.seed, solver,
+                       percent_text(s.settings.confidence));
+}
+
+report::Table inputs_table(const input::UncertaintyStudy& s) {
+    report::Column mean = quantity("mean", "", "mean", 0);
+    mean.precision = Precision::significant(6);
+    report::Column std = mean;
+    std.label = std.key = "std";
+    report::Table t{
+        "inputs",
+        "Uncertain inputs (case units)",
+        {text_column("input", "parameter"), text_column("distribution", "distribution"), mean, std},
+        {},
+        {},
+        show::human | show::json};
+    for (const auto& d : s.described)
+        t.add_row({Cell::text(d.keyword), Cell::text(d.distribution), Cell::number(d.mean),
+                   Cell::number(d.stddev)});
+    return t;
+}
+
+report::Object results_object(const core::MonteCarloResult& r, core::Dimension dim) {
+    report::Object results{"results", "", {}, show::json};
+    for (const auto& q : quantities(r, dim)) {
+        const auto& s = *q.stats;
+        report::Record stats{"", {}, show::json};
+        for (const auto& [key, v] : {std::pair{"mean", s.mean},
+                                     {"mean_standard_error", s.mean_standard_error},
+                                     {"std", s.stddev},
+                                     {"std_standard_error", s.stddev_standard_error},
+                                     {"min", s.min},
+                                     {"max", s.max},
+                                     {"kurtosis", s.kurtosis}})
+            stats.add(quantity("", "", key, 3), Cell::number(v));
+        stats.add(text_column("", "heavy_tailed"), Cell::flag(s.heavy_tailed));
+        report::Table quantiles{"quantiles",
+                                "",
+                                {quantity("", "", "probability", 3), quantity("", "", "value", 3),
+                                 quantity("", "", "interval_low", 3),
+                                 quantity("", "", "interval_high", 3)}};
+        for (const auto& e : s.quantiles)
+            quantiles.add_row({Cell::number(e.probability), Cell::number(e.value),
+                               Cell::number(e.low), Cell::number(e.high)});
+        results.parts.push_back(report::Object{q.key, "", {stats, quantiles}, show::json});
+    }
+    return results;
+}
+
+// For a reader: a row per statistic, a column per quantity, with the sampling error.
+report::Table statistics_table(const core::MonteCarloResult& r, core::Dimension dim,
+                               double confidence) {
+    const auto qs = quantities(r, dim);
+    report::Table t{"",         "Results (first wave, and the force on the slab F_t when T is given)", {text_column("statistic", "")}, {}, {},
+                    show::human};
+    for (const auto& q : qs)
+        t.columns.push_back(text_column(fmt::format("{} [{}]", q.label, q.unit), ""));
+    auto row = [&](std::string label, auto cell) {
+        std::vector<Cell> cells{Cell::text(std::move(label))};
+        for (const auto& q : qs)
+            cells.push_back(Cell::text(cell(q)));
+        t.add_row(std::move(cells));
+    };
+    // One decimal more than a single run: the statistics resolve it.
+    auto f = [](const Quantity& q, double v) {
+        return format_number(q.to_display ? q.to_display(v) : v, q.decimals + 1, q.key);
+    };
+    // A heavy-tailed output's mean and std are carried by a few samples: quantiles only.
+    const std::string heavy = "heavy-tailed: quote the quantiles";
+    row("mean ± standard error", [&](const Quantity& q) {
+        return q.stats->heavy_tailed
+                   ? heavy
+                   : f(q, q.stats->mean) + " ± " + f(q, q.stats->mean_standard_error);
+    });
+    row("std ± standard error", [&](const Quantity& q) {
+        return q.stats->heavy_tailed
+                   ? heavy
+                   : f(q, q.stats->stddev) + " ± " + f(q, q.stats->stddev_standard_error);
+    });
+    for (std::size_t k = 0; k < r.peak_force.quantiles.size(); ++k)
+        row(fmt::format("{} % quantile [{} % interval]",
+                        percent_text(r.peak_force.quantiles[k].probability),
+                        percent_text(confidence)),
+            [&](const Quantity& q) {
+                const auto& e = q.stats->quantiles[k];
+                return f(q, e.value) + " [" + f(q, e.low) + ", " + f(q, e.high) + "]";
+            });
+    row("min", [&](const Quantity& q) { return f(q, q.stats->min); });
+    row("max", [&](const Quantity& q) { return f(q, q.stats->max); });
+    row("kurtosis m4/m2² (normal: 3)", [&](const Quantity& q) {
+        return format_significant(q.stats->kurtosis, 3) +
+               (q.stats->heavy_tailed ? " (heavy-tailed)" : "");
+    });
+    return t;
+}
+
+// CSV: a row per output, then a row per probability (the mean of the event's indicator,
+// with its Wilson interval).
+report::Table statistics_csv(const core::MonteCarloResult& r, core::Dimension dim) {
+    report::Table t{"", "", {text_column("", "quantity"), text_column("", "samples")},
+                    {}, {}, show::csv};
+    for (const char* k :
+         {"mean", "mean_standard_error", "std", "std_standard_error", "min", "max", "kurtosis"})
+        t.columns.push_back(quantity("", "", k, 3));
+    t.columns.push_back(text_column("", "heavy_tailed"));
+    for (const auto& q : r.peak_force.quantiles)
+        for (const char* suffix : {"", "_low", "_high"})
+            t.columns.push_back(quantity("", "", "q" + percent_text(q.probability) + suffix, 3));
+    for (const char* k : {"count", "wilson_low", "wilson_high"})
+        t.columns.push_back(quantity("", "", k, 3));
+    const std::size_t quantile_cells = 3 * r.peak_force.quantiles.size();
+    for (const auto& q : quantities(r, dim)) {
+        const auto& s = *q.stats;
+        std::vector<Cell> cells{Cell::text(q.key), Cell::integer(static_cast<long long>(s.count))};
+        for (double v : {s.mean, s.mean_standard_error, s.stddev, s.stddev_standard_error, s.min,
+                         s.max, s.kurtosis})
+            cells.push_back(Cell::number(v));
+        cells.push_back(Cell::flag(s.heavy_tailed));
+        for (const auto& e : s.quantiles)
+            for (double v : {e.value, e.low, e.high})
+                cells.push_back(Cell::number(v));
+        cells.insert(cells.end(), 3, Cell());
+        t.add_row(std::move(cells));
+    }
+    for (const auto& e : events(r)) {
+        const core::ProbabilityEstimate& p = **e.estimate;
+        const double nd = static_cast<double>(p.samples);
+        std::vector<Cell> cells{Cell::text(e.key), Cell::integer(static_cast<long long>(p.samples)),
+                                Cell::number(p.value),
+                                Cell::number(std::sqrt(p.value * (1.0 - p.value) / nd))};
+        cells.insert(cells.end(), 5, Cell());
+        cells.push_back(Cell());
+        cells.insert(cells.end(), quantile_cells, Cell());
+        cells.push_back(Cell::integer(static_cast<long long>(p.count)));
+        cells.push_back(Cell::number(p.low));
+        cells.push_back(Cell::number(p.high));
+        t.add_row(std::move(cells));
+    }
+    return t;
+}
+
+// The probabilities for a reader and for JSON: one row per event.
+report::Table probabilities_table(const core::MonteCarloResult& r, double confidence) {
+    report::Table t{"probabilities",
+                    fmt::format("Probability that the block reaches deep into the cushion "
+                                "({} % Wilson intervals)",
+                                percent_text(confidence)),
+                    {text_column("event", "event"), text_column("", "key", show::json),
+                     text_column("samples", "count"),
+                     quantity("probability", "%", "probability", 2, report::percent),
+                     quantity("low", "%", "interval_low", 2, report::percent),
+                     quantity("high", "%", "interval_high", 2, report::percent)},
+                    {},
+                    {},
+                    show::human | show::json};
+    for (const auto& e : events(r)) {
+        const core::ProbabilityEstimate& p = **e.estimate;
+        t.add_row({Cell::text(e.label), Cell::text(e.key),
+                   Cell::integer(static_cast<long long>(p.count)), Cell::number(p.value),
+                   Cell::number(p.low), Cell::number(p.high)});
+    }
+    return t;
+}
+
+report::Record sample_counts(const core::MonteCarloResult& r) {
+    const double draws = static_cast<double>(r.samples + r.rejected_draws);
+    auto count = [](std::size_t n) { return Cell::integer(static_cast<long long>(n)); };
+    report::Record rec{"Samples", {}, show::all};
+    rec.add(text_column("draws outside an input's physical range, redrawn", "rejected_draws"),
+            count(r.rejected_draws))
+        .add(quantity("share of the draws redrawn", "%", "", 3, nullptr, show::human),
+             Cell::number(100.0 * static_cast<double>(r.rejected_draws) / draws))
+        .add(text_column("Vσ draws at or below the floor max(v0, floor), redrawn",
+                         "wave_speed_below_floor"),
+             count(r.wave_speed_below_floor))
+        .add(text_column("samples whose first wave did not end", "incomplete_waves"),
+             count(r.incomplete_waves))
+        .add(text_column("samples with a model warning (e.g. penetration beyond the cushion)",
+                         "samples_with_warnings"),
+             count(r.samples_with_warnings))
+        .add(text_column("samples with the density measure outside the regression's data",
+                         "extrapolated_predictor"),
+             count(r.extrapolated_predictor))
+        .add(text_column("samples whose block reaches the slab (no F_t)", "samples_reaching_slab"),
+             count(r.samples_reaching_slab))
+        .add(text_column("fingerprint of all samples (FNV-1a, same for any thread count)",
+                         "fingerprint"),
+             Cell::text(fmt::format("{:016x}", r.fingerprint)));
+    return rec;
+}
+
+// What a reader must not miss: heavy tails, extrapolation, samples through the cushion.
+std::vector<std::string> uncertainty_warnings(const core::MonteCarloResult& r,
+                                              core::Dimension dim) {
+    std::vector<std::string> out;
+    const auto share = [&](std::size_t k) {
+        return format_significant(100.0 * static_cast<double>(k) / static_cast<double>(r.samples),
+                                  3);
+    };
+    for (const auto& q : quantities(r, dim))
+        if (q.stats->heavy_tailed)
+            out.push_back(fmt::format(
+                "{} is heavy-tailed (kurtosis {} > {}): its mean and std rest on a few samples; "
+                "quote its quantiles",
+                q.label, format_significant(q.stats->kurtosis, 3),
+                format_significant(core::heavy_tail_kurtosis, 3)));
+    if (r.extrapolated_predictor > 0)
+        out.push_back(
+            fmt::format("{} samples ({} %) used the wave-speed regression outside its data range "
+                        "(allow_extrapolation = true): their Vσ assumes the line holds there",
+                        r.extrapolated_predictor, share(r.extrapolated_predictor)));
+    if (r.p_penetration_over_thickness && r.p_penetration_over_thickness->count > 0)
+        out.push_back(fmt::format("{} samples ({} %) penetrate deeper than the cushion (S > T): "
+                                  "the block reaches the slab, outside the model",
+                                  r.p_penetration_over_thickness->count,
+                                  share(r.p_penetration_over_thickness->count)));
+    if (r.peak_transmitted_force && r.samples_reaching_slab > 0)
+        out.push_back(fmt::format("the force on the slab F_t is over the {} samples whose block "
+                                  "stays off the slab; {} ({} %) reach it and have none",
+                                  r.peak_transmitted_force->count, r.samples_reaching_slab,
+                                  share(r.samples_reaching_slab)));
+    if (r.incomplete_waves > 0)
+        out.push_back(fmt::format("{} samples ({} %) did not end their first wave",
+                                  r.incomplete_waves, share(r.incomplete_waves)));
+    return out;
+}
+
+// The columns of the samples' CSV after the drawn inputs (one table each: add a row):
+// the model's values of the sample (drawn or the case's), its outputs, its flags.
+struct SampleNumber {
+    const char* key;
+    double core::SampleOutput::*field;
+};
+constexpr SampleNumber sample_numbers[] = {
+    {"wave_speed_m_s", &core::SampleOutput::wave_speed},
+    {"impact_velocity_m_s", &core::SampleOutput::impact_velocity},
+    {"thickness_m", &core::SampleOutput::thickness},
+    {"peak_force_N", &core::SampleOutput::peak_force},
+    {"max_penetration_m", &core::SampleOutput::penetration},
+    {"first_wave_duration_s", &core::SampleOutput::first_wave_duration},
+};
+struct SampleFlag {
+    const char* key;
+    bool core::SampleOutput::*field;
+};
+constexpr SampleFlag sample_flags[] = {
+    {"first_wave_complete", &core::SampleOutput::first_wave_complete},
+    {"model_warning", &core::SampleOutput::warned},
+    {"extrapolated", &core::SampleOutput::extrapolated},
+};
+
+const char* sampling_note =
+    "sampling error: ± is the standard error (s/√n for the mean; delta method with the 4th moment "
+    "for the std); "
+    "quantile intervals are distribution-free, from the order statistics with exact binomial ranks";
+
+} // namespace
+
+report::Document batch_document(const std::vector<studies::BatchRow>& rows,
+                                const std::string& version) {
+    report::Document doc;
+    doc.title =
+        fmt::format("rockshed batch: {} row{}, {} failed (seed paper Sect. 5.1 model, first wave)",
+                    rows.size(), rows.size() == 1 ? "" : "s", failures(rows));
+    doc.meta = {"rockshed " + version, "2d rows are per metre of depth"};
+    report::Record head{"", {}, show::json};
+    head.add(text_column("", "rockshed_version"), Cell::text(version))
+        .add(text_column("", "model"), Cell::text(model_line))
+        .add(text_column("", "rows_total"), Cell::integer(static_cast<long long>(rows.size())))
+        .add(text_column("", "rows_failed"), Cell::integer(static_cast<long long>(failures(rows))));
+    doc.add(head);
+    doc.add(batch_table(rows));
+    return doc;
+}
+
+std::string batch_report(const std::vector<studies::BatchRow>& rows, ReportFormat format,
+                         const std::string& version) {
+    return report::render(batch_document(rows, version), format);
+}
+
+report::Document uncertainty_document(const input::Study& study, const core::MonteCarloResult& r,
+                                      const std::string& version) {
+    if (!study.uncertainty)
+        throw std::invalid_argument(study.base.file + ": the case has no [uncertainty] table");
+    const auto& s = *study.uncertainty;
+    const input::Case& c = study.base;
+    const core::Dimension dim = c.model.block.dimension;
+    report::Document doc;
+    doc.title = "Monte Carlo of the impact force (seed paper Sect. 5.1 model)";
+    doc.meta = {"rockshed " + version, "case: " + c.file + (c.title.empty() ? "" : " — " + c.title),
+                dimension_phrase(dim), method_line(s)};
+    report::Record head{"", {}, show::json};
+    head.add(text_column("", "rockshed_version"), Cell::text(version))
+        .add(text_column("", "model"), Cell::text(model_line))
+        .add(text_column("", "case"), Cell::text(c.file))
+        .add(text_column("", "title"), Cell::text(c.title))
+        .add(text_column("", "dimension"), Cell::text(dimension_keyword(dim)))
+        .add(text_column("", "per_metre_depth"), Cell::flag(dim == core::Dimension::Plane2D))
+        .add(text_column("", "samples"), Cell::integer(static_cast<long long>(r.samples)))
+        .add(text_column("", "seed"), Cell::integer(static_cast<long long>(r.seed)))
+        .add(quantity("", "", "confidence", 2), Cell::number(s.settings.confidence))
+        .add(text_column("", "integrator"),
+             Cell::text(std::string(core::integrator_entry(s.solver.integrator).keyword)));
+    if (s.solver.integrator == core::Integrator::Adaptive)
+        head.add(quantity("", "", "rtol", 3), Cell::number(s.solver.rtol));
+    else
+        head.add(quantity("", "", "dt_s", 3), Cell::number(s.solver.dt));
+    doc.add(head);
+    doc.add(inputs_table(s));
+    doc.add(results_object(r, dim));
+    doc.add(statistics_table(r, dim, s.settings.confidence));
+    doc.add(statistics_csv(r, dim));
+    doc.add(probabilities_table(r, s.settings.confidence));
+    doc.add(sample_counts(r));
+    doc.add(report::warnings_list(uncertainty_warnings(r, dim)));
+    if (r.rejected_draws)
+        doc.add(report::Paragraph{
+            "the inputs are truncated distributions: draws outside an input's physical "
+            "range were redrawn"});
+    doc.add(report::warnings_list(c.warnings));
+    doc.add(report::notes_list(
+        {sampling_note, "first (main) wave only: no static bearing, no reflected wave"}));
+    return doc;
+}
+
+std::string uncertainty_report(const input::Study& study, const core::MonteCarloResult& result,
+                               ReportFormat format, const std::string& version) {
+    return report::render(uncertainty_document(study, result, version), format);
+}
+
+std::string uncertainty_samples_csv(const input::Study& study, const core::MonteCarloResult& r) {
+    if (!study.uncertainty)
+        throw std::invalid_argument(study.base.file + ": the case has no [uncertainty] table");
+    const auto& model = study.uncertainty->inputs;
+    if (r.outputs.size() != r.samples)
+        throw std::invalid_argument("the Monte Carlo kept no samples (keep_samples)");
+    const auto& reg = model.wave_speed_regression;
+    report::Table t{"samples", "", {text_column("", "sample")}, {}, {}, show::csv};
+    for (const auto& in : model.inputs)
+        t.columns.push_back(quantity("", "", input::study_parameter_si_key(in.parameter), 6));
+    if (reg)
+        t.columns.push_back(quantity("", "", reg->predictor_name + "_percent", 6));
+    for (const auto& c : sample_numbers)
+        t.columns.push_back(quantity("", "", c.key, 6));
+    t.columns.push_back(quantity("", "", "peak_transmitted_force_N", 6)); // empty: none
+    for (const auto& c : sample_flags)
+        t.columns.push_back(text_column("", c.key));
+    for (std::size_t i = 0; i < r.outputs.size(); ++i) {
+        const core::SampleOutput& o = r.outputs[i];
+        std::vector<Cell> cells{Cell::integer(static_cast<long long>(i))};
+        for (const double x : o.inputs)
+            cells.push_back(Cell::number(x));
+        if (reg)
+            cells.push_back(Cell::number(o.predictor));
+        for (const auto& c : sample_numbers)
+            cells.push_back(Cell::number(o.*c.field));
+        cells.push_back(Cell::number(o.peak_transmitted_force)); // none: no T, or on the slab
+        for (const auto& c : sample_flags)
+            cells.push_back(Cell::flag(o.*c.field));
+        t.add_row(std::move(cells));
+    }
+    report::Document doc;
+    doc.add(std::move(t));
+    return report::render(doc, ReportFormat::Csv);
+}
+
+} // namespace rockshed::report

@@ -1,0 +1,390 @@
+// Case files: every kind of bad input gives an error naming file, line and key.
+#include "rockshed/core/units.hpp"
+#include "rockshed/input/case.hpp"
+#include "rockshed/input/toml_reader.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+using doctest::Approx;
+using rockshed::input::Case;
+using rockshed::input::InputError;
+using rockshed::input::read_case_file;
+using rockshed::input::read_case_string;
+
+namespace {
+
+const std::string block_cap = R"([block]
+mass = 2000.0
+dimension = "2d"
+shape = "cap"
+diameter = 1.0
+cap_radius = 0.8
+cap_height = 0.175
+)";
+const std::string rest = R"(
+[impact]
+height = 40.0
+
+[cushion]
+density = 2145.0
+wave_speed = 98.3
+thickness = 0.9
+material = "sand"
+)";
+
+std::string with(const std::string& block, const std::string& more = rest) {
+    return block + more;
+}
+
+} // namespace
+
+TEST_SUITE("input/case_reader") {
+
+    TEST_CASE("a valid case reads into SI structs") {
+        const Case c = read_case_string(with(block_cap), "c.toml");
+        CHECK(c.model.mass == 2000.0);
+        CHECK(c.model.impact_velocity ==
+              Approx(std::sqrt(2 * rockshed::units::standard_gravity * 40.0)));
+        CHECK(c.fall_height.value() == 40.0);
+        CHECK(c.model.block.profile.kinks().size() == 1);
+        CHECK(c.model.gravity);
+        CHECK(c.solver.integrator == rockshed::core::Integrator::Adaptive);
+        CHECK(c.wave_speed.kind == "given");
+    }
+
+    TEST_CASE("solver keys") {
+        const Case c = read_case_string(
+            with(block_cap,
+                 rest + "\n[solver]\nintegrator = \"paper\"\ndt = 1e-5\ngravity = false\n"),
+            "c.toml");
+        CHECK(c.solver.integrator == rockshed::core::Integrator::Paper);
+        CHECK(c.solver.dt == 1e-5);
+        CHECK_FALSE(c.model.gravity);
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(block_cap, rest + "\n[solver]\ndt = 1e-5\n"), "c.toml"),
+            doctest::Contains("c.toml:19: [solver] dt: applies to integrator = \"paper\" only"),
+            InputError);
+    }
+
+    TEST_CASE("unknown key, with a suggestion and every key of the table") {
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(block_cap + "diamter = 2.0\n"), "c.toml"),
+            "c.toml:8: [block] diamter: unknown key; did you mean \"diameter\"? (known keys here: "
+            "mass, dimension, shape, posture, rock_density, diameter, edge_radius, cap_radius, "
+            "cap_height, apex_angle, "
+            "points)",
+            InputError);
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(block_cap, "[impact]\nhieght = 40.0\n"), "c.toml"),
+            "c.toml:9: [impact] hieght: unknown key; did you mean \"height\"? (known keys here: "
+            "height, velocity)",
+            InputError);
+    }
+
+    TEST_CASE("a misspelt required key is an unknown key that names the missing one") {
+        CHECK_THROWS_WITH_AS(
+            read_case_string("[block]\nmas = 2000.0\ndimension = \"2d\"\n" + rest, "c.toml"),
+            doctest::Contains("c.toml:2: [block] mas: unknown key; did you mean \"mass\"? "
+                              "(\"mass\" is required and missing)"),
+            InputError);
+    }
+
+    TEST_CASE("unknown table, with a suggestion") {
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(block_cap, rest + "[solvr]\n"), "c.toml"),
+            doctest::Contains("c.toml:17: [solvr]: unknown table; did you mean [solver]? (known "
+                              "tables here: [case], [block],"),
+            InputError);
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(block_cap, rest + "[scene]\nmode = \"free_fall\"\n"), "c.toml"),
+            doctest::Contains("c.toml:17: [scene]: unknown table; did you mean [dem.scene]?"),
+            InputError);
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(block_cap, rest + "[block.extra]\n"), "c.toml"),
+            doctest::Contains(
+                "c.toml:17: [block.extra]: unknown table ([block] has no sub-tables)"),
+            InputError);
+    }
+
+    TEST_CASE("a misplaced key names the table it belongs to") {
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(block_cap, "[impact]\nheight = 40.0\nthickness = 0.9\n"),
+                             "c.toml"),
+            doctest::Contains(
+                "c.toml:10: [impact] thickness: unknown key; it is a key of [cushion], "
+                "[dem.packing] (known keys here: height, velocity)"),
+            InputError);
+        CHECK_THROWS_WITH_AS(
+            read_case_string("mass = 2.0\n" + with(block_cap), "c.toml"),
+            doctest::Contains("c.toml:1: mass: unknown key; it is a key of [block] (the top level "
+                              "holds tables only: [case], [block]"),
+            InputError);
+    }
+
+    TEST_CASE("the tables of other parts are accepted and left to their readers") {
+        const Case c = read_case_string(
+            with(block_cap, rest + "[dem]\nseed = 3\n[dem.scene]\nmode = \"free_fall\"\n"
+                                   "[sweep]\nparameter = \"mass\"\nvalues = [1.0]\n"),
+            "c.toml");
+        CHECK(c.model.mass == 2000.0);
+        // ...but their names are checked all the same.
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(block_cap, rest + "[dem.scene]\nmod = \"free_fall\"\n"),
+                             "c.toml"),
+            doctest::Contains("c.toml:18: [dem.scene] mod: unknown key; did you mean \"mode\"?"),
+            InputError);
+    }
+
+    TEST_CASE("missing key, wrong type, out of range, non-finite") {
+        CHECK_THROWS_WITH_AS(read_case_string("[block]\ndimension = \"2d\"\n" + rest, "c.toml"),
+                             "c.toml:1: [block] mass: missing (required key)", InputError);
+        CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = true\n"), "c.toml"),
+                             "c.toml:2: [block] mass: expected a number in kg, or a string with "
+                             "its unit (kg, t, g), got a boolean",
+                             InputError);
+        CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = -5.0\n"), "c.toml"),
+                             "c.toml:2: [block] mass: must be > 0 kg (got -5)", InputError);
+        CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = nan\n"), "c.toml"),
+                             "c.toml:2: [block] mass: must be finite (got nan)", InputError);
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(block_cap, "[impact]\nheight = inf\n"), "c.toml"),
+            doctest::Contains("[impact] height: must be finite"), InputError);
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with("[block]\nmass = 1.0\ndimension = \"2D\"\n"), "c.toml"),
+            "c.toml:3: [block] dimension: unknown value \"2D\"; expected one of \"2d\", \"3d\"",
+            InputError);
+    }
+
+    TEST_CASE("both height and velocity, or neither") {
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(block_cap, "[impact]\nheight = 4.0\nvelocity = 9.0\n"), "c.toml"),
+            "c.toml:10: [impact] velocity: give either height or velocity, not both", InputError);
+        CHECK_THROWS_WITH_AS(read_case_string(with(block_cap, "[impact]\n"), "c.toml"),
+                             doctest::Contains("[impact]: missing: give height"), InputError);
+    }
+
+    TEST_CASE("inconsistent geometry points at the key") {
+        const std::string wide = R"([block]
+mass = 2000.0
+dimension = "2d"
+shape = "cap"
+diameter = 0.6
+cap_radius = 0.8
+cap_height = 0.175
+)";
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(wide), "c.toml"),
+            doctest::Contains("c.toml:7: [block] cap_height: the cap is wider than the block"),
+            InputError);
+        const std::string mixed = R"([block]
+mass = 2000.0
+dimension = "2d"
+shape = "flat"
+diameter = 1.0
+cap_radius = 0.8
+)";
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(mixed), "c.toml"),
+            doctest::Contains("c.toml:6: [block] cap_radius: does not apply to shape \"flat\""),
+            InputError);
+        const std::string poly = R"([block]
+mass = 2000.0
+dimension = "3d"
+shape = "profile"
+points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
+)";
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(poly), "c.toml"),
+            doctest::Contains("c.toml:5: [block] points: point 3: the profile must be monotone"),
+            InputError);
+    }
+
+    TEST_CASE("cushion values out of range") {
+        const std::string bad = "\n[impact]\nvelocity = 10.0\n\n[cushion]\ndensity = "
+                                "0.0\nwave_speed = 98.3\nthickness = 0.9\n";
+        CHECK_THROWS_WITH_AS(read_case_string(with(block_cap, bad), "c.toml"),
+                             "c.toml:13: [cushion] density: must be > 0 kg/m³ (got 0)", InputError);
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(block_cap, rest + "\n[solver]\nend_fraction = 1.5\n"), "c.toml"),
+            "c.toml:19: [solver] end_fraction: must be in (0, 1) (got 1.5)", InputError);
+    }
+
+    TEST_CASE("syntax errors and missing files") {
+        CHECK_THROWS_WITH_AS(read_case_string("[block\nmass = 1\n", "c.toml"),
+                             doctest::Contains("c.toml:1: syntax"), InputError);
+        CHECK_THROWS_WITH_AS(read_case_file("/nonexistent/case.toml"),
+                             doctest::Contains("no such case file"), InputError);
+    }
+
+    TEST_CASE("every bundled example with a block reads") {
+        for (const auto& entry :
+             std::filesystem::directory_iterator(std::string(ROCKSHED_SOURCE_DIR) + "/examples")) {
+            const std::string name = entry.path().filename().string();
+            if (entry.path().extension() != ".toml" || name == "dem_paper_cushion.toml" ||
+                name == "dem_small_box.toml")
+                continue;
+            CAPTURE(name);
+            CHECK_NOTHROW(read_case_file(entry.path().string()));
+        }
+    }
+
+    TEST_CASE(
+        "posture envelope: a natural block of mass and rock density, the sphere as its base") {
+        const std::string natural = "[block]\nmass = 10000.0\ndimension = \"3d\"\nposture = "
+                                    "\"envelope\"\nrock_density = 2700.0\n";
+        const Case c = read_case_string(with(natural), "n.toml");
+        REQUIRE(c.rock_density.has_value());
+        CHECK(*c.rock_density == 2700.0);
+        CHECK(c.shape.kind == rockshed::core::ShapeKind::Hemisphere);
+        CHECK(c.shape.diameter ==
+              Approx(std::cbrt(6.0 * 10000.0 / 2700.0 / rockshed::units::pi)).epsilon(1e-14));
+        CHECK_FALSE(read_case_string(with(block_cap), "c.toml").rock_density.has_value());
+        auto error_of = [](const std::string& text) {
+            try {
+                read_case_string(text, "n.toml");
+            } catch (const rockshed::input::InputError& e) {
+                return std::string(e.what());
+            }
+            return std::string("no error");
+        };
+        CHECK(error_of(with(natural + "shape = \"flat\"\n")) ==
+              "n.toml:6: [block] shape: posture = \"envelope\" derives the block's shapes from its "
+              "mass and rock_density: remove shape and its keys");
+        CHECK(
+            error_of(with("[block]\nmass = 100.0\ndimension = \"2d\"\nposture = \"envelope\"\n"
+                          "rock_density = 2700.0\n")) ==
+            "n.toml:4: [block] posture: \"envelope\" is for a 3D block (dimension = \"3d\"): a 2D "
+            "block has no corner");
+        CHECK(error_of(with(block_cap + "rock_density = 2700.0\n")) ==
+              "n.toml:8: [block] rock_density: applies to posture = \"envelope\" only");
+        CHECK(
+            error_of(with("[block]\nmass = 10000.0\ndimension = \"3d\"\nposture = \"envelope\"\n"))
+                .find("[block] rock_density: missing") != std::string::npos);
+    }
+} // TEST_SUITE
+
+TEST_SUITE("input/case_reader units") {
+
+    const std::string boulder = R"([block]
+mass = "5 t"
+dimension = "3d"
+shape = "hemisphere"
+diameter = "150 cm"
+
+[impact]
+height = "30 m"
+
+[cushion]
+density = "1.6 t/m3"
+wave_speed = "540 km/h"
+thickness = "1200 mm"
+
+[codes]
+lame_constant = "1000 kN/m2"
+friction_angle = "35 deg"
+)";
+
+    TEST_CASE("a string carries its unit: the case reads the same SI values as plain numbers") {
+        const Case c = read_case_string(boulder, "u.toml");
+        const Case si = read_case_string(R"([block]
+mass = 5000
+dimension = "3d"
+shape = "hemisphere"
+diameter = 1.5
+[impact]
+height = 30
+[cushion]
+density = 1600
+wave_speed = 150
+thickness = 1.2
+[codes]
+lame_constant = 1e6
+friction_angle = 35
+)",
+                                         "si.toml");
+        CHECK(c.model.mass == Approx(si.model.mass));
+        CHECK(c.shape.diameter == Approx(si.shape.diameter));
+        CHECK(c.model.impact_velocity == Approx(si.model.impact_velocity));
+        CHECK(c.model.density == Approx(si.model.density));
+        CHECK(c.model.wave_speed == Approx(si.model.wave_speed));
+        CHECK(c.model.thickness == Approx(si.model.thickness));
+        CHECK(c.codes.lame_constant.value() == Approx(*si.codes.lame_constant));
+        CHECK(c.codes.friction_angle.value() == Approx(*si.codes.friction_angle));
+        // The echo: as given, in file order, in the key's unit.
+        REQUIRE(c.given_with_units.size() == 8);
+        CHECK(c.given_with_units[0].key == "[block] mass");
+        CHECK(c.given_with_units[0].text == "5 t");
+        CHECK(c.given_with_units[4].key == "[cushion] wave_speed");
+        CHECK(c.given_with_units[4].value == Approx(150.0));
+        CHECK(si.given_with_units.empty());
+        CHECK(c.warnings.empty());
+        CHECK(si.warnings.empty());
+    }
+
+    TEST_CASE("a unit of another quantity is an error naming file, line, key, unit and units") {
+        CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = \"2 m\"\n"), "c.toml"),
+                             "c.toml:2: [block] mass: \"2 m\": m is not a unit of mass (accepted: "
+                             "kg, t, g); m is a unit of length",
+                             InputError);
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(block_cap, rest + "[codes]\nfriction_angle = \"35 kPa\"\n"),
+                             "c.toml"),
+            "c.toml:18: [codes] friction_angle: \"35 kPa\": kPa is not a unit of angle (accepted: "
+            "deg, °, rad); kPa is a unit of pressure",
+            InputError);
+        // The range is checked on the converted value, in the key's unit.
+        CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = \"-2 t\"\n"), "c.toml"),
+                             "c.toml:2: [block] mass: must be > 0 kg (got -2000)", InputError);
+    }
+
+    TEST_CASE("implausible values are warnings with the likely slip, not errors") {
+        std::string slips = with(block_cap, rest);
+        slips.replace(slips.find("mass = 2000.0"), 13, "mass = 5");
+        slips.replace(slips.find("density = 2145.0"), 16, "density = 1.6");
+        const Case c = read_case_string(slips + "[codes]\nlame_constant = 1000\n", "c.toml");
+        REQUIRE(c.warnings.size() == 3);
+        CHECK(c.warnings[0] ==
+              "[block] mass 5 kg is unusually small for a rockfall block (did you mean \"5 t\"?)");
+        CHECK(c.warnings[1].find("(did you mean \"1.6 t/m3\"?)") != std::string::npos);
+        CHECK(c.warnings[2].find("(did you mean \"1000 kN/m2\"?)") != std::string::npos);
+        CHECK(c.model.mass == 5.0); // used as given
+    }
+
+    TEST_CASE("a misspelt required key: did you mean, at the misspelling's line") {
+        // [impact] is read without a schema check error here: `heigt` is unknown to the
+        // schema, so the check names it first, with the known keys and the near miss.
+        CHECK_THROWS_WITH_AS(
+            read_case_string(with(block_cap, "\n[impact]\nheigt = 40.0\n"), "c.toml"),
+            "c.toml:10: [impact] heigt: unknown key; did you mean \"height\"? "
+            "(known keys here: height, velocity)",
+            InputError);
+    }
+}
+
+TEST_SUITE("input/case_reader density measures") {
+    TEST_CASE("a dry density beyond the Proctor maximum or the limit void ratios is warned") {
+        const std::string head = "[block]\nmass = 2000.0\ndimension = \"3d\"\nshape = \"flat\"\n"
+                                 "diameter = 1.0\n[impact]\nheight = 10.0\n[cushion]\n"
+                                 "wave_speed = 150\nthickness = 1.0\n";
+        const Case dense = read_case_string(head + "density = 1900\nmax_dry_density = 1800\n");
+        REQUIRE(dense.warnings.size() == 1);
+        CHECK(dense.warnings[0].find("denser than the Proctor maximum") != std::string::npos);
+        CHECK(dense.density_measures.degree_of_compaction.value() ==
+              Approx(100.0 * 1900.0 / 1800.0));
+        // e = 2650/1900 - 1 = 0.395 < e_min = 0.5: Dr > 100 %.
+        const Case beyond = read_case_string(
+            head +
+            "density = 1900\nmin_void_ratio = 0.5\nmax_void_ratio = 0.9\ngrain_density = 2650\n");
+        REQUIRE(beyond.warnings.size() == 1);
+        CHECK(beyond.warnings[0].find("is outside [0, 100] %") != std::string::npos);
+        CHECK(beyond.warnings[0].find("denser") != std::string::npos);
+        const Case inside =
+            read_case_string(head + "density = 1600\nmax_dry_density = 1800\nmin_void_ratio = 0.5\n"
+                                    "max_void_ratio = 0.9\ngrain_density = 2650\n");
+        CHECK(inside.warnings.empty());
+    }
+}

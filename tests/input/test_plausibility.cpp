@@ -1,0 +1,80 @@
+// Plausibility warnings: a value far outside practice is named with its likely slip.
+#include "rockshed/input/plausibility.hpp"
+
+#include <doctest/doctest.h>
+
+#include <string>
+
+using namespace rockshed::input;
+
+namespace {
+
+const PlausibilityRule& rule(std::string_view table, std::string_view key) {
+    for (const auto& r : plausibility_rules())
+        if (r.table == table && r.key == key)
+            return r;
+    throw std::logic_error("no rule");
+}
+
+std::vector<std::string> warnings(const std::string& toml, CasePart part = CasePart::Model) {
+    return plausibility_warnings(TomlDocument::from_string(toml, "p.toml").root(), part);
+}
+
+} // namespace
+
+TEST_SUITE("input/plausibility") {
+
+    TEST_CASE("every rule names a numeric key of the schema and a non-empty interval") {
+        for (const auto& r : plausibility_rules()) {
+            CAPTURE(r.key);
+            const TableSpec* t = case_schema().table(r.table);
+            REQUIRE(t != nullptr);
+            REQUIRE(t->key(r.key) != nullptr);
+            CHECK(quantity_with_unit(t->key(r.key)->unit()).has_value());
+            CHECK(r.low < r.high);
+        }
+    }
+
+    TEST_CASE("the slips of issue 12: mass in t, density in t/m3, lambda in kN/m2, angle in rad") {
+        CHECK(plausibility_warning(rule("block", "mass"), 5.0) ==
+              "[block] mass 5 kg is unusually small for a rockfall block (did you mean \"5 t\"?)");
+        CHECK(plausibility_warning(rule("cushion", "density"), 1.6) ==
+              "[cushion] density 1.6 kg/m³ is unusually small for the dry density of a sand or "
+              "gravel cushion (did you mean \"1.6 t/m3\"?)");
+        CHECK(plausibility_warning(rule("cushion", "density"), 16.0)
+                  .find("a unit weight in kN/m³? 16 kN/m³ is a density of 1632 kg/m³") !=
+              std::string::npos);
+        CHECK(plausibility_warning(rule("cushion", "density"), 2800.0).find("unusually large") !=
+              std::string::npos);
+        CHECK(plausibility_warning(rule("codes", "lame_constant"), 1000.0) ==
+              "[codes] lame_constant 1000 Pa is unusually small for the Lamé constant of a "
+              "cushion (did you mean \"1000 kN/m2\"?)");
+        CHECK(plausibility_warning(rule("codes", "friction_angle"), 0.61) ==
+              "[codes] friction_angle 0.61 deg is unusually small for the friction angle of a "
+              "granular cushion (radians? \"0.61 rad\" is 34.95 deg)");
+    }
+
+    TEST_CASE("values of practice give no warning, at and inside the bounds") {
+        CHECK(plausibility_warning(rule("block", "mass"), 100.0).empty());
+        CHECK(plausibility_warning(rule("block", "mass"), 5000.0).empty());
+        CHECK(plausibility_warning(rule("cushion", "density"), 1000.0).empty());
+        CHECK(plausibility_warning(rule("cushion", "density"), 2700.0).empty());
+        CHECK(plausibility_warning(rule("codes", "lame_constant"), 1e5).empty());
+        CHECK(plausibility_warning(rule("codes", "friction_angle"), 35.0).empty());
+        CHECK(plausibility_warning(rule("codes", "friction_angle"), 5.0).empty());
+    }
+
+    TEST_CASE("the document's values: numbers and strings with units, one part at a time") {
+        const std::string toml = "[block]\nmass = 5\n[cushion]\ndensity = \"1.6 kg/m3\"\n"
+                                 "thickness = 1.2\n[codes]\nfriction_angle = \"0.61 rad\"\n"
+                                 "[dem.particles]\ndensity = 2.65\n";
+        const auto w = warnings(toml);
+        REQUIRE(w.size() == 2); // mass, density; 0.61 rad = 34.95 deg is plausible
+        CHECK(w[0].find("[block] mass 5 kg") == 0);
+        CHECK(w[1].find("[cushion] density 1.6 kg/m³") == 0);
+        const auto dem = warnings(toml, CasePart::DemCushion);
+        REQUIRE(dem.size() == 1);
+        CHECK(dem[0].find("[dem.particles] density 2.65 kg/m³ is unusually small") == 0);
+        CHECK(warnings("[block]\nmass = \"5 t\"\n[cushion]\ndensity = \"1.6 t/m3\"\n").empty());
+    }
+}

@@ -1,0 +1,19 @@
+# The report test suite: one file per source unit, each report mapped from a hand-built
+# result and rendered.
+rockshed_add_test_suite(test_report
+  SOURCES
+    test_number_format.cpp
+    test_json_writer.cpp
+    test_report_format.cpp
+    test_report_table.cpp
+    test_report.cpp
+    test_compare_report.cpp
+    test_wave_speed_report.cpp
+    test_dem_pack_report.cpp
+    test_dem_run_report.cpp
+    test_study_report.cpp
+    test_figures.cpp
+    test_html_report.cpp
+    test_vtk_writer.cpp
+    test_speed_error.cpp
+  LIBS rockshed::report)

@@ -1,0 +1,304 @@
+// Reports of the parameter studies from hand-built rows and Monte Carlo results: a
+// failed row says why in every format and shows no number; units follow the rows.
+#include "rockshed/report/study_report.hpp"
+
+#include "report_fixtures.hpp"
+#include "rockshed/input/study.hpp"
+
+#include <doctest/doctest.h>
+
+#include <fmt/format.h>
+
+#include <limits>
+#include <memory>
+#include <string>
+
+using namespace rockshed;
+using report::ReportFormat;
+
+namespace {
+
+using test::has;
+
+studies::BatchRow ok_row(std::size_t index, core::Dimension dim, double peak_force) {
+    studies::BatchRow r;
+    r.index = index;
+    r.source = test::batch_case("cases/c" + std::to_string(index) + ".toml", dim);
+    core::ImpactSummary s = test::model_result().summary;
+    s.peak_force = peak_force;
+    r.summary = s;
+    return r;
+}
+
+std::vector<studies::BatchRow> rows() {
+    std::vector<studies::BatchRow> out{ok_row(1, core::Dimension::Plane2D, 3707120.94),
+                                       ok_row(2, core::Dimension::Plane2D, 3.0e6)};
+    out[1].varied = {{core::StudyParameter::Mass, 1500.0}, {core::StudyParameter::Height, 20.0}};
+    studies::BatchRow failed = ok_row(3, core::Dimension::Plane2D, 0.0);
+    failed.summary.reset();
+    failed.error = "the paper scheme is unstable for this case";
+    out.push_back(failed);
+    return out;
+}
+
+input::Study mc_study() {
+    input::UncertaintyStudy u;
+    u.settings.samples = 1000;
+    u.settings.seed = 3;
+    u.solver.rtol = 1e-6;
+    u.described = {{"mass", "normal(mean 2000, std 100) kg", 2000.0, 100.0},
+                   {"wave_speed", "regression on Dc", std::nullopt, std::nullopt}};
+    return {test::flat_case(), std::nullopt, u};
+}
+
+core::SampleStatistics stats(double mean) {
+    core::SampleStatistics s;
+    s.count = 1000;
+    s.mean = mean;
+    s.stddev = 0.1 * mean;
+    s.mean_standard_error = 0.1 * mean / 31.6;
+    s.stddev_standard_error = 0.01 * mean;
+    s.min = 0.5 * mean;
+    s.max = 1.5 * mean;
+    s.quantiles = {{0.05, 0.8 * mean, 0.79 * mean, 0.81 * mean},
+                   {0.5, mean, 0.99 * mean, 1.01 * mean}};
+    return s;
+}
+
+core::MonteCarloResult mc_result() {
+    core::MonteCarloResult r;
+    r.samples = 1000;
+    r.seed = 3;
+    r.peak_force = stats(3.7e6);
+    r.penetration = stats(0.32);
+    r.first_wave_duration = stats(0.05);
+    r.fingerprint = 0xabcdef0123456789ULL;
+    return r;
+}
+
+} // namespace
+
+TEST_SUITE("report/study_report") {
+
+    TEST_CASE(
+        "batch text: a row per case in kN/m and ms, a failed row shows its error, no number") {
+        const std::string text = report::batch_report(rows(), ReportFormat::Text, "9.9");
+        CHECK(text.rfind("rockshed batch: 3 rows, 1 failed", 0) == 0);
+        CHECK(has(text, "peak force [kN/m]"));
+        CHECK(has(text, "mass = 1500 kg, height = 20 m"));
+        CHECK(has(text, " 3707.1 "));
+        CHECK(has(text, "error (the paper scheme is unstable for this case)"));
+        CHECK_FALSE(has(text, " 0.0 "));
+    }
+
+    TEST_CASE("batch units: one unit, or both when 2D and 3D rows are mixed") {
+        std::vector<studies::BatchRow> mixed = rows();
+        mixed.push_back(ok_row(4, core::Dimension::Axisymmetric3D, 4.2e5));
+        CHECK(has(report::batch_report(mixed, ReportFormat::Text, "9.9"), "peak force [kN/m | kN]"));
+        CHECK(has(report::batch_report(mixed, ReportFormat::Markdown, "9.9"),
+                  "peak force [kN/m \\| kN]"));
+    }
+
+    TEST_CASE("batch CSV: the sweep columns, every input, SI values, the formulas, the status "
+              "and error last") {
+        const std::string csv = report::batch_report(rows(), ReportFormat::Csv, "9.9");
+        CHECK(
+            csv.rfind(
+                "row,case,dimension,sweep_1_parameter,sweep_1_value,sweep_1_unit,sweep_2_parameter,"
+                "sweep_2_value,sweep_2_unit,mass_kg,height_m,density_kg_m3,wave_speed_m_s,"
+                "thickness_m,diameter_m,edge_radius_m,cap_radius_m,cap_height_m,apex_angle_rad,"
+                "peak_force_N,time_to_peak_s,penetration_at_peak_m,max_"
+                "penetration_m,"
+                "first_wave_duration_s,impulse_Ns,impact_velocity_m_s,peak_transmitted_force_N,"
+                "transmitted_to_impact_ratio,slab_load_status,japan-manual_peak_force_N,"
+                "labiouse-1996_peak_force_N,astra-2008_peak_force_N,hertz_peak_force_N,"
+                "chinese-tunnel_peak_force_N,first_wave_complete,warnings,"
+                "status,error\n",
+                0) == 0);
+        // The flat block of the fixture: mass, no height (a velocity), ρ, Vσ, T, D, edge.
+        CHECK(has(csv,
+                  "\n1,cases/c1.toml,2d,,,,,,,2000,,2145,98.3,0.9,1,0,,,,3707120.94,0.0045338,"));
+        CHECK(has(csv, "\n2,cases/c2.toml,2d,mass,1500,kg,height,20,m,1500,20,2145,98.3,0.9,1,0,,,,"
+                       "3000000,"));
+        CHECK(has(csv, "\n3,cases/c3.toml,2d,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,the paper scheme is "
+                       "unstable for this case\n"));
+        // A 2D case without [codes] block_mass: no formula runs.
+        // The fixture's rows carry no load on the slab: the row says what it needs.
+        CHECK(has(csv, ",28,,,not run (needs: cushion.thickness),,,,,,true,,ok,\n"));
+    }
+
+    TEST_CASE("batch text: the inputs that vary, the formulas that ran, the warnings as text") {
+        std::vector<studies::BatchRow> r = rows();
+        auto c3d = std::make_shared<studies::BatchCase>(
+            *test::batch_case("cases/c4.toml", core::Dimension::Axisymmetric3D));
+        c3d->codes.lame_constant = 1.0e6;
+        c3d->fall_height = 40.0;
+        studies::BatchRow row = ok_row(4, core::Dimension::Axisymmetric3D, 2.0e6);
+        row.source = c3d;
+        row.summary->warnings = {"penetration beyond the cushion", "another"};
+        r.push_back(row);
+        const std::string text = report::batch_report(r, ReportFormat::Text, "9.9");
+        // mass and height vary (the sweep point of row 2, the height of row 4); ρ does not.
+        CHECK(has(text, "mass [t]  height [m]  peak force"));
+        CHECK_FALSE(has(text, "density [kg/m³]"));
+        CHECK(has(text, "japan-manual [kN]"));
+        CHECK_FALSE(has(text, "hertz [kN]"));
+        // The formulas take v0 (28 m/s in the fixture): H = v0²/(2 g).
+        const double japan = core::japan_manual_force(
+            2000.0, 28.0 * 28.0 / (2.0 * units::standard_gravity), 1.0e6, 1.0);
+        CHECK(has(text, fmt::format("{:.1f}", units::to_kN(japan))));
+        CHECK(has(text, "penetration beyond the cushion; another"));
+        const std::string csv = report::batch_report(r, ReportFormat::Csv, "9.9");
+        CHECK(has(csv, report::format_exact(japan, "japan-manual_peak_force_N") +
+                           ",,,,,true,"
+                           "penetration beyond the cushion; another,ok,\n"));
+    }
+
+    TEST_CASE("batch JSON: every result after the status, a failed row carries its error") {
+        const std::string json = report::batch_report(rows(), ReportFormat::Json, "9.9");
+        CHECK(has(json, "\"rows_total\": 3,\n  \"rows_failed\": 1,"));
+        CHECK(has(json, "\"edge_radius_m\": 0,\n      \"status\": \"ok\",\n      \"peak_force_N\": "
+                        "3707120.94,"));
+        CHECK(has(
+            json,
+            "\"parameter\": \"mass\",\n          \"value\": 1500,\n          \"unit\": \"kg\""));
+        CHECK(has(json, "\"status\": \"error\",\n      \"error\": \"the paper scheme is unstable "
+                        "for this case\"\n    }"));
+        CHECK(has(json, "\"time_constant_s\": 0.0094853,\n"));
+        CHECK(has(json, "\"slab_load_status\": \"not run (needs: cushion.thickness)\",\n      "
+                        "\"first_wave_complete\": true,\n      \"warnings\": []"));
+    }
+
+    TEST_CASE("batch: a row whose file could not be read has no dimension") {
+        studies::BatchCase missing;
+        missing.name = "missing.toml";
+        missing.read_error = "cannot open";
+        studies::BatchRow unreadable;
+        unreadable.index = 1;
+        unreadable.source = std::make_shared<const studies::BatchCase>(missing);
+        unreadable.error = missing.read_error;
+        const std::string csv = report::batch_report({unreadable}, ReportFormat::Csv, "9.9");
+        CHECK(has(csv, "\n1,missing.toml,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,cannot open\n"));
+        CHECK_FALSE(
+            has(report::batch_report({unreadable}, ReportFormat::Json, "9.9"), "\"dimension\""));
+    }
+
+    TEST_CASE(
+        "Monte Carlo text: the method, the inputs, the statistics with their sampling error") {
+        const std::string text =
+            report::uncertainty_report(mc_study(), mc_result(), ReportFormat::Text, "9.9");
+        CHECK(has(text, "1000 samples, seed 3, adaptive rtol = 1e-06; quantile intervals at 95 %"));
+        CHECK(has(text, "normal(mean 2000, std 100) kg"));
+        CHECK(has(text, "peak force [kN/m]"));
+        CHECK(has(text, "3700.00 ± 11.71")); // one decimal more than a single run
+        CHECK(has(text, "5 % quantile [95 % interval]"));
+        CHECK(has(text, "2960.00 [2923.00, 2997.00]"));
+        CHECK(has(text, "abcdef0123456789"));
+        CHECK_FALSE(has(text, "truncated distributions")); // nothing was redrawn
+    }
+
+    TEST_CASE(
+        "Monte Carlo CSV: a row per quantity, JSON: results per quantity with the quantiles") {
+        const std::string csv =
+            report::uncertainty_report(mc_study(), mc_result(), ReportFormat::Csv, "9.9");
+        CHECK(csv.rfind("quantity,samples,mean,mean_standard_error,std,std_standard_error,min,max,"
+                        "kurtosis,heavy_tailed,q5,q5_low,q5_high,"
+                        "q50,q50_low,q50_high,count,wilson_low,wilson_high\npeak_force_N,1000,"
+                        "3700000,",
+                        0) == 0);
+        const std::string json =
+            report::uncertainty_report(mc_study(), mc_result(), ReportFormat::Json, "9.9");
+        CHECK(has(json, "\"seed\": 3,\n  \"confidence\": 0.95,\n  \"integrator\": \"adaptive\",\n  "
+                        "\"rtol\": 1e-06,"));
+        CHECK(has(
+            json,
+            "\"parameter\": \"wave_speed\",\n      \"distribution\": \"regression on Dc\"\n    }"));
+        CHECK(has(json, "\"results\": {\n    \"peak_force_N\": {\n      \"mean\": 3700000,"));
+        CHECK(has(json, "\"probability\": 0.05,\n          \"value\": 2960000,"));
+        CHECK(has(json, "\"fingerprint\": \"abcdef0123456789\""));
+    }
+
+    TEST_CASE("Monte Carlo: redrawn inputs are said, NaN refused, a study without [uncertainty] "
+              "refused") {
+        core::MonteCarloResult r = mc_result();
+        r.rejected_draws = 10;
+        CHECK(has(report::uncertainty_report(mc_study(), r, ReportFormat::Text, "9.9"),
+                  "truncated distributions"));
+        r.penetration.max = std::numeric_limits<double>::infinity();
+        for (const auto& e : report::report_format_table())
+            CHECK_THROWS_AS(report::uncertainty_report(mc_study(), r, e.format, "9.9"),
+                            std::runtime_error);
+        input::Study none = mc_study();
+        none.uncertainty.reset();
+        CHECK_THROWS_AS(report::uncertainty_report(none, mc_result(), ReportFormat::Text, "9.9"),
+                        std::invalid_argument);
+    }
+
+    TEST_CASE("Monte Carlo: a heavy-tailed output is flagged and given by its quantiles only") {
+        core::MonteCarloResult r = mc_result();
+        r.penetration.kurtosis = 662.0;
+        r.penetration.heavy_tailed = true;
+        const std::string text = report::uncertainty_report(mc_study(), r, ReportFormat::Text, "9.9");
+        CHECK(has(text, "3700.00 ± 11.71")); // the force is not heavy-tailed
+        CHECK(has(text, "heavy-tailed: quote the quantiles"));
+        CHECK_FALSE(has(text, "0.32000 ± ")); // no mean of the penetration
+        CHECK(
+            has(text, "! penetration at the end of the wave is heavy-tailed (kurtosis 662 > 20)"));
+        CHECK(has(report::uncertainty_report(mc_study(), r, ReportFormat::Json, "9.9"),
+                  "\"kurtosis\": 662,\n      \"heavy_tailed\": true"));
+        CHECK(has(report::uncertainty_report(mc_study(), r, ReportFormat::Csv, "9.9"), "662,true,"));
+    }
+
+    TEST_CASE("Monte Carlo: the probabilities of reaching T/2 and T in every format") {
+        core::MonteCarloResult r = mc_result();
+        r.p_penetration_over_half_thickness = core::wilson_interval(40, 1000, 0.95);
+        r.p_penetration_over_thickness = core::wilson_interval(0, 1000, 0.95);
+        const auto& half = *r.p_penetration_over_half_thickness;
+        const std::string text = report::uncertainty_report(mc_study(), r, ReportFormat::Text, "9.9");
+        CHECK(has(text, "(95 % Wilson intervals)"));
+        CHECK(has(text, fmt::format("penetration S > T/2                                  40  "
+                                    "           4.00     {:.2f}      {:.2f}",
+                                    100.0 * half.low, 100.0 * half.high)));
+        CHECK_FALSE(has(text, "penetrate deeper than the cushion")); // no sample did
+        const std::string md = report::uncertainty_report(mc_study(), r, ReportFormat::Markdown, "9.9");
+        CHECK(has(md, "| penetration S > T (the block reaches the slab) | 0 | 0.00 | 0.00 |"));
+        const std::string json = report::uncertainty_report(mc_study(), r, ReportFormat::Json, "9.9");
+        CHECK(has(json, "\"key\": \"p_penetration_over_thickness\",\n      \"count\": 0,\n      "
+                        "\"probability\": 0,\n      \"interval_low\": 0,"));
+        const std::string csv = report::uncertainty_report(mc_study(), r, ReportFormat::Csv, "9.9");
+        CHECK(has(csv, "\np_penetration_over_half_thickness,1000,0.04,"));
+        CHECK(has(csv, fmt::format(",40,{},{}\n", report::format_exact(half.low, "wilson_low"),
+                                   report::format_exact(half.high, "wilson_high"))));
+        // Without a thickness there is no probability, and no table.
+        CHECK_FALSE(has(report::uncertainty_report(mc_study(), mc_result(), ReportFormat::Text, "9.9"),
+                        "Wilson"));
+    }
+
+    TEST_CASE("Monte Carlo: the samples as CSV, a row per sample with its inputs") {
+        input::Study study = mc_study();
+        study.uncertainty->inputs.inputs.push_back(
+            {core::StudyParameter::Mass, core::Distribution::normal(2000.0, 100.0)});
+        core::MonteCarloResult r = mc_result();
+        r.samples = 2;
+        core::SampleOutput o;
+        o.peak_force = 3.5e6;
+        o.penetration = 0.3;
+        o.first_wave_duration = 0.05;
+        o.inputs = {1990.5};
+        o.wave_speed = 98.3;
+        o.impact_velocity = 28.0;
+        o.thickness = 0.9;
+        r.outputs = {o, o};
+        r.outputs[1].warned = true;
+        r.outputs[1].peak_transmitted_force = 6.0e6; // the first has none (e.g. on the slab)
+        const std::string csv = report::uncertainty_samples_csv(study, r);
+        CHECK(csv == "sample,mass_kg,wave_speed_m_s,impact_velocity_m_s,thickness_m,peak_force_N,"
+                     "max_penetration_m,first_wave_duration_s,peak_transmitted_force_N,"
+                     "first_wave_complete,model_warning,extrapolated\n"
+                     "0,1990.5,98.3,28,0.9,3500000,0.3,0.05,,true,false,false\n"
+                     "1,1990.5,98.3,28,0.9,3500000,0.3,0.05,6000000,true,true,false\n");
+        r.outputs.clear();
+        CHECK_THROWS_AS(report::uncertainty_samples_csv(study, r), std::invalid_argument);
+    }
+
+} // TEST_SUITE
