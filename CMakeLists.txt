@@ -11,7 +11,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(ROCKSHED_BUILD_TESTS "Build the doctest suites and example checks" ON)
-option(ROCKSHED_BUILD_BENCHMARKS "Build the benchmark programs in bench/" ON)
+option(ROCKSHED_BUILD_BENCHMARKS "Build the benchmark programs in bench/" OFF)
+option(ROCKSHED_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI turns it on)" OFF)
 option(ROCKSHED_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ROCKSHED_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 
@@ -33,6 +34,9 @@ target_compile_options(rockshed_warnings INTERFACE
   -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough
   # GCC 12 reports false -Wrestrict positives inside std::string concatenation (GCC bug 105329).
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+if(ROCKSHED_WARNINGS_AS_ERRORS)
+  target_compile_options(rockshed_warnings INTERFACE -Werror)
+endif()
 if(ROCKSHED_SANITIZE)
   target_compile_options(rockshed_warnings INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)

@@ -15,3 +15,6 @@ add_executable(rockshed
 target_include_directories(rockshed PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rockshed PRIVATE rockshed::report rockshed::plot CLI11::CLI11 fmt::fmt rockshed::warnings)
 target_compile_definitions(rockshed PRIVATE ROCKSHED_VERSION="${PROJECT_VERSION}")
+# CLI11 is header-only in Debian (libcli11-dev) and costs seconds per file that includes
+# it: compiled once as a precompiled header for every file of the CLI.
+target_precompile_headers(rockshed PRIVATE <CLI/CLI.hpp>)

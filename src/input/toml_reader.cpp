@@ -490,8 +490,8 @@ void TableReader::finish(std::string_view context) const {
         std::vector<std::string> known = read;
         if (spec_) {
             known.clear();
-            for (const auto& k : spec_->keys)
-                known.push_back(k.key);
+            for (const auto& spec_key : spec_->keys)
+                known.push_back(spec_key.key);
         }
         const auto near = near_miss(key, known);
         const std::string hint = near ? fmt::format("; did you mean \"{}\"?", *near) : "";

@@ -204,8 +204,15 @@ TEST_SUITE("report/compare_report") {
 
     TEST_CASE("a wave speed from the regression is shown with its origin and interval") {
         input::Case c = check_case();
-        c.wave_speed = {"regression", 155.0, "data/seed_paper_table2.csv", "Sand", "Dc", 89.1, 94.9,
-                        215.0,        false,    {}};
+        c.wave_speed = input::WaveSpeedSource{};
+        c.wave_speed.kind = "regression";
+        c.wave_speed.value = 155.0;
+        c.wave_speed.data_file = "data/seed_paper_table2.csv";
+        c.wave_speed.material = "Sand";
+        c.wave_speed.predictor = "Dc";
+        c.wave_speed.predictor_value = 89.1;
+        c.wave_speed.prediction_low = 94.9;
+        c.wave_speed.prediction_high = 215.0;
         c.model.wave_speed = 155.0;
         const CompareReport r = report_of(c);
         std::string origin;
