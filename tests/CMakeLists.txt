@@ -3,10 +3,15 @@
 include(${doctest_DIR}/doctest.cmake)
 
 # rockshed_add_test_suite(NAME sources... LIBS libs...) — one doctest executable per
-# module, each test case registered with CTest.
+# module, each test case registered with CTest. Tests write only into folders of their own
+# (tests/temp_dir.hpp), never into fixed names in the system's temporary folder.
+# doctest's main, compiled once for every suite.
+add_library(rockshed_doctest_main OBJECT doctest_main.cpp)
+target_link_libraries(rockshed_doctest_main PRIVATE doctest::doctest rockshed::warnings)
+
 function(rockshed_add_test_suite name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${PROJECT_SOURCE_DIR}/tests/doctest_main.cpp ${ARG_SOURCES})
+  add_executable(${name} $<TARGET_OBJECTS:rockshed_doctest_main> ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} doctest::doctest fmt::fmt rockshed::warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
