@@ -2,6 +2,8 @@
 // symbolic link followed or a device replaced by a regular file.
 #include "rockshed/files/output_file.hpp"
 
+#include "temp_dir.hpp"
+
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -30,10 +32,7 @@ std::string slurp(const fs::path& p) {
 
 /// A fresh, empty folder for one test case.
 fs::path fresh(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("rockshed-test-output-" + name);
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
+    return rockshed::test::unique_temp_dir("output-" + name);
 }
 
 /// The names in a folder (temporaries are hidden files: they show here too).

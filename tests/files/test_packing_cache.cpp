@@ -4,6 +4,8 @@
 
 #include "rockshed/core/error.hpp"
 
+#include "temp_dir.hpp"
+
 #include <doctest/doctest.h>
 
 #include <filesystem>
@@ -26,10 +28,7 @@ dem::PackingParams tiny_box(std::uint64_t seed) {
 }
 
 fs::path temp_dir(const char* name) {
-    const fs::path d = fs::temp_directory_path() / name;
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
+    return rockshed::test::unique_temp_dir(name);
 }
 
 std::string slurp(const fs::path& p) {
@@ -58,7 +57,7 @@ void overwrite(const std::string& path, const std::string& text) {
 
 TEST_SUITE("files/packing_cache") {
     TEST_CASE("save writes dem's text whole, load reads it back") {
-        const fs::path d = temp_dir("rockshed-test-packing-file");
+        const fs::path d = temp_dir("packing-file");
         const dem::Packing pk = dem::generate_packing(tiny_box(1));
         const std::string path = (d / "p.txt").string();
         files::save_packing(pk, path);
@@ -75,7 +74,7 @@ TEST_SUITE("files/packing_cache") {
     }
 
     TEST_CASE("load names the path: missing file, directory, malformed line") {
-        const fs::path d = temp_dir("rockshed-test-packing-bad");
+        const fs::path d = temp_dir("packing-bad");
         CHECK_THROWS_WITH_AS(files::load_packing((d / "missing.txt").string()),
                              doctest::Contains("cannot read packing file"), ComputationError);
         CHECK_THROWS_WITH_AS(files::load_packing(d.string()), doctest::Contains("not a regular file"),
@@ -89,7 +88,7 @@ TEST_SUITE("files/packing_cache") {
     }
 
     TEST_CASE("the cache reuses a packing keyed by its parameters") {
-        const fs::path d = temp_dir("rockshed-test-packing-cache");
+        const fs::path d = temp_dir("packing-cache");
         const dem::PackingParams p = tiny_box(5);
         const files::CachedPacking first = files::load_or_generate_packing(p, d.string());
         CHECK_FALSE(first.from_cache);
@@ -105,7 +104,7 @@ TEST_SUITE("files/packing_cache") {
     }
 
     TEST_CASE("damaged and old-format cache entries are generated again, never misread") {
-        const fs::path d = temp_dir("rockshed-test-packing-stale");
+        const fs::path d = temp_dir("packing-stale");
         const dem::PackingParams p = tiny_box(7);
         const files::CachedPacking first = files::load_or_generate_packing(p, d.string());
         const std::string good = without_runtime(slurp(first.path));

@@ -7,6 +7,8 @@
 #include "rockshed/input/study.hpp"
 #include "rockshed/input/toml_reader.hpp"
 
+#include "temp_dir.hpp"
+
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -42,8 +44,7 @@ const std::string template_text =
 
 // Writes `text` to a file in the build's temporary folder; returns its path.
 std::string write(const std::string& name, const std::string& text) {
-    const auto dir = std::filesystem::temp_directory_path() / "rockshed_test_case_table";
-    std::filesystem::create_directories(dir);
+    static const auto dir = rockshed::test::unique_temp_dir("case-table");
     const std::string path = (dir / name).string();
     std::ofstream(path, std::ios::binary) << text;
     return path;

@@ -4,6 +4,8 @@
 #include "rockshed/core/wave_speed_regression.hpp"
 #include "rockshed/input/case_file.hpp"
 
+#include "temp_dir.hpp"
+
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -155,8 +157,7 @@ TEST_SUITE("input/cushion_sources") {
 
     TEST_CASE(
         "a site's own drop-test table with the same columns works as data, few points warned") {
-        const std::string dir = std::filesystem::temp_directory_path() / "rockshed_site_table";
-        std::filesystem::create_directories(dir);
+        const std::string dir = rockshed::test::unique_temp_dir("site-table");
         std::ofstream(dir + "/site.csv")
             << "specimen,material,Dc_percent,Dr_percent,wave_speed_m_s\n"
                "A,site sand,86,30,120\nB,site sand,90,45,160\nC,site sand,94,60,205\n";

@@ -3,6 +3,8 @@
 
 #include "rockshed/core/error.hpp"
 
+#include "temp_dir.hpp"
+
 #include <doctest/doctest.h>
 
 #include <chrono>
@@ -56,8 +58,7 @@ TEST_SUITE("input/toml_reader") {
     }
 
     TEST_CASE("a case file past the bound of its size is refused before it is parsed") {
-        const auto file = std::filesystem::temp_directory_path() /
-                          ("rockshed-test-large-" + std::to_string(::getpid()) + ".toml");
+        const auto file = rockshed::test::unique_temp_dir("large") / "large.toml";
         {
             std::ofstream out(file);
             out << "a = [";
