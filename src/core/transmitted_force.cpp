@@ -2,6 +2,7 @@
 
 #include "impact_equations.hpp"
 #include "rockshed/core/error.hpp"
+#include "rockshed/core/normal_distribution.hpp"
 
 #include <algorithm>
 #include <array>
@@ -13,13 +14,8 @@ using model_detail::num;
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using units::pi;
 constexpr int lag_stages = 4; // the travel kernel's lag: an Erlang distribution of 4 stages
-
-double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
-double normal_pdf(double z) { return std::exp(-0.5 * z * z) / std::sqrt(2.0 * pi); }
-/// ∫Φ(z) dz = z Φ(z) + ϕ(z) (the antiderivative of the normal distribution function).
-double normal_cdf_integral(double z) { return z * normal_cdf(z) + normal_pdf(z); }
 
 /// 2D: the share of a strip |x| ≤ b, uniformly loaded and smeared with a Gaussian of sd
 /// s, that lies in |x| ≤ R: (1/2b) ∫_{−b}^{b} [Φ((R−x)/s) − Φ((−R−x)/s)] dx, in closed
@@ -357,136 +353,150 @@ SecondWave find_second_wave(const std::vector<double>& time, const std::vector<d
     return w;
 }
 
-TransmissionResult simulate_transmission(const ImpactModel& model,
-                                         const ImpactSummary& first_wave,
-                                         const TransmissionConstants& k,
-                                         const TransmissionSettings& settings) {
-    k.validate();
-    if (!(model.thickness > 0.0 && std::isfinite(model.thickness)))
-        throw ParameterError("thickness", "the transmitted force needs the cushion thickness T "
-                                          "(cushion.thickness), a number > 0 m; got " +
-                                              num(model.thickness));
-    if (!(settings.steps_per_travel >= 10.0))
-        throw ParameterError("steps_per_travel", "steps_per_travel must be >= 10");
-    if (!(first_wave.peak_force > 0.0))
-        throw ParameterError("mass", "the transmitted force needs a first wave with a peak > 0");
+namespace {
 
-    const double T = model.thickness;
-    const Dimension dim = model.block.dimension;
-    TransmissionResult r;
-    r.travel_time = T / (k.travel_speed_ratio * model.wave_speed); // τ = T/(k_c Vσ)
-    const double round_trip = 2.0 * T / model.wave_speed;           // 2T/Vσ, the Π of the study
-    r.pulse_ratio = first_wave.impulse / first_wave.peak_force / round_trip;
-    const double width = 2.0 * footprint_half_width(model.block.profile.max_projected_area(dim), dim);
-    r.size_ratio = width / T;
+/// The travel kernel's shape: a delay d and `lag_stages` first-order lags θ (an Erlang
+/// distribution) with mean d + n θ = τ and standard deviation √n θ = κ τ (docs/model.md).
+struct KernelShape {
+    double lag_time = 0.0; ///< θ [s]
+    double delay = 0.0;    ///< d [s]
+};
 
-    // The travel kernel: delay d and four lags θ; mean d + 4θ = τ, sd 2θ = κ τ.
-    const double lag_time = 0.5 * k.dispersion * r.travel_time;
-    const double delay = r.travel_time - 4.0 * lag_time;
-    const double amplitude = std::exp(-T / k.damping_length); // a = e^{−T/λ} per crossing
-    const double spread = T * std::tan(k.spread_angle);        // sd at the slab [m]
+KernelShape kernel_shape(double travel_time, double dispersion) {
+    const double n = static_cast<double>(lag_stages);
+    KernelShape s;
+    s.lag_time = dispersion * travel_time / std::sqrt(n);
+    s.delay = travel_time - n * s.lag_time;
+    return s;
+}
 
-    // N steps per travel time τ, at least N/15 per lag time θ, and 20 per block time
-    // constant τ_b (the short pulse of a light block); tests/core: the convergence order.
+/// The run's fixed step and its length.
+struct TransmissionStep {
+    double dt = 0.0;         ///< [s]
+    std::size_t steps = 0;   ///< steps to t_end
+    double second_wave_end = 0.0; ///< end of the second wave's window [s]
+};
+
+/// N steps per travel time τ, at least N/15 per lag time θ, and 20 per block time constant
+/// τ_b (the short pulse of a light block); tests/core: the convergence order. Runs to the
+/// first wave's end plus `round_trips_after_first_wave` round trips 2τ.
+TransmissionStep transmission_step(double travel_time, double lag_time, const ImpactSummary& first_wave,
+                                   const TransmissionSettings& settings) {
     const double N = settings.steps_per_travel;
-    const double dt = std::min({r.travel_time / N, 15.0 * lag_time / N,
-                                0.05 * std::max(first_wave.time_constant, 1e-9)});
+    TransmissionStep st;
+    st.dt = std::min({travel_time / N, 15.0 * lag_time / N,
+                      0.05 * std::max(first_wave.time_constant, 1e-9)});
     const double t_end = first_wave.first_wave_duration +
-                         settings.round_trips_after_first_wave * 2.0 * r.travel_time;
-    const double steps_needed = std::ceil(t_end / dt);
+                         settings.round_trips_after_first_wave * 2.0 * travel_time;
+    const double steps_needed = std::ceil(t_end / st.dt);
     if (!(steps_needed <= static_cast<double>(settings.max_steps)))
         throw ComputationError("the transmitted-force run would take " + num(steps_needed) +
                                " steps (bound " + std::to_string(settings.max_steps) +
                                "): the first wave (" + num(units::to_ms(t_end)) +
                                " ms) is too long against the block's time constant");
-    const std::size_t steps = static_cast<std::size_t>(steps_needed);
-    TravelKernel down(delay, lag_time, dt, steps + 1), up(delay, lag_time, dt, steps + 1);
+    st.steps = static_cast<std::size_t>(steps_needed);
+    // The second wave is the first reflection's return: searched from the first wave's peak
+    // to 4τ after it (the round trip 2τ, and 2τ more for its spread and the pulse's length).
+    st.second_wave_end = first_wave.time_to_peak + 4.0 * travel_time;
+    return st;
+}
 
-    const double c = model.density * model.wave_speed; // ρ Vσ: σ = ρ Vσ v (Sect. 5.1)
-    const double g = model.gravity_acceleration();
-    const double M = model.mass;
-    double S = 0.0, v = model.impact_velocity;
-    std::vector<double> times, block_forces;
-    if (!settings.peak_only)
-        times.reserve(steps + 1), block_forces.reserve(steps + 1);
-    if (settings.keep_waveform)
-        r.waveform.reserve(steps + 1);
-    // What the cushion offers the block at penetration S: Z = ρ Vσ A'(S), and the share φ
-    // of the returning wave that meets its footprint (down and back: sd 2 T tan β), needed
-    // only once a returning wave is there (Nu_raw > 0).
-    const BlockProfile& profile = model.block.profile; // r only: no trigonometry
-    const double inverse_return_sd = 1.0 / (2.0 * spread);
-    const double inverse_mass = 1.0 / M;
+/// The block on the wave column: the block's state (S, v), the wave going down to the slab
+/// and the wave coming back, each through a travel kernel, amplitude a = e^{−T/λ} per
+/// crossing, and the share φ of the returning wave that meets the block's footprint.
+class CoupledColumn {
+  public:
+    /// The forces at one step (2D: per metre of depth).
+    struct Forces {
+        double block = 0.0;       ///< F_f [N]
+        double transmitted = 0.0; ///< F_t [N]
+    };
+
+    CoupledColumn(const ImpactModel& model, const TransmissionConstants& k, const KernelShape& kernel,
+                  double dt, std::size_t steps)
+        : profile_(model.block.profile), dim_(model.block.dimension),
+          c_(model.density * model.wave_speed), // ρ Vσ: σ = ρ Vσ v (Sect. 5.1)
+          g_(model.gravity_acceleration()), inverse_mass_(1.0 / model.mass),
+          amplitude_(std::exp(-model.thickness / k.damping_length)), // a = e^{−T/λ} per crossing
+          // φ's spread down and back: sd 2 T tan β
+          inverse_return_sd_(1.0 / (2.0 * model.thickness * std::tan(k.spread_angle))), dt_(dt),
+          down_(kernel.delay, kernel.lag_time, dt, steps + 1),
+          up_(kernel.delay, kernel.lag_time, dt, steps + 1), v_(model.impact_velocity) {}
+
+    /// The forces at step n, fed into both kernels.
+    Forces step_forces(std::size_t n) {
+        const double step = static_cast<double>(n);
+        const Contact here = contact_at(S_);
+        const double Ft = 2.0 * amplitude_ * down_.delayed(step); // rigid slab: stress doubled
+        const double Nu = returning(step, here.radius);
+        const double Ff = std::max(0.0, here.impedance * v_ + 2.0 * Nu); // no tension at the block
+        const double Nd = std::max(0.0, Ff - Nu);
+        down_.push(Nd);
+        up_.push(0.5 * Ft);
+        return {Ff, Ft};
+    }
+
+    /// The block over the step from n: M dv/dt = M g − Z v − 2 N_u, exact over the step
+    /// for Z and N_u held at the step's midpoint (S + v dt/2, t + dt/2): second order in dt.
+    void advance_block(std::size_t n, double block_force) {
+        const double v_old = v_;
+        const Contact mid = contact_at(S_ + 0.5 * v_ * dt_);
+        if (block_force > 0.0 && mid.impedance > 0.0) {
+            const double Nu_mid = returning(static_cast<double>(n) + 0.5, mid.radius);
+            // v relaxes to (M g − 2 N_u)/Z: v' = v e^{−x} + (g − 2 N_u/M) dt q, x = Z dt/M,
+            // q = (1 − e^{−x})/x, e^{−x} = 1 − x q.
+            const double x = mid.impedance * dt_ * inverse_mass_;
+            const double q = relaxation_weight(x);
+            v_ = v_ * (1.0 - x * q) + (g_ - 2.0 * Nu_mid * inverse_mass_) * dt_ * q;
+        } else {
+            v_ += g_ * dt_;
+        }
+        S_ += 0.5 * (v_old + v_) * dt_;
+    }
+
+    double penetration() const { return S_; }
+    double velocity() const { return v_; }
+
+  private:
     struct Contact {
         double impedance; // Z = ρ Vσ A' [N s/m | N s/m²]
         double radius;    // r: the footprint's half-width (3D: radius) b [m]
     };
-    const auto contact_at = [&](double depth) {
-        const double b = profile.radius_on_segment(depth, profile.segment_index(depth));
-        return Contact{c * (dim == Dimension::Plane2D ? 2.0 * b : pi * b * b), b};
-    };
-    const auto share_at = [&](double radius) { // returning_share(b, 2 T tan β, dim)
-        return returning_share_of(radius * inverse_return_sd, dim);
-    };
-    // The second wave is the first reflection's return: searched from the first wave's peak
-    // to 4τ after it (the round trip 2τ, and 2τ more for its spread and the pulse's length).
-    const double second_wave_end = first_wave.time_to_peak + 4.0 * r.travel_time;
-    for (std::size_t n = 0; n <= steps; ++n) {
-        const double t = static_cast<double>(n) * dt;
-        const double step = static_cast<double>(n);
-        const Contact here = contact_at(S);
-        const double Ft = 2.0 * amplitude * down.delayed(step); // rigid slab: stress doubled
-        r.steps = static_cast<long>(n) + 1;
-        const double Nu_raw = amplitude * up.delayed(step);
-        const double Nu = Nu_raw > 0.0 ? share_at(here.radius) * Nu_raw : 0.0; // the returning wave
-        const double Ff = std::max(0.0, here.impedance * v + 2.0 * Nu); // no tension at the block
-        const double Nd = std::max(0.0, Ff - Nu);
-        down.push(Nd);
-        up.push(0.5 * Ft);
-        if (!settings.peak_only && t <= second_wave_end)
-            times.push_back(t), block_forces.push_back(Ff);
-        if (settings.keep_waveform)
-            r.waveform.push_back({t, Ff, Ft, S, v});
-        if (Ft > r.peak_transmitted_force) {
-            r.peak_transmitted_force = Ft, r.time_to_peak_transmitted = t;
-        } else if (!settings.keep_waveform && Ft < 0.5 * r.peak_transmitted_force &&
-                   t > std::max(r.time_to_peak_transmitted, first_wave.time_to_peak) +
-                           2.0 * r.travel_time &&
-                   (settings.peak_only || t > second_wave_end)) {
-            break; // nothing reported changes after this (tests: the same as the full run)
-        }
-        // The block: M dv/dt = M g − Z v − 2 N_u, exact over the step for Z and N_u held at
-        // the step's midpoint (S + v dt/2, t + dt/2): second order in dt.
-        const double v_old = v;
-        const Contact mid = contact_at(S + 0.5 * v * dt);
-        if (Ff > 0.0 && mid.impedance > 0.0) {
-            const double Nu_mid_raw = amplitude * up.delayed(step + 0.5);
-            const double Nu_mid = Nu_mid_raw > 0.0 ? share_at(mid.radius) * Nu_mid_raw : 0.0;
-            // v relaxes to (M g − 2 N_u)/Z: v' = v e^{−x} + (g − 2 N_u/M) dt q, x = Z dt/M,
-            // q = (1 − e^{−x})/x, e^{−x} = 1 − x q.
-            const double x = mid.impedance * dt * inverse_mass;
-            const double q = relaxation_weight(x);
-            v = v * (1.0 - x * q) + (g - 2.0 * Nu_mid * inverse_mass) * dt * q;
-        } else {
-            v += g * dt;
-        }
-        S += 0.5 * (v_old + v) * dt;
-        if (!std::isfinite(v) || !std::isfinite(S))
-            throw ComputationError("the transmitted-force run became non-finite at t = " +
-                                   num(units::to_ms(t)) + " ms");
+    /// What the cushion offers the block at penetration S (the radius only: no trigonometry).
+    Contact contact_at(double depth) const {
+        const double b = profile_.radius_on_segment(depth, profile_.segment_index(depth));
+        return Contact{c_ * (dim_ == Dimension::Plane2D ? 2.0 * b : pi * b * b), b};
     }
-    r.transmitted_to_impact_ratio = r.peak_transmitted_force / first_wave.peak_force;
-    if (!settings.peak_only) {
-        r.spread = load_spread(footprint_half_width(first_wave.projected_area_at_peak, dim),
-                               spread, r.peak_transmitted_force, dim);
-        const SecondWave second = find_second_wave(times, block_forces);
-        r.second_wave_found = second.found;
-        if (second.found)
-            r.second_wave_time = second.time, r.second_wave_peak_force = second.peak_force;
+    /// N_u: the returning wave on the footprint at step position `step`, the share φ
+    /// (returning_share(b, 2 T tan β, dim)) needed only once a returning wave is there.
+    double returning(double step, double radius) const {
+        const double Nu_raw = amplitude_ * up_.delayed(step);
+        return Nu_raw > 0.0 ? returning_share_of(radius * inverse_return_sd_, dim_) * Nu_raw : 0.0;
     }
 
-    // Validity (docs/slab-load.md): the block must stay off the slab; outside the
-    // calibrated ranges the figures are extrapolated and say so.
+    const BlockProfile& profile_;
+    Dimension dim_;
+    double c_, g_, inverse_mass_, amplitude_, inverse_return_sd_, dt_;
+    TravelKernel down_, up_;
+    double S_ = 0.0, v_;
+};
+
+/// The stop rule of a run without its waveform: nothing it reports changes once F_t has
+/// fallen below half its peak 2τ after both that peak and the first wave's peak, and
+/// (unless only the peak is asked for) past the second wave's window.
+bool nothing_more_to_report(const TransmissionResult& r, double Ft, double t,
+                            const ImpactSummary& first_wave, const TransmissionSettings& settings,
+                            double second_wave_end) {
+    return !settings.keep_waveform && Ft < 0.5 * r.peak_transmitted_force &&
+           t > std::max(r.time_to_peak_transmitted, first_wave.time_to_peak) + 2.0 * r.travel_time &&
+           (settings.peak_only || t > second_wave_end);
+}
+
+/// Validity (docs/slab-load.md): the block must stay off the slab; outside the calibrated
+/// ranges the figures are extrapolated and say so.
+void add_validity_warnings(TransmissionResult& r, const ImpactModel& model,
+                           const ImpactSummary& first_wave) {
+    const double T = model.thickness;
     if (first_wave.penetration_at_end >= T) {
         r.valid = false;
         r.warnings.push_back("the block reaches the slab (penetration " +
@@ -518,9 +528,76 @@ TransmissionResult simulate_transmission(const ImpactModel& model,
     if (r.valid && first_wave.penetration_at_end > range.max_penetration_ratio * T)
         r.warnings.push_back("transmitted force extrapolated: the penetration exceeds " +
                              num(range.max_penetration_ratio) + " T");
-    if (dim == Dimension::Axisymmetric3D)
+    if (model.block.dimension == Dimension::Axisymmetric3D)
         r.warnings.push_back("3D transmitted force: the axisymmetric form of the 2D calibration, "
                              "a plausibility estimate (docs/model.md)");
+}
+
+void check_transmission_inputs(const ImpactModel& model, const ImpactSummary& first_wave,
+                               const TransmissionConstants& k, const TransmissionSettings& settings) {
+    k.validate();
+    if (!(model.thickness > 0.0 && std::isfinite(model.thickness)))
+        throw ParameterError("thickness", "the transmitted force needs the cushion thickness T "
+                                          "(cushion.thickness), a number > 0 m; got " +
+                                              num(model.thickness));
+    if (!(settings.steps_per_travel >= 10.0))
+        throw ParameterError("steps_per_travel", "steps_per_travel must be >= 10");
+    if (!(first_wave.peak_force > 0.0))
+        throw ParameterError("mass", "the transmitted force needs a first wave with a peak > 0");
+}
+
+} // namespace
+
+TransmissionResult simulate_transmission(const ImpactModel& model,
+                                         const ImpactSummary& first_wave,
+                                         const TransmissionConstants& k,
+                                         const TransmissionSettings& settings) {
+    check_transmission_inputs(model, first_wave, k, settings);
+    const double T = model.thickness;
+    const Dimension dim = model.block.dimension;
+    TransmissionResult r;
+    r.travel_time = T / (k.travel_speed_ratio * model.wave_speed); // τ = T/(k_c Vσ)
+    const double round_trip = 2.0 * T / model.wave_speed;           // 2T/Vσ, the Π of the study
+    r.pulse_ratio = first_wave.impulse / first_wave.peak_force / round_trip;
+    const double width = 2.0 * footprint_half_width(model.block.profile.max_projected_area(dim), dim);
+    r.size_ratio = width / T;
+
+    const KernelShape kernel = kernel_shape(r.travel_time, k.dispersion);
+    const TransmissionStep st = transmission_step(r.travel_time, kernel.lag_time, first_wave, settings);
+    CoupledColumn column(model, k, kernel, st.dt, st.steps);
+    std::vector<double> times, block_forces; // F_f over the second wave's window
+    if (!settings.peak_only)
+        times.reserve(st.steps + 1), block_forces.reserve(st.steps + 1);
+    if (settings.keep_waveform)
+        r.waveform.reserve(st.steps + 1);
+    for (std::size_t n = 0; n <= st.steps; ++n) {
+        const double t = static_cast<double>(n) * st.dt;
+        const double S = column.penetration(), v = column.velocity();
+        const CoupledColumn::Forces f = column.step_forces(n);
+        r.steps = static_cast<long>(n) + 1;
+        if (!settings.peak_only && t <= st.second_wave_end)
+            times.push_back(t), block_forces.push_back(f.block);
+        if (settings.keep_waveform)
+            r.waveform.push_back({t, f.block, f.transmitted, S, v});
+        if (f.transmitted > r.peak_transmitted_force)
+            r.peak_transmitted_force = f.transmitted, r.time_to_peak_transmitted = t;
+        else if (nothing_more_to_report(r, f.transmitted, t, first_wave, settings, st.second_wave_end))
+            break; // tests: the same results as the full run
+        column.advance_block(n, f.block);
+        if (!std::isfinite(column.velocity()) || !std::isfinite(column.penetration()))
+            throw ComputationError("the transmitted-force run became non-finite at t = " +
+                                   num(units::to_ms(t)) + " ms");
+    }
+    r.transmitted_to_impact_ratio = r.peak_transmitted_force / first_wave.peak_force;
+    if (!settings.peak_only) {
+        r.spread = load_spread(footprint_half_width(first_wave.projected_area_at_peak, dim),
+                               T * std::tan(k.spread_angle), r.peak_transmitted_force, dim);
+        const SecondWave second = find_second_wave(times, block_forces);
+        r.second_wave_found = second.found;
+        if (second.found)
+            r.second_wave_time = second.time, r.second_wave_peak_force = second.peak_force;
+    }
+    add_validity_warnings(r, model, first_wave);
     return r;
 }
 

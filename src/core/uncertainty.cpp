@@ -174,10 +174,6 @@ double normal_quantile(double p) {
     return q < 0.0 ? -z : z;
 }
 
-double normal_cdf(double x) {
-    return 0.5 * std::erfc(-x / std::sqrt(2.0));
-}
-
 Distribution Distribution::normal(double mean, double stddev) {
     if (!std::isfinite(mean))
         throw ParameterError("mean", "must be finite (got " + num(mean) + ")");

@@ -10,6 +10,7 @@
 // our own inverse cdf (Wichura's AS241), not from <random>, whose distributions
 // differ between standard libraries.
 #include "rockshed/core/impact_model.hpp"
+#include "rockshed/core/normal_distribution.hpp"
 #include "rockshed/core/study_parameters.hpp"
 #include "rockshed/core/transmitted_force.hpp"
 #include "rockshed/core/wave_speed_regression.hpp"
@@ -47,8 +48,6 @@ class SampleStream {
 /// (PPND16), Appl. Statist. 37 (1988) 477–484, relative accuracy about 1e-16.
 /// Throws ParameterError (key "p") outside (0, 1).
 double normal_quantile(double p);
-/// Φ(x) = ½ erfc(−x/√2).
-double normal_cdf(double x);
 
 enum class DistributionKind { Normal, LogNormal, Uniform, StudentT };
 
