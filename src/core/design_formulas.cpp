@@ -196,18 +196,122 @@ DesignQuantity from_codes(const char* symbol, const std::optional<double>& v, co
     return {symbol, v, unit, std::string("[codes] ") + key};
 }
 
+/// The inputs every formula draws from: the scenario, the [codes] values, H from v.
+struct FormulaInputs {
+    const DesignScenario& s;
+    const DesignInputs& codes;
+    double v;              ///< impact velocity [m/s] (0 when not given)
+    DesignQuantity height; ///< H = v²/(2g)
+    DesignQuantity lame, modulus, phi, gamma, estar;
+};
+
+/// α of the Japan manual: given, the thick-cushion default, or a recalled form of T/D.
+double japan_manual_alpha(Gather& g, FormulaOutcome& out, const FormulaInputs& in) {
+    const DesignScenario& s = in.s;
+    const DesignInputs& codes = in.codes;
+    double alpha = 1.0;
+    if (codes.alpha_rule == AlphaRule::Given) {
+        alpha = g.use({"α", codes.alpha, "-", "[codes] alpha"});
+    } else if (codes.alpha_rule == AlphaRule::Default) {
+        // α = 1 is the manual's value for a thick cushion (T/D >= 1) only: on a thin
+        // one it is not a default but an unset amplification (the reference §1).
+        const bool thin = s.block_diameter.value && s.cushion_thickness.value &&
+                          *s.cushion_thickness.value < *s.block_diameter.value;
+        out.inputs.push_back(
+            {"α", 1.0, "-",
+             thin ? "[codes] alpha not given: α = 1 is the thick-cushion value, "
+                    "here T/D = " +
+                        format_ratio(*s.cushion_thickness.value / *s.block_diameter.value) +
+                        " < 1"
+                  : "manual default for a thick cushion (T/D >= 1 or T not given); [codes] "
+                    "alpha not given"});
+        if (thin)
+            out.notes.push_back("T/D < 1: the manual amplifies the force on a thin cushion (α > 1); "
+                                "set [codes] alpha or alpha_form");
+    } else {
+        const double d = g.use(s.block_diameter);
+        const double t = g.use(s.cushion_thickness);
+        if (g.complete()) {
+            alpha = thin_cushion_amplification(codes.alpha_rule, d, t);
+            out.inputs.push_back({"α", alpha, "-",
+                                  codes.alpha_rule == AlphaRule::SqrtDOverT
+                                      ? "[codes] alpha_form: (D/T)^0.5 if T/D < 1, else 1"
+                                      : "[codes] alpha_form: (T/D)^-0.58 if T/D < 1, else 1"});
+        }
+        out.confidence = Confidence::SourceNotChecked; // the α forms are recalled
+        out.notes.push_back("α form recalled, source not checked");
+    }
+    return alpha;
+}
+
+void japan_manual(Gather& g, FormulaOutcome& out, const FormulaInputs& in) {
+    const double m = g.use(in.s.mass);
+    const double h = g.use(in.height);
+    const double l = g.use(in.lame);
+    const double alpha = japan_manual_alpha(g, out, in);
+    if (g.complete()) out.peak_force = japan_manual_force(m, h, l, alpha, in.s.g);
+}
+
+void labiouse(Gather& g, FormulaOutcome& out, const FormulaInputs& in) {
+    const double m = g.use(in.s.mass);
+    const double h = g.use(in.height);
+    const double r = g.use(in.s.block_radius);
+    const double me = g.use(in.modulus);
+    if (g.complete()) out.peak_force = labiouse_force(m, h, r, me, in.s.g);
+}
+
+void astra(Gather& g, FormulaOutcome& out, const FormulaInputs& in) {
+    const double m = g.use(in.s.mass);
+    g.use(in.s.impact_velocity);
+    const double e = g.use(in.s.cushion_thickness);
+    const double r = g.use(in.s.block_radius);
+    const double me = g.use(in.modulus);
+    const double f = g.use(in.phi);
+    if (g.complete()) out.peak_force = astra_force(m, in.v, e, r, me, f);
+    out.notes.push_back("the guideline's penetration, static equivalent force and load spreading "
+                        "are not implemented (not at hand)");
+}
+
+void hertz(Gather& g, FormulaOutcome& out, const FormulaInputs& in) {
+    const double m = g.use(in.s.mass);
+    g.use(in.s.impact_velocity);
+    const double r = g.use(in.s.block_radius);
+    const double e = g.use(in.estar);
+    if (g.complete()) {
+        const ImpactEstimate est = hertz_impact(m, in.v, r, e);
+        out.peak_force = est.peak_force;
+        out.penetration = est.penetration;
+    }
+}
+
+void chinese_tunnel(Gather& g, FormulaOutcome& out, const FormulaInputs& in) {
+    const double m = g.use(in.s.mass);
+    g.use(in.s.impact_velocity);
+    const double gm = g.use(in.gamma);
+    const double f = g.use(in.phi);
+    const double r = g.use(in.s.block_radius);
+    if (g.complete()) {
+        const ImpactEstimate est = chinese_tunnel_impact(m, in.v, gm, f, r, in.s.g);
+        out.peak_force = est.peak_force;
+        out.penetration = est.penetration;
+    }
+}
+
 } // namespace
 
 std::vector<FormulaOutcome> evaluate_design_formulas(const DesignScenario& s, const DesignInputs& codes) {
-    const DesignQuantity lame = from_codes("λ", codes.lame_constant, "Pa", "lame_constant");
-    const DesignQuantity modulus = from_codes("M_E", codes.plate_load_modulus, "Pa", "plate_load_modulus");
-    const DesignQuantity phi = from_codes("φ", codes.friction_angle, "rad", "friction_angle");
-    const DesignQuantity gamma = from_codes("γ", codes.unit_weight, "N/m³", "unit_weight");
-    const DesignQuantity estar = from_codes("E*", codes.contact_modulus, "Pa", "contact_modulus");
     const double v = s.impact_velocity.value.value_or(0.0);
-    const DesignQuantity height{"H", s.impact_velocity.value ? std::optional<double>(v * v / (2.0 * s.g)) : std::nullopt,
-                                "m", "H = v²/(2g) from [impact]"};
-
+    const FormulaInputs in{
+        s,
+        codes,
+        v,
+        {"H", s.impact_velocity.value ? std::optional<double>(v * v / (2.0 * s.g)) : std::nullopt, "m",
+         "H = v²/(2g) from [impact]"},
+        from_codes("λ", codes.lame_constant, "Pa", "lame_constant"),
+        from_codes("M_E", codes.plate_load_modulus, "Pa", "plate_load_modulus"),
+        from_codes("φ", codes.friction_angle, "rad", "friction_angle"),
+        from_codes("γ", codes.unit_weight, "N/m³", "unit_weight"),
+        from_codes("E*", codes.contact_modulus, "Pa", "contact_modulus")};
     std::vector<FormulaOutcome> outcomes;
     for (const auto& entry : design_formula_table()) {
         FormulaOutcome out;
@@ -215,90 +319,11 @@ std::vector<FormulaOutcome> evaluate_design_formulas(const DesignScenario& s, co
         out.confidence = entry.confidence;
         Gather g(out);
         switch (entry.kind) {
-        case DesignFormula::JapanManual: {
-            const double m = g.use(s.mass);
-            const double h = g.use(height);
-            const double l = g.use(lame);
-            double alpha = 1.0;
-            if (codes.alpha_rule == AlphaRule::Given) {
-                alpha = g.use({"α", codes.alpha, "-", "[codes] alpha"});
-            } else if (codes.alpha_rule == AlphaRule::Default) {
-                // α = 1 is the manual's value for a thick cushion (T/D >= 1) only: on a thin
-                // one it is not a default but an unset amplification (the reference §1).
-                const bool thin = s.block_diameter.value && s.cushion_thickness.value &&
-                                  *s.cushion_thickness.value < *s.block_diameter.value;
-                out.inputs.push_back(
-                    {"α", 1.0, "-",
-                     thin ? "[codes] alpha not given: α = 1 is the thick-cushion value, "
-                            "here T/D = " +
-                                format_ratio(*s.cushion_thickness.value / *s.block_diameter.value) +
-                                " < 1"
-                          : "manual default for a thick cushion (T/D >= 1 or T not given); [codes] "
-                            "alpha not given"});
-                if (thin)
-                    out.notes.push_back("T/D < 1: the manual amplifies the force on a thin cushion (α > 1); "
-                                        "set [codes] alpha or alpha_form");
-            } else {
-                const double d = g.use(s.block_diameter);
-                const double t = g.use(s.cushion_thickness);
-                if (g.complete()) {
-                    alpha = thin_cushion_amplification(codes.alpha_rule, d, t);
-                    out.inputs.push_back({"α", alpha, "-",
-                                          codes.alpha_rule == AlphaRule::SqrtDOverT
-                                              ? "[codes] alpha_form: (D/T)^0.5 if T/D < 1, else 1"
-                                              : "[codes] alpha_form: (T/D)^-0.58 if T/D < 1, else 1"});
-                }
-                out.confidence = Confidence::SourceNotChecked; // the α forms are recalled
-                out.notes.push_back("α form recalled, source not checked");
-            }
-            if (g.complete()) out.peak_force = japan_manual_force(m, h, l, alpha, s.g);
-            break;
-        }
-        case DesignFormula::Labiouse1996: {
-            const double m = g.use(s.mass);
-            const double h = g.use(height);
-            const double r = g.use(s.block_radius);
-            const double me = g.use(modulus);
-            if (g.complete()) out.peak_force = labiouse_force(m, h, r, me, s.g);
-            break;
-        }
-        case DesignFormula::Astra2008: {
-            const double m = g.use(s.mass);
-            g.use(s.impact_velocity);
-            const double e = g.use(s.cushion_thickness);
-            const double r = g.use(s.block_radius);
-            const double me = g.use(modulus);
-            const double f = g.use(phi);
-            if (g.complete()) out.peak_force = astra_force(m, v, e, r, me, f);
-            out.notes.push_back("the guideline's penetration, static equivalent force and load spreading "
-                                "are not implemented (not at hand)");
-            break;
-        }
-        case DesignFormula::Hertz: {
-            const double m = g.use(s.mass);
-            g.use(s.impact_velocity);
-            const double r = g.use(s.block_radius);
-            const double e = g.use(estar);
-            if (g.complete()) {
-                const ImpactEstimate est = hertz_impact(m, v, r, e);
-                out.peak_force = est.peak_force;
-                out.penetration = est.penetration;
-            }
-            break;
-        }
-        case DesignFormula::ChineseTunnel: {
-            const double m = g.use(s.mass);
-            g.use(s.impact_velocity);
-            const double gm = g.use(gamma);
-            const double f = g.use(phi);
-            const double r = g.use(s.block_radius);
-            if (g.complete()) {
-                const ImpactEstimate est = chinese_tunnel_impact(m, v, gm, f, r, s.g);
-                out.peak_force = est.peak_force;
-                out.penetration = est.penetration;
-            }
-            break;
-        }
+        case DesignFormula::JapanManual: japan_manual(g, out, in); break;
+        case DesignFormula::Labiouse1996: labiouse(g, out, in); break;
+        case DesignFormula::Astra2008: astra(g, out, in); break;
+        case DesignFormula::Hertz: hertz(g, out, in); break;
+        case DesignFormula::ChineseTunnel: chinese_tunnel(g, out, in); break;
         }
         out.evaluated = g.complete();
         if (!out.evaluated) out.inputs.clear(); // a formula not run reports what it needs, not a partial list
