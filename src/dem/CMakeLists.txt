@@ -12,6 +12,7 @@ add_library(rockshed_dem STATIC
   # the cushion: deposition, and the packing as text
   packing.cpp
   packing_io.cpp
+  packing_fields.cpp
   benchmark.cpp
   # block scenes: the block of discs, the runs and their read-outs, Vσ calibration
   scene.cpp

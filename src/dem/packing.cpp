@@ -1,4 +1,5 @@
 #include "rockshed/dem/packing.hpp"
+#include "rockshed/dem/packing_fields.hpp"
 
 #include "message_text.hpp"
 #include "rockshed/core/error.hpp"
@@ -73,45 +74,21 @@ std::pair<double, bool> run_to_rest(World& w, double rest_speed, const char* pha
 } // namespace
 
 void validate(const PackingParams& p) {
-    require(std::isfinite(p.width) && p.width > 0.0, "width", "must be > 0 m, got " + num(p.width));
-    require(std::isfinite(p.thickness) && p.thickness > 0.0, "thickness",
-            "must be > 0 m, got " + num(p.thickness));
-    require(std::isfinite(p.d_min) && p.d_min > 0.0, "d_min", "must be > 0 m, got " + num(p.d_min));
-    require(std::isfinite(p.d_max) && p.d_max >= p.d_min, "d_max",
+    // Each field's own range (the field table), then what ties the fields together.
+    for (const PackingField& f : packing_field_table()) {
+        if (!f.range)
+            continue;
+        const double v = f.get(p);
+        require(std::isfinite(v) && f.range->contains(v), f.name.data(),
+                "must be " + f.range->describe(f.unit) + ", got " + num(v));
+    }
+    validate(p.material);
+    require(p.d_max >= p.d_min, "d_max",
             "must be >= d_min = " + num(p.d_min) + " m, got " + num(p.d_max));
     require(p.width >= 4.0 * clump_circumradius(p.d_max), "width",
             "must hold at least two of the largest clumps (>= " +
                 num(4.0 * clump_circumradius(p.d_max)) + " m), got " + num(p.width));
-    require(std::isfinite(p.density) && p.density > 0.0, "density",
-            "must be > 0 kg/m^3, got " + num(p.density));
-    validate(p.material);
-    require(std::isfinite(p.deposition_friction_coefficient) &&
-                p.deposition_friction_coefficient >= 0.0,
-            "deposition_friction_coefficient",
-            "must be >= 0, got " + num(p.deposition_friction_coefficient));
-    require(std::isfinite(p.boundary_disc_diameter) && p.boundary_disc_diameter > 0.0,
-            "boundary_disc_diameter", "must be > 0 m, got " + num(p.boundary_disc_diameter));
-    require(std::isfinite(p.time_step) && p.time_step > 0.0, "time_step",
-            "must be > 0 s, got " + num(p.time_step));
-    require(std::isfinite(p.target_void_ratio) && p.target_void_ratio > 0.0, "target_void_ratio",
-            "must be > 0, got " + num(p.target_void_ratio));
-    require(std::isfinite(p.void_ratio_tolerance) && p.void_ratio_tolerance > 0.0,
-            "void_ratio_tolerance", "must be > 0, got " + num(p.void_ratio_tolerance));
-    require(p.max_calibration_runs >= 1 && p.max_calibration_runs <= 50, "max_calibration_runs",
-            "must be in [1, 50], got " + std::to_string(p.max_calibration_runs));
-    require(std::isfinite(p.fill_factor) && p.fill_factor >= 1.0 && p.fill_factor <= 3.0,
-            "fill_factor", "must be in [1, 3], got " + num(p.fill_factor));
-    require(std::isfinite(p.rest_speed) && p.rest_speed > 0.0, "rest_speed",
-            "must be > 0 m/s, got " + num(p.rest_speed));
-    require(std::isfinite(p.deposition_rest_speed) && p.deposition_rest_speed > 0.0,
-            "deposition_rest_speed", "must be > 0 m/s, got " + num(p.deposition_rest_speed));
-    require(std::isfinite(p.max_deposition_time) && p.max_deposition_time > 0.0,
-            "max_deposition_time", "must be > 0 s, got " + num(p.max_deposition_time));
-    require(std::isfinite(p.max_settle_time) && p.max_settle_time > 0.0, "max_settle_time",
-            "must be > 0 s, got " + num(p.max_settle_time));
-    require(std::isfinite(p.interior_margin) && p.interior_margin >= 0.0 &&
-                2.0 * p.interior_margin < std::min(p.width, p.thickness),
-            "interior_margin",
+    require(2.0 * p.interior_margin < std::min(p.width, p.thickness), "interior_margin",
             "must be >= 0 m and leave a window (< half of the smaller of W and T), got " +
                 num(p.interior_margin));
     const double discs = packing_disc_estimate(p);

@@ -1,6 +1,7 @@
 // The packing as text (docs/dem.md "Packing file") and the key of its parameters.
 // Bytes in, bytes out: files and the cache are the io library's (io/packing_cache).
 #include "rockshed/dem/packing.hpp"
+#include "rockshed/dem/packing_fields.hpp"
 
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/hash.hpp"
@@ -124,73 +125,36 @@ class LineReader {
     std::string_view line_; // the rest of the current line
 };
 
-// One `param <name> <value>` line into the parameters; false for an unknown name.
+// One `param <name> <value>` line into the parameters (the field table,
+// dem/packing_fields.hpp); false for an unknown name.
 bool set_param(PackingParams& p, const std::string& name, const std::string& value,
                const LineReader& rd) {
-    const auto d = [&] {
-        double x = 0.0;
-        const auto r = std::from_chars(value.data(), value.data() + value.size(), x);
-        if (r.ec != std::errc())
-            rd.fail("bad value of " + name);
-        return x;
-    };
-    ContactMaterial& m = p.material;
     if (name == "format" || name == "generator")
         return true; // checked through the key text
-    if (name == "width")
-        p.width = d();
-    else if (name == "thickness")
-        p.thickness = d();
-    else if (name == "d_min")
-        p.d_min = d();
-    else if (name == "d_max")
-        p.d_max = d();
-    else if (name == "density")
-        p.density = d();
-    else if (name == "normal_stiffness")
-        m.normal_stiffness = d();
-    else if (name == "shear_stiffness")
-        m.shear_stiffness = d();
-    else if (name == "normal_damping_ratio")
-        m.normal_damping_ratio = d();
-    else if (name == "shear_damping_ratio")
-        m.shear_damping_ratio = d();
-    else if (name == "friction_coefficient")
-        m.friction_coefficient = d();
-    else if (name == "no_tension")
-        m.no_tension = value == "spring_only" ? NoTension::SpringOnly : NoTension::TotalForce;
-    else if (name == "deposition_friction_coefficient")
-        p.deposition_friction_coefficient = d();
-    else if (name == "boundary_disc_diameter")
-        p.boundary_disc_diameter = d();
-    else if (name == "time_step")
-        p.time_step = d();
-    else if (name == "target_void_ratio")
-        p.target_void_ratio = d();
-    else if (name == "calibrate_deposition_friction")
-        p.calibrate_deposition_friction = d() != 0.0;
-    else if (name == "void_ratio_tolerance")
-        p.void_ratio_tolerance = d();
-    else if (name == "max_calibration_runs")
-        p.max_calibration_runs = static_cast<int>(d());
-    else if (name == "fill_factor")
-        p.fill_factor = d();
-    else if (name == "rest_speed")
-        p.rest_speed = d();
-    else if (name == "deposition_rest_speed")
-        p.deposition_rest_speed = d();
-    else if (name == "max_deposition_time")
-        p.max_deposition_time = d();
-    else if (name == "max_settle_time")
-        p.max_settle_time = d();
-    else if (name == "interior_margin")
-        p.interior_margin = d();
-    else if (name == "seed") {
+    const PackingField* f = find_packing_field(name);
+    if (!f)
+        return false;
+    switch (f->kind) {
+    case PackingFieldKind::Seed: {
         const auto r = std::from_chars(value.data(), value.data() + value.size(), p.seed);
         if (r.ec != std::errc())
             rd.fail("bad seed");
-    } else
-        return false;
+        return true;
+    }
+    case PackingFieldKind::NoTension:
+        p.material.no_tension =
+            value == "spring_only" ? NoTension::SpringOnly : NoTension::TotalForce;
+        return true;
+    case PackingFieldKind::Real:
+    case PackingFieldKind::Count:
+    case PackingFieldKind::Flag:
+        break;
+    }
+    double x = 0.0;
+    const auto r = std::from_chars(value.data(), value.data() + value.size(), x);
+    if (r.ec != std::errc())
+        rd.fail("bad value of " + name);
+    f->set(p, x);
     return true;
 }
 
@@ -307,32 +271,19 @@ void read_contacts(LineReader& rd, Packing& pk, std::size_t discs) {
 
 std::string packing_key_text(const PackingParams& p) {
     std::ostringstream o;
-    const ContactMaterial& m = p.material;
     o << "format " << format_version << "\n"
-      << "generator " << generator_version << "\n"
-      << "width " << exact(p.width) << "\nthickness " << exact(p.thickness) << "\n"
-      << "d_min " << exact(p.d_min) << "\nd_max " << exact(p.d_max) << "\n"
-      << "density " << exact(p.density) << "\n"
-      << "normal_stiffness " << exact(m.normal_stiffness) << "\n"
-      << "shear_stiffness " << exact(m.shear_stiffness) << "\n"
-      << "normal_damping_ratio " << exact(m.normal_damping_ratio) << "\n"
-      << "shear_damping_ratio " << exact(m.shear_damping_ratio) << "\n"
-      << "friction_coefficient " << exact(m.friction_coefficient) << "\n"
-      << "no_tension " << no_tension_name(m.no_tension) << "\n"
-      << "deposition_friction_coefficient " << exact(p.deposition_friction_coefficient) << "\n"
-      << "boundary_disc_diameter " << exact(p.boundary_disc_diameter) << "\n"
-      << "time_step " << exact(p.time_step) << "\n"
-      << "target_void_ratio " << exact(p.target_void_ratio) << "\n"
-      << "calibrate_deposition_friction " << (p.calibrate_deposition_friction ? 1 : 0) << "\n"
-      << "void_ratio_tolerance " << exact(p.void_ratio_tolerance) << "\n"
-      << "max_calibration_runs " << p.max_calibration_runs << "\n"
-      << "fill_factor " << exact(p.fill_factor) << "\n"
-      << "rest_speed " << exact(p.rest_speed) << "\n"
-      << "deposition_rest_speed " << exact(p.deposition_rest_speed) << "\n"
-      << "max_deposition_time " << exact(p.max_deposition_time) << "\n"
-      << "max_settle_time " << exact(p.max_settle_time) << "\n"
-      << "interior_margin " << exact(p.interior_margin) << "\n"
-      << "seed " << p.seed << "\n";
+      << "generator " << generator_version << "\n";
+    for (const PackingField& f : packing_field_table()) {
+        o << f.name << " ";
+        switch (f.kind) {
+        case PackingFieldKind::Real: o << exact(f.get(p)); break;
+        case PackingFieldKind::Count: o << static_cast<int>(f.get(p)); break;
+        case PackingFieldKind::Flag: o << (f.get(p) != 0.0 ? 1 : 0); break;
+        case PackingFieldKind::Seed: o << p.seed; break;
+        case PackingFieldKind::NoTension: o << no_tension_name(p.material.no_tension); break;
+        }
+        o << "\n";
+    }
     return o.str();
 }
 

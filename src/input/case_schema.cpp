@@ -3,6 +3,8 @@
 // dem), described in the docs. The check of a document is in case_schema_check.cpp.
 #include "rockshed/input/case_schema.hpp"
 
+#include "rockshed/dem/packing_fields.hpp"
+
 #include "rockshed/core/geometry.hpp"
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/core/study_parameters.hpp"
@@ -93,6 +95,42 @@ KeySpec shape_key(core::StudyParameter p, std::string doc, Need need) {
 }
 
 // ---------------------------------------------------------------- the tables
+
+// The keys of [dem.particles] or [dem.packing]: the packing's field table
+// (dem/packing_fields.hpp), where each field's unit and range are written once.
+std::vector<KeySpec> packing_keys(dem::PackingCaseTable table) {
+    const auto quantity_of = [](const dem::PackingField& f) {
+        if (f.case_angle)
+            return Quantity::Angle;
+        if (f.unit == "m")
+            return Quantity::Length;
+        if (f.unit == "s")
+            return Quantity::Time;
+        if (f.unit == "m/s")
+            return Quantity::Speed;
+        if (f.unit == "kg/m^3")
+            return Quantity::Density;
+        return Quantity::Dimensionless;
+    };
+    std::vector<KeySpec> keys;
+    for (const dem::PackingField& f : dem::packing_field_table()) {
+        if (f.case_table != table)
+            continue;
+        const std::string key(f.case_key), doc(f.meaning);
+        // The case file gives a friction coefficient as its angle φ in degrees, in [0, 90).
+        const Range range = f.case_angle ? Range{0.0, 90.0, true, false}
+                            : f.range   ? Range{f.range->lo, f.range->hi, f.range->lo_inclusive,
+                                              f.range->hi_inclusive}
+                                        : Range::any();
+        if (f.kind == dem::PackingFieldKind::Flag)
+            keys.push_back(flag(key, doc));
+        else if (f.kind == dem::PackingFieldKind::Count)
+            keys.push_back(integer(key, range, doc));
+        else
+            keys.push_back(number(key, quantity_of(f), range, doc));
+    }
+    return keys;
+}
 
 std::vector<TableSpec> model_tables() {
     using core::StudyParameter;
@@ -234,11 +272,7 @@ std::vector<TableSpec> dem_cushion_tables() {
         {"dem.particles",
          CasePart::DemCushion,
          "the grains: clumps of three discs",
-         {
-             number("d_min", Quantity::Length, positive, "smallest disc diameter"),
-             number("d_max", Quantity::Length, positive, "largest disc diameter (>= d_min)"),
-             number("density", Quantity::Density, positive, "grain density"),
-         }},
+         packing_keys(dem::PackingCaseTable::Particles)},
         {"dem.contact",
          CasePart::DemCushion,
          "the linear contact law",
@@ -253,30 +287,7 @@ std::vector<TableSpec> dem_cushion_tables() {
         {"dem.packing",
          CasePart::DemCushion,
          "the box and how the cushion is packed",
-         {
-             number("width", Quantity::Length, positive, "box width W"),
-             number("thickness", Quantity::Length, positive, "cushion thickness T"),
-             number("deposition_friction_angle", Quantity::Angle, friction,
-                    "friction during deposition (densifies the packing)"),
-             number("boundary_disc_diameter", Quantity::Length, positive,
-                    "discs of the base and the walls"),
-             number("time_step", Quantity::Time, positive, "time step of the packing"),
-             number("target_void_ratio", Quantity::Dimensionless, Range::open(0.0, 10.0),
-                    "void ratio the deposition friction is calibrated to"),
-             number("fill_factor", Quantity::Dimensionless, Range::closed(1.0, 3.0),
-                    "grains generated per grain that fits"),
-             flag("calibrate_deposition_friction", "search the friction for target_void_ratio"),
-             number("void_ratio_tolerance", Quantity::Dimensionless, positive,
-                    "tolerance of that search"),
-             integer("max_calibration_runs", Range::closed(1, 50), "packings the search may make"),
-             number("rest_speed", Quantity::Speed, positive, "at rest below this speed"),
-             number("deposition_rest_speed", Quantity::Speed, positive,
-                    "deposition over below this speed"),
-             number("max_deposition_time", Quantity::Time, positive, "deposition time cap"),
-             number("max_settle_time", Quantity::Time, positive, "settling time cap"),
-             number("interior_margin", Quantity::Length, non_negative,
-                    "margin of the window the void ratio is measured in"),
-         }},
+         packing_keys(dem::PackingCaseTable::Packing)},
     };
 }
 

@@ -2,6 +2,8 @@
 // in-class defaults of dem::PackingParams and dem::WorldSettings).
 #include "rockshed/input/dem_case.hpp"
 
+#include "rockshed/dem/packing_fields.hpp"
+
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/units.hpp"
 #include "rockshed/dem/scene.hpp"
@@ -24,10 +26,23 @@ double angle_or(TableReader& t, const std::string& key, double fallback_rad) {
     return units::deg_to_rad(t.number_or(key, units::rad_to_deg(fallback_rad)));
 }
 
-void read_particles(TableReader& t, dem::PackingParams& p) {
-    p.d_min = t.number_or("d_min", p.d_min);
-    p.d_max = t.number_or("d_max", p.d_max);
-    p.density = t.number_or("density", p.density);
+// The keys of [dem.particles] or [dem.packing] into the packing's parameters, as the
+// field table (dem/packing_fields.hpp) lists them.
+void read_packing_fields(TableReader& t, dem::PackingCaseTable table, dem::PackingParams& p) {
+    for (const dem::PackingField& f : dem::packing_field_table()) {
+        if (f.case_table != table)
+            continue;
+        const std::string key(f.case_key);
+        switch (f.kind) {
+        case dem::PackingFieldKind::Flag: f.set(p, t.boolean_or(key, f.get(p) != 0.0) ? 1.0 : 0.0); break;
+        case dem::PackingFieldKind::Count:
+            f.set(p, static_cast<double>(t.integer_or(key, static_cast<long long>(f.get(p)))));
+            break;
+        default:
+            // μ = tan φ_μ (seed paper Sect. 2.4): the case file gives the angle.
+            f.set(p, f.case_angle ? std::tan(angle_or(t, key, std::atan(f.get(p)))) : t.number_or(key, f.get(p)));
+        }
+    }
     t.finish();
 }
 
@@ -42,28 +57,6 @@ void read_contact(TableReader& t, dem::ContactMaterial& m) {
     if (auto mode = t.optional_one_of("no_tension"))
         m.no_tension =
             *mode == "total_force" ? dem::NoTension::TotalForce : dem::NoTension::SpringOnly;
-    t.finish();
-}
-
-void read_packing(TableReader& t, dem::PackingParams& p) {
-    p.width = t.number_or("width", p.width);
-    p.thickness = t.number_or("thickness", p.thickness);
-    p.deposition_friction_coefficient = std::tan(
-        angle_or(t, "deposition_friction_angle", std::atan(p.deposition_friction_coefficient)));
-    p.boundary_disc_diameter = t.number_or("boundary_disc_diameter", p.boundary_disc_diameter);
-    p.time_step = t.number_or("time_step", p.time_step);
-    p.target_void_ratio = t.number_or("target_void_ratio", p.target_void_ratio);
-    p.fill_factor = t.number_or("fill_factor", p.fill_factor);
-    p.calibrate_deposition_friction =
-        t.boolean_or("calibrate_deposition_friction", p.calibrate_deposition_friction);
-    p.void_ratio_tolerance = t.number_or("void_ratio_tolerance", p.void_ratio_tolerance);
-    p.max_calibration_runs =
-        static_cast<int>(t.integer_or("max_calibration_runs", p.max_calibration_runs));
-    p.rest_speed = t.number_or("rest_speed", p.rest_speed);
-    p.deposition_rest_speed = t.number_or("deposition_rest_speed", p.deposition_rest_speed);
-    p.max_deposition_time = t.number_or("max_deposition_time", p.max_deposition_time);
-    p.max_settle_time = t.number_or("max_settle_time", p.max_settle_time);
-    p.interior_margin = t.number_or("interior_margin", p.interior_margin);
     t.finish();
 }
 
@@ -110,14 +103,14 @@ DemCase read_cushion(const CaseDocument& doc, const Case* model) {
         dem.number_or("overlap_warning_ratio", c.world.overlap_warning_ratio);
     std::optional<TableReader> particles = dem.optional_table("particles");
     if (particles)
-        read_particles(*particles, c.packing);
+        read_packing_fields(*particles, dem::PackingCaseTable::Particles, c.packing);
     std::optional<TableReader> contact = dem.optional_table("contact");
     if (contact)
         read_contact(*contact, c.packing.material);
     c.world.material = c.packing.material;
     std::optional<TableReader> packing = dem.optional_table("packing");
     if (packing)
-        read_packing(*packing, c.packing);
+        read_packing_fields(*packing, dem::PackingCaseTable::Packing, c.packing);
     if (model)
         size_cushion(c, *model, packing);
 

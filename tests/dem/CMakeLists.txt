@@ -6,7 +6,7 @@ rockshed_add_test_suite(test_dem
     test_contact_law.cpp test_disc_geometry.cpp test_body.cpp test_cell_list.cpp
     test_time_step.cpp test_world.cpp
     # the cushion
-    test_packing.cpp test_packing_io.cpp test_benchmark.cpp test_guards.cpp
+    test_packing.cpp test_packing_io.cpp test_packing_fields.cpp test_benchmark.cpp test_guards.cpp
     # block scenes
     test_scene.cpp test_scene_run.cpp test_scene_samples.cpp test_polygon.cpp
     test_probes.cpp

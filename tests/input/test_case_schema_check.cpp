@@ -36,9 +36,9 @@ TEST_SUITE("input/case_schema_check") {
         CHECK_THROWS_WITH_AS(check("[dem]\nseed = 1\n[dem.packing]\nwidht = 2.0\n[dem.scen]\n"),
                              "c.toml:4: [dem.packing] widht: unknown key; did you mean \"width\"? "
                              "(known keys here: width, thickness, deposition_friction_angle, "
-                             "boundary_disc_diameter, time_step, target_void_ratio, fill_factor, "
+                             "boundary_disc_diameter, time_step, target_void_ratio, "
                              "calibrate_deposition_friction, void_ratio_tolerance, "
-                             "max_calibration_runs, rest_speed, deposition_rest_speed, "
+                             "max_calibration_runs, fill_factor, rest_speed, deposition_rest_speed, "
                              "max_deposition_time, max_settle_time, interior_margin)",
                              InputError);
         CHECK_THROWS_WITH_AS(
