@@ -7,11 +7,12 @@ add_executable(rockshed
   wave_speed_command.cpp
   compare_command.cpp
   dem_runs_command.cpp
+  dem_lammps_command.cpp
   check_command.cpp
   batch_command.cpp
   report_command.cpp
   bench_command.cpp
 )
 target_include_directories(rockshed PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rockshed PRIVATE rockshed::io rockshed::plot CLI11::CLI11 fmt::fmt rockshed::warnings)
+target_link_libraries(rockshed PRIVATE rockshed::io rockshed::lammps rockshed::plot CLI11::CLI11 fmt::fmt rockshed::warnings)
 target_compile_definitions(rockshed PRIVATE ROCKSHED_VERSION="${PROJECT_VERSION}")

@@ -19,6 +19,7 @@ void setup_wave_speed(CLI::App& app); // wave_speed_command.cpp
 void setup_compare(CLI::App& app);    // compare_command.cpp
 void setup_dem(CLI::App& app);        // dem_command.cpp: `dem pack`, `dem bench`
 void setup_dem_runs(CLI::App& app);   // dem_runs_command.cpp: `dem impact`, `dem calibrate`
+void setup_dem_lammps(CLI::App& app); // dem_lammps_command.cpp: `dem export`, `dem import`
 void setup_check(CLI::App& app);      // check_command.cpp
 void setup_batch(CLI::App& app);      // batch_command.cpp: `batch`, `uncertainty`
 void setup_report(CLI::App& app);     // report_command.cpp

@@ -1,6 +1,7 @@
 // rockshed dem impact|calibrate: DEM impact and loading runs and the calibration of
 // the stress-wave velocity (seed paper Sects. 2–4).
 #include "commands.hpp"
+#include "dem_lammps_command.hpp"
 
 #include "rockshed/core/units.hpp"
 #include "rockshed/dem/calibration.hpp"
@@ -32,6 +33,8 @@ struct DemImpactOptions {
     std::string base_profile;            ///< CSV of the base's p(x, t)
     std::vector<double> base_profile_ms; ///< its times [ms]; empty: the default times
     bool quiet = false;
+    std::string engine = embedded_engine; ///< embedded | lammps
+    int jobs = 1;                         ///< LAMMPS's MPI ranks
 };
 
 struct DemCalibrateOptions {
@@ -112,7 +115,8 @@ void run_dem_impact(const DemImpactOptions& opt) {
                                  io::vtk_unstructured_grid(s)});
         };
     }
-    const dem::DemRunResult r = dem::run_scene(c.scene, c.envelope, pk.packing, c.dem.world, cb);
+    const dem::DemRunResult r =
+        run_scene_on_engine(opt.engine, opt.jobs, c, pk.packing, cb, opt.quiet);
     const std::string report = io::dem_run_report(c, r, pk, opt.format, ROCKSHED_VERSION);
     // Every file's text is made before any is written (a refused time writes nothing);
     // the folder, its files, the base profile and the report: committed together or none.
@@ -198,6 +202,10 @@ void setup_dem_runs(CLI::App& app) {
             ->delimiter(',')
             ->check(number_in(0.0, max_time_ms, true, "ms from the first contact"));
         sub->add_flag("-q,--quiet", opt->quiet, "no progress on stderr");
+        sub->add_option("--engine", opt->engine, "the DEM engine: embedded (default) | lammps")
+            ->check(CLI::IsMember({embedded_engine, lammps_engine}));
+        sub->add_option("-j,--jobs", opt->jobs, "MPI ranks of the LAMMPS engine (default 1)")
+            ->check(integer_in(1, 1024));
         sub->callback([opt] {
             if (!opt->base_profile_ms.empty() && opt->base_profile.empty() && opt->out_dir.empty())
                 throw CLI::ValidationError("--base-profile-ms",

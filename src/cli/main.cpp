@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
     rockshed::cli::setup_compare(app);
     rockshed::cli::setup_dem(app);
     rockshed::cli::setup_dem_runs(app); // adds to the `dem` subcommand
+    rockshed::cli::setup_dem_lammps(app);
     rockshed::cli::setup_check(app);
     rockshed::cli::setup_batch(app);
     rockshed::cli::setup_report(app);

@@ -4,6 +4,7 @@
 #include "message_text.hpp"
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/units.hpp"
+#include "rockshed/dem/scene_record.hpp"
 #include "scene_run.hpp"
 
 #include <algorithm>
@@ -296,37 +297,67 @@ void copy_world_stats(DemRunSummary& sum, const World& w, const WorldSettings& w
 
 } // namespace
 
-DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
-                       const Packing& packing, const WorldSettings& ws, const RunCallbacks& cb) {
-    const auto wall0 = std::chrono::steady_clock::now();
-    DemRunResult res;
+namespace {
+
+// The world with the block, the layout the probe reads, and the setup's description.
+struct PreparedScene {
+    World world;
+    detail::SceneLayout layout;
+    SceneInfo info;
+    double end_penetration = 0.0;
+    std::vector<std::string> warnings;
+};
+
+PreparedScene prepare_scene(const SceneParams& p, const core::BlockProfile& envelope,
+                            const Packing& packing, const WorldSettings& ws) {
+    std::vector<std::string> warnings = check_scene(p, packing.params, ws);
+    PreparedScene s{make_world(packing, ws), {}, {}, 0.0, std::move(warnings)};
+    describe_cushion(s.info, packing, s.world);
+    s.layout = add_block(s.world, p, packing, s.info);
+    s.end_penetration = end_penetration(p, envelope, packing.params.thickness);
+    describe_derived(s.info, s.world, p, s.end_penetration);
+    s.info.projected_area_full = envelope.max_projected_area(core::Dimension::Plane2D);
+    s.info.steps_per_sample = static_cast<int>(std::lround(p.output_interval / ws.time_step));
+    return s;
+}
+
+} // namespace
+
+SceneSetup setup_scene(const SceneParams& p, const core::BlockProfile& envelope,
+                       const Packing& packing, const WorldSettings& ws) {
+    PreparedScene s = prepare_scene(p, envelope, packing, ws);
+    SceneSetup out;
+    out.info = s.info;
+    out.block = s.info.block.def;
+    out.block.motion =
+        p.mode == LoadingMode::ConstantVelocity ? Motion::Kinematic : Motion::Free;
+    out.block.vy = -p.velocity; // y up, v downward positive
+    out.base = s.layout.base;
+    out.walls = s.layout.walls;
+    out.base_bin = s.layout.base_bin;
+    out.base_bins = s.layout.base_bins;
+    out.base_bin_width = s.layout.base_bin_width;
+    out.contact_level = s.layout.contact_level;
+    out.end_penetration = s.end_penetration;
+    out.warnings = std::move(s.warnings);
+    return out;
+}
+
+void summarize_scene(DemRunResult& res, SceneRecord run, const SceneParams& p,
+                     const core::BlockProfile& envelope, const Packing& packing,
+                     const WorldSettings& ws, const RecordEnd& end) {
     DemRunSummary& sum = res.summary;
-    SceneInfo& info = res.scene;
-    sum.warnings = check_scene(p, packing.params, ws);
-
-    // Place the block on a copy of the packing.
-    World w = make_world(packing, ws);
-    describe_cushion(info, packing, w);
-    const detail::SceneLayout layout = add_block(w, p, packing, info);
-    const double end_S = end_penetration(p, envelope, packing.params.thickness);
-    describe_derived(info, w, p, end_S);
-    info.projected_area_full = envelope.max_projected_area(core::Dimension::Plane2D);
-    info.steps_per_sample = static_cast<int>(std::lround(p.output_interval / ws.time_step));
-
-    // Step with the probe until the stop rule ends the run.
-    detail::SceneProbe probe(layout, info.steps_per_sample, ws.time_step);
-    const detail::EndReason end = detail::step_until_stop(probe, w, p, end_S, cb);
-    sum.end_reason = detail::end_reason_text(end, end_S);
-    if (end == detail::EndReason::MaxDuration)
-        sum.warnings.push_back("the run stopped at max_duration = " + num(p.max_duration) +
-                               " s before its end criterion was met");
-    const detail::SteppedRun run = probe.take_run();
-
+    const SceneInfo& info = res.scene;
+    if (run.steps.empty() || run.samples.empty())
+        throw ComputationError("the run recorded no samples after the first contact");
+    sum.end_reason = end.reason;
+    if (end.capped)
+        sum.warnings.push_back("the run stopped at " + end.cap +
+                               " before its end criterion was met");
     // The read-outs over the samples, with the paper's moving average (Sect. 2.3).
-    res.samples = run.samples;
-    res.base_force = run.base_force;
-    const double static_ft =
-        run.steps.front().base; // the packing at rest, before the block touches
+    res.samples = std::move(run.samples);
+    res.base_force = std::move(run.base_force);
+    const double static_ft = run.steps.front().base; // the packing at rest, before the block touches
     const int half_width =
         static_cast<int>(std::lround(p.average_window / (2.0 * p.output_interval)));
     apply_moving_average(res.samples, half_width, static_ft);
@@ -334,12 +365,12 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
     sum.static_transmitted_force = static_ft;
     copy_peaks(sum, read_peaks(res.samples));
     read_second_wave_and_spread(sum, res, run.impact_x);
-    const double M = w.body_mass(layout.block), v_end = -w.body_state(layout.block).vy;
+    const double M = end.block_mass;
     sum.impulse = run.impulse;
     sum.initial_momentum = M * p.velocity;
-    sum.final_momentum = M * v_end;
-    sum.duration = w.time();
-    sum.weight_impulse = p.mode == LoadingMode::FreeFall ? M * -ws.gravity_y * w.time() : 0.0;
+    sum.final_momentum = M * end.end_velocity;
+    sum.duration = end.end_time;
+    sum.weight_impulse = p.mode == LoadingMode::FreeFall ? M * -ws.gravity_y * end.end_time : 0.0;
     sum.contact_time = run.contact_time;
     sum.layer_thickness = info.cushion_thickness; // T of the paper's T/t_p (Sect. 2.4)
     sum.contact_level = info.contact_level;       // base top at y = 0
@@ -350,8 +381,31 @@ DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
     sum.observation_velocity = obs.velocity;
     sum.observation_mean_stress = obs.mean_stress;
     sum.observation_impact_stress = obs.impact_stress;
-    copy_world_stats(sum, w, ws, run.contact_time);
-    sum.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+}
+
+DemRunResult run_scene(const SceneParams& p, const core::BlockProfile& envelope,
+                       const Packing& packing, const WorldSettings& ws, const RunCallbacks& cb) {
+    const auto wall0 = std::chrono::steady_clock::now();
+    PreparedScene s = prepare_scene(p, envelope, packing, ws);
+    World& w = s.world;
+    DemRunResult res;
+    res.scene = s.info;
+    res.summary.warnings = std::move(s.warnings);
+
+    // Step with the probe until the stop rule ends the run.
+    detail::SceneProbe probe(s.layout, s.info.steps_per_sample, ws.time_step);
+    const detail::EndReason reason = detail::step_until_stop(probe, w, p, s.end_penetration, cb);
+    RecordEnd end;
+    end.reason = detail::end_reason_text(reason, s.end_penetration);
+    end.capped = reason == detail::EndReason::MaxDuration;
+    end.cap = "max_duration = " + num(p.max_duration) + " s";
+    end.block_mass = w.body_mass(s.layout.block);
+    end.end_velocity = -w.body_state(s.layout.block).vy;
+    end.end_time = w.time();
+    summarize_scene(res, probe.take_run(), p, envelope, packing, ws, end);
+    copy_world_stats(res.summary, w, ws, res.summary.contact_time);
+    res.summary.runtime_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     return res;
 }
 

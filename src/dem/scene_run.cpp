@@ -3,6 +3,7 @@
 #include "scene_run.hpp"
 
 #include "rockshed/dem/guards.hpp"
+#include "rockshed/dem/scene_record.hpp"
 
 #include "message_text.hpp"
 #include "rockshed/core/error.hpp"
@@ -275,3 +276,26 @@ ParticleSnapshot take_snapshot(const World& w, std::uint32_t block, double time)
 }
 
 } // namespace rockshed::dem::detail
+
+namespace rockshed::dem {
+
+SceneStop find_scene_end(const std::vector<DemSample>& samples, double contact_time,
+                         const SceneParams& params, double end_penetration) {
+    detail::StopState state;
+    SceneStop out;
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+        const detail::EndReason end = detail::stop_rule(
+            samples[k], contact_time + samples[k].time, params, end_penetration, state);
+        if (end == detail::EndReason::None)
+            continue;
+        out.samples = k + 1;
+        out.stopped = true;
+        out.max_duration = end == detail::EndReason::MaxDuration;
+        out.reason = detail::end_reason_text(end, end_penetration);
+        return out;
+    }
+    out.samples = samples.size();
+    return out;
+}
+
+} // namespace rockshed::dem

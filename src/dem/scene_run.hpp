@@ -10,6 +10,7 @@
 //   step_until_stop the loop of the three, with the callbacks
 // The read-outs over the samples are in rockshed/dem/scene_samples.hpp.
 #include "rockshed/dem/scene.hpp"
+#include "rockshed/dem/scene_record.hpp"
 
 #include <cstdint>
 #include <string>
@@ -60,16 +61,8 @@ PlacedBlock place_block(const World& world, const BlockSpec& spec, double x_cent
 /// Reads the forces of a step from the world.
 StepForces read_step_forces(const World& world, const SceneLayout& layout);
 
-/// Everything the stepping loop measured.
-struct SteppedRun {
-    std::vector<DemSample> samples; ///< interval means and states; averages not yet filled
-    std::vector<StepForces> steps;  ///< every step from the start
-    BaseForceBins base_force;       ///< one row per sample; average_half_width not set
-    std::size_t contact_step = 0;   ///< index in `steps` of the first contact
-    double contact_time = 0.0;      ///< run time of the first contact (t = 0) [s]
-    double impact_x = 0.0;          ///< the block's centre x at the first contact [m]
-    double impulse = 0.0;           ///< ∫ F_f dt by the trapezoid [N·s/m]
-};
+/// Everything the stepping loop measured (the public record of any engine).
+using SteppedRun = SceneRecord;
 
 /// The probe: fed after every step, it keeps the step series, detects the first
 /// contact on the block, and integrates the forces over each output interval by the

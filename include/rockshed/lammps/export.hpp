@@ -1,0 +1,83 @@
+#pragma once
+// The embedded DEM's block scene written as a LAMMPS run folder (LAMMPS 29 Sep 2021,
+// Debian 12 package `lammps`: packages GRANULAR, RIGID, MOLECULE). Pure functions: the
+// folder is returned as file names and contents; writing them is the caller's
+// (the CLI through its output-set writer, run_lammps into a temporary folder).
+//
+// The same physics as dem::run_scene (docs/dem.md "LAMMPS engine"): `dimension 2`,
+// discs of mass ρ π r² · 1 m (`set ... density/disc`), clumps and the block as rigid
+// bodies (`fix rigid/small molecule` with the embedded DEM's masses and inertias from
+// an `infile`), fixed boundary discs that are never integrated, `pair_style granular`
+// with `hooke` + `linear_history` and `damping velocity` per type pair (the clumps in
+// mass classes, see ExportSettings::mass_classes), the same Δt and gravity. LAMMPS
+// writes every step's forces (steps.txt) and the base force per strip (bins.txt);
+// import.hpp turns them into the embedded DEM's samples by its own probe rule.
+#include "rockshed/core/geometry.hpp"
+#include "rockshed/dem/packing.hpp"
+#include "rockshed/dem/scene.hpp"
+#include "rockshed/dem/world.hpp"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace rockshed::lammps {
+
+struct ExportSettings {
+    /// Run time after the launch [s]; 0 = the scene's duration, else its max_duration.
+    double end_time = 0.0;
+    /// Atom types for the clumps [-], >= 1: the clumps are sorted into this many classes
+    /// of geometrically equal mass ratio, and each type pair gets the dashpot of its
+    /// classes' representative masses (LAMMPS has no c = 2 h √(m_eff k) per pair).
+    int mass_classes = 16;
+    /// Thermo (progress) lines every this many output intervals [-], >= 1.
+    int thermo_intervals = 10;
+};
+
+/// One file of the run folder.
+struct RunFile {
+    std::string name; ///< relative to the folder
+    std::string text;
+};
+
+/// What the export derived, for the report and the manifest.
+struct ExportInfo {
+    std::size_t atoms = 0, boundary_atoms = 0, sand_atoms = 0, block_atoms = 0;
+    std::size_t clumps = 0;      ///< rigid clump bodies
+    double cushion_mass = 0.0;   ///< Σ clump masses [kg] (per metre of depth)
+    double block_mass = 0.0;     ///< [kg]
+    long long steps = 0;         ///< LAMMPS steps after the launch
+    double end_time = 0.0;       ///< [s]
+    int atom_types = 0;          ///< 1 boundary, 2 block, 3.. clump classes
+    /// Largest |c_LAMMPS / c − 1| over the clumps' own masses against their class's
+    /// representative mass [-]: the dashpot error of the mass classes.
+    double max_dashpot_error = 0.0;
+};
+
+struct ExportedRun {
+    std::vector<RunFile> files; ///< in.rockshed, data.rockshed, bodies.rockshed, ...
+    ExportInfo info;
+};
+
+/// File names of the folder (inputs and the outputs LAMMPS writes).
+inline constexpr const char* input_script = "in.rockshed";
+inline constexpr const char* data_file = "data.rockshed";
+inline constexpr const char* bodies_file = "bodies.rockshed";
+inline constexpr const char* manifest_file = "rockshed.run";
+inline constexpr const char* packing_file = "packing.rockshed";
+inline constexpr const char* steps_output = "steps.txt";
+inline constexpr const char* bins_output = "bins.txt";
+inline constexpr const char* done_output = "done.txt";
+inline constexpr const char* log_output = "log.lammps";
+
+/// The run folder of a free-fall scene (the constant-velocity mode is refused with
+/// ParameterError key "mode"). Throws ParameterError for a bad scene (as run_scene)
+/// and for settings it cannot write (key named).
+ExportedRun export_run(const dem::SceneParams& params, const core::BlockProfile& envelope,
+                       const dem::Packing& packing, const dem::WorldSettings& world,
+                       const ExportSettings& settings = {});
+
+/// The run time after the launch the export uses [s] (ExportSettings::end_time rule).
+double export_end_time(const dem::SceneParams& params, const ExportSettings& settings);
+
+} // namespace rockshed::lammps

@@ -1,0 +1,48 @@
+#pragma once
+// Runs an exported folder with LAMMPS: the binary from $ROCKSHED_LAMMPS or `lmp` on
+// PATH, `ranks` > 1 through `mpirun -np N`, in a temporary folder that is removed
+// afterwards whatever happens; progress from LAMMPS's thermo lines as they come.
+#include "rockshed/lammps/export.hpp"
+#include "rockshed/lammps/import.hpp"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace rockshed::lammps {
+
+/// One thermo line of the run (in.rockshed's thermo_style: step time F_f S v_y F_t).
+struct ThermoLine {
+    long long step = 0;
+    double time = 0.0;         ///< after the launch [s]
+    double impact_force = 0.0; ///< F_f [N/m]
+    double penetration = 0.0;  ///< S [m]
+    double velocity = 0.0;     ///< block v_y, up positive [m/s]
+    double transmitted_force = 0.0; ///< F_t [N/m]
+};
+
+struct RunOptions {
+    int ranks = 1;                                   ///< MPI ranks, >= 1
+    std::function<void(const ThermoLine&)> progress; ///< every thermo line
+};
+
+/// Parses a thermo line of in.rockshed's thermo_style ("step time ..." six numbers);
+/// false for any other line.
+bool parse_thermo_line(const std::string& line, ThermoLine& out);
+
+/// The LAMMPS binary: $ROCKSHED_LAMMPS if set (it must be an executable file), else `lmp`
+/// on PATH. Throws ComputationError naming the Debian package `lammps` without one.
+std::string find_lammps();
+
+/// The command line that runs in.rockshed: `LMP -in in.rockshed -log log.lammps`, behind
+/// `mpirun [--allow-run-as-root] --oversubscribe -np N` for N > 1 ranks (as root, Open
+/// MPI refuses to start without --allow-run-as-root).
+std::vector<std::string> lammps_command(const std::string& lammps, int ranks, bool as_root);
+
+/// Runs the folder and returns its outputs (every file the folder then holds, the
+/// inputs included; `folder` names the temporary folder, which no longer exists). Throws
+/// ComputationError with LAMMPS's own "ERROR: ..." line if it fails; the temporary
+/// folder is removed in every case.
+RunOutputs run_lammps(const ExportedRun& run, const RunOptions& options = {});
+
+} // namespace rockshed::lammps

@@ -1,0 +1,156 @@
+// rockshed dem export|import and `dem impact --engine lammps`: the DEM scene run by
+// LAMMPS (rockshed::lammps; docs/dem.md "LAMMPS engine").
+#include "commands.hpp"
+#include "dem_lammps_command.hpp"
+
+#include "rockshed/core/units.hpp"
+#include "rockshed/dem/packing.hpp"
+#include "rockshed/io/dem_run.hpp"
+#include "rockshed/io/dem_run_report.hpp"
+#include "rockshed/io/output_file.hpp"
+#include "rockshed/lammps/export.hpp"
+#include "rockshed/lammps/import.hpp"
+#include "rockshed/lammps/run.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+namespace rockshed::cli {
+
+namespace {
+
+// The case file copied into the folder, so that `dem import DIR` reads the same case.
+constexpr const char* case_copy = "case.toml";
+
+std::string read_text(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw std::runtime_error(path + ": cannot read");
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+struct DemExportOptions {
+    std::string case_file;
+    std::string engine = "lammps";
+    std::string out_dir;
+    std::string cache_dir;
+    bool no_cache = false;
+    double end_ms = 0.0; ///< run length after the launch [ms]; 0 = the case's
+    bool quiet = false;
+};
+
+void run_dem_export(const DemExportOptions& opt) {
+    const io::DemRunCase c = io::read_dem_run_case_file(opt.case_file);
+    const io::CachedPacking pk = io::dem_run_packing(c, opt.cache_dir, opt.no_cache);
+    lammps::ExportSettings es;
+    es.end_time = opt.end_ms / units::ms_per_s;
+    const lammps::ExportedRun run =
+        lammps::export_run(c.scene, c.envelope, pk.packing, c.dem.world, es);
+    io::OutputSet outputs;
+    outputs.add_folder(opt.out_dir);
+    for (const lammps::RunFile& f : run.files)
+        outputs.add(opt.out_dir + "/" + f.name, f.text);
+    outputs.add(opt.out_dir + "/" + case_copy, read_text(opt.case_file));
+    outputs.commit();
+    if (!opt.quiet)
+        fmt::print(stderr,
+                   "rockshed dem export: {} atoms ({} clumps, {} block discs), {} steps, {} "
+                   "atom types (dashpot error of the mass classes <= {:.1f} %) in {}\n",
+                   run.info.atoms, run.info.clumps, run.info.block_atoms, run.info.steps,
+                   run.info.atom_types, 100.0 * run.info.max_dashpot_error, opt.out_dir);
+}
+
+struct DemImportOptions {
+    std::string dir;
+    io::ReportFormat format = io::ReportFormat::Text;
+    std::string output;
+};
+
+// The folder's regular files by name.
+lammps::RunOutputs read_folder(const std::string& dir) {
+    lammps::RunOutputs out;
+    out.folder = dir;
+    for (const auto& entry : std::filesystem::directory_iterator(dir))
+        if (entry.is_regular_file())
+            out.files[entry.path().filename().string()] = read_text(entry.path().string());
+    return out;
+}
+
+void run_dem_import(const DemImportOptions& opt) {
+    const std::string case_path = opt.dir + "/" + case_copy;
+    const io::DemRunCase c = io::read_dem_run_case_file(case_path);
+    const std::string packing_path = opt.dir + "/" + lammps::packing_file;
+    io::CachedPacking pk;
+    pk.packing = dem::packing_from_text(read_text(packing_path), packing_path);
+    pk.path = packing_path;
+    const dem::DemRunResult r =
+        lammps::import_run(read_folder(opt.dir), c.scene, c.envelope, pk.packing, c.dem.world);
+    emit(io::dem_run_report(c, r, pk, opt.format, ROCKSHED_VERSION), opt.output);
+}
+
+} // namespace
+
+dem::DemRunResult run_scene_on_engine(const std::string& engine, int jobs,
+                                      const io::DemRunCase& c, const dem::Packing& packing,
+                                      const dem::RunCallbacks& cb, bool quiet) {
+    if (engine != lammps_engine)
+        return dem::run_scene(c.scene, c.envelope, packing, c.dem.world, cb);
+    const auto wall0 = std::chrono::steady_clock::now();
+    const lammps::ExportedRun run = lammps::export_run(c.scene, c.envelope, packing, c.dem.world);
+    lammps::RunOptions ro;
+    ro.ranks = std::max(1, jobs);
+    if (!quiet)
+        ro.progress = [](const lammps::ThermoLine& t) {
+            fmt::print(stderr,
+                       "rockshed dem (lammps): t = {:6.1f} ms  S = {:6.3f} m  v = {:7.2f} m/s  "
+                       "F = {:8.1f} kN/m\n",
+                       units::to_ms(t.time), t.penetration, -t.velocity,
+                       units::to_kN(t.impact_force));
+        };
+    dem::DemRunResult r = lammps::import_run(lammps::run_lammps(run, ro), c.scene, c.envelope,
+                                             packing, c.dem.world);
+    r.summary.runtime_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    return r;
+}
+
+void setup_dem_lammps(CLI::App& app) {
+    CLI::App* dem = app.get_subcommand("dem");
+    auto opt = std::make_shared<DemExportOptions>();
+    CLI::App* sub = dem->add_subcommand(
+        "export", "Write the case's DEM impact scene as a run folder of another engine (LAMMPS)");
+    sub->add_option("case", opt->case_file, "case file (TOML, SI units) with [dem] tables")
+        ->required()
+        ->check(CLI::ExistingFile);
+    sub->add_option("--engine", opt->engine, "the engine the folder is for: lammps")
+        ->check(CLI::IsMember({"lammps"}));
+    sub->add_option("--out", opt->out_dir, "the run folder to write (whole or nothing)")
+        ->required();
+    sub->add_option("--end-ms", opt->end_ms,
+                    "run length after the launch, ms (default: [dem.scene] duration, else "
+                    "max_duration)")
+        ->check(number_in(0.0, 1.0e6, false, "ms"));
+    sub->add_option("--cache-dir", opt->cache_dir, "packing cache directory");
+    sub->add_flag("--no-cache", opt->no_cache, "generate the packing, do not use the cache");
+    sub->add_flag("-q,--quiet", opt->quiet, "no progress on stderr");
+    sub->callback([opt] { run_dem_export(*opt); });
+
+    auto iopt = std::make_shared<DemImportOptions>();
+    CLI::App* imp = dem->add_subcommand(
+        "import", "Read a finished LAMMPS run folder (dem export, then run.sh) into the report "
+                  "of `dem impact`");
+    imp->add_option("dir", iopt->dir, "the run folder")->required()->check(CLI::ExistingDirectory);
+    add_format_option(*imp, iopt->format);
+    imp->add_option("-o,--output", iopt->output, "write the report to this file instead of stdout");
+    imp->callback([iopt] { run_dem_import(*iopt); });
+}
+
+} // namespace rockshed::cli

@@ -1,0 +1,19 @@
+#pragma once
+// The engines of `rockshed dem impact`: the embedded DEM or LAMMPS (dem_lammps_command.cpp).
+#include "rockshed/dem/scene.hpp"
+#include "rockshed/io/dem_run.hpp"
+
+#include <string>
+
+namespace rockshed::cli {
+
+/// The --engine keywords of `dem impact` and `dem export`.
+inline constexpr const char* embedded_engine = "embedded";
+inline constexpr const char* lammps_engine = "lammps";
+
+/// Runs the case's scene on the packing with the engine (`jobs`: LAMMPS's MPI ranks).
+dem::DemRunResult run_scene_on_engine(const std::string& engine, int jobs,
+                                      const io::DemRunCase& c, const dem::Packing& packing,
+                                      const dem::RunCallbacks& callbacks, bool quiet);
+
+} // namespace rockshed::cli
