@@ -149,14 +149,14 @@ std::string data_text(const Scene& s, double margin) {
     return t;
 }
 
-std::string bodies_text(const Scene& s) {
+std::string bodies_text(const std::vector<RigidBody>& bodies) {
     // fix rigid/small infile (manual: fix rigid, "infile"): one line per body, ID masstotal
     // xcm ycm zcm ixx iyy izz ixy ixz iyz vxcm vycm vzcm lx ly lz ixcm iycm izcm. In 2D
     // only izz acts (the embedded DEM's I: discs m r²/2 plus parallel axes); ixx = iyy =
     // izz/2 are the thin plate's. l = I ω is the angular momentum.
-    std::string t = "# rigid bodies of the rockshed scene: clumps, then the block\n";
-    t += fmt::format("{}\n", s.bodies.size());
-    for (const RigidBody& b : s.bodies) {
+    std::string t = "# rigid bodies of the rockshed scene\n";
+    t += fmt::format("{}\n", bodies.size());
+    for (const RigidBody& b : bodies) {
         const double I = b.mass.inertia;
         t += fmt::format("{} {} {} {} 0 {} {} {} 0 0 0 {} {} 0 0 0 {} 0 0 0\n", b.molecule,
                          b.mass.mass, b.mass.cx, b.mass.cy, 0.5 * I, 0.5 * I, I, b.vx, b.vy,
@@ -180,6 +180,8 @@ ExportedRun export_run(const dem::SceneParams& p, const core::BlockProfile& enve
         throw ParameterError("mode", "the LAMMPS engine runs free-fall scenes only");
     if (es.mass_classes < 1 || es.mass_classes > 200)
         throw ParameterError("mass_classes", "must be in [1, 200]");
+    if (!(es.settle_time >= 0.0) || !std::isfinite(es.settle_time))
+        throw ParameterError("settle_time", "must be >= 0 s");
     if (es.thermo_intervals < 1)
         throw ParameterError("thermo_intervals", "must be >= 1");
     const dem::SceneSetup setup = dem::setup_scene(p, envelope, packing, ws);
@@ -204,9 +206,12 @@ ExportedRun export_run(const dem::SceneParams& p, const core::BlockProfile& enve
     out.info.end_time = in.end_time;
     out.info.steps = std::llround(in.end_time / ws.time_step);
     in.steps = out.info.steps;
+    out.info.settle_steps = std::llround(es.settle_time / ws.time_step);
+    in.settle_steps = out.info.settle_steps;
     out.files.push_back({input_script, script_text(in)});
     out.files.push_back({data_file, data_text(s, 0.1)});
-    out.files.push_back({bodies_file, bodies_text(s)});
+    out.files.push_back({bodies_file, bodies_text({s.bodies.begin(), s.bodies.end() - 1})});
+    out.files.push_back({block_file, bodies_text({s.bodies.back()})});
     out.files.push_back({packing_file, dem::packing_to_text(packing)});
     out.files.push_back({manifest_file, manifest_text(in, packing, out.info)});
     out.files.push_back({"run.sh", run_script_text()});

@@ -72,7 +72,7 @@ class Lines {
 
 // One step of steps.txt.
 struct StepRow {
-    double block = 0.0, base = 0.0, wall = 0.0, x = 0.0, y = 0.0, vy = 0.0, lowest = 0.0,
+    double block = 0.0, base = 0.0, wall = 0.0, x = 0.0, y = 0.0, vy = 0.0, penetration = 0.0,
            energy = 0.0;
 };
 
@@ -163,7 +163,7 @@ void check_manifest(const RunOutputs& out, const dem::Packing& packing,
 class StepSampler {
   public:
     StepSampler(const dem::SceneSetup& setup, int steps_per_sample, double dt, double no_contact)
-        : setup_(setup), sps_(steps_per_sample), dt_(dt), no_contact_(no_contact),
+        : sps_(steps_per_sample), dt_(dt), no_contact_(no_contact),
           bin_sum_(setup.base_bins, 0.0) {
         record_.base_force.bin_width = setup.base_bin_width;
         record_.base_force.count = setup.base_bins;
@@ -209,7 +209,7 @@ class StepSampler {
         s.impact_force = block_ / sps_;
         s.transmitted_force = base_ / sps_;
         s.wall_vertical_force = wall_ / sps_;
-        s.penetration = setup_.contact_level - r.lowest;
+        s.penetration = r.penetration;
         s.velocity = -r.vy; // y up, v downward positive
         for (double& b : bin_sum_) {
             record_.base_force.interval_force.push_back(b / sps_);
@@ -220,7 +220,6 @@ class StepSampler {
         block_ = base_ = wall_ = 0.0;
     }
 
-    const dem::SceneSetup& setup_;
     int sps_;
     double dt_, no_contact_;
     bool contact_ = false;

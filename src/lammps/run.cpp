@@ -40,11 +40,11 @@ std::string on_path(const std::string& name) {
 // The folder removed when it goes out of scope, whatever happened.
 class TemporaryFolder {
   public:
-    TemporaryFolder() {
-        std::string pattern = (fs::temp_directory_path() / "rockshed-lammps-XXXXXX").string();
+    explicit TemporaryFolder(const std::string& parent) {
+        const fs::path in = parent.empty() ? fs::temp_directory_path() : fs::path(parent);
+        std::string pattern = (in / "rockshed-lammps-XXXXXX").string();
         if (::mkdtemp(pattern.data()) == nullptr)
-            throw ComputationError("cannot create a temporary folder in " +
-                                   fs::temp_directory_path().string());
+            throw ComputationError("cannot create a temporary folder in " + in.string());
         path_ = pattern;
     }
     ~TemporaryFolder() {
@@ -159,7 +159,7 @@ RunOutputs run_lammps(const ExportedRun& run, const RunOptions& opt) {
     if (opt.ranks > 1 && on_path("mpirun").empty())
         throw ComputationError("mpirun not found on PATH for " + std::to_string(opt.ranks) +
                                " ranks: install the Debian package `openmpi-bin`");
-    TemporaryFolder dir;
+    TemporaryFolder dir(opt.temporary_parent);
     for (const RunFile& f : run.files)
         write(dir.path() + "/" + f.name, f.text);
     std::string screen;

@@ -26,6 +26,7 @@ struct ScriptInputs {
     int sand_types_last = 0;        ///< the last clump type
     double end_time = 0.0;          ///< [s]
     long long steps = 0;            ///< after the launch
+    long long settle_steps = 0;     ///< before the launch, the block held
     int thermo_intervals = 10;      ///< thermo every this many output intervals
     double floor = 0.0;             ///< the energy guard's floor [m] (dem::PhysicsGuard)
 };
@@ -45,6 +46,6 @@ std::string run_script_text();
 std::string readme_text(const ScriptInputs& in, const ExportInfo& info);
 
 /// The columns of steps.txt after the step number, in order.
-inline constexpr int steps_columns = 8; // fblock fbase fwall x y vy lowest energy
+inline constexpr int steps_columns = 8; // fblock fbase fwall x y vy penetration energy
 
 } // namespace rockshed::lammps

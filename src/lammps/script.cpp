@@ -112,7 +112,7 @@ std::string probes_text(const ScriptInputs& in) {
                      ws.gravity_y);
     t += "variable fbase equal -c_rockshed_fy_base\nvariable fwalls equal -c_rockshed_fy_walls\n";
     t += "variable bx equal xcm(block,x)\nvariable by equal xcm(block,y)\n";
-    t += "variable bvy equal vcm(block,y)\nvariable blow equal c_rockshed_lowest\n";
+    t += "variable bvy equal vcm(block,y)\n";
     // Free bodies' kinetic energy (rotation included) + potential energy above the
     // guard's floor (fix gravity's scalar is Σ m g h, manual: fix gravity).
     t += fmt::format("variable energy equal c_rockshed_ke+f_rockshed_gravity-({})*({})*({})\n",
@@ -126,7 +126,7 @@ std::string probes_text(const ScriptInputs& in) {
     t += "compute rockshed_bin_fy base reduce/chunk rockshed_chunk sum c_rockshed_fy\n";
     // Every step (manual: fix ave/time with Nevery = Nrepeat = Nfreq = 1).
     t += fmt::format("fix rockshed_steps all ave/time 1 1 1 v_fblock v_fbase v_fwalls v_bx v_by "
-                     "v_bvy v_blow v_energy file {} format \" %.17g\"\n",
+                     "v_bvy v_penetration v_energy file {} format \" %.17g\"\n",
                      steps_output);
     t += fmt::format("fix rockshed_bins all ave/time 1 1 1 c_rockshed_bin_fy mode vector file {} "
                      "format \" %.17g\"\n",
@@ -166,13 +166,21 @@ std::string script_text(const ScriptInputs& in) {
     t += fmt::format("timestep {}\n", ws.time_step);
     // Gravity on the free bodies only (manual: fix gravity); the clumps and the block as
     // rigid bodies with the embedded DEM's masses, centres, inertias and velocities
-    // (manual: fix rigid/small, infile); the boundary is in no integrating fix.
+    // (manual: fix rigid/small, infile); the boundary is in no integrating fix. The
+    // cushion settles first with the block held (ExportSettings::settle_time); the
+    // step count restarts at the launch (manual: reset_timestep).
     t += fmt::format("fix rockshed_gravity mobile gravity {} vector {} {} 0\n", g,
                      ws.gravity_x / g, ws.gravity_y / g);
-    t += fmt::format("fix rockshed_bodies mobile rigid/small molecule infile {}\n", bodies_file);
+    t += fmt::format("fix rockshed_sand sand rigid/small molecule infile {}\n", bodies_file);
     t += "fix rockshed_2d all enforce2d\n";
+    t += "thermo_style custom step time\n";
+    t += fmt::format("run {}\nreset_timestep 0\nunfix rockshed_2d\n", in.settle_steps);
+    t += fmt::format("fix rockshed_block block rigid/small molecule infile {}\n", block_file);
+    t += "fix rockshed_2d all enforce2d\n"; // after every rigid fix (manual: fix enforce2d)
     t += probes_text(in);
-    t += "thermo_style custom step time v_fblock v_penetration v_bvy v_fbase\n";
+    // Progress: the time after the launch (the step count restarts there; `time` does not).
+    t += fmt::format("variable launch_time equal step*{}\n", ws.time_step);
+    t += "thermo_style custom step v_launch_time v_fblock v_penetration v_bvy v_fbase\n";
     t += fmt::format("thermo {}\nthermo_modify norm no lost error\n", thermo);
     t += fmt::format("run {}\n", in.steps);
     t += fmt::format("print \"rockshed: run complete, {} steps\" file {}\n", in.steps,
@@ -184,8 +192,8 @@ std::string manifest_text(const ScriptInputs& in, const dem::Packing& packing,
                           const ExportInfo& info) {
     std::string t = "rockshed-lammps-run 1\n";
     t += "packing_key " + dem::packing_key(packing.params) + "\n";
-    t += fmt::format("time_step {}\nsteps {}\nend_time {}\n", in.world->time_step, in.steps,
-                     in.end_time);
+    t += fmt::format("time_step {}\nsteps {}\nend_time {}\nsettle_steps {}\n", in.world->time_step,
+                     in.steps, in.end_time, in.settle_steps);
     t += fmt::format("atoms {}\nblock_mass {}\ncontact_level {}\n", info.atoms, in.block_mass,
                      in.setup->contact_level);
     t += fmt::format("base_bins {}\nbase_bin_width {}\nfloor {}\n", in.setup->base_bins,
@@ -228,14 +236,16 @@ std::string readme_text(const ScriptInputs& in, const ExportInfo& info) {
                      in.sand_types_last, info.block_atoms);
     t += fmt::format("- cushion mass {} kg, block mass {} kg, launch velocity {} m/s downward\n",
                      info.cushion_mass, in.block_mass, in.params->velocity);
-    t += fmt::format("- time step {} s, {} steps ({} s after the launch)\n\n", in.world->time_step,
-                     in.steps, in.end_time);
+    t += fmt::format("- time step {} s; {} steps of the cushion settling with the block held, "
+                     "then {} steps ({} s) after the launch; the outputs start at the launch "
+                     "(step 0)\n\n",
+                     in.world->time_step, in.settle_steps, in.steps, in.end_time);
     t += "## Files\n\n";
     t += "| file | what |\n|---|---|\n";
     t += "| in.rockshed | the input script |\n| data.rockshed | atoms (atom_style sphere) and "
          "their molecule IDs and base bins (Molecules section) |\n";
-    t += "| bodies.rockshed | mass, centre, inertia and velocity of every rigid body "
-         "(fix rigid/small infile) |\n";
+    t += "| bodies.rockshed, block.rockshed | mass, centre, inertia and velocity of every clump, "
+         "and of the block (fix rigid/small infile) |\n";
     t += "| packing.rockshed | rockshed's packing file of the cushion |\n| rockshed.run | what "
          "rockshed checks on import (packing key, steps, block mass, contact level) |\n";
     t += "| steps.txt | written by LAMMPS: one line per step, see below |\n";
@@ -244,7 +254,7 @@ std::string readme_text(const ScriptInputs& in, const ExportInfo& info) {
     t += "steps.txt columns: step, block contact force F_f [N/m] (upward, gravity excluded), "
          "base force F_t [N/m] (downward on the base discs), side-wall force [N/m] "
          "(downward), block centre x [m], block centre y [m], block velocity v_y [m/s] (up "
-         "positive), lowest point of the block y - r [m], kinetic + potential energy of the "
+         "positive), penetration S [m] (the contact level less the block's lowest point y - r), kinetic + potential energy of the "
          "free bodies above the guard floor [J/m].\n\n";
     t += fmt::format("bins.txt: per step a line `step {}` then one line per strip `i Σfy` "
                      "(i = 1..{}, strips of {} m from x = 0; fy [N/m] is upward, the base force "

@@ -30,6 +30,12 @@ struct ExportSettings {
     /// of geometrically equal mass ratio, and each type pair gets the dashpot of its
     /// classes' representative masses (LAMMPS has no c = 2 h √(m_eff k) per pair).
     int mass_classes = 16;
+    /// LAMMPS relaxes the cushion this long before the launch [s], >= 0, the block held
+    /// in place (not integrated): the packing's shear springs cannot be handed to
+    /// LAMMPS, and without them the settled cushion slips and its base force drifts
+    /// for some milliseconds, which the arrival read-out would take for the wave
+    /// (docs/dem.md "LAMMPS engine"). Not part of the run's time.
+    double settle_time = 0.02;
     /// Thermo (progress) lines every this many output intervals [-], >= 1.
     int thermo_intervals = 10;
 };
@@ -47,6 +53,7 @@ struct ExportInfo {
     double cushion_mass = 0.0;   ///< Σ clump masses [kg] (per metre of depth)
     double block_mass = 0.0;     ///< [kg]
     long long steps = 0;         ///< LAMMPS steps after the launch
+    long long settle_steps = 0;  ///< before the launch
     double end_time = 0.0;       ///< [s]
     int atom_types = 0;          ///< 1 boundary, 2 block, 3.. clump classes
     /// Largest |c_LAMMPS / c − 1| over the clumps' own masses against their class's
@@ -62,7 +69,8 @@ struct ExportedRun {
 /// File names of the folder (inputs and the outputs LAMMPS writes).
 inline constexpr const char* input_script = "in.rockshed";
 inline constexpr const char* data_file = "data.rockshed";
-inline constexpr const char* bodies_file = "bodies.rockshed";
+inline constexpr const char* bodies_file = "bodies.rockshed"; ///< the clumps
+inline constexpr const char* block_file = "block.rockshed";   ///< the block's rigid body
 inline constexpr const char* manifest_file = "rockshed.run";
 inline constexpr const char* packing_file = "packing.rockshed";
 inline constexpr const char* steps_output = "steps.txt";

@@ -24,6 +24,8 @@ struct ThermoLine {
 struct RunOptions {
     int ranks = 1;                                   ///< MPI ranks, >= 1
     std::function<void(const ThermoLine&)> progress; ///< every thermo line
+    /// Where the temporary run folder is made; "" = the system's temporary folder.
+    std::string temporary_parent;
 };
 
 /// Parses a thermo line of in.rockshed's thermo_style ("step time ..." six numbers);
