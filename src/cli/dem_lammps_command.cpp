@@ -44,6 +44,8 @@ struct DemExportOptions {
     std::string cache_dir;
     bool no_cache = false;
     double end_ms = 0.0; ///< run length after the launch [ms]; 0 = the case's
+    double settle_ms = lammps::ExportSettings{}.settle_time * units::ms_per_s;
+    int mass_classes = lammps::ExportSettings{}.mass_classes;
     bool quiet = false;
 };
 
@@ -52,6 +54,8 @@ void run_dem_export(const DemExportOptions& opt) {
     const io::CachedPacking pk = io::dem_run_packing(c, opt.cache_dir, opt.no_cache);
     lammps::ExportSettings es;
     es.end_time = opt.end_ms / units::ms_per_s;
+    es.settle_time = opt.settle_ms / units::ms_per_s;
+    es.mass_classes = opt.mass_classes;
     const lammps::ExportedRun run =
         lammps::export_run(c.scene, c.envelope, pk.packing, c.dem.world, es);
     io::OutputSet outputs;
@@ -138,6 +142,12 @@ void setup_dem_lammps(CLI::App& app) {
                     "run length after the launch, ms (default: [dem.scene] duration, else "
                     "max_duration)")
         ->check(number_in(0.0, 1.0e6, false, "ms"));
+    sub->add_option("--settle-ms", opt->settle_ms,
+                    "the cushion settles in LAMMPS this long before the launch, ms (default 20)")
+        ->check(number_in(0.0, 1.0e6, true, "ms"));
+    sub->add_option("--mass-classes", opt->mass_classes,
+                    "atom types of the clumps by mass, for the dashpots (default 16)")
+        ->check(integer_in(1, 200));
     sub->add_option("--cache-dir", opt->cache_dir, "packing cache directory");
     sub->add_flag("--no-cache", opt->no_cache, "generate the packing, do not use the cache");
     sub->add_flag("-q,--quiet", opt->quiet, "no progress on stderr");

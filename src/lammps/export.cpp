@@ -36,7 +36,7 @@ struct Scene {
     std::vector<RigidBody> bodies; // clumps, then the block
     std::vector<double> class_mass; // representative mass of each clump class [kg]
     double block_mass = 0.0;
-    double block_extent = 0.0; // largest centre-to-rim distance of the block [m]
+    double block_extent = 0.0; // the block's reach from its owning atom [m] (body_extent)
     double x_min = 1e300, x_max = -1e300, y_min = 1e300, y_max = -1e300;
     long long base_first = 0, base_last = 0, wall_first = 0, wall_last = 0;
     ExportInfo info;
@@ -82,6 +82,27 @@ void add_disc(Scene& s, long long id, int type, const dem::DiscDef& d, double de
     s.y_min = std::min(s.y_min, d.y - d.radius), s.y_max = std::max(s.y_max, d.y + d.radius);
 }
 
+// A bound on how far a body reaches from the atom LAMMPS makes its owner, one near its
+// centre (manual: fix rigid/small, "the ghost cutoff must exceed the body extent"): for
+// the centre of mass and the unweighted centre, the farthest rim from the centre plus the
+// nearest disc's distance to it plus the largest radius (triangle inequality) [m].
+double body_extent(const std::vector<dem::DiscDef>& discs, const dem::MassProperties& m) {
+    const double n = static_cast<double>(discs.size());
+    double gx = 0.0, gy = 0.0, r_max = 0.0;
+    for (const dem::DiscDef& d : discs)
+        gx += d.x / n, gy += d.y / n, r_max = std::max(r_max, d.radius);
+    double extent = 0.0;
+    for (const auto& [cx, cy] : {std::pair{m.cx, m.cy}, std::pair{gx, gy}}) {
+        double rim = 0.0, nearest = std::numeric_limits<double>::infinity();
+        for (const dem::DiscDef& d : discs) {
+            const double r = std::hypot(d.x - cx, d.y - cy);
+            rim = std::max(rim, r + d.radius), nearest = std::min(nearest, r);
+        }
+        extent = std::max(extent, rim + nearest + r_max);
+    }
+    return extent;
+}
+
 RigidBody rigid_body(const dem::BodyDef& b, long long molecule) {
     return {molecule, dem::mass_properties(b.discs, b.density), b.vx, b.vy, b.omega};
 }
@@ -125,11 +146,9 @@ Scene build_scene(const dem::SceneSetup& setup, const dem::Packing& packing,
     s.info.sand_atoms = static_cast<std::size_t>(id) - s.info.boundary_atoms;
     s.bodies.push_back(rigid_body(setup.block, ++molecule));
     const RigidBody& block = s.bodies.back();
-    for (const dem::DiscDef& d : setup.block.discs) {
+    for (const dem::DiscDef& d : setup.block.discs)
         add_disc(s, ++id, block_type, d, setup.block.density, molecule, 0);
-        s.block_extent = std::max(s.block_extent, std::hypot(d.x - block.mass.cx,
-                                                             d.y - block.mass.cy) + d.radius);
-    }
+    s.block_extent = body_extent(setup.block.discs, block.mass);
     s.block_mass = block.mass.mass;
     s.info.block_mass = s.block_mass;
     s.info.block_atoms = setup.block.discs.size();

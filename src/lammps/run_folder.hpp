@@ -19,7 +19,7 @@ struct ScriptInputs {
     const dem::SceneSetup* setup = nullptr;
     std::vector<double> class_mass; ///< representative mass of each clump class [kg]
     double block_mass = 0.0;        ///< [kg]
-    double block_extent = 0.0;      ///< largest centre-to-rim distance of the block [m]
+    double block_extent = 0.0;      ///< the block's reach from its owning atom [m]
     double cushion_mass = 0.0;      ///< [kg]
     double sand_density = 0.0;      ///< ρ_s of the clumps' and boundary discs [kg/m³]
     long long base_first = 0, base_last = 0, wall_first = 0, wall_last = 0; ///< atom IDs

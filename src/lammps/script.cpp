@@ -63,8 +63,8 @@ std::string header_text(const ScriptInputs& in) {
     const dem::WorldSettings& ws = *in.world;
     const double skin = ws.verlet_skin > 0.0 ? ws.verlet_skin : 0.005;
     // rigid/small needs ghosts as far as the farthest atom of a body from its owner
-    // (manual: fix rigid, "comm_modify cutoff"): twice the block's extent.
-    const double ghost = 2.0 * in.block_extent + skin;
+    // (manual: fix rigid/small, "comm_modify cutoff"): the block's extent from it.
+    const double ghost = in.block_extent + skin;
     std::string t;
     t += "# rockshed block scene (docs/dem.md \"LAMMPS engine\"); SI units, 2D, per metre "
          "of depth\n";
