@@ -81,6 +81,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/case_inputs.cmake)
 # parameter studies (each file uses rockshed_expect_failure above).
 include(${CMAKE_CURRENT_SOURCE_DIR}/wave_speed.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/dem_runs.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/dem_lammps.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/batch_uncertainty.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/numbers.cmake)
 
