@@ -201,6 +201,8 @@ ExportedRun export_run(const dem::SceneParams& p, const core::BlockProfile& enve
         throw ParameterError("mass_classes", "must be in [1, 200]");
     if (!(es.settle_time >= 0.0) || !std::isfinite(es.settle_time))
         throw ParameterError("settle_time", "must be >= 0 s");
+    if (!(es.settle_damping >= 0.0) || !std::isfinite(es.settle_damping))
+        throw ParameterError("settle_damping", "must be >= 0 kg/s");
     if (es.thermo_intervals < 1)
         throw ParameterError("thermo_intervals", "must be >= 1");
     const dem::SceneSetup setup = dem::setup_scene(p, envelope, packing, ws);
@@ -227,6 +229,7 @@ ExportedRun export_run(const dem::SceneParams& p, const core::BlockProfile& enve
     in.steps = out.info.steps;
     out.info.settle_steps = std::llround(es.settle_time / ws.time_step);
     in.settle_steps = out.info.settle_steps;
+    in.settle_damping = es.settle_damping;
     out.files.push_back({input_script, script_text(in)});
     out.files.push_back({data_file, data_text(s, 0.1)});
     out.files.push_back({bodies_file, bodies_text({s.bodies.begin(), s.bodies.end() - 1})});

@@ -27,6 +27,7 @@ struct ScriptInputs {
     double end_time = 0.0;          ///< [s]
     long long steps = 0;            ///< after the launch
     long long settle_steps = 0;     ///< before the launch, the block held
+    double settle_damping = 0.0;    ///< fix viscous on the clumps while settling [kg/s]
     int thermo_intervals = 10;      ///< thermo every this many output intervals
     double floor = 0.0;             ///< the energy guard's floor [m] (dem::PhysicsGuard)
 };

@@ -172,9 +172,12 @@ std::string script_text(const ScriptInputs& in) {
     t += fmt::format("fix rockshed_gravity mobile gravity {} vector {} {} 0\n", g,
                      ws.gravity_x / g, ws.gravity_y / g);
     t += fmt::format("fix rockshed_sand sand rigid/small molecule infile {}\n", bodies_file);
+    // The settling's drag (manual: fix viscous), off at the launch.
+    t += fmt::format("fix rockshed_settle sand viscous {}\n", in.settle_damping);
     t += "fix rockshed_2d all enforce2d\n";
     t += "thermo_style custom step time\n";
-    t += fmt::format("run {}\nreset_timestep 0\nunfix rockshed_2d\n", in.settle_steps);
+    t += fmt::format("run {}\nunfix rockshed_settle\nreset_timestep 0\nunfix rockshed_2d\n",
+                     in.settle_steps);
     t += fmt::format("fix rockshed_block block rigid/small molecule infile {}\n", block_file);
     t += "fix rockshed_2d all enforce2d\n"; // after every rigid fix (manual: fix enforce2d)
     t += probes_text(in);
@@ -236,7 +239,8 @@ std::string readme_text(const ScriptInputs& in, const ExportInfo& info) {
                      in.sand_types_last, info.block_atoms);
     t += fmt::format("- cushion mass {} kg, block mass {} kg, launch velocity {} m/s downward\n",
                      info.cushion_mass, in.block_mass, in.params->velocity);
-    t += fmt::format("- time step {} s; {} steps of the cushion settling with the block held, "
+    t += fmt::format("- time step {} s; {} steps of the cushion settling (with a viscous drag, "
+                     "the block held), "
                      "then {} steps ({} s) after the launch; the outputs start at the launch "
                      "(step 0)\n\n",
                      in.world->time_step, in.settle_steps, in.steps, in.end_time);

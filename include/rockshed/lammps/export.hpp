@@ -36,6 +36,12 @@ struct ExportSettings {
     /// for some milliseconds, which the arrival read-out would take for the wave
     /// (docs/dem.md "LAMMPS engine"). Not part of the run's time.
     double settle_time = 0.02;
+    /// Viscous drag on the clumps' discs while they settle [kg/s per disc], >= 0 (LAMMPS
+    /// `fix viscous`, removed at the launch). Without it the cushion, its springs reset,
+    /// breathes with a period of about 40 ms and ±3 kN/m on the base for over 100 ms; at
+    /// 1000 kg/s (m/γ ≈ 2 ms for the 1.8 kg mean disc: overdamped) the base force is
+    /// steady to ±10 N/m after 20 ms (docs/dem.md "LAMMPS engine").
+    double settle_damping = 1000.0;
     /// Thermo (progress) lines every this many output intervals [-], >= 1.
     int thermo_intervals = 10;
 };
