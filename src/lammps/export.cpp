@@ -186,17 +186,19 @@ std::string bodies_text(const std::vector<RigidBody>& bodies) {
 
 } // namespace
 
-double export_end_time(const dem::SceneParams& p, const ExportSettings& es) {
+double export_end_time(const dem::SceneParams& p, const ExportSettings& es,
+                       double end_penetration) {
     if (es.end_time > 0.0)
         return es.end_time;
-    return p.duration > 0.0 ? p.duration : p.max_duration;
+    const double cap = p.duration > 0.0 ? p.duration : p.max_duration;
+    if (p.mode != dem::LoadingMode::ConstantVelocity)
+        return cap;
+    return std::min(cap, (p.gap + end_penetration) / p.velocity + 2.0 * p.output_interval);
 }
 
 ExportedRun export_run(const dem::SceneParams& p, const core::BlockProfile& envelope,
                        const dem::Packing& packing, const dem::WorldSettings& ws,
                        const ExportSettings& es) {
-    if (p.mode != dem::LoadingMode::FreeFall)
-        throw ParameterError("mode", "the LAMMPS engine runs free-fall scenes only");
     if (es.mass_classes < 1 || es.mass_classes > 200)
         throw ParameterError("mass_classes", "must be in [1, 200]");
     if (!(es.settle_time >= 0.0) || !std::isfinite(es.settle_time))
@@ -219,7 +221,7 @@ ExportedRun export_run(const dem::SceneParams& p, const core::BlockProfile& enve
     in.base_first = s.base_first, in.base_last = s.base_last;
     in.wall_first = s.wall_first, in.wall_last = s.wall_last;
     in.sand_types_last = s.info.atom_types;
-    in.end_time = export_end_time(p, es);
+    in.end_time = export_end_time(p, es, setup.end_penetration);
     in.thermo_intervals = es.thermo_intervals;
     in.floor = guard_box(packing, setup.block).floor();
     ExportedRun out;

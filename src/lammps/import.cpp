@@ -231,8 +231,10 @@ class StepSampler {
 };
 
 // dem::PhysicsGuard's box and energy limits on the block's states and the free bodies'
-// energy (the overlap limit needs the contacts, which LAMMPS does not write).
-void guard_steps(const std::vector<StepRow>& rows, const GuardBox& box, const std::string& name) {
+// energy, the latter off when the block's prescribed velocity feeds energy in (the
+// overlap limit needs the contacts, which LAMMPS does not write).
+void guard_steps(const std::vector<StepRow>& rows, const GuardBox& box, bool energy_source,
+                 const std::string& name) {
     const double growth = dem::GuardLimits{}.max_energy_growth;
     const double e0 = rows.front().energy;
     for (std::size_t k = 0; k < rows.size(); ++k) {
@@ -243,7 +245,7 @@ void guard_steps(const std::vector<StepRow>& rows, const GuardBox& box, const st
                 "{}: step {}: the block left the box (centre at x = {:.4g} m, y = {:.4g} m): "
                 "not a physical result (docs/dem.md \"Physics guards\")",
                 name, k, r.x, r.y));
-        if (e0 > 0.0 && !(r.energy <= growth * e0))
+        if (!energy_source && e0 > 0.0 && !(r.energy <= growth * e0))
             throw ComputationError(fmt::format(
                 "{}: step {}: the energy of the free bodies grew from {:.4g} to {:.4g} J/m "
                 "without a source (limit {} x): not a physical result",
@@ -285,7 +287,8 @@ dem::DemRunResult import_run(const RunOutputs& out, const dem::SceneParams& p,
     const long long n = manifest_steps(out);
     const std::vector<StepRow> rows = read_steps(out, n);
     const std::vector<std::vector<double>> bins = read_bins(out, n, setup.base_bins);
-    guard_steps(rows, guard_box(packing, setup.block), out.folder + "/" + steps_output);
+    guard_steps(rows, guard_box(packing, setup.block), p.mode == dem::LoadingMode::ConstantVelocity,
+                out.folder + "/" + steps_output);
     const double M = setup.info.block.mass;
     StepSampler sampler(setup, setup.info.steps_per_sample, ws.time_step,
                         contact_force_tolerance * M * std::hypot(ws.gravity_x, ws.gravity_y));

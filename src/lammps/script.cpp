@@ -17,10 +17,15 @@ namespace rockshed::lammps {
 
 namespace {
 
+bool kinematic_block(const ScriptInputs& in) {
+    return in.params->mode == dem::LoadingMode::ConstantVelocity;
+}
+
 // The mass a type enters m_eff with [kg]: boundary infinite (never integrated, as the
-// embedded DEM's fixed bodies), the block its mass, a clump class its representative.
+// embedded DEM's fixed bodies), the block its mass (infinite when its velocity is
+// prescribed, as a kinematic body), a clump class its representative.
 double type_mass(const ScriptInputs& in, int type) {
-    if (type == 1)
+    if (type == 1 || (type == 2 && kinematic_block(in)))
         return std::numeric_limits<double>::infinity();
     if (type == 2)
         return in.block_mass;
@@ -178,7 +183,10 @@ std::string script_text(const ScriptInputs& in) {
     t += "thermo_style custom step time\n";
     t += fmt::format("run {}\nunfix rockshed_settle\nreset_timestep 0\nunfix rockshed_2d\n",
                      in.settle_steps);
-    t += fmt::format("fix rockshed_block block rigid/small molecule infile {}\n", block_file);
+    if (kinematic_block(in)) // the prescribed velocity (manual: fix move, linear)
+        t += fmt::format("fix rockshed_block block move linear 0 {} 0\n", -p.velocity);
+    else
+        t += fmt::format("fix rockshed_block block rigid/small molecule infile {}\n", block_file);
     t += "fix rockshed_2d all enforce2d\n"; // after every rigid fix (manual: fix enforce2d)
     t += probes_text(in);
     // Progress: the time after the launch (the step count restarts there; `time` does not).

@@ -153,11 +153,28 @@ TEST_SUITE("lammps") {
         CHECK(std::stoul(mol.back()[1]) == run.info.clumps + 1); // the block
     }
 
-    TEST_CASE("export: constant-velocity scenes and impossible settings are refused") {
-        dem::SceneParams p = test::small_scene(dem::LoadingMode::ConstantVelocity, 2.0);
-        CHECK_THROWS_WITH_AS(lammps::export_run(p, test::small_envelope(), test::small_cushion(),
-                                                dem::WorldSettings{}),
-                             doctest::Contains("free-fall scenes only"), ParameterError);
+    TEST_CASE("export: at constant velocity the block is moved by fix move and immovable in m_eff") {
+        const dem::SceneParams p = test::small_scene(dem::LoadingMode::ConstantVelocity, 2.0);
+        const lammps::ExportedRun run = lammps::export_run(p, test::small_envelope(),
+                                                           test::small_cushion(), dem::WorldSettings{});
+        const std::string& in = run_file(run, "in.rockshed");
+        CHECK(in.find("fix rockshed_block block move linear 0 -2 0\n") != std::string::npos);
+        CHECK(in.find("rockshed_block block rigid/small") == std::string::npos);
+        // Boundary against block: both immovable, m_eff = 0, no dashpot; block against
+        // a clump class: m_eff = the class's mass, as against the boundary.
+        const auto pairs = lines_starting(in, "pair_coeff");
+        std::map<std::string, std::string> eta12, eta13;
+        for (const auto& w : pairs) {
+            if (w[1] == "1" && w[2] == "2")
+                CHECK(number(w[5]) == 0.0);
+            if (w[2] == "3" && (w[1] == "1" || w[1] == "2"))
+                eta13[w[1]] = w[5];
+        }
+        REQUIRE(eta13.size() == 2);
+        CHECK(eta13["1"] == eta13["2"]);
+    }
+
+    TEST_CASE("export: impossible settings are refused") {
         lammps::ExportSettings es;
         es.mass_classes = 0;
         CHECK_THROWS_WITH_AS(lammps::export_run(test::lammps_scene(), test::small_envelope(),
@@ -173,5 +190,8 @@ TEST_SUITE("lammps") {
         lammps::ExportSettings es;
         es.end_time = 0.01;
         CHECK(lammps::export_end_time(p, es) == 0.01);
+        // At 2 m/s the block crosses the 1 mm gap and S = 0.05 m in 25.5 ms, + 1 ms.
+        dem::SceneParams cv = test::small_scene(dem::LoadingMode::ConstantVelocity, 2.0);
+        CHECK(lammps::export_end_time(cv, {}, 0.05) == doctest::Approx(0.0265));
     }
 }

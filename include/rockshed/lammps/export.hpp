@@ -84,14 +84,19 @@ inline constexpr const char* bins_output = "bins.txt";
 inline constexpr const char* done_output = "done.txt";
 inline constexpr const char* log_output = "log.lammps";
 
-/// The run folder of a free-fall scene (the constant-velocity mode is refused with
-/// ParameterError key "mode"). Throws ParameterError for a bad scene (as run_scene)
+/// The run folder of a scene, in free fall (the block a rigid body launched at v0) or at
+/// constant velocity (the block's discs moved at v0 by `fix move`, immovable in m_eff as
+/// the embedded DEM's kinematic body). Throws ParameterError for a bad scene (as run_scene)
 /// and for settings it cannot write (key named).
 ExportedRun export_run(const dem::SceneParams& params, const core::BlockProfile& envelope,
                        const dem::Packing& packing, const dem::WorldSettings& world,
                        const ExportSettings& settings = {});
 
-/// The run time after the launch the export uses [s] (ExportSettings::end_time rule).
-double export_end_time(const dem::SceneParams& params, const ExportSettings& settings);
+/// The run time after the launch the export uses [s]: ExportSettings::end_time if set,
+/// else the scene's duration, else its max_duration; at constant velocity at most until
+/// the block has crossed the gap and `end_penetration` [m] and two output intervals more
+/// (the embedded run stops there; a block driven on would cross the base).
+double export_end_time(const dem::SceneParams& params, const ExportSettings& settings,
+                       double end_penetration = 0.0);
 
 } // namespace rockshed::lammps
