@@ -2,6 +2,7 @@
 // on the same scene (seed paper Sect. 5.2, Fig. 14) with each definition of Vσ over
 // packing seeds, and the recommended Vσ of CASE predicting the DEM of other scenes.
 #include "commands.hpp"
+#include "dem_lammps_command.hpp"
 
 #include "rockshed/core/units.hpp"
 #include "rockshed/io/dem_run.hpp"
@@ -32,6 +33,7 @@ struct CheckOptions {
     std::size_t seeds = 0;            ///< packing seeds; 0 = the case's ([dem.calibration] seeds)
     unsigned jobs = 0;                ///< threads; 0 = all cores
     std::vector<std::string> against; ///< cases predicted by the recommended Vσ
+    std::string engine = embedded_engine; ///< the DEM engine: embedded | lammps
 };
 
 void print_case_notes(const io::DemRunCase& c, bool quiet) {
@@ -67,8 +69,10 @@ void run_check(const CheckOptions& opt) {
     // The packings of every scene come through the first case's cache.
     const studies::PackingSource packings =
         io::packing_source(c, opt.cache_dir, opt.no_cache, pack);
-    const studies::CheckResult r =
-        studies::run_check(io::scene_case(c), packings, opt.jobs, progress);
+    studies::SceneCase scene = io::scene_case(c);
+    if (opt.engine == lammps_engine)
+        scene.engine = lammps_scene_engine();
+    const studies::CheckResult r = studies::run_check(scene, packings, opt.jobs, progress);
     std::vector<io::NamedPrediction> predicted;
     if (!others.empty()) {
         std::vector<studies::SceneCase> scenes;
@@ -115,6 +119,9 @@ void setup_check(CLI::App& app) {
     sub->add_option("--against", opt->against,
                     "cross-validation: predict these cases' DEM with the recommended Vsigma")
         ->check(CLI::ExistingFile);
+    sub->add_option("--engine", opt->engine,
+                    "the DEM engine of the case's runs: embedded (default) | lammps")
+        ->check(CLI::IsMember({embedded_engine, lammps_engine}));
     sub->callback([opt] { run_check(*opt); });
 }
 

@@ -102,6 +102,13 @@ void run_dem_import(const DemImportOptions& opt) {
 
 } // namespace
 
+std::function<dem::DemRunResult(const studies::SceneCase&, const dem::Packing&)> lammps_scene_engine() {
+    return [](const studies::SceneCase& c, const dem::Packing& packing) {
+        const lammps::ExportedRun run = lammps::export_run(c.scene, c.envelope, packing, c.world);
+        return lammps::import_run(lammps::run_lammps(run), c.scene, c.envelope, packing, c.world);
+    };
+}
+
 dem::DemRunResult run_scene_on_engine(const std::string& engine, int jobs,
                                       const io::DemRunCase& c, const dem::Packing& packing,
                                       const dem::RunCallbacks& cb, bool quiet) {

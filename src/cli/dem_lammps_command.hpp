@@ -2,6 +2,9 @@
 // The engines of `rockshed dem impact`: the embedded DEM or LAMMPS (dem_lammps_command.cpp).
 #include "rockshed/dem/scene.hpp"
 #include "rockshed/io/dem_run.hpp"
+#include "rockshed/studies/scene_case.hpp"
+
+#include <functional>
 
 #include <string>
 
@@ -15,5 +18,9 @@ inline constexpr const char* lammps_engine = "lammps";
 dem::DemRunResult run_scene_on_engine(const std::string& engine, int jobs,
                                       const io::DemRunCase& c, const dem::Packing& packing,
                                       const dem::RunCallbacks& callbacks, bool quiet);
+
+/// The LAMMPS engine of the workflows' scenes (studies::SceneCase::engine): export, one
+/// rank, import; no progress.
+std::function<dem::DemRunResult(const studies::SceneCase&, const dem::Packing&)> lammps_scene_engine();
 
 } // namespace rockshed::cli

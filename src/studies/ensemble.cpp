@@ -63,7 +63,8 @@ std::vector<dem::DemRunResult> run_scenes(const std::vector<SceneCase>& scenes,
     core::parallel_for(scenes.size(), jobs, [&](std::size_t i) {
         report(i, "run");
         const SceneCase& c = scenes[i];
-        results[i] = dem::run_scene(c.scene, c.envelope, packed[slot[i]], c.world);
+        results[i] = c.engine ? c.engine(c, packed[slot[i]])
+                              : dem::run_scene(c.scene, c.envelope, packed[slot[i]], c.world);
         report(i, "done");
     });
     return results;

@@ -32,3 +32,9 @@ add_test(NAME "cli: dem impact --engine lammps -j 2 reports like the embedded en
 set_tests_properties("cli: dem impact --engine lammps -j 2 reports like the embedded engine" PROPERTIES
   PASS_REGULAR_EXPRESSION "peak impact force F_f \\(1 ms moving average\\).*engine: LAMMPS"
   SKIP_RETURN_CODE 77 RESOURCE_LOCK dem_runs_cache)
+
+add_test(NAME "cli: check --engine lammps runs the calibration's scenes with LAMMPS"
+         COMMAND sh -c "command -v lmp >/dev/null || exit 77; $<TARGET_FILE:rockshed> check ${DEMC}/dem_small.toml --engine lammps -j 2 -q --cache-dir ${DEM_CACHE} -f markdown")
+set_tests_properties("cli: check --engine lammps runs the calibration's scenes with LAMMPS" PROPERTIES
+  PASS_REGULAR_EXPRESSION "recommended Vsigma for the model \\| [0-9.]+ \\| m/s.*DEM: peak impact force \\(1 ms moving average\\) \\(mean over seeds\\) \\| [0-9.]+ \\| kN/m"
+  SKIP_RETURN_CODE 77 RESOURCE_LOCK dem_runs_cache)

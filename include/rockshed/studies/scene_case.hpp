@@ -47,6 +47,10 @@ struct SceneCase {
     dem::PackingParams packing; ///< the cushion the scene runs on (seed included)
     dem::WorldSettings world;   ///< production run: Δt, material, gravity
     CalibrationSettings calibration;
+    /// The engine that runs this scene on a packing in the workflows' ensembles
+    /// (run_scenes); empty = the embedded DEM (dem::run_scene). The CLI's `--engine
+    /// lammps` sets one that exports, runs and imports the scene with LAMMPS.
+    std::function<dem::DemRunResult(const SceneCase&, const dem::Packing&)> engine;
 };
 
 /// Gives the packing of these parameters. A workflow calls it once per packing it needs
