@@ -114,6 +114,9 @@ dem::DemRunResult run_scene_on_engine(const std::string& engine, int jobs,
                                       const dem::RunCallbacks& cb, bool quiet) {
     if (engine != lammps_engine)
         return dem::run_scene(c.scene, c.envelope, packing, c.dem.world, cb);
+    if (cb.snapshot && c.scene.snapshot_interval > 0.0)
+        throw std::invalid_argument("VTK snapshots (--snapshot-ms, [dem.scene] "
+                                    "snapshot_interval) need --engine embedded");
     const auto wall0 = std::chrono::steady_clock::now();
     const lammps::ExportedRun run = lammps::export_run(c.scene, c.envelope, packing, c.dem.world);
     lammps::RunOptions ro;

@@ -38,3 +38,8 @@ add_test(NAME "cli: check --engine lammps runs the calibration's scenes with LAM
 set_tests_properties("cli: check --engine lammps runs the calibration's scenes with LAMMPS" PROPERTIES
   PASS_REGULAR_EXPRESSION "recommended Vsigma for the model \\| [0-9.]+ \\| m/s.*DEM: peak impact force \\(1 ms moving average\\) \\(mean over seeds\\) \\| [0-9.]+ \\| kN/m"
   SKIP_RETURN_CODE 77 RESOURCE_LOCK dem_runs_cache)
+
+add_test(NAME "cli: dem impact --engine lammps refuses VTK snapshots"
+         COMMAND rockshed dem impact ${DEMC}/dem_small.toml --engine lammps -q --cache-dir ${DEM_CACHE} --out ${LMP_OUT}/snap --snapshot-ms 5)
+set_tests_properties("cli: dem impact --engine lammps refuses VTK snapshots" PROPERTIES
+  PASS_REGULAR_EXPRESSION "VTK snapshots .* need --engine embedded" RESOURCE_LOCK dem_runs_cache)
