@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -100,18 +101,25 @@ int run_process(const std::vector<std::string>& argv, const std::string& dir,
     ::close(fds[1]);
     FILE* in = ::fdopen(fds[0], "r");
     std::string current;
-    for (int c; (c = std::fgetc(in)) != EOF;) {
-        output.push_back(static_cast<char>(c));
-        if (c != '\n') {
-            current.push_back(static_cast<char>(c));
-            continue;
+    int status = 0;
+    try {
+        for (int c; (c = std::fgetc(in)) != EOF;) {
+            output.push_back(static_cast<char>(c));
+            if (c != '\n') {
+                current.push_back(static_cast<char>(c));
+                continue;
+            }
+            if (line)
+                line(current);
+            current.clear();
         }
-        if (line)
-            line(current);
-        current.clear();
+    } catch (...) { // the caller's callback threw: stop our LAMMPS before the folder goes
+        ::kill(pid, SIGTERM);
+        std::fclose(in);
+        ::waitpid(pid, &status, 0);
+        throw;
     }
     std::fclose(in);
-    int status = 0;
     ::waitpid(pid, &status, 0);
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 
 #include <unistd.h>
@@ -111,6 +112,19 @@ TEST_SUITE("lammps") {
         CHECK_THROWS_WITH_AS(lammps::run_lammps(run, opt),
                              doctest::Contains("ERROR: Unknown command: not_a_command 1"),
                              ComputationError);
+        CHECK(parent.left() == 0);
+    }
+
+    TEST_CASE("run_lammps: a progress callback that throws stops LAMMPS and leaves nothing") {
+        if (!have_lammps()) {
+            MESSAGE("skipped: no LAMMPS (install the Debian package lammps)");
+            return;
+        }
+        const Parent parent("throw");
+        lammps::RunOptions opt;
+        opt.temporary_parent = parent.path.string();
+        opt.progress = [](const lammps::ThermoLine&) { throw std::runtime_error("stop here"); };
+        CHECK_THROWS_WITH_AS(lammps::run_lammps(short_run(), opt), "stop here", std::runtime_error);
         CHECK(parent.left() == 0);
     }
 
