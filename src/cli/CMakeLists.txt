@@ -7,13 +7,14 @@ add_executable(rockshed
   wave_speed_command.cpp
   compare_command.cpp
   dem_runs_command.cpp
+  dem_lammps_command.cpp
   check_command.cpp
   batch_command.cpp
   report_command.cpp
   bench_command.cpp
 )
 target_include_directories(rockshed PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rockshed PRIVATE rockshed::report rockshed::plot CLI11::CLI11 fmt::fmt rockshed::warnings)
+target_link_libraries(rockshed PRIVATE rockshed::report rockshed::lammps rockshed::plot CLI11::CLI11 fmt::fmt rockshed::warnings)
 target_compile_definitions(rockshed PRIVATE ROCKSHED_VERSION="${PROJECT_VERSION}")
 # CLI11 is header-only in Debian (libcli11-dev) and costs seconds per file that includes
 # it: compiled once as a precompiled header for every file of the CLI.

@@ -1,0 +1,26 @@
+#pragma once
+// The engines of `rockshed dem impact`: the embedded DEM or LAMMPS (dem_lammps_command.cpp).
+#include "rockshed/dem/scene.hpp"
+#include "rockshed/input/dem_run.hpp"
+#include "rockshed/studies/scene_case.hpp"
+
+#include <functional>
+
+#include <string>
+
+namespace rockshed::cli {
+
+/// The --engine keywords of `dem impact` and `dem export`.
+inline constexpr const char* embedded_engine = "embedded";
+inline constexpr const char* lammps_engine = "lammps";
+
+/// Runs the case's scene on the packing with the engine (`jobs`: LAMMPS's MPI ranks).
+dem::DemRunResult run_scene_on_engine(const std::string& engine, int jobs,
+                                      const input::DemRunCase& c, const dem::Packing& packing,
+                                      const dem::RunCallbacks& callbacks, bool quiet);
+
+/// The LAMMPS engine of the workflows' scenes (studies::SceneCase::engine): export, one
+/// rank, import; no progress.
+std::function<dem::DemRunResult(const studies::SceneCase&, const dem::Packing&)> lammps_scene_engine();
+
+} // namespace rockshed::cli
