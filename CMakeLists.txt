@@ -41,6 +41,7 @@ endif()
 
 add_subdirectory(src/core)
 add_subdirectory(src/dem)
+add_subdirectory(src/lammps)
 add_subdirectory(src/studies)
 add_subdirectory(src/io)
 add_subdirectory(src/plot)

@@ -16,6 +16,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(dem)
+add_subdirectory(lammps)
 add_subdirectory(studies)
 add_subdirectory(io)
 add_subdirectory(plot)
@@ -25,5 +26,5 @@ add_subdirectory(cli)
 # under broken names and never run. Every suite's case names are checked here.
 add_test(NAME "test case names have no semicolon"
          COMMAND sh -c "for b in \"$@\"; do \"$b\" --list-test-cases --no-intro=true --no-version=true | grep -n ';' && exit 1; done; exit 0"
-                 sh $<TARGET_FILE:test_core> $<TARGET_FILE:test_dem> $<TARGET_FILE:test_studies>
+                 sh $<TARGET_FILE:test_core> $<TARGET_FILE:test_dem> $<TARGET_FILE:test_lammps> $<TARGET_FILE:test_studies>
                     $<TARGET_FILE:test_io> $<TARGET_FILE:test_plot>)

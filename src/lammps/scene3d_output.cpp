@@ -1,0 +1,258 @@
+// The 3D run's output files (README.txt of the run folder, docs/lammps-3d.md "Output
+// files") parsed into samples, and the read-outs of the seed paper Sects. 2.3–2.4.
+#include "rockshed/core/error.hpp"
+#include "rockshed/core/units.hpp"
+#include "rockshed/lammps/scene3d.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <string_view>
+
+namespace rockshed::lammps {
+
+namespace {
+
+/// The text's lines with their 1-based numbers; '#' comment lines and blank lines left out.
+struct Line {
+    std::size_t number = 0;
+    std::vector<std::string_view> fields;
+};
+
+std::vector<Line> data_lines(const OutputText& file) {
+    std::vector<Line> out;
+    std::string_view text = file.text;
+    std::size_t number = 0;
+    while (!text.empty()) {
+        const std::size_t end = text.find('\n');
+        std::string_view line = text.substr(0, end);
+        text = end == std::string_view::npos ? std::string_view{} : text.substr(end + 1);
+        ++number;
+        Line l{number, {}};
+        std::size_t i = 0;
+        while (i < line.size()) {
+            while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+            std::size_t j = i;
+            while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != '\r') ++j;
+            if (j > i) l.fields.push_back(line.substr(i, j - i));
+            i = j;
+        }
+        if (!l.fields.empty() && l.fields[0].front() != '#') out.push_back(std::move(l));
+    }
+    return out;
+}
+
+[[noreturn]] void fail(const OutputText& file, std::size_t line, const std::string& what) {
+    throw ComputationError(fmt::format("{}:{}: {}", file.name, line, what));
+}
+
+double number(const OutputText& file, const Line& l, std::size_t field, const char* what) {
+    if (field >= l.fields.size())
+        fail(file, l.number, fmt::format("{} fields, expected {} ({} missing): the run may have been cut off",
+                                         l.fields.size(), field + 1, what));
+    const std::string_view f = l.fields[field];
+    double x = 0.0;
+    const auto r = std::from_chars(f.data(), f.data() + f.size(), x);
+    if (r.ec != std::errc{} || r.ptr != f.data() + f.size())
+        fail(file, l.number, fmt::format("{} '{}' is not a number", what, f));
+    if (!std::isfinite(x))
+        fail(file, l.number, fmt::format("{} is {}: the run became unstable (no result)", what, f));
+    return x;
+}
+
+void require_fields(const OutputText& file, const Line& l, std::size_t n) {
+    if (l.fields.size() != n)
+        fail(file, l.number, fmt::format("{} fields, expected {}", l.fields.size(), n));
+}
+
+long long step_of(const OutputText& file, const Line& l) {
+    const double s = number(file, l, 0, "step");
+    if (s < 0.0 || s != std::floor(s)) fail(file, l.number, fmt::format("step {} is not a step number", s));
+    return static_cast<long long>(s);
+}
+
+/// rings.txt: blocks of "step rows" then `rows` lines "ring F_N count".
+std::map<long long, std::vector<Line>> ring_blocks(const OutputText& file, int rings) {
+    std::map<long long, std::vector<Line>> out;
+    const std::vector<Line> lines = data_lines(file);
+    for (std::size_t i = 0; i < lines.size();) {
+        require_fields(file, lines[i], 2);
+        const long long step = step_of(file, lines[i]);
+        if (number(file, lines[i], 1, "rows") != rings)
+            fail(file, lines[i].number, fmt::format("{} rows, the definition has {} rings",
+                                                    lines[i].fields[1], rings));
+        if (i + static_cast<std::size_t>(rings) >= lines.size())
+            fail(file, lines[i].number, fmt::format("the block of step {} ends before its {} rows: the run "
+                                                    "was cut off", step, rings));
+        std::vector<Line> rows(lines.begin() + static_cast<long>(i) + 1,
+                               lines.begin() + static_cast<long>(i) + 1 + rings);
+        for (int r = 0; r < rings; ++r) {
+            require_fields(file, rows[r], 3);
+            if (number(file, rows[r], 0, "ring") != r + 1)
+                fail(file, rows[r].number, fmt::format("ring {} where ring {} was expected", rows[r].fields[0], r + 1));
+        }
+        out[step] = std::move(rows);
+        i += 1 + static_cast<std::size_t>(rings);
+    }
+    return out;
+}
+
+SettleReport parse_settle(const OutputText& file) {
+    const std::vector<Line> lines = data_lines(file);
+    if (lines.empty() || lines[0].fields[0] != "rockshed-lammps3d-settle")
+        fail(file, lines.empty() ? 1 : lines[0].number, "not a rockshed 3D settle report");
+    if (lines.back().fields[0] != "end") fail(file, lines.back().number, "no 'end' line: the pour was cut off");
+    SettleReport s;
+    std::map<std::string_view, double*> keys{
+        {"sand_mass_kg", &s.sand_mass},          {"base_force_N", &s.base_force},
+        {"wall_force_N", &s.wall_force},          {"max_speed_m_s", &s.max_speed},
+        {"surface_height_m", &s.surface_height}, {"window_dry_density_kg_m3", &s.window_dry_density},
+        {"window_void_ratio", &s.window_void_ratio}};
+    double spheres = -1.0;
+    for (std::size_t i = 1; i + 1 < lines.size(); ++i) {
+        require_fields(file, lines[i], 2);
+        const std::string_view key = lines[i].fields[0];
+        if (key == "sand_spheres") spheres = number(file, lines[i], 1, "sand_spheres");
+        else if (auto k = keys.find(key); k != keys.end()) {
+            *k->second = number(file, lines[i], 1, k->first.data());
+            keys.erase(k);
+        } else fail(file, lines[i].number, fmt::format("unknown key '{}'", key));
+    }
+    if (spheres < 0.0 || !keys.empty())
+        fail(file, lines.back().number, fmt::format("missing key {}", spheres < 0.0 ? "sand_spheres"
+                                                                                    : keys.begin()->first));
+    s.sand_spheres = static_cast<std::size_t>(spheres);
+    return s;
+}
+
+std::vector<StepForce> parse_steps(const OutputText& file, std::size_t expected) {
+    std::vector<StepForce> out;
+    for (const Line& l : data_lines(file)) {
+        require_fields(file, l, 5);
+        StepForce s{number(file, l, 1, "time_s"), number(file, l, 2, "F_block_N"), number(file, l, 3, "F_base_N"),
+                    number(file, l, 4, "z_low_m")};
+        out.push_back(s);
+    }
+    if (out.size() < expected)
+        fail(file, data_lines(file).empty() ? 1 : data_lines(file).back().number,
+             fmt::format("{} steps, the run has {}: it was cut off", out.size(), expected));
+    return out;
+}
+
+void check_complete(const OutputText& file, long long steps) {
+    const std::vector<Line> lines = data_lines(file);
+    if (lines.size() != 1 || lines[0].fields.size() != 2 || lines[0].fields[0] != "rockshed-lammps3d-complete" ||
+        number(file, lines[0], 1, "steps") != static_cast<double>(steps))
+        fail(file, lines.empty() ? 1 : lines[0].number,
+             fmt::format("expected 'rockshed-lammps3d-complete {}': the impact run did not finish", steps));
+}
+
+} // namespace
+
+Scene3dRun parse_run_output(const RunOutputTexts& t, const Scene3dDefinition& def) {
+    const Scene3dDerived dv = derive(def);
+    check_complete(t.complete, dv.impact_steps);
+    Scene3dRun run;
+    run.settle = parse_settle(t.settle);
+    run.steps = parse_steps(t.steps, static_cast<std::size_t>(dv.impact_steps) + 1);
+    const std::map<long long, std::vector<Line>> rings = ring_blocks(t.rings, def.rings);
+    for (const Line& l : data_lines(t.samples)) {
+        require_fields(t.samples, l, 7);
+        const long long step = step_of(t.samples, l);
+        if (step == 0) continue; // fix print's line at the start: no interval yet
+        const long long want = static_cast<long long>(run.samples.size() + 1) * dv.steps_per_sample;
+        if (step != want) fail(t.samples, l.number, fmt::format("step {} where step {} was expected", step, want));
+        Scene3dSample s;
+        s.time = number(t.samples, l, 1, "time_s");
+        s.block_force = number(t.samples, l, 2, "F_block_N");
+        s.base_force = number(t.samples, l, 3, "F_base_N");
+        s.wall_force = number(t.samples, l, 4, "F_walls_N");
+        s.block_bottom = number(t.samples, l, 5, "z_low_m");
+        s.block_velocity = number(t.samples, l, 6, "v_down_m_s");
+        const auto block = rings.find(step);
+        if (block == rings.end())
+            fail(t.rings, 1, fmt::format("no rings for step {} (samples.txt line {})", step, l.number));
+        for (const Line& r : block->second) s.ring_force.push_back(number(t.rings, r, 1, "F_N"));
+        if (run.ring_spheres.empty())
+            for (const Line& r : block->second)
+                run.ring_spheres.push_back(static_cast<std::size_t>(number(t.rings, r, 2, "count")));
+        run.samples.push_back(std::move(s));
+    }
+    if (run.samples.size() != dv.samples)
+        fail(t.samples, data_lines(t.samples).empty() ? 1 : data_lines(t.samples).back().number,
+             fmt::format("{} samples, the run has {}: it was cut off", run.samples.size(), dv.samples));
+    return run;
+}
+
+// --- read-outs -----------------------------------------------------------------------
+
+namespace {
+
+/// The paper's moving average (Sect. 2.3): the mean of the 2h + 1 interval means around
+/// each sample, truncated at the ends (as dem::centred_moving_average).
+std::vector<double> moving_average(const std::vector<double>& x, int h) {
+    std::vector<double> out(x.size(), 0.0);
+    const long n = static_cast<long>(x.size());
+    for (long i = 0; i < n; ++i) {
+        const long lo = std::max(0L, i - h), hi = std::min(n - 1, i + h);
+        double sum = 0.0;
+        for (long j = lo; j <= hi; ++j) sum += x[static_cast<std::size_t>(j)];
+        out[static_cast<std::size_t>(i)] = sum / static_cast<double>(hi - lo + 1);
+    }
+    return out;
+}
+
+/// Largest value and the time of its sample.
+std::pair<double, double> peak(const std::vector<double>& v, const std::vector<Scene3dSample>& s) {
+    const auto it = std::max_element(v.begin(), v.end());
+    return {*it, s[static_cast<std::size_t>(it - v.begin())].time};
+}
+
+} // namespace
+
+Scene3dReadout read_run(const Scene3dRun& run, const Scene3dDefinition& def) {
+    if (run.samples.empty() || run.steps.empty()) throw ComputationError("a 3D run without samples or steps");
+    Scene3dReadout r;
+    // First contact: F_f above 1e-6 M g (before it, F_f = Σ f_z + M g is round-off).
+    const double touch = 1.0e-6 * def.block.mass * rockshed::units::standard_gravity;
+    const auto contact = std::find_if(run.steps.begin(), run.steps.end(),
+                                      [touch](const StepForce& s) { return s.block_force > touch; });
+    if (contact == run.steps.end()) throw ComputationError("the block never touched the cushion in the run");
+    r.contact_time = contact->time;
+    r.static_base_force = run.steps.front().base_force;
+    // Sect. 2.3: 0.5 ms samples averaged over 1 ms (h = 1 interval on either side).
+    const int h = static_cast<int>(std::lround(0.5e-3 / def.output_interval));
+    std::vector<double> ff, ft;
+    double lowest = contact->z_low;
+    for (const Scene3dSample& s : run.samples) {
+        ff.push_back(s.block_force);
+        ft.push_back(s.base_force);
+        lowest = std::min(lowest, s.block_bottom);
+    }
+    const auto [pf, tf] = peak(moving_average(ff, h), run.samples);
+    const auto [pt, tt] = peak(moving_average(ft, h), run.samples);
+    r.peak_block_force = pf;
+    r.time_to_peak_block = tf - r.contact_time;
+    r.peak_base_force = pt;
+    r.time_to_peak_base = tt - r.contact_time;
+    // Sect. 2.4: t_p from the first contact to F_t = static + 1 kN, linear between steps.
+    const double level = r.static_base_force + 1.0e3;
+    for (auto it = contact; it != run.steps.end(); ++it) {
+        if (it->base_force < level) continue;
+        const StepForce& b = *(it == run.steps.begin() ? it : it - 1);
+        const double u = it->base_force > b.base_force ? (level - b.base_force) / (it->base_force - b.base_force) : 1.0;
+        r.arrival_found = true;
+        r.arrival_time = b.time + std::clamp(u, 0.0, 1.0) * (it->time - b.time) - r.contact_time;
+        r.arrival_wave_speed = r.arrival_time > 0.0 ? def.thickness / r.arrival_time : 0.0;
+        break;
+    }
+    for (const StepForce& s : run.steps) lowest = std::min(lowest, s.z_low);
+    r.max_penetration = contact->z_low - lowest;
+    r.final_velocity = run.samples.back().block_velocity;
+    return r;
+}
+
+} // namespace rockshed::lammps
