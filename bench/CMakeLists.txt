@@ -27,3 +27,5 @@ rockshed_add_benchmark(validation_runs LIBS rockshed::io rockshed::plot)
 rockshed_add_benchmark(slab_study LIBS rockshed::io rockshed::plot CLI11::CLI11)
 # The transmitted-force model against that study: calibration and validation table.
 rockshed_add_benchmark(slab_model_fit LIBS rockshed::studies rockshed::io CLI11::CLI11)
+# The 3D LAMMPS scenes (docs/lammps-3d.md): run folders out, read-outs in.
+rockshed_add_benchmark(lammps3d_scene LIBS rockshed::lammps rockshed::io CLI11::CLI11)

@@ -232,8 +232,11 @@ std::string impact_script(const Scene3dDefinition& def) {
     s += block_atoms(def, b, t) + "neigh_modify    exclude group block block\n";
     s += fmt::format("group           mobile union sand block\ntimestep        {}\n"
                      "fix             grav mobile gravity {} vector 0 0 -1\n"
-                     "fix             move sand nve/sphere\nfix             body block rigid single\n",
-                     dv.time_step, standard_gravity);
+                     "fix             move sand nve/sphere\nfix             body block rigid single\n"
+                     "# fix rigid takes 6 degrees of freedom from each (finite-size) block sphere, the\n"
+                     "# thermo temperature counts 3: give back 3 each (only the printed temperature)\n"
+                     "compute_modify  thermo_temp extra/dof {}\n",
+                     dv.time_step, standard_gravity, -3.0 * static_cast<double>(b.spheres.size()));
     s += probes(def, dv, b);
     s += fmt::format("thermo_style    custom step time atoms ke v_Ff v_Ft v_zlow v_vdown\nthermo          {}\n"
                      "run             {}\n"

@@ -111,13 +111,13 @@ TEST_CASE("scene3d: the default definition is valid and resolves to the document
     const Scene3dDefinition d;
     CHECK_NOTHROW(d.validate());
     const lammps::Scene3dDerived dv = lammps::derive(d);
-    // k_n = π ρ d50 c² / 6 with d50 = (0.0625 + 0.125)/2, c = 100 m/s.
-    CHECK(dv.normal_stiffness == doctest::Approx(pi * 2650.0 * 0.09375 * 1.0e4 / 6.0).epsilon(1e-12));
+    // k_n = π ρ d50 c² / 6 with d50 = (0.0625 + 0.125)/2, c = 33 m/s.
+    CHECK(dv.normal_stiffness == doctest::Approx(pi * 2650.0 * 0.09375 * 33.0 * 33.0 / 6.0).epsilon(1e-12));
     CHECK(dv.shear_stiffness == doctest::Approx(0.25 * dv.normal_stiffness).epsilon(1e-12));
     // Δt <= 0.2 Δt_crit and an integer number of steps per 0.5 ms sample.
     CHECK(dv.time_step <= 0.2 * dv.critical_time_step);
     CHECK(dv.time_step * dv.steps_per_sample == doctest::Approx(5.0e-4).epsilon(1e-12));
-    CHECK(dv.time_step * (dv.steps_per_sample - 1) > 0.2 * dv.critical_time_step); // the largest such step
+    CHECK(5.0e-4 / (dv.steps_per_sample - 1) > 0.2 * dv.critical_time_step); // the largest such step
     // Δt_crit by hand: lightest class d = 0.0625 + 0.00625 m; ω² = max(2k/m, 7 k_s/m).
     const double m = 2650.0 * pi * std::pow(0.06875, 3) / 6.0;
     double mean = 0.0;
@@ -258,7 +258,7 @@ TEST_CASE("scene3d: the impact script carries the block, its mass and the probes
     CHECK(rings[12] == "7");
     CHECK(std::stoll(line_words(s, "run ", 1)[1]) == dv.impact_steps);
     CHECK(dv.impact_steps == static_cast<long long>(dv.samples) * dv.steps_per_sample);
-    CHECK(dv.samples == 80); // 40 ms / 0.5 ms
+    CHECK(dv.samples == 160); // 80 ms / 0.5 ms
     // The block's lowest point: its centroid less the height of the spheres' mean centre.
     CHECK(as_double(line_words(s, "variable        zlow")[3].substr(13)) == b.centroid_height);
 }
@@ -431,7 +431,7 @@ TEST_CASE("scene3d: a tiny cushion poured, settled and hit by LAMMPS") {
     d.d_max = 0.1;
     d.deposition_time = 0.8;
     d.settle_time = 0.5;
-    d.impact_duration = 0.02;
+    d.impact_duration = 0.03;
     d.block.profile = core::BlockProfile::flat(0.5);
     d.block.mass = 250.0;
     d.block.velocity = 20.0;

@@ -51,7 +51,9 @@ struct Scene3dDefinition {
     // --- the contact law (pair_style granular: hooke, linear_history, Coulomb) ---
     /// k_n [N/m]; 0 = stiffness_for_wave_speed(wave_speed, d_50, ρ_s) (docs "Stiffness").
     double normal_stiffness = 0.0;
-    double wave_speed = 100.0;       ///< the target of that choice [m/s] (2D cushion: ~100)
+    /// c of that chain estimate [m/s]: 33 m/s gives a measured arrival T/t_p of about
+    /// 100 m/s, the 2D cushion's Vσ (docs/lammps-3d.md "Stiffness": T/t_p ≈ 3.1 c).
+    double wave_speed = 33.0;
     double stiffness_ratio = 0.25;   ///< k_s / k_n [-] (Table 1: 5e6 / 2e7)
     double damping_ratio = 1.0;      ///< h [-] (Table 1: h_n = h_s = 1)
     double friction = 0.466;         ///< μ = tan 25° [-] (Table 1)
@@ -64,7 +66,7 @@ struct Scene3dDefinition {
     double time_step_safety = 0.2;
     double deposition_time = 1.5;    ///< pouring with μ_dep [s], >= the fall of the pour's top
     double settle_time = 0.5;        ///< settling with μ after the trim [s]
-    double impact_duration = 0.04;   ///< the impact run [s] from the block's release
+    double impact_duration = 0.08;   ///< the impact run [s] from the block's release
     Scene3dBlock block;
     // --- the probes ---
     double output_interval = 5.0e-4; ///< sampling [s] (seed paper Sect. 2.3: 0.5 ms)
