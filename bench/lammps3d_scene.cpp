@@ -3,7 +3,7 @@
 //
 //   lammps3d_scene export DIR [--shape flat|cap] [--ratio D/d_max] [--width W/D]
 //                  [--thickness T] [--mass M] [--velocity v0] [--duration s] [--rings n]
-//                  [--deposition s] [--settle s] [--seed n] [--wave-speed c] [--estimate]
+//                  [--deposition s] [--settle s] [--seed n] [--wave-speed c] [--walls] [--estimate]
 //   lammps3d_scene read DIR [same options]   (the definition the folder was made with)
 //
 // D = 1 m; d_min = d_max / 2. --estimate prints the sphere counts and writes nothing.
@@ -28,12 +28,13 @@ namespace {
 
 struct Options {
     std::string shape = "flat";
-    double ratio = 8.0, width = 3.0, thickness = 0.9, mass = 2000.0, velocity = 20.0;
+    double ratio = 12.0, width = 3.0, thickness = 0.9, mass = 2000.0, velocity = 20.0;
     double duration = 0.08, deposition = 1.5, settle = 0.5;
     double wave_speed = 0.0; ///< the chain estimate behind k_n [m/s]; 0 = the definition's default
     int rings = 10;
     unsigned seed = 1;
     bool estimate = false;
+    bool walls = false; ///< fixed-sphere side walls instead of periodic sides
 };
 
 lammps::Scene3dDefinition definition(const Options& o) {
@@ -52,6 +53,7 @@ lammps::Scene3dDefinition definition(const Options& o) {
     d.settle_time = o.settle;
     d.rings = o.rings;
     if (o.wave_speed > 0.0) d.wave_speed = o.wave_speed;
+    if (o.walls) d.sides = lammps::SideBoundary::FixedSpheres;
     d.seed = o.seed;
     return d;
 }
@@ -87,8 +89,8 @@ int read_folder(const std::filesystem::path& dir, const lammps::Scene3dDefinitio
     const auto [impact_s, impact_mb] = log_figures(dir / "impact.log");
     const double kN = units::N_per_kN;
     // | shape | D/d_max | W/D | spheres | e | F_f kN | t_Ff ms | F_t kN | F_t,stat kN | F_t,dyn kN | t_p ms | T/t_p | S_max m | v_end | pour s | impact s | MB |
-    fmt::print("| {} | {} | {} | {} | {:.3f} | {:.0f} | {:.1f} | {:.0f} | {:.0f} | {:.0f} | {:.2f} | {:.0f} | {:.3f} | {:.2f} | {:.0f} | {:.0f} | {:.0f} |\n",
-               o.shape, o.ratio, o.width, run.settle.sand_spheres, run.settle.window_void_ratio,
+    fmt::print("| {}{} | {} | {} | {} | {:.3f} | {:.0f} | {:.1f} | {:.0f} | {:.0f} | {:.0f} | {:.2f} | {:.0f} | {:.3f} | {:.2f} | {:.0f} | {:.0f} | {:.0f} |\n",
+               o.shape, o.walls ? " walls" : "", o.ratio, o.width, run.settle.sand_spheres, run.settle.window_void_ratio,
                r.peak_block_force / kN, units::to_ms(r.time_to_peak_block), r.peak_base_force / kN,
                r.static_base_force / kN, (r.peak_base_force - r.static_base_force) / kN,
                units::to_ms(r.arrival_time), r.arrival_wave_speed, r.max_penetration, r.final_velocity, pour_s,
@@ -117,6 +119,7 @@ int main(int argc, char** argv) {
     app.add_option("--wave-speed", o.wave_speed, "c of k_n = pi rho d50 c^2 / 6 [m/s]");
     app.add_option("--seed", o.seed);
     app.add_flag("--estimate", o.estimate, "print the counts, write nothing");
+    app.add_flag("--walls", o.walls, "fixed-sphere side walls (default: periodic)");
     CLI11_PARSE(app, argc, argv);
     try {
         const lammps::Scene3dDefinition d = definition(o);

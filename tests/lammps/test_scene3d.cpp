@@ -111,15 +111,15 @@ TEST_CASE("scene3d: the default definition is valid and resolves to the document
     const Scene3dDefinition d;
     CHECK_NOTHROW(d.validate());
     const lammps::Scene3dDerived dv = lammps::derive(d);
-    // k_n = π ρ d50 c² / 6 with d50 = (0.0625 + 0.125)/2, c = 33 m/s.
-    CHECK(dv.normal_stiffness == doctest::Approx(pi * 2650.0 * 0.09375 * 33.0 * 33.0 / 6.0).epsilon(1e-12));
+    // k_n = π ρ d50 c² / 6 with d50 = (1/24 + 1/12)/2 = 0.0625 m, c = 33 m/s.
+    CHECK(dv.normal_stiffness == doctest::Approx(pi * 2650.0 * 0.0625 * 33.0 * 33.0 / 6.0).epsilon(1e-12));
     CHECK(dv.shear_stiffness == doctest::Approx(0.25 * dv.normal_stiffness).epsilon(1e-12));
     // Δt <= 0.2 Δt_crit and an integer number of steps per 0.5 ms sample.
     CHECK(dv.time_step <= 0.2 * dv.critical_time_step);
     CHECK(dv.time_step * dv.steps_per_sample == doctest::Approx(5.0e-4).epsilon(1e-12));
     CHECK(5.0e-4 / (dv.steps_per_sample - 1) > 0.2 * dv.critical_time_step); // the largest such step
-    // Δt_crit by hand: lightest class d = 0.0625 + 0.00625 m; ω² = max(2k/m, 7 k_s/m).
-    const double m = 2650.0 * pi * std::pow(0.06875, 3) / 6.0;
+    // Δt_crit by hand: lightest class d = d_min + (d_max − d_min)/10; ω² = max(2k/m, 7 k_s/m).
+    const double m = 2650.0 * pi * std::pow(d.d_min + 0.1 * (d.d_max - d.d_min), 3) / 6.0;
     double mean = 0.0;
     for (double dd : dv.class_diameters) mean += 2650.0 * pi * dd * dd * dd / 6.0;
     mean /= 5.0;
@@ -140,10 +140,10 @@ TEST_CASE("scene3d: validate() names the field and its valid range") {
         const char* range;
     };
     const std::vector<Bad> cases = {
-        {[](auto& d) { d.cushion_width = 1.1; }, "cushion_width", "in [D + 4 d_max = 1.5, 100] m"},
-        {[](auto& d) { d.thickness = 0.3; }, "thickness", "in [3 d_max = 0.375, 100] m"},
+        {[](auto& d) { d.cushion_width = 1.2; }, "cushion_width", "in [D + 4 d_max = 1.333"},
+        {[](auto& d) { d.thickness = 0.2; }, "thickness", "in [3 d_max = 0.25, 100] m"},
         {[](auto& d) { d.d_min = -1.0; }, "d_min", "in (1e-4, 10] m"},
-        {[](auto& d) { d.d_max = 0.05; }, "d_max", "in [d_min = 0.0625, 10] m"},
+        {[](auto& d) { d.d_max = 0.03; }, "d_max", "in [d_min = 0.041666"},
         {[](auto& d) { d.size_classes = 0; }, "size_classes", "an integer in [1, 20]"},
         {[](auto& d) { d.grain_density = std::nan(""); }, "grain_density", "in [1, 1e5] kg/m^3"},
         {[](auto& d) { d.target_void_ratio = 0.1; }, "target_void_ratio", "in [0.2, 3]"},
@@ -203,7 +203,7 @@ TEST_CASE("scene3d: the pour script carries the definition's values") {
         const auto w = line_words(s, "set             type " + std::to_string(k) + " diameter");
         REQUIRE(w.size() == 5);
         CHECK(as_double(w[4]) == dv.class_diameters[k - 1]);
-        CHECK(dv.class_diameters[k - 1] == doctest::Approx(0.0625 + (k - 0.5) * 0.0625 / 3).epsilon(1e-14));
+        CHECK(dv.class_diameters[k - 1] == doctest::Approx(d.d_min + (k - 0.5) * (d.d_max - d.d_min) / 3).epsilon(1e-14));
     }
     // Equal class counts: 2/3 of class 1 moves on, then 1/2 of class 2.
     CHECK(as_double(line_words(s, "set             type 1 type/fraction")[5]) == doctest::Approx(2.0 / 3.0));

@@ -39,8 +39,8 @@ struct Scene3dDefinition {
     // --- the cushion ---
     double cushion_width = 3.0;  ///< W [m] of the square box (3 D, docs/lammps-3d.md "Box width")
     double thickness = 0.9;      ///< T [m], the cushion above the base (grain centres <= T)
-    double d_min = 0.0625;       ///< smallest grain diameter [m] (D/16)
-    double d_max = 0.125;        ///< largest grain diameter [m] (D/d_max = 8)
+    double d_min = 1.0 / 24.0;   ///< smallest grain diameter [m] (D/24)
+    double d_max = 1.0 / 12.0;   ///< largest grain diameter [m] (D/d_max = 12, docs "Grain size")
     int size_classes = 5;        ///< diameters: this many equal-count classes in [d_min, d_max]
     double grain_density = 2650.0;     ///< ρ_s [kg/m³] (seed paper Table 1)
     double target_void_ratio = 0.65;   ///< e the pour aims at [-]: sets the grains poured
