@@ -88,12 +88,16 @@ int read_folder(const std::filesystem::path& dir, const lammps::Scene3dDefinitio
     const auto [pour_s, pour_mb] = log_figures(dir / "pour.log");
     const auto [impact_s, impact_mb] = log_figures(dir / "impact.log");
     const double kN = units::N_per_kN;
-    // | shape | D/d_max | W/D | spheres | e | F_f kN | t_Ff ms | F_t kN | F_t,stat kN | F_t,dyn kN | t_p ms | T/t_p | S_max m | v_end | pour s | impact s | MB |
-    fmt::print("| {}{} | {} | {} | {} | {:.3f} | {:.0f} | {:.1f} | {:.0f} | {:.0f} | {:.0f} | {:.2f} | {:.0f} | {:.3f} | {:.2f} | {:.0f} | {:.0f} | {:.0f} |\n",
-               o.shape, o.walls ? " walls" : "", o.ratio, o.width, run.settle.sand_spheres, run.settle.window_void_ratio,
+    // | shape | D/d_max | W/D | seed | spheres | e | F_f kN | t_Ff ms | F_t kN | F_t,stat kN | F_t,dyn kN | t_p ms | T/t_p
+    //   | S_max m | v_end | r50 m | r90 m | pour s | impact s | MB |
+    fmt::print("| {}{} | {} | {} | {} | {} | {:.3f} | {:.0f} | {:.1f} | {:.0f} | {:.0f} | {:.0f} | {:.2f} | {:.0f} | {:.3f} | "
+               "{:.2f} | {:.2f} | {:.2f} | {:.0f} | {:.0f} | {:.0f} |\n",
+               o.shape, o.walls ? ", walls" : "", o.ratio, o.width, o.seed, run.settle.sand_spheres,
+               run.settle.window_void_ratio,
                r.peak_block_force / kN, units::to_ms(r.time_to_peak_block), r.peak_base_force / kN,
                r.static_base_force / kN, (r.peak_base_force - r.static_base_force) / kN,
-               units::to_ms(r.arrival_time), r.arrival_wave_speed, r.max_penetration, r.final_velocity, pour_s,
+               units::to_ms(r.arrival_time), r.arrival_wave_speed, r.max_penetration, r.final_velocity,
+               r.load_spread_radius_50, r.load_spread_radius_90, pour_s,
                impact_s, std::max(pour_mb, impact_mb));
     return 0;
 }

@@ -211,6 +211,40 @@ std::pair<double, double> peak(const std::vector<double>& v, const std::vector<S
     return {*it, s[static_cast<std::size_t>(it - v.begin())].time};
 }
 
+/// The radius within which `share` of the ring forces act, linear within each ring.
+double spread_radius(const std::vector<double>& ring, double width, double share) {
+    double total = 0.0;
+    for (double f : ring) total += f;
+    double sum = 0.0;
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+        if (ring[i] > 0.0 && sum + ring[i] >= share * total)
+            return width * (static_cast<double>(i) + (share * total - sum) / ring[i]);
+        sum += ring[i];
+    }
+    return width * static_cast<double>(ring.size());
+}
+
+/// The load spread at the sample of the peak base force (moving average of the rings
+/// as of F_t), over the first sample's rings.
+void read_spread(const Scene3dRun& run, const Scene3dDefinition& def, std::size_t peak, int h,
+                 Scene3dReadout& r) {
+    if (r.contact_time <= run.samples.front().time) return; // no static sample
+    const std::size_t n = run.samples.size(), lo = peak >= static_cast<std::size_t>(h) ? peak - h : 0;
+    const std::size_t hi = std::min(n - 1, peak + static_cast<std::size_t>(h));
+    std::vector<double> dyn(run.samples.front().ring_force.size(), 0.0);
+    for (std::size_t i = 0; i < dyn.size(); ++i) {
+        for (std::size_t j = lo; j <= hi; ++j) dyn[i] += run.samples[j].ring_force[i];
+        dyn[i] = dyn[i] / static_cast<double>(hi - lo + 1) - run.samples.front().ring_force[i];
+    }
+    double total = 0.0;
+    for (double f : dyn) total += f;
+    if (!(total > 0.0)) return;
+    const double width = derive(def).ring_width;
+    r.load_spread_found = true;
+    r.load_spread_radius_50 = spread_radius(dyn, width, 0.5);
+    r.load_spread_radius_90 = spread_radius(dyn, width, 0.9);
+}
+
 } // namespace
 
 Scene3dReadout read_run(const Scene3dRun& run, const Scene3dDefinition& def) {
@@ -233,7 +267,8 @@ Scene3dReadout read_run(const Scene3dRun& run, const Scene3dDefinition& def) {
         lowest = std::min(lowest, s.block_bottom);
     }
     const auto [pf, tf] = peak(moving_average(ff, h), run.samples);
-    const auto [pt, tt] = peak(moving_average(ft, h), run.samples);
+    const std::vector<double> ft_avg = moving_average(ft, h);
+    const auto [pt, tt] = peak(ft_avg, run.samples);
     r.peak_block_force = pf;
     r.time_to_peak_block = tf - r.contact_time;
     r.peak_base_force = pt;
@@ -252,6 +287,8 @@ Scene3dReadout read_run(const Scene3dRun& run, const Scene3dDefinition& def) {
     for (const StepForce& s : run.steps) lowest = std::min(lowest, s.z_low);
     r.max_penetration = contact->z_low - lowest;
     r.final_velocity = run.samples.back().block_velocity;
+    read_spread(run, def, static_cast<std::size_t>(std::max_element(ft_avg.begin(), ft_avg.end()) - ft_avg.begin()),
+                h, r);
     return r;
 }
 

@@ -374,17 +374,23 @@ TEST_CASE("scene3d: the parser reads the hand-made output") {
     CHECK(run.settle.sand_spheres == 1425);
     CHECK(run.settle.window_void_ratio == 0.606);
     const lammps::Scene3dReadout r = lammps::read_run(run, d);
-    CHECK(r.contact_time == doctest::Approx(2.5e-4).epsilon(1e-12));
+    CHECK(r.contact_time == doctest::Approx(6e-4).epsilon(1e-12));
     CHECK(r.static_base_force == 1000.0);
     CHECK(r.arrival_found);
-    CHECK(r.arrival_time == doctest::Approx(8.25e-4).epsilon(1e-9));
-    CHECK(r.arrival_wave_speed == doctest::Approx(0.9 / 8.25e-4).epsilon(1e-9));
-    // Moving averages of 3 samples: F_f (1.1e5 + 2 × 1.6e5)/3 and 1.6e5 at the end.
+    CHECK(r.arrival_time == doctest::Approx(4.75e-4).epsilon(1e-9));
+    CHECK(r.arrival_wave_speed == doctest::Approx(0.9 / 4.75e-4).epsilon(1e-9));
+    // Moving averages of 3 samples (2 at the ends): F_f peaks at the last, 1.6e5.
     CHECK(r.peak_block_force == doctest::Approx(1.6e5));
-    CHECK(r.time_to_peak_block == doctest::Approx(2e-3 - 2.5e-4));
+    CHECK(r.time_to_peak_block == doctest::Approx(2e-3 - 6e-4));
     CHECK(r.peak_base_force == doctest::Approx(2800.0));
-    CHECK(r.max_penetration == doctest::Approx(0.945 - 0.91).epsilon(1e-9));
+    CHECK(r.max_penetration == doctest::Approx(0.938 - 0.91).epsilon(1e-9));
     CHECK(r.final_velocity == 14.0);
+    // The rings hold 50/30/20 % of every sample, so of the force over static too: 50 % at
+    // the first ring's edge, 90 % halfway through the third. Δr = (W/√2)/3.
+    const double dr = 1.5 * std::sqrt(2.0) / 3.0;
+    CHECK(r.load_spread_found);
+    CHECK(r.load_spread_radius_50 == doctest::Approx(dr).epsilon(1e-12));
+    CHECK(r.load_spread_radius_90 == doctest::Approx(2.5 * dr).epsilon(1e-12));
 }
 
 TEST_CASE("scene3d: incomplete or broken output is an error naming file and line") {

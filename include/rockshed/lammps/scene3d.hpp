@@ -216,6 +216,12 @@ struct Scene3dReadout {
     double arrival_wave_speed = 0.0;    ///< T / t_p [m/s]
     double max_penetration = 0.0;       ///< contact level − lowest block point [m]
     double final_velocity = 0.0;        ///< at the last sample, downward [m/s]
+    /// The base force over static in the rings at the peak of F_t: the radii about the
+    /// axis within which 50 % and 90 % of it act (linear within a ring). Static: the first
+    /// sample's rings, before the contact; not found if the contact is in that sample.
+    bool load_spread_found = false;
+    double load_spread_radius_50 = 0.0; ///< [m]
+    double load_spread_radius_90 = 0.0; ///< [m]
 };
 Scene3dReadout read_run(const Scene3dRun& run, const Scene3dDefinition& def);
 
