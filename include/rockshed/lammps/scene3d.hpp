@@ -73,7 +73,7 @@ struct Scene3dDefinition {
     int rings = 10;                  ///< radial rings of the base force about the axis
     std::uint32_t seed = 1;          ///< size classes (set type/fraction), >= 1
 
-    /// Throws core::ParameterError naming the field and its valid range.
+    /// Throws ParameterError (rockshed/core/error.hpp) naming the field and its valid range.
     void validate() const;
 };
 
@@ -198,7 +198,7 @@ struct Scene3dRun {
     std::vector<std::size_t> ring_spheres; ///< base spheres per ring (from the first block)
     SettleReport settle;
 };
-/// Parses the five files; throws core::ComputationError naming file and line on a
+/// Parses the five files; throws ComputationError naming file and line on a
 /// malformed line, a non-finite number, a missing sample or ring, or a run that did not
 /// complete (no or a wrong complete.txt).
 Scene3dRun parse_run_output(const RunOutputTexts& texts, const Scene3dDefinition& def);
