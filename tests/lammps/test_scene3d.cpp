@@ -225,6 +225,27 @@ TEST_CASE("scene3d: the pour script carries the definition's values") {
     CHECK(static_cast<double>(dv.grains_poured) < needed + static_cast<double>(dv.grain_columns * dv.grain_columns));
 }
 
+TEST_CASE("scene3d: fixed-sphere walls close the box on four sides up to T + d_max") {
+    Scene3dDefinition d;
+    d.sides = lammps::SideBoundary::FixedSpheres;
+    const lammps::Scene3dDerived dv = lammps::derive(d);
+    const std::string s = lammps::pour_script(d);
+    const auto b = line_words(s, "boundary ");
+    REQUIRE(b.size() == 4);
+    CHECK((b[1] == "f" && b[2] == "f" && b[3] == "f"));
+    CHECK(line_words(s, "create_atoms    7 region walls").size() == 4); // type K + 2
+    // The box and the base reach one fixed sphere beyond [0, W] on each side.
+    CHECK(as_double(line_words(s, "region          box")[3]) == -dv.base_spacing);
+    CHECK(as_double(line_words(s, "region          box")[4]) == doctest::Approx(3.0 + dv.base_spacing));
+    CHECK(as_double(line_words(s, "region          wallabove")[7]) == d.thickness + d.d_max);
+    // The interior window of the report keeps 0.1 m (or d_max) off the walls.
+    CHECK(s.find("(x>=0.1)*(x<2.9)") != std::string::npos);
+    // 72 base spheres across W plus one each side; walls up to T + d_max.
+    CHECK(dv.base_spheres == 74u * 74u);
+    const std::size_t layers = static_cast<std::size_t>(std::ceil((0.9 + d.d_max) / dv.base_spacing - 0.5));
+    CHECK(dv.wall_spheres == layers * (2 * 74 + 2 * 72));
+}
+
 TEST_CASE("scene3d: the impact script carries the block, its mass and the probes") {
     Scene3dDefinition d;
     d.block.profile = core::BlockProfile::capped_cylinder(1.0, 0.8, 0.175);
