@@ -31,7 +31,7 @@ struct Scene3dBlock {
     double height = 0.0;             ///< H [m] of the whole block; 0 = profile height + D
     double sphere_diameter = 0.05;   ///< d_b of the surface spheres [m] (2D: 0.05 m discs)
     double spacing_ratio = 1.0;      ///< centre spacing / sphere radius [-], in (0, 2]
-    double gap = 0.01;               ///< lowest point above the highest grain under it [m]
+    double gap = 0.01;               ///< lowest point above the highest grain centre + d_max/2 under it [m]
 };
 
 /// One 3D scene: the cushion, the contact law, the run, the probes.
