@@ -106,7 +106,7 @@ void run_uncertainty_command(const UncertaintyOptions& opt) {
                                                                 mc.solver, mc.inputs, mc.settings);
     files::OutputSet outputs;
     if (!opt.samples_file.empty())
-        outputs.add(opt.samples_file, report::uncertainty_samples_csv(study, result));
+        outputs.add(opt.samples_file, report::uncertainty_samples_csv(study, result), "--samples");
     outputs.add(opt.output_file,
                 report::uncertainty_report(study, result, opt.format, ROCKSHED_VERSION));
     outputs.commit();

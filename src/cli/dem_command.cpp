@@ -87,7 +87,7 @@ void run_pack(const PackOptions& opt) {
     // The packing file and the report: committed together or none.
     files::OutputSet outputs;
     if (!opt.save.empty())
-        outputs.add(opt.save, dem::packing_to_text(c.packing));
+        outputs.add(opt.save, dem::packing_to_text(c.packing), "--save");
     outputs.add(opt.output, format_pack(c, dc, runtime, w.stable_time_step(), opt.format));
     outputs.commit();
 }

@@ -122,16 +122,16 @@ void run_dem_impact(const DemImpactOptions& opt) {
         base_profile = base_profile_csv(r, opt.base_profile_ms);
     files::OutputSet outputs;
     if (!opt.base_profile.empty())
-        outputs.add(opt.base_profile, base_profile);
+        outputs.add(opt.base_profile, base_profile, "--base-profile");
     if (!opt.out_dir.empty()) {
         outputs.add_folder(opt.out_dir);
-        outputs.add(opt.out_dir + "/waveform.csv", report::dem_waveform_csv(r));
-        outputs.add(opt.out_dir + "/base_profile.csv", base_profile);
+        outputs.add(opt.out_dir + "/waveform.csv", report::dem_waveform_csv(r), "--out");
+        outputs.add(opt.out_dir + "/base_profile.csv", base_profile, "--out");
         outputs.add(opt.out_dir + "/summary." +
                         std::string(report::report_format_entry(opt.format).extension),
-                    report);
+                    report, "--out");
         for (auto& [name, text] : snapshots)
-            outputs.add(opt.out_dir + "/" + name, std::move(text));
+            outputs.add(opt.out_dir + "/" + name, std::move(text), "--out");
     }
     outputs.add(opt.output, report);
     outputs.commit();
@@ -162,7 +162,7 @@ void run_dem_calibrate(const DemCalibrateOptions& opt) {
         progress, cb);
     files::OutputSet outputs;
     if (!opt.emit_toml.empty())
-        outputs.add(opt.emit_toml, report::calibration_toml(c, r, ROCKSHED_VERSION));
+        outputs.add(opt.emit_toml, report::calibration_toml(c, r, ROCKSHED_VERSION), "--emit-toml");
     outputs.add(opt.output, report::dem_calibration_report(c, r, opt.format, ROCKSHED_VERSION));
     outputs.commit();
 }

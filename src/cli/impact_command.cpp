@@ -26,7 +26,7 @@ void run_impact(const ImpactOptions& opt) {
     // and the figure are committed together or none.
     files::OutputSet outputs;
     if (!opt.waveform_file.empty())
-        outputs.add(opt.waveform_file, report::waveform_csv(result, slab));
+        outputs.add(opt.waveform_file, report::waveform_csv(result, slab), "--waveform");
     if (!opt.plot_file.empty())
         add_figure(outputs, report::impact_figure(c, result, slab), opt.plot_file);
     outputs.add(opt.output_file, report::impact_report(c, result, opt.format, ROCKSHED_VERSION, slab));

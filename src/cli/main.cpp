@@ -20,7 +20,7 @@ void emit(const std::string& content, const std::string& path) {
 }
 
 void add_figure(files::OutputSet& outputs, const plot::Figure& figure, const std::string& path) {
-    outputs.add(path, plot::render(figure, plot::format_of(path)));
+    outputs.add(path, plot::render(figure, plot::format_of(path)), "--plot");
 }
 
 namespace {
@@ -67,6 +67,10 @@ int main(int argc, char** argv) {
         return finish(app.exit(e));
     } catch (const CLI::CallForVersion& e) {
         return finish(app.exit(e));
+    } catch (const rockshed::files::OutputIsInput& e) {
+        // An output that names an input: nothing written, a usage error like a bad option.
+        fmt::print(stderr, "rockshed: error: {}\n", e.what());
+        return 2;
     } catch (const std::bad_alloc&) {
         // A size the bounds did not foresee: one line, never the library's text.
         fmt::print(stderr, "rockshed: error: out of memory (an input asks for more than this "

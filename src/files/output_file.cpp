@@ -9,6 +9,7 @@
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
+#include <mutex>
 #include <optional>
 #include <random>
 #include <set>
@@ -222,20 +223,76 @@ struct Commit {
     }
 };
 
-} // namespace
+/// A file the command reads, by its identity.
+struct Input {
+    std::string path;
+    std::string role;
+    dev_t device = 0;
+    ino_t inode = 0;
+};
 
-void OutputSet::add(std::string path, std::string content) {
-    files_.push_back({std::move(path), std::move(content)});
+struct Inputs {
+    std::mutex mutex; // readers may run on several threads (the packings of a study)
+    std::vector<Input> list;
+};
+
+Inputs& inputs() {
+    static Inputs registry;
+    return registry;
 }
 
-void OutputSet::add_folder(std::string path) {
-    folders_.push_back(std::move(path));
+} // namespace
+
+void register_input(const std::string& path, std::string role) {
+    struct stat st {};
+    if (path.empty() || ::stat(path.c_str(), &st) != 0) // links followed: the file itself
+        return;
+    Inputs& in = inputs();
+    const std::lock_guard<std::mutex> lock(in.mutex);
+    for (const Input& i : in.list)
+        if (i.device == st.st_dev && i.inode == st.st_ino)
+            return;
+    in.list.push_back({path, std::move(role), st.st_dev, st.st_ino});
+}
+
+void clear_registered_inputs() {
+    Inputs& in = inputs();
+    const std::lock_guard<std::mutex> lock(in.mutex);
+    in.list.clear();
+}
+
+void OutputSet::add(std::string path, std::string content, std::string role) {
+    files_.push_back({std::move(path), std::move(content), std::move(role)});
+}
+
+void OutputSet::add_folder(std::string path, std::string role) {
+    folders_.push_back({std::move(path), {}, std::move(role)});
+}
+
+// The same file by device and inode (links followed, any spelling): an output that
+// exists and is an input is refused before anything is written.
+void OutputSet::refuse_inputs() const {
+    Inputs& in = inputs();
+    const std::lock_guard<std::mutex> lock(in.mutex);
+    if (in.list.empty())
+        return;
+    for (const std::vector<Staged>* staged : {&folders_, &files_})
+        for (const Staged& s : *staged) {
+            struct stat st {};
+            if (s.path.empty() || s.path == standard_output || ::stat(s.path.c_str(), &st) != 0)
+                continue; // standard output, or a new file: not an input
+            for (const Input& i : in.list)
+                if (i.device == st.st_dev && i.inode == st.st_ino)
+                    throw OutputIsInput(fmt::format("output {} '{}' is {} '{}'; nothing written",
+                                                    s.role, s.path, i.role, i.path));
+        }
 }
 
 void OutputSet::commit() {
+    refuse_inputs();
     Commit c;
-    for (const std::string& folder : folders_)
-        c.create_folder(folder);
+    for (const Staged& folder : folders_)
+        c.create_folder(folder.path);
     std::vector<const Staged*> in_place;
     std::set<fs::path> targets; // one file per output: the second would replace the first
     for (const Staged& s : files_) {
@@ -270,9 +327,10 @@ void OutputSet::commit() {
     folders_.clear();
 }
 
-void write_file_atomically(const std::string& path, std::string_view content) {
+void write_file_atomically(const std::string& path, std::string_view content,
+                           std::string role) {
     OutputSet set;
-    set.add(path, std::string(content));
+    set.add(path, std::string(content), std::move(role));
     set.commit();
 }
 

@@ -11,7 +11,7 @@
 namespace rockshed::files {
 
 void save_packing(const dem::Packing& packing, const std::string& path) {
-    write_file_atomically(path, dem::packing_to_text(packing));
+    write_file_atomically(path, dem::packing_to_text(packing), "packing cache");
 }
 
 dem::Packing load_packing(const std::string& path) {
@@ -48,6 +48,7 @@ CachedPacking load_or_generate_packing(const dem::PackingParams& params,
             if (dem::packing_key_text(pk.params) == dem::packing_key_text(params)) {
                 out.packing = std::move(pk);
                 out.from_cache = true;
+                register_input(out.path, "the packing cache entry");
                 return out;
             }
         } catch (const ComputationError&) {

@@ -4,6 +4,7 @@
 #include "rockshed/input/case_table.hpp"
 
 #include "rockshed/core/units.hpp"
+#include "rockshed/files/output_file.hpp"
 #include "rockshed/input/case_file.hpp"
 #include "rockshed/input/data_table.hpp"
 #include "rockshed/input/study.hpp"
@@ -216,6 +217,9 @@ std::string apply_case_row(std::string_view template_text, const std::string& te
 
 std::vector<studies::BatchCase> read_case_table(const std::string& template_path,
                                                 const std::string& table_path) {
+    // Both are inputs no output of the command may replace.
+    files::register_input(template_path, "the template case file");
+    files::register_input(table_path, "the --table CSV");
     const std::string text = read_text(template_path);
     CaseDocument::from_string(text, template_path); // the template itself must parse
     const DataTable table = DataTable::read(table_path);

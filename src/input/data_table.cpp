@@ -1,6 +1,7 @@
 #include "rockshed/input/data_table.hpp"
 
 #include "rockshed/core/error.hpp"
+#include "rockshed/files/output_file.hpp"
 
 #include <fmt/format.h>
 
@@ -112,6 +113,7 @@ DataTable DataTable::read(const std::string& path) {
                                               : "cannot open the data file");
     if (std::filesystem::file_size(path, ec) > max_bytes)
         throw InputError(path, 0, "file", "larger than 64 MiB: not a data table");
+    files::register_input(path, "the data table"); // never replaced by an output
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, 0, "file", "cannot open the data file");
     std::ostringstream buf;

@@ -1,6 +1,7 @@
 #include "rockshed/input/toml_reader.hpp"
 
 #include "rockshed/input/case_schema.hpp"
+#include "rockshed/files/output_file.hpp"
 
 #include <fmt/format.h>
 
@@ -117,6 +118,7 @@ TomlDocument TomlDocument::from_file(const std::string& path) {
                          fmt::format("the file has {} bytes, more than the bound of {} for a case "
                                      "file (README \"What happens on bad input\")",
                                      bytes, max_case_file_bytes));
+    files::register_input(path, "the case file"); // never replaced by an output
     try {
         doc.root_ = toml::parse_file(path);
     } catch (const toml::parse_error& e) {

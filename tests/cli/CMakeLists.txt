@@ -28,10 +28,11 @@ add_test(NAME "cli: list shapes"
 set_tests_properties("cli: list shapes" PROPERTIES PASS_REGULAR_EXPRESSION "cap +cylinder with a spherical-cap bottom")
 
 function(rockshed_expect_failure name regex)
-  cmake_parse_arguments(ARG "" "" "COMMAND;FILES" ${ARGN})
+  cmake_parse_arguments(ARG "" "RC" "COMMAND;FILES;UNCHANGED" ${ARGN})
   add_test(NAME "${name}"
            COMMAND ${CMAKE_COMMAND} "-DCMD=${ARG_COMMAND}" "-DEXPECT_STDERR=${regex}"
-                   "-DMUST_NOT_EXIST=${ARG_FILES}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
+                   "-DMUST_NOT_EXIST=${ARG_FILES}" "-DEXPECT_RC=${ARG_RC}"
+                   "-DUNCHANGED=${ARG_UNCHANGED}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
 endfunction()
 
 rockshed_expect_failure("cli: bad value is one line naming file, line and key"
@@ -210,3 +211,59 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   set_tests_properties("cli: every example's reports unchanged (report snapshot)" PROPERTIES
     PASS_REGULAR_EXPRESSION "reports unchanged" TIMEOUT 300)
 endif()
+
+# An output never replaces an input of the same command: the same file by identity,
+# whatever the spelling (./, dir/../) or a symbolic link; exit status 2, nothing written.
+set(_collide ${CMAKE_CURRENT_BINARY_DIR}/collide)
+file(MAKE_DIRECTORY ${_collide}/sub)
+configure_file(${EXAMPLES}/paper_5_2_type1.toml ${_collide}/X.toml COPYONLY)
+configure_file(${EXAMPLES}/uncertainty_paper_type2.toml ${_collide}/unc.csv COPYONLY)
+configure_file(${PROJECT_SOURCE_DIR}/data/seed_paper_table2.csv ${_collide}/table2.csv COPYONLY)
+set(_with_data
+  "[block]\nmass = 5000\ndimension = \"3d\"\nshape = \"hemisphere\"\ndiameter = 1.5\n"
+  "[impact]\nheight = 30\n[cushion]\ndensity = 1600\nthickness = 1.2\n"
+  "wave_speed = { data = \"table2.csv\", material = \"sand\", predictor = \"Dc\", value = 88.9 }\n")
+file(WRITE ${_collide}/with_data.toml ${_with_data})
+file(WRITE ${_collide}/template.toml ${_with_data})
+file(WRITE ${_collide}/cases.csv "block.mass [t],impact.height [m]\n5,30\n2,10\n")
+file(CREATE_LINK ${_collide}/X.toml ${_collide}/link.toml SYMBOLIC)
+file(CREATE_LINK ${_collide}/X.toml ${_collide}/link.svg SYMBOLIC)
+rockshed_expect_failure("cli: impact -o naming the case file is refused, exit 2, nothing written"
+  "^rockshed: error: output -o '[^']*collide/X\\.toml' is the case file '[^']*collide/X\\.toml'; nothing written"
+  COMMAND $<TARGET_FILE:rockshed> impact ${_collide}/X.toml -w ${_collide}/wf.csv -o ${_collide}/X.toml
+  FILES ${_collide}/wf.csv UNCHANGED ${_collide}/X.toml RC 2)
+rockshed_expect_failure("cli: impact --waveform naming the case file by another spelling is refused"
+  "output --waveform '[^']*collide/sub/\\.\\./\\./X\\.toml' is the case file"
+  COMMAND $<TARGET_FILE:rockshed> impact ${_collide}/X.toml --waveform ${_collide}/sub/.././X.toml
+  UNCHANGED ${_collide}/X.toml RC 2)
+rockshed_expect_failure("cli: impact --plot through a symbolic link to the case file is refused"
+  "output --plot '[^']*collide/link\\.svg' is the case file '[^']*collide/X\\.toml'"
+  COMMAND $<TARGET_FILE:rockshed> impact ${_collide}/X.toml --plot ${_collide}/link.svg
+  UNCHANGED ${_collide}/X.toml RC 2)
+rockshed_expect_failure("cli: impact read through a symbolic link, -o naming the file itself, is refused"
+  "output -o '[^']*collide/X\\.toml' is the case file '[^']*collide/link\\.toml'"
+  COMMAND $<TARGET_FILE:rockshed> impact ${_collide}/link.toml -o ${_collide}/X.toml
+  UNCHANGED ${_collide}/X.toml RC 2)
+rockshed_expect_failure("cli: impact -o naming the case's data table is refused"
+  "output -o '[^']*collide/table2\\.csv' is the data table '[^']*table2\\.csv'; nothing written"
+  COMMAND $<TARGET_FILE:rockshed> impact ${_collide}/with_data.toml -o ${_collide}/table2.csv
+  UNCHANGED ${_collide}/table2.csv RC 2)
+rockshed_expect_failure("cli: batch --table -o naming the --table CSV is refused"
+  "output -o '[^']*collide/cases\\.csv' is the --table CSV"
+  COMMAND $<TARGET_FILE:rockshed> batch ${_collide}/template.toml --table ${_collide}/cases.csv -f csv
+          -o ${_collide}/cases.csv
+  UNCHANGED ${_collide}/cases.csv ${_collide}/template.toml RC 2)
+rockshed_expect_failure("cli: batch --table -o naming the template is refused"
+  "output -o '[^']*collide/template\\.toml' is the template case file"
+  COMMAND $<TARGET_FILE:rockshed> batch ${_collide}/template.toml --table ${_collide}/cases.csv
+          -o ${_collide}/template.toml
+  UNCHANGED ${_collide}/template.toml RC 2)
+rockshed_expect_failure("cli: wave-speed fit -o naming the data file is refused"
+  "output -o '[^']*collide/table2\\.csv' is the data table"
+  COMMAND $<TARGET_FILE:rockshed> wave-speed fit ${_collide}/table2.csv --material sand -o ${_collide}/table2.csv
+  UNCHANGED ${_collide}/table2.csv RC 2)
+rockshed_expect_failure("cli: uncertainty --samples naming the case file is refused"
+  "output --samples '[^']*collide/unc\\.csv' is the case file"
+  COMMAND $<TARGET_FILE:rockshed> uncertainty ${_collide}/unc.csv -n 1000 --samples ${_collide}/unc.csv
+  UNCHANGED ${_collide}/unc.csv RC 2)
+

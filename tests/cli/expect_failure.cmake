@@ -1,13 +1,26 @@
 # Runs a command that must fail: non-zero exit, one line on stderr matching
 # EXPECT_STDERR, nothing on stdout, and none of the files in MUST_NOT_EXIST written.
+# Optional: EXPECT_RC, the exit status; UNCHANGED, files (inputs) whose bytes must stay.
 # Usage: cmake -DCMD="a;b;c" -DEXPECT_STDERR=regex -DMUST_NOT_EXIST="f1;f2" -P expect_failure.cmake
 foreach(f IN LISTS MUST_NOT_EXIST)
   file(REMOVE "${f}")
+endforeach()
+foreach(f IN LISTS UNCHANGED)
+  file(SHA256 "${f}" before_${f})
 endforeach()
 execute_process(COMMAND ${CMD} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(rc EQUAL 0)
   message(FATAL_ERROR "expected failure, got exit 0; stdout: ${out}")
 endif()
+if(DEFINED EXPECT_RC AND NOT EXPECT_RC STREQUAL "" AND NOT rc EQUAL EXPECT_RC)
+  message(FATAL_ERROR "expected exit status ${EXPECT_RC}, got ${rc}: ${err}")
+endif()
+foreach(f IN LISTS UNCHANGED)
+  file(SHA256 "${f}" after)
+  if(NOT after STREQUAL before_${f})
+    message(FATAL_ERROR "the input ${f} was changed")
+  endif()
+endforeach()
 if(NOT err MATCHES "${EXPECT_STDERR}")
   message(FATAL_ERROR "stderr does not match '${EXPECT_STDERR}': ${err}")
 endif()

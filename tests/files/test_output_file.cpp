@@ -200,6 +200,49 @@ TEST_CASE("a read-only folder gives one error line naming the path") {
     CHECK(names_in(d).empty());
 }
 
+/// The message of the OutputIsInput a commit of `set` throws, "" if none.
+std::string input_refusal(OutputSet& set) {
+    try {
+        set.commit();
+    } catch (const rockshed::files::OutputIsInput& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST_CASE("an output never replaces an input, whatever its spelling or links") {
+    const fs::path d = fresh("input");
+    fs::create_directories(d / "sub");
+    const std::string input = (d / "case.toml").string();
+    std::ofstream(input) << "[block]\n";
+    fs::create_symlink(d / "case.toml", d / "link.toml");
+    fs::create_hard_link(d / "case.toml", d / "hard.toml");
+    rockshed::files::register_input(input, "the case file");
+    for (const fs::path& spelling :
+         {d / "case.toml", d / "." / "case.toml", d / "sub" / ".." / "case.toml", d / "link.toml",
+          d / "hard.toml"}) {
+        CAPTURE(spelling);
+        OutputSet set;
+        set.add((d / "other.csv").string(), "a\n", "--waveform");
+        set.add(spelling.string(), "report\n", "-o");
+        CHECK(input_refusal(set) == "output -o '" + spelling.string() + "' is the case file '" +
+                                        input + "'; nothing written");
+        CHECK(slurp(input) == "[block]\n");
+        CHECK_FALSE(fs::exists(d / "other.csv")); // nothing at all written
+    }
+    OutputSet folder; // a folder to create that is the input file
+    folder.add_folder(input);
+    folder.add((d / "sub" / "x.csv").string(), "x\n", "--out");
+    CHECK(input_refusal(folder) ==
+          "output --out '" + input + "' is the case file '" + input + "'; nothing written");
+    // A file beside the input is written as before.
+    write_file_atomically((d / "report.txt").string(), "ok\n");
+    CHECK(slurp(d / "report.txt") == "ok\n");
+    rockshed::files::clear_registered_inputs();
+    write_file_atomically(input, "replaced\n"); // no longer an input of this process
+    CHECK(slurp(input) == "replaced\n");
+}
+
 TEST_CASE("non-finite numbers are refused") {
     CHECK(finite_or_throw(1.5, "x") == 1.5);
     CHECK_THROWS_WITH_AS(finite_or_throw(std::numeric_limits<double>::quiet_NaN(), "peak force"),

@@ -10,7 +10,13 @@
 // (or an empty path) is standard output, as are /dev/stdout, /dev/stderr and /dev/fd/N
 // (the process's own streams): written and flushed, a failure is an error. One file
 // named for two outputs of a set is refused (the second would replace the first).
+//
+// An output never replaces an input: every file the command reads is registered
+// (register_input, by the reader that opens it), and a commit whose output or folder is
+// one of them — the same file by device and inode, whatever the spelling or the links on
+// the way — writes nothing and throws OutputIsInput naming both roles.
 #include <cstddef>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -20,6 +26,20 @@ namespace rockshed::files {
 /// The path that means standard output.
 inline constexpr std::string_view standard_output = "-";
 
+/// An output that names a file the command reads: nothing was written (exit status 2).
+class OutputIsInput : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+/// Registers a file the running command reads, with its role in the message ("the case
+/// file", "the data table"): its identity (device, inode; links followed) is kept, and no
+/// output of any later commit may be that file. A path that does not exist is ignored;
+/// the first role of a file is kept. One process runs one command.
+void register_input(const std::string& path, std::string role);
+/// Forgets every registered input (tests that run many commands in one process).
+void clear_registered_inputs();
+
 /// The outputs of one command, staged in memory and committed together or none. On a
 /// failure of any of them, commit() removes every temporary, every file it had already
 /// put in place (restoring the file that was there before) and every folder it created,
@@ -27,11 +47,14 @@ inline constexpr std::string_view standard_output = "-";
 class OutputSet {
   public:
     /// Stages `content` for `path` ("-" or "" = standard output). Nothing is written yet.
-    void add(std::string path, std::string content);
+    /// `role` names the output in messages (the option: "-o", "--waveform").
+    void add(std::string path, std::string content, std::string role = "-o");
     /// Stages a folder to create, with its parents, before the files in it (`--out DIR`).
-    void add_folder(std::string path);
+    void add_folder(std::string path, std::string role = "--out");
     /// Writes every staged output: temporaries of the regular files first, then the
     /// streams and devices in place, then the renames. Empties the set on success.
+    /// Before anything is written, every output and folder is compared with the
+    /// registered inputs (OutputIsInput).
     void commit();
 
     std::size_t size() const { return files_.size(); }
@@ -40,14 +63,17 @@ class OutputSet {
     struct Staged {
         std::string path;
         std::string content;
+        std::string role;
     };
     std::vector<Staged> files_;
-    std::vector<std::string> folders_;
+    std::vector<Staged> folders_; ///< no content
+    void refuse_inputs() const;
 };
 
 /// Writes `content` to `path` as a set of one (see OutputSet). Throws
 /// std::runtime_error naming the path.
-void write_file_atomically(const std::string& path, std::string_view content);
+void write_file_atomically(const std::string& path, std::string_view content,
+                           std::string role = "-o");
 
 /// Throws std::runtime_error if a number meant for a report is NaN or infinite:
 /// non-finite values never reach a report. `what` names the quantity.
