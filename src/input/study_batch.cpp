@@ -5,8 +5,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <unistd.h>
 
 namespace rockshed::input {
 
@@ -21,6 +24,29 @@ studies::BatchCase read_batch_case(const std::string& file) {
         c.read_error = e.what();
         return c;
     }
+}
+
+namespace fs = std::filesystem;
+
+/// Why an entry of a batch folder is not run, "" if it is a case file to run: nothing in
+/// a folder is left out silently (each skipped entry is a failed row with this reason).
+std::string skip_reason(const fs::directory_entry& entry) {
+    std::error_code ec;
+    const fs::file_status own = entry.symlink_status(ec);
+    const fs::file_status target = entry.status(ec);
+    if (fs::is_symlink(own) && !fs::exists(target))
+        return "a dangling symbolic link";
+    if (fs::is_directory(target))
+        return "a folder (batch does not search sub-folders)";
+    if (!fs::is_regular_file(target))
+        return fs::is_fifo(target)     ? "not a regular file (a FIFO)"
+               : fs::is_socket(target) ? "not a regular file (a socket)"
+                                       : "not a regular file (a device)";
+    if (entry.path().extension() != ".toml")
+        return "not a case file (*.toml)";
+    if (::access(entry.path().c_str(), R_OK) != 0)
+        return std::string("unreadable (") + std::strerror(errno) + ")";
+    return "";
 }
 
 } // namespace
@@ -40,7 +66,6 @@ studies::BatchCase batch_case_of(const Study& study, const std::string& name) {
 }
 
 std::vector<studies::BatchCase> read_batch_cases(const std::vector<std::string>& inputs) {
-    namespace fs = std::filesystem;
     std::vector<studies::BatchCase> cases;
     for (const auto& input : inputs) {
         std::error_code ec;
@@ -48,19 +73,28 @@ std::vector<studies::BatchCase> read_batch_cases(const std::vector<std::string>&
             cases.push_back(read_batch_case(input));
             continue;
         }
-        std::vector<std::string> files;
+        // Every entry, sorted by name: a case file to run, or a row saying why not.
+        std::vector<std::pair<std::string, std::string>> entries; // path, skip reason
         for (const auto& entry : fs::directory_iterator(input, ec))
-            if (entry.is_regular_file() && entry.path().extension() == ".toml")
-                files.push_back(entry.path().string());
+            entries.emplace_back(entry.path().string(), skip_reason(entry));
         if (ec)
             throw std::runtime_error(
                 fmt::format("{}: cannot list the directory: {}", input, ec.message()));
-        if (files.empty())
+        if (std::none_of(entries.begin(), entries.end(),
+                         [](const auto& e) { return e.second.empty(); }))
             throw std::runtime_error(
                 fmt::format("{}: no *.toml case files in the directory", input));
-        std::sort(files.begin(), files.end());
-        for (const auto& f : files)
-            cases.push_back(read_batch_case(f));
+        std::sort(entries.begin(), entries.end());
+        for (const auto& [path, reason] : entries) {
+            if (reason.empty()) {
+                cases.push_back(read_batch_case(path));
+                continue;
+            }
+            studies::BatchCase skipped;
+            skipped.name = path;
+            skipped.read_error = path + ": skipped: " + reason;
+            cases.push_back(std::move(skipped));
+        }
     }
     return cases;
 }

@@ -52,6 +52,32 @@ std::size_t failures(const std::vector<BatchRow>& rows) {
         std::count_if(rows.begin(), rows.end(), [](const BatchRow& r) { return !r.ok(); }));
 }
 
+// The inputs of a batch's rows (a case file given, an entry of a folder, a row of a
+// --table): found, run (read, their rows run) and failed (unread or skipped, or a row of
+// theirs failed).
+struct FileCounts {
+    std::size_t found = 0, run = 0, failed = 0;
+};
+
+FileCounts file_counts(const std::vector<BatchRow>& rows) {
+    FileCounts n;
+    const studies::BatchCase* last = nullptr; // the rows of one case are adjacent
+    bool last_failed = false;
+    for (const BatchRow& r : rows) {
+        if (r.source.get() != last || !last) { // a new case (or a row without one)
+            last = r.source.get();
+            last_failed = false;
+            ++n.found;
+            n.run += r.readable() ? 1 : 0;
+        }
+        if (!r.ok() && !last_failed) {
+            last_failed = true;
+            ++n.failed;
+        }
+    }
+    return n;
+}
+
 // The display unit of a result over all rows that ran: one unit, or "kN | kN/m" when
 // 2D and 3D rows are mixed.
 std::string column_unit(const std::vector<BatchRow>& rows, std::size_t field) {
@@ -643,13 +669,18 @@ const char* sampling_note =
 report::Document batch_document(const std::vector<studies::BatchRow>& rows,
                                 const std::string& version) {
     report::Document doc;
-    doc.title =
-        fmt::format("rockshed batch: {} row{}, {} failed (seed paper Sect. 5.1 model, first wave)",
-                    rows.size(), rows.size() == 1 ? "" : "s", failures(rows));
+    const FileCounts files = file_counts(rows);
+    doc.title = fmt::format("rockshed batch: {} input{} found, {} run, {} failed; {} row{}, {} "
+                            "failed (seed paper Sect. 5.1 model, first wave)",
+                            files.found, files.found == 1 ? "" : "s", files.run, files.failed,
+                            rows.size(), rows.size() == 1 ? "" : "s", failures(rows));
     doc.meta = {"rockshed " + version, "2d rows are per metre of depth"};
     report::Record head{"", {}, show::json};
     head.add(text_column("", "rockshed_version"), Cell::text(version))
         .add(text_column("", "model"), Cell::text(model_line))
+        .add(text_column("", "inputs_found"), Cell::integer(static_cast<long long>(files.found)))
+        .add(text_column("", "inputs_run"), Cell::integer(static_cast<long long>(files.run)))
+        .add(text_column("", "inputs_failed"), Cell::integer(static_cast<long long>(files.failed)))
         .add(text_column("", "rows_total"), Cell::integer(static_cast<long long>(rows.size())))
         .add(text_column("", "rows_failed"), Cell::integer(static_cast<long long>(failures(rows))));
     doc.add(head);

@@ -267,3 +267,11 @@ rockshed_expect_failure("cli: uncertainty --samples naming the case file is refu
   COMMAND $<TARGET_FILE:rockshed> uncertainty ${_collide}/unc.csv -n 1000 --samples ${_collide}/unc.csv
   UNCHANGED ${_collide}/unc.csv RC 2)
 
+# batch DIR leaves nothing out silently: every entry it does not run is a failed row with
+# its reason, exit status 1, and the title counts the inputs found, run and failed.
+add_test(NAME "cli: batch DIR lists every skipped entry as a failed row with its reason"
+  COMMAND sh -c "rm -rf skips && mkdir -p skips/sub && cp ${EXAMPLES}/paper_5_2_type1.toml skips/a.toml && echo x > skips/b_notes.txt && ln -s missing.toml skips/c_dangling.toml && mkfifo skips/d_pipe.toml && $<TARGET_FILE:rockshed> batch skips -f csv -o skips.csv; echo exit=$?; $<TARGET_FILE:rockshed> batch skips 2>/dev/null | head -1; cat skips.csv"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties("cli: batch DIR lists every skipped entry as a failed row with its reason" PROPERTIES
+  PASS_REGULAR_EXPRESSION "rockshed: error: batch: 4 of 5 rows failed \\(see the status column\\)\nexit=1\nrockshed batch: 5 inputs found, 1 run, 4 failed; 5 rows, 4 failed[^\n]*\n.*\n1,skips/a\\.toml,2d,[^\n]*,ok,\n2,skips/b_notes\\.txt,[^\n]*,error,skips/b_notes\\.txt: skipped: not a case file \\(\\*\\.toml\\)\n3,skips/c_dangling\\.toml,[^\n]*,error,skips/c_dangling\\.toml: skipped: a dangling symbolic link\n4,skips/d_pipe\\.toml,[^\n]*,error,\"?skips/d_pipe\\.toml: skipped: not a regular file \\(a FIFO\\)\"?\n5,skips/sub,[^\n]*,error,\"?skips/sub: skipped: a folder \\(batch does not search sub-folders\\)")
+

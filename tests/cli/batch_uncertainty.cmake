@@ -19,7 +19,7 @@ set_tests_properties("example: batch examples/batch (one case fails in its row, 
 add_test(NAME "example: batch sweep grid (mass x height) in kN/m"
          COMMAND rockshed batch ${EXAMPLES}/sweep_type2_mass_height.toml)
 set_tests_properties("example: batch sweep grid (mass x height) in kN/m" PROPERTIES
-  PASS_REGULAR_EXPRESSION "batch: 15 rows, 0 failed.*peak force \\[kN/m\\].* 9  [^\n]*sweep_type2_mass_height\\.toml  mass = 2000 kg, height = 40 m +2d +2\\.000 +40\\.000 +3707\\.[0-9] ")
+  PASS_REGULAR_EXPRESSION "batch: 1 input found, 1 run, 0 failed; 15 rows, 0 failed.*peak force \\[kN/m\\].* 9  [^\n]*sweep_type2_mass_height\\.toml  mass = 2000 kg, height = 40 m +2d +2\\.000 +40\\.000 +3707\\.[0-9] ")
 
 add_test(NAME "example: batch sweep over a shape parameter (3D, kN)"
          COMMAND rockshed batch ${EXAMPLES}/sweep_standard_weight_cap_radius.toml -f json)
@@ -144,7 +144,7 @@ file(WRITE ${STUDIES_OUT}/table_bad_row.csv "block.mass [t],impact.height\n5,30\
 add_test(NAME "cli: batch --table: a bad row fails alone, naming the template's line"
          COMMAND rockshed batch ${EXAMPLES}/table/template.toml --table ${STUDIES_OUT}/table_bad_row.csv)
 set_tests_properties("cli: batch --table: a bad row fails alone, naming the template's line" PROPERTIES
-  PASS_REGULAR_EXPRESSION "batch: 2 rows, 1 failed.* 1 [^\n]*table_bad_row\\.csv:2 [^\n]* ok\n +2 [^\n]*table_bad_row\\.csv:3 [^\n]*error \\([^\n]*template\\.toml \\(row 3 of table_bad_row\\.csv\\):9: \\[block\\] mass: must be > 0")
+  PASS_REGULAR_EXPRESSION "batch: 2 inputs found, 2 run, 1 failed; 2 rows, 1 failed.* 1 [^\n]*table_bad_row\\.csv:2 [^\n]* ok\n +2 [^\n]*table_bad_row\\.csv:3 [^\n]*error \\([^\n]*template\\.toml \\(row 3 of table_bad_row\\.csv\\):9: \\[block\\] mass: must be > 0")
 rockshed_expect_failure("cli: batch --table needs one template file"
   "--table: give one template case file"
   COMMAND $<TARGET_FILE:rockshed> batch ${EXAMPLES}/table/template.toml ${EXAMPLES}/paper_5_2_type2.toml --table ${EXAMPLES}/table/cases.csv)

@@ -8,7 +8,10 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
+#include <sys/stat.h>
 
 namespace input = rockshed::input;
 namespace report = rockshed::report;
@@ -376,6 +379,34 @@ floor = -1.0
               std::string::npos);
         const std::string json = report::batch_report(rows, report::ReportFormat::Json, "test");
         CHECK(json.find("\"rows_failed\": 2") != std::string::npos);
+    }
+
+    TEST_CASE("batch DIR: every entry it does not run is a failed row saying why") {
+        namespace fs = std::filesystem;
+        const fs::path d = fs::temp_directory_path() / "rockshed-test-batch-skips";
+        fs::remove_all(d);
+        fs::create_directories(d / "e_folder");
+        fs::copy_file(source_dir + "/examples/paper_5_2_type1.toml", d / "a.toml");
+        std::ofstream(d / "b_notes.txt") << "not a case\n";
+        fs::create_symlink(d / "missing.toml", d / "c_dangling.toml");
+        REQUIRE(::mkfifo((d / "d_pipe.toml").c_str(), 0600) == 0);
+        auto rows = studies::plan_batch(input::read_batch_cases({d.string()}));
+        REQUIRE(rows.size() == 5);
+        CHECK(rows[0].source->name == (d / "a.toml").string());
+        CHECK(rows[0].readable());
+        const std::string dir = d.string() + "/";
+        CHECK(rows[1].error == dir + "b_notes.txt: skipped: not a case file (*.toml)");
+        CHECK(rows[2].error == dir + "c_dangling.toml: skipped: a dangling symbolic link");
+        CHECK(rows[3].error == dir + "d_pipe.toml: skipped: not a regular file (a FIFO)");
+        CHECK(rows[4].error ==
+              dir + "e_folder: skipped: a folder (batch does not search sub-folders)");
+        for (std::size_t i = 1; i < rows.size(); ++i)
+            CHECK_FALSE(rows[i].ok());
+        studies::run_batch(rows, 1);
+        const std::string text = report::batch_report(rows, report::ReportFormat::Text, "test");
+        CHECK(text.find("rockshed batch: 5 inputs found, 1 run, 4 failed; 5 rows, 4 failed") !=
+              std::string::npos);
+        fs::remove_all(d);
     }
 
     TEST_CASE("a directory without case files, or one that cannot be listed, is an error") {

@@ -80,10 +80,31 @@ core::MonteCarloResult mc_result() {
 
 TEST_SUITE("report/study_report") {
 
+    TEST_CASE("batch: the title and the JSON count the inputs found, run and failed") {
+        std::vector<studies::BatchRow> r = rows();
+        r[1].source = r[0].source; // two points of one case's sweep, both ran
+        r[2].source = r[0].source; // ... and a third point of it that failed
+        studies::BatchRow skipped;
+        skipped.index = 4;
+        auto entry = std::make_shared<studies::BatchCase>();
+        entry->name = "cases/notes.txt";
+        entry->read_error = "cases/notes.txt: skipped: not a case file (*.toml)";
+        skipped.source = entry;
+        skipped.error = entry->read_error;
+        r.push_back(skipped);
+        r.push_back(ok_row(5, core::Dimension::Plane2D, 2.0e6));
+        const std::string text = report::batch_report(r, ReportFormat::Text, "9.9");
+        CHECK(text.rfind("rockshed batch: 3 inputs found, 2 run, 2 failed; 5 rows, 2 failed", 0) == 0);
+        const std::string json = report::batch_report(r, ReportFormat::Json, "9.9");
+        CHECK(has(json, "\"inputs_found\": 3,"));
+        CHECK(has(json, "\"inputs_run\": 2,"));
+        CHECK(has(json, "\"inputs_failed\": 2,"));
+    }
+
     TEST_CASE(
         "batch text: a row per case in kN/m and ms, a failed row shows its error, no number") {
         const std::string text = report::batch_report(rows(), ReportFormat::Text, "9.9");
-        CHECK(text.rfind("rockshed batch: 3 rows, 1 failed", 0) == 0);
+        CHECK(text.rfind("rockshed batch: 3 inputs found, 3 run, 1 failed; 3 rows, 1 failed", 0) == 0);
         CHECK(has(text, "peak force [kN/m]"));
         CHECK(has(text, "mass = 1500 kg, height = 20 m"));
         CHECK(has(text, " 3707.1 "));

@@ -70,8 +70,10 @@ std::optional<double> case_value(const Case& c, core::StudyParameter p);
 
 /// The cases of a batch, in input order: each argument is a case file or a directory
 /// (its *.toml files, sorted by name). A file that cannot be read gives a case carrying
-/// the error (studies::BatchCase::read_error). Throws std::runtime_error for a
-/// directory that cannot be listed or holds no case file.
+/// the error (studies::BatchCase::read_error); so does every other entry of a directory
+/// ("DIR/x: skipped: <why>": a dangling link, a folder, not a regular file, not *.toml,
+/// unreadable), nothing left out silently. Throws std::runtime_error for a directory
+/// that cannot be listed or holds no case file.
 std::vector<studies::BatchCase> read_batch_cases(const std::vector<std::string>& inputs);
 
 /// The batch case of a study read elsewhere (`rockshed report` runs the case's sweep).
