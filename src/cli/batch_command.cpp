@@ -126,11 +126,11 @@ void setup_uncertainty(CLI::App& app) {
                     "write the report to this file instead of stdout");
     sub->add_option("-j,--jobs", opt->jobs,
                     "threads (default: all cores); the result does not depend on it")
-        ->check(integer_in(1u, 4096u));
+        ->transform(integer_in(1u, 4096u));
     sub->add_option("-n,--sample-count", opt->samples, "number of samples instead of the case's")
-        ->check(integer_in(1000LL, 10000000LL));
+        ->transform(integer_in(1000LL, 10000000LL));
     sub->add_option("--seed", opt->seed, "seed instead of the case's")
-        ->check(integer_in(0LL, std::numeric_limits<long long>::max()));
+        ->transform(integer_in(0LL, std::numeric_limits<long long>::max()));
     sub->add_option("--samples", opt->samples_file,
                     "also write every sample's inputs and outputs (SI) to this .csv file")
         ->check(
@@ -160,7 +160,7 @@ void setup_batch(CLI::App& app) {
     sub->add_option("-o,--output", opt->output_file,
                     "write the table to this file instead of stdout");
     sub->add_option("-j,--jobs", opt->jobs, "threads (default: all cores)")
-        ->check(integer_in(1u, 4096u));
+        ->transform(integer_in(1u, 4096u));
     sub->add_option(
         "--slice", opt->slice,
         "K/N: run only the K-th (0-based) of N equal slices of the rows, e.g. for a Slurm array "

@@ -54,7 +54,7 @@ void setup_bench(CLI::App& app) {
     sub->add_option("-p,--plot", opt->plot_file, "error against runtime, log–log (.svg, .png, .pdf)");
     sub->add_option("--cache-dir", opt->cache_dir, "packing cache directory (default: the case's)");
     sub->add_option("--repeats", opt->repeats, "timing repeats of the analytical methods (median)")
-        ->check(integer_in(1, 100000));
+        ->transform(integer_in(1, 100000));
     sub->add_flag("--no-dem", opt->no_dem, "skip the DEM rows");
     sub->add_flag("--no-fine-dem", opt->no_fine_dem, "skip the finest DEM (the case's resolution becomes the reference)");
     sub->add_flag("-q,--quiet", opt->quiet, "no progress on stderr");

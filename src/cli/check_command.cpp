@@ -107,11 +107,11 @@ void setup_check(CLI::App& app) {
                     "overlay of the DEM's and the model's waveforms (.svg, .png, .pdf)");
     sub->add_option("--seeds", opt->seeds,
                     "packing seeds from [dem] seed (default: [dem.calibration] seeds, 3)")
-        ->check(integer_in(std::size_t{1}, std::size_t{100}));
+        ->transform(integer_in(std::size_t{1}, std::size_t{100}));
     sub->add_option("-j,--jobs", opt->jobs,
                     "threads (default: all cores); any gives the same "
                     "results")
-        ->check(integer_in(0u, 1024u));
+        ->transform(integer_in(0u, 1024u));
     sub->add_option("--against", opt->against,
                     "cross-validation: predict these cases' DEM with the recommended Vsigma")
         ->check(CLI::ExistingFile);

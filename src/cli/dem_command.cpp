@@ -179,7 +179,7 @@ void setup_dem(CLI::App& app) {
         ->check(CLI::ExistingFile);
     bench->add_option("-f,--format", bench_opt->format, "Report format")->check(CLI::IsMember(dem_formats()))->capture_default_str();
     bench->add_option("-o,--output", bench_opt->output, "Write the report to this file (atomically) instead of stdout");
-    bench->add_option("--steps", bench_opt->steps, "Steps of the settled cushion")->check(integer_in(1LL, 100000000LL))->capture_default_str();
+    bench->add_option("--steps", bench_opt->steps, "Steps of the settled cushion")->transform(integer_in(1LL, 100000000LL))->capture_default_str();
     bench->add_flag("-q,--quiet", bench_opt->quiet, "No progress on stderr");
     bench->callback([bench_opt] { run_bench(*bench_opt); });
 }

@@ -223,10 +223,10 @@ void setup_dem_runs(CLI::App& app) {
             ->check(CLI::IsMember({"arrival", "loading", "waveform"}));
         sub->add_option("--seeds", opt->seeds,
                         "packing seeds from [dem] seed (default: [dem.calibration] seeds, 3)")
-            ->check(integer_in(std::size_t{1}, std::size_t{100}));
+            ->transform(integer_in(std::size_t{1}, std::size_t{100}));
         sub->add_option("-j,--jobs", opt->jobs,
                         "threads (default: all cores); any gives the same results")
-            ->check(integer_in(0u, 1024u));
+            ->transform(integer_in(0u, 1024u));
         sub->add_option("--emit-toml", opt->emit_toml,
                         "write the recommended [cushion] wave_speed line, with its provenance, "
                         "to this file");

@@ -100,7 +100,7 @@ void setup_report(CLI::App& app) {
     sub->add_option("-o,--output", opt->output_file, "HTML file to write")->required();
     sub->add_option("-j,--jobs", opt->jobs,
                     "threads of the case's [sweep] and [uncertainty] (default: all cores)")
-        ->check(CLI::Range(1u, 4096u));
+        ->transform(integer_in(1u, 4096u));
     sub->callback([opt] { run_report(*opt); });
 }
 

@@ -51,3 +51,13 @@ rockshed_size_refused("profile coordinates"
 rockshed_size_refused("DEM discs from the box and d_min"
   "dem_bound_width\\.toml:[0-9]+: \\[dem\\.packing\\] width: .* needs up to 6\\.29686e\\+08 discs, more than the bound of 200000"
   dem pack ${BAD}/dem_bound_width.toml --no-cache)
+# Decimal only: a leading zero is not octal (CLI11 alone reads -n 01000 as 512), hexadecimal
+# is refused.
+add_test(NAME "cli: numeric options with a leading zero are decimal, never octal"
+         COMMAND rockshed uncertainty ${_num_unc} -n 01000 --seed 010 -j 01 -f json)
+set_tests_properties("cli: numeric options with a leading zero are decimal, never octal" PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"samples\": 1000,[ \n]*\"seed\": 10,")
+rockshed_number_refused("seed in hexadecimal" "--seed: must be a whole number from 0 to 9223372036854775807, got 0x10"
+  uncertainty ${_num_unc} --seed 0x10)
+rockshed_number_refused("snapshot-ms in hexadecimal" "--snapshot-ms: must be a finite number > 0 and <= 1e\\+06 ms, got 0x10"
+  dem impact ${_num_dem} --snapshot-ms 0x10)
