@@ -29,7 +29,7 @@ void run_bench(const BenchOptions& opt) {
     o.finest_dem = !opt.no_fine_dem;
     o.repeats = opt.repeats;
     o.cache_dir = opt.cache_dir;
-    if (!opt.quiet) o.progress = [](const std::string& line) { fmt::print(stderr, "rockshed bench: {}\n", line); };
+    if (!opt.quiet) o.progress = [](const std::string& line) { print_stderr("rockshed bench: {}\n", line); };
     const report::SpeedErrorReport result = report::run_speed_error(opt.cases, o);
     files::OutputSet outputs;
     if (!opt.plot_file.empty())

@@ -38,9 +38,9 @@ void print_case_notes(const input::DemRunCase& c, bool quiet) {
     if (quiet)
         return;
     for (const std::string& s : c.choices)
-        fmt::print(stderr, "rockshed check: {}\n", s);
+        print_stderr("rockshed check: {}\n", s);
     for (const std::string& w : c.warnings)
-        fmt::print(stderr, "rockshed: warning: {}: {}\n", c.model.file, w);
+        print_stderr("rockshed: warning: {}: {}\n", c.model.file, w);
 }
 
 void run_check(const CheckOptions& opt) {
@@ -60,9 +60,9 @@ void run_check(const CheckOptions& opt) {
     studies::StudyProgress progress;
     if (!opt.quiet) {
         pack = [](const dem::PackingProgress& p) {
-            fmt::print(stderr, "rockshed check: packing {:7} t = {:5.2f} s\n", p.phase, p.time);
+            print_stderr("rockshed check: packing {:7} t = {:5.2f} s\n", p.phase, p.time);
         };
-        progress = [](const std::string& s) { fmt::print(stderr, "rockshed check: {}\n", s); };
+        progress = [](const std::string& s) { print_stderr("rockshed check: {}\n", s); };
     }
     // The packings of every scene come through the first case's cache.
     const studies::PackingSource packings =

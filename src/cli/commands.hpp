@@ -9,7 +9,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include <fmt/format.h>
+
+#include <cstdio>
 #include <string>
+#include <utility>
 
 namespace rockshed::cli {
 
@@ -37,6 +41,15 @@ inline CLI::Option* add_format_option(CLI::App& sub, report::ReportFormat& forma
             help)
         ->check(CLI::IsMember(report::report_format_keywords()))
         ->default_str("text");
+}
+
+/// One line on standard error (an error, a warning, progress). A write that fails
+/// (stderr closed, /dev/full) is ignored quietly: the exit status still tells.
+template <class... Args>
+void print_stderr(fmt::format_string<Args...> format, Args&&... args) {
+    const std::string text = fmt::format(format, std::forward<Args>(args)...);
+    if (std::fwrite(text.data(), 1, text.size(), stderr) != text.size() || std::fflush(stderr) != 0)
+        std::clearerr(stderr);
 }
 
 /// Prints `content` to stdout, or writes it atomically to `path` if not empty: a set of

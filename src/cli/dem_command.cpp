@@ -46,26 +46,26 @@ struct BenchOptions {
 dem::ProgressCallback progress_printer(bool quiet) {
     if (quiet) return {};
     return [](const dem::PackingProgress& p) {
-        fmt::print(stderr, "rockshed dem: {:7} t = {:5.2f} s  fastest clump {:7.3f} m/s  ({} clumps)\n",
+        print_stderr("rockshed dem: {:7} t = {:5.2f} s  fastest clump {:7.3f} m/s  ({} clumps)\n",
                    p.phase, p.time, p.max_speed, p.clumps);
     };
 }
 
 void warn_packing(const dem::PackingReport& r, const dem::PackingParams& p, double overlap_warning_ratio) {
     if (r.max_overlap_ratio > overlap_warning_ratio)
-        fmt::print(stderr, "rockshed: warning: overlaps reached {:.3g} x the smaller radius during packing "
+        print_stderr("rockshed: warning: overlaps reached {:.3g} x the smaller radius during packing "
                            "(warning threshold {:g}; docs/dem.md \"the hard case\")\n",
                    r.max_overlap_ratio, overlap_warning_ratio);
     if (p.calibrate_deposition_friction && !r.target_reached)
-        fmt::print(stderr, "rockshed: warning: interior void ratio {:.4f} not within {:g} of the target {:g} "
+        print_stderr("rockshed: warning: interior void ratio {:.4f} not within {:g} of the target {:g} "
                            "after {} packings (closest kept; deposition mu = {:.4g})\n",
                    r.interior.void_ratio, p.void_ratio_tolerance, p.target_void_ratio, r.calibration_runs,
                    r.deposition_friction_used);
     if (!r.deposition_at_rest)
-        fmt::print(stderr, "rockshed: warning: deposition stopped at max_deposition_time = {:g} s before "
+        print_stderr("rockshed: warning: deposition stopped at max_deposition_time = {:g} s before "
                            "rest (fastest clump {:.3g} m/s)\n", p.max_deposition_time, r.max_speed);
     if (!r.settled_at_rest)
-        fmt::print(stderr, "rockshed: warning: settling stopped at max_settle_time = {:g} s before rest "
+        print_stderr("rockshed: warning: settling stopped at max_settle_time = {:g} s before rest "
                            "(fastest clump {:.3g} m/s > rest_speed {:g} m/s)\n",
                    p.max_settle_time, r.max_speed, p.rest_speed);
 }
@@ -148,7 +148,7 @@ void run_bench(const BenchOptions& opt) {
     const dem::BenchmarkResult r = dem::run_cushion_benchmark(s, progress_printer(opt.quiet));
     warn_packing(r.packing, s.packing, s.world.overlap_warning_ratio);
     if (r.max_overlap_ratio > s.world.overlap_warning_ratio)
-        fmt::print(stderr, "rockshed: warning: overlaps reached {:.3g} x the smaller radius in the run\n",
+        print_stderr("rockshed: warning: overlaps reached {:.3g} x the smaller radius in the run\n",
                    r.max_overlap_ratio);
     emit(format_bench(r, s, opt.format), opt.output);
 }

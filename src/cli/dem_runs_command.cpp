@@ -53,7 +53,7 @@ dem::ProgressCallback pack_progress(bool quiet) {
     if (quiet)
         return {};
     return [](const dem::PackingProgress& p) {
-        fmt::print(stderr, "rockshed dem: packing {:7} t = {:5.2f} s  fastest clump {:7.3f} m/s\n",
+        print_stderr("rockshed dem: packing {:7} t = {:5.2f} s  fastest clump {:7.3f} m/s\n",
                    p.phase, p.time, p.max_speed);
     };
 }
@@ -62,9 +62,9 @@ void print_choices(const input::DemRunCase& c, bool quiet) {
     if (quiet)
         return;
     for (const std::string& s : c.choices)
-        fmt::print(stderr, "rockshed dem: {}\n", s);
+        print_stderr("rockshed dem: {}\n", s);
     for (const std::string& w : c.warnings)
-        fmt::print(stderr, "rockshed: warning: {}\n", w);
+        print_stderr("rockshed: warning: {}\n", w);
 }
 
 // The longest time an option may name [ms]: 1000 s, past any DEM run's length.
@@ -92,13 +92,13 @@ void run_dem_impact(const DemImpactOptions& opt) {
     const files::CachedPacking pk =
         input::dem_run_packing(c, opt.cache_dir, opt.no_cache, pack_progress(opt.quiet));
     if (!opt.quiet)
-        fmt::print(stderr, "rockshed dem: packing {} ({} clumps, e = {:.3f})\n",
+        print_stderr("rockshed dem: packing {} ({} clumps, e = {:.3f})\n",
                    pk.from_cache ? "from the cache " + pk.path : "generated",
                    pk.packing.report.clumps, pk.packing.report.interior.void_ratio);
     dem::RunCallbacks cb;
     if (!opt.quiet)
         cb.progress = [](const dem::RunProgress& p) {
-            fmt::print(stderr,
+            print_stderr(
                        "rockshed dem: t = {:6.1f} ms  S = {:6.3f} m  v = {:7.2f} m/s  F = {:8.1f} "
                        "kN/m  overlap/r {:.2f}\n",
                        units::to_ms(p.time), p.penetration, p.velocity,
@@ -150,10 +150,10 @@ void run_dem_calibrate(const DemCalibrateOptions& opt) {
     studies::StudyProgress progress;
     if (!opt.quiet) {
         cb.stage = [](const std::string& s) {
-            fmt::print(stderr, "rockshed dem calibrate: k_n search: {}\n", s);
+            print_stderr("rockshed dem calibrate: k_n search: {}\n", s);
         };
         progress = [](const std::string& s) {
-            fmt::print(stderr, "rockshed dem calibrate: {}\n", s);
+            print_stderr("rockshed dem calibrate: {}\n", s);
         };
     }
     const studies::CalibrationResult r = studies::run_calibration(

@@ -6,6 +6,8 @@
 #include <fmt/core.h>
 
 #include <cerrno>
+#include <fcntl.h>
+#include <unistd.h>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -33,10 +35,22 @@ int finish(int status) {
     const bool cout_failed = !std::cout;
     if (std::fflush(stdout) != 0 || std::ferror(stdout) != 0 || cout_failed) {
         const int err = errno != 0 ? errno : EIO;
-        fmt::print(stderr, "rockshed: error: cannot write standard output: {}\n", std::strerror(err));
+        print_stderr("rockshed: error: cannot write standard output: {}\n", std::strerror(err));
         return status == 0 ? 1 : status;
     }
     return status;
+}
+
+/// Standard input, output and error open (on /dev/null if the caller closed them, as
+/// `2>&-` does): a file the command opens never gets descriptor 2, where an error line
+/// would land in it.
+void open_standard_streams() {
+    for (int fd = STDIN_FILENO; fd <= STDERR_FILENO; ++fd)
+        if (::fcntl(fd, F_GETFD) == -1 && errno == EBADF) {
+            const int null = ::open("/dev/null", fd == STDIN_FILENO ? O_RDONLY : O_WRONLY);
+            if (null >= 0 && null != fd) // the lowest free descriptor: fd itself
+                ::close(null);
+        }
 }
 
 } // namespace
@@ -44,6 +58,7 @@ int finish(int status) {
 } // namespace rockshed::cli
 
 int main(int argc, char** argv) {
+    rockshed::cli::open_standard_streams();
     CLI::App app{"rockshed: impact force of a falling rock on the granular cushion of a rock shed\n"
                  "(analytical model of the seed paper, Sect. 5.1; embedded 2D DEM)"};
     app.set_version_flag("--version", std::string("rockshed ") + ROCKSHED_VERSION);
@@ -59,6 +74,7 @@ int main(int argc, char** argv) {
     rockshed::cli::setup_report(app);
     rockshed::cli::setup_bench(app);
     using rockshed::cli::finish;
+    using rockshed::cli::print_stderr;
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -69,23 +85,23 @@ int main(int argc, char** argv) {
         return finish(app.exit(e));
     } catch (const rockshed::files::OutputIsInput& e) {
         // An output that names an input: nothing written, a usage error like a bad option.
-        fmt::print(stderr, "rockshed: error: {}\n", e.what());
+        print_stderr("rockshed: error: {}\n", e.what());
         return 2;
     } catch (const std::bad_alloc&) {
         // A size the bounds did not foresee: one line, never the library's text.
-        fmt::print(stderr, "rockshed: error: out of memory (an input asks for more than this "
+        print_stderr("rockshed: error: out of memory (an input asks for more than this "
                            "machine has; see \"What happens on bad input\" in README.md)\n");
         return 1;
     } catch (const CLI::ParseError& e) {
         // One line on stderr, like every other failure (see `rockshed --help`).
-        fmt::print(stderr, "rockshed: error: {} (see --help)\n", e.what());
+        print_stderr("rockshed: error: {} (see --help)\n", e.what());
         return 2;
     } catch (const std::filesystem::filesystem_error& e) {
         // One line naming the path, not the library's "filesystem error: ... [path]".
-        fmt::print(stderr, "rockshed: error: {}: {}\n", e.path1().string(), e.code().message());
+        print_stderr("rockshed: error: {}: {}\n", e.path1().string(), e.code().message());
         return 1;
     } catch (const std::exception& e) {
-        fmt::print(stderr, "rockshed: error: {}\n", e.what());
+        print_stderr("rockshed: error: {}\n", e.what());
         return 1;
     }
     return finish(0);

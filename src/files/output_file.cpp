@@ -133,8 +133,10 @@ void write_in_place(const std::string& path, std::string_view content) {
 
 void write_stream(int fd, std::string_view content, const std::string& path) {
     const std::string name = fd == STDOUT_FILENO ? "standard output" : path;
-    // What was printed through stdio comes first.
-    if (std::fflush(stdout) != 0 || std::fflush(stderr) != 0)
+    // What was printed through stdio comes first (a full or closed stderr is not this
+    // output's failure).
+    (void)std::fflush(stderr);
+    if (std::fflush(stdout) != 0)
         fail_errno(name, errno);
     write_all(fd, content, name);
 }

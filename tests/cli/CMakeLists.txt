@@ -275,3 +275,16 @@ add_test(NAME "cli: batch DIR lists every skipped entry as a failed row with its
 set_tests_properties("cli: batch DIR lists every skipped entry as a failed row with its reason" PROPERTIES
   PASS_REGULAR_EXPRESSION "rockshed: error: batch: 4 of 5 rows failed \\(see the status column\\)\nexit=1\nrockshed batch: 5 inputs found, 1 run, 4 failed; 5 rows, 4 failed[^\n]*\n.*\n1,skips/a\\.toml,2d,[^\n]*,ok,\n2,skips/b_notes\\.txt,[^\n]*,error,skips/b_notes\\.txt: skipped: not a case file \\(\\*\\.toml\\)\n3,skips/c_dangling\\.toml,[^\n]*,error,skips/c_dangling\\.toml: skipped: a dangling symbolic link\n4,skips/d_pipe\\.toml,[^\n]*,error,\"?skips/d_pipe\\.toml: skipped: not a regular file \\(a FIFO\\)\"?\n5,skips/sub,[^\n]*,error,\"?skips/sub: skipped: a folder \\(batch does not search sub-folders\\)")
 
+# A closed or full stderr never aborts: the error line is lost, the exit status tells.
+if(EXISTS /dev/full)
+  add_test(NAME "cli: an error with stderr closed or full is exit 1, never an abort"
+    COMMAND sh -c "$<TARGET_FILE:rockshed> impact ${BAD}/bad_mass.toml 2>&-; echo closed=$?; $<TARGET_FILE:rockshed> impact ${BAD}/bad_mass.toml 2>/dev/full; echo full=$?; $<TARGET_FILE:rockshed> impact --no-such-option 2>/dev/full; echo usage=$?")
+  set_tests_properties("cli: an error with stderr closed or full is exit 1, never an abort" PROPERTIES
+    PASS_REGULAR_EXPRESSION "^closed=1\nfull=1\nusage=2\n$")
+  add_test(NAME "cli: progress and warnings on a full stderr: the run completes, exit 0"
+    COMMAND sh -c "$<TARGET_FILE:rockshed> dem pack ${EXAMPLES}/dem_small_box.toml --no-cache -f json 2>/dev/full >full_pack.json; echo exit=$?; grep -c void_ratio full_pack.json; $<TARGET_FILE:rockshed> impact ${EXAMPLES}/paper_5_2_type1.toml -f json 2>&- >closed_impact.json; echo exit=$?; grep -c peak_force_N closed_impact.json"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties("cli: progress and warnings on a full stderr: the run completes, exit 0" PROPERTIES
+    PASS_REGULAR_EXPRESSION "^exit=0\n[1-9][0-9]*\nexit=0\n[1-9]")
+endif()
+
