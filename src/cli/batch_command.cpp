@@ -123,7 +123,8 @@ void setup_uncertainty(CLI::App& app) {
         ->check(CLI::ExistingFile);
     add_format_option(*sub, opt->format);
     sub->add_option("-o,--output", opt->output_file,
-                    "write the report to this file instead of stdout");
+                    "write the report to this file instead of stdout")
+        ->check(output_path());
     sub->add_option("-j,--jobs", opt->jobs,
                     "threads (default: all cores); the result does not depend on it")
         ->transform(integer_in(1u, 4096u));
@@ -158,7 +159,8 @@ void setup_batch(CLI::App& app) {
         ->check(CLI::ExistingPath);
     add_format_option(*sub, opt->format);
     sub->add_option("-o,--output", opt->output_file,
-                    "write the table to this file instead of stdout");
+                    "write the table to this file instead of stdout")
+        ->check(output_path());
     sub->add_option("-j,--jobs", opt->jobs, "threads (default: all cores)")
         ->transform(integer_in(1u, 4096u));
     sub->add_option(
@@ -171,7 +173,8 @@ void setup_batch(CLI::App& app) {
                     "case key (block.mass, impact.height, ...), a unit allowed: \"block.mass [t]\"")
         ->check(CLI::ExistingFile);
     sub->add_option("-p,--plot", opt->plot_file,
-                    "sweep curves (or the peak force of each case as bars): .svg, .png, .pdf");
+                    "sweep curves (or the peak force of each case as bars): .svg, .png, .pdf")
+        ->check(output_path());
     sub->callback([opt] { run_batch_command(*opt); });
     setup_uncertainty(app);
 }

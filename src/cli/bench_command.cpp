@@ -50,8 +50,10 @@ void setup_bench(CLI::App& app) {
         ->required()
         ->check(CLI::ExistingFile);
     add_format_option(*sub, opt->format);
-    sub->add_option("-o,--output", opt->output, "write the table to this file instead of stdout");
-    sub->add_option("-p,--plot", opt->plot_file, "error against runtime, log–log (.svg, .png, .pdf)");
+    sub->add_option("-o,--output", opt->output, "write the table to this file instead of stdout")
+        ->check(output_path());
+    sub->add_option("-p,--plot", opt->plot_file, "error against runtime, log–log (.svg, .png, .pdf)")
+        ->check(output_path());
     sub->add_option("--cache-dir", opt->cache_dir, "packing cache directory (default: the case's)");
     sub->add_option("--repeats", opt->repeats, "timing repeats of the analytical methods (median)")
         ->transform(integer_in(1, 100000));

@@ -98,13 +98,15 @@ void setup_check(CLI::App& app) {
         ->required()
         ->check(CLI::ExistingFile);
     add_format_option(*sub, opt->format);
-    sub->add_option("-o,--output", opt->output, "write the report to this file instead of stdout");
+    sub->add_option("-o,--output", opt->output, "write the report to this file instead of stdout")
+        ->check(output_path());
     sub->add_option("--cache-dir", opt->cache_dir, "packing cache directory");
     sub->add_flag("--no-cache", opt->no_cache,
                   "generate the packing, do not read or write the cache");
     sub->add_flag("-q,--quiet", opt->quiet, "no progress on stderr");
     sub->add_option("-p,--plot", opt->plot_file,
-                    "overlay of the DEM's and the model's waveforms (.svg, .png, .pdf)");
+                    "overlay of the DEM's and the model's waveforms (.svg, .png, .pdf)")
+        ->check(output_path());
     sub->add_option("--seeds", opt->seeds,
                     "packing seeds from [dem] seed (default: [dem.calibration] seeds, 3)")
         ->transform(integer_in(std::size_t{1}, std::size_t{100}));

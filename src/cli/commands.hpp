@@ -43,6 +43,18 @@ inline CLI::Option* add_format_option(CLI::App& sub, report::ReportFormat& forma
         ->default_str("text");
 }
 
+/// The check of every option that names an output file or folder: an empty name is
+/// refused (it would mean standard output, or no output at all, unseen); "-" is standard
+/// output where a report may go there.
+inline CLI::Validator output_path() {
+    return CLI::Validator(
+        [](std::string& path) -> std::string {
+            return path.empty() ? "an empty file name (give a path, or - for standard output)"
+                                : "";
+        },
+        "PATH");
+}
+
 /// One line on standard error (an error, a warning, progress). A write that fails
 /// (stderr closed, /dev/full) is ignored quietly: the exit status still tells.
 template <class... Args>

@@ -62,8 +62,10 @@ void setup_compare(CLI::App& app) {
         ->required()
         ->check(CLI::ExistingFile);
     add_format_option(*cmd, opt->format);
-    cmd->add_option("-o,--output", opt->output, "Write the report to this file (atomically) instead of stdout");
-    cmd->add_option("-p,--plot", opt->plot_file, "Draw the peak forces as bars (.svg, .png, .pdf)");
+    cmd->add_option("-o,--output", opt->output, "Write the report to this file (atomically) instead of stdout")
+        ->check(output_path());
+    cmd->add_option("-p,--plot", opt->plot_file, "Draw the peak forces as bars (.svg, .png, .pdf)")
+        ->check(output_path());
     cmd->callback([opt] { run_compare(*opt); });
 }
 

@@ -164,11 +164,13 @@ void setup_dem(CLI::App& app) {
                                              "its void ratio and 2D dry density");
     pack->add_option("case", pack_opt->case_file, "Case file with a [dem] table")->required()->check(CLI::ExistingFile);
     add_format_option(*pack, pack_opt->format);
-    pack->add_option("-o,--output", pack_opt->output, "Write the report to this file (atomically) instead of stdout");
+    pack->add_option("-o,--output", pack_opt->output, "Write the report to this file (atomically) instead of stdout")
+        ->check(output_path());
     pack->add_option("--cache-dir", pack_opt->cache_dir,
                      "Packing cache directory (default: [dem] cache_dir, $ROCKSHED_CACHE_DIR, ~/.cache/rockshed)");
     pack->add_flag("--no-cache", pack_opt->no_cache, "Always generate; do not read or write the cache");
-    pack->add_option("--save", pack_opt->save, "Also write the packing file (docs/dem.md) here");
+    pack->add_option("--save", pack_opt->save, "Also write the packing file (docs/dem.md) here")
+        ->check(output_path());
     pack->add_flag("-q,--quiet", pack_opt->quiet, "No progress on stderr");
     pack->callback([pack_opt] { run_pack(*pack_opt); });
 
@@ -178,7 +180,8 @@ void setup_dem(CLI::App& app) {
     bench->add_option("--case", bench_opt->case_file, "Case file with a [dem] table (default: the paper's scene)")
         ->check(CLI::ExistingFile);
     bench->add_option("-f,--format", bench_opt->format, "Report format")->check(CLI::IsMember(dem_formats()))->capture_default_str();
-    bench->add_option("-o,--output", bench_opt->output, "Write the report to this file (atomically) instead of stdout");
+    bench->add_option("-o,--output", bench_opt->output, "Write the report to this file (atomically) instead of stdout")
+        ->check(output_path());
     bench->add_option("--steps", bench_opt->steps, "Steps of the settled cushion")->transform(integer_in(1LL, 100000000LL))->capture_default_str();
     bench->add_flag("-q,--quiet", bench_opt->quiet, "No progress on stderr");
     bench->callback([bench_opt] { run_bench(*bench_opt); });

@@ -179,10 +179,12 @@ void setup_dem_runs(CLI::App& app) {
             ->required()
             ->check(CLI::ExistingFile);
         sub->add_option("--out", opt->out_dir,
-                        "write waveform.csv, the summary and VTK snapshots into this directory");
+                        "write waveform.csv, the summary and VTK snapshots into this directory")
+            ->check(output_path());
         add_format_option(*sub, opt->format);
         sub->add_option("-o,--output", opt->output,
-                        "write the report to this file instead of stdout");
+                        "write the report to this file instead of stdout")
+            ->check(output_path());
         sub->add_option("--cache-dir", opt->cache_dir,
                         "packing cache directory (default: the case's, else ~/.cache/rockshed)");
         sub->add_flag("--no-cache", opt->no_cache,
@@ -192,7 +194,8 @@ void setup_dem_runs(CLI::App& app) {
             ->check(number_in(0.0, max_time_ms, false, "ms"));
         sub->add_option("--base-profile", opt->base_profile,
                         "write the base's line pressure p(x, t) as CSV in SI to this file "
-                        "(t_s, x_m, p_Pa with static, p_dynamic_Pa over static)");
+                        "(t_s, x_m, p_Pa with static, p_dynamic_Pa over static)")
+            ->check(output_path());
         sub->add_option("--base-profile-ms", opt->base_profile_ms,
                         "times of the base profile, ms from the first contact, comma-separated "
                         "(default: the peak transmitted force and every 2 ms to the end)")
@@ -229,10 +232,12 @@ void setup_dem_runs(CLI::App& app) {
             ->transform(integer_in(0u, 1024u));
         sub->add_option("--emit-toml", opt->emit_toml,
                         "write the recommended [cushion] wave_speed line, with its provenance, "
-                        "to this file");
+                        "to this file")
+            ->check(output_path());
         add_format_option(*sub, opt->format);
         sub->add_option("-o,--output", opt->output,
-                        "write the report to this file instead of stdout");
+                        "write the report to this file instead of stdout")
+            ->check(output_path());
         sub->add_option("--cache-dir", opt->cache_dir, "packing cache directory");
         sub->add_flag("--no-cache", opt->no_cache,
                       "generate the packing, do not read or write the cache");

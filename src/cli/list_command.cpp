@@ -89,7 +89,8 @@ void setup_list(CLI::App& app) {
     sub->add_option("what", opt->what, "shapes | integrators | formulas | all")
         ->check(CLI::IsMember({"shapes", "integrators", "formulas", "all"}));
     add_format_option(*sub, opt->format);
-    sub->add_option("-o,--output", opt->output, "write the list to this file instead of stdout");
+    sub->add_option("-o,--output", opt->output, "write the list to this file instead of stdout")
+        ->check(output_path());
     sub->callback([opt] { run_list(*opt); });
 }
 

@@ -97,7 +97,8 @@ void setup_report(CLI::App& app) {
     sub->add_option("-f,--format", opt->format, "report format: html (one self-contained page)")
         ->check(CLI::IsMember({"html"}))
         ->default_str("html");
-    sub->add_option("-o,--output", opt->output_file, "HTML file to write")->required();
+    sub->add_option("-o,--output", opt->output_file, "HTML file to write")->required()
+        ->check(output_path());
     sub->add_option("-j,--jobs", opt->jobs,
                     "threads of the case's [sweep] and [uncertainty] (default: all cores)")
         ->transform(integer_in(1u, 4096u));

@@ -76,7 +76,8 @@ void setup_wave_speed(CLI::App& app) {
     fit->add_flag("--allow-extrapolation", fit_opt->allow_extrapolation,
                   "Allow --at outside the data range (the output says it is extrapolated)");
     add_format_option(*fit, fit_opt->format);
-    fit->add_option("-o,--output", fit_opt->output, "Write the report to this file (atomically) instead of stdout");
+    fit->add_option("-o,--output", fit_opt->output, "Write the report to this file (atomically) instead of stdout")
+        ->check(output_path());
     fit->callback([fit_opt] { run_fit(*fit_opt); });
 
     auto table_opt = std::make_shared<TableOptions>();
@@ -86,7 +87,8 @@ void setup_wave_speed(CLI::App& app) {
         ->required()
         ->check(CLI::ExistingFile);
     add_format_option(*table, table_opt->format);
-    table->add_option("-o,--output", table_opt->output, "Write the report to this file (atomically) instead of stdout");
+    table->add_option("-o,--output", table_opt->output, "Write the report to this file (atomically) instead of stdout")
+        ->check(output_path());
     table->callback([table_opt] { run_table(*table_opt); });
 }
 

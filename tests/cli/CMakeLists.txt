@@ -288,3 +288,9 @@ if(EXISTS /dev/full)
     PASS_REGULAR_EXPRESSION "^exit=0\n[1-9][0-9]*\nexit=0\n[1-9]")
 endif()
 
+# An empty output name is refused (it meant standard output for -o, no file for -w).
+add_test(NAME "cli: an empty output file name is refused, nothing printed"
+  COMMAND sh -c "$<TARGET_FILE:rockshed> impact ${EXAMPLES}/paper_5_2_type1.toml -o ''; echo exit=$?; $<TARGET_FILE:rockshed> impact ${EXAMPLES}/paper_5_2_type1.toml -w '' -o /dev/null; echo exit=$?")
+set_tests_properties("cli: an empty output file name is refused, nothing printed" PROPERTIES
+  PASS_REGULAR_EXPRESSION "^rockshed: error: --output: an empty file name \\(give a path, or - for standard output\\)[^\n]*\nexit=2\nrockshed: error: --waveform: an empty file name[^\n]*\nexit=2\n$")
+
