@@ -290,14 +290,18 @@ class AdaptiveRun {
             const bool reaches = v_c > 0.0 || y0.S + y0.v * tau > s.z_hi;
             if (reaches) {
                 double lo = 0.0, hi = (s.z_hi - y0.S) / std::max({y0.v, v_c, 1e-300});
-                while (exact(hi).S < s.z_hi)
+                // Bounded: 2100 doublings pass any double; a final S that rounds below
+                // z_hi never leaves the segment (dt_exit stays never).
+                for (int k = 0; k < 2100 && std::isfinite(hi) && exact(hi).S < s.z_hi; ++k)
                     hi *= 2.0;
-                for (int i = 0;
-                     i < 200 && hi - lo > 4.0 * std::numeric_limits<double>::epsilon() * hi; ++i) {
+                const bool leaves = std::isfinite(hi) && exact(hi).S >= s.z_hi;
+                for (int i = 0; leaves && i < 200 &&
+                                hi - lo > 4.0 * std::numeric_limits<double>::epsilon() * hi;
+                     ++i) {
                     const double mid = 0.5 * (lo + hi);
                     (exact(mid).S < s.z_hi ? lo : hi) = mid;
                 }
-                dt_exit = hi;
+                dt_exit = leaves ? hi : never;
             }
         }
         const double dt_stop = std::min({dt_end, dt_exit, t_max_ - t0});

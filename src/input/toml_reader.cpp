@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 namespace rockshed::input {
@@ -245,6 +246,25 @@ std::optional<double> TableReader::number_or_quantity(const std::string& key,
     }
 }
 
+namespace {
+
+/// A subnormal number (0 < |x| < 2.2e-308) is no physical value: the model's arithmetic
+/// on it underflows to 0 or overflows (a mass of 1e-320 kg never ends its first wave).
+std::string subnormal_note(double x) {
+    return std::fpclassify(x) == FP_SUBNORMAL
+               ? fmt::format(", a subnormal number: below {:g} in magnitude",
+                             std::numeric_limits<double>::min())
+               : "";
+}
+
+/// The value as a message shows it: a subnormal one to its shortest exact digits (six
+/// significant digits of 1e-320 read 9.99989e-321).
+std::string shown(double x) {
+    return std::fpclassify(x) == FP_SUBNORMAL ? fmt::format("{}", x) : format_number(x);
+}
+
+} // namespace
+
 double TableReader::checked_number(const std::string& key, const toml::node& node,
                                    const std::string& unit, Range range) {
     const std::optional<double> value = number_or_quantity(key, node, unit, "");
@@ -260,9 +280,9 @@ double TableReader::checked_number(const std::string& key, const toml::node& nod
     const double x = *value;
     if (!std::isfinite(x))
         throw error(key, fmt::format("must be finite (got {})", x));
-    if (!range.contains(x))
-        throw error(key,
-                    fmt::format("must be {} (got {})", range.describe(unit), format_number(x)));
+    if (!range.contains(x) || std::fpclassify(x) == FP_SUBNORMAL)
+        throw error(key, fmt::format("must be {} (got {}{})", range.describe(unit),
+                                     shown(x), subnormal_note(x)));
     return x;
 }
 
@@ -386,8 +406,10 @@ TableReader::number_rows(const std::string& key, std::size_t row_length, const s
             if (!x)
                 throw error(key, fmt::format("row {} item {}: expected a number, got {}", i + 1,
                                              j + 1, describe_type(cell)));
-            if (!std::isfinite(*x))
-                throw error(key, fmt::format("row {} item {}: must be finite", i + 1, j + 1));
+            if (!std::isfinite(*x) || std::fpclassify(*x) == FP_SUBNORMAL)
+                throw error(key, fmt::format("row {} item {}: must be finite and not subnormal "
+                                             "(got {}{})",
+                                             i + 1, j + 1, shown(*x), subnormal_note(*x)));
             values.push_back(*x);
         }
         out.push_back(std::move(values));
@@ -409,9 +431,10 @@ std::vector<double> TableReader::number_list(const std::string& key, const std::
         if (!x)
             throw error(
                 key, fmt::format("item {}: expected a number, got {}", i + 1, describe_type(cell)));
-        if (!std::isfinite(*x) || !range.contains(*x))
-            throw error(key, fmt::format("item {}: must be {} (got {})", i + 1,
-                                         range.describe(unit), format_number(*x)));
+        if (!std::isfinite(*x) || !range.contains(*x) || std::fpclassify(*x) == FP_SUBNORMAL)
+            throw error(key, fmt::format("item {}: must be {} (got {}{})", i + 1,
+                                         range.describe(unit), shown(*x),
+                                         subnormal_note(*x)));
         out.push_back(*x);
     }
     return out;

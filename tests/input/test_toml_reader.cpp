@@ -50,6 +50,30 @@ TEST_SUITE("input/toml_reader") {
                              InputError);
     }
 
+    TEST_CASE("a subnormal number is refused with the valid range, in every kind of read") {
+        auto doc = TomlDocument::from_string(
+            "[block]\nmass = 1e-320\nlight = \"1e-306 g\"\nnegative = -1e-310\n"
+            "values = [1.0, 1e-315]\n",
+            "s.toml");
+        TableReader root(doc.root(), doc.file(), "");
+        auto block = root.table("block");
+        CHECK_THROWS_WITH_AS(block.number("mass", "kg", Range::positive()),
+                             "s.toml:2: [block] mass: must be > 0 kg (got 1e-320, a subnormal "
+                             "number: below 2.22507e-308 in magnitude)",
+                             InputError);
+        CHECK_THROWS_WITH_AS(block.number("light", "kg", Range::positive()),
+                             doctest::Contains("[block] light: must be > 0 kg (got 1e-309, a "
+                                               "subnormal number"),
+                             InputError);
+        CHECK_THROWS_WITH_AS(block.number("negative", "m", Range{}),
+                             doctest::Contains("m (got -1e-310, a subnormal number: below"),
+                             InputError);
+        CHECK_THROWS_WITH_AS(block.number_list("values", "kg", Range::positive()),
+                             doctest::Contains("[block] values: item 2: must be > 0 kg (got 1e-315, "
+                                               "a subnormal number"),
+                             InputError);
+    }
+
     TEST_CASE("syntax errors name the file and the line") {
         CHECK_THROWS_WITH_AS(TomlDocument::from_string("a = 1\nb = = 2\n", "case.toml"),
                              doctest::Contains("case.toml:2: syntax"), InputError);
