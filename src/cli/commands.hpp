@@ -55,11 +55,28 @@ inline CLI::Validator output_path() {
         "PATH");
 }
 
-/// One line on standard error (an error, a warning, progress). A write that fails
-/// (stderr closed, /dev/full) is ignored quietly: the exit status still tells.
+/// `line` with every control character but its final newline written as \xNN: a file
+/// name or a message that holds a newline, an escape sequence or a NUL stays one line of
+/// text on the terminal.
+inline std::string escape_controls(const std::string& line) {
+    std::string out;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+        const auto c = static_cast<unsigned char>(line[i]);
+        const bool final_newline = c == '\n' && i + 1 == line.size();
+        if ((c < 0x20 || c == 0x7f) && !final_newline)
+            out += fmt::format("\\x{:02x}", static_cast<unsigned>(c));
+        else
+            out += line[i];
+    }
+    return out;
+}
+
+/// One line on standard error (an error, a warning, progress), its control characters
+/// escaped. A write that fails (stderr closed, /dev/full) is ignored quietly: the exit
+/// status still tells.
 template <class... Args>
 void print_stderr(fmt::format_string<Args...> format, Args&&... args) {
-    const std::string text = fmt::format(format, std::forward<Args>(args)...);
+    const std::string text = escape_controls(fmt::format(format, std::forward<Args>(args)...));
     if (std::fwrite(text.data(), 1, text.size(), stderr) != text.size() || std::fflush(stderr) != 0)
         std::clearerr(stderr);
 }

@@ -338,6 +338,14 @@ std::string TableReader::string(const std::string& key) {
     auto s = node.value_exact<std::string>();
     if (!s)
         throw error(key, fmt::format("expected a string, got {}", describe_type(node)));
+    // Text reaches reports and messages: one line of printable characters, no NUL.
+    for (const char ch : *s) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (c < 0x20 || c == 0x7f)
+            throw error(key, fmt::format("the text holds the control character U+{:04X}: a "
+                                         "text value is one line of printable characters",
+                                         static_cast<unsigned>(c)));
+    }
     return *s;
 }
 

@@ -288,6 +288,12 @@ if(EXISTS /dev/full)
     PASS_REGULAR_EXPRESSION "^exit=0\n[1-9][0-9]*\nexit=0\n[1-9]")
 endif()
 
+# A control character in a name or a message is escaped on stderr: one line of text.
+add_test(NAME "cli: control characters in a message are escaped, the error stays one line"
+  COMMAND sh -c "$<TARGET_FILE:rockshed> impact \"$(printf 'no\\033[31m\\nsuch.toml')\" 2>&1 | wc -l; $<TARGET_FILE:rockshed> impact \"$(printf 'no\\033[31m\\nsuch.toml')\" 2>&1")
+set_tests_properties("cli: control characters in a message are escaped, the error stays one line" PROPERTIES
+  PASS_REGULAR_EXPRESSION "^1\nrockshed: error: [^\n]*no\\\\x1b\\[31m\\\\x0asuch\\.toml")
+
 # An empty output name is refused (it meant standard output for -o, no file for -w).
 add_test(NAME "cli: an empty output file name is refused, nothing printed"
   COMMAND sh -c "$<TARGET_FILE:rockshed> impact ${EXAMPLES}/paper_5_2_type1.toml -o ''; echo exit=$?; $<TARGET_FILE:rockshed> impact ${EXAMPLES}/paper_5_2_type1.toml -w '' -o /dev/null; echo exit=$?")

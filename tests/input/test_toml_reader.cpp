@@ -74,6 +74,23 @@ TEST_SUITE("input/toml_reader") {
                              InputError);
     }
 
+    TEST_CASE("a text value with a control character or NUL is refused") {
+        auto doc = TomlDocument::from_string("[case]\ntitle = \"a\\nb\"\nnul = \"x\\u0000y\"\n"
+                                             "bell = \"\\u0007\"\nok = \"Schüttung 1 – Fall A\"\n",
+                                             "t.toml");
+        TableReader root(doc.root(), doc.file(), "");
+        auto c = root.table("case");
+        CHECK_THROWS_WITH_AS(c.string("title"),
+                             "t.toml:2: [case] title: the text holds the control character "
+                             "U+000A: a text value is one line of printable characters",
+                             InputError);
+        CHECK_THROWS_WITH_AS(c.string("nul"), doctest::Contains("control character U+0000"),
+                             InputError);
+        CHECK_THROWS_WITH_AS(c.string("bell"), doctest::Contains("control character U+0007"),
+                             InputError);
+        CHECK(c.string("ok") == "Schüttung 1 – Fall A"); // UTF-8 is text, not control
+    }
+
     TEST_CASE("syntax errors name the file and the line") {
         CHECK_THROWS_WITH_AS(TomlDocument::from_string("a = 1\nb = = 2\n", "case.toml"),
                              doctest::Contains("case.toml:2: syntax"), InputError);
