@@ -234,8 +234,16 @@ std::vector<studies::BatchCase> read_case_table(const std::string& template_path
         }
     }
     std::vector<CaseTableColumn> columns;
-    for (std::size_t k = 0; k < table.columns().size(); ++k)
+    for (std::size_t k = 0; k < table.columns().size(); ++k) {
         columns.push_back(read_column(table, k, header_line));
+        const CaseTableColumn& c = columns.back();
+        for (std::size_t j = 0; j + 1 < columns.size(); ++j)
+            if (columns[j].table == c.table && columns[j].key == c.key) // the last would win
+                throw InputError(table.file(), header_line, "column \"" + c.header + "\"",
+                                 fmt::format("the key {}.{} is also column {} (\"{}\"): one "
+                                             "column a key",
+                                             c.table, c.key, j + 1, columns[j].header));
+    }
     // Messages of a row name the template (its lines are kept) and the row; the row's
     // name keeps the template's folder, against which relative paths are resolved.
     const std::string table_name = std::filesystem::path(table_path).filename().string();

@@ -440,6 +440,15 @@ std::string csv_cell(const std::string& cell) {
     return out + "\"";
 }
 
+/// A text cell a spreadsheet would run as a formula (it begins with =, +, -, @, a tab or
+/// a carriage return) gets a leading apostrophe: shown as text, never evaluated. Numbers
+/// are number cells and keep their sign.
+std::string csv_text(const std::string& text) {
+    const bool formula = !text.empty() && std::string_view("=+-@\t\r").find(text[0]) !=
+                                              std::string_view::npos;
+    return csv_cell(formula ? "'" + text : text);
+}
+
 std::string csv_value(const Column& c, const Cell& cell, bool row_ok) {
     if (!printable(cell, row_ok))
         return "";
@@ -449,7 +458,7 @@ std::string csv_value(const Column& c, const Cell& cell, bool row_ok) {
     case Cell::Kind::Integer:
         return fmt::format("{}", cell.integer());
     case Cell::Kind::Text:
-        return csv_cell(cell.text());
+        return csv_text(cell.text());
     case Cell::Kind::Flag:
         return cell.flag() ? "true" : "false";
     case Cell::Kind::Nested:
@@ -503,7 +512,7 @@ std::string csv_table(const Table& t) {
         if (word)
             cells.push_back(csv_cell(std::string(outcome_word(r.status.outcome))));
         if (reason)
-            cells.push_back(csv_cell(r.status.reason));
+            cells.push_back(csv_text(r.status.reason));
         out += csv_line(cells);
     }
     return out;

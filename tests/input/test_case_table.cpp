@@ -130,6 +130,13 @@ TEST_SUITE("input/case_table") {
         CHECK_THROWS_WITH_AS(
             input::read_case_table(tpl, write("d.csv", "block.mass\n")),
             doctest::Contains("d.csv:1: rows: the file has a header but no data rows"), InputError);
+        // One key twice, in other units: refused (the last column used to win silently).
+        CHECK_THROWS_WITH_AS(
+            input::read_case_table(tpl, write("e.csv", "block.mass [t],impact.height,block.mass [kg]\n"
+                                                       "5,10,5000\n")),
+            doctest::Contains("e.csv:1: column \"block.mass [kg]\": the key block.mass is also "
+                              "column 1 (\"block.mass [t]\"): one column a key"),
+            InputError);
     }
 
     TEST_CASE("the example table runs on its template with relative data paths") {

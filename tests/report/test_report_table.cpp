@@ -186,6 +186,21 @@ TEST_SUITE("report/report_table") {
         CHECK(render(doc, ReportFormat::Csv) == "name,code\nx,c1\n");
     }
 
+    TEST_CASE("CSV: a text cell a spreadsheet would run as a formula is marked as text") {
+        Document doc;
+        doc.title = "t";
+        Table t{"rows", "", {text_column("name", "name"), quantity("force", "kN", "f_N", 1)}};
+        t.add_row({Cell::text("=HYPERLINK(\"x\")"), Cell::number(-1500.0)});
+        t.add_row({Cell::text("+1"), Cell::number(2.0)});
+        t.add_row({Cell::text("-2+3"), Cell::number(-0.5)});
+        t.add_row({Cell::text("@SUM(A1)"), Cell::number(0.0)});
+        t.add_row({Cell::text("a-b"), Cell::number(1.0)});
+        doc.add(t);
+        // Negative numbers stay numbers; only text cells get the apostrophe.
+        CHECK(render(doc, ReportFormat::Csv) == "name,f_N\n\"'=HYPERLINK(\"\"x\"\")\",-1500\n'+1,2\n"
+                                                "'-2+3,-0.5\n'@SUM(A1),0\na-b,1\n");
+    }
+
     TEST_CASE("a column with no value in any row is left out for a reader, kept in CSV") {
         Document doc;
         doc.title = "t";
