@@ -200,6 +200,16 @@ WaveSpeedPoints select_points(const DataTable& table, const std::string& materia
         pts.lines.push_back(table.line(r));
         pts.density.push_back(table.number(r, x));
         pts.wave_speed.push_back(table.number(r, y));
+        // A row no test can give is refused, not fitted: Dr and Dc as --at takes them,
+        // Vσ as dem calibrate --target-wave-speed does.
+        if (pts.density.back() < 0.0 || pts.density.back() > max_predictor_percent)
+            throw table.error(r, x, fmt::format("{:g} % is not a {}: expected 0 to {:g} %",
+                                                pts.density.back(), describe(predictor),
+                                                max_predictor_percent));
+        if (!(pts.wave_speed.back() > 0.0) || pts.wave_speed.back() > max_wave_speed)
+            throw table.error(r, y, fmt::format("{:g} m/s is not a stress-wave velocity: expected "
+                                                "> 0 and <= {:g} m/s",
+                                                pts.wave_speed.back(), max_wave_speed));
     }
     if (pts.density.empty())
         throw table.error(fmt::format("unknown material \"{}\"; the file has {}", material,

@@ -93,6 +93,22 @@ TEST_CASE("bad data: unknown material, fewer than 3 points, constant predictor")
                          InputError);
 }
 
+TEST_CASE("nonsense rows are refused naming the row, not fitted") {
+    const DataTable t = DataTable::parse("material,Dr_percent,Dc_percent,wave_speed_m_s\n"
+                                         "sand,40,90,100\nsand,50,250,120\nsand,60,95,130\n"
+                                         "silt,40,90,100\nsilt,50,92,-120\nsilt,60,95,130\n",
+                                         "nonsense.csv");
+    CHECK(select_points(t, "sand", DensityPredictor::Dr).density.size() == 3); // Dc not read
+    CHECK_THROWS_WITH_AS(select_points(t, "sand", DensityPredictor::Dc),
+                         "nonsense.csv:3: column Dc_percent: 250 % is not a degree of compaction Dc: "
+                         "expected 0 to 200 %",
+                         InputError);
+    CHECK_THROWS_WITH_AS(select_points(t, "silt", DensityPredictor::Dr),
+                         "nonsense.csv:6: column wave_speed_m_s: -120 m/s is not a stress-wave "
+                         "velocity: expected > 0 and <= 10000 m/s",
+                         InputError);
+}
+
 TEST_CASE("predictor keywords") {
     CHECK(parse_density_predictor("Dc") == DensityPredictor::Dc);
     CHECK(column_name(DensityPredictor::Dr) == "Dr_percent");

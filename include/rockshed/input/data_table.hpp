@@ -62,6 +62,11 @@ inline constexpr std::string_view specimen_column = "specimen";
 inline constexpr std::string_view wave_speed_column = "wave_speed_m_s";
 inline constexpr std::string_view modified_wave_speed_column = "modified_wave_speed_m_s";
 
+/// The bounds of a data row that select_points takes: Dr or Dc in [0, 200] % (the range
+/// of wave-speed fit --at) and Vσ in (0, 10 000] m/s (dem calibrate --target-wave-speed).
+inline constexpr double max_predictor_percent = 200.0; ///< [%]
+inline constexpr double max_wave_speed = 1.0e4;        ///< [m/s]
+
 /// The points of one material (matched case-insensitively), in file order.
 struct WaveSpeedPoints {
     std::string file;
