@@ -227,7 +227,8 @@ std::vector<TableSpec> dem_cushion_tables() {
              number("time_step", Quantity::Time, positive, "time step of the runs"),
              integer("seed", non_negative, "seed of the packing"),
              flag("cache", "reuse packings from the cache"),
-             text("cache_dir", "packing cache, relative to the case file's folder"),
+             text("cache_dir", "packing cache, relative to the case file's folder; inside that "
+                               "folder or the user cache (elsewhere: --cache-dir)"),
              number("overlap_warning_ratio", Quantity::Dimensionless, positive,
                     "warn when an overlap exceeds this fraction of the smaller radius"),
          }},

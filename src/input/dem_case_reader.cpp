@@ -93,6 +93,25 @@ void size_cushion(DemCase& c, const Case& model, const std::optional<TableReader
     }
 }
 
+/// Whether `dir` is inside `root` (or is it), after resolving the links of the part that
+/// exists and every "..".
+bool inside(const std::filesystem::path& dir, const std::filesystem::path& root) {
+    std::error_code ec;
+    const std::filesystem::path d = std::filesystem::weakly_canonical(std::filesystem::absolute(dir), ec);
+    const std::filesystem::path r = std::filesystem::weakly_canonical(std::filesystem::absolute(root), ec);
+    const std::filesystem::path rel = d.lexically_relative(r);
+    return !ec && !rel.empty() && *rel.begin() != "..";
+}
+
+/// A case file's [dem] cache_dir may point into the case's own folder or the user cache
+/// only: a case from elsewhere cannot make rockshed create folders and write anywhere
+/// (--cache-dir on the command line may name any folder).
+bool allowed_cache_dir(const std::string& dir, const std::string& case_folder) {
+    const std::string user_cache = default_dem_cache_dir();
+    return inside(dir, case_folder.empty() ? "." : case_folder) ||
+           (!user_cache.empty() && inside(dir, user_cache));
+}
+
 DemCase read_cushion(const CaseDocument& doc, const Case* model) {
     DemCase c;
     c.file = doc.file();
@@ -106,6 +125,12 @@ DemCase read_cushion(const CaseDocument& doc, const Case* model) {
     c.cache_dir = dem.optional_string("cache_dir").value_or("");
     if (!c.cache_dir.empty() && std::filesystem::path(c.cache_dir).is_relative())
         c.cache_dir = (std::filesystem::path(doc.directory()) / c.cache_dir).string();
+    if (!c.cache_dir.empty() && !allowed_cache_dir(c.cache_dir, doc.directory()))
+        throw dem.error("cache_dir",
+                        fmt::format("\"{}\" is outside the case's folder and the user cache ({}): "
+                                    "a case file may not make rockshed write there; give the "
+                                    "folder with --cache-dir",
+                                    c.cache_dir, default_dem_cache_dir()));
     c.world.overlap_warning_ratio =
         dem.number_or("overlap_warning_ratio", c.world.overlap_warning_ratio);
     std::optional<TableReader> particles = dem.optional_table("particles");

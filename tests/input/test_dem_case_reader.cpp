@@ -178,9 +178,27 @@ velocities = [7.0, 14.0]
     TEST_CASE("a relative cache_dir is taken relative to the case file") {
         const DemCase c = read_dem_case_string("[dem]\ncache_dir = \"cache\"\n", "cases/c.toml");
         CHECK(c.cache_dir == "cases/cache");
-        const DemCase a =
-            read_dem_case_string("[dem]\ncache_dir = \"/var/cache/x\"\n", "cases/c.toml");
-        CHECK(a.cache_dir == "/var/cache/x");
+    }
+
+    TEST_CASE("a case's cache_dir stays in the case's folder or the user cache") {
+        setenv("ROCKSHED_CACHE_DIR", "/tmp/rockshed-cache-test", 1);
+        const DemCase user = read_dem_case_string(
+            "[dem]\ncache_dir = \"/tmp/rockshed-cache-test/packings\"\n", "cases/c.toml");
+        CHECK(user.cache_dir == "/tmp/rockshed-cache-test/packings");
+        CHECK_THROWS_WITH_AS(
+            read_dem_case_string("[dem]\ncache_dir = \"/var/cache/x\"\n", "cases/c.toml"),
+            "cases/c.toml:2: [dem] cache_dir: \"/var/cache/x\" is outside the case's folder and "
+            "the user cache (/tmp/rockshed-cache-test): a case file may not make rockshed write "
+            "there; give the folder with --cache-dir",
+            InputError);
+        CHECK_THROWS_WITH_AS(
+            read_dem_case_string("[dem]\ncache_dir = \"../../x\"\n", "cases/c.toml"),
+            doctest::Contains("[dem] cache_dir: \"cases/../../x\" is outside the case's folder"),
+            InputError);
+        CHECK_THROWS_AS(read_dem_case_string("[dem]\ncache_dir = \"/tmp/rockshed-cache-test-2\"\n",
+                                             "cases/c.toml"),
+                        InputError); // a sibling with the same prefix is not inside
+        unsetenv("ROCKSHED_CACHE_DIR");
     }
 
     TEST_CASE("the cache directory follows ROCKSHED_CACHE_DIR") {
