@@ -2,8 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <atomic>
 #include <cerrno>
 #include <charconv>
+#include <csignal>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -79,6 +82,76 @@ std::string temporary_name(const fs::path& target) {
     return "." + target.filename().string() + ".tmp-" + suffix;
 }
 
+// ---------------------------------------------------------------- signals
+// The hidden files a commit has on disk (temporaries, backups) are tracked in fixed slots
+// of C strings, so that SIGINT, SIGTERM, SIGHUP or SIGQUIT during a commit removes them
+// (unlink is async-signal-safe) before the signal ends the process as it would have.
+
+constexpr std::size_t tracked_slots = 1u << 14;
+std::atomic<char*> tracked[tracked_slots];
+
+void track(const fs::path& hidden) {
+    char* copy = ::strdup(hidden.c_str());
+    for (std::atomic<char*>& slot : tracked) {
+        char* expected = nullptr;
+        if (copy && slot.compare_exchange_strong(expected, copy))
+            return;
+    }
+    std::free(copy); // every slot taken: removed by the commit's own paths only
+}
+
+void untrack(const fs::path& hidden) {
+    for (std::atomic<char*>& slot : tracked) {
+        char* p = slot.load();
+        if (p && hidden.native() == p && slot.compare_exchange_strong(p, nullptr)) {
+            std::free(p);
+            return;
+        }
+    }
+}
+
+extern "C" void remove_hidden_and_reraise(int sig) {
+    for (std::atomic<char*>& slot : tracked)
+        if (char* p = slot.load())
+            ::unlink(p);
+    ::signal(sig, SIG_DFL);
+    ::raise(sig);
+}
+
+/// While alive (a commit), the signals that end a process remove the hidden files first.
+/// A signal the caller ignores (nohup) or handles is left as it is.
+class SignalGuard {
+  public:
+    SignalGuard() {
+        for (std::size_t k = 0; k < std::size(signals_); ++k) {
+            struct sigaction now {};
+            now.sa_handler = remove_hidden_and_reraise;
+            sigemptyset(&now.sa_mask);
+            installed_[k] = ::sigaction(signals_[k], nullptr, &before_[k]) == 0 &&
+                            before_[k].sa_handler == SIG_DFL &&
+                            ::sigaction(signals_[k], &now, nullptr) == 0;
+        }
+    }
+    ~SignalGuard() {
+        for (std::size_t k = 0; k < std::size(signals_); ++k)
+            if (installed_[k])
+                ::sigaction(signals_[k], &before_[k], nullptr);
+    }
+    SignalGuard(const SignalGuard&) = delete;
+    SignalGuard& operator=(const SignalGuard&) = delete;
+
+  private:
+    static constexpr int signals_[4] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
+    struct sigaction before_[4] {};
+    bool installed_[4] = {};
+};
+
+/// Removes a tracked hidden file.
+void remove_hidden(const fs::path& hidden) {
+    ::unlink(hidden.c_str());
+    untrack(hidden);
+}
+
 /// Creates a temporary beside `target` exclusively (never an existing file or link)
 /// and writes `content` to it. Returns its path; on failure nothing is left.
 fs::path write_temporary(const fs::path& target, std::string_view content,
@@ -86,24 +159,27 @@ fs::path write_temporary(const fs::path& target, std::string_view content,
     const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
     for (int attempt = 0; attempt < 100; ++attempt) {
         const fs::path tmp = folder / temporary_name(target);
+        track(tmp); // before it exists: a signal at any moment removes it
         // 0666 less the umask: the permissions a plain new file of the user gets.
         const int fd =
             ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
         if (fd < 0) {
-            if (errno == EEXIST)
+            const int err = errno;
+            untrack(tmp); // not ours (EEXIST) or not created
+            if (err == EEXIST)
                 continue;
-            fail_errno(path, errno);
+            fail_errno(path, err);
         }
         try {
             write_all(fd, content, path);
         } catch (...) {
             ::close(fd);
-            ::unlink(tmp.c_str());
+            remove_hidden(tmp);
             throw;
         }
         if (::close(fd) != 0) {
             const int err = errno;
-            ::unlink(tmp.c_str());
+            remove_hidden(tmp);
             fail_errno(path, err);
         }
         return tmp;
@@ -175,18 +251,20 @@ struct Commit {
         if (done) {
             for (const File& f : files)
                 if (!f.backup.empty())
-                    ::unlink(f.backup.c_str());
+                    remove_hidden(f.backup);
             return;
         }
         for (auto it = files.rbegin(); it != files.rend(); ++it) {
             if (!it->temporary.empty())
-                ::unlink(it->temporary.c_str());
-            if (it->placed && !it->backup.empty())
+                remove_hidden(it->temporary);
+            if (it->placed && !it->backup.empty()) {
                 ::rename(it->backup.c_str(), it->path.c_str()); // the file that was there
-            else if (it->placed)
+                untrack(it->backup);
+            } else if (it->placed) {
                 ::unlink(it->path.c_str());
-            else if (!it->backup.empty())
-                ::unlink(it->backup.c_str());
+            } else if (!it->backup.empty()) {
+                remove_hidden(it->backup);
+            }
         }
         for (auto it = created_folders.rbegin(); it != created_folders.rend(); ++it)
             ::rmdir(it->c_str()); // only if still empty
@@ -216,9 +294,12 @@ struct Commit {
         const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
         for (int attempt = 0; attempt < 100; ++attempt) {
             const fs::path b = folder / temporary_name(target);
+            track(b);
             if (::link(path.c_str(), b.c_str()) == 0)
                 return b;
-            if (errno != EEXIST)
+            const int err = errno;
+            untrack(b);
+            if (err != EEXIST)
                 return {}; // no hard links here: replaced without a way back
         }
         return {};
@@ -292,6 +373,7 @@ void OutputSet::refuse_inputs() const {
 
 void OutputSet::commit() {
     refuse_inputs();
+    const SignalGuard signals; // declared first: it outlives the commit's clean-up
     Commit c;
     for (const Staged& folder : folders_)
         c.create_folder(folder.path);
@@ -321,6 +403,7 @@ void OutputSet::commit() {
             f.backup = Commit::backup_of(f.path);
         if (::rename(f.temporary.c_str(), f.path.c_str()) != 0)
             fail_errno(f.path, errno);
+        untrack(f.temporary); // it is the target now
         f.temporary.clear();
         f.placed = true;
     }

@@ -10,7 +10,11 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <chrono>
+#include <csignal>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <thread>
 #include <unistd.h>
 #include <vector>
 
@@ -241,6 +245,44 @@ TEST_CASE("an output never replaces an input, whatever its spelling or links") {
     rockshed::files::clear_registered_inputs();
     write_file_atomically(input, "replaced\n"); // no longer an input of this process
     CHECK(slurp(input) == "replaced\n");
+}
+
+TEST_CASE("a signal during a commit removes the hidden temporaries, then ends the process") {
+    for (const int sig : {SIGTERM, SIGINT}) {
+        CAPTURE(sig);
+        const fs::path d = fresh("signal");
+        REQUIRE(::mkfifo((d / "pipe").c_str(), 0600) == 0);
+        const pid_t child = ::fork();
+        REQUIRE(child >= 0);
+        if (child == 0) {
+            // As in rockshed: the signals' default actions (not the test runner's handlers).
+            ::signal(SIGTERM, SIG_DFL);
+            ::signal(SIGINT, SIG_DFL);
+            // The report's temporary is written first; then the commit blocks opening the
+            // FIFO (no reader) until the signal comes.
+            OutputSet set;
+            set.add((d / "report.txt").string(), std::string(1 << 16, 'x'));
+            set.add((d / "pipe").string(), "to the pipe\n");
+            try {
+                set.commit();
+            } catch (...) {
+            }
+            ::_exit(0);
+        }
+        bool temporary_seen = false;
+        for (int i = 0; i < 2000 && !temporary_seen; ++i) {
+            for (const std::string& n : names_in(d))
+                temporary_seen = temporary_seen || n.rfind(".report.txt.tmp-", 0) == 0;
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        }
+        CHECK(temporary_seen);
+        ::kill(child, sig);
+        int status = 0;
+        REQUIRE(::waitpid(child, &status, 0) == child);
+        CHECK(WIFSIGNALED(status));
+        CHECK(WTERMSIG(status) == sig); // ended by the signal, as without the handler
+        CHECK(names_in(d) == std::vector<std::string>{"pipe"}); // no temporary, no report
+    }
 }
 
 TEST_CASE("non-finite numbers are refused") {
