@@ -6,6 +6,7 @@
 #include "rockshed/core/units.hpp"
 #include "rockshed/input/case_file.hpp"
 #include "rockshed/input/cushion_sources.hpp"
+#include "rockshed/input/plausibility.hpp"
 #include "rockshed/input/toml_reader.hpp"
 
 #include <fmt/format.h>
@@ -188,7 +189,11 @@ Case read_case(const CaseDocument& doc) {
     origins.given_in(block).given_in(impact).taken_from("velocity", impact);
     in_tables(origins, [&] { c.model.validate(); });
     // After the reads, which checked every value: the plausible ones pass silently.
-    const std::vector<std::string> implausible = doc.plausibility_warnings(CasePart::Model);
+    std::vector<std::string> implausible = doc.plausibility_warnings(CasePart::Model);
+    if (std::string w = velocity_above_wave_speed_warning(c.model.impact_velocity,
+                                                          c.model.wave_speed);
+        !w.empty())
+        implausible.push_back(std::move(w));
     c.warnings.insert(c.warnings.begin(), implausible.begin(), implausible.end());
     return c;
 }

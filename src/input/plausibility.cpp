@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <limits>
 
 namespace rockshed::input {
@@ -36,6 +37,11 @@ std::string likely_slip(const PlausibilityRule& r, double x, bool small) {
                                g(x * 1e3 / units::standard_gravity));
         return "";
     }
+    if (key == "rock_density")
+        return small && x < 10.0 ? fmt::format(" (did you mean \"{} t/m3\"?)", g(x)) : "";
+    if (key == "height")
+        return small ? "" : fmt::format(" (did you mean \"{} cm\"? a free fall of {} m hits at {} m/s)",
+                                        g(x), g(x), g(std::sqrt(2.0 * units::standard_gravity * x)));
     if (key == "lame_constant" || key == "plate_load_modulus" || key == "contact_modulus")
         return small ? fmt::format(" (did you mean \"{} kN/m2\"?)", g(x)) : "";
     if (key == "unit_weight")
@@ -73,6 +79,10 @@ const std::vector<PlausibilityRule>& plausibility_rules() {
         {"codes", "unit_weight", 1000.0, inf, "for the unit weight of a cushion"},
         {"codes", "block_mass", 100.0, inf, "for a rockfall block"},
         {"dem.particles", "density", 1000.0, inf, "for the density of grains"},
+        // Rock is 2000 to 3500 kg/m³ (sandstone to basalt); 2.7 is t/m³ given as kg/m³.
+        {"block", "rock_density", 2000.0, 3500.0, "for the density of rock"},
+        // A 200 m free fall hits at 63 m/s, past the speeds above; 4000 is 40 m in cm.
+        {"impact", "height", 0.0, 200.0, "for a rockfall drop height"},
     };
     return rules;
 }
@@ -108,6 +118,16 @@ std::vector<std::string> plausibility_warnings(const toml::table& root, CasePart
             out.push_back(std::move(w));
     }
     return out;
+}
+
+std::string velocity_above_wave_speed_warning(double impact_velocity, double wave_speed) {
+    if (impact_velocity < wave_speed)
+        return "";
+    return fmt::format("the impact velocity v0 = {} m/s is not below the stress-wave velocity "
+                       "Vσ = {} m/s: the model's front runs ahead of the block only while "
+                       "Vσ > v0 (docs/model.md); check the units of [impact] and [cushion] "
+                       "wave_speed",
+                       g(impact_velocity), g(wave_speed));
 }
 
 } // namespace rockshed::input

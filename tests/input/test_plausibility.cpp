@@ -54,6 +54,27 @@ TEST_SUITE("input/plausibility") {
               "granular cushion (radians? \"0.61 rad\" is 34.95 deg)");
     }
 
+    TEST_CASE("unit slips of a natural block and a drop height: t/m3 as kg/m3, cm as m") {
+        CHECK(plausibility_warning(rule("block", "rock_density"), 2.7) ==
+              "[block] rock_density 2.7 kg/m³ is unusually small for the density of rock (did "
+              "you mean \"2.7 t/m3\"?)");
+        CHECK(plausibility_warning(rule("block", "rock_density"), 2650.0).empty());
+        CHECK(plausibility_warning(rule("impact", "height"), 4000.0) ==
+              "[impact] height 4000 m is unusually large for a rockfall drop height (did you "
+              "mean \"4000 cm\"? a free fall of 4000 m hits at 280.1 m/s)");
+        CHECK(plausibility_warning(rule("impact", "height"), 40.0).empty());
+        CHECK(plausibility_warning(rule("impact", "height"), 200.0).empty());
+    }
+
+    TEST_CASE("an impact velocity at or above the stress-wave velocity is warned") {
+        CHECK(velocity_above_wave_speed_warning(280.1, 98.3) ==
+              "the impact velocity v0 = 280.1 m/s is not below the stress-wave velocity Vσ = "
+              "98.3 m/s: the model's front runs ahead of the block only while Vσ > v0 "
+              "(docs/model.md); check the units of [impact] and [cushion] wave_speed");
+        CHECK_FALSE(velocity_above_wave_speed_warning(98.3, 98.3).empty());
+        CHECK(velocity_above_wave_speed_warning(28.0, 98.3).empty());
+    }
+
     TEST_CASE("values of practice give no warning, at and inside the bounds") {
         CHECK(plausibility_warning(rule("block", "mass"), 100.0).empty());
         CHECK(plausibility_warning(rule("block", "mass"), 5000.0).empty());

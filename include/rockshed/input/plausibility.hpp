@@ -30,4 +30,9 @@ std::string plausibility_warning(const PlausibilityRule& rule, double value);
 /// tables of one part.
 std::vector<std::string> plausibility_warnings(const toml::table& root, CasePart part);
 
+/// The warning of a relation no one-key rule sees, "" if none: the impact velocity v0 at
+/// or above the stress-wave velocity Vσ [m/s] (the model's front σ = ρ Vσ v runs ahead of
+/// the block only while Vσ > v0; a Vσ in km/h or a height in cm lands here).
+std::string velocity_above_wave_speed_warning(double impact_velocity, double wave_speed);
+
 } // namespace rockshed::input
