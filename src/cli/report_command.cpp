@@ -11,12 +11,18 @@
 #include "rockshed/report/study_report.hpp"
 #include "rockshed/studies/batch.hpp"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <ctime>
+#include <stdexcept>
 
 namespace rockshed::cli {
 
 namespace {
+
+/// The most sweep points a page shows (a table row and a curve point each).
+constexpr std::size_t max_report_sweep_points = 10000;
 
 struct ReportOptions {
     std::string case_file;
@@ -37,6 +43,10 @@ std::string today() {
 // The case's [sweep] (its curves and rows) and [uncertainty] (the Monte Carlo's
 // statistics), when it has them, as they would be run by `batch` and `uncertainty`.
 void add_studies(input::Study& study, const ReportOptions& opt, report::HtmlReportInputs& in) {
+    if (study.sweep && study.sweep->size() > max_report_sweep_points)
+        throw std::invalid_argument(fmt::format(
+            "{}: the [sweep] has {} points; a report shows at most {} (run batch for more)",
+            opt.case_file, study.sweep->size(), max_report_sweep_points));
     if (study.sweep) {
         std::vector<studies::BatchRow> rows =
             studies::plan_batch({input::batch_case_of(study, opt.case_file)});

@@ -95,6 +95,9 @@ DataTable DataTable::parse(std::string_view text, const std::string& name) {
         if (cells.size() != t.columns_.size())
             throw InputError(name, line_no, "row",
                              fmt::format("{} cells, the header has {} columns", cells.size(), t.columns_.size()));
+        if (t.rows_.size() >= max_data_rows)
+            throw InputError(name, line_no, "rows",
+                             fmt::format("more than {} data rows, the bound of a data table", max_data_rows));
         t.rows_.push_back(std::move(cells));
         t.lines_.push_back(line_no);
     }

@@ -48,7 +48,16 @@ std::size_t Sweep::size() const {
 }
 
 std::vector<BatchRow> plan_batch(std::vector<BatchCase> cases) {
+    // Counted before any row is made: cases × sweep points within the bound.
+    std::size_t total = 0;
+    for (const BatchCase& c : cases)
+        total += c.readable() && c.sweep && !c.sweep->axes.empty() ? c.sweep->size() : 1;
+    if (total > max_batch_rows)
+        throw std::invalid_argument("batch: " + std::to_string(total) +
+                                    " rows (cases × sweep points), more than the bound of " +
+                                    std::to_string(max_batch_rows) + "; split the cases");
     std::vector<BatchRow> rows;
+    rows.reserve(total);
     for (BatchCase& c : cases)
         add_case_rows(std::make_shared<const BatchCase>(std::move(c)), rows);
     for (std::size_t i = 0; i < rows.size(); ++i)

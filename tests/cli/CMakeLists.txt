@@ -300,3 +300,13 @@ add_test(NAME "cli: an empty output file name is refused, nothing printed"
 set_tests_properties("cli: an empty output file name is refused, nothing printed" PROPERTIES
   PASS_REGULAR_EXPRESSION "^rockshed: error: --output: an empty file name \\(give a path, or - for standard output\\)[^\n]*\nexit=2\nrockshed: error: --waveform: an empty file name[^\n]*\nexit=2\n$")
 
+# A report shows at most 10 000 sweep points: a bigger [sweep] is refused before it runs.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/big_sweep.toml
+  "[block]\nmass = 2000.0\ndimension = \"2d\"\nshape = \"cap\"\ndiameter = 1.0\ncap_radius = 0.8\ncap_height = 0.175\n"
+  "[impact]\nheight = 40.0\n[cushion]\ndensity = 2145.0\nwave_speed = 98.3\nthickness = 0.9\n"
+  "[sweep]\nparameter = \"mass\"\nfrom = 1000.0\nto = 3000.0\nsteps = 100000\n"
+  "[sweep.second]\nparameter = \"height\"\nfrom = 10.0\nto = 50.0\nsteps = 10\n")
+rockshed_expect_failure("cli: report refuses a sweep of more points than a page shows"
+  "big_sweep\\.toml: the \\[sweep\\] has 1000000 points; a report shows at most 10000 \\(run batch for more\\)"
+  COMMAND $<TARGET_FILE:rockshed> report ${CMAKE_CURRENT_BINARY_DIR}/big_sweep.toml -o ${CMAKE_CURRENT_BINARY_DIR}/big_sweep.html
+  FILES ${CMAKE_CURRENT_BINARY_DIR}/big_sweep.html)

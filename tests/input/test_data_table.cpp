@@ -109,6 +109,17 @@ TEST_CASE("nonsense rows are refused naming the row, not fitted") {
                          InputError);
 }
 
+TEST_CASE("a table of more rows than the bound is refused, naming the line") {
+    std::string text = "material,Dr_percent,wave_speed_m_s\n";
+    for (std::size_t i = 0; i < rockshed::input::max_data_rows; ++i)
+        text += "sand,50,100\n";
+    CHECK(DataTable::parse(text, "big.csv").size() == rockshed::input::max_data_rows);
+    text += "sand,50,100\n";
+    CHECK_THROWS_WITH_AS(DataTable::parse(text, "big.csv"),
+                         "big.csv:100002: rows: more than 100000 data rows, the bound of a data table",
+                         InputError);
+}
+
 TEST_CASE("predictor keywords") {
     CHECK(parse_density_predictor("Dc") == DensityPredictor::Dc);
     CHECK(column_name(DensityPredictor::Dr) == "Dr_percent");

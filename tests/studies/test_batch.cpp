@@ -68,6 +68,18 @@ TEST_SUITE("studies/batch") {
         CHECK(studies::Sweep{}.size() == 0);
     }
 
+    TEST_CASE("plan: rows × sweep points are bounded before any row is made") {
+        // Two cases with a 1000 × 1000 grid each: 2e6 rows, past the bound of 1e6.
+        studies::BatchCase grid = cap_case("grid.toml");
+        grid.sweep = studies::Sweep{{{StudyParameter::Mass, std::vector<double>(1000, 2000.0)},
+                                     {StudyParameter::Velocity, std::vector<double>(1000, 28.0)}}};
+        CHECK(studies::plan_batch({grid}).size() == 1000000); // at the bound
+        CHECK_THROWS_WITH_AS(studies::plan_batch({grid, grid}),
+                             "batch: 2000000 rows (cases × sweep points), more than the bound of "
+                             "1000000; split the cases",
+                             std::invalid_argument);
+    }
+
     TEST_CASE("plan: values in case units become SI (the cone's apex angle in degrees)") {
         studies::BatchCase c = cap_case("cone.toml");
         c.sweep = studies::Sweep{{{StudyParameter::ApexAngle, {90.0}}}};

@@ -67,6 +67,10 @@ inline constexpr std::string_view modified_wave_speed_column = "modified_wave_sp
 inline constexpr double max_predictor_percent = 200.0; ///< [%]
 inline constexpr double max_wave_speed = 1.0e4;        ///< [m/s]
 
+/// The most data rows a table may have (a data table, a --table CSV): counted before
+/// each row is kept, like the case file's bounds (README "What happens on bad input").
+inline constexpr std::size_t max_data_rows = 100000;
+
 /// The points of one material (matched case-insensitively), in file order.
 struct WaveSpeedPoints {
     std::string file;

@@ -64,9 +64,13 @@ struct BatchRow {
     }
 };
 
+/// The most rows of one batch (cases × sweep points), as one case's sweep.
+inline constexpr std::size_t max_batch_rows = 1000000;
+
 /// The rows of the cases in their order, numbered from 1: one per case, or one per
 /// point of its sweep (the second axis innermost). A case that could not be read gives
-/// one row carrying its read error.
+/// one row carrying its read error. Throws std::invalid_argument, before any row is made,
+/// for more than max_batch_rows rows.
 std::vector<BatchRow> plan_batch(std::vector<BatchCase> cases);
 
 /// Keeps rows [k·n/N, (k+1)·n/N) of the n rows (0 <= k < N): slice k of N, for a job
