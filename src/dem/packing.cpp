@@ -72,6 +72,23 @@ std::pair<double, bool> run_to_rest(World& w, double rest_speed, const char* pha
 
 } // namespace
 
+void require_settled(const PackingReport& r, const PackingParams& p) {
+    const double e = r.interior.void_ratio;
+    if (std::isfinite(e) && e <= max_settled_void_ratio)
+        return;
+    std::string why;
+    if (!r.deposition_at_rest)
+        why += "the deposition stopped at max_deposition_time = " + num(p.max_deposition_time) +
+               " s before rest; ";
+    if (!r.settled_at_rest)
+        why += "the settling stopped at max_settle_time = " + num(p.max_settle_time) +
+               " s with the fastest clump at " + num(r.max_speed) + " m/s; ";
+    throw ComputationError("packing: interior void ratio " + num(e) + " is past " +
+                           num(max_settled_void_ratio) + ": the cushion never settled (" + why +
+                           "raise [dem.packing] max_deposition_time and max_settle_time, or "
+                           "check the grains' density and stiffness); not used, not cached");
+}
+
 void validate(const PackingParams& p) {
     require(std::isfinite(p.width) && p.width > 0.0, "width", "must be > 0 m, got " + num(p.width));
     require(std::isfinite(p.thickness) && p.thickness > 0.0, "thickness",
@@ -315,6 +332,7 @@ Packing generate_once(const PackingParams& p, double deposition_mu,
             " m x " + num(rep.interior.y1 - rep.interior.y0) +
             " m): not a physical result; the grains fell through the base or did not deposit; " +
             likely_causes(w));
+    require_settled(rep, p);
     rep.runtime_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     rep.deposition_friction_used = deposition_mu;

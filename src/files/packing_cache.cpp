@@ -45,6 +45,7 @@ CachedPacking load_or_generate_packing(const dem::PackingParams& params,
     if (std::filesystem::exists(out.path)) {
         try {
             dem::Packing pk = load_packing(out.path);
+            dem::require_settled(pk.report, pk.params); // an entry never settled is made again
             if (dem::packing_key_text(pk.params) == dem::packing_key_text(params)) {
                 out.packing = std::move(pk);
                 out.from_cache = true;

@@ -89,6 +89,25 @@ TEST_SUITE("dem/packing") {
         CHECK(packing_key(small_box(1)) != packing_key(small_box(2)));
     }
 
+    TEST_CASE("a cushion that never settled is refused with its cause") {
+        PackingParams p = small_box();
+        p.max_deposition_time = 0.01; // the grains are still falling when time runs out
+        p.max_settle_time = 0.01;
+        CHECK_THROWS_WITH_AS(
+            generate_packing(p),
+            doctest::Contains(": the cushion never settled (the deposition stopped at "
+                              "max_deposition_time = 0.01 s before rest; the settling stopped at "
+                              "max_settle_time = 0.01 s with the fastest clump at"),
+            rockshed::ComputationError);
+        PackingReport r = small_packing().report; // settled: e = 0.22
+        CHECK_NOTHROW(require_settled(r, small_box()));
+        r.interior.void_ratio = 30.0;
+        CHECK_THROWS_WITH_AS(require_settled(r, small_box()),
+                             doctest::Contains("packing: interior void ratio 30 is past 1: the "
+                                               "cushion never settled (raise"),
+                             rockshed::ComputationError);
+    }
+
     TEST_CASE("bad packing parameters are refused with the field named") {
         PackingParams p;
         p.d_max = 0.01;

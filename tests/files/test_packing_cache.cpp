@@ -123,6 +123,17 @@ TEST_SUITE("files/packing_cache") {
         fs::remove_all(d);
     }
 
+    TEST_CASE("a packing that never settled is refused and not cached") {
+        const fs::path d = temp_dir("rockshed-test-packing-unsettled");
+        dem::PackingParams p = tiny_box(3);
+        p.max_deposition_time = 0.01;
+        p.max_settle_time = 0.01;
+        CHECK_THROWS_WITH_AS(files::load_or_generate_packing(p, d.string()),
+                             doctest::Contains("the cushion never settled"), ComputationError);
+        CHECK((!fs::exists(d) || fs::is_empty(d)));
+        fs::remove_all(d);
+    }
+
     TEST_CASE("without a cache folder the packing is generated, nothing written") {
         const files::CachedPacking c = files::load_or_generate_packing(tiny_box(1), "");
         CHECK_FALSE(c.from_cache);

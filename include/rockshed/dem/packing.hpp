@@ -112,7 +112,18 @@ struct PackingProgress {
 };
 using ProgressCallback = std::function<void(const PackingProgress&)>;
 
-/// Generates the packing. Deterministic for the same params (seed included).
+/// The loosest interior void ratio of a settled cushion: a 2D packing of these clumps lies
+/// near 0.2 (0.22 for the small box, 0.23 the paper's target); 1 is four times that, a
+/// cushion whose grains were still falling or scattered when the time limits ran out.
+inline constexpr double max_settled_void_ratio = 1.0;
+
+/// Throws ComputationError naming the cause when the report is of a cushion that never
+/// settled (interior void ratio above max_settled_void_ratio, or not finite): such a
+/// packing is neither used nor cached.
+void require_settled(const PackingReport& report, const PackingParams& params);
+
+/// Generates the packing. Deterministic for the same params (seed included). Throws
+/// ComputationError for a cushion that never settled (require_settled).
 Packing generate_packing(const PackingParams& params, const ProgressCallback& progress = {});
 
 /// A world holding the packing (bodies, velocities and contact history), with the
