@@ -179,7 +179,7 @@ DemRunCase read_dem_run_case(const CaseDocument& doc, Case model, DemCase cushio
         origins.taken_from("thickness", cushion_table);
     in_tables(origins, [&] { c.warnings = dem::check_scene(s, c.dem.packing, c.dem.world); });
     // The inputs' warnings (implausible values) before the scene's.
-    std::vector<std::string> inputs = model.warnings;
+    std::vector<std::string> inputs = c.model.warnings; // `model` was moved into c.model
     inputs.insert(inputs.end(), c.dem.warnings.begin(), c.dem.warnings.end());
     c.warnings.insert(c.warnings.begin(), inputs.begin(), inputs.end());
     return c;

@@ -77,6 +77,16 @@ TEST_SUITE("input/dem_run_case_reader") {
         CHECK(c.dem.packing.thickness == 0.2); // from [cushion] thickness
     }
 
+    TEST_CASE("the model's plausibility warnings reach the run's warnings, first") {
+        std::string light = model;
+        light.replace(light.find("mass = 150.0"), 12, "mass = 1.5");
+        const input::DemRunCase c = read_dem_run_case_string(light + scene, "r.toml");
+        REQUIRE_FALSE(c.warnings.empty());
+        CHECK(c.warnings.front().rfind("[block] mass 1.5 kg is unusually small for a rockfall "
+                                       "block",
+                                       0) == 0);
+    }
+
     TEST_CASE("defaults: the impact velocity, four calibration velocities up to v0") {
         const input::DemRunCase c = run("");
         CHECK(c.scene.mode == dem::LoadingMode::FreeFall);
