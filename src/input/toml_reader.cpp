@@ -111,6 +111,11 @@ TomlDocument TomlDocument::from_file(const std::string& path) {
     // (10 000, ~0.3 MB) three times over and parses in about a quarter of a second.
     constexpr std::uintmax_t max_case_file_bytes = 1u << 20;
     std::error_code ec;
+    // Only a regular file: a FIFO or a device (given, or an entry of a batch) would block
+    // the parse or never end.
+    if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+        throw InputError(path, 0, "file",
+                         "not a regular file (a pipe or a device is not a case file)");
     const std::uintmax_t bytes = std::filesystem::is_regular_file(path, ec)
                                      ? std::filesystem::file_size(path, ec)
                                      : 0;

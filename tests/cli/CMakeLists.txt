@@ -310,3 +310,11 @@ rockshed_expect_failure("cli: report refuses a sweep of more points than a page 
   "big_sweep\\.toml: the \\[sweep\\] has 1000000 points; a report shows at most 10000 \\(run batch for more\\)"
   COMMAND $<TARGET_FILE:rockshed> report ${CMAKE_CURRENT_BINARY_DIR}/big_sweep.toml -o ${CMAKE_CURRENT_BINARY_DIR}/big_sweep.html
   FILES ${CMAKE_CURRENT_BINARY_DIR}/big_sweep.html)
+
+# A FIFO named as a case file is refused at once (the parse would wait for a writer).
+add_test(NAME "cli: a FIFO as the case file is one error line, never a hang"
+  COMMAND sh -c "rm -f case_fifo.toml && mkfifo case_fifo.toml && $<TARGET_FILE:rockshed> impact case_fifo.toml; echo exit=$?"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties("cli: a FIFO as the case file is one error line, never a hang" PROPERTIES
+  TIMEOUT 20
+  PASS_REGULAR_EXPRESSION "^rockshed: error: case_fifo\\.toml: file: not a regular file \\(a pipe or a device is not a case file\\)\nexit=1\n$")

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <sys/stat.h>
 #include <unistd.h>
 
 using rockshed::ParameterError;
@@ -94,6 +95,21 @@ TEST_SUITE("input/toml_reader") {
     TEST_CASE("syntax errors name the file and the line") {
         CHECK_THROWS_WITH_AS(TomlDocument::from_string("a = 1\nb = = 2\n", "case.toml"),
                              doctest::Contains("case.toml:2: syntax"), InputError);
+    }
+
+    TEST_CASE("a FIFO or a device as a case file is refused, not read (it would block)") {
+        const auto fifo = std::filesystem::temp_directory_path() /
+                          ("rockshed-test-fifo-" + std::to_string(::getpid()) + ".toml");
+        std::filesystem::remove(fifo);
+        REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+        CHECK_THROWS_WITH_AS(TomlDocument::from_file(fifo.string()),
+                             (fifo.string() + ": file: not a regular file (a pipe or a device is "
+                                              "not a case file)")
+                                 .c_str(),
+                             InputError);
+        std::filesystem::remove(fifo);
+        CHECK_THROWS_WITH_AS(TomlDocument::from_file("/dev/zero"),
+                             doctest::Contains("/dev/zero: file: not a regular file"), InputError);
     }
 
     TEST_CASE("a case file past the bound of its size is refused before it is parsed") {
