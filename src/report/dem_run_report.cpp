@@ -306,8 +306,11 @@ report::Document dem_run_document(const input::DemRunCase& c, const dem::DemRunR
         "stress: sigma_ij = -(1/V) sum x_i F_j per particle, compression positive; cells of " +
         format_significant(c.scene.cell_size) +
         " m, the uppermost row excluded (seed paper Sect. 2.3)");
+    // The run repeats the scene's checks the reader made (check_scene): each warning once.
     std::vector<std::string> warnings = c.warnings;
-    warnings.insert(warnings.end(), m.warnings.begin(), m.warnings.end());
+    for (const std::string& w : m.warnings)
+        if (std::find(warnings.begin(), warnings.end(), w) == warnings.end())
+            warnings.push_back(w);
     add_lists(doc, scene_lines(c, r.scene, pk), std::move(warnings), std::move(notes));
     return doc;
 }

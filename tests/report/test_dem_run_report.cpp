@@ -163,6 +163,18 @@ TEST_SUITE("report/dem_run_report") {
                   "\nload_spread_half_width_m,1.25\n"));
     }
 
+    TEST_CASE("dem impact: a warning of the case that the run repeats is listed once") {
+        input::DemRunCase c = test::dem_case();
+        c.warnings = {"the cushion is narrow"};
+        dem::DemRunResult r = test::dem_result();
+        r.summary.warnings = {"the cushion is narrow", "the run stopped early"};
+        const std::string text = report::dem_run_report(c, r, {}, ReportFormat::Text, "9.9");
+        const auto first = text.find("the cushion is narrow");
+        REQUIRE(first != std::string::npos);
+        CHECK(text.find("the cushion is narrow", first + 1) == std::string::npos);
+        CHECK(has(text, "the run stopped early"));
+    }
+
     TEST_CASE("dem impact: no second wave and no spread are a flag and nulls, not zeros") {
         dem::DemRunResult r = spread_result();
         r.summary.second_wave_found = false;
