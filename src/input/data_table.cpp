@@ -81,6 +81,14 @@ DataTable DataTable::parse(std::string_view text, const std::string& name) {
         const std::string stripped = trim(raw);
         if (stripped.empty() || stripped.front() == '#') continue;
         auto cells = split_csv_line(raw, name, line_no);
+        // Cells reach reports and messages (a material's name): printable text only.
+        for (std::size_t k = 0; k < cells.size(); ++k)
+            for (const char ch : cells[k])
+                if (const auto c = static_cast<unsigned char>(ch); c < 0x20 || c == 0x7f)
+                    throw InputError(name, line_no, fmt::format("cell {}", k + 1),
+                                     fmt::format("holds the control character U+{:04X}: a cell "
+                                                 "is printable text",
+                                                 static_cast<unsigned>(c)));
         if (t.columns_.empty()) {
             for (std::size_t c = 0; c < cells.size(); ++c) {
                 if (cells[c].empty())

@@ -120,6 +120,16 @@ TEST_CASE("a table of more rows than the bound is refused, naming the line") {
                          InputError);
 }
 
+TEST_CASE("a cell with a control character is refused naming line and cell") {
+    CHECK_THROWS_WITH_AS(DataTable::parse("material,Dr_percent,wave_speed_m_s\nsa\x1b[2Jnd,50,100\n", "c.csv"),
+                         "c.csv:2: cell 1: holds the control character U+001B: a cell is printable text",
+                         InputError);
+    CHECK_THROWS_WITH_AS(DataTable::parse(std::string("a,b\n1,x\0y\n", 10), "z.csv"),
+                         "z.csv:2: cell 2: holds the control character U+0000: a cell is printable text",
+                         InputError);
+    CHECK(DataTable::parse("material,x\n\"Sand, fein\",1\r\n", "ok.csv").text(0, 0) == "Sand, fein");
+}
+
 TEST_CASE("predictor keywords") {
     CHECK(parse_density_predictor("Dc") == DensityPredictor::Dc);
     CHECK(column_name(DensityPredictor::Dr) == "Dr_percent");
