@@ -106,7 +106,7 @@ void run_uncertainty_command(const UncertaintyOptions& opt) {
                                                                 mc.solver, mc.inputs, mc.settings);
     files::OutputSet outputs;
     if (!opt.samples_file.empty())
-        outputs.add(opt.samples_file, report::uncertainty_samples_csv(study, result));
+        outputs.add(opt.samples_file, report::uncertainty_samples_csv(study, result), "--samples");
     outputs.add(opt.output_file,
                 report::uncertainty_report(study, result, opt.format, ROCKSHED_VERSION));
     outputs.commit();
@@ -123,14 +123,15 @@ void setup_uncertainty(CLI::App& app) {
         ->check(CLI::ExistingFile);
     add_format_option(*sub, opt->format);
     sub->add_option("-o,--output", opt->output_file,
-                    "write the report to this file instead of stdout");
+                    "write the report to this file instead of stdout")
+        ->check(output_path());
     sub->add_option("-j,--jobs", opt->jobs,
                     "threads (default: all cores); the result does not depend on it")
-        ->check(integer_in(1u, 4096u));
+        ->transform(integer_in(1u, 4096u));
     sub->add_option("-n,--sample-count", opt->samples, "number of samples instead of the case's")
-        ->check(integer_in(1000LL, 10000000LL));
+        ->transform(integer_in(1000LL, 10000000LL));
     sub->add_option("--seed", opt->seed, "seed instead of the case's")
-        ->check(integer_in(0LL, std::numeric_limits<long long>::max()));
+        ->transform(integer_in(0LL, std::numeric_limits<long long>::max()));
     sub->add_option("--samples", opt->samples_file,
                     "also write every sample's inputs and outputs (SI) to this .csv file")
         ->check(
@@ -158,9 +159,10 @@ void setup_batch(CLI::App& app) {
         ->check(CLI::ExistingPath);
     add_format_option(*sub, opt->format);
     sub->add_option("-o,--output", opt->output_file,
-                    "write the table to this file instead of stdout");
+                    "write the table to this file instead of stdout")
+        ->check(output_path());
     sub->add_option("-j,--jobs", opt->jobs, "threads (default: all cores)")
-        ->check(integer_in(1u, 4096u));
+        ->transform(integer_in(1u, 4096u));
     sub->add_option(
         "--slice", opt->slice,
         "K/N: run only the K-th (0-based) of N equal slices of the rows, e.g. for a Slurm array "
@@ -171,7 +173,8 @@ void setup_batch(CLI::App& app) {
                     "case key (block.mass, impact.height, ...), a unit allowed: \"block.mass [t]\"")
         ->check(CLI::ExistingFile);
     sub->add_option("-p,--plot", opt->plot_file,
-                    "sweep curves (or the peak force of each case as bars): .svg, .png, .pdf");
+                    "sweep curves (or the peak force of each case as bars): .svg, .png, .pdf")
+        ->check(output_path());
     sub->callback([opt] { run_batch_command(*opt); });
     setup_uncertainty(app);
 }

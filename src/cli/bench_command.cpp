@@ -29,7 +29,7 @@ void run_bench(const BenchOptions& opt) {
     o.finest_dem = !opt.no_fine_dem;
     o.repeats = opt.repeats;
     o.cache_dir = opt.cache_dir;
-    if (!opt.quiet) o.progress = [](const std::string& line) { fmt::print(stderr, "rockshed bench: {}\n", line); };
+    if (!opt.quiet) o.progress = [](const std::string& line) { print_stderr("rockshed bench: {}\n", line); };
     const report::SpeedErrorReport result = report::run_speed_error(opt.cases, o);
     files::OutputSet outputs;
     if (!opt.plot_file.empty())
@@ -50,11 +50,13 @@ void setup_bench(CLI::App& app) {
         ->required()
         ->check(CLI::ExistingFile);
     add_format_option(*sub, opt->format);
-    sub->add_option("-o,--output", opt->output, "write the table to this file instead of stdout");
-    sub->add_option("-p,--plot", opt->plot_file, "error against runtime, log–log (.svg, .png, .pdf)");
+    sub->add_option("-o,--output", opt->output, "write the table to this file instead of stdout")
+        ->check(output_path());
+    sub->add_option("-p,--plot", opt->plot_file, "error against runtime, log–log (.svg, .png, .pdf)")
+        ->check(output_path());
     sub->add_option("--cache-dir", opt->cache_dir, "packing cache directory (default: the case's)");
     sub->add_option("--repeats", opt->repeats, "timing repeats of the analytical methods (median)")
-        ->check(integer_in(1, 100000));
+        ->transform(integer_in(1, 100000));
     sub->add_flag("--no-dem", opt->no_dem, "skip the DEM rows");
     sub->add_flag("--no-fine-dem", opt->no_fine_dem, "skip the finest DEM (the case's resolution becomes the reference)");
     sub->add_flag("-q,--quiet", opt->quiet, "no progress on stderr");

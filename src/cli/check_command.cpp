@@ -40,9 +40,9 @@ void print_case_notes(const input::DemRunCase& c, bool quiet) {
     if (quiet)
         return;
     for (const std::string& s : c.choices)
-        fmt::print(stderr, "rockshed check: {}\n", s);
+        print_stderr("rockshed check: {}\n", s);
     for (const std::string& w : c.warnings)
-        fmt::print(stderr, "rockshed: warning: {}: {}\n", c.model.file, w);
+        print_stderr("rockshed: warning: {}: {}\n", c.model.file, w);
 }
 
 void run_check(const CheckOptions& opt) {
@@ -62,9 +62,9 @@ void run_check(const CheckOptions& opt) {
     studies::StudyProgress progress;
     if (!opt.quiet) {
         pack = [](const dem::PackingProgress& p) {
-            fmt::print(stderr, "rockshed check: packing {:7} t = {:5.2f} s\n", p.phase, p.time);
+            print_stderr("rockshed check: packing {:7} t = {:5.2f} s\n", p.phase, p.time);
         };
-        progress = [](const std::string& s) { fmt::print(stderr, "rockshed check: {}\n", s); };
+        progress = [](const std::string& s) { print_stderr("rockshed check: {}\n", s); };
     }
     // The packings of every scene come through the first case's cache.
     const studies::PackingSource packings =
@@ -102,20 +102,22 @@ void setup_check(CLI::App& app) {
         ->required()
         ->check(CLI::ExistingFile);
     add_format_option(*sub, opt->format);
-    sub->add_option("-o,--output", opt->output, "write the report to this file instead of stdout");
+    sub->add_option("-o,--output", opt->output, "write the report to this file instead of stdout")
+        ->check(output_path());
     sub->add_option("--cache-dir", opt->cache_dir, "packing cache directory");
     sub->add_flag("--no-cache", opt->no_cache,
                   "generate the packing, do not read or write the cache");
     sub->add_flag("-q,--quiet", opt->quiet, "no progress on stderr");
     sub->add_option("-p,--plot", opt->plot_file,
-                    "overlay of the DEM's and the model's waveforms (.svg, .png, .pdf)");
+                    "overlay of the DEM's and the model's waveforms (.svg, .png, .pdf)")
+        ->check(output_path());
     sub->add_option("--seeds", opt->seeds,
                     "packing seeds from [dem] seed (default: [dem.calibration] seeds, 3)")
-        ->check(integer_in(std::size_t{1}, std::size_t{100}));
+        ->transform(integer_in(std::size_t{1}, std::size_t{100}));
     sub->add_option("-j,--jobs", opt->jobs,
                     "threads (default: all cores); any gives the same "
                     "results")
-        ->check(integer_in(0u, 1024u));
+        ->transform(integer_in(0u, 1024u));
     sub->add_option("--against", opt->against,
                     "cross-validation: predict these cases' DEM with the recommended Vsigma")
         ->check(CLI::ExistingFile);

@@ -9,7 +9,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include <fmt/format.h>
+
+#include <cstdio>
 #include <string>
+#include <utility>
 
 namespace rockshed::cli {
 
@@ -38,6 +42,44 @@ inline CLI::Option* add_format_option(CLI::App& sub, report::ReportFormat& forma
             help)
         ->check(CLI::IsMember(report::report_format_keywords()))
         ->default_str("text");
+}
+
+/// The check of every option that names an output file or folder: an empty name is
+/// refused (it would mean standard output, or no output at all, unseen); "-" is standard
+/// output where a report may go there.
+inline CLI::Validator output_path() {
+    return CLI::Validator(
+        [](std::string& path) -> std::string {
+            return path.empty() ? "an empty file name (give a path, or - for standard output)"
+                                : "";
+        },
+        "PATH");
+}
+
+/// `line` with every control character but its final newline written as \xNN: a file
+/// name or a message that holds a newline, an escape sequence or a NUL stays one line of
+/// text on the terminal.
+inline std::string escape_controls(const std::string& line) {
+    std::string out;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+        const auto c = static_cast<unsigned char>(line[i]);
+        const bool final_newline = c == '\n' && i + 1 == line.size();
+        if ((c < 0x20 || c == 0x7f) && !final_newline)
+            out += fmt::format("\\x{:02x}", static_cast<unsigned>(c));
+        else
+            out += line[i];
+    }
+    return out;
+}
+
+/// One line on standard error (an error, a warning, progress), its control characters
+/// escaped. A write that fails (stderr closed, /dev/full) is ignored quietly: the exit
+/// status still tells.
+template <class... Args>
+void print_stderr(fmt::format_string<Args...> format, Args&&... args) {
+    const std::string text = escape_controls(fmt::format(format, std::forward<Args>(args)...));
+    if (std::fwrite(text.data(), 1, text.size(), stderr) != text.size() || std::fflush(stderr) != 0)
+        std::clearerr(stderr);
 }
 
 /// Prints `content` to stdout, or writes it atomically to `path` if not empty: a set of

@@ -46,26 +46,26 @@ struct BenchOptions {
 dem::ProgressCallback progress_printer(bool quiet) {
     if (quiet) return {};
     return [](const dem::PackingProgress& p) {
-        fmt::print(stderr, "rockshed dem: {:7} t = {:5.2f} s  fastest clump {:7.3f} m/s  ({} clumps)\n",
+        print_stderr("rockshed dem: {:7} t = {:5.2f} s  fastest clump {:7.3f} m/s  ({} clumps)\n",
                    p.phase, p.time, p.max_speed, p.clumps);
     };
 }
 
 void warn_packing(const dem::PackingReport& r, const dem::PackingParams& p, double overlap_warning_ratio) {
     if (r.max_overlap_ratio > overlap_warning_ratio)
-        fmt::print(stderr, "rockshed: warning: overlaps reached {:.3g} x the smaller radius during packing "
+        print_stderr("rockshed: warning: overlaps reached {:.3g} x the smaller radius during packing "
                            "(warning threshold {:g}; docs/dem.md \"the hard case\")\n",
                    r.max_overlap_ratio, overlap_warning_ratio);
     if (p.calibrate_deposition_friction && !r.target_reached)
-        fmt::print(stderr, "rockshed: warning: interior void ratio {:.4f} not within {:g} of the target {:g} "
+        print_stderr("rockshed: warning: interior void ratio {:.4f} not within {:g} of the target {:g} "
                            "after {} packings (closest kept; deposition mu = {:.4g})\n",
                    r.interior.void_ratio, p.void_ratio_tolerance, p.target_void_ratio, r.calibration_runs,
                    r.deposition_friction_used);
     if (!r.deposition_at_rest)
-        fmt::print(stderr, "rockshed: warning: deposition stopped at max_deposition_time = {:g} s before "
+        print_stderr("rockshed: warning: deposition stopped at max_deposition_time = {:g} s before "
                            "rest (fastest clump {:.3g} m/s)\n", p.max_deposition_time, r.max_speed);
     if (!r.settled_at_rest)
-        fmt::print(stderr, "rockshed: warning: settling stopped at max_settle_time = {:g} s before rest "
+        print_stderr("rockshed: warning: settling stopped at max_settle_time = {:g} s before rest "
                            "(fastest clump {:.3g} m/s > rest_speed {:g} m/s)\n",
                    p.max_settle_time, r.max_speed, p.rest_speed);
 }
@@ -87,7 +87,7 @@ void run_pack(const PackOptions& opt) {
     // The packing file and the report: committed together or none.
     files::OutputSet outputs;
     if (!opt.save.empty())
-        outputs.add(opt.save, dem::packing_to_text(c.packing));
+        outputs.add(opt.save, dem::packing_to_text(c.packing), "--save");
     outputs.add(opt.output, format_pack(c, dc, runtime, w.stable_time_step(), opt.format));
     outputs.commit();
 }
@@ -148,7 +148,7 @@ void run_bench(const BenchOptions& opt) {
     const dem::BenchmarkResult r = dem::run_cushion_benchmark(s, progress_printer(opt.quiet));
     warn_packing(r.packing, s.packing, s.world.overlap_warning_ratio);
     if (r.max_overlap_ratio > s.world.overlap_warning_ratio)
-        fmt::print(stderr, "rockshed: warning: overlaps reached {:.3g} x the smaller radius in the run\n",
+        print_stderr("rockshed: warning: overlaps reached {:.3g} x the smaller radius in the run\n",
                    r.max_overlap_ratio);
     emit(format_bench(r, s, opt.format), opt.output);
 }
@@ -164,11 +164,13 @@ void setup_dem(CLI::App& app) {
                                              "its void ratio and 2D dry density");
     pack->add_option("case", pack_opt->case_file, "Case file with a [dem] table")->required()->check(CLI::ExistingFile);
     add_format_option(*pack, pack_opt->format);
-    pack->add_option("-o,--output", pack_opt->output, "Write the report to this file (atomically) instead of stdout");
+    pack->add_option("-o,--output", pack_opt->output, "Write the report to this file (atomically) instead of stdout")
+        ->check(output_path());
     pack->add_option("--cache-dir", pack_opt->cache_dir,
                      "Packing cache directory (default: [dem] cache_dir, $ROCKSHED_CACHE_DIR, ~/.cache/rockshed)");
     pack->add_flag("--no-cache", pack_opt->no_cache, "Always generate; do not read or write the cache");
-    pack->add_option("--save", pack_opt->save, "Also write the packing file (docs/dem.md) here");
+    pack->add_option("--save", pack_opt->save, "Also write the packing file (docs/dem.md) here")
+        ->check(output_path());
     pack->add_flag("-q,--quiet", pack_opt->quiet, "No progress on stderr");
     pack->callback([pack_opt] { run_pack(*pack_opt); });
 
@@ -178,8 +180,9 @@ void setup_dem(CLI::App& app) {
     bench->add_option("--case", bench_opt->case_file, "Case file with a [dem] table (default: the paper's scene)")
         ->check(CLI::ExistingFile);
     bench->add_option("-f,--format", bench_opt->format, "Report format")->check(CLI::IsMember(dem_formats()))->capture_default_str();
-    bench->add_option("-o,--output", bench_opt->output, "Write the report to this file (atomically) instead of stdout");
-    bench->add_option("--steps", bench_opt->steps, "Steps of the settled cushion")->check(integer_in(1LL, 100000000LL))->capture_default_str();
+    bench->add_option("-o,--output", bench_opt->output, "Write the report to this file (atomically) instead of stdout")
+        ->check(output_path());
+    bench->add_option("--steps", bench_opt->steps, "Steps of the settled cushion")->transform(integer_in(1LL, 100000000LL))->capture_default_str();
     bench->add_flag("-q,--quiet", bench_opt->quiet, "No progress on stderr");
     bench->callback([bench_opt] { run_bench(*bench_opt); });
 }

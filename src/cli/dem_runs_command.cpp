@@ -56,7 +56,7 @@ dem::ProgressCallback pack_progress(bool quiet) {
     if (quiet)
         return {};
     return [](const dem::PackingProgress& p) {
-        fmt::print(stderr, "rockshed dem: packing {:7} t = {:5.2f} s  fastest clump {:7.3f} m/s\n",
+        print_stderr("rockshed dem: packing {:7} t = {:5.2f} s  fastest clump {:7.3f} m/s\n",
                    p.phase, p.time, p.max_speed);
     };
 }
@@ -65,9 +65,9 @@ void print_choices(const input::DemRunCase& c, bool quiet) {
     if (quiet)
         return;
     for (const std::string& s : c.choices)
-        fmt::print(stderr, "rockshed dem: {}\n", s);
+        print_stderr("rockshed dem: {}\n", s);
     for (const std::string& w : c.warnings)
-        fmt::print(stderr, "rockshed: warning: {}\n", w);
+        print_stderr("rockshed: warning: {}\n", w);
 }
 
 // The longest time an option may name [ms]: 1000 s, past any DEM run's length.
@@ -95,13 +95,13 @@ void run_dem_impact(const DemImpactOptions& opt) {
     const files::CachedPacking pk =
         input::dem_run_packing(c, opt.cache_dir, opt.no_cache, pack_progress(opt.quiet));
     if (!opt.quiet)
-        fmt::print(stderr, "rockshed dem: packing {} ({} clumps, e = {:.3f})\n",
+        print_stderr("rockshed dem: packing {} ({} clumps, e = {:.3f})\n",
                    pk.from_cache ? "from the cache " + pk.path : "generated",
                    pk.packing.report.clumps, pk.packing.report.interior.void_ratio);
     dem::RunCallbacks cb;
     if (!opt.quiet)
         cb.progress = [](const dem::RunProgress& p) {
-            fmt::print(stderr,
+            print_stderr(
                        "rockshed dem: t = {:6.1f} ms  S = {:6.3f} m  v = {:7.2f} m/s  F = {:8.1f} "
                        "kN/m  overlap/r {:.2f}\n",
                        units::to_ms(p.time), p.penetration, p.velocity,
@@ -126,16 +126,16 @@ void run_dem_impact(const DemImpactOptions& opt) {
         base_profile = base_profile_csv(r, opt.base_profile_ms);
     files::OutputSet outputs;
     if (!opt.base_profile.empty())
-        outputs.add(opt.base_profile, base_profile);
+        outputs.add(opt.base_profile, base_profile, "--base-profile");
     if (!opt.out_dir.empty()) {
         outputs.add_folder(opt.out_dir);
-        outputs.add(opt.out_dir + "/waveform.csv", report::dem_waveform_csv(r));
-        outputs.add(opt.out_dir + "/base_profile.csv", base_profile);
+        outputs.add(opt.out_dir + "/waveform.csv", report::dem_waveform_csv(r), "--out");
+        outputs.add(opt.out_dir + "/base_profile.csv", base_profile, "--out");
         outputs.add(opt.out_dir + "/summary." +
                         std::string(report::report_format_entry(opt.format).extension),
-                    report);
+                    report, "--out");
         for (auto& [name, text] : snapshots)
-            outputs.add(opt.out_dir + "/" + name, std::move(text));
+            outputs.add(opt.out_dir + "/" + name, std::move(text), "--out");
     }
     outputs.add(opt.output, report);
     outputs.commit();
@@ -154,10 +154,10 @@ void run_dem_calibrate(const DemCalibrateOptions& opt) {
     studies::StudyProgress progress;
     if (!opt.quiet) {
         cb.stage = [](const std::string& s) {
-            fmt::print(stderr, "rockshed dem calibrate: k_n search: {}\n", s);
+            print_stderr("rockshed dem calibrate: k_n search: {}\n", s);
         };
         progress = [](const std::string& s) {
-            fmt::print(stderr, "rockshed dem calibrate: {}\n", s);
+            print_stderr("rockshed dem calibrate: {}\n", s);
         };
     }
     const studies::CalibrationResult r = studies::run_calibration(
@@ -166,7 +166,7 @@ void run_dem_calibrate(const DemCalibrateOptions& opt) {
         progress, cb);
     files::OutputSet outputs;
     if (!opt.emit_toml.empty())
-        outputs.add(opt.emit_toml, report::calibration_toml(c, r, ROCKSHED_VERSION));
+        outputs.add(opt.emit_toml, report::calibration_toml(c, r, ROCKSHED_VERSION), "--emit-toml");
     outputs.add(opt.output, report::dem_calibration_report(c, r, opt.format, ROCKSHED_VERSION));
     outputs.commit();
 }
@@ -183,10 +183,12 @@ void setup_dem_runs(CLI::App& app) {
             ->required()
             ->check(CLI::ExistingFile);
         sub->add_option("--out", opt->out_dir,
-                        "write waveform.csv, the summary and VTK snapshots into this directory");
+                        "write waveform.csv, the summary and VTK snapshots into this directory")
+            ->check(output_path());
         add_format_option(*sub, opt->format);
         sub->add_option("-o,--output", opt->output,
-                        "write the report to this file instead of stdout");
+                        "write the report to this file instead of stdout")
+            ->check(output_path());
         sub->add_option("--cache-dir", opt->cache_dir,
                         "packing cache directory (default: the case's, else ~/.cache/rockshed)");
         sub->add_flag("--no-cache", opt->no_cache,
@@ -196,7 +198,8 @@ void setup_dem_runs(CLI::App& app) {
             ->check(number_in(0.0, max_time_ms, false, "ms"));
         sub->add_option("--base-profile", opt->base_profile,
                         "write the base's line pressure p(x, t) as CSV in SI to this file "
-                        "(t_s, x_m, p_Pa with static, p_dynamic_Pa over static)");
+                        "(t_s, x_m, p_Pa with static, p_dynamic_Pa over static)")
+            ->check(output_path());
         sub->add_option("--base-profile-ms", opt->base_profile_ms,
                         "times of the base profile, ms from the first contact, comma-separated "
                         "(default: the peak transmitted force and every 2 ms to the end)")
@@ -231,16 +234,18 @@ void setup_dem_runs(CLI::App& app) {
             ->check(CLI::IsMember({"arrival", "loading", "waveform"}));
         sub->add_option("--seeds", opt->seeds,
                         "packing seeds from [dem] seed (default: [dem.calibration] seeds, 3)")
-            ->check(integer_in(std::size_t{1}, std::size_t{100}));
+            ->transform(integer_in(std::size_t{1}, std::size_t{100}));
         sub->add_option("-j,--jobs", opt->jobs,
                         "threads (default: all cores); any gives the same results")
-            ->check(integer_in(0u, 1024u));
+            ->transform(integer_in(0u, 1024u));
         sub->add_option("--emit-toml", opt->emit_toml,
                         "write the recommended [cushion] wave_speed line, with its provenance, "
-                        "to this file");
+                        "to this file")
+            ->check(output_path());
         add_format_option(*sub, opt->format);
         sub->add_option("-o,--output", opt->output,
-                        "write the report to this file instead of stdout");
+                        "write the report to this file instead of stdout")
+            ->check(output_path());
         sub->add_option("--cache-dir", opt->cache_dir, "packing cache directory");
         sub->add_flag("--no-cache", opt->no_cache,
                       "generate the packing, do not read or write the cache");

@@ -11,12 +11,18 @@
 #include "rockshed/report/study_report.hpp"
 #include "rockshed/studies/batch.hpp"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <ctime>
+#include <stdexcept>
 
 namespace rockshed::cli {
 
 namespace {
+
+/// The most sweep points a page shows (a table row and a curve point each).
+constexpr std::size_t max_report_sweep_points = 10000;
 
 struct ReportOptions {
     std::string case_file;
@@ -37,6 +43,10 @@ std::string today() {
 // The case's [sweep] (its curves and rows) and [uncertainty] (the Monte Carlo's
 // statistics), when it has them, as they would be run by `batch` and `uncertainty`.
 void add_studies(input::Study& study, const ReportOptions& opt, report::HtmlReportInputs& in) {
+    if (study.sweep && study.sweep->size() > max_report_sweep_points)
+        throw std::invalid_argument(fmt::format(
+            "{}: the [sweep] has {} points; a report shows at most {} (run batch for more)",
+            opt.case_file, study.sweep->size(), max_report_sweep_points));
     if (study.sweep) {
         std::vector<studies::BatchRow> rows =
             studies::plan_batch({input::batch_case_of(study, opt.case_file)});
@@ -97,10 +107,11 @@ void setup_report(CLI::App& app) {
     sub->add_option("-f,--format", opt->format, "report format: html (one self-contained page)")
         ->check(CLI::IsMember({"html"}))
         ->default_str("html");
-    sub->add_option("-o,--output", opt->output_file, "HTML file to write")->required();
+    sub->add_option("-o,--output", opt->output_file, "HTML file to write")->required()
+        ->check(output_path());
     sub->add_option("-j,--jobs", opt->jobs,
                     "threads of the case's [sweep] and [uncertainty] (default: all cores)")
-        ->check(CLI::Range(1u, 4096u));
+        ->transform(integer_in(1u, 4096u));
     sub->callback([opt] { run_report(*opt); });
 }
 

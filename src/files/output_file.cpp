@@ -2,13 +2,17 @@
 
 #include <fmt/format.h>
 
+#include <atomic>
 #include <cerrno>
 #include <charconv>
+#include <csignal>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
+#include <mutex>
 #include <optional>
 #include <random>
 #include <set>
@@ -78,6 +82,76 @@ std::string temporary_name(const fs::path& target) {
     return "." + target.filename().string() + ".tmp-" + suffix;
 }
 
+// ---------------------------------------------------------------- signals
+// The hidden files a commit has on disk (temporaries, backups) are tracked in fixed slots
+// of C strings, so that SIGINT, SIGTERM, SIGHUP or SIGQUIT during a commit removes them
+// (unlink is async-signal-safe) before the signal ends the process as it would have.
+
+constexpr std::size_t tracked_slots = 1u << 14;
+std::atomic<char*> tracked[tracked_slots];
+
+void track(const fs::path& hidden) {
+    char* copy = ::strdup(hidden.c_str());
+    for (std::atomic<char*>& slot : tracked) {
+        char* expected = nullptr;
+        if (copy && slot.compare_exchange_strong(expected, copy))
+            return;
+    }
+    std::free(copy); // every slot taken: removed by the commit's own paths only
+}
+
+void untrack(const fs::path& hidden) {
+    for (std::atomic<char*>& slot : tracked) {
+        char* p = slot.load();
+        if (p && hidden.native() == p && slot.compare_exchange_strong(p, nullptr)) {
+            std::free(p);
+            return;
+        }
+    }
+}
+
+extern "C" void remove_hidden_and_reraise(int sig) {
+    for (std::atomic<char*>& slot : tracked)
+        if (char* p = slot.load())
+            ::unlink(p);
+    ::signal(sig, SIG_DFL);
+    ::raise(sig);
+}
+
+/// While alive (a commit), the signals that end a process remove the hidden files first.
+/// A signal the caller ignores (nohup) or handles is left as it is.
+class SignalGuard {
+  public:
+    SignalGuard() {
+        for (std::size_t k = 0; k < std::size(signals_); ++k) {
+            struct sigaction now {};
+            now.sa_handler = remove_hidden_and_reraise;
+            sigemptyset(&now.sa_mask);
+            installed_[k] = ::sigaction(signals_[k], nullptr, &before_[k]) == 0 &&
+                            before_[k].sa_handler == SIG_DFL &&
+                            ::sigaction(signals_[k], &now, nullptr) == 0;
+        }
+    }
+    ~SignalGuard() {
+        for (std::size_t k = 0; k < std::size(signals_); ++k)
+            if (installed_[k])
+                ::sigaction(signals_[k], &before_[k], nullptr);
+    }
+    SignalGuard(const SignalGuard&) = delete;
+    SignalGuard& operator=(const SignalGuard&) = delete;
+
+  private:
+    static constexpr int signals_[4] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
+    struct sigaction before_[4] {};
+    bool installed_[4] = {};
+};
+
+/// Removes a tracked hidden file.
+void remove_hidden(const fs::path& hidden) {
+    ::unlink(hidden.c_str());
+    untrack(hidden);
+}
+
 /// Creates a temporary beside `target` exclusively (never an existing file or link)
 /// and writes `content` to it. Returns its path; on failure nothing is left.
 fs::path write_temporary(const fs::path& target, std::string_view content,
@@ -85,24 +159,27 @@ fs::path write_temporary(const fs::path& target, std::string_view content,
     const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
     for (int attempt = 0; attempt < 100; ++attempt) {
         const fs::path tmp = folder / temporary_name(target);
+        track(tmp); // before it exists: a signal at any moment removes it
         // 0666 less the umask: the permissions a plain new file of the user gets.
         const int fd =
             ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
         if (fd < 0) {
-            if (errno == EEXIST)
+            const int err = errno;
+            untrack(tmp); // not ours (EEXIST) or not created
+            if (err == EEXIST)
                 continue;
-            fail_errno(path, errno);
+            fail_errno(path, err);
         }
         try {
             write_all(fd, content, path);
         } catch (...) {
             ::close(fd);
-            ::unlink(tmp.c_str());
+            remove_hidden(tmp);
             throw;
         }
         if (::close(fd) != 0) {
             const int err = errno;
-            ::unlink(tmp.c_str());
+            remove_hidden(tmp);
             fail_errno(path, err);
         }
         return tmp;
@@ -132,8 +209,10 @@ void write_in_place(const std::string& path, std::string_view content) {
 
 void write_stream(int fd, std::string_view content, const std::string& path) {
     const std::string name = fd == STDOUT_FILENO ? "standard output" : path;
-    // What was printed through stdio comes first.
-    if (std::fflush(stdout) != 0 || std::fflush(stderr) != 0)
+    // What was printed through stdio comes first (a full or closed stderr is not this
+    // output's failure).
+    (void)std::fflush(stderr);
+    if (std::fflush(stdout) != 0)
         fail_errno(name, errno);
     write_all(fd, content, name);
 }
@@ -172,18 +251,20 @@ struct Commit {
         if (done) {
             for (const File& f : files)
                 if (!f.backup.empty())
-                    ::unlink(f.backup.c_str());
+                    remove_hidden(f.backup);
             return;
         }
         for (auto it = files.rbegin(); it != files.rend(); ++it) {
             if (!it->temporary.empty())
-                ::unlink(it->temporary.c_str());
-            if (it->placed && !it->backup.empty())
+                remove_hidden(it->temporary);
+            if (it->placed && !it->backup.empty()) {
                 ::rename(it->backup.c_str(), it->path.c_str()); // the file that was there
-            else if (it->placed)
+                untrack(it->backup);
+            } else if (it->placed) {
                 ::unlink(it->path.c_str());
-            else if (!it->backup.empty())
-                ::unlink(it->backup.c_str());
+            } else if (!it->backup.empty()) {
+                remove_hidden(it->backup);
+            }
         }
         for (auto it = created_folders.rbegin(); it != created_folders.rend(); ++it)
             ::rmdir(it->c_str()); // only if still empty
@@ -213,29 +294,89 @@ struct Commit {
         const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
         for (int attempt = 0; attempt < 100; ++attempt) {
             const fs::path b = folder / temporary_name(target);
+            track(b);
             if (::link(path.c_str(), b.c_str()) == 0)
                 return b;
-            if (errno != EEXIST)
+            const int err = errno;
+            untrack(b);
+            if (err != EEXIST)
                 return {}; // no hard links here: replaced without a way back
         }
         return {};
     }
 };
 
-} // namespace
+/// A file the command reads, by its identity.
+struct Input {
+    std::string path;
+    std::string role;
+    dev_t device = 0;
+    ino_t inode = 0;
+};
 
-void OutputSet::add(std::string path, std::string content) {
-    files_.push_back({std::move(path), std::move(content)});
+struct Inputs {
+    std::mutex mutex; // readers may run on several threads (the packings of a study)
+    std::vector<Input> list;
+};
+
+Inputs& inputs() {
+    static Inputs registry;
+    return registry;
 }
 
-void OutputSet::add_folder(std::string path) {
-    folders_.push_back(std::move(path));
+} // namespace
+
+void register_input(const std::string& path, std::string role) {
+    struct stat st {};
+    if (path.empty() || ::stat(path.c_str(), &st) != 0) // links followed: the file itself
+        return;
+    Inputs& in = inputs();
+    const std::lock_guard<std::mutex> lock(in.mutex);
+    for (const Input& i : in.list)
+        if (i.device == st.st_dev && i.inode == st.st_ino)
+            return;
+    in.list.push_back({path, std::move(role), st.st_dev, st.st_ino});
+}
+
+void clear_registered_inputs() {
+    Inputs& in = inputs();
+    const std::lock_guard<std::mutex> lock(in.mutex);
+    in.list.clear();
+}
+
+void OutputSet::add(std::string path, std::string content, std::string role) {
+    files_.push_back({std::move(path), std::move(content), std::move(role)});
+}
+
+void OutputSet::add_folder(std::string path, std::string role) {
+    folders_.push_back({std::move(path), {}, std::move(role)});
+}
+
+// The same file by device and inode (links followed, any spelling): an output that
+// exists and is an input is refused before anything is written.
+void OutputSet::refuse_inputs() const {
+    Inputs& in = inputs();
+    const std::lock_guard<std::mutex> lock(in.mutex);
+    if (in.list.empty())
+        return;
+    for (const std::vector<Staged>* staged : {&folders_, &files_})
+        for (const Staged& s : *staged) {
+            struct stat st {};
+            if (s.path.empty() || s.path == standard_output || ::stat(s.path.c_str(), &st) != 0)
+                continue; // standard output, or a new file: not an input
+            for (const Input& i : in.list)
+                if (i.device == st.st_dev && i.inode == st.st_ino)
+                    throw OutputIsInput(fmt::format("output {} '{}' is {} '{}'; nothing written",
+                                                    s.role, s.path, i.role, i.path));
+        }
 }
 
 void OutputSet::commit() {
+    refuse_inputs();
+    const SignalGuard signals; // declared first: it outlives the commit's clean-up
     Commit c;
-    for (const std::string& folder : folders_)
-        c.create_folder(folder);
+    for (const Staged& folder : folders_)
+        c.create_folder(folder.path);
     std::vector<const Staged*> in_place;
     std::set<fs::path> targets; // one file per output: the second would replace the first
     for (const Staged& s : files_) {
@@ -262,6 +403,7 @@ void OutputSet::commit() {
             f.backup = Commit::backup_of(f.path);
         if (::rename(f.temporary.c_str(), f.path.c_str()) != 0)
             fail_errno(f.path, errno);
+        untrack(f.temporary); // it is the target now
         f.temporary.clear();
         f.placed = true;
     }
@@ -270,9 +412,10 @@ void OutputSet::commit() {
     folders_.clear();
 }
 
-void write_file_atomically(const std::string& path, std::string_view content) {
+void write_file_atomically(const std::string& path, std::string_view content,
+                           std::string role) {
     OutputSet set;
-    set.add(path, std::string(content));
+    set.add(path, std::string(content), std::move(role));
     set.commit();
 }
 

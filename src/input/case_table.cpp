@@ -4,6 +4,7 @@
 #include "rockshed/input/case_table.hpp"
 
 #include "rockshed/core/units.hpp"
+#include "rockshed/files/output_file.hpp"
 #include "rockshed/input/case_file.hpp"
 #include "rockshed/input/data_table.hpp"
 #include "rockshed/input/study.hpp"
@@ -216,6 +217,9 @@ std::string apply_case_row(std::string_view template_text, const std::string& te
 
 std::vector<studies::BatchCase> read_case_table(const std::string& template_path,
                                                 const std::string& table_path) {
+    // Both are inputs no output of the command may replace.
+    files::register_input(template_path, "the template case file");
+    files::register_input(table_path, "the --table CSV");
     const std::string text = read_text(template_path);
     CaseDocument::from_string(text, template_path); // the template itself must parse
     const DataTable table = DataTable::read(table_path);
@@ -230,8 +234,16 @@ std::vector<studies::BatchCase> read_case_table(const std::string& template_path
         }
     }
     std::vector<CaseTableColumn> columns;
-    for (std::size_t k = 0; k < table.columns().size(); ++k)
+    for (std::size_t k = 0; k < table.columns().size(); ++k) {
         columns.push_back(read_column(table, k, header_line));
+        const CaseTableColumn& c = columns.back();
+        for (std::size_t j = 0; j + 1 < columns.size(); ++j)
+            if (columns[j].table == c.table && columns[j].key == c.key) // the last would win
+                throw InputError(table.file(), header_line, "column \"" + c.header + "\"",
+                                 fmt::format("the key {}.{} is also column {} (\"{}\"): one "
+                                             "column a key",
+                                             c.table, c.key, j + 1, columns[j].header));
+    }
     // Messages of a row name the template (its lines are kept) and the row; the row's
     // name keeps the template's folder, against which relative paths are resolved.
     const std::string table_name = std::filesystem::path(table_path).filename().string();

@@ -1,6 +1,7 @@
 #include "rockshed/input/data_table.hpp"
 
 #include "rockshed/core/error.hpp"
+#include "rockshed/files/output_file.hpp"
 
 #include <fmt/format.h>
 
@@ -80,6 +81,14 @@ DataTable DataTable::parse(std::string_view text, const std::string& name) {
         const std::string stripped = trim(raw);
         if (stripped.empty() || stripped.front() == '#') continue;
         auto cells = split_csv_line(raw, name, line_no);
+        // Cells reach reports and messages (a material's name): printable text only.
+        for (std::size_t k = 0; k < cells.size(); ++k)
+            for (const char ch : cells[k])
+                if (const auto c = static_cast<unsigned char>(ch); c < 0x20 || c == 0x7f)
+                    throw InputError(name, line_no, fmt::format("cell {}", k + 1),
+                                     fmt::format("holds the control character U+{:04X}: a cell "
+                                                 "is printable text",
+                                                 static_cast<unsigned>(c)));
         if (t.columns_.empty()) {
             for (std::size_t c = 0; c < cells.size(); ++c) {
                 if (cells[c].empty())
@@ -94,6 +103,9 @@ DataTable DataTable::parse(std::string_view text, const std::string& name) {
         if (cells.size() != t.columns_.size())
             throw InputError(name, line_no, "row",
                              fmt::format("{} cells, the header has {} columns", cells.size(), t.columns_.size()));
+        if (t.rows_.size() >= max_data_rows)
+            throw InputError(name, line_no, "rows",
+                             fmt::format("more than {} data rows, the bound of a data table", max_data_rows));
         t.rows_.push_back(std::move(cells));
         t.lines_.push_back(line_no);
     }
@@ -112,6 +124,7 @@ DataTable DataTable::read(const std::string& path) {
                                               : "cannot open the data file");
     if (std::filesystem::file_size(path, ec) > max_bytes)
         throw InputError(path, 0, "file", "larger than 64 MiB: not a data table");
+    files::register_input(path, "the data table"); // never replaced by an output
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, 0, "file", "cannot open the data file");
     std::ostringstream buf;
@@ -198,6 +211,16 @@ WaveSpeedPoints select_points(const DataTable& table, const std::string& materia
         pts.lines.push_back(table.line(r));
         pts.density.push_back(table.number(r, x));
         pts.wave_speed.push_back(table.number(r, y));
+        // A row no test can give is refused, not fitted: Dr and Dc as --at takes them,
+        // Vσ as dem calibrate --target-wave-speed does.
+        if (pts.density.back() < 0.0 || pts.density.back() > max_predictor_percent)
+            throw table.error(r, x, fmt::format("{:g} % is not a {}: expected 0 to {:g} %",
+                                                pts.density.back(), describe(predictor),
+                                                max_predictor_percent));
+        if (!(pts.wave_speed.back() > 0.0) || pts.wave_speed.back() > max_wave_speed)
+            throw table.error(r, y, fmt::format("{:g} m/s is not a stress-wave velocity: expected "
+                                                "> 0 and <= {:g} m/s",
+                                                pts.wave_speed.back(), max_wave_speed));
     }
     if (pts.density.empty())
         throw table.error(fmt::format("unknown material \"{}\"; the file has {}", material,

@@ -1,6 +1,7 @@
 #include "rockshed/input/toml_reader.hpp"
 
 #include "rockshed/input/case_schema.hpp"
+#include "rockshed/files/output_file.hpp"
 
 #include <fmt/format.h>
 
@@ -8,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 namespace rockshed::input {
@@ -109,6 +111,11 @@ TomlDocument TomlDocument::from_file(const std::string& path) {
     // (10 000, ~0.3 MB) three times over and parses in about a quarter of a second.
     constexpr std::uintmax_t max_case_file_bytes = 1u << 20;
     std::error_code ec;
+    // Only a regular file: a FIFO or a device (given, or an entry of a batch) would block
+    // the parse or never end.
+    if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+        throw InputError(path, 0, "file",
+                         "not a regular file (a pipe or a device is not a case file)");
     const std::uintmax_t bytes = std::filesystem::is_regular_file(path, ec)
                                      ? std::filesystem::file_size(path, ec)
                                      : 0;
@@ -117,6 +124,7 @@ TomlDocument TomlDocument::from_file(const std::string& path) {
                          fmt::format("the file has {} bytes, more than the bound of {} for a case "
                                      "file (README \"What happens on bad input\")",
                                      bytes, max_case_file_bytes));
+    files::register_input(path, "the case file"); // never replaced by an output
     try {
         doc.root_ = toml::parse_file(path);
     } catch (const toml::parse_error& e) {
@@ -243,6 +251,25 @@ std::optional<double> TableReader::number_or_quantity(const std::string& key,
     }
 }
 
+namespace {
+
+/// A subnormal number (0 < |x| < 2.2e-308) is no physical value: the model's arithmetic
+/// on it underflows to 0 or overflows (a mass of 1e-320 kg never ends its first wave).
+std::string subnormal_note(double x) {
+    return std::fpclassify(x) == FP_SUBNORMAL
+               ? fmt::format(", a subnormal number: below {:g} in magnitude",
+                             std::numeric_limits<double>::min())
+               : "";
+}
+
+/// The value as a message shows it: a subnormal one to its shortest exact digits (six
+/// significant digits of 1e-320 read 9.99989e-321).
+std::string shown(double x) {
+    return std::fpclassify(x) == FP_SUBNORMAL ? fmt::format("{}", x) : format_number(x);
+}
+
+} // namespace
+
 double TableReader::checked_number(const std::string& key, const toml::node& node,
                                    const std::string& unit, Range range) {
     const std::optional<double> value = number_or_quantity(key, node, unit, "");
@@ -258,9 +285,9 @@ double TableReader::checked_number(const std::string& key, const toml::node& nod
     const double x = *value;
     if (!std::isfinite(x))
         throw error(key, fmt::format("must be finite (got {})", x));
-    if (!range.contains(x))
-        throw error(key,
-                    fmt::format("must be {} (got {})", range.describe(unit), format_number(x)));
+    if (!range.contains(x) || std::fpclassify(x) == FP_SUBNORMAL)
+        throw error(key, fmt::format("must be {} (got {}{})", range.describe(unit),
+                                     shown(x), subnormal_note(x)));
     return x;
 }
 
@@ -316,6 +343,14 @@ std::string TableReader::string(const std::string& key) {
     auto s = node.value_exact<std::string>();
     if (!s)
         throw error(key, fmt::format("expected a string, got {}", describe_type(node)));
+    // Text reaches reports and messages: one line of printable characters, no NUL.
+    for (const char ch : *s) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (c < 0x20 || c == 0x7f)
+            throw error(key, fmt::format("the text holds the control character U+{:04X}: a "
+                                         "text value is one line of printable characters",
+                                         static_cast<unsigned>(c)));
+    }
     return *s;
 }
 
@@ -384,8 +419,10 @@ TableReader::number_rows(const std::string& key, std::size_t row_length, const s
             if (!x)
                 throw error(key, fmt::format("row {} item {}: expected a number, got {}", i + 1,
                                              j + 1, describe_type(cell)));
-            if (!std::isfinite(*x))
-                throw error(key, fmt::format("row {} item {}: must be finite", i + 1, j + 1));
+            if (!std::isfinite(*x) || std::fpclassify(*x) == FP_SUBNORMAL)
+                throw error(key, fmt::format("row {} item {}: must be finite and not subnormal "
+                                             "(got {}{})",
+                                             i + 1, j + 1, shown(*x), subnormal_note(*x)));
             values.push_back(*x);
         }
         out.push_back(std::move(values));
@@ -407,9 +444,10 @@ std::vector<double> TableReader::number_list(const std::string& key, const std::
         if (!x)
             throw error(
                 key, fmt::format("item {}: expected a number, got {}", i + 1, describe_type(cell)));
-        if (!std::isfinite(*x) || !range.contains(*x))
-            throw error(key, fmt::format("item {}: must be {} (got {})", i + 1,
-                                         range.describe(unit), format_number(*x)));
+        if (!std::isfinite(*x) || !range.contains(*x) || std::fpclassify(*x) == FP_SUBNORMAL)
+            throw error(key, fmt::format("item {}: must be {} (got {}{})", i + 1,
+                                         range.describe(unit), shown(*x),
+                                         subnormal_note(*x)));
         out.push_back(*x);
     }
     return out;

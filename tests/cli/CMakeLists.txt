@@ -28,10 +28,11 @@ add_test(NAME "cli: list shapes"
 set_tests_properties("cli: list shapes" PROPERTIES PASS_REGULAR_EXPRESSION "cap +cylinder with a spherical-cap bottom")
 
 function(rockshed_expect_failure name regex)
-  cmake_parse_arguments(ARG "" "" "COMMAND;FILES" ${ARGN})
+  cmake_parse_arguments(ARG "" "RC" "COMMAND;FILES;UNCHANGED" ${ARGN})
   add_test(NAME "${name}"
            COMMAND ${CMAKE_COMMAND} "-DCMD=${ARG_COMMAND}" "-DEXPECT_STDERR=${regex}"
-                   "-DMUST_NOT_EXIST=${ARG_FILES}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
+                   "-DMUST_NOT_EXIST=${ARG_FILES}" "-DEXPECT_RC=${ARG_RC}"
+                   "-DUNCHANGED=${ARG_UNCHANGED}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
 endfunction()
 
 rockshed_expect_failure("cli: bad value is one line naming file, line and key"
@@ -211,3 +212,110 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   set_tests_properties("cli: every example's reports unchanged (report snapshot)" PROPERTIES
     PASS_REGULAR_EXPRESSION "reports unchanged" TIMEOUT 300)
 endif()
+
+# An output never replaces an input of the same command: the same file by identity,
+# whatever the spelling (./, dir/../) or a symbolic link; exit status 2, nothing written.
+set(_collide ${CMAKE_CURRENT_BINARY_DIR}/collide)
+file(MAKE_DIRECTORY ${_collide}/sub)
+configure_file(${EXAMPLES}/paper_5_2_type1.toml ${_collide}/X.toml COPYONLY)
+configure_file(${EXAMPLES}/uncertainty_paper_type2.toml ${_collide}/unc.csv COPYONLY)
+configure_file(${PROJECT_SOURCE_DIR}/data/seed_paper_table2.csv ${_collide}/table2.csv COPYONLY)
+set(_with_data
+  "[block]\nmass = 5000\ndimension = \"3d\"\nshape = \"hemisphere\"\ndiameter = 1.5\n"
+  "[impact]\nheight = 30\n[cushion]\ndensity = 1600\nthickness = 1.2\n"
+  "wave_speed = { data = \"table2.csv\", material = \"sand\", predictor = \"Dc\", value = 88.9 }\n")
+file(WRITE ${_collide}/with_data.toml ${_with_data})
+file(WRITE ${_collide}/template.toml ${_with_data})
+file(WRITE ${_collide}/cases.csv "block.mass [t],impact.height [m]\n5,30\n2,10\n")
+file(CREATE_LINK ${_collide}/X.toml ${_collide}/link.toml SYMBOLIC)
+file(CREATE_LINK ${_collide}/X.toml ${_collide}/link.svg SYMBOLIC)
+rockshed_expect_failure("cli: impact -o naming the case file is refused, exit 2, nothing written"
+  "^rockshed: error: output -o '[^']*collide/X\\.toml' is the case file '[^']*collide/X\\.toml'; nothing written"
+  COMMAND $<TARGET_FILE:rockshed> impact ${_collide}/X.toml -w ${_collide}/wf.csv -o ${_collide}/X.toml
+  FILES ${_collide}/wf.csv UNCHANGED ${_collide}/X.toml RC 2)
+rockshed_expect_failure("cli: impact --waveform naming the case file by another spelling is refused"
+  "output --waveform '[^']*collide/sub/\\.\\./\\./X\\.toml' is the case file"
+  COMMAND $<TARGET_FILE:rockshed> impact ${_collide}/X.toml --waveform ${_collide}/sub/.././X.toml
+  UNCHANGED ${_collide}/X.toml RC 2)
+rockshed_expect_failure("cli: impact --plot through a symbolic link to the case file is refused"
+  "output --plot '[^']*collide/link\\.svg' is the case file '[^']*collide/X\\.toml'"
+  COMMAND $<TARGET_FILE:rockshed> impact ${_collide}/X.toml --plot ${_collide}/link.svg
+  UNCHANGED ${_collide}/X.toml RC 2)
+rockshed_expect_failure("cli: impact read through a symbolic link, -o naming the file itself, is refused"
+  "output -o '[^']*collide/X\\.toml' is the case file '[^']*collide/link\\.toml'"
+  COMMAND $<TARGET_FILE:rockshed> impact ${_collide}/link.toml -o ${_collide}/X.toml
+  UNCHANGED ${_collide}/X.toml RC 2)
+rockshed_expect_failure("cli: impact -o naming the case's data table is refused"
+  "output -o '[^']*collide/table2\\.csv' is the data table '[^']*table2\\.csv'; nothing written"
+  COMMAND $<TARGET_FILE:rockshed> impact ${_collide}/with_data.toml -o ${_collide}/table2.csv
+  UNCHANGED ${_collide}/table2.csv RC 2)
+rockshed_expect_failure("cli: batch --table -o naming the --table CSV is refused"
+  "output -o '[^']*collide/cases\\.csv' is the --table CSV"
+  COMMAND $<TARGET_FILE:rockshed> batch ${_collide}/template.toml --table ${_collide}/cases.csv -f csv
+          -o ${_collide}/cases.csv
+  UNCHANGED ${_collide}/cases.csv ${_collide}/template.toml RC 2)
+rockshed_expect_failure("cli: batch --table -o naming the template is refused"
+  "output -o '[^']*collide/template\\.toml' is the template case file"
+  COMMAND $<TARGET_FILE:rockshed> batch ${_collide}/template.toml --table ${_collide}/cases.csv
+          -o ${_collide}/template.toml
+  UNCHANGED ${_collide}/template.toml RC 2)
+rockshed_expect_failure("cli: wave-speed fit -o naming the data file is refused"
+  "output -o '[^']*collide/table2\\.csv' is the data table"
+  COMMAND $<TARGET_FILE:rockshed> wave-speed fit ${_collide}/table2.csv --material sand -o ${_collide}/table2.csv
+  UNCHANGED ${_collide}/table2.csv RC 2)
+rockshed_expect_failure("cli: uncertainty --samples naming the case file is refused"
+  "output --samples '[^']*collide/unc\\.csv' is the case file"
+  COMMAND $<TARGET_FILE:rockshed> uncertainty ${_collide}/unc.csv -n 1000 --samples ${_collide}/unc.csv
+  UNCHANGED ${_collide}/unc.csv RC 2)
+
+# batch DIR leaves nothing out silently: every entry it does not run is a failed row with
+# its reason, exit status 1, and the title counts the inputs found, run and failed.
+add_test(NAME "cli: batch DIR lists every skipped entry as a failed row with its reason"
+  COMMAND sh -c "rm -rf skips && mkdir -p skips/sub && cp ${EXAMPLES}/paper_5_2_type1.toml skips/a.toml && echo x > skips/b_notes.txt && ln -s missing.toml skips/c_dangling.toml && mkfifo skips/d_pipe.toml && $<TARGET_FILE:rockshed> batch skips -f csv -o skips.csv; echo exit=$?; $<TARGET_FILE:rockshed> batch skips 2>/dev/null | head -1; cat skips.csv"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties("cli: batch DIR lists every skipped entry as a failed row with its reason" PROPERTIES
+  PASS_REGULAR_EXPRESSION "rockshed: error: batch: 4 of 5 rows failed \\(see the status column\\)\nexit=1\nrockshed batch: 5 inputs found, 1 run, 4 failed; 5 rows, 4 failed[^\n]*\n.*\n1,skips/a\\.toml,2d,[^\n]*,ok,\n2,skips/b_notes\\.txt,[^\n]*,error,skips/b_notes\\.txt: skipped: not a case file \\(\\*\\.toml\\)\n3,skips/c_dangling\\.toml,[^\n]*,error,skips/c_dangling\\.toml: skipped: a dangling symbolic link\n4,skips/d_pipe\\.toml,[^\n]*,error,\"?skips/d_pipe\\.toml: skipped: not a regular file \\(a FIFO\\)\"?\n5,skips/sub,[^\n]*,error,\"?skips/sub: skipped: a folder \\(batch does not search sub-folders\\)")
+
+# A closed or full stderr never aborts: the error line is lost, the exit status tells.
+if(EXISTS /dev/full)
+  add_test(NAME "cli: an error with stderr closed or full is exit 1, never an abort"
+    COMMAND sh -c "$<TARGET_FILE:rockshed> impact ${BAD}/bad_mass.toml 2>&-; echo closed=$?; $<TARGET_FILE:rockshed> impact ${BAD}/bad_mass.toml 2>/dev/full; echo full=$?; $<TARGET_FILE:rockshed> impact --no-such-option 2>/dev/full; echo usage=$?")
+  set_tests_properties("cli: an error with stderr closed or full is exit 1, never an abort" PROPERTIES
+    PASS_REGULAR_EXPRESSION "^closed=1\nfull=1\nusage=2\n$")
+  add_test(NAME "cli: progress and warnings on a full stderr: the run completes, exit 0"
+    COMMAND sh -c "$<TARGET_FILE:rockshed> dem pack ${EXAMPLES}/dem_small_box.toml --no-cache -f json 2>/dev/full >full_pack.json; echo exit=$?; grep -c void_ratio full_pack.json; $<TARGET_FILE:rockshed> impact ${EXAMPLES}/paper_5_2_type1.toml -f json 2>&- >closed_impact.json; echo exit=$?; grep -c peak_force_N closed_impact.json"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties("cli: progress and warnings on a full stderr: the run completes, exit 0" PROPERTIES
+    PASS_REGULAR_EXPRESSION "^exit=0\n[1-9][0-9]*\nexit=0\n[1-9]")
+endif()
+
+# A control character in a name or a message is escaped on stderr: one line of text.
+add_test(NAME "cli: control characters in a message are escaped, the error stays one line"
+  COMMAND sh -c "$<TARGET_FILE:rockshed> impact \"$(printf 'no\\033[31m\\nsuch.toml')\" 2>&1 | wc -l; $<TARGET_FILE:rockshed> impact \"$(printf 'no\\033[31m\\nsuch.toml')\" 2>&1")
+set_tests_properties("cli: control characters in a message are escaped, the error stays one line" PROPERTIES
+  PASS_REGULAR_EXPRESSION "^1\nrockshed: error: [^\n]*no\\\\x1b\\[31m\\\\x0asuch\\.toml")
+
+# An empty output name is refused (it meant standard output for -o, no file for -w).
+add_test(NAME "cli: an empty output file name is refused, nothing printed"
+  COMMAND sh -c "$<TARGET_FILE:rockshed> impact ${EXAMPLES}/paper_5_2_type1.toml -o ''; echo exit=$?; $<TARGET_FILE:rockshed> impact ${EXAMPLES}/paper_5_2_type1.toml -w '' -o /dev/null; echo exit=$?")
+set_tests_properties("cli: an empty output file name is refused, nothing printed" PROPERTIES
+  PASS_REGULAR_EXPRESSION "^rockshed: error: --output: an empty file name \\(give a path, or - for standard output\\)[^\n]*\nexit=2\nrockshed: error: --waveform: an empty file name[^\n]*\nexit=2\n$")
+
+# A report shows at most 10 000 sweep points: a bigger [sweep] is refused before it runs.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/big_sweep.toml
+  "[block]\nmass = 2000.0\ndimension = \"2d\"\nshape = \"cap\"\ndiameter = 1.0\ncap_radius = 0.8\ncap_height = 0.175\n"
+  "[impact]\nheight = 40.0\n[cushion]\ndensity = 2145.0\nwave_speed = 98.3\nthickness = 0.9\n"
+  "[sweep]\nparameter = \"mass\"\nfrom = 1000.0\nto = 3000.0\nsteps = 100000\n"
+  "[sweep.second]\nparameter = \"height\"\nfrom = 10.0\nto = 50.0\nsteps = 10\n")
+rockshed_expect_failure("cli: report refuses a sweep of more points than a page shows"
+  "big_sweep\\.toml: the \\[sweep\\] has 1000000 points; a report shows at most 10000 \\(run batch for more\\)"
+  COMMAND $<TARGET_FILE:rockshed> report ${CMAKE_CURRENT_BINARY_DIR}/big_sweep.toml -o ${CMAKE_CURRENT_BINARY_DIR}/big_sweep.html
+  FILES ${CMAKE_CURRENT_BINARY_DIR}/big_sweep.html)
+
+# A FIFO named as a case file is refused at once (the parse would wait for a writer).
+add_test(NAME "cli: a FIFO as the case file is one error line, never a hang"
+  COMMAND sh -c "rm -f case_fifo.toml && mkfifo case_fifo.toml && $<TARGET_FILE:rockshed> impact case_fifo.toml; echo exit=$?"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties("cli: a FIFO as the case file is one error line, never a hang" PROPERTIES
+  TIMEOUT 20
+  PASS_REGULAR_EXPRESSION "^rockshed: error: case_fifo\\.toml: file: not a regular file \\(a pipe or a device is not a case file\\)\nexit=1\n$")

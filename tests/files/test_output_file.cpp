@@ -12,7 +12,11 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <chrono>
+#include <csignal>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <thread>
 #include <unistd.h>
 #include <vector>
 
@@ -197,6 +201,87 @@ TEST_CASE("a read-only folder gives one error line naming the path") {
     fs::permissions(d, fs::perms::owner_all);
     CHECK(message == "cannot write " + (d / "report.txt").string() + ": Permission denied");
     CHECK(names_in(d).empty());
+}
+
+/// The message of the OutputIsInput a commit of `set` throws, "" if none.
+std::string input_refusal(OutputSet& set) {
+    try {
+        set.commit();
+    } catch (const rockshed::files::OutputIsInput& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST_CASE("an output never replaces an input, whatever its spelling or links") {
+    const fs::path d = fresh("input");
+    fs::create_directories(d / "sub");
+    const std::string input = (d / "case.toml").string();
+    std::ofstream(input) << "[block]\n";
+    fs::create_symlink(d / "case.toml", d / "link.toml");
+    fs::create_hard_link(d / "case.toml", d / "hard.toml");
+    rockshed::files::register_input(input, "the case file");
+    for (const fs::path& spelling :
+         {d / "case.toml", d / "." / "case.toml", d / "sub" / ".." / "case.toml", d / "link.toml",
+          d / "hard.toml"}) {
+        CAPTURE(spelling);
+        OutputSet set;
+        set.add((d / "other.csv").string(), "a\n", "--waveform");
+        set.add(spelling.string(), "report\n", "-o");
+        CHECK(input_refusal(set) == "output -o '" + spelling.string() + "' is the case file '" +
+                                        input + "'; nothing written");
+        CHECK(slurp(input) == "[block]\n");
+        CHECK_FALSE(fs::exists(d / "other.csv")); // nothing at all written
+    }
+    OutputSet folder; // a folder to create that is the input file
+    folder.add_folder(input);
+    folder.add((d / "sub" / "x.csv").string(), "x\n", "--out");
+    CHECK(input_refusal(folder) ==
+          "output --out '" + input + "' is the case file '" + input + "'; nothing written");
+    // A file beside the input is written as before.
+    write_file_atomically((d / "report.txt").string(), "ok\n");
+    CHECK(slurp(d / "report.txt") == "ok\n");
+    rockshed::files::clear_registered_inputs();
+    write_file_atomically(input, "replaced\n"); // no longer an input of this process
+    CHECK(slurp(input) == "replaced\n");
+}
+
+TEST_CASE("a signal during a commit removes the hidden temporaries, then ends the process") {
+    for (const int sig : {SIGTERM, SIGINT}) {
+        CAPTURE(sig);
+        const fs::path d = fresh("signal");
+        REQUIRE(::mkfifo((d / "pipe").c_str(), 0600) == 0);
+        const pid_t child = ::fork();
+        REQUIRE(child >= 0);
+        if (child == 0) {
+            // As in rockshed: the signals' default actions (not the test runner's handlers).
+            ::signal(SIGTERM, SIG_DFL);
+            ::signal(SIGINT, SIG_DFL);
+            // The report's temporary is written first; then the commit blocks opening the
+            // FIFO (no reader) until the signal comes.
+            OutputSet set;
+            set.add((d / "report.txt").string(), std::string(1 << 16, 'x'));
+            set.add((d / "pipe").string(), "to the pipe\n");
+            try {
+                set.commit();
+            } catch (...) {
+            }
+            ::_exit(0);
+        }
+        bool temporary_seen = false;
+        for (int i = 0; i < 2000 && !temporary_seen; ++i) {
+            for (const std::string& n : names_in(d))
+                temporary_seen = temporary_seen || n.rfind(".report.txt.tmp-", 0) == 0;
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        }
+        CHECK(temporary_seen);
+        ::kill(child, sig);
+        int status = 0;
+        REQUIRE(::waitpid(child, &status, 0) == child);
+        CHECK(WIFSIGNALED(status));
+        CHECK(WTERMSIG(status) == sig); // ended by the signal, as without the handler
+        CHECK(names_in(d) == std::vector<std::string>{"pipe"}); // no temporary, no report
+    }
 }
 
 TEST_CASE("non-finite numbers are refused") {

@@ -93,6 +93,43 @@ TEST_CASE("bad data: unknown material, fewer than 3 points, constant predictor")
                          InputError);
 }
 
+TEST_CASE("nonsense rows are refused naming the row, not fitted") {
+    const DataTable t = DataTable::parse("material,Dr_percent,Dc_percent,wave_speed_m_s\n"
+                                         "sand,40,90,100\nsand,50,250,120\nsand,60,95,130\n"
+                                         "silt,40,90,100\nsilt,50,92,-120\nsilt,60,95,130\n",
+                                         "nonsense.csv");
+    CHECK(select_points(t, "sand", DensityPredictor::Dr).density.size() == 3); // Dc not read
+    CHECK_THROWS_WITH_AS(select_points(t, "sand", DensityPredictor::Dc),
+                         "nonsense.csv:3: column Dc_percent: 250 % is not a degree of compaction Dc: "
+                         "expected 0 to 200 %",
+                         InputError);
+    CHECK_THROWS_WITH_AS(select_points(t, "silt", DensityPredictor::Dr),
+                         "nonsense.csv:6: column wave_speed_m_s: -120 m/s is not a stress-wave "
+                         "velocity: expected > 0 and <= 10000 m/s",
+                         InputError);
+}
+
+TEST_CASE("a table of more rows than the bound is refused, naming the line") {
+    std::string text = "material,Dr_percent,wave_speed_m_s\n";
+    for (std::size_t i = 0; i < rockshed::input::max_data_rows; ++i)
+        text += "sand,50,100\n";
+    CHECK(DataTable::parse(text, "big.csv").size() == rockshed::input::max_data_rows);
+    text += "sand,50,100\n";
+    CHECK_THROWS_WITH_AS(DataTable::parse(text, "big.csv"),
+                         "big.csv:100002: rows: more than 100000 data rows, the bound of a data table",
+                         InputError);
+}
+
+TEST_CASE("a cell with a control character is refused naming line and cell") {
+    CHECK_THROWS_WITH_AS(DataTable::parse("material,Dr_percent,wave_speed_m_s\nsa\x1b[2Jnd,50,100\n", "c.csv"),
+                         "c.csv:2: cell 1: holds the control character U+001B: a cell is printable text",
+                         InputError);
+    CHECK_THROWS_WITH_AS(DataTable::parse(std::string("a,b\n1,x\0y\n", 10), "z.csv"),
+                         "z.csv:2: cell 2: holds the control character U+0000: a cell is printable text",
+                         InputError);
+    CHECK(DataTable::parse("material,x\n\"Sand, fein\",1\r\n", "ok.csv").text(0, 0) == "Sand, fein");
+}
+
 TEST_CASE("predictor keywords") {
     CHECK(parse_density_predictor("Dc") == DensityPredictor::Dc);
     CHECK(column_name(DensityPredictor::Dr) == "Dr_percent");

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <sys/stat.h>
 #include <unistd.h>
 
 using rockshed::ParameterError;
@@ -52,9 +53,65 @@ TEST_SUITE("input/toml_reader") {
                              InputError);
     }
 
+    TEST_CASE("a subnormal number is refused with the valid range, in every kind of read") {
+        auto doc = TomlDocument::from_string(
+            "[block]\nmass = 1e-320\nlight = \"1e-306 g\"\nnegative = -1e-310\n"
+            "values = [1.0, 1e-315]\n",
+            "s.toml");
+        TableReader root(doc.root(), doc.file(), "");
+        auto block = root.table("block");
+        CHECK_THROWS_WITH_AS(block.number("mass", "kg", Range::positive()),
+                             "s.toml:2: [block] mass: must be > 0 kg (got 1e-320, a subnormal "
+                             "number: below 2.22507e-308 in magnitude)",
+                             InputError);
+        CHECK_THROWS_WITH_AS(block.number("light", "kg", Range::positive()),
+                             doctest::Contains("[block] light: must be > 0 kg (got 1e-309, a "
+                                               "subnormal number"),
+                             InputError);
+        CHECK_THROWS_WITH_AS(block.number("negative", "m", Range{}),
+                             doctest::Contains("m (got -1e-310, a subnormal number: below"),
+                             InputError);
+        CHECK_THROWS_WITH_AS(block.number_list("values", "kg", Range::positive()),
+                             doctest::Contains("[block] values: item 2: must be > 0 kg (got 1e-315, "
+                                               "a subnormal number"),
+                             InputError);
+    }
+
+    TEST_CASE("a text value with a control character or NUL is refused") {
+        auto doc = TomlDocument::from_string("[case]\ntitle = \"a\\nb\"\nnul = \"x\\u0000y\"\n"
+                                             "bell = \"\\u0007\"\nok = \"Schüttung 1 – Fall A\"\n",
+                                             "t.toml");
+        TableReader root(doc.root(), doc.file(), "");
+        auto c = root.table("case");
+        CHECK_THROWS_WITH_AS(c.string("title"),
+                             "t.toml:2: [case] title: the text holds the control character "
+                             "U+000A: a text value is one line of printable characters",
+                             InputError);
+        CHECK_THROWS_WITH_AS(c.string("nul"), doctest::Contains("control character U+0000"),
+                             InputError);
+        CHECK_THROWS_WITH_AS(c.string("bell"), doctest::Contains("control character U+0007"),
+                             InputError);
+        CHECK(c.string("ok") == "Schüttung 1 – Fall A"); // UTF-8 is text, not control
+    }
+
     TEST_CASE("syntax errors name the file and the line") {
         CHECK_THROWS_WITH_AS(TomlDocument::from_string("a = 1\nb = = 2\n", "case.toml"),
                              doctest::Contains("case.toml:2: syntax"), InputError);
+    }
+
+    TEST_CASE("a FIFO or a device as a case file is refused, not read (it would block)") {
+        const auto fifo = std::filesystem::temp_directory_path() /
+                          ("rockshed-test-fifo-" + std::to_string(::getpid()) + ".toml");
+        std::filesystem::remove(fifo);
+        REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+        CHECK_THROWS_WITH_AS(TomlDocument::from_file(fifo.string()),
+                             (fifo.string() + ": file: not a regular file (a pipe or a device is "
+                                              "not a case file)")
+                                 .c_str(),
+                             InputError);
+        std::filesystem::remove(fifo);
+        CHECK_THROWS_WITH_AS(TomlDocument::from_file("/dev/zero"),
+                             doctest::Contains("/dev/zero: file: not a regular file"), InputError);
     }
 
     TEST_CASE("a case file past the bound of its size is refused before it is parsed") {
