@@ -60,4 +60,64 @@ ShapeParameters posture_shape(Posture posture, double mass, double rock_density)
     return s;
 }
 
+bool sizes_from_mass(ShapeKind kind) {
+    return kind == ShapeKind::Hemisphere || kind == ShapeKind::Flat;
+}
+
+ShapeParameters shape_from_mass(ShapeParameters shape, double mass, double rock_density,
+                                Dimension dim) {
+    if (!sizes_from_mass(shape.kind))
+        throw ParameterError("size_from_mass",
+                             "shape \"" + std::string(shape_entry(shape.kind).keyword) +
+                                 "\" does not take its size from its mass (hemisphere and flat do)");
+    const bool flat = shape.kind == ShapeKind::Flat;
+    if (dim == Dimension::Axisymmetric3D) {
+        // The same equivalences as the sphere and the flat face of the posture envelope.
+        shape.diameter =
+            posture_shape(flat ? Posture::FlatFace : Posture::Sphere, mass, rock_density).diameter;
+        return shape;
+    }
+    posture_shape(Posture::Sphere, mass, rock_density); // the same checks of M and ρ_r
+    const double area = mass / rock_density;            // per metre of depth [m²/m]
+    // 2D: the circular cylinder π D²/4 = A, the square prism D² = A.
+    shape.diameter = flat ? std::sqrt(area) : std::sqrt(4.0 * area / units::pi);
+    return shape;
+}
+
+namespace {
+
+// a governs before b (evaluate_envelope's rule).
+bool governs_before(const PostureOutcome& a, const PostureOutcome& b) {
+    if (a.reaches_slab() != b.reaches_slab())
+        return a.reaches_slab();
+    const bool loads = a.slab && b.slab && !a.reaches_slab();
+    if (loads)
+        return a.slab->peak_transmitted_force > b.slab->peak_transmitted_force;
+    return a.first_wave.peak_force > b.first_wave.peak_force;
+}
+
+} // namespace
+
+PostureEnvelope evaluate_envelope(const ImpactModel& model, double rock_density,
+                                  const SolverSettings& solver, TransmissionSettings settings) {
+    SolverSettings summary_only = solver;
+    summary_only.keep_waveform = false; // the same summary, bit for bit
+    settings.keep_waveform = false;
+    PostureEnvelope env;
+    for (const auto& e : posture_table()) {
+        PostureOutcome o;
+        o.posture = e.kind;
+        o.shape = posture_shape(e.kind, model.mass, rock_density);
+        ImpactModel m = model;
+        m.block.profile = make_profile(o.shape);
+        o.first_wave = simulate_impact(m, summary_only).summary;
+        o.slab = slab_load(m, o.first_wave, settings);
+        env.postures.push_back(std::move(o));
+    }
+    for (std::size_t i = 1; i < env.postures.size(); ++i)
+        if (governs_before(env.postures[i], env.postures[env.governing]))
+            env.governing = i;
+    return env;
+}
+
 } // namespace rockshed::core

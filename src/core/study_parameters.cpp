@@ -1,5 +1,6 @@
 #include "rockshed/core/study_parameters.hpp"
 
+#include "rockshed/core/postures.hpp"
 #include "rockshed/core/units.hpp"
 
 #include <algorithm>
@@ -64,8 +65,19 @@ bool applies_to(StudyParameter p, ShapeKind shape) {
     return std::find(keys.begin(), keys.end(), entry.keyword) != keys.end();
 }
 
+namespace {
+
+// The posture whose equivalent shape has this kind (posture_shape).
+Posture posture_of(ShapeKind kind) {
+    return kind == ShapeKind::Flat ? Posture::FlatFace
+           : kind == ShapeKind::Cone ? Posture::Corner
+                                     : Posture::Sphere;
+}
+
+} // namespace
+
 ImpactModel with_parameters(const ImpactModel& base, ShapeParameters& shape,
-                            std::span<const ParameterValue> values) {
+                            std::span<const ParameterValue> values, const BlockSizing& sizing) {
     ImpactModel m = base;
     bool reshaped = false;
     for (const auto& pv : values) {
@@ -111,6 +123,14 @@ ImpactModel with_parameters(const ImpactModel& base, ShapeParameters& shape,
             reshaped = true;
             break;
         }
+    }
+    // The block's size from its (varied) mass, docs/studies.md.
+    if (sizing.rule == BlockSizing::Rule::FromMass) {
+        shape = shape_from_mass(shape, m.mass, sizing.rock_density, m.block.dimension);
+        reshaped = true;
+    } else if (sizing.rule == BlockSizing::Rule::Envelope) {
+        shape = posture_shape(posture_of(shape.kind), m.mass, sizing.rock_density);
+        reshaped = true;
     }
     if (reshaped)
         m.block.profile = make_profile(shape);

@@ -550,12 +550,27 @@ SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
              draw_regression_wave_speed(*inputs.wave_speed_regression, rng, i, floor, run)});
     ShapeParameters shape_i = shape; // with_parameters sets the drawn shape parameters here
     ImpactModel model;
-    ImpactResult r;
+    ImpactSummary r;
+    std::optional<TransmissionResult> slab;
+    TransmissionSettings ts;
+    ts.keep_waveform = false;
+    ts.peak_only = true; // the statistics need the peak only
+    ts.steps_per_travel = settings.transmission_steps_per_travel;
     try {
-        model = with_parameters(base, shape_i, values);
+        model = with_parameters(base, shape_i, values, inputs.sizing);
         SolverSettings summary_only = solver; // a sample is a summary
         summary_only.keep_waveform = false;
-        r = simulate_impact(model, summary_only);
+        if (inputs.sizing.rule == BlockSizing::Rule::Envelope) {
+            // Every posture at the sample's mass; the sample is the governing one.
+            PostureEnvelope env =
+                evaluate_envelope(model, inputs.sizing.rock_density, summary_only, ts);
+            r = env.governing_posture().first_wave;
+            slab = env.governing_posture().slab;
+        } else {
+            r = simulate_impact(model, summary_only).summary;
+            if (settings.transmitted_force)
+                slab = slab_load(model, r, ts);
+        }
     } catch (const ParameterError& e) {
         throw ParameterError(e.key(), "Monte Carlo sample " + std::to_string(i) + " (" +
                                           describe(values) + "): " + e.what());
@@ -564,26 +579,20 @@ SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
                                "): " + e.what());
     }
     SampleOutput& o = run.output;
-    if (settings.transmitted_force) {
-        TransmissionSettings ts;
-        ts.keep_waveform = false;
-        ts.peak_only = true; // the statistics need the peak only
-        ts.steps_per_travel = settings.transmission_steps_per_travel;
-        if (const auto t = slab_load(model, r.summary, ts)) {
-            if (t->valid)
-                o.peak_transmitted_force = t->peak_transmitted_force;
-            else
-                run.reaches_slab = true;
-        }
+    if (settings.transmitted_force && slab) {
+        if (slab->valid)
+            o.peak_transmitted_force = slab->peak_transmitted_force;
+        else
+            run.reaches_slab = true;
     }
-    o.peak_force = r.summary.peak_force;
-    o.penetration = r.summary.penetration_at_end;
-    o.first_wave_duration = r.summary.first_wave_duration;
+    o.peak_force = r.peak_force;
+    o.penetration = r.penetration_at_end;
+    o.first_wave_duration = r.first_wave_duration;
     o.wave_speed = model.wave_speed;
     o.impact_velocity = model.impact_velocity;
     o.thickness = model.thickness;
-    o.first_wave_complete = r.summary.first_wave_complete;
-    o.warned = !r.summary.warnings.empty();
+    o.first_wave_complete = r.first_wave_complete;
+    o.warned = !r.warnings.empty();
     if (settings.keep_samples)
         for (std::size_t k = 0; k < inputs.inputs.size(); ++k)
             o.inputs.push_back(values[k].value);

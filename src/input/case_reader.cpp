@@ -18,7 +18,8 @@ namespace rockshed::input {
 
 namespace {
 
-core::ShapeParameters read_shape(TableReader& block) {
+// `sized_from_mass`: the diameter is not read (size_from_mass derives it).
+core::ShapeParameters read_shape(TableReader& block, bool sized_from_mass = false) {
     const std::string keyword = block.one_of("shape");
     const auto& table = core::shape_table();
     const auto entry = std::find_if(table.begin(), table.end(),
@@ -39,7 +40,7 @@ core::ShapeParameters read_shape(TableReader& block) {
                                 keyword, other.keyword, keyword, fmt::join(entry->keys, ", ")));
         }
     }
-    if (uses("diameter"))
+    if (uses("diameter") && !sized_from_mass)
         p.diameter = block.number("diameter");
     if (uses("edge_radius"))
         p.edge_radius = block.number_or("edge_radius", 0.0);
@@ -155,21 +156,42 @@ Case read_case(const CaseDocument& doc) {
     c.model.mass = block.number("mass");
     c.model.block.dimension = read_dimension(block);
     if (block.optional_one_of("posture").value_or("given") == "envelope") {
-        // A natural block of unknown shape: its postures are evaluated by compare and
-        // report; every other command runs the sphere of its volume.
+        // A natural block of unknown shape: the sphere of its volume until the cushion is
+        // read, then the governing posture (below).
         if (block.has("shape"))
             throw block.error("shape", "posture = \"envelope\" derives the block's shapes from "
                                        "its mass and rock_density: remove shape and its keys");
         if (c.model.block.dimension != core::Dimension::Axisymmetric3D)
             throw block.error("posture", "\"envelope\" is for a 3D block (dimension = \"3d\"): a "
                                          "2D block has no corner");
+        if (block.has("size_from_mass"))
+            throw block.error("size_from_mass", "posture = \"envelope\" sizes every posture from "
+                                                "the mass already: remove size_from_mass");
         c.rock_density = block.number("rock_density");
+        c.sizing = {core::BlockSizing::Rule::Envelope, *c.rock_density};
         c.shape = in_table(block, [&] {
             return core::posture_shape(core::Posture::Sphere, c.model.mass, *c.rock_density);
         });
+    } else if (block.boolean_or("size_from_mass", false)) {
+        if (block.has("diameter"))
+            throw block.error("diameter", "size_from_mass = true derives D from mass and "
+                                          "rock_density: remove diameter");
+        c.shape = read_shape(block, true);
+        if (!core::sizes_from_mass(c.shape.kind))
+            throw block.error("size_from_mass",
+                              fmt::format("shape \"{}\" does not take its size from its mass: "
+                                          "hemisphere and flat do (docs/model.md)",
+                                          core::shape_entry(c.shape.kind).keyword));
+        c.rock_density = block.number("rock_density");
+        c.sizing = {core::BlockSizing::Rule::FromMass, *c.rock_density};
+        c.shape = in_table(block, [&] {
+            return core::shape_from_mass(c.shape, c.model.mass, *c.rock_density,
+                                         c.model.block.dimension);
+        });
     } else {
         if (block.has("rock_density"))
-            throw block.error("rock_density", "applies to posture = \"envelope\" only");
+            throw block.error("rock_density",
+                              "applies to posture = \"envelope\" or size_from_mass = true only");
         c.shape = read_shape(block);
     }
     c.model.block.profile = in_table(block, [&] { return core::make_profile(c.shape); });
@@ -187,6 +209,13 @@ Case read_case(const CaseDocument& doc) {
     KeyOrigins origins(cushion);
     origins.given_in(block).given_in(impact).taken_from("velocity", impact);
     in_tables(origins, [&] { c.model.validate(); });
+    if (c.sizing.rule == core::BlockSizing::Rule::Envelope) {
+        // Every posture on this cushion; every command runs the governing one
+        // (docs/model.md, "Block postures").
+        c.envelope = core::evaluate_envelope(c.model, *c.rock_density, c.solver);
+        c.shape = c.envelope->governing_posture().shape;
+        c.model.block.profile = core::make_profile(c.shape);
+    }
     // After the reads, which checked every value: the plausible ones pass silently.
     const std::vector<std::string> implausible = doc.plausibility_warnings(CasePart::Model);
     c.warnings.insert(c.warnings.begin(), implausible.begin(), implausible.end());

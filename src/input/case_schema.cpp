@@ -121,9 +121,14 @@ std::vector<TableSpec> model_tables() {
                     cond),
              choice("posture", {"given", "envelope"},
                     "given: the shape as written (default); envelope: a natural block of "
-                    "mass and rock_density as a sphere, a flat face and a corner (docs/model.md)"),
+                    "mass and rock_density as a sphere, a flat face and a corner, every command "
+                    "running the governing one (the largest load on the slab, docs/model.md)"),
              number("rock_density", Quantity::Density, Range::positive(),
-                    "posture envelope: density of the rock", cond),
+                    "density ρ_r of the rock: posture envelope, or size_from_mass", cond),
+             flag("size_from_mass",
+                  "the block's diameter from mass and rock_density, re-derived wherever a study "
+                  "varies the mass (shapes hemisphere and flat: the sphere or the cube of the "
+                  "volume, docs/model.md); default false: D as given"),
              shape_key(StudyParameter::Diameter, "block diameter (2D: width) D", cond),
              shape_key(StudyParameter::EdgeRadius, "rounding of the flat base's edge",
                        Need::Optional),

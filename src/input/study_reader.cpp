@@ -38,6 +38,15 @@ const core::StudyParameterEntry& entry_of(const std::string& keyword) {
 // A parameter must exist for the case's block.
 void check_applies(const TableReader& table, const std::string& key,
                    const core::StudyParameterEntry& e, const Case& c) {
+    // A block sized from its mass has no dimension of its own to vary.
+    if (c.sizing.rule != core::BlockSizing::Rule::Fixed && e.table == "block" &&
+        e.kind != StudyParameter::Mass)
+        throw table.error(key, fmt::format("\"{}\": the block's size follows from its mass and "
+                                           "rock_density ({}): vary the mass",
+                                           e.keyword,
+                                           c.sizing.rule == core::BlockSizing::Rule::Envelope
+                                               ? "posture = \"envelope\""
+                                               : "size_from_mass = true"));
     if (core::applies_to(e.kind, c.shape.kind))
         return;
     const auto& shape = core::shape_entry(c.shape.kind);
@@ -195,6 +204,7 @@ UncertaintyStudy read_inputs(TableReader& u, const Case& c) {
         throw u.error("rtol", "applies to integrator = \"adaptive\" only");
     }
     s.solver.output_interval = 0.0;
+    s.inputs.sizing = c.sizing; // a drawn mass resizes the block as a swept one does
     for (const auto& e : core::study_parameter_table()) {
         const std::string key(e.keyword);
         auto t = u.optional_table(key);

@@ -35,31 +35,29 @@ std::string describe_posture_shape(const core::ShapeParameters& p) {
     return fmt::format("{}: D = {} m", core::shape_entry(p.kind).keyword, d);
 }
 
-// The model on each posture's equivalent shape, the case's cushion and solver.
-std::vector<PostureRow> evaluate_postures(const input::Case& c) {
+} // namespace
+
+std::vector<PostureRow> posture_rows(const input::Case& c) {
     std::vector<PostureRow> rows;
-    for (const auto& e : core::posture_table()) {
+    for (std::size_t i = 0; i < c.envelope->postures.size(); ++i) {
+        const core::PostureOutcome& o = c.envelope->postures[i];
+        const auto& e = core::posture_entry(o.posture);
         PostureRow row;
         row.keyword = std::string(e.keyword);
         row.name = std::string(e.name);
         row.equivalence = std::string(e.equivalence);
-        row.parameters = core::posture_shape(e.kind, c.model.mass, *c.rock_density);
+        row.parameters = o.shape;
         row.shape = describe_posture_shape(row.parameters);
-        core::ImpactModel m = c.model;
-        m.block.profile = core::make_profile(row.parameters);
-        const core::ImpactResult result = core::simulate_impact(m, c.solver);
-        row.peak_force = result.summary.peak_force;
-        row.penetration = result.summary.penetration_at_end;
+        row.peak_force = o.first_wave.peak_force;
+        row.penetration = o.first_wave.penetration_at_end;
+        row.reaches_slab = o.reaches_slab();
+        if (o.slab && o.slab->valid)
+            row.transmitted_force = o.slab->peak_transmitted_force;
+        row.governing = i == c.envelope->governing;
         rows.push_back(std::move(row));
     }
-    const auto top = std::max_element(rows.begin(), rows.end(), [](const auto& a, const auto& b) {
-        return a.peak_force < b.peak_force;
-    });
-    top->governing = true;
     return rows;
 }
-
-} // namespace
 
 core::DesignScenario design_scenario(const input::Case& c) {
     core::DesignScenario s;
@@ -138,6 +136,11 @@ CompareReport build_report(const input::Case& c, const core::ImpactResult* model
         {"T", c.model.thickness, "m", "[cushion] thickness"}};
     m.notes.push_back("first (main) wave only: no static bearing, no wave reflected from the base");
     m.notes.push_back("penetration: at the end of the first wave");
+    if (c.envelope)
+        m.notes.push_back(fmt::format(
+            "posture envelope: the governing posture, {} ({}); every posture below",
+            core::posture_entry(c.envelope->governing_posture().posture).name,
+            describe_posture_shape(c.shape)));
     if (model != nullptr && !model->summary.first_wave_complete)
         m.notes.push_back("the run stopped before the end of the first wave");
     if (model != nullptr)
@@ -199,7 +202,7 @@ CompareReport build_report(const input::Case& c, const core::ImpactResult* model
     if (c.rock_density) {
         r.block_mass = c.model.mass;
         r.rock_density = c.rock_density;
-        r.postures = evaluate_postures(c);
+        r.postures = posture_rows(c);
     }
     r.notes.push_back(
         "The design formulas give the maximum impact force on the block, not the force on the slab "
@@ -345,29 +348,39 @@ report::Table formulas_table(const CompareReport& r) {
     return t;
 }
 
-// The postures of a natural block, the governing one marked.
-report::Table postures_table(const CompareReport& r) {
+} // namespace
+
+report::Table postures_table(const std::vector<PostureRow>& postures, double block_mass,
+                             double rock_density) {
+    report::Column ft = quantity("load on the slab F_t", "kN", "peak_transmitted_force_N", 1,
+                                 units::to_kN);
+    ft.null_if_absent = true;
     report::Table t{"postures",
                     fmt::format("Block postures: a natural block of M = {} t, ρ_rock = {} kg/m³ "
                                 "(the model on each equivalent shape, docs/model.md)",
-                                format_significant(units::to_t(r.block_mass.value_or(0.0)), 4),
-                                format_significant(r.rock_density.value_or(0.0), 4)),
+                                format_significant(units::to_t(block_mass), 4),
+                                format_significant(rock_density, 4)),
                     {text_column("posture", "posture"), text_column("equivalent shape", "shape"),
                      text_column("", "shape_keyword", show::json),
                      quantity("", "", "diameter_m", 4, nullptr, show::json),
-                     quantity("peak force", "kN", "peak_force_N", 1, units::to_kN),
+                     quantity("peak force F_f", "kN", "peak_force_N", 1, units::to_kN), ft,
                      quantity("penetration", "m", "penetration_m", 3),
+                     text_column("reaches slab", "reaches_slab"),
                      text_column("governing", "governing")},
                     {},
                     {},
                     show::human | show::json};
-    for (const auto& p : r.postures)
+    for (const auto& p : postures)
         t.add_row({Cell::text(p.name), Cell::text(p.shape),
                    Cell::text(std::string(core::shape_entry(p.parameters.kind).keyword)),
                    Cell::number(p.parameters.diameter), Cell::number(p.peak_force),
-                   Cell::number(p.penetration), Cell::flag(p.governing)});
+                   p.transmitted_force ? Cell::number(*p.transmitted_force) : Cell(),
+                   Cell::number(p.penetration), Cell::flag(p.reaches_slab),
+                   Cell::flag(p.governing)});
     return t;
 }
+
+namespace {
 
 // "governing: flat face, 21 000 kN; range 5 900 – 21 000 kN (× 3.5 between postures)".
 report::Record posture_range(const CompareReport& r) {
@@ -375,13 +388,22 @@ report::Record posture_range(const CompareReport& r) {
         std::minmax_element(r.postures.begin(), r.postures.end(), [](const auto& a, const auto& b) {
             return a.peak_force < b.peak_force;
         });
+    const auto gov = std::find_if(r.postures.begin(), r.postures.end(),
+                                  [](const auto& p) { return p.governing; });
+    report::Column ft = quantity("governing load on the slab F_t", "kN",
+                                 "governing_transmitted_force_N", 1, units::to_kN);
+    ft.null_if_absent = true;
     report::Record rec{"Range over the postures", {}, show::human | show::json};
-    rec.add(text_column("governing posture", "governing_posture"), Cell::text(hi->name))
-        .add(quantity("governing peak force", "kN", "governing_peak_force_N", 1, units::to_kN),
+    rec.add(text_column("governing posture (largest F_t)", "governing_posture"),
+            Cell::text(gov->name))
+        .add(ft, gov->transmitted_force ? Cell::number(*gov->transmitted_force) : Cell())
+        .add(quantity("governing peak force F_f", "kN", "governing_peak_force_N", 1, units::to_kN),
+             Cell::number(gov->peak_force))
+        .add(quantity("largest peak force F_f", "kN", "largest_peak_force_N", 1, units::to_kN),
              Cell::number(hi->peak_force))
-        .add(quantity("smallest peak force", "kN", "smallest_peak_force_N", 1, units::to_kN),
+        .add(quantity("smallest peak force F_f", "kN", "smallest_peak_force_N", 1, units::to_kN),
              Cell::number(lo->peak_force))
-        .add(quantity("ratio largest / smallest", "", "posture_force_ratio", 2),
+        .add(quantity("ratio largest / smallest F_f", "", "posture_force_ratio", 2),
              Cell::number(hi->peak_force / lo->peak_force));
     return rec;
 }
@@ -421,7 +443,8 @@ report::Document compare_document(const CompareReport& r) {
     doc.add(methods_table(r));
     doc.add(formulas_table(r));
     if (!r.postures.empty()) {
-        doc.add(postures_table(r));
+        doc.add(postures_table(r.postures, r.block_mass.value_or(0.0),
+                               r.rock_density.value_or(0.0)));
         doc.add(posture_range(r));
     }
     std::vector<std::string> warnings = r.warnings; // the case's inputs, then the penetrations

@@ -2,6 +2,7 @@
 #include "rockshed/report/report.hpp"
 
 #include "rockshed/core/units.hpp"
+#include "rockshed/report/compare_report.hpp"
 
 #include <fmt/format.h>
 
@@ -75,6 +76,15 @@ std::string describe_density_measures(const input::DensityMeasures& dm) {
                                     format_number(*dm.relative_density, 1, "Dr"),
                                     format_number(*dm.void_ratio, 3, "void ratio")));
     return parts.empty() ? "" : fmt::format(" ({})", fmt::join(parts, "; "));
+}
+
+// ", posture envelope (ρ_rock = 2700 kg/m³): governing posture flat face", or "".
+std::string describe_envelope(const input::Case& c) {
+    if (!c.envelope)
+        return "";
+    return fmt::format(", posture envelope (ρ_rock = {} kg/m³): governing posture {}",
+                       format_significant(*c.rock_density, 4),
+                       core::posture_entry(c.envelope->governing_posture().posture).name);
 }
 
 std::string describe_solver(const input::Case& c) {
@@ -151,9 +161,10 @@ report::Record input_fields(const input::Case& c) {
 std::vector<InputRow> input_rows(const input::Case& c) {
     const auto& m = c.model;
     std::vector<InputRow> rows;
-    rows.push_back({"block", fmt::format("{}; M = {} t{}", describe_shape(c.shape),
+    rows.push_back({"block", fmt::format("{}; M = {} t{}{}", describe_shape(c.shape),
                                          format_number(u::to_t(m.mass), 3, "mass"),
-                                         plane(m.block.dimension) ? " per metre of depth" : "")});
+                                         plane(m.block.dimension) ? " per metre of depth" : "",
+                                         describe_envelope(c))});
     rows.push_back({"dimension", dimension_phrase(m.block.dimension)});
     const std::string v0 = format_number(m.impact_velocity, 3, "impact velocity");
     rows.push_back({"impact", c.fall_height ? fmt::format("v0 = {} m/s (free fall from H = {} m)",
@@ -311,6 +322,8 @@ report::Document impact_document(const input::Case& c, const core::ImpactResult&
     doc.add(std::move(inputs));
     doc.add(impact_results(s, dim));
     doc.add(slab_results(slab, dim));
+    if (c.envelope)
+        doc.add(postures_table(posture_rows(c), c.model.mass, *c.rock_density));
     std::vector<std::string> warnings = case_and_run_warnings(c, s), notes = s.notes;
     if (slab)
         warnings.insert(warnings.end(), slab->warnings.begin(), slab->warnings.end());

@@ -115,7 +115,9 @@ std::optional<double> row_input(const BatchRow& r, core::StudyParameter p) {
         if (pv.parameter == p)
             return pv.value;
     const studies::BatchCase& c = *r.source;
-    if (!core::applies_to(p, c.shape.kind))
+    // The block the row ran (resized from its mass, or the governing posture), if it ran.
+    const core::ShapeParameters& shape = r.shape ? *r.shape : c.shape;
+    if (!core::applies_to(p, shape.kind))
         return std::nullopt;
     switch (p) {
     case StudyParameter::Mass:
@@ -134,15 +136,15 @@ std::optional<double> row_input(const BatchRow& r, core::StudyParameter p) {
     case StudyParameter::Thickness:
         return c.model.thickness > 0.0 ? std::optional<double>(c.model.thickness) : std::nullopt;
     case StudyParameter::Diameter:
-        return c.shape.diameter;
+        return shape.diameter;
     case StudyParameter::EdgeRadius:
-        return c.shape.edge_radius;
+        return shape.edge_radius;
     case StudyParameter::CapRadius:
-        return c.shape.cap_radius;
+        return shape.cap_radius;
     case StudyParameter::CapHeight:
-        return c.shape.cap_height;
+        return shape.cap_height;
     case StudyParameter::ApexAngle:
-        return c.shape.apex_angle;
+        return shape.apex_angle;
     }
     return std::nullopt;
 }
@@ -170,7 +172,7 @@ std::vector<std::optional<double>> formula_forces(const BatchRow& r) {
     if (!r.ok())
         return out;
     input::Case c;
-    c.shape = r.source->shape;
+    c.shape = r.shape.value_or(r.source->shape); // the block the row ran
     c.model = core::with_parameters(r.source->model, c.shape, r.varied);
     c.codes = r.source->codes;
     c.fall_height = row_input(r, core::StudyParameter::Height);
@@ -267,6 +269,10 @@ report::Table batch_table(const std::vector<BatchRow>& rows) {
                      std::string(formulas[k].keyword) + "_peak_force_N", 1, u::to_kN,
                      any ? show::all : show::machine));
     }
+    const bool envelope = std::any_of(rows.begin(), rows.end(),
+                                      [](const BatchRow& r) { return r.posture.has_value(); });
+    if (envelope) // only then: the other batches keep their columns
+        col(text_column("governing posture", "posture"));
     col(text_column("first wave complete", "first_wave_complete", show::human | show::csv));
     col(text_column("warnings", "warnings", show::human | show::csv));
 
@@ -294,7 +300,7 @@ report::Table batch_table(const std::vector<BatchRow>& rows) {
             cells.push_back(Cell::number(row_input(r, in.parameter)));
         const std::size_t results = layout.fields.size() + slab_layout.fields.size() + 2 +
                                     short_fields.size() + short_slab_fields.size() +
-                                    formulas.size() + 2;
+                                    formulas.size() + 2 + (envelope ? 1 : 0);
         if (!r.ok()) {
             cells.insert(cells.end(), results, Cell());
             t.add_row(std::move(cells), {report::Outcome::Failed, r.error});
@@ -318,6 +324,9 @@ report::Table batch_table(const std::vector<BatchRow>& rows) {
             cells.push_back(slab.fields[k].value);
         for (const auto& f : forces[i])
             cells.push_back(Cell::number(f));
+        if (envelope)
+            cells.push_back(r.posture ? Cell::text(std::string(core::posture_entry(*r.posture).name))
+                                      : Cell());
         cells.push_back(complete);
         cells.push_back(Cell::text(joined(warnings)));
         t.add_row(std::move(cells));
@@ -633,6 +642,38 @@ constexpr SampleFlag sample_flags[] = {
     {"extrapolated", &core::SampleOutput::extrapolated},
 };
 
+// A case whose sweep varies the mass: how the block's size followed it (docs/studies.md).
+std::vector<std::string> sizing_notes(const std::vector<BatchRow>& rows) {
+    std::vector<std::string> out;
+    const studies::BatchCase* last = nullptr;
+    for (const auto& r : rows) {
+        if (!r.readable() || r.source.get() == last)
+            continue;
+        const bool mass = std::any_of(r.varied.begin(), r.varied.end(), [](const auto& pv) {
+            return pv.parameter == core::StudyParameter::Mass;
+        });
+        if (!mass)
+            continue;
+        last = r.source.get();
+        using Rule = core::BlockSizing::Rule;
+        const Rule rule = r.source->sizing.rule;
+        out.push_back(
+            rule == Rule::Fixed
+                ? fmt::format("{}: the mass is varied with the block's dimensions fixed (a heavier "
+                              "block of the same size, i.e. a denser rock); [block] size_from_mass "
+                              "= true with rock_density re-derives D from each mass",
+                              r.source->name)
+            : rule == Rule::FromMass
+                ? fmt::format("{}: the block's diameter is re-derived from each mass (size_from_mass, "
+                              "ρ_rock = {} kg/m³)",
+                              r.source->name, format_significant(r.source->sizing.rock_density, 4))
+                : fmt::format("{}: every posture is re-derived from each mass and the row is the "
+                              "governing one (posture envelope, ρ_rock = {} kg/m³)",
+                              r.source->name, format_significant(r.source->sizing.rock_density, 4)));
+    }
+    return out;
+}
+
 const char* sampling_note =
     "sampling error: ± is the standard error (s/√n for the mean; delta method with the 4th moment "
     "for the std); "
@@ -654,6 +695,8 @@ report::Document batch_document(const std::vector<studies::BatchRow>& rows,
         .add(text_column("", "rows_failed"), Cell::integer(static_cast<long long>(failures(rows))));
     doc.add(head);
     doc.add(batch_table(rows));
+    if (std::vector<std::string> notes = sizing_notes(rows); !notes.empty())
+        doc.add(report::notes_list(std::move(notes)));
     return doc;
 }
 

@@ -73,18 +73,32 @@ void run_batch(std::vector<BatchRow>& rows, unsigned jobs) {
         if (!row.source || !row.source->readable())
             return;
         try {
+            const core::BlockSizing& sizing = row.source->sizing;
             core::ShapeParameters shape = row.source->shape;
-            const core::ImpactModel m = core::with_parameters(row.source->model, shape, row.varied);
+            const core::ImpactModel m =
+                core::with_parameters(row.source->model, shape, row.varied, sizing);
             core::SolverSettings solver = row.source->solver;
             solver.keep_waveform = false; // a row is a summary
-            row.summary = core::simulate_impact(m, solver).summary;
+            core::TransmissionSettings settings; // the load on the slab, when T is given
+            settings.keep_waveform = false;
+            if (sizing.rule == core::BlockSizing::Rule::Envelope) {
+                // Every posture at the row's mass; the row is the governing one's.
+                const core::PostureEnvelope env =
+                    core::evaluate_envelope(m, sizing.rock_density, solver, settings);
+                const core::PostureOutcome& g = env.governing_posture();
+                shape = g.shape;
+                row.posture = g.posture;
+                row.summary = g.first_wave;
+                row.slab = g.slab;
+            } else {
+                row.summary = core::simulate_impact(m, solver).summary;
+                row.slab = core::slab_load(m, *row.summary, settings);
+            }
+            row.shape = shape;
             // The case's input warnings first: every row of the case shows them.
             auto& w = row.summary->warnings;
             w.insert(w.begin(), row.source->input_warnings.begin(),
                      row.source->input_warnings.end());
-            core::TransmissionSettings settings; // the load on the slab, when T is given
-            settings.keep_waveform = false;
-            row.slab = core::slab_load(m, *row.summary, settings);
         } catch (const ParameterError& e) {
             row.error = e.key() + ": " + e.what();
         } catch (const std::exception& e) {

@@ -59,4 +59,94 @@ TEST_SUITE("postures") {
                              "a natural block needs a rock density > 0 kg/m³",
                              rockshed::ParameterError);
     }
+
+    // A cushion under a 10 t granite block (the envelope example's, T = 1.0 m).
+    ImpactModel natural_block_model(double mass, bool gravity) {
+        ImpactModel m;
+        m.mass = mass;
+        m.block.dimension = Dimension::Axisymmetric3D;
+        m.block.profile = make_profile(posture_shape(Posture::Sphere, mass, 2700.0));
+        m.impact_velocity = std::sqrt(2.0 * units::standard_gravity * 20.0);
+        m.density = 1700.0;
+        m.wave_speed = 350.0;
+        m.thickness = 1.0;
+        m.gravity = gravity;
+        return m;
+    }
+
+    TEST_CASE("envelope: the flat face's first wave is ρ Vσ v0 a², the cube face's whole area") {
+        // Without gravity a flat base engages its whole area at the first contact, where v
+        // is largest: F_f = ρ Vσ v0 A with A = a² (the disc of the cube's face).
+        const ImpactModel m = natural_block_model(10000.0, false);
+        const PostureEnvelope env = evaluate_envelope(m, 2700.0, SolverSettings{});
+        REQUIRE(env.postures.size() == 3);
+        const double a = std::cbrt(10000.0 / 2700.0);
+        CHECK(env.postures[1].posture == Posture::FlatFace);
+        CHECK(env.postures[1].first_wave.peak_force ==
+              Approx(1700.0 * 350.0 * m.impact_velocity * a * a).epsilon(1e-9));
+    }
+
+    TEST_CASE("envelope: the governing posture is the one with the largest load on the slab") {
+        const ImpactModel m = natural_block_model(10000.0, true);
+        const PostureEnvelope env = evaluate_envelope(m, 2700.0, SolverSettings{});
+        // Each posture run on its own, by the rule written out: the largest F_t governs, a
+        // block that reaches the slab before any.
+        std::size_t expected = 0;
+        double best = -1.0;
+        bool best_reaches = false;
+        for (std::size_t i = 0; i < posture_table().size(); ++i) {
+            ImpactModel mi = m;
+            mi.block.profile = make_profile(posture_shape(posture_table()[i].kind, m.mass, 2700.0));
+            const ImpactResult r = simulate_impact(mi, SolverSettings{});
+            const auto t = slab_load(mi, r.summary);
+            REQUIRE(t.has_value());
+            CHECK(env.postures[i].first_wave.peak_force == r.summary.peak_force);
+            CHECK(env.postures[i].reaches_slab() == !t->valid);
+            const bool reaches = !t->valid;
+            const double load = t->valid ? t->peak_transmitted_force : 0.0;
+            if ((reaches && !best_reaches) || (reaches == best_reaches && load > best)) {
+                expected = i;
+                best = load;
+                best_reaches = reaches;
+            }
+        }
+        CHECK(env.governing == expected);
+        // The flat face engages its whole face at once: it governs the 10 t block on 1 m.
+        CHECK(env.governing_posture().posture == Posture::FlatFace);
+        CHECK(env.governing_posture().posture != Posture::Sphere);
+    }
+
+    TEST_CASE("a block reaching the slab governs: its load is not bounded by the model") {
+        ImpactModel m = natural_block_model(10000.0, true);
+        m.thickness = 0.5; // the corner goes deeper than 0.5 m
+        const PostureEnvelope env = evaluate_envelope(m, 2700.0, SolverSettings{});
+        REQUIRE(env.postures[2].reaches_slab());
+        CHECK(env.governing_posture().reaches_slab());
+    }
+
+    TEST_CASE("size from mass: the sphere and the cube of the block's volume, 3D and 2D") {
+        ShapeParameters h;
+        h.kind = ShapeKind::Hemisphere;
+        const double v = 5000.0 / 2650.0;
+        CHECK(shape_from_mass(h, 5000.0, 2650.0, Dimension::Axisymmetric3D).diameter ==
+              Approx(std::cbrt(6.0 * v / units::pi)).epsilon(1e-14));
+        CHECK(shape_from_mass(h, 5000.0, 2650.0, Dimension::Plane2D).diameter ==
+              Approx(std::sqrt(4.0 * v / units::pi)).epsilon(1e-14));
+        ShapeParameters f;
+        f.kind = ShapeKind::Flat;
+        f.edge_radius = 0.05;
+        const ShapeParameters f3 = shape_from_mass(f, 5000.0, 2650.0, Dimension::Axisymmetric3D);
+        CHECK(units::pi * f3.diameter * f3.diameter / 4.0 ==
+              Approx(std::cbrt(v) * std::cbrt(v)).epsilon(1e-14));
+        CHECK(f3.edge_radius == 0.05);
+        CHECK(shape_from_mass(f, 5000.0, 2650.0, Dimension::Plane2D).diameter ==
+              Approx(std::sqrt(v)).epsilon(1e-14));
+        ShapeParameters c;
+        c.kind = ShapeKind::Cone;
+        CHECK_FALSE(sizes_from_mass(ShapeKind::Cone));
+        CHECK_FALSE(sizes_from_mass(ShapeKind::Cap));
+        CHECK_FALSE(sizes_from_mass(ShapeKind::Profile));
+        CHECK_THROWS_AS(shape_from_mass(c, 5000.0, 2650.0, Dimension::Axisymmetric3D),
+                        rockshed::ParameterError);
+    }
 }

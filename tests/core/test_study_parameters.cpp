@@ -65,4 +65,35 @@ TEST_SUITE("study parameters") {
         }
     }
 
+
+    TEST_CASE("a varied mass resizes a block sized from its mass, and keeps a fixed one's D") {
+        ImpactModel base;
+        base.block.dimension = Dimension::Axisymmetric3D;
+        base.mass = 5000.0;
+        base.impact_velocity = 20.0;
+        base.density = 1600.0;
+        base.wave_speed = 150.0;
+        base.thickness = 0.9;
+        ShapeParameters shape;
+        shape.kind = ShapeKind::Hemisphere;
+        shape.diameter = 1.5;
+        base.block.profile = make_profile(shape);
+        const std::vector<ParameterValue> heavier{{StudyParameter::Mass, 40000.0}};
+        // Fixed: D as given.
+        ShapeParameters fixed = shape;
+        with_parameters(base, fixed, heavier);
+        CHECK(fixed.diameter == 1.5);
+        // From the mass: the sphere of V = M/ρ_r; 8 times the mass is twice the diameter.
+        ShapeParameters sized = shape;
+        const BlockSizing from_mass{BlockSizing::Rule::FromMass, 2650.0};
+        const ImpactModel m = with_parameters(base, sized, heavier, from_mass);
+        const double d = std::cbrt(6.0 * 40000.0 / (2650.0 * rockshed::units::pi));
+        CHECK(sized.diameter == Approx(d).epsilon(1e-14));
+        CHECK(m.block.profile.max_radius() == Approx(0.5 * d).epsilon(1e-14));
+        ShapeParameters five = shape;
+        with_parameters(base, five, std::vector<ParameterValue>{{StudyParameter::Mass, 5000.0}},
+                        from_mass);
+        CHECK(sized.diameter / five.diameter == Approx(2.0).epsilon(1e-14));
+    }
+
 } // TEST_SUITE

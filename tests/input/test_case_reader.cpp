@@ -40,6 +40,16 @@ std::string with(const std::string& block, const std::string& more = rest) {
     return block + more;
 }
 
+// The message of the error reading `text` as the case `name`, "no error" if none.
+std::string read_error(const std::string& text, const std::string& name) {
+    try {
+        read_case_string(text, name);
+    } catch (const InputError& e) {
+        return std::string(e.what());
+    }
+    return std::string("no error");
+}
+
 } // namespace
 
 TEST_SUITE("input/case_reader") {
@@ -74,7 +84,8 @@ TEST_SUITE("input/case_reader") {
         CHECK_THROWS_WITH_AS(
             read_case_string(with(block_cap + "diamter = 2.0\n"), "c.toml"),
             "c.toml:8: [block] diamter: unknown key; did you mean \"diameter\"? (known keys here: "
-            "mass, dimension, shape, posture, rock_density, diameter, edge_radius, cap_radius, "
+            "mass, dimension, shape, posture, rock_density, size_from_mass, diameter, edge_radius, "
+            "cap_radius, "
             "cap_height, apex_angle, "
             "points)",
             InputError);
@@ -233,24 +244,28 @@ points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
     }
 
     TEST_CASE(
-        "posture envelope: a natural block of mass and rock density, the sphere as its base") {
+        "posture envelope: a natural block of mass and rock density, run as its governing posture") {
         const std::string natural = "[block]\nmass = 10000.0\ndimension = \"3d\"\nposture = "
                                     "\"envelope\"\nrock_density = 2700.0\n";
-        const Case c = read_case_string(with(natural), "n.toml");
+        // The example's cushion: 20 m onto 1.0 m of gravel, Vσ = 350 m/s.
+        const std::string gravel = "[impact]\nheight = 20.0\n[cushion]\ndensity = 1700.0\n"
+                                   "wave_speed = 350.0\nthickness = 1.0\n";
+        const Case c = read_case_string(with(natural, gravel), "n.toml");
         REQUIRE(c.rock_density.has_value());
         CHECK(*c.rock_density == 2700.0);
-        CHECK(c.shape.kind == rockshed::core::ShapeKind::Hemisphere);
-        CHECK(c.shape.diameter ==
-              Approx(std::cbrt(6.0 * 10000.0 / 2700.0 / rockshed::units::pi)).epsilon(1e-14));
+        REQUIRE(c.envelope.has_value());
+        // The 10 t block on 1.0 m: the flat face (the cube's face, D = 2a/√π) governs, and
+        // the case runs it, not the sphere of its volume.
+        const rockshed::core::PostureOutcome& g = c.envelope->governing_posture();
+        CHECK(g.posture == rockshed::core::Posture::FlatFace);
+        CHECK(c.shape.kind == rockshed::core::ShapeKind::Flat);
+        CHECK(c.shape.diameter == Approx(2.0 * std::cbrt(10000.0 / 2700.0) /
+                                         std::sqrt(rockshed::units::pi))
+                                      .epsilon(1e-14));
+        CHECK(c.model.block.profile.max_radius() == Approx(0.5 * c.shape.diameter));
+        CHECK(c.sizing.rule == rockshed::core::BlockSizing::Rule::Envelope);
         CHECK_FALSE(read_case_string(with(block_cap), "c.toml").rock_density.has_value());
-        auto error_of = [](const std::string& text) {
-            try {
-                read_case_string(text, "n.toml");
-            } catch (const rockshed::input::InputError& e) {
-                return std::string(e.what());
-            }
-            return std::string("no error");
-        };
+        auto error_of = [](const std::string& text) { return read_error(text, "n.toml"); };
         CHECK(error_of(with(natural + "shape = \"flat\"\n")) ==
               "n.toml:6: [block] shape: posture = \"envelope\" derives the block's shapes from its "
               "mass and rock_density: remove shape and its keys");
@@ -260,10 +275,31 @@ points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
             "n.toml:4: [block] posture: \"envelope\" is for a 3D block (dimension = \"3d\"): a 2D "
             "block has no corner");
         CHECK(error_of(with(block_cap + "rock_density = 2700.0\n")) ==
-              "n.toml:8: [block] rock_density: applies to posture = \"envelope\" only");
+              "n.toml:8: [block] rock_density: applies to posture = \"envelope\" or "
+              "size_from_mass = true only");
         CHECK(
             error_of(with("[block]\nmass = 10000.0\ndimension = \"3d\"\nposture = \"envelope\"\n"))
                 .find("[block] rock_density: missing") != std::string::npos);
+    }
+
+    TEST_CASE("size_from_mass: D from mass and rock_density, for the shapes that have one") {
+        const std::string sized = "[block]\nmass = 5000.0\ndimension = \"3d\"\nshape = "
+                                  "\"hemisphere\"\nsize_from_mass = true\nrock_density = 2650.0\n";
+        const Case c = read_case_string(with(sized), "s.toml");
+        CHECK(c.sizing.rule == rockshed::core::BlockSizing::Rule::FromMass);
+        CHECK(c.shape.diameter ==
+              Approx(std::cbrt(6.0 * 5000.0 / (2650.0 * rockshed::units::pi))).epsilon(1e-14));
+        auto error_of = [](const std::string& text) { return read_error(text, "s.toml"); };
+        CHECK(error_of(with(sized + "diameter = 1.5\n")) ==
+              "s.toml:7: [block] diameter: size_from_mass = true derives D from mass and "
+              "rock_density: remove diameter");
+        CHECK(error_of(with("[block]\nmass = 5000.0\ndimension = \"3d\"\nshape = \"cone\"\n"
+                            "apex_angle = 90.0\nsize_from_mass = true\nrock_density = 2650.0\n")) ==
+              "s.toml:6: [block] size_from_mass: shape \"cone\" does not take its size from its "
+              "mass: hemisphere and flat do (docs/model.md)");
+        CHECK(error_of(with("[block]\nmass = 5000.0\ndimension = \"3d\"\nshape = "
+                            "\"hemisphere\"\nsize_from_mass = true\n"))
+                  .find("[block] rock_density: missing") != std::string::npos);
     }
 } // TEST_SUITE
 

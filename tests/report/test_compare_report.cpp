@@ -5,11 +5,13 @@
 #include "report_fixtures.hpp"
 #include "rockshed/core/units.hpp"
 #include "rockshed/input/case.hpp"
+#include "rockshed/report/report.hpp"
 
 #include <fmt/format.h>
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -239,8 +241,9 @@ TEST_SUITE("report/compare_report") {
         CHECK(penetration_warnings(cmp).empty());
     }
 
-    TEST_CASE("compare: the postures of a natural block, the governing force and the range") {
-        const Case c = read_case_string(R"([block]
+    // 10 t of granite, posture envelope, 20 m onto a gravel cushion T thick [m].
+    Case natural_block(double thickness) {
+        return read_case_string(fmt::format(R"([block]
 mass = 10000.0
 dimension = "3d"
 posture = "envelope"
@@ -249,40 +252,73 @@ rock_density = 2700.0
 height = 20.0
 [cushion]
 density = 1700.0
-thickness = 0.5
+thickness = {}
 wave_speed = 350.0
 )",
-                                        "n.toml");
+                                            thickness),
+                                "n.toml");
+    }
+
+    TEST_CASE("compare: the postures of a natural block, the governing force and the range") {
+        const Case c = natural_block(0.5);
         const auto model = rockshed::core::simulate_impact(c.model, c.solver);
         const CompareReport r = build_compare_report(c, model);
         REQUIRE(r.postures.size() == 3);
-        // Each posture is the model on its equivalent shape; the sphere is the case's own.
+        // Each posture is the model on its equivalent shape, with its load on the slab.
         CHECK(r.postures[0].keyword == "sphere");
-        CHECK(r.postures[0].peak_force == model.summary.peak_force);
         for (const auto& p : r.postures) {
             rockshed::core::ImpactModel m = c.model;
             m.block.profile = rockshed::core::make_profile(p.parameters);
-            CHECK(p.peak_force == rockshed::core::simulate_impact(m, c.solver).summary.peak_force);
+            const auto first = rockshed::core::simulate_impact(m, c.solver);
+            CHECK(p.peak_force == first.summary.peak_force);
+            const auto t = rockshed::core::slab_load(m, first.summary);
+            CHECK(p.reaches_slab == !t->valid);
+            if (t->valid)
+                CHECK(*p.transmitted_force == t->peak_transmitted_force);
         }
-        // A flat face engages its whole area at once: the largest force; a corner the smallest.
-        CHECK(r.postures[1].governing);
-        CHECK_FALSE(r.postures[0].governing);
+        // A flat face engages its whole area at once: the largest F_f; a corner the smallest,
+        // but it goes deeper than T = 0.5 m: the block reaches the slab, and that governs.
+        CHECK(r.postures[1].peak_force > r.postures[0].peak_force);
         CHECK(r.postures[2].peak_force < r.postures[0].peak_force);
+        CHECK(r.postures[2].penetration > 0.5);
+        CHECK(r.postures[2].reaches_slab);
+        CHECK_FALSE(r.postures[2].transmitted_force.has_value());
+        CHECK(r.postures[2].governing);
+        CHECK_FALSE(r.postures[1].governing);
+        // The model's row is the governing posture's, the case's own shape.
+        CHECK(model.summary.peak_force == r.postures[2].peak_force);
         const std::string text = format_compare_report(r, ReportFormat::Text);
         CHECK(has(text, "Block postures: a natural block of M = 10 t, ρ_rock = 2700 kg/m³"));
         CHECK(has(text, "cone: D = 1.990 m, apex angle 84.57°"));
-        CHECK(has(text, "governing posture         flat face"));
-        const auto ratio_at = text.find("ratio largest / smallest");
+        const auto gov_at = text.find("governing posture (largest F_t)");
+        REQUIRE(gov_at != std::string::npos);
+        const std::string gov_line = text.substr(gov_at, text.find('\n', gov_at) - gov_at);
+        CHECK(gov_line.substr(gov_line.find_last_of(' ') + 1) == "corner");
+        const auto ratio_at = text.find("ratio largest / smallest F_f");
         REQUIRE(ratio_at != std::string::npos);
         const std::string ratio_line = text.substr(ratio_at, text.find('\n', ratio_at) - ratio_at);
         CHECK(ratio_line.substr(ratio_line.find_last_of(' ') + 1) ==
               fmt::format("{:.2f}", r.postures[1].peak_force / r.postures[2].peak_force));
-        // The corner goes deeper than T = 0.5 m: warned.
-        CHECK(r.postures[2].penetration > 0.5);
         CHECK(has(text, "! seed paper model, posture corner: penetration"));
         const std::string json = format_compare_report(r, ReportFormat::Json);
         CHECK(has(json, "\"postures\": ["));
-        CHECK(has(json, "\"governing_posture\": \"flat face\""));
+        CHECK(has(json, "\"governing_posture\": \"corner\""));
+    }
+
+    TEST_CASE("compare: on a thicker cushion the flat face governs by its load on the slab") {
+        const Case c = natural_block(1.0);
+        const auto model = rockshed::core::simulate_impact(c.model, c.solver);
+        const auto slab = rockshed::report::slab_load(c, model, false);
+        const CompareReport r = build_compare_report(c, model, slab);
+        double largest = 0.0;
+        for (const auto& p : r.postures) {
+            REQUIRE(p.transmitted_force.has_value());
+            largest = std::max(largest, *p.transmitted_force);
+        }
+        // The case's load on the slab (the model-slab row) is the largest of the postures'.
+        CHECK(slab->peak_transmitted_force == largest);
+        CHECK(r.postures[1].governing);
+        CHECK(c.shape.kind == rockshed::core::ShapeKind::Flat);
     }
 
     TEST_CASE("a model that refused the case has the status refused in every format, no number") {

@@ -3,7 +3,9 @@
 #include "rockshed/report/study_report.hpp"
 
 #include "report_fixtures.hpp"
+#include "rockshed/core/units.hpp"
 #include "rockshed/input/study.hpp"
+#include "rockshed/input/toml_reader.hpp"
 
 #include <doctest/doctest.h>
 
@@ -89,6 +91,42 @@ TEST_SUITE("report/study_report") {
         CHECK(has(text, " 3707.1 "));
         CHECK(has(text, "error (the paper scheme is unstable for this case)"));
         CHECK_FALSE(has(text, " 0.0 "));
+    }
+
+    TEST_CASE("batch: a mass sweep says whether the block's size followed the mass") {
+        const std::string block = "[block]\nmass = 5000.0\ndimension = \"3d\"\nshape = "
+                                  "\"hemisphere\"\n";
+        const std::string rest = "[impact]\nheight = 20.0\n[cushion]\ndensity = 1600.0\n"
+                                 "wave_speed = 150.0\nthickness = 0.9\n[sweep]\nparameter = "
+                                 "\"mass\"\nvalues = [5000.0, 40000.0]\n";
+        auto run = [](const std::string& text) {
+            auto rows = studies::plan_batch(
+                {input::batch_case_of(input::read_study_string(text, "m.toml"), "m.toml")});
+            studies::run_batch(rows, 1);
+            return rows;
+        };
+        const auto fixed = run(block + "diameter = 1.5\n" + rest);
+        CHECK(has(report::batch_report(fixed, ReportFormat::Text, "9.9"),
+                  "m.toml: the mass is varied with the block's dimensions fixed"));
+        const auto sized = run(block + "size_from_mass = true\nrock_density = 2650.0\n" + rest);
+        const std::string text = report::batch_report(sized, ReportFormat::Text, "9.9");
+        CHECK(has(text, "m.toml: the block's diameter is re-derived from each mass"));
+        CHECK_FALSE(has(text, "dimensions fixed"));
+        // D = (6 M / (π ρ_r))^(1/3): 1.530 m at 5 t, twice that at 40 t, in the D column.
+        const double d5 = std::cbrt(6.0 * 5000.0 / (units::pi * 2650.0));
+        CHECK(has(text, fmt::format(" {:.3f} ", d5)));
+        CHECK(has(text, fmt::format(" {:.3f} ", 2.0 * d5)));
+        // A block sized from its mass has no diameter of its own to sweep.
+        try {
+            (void)input::read_study_string(
+                block + "size_from_mass = true\nrock_density = 2650.0\n[impact]\nheight = 20.0\n"
+                        "[cushion]\ndensity = 1600.0\nwave_speed = 150.0\nthickness = 0.9\n"
+                        "[sweep]\nparameter = \"diameter\"\nvalues = [1.0, 2.0]\n",
+                "m.toml");
+            FAIL("a diameter sweep of a sized block was read");
+        } catch (const input::InputError& e) {
+            CHECK(has(e.what(), "the block's size follows from its mass"));
+        }
     }
 
     TEST_CASE("batch units: one unit, or both when 2D and 3D rows are mixed") {

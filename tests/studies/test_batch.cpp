@@ -1,6 +1,7 @@
 #include "rockshed/studies/batch.hpp"
 
 #include "rockshed/core/geometry.hpp"
+#include "rockshed/core/postures.hpp"
 #include "rockshed/core/units.hpp"
 
 #include <doctest/doctest.h>
@@ -153,5 +154,65 @@ TEST_SUITE("studies/batch") {
                              "slice 3/3: need 0 <= K < N (K is the 0-based slice index)",
                              std::invalid_argument);
         CHECK_THROWS_AS(studies::slice_rows(rows, 0, 0), std::invalid_argument);
+    }
+
+    // A 3D block on 1 m of gravel whose mass is swept: 2 t and 16 t.
+    studies::BatchCase natural_case(core::BlockSizing sizing) {
+        studies::BatchCase c;
+        c.name = "natural.toml";
+        c.shape = core::posture_shape(core::Posture::Sphere, 2000.0, 2700.0);
+        c.model.block = {core::make_profile(c.shape), core::Dimension::Axisymmetric3D};
+        c.model.mass = 2000.0;
+        c.model.impact_velocity = 20.0;
+        c.model.density = 1700.0;
+        c.model.wave_speed = 350.0;
+        c.model.thickness = 1.0;
+        c.sizing = sizing;
+        c.sweep = studies::Sweep{{{StudyParameter::Mass, {2000.0, 16000.0}}}};
+        return c;
+    }
+
+    TEST_CASE("a mass sweep of a block sized from its mass re-derives D: twice for 8 times M") {
+        auto rows = studies::plan_batch(
+            {natural_case({core::BlockSizing::Rule::FromMass, 2700.0})});
+        studies::run_batch(rows, 1);
+        REQUIRE(rows.size() == 2);
+        for (const auto& r : rows) {
+            REQUIRE(r.ok());
+            const double mass = r.varied[0].value;
+            CHECK(r.shape->diameter ==
+                  Approx(std::cbrt(6.0 * mass / (2700.0 * units::pi))).epsilon(1e-14));
+        }
+        CHECK(rows[1].shape->diameter / rows[0].shape->diameter == Approx(2.0).epsilon(1e-14));
+        // Fixed: the same D in both rows.
+        auto fixed = studies::plan_batch({natural_case({})});
+        studies::run_batch(fixed, 1);
+        CHECK(fixed[1].shape->diameter == fixed[0].shape->diameter);
+    }
+
+    TEST_CASE("a mass sweep of a posture envelope runs each mass's governing posture") {
+        auto rows = studies::plan_batch(
+            {natural_case({core::BlockSizing::Rule::Envelope, 2700.0})});
+        studies::run_batch(rows, 2);
+        for (const auto& r : rows) {
+            REQUIRE(r.ok());
+            REQUIRE(r.posture.has_value());
+            const double mass = r.varied[0].value;
+            CHECK(r.shape->diameter == core::posture_shape(*r.posture, mass, 2700.0).diameter);
+            // No posture of this mass, run on its own, loads the slab more than the row.
+            for (const auto& e : core::posture_table()) {
+                core::ImpactModel m = rows[0].source->model;
+                m.mass = mass;
+                m.block.profile = core::make_profile(core::posture_shape(e.kind, mass, 2700.0));
+                const auto first = core::simulate_impact(m, core::SolverSettings{});
+                const auto t = core::slab_load(m, first.summary);
+                REQUIRE(t.has_value());
+                REQUIRE(r.slab.has_value());
+                if (!t->valid) // a block through the cushion governs
+                    CHECK_FALSE(r.slab->valid);
+                else if (r.slab->valid)
+                    CHECK(t->peak_transmitted_force <= r.slab->peak_transmitted_force);
+            }
+        }
     }
 }

@@ -13,7 +13,11 @@
 //
 // Axisymmetric (3D) only: a 2D block has no corner. Pure; bad inputs throw ParameterError.
 #include "rockshed/core/geometry.hpp"
+#include "rockshed/core/impact_model.hpp"
+#include "rockshed/core/transmitted_force.hpp"
 
+#include <cstddef>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -38,5 +42,50 @@ double cube_corner_apex_angle();
 /// The equivalent shape of a block of `mass` [kg] and `rock_density` [kg/m³] landing in
 /// `posture`. Throws ParameterError ("mass", "rock_density") unless both are > 0.
 ShapeParameters posture_shape(Posture posture, double mass, double rock_density);
+
+/// Whether a block of this shape can take its size from its mass and rock density
+/// ([block] size_from_mass): the hemisphere (the sphere, 2D the circular cylinder, of the
+/// block's volume) and the flat base (the face of the cube, 2D the square prism, of that
+/// volume). Not the cone (a tip, not a block: its D says nothing of the block above it;
+/// posture = "envelope" gives a cube's corner), the cap (D, R and h are three lengths of
+/// the lower surface, none follows from the volume alone) nor a profile (its outline is
+/// given point by point).
+bool sizes_from_mass(ShapeKind kind);
+
+/// `shape` with the diameter of a block of `mass` [kg; 2D kg/m] and `rock_density`
+/// [kg/m³], V = M/ρ_r [m³; 2D m²/m]: hemisphere D = (6V/π)^(1/3) (2D √(4V/π)), flat
+/// D = 2 V^(1/3)/√π (2D √V); its other keys (edge_radius) kept. Throws ParameterError
+/// ("size_from_mass") for a shape that does not size from its mass, ("mass",
+/// "rock_density") unless both are > 0.
+ShapeParameters shape_from_mass(ShapeParameters shape, double mass, double rock_density,
+                                Dimension dim);
+
+/// One posture of a natural block on the case's cushion: the first wave on its
+/// equivalent shape and the load on the slab.
+struct PostureOutcome {
+    Posture posture = Posture::Sphere;
+    ShapeParameters shape;                  ///< the equivalent shape (posture_shape)
+    ImpactSummary first_wave;               ///< F_f [N] and the rest of the first wave
+    std::optional<TransmissionResult> slab; ///< F_t [N], when the model gives T > 0
+    /// The block reaches the slab: no F_t is a result (TransmissionResult::valid false).
+    bool reaches_slab() const { return slab && !slab->valid; }
+};
+
+/// Every posture of posture_table(), in its order, and the one that governs.
+struct PostureEnvelope {
+    std::vector<PostureOutcome> postures;
+    std::size_t governing = 0; ///< index into postures
+    const PostureOutcome& governing_posture() const { return postures.at(governing); }
+};
+
+/// The postures of a block of `model.mass` [kg] and `rock_density` [kg/m³] on the cushion
+/// of `model` (its block profile is replaced by each posture's), each run with `solver`
+/// (summary only) and the load on the slab with `settings` (summary only). The governing
+/// posture is the design's: the largest load on the slab F_t; a posture whose block
+/// reaches the slab governs before any that stays off it (its load is not bounded by the
+/// model); without T, the largest first-wave peak F_f. Ties: the first in the table.
+PostureEnvelope evaluate_envelope(const ImpactModel& model, double rock_density,
+                                  const SolverSettings& solver,
+                                  TransmissionSettings settings = {});
 
 } // namespace rockshed::core

@@ -53,11 +53,24 @@ struct ParameterValue {
     double value = 0.0; ///< SI (kg, m, m/s, kg/m³, rad)
 };
 
+/// How the block's size follows its mass when a study varies the mass.
+struct BlockSizing {
+    enum class Rule {
+        Fixed,    ///< the shape as given: a varied mass keeps D (a denser or lighter block)
+        FromMass, ///< [block] size_from_mass: D from M and ρ_r (core::shape_from_mass)
+        Envelope, ///< [block] posture = "envelope": every posture from M and ρ_r
+    };
+    Rule rule = Rule::Fixed;
+    double rock_density = 0.0; ///< ρ_r [kg/m³] (FromMass, Envelope)
+};
+
 /// The model with `values` set (in order) on `base`; the block profile is rebuilt
-/// from `shape` once if a shape parameter changed. `shape` is updated in place, so a
-/// caller can report the shape it ran. Throws ParameterError (naming the key) for a
-/// shape that cannot be built or a model that does not validate.
+/// from `shape` once if a shape parameter changed, or, by `sizing`, from the mass
+/// (FromMass: core::shape_from_mass; Envelope: the same posture as `shape`, resized; the
+/// caller evaluates the envelope). `shape` is updated in place, so a caller can report
+/// the shape it ran. Throws ParameterError (naming the key) for a shape that cannot be
+/// built or a model that does not validate.
 ImpactModel with_parameters(const ImpactModel& base, ShapeParameters& shape,
-                            std::span<const ParameterValue> values);
+                            std::span<const ParameterValue> values, const BlockSizing& sizing = {});
 
 } // namespace rockshed::core

@@ -10,6 +10,7 @@
 // our own inverse cdf (Wichura's AS241), not from <random>, whose distributions
 // differ between standard libraries.
 #include "rockshed/core/impact_model.hpp"
+#include "rockshed/core/postures.hpp"
 #include "rockshed/core/study_parameters.hpp"
 #include "rockshed/core/transmitted_force.hpp"
 #include "rockshed/core/wave_speed_regression.hpp"
@@ -110,6 +111,9 @@ struct UncertaintyModel {
     /// a Vσ draw (plain distribution or regression) at or below max(v0, this) is redrawn
     /// and counted (docs/studies.md: the model's stress wave must run ahead of the block).
     double wave_speed_floor = 0.0;
+    /// How the block's size follows a drawn mass (the case's [block] sizing); posture
+    /// envelope: every sample runs its governing posture.
+    BlockSizing sizing;
 };
 
 /// Sample excess over which an output's distribution counts as heavy-tailed: the

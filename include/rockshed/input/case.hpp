@@ -3,6 +3,8 @@
 // [cushion], [solver], [codes]; everything in SI, plus where each value came from.
 #include "rockshed/core/design_formulas.hpp"
 #include "rockshed/core/impact_model.hpp"
+#include "rockshed/core/postures.hpp"
+#include "rockshed/core/study_parameters.hpp"
 #include "rockshed/core/wave_speed_regression.hpp"
 #include "rockshed/input/case_schema.hpp"
 
@@ -46,8 +48,13 @@ struct Case {
     std::string file;                  ///< path of the case file
     std::string title;                 ///< optional [case] title
     core::ShapeParameters shape;       ///< [block] shape and its parameters (posture
-                                       ///< "envelope": the sphere of the block's volume)
-    std::optional<double> rock_density; ///< [kg/m³] [block] posture = "envelope" only
+                                       ///< "envelope": the governing posture's shape)
+    std::optional<double> rock_density; ///< [kg/m³] [block] posture = "envelope" or size_from_mass
+    /// How the block's size follows a varied mass (sweeps, tables, Monte Carlo).
+    core::BlockSizing sizing;
+    /// posture = "envelope": every posture on the case's cushion and the governing one,
+    /// whose shape is `shape` and `model.block.profile` (every command runs it).
+    std::optional<core::PostureEnvelope> envelope;
     core::ImpactModel model;           ///< block, impact and cushion in SI
     std::string material;              ///< [cushion] material: "sand" | "gravel" | "other"
     std::optional<double> fall_height; ///< [impact] height [m], if given instead of velocity

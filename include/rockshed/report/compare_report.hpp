@@ -41,9 +41,11 @@ struct PostureRow {
     std::string shape;       ///< the equivalent shape with its dimensions, for a reader
     std::string equivalence; ///< how the shape is derived
     core::ShapeParameters parameters;
-    double peak_force = 0.0;  ///< [N] the model's
+    double peak_force = 0.0;  ///< F_f [N] the model's first-wave peak
     double penetration = 0.0; ///< [m] at the end of the first wave
-    bool governing = false;   ///< the largest peak force of the postures
+    std::optional<double> transmitted_force; ///< F_t [N] on the slab (absent: none is a result)
+    bool reaches_slab = false; ///< the block reaches the slab: no F_t
+    bool governing = false;   ///< the design's posture (core::evaluate_envelope)
 };
 
 struct CompareReport {
@@ -62,6 +64,13 @@ struct CompareReport {
 /// What the design formulas take from a case: SI values with their origins. A 2D case
 /// has no 3D block mass unless [codes] block_mass gives one.
 core::DesignScenario design_scenario(const input::Case& c);
+
+/// The postures of a natural block (the case's posture envelope), the governing one marked.
+std::vector<PostureRow> posture_rows(const input::Case& c);
+/// The table of the postures: each posture's F_f, F_t, penetration and the governing one
+/// (compare and impact show it).
+report::Table postures_table(const std::vector<PostureRow>& postures, double block_mass,
+                             double rock_density);
 
 /// Builds the comparison from a case and its model result.
 /// `slab`: the load on the slab of the case (report::slab_load), listed as the method

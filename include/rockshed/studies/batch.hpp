@@ -4,6 +4,7 @@
 // its error and the others still run; the results do not depend on the thread count.
 #include "rockshed/core/design_formulas.hpp"
 #include "rockshed/core/impact_model.hpp"
+#include "rockshed/core/postures.hpp"
 #include "rockshed/core/study_parameters.hpp"
 #include "rockshed/core/transmitted_force.hpp"
 
@@ -34,6 +35,7 @@ struct BatchCase {
     std::string title; ///< "" if none
     core::ShapeParameters shape;
     core::ImpactModel model; ///< block, impact and cushion in SI
+    core::BlockSizing sizing; ///< how the block's size follows a swept mass
     core::SolverSettings solver;
     std::optional<double> fall_height; ///< [impact] height [m], if the case gives it
     core::DesignInputs codes;          ///< [codes], for the design formulas of each row
@@ -51,6 +53,10 @@ struct BatchRow {
     std::size_t index = 0;                      ///< 1-based position in the whole batch
     std::shared_ptr<const BatchCase> source;    ///< the row's case
     std::vector<core::ParameterValue> varied;   ///< the sweep point, SI
+    /// The block the row ran (its case's shape with the point's values, resized from the
+    /// mass by the case's sizing; posture envelope: the governing posture's shape), if it ran.
+    std::optional<core::ShapeParameters> shape;
+    std::optional<core::Posture> posture; ///< posture envelope: the governing posture
     std::string error;                          ///< why the row failed ("" if it ran)
     std::optional<core::ImpactSummary> summary; ///< the result, if it ran
     /// The load on the slab (no waveform), when the row's case gives T > 0.
