@@ -2,6 +2,7 @@
 #include "commands.hpp"
 
 #include "rockshed/files/output_file.hpp"
+#include "rockshed/report/report_table.hpp"
 
 #include <fmt/core.h>
 
@@ -48,6 +49,13 @@ int main(int argc, char** argv) {
                  "(analytical model of the seed paper, Sect. 5.1; embedded 2D DEM)"};
     app.set_version_flag("--version", std::string("rockshed ") + ROCKSHED_VERSION);
     app.require_subcommand(1);
+    // Before the subcommand (rockshed --strict batch ...): set as it is parsed, before any
+    // subcommand runs.
+    app.add_flag_callback(
+           "--strict", [] { rockshed::report::set_strict(true); },
+           "Treat every warning of a report as an error: exit status 1, nothing written (for "
+           "batch runs that must not pass a unit slip)")
+        ->trigger_on_parse();
     rockshed::cli::setup_impact(app);
     rockshed::cli::setup_list(app);
     rockshed::cli::setup_wave_speed(app);

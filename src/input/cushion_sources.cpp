@@ -70,6 +70,40 @@ std::optional<std::string> weak_fit_warning(const WaveSpeedSource& s) {
         width);
 }
 
+// The likely slip behind a density measure derived outside the line's data: a density
+// (the cushion's or the Proctor maximum) in t/m³ given as kg/m³, or one density for the
+// other. "" when the measure was given, not derived.
+std::string likely_density_slip(bool dc, double value, const DensityMeasures& m) {
+    if (dc && m.max_dry_density) {
+        const double rho_max = *m.max_dry_density;
+        const double rho = value / 100.0 * rho_max;
+        std::string hint;
+        if (rho_max < 10.0)
+            hint = fmt::format(": max_dry_density = {:g} kg/m³ looks like t/m³ (did you mean "
+                               "\"{:g} t/m3\"?)",
+                               rho_max, rho_max);
+        else if (rho < 10.0)
+            hint = fmt::format(": density = {:g} kg/m³ looks like t/m³ (did you mean \"{:g} "
+                               "t/m3\"?)",
+                               rho, rho);
+        else if (value > 100.0)
+            hint = fmt::format(": ρ = {:g} kg/m³ is denser than ρ_max = {:g} kg/m³ (a wet density "
+                               "for the dry one, or the two swapped?)",
+                               rho, rho_max);
+        else
+            hint = fmt::format(": ρ = {:g} kg/m³ and ρ_max = {:g} kg/m³ (a unit weight, a wet or "
+                               "a grain density for a dry density?)",
+                               rho, rho_max);
+        return fmt::format("; the likely slip is a density{}", hint);
+    }
+    if (!dc && m.void_ratio)
+        return fmt::format("; the likely slip is a density: e = ρ_s/ρ − 1 = {:.3f} from density "
+                           "and grain_density (a density in t/m³, or a wet density?), or a void "
+                           "ratio",
+                           *m.void_ratio);
+    return "";
+}
+
 } // namespace
 
 WaveSpeedSource read_wave_speed_regression(TableReader& table, const std::string& case_dir,
@@ -141,11 +175,14 @@ WaveSpeedSource read_wave_speed_regression(TableReader& table, const std::string
         p = core::predict(fit, value, allow_extrapolation);
     } catch (const ParameterError& e) {
         throw table.error(
-            "value", fmt::format("{} ({} of {} in {}{}); set allow_extrapolation = true to use it",
-                                 e.what(), predictor_key, points.material, points.file,
-                                 given ? ""
-                                       : fmt::format(", {} = {:.1f} % from {}", predictor_key,
-                                                     value, derived_from)));
+            "value",
+            fmt::format("{} ({} of {} in {}{}){}; if the value is right, set allow_extrapolation = "
+                        "true to use the line outside its data",
+                        e.what(), predictor_key, points.material, points.file,
+                        given ? ""
+                              : fmt::format(", {} = {:.1f} % from {}", predictor_key, value,
+                                            derived_from),
+                        given ? "" : likely_density_slip(dc, value, measures)));
     }
     if (!(p.value > 0.0))
         throw table.error("value", fmt::format("the fitted Vσ at {} = {} % is {:.1f} m/s, not > 0",

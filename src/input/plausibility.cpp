@@ -22,8 +22,12 @@ std::string g(double x) {
 std::string likely_slip(const PlausibilityRule& r, double x, bool small) {
     const std::string key(r.key);
     if (key == "mass" || key == "block_mass")
-        return small ? fmt::format(" (did you mean \"{} t\"?)", g(x)) : "";
-    if (key == "density") {
+        return small ? fmt::format(" (did you mean \"{} t\"?)", g(x))
+                     : fmt::format(" (did you mean \"{} kg\"? a mass in kg given in t)",
+                                   g(x / units::kg_per_t));
+    if (key == "height")
+        return small ? fmt::format(" (did you mean \"{} m\"?)", g(x * 1e3)) : "";
+    if (key == "density" || key == "max_dry_density") {
         if (!small)
             return x > 5000.0 ? fmt::format(" (a unit weight in N/m³? {} N/m³ is a density of {} "
                                             "kg/m³)",
@@ -60,18 +64,24 @@ const std::vector<PlausibilityRule>& plausibility_rules() {
     // sand is 1000 kN/m² (docs/wave-speed-and-design-formulas.md, the Japan manual's
     // check value); a granular cushion's friction angle is tens of degrees, so one below
     // 5 is most likely in radians; cushions are a few metres thick at most; rockfall
-    // impact speeds stay below about 60 m/s (a 180 m free fall).
+    // impact speeds stay below about 60 m/s (a 180 m free fall), and a fall of less than
+    // 0.5 m is no rockfall (25 mm is 25 m given in mm); rock-shed design blocks stay below
+    // 1000 t (the largest design blocks are some hundred tonnes), so 5000 t is most likely
+    // 5000 kg given in t; a Proctor maximum dry density lies where the dry density does.
     static const std::vector<PlausibilityRule> rules{
-        {"block", "mass", 100.0, inf, "for a rockfall block"},
+        {"block", "mass", 100.0, 1.0e6, "for a rockfall block"},
         {"cushion", "density", 1000.0, 2700.0, "for the dry density of a sand or gravel cushion"},
         {"cushion", "thickness", 0.0, 5.0, "for a cushion"},
         {"impact", "velocity", 0.0, 60.0, "for a rockfall impact"},
+        {"impact", "height", 0.5, 180.0, "for a rockfall's fall height"},
+        {"cushion", "max_dry_density", 1000.0, 2700.0,
+         "for the Proctor maximum dry density of a sand or gravel"},
         {"codes", "lame_constant", 1e5, inf, "for the Lamé constant of a cushion"},
         {"codes", "plate_load_modulus", 1e5, inf, "for a cushion's modulus"},
         {"codes", "contact_modulus", 1e5, inf, "for a cushion's modulus"},
         {"codes", "friction_angle", 5.0, inf, "for the friction angle of a granular cushion"},
         {"codes", "unit_weight", 1000.0, inf, "for the unit weight of a cushion"},
-        {"codes", "block_mass", 100.0, inf, "for a rockfall block"},
+        {"codes", "block_mass", 100.0, 1.0e6, "for a rockfall block"},
         {"dem.particles", "density", 1000.0, inf, "for the density of grains"},
     };
     return rules;

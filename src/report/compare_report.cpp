@@ -144,8 +144,10 @@ CompareReport build_report(const input::Case& c, const core::ImpactResult* model
     if (model != nullptr && !model->summary.first_wave_complete)
         m.notes.push_back("the run stopped before the end of the first wave");
     if (model != nullptr)
-        for (const auto& w : model->summary.warnings)
+        for (const auto& w : model->summary.warnings) {
             m.notes.push_back(w);
+            r.run_warnings.push_back(w);
+        }
     r.rows.push_back(m);
 
     // The load on the slab: the model's transmitted force (docs/model.md).
@@ -170,8 +172,10 @@ CompareReport build_report(const input::Case& c, const core::ImpactResult* model
         t.notes.push_back(fmt::format("F_t / F_f = {} (first-wave peak)",
                                       format_number(slab->transmitted_to_impact_ratio, 2, "ratio")));
     }
-    if (slab)
+    if (slab) {
         t.notes.insert(t.notes.end(), slab->warnings.begin(), slab->warnings.end());
+        r.run_warnings.insert(r.run_warnings.end(), slab->warnings.begin(), slab->warnings.end());
+    }
     r.rows.push_back(t);
 
     for (const core::FormulaOutcome& o :
@@ -451,6 +455,8 @@ report::Document compare_document(const CompareReport& r) {
     for (std::string& w : penetration_warnings(r))
         warnings.push_back(std::move(w));
     doc.add(report::warnings_list(warnings));
+    // The rows' run warnings, shown as their notes: in no format, for --strict.
+    doc.add(report::List{"run_warnings", "", r.run_warnings, 0, true});
     doc.add(report::notes_list(r.notes));
     return doc;
 }

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <stdexcept>
 
 namespace rockshed::report {
@@ -650,9 +651,52 @@ void json_parts(JsonWriter& j, const std::vector<Node>& parts) {
 
 } // namespace
 
+namespace {
+
+// --strict: set once by the command line before any report is made.
+std::atomic<bool> strict_mode{false};
+
+// The items of every warnings list of a part, nested ones included.
+void collect_warnings(const Node& node, std::vector<std::string>& out);
+
+void collect_cell_warnings(const Cell& cell, std::vector<std::string>& out) {
+    if (cell.kind() == Cell::Kind::Nested)
+        collect_warnings(cell.nested(), out);
+}
+
+void collect_warnings(const Node& node, std::vector<std::string>& out) {
+    if (const auto* l = std::get_if<List>(&node.part); l && l->warnings)
+        out.insert(out.end(), l->items.begin(), l->items.end());
+    else if (const auto* r = std::get_if<Record>(&node.part))
+        for (const Field& f : r->fields)
+            collect_cell_warnings(f.value, out);
+    else if (const auto* t = std::get_if<Table>(&node.part))
+        for (const Row& row : t->rows)
+            for (const Cell& c : row.cells)
+                collect_cell_warnings(c, out);
+    else if (const auto* o = std::get_if<Object>(&node.part))
+        for (const Node& p : o->parts)
+            collect_warnings(p, out);
+}
+
+} // namespace
+
+void set_strict(bool on) {
+    strict_mode = on;
+}
+
 void check_finite(const Document& doc) {
     for (const Node& n : doc.body)
         check_finite(n);
+    if (!strict_mode)
+        return;
+    std::vector<std::string> warnings;
+    for (const Node& n : doc.body)
+        collect_warnings(n, warnings);
+    if (!warnings.empty())
+        throw std::runtime_error(fmt::format(
+            "--strict: the report carries {} warning{}, so nothing is written: {}", warnings.size(),
+            warnings.size() == 1 ? "" : "s", fmt::join(warnings, "; ")));
 }
 
 std::string render(const Document& doc, ReportFormat format) {

@@ -317,7 +317,7 @@ report::Table batch_table(const std::vector<BatchRow>& rows) {
             warnings.insert(warnings.end(), r.slab->warnings.begin(), r.slab->warnings.end());
         const Cell complete = Cell::flag(r.summary->first_wave_complete);
         cells.push_back(complete);
-        cells.push_back(Cell::nested(report::List{"", "", warnings, show::json}));
+        cells.push_back(Cell::nested(report::List{"", "", warnings, show::json, true}));
         for (const std::size_t k : short_fields)
             cells.push_back(values.fields[k].value);
         for (const std::size_t k : short_slab_fields)

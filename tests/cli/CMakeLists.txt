@@ -45,6 +45,24 @@ rockshed_expect_failure("cli: unstable paper scheme is an error with the limit, 
   COMMAND $<TARGET_FILE:rockshed> impact ${BAD}/unstable_paper.toml --waveform ${CMAKE_CURRENT_BINARY_DIR}/unstable.csv
   FILES ${CMAKE_CURRENT_BINARY_DIR}/unstable.csv)
 
+# --strict: a warning (here a 25 m fall given as "25 mm") is an error, nothing written;
+# without it the same case runs and warns.
+rockshed_expect_failure("cli: --strict turns a warning into an error and writes nothing"
+  "--strict: the report carries [0-9]+ warnings?, so nothing is written: \\[impact\\] height 0\\.025 m is unusually small.*did you mean \"25 m\""
+  COMMAND $<TARGET_FILE:rockshed> --strict impact ${BAD}/slip_height_mm.toml -o ${CMAKE_CURRENT_BINARY_DIR}/strict.txt
+          -w ${CMAKE_CURRENT_BINARY_DIR}/strict.csv
+  FILES ${CMAKE_CURRENT_BINARY_DIR}/strict.txt ${CMAKE_CURRENT_BINARY_DIR}/strict.csv)
+rockshed_expect_failure("cli: --strict batch: a row's warning fails the batch"
+  "--strict: the report carries [0-9]+ warnings?, so nothing is written: \\[impact\\] height 0\\.025 m"
+  COMMAND $<TARGET_FILE:rockshed> --strict batch ${BAD}/slip_height_mm.toml -o ${CMAKE_CURRENT_BINARY_DIR}/strict_batch.txt
+  FILES ${CMAKE_CURRENT_BINARY_DIR}/strict_batch.txt)
+add_test(NAME "cli: --strict passes a case without a warning"
+         COMMAND $<TARGET_FILE:rockshed> --strict impact ${EXAMPLES}/paper_5_2_type2.toml)
+add_test(NAME "cli: without --strict the same slip runs and warns"
+         COMMAND $<TARGET_FILE:rockshed> impact ${BAD}/slip_height_mm.toml)
+set_tests_properties("cli: without --strict the same slip runs and warns" PROPERTIES
+  PASS_REGULAR_EXPRESSION "! \\[impact\\] height 0\\.025 m is unusually small")
+
 # Every output of one command is committed together or none: a report that cannot be
 # written (a full disk: /dev/full) leaves no waveform, figure, packing file or folder.
 if(EXISTS /dev/full)

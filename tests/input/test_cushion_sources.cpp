@@ -194,6 +194,31 @@ TEST_SUITE("input/cushion_sources") {
         CHECK(s.extrapolated);
     }
 
+    TEST_CASE("wave speed regression: a density slip out of the data is named as such") {
+        // ρ_max = 1.8 (t/m³ written as kg/m³): Dc = 100 · 1600/1.8 ≈ 88 889 %, far outside
+        // the sand data; the message names the likely slip, not only allow_extrapolation.
+        const std::string text =
+            "[cushion]\ndensity = 1600.0\nmax_dry_density = 1.8\nwave_speed = { data = "
+            "\"data/seed_paper_table2.csv\", material = \"Sand\", predictor = \"Dc\" }\n";
+        auto message = [](const std::string& t) {
+            try {
+                regression(t);
+            } catch (const InputError& e) {
+                return std::string(e.what());
+            }
+            return std::string("no error");
+        };
+        const std::string m = message(text);
+        CHECK(m.find("the likely slip is a density: max_dry_density = 1.8 kg/m³ looks like t/m³ "
+                     "(did you mean \"1.8 t/m3\"?)") != std::string::npos);
+        CHECK(m.find("if the value is right, set allow_extrapolation = true") != std::string::npos);
+        // A density denser than its Proctor maximum (1600 over 1372: Dc = 116.6 %).
+        std::string swapped = text;
+        swapped.replace(swapped.find("max_dry_density = 1.8"), 21, "max_dry_density = 1372.0");
+        CHECK(message(swapped).find("ρ = 1600 kg/m³ is denser than ρ_max = 1372 kg/m³") !=
+              std::string::npos);
+    }
+
     TEST_CASE("wave speed regression: bad keys and bad data are clear errors") {
         CHECK_THROWS_WITH_AS(
             regression("[cushion]\nwave_speed = { data = \"data/seed_paper_table2.csv\", material "

@@ -54,6 +54,30 @@ TEST_SUITE("input/plausibility") {
               "granular cushion (radians? \"0.61 rad\" is 34.95 deg)");
     }
 
+    TEST_CASE("upper bounds of practice: a 5000 t block, a 25 mm fall, ρ_max in t/m³") {
+        // 5000 t = 5e6 kg: most likely 5000 kg given in t.
+        CHECK(plausibility_warning(rule("block", "mass"), 5.0e6) ==
+              "[block] mass 5e+06 kg is unusually large for a rockfall block (did you mean "
+              "\"5000 kg\"? a mass in kg given in t)");
+        CHECK(plausibility_warning(rule("codes", "block_mass"), 5.0e6).find("unusually large") !=
+              std::string::npos);
+        // 25 mm = 0.025 m: most likely 25 m given in mm.
+        CHECK(plausibility_warning(rule("impact", "height"), 0.025) ==
+              "[impact] height 0.025 m is unusually small for a rockfall's fall height (did you "
+              "mean \"25 m\"?)");
+        CHECK(plausibility_warning(rule("impact", "height"), 300.0).find("unusually large") !=
+              std::string::npos);
+        // A Proctor maximum of 1.8 (t/m³) written as kg/m³.
+        CHECK(plausibility_warning(rule("cushion", "max_dry_density"), 1.8) ==
+              "[cushion] max_dry_density 1.8 kg/m³ is unusually small for the Proctor maximum "
+              "dry density of a sand or gravel (did you mean \"1.8 t/m3\"?)");
+        CHECK(plausibility_warning(rule("block", "mass"), 1.0e6).empty());
+        CHECK(plausibility_warning(rule("impact", "height"), 0.5).empty());
+        CHECK(plausibility_warning(rule("impact", "height"), 40.0).empty());
+        CHECK(plausibility_warning(rule("cushion", "max_dry_density"), 1800.0).empty());
+        CHECK(warnings("[block]\nmass = \"5000 t\"\n[impact]\nheight = \"25 mm\"\n").size() == 2);
+    }
+
     TEST_CASE("values of practice give no warning, at and inside the bounds") {
         CHECK(plausibility_warning(rule("block", "mass"), 100.0).empty());
         CHECK(plausibility_warning(rule("block", "mass"), 5000.0).empty());

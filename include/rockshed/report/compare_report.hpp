@@ -58,6 +58,8 @@ struct CompareReport {
     std::optional<double> rock_density; ///< ρ_r [kg/m³] (posture envelope)
     std::vector<PostureRow> postures;   ///< posture envelope: one row per posture
     std::vector<std::string> warnings;  ///< the case's input warnings (implausible values, weak fit)
+    /// The model's run and slab-load warnings (shown as the rows' notes; --strict reads them).
+    std::vector<std::string> run_warnings;
     std::vector<std::string> notes;
 };
 

@@ -205,8 +205,14 @@ List warnings_list(std::vector<std::string> items, Show show = show::all);
 List notes_list(std::vector<std::string> items, Show show = show::all);
 
 /// Throws std::runtime_error naming the key of the first NaN or infinite number of the
-/// document (render() calls it; a page built from documents calls it first too).
+/// document (render() calls it; a page built from documents calls it first too); under
+/// set_strict(true), also when the document carries a warning (any warnings list, nested
+/// ones included), listing them.
 void check_finite(const Document& doc);
+
+/// `rockshed --strict`: every warning of a report is an error (check_finite). Set once,
+/// before any report is made.
+void set_strict(bool on);
 
 /// Writes the document. Throws std::runtime_error if a number is NaN or infinite
 /// (in any format: a report is written whole or not at all), std::logic_error if the
