@@ -5,6 +5,8 @@
 #include "rockshed/core/parallel.hpp"
 #include "rockshed/core/units.hpp"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -257,6 +259,22 @@ double Distribution::sample(SampleStream& rng) const {
     return location;
 }
 
+double Distribution::from_normal(double y) const {
+    // Φ(y) kept inside the open interval the inverse cdfs need.
+    auto u = [&] { return std::clamp(normal_cdf(y), 0x1.0p-53, 1.0 - 0x1.0p-53); };
+    switch (kind) {
+    case DistributionKind::Normal:
+        return location + scale * y;
+    case DistributionKind::LogNormal:
+        return std::exp(location + scale * y);
+    case DistributionKind::Uniform:
+        return low + (high - low) * u();
+    case DistributionKind::StudentT:
+        return location + scale * student_t_quantile(u(), static_cast<double>(dof));
+    }
+    return location;
+}
+
 double Distribution::mean() const {
     switch (kind) {
     case DistributionKind::Normal:
@@ -308,9 +326,24 @@ double Distribution::quantile(double p) const {
     return location;
 }
 
+double DensityMeasure::at(double density) const {
+    if (kind == Kind::Dc)
+        return 100.0 * density / max_dry_density; // Dc = ρ/ρ_max
+    const double e = grain_density / density - 1.0; // e = ρ_s/ρ − 1
+    return 100.0 * (max_void_ratio - e) / (max_void_ratio - min_void_ratio);
+}
+
+double DensityMeasure::max_density() const {
+    return kind == Kind::Dc ? max_dry_density : grain_density / (1.0 + min_void_ratio);
+}
+
 double WaveSpeedRegressionInput::sample(SampleStream& rng, double& x_out) const {
     const double x = predictor_distribution ? predictor_distribution->sample(rng) : predictor;
     x_out = x;
+    return sample_at(rng, x);
+}
+
+double WaveSpeedRegressionInput::sample_at(SampleStream& rng, double x) const {
     const double n = static_cast<double>(fit.n);
     const double dx = x - fit.x_mean;
     const double se = fit.residual_se * std::sqrt(1.0 + 1.0 / n + dx * dx / fit.sxx);
@@ -329,18 +362,62 @@ double WaveSpeedRegressionInput::sample(SampleStream& rng, double& x_out) const 
     return fit.at(x) + se * e;
 }
 
-SampleStatistics summarize(std::vector<double> v, const std::vector<double>& probabilities,
-                           double confidence) {
+std::vector<double> correlation_cholesky(const std::vector<double>& matrix, std::size_t k) {
+    if (k == 0 || matrix.size() != k * k)
+        throw ParameterError("correlation", "needs a " + std::to_string(k) + " × " +
+                                                std::to_string(k) + " matrix (got " +
+                                                std::to_string(matrix.size()) + " entries)");
+    Eigen::MatrixXd r(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(k));
+    for (std::size_t i = 0; i < k; ++i)
+        for (std::size_t j = 0; j < k; ++j) {
+            const double x = matrix[i * k + j];
+            const std::string at = "entry (" + std::to_string(i + 1) + ", " +
+                                   std::to_string(j + 1) + ") = " + num(x);
+            if (!std::isfinite(x) || std::fabs(x) > 1.0)
+                throw ParameterError("correlation", at + " is not a correlation in [−1, 1]");
+            if (i == j && x != 1.0)
+                throw ParameterError("correlation", at + ": the diagonal must be 1");
+            if (x != matrix[j * k + i])
+                throw ParameterError("correlation", at + " differs from entry (" +
+                                                        std::to_string(j + 1) + ", " +
+                                                        std::to_string(i + 1) +
+                                                        "): the matrix must be symmetric");
+            r(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = x;
+        }
+    const Eigen::LLT<Eigen::MatrixXd> llt(r);
+    const Eigen::MatrixXd l = llt.matrixL();
+    // LLT reports a non-positive pivot; a pivot at rounding level is a singular matrix too.
+    bool definite = llt.info() == Eigen::Success;
+    for (Eigen::Index i = 0; definite && i < l.rows(); ++i)
+        definite = l(i, i) > 1e-8;
+    if (!definite)
+        throw ParameterError("correlation", "is not positive definite (no Cholesky factor): the "
+                                            "correlations contradict each other");
+    std::vector<double> out(k * k, 0.0);
+    for (std::size_t i = 0; i < k; ++i)
+        for (std::size_t j = 0; j <= i; ++j)
+            out[i * k + j] = l(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+    return out;
+}
+
+namespace {
+
+// Before sorting (a NaN breaks the order).
+void require_finite(const std::vector<double>& v) {
+    for (const double x : v)
+        if (!std::isfinite(x))
+            throw ComputationError("a Monte Carlo sample is not finite; no statistics are given");
+}
+
+// Count, mean, std and their standard errors, min, max, kurtosis of a sorted sample (at
+// least 2 finite values).
+SampleStatistics moments(const std::vector<double>& v, double confidence) {
     const std::size_t n = v.size();
     if (n < 2)
         throw ParameterError("samples",
                              "statistics need at least 2 samples (got " + std::to_string(n) + ")");
     if (!(confidence > 0.0 && confidence < 1.0))
         throw ParameterError("confidence", "must be in (0, 1) (got " + num(confidence) + ")");
-    for (const double x : v)
-        if (!std::isfinite(x))
-            throw ComputationError("a Monte Carlo sample is not finite; no statistics are given");
-    std::sort(v.begin(), v.end());
     SampleStatistics s;
     s.count = n;
     s.min = v.front();
@@ -375,6 +452,17 @@ SampleStatistics summarize(std::vector<double> v, const std::vector<double>& pro
         const double var_of_var = (m4 - var * var * (nd - 3.0) / (nd - 1.0)) / nd;
         s.stddev_standard_error = std::sqrt(std::max(var_of_var, 0.0)) / (2.0 * s.stddev);
     }
+    return s;
+}
+
+// The p-quantiles of a sorted sample whose top `exceeding` values stand for samples above
+// every number (+∞): each estimate and interval end that ranks there is flagged.
+void add_quantiles(SampleStatistics& s, const std::vector<double>& v, std::size_t exceeding,
+                   const std::vector<double>& probabilities, double confidence) {
+    const std::size_t n = v.size() + exceeding;
+    const double nd = static_cast<double>(n);
+    const std::size_t finite = v.size();
+    auto at = [&](std::size_t i) { return v[i]; }; // i < finite
     for (const double p : probabilities) {
         if (!(p > 0.0 && p < 1.0))
             throw ParameterError("probabilities",
@@ -384,16 +472,45 @@ SampleStatistics summarize(std::vector<double> v, const std::vector<double>& pro
         const double h = (nd - 1.0) * p;
         const auto i = static_cast<std::size_t>(std::floor(h));
         const double frac = h - static_cast<double>(i);
-        q.value = i + 1 < n ? v[i] + frac * (v[i + 1] - v[i]) : v[n - 1];
-        if (s.max == s.min) {
+        const std::size_t top = frac > 0.0 && i + 1 < n ? i + 1 : i; // the highest rank used
+        if (top >= finite)
+            q.exceeded = true;
+        else if (exceeding == 0) // as before the exceedances: the same bits
+            q.value = i + 1 < n ? at(i) + frac * (at(i + 1) - at(i)) : at(n - 1);
+        else
+            q.value = top == i ? at(i) : at(i) + frac * (at(i + 1) - at(i));
+        if (exceeding == 0 && s.max == s.min) {
             q.low = q.high = s.min; // a constant sample: no spread to bound
         } else {
             const Ranks r = binomial_ranks(n, p, confidence);
-            q.low = v[r.low - 1];
-            q.high = v[r.high - 1];
+            q.low = r.low - 1 < finite ? at(r.low - 1) : s.max;
+            q.high_exceeded = r.high - 1 >= finite;
+            q.high = q.high_exceeded ? 0.0 : at(r.high - 1);
+            if (r.low - 1 >= finite) // the whole interval above every number
+                q.low = 0.0;
         }
         s.quantiles.push_back(q);
     }
+}
+
+} // namespace
+
+SampleStatistics summarize_with_exceedances(std::vector<double> values, std::size_t exceeding,
+                                            const std::vector<double>& probabilities,
+                                            double confidence) {
+    require_finite(values);
+    std::sort(values.begin(), values.end());
+    SampleStatistics s = moments(values, confidence);
+    add_quantiles(s, values, exceeding, probabilities, confidence);
+    return s;
+}
+
+SampleStatistics summarize(std::vector<double> v, const std::vector<double>& probabilities,
+                           double confidence) {
+    require_finite(v);
+    std::sort(v.begin(), v.end());
+    SampleStatistics s = moments(v, confidence);
+    add_quantiles(s, v, 0, probabilities, confidence);
     return s;
 }
 
@@ -453,25 +570,97 @@ struct SampleRun {
     SampleOutput output;
     std::uint32_t rejected = 0; ///< draws refused (outside the physical range) before the kept one
     std::uint32_t below_floor = 0; ///< Vσ draws at or below the floor, redrawn
+    std::uint32_t above_limit = 0; ///< density draws above the density limit, redrawn
     bool reaches_slab = false;     ///< the block reaches the slab: no F_t
 };
 
+/// The Gaussian copula of the correlated inputs: their positions in the inputs and the
+/// Cholesky factor of their correlation.
+struct Copula {
+    std::vector<std::size_t> index; ///< into UncertaintyModel::inputs, in the matrix's order
+    std::vector<double> lower;      ///< L, row-major k × k
+};
+
+std::string no_draw(const StudyParameterEntry& e, std::size_t sample) {
+    return "Monte Carlo sample " + std::to_string(sample) + ": no draw of " +
+           std::string(e.keyword) + " within its physical range in " +
+           std::to_string(max_attempts) + " attempts";
+}
+
+/// Whether a draw of `p` is kept: within its physical range (else counted in
+/// `rejected`) and, for the density, at most `density_limit` (else in `above`).
+bool keep_draw(StudyParameter p, double x, double density_limit, std::uint32_t& rejected,
+               std::uint32_t& above) {
+    const auto& e = study_parameter_entry(p);
+    if (!e.contains(x / e.si_per_case_unit)) {
+        ++rejected;
+        return false;
+    }
+    if (p == StudyParameter::Density && x > density_limit) {
+        ++above;
+        return false;
+    }
+    return true;
+}
+
 /// A draw of `in` within its parameter's physical range (redrawn up to max_attempts).
 double draw_in_range(const UncertainInput& in, SampleStream& rng, std::size_t sample,
-                     std::uint32_t& rejected) {
+                     std::uint32_t& rejected, double density_limit, std::uint32_t& above) {
     const auto& e = study_parameter_entry(in.parameter);
-    for (int attempt = 0;; ++attempt) {
-        if (attempt == max_attempts)
-            throw ParameterError(std::string(e.keyword),
-                                 "Monte Carlo sample " + std::to_string(sample) + ": no draw of " +
-                                     std::string(e.keyword) + " within its physical range in " +
-                                     std::to_string(max_attempts) + " attempts");
+    for (int attempt = 0; attempt < max_attempts; ++attempt) {
         const double x = in.distribution.sample(rng);
-        if (e.contains(x / e.si_per_case_unit)) {
-            rejected += static_cast<std::uint32_t>(attempt);
+        if (keep_draw(in.parameter, x, density_limit, rejected, above))
             return x;
-        }
     }
+    throw ParameterError(std::string(e.keyword), no_draw(e, sample));
+}
+
+/// The correlated inputs of one sample into `values`: y = L z for standard normals z, each
+/// input its distribution's value at y; the whole vector redrawn while one is refused.
+void draw_correlated(const UncertaintyModel& inputs, const Copula& c, SampleStream& rng,
+                     std::size_t sample, std::vector<ParameterValue>& values, SampleRun& run) {
+    const std::size_t k = c.index.size();
+    const double limit = inputs.density_limit.value_or(std::numeric_limits<double>::infinity());
+    std::vector<double> z(k);
+    for (int attempt = 0; attempt < max_attempts; ++attempt) {
+        for (double& zj : z)
+            zj = rng.standard_normal();
+        bool kept = true;
+        for (std::size_t a = 0; a < k && kept; ++a) {
+            double y = 0.0;
+            for (std::size_t b = 0; b <= a; ++b)
+                y += c.lower[a * k + b] * z[b];
+            const UncertainInput& in = inputs.inputs[c.index[a]];
+            const double x = in.distribution.from_normal(y);
+            kept = keep_draw(in.parameter, x, limit, run.rejected, run.above_limit);
+            values[c.index[a]].value = x;
+        }
+        if (kept)
+            return;
+    }
+    throw ParameterError("correlation", "Monte Carlo sample " + std::to_string(sample) +
+                                            ": no draw of the correlated inputs within their "
+                                            "physical ranges in " +
+                                            std::to_string(max_attempts) + " attempts");
+}
+
+/// Every input of sample i, in input order: the correlated ones by the copula, the others
+/// one by one.
+std::vector<ParameterValue> draw_inputs(const UncertaintyModel& inputs, const Copula* copula,
+                                        SampleStream& rng, std::size_t i, SampleRun& run) {
+    const double limit = inputs.density_limit.value_or(std::numeric_limits<double>::infinity());
+    std::vector<ParameterValue> values;
+    values.reserve(inputs.inputs.size() + 1);
+    for (const auto& in : inputs.inputs)
+        values.push_back({in.parameter, 0.0});
+    if (copula)
+        draw_correlated(inputs, *copula, rng, i, values, run);
+    for (std::size_t k = 0; k < inputs.inputs.size(); ++k)
+        if (!copula || std::find(copula->index.begin(), copula->index.end(), k) ==
+                           copula->index.end())
+            values[k].value =
+                draw_in_range(inputs.inputs[k], rng, i, run.rejected, limit, run.above_limit);
+    return values;
 }
 
 std::string floor_failure(std::size_t sample, double floor) {
@@ -482,12 +671,18 @@ std::string floor_failure(std::size_t sample, double floor) {
 /// A draw of Vσ from the regression (its predictor drawn first), redrawn while not above
 /// the floor.
 double draw_regression_wave_speed(const WaveSpeedRegressionInput& reg, SampleStream& rng,
-                                  std::size_t sample, double floor, SampleRun& run) {
+                                  std::size_t sample, double floor, std::optional<double> x_given,
+                                  SampleRun& run) {
     double vs = 0.0, x = 0.0;
     for (int attempt = 0;; ++attempt) {
         if (attempt == max_attempts)
             throw ParameterError("wave_speed", floor_failure(sample, floor));
-        vs = reg.sample(rng, x);
+        if (x_given) {
+            x = *x_given;
+            vs = reg.sample_at(rng, x);
+        } else {
+            vs = reg.sample(rng, x);
+        }
         if (vs > floor && std::isfinite(vs)) {
             run.below_floor += static_cast<std::uint32_t>(attempt);
             break;
@@ -525,13 +720,10 @@ std::string describe(const std::vector<ParameterValue>& values) {
 /// above the floor (a plain Vσ input redrawn, or the regression), the model.
 SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
                      const SolverSettings& solver, const UncertaintyModel& inputs,
-                     const MonteCarloSettings& settings, std::size_t i) {
+                     const Copula* copula, const MonteCarloSettings& settings, std::size_t i) {
     SampleRun run;
     SampleStream rng(settings.seed, i);
-    std::vector<ParameterValue> values;
-    values.reserve(inputs.inputs.size() + 1);
-    for (const auto& in : inputs.inputs)
-        values.push_back({in.parameter, draw_in_range(in, rng, i, run.rejected)});
+    std::vector<ParameterValue> values = draw_inputs(inputs, copula, rng, i, run);
     // The model's front σ = ρ Vσ v runs ahead of the block only while Vσ > v (docs/studies.md).
     const double floor = std::max(sample_impact_velocity(base, values), inputs.wave_speed_floor);
     for (std::size_t k = 0; k < inputs.inputs.size(); ++k) {
@@ -541,13 +733,21 @@ SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
             if (attempt == max_attempts)
                 throw ParameterError("wave_speed", floor_failure(i, floor));
             ++run.below_floor;
-            values[k].value = draw_in_range(inputs.inputs[k], rng, i, run.rejected);
+            values[k].value = draw_in_range(inputs.inputs[k], rng, i, run.rejected,
+                                            std::numeric_limits<double>::infinity(),
+                                            run.above_limit);
         }
     }
-    if (inputs.wave_speed_regression)
-        values.push_back(
-            {StudyParameter::WaveSpeed,
-             draw_regression_wave_speed(*inputs.wave_speed_regression, rng, i, floor, run)});
+    if (inputs.wave_speed_regression) {
+        // A drawn density gives the density measure of a regression derived from it.
+        const auto& reg = *inputs.wave_speed_regression;
+        std::optional<double> x;
+        for (const auto& pv : values)
+            if (reg.from_density && pv.parameter == StudyParameter::Density)
+                x = reg.from_density->at(pv.value);
+        values.push_back({StudyParameter::WaveSpeed,
+                          draw_regression_wave_speed(reg, rng, i, floor, x, run)});
+    }
     ShapeParameters shape_i = shape; // with_parameters sets the drawn shape parameters here
     ImpactModel model;
     ImpactSummary r;
@@ -612,6 +812,7 @@ MonteCarloResult collect(std::vector<SampleRun> runs, const UncertaintyModel& in
     std::vector<double> force(n), pen(n), dur(n), transmitted;
     std::size_t over_half = 0, over_full = 0;
     bool thickness_given = n > 0;
+    bool slab_run = false; // any sample ran the load on the slab
     for (std::size_t i = 0; i < n; ++i) {
         const SampleOutput& o = runs[i].output;
         force[i] = o.peak_force;
@@ -625,6 +826,8 @@ MonteCarloResult collect(std::vector<SampleRun> runs, const UncertaintyModel& in
             h.add(*o.peak_transmitted_force);
         }
         res.samples_reaching_slab += runs[i].reaches_slab;
+        res.density_above_limit += runs[i].above_limit;
+        slab_run = slab_run || o.peak_transmitted_force || runs[i].reaches_slab;
         res.rejected_draws += runs[i].rejected;
         res.wave_speed_below_floor += runs[i].below_floor;
         res.incomplete_waves += !o.first_wave_complete;
@@ -651,15 +854,45 @@ MonteCarloResult collect(std::vector<SampleRun> runs, const UncertaintyModel& in
     res.penetration = summarize(std::move(pen), settings.probabilities, settings.confidence);
     res.first_wave_duration =
         summarize(std::move(dur), settings.probabilities, settings.confidence);
+    if (slab_run)
+        res.p_reach_slab = wilson_interval(res.samples_reaching_slab, n, settings.confidence);
+    // A sample whose block reaches the slab exceeds every F_t: it stays in the tail.
     if (transmitted.size() >= 2)
         res.peak_transmitted_force =
-            summarize(std::move(transmitted), settings.probabilities, settings.confidence);
+            summarize_with_exceedances(std::move(transmitted), res.samples_reaching_slab,
+                                       settings.probabilities, settings.confidence);
     if (settings.keep_samples) {
         res.outputs.reserve(n);
         for (SampleRun& r : runs)
             res.outputs.push_back(std::move(r.output));
     }
     return res;
+}
+
+/// The copula of the model's correlation: each variable an uncertain input given once,
+/// the matrix a correlation (correlation_cholesky). Throws ParameterError ("correlation").
+std::optional<Copula> make_copula(const UncertaintyModel& inputs) {
+    if (!inputs.correlation)
+        return std::nullopt;
+    const InputCorrelation& r = *inputs.correlation;
+    Copula c;
+    for (const StudyParameter p : r.variables) {
+        const auto it = std::find_if(inputs.inputs.begin(), inputs.inputs.end(),
+                                     [&](const UncertainInput& in) { return in.parameter == p; });
+        const std::string key(study_parameter_entry(p).keyword);
+        if (it == inputs.inputs.end())
+            throw ParameterError("correlation", "\"" + key +
+                                                    "\" is not an uncertain input with a "
+                                                    "distribution of its own");
+        const auto k = static_cast<std::size_t>(it - inputs.inputs.begin());
+        if (std::find(c.index.begin(), c.index.end(), k) != c.index.end())
+            throw ParameterError("correlation", "\"" + key + "\" is listed twice");
+        c.index.push_back(k);
+    }
+    if (c.index.size() < 2)
+        throw ParameterError("correlation", "needs at least 2 variables");
+    c.lower = correlation_cholesky(r.matrix, c.index.size());
+    return c;
 }
 
 } // namespace
@@ -672,10 +905,13 @@ MonteCarloResult run_monte_carlo(const ImpactModel& base, const ShapeParameters&
         throw ParameterError("samples", "a Monte Carlo needs at least 2 samples (got " +
                                             std::to_string(n) + ")");
     check_uncertain_inputs(shape, inputs);
+    const std::optional<Copula> copula = make_copula(inputs);
+    const Copula* c = copula ? &*copula : nullptr;
     std::vector<SampleRun> runs(n);
     parallel_for(
         n, settings.jobs,
-        [&](std::size_t i) { runs[i] = run_sample(base, shape, solver, inputs, settings, i); }, 64);
+        [&](std::size_t i) { runs[i] = run_sample(base, shape, solver, inputs, c, settings, i); },
+        64);
     return collect(std::move(runs), inputs, settings);
 }
 

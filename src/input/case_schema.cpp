@@ -428,6 +428,17 @@ std::vector<TableSpec> uncertainty_tables() {
             out.push_back(std::move(x));
         }
     }
+    out.push_back({"uncertainty.correlation",
+                   CasePart::Uncertainty,
+                   "correlated inputs: a Gaussian copula (docs/studies.md)",
+                   {text("variables",
+                         "the correlated inputs, in the matrix's order: names of [uncertainty.NAME] "
+                         "tables with a distribution, comma-separated (\"density, wave_speed\")",
+                         Need::Required),
+                    KeySpec{"matrix", ValueType::NumberRows, Quantity::Dimensionless, Range::closed(-1.0, 1.0),
+                            Need::Required, {},
+                            "correlation matrix of their normal scores, a row per variable: "
+                            "symmetric, unit diagonal, positive definite"}}});
     return out;
 }
 

@@ -41,6 +41,9 @@ DensityMeasures read_density_measures(TableReader& cushion, double density) {
     // Phase relation of a dry soil: e = ρ_s/ρ_d − 1 (Das, Principles of Geotechnical
     // Engineering, "Weight-volume relationships": γ_d = G_s γ_w/(1 + e)).
     m.void_ratio = *rho_s / density - 1.0;
+    m.min_void_ratio = e_min;
+    m.max_void_ratio = e_max;
+    m.grain_density = rho_s;
     // Relative density Dr = (e_max − e)/(e_max − e_min) (ASTM D4254, calculation of the
     // relative density; Das, Principles of Geotechnical Engineering, "Relative density").
     m.relative_density = 100.0 * (*e_max - *m.void_ratio) / (*e_max - *e_min);

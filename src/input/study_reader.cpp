@@ -152,9 +152,68 @@ core::Distribution read_distribution(TableReader& t, double si, std::optional<do
     });
 }
 
+// The case's density measure as a function of its density, when the case derived it
+// from its densities (the densest cushion it allows bounds the density draws).
+std::optional<core::DensityMeasure> density_measure(const Case& c) {
+    const DensityMeasures& dm = c.density_measures;
+    core::DensityMeasure m;
+    if (dm.max_dry_density && (c.wave_speed.kind != "regression" || c.wave_speed.predictor == "Dc")) {
+        m.kind = core::DensityMeasure::Kind::Dc;
+        m.max_dry_density = *dm.max_dry_density;
+        return m;
+    }
+    if (dm.grain_density && dm.min_void_ratio && dm.max_void_ratio) {
+        m.kind = core::DensityMeasure::Kind::Dr;
+        m.grain_density = *dm.grain_density;
+        m.min_void_ratio = *dm.min_void_ratio;
+        m.max_void_ratio = *dm.max_void_ratio;
+        return m;
+    }
+    return std::nullopt;
+}
+
+// [uncertainty.correlation] variables = "density, wave_speed", matrix = [[1, 0.6], [0.6, 1]].
+core::InputCorrelation read_correlation(TableReader& t, const core::UncertaintyModel& m) {
+    core::InputCorrelation r;
+    const std::string list = t.string("variables");
+    std::size_t start = 0;
+    while (start <= list.size()) {
+        const std::size_t comma = std::min(list.find(',', start), list.size());
+        std::string name = list.substr(start, comma - start);
+        name.erase(0, name.find_first_not_of(" \t"));
+        name.erase(name.find_last_not_of(" \t") + 1);
+        const auto& table = core::study_parameter_table();
+        const auto e = std::find_if(table.begin(), table.end(),
+                                    [&](const auto& x) { return x.keyword == name; });
+        if (e == table.end())
+            throw t.error("variables", fmt::format("\"{}\" is not a study parameter (one of {})",
+                                                   name, fmt::join(parameter_keywords(), ", ")));
+        r.variables.push_back(e->kind);
+        start = comma + 1;
+    }
+    for (const auto& row : t.number_rows("matrix", r.variables.size()))
+        r.matrix.insert(r.matrix.end(), row.begin(), row.end());
+    t.finish();
+    if (r.matrix.size() != r.variables.size() * r.variables.size())
+        throw t.error("matrix", fmt::format("needs {} rows of {}, one per variable", r.variables.size(),
+                                            r.variables.size()));
+    // The checks of the run (each variable an uncertain input, a correlation matrix) here,
+    // where they can name the key.
+    in_table(t, [&] { (void)core::correlation_cholesky(r.matrix, r.variables.size()); });
+    for (const auto p : r.variables)
+        if (std::none_of(m.inputs.begin(), m.inputs.end(),
+                         [&](const auto& in) { return in.parameter == p; }))
+            throw t.error("variables",
+                          fmt::format("\"{}\" is not an uncertain input with a distribution "
+                                      "([uncertainty.{}])",
+                                      core::study_parameter_entry(p).keyword,
+                                      core::study_parameter_entry(p).keyword));
+    return r;
+}
+
 // Vσ from the case's own regression ([cushion] wave_speed = { data, material, predictor, value }).
 core::WaveSpeedRegressionInput read_regression(TableReader& t, const Case& c,
-                                               UncertainInputDescription& d) {
+                                               UncertainInputDescription& d, bool u_has_density) {
     if (c.wave_speed.kind != "regression")
         throw t.error("distribution",
                       "\"regression\" needs [cushion] wave_speed given as a regression table "
@@ -165,10 +224,22 @@ core::WaveSpeedRegressionInput read_regression(TableReader& t, const Case& c,
                   : scatter == "none" ? core::WaveSpeedRegressionInput::Scatter::None
                                       : core::WaveSpeedRegressionInput::Scatter::StudentT;
     reg.predictor = c.wave_speed.predictor_value;
+    reg.from_density = density_measure(c);
     reg.allow_extrapolation = c.wave_speed.allow_extrapolation;
     reg.predictor_name = c.wave_speed.predictor;
-    std::string predictor_text = fmt::format("{} = {:g} %", c.wave_speed.predictor, reg.predictor);
+    std::string predictor_text =
+        reg.from_density && u_has_density
+            ? fmt::format("{} from each sample's density ({})", c.wave_speed.predictor,
+                          reg.from_density->kind == core::DensityMeasure::Kind::Dc
+                              ? fmt::format("100 ρ/ρ_max, ρ_max = {:g} kg/m³",
+                                            reg.from_density->max_dry_density)
+                              : std::string("from the void ratios"))
+            : fmt::format("{} = {:g} %", c.wave_speed.predictor, reg.predictor);
     if (auto x = t.optional_table("predictor")) {
+        if (reg.from_density && u_has_density)
+            throw x->error("", fmt::format("{} follows the uncertain [uncertainty.density] here "
+                                           "({} from [cushion] density): give one of them",
+                                           c.wave_speed.predictor, c.wave_speed.predictor_origin));
         UncertainInputDescription xd;
         reg.predictor_distribution = read_distribution(*x, 1.0, c.wave_speed.predictor_value, xd);
         predictor_text = fmt::format("{} ~ {}", c.wave_speed.predictor, xd.distribution);
@@ -205,6 +276,8 @@ UncertaintyStudy read_inputs(TableReader& u, const Case& c) {
     }
     s.solver.output_interval = 0.0;
     s.inputs.sizing = c.sizing; // a drawn mass resizes the block as a swept one does
+    if (const auto m = density_measure(c))
+        s.inputs.density_limit = m->max_density(); // ρ above the densest the measure allows
     for (const auto& e : core::study_parameter_table()) {
         const std::string key(e.keyword);
         auto t = u.optional_table(key);
@@ -218,7 +291,7 @@ UncertaintyStudy read_inputs(TableReader& u, const Case& c) {
         if (e.kind == StudyParameter::WaveSpeed && t->has("distribution") &&
             t->raw().get("distribution")->value_or(std::string()) == "regression") {
             (void)t->string("distribution");
-            s.inputs.wave_speed_regression = read_regression(*t, c, d);
+            s.inputs.wave_speed_regression = read_regression(*t, c, d, u.has("density"));
         } else {
             const core::Distribution dist =
                 read_distribution(*t, e.si_per_case_unit, case_value(c, e.kind), d);
@@ -228,6 +301,8 @@ UncertaintyStudy read_inputs(TableReader& u, const Case& c) {
         }
         s.described.push_back(std::move(d));
     }
+    if (auto r = u.optional_table("correlation"))
+        s.inputs.correlation = read_correlation(*r, s.inputs);
     const bool h = u.has("height"), v = u.has("velocity");
     if (h && v)
         throw u.error("velocity", "height and velocity both set v0: give one of them");

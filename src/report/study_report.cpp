@@ -371,6 +371,8 @@ std::vector<Event> events(const core::MonteCarloResult& r) {
          &r.p_penetration_over_half_thickness},
         {"p_penetration_over_thickness", "penetration S > T (the block reaches the slab)",
          &r.p_penetration_over_thickness},
+        {"p_reach_slab", "the block reaches the slab in the slab-load run (no bounded F_t)",
+         &r.p_reach_slab},
     };
     std::vector<Event> given;
     for (const auto& e : all)
@@ -427,14 +429,28 @@ report::Object results_object(const core::MonteCarloResult& r, core::Dimension d
                                      {"kurtosis", s.kurtosis}})
             stats.add(quantity("", "", key, 3), Cell::number(v));
         stats.add(text_column("", "heavy_tailed"), Cell::flag(s.heavy_tailed));
+        // A quantile above every number (it ranks among samples whose block reaches the
+        // slab) is null, with exceeded = true.
+        report::Column value = quantity("", "", "value", 3), high = quantity("", "", "interval_high", 3);
+        value.null_if_absent = high.null_if_absent = true;
         report::Table quantiles{"quantiles",
                                 "",
-                                {quantity("", "", "probability", 3), quantity("", "", "value", 3),
-                                 quantity("", "", "interval_low", 3),
-                                 quantity("", "", "interval_high", 3)}};
-        for (const auto& e : s.quantiles)
-            quantiles.add_row({Cell::number(e.probability), Cell::number(e.value),
-                               Cell::number(e.low), Cell::number(e.high)});
+                                {quantity("", "", "probability", 3), value,
+                                 quantity("", "", "interval_low", 3), high}};
+        const bool exceedances = std::any_of(s.quantiles.begin(), s.quantiles.end(), [](const auto& e) {
+            return e.exceeded || e.high_exceeded;
+        });
+        if (exceedances)
+            quantiles.columns.push_back(text_column("", "exceeded"));
+        for (const auto& e : s.quantiles) {
+            std::vector<Cell> cells{Cell::number(e.probability),
+                                    e.exceeded ? Cell() : Cell::number(e.value),
+                                    Cell::number(e.low),
+                                    e.high_exceeded ? Cell() : Cell::number(e.high)};
+            if (exceedances)
+                cells.push_back(Cell::flag(e.exceeded));
+            quantiles.add_row(std::move(cells));
+        }
         results.parts.push_back(report::Object{q.key, "", {stats, quantiles}, show::json});
     }
     return results;
@@ -476,7 +492,11 @@ report::Table statistics_table(const core::MonteCarloResult& r, core::Dimension 
                         percent_text(confidence)),
             [&](const Quantity& q) {
                 const auto& e = q.stats->quantiles[k];
-                return f(q, e.value) + " [" + f(q, e.low) + ", " + f(q, e.high) + "]";
+                const std::string reaches = "block reaches the slab";
+                if (e.exceeded)
+                    return reaches + " [" + f(q, e.low) + ", " + reaches + "]";
+                return f(q, e.value) + " [" + f(q, e.low) + ", " +
+                       (e.high_exceeded ? reaches : f(q, e.high)) + "]";
             });
     row("min", [&](const Quantity& q) { return f(q, q.stats->min); });
     row("max", [&](const Quantity& q) { return f(q, q.stats->max); });
@@ -509,9 +529,11 @@ report::Table statistics_csv(const core::MonteCarloResult& r, core::Dimension di
                          s.max, s.kurtosis})
             cells.push_back(Cell::number(v));
         cells.push_back(Cell::flag(s.heavy_tailed));
-        for (const auto& e : s.quantiles)
-            for (double v : {e.value, e.low, e.high})
-                cells.push_back(Cell::number(v));
+        for (const auto& e : s.quantiles) {
+            cells.push_back(e.exceeded ? Cell() : Cell::number(e.value));
+            cells.push_back(Cell::number(e.low));
+            cells.push_back(e.high_exceeded ? Cell() : Cell::number(e.high));
+        }
         cells.insert(cells.end(), 3, Cell());
         t.add_row(std::move(cells));
     }
@@ -555,7 +577,7 @@ report::Table probabilities_table(const core::MonteCarloResult& r, double confid
     return t;
 }
 
-report::Record sample_counts(const core::MonteCarloResult& r) {
+report::Record sample_counts(const core::MonteCarloResult& r, bool density_limit) {
     const double draws = static_cast<double>(r.samples + r.rejected_draws);
     auto count = [](std::size_t n) { return Cell::integer(static_cast<long long>(n)); };
     report::Record rec{"Samples", {}, show::all};
@@ -575,7 +597,13 @@ report::Record sample_counts(const core::MonteCarloResult& r) {
                          "extrapolated_predictor"),
              count(r.extrapolated_predictor))
         .add(text_column("samples whose block reaches the slab (no F_t)", "samples_reaching_slab"),
-             count(r.samples_reaching_slab))
+             count(r.samples_reaching_slab));
+    if (density_limit)
+        rec.add(text_column("density draws above ρ_max (the densest the density measure allows), "
+                            "redrawn",
+                            "density_above_limit"),
+                count(r.density_above_limit));
+    rec
         .add(text_column("fingerprint of all samples (FNV-1a, same for any thread count)",
                          "fingerprint"),
              Cell::text(fmt::format("{:016x}", r.fingerprint)));
@@ -584,7 +612,7 @@ report::Record sample_counts(const core::MonteCarloResult& r) {
 
 // What a reader must not miss: heavy tails, extrapolation, samples through the cushion.
 std::vector<std::string> uncertainty_warnings(const core::MonteCarloResult& r,
-                                              core::Dimension dim) {
+                                              core::Dimension dim, double confidence) {
     std::vector<std::string> out;
     const auto share = [&](std::size_t k) {
         return format_significant(100.0 * static_cast<double>(k) / static_cast<double>(r.samples),
@@ -607,11 +635,20 @@ std::vector<std::string> uncertainty_warnings(const core::MonteCarloResult& r,
                                   "the block reaches the slab, outside the model",
                                   r.p_penetration_over_thickness->count,
                                   share(r.p_penetration_over_thickness->count)));
-    if (r.peak_transmitted_force && r.samples_reaching_slab > 0)
-        out.push_back(fmt::format("the force on the slab F_t is over the {} samples whose block "
-                                  "stays off the slab; {} ({} %) reach it and have none",
-                                  r.peak_transmitted_force->count, r.samples_reaching_slab,
-                                  share(r.samples_reaching_slab)));
+    if (r.peak_transmitted_force && r.samples_reaching_slab > 0 && r.p_reach_slab)
+        out.push_back(fmt::format(
+            "{} samples ({} %, {} % interval [{}, {}] %) have a block that reaches the slab: "
+            "no bounded F_t; its quantiles rank them above every F_t (a quantile among them reads "
+            "\"block reaches the slab\"), its mean and std are over the {} samples that stay off it",
+            r.samples_reaching_slab, share(r.samples_reaching_slab),
+            format_significant(100.0 * confidence, 3),
+            format_significant(100.0 * r.p_reach_slab->low, 3),
+            format_significant(100.0 * r.p_reach_slab->high, 3), r.peak_transmitted_force->count));
+    if (r.density_above_limit > 0)
+        out.push_back(fmt::format("{} density draws were above the densest cushion the density "
+                                  "measure allows (ρ_max) and were redrawn: the density is "
+                                  "truncated there",
+                                  r.density_above_limit));
     if (r.incomplete_waves > 0)
         out.push_back(fmt::format("{} samples ({} %) did not end their first wave",
                                   r.incomplete_waves, share(r.incomplete_waves)));
@@ -738,8 +775,8 @@ report::Document uncertainty_document(const input::Study& study, const core::Mon
     doc.add(statistics_table(r, dim, s.settings.confidence));
     doc.add(statistics_csv(r, dim));
     doc.add(probabilities_table(r, s.settings.confidence));
-    doc.add(sample_counts(r));
-    doc.add(report::warnings_list(uncertainty_warnings(r, dim)));
+    doc.add(sample_counts(r, s.inputs.density_limit.has_value()));
+    doc.add(report::warnings_list(uncertainty_warnings(r, dim, s.settings.confidence)));
     if (r.rejected_draws)
         doc.add(report::Paragraph{
             "the inputs are truncated distributions: draws outside an input's physical "

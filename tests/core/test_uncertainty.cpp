@@ -574,4 +574,196 @@ TEST_SUITE("uncertainty") {
         CHECK_FALSE(none.p_penetration_over_thickness.has_value());
     }
 
+    // Pearson's correlation of two columns.
+    double correlation(const std::vector<double>& a, const std::vector<double>& b) {
+        const double n = static_cast<double>(a.size());
+        double ma = 0.0, mb = 0.0;
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            ma += a[i] / n;
+            mb += b[i] / n;
+        }
+        double sab = 0.0, saa = 0.0, sbb = 0.0;
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            sab += (a[i] - ma) * (b[i] - mb);
+            saa += (a[i] - ma) * (a[i] - ma);
+            sbb += (b[i] - mb) * (b[i] - mb);
+        }
+        return sab / std::sqrt(saa * sbb);
+    }
+
+    TEST_CASE("an uncertain density carries through to Dc = ρ/ρ_max and to Vσ of the regression") {
+        const std::vector<double> x{80.0, 84.0, 86.0, 89.0, 92.0, 95.0};
+        const std::vector<double> y{170.0, 184.0, 183.0, 197.0, 201.0, 218.0};
+        ImpactModel m = flat_without_gravity();
+        m.density = 1600.0;
+        UncertaintyModel u;
+        u.inputs.push_back({StudyParameter::Density, Distribution::normal(1600.0, 15.0)});
+        WaveSpeedRegressionInput reg;
+        reg.fit = fit_line(x, y);
+        reg.predictor = 100.0 * 1600.0 / 1800.0;
+        reg.predictor_name = "Dc";
+        reg.scatter = WaveSpeedRegressionInput::Scatter::None;
+        DensityMeasure dc;
+        dc.max_dry_density = 1800.0;
+        reg.from_density = dc;
+        u.wave_speed_regression = reg;
+        MonteCarloSettings s;
+        s.samples = 1000;
+        s.keep_samples = true;
+        const auto r = run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s);
+        double spread = 0.0;
+        for (const auto& o : r.outputs) {
+            const double rho = o.inputs[0];
+            REQUIRE(o.predictor.has_value());
+            CHECK(*o.predictor == Approx(100.0 * rho / 1800.0).epsilon(1e-14));
+            CHECK(o.wave_speed == Approx(reg.fit.at(100.0 * rho / 1800.0)).epsilon(1e-12));
+            spread = std::max(spread, std::fabs(*o.predictor - reg.predictor));
+        }
+        CHECK(spread > 1.0); // Dc follows ρ: ±3 σ of ρ is ±2.5 % of Dc
+        // Dr from the void ratios: e = ρ_s/ρ − 1, Dr = (e_max − e)/(e_max − e_min).
+        DensityMeasure dr;
+        dr.kind = DensityMeasure::Kind::Dr;
+        dr.grain_density = 2650.0;
+        dr.min_void_ratio = 0.5;
+        dr.max_void_ratio = 0.9;
+        CHECK(dr.at(1600.0) == Approx(100.0 * (0.9 - (2650.0 / 1600.0 - 1.0)) / 0.4).epsilon(1e-14));
+        CHECK(dr.max_density() == Approx(2650.0 / 1.5).epsilon(1e-15));
+        CHECK(dr.at(dr.max_density()) == Approx(100.0).epsilon(1e-12));
+    }
+
+    TEST_CASE("density draws above ρ_max are redrawn and counted: the density truncated there") {
+        ImpactModel m = flat_without_gravity();
+        UncertaintyModel u;
+        u.inputs.push_back({StudyParameter::Density, Distribution::normal(1750.0, 50.0)});
+        u.density_limit = 1800.0; // P(ρ > 1800) = Φ(−1)
+        MonteCarloSettings s;
+        s.samples = 20000;
+        s.seed = 5;
+        s.keep_samples = true;
+        const auto r = run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s);
+        double highest = 0.0;
+        for (const auto& o : r.outputs)
+            highest = std::max(highest, o.inputs[0]);
+        CHECK(highest <= 1800.0);
+        const double total = static_cast<double>(s.samples + r.density_above_limit);
+        const double p = normal_cdf(-1.0);
+        CHECK(std::fabs(static_cast<double>(r.density_above_limit) / total - p) <
+              4.0 * std::sqrt(p * (1.0 - p) / total));
+        CHECK(r.rejected_draws == 0);
+    }
+
+    TEST_CASE("correlated inputs: a Gaussian copula keeps the marginals and gives the correlation") {
+        ImpactModel m = flat_without_gravity();
+        UncertaintyModel u;
+        u.inputs.push_back({StudyParameter::Mass, Distribution::normal(2000.0, 100.0)});
+        u.inputs.push_back({StudyParameter::Velocity, Distribution::normal(28.0, 1.5)});
+        u.inputs.push_back({StudyParameter::Density, Distribution::uniform(2000.0, 2200.0)});
+        u.correlation = InputCorrelation{{StudyParameter::Velocity, StudyParameter::Mass},
+                                         {1.0, 0.6, 0.6, 1.0}};
+        MonteCarloSettings s;
+        s.samples = 20000;
+        s.seed = 11;
+        s.keep_samples = true;
+        const auto r = run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s);
+        std::vector<double> mass, v0, rho;
+        for (const auto& o : r.outputs) {
+            mass.push_back(o.inputs[0]);
+            v0.push_back(o.inputs[1]);
+            rho.push_back(o.inputs[2]);
+        }
+        // Normal marginals: the normal scores are the inputs, so Pearson's r estimates 0.6
+        // with standard error (1 − ρ²)/√n = 0.0045.
+        const double se = (1.0 - 0.36) / std::sqrt(20000.0);
+        CHECK(std::fabs(correlation(mass, v0) - 0.6) < 4.0 * se);
+        CHECK(std::fabs(correlation(mass, rho)) < 4.0 / std::sqrt(20000.0)); // independent
+        // The marginals are kept: the mass's mean and std, the velocity's median.
+        const auto ms = summarize(mass, {0.5});
+        CHECK(std::fabs(ms.mean - 2000.0) < 4.0 * 100.0 / std::sqrt(20000.0));
+        CHECK(std::fabs(ms.stddev - 100.0) < 4.0 * 100.0 / std::sqrt(2.0 * 20000.0));
+        CHECK(std::fabs(fraction_below(v0, 28.0) - 0.5) < cdf_tolerance(0.5, 20000));
+        // Without the correlation the same seed draws independent inputs.
+        u.correlation.reset();
+        const auto ind = run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s);
+        std::vector<double> mi, vi;
+        for (const auto& o : ind.outputs) {
+            mi.push_back(o.inputs[0]);
+            vi.push_back(o.inputs[1]);
+        }
+        CHECK(std::fabs(correlation(mi, vi)) < 4.0 / std::sqrt(20000.0));
+    }
+
+    TEST_CASE("a correlation matrix must be symmetric, with a unit diagonal, positive definite") {
+        // A 2 × 2 correlation [[1, r], [r, 1]] has L = [[1, 0], [r, √(1 − r²)]].
+        const auto l = correlation_cholesky({1.0, 0.6, 0.6, 1.0}, 2);
+        CHECK(l[0] == 1.0);
+        CHECK(l[1] == 0.0);
+        CHECK(l[2] == Approx(0.6).epsilon(1e-15));
+        CHECK(l[3] == Approx(0.8).epsilon(1e-15));
+        auto message = [](const std::vector<double>& r, std::size_t k) {
+            try {
+                (void)correlation_cholesky(r, k);
+            } catch (const ParameterError& e) {
+                CHECK(e.key() == "correlation");
+                return std::string(e.what());
+            }
+            return std::string("no error");
+        };
+        CHECK(message({1.0, 0.5, 0.4, 1.0}, 2).find("must be symmetric") != std::string::npos);
+        CHECK(message({1.0, 0.5, 0.5, 0.9}, 2).find("the diagonal must be 1") != std::string::npos);
+        CHECK(message({1.0, 1.5, 1.5, 1.0}, 2).find("not a correlation") != std::string::npos);
+        // Pairwise fine, jointly impossible: eigenvalues of this matrix include −0.8.
+        CHECK(message({1.0, 0.9, 0.9, 0.9, 1.0, -0.9, 0.9, -0.9, 1.0}, 3)
+                  .find("not positive definite") != std::string::npos);
+        CHECK(message({1.0, 1.0, 1.0, 1.0}, 2).find("not positive definite") != std::string::npos);
+        CHECK(message({1.0, 0.0, 0.0}, 2).find("matrix") != std::string::npos);
+    }
+
+    TEST_CASE("quantiles with exceedances: samples above every value rank at the top") {
+        // 80 values 1 … 80 (shuffled) and 20 samples above them, n = 100 (Hyndman & Fan
+        // definition 7: h = 99 p, between the floor(h)+1-th and the next order statistic).
+        std::vector<double> v;
+        for (int k = 0; k < 80; ++k)
+            v.push_back(static_cast<double>((k * 37) % 80 + 1));
+        const auto s = summarize_with_exceedances(v, 20, {0.5, 0.75, 0.85});
+        CHECK(s.count == 80);
+        CHECK(s.mean == Approx(40.5));
+        CHECK(s.max == 80.0);
+        CHECK(s.quantiles[0].value == Approx(50.5)); // h = 49.5: the 50th and 51st
+        CHECK_FALSE(s.quantiles[0].exceeded);
+        CHECK_FALSE(s.quantiles[0].high_exceeded);
+        CHECK(s.quantiles[1].value == Approx(75.25)); // h = 74.25: the 75th and 76th
+        CHECK_FALSE(s.quantiles[1].exceeded);
+        CHECK(s.quantiles[2].exceeded); // h = 84.15: the 85th is above every value
+        CHECK(s.quantiles[2].high_exceeded);
+        // Dropping the 20 (the statistics before) put the 85 % quantile inside the values.
+        CHECK(summarize(v, {0.85}).quantiles[0].value == Approx(68.15));
+    }
+
+    TEST_CASE("F_t: samples whose block reaches the slab stay in the tail as exceedances") {
+        ImpactModel m = flat_without_gravity();
+        const double k = m.density * m.wave_speed;
+        m.thickness = 28.0 * 0.99 * m.mass / k; // S_end > T for about half the samples
+        UncertaintyModel u;
+        u.inputs.push_back({StudyParameter::Velocity, Distribution::normal(28.0, 1.5)});
+        MonteCarloSettings s;
+        s.samples = 2000;
+        s.seed = 3;
+        const auto r = run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s);
+        REQUIRE(r.p_reach_slab.has_value());
+        REQUIRE(r.peak_transmitted_force.has_value());
+        CHECK(r.p_reach_slab->count == r.samples_reaching_slab);
+        CHECK(r.p_reach_slab->value ==
+              Approx(static_cast<double>(r.samples_reaching_slab) / 2000.0));
+        CHECK(r.p_reach_slab->low < r.p_reach_slab->value);
+        CHECK(r.p_reach_slab->value < r.p_reach_slab->high);
+        CHECK(r.samples_reaching_slab > 100); // the half with v0 > 28 m/s, at least
+        CHECK(r.peak_transmitted_force->count == 2000 - r.samples_reaching_slab);
+        // More than 5 % reach the slab: the 95 % and 99 % quantiles of F_t are no number.
+        const auto& q = r.peak_transmitted_force->quantiles;
+        REQUIRE(q.size() == 4);
+        CHECK_FALSE(q[0].exceeded);
+        CHECK(q[2].exceeded);
+        CHECK(q[3].exceeded);
+    }
+
 } // TEST_SUITE

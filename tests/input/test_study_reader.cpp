@@ -199,6 +199,69 @@ std = 5.0
         CHECK(*s.uncertainty->described[0].mean == Approx(90.0).epsilon(1e-14));
     }
 
+    TEST_CASE("uncertainty: a density derived Dc follows the drawn density, truncated at ρ_max") {
+        // ρ = 1600 kg/m³ over ρ_max = 1800 kg/m³: Dc = 88.9 % from the densities.
+        const std::string dc_case = R"([block]
+mass = 2000.0
+dimension = "3d"
+shape = "hemisphere"
+diameter = 1.0
+[impact]
+height = 20.0
+[cushion]
+density = 1600.0
+max_dry_density = 1800.0
+thickness = 0.9
+wave_speed = { data = ")" + source_dir +
+                                    R"(/data/seed_paper_table2.csv", material = "sand", predictor = "Dc" }
+[uncertainty]
+samples = 1000
+[uncertainty.density]
+distribution = "normal"
+std = 20.0
+[uncertainty.wave_speed]
+distribution = "regression"
+)";
+        const auto s = input::read_study_string(dc_case, "dc.toml");
+        const auto& u = s.uncertainty->inputs;
+        REQUIRE(u.wave_speed_regression->from_density.has_value());
+        CHECK(u.wave_speed_regression->from_density->at(1600.0) == Approx(100.0 * 1600.0 / 1800.0));
+        REQUIRE(u.density_limit.has_value());
+        CHECK(*u.density_limit == 1800.0);
+        // The predictor cannot be uncertain as well: it follows the density.
+        try {
+            (void)input::read_study_string(
+                dc_case + "[uncertainty.wave_speed.predictor]\ndistribution = \"normal\"\nstd = 1.0\n",
+                "dc.toml");
+            FAIL("read");
+        } catch (const InputError& e) {
+            CHECK(std::string(e.what()).find("Dc follows the uncertain [uncertainty.density]") !=
+                  std::string::npos);
+        }
+    }
+
+    TEST_CASE("uncertainty: correlated inputs, validated where read") {
+        const std::string mc = "[uncertainty]\nsamples = 1000\n[uncertainty.mass]\ndistribution = "
+                               "\"normal\"\nstd = 100.0\n[uncertainty.height]\ndistribution = "
+                               "\"normal\"\nstd = 2.0\n[uncertainty.correlation]\n";
+        const auto s = study(mc + "variables = \"height, mass\"\nmatrix = [[1.0, 0.5], [0.5, 1.0]]\n");
+        REQUIRE(s.uncertainty->inputs.correlation.has_value());
+        const auto& r = *s.uncertainty->inputs.correlation;
+        CHECK(r.variables == std::vector<core::StudyParameter>{core::StudyParameter::Height,
+                                                               core::StudyParameter::Mass});
+        CHECK(r.matrix == std::vector<double>{1.0, 0.5, 0.5, 1.0});
+        CHECK(error_of(mc + "variables = \"height, mass\"\nmatrix = [[1.0, 0.5], [0.4, 1.0]]\n")
+                  .find("[uncertainty.correlation] correlation: entry (1, 2) = 0.5 differs from "
+                        "entry (2, 1)") != std::string::npos);
+        CHECK(error_of(mc + "variables = \"height, thickness\"\nmatrix = [[1.0, 0.5], [0.5, 1.0]]\n")
+                  .find("[uncertainty.correlation] variables: \"thickness\" is not an uncertain "
+                        "input") != std::string::npos);
+        CHECK(error_of(mc + "variables = \"height, mas\"\nmatrix = [[1.0, 0.5], [0.5, 1.0]]\n")
+                  .find("\"mas\" is not a study parameter") != std::string::npos);
+        CHECK(error_of(mc + "variables = \"height, mass\"\nmatrix = [[1.0, 0.5, 0.0], [0.5, 1.0, 0.0]]\n")
+                  .find("[uncertainty.correlation] matrix") != std::string::npos);
+    }
+
     TEST_CASE("uncertainty errors name file, line, table and key") {
         CHECK(error_of("[uncertainty]\nsamples = 10\n[uncertainty.mass]\ndistribution = "
                        "\"normal\"\nstd = 1.0\n") ==

@@ -312,6 +312,29 @@ TEST_SUITE("report/study_report") {
                         "Wilson"));
     }
 
+    TEST_CASE("Monte Carlo: F_t quantiles among samples that reach the slab say so, never a number") {
+        core::MonteCarloResult r = mc_result();
+        core::SampleStatistics ft = stats(2.0e6);
+        ft.count = 900;
+        ft.quantiles[1].exceeded = true; // the median ranks among the 100 that reach the slab
+        ft.quantiles[1].high_exceeded = true;
+        ft.quantiles[0].high_exceeded = true;
+        r.peak_transmitted_force = ft;
+        r.samples_reaching_slab = 100;
+        r.p_reach_slab = core::wilson_interval(100, 1000, 0.95);
+        const std::string text = report::uncertainty_report(mc_study(), r, ReportFormat::Text, "9.9");
+        CHECK(has(text, "block reaches the slab [1980.00, block reaches the slab]"));
+        CHECK(has(text, "1600.00 [1580.00, block reaches the slab]"));
+        CHECK(has(text, "the block reaches the slab in the slab-load run (no bounded F_t)"));
+        CHECK(has(text, fmt::format("! 100 samples (10 %, 95 % interval [{:.3g}, {:.3g}] %) have a "
+                                    "block that reaches the slab",
+                                    100.0 * r.p_reach_slab->low, 100.0 * r.p_reach_slab->high)));
+        const std::string json = report::uncertainty_report(mc_study(), r, ReportFormat::Json, "9.9");
+        CHECK(has(json, "\"probability\": 0.5,\n          \"value\": null,"));
+        CHECK(has(json, "\"exceeded\": true"));
+        CHECK(has(json, "\"key\": \"p_reach_slab\",\n      \"count\": 100,"));
+    }
+
     TEST_CASE("Monte Carlo: the samples as CSV, a row per sample with its inputs") {
         input::Study study = mc_study();
         study.uncertainty->inputs.inputs.push_back(

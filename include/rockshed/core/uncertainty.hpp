@@ -73,6 +73,10 @@ struct Distribution {
     /// One draw. Normal and lognormal by the inverse cdf; uniform by low + (high−low) u;
     /// t by Bailey's polar method (Math. Comp. 62 (1994) 779–781), exact for any ν.
     double sample(SampleStream& rng) const;
+    /// The value at the standard normal deviate y: F⁻¹(Φ(y)) (the Gaussian copula's
+    /// marginal); normal and lognormal directly from y (exact in the tails), uniform and
+    /// t through Φ(y) kept within (2⁻⁵³, 1 − 2⁻⁵³).
+    double from_normal(double y) const;
     double mean() const;
     double stddev() const;
     double quantile(double p) const; ///< closed form (t: core::student_t_quantile)
@@ -82,6 +86,23 @@ struct Distribution {
 struct UncertainInput {
     StudyParameter parameter = StudyParameter::Mass;
     Distribution distribution; ///< in SI (apex angle in rad)
+};
+
+/// A density measure of the cushion as a function of its dry density ρ [kg/m³], so that
+/// a drawn density carries through to the regression's predictor (and Vσ):
+///   Dc = 100 ρ/ρ_max (relative compaction); Dr = 100 (e_max − e)/(e_max − e_min) with
+///   e = ρ_s/ρ − 1 (ASTM D4254), as the case reader derives them.
+struct DensityMeasure {
+    enum class Kind { Dc, Dr };
+    Kind kind = Kind::Dc;
+    double max_dry_density = 0.0; ///< ρ_max [kg/m³] (Dc)
+    double grain_density = 0.0;   ///< ρ_s [kg/m³] (Dr)
+    double min_void_ratio = 0.0;  ///< e_min [-] (Dr)
+    double max_void_ratio = 0.0;  ///< e_max [-] (Dr)
+    double at(double density) const; ///< the measure at ρ [%]
+    /// The densest cushion the measure allows [kg/m³]: ρ_max (Dc = 100 %), or
+    /// ρ_s/(1 + e_min) (Dr = 100 %).
+    double max_density() const;
 };
 
 /// Vσ from the case's regression line on density, with its uncertainty: the density
@@ -99,10 +120,29 @@ struct WaveSpeedRegressionInput {
     /// it, a Monte Carlo whose samples draw x outside the data range is refused.
     bool allow_extrapolation = false;
     std::string predictor_name = "x"; ///< "Dc" | "Dr", for messages
+    /// The case derived x from its density: a drawn density gives the sample's x
+    /// (instead of `predictor`; then `predictor_distribution` must be absent).
+    std::optional<DensityMeasure> from_density;
 
     /// Vσ for one sample (x drawn first, then the scatter). Sets `x_out` to the x used.
     double sample(SampleStream& rng, double& x_out) const;
+    /// Vσ at a given x: the line and its scatter.
+    double sample_at(SampleStream& rng, double x) const;
 };
+
+/// Correlated inputs: a Gaussian copula. The standard normals z of the listed inputs
+/// get the correlation R by y = L z (L the lower Cholesky factor of R, R = L Lᵀ), and each
+/// input is its distribution's value at y (Distribution::from_normal): the marginals are
+/// kept and R is the correlation of the normal scores (for normal inputs, of the inputs).
+struct InputCorrelation {
+    std::vector<StudyParameter> variables; ///< in the order of the matrix's rows
+    std::vector<double> matrix;            ///< R, row-major, k × k [-]
+};
+
+/// The lower Cholesky factor of a correlation matrix (row-major, k × k), by Eigen's LLT.
+/// Throws ParameterError (key "correlation") unless it is k × k, symmetric, with a unit
+/// diagonal, entries in [−1, 1], and positive definite.
+std::vector<double> correlation_cholesky(const std::vector<double>& matrix, std::size_t k);
 
 struct UncertaintyModel {
     std::vector<UncertainInput> inputs;
@@ -114,6 +154,11 @@ struct UncertaintyModel {
     /// How the block's size follows a drawn mass (the case's [block] sizing); posture
     /// envelope: every sample runs its governing posture.
     BlockSizing sizing;
+    /// The densest cushion the case's density measure allows [kg/m³] (ρ_max, or ρ_s/(1 +
+    /// e_min)): a density draw above it is redrawn and counted (the density's distribution
+    /// truncated there); absent: no such bound.
+    std::optional<double> density_limit;
+    std::optional<InputCorrelation> correlation; ///< correlated inputs, if any
 };
 
 /// Sample excess over which an output's distribution counts as heavy-tailed: the
@@ -147,6 +192,10 @@ struct QuantileEstimate {
                               ///<     (Hyndman & Fan 1996, definition 7)
     double low = 0.0;         ///< X_(l)
     double high = 0.0;        ///< X_(u)
+    /// summarize_with_exceedances: the estimate (or its interval's upper end) ranks among
+    /// the exceeding samples, above every value: it is no number (value, high are 0).
+    bool exceeded = false;
+    bool high_exceeded = false;
 };
 
 /// Sample statistics with their sampling error.
@@ -182,6 +231,15 @@ ProbabilityEstimate wilson_interval(std::size_t count, std::size_t samples, doub
 SampleStatistics summarize(std::vector<double> values, const std::vector<double>& probabilities,
                            double confidence = 0.95);
 
+/// Statistics of `values` when `exceeding` further samples lie above every value (a
+/// sample whose block reaches the slab has no bounded F_t: it exceeds any F_t). The
+/// quantiles and their intervals rank all values.size() + exceeding samples; a rank among
+/// the exceeding ones is flagged (QuantileEstimate::exceeded, high_exceeded). Mean, std,
+/// min, max and kurtosis are those of `values` (at least 2).
+SampleStatistics summarize_with_exceedances(std::vector<double> values, std::size_t exceeding,
+                                            const std::vector<double>& probabilities,
+                                            double confidence = 0.95);
+
 /// The outputs of one sample, SI, with the inputs it ran on (kept for an export).
 struct SampleOutput {
     double peak_force = 0.0;          ///< [N | N/m]
@@ -206,9 +264,14 @@ struct MonteCarloResult {
     SampleStatistics peak_force;
     SampleStatistics penetration;
     SampleStatistics first_wave_duration;
-    /// F_t over the samples that have one (count = those samples), when any has one.
+    /// F_t: mean, std over the samples that have one (count = those samples); quantiles
+    /// over every sample, those whose block reaches the slab ranked above every F_t
+    /// (summarize_with_exceedances), when at least 2 have one.
     std::optional<SampleStatistics> peak_transmitted_force;
     std::size_t samples_reaching_slab = 0;  ///< samples whose block reaches the slab: no F_t
+    /// P(the block reaches the slab) with its Wilson interval, when the slab load ran.
+    std::optional<ProbabilityEstimate> p_reach_slab;
+    std::size_t density_above_limit = 0;    ///< density draws above density_limit, redrawn
     std::size_t rejected_draws = 0;         ///< draws outside an input's physical range, redrawn
     std::size_t incomplete_waves = 0;       ///< samples whose first wave did not end
     std::size_t samples_with_warnings = 0;  ///< samples whose run carried a model warning

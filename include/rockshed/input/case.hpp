@@ -42,6 +42,9 @@ struct DensityMeasures {
     std::optional<double> relative_density;     ///< Dr = (e_max − e)/(e_max − e_min) [%]
     std::optional<double> max_dry_density;      ///< ρ_max [kg/m³]
     std::optional<double> void_ratio;           ///< e = ρ_s/ρ − 1 [-]
+    std::optional<double> min_void_ratio;       ///< e_min [-] (with the two below: Dr)
+    std::optional<double> max_void_ratio;       ///< e_max [-]
+    std::optional<double> grain_density;        ///< ρ_s [kg/m³]
 };
 
 struct Case {
