@@ -105,6 +105,18 @@ void read_cushion(TableReader& cushion, const std::string& case_dir, Case& c) {
         c.wave_speed.value = cushion.number("wave_speed");
     }
     c.model.wave_speed = c.wave_speed.value;
+    if (auto cal = cushion.optional_table("dem_calibration")) {
+        if (c.wave_speed.kind != "given")
+            throw cal->error("", "applies to a given [cushion] wave_speed (a number), not to a "
+                                 "regression");
+        const CalibratedCase here{c.model.density,
+                                  c.shape.diameter > 0.0 ? c.shape.diameter
+                                                         : 2.0 * c.model.block.profile.max_radius(),
+                                  c.model.thickness,
+                                  c.model.block.dimension == core::Dimension::Plane2D};
+        for (std::string& w : dem_calibration_mismatches(*cal, here))
+            c.warnings.push_back(std::move(w));
+    }
     cushion.finish();
 }
 

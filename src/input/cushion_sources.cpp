@@ -209,6 +209,45 @@ WaveSpeedSource read_wave_speed_regression(TableReader& table, const std::string
     return src;
 }
 
+std::vector<std::string> dem_calibration_mismatches(TableReader& table, const CalibratedCase& c) {
+    // Tolerances (docs/dem.md, "A calibrated Vσ in a field case"): Vσ rises by about 12 m/s
+    // per % of Dc on the seed paper's sand line, so 2 % of density is about 20 m/s, the
+    // line's own prediction error; the loading window that sets the calibrated Vσ scales
+    // with the block and the cushion, so 10 % of D or T changes what it averages.
+    const double rho = table.number("density");
+    const std::optional<double> d = table.optional_number("diameter");
+    const std::optional<double> t = table.optional_number("thickness");
+    const bool plane = table.optional_one_of("dimension").value_or("2d") == "2d";
+    table.finish();
+    std::vector<std::string> out;
+    auto differs = [&](const char* what, const char* unit, double calibrated, double here,
+                       double tolerance, const char* why) {
+        const double rel = here / calibrated - 1.0;
+        if (std::fabs(rel) > tolerance)
+            out.push_back(fmt::format(
+                "[cushion] wave_speed was calibrated by the DEM with {} {:g} {}; this case has "
+                "{:g} {} ({:+.1f} %, more than {:g} %): {}; recalibrate for this case",
+                what, calibrated, unit, here, unit, 100.0 * rel, 100.0 * tolerance, why));
+    };
+    differs("a cushion density", "kg/m³", rho, c.density, 0.02,
+            "Vσ rises steeply with the density (about 12 m/s per % of Dc on the seed paper's sand "
+            "line)");
+    if (d)
+        differs("a block diameter", "m", *d, c.diameter, 0.10,
+                "the calibrated Vσ is read over a loading window that scales with the block");
+    if (t)
+        differs("a cushion thickness", "m", *t, c.thickness, 0.10,
+                "the calibrated Vσ is read before the wave from the base returns, which the "
+                "thickness sets");
+    if (plane != c.plane)
+        out.push_back(fmt::format(
+            "[cushion] wave_speed was calibrated on a {} DEM and this case is {}: a plane disc "
+            "packing's Vσ is not a 3D cushion's (nor the reverse); calibrate in the case's "
+            "dimension or check the Vσ against a drop test",
+            plane ? "2D" : "3D", c.plane ? "2D" : "3D"));
+    return out;
+}
+
 core::DesignInputs read_design_inputs(TableReader& codes) {
     // [codes]: every value in SI except the friction angle (degrees, as the manuals give it).
     core::DesignInputs in;

@@ -88,7 +88,7 @@ add_test(NAME "cli: dem calibrate --emit-toml writes the wave_speed line with it
          COMMAND sh -c "rm -f emitted.toml && $<TARGET_FILE:rockshed> dem calibrate ${DEMC}/dem_small.toml -q --seeds 2 --cache-dir ${DEM_CACHE} --emit-toml emitted.toml -o calibrate.txt && cat emitted.toml"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties("cli: dem calibrate --emit-toml writes the wave_speed line with its provenance" PROPERTIES
-  PASS_REGULAR_EXPRESSION "^\\[cushion\\]\nwave_speed = [1-9][0-9]*\\.[0-9]  # m/s, DEM calibration \\((arrival|waveform) definition, seeds 5–6, 95 % interval -?[0-9.]+–[0-9.]+ m/s\\), rockshed [0-9.]+, .*dem_small\\.toml\n$"
+  PASS_REGULAR_EXPRESSION "^\\[cushion\\]\nwave_speed = [1-9][0-9]*\\.[0-9]  # m/s, DEM calibration \\((arrival|waveform) definition, seeds 5–6, 95 % interval -?[0-9.]+–[0-9.]+ m/s\\), rockshed [0-9.]+, .*dem_small\\.toml\n\n\\[cushion\\.dem_calibration\\]  # the calibration's cushion and block\ndensity = [0-9.]+  # kg/m³\ndiameter = [0-9.]+  # m\nthickness = [0-9.]+  # m\ndimension = \"2d\"\n$"
   RESOURCE_LOCK dem_runs_cache)
 
 add_test(NAME "cli: check runs the model beside the DEM and names the recommended Vsigma"

@@ -5,6 +5,8 @@
 
 #include <doctest/doctest.h>
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -127,7 +129,7 @@ TEST_SUITE("input/case_reader") {
                              "c.toml"),
             doctest::Contains(
                 "c.toml:10: [impact] thickness: unknown key; it is a key of [cushion], "
-                "[dem.packing] (known keys here: height, velocity)"),
+                "[cushion.dem_calibration], [dem.packing] (known keys here: height, velocity)"),
             InputError);
         CHECK_THROWS_WITH_AS(
             read_case_string("mass = 2.0\n" + with(block_cap), "c.toml"),
@@ -300,6 +302,35 @@ points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
         CHECK(error_of(with("[block]\nmass = 5000.0\ndimension = \"3d\"\nshape = "
                             "\"hemisphere\"\nsize_from_mass = true\n"))
                   .find("[block] rock_density: missing") != std::string::npos);
+    }
+    TEST_CASE("a DEM-calibrated Vσ in a case of another density, block or dimension is warned") {
+        // The 2D type-2 block (D = 1 m) on 2145 kg/m³, T = 0.9 m; calibrated at 1650 kg/m³
+        // with D = 1.0 m and T = 0.9 m in 2D: only the density differs, by 2145/1650 − 1.
+        const std::string cal = "[cushion.dem_calibration]\ndensity = 1650.0\ndiameter = "
+                                "1.0\nthickness = 0.9\n";
+        const Case c = read_case_string(with(block_cap, rest + cal), "c.toml");
+        REQUIRE(c.warnings.size() == 1);
+        CHECK(c.warnings[0] ==
+              fmt::format("[cushion] wave_speed was calibrated by the DEM with a cushion density "
+                          "1650 kg/m³; this case has 2145 kg/m³ ({:+.1f} %, more than 2 %): Vσ "
+                          "rises steeply with the density (about 12 m/s per % of Dc on the seed "
+                          "paper's sand line); recalibrate for this case",
+                          100.0 * (2145.0 / 1650.0 - 1.0)));
+        // Within 2 % of the density and 10 % of D and T, and 2D: no warning.
+        const std::string near = "[cushion.dem_calibration]\ndensity = 2120.0\ndiameter = "
+                                 "1.05\nthickness = 0.85\ndimension = \"2d\"\n";
+        CHECK(read_case_string(with(block_cap, rest + near), "c.toml").warnings.empty());
+        // A 3D block of D = 1.5 m: the block and the dimension differ too.
+        const std::string block_3d = "[block]\nmass = 2000.0\ndimension = \"3d\"\nshape = "
+                                     "\"hemisphere\"\ndiameter = 1.5\n";
+        const Case c3 = read_case_string(
+            with(block_3d, rest + "[cushion.dem_calibration]\ndensity = 2145.0\ndiameter = 1.0\n"),
+            "c.toml");
+        REQUIRE(c3.warnings.size() == 2);
+        CHECK(c3.warnings[0].find("a block diameter 1 m; this case has 1.5 m (+50.0 %, more than "
+                                  "10 %)") != std::string::npos);
+        CHECK(c3.warnings[1].find("calibrated on a 2D DEM and this case is 3D") !=
+              std::string::npos);
     }
 } // TEST_SUITE
 

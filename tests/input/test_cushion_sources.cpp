@@ -306,7 +306,7 @@ TEST_SUITE("input/cushion_sources") {
             codes("[codes]\ndensity = 1600\n"),
             doctest::Contains(
                 "case.toml:2: [codes] density: unknown key; it is a key of [cushion], "
-                "[dem.particles]"),
+                "[cushion.dem_calibration], [dem.particles]"),
             InputError);
     }
 

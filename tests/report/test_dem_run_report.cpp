@@ -6,6 +6,8 @@
 
 #include <doctest/doctest.h>
 
+#include <fmt/format.h>
+
 #include <limits>
 #include <string>
 #include <vector>
@@ -323,7 +325,15 @@ TEST_SUITE("report/dem_run_report") {
         CHECK(report::calibration_toml(c, calibration(), "9.9") ==
               "[cushion]\nwave_speed = 96.0  # m/s, DEM calibration (waveform definition, seeds "
               "1–2, 95 % interval 83.3–108.7 m/s), rockshed 9.9, " +
-                  c.model.file + "\n");
+                  c.model.file +
+                  fmt::format("\n\n[cushion.dem_calibration]  # the calibration's cushion and "
+                              "block\ndensity = {}  # kg/m³\ndiameter = {}  # m\nthickness = {}  "
+                              "# m\ndimension = \"{}\"\n",
+                              report::format_exact(c.model.model.density, ""),
+                              report::format_exact(c.model.shape.diameter, ""),
+                              report::format_exact(c.model.model.thickness, ""),
+                              c.model.model.block.dimension == core::Dimension::Plane2D ? "2d"
+                                                                                        : "3d"));
         studies::CalibrationResult with_search = calibration();
         dem::StiffnessSearch& search = with_search.search.emplace();
         search.target = 98.3;

@@ -20,6 +20,18 @@ WaveSpeedSource read_wave_speed_regression(TableReader& table, const std::string
                                            const DensityMeasures& measures,
                                            std::vector<std::string>& warnings);
 
+/// The case the model runs, as far as a DEM calibration of its Vσ depends on it.
+struct CalibratedCase {
+    double density = 0.0;   ///< ρ [kg/m³]
+    double diameter = 0.0;  ///< D of the block [m]
+    double thickness = 0.0; ///< T [m]
+    bool plane = false;     ///< 2D
+};
+/// [cushion.dem_calibration]: the warnings for each way the case differs from the DEM
+/// calibration its given Vσ came from (density by more than 2 %, block diameter or
+/// cushion thickness by more than 10 %, 2D against 3D), each naming the mismatch.
+std::vector<std::string> dem_calibration_mismatches(TableReader& table, const CalibratedCase& c);
+
 /// [codes]: inputs of the design formulas. Throws InputError.
 core::DesignInputs read_design_inputs(TableReader& table);
 
