@@ -297,6 +297,46 @@ report::Record slab_results(const std::optional<core::TransmissionResult>& slab,
     return r;
 }
 
+// Vσ from a regression: the first-wave peak F_f and the load on the slab F_t at both ends
+// of Vσ's 95 % prediction interval, beside the central values (docs/model.md).
+report::Table prediction_interval_table(const input::Case& c, const core::ImpactSummary& s,
+                                        const std::optional<core::TransmissionResult>& slab) {
+    const Dimension dim = c.model.block.dimension;
+    report::Column ft = quantity("load on the slab F_t", force_unit(dim), "peak_transmitted_force_N",
+                                 1, u::to_kN);
+    ft.null_if_absent = true;
+    report::Table t{"wave_speed_prediction_interval",
+                    "Results at the ends of Vσ's 95 % prediction interval (the regression)",
+                    {text_column("end of the interval", "end"),
+                     quantity("Vσ", "m/s", "wave_speed_m_s", 1),
+                     quantity("peak impact force F_f", force_unit(dim), "peak_force_N", 1, u::to_kN),
+                     ft, quantity("penetration at the end of the wave", "m", "max_penetration_m", 4)},
+                    {},
+                    {},
+                    show::human | show::json};
+    core::SolverSettings solver = c.solver;
+    solver.keep_waveform = false;
+    core::TransmissionSettings ts;
+    ts.keep_waveform = false;
+    for (const auto& [end, vs] : {std::pair{"low", c.wave_speed.prediction_low},
+                                  std::pair{"central", c.model.wave_speed},
+                                  std::pair{"high", c.wave_speed.prediction_high}}) {
+        core::ImpactSummary first = s;
+        std::optional<core::TransmissionResult> load = slab;
+        if (std::string(end) != "central") {
+            core::ImpactModel m = c.model;
+            m.wave_speed = vs;
+            first = core::simulate_impact(m, solver).summary;
+            load = core::slab_load(m, first, ts);
+        }
+        const bool ok = load && load->valid;
+        t.add_row({Cell::text(end), Cell::number(vs), Cell::number(first.peak_force),
+                   ok ? Cell::number(load->peak_transmitted_force) : Cell(),
+                   Cell::number(first.penetration_at_end)});
+    }
+    return t;
+}
+
 report::Document impact_document(const input::Case& c, const core::ImpactResult& r,
                                  const std::string& version,
                                  const std::optional<core::TransmissionResult>& slab) {
@@ -325,6 +365,15 @@ report::Document impact_document(const input::Case& c, const core::ImpactResult&
     if (c.envelope)
         doc.add(postures_table(posture_rows(c), c.model.mass, *c.rock_density));
     std::vector<std::string> warnings = case_and_run_warnings(c, s), notes = s.notes;
+    // The model's wave runs ahead of the block only while Vσ > v0 (docs/studies.md).
+    if (c.wave_speed.kind == "regression" && c.wave_speed.prediction_low > s.impact_velocity)
+        doc.add(prediction_interval_table(c, s, slab));
+    else if (c.wave_speed.kind == "regression")
+        notes.push_back(fmt::format(
+            "no results at the ends of Vσ's prediction interval: its low end {} m/s is not above "
+            "v0 = {} m/s, where the model's stress wave cannot run ahead of the block",
+            format_number(c.wave_speed.prediction_low, 1, "prediction low"),
+            format_number(s.impact_velocity, 1, "impact velocity")));
     if (slab)
         warnings.insert(warnings.end(), slab->warnings.begin(), slab->warnings.end());
     report::Record tail{"", {}, show::machine};

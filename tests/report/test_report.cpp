@@ -7,6 +7,8 @@
 
 #include <doctest/doctest.h>
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -40,6 +42,33 @@ std::string impact_text(const input::Case& c, const core::ImpactResult& r, repor
 } // namespace
 
 TEST_SUITE("report/report") {
+
+    TEST_CASE("Vσ from a regression: F_f and F_t at both ends of its prediction interval") {
+        // A flat base without gravity: F_f = ρ Vσ v0 A at the first contact, linear in Vσ.
+        input::Case c = test::flat_case();
+        c.model.gravity = false;
+        c.model.thickness = 0.9;
+        c.wave_speed.kind = "regression";
+        c.wave_speed.prediction_low = 60.0;
+        c.wave_speed.prediction_high = 140.0;
+        const core::ImpactResult r = core::simulate_impact(c.model, c.solver);
+        const auto slab = report::slab_load(c, r);
+        const std::string text =
+            report::impact_report(c, r, report::ReportFormat::Text, "9.9", slab);
+        REQUIRE(has(text, "Results at the ends of Vσ's 95 % prediction interval"));
+        const double a = c.model.block.profile.max_projected_area(c.model.block.dimension);
+        for (const double vs : {60.0, 140.0}) {
+            const double ff = c.model.density * vs * c.model.impact_velocity * a; // [N | N/m]
+            CHECK(has(text, fmt::format(" {:.1f} ", ff / 1000.0)));
+        }
+        const std::string json =
+            report::impact_report(c, r, report::ReportFormat::Json, "9.9", slab);
+        CHECK(has(json, "\"wave_speed_prediction_interval\": ["));
+        // A low end at or below v0 has no result: a note says why.
+        c.wave_speed.prediction_low = 0.5 * c.model.impact_velocity;
+        CHECK(has(report::impact_report(c, r, report::ReportFormat::Text, "9.9", slab),
+                  "no results at the ends of Vσ's prediction interval"));
+    }
 
     TEST_CASE("inputs given with units, derived Dc and the input warnings reach every format") {
         input::Case c = test::flat_case();
