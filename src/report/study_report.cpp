@@ -492,11 +492,20 @@ report::Table statistics_table(const core::MonteCarloResult& r, core::Dimension 
                         percent_text(confidence)),
             [&](const Quantity& q) {
                 const auto& e = q.stats->quantiles[k];
+                // 4 significant figures of the estimate (no exponent; whole units at
+                // least), its interval to the same decimals.
+                auto show = [&](double si) { return q.to_display ? q.to_display(si) : si; };
+                const double lead = e.exceeded ? show(e.low) : show(e.value);
+                const int decimals =
+                    lead == 0.0 ? 3
+                                : std::clamp(3 - static_cast<int>(std::floor(std::log10(std::fabs(lead)))),
+                                             0, 6);
+                auto g = [&](double si) { return format_number(show(si), decimals, q.key); };
                 const std::string reaches = "block reaches the slab";
                 if (e.exceeded)
-                    return reaches + " [" + f(q, e.low) + ", " + reaches + "]";
-                return f(q, e.value) + " [" + f(q, e.low) + ", " +
-                       (e.high_exceeded ? reaches : f(q, e.high)) + "]";
+                    return reaches + " [" + g(e.low) + ", " + reaches + "]";
+                return g(e.value) + " [" + g(e.low) + ", " + (e.high_exceeded ? reaches : g(e.high)) +
+                       "]";
             });
     row("min", [&](const Quantity& q) { return f(q, q.stats->min); });
     row("max", [&](const Quantity& q) { return f(q, q.stats->max); });

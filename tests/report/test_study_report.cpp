@@ -230,7 +230,8 @@ TEST_SUITE("report/study_report") {
         CHECK(has(text, "peak force [kN/m]"));
         CHECK(has(text, "3700.00 ± 11.71")); // one decimal more than a single run
         CHECK(has(text, "5 % quantile [95 % interval]"));
-        CHECK(has(text, "2960.00 [2923.00, 2997.00]"));
+        // 4 significant figures, the interval to the same decimals.
+        CHECK(has(text, "2960 [2923, 2997]"));
         CHECK(has(text, "abcdef0123456789"));
         CHECK_FALSE(has(text, "truncated distributions")); // nothing was redrawn
     }
@@ -323,8 +324,8 @@ TEST_SUITE("report/study_report") {
         r.samples_reaching_slab = 100;
         r.p_reach_slab = core::wilson_interval(100, 1000, 0.95);
         const std::string text = report::uncertainty_report(mc_study(), r, ReportFormat::Text, "9.9");
-        CHECK(has(text, "block reaches the slab [1980.00, block reaches the slab]"));
-        CHECK(has(text, "1600.00 [1580.00, block reaches the slab]"));
+        CHECK(has(text, "block reaches the slab [1980, block reaches the slab]"));
+        CHECK(has(text, "1600 [1580, block reaches the slab]"));
         CHECK(has(text, "the block reaches the slab in the slab-load run (no bounded F_t)"));
         CHECK(has(text, fmt::format("! 100 samples (10 %, 95 % interval [{:.3g}, {:.3g}] %) have a "
                                     "block that reaches the slab",
