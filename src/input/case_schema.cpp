@@ -159,9 +159,14 @@ std::vector<TableSpec> model_tables() {
                     cond),
              choice("posture", {"given", "envelope"},
                     "given: the shape as written (default); envelope: a natural block of "
-                    "mass and rock_density as a sphere, a flat face and a corner (docs/model.md)"),
+                    "mass and rock_density as a sphere, a flat face and a corner, every command "
+                    "running the governing one (the largest load on the slab, docs/model.md)"),
              number("rock_density", Quantity::Density, Range::positive(),
-                    "posture envelope: density of the rock", cond),
+                    "density ρ_r of the rock: posture envelope, or size_from_mass", cond),
+             flag("size_from_mass",
+                  "the block's diameter from mass and rock_density, re-derived wherever a study "
+                  "varies the mass (shapes hemisphere and flat: the sphere or the cube of the "
+                  "volume, docs/model.md); default false: D as given"),
              shape_key(StudyParameter::Diameter, "block diameter (2D: width) D", cond),
              shape_key(StudyParameter::EdgeRadius, "rounding of the flat base's edge",
                        Need::Optional),
@@ -215,6 +220,21 @@ std::vector<TableSpec> model_tables() {
                     "max_dry_density (Dc) or min_void_ratio, max_void_ratio, grain_density (Dr)",
                     Need::Conditional),
              flag("allow_extrapolation", "use the line outside the data's range"),
+         }},
+        {"cushion.dem_calibration",
+         CasePart::Model,
+         "where a given Vσ came from: a DEM calibration (`rockshed dem calibrate`); a case "
+         "that differs from it is warned (docs/dem.md)",
+         {
+             number("density", Quantity::Density, positive,
+                    "dry density of the calibration's cushion (2D: its area density × 1 m)",
+                    Need::Required),
+             number("diameter", Quantity::Length, positive,
+                    "diameter (2D: width) of the calibration's block"),
+             number("thickness", Quantity::Length, positive,
+                    "thickness of the calibration's cushion"),
+             choice("dimension", {"2d", "3d"},
+                    "dimension of the calibration (default 2d: the embedded DEM is plane)"),
          }},
         {"solver",
          CasePart::Model,
@@ -435,6 +455,17 @@ std::vector<TableSpec> uncertainty_tables() {
             out.push_back(std::move(x));
         }
     }
+    out.push_back({"uncertainty.correlation",
+                   CasePart::Uncertainty,
+                   "correlated inputs: a Gaussian copula (docs/studies.md)",
+                   {text("variables",
+                         "the correlated inputs, in the matrix's order: names of [uncertainty.NAME] "
+                         "tables with a distribution, comma-separated (\"density, wave_speed\")",
+                         Need::Required),
+                    KeySpec{"matrix", ValueType::NumberRows, Quantity::Dimensionless, Range::closed(-1.0, 1.0),
+                            Need::Required, {},
+                            "correlation matrix of their normal scores, a row per variable: "
+                            "symmetric, unit diagonal, positive definite"}}});
     return out;
 }
 

@@ -41,6 +41,9 @@ DensityMeasures read_density_measures(TableReader& cushion, double density) {
     // Phase relation of a dry soil: e = ρ_s/ρ_d − 1 (Das, Principles of Geotechnical
     // Engineering, "Weight-volume relationships": γ_d = G_s γ_w/(1 + e)).
     m.void_ratio = *rho_s / density - 1.0;
+    m.min_void_ratio = e_min;
+    m.max_void_ratio = e_max;
+    m.grain_density = rho_s;
     // Relative density Dr = (e_max − e)/(e_max − e_min) (ASTM D4254, calculation of the
     // relative density; Das, Principles of Geotechnical Engineering, "Relative density").
     m.relative_density = 100.0 * (*e_max - *m.void_ratio) / (*e_max - *e_min);
@@ -68,6 +71,40 @@ std::optional<std::string> weak_fit_warning(const WaveSpeedSource& s) {
         "test on this cushion",
         s.material, s.predictor, s.data_file, *why, s.value, s.prediction_low, s.prediction_high,
         width);
+}
+
+// The likely slip behind a density measure derived outside the line's data: a density
+// (the cushion's or the Proctor maximum) in t/m³ given as kg/m³, or one density for the
+// other. "" when the measure was given, not derived.
+std::string likely_density_slip(bool dc, double value, const DensityMeasures& m) {
+    if (dc && m.max_dry_density) {
+        const double rho_max = *m.max_dry_density;
+        const double rho = value / 100.0 * rho_max;
+        std::string hint;
+        if (rho_max < 10.0)
+            hint = fmt::format(": max_dry_density = {:g} kg/m³ looks like t/m³ (did you mean "
+                               "\"{:g} t/m3\"?)",
+                               rho_max, rho_max);
+        else if (rho < 10.0)
+            hint = fmt::format(": density = {:g} kg/m³ looks like t/m³ (did you mean \"{:g} "
+                               "t/m3\"?)",
+                               rho, rho);
+        else if (value > 100.0)
+            hint = fmt::format(": ρ = {:g} kg/m³ is denser than ρ_max = {:g} kg/m³ (a wet density "
+                               "for the dry one, or the two swapped?)",
+                               rho, rho_max);
+        else
+            hint = fmt::format(": ρ = {:g} kg/m³ and ρ_max = {:g} kg/m³ (a unit weight, a wet or "
+                               "a grain density for a dry density?)",
+                               rho, rho_max);
+        return fmt::format("; the likely slip is a density{}", hint);
+    }
+    if (!dc && m.void_ratio)
+        return fmt::format("; the likely slip is a density: e = ρ_s/ρ − 1 = {:.3f} from density "
+                           "and grain_density (a density in t/m³, or a wet density?), or a void "
+                           "ratio",
+                           *m.void_ratio);
+    return "";
 }
 
 } // namespace
@@ -141,11 +178,14 @@ WaveSpeedSource read_wave_speed_regression(TableReader& table, const std::string
         p = core::predict(fit, value, allow_extrapolation);
     } catch (const ParameterError& e) {
         throw table.error(
-            "value", fmt::format("{} ({} of {} in {}{}); set allow_extrapolation = true to use it",
-                                 e.what(), predictor_key, points.material, points.file,
-                                 given ? ""
-                                       : fmt::format(", {} = {:.1f} % from {}", predictor_key,
-                                                     value, derived_from)));
+            "value",
+            fmt::format("{} ({} of {} in {}{}){}; if the value is right, set allow_extrapolation = "
+                        "true to use the line outside its data",
+                        e.what(), predictor_key, points.material, points.file,
+                        given ? ""
+                              : fmt::format(", {} = {:.1f} % from {}", predictor_key, value,
+                                            derived_from),
+                        given ? "" : likely_density_slip(dc, value, measures)));
     }
     if (!(p.value > 0.0))
         throw table.error("value", fmt::format("the fitted Vσ at {} = {} % is {:.1f} m/s, not > 0",
@@ -167,6 +207,45 @@ WaveSpeedSource read_wave_speed_regression(TableReader& table, const std::string
     if (auto w = weak_fit_warning(src))
         warnings.push_back(std::move(*w));
     return src;
+}
+
+std::vector<std::string> dem_calibration_mismatches(TableReader& table, const CalibratedCase& c) {
+    // Tolerances (docs/dem.md, "A calibrated Vσ in a field case"): Vσ rises by about 12 m/s
+    // per % of Dc on the seed paper's sand line, so 2 % of density is about 20 m/s, the
+    // line's own prediction error; the loading window that sets the calibrated Vσ scales
+    // with the block and the cushion, so 10 % of D or T changes what it averages.
+    const double rho = table.number("density");
+    const std::optional<double> d = table.optional_number("diameter");
+    const std::optional<double> t = table.optional_number("thickness");
+    const bool plane = table.optional_one_of("dimension").value_or("2d") == "2d";
+    table.finish();
+    std::vector<std::string> out;
+    auto differs = [&](const char* what, const char* unit, double calibrated, double here,
+                       double tolerance, const char* why) {
+        const double rel = here / calibrated - 1.0;
+        if (std::fabs(rel) > tolerance)
+            out.push_back(fmt::format(
+                "[cushion] wave_speed was calibrated by the DEM with {} {:g} {}; this case has "
+                "{:g} {} ({:+.1f} %, more than {:g} %): {}; recalibrate for this case",
+                what, calibrated, unit, here, unit, 100.0 * rel, 100.0 * tolerance, why));
+    };
+    differs("a cushion density", "kg/m³", rho, c.density, 0.02,
+            "Vσ rises steeply with the density (about 12 m/s per % of Dc on the seed paper's sand "
+            "line)");
+    if (d)
+        differs("a block diameter", "m", *d, c.diameter, 0.10,
+                "the calibrated Vσ is read over a loading window that scales with the block");
+    if (t)
+        differs("a cushion thickness", "m", *t, c.thickness, 0.10,
+                "the calibrated Vσ is read before the wave from the base returns, which the "
+                "thickness sets");
+    if (plane != c.plane)
+        out.push_back(fmt::format(
+            "[cushion] wave_speed was calibrated on a {} DEM and this case is {}: a plane disc "
+            "packing's Vσ is not a 3D cushion's (nor the reverse); calibrate in the case's "
+            "dimension or check the Vσ against a drop test",
+            plane ? "2D" : "3D", c.plane ? "2D" : "3D"));
+    return out;
 }
 
 core::DesignInputs read_design_inputs(TableReader& codes) {

@@ -141,7 +141,9 @@ std::optional<double> row_input(const BatchRow& r, core::StudyParameter p) {
         if (pv.parameter == p)
             return pv.value;
     const studies::BatchCase& c = *r.source;
-    if (!core::applies_to(p, c.shape.kind))
+    // The block the row ran (resized from its mass, or the governing posture), if it ran.
+    const core::ShapeParameters& shape = r.shape ? *r.shape : c.shape;
+    if (!core::applies_to(p, shape.kind))
         return std::nullopt;
     switch (p) {
     case StudyParameter::Mass:
@@ -160,15 +162,15 @@ std::optional<double> row_input(const BatchRow& r, core::StudyParameter p) {
     case StudyParameter::Thickness:
         return c.model.thickness > 0.0 ? std::optional<double>(c.model.thickness) : std::nullopt;
     case StudyParameter::Diameter:
-        return c.shape.diameter;
+        return shape.diameter;
     case StudyParameter::EdgeRadius:
-        return c.shape.edge_radius;
+        return shape.edge_radius;
     case StudyParameter::CapRadius:
-        return c.shape.cap_radius;
+        return shape.cap_radius;
     case StudyParameter::CapHeight:
-        return c.shape.cap_height;
+        return shape.cap_height;
     case StudyParameter::ApexAngle:
-        return c.shape.apex_angle;
+        return shape.apex_angle;
     }
     return std::nullopt;
 }
@@ -196,7 +198,7 @@ std::vector<std::optional<double>> formula_forces(const BatchRow& r) {
     if (!r.ok())
         return out;
     input::Case c;
-    c.shape = r.source->shape;
+    c.shape = r.shape.value_or(r.source->shape); // the block the row ran
     c.model = core::with_parameters(r.source->model, c.shape, r.varied);
     c.codes = r.source->codes;
     c.fall_height = row_input(r, core::StudyParameter::Height);
@@ -293,6 +295,10 @@ report::Table batch_table(const std::vector<BatchRow>& rows) {
                      std::string(formulas[k].keyword) + "_peak_force_N", 1, u::to_kN,
                      any ? show::all : show::machine));
     }
+    const bool envelope = std::any_of(rows.begin(), rows.end(),
+                                      [](const BatchRow& r) { return r.posture.has_value(); });
+    if (envelope) // only then: the other batches keep their columns
+        col(text_column("governing posture", "posture"));
     col(text_column("first wave complete", "first_wave_complete", show::human | show::csv));
     col(text_column("warnings", "warnings", show::human | show::csv));
 
@@ -320,7 +326,7 @@ report::Table batch_table(const std::vector<BatchRow>& rows) {
             cells.push_back(Cell::number(row_input(r, in.parameter)));
         const std::size_t results = layout.fields.size() + slab_layout.fields.size() + 2 +
                                     short_fields.size() + short_slab_fields.size() +
-                                    formulas.size() + 2;
+                                    formulas.size() + 2 + (envelope ? 1 : 0);
         if (!r.ok()) {
             cells.insert(cells.end(), results, Cell());
             t.add_row(std::move(cells), {report::Outcome::Failed, r.error});
@@ -337,13 +343,16 @@ report::Table batch_table(const std::vector<BatchRow>& rows) {
             warnings.insert(warnings.end(), r.slab->warnings.begin(), r.slab->warnings.end());
         const Cell complete = Cell::flag(r.summary->first_wave_complete);
         cells.push_back(complete);
-        cells.push_back(Cell::nested(report::List{"", "", warnings, show::json}));
+        cells.push_back(Cell::nested(report::List{"", "", warnings, show::json, true}));
         for (const std::size_t k : short_fields)
             cells.push_back(values.fields[k].value);
         for (const std::size_t k : short_slab_fields)
             cells.push_back(slab.fields[k].value);
         for (const auto& f : forces[i])
             cells.push_back(Cell::number(f));
+        if (envelope)
+            cells.push_back(r.posture ? Cell::text(std::string(core::posture_entry(*r.posture).name))
+                                      : Cell());
         cells.push_back(complete);
         cells.push_back(Cell::text(joined(warnings)));
         t.add_row(std::move(cells));
@@ -388,6 +397,8 @@ std::vector<Event> events(const core::MonteCarloResult& r) {
          &r.p_penetration_over_half_thickness},
         {"p_penetration_over_thickness", "penetration S > T (the block reaches the slab)",
          &r.p_penetration_over_thickness},
+        {"p_reach_slab", "the block reaches the slab in the slab-load run (no bounded F_t)",
+         &r.p_reach_slab},
     };
     std::vector<Event> given;
     for (const auto& e : all)
@@ -444,14 +455,28 @@ report::Object results_object(const core::MonteCarloResult& r, core::Dimension d
                                      {"kurtosis", s.kurtosis}})
             stats.add(quantity("", "", key, 3), Cell::number(v));
         stats.add(text_column("", "heavy_tailed"), Cell::flag(s.heavy_tailed));
+        // A quantile above every number (it ranks among samples whose block reaches the
+        // slab) is null, with exceeded = true.
+        report::Column value = quantity("", "", "value", 3), high = quantity("", "", "interval_high", 3);
+        value.null_if_absent = high.null_if_absent = true;
         report::Table quantiles{"quantiles",
                                 "",
-                                {quantity("", "", "probability", 3), quantity("", "", "value", 3),
-                                 quantity("", "", "interval_low", 3),
-                                 quantity("", "", "interval_high", 3)}};
-        for (const auto& e : s.quantiles)
-            quantiles.add_row({Cell::number(e.probability), Cell::number(e.value),
-                               Cell::number(e.low), Cell::number(e.high)});
+                                {quantity("", "", "probability", 3), value,
+                                 quantity("", "", "interval_low", 3), high}};
+        const bool exceedances = std::any_of(s.quantiles.begin(), s.quantiles.end(), [](const auto& e) {
+            return e.exceeded || e.high_exceeded;
+        });
+        if (exceedances)
+            quantiles.columns.push_back(text_column("", "exceeded"));
+        for (const auto& e : s.quantiles) {
+            std::vector<Cell> cells{Cell::number(e.probability),
+                                    e.exceeded ? Cell() : Cell::number(e.value),
+                                    Cell::number(e.low),
+                                    e.high_exceeded ? Cell() : Cell::number(e.high)};
+            if (exceedances)
+                cells.push_back(Cell::flag(e.exceeded));
+            quantiles.add_row(std::move(cells));
+        }
         results.parts.push_back(report::Object{q.key, "", {stats, quantiles}, show::json});
     }
     return results;
@@ -493,7 +518,20 @@ report::Table statistics_table(const core::MonteCarloResult& r, core::Dimension 
                         percent_text(confidence)),
             [&](const Quantity& q) {
                 const auto& e = q.stats->quantiles[k];
-                return f(q, e.value) + " [" + f(q, e.low) + ", " + f(q, e.high) + "]";
+                // 4 significant figures of the estimate (no exponent; whole units at
+                // least), its interval to the same decimals.
+                auto show = [&](double si) { return q.to_display ? q.to_display(si) : si; };
+                const double lead = e.exceeded ? show(e.low) : show(e.value);
+                const int decimals =
+                    lead == 0.0 ? 3
+                                : std::clamp(3 - static_cast<int>(std::floor(std::log10(std::fabs(lead)))),
+                                             0, 6);
+                auto g = [&](double si) { return format_number(show(si), decimals, q.key); };
+                const std::string reaches = "block reaches the slab";
+                if (e.exceeded)
+                    return reaches + " [" + g(e.low) + ", " + reaches + "]";
+                return g(e.value) + " [" + g(e.low) + ", " + (e.high_exceeded ? reaches : g(e.high)) +
+                       "]";
             });
     row("min", [&](const Quantity& q) { return f(q, q.stats->min); });
     row("max", [&](const Quantity& q) { return f(q, q.stats->max); });
@@ -526,9 +564,11 @@ report::Table statistics_csv(const core::MonteCarloResult& r, core::Dimension di
                          s.max, s.kurtosis})
             cells.push_back(Cell::number(v));
         cells.push_back(Cell::flag(s.heavy_tailed));
-        for (const auto& e : s.quantiles)
-            for (double v : {e.value, e.low, e.high})
-                cells.push_back(Cell::number(v));
+        for (const auto& e : s.quantiles) {
+            cells.push_back(e.exceeded ? Cell() : Cell::number(e.value));
+            cells.push_back(Cell::number(e.low));
+            cells.push_back(e.high_exceeded ? Cell() : Cell::number(e.high));
+        }
         cells.insert(cells.end(), 3, Cell());
         t.add_row(std::move(cells));
     }
@@ -572,7 +612,7 @@ report::Table probabilities_table(const core::MonteCarloResult& r, double confid
     return t;
 }
 
-report::Record sample_counts(const core::MonteCarloResult& r) {
+report::Record sample_counts(const core::MonteCarloResult& r, bool density_limit) {
     const double draws = static_cast<double>(r.samples + r.rejected_draws);
     auto count = [](std::size_t n) { return Cell::integer(static_cast<long long>(n)); };
     report::Record rec{"Samples", {}, show::all};
@@ -592,7 +632,13 @@ report::Record sample_counts(const core::MonteCarloResult& r) {
                          "extrapolated_predictor"),
              count(r.extrapolated_predictor))
         .add(text_column("samples whose block reaches the slab (no F_t)", "samples_reaching_slab"),
-             count(r.samples_reaching_slab))
+             count(r.samples_reaching_slab));
+    if (density_limit)
+        rec.add(text_column("density draws above ρ_max (the densest the density measure allows), "
+                            "redrawn",
+                            "density_above_limit"),
+                count(r.density_above_limit));
+    rec
         .add(text_column("fingerprint of all samples (FNV-1a, same for any thread count)",
                          "fingerprint"),
              Cell::text(fmt::format("{:016x}", r.fingerprint)));
@@ -601,7 +647,7 @@ report::Record sample_counts(const core::MonteCarloResult& r) {
 
 // What a reader must not miss: heavy tails, extrapolation, samples through the cushion.
 std::vector<std::string> uncertainty_warnings(const core::MonteCarloResult& r,
-                                              core::Dimension dim) {
+                                              core::Dimension dim, double confidence) {
     std::vector<std::string> out;
     const auto share = [&](std::size_t k) {
         return format_significant(100.0 * static_cast<double>(k) / static_cast<double>(r.samples),
@@ -624,11 +670,20 @@ std::vector<std::string> uncertainty_warnings(const core::MonteCarloResult& r,
                                   "the block reaches the slab, outside the model",
                                   r.p_penetration_over_thickness->count,
                                   share(r.p_penetration_over_thickness->count)));
-    if (r.peak_transmitted_force && r.samples_reaching_slab > 0)
-        out.push_back(fmt::format("the force on the slab F_t is over the {} samples whose block "
-                                  "stays off the slab; {} ({} %) reach it and have none",
-                                  r.peak_transmitted_force->count, r.samples_reaching_slab,
-                                  share(r.samples_reaching_slab)));
+    if (r.peak_transmitted_force && r.samples_reaching_slab > 0 && r.p_reach_slab)
+        out.push_back(fmt::format(
+            "{} samples ({} %, {} % interval [{}, {}] %) have a block that reaches the slab: "
+            "no bounded F_t; its quantiles rank them above every F_t (a quantile among them reads "
+            "\"block reaches the slab\"), its mean and std are over the {} samples that stay off it",
+            r.samples_reaching_slab, share(r.samples_reaching_slab),
+            format_significant(100.0 * confidence, 3),
+            format_significant(100.0 * r.p_reach_slab->low, 3),
+            format_significant(100.0 * r.p_reach_slab->high, 3), r.peak_transmitted_force->count));
+    if (r.density_above_limit > 0)
+        out.push_back(fmt::format("{} density draws were above the densest cushion the density "
+                                  "measure allows (ρ_max) and were redrawn: the density is "
+                                  "truncated there",
+                                  r.density_above_limit));
     if (r.incomplete_waves > 0)
         out.push_back(fmt::format("{} samples ({} %) did not end their first wave",
                                   r.incomplete_waves, share(r.incomplete_waves)));
@@ -659,6 +714,38 @@ constexpr SampleFlag sample_flags[] = {
     {"extrapolated", &core::SampleOutput::extrapolated},
 };
 
+// A case whose sweep varies the mass: how the block's size followed it (docs/studies.md).
+std::vector<std::string> sizing_notes(const std::vector<BatchRow>& rows) {
+    std::vector<std::string> out;
+    const studies::BatchCase* last = nullptr;
+    for (const auto& r : rows) {
+        if (!r.readable() || r.source.get() == last)
+            continue;
+        const bool mass = std::any_of(r.varied.begin(), r.varied.end(), [](const auto& pv) {
+            return pv.parameter == core::StudyParameter::Mass;
+        });
+        if (!mass)
+            continue;
+        last = r.source.get();
+        using Rule = core::BlockSizing::Rule;
+        const Rule rule = r.source->sizing.rule;
+        out.push_back(
+            rule == Rule::Fixed
+                ? fmt::format("{}: the mass is varied with the block's dimensions fixed (a heavier "
+                              "block of the same size, i.e. a denser rock); [block] size_from_mass "
+                              "= true with rock_density re-derives D from each mass",
+                              r.source->name)
+            : rule == Rule::FromMass
+                ? fmt::format("{}: the block's diameter is re-derived from each mass (size_from_mass, "
+                              "ρ_rock = {} kg/m³)",
+                              r.source->name, format_significant(r.source->sizing.rock_density, 4))
+                : fmt::format("{}: every posture is re-derived from each mass and the row is the "
+                              "governing one (posture envelope, ρ_rock = {} kg/m³)",
+                              r.source->name, format_significant(r.source->sizing.rock_density, 4)));
+    }
+    return out;
+}
+
 const char* sampling_note =
     "sampling error: ± is the standard error (s/√n for the mean; delta method with the 4th moment "
     "for the std); "
@@ -685,6 +772,8 @@ report::Document batch_document(const std::vector<studies::BatchRow>& rows,
         .add(text_column("", "rows_failed"), Cell::integer(static_cast<long long>(failures(rows))));
     doc.add(head);
     doc.add(batch_table(rows));
+    if (std::vector<std::string> notes = sizing_notes(rows); !notes.empty())
+        doc.add(report::notes_list(std::move(notes)));
     return doc;
 }
 
@@ -726,8 +815,8 @@ report::Document uncertainty_document(const input::Study& study, const core::Mon
     doc.add(statistics_table(r, dim, s.settings.confidence));
     doc.add(statistics_csv(r, dim));
     doc.add(probabilities_table(r, s.settings.confidence));
-    doc.add(sample_counts(r));
-    doc.add(report::warnings_list(uncertainty_warnings(r, dim)));
+    doc.add(sample_counts(r, s.inputs.density_limit.has_value()));
+    doc.add(report::warnings_list(uncertainty_warnings(r, dim, s.settings.confidence)));
     if (r.rejected_draws)
         doc.add(report::Paragraph{
             "the inputs are truncated distributions: draws outside an input's physical "

@@ -46,6 +46,24 @@ rockshed_expect_failure("cli: unstable paper scheme is an error with the limit, 
   COMMAND $<TARGET_FILE:rockshed> impact ${BAD}/unstable_paper.toml --waveform ${CMAKE_CURRENT_BINARY_DIR}/unstable.csv
   FILES ${CMAKE_CURRENT_BINARY_DIR}/unstable.csv)
 
+# --strict: a warning (here a 25 m fall given as "25 mm") is an error, nothing written;
+# without it the same case runs and warns.
+rockshed_expect_failure("cli: --strict turns a warning into an error and writes nothing"
+  "--strict: the report carries [0-9]+ warnings?, so nothing is written: \\[impact\\] height 0\\.025 m is unusually small.*did you mean \"25 m\""
+  COMMAND $<TARGET_FILE:rockshed> --strict impact ${BAD}/slip_height_mm.toml -o ${CMAKE_CURRENT_BINARY_DIR}/strict.txt
+          -w ${CMAKE_CURRENT_BINARY_DIR}/strict.csv
+  FILES ${CMAKE_CURRENT_BINARY_DIR}/strict.txt ${CMAKE_CURRENT_BINARY_DIR}/strict.csv)
+rockshed_expect_failure("cli: --strict batch: a row's warning fails the batch"
+  "--strict: the report carries [0-9]+ warnings?, so nothing is written: \\[impact\\] height 0\\.025 m"
+  COMMAND $<TARGET_FILE:rockshed> --strict batch ${BAD}/slip_height_mm.toml -o ${CMAKE_CURRENT_BINARY_DIR}/strict_batch.txt
+  FILES ${CMAKE_CURRENT_BINARY_DIR}/strict_batch.txt)
+add_test(NAME "cli: --strict passes a case without a warning"
+         COMMAND $<TARGET_FILE:rockshed> --strict impact ${EXAMPLES}/paper_5_2_type2.toml)
+add_test(NAME "cli: without --strict the same slip runs and warns"
+         COMMAND $<TARGET_FILE:rockshed> impact ${BAD}/slip_height_mm.toml)
+set_tests_properties("cli: without --strict the same slip runs and warns" PROPERTIES
+  PASS_REGULAR_EXPRESSION "! \\[impact\\] height 0\\.025 m is unusually small")
+
 # Every output of one command is committed together or none: a report that cannot be
 # written (a full disk: /dev/full) leaves no waveform, figure, packing file or folder.
 if(EXISTS /dev/full)
@@ -142,7 +160,7 @@ set_tests_properties("cli: report flags every method whose penetration exceeds t
 add_test(NAME "example: compare a natural block as a sphere, a flat face and a corner"
          COMMAND rockshed compare ${EXAMPLES}/compare_natural_block_envelope.toml)
 set_tests_properties("example: compare a natural block as a sphere, a flat face and a corner" PROPERTIES
-  PASS_REGULAR_EXPRESSION "Block postures: a natural block of M = 10 t, ρ_rock = 2700 kg/m³[^\n]*\n[^\n]*\n  rounded side \\(sphere\\) +hemisphere: D = 1\\.920 m +[0-9.]+ +[0-9.]+ +no\n  flat face +flat: D = 1\\.746 m +[0-9.]+ +[0-9.]+ +yes\n  corner +cone: D = 1\\.990 m, apex angle 84\\.57° +[0-9.]+ +[0-9.]+ +no\n.*governing posture +flat face\n  governing peak force +[0-9.]+ kN\n  smallest peak force +[0-9.]+ kN\n  ratio largest / smallest +[0-9.]+")
+  PASS_REGULAR_EXPRESSION "Block postures: a natural block of M = 10 t, ρ_rock = 2700 kg/m³[^\n]*\n[^\n]*\n  rounded side \\(sphere\\) +hemisphere: D = 1\\.920 m +[0-9.]+ +[0-9.]+ +[0-9.]+ +no +no\n  flat face +flat: D = 1\\.746 m +[0-9.]+ +[0-9.]+ +[0-9.]+ +no +yes\n  corner +cone: D = 1\\.990 m, apex angle 84\\.57° +[0-9.]+ +[0-9.]+ +[0-9.]+ +no +no\n.*governing posture \\(largest F_t\\) +flat face\n  governing load on the slab F_t +[0-9.]+ kN\n  governing peak force F_f +[0-9.]+ kN\n  largest peak force F_f +[0-9.]+ kN\n  smallest peak force F_f +[0-9.]+ kN\n  ratio largest / smallest F_f +[0-9.]+")
 rockshed_expect_failure("cli: posture envelope on a 2D block is refused"
   "\\[block\\] posture: \"envelope\" is for a 3D block"
   COMMAND sh -c "sed 's/dimension = \"3d\"/dimension = \"2d\"/' ${EXAMPLES}/compare_natural_block_envelope.toml > ${CMAKE_CURRENT_BINARY_DIR}/natural_2d.toml && $<TARGET_FILE:rockshed> compare ${CMAKE_CURRENT_BINARY_DIR}/natural_2d.toml")

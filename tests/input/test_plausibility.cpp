@@ -60,10 +60,10 @@ TEST_SUITE("input/plausibility") {
               "you mean \"2.7 t/m3\"?)");
         CHECK(plausibility_warning(rule("block", "rock_density"), 2650.0).empty());
         CHECK(plausibility_warning(rule("impact", "height"), 4000.0) ==
-              "[impact] height 4000 m is unusually large for a rockfall drop height (did you "
-              "mean \"4000 cm\"? a free fall of 4000 m hits at 280.1 m/s)");
+              "[impact] height 4000 m is unusually large for a rockfall's fall height (did "
+              "you mean \"4000 cm\"? a free fall of 4000 m hits at 280.1 m/s)");
         CHECK(plausibility_warning(rule("impact", "height"), 40.0).empty());
-        CHECK(plausibility_warning(rule("impact", "height"), 200.0).empty());
+        CHECK(plausibility_warning(rule("impact", "height"), 150.0).empty());
     }
 
     TEST_CASE("an impact velocity at or above the stress-wave velocity is warned") {
@@ -73,6 +73,30 @@ TEST_SUITE("input/plausibility") {
               "(docs/model.md); check the units of [impact] and [cushion] wave_speed");
         CHECK_FALSE(velocity_above_wave_speed_warning(98.3, 98.3).empty());
         CHECK(velocity_above_wave_speed_warning(28.0, 98.3).empty());
+    }
+
+    TEST_CASE("upper bounds of practice: a 5000 t block, a 25 mm fall, ρ_max in t/m³") {
+        // 5000 t = 5e6 kg: most likely 5000 kg given in t.
+        CHECK(plausibility_warning(rule("block", "mass"), 5.0e6) ==
+              "[block] mass 5e+06 kg is unusually large for a rockfall block (did you mean "
+              "\"5000 kg\"? a mass in kg given in t)");
+        CHECK(plausibility_warning(rule("codes", "block_mass"), 5.0e6).find("unusually large") !=
+              std::string::npos);
+        // 25 mm = 0.025 m: most likely 25 m given in mm.
+        CHECK(plausibility_warning(rule("impact", "height"), 0.025) ==
+              "[impact] height 0.025 m is unusually small for a rockfall's fall height (did you "
+              "mean \"25 m\"?)");
+        CHECK(plausibility_warning(rule("impact", "height"), 300.0).find("unusually large") !=
+              std::string::npos);
+        // A Proctor maximum of 1.8 (t/m³) written as kg/m³.
+        CHECK(plausibility_warning(rule("cushion", "max_dry_density"), 1.8) ==
+              "[cushion] max_dry_density 1.8 kg/m³ is unusually small for the Proctor maximum "
+              "dry density of a sand or gravel (did you mean \"1.8 t/m3\"?)");
+        CHECK(plausibility_warning(rule("block", "mass"), 1.0e6).empty());
+        CHECK(plausibility_warning(rule("impact", "height"), 0.5).empty());
+        CHECK(plausibility_warning(rule("impact", "height"), 40.0).empty());
+        CHECK(plausibility_warning(rule("cushion", "max_dry_density"), 1800.0).empty());
+        CHECK(warnings("[block]\nmass = \"5000 t\"\n[impact]\nheight = \"25 mm\"\n").size() == 2);
     }
 
     TEST_CASE("values of practice give no warning, at and inside the bounds") {

@@ -3,7 +3,9 @@
 #include "rockshed/report/study_report.hpp"
 
 #include "report_fixtures.hpp"
+#include "rockshed/core/units.hpp"
 #include "rockshed/input/study.hpp"
+#include "rockshed/input/toml_reader.hpp"
 
 #include <doctest/doctest.h>
 
@@ -112,6 +114,42 @@ TEST_SUITE("report/study_report") {
         CHECK_FALSE(has(text, " 0.0 "));
     }
 
+    TEST_CASE("batch: a mass sweep says whether the block's size followed the mass") {
+        const std::string block = "[block]\nmass = 5000.0\ndimension = \"3d\"\nshape = "
+                                  "\"hemisphere\"\n";
+        const std::string rest = "[impact]\nheight = 20.0\n[cushion]\ndensity = 1600.0\n"
+                                 "wave_speed = 150.0\nthickness = 0.9\n[sweep]\nparameter = "
+                                 "\"mass\"\nvalues = [5000.0, 40000.0]\n";
+        auto run = [](const std::string& text) {
+            auto rows = studies::plan_batch(
+                {input::batch_case_of(input::read_study_string(text, "m.toml"), "m.toml")});
+            studies::run_batch(rows, 1);
+            return rows;
+        };
+        const auto fixed = run(block + "diameter = 1.5\n" + rest);
+        CHECK(has(report::batch_report(fixed, ReportFormat::Text, "9.9"),
+                  "m.toml: the mass is varied with the block's dimensions fixed"));
+        const auto sized = run(block + "size_from_mass = true\nrock_density = 2650.0\n" + rest);
+        const std::string text = report::batch_report(sized, ReportFormat::Text, "9.9");
+        CHECK(has(text, "m.toml: the block's diameter is re-derived from each mass"));
+        CHECK_FALSE(has(text, "dimensions fixed"));
+        // D = (6 M / (π ρ_r))^(1/3): 1.530 m at 5 t, twice that at 40 t, in the D column.
+        const double d5 = std::cbrt(6.0 * 5000.0 / (units::pi * 2650.0));
+        CHECK(has(text, fmt::format(" {:.3f} ", d5)));
+        CHECK(has(text, fmt::format(" {:.3f} ", 2.0 * d5)));
+        // A block sized from its mass has no diameter of its own to sweep.
+        try {
+            (void)input::read_study_string(
+                block + "size_from_mass = true\nrock_density = 2650.0\n[impact]\nheight = 20.0\n"
+                        "[cushion]\ndensity = 1600.0\nwave_speed = 150.0\nthickness = 0.9\n"
+                        "[sweep]\nparameter = \"diameter\"\nvalues = [1.0, 2.0]\n",
+                "m.toml");
+            FAIL("a diameter sweep of a sized block was read");
+        } catch (const input::InputError& e) {
+            CHECK(has(e.what(), "the block's size follows from its mass"));
+        }
+    }
+
     TEST_CASE("batch units: one unit, or both when 2D and 3D rows are mixed") {
         std::vector<studies::BatchRow> mixed = rows();
         mixed.push_back(ok_row(4, core::Dimension::Axisymmetric3D, 4.2e5));
@@ -213,7 +251,8 @@ TEST_SUITE("report/study_report") {
         CHECK(has(text, "peak force [kN/m]"));
         CHECK(has(text, "3700.00 ± 11.71")); // one decimal more than a single run
         CHECK(has(text, "5 % quantile [95 % interval]"));
-        CHECK(has(text, "2960.00 [2923.00, 2997.00]"));
+        // 4 significant figures, the interval to the same decimals.
+        CHECK(has(text, "2960 [2923, 2997]"));
         CHECK(has(text, "abcdef0123456789"));
         CHECK_FALSE(has(text, "truncated distributions")); // nothing was redrawn
     }
@@ -293,6 +332,29 @@ TEST_SUITE("report/study_report") {
         // Without a thickness there is no probability, and no table.
         CHECK_FALSE(has(report::uncertainty_report(mc_study(), mc_result(), ReportFormat::Text, "9.9"),
                         "Wilson"));
+    }
+
+    TEST_CASE("Monte Carlo: F_t quantiles among samples that reach the slab say so, never a number") {
+        core::MonteCarloResult r = mc_result();
+        core::SampleStatistics ft = stats(2.0e6);
+        ft.count = 900;
+        ft.quantiles[1].exceeded = true; // the median ranks among the 100 that reach the slab
+        ft.quantiles[1].high_exceeded = true;
+        ft.quantiles[0].high_exceeded = true;
+        r.peak_transmitted_force = ft;
+        r.samples_reaching_slab = 100;
+        r.p_reach_slab = core::wilson_interval(100, 1000, 0.95);
+        const std::string text = report::uncertainty_report(mc_study(), r, ReportFormat::Text, "9.9");
+        CHECK(has(text, "block reaches the slab [1980, block reaches the slab]"));
+        CHECK(has(text, "1600 [1580, block reaches the slab]"));
+        CHECK(has(text, "the block reaches the slab in the slab-load run (no bounded F_t)"));
+        CHECK(has(text, fmt::format("! 100 samples (10 %, 95 % interval [{:.3g}, {:.3g}] %) have a "
+                                    "block that reaches the slab",
+                                    100.0 * r.p_reach_slab->low, 100.0 * r.p_reach_slab->high)));
+        const std::string json = report::uncertainty_report(mc_study(), r, ReportFormat::Json, "9.9");
+        CHECK(has(json, "\"probability\": 0.5,\n          \"value\": null,"));
+        CHECK(has(json, "\"exceeded\": true"));
+        CHECK(has(json, "\"key\": \"p_reach_slab\",\n      \"count\": 100,"));
     }
 
     TEST_CASE("Monte Carlo: the samples as CSV, a row per sample with its inputs") {
