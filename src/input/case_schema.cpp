@@ -132,9 +132,9 @@ std::vector<KeySpec> packing_keys(dem::PackingCaseTable table) {
     return keys;
 }
 
-std::vector<TableSpec> model_tables() {
+// [case] and [block]: the block and its shape.
+std::vector<TableSpec> case_and_block_tables() {
     using core::StudyParameter;
-    const Range positive = Range::positive(), non_negative = Range::non_negative();
     const Need cond = Need::Conditional;
     KeySpec points{"points",
                    ValueType::NumberRows,
@@ -175,6 +175,15 @@ std::vector<TableSpec> model_tables() {
              shape_key(StudyParameter::ApexAngle, "apex angle of the cone", cond),
              points,
          }},
+    };
+}
+
+// [impact] and [cushion]: the impact and the cushion with its Vσ.
+std::vector<TableSpec> impact_and_cushion_tables() {
+    using core::StudyParameter;
+    const Range positive = Range::positive();
+    const Need cond = Need::Conditional;
+    return {
         {"impact",
          CasePart::Model,
          "how the block arrives: height or velocity, one of them",
@@ -236,6 +245,14 @@ std::vector<TableSpec> model_tables() {
              choice("dimension", {"2d", "3d"},
                     "dimension of the calibration (default 2d: the embedded DEM is plane)"),
          }},
+    };
+}
+
+// [solver] and [codes]: the integrator and the design formulas' inputs.
+std::vector<TableSpec> solver_and_codes_tables() {
+    using core::StudyParameter;
+    const Range positive = Range::positive(), non_negative = Range::non_negative();
+    return {
         {"solver",
          CasePart::Model,
          "time integration of the model",
@@ -272,6 +289,13 @@ std::vector<TableSpec> model_tables() {
                     "rule for α instead of a value"),
          }},
     };
+}
+
+std::vector<TableSpec> model_tables() {
+    std::vector<TableSpec> t = case_and_block_tables();
+    for (auto part : {impact_and_cushion_tables(), solver_and_codes_tables()})
+        t.insert(t.end(), part.begin(), part.end());
+    return t;
 }
 
 std::vector<TableSpec> dem_cushion_tables() {

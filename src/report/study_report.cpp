@@ -216,12 +216,23 @@ std::string joined(const std::vector<std::string>& items) {
     return out;
 }
 
+// The batch table's layout: its columns, and where the short columns of the text and CSV
+// take their values from.
+struct BatchLayout {
+    report::Table table;
+    report::Record layout, slab_layout; // the impact's and the slab load's fields
+    std::vector<std::size_t> short_fields, short_slab_fields;
+    std::vector<std::vector<std::optional<double>>> forces; // per row, per design formula
+    bool envelope = false;
+};
+
 // JSON: every result of impact_results after the status; text and CSV: the short
 // columns, then whether the first wave ended and the warnings, then the status. Every
 // format: the inputs that vary between rows and the design formulas' peak forces.
-report::Table batch_table(const std::vector<BatchRow>& rows) {
-    const report::Record layout = impact_results(core::ImpactSummary{}, core::Dimension::Plane2D);
-    report::Table t{"rows",
+BatchLayout batch_layout(const std::vector<BatchRow>& rows) {
+    BatchLayout out;
+    const report::Record& layout = out.layout = impact_results(core::ImpactSummary{}, core::Dimension::Plane2D);
+    report::Table& t = out.table = report::Table{"rows",
                     "",
                     {},
                     {},
@@ -251,7 +262,7 @@ report::Table batch_table(const std::vector<BatchRow>& rows) {
         c.show = show::json;
         col(c);
     }
-    const report::Record slab_layout = slab_results(std::nullopt, core::Dimension::Plane2D);
+    const report::Record& slab_layout = out.slab_layout = slab_results(std::nullopt, core::Dimension::Plane2D);
     for (const report::Field& f : slab_layout.fields) {
         report::Column c = f.column;
         c.show = show::json;
@@ -260,7 +271,8 @@ report::Table batch_table(const std::vector<BatchRow>& rows) {
     }
     col(text_column("first wave complete", "first_wave_complete", show::json));
     col(text_column("warnings", "warnings", show::json));
-    std::vector<std::size_t> short_fields, short_slab_fields;
+    std::vector<std::size_t>& short_fields = out.short_fields;
+    std::vector<std::size_t>& short_slab_fields = out.short_slab_fields;
     for (const auto& s : batch_columns) {
         const auto it = std::find_if(layout.fields.begin(), layout.fields.end(),
                                      [&](const report::Field& f) { return f.column.key == s.key; });
@@ -284,7 +296,7 @@ report::Table batch_table(const std::vector<BatchRow>& rows) {
         col(c);
     }
     // The formulas' forces act on a 3D block (a 2D row has them only with [codes] block_mass).
-    std::vector<std::vector<std::optional<double>>> forces;
+    auto& forces = out.forces;
     for (const auto& r : rows)
         forces.push_back(formula_forces(r));
     const auto& formulas = core::design_formula_table();
@@ -295,69 +307,82 @@ report::Table batch_table(const std::vector<BatchRow>& rows) {
                      std::string(formulas[k].keyword) + "_peak_force_N", 1, u::to_kN,
                      any ? show::all : show::machine));
     }
-    const bool envelope = std::any_of(rows.begin(), rows.end(),
+    const bool envelope = out.envelope = std::any_of(rows.begin(), rows.end(),
                                       [](const BatchRow& r) { return r.posture.has_value(); });
     if (envelope) // only then: the other batches keep their columns
         col(text_column("governing posture", "posture"));
     col(text_column("first wave complete", "first_wave_complete", show::human | show::csv));
     col(text_column("warnings", "warnings", show::human | show::csv));
 
+    return out;
+}
+
+// The cells of a row's inputs: the case, the point, every input (a failed row too).
+std::vector<Cell> batch_input_cells(const BatchRow& r) {
+    std::vector<Cell> cells{Cell::integer(static_cast<long long>(r.index)),
+                            Cell::text(r.source ? r.source->name : std::string())};
+    cells.push_back(r.readable() ? Cell::text(r.source->title) : Cell());
+    cells.push_back(Cell::text(input::describe_point(r.varied)));
+    cells.push_back(r.readable() ? Cell::text(dimension_keyword(r.dimension())) : Cell());
+    cells.push_back(r.readable() ? Cell::flag(r.dimension() == core::Dimension::Plane2D) : Cell());
+    for (std::size_t k = 0; k < 2; ++k) {
+        if (k < r.varied.size()) {
+            const auto& e = core::study_parameter_entry(r.varied[k].parameter);
+            cells.push_back(Cell::text(std::string(e.keyword)));
+            cells.push_back(Cell::number(r.varied[k].value / e.si_per_case_unit));
+            cells.push_back(Cell::text(std::string(e.case_unit)));
+        } else {
+            cells.insert(cells.end(), 3, Cell());
+        }
+    }
+    cells.push_back(Cell::nested(sweep_table(r)));
+    for (const auto& in : batch_inputs)
+        cells.push_back(Cell::number(row_input(r, in.parameter)));
+    return cells;
+}
+
+// The cells of a row's results, after its inputs (a row that ran).
+void add_batch_result_cells(std::vector<Cell>& cells, const BatchRow& r, const BatchLayout& l,
+                            const std::vector<std::optional<double>>& forces) {
+    const report::Record values = impact_results(*r.summary, r.dimension());
+    for (const report::Field& f : values.fields)
+        cells.push_back(f.value);
+    const report::Record slab = slab_results(r.slab, r.dimension());
+    for (const report::Field& f : slab.fields)
+        cells.push_back(f.value);
+    std::vector<std::string> warnings = r.summary->warnings;
+    if (r.slab)
+        warnings.insert(warnings.end(), r.slab->warnings.begin(), r.slab->warnings.end());
+    const Cell complete = Cell::flag(r.summary->first_wave_complete);
+    cells.push_back(complete);
+    cells.push_back(Cell::nested(report::List{"", "", warnings, show::json, true}));
+    for (const std::size_t k : l.short_fields)
+        cells.push_back(values.fields[k].value);
+    for (const std::size_t k : l.short_slab_fields)
+        cells.push_back(slab.fields[k].value);
+    for (const auto& f : forces)
+        cells.push_back(Cell::number(f));
+    if (l.envelope)
+        cells.push_back(r.posture ? Cell::text(std::string(core::posture_entry(*r.posture).name))
+                                  : Cell());
+    cells.push_back(complete);
+    cells.push_back(Cell::text(joined(warnings)));
+}
+
+report::Table batch_table(const std::vector<BatchRow>& rows) {
+    BatchLayout l = batch_layout(rows);
     for (std::size_t i = 0; i < rows.size(); ++i) {
         const BatchRow& r = rows[i];
-        std::vector<Cell> cells{Cell::integer(static_cast<long long>(r.index)),
-                                Cell::text(r.source ? r.source->name : std::string())};
-        cells.push_back(r.readable() ? Cell::text(r.source->title) : Cell());
-        cells.push_back(Cell::text(input::describe_point(r.varied)));
-        cells.push_back(r.readable() ? Cell::text(dimension_keyword(r.dimension())) : Cell());
-        cells.push_back(r.readable() ? Cell::flag(r.dimension() == core::Dimension::Plane2D)
-                                     : Cell());
-        for (std::size_t k = 0; k < 2; ++k) {
-            if (k < r.varied.size()) {
-                const auto& e = core::study_parameter_entry(r.varied[k].parameter);
-                cells.push_back(Cell::text(std::string(e.keyword)));
-                cells.push_back(Cell::number(r.varied[k].value / e.si_per_case_unit));
-                cells.push_back(Cell::text(std::string(e.case_unit)));
-            } else {
-                cells.insert(cells.end(), 3, Cell());
-            }
-        }
-        cells.push_back(Cell::nested(sweep_table(r)));
-        for (const auto& in : batch_inputs)
-            cells.push_back(Cell::number(row_input(r, in.parameter)));
-        const std::size_t results = layout.fields.size() + slab_layout.fields.size() + 2 +
-                                    short_fields.size() + short_slab_fields.size() +
-                                    formulas.size() + 2 + (envelope ? 1 : 0);
-        if (!r.ok()) {
-            cells.insert(cells.end(), results, Cell());
-            t.add_row(std::move(cells), {report::Outcome::Failed, r.error});
+        std::vector<Cell> cells = batch_input_cells(r);
+        if (!r.ok()) { // no value in any result column
+            cells.resize(l.table.columns.size());
+            l.table.add_row(std::move(cells), {report::Outcome::Failed, r.error});
             continue;
         }
-        const report::Record values = impact_results(*r.summary, r.dimension());
-        for (const report::Field& f : values.fields)
-            cells.push_back(f.value);
-        const report::Record slab = slab_results(r.slab, r.dimension());
-        for (const report::Field& f : slab.fields)
-            cells.push_back(f.value);
-        std::vector<std::string> warnings = r.summary->warnings;
-        if (r.slab)
-            warnings.insert(warnings.end(), r.slab->warnings.begin(), r.slab->warnings.end());
-        const Cell complete = Cell::flag(r.summary->first_wave_complete);
-        cells.push_back(complete);
-        cells.push_back(Cell::nested(report::List{"", "", warnings, show::json, true}));
-        for (const std::size_t k : short_fields)
-            cells.push_back(values.fields[k].value);
-        for (const std::size_t k : short_slab_fields)
-            cells.push_back(slab.fields[k].value);
-        for (const auto& f : forces[i])
-            cells.push_back(Cell::number(f));
-        if (envelope)
-            cells.push_back(r.posture ? Cell::text(std::string(core::posture_entry(*r.posture).name))
-                                      : Cell());
-        cells.push_back(complete);
-        cells.push_back(Cell::text(joined(warnings)));
-        t.add_row(std::move(cells));
+        add_batch_result_cells(cells, r, l, l.forces[i]);
+        l.table.add_row(std::move(cells));
     }
-    return t;
+    return std::move(l.table);
 }
 
 // ---------------------------------------------------------------- Monte Carlo

@@ -77,7 +77,7 @@ rockshed_expect_failure("cli: uncertainty on a case without [uncertainty]"
   COMMAND $<TARGET_FILE:rockshed> uncertainty ${EXAMPLES}/paper_5_2_type2.toml -o ${STUDIES_OUT}/none.txt
   FILES ${STUDIES_OUT}/none.txt)
 
-# --- uncertainty: what an engineer quotes (issue 12 item 5)
+# --- uncertainty: what an engineer quotes
 
 # Dc ~ N(89.1, 3) % draws outside the data's [85.8, 95.8] %: refused as the deterministic
 # run would refuse, unless the case allows extrapolation.
@@ -129,7 +129,7 @@ rockshed_expect_failure("cli: uncertainty --samples needs a .csv name"
   COMMAND $<TARGET_FILE:rockshed> uncertainty ${EXAMPLES}/uncertainty_standard_2t_weight.toml --samples 20000
   FILES ${STUDIES_OUT}/20000)
 
-# --- batch --table: one case per row of a spreadsheet table on a template (issue 12 item 7)
+# --- batch --table: one case per row of a spreadsheet table on a template
 
 add_test(NAME "example: batch --table runs a case per row, units in the header"
          COMMAND rockshed batch ${EXAMPLES}/table/template.toml --table ${EXAMPLES}/table/cases.csv -f csv)

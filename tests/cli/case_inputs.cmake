@@ -1,6 +1,6 @@
 # What an engineer writes in a case file, through the real binary: quantities with units,
 # plausibility warnings in every format, Vσ from the cushion's measured densities, and the
-# CLI's messages for misspelt keys and paths (issue 12). Included from
+# CLI's messages for misspelt keys and paths. Included from
 # tests/cli/CMakeLists.txt, after rockshed_expect_failure().
 set(INPUTS_OUT ${CMAKE_CURRENT_BINARY_DIR}/case_inputs)
 file(MAKE_DIRECTORY ${INPUTS_OUT})
@@ -40,7 +40,7 @@ rockshed_expect_failure("cli: a unit of another quantity names the key, the unit
   COMMAND $<TARGET_FILE:rockshed> impact ${INPUTS_OUT}/mass_in_m.toml -o ${INPUTS_OUT}/mass_in_m.txt
   FILES ${INPUTS_OUT}/mass_in_m.txt)
 
-# The slips of issue 12 in SI numbers: warnings with the likely slip in every format, and in
+# The common unit slips in SI numbers: warnings with the likely slip in every format, and in
 # every batch row; the exit status stays 0.
 file(WRITE ${INPUTS_OUT}/slips.toml
   "[block]\nmass = 5\ndimension = \"3d\"\nshape = \"hemisphere\"\ndiameter = 1.5\n"

@@ -35,7 +35,7 @@ TEST_SUITE("input/plausibility") {
         }
     }
 
-    TEST_CASE("the slips of issue 12: mass in t, density in t/m3, lambda in kN/m2, angle in rad") {
+    TEST_CASE("the common slips: mass in t, density in t/m3, lambda in kN/m2, angle in rad") {
         CHECK(plausibility_warning(rule("block", "mass"), 5.0) ==
               "[block] mass 5 kg is unusually small for a rockfall block (did you mean \"5 t\"?)");
         CHECK(plausibility_warning(rule("cushion", "density"), 1.6) ==

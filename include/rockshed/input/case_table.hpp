@@ -13,7 +13,7 @@
 // and validated as a case file would be; a row that does not read is a failed row.
 //
 // The units here are a small table local to this feature (SI factors of the units an
-// engineer's spreadsheet uses); the case-file unit strings of issue 12 item 1 are a
+// engineer's spreadsheet uses); the case-file unit strings are a
 // separate table.
 #include "rockshed/input/case_schema.hpp"
 #include "rockshed/studies/batch.hpp"
