@@ -11,7 +11,7 @@
 #include "rockshed/input/case.hpp"
 #include "rockshed/files/output_file.hpp"
 
-#include "rockshed/report/speed_error.hpp"
+#include "rockshed/input/speed_error_scenes.hpp"
 
 #include <fmt/format.h>
 
@@ -50,7 +50,7 @@ std::vector<Method> methods() {
 }
 
 std::string machine() {
-    return fmt::format("{}, flags \"{}\"", rockshed::report::machine_description(), ROCKSHED_BENCH_FLAGS);
+    return fmt::format("{}, flags \"{}\"", rockshed::input::machine_description(), ROCKSHED_BENCH_FLAGS);
 }
 
 double rel(double a, double b) { return b == 0.0 ? std::abs(a) : std::abs(a - b) / std::abs(b); }

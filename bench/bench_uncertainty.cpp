@@ -7,7 +7,7 @@
 #include "rockshed/core/statistics.hpp"
 #include "rockshed/core/uncertainty.hpp"
 #include "rockshed/files/output_file.hpp"
-#include "rockshed/report/speed_error.hpp"
+#include "rockshed/input/speed_error_scenes.hpp"
 #include "rockshed/input/study.hpp"
 
 #include <fmt/format.h>
@@ -22,7 +22,7 @@
 namespace {
 
 std::string machine() {
-    return fmt::format("{}, flags \"{}\"", rockshed::report::machine_description(), ROCKSHED_BENCH_FLAGS);
+    return fmt::format("{}, flags \"{}\"", rockshed::input::machine_description(), ROCKSHED_BENCH_FLAGS);
 }
 
 // The machine is shared: the load average says how much of it the run had.

@@ -18,7 +18,7 @@
 #include "rockshed/input/dem_case.hpp"
 #include "rockshed/files/output_file.hpp"
 #include "rockshed/files/packing_cache.hpp"
-#include "rockshed/report/speed_error.hpp"
+#include "rockshed/input/speed_error_scenes.hpp"
 #include "rockshed/plot/figure.hpp"
 
 #include <CLI/CLI.hpp>
@@ -536,7 +536,7 @@ std::string timing_md(const studies::SlabStudyResult& study, const Options& opt,
     for (const auto& r : study.scenes)
         run_sum += r.dem.runtime_s;
     std::string md = "# Slab study: timing of the last run (bench/slab_study.cpp)\n\n";
-    md += fmt::format("- machine: {}\n- flags: {}\n- threads (-j): {}\n", report::machine_description(),
+    md += fmt::format("- machine: {}\n- flags: {}\n- threads (-j): {}\n", input::machine_description(),
                       ROCKSHED_BENCH_FLAGS,
                       opt.jobs == 0 ? std::string("all cores") : std::to_string(opt.jobs));
     md += fmt::format("- packings: {} from the cache, {} generated; all there after {:.1f} s\n",

@@ -1,6 +1,7 @@
 // rockshed bench CASE...: speed against error of every method on a set of scenes.
 #include "commands.hpp"
 
+#include "rockshed/input/speed_error_scenes.hpp"
 #include "rockshed/report/speed_error.hpp"
 #include "rockshed/plot/figure.hpp"
 
@@ -24,17 +25,22 @@ struct BenchOptions {
 
 void run_bench(const BenchOptions& opt) {
     if (!opt.plot_file.empty()) plot::format_of(opt.plot_file);
-    report::SpeedErrorOptions o;
-    o.dem = !opt.no_dem;
-    o.finest_dem = !opt.no_fine_dem;
-    o.repeats = opt.repeats;
-    o.cache_dir = opt.cache_dir;
-    if (!opt.quiet) o.progress = [](const std::string& line) { print_stderr("rockshed bench: {}\n", line); };
-    const report::SpeedErrorReport result = report::run_speed_error(opt.cases, o);
+    const input::SpeedErrorScenes in = input::read_speed_error_scenes(opt.cases, !opt.no_dem, opt.cache_dir);
+    studies::SpeedErrorSettings settings;
+    settings.dem = !opt.no_dem;
+    settings.finest_dem = !opt.no_fine_dem;
+    settings.repeats = opt.repeats;
+    if (!opt.quiet)
+        settings.progress = [](const studies::SpeedErrorProgress& p) {
+            fmt::print(stderr, "rockshed bench: {}\n", report::speed_error_progress_line(p));
+        };
+    report::SpeedErrorReport result;
+    result.table = studies::run_speed_error(in.scenes, settings);
+    result.packings_from_cache = *in.packings_from_cache;
     files::OutputSet outputs;
     if (!opt.plot_file.empty())
         add_figure(outputs, report::speed_error_figure(result.table), opt.plot_file);
-    outputs.add(opt.output, report::format_speed_error(result, opt.format, report::machine_description()));
+    outputs.add(opt.output, report::format_speed_error(result, opt.format, input::machine_description()));
     outputs.commit();
 }
 

@@ -8,6 +8,7 @@ add_library(rockshed_input STATIC
   case_file.cpp
   case_reader.cpp
   cushion_sources.cpp
+  design_scenario.cpp
   plausibility.cpp
   dem_case_reader.cpp
   dem_run_case_reader.cpp
@@ -16,6 +17,7 @@ add_library(rockshed_input STATIC
   # the inputs of the workflows (rockshed::studies): batch cases and case tables
   study_batch.cpp
   case_table.cpp
+  speed_error_scenes.cpp
 )
 add_library(rockshed::input ALIAS rockshed_input)
 target_include_directories(rockshed_input
@@ -24,3 +26,4 @@ target_include_directories(rockshed_input
 target_link_libraries(rockshed_input
   PUBLIC rockshed::core rockshed::dem rockshed::studies rockshed::files tomlplusplus::tomlplusplus
   PRIVATE fmt::fmt rockshed::warnings)
+target_compile_definitions(rockshed_input PRIVATE ROCKSHED_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

@@ -24,4 +24,3 @@ target_include_directories(rockshed_report
 target_link_libraries(rockshed_report
   PUBLIC rockshed::core rockshed::dem rockshed::studies rockshed::input rockshed::files
   PRIVATE fmt::fmt rockshed::warnings)
-target_compile_definitions(rockshed_report PRIVATE ROCKSHED_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

@@ -1,6 +1,7 @@
 #include "rockshed/report/compare_report.hpp"
 
 #include "rockshed/core/postures.hpp"
+#include "rockshed/input/design_scenario.hpp"
 #include "rockshed/core/units.hpp"
 #include "rockshed/report/report.hpp"
 
@@ -15,15 +16,6 @@ namespace {
 
 bool is_2d(const input::Case& c) {
     return c.model.block.dimension == core::Dimension::Plane2D;
-}
-
-double block_diameter(const input::Case& c) {
-    // A user profile has no diameter key: its widest point is the wall above it.
-    return c.shape.diameter > 0.0 ? c.shape.diameter : 2.0 * c.model.block.profile.max_radius();
-}
-
-std::string velocity_origin(const input::Case& c) {
-    return c.fall_height ? "[impact] height, v = √(2 g H)" : "[impact] velocity";
 }
 
 // "hemisphere: D = 1.533 m" — the equivalent shape for a reader.
@@ -59,32 +51,6 @@ std::vector<PostureRow> posture_rows(const input::Case& c) {
     return rows;
 }
 
-core::DesignScenario design_scenario(const input::Case& c) {
-    core::DesignScenario s;
-    s.g = c.model.g;
-    if (c.codes.block_mass) {
-        s.mass = {"m", c.codes.block_mass, "kg", "[codes] block_mass"};
-    } else if (is_2d(c)) {
-        s.mass = {"m", std::nullopt, "kg",
-                  "[codes] block_mass: the case is 2D, its [block] mass is per metre"};
-    } else {
-        s.mass = {"m", c.model.mass, "kg", "[block] mass"};
-    }
-    s.impact_velocity = {"v", c.model.impact_velocity, "m/s", velocity_origin(c)};
-    const double d = block_diameter(c);
-    s.block_diameter = {
-        "D", d, "m", c.shape.diameter > 0.0 ? "[block] diameter" : "[block] profile, widest point"};
-    if (c.codes.block_radius)
-        s.block_radius = {"R", c.codes.block_radius, "m", "[codes] block_radius"};
-    else
-        s.block_radius = {"R", 0.5 * d, "m",
-                          is_2d(c) ? "[block] half-width (2D case)" : "[block] diameter / 2"};
-    if (c.model.thickness > 0.0)
-        s.cushion_thickness = {"T", c.model.thickness, "m", "[cushion] thickness"};
-    else
-        s.cushion_thickness = {"T", std::nullopt, "m", "[cushion] thickness"};
-    return s;
-}
 
 namespace {
 
@@ -115,7 +81,7 @@ CompareReport build_report(const input::Case& c, const core::ImpactResult* model
         m.penetration = model->summary.penetration_at_end;
     m.inputs = {
         {"m", c.model.mass, is_2d(c) ? "kg/m" : "kg", "[block] mass"},
-        {"v", c.model.impact_velocity, "m/s", velocity_origin(c)},
+        {"v", c.model.impact_velocity, "m/s", input::velocity_origin(c)},
         {"ρ", c.model.density, "kg/m³", "[cushion] density"},
         {"Vσ", c.model.wave_speed, "m/s",
          c.wave_speed.kind == "regression"

@@ -1,20 +1,11 @@
-// Speed against error from case files: each file read once into its scene, the table
-// run by rockshed::studies, and the table's report.
+// The report of speed against error (the table run by rockshed::studies).
 #include "rockshed/report/speed_error.hpp"
 
 #include "rockshed/core/design_formulas.hpp"
 #include "rockshed/core/units.hpp"
-#include "rockshed/input/case.hpp"
-#include "rockshed/input/case_file.hpp"
-#include "rockshed/report/compare_report.hpp"
-#include "rockshed/input/dem_run.hpp"
 
 #include <fmt/format.h>
 
-#include <filesystem>
-#include <fstream>
-#include <mutex>
-#include <thread>
 
 namespace rockshed::report {
 
@@ -43,7 +34,9 @@ std::string particle_range(const dem::PackingParams& p) {
                        format_number(p.d_max, 3, "d_max"));
 }
 
-std::string progress_line(const studies::SpeedErrorProgress& p) {
+} // namespace
+
+std::string speed_error_progress_line(const studies::SpeedErrorProgress& p) {
     using Stage = studies::SpeedErrorProgress::Stage;
     switch (p.stage) {
     case Stage::Analytical:
@@ -59,6 +52,8 @@ std::string progress_line(const studies::SpeedErrorProgress& p) {
     }
     return p.scene;
 }
+
+namespace {
 
 std::string family_keyword(const SpeedErrorRow& r) {
     if (std::holds_alternative<FormulaMethod>(r.method))
@@ -127,51 +122,6 @@ report::Status status(const SpeedErrorRow& r) {
 }
 
 } // namespace
-
-std::vector<studies::SpeedErrorScene>
-read_speed_error_scenes(const std::vector<std::string>& case_files,
-                        const SpeedErrorOptions& options,
-                        std::function<void(const files::CachedPacking&)> loaded) {
-    std::vector<studies::SpeedErrorScene> scenes;
-    for (const auto& path : case_files) {
-        const input::CaseDocument doc = input::CaseDocument::from_file(path);
-        const input::Case c = read_case(doc);
-        studies::SpeedErrorScene s;
-        s.name = std::filesystem::path(path).stem().string();
-        s.model = c.model;
-        s.formulas = design_scenario(c);
-        s.codes = c.codes;
-        if (options.dem && c.model.block.dimension == core::Dimension::Plane2D &&
-            doc.has_table("dem")) {
-            const input::DemRunCase run = read_dem_run_case(doc, c, read_dem_case(doc, c));
-            s.dem = scene_case(run);
-            s.packings = packing_source(run, options.cache_dir, false, {}, loaded);
-        }
-        scenes.push_back(std::move(s));
-    }
-    return scenes;
-}
-
-SpeedErrorReport run_speed_error(const std::vector<std::string>& case_files,
-                                 const SpeedErrorOptions& options) {
-    SpeedErrorReport out;
-    std::mutex m;
-    const auto scenes = read_speed_error_scenes(case_files, options, [&](const files::CachedPacking& pk) {
-        const std::lock_guard<std::mutex> lock(m);
-        if (pk.from_cache)
-            out.packings_from_cache.insert(dem::packing_key(pk.packing.params));
-    });
-    studies::SpeedErrorSettings settings;
-    settings.dem = options.dem;
-    settings.finest_dem = options.finest_dem;
-    settings.repeats = options.repeats;
-    if (options.progress)
-        settings.progress = [&](const studies::SpeedErrorProgress& p) {
-            options.progress(progress_line(p));
-        };
-    out.table = studies::run_speed_error(scenes, settings);
-    return out;
-}
 
 report::Document speed_error_document(const SpeedErrorReport& result, const std::string& machine) {
     using report::Cell;
@@ -272,22 +222,5 @@ plot::Figure speed_error_figure(const studies::SpeedErrorTable& t) {
     return f;
 }
 
-std::string machine_description() {
-    std::ifstream cpu("/proc/cpuinfo");
-    std::string line, model = "unknown CPU";
-    while (std::getline(cpu, line))
-        if (line.rfind("model name", 0) == 0) {
-            model = line.substr(line.find(':') + 2);
-            break;
-        }
-    return fmt::format("{}, {} online cores, {} {}, build type {}", model,
-                       std::thread::hardware_concurrency(),
-#if defined(__clang__)
-                       "clang",
-#else
-                       "g++",
-#endif
-                       __VERSION__, ROCKSHED_BUILD_TYPE);
-}
 
 } // namespace rockshed::report

@@ -202,7 +202,7 @@ std::vector<std::optional<double>> formula_forces(const BatchRow& r) {
     c.model = core::with_parameters(r.source->model, c.shape, r.varied);
     c.codes = r.source->codes;
     c.fall_height = row_input(r, core::StudyParameter::Height);
-    const auto outcomes = core::evaluate_design_formulas(design_scenario(c), c.codes);
+    const auto outcomes = core::evaluate_design_formulas(input::design_scenario(c), c.codes);
     for (std::size_t k = 0; k < outcomes.size() && k < out.size(); ++k)
         if (outcomes[k].evaluated)
             out[k] = outcomes[k].peak_force;

@@ -120,7 +120,7 @@ TEST_SUITE("report/compare_report") {
 
     TEST_CASE("design scenario: radius from the block unless [codes] gives one") {
         input::Case c = check_case();
-        const core::DesignScenario s = design_scenario(c);
+        const core::DesignScenario s = input::design_scenario(c);
         CHECK(*s.block_radius.value == doctest::Approx(0.45));
         CHECK(s.block_radius.origin == "[block] diameter / 2");
         CHECK(*s.mass.value == 1000.0);
@@ -128,8 +128,8 @@ TEST_SUITE("report/compare_report") {
               doctest::Approx(std::sqrt(2 * units::standard_gravity * 10.0)));
         CHECK(s.impact_velocity.origin == "[impact] height, v = √(2 g H)");
         c.codes.block_radius = 0.8;
-        CHECK(*design_scenario(c).block_radius.value == 0.8);
-        CHECK(design_scenario(c).block_radius.origin == "[codes] block_radius");
+        CHECK(*input::design_scenario(c).block_radius.value == 0.8);
+        CHECK(input::design_scenario(c).block_radius.origin == "[codes] block_radius");
     }
 
     TEST_CASE("every format: confidence, the status of a method not run, inputs in display and SI "

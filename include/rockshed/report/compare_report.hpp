@@ -7,6 +7,7 @@
 #include "rockshed/core/design_formulas.hpp"
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/input/case.hpp"
+#include "rockshed/input/design_scenario.hpp"
 #include "rockshed/report/report_format.hpp"
 #include "rockshed/report/report_table.hpp"
 
@@ -63,9 +64,6 @@ struct CompareReport {
     std::vector<std::string> notes;
 };
 
-/// What the design formulas take from a case: SI values with their origins. A 2D case
-/// has no 3D block mass unless [codes] block_mass gives one.
-core::DesignScenario design_scenario(const input::Case& c);
 
 /// The postures of a natural block (the case's posture envelope), the governing one marked.
 std::vector<PostureRow> posture_rows(const input::Case& c);
