@@ -11,6 +11,7 @@ add_library(rockshed_core STATIC
   transmitted_force.cpp
   wave_speed_regression.cpp
   design_formulas.cpp
+  design_scenario.cpp
   # parameter studies over the model
   study_parameters.cpp
   uncertainty.cpp

@@ -190,23 +190,12 @@ bool varies(const std::vector<BatchRow>& rows, const InputDisplay& in) {
     return false;
 }
 
-// The peak force of each design formula of the table on the row's inputs (absent where
-// a formula needs an input the case does not give, or the row did not run).
+// The peak force of each design formula of the table on the row's block (absent where a
+// formula needs an input the case does not give, or the row did not run).
 std::vector<std::optional<double>> formula_forces(const BatchRow& r) {
-    const auto& table = core::design_formula_table();
-    std::vector<std::optional<double>> out(table.size());
-    if (!r.ok())
-        return out;
-    input::Case c;
-    c.shape = r.shape.value_or(r.source->shape); // the block the row ran
-    c.model = core::with_parameters(r.source->model, c.shape, r.varied);
-    c.codes = r.source->codes;
-    c.fall_height = row_input(r, core::StudyParameter::Height);
-    const auto outcomes = core::evaluate_design_formulas(input::design_scenario(c), c.codes);
-    for (std::size_t k = 0; k < outcomes.size() && k < out.size(); ++k)
-        if (outcomes[k].evaluated)
-            out[k] = outcomes[k].peak_force;
-    return out;
+    if (!r.ok() || r.formula_forces.size() != core::design_formula_table().size())
+        return std::vector<std::optional<double>>(core::design_formula_table().size());
+    return r.formula_forces;
 }
 
 std::string joined(const std::vector<std::string>& items) {

@@ -1,6 +1,8 @@
 // The batch: cases and sweep points expanded into rows, run in parallel, in order.
 #include "rockshed/studies/batch.hpp"
 
+#include "rockshed/core/design_scenario.hpp"
+
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/parallel.hpp"
 
@@ -104,6 +106,13 @@ void run_batch(std::vector<BatchRow>& rows, unsigned jobs) {
                 row.slab = core::slab_load(m, *row.summary, settings);
             }
             row.shape = shape;
+            // The design formulas on the block the row ran (the height only names v0's origin).
+            core::ShapeParameters formula_shape = shape;
+            const core::ImpactModel fm =
+                core::with_parameters(row.source->model, formula_shape, row.varied);
+            row.formula_forces = core::design_formula_forces(
+                core::design_scenario(fm, formula_shape, row.source->codes, "[impact]"),
+                row.source->codes);
             // The case's input warnings first: every row of the case shows them.
             auto& w = row.summary->warnings;
             w.insert(w.begin(), row.source->input_warnings.begin(),

@@ -195,6 +195,13 @@ TEST_SUITE("report/study_report") {
         studies::BatchRow row = ok_row(4, core::Dimension::Axisymmetric3D, 2.0e6);
         row.source = c3d;
         row.summary->warnings = {"penetration beyond the cushion", "another"};
+        // The row carries its formulas' forces (studies::run_batch computes them): the
+        // Japan manual's on v0 (28 m/s in the fixture), H = v0²/(2 g).
+        const double japan = core::japan_manual_force(
+            2000.0, 28.0 * 28.0 / (2.0 * units::standard_gravity), 1.0e6, 1.0);
+        row.formula_forces.assign(core::design_formula_table().size(), std::nullopt);
+        row.formula_forces[0] = japan; // the table's first row is the Japan manual
+        REQUIRE(core::design_formula_table()[0].kind == core::DesignFormula::JapanManual);
         r.push_back(row);
         const std::string text = report::batch_report(r, ReportFormat::Text, "9.9");
         // mass and height vary (the sweep point of row 2, the height of row 4); ρ does not.
@@ -202,9 +209,6 @@ TEST_SUITE("report/study_report") {
         CHECK_FALSE(has(text, "density [kg/m³]"));
         CHECK(has(text, "japan-manual [kN]"));
         CHECK_FALSE(has(text, "hertz [kN]"));
-        // The formulas take v0 (28 m/s in the fixture): H = v0²/(2 g).
-        const double japan = core::japan_manual_force(
-            2000.0, 28.0 * 28.0 / (2.0 * units::standard_gravity), 1.0e6, 1.0);
         CHECK(has(text, fmt::format("{:.1f}", units::to_kN(japan))));
         CHECK(has(text, "penetration beyond the cushion; another"));
         const std::string csv = report::batch_report(r, ReportFormat::Csv, "9.9");

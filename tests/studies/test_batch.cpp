@@ -1,5 +1,8 @@
 #include "rockshed/studies/batch.hpp"
 
+#include "rockshed/core/design_formulas.hpp"
+#include "rockshed/core/units.hpp"
+
 #include "rockshed/core/geometry.hpp"
 #include "rockshed/core/postures.hpp"
 #include "rockshed/core/units.hpp"
@@ -148,6 +151,28 @@ TEST_SUITE("studies/batch") {
         REQUIRE(rows[2].ok());
         for (const auto& w : rows[2].summary->warnings)
             CHECK(w != "[block] mass 5 kg is unusually small");
+    }
+
+    TEST_CASE("run: a row carries its design formulas' forces on the row's block and velocity") {
+        studies::BatchCase c = cap_case("codes.toml");
+        c.codes.block_mass = 2000.0; // the 2D case's 3D mass for the formulas
+        c.codes.lame_constant = 1.0e6;
+        c.sweep = studies::Sweep{{{StudyParameter::Velocity, {20.0, 28.0}}}};
+        std::vector<studies::BatchCase> cases{c};
+        auto rows = studies::plan_batch(std::move(cases));
+        studies::run_batch(rows, 1);
+        REQUIRE(rows.size() == 2);
+        REQUIRE(core::design_formula_table()[0].kind == core::DesignFormula::JapanManual);
+        for (const auto& [row, v] : {std::pair{&rows[0], 20.0}, std::pair{&rows[1], 28.0}}) {
+            REQUIRE(row->ok());
+            REQUIRE(row->formula_forces.size() == core::design_formula_table().size());
+            REQUIRE(row->formula_forces[0].has_value());
+            // Japan manual, H = v²/(2 g), α = 1 (the formulas' own closed form).
+            CHECK(*row->formula_forces[0] ==
+                  doctest::Approx(core::japan_manual_force(
+                      2000.0, v * v / (2.0 * rockshed::units::standard_gravity), 1.0e6, 1.0)));
+        }
+        CHECK(*rows[1].formula_forces[0] > *rows[0].formula_forces[0]);
     }
 
     TEST_CASE("slices of a batch cover every row once, in order, for any count of slices") {

@@ -61,6 +61,9 @@ struct BatchRow {
     std::optional<core::ImpactSummary> summary; ///< the result, if it ran
     /// The load on the slab (no waveform), when the row's case gives T > 0.
     std::optional<core::TransmissionResult> slab;
+    /// The peak force of each design formula (core::design_formula_table(), in its order)
+    /// on the row's block; absent where a formula lacks an input or the row failed [N].
+    std::vector<std::optional<double>> formula_forces;
     bool ok() const { return error.empty() && summary.has_value(); }
     /// Whether the row's case was read (a row of an unreadable case has no model).
     bool readable() const { return source && source->readable(); }
