@@ -149,6 +149,11 @@ std::string find_lammps() {
 }
 
 std::vector<std::string> lammps_command(const std::string& lammps, int ranks, bool as_root) {
+    return lammps_command(lammps, ranks, as_root, input_script, log_output);
+}
+
+std::vector<std::string> lammps_command(const std::string& lammps, int ranks, bool as_root,
+                                        const std::string& script, const std::string& log) {
     std::vector<std::string> argv;
     if (ranks > 1) {
         argv = {"mpirun"};
@@ -156,11 +161,16 @@ std::vector<std::string> lammps_command(const std::string& lammps, int ranks, bo
             argv.push_back("--allow-run-as-root");
         argv.insert(argv.end(), {"--oversubscribe", "-np", std::to_string(ranks)});
     }
-    argv.insert(argv.end(), {lammps, "-in", input_script, "-log", log_output});
+    argv.insert(argv.end(), {lammps, "-in", script, "-log", log});
     return argv;
 }
 
 RunOutputs run_lammps(const ExportedRun& run, const RunOptions& opt) {
+    return run_lammps_stages(run.files, {{input_script, log_output}}, opt);
+}
+
+RunOutputs run_lammps_stages(const std::vector<RunFile>& files,
+                             const std::vector<LammpsStage>& stages, const RunOptions& opt) {
     if (opt.ranks < 1)
         throw ParameterError("ranks", "must be >= 1");
     const std::string lammps = find_lammps();
@@ -168,22 +178,27 @@ RunOutputs run_lammps(const ExportedRun& run, const RunOptions& opt) {
         throw ComputationError("mpirun not found on PATH for " + std::to_string(opt.ranks) +
                                " ranks: install the Debian package `openmpi-bin`");
     TemporaryFolder dir(opt.temporary_parent);
-    for (const RunFile& f : run.files)
+    for (const RunFile& f : files)
         write(dir.path() + "/" + f.name, f.text);
     std::string screen;
     const auto line = [&](const std::string& l) {
         ThermoLine t;
+        if (opt.screen)
+            opt.screen(l);
         if (opt.progress && parse_thermo_line(l, t))
             opt.progress(t);
     };
-    const int status =
-        run_process(lammps_command(lammps, opt.ranks, ::geteuid() == 0), dir.path(), line, screen);
-    if (status != 0) {
+    for (const LammpsStage& stage : stages) {
+        const int status =
+            run_process(lammps_command(lammps, opt.ranks, ::geteuid() == 0, stage.script, stage.log),
+                        dir.path(), line, screen);
+        if (status == 0)
+            continue;
         std::string error = lammps_error_line(screen);
         if (error.empty())
-            error = lammps_error_line(read(fs::path(dir.path()) / log_output));
-        throw ComputationError(fmt::format("LAMMPS failed (exit status {}){}", status,
-                                           error.empty() ? "" : ": " + error));
+            error = lammps_error_line(read(fs::path(dir.path()) / stage.log));
+        throw ComputationError(fmt::format("LAMMPS failed on {} (exit status {}){}", stage.script,
+                                           status, error.empty() ? "" : ": " + error));
     }
     RunOutputs out;
     out.folder = "LAMMPS run";

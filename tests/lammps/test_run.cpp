@@ -65,6 +65,9 @@ TEST_SUITE("lammps") {
               V{"mpirun", "--oversubscribe", "-np", "2", "/x/lmp", "-in", "in.rockshed", "-log",
                 "log.lammps"});
         CHECK(lammps::lammps_command("lmp", 4, true)[1] == "--allow-run-as-root");
+        // The 3D scene's two stages: another script and log.
+        CHECK(lammps::lammps_command("lmp", 1, false, "pour.in", "pour.log") ==
+              V{"lmp", "-in", "pour.in", "-log", "pour.log"});
     }
 
     TEST_CASE("parse_thermo_line: the six numbers of in.rockshed's thermo_style only") {

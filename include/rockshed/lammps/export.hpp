@@ -16,6 +16,7 @@
 #include "rockshed/dem/packing.hpp"
 #include "rockshed/dem/scene.hpp"
 #include "rockshed/dem/world.hpp"
+#include "rockshed/lammps/run_file.hpp"
 
 #include <cstddef>
 #include <string>
@@ -44,12 +45,6 @@ struct ExportSettings {
     double settle_damping = 1000.0;
     /// Thermo (progress) lines every this many output intervals [-], >= 1.
     int thermo_intervals = 10;
-};
-
-/// One file of the run folder.
-struct RunFile {
-    std::string name; ///< relative to the folder
-    std::string text;
 };
 
 /// What the export derived, for the report and the manifest.

@@ -23,7 +23,8 @@ struct ThermoLine {
 
 struct RunOptions {
     int ranks = 1;                                   ///< MPI ranks, >= 1
-    std::function<void(const ThermoLine&)> progress; ///< every thermo line
+    std::function<void(const ThermoLine&)> progress; ///< every thermo line (in.rockshed's)
+    std::function<void(const std::string&)> screen;  ///< every screen line, as it comes
     /// Where the temporary run folder is made; "" = the system's temporary folder.
     std::string temporary_parent;
 };
@@ -40,11 +41,26 @@ std::string find_lammps();
 /// `mpirun [--allow-run-as-root] --oversubscribe -np N` for N > 1 ranks (as root, Open
 /// MPI refuses to start without --allow-run-as-root).
 std::vector<std::string> lammps_command(const std::string& lammps, int ranks, bool as_root);
+/// The same for another input script and log file.
+std::vector<std::string> lammps_command(const std::string& lammps, int ranks, bool as_root,
+                                        const std::string& script, const std::string& log);
 
 /// Runs the folder and returns its outputs (every file the folder then holds, the
 /// inputs included; `folder` names the temporary folder, which no longer exists). Throws
 /// ComputationError with LAMMPS's own "ERROR: ..." line if it fails; the temporary
 /// folder is removed in every case.
 RunOutputs run_lammps(const ExportedRun& run, const RunOptions& options = {});
+
+/// One LAMMPS run of an input script, with its log file.
+struct LammpsStage {
+    std::string script; ///< e.g. "pour.in"
+    std::string log;    ///< e.g. "pour.log"
+};
+/// Writes `files` into one temporary folder and runs the stages there in order (the 3D
+/// scene: pour.in, then impact.in from its restart file); the same outputs and errors
+/// as run_lammps, the error naming the stage's script.
+RunOutputs run_lammps_stages(const std::vector<RunFile>& files,
+                             const std::vector<LammpsStage>& stages,
+                             const RunOptions& options = {});
 
 } // namespace rockshed::lammps
