@@ -3,6 +3,7 @@
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/units.hpp"
 #include "rockshed/lammps/scene3d.hpp"
+#include "rockshed/dem/scene_samples.hpp"
 
 #include <fmt/format.h>
 
@@ -243,6 +244,34 @@ void read_spread(const Scene3dRun& run, const Scene3dDefinition& def, std::size_
     r.load_spread_found = true;
     r.load_spread_radius_50 = spread_radius(dyn, width, 0.5);
     r.load_spread_radius_90 = spread_radius(dyn, width, 0.9);
+    r.peak_ring_force = dyn;
+    for (std::size_t i = 0; i < dyn.size(); ++i) {
+        const double a = ring_area_in_square(width * static_cast<double>(i),
+                                             width * static_cast<double>(i + 1), def.cushion_width);
+        r.peak_ring_pressure.push_back(a > 0.0 ? dyn[i] / a : 0.0);
+    }
+}
+
+/// The second wave on the block (the 2D rule, dem::read_second_wave on the moving
+/// average with times from the contact) and the rebound after the deepest sample.
+void read_second_wave_and_rebound(const Scene3dRun& run, const std::vector<double>& ff_avg,
+                                  Scene3dReadout& r) {
+    std::vector<dem::DemSample> s(run.samples.size());
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        s[i].time = run.samples[i].time - r.contact_time;
+        s[i].impact_force_avg = ff_avg[i];
+    }
+    const dem::FirstWaveReadout first =
+        dem::read_first_wave(s, r.peak_block_force, r.time_to_peak_block);
+    const dem::SecondWaveReadout second = dem::read_second_wave(s, first, r.peak_block_force);
+    r.second_wave_found = second.found;
+    r.second_wave_time = second.time;
+    r.second_wave_peak_force = second.peak_force;
+    std::size_t deepest = 0;
+    for (std::size_t i = 0; i < run.samples.size(); ++i)
+        if (run.samples[i].block_bottom < run.samples[deepest].block_bottom) deepest = i;
+    for (std::size_t i = deepest; i < run.samples.size(); ++i)
+        r.rebound_velocity = std::max(r.rebound_velocity, -run.samples[i].block_velocity);
 }
 
 } // namespace
@@ -266,7 +295,8 @@ Scene3dReadout read_run(const Scene3dRun& run, const Scene3dDefinition& def) {
         ft.push_back(s.base_force);
         lowest = std::min(lowest, s.block_bottom);
     }
-    const auto [pf, tf] = peak(moving_average(ff, h), run.samples);
+    const std::vector<double> ff_avg = moving_average(ff, h);
+    const auto [pf, tf] = peak(ff_avg, run.samples);
     const std::vector<double> ft_avg = moving_average(ft, h);
     const auto [pt, tt] = peak(ft_avg, run.samples);
     r.peak_block_force = pf;
@@ -287,6 +317,9 @@ Scene3dReadout read_run(const Scene3dRun& run, const Scene3dDefinition& def) {
     for (const StepForce& s : run.steps) lowest = std::min(lowest, s.z_low);
     r.max_penetration = contact->z_low - lowest;
     r.final_velocity = run.samples.back().block_velocity;
+    r.peak_base_force_over_static = r.peak_base_force - r.static_base_force;
+    r.ring_width = derive(def).ring_width;
+    read_second_wave_and_rebound(run, ff_avg, r);
     read_spread(run, def, static_cast<std::size_t>(std::max_element(ft_avg.begin(), ft_avg.end()) - ft_avg.begin()),
                 h, r);
     return r;

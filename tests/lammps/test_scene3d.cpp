@@ -412,6 +412,53 @@ TEST_CASE("scene3d: the parser reads the hand-made output") {
     CHECK(r.load_spread_found);
     CHECK(r.load_spread_radius_50 == doctest::Approx(dr).epsilon(1e-12));
     CHECK(r.load_spread_radius_90 == doctest::Approx(2.5 * dr).epsilon(1e-12));
+    // The rings over static at the peak (the last two samples' mean less the first's):
+    // 1400 − 500, 840 − 300, 560 − 200 N; p = F / the ring's share of the 3 m square
+    // (π Δr², the annulus to 2 Δr = 1.41 m < 1.5 m, the rest of the 9 m²).
+    CHECK(r.peak_base_force_over_static == doctest::Approx(1800.0));
+    CHECK(r.ring_width == doctest::Approx(dr).epsilon(1e-12));
+    REQUIRE(r.peak_ring_force.size() == 3);
+    CHECK(r.peak_ring_force[0] == doctest::Approx(900.0));
+    CHECK(r.peak_ring_force[1] == doctest::Approx(540.0));
+    CHECK(r.peak_ring_force[2] == doctest::Approx(360.0));
+    REQUIRE(r.peak_ring_pressure.size() == 3);
+    const double a1 = pi * dr * dr, a2 = 3.0 * pi * dr * dr;
+    CHECK(r.peak_ring_pressure[0] == doctest::Approx(900.0 / a1).epsilon(1e-9));
+    CHECK(r.peak_ring_pressure[1] == doctest::Approx(540.0 / a2).epsilon(1e-9));
+    CHECK(r.peak_ring_pressure[2] == doctest::Approx(360.0 / (9.0 - a1 - a2)).epsilon(1e-9));
+    // Still going down at the deepest (last) sample, F_f rising to the end: neither a
+    // rebound nor a second wave.
+    CHECK(r.rebound_velocity == 0.0);
+    CHECK_FALSE(r.second_wave_found);
+}
+
+TEST_CASE("scene3d: read_run finds the second wave and the rebound") {
+    const Scene3dDefinition d = parser_definition();
+    lammps::Scene3dRun run = lammps::parse_run_output(load_outputs(data_dir), d);
+    // Eight samples every 0.5 ms (contact at 0.6 ms, from forces_step.txt): F_f 0, 100,
+    // 100, 20, 20, 60, 60, 0 kN, so 1 ms averages 50, 66.7, 73.3, 46.7, 33.3, 46.7, 40,
+    // 30 kN: the peak at 1.5 ms, the trough at 2.5 ms, a rise above 33.3 + 7.33 at 3 ms,
+    // the second peak 46.7 kN there (40 kN is not 7.33 below it, 30 kN is).
+    const double ff[] = {0, 100, 100, 20, 20, 60, 60, 0};
+    const double z[] = {0.94, 0.93, 0.92, 0.915, 0.91, 0.912, 0.915, 0.92};
+    const double v[] = {19, 15, 10, 5, 0.5, -2, -3, -1};
+    const lammps::Scene3dSample first = run.samples.front();
+    run.samples.clear();
+    for (int k = 0; k < 8; ++k) {
+        lammps::Scene3dSample s = first;
+        s.time = 5e-4 * (k + 1);
+        s.block_force = 1e3 * ff[k];
+        s.block_bottom = z[k];
+        s.block_velocity = v[k];
+        run.samples.push_back(s);
+    }
+    const lammps::Scene3dReadout r = lammps::read_run(run, d);
+    CHECK(r.peak_block_force == doctest::Approx(220e3 / 3.0));
+    CHECK(r.second_wave_found);
+    CHECK(r.second_wave_time == doctest::Approx(3e-3 - 6e-4));
+    CHECK(r.second_wave_peak_force == doctest::Approx(140e3 / 3.0));
+    // The deepest sample is the fifth (0.91 m): the largest upward speed after it, 3 m/s.
+    CHECK(r.rebound_velocity == doctest::Approx(3.0));
 }
 
 TEST_CASE("scene3d: incomplete or broken output is an error naming file and line") {

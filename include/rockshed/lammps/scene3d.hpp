@@ -9,6 +9,7 @@
 // LAMMPS: the Debian 12 package `lammps` 20220106 (the binary reports "29 Sep 2021 -
 // Update 2"), packages GRANULAR and RIGID; units si (m, kg, s, N).
 #include "rockshed/core/geometry.hpp"
+#include "rockshed/lammps/run_file.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -143,10 +144,6 @@ std::string impact_script(const Scene3dDefinition& def); ///< impact.in
 std::string run_readme(const Scene3dDefinition& def);    ///< README.txt
 std::string run_shell(const Scene3dDefinition& def);     ///< run.sh
 
-struct RunFile {
-    std::string name; ///< file name in the run folder
-    std::string text;
-};
 /// The four files above; validates first.
 std::vector<RunFile> run_folder(const Scene3dDefinition& def);
 
@@ -222,6 +219,19 @@ struct Scene3dReadout {
     bool load_spread_found = false;
     double load_spread_radius_50 = 0.0; ///< [m]
     double load_spread_radius_90 = 0.0; ///< [m]
+    /// The same rings' force over static [N] and its mean pressure over the ring's share
+    /// of the base [Pa] (ring_area_in_square), ring 0 at the axis; empty if not found.
+    std::vector<double> peak_ring_force;
+    std::vector<double> peak_ring_pressure;
+    double ring_width = 0.0;            ///< Δr of the rings [m]
+    double peak_base_force_over_static = 0.0; ///< peak_base_force − static_base_force [N]
+    /// The wave reflected from the base back at the block (seed paper Sect. 5.2.2): a rise
+    /// of F_f by 10 % of its peak after a trough (dem::read_second_wave, as in 2D).
+    bool second_wave_found = false;
+    double second_wave_time = 0.0;       ///< of the second F_f peak, from the contact [s]
+    double second_wave_peak_force = 0.0; ///< the moving average there [N]
+    /// The largest upward block speed after the deepest sample [m/s], 0 without rebound.
+    double rebound_velocity = 0.0;
 };
 Scene3dReadout read_run(const Scene3dRun& run, const Scene3dDefinition& def);
 
