@@ -11,6 +11,7 @@ add_library(rockshed_input STATIC
   plausibility.cpp
   dem_case_reader.cpp
   dem_run_case_reader.cpp
+  dem3d_case_reader.cpp
   study_reader.cpp
   data_table.cpp
   # the inputs of the workflows (rockshed::studies): batch cases and case tables
@@ -22,5 +23,5 @@ target_include_directories(rockshed_input
   PUBLIC ${PROJECT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rockshed_input
-  PUBLIC rockshed::core rockshed::dem rockshed::studies rockshed::files tomlplusplus::tomlplusplus
+  PUBLIC rockshed::core rockshed::dem rockshed::lammps rockshed::studies rockshed::files tomlplusplus::tomlplusplus
   PRIVATE fmt::fmt rockshed::warnings)

@@ -349,6 +349,55 @@ std::vector<TableSpec> dem_run_tables() {
     };
 }
 
+// [dem.scene3d]: the 3D scene through LAMMPS (lammps::Scene3dDefinition). The valid
+// ranges are checked in one place, Scene3dDefinition::validate(); the "valid" column says
+// only what a value must be to be read, the meaning gives the default and the range.
+std::vector<TableSpec> dem_scene3d_tables() {
+    const Range any = Range::any();
+    const auto n = [](std::string key, Quantity q, Range r, std::string doc) {
+        return number(std::move(key), q, r, std::move(doc));
+    };
+    using Q = Quantity;
+    return {
+        {"dem.scene3d",
+         CasePart::DemScene3d,
+         "the 3D scene run by LAMMPS on the case's block of revolution, cushion T from "
+         "[cushion] thickness (docs/lammps-3d.md); every range is checked by the scene's "
+         "definition (Scene3dDefinition::validate()) and given in the meaning",
+         {
+             n("cushion_width", Q::Length, any, "W of the square box; default 3 D rounded up to 0.1 m; in [D + 4 d_max, 100]"),
+             n("width_ratio", Q::Dimensionless, any, "W / D instead of cushion_width"),
+             n("d_max", Q::Length, any, "largest grain diameter; default D / 12; in [d_min, 10]"),
+             n("size_ratio", Q::Dimensionless, any, "D / d_max instead of d_max (default 12)"),
+             n("d_min", Q::Length, any, "smallest grain diameter; default d_max / 2; in (1e-4, 10]"),
+             integer("size_classes", any, "equal-count diameter classes in [d_min, d_max]; default 5; in [1, 20]"),
+             n("grain_density", Q::Density, any, "ρ_s of the grains; default 2650; in [1, 1e5]"),
+             n("target_void_ratio", Q::Dimensionless, any, "sets how many grains are poured (not enforced); default 0.65; in [0.2, 3]"),
+             n("fill_factor", Q::Dimensionless, any, "grains poured / grains the target needs; default 1.15; in [1, 3]"),
+             n("deposition_friction", Q::Dimensionless, any, "μ while pouring; default 0.06; in [0, μ]"),
+             n("base_sphere_diameter", Q::Length, any, "fixed spheres of base and walls; default 0 = d_min; 0 or in [1e-4, 2 d_min]"),
+             choice("sides", {"periodic", "fixed_spheres"}, "side boundaries; default periodic"),
+             n("wave_speed", Q::Speed, any, "c of k_n = π ρ_s d50 c² / 6; default 33 (a measured T/t_p of about 100); in [1, 1e4]"),
+             n("normal_stiffness", Q::Stiffness, any, "k_n instead of wave_speed; default 0 = from wave_speed; 0 or in [1, 1e12]"),
+             n("stiffness_ratio", Q::Dimensionless, any, "k_s / k_n; default 0.25; in (0, 1]"),
+             n("damping_ratio", Q::Dimensionless, any, "h; default 1; in [0, 5]"),
+             n("friction_angle", Q::Angle, any, "Coulomb slider μ = tan φ; default 25 (μ = 0.466); μ in [0, 2]"),
+             n("time_step", Q::Time, any, "Δt; default 0 = automatic; <= time_step_safety × Δt_crit, divides output_interval"),
+             n("time_step_safety", Q::Dimensionless, any, "allowed Δt / Δt_crit; default 0.2; in (0, 1]"),
+             n("deposition_time", Q::Time, any, "pouring; default 1.5; >= the free fall of the pour's top layer"),
+             n("settle_time", Q::Time, any, "settling with μ after the trim; default 0.5; in [1e-3, 100]"),
+             n("impact_duration", Q::Time, any, "the impact run from the release; default 0.08; in [output_interval, 10]"),
+             n("output_interval", Q::Time, any, "sampling (means over the interval); default 5e-4; in (0, 0.1]"),
+             integer("rings", any, "radial rings of the base force; default 10; in [1, 1000]"),
+             integer("seed", any, "draws of the size classes; default 1; >= 1"),
+             n("block_sphere_diameter", Q::Length, any, "d_b of the block's surface spheres; default 0.05; in (0, D/4]"),
+             n("block_spacing_ratio", Q::Dimensionless, any, "centre spacing / sphere radius; default 1; in (0, 2]"),
+             n("block_height", Q::Length, any, "H of the block; default 0 = profile height + D"),
+             n("gap", Q::Length, any, "block's lowest point above the grains at the release; default 0.01; in [0, 1]"),
+         }},
+    };
+}
+
 std::vector<TableSpec> sweep_tables() {
     const Range steps = Range::closed(2, static_cast<double>(max_sweep_axis_points));
     auto axis = [&](std::string path, std::string doc) {
@@ -506,6 +555,8 @@ std::string_view read_by(CasePart p) {
         return "dem pack, dem bench, dem impact, dem calibrate, check";
     case CasePart::DemRun:
         return "dem impact, dem calibrate, check";
+    case CasePart::DemScene3d:
+        return "dem export, dem import, dem impact (3D cases)";
     case CasePart::Sweep:
         return "batch";
     case CasePart::Uncertainty:
@@ -778,7 +829,7 @@ Range physical_range(const core::StudyParameterEntry& e) {
 const CaseSchema& case_schema() {
     static const CaseSchema schema = [] {
         std::vector<TableSpec> tables;
-        for (auto part : {model_tables(), dem_cushion_tables(), dem_run_tables(), sweep_tables(),
+        for (auto part : {model_tables(), dem_cushion_tables(), dem_run_tables(), dem_scene3d_tables(), sweep_tables(),
                           uncertainty_tables()})
             for (auto& t : part)
                 tables.push_back(std::move(t));

@@ -11,6 +11,7 @@ rockshed_add_test_suite(test_input
     test_plausibility.cpp
     test_dem_case_reader.cpp
     test_dem_run_case_reader.cpp
+    test_dem3d_case_reader.cpp
     test_study_reader.cpp
     test_data_table.cpp
     test_case_table.cpp

@@ -54,7 +54,7 @@ TEST_SUITE("input/case_schema") {
         CHECK(case_schema().table("dem.scene") != nullptr);
         CHECK(case_schema().table("dem.scen") == nullptr);
         CHECK(case_schema().children("dem").size() ==
-              5); // particles, contact, packing, scene, calibration
+              6); // particles, contact, packing, scene, calibration, scene3d
     }
 
     TEST_CASE("every number has a quantity with a unit, angles are in degrees") {

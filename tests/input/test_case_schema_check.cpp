@@ -45,7 +45,7 @@ TEST_SUITE("input/case_schema_check") {
             check("[dem]\nseed = 1\n[dem.scen]\nmode = \"free_fall\"\n"),
             "c.toml:3: [dem.scen]: unknown table; did you mean [dem.scene]? (known "
             "tables here: [dem.particles], [dem.contact], [dem.packing], "
-            "[dem.scene], [dem.calibration])",
+            "[dem.scene], [dem.calibration], [dem.scene3d])",
             InputError);
     }
 
@@ -69,7 +69,7 @@ TEST_SUITE("input/case_schema_check") {
                              InputError);
         CHECK_THROWS_WITH_AS(check("[dem]\nd_min = 0.01\n"),
                              doctest::Contains("c.toml:2: [dem] d_min: unknown key; it is a key of "
-                                               "[dem.particles] (known keys here: time_step, seed"),
+                                               "[dem.particles], [dem.scene3d] (known keys here: time_step, seed"),
                              InputError);
         CHECK_THROWS_WITH_AS(
             check("[solver]\nmode = \"free_fall\"\n"),

@@ -77,6 +77,7 @@ enum class CasePart {
     Model,       ///< [block] [impact] [cushion] [solver] [codes]: the analytical model
     DemCushion,  ///< [dem] [dem.particles] [dem.contact] [dem.packing]
     DemRun,      ///< [dem.scene] [dem.calibration]: a DEM run on the model's block
+    DemScene3d,  ///< [dem.scene3d]: the 3D scene through LAMMPS on a 3D case's block
     Sweep,       ///< [sweep] [sweep.second]
     Uncertainty, ///< [uncertainty] [uncertainty.NAME]
 };

@@ -1,0 +1,189 @@
+// The 3D LAMMPS scene of a case: [dem.scene3d] on top of [block], [impact], [cushion].
+#include "rockshed/input/dem3d_case.hpp"
+
+#include "rockshed/core/error.hpp"
+#include "rockshed/core/units.hpp"
+#include "rockshed/input/case_file.hpp"
+#include "rockshed/input/toml_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <optional>
+#include <utility>
+
+namespace rockshed::input {
+
+namespace {
+
+// An integer key into an int: out-of-int values saturate, so validate() names them.
+int to_int(long long v) { return static_cast<int>(std::clamp<long long>(v, INT_MIN, INT_MAX)); }
+
+// The two ways of giving one length: directly, or as a ratio of D (not both).
+std::optional<double> length_or_ratio(TableReader& t, const std::string& key,
+                                      const std::string& ratio_key, double D) {
+    if (t.has(key) && t.has(ratio_key))
+        throw t.error(ratio_key, fmt::format("give {} or {}, not both", key, ratio_key));
+    if (auto v = t.optional_number(key))
+        return *v;
+    if (auto r = t.optional_number(ratio_key)) {
+        if (!(*r > 0.0))
+            throw t.error(ratio_key, fmt::format("{} = {}: must be > 0", ratio_key, *r));
+        return ratio_key == "width_ratio" ? *r * D : D / *r;
+    }
+    return std::nullopt;
+}
+
+void read_grains_and_box(TableReader& t, lammps::Scene3dDefinition& d, double D,
+                         std::vector<std::string>& choices) {
+    const std::optional<double> d_max = length_or_ratio(t, "d_max", "size_ratio", D);
+    d.d_max = d_max.value_or(D / 12.0);
+    d.d_min = t.number_or("d_min", 0.5 * d.d_max);
+    const std::optional<double> W = length_or_ratio(t, "cushion_width", "width_ratio", D);
+    d.cushion_width = W.value_or(lammps::default_cushion_width_3d(D));
+    choices.push_back(fmt::format(
+        "grains d in [{:g}, {:g}] m (D / d_max = {:.1f}{}), box W = {:g} m (W / D = {:.2f}{})",
+        d.d_min, d.d_max, D / d.d_max, d_max ? "" : ", default 12", d.cushion_width,
+        d.cushion_width / D, W ? "" : ", default 3 D rounded up to 0.1 m"));
+    d.size_classes = to_int(t.integer_or("size_classes", d.size_classes));
+    if (auto s = t.optional_one_of("sides"))
+        d.sides = *s == "periodic" ? lammps::SideBoundary::Periodic
+                                   : lammps::SideBoundary::FixedSpheres;
+}
+
+// The keys that set one number of the definition or of its block as they are.
+using Def = lammps::Scene3dDefinition;
+using Blk = lammps::Scene3dBlock;
+constexpr std::pair<const char*, double Def::*> plain_keys[] = {
+    {"grain_density", &Def::grain_density},
+    {"target_void_ratio", &Def::target_void_ratio},
+    {"fill_factor", &Def::fill_factor},
+    {"deposition_friction", &Def::deposition_friction},
+    {"base_sphere_diameter", &Def::base_sphere_diameter},
+    {"wave_speed", &Def::wave_speed},
+    {"normal_stiffness", &Def::normal_stiffness},
+    {"stiffness_ratio", &Def::stiffness_ratio},
+    {"damping_ratio", &Def::damping_ratio},
+    {"time_step", &Def::time_step},
+    {"time_step_safety", &Def::time_step_safety},
+    {"deposition_time", &Def::deposition_time},
+    {"settle_time", &Def::settle_time},
+    {"impact_duration", &Def::impact_duration},
+    {"output_interval", &Def::output_interval},
+};
+constexpr std::pair<const char*, double Blk::*> block_keys[] = {
+    {"block_sphere_diameter", &Blk::sphere_diameter},
+    {"block_spacing_ratio", &Blk::spacing_ratio},
+    {"block_height", &Blk::height},
+    {"gap", &Blk::gap},
+};
+
+void read_contact_run_probes(TableReader& t, lammps::Scene3dDefinition& d) {
+    for (const auto& [key, field] : plain_keys)
+        d.*field = t.number_or(key, d.*field);
+    for (const auto& [key, field] : block_keys)
+        d.block.*field = t.number_or(key, d.block.*field);
+    if (auto phi = t.optional_number("friction_angle")) // [deg]: μ = tan φ
+        d.friction = std::tan(units::deg_to_rad(*phi));
+    d.rings = to_int(t.integer_or("rings", d.rings));
+    const long long seed = t.integer_or("seed", d.seed);
+    if (seed < 1 || seed > 4294967295LL)
+        throw t.error("seed", fmt::format("seed = {}: must be in [1, 4294967295]", seed));
+    d.seed = static_cast<std::uint32_t>(seed);
+}
+
+// validate()'s field names as case keys: (field, key, where). "" = [dem.scene3d].
+struct FieldKey {
+    const char* field;
+    const char* key;
+    const char* table;
+};
+constexpr FieldKey field_keys[] = {
+    {"block.mass", "mass", "block"},
+    {"block.velocity", "velocity", "impact"},
+    {"thickness", "thickness", "cushion"},
+    {"friction", "friction_angle", ""},
+    {"block.sphere_diameter", "block_sphere_diameter", ""},
+    {"block.spacing_ratio", "block_spacing_ratio", ""},
+    {"block.height", "block_height", ""},
+    {"block.gap", "gap", ""},
+};
+
+// validate()'s error at the key's line: its table, or the one the value came from.
+void validate_in_case(const lammps::Scene3dDefinition& d, TableReader& root,
+                      const std::optional<TableReader>& scene) {
+    try {
+        d.validate();
+    } catch (const ParameterError& e) {
+        for (const FieldKey& f : field_keys)
+            if (e.key() == f.field) {
+                if (*f.table)
+                    throw root.table(f.table).error(f.key, e.what());
+                throw (scene ? *scene : root.table("block")).error(f.key, e.what());
+            }
+        if (scene)
+            throw scene->error(e.key(), e.what());
+        throw root.table("block").error("dimension", std::string("the 3D scene's default ") +
+                                                         e.key() + ": " + e.what() +
+                                                         " (set it in [dem.scene3d])");
+    }
+}
+
+} // namespace
+
+bool is_3d_case(const Case& c) { return c.model.block.dimension == core::Dimension::Axisymmetric3D; }
+
+Dem3dCase read_dem3d_case(const CaseDocument& doc, Case model) {
+    Dem3dCase c;
+    c.model = std::move(model);
+    TableReader root = doc.root();
+    if (!is_3d_case(c.model))
+        throw root.table("block").error(
+            "dimension", "the 3D LAMMPS scene needs a block of revolution: dimension = \"3d\"");
+    const core::ImpactModel& m = c.model.model;
+    if (!(m.thickness > 0.0))
+        throw root.table("cushion").error("thickness",
+                                          "the 3D scene needs the cushion thickness T");
+    lammps::Scene3dDefinition& d = c.scene;
+    d.block.profile = m.block.profile;
+    d.block.mass = m.mass;
+    d.block.velocity = m.impact_velocity;
+    d.thickness = m.thickness;
+    const double D = 2.0 * d.block.profile.max_radius();
+    std::optional<TableReader> scene;
+    if (doc.has_table("dem.scene3d"))
+        scene = root.table("dem").table("scene3d");
+    std::vector<std::string>& why = c.choices;
+    if (scene) {
+        read_grains_and_box(*scene, d, D, why);
+        read_contact_run_probes(*scene, d);
+        scene->finish();
+    } else {
+        d.d_max = D / 12.0;
+        d.d_min = 0.5 * d.d_max;
+        d.cushion_width = lammps::default_cushion_width_3d(D);
+        why.push_back(fmt::format("no [dem.scene3d]: grains d in [{:g}, {:g}] m (D / d_max = 12), "
+                                  "box W = {:g} m (3 D rounded up to 0.1 m)",
+                                  d.d_min, d.d_max, d.cushion_width));
+    }
+    why.push_back(fmt::format("cushion T = {:g} m from [cushion] thickness, block M = {:g} kg, "
+                              "v0 = {:g} m/s from [block] and [impact]",
+                              d.thickness, d.block.mass, d.block.velocity));
+    validate_in_case(d, root, scene);
+    c.warnings = c.model.warnings;
+    return c;
+}
+
+Dem3dCase read_dem3d_case(const CaseDocument& doc) { return read_dem3d_case(doc, read_case(doc)); }
+
+Dem3dCase read_dem3d_case_file(const std::string& path) {
+    return read_dem3d_case(CaseDocument::from_file(path));
+}
+
+Dem3dCase read_dem3d_case_string(std::string_view text, const std::string& name) {
+    return read_dem3d_case(CaseDocument::from_string(text, name));
+}
+
+} // namespace rockshed::input

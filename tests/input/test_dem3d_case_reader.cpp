@@ -1,0 +1,122 @@
+// The 3D LAMMPS scene of a case: [dem.scene3d] on the case's block, impact and cushion;
+// errors at the key's own table and line.
+#include "rockshed/input/dem3d_case.hpp"
+
+#include "rockshed/input/toml_reader.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <string>
+
+namespace input = rockshed::input;
+namespace lammps = rockshed::lammps;
+
+namespace {
+
+// A capped cylinder D = 1 m of 2000 kg at 6.26 m/s (H = 2 m) on T = 0.9 m (lines 1-13).
+const std::string model = R"([block]
+mass = 2000.0
+dimension = "3d"
+shape = "cap"
+diameter = 1.0
+cap_radius = 0.8
+cap_height = 0.175
+[impact]
+velocity = 6.26
+[cushion]
+density = 1600.0
+wave_speed = 154.0
+thickness = 0.9
+)";
+
+input::Dem3dCase read(const std::string& more) {
+    return input::read_dem3d_case_string(model + more, "c.toml");
+}
+
+bool has(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
+
+std::string error_of(const std::string& text) {
+    try {
+        (void)input::read_dem3d_case_string(text, "c.toml");
+    } catch (const input::InputError& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+// The error of `text` names `part` (file:line: [table] key).
+void expect_error(const std::string& text, const std::string& part) {
+    const std::string e = error_of(text);
+    CHECK_MESSAGE(has(e, part), e);
+}
+
+} // namespace
+
+TEST_SUITE("input/dem3d_case_reader") {
+
+TEST_CASE("without [dem.scene3d]: the block, v0 and T of the case, D/d_max = 12, W = 3 D") {
+    const input::Dem3dCase c = read("");
+    const lammps::Scene3dDefinition& d = c.scene;
+    CHECK(d.block.mass == 2000.0);
+    CHECK(d.block.velocity == 6.26);
+    CHECK(d.thickness == 0.9);
+    CHECK(d.block.profile.max_radius() == doctest::Approx(0.5));
+    CHECK(d.d_max == doctest::Approx(1.0 / 12.0));
+    CHECK(d.d_min == doctest::Approx(1.0 / 24.0));
+    CHECK(d.cushion_width == doctest::Approx(3.0));
+    CHECK(d.sides == lammps::SideBoundary::Periodic);
+    CHECK(!c.choices.empty());
+}
+
+TEST_CASE("[dem.scene3d] keys reach the definition, ratios of D included") {
+    const input::Dem3dCase c = read(R"([dem.scene3d]
+width_ratio = 2.5
+size_ratio = 8.0
+d_min = 0.1
+sides = "fixed_spheres"
+friction_angle = 30.0
+rings = 6
+seed = 7
+wave_speed = 50.0
+settle_time = "200 ms"
+block_sphere_diameter = 0.04
+)");
+    const lammps::Scene3dDefinition& d = c.scene;
+    CHECK(d.cushion_width == doctest::Approx(2.5));
+    CHECK(d.d_max == doctest::Approx(0.125));
+    CHECK(d.d_min == doctest::Approx(0.1));
+    CHECK(d.sides == lammps::SideBoundary::FixedSpheres);
+    CHECK(d.friction == doctest::Approx(std::tan(M_PI / 6.0)));
+    CHECK(d.rings == 6);
+    CHECK(d.seed == 7u);
+    CHECK(d.wave_speed == 50.0);
+    CHECK(d.settle_time == doctest::Approx(0.2));
+    CHECK(d.block.sphere_diameter == 0.04);
+}
+
+TEST_CASE("a value out of validate()'s range names file, line and key") {
+    // d_max = 0.5 m: W = 3 m < D + 4 d_max = 3 m is fine; T = 0.9 < 3 d_max = 1.5 fails at
+    // the key that gave T.
+    expect_error(model + "[dem.scene3d]\nd_max = 0.5\n", "c.toml:13: [cushion] thickness");
+    const std::string e = error_of(model + "[dem.scene3d]\nrings = 5000\n");
+    CHECK_MESSAGE(has(e, "c.toml:15: [dem.scene3d] rings"), e);
+    CHECK_MESSAGE(has(e, "[1, 1000]"), e);
+    expect_error(model + "[dem.scene3d]\ngap = 2.0\n", "c.toml:15: [dem.scene3d] gap");
+    expect_error(model + "[dem.scene3d]\nfriction_angle = 80.0\n", "c.toml:15: [dem.scene3d] friction_angle");
+    expect_error(model + "[dem.scene3d]\nseed = 0\n", "c.toml:15: [dem.scene3d] seed");
+}
+
+TEST_CASE("a key twice, an unknown key, a 2D case and a missing T are errors") {
+    expect_error(model + "[dem.scene3d]\nd_max = 0.1\nsize_ratio = 10.0\n", "[dem.scene3d] size_ratio");
+    expect_error(model + "[dem.scene3d]\nwidht = 3.0\n", "c.toml:15: [dem.scene3d] widht");
+    std::string two_d = model;
+    two_d.replace(two_d.find("\"3d\""), 4, "\"2d\"");
+    expect_error(two_d, "c.toml:3: [block] dimension");
+    std::string no_t = model.substr(0, model.find("thickness"));
+    expect_error(no_t, "[cushion] thickness");
+}
+
+} // TEST_SUITE
