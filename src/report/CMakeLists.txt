@@ -10,6 +10,7 @@ add_library(rockshed_report STATIC
   wave_speed_report.cpp
   dem_pack_report.cpp
   dem_run_report.cpp
+  dem3d_report.cpp
   calibration_report.cpp
   study_report.cpp
   figures.cpp

@@ -11,6 +11,7 @@ rockshed_add_test_suite(test_report
     test_wave_speed_report.cpp
     test_dem_pack_report.cpp
     test_dem_run_report.cpp
+    test_dem3d_report.cpp
     test_study_report.cpp
     test_figures.cpp
     test_html_report.cpp

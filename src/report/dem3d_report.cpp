@@ -1,0 +1,153 @@
+// The 3D LAMMPS run mapped to a report document (docs/lammps-3d.md "Read-outs").
+#include "rockshed/report/dem3d_report.hpp"
+
+#include "dem_report_parts.hpp"
+#include "rockshed/core/units.hpp"
+
+#include <fmt/format.h>
+
+namespace rockshed::report {
+
+namespace {
+
+using namespace dem_report;
+
+// A quantity in kN (3D: forces are N, not N/m).
+report::Column kN(std::string label, const char* key) {
+    return quantity(std::move(label), "kN", key, 1, u::to_kN);
+}
+report::Column ms(std::string label, const char* key) {
+    return quantity(std::move(label), "ms", key, 2, u::to_ms);
+}
+// A value the run may not have: "–" in text, null in JSON, never a 0.
+report::Column maybe(report::Column c) {
+    c.null_if_absent = true;
+    return c;
+}
+Cell found(bool ok, double si) { return ok ? Cell::number(si) : Cell(); }
+
+report::Record results(const input::Dem3dCase& c, const lammps::Scene3dReadout& r) {
+    report::Record q{"Results", {}, show::all};
+    q.add(quantity("impact velocity v0", "m/s", "velocity_m_s", 2),
+          Cell::number(c.scene.block.velocity))
+        .add(kN("peak impact force F_f (1 ms moving average)", "peak_impact_force_N"),
+             Cell::number(r.peak_block_force))
+        .add(ms("time to peak (from first contact)", "time_to_peak_s"),
+             Cell::number(r.time_to_peak_block))
+        .add(kN("peak transmitted force F_t (static included)", "peak_transmitted_force_N"),
+             Cell::number(r.peak_base_force))
+        .add(kN("peak transmitted force over static", "peak_transmitted_dynamic_N"),
+             Cell::number(r.peak_base_force_over_static))
+        .add(kN("static transmitted force (before impact)", "static_transmitted_force_N"),
+             Cell::number(r.static_base_force))
+        .add(ms("time to peak transmitted force", "time_to_peak_transmitted_s"),
+             Cell::number(r.time_to_peak_base))
+        .add(maybe(ms("t_p: first contact to F_t = static + 1 kN", "arrival_time_s")),
+             found(r.arrival_found, r.arrival_time))
+        .add(maybe(quantity("wave speed, arrival T/t_p (Sect. 2.4)", "m/s",
+                            "wave_speed_arrival_m_s", 1)),
+             found(r.arrival_found, r.arrival_wave_speed))
+        .add(quantity("max penetration S_max", "m", "max_penetration_m", 4),
+             Cell::number(r.max_penetration))
+        .add(quantity("rebound velocity (largest upward speed after the deepest sample)", "m/s",
+                      "rebound_velocity_m_s", 3),
+             Cell::number(r.rebound_velocity))
+        .add(quantity("block velocity at the end (downward)", "m/s", "final_velocity_m_s", 3),
+             Cell::number(r.final_velocity))
+        .add(text_column("second wave on the block (a rise after the first trough)",
+                         "second_wave_found"),
+             Cell::flag(r.second_wave_found))
+        .add(maybe(ms("time of the second impact-force peak", "second_wave_time_s")),
+             found(r.second_wave_found, r.second_wave_time))
+        .add(maybe(kN("second impact-force peak", "second_wave_peak_force_N")),
+             found(r.second_wave_found, r.second_wave_peak_force))
+        .add(maybe(quantity("radius holding 50 % of F_t over static at its peak", "m",
+                            "slab_pressure_radius_50_m", 3)),
+             found(r.load_spread_found, r.load_spread_radius_50))
+        .add(maybe(quantity("radius holding 90 % of F_t over static at its peak", "m",
+                            "slab_pressure_radius_90_m", 3)),
+             found(r.load_spread_found, r.load_spread_radius_90));
+    return q;
+}
+
+// p(r) over static at the peak of F_t: one row per ring.
+report::Table pressure_table(const lammps::Scene3dReadout& r) {
+    report::Table t{"slab_pressure_at_peak",
+                    "Base pressure over static at the peak of F_t, by ring about the axis",
+                    {quantity("r from", "m", "r_inner_m", 3), quantity("r to", "m", "r_outer_m", 3),
+                     quantity("force over static", "kN", "force_N", 2, u::to_kN),
+                     quantity("mean pressure p(r)", "kPa", "pressure_Pa", 2, u::to_kPa)}};
+    for (std::size_t i = 0; i < r.peak_ring_force.size(); ++i)
+        t.add_row({Cell::number(r.ring_width * static_cast<double>(i)),
+                   Cell::number(r.ring_width * static_cast<double>(i + 1)),
+                   Cell::number(r.peak_ring_force[i]), Cell::number(r.peak_ring_pressure[i])});
+    t.show = show::human | show::json;
+    return t;
+}
+
+report::Record settled(const lammps::Scene3dRun& run) {
+    const lammps::SettleReport& s = run.settle;
+    report::Record q{"Settled cushion (settle_report.txt)", {}, show::all};
+    q.add(text_column("grains", "sand_spheres"), Cell::integer(static_cast<long long>(s.sand_spheres)))
+        .add(quantity("grain mass", "t", "sand_mass_kg", 3, u::to_t), Cell::number(s.sand_mass))
+        .add(kN("static base force after settling", "settled_base_force_N"),
+             Cell::number(s.base_force))
+        .add(quantity("surface height", "m", "surface_height_m", 3), Cell::number(s.surface_height))
+        .add(quantity("dry density (interior window)", "kg/m3", "dry_density_kg_m3", 0),
+             Cell::number(s.window_dry_density))
+        .add(quantity("void ratio (interior window)", "", "void_ratio", 3),
+             Cell::number(s.window_void_ratio))
+        .add(quantity("fastest grain after settling", "m/s", "settled_max_speed_m_s", 4),
+             Cell::number(s.max_speed));
+    return q;
+}
+
+std::vector<std::string> scene_lines(const input::Dem3dCase& c) {
+    const lammps::Scene3dDefinition& d = c.scene;
+    const lammps::Scene3dDerived dv = lammps::derive(d);
+    std::vector<std::string> l{
+        fmt::format("case {}{}", c.model.file, c.model.title.empty() ? "" : " — " + c.model.title)};
+    l.push_back(fmt::format(
+        "3D DEM (LAMMPS), spheres; cushion W = {} m x {} m x T = {} m, sides {}; block M = {} kg, "
+        "D = {} m, v0 = {} m/s",
+        format_significant(d.cushion_width), format_significant(d.cushion_width),
+        format_significant(d.thickness),
+        d.sides == lammps::SideBoundary::Periodic ? "periodic" : "fixed spheres",
+        format_significant(d.block.mass), format_significant(2.0 * d.block.profile.max_radius()),
+        format_significant(d.block.velocity)));
+    l.push_back(fmt::format("k_n = {} N/m, time step {} s, {} rings of {} m",
+                            format_significant(dv.normal_stiffness, 4),
+                            format_significant(dv.time_step, 3), d.rings,
+                            format_significant(dv.ring_width, 4)));
+    l.insert(l.end(), c.choices.begin(), c.choices.end());
+    return l;
+}
+
+} // namespace
+
+report::Document dem3d_run_document(const input::Dem3dCase& c, const lammps::Scene3dRun& run,
+                                    const lammps::Scene3dReadout& r, const std::string& version) {
+    report::Document doc = frame("3D DEM free-fall impact run (LAMMPS)", version, results(c, r));
+    if (r.load_spread_found)
+        doc.add(pressure_table(r));
+    doc.add(settled(run));
+    std::vector<std::string> notes{
+        "forces are whole forces in kN (3D), not per metre; peaks from the 1 ms moving average "
+        "of the interval means (seed paper Sect. 2.3)",
+        "F_t over static and its spread: the rings' moving average at the peak less the first "
+        "sample's rings (before the contact); p(r) = ring force / the ring's share of the "
+        "W x W base"};
+    if (!r.load_spread_found)
+        notes.push_back("no spread: the contact lies in the first sample, or F_t over static "
+                        "is not positive at its peak");
+    add_lists(doc, scene_lines(c), c.warnings, std::move(notes));
+    return doc;
+}
+
+std::string dem3d_run_report(const input::Dem3dCase& c, const lammps::Scene3dRun& run,
+                             const lammps::Scene3dReadout& r, ReportFormat format,
+                             const std::string& version) {
+    return report::render(dem3d_run_document(c, run, r, version), format);
+}
+
+} // namespace rockshed::report
