@@ -5,12 +5,15 @@
 
 #include "rockshed/core/units.hpp"
 #include "rockshed/dem/packing.hpp"
+#include "rockshed/input/dem3d_case.hpp"
 #include "rockshed/input/dem_run.hpp"
+#include "rockshed/report/dem3d_report.hpp"
 #include "rockshed/report/dem_run_report.hpp"
 #include "rockshed/files/output_file.hpp"
 #include "rockshed/lammps/export.hpp"
 #include "rockshed/lammps/import.hpp"
 #include "rockshed/lammps/run.hpp"
+#include "rockshed/lammps/scene3d.hpp"
 
 #include <fmt/format.h>
 
@@ -49,7 +52,68 @@ struct DemExportOptions {
     bool quiet = false;
 };
 
+// --- the 3D scene (docs/lammps-3d.md) ------------------------------------------------
+
+// The files the 3D run writes, in the order of lammps::RunOutputTexts.
+constexpr const char* scene3d_outputs[] = {"samples.txt", "rings.txt", "forces_step.txt",
+                                           "complete.txt", "settle_report.txt"};
+// The two LAMMPS runs of the folder (its run.sh).
+const std::vector<lammps::LammpsStage> scene3d_stages{{"pour.in", "pour.log"},
+                                                      {"impact.in", "impact.log"}};
+
+// The run's output texts from a folder's files; a missing one is an error naming it.
+lammps::RunOutputTexts scene3d_texts(const lammps::RunOutputs& out) {
+    std::vector<lammps::OutputText> t;
+    for (const char* name : scene3d_outputs) {
+        const std::string path = out.folder + "/" + name;
+        const auto it = out.files.find(name);
+        if (it == out.files.end())
+            throw std::runtime_error(path + ": missing: the 3D run did not finish (run `sh "
+                                            "run.sh` in the folder, docs/lammps-3d.md)");
+        t.push_back({path, it->second});
+    }
+    return {t[0], t[1], t[2], t[3], t[4]};
+}
+
+std::string scene3d_report(const input::Dem3dCase& c, const lammps::RunOutputs& out,
+                           report::ReportFormat format) {
+    const lammps::Scene3dRun run = lammps::parse_run_output(scene3d_texts(out), c.scene);
+    return report::dem3d_run_report(c, run, lammps::read_run(run, c.scene), format,
+                                    ROCKSHED_VERSION);
+}
+
+void print_scene3d(const input::Dem3dCase& c, const std::string& what) {
+    const lammps::Scene3dDerived dv = lammps::derive(c.scene);
+    fmt::print(stderr,
+               "rockshed dem (lammps 3D): {}: {} grains poured, {} base spheres, k_n = {:.4g} "
+               "N/m, dt = {:.3g} s, {} + {} + {} steps\n",
+               what, dv.grains_poured, dv.base_spheres, dv.normal_stiffness, dv.time_step,
+               dv.deposition_steps, dv.settle_steps, dv.impact_steps);
+    for (const std::string& l : c.choices)
+        fmt::print(stderr, "rockshed dem (lammps 3D): {}\n", l);
+}
+
+bool case_is_3d(const std::string& path) { return input::is_3d_case(input::read_case_file(path)); }
+
+void export_scene3d(const DemExportOptions& opt) {
+    if (opt.end_ms != 0.0 || opt.settle_ms != DemExportOptions{}.settle_ms ||
+        opt.mass_classes != DemExportOptions{}.mass_classes)
+        throw std::invalid_argument("--end-ms, --settle-ms and --mass-classes are for 2D cases: a "
+                                    "3D case sets impact_duration and settle_time in [dem.scene3d]");
+    const input::Dem3dCase c = input::read_dem3d_case_file(opt.case_file);
+    files::OutputSet outputs;
+    outputs.add_folder(opt.out_dir);
+    for (const lammps::RunFile& f : lammps::run_folder(c.scene))
+        outputs.add(opt.out_dir + "/" + f.name, f.text);
+    outputs.add(opt.out_dir + "/" + case_copy, read_text(opt.case_file));
+    outputs.commit();
+    if (!opt.quiet)
+        print_scene3d(c, "exported to " + opt.out_dir + " (run: sh run.sh, then dem import)");
+}
+
 void run_dem_export(const DemExportOptions& opt) {
+    if (case_is_3d(opt.case_file))
+        return export_scene3d(opt);
     const input::DemRunCase c = input::read_dem_run_case_file(opt.case_file);
     const files::CachedPacking pk = input::dem_run_packing(c, opt.cache_dir, opt.no_cache);
     lammps::ExportSettings es;
@@ -90,6 +154,13 @@ lammps::RunOutputs read_folder(const std::string& dir) {
 
 void run_dem_import(const DemImportOptions& opt) {
     const std::string case_path = opt.dir + "/" + case_copy;
+    if (!std::filesystem::is_regular_file(case_path))
+        throw std::runtime_error(case_path + ": missing: not a run folder of `rockshed dem export`");
+    if (case_is_3d(case_path)) {
+        const input::Dem3dCase c = input::read_dem3d_case_file(case_path);
+        emit(scene3d_report(c, read_folder(opt.dir), opt.format), opt.output);
+        return;
+    }
     const input::DemRunCase c = input::read_dem_run_case_file(case_path);
     const std::string packing_path = opt.dir + "/" + lammps::packing_file;
     files::CachedPacking pk;
@@ -101,6 +172,37 @@ void run_dem_import(const DemImportOptions& opt) {
 }
 
 } // namespace
+
+void run_dem3d_impact(const Dem3dImpactOptions& opt) {
+    if (opt.engine != lammps_engine)
+        throw std::invalid_argument("the embedded DEM is 2D (per metre of depth): a 3D case "
+                                    "(dimension = \"3d\") runs with --engine lammps");
+    const input::Dem3dCase c = input::read_dem3d_case_file(opt.case_file);
+    if (!opt.quiet)
+        print_scene3d(c, "pour, settle and impact in LAMMPS");
+    const auto wall0 = std::chrono::steady_clock::now();
+    lammps::RunOptions ro;
+    ro.ranks = std::max(1, opt.jobs);
+    const std::vector<lammps::RunFile> inputs = lammps::run_folder(c.scene);
+    lammps::RunOutputs out = lammps::run_lammps_stages(inputs, scene3d_stages, ro);
+    out.folder = opt.out_dir.empty() ? "LAMMPS run" : opt.out_dir;
+    const std::string report = scene3d_report(c, out, opt.format);
+    if (!opt.quiet)
+        fmt::print(stderr, "rockshed dem (lammps 3D): {:.1f} s wall clock\n",
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
+    // The run folder as `dem export` and run.sh leave it (the restart file excepted), so
+    // that `dem import` reads it again; with the report, all or nothing.
+    files::OutputSet outputs;
+    if (!opt.out_dir.empty()) {
+        outputs.add_folder(opt.out_dir);
+        for (const auto& [name, text] : out.files)
+            if (name.size() < 8 || name.compare(name.size() - 8, 8, ".restart") != 0)
+                outputs.add(opt.out_dir + "/" + name, text);
+        outputs.add(opt.out_dir + "/" + case_copy, read_text(opt.case_file));
+    }
+    outputs.add(opt.output, report);
+    outputs.commit();
+}
 
 std::function<dem::DemRunResult(const studies::SceneCase&, const dem::Packing&)> lammps_scene_engine() {
     return [](const studies::SceneCase& c, const dem::Packing& packing) {

@@ -2,6 +2,7 @@
 // The engines of `rockshed dem impact`: the embedded DEM or LAMMPS (dem_lammps_command.cpp).
 #include "rockshed/dem/scene.hpp"
 #include "rockshed/input/dem_run.hpp"
+#include "rockshed/report/report_format.hpp"
 #include "rockshed/studies/scene_case.hpp"
 
 #include <functional>
@@ -18,6 +19,19 @@ inline constexpr const char* lammps_engine = "lammps";
 dem::DemRunResult run_scene_on_engine(const std::string& engine, int jobs,
                                       const input::DemRunCase& c, const dem::Packing& packing,
                                       const dem::RunCallbacks& callbacks, bool quiet);
+
+/// `dem impact` on a 3D case: the 3D scene through LAMMPS (pour, settle, impact), its
+/// report to `output` (stdout if ""), the run folder in `out_dir` if set.
+struct Dem3dImpactOptions {
+    std::string case_file;
+    std::string engine;
+    int jobs = 1; ///< MPI ranks
+    report::ReportFormat format = report::ReportFormat::Text;
+    std::string output;
+    std::string out_dir;
+    bool quiet = false;
+};
+void run_dem3d_impact(const Dem3dImpactOptions& options);
 
 /// The LAMMPS engine of the workflows' scenes (studies::SceneCase::engine): export, one
 /// rank, import; no progress.

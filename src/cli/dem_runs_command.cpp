@@ -5,6 +5,7 @@
 
 #include "rockshed/core/units.hpp"
 #include "rockshed/dem/calibration.hpp"
+#include "rockshed/input/dem3d_case.hpp"
 #include "rockshed/input/dem_run.hpp"
 #include "rockshed/report/dem_run_report.hpp"
 #include "rockshed/report/vtk_writer.hpp"
@@ -87,7 +88,26 @@ std::string base_profile_csv(const dem::DemRunResult& r, const std::vector<doubl
     }
 }
 
+// `dem impact` on a 3D case: only the LAMMPS engine has a 3D scene, with its own
+// options (dem_lammps_command.cpp).
+void run_dem3d(const DemImpactOptions& opt) {
+    if (opt.snapshot_ms > 0.0 || !opt.base_profile.empty() || !opt.base_profile_ms.empty())
+        throw std::invalid_argument("--snapshot-ms and --base-profile are for 2D cases: the "
+                                    "3D report holds p(r) at the peak of F_t");
+    Dem3dImpactOptions o;
+    o.case_file = opt.case_file;
+    o.engine = opt.engine;
+    o.jobs = opt.jobs;
+    o.format = opt.format;
+    o.output = opt.output;
+    o.out_dir = opt.out_dir;
+    o.quiet = opt.quiet;
+    run_dem3d_impact(o);
+}
+
 void run_dem_impact(const DemImpactOptions& opt) {
+    if (input::is_3d_case(input::read_case_file(opt.case_file)))
+        return run_dem3d(opt);
     input::DemRunCase c = input::read_dem_run_case_file(opt.case_file);
     if (opt.snapshot_ms > 0.0)
         c.scene.snapshot_interval = opt.snapshot_ms / units::ms_per_s;

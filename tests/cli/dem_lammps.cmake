@@ -43,3 +43,48 @@ add_test(NAME "cli: dem impact --engine lammps refuses VTK snapshots"
          COMMAND rockshed dem impact ${DEMC}/dem_small.toml --engine lammps -q --cache-dir ${DEM_CACHE} --out ${LMP_OUT}/snap --snapshot-ms 5)
 set_tests_properties("cli: dem impact --engine lammps refuses VTK snapshots" PROPERTIES
   PASS_REGULAR_EXPRESSION "VTK snapshots .* need --engine embedded" RESOURCE_LOCK dem_runs_cache)
+
+# The 3D scene of a 3D case (docs/lammps-3d.md): export, import of the hand-made output
+# (tests/data/lammps3d, its case.toml), and the whole run of the tiny example with `lmp`.
+set(LMP3D_CASE ${PROJECT_SOURCE_DIR}/examples/dem3d_tiny_flat.toml)
+add_test(NAME "cli: dem export of a 3D case writes the 3D run folder"
+         COMMAND sh -c "rm -rf ${LMP_OUT}/export3d && $<TARGET_FILE:rockshed> dem export ${LMP3D_CASE} --engine lammps -q --out ${LMP_OUT}/export3d && ls ${LMP_OUT}/export3d | tr '\\n' ' ' && grep -c '^write_restart' ${LMP_OUT}/export3d/pour.in")
+set_tests_properties("cli: dem export of a 3D case writes the 3D run folder" PROPERTIES
+  PASS_REGULAR_EXPRESSION "^README\\.txt case\\.toml impact\\.in pour\\.in run\\.sh 1\n$")
+
+add_test(NAME "cli: dem export of a 3D case over a file writes nothing"
+         COMMAND sh -c "mkdir -p ${LMP_OUT} && rm -rf ${LMP_OUT}/blocked3d && echo x > ${LMP_OUT}/blocked3d && ! $<TARGET_FILE:rockshed> dem export ${LMP3D_CASE} -q --out ${LMP_OUT}/blocked3d && cat ${LMP_OUT}/blocked3d")
+set_tests_properties("cli: dem export of a 3D case over a file writes nothing" PROPERTIES
+  PASS_REGULAR_EXPRESSION "blocked3d: a file of that name exists\nx\n$")
+
+add_test(NAME "cli: dem import of an unrun 3D folder names the missing file"
+         COMMAND sh -c "rm -rf ${LMP_OUT}/unrun3d && $<TARGET_FILE:rockshed> dem export ${LMP3D_CASE} -q --out ${LMP_OUT}/unrun3d && $<TARGET_FILE:rockshed> dem import ${LMP_OUT}/unrun3d")
+set_tests_properties("cli: dem import of an unrun 3D folder names the missing file" PROPERTIES
+  PASS_REGULAR_EXPRESSION "unrun3d/samples\\.txt: missing: the 3D run did not finish")
+
+add_test(NAME "cli: dem import of the hand-made 3D output gives the 3D JSON keys"
+         COMMAND rockshed dem import ${PROJECT_SOURCE_DIR}/tests/data/lammps3d -f json)
+set_tests_properties("cli: dem import of the hand-made 3D output gives the 3D JSON keys" PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"peak_impact_force_N\": 160000,.*\"peak_transmitted_dynamic_N\": 1800,.*\"slab_pressure_radius_50_m\": 0\\.7071[0-9]*,.*\"slab_pressure_radius_90_m\": 1\\.7677[0-9]*,.*\"slab_pressure_at_peak\": \\[")
+
+foreach(fmt text markdown csv)
+  add_test(NAME "cli: dem import of the hand-made 3D output as ${fmt}"
+           COMMAND rockshed dem import ${PROJECT_SOURCE_DIR}/tests/data/lammps3d -f ${fmt})
+endforeach()
+set_tests_properties("cli: dem import of the hand-made 3D output as text" PROPERTIES
+  PASS_REGULAR_EXPRESSION "peak impact force F_f \\(1 ms moving average\\) +160\\.0 kN")
+set_tests_properties("cli: dem import of the hand-made 3D output as markdown" PROPERTIES
+  PASS_REGULAR_EXPRESSION "\\| r from \\[m\\] \\| r to \\[m\\] \\|")
+set_tests_properties("cli: dem import of the hand-made 3D output as csv" PROPERTIES
+  PASS_REGULAR_EXPRESSION "slab_pressure_radius_90_m,1\\.7677")
+
+add_test(NAME "cli: dem impact of a 3D case refuses the embedded engine"
+         COMMAND rockshed dem impact ${LMP3D_CASE} -q)
+set_tests_properties("cli: dem impact of a 3D case refuses the embedded engine" PROPERTIES
+  PASS_REGULAR_EXPRESSION "the embedded DEM is 2D .* runs with --engine lammps")
+
+add_test(NAME "cli: dem impact --engine lammps -j 2 runs the tiny 3D example"
+         COMMAND sh -c "command -v lmp >/dev/null || exit 77; rm -rf ${LMP_OUT}/impact3d && $<TARGET_FILE:rockshed> dem impact ${LMP3D_CASE} --engine lammps -j 2 -q -f json --out ${LMP_OUT}/impact3d && $<TARGET_FILE:rockshed> dem import ${LMP_OUT}/impact3d -f csv")
+set_tests_properties("cli: dem impact --engine lammps -j 2 runs the tiny 3D example" PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"peak_impact_force_N\": [0-9.e+]+,.*\"max_penetration_m\": [0-9.e+-]+,.*\"slab_pressure_radius_50_m\": [0-9.e+]+,.*key,value\nvelocity_m_s,20\npeak_impact_force_N"
+  SKIP_RETURN_CODE 77 TIMEOUT 600)
