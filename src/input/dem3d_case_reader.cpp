@@ -36,17 +36,25 @@ std::optional<double> length_or_ratio(TableReader& t, const std::string& key,
     return std::nullopt;
 }
 
-void read_grains_and_box(TableReader& t, lammps::Scene3dDefinition& d, double D,
-                         std::vector<std::string>& choices) {
-    const std::optional<double> d_max = length_or_ratio(t, "d_max", "size_ratio", D);
+// The grains and the box of a D-wide block: those given, else D / d_max = 12, d_min =
+// d_max / 2, W = 3 D rounded up to 0.1 m (docs/lammps-3d.md "Grain size", "Box width").
+void set_grains_and_box(lammps::Scene3dDefinition& d, double D, std::optional<double> d_max,
+                        std::optional<double> d_min, std::optional<double> W,
+                        std::vector<std::string>& choices) {
     d.d_max = d_max.value_or(D / 12.0);
-    d.d_min = t.number_or("d_min", 0.5 * d.d_max);
-    const std::optional<double> W = length_or_ratio(t, "cushion_width", "width_ratio", D);
+    d.d_min = d_min.value_or(0.5 * d.d_max);
     d.cushion_width = W.value_or(lammps::default_cushion_width_3d(D));
     choices.push_back(fmt::format(
         "grains d in [{:g}, {:g}] m (D / d_max = {:.1f}{}), box W = {:g} m (W / D = {:.2f}{})",
         d.d_min, d.d_max, D / d.d_max, d_max ? "" : ", default 12", d.cushion_width,
         d.cushion_width / D, W ? "" : ", default 3 D rounded up to 0.1 m"));
+}
+
+void read_grains_and_box(TableReader& t, lammps::Scene3dDefinition& d, double D,
+                         std::vector<std::string>& choices) {
+    const std::optional<double> d_max = length_or_ratio(t, "d_max", "size_ratio", D);
+    const std::optional<double> W = length_or_ratio(t, "cushion_width", "width_ratio", D);
+    set_grains_and_box(d, D, d_max, t.optional_number("d_min"), W, choices);
     d.size_classes = to_int(t.integer_or("size_classes", d.size_classes));
     if (auto s = t.optional_one_of("sides"))
         d.sides = *s == "periodic" ? lammps::SideBoundary::Periodic
@@ -117,17 +125,17 @@ void validate_in_case(const lammps::Scene3dDefinition& d, TableReader& root,
     try {
         d.validate();
     } catch (const ParameterError& e) {
+        std::string key = e.key();
         for (const FieldKey& f : field_keys)
-            if (e.key() == f.field) {
+            if (key == f.field) {
                 if (*f.table)
                     throw root.table(f.table).error(f.key, e.what());
-                throw (scene ? *scene : root.table("block")).error(f.key, e.what());
+                key = f.key;
             }
         if (scene)
-            throw scene->error(e.key(), e.what());
-        throw root.table("block").error("dimension", std::string("the 3D scene's default ") +
-                                                         e.key() + ": " + e.what() +
-                                                         " (set it in [dem.scene3d])");
+            throw scene->error(key, e.what());
+        throw root.table("block").error("dimension", "the 3D scene's default " + key + ": " +
+                                                         e.what() + " (set it in [dem.scene3d])");
     }
 }
 
@@ -161,12 +169,7 @@ Dem3dCase read_dem3d_case(const CaseDocument& doc, Case model) {
         read_contact_run_probes(*scene, d);
         scene->finish();
     } else {
-        d.d_max = D / 12.0;
-        d.d_min = 0.5 * d.d_max;
-        d.cushion_width = lammps::default_cushion_width_3d(D);
-        why.push_back(fmt::format("no [dem.scene3d]: grains d in [{:g}, {:g}] m (D / d_max = 12), "
-                                  "box W = {:g} m (3 D rounded up to 0.1 m)",
-                                  d.d_min, d.d_max, d.cushion_width));
+        set_grains_and_box(d, D, std::nullopt, std::nullopt, std::nullopt, why);
     }
     why.push_back(fmt::format("cushion T = {:g} m from [cushion] thickness, block M = {:g} kg, "
                               "v0 = {:g} m/s from [block] and [impact]",

@@ -36,7 +36,7 @@ rockshed_expect_failure("cli: a misspelt required key is an unknown key naming t
   COMMAND $<TARGET_FILE:rockshed> compare ${CASES_OUT}/misspelt_required.toml)
 
 rockshed_expect_failure("cli: a misplaced key names the table it belongs to"
-  "misplaced_key\\.toml:3: \\[dem\\] d_min: unknown key; it is a key of \\[dem\\.particles\\] \\(known keys here: time_step, seed, cache, cache_dir, overlap_warning_ratio\\)"
+  "misplaced_key\\.toml:3: \\[dem\\] d_min: unknown key; it is a key of \\[dem\\.particles\\], \\[dem\\.scene3d\\] \\(known keys here: time_step, seed, cache, cache_dir, overlap_warning_ratio\\)"
   COMMAND $<TARGET_FILE:rockshed> dem pack ${CASES_OUT}/misplaced_key.toml -q --no-cache)
 
 # The whole file is checked, also the tables the command does not read.

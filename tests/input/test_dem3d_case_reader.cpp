@@ -109,6 +109,19 @@ TEST_CASE("a value out of validate()'s range names file, line and key") {
     expect_error(model + "[dem.scene3d]\nseed = 0\n", "c.toml:15: [dem.scene3d] seed");
 }
 
+TEST_CASE("without [dem.scene3d], a default out of range names the key the value came from") {
+    // T = 0.2 m < 3 d_max = 3 / 12 m with the default grains: at [cushion] thickness.
+    std::string thin = model;
+    thin.replace(thin.find("thickness = 0.9"), 15, "thickness = 0.2");
+    expect_error(thin, "c.toml:13: [cushion] thickness");
+    // T = 20 m: the default 1.5 s of pouring is shorter than the pour's free fall; the
+    // default is named, and where to set it.
+    std::string thick = model;
+    thick.replace(thick.find("thickness = 0.9"), 15, "thickness = 20.0");
+    expect_error(thick, "c.toml:3: [block] dimension: the 3D scene's default deposition_time");
+    expect_error(thick, "(set it in [dem.scene3d])");
+}
+
 TEST_CASE("a key twice, an unknown key, a 2D case and a missing T are errors") {
     expect_error(model + "[dem.scene3d]\nd_max = 0.1\nsize_ratio = 10.0\n", "[dem.scene3d] size_ratio");
     expect_error(model + "[dem.scene3d]\nwidht = 3.0\n", "c.toml:15: [dem.scene3d] widht");

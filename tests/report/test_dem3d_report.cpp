@@ -113,7 +113,7 @@ TEST_CASE("the hand-made run: forces, times, spread, p(r) and S_max in JSON (SI)
     CHECK(json_number(json, "void_ratio") == doctest::Approx(0.606));
 }
 
-TEST_CASE("every format renders; text in kN and ms, CSV in SI") {
+TEST_CASE("every format renders: text in kN and ms, CSV in SI") {
     const Loaded l = load();
     const std::string text = report::dem3d_run_report(l.c, l.run, l.r, ReportFormat::Text, "9.9");
     CHECK(has(text, "peak impact force F_f (1 ms moving average)"));
