@@ -18,6 +18,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -91,6 +92,26 @@ void print_scene3d(const input::Dem3dCase& c, const std::string& what) {
                dv.deposition_steps, dv.settle_steps, dv.impact_steps);
     for (const std::string& l : c.choices)
         fmt::print(stderr, "rockshed dem (lammps 3D): {}\n", l);
+}
+
+// A thermo line of the 3D scripts (a header "Step Time ..." or a row of numbers), for
+// the progress of `dem impact`.
+bool thermo_text(const std::string& line) {
+    std::istringstream in(line);
+    std::string word;
+    int n = 0;
+    if (!(in >> word))
+        return false;
+    if (word == "Step")
+        return true;
+    do {
+        char* end = nullptr;
+        std::strtod(word.c_str(), &end);
+        if (end == word.c_str() || *end != '\0')
+            return false;
+        ++n;
+    } while (in >> word);
+    return n >= 4;
 }
 
 bool case_is_3d(const std::string& path) { return input::is_3d_case(input::read_case_file(path)); }
@@ -183,6 +204,11 @@ void run_dem3d_impact(const Dem3dImpactOptions& opt) {
     const auto wall0 = std::chrono::steady_clock::now();
     lammps::RunOptions ro;
     ro.ranks = std::max(1, opt.jobs);
+    if (!opt.quiet)
+        ro.screen = [](const std::string& l) {
+            if (thermo_text(l))
+                fmt::print(stderr, "rockshed dem (lammps 3D): {}\n", l);
+        };
     const std::vector<lammps::RunFile> inputs = lammps::run_folder(c.scene);
     lammps::RunOutputs out = lammps::run_lammps_stages(inputs, scene3d_stages, ro);
     out.folder = opt.out_dir.empty() ? "LAMMPS run" : opt.out_dir;

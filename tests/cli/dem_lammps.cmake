@@ -88,3 +88,8 @@ add_test(NAME "cli: dem impact --engine lammps -j 2 runs the tiny 3D example"
 set_tests_properties("cli: dem impact --engine lammps -j 2 runs the tiny 3D example" PROPERTIES
   PASS_REGULAR_EXPRESSION "\"peak_impact_force_N\": [0-9.e+]+,.*\"max_penetration_m\": [0-9.e+-]+,.*\"slab_pressure_radius_50_m\": [0-9.e+]+,.*key,value\nvelocity_m_s,20\npeak_impact_force_N"
   SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+add_test(NAME "cli: the 2D-only options are refused for a 3D case"
+         COMMAND sh -c "$<TARGET_FILE:rockshed> dem export ${LMP3D_CASE} -q --out ${LMP_OUT}/end3d --end-ms 5; $<TARGET_FILE:rockshed> dem impact ${LMP3D_CASE} --engine lammps -q --snapshot-ms 5; test ! -e ${LMP_OUT}/end3d && echo nothing-written")
+set_tests_properties("cli: the 2D-only options are refused for a 3D case" PROPERTIES
+  PASS_REGULAR_EXPRESSION "--end-ms, --settle-ms and --mass-classes are for 2D cases.*--snapshot-ms and --base-profile are for 2D cases.*nothing-written")
