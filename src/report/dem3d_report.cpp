@@ -85,6 +85,18 @@ report::Table pressure_table(const lammps::Scene3dReadout& r) {
     return t;
 }
 
+// The same rings in CSV, whose rows are the records' fields: ring k's outer radius and p.
+report::Record pressure_fields(const lammps::Scene3dReadout& r) {
+    report::Record q{"", {}, show::csv};
+    for (std::size_t i = 0; i < r.peak_ring_force.size(); ++i) {
+        q.add(quantity("", "m", fmt::format("slab_pressure_ring_{}_r_outer_m", i + 1), 3),
+              Cell::number(r.ring_width * static_cast<double>(i + 1)))
+            .add(quantity("", "kPa", fmt::format("slab_pressure_ring_{}_Pa", i + 1), 2, u::to_kPa),
+                 Cell::number(r.peak_ring_pressure[i]));
+    }
+    return q;
+}
+
 report::Record settled(const lammps::Scene3dRun& run) {
     const lammps::SettleReport& s = run.settle;
     report::Record q{"Settled cushion (settle_report.txt)", {}, show::all};
@@ -128,8 +140,10 @@ std::vector<std::string> scene_lines(const input::Dem3dCase& c) {
 report::Document dem3d_run_document(const input::Dem3dCase& c, const lammps::Scene3dRun& run,
                                     const lammps::Scene3dReadout& r, const std::string& version) {
     report::Document doc = frame("3D DEM free-fall impact run (LAMMPS)", version, results(c, r));
-    if (r.load_spread_found)
+    if (r.load_spread_found) {
         doc.add(pressure_table(r));
+        doc.add(pressure_fields(r));
+    }
     doc.add(settled(run));
     std::vector<std::string> notes{
         "forces are whole forces in kN (3D), not per metre; peaks from the 1 ms moving average "

@@ -124,6 +124,13 @@ TEST_CASE("every format renders: text in kN and ms, CSV in SI") {
     const std::string csv = report::dem3d_run_report(l.c, l.run, l.r, ReportFormat::Csv, "9.9");
     CHECK(has(csv, "peak_impact_force_N,160000"));
     CHECK(has(csv, "slab_pressure_radius_90_m,"));
+    // p(r) as fields: ring 1's 900 N over π Δr², Δr = (3/√2)/3 m.
+    const double dr = 1.0 / std::sqrt(2.0);
+    CHECK(has(csv, "slab_pressure_ring_3_r_outer_m,"));
+    const auto at = csv.find("slab_pressure_ring_1_Pa,");
+    REQUIRE(at != std::string::npos);
+    CHECK(std::strtod(csv.c_str() + at + 24, nullptr) ==
+          doctest::Approx(900.0 / (3.14159265358979323846 * dr * dr)).epsilon(1e-9));
 }
 
 } // TEST_SUITE
