@@ -179,7 +179,13 @@ void run_dem_import(const DemImportOptions& opt) {
         throw std::runtime_error(case_path + ": missing: not a run folder of `rockshed dem export`");
     if (case_is_3d(case_path)) {
         const input::Dem3dCase c = input::read_dem3d_case_file(case_path);
-        emit(scene3d_report(c, read_folder(opt.dir), opt.format), opt.output);
+        // Only the five outputs: the folder also holds settled.restart (GB for a large scene).
+        lammps::RunOutputs out;
+        out.folder = opt.dir;
+        for (const char* name : scene3d_outputs)
+            if (std::filesystem::is_regular_file(opt.dir + "/" + name))
+                out.files[name] = read_text(opt.dir + "/" + name);
+        emit(scene3d_report(c, out, opt.format), opt.output);
         return;
     }
     const input::DemRunCase c = input::read_dem_run_case_file(case_path);
@@ -204,6 +210,7 @@ void run_dem3d_impact(const Dem3dImpactOptions& opt) {
     const auto wall0 = std::chrono::steady_clock::now();
     lammps::RunOptions ro;
     ro.ranks = std::max(1, opt.jobs);
+    ro.skip_suffix = ".restart";
     if (!opt.quiet)
         ro.screen = [](const std::string& l) {
             if (thermo_text(l))
@@ -222,8 +229,7 @@ void run_dem3d_impact(const Dem3dImpactOptions& opt) {
     if (!opt.out_dir.empty()) {
         outputs.add_folder(opt.out_dir);
         for (const auto& [name, text] : out.files)
-            if (name.size() < 8 || name.compare(name.size() - 8, 8, ".restart") != 0)
-                outputs.add(opt.out_dir + "/" + name, text);
+            outputs.add(opt.out_dir + "/" + name, text);
         outputs.add(opt.out_dir + "/" + case_copy, read_text(opt.case_file));
     }
     outputs.add(opt.output, report);

@@ -202,9 +202,14 @@ RunOutputs run_lammps_stages(const std::vector<RunFile>& files,
     }
     RunOutputs out;
     out.folder = "LAMMPS run";
-    for (const auto& entry : fs::directory_iterator(dir.path()))
-        if (entry.is_regular_file())
-            out.files[entry.path().filename().string()] = read(entry.path());
+    const std::string& skip = opt.skip_suffix;
+    for (const auto& entry : fs::directory_iterator(dir.path())) {
+        const std::string name = entry.path().filename().string();
+        const bool skipped = !skip.empty() && name.size() >= skip.size() &&
+                             name.compare(name.size() - skip.size(), skip.size(), skip) == 0;
+        if (entry.is_regular_file() && !skipped)
+            out.files[name] = read(entry.path());
+    }
     out.files["screen.txt"] = screen;
     return out;
 }

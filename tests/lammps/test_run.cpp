@@ -11,8 +11,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -84,6 +86,43 @@ TEST_SUITE("lammps") {
         CHECK_FALSE(lammps::parse_thermo_line("Loop time of 0.15 on 1 procs for 2500 steps", t));
         CHECK_FALSE(lammps::parse_thermo_line("     100 0.002", t));
         CHECK_FALSE(lammps::parse_thermo_line("1 2 3 4 5 6 7", t));
+    }
+
+    TEST_CASE("run_lammps_stages: the stages in order in one folder, restart files left out") {
+        // A stand-in for lmp (ROCKSHED_LAMMPS): each stage appends its script's name to
+        // stages.txt; pour.in leaves a restart file; a script named fail.in fails.
+        Parent parent("stages");
+        const std::string fake = (parent.path / "fake-lmp").string();
+        {
+            std::ofstream f(fake);
+            f << R"(#!/bin/sh
+[ "$2" = fail.in ] && { echo 'ERROR: no such fix'; exit 3; }
+echo "$2" >> stages.txt
+echo binary > settled.restart
+echo "step $2"
+)";
+        }
+        std::filesystem::permissions(fake, std::filesystem::perms::owner_all);
+        ::setenv("ROCKSHED_LAMMPS", fake.c_str(), 1);
+        struct Unset { // whatever happens: the other tests' real runs need the real lmp
+            ~Unset() { ::unsetenv("ROCKSHED_LAMMPS"); }
+        } unset;
+        lammps::RunOptions ro;
+        ro.temporary_parent = (parent.path).string();
+        ro.skip_suffix = ".restart";
+        std::vector<std::string> lines;
+        ro.screen = [&](const std::string& l) { lines.push_back(l); };
+        const std::vector<lammps::RunFile> files{{"pour.in", "# pour"}, {"impact.in", "# impact"}};
+        const lammps::RunOutputs out = lammps::run_lammps_stages(
+            files, {{"pour.in", "pour.log"}, {"impact.in", "impact.log"}}, ro);
+        CHECK(out.files.at("stages.txt") == "pour.in\nimpact.in\n");
+        CHECK(out.files.at("pour.in") == "# pour");
+        CHECK(out.files.count("settled.restart") == 0);
+        CHECK(lines == std::vector<std::string>{"step pour.in", "step impact.in"});
+        CHECK_THROWS_WITH_AS(
+            lammps::run_lammps_stages(files, {{"pour.in", "pour.log"}, {"fail.in", "fail.log"}}, ro),
+            "LAMMPS failed on fail.in (exit status 3): ERROR: no such fix", ComputationError);
+        CHECK(parent.left() == 1); // the stand-in only: both temporary folders removed
     }
 
     TEST_CASE("find_lammps: ROCKSHED_LAMMPS must name an executable") {

@@ -27,6 +27,9 @@ struct RunOptions {
     std::function<void(const std::string&)> screen;  ///< every screen line, as it comes
     /// Where the temporary run folder is made; "" = the system's temporary folder.
     std::string temporary_parent;
+    /// Files whose name ends so are not read back ("" = read all), e.g. ".restart": the 3D
+    /// scene's settled.restart can take GB.
+    std::string skip_suffix;
 };
 
 /// Parses a thermo line of in.rockshed's thermo_style ("step time ..." six numbers);
