@@ -8,8 +8,8 @@
 #include "rockshed/core/statistics.hpp"
 #include "rockshed/core/transmitted_force.hpp"
 #include "rockshed/core/uncertainty.hpp"
-#include "rockshed/input/case.hpp"
 #include "rockshed/files/output_file.hpp"
+#include "rockshed/input/case.hpp"
 
 #include "rockshed/input/speed_error_scenes.hpp"
 
@@ -50,10 +50,13 @@ std::vector<Method> methods() {
 }
 
 std::string machine() {
-    return fmt::format("{}, flags \"{}\"", rockshed::input::machine_description(), ROCKSHED_BENCH_FLAGS);
+    return fmt::format("{}, flags \"{}\"", rockshed::input::machine_description(),
+                       ROCKSHED_BENCH_FLAGS);
 }
 
-double rel(double a, double b) { return b == 0.0 ? std::abs(a) : std::abs(a - b) / std::abs(b); }
+double rel(double a, double b) {
+    return b == 0.0 ? std::abs(a) : std::abs(a - b) / std::abs(b);
+}
 
 } // namespace
 
@@ -63,19 +66,25 @@ int main(int argc, char** argv) {
     std::vector<std::string> cases;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        if (a == "--repeat" && i + 1 < argc) repeat = std::stoi(argv[++i]);
-        else if (a == "--out" && i + 1 < argc) out_file = argv[++i];
-        else cases.push_back(a);
+        if (a == "--repeat" && i + 1 < argc)
+            repeat = std::stoi(argv[++i]);
+        else if (a == "--out" && i + 1 < argc)
+            out_file = argv[++i];
+        else
+            cases.push_back(a);
     }
     if (cases.empty()) {
         fmt::print(stderr, "usage: bench_model [--repeat N] [--out FILE.md] EXAMPLE.toml...\n");
         return 2;
     }
     std::string md = "# Analytical model: speed against error\n\n";
-    md += fmt::format("Machine: {}. One core, median of {} runs of `simulate_impact` per cell "
-                      "(whole waveform, summary included). Errors are relative, against the adaptive "
-                      "integrator at rtol = 1e-13.\n\n", machine(), repeat);
-    md += "| case | method | µs/waveform | steps | peak force err | time-to-peak err | duration err | impulse err |\n";
+    md +=
+        fmt::format("Machine: {}. One core, median of {} runs of `simulate_impact` per cell "
+                    "(whole waveform, summary included). Errors are relative, against the adaptive "
+                    "integrator at rtol = 1e-13.\n\n",
+                    machine(), repeat);
+    md += "| case | method | µs/waveform | steps | peak force err | time-to-peak err | duration "
+          "err | impulse err |\n";
     md += "|---|---|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& path : cases) {
         const input::Case c = input::read_case_file(path);
@@ -98,10 +107,11 @@ int main(int argc, char** argv) {
                 md += fmt::format("| {} | {} | refused: {} | | | | | |\n", name, m.name, e.what());
                 continue;
             }
-            md += fmt::format("| {} | {} | {:.1f} | {} | {:.1e} | {:.1e} | {:.1e} | {:.1e} |\n", name, m.name,
-                              core::median(us), s.steps, rel(s.peak_force, ref.peak_force),
-                              rel(s.time_to_peak, ref.time_to_peak),
-                              rel(s.first_wave_duration, ref.first_wave_duration), rel(s.impulse, ref.impulse));
+            md += fmt::format(
+                "| {} | {} | {:.1f} | {} | {:.1e} | {:.1e} | {:.1e} | {:.1e} |\n", name, m.name,
+                core::median(us), s.steps, rel(s.peak_force, ref.peak_force),
+                rel(s.time_to_peak, ref.time_to_peak),
+                rel(s.first_wave_duration, ref.first_wave_duration), rel(s.impulse, ref.impulse));
         }
     }
     // The load on the slab (core/transmitted_force): µs per case after the first wave,
@@ -115,7 +125,8 @@ int main(int argc, char** argv) {
                       "a waveform stops once its results are settled).\n\n",
                       repeat, core::TransmissionSettings{}.steps_per_travel,
                       core::MonteCarloSettings{}.transmission_steps_per_travel);
-    md += "| case | first wave µs | F_t µs | total µs | steps | F_t peak err | t(F_t) err | F_t peak err (Monte Carlo's N) |\n";
+    md += "| case | first wave µs | F_t µs | total µs | steps | F_t peak err | t(F_t) err | F_t "
+          "peak err (Monte Carlo's N) |\n";
     md += "|---|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& path : cases) {
         const input::Case c = input::read_case_file(path);
@@ -149,8 +160,7 @@ int main(int argc, char** argv) {
                 total[i] = us_first[i] + us_slab[i];
             md += fmt::format("| {} | {:.1f} | {:.1f} | {:.1f} | {} | {:.1e} | {:.1e} | {:.1e} |\n",
                               name, core::median(us_first), core::median(us_slab),
-                              core::median(total),
-                              t.steps,
+                              core::median(total), t.steps,
                               rel(t.peak_transmitted_force, ref.peak_transmitted_force),
                               rel(t.time_to_peak_transmitted, ref.time_to_peak_transmitted),
                               rel(rough.peak_transmitted_force, ref.peak_transmitted_force));
@@ -159,6 +169,7 @@ int main(int argc, char** argv) {
         }
     }
     fmt::print("{}", md);
-    if (!out_file.empty()) files::write_file_atomically(out_file, md);
+    if (!out_file.empty())
+        files::write_file_atomically(out_file, md);
     return 0;
 }

@@ -5,8 +5,8 @@
 //   bench_speed_error [OUT_DIR] [CACHE_DIR]
 #include "rockshed/files/output_file.hpp"
 #include "rockshed/input/speed_error_scenes.hpp"
-#include "rockshed/report/speed_error.hpp"
 #include "rockshed/plot/figure.hpp"
+#include "rockshed/report/speed_error.hpp"
 
 #include <fmt/core.h>
 
@@ -14,7 +14,8 @@
 
 int main(int argc, char** argv) {
     using namespace rockshed;
-    const std::string out = argc > 1 ? argv[1] : std::string(ROCKSHED_SOURCE_DIR) + "/bench/results";
+    const std::string out =
+        argc > 1 ? argv[1] : std::string(ROCKSHED_SOURCE_DIR) + "/bench/results";
     const std::string cache_dir = argc > 2 ? argv[2] : "";
     const std::string examples = std::string(ROCKSHED_SOURCE_DIR) + "/examples/";
     const input::SpeedErrorScenes in = input::read_speed_error_scenes(
@@ -27,11 +28,12 @@ int main(int argc, char** argv) {
     report::SpeedErrorReport result;
     result.table = studies::run_speed_error(in.scenes, settings);
     result.packings_from_cache = *in.packings_from_cache;
-    const std::string md =
-        report::format_speed_error(result, report::ReportFormat::Markdown, input::machine_description());
+    const std::string md = report::format_speed_error(result, report::ReportFormat::Markdown,
+                                                      input::machine_description());
     files::OutputSet outputs; // the three files of one run together or none
     outputs.add(out + "/speed_error.md", md);
-    outputs.add(out + "/speed_error.csv", report::format_speed_error(result, report::ReportFormat::Csv, ""));
+    outputs.add(out + "/speed_error.csv",
+                report::format_speed_error(result, report::ReportFormat::Csv, ""));
     outputs.add(out + "/speed_error.svg",
                 plot::render(report::speed_error_figure(result.table), plot::Format::Svg));
     outputs.commit();

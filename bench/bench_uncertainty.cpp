@@ -22,7 +22,8 @@
 namespace {
 
 std::string machine() {
-    return fmt::format("{}, flags \"{}\"", rockshed::input::machine_description(), ROCKSHED_BENCH_FLAGS);
+    return fmt::format("{}, flags \"{}\"", rockshed::input::machine_description(),
+                       ROCKSHED_BENCH_FLAGS);
 }
 
 // The machine is shared: the load average says how much of it the run had.
@@ -103,9 +104,9 @@ int main(int argc, char** argv) {
                 consistent = consistent && fp == reference;
                 const double t = rockshed::core::median(times);
                 const double rate = static_cast<double>(samples) / t;
-                md += fmt::format("| {} | {:g} | {} | {:.2f} | {:.0f} | {:.2f} | {:016x} |\n", file,
-                                  rtol, jobs, t, rate,
-                                  1e6 * rockshed::core::median(cpu) / static_cast<double>(samples), fp);
+                md += fmt::format(
+                    "| {} | {:g} | {} | {:.2f} | {:.0f} | {:.2f} | {:016x} |\n", file, rtol, jobs,
+                    t, rate, 1e6 * rockshed::core::median(cpu) / static_cast<double>(samples), fp);
                 fmt::print(stderr, "{} rtol {:g} threads {}: {:.2f} s, {:.0f} samples/s\n", file,
                            rtol, jobs, t, rate);
             }

@@ -40,8 +40,9 @@ struct Options {
 lammps::Scene3dDefinition definition(const Options& o) {
     lammps::Scene3dDefinition d;
     const double D = 1.0;
-    d.block.profile = o.shape == "cap" ? core::BlockProfile::capped_cylinder(D, 0.8, 0.175) // Fig. 3 type 2
-                                       : core::BlockProfile::flat(D);
+    d.block.profile = o.shape == "cap"
+                          ? core::BlockProfile::capped_cylinder(D, 0.8, 0.175) // Fig. 3 type 2
+                          : core::BlockProfile::flat(D);
     d.block.mass = o.mass;
     d.block.velocity = o.velocity;
     d.d_max = D / o.ratio;
@@ -52,15 +53,18 @@ lammps::Scene3dDefinition definition(const Options& o) {
     d.deposition_time = o.deposition;
     d.settle_time = o.settle;
     d.rings = o.rings;
-    if (o.wave_speed > 0.0) d.wave_speed = o.wave_speed;
-    if (o.walls) d.sides = lammps::SideBoundary::FixedSpheres;
+    if (o.wave_speed > 0.0)
+        d.wave_speed = o.wave_speed;
+    if (o.walls)
+        d.sides = lammps::SideBoundary::FixedSpheres;
     d.seed = o.seed;
     return d;
 }
 
 std::string read_text(const std::filesystem::path& p) {
     std::ifstream in(p);
-    if (!in) throw std::runtime_error(p.string() + ": cannot read");
+    if (!in)
+        throw std::runtime_error(p.string() + ": cannot read");
     std::ostringstream s;
     s << in.rdbuf();
     return s.str();
@@ -72,33 +76,42 @@ std::pair<double, double> log_figures(const std::filesystem::path& p) {
     double wall = 0.0, memory = 0.0;
     for (std::string line; std::getline(in, line);) {
         int h = 0, m = 0, s = 0;
-        if (std::sscanf(line.c_str(), "Total wall time: %d:%d:%d", &h, &m, &s) == 3) wall = 3600.0 * h + 60.0 * m + s;
+        if (std::sscanf(line.c_str(), "Total wall time: %d:%d:%d", &h, &m, &s) == 3)
+            wall = 3600.0 * h + 60.0 * m + s;
         double lo = 0, avg = 0, hi = 0;
-        if (std::sscanf(line.c_str(), "Per MPI rank memory allocation (min/avg/max) = %lf | %lf | %lf", &lo, &avg, &hi) == 3)
+        if (std::sscanf(line.c_str(),
+                        "Per MPI rank memory allocation (min/avg/max) = %lf | %lf | %lf", &lo, &avg,
+                        &hi) == 3)
             memory = std::max(memory, hi);
     }
     return {wall, memory};
 }
 
-int read_folder(const std::filesystem::path& dir, const lammps::Scene3dDefinition& d, const Options& o) {
-    const auto f = [&](const char* n) { return lammps::OutputText{(dir / n).string(), read_text(dir / n)}; };
-    const lammps::Scene3dRun run = lammps::parse_run_output(
-        {f("samples.txt"), f("rings.txt"), f("forces_step.txt"), f("complete.txt"), f("settle_report.txt")}, d);
+int read_folder(const std::filesystem::path& dir, const lammps::Scene3dDefinition& d,
+                const Options& o) {
+    const auto f = [&](const char* n) {
+        return lammps::OutputText{(dir / n).string(), read_text(dir / n)};
+    };
+    const lammps::Scene3dRun run =
+        lammps::parse_run_output({f("samples.txt"), f("rings.txt"), f("forces_step.txt"),
+                                  f("complete.txt"), f("settle_report.txt")},
+                                 d);
     const lammps::Scene3dReadout r = lammps::read_run(run, d);
     const auto [pour_s, pour_mb] = log_figures(dir / "pour.log");
     const auto [impact_s, impact_mb] = log_figures(dir / "impact.log");
     const double kN = units::N_per_kN;
-    // | shape | D/d_max | W/D | seed | spheres | e | F_f kN | t_Ff ms | F_t kN | F_t,stat kN | F_t,dyn kN | t_p ms | T/t_p
+    // | shape | D/d_max | W/D | seed | spheres | e | F_f kN | t_Ff ms | F_t kN | F_t,stat kN |
+    // F_t,dyn kN | t_p ms | T/t_p
     //   | S_max m | v_end | r50 m | r90 m | pour s | impact s | MB |
-    fmt::print("| {}{} | {} | {} | {} | {} | {:.3f} | {:.0f} | {:.1f} | {:.0f} | {:.0f} | {:.0f} | {:.2f} | {:.0f} | {:.3f} | "
+    fmt::print("| {}{} | {} | {} | {} | {} | {:.3f} | {:.0f} | {:.1f} | {:.0f} | {:.0f} | {:.0f} | "
+               "{:.2f} | {:.0f} | {:.3f} | "
                "{:.2f} | {:.2f} | {:.2f} | {:.0f} | {:.0f} | {:.0f} |\n",
                o.shape, o.walls ? ", walls" : "", o.ratio, o.width, o.seed, run.settle.sand_spheres,
-               run.settle.window_void_ratio,
-               r.peak_block_force / kN, units::to_ms(r.time_to_peak_block), r.peak_base_force / kN,
-               r.static_base_force / kN, (r.peak_base_force - r.static_base_force) / kN,
-               units::to_ms(r.arrival_time), r.arrival_wave_speed, r.max_penetration, r.final_velocity,
-               r.load_spread_radius_50, r.load_spread_radius_90, pour_s,
-               impact_s, std::max(pour_mb, impact_mb));
+               run.settle.window_void_ratio, r.peak_block_force / kN,
+               units::to_ms(r.time_to_peak_block), r.peak_base_force / kN, r.static_base_force / kN,
+               (r.peak_base_force - r.static_base_force) / kN, units::to_ms(r.arrival_time),
+               r.arrival_wave_speed, r.max_penetration, r.final_velocity, r.load_spread_radius_50,
+               r.load_spread_radius_90, pour_s, impact_s, std::max(pour_mb, impact_mb));
     return 0;
 }
 
@@ -108,7 +121,9 @@ int main(int argc, char** argv) {
     CLI::App app{"The 3D LAMMPS scenes of docs/lammps-3d.md"};
     Options o;
     std::string mode, dir;
-    app.add_option("mode", mode, "export or read")->required()->check(CLI::IsMember({"export", "read"}));
+    app.add_option("mode", mode, "export or read")
+        ->required()
+        ->check(CLI::IsMember({"export", "read"}));
     app.add_option("dir", dir, "the run folder")->required();
     app.add_option("--shape", o.shape)->check(CLI::IsMember({"flat", "cap"}));
     app.add_option("--ratio", o.ratio, "D / d_max");
@@ -127,17 +142,23 @@ int main(int argc, char** argv) {
     CLI11_PARSE(app, argc, argv);
     try {
         const lammps::Scene3dDefinition d = definition(o);
-        if (mode == "read") return read_folder(dir, d, o);
+        if (mode == "read")
+            return read_folder(dir, d, o);
         const lammps::Scene3dDerived dv = lammps::derive(d);
         const std::size_t block = lammps::build_block_spheres(d.block).spheres.size();
-        fmt::print(stderr, "{}: {} grains poured, {} base, {} wall, {} block spheres; k_n {:.4g} N/m, dt {:.4g} s "
-                   "(crit {:.4g}), steps {} + {} + {}\n", dir, dv.grains_poured, dv.base_spheres, dv.wall_spheres,
-                   block, dv.normal_stiffness, dv.time_step, dv.critical_time_step, dv.deposition_steps,
-                   dv.settle_steps, dv.impact_steps);
-        if (o.estimate) return 0;
+        fmt::print(
+            stderr,
+            "{}: {} grains poured, {} base, {} wall, {} block spheres; k_n {:.4g} N/m, dt {:.4g} s "
+            "(crit {:.4g}), steps {} + {} + {}\n",
+            dir, dv.grains_poured, dv.base_spheres, dv.wall_spheres, block, dv.normal_stiffness,
+            dv.time_step, dv.critical_time_step, dv.deposition_steps, dv.settle_steps,
+            dv.impact_steps);
+        if (o.estimate)
+            return 0;
         files::OutputSet out;
         out.add_folder(dir);
-        for (const auto& f : lammps::run_folder(d)) out.add((std::filesystem::path(dir) / f.name).string(), f.text);
+        for (const auto& f : lammps::run_folder(d))
+            out.add((std::filesystem::path(dir) / f.name).string(), f.text);
         out.commit();
         return 0;
     } catch (const std::exception& e) {

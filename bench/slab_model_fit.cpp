@@ -34,13 +34,13 @@ namespace {
 
 /// The DEM's figures of one scene (docs/slab/scenes.csv, SI).
 struct DemFigures {
-    double peak_transmitted = 0.0;  ///< over static [N/m]
-    double time_transmitted = 0.0;  ///< [s]
+    double peak_transmitted = 0.0; ///< over static [N/m]
+    double time_transmitted = 0.0; ///< [s]
     bool second_wave = false;
-    double second_wave_time = 0.0;  ///< [s]
-    double second_wave_peak = 0.0;  ///< [N/m]
-    double half_width_50 = 0.0;     ///< [m]
-    double half_width_90 = 0.0;     ///< [m]
+    double second_wave_time = 0.0; ///< [s]
+    double second_wave_peak = 0.0; ///< [N/m]
+    double half_width_50 = 0.0;    ///< [m]
+    double half_width_90 = 0.0;    ///< [m]
     bool converged = false;
 };
 
@@ -70,7 +70,8 @@ std::map<std::string, DemFigures> read_scenes_csv(const std::string& path) {
     const std::size_t id = column("id"), ft = column("dem_peak_transmitted_dynamic_N"),
                       tft = column("dem_time_to_peak_transmitted_s"),
                       sw = column("second_wave_found"), swt = column("second_wave_time_s"),
-                      swp = column("second_wave_peak_N"), a50 = column("load_spread_half_width_50_m"),
+                      swp = column("second_wave_peak_N"),
+                      a50 = column("load_spread_half_width_50_m"),
                       a90 = column("load_spread_half_width_90_m"), conv = column("converged");
     std::map<std::string, DemFigures> out;
     int row = 1;
@@ -106,8 +107,8 @@ struct FitScene {
 struct SceneError {
     core::TransmissionResult model;
     bool in_range = false;
-    double peak_error = 0.0;        ///< (model − DEM) / DEM [-]
-    double time_error = 0.0;        ///< of the peak of F_t [-]
+    double peak_error = 0.0; ///< (model − DEM) / DEM [-]
+    double time_error = 0.0; ///< of the peak of F_t [-]
     bool second_wave_compared = false;
     double second_wave_time_error = 0.0;
     double second_wave_peak_error = 0.0;
@@ -234,9 +235,9 @@ double fit_spread(const std::vector<FitScene>& scenes) {
         double lo = 0.01, hi = 3.0;
         for (int i = 0; i < 60; ++i) {
             const double mid = 0.5 * (lo + hi);
-            const core::LoadSpread sp = core::load_spread(
-                0.5 * s.first_wave.projected_area_at_peak, s.model.thickness * mid, 1.0,
-                s.model.block.dimension);
+            const core::LoadSpread sp =
+                core::load_spread(0.5 * s.first_wave.projected_area_at_peak,
+                                  s.model.thickness * mid, 1.0, s.model.block.dimension);
             (sp.half_width_90 < s.dem.half_width_90 ? lo : hi) = mid;
         }
         per_scene.push_back(0.5 * (lo + hi));
@@ -244,7 +245,9 @@ double fit_spread(const std::vector<FitScene>& scenes) {
     return core::median(per_scene);
 }
 
-std::string pct(double x) { return fmt::format("{:+.1f}", 100.0 * x); }
+std::string pct(double x) {
+    return fmt::format("{:+.1f}", 100.0 * x);
+}
 
 std::string report(const std::vector<FitScene>& scenes, const core::TransmissionConstants& k) {
     std::string out;
@@ -289,8 +292,8 @@ std::string report(const std::vector<FitScene>& scenes, const core::Transmission
         "\nInside the validity range: {} scenes; peak F_t error median |e| = {:.1f} %, largest "
         "{:.1f} % ({}); second-wave time: {} scenes compared, median |e| = {:.1f} %, largest "
         "{:.1f} %.\n",
-        in_abs.size(), in_abs.empty() ? 0.0 : 100.0 * core::median(in_abs), 100.0 * worst,
-        worst_id, sw_time.size(), sw_time.empty() ? 0.0 : 100.0 * core::median(sw_time),
+        in_abs.size(), in_abs.empty() ? 0.0 : 100.0 * core::median(in_abs), 100.0 * worst, worst_id,
+        sw_time.size(), sw_time.empty() ? 0.0 : 100.0 * core::median(sw_time),
         sw_time.empty() ? 0.0 : 100.0 * *std::max_element(sw_time.begin(), sw_time.end()));
     return out;
 }
@@ -325,12 +328,13 @@ std::string plausibility_3d() {
                 core::TransmissionSettings settings;
                 settings.keep_waveform = false;
                 const core::TransmissionResult r = core::simulate_transmission(m, fw, k, settings);
-                out += fmt::format("| {:.0f} | {:.2f} | {:.0f} | {:.1f} | {:.0f} | {:.0f} | {:.2f} | "
-                                   "{:.2f} | {:.2f} | {} |\n",
-                                   units::to_t(w.mass), w.diameter, H, T, units::to_kN(fw.peak_force),
-                                   units::to_kN(r.peak_transmitted_force),
-                                   r.transmitted_to_impact_ratio, r.pulse_ratio,
-                                   r.spread.half_width_90, r.valid ? "yes" : "no (reaches the slab)");
+                out +=
+                    fmt::format("| {:.0f} | {:.2f} | {:.0f} | {:.1f} | {:.0f} | {:.0f} | {:.2f} | "
+                                "{:.2f} | {:.2f} | {} |\n",
+                                units::to_t(w.mass), w.diameter, H, T, units::to_kN(fw.peak_force),
+                                units::to_kN(r.peak_transmitted_force),
+                                r.transmitted_to_impact_ratio, r.pulse_ratio,
+                                r.spread.half_width_90, r.valid ? "yes" : "no (reaches the slab)");
             }
     return out;
 }

@@ -15,9 +15,9 @@
 #include "rockshed/studies/slab_study.hpp"
 #include "rockshed/core/transmitted_force.hpp"
 #include "rockshed/core/units.hpp"
-#include "rockshed/input/dem_case.hpp"
 #include "rockshed/files/output_file.hpp"
 #include "rockshed/files/packing_cache.hpp"
+#include "rockshed/input/dem_case.hpp"
 #include "rockshed/input/speed_error_scenes.hpp"
 #include "rockshed/plot/figure.hpp"
 
@@ -536,8 +536,8 @@ std::string timing_md(const studies::SlabStudyResult& study, const Options& opt,
     for (const auto& r : study.scenes)
         run_sum += r.dem.runtime_s;
     std::string md = "# Slab study: timing of the last run (bench/slab_study.cpp)\n\n";
-    md += fmt::format("- machine: {}\n- flags: {}\n- threads (-j): {}\n", input::machine_description(),
-                      ROCKSHED_BENCH_FLAGS,
+    md += fmt::format("- machine: {}\n- flags: {}\n- threads (-j): {}\n",
+                      input::machine_description(), ROCKSHED_BENCH_FLAGS,
                       opt.jobs == 0 ? std::string("all cores") : std::to_string(opt.jobs));
     md += fmt::format("- packings: {} from the cache, {} generated; all there after {:.1f} s\n",
                       timing.from_cache.load(), timing.generated.load(), timing.first_run);
@@ -559,7 +559,8 @@ int run(const Options& opt) {
         return 0;
     }
     Timing timing;
-    const std::string cache = opt.cache_dir.empty() ? input::default_dem_cache_dir() : opt.cache_dir;
+    const std::string cache =
+        opt.cache_dir.empty() ? input::default_dem_cache_dir() : opt.cache_dir;
     const studies::PackingSource packings = [&](const dem::PackingParams& p) {
         files::CachedPacking pk = files::load_or_generate_packing(p, cache);
         ++(pk.from_cache ? timing.from_cache : timing.generated);

@@ -5,13 +5,13 @@
 #include "commands.hpp"
 
 #include "rockshed/input/case_table.hpp"
-#include "rockshed/report/figures.hpp"
 #include "rockshed/plot/figure.hpp"
+#include "rockshed/report/figures.hpp"
 
 #include "rockshed/core/parallel.hpp"
 #include "rockshed/core/uncertainty.hpp"
-#include "rockshed/report/report.hpp"
 #include "rockshed/input/study.hpp"
+#include "rockshed/report/report.hpp"
 #include "rockshed/report/study_report.hpp"
 #include "rockshed/studies/batch.hpp"
 
@@ -31,9 +31,9 @@ struct BatchOptions {
     std::vector<std::string> inputs; ///< case files or directories of case files
     report::ReportFormat format = report::ReportFormat::Text;
     std::string output_file;
-    unsigned jobs = 0; ///< 0 = all cores
-    std::string slice; ///< "K/N": run only slice K (0-based) of N, for a job array
-    std::string plot_file; ///< sweep curves or bars, optional
+    unsigned jobs = 0;      ///< 0 = all cores
+    std::string slice;      ///< "K/N": run only slice K (0-based) of N, for a job array
+    std::string plot_file;  ///< sweep curves or bars, optional
     std::string table_file; ///< one case per row applied to the one template input
 };
 
@@ -42,8 +42,8 @@ struct UncertaintyOptions {
     report::ReportFormat format = report::ReportFormat::Text;
     std::string output_file;
     unsigned jobs = 0;
-    long long samples = 0; ///< 0 = the case's [uncertainty] samples
-    long long seed = -1;   ///< < 0 = the case's seed
+    long long samples = 0;    ///< 0 = the case's [uncertainty] samples
+    long long seed = -1;      ///< < 0 = the case's seed
     std::string samples_file; ///< every sample's inputs and outputs as CSV, optional
 };
 
@@ -74,7 +74,8 @@ void run_batch_command(const BatchOptions& opt) {
         const auto [k, n] = parse_slice(opt.slice);
         rows = studies::slice_rows(std::move(rows), k, n);
     }
-    if (!opt.plot_file.empty()) plot::format_of(opt.plot_file); // refuse a bad name before running
+    if (!opt.plot_file.empty())
+        plot::format_of(opt.plot_file); // refuse a bad name before running
     studies::run_batch(rows, opt.jobs);
     files::OutputSet outputs;
     if (!opt.plot_file.empty())

@@ -5,11 +5,11 @@
 #include "dem_lammps_command.hpp"
 
 #include "rockshed/core/units.hpp"
+#include "rockshed/files/output_file.hpp"
 #include "rockshed/input/dem_run.hpp"
+#include "rockshed/plot/figure.hpp"
 #include "rockshed/report/dem_run_report.hpp"
 #include "rockshed/report/figures.hpp"
-#include "rockshed/files/output_file.hpp"
-#include "rockshed/plot/figure.hpp"
 #include "rockshed/studies/check.hpp"
 
 #include <fmt/format.h>

@@ -4,8 +4,8 @@
 // Callbacks throw on failure; main() turns that into one line on stderr and exit 1.
 #include "number_option.hpp"
 #include "rockshed/files/output_file.hpp"
-#include "rockshed/report/report_format.hpp"
 #include "rockshed/plot/figure.hpp"
+#include "rockshed/report/report_format.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -38,8 +38,8 @@ inline CLI::Option* add_format_option(CLI::App& sub, report::ReportFormat& forma
                 std::string(e.keyword) + " (" + std::string(e.description) + ")";
     return sub
         .add_option_function<std::string>(
-            "-f,--format", [&format](const std::string& k) { format = report::parse_report_format(k); },
-            help)
+            "-f,--format",
+            [&format](const std::string& k) { format = report::parse_report_format(k); }, help)
         ->check(CLI::IsMember(report::report_format_keywords()))
         ->default_str("text");
 }
@@ -50,8 +50,7 @@ inline CLI::Option* add_format_option(CLI::App& sub, report::ReportFormat& forma
 inline CLI::Validator output_path() {
     return CLI::Validator(
         [](std::string& path) -> std::string {
-            return path.empty() ? "an empty file name (give a path, or - for standard output)"
-                                : "";
+            return path.empty() ? "an empty file name (give a path, or - for standard output)" : "";
         },
         "PATH");
 }
@@ -75,8 +74,7 @@ inline std::string escape_controls(const std::string& line) {
 /// One line on standard error (an error, a warning, progress), its control characters
 /// escaped. A write that fails (stderr closed, /dev/full) is ignored quietly: the exit
 /// status still tells.
-template <class... Args>
-void print_stderr(fmt::format_string<Args...> format, Args&&... args) {
+template <class... Args> void print_stderr(fmt::format_string<Args...> format, Args&&... args) {
     const std::string text = escape_controls(fmt::format(format, std::forward<Args>(args)...));
     if (std::fwrite(text.data(), 1, text.size(), stderr) != text.size() || std::fflush(stderr) != 0)
         std::clearerr(stderr);

@@ -41,7 +41,8 @@ void run_compare(const CompareOptions& opt) {
     if (!opt.plot_file.empty()) {
         const plot::Figure figure = report::compare_figure(report);
         if (figure.panels[0].bars.empty())
-            throw std::runtime_error("--plot: no method gives a 3D peak force for this case (see the report)");
+            throw std::runtime_error(
+                "--plot: no method gives a 3D peak force for this case (see the report)");
         add_figure(outputs, figure, opt.plot_file);
     }
     outputs.add(opt.output, text);
@@ -56,13 +57,15 @@ void run_compare(const CompareOptions& opt) {
 
 void setup_compare(CLI::App& app) {
     auto opt = std::make_shared<CompareOptions>();
-    auto* cmd = app.add_subcommand("compare", "The seed paper's model and every design formula side by side: "
-                                              "peak force, penetration, confidence and the inputs each used");
+    auto* cmd = app.add_subcommand("compare",
+                                   "The seed paper's model and every design formula side by side: "
+                                   "peak force, penetration, confidence and the inputs each used");
     cmd->add_option("case", opt->case_file, "Case file (TOML); design-formula inputs under [codes]")
         ->required()
         ->check(CLI::ExistingFile);
     add_format_option(*cmd, opt->format);
-    cmd->add_option("-o,--output", opt->output, "Write the report to this file (atomically) instead of stdout")
+    cmd->add_option("-o,--output", opt->output,
+                    "Write the report to this file (atomically) instead of stdout")
         ->check(output_path());
     cmd->add_option("-p,--plot", opt->plot_file, "Draw the peak forces as bars (.svg, .png, .pdf)")
         ->check(output_path());

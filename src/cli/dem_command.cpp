@@ -4,10 +4,10 @@
 
 #include "rockshed/dem/benchmark.hpp"
 #include "rockshed/dem/packing.hpp"
+#include "rockshed/files/packing_cache.hpp"
 #include "rockshed/input/dem_case.hpp"
 #include "rockshed/report/dem_pack_report.hpp"
 #include "rockshed/report/json_writer.hpp"
-#include "rockshed/files/packing_cache.hpp"
 
 #include <fmt/format.h>
 
@@ -29,14 +29,14 @@ struct PackOptions {
     std::string case_file;
     report::ReportFormat format = report::ReportFormat::Text;
     std::string output;
-    std::string cache_dir;  ///< overrides the case and the default
+    std::string cache_dir; ///< overrides the case and the default
     bool no_cache = false;
-    std::string save;       ///< also write the packing file here
+    std::string save; ///< also write the packing file here
     bool quiet = false;
 };
 
 struct BenchOptions {
-    std::string case_file;  ///< optional: the scene; default the paper's
+    std::string case_file; ///< optional: the scene; default the paper's
     std::string format = "text";
     std::string output;
     long long steps = 5000;
@@ -44,30 +44,35 @@ struct BenchOptions {
 };
 
 dem::ProgressCallback progress_printer(bool quiet) {
-    if (quiet) return {};
+    if (quiet)
+        return {};
     return [](const dem::PackingProgress& p) {
         print_stderr("rockshed dem: {:7} t = {:5.2f} s  fastest clump {:7.3f} m/s  ({} clumps)\n",
-                   p.phase, p.time, p.max_speed, p.clumps);
+                     p.phase, p.time, p.max_speed, p.clumps);
     };
 }
 
-void warn_packing(const dem::PackingReport& r, const dem::PackingParams& p, double overlap_warning_ratio) {
+void warn_packing(const dem::PackingReport& r, const dem::PackingParams& p,
+                  double overlap_warning_ratio) {
     if (r.max_overlap_ratio > overlap_warning_ratio)
-        print_stderr("rockshed: warning: overlaps reached {:.3g} x the smaller radius during packing "
-                           "(warning threshold {:g}; docs/dem.md \"the hard case\")\n",
-                   r.max_overlap_ratio, overlap_warning_ratio);
+        print_stderr(
+            "rockshed: warning: overlaps reached {:.3g} x the smaller radius during packing "
+            "(warning threshold {:g}; docs/dem.md \"the hard case\")\n",
+            r.max_overlap_ratio, overlap_warning_ratio);
     if (p.calibrate_deposition_friction && !r.target_reached)
-        print_stderr("rockshed: warning: interior void ratio {:.4f} not within {:g} of the target {:g} "
-                           "after {} packings (closest kept; deposition mu = {:.4g})\n",
-                   r.interior.void_ratio, p.void_ratio_tolerance, p.target_void_ratio, r.calibration_runs,
-                   r.deposition_friction_used);
+        print_stderr(
+            "rockshed: warning: interior void ratio {:.4f} not within {:g} of the target {:g} "
+            "after {} packings (closest kept; deposition mu = {:.4g})\n",
+            r.interior.void_ratio, p.void_ratio_tolerance, p.target_void_ratio, r.calibration_runs,
+            r.deposition_friction_used);
     if (!r.deposition_at_rest)
         print_stderr("rockshed: warning: deposition stopped at max_deposition_time = {:g} s before "
-                           "rest (fastest clump {:.3g} m/s)\n", p.max_deposition_time, r.max_speed);
+                     "rest (fastest clump {:.3g} m/s)\n",
+                     p.max_deposition_time, r.max_speed);
     if (!r.settled_at_rest)
         print_stderr("rockshed: warning: settling stopped at max_settle_time = {:g} s before rest "
-                           "(fastest clump {:.3g} m/s > rest_speed {:g} m/s)\n",
-                   p.max_settle_time, r.max_speed, p.rest_speed);
+                     "(fastest clump {:.3g} m/s > rest_speed {:g} m/s)\n",
+                     p.max_settle_time, r.max_speed, p.rest_speed);
 }
 
 std::string format_pack(const files::CachedPacking& c, const input::DemCase& dc, double runtime_s,
@@ -83,7 +88,8 @@ void run_pack(const PackOptions& opt) {
         progress_printer(opt.quiet));
     warn_packing(c.packing.report, c.packing.params, dc.world.overlap_warning_ratio);
     const dem::World w = dem::make_world(c.packing, dc.world);
-    const double runtime = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double runtime =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     // The packing file and the report: committed together or none.
     files::OutputSet outputs;
     if (!opt.save.empty())
@@ -120,19 +126,22 @@ std::string format_bench(const dem::BenchmarkResult& r, const dem::BenchmarkSett
         return j.str();
     }
     std::string out;
-    out += fmt::format("DEM benchmark: cushion W = {:g} m x T = {:g} m (default: the seed paper scene, Table 1)\n",
-                       s.packing.width, s.packing.thickness);
+    out += fmt::format(
+        "DEM benchmark: cushion W = {:g} m x T = {:g} m (default: the seed paper scene, Table 1)\n",
+        s.packing.width, s.packing.thickness);
     out += fmt::format("  packing             {:.2f} s ({} clumps, {} discs, e interior {:.4f})\n",
                        r.pack_runtime_s, r.clumps, r.discs, r.packing.interior.void_ratio);
-    out += fmt::format("  run                 {} steps of {:g} s: {:.3f} s\n", r.steps, s.world.time_step,
-                       r.runtime_s);
+    out += fmt::format("  run                 {} steps of {:g} s: {:.3f} s\n", r.steps,
+                       s.world.time_step, r.runtime_s);
     out += fmt::format("  disc-steps/s        {:.4g}\n", r.disc_steps_per_s);
-    out += fmt::format("  contacts per step   {:.1f} (of {} listed pairs)\n", r.contacts_per_step, r.neighbour_pairs);
+    out += fmt::format("  contacts per step   {:.1f} (of {} listed pairs)\n", r.contacts_per_step,
+                       r.neighbour_pairs);
     out += fmt::format("  neighbour rebuilds  {}\n", r.profile.neighbour_rebuilds);
     for (int k = 0; k < dem::StepProfile::stage_count; ++k) {
         const double sec = r.profile.seconds[static_cast<std::size_t>(k)];
-        out += fmt::format("  {:22}{:.3f} s ({:.1f} %)\n", dem::StepProfile::stage_names[static_cast<std::size_t>(k)],
-                           sec, total > 0 ? 100.0 * sec / total : 0.0);
+        out += fmt::format("  {:22}{:.3f} s ({:.1f} %)\n",
+                           dem::StepProfile::stage_names[static_cast<std::size_t>(k)], sec,
+                           total > 0 ? 100.0 * sec / total : 0.0);
     }
     return out;
 }
@@ -149,26 +158,33 @@ void run_bench(const BenchOptions& opt) {
     warn_packing(r.packing, s.packing, s.world.overlap_warning_ratio);
     if (r.max_overlap_ratio > s.world.overlap_warning_ratio)
         print_stderr("rockshed: warning: overlaps reached {:.3g} x the smaller radius in the run\n",
-                   r.max_overlap_ratio);
+                     r.max_overlap_ratio);
     emit(format_bench(r, s, opt.format), opt.output);
 }
 
 } // namespace
 
 void setup_dem(CLI::App& app) {
-    auto* cmd = app.add_subcommand("dem", "The embedded 2D DEM: the cushion of clumps (seed paper Sect. 2, Table 1)");
+    auto* cmd = app.add_subcommand(
+        "dem", "The embedded 2D DEM: the cushion of clumps (seed paper Sect. 2, Table 1)");
     cmd->require_subcommand(1);
 
     auto pack_opt = std::make_shared<PackOptions>();
-    auto* pack = cmd->add_subcommand("pack", "Pack the cushion of a case (or reuse it from the cache) and report "
-                                             "its void ratio and 2D dry density");
-    pack->add_option("case", pack_opt->case_file, "Case file with a [dem] table")->required()->check(CLI::ExistingFile);
+    auto* pack = cmd->add_subcommand(
+        "pack", "Pack the cushion of a case (or reuse it from the cache) and report "
+                "its void ratio and 2D dry density");
+    pack->add_option("case", pack_opt->case_file, "Case file with a [dem] table")
+        ->required()
+        ->check(CLI::ExistingFile);
     add_format_option(*pack, pack_opt->format);
-    pack->add_option("-o,--output", pack_opt->output, "Write the report to this file (atomically) instead of stdout")
+    pack->add_option("-o,--output", pack_opt->output,
+                     "Write the report to this file (atomically) instead of stdout")
         ->check(output_path());
     pack->add_option("--cache-dir", pack_opt->cache_dir,
-                     "Packing cache directory (default: [dem] cache_dir, $ROCKSHED_CACHE_DIR, ~/.cache/rockshed)");
-    pack->add_flag("--no-cache", pack_opt->no_cache, "Always generate; do not read or write the cache");
+                     "Packing cache directory (default: [dem] cache_dir, $ROCKSHED_CACHE_DIR, "
+                     "~/.cache/rockshed)");
+    pack->add_flag("--no-cache", pack_opt->no_cache,
+                   "Always generate; do not read or write the cache");
     pack->add_option("--save", pack_opt->save, "Also write the packing file (docs/dem.md) here")
         ->check(output_path());
     pack->add_flag("-q,--quiet", pack_opt->quiet, "No progress on stderr");
@@ -177,12 +193,20 @@ void setup_dem(CLI::App& app) {
     auto bench_opt = std::make_shared<BenchOptions>();
     auto* bench = cmd->add_subcommand("bench", "Time the packing and 100 ms of the settled cushion "
                                                "(disc-steps/s, contacts per step, time per stage)");
-    bench->add_option("--case", bench_opt->case_file, "Case file with a [dem] table (default: the paper's scene)")
+    bench
+        ->add_option("--case", bench_opt->case_file,
+                     "Case file with a [dem] table (default: the paper's scene)")
         ->check(CLI::ExistingFile);
-    bench->add_option("-f,--format", bench_opt->format, "Report format")->check(CLI::IsMember(dem_formats()))->capture_default_str();
-    bench->add_option("-o,--output", bench_opt->output, "Write the report to this file (atomically) instead of stdout")
+    bench->add_option("-f,--format", bench_opt->format, "Report format")
+        ->check(CLI::IsMember(dem_formats()))
+        ->capture_default_str();
+    bench
+        ->add_option("-o,--output", bench_opt->output,
+                     "Write the report to this file (atomically) instead of stdout")
         ->check(output_path());
-    bench->add_option("--steps", bench_opt->steps, "Steps of the settled cushion")->transform(integer_in(1LL, 100000000LL))->capture_default_str();
+    bench->add_option("--steps", bench_opt->steps, "Steps of the settled cushion")
+        ->transform(integer_in(1LL, 100000000LL))
+        ->capture_default_str();
     bench->add_flag("-q,--quiet", bench_opt->quiet, "No progress on stderr");
     bench->callback([bench_opt] { run_bench(*bench_opt); });
 }

@@ -1,19 +1,19 @@
 // rockshed dem export|import and `dem impact --engine lammps`: the DEM scene run by
 // LAMMPS (rockshed::lammps; docs/dem.md "LAMMPS engine").
-#include "commands.hpp"
 #include "dem_lammps_command.hpp"
+#include "commands.hpp"
 
 #include "rockshed/core/units.hpp"
 #include "rockshed/dem/packing.hpp"
+#include "rockshed/files/output_file.hpp"
 #include "rockshed/input/dem3d_case.hpp"
 #include "rockshed/input/dem_run.hpp"
-#include "rockshed/report/dem3d_report.hpp"
-#include "rockshed/report/dem_run_report.hpp"
-#include "rockshed/files/output_file.hpp"
 #include "rockshed/lammps/export.hpp"
 #include "rockshed/lammps/import.hpp"
 #include "rockshed/lammps/run.hpp"
 #include "rockshed/lammps/scene3d.hpp"
+#include "rockshed/report/dem3d_report.hpp"
+#include "rockshed/report/dem_run_report.hpp"
 
 #include <fmt/format.h>
 
@@ -114,13 +114,16 @@ bool thermo_text(const std::string& line) {
     return n >= 4;
 }
 
-bool case_is_3d(const std::string& path) { return input::is_3d_case(input::read_case_file(path)); }
+bool case_is_3d(const std::string& path) {
+    return input::is_3d_case(input::read_case_file(path));
+}
 
 void export_scene3d(const DemExportOptions& opt) {
     if (opt.end_ms != 0.0 || opt.settle_ms != DemExportOptions{}.settle_ms ||
         opt.mass_classes != DemExportOptions{}.mass_classes)
-        throw std::invalid_argument("--end-ms, --settle-ms and --mass-classes are for 2D cases: a "
-                                    "3D case sets impact_duration and settle_time in [dem.scene3d]");
+        throw std::invalid_argument(
+            "--end-ms, --settle-ms and --mass-classes are for 2D cases: a "
+            "3D case sets impact_duration and settle_time in [dem.scene3d]");
     const input::Dem3dCase c = input::read_dem3d_case_file(opt.case_file);
     files::OutputSet outputs;
     outputs.add_folder(opt.out_dir);
@@ -176,7 +179,8 @@ lammps::RunOutputs read_folder(const std::string& dir) {
 void run_dem_import(const DemImportOptions& opt) {
     const std::string case_path = opt.dir + "/" + case_copy;
     if (!std::filesystem::is_regular_file(case_path))
-        throw std::runtime_error(case_path + ": missing: not a run folder of `rockshed dem export`");
+        throw std::runtime_error(case_path +
+                                 ": missing: not a run folder of `rockshed dem export`");
     if (case_is_3d(case_path)) {
         const input::Dem3dCase c = input::read_dem3d_case_file(case_path);
         // Only the five outputs: the folder also holds settled.restart (GB for a large scene).
@@ -236,7 +240,8 @@ void run_dem3d_impact(const Dem3dImpactOptions& opt) {
     outputs.commit();
 }
 
-std::function<dem::DemRunResult(const studies::SceneCase&, const dem::Packing&)> lammps_scene_engine() {
+std::function<dem::DemRunResult(const studies::SceneCase&, const dem::Packing&)>
+lammps_scene_engine() {
     return [](const studies::SceneCase& c, const dem::Packing& packing) {
         const lammps::ExportedRun run = lammps::export_run(c.scene, c.envelope, packing, c.world);
         return lammps::import_run(lammps::run_lammps(run), c.scene, c.envelope, packing, c.world);
@@ -263,8 +268,8 @@ dem::DemRunResult run_scene_on_engine(const std::string& engine, int jobs,
                        units::to_ms(t.time), t.penetration, -t.velocity,
                        units::to_kN(t.impact_force));
         };
-    dem::DemRunResult r = lammps::import_run(lammps::run_lammps(run, ro), c.scene, c.envelope,
-                                             packing, c.dem.world);
+    dem::DemRunResult r =
+        lammps::import_run(lammps::run_lammps(run, ro), c.scene, c.envelope, packing, c.dem.world);
     r.summary.runtime_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     return r;

@@ -35,6 +35,7 @@ void run_dem3d_impact(const Dem3dImpactOptions& options);
 
 /// The LAMMPS engine of the workflows' scenes (studies::SceneCase::engine): export, one
 /// rank, import; no progress.
-std::function<dem::DemRunResult(const studies::SceneCase&, const dem::Packing&)> lammps_scene_engine();
+std::function<dem::DemRunResult(const studies::SceneCase&, const dem::Packing&)>
+lammps_scene_engine();
 
 } // namespace rockshed::cli

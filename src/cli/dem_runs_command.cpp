@@ -5,11 +5,11 @@
 
 #include "rockshed/core/units.hpp"
 #include "rockshed/dem/calibration.hpp"
+#include "rockshed/files/output_file.hpp"
 #include "rockshed/input/dem3d_case.hpp"
 #include "rockshed/input/dem_run.hpp"
 #include "rockshed/report/dem_run_report.hpp"
 #include "rockshed/report/vtk_writer.hpp"
-#include "rockshed/files/output_file.hpp"
 #include "rockshed/studies/calibration.hpp"
 
 #include <fmt/format.h>
@@ -58,7 +58,7 @@ dem::ProgressCallback pack_progress(bool quiet) {
         return {};
     return [](const dem::PackingProgress& p) {
         print_stderr("rockshed dem: packing {:7} t = {:5.2f} s  fastest clump {:7.3f} m/s\n",
-                   p.phase, p.time, p.max_speed);
+                     p.phase, p.time, p.max_speed);
     };
 }
 
@@ -116,16 +116,16 @@ void run_dem_impact(const DemImpactOptions& opt) {
         input::dem_run_packing(c, opt.cache_dir, opt.no_cache, pack_progress(opt.quiet));
     if (!opt.quiet)
         print_stderr("rockshed dem: packing {} ({} clumps, e = {:.3f})\n",
-                   pk.from_cache ? "from the cache " + pk.path : "generated",
-                   pk.packing.report.clumps, pk.packing.report.interior.void_ratio);
+                     pk.from_cache ? "from the cache " + pk.path : "generated",
+                     pk.packing.report.clumps, pk.packing.report.interior.void_ratio);
     dem::RunCallbacks cb;
     if (!opt.quiet)
         cb.progress = [](const dem::RunProgress& p) {
             print_stderr(
-                       "rockshed dem: t = {:6.1f} ms  S = {:6.3f} m  v = {:7.2f} m/s  F = {:8.1f} "
-                       "kN/m  overlap/r {:.2f}\n",
-                       units::to_ms(p.time), p.penetration, p.velocity,
-                       units::to_kN(p.impact_force), p.max_overlap_ratio);
+                "rockshed dem: t = {:6.1f} ms  S = {:6.3f} m  v = {:7.2f} m/s  F = {:8.1f} "
+                "kN/m  overlap/r {:.2f}\n",
+                units::to_ms(p.time), p.penetration, p.velocity, units::to_kN(p.impact_force),
+                p.max_overlap_ratio);
         };
     std::vector<std::pair<std::string, std::string>> snapshots;
     if (c.scene.snapshot_interval > 0.0) {
@@ -176,9 +176,7 @@ void run_dem_calibrate(const DemCalibrateOptions& opt) {
         cb.stage = [](const std::string& s) {
             print_stderr("rockshed dem calibrate: k_n search: {}\n", s);
         };
-        progress = [](const std::string& s) {
-            print_stderr("rockshed dem calibrate: {}\n", s);
-        };
+        progress = [](const std::string& s) { print_stderr("rockshed dem calibrate: {}\n", s); };
     }
     const studies::CalibrationResult r = studies::run_calibration(
         input::scene_case(c),

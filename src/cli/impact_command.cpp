@@ -29,7 +29,8 @@ void run_impact(const ImpactOptions& opt) {
         outputs.add(opt.waveform_file, report::waveform_csv(result, slab), "--waveform");
     if (!opt.plot_file.empty())
         add_figure(outputs, report::impact_figure(c, result, slab), opt.plot_file);
-    outputs.add(opt.output_file, report::impact_report(c, result, opt.format, ROCKSHED_VERSION, slab));
+    outputs.add(opt.output_file,
+                report::impact_report(c, result, opt.format, ROCKSHED_VERSION, slab));
     outputs.commit();
 }
 
@@ -37,14 +38,20 @@ void run_impact(const ImpactOptions& opt) {
 
 void setup_impact(CLI::App& app) {
     auto opt = std::make_shared<ImpactOptions>();
-    CLI::App* sub = app.add_subcommand("impact", "Impact-force waveform of the analytical model for a case file");
-    sub->add_option("case", opt->case_file, "case file (TOML, SI units)")->required()->check(CLI::ExistingFile);
+    CLI::App* sub = app.add_subcommand(
+        "impact", "Impact-force waveform of the analytical model for a case file");
+    sub->add_option("case", opt->case_file, "case file (TOML, SI units)")
+        ->required()
+        ->check(CLI::ExistingFile);
     add_format_option(*sub, opt->format);
-    sub->add_option("-w,--waveform", opt->waveform_file, "write the waveform as CSV (SI units) to this file")
+    sub->add_option("-w,--waveform", opt->waveform_file,
+                    "write the waveform as CSV (SI units) to this file")
         ->check(output_path());
-    sub->add_option("-o,--output", opt->output_file, "write the report to this file instead of stdout")
+    sub->add_option("-o,--output", opt->output_file,
+                    "write the report to this file instead of stdout")
         ->check(output_path());
-    sub->add_option("-p,--plot", opt->plot_file, "draw force, penetration and velocity against time (.svg, .png, .pdf)")
+    sub->add_option("-p,--plot", opt->plot_file,
+                    "draw force, penetration and velocity against time (.svg, .png, .pdf)")
         ->check(output_path());
     sub->callback([opt] { run_impact(*opt); });
 }

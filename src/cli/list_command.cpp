@@ -85,7 +85,8 @@ void run_list(const ListOptions& opt) {
 
 void setup_list(CLI::App& app) {
     auto opt = std::make_shared<ListOptions>();
-    CLI::App* sub = app.add_subcommand("list", "List the selectable block shapes, integrators and design formulas");
+    CLI::App* sub = app.add_subcommand(
+        "list", "List the selectable block shapes, integrators and design formulas");
     sub->add_option("what", opt->what, "shapes | integrators | formulas | all")
         ->check(CLI::IsMember({"shapes", "integrators", "formulas", "all"}));
     add_format_option(*sub, opt->format);

@@ -7,14 +7,14 @@
 #include <fmt/core.h>
 
 #include <cerrno>
-#include <fcntl.h>
-#include <unistd.h>
 #include <cstdio>
 #include <cstring>
+#include <exception>
+#include <fcntl.h>
+#include <filesystem>
 #include <iostream>
 #include <new>
-#include <exception>
-#include <filesystem>
+#include <unistd.h>
 
 namespace rockshed::cli {
 
@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
     } catch (const std::bad_alloc&) {
         // A size the bounds did not foresee: one line, never the library's text.
         print_stderr("rockshed: error: out of memory (an input asks for more than this "
-                           "machine has; see \"What happens on bad input\" in README.md)\n");
+                     "machine has; see \"What happens on bad input\" in README.md)\n");
         return 1;
     } catch (const CLI::ParseError& e) {
         // One line on stderr, like every other failure (see `rockshed --help`).

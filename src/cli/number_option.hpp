@@ -21,8 +21,7 @@ namespace rockshed::cli {
 /// refused. Given with ->transform (->check gets a copy of the text): the text is
 /// rewritten in plain decimal, so that CLI11's conversion (which reads a leading 0 as
 /// octal) gets the value checked here.
-template <class T>
-CLI::Validator integer_in(T lo, T hi) {
+template <class T> CLI::Validator integer_in(T lo, T hi) {
     static_assert(std::is_integral_v<T>);
     return CLI::Validator(
         [lo, hi](std::string& text) -> std::string {
@@ -43,9 +42,8 @@ CLI::Validator integer_in(T lo, T hi) {
 
 /// A real option, finite, > lo (or >= lo if `lo_included`) and <= hi, in `unit`.
 inline CLI::Validator number_in(double lo, double hi, bool lo_included, const char* unit) {
-    const std::string range =
-        fmt::format("{} {:g} and <= {:g}{}{}", lo_included ? ">=" : ">", lo, hi,
-                    *unit != '\0' ? " " : "", unit);
+    const std::string range = fmt::format("{} {:g} and <= {:g}{}{}", lo_included ? ">=" : ">", lo,
+                                          hi, *unit != '\0' ? " " : "", unit);
     return CLI::Validator(
         [lo, hi, lo_included, range](std::string& text) -> std::string {
             char* end = nullptr;

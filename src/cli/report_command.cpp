@@ -3,11 +3,11 @@
 
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/input/case.hpp"
+#include "rockshed/input/study.hpp"
 #include "rockshed/report/compare_report.hpp"
 #include "rockshed/report/figures.hpp"
 #include "rockshed/report/html_report.hpp"
 #include "rockshed/report/report.hpp"
-#include "rockshed/input/study.hpp"
 #include "rockshed/report/study_report.hpp"
 #include "rockshed/studies/batch.hpp"
 
@@ -62,8 +62,8 @@ void add_studies(input::Study& study, const ReportOptions& opt, report::HtmlRepo
         mc.settings.jobs = opt.jobs;
         const core::MonteCarloResult r = core::run_monte_carlo(study.base.model, study.base.shape,
                                                                mc.solver, mc.inputs, mc.settings);
-        in.sections.push_back(
-            {"Monte Carlo ([uncertainty])", report::uncertainty_document(study, r, ROCKSHED_VERSION)});
+        in.sections.push_back({"Monte Carlo ([uncertainty])",
+                               report::uncertainty_document(study, r, ROCKSHED_VERSION)});
     }
 }
 
@@ -72,7 +72,8 @@ void run_report(const ReportOptions& opt) {
     const input::Case& c = study.base;
     const core::ImpactResult result = core::simulate_impact(c.model, c.solver);
     const std::optional<core::TransmissionResult> slab = report::slab_load(c, result);
-    const report::CompareReport cmp = report::build_compare_report(c, result, report::slab_load(c, result, false));
+    const report::CompareReport cmp =
+        report::build_compare_report(c, result, report::slab_load(c, result, false));
     report::HtmlReportInputs in;
     in.case_data = &c;
     in.result = &result;
@@ -80,17 +81,19 @@ void run_report(const ReportOptions& opt) {
     in.compare = &cmp;
     in.version = ROCKSHED_VERSION;
     in.date = today();
-    in.figures.push_back({slab && slab->valid
-                              ? "Force on the block (first wave, and with the returning wave) and on the slab, "
-                                "penetration and velocity against time, and the pressure on the slab at the peak "
-                                "of F_t (analytical model, docs/model.md)."
-                              : "Impact force, penetration and velocity of the block against time (analytical "
-                                "model, first wave).",
-                          plot::render_svg(report::impact_figure(c, result, slab))});
+    in.figures.push_back(
+        {slab && slab->valid
+             ? "Force on the block (first wave, and with the returning wave) and on the slab, "
+               "penetration and velocity against time, and the pressure on the slab at the peak "
+               "of F_t (analytical model, docs/model.md)."
+             : "Impact force, penetration and velocity of the block against time (analytical "
+               "model, first wave).",
+         plot::render_svg(report::impact_figure(c, result, slab))});
     const plot::Figure bars = report::compare_figure(cmp);
     if (!bars.panels[0].bars.empty())
-        in.figures.push_back({"Peak impact force of the design formulas that could be evaluated (3D block).",
-                              plot::render_svg(bars)});
+        in.figures.push_back(
+            {"Peak impact force of the design formulas that could be evaluated (3D block).",
+             plot::render_svg(bars)});
     add_studies(study, opt, in);
     files::OutputSet outputs;
     outputs.add(opt.output_file, report::html_report(in));
@@ -101,13 +104,17 @@ void run_report(const ReportOptions& opt) {
 
 void setup_report(CLI::App& app) {
     auto opt = std::make_shared<ReportOptions>();
-    CLI::App* sub = app.add_subcommand("report", "Self-contained HTML report of a case (prints to PDF from a browser)");
-    sub->add_option("case", opt->case_file, "case file (TOML, SI units)")->required()->check(CLI::ExistingFile);
+    CLI::App* sub = app.add_subcommand(
+        "report", "Self-contained HTML report of a case (prints to PDF from a browser)");
+    sub->add_option("case", opt->case_file, "case file (TOML, SI units)")
+        ->required()
+        ->check(CLI::ExistingFile);
     // -f as on every command: the page is HTML (the other formats: impact, compare).
     sub->add_option("-f,--format", opt->format, "report format: html (one self-contained page)")
         ->check(CLI::IsMember({"html"}))
         ->default_str("html");
-    sub->add_option("-o,--output", opt->output_file, "HTML file to write")->required()
+    sub->add_option("-o,--output", opt->output_file, "HTML file to write")
+        ->required()
         ->check(output_path());
     sub->add_option("-j,--jobs", opt->jobs,
                     "threads of the case's [sweep] and [uncertainty] (default: all cores)")

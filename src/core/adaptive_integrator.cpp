@@ -138,10 +138,9 @@ class AdaptiveRun {
             return; // the summary comes from wave_, not from the samples
         if (result_.waveform.size() >= max_waveform_samples) {
             if (set_.output_interval > 0.0)
-                require_sample_bound(static_cast<double>(max_waveform_samples) + 1.0,
-                                     "output_interval",
-                                     "output_interval = " + num(set_.output_interval) +
-                                         " s over the first wave");
+                require_sample_bound(
+                    static_cast<double>(max_waveform_samples) + 1.0, "output_interval",
+                    "output_interval = " + num(set_.output_interval) + " s over the first wave");
             require_sample_bound(static_cast<double>(max_waveform_samples) + 1.0, "duration",
                                  "one per adaptive step up to t = " + ms(t));
         }

@@ -31,7 +31,9 @@ ProfileSegment line(double r_lo, double z_lo, double r_hi, double z_hi) {
     return s;
 }
 
-ProfileSegment wall(double r, double z_lo) { return line(r, z_lo, r, inf); }
+ProfileSegment wall(double r, double z_lo) {
+    return line(r, z_lo, r, inf);
+}
 
 void require_positive_diameter(double diameter) {
     if (!(diameter > 0.0) || !std::isfinite(diameter))
@@ -98,8 +100,8 @@ RadiusSlope radius_and_slope(const ProfileSegment& s, double z) {
 AreaSlope area_and_slope(const ProfileSegment& s, double z, Dimension dim) {
     const RadiusSlope g = radius_and_slope(s, z);
     if (dim == Dimension::Plane2D)
-        return {2.0 * g.r, 2.0 * g.dr_dz};                   // A' = 2r per metre
-    return {pi * g.r * g.r, 2.0 * pi * g.r_dr_dz};            // A' = π r², dA'/dS = 2π r dr/dz
+        return {2.0 * g.r, 2.0 * g.dr_dz};         // A' = 2r per metre
+    return {pi * g.r * g.r, 2.0 * pi * g.r_dr_dz}; // A' = π r², dA'/dS = 2π r dr/dz
 }
 
 } // namespace
@@ -112,7 +114,7 @@ BlockProfile::BlockProfile(std::vector<ProfileSegment> segments) : segments_(std
     double r_current = 0.0;
     for (std::size_t i = 0; i < segments_.size(); ++i) {
         const ProfileSegment& s = segments_[i];
-        acc.contact_area_2d += 2.0 * (s.r_lo - r_current);                   // two flat strips per metre
+        acc.contact_area_2d += 2.0 * (s.r_lo - r_current); // two flat strips per metre
         acc.contact_area_3d += pi * (s.r_lo * s.r_lo - r_current * r_current); // flat annulus
         base_[i] = acc;
         if (std::isfinite(s.z_hi)) {
@@ -139,15 +141,16 @@ ContactGeometry BlockProfile::evaluate(const ProfileSegment& s, const Accumulate
     g.projected_area_slope = a.slope;
     if (s.kind == ProfileSegment::Kind::Line) {
         const double t = z - s.z_lo;
-        const double m = std::isfinite(s.z_hi) ? (s.r_hi - s.r_lo) / (s.z_hi - s.z_lo) : 0.0; // dr/dz
+        const double m =
+            std::isfinite(s.z_hi) ? (s.r_hi - s.r_lo) / (s.z_hi - s.z_lo) : 0.0; // dr/dz
         const double r = s.r_lo + m * t;
         const double slant = t * std::sqrt(1.0 + m * m);
-        g.contact_angle = std::atan2(1.0, m); // tan θ = dz/dr (Fig. 11); 90° on a wall
-        if (plane) { // A' = 2r per metre
-            g.contact_area += 2.0 * slant;                       // both flanks
-            g.displaced_volume += (s.r_lo + r) * t;              // ∫ 2r dz, r linear
-        } else { // A' = π r²
-            g.contact_area += pi * (s.r_lo + r) * slant;         // frustum lateral area
+        g.contact_angle = std::atan2(1.0, m);            // tan θ = dz/dr (Fig. 11); 90° on a wall
+        if (plane) {                                     // A' = 2r per metre
+            g.contact_area += 2.0 * slant;               // both flanks
+            g.displaced_volume += (s.r_lo + r) * t;      // ∫ 2r dz, r linear
+        } else {                                         // A' = π r²
+            g.contact_area += pi * (s.r_lo + r) * slant; // frustum lateral area
             g.displaced_volume += pi * t * (s.r_lo * s.r_lo + s.r_lo * r + r * r) / 3.0; // frustum
         }
         return g;
@@ -158,9 +161,10 @@ ContactGeometry BlockProfile::evaluate(const ProfileSegment& s, const Accumulate
     const ArcPoint p = arc_point(s, z);
     const double cos_lo = std::cos(s.phi_lo), sin_lo = std::sin(s.phi_lo);
     const double dphi = p.phi - s.phi_lo;
-    const double dcos = cos_lo - p.cos_phi;                          // cos φ_lo − cos φ
-    const double dhalf = 0.5 * dphi - 0.25 * (2.0 * p.sin_phi * p.cos_phi - 2.0 * sin_lo * cos_lo); // ∫ sin² φ dφ
-    g.contact_angle = p.phi;                                         // θ = φ on the arc
+    const double dcos = cos_lo - p.cos_phi; // cos φ_lo − cos φ
+    const double dhalf =
+        0.5 * dphi - 0.25 * (2.0 * p.sin_phi * p.cos_phi - 2.0 * sin_lo * cos_lo); // ∫ sin² φ dφ
+    g.contact_angle = p.phi; // θ = φ on the arc
     if (plane) {
         g.contact_area += 2.0 * rho * dphi;                          // two arcs of length ρ Δφ
         g.displaced_volume += 2.0 * rho * (rc * dcos + rho * dhalf); // ∫ 2 r ρ sin φ dφ
@@ -168,19 +172,22 @@ ContactGeometry BlockProfile::evaluate(const ProfileSegment& s, const Accumulate
         g.contact_area += 2.0 * pi * rho * (rc * dphi + rho * dcos); // ∫ 2π r ρ dφ
         const double cube = (-p.cos_phi + p.cos_phi * p.cos_phi * p.cos_phi / 3.0) -
                             (-cos_lo + cos_lo * cos_lo * cos_lo / 3.0); // ∫ sin³ φ dφ
-        g.displaced_volume += pi * rho * (rc * rc * dcos + 2.0 * rc * rho * dhalf + rho * rho * cube);
+        g.displaced_volume +=
+            pi * rho * (rc * rc * dcos + 2.0 * rc * rho * dhalf + rho * rho * cube);
     }
     return g;
 }
 
 std::size_t BlockProfile::segment_index(double penetration) const {
     std::size_t i = 0;
-    while (i + 1 < segments_.size() && penetration >= segments_[i + 1].z_lo) ++i;
+    while (i + 1 < segments_.size() && penetration >= segments_[i + 1].z_lo)
+        ++i;
     return i;
 }
 
 ContactGeometry BlockProfile::at(double penetration, Dimension dim) const {
-    if (!(penetration >= 0.0)) return {}; // above the cushion: no contact
+    if (!(penetration >= 0.0))
+        return {}; // above the cushion: no contact
     const std::size_t i = segment_index(penetration);
     ContactGeometry g = evaluate(segments_[i], base_[i], penetration, dim);
     const double r_below = i == 0 ? 0.0 : segments_[i - 1].r_hi;
@@ -189,7 +196,8 @@ ContactGeometry BlockProfile::at(double penetration, Dimension dim) const {
     return g;
 }
 
-ContactGeometry BlockProfile::at_segment(double penetration, std::size_t index, Dimension dim) const {
+ContactGeometry BlockProfile::at_segment(double penetration, std::size_t index,
+                                         Dimension dim) const {
     const ProfileSegment& s = segments_[index];
     const double z = std::clamp(penetration, s.z_lo, s.z_hi);
     return evaluate(s, base_[index], z, dim);
@@ -206,18 +214,22 @@ AreaSlope BlockProfile::projected_area_and_slope_on_segment(double penetration, 
     return area_and_slope(s, std::clamp(penetration, s.z_lo, s.z_hi), dim);
 }
 
-double BlockProfile::projected_area_on_segment(double penetration, std::size_t index, Dimension dim) const {
+double BlockProfile::projected_area_on_segment(double penetration, std::size_t index,
+                                               Dimension dim) const {
     const double r = radius_on_segment(penetration, index);
     return dim == Dimension::Plane2D ? 2.0 * r : pi * r * r;
 }
 
 std::vector<double> BlockProfile::kinks() const {
     std::vector<double> out;
-    for (std::size_t i = 1; i < segments_.size(); ++i) out.push_back(segments_[i].z_lo);
+    for (std::size_t i = 1; i < segments_.size(); ++i)
+        out.push_back(segments_[i].z_lo);
     return out;
 }
 
-double BlockProfile::profile_height() const { return segments_.back().z_lo; }
+double BlockProfile::profile_height() const {
+    return segments_.back().z_lo;
+}
 
 double BlockProfile::max_projected_area(Dimension dim) const {
     const double r = max_radius();
@@ -229,8 +241,9 @@ double BlockProfile::max_projected_area(Dimension dim) const {
 BlockProfile BlockProfile::flat(double diameter, double edge_radius) {
     require_positive_diameter(diameter);
     if (!(edge_radius >= 0.0) || edge_radius > 0.5 * diameter)
-        throw ParameterError("edge_radius", "must be in [0, diameter/2] = [0, " + num(0.5 * diameter) +
-                                                "] m (got " + num(edge_radius) + ")");
+        throw ParameterError("edge_radius", "must be in [0, diameter/2] = [0, " +
+                                                num(0.5 * diameter) + "] m (got " +
+                                                num(edge_radius) + ")");
     std::vector<ProfileSegment> segs;
     const double half = 0.5 * diameter;
     if (edge_radius > 0.0) {
@@ -252,14 +265,16 @@ BlockProfile BlockProfile::capped_cylinder(double diameter, double cap_radius, d
     if (!(cap_height > 0.0) || cap_height > cap_radius)
         throw ParameterError("cap_height", "must be in (0, cap_radius] = (0, " + num(cap_radius) +
                                                "] m: a cap higher than its radius of curvature "
-                                               "would undercut (got " + num(cap_height) + ")");
-    const double base_radius = std::sqrt(cap_height * (2.0 * cap_radius - cap_height)); // chord half-width
+                                               "would undercut (got " +
+                                               num(cap_height) + ")");
+    const double base_radius =
+        std::sqrt(cap_height * (2.0 * cap_radius - cap_height)); // chord half-width
     const double half = 0.5 * diameter;
     if (base_radius > half * (1.0 + 1e-9))
-        throw ParameterError("cap_height",
-                             "the cap is wider than the block: its base radius sqrt(2 R h − h²) = " +
-                                 num(base_radius) + " m exceeds diameter/2 = " + num(half) +
-                                 " m; lower cap_height or raise cap_radius");
+        throw ParameterError(
+            "cap_height", "the cap is wider than the block: its base radius sqrt(2 R h − h²) = " +
+                              num(base_radius) + " m exceeds diameter/2 = " + num(half) +
+                              " m; lower cap_height or raise cap_radius");
     std::vector<ProfileSegment> segs;
     const double phi_hi = std::atan2(std::min(base_radius, half), cap_radius - cap_height);
     segs.push_back(arc_from_bottom(0.0, cap_radius, cap_radius, phi_hi));
@@ -286,15 +301,18 @@ BlockProfile BlockProfile::cone(double diameter, double apex_angle) {
 }
 
 BlockProfile BlockProfile::polyline(std::vector<ProfilePoint> points) {
-    if (points.empty()) throw ParameterError("points", "needs at least one (radius, height) point");
+    if (points.empty())
+        throw ParameterError("points", "needs at least one (radius, height) point");
     if (points.size() > max_profile_points)
         throw ParameterError("points", "has " + std::to_string(points.size()) +
                                            " points, more than the bound of " +
                                            std::to_string(max_profile_points) +
                                            " (the run's time grows with the count)");
     if (points.front().height != 0.0)
-        throw ParameterError("points", "the first point must be at height 0 (the lowest point of the "
-                                       "block); got " + num(points.front().height) + " m");
+        throw ParameterError("points",
+                             "the first point must be at height 0 (the lowest point of the "
+                             "block); got " +
+                                 num(points.front().height) + " m");
     for (std::size_t i = 0; i < points.size(); ++i) {
         const auto& p = points[i];
         if (!std::isfinite(p.radius) || !std::isfinite(p.height) || p.radius < 0.0)
@@ -308,9 +326,10 @@ BlockProfile BlockProfile::polyline(std::vector<ProfilePoint> points) {
         if (i > 0 && (p.height < points[i - 1].height || p.radius < points[i - 1].radius))
             throw ParameterError("points", "point " + std::to_string(i + 1) +
                                                ": the profile must be monotone (radius and height "
-                                               "non-decreasing upward); got (" + num(p.radius) + ", " +
-                                               num(p.height) + ") after (" + num(points[i - 1].radius) +
-                                               ", " + num(points[i - 1].height) + ")");
+                                               "non-decreasing upward); got (" +
+                                               num(p.radius) + ", " + num(p.height) + ") after (" +
+                                               num(points[i - 1].radius) + ", " +
+                                               num(points[i - 1].height) + ")");
     }
     if (!(points.back().radius > 0.0))
         throw ParameterError("points", "the largest radius must be > 0 m");
@@ -318,7 +337,8 @@ BlockProfile BlockProfile::polyline(std::vector<ProfilePoint> points) {
     for (std::size_t i = 0; i + 1 < points.size(); ++i) {
         const auto& a = points[i];
         const auto& b = points[i + 1];
-        if (b.height > a.height) segs.push_back(line(a.radius, a.height, b.radius, b.height));
+        if (b.height > a.height)
+            segs.push_back(line(a.radius, a.height, b.radius, b.height));
         // equal heights: a horizontal step, accounted for at the foot of the next segment
     }
     segs.push_back(wall(points.back().radius, points.back().height));
@@ -329,32 +349,54 @@ BlockProfile BlockProfile::polyline(std::vector<ProfilePoint> points) {
 
 const std::vector<ShapeEntry>& shape_table() {
     static const std::vector<ShapeEntry> table{
-        {ShapeKind::Flat, "flat", "flat base, optional edge rounding",
-         "seed paper Fig. 3 type 1; edge rounding Sect. 5.2.1", {"diameter", "edge_radius"}},
-        {ShapeKind::Cap, "cap", "cylinder with a spherical-cap bottom",
+        {ShapeKind::Flat,
+         "flat",
+         "flat base, optional edge rounding",
+         "seed paper Fig. 3 type 1; edge rounding Sect. 5.2.1",
+         {"diameter", "edge_radius"}},
+        {ShapeKind::Cap,
+         "cap",
+         "cylinder with a spherical-cap bottom",
          "seed paper Fig. 3 type 2 (D = 1.0, R = 0.8, h = 0.175 m)",
          {"diameter", "cap_radius", "cap_height"}},
-        {ShapeKind::Hemisphere, "hemisphere", "cylinder with a hemispherical bottom",
-         "rockshed's choice for the paper's type 3 (shape not given in the paper)", {"diameter"}},
-        {ShapeKind::Cone, "cone", "cylinder with a conical bottom", "user shape", {"diameter", "apex_angle"}},
-        {ShapeKind::Profile, "profile", "monotone polyline (radius, height)", "user shape", {"points"}},
+        {ShapeKind::Hemisphere,
+         "hemisphere",
+         "cylinder with a hemispherical bottom",
+         "rockshed's choice for the paper's type 3 (shape not given in the paper)",
+         {"diameter"}},
+        {ShapeKind::Cone,
+         "cone",
+         "cylinder with a conical bottom",
+         "user shape",
+         {"diameter", "apex_angle"}},
+        {ShapeKind::Profile,
+         "profile",
+         "monotone polyline (radius, height)",
+         "user shape",
+         {"points"}},
     };
     return table;
 }
 
 const ShapeEntry& shape_entry(ShapeKind kind) {
     for (const auto& e : shape_table())
-        if (e.kind == kind) return e;
+        if (e.kind == kind)
+            return e;
     throw std::logic_error("shape kind missing from shape_table()");
 }
 
 BlockProfile make_profile(const ShapeParameters& p) {
     switch (p.kind) {
-    case ShapeKind::Flat: return BlockProfile::flat(p.diameter, p.edge_radius);
-    case ShapeKind::Cap: return BlockProfile::capped_cylinder(p.diameter, p.cap_radius, p.cap_height);
-    case ShapeKind::Hemisphere: return BlockProfile::hemisphere(p.diameter);
-    case ShapeKind::Cone: return BlockProfile::cone(p.diameter, p.apex_angle);
-    case ShapeKind::Profile: return BlockProfile::polyline(p.points);
+    case ShapeKind::Flat:
+        return BlockProfile::flat(p.diameter, p.edge_radius);
+    case ShapeKind::Cap:
+        return BlockProfile::capped_cylinder(p.diameter, p.cap_radius, p.cap_height);
+    case ShapeKind::Hemisphere:
+        return BlockProfile::hemisphere(p.diameter);
+    case ShapeKind::Cone:
+        return BlockProfile::cone(p.diameter, p.apex_angle);
+    case ShapeKind::Profile:
+        return BlockProfile::polyline(p.points);
     }
     throw std::logic_error("unknown shape kind");
 }

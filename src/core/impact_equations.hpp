@@ -60,8 +60,8 @@ class Equations {
     }
     /// dF/dt = ρ Vσ (A' dv/dt + v² dA'/dS), on one segment.
     double force_rate(const State& y, std::size_t seg) const {
-        const AreaSlope a =
-            model_.block.profile.projected_area_and_slope_on_segment(y.S, seg, model_.block.dimension);
+        const AreaSlope a = model_.block.profile.projected_area_and_slope_on_segment(
+            y.S, seg, model_.block.dimension);
         const double accel = g_ - c_ * y.v * a.area / model_.mass;
         const double geometric = y.v == 0.0 ? 0.0 : y.v * y.v * a.slope;
         return c_ * (a.area * accel + geometric);
@@ -95,8 +95,8 @@ inline void require_sample_bound(double samples, const char* key, const std::str
     if (!(samples <= static_cast<double>(max_waveform_samples)))
         throw ParameterError(
             key, "the waveform would have " + (std::isfinite(samples) ? num(samples) : "> 1e308") +
-                     " samples (" + why +
-                     "), more than the bound of " + num(static_cast<double>(max_waveform_samples)) +
+                     " samples (" + why + "), more than the bound of " +
+                     num(static_cast<double>(max_waveform_samples)) +
                      " (about 0.4 GB with its CSV; README \"What happens on bad input\")");
 }
 

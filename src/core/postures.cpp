@@ -67,9 +67,10 @@ bool sizes_from_mass(ShapeKind kind) {
 ShapeParameters shape_from_mass(ShapeParameters shape, double mass, double rock_density,
                                 Dimension dim) {
     if (!sizes_from_mass(shape.kind))
-        throw ParameterError("size_from_mass",
-                             "shape \"" + std::string(shape_entry(shape.kind).keyword) +
-                                 "\" does not take its size from its mass (hemisphere and flat do)");
+        throw ParameterError(
+            "size_from_mass",
+            "shape \"" + std::string(shape_entry(shape.kind).keyword) +
+                "\" does not take its size from its mass (hemisphere and flat do)");
     const bool flat = shape.kind == ShapeKind::Flat;
     if (dim == Dimension::Axisymmetric3D) {
         // The same equivalences as the sphere and the flat face of the posture envelope.

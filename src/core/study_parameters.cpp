@@ -69,7 +69,7 @@ namespace {
 
 // The posture whose equivalent shape has this kind (posture_shape).
 Posture posture_of(ShapeKind kind) {
-    return kind == ShapeKind::Flat ? Posture::FlatFace
+    return kind == ShapeKind::Flat   ? Posture::FlatFace
            : kind == ShapeKind::Cone ? Posture::Corner
                                      : Posture::Sphere;
 }

@@ -71,11 +71,9 @@ double disc_return_share_quadrature(double u) {
 /// A share tabulated once on u in [0, table_max] (linear interpolation), with the disc's
 /// edge loss 2/(√(2π) u) beyond (its perimeter 2πb times s/√(2π) over its area πb²).
 /// Built on first use as a function-local static (thread-safe, no lock afterwards).
-template <int Points>
-class ShareTable {
+template <int Points> class ShareTable {
   public:
-    template <typename F>
-    explicit ShareTable(F exact) {
+    template <typename F> explicit ShareTable(F exact) {
         for (int k = 0; k < Points; ++k)
             value_[k] = exact(disc_table_max * k / (Points - 1));
     }
@@ -150,7 +148,8 @@ class TravelKernel {
         // y' = (u − y)/θ with u linear from u_prev to u over the step, exactly:
         // y_n = e y_{n−1} + (1 − h) u_n + (h − e) u_{n−1}, e = e^{−dt/θ}, h = (θ/dt)(1 − e).
         for (int k = 0; k < lag_stages; ++k) {
-            const double y = decay_ * stage_[k] + (1.0 - hold_) * input + (hold_ - decay_) * last_input_[k];
+            const double y =
+                decay_ * stage_[k] + (1.0 - hold_) * input + (hold_ - decay_) * last_input_[k];
             last_input_[k] = input;
             stage_[k] = y;
             input = y;
@@ -194,8 +193,8 @@ double relaxation_weight(double x) {
 void check_range(const char* key, double v, double lo, double hi, const char* what) {
     if (!(v > lo && v < hi))
         throw ParameterError(key, std::string("transmission constant ") + key + " (" + what +
-                                      ") = " + num(v) + " must be in (" + num(lo) + ", " +
-                                      num(hi) + ")");
+                                      ") = " + num(v) + " must be in (" + num(lo) + ", " + num(hi) +
+                                      ")");
 }
 
 } // namespace
@@ -209,10 +208,10 @@ void TransmissionConstants::validate() const {
 
 TransmissionConstants calibrated_transmission_constants() {
     TransmissionConstants c; // bench/slab_model_fit on docs/slab/scenes.csv (docs/slab-load.md)
-    c.travel_speed_ratio = 1.112;       // k_c
-    c.dispersion = 0.275;               // κ
-    c.damping_length = 33.09;           // λ [m]
-    c.spread_angle = std::atan(0.548);  // β = 28.7°
+    c.travel_speed_ratio = 1.112;      // k_c
+    c.dispersion = 0.275;              // κ
+    c.damping_length = 33.09;          // λ [m]
+    c.spread_angle = std::atan(0.548); // β = 28.7°
     return c;
 }
 
@@ -253,9 +252,9 @@ LoadSpread load_spread(double b, double s, double force, Dimension dim) {
             for (int i = 0; i < 60; ++i) {
                 const double f = strip_share_within(b, s, R) - q;
                 (f < 0.0 ? lo : hi) = R;
-                const double slope =
-                    b > 0.0 ? (normal_cdf((R + b) / s) - normal_cdf((R - b) / s)) / b
-                            : 2.0 * normal_pdf(R / s) / s;
+                const double slope = b > 0.0
+                                         ? (normal_cdf((R + b) / s) - normal_cdf((R - b) / s)) / b
+                                         : 2.0 * normal_pdf(R / s) / s;
                 const double next = slope > 0.0 ? R - f / slope : 0.5 * (lo + hi);
                 const double R_new = next > lo && next < hi ? next : 0.5 * (lo + hi);
                 if (std::abs(R_new - R) <= 1e-12 * (b + s))
@@ -306,8 +305,8 @@ std::optional<TransmissionResult> slab_load(const ImpactModel& model,
 }
 
 TransmissionSample sample_at(const std::vector<TransmissionSample>& w, double t) {
-    const auto it = std::lower_bound(w.begin(), w.end(), t, [](const TransmissionSample& s,
-                                                               double x) { return s.time < x; });
+    const auto it = std::lower_bound(
+        w.begin(), w.end(), t, [](const TransmissionSample& s, double x) { return s.time < x; });
     if (it == w.begin())
         return w.front();
     if (it == w.end())
@@ -324,8 +323,8 @@ SecondWave find_second_wave(const std::vector<double>& time, const std::vector<d
     const std::size_t n = std::min(time.size(), force.size());
     if (n < 3)
         return w;
-    const std::size_t peak =
-        static_cast<std::size_t>(std::max_element(force.begin(), force.begin() + n) - force.begin());
+    const std::size_t peak = static_cast<std::size_t>(
+        std::max_element(force.begin(), force.begin() + n) - force.begin());
     const double rise = 0.1 * force[peak]; // 10 % of the first peak (docs/dem.md)
     // The trough: the running minimum after the peak, confirmed by a rise of `rise`.
     std::size_t low = peak;
@@ -372,22 +371,23 @@ KernelShape kernel_shape(double travel_time, double dispersion) {
 
 /// The run's fixed step and its length.
 struct TransmissionStep {
-    double dt = 0.0;         ///< [s]
-    std::size_t steps = 0;   ///< steps to t_end
+    double dt = 0.0;              ///< [s]
+    std::size_t steps = 0;        ///< steps to t_end
     double second_wave_end = 0.0; ///< end of the second wave's window [s]
 };
 
 /// N steps per travel time τ, at least N/15 per lag time θ, and 20 per block time constant
 /// τ_b (the short pulse of a light block); tests/core: the convergence order. Runs to the
 /// first wave's end plus `round_trips_after_first_wave` round trips 2τ.
-TransmissionStep transmission_step(double travel_time, double lag_time, const ImpactSummary& first_wave,
+TransmissionStep transmission_step(double travel_time, double lag_time,
+                                   const ImpactSummary& first_wave,
                                    const TransmissionSettings& settings) {
     const double N = settings.steps_per_travel;
     TransmissionStep st;
-    st.dt = std::min({travel_time / N, 15.0 * lag_time / N,
-                      0.05 * std::max(first_wave.time_constant, 1e-9)});
-    const double t_end = first_wave.first_wave_duration +
-                         settings.round_trips_after_first_wave * 2.0 * travel_time;
+    st.dt = std::min(
+        {travel_time / N, 15.0 * lag_time / N, 0.05 * std::max(first_wave.time_constant, 1e-9)});
+    const double t_end =
+        first_wave.first_wave_duration + settings.round_trips_after_first_wave * 2.0 * travel_time;
     const double steps_needed = std::ceil(t_end / st.dt);
     if (!(steps_needed <= static_cast<double>(settings.max_steps)))
         throw ComputationError("the transmitted-force run would take " + num(steps_needed) +
@@ -412,8 +412,8 @@ class CoupledColumn {
         double transmitted = 0.0; ///< F_t [N]
     };
 
-    CoupledColumn(const ImpactModel& model, const TransmissionConstants& k, const KernelShape& kernel,
-                  double dt, std::size_t steps)
+    CoupledColumn(const ImpactModel& model, const TransmissionConstants& k,
+                  const KernelShape& kernel, double dt, std::size_t steps)
         : profile_(model.block.profile), dim_(model.block.dimension),
           c_(model.density * model.wave_speed), // ρ Vσ: σ = ρ Vσ v (Sect. 5.1)
           g_(model.gravity_acceleration()), inverse_mass_(1.0 / model.mass),
@@ -488,7 +488,8 @@ bool nothing_more_to_report(const TransmissionResult& r, double Ft, double t,
                             const ImpactSummary& first_wave, const TransmissionSettings& settings,
                             double second_wave_end) {
     return !settings.keep_waveform && Ft < 0.5 * r.peak_transmitted_force &&
-           t > std::max(r.time_to_peak_transmitted, first_wave.time_to_peak) + 2.0 * r.travel_time &&
+           t > std::max(r.time_to_peak_transmitted, first_wave.time_to_peak) +
+                   2.0 * r.travel_time &&
            (settings.peak_only || t > second_wave_end);
 }
 
@@ -515,10 +516,10 @@ void add_validity_warnings(TransmissionResult& r, const ImpactModel& model,
     outside("D/T", r.size_ratio, range.min_size_ratio, range.max_size_ratio);
     const double pulse = first_wave.impulse / first_wave.peak_force;
     if (pulse < range.min_pulse_duration)
-        r.warnings.push_back("transmitted force extrapolated: the pulse t_pulse = " +
-                             num(units::to_ms(pulse)) + " ms is shorter than " +
-                             num(units::to_ms(range.min_pulse_duration)) +
-                             " ms, where the calibration could not be checked (docs/slab-load.md)");
+        r.warnings.push_back(
+            "transmitted force extrapolated: the pulse t_pulse = " + num(units::to_ms(pulse)) +
+            " ms is shorter than " + num(units::to_ms(range.min_pulse_duration)) +
+            " ms, where the calibration could not be checked (docs/slab-load.md)");
     if (model.impact_velocity < range.min_impact_velocity)
         r.warnings.push_back("transmitted force extrapolated: the impact velocity " +
                              num(model.impact_velocity) + " m/s is below " +
@@ -534,7 +535,8 @@ void add_validity_warnings(TransmissionResult& r, const ImpactModel& model,
 }
 
 void check_transmission_inputs(const ImpactModel& model, const ImpactSummary& first_wave,
-                               const TransmissionConstants& k, const TransmissionSettings& settings) {
+                               const TransmissionConstants& k,
+                               const TransmissionSettings& settings) {
     k.validate();
     if (!(model.thickness > 0.0 && std::isfinite(model.thickness)))
         throw ParameterError("thickness", "the transmitted force needs the cushion thickness T "
@@ -548,8 +550,7 @@ void check_transmission_inputs(const ImpactModel& model, const ImpactSummary& fi
 
 } // namespace
 
-TransmissionResult simulate_transmission(const ImpactModel& model,
-                                         const ImpactSummary& first_wave,
+TransmissionResult simulate_transmission(const ImpactModel& model, const ImpactSummary& first_wave,
                                          const TransmissionConstants& k,
                                          const TransmissionSettings& settings) {
     check_transmission_inputs(model, first_wave, k, settings);
@@ -557,13 +558,15 @@ TransmissionResult simulate_transmission(const ImpactModel& model,
     const Dimension dim = model.block.dimension;
     TransmissionResult r;
     r.travel_time = T / (k.travel_speed_ratio * model.wave_speed); // τ = T/(k_c Vσ)
-    const double round_trip = 2.0 * T / model.wave_speed;           // 2T/Vσ, the Π of the study
+    const double round_trip = 2.0 * T / model.wave_speed;          // 2T/Vσ, the Π of the study
     r.pulse_ratio = first_wave.impulse / first_wave.peak_force / round_trip;
-    const double width = 2.0 * footprint_half_width(model.block.profile.max_projected_area(dim), dim);
+    const double width =
+        2.0 * footprint_half_width(model.block.profile.max_projected_area(dim), dim);
     r.size_ratio = width / T;
 
     const KernelShape kernel = kernel_shape(r.travel_time, k.dispersion);
-    const TransmissionStep st = transmission_step(r.travel_time, kernel.lag_time, first_wave, settings);
+    const TransmissionStep st =
+        transmission_step(r.travel_time, kernel.lag_time, first_wave, settings);
     CoupledColumn column(model, k, kernel, st.dt, st.steps);
     std::vector<double> times, block_forces; // F_f over the second wave's window
     if (!settings.peak_only)
@@ -581,7 +584,8 @@ TransmissionResult simulate_transmission(const ImpactModel& model,
             r.waveform.push_back({t, f.block, f.transmitted, S, v});
         if (f.transmitted > r.peak_transmitted_force)
             r.peak_transmitted_force = f.transmitted, r.time_to_peak_transmitted = t;
-        else if (nothing_more_to_report(r, f.transmitted, t, first_wave, settings, st.second_wave_end))
+        else if (nothing_more_to_report(r, f.transmitted, t, first_wave, settings,
+                                        st.second_wave_end))
             break; // tests: the same results as the full run
         column.advance_block(n, f.block);
         if (!std::isfinite(column.velocity()) || !std::isfinite(column.penetration()))

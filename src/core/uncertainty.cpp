@@ -324,7 +324,7 @@ double Distribution::quantile(double p) const {
 
 double DensityMeasure::at(double density) const {
     if (kind == Kind::Dc)
-        return 100.0 * density / max_dry_density; // Dc = ρ/ρ_max
+        return 100.0 * density / max_dry_density;   // Dc = ρ/ρ_max
     const double e = grain_density / density - 1.0; // e = ρ_s/ρ − 1
     return 100.0 * (max_void_ratio - e) / (max_void_ratio - min_void_ratio);
 }
@@ -367,17 +367,16 @@ std::vector<double> correlation_cholesky(const std::vector<double>& matrix, std:
     for (std::size_t i = 0; i < k; ++i)
         for (std::size_t j = 0; j < k; ++j) {
             const double x = matrix[i * k + j];
-            const std::string at = "entry (" + std::to_string(i + 1) + ", " +
-                                   std::to_string(j + 1) + ") = " + num(x);
+            const std::string at =
+                "entry (" + std::to_string(i + 1) + ", " + std::to_string(j + 1) + ") = " + num(x);
             if (!std::isfinite(x) || std::fabs(x) > 1.0)
                 throw ParameterError("correlation", at + " is not a correlation in [−1, 1]");
             if (i == j && x != 1.0)
                 throw ParameterError("correlation", at + ": the diagonal must be 1");
             if (x != matrix[j * k + i])
-                throw ParameterError("correlation", at + " differs from entry (" +
-                                                        std::to_string(j + 1) + ", " +
-                                                        std::to_string(i + 1) +
-                                                        "): the matrix must be symmetric");
+                throw ParameterError("correlation",
+                                     at + " differs from entry (" + std::to_string(j + 1) + ", " +
+                                         std::to_string(i + 1) + "): the matrix must be symmetric");
             r(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = x;
         }
     const Eigen::LLT<Eigen::MatrixXd> llt(r);
@@ -652,8 +651,8 @@ std::vector<ParameterValue> draw_inputs(const UncertaintyModel& inputs, const Co
     if (copula)
         draw_correlated(inputs, *copula, rng, i, values, run);
     for (std::size_t k = 0; k < inputs.inputs.size(); ++k)
-        if (!copula || std::find(copula->index.begin(), copula->index.end(), k) ==
-                           copula->index.end())
+        if (!copula ||
+            std::find(copula->index.begin(), copula->index.end(), k) == copula->index.end())
             values[k].value =
                 draw_in_range(inputs.inputs[k], rng, i, run.rejected, limit, run.above_limit);
     return values;
@@ -729,9 +728,9 @@ SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
             if (attempt == max_attempts)
                 throw ParameterError("wave_speed", floor_failure(i, floor));
             ++run.below_floor;
-            values[k].value = draw_in_range(inputs.inputs[k], rng, i, run.rejected,
-                                            std::numeric_limits<double>::infinity(),
-                                            run.above_limit);
+            values[k].value =
+                draw_in_range(inputs.inputs[k], rng, i, run.rejected,
+                              std::numeric_limits<double>::infinity(), run.above_limit);
         }
     }
     if (inputs.wave_speed_regression) {
@@ -741,8 +740,8 @@ SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
         for (const auto& pv : values)
             if (reg.from_density && pv.parameter == StudyParameter::Density)
                 x = reg.from_density->at(pv.value);
-        values.push_back({StudyParameter::WaveSpeed,
-                          draw_regression_wave_speed(reg, rng, i, floor, x, run)});
+        values.push_back(
+            {StudyParameter::WaveSpeed, draw_regression_wave_speed(reg, rng, i, floor, x, run)});
     }
     ShapeParameters shape_i = shape; // with_parameters sets the drawn shape parameters here
     ImpactModel model;

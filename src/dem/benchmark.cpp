@@ -4,7 +4,8 @@
 
 namespace rockshed::dem {
 
-BenchmarkResult run_cushion_benchmark(const BenchmarkSettings& s, const ProgressCallback& progress) {
+BenchmarkResult run_cushion_benchmark(const BenchmarkSettings& s,
+                                      const ProgressCallback& progress) {
     BenchmarkResult r;
     const Packing pk = generate_packing(s.packing, progress);
     r.pack_runtime_s = pk.report.runtime_s;
@@ -21,7 +22,8 @@ BenchmarkResult run_cushion_benchmark(const BenchmarkSettings& s, const Progress
     r.clumps = pk.report.clumps;
     r.disc_steps_per_s = static_cast<double>(r.discs) * static_cast<double>(r.steps) / r.runtime_s;
     r.profile = w.profile();
-    r.contacts_per_step = static_cast<double>(r.profile.contact_evaluations) / static_cast<double>(r.steps);
+    r.contacts_per_step =
+        static_cast<double>(r.profile.contact_evaluations) / static_cast<double>(r.steps);
     r.max_overlap_ratio = w.stats().max_overlap_ratio;
     r.neighbour_pairs = w.neighbour_pair_count();
     return r;

@@ -24,11 +24,13 @@ void CellList::build(std::span<const double> x, std::span<const double> y, doubl
         y0 = std::min(y0, y[k]);
         y1 = std::max(y1, y[k]);
     }
-    if (n == 0) x0 = x1 = y0 = y1 = 0.0;
+    if (n == 0)
+        x0 = x1 = y0 = y1 = 0.0;
     // Cap the cell count at ~4 per point (+64): cells grow rather than memory.
     const double max_cells = 4.0 * static_cast<double>(n) + 64.0;
     double h = cell_size;
-    while (((x1 - x0) / h + 1.0) * ((y1 - y0) / h + 1.0) > max_cells) h *= 1.5;
+    while (((x1 - x0) / h + 1.0) * ((y1 - y0) / h + 1.0) > max_cells)
+        h *= 1.5;
     cell_size_ = h;
     nx_ = static_cast<std::int64_t>((x1 - x0) / h) + 1;
     ny_ = static_cast<std::int64_t>((y1 - y0) / h) + 1;
@@ -41,7 +43,8 @@ void CellList::build(std::span<const double> x, std::span<const double> y, doubl
         cell_of_[k] = cy * nx_ + cx;
         ++start_[static_cast<std::size_t>(cell_of_[k]) + 1];
     }
-    for (std::size_t c = 0; c < ncell; ++c) start_[c + 1] += start_[c];
+    for (std::size_t c = 0; c < ncell; ++c)
+        start_[c + 1] += start_[c];
     sorted_.resize(n);
     fill_.assign(start_.begin(), start_.end() - 1);
     for (std::size_t k = 0; k < n; ++k)

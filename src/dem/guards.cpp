@@ -55,8 +55,9 @@ std::string likely_causes(const World& w) {
     const WorldSettings& s = w.settings();
     return "likely causes: normal_stiffness k_n = " + num(s.material.normal_stiffness, 3) +
            " N/m too low for the weight of the grains or the block (their density or mass), "
-           "or time_step = " + num(s.time_step, 3) + " s too large (stable limit " +
-           num(w.stable_time_step(), 3) + " s); docs/dem.md \"Physics guards\"";
+           "or time_step = " +
+           num(s.time_step, 3) + " s too large (stable limit " + num(w.stable_time_step(), 3) +
+           " s); docs/dem.md \"Physics guards\"";
 }
 
 void PhysicsGuard::check(const World& w, const std::string& stage) const {
@@ -70,11 +71,10 @@ void PhysicsGuard::check(const World& w, const std::string& stage) const {
     if (!energy_source_ && energy0_ > 0.0) {
         const double e = energy(w);
         if (!(e <= limits_.max_energy_growth * energy0_))
-            throw ComputationError(stage + ": the energy of the free bodies grew from " +
-                                   num(energy0_, 4) + " to " + num(e, 4) + " J/m at t = " +
-                                   num(w.time(), 4) + " s without a source (limit " +
-                                   num(limits_.max_energy_growth) +
-                                   " x): not a physical result; " + likely_causes(w));
+            throw ComputationError(
+                stage + ": the energy of the free bodies grew from " + num(energy0_, 4) + " to " +
+                num(e, 4) + " J/m at t = " + num(w.time(), 4) + " s without a source (limit " +
+                num(limits_.max_energy_growth) + " x): not a physical result; " + likely_causes(w));
     }
     if (!has_box_)
         return;
@@ -85,12 +85,13 @@ void PhysicsGuard::check(const World& w, const std::string& stage) const {
         const bool below = s.y < y_lo_ - margin_;
         const bool outside = s.x < x_lo_ - margin_ || s.x > x_hi_ + margin_;
         if (below || outside || !std::isfinite(s.x) || !std::isfinite(s.y))
-            throw ComputationError(
-                stage + ": a body left the box (" +
-                (below ? "through the base" : "through a side wall") + ": centre at x = " +
-                num(s.x, 4) + " m, y = " + num(s.y, 4) + " m, the box x in [" + num(x_lo_, 4) +
-                ", " + num(x_hi_, 4) + "] m above y = " + num(y_lo_, 4) + " m) at t = " +
-                num(w.time(), 4) + " s: not a physical result; " + likely_causes(w));
+            throw ComputationError(stage + ": a body left the box (" +
+                                   (below ? "through the base" : "through a side wall") +
+                                   ": centre at x = " + num(s.x, 4) + " m, y = " + num(s.y, 4) +
+                                   " m, the box x in [" + num(x_lo_, 4) + ", " + num(x_hi_, 4) +
+                                   "] m above y = " + num(y_lo_, 4) +
+                                   " m) at t = " + num(w.time(), 4) +
+                                   " s: not a physical result; " + likely_causes(w));
     }
 }
 

@@ -122,7 +122,8 @@ double packing_disc_estimate(const PackingParams& p) {
     const double solid_needed = p.fill_factor * p.width * p.thickness / (1.0 + p.target_void_ratio);
     const double clumps = solid_needed / (3.0 * units::pi * 0.25 * p.d_min * p.d_min) + 1.0;
     // The boundary: a line of discs along the base and up both sides to the fill height.
-    const double boundary = (p.width + 2.0 * p.fill_factor * p.thickness) / p.boundary_disc_diameter;
+    const double boundary =
+        (p.width + 2.0 * p.fill_factor * p.thickness) / p.boundary_disc_diameter;
     return 3.0 * clumps + boundary;
 }
 

@@ -23,7 +23,8 @@ std::vector<PackingField> make_table() {
     using T = PackingCaseTable;
     const FieldRange positive = FieldRange::positive(), non_negative = FieldRange::non_negative();
     return {
-        {"width", K::Real, "m", positive, T::Packing, "width", false, "box width W", ROCKSHED_REAL(width)},
+        {"width", K::Real, "m", positive, T::Packing, "width", false, "box width W",
+         ROCKSHED_REAL(width)},
         {"thickness", K::Real, "m", positive, T::Packing, "thickness", false, "cushion thickness T",
          ROCKSHED_REAL(thickness)},
         {"d_min", K::Real, "m", positive, T::Particles, "d_min", false, "smallest disc diameter",
@@ -47,8 +48,8 @@ std::vector<PackingField> make_table() {
         {"deposition_friction_coefficient", K::Real, "", non_negative, T::Packing,
          "deposition_friction_angle", true, "friction during deposition (densifies the packing)",
          ROCKSHED_REAL(deposition_friction_coefficient)},
-        {"boundary_disc_diameter", K::Real, "m", positive, T::Packing, "boundary_disc_diameter", false,
-         "discs of the base and the walls", ROCKSHED_REAL(boundary_disc_diameter)},
+        {"boundary_disc_diameter", K::Real, "m", positive, T::Packing, "boundary_disc_diameter",
+         false, "discs of the base and the walls", ROCKSHED_REAL(boundary_disc_diameter)},
         {"time_step", K::Real, "s", positive, T::Packing, "time_step", false,
          "time step of the packing", ROCKSHED_REAL(time_step)},
         {"target_void_ratio", K::Real, "", FieldRange::open(0.0, 10.0), T::Packing,
@@ -68,8 +69,8 @@ std::vector<PackingField> make_table() {
          "grains generated per grain that fits", ROCKSHED_REAL(fill_factor)},
         {"rest_speed", K::Real, "m/s", positive, T::Packing, "rest_speed", false,
          "at rest below this speed", ROCKSHED_REAL(rest_speed)},
-        {"deposition_rest_speed", K::Real, "m/s", positive, T::Packing, "deposition_rest_speed", false,
-         "deposition over below this speed", ROCKSHED_REAL(deposition_rest_speed)},
+        {"deposition_rest_speed", K::Real, "m/s", positive, T::Packing, "deposition_rest_speed",
+         false, "deposition over below this speed", ROCKSHED_REAL(deposition_rest_speed)},
         {"max_deposition_time", K::Real, "s", positive, T::Packing, "max_deposition_time", false,
          "deposition time cap", ROCKSHED_REAL(max_deposition_time)},
         {"max_settle_time", K::Real, "s", positive, T::Packing, "max_settle_time", false,

@@ -276,11 +276,21 @@ std::string packing_key_text(const PackingParams& p) {
     for (const PackingField& f : packing_field_table()) {
         o << f.name << " ";
         switch (f.kind) {
-        case PackingFieldKind::Real: o << exact(f.get(p)); break;
-        case PackingFieldKind::Count: o << static_cast<int>(f.get(p)); break;
-        case PackingFieldKind::Flag: o << (f.get(p) != 0.0 ? 1 : 0); break;
-        case PackingFieldKind::Seed: o << p.seed; break;
-        case PackingFieldKind::NoTension: o << no_tension_name(p.material.no_tension); break;
+        case PackingFieldKind::Real:
+            o << exact(f.get(p));
+            break;
+        case PackingFieldKind::Count:
+            o << static_cast<int>(f.get(p));
+            break;
+        case PackingFieldKind::Flag:
+            o << (f.get(p) != 0.0 ? 1 : 0);
+            break;
+        case PackingFieldKind::Seed:
+            o << p.seed;
+            break;
+        case PackingFieldKind::NoTension:
+            o << no_tension_name(p.material.no_tension);
+            break;
         }
         o << "\n";
     }

@@ -329,8 +329,7 @@ SceneSetup setup_scene(const SceneParams& p, const core::BlockProfile& envelope,
     SceneSetup out;
     out.info = s.info;
     out.block = s.info.block.def;
-    out.block.motion =
-        p.mode == LoadingMode::ConstantVelocity ? Motion::Kinematic : Motion::Free;
+    out.block.motion = p.mode == LoadingMode::ConstantVelocity ? Motion::Kinematic : Motion::Free;
     out.block.vy = -p.velocity; // y up, v downward positive
     out.base = s.layout.base;
     out.walls = s.layout.walls;
@@ -357,7 +356,8 @@ void summarize_scene(DemRunResult& res, SceneRecord run, const SceneParams& p,
     // The read-outs over the samples, with the paper's moving average (Sect. 2.3).
     res.samples = std::move(run.samples);
     res.base_force = std::move(run.base_force);
-    const double static_ft = run.steps.front().base; // the packing at rest, before the block touches
+    const double static_ft =
+        run.steps.front().base; // the packing at rest, before the block touches
     const int half_width =
         static_cast<int>(std::lround(p.average_window / (2.0 * p.output_interval)));
     apply_moving_average(res.samples, half_width, static_ft);

@@ -284,8 +284,8 @@ SceneStop find_scene_end(const std::vector<DemSample>& samples, double contact_t
     detail::StopState state;
     SceneStop out;
     for (std::size_t k = 0; k < samples.size(); ++k) {
-        const detail::EndReason end = detail::stop_rule(
-            samples[k], contact_time + samples[k].time, params, end_penetration, state);
+        const detail::EndReason end = detail::stop_rule(samples[k], contact_time + samples[k].time,
+                                                        params, end_penetration, state);
         if (end == detail::EndReason::None)
             continue;
         out.samples = k + 1;

@@ -598,8 +598,8 @@ double World::elastic_energy() const {
 
 std::uint64_t World::state_hash() const {
     core::Fnv1a h(core::Fnv1a::dem_basis);
-    for (const std::vector<double>* v : {&bodies_.x, &bodies_.y, &bodies_.angle, &bodies_.vx,
-                                         &bodies_.vy, &bodies_.omega})
+    for (const std::vector<double>* v :
+         {&bodies_.x, &bodies_.y, &bodies_.angle, &bodies_.vx, &bodies_.vy, &bodies_.omega})
         h.add(*v);
     for (const Pair& p : pairs_)
         if (p.touch)

@@ -5,10 +5,10 @@
 #include <atomic>
 #include <cerrno>
 #include <charconv>
-#include <csignal>
-#include <cstdlib>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
@@ -142,7 +142,7 @@ class SignalGuard {
 
   private:
     static constexpr int signals_[4] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
-    struct sigaction before_[4] {};
+    struct sigaction before_[4]{};
     bool installed_[4] = {};
 };
 
@@ -412,8 +412,7 @@ void OutputSet::commit() {
     folders_.clear();
 }
 
-void write_file_atomically(const std::string& path, std::string_view content,
-                           std::string role) {
+void write_file_atomically(const std::string& path, std::string_view content, std::string role) {
     OutputSet set;
     set.add(path, std::string(content), std::move(role));
     set.commit();
@@ -421,7 +420,8 @@ void write_file_atomically(const std::string& path, std::string_view content,
 
 double finite_or_throw(double value, const char* what) {
     if (!std::isfinite(value))
-        throw std::runtime_error(fmt::format("{} is not finite (NaN or infinity from the inputs); no report written", what));
+        throw std::runtime_error(fmt::format(
+            "{} is not finite (NaN or infinity from the inputs); no report written", what));
     return value;
 }
 

@@ -110,11 +110,10 @@ void read_cushion(TableReader& cushion, const std::string& case_dir, Case& c) {
         if (c.wave_speed.kind != "given")
             throw cal->error("", "applies to a given [cushion] wave_speed (a number), not to a "
                                  "regression");
-        const CalibratedCase here{c.model.density,
-                                  c.shape.diameter > 0.0 ? c.shape.diameter
-                                                         : 2.0 * c.model.block.profile.max_radius(),
-                                  c.model.thickness,
-                                  c.model.block.dimension == core::Dimension::Plane2D};
+        const CalibratedCase here{
+            c.model.density,
+            c.shape.diameter > 0.0 ? c.shape.diameter : 2.0 * c.model.block.profile.max_radius(),
+            c.model.thickness, c.model.block.dimension == core::Dimension::Plane2D};
         for (std::string& w : dem_calibration_mismatches(*cal, here))
             c.warnings.push_back(std::move(w));
     }
@@ -231,8 +230,8 @@ Case read_case(const CaseDocument& doc) {
     }
     // After the reads, which checked every value: the plausible ones pass silently.
     std::vector<std::string> implausible = doc.plausibility_warnings(CasePart::Model);
-    if (std::string w = velocity_above_wave_speed_warning(c.model.impact_velocity,
-                                                          c.model.wave_speed);
+    if (std::string w =
+            velocity_above_wave_speed_warning(c.model.impact_velocity, c.model.wave_speed);
         !w.empty())
         implausible.push_back(std::move(w));
     c.warnings.insert(c.warnings.begin(), implausible.begin(), implausible.end());

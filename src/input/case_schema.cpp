@@ -119,9 +119,9 @@ std::vector<KeySpec> packing_keys(dem::PackingCaseTable table) {
         const std::string key(f.case_key), doc(f.meaning);
         // The case file gives a friction coefficient as its angle φ in degrees, in [0, 90).
         const Range range = f.case_angle ? Range{0.0, 90.0, true, false}
-                            : f.range   ? Range{f.range->lo, f.range->hi, f.range->lo_inclusive,
+                            : f.range    ? Range{f.range->lo, f.range->hi, f.range->lo_inclusive,
                                               f.range->hi_inclusive}
-                                        : Range::any();
+                                         : Range::any();
         if (f.kind == dem::PackingFieldKind::Flag)
             keys.push_back(flag(key, doc));
         else if (f.kind == dem::PackingFieldKind::Count)
@@ -314,9 +314,7 @@ std::vector<TableSpec> dem_cushion_tables() {
              number("overlap_warning_ratio", Quantity::Dimensionless, positive,
                     "warn when an overlap exceeds this fraction of the smaller radius"),
          }},
-        {"dem.particles",
-         CasePart::DemCushion,
-         "the grains: clumps of three discs",
+        {"dem.particles", CasePart::DemCushion, "the grains: clumps of three discs",
          packing_keys(dem::PackingCaseTable::Particles)},
         {"dem.contact",
          CasePart::DemCushion,
@@ -329,9 +327,7 @@ std::vector<TableSpec> dem_cushion_tables() {
              number("friction_angle", Quantity::Angle, friction, "Coulomb slider: μ = tan φ"),
              choice("no_tension", {"total_force", "spring_only"}, "what may not pull"),
          }},
-        {"dem.packing",
-         CasePart::DemCushion,
-         "the box and how the cushion is packed",
+        {"dem.packing", CasePart::DemCushion, "the box and how the cushion is packed",
          packing_keys(dem::PackingCaseTable::Packing)},
     };
 }
@@ -410,35 +406,55 @@ std::vector<TableSpec> dem_scene3d_tables() {
          "[cushion] thickness (docs/lammps-3d.md); every range is checked by the scene's "
          "definition (Scene3dDefinition::validate()) and given in the meaning",
          {
-             n("cushion_width", Q::Length, any, "W of the square box; default 3 D rounded up to 0.1 m; in [D + 4 d_max, 100]"),
+             n("cushion_width", Q::Length, any,
+               "W of the square box; default 3 D rounded up to 0.1 m; in [D + 4 d_max, 100]"),
              n("width_ratio", Q::Dimensionless, any, "W / D instead of cushion_width"),
              n("d_max", Q::Length, any, "largest grain diameter; default D / 12; in [d_min, 10]"),
              n("size_ratio", Q::Dimensionless, any, "D / d_max instead of d_max (default 12)"),
-             n("d_min", Q::Length, any, "smallest grain diameter; default d_max / 2; in (1e-4, 10]"),
-             integer("size_classes", any, "equal-count diameter classes in [d_min, d_max]; default 5; in [1, 20]"),
+             n("d_min", Q::Length, any,
+               "smallest grain diameter; default d_max / 2; in (1e-4, 10]"),
+             integer("size_classes", any,
+                     "equal-count diameter classes in [d_min, d_max]; default 5; in [1, 20]"),
              n("grain_density", Q::Density, any, "ρ_s of the grains; default 2650; in [1, 1e5]"),
-             n("target_void_ratio", Q::Dimensionless, any, "sets how many grains are poured (not enforced); default 0.65; in [0.2, 3]"),
-             n("fill_factor", Q::Dimensionless, any, "grains poured / grains the target needs; default 1.15; in [1, 3]"),
-             n("deposition_friction", Q::Dimensionless, any, "μ while pouring; default 0.06; in [0, μ]"),
-             n("base_sphere_diameter", Q::Length, any, "fixed spheres of base and walls; default 0 = d_min; 0 or in [1e-4, 2 d_min]"),
+             n("target_void_ratio", Q::Dimensionless, any,
+               "sets how many grains are poured (not enforced); default 0.65; in [0.2, 3]"),
+             n("fill_factor", Q::Dimensionless, any,
+               "grains poured / grains the target needs; default 1.15; in [1, 3]"),
+             n("deposition_friction", Q::Dimensionless, any,
+               "μ while pouring; default 0.06; in [0, μ]"),
+             n("base_sphere_diameter", Q::Length, any,
+               "fixed spheres of base and walls; default 0 = d_min; 0 or in [1e-4, 2 d_min]"),
              choice("sides", {"periodic", "fixed_spheres"}, "side boundaries; default periodic"),
-             n("wave_speed", Q::Speed, any, "c of k_n = π ρ_s d50 c² / 6; default 33 (a measured T/t_p of about 100); in [1, 1e4]"),
-             n("normal_stiffness", Q::Stiffness, any, "k_n instead of wave_speed; default 0 = from wave_speed; 0 or in [1, 1e12]"),
+             n("wave_speed", Q::Speed, any,
+               "c of k_n = π ρ_s d50 c² / 6; default 33 (a measured T/t_p of about 100); in [1, "
+               "1e4]"),
+             n("normal_stiffness", Q::Stiffness, any,
+               "k_n instead of wave_speed; default 0 = from wave_speed; 0 or in [1, 1e12]"),
              n("stiffness_ratio", Q::Dimensionless, any, "k_s / k_n; default 0.25; in (0, 1]"),
              n("damping_ratio", Q::Dimensionless, any, "h; default 1; in [0, 5]"),
-             n("friction_angle", Q::Angle, any, "Coulomb slider μ = tan φ; default 25 (μ = 0.466); μ in [0, 2]"),
-             n("time_step", Q::Time, any, "Δt; default 0 = automatic; <= time_step_safety × Δt_crit, divides output_interval"),
-             n("time_step_safety", Q::Dimensionless, any, "allowed Δt / Δt_crit; default 0.2; in (0, 1]"),
-             n("deposition_time", Q::Time, any, "pouring; default 1.5; >= the free fall of the pour's top layer"),
-             n("settle_time", Q::Time, any, "settling with μ after the trim; default 0.5; in [1e-3, 100]"),
-             n("impact_duration", Q::Time, any, "the impact run from the release; default 0.08; in [output_interval, 10]"),
-             n("output_interval", Q::Time, any, "sampling (means over the interval); default 5e-4; in (0, 0.1]"),
+             n("friction_angle", Q::Angle, any,
+               "Coulomb slider μ = tan φ; default 25 (μ = 0.466); μ in [0, 2]"),
+             n("time_step", Q::Time, any,
+               "Δt; default 0 = automatic; <= time_step_safety × Δt_crit, divides output_interval"),
+             n("time_step_safety", Q::Dimensionless, any,
+               "allowed Δt / Δt_crit; default 0.2; in (0, 1]"),
+             n("deposition_time", Q::Time, any,
+               "pouring; default 1.5; >= the free fall of the pour's top layer"),
+             n("settle_time", Q::Time, any,
+               "settling with μ after the trim; default 0.5; in [1e-3, 100]"),
+             n("impact_duration", Q::Time, any,
+               "the impact run from the release; default 0.08; in [output_interval, 10]"),
+             n("output_interval", Q::Time, any,
+               "sampling (means over the interval); default 5e-4; in (0, 0.1]"),
              integer("rings", any, "radial rings of the base force; default 10; in [1, 1000]"),
              integer("seed", any, "draws of the size classes; default 1; >= 1"),
-             n("block_sphere_diameter", Q::Length, any, "d_b of the block's surface spheres; default 0.05; in (0, D/4]"),
-             n("block_spacing_ratio", Q::Dimensionless, any, "centre spacing / sphere radius; default 1; in (0, 2]"),
+             n("block_sphere_diameter", Q::Length, any,
+               "d_b of the block's surface spheres; default 0.05; in (0, D/4]"),
+             n("block_spacing_ratio", Q::Dimensionless, any,
+               "centre spacing / sphere radius; default 1; in (0, 2]"),
              n("block_height", Q::Length, any, "H of the block; default 0 = profile height + D"),
-             n("gap", Q::Length, any, "block's lowest point above the grains at the release; default 0.01; in [0, 1]"),
+             n("gap", Q::Length, any,
+               "block's lowest point above the grains at the release; default 0.01; in [0, 1]"),
          }},
     };
 }
@@ -528,17 +544,22 @@ std::vector<TableSpec> uncertainty_tables() {
             out.push_back(std::move(x));
         }
     }
-    out.push_back({"uncertainty.correlation",
-                   CasePart::Uncertainty,
-                   "correlated inputs: a Gaussian copula (docs/studies.md)",
-                   {text("variables",
-                         "the correlated inputs, in the matrix's order: names of [uncertainty.NAME] "
-                         "tables with a distribution, comma-separated (\"density, wave_speed\")",
-                         Need::Required),
-                    KeySpec{"matrix", ValueType::NumberRows, Quantity::Dimensionless, Range::closed(-1.0, 1.0),
-                            Need::Required, {},
-                            "correlation matrix of their normal scores, a row per variable: "
-                            "symmetric, unit diagonal, positive definite"}}});
+    out.push_back(
+        {"uncertainty.correlation",
+         CasePart::Uncertainty,
+         "correlated inputs: a Gaussian copula (docs/studies.md)",
+         {text("variables",
+               "the correlated inputs, in the matrix's order: names of [uncertainty.NAME] "
+               "tables with a distribution, comma-separated (\"density, wave_speed\")",
+               Need::Required),
+          KeySpec{"matrix",
+                  ValueType::NumberRows,
+                  Quantity::Dimensionless,
+                  Range::closed(-1.0, 1.0),
+                  Need::Required,
+                  {},
+                  "correlation matrix of their normal scores, a row per variable: "
+                  "symmetric, unit diagonal, positive definite"}}});
     return out;
 }
 
@@ -885,8 +906,8 @@ Range physical_range(const core::StudyParameterEntry& e) {
 const CaseSchema& case_schema() {
     static const CaseSchema schema = [] {
         std::vector<TableSpec> tables;
-        for (auto part : {model_tables(), dem_cushion_tables(), dem_run_tables(), dem_scene3d_tables(), sweep_tables(),
-                          uncertainty_tables()})
+        for (auto part : {model_tables(), dem_cushion_tables(), dem_run_tables(),
+                          dem_scene3d_tables(), sweep_tables(), uncertainty_tables()})
             for (auto& t : part)
                 tables.push_back(std::move(t));
         return CaseSchema(std::move(tables));

@@ -58,11 +58,11 @@ std::optional<std::string> weak_fit_warning(const WaveSpeedSource& s) {
     const auto why = weak_fit_reason(s.fit, parse_density_predictor(s.predictor));
     if (!why)
         return std::nullopt;
-    const std::string width = s.fit.r2 < weak_fit_r2
-                                  ? fmt::format("about the scatter of the data whatever {} is",
-                                                s.predictor)
-                                  : std::string("widened by the Student t factor of so few "
-                                                "points, and the line itself barely tested");
+    const std::string width =
+        s.fit.r2 < weak_fit_r2
+            ? fmt::format("about the scatter of the data whatever {} is", s.predictor)
+            : std::string("widened by the Student t factor of so few "
+                          "points, and the line itself barely tested");
     return fmt::format(
         "the Vσ regression of {} on {} ({}) is weak: {}. Vσ = {:.1f} m/s is the line's value; "
         "Vσ itself is only known to its 95 % prediction interval [{:.1f}, {:.1f}] m/s, {}: "
@@ -179,13 +179,13 @@ WaveSpeedSource read_wave_speed_regression(TableReader& table, const std::string
     } catch (const ParameterError& e) {
         throw table.error(
             "value",
-            fmt::format("{} ({} of {} in {}{}){}; if the value is right, set allow_extrapolation = "
-                        "true to use the line outside its data",
-                        e.what(), predictor_key, points.material, points.file,
-                        given ? ""
-                              : fmt::format(", {} = {:.1f} % from {}", predictor_key, value,
-                                            derived_from),
-                        given ? "" : likely_density_slip(dc, value, measures)));
+            fmt::format(
+                "{} ({} of {} in {}{}){}; if the value is right, set allow_extrapolation = "
+                "true to use the line outside its data",
+                e.what(), predictor_key, points.material, points.file,
+                given ? ""
+                      : fmt::format(", {} = {:.1f} % from {}", predictor_key, value, derived_from),
+                given ? "" : likely_density_slip(dc, value, measures)));
     }
     if (!(p.value > 0.0))
         throw table.error("value", fmt::format("the fitted Vσ at {} = {} % is {:.1f} m/s, not > 0",

@@ -19,25 +19,30 @@ namespace {
 
 std::string trim(std::string_view s) {
     std::size_t b = 0, e = s.size();
-    while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
-    while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
+    while (b < e && std::isspace(static_cast<unsigned char>(s[b])))
+        ++b;
+    while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1])))
+        --e;
     return std::string(s.substr(b, e - b));
 }
 
 std::string lower(std::string s) {
-    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (char& c : s)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     return s;
 }
 
 std::string list_quoted(const std::vector<std::string>& items) {
     std::string out;
-    for (const auto& s : items) out += (out.empty() ? "" : ", ") + fmt::format("\"{}\"", s);
+    for (const auto& s : items)
+        out += (out.empty() ? "" : ", ") + fmt::format("\"{}\"", s);
     return out;
 }
 
 } // namespace
 
-std::vector<std::string> split_csv_line(std::string_view line, const std::string& file, int line_no) {
+std::vector<std::string> split_csv_line(std::string_view line, const std::string& file,
+                                        int line_no) {
     std::vector<std::string> cells;
     std::string cell;
     bool quoted = false, was_quoted = false;
@@ -63,7 +68,8 @@ std::vector<std::string> split_csv_line(std::string_view line, const std::string
             cell += c;
         }
     }
-    if (quoted) throw InputError(file, line_no, "row", "unterminated quoted cell");
+    if (quoted)
+        throw InputError(file, line_no, "row", "unterminated quoted cell");
     cells.push_back(was_quoted ? cell : trim(cell));
     return cells;
 }
@@ -76,10 +82,13 @@ DataTable DataTable::parse(std::string_view text, const std::string& name) {
     int line_no = 0;
     while (std::getline(in, raw)) {
         ++line_no;
-        if (!raw.empty() && raw.back() == '\r') raw.pop_back();
-        if (line_no == 1 && raw.rfind("\xEF\xBB\xBF", 0) == 0) raw.erase(0, 3); // UTF-8 byte-order mark (spreadsheet exports)
+        if (!raw.empty() && raw.back() == '\r')
+            raw.pop_back();
+        if (line_no == 1 && raw.rfind("\xEF\xBB\xBF", 0) == 0)
+            raw.erase(0, 3); // UTF-8 byte-order mark (spreadsheet exports)
         const std::string stripped = trim(raw);
-        if (stripped.empty() || stripped.front() == '#') continue;
+        if (stripped.empty() || stripped.front() == '#')
+            continue;
         auto cells = split_csv_line(raw, name, line_no);
         // Cells reach reports and messages (a material's name): printable text only.
         for (std::size_t k = 0; k < cells.size(); ++k)
@@ -92,25 +101,31 @@ DataTable DataTable::parse(std::string_view text, const std::string& name) {
         if (t.columns_.empty()) {
             for (std::size_t c = 0; c < cells.size(); ++c) {
                 if (cells[c].empty())
-                    throw InputError(name, line_no, fmt::format("column {}", c + 1), "empty column name in the header");
+                    throw InputError(name, line_no, fmt::format("column {}", c + 1),
+                                     "empty column name in the header");
                 for (std::size_t d = 0; d < c; ++d)
                     if (cells[d] == cells[c])
-                        throw InputError(name, line_no, cells[c], "column name repeated in the header");
+                        throw InputError(name, line_no, cells[c],
+                                         "column name repeated in the header");
             }
             t.columns_ = std::move(cells);
             continue;
         }
         if (cells.size() != t.columns_.size())
             throw InputError(name, line_no, "row",
-                             fmt::format("{} cells, the header has {} columns", cells.size(), t.columns_.size()));
+                             fmt::format("{} cells, the header has {} columns", cells.size(),
+                                         t.columns_.size()));
         if (t.rows_.size() >= max_data_rows)
-            throw InputError(name, line_no, "rows",
-                             fmt::format("more than {} data rows, the bound of a data table", max_data_rows));
+            throw InputError(
+                name, line_no, "rows",
+                fmt::format("more than {} data rows, the bound of a data table", max_data_rows));
         t.rows_.push_back(std::move(cells));
         t.lines_.push_back(line_no);
     }
-    if (t.columns_.empty()) throw InputError(name, 0, "header", "no header row (the file is empty)");
-    if (t.rows_.empty()) throw InputError(name, line_no, "rows", "the file has a header but no data rows");
+    if (t.columns_.empty())
+        throw InputError(name, 0, "header", "no header row (the file is empty)");
+    if (t.rows_.empty())
+        throw InputError(name, line_no, "rows", "the file has a header but no data rows");
     return t;
 }
 
@@ -119,14 +134,16 @@ DataTable DataTable::read(const std::string& path) {
     constexpr std::uintmax_t max_bytes = 64u << 20; // 64 MiB: far above any test table
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
-        throw InputError(path, 0, "file", std::filesystem::exists(path, ec)
-                                              ? "not a regular file (a device or a pipe is not a data table)"
-                                              : "cannot open the data file");
+        throw InputError(path, 0, "file",
+                         std::filesystem::exists(path, ec)
+                             ? "not a regular file (a device or a pipe is not a data table)"
+                             : "cannot open the data file");
     if (std::filesystem::file_size(path, ec) > max_bytes)
         throw InputError(path, 0, "file", "larger than 64 MiB: not a data table");
     files::register_input(path, "the data table"); // never replaced by an output
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, 0, "file", "cannot open the data file");
+    if (!in)
+        throw InputError(path, 0, "file", "cannot open the data file");
     std::ostringstream buf;
     buf << in.rdbuf();
     return parse(buf.str(), path);
@@ -139,7 +156,8 @@ bool DataTable::has_column(const std::string& name) const {
 std::size_t DataTable::column(const std::string& name) const {
     const auto it = std::find(columns_.begin(), columns_.end(), name);
     if (it == columns_.end())
-        throw error(fmt::format("no column \"{}\"; the columns are {}", name, list_quoted(columns_)));
+        throw error(
+            fmt::format("no column \"{}\"; the columns are {}", name, list_quoted(columns_)));
     return static_cast<std::size_t>(it - columns_.begin());
 }
 
@@ -150,7 +168,8 @@ double DataTable::number(std::size_t row, std::size_t col) const {
     const auto [ptr, ec] = std::from_chars(cell.data(), end, x);
     if (cell.empty() || ec != std::errc() || ptr != end)
         throw error(row, col, fmt::format("expected a number, got \"{}\"", cell));
-    if (!std::isfinite(x)) throw error(row, col, fmt::format("must be finite (got \"{}\")", cell));
+    if (!std::isfinite(x))
+        throw error(row, col, fmt::format("must be finite (got \"{}\")", cell));
     return x;
 }
 
@@ -168,13 +187,20 @@ const std::vector<std::string>& density_predictor_keywords() {
 }
 
 DensityPredictor parse_density_predictor(const std::string& keyword) {
-    if (keyword == "Dr") return DensityPredictor::Dr;
-    if (keyword == "Dc") return DensityPredictor::Dc;
-    throw std::invalid_argument(fmt::format("unknown predictor \"{}\"; expected \"Dr\" or \"Dc\"", keyword));
+    if (keyword == "Dr")
+        return DensityPredictor::Dr;
+    if (keyword == "Dc")
+        return DensityPredictor::Dc;
+    throw std::invalid_argument(
+        fmt::format("unknown predictor \"{}\"; expected \"Dr\" or \"Dc\"", keyword));
 }
 
-std::string_view keyword(DensityPredictor p) { return p == DensityPredictor::Dr ? "Dr" : "Dc"; }
-std::string_view column_name(DensityPredictor p) { return p == DensityPredictor::Dr ? "Dr_percent" : "Dc_percent"; }
+std::string_view keyword(DensityPredictor p) {
+    return p == DensityPredictor::Dr ? "Dr" : "Dc";
+}
+std::string_view column_name(DensityPredictor p) {
+    return p == DensityPredictor::Dr ? "Dr_percent" : "Dc_percent";
+}
 std::string_view describe(DensityPredictor p) {
     return p == DensityPredictor::Dr ? "relative density Dr" : "degree of compaction Dc";
 }
@@ -184,19 +210,23 @@ std::vector<std::string> materials(const DataTable& table) {
     std::vector<std::string> found;
     for (std::size_t r = 0; r < table.size(); ++r) {
         const std::string& m = table.text(r, col);
-        const bool seen = std::any_of(found.begin(), found.end(), [&](const auto& f) { return lower(f) == lower(m); });
-        if (!seen) found.push_back(m);
+        const bool seen = std::any_of(found.begin(), found.end(),
+                                      [&](const auto& f) { return lower(f) == lower(m); });
+        if (!seen)
+            found.push_back(m);
     }
     return found;
 }
 
 bool has_material(const DataTable& table, const std::string& material) {
     for (const auto& m : materials(table))
-        if (lower(m) == lower(material)) return true;
+        if (lower(m) == lower(material))
+            return true;
     return false;
 }
 
-WaveSpeedPoints select_points(const DataTable& table, const std::string& material, DensityPredictor predictor) {
+WaveSpeedPoints select_points(const DataTable& table, const std::string& material,
+                              DensityPredictor predictor) {
     const std::size_t mat = table.column(std::string(material_column));
     const std::size_t x = table.column(std::string(column_name(predictor)));
     const std::size_t y = table.column(std::string(wave_speed_column));
@@ -205,22 +235,26 @@ WaveSpeedPoints select_points(const DataTable& table, const std::string& materia
     pts.file = table.file();
     pts.predictor = predictor;
     for (std::size_t r = 0; r < table.size(); ++r) {
-        if (lower(table.text(r, mat)) != lower(material)) continue;
+        if (lower(table.text(r, mat)) != lower(material))
+            continue;
         pts.material = table.text(r, mat);
-        pts.specimens.push_back(has_specimen ? table.text(r, table.column(std::string(specimen_column))) : "");
+        pts.specimens.push_back(
+            has_specimen ? table.text(r, table.column(std::string(specimen_column))) : "");
         pts.lines.push_back(table.line(r));
         pts.density.push_back(table.number(r, x));
         pts.wave_speed.push_back(table.number(r, y));
         // A row no test can give is refused, not fitted: Dr and Dc as --at takes them,
         // Vσ as dem calibrate --target-wave-speed does.
         if (pts.density.back() < 0.0 || pts.density.back() > max_predictor_percent)
-            throw table.error(r, x, fmt::format("{:g} % is not a {}: expected 0 to {:g} %",
-                                                pts.density.back(), describe(predictor),
-                                                max_predictor_percent));
+            throw table.error(r, x,
+                              fmt::format("{:g} % is not a {}: expected 0 to {:g} %",
+                                          pts.density.back(), describe(predictor),
+                                          max_predictor_percent));
         if (!(pts.wave_speed.back() > 0.0) || pts.wave_speed.back() > max_wave_speed)
-            throw table.error(r, y, fmt::format("{:g} m/s is not a stress-wave velocity: expected "
-                                                "> 0 and <= {:g} m/s",
-                                                pts.wave_speed.back(), max_wave_speed));
+            throw table.error(r, y,
+                              fmt::format("{:g} m/s is not a stress-wave velocity: expected "
+                                          "> 0 and <= {:g} m/s",
+                                          pts.wave_speed.back(), max_wave_speed));
     }
     if (pts.density.empty())
         throw table.error(fmt::format("unknown material \"{}\"; the file has {}", material,
@@ -232,8 +266,9 @@ core::LinearFit fit_points(const WaveSpeedPoints& points) {
     try {
         return core::fit_line(points.density, points.wave_speed);
     } catch (const ParameterError& e) {
-        throw InputError(points.file, 0, fmt::format("material \"{}\", predictor {}", points.material,
-                                                     keyword(points.predictor)),
+        throw InputError(points.file, 0,
+                         fmt::format("material \"{}\", predictor {}", points.material,
+                                     keyword(points.predictor)),
                          e.what());
     }
 }

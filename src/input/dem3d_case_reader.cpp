@@ -19,7 +19,9 @@ namespace rockshed::input {
 namespace {
 
 // An integer key into an int: out-of-int values saturate, so validate() names them.
-int to_int(long long v) { return static_cast<int>(std::clamp<long long>(v, INT_MIN, INT_MAX)); }
+int to_int(long long v) {
+    return static_cast<int>(std::clamp<long long>(v, INT_MIN, INT_MAX));
+}
 
 // The two ways of giving one length: directly, or as a ratio of D (not both).
 std::optional<double> length_or_ratio(TableReader& t, const std::string& key,
@@ -57,8 +59,8 @@ void read_grains_and_box(TableReader& t, lammps::Scene3dDefinition& d, double D,
     set_grains_and_box(d, D, d_max, t.optional_number("d_min"), W, choices);
     d.size_classes = to_int(t.integer_or("size_classes", d.size_classes));
     if (auto s = t.optional_one_of("sides"))
-        d.sides = *s == "periodic" ? lammps::SideBoundary::Periodic
-                                   : lammps::SideBoundary::FixedSpheres;
+        d.sides =
+            *s == "periodic" ? lammps::SideBoundary::Periodic : lammps::SideBoundary::FixedSpheres;
 }
 
 // The keys that set one number of the definition or of its block as they are.
@@ -141,7 +143,9 @@ void validate_in_case(const lammps::Scene3dDefinition& d, TableReader& root,
 
 } // namespace
 
-bool is_3d_case(const Case& c) { return c.model.block.dimension == core::Dimension::Axisymmetric3D; }
+bool is_3d_case(const Case& c) {
+    return c.model.block.dimension == core::Dimension::Axisymmetric3D;
+}
 
 Dem3dCase read_dem3d_case(const CaseDocument& doc, Case model) {
     Dem3dCase c;
@@ -179,7 +183,9 @@ Dem3dCase read_dem3d_case(const CaseDocument& doc, Case model) {
     return c;
 }
 
-Dem3dCase read_dem3d_case(const CaseDocument& doc) { return read_dem3d_case(doc, read_case(doc)); }
+Dem3dCase read_dem3d_case(const CaseDocument& doc) {
+    return read_dem3d_case(doc, read_case(doc));
+}
 
 Dem3dCase read_dem3d_case_file(const std::string& path) {
     return read_dem3d_case(CaseDocument::from_file(path));

@@ -34,13 +34,16 @@ void read_packing_fields(TableReader& t, dem::PackingCaseTable table, dem::Packi
             continue;
         const std::string key(f.case_key);
         switch (f.kind) {
-        case dem::PackingFieldKind::Flag: f.set(p, t.boolean_or(key, f.get(p) != 0.0) ? 1.0 : 0.0); break;
+        case dem::PackingFieldKind::Flag:
+            f.set(p, t.boolean_or(key, f.get(p) != 0.0) ? 1.0 : 0.0);
+            break;
         case dem::PackingFieldKind::Count:
             f.set(p, static_cast<double>(t.integer_or(key, static_cast<long long>(f.get(p)))));
             break;
         default:
             // μ = tan φ_μ (seed paper Sect. 2.4): the case file gives the angle.
-            f.set(p, f.case_angle ? std::tan(angle_or(t, key, std::atan(f.get(p)))) : t.number_or(key, f.get(p)));
+            f.set(p, f.case_angle ? std::tan(angle_or(t, key, std::atan(f.get(p))))
+                                  : t.number_or(key, f.get(p)));
         }
     }
     t.finish();
@@ -90,8 +93,10 @@ void size_cushion(DemCase& c, const Case& model, const std::optional<TableReader
 /// exists and every "..".
 bool inside(const std::filesystem::path& dir, const std::filesystem::path& root) {
     std::error_code ec;
-    const std::filesystem::path d = std::filesystem::weakly_canonical(std::filesystem::absolute(dir), ec);
-    const std::filesystem::path r = std::filesystem::weakly_canonical(std::filesystem::absolute(root), ec);
+    const std::filesystem::path d =
+        std::filesystem::weakly_canonical(std::filesystem::absolute(dir), ec);
+    const std::filesystem::path r =
+        std::filesystem::weakly_canonical(std::filesystem::absolute(root), ec);
     const std::filesystem::path rel = d.lexically_relative(r);
     return !ec && !rel.empty() && *rel.begin() != "..";
 }

@@ -199,10 +199,10 @@ DemRunCase read_dem_run_case_string(std::string_view text, const std::string& na
     return read_dem_run_case(CaseDocument::from_string(text, name));
 }
 
-files::CachedPacking dem_run_packing(const DemRunCase& c, const std::string& cache_dir, bool no_cache,
-                              const dem::ProgressCallback& progress) {
-    return files::load_or_generate_packing(c.dem.packing, packing_cache_dir(c.dem, cache_dir, no_cache),
-                                    progress);
+files::CachedPacking dem_run_packing(const DemRunCase& c, const std::string& cache_dir,
+                                     bool no_cache, const dem::ProgressCallback& progress) {
+    return files::load_or_generate_packing(c.dem.packing,
+                                           packing_cache_dir(c.dem, cache_dir, no_cache), progress);
 }
 
 studies::SceneCase scene_case(const DemRunCase& c) {

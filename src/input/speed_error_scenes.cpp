@@ -3,8 +3,8 @@
 
 #include "rockshed/input/case.hpp"
 #include "rockshed/input/case_file.hpp"
-#include "rockshed/input/design_scenario.hpp"
 #include "rockshed/input/dem_run.hpp"
+#include "rockshed/input/design_scenario.hpp"
 
 #include <fmt/format.h>
 

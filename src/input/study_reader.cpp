@@ -157,7 +157,8 @@ core::Distribution read_distribution(TableReader& t, double si, std::optional<do
 std::optional<core::DensityMeasure> density_measure(const Case& c) {
     const DensityMeasures& dm = c.density_measures;
     core::DensityMeasure m;
-    if (dm.max_dry_density && (c.wave_speed.kind != "regression" || c.wave_speed.predictor == "Dc")) {
+    if (dm.max_dry_density &&
+        (c.wave_speed.kind != "regression" || c.wave_speed.predictor == "Dc")) {
         m.kind = core::DensityMeasure::Kind::Dc;
         m.max_dry_density = *dm.max_dry_density;
         return m;
@@ -195,8 +196,8 @@ core::InputCorrelation read_correlation(TableReader& t, const core::UncertaintyM
         r.matrix.insert(r.matrix.end(), row.begin(), row.end());
     t.finish();
     if (r.matrix.size() != r.variables.size() * r.variables.size())
-        throw t.error("matrix", fmt::format("needs {} rows of {}, one per variable", r.variables.size(),
-                                            r.variables.size()));
+        throw t.error("matrix", fmt::format("needs {} rows of {}, one per variable",
+                                            r.variables.size(), r.variables.size()));
     // The checks of the run (each variable an uncertain input, a correlation matrix) here,
     // where they can name the key.
     in_table(t, [&] { (void)core::correlation_cholesky(r.matrix, r.variables.size()); });

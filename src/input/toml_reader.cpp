@@ -1,7 +1,7 @@
 #include "rockshed/input/toml_reader.hpp"
 
-#include "rockshed/input/case_schema.hpp"
 #include "rockshed/files/output_file.hpp"
+#include "rockshed/input/case_schema.hpp"
 
 #include <fmt/format.h>
 
@@ -116,9 +116,8 @@ TomlDocument TomlDocument::from_file(const std::string& path) {
     if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
         throw InputError(path, 0, "file",
                          "not a regular file (a pipe or a device is not a case file)");
-    const std::uintmax_t bytes = std::filesystem::is_regular_file(path, ec)
-                                     ? std::filesystem::file_size(path, ec)
-                                     : 0;
+    const std::uintmax_t bytes =
+        std::filesystem::is_regular_file(path, ec) ? std::filesystem::file_size(path, ec) : 0;
     if (!ec && bytes > max_case_file_bytes)
         throw InputError(path, 0, "size",
                          fmt::format("the file has {} bytes, more than the bound of {} for a case "
@@ -286,8 +285,8 @@ double TableReader::checked_number(const std::string& key, const toml::node& nod
     if (!std::isfinite(x))
         throw error(key, fmt::format("must be finite (got {})", x));
     if (!range.contains(x) || std::fpclassify(x) == FP_SUBNORMAL)
-        throw error(key, fmt::format("must be {} (got {}{})", range.describe(unit),
-                                     shown(x), subnormal_note(x)));
+        throw error(key, fmt::format("must be {} (got {}{})", range.describe(unit), shown(x),
+                                     subnormal_note(x)));
     return x;
 }
 
@@ -446,8 +445,7 @@ std::vector<double> TableReader::number_list(const std::string& key, const std::
                 key, fmt::format("item {}: expected a number, got {}", i + 1, describe_type(cell)));
         if (!std::isfinite(*x) || !range.contains(*x) || std::fpclassify(*x) == FP_SUBNORMAL)
             throw error(key, fmt::format("item {}: must be {} (got {}{})", i + 1,
-                                         range.describe(unit), shown(*x),
-                                         subnormal_note(*x)));
+                                         range.describe(unit), shown(*x), subnormal_note(*x)));
         out.push_back(*x);
     }
     return out;

@@ -32,8 +32,8 @@ struct RigidBody {
 
 // The atoms, the rigid bodies and the type of each clump.
 struct Scene {
-    std::string atoms, molecules;  // data file sections
-    std::vector<RigidBody> bodies; // clumps, then the block
+    std::string atoms, molecules;   // data file sections
+    std::vector<RigidBody> bodies;  // clumps, then the block
     std::vector<double> class_mass; // representative mass of each clump class [kg]
     double block_mass = 0.0;
     double block_extent = 0.0; // the block's reach from its owning atom [m] (body_extent)
@@ -137,8 +137,8 @@ Scene build_scene(const dem::SceneSetup& setup, const dem::Packing& packing,
         const double m = s.bodies.back().mass.mass;
         const int cls = classes.of(m);
         s.info.cushion_mass += m;
-        s.info.max_dashpot_error = std::max(
-            s.info.max_dashpot_error, std::abs(std::sqrt(s.class_mass[cls] / m) - 1.0));
+        s.info.max_dashpot_error =
+            std::max(s.info.max_dashpot_error, std::abs(std::sqrt(s.class_mass[cls] / m) - 1.0));
         for (const dem::DiscDef& d : b.discs)
             add_disc(s, ++id, first_clump_type + cls, d, b.density, molecule, 0);
     }

@@ -11,8 +11,8 @@
 #include <fmt/format.h>
 
 #include <charconv>
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 #include <string_view>
 #include <vector>
 
@@ -79,8 +79,8 @@ struct StepRow {
 const std::string& file(const RunOutputs& out, const char* name) {
     const auto it = out.files.find(name);
     if (it == out.files.end())
-        throw ComputationError(fmt::format("{}/{}: missing: the run folder is incomplete",
-                                           out.folder, name));
+        throw ComputationError(
+            fmt::format("{}/{}: missing: the run folder is incomplete", out.folder, name));
     return it->second;
 }
 
@@ -163,8 +163,7 @@ void check_manifest(const RunOutputs& out, const dem::Packing& packing,
 class StepSampler {
   public:
     StepSampler(const dem::SceneSetup& setup, int steps_per_sample, double dt, double no_contact)
-        : sps_(steps_per_sample), dt_(dt), no_contact_(no_contact),
-          bin_sum_(setup.base_bins, 0.0) {
+        : sps_(steps_per_sample), dt_(dt), no_contact_(no_contact), bin_sum_(setup.base_bins, 0.0) {
         record_.base_force.bin_width = setup.base_bin_width;
         record_.base_force.count = setup.base_bins;
     }
@@ -172,8 +171,8 @@ class StepSampler {
     // Step k (>= 1) with the previous step's bins.
     void add(long long k, const StepRow& r, const std::vector<double>& bins,
              const std::vector<double>& prev_bins) {
-        dem::StepForces f{static_cast<double>(k) * dt_, std::abs(r.block) > no_contact_ ? r.block : 0.0,
-                          r.base, r.wall};
+        dem::StepForces f{static_cast<double>(k) * dt_,
+                          std::abs(r.block) > no_contact_ ? r.block : 0.0, r.base, r.wall};
         if (record_.steps.empty()) {
             prev_.base = f.base; // the trapezoid starts from the packing at rest
             prev_.wall = f.wall;
@@ -283,7 +282,8 @@ dem::DemRunResult import_run(const RunOutputs& out, const dem::SceneParams& p,
     const dem::SceneSetup setup = dem::setup_scene(p, envelope, packing, ws);
     check_manifest(out, packing, ws);
     if (file(out, done_output).find("rockshed: run complete") == std::string::npos)
-        throw ComputationError(out.folder + "/" + done_output + ": LAMMPS did not complete the run");
+        throw ComputationError(out.folder + "/" + done_output +
+                               ": LAMMPS did not complete the run");
     const long long n = manifest_steps(out);
     const std::vector<StepRow> rows = read_steps(out, n);
     const std::vector<std::vector<double>> bins = read_bins(out, n, setup.base_bins);
@@ -299,8 +299,8 @@ dem::DemRunResult import_run(const RunOutputs& out, const dem::SceneParams& p,
         throw ComputationError(out.folder + "/" + steps_output +
                                ": the block never touched the cushion within the run");
     // The stop rule of run_scene on the samples; what follows is dropped.
-    const dem::SceneStop stop = dem::find_scene_end(rec.samples, rec.contact_time, p,
-                                                    setup.end_penetration);
+    const dem::SceneStop stop =
+        dem::find_scene_end(rec.samples, rec.contact_time, p, setup.end_penetration);
     rec.samples.resize(stop.samples);
     rec.base_force.interval_force.resize(stop.samples * setup.base_bins);
     const std::size_t last = rec.contact_step + stop.samples * setup.info.steps_per_sample;
@@ -316,7 +316,8 @@ dem::DemRunResult import_run(const RunOutputs& out, const dem::SceneParams& p,
                            : fmt::format("the exported end t = {} s", end.end_time);
     rec.impulse = 0.0; // over the kept steps only
     for (std::size_t k = 0; k < rec.steps.size(); ++k)
-        rec.impulse += 0.5 * ((k ? rec.steps[k - 1].block : 0.0) + rec.steps[k].block) * ws.time_step;
+        rec.impulse +=
+            0.5 * ((k ? rec.steps[k - 1].block : 0.0) + rec.steps[k].block) * ws.time_step;
     dem::DemRunResult res;
     res.scene = setup.info;
     res.summary.warnings = setup.warnings;

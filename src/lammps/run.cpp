@@ -25,7 +25,8 @@ namespace {
 
 bool executable(const std::string& path) {
     struct stat st {};
-    return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(path.c_str(), X_OK) == 0;
+    return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) &&
+           ::access(path.c_str(), X_OK) == 0;
 }
 
 // `name` on PATH, "" if absent.
@@ -189,9 +190,9 @@ RunOutputs run_lammps_stages(const std::vector<RunFile>& files,
             opt.progress(t);
     };
     for (const LammpsStage& stage : stages) {
-        const int status =
-            run_process(lammps_command(lammps, opt.ranks, ::geteuid() == 0, stage.script, stage.log),
-                        dir.path(), line, screen);
+        const int status = run_process(
+            lammps_command(lammps, opt.ranks, ::geteuid() == 0, stage.script, stage.log),
+            dir.path(), line, screen);
         if (status == 0)
             continue;
         std::string error = lammps_error_line(screen);

@@ -23,13 +23,13 @@ struct ScriptInputs {
     double cushion_mass = 0.0;      ///< [kg]
     double sand_density = 0.0;      ///< ρ_s of the clumps' and boundary discs [kg/m³]
     long long base_first = 0, base_last = 0, wall_first = 0, wall_last = 0; ///< atom IDs
-    int sand_types_last = 0;        ///< the last clump type
-    double end_time = 0.0;          ///< [s]
-    long long steps = 0;            ///< after the launch
-    long long settle_steps = 0;     ///< before the launch, the block held
-    double settle_damping = 0.0;    ///< fix viscous on the clumps while settling [kg/s]
-    int thermo_intervals = 10;      ///< thermo every this many output intervals
-    double floor = 0.0;             ///< the energy guard's floor [m] (dem::PhysicsGuard)
+    int sand_types_last = 0;                                                ///< the last clump type
+    double end_time = 0.0;                                                  ///< [s]
+    long long steps = 0;                                                    ///< after the launch
+    long long settle_steps = 0;  ///< before the launch, the block held
+    double settle_damping = 0.0; ///< fix viscous on the clumps while settling [kg/s]
+    int thermo_intervals = 10;   ///< thermo every this many output intervals
+    double floor = 0.0;          ///< the energy guard's floor [m] (dem::PhysicsGuard)
 };
 
 /// The box of dem::PhysicsGuard: the extreme centres of the fixed bodies and the margin

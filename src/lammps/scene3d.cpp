@@ -25,10 +25,16 @@ void require(bool ok, const char* key, double value, const std::string& range) {
         throw ParameterError(key, fmt::format("{} = {}: must be {}", key, value, range));
 }
 
-bool in_range(double x, double lo, double hi) { return std::isfinite(x) && x >= lo && x <= hi; }
-bool positive(double x) { return std::isfinite(x) && x > 0.0; }
+bool in_range(double x, double lo, double hi) {
+    return std::isfinite(x) && x >= lo && x <= hi;
+}
+bool positive(double x) {
+    return std::isfinite(x) && x > 0.0;
+}
 
-double sphere_volume(double d) { return pi * d * d * d / 6.0; } // V = π d³ / 6
+double sphere_volume(double d) {
+    return pi * d * d * d / 6.0;
+} // V = π d³ / 6
 
 /// Largest grain count a definition may pour (about 20 GB of LAMMPS memory at ~1 kB
 /// per sphere, docs/lammps-3d.md "Size").
@@ -41,12 +47,12 @@ void validate_block(const Scene3dBlock& b) {
             "in (0, 200] m/s");
     require(positive(b.sphere_diameter) && b.sphere_diameter <= 0.25 * D, "block.sphere_diameter",
             b.sphere_diameter, fmt::format("in (0, D/4 = {}] m", 0.25 * D));
-    require(b.spacing_ratio > 0.0 && b.spacing_ratio <= 2.0, "block.spacing_ratio",
-            b.spacing_ratio, "in (0, 2] (centre spacing / sphere radius)");
+    require(b.spacing_ratio > 0.0 && b.spacing_ratio <= 2.0, "block.spacing_ratio", b.spacing_ratio,
+            "in (0, 2] (centre spacing / sphere radius)");
     const double h_min = b.profile.profile_height() + b.sphere_diameter;
     require(b.height == 0.0 || in_range(b.height, h_min, core::max_block_extent), "block.height",
-            b.height, fmt::format("0 (profile height + D) or in [{}, {}] m", h_min,
-                                  core::max_block_extent));
+            b.height,
+            fmt::format("0 (profile height + D) or in [{}, {}] m", h_min, core::max_block_extent));
     require(in_range(b.gap, 0.0, 1.0), "block.gap", b.gap, "in [0, 1] m");
 }
 
@@ -82,7 +88,8 @@ void validate_contact_and_run(const Scene3dDefinition& d) {
     require(in_range(d.friction, 0.0, 2.0), "friction", d.friction, "in [0, 2]");
     require(in_range(d.deposition_friction, 0.0, d.friction), "deposition_friction",
             d.deposition_friction, fmt::format("in [0, friction = {}]", d.friction));
-    require(in_range(d.time_step, 0.0, 1.0), "time_step", d.time_step, "0 (automatic) or in (0, 1] s");
+    require(in_range(d.time_step, 0.0, 1.0), "time_step", d.time_step,
+            "0 (automatic) or in (0, 1] s");
     require(d.time_step_safety > 0.0 && d.time_step_safety <= 1.0, "time_step_safety",
             d.time_step_safety, "in (0, 1]");
     require(positive(d.output_interval) && d.output_interval <= 0.1, "output_interval",
@@ -97,15 +104,17 @@ void validate_contact_and_run(const Scene3dDefinition& d) {
 }
 
 /// Lattice sites per side of width w with a spacing of at least `spacing`.
-int sites(double w, double spacing) { return std::max(1, static_cast<int>(std::floor(w / spacing))); }
+int sites(double w, double spacing) {
+    return std::max(1, static_cast<int>(std::floor(w / spacing)));
+}
 
 /// Δt_crit of the lightest pair and the Δt used (docs/lammps-3d.md "Time step").
 void derive_time_step(const Scene3dDefinition& def, Scene3dDerived& out) {
     // A pair of the lightest spheres: m_eff = m/2; the tangential spring acts at the rim of
     // spheres that roll: 1/m_t = 1/m + r²/I = 3.5/m (I = 2/5 m r²).
     const double m = out.lightest_mass;
-    const double w2 = std::max(out.normal_stiffness / (0.5 * m),
-                               out.shear_stiffness / (0.5 * m / 3.5));
+    const double w2 =
+        std::max(out.normal_stiffness / (0.5 * m), out.shear_stiffness / (0.5 * m / 3.5));
     // damping mass_velocity gives this pair h_eff = h √(m_eff / m_ref) (see derive()).
     const double h = def.damping_ratio * std::sqrt(0.5 * m / out.reference_mass);
     // Central differences with damping: Δt_crit = (2/ω)(√(1+h²) − h) (Belytschko, Liu &
@@ -118,8 +127,8 @@ void derive_time_step(const Scene3dDefinition& def, Scene3dDerived& out) {
         return;
     }
     require(def.time_step <= allowed, "time_step", def.time_step,
-            fmt::format("<= time_step_safety x critical step = {} x {} = {} s", def.time_step_safety,
-                        out.critical_time_step, allowed));
+            fmt::format("<= time_step_safety x critical step = {} x {} = {} s",
+                        def.time_step_safety, out.critical_time_step, allowed));
     const double n = def.output_interval / def.time_step;
     require(std::abs(n - std::round(n)) <= 1e-9 * n, "time_step", def.time_step,
             fmt::format("a divisor of output_interval = {} s", def.output_interval));
@@ -140,21 +149,27 @@ void derive_geometry(const Scene3dDefinition& def, Scene3dDerived& out) {
     out.grain_columns = sites(W, 1.05 * def.d_max);
     out.grain_spacing = W / out.grain_columns;
     double mean_volume = 0.0;
-    for (double d : out.class_diameters) mean_volume += sphere_volume(d);
+    for (double d : out.class_diameters)
+        mean_volume += sphere_volume(d);
     mean_volume /= static_cast<double>(out.class_diameters.size());
-    const double needed = def.fill_factor * W * W * def.thickness / (1.0 + def.target_void_ratio) / mean_volume;
+    const double needed =
+        def.fill_factor * W * W * def.thickness / (1.0 + def.target_void_ratio) / mean_volume;
     const double per_layer = static_cast<double>(out.grain_columns) * out.grain_columns;
     require(needed <= max_grains, "d_min", def.d_min,
-            fmt::format("large enough that the pour stays below {} spheres (it needs {})", max_grains, needed));
+            fmt::format("large enough that the pour stays below {} spheres (it needs {})",
+                        max_grains, needed));
     out.grain_layers = static_cast<int>(std::ceil(needed / per_layer));
-    out.grains_poured = static_cast<std::size_t>(out.grain_layers) * static_cast<std::size_t>(per_layer);
+    out.grains_poured =
+        static_cast<std::size_t>(out.grain_layers) * static_cast<std::size_t>(per_layer);
     out.fill_height = out.grain_layers * out.grain_spacing;
     const double H = def.block.height > 0.0 ? def.block.height
-                                            : def.block.profile.profile_height() + 2.0 * def.block.profile.max_radius();
+                                            : def.block.profile.profile_height() +
+                                                  2.0 * def.block.profile.max_radius();
     out.box_top = std::max(out.fill_height + out.grain_spacing,
                            def.thickness + 2.0 * def.d_max + def.block.gap + 1.5 * H);
     // Walls: one layer of fixed spheres on each side up to T + d_max after the trim.
-    const int wall_layers = static_cast<int>(std::ceil((def.thickness + def.d_max) / out.base_spacing - 0.5));
+    const int wall_layers =
+        static_cast<int>(std::ceil((def.thickness + def.d_max) / out.base_spacing - 0.5));
     out.wall_spheres = walls ? static_cast<std::size_t>(wall_layers) * (2 * nb_side + 2 * nb) : 0;
     // Rings about the axis out to the corner of the base: every base sphere is in one.
     const double half = 0.5 * W + (walls ? out.base_spacing : 0.0);
@@ -171,7 +186,8 @@ double stiffness_for_wave_speed(double wave_speed, double diameter, double densi
 
 double default_cushion_width_3d(double block_diameter) {
     if (!positive(block_diameter))
-        throw ParameterError("diameter", fmt::format("diameter = {}: must be > 0 m", block_diameter));
+        throw ParameterError("diameter",
+                             fmt::format("diameter = {}: must be > 0 m", block_diameter));
     return std::ceil(3.0 * block_diameter * 10.0 - 1e-9) / 10.0;
 }
 
@@ -188,21 +204,25 @@ Scene3dDerived derive(const Scene3dDefinition& def) {
     validate_contact_and_run(def);
     Scene3dDerived out;
     const int K = def.size_classes;
-    for (int k = 0; k < K; ++k) // class k: the middle of the k-th of K equal parts of [d_min, d_max]
+    for (int k = 0; k < K;
+         ++k) // class k: the middle of the k-th of K equal parts of [d_min, d_max]
         out.class_diameters.push_back(def.d_min + (k + 0.5) * (def.d_max - def.d_min) / K);
     out.d50 = 0.5 * (def.d_min + def.d_max);
-    out.normal_stiffness = def.normal_stiffness > 0.0
-                               ? def.normal_stiffness
-                               : stiffness_for_wave_speed(def.wave_speed, out.d50, def.grain_density);
+    out.normal_stiffness =
+        def.normal_stiffness > 0.0
+            ? def.normal_stiffness
+            : stiffness_for_wave_speed(def.wave_speed, out.d50, def.grain_density);
     out.shear_stiffness = def.stiffness_ratio * out.normal_stiffness;
     double mean_mass = 0.0;
-    for (double d : out.class_diameters) mean_mass += def.grain_density * sphere_volume(d);
+    for (double d : out.class_diameters)
+        mean_mass += def.grain_density * sphere_volume(d);
     mean_mass /= K;
     out.lightest_mass = def.grain_density * sphere_volume(out.class_diameters.front());
     out.reference_mass = 0.5 * mean_mass;
     // damping mass_velocity: c_n = η_n0 m_eff. With η_n0 = 2 h √(k_n / m_ref) a pair of
     // m_eff = m_ref gets exactly c = 2 h √(m_eff k_n) (seed paper Table 1 note).
-    out.normal_damping = 2.0 * def.damping_ratio * std::sqrt(out.normal_stiffness / out.reference_mass);
+    out.normal_damping =
+        2.0 * def.damping_ratio * std::sqrt(out.normal_stiffness / out.reference_mass);
     // c_t = x_γ,t c_n; c_t = 2 h √(m_eff k_s) needs x_γ,t = √(k_s / k_n).
     out.tangential_damping_ratio = std::sqrt(def.stiffness_ratio);
     derive_time_step(def, out);
@@ -210,7 +230,8 @@ Scene3dDerived derive(const Scene3dDefinition& def) {
     // The top layer of the pour must have landed: free fall from the fill height.
     const double fall = std::sqrt(2.0 * out.fill_height / rockshed::units::standard_gravity);
     require(def.deposition_time >= fall, "deposition_time", def.deposition_time,
-            fmt::format(">= the free fall of the pour's top layer from {} m, {} s", out.fill_height, fall));
+            fmt::format(">= the free fall of the pour's top layer from {} m, {} s", out.fill_height,
+                        fall));
     out.deposition_steps = static_cast<long long>(std::ceil(def.deposition_time / out.time_step));
     out.settle_steps = static_cast<long long>(std::ceil(def.settle_time / out.time_step));
     out.samples = static_cast<std::size_t>(std::lround(def.impact_duration / def.output_interval));
@@ -228,9 +249,11 @@ struct OutlinePoint {
 };
 
 /// A straight piece from (r0, z0) to (r1, z1), points every <= h [m], both ends included.
-void add_line(std::vector<OutlinePoint>& out, double r0, double z0, double r1, double z1, double h) {
+void add_line(std::vector<OutlinePoint>& out, double r0, double z0, double r1, double z1,
+              double h) {
     const double len = std::hypot(r1 - r0, z1 - z0);
-    if (len <= 0.0) return;
+    if (len <= 0.0)
+        return;
     const double nr = (z1 - z0) / len, nz = -(r1 - r0) / len; // tangent turned clockwise: outward
     const int n = std::max(1, static_cast<int>(std::ceil(len / h)));
     for (int i = 0; i <= n; ++i) {
@@ -240,12 +263,13 @@ void add_line(std::vector<OutlinePoint>& out, double r0, double z0, double r1, d
 }
 
 void add_arc(std::vector<OutlinePoint>& out, const core::ProfileSegment& s, double h) {
-    const int n = std::max(1, static_cast<int>(std::ceil(s.arc_radius * (s.phi_hi - s.phi_lo) / h)));
+    const int n =
+        std::max(1, static_cast<int>(std::ceil(s.arc_radius * (s.phi_hi - s.phi_lo) / h)));
     for (int i = 0; i <= n; ++i) {
         const double phi = s.phi_lo + (s.phi_hi - s.phi_lo) * i / n;
         // (r_c + ρ sin φ, z_c − ρ cos φ), outward normal (sin φ, −cos φ) (geometry.hpp)
-        out.push_back({s.centre_r + s.arc_radius * std::sin(phi), s.centre_z - s.arc_radius * std::cos(phi),
-                       std::sin(phi), -std::cos(phi)});
+        out.push_back({s.centre_r + s.arc_radius * std::sin(phi),
+                       s.centre_z - s.arc_radius * std::cos(phi), std::sin(phi), -std::cos(phi)});
     }
 }
 
@@ -259,8 +283,10 @@ std::vector<OutlinePoint> meridian_outline(const core::BlockProfile& p, double H
         add_line(out, r, z, s.r_lo, s.z_lo, h); // a step (the flat base, a shoulder) if any
         const bool wall = i + 1 == segs.size();
         const double z_hi = wall ? H : s.z_hi;
-        if (s.kind == core::ProfileSegment::Kind::Arc) add_arc(out, s, h);
-        else add_line(out, s.r_lo, s.z_lo, s.r_hi, z_hi, h);
+        if (s.kind == core::ProfileSegment::Kind::Arc)
+            add_arc(out, s, h);
+        else
+            add_line(out, s.r_lo, s.z_lo, s.r_hi, z_hi, h);
         r = s.r_hi;
         z = z_hi;
     }
@@ -268,13 +294,15 @@ std::vector<OutlinePoint> meridian_outline(const core::BlockProfile& p, double H
     return out;
 }
 
-double distance_to_polyline(double r, double z, const std::vector<OutlinePoint>& line, double sign) {
+double distance_to_polyline(double r, double z, const std::vector<OutlinePoint>& line,
+                            double sign) {
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i + 1 < line.size(); ++i) {
         const double ar = sign * line[i].r, az = line[i].z;
         const double br = sign * line[i + 1].r, bz = line[i + 1].z;
         const double er = br - ar, ez = bz - az, l2 = er * er + ez * ez;
-        const double t = l2 > 0.0 ? std::clamp(((r - ar) * er + (z - az) * ez) / l2, 0.0, 1.0) : 0.0;
+        const double t =
+            l2 > 0.0 ? std::clamp(((r - ar) * er + (z - az) * ez) / l2, 0.0, 1.0) : 0.0;
         best = std::min(best, std::hypot(r - ar - t * er, z - az - t * ez));
     }
     return best;
@@ -287,13 +315,15 @@ std::vector<OutlinePoint> inner_curve(const std::vector<OutlinePoint>& outline, 
     std::vector<OutlinePoint> kept;
     for (const OutlinePoint& p : outline) {
         const double r = p.r - rs * p.nr, z = p.z - rs * p.nz;
-        if (r < 0.0) continue;
+        if (r < 0.0)
+            continue;
         const double d = std::min(distance_to_polyline(r, z, outline, 1.0),
                                   distance_to_polyline(r, z, outline, -1.0));
         // 1e-3 rs: above the chords' sagitta on arcs of radius >= rs (points every rs/40:
         // rs/12800), so a point on an arc is kept, and a point past a corner is dropped
         // less than 1e-3 rs past the crossing.
-        if (d >= rs * (1.0 - 1e-3)) kept.push_back({r, z, p.nr, p.nz});
+        if (d >= rs * (1.0 - 1e-3))
+            kept.push_back({r, z, p.nr, p.nz});
     }
     return kept;
 }
@@ -307,19 +337,23 @@ BlockSpheres build_block_spheres(const Scene3dBlock& block) {
     out.diameter = block.sphere_diameter;
     out.height = block.height > 0.0 ? block.height : block.profile.profile_height() + D;
     const double rs = 0.5 * out.diameter, spacing = block.spacing_ratio * rs;
-    const std::vector<OutlinePoint> inner = inner_curve(meridian_outline(block.profile, out.height, rs / 40.0), rs);
+    const std::vector<OutlinePoint> inner =
+        inner_curve(meridian_outline(block.profile, out.height, rs / 40.0), rs);
     if (inner.size() < 2)
-        throw ParameterError("block.sphere_diameter", "the spheres do not fit inside the block's outline");
+        throw ParameterError("block.sphere_diameter",
+                             "the spheres do not fit inside the block's outline");
     // Arc length along the inner curve, then meridian points every `spacing`, ends included.
     std::vector<double> s{0.0};
     for (std::size_t i = 1; i < inner.size(); ++i)
-        s.push_back(s[i - 1] + std::hypot(inner[i].r - inner[i - 1].r, inner[i].z - inner[i - 1].z));
+        s.push_back(s[i - 1] +
+                    std::hypot(inner[i].r - inner[i - 1].r, inner[i].z - inner[i - 1].z));
     const double length = s[inner.size() - 1];
     const int n = std::max(1, static_cast<int>(std::ceil(length / spacing)));
     std::size_t j = 0;
     for (int k = 0; k <= n; ++k) {
         const double target = length * k / n;
-        while (j + 2 < inner.size() && s[j + 1] < target) ++j;
+        while (j + 2 < inner.size() && s[j + 1] < target)
+            ++j;
         const double seg = s[j + 1] - s[j];
         const double t = seg > 0.0 ? std::clamp((target - s[j]) / seg, 0.0, 1.0) : 0.0;
         out.meridian.push_back({inner[j].r + t * (inner[j + 1].r - inner[j].r), 0.0,
@@ -329,7 +363,9 @@ BlockSpheres build_block_spheres(const Scene3dBlock& block) {
     // axis when ρ < spacing / 2), every other ring turned by half a step.
     for (std::size_t k = 0; k < out.meridian.size(); ++k) {
         const double rho = out.meridian[k].x, z = out.meridian[k].z;
-        const int m = rho < 0.5 * spacing ? 1 : std::max(3, static_cast<int>(std::lround(2.0 * pi * rho / spacing)));
+        const int m = rho < 0.5 * spacing
+                          ? 1
+                          : std::max(3, static_cast<int>(std::lround(2.0 * pi * rho / spacing)));
         for (int i = 0; i < m; ++i) {
             const double a = 2.0 * pi * (i + 0.5 * static_cast<double>(k % 2)) / m;
             out.spheres.push_back(m == 1 ? SpherePosition{0.0, 0.0, z}
@@ -339,7 +375,8 @@ BlockSpheres build_block_spheres(const Scene3dBlock& block) {
     // Equal spheres of mass M / n: density M / (n π d³/6).
     const double count = static_cast<double>(out.spheres.size());
     out.density = block.mass / (count * sphere_volume(out.diameter));
-    for (const SpherePosition& p : out.spheres) out.centroid_height += p.z;
+    for (const SpherePosition& p : out.spheres)
+        out.centroid_height += p.z;
     out.centroid_height /= count;
     return out;
 }
@@ -349,8 +386,10 @@ double ring_area_in_square(double r_in, double r_out, double side) {
     // (r >= a√2), else πr² less four circular segments r² acos(a/r) − a √(r² − a²).
     const double a = 0.5 * side;
     const auto disc = [a](double r) {
-        if (r <= a) return pi * r * r;
-        if (r >= a * std::sqrt(2.0)) return 4.0 * a * a;
+        if (r <= a)
+            return pi * r * r;
+        if (r >= a * std::sqrt(2.0))
+            return 4.0 * a * a;
         return pi * r * r - 4.0 * (r * r * std::acos(a / r) - a * std::sqrt(r * r - a * a));
     };
     return disc(r_out) - disc(r_in);

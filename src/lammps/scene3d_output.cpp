@@ -2,8 +2,8 @@
 // files") parsed into samples, and the read-outs of the seed paper Sects. 2.3–2.4.
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/units.hpp"
-#include "rockshed/lammps/scene3d.hpp"
 #include "rockshed/dem/scene_samples.hpp"
+#include "rockshed/lammps/scene3d.hpp"
 
 #include <fmt/format.h>
 
@@ -35,13 +35,17 @@ std::vector<Line> data_lines(const OutputText& file) {
         Line l{number, {}};
         std::size_t i = 0;
         while (i < line.size()) {
-            while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+            while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r'))
+                ++i;
             std::size_t j = i;
-            while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != '\r') ++j;
-            if (j > i) l.fields.push_back(line.substr(i, j - i));
+            while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != '\r')
+                ++j;
+            if (j > i)
+                l.fields.push_back(line.substr(i, j - i));
             i = j;
         }
-        if (!l.fields.empty() && l.fields[0].front() != '#') out.push_back(std::move(l));
+        if (!l.fields.empty() && l.fields[0].front() != '#')
+            out.push_back(std::move(l));
     }
     return out;
 }
@@ -52,8 +56,9 @@ std::vector<Line> data_lines(const OutputText& file) {
 
 double number(const OutputText& file, const Line& l, std::size_t field, const char* what) {
     if (field >= l.fields.size())
-        fail(file, l.number, fmt::format("{} fields, expected {} ({} missing): the run may have been cut off",
-                                         l.fields.size(), field + 1, what));
+        fail(file, l.number,
+             fmt::format("{} fields, expected {} ({} missing): the run may have been cut off",
+                         l.fields.size(), field + 1, what));
     const std::string_view f = l.fields[field];
     double x = 0.0;
     const auto r = std::from_chars(f.data(), f.data() + f.size(), x);
@@ -71,7 +76,8 @@ void require_fields(const OutputText& file, const Line& l, std::size_t n) {
 
 long long step_of(const OutputText& file, const Line& l) {
     const double s = number(file, l, 0, "step");
-    if (s < 0.0 || s != std::floor(s)) fail(file, l.number, fmt::format("step {} is not a step number", s));
+    if (s < 0.0 || s != std::floor(s))
+        fail(file, l.number, fmt::format("step {} is not a step number", s));
     return static_cast<long long>(s);
 }
 
@@ -83,17 +89,20 @@ std::map<long long, std::vector<Line>> ring_blocks(const OutputText& file, int r
         require_fields(file, lines[i], 2);
         const long long step = step_of(file, lines[i]);
         if (number(file, lines[i], 1, "rows") != rings)
-            fail(file, lines[i].number, fmt::format("{} rows, the definition has {} rings",
-                                                    lines[i].fields[1], rings));
+            fail(file, lines[i].number,
+                 fmt::format("{} rows, the definition has {} rings", lines[i].fields[1], rings));
         if (i + static_cast<std::size_t>(rings) >= lines.size())
-            fail(file, lines[i].number, fmt::format("the block of step {} ends before its {} rows: the run "
-                                                    "was cut off", step, rings));
+            fail(file, lines[i].number,
+                 fmt::format("the block of step {} ends before its {} rows: the run "
+                             "was cut off",
+                             step, rings));
         std::vector<Line> rows(lines.begin() + static_cast<long>(i) + 1,
                                lines.begin() + static_cast<long>(i) + 1 + rings);
         for (int r = 0; r < rings; ++r) {
             require_fields(file, rows[r], 3);
             if (number(file, rows[r], 0, "ring") != r + 1)
-                fail(file, rows[r].number, fmt::format("ring {} where ring {} was expected", rows[r].fields[0], r + 1));
+                fail(file, rows[r].number,
+                     fmt::format("ring {} where ring {} was expected", rows[r].fields[0], r + 1));
         }
         out[step] = std::move(rows);
         i += 1 + static_cast<std::size_t>(rings);
@@ -105,26 +114,31 @@ SettleReport parse_settle(const OutputText& file) {
     const std::vector<Line> lines = data_lines(file);
     if (lines.empty() || lines[0].fields[0] != "rockshed-lammps3d-settle")
         fail(file, lines.empty() ? 1 : lines[0].number, "not a rockshed 3D settle report");
-    if (lines.back().fields[0] != "end") fail(file, lines.back().number, "no 'end' line: the pour was cut off");
+    if (lines.back().fields[0] != "end")
+        fail(file, lines.back().number, "no 'end' line: the pour was cut off");
     SettleReport s;
-    std::map<std::string_view, double*> keys{
-        {"sand_mass_kg", &s.sand_mass},          {"base_force_N", &s.base_force},
-        {"wall_force_N", &s.wall_force},          {"max_speed_m_s", &s.max_speed},
-        {"surface_height_m", &s.surface_height}, {"window_dry_density_kg_m3", &s.window_dry_density},
-        {"window_void_ratio", &s.window_void_ratio}};
+    std::map<std::string_view, double*> keys{{"sand_mass_kg", &s.sand_mass},
+                                             {"base_force_N", &s.base_force},
+                                             {"wall_force_N", &s.wall_force},
+                                             {"max_speed_m_s", &s.max_speed},
+                                             {"surface_height_m", &s.surface_height},
+                                             {"window_dry_density_kg_m3", &s.window_dry_density},
+                                             {"window_void_ratio", &s.window_void_ratio}};
     double spheres = -1.0;
     for (std::size_t i = 1; i + 1 < lines.size(); ++i) {
         require_fields(file, lines[i], 2);
         const std::string_view key = lines[i].fields[0];
-        if (key == "sand_spheres") spheres = number(file, lines[i], 1, "sand_spheres");
+        if (key == "sand_spheres")
+            spheres = number(file, lines[i], 1, "sand_spheres");
         else if (auto k = keys.find(key); k != keys.end()) {
             *k->second = number(file, lines[i], 1, k->first.data());
             keys.erase(k);
-        } else fail(file, lines[i].number, fmt::format("unknown key '{}'", key));
+        } else
+            fail(file, lines[i].number, fmt::format("unknown key '{}'", key));
     }
     if (spheres < 0.0 || !keys.empty())
-        fail(file, lines.back().number, fmt::format("missing key {}", spheres < 0.0 ? "sand_spheres"
-                                                                                    : keys.begin()->first));
+        fail(file, lines.back().number,
+             fmt::format("missing key {}", spheres < 0.0 ? "sand_spheres" : keys.begin()->first));
     s.sand_spheres = static_cast<std::size_t>(spheres);
     return s;
 }
@@ -133,8 +147,8 @@ std::vector<StepForce> parse_steps(const OutputText& file, std::size_t expected)
     std::vector<StepForce> out;
     for (const Line& l : data_lines(file)) {
         require_fields(file, l, 5);
-        StepForce s{number(file, l, 1, "time_s"), number(file, l, 2, "F_block_N"), number(file, l, 3, "F_base_N"),
-                    number(file, l, 4, "z_low_m")};
+        StepForce s{number(file, l, 1, "time_s"), number(file, l, 2, "F_block_N"),
+                    number(file, l, 3, "F_base_N"), number(file, l, 4, "z_low_m")};
         out.push_back(s);
     }
     if (out.size() < expected)
@@ -145,10 +159,12 @@ std::vector<StepForce> parse_steps(const OutputText& file, std::size_t expected)
 
 void check_complete(const OutputText& file, long long steps) {
     const std::vector<Line> lines = data_lines(file);
-    if (lines.size() != 1 || lines[0].fields.size() != 2 || lines[0].fields[0] != "rockshed-lammps3d-complete" ||
+    if (lines.size() != 1 || lines[0].fields.size() != 2 ||
+        lines[0].fields[0] != "rockshed-lammps3d-complete" ||
         number(file, lines[0], 1, "steps") != static_cast<double>(steps))
         fail(file, lines.empty() ? 1 : lines[0].number,
-             fmt::format("expected 'rockshed-lammps3d-complete {}': the impact run did not finish", steps));
+             fmt::format("expected 'rockshed-lammps3d-complete {}': the impact run did not finish",
+                         steps));
 }
 
 } // namespace
@@ -163,9 +179,12 @@ Scene3dRun parse_run_output(const RunOutputTexts& t, const Scene3dDefinition& de
     for (const Line& l : data_lines(t.samples)) {
         require_fields(t.samples, l, 7);
         const long long step = step_of(t.samples, l);
-        if (step == 0) continue; // fix print's line at the start: no interval yet
+        if (step == 0)
+            continue; // fix print's line at the start: no interval yet
         const long long want = static_cast<long long>(run.samples.size() + 1) * dv.steps_per_sample;
-        if (step != want) fail(t.samples, l.number, fmt::format("step {} where step {} was expected", step, want));
+        if (step != want)
+            fail(t.samples, l.number,
+                 fmt::format("step {} where step {} was expected", step, want));
         Scene3dSample s;
         s.time = number(t.samples, l, 1, "time_s");
         s.block_force = number(t.samples, l, 2, "F_block_N");
@@ -175,16 +194,20 @@ Scene3dRun parse_run_output(const RunOutputTexts& t, const Scene3dDefinition& de
         s.block_velocity = number(t.samples, l, 6, "v_down_m_s");
         const auto block = rings.find(step);
         if (block == rings.end())
-            fail(t.rings, 1, fmt::format("no rings for step {} (samples.txt line {})", step, l.number));
-        for (const Line& r : block->second) s.ring_force.push_back(number(t.rings, r, 1, "F_N"));
+            fail(t.rings, 1,
+                 fmt::format("no rings for step {} (samples.txt line {})", step, l.number));
+        for (const Line& r : block->second)
+            s.ring_force.push_back(number(t.rings, r, 1, "F_N"));
         if (run.ring_spheres.empty())
             for (const Line& r : block->second)
-                run.ring_spheres.push_back(static_cast<std::size_t>(number(t.rings, r, 2, "count")));
+                run.ring_spheres.push_back(
+                    static_cast<std::size_t>(number(t.rings, r, 2, "count")));
         run.samples.push_back(std::move(s));
     }
     if (run.samples.size() != dv.samples)
         fail(t.samples, data_lines(t.samples).empty() ? 1 : data_lines(t.samples).back().number,
-             fmt::format("{} samples, the run has {}: it was cut off", run.samples.size(), dv.samples));
+             fmt::format("{} samples, the run has {}: it was cut off", run.samples.size(),
+                         dv.samples));
     return run;
 }
 
@@ -200,7 +223,8 @@ std::vector<double> moving_average(const std::vector<double>& x, int h) {
     for (long i = 0; i < n; ++i) {
         const long lo = std::max(0L, i - h), hi = std::min(n - 1, i + h);
         double sum = 0.0;
-        for (long j = lo; j <= hi; ++j) sum += x[static_cast<std::size_t>(j)];
+        for (long j = lo; j <= hi; ++j)
+            sum += x[static_cast<std::size_t>(j)];
         out[static_cast<std::size_t>(i)] = sum / static_cast<double>(hi - lo + 1);
     }
     return out;
@@ -215,7 +239,8 @@ std::pair<double, double> peak(const std::vector<double>& v, const std::vector<S
 /// The radius within which `share` of the ring forces act, linear within each ring.
 double spread_radius(const std::vector<double>& ring, double width, double share) {
     double total = 0.0;
-    for (double f : ring) total += f;
+    for (double f : ring)
+        total += f;
     double sum = 0.0;
     for (std::size_t i = 0; i < ring.size(); ++i) {
         if (ring[i] > 0.0 && sum + ring[i] >= share * total)
@@ -229,17 +254,22 @@ double spread_radius(const std::vector<double>& ring, double width, double share
 /// as of F_t), over the first sample's rings.
 void read_spread(const Scene3dRun& run, const Scene3dDefinition& def, std::size_t peak, int h,
                  Scene3dReadout& r) {
-    if (r.contact_time <= run.samples.front().time) return; // no static sample
-    const std::size_t n = run.samples.size(), lo = peak >= static_cast<std::size_t>(h) ? peak - h : 0;
+    if (r.contact_time <= run.samples.front().time)
+        return; // no static sample
+    const std::size_t n = run.samples.size(),
+                      lo = peak >= static_cast<std::size_t>(h) ? peak - h : 0;
     const std::size_t hi = std::min(n - 1, peak + static_cast<std::size_t>(h));
     std::vector<double> dyn(run.samples.front().ring_force.size(), 0.0);
     for (std::size_t i = 0; i < dyn.size(); ++i) {
-        for (std::size_t j = lo; j <= hi; ++j) dyn[i] += run.samples[j].ring_force[i];
+        for (std::size_t j = lo; j <= hi; ++j)
+            dyn[i] += run.samples[j].ring_force[i];
         dyn[i] = dyn[i] / static_cast<double>(hi - lo + 1) - run.samples.front().ring_force[i];
     }
     double total = 0.0;
-    for (double f : dyn) total += f;
-    if (!(total > 0.0)) return;
+    for (double f : dyn)
+        total += f;
+    if (!(total > 0.0))
+        return;
     const double width = derive(def).ring_width;
     r.load_spread_found = true;
     r.load_spread_radius_50 = spread_radius(dyn, width, 0.5);
@@ -269,7 +299,8 @@ void read_second_wave_and_rebound(const Scene3dRun& run, const std::vector<doubl
     r.second_wave_peak_force = second.peak_force;
     std::size_t deepest = 0;
     for (std::size_t i = 0; i < run.samples.size(); ++i)
-        if (run.samples[i].block_bottom < run.samples[deepest].block_bottom) deepest = i;
+        if (run.samples[i].block_bottom < run.samples[deepest].block_bottom)
+            deepest = i;
     for (std::size_t i = deepest; i < run.samples.size(); ++i)
         r.rebound_velocity = std::max(r.rebound_velocity, -run.samples[i].block_velocity);
 }
@@ -277,13 +308,16 @@ void read_second_wave_and_rebound(const Scene3dRun& run, const std::vector<doubl
 } // namespace
 
 Scene3dReadout read_run(const Scene3dRun& run, const Scene3dDefinition& def) {
-    if (run.samples.empty() || run.steps.empty()) throw ComputationError("a 3D run without samples or steps");
+    if (run.samples.empty() || run.steps.empty())
+        throw ComputationError("a 3D run without samples or steps");
     Scene3dReadout r;
     // First contact: F_f above 1e-6 M g (before it, F_f = Σ f_z + M g is round-off).
     const double touch = 1.0e-6 * def.block.mass * rockshed::units::standard_gravity;
-    const auto contact = std::find_if(run.steps.begin(), run.steps.end(),
-                                      [touch](const StepForce& s) { return s.block_force > touch; });
-    if (contact == run.steps.end()) throw ComputationError("the block never touched the cushion in the run");
+    const auto contact =
+        std::find_if(run.steps.begin(), run.steps.end(),
+                     [touch](const StepForce& s) { return s.block_force > touch; });
+    if (contact == run.steps.end())
+        throw ComputationError("the block never touched the cushion in the run");
     r.contact_time = contact->time;
     r.static_base_force = run.steps.front().base_force;
     // Sect. 2.3: 0.5 ms samples averaged over 1 ms (h = 1 interval on either side).
@@ -306,22 +340,28 @@ Scene3dReadout read_run(const Scene3dRun& run, const Scene3dDefinition& def) {
     // Sect. 2.4: t_p from the first contact to F_t = static + 1 kN, linear between steps.
     const double level = r.static_base_force + 1.0e3;
     for (auto it = contact; it != run.steps.end(); ++it) {
-        if (it->base_force < level) continue;
+        if (it->base_force < level)
+            continue;
         const StepForce& b = *(it == run.steps.begin() ? it : it - 1);
-        const double u = it->base_force > b.base_force ? (level - b.base_force) / (it->base_force - b.base_force) : 1.0;
+        const double u = it->base_force > b.base_force
+                             ? (level - b.base_force) / (it->base_force - b.base_force)
+                             : 1.0;
         r.arrival_found = true;
         r.arrival_time = b.time + std::clamp(u, 0.0, 1.0) * (it->time - b.time) - r.contact_time;
         r.arrival_wave_speed = r.arrival_time > 0.0 ? def.thickness / r.arrival_time : 0.0;
         break;
     }
-    for (const StepForce& s : run.steps) lowest = std::min(lowest, s.z_low);
+    for (const StepForce& s : run.steps)
+        lowest = std::min(lowest, s.z_low);
     r.max_penetration = contact->z_low - lowest;
     r.final_velocity = run.samples.back().block_velocity;
     r.peak_base_force_over_static = r.peak_base_force - r.static_base_force;
     r.ring_width = derive(def).ring_width;
     read_second_wave_and_rebound(run, ff_avg, r);
-    read_spread(run, def, static_cast<std::size_t>(std::max_element(ft_avg.begin(), ft_avg.end()) - ft_avg.begin()),
-                h, r);
+    read_spread(
+        run, def,
+        static_cast<std::size_t>(std::max_element(ft_avg.begin(), ft_avg.end()) - ft_avg.begin()),
+        h, r);
     return r;
 }
 

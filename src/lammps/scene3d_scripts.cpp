@@ -57,7 +57,8 @@ std::string header(const Scene3dDefinition& def, const Scene3dDerived& dv, const
 /// The skin: a quarter of the smallest grain, and in the impact at least what a grain
 /// thrown at 3 v0 covers in two steps (no dangerous neighbour builds).
 std::string neighbours(const Scene3dDefinition& def, const Scene3dDerived& dv, bool impact) {
-    const double skin = std::max(0.25 * def.d_min, impact ? 6.0 * def.block.velocity * dv.time_step : 0.0);
+    const double skin =
+        std::max(0.25 * def.d_min, impact ? 6.0 * def.block.velocity * dv.time_step : 0.0);
     return fmt::format("neighbor        {} bin\n"
                        "neigh_modify    delay 0 every 1 check yes exclude group fixed fixed\n",
                        skin);
@@ -102,9 +103,10 @@ std::string pour_setup(const Scene3dDefinition& def, const Scene3dDerived& dv, c
         s += fmt::format("set             type {} diameter {}\n", k, dv.class_diameters[k - 1]);
     // Fixed spheres 1e6 times denser: m_eff of a grain on them is the grain's mass, as
     // against an immovable wall (2D: fixed discs have infinite mass in m_eff).
-    s += fmt::format("set             group sand density {}\nset             group fixed diameter {}\n"
-                     "set             group fixed density {}\n",
-                     def.grain_density, a, 1.0e6 * def.grain_density);
+    s += fmt::format(
+        "set             group sand density {}\nset             group fixed diameter {}\n"
+        "set             group fixed density {}\n",
+        def.grain_density, a, 1.0e6 * def.grain_density);
     return s;
 }
 
@@ -116,23 +118,27 @@ std::string settle_report(const Scene3dDefinition& def) {
     const double volume = (x1 - x0) * (x1 - x0) * (z1 - z0);
     std::string s = fmt::format(
         "# the report: a window {0} m inside the walls (periodic: the whole width), base and top\n"
-        "variable        speed atom sqrt(vx*vx+vy*vy+vz*vz)\ncompute         rad sand property/atom radius\nvariable        ztop atom z+c_rad\n"
+        "variable        speed atom sqrt(vx*vx+vy*vy+vz*vz)\ncompute         rad sand "
+        "property/atom radius\nvariable        ztop atom z+c_rad\n"
         "variable        mwin atom mass*(x>={1})*(x<{2})*(y>={1})*(y<{2})*(z>={3})*(z<{4})\n"
-        "compute         vmax sand reduce max v_speed\ncompute         zmax sand reduce max v_ztop\n"
+        "compute         vmax sand reduce max v_speed\ncompute         zmax sand reduce max "
+        "v_ztop\n"
         "compute         mwin sand reduce sum v_mwin\ncompute         fbase base reduce sum fz\n"
         "compute         fwall walls reduce sum fz\n",
         margin, x0, x1, z0, z1);
     s += "thermo_style    custom step time atoms ke c_vmax c_zmax c_fbase c_fwall c_mwin\n";
     s += fmt::format("run             {}\n", derive(def).settle_steps);
-    const char* rows[] = {
-        "rockshed-lammps3d-settle 1", "sand_spheres $(count(sand))", "sand_mass_kg $(mass(sand):%.17g)",
-        "base_force_N $(-c_fbase:%.17g)", "wall_force_N $(-c_fwall:%.17g)", "max_speed_m_s $(c_vmax:%.17g)",
-        "surface_height_m $(c_zmax:%.17g)"};
+    const char* rows[] = {"rockshed-lammps3d-settle 1",       "sand_spheres $(count(sand))",
+                          "sand_mass_kg $(mass(sand):%.17g)", "base_force_N $(-c_fbase:%.17g)",
+                          "wall_force_N $(-c_fwall:%.17g)",   "max_speed_m_s $(c_vmax:%.17g)",
+                          "surface_height_m $(c_zmax:%.17g)"};
     for (const char* r : rows)
         s += fmt::format("print           \"{}\" {} settle_report.txt screen no\n", r,
                          r == rows[0] ? "file" : "append");
-    s += fmt::format("print           \"window_dry_density_kg_m3 $(c_mwin/{0}:%.17g)\" append settle_report.txt screen no\n"
-                     "print           \"window_void_ratio $({1}*{0}/c_mwin-1:%.17g)\" append settle_report.txt screen no\n"
+    s += fmt::format("print           \"window_dry_density_kg_m3 $(c_mwin/{0}:%.17g)\" append "
+                     "settle_report.txt screen no\n"
+                     "print           \"window_void_ratio $({1}*{0}/c_mwin-1:%.17g)\" append "
+                     "settle_report.txt screen no\n"
                      "print           \"end\" append settle_report.txt screen no\n",
                      volume, def.grain_density);
     return s;
@@ -144,19 +150,23 @@ std::string pour_script(const Scene3dDefinition& def) {
     const Scene3dDerived dv = derive(def);
     const Types t(def.size_classes);
     std::string s = header(def, dv, "pour and settle") + pour_setup(def, dv, t);
-    s += "pair_style      granular\n" + pair_coeff(def, dv, def.deposition_friction) + neighbours(def, dv, false);
-    s += fmt::format("timestep        {}\nfix             grav sand gravity {} vector 0 0 -1\n"
-                     "fix             move sand nve/sphere\n"
-                     "thermo_style    custom step time atoms ke\nthermo          {}\n"
-                     "# deposition with the friction lowered to mu_dep ({} s)\nrun             {}\n",
-                     dv.time_step, standard_gravity, std::max<long long>(1, dv.settle_steps / 4),
-                     def.deposition_time, dv.deposition_steps);
+    s += "pair_style      granular\n" + pair_coeff(def, dv, def.deposition_friction) +
+         neighbours(def, dv, false);
+    s +=
+        fmt::format("timestep        {}\nfix             grav sand gravity {} vector 0 0 -1\n"
+                    "fix             move sand nve/sphere\n"
+                    "thermo_style    custom step time atoms ke\nthermo          {}\n"
+                    "# deposition with the friction lowered to mu_dep ({} s)\nrun             {}\n",
+                    dv.time_step, standard_gravity, std::max<long long>(1, dv.settle_steps / 4),
+                    def.deposition_time, dv.deposition_steps);
     s += fmt::format(
         "# the trim: grains with the centre above T go, wall spheres above T + d_max go\n"
-        "region          above block INF INF INF INF {} INF units box\ngroup           above region above\n"
+        "region          above block INF INF INF INF {} INF units box\ngroup           above "
+        "region above\n"
         "group           trim intersect sand above\ndelete_atoms    group trim\n"
         "region          wallabove block INF INF INF INF {} INF units box\n"
-        "group           wallabove region wallabove\ngroup           trimw intersect walls wallabove\n"
+        "group           wallabove region wallabove\ngroup           trimw intersect walls "
+        "wallabove\n"
         "delete_atoms    group trimw\ngroup           above delete\ngroup           trim delete\n"
         "group           wallabove delete\ngroup           trimw delete\n"
         "# settling with the production friction ({} s)\n",
@@ -170,21 +180,24 @@ namespace {
 
 std::string block_atoms(const Scene3dDefinition& def, const BlockSpheres& b, const Types& t) {
     const double xc = 0.5 * def.cushion_width;
-    std::string s = fmt::format("# the block: {} spheres on its surface of revolution, lowest point at z = 0\n",
-                                b.spheres.size());
+    std::string s =
+        fmt::format("# the block: {} spheres on its surface of revolution, lowest point at z = 0\n",
+                    b.spheres.size());
     for (const SpherePosition& p : b.spheres)
-        s += fmt::format("create_atoms    {} single {} {} {} units box\n", t.block, xc + p.x, xc + p.y, p.z);
+        s += fmt::format("create_atoms    {} single {} {} {} units box\n", t.block, xc + p.x,
+                         xc + p.y, p.z);
     s += fmt::format("group           block type {}\nset             group block diameter {}\n"
                      "set             group block density {}\n",
                      t.block, b.diameter, b.density);
     // Lift: the lowest point `gap` above the highest grain top under the block.
     const double R = def.block.profile.max_radius();
-    s += fmt::format("region          foot cylinder z {0} {0} {1} INF INF units box\n"
-                     "group           foot region foot\ngroup           footsand intersect sand foot\n"
-                     "variable        lift equal bound(footsand,zmax)+{2}+{3}\n"
-                     "displace_atoms  block move 0 0 ${{lift}} units box\n"
-                     "velocity        block set 0 0 {4} units box\n",
-                     xc, R + def.d_max, 0.5 * def.d_max, def.block.gap, -def.block.velocity);
+    s += fmt::format(
+        "region          foot cylinder z {0} {0} {1} INF INF units box\n"
+        "group           foot region foot\ngroup           footsand intersect sand foot\n"
+        "variable        lift equal bound(footsand,zmax)+{2}+{3}\n"
+        "displace_atoms  block move 0 0 ${{lift}} units box\n"
+        "velocity        block set 0 0 {4} units box\n",
+        xc, R + def.d_max, 0.5 * def.d_max, def.block.gap, -def.block.velocity);
     return s;
 }
 
@@ -200,19 +213,25 @@ std::string probes(const Scene3dDefinition& def, const Scene3dDerived& dv, const
         "variable        Ff equal c_fzblock+mass(block)*{0}\nvariable        Ft equal -c_fzbase\n"
         "variable        Fw equal -c_fzwall\nvariable        zlow equal xcm(block,z)-{1}\n"
         "variable        vdown equal -vcm(block,z)\n"
-        "fix             fstep all ave/time 1 1 1 v_t v_Ff v_Ft v_zlow file forces_step.txt format \" %.10g\"\n"
+        "fix             fstep all ave/time 1 1 1 v_t v_Ff v_Ft v_zlow file forces_step.txt format "
+        "\" %.10g\"\n"
         "fix             fmean all ave/time 1 {2} {2} v_Ff v_Ft v_Fw\n"
         "variable        Ffm equal f_fmean[1]\nvariable        Ftm equal f_fmean[2]\n"
         "variable        Fwm equal f_fmean[3]\n"
-        "fix             samples all print {2} \"${{st}} ${{t}} ${{Ffm}} ${{Ftm}} ${{Fwm}} ${{zlow}} ${{vdown}}\" "
-        "file samples.txt screen no title \"# step time_s F_block_N F_base_N F_walls_N z_low_m v_down_m_s\"\n",
+        "fix             samples all print {2} \"${{st}} ${{t}} ${{Ffm}} ${{Ftm}} ${{Fwm}} "
+        "${{zlow}} ${{vdown}}\" "
+        "file samples.txt screen no title \"# step time_s F_block_N F_base_N F_walls_N z_low_m "
+        "v_down_m_s\"\n",
         standard_gravity, b.centroid_height, n);
     s += fmt::format(
         "# the base force in {0} rings of width {1} m about the impact axis, out to the corner\n"
-        "compute         rings base chunk/atom bin/cylinder z lower {2} {3} {3} 0 {4} {0} discard yes units box\n"
-        "variable        fdown atom -fz\ncompute         ringF base reduce/chunk rings sum v_fdown\n"
+        "compute         rings base chunk/atom bin/cylinder z lower {2} {3} {3} 0 {4} {0} discard "
+        "yes units box\n"
+        "variable        fdown atom -fz\ncompute         ringF base reduce/chunk rings sum "
+        "v_fdown\n"
         "compute         ringN base property/chunk rings count\n"
-        "fix             rings all ave/time 1 {5} {5} c_ringF c_ringN mode vector file rings.txt format \" %.10g\"\n",
+        "fix             rings all ave/time 1 {5} {5} c_ringF c_ringN mode vector file rings.txt "
+        "format \" %.10g\"\n",
         def.rings, dv.ring_width, 4.0 * dv.box_top, xc, dv.ring_outer_radius, n);
     return s;
 }
@@ -228,20 +247,23 @@ std::string impact_script(const Scene3dDefinition& def) {
                     "comm_modify     vel yes\n";
     // run 0 hands the restart's contact histories to the pair style; only then may atoms
     // be created (create_atoms refuses while per-atom restart data is pending).
-    s += pair_coeff(def, dv, def.friction) + neighbours(def, dv, true) + "run             0 post no\n";
+    s += pair_coeff(def, dv, def.friction) + neighbours(def, dv, true) +
+         "run             0 post no\n";
     s += block_atoms(def, b, t) + "neigh_modify    exclude group block block\n";
-    s += fmt::format("group           mobile union sand block\ntimestep        {}\n"
-                     "fix             grav mobile gravity {} vector 0 0 -1\n"
-                     "fix             move sand nve/sphere\nfix             body block rigid single\n"
-                     "# fix rigid takes 6 degrees of freedom from each (finite-size) block sphere, the\n"
-                     "# thermo temperature counts 3: give back 3 each (only the printed temperature)\n"
-                     "compute_modify  thermo_temp extra/dof {}\n",
-                     dv.time_step, standard_gravity, -3.0 * static_cast<double>(b.spheres.size()));
+    s += fmt::format(
+        "group           mobile union sand block\ntimestep        {}\n"
+        "fix             grav mobile gravity {} vector 0 0 -1\n"
+        "fix             move sand nve/sphere\nfix             body block rigid single\n"
+        "# fix rigid takes 6 degrees of freedom from each (finite-size) block sphere, the\n"
+        "# thermo temperature counts 3: give back 3 each (only the printed temperature)\n"
+        "compute_modify  thermo_temp extra/dof {}\n",
+        dv.time_step, standard_gravity, -3.0 * static_cast<double>(b.spheres.size()));
     s += probes(def, dv, b);
-    s += fmt::format("thermo_style    custom step time atoms ke v_Ff v_Ft v_zlow v_vdown\nthermo          {}\n"
-                     "run             {}\n"
-                     "print           \"rockshed-lammps3d-complete {}\" file complete.txt screen no\n",
-                     10 * dv.steps_per_sample, dv.impact_steps, dv.impact_steps);
+    s += fmt::format(
+        "thermo_style    custom step time atoms ke v_Ff v_Ft v_zlow v_vdown\nthermo          {}\n"
+        "run             {}\n"
+        "print           \"rockshed-lammps3d-complete {}\" file complete.txt screen no\n",
+        10 * dv.steps_per_sample, dv.impact_steps, dv.impact_steps);
     return s;
 }
 
@@ -254,19 +276,24 @@ std::string run_readme(const Scene3dDefinition& def) {
         "Run: sh run.sh (N=4 sh run.sh for 4 MPI ranks). pour.in pours {} spheres, trims the\n"
         "cushion at T = {} m and settles it (settled.restart, settle_report.txt); impact.in\n"
         "drops the block (M = {} kg, v0 = {} m/s) and writes, every {} s ({} steps of {} s):\n\n"
-        "samples.txt      # comment line, then: step time_s F_block_N F_base_N F_walls_N z_low_m v_down_m_s\n"
+        "samples.txt      # comment line, then: step time_s F_block_N F_base_N F_walls_N z_low_m "
+        "v_down_m_s\n"
         "                 forces: means over the interval ending at time_s; F_block the upward\n"
         "                 contact force on the block, F_base / F_walls the downward contact force\n"
         "                 on the base / walls; z_low the block's lowest point, v_down its\n"
         "                 downward velocity (both at time_s). time_s counts from the release.\n"
         "rings.txt        per sample: a line 'step {}', then {} lines 'ring F_N count': the\n"
         "                 downward force on the base spheres whose centre is at a distance in\n"
-        "                 [(ring-1) dr, ring dr] of the impact axis (dr = {} m; the last ring reaches\n"
+        "                 [(ring-1) dr, ring dr] of the impact axis (dr = {} m; the last ring "
+        "reaches\n"
         "                 the base's corner), interval mean, and how many spheres the ring holds.\n"
         "forces_step.txt  every step: step time_s F_block_N F_base_N z_low_m (instantaneous).\n"
-        "settle_report.txt  key value lines: the settled cushion (spheres, mass, static base force,\n"
-        "                 fastest grain, surface, dry density and void ratio in an interior window).\n"
-        "complete.txt     written when the impact run has finished; without it the run is incomplete.\n",
+        "settle_report.txt  key value lines: the settled cushion (spheres, mass, static base "
+        "force,\n"
+        "                 fastest grain, surface, dry density and void ratio in an interior "
+        "window).\n"
+        "complete.txt     written when the impact run has finished; without it the run is "
+        "incomplete.\n",
         dv.grains_poured, def.thickness, def.block.mass, def.block.velocity, def.output_interval,
         dv.steps_per_sample, dv.time_step, def.rings, def.rings, dv.ring_width);
 }
@@ -274,7 +301,8 @@ std::string run_readme(const Scene3dDefinition& def) {
 std::string run_shell(const Scene3dDefinition& def) {
     (void)derive(def);
     return "#!/bin/sh\n"
-           "# rockshed 3D scene: pour and settle, then the impact (README.txt). N ranks: N=4 sh run.sh\n"
+           "# rockshed 3D scene: pour and settle, then the impact (README.txt). N ranks: N=4 sh "
+           "run.sh\n"
            "# MPIRUN_FLAGS passes options to mpirun (e.g. --oversubscribe, --allow-run-as-root).\n"
            "set -e\ncd \"$(dirname \"$0\")\"\nrm -f complete.txt\n"
            "mpirun -np ${N:-1} ${MPIRUN_FLAGS:-} lmp -in pour.in -log pour.log\n"

@@ -52,10 +52,9 @@ std::string pair_coefficients(const ScriptInputs& in) {
     std::string t = "pair_style granular\n";
     for (int i = 1; i <= in.sand_types_last; ++i)
         for (int j = i; j <= in.sand_types_last; ++j) {
-            const double meff =
-                dem::effective_mass(1.0 / type_mass(in, i), 1.0 / type_mass(in, j));
-            const double eta = dem::dashpot_coefficient(m.normal_damping_ratio, meff,
-                                                        m.normal_stiffness);
+            const double meff = dem::effective_mass(1.0 / type_mass(in, i), 1.0 / type_mass(in, j));
+            const double eta =
+                dem::dashpot_coefficient(m.normal_damping_ratio, meff, m.normal_stiffness);
             t += fmt::format("pair_coeff {} {} hooke {} {} tangential linear_history {} {} {} "
                              "damping velocity{}\n",
                              i, j, m.normal_stiffness, eta, m.shear_stiffness, xgt,
@@ -122,8 +121,7 @@ std::string probes_text(const ScriptInputs& in) {
     // guard's floor (fix gravity's scalar is Σ m g h, manual: fix gravity).
     t += fmt::format("variable energy equal c_rockshed_ke+f_rockshed_gravity-({})*({})*({})\n",
                      total_mass, g, in.floor);
-    t += fmt::format("variable penetration equal {}-c_rockshed_lowest\n",
-                     in.setup->contact_level);
+    t += fmt::format("variable penetration equal {}-c_rockshed_lowest\n", in.setup->contact_level);
     // The base force per strip (manual: compute chunk/atom, compute reduce/chunk): the
     // bin of each base disc is its i_bin (1-based) from the data file, as dem::bin_base.
     t += "compute rockshed_bin base property/atom i_bin\n";
@@ -174,8 +172,8 @@ std::string script_text(const ScriptInputs& in) {
     // (manual: fix rigid/small, infile); the boundary is in no integrating fix. The
     // cushion settles first with the block held (ExportSettings::settle_time); the
     // step count restarts at the launch (manual: reset_timestep).
-    t += fmt::format("fix rockshed_gravity mobile gravity {} vector {} {} 0\n", g,
-                     ws.gravity_x / g, ws.gravity_y / g);
+    t += fmt::format("fix rockshed_gravity mobile gravity {} vector {} {} 0\n", g, ws.gravity_x / g,
+                     ws.gravity_y / g);
     t += fmt::format("fix rockshed_sand sand rigid/small molecule infile {}\n", bodies_file);
     // The settling's drag (manual: fix viscous), off at the launch.
     t += fmt::format("fix rockshed_settle sand viscous {}\n", in.settle_damping);
@@ -194,8 +192,7 @@ std::string script_text(const ScriptInputs& in) {
     t += "thermo_style custom step v_launch_time v_fblock v_penetration v_bvy v_fbase\n";
     t += fmt::format("thermo {}\nthermo_modify norm no lost error\n", thermo);
     t += fmt::format("run {}\n", in.steps);
-    t += fmt::format("print \"rockshed: run complete, {} steps\" file {}\n", in.steps,
-                     done_output);
+    t += fmt::format("print \"rockshed: run complete, {} steps\" file {}\n", in.steps, done_output);
     return t;
 }
 
@@ -262,11 +259,13 @@ std::string readme_text(const ScriptInputs& in, const ExportInfo& info) {
          "rockshed checks on import (packing key, steps, block mass, contact level) |\n";
     t += "| steps.txt | written by LAMMPS: one line per step, see below |\n";
     t += "| bins.txt | written by LAMMPS: per step, the force on the base discs of each strip |\n";
-    t += "| done.txt | written by LAMMPS when the run completed |\n| log.lammps | LAMMPS's log |\n\n";
+    t += "| done.txt | written by LAMMPS when the run completed |\n| log.lammps | LAMMPS's log "
+         "|\n\n";
     t += "steps.txt columns: step, block contact force F_f [N/m] (upward, gravity excluded), "
          "base force F_t [N/m] (downward on the base discs), side-wall force [N/m] "
          "(downward), block centre x [m], block centre y [m], block velocity v_y [m/s] (up "
-         "positive), penetration S [m] (the contact level less the block's lowest point y - r), kinetic + potential energy of the "
+         "positive), penetration S [m] (the contact level less the block's lowest point y - r), "
+         "kinetic + potential energy of the "
          "free bodies above the guard floor [J/m].\n\n";
     t += fmt::format("bins.txt: per step a line `step {}` then one line per strip `i Σfy` "
                      "(i = 1..{}, strips of {} m from x = 0; fy [N/m] is upward, the base force "

@@ -20,7 +20,7 @@ namespace rockshed::plot {
 namespace {
 
 // cmap0: 0 background, 1 axes and text, 2.. series colours (colour-blind safe, Okabe & Ito 2008).
-constexpr int palette[][3] = {{255, 255, 255}, {0, 0, 0},     {0, 114, 178},  {213, 94, 0},
+constexpr int palette[][3] = {{255, 255, 255}, {0, 0, 0},       {0, 114, 178}, {213, 94, 0},
                               {0, 158, 115},   {204, 121, 167}, {230, 159, 0}, {86, 180, 233},
                               {200, 200, 200}}; // the last one: grid lines
 constexpr int palette_size = static_cast<int>(sizeof palette / sizeof palette[0]);
@@ -35,38 +35,47 @@ struct Range {
     bool empty() const { return !(lo <= hi); }
 };
 
-double axis_value(double v, bool log) { return log ? std::log10(v) : v; }
+double axis_value(double v, bool log) {
+    return log ? std::log10(v) : v;
+}
 
 void pad(Range& r, bool from_zero) {
-    if (from_zero && r.lo > 0.0) r.lo = 0.0;
+    if (from_zero && r.lo > 0.0)
+        r.lo = 0.0;
     if (r.hi == r.lo) {
         const double d = r.hi == 0.0 ? 1.0 : 0.05 * std::abs(r.hi);
         r.lo -= d;
         r.hi += d;
     } else {
         const double d = 0.04 * (r.hi - r.lo);
-        if (!(from_zero && r.lo == 0.0)) r.lo -= d;
+        if (!(from_zero && r.lo == 0.0))
+            r.lo -= d;
         r.hi += d;
     }
 }
 
 void check_data(const Figure& f) {
-    if (f.panels.empty()) throw std::runtime_error("plot: the figure has no panels");
+    if (f.panels.empty())
+        throw std::runtime_error("plot: the figure has no panels");
     for (const auto& p : f.panels) {
         if (p.series.empty() && p.bars.empty())
             throw std::runtime_error("plot: panel \"" + p.title + "\" has nothing to draw");
         for (const auto& s : p.series) {
             if (s.x.size() != s.y.size() || s.x.empty())
-                throw std::runtime_error("plot: series \"" + s.label + "\" has mismatched or no data");
+                throw std::runtime_error("plot: series \"" + s.label +
+                                         "\" has mismatched or no data");
             for (std::size_t i = 0; i < s.x.size(); ++i) {
                 if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]))
-                    throw std::runtime_error("plot: series \"" + s.label + "\" has a non-finite value");
+                    throw std::runtime_error("plot: series \"" + s.label +
+                                             "\" has a non-finite value");
                 if ((p.log_x && s.x[i] <= 0.0) || (p.log_y && s.y[i] <= 0.0))
-                    throw std::runtime_error("plot: series \"" + s.label + "\" has a value <= 0 on a log axis");
+                    throw std::runtime_error("plot: series \"" + s.label +
+                                             "\" has a value <= 0 on a log axis");
             }
         }
         for (const auto& b : p.bars)
-            if (!std::isfinite(b.value)) throw std::runtime_error("plot: bar \"" + b.label + "\" is not finite");
+            if (!std::isfinite(b.value))
+                throw std::runtime_error("plot: bar \"" + b.label + "\" is not finite");
     }
 }
 
@@ -119,7 +128,8 @@ void draw_series_panel(const Panel& p) {
 void draw_bar_panel(const Panel& p) {
     Range rx;
     rx.add(0.0);
-    for (const auto& b : p.bars) rx.add(b.value);
+    for (const auto& b : p.bars)
+        rx.add(b.value);
     rx.hi += 0.45 * (rx.hi - rx.lo); // room for the labels right of the bars
     pad(rx, true);
     const double n = static_cast<double>(p.bars.size());
@@ -146,9 +156,12 @@ void draw_bar_panel(const Panel& p) {
 
 const char* device_of(Format f) {
     switch (f) {
-    case Format::Svg: return "svg";
-    case Format::Png: return "pngcairo";
-    case Format::Pdf: return "pdfcairo";
+    case Format::Svg:
+        return "svg";
+    case Format::Png:
+        return "pngcairo";
+    case Format::Pdf:
+        return "pdfcairo";
     }
     return "svg";
 }
@@ -213,14 +226,17 @@ void draw(const Figure& f, Format format, const std::string& path) {
     const std::string geometry = std::to_string(f.width_px) + "x" + std::to_string(height);
     plsetopt("geometry", geometry.c_str());
     plscmap0n(palette_size);
-    for (int i = 0; i < palette_size; ++i) plscol0(i, palette[i][0], palette[i][1], palette[i][2]);
+    for (int i = 0; i < palette_size; ++i)
+        plscol0(i, palette[i][0], palette[i][1], palette[i][2]);
     plssub(1, static_cast<PLINT>(f.panels.size()));
     plinit();
     plschr(0.0, 0.85);
     for (std::size_t i = 0; i < f.panels.size(); ++i) {
         pladv(0);
-        if (f.panels[i].bars.empty()) draw_series_panel(f.panels[i]);
-        else draw_bar_panel(f.panels[i]);
+        if (f.panels[i].bars.empty())
+            draw_series_panel(f.panels[i]);
+        else
+            draw_bar_panel(f.panels[i]);
     }
     plend();
     if (plplot_error_code != 0)
@@ -264,10 +280,14 @@ std::string read_whole(const std::filesystem::path& file) {
 
 Format format_of(const std::string& path) {
     const std::string ext = std::filesystem::path(path).extension().string();
-    if (ext == ".svg") return Format::Svg;
-    if (ext == ".png") return Format::Png;
-    if (ext == ".pdf") return Format::Pdf;
-    throw std::runtime_error("plot: cannot tell the format of \"" + path + "\" (use .svg, .png or .pdf)");
+    if (ext == ".svg")
+        return Format::Svg;
+    if (ext == ".png")
+        return Format::Png;
+    if (ext == ".pdf")
+        return Format::Pdf;
+    throw std::runtime_error("plot: cannot tell the format of \"" + path +
+                             "\" (use .svg, .png or .pdf)");
 }
 
 std::string render(const Figure& figure, Format format) {

@@ -310,8 +310,8 @@ std::string calibration_toml(const input::DemRunCase& c, const CalibrationResult
                              const std::string& version) {
     const DefinitionScore& best = r.recommendation();
     const input::Case& m = c.model;
-    const double d = m.shape.diameter > 0.0 ? m.shape.diameter
-                                            : 2.0 * m.model.block.profile.max_radius();
+    const double d =
+        m.shape.diameter > 0.0 ? m.shape.diameter : 2.0 * m.model.block.profile.max_radius();
     // What the calibration ran: a field case that differs from it is warned (the reader).
     return fmt::format("[cushion]\nwave_speed = {}  # m/s, DEM calibration ({} definition, seeds "
                        "{}, 95 % interval {}–{} m/s), rockshed {}, {}\n\n"
@@ -440,8 +440,7 @@ report::Table cross_validation_table(const CheckResult& r,
                    if_present(m.return_compared, m.peak_force_error_with_return),
                    if_present(m.return_compared, m.first_wave_l2_error_with_return),
                    Cell::number(m.time_to_peak_error), Cell::number(p.dem.mean_first_wave_end),
-                   Cell::text(second_wave_note(p)),
-                   Cell::text(slab_load_status(m.slab))});
+                   Cell::text(second_wave_note(p)), Cell::text(slab_load_status(m.slab))});
     }
     return t;
 }

@@ -1,8 +1,8 @@
 #include "rockshed/report/compare_report.hpp"
 
 #include "rockshed/core/postures.hpp"
-#include "rockshed/input/design_scenario.hpp"
 #include "rockshed/core/units.hpp"
+#include "rockshed/input/design_scenario.hpp"
 #include "rockshed/report/report.hpp"
 
 #include <fmt/format.h>
@@ -50,7 +50,6 @@ std::vector<PostureRow> posture_rows(const input::Case& c) {
     }
     return rows;
 }
-
 
 namespace {
 
@@ -103,10 +102,10 @@ CompareReport build_report(const input::Case& c, const core::ImpactResult* model
     m.notes.push_back("first (main) wave only: no static bearing, no wave reflected from the base");
     m.notes.push_back("penetration: at the end of the first wave");
     if (c.envelope)
-        m.notes.push_back(fmt::format(
-            "posture envelope: the governing posture, {} ({}); every posture below",
-            core::posture_entry(c.envelope->governing_posture().posture).name,
-            describe_posture_shape(c.shape)));
+        m.notes.push_back(
+            fmt::format("posture envelope: the governing posture, {} ({}); every posture below",
+                        core::posture_entry(c.envelope->governing_posture().posture).name,
+                        describe_posture_shape(c.shape)));
     if (model != nullptr && !model->summary.first_wave_complete)
         m.notes.push_back("the run stopped before the end of the first wave");
     if (model != nullptr)
@@ -135,8 +134,9 @@ CompareReport build_report(const input::Case& c, const core::ImpactResult* model
             t.peak_force_per_m = slab->peak_transmitted_force;
         else
             t.peak_force = slab->peak_transmitted_force;
-        t.notes.push_back(fmt::format("F_t / F_f = {} (first-wave peak)",
-                                      format_number(slab->transmitted_to_impact_ratio, 2, "ratio")));
+        t.notes.push_back(
+            fmt::format("F_t / F_f = {} (first-wave peak)",
+                        format_number(slab->transmitted_to_impact_ratio, 2, "ratio")));
     }
     if (slab) {
         t.notes.insert(t.notes.end(), slab->warnings.begin(), slab->warnings.end());
@@ -255,24 +255,25 @@ report::Table methods_table(const CompareReport& r) {
     force.null_if_absent = true;
     report::Column penetration = quantity("penetration", "m", "penetration_m", 3);
     penetration.null_if_absent = true;
-    report::Table t{
-        "methods",
-        "Methods",
-        {text_column("method", "method"), text_column("gives", "gives"),
-         text_column("keyword", "keyword", show::machine),
-         text_column("evaluated", "evaluated", show::machine), force,
-         // A 2D model's force per metre has its own key: peak_force_N is on a 3D block.
-         quantity("peak force", "kN/m", "peak_force_N_per_m", 1, units::to_kN), penetration,
-         text_column("confidence", "confidence"), text_column("needs", "needs", show::csv),
-         text_column("inputs", "inputs", show::csv),
-         text_column("inputs", "inputs", show::human | show::json),
-         text_column("needs", "needs", show::json),
-         text_column("notes", "notes", show::all & ~show::csv),
-         // A spreadsheet keeps what the report's lists say: the method's notes and
-         // warnings, and the case's warnings (the same on every row).
-         text_column("notes", "notes", show::csv), text_column("case_warnings", "case_warnings", show::csv)},
-        {},
-        report::StatusColumn{"status", "status", "status_reason", ""}};
+    report::Table t{"methods",
+                    "Methods",
+                    {text_column("method", "method"), text_column("gives", "gives"),
+                     text_column("keyword", "keyword", show::machine),
+                     text_column("evaluated", "evaluated", show::machine), force,
+                     // A 2D model's force per metre has its own key: peak_force_N is on a 3D block.
+                     quantity("peak force", "kN/m", "peak_force_N_per_m", 1, units::to_kN),
+                     penetration, text_column("confidence", "confidence"),
+                     text_column("needs", "needs", show::csv),
+                     text_column("inputs", "inputs", show::csv),
+                     text_column("inputs", "inputs", show::human | show::json),
+                     text_column("needs", "needs", show::json),
+                     text_column("notes", "notes", show::all & ~show::csv),
+                     // A spreadsheet keeps what the report's lists say: the method's notes and
+                     // warnings, and the case's warnings (the same on every row).
+                     text_column("notes", "notes", show::csv),
+                     text_column("case_warnings", "case_warnings", show::csv)},
+                    {},
+                    report::StatusColumn{"status", "status", "status_reason", ""}};
     std::vector<std::string> case_warnings = r.warnings;
     for (std::string& w : penetration_warnings(r))
         case_warnings.push_back(std::move(w));
@@ -287,18 +288,18 @@ report::Table methods_table(const CompareReport& r) {
         else if (!row.evaluated)
             status = {report::Outcome::NotRun,
                       fmt::format("needs: {}", fmt::join(row.needs, ", "))};
-        t.add_row({Cell::text(row.method), Cell::text(std::string(core::load_target_label(row.gives))),
-                   Cell::text(row.keyword), Cell::flag(row.evaluated),
-                   Cell::number(row.peak_force), Cell::number(row.peak_force_per_m),
-                   Cell::number(row.penetration), Cell::text(row.confidence),
-                   Cell::text(fmt::format("{}", fmt::join(row.needs, "; "))),
-                   Cell::text(fmt::format("{}", fmt::join(inputs, "; "))),
-                   Cell::nested(inputs_table(row)),
-                   Cell::nested(report::List{"", "", row.needs, show::json}),
-                   Cell::nested(report::List{"", "", row.notes, show::all}),
-                   Cell::text(fmt::format("{}", fmt::join(row.notes, "; "))),
-                   Cell::text(case_warnings_text)},
-                  status);
+        t.add_row(
+            {Cell::text(row.method), Cell::text(std::string(core::load_target_label(row.gives))),
+             Cell::text(row.keyword), Cell::flag(row.evaluated), Cell::number(row.peak_force),
+             Cell::number(row.peak_force_per_m), Cell::number(row.penetration),
+             Cell::text(row.confidence), Cell::text(fmt::format("{}", fmt::join(row.needs, "; "))),
+             Cell::text(fmt::format("{}", fmt::join(inputs, "; "))),
+             Cell::nested(inputs_table(row)),
+             Cell::nested(report::List{"", "", row.needs, show::json}),
+             Cell::nested(report::List{"", "", row.notes, show::all}),
+             Cell::text(fmt::format("{}", fmt::join(row.notes, "; "))),
+             Cell::text(case_warnings_text)},
+            status);
     }
     return t;
 }
@@ -322,8 +323,8 @@ report::Table formulas_table(const CompareReport& r) {
 
 report::Table postures_table(const std::vector<PostureRow>& postures, double block_mass,
                              double rock_density) {
-    report::Column ft = quantity("load on the slab F_t", "kN", "peak_transmitted_force_N", 1,
-                                 units::to_kN);
+    report::Column ft =
+        quantity("load on the slab F_t", "kN", "peak_transmitted_force_N", 1, units::to_kN);
     ft.null_if_absent = true;
     report::Table t{"postures",
                     fmt::format("Block postures: a natural block of M = {} t, ρ_rock = {} kg/m³ "
@@ -413,8 +414,8 @@ report::Document compare_document(const CompareReport& r) {
     doc.add(methods_table(r));
     doc.add(formulas_table(r));
     if (!r.postures.empty()) {
-        doc.add(postures_table(r.postures, r.block_mass.value_or(0.0),
-                               r.rock_density.value_or(0.0)));
+        doc.add(
+            postures_table(r.postures, r.block_mass.value_or(0.0), r.rock_density.value_or(0.0)));
         doc.add(posture_range(r));
     }
     std::vector<std::string> warnings = r.warnings; // the case's inputs, then the penetrations

@@ -24,7 +24,9 @@ report::Column maybe(report::Column c) {
     c.null_if_absent = true;
     return c;
 }
-Cell found(bool ok, double si) { return ok ? Cell::number(si) : Cell(); }
+Cell found(bool ok, double si) {
+    return ok ? Cell::number(si) : Cell();
+}
 
 report::Record results(const input::Dem3dCase& c, const lammps::Scene3dReadout& r) {
     report::Record q{"Results", {}, show::all};
@@ -100,7 +102,8 @@ report::Record pressure_fields(const lammps::Scene3dReadout& r) {
 report::Record settled(const lammps::Scene3dRun& run) {
     const lammps::SettleReport& s = run.settle;
     report::Record q{"Settled cushion (settle_report.txt)", {}, show::all};
-    q.add(text_column("grains", "sand_spheres"), Cell::integer(static_cast<long long>(s.sand_spheres)))
+    q.add(text_column("grains", "sand_spheres"),
+          Cell::integer(static_cast<long long>(s.sand_spheres)))
         .add(quantity("grain mass", "t", "sand_mass_kg", 3, u::to_t), Cell::number(s.sand_mass))
         .add(kN("static base force after settling", "settled_base_force_N"),
              Cell::number(s.base_force))

@@ -41,8 +41,8 @@ report::Object window(const char* key, const char* caption, const dem::WindowMea
 
 } // namespace
 
-report::Document dem_pack_document(const files::CachedPacking& c, const input::DemCase& dc, double runtime_s,
-                                   double stable_time_step) {
+report::Document dem_pack_document(const files::CachedPacking& c, const input::DemCase& dc,
+                                   double runtime_s, double stable_time_step) {
     const dem::PackingReport& r = c.packing.report;
     const dem::PackingParams& p = c.packing.params;
     report::Document doc;

@@ -315,8 +315,9 @@ report::Document dem_run_document(const input::DemRunCase& c, const dem::DemRunR
     return doc;
 }
 
-std::string dem_run_report(const input::DemRunCase& c, const dem::DemRunResult& r, const files::CachedPacking& pk,
-                           ReportFormat format, const std::string& version) {
+std::string dem_run_report(const input::DemRunCase& c, const dem::DemRunResult& r,
+                           const files::CachedPacking& pk, ReportFormat format,
+                           const std::string& version) {
     return report::render(dem_run_document(c, r, pk, version), format);
 }
 

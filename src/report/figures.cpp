@@ -43,7 +43,8 @@ plot::Figure impact_figure(const input::Case& c, const core::ImpactResult& r,
          false,
          false});
     if (slab && slab->valid && !slab->waveform.empty()) {
-        plot::Series with_return{"block, with the returning wave", {}, {}, plot::Series::Style::Dashed};
+        plot::Series with_return{
+            "block, with the returning wave", {}, {}, plot::Series::Style::Dashed};
         plot::Series on_slab{"transmitted to the slab F_t", {}, {}, plot::Series::Style::Line};
         for (const auto& w : slab->waveform) {
             with_return.x.push_back(units::to_ms(w.time));
@@ -52,11 +53,11 @@ plot::Figure impact_figure(const input::Case& c, const core::ImpactResult& r,
             on_slab.y.push_back(units::to_kN(w.transmitted_force));
         }
         plot::Panel& p = f.panels.back();
-        p.title = fmt::format("force on the block (peak {} {}) and on the slab (peak {} {} at {} ms)",
-                              format_number(units::to_kN(r.summary.peak_force), 1, "peak force"), fu,
-                              format_number(units::to_kN(slab->peak_transmitted_force), 1, "F_t"),
-                              fu,
-                              format_number(units::to_ms(slab->time_to_peak_transmitted), 2, "t"));
+        p.title =
+            fmt::format("force on the block (peak {} {}) and on the slab (peak {} {} at {} ms)",
+                        format_number(units::to_kN(r.summary.peak_force), 1, "peak force"), fu,
+                        format_number(units::to_kN(slab->peak_transmitted_force), 1, "F_t"), fu,
+                        format_number(units::to_ms(slab->time_to_peak_transmitted), 2, "t"));
         p.series.push_back(with_return);
         p.series.push_back(on_slab);
     }
@@ -72,19 +73,19 @@ plot::Figure impact_figure(const input::Case& c, const core::ImpactResult& r,
         for (int i = -100; i <= 100; ++i) {
             const double x = reach * i / 100.0;
             p.x.push_back(x);
-            p.y.push_back(units::to_kPa(core::slab_pressure(slab->spread,
-                                                            slab->peak_transmitted_force, x, dim)));
+            p.y.push_back(units::to_kPa(
+                core::slab_pressure(slab->spread, slab->peak_transmitted_force, x, dim)));
         }
-        f.panels.push_back({fmt::format("pressure on the slab ({} holding 90 %: {} m)",
-                                        plane ? "half-width" : "radius",
-                                        format_number(slab->spread.half_width_90, 2, "a90")),
-                            plane ? "distance from the impact point x [m]"
-                                  : "distance from the axis r [m]",
-                            plane ? "line pressure [kPa] (kN/m per m)" : "pressure [kPa]",
-                            {p},
-                            {},
-                            false,
-                            false});
+        f.panels.push_back(
+            {fmt::format("pressure on the slab ({} holding 90 %: {} m)",
+                         plane ? "half-width" : "radius",
+                         format_number(slab->spread.half_width_90, 2, "a90")),
+             plane ? "distance from the impact point x [m]" : "distance from the axis r [m]",
+             plane ? "line pressure [kPa] (kN/m per m)" : "pressure [kPa]",
+             {p},
+             {},
+             false,
+             false});
     }
     return f;
 }
@@ -98,8 +99,13 @@ plot::Figure compare_figure(const CompareReport& report) {
         {},
         false,
         false};
-    plot::Panel slab{"load on the slab (3D case: the transmitted-force model)", "peak force [kN]",
-                     "", {}, {}, false, false};
+    plot::Panel slab{"load on the slab (3D case: the transmitted-force model)",
+                     "peak force [kN]",
+                     "",
+                     {},
+                     {},
+                     false,
+                     false};
     for (const auto& row : report.rows) {
         if (!row.peak_force)
             continue;
@@ -226,7 +232,13 @@ plot::Figure batch_figure(const std::vector<studies::BatchRow>& rows) {
                     true};
     plot::Panel dur{"first-wave duration", x_label, "duration [ms]", {}, {}, false, false, true};
     plot::Panel slab{"peak force transmitted to the slab F_t (where the model applies)",
-                     x_label, "F_t [" + fu + "]", {}, {}, false, false, true};
+                     x_label,
+                     "F_t [" + fu + "]",
+                     {},
+                     {},
+                     false,
+                     false,
+                     true};
     for (const auto& [label, members] : curves) {
         plot::Series a{label, {}, {}, plot::Series::Style::Line}, b = a, c = a, d = a;
         for (const BatchRow* r : members) {

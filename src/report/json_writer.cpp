@@ -12,14 +12,26 @@ std::string json_quote(std::string_view s) {
     std::string out = "\"";
     for (const char c : s) {
         switch (c) {
-        case '"': out += "\\\""; break;
-        case '\\': out += "\\\\"; break;
-        case '\n': out += "\\n"; break;
-        case '\r': out += "\\r"; break;
-        case '\t': out += "\\t"; break;
+        case '"':
+            out += "\\\"";
+            break;
+        case '\\':
+            out += "\\\\";
+            break;
+        case '\n':
+            out += "\\n";
+            break;
+        case '\r':
+            out += "\\r";
+            break;
+        case '\t':
+            out += "\\t";
+            break;
         default:
-            if (static_cast<unsigned char>(c) < 0x20) out += fmt::format("\\u{:04x}", static_cast<int>(c));
-            else out += c;
+            if (static_cast<unsigned char>(c) < 0x20)
+                out += fmt::format("\\u{:04x}", static_cast<int>(c));
+            else
+                out += c;
         }
     }
     return out + "\"";
@@ -36,7 +48,8 @@ void JsonWriter::before_value() {
         return;
     }
     if (!first_.empty()) {
-        if (!first_.back()) out_ += ',';
+        if (!first_.back())
+            out_ += ',';
         first_.back() = false;
         newline();
     }
@@ -52,15 +65,24 @@ JsonWriter& JsonWriter::open(char bracket) {
 JsonWriter& JsonWriter::close(char bracket) {
     const bool empty = first_.back();
     first_.pop_back();
-    if (!empty) newline();
+    if (!empty)
+        newline();
     out_ += bracket;
     return *this;
 }
 
-JsonWriter& JsonWriter::begin_object() { return open('{'); }
-JsonWriter& JsonWriter::end_object() { return close('}'); }
-JsonWriter& JsonWriter::begin_array() { return open('['); }
-JsonWriter& JsonWriter::end_array() { return close(']'); }
+JsonWriter& JsonWriter::begin_object() {
+    return open('{');
+}
+JsonWriter& JsonWriter::end_object() {
+    return close('}');
+}
+JsonWriter& JsonWriter::begin_array() {
+    return open('[');
+}
+JsonWriter& JsonWriter::end_array() {
+    return close(']');
+}
 
 JsonWriter& JsonWriter::key(std::string_view name) {
     before_value();
@@ -104,12 +126,14 @@ JsonWriter& JsonWriter::null() {
 JsonWriter& JsonWriter::string_array(std::string_view name, const std::vector<std::string>& items) {
     key(name);
     begin_array();
-    for (const auto& s : items) value(std::string_view(s));
+    for (const auto& s : items)
+        value(std::string_view(s));
     return end_array();
 }
 
 std::string JsonWriter::str() const {
-    if (!first_.empty()) throw std::logic_error("JsonWriter: unclosed container");
+    if (!first_.empty())
+        throw std::logic_error("JsonWriter: unclosed container");
     return out_ + "\n";
 }
 

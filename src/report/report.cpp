@@ -170,10 +170,11 @@ std::vector<InputRow> input_rows(const input::Case& c) {
     rows.push_back({"impact", c.fall_height ? fmt::format("v0 = {} m/s (free fall from H = {} m)",
                                                           v0, m3(*c.fall_height))
                                             : fmt::format("v0 = {} m/s", v0)});
-    rows.push_back({"cushion", fmt::format("ρ = {} kg/m³{}, {}, T = {} m, material {}",
-                                           format_number(m.density, Precision::significant(6), "density"),
-                                           describe_density_measures(c.density_measures),
-                                           describe_wave_speed(c), m3(m.thickness), c.material)});
+    rows.push_back(
+        {"cushion", fmt::format("ρ = {} kg/m³{}, {}, T = {} m, material {}",
+                                format_number(m.density, Precision::significant(6), "density"),
+                                describe_density_measures(c.density_measures),
+                                describe_wave_speed(c), m3(m.thickness), c.material)});
     rows.push_back({"solver", describe_solver(c)});
     return rows;
 }
@@ -260,20 +261,19 @@ std::string slab_load_status(const std::optional<core::TransmissionResult>& slab
                           : "ok";
 }
 
-report::Record slab_results(const std::optional<core::TransmissionResult>& slab,
-                            Dimension dim) {
+report::Record slab_results(const std::optional<core::TransmissionResult>& slab, Dimension dim) {
     const std::string fu = force_unit(dim);
     report::Record r{"Results (load on the slab: transmitted force, docs/model.md)", {}, show::all};
     const bool ok = slab && slab->valid;
-    auto add = [&](const char* key, const char* label, bool has, double si,
-                   const std::string& unit, int decimals, report::Conversion to = nullptr) {
+    auto add = [&](const char* key, const char* label, bool has, double si, const std::string& unit,
+                   int decimals, report::Conversion to = nullptr) {
         report::Column col = quantity(label, unit, key, decimals, to);
         col.null_if_absent = true;
         r.add(col, has ? Cell::number(si) : Cell());
     };
     const core::TransmissionResult t = slab ? *slab : core::TransmissionResult{};
-    add("peak_transmitted_force_N", "peak transmitted force F_t", ok, t.peak_transmitted_force,
-        fu, 1, u::to_kN);
+    add("peak_transmitted_force_N", "peak transmitted force F_t", ok, t.peak_transmitted_force, fu,
+        1, u::to_kN);
     add("time_to_peak_transmitted_s", "time to peak F_t", ok, t.time_to_peak_transmitted, "ms", 3,
         u::to_ms);
     add("transmitted_to_impact_ratio", "F_t / F_f (first-wave peak)", ok,
@@ -302,25 +302,25 @@ report::Record slab_results(const std::optional<core::TransmissionResult>& slab,
 report::Table prediction_interval_table(const input::Case& c, const core::ImpactSummary& s,
                                         const std::optional<core::TransmissionResult>& slab) {
     const Dimension dim = c.model.block.dimension;
-    report::Column ft = quantity("load on the slab F_t", force_unit(dim), "peak_transmitted_force_N",
-                                 1, u::to_kN);
+    report::Column ft =
+        quantity("load on the slab F_t", force_unit(dim), "peak_transmitted_force_N", 1, u::to_kN);
     ft.null_if_absent = true;
-    report::Table t{"wave_speed_prediction_interval",
-                    "Results at the ends of Vσ's 95 % prediction interval (the regression)",
-                    {text_column("end of the interval", "end"),
-                     quantity("Vσ", "m/s", "wave_speed_m_s", 1),
-                     quantity("peak impact force F_f", force_unit(dim), "peak_force_N", 1, u::to_kN),
-                     ft, quantity("penetration at the end of the wave", "m", "max_penetration_m", 4)},
-                    {},
-                    {},
-                    show::human | show::json};
+    report::Table t{
+        "wave_speed_prediction_interval",
+        "Results at the ends of Vσ's 95 % prediction interval (the regression)",
+        {text_column("end of the interval", "end"), quantity("Vσ", "m/s", "wave_speed_m_s", 1),
+         quantity("peak impact force F_f", force_unit(dim), "peak_force_N", 1, u::to_kN), ft,
+         quantity("penetration at the end of the wave", "m", "max_penetration_m", 4)},
+        {},
+        {},
+        show::human | show::json};
     core::SolverSettings solver = c.solver;
     solver.keep_waveform = false;
     core::TransmissionSettings ts;
     ts.keep_waveform = false;
-    for (const auto& [end, vs] : {std::pair{"low", c.wave_speed.prediction_low},
-                                  std::pair{"central", c.model.wave_speed},
-                                  std::pair{"high", c.wave_speed.prediction_high}}) {
+    for (const auto& [end, vs] :
+         {std::pair{"low", c.wave_speed.prediction_low}, std::pair{"central", c.model.wave_speed},
+          std::pair{"high", c.wave_speed.prediction_high}}) {
         core::ImpactSummary first = s;
         std::optional<core::TransmissionResult> load = slab;
         if (std::string(end) != "central") {
@@ -389,8 +389,7 @@ report::Document impact_document(const input::Case& c, const core::ImpactResult&
         if (slab->valid && !slab->second_wave_found)
             notes.push_back("second wave on the block: none rises by 10 % of the peak after the "
                             "first trough (the DEM's rule, docs/dem.md)");
-    }
-    else
+    } else
         notes.push_back("load on the slab: not computed (needs: cushion.thickness, the cushion "
                         "thickness T)");
     doc.add(report::warnings_list(warnings));

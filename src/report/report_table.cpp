@@ -445,8 +445,8 @@ std::string csv_cell(const std::string& cell) {
 /// a carriage return) gets a leading apostrophe: shown as text, never evaluated. Numbers
 /// are number cells and keep their sign.
 std::string csv_text(const std::string& text) {
-    const bool formula = !text.empty() && std::string_view("=+-@\t\r").find(text[0]) !=
-                                              std::string_view::npos;
+    const bool formula =
+        !text.empty() && std::string_view("=+-@\t\r").find(text[0]) != std::string_view::npos;
     return csv_cell(formula ? "'" + text : text);
 }
 

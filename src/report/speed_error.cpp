@@ -6,7 +6,6 @@
 
 #include <fmt/format.h>
 
-
 namespace rockshed::report {
 
 namespace {
@@ -221,6 +220,5 @@ plot::Figure speed_error_figure(const studies::SpeedErrorTable& t) {
     f.panel_height_px = 520;
     return f;
 }
-
 
 } // namespace rockshed::report

@@ -2,9 +2,9 @@
 #include "rockshed/report/study_report.hpp"
 
 #include "rockshed/core/units.hpp"
+#include "rockshed/input/study.hpp"
 #include "rockshed/report/compare_report.hpp"
 #include "rockshed/report/report.hpp"
-#include "rockshed/input/study.hpp"
 
 #include <fmt/format.h>
 
@@ -220,12 +220,14 @@ struct BatchLayout {
 // format: the inputs that vary between rows and the design formulas' peak forces.
 BatchLayout batch_layout(const std::vector<BatchRow>& rows) {
     BatchLayout out;
-    const report::Record& layout = out.layout = impact_results(core::ImpactSummary{}, core::Dimension::Plane2D);
-    report::Table& t = out.table = report::Table{"rows",
-                    "",
-                    {},
-                    {},
-                    report::StatusColumn{"status", "status", "error", layout.fields[0].column.key}};
+    const report::Record& layout = out.layout =
+        impact_results(core::ImpactSummary{}, core::Dimension::Plane2D);
+    report::Table& t = out.table = report::Table{
+        "rows",
+        "",
+        {},
+        {},
+        report::StatusColumn{"status", "status", "error", layout.fields[0].column.key}};
     auto col = [&](report::Column c) { t.columns.push_back(std::move(c)); };
     col(text_column("#", "row"));
     col(text_column("case", "case"));
@@ -251,7 +253,8 @@ BatchLayout batch_layout(const std::vector<BatchRow>& rows) {
         c.show = show::json;
         col(c);
     }
-    const report::Record& slab_layout = out.slab_layout = slab_results(std::nullopt, core::Dimension::Plane2D);
+    const report::Record& slab_layout = out.slab_layout =
+        slab_results(std::nullopt, core::Dimension::Plane2D);
     for (const report::Field& f : slab_layout.fields) {
         report::Column c = f.column;
         c.show = show::json;
@@ -273,9 +276,8 @@ BatchLayout batch_layout(const std::vector<BatchRow>& rows) {
         col(c);
     }
     for (const auto& s : batch_slab_columns) {
-        const auto it =
-            std::find_if(slab_layout.fields.begin(), slab_layout.fields.end(),
-                         [&](const report::Field& f) { return f.column.key == s.key; });
+        const auto it = std::find_if(slab_layout.fields.begin(), slab_layout.fields.end(),
+                                     [&](const report::Field& f) { return f.column.key == s.key; });
         short_slab_fields.push_back(static_cast<std::size_t>(it - slab_layout.fields.begin()));
         report::Column c = it->column;
         c.label = s.label;
@@ -296,8 +298,8 @@ BatchLayout batch_layout(const std::vector<BatchRow>& rows) {
                      std::string(formulas[k].keyword) + "_peak_force_N", 1, u::to_kN,
                      any ? show::all : show::machine));
     }
-    const bool envelope = out.envelope = std::any_of(rows.begin(), rows.end(),
-                                      [](const BatchRow& r) { return r.posture.has_value(); });
+    const bool envelope = out.envelope = std::any_of(
+        rows.begin(), rows.end(), [](const BatchRow& r) { return r.posture.has_value(); });
     if (envelope) // only then: the other batches keep their columns
         col(text_column("governing posture", "posture"));
     col(text_column("first wave complete", "first_wave_complete", show::human | show::csv));
@@ -393,8 +395,8 @@ std::vector<Quantity> quantities(const core::MonteCarloResult& r, core::Dimensio
         {"first_wave_duration_s", "first-wave duration", &r.first_wave_duration, u::to_ms, "ms",
          3}};
     if (r.peak_transmitted_force) // the load on the slab, over the samples that have one
-        q.push_back({"peak_transmitted_force_N", "force on the slab F_t", &*r.peak_transmitted_force,
-                     u::to_kN, force_unit(dim), 1});
+        q.push_back({"peak_transmitted_force_N", "force on the slab F_t",
+                     &*r.peak_transmitted_force, u::to_kN, force_unit(dim), 1});
     return q;
 }
 
@@ -471,22 +473,22 @@ report::Object results_object(const core::MonteCarloResult& r, core::Dimension d
         stats.add(text_column("", "heavy_tailed"), Cell::flag(s.heavy_tailed));
         // A quantile above every number (it ranks among samples whose block reaches the
         // slab) is null, with exceeded = true.
-        report::Column value = quantity("", "", "value", 3), high = quantity("", "", "interval_high", 3);
+        report::Column value = quantity("", "", "value", 3),
+                       high = quantity("", "", "interval_high", 3);
         value.null_if_absent = high.null_if_absent = true;
-        report::Table quantiles{"quantiles",
-                                "",
-                                {quantity("", "", "probability", 3), value,
-                                 quantity("", "", "interval_low", 3), high}};
-        const bool exceedances = std::any_of(s.quantiles.begin(), s.quantiles.end(), [](const auto& e) {
-            return e.exceeded || e.high_exceeded;
-        });
+        report::Table quantiles{
+            "quantiles",
+            "",
+            {quantity("", "", "probability", 3), value, quantity("", "", "interval_low", 3), high}};
+        const bool exceedances =
+            std::any_of(s.quantiles.begin(), s.quantiles.end(),
+                        [](const auto& e) { return e.exceeded || e.high_exceeded; });
         if (exceedances)
             quantiles.columns.push_back(text_column("", "exceeded"));
         for (const auto& e : s.quantiles) {
-            std::vector<Cell> cells{Cell::number(e.probability),
-                                    e.exceeded ? Cell() : Cell::number(e.value),
-                                    Cell::number(e.low),
-                                    e.high_exceeded ? Cell() : Cell::number(e.high)};
+            std::vector<Cell> cells{
+                Cell::number(e.probability), e.exceeded ? Cell() : Cell::number(e.value),
+                Cell::number(e.low), e.high_exceeded ? Cell() : Cell::number(e.high)};
             if (exceedances)
                 cells.push_back(Cell::flag(e.exceeded));
             quantiles.add_row(std::move(cells));
@@ -500,7 +502,11 @@ report::Object results_object(const core::MonteCarloResult& r, core::Dimension d
 report::Table statistics_table(const core::MonteCarloResult& r, core::Dimension dim,
                                double confidence) {
     const auto qs = quantities(r, dim);
-    report::Table t{"",         "Results (first wave, and the force on the slab F_t when T is given)", {text_column("statistic", "")}, {}, {},
+    report::Table t{"",
+                    "Results (first wave, and the force on the slab F_t when T is given)",
+                    {text_column("statistic", "")},
+                    {},
+                    {},
                     show::human};
     for (const auto& q : qs)
         t.columns.push_back(text_column(fmt::format("{} [{}]", q.label, q.unit), ""));
@@ -537,15 +543,16 @@ report::Table statistics_table(const core::MonteCarloResult& r, core::Dimension 
                 auto show = [&](double si) { return q.to_display ? q.to_display(si) : si; };
                 const double lead = e.exceeded ? show(e.low) : show(e.value);
                 const int decimals =
-                    lead == 0.0 ? 3
-                                : std::clamp(3 - static_cast<int>(std::floor(std::log10(std::fabs(lead)))),
-                                             0, 6);
+                    lead == 0.0
+                        ? 3
+                        : std::clamp(3 - static_cast<int>(std::floor(std::log10(std::fabs(lead)))),
+                                     0, 6);
                 auto g = [&](double si) { return format_number(show(si), decimals, q.key); };
                 const std::string reaches = "block reaches the slab";
                 if (e.exceeded)
                     return reaches + " [" + g(e.low) + ", " + reaches + "]";
-                return g(e.value) + " [" + g(e.low) + ", " + (e.high_exceeded ? reaches : g(e.high)) +
-                       "]";
+                return g(e.value) + " [" + g(e.low) + ", " +
+                       (e.high_exceeded ? reaches : g(e.high)) + "]";
             });
     row("min", [&](const Quantity& q) { return f(q, q.stats->min); });
     row("max", [&](const Quantity& q) { return f(q, q.stats->max); });
@@ -652,16 +659,15 @@ report::Record sample_counts(const core::MonteCarloResult& r, bool density_limit
                             "redrawn",
                             "density_above_limit"),
                 count(r.density_above_limit));
-    rec
-        .add(text_column("fingerprint of all samples (FNV-1a, same for any thread count)",
-                         "fingerprint"),
-             Cell::text(fmt::format("{:016x}", r.fingerprint)));
+    rec.add(text_column("fingerprint of all samples (FNV-1a, same for any thread count)",
+                        "fingerprint"),
+            Cell::text(fmt::format("{:016x}", r.fingerprint)));
     return rec;
 }
 
 // What a reader must not miss: heavy tails, extrapolation, samples through the cushion.
-std::vector<std::string> uncertainty_warnings(const core::MonteCarloResult& r,
-                                              core::Dimension dim, double confidence) {
+std::vector<std::string> uncertainty_warnings(const core::MonteCarloResult& r, core::Dimension dim,
+                                              double confidence) {
     std::vector<std::string> out;
     const auto share = [&](std::size_t k) {
         return format_significant(100.0 * static_cast<double>(k) / static_cast<double>(r.samples),
@@ -688,7 +694,8 @@ std::vector<std::string> uncertainty_warnings(const core::MonteCarloResult& r,
         out.push_back(fmt::format(
             "{} samples ({} %, {} % interval [{}, {}] %) have a block that reaches the slab: "
             "no bounded F_t; its quantiles rank them above every F_t (a quantile among them reads "
-            "\"block reaches the slab\"), its mean and std are over the {} samples that stay off it",
+            "\"block reaches the slab\"), its mean and std are over the {} samples that stay off "
+            "it",
             r.samples_reaching_slab, share(r.samples_reaching_slab),
             format_significant(100.0 * confidence, 3),
             format_significant(100.0 * r.p_reach_slab->low, 3),
@@ -750,12 +757,14 @@ std::vector<std::string> sizing_notes(const std::vector<BatchRow>& rows) {
                               "= true with rock_density re-derives D from each mass",
                               r.source->name)
             : rule == Rule::FromMass
-                ? fmt::format("{}: the block's diameter is re-derived from each mass (size_from_mass, "
-                              "ρ_rock = {} kg/m³)",
-                              r.source->name, format_significant(r.source->sizing.rock_density, 4))
+                ? fmt::format(
+                      "{}: the block's diameter is re-derived from each mass (size_from_mass, "
+                      "ρ_rock = {} kg/m³)",
+                      r.source->name, format_significant(r.source->sizing.rock_density, 4))
                 : fmt::format("{}: every posture is re-derived from each mass and the row is the "
                               "governing one (posture envelope, ρ_rock = {} kg/m³)",
-                              r.source->name, format_significant(r.source->sizing.rock_density, 4)));
+                              r.source->name,
+                              format_significant(r.source->sizing.rock_density, 4)));
     }
     return out;
 }

@@ -19,7 +19,8 @@ std::string vtk_unstructured_grid(const dem::ParticleSnapshot& s) {
                      n);
     o += "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
     for (std::size_t i = 0; i < n; ++i)
-        o += fmt::format("{} {} 0\n", files::finite_or_throw(s.x[i], "x"), files::finite_or_throw(s.y[i], "y"));
+        o += fmt::format("{} {} 0\n", files::finite_or_throw(s.x[i], "x"),
+                         files::finite_or_throw(s.y[i], "y"));
     o += "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" "
          "format=\"ascii\">\n";
     for (std::size_t i = 0; i < n; ++i)
@@ -47,7 +48,8 @@ std::string vtk_unstructured_grid(const dem::ParticleSnapshot& s) {
     o += "<DataArray type=\"Float64\" Name=\"stress\" NumberOfComponents=\"3\" format=\"ascii\">\n";
     for (std::size_t i = 0; i < n; ++i)
         o += fmt::format("{} {} {}\n", files::finite_or_throw(s.sxx[i], "stress"),
-                         files::finite_or_throw(s.syy[i], "stress"), files::finite_or_throw(s.sxy[i], "stress"));
+                         files::finite_or_throw(s.syy[i], "stress"),
+                         files::finite_or_throw(s.sxy[i], "stress"));
     o += "</DataArray>\n";
     scalars("mean_stress", s.mean_stress);
     o += "<DataArray type=\"Int32\" Name=\"body\" format=\"ascii\">\n";

@@ -133,7 +133,8 @@ report::Document wave_speed_fit_document(const WaveSpeedFitReport& r) {
     const std::string p(input::keyword(r.points.predictor));
     const auto& f = r.fit;
     report::Document doc;
-    doc.title = "Wave-speed regression of Vσ on " + std::string(input::describe(r.points.predictor)) +
+    doc.title = "Wave-speed regression of Vσ on " +
+                std::string(input::describe(r.points.predictor)) +
                 " (seed paper Sect. 5.3, Fig. 17)";
     doc.meta = {"data: " + r.points.file,
                 fmt::format("material: {} ({} points)", r.points.material, f.n)};
@@ -182,8 +183,9 @@ PredictorTable build_predictor_table(const input::DataTable& table) {
     const bool has_specimen = table.has_column(std::string(input::specimen_column));
     for (std::size_t r = 0; r < table.size(); ++r) {
         PredictorTableRow row;
-        row.specimen = has_specimen ? table.text(r, table.column(std::string(input::specimen_column)))
-                                    : fmt::format("line {}", table.line(r));
+        row.specimen = has_specimen
+                           ? table.text(r, table.column(std::string(input::specimen_column)))
+                           : fmt::format("line {}", table.line(r));
         row.material = table.text(r, mat);
         row.dr = table.number(r, dr);
         row.dc = table.number(r, dc);
@@ -192,7 +194,8 @@ PredictorTable build_predictor_table(const input::DataTable& table) {
         out.rows.push_back(row);
     }
     for (const std::string& m : materials(table)) {
-        for (input::DensityPredictor p : {input::DensityPredictor::Dr, input::DensityPredictor::Dc}) {
+        for (input::DensityPredictor p :
+             {input::DensityPredictor::Dr, input::DensityPredictor::Dc}) {
             PredictorFitSummary s;
             const input::WaveSpeedPoints pts = select_points(table, m, p);
             s.material = pts.material;

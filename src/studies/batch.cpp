@@ -89,7 +89,7 @@ void run_batch(std::vector<BatchRow>& rows, unsigned jobs) {
             const core::ImpactModel m =
                 core::with_parameters(row.source->model, shape, row.varied, sizing);
             core::SolverSettings solver = row.source->solver;
-            solver.keep_waveform = false; // a row is a summary
+            solver.keep_waveform = false;        // a row is a summary
             core::TransmissionSettings settings; // the load on the slab, when T is given
             settings.keep_waveform = false;
             if (sizing.rule == core::BlockSizing::Rule::Envelope) {

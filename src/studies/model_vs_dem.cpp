@@ -83,8 +83,8 @@ void compare_slab(CheckRun& run, const core::ImpactModel& m, const dem::DemRunRe
     if (!(d.peak_transmitted_dynamic > 0.0))
         return;
     run.transmitted_compared = true;
-    run.transmitted_peak_error =
-        (run.slab->peak_transmitted_force - d.peak_transmitted_dynamic) / d.peak_transmitted_dynamic;
+    run.transmitted_peak_error = (run.slab->peak_transmitted_force - d.peak_transmitted_dynamic) /
+                                 d.peak_transmitted_dynamic;
     // over the model's run (to its last sample), against the DEM's F_t over static
     run.transmitted_l2_error =
         l2_error(dem.samples, w.back().time, &dem::DemSample::transmitted_dynamic_avg,
@@ -93,8 +93,8 @@ void compare_slab(CheckRun& run, const core::ImpactModel& m, const dem::DemRunRe
     if (run.second_wave_compared) {
         run.second_wave_time_error =
             (run.slab->second_wave_time - d.second_wave_time) / d.second_wave_time;
-        run.second_wave_peak_error =
-            (run.slab->second_wave_peak_force - d.second_wave_peak_force) / d.second_wave_peak_force;
+        run.second_wave_peak_error = (run.slab->second_wave_peak_force - d.second_wave_peak_force) /
+                                     d.second_wave_peak_force;
     }
 }
 

@@ -65,7 +65,6 @@ TEST_SUITE("study parameters") {
         }
     }
 
-
     TEST_CASE("a varied mass resizes a block sized from its mass, and keeps a fixed one's D") {
         ImpactModel base;
         base.block.dimension = Dimension::Axisymmetric3D;

@@ -54,8 +54,7 @@ double strip_share_brute(double b, double s, double R) {
 
 /// The 108 scenes of the step tests: flat and capped blocks, 2D and 3D, 300–8000 kg,
 /// 5–28 m/s, T = 0.5–1.5 m.
-template <typename F>
-void for_each_grid_scene(F visit) {
+template <typename F> void for_each_grid_scene(F visit) {
     for (const core::Dimension dim : {core::Dimension::Plane2D, core::Dimension::Axisymmetric3D})
         for (const bool cap : {false, true})
             for (const double mass : {300.0, 2000.0, 8000.0})
@@ -81,7 +80,8 @@ void for_each_grid_scene(F visit) {
 } // namespace
 
 TEST_SUITE("core/transmitted_force") {
-    TEST_CASE("2D returning share: the closed form against a brute-force integral, and its limits") {
+    TEST_CASE(
+        "2D returning share: the closed form against a brute-force integral, and its limits") {
         for (double b : {0.1, 0.5, 1.0})
             for (double s : {0.05, 0.5, 2.0})
                 CHECK(core::returning_share(b, s, core::Dimension::Plane2D) ==
@@ -92,7 +92,8 @@ TEST_SUITE("core/transmitted_force") {
               Approx(0.02 / (10.0 * std::sqrt(2.0 * pi))).epsilon(1e-3));
     }
 
-    TEST_CASE("3D returning share: πb² over 2πs² for a small disc, towards 1 for a wide one, monotone") {
+    TEST_CASE(
+        "3D returning share: πb² over 2πs² for a small disc, towards 1 for a wide one, monotone") {
         CHECK(core::returning_share(0.1, 1.0, core::Dimension::Axisymmetric3D) ==
               Approx(0.5 * 0.01).epsilon(0.02));
         CHECK(core::returning_share(20.0, 1.0, core::Dimension::Axisymmetric3D) > 0.95);
@@ -105,7 +106,8 @@ TEST_SUITE("core/transmitted_force") {
         }
     }
 
-    TEST_CASE("2D load spread: the half-widths hold 50 and 90 percent, the axis pressure closed form") {
+    TEST_CASE(
+        "2D load spread: the half-widths hold 50 and 90 percent, the axis pressure closed form") {
         const double b = 0.4, s = 0.5, F = 1.0e6;
         const core::LoadSpread sp = core::load_spread(b, s, F, core::Dimension::Plane2D);
         CHECK(strip_share_brute(b, s, sp.half_width_50) == Approx(0.5).epsilon(1e-4));
@@ -122,8 +124,7 @@ TEST_SUITE("core/transmitted_force") {
         const double b = 0.6, s = 0.8, F = 2.0e6;
         const core::LoadSpread sp = core::load_spread(b, s, F, core::Dimension::Axisymmetric3D);
         const double s_eq2 = s * s + b * b / 4.0;
-        CHECK(1.0 - std::exp(-sp.half_width_90 * sp.half_width_90 / (2.0 * s_eq2)) ==
-              Approx(0.9));
+        CHECK(1.0 - std::exp(-sp.half_width_90 * sp.half_width_90 / (2.0 * s_eq2)) == Approx(0.9));
         CHECK(sp.axis_pressure == Approx(F / (2.0 * pi * s_eq2)));
     }
 
@@ -188,8 +189,8 @@ TEST_SUITE("core/transmitted_force") {
         core::ImpactModel m = test::paper_scene(core::BlockProfile::flat(1.5), true);
         m.mass = 3000.0;
         m.impact_velocity = 24.3;
-        const core::TransmissionResult r =
-            core::simulate_transmission(m, first_wave(m), core::calibrated_transmission_constants());
+        const core::TransmissionResult r = core::simulate_transmission(
+            m, first_wave(m), core::calibrated_transmission_constants());
         REQUIRE(r.second_wave_found);
         CHECK(r.second_wave_time == Approx(2.0 * r.travel_time).epsilon(0.1));
         CHECK(r.second_wave_peak_force > 0.0);
@@ -241,12 +242,14 @@ TEST_SUITE("core/transmitted_force") {
             const auto a = core::simulate_transmission(m, fw, k, program);
             const auto b = core::simulate_transmission(m, fw, k, monte_carlo);
             const auto rel = [](double x, double y) { return std::abs(x / y - 1.0); };
-            worst_program = std::max(worst_program, rel(a.peak_transmitted_force, ref.peak_transmitted_force));
-            worst_monte_carlo =
-                std::max(worst_monte_carlo, rel(b.peak_transmitted_force, ref.peak_transmitted_force));
+            worst_program =
+                std::max(worst_program, rel(a.peak_transmitted_force, ref.peak_transmitted_force));
+            worst_monte_carlo = std::max(worst_monte_carlo,
+                                         rel(b.peak_transmitted_force, ref.peak_transmitted_force));
             CHECK(a.second_wave_found == ref.second_wave_found);
             if (a.second_wave_found && ref.second_wave_found)
-                worst_second = std::max(worst_second, rel(a.second_wave_time, ref.second_wave_time));
+                worst_second =
+                    std::max(worst_second, rel(a.second_wave_time, ref.second_wave_time));
         });
         CHECK(core::TransmissionSettings{}.steps_per_travel == 20.0);
         CHECK(worst_program < 0.01);
@@ -289,7 +292,8 @@ TEST_SUITE("core/transmitted_force") {
         CHECK(w.time == 5.0);
         CHECK(w.peak_force == 60.0);
         // A rise below 10 % of the peak is no second wave.
-        const core::SecondWave none = core::find_second_wave(t, {0, 100, 50, 30, 35, 38, 30, 20, 10});
+        const core::SecondWave none =
+            core::find_second_wave(t, {0, 100, 50, 30, 35, 38, 30, 20, 10});
         CHECK_FALSE(none.found);
     }
 

@@ -317,7 +317,8 @@ TEST_SUITE("uncertainty") {
         CHECK(run_monte_carlo(m, shape, SolverSettings{}, u, s).fingerprint != one.fingerprint);
     }
 
-    TEST_CASE("Monte Carlo of the force on the slab: linear in v0 without gravity, so k_t v0 per sample") {
+    TEST_CASE("Monte Carlo of the force on the slab: linear in v0 without gravity, so k_t v0 per "
+              "sample") {
         ImpactModel m = flat_without_gravity();
         m.thickness = 0.9;
         UncertaintyModel u;
@@ -335,22 +336,27 @@ TEST_SUITE("uncertainty") {
         unit.impact_velocity = 1.0;
         TransmissionSettings ts;
         ts.steps_per_travel = s.transmission_steps_per_travel;
-        const double k_t = simulate_transmission(unit, simulate_impact(unit, SolverSettings{}).summary,
-                                                 calibrated_transmission_constants(), ts)
-                               .peak_transmitted_force;
+        const double k_t =
+            simulate_transmission(unit, simulate_impact(unit, SolverSettings{}).summary,
+                                  calibrated_transmission_constants(), ts)
+                .peak_transmitted_force;
         bool proportional = true;
         for (const SampleOutput& o : r.outputs)
-            proportional = proportional && o.peak_transmitted_force &&
-                           std::fabs(*o.peak_transmitted_force / (k_t * o.impact_velocity) - 1.0) < 1e-6;
+            proportional =
+                proportional && o.peak_transmitted_force &&
+                std::fabs(*o.peak_transmitted_force / (k_t * o.impact_velocity) - 1.0) < 1e-6;
         CHECK(proportional);
         const double nd = static_cast<double>(s.samples);
-        CHECK(std::fabs(r.peak_transmitted_force->mean - k_t * 28.0) < 4.0 * k_t * 1.5 / std::sqrt(nd));
+        CHECK(std::fabs(r.peak_transmitted_force->mean - k_t * 28.0) <
+              4.0 * k_t * 1.5 / std::sqrt(nd));
         // Off: no statistics of F_t.
         s.transmitted_force = false;
-        CHECK_FALSE(run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s).peak_transmitted_force);
+        CHECK_FALSE(
+            run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s).peak_transmitted_force);
     }
 
-    TEST_CASE("Monte Carlo of the force on the slab: samples whose block reaches the slab have none") {
+    TEST_CASE(
+        "Monte Carlo of the force on the slab: samples whose block reaches the slab have none") {
         ImpactModel m = flat_without_gravity();
         m.thickness = 0.05; // the penetration is about 0.26 m
         UncertaintyModel u;
@@ -626,7 +632,8 @@ TEST_SUITE("uncertainty") {
         dr.grain_density = 2650.0;
         dr.min_void_ratio = 0.5;
         dr.max_void_ratio = 0.9;
-        CHECK(dr.at(1600.0) == Approx(100.0 * (0.9 - (2650.0 / 1600.0 - 1.0)) / 0.4).epsilon(1e-14));
+        CHECK(dr.at(1600.0) ==
+              Approx(100.0 * (0.9 - (2650.0 / 1600.0 - 1.0)) / 0.4).epsilon(1e-14));
         CHECK(dr.max_density() == Approx(2650.0 / 1.5).epsilon(1e-15));
         CHECK(dr.at(dr.max_density()) == Approx(100.0).epsilon(1e-12));
     }
@@ -652,7 +659,8 @@ TEST_SUITE("uncertainty") {
         CHECK(r.rejected_draws == 0);
     }
 
-    TEST_CASE("correlated inputs: a Gaussian copula keeps the marginals and gives the correlation") {
+    TEST_CASE(
+        "correlated inputs: a Gaussian copula keeps the marginals and gives the correlation") {
         ImpactModel m = flat_without_gravity();
         UncertaintyModel u;
         u.inputs.push_back({StudyParameter::Mass, Distribution::normal(2000.0, 100.0)});

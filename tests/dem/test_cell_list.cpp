@@ -14,7 +14,9 @@ namespace {
 
 // Portable uniform in [0, 1): the top 53 bits of mt19937_64 (std distributions are not
 // portable across standard libraries).
-double uniform(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1.0p-53; }
+double uniform(std::mt19937_64& g) {
+    return static_cast<double>(g() >> 11) * 0x1.0p-53;
+}
 
 } // namespace
 
@@ -37,15 +39,18 @@ TEST_SUITE("dem/cell_list") {
             std::set<std::pair<std::uint32_t, std::uint32_t>> seen;
             cells.for_each_candidate_pair([&](std::uint32_t a, std::uint32_t b) {
                 const std::uint32_t i = std::min(a, b), j = std::max(a, b);
-                if (a == b || !seen.insert({i, j}).second) once = false; // each pair once
+                if (a == b || !seen.insert({i, j}).second)
+                    once = false; // each pair once
                 const double dx = x[j] - x[i], dy = y[j] - y[i], reach = r[i] + r[j] + skin;
-                if (dx * dx + dy * dy < reach * reach) found.insert({i, j});
+                if (dx * dx + dy * dy < reach * reach)
+                    found.insert({i, j});
             });
             std::set<std::pair<std::uint32_t, std::uint32_t>> brute;
             for (std::uint32_t i = 0; i < n; ++i)
                 for (std::uint32_t j = i + 1; j < n; ++j) {
                     const double dx = x[j] - x[i], dy = y[j] - y[i], reach = r[i] + r[j] + skin;
-                    if (dx * dx + dy * dy < reach * reach) brute.insert({i, j});
+                    if (dx * dx + dy * dy < reach * reach)
+                        brute.insert({i, j});
                 }
             CAPTURE(seed);
             CHECK(once);

@@ -42,11 +42,13 @@ TEST_SUITE("dem/contact_law") {
     TEST_CASE("the shear spring is incremental and kept in the history") {
         const ContactCoefficients c = coefficients(2e7, 5e6, 0.0, 0.0, 0.5);
         ContactHistory h;
-        for (int k = 0; k < 10; ++k) linear_spring_dashpot(c, {1e-4, 0.0, 0.01, 1e-5}, h);
+        for (int k = 0; k < 10; ++k)
+            linear_spring_dashpot(c, {1e-4, 0.0, 0.01, 1e-5}, h);
         // 10 increments of k_s v Δt; well below μ F_n = 1000 N.
         CHECK(h.shear_spring_force == Approx(10 * 5e6 * 0.01 * 1e-5));
         // Reversing the slip unloads it.
-        for (int k = 0; k < 10; ++k) linear_spring_dashpot(c, {1e-4, 0.0, -0.01, 1e-5}, h);
+        for (int k = 0; k < 10; ++k)
+            linear_spring_dashpot(c, {1e-4, 0.0, -0.01, 1e-5}, h);
         CHECK(std::abs(h.shear_spring_force) < 1e-9);
     }
 
@@ -54,7 +56,8 @@ TEST_SUITE("dem/contact_law") {
         const ContactCoefficients c = coefficients(2e7, 5e6, 0.0, 300.0, 0.5);
         ContactHistory h;
         ContactForce f;
-        for (int k = 0; k < 100; ++k) f = linear_spring_dashpot(c, {1e-4, 0.0, 1.0, 1e-5}, h);
+        for (int k = 0; k < 100; ++k)
+            f = linear_spring_dashpot(c, {1e-4, 0.0, 1.0, 1e-5}, h);
         const double cap = 0.5 * 2e7 * 1e-4;
         CHECK(f.sliding);
         CHECK(f.shear == Approx(cap));
@@ -126,14 +129,15 @@ Collision collide(double h, bool fixed_partner, NoTension mode, double v0, doubl
         w.step();
         const double f = std::abs(w.body_contact_force_x(ib));
         if (f > 0.0) {
-            if (first < 0.0) first = w.time();
+            if (first < 0.0)
+                first = w.time();
             last = w.time();
         }
         c.peak_force = std::max(c.peak_force, f);
     }
     c.duration = last - first + s.time_step;
-    const double v_rel = fixed_partner ? w.body_state(ib).vx
-                                       : w.body_state(ib).vx - w.body_state(0).vx;
+    const double v_rel =
+        fixed_partner ? w.body_state(ib).vx : w.body_state(ib).vx - w.body_state(0).vx;
     c.restitution = v_rel / v0;
     c.final_overlap = 2 * r - (w.body_state(ib).x - w.body_state(0).x);
     return c;
@@ -160,7 +164,8 @@ ClosedForm clamped_closed_form(double z) {
         // dF/dt = 0: F = e^{−zt}(A sin + B cos) with A = (1−2z²)/wd, B = 2z.
         const double A = (1 - 2 * z * z) / wd, B = 2 * z;
         double tp = std::atan2(wd * A - z * B, z * A + wd * B) / wd;
-        if (tp < 0) tp += rockshed::units::pi / wd;
+        if (tp < 0)
+            tp += rockshed::units::pi / wd;
         cf.peak = std::max(force(0.0), tp < ts ? force(tp) : 0.0);
         cf.duration = ts;
         cf.restitution = -rate(ts);
@@ -208,7 +213,8 @@ TEST_SUITE("dem/contact_law") {
     }
 
     TEST_CASE("damped head-on collisions (h < 1) match the clamped closed form") {
-        for (double h : {0.05, 0.2, 0.5, 0.9}) check_against_closed_form(h, false);
+        for (double h : {0.05, 0.2, 0.5, 0.9})
+            check_against_closed_form(h, false);
     }
 
     TEST_CASE("underdamped restitution without the clamp is exp(−hπ/√(1−h²))") {

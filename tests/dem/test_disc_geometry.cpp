@@ -32,7 +32,7 @@ TEST_SUITE("dem/disc_geometry") {
         // j was above i (previous normal +y); now it is 0.003 m below i.
         const PairGeometry g = disc_pair_geometry(0.0, 0.0, 0.01, 0.0, -0.003, 0.01, 0.0, 1.0);
         CHECK(g.crossed);
-        CHECK(g.ny == Approx(1.0)); // no flip
+        CHECK(g.ny == Approx(1.0));        // no flip
         CHECK(g.overlap == Approx(0.023)); // r_i + r_j + d
     }
 

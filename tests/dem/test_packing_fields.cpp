@@ -15,7 +15,8 @@ using namespace rockshed::dem;
 
 TEST_SUITE("dem/packing_fields") {
 
-    TEST_CASE("the key text has a line per field of the table, in its order, after format and generator") {
+    TEST_CASE("the key text has a line per field of the table, in its order, after format and "
+              "generator") {
         const std::string text = packing_key_text(PackingParams{});
         std::istringstream in(text);
         std::string line;
@@ -29,7 +30,7 @@ TEST_SUITE("dem/packing_fields") {
             CHECK(line.rfind(std::string(f.name) + " ", 0) == 0);
             names.insert(std::string(f.name));
         }
-        CHECK_FALSE(std::getline(in, line)); // nothing after the last field
+        CHECK_FALSE(std::getline(in, line));                 // nothing after the last field
         CHECK(names.size() == packing_field_table().size()); // each name once
     }
 
@@ -44,7 +45,8 @@ TEST_SUITE("dem/packing_fields") {
         }
     }
 
-    TEST_CASE("validate() refuses a value outside a field's range, naming the field and the range") {
+    TEST_CASE(
+        "validate() refuses a value outside a field's range, naming the field and the range") {
         for (const PackingField& f : packing_field_table()) {
             if (!f.range)
                 continue;

@@ -77,8 +77,8 @@ TEST_SUITE("files/packing_cache") {
         const fs::path d = temp_dir("packing-bad");
         CHECK_THROWS_WITH_AS(files::load_packing((d / "missing.txt").string()),
                              doctest::Contains("cannot read packing file"), ComputationError);
-        CHECK_THROWS_WITH_AS(files::load_packing(d.string()), doctest::Contains("not a regular file"),
-                             ComputationError);
+        CHECK_THROWS_WITH_AS(files::load_packing(d.string()),
+                             doctest::Contains("not a regular file"), ComputationError);
         const std::string path = (d / "bad.txt").string();
         overwrite(path, "something else\n");
         const std::string message =

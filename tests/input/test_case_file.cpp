@@ -73,7 +73,8 @@ TEST_SUITE("input/case_file") {
         CHECK(run.dem_run->scene.block.mass == 150.0);
         CHECK(run.dem_run->calibration.velocities == std::vector<double>{15.0, 20.0});
         // batch, uncertainty: the model and its studies.
-        const input::CaseFile studies = input::read_case_parts(doc, {.sweep = true, .uncertainty = true});
+        const input::CaseFile studies =
+            input::read_case_parts(doc, {.sweep = true, .uncertainty = true});
         REQUIRE(studies.sweep);
         REQUIRE(studies.uncertainty);
         CHECK(studies.sweep->size() == 2);

@@ -245,8 +245,8 @@ points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
         }
     }
 
-    TEST_CASE(
-        "posture envelope: a natural block of mass and rock density, run as its governing posture") {
+    TEST_CASE("posture envelope: a natural block of mass and rock density, run as its governing "
+              "posture") {
         const std::string natural = "[block]\nmass = 10000.0\ndimension = \"3d\"\nposture = "
                                     "\"envelope\"\nrock_density = 2700.0\n";
         // The example's cushion: 20 m onto 1.0 m of gravel, Vσ = 350 m/s.
@@ -261,9 +261,9 @@ points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
         const rockshed::core::PostureOutcome& g = c.envelope->governing_posture();
         CHECK(g.posture == rockshed::core::Posture::FlatFace);
         CHECK(c.shape.kind == rockshed::core::ShapeKind::Flat);
-        CHECK(c.shape.diameter == Approx(2.0 * std::cbrt(10000.0 / 2700.0) /
-                                         std::sqrt(rockshed::units::pi))
-                                      .epsilon(1e-14));
+        CHECK(c.shape.diameter ==
+              Approx(2.0 * std::cbrt(10000.0 / 2700.0) / std::sqrt(rockshed::units::pi))
+                  .epsilon(1e-14));
         CHECK(c.model.block.profile.max_radius() == Approx(0.5 * c.shape.diameter));
         CHECK(c.sizing.rule == rockshed::core::BlockSizing::Rule::Envelope);
         CHECK_FALSE(read_case_string(with(block_cap), "c.toml").rock_density.has_value());

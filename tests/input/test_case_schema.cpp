@@ -165,7 +165,8 @@ TEST_SUITE("input/case_schema") {
     }
 
     TEST_CASE("docs/case-keys.md is the schema's reference") {
-        // ROCKSHED_WRITE_CASE_KEYS=1 test_input -ts=input/case_schema rewrites it after a schema change.
+        // ROCKSHED_WRITE_CASE_KEYS=1 test_input -ts=input/case_schema rewrites it after a schema
+        // change.
         const std::string path = source_dir + "/docs/case-keys.md";
         const std::string generated = case_schema().markdown();
         if (const char* w = std::getenv("ROCKSHED_WRITE_CASE_KEYS"); w && std::string(w) == "1")

@@ -33,14 +33,15 @@ TEST_SUITE("input/case_schema_check") {
     }
 
     TEST_CASE("the check names the first unknown name by line, with a hint") {
-        CHECK_THROWS_WITH_AS(check("[dem]\nseed = 1\n[dem.packing]\nwidht = 2.0\n[dem.scen]\n"),
-                             "c.toml:4: [dem.packing] widht: unknown key; did you mean \"width\"? "
-                             "(known keys here: width, thickness, deposition_friction_angle, "
-                             "boundary_disc_diameter, time_step, target_void_ratio, "
-                             "calibrate_deposition_friction, void_ratio_tolerance, "
-                             "max_calibration_runs, fill_factor, rest_speed, deposition_rest_speed, "
-                             "max_deposition_time, max_settle_time, interior_margin)",
-                             InputError);
+        CHECK_THROWS_WITH_AS(
+            check("[dem]\nseed = 1\n[dem.packing]\nwidht = 2.0\n[dem.scen]\n"),
+            "c.toml:4: [dem.packing] widht: unknown key; did you mean \"width\"? "
+            "(known keys here: width, thickness, deposition_friction_angle, "
+            "boundary_disc_diameter, time_step, target_void_ratio, "
+            "calibrate_deposition_friction, void_ratio_tolerance, "
+            "max_calibration_runs, fill_factor, rest_speed, deposition_rest_speed, "
+            "max_deposition_time, max_settle_time, interior_margin)",
+            InputError);
         CHECK_THROWS_WITH_AS(
             check("[dem]\nseed = 1\n[dem.scen]\nmode = \"free_fall\"\n"),
             "c.toml:3: [dem.scen]: unknown table; did you mean [dem.scene]? (known "
@@ -67,10 +68,11 @@ TEST_SUITE("input/case_schema_check") {
         CHECK_THROWS_WITH_AS(check("[dem]\nscene = 1\n"),
                              "c.toml:2: [dem] scene: expected a table [dem.scene], got a value",
                              InputError);
-        CHECK_THROWS_WITH_AS(check("[dem]\nd_min = 0.01\n"),
-                             doctest::Contains("c.toml:2: [dem] d_min: unknown key; it is a key of "
-                                               "[dem.particles], [dem.scene3d] (known keys here: time_step, seed"),
-                             InputError);
+        CHECK_THROWS_WITH_AS(
+            check("[dem]\nd_min = 0.01\n"),
+            doctest::Contains("c.toml:2: [dem] d_min: unknown key; it is a key of "
+                              "[dem.particles], [dem.scene3d] (known keys here: time_step, seed"),
+            InputError);
         CHECK_THROWS_WITH_AS(
             check("[solver]\nmode = \"free_fall\"\n"),
             doctest::Contains("c.toml:2: [solver] mode: unknown key; it is a key of "

@@ -124,7 +124,8 @@ TEST_SUITE("input/case_table") {
             doctest::Contains("column \"block.mass [m]\": m is not a unit of [block] mass "
                               "(kg); accepted: kg, t"),
             InputError);
-        const auto lacking = input::read_case_table(tpl, write("c.csv", "cushion.thickness\n1.0\n"));
+        const auto lacking =
+            input::read_case_table(tpl, write("c.csv", "cushion.thickness\n1.0\n"));
         REQUIRE(lacking.size() == 1);
         CHECK(lacking[0].read_error.find("c.csv:2: cushion.thickness: the template " + tpl +
                                          " gives no [cushion] thickness") != std::string::npos);
@@ -133,8 +134,9 @@ TEST_SUITE("input/case_table") {
             doctest::Contains("d.csv:1: rows: the file has a header but no data rows"), InputError);
         // One key twice, in other units: refused (the last column used to win silently).
         CHECK_THROWS_WITH_AS(
-            input::read_case_table(tpl, write("e.csv", "block.mass [t],impact.height,block.mass [kg]\n"
-                                                       "5,10,5000\n")),
+            input::read_case_table(tpl,
+                                   write("e.csv", "block.mass [t],impact.height,block.mass [kg]\n"
+                                                  "5,10,5000\n")),
             doctest::Contains("e.csv:1: column \"block.mass [kg]\": the key block.mass is also "
                               "column 1 (\"block.mass [t]\"): one column a key"),
             InputError);
@@ -142,7 +144,7 @@ TEST_SUITE("input/case_table") {
 
     TEST_CASE("the example table runs on its template with relative data paths") {
         const auto cases = input::read_case_table(source_dir + "/examples/table/template.toml",
-                                               source_dir + "/examples/table/cases.csv");
+                                                  source_dir + "/examples/table/cases.csv");
         REQUIRE(cases.size() == 3);
         for (const auto& c : cases)
             CHECK(c.readable());

@@ -57,22 +57,22 @@ void expect_error(const std::string& text, const std::string& part) {
 
 TEST_SUITE("input/dem3d_case_reader") {
 
-TEST_CASE("without [dem.scene3d]: the block, v0 and T of the case, D/d_max = 12, W = 3 D") {
-    const input::Dem3dCase c = read("");
-    const lammps::Scene3dDefinition& d = c.scene;
-    CHECK(d.block.mass == 2000.0);
-    CHECK(d.block.velocity == 6.26);
-    CHECK(d.thickness == 0.9);
-    CHECK(d.block.profile.max_radius() == doctest::Approx(0.5));
-    CHECK(d.d_max == doctest::Approx(1.0 / 12.0));
-    CHECK(d.d_min == doctest::Approx(1.0 / 24.0));
-    CHECK(d.cushion_width == doctest::Approx(3.0));
-    CHECK(d.sides == lammps::SideBoundary::Periodic);
-    CHECK(!c.choices.empty());
-}
+    TEST_CASE("without [dem.scene3d]: the block, v0 and T of the case, D/d_max = 12, W = 3 D") {
+        const input::Dem3dCase c = read("");
+        const lammps::Scene3dDefinition& d = c.scene;
+        CHECK(d.block.mass == 2000.0);
+        CHECK(d.block.velocity == 6.26);
+        CHECK(d.thickness == 0.9);
+        CHECK(d.block.profile.max_radius() == doctest::Approx(0.5));
+        CHECK(d.d_max == doctest::Approx(1.0 / 12.0));
+        CHECK(d.d_min == doctest::Approx(1.0 / 24.0));
+        CHECK(d.cushion_width == doctest::Approx(3.0));
+        CHECK(d.sides == lammps::SideBoundary::Periodic);
+        CHECK(!c.choices.empty());
+    }
 
-TEST_CASE("[dem.scene3d] keys reach the definition, ratios of D included") {
-    const input::Dem3dCase c = read(R"([dem.scene3d]
+    TEST_CASE("[dem.scene3d] keys reach the definition, ratios of D included") {
+        const input::Dem3dCase c = read(R"([dem.scene3d]
 width_ratio = 2.5
 size_ratio = 8.0
 d_min = 0.1
@@ -84,52 +84,54 @@ wave_speed = 50.0
 settle_time = "200 ms"
 block_sphere_diameter = 0.04
 )");
-    const lammps::Scene3dDefinition& d = c.scene;
-    CHECK(d.cushion_width == doctest::Approx(2.5));
-    CHECK(d.d_max == doctest::Approx(0.125));
-    CHECK(d.d_min == doctest::Approx(0.1));
-    CHECK(d.sides == lammps::SideBoundary::FixedSpheres);
-    CHECK(d.friction == doctest::Approx(std::tan(M_PI / 6.0)));
-    CHECK(d.rings == 6);
-    CHECK(d.seed == 7u);
-    CHECK(d.wave_speed == 50.0);
-    CHECK(d.settle_time == doctest::Approx(0.2));
-    CHECK(d.block.sphere_diameter == 0.04);
-}
+        const lammps::Scene3dDefinition& d = c.scene;
+        CHECK(d.cushion_width == doctest::Approx(2.5));
+        CHECK(d.d_max == doctest::Approx(0.125));
+        CHECK(d.d_min == doctest::Approx(0.1));
+        CHECK(d.sides == lammps::SideBoundary::FixedSpheres);
+        CHECK(d.friction == doctest::Approx(std::tan(M_PI / 6.0)));
+        CHECK(d.rings == 6);
+        CHECK(d.seed == 7u);
+        CHECK(d.wave_speed == 50.0);
+        CHECK(d.settle_time == doctest::Approx(0.2));
+        CHECK(d.block.sphere_diameter == 0.04);
+    }
 
-TEST_CASE("a value out of validate()'s range names file, line and key") {
-    // d_max = 0.5 m: W = 3 m < D + 4 d_max = 3 m is fine; T = 0.9 < 3 d_max = 1.5 fails at
-    // the key that gave T.
-    expect_error(model + "[dem.scene3d]\nd_max = 0.5\n", "c.toml:13: [cushion] thickness");
-    const std::string e = error_of(model + "[dem.scene3d]\nrings = 5000\n");
-    CHECK_MESSAGE(has(e, "c.toml:15: [dem.scene3d] rings"), e);
-    CHECK_MESSAGE(has(e, "[1, 1000]"), e);
-    expect_error(model + "[dem.scene3d]\ngap = 2.0\n", "c.toml:15: [dem.scene3d] gap");
-    expect_error(model + "[dem.scene3d]\nfriction_angle = 80.0\n", "c.toml:15: [dem.scene3d] friction_angle");
-    expect_error(model + "[dem.scene3d]\nseed = 0\n", "c.toml:15: [dem.scene3d] seed");
-}
+    TEST_CASE("a value out of validate()'s range names file, line and key") {
+        // d_max = 0.5 m: W = 3 m < D + 4 d_max = 3 m is fine; T = 0.9 < 3 d_max = 1.5 fails at
+        // the key that gave T.
+        expect_error(model + "[dem.scene3d]\nd_max = 0.5\n", "c.toml:13: [cushion] thickness");
+        const std::string e = error_of(model + "[dem.scene3d]\nrings = 5000\n");
+        CHECK_MESSAGE(has(e, "c.toml:15: [dem.scene3d] rings"), e);
+        CHECK_MESSAGE(has(e, "[1, 1000]"), e);
+        expect_error(model + "[dem.scene3d]\ngap = 2.0\n", "c.toml:15: [dem.scene3d] gap");
+        expect_error(model + "[dem.scene3d]\nfriction_angle = 80.0\n",
+                     "c.toml:15: [dem.scene3d] friction_angle");
+        expect_error(model + "[dem.scene3d]\nseed = 0\n", "c.toml:15: [dem.scene3d] seed");
+    }
 
-TEST_CASE("without [dem.scene3d], a default out of range names the key the value came from") {
-    // T = 0.2 m < 3 d_max = 3 / 12 m with the default grains: at [cushion] thickness.
-    std::string thin = model;
-    thin.replace(thin.find("thickness = 0.9"), 15, "thickness = 0.2");
-    expect_error(thin, "c.toml:13: [cushion] thickness");
-    // T = 20 m: the default 1.5 s of pouring is shorter than the pour's free fall; the
-    // default is named, and where to set it.
-    std::string thick = model;
-    thick.replace(thick.find("thickness = 0.9"), 15, "thickness = 20.0");
-    expect_error(thick, "c.toml:3: [block] dimension: the 3D scene's default deposition_time");
-    expect_error(thick, "(set it in [dem.scene3d])");
-}
+    TEST_CASE("without [dem.scene3d], a default out of range names the key the value came from") {
+        // T = 0.2 m < 3 d_max = 3 / 12 m with the default grains: at [cushion] thickness.
+        std::string thin = model;
+        thin.replace(thin.find("thickness = 0.9"), 15, "thickness = 0.2");
+        expect_error(thin, "c.toml:13: [cushion] thickness");
+        // T = 20 m: the default 1.5 s of pouring is shorter than the pour's free fall; the
+        // default is named, and where to set it.
+        std::string thick = model;
+        thick.replace(thick.find("thickness = 0.9"), 15, "thickness = 20.0");
+        expect_error(thick, "c.toml:3: [block] dimension: the 3D scene's default deposition_time");
+        expect_error(thick, "(set it in [dem.scene3d])");
+    }
 
-TEST_CASE("a key twice, an unknown key, a 2D case and a missing T are errors") {
-    expect_error(model + "[dem.scene3d]\nd_max = 0.1\nsize_ratio = 10.0\n", "[dem.scene3d] size_ratio");
-    expect_error(model + "[dem.scene3d]\nwidht = 3.0\n", "c.toml:15: [dem.scene3d] widht");
-    std::string two_d = model;
-    two_d.replace(two_d.find("\"3d\""), 4, "\"2d\"");
-    expect_error(two_d, "c.toml:3: [block] dimension");
-    std::string no_t = model.substr(0, model.find("thickness"));
-    expect_error(no_t, "[cushion] thickness");
-}
+    TEST_CASE("a key twice, an unknown key, a 2D case and a missing T are errors") {
+        expect_error(model + "[dem.scene3d]\nd_max = 0.1\nsize_ratio = 10.0\n",
+                     "[dem.scene3d] size_ratio");
+        expect_error(model + "[dem.scene3d]\nwidht = 3.0\n", "c.toml:15: [dem.scene3d] widht");
+        std::string two_d = model;
+        two_d.replace(two_d.find("\"3d\""), 4, "\"2d\"");
+        expect_error(two_d, "c.toml:3: [block] dimension");
+        std::string no_t = model.substr(0, model.find("thickness"));
+        expect_error(no_t, "[cushion] thickness");
+    }
 
 } // TEST_SUITE

@@ -62,8 +62,8 @@ TEST_SUITE("input/dem_run_case_reader") {
 
     TEST_CASE("a valid run: the scene, the calibration and the model's block") {
         const input::DemRunCase c = run("mode = \"constant_velocity\"\nvelocity = 2.5\n"
-                                     "[dem.calibration]\nvelocities = [1.0, 2.0]\n"
-                                     "target_wave_speed = 120.0\ndefinition = \"loading\"\n");
+                                        "[dem.calibration]\nvelocities = [1.0, 2.0]\n"
+                                        "target_wave_speed = 120.0\ndefinition = \"loading\"\n");
         CHECK(c.scene.mode == dem::LoadingMode::ConstantVelocity);
         CHECK(c.scene.velocity == 2.5);
         CHECK(c.scene.block.surface_disc_diameter == 0.03);
@@ -181,7 +181,8 @@ TEST_SUITE("input/dem_run_case_reader") {
               "dem_paper_3_flat_D2.0", "dem_paper_4_type2", "dem_paper_5_2_type1",
               "dem_paper_5_2_type2", "dem_paper_5_2_type3"}) {
             CAPTURE(name);
-            CHECK_NOTHROW(input::read_dem_run_case_file(source_dir + "/examples/" + name + ".toml"));
+            CHECK_NOTHROW(
+                input::read_dem_run_case_file(source_dir + "/examples/" + name + ".toml"));
         }
     }
 

@@ -204,7 +204,8 @@ std = 5.0
 
     TEST_CASE("uncertainty: a density derived Dc follows the drawn density, truncated at ρ_max") {
         // ρ = 1600 kg/m³ over ρ_max = 1800 kg/m³: Dc = 88.9 % from the densities.
-        const std::string dc_case = R"([block]
+        const std::string dc_case =
+            R"([block]
 mass = 2000.0
 dimension = "3d"
 shape = "hemisphere"
@@ -215,8 +216,9 @@ height = 20.0
 density = 1600.0
 max_dry_density = 1800.0
 thickness = 0.9
-wave_speed = { data = ")" + source_dir +
-                                    R"(/data/seed_paper_table2.csv", material = "sand", predictor = "Dc" }
+wave_speed = { data = ")" +
+            source_dir +
+            R"(/data/seed_paper_table2.csv", material = "sand", predictor = "Dc" }
 [uncertainty]
 samples = 1000
 [uncertainty.density]
@@ -234,7 +236,8 @@ distribution = "regression"
         // The predictor cannot be uncertain as well: it follows the density.
         try {
             (void)input::read_study_string(
-                dc_case + "[uncertainty.wave_speed.predictor]\ndistribution = \"normal\"\nstd = 1.0\n",
+                dc_case +
+                    "[uncertainty.wave_speed.predictor]\ndistribution = \"normal\"\nstd = 1.0\n",
                 "dc.toml");
             FAIL("read");
         } catch (const InputError& e) {
@@ -247,7 +250,8 @@ distribution = "regression"
         const std::string mc = "[uncertainty]\nsamples = 1000\n[uncertainty.mass]\ndistribution = "
                                "\"normal\"\nstd = 100.0\n[uncertainty.height]\ndistribution = "
                                "\"normal\"\nstd = 2.0\n[uncertainty.correlation]\n";
-        const auto s = study(mc + "variables = \"height, mass\"\nmatrix = [[1.0, 0.5], [0.5, 1.0]]\n");
+        const auto s =
+            study(mc + "variables = \"height, mass\"\nmatrix = [[1.0, 0.5], [0.5, 1.0]]\n");
         REQUIRE(s.uncertainty->inputs.correlation.has_value());
         const auto& r = *s.uncertainty->inputs.correlation;
         CHECK(r.variables == std::vector<core::StudyParameter>{core::StudyParameter::Height,
@@ -256,13 +260,16 @@ distribution = "regression"
         CHECK(error_of(mc + "variables = \"height, mass\"\nmatrix = [[1.0, 0.5], [0.4, 1.0]]\n")
                   .find("[uncertainty.correlation] correlation: entry (1, 2) = 0.5 differs from "
                         "entry (2, 1)") != std::string::npos);
-        CHECK(error_of(mc + "variables = \"height, thickness\"\nmatrix = [[1.0, 0.5], [0.5, 1.0]]\n")
-                  .find("[uncertainty.correlation] variables: \"thickness\" is not an uncertain "
-                        "input") != std::string::npos);
+        CHECK(
+            error_of(mc + "variables = \"height, thickness\"\nmatrix = [[1.0, 0.5], [0.5, 1.0]]\n")
+                .find("[uncertainty.correlation] variables: \"thickness\" is not an uncertain "
+                      "input") != std::string::npos);
         CHECK(error_of(mc + "variables = \"height, mas\"\nmatrix = [[1.0, 0.5], [0.5, 1.0]]\n")
                   .find("\"mas\" is not a study parameter") != std::string::npos);
-        CHECK(error_of(mc + "variables = \"height, mass\"\nmatrix = [[1.0, 0.5, 0.0], [0.5, 1.0, 0.0]]\n")
-                  .find("[uncertainty.correlation] matrix") != std::string::npos);
+        CHECK(
+            error_of(mc +
+                     "variables = \"height, mass\"\nmatrix = [[1.0, 0.5, 0.0], [0.5, 1.0, 0.0]]\n")
+                .find("[uncertainty.correlation] matrix") != std::string::npos);
     }
 
     TEST_CASE("uncertainty errors name file, line, table and key") {
@@ -361,7 +368,7 @@ scatter = "normal"
 distribution = "normal"
 std = 1.0
 )"),
-                                         "r.toml");
+                                                "r.toml");
         const auto& u = *s.uncertainty;
         REQUIRE(u.inputs.wave_speed_regression);
         const auto& reg = *u.inputs.wave_speed_regression;
@@ -384,7 +391,7 @@ samples = 1000
 distribution = "regression"
 floor = 80.0
 )"),
-                                         "r.toml");
+                                                "r.toml");
         CHECK(s.uncertainty->inputs.wave_speed_floor == 80.0);
         CHECK_THROWS_WITH_AS(input::read_study_string(regression_case(R"([uncertainty]
 samples = 1000
@@ -392,7 +399,7 @@ samples = 1000
 distribution = "regression"
 floor = -1.0
 )"),
-                                               "r.toml"),
+                                                      "r.toml"),
                              doctest::Contains("[uncertainty.wave_speed] floor: must be >= 0"),
                              input::InputError);
     }
@@ -438,8 +445,9 @@ floor = -1.0
         CHECK(csv.find("inf") == std::string::npos);
         CHECK(csv.rfind("row,case,dimension,sweep_1_parameter,sweep_1_value,sweep_1_unit,", 0) ==
               0);
-        CHECK(csv.find("\n5," + ex + "no_such_case.toml,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,") !=
-              std::string::npos);
+        CHECK(
+            csv.find("\n5," + ex + "no_such_case.toml,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,") !=
+            std::string::npos);
         const std::string json = report::batch_report(rows, report::ReportFormat::Json, "test");
         CHECK(json.find("\"rows_failed\": 2") != std::string::npos);
     }
@@ -484,8 +492,8 @@ floor = -1.0
         const auto& u = *s.uncertainty;
         const auto r =
             core::run_monte_carlo(s.base.model, s.base.shape, u.solver, u.inputs, u.settings);
-        for (auto f : {report::ReportFormat::Text, report::ReportFormat::Markdown, report::ReportFormat::Csv,
-                       report::ReportFormat::Json}) {
+        for (auto f : {report::ReportFormat::Text, report::ReportFormat::Markdown,
+                       report::ReportFormat::Csv, report::ReportFormat::Json}) {
             const std::string out = report::uncertainty_report(s, r, f, "test");
             CHECK(out.find("nan") == std::string::npos);
         }
@@ -494,7 +502,8 @@ floor = -1.0
                         "kurtosis,heavy_tailed,q5,q5_low,q5_high,q50,",
                         0) == 0);
         CHECK(csv.find("\npeak_force_N,1000,") != std::string::npos);
-        const std::string text = report::uncertainty_report(s, r, report::ReportFormat::Text, "test");
+        const std::string text =
+            report::uncertainty_report(s, r, report::ReportFormat::Text, "test");
         CHECK(text.find("1000 samples, seed 3, adaptive rtol = 1e-06") != std::string::npos);
     }
 
@@ -502,9 +511,10 @@ floor = -1.0
 
 TEST_SUITE("input/study_reader units") {
     TEST_CASE("sweep values and distribution parameters may carry units of the parameter") {
-        const input::Study s = study("[sweep]\nparameter = \"mass\"\nvalues = [\"1.5 t\", 2500.0]\n"
-                                  "[uncertainty]\nsamples = 1000\n[uncertainty.mass]\n"
-                                  "distribution = \"normal\"\nmean = \"2 t\"\nstd = \"100 kg\"\n");
+        const input::Study s =
+            study("[sweep]\nparameter = \"mass\"\nvalues = [\"1.5 t\", 2500.0]\n"
+                  "[uncertainty]\nsamples = 1000\n[uncertainty.mass]\n"
+                  "distribution = \"normal\"\nmean = \"2 t\"\nstd = \"100 kg\"\n");
         REQUIRE(s.sweep);
         REQUIRE(s.sweep->axes.size() == 1);
         CHECK(s.sweep->axes[0].values == std::vector<double>{1500.0, 2500.0});

@@ -71,10 +71,11 @@ TEST_SUITE("input/toml_reader") {
         CHECK_THROWS_WITH_AS(block.number("negative", "m", Range{}),
                              doctest::Contains("m (got -1e-310, a subnormal number: below"),
                              InputError);
-        CHECK_THROWS_WITH_AS(block.number_list("values", "kg", Range::positive()),
-                             doctest::Contains("[block] values: item 2: must be > 0 kg (got 1e-315, "
-                                               "a subnormal number"),
-                             InputError);
+        CHECK_THROWS_WITH_AS(
+            block.number_list("values", "kg", Range::positive()),
+            doctest::Contains("[block] values: item 2: must be > 0 kg (got 1e-315, "
+                              "a subnormal number"),
+            InputError);
     }
 
     TEST_CASE("a text value with a control character or NUL is refused") {

@@ -20,9 +20,8 @@ using rockshed::test::run_file;
 namespace {
 
 const lammps::ExportedRun& small_export() {
-    static const lammps::ExportedRun run =
-        lammps::export_run(test::lammps_scene(), test::small_envelope(), test::small_cushion(),
-                           dem::WorldSettings{});
+    static const lammps::ExportedRun run = lammps::export_run(
+        test::lammps_scene(), test::small_envelope(), test::small_cushion(), dem::WorldSettings{});
     return run;
 }
 
@@ -33,7 +32,8 @@ double number(const std::string& s) {
 } // namespace
 
 TEST_SUITE("lammps") {
-    TEST_CASE("export: the folder holds the script, data, bodies, packing, manifest, run.sh and README") {
+    TEST_CASE(
+        "export: the folder holds the script, data, bodies, packing, manifest, run.sh and README") {
         std::map<std::string, int> names;
         for (const lammps::RunFile& f : small_export().files)
             ++names[f.name];
@@ -142,8 +142,8 @@ TEST_SUITE("lammps") {
         }
         CHECK(mass == doctest::Approx(run.info.cushion_mass).epsilon(1e-12));
         // The Molecules section: base discs in their bin (1-based), the rest bin 0.
-        const dem::SceneSetup setup = dem::setup_scene(
-            test::lammps_scene(), test::small_envelope(), test::small_cushion(), dem::WorldSettings{});
+        const dem::SceneSetup setup = dem::setup_scene(test::lammps_scene(), test::small_envelope(),
+                                                       test::small_cushion(), dem::WorldSettings{});
         const auto mol = data_section(run_file(run, "data.rockshed"), "Molecules");
         for (std::size_t k = 0; k < setup.base.size(); ++k) {
             CHECK(mol[k][1] == "0");
@@ -153,10 +153,11 @@ TEST_SUITE("lammps") {
         CHECK(std::stoul(mol.back()[1]) == run.info.clumps + 1); // the block
     }
 
-    TEST_CASE("export: at constant velocity the block is moved by fix move and immovable in m_eff") {
+    TEST_CASE(
+        "export: at constant velocity the block is moved by fix move and immovable in m_eff") {
         const dem::SceneParams p = test::small_scene(dem::LoadingMode::ConstantVelocity, 2.0);
-        const lammps::ExportedRun run = lammps::export_run(p, test::small_envelope(),
-                                                           test::small_cushion(), dem::WorldSettings{});
+        const lammps::ExportedRun run = lammps::export_run(
+            p, test::small_envelope(), test::small_cushion(), dem::WorldSettings{});
         const std::string& in = run_file(run, "in.rockshed");
         CHECK(in.find("fix rockshed_block block move linear 0 -2 0\n") != std::string::npos);
         CHECK(in.find("rockshed_block block rigid/small") == std::string::npos);

@@ -26,8 +26,8 @@ std::string read(const std::string& name) {
 lammps::RunOutputs hand_made() {
     lammps::ExportSettings es;
     es.end_time = 100 * dem::WorldSettings{}.time_step;
-    const lammps::ExportedRun run = lammps::export_run(
-        test::lammps_scene(), test::small_envelope(), test::small_cushion(), {}, es);
+    const lammps::ExportedRun run = lammps::export_run(test::lammps_scene(), test::small_envelope(),
+                                                       test::small_cushion(), {}, es);
     lammps::RunOutputs out;
     out.folder = "lammps_run";
     out.files[lammps::manifest_file] = test::run_file(run, lammps::manifest_file);
@@ -115,7 +115,8 @@ TEST_SUITE("lammps") {
     TEST_CASE("import: an incomplete folder is an error naming the file, never a result") {
         lammps::RunOutputs out = hand_made();
         out.files.erase(lammps::done_output);
-        CHECK_THROWS_WITH_AS(import(out), "lammps_run/done.txt: missing: the run folder is incomplete",
+        CHECK_THROWS_WITH_AS(import(out),
+                             "lammps_run/done.txt: missing: the run folder is incomplete",
                              ComputationError);
         out = hand_made();
         out.files[lammps::done_output] = "";
@@ -152,14 +153,15 @@ TEST_SUITE("lammps") {
 
     TEST_CASE("import: the physics guards of the embedded DEM") {
         lammps::RunOutputs out = hand_made();
-        out.files[lammps::steps_output] = replaced(out.files[lammps::steps_output],
-                                                   "\n50 1000 5000 0 0.45 0.3", "\n50 1000 5000 0 0.45 -3");
+        out.files[lammps::steps_output] =
+            replaced(out.files[lammps::steps_output], "\n50 1000 5000 0 0.45 0.3",
+                     "\n50 1000 5000 0 0.45 -3");
         CHECK_THROWS_WITH_AS(import(out), doctest::Contains("step 50: the block left the box"),
                              ComputationError);
         out = hand_made();
-        out.files[lammps::steps_output] = replaced(
-            out.files[lammps::steps_output], "\n60 1000 5000 0 0.45 0.3 -4 0.0056 1000",
-            "\n60 1000 5000 0 0.45 0.3 -4 0.0056 2001");
+        out.files[lammps::steps_output] =
+            replaced(out.files[lammps::steps_output], "\n60 1000 5000 0 0.45 0.3 -4 0.0056 1000",
+                     "\n60 1000 5000 0 0.45 0.3 -4 0.0056 2001");
         CHECK_THROWS_WITH_AS(import(out),
                              doctest::Contains("step 60: the energy of the free bodies grew from "
                                                "1000 to 2001 J/m"),
@@ -170,14 +172,16 @@ TEST_SUITE("lammps") {
         lammps::RunOutputs out = hand_made();
         out.files[lammps::manifest_file] =
             replaced(out.files[lammps::manifest_file], "packing_key ", "packing_key 0");
-        CHECK_THROWS_WITH_AS(import(out), doctest::Contains("the folder was exported from another case"),
+        CHECK_THROWS_WITH_AS(import(out),
+                             doctest::Contains("the folder was exported from another case"),
                              ComputationError);
     }
 
     TEST_CASE("lammps_error_line: LAMMPS's first ERROR line") {
-        CHECK(lammps::lammps_error_line("a\nERROR: Lost atoms: original 10 current 9 (src/x.cpp:1)\n"
-                                        "Last command: run 10\n") ==
-              "ERROR: Lost atoms: original 10 current 9 (src/x.cpp:1)");
+        CHECK(
+            lammps::lammps_error_line("a\nERROR: Lost atoms: original 10 current 9 (src/x.cpp:1)\n"
+                                      "Last command: run 10\n") ==
+            "ERROR: Lost atoms: original 10 current 9 (src/x.cpp:1)");
         CHECK(lammps::lammps_error_line("ERROR on proc 0: bad\n") == "ERROR on proc 0: bad");
         CHECK(lammps::lammps_error_line("no error here\n").empty());
     }

@@ -63,9 +63,9 @@ TEST_SUITE("lammps") {
         using V = std::vector<std::string>;
         CHECK(lammps::lammps_command("lmp", 1, true) ==
               V{"lmp", "-in", "in.rockshed", "-log", "log.lammps"});
-        CHECK(lammps::lammps_command("/x/lmp", 2, false) ==
-              V{"mpirun", "--oversubscribe", "-np", "2", "/x/lmp", "-in", "in.rockshed", "-log",
-                "log.lammps"});
+        CHECK(lammps::lammps_command("/x/lmp", 2, false) == V{"mpirun", "--oversubscribe", "-np",
+                                                              "2", "/x/lmp", "-in", "in.rockshed",
+                                                              "-log", "log.lammps"});
         CHECK(lammps::lammps_command("lmp", 4, true)[1] == "--allow-run-as-root");
         // The 3D scene's two stages: another script and log.
         CHECK(lammps::lammps_command("lmp", 1, false, "pour.in", "pour.log") ==
@@ -119,9 +119,10 @@ echo "step $2"
         CHECK(out.files.at("pour.in") == "# pour");
         CHECK(out.files.count("settled.restart") == 0);
         CHECK(lines == std::vector<std::string>{"step pour.in", "step impact.in"});
-        CHECK_THROWS_WITH_AS(
-            lammps::run_lammps_stages(files, {{"pour.in", "pour.log"}, {"fail.in", "fail.log"}}, ro),
-            "LAMMPS failed on fail.in (exit status 3): ERROR: no such fix", ComputationError);
+        CHECK_THROWS_WITH_AS(lammps::run_lammps_stages(
+                                 files, {{"pour.in", "pour.log"}, {"fail.in", "fail.log"}}, ro),
+                             "LAMMPS failed on fail.in (exit status 3): ERROR: no such fix",
+                             ComputationError);
         CHECK(parent.left() == 1); // the stand-in only: both temporary folders removed
     }
 
@@ -183,8 +184,8 @@ echo "step $2"
         const lammps::RunOutputs out = lammps::run_lammps(short_run(), opt);
         CHECK(parent.left() == 0);
         CHECK(thermo == 7); // every 5 ms of 30 ms, and the first line
-        const dem::DemRunResult r = lammps::import_run(out, test::lammps_scene(),
-                                                       test::small_envelope(), test::small_cushion(), {});
+        const dem::DemRunResult r = lammps::import_run(
+            out, test::lammps_scene(), test::small_envelope(), test::small_cushion(), {});
         const dem::DemRunSummary& s = r.summary;
         REQUIRE(r.samples.size() > 10);
         CHECK(s.peak_impact_force > 0.0);

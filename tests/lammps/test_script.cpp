@@ -24,9 +24,9 @@ TEST_SUITE("lammps") {
         const lammps::ExportedRun run = lammps::export_run(
             test::lammps_scene(), test::small_envelope(), test::small_cushion(), {});
         const std::string& readme = test::run_file(run, "README.md");
-        for (const char* s : {"GRANULAR", "RIGID", "MOLECULE", "`units si`", "steps.txt columns",
-                              "block contact force F_f [N/m]", "penetration S [m]", "bins.txt",
-                              "strips of 0.1 m"})
+        for (const char* s :
+             {"GRANULAR", "RIGID", "MOLECULE", "`units si`", "steps.txt columns",
+              "block contact force F_f [N/m]", "penetration S [m]", "bins.txt", "strips of 0.1 m"})
             CHECK_MESSAGE(readme.find(s) != std::string::npos, s);
         const std::string& manifest = test::run_file(run, "rockshed.run");
         CHECK(manifest.find("packing_key " + dem::packing_key(test::small_cushion().params)) !=

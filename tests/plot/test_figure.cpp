@@ -3,8 +3,8 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
-#include <filesystem>
 #include <cstdlib>
+#include <filesystem>
 #include <limits>
 #include <optional>
 #include <string>
@@ -23,7 +23,13 @@ Figure sample_figure() {
         s.y.push_back(3000.0 * std::sin(i * 0.05) * std::exp(-i * 0.03));
     }
     Panel force{"impact force", "time t [ms]", "force F [kN/m]", {s}, {}, false, false};
-    Panel bars{"design formulas", "peak force [kN]", "", {}, {{"Japan manual", 967.0}, {"Labiouse", 938.0}}, false, false};
+    Panel bars{"design formulas",
+               "peak force [kN]",
+               "",
+               {},
+               {{"Japan manual", 967.0}, {"Labiouse", 938.0}},
+               false,
+               false};
     return Figure{"test", {force, bars}};
 }
 
@@ -82,31 +88,32 @@ TEST_SUITE("plot/figure") {
         CHECK(plot_folders() == before);
     }
 
-TEST_CASE("inline SVG for HTML") {
-    const std::string svg = render_svg(sample_figure());
-    CHECK(svg.find("<svg") != std::string::npos);
-    CHECK(svg.find("</svg>") != std::string::npos);
-}
+    TEST_CASE("inline SVG for HTML") {
+        const std::string svg = render_svg(sample_figure());
+        CHECK(svg.find("<svg") != std::string::npos);
+        CHECK(svg.find("</svg>") != std::string::npos);
+    }
 
-TEST_CASE("the format is the file's extension") {
-    CHECK(format_of("a/b.svg") == Format::Svg);
-    CHECK(format_of("b.png") == Format::Png);
-    CHECK(format_of("b.pdf") == Format::Pdf);
-    CHECK_THROWS_WITH_AS(format_of("f.gif"), doctest::Contains("use .svg, .png or .pdf"), std::runtime_error);
-}
+    TEST_CASE("the format is the file's extension") {
+        CHECK(format_of("a/b.svg") == Format::Svg);
+        CHECK(format_of("b.png") == Format::Png);
+        CHECK(format_of("b.pdf") == Format::Pdf);
+        CHECK_THROWS_WITH_AS(format_of("f.gif"), doctest::Contains("use .svg, .png or .pdf"),
+                             std::runtime_error);
+    }
 
-TEST_CASE("bad figures are refused") {
-    Figure f = sample_figure();
-    f.panels[0].series[0].y[3] = std::numeric_limits<double>::quiet_NaN();
-    CHECK_THROWS_WITH_AS(render(f, Format::Svg), doctest::Contains("non-finite"),
-                         std::runtime_error);
-    Figure empty;
-    CHECK_THROWS_AS(render(empty, Format::Png), std::runtime_error);
-    Figure logf = sample_figure();
-    logf.panels[0].log_y = true;
-    logf.panels[0].series[0].y[0] = 0.0;
-    CHECK_THROWS_WITH_AS(render(logf, Format::Svg), doctest::Contains("log axis"),
-                         std::runtime_error);
-}
+    TEST_CASE("bad figures are refused") {
+        Figure f = sample_figure();
+        f.panels[0].series[0].y[3] = std::numeric_limits<double>::quiet_NaN();
+        CHECK_THROWS_WITH_AS(render(f, Format::Svg), doctest::Contains("non-finite"),
+                             std::runtime_error);
+        Figure empty;
+        CHECK_THROWS_AS(render(empty, Format::Png), std::runtime_error);
+        Figure logf = sample_figure();
+        logf.panels[0].log_y = true;
+        logf.panels[0].series[0].y[0] = 0.0;
+        CHECK_THROWS_WITH_AS(render(logf, Format::Svg), doctest::Contains("log axis"),
+                             std::runtime_error);
+    }
 
 } // TEST_SUITE

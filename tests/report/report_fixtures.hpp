@@ -5,8 +5,8 @@
 #include "rockshed/core/geometry.hpp"
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/input/case.hpp"
-#include "rockshed/report/compare_report.hpp"
 #include "rockshed/input/dem_run.hpp"
+#include "rockshed/report/compare_report.hpp"
 #include "rockshed/studies/batch.hpp"
 
 #include <cmath>

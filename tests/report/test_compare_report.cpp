@@ -142,16 +142,19 @@ TEST_SUITE("report/compare_report") {
         CHECK(has(text, "Japan Road Association manual: inputs"));
         CHECK(has(text, "1000 kN/m²")); // λ = 1e6 Pa for a reader
         const std::string csv = format_compare_report(r, ReportFormat::Csv);
-        CHECK(csv.rfind("method,gives,keyword,evaluated,peak_force_N,peak_force_N_per_m,penetration_m,"
-                        "confidence,needs,"
-                        "inputs,notes,case_warnings,status,status_reason\n",
-                        0) == 0);
-        CHECK(has(csv, "\nJapan Road Association "
-                       "manual,force on the block,japan-manual,true,368300,,,checked,,λ=1000000 Pa ([codes] "
-                       "lame_constant),,,ok,\n"));
+        CHECK(csv.rfind(
+                  "method,gives,keyword,evaluated,peak_force_N,peak_force_N_per_m,penetration_m,"
+                  "confidence,needs,"
+                  "inputs,notes,case_warnings,status,status_reason\n",
+                  0) == 0);
         CHECK(has(
-            csv, "\nGeneral Hertz contact,force on the block,hertz,false,,,,checked,E* ([codes] "
-                 "contact_modulus),,,,not run,needs: E* ([codes] contact_modulus)\n"));
+            csv,
+            "\nJapan Road Association "
+            "manual,force on the block,japan-manual,true,368300,,,checked,,λ=1000000 Pa ([codes] "
+            "lame_constant),,,ok,\n"));
+        CHECK(has(csv,
+                  "\nGeneral Hertz contact,force on the block,hertz,false,,,,checked,E* ([codes] "
+                  "contact_modulus),,,,not run,needs: E* ([codes] contact_modulus)\n"));
         // the method's notes in their own column (the other formats list them)
         CHECK(has(csv, ",m=2000 kg ([block] mass),first wave only,,ok,\n"));
         const std::string json = format_compare_report(r, ReportFormat::Json);
@@ -172,7 +175,8 @@ TEST_SUITE("report/compare_report") {
              at = csv.find('\n', at + 1)) {
             const std::string line = csv.substr(at + 1, csv.find('\n', at + 1) - at - 1);
             ++rows;
-            with_warnings += has(line, ",density 900 kg/m³ is implausibly low; a weak fit,") ? 1 : 0;
+            with_warnings +=
+                has(line, ",density 900 kg/m³ is implausibly low; a weak fit,") ? 1 : 0;
         }
         CHECK(rows == r.rows.size());
         CHECK(with_warnings == rows);
@@ -338,7 +342,8 @@ wave_speed = 350.0
         const std::string csv = format_compare_report(r, ReportFormat::Csv);
         const auto line_start = csv.find("\nseed paper model");
         REQUIRE(line_start != std::string::npos);
-        const std::string line = csv.substr(line_start + 1, csv.find('\n', line_start + 1) - line_start - 1);
+        const std::string line =
+            csv.substr(line_start + 1, csv.find('\n', line_start + 1) - line_start - 1);
         CHECK(has(line, ",model,false,,,,analytical model,"));
         CHECK(has(line, ",refused,the paper scheme is unstable"));
         const std::string json = format_compare_report(r, ReportFormat::Json);

@@ -386,7 +386,8 @@ TEST_SUITE("report/dem_run_report") {
         p.prediction.second_wave_seeds = 2;
         p.prediction.second_wave_peak = 1.5e6;
         p.prediction.second_wave_time = 0.019;
-        const std::string cv = report::check_report(c, check_result(), ReportFormat::Json, "9.9", {p});
+        const std::string cv =
+            report::check_report(c, check_result(), ReportFormat::Json, "9.9", {p});
         CHECK(has(cv, "\"cross_validation\": [\n    {\n      \"scene\": \"other.toml\",\n      "
                       "\"dem_peak_impact_force_N\": 2200000,\n      "
                       "\"dem_peak_impact_force_sd_N\": 200000,"));
@@ -438,7 +439,8 @@ TEST_SUITE("report/dem_run_report") {
                       "\"peak_force_error_with_return\": -0.25,\n      "
                       "\"first_wave_l2_error_with_return\": 0.0625,"));
         CHECK(has(cv, "\"dem_first_wave_end_s\": 0.0125,"));
-        CHECK(has(report::check_report(c, r, ReportFormat::Text, "9.9", {p}), "DEM first-wave end"));
+        CHECK(
+            has(report::check_report(c, r, ReportFormat::Text, "9.9", {p}), "DEM first-wave end"));
     }
 
 } // TEST_SUITE

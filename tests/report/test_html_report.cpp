@@ -19,7 +19,8 @@ namespace {
 using test::has;
 
 std::string page(const input::Case& c, const core::ImpactResult& r,
-                 const report::CompareReport* cmp = nullptr, std::vector<report::HtmlFigure> figures = {}) {
+                 const report::CompareReport* cmp = nullptr,
+                 std::vector<report::HtmlFigure> figures = {}) {
     report::HtmlReportInputs in;
     in.case_data = &c;
     in.result = &r;

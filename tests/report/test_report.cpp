@@ -95,7 +95,8 @@ TEST_SUITE("report/report") {
         CHECK_FALSE(has(csv, "2 t")); // CSV: one row of SI fields, the warnings counted
         // A density slip is echoed as given, not rounded to "2 kg/m³".
         c.model.density = 1.6;
-        CHECK(has(impact_text(c, test::model_result(), report::ReportFormat::Text), "ρ = 1.6 kg/m³"));
+        CHECK(
+            has(impact_text(c, test::model_result(), report::ReportFormat::Text), "ρ = 1.6 kg/m³"));
     }
 
     TEST_CASE("JSON: the inputs in SI, then the results under unit-suffixed keys, in order") {
@@ -115,8 +116,8 @@ TEST_SUITE("report/report") {
     }
 
     TEST_CASE("CSV: one header row and one data row in SI") {
-        const auto lines =
-            split(impact_text(test::flat_case(), test::model_result(), report::ReportFormat::Csv), '\n');
+        const auto lines = split(
+            impact_text(test::flat_case(), test::model_result(), report::ReportFormat::Csv), '\n');
         REQUIRE(lines.size() == 2);
         const auto head = csv_fields(lines[0]), row = csv_fields(lines[1]);
         REQUIRE(head.size() == row.size());
@@ -144,8 +145,8 @@ TEST_SUITE("report/report") {
         CHECK(has(text, "first (main) wave only"));
         const std::string md = impact_text(test::flat_case(), r, report::ReportFormat::Markdown);
         CHECK(has(md, "| peak impact force | 3707.1 | kN/m |"));
-        const std::string text3d =
-            impact_text(test::flat_case(core::Dimension::Axisymmetric3D), r, report::ReportFormat::Text);
+        const std::string text3d = impact_text(test::flat_case(core::Dimension::Axisymmetric3D), r,
+                                               report::ReportFormat::Text);
         CHECK(has(text3d, " 3707.1 kN\n"));
         CHECK(has(text3d, " 56.470 kN·s\n"));
         CHECK_FALSE(has(text3d, "kN/m"));
@@ -161,8 +162,8 @@ TEST_SUITE("report/report") {
         CHECK(rows[2].text == "v0 = 28.000 m/s (free fall from H = 40.000 m)");
         CHECK(rows[3].text == "ρ = 2145 kg/m³, Vσ = 98.3 m/s (given), T = 0.900 m, material sand");
         CHECK(has(rows[4].text, "rtol = 1e-10"));
-        CHECK(
-            has(impact_text(c, test::model_result(), report::ReportFormat::Json), "\"fall_height_m\": 40"));
+        CHECK(has(impact_text(c, test::model_result(), report::ReportFormat::Json),
+                  "\"fall_height_m\": 40"));
     }
 
     TEST_CASE("warnings appear in every format, marked for a reader") {
@@ -173,8 +174,8 @@ TEST_SUITE("report/report") {
         CHECK(has(impact_text(test::flat_case(), r, report::ReportFormat::Json),
                   "\"warnings\": [\n    \"penetration beyond the cushion\"\n  ]"));
         r.summary.warnings.push_back("a second one, with a comma and \"quotes\"");
-        const auto csv_row =
-            csv_fields(split(impact_text(test::flat_case(), r, report::ReportFormat::Csv), '\n')[1]);
+        const auto csv_row = csv_fields(
+            split(impact_text(test::flat_case(), r, report::ReportFormat::Csv), '\n')[1]);
         CHECK(csv_row.back() ==
               "penetration beyond the cushion; a second one, with a comma and \"quotes\"");
     }
@@ -204,7 +205,8 @@ TEST_SUITE("report/report") {
         const std::optional<core::TransmissionResult> slab = report::slab_load(c, r);
         REQUIRE(slab.has_value());
         REQUIRE(slab->valid);
-        const std::string json = report::impact_report(c, r, report::ReportFormat::Json, "9.9", slab);
+        const std::string json =
+            report::impact_report(c, r, report::ReportFormat::Json, "9.9", slab);
         for (const char* key :
              {"peak_transmitted_force_N", "time_to_peak_transmitted_s",
               "transmitted_to_impact_ratio", "load_spread_half_width_m", "second_wave_time_s",
@@ -219,7 +221,8 @@ TEST_SUITE("report/report") {
         for (std::size_t i = 0; i < keys.size(); ++i)
             if (keys[i] == "peak_transmitted_force_N")
                 CHECK(std::stod(values[i]) == Approx(slab->peak_transmitted_force).epsilon(1e-6));
-        const std::string text = report::impact_report(c, r, report::ReportFormat::Text, "9.9", slab);
+        const std::string text =
+            report::impact_report(c, r, report::ReportFormat::Text, "9.9", slab);
         CHECK(has(text, "peak transmitted force F_t"));
         CHECK(has(text, "kN/m"));
     }
@@ -229,7 +232,8 @@ TEST_SUITE("report/report") {
         c.model.thickness = 0.0;
         core::ImpactResult r = core::simulate_impact(c.model, c.solver);
         CHECK_FALSE(report::slab_load(c, r).has_value());
-        std::string json = report::impact_report(c, r, report::ReportFormat::Json, "9.9", std::nullopt);
+        std::string json =
+            report::impact_report(c, r, report::ReportFormat::Json, "9.9", std::nullopt);
         CHECK(has(json, "\"peak_transmitted_force_N\": null"));
         CHECK(has(json, "not run (needs: cushion.thickness)"));
         c.model.thickness = 0.05; // thinner than the first wave's penetration
@@ -245,7 +249,8 @@ TEST_SUITE("report/report") {
         CHECK_FALSE(has(report::waveform_csv(r, slab), "transmitted_force_N"));
     }
 
-    TEST_CASE("waveform CSV with the load on the slab: two columns more, rows after the first wave") {
+    TEST_CASE(
+        "waveform CSV with the load on the slab: two columns more, rows after the first wave") {
         const input::Case c = test::flat_case();
         const core::ImpactResult r = core::simulate_impact(c.model, c.solver);
         const auto slab = report::slab_load(c, r);

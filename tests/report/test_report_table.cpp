@@ -197,8 +197,9 @@ TEST_SUITE("report/report_table") {
         t.add_row({Cell::text("a-b"), Cell::number(1.0)});
         doc.add(t);
         // Negative numbers stay numbers; only text cells get the apostrophe.
-        CHECK(render(doc, ReportFormat::Csv) == "name,f_N\n\"'=HYPERLINK(\"\"x\"\")\",-1500\n'+1,2\n"
-                                                "'-2+3,-0.5\n'@SUM(A1),0\na-b,1\n");
+        CHECK(render(doc, ReportFormat::Csv) ==
+              "name,f_N\n\"'=HYPERLINK(\"\"x\"\")\",-1500\n'+1,2\n"
+              "'-2+3,-0.5\n'@SUM(A1),0\na-b,1\n");
     }
 
     TEST_CASE("a column with no value in any row is left out for a reader, kept in CSV") {

@@ -96,7 +96,8 @@ TEST_SUITE("report/study_report") {
         r.push_back(skipped);
         r.push_back(ok_row(5, core::Dimension::Plane2D, 2.0e6));
         const std::string text = report::batch_report(r, ReportFormat::Text, "9.9");
-        CHECK(text.rfind("rockshed batch: 3 inputs found, 2 run, 2 failed; 5 rows, 2 failed", 0) == 0);
+        CHECK(text.rfind("rockshed batch: 3 inputs found, 2 run, 2 failed; 5 rows, 2 failed", 0) ==
+              0);
         const std::string json = report::batch_report(r, ReportFormat::Json, "9.9");
         CHECK(has(json, "\"inputs_found\": 3,"));
         CHECK(has(json, "\"inputs_run\": 2,"));
@@ -106,7 +107,8 @@ TEST_SUITE("report/study_report") {
     TEST_CASE(
         "batch text: a row per case in kN/m and ms, a failed row shows its error, no number") {
         const std::string text = report::batch_report(rows(), ReportFormat::Text, "9.9");
-        CHECK(text.rfind("rockshed batch: 3 inputs found, 3 run, 1 failed; 3 rows, 1 failed", 0) == 0);
+        CHECK(text.rfind("rockshed batch: 3 inputs found, 3 run, 1 failed; 3 rows, 1 failed", 0) ==
+              0);
         CHECK(has(text, "peak force [kN/m]"));
         CHECK(has(text, "mass = 1500 kg, height = 20 m"));
         CHECK(has(text, " 3707.1 "));
@@ -153,7 +155,8 @@ TEST_SUITE("report/study_report") {
     TEST_CASE("batch units: one unit, or both when 2D and 3D rows are mixed") {
         std::vector<studies::BatchRow> mixed = rows();
         mixed.push_back(ok_row(4, core::Dimension::Axisymmetric3D, 4.2e5));
-        CHECK(has(report::batch_report(mixed, ReportFormat::Text, "9.9"), "peak force [kN/m | kN]"));
+        CHECK(
+            has(report::batch_report(mixed, ReportFormat::Text, "9.9"), "peak force [kN/m | kN]"));
         CHECK(has(report::batch_report(mixed, ReportFormat::Markdown, "9.9"),
                   "peak force [kN/m \\| kN]"));
     }
@@ -179,8 +182,9 @@ TEST_SUITE("report/study_report") {
                   "\n1,cases/c1.toml,2d,,,,,,,2000,,2145,98.3,0.9,1,0,,,,3707120.94,0.0045338,"));
         CHECK(has(csv, "\n2,cases/c2.toml,2d,mass,1500,kg,height,20,m,1500,20,2145,98.3,0.9,1,0,,,,"
                        "3000000,"));
-        CHECK(has(csv, "\n3,cases/c3.toml,2d,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,the paper scheme is "
-                       "unstable for this case\n"));
+        CHECK(has(csv,
+                  "\n3,cases/c3.toml,2d,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,the paper scheme is "
+                  "unstable for this case\n"));
         // A 2D case without [codes] block_mass: no formula runs.
         // The fixture's rows carry no load on the slab: the row says what it needs.
         CHECK(has(csv, ",28,,,not run (needs: cushion.thickness),,,,,,true,,ok,\n"));
@@ -302,7 +306,8 @@ TEST_SUITE("report/study_report") {
         core::MonteCarloResult r = mc_result();
         r.penetration.kurtosis = 662.0;
         r.penetration.heavy_tailed = true;
-        const std::string text = report::uncertainty_report(mc_study(), r, ReportFormat::Text, "9.9");
+        const std::string text =
+            report::uncertainty_report(mc_study(), r, ReportFormat::Text, "9.9");
         CHECK(has(text, "3700.00 ± 11.71")); // the force is not heavy-tailed
         CHECK(has(text, "heavy-tailed: quote the quantiles"));
         CHECK_FALSE(has(text, "0.32000 ± ")); // no mean of the penetration
@@ -310,7 +315,8 @@ TEST_SUITE("report/study_report") {
             has(text, "! penetration at the end of the wave is heavy-tailed (kurtosis 662 > 20)"));
         CHECK(has(report::uncertainty_report(mc_study(), r, ReportFormat::Json, "9.9"),
                   "\"kurtosis\": 662,\n      \"heavy_tailed\": true"));
-        CHECK(has(report::uncertainty_report(mc_study(), r, ReportFormat::Csv, "9.9"), "662,true,"));
+        CHECK(
+            has(report::uncertainty_report(mc_study(), r, ReportFormat::Csv, "9.9"), "662,true,"));
     }
 
     TEST_CASE("Monte Carlo: the probabilities of reaching T/2 and T in every format") {
@@ -318,15 +324,18 @@ TEST_SUITE("report/study_report") {
         r.p_penetration_over_half_thickness = core::wilson_interval(40, 1000, 0.95);
         r.p_penetration_over_thickness = core::wilson_interval(0, 1000, 0.95);
         const auto& half = *r.p_penetration_over_half_thickness;
-        const std::string text = report::uncertainty_report(mc_study(), r, ReportFormat::Text, "9.9");
+        const std::string text =
+            report::uncertainty_report(mc_study(), r, ReportFormat::Text, "9.9");
         CHECK(has(text, "(95 % Wilson intervals)"));
         CHECK(has(text, fmt::format("penetration S > T/2                                  40  "
                                     "           4.00     {:.2f}      {:.2f}",
                                     100.0 * half.low, 100.0 * half.high)));
         CHECK_FALSE(has(text, "penetrate deeper than the cushion")); // no sample did
-        const std::string md = report::uncertainty_report(mc_study(), r, ReportFormat::Markdown, "9.9");
+        const std::string md =
+            report::uncertainty_report(mc_study(), r, ReportFormat::Markdown, "9.9");
         CHECK(has(md, "| penetration S > T (the block reaches the slab) | 0 | 0.00 | 0.00 |"));
-        const std::string json = report::uncertainty_report(mc_study(), r, ReportFormat::Json, "9.9");
+        const std::string json =
+            report::uncertainty_report(mc_study(), r, ReportFormat::Json, "9.9");
         CHECK(has(json, "\"key\": \"p_penetration_over_thickness\",\n      \"count\": 0,\n      "
                         "\"probability\": 0,\n      \"interval_low\": 0,"));
         const std::string csv = report::uncertainty_report(mc_study(), r, ReportFormat::Csv, "9.9");
@@ -334,11 +343,13 @@ TEST_SUITE("report/study_report") {
         CHECK(has(csv, fmt::format(",40,{},{}\n", report::format_exact(half.low, "wilson_low"),
                                    report::format_exact(half.high, "wilson_high"))));
         // Without a thickness there is no probability, and no table.
-        CHECK_FALSE(has(report::uncertainty_report(mc_study(), mc_result(), ReportFormat::Text, "9.9"),
-                        "Wilson"));
+        CHECK_FALSE(
+            has(report::uncertainty_report(mc_study(), mc_result(), ReportFormat::Text, "9.9"),
+                "Wilson"));
     }
 
-    TEST_CASE("Monte Carlo: F_t quantiles among samples that reach the slab say so, never a number") {
+    TEST_CASE(
+        "Monte Carlo: F_t quantiles among samples that reach the slab say so, never a number") {
         core::MonteCarloResult r = mc_result();
         core::SampleStatistics ft = stats(2.0e6);
         ft.count = 900;
@@ -348,14 +359,16 @@ TEST_SUITE("report/study_report") {
         r.peak_transmitted_force = ft;
         r.samples_reaching_slab = 100;
         r.p_reach_slab = core::wilson_interval(100, 1000, 0.95);
-        const std::string text = report::uncertainty_report(mc_study(), r, ReportFormat::Text, "9.9");
+        const std::string text =
+            report::uncertainty_report(mc_study(), r, ReportFormat::Text, "9.9");
         CHECK(has(text, "block reaches the slab [1980, block reaches the slab]"));
         CHECK(has(text, "1600 [1580, block reaches the slab]"));
         CHECK(has(text, "the block reaches the slab in the slab-load run (no bounded F_t)"));
         CHECK(has(text, fmt::format("! 100 samples (10 %, 95 % interval [{:.3g}, {:.3g}] %) have a "
                                     "block that reaches the slab",
                                     100.0 * r.p_reach_slab->low, 100.0 * r.p_reach_slab->high)));
-        const std::string json = report::uncertainty_report(mc_study(), r, ReportFormat::Json, "9.9");
+        const std::string json =
+            report::uncertainty_report(mc_study(), r, ReportFormat::Json, "9.9");
         CHECK(has(json, "\"probability\": 0.5,\n          \"value\": null,"));
         CHECK(has(json, "\"exceeded\": true"));
         CHECK(has(json, "\"key\": \"p_reach_slab\",\n      \"count\": 100,"));

@@ -210,8 +210,8 @@ TEST_SUITE("studies/batch") {
     }
 
     TEST_CASE("a mass sweep of a block sized from its mass re-derives D: twice for 8 times M") {
-        auto rows = studies::plan_batch(
-            {natural_case({core::BlockSizing::Rule::FromMass, 2700.0})});
+        auto rows =
+            studies::plan_batch({natural_case({core::BlockSizing::Rule::FromMass, 2700.0})});
         studies::run_batch(rows, 1);
         REQUIRE(rows.size() == 2);
         for (const auto& r : rows) {
@@ -228,8 +228,8 @@ TEST_SUITE("studies/batch") {
     }
 
     TEST_CASE("a mass sweep of a posture envelope runs each mass's governing posture") {
-        auto rows = studies::plan_batch(
-            {natural_case({core::BlockSizing::Rule::Envelope, 2700.0})});
+        auto rows =
+            studies::plan_batch({natural_case({core::BlockSizing::Rule::Envelope, 2700.0})});
         studies::run_batch(rows, 2);
         for (const auto& r : rows) {
             REQUIRE(r.ok());

@@ -109,7 +109,8 @@ TEST_SUITE("studies/model_vs_dem") {
         CHECK(stiff.first_wave_l2_error > 0.05);
     }
 
-    TEST_CASE("the load on the slab: a DEM whose F_t is the model's gives zero errors, half of it +100 %") {
+    TEST_CASE("the load on the slab: a DEM whose F_t is the model's gives zero errors, half of it "
+              "+100 %") {
         studies::SceneCase c = test::small_scene_case();
         REQUIRE(c.model.thickness > 0.0);
         const core::ImpactResult m = core::simulate_impact(c.model, c.solver);
@@ -267,13 +268,12 @@ TEST_SUITE("studies/model_vs_dem") {
             if (s.time > 0.0 && s.time <= end)
                 norm += s.impact_force_avg * s.impact_force_avg, ++n;
         norm = std::sqrt(norm);
-        const double eps =
-            (h_c * h_c + h_m * h_m) / 8.0 * Z * (v0 - v_inf) / (tb * tb) + e_c + e_m;
+        const double eps = (h_c * h_c + h_m * h_m) / 8.0 * Z * (v0 - v_inf) / (tb * tb) + e_c + e_m;
         const double bound = eps * std::sqrt(static_cast<double>(n)) / norm;
         const studies::CheckRun run =
             studies::check_run(CheckRunKind::Case, c.model.wave_speed, c.model, c.solver, dem, end);
         REQUIRE(run.return_compared);
-        REQUIRE(run.first_wave_l2_error > 0.1); // a DEM the model does not reproduce
+        REQUIRE(run.first_wave_l2_error > 0.1);        // a DEM the model does not reproduce
         CHECK(bound < 1e-2 * run.first_wave_l2_error); // the comparison below is tight
         CHECK(std::abs(run.first_wave_l2_error_with_return - run.first_wave_l2_error) <= bound);
         // The peak: F at the first contact, Z v0, in both (the coupled run's sample at
@@ -308,9 +308,9 @@ TEST_SUITE("studies/model_vs_dem") {
         CHECK_FALSE(reaches.return_compared);
         CHECK_FALSE(reaches.transmitted_compared);
         // With the thickness: compared (the contrast that makes the two above meaningful).
-        CHECK(studies::check_run(CheckRunKind::Case, c.model.wave_speed, c.model, c.solver, dem,
-                                 end)
-                  .return_compared);
+        CHECK(
+            studies::check_run(CheckRunKind::Case, c.model.wave_speed, c.model, c.solver, dem, end)
+                .return_compared);
     }
 
     TEST_CASE("waveform fit: a DEM that is the model at Vsigma = 55 m/s gives 55 m/s back") {

@@ -8,19 +8,19 @@ namespace rockshed {
 /// offending field as the case file spells it (e.g. "cap_height"), so that the I/O
 /// layer can point at the file and line; the message gives the valid range.
 class ParameterError : public std::invalid_argument {
-public:
+  public:
     ParameterError(std::string key, const std::string& message)
         : std::invalid_argument(message), key_(std::move(key)) {}
     const std::string& key() const { return key_; }
 
-private:
+  private:
     std::string key_;
 };
 
 /// A computation that cannot give a trustworthy result (an unstable scheme, a
 /// non-finite state). Never printed as a result: the CLI reports it and exits non-zero.
 class ComputationError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 

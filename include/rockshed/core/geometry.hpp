@@ -26,10 +26,10 @@ enum class Dimension {
 
 /// What the cushion sees of the block at one penetration. SI units.
 struct ContactGeometry {
-    double contact_area = 0.0;      ///< A [m² (3D) or m²/m = m (2D)]
-    double projected_area = 0.0;    ///< A' [m² (3D) or m (2D)]
-    double contact_angle = 0.0;     ///< θ [rad], in [0, π/2]
-    double displaced_volume = 0.0;  ///< Vd = ∫A' dS [m³ (3D) or m² (2D)]
+    double contact_area = 0.0;         ///< A [m² (3D) or m²/m = m (2D)]
+    double projected_area = 0.0;       ///< A' [m² (3D) or m (2D)]
+    double contact_angle = 0.0;        ///< θ [rad], in [0, π/2]
+    double displaced_volume = 0.0;     ///< Vd = ∫A' dS [m³ (3D) or m² (2D)]
     double projected_area_slope = 0.0; ///< dA'/dS [m (3D) or 1 (2D)], right derivative
 };
 
@@ -45,7 +45,7 @@ struct AreaSlope {
 /// radius or height, past any rockfall block (the largest design blocks are a few metres)
 /// and small enough that the integrator's steps resolve it. Points: 10 000, a profile of
 /// them runs in about 0.2 s; the run's time grows with the count (100 000: ~10 s).
-inline constexpr double max_block_extent = 100.0;            // [m]
+inline constexpr double max_block_extent = 100.0; // [m]
 inline constexpr std::size_t max_profile_points = 10'000;
 
 struct ProfilePoint {
@@ -63,11 +63,11 @@ struct ProfileSegment {
     // (measured from the downward vertical) is (r_c + ρ sin φ, z_c − ρ cos φ), and the
     // surface slope there is θ = φ.
     double centre_r = 0.0, centre_z = 0.0, arc_radius = 0.0; ///< [m]
-    double phi_lo = 0.0, phi_hi = 0.0;                        ///< [rad]
+    double phi_lo = 0.0, phi_hi = 0.0;                       ///< [rad]
 };
 
 class BlockProfile {
-public:
+  public:
     /// Flat base of width/diameter D, its edge rounded with radius r (0 <= r <= D/2):
     /// the contact grows along the rounding up to S = r (seed paper Sect. 5.2.1).
     static BlockProfile flat(double diameter, double edge_radius = 0.0);
@@ -109,7 +109,7 @@ public:
     /// A', A at full engagement (on the wall).
     double max_projected_area(Dimension dim) const;
 
-private:
+  private:
     explicit BlockProfile(std::vector<ProfileSegment> segments);
     struct Accumulated {
         double contact_area_2d = 0.0, contact_area_3d = 0.0;
@@ -118,7 +118,7 @@ private:
     ContactGeometry evaluate(const ProfileSegment& seg, const Accumulated& base, double z,
                              Dimension dim) const;
     std::vector<ProfileSegment> segments_; // the last one is the vertical wall
-    std::vector<Accumulated> base_;        // accumulated A and Vd at each segment's z_lo (steps included)
+    std::vector<Accumulated> base_; // accumulated A and Vd at each segment's z_lo (steps included)
 };
 
 /// The block shapes a case may name: one table, read by the TOML reader and `list`.
@@ -126,11 +126,11 @@ enum class ShapeKind { Flat, Cap, Hemisphere, Cone, Profile };
 
 struct ShapeParameters {
     ShapeKind kind = ShapeKind::Flat;
-    double diameter = 0.0;     ///< [m] width (2D) or diameter (3D)
-    double edge_radius = 0.0;  ///< [m] flat: rounding of the base edge
-    double cap_radius = 0.0;   ///< [m] cap: radius of curvature R
-    double cap_height = 0.0;   ///< [m] cap: height h
-    double apex_angle = 0.0;   ///< [rad] cone: full apex angle
+    double diameter = 0.0;            ///< [m] width (2D) or diameter (3D)
+    double edge_radius = 0.0;         ///< [m] flat: rounding of the base edge
+    double cap_radius = 0.0;          ///< [m] cap: radius of curvature R
+    double cap_height = 0.0;          ///< [m] cap: height h
+    double apex_angle = 0.0;          ///< [rad] cone: full apex angle
     std::vector<ProfilePoint> points; ///< profile: (radius, height) points
 };
 

@@ -16,13 +16,13 @@
 namespace rockshed::core {
 
 struct ImpactModel {
-    BlockGeometry block;           ///< shape and dimension
-    double mass = 0.0;             ///< M [kg] (2D: kg per metre of depth)
-    double impact_velocity = 0.0;  ///< v0 [m/s], downward positive, >= 0
-    double density = 0.0;          ///< ρ, cushion dry density [kg/m³]
-    double wave_speed = 0.0;       ///< Vσ, stress-wave velocity [m/s]
-    double thickness = 0.0;        ///< T, cushion thickness [m] (0 = not given: no check)
-    bool gravity = true;           ///< weight M g acts during the impact
+    BlockGeometry block;                ///< shape and dimension
+    double mass = 0.0;                  ///< M [kg] (2D: kg per metre of depth)
+    double impact_velocity = 0.0;       ///< v0 [m/s], downward positive, >= 0
+    double density = 0.0;               ///< ρ, cushion dry density [kg/m³]
+    double wave_speed = 0.0;            ///< Vσ, stress-wave velocity [m/s]
+    double thickness = 0.0;             ///< T, cushion thickness [m] (0 = not given: no check)
+    bool gravity = true;                ///< weight M g acts during the impact
     double g = units::standard_gravity; ///< [m/s²]
 
     double gravity_acceleration() const { return gravity ? g : 0.0; }
@@ -56,14 +56,14 @@ enum class EndCriterion {
 
 struct SolverSettings {
     Integrator integrator = Integrator::Adaptive;
-    double dt = 5.0e-5;          ///< [s] paper scheme step δt (paper: 0.05 ms)
-    double duration = 0.0;       ///< [s] upper bound of simulated time; 0 = default
-                                 ///<     (paper: 2000 δt; adaptive: until the first wave ends)
-    double rtol = 1.0e-10;       ///< adaptive: relative error tolerance per step
-    double end_fraction = 0.01;  ///< first wave ends when F − Mg falls to this fraction
-                                 ///<     of its peak (after the peak), non-dimensional
+    double dt = 5.0e-5;         ///< [s] paper scheme step δt (paper: 0.05 ms)
+    double duration = 0.0;      ///< [s] upper bound of simulated time; 0 = default
+                                ///<     (paper: 2000 δt; adaptive: until the first wave ends)
+    double rtol = 1.0e-10;      ///< adaptive: relative error tolerance per step
+    double end_fraction = 0.01; ///< first wave ends when F − Mg falls to this fraction
+                                ///<     of its peak (after the peak), non-dimensional
     EndCriterion end_criterion = EndCriterion::Force; ///< what end_fraction applies to
-    double output_interval = 0.0; ///< [s] waveform sampling; 0 = every step
+    double output_interval = 0.0;                     ///< [s] waveform sampling; 0 = every step
     /// Adaptive: keep the waveform's samples. Off, the run gives its summary only (the
     /// same, bit for bit: tests), without a sample's geometry per step (batch, Monte
     /// Carlo). The paper scheme always keeps them.
@@ -79,36 +79,36 @@ inline constexpr std::size_t max_waveform_samples = 2'000'000;
 
 /// One point of the waveform. SI units; 2D values are per metre of depth.
 struct WaveformSample {
-    double time = 0.0;            ///< t [s]
-    double penetration = 0.0;     ///< S [m]
-    double velocity = 0.0;        ///< v [m/s]
-    double stress = 0.0;          ///< σ = ρ Vσ v [Pa]
-    double contact_area = 0.0;    ///< A [m² | m]
-    double projected_area = 0.0;  ///< A' [m² | m]
-    double contact_angle = 0.0;   ///< θ [rad]
-    double force = 0.0;           ///< F = σ A' [N | N/m]
+    double time = 0.0;           ///< t [s]
+    double penetration = 0.0;    ///< S [m]
+    double velocity = 0.0;       ///< v [m/s]
+    double stress = 0.0;         ///< σ = ρ Vσ v [Pa]
+    double contact_area = 0.0;   ///< A [m² | m]
+    double projected_area = 0.0; ///< A' [m² | m]
+    double contact_angle = 0.0;  ///< θ [rad]
+    double force = 0.0;          ///< F = σ A' [N | N/m]
 };
 
 struct ImpactSummary {
-    double peak_force = 0.0;           ///< [N | N/m]
-    double time_to_peak = 0.0;         ///< [s]
-    double penetration_at_peak = 0.0;  ///< [m]
-    double stress_at_peak = 0.0;       ///< σ = ρ Vσ v at the peak [Pa]
-    double contact_area_at_peak = 0.0; ///< A [m² | m]
+    double peak_force = 0.0;             ///< [N | N/m]
+    double time_to_peak = 0.0;           ///< [s]
+    double penetration_at_peak = 0.0;    ///< [m]
+    double stress_at_peak = 0.0;         ///< σ = ρ Vσ v at the peak [Pa]
+    double contact_area_at_peak = 0.0;   ///< A [m² | m]
     double projected_area_at_peak = 0.0; ///< A' [m² | m]
     double contact_angle_at_peak = 0.0;  ///< θ [rad]
-    double first_wave_duration = 0.0;  ///< [s] from impact to the end of the first wave
-    double impulse = 0.0;              ///< ∫F dt over the first wave [N·s | N·s/m]
-    double penetration_at_end = 0.0;   ///< S at the end of the first wave [m]
-    double velocity_at_end = 0.0;      ///< [m/s]
-    double impact_velocity = 0.0;      ///< v0 [m/s]
-    double creep_velocity = 0.0;       ///< M g /(ρ Vσ A'max) [m/s]
-    double time_constant = 0.0;        ///< M /(ρ Vσ A'max) [s]
-    bool first_wave_complete = false;  ///< false if the run stopped before the end criterion
-    long steps = 0;                    ///< integration steps taken (accepted)
-    long rejected_steps = 0;           ///< adaptive: rejected trial steps
-    std::vector<std::string> warnings; ///< conditions the report must show
-    std::vector<std::string> notes;    ///< remarks on the validity of the result
+    double first_wave_duration = 0.0;    ///< [s] from impact to the end of the first wave
+    double impulse = 0.0;                ///< ∫F dt over the first wave [N·s | N·s/m]
+    double penetration_at_end = 0.0;     ///< S at the end of the first wave [m]
+    double velocity_at_end = 0.0;        ///< [m/s]
+    double impact_velocity = 0.0;        ///< v0 [m/s]
+    double creep_velocity = 0.0;         ///< M g /(ρ Vσ A'max) [m/s]
+    double time_constant = 0.0;          ///< M /(ρ Vσ A'max) [s]
+    bool first_wave_complete = false;    ///< false if the run stopped before the end criterion
+    long steps = 0;                      ///< integration steps taken (accepted)
+    long rejected_steps = 0;             ///< adaptive: rejected trial steps
+    std::vector<std::string> warnings;   ///< conditions the report must show
+    std::vector<std::string> notes;      ///< remarks on the validity of the result
 };
 
 struct ImpactResult {

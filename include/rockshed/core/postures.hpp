@@ -85,7 +85,6 @@ struct PostureEnvelope {
 /// reaches the slab governs before any that stays off it (its load is not bounded by the
 /// model); without T, the largest first-wave peak F_f. Ties: the first in the table.
 PostureEnvelope evaluate_envelope(const ImpactModel& model, double rock_density,
-                                  const SolverSettings& solver,
-                                  TransmissionSettings settings = {});
+                                  const SolverSettings& solver, TransmissionSettings settings = {});
 
 } // namespace rockshed::core

@@ -37,20 +37,21 @@ TransmissionConstants calibrated_transmission_constants();
 
 /// Where the constants were calibrated: scenes outside are warned, not refused.
 struct TransmissionValidity {
-    double min_pulse_ratio = 0.0;      ///< Π = t_pulse / (2T/Vσ) [-]
+    double min_pulse_ratio = 0.0; ///< Π = t_pulse / (2T/Vσ) [-]
     double max_pulse_ratio = 0.0;
-    double min_size_ratio = 0.0;       ///< D/T [-]
+    double min_size_ratio = 0.0; ///< D/T [-]
     double max_size_ratio = 0.0;
-    double min_pulse_duration = 0.0;   ///< t_pulse = impulse / peak of the first wave [s]
-    double min_impact_velocity = 0.0;  ///< v0 [m/s]
+    double min_pulse_duration = 0.0;    ///< t_pulse = impulse / peak of the first wave [s]
+    double min_impact_velocity = 0.0;   ///< v0 [m/s]
     double max_penetration_ratio = 0.0; ///< S_end / T [-]
 };
 TransmissionValidity transmission_validity();
 
 struct TransmissionSettings {
-    double steps_per_travel = 20.0; ///< N: step ≤ τ/N, ≤ 15 θ/N and ≤ τ_b/20 [-], ≥ 10 (bench/results/model.md)
+    double steps_per_travel =
+        20.0; ///< N: step ≤ τ/N, ≤ 15 θ/N and ≤ τ_b/20 [-], ≥ 10 (bench/results/model.md)
     double round_trips_after_first_wave = 2.0; ///< run on for this many 2τ after it [-]
-    long max_steps = 2'000'000;     ///< bound on the steps (a longer run is refused)
+    long max_steps = 2'000'000;                ///< bound on the steps (a longer run is refused)
     /// Store the samples. Without them the run stops once nothing it reports can change:
     /// F_t below half its peak 2τ after both the peak of F_t and the first wave's peak, and
     /// past the second wave's window (the same results as the full run: tests).
@@ -80,26 +81,25 @@ struct LoadSpread {
 };
 
 struct TransmissionResult {
-    double peak_transmitted_force = 0.0;   ///< max F_t [N | N/m]
-    double time_to_peak_transmitted = 0.0; ///< [s] from the first contact
+    double peak_transmitted_force = 0.0;      ///< max F_t [N | N/m]
+    double time_to_peak_transmitted = 0.0;    ///< [s] from the first contact
     double transmitted_to_impact_ratio = 0.0; ///< max F_t over the first wave's peak F_f [-]
-    LoadSpread spread;                     ///< at the peak of F_t
-    bool second_wave_found = false;        ///< else the two below are 0, not results
-    double second_wave_time = 0.0;         ///< [s] of the second block-force peak
-    double second_wave_peak_force = 0.0;   ///< [N | N/m]
-    double travel_time = 0.0;              ///< τ = T/(k_c Vσ) [s]
-    double pulse_ratio = 0.0;              ///< Π = (impulse / peak) / (2T/Vσ) [-]
-    double size_ratio = 0.0;               ///< D/T [-]
-    long steps = 0;                        ///< steps the run took [-]
-    bool valid = true;                     ///< false: not a slab load (the block reaches the slab)
-    std::vector<std::string> warnings;     ///< conditions the report must show
+    LoadSpread spread;                        ///< at the peak of F_t
+    bool second_wave_found = false;           ///< else the two below are 0, not results
+    double second_wave_time = 0.0;            ///< [s] of the second block-force peak
+    double second_wave_peak_force = 0.0;      ///< [N | N/m]
+    double travel_time = 0.0;                 ///< τ = T/(k_c Vσ) [s]
+    double pulse_ratio = 0.0;                 ///< Π = (impulse / peak) / (2T/Vσ) [-]
+    double size_ratio = 0.0;                  ///< D/T [-]
+    long steps = 0;                           ///< steps the run took [-]
+    bool valid = true;                 ///< false: not a slab load (the block reaches the slab)
+    std::vector<std::string> warnings; ///< conditions the report must show
     std::vector<TransmissionSample> waveform;
 };
 
 /// The coupled run for `model` after its first wave `first_wave` (simulate_impact's
 /// summary on the same model). Needs T > 0 (ParameterError "thickness" otherwise).
-TransmissionResult simulate_transmission(const ImpactModel& model,
-                                         const ImpactSummary& first_wave,
+TransmissionResult simulate_transmission(const ImpactModel& model, const ImpactSummary& first_wave,
                                          const TransmissionConstants& constants,
                                          const TransmissionSettings& settings = {});
 

@@ -94,10 +94,10 @@ struct UncertainInput {
 struct DensityMeasure {
     enum class Kind { Dc, Dr };
     Kind kind = Kind::Dc;
-    double max_dry_density = 0.0; ///< ρ_max [kg/m³] (Dc)
-    double grain_density = 0.0;   ///< ρ_s [kg/m³] (Dr)
-    double min_void_ratio = 0.0;  ///< e_min [-] (Dr)
-    double max_void_ratio = 0.0;  ///< e_max [-] (Dr)
+    double max_dry_density = 0.0;    ///< ρ_max [kg/m³] (Dc)
+    double grain_density = 0.0;      ///< ρ_s [kg/m³] (Dr)
+    double min_void_ratio = 0.0;     ///< e_min [-] (Dr)
+    double max_void_ratio = 0.0;     ///< e_max [-] (Dr)
     double at(double density) const; ///< the measure at ρ [%]
     /// The densest cushion the measure allows [kg/m³]: ρ_max (Dc = 100 %), or
     /// ρ_s/(1 + e_min) (Dr = 100 %).
@@ -247,11 +247,11 @@ struct SampleOutput {
     /// The peak force on the slab F_t [N | N/m]; absent without T or when the block
     /// reaches the slab (then no F_t is a result).
     std::optional<double> peak_transmitted_force;
-    std::vector<double> inputs;       ///< the drawn inputs, SI, in UncertaintyModel::inputs order
-    std::optional<double> predictor;  ///< the regression's x [%], if Vσ came from it
-    double wave_speed = 0.0;          ///< Vσ the sample ran with [m/s]
-    double impact_velocity = 0.0;     ///< v0 [m/s]
-    double thickness = 0.0;           ///< T [m] (0: not given)
+    std::vector<double> inputs;      ///< the drawn inputs, SI, in UncertaintyModel::inputs order
+    std::optional<double> predictor; ///< the regression's x [%], if Vσ came from it
+    double wave_speed = 0.0;         ///< Vσ the sample ran with [m/s]
+    double impact_velocity = 0.0;    ///< v0 [m/s]
+    double thickness = 0.0;          ///< T [m] (0: not given)
     bool first_wave_complete = true;
     bool warned = false;       ///< the run carried a model warning
     bool extrapolated = false; ///< x outside the regression's data
@@ -267,7 +267,7 @@ struct MonteCarloResult {
     /// over every sample, those whose block reaches the slab ranked above every F_t
     /// (summarize_with_exceedances), when at least 2 have one.
     std::optional<SampleStatistics> peak_transmitted_force;
-    std::size_t samples_reaching_slab = 0;  ///< samples whose block reaches the slab: no F_t
+    std::size_t samples_reaching_slab = 0; ///< samples whose block reaches the slab: no F_t
     /// P(the block reaches the slab) with its Wilson interval, when the slab load ran.
     std::optional<ProbabilityEstimate> p_reach_slab;
     std::size_t density_above_limit = 0;    ///< density draws above density_limit, redrawn
@@ -281,8 +281,8 @@ struct MonteCarloResult {
     /// sample's cushion thickness (absent when the case gives no thickness).
     std::optional<ProbabilityEstimate> p_penetration_over_half_thickness;
     std::optional<ProbabilityEstimate> p_penetration_over_thickness;
-    std::uint64_t fingerprint = 0;          ///< FNV-1a of every sample's outputs, in index order
-    std::vector<SampleOutput> outputs;      ///< every sample, if keep_samples
+    std::uint64_t fingerprint = 0;     ///< FNV-1a of every sample's outputs, in index order
+    std::vector<SampleOutput> outputs; ///< every sample, if keep_samples
 };
 
 /// Runs the model on `settings.samples` draws of the inputs around `base` (whose

@@ -13,19 +13,19 @@ namespace rockshed::core {
 /// A straight-line least-squares fit y = intercept + slope·x and its statistics.
 /// Units are those of the data: here x in %, y in m/s.
 struct LinearFit {
-    double intercept = 0.0;    ///< a [m/s]
-    double slope = 0.0;        ///< b [m/s per %]
-    std::size_t n = 0;         ///< number of points
-    double r2 = 0.0;           ///< coefficient of determination 1 − SSres/SStot [-]
-                               ///<     (1 when SStot = 0: a constant response is fitted exactly)
-    double residual_se = 0.0;  ///< s = sqrt(SSres/(n − 2)) [m/s]
-    double x_mean = 0.0;       ///< x̄ [%]
-    double sxx = 0.0;          ///< Σ(x − x̄)² [%²]
-    double x_min = 0.0;        ///< data range of the predictor [%]
-    double x_max = 0.0;        ///< [%]
-    std::vector<double> x;         ///< predictor of every point [%]
-    std::vector<double> y;         ///< response of every point [m/s]
-    std::vector<double> fitted;    ///< a + b·x of every point [m/s]
+    double intercept = 0.0;     ///< a [m/s]
+    double slope = 0.0;         ///< b [m/s per %]
+    std::size_t n = 0;          ///< number of points
+    double r2 = 0.0;            ///< coefficient of determination 1 − SSres/SStot [-]
+                                ///<     (1 when SStot = 0: a constant response is fitted exactly)
+    double residual_se = 0.0;   ///< s = sqrt(SSres/(n − 2)) [m/s]
+    double x_mean = 0.0;        ///< x̄ [%]
+    double sxx = 0.0;           ///< Σ(x − x̄)² [%²]
+    double x_min = 0.0;         ///< data range of the predictor [%]
+    double x_max = 0.0;         ///< [%]
+    std::vector<double> x;      ///< predictor of every point [%]
+    std::vector<double> y;      ///< response of every point [m/s]
+    std::vector<double> fitted; ///< a + b·x of every point [m/s]
     std::vector<double> residuals; ///< y − fitted of every point [m/s]
 
     std::size_t degrees_of_freedom() const { return n - 2; }

@@ -35,8 +35,12 @@ struct FieldRange {
     }
     /// "> 0 m", ">= 0", "in [1, 3]", "in (0, 10)".
     std::string describe(std::string_view unit) const;
-    static FieldRange positive() { return {0.0, std::numeric_limits<double>::infinity(), false, true}; }
-    static FieldRange non_negative() { return {0.0, std::numeric_limits<double>::infinity(), true, true}; }
+    static FieldRange positive() {
+        return {0.0, std::numeric_limits<double>::infinity(), false, true};
+    }
+    static FieldRange non_negative() {
+        return {0.0, std::numeric_limits<double>::infinity(), true, true};
+    }
     static FieldRange closed(double lo, double hi) { return {lo, hi, true, true}; }
     static FieldRange open(double lo, double hi) { return {lo, hi, false, false}; }
 };

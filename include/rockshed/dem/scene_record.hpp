@@ -16,8 +16,8 @@ namespace rockshed::dem {
 
 /// The scene before its first step: what run_scene builds on the packing.
 struct SceneSetup {
-    SceneInfo info;   ///< as run_scene reports it (block, cushion, time steps, dashpots)
-    BodyDef block;    ///< the placed block: motion (free or kinematic) and vy = −v0 set
+    SceneInfo info; ///< as run_scene reports it (block, cushion, time steps, dashpots)
+    BodyDef block;  ///< the placed block: motion (free or kinematic) and vy = −v0 set
     /// Bodies of the packing (Packing::bodies order) with the role Base, and with the
     /// roles LeftWall / RightWall.
     std::vector<std::uint32_t> base, walls;

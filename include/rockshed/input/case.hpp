@@ -21,15 +21,15 @@ struct WaveSpeedSource {
     std::string kind = "given"; ///< "given" | "regression"
     double value = 0.0;         ///< Vσ used by the model [m/s]
     // Regression only:
-    std::string data_file;        ///< data file the line was fitted to
-    std::string material;         ///< "sand" | "gravel"
-    std::string predictor;        ///< "Dr" | "Dc"
-    double predictor_value = 0.0; ///< [%]
-    double prediction_low = 0.0;  ///< 95 % prediction interval [m/s]
-    double prediction_high = 0.0; ///< [m/s]
-    bool extrapolated = false;    ///< query outside the data range (allowed by the case)
+    std::string data_file;            ///< data file the line was fitted to
+    std::string material;             ///< "sand" | "gravel"
+    std::string predictor;            ///< "Dr" | "Dc"
+    double predictor_value = 0.0;     ///< [%]
+    double prediction_low = 0.0;      ///< 95 % prediction interval [m/s]
+    double prediction_high = 0.0;     ///< [m/s]
+    bool extrapolated = false;        ///< query outside the data range (allowed by the case)
     bool allow_extrapolation = false; ///< the case allows the line outside its data range
-    core::LinearFit fit;          ///< the fitted line (Vσ in m/s against the predictor in %)
+    core::LinearFit fit;              ///< the fitted line (Vσ in m/s against the predictor in %)
     /// Where the predictor came from: "given" ([cushion.wave_speed] value), or derived
     /// from the cushion's densities: "max_dry_density" (Dc), "void_ratios" (Dr).
     std::string predictor_origin = "given";
@@ -48,10 +48,10 @@ struct DensityMeasures {
 };
 
 struct Case {
-    std::string file;                  ///< path of the case file
-    std::string title;                 ///< optional [case] title
-    core::ShapeParameters shape;       ///< [block] shape and its parameters (posture
-                                       ///< "envelope": the governing posture's shape)
+    std::string file;                   ///< path of the case file
+    std::string title;                  ///< optional [case] title
+    core::ShapeParameters shape;        ///< [block] shape and its parameters (posture
+                                        ///< "envelope": the governing posture's shape)
     std::optional<double> rock_density; ///< [kg/m³] [block] posture = "envelope" or size_from_mass
     /// How the block's size follows a varied mass (sweeps, tables, Monte Carlo).
     core::BlockSizing sizing;

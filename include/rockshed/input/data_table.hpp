@@ -15,10 +15,11 @@ namespace rockshed::input {
 
 /// The cells of one CSV line: a quoted cell may hold commas and "" for a quote; unquoted
 /// cells are trimmed. Throws InputError naming `file` and `line_no` on an open quote.
-std::vector<std::string> split_csv_line(std::string_view line, const std::string& file, int line_no);
+std::vector<std::string> split_csv_line(std::string_view line, const std::string& file,
+                                        int line_no);
 
 class DataTable {
-public:
+  public:
     /// Parses CSV text; `name` stands for the file in messages.
     static DataTable parse(std::string_view text, const std::string& name);
     /// Reads and parses a file. Throws InputError (also when it cannot be opened).
@@ -41,7 +42,7 @@ public:
     /// An InputError about the whole file.
     [[nodiscard]] InputError error(const std::string& what) const;
 
-private:
+  private:
     std::string file_;
     std::vector<std::string> columns_;
     std::vector<std::vector<std::string>> rows_;
@@ -51,10 +52,11 @@ private:
 /// The density measure a wave-speed regression uses as predictor.
 enum class DensityPredictor { Dr, Dc };
 const std::vector<std::string>& density_predictor_keywords(); ///< {"Dr", "Dc"}
-DensityPredictor parse_density_predictor(const std::string& keyword); ///< throws std::invalid_argument
-std::string_view keyword(DensityPredictor p);            ///< "Dr" | "Dc"
-std::string_view column_name(DensityPredictor p);        ///< "Dr_percent" | "Dc_percent"
-std::string_view describe(DensityPredictor p);           ///< "relative density Dr" …
+DensityPredictor
+parse_density_predictor(const std::string& keyword); ///< throws std::invalid_argument
+std::string_view keyword(DensityPredictor p);        ///< "Dr" | "Dc"
+std::string_view column_name(DensityPredictor p);    ///< "Dr_percent" | "Dc_percent"
+std::string_view describe(DensityPredictor p);       ///< "relative density Dr" …
 
 /// Column names of the wave-speed data layout (data/README.md).
 inline constexpr std::string_view material_column = "material";
@@ -74,12 +76,12 @@ inline constexpr std::size_t max_data_rows = 100000;
 /// The points of one material (matched case-insensitively), in file order.
 struct WaveSpeedPoints {
     std::string file;
-    std::string material;                ///< as the file spells it
+    std::string material; ///< as the file spells it
     DensityPredictor predictor = DensityPredictor::Dr;
-    std::vector<std::string> specimens;  ///< "" if the file has no specimen column
-    std::vector<int> lines;              ///< file line of each point
-    std::vector<double> density;         ///< predictor [%]
-    std::vector<double> wave_speed;      ///< measured Vσ [m/s]
+    std::vector<std::string> specimens; ///< "" if the file has no specimen column
+    std::vector<int> lines;             ///< file line of each point
+    std::vector<double> density;        ///< predictor [%]
+    std::vector<double> wave_speed;     ///< measured Vσ [m/s]
 };
 
 /// Materials in the file, in order of first appearance.
@@ -87,7 +89,8 @@ std::vector<std::string> materials(const DataTable& table);
 /// Whether the file has rows of `material` (case-insensitive).
 bool has_material(const DataTable& table, const std::string& material);
 /// The points of `material`. Unknown material: an InputError listing the materials.
-WaveSpeedPoints select_points(const DataTable& table, const std::string& material, DensityPredictor predictor);
+WaveSpeedPoints select_points(const DataTable& table, const std::string& material,
+                              DensityPredictor predictor);
 /// A fit with R² below this, or on fewer points, is weak: warned wherever it is used.
 inline constexpr double weak_fit_r2 = 0.5;
 inline constexpr std::size_t weak_fit_points = 5;

@@ -7,9 +7,9 @@
 // every key with its unit and range. Errors: "FILE:LINE: [table] key: what".
 #include "rockshed/dem/calibration.hpp"
 #include "rockshed/dem/scene.hpp"
+#include "rockshed/files/packing_cache.hpp"
 #include "rockshed/input/case.hpp"
 #include "rockshed/input/dem_case.hpp"
-#include "rockshed/files/packing_cache.hpp"
 #include "rockshed/studies/scene_case.hpp"
 
 #include <functional>
@@ -50,8 +50,8 @@ DemRunCase read_dem_run_case_string(std::string_view text, const std::string& na
 dem::WaveSpeedDefinition wave_speed_definition(std::string_view keyword);
 
 /// The packing of the case: from the cache (or generated); `cache_dir` "" = the case's.
-files::CachedPacking dem_run_packing(const DemRunCase& c, const std::string& cache_dir, bool no_cache,
-                              const dem::ProgressCallback& progress = {});
+files::CachedPacking dem_run_packing(const DemRunCase& c, const std::string& cache_dir,
+                                     bool no_cache, const dem::ProgressCallback& progress = {});
 
 /// The DEM scene and its model as the workflows take them (rockshed::studies).
 studies::SceneCase scene_case(const DemRunCase& c);
@@ -65,4 +65,3 @@ studies::PackingSource packing_source(const DemRunCase& c, const std::string& ca
                                       std::function<void(const files::CachedPacking&)> loaded = {});
 
 } // namespace rockshed::input
-

@@ -16,7 +16,8 @@ struct SpeedErrorScenes {
     std::vector<studies::SpeedErrorScene> scenes;
     /// dem::packing_key of the DEM packings the run took from the cache (filled while the
     /// table runs; the others were generated for it).
-    std::shared_ptr<std::set<std::string>> packings_from_cache = std::make_shared<std::set<std::string>>();
+    std::shared_ptr<std::set<std::string>> packings_from_cache =
+        std::make_shared<std::set<std::string>>();
 };
 
 /// The scenes of the case files, each file parsed once: its name (the file's stem), its

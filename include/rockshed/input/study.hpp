@@ -87,4 +87,3 @@ std::string study_parameter_si_key(core::StudyParameter p);
 std::string describe_point(const std::vector<core::ParameterValue>& varied);
 
 } // namespace rockshed::input
-

@@ -50,13 +50,13 @@ struct ExportSettings {
 /// What the export derived, for the report and the manifest.
 struct ExportInfo {
     std::size_t atoms = 0, boundary_atoms = 0, sand_atoms = 0, block_atoms = 0;
-    std::size_t clumps = 0;      ///< rigid clump bodies
-    double cushion_mass = 0.0;   ///< Σ clump masses [kg] (per metre of depth)
-    double block_mass = 0.0;     ///< [kg]
-    long long steps = 0;         ///< LAMMPS steps after the launch
-    long long settle_steps = 0;  ///< before the launch
-    double end_time = 0.0;       ///< [s]
-    int atom_types = 0;          ///< 1 boundary, 2 block, 3.. clump classes
+    std::size_t clumps = 0;     ///< rigid clump bodies
+    double cushion_mass = 0.0;  ///< Σ clump masses [kg] (per metre of depth)
+    double block_mass = 0.0;    ///< [kg]
+    long long steps = 0;        ///< LAMMPS steps after the launch
+    long long settle_steps = 0; ///< before the launch
+    double end_time = 0.0;      ///< [s]
+    int atom_types = 0;         ///< 1 boundary, 2 block, 3.. clump classes
     /// Largest |c_LAMMPS / c − 1| over the clumps' own masses against their class's
     /// representative mass [-]: the dashpot error of the mass classes.
     double max_dashpot_error = 0.0;

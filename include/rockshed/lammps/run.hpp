@@ -14,10 +14,10 @@ namespace rockshed::lammps {
 /// One thermo line of the run (in.rockshed's thermo_style: step time F_f S v_y F_t).
 struct ThermoLine {
     long long step = 0;
-    double time = 0.0;         ///< after the launch [s]
-    double impact_force = 0.0; ///< F_f [N/m]
-    double penetration = 0.0;  ///< S [m]
-    double velocity = 0.0;     ///< block v_y, up positive [m/s]
+    double time = 0.0;              ///< after the launch [s]
+    double impact_force = 0.0;      ///< F_f [N/m]
+    double penetration = 0.0;       ///< S [m]
+    double velocity = 0.0;          ///< block v_y, up positive [m/s]
     double transmitted_force = 0.0; ///< F_t [N/m]
 };
 

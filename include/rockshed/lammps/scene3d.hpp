@@ -27,23 +27,23 @@ enum class SideBoundary {
 /// The falling block: a body of revolution about the vertical axis through the box centre.
 struct Scene3dBlock {
     core::BlockProfile profile = core::BlockProfile::flat(1.0); ///< outline (BlockProfile)
-    double mass = 2000.0;            ///< M [kg], > 0 (sphere density set so the sum is M)
-    double velocity = 20.0;          ///< v0 [m/s] downward at the start, > 0
-    double height = 0.0;             ///< H [m] of the whole block; 0 = profile height + D
-    double sphere_diameter = 0.05;   ///< d_b of the surface spheres [m] (2D: 0.05 m discs)
-    double spacing_ratio = 1.0;      ///< centre spacing / sphere radius [-], in (0, 2]
-    double gap = 0.01;               ///< lowest point above the highest grain centre + d_max/2 under it [m]
+    double mass = 2000.0;          ///< M [kg], > 0 (sphere density set so the sum is M)
+    double velocity = 20.0;        ///< v0 [m/s] downward at the start, > 0
+    double height = 0.0;           ///< H [m] of the whole block; 0 = profile height + D
+    double sphere_diameter = 0.05; ///< d_b of the surface spheres [m] (2D: 0.05 m discs)
+    double spacing_ratio = 1.0;    ///< centre spacing / sphere radius [-], in (0, 2]
+    double gap = 0.01; ///< lowest point above the highest grain centre + d_max/2 under it [m]
 };
 
 /// One 3D scene: the cushion, the contact law, the run, the probes.
 struct Scene3dDefinition {
     // --- the cushion ---
-    double cushion_width = 3.0;  ///< W [m] of the square box (3 D, docs/lammps-3d.md "Box width")
-    double thickness = 0.9;      ///< T [m], the cushion above the base (grain centres <= T)
-    double d_min = 1.0 / 24.0;   ///< smallest grain diameter [m] (D/24)
-    double d_max = 1.0 / 12.0;   ///< largest grain diameter [m] (D/d_max = 12, docs "Grain size")
-    int size_classes = 5;        ///< diameters: this many equal-count classes in [d_min, d_max]
-    double grain_density = 2650.0;     ///< ρ_s [kg/m³] (seed paper Table 1)
+    double cushion_width = 3.0;    ///< W [m] of the square box (3 D, docs/lammps-3d.md "Box width")
+    double thickness = 0.9;        ///< T [m], the cushion above the base (grain centres <= T)
+    double d_min = 1.0 / 24.0;     ///< smallest grain diameter [m] (D/24)
+    double d_max = 1.0 / 12.0;     ///< largest grain diameter [m] (D/d_max = 12, docs "Grain size")
+    int size_classes = 5;          ///< diameters: this many equal-count classes in [d_min, d_max]
+    double grain_density = 2650.0; ///< ρ_s [kg/m³] (seed paper Table 1)
     double target_void_ratio = 0.65;   ///< e the pour aims at [-]: sets the grains poured
     double fill_factor = 1.15;         ///< grains poured / grains the target needs [-], >= 1
     double deposition_friction = 0.06; ///< μ while pouring [-] (2D: 0.06, docs/dem.md)
@@ -55,9 +55,9 @@ struct Scene3dDefinition {
     /// c of that chain estimate [m/s]: 33 m/s gives a measured arrival T/t_p of about
     /// 100 m/s, the 2D cushion's Vσ (docs/lammps-3d.md "Stiffness": T/t_p ≈ 3.1 c).
     double wave_speed = 33.0;
-    double stiffness_ratio = 0.25;   ///< k_s / k_n [-] (Table 1: 5e6 / 2e7)
-    double damping_ratio = 1.0;      ///< h [-] (Table 1: h_n = h_s = 1)
-    double friction = 0.466;         ///< μ = tan 25° [-] (Table 1)
+    double stiffness_ratio = 0.25; ///< k_s / k_n [-] (Table 1: 5e6 / 2e7)
+    double damping_ratio = 1.0;    ///< h [-] (Table 1: h_n = h_s = 1)
+    double friction = 0.466;       ///< μ = tan 25° [-] (Table 1)
     // --- the run ---
     /// Δt [s]; 0 = the largest step <= time_step_safety × Δt_crit that divides the
     /// output interval. A given Δt above that limit is refused.
@@ -65,9 +65,9 @@ struct Scene3dDefinition {
     /// Allowed Δt / Δt_crit [-]: 0.2, not 2D's 0.5: at 0.44 a 3D cushion never comes to
     /// rest (docs/lammps-3d.md "Time step").
     double time_step_safety = 0.2;
-    double deposition_time = 1.5;    ///< pouring with μ_dep [s], >= the fall of the pour's top
-    double settle_time = 0.5;        ///< settling with μ after the trim [s]
-    double impact_duration = 0.08;   ///< the impact run [s] from the block's release
+    double deposition_time = 1.5;  ///< pouring with μ_dep [s], >= the fall of the pour's top
+    double settle_time = 0.5;      ///< settling with μ after the trim [s]
+    double impact_duration = 0.08; ///< the impact run [s] from the block's release
     Scene3dBlock block;
     // --- the probes ---
     double output_interval = 5.0e-4; ///< sampling [s] (seed paper Sect. 2.3: 0.5 ms)
@@ -87,30 +87,30 @@ double default_cushion_width_3d(double block_diameter);
 
 /// What a definition resolves to (the values the scripts carry).
 struct Scene3dDerived {
-    std::vector<double> class_diameters; ///< the size classes [m], ascending
-    double d50 = 0.0;                 ///< mean class diameter [m]
-    double normal_stiffness = 0.0;    ///< k_n [N/m]
-    double shear_stiffness = 0.0;     ///< k_s [N/m]
-    double lightest_mass = 0.0;       ///< the lightest grain [kg]
-    double reference_mass = 0.0;      ///< m_eff of two grains of the mean mass [kg]
-    double normal_damping = 0.0;      ///< η_n0 of damping mass_velocity [1/s]
+    std::vector<double> class_diameters;   ///< the size classes [m], ascending
+    double d50 = 0.0;                      ///< mean class diameter [m]
+    double normal_stiffness = 0.0;         ///< k_n [N/m]
+    double shear_stiffness = 0.0;          ///< k_s [N/m]
+    double lightest_mass = 0.0;            ///< the lightest grain [kg]
+    double reference_mass = 0.0;           ///< m_eff of two grains of the mean mass [kg]
+    double normal_damping = 0.0;           ///< η_n0 of damping mass_velocity [1/s]
     double tangential_damping_ratio = 0.0; ///< x_γ,t = η_t/η_n [-]
-    double critical_time_step = 0.0;  ///< Δt_crit of the lightest pair [s]
-    double time_step = 0.0;           ///< Δt used [s]
-    int steps_per_sample = 0;         ///< output_interval / Δt
-    double base_spacing = 0.0;        ///< base/wall sphere spacing = diameter [m]
-    double grain_spacing = 0.0;       ///< pour lattice spacing [m]
-    int grain_columns = 0;            ///< lattice sites per side
-    int grain_layers = 0;             ///< lattice layers poured
-    std::size_t grains_poured = 0;    ///< spheres created
-    double fill_height = 0.0;         ///< top of the pour lattice [m]
-    double box_top = 0.0;             ///< z of the box's top [m]
-    double ring_width = 0.0;          ///< Δr of the base rings [m]
-    double ring_outer_radius = 0.0;   ///< rings cover r in [0, this] [m]: the whole base
-    std::size_t base_spheres = 0;     ///< fixed spheres of the base
-    std::size_t wall_spheres = 0;     ///< fixed spheres of the walls (after the trim)
+    double critical_time_step = 0.0;       ///< Δt_crit of the lightest pair [s]
+    double time_step = 0.0;                ///< Δt used [s]
+    int steps_per_sample = 0;              ///< output_interval / Δt
+    double base_spacing = 0.0;             ///< base/wall sphere spacing = diameter [m]
+    double grain_spacing = 0.0;            ///< pour lattice spacing [m]
+    int grain_columns = 0;                 ///< lattice sites per side
+    int grain_layers = 0;                  ///< lattice layers poured
+    std::size_t grains_poured = 0;         ///< spheres created
+    double fill_height = 0.0;              ///< top of the pour lattice [m]
+    double box_top = 0.0;                  ///< z of the box's top [m]
+    double ring_width = 0.0;               ///< Δr of the base rings [m]
+    double ring_outer_radius = 0.0;        ///< rings cover r in [0, this] [m]: the whole base
+    std::size_t base_spheres = 0;          ///< fixed spheres of the base
+    std::size_t wall_spheres = 0;          ///< fixed spheres of the walls (after the trim)
     long long deposition_steps = 0, settle_steps = 0, impact_steps = 0;
-    std::size_t samples = 0;          ///< impact samples expected
+    std::size_t samples = 0; ///< impact samples expected
 };
 Scene3dDerived derive(const Scene3dDefinition& def);
 
@@ -122,10 +122,10 @@ struct SpherePosition {
 struct BlockSpheres {
     std::vector<SpherePosition> spheres;
     std::vector<SpherePosition> meridian; ///< generating points (x = radius, y = 0)
-    double diameter = 0.0;       ///< [m]
-    double density = 0.0;        ///< [kg/m³] so that the spheres' masses add up to M
-    double height = 0.0;         ///< H [m]
-    double centroid_height = 0.0; ///< centre of mass above the lowest point [m]
+    double diameter = 0.0;                ///< [m]
+    double density = 0.0;                 ///< [kg/m³] so that the spheres' masses add up to M
+    double height = 0.0;                  ///< H [m]
+    double centroid_height = 0.0;         ///< centre of mass above the lowest point [m]
 };
 /// Spheres whose centres lie on the block's surface moved inward by d_b/2: their
 /// envelope is the outline, each convex corner rounded with radius d_b/2 (as in 2D).
@@ -164,12 +164,12 @@ struct RunOutputTexts {
 
 /// One sample every output interval (forces: means over the interval ending at `time`).
 struct Scene3dSample {
-    double time = 0.0;           ///< from the block's release [s]
-    double block_force = 0.0;    ///< F_f: upward contact force on the block [N]
-    double base_force = 0.0;     ///< F_t: downward contact force on the base [N]
-    double wall_force = 0.0;     ///< downward contact force on the side walls [N]
-    double block_bottom = 0.0;   ///< z of the block's lowest point [m] (instantaneous)
-    double block_velocity = 0.0; ///< downward velocity of the block [m/s] (instantaneous)
+    double time = 0.0;              ///< from the block's release [s]
+    double block_force = 0.0;       ///< F_f: upward contact force on the block [N]
+    double base_force = 0.0;        ///< F_t: downward contact force on the base [N]
+    double wall_force = 0.0;        ///< downward contact force on the side walls [N]
+    double block_bottom = 0.0;      ///< z of the block's lowest point [m] (instantaneous)
+    double block_velocity = 0.0;    ///< downward velocity of the block [m/s] (instantaneous)
     std::vector<double> ring_force; ///< F_t per ring, ring 0 at the axis [N]
 };
 /// One step of forces_step.txt (instantaneous values).
@@ -181,11 +181,11 @@ struct StepForce {
 };
 struct SettleReport {
     std::size_t sand_spheres = 0;
-    double sand_mass = 0.0;        ///< [kg]
-    double base_force = 0.0;       ///< static downward force on the base [N]
-    double wall_force = 0.0;       ///< static downward force on the walls [N]
-    double max_speed = 0.0;        ///< fastest grain [m/s]
-    double surface_height = 0.0;   ///< highest grain top [m]
+    double sand_mass = 0.0;          ///< [kg]
+    double base_force = 0.0;         ///< static downward force on the base [N]
+    double wall_force = 0.0;         ///< static downward force on the walls [N]
+    double max_speed = 0.0;          ///< fastest grain [m/s]
+    double surface_height = 0.0;     ///< highest grain top [m]
     double window_dry_density = 0.0; ///< [kg/m³]
     double window_void_ratio = 0.0;  ///< [-]
 };
@@ -202,17 +202,17 @@ Scene3dRun parse_run_output(const RunOutputTexts& texts, const Scene3dDefinition
 
 /// The read-outs of a 3D run (seed paper Sects. 2.3–2.4).
 struct Scene3dReadout {
-    double contact_time = 0.0;          ///< first step with F_f > 1e-6 M g [s] from release
-    double peak_block_force = 0.0;      ///< F_f peak of the 1 ms moving average [N]
-    double time_to_peak_block = 0.0;    ///< from the contact [s]
-    double static_base_force = 0.0;     ///< F_t at the first step [N]
-    double peak_base_force = 0.0;       ///< F_t peak of the 1 ms moving average [N]
-    double time_to_peak_base = 0.0;     ///< from the contact [s]
+    double contact_time = 0.0;       ///< first step with F_f > 1e-6 M g [s] from release
+    double peak_block_force = 0.0;   ///< F_f peak of the 1 ms moving average [N]
+    double time_to_peak_block = 0.0; ///< from the contact [s]
+    double static_base_force = 0.0;  ///< F_t at the first step [N]
+    double peak_base_force = 0.0;    ///< F_t peak of the 1 ms moving average [N]
+    double time_to_peak_base = 0.0;  ///< from the contact [s]
     bool arrival_found = false;
-    double arrival_time = 0.0;          ///< t_p: contact → F_t = static + 1 kN [s]
-    double arrival_wave_speed = 0.0;    ///< T / t_p [m/s]
-    double max_penetration = 0.0;       ///< contact level − lowest block point [m]
-    double final_velocity = 0.0;        ///< at the last sample, downward [m/s]
+    double arrival_time = 0.0;       ///< t_p: contact → F_t = static + 1 kN [s]
+    double arrival_wave_speed = 0.0; ///< T / t_p [m/s]
+    double max_penetration = 0.0;    ///< contact level − lowest block point [m]
+    double final_velocity = 0.0;     ///< at the last sample, downward [m/s]
     /// The base force over static in the rings at the peak of F_t: the radii about the
     /// axis within which 50 % and 90 % of it act (linear within a ring). Static: the first
     /// sample's rings, before the contact; not found if the contact is in that sample.
@@ -223,7 +223,7 @@ struct Scene3dReadout {
     /// of the base [Pa] (ring_area_in_square), ring 0 at the axis; empty if not found.
     std::vector<double> peak_ring_force;
     std::vector<double> peak_ring_pressure;
-    double ring_width = 0.0;            ///< Δr of the rings [m]
+    double ring_width = 0.0;                  ///< Δr of the rings [m]
     double peak_base_force_over_static = 0.0; ///< peak_base_force − static_base_force [N]
     /// The wave reflected from the base back at the block (seed paper Sect. 5.2.2): a rise
     /// of F_f by 10 % of its peak after a trough (dem::read_second_wave, as in 2D).

@@ -34,7 +34,7 @@ struct Panel {
 struct Figure {
     std::string title;
     std::vector<Panel> panels;
-    int width_px = 900;      ///< [px]
+    int width_px = 900;        ///< [px]
     int panel_height_px = 330; ///< [px] per panel
 };
 

@@ -42,28 +42,27 @@ struct PostureRow {
     std::string shape;       ///< the equivalent shape with its dimensions, for a reader
     std::string equivalence; ///< how the shape is derived
     core::ShapeParameters parameters;
-    double peak_force = 0.0;  ///< F_f [N] the model's first-wave peak
-    double penetration = 0.0; ///< [m] at the end of the first wave
+    double peak_force = 0.0;                 ///< F_f [N] the model's first-wave peak
+    double penetration = 0.0;                ///< [m] at the end of the first wave
     std::optional<double> transmitted_force; ///< F_t [N] on the slab (absent: none is a result)
-    bool reaches_slab = false; ///< the block reaches the slab: no F_t
-    bool governing = false;   ///< the design's posture (core::evaluate_envelope)
+    bool reaches_slab = false;               ///< the block reaches the slab: no F_t
+    bool governing = false;                  ///< the design's posture (core::evaluate_envelope)
 };
 
 struct CompareReport {
     std::string case_file;
     std::string title;
     core::Dimension dimension = core::Dimension::Axisymmetric3D;
-    std::vector<CompareRow> rows; ///< the model first, then the formulas in table order
+    std::vector<CompareRow> rows;       ///< the model first, then the formulas in table order
     std::optional<double> thickness;    ///< T [m] of the cushion, if the case gives it
     std::optional<double> block_mass;   ///< M [kg] of a natural block (posture envelope)
     std::optional<double> rock_density; ///< ρ_r [kg/m³] (posture envelope)
     std::vector<PostureRow> postures;   ///< posture envelope: one row per posture
-    std::vector<std::string> warnings;  ///< the case's input warnings (implausible values, weak fit)
+    std::vector<std::string> warnings; ///< the case's input warnings (implausible values, weak fit)
     /// The model's run and slab-load warnings (shown as the rows' notes; --strict reads them).
     std::vector<std::string> run_warnings;
     std::vector<std::string> notes;
 };
-
 
 /// The postures of a natural block (the case's posture envelope), the governing one marked.
 std::vector<PostureRow> posture_rows(const input::Case& c);

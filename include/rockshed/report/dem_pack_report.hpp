@@ -3,8 +3,8 @@
 // packed cushion's size, void ratio and 2D dry density, how it was packed, and the
 // time steps. Text and Markdown for a reader; CSV and JSON in SI.
 #include "rockshed/dem/packing.hpp"
-#include "rockshed/input/dem_case.hpp"
 #include "rockshed/files/packing_cache.hpp"
+#include "rockshed/input/dem_case.hpp"
 #include "rockshed/report/report_table.hpp"
 
 namespace rockshed::report {

@@ -23,8 +23,9 @@ namespace rockshed::report {
 /// Report of `dem impact`.
 report::Document dem_run_document(const input::DemRunCase& c, const dem::DemRunResult& r,
                                   const files::CachedPacking& pk, const std::string& version);
-std::string dem_run_report(const input::DemRunCase& c, const dem::DemRunResult& r, const files::CachedPacking& pk,
-                           ReportFormat format, const std::string& version);
+std::string dem_run_report(const input::DemRunCase& c, const dem::DemRunResult& r,
+                           const files::CachedPacking& pk, ReportFormat format,
+                           const std::string& version);
 
 /// Waveform CSV in SI (one row per output interval).
 std::string dem_waveform_csv(const dem::DemRunResult& r);
@@ -44,7 +45,8 @@ std::vector<double> default_base_profile_times(const dem::DemRunResult& r);
 /// Report of `dem calibrate`: the three definitions over the seeds, each seed's values,
 /// the loading runs and their windows, the waveform fits, the scores and the
 /// recommended Vσ, the k_n search.
-report::Document dem_calibration_document(const input::DemRunCase& c, const studies::CalibrationResult& r,
+report::Document dem_calibration_document(const input::DemRunCase& c,
+                                          const studies::CalibrationResult& r,
                                           const std::string& version);
 std::string dem_calibration_report(const input::DemRunCase& c, const studies::CalibrationResult& r,
                                    ReportFormat format, const std::string& version);
@@ -65,8 +67,8 @@ struct NamedPrediction {
 report::Document check_document(const input::DemRunCase& c, const studies::CheckResult& r,
                                 const std::string& version,
                                 const std::vector<NamedPrediction>& against = {});
-std::string check_report(const input::DemRunCase& c, const studies::CheckResult& r, ReportFormat format,
-                         const std::string& version,
+std::string check_report(const input::DemRunCase& c, const studies::CheckResult& r,
+                         ReportFormat format, const std::string& version,
                          const std::vector<NamedPrediction>& against = {});
 
 /// How the case's DEM forces are smoothed, for labels: "1 ms moving average" (or

@@ -5,10 +5,10 @@
 // The figures of the reports, as data for rockshed::plot (axes in kN, ms, m).
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/input/case.hpp"
-#include "rockshed/report/compare_report.hpp"
 #include "rockshed/input/dem_run.hpp"
 #include "rockshed/input/study.hpp"
 #include "rockshed/plot/figure.hpp"
+#include "rockshed/report/compare_report.hpp"
 #include "rockshed/studies/batch.hpp"
 #include "rockshed/studies/check.hpp"
 

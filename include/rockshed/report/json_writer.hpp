@@ -10,14 +10,15 @@
 namespace rockshed::report {
 
 class JsonWriter {
-public:
+  public:
     JsonWriter& begin_object();
     JsonWriter& end_object();
     JsonWriter& begin_array();
     JsonWriter& end_array();
     JsonWriter& key(std::string_view name);
 
-    JsonWriter& value(double x); ///< shortest round-trip text; throws std::runtime_error if not finite
+    JsonWriter&
+    value(double x); ///< shortest round-trip text; throws std::runtime_error if not finite
     JsonWriter& value(long long x);
     JsonWriter& value(int x) { return value(static_cast<long long>(x)); }
     JsonWriter& value(long x) { return value(static_cast<long long>(x)); }
@@ -40,7 +41,7 @@ public:
     /// The document, ending with a newline. All containers must be closed.
     std::string str() const;
 
-private:
+  private:
     JsonWriter& open(char bracket);
     JsonWriter& close(char bracket);
     void before_value();

@@ -1,9 +1,9 @@
 #pragma once
 // The report of speed against error (rockshed::studies, studies/speed_error.hpp; its
 // scenes from case files: input/speed_error_scenes.hpp).
+#include "rockshed/plot/figure.hpp"
 #include "rockshed/report/report_format.hpp"
 #include "rockshed/report/report_table.hpp"
-#include "rockshed/plot/figure.hpp"
 #include "rockshed/studies/speed_error.hpp"
 
 #include <set>

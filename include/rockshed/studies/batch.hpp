@@ -34,7 +34,7 @@ struct BatchCase {
     std::string name;  ///< how the reports name the case (its file, as given)
     std::string title; ///< "" if none
     core::ShapeParameters shape;
-    core::ImpactModel model; ///< block, impact and cushion in SI
+    core::ImpactModel model;  ///< block, impact and cushion in SI
     core::BlockSizing sizing; ///< how the block's size follows a swept mass
     core::SolverSettings solver;
     std::optional<double> fall_height; ///< [impact] height [m], if the case gives it
@@ -50,13 +50,13 @@ struct BatchCase {
 
 /// One row of a batch: a case, or one point of a case's sweep.
 struct BatchRow {
-    std::size_t index = 0;                      ///< 1-based position in the whole batch
-    std::shared_ptr<const BatchCase> source;    ///< the row's case
-    std::vector<core::ParameterValue> varied;   ///< the sweep point, SI
+    std::size_t index = 0;                    ///< 1-based position in the whole batch
+    std::shared_ptr<const BatchCase> source;  ///< the row's case
+    std::vector<core::ParameterValue> varied; ///< the sweep point, SI
     /// The block the row ran (its case's shape with the point's values, resized from the
     /// mass by the case's sizing; posture envelope: the governing posture's shape), if it ran.
     std::optional<core::ShapeParameters> shape;
-    std::optional<core::Posture> posture; ///< posture envelope: the governing posture
+    std::optional<core::Posture> posture;       ///< posture envelope: the governing posture
     std::string error;                          ///< why the row failed ("" if it ran)
     std::optional<core::ImpactSummary> summary; ///< the result, if it ran
     /// The load on the slab (no waveform), when the row's case gives T > 0.
