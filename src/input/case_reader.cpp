@@ -224,7 +224,15 @@ Case read_case(const CaseDocument& doc) {
     if (c.sizing.rule == core::BlockSizing::Rule::Envelope) {
         // Every posture on this cushion; every command runs the governing one
         // (docs/model.md, "Block postures").
-        c.envelope = core::evaluate_envelope(c.model, *c.rock_density, c.solver);
+        // A posture the model refuses (a run past its step bound) is this key's error:
+        // reading a case ends in an InputError naming file, line and key, never another.
+        try {
+            c.envelope = core::evaluate_envelope(c.model, *c.rock_density, c.solver);
+        } catch (const ComputationError& e) {
+            throw block.error("posture", fmt::format("\"envelope\" runs every posture on this "
+                                                     "cushion, and one cannot run: {}",
+                                                     e.what()));
+        }
         c.shape = c.envelope->governing_posture().shape;
         c.model.block.profile = core::make_profile(c.shape);
     }

@@ -168,7 +168,7 @@ WaveSpeedSource read_wave_speed_regression(TableReader& table, const std::string
     core::LinearFit fit;
     try {
         fit = core::fit_line(points.density, points.wave_speed);
-    } catch (const ParameterError& e) {
+    } catch (const std::exception& e) { // ParameterError or ComputationError: the data's fault
         throw table.error("material",
                           fmt::format("{}: material \"{}\", predictor {}: {}", points.file,
                                       points.material, predictor_key, e.what()));
@@ -176,7 +176,7 @@ WaveSpeedSource read_wave_speed_regression(TableReader& table, const std::string
     core::LinePrediction p;
     try {
         p = core::predict(fit, value, allow_extrapolation);
-    } catch (const ParameterError& e) {
+    } catch (const std::exception& e) { // ParameterError or ComputationError (the t quantile)
         throw table.error(
             "value",
             fmt::format(

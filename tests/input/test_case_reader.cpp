@@ -284,6 +284,19 @@ points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
                 .find("[block] rock_density: missing") != std::string::npos);
     }
 
+    TEST_CASE("posture envelope: a posture the model refuses is the posture key's InputError") {
+        // A cushion of 1e308 m (found by the fuzzer): every posture's transmitted-force run
+        // would take infinitely many steps, which core refuses with a ComputationError;
+        // reading the case must end in an InputError naming file, line and key instead.
+        const std::string text = "[block]\nmass = 20266.0\ndimension = \"3d\"\nposture = "
+                                 "\"envelope\"\nrock_density = 9000.0\n[impact]\nheight = "
+                                 "20.0\n[cushion]\ndensity = 1700.0\nthickness = 1e308\n"
+                                 "wave_speed = 175.1\n";
+        const std::string message = read_error(text, "n.toml");
+        CHECK(message.find("n.toml:4: [block] posture: \"envelope\" runs every posture") == 0);
+        CHECK(message.find("transmitted-force run would take") != std::string::npos);
+    }
+
     TEST_CASE("size_from_mass: D from mass and rock_density, for the shapes that have one") {
         const std::string sized = "[block]\nmass = 5000.0\ndimension = \"3d\"\nshape = "
                                   "\"hemisphere\"\nsize_from_mass = true\nrock_density = 2650.0\n";
