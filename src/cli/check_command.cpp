@@ -70,8 +70,10 @@ void run_check(const CheckOptions& opt) {
     const studies::PackingSource packings =
         input::packing_source(c, opt.cache_dir, opt.no_cache, pack);
     studies::SceneCase scene = input::scene_case(c);
-    if (opt.engine == lammps_engine)
+    if (opt.engine == lammps_engine) {
         scene.engine = lammps_scene_engine();
+        scene.engine_name = lammps_engine;
+    }
     const studies::CheckResult r = studies::run_check(scene, packings, opt.jobs, progress);
     std::vector<report::NamedPrediction> predicted;
     if (!others.empty()) {

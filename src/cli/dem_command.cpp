@@ -1,6 +1,7 @@
 // rockshed dem pack|bench: the embedded 2D DEM's cushion (seed paper Sect. 2,
 // Table 1).
 #include "commands.hpp"
+#include "dem_lammps_command.hpp"
 
 #include "rockshed/dem/benchmark.hpp"
 #include "rockshed/dem/packing.hpp"
@@ -33,6 +34,9 @@ struct PackOptions {
     bool no_cache = false;
     std::string save; ///< also write the packing file here
     bool quiet = false;
+    std::string engine = embedded_engine; ///< embedded (2D) | lammps (3D)
+    int jobs = 1;                         ///< LAMMPS's MPI ranks
+    std::string out_dir;                  ///< LAMMPS: keep the run folder here
 };
 
 struct BenchOptions {
@@ -80,7 +84,25 @@ std::string format_pack(const files::CachedPacking& c, const input::DemCase& dc,
     return report::render(report::dem_pack_document(c, dc, runtime_s, stable_dt), format);
 }
 
+// A 3D case packs in LAMMPS; the 2D LAMMPS scene runs on the embedded packing itself
+// (docs/dem.md "LAMMPS engine"), so there is no 2D LAMMPS pour to run.
+void run_pack_3d(const PackOptions& opt) {
+    if (opt.engine != lammps_engine)
+        throw std::invalid_argument("the embedded DEM is 2D (per metre of depth): a 3D case "
+                                    "(dimension = \"3d\") is poured with --engine lammps");
+    if (!opt.save.empty() || !opt.cache_dir.empty() || opt.no_cache)
+        throw std::invalid_argument("--save, --cache-dir and --no-cache are for the embedded "
+                                    "2D packing: a 3D cushion is kept with --out DIR");
+    run_dem3d_pack({opt.case_file, opt.jobs, opt.format, opt.output, opt.out_dir, opt.quiet});
+}
+
 void run_pack(const PackOptions& opt) {
+    if (case_is_3d(opt.case_file))
+        return run_pack_3d(opt);
+    if (opt.engine == lammps_engine || !opt.out_dir.empty())
+        throw std::invalid_argument(
+            "--engine lammps and --out pour a 3D cushion: the 2D LAMMPS scene runs on the "
+            "embedded packing itself (dem pack without --engine, then dem impact --engine lammps)");
     const auto t0 = std::chrono::steady_clock::now();
     const input::DemCase dc = input::read_dem_case_file(opt.case_file);
     const files::CachedPacking c = files::load_or_generate_packing(
@@ -188,6 +210,13 @@ void setup_dem(CLI::App& app) {
     pack->add_option("--save", pack_opt->save, "Also write the packing file (docs/dem.md) here")
         ->check(output_path());
     pack->add_flag("-q,--quiet", pack_opt->quiet, "No progress on stderr");
+    pack->add_option("--engine", pack_opt->engine,
+                     "embedded (the 2D packing, default) | lammps (a 3D case's pour and settle)")
+        ->check(CLI::IsMember({embedded_engine, lammps_engine}));
+    pack->add_option("-j,--jobs", pack_opt->jobs, "MPI ranks of the LAMMPS engine (default 1)")
+        ->transform(integer_in(1, 4096));
+    pack->add_option("--out", pack_opt->out_dir,
+                     "LAMMPS: keep the run folder (settled.restart included) here");
     pack->callback([pack_opt] { run_pack(*pack_opt); });
 
     auto bench_opt = std::make_shared<BenchOptions>();

@@ -6,6 +6,7 @@
 #include "rockshed/core/units.hpp"
 #include "rockshed/dem/packing.hpp"
 #include "rockshed/files/output_file.hpp"
+#include "rockshed/input/case_file.hpp"
 #include "rockshed/input/dem3d_case.hpp"
 #include "rockshed/input/dem_run.hpp"
 #include "rockshed/lammps/export.hpp"
@@ -114,10 +115,6 @@ bool thermo_text(const std::string& line) {
     return n >= 4;
 }
 
-bool case_is_3d(const std::string& path) {
-    return input::is_3d_case(input::read_case_file(path));
-}
-
 void export_scene3d(const DemExportOptions& opt) {
     if (opt.end_ms != 0.0 || opt.settle_ms != DemExportOptions{}.settle_ms ||
         opt.mass_classes != DemExportOptions{}.mass_classes)
@@ -202,7 +199,64 @@ void run_dem_import(const DemImportOptions& opt) {
     emit(report::dem_run_report(c, r, pk, opt.format, ROCKSHED_VERSION), opt.output);
 }
 
+// A 3D run's thermo lines as progress.
+void print_thermo_3d(const std::string& line) {
+    if (thermo_text(line))
+        fmt::print(stderr, "rockshed dem (lammps 3D): {}\n", line);
+}
+
+// The run folder as `dem export` and run.sh leave it (the case copied in), so that `dem
+// import` (or the impact stage, from settled.restart) reads it again; with the report,
+// all or nothing.
+void commit_3d_run(const lammps::RunOutputs& out, const std::string& out_dir,
+                   const std::string& case_file, const std::string& output,
+                   const std::string& report) {
+    files::OutputSet outputs;
+    if (!out_dir.empty()) {
+        outputs.add_folder(out_dir);
+        for (const auto& [name, text] : out.files)
+            outputs.add(out_dir + "/" + name, text);
+        outputs.add(out_dir + "/" + case_copy, read_text(case_file));
+    }
+    outputs.add(output, report);
+    outputs.commit();
+}
+
 } // namespace
+
+bool case_is_3d(const std::string& path) {
+    // A DEM-only case (no [block]: a cushion to pack) is 2D.
+    const input::CaseDocument doc = input::CaseDocument::from_file(path);
+    return doc.has_table("block") && input::is_3d_case(input::read_case(doc));
+}
+
+void run_dem3d_pack(const Dem3dPackOptions& opt) {
+    const input::Dem3dCase c = input::read_dem3d_case_file(opt.case_file);
+    if (!opt.quiet)
+        print_scene3d(c, "pour and settle in LAMMPS");
+    const auto wall0 = std::chrono::steady_clock::now();
+    lammps::RunOptions ro;
+    ro.ranks = std::max(1, opt.jobs);
+    if (opt.out_dir.empty())
+        ro.skip_suffix = ".restart"; // kept only in a --out folder, for the impact
+    if (!opt.quiet)
+        ro.screen = print_thermo_3d;
+    const lammps::RunOutputs out =
+        lammps::run_lammps_stages(lammps::run_folder(c.scene), {scene3d_stages[0]}, ro);
+    const char* settle_name = scene3d_outputs[4];
+    const auto it = out.files.find(settle_name);
+    if (it == out.files.end())
+        throw std::runtime_error(std::string("the LAMMPS pour wrote no ") + settle_name);
+    const lammps::SettleReport settle =
+        lammps::parse_settle_report({std::string("LAMMPS run/") + settle_name, it->second});
+    const double runtime =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    const std::string report = report::render(
+        report::dem3d_pack_document(c, settle, runtime, dem::PackingParams{}.rest_speed,
+                                    ROCKSHED_VERSION),
+        opt.format);
+    commit_3d_run(out, opt.out_dir, opt.case_file, opt.output, report);
+}
 
 void run_dem3d_impact(const Dem3dImpactOptions& opt) {
     if (opt.engine != lammps_engine)
@@ -216,10 +270,7 @@ void run_dem3d_impact(const Dem3dImpactOptions& opt) {
     ro.ranks = std::max(1, opt.jobs);
     ro.skip_suffix = ".restart";
     if (!opt.quiet)
-        ro.screen = [](const std::string& l) {
-            if (thermo_text(l))
-                fmt::print(stderr, "rockshed dem (lammps 3D): {}\n", l);
-        };
+        ro.screen = print_thermo_3d;
     const std::vector<lammps::RunFile> inputs = lammps::run_folder(c.scene);
     lammps::RunOutputs out = lammps::run_lammps_stages(inputs, scene3d_stages, ro);
     out.folder = opt.out_dir.empty() ? "LAMMPS run" : opt.out_dir;
@@ -227,17 +278,7 @@ void run_dem3d_impact(const Dem3dImpactOptions& opt) {
     if (!opt.quiet)
         fmt::print(stderr, "rockshed dem (lammps 3D): {:.1f} s wall clock\n",
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
-    // The run folder as `dem export` and run.sh leave it (the restart file excepted), so
-    // that `dem import` reads it again; with the report, all or nothing.
-    files::OutputSet outputs;
-    if (!opt.out_dir.empty()) {
-        outputs.add_folder(opt.out_dir);
-        for (const auto& [name, text] : out.files)
-            outputs.add(opt.out_dir + "/" + name, text);
-        outputs.add(opt.out_dir + "/" + case_copy, read_text(opt.case_file));
-    }
-    outputs.add(opt.output, report);
-    outputs.commit();
+    commit_3d_run(out, opt.out_dir, opt.case_file, opt.output, report);
 }
 
 std::function<dem::DemRunResult(const studies::SceneCase&, const dem::Packing&)>

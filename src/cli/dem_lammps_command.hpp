@@ -33,6 +33,21 @@ struct Dem3dImpactOptions {
 };
 void run_dem3d_impact(const Dem3dImpactOptions& options);
 
+/// Whether the case file's block is 3D (its DEM scene is LAMMPS's 3D scene).
+bool case_is_3d(const std::string& path);
+
+/// `dem pack --engine lammps` on a 3D case: pour.in only (pour and settle), its report
+/// to `output`, the run folder (settled.restart included) in `out_dir` if set.
+struct Dem3dPackOptions {
+    std::string case_file;
+    int jobs = 1; ///< MPI ranks
+    report::ReportFormat format = report::ReportFormat::Text;
+    std::string output;
+    std::string out_dir;
+    bool quiet = false;
+};
+void run_dem3d_pack(const Dem3dPackOptions& options);
+
 /// The LAMMPS engine of the workflows' scenes (studies::SceneCase::engine): export, one
 /// rank, import; no progress.
 std::function<dem::DemRunResult(const studies::SceneCase&, const dem::Packing&)>

@@ -51,6 +51,7 @@ struct DemCalibrateOptions {
     unsigned jobs = 0;      ///< threads; 0 = all cores
     std::string emit_toml;  ///< the [cushion] wave_speed line to this file
     bool quiet = false;
+    std::string engine = embedded_engine; ///< embedded | lammps
 };
 
 dem::ProgressCallback pack_progress(bool quiet) {
@@ -170,6 +171,16 @@ void run_dem_calibrate(const DemCalibrateOptions& opt) {
     if (opt.seeds > 0)
         c.calibration.seeds = opt.seeds;
     print_choices(c, opt.quiet);
+    studies::SceneCase scene = input::scene_case(c);
+    if (opt.engine == lammps_engine) {
+        // The k_n search repacks and reruns the scene many times with the embedded DEM.
+        if (c.calibration.target_wave_speed)
+            throw std::invalid_argument(
+                "--target-wave-speed (or [dem.calibration] target_wave_speed) searches k_n with "
+                "the embedded engine: calibrate with LAMMPS without a target");
+        scene.engine = lammps_scene_engine();
+        scene.engine_name = lammps_engine;
+    }
     dem::CalibrationCallbacks cb;
     studies::StudyProgress progress;
     if (!opt.quiet) {
@@ -179,7 +190,7 @@ void run_dem_calibrate(const DemCalibrateOptions& opt) {
         progress = [](const std::string& s) { print_stderr("rockshed dem calibrate: {}\n", s); };
     }
     const studies::CalibrationResult r = studies::run_calibration(
-        input::scene_case(c),
+        scene,
         input::packing_source(c, opt.cache_dir, opt.no_cache, pack_progress(opt.quiet)), opt.jobs,
         progress, cb);
     files::OutputSet outputs;
@@ -268,6 +279,10 @@ void setup_dem_runs(CLI::App& app) {
         sub->add_flag("--no-cache", opt->no_cache,
                       "generate the packing, do not read or write the cache");
         sub->add_flag("-q,--quiet", opt->quiet, "no progress on stderr");
+        sub->add_option("--engine", opt->engine,
+                        "the DEM engine of the runs: embedded (default) | lammps (one rank per "
+                        "run, the runs on -j threads)")
+            ->check(CLI::IsMember({embedded_engine, lammps_engine}));
         sub->callback([opt] { run_dem_calibrate(*opt); });
     }
 }

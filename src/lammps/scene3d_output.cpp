@@ -169,6 +169,10 @@ void check_complete(const OutputText& file, long long steps) {
 
 } // namespace
 
+SettleReport parse_settle_report(const OutputText& file) {
+    return parse_settle(file);
+}
+
 Scene3dRun parse_run_output(const RunOutputTexts& t, const Scene3dDefinition& def) {
     const Scene3dDerived dv = derive(def);
     check_complete(t.complete, dv.impact_steps);

@@ -230,7 +230,8 @@ report::Record calibration_results(const input::DemRunCase& c, const Calibration
         .add(text_column("packing seeds", "seed_count"),
              Cell::integer(static_cast<long long>(r.seeds.size())))
         .add(quantity("runtime of the calibration", "s", "runtime_s", 1),
-             Cell::number(r.runtime_s));
+             Cell::number(r.runtime_s))
+        .add(text_column("DEM engine (--engine)", "dem_engine"), Cell::text(r.engine_name));
     return rec;
 }
 

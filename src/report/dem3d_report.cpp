@@ -99,9 +99,8 @@ report::Record pressure_fields(const lammps::Scene3dReadout& r) {
     return q;
 }
 
-report::Record settled(const lammps::Scene3dRun& run) {
-    const lammps::SettleReport& s = run.settle;
-    report::Record q{"Settled cushion (settle_report.txt)", {}, show::all};
+report::Record settled(const lammps::SettleReport& s, std::string title) {
+    report::Record q{std::move(title), {}, show::all};
     q.add(text_column("grains", "sand_spheres"),
           Cell::integer(static_cast<long long>(s.sand_spheres)))
         .add(quantity("grain mass", "t", "sand_mass_kg", 3, u::to_t), Cell::number(s.sand_mass))
@@ -147,7 +146,7 @@ report::Document dem3d_run_document(const input::Dem3dCase& c, const lammps::Sce
         doc.add(pressure_table(r));
         doc.add(pressure_fields(r));
     }
-    doc.add(settled(run));
+    doc.add(settled(run.settle, "Settled cushion (settle_report.txt)"));
     std::vector<std::string> notes{
         "forces are whole forces in kN (3D), not per metre; peaks from the 1 ms moving average "
         "of the interval means (seed paper Sect. 2.3)",
@@ -158,6 +157,31 @@ report::Document dem3d_run_document(const input::Dem3dCase& c, const lammps::Sce
         notes.push_back("no spread: the contact lies in the first sample, or F_t over static "
                         "is not positive at its peak");
     add_lists(doc, scene_lines(c), c.warnings, std::move(notes));
+    return doc;
+}
+
+report::Document dem3d_pack_document(const input::Dem3dCase& c, const lammps::SettleReport& s,
+                                     double runtime_s, double rest_speed,
+                                     const std::string& version) {
+    report::Record q = settled(s, "Cushion (LAMMPS pour and settle, settle_report.txt)");
+    q.add(quantity("target void ratio of the pour (sets the grains poured)", "",
+                   "target_void_ratio", 3),
+          Cell::number(c.scene.target_void_ratio))
+        .add(quantity("LAMMPS wall time", "s", "runtime_s", 1), Cell::number(runtime_s));
+    report::Document doc = frame("3D DEM cushion: pour and settle (LAMMPS)", version, q);
+    std::vector<std::string> warnings = c.warnings;
+    if (s.max_speed > rest_speed)
+        warnings.push_back(fmt::format(
+            "the cushion is not at rest: its fastest grain moves at {} m/s after settle_time = "
+            "{} s (rest: below {} m/s, the 2D packing's rest_speed; the 3D settling is a fixed "
+            "time, docs/lammps-3d.md \"Left open\")",
+            format_significant(s.max_speed, 3), format_significant(c.scene.settle_time),
+            format_significant(rest_speed)));
+    add_lists(doc, scene_lines(c), warnings,
+              {"the pour aims at the target void ratio only through the number of grains "
+               "poured; the settled e is what the packing has (docs/lammps-3d.md)",
+               "the impact from this cushion: dem impact --engine lammps, or sh run.sh in a "
+               "folder of dem export"});
     return doc;
 }
 

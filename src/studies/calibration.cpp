@@ -233,6 +233,7 @@ CalibrationResult run_calibration(const SceneCase& c, const PackingSource& packi
     if (c.calibration.target_wave_speed)
         r.search = stiffness_search(c, r, packings, search_callbacks);
     r.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.engine_name = c.engine_name;
     return r;
 }
 

@@ -36,7 +36,7 @@ set_tests_properties("cli: dem impact --engine lammps -j 2 reports like the embe
 add_test(NAME "cli: check --engine lammps runs the calibration's scenes with LAMMPS"
          COMMAND sh -c "command -v lmp >/dev/null || exit 77; $<TARGET_FILE:rockshed> check ${DEMC}/dem_small.toml --engine lammps -j 2 -q --cache-dir ${DEM_CACHE} -f markdown")
 set_tests_properties("cli: check --engine lammps runs the calibration's scenes with LAMMPS" PROPERTIES
-  PASS_REGULAR_EXPRESSION "recommended Vsigma for the model \\| [0-9.]+ \\| m/s.*DEM: peak impact force \\(1 ms moving average\\) \\(mean over seeds\\) \\| [0-9.]+ \\| kN/m"
+  PASS_REGULAR_EXPRESSION "recommended Vsigma for the model \\| [0-9.]+ \\| m/s.*DEM: peak impact force \\(1 ms moving average\\) \\(mean over seeds\\) \\| [0-9.]+ \\| kN/m.*DEM engine \\(--engine\\) \\| lammps \\|"
   SKIP_RETURN_CODE 77 RESOURCE_LOCK dem_runs_cache)
 
 add_test(NAME "cli: dem impact --engine lammps refuses VTK snapshots"
@@ -93,3 +93,32 @@ add_test(NAME "cli: the 2D-only options are refused for a 3D case"
          COMMAND sh -c "$<TARGET_FILE:rockshed> dem export ${LMP3D_CASE} -q --out ${LMP_OUT}/end3d --end-ms 5; $<TARGET_FILE:rockshed> dem impact ${LMP3D_CASE} --engine lammps -q --snapshot-ms 5; test ! -e ${LMP_OUT}/end3d && echo nothing-written")
 set_tests_properties("cli: the 2D-only options are refused for a 3D case" PROPERTIES
   PASS_REGULAR_EXPRESSION "--end-ms, --settle-ms and --mass-classes are for 2D cases.*--snapshot-ms and --base-profile are for 2D cases.*nothing-written")
+
+# dem pack on a 3D case: the pour and settle in LAMMPS (pour.in only), never a silent 2D
+# packing; the 2D case has no LAMMPS pour (its LAMMPS scene runs on the embedded packing).
+add_test(NAME "cli: dem pack of a 3D case refuses the embedded engine"
+         COMMAND rockshed dem pack ${LMP3D_CASE} -q)
+set_tests_properties("cli: dem pack of a 3D case refuses the embedded engine" PROPERTIES
+  PASS_REGULAR_EXPRESSION "the embedded DEM is 2D .* is poured with --engine lammps")
+add_test(NAME "cli: dem pack --engine lammps of a 2D case is refused with the reason"
+         COMMAND rockshed dem pack ${DEMC}/dem_small.toml --engine lammps -q --cache-dir ${DEM_CACHE})
+set_tests_properties("cli: dem pack --engine lammps of a 2D case is refused with the reason" PROPERTIES
+  PASS_REGULAR_EXPRESSION "the 2D LAMMPS scene runs on the embedded packing itself"
+  RESOURCE_LOCK dem_runs_cache)
+add_test(NAME "cli: dem pack --engine lammps pours the tiny 3D example and keeps its folder"
+         COMMAND sh -c "command -v lmp >/dev/null || exit 77; rm -rf ${LMP_OUT}/pack3d && $<TARGET_FILE:rockshed> dem pack ${LMP3D_CASE} --engine lammps -q -f json --out ${LMP_OUT}/pack3d && ls ${LMP_OUT}/pack3d | tr '\\n' ' '")
+set_tests_properties("cli: dem pack --engine lammps pours the tiny 3D example and keeps its folder" PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"sand_spheres\": [1-9][0-9]*,.*\"dry_density_kg_m3\": [0-9.e+]+,.*\"void_ratio\": 0\\.[0-9]+,.*\"target_void_ratio\": 0\\.65,.*settle_report\\.txt settled\\.restart"
+  SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# dem calibrate with LAMMPS: the three definitions over the seeds, each run by LAMMPS; the
+# k_n search (a target Vσ) reruns the embedded DEM and is refused with LAMMPS.
+add_test(NAME "cli: dem calibrate --engine lammps runs the seeds with LAMMPS and names it"
+         COMMAND sh -c "command -v lmp >/dev/null || exit 77; $<TARGET_FILE:rockshed> dem calibrate ${DEMC}/dem_small.toml --engine lammps -j 2 -q --cache-dir ${DEM_CACHE} -f json")
+set_tests_properties("cli: dem calibrate --engine lammps runs the seeds with LAMMPS and names it" PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"wave_speed_recommended_m_s\": [0-9.e+]+,.*\"dem_engine\": \"lammps\""
+  SKIP_RETURN_CODE 77 RESOURCE_LOCK dem_runs_cache TIMEOUT 900)
+add_test(NAME "cli: dem calibrate --engine lammps with a target Vsigma is refused"
+         COMMAND rockshed dem calibrate ${DEMC}/dem_small.toml --engine lammps --target-wave-speed 90 -q --cache-dir ${DEM_CACHE})
+set_tests_properties("cli: dem calibrate --engine lammps with a target Vsigma is refused" PROPERTIES
+  PASS_REGULAR_EXPRESSION "searches k_n with the embedded engine" RESOURCE_LOCK dem_runs_cache)

@@ -195,6 +195,9 @@ struct Scene3dRun {
     std::vector<std::size_t> ring_spheres; ///< base spheres per ring (from the first block)
     SettleReport settle;
 };
+/// Parses settle_report.txt alone (what pour.in leaves: `dem pack --engine lammps`);
+/// throws ComputationError naming file and line as parse_run_output does.
+SettleReport parse_settle_report(const OutputText& file);
 /// Parses the five files; throws ComputationError naming file and line on a
 /// malformed line, a non-finite number, a missing sample or ring, or a run that did not
 /// complete (no or a wrong complete.txt).

@@ -19,4 +19,11 @@ std::string dem3d_run_report(const input::Dem3dCase& c, const lammps::Scene3dRun
                              const lammps::Scene3dReadout& r, ReportFormat format,
                              const std::string& version);
 
+/// Report of `dem pack --engine lammps` on a 3D case: the poured and settled cushion
+/// (grains, mass, static base force, surface, ρ and e in the interior window, the fastest
+/// grain: warned above `rest_speed` [m/s]) and the LAMMPS wall time [s].
+report::Document dem3d_pack_document(const input::Dem3dCase& c, const lammps::SettleReport& s,
+                                     double runtime_s, double rest_speed,
+                                     const std::string& version);
+
 } // namespace rockshed::report

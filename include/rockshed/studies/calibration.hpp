@@ -55,6 +55,7 @@ struct CalibrationResult {
     std::size_t recommended = 0;                ///< index of the lowest score
     std::optional<dem::StiffnessSearch> search; ///< k_n for c.calibration.target_wave_speed
     double runtime_s = 0.0;                     ///< wall clock of the whole calibration [s]
+    std::string engine_name = "embedded";       ///< the DEM engine (SceneCase::engine_name)
 
     const DefinitionScore& recommendation() const { return definitions.at(recommended); }
     const DefinitionScore& definition(dem::WaveSpeedDefinition d) const;

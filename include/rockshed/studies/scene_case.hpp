@@ -51,6 +51,8 @@ struct SceneCase {
     /// (run_scenes); empty = the embedded DEM (dem::run_scene). The CLI's `--engine
     /// lammps` sets one that exports, runs and imports the scene with LAMMPS.
     std::function<dem::DemRunResult(const SceneCase&, const dem::Packing&)> engine;
+    /// The engine's name in reports: "embedded" (the 2D DEM) or the one that set `engine`.
+    std::string engine_name = "embedded";
 };
 
 /// Gives the packing of these parameters. A workflow calls it once per packing it needs
