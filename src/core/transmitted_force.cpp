@@ -505,30 +505,30 @@ void add_validity_warnings(TransmissionResult& r, const ImpactModel& model,
                              " m): no transmitted force is computed for a block striking the slab");
     }
     const TransmissionValidity range = transmission_validity();
+    const auto extrapolated = [&](const std::string& why) {
+        r.extrapolated = true;
+        r.warnings.push_back("transmitted force extrapolated: " + why);
+    };
     const auto outside = [&](const std::string& what, double x, double lo, double hi) {
         if (x < lo || x > hi)
-            r.warnings.push_back("transmitted force extrapolated: " + what + " = " + num(x) +
-                                 " is outside the calibrated range [" + num(lo) + ", " + num(hi) +
-                                 "] (docs/slab-load.md)");
+            extrapolated(what + " = " + num(x) + " is outside the calibrated range [" + num(lo) +
+                         ", " + num(hi) + "] (docs/slab-load.md)");
     };
     outside("the pulse ratio Pi = t_pulse/(2T/Vsigma)", r.pulse_ratio, range.min_pulse_ratio,
             range.max_pulse_ratio);
     outside("D/T", r.size_ratio, range.min_size_ratio, range.max_size_ratio);
     const double pulse = first_wave.impulse / first_wave.peak_force;
     if (pulse < range.min_pulse_duration)
-        r.warnings.push_back(
-            "transmitted force extrapolated: the pulse t_pulse = " + num(units::to_ms(pulse)) +
-            " ms is shorter than " + num(units::to_ms(range.min_pulse_duration)) +
-            " ms, where the calibration could not be checked (docs/slab-load.md)");
+        extrapolated("the pulse t_pulse = " + num(units::to_ms(pulse)) + " ms is shorter than " +
+                     num(units::to_ms(range.min_pulse_duration)) +
+                     " ms, where the calibration could not be checked (docs/slab-load.md)");
     if (model.impact_velocity < range.min_impact_velocity)
-        r.warnings.push_back("transmitted force extrapolated: the impact velocity " +
-                             num(model.impact_velocity) + " m/s is below " +
-                             num(range.min_impact_velocity) +
-                             " m/s, where the first-wave model misses the cushion's bearing "
-                             "(docs/slab-load.md)");
+        extrapolated("the impact velocity " + num(model.impact_velocity) + " m/s is below " +
+                     num(range.min_impact_velocity) +
+                     " m/s, where the first-wave model misses the cushion's bearing "
+                     "(docs/slab-load.md)");
     if (r.valid && first_wave.penetration_at_end > range.max_penetration_ratio * T)
-        r.warnings.push_back("transmitted force extrapolated: the penetration exceeds " +
-                             num(range.max_penetration_ratio) + " T");
+        extrapolated("the penetration exceeds " + num(range.max_penetration_ratio) + " T");
     if (model.block.dimension == Dimension::Axisymmetric3D)
         r.warnings.push_back("3D transmitted force: the axisymmetric form of the 2D calibration, "
                              "a plausibility estimate (docs/model.md)");

@@ -197,6 +197,22 @@ TEST_SUITE("core/transmitted_force") {
         CHECK(r.second_wave_peak_force < first_wave(m).peak_force);
     }
 
+    TEST_CASE("the extrapolated flag is set exactly when a warning says extrapolated") {
+        const core::TransmissionConstants k = core::calibrated_transmission_constants();
+        int inside = 0, outside = 0;
+        for_each_grid_scene([&](const core::ImpactModel& m, const core::ImpactSummary& fw) {
+            const auto r = core::simulate_transmission(m, fw, k);
+            const bool warned =
+                std::any_of(r.warnings.begin(), r.warnings.end(), [](const std::string& w) {
+                    return w.rfind("transmitted force extrapolated", 0) == 0;
+                });
+            CHECK(r.extrapolated == warned);
+            (r.extrapolated ? outside : inside) += 1;
+        });
+        CHECK(inside > 0); // the grid has scenes on both sides of the calibrated range
+        CHECK(outside > 0);
+    }
+
     TEST_CASE("without the waveform, and peak only: the same results as the full run") {
         const core::TransmissionConstants k = core::calibrated_transmission_constants();
         int compared = 0, with_second_wave = 0;
@@ -337,6 +353,7 @@ TEST_SUITE("core/transmitted_force") {
             if (w.find("extrapolated") != std::string::npos && w.find("Pi") != std::string::npos)
                 pulse_warned = true;
         CHECK(pulse_warned);
+        CHECK(r.extrapolated); // the flag the reports' regime reads
         CHECK(r.valid);
     }
 
