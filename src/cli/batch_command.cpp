@@ -35,6 +35,7 @@ struct BatchOptions {
     std::string slice;      ///< "K/N": run only slice K (0-based) of N, for a job array
     std::string plot_file;  ///< sweep curves or bars, optional
     std::string table_file; ///< one case per row applied to the one template input
+    bool pivot = false;     ///< a two-parameter sweep as one table of F_f and F_t
 };
 
 struct UncertaintyOptions {
@@ -80,7 +81,10 @@ void run_batch_command(const BatchOptions& opt) {
     files::OutputSet outputs;
     if (!opt.plot_file.empty())
         add_figure(outputs, report::batch_figure(rows), opt.plot_file);
-    outputs.add(opt.output_file, report::batch_report(rows, opt.format, ROCKSHED_VERSION));
+    outputs.add(opt.output_file,
+                opt.pivot ? report::render(report::batch_pivot_document(rows, ROCKSHED_VERSION),
+                                           opt.format)
+                          : report::batch_report(rows, opt.format, ROCKSHED_VERSION));
     outputs.commit();
     const auto failed = static_cast<std::size_t>(std::count_if(
         rows.begin(), rows.end(), [](const studies::BatchRow& r) { return !r.ok(); }));
@@ -176,6 +180,9 @@ void setup_batch(CLI::App& app) {
     sub->add_option("-p,--plot", opt->plot_file,
                     "sweep curves (or the peak force of each case as bars): .svg, .png, .pdf")
         ->check(output_path());
+    sub->add_flag("--pivot", opt->pivot,
+                  "a two-parameter sweep as one table: a row per value of the first parameter, "
+                  "F_f and F_t in a column per value of the second");
     sub->callback([opt] { run_batch_command(*opt); });
     setup_uncertainty(app);
 }

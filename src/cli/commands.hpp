@@ -4,14 +4,17 @@
 // Callbacks throw on failure; main() turns that into one line on stderr and exit 1.
 #include "number_option.hpp"
 #include "rockshed/files/output_file.hpp"
+#include "rockshed/input/case.hpp"
 #include "rockshed/plot/figure.hpp"
 #include "rockshed/report/report_format.hpp"
+#include "rockshed/studies/batch.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -28,6 +31,15 @@ void setup_check(CLI::App& app);      // check_command.cpp
 void setup_batch(CLI::App& app);      // batch_command.cpp: `batch`, `uncertainty`
 void setup_report(CLI::App& app);     // report_command.cpp
 void setup_bench(CLI::App& app);      // bench_command.cpp
+
+/// A case whose Vσ comes from a regression: the model at both ends of its 95 % prediction
+/// interval (studies::wave_speed_ends), for impact, compare and report; none otherwise.
+inline std::optional<studies::WaveSpeedEnds> case_wave_speed_ends(const input::Case& c) {
+    if (c.wave_speed.kind != "regression")
+        return std::nullopt;
+    return studies::wave_speed_ends(c.model, c.solver, c.wave_speed.prediction_low,
+                                    c.wave_speed.prediction_high);
+}
 
 /// The -f,--format option of every subcommand that writes a report, from the table of
 /// formats (io/report_format.hpp); the default is text.

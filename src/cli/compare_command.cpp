@@ -31,7 +31,8 @@ void run_compare(const CompareOptions& opt) {
     report::CompareReport report;
     try {
         const core::ImpactResult result = core::simulate_impact(c.model, c.solver);
-        report = report::build_compare_report(c, result, report::slab_load(c, result, false));
+        report = report::build_compare_report(c, result, report::slab_load(c, result, false),
+                                              case_wave_speed_ends(c));
     } catch (const ComputationError& e) {
         report = report::build_compare_report_model_refused(c, e.what());
     }

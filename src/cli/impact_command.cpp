@@ -30,7 +30,8 @@ void run_impact(const ImpactOptions& opt) {
     if (!opt.plot_file.empty())
         add_figure(outputs, report::impact_figure(c, result, slab), opt.plot_file);
     outputs.add(opt.output_file,
-                report::impact_report(c, result, opt.format, ROCKSHED_VERSION, slab));
+                report::impact_report(c, result, opt.format, ROCKSHED_VERSION, slab,
+                                      case_wave_speed_ends(c)));
     outputs.commit();
 }
 

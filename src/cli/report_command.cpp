@@ -1,9 +1,11 @@
-// rockshed report CASE.toml -o report.html: one self-contained page for a report.
+// rockshed report CASE.toml -o report.html: one self-contained page for a report (or
+// the same document as text or Markdown, -f text|markdown).
 #include "commands.hpp"
 
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/input/case.hpp"
 #include "rockshed/input/study.hpp"
+#include "rockshed/report/case_report.hpp"
 #include "rockshed/report/compare_report.hpp"
 #include "rockshed/report/figures.hpp"
 #include "rockshed/report/html_report.hpp"
@@ -40,6 +42,15 @@ std::string today() {
     return buf;
 }
 
+bool html(const ReportOptions& opt) {
+    return opt.format == "html";
+}
+
+// A figure of the page, drawn for HTML only (text and Markdown list its caption).
+std::string figure_svg(const plot::Figure& f, const ReportOptions& opt) {
+    return html(opt) ? plot::render_svg(f) : std::string();
+}
+
 // The case's [sweep] (its curves and rows) and [uncertainty] (the Monte Carlo's
 // statistics), when it has them, as they would be run by `batch` and `uncertainty`.
 void add_studies(input::Study& study, const ReportOptions& opt, report::HtmlReportInputs& in) {
@@ -53,9 +64,12 @@ void add_studies(input::Study& study, const ReportOptions& opt, report::HtmlRepo
         studies::run_batch(rows, opt.jobs);
         in.figures.push_back({"The case's [sweep]: peak impact force over the swept input "
                               "(analytical model, first wave).",
-                              plot::render_svg(report::batch_figure(rows))});
+                              figure_svg(report::batch_figure(rows), opt)});
         in.sections.push_back(
-            {"Parameter sweep ([sweep])", report::batch_document(rows, ROCKSHED_VERSION)});
+            {"Parameter sweep ([sweep])", report::sweep_section_document(rows, ROCKSHED_VERSION)});
+        if (study.sweep->axes.size() == 2) // a grid: F_f and F_t over both inputs at a glance
+            in.sections.push_back({"Parameter sweep: F_f and F_t over both inputs",
+                                   report::batch_pivot_document(rows, ROCKSHED_VERSION)});
     }
     if (study.uncertainty) {
         auto& mc = *study.uncertainty;
@@ -72,13 +86,15 @@ void run_report(const ReportOptions& opt) {
     const input::Case& c = study.base;
     const core::ImpactResult result = core::simulate_impact(c.model, c.solver);
     const std::optional<core::TransmissionResult> slab = report::slab_load(c, result);
+    const std::optional<studies::WaveSpeedEnds> ends = case_wave_speed_ends(c);
     const report::CompareReport cmp =
-        report::build_compare_report(c, result, report::slab_load(c, result, false));
+        report::build_compare_report(c, result, report::slab_load(c, result, false), ends);
     report::HtmlReportInputs in;
     in.case_data = &c;
     in.result = &result;
     in.slab = &slab;
     in.compare = &cmp;
+    in.wave_speed_ends = ends;
     in.version = ROCKSHED_VERSION;
     in.date = today();
     in.figures.push_back(
@@ -88,15 +104,18 @@ void run_report(const ReportOptions& opt) {
                "of F_t (analytical model, docs/model.md)."
              : "Impact force, penetration and velocity of the block against time (analytical "
                "model, first wave).",
-         plot::render_svg(report::impact_figure(c, result, slab))});
+         figure_svg(report::impact_figure(c, result, slab), opt)});
     const plot::Figure bars = report::compare_figure(cmp);
     if (!bars.panels[0].bars.empty())
         in.figures.push_back(
             {"Peak impact force of the design formulas that could be evaluated (3D block).",
-             plot::render_svg(bars)});
+             figure_svg(bars, opt)});
     add_studies(study, opt, in);
     files::OutputSet outputs;
-    outputs.add(opt.output_file, report::html_report(in));
+    outputs.add(opt.output_file,
+                html(opt) ? report::html_report(in)
+                          : report::render(report::case_report_document(in),
+                                           report::parse_report_format(opt.format)));
     outputs.commit();
 }
 
@@ -105,15 +124,19 @@ void run_report(const ReportOptions& opt) {
 void setup_report(CLI::App& app) {
     auto opt = std::make_shared<ReportOptions>();
     CLI::App* sub = app.add_subcommand(
-        "report", "Self-contained HTML report of a case (prints to PDF from a browser)");
+        "report", "The report of a case an engineer attaches: one self-contained HTML page "
+                  "(prints to PDF from a browser), or the same content as text or Markdown");
     sub->add_option("case", opt->case_file, "case file (TOML, SI units)")
         ->required()
         ->check(CLI::ExistingFile);
-    // -f as on every command: the page is HTML (the other formats: impact, compare).
-    sub->add_option("-f,--format", opt->format, "report format: html (one self-contained page)")
-        ->check(CLI::IsMember({"html"}))
+    // -f as on every command: HTML, or the same document as text or Markdown (CSV and
+    // JSON of the results: impact, compare, batch, uncertainty).
+    sub->add_option("-f,--format", opt->format,
+                    "report format: html (one self-contained page, the default); text or "
+                    "markdown (the same sections, the figures by their captions)")
+        ->check(CLI::IsMember({"html", "text", "markdown"}))
         ->default_str("html");
-    sub->add_option("-o,--output", opt->output_file, "HTML file to write")
+    sub->add_option("-o,--output", opt->output_file, "file to write (- for standard output)")
         ->required()
         ->check(output_path());
     sub->add_option("-j,--jobs", opt->jobs,

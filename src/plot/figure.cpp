@@ -96,7 +96,9 @@ void draw_series_panel(const Panel& p) {
     plbox(p.log_x ? "gl" : "g", 0.0, 0, p.log_y ? "gl" : "g", 0.0, 0);
     plcol0(1);
     plwidth(1.0);
-    plbox(p.log_x ? "bcnstl" : "bcnst", 0.0, 0, p.log_y ? "bcnstvl" : "bcnstv", 0.0, 0);
+    // "f": fixed-point labels, never a "(×10⁴)" multiplier beside the axis (the callers pick
+    // the units: t, kN, ms).
+    plbox(p.log_x ? "bcnstl" : "bcnstf", 0.0, 0, p.log_y ? "bcnstvl" : "bcnstvf", 0.0, 0);
     pllab(p.x_label.c_str(), p.y_label.c_str(), p.title.c_str());
     for (std::size_t k = 0; k < p.series.size(); ++k) {
         const Series& s = p.series[k];
@@ -140,7 +142,7 @@ void draw_bar_panel(const Panel& p) {
     plbox("g", 0.0, 0, "", 0.0, 0);
     plcol0(1);
     plwidth(1.0);
-    plbox("bcnst", 0.0, 0, "bc", 0.0, 0);
+    plbox("bcnstf", 0.0, 0, "bc", 0.0, 0);
     pllab(p.x_label.c_str(), "", p.title.c_str());
     for (std::size_t i = 0; i < p.bars.size(); ++i) {
         const double y0 = n - 1.0 - static_cast<double>(i) + 0.15, y1 = y0 + 0.7;

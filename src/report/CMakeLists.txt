@@ -15,6 +15,7 @@ add_library(rockshed_report STATIC
   study_report.cpp
   figures.cpp
   html_report.cpp
+  case_report.cpp
   vtk_writer.cpp
   speed_error.cpp
 )

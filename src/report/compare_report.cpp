@@ -121,6 +121,12 @@ CompareReport build_report(const input::Case& c, const core::ImpactResult* model
     t.method = "transmitted-force model (load on the slab)";
     t.gives = core::LoadTarget::Slab;
     t.confidence = "analytical model, calibrated on the 2D DEM";
+    // core/transmitted_force.hpp: the block drives a wave column standing on a rigid slab.
+    t.equation = "F_f = Z v + 2 N_u, N_d = F_f − N_u, F_t = 2 a (K ∗ N_d), N_u = φ(S) a (K ∗ "
+                 "F_t/2); Z = ρ Vσ A'(S), K the travel kernel (mean T/(k_c Vσ)), a = exp(−T/λ), "
+                 "φ the returning share (spread with depth, sd z tan β) (SI)";
+    t.source = "docs/model.md \"The transmitted force\"; calibrated on the 2D DEM thickness "
+               "study, docs/slab-load.md";
     t.inputs = m.inputs;
     t.evaluated = model != nullptr && slab && slab->valid;
     if (model == nullptr)
@@ -195,8 +201,12 @@ CompareReport build_report(const input::Case& c, const core::ImpactResult* model
 } // namespace
 
 CompareReport build_compare_report(const input::Case& c, const core::ImpactResult& model,
-                                   const std::optional<core::TransmissionResult>& slab) {
-    return build_report(c, &model, "", slab);
+                                   const std::optional<core::TransmissionResult>& slab,
+                                   const std::optional<studies::WaveSpeedEnds>& ends) {
+    CompareReport r = build_report(c, &model, "", slab);
+    r.wave_speed_ends = ends;
+    r.wave_speed_central = central_values(c.model, model.summary, slab);
+    return r;
 }
 
 CompareReport build_compare_report_model_refused(const input::Case& c, const std::string& why) {
@@ -418,6 +428,8 @@ report::Document compare_document(const CompareReport& r) {
             postures_table(r.postures, r.block_mass.value_or(0.0), r.rock_density.value_or(0.0)));
         doc.add(posture_range(r));
     }
+    if (r.wave_speed_ends)
+        doc.add(wave_speed_interval_table(r.dimension, r.wave_speed_central, *r.wave_speed_ends));
     std::vector<std::string> warnings = r.warnings; // the case's inputs, then the penetrations
     for (std::string& w : penetration_warnings(r))
         warnings.push_back(std::move(w));

@@ -5,10 +5,12 @@
 #include "rockshed/report/dem_run_report.hpp"
 #include "rockshed/report/number_format.hpp"
 #include "rockshed/report/report.hpp"
+#include "rockshed/report/study_report.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
@@ -200,17 +202,19 @@ plot::Figure batch_figure(const std::vector<studies::BatchRow>& rows) {
         f.panel_height_px = std::max(220, 80 + 40 * static_cast<int>(bars.bars.size()));
         return f;
     }
-    const auto& first = core::study_parameter_entry(ok.front()->varied.front().parameter);
-    const std::string x_label = fmt::format("{} [{}]", first.name, first.case_unit);
+    const core::StudyParameter p1 = ok.front()->varied.front().parameter;
+    const StudyDisplay first = study_display(p1); // the units the case's reader writes: t, m
+    const std::string x_label =
+        fmt::format("{} [{}]", core::study_parameter_entry(p1).name, first.unit);
     // One curve per value of the second input (or one curve without it).
     std::vector<std::pair<std::string, std::vector<const BatchRow*>>> curves;
     for (const BatchRow* r : ok) {
         std::string key;
         if (r->varied.size() > 1) {
             const auto& e = core::study_parameter_entry(r->varied[1].parameter);
+            const StudyDisplay second = study_display(r->varied[1].parameter);
             key = fmt::format("{} = {} {}", e.keyword,
-                              format_significant(r->varied[1].value / e.si_per_case_unit),
-                              e.case_unit);
+                              format_significant(second.shown(r->varied[1].value)), second.unit);
         }
         auto it = std::find_if(curves.begin(), curves.end(),
                                [&](const auto& c) { return c.first == key; });
@@ -220,29 +224,24 @@ plot::Figure batch_figure(const std::vector<studies::BatchRow>& rows) {
             it->second.push_back(r);
     }
     const std::string fu = force_unit(ok.front()->dimension());
-    plot::Panel force{
-        "peak impact force", x_label, "peak force [" + fu + "]", {}, {}, false, false, true};
-    plot::Panel pen{"penetration at the end of the first wave",
-                    x_label,
-                    "penetration [m]",
-                    {},
-                    {},
-                    false,
-                    false,
-                    true};
-    plot::Panel dur{"first-wave duration", x_label, "duration [ms]", {}, {}, false, false, true};
-    plot::Panel slab{"peak force transmitted to the slab F_t (where the model applies)",
-                     x_label,
-                     "F_t [" + fu + "]",
-                     {},
-                     {},
-                     false,
-                     false,
-                     true};
+    auto panel = [&](std::string title, std::string y_label) {
+        return plot::Panel{std::move(title), x_label, std::move(y_label), {}, {}, false, false,
+                           true};
+    };
+    plot::Panel force = panel("peak impact force F_f", "F_f [" + fu + "]");
+    plot::Panel pen = panel("penetration at the end of the first wave", "penetration S [m]");
+    plot::Panel dur = panel("first-wave duration", "duration [ms]");
+    plot::Panel slab = panel("peak force transmitted to the slab F_t (where the model applies)",
+                             "F_t [" + fu + "]");
+    // Points outside what a model covers, marked on their own panel.
+    plot::Series extrapolated{"F_t extrapolated (outside the calibrated range)", {}, {},
+                              plot::Series::Style::Points};
+    plot::Series reaches{"the block reaches the slab (S ≥ T, no F_t)", {}, {},
+                         plot::Series::Style::Points};
     for (const auto& [label, members] : curves) {
         plot::Series a{label, {}, {}, plot::Series::Style::Line}, b = a, c = a, d = a;
         for (const BatchRow* r : members) {
-            const double x = r->varied.front().value / first.si_per_case_unit;
+            const double x = first.shown(r->varied.front().value);
             a.x.push_back(x);
             a.y.push_back(units::to_kN(r->summary->peak_force));
             b.x.push_back(x);
@@ -252,6 +251,13 @@ plot::Figure batch_figure(const std::vector<studies::BatchRow>& rows) {
             if (r->slab && r->slab->valid) {
                 d.x.push_back(x);
                 d.y.push_back(units::to_kN(r->slab->peak_transmitted_force));
+                if (r->slab->extrapolated) {
+                    extrapolated.x.push_back(x);
+                    extrapolated.y.push_back(d.y.back());
+                }
+            } else if (r->slab) {
+                reaches.x.push_back(x);
+                reaches.y.push_back(b.y.back());
             }
         }
         if (!d.x.empty())
@@ -260,9 +266,24 @@ plot::Figure batch_figure(const std::vector<studies::BatchRow>& rows) {
         pen.series.push_back(b);
         dur.series.push_back(c);
     }
+    if (!extrapolated.x.empty())
+        slab.series.push_back(extrapolated);
+    if (!reaches.x.empty())
+        pen.series.push_back(reaches);
     f.panels = {force, pen, dur};
     if (!slab.series.empty())
         f.panels.push_back(slab);
+    // A quantity that does not vary over the sweep says so in its panel's title.
+    for (plot::Panel& p : f.panels) {
+        double lo = p.series.front().y.front(), hi = lo;
+        for (const auto& s : p.series)
+            for (const double y : s.y) {
+                lo = std::min(lo, y);
+                hi = std::max(hi, y);
+            }
+        if (hi - lo <= 1e-9 * std::max(std::abs(hi), std::abs(lo)))
+            p.title += " — constant over the sweep";
+    }
     return f;
 }
 

@@ -1,5 +1,6 @@
 #include "rockshed/report/html_report.hpp"
 
+#include "rockshed/report/case_report.hpp"
 #include "rockshed/report/report.hpp"
 
 #include <fmt/format.h>
@@ -17,10 +18,11 @@ constexpr const char* style = R"css(
   body { font-family: "DejaVu Sans", Arial, sans-serif; font-size: 10.5pt; color: #111; margin: 2em auto; max-width: 60em; }
   h1 { font-size: 16pt; margin-bottom: 0.2em; }
   h2 { font-size: 12.5pt; border-bottom: 1px solid #999; margin-top: 1.6em; }
-  table { border-collapse: collapse; margin: 0.6em 0; }
-  th, td { border: 1px solid #bbb; padding: 0.25em 0.6em; vertical-align: top; }
+  table { border-collapse: collapse; margin: 0.6em 0; font-size: 8.5pt; }
+  th, td { border: 1px solid #bbb; padding: 0.2em 0.35em; vertical-align: top; }
   th { background: #eee; text-align: left; }
-  td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
+  td { overflow-wrap: anywhere; }
+  td.num { overflow-wrap: normal; text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
   .meta { color: #444; }
   .warning { color: #8a1c00; font-weight: bold; }
   figure { margin: 1em 0; page-break-inside: avoid; }
@@ -90,6 +92,36 @@ constexpr const char* self_check = R"js(
       f.setAttribute('data-labels', labels); f.setAttribute('data-labels-shown', labels_shown);
       if (texts === 0 || labels === 0 || shown !== texts) { bad++; console.error('figure text not drawn: ' + shown + ' of ' + texts); }
     });
+    // The page's layout: no text of a figure outside its drawing (a clipped bar label or
+    // axis multiplier), no table wider than the page, no heading over nothing.
+    var outside = 0, wide = 0, empty = 0, page = document.body.getBoundingClientRect();
+    document.querySelectorAll('figure').forEach(function (f) {
+      var box = f.querySelector('svg').getBoundingClientRect();
+      f.querySelectorAll('svg text').forEach(function (t) {
+        var r = t.getBoundingClientRect();
+        if (r.width > 0 && (r.left < box.left - 0.5 || r.right > box.right + 0.5 ||
+                            r.top < box.top - 0.5 || r.bottom > box.bottom + 0.5)) {
+          outside++; console.error('figure text outside its figure: ' + t.textContent);
+        }
+      });
+    });
+    document.querySelectorAll('table').forEach(function (t) {
+      if (t.getBoundingClientRect().right > page.right + 0.5) {
+        wide++; console.error('table wider than the page (' + page.width + ' px): ' +
+                              t.getBoundingClientRect().width + ' px, headed ' + t.rows[0].textContent);
+      }
+    });
+    document.querySelectorAll('h2, h3').forEach(function (h) {
+      var next = h.nextElementSibling;
+      var over = h.tagName === 'H2' ? /^(H2|SCRIPT)$/ : /^(H2|H3|SCRIPT)$/;
+      if (!next || over.test(next.tagName)) {
+        empty++; console.error('heading over nothing: ' + h.textContent);
+      }
+    });
+    document.body.setAttribute('data-texts-outside', outside);
+    document.body.setAttribute('data-tables-wider', wide);
+    document.body.setAttribute('data-empty-headings', empty);
+    bad += outside + wide + empty;
     document.body.setAttribute('data-checked', bad === 0 ? 'ok' : 'failed');
   })();
 )js";
@@ -225,7 +257,11 @@ std::string html_table(const report::Table& t, const std::string& id_key,
             continue;
         std::string id = prefix, title;
         for (std::size_t k = 0; k < t.columns.size(); ++k) {
-            if (t.columns[k].key == id_key && r.cells[k].kind() == Cell::Kind::Text)
+            // A row named by its keyword (a method), its key (an input given with a unit) or
+            // its end (of Vσ's interval) keys its numbers apart from every other row's.
+            if ((t.columns[k].key == id_key || t.columns[k].key == "key" ||
+                 t.columns[k].key == "end") &&
+                r.cells[k].kind() == Cell::Kind::Text)
                 id = prefix + r.cells[k].text() + "_";
             if (title.empty() && for_reader(t.columns[k].show) &&
                 r.cells[k].kind() == Cell::Kind::Text)
@@ -300,119 +336,66 @@ std::string caption_of(const report::Node& n) {
         n.part);
 }
 
-// Every part of a document a reader sees, in order, each under its caption; the
-// numbers' data-key start with `prefix` (a section's rows are not the case's results).
-std::string html_document(const report::Document& d, const std::string& prefix) {
+// A part of a section with its caption as a sub-heading (none where it repeats the
+// section's); an object's parts each so. Empty parts give nothing: no heading stands
+// over nothing.
+std::string html_captioned(const report::Node& n, const std::string& prefix,
+                           const std::string& parent_caption) {
+    std::string body;
+    if (const auto* o = std::get_if<report::Object>(&n.part)) {
+        if (!for_reader(o->show))
+            return "";
+        for (const auto& part : o->parts)
+            body += html_captioned(part, prefix, o->caption);
+    } else {
+        body = html_part(n, prefix);
+    }
+    const std::string caption = caption_of(n);
+    if (body.empty() || caption.empty() || caption == parent_caption)
+        return body;
+    return "<h3>" + html_escape(caption) + "</h3>\n" + body;
+}
+
+// The numbers of the case's own results carry their JSON keys; those of a section that
+// repeats them for other inputs (the ends of Vσ's interval, the postures, the studies)
+// are prefixed with the section's key, so that no number is taken for the case's.
+std::string section_prefix(const std::string& key) {
+    return key == "interval" || key == "posture" || key.rfind("section", 0) == 0 ? key + "-" : "";
+}
+
+std::string html_figures(const std::vector<HtmlFigure>& figures) {
     std::string h;
-    for (const auto& n : d.body) {
-        const std::string part = html_part(n, prefix);
-        if (part.empty())
-            continue;
-        if (const std::string caption = caption_of(n); !caption.empty())
-            h += "<h3>" + html_escape(caption) + "</h3>\n";
-        h += part;
-    }
+    for (std::size_t i = 0; i < figures.size(); ++i)
+        h += fmt::format("<figure>{}<figcaption>Figure {}. {}</figcaption></figure>\n",
+                         svg_body(figures[i].svg, fmt::format("fig{}-", i + 1)), i + 1,
+                         html_escape(figures[i].caption));
     return h;
-}
-
-// The part of `doc` under `key` (a list's, table's or object's key; a record's caption).
-const report::Node& part_of(const report::Document& doc, const std::string& key) {
-    for (const auto& n : doc.body) {
-        if (const auto* r = std::get_if<report::Record>(&n.part); r && r->caption == key)
-            return n;
-        if (const auto* t = std::get_if<report::Table>(&n.part); t && t->key == key)
-            return n;
-        if (const auto* l = std::get_if<report::List>(&n.part); l && l->key == key)
-            return n;
-        if (const auto* o = std::get_if<report::Object>(&n.part); o && o->key == key)
-            return n;
-    }
-    throw std::logic_error("html_report: the report has no part " + key);
-}
-
-std::string end_of_wave(const input::Case& c) {
-    const std::string percent = format_significant(100.0 * c.solver.end_fraction);
-    return c.solver.end_criterion == core::EndCriterion::Velocity
-               ? "The first wave ends when v − v_c has fallen to " + percent + " % of v0 − v_c"
-               : "The first wave ends when F − M·g has fallen to " + percent +
-                     " % of its peak value";
 }
 
 } // namespace
 
 std::string html_report(const HtmlReportInputs& in) {
-    if (!in.case_data || !in.result)
-        throw std::logic_error("html_report: case and result are required");
-    const input::Case& c = *in.case_data;
-    const core::Dimension dim = c.model.block.dimension;
-    const std::optional<core::TransmissionResult> no_slab;
-    const std::optional<core::TransmissionResult>& slab = in.slab ? *in.slab : no_slab;
-    const report::Document doc = impact_document(c, *in.result, in.version, slab);
+    const report::Document doc = case_report_document(in);
     report::check_finite(doc);
+    const input::Case& c = *in.case_data;
     const std::string title = c.title.empty() ? c.file : c.title;
     std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
     h += fmt::format("<title>{}</title>\n<style>{}</style>\n</head>\n<body>\n",
                      html_escape("rockshed — " + title), style);
-    h += fmt::format("<h1>Impact force on the block: {}</h1>\n", html_escape(title));
-    h += fmt::format("<p class=\"meta\">rockshed {} · {} · case file <code>{}</code> · {} · model "
-                     "of the seed paper "
-                     "(Sect. 5.1): σ = ρ·Vσ·v, F = σ·A′(S)</p>\n",
-                     html_escape(in.version), html_escape(in.date), html_escape(c.file),
-                     html_escape(dimension_phrase(dim)));
-    h += "<h2>Inputs</h2>\n" + html_part(part_of(doc, "inputs"));
-    h += "<h2>Results (first wave)</h2>\n" + html_part(part_of(doc, "Results (first wave)"));
-    h += fmt::format("<p>integration steps: <span data-key=\"steps\">{}</span></p>\n",
-                     in.result->summary.steps);
-    // The load on the slab (docs/model.md): what the slab is designed for.
-    h += "<h2>Results (load on the slab)</h2>\n" +
-         html_part(part_of(doc, "Results (load on the slab: transmitted force, docs/model.md)"));
-    std::optional<report::Document> cmp;
-    if (in.compare) {
-        cmp = compare_document(*in.compare);
-        report::check_finite(*cmp);
+    h += "<h1>" + html_escape(doc.title) + "</h1>\n";
+    for (const auto& line : doc.meta)
+        h += "<p class=\"meta\">" + html_escape(line) + "</p>\n";
+    for (const auto& n : doc.body) {
+        const auto& o = std::get<report::Object>(n.part);
+        std::string body;
+        if (o.key == "figures")
+            body = html_figures(in.figures);
+        else
+            for (const auto& part : o.parts)
+                body += html_captioned(part, section_prefix(o.key), o.caption);
+        if (!body.empty())
+            h += "<h2>" + html_escape(o.caption) + "</h2>\n" + body;
     }
-    // The model's warnings and those of the design formulas (a penetration deeper than T).
-    std::string warnings = html_part(part_of(doc, "warnings"));
-    if (cmp)
-        warnings += html_part(part_of(*cmp, "warnings"));
-    if (!warnings.empty())
-        h += "<h2>Warnings</h2>\n" + warnings;
-
-    for (std::size_t i = 0; i < in.figures.size(); ++i)
-        h += fmt::format("<figure>{}<figcaption>Figure {}. {}</figcaption></figure>\n",
-                         svg_body(in.figures[i].svg, fmt::format("fig{}-", i + 1)), i + 1,
-                         html_escape(in.figures[i].caption));
-
-    if (cmp)
-        h += "<h2>Design formulas side by side</h2>\n" + html_part(part_of(*cmp, "methods")) +
-             "<h3>Equations and sources</h3>\n" + html_part(part_of(*cmp, "formulas")) +
-             html_part(part_of(*cmp, "notes"));
-    if (cmp && !in.compare->postures.empty()) {
-        const auto& postures = std::get<report::Table>(part_of(*cmp, "postures").part);
-        h += "<h2>" + html_escape(postures.caption) + "</h2>\n" +
-             html_part(part_of(*cmp, "postures"), "posture-") +
-             html_part(part_of(*cmp, "Range over the postures"), "posture-");
-    }
-
-    for (std::size_t i = 0; i < in.sections.size(); ++i) {
-        report::check_finite(in.sections[i].document);
-        h += "<h2>" + html_escape(in.sections[i].heading) + "</h2>\n" +
-             html_document(in.sections[i].document, fmt::format("section{}-", i + 1));
-    }
-
-    h += "<h2>Assumptions and limits</h2>\n" + html_part(part_of(doc, "notes")) + "<ul>\n";
-    h += "<li>The stress under the block is σ = ρ·Vσ·v (one-dimensional stress wave, seed paper "
-         "Sect. 5.1); only the "
-         "normal stress on the contact surface and only its upward component are counted (Figs. "
-         "11–12).</li>\n";
-    h += "<li>Vσ is an effective property of the cushion under this kind of loading (measured, "
-         "fitted to density, or "
-         "calibrated with the DEM), not a small-strain wave speed.</li>\n";
-    h += "<li>" + html_escape(end_of_wave(c)) +
-         "; durations depend on that choice, peaks do not.</li>\n";
-    if (dim == core::Dimension::Plane2D)
-        h += "<li>2D plane strain: mass, force, impulse and areas are per metre of depth.</li>\n";
-    h += "</ul>\n";
     h += fmt::format("<script>{}</script>\n</body>\n</html>\n", self_check);
     return h;
 }

@@ -261,6 +261,13 @@ std::string slab_load_status(const std::optional<core::TransmissionResult>& slab
                           : "ok";
 }
 
+std::string slab_load_regime(const std::optional<core::TransmissionResult>& slab) {
+    return !slab                ? "not computed (needs: cushion.thickness)"
+           : !slab->valid       ? "invalid (the block reaches the slab)"
+           : slab->extrapolated ? "extrapolated (outside the calibrated range)"
+                                : "within the calibrated range";
+}
+
 report::Record slab_results(const std::optional<core::TransmissionResult>& slab, Dimension dim) {
     const std::string fu = force_unit(dim);
     report::Record r{"Results (load on the slab: transmitted force, docs/model.md)", {}, show::all};
@@ -297,11 +304,8 @@ report::Record slab_results(const std::optional<core::TransmissionResult>& slab,
     return r;
 }
 
-// Vσ from a regression: the first-wave peak F_f and the load on the slab F_t at both ends
-// of Vσ's 95 % prediction interval, beside the central values (docs/model.md).
-report::Table prediction_interval_table(const input::Case& c, const core::ImpactSummary& s,
-                                        const std::optional<core::TransmissionResult>& slab) {
-    const Dimension dim = c.model.block.dimension;
+report::Table wave_speed_interval_table(core::Dimension dim, const studies::WaveSpeedEnd& central,
+                                        const studies::WaveSpeedEnds& ends) {
     report::Column ft =
         quantity("load on the slab F_t", force_unit(dim), "peak_transmitted_force_N", 1, u::to_kN);
     ft.null_if_absent = true;
@@ -314,32 +318,25 @@ report::Table prediction_interval_table(const input::Case& c, const core::Impact
         {},
         {},
         show::human | show::json};
-    core::SolverSettings solver = c.solver;
-    solver.keep_waveform = false;
-    core::TransmissionSettings ts;
-    ts.keep_waveform = false;
-    for (const auto& [end, vs] :
-         {std::pair{"low", c.wave_speed.prediction_low}, std::pair{"central", c.model.wave_speed},
-          std::pair{"high", c.wave_speed.prediction_high}}) {
-        core::ImpactSummary first = s;
-        std::optional<core::TransmissionResult> load = slab;
-        if (std::string(end) != "central") {
-            core::ImpactModel m = c.model;
-            m.wave_speed = vs;
-            first = core::simulate_impact(m, solver).summary;
-            load = core::slab_load(m, first, ts);
-        }
-        const bool ok = load && load->valid;
-        t.add_row({Cell::text(end), Cell::number(vs), Cell::number(first.peak_force),
-                   ok ? Cell::number(load->peak_transmitted_force) : Cell(),
-                   Cell::number(first.penetration_at_end)});
-    }
+    for (const auto& [end, e] : {std::pair{"low", &ends.low}, std::pair{"central", &central},
+                                 std::pair{"high", &ends.high}})
+        t.add_row({Cell::text(end), Cell::number(e->wave_speed), Cell::number(e->peak_force),
+                   Cell::number(e->transmitted_force), Cell::number(e->penetration)});
     return t;
+}
+
+studies::WaveSpeedEnd central_values(const core::ImpactModel& m, const core::ImpactSummary& s,
+                                     const std::optional<core::TransmissionResult>& slab) {
+    studies::WaveSpeedEnd e{m.wave_speed, s.peak_force, s.penetration_at_end, std::nullopt};
+    if (slab && slab->valid)
+        e.transmitted_force = slab->peak_transmitted_force;
+    return e;
 }
 
 report::Document impact_document(const input::Case& c, const core::ImpactResult& r,
                                  const std::string& version,
-                                 const std::optional<core::TransmissionResult>& slab) {
+                                 const std::optional<core::TransmissionResult>& slab,
+                                 const std::optional<studies::WaveSpeedEnds>& ends) {
     const auto& s = r.summary;
     const Dimension dim = c.model.block.dimension;
     report::Document doc;
@@ -366,9 +363,9 @@ report::Document impact_document(const input::Case& c, const core::ImpactResult&
         doc.add(postures_table(posture_rows(c), c.model.mass, *c.rock_density));
     std::vector<std::string> warnings = case_and_run_warnings(c, s), notes = s.notes;
     // The model's wave runs ahead of the block only while Vσ > v0 (docs/studies.md).
-    if (c.wave_speed.kind == "regression" && c.wave_speed.prediction_low > s.impact_velocity)
-        doc.add(prediction_interval_table(c, s, slab));
-    else if (c.wave_speed.kind == "regression")
+    if (c.wave_speed.kind == "regression" && ends)
+        doc.add(wave_speed_interval_table(dim, central_values(c.model, s, slab), *ends));
+    else if (c.wave_speed.kind == "regression" && !(c.wave_speed.prediction_low > s.impact_velocity))
         notes.push_back(fmt::format(
             "no results at the ends of Vσ's prediction interval: its low end {} m/s is not above "
             "v0 = {} m/s, where the model's stress wave cannot run ahead of the block",
@@ -399,8 +396,9 @@ report::Document impact_document(const input::Case& c, const core::ImpactResult&
 
 std::string impact_report(const input::Case& c, const core::ImpactResult& r, ReportFormat format,
                           const std::string& version,
-                          const std::optional<core::TransmissionResult>& slab) {
-    return report::render(impact_document(c, r, version, slab), format);
+                          const std::optional<core::TransmissionResult>& slab,
+                          const std::optional<studies::WaveSpeedEnds>& ends) {
+    return report::render(impact_document(c, r, version, slab, ends), format);
 }
 
 std::string waveform_csv(const core::ImpactResult& r,

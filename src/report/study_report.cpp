@@ -33,6 +33,7 @@ const char* model_line =
 struct ShortColumn {
     const char* key;
     const char* label;
+    report::Show show = show::human | show::csv;
 };
 constexpr ShortColumn batch_columns[] = {
     {"peak_force_N", "peak force"},         {"time_to_peak_s", "time to peak"},
@@ -45,6 +46,20 @@ constexpr ShortColumn batch_slab_columns[] = {
     {"peak_transmitted_force_N", "F_t"},
     {"transmitted_to_impact_ratio", "F_t/F_f"},
     {"slab_load_status", "slab load"},
+    // The design outputs a spreadsheet keeps (JSON has every field of the load on the slab).
+    {"load_spread_half_width_50_m", "F_t 50 % within", show::csv},
+    {"load_spread_half_width_m", "F_t 90 % within", show::csv},
+    {"slab_axis_pressure_Pa", "pressure under the impact", show::csv},
+    {"pulse_ratio", "Π", show::csv},
+};
+
+// The results at the ends of Vσ's prediction interval (studies::wave_speed_ends), in this
+// order in the cells.
+constexpr std::pair<const char*, const char*> interval_columns[] = {
+    {"F_f at Vσ low", "peak_force_at_wave_speed_low_N"},
+    {"F_f at Vσ high", "peak_force_at_wave_speed_high_N"},
+    {"F_t at Vσ low", "peak_transmitted_force_at_wave_speed_low_N"},
+    {"F_t at Vσ high", "peak_transmitted_force_at_wave_speed_high_N"},
 };
 
 std::size_t failures(const std::vector<BatchRow>& rows) {
@@ -131,6 +146,17 @@ constexpr InputDisplay batch_inputs[] = {
     {core::StudyParameter::CapHeight, "m", nullptr, 3},
     {core::StudyParameter::ApexAngle, "deg", u::rad_to_deg, 1},
 };
+
+} // namespace
+
+StudyDisplay study_display(core::StudyParameter p) {
+    for (const auto& in : batch_inputs)
+        if (in.parameter == p)
+            return {in.unit, in.to_display};
+    return {std::string(core::study_parameter_entry(p).case_unit), nullptr}; // v0: m/s
+}
+
+namespace {
 
 // The value of an input in a row (SI): the sweep point's, else the case's.
 std::optional<double> row_input(const BatchRow& r, core::StudyParameter p) {
@@ -272,7 +298,7 @@ BatchLayout batch_layout(const std::vector<BatchRow>& rows) {
         report::Column c = it->column;
         c.label = s.label;
         c.unit = column_unit(rows, short_fields.back());
-        c.show = show::human | show::csv;
+        c.show = s.show;
         col(c);
     }
     for (const auto& s : batch_slab_columns) {
@@ -283,9 +309,20 @@ BatchLayout batch_layout(const std::vector<BatchRow>& rows) {
         c.label = s.label;
         if (c.key == "peak_transmitted_force_N")
             c.unit = column_unit(rows, short_fields.front()); // the unit of the peak force
-        c.show = show::human | show::csv;
+        c.show = s.show;
         col(c);
     }
+    // Vσ from a regression: F_f and F_t at the ends of its interval, beside the central ones.
+    const bool ends = std::any_of(rows.begin(), rows.end(), [](const BatchRow& r) {
+        return r.ok() && r.wave_speed_ends.has_value();
+    });
+    for (const auto& [label, key] : interval_columns) {
+        report::Column c = quantity(label, column_unit(rows, short_fields.front()), key, 1,
+                                    u::to_kN, ends ? show::all : show::machine);
+        col(c);
+    }
+    col(text_column("slab regime", "slab_load_regime", show::machine));
+    col(quantity("Dc", "%", "degree_of_compaction_percent", 1, nullptr, show::machine));
     // The formulas' forces act on a 3D block (a 2D row has them only with [codes] block_mass).
     auto& forces = out.forces;
     for (const auto& r : rows)
@@ -351,6 +388,13 @@ void add_batch_result_cells(std::vector<Cell>& cells, const BatchRow& r, const B
         cells.push_back(values.fields[k].value);
     for (const std::size_t k : l.short_slab_fields)
         cells.push_back(slab.fields[k].value);
+    const auto& e = r.wave_speed_ends;
+    cells.push_back(e ? Cell::number(e->low.peak_force) : Cell());
+    cells.push_back(e ? Cell::number(e->high.peak_force) : Cell());
+    cells.push_back(e ? Cell::number(e->low.transmitted_force) : Cell());
+    cells.push_back(e ? Cell::number(e->high.transmitted_force) : Cell());
+    cells.push_back(Cell::text(slab_load_regime(r.slab)));
+    cells.push_back(Cell::number(r.degree_of_compaction));
     for (const auto& f : forces)
         cells.push_back(Cell::number(f));
     if (l.envelope)
@@ -803,6 +847,163 @@ report::Document batch_document(const std::vector<studies::BatchRow>& rows,
 std::string batch_report(const std::vector<studies::BatchRow>& rows, ReportFormat format,
                          const std::string& version) {
     return report::render(batch_document(rows, version), format);
+}
+
+namespace {
+
+bool same_cell(const Cell& a, const Cell& b) {
+    if (a.kind() != b.kind())
+        return false;
+    switch (a.kind()) {
+    case Cell::Kind::Number:
+        return a.number() == b.number();
+    case Cell::Kind::Integer:
+        return a.integer() == b.integer();
+    case Cell::Kind::Text:
+        return a.text() == b.text();
+    case Cell::Kind::Flag:
+        return a.flag() == b.flag();
+    case Cell::Kind::Absent:
+        return true;
+    case Cell::Kind::Nested:
+        return false;
+    }
+    return false;
+}
+
+// For a reader: a column with one value on every row is said once, in a record before the
+// table, and left out of the table (a sweep table keeps the columns that vary).
+report::Record common_columns(report::Table& t) {
+    report::Record common{"Common to every row", {}, show::human};
+    if (t.rows.size() < 2)
+        return common;
+    for (std::size_t k = 0; k < t.columns.size(); ++k) {
+        report::Column& c = t.columns[k];
+        if (!(c.show & show::human) || c.key == "row")
+            continue;
+        const Cell& first = t.rows.front().cells[k];
+        const bool constant =
+            first.kind() != Cell::Kind::Absent &&
+            std::all_of(t.rows.begin(), t.rows.end(), [&](const report::Row& r) {
+                return r.status.ok() && same_cell(r.cells[k], first);
+            });
+        if (!constant)
+            continue;
+        report::Column shown = c;
+        shown.show = show::human;
+        common.add(shown, first);
+        c.show &= ~show::human;
+    }
+    return common;
+}
+
+} // namespace
+
+report::Document sweep_section_document(const std::vector<studies::BatchRow>& rows,
+                                        const std::string& version) {
+    report::Document doc = batch_document(rows, version);
+    for (auto it = doc.body.begin(); it != doc.body.end(); ++it)
+        if (auto* t = std::get_if<report::Table>(&it->part); t && t->key == "rows") {
+            for (report::Column& c : t->columns) // the varied inputs have their own columns
+                if (c.label == "varied")
+                    c.show &= ~show::human;
+            report::Record common = common_columns(*t);
+            if (std::all_of(t->rows.begin(), t->rows.end(),
+                            [](const report::Row& r) { return r.status.ok(); })) {
+                common.add(text_column("status", ""), Cell::text("ok"));
+                t->status.reset(); // every row ran: said once
+            }
+            if (!common.fields.empty())
+                doc.body.insert(it, std::move(common));
+            break;
+        }
+    return doc;
+}
+
+namespace {
+
+// The quantities of a pivot table: one block of columns each (one table: add a row here).
+struct PivotQuantity {
+    const char* key;
+    const char* label;
+    std::optional<double> (*value)(const BatchRow&);
+};
+constexpr PivotQuantity pivot_quantities[] = {
+    {"peak_force_N", "F_f",
+     [](const BatchRow& r) { return std::optional<double>(r.summary->peak_force); }},
+    {"peak_transmitted_force_N", "F_t",
+     [](const BatchRow& r) {
+         return r.slab && r.slab->valid ? std::optional<double>(r.slab->peak_transmitted_force)
+                                        : std::nullopt;
+     }},
+};
+
+// The distinct values of axis k over the rows, in their order.
+std::vector<double> axis_values(const std::vector<BatchRow>& rows, std::size_t k) {
+    std::vector<double> out;
+    for (const auto& r : rows)
+        if (std::find(out.begin(), out.end(), r.varied[k].value) == out.end())
+            out.push_back(r.varied[k].value);
+    return out;
+}
+
+} // namespace
+
+report::Document batch_pivot_document(const std::vector<studies::BatchRow>& rows,
+                                      const std::string& version) {
+    const bool grid = !rows.empty() && std::all_of(rows.begin(), rows.end(), [&](const auto& r) {
+        return r.source == rows.front().source && r.varied.size() == 2;
+    });
+    if (!grid)
+        throw std::invalid_argument("--pivot: needs one case with a two-parameter sweep "
+                                    "([sweep] and [sweep.second])");
+    const core::StudyParameter p1 = rows.front().varied[0].parameter,
+                               p2 = rows.front().varied[1].parameter;
+    const StudyDisplay d1 = study_display(p1), d2 = study_display(p2);
+    const auto& e1 = core::study_parameter_entry(p1);
+    const auto& e2 = core::study_parameter_entry(p2);
+    const std::vector<double> a = axis_values(rows, 0), b = axis_values(rows, 1);
+    const std::string fu = force_unit(rows.front().dimension());
+    report::Table t{"pivot",
+                    fmt::format("Peak forces over {} (rows) and {} (columns)", e1.keyword,
+                                e2.keyword),
+                    {quantity(std::string(e1.keyword), d1.unit, input::study_parameter_si_key(p1),
+                              3, d1.to_display)}};
+    for (const auto& q : pivot_quantities)
+        for (const double v : b) {
+            const std::string shown = format_significant(d2.shown(v));
+            report::Column c = quantity(fmt::format("{} at {} = {} {}", q.label, e2.keyword, shown,
+                                                    d2.unit),
+                                        fu, fmt::format("{}_{}_{}", q.key, e2.keyword, shown), 1,
+                                        u::to_kN);
+            c.null_if_absent = true;
+            t.columns.push_back(std::move(c));
+        }
+    for (const double x : a) {
+        std::vector<Cell> cells{Cell::number(x)};
+        for (const auto& q : pivot_quantities)
+            for (const double y : b) {
+                const auto it = std::find_if(rows.begin(), rows.end(), [&](const BatchRow& r) {
+                    return r.varied[0].value == x && r.varied[1].value == y;
+                });
+                cells.push_back(it != rows.end() && it->ok() ? Cell::number(q.value(*it)) : Cell());
+            }
+        t.add_row(std::move(cells));
+    }
+    report::Document doc;
+    doc.title = fmt::format("rockshed batch --pivot: {} ({} × {} points; a failed point, or an F_t "
+                            "that is no result, shows no number)",
+                            rows.front().source->name, a.size(), b.size());
+    doc.meta = {"rockshed " + version, "F_f: the first wave's peak on the block; F_t: the load on "
+                                       "the slab (docs/model.md)"};
+    report::Record head{"", {}, show::json};
+    head.add(text_column("", "rockshed_version"), Cell::text(version))
+        .add(text_column("", "case"), Cell::text(rows.front().source->name))
+        .add(text_column("", "rows_parameter"), Cell::text(std::string(e1.keyword)))
+        .add(text_column("", "columns_parameter"), Cell::text(std::string(e2.keyword)));
+    doc.add(head);
+    doc.add(std::move(t));
+    return doc;
 }
 
 report::Document uncertainty_document(const input::Study& study, const core::MonteCarloResult& r,

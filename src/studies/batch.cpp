@@ -6,6 +6,7 @@
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/parallel.hpp"
 
+#include <algorithm>
 #include <iterator>
 #include <stdexcept>
 #include <string>
@@ -41,6 +42,28 @@ void add_case_rows(const std::shared_ptr<const BatchCase>& c, std::vector<BatchR
 }
 
 } // namespace
+
+std::optional<WaveSpeedEnds> wave_speed_ends(const core::ImpactModel& model,
+                                             const core::SolverSettings& solver, double low,
+                                             double high) {
+    if (!(low > model.impact_velocity))
+        return std::nullopt;
+    core::SolverSettings summary = solver;
+    summary.keep_waveform = false;
+    core::TransmissionSettings settings;
+    settings.keep_waveform = false;
+    auto at = [&](double vs) {
+        core::ImpactModel m = model;
+        m.wave_speed = vs;
+        const core::ImpactSummary s = core::simulate_impact(m, summary).summary;
+        const std::optional<core::TransmissionResult> t = core::slab_load(m, s, settings);
+        WaveSpeedEnd end{vs, s.peak_force, s.penetration_at_end, std::nullopt};
+        if (t && t->valid)
+            end.transmitted_force = t->peak_transmitted_force;
+        return end;
+    };
+    return WaveSpeedEnds{at(low), at(high)};
+}
 
 std::size_t Sweep::size() const {
     std::size_t n = axes.empty() ? 0 : 1;
@@ -106,6 +129,17 @@ void run_batch(std::vector<BatchRow>& rows, unsigned jobs) {
                 row.slab = core::slab_load(m, *row.summary, settings);
             }
             row.shape = shape;
+            const bool swept_vs =
+                std::any_of(row.varied.begin(), row.varied.end(), [](const auto& pv) {
+                    return pv.parameter == core::StudyParameter::WaveSpeed;
+                });
+            if (const auto& vs = row.source->wave_speed_interval; vs && !swept_vs) {
+                core::ImpactModel at_ends = m; // the block the row ran (the governing posture's)
+                at_ends.block.profile = core::make_profile(shape);
+                row.wave_speed_ends = wave_speed_ends(at_ends, solver, vs->first, vs->second);
+            }
+            if (row.source->max_dry_density) // Dc = ρ/ρ_max in % (the case reader's definition)
+                row.degree_of_compaction = 100.0 * m.density / *row.source->max_dry_density;
             // The design formulas on the block the row ran (the height only names v0's origin).
             core::ShapeParameters formula_shape = shape;
             const core::ImpactModel fm =

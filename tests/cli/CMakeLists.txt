@@ -136,7 +136,10 @@ if(CHROMIUM_EXECUTABLE)
   rockshed_report_test(paper_5_2_type2 1 "Equations and sources")
   rockshed_report_test(standard_2t_weight_3d 2 "σ = ρ Vσ v, F = σ A'")
   rockshed_report_test(compare_standard_2t_weight 2 "P = 2.108 .m g...2/3.*Japan Road Association, Rockfall Countermeasures Manual")
-  rockshed_report_test(sweep_type2_mass_height 2 "<h2>Parameter sweep ..sweep..</h2>.*mass = 4000 kg, height = 50 m")
+  rockshed_report_test(sweep_type2_mass_height 2 "<h2>Parameter sweep ..sweep..</h2>.*<h3>Common to every row</h3>.*<h2>Parameter sweep: F_f and F_t over both inputs</h2>.*F_t at height = 50 m")
+  # The design values first, with F_f and F_t at the ends of Vσ's interval; the interval's
+  # section; the transmitted-force model's equation and source filled in.
+  rockshed_report_test(boulder_5t_sand_dry_density 2 "<h2>Design values</h2>.*F_f at the low end of Vσ.s 95 % interval.*<h2>Inputs</h2>.*<h2>Results at the ends of Vσ.s 95 % prediction interval.*F_t = 2 a .K ∗ N_d.*docs/model.md .The transmitted force.")
   rockshed_report_test(compare_natural_block_envelope 2 "<h2>Block postures: a natural block of M = 10 t.*flat face.*governing posture")
   rockshed_report_test(uncertainty_standard_2t_weight 1 "<h2>Monte Carlo ..uncertainty..</h2>.*99 % quantile .95 % interval.*penetration S &gt; T .the block reaches the slab.")
 else()
@@ -155,7 +158,7 @@ add_test(NAME "cli: report flags every method whose penetration exceeds the cush
          COMMAND sh -c "$<TARGET_FILE:rockshed> report ${CMAKE_CURRENT_BINARY_DIR}/thin_cushion_compare.toml -o thin.html && tr -d '\\n' < thin.html"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties("cli: report flags every method whose penetration exceeds the cushion" PROPERTIES
-  PASS_REGULAR_EXPRESSION "<h2>Warnings</h2>.*<li class=\"warning\">General Hertz contact: penetration 0\\.273 m exceeds the cushion thickness T = 0\\.250 m.*<li class=\"warning\">Chinese tunnel-manual method: penetration 0\\.325 m exceeds.*<figure")
+  PASS_REGULAR_EXPRESSION "<h2>Design values</h2>.*<h3>Warnings</h3>.*<li class=\"warning\">General Hertz contact: penetration 0\\.273 m exceeds the cushion thickness T = 0\\.250 m.*<li class=\"warning\">Chinese tunnel-manual method: penetration 0\\.325 m exceeds.*<figure")
 
 add_test(NAME "example: compare a natural block as a sphere, a flat face and a corner"
          COMMAND rockshed compare ${EXAMPLES}/compare_natural_block_envelope.toml)

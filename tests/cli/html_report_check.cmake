@@ -1,6 +1,7 @@
 # Browser test of `rockshed report`: the page renders in headless Chromium, its
 # self-check passes with no console errors (finite numbers, unique element ids, every
-# text of every figure drawn inside its own clip path), every figure has labels (not
+# text of every figure drawn inside its own clip path and inside its figure's box, every
+# table within the page's width, no heading over nothing), every figure has labels (not
 # only numbers) and all its texts drawn, the page holds EXPECT (a regex, optional), it
 # prints to PDF, and every number on the page (data-key / data-si) equals the same key
 # of `rockshed impact --format json`.
@@ -27,6 +28,14 @@ endif()
 if(NOT dom MATCHES "data-checked=\"ok\"")
   message(FATAL_ERROR "the page's self-check did not pass")
 endif()
+# The layout: no text of a figure outside its drawing (a clipped bar label, an axis
+# multiplier), no table wider than the page, no heading over nothing.
+foreach(check IN ITEMS texts-outside tables-wider empty-headings)
+  if(NOT dom MATCHES "data-${check}=\"0\"")
+    string(REGEX MATCH "data-${check}=\"[0-9]+\"" found "${dom}")
+    message(FATAL_ERROR "layout check ${check} failed: ${found} (${log})")
+  endif()
+endforeach()
 if(log MATCHES "CONSOLE|Uncaught")
   message(FATAL_ERROR "console messages: ${log}")
 endif()

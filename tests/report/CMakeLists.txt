@@ -15,6 +15,7 @@ rockshed_add_test_suite(test_report
     test_study_report.cpp
     test_figures.cpp
     test_html_report.cpp
+    test_case_report.cpp
     test_vtk_writer.cpp
     test_speed_error.cpp
   LIBS rockshed::report)

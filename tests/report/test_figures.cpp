@@ -79,12 +79,48 @@ TEST_SUITE("report/figures") {
         REQUIRE(f.panels.size() == 3);
         REQUIRE(f.panels[0].series.size() == 2);
         CHECK(f.panels[0].series[0].label == "height = 10 m");
-        CHECK(f.panels[0].series[0].x == std::vector<double>{1000.0, 2000.0});
+        // The mass in t, as the reports show it (not kg ×10³ on the axis).
+        CHECK(f.panels[0].series[0].x == std::vector<double>{1.0, 2.0});
         CHECK(f.panels[0].series[1].y[1] == doctest::Approx(40.0)); // 2000 kg × 20 m in kN
-        CHECK(f.panels[0].x_label.find("[kg]") != std::string::npos);
+        CHECK(f.panels[0].x_label == "block mass M [t]");
+        // The duration does not vary over the sweep (the fixture's): its panel says so.
+        CHECK(f.panels[2].title == "first-wave duration — constant over the sweep");
+        CHECK(f.panels[0].title == "peak impact force F_f");
         for (auto& r : rows)
             r.error = "failed";
         CHECK_THROWS_AS(report::batch_figure(rows), std::runtime_error);
+    }
+
+    TEST_CASE("batch: an extrapolated F_t and a block that reaches the slab are marked") {
+        const auto source = test::batch_case("flat.toml", core::Dimension::Plane2D);
+        std::vector<studies::BatchRow> rows;
+        for (const double h : {10.0, 20.0, 30.0}) {
+            studies::BatchRow r;
+            r.index = rows.size() + 1;
+            r.source = source;
+            r.varied = {{core::StudyParameter::Height, h}};
+            r.summary = test::model_result().summary;
+            r.summary->penetration_at_end = 0.03 * h;
+            core::TransmissionResult t;
+            t.peak_transmitted_force = 1.0e5 * h;
+            t.extrapolated = h == 20.0;
+            t.valid = h != 30.0;
+            r.slab = t;
+            rows.push_back(r);
+        }
+        const plot::Figure f = report::batch_figure(rows);
+        REQUIRE(f.panels.size() == 4);
+        const plot::Panel& slab = f.panels[3];
+        REQUIRE(slab.series.size() == 2);
+        CHECK(slab.series[0].x == std::vector<double>{10.0, 20.0}); // no F_t where S ≥ T
+        CHECK(slab.series[1].style == plot::Series::Style::Points);
+        CHECK(slab.series[1].x == std::vector<double>{20.0});
+        CHECK(slab.series[1].y == std::vector<double>{2000.0}); // kN
+        const plot::Panel& pen = f.panels[1];
+        REQUIRE(pen.series.size() == 2);
+        CHECK(pen.series[1].label == "the block reaches the slab (S ≥ T, no F_t)");
+        CHECK(pen.series[1].x == std::vector<double>{30.0});
+        CHECK(pen.series[1].y[0] == doctest::Approx(0.9));
     }
 
 } // TEST_SUITE

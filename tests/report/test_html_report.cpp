@@ -153,7 +153,7 @@ TEST_SUITE("report/html_report") {
                   "<li class=\"warning\">seed paper model (3D axisymmetric): penetration 0.154 m "
                   "exceeds the cushion thickness T = 0.100 m"));
         CHECK_FALSE(has(h, "Labiouse: penetration"));
-        CHECK(h.find("<h2>Warnings</h2>") <
+        CHECK(h.find("<h3>Warnings</h3>") <
               h.find("seed paper model (3D axisymmetric): penetration"));
     }
 

@@ -1,6 +1,7 @@
 // The report of `rockshed impact`: the same numbers in every format, in the right
 // units, from a hand-built case and result.
 #include "rockshed/report/report.hpp"
+#include "rockshed/report/html_report.hpp"
 
 #include "report_fixtures.hpp"
 #include "rockshed/input/data_table.hpp"
@@ -53,8 +54,10 @@ TEST_SUITE("report/report") {
         c.wave_speed.prediction_high = 140.0;
         const core::ImpactResult r = core::simulate_impact(c.model, c.solver);
         const auto slab = report::slab_load(c, r);
+        const auto ends = studies::wave_speed_ends(c.model, c.solver, 60.0, 140.0);
+        REQUIRE(ends.has_value());
         const std::string text =
-            report::impact_report(c, r, report::ReportFormat::Text, "9.9", slab);
+            report::impact_report(c, r, report::ReportFormat::Text, "9.9", slab, ends);
         REQUIRE(has(text, "Results at the ends of Vσ's 95 % prediction interval"));
         const double a = c.model.block.profile.max_projected_area(c.model.block.dimension);
         for (const double vs : {60.0, 140.0}) {
@@ -62,8 +65,24 @@ TEST_SUITE("report/report") {
             CHECK(has(text, fmt::format(" {:.1f} ", ff / 1000.0)));
         }
         const std::string json =
-            report::impact_report(c, r, report::ReportFormat::Json, "9.9", slab);
+            report::impact_report(c, r, report::ReportFormat::Json, "9.9", slab, ends);
         CHECK(has(json, "\"wave_speed_prediction_interval\": ["));
+        // compare and the HTML report show the same table beside the central values.
+        const report::CompareReport cmp = report::build_compare_report(c, r, slab, ends);
+        CHECK(has(report::format_compare_report(cmp, report::ReportFormat::Text),
+                  "Results at the ends of Vσ's 95 % prediction interval"));
+        report::HtmlReportInputs in;
+        in.case_data = &c;
+        in.result = &r;
+        in.wave_speed_ends = ends;
+        const std::string page = report::html_report(in);
+        CHECK(has(page, "<h2>Results at the ends of Vσ's 95 % prediction interval"));
+        // … and in the first section, beside the design values.
+        CHECK(page.find("data-key=\"peak_force_at_wave_speed_low_N\" data-si=\"" +
+                        report::format_exact(ends->low.peak_force, "F_f") + "\"") <
+              page.find("<h2>Inputs</h2>"));
+        CHECK(has(page, "data-key=\"interval-high_peak_force_N\" data-si=\"" +
+                            report::format_exact(ends->high.peak_force, "F_f") + "\""));
         // A low end at or below v0 has no result: a note says why.
         c.wave_speed.prediction_low = 0.5 * c.model.impact_velocity;
         CHECK(has(report::impact_report(c, r, report::ReportFormat::Text, "9.9", slab),

@@ -172,7 +172,11 @@ TEST_SUITE("report/study_report") {
                 "peak_force_N,time_to_peak_s,penetration_at_peak_m,max_"
                 "penetration_m,"
                 "first_wave_duration_s,impulse_Ns,impact_velocity_m_s,peak_transmitted_force_N,"
-                "transmitted_to_impact_ratio,slab_load_status,japan-manual_peak_force_N,"
+                "transmitted_to_impact_ratio,slab_load_status,load_spread_half_width_50_m,"
+                "load_spread_half_width_m,slab_axis_pressure_Pa,pulse_ratio,peak_force_at_wave_speed_low_N,"
+                "peak_force_at_wave_speed_high_N,peak_transmitted_force_at_wave_speed_low_N,"
+                "peak_transmitted_force_at_wave_speed_high_N,slab_load_regime,"
+                "degree_of_compaction_percent,japan-manual_peak_force_N,"
                 "labiouse-1996_peak_force_N,astra-2008_peak_force_N,hertz_peak_force_N,"
                 "chinese-tunnel_peak_force_N,first_wave_complete,warnings,"
                 "status,error\n",
@@ -183,11 +187,87 @@ TEST_SUITE("report/study_report") {
         CHECK(has(csv, "\n2,cases/c2.toml,2d,mass,1500,kg,height,20,m,1500,20,2145,98.3,0.9,1,0,,,,"
                        "3000000,"));
         CHECK(has(csv,
-                  "\n3,cases/c3.toml,2d,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,the paper scheme is "
+                  "\n3,cases/c3.toml,2d,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,the paper "
+                  "scheme is "
                   "unstable for this case\n"));
         // A 2D case without [codes] block_mass: no formula runs.
         // The fixture's rows carry no load on the slab: the row says what it needs.
-        CHECK(has(csv, ",28,,,not run (needs: cushion.thickness),,,,,,true,,ok,\n"));
+        CHECK(has(csv, ",28,,,not run (needs: cushion.thickness),,,,,,,,,not computed (needs: "
+                       "cushion.thickness),,,,,,,true,,ok,\n"));
+    }
+
+    TEST_CASE("batch CSV: the design outputs of the load on the slab, its regime and Dc") {
+        std::vector<studies::BatchRow> r = rows();
+        core::TransmissionResult slab;
+        slab.peak_transmitted_force = 7.0e6;
+        slab.transmitted_to_impact_ratio = 1.9;
+        slab.spread.half_width_50 = 0.845;
+        slab.spread.half_width_90 = 1.54;
+        slab.spread.axis_pressure = 2.5534e6;
+        slab.pulse_ratio = 1.821;
+        slab.extrapolated = true;
+        r[0].slab = slab;
+        r[0].degree_of_compaction = 88.9;
+        r[1].slab = slab;
+        r[1].slab->extrapolated = false;
+        const std::string csv = report::batch_report(r, ReportFormat::Csv, "9.9");
+        CHECK(has(csv, ",7000000,1.9,ok,0.845,1.54,2553400,1.821,,,,,extrapolated (outside the "
+                       "calibrated range),88.9,"));
+        CHECK(has(csv, ",7000000,1.9,ok,0.845,1.54,2553400,1.821,,,,,within the calibrated "
+                       "range,,"));
+        // Vσ from a regression: F_f and F_t at both ends of its interval beside the central.
+        r[0].wave_speed_ends = studies::WaveSpeedEnds{{60.0, 3.1e6, 0.4, 5.9e6},
+                                                      {140.0, 4.4e6, 0.25, std::nullopt}};
+        const std::string with_ends = report::batch_report(r, ReportFormat::Csv, "9.9");
+        CHECK(has(with_ends, ",1.821,3100000,4400000,5900000,,extrapolated"));
+        const std::string text = report::batch_report(r, ReportFormat::Text, "9.9");
+        CHECK(has(text, "F_f at Vσ low [kN/m]"));
+        CHECK(has(text, "F_t at Vσ low [kN/m]"));
+        CHECK(has(text, " 3100.0 "));
+        CHECK_FALSE(has(report::batch_report(rows(), ReportFormat::Text, "9.9"), "at Vσ low"));
+        const std::string json = report::batch_report(r, ReportFormat::Json, "9.9");
+        CHECK(has(json, "\"slab_load_regime\": \"within the calibrated range\""));
+        CHECK(has(json, "\"degree_of_compaction_percent\": 88.9"));
+    }
+
+    TEST_CASE("batch --pivot: a row per first value, F_f and F_t in a column per second value") {
+        const auto source = test::batch_case("grid.toml", core::Dimension::Plane2D);
+        std::vector<studies::BatchRow> grid;
+        for (const double mass : {1000.0, 2000.0})
+            for (const double height : {10.0, 20.0, 30.0}) {
+                studies::BatchRow r;
+                r.index = grid.size() + 1;
+                r.source = source;
+                r.varied = {{core::StudyParameter::Mass, mass},
+                            {core::StudyParameter::Height, height}};
+                r.summary = test::model_result().summary;
+                r.summary->peak_force = mass * height; // N/m
+                core::TransmissionResult t;
+                t.peak_transmitted_force = 2.0 * mass * height;
+                t.valid = height < 30.0; // the block reaches the slab from 30 m
+                r.slab = t;
+                grid.push_back(r);
+            }
+        grid[4].error = "failed"; // 2000 kg, 20 m
+        grid[4].summary.reset();
+        const report::Document doc = report::batch_pivot_document(grid, "9.9");
+        const std::string text = report::render(doc, ReportFormat::Text);
+        CHECK(has(text, "mass [t]  F_f at height = 10 m [kN/m]  F_f at height = 20 m [kN/m]"));
+        // 1 t: F_f 10, 20, 30 kN/m; F_t 20, 40 and none (reaches the slab).
+        CHECK(has(text, "1.000"));
+        const std::string csv = report::render(doc, ReportFormat::Csv);
+        CHECK(csv.rfind("mass_kg,peak_force_N_height_10,peak_force_N_height_20,"
+                        "peak_force_N_height_30,peak_transmitted_force_N_height_10,"
+                        "peak_transmitted_force_N_height_20,peak_transmitted_force_N_height_30\n",
+                        0) == 0);
+        CHECK(has(csv, "\n1000,10000,20000,30000,20000,40000,\n"));
+        CHECK(has(csv, "\n2000,20000,,60000,40000,,\n")); // the failed point shows nothing
+        CHECK(has(report::render(doc, ReportFormat::Json),
+                  "\"peak_transmitted_force_N_height_30\": null"));
+        // One axis, or rows of two cases: refused.
+        std::vector<studies::BatchRow> one = {grid[0]};
+        one[0].varied.pop_back();
+        CHECK_THROWS_AS(report::batch_pivot_document(one, "9.9"), std::invalid_argument);
     }
 
     TEST_CASE("batch text: the inputs that vary, the formulas that ran, the warnings as text") {
@@ -245,7 +325,8 @@ TEST_SUITE("report/study_report") {
         unreadable.source = std::make_shared<const studies::BatchCase>(missing);
         unreadable.error = missing.read_error;
         const std::string csv = report::batch_report({unreadable}, ReportFormat::Csv, "9.9");
-        CHECK(has(csv, "\n1,missing.toml,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,cannot open\n"));
+        CHECK(has(csv, "\n1,missing.toml,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,cannot "
+                       "open\n"));
         CHECK_FALSE(
             has(report::batch_report({unreadable}, ReportFormat::Json, "9.9"), "\"dimension\""));
     }

@@ -175,6 +175,56 @@ TEST_SUITE("studies/batch") {
         CHECK(*rows[1].formula_forces[0] > *rows[0].formula_forces[0]);
     }
 
+    TEST_CASE("run: a row's Dc is its own density over the case's ρ_max, none without ρ_max") {
+        studies::BatchCase c = cap_case("dc.toml");
+        c.max_dry_density = 1800.0;
+        c.sweep = studies::Sweep{{{StudyParameter::Density, {1440.0, 1620.0}}}};
+        std::vector<studies::BatchCase> cases{c, cap_case("plain.toml")};
+        auto rows = studies::plan_batch(std::move(cases));
+        studies::run_batch(rows, 1);
+        REQUIRE(rows.size() == 3);
+        REQUIRE(rows[0].degree_of_compaction.has_value());
+        CHECK(*rows[0].degree_of_compaction == Approx(80.0)); // 1440 / 1800
+        CHECK(*rows[1].degree_of_compaction == Approx(90.0)); // 1620 / 1800
+        CHECK_FALSE(rows[2].degree_of_compaction.has_value());
+    }
+
+    TEST_CASE("Vσ's interval ends: F_f linear in Vσ on a flat base, none with a low end <= v0") {
+        // A flat base without gravity: F_f = ρ Vσ v0 A' at the first contact.
+        core::ImpactModel m = cap_case("flat").model; // 2000 kg/m, 28 m/s, 2145 kg/m³
+        m.block = {core::BlockProfile::flat(1.0), core::Dimension::Plane2D};
+        m.thickness = 0.9;
+        m.gravity = false;
+        const auto ends = studies::wave_speed_ends(m, {}, 60.0, 140.0);
+        REQUIRE(ends.has_value());
+        CHECK(ends->low.wave_speed == 60.0);
+        CHECK(ends->low.peak_force == Approx(2145.0 * 60.0 * 28.0 * 1.0));
+        CHECK(ends->high.peak_force == Approx(2145.0 * 140.0 * 28.0 * 1.0));
+        CHECK(ends->high.penetration < ends->low.penetration); // a stiffer cushion stops it sooner
+        REQUIRE(ends->low.transmitted_force.has_value());      // T given: the load on the slab
+        CHECK(*ends->high.transmitted_force > *ends->low.transmitted_force);
+        CHECK_FALSE(studies::wave_speed_ends(m, {}, 28.0, 140.0).has_value());
+    }
+
+    TEST_CASE("run: a regression's interval ends on every row that does not sweep Vσ") {
+        studies::BatchCase c = cap_case("ends.toml");
+        c.wave_speed_interval = {{60.0, 140.0}};
+        c.sweep = studies::Sweep{{{StudyParameter::Mass, {1500.0, 2500.0}}}};
+        studies::BatchCase swept = c;
+        swept.sweep = studies::Sweep{{{StudyParameter::WaveSpeed, {80.0, 120.0}}}};
+        std::vector<studies::BatchCase> cases{c, swept, cap_case("plain.toml")};
+        auto rows = studies::plan_batch(std::move(cases));
+        studies::run_batch(rows, 2);
+        REQUIRE(rows.size() == 5);
+        for (std::size_t i = 0; i < 2; ++i) {
+            REQUIRE(rows[i].wave_speed_ends.has_value());
+            CHECK(rows[i].wave_speed_ends->low.peak_force < rows[i].summary->peak_force);
+            CHECK(rows[i].wave_speed_ends->high.peak_force > rows[i].summary->peak_force);
+        }
+        CHECK_FALSE(rows[2].wave_speed_ends.has_value()); // Vσ swept
+        CHECK_FALSE(rows[4].wave_speed_ends.has_value()); // Vσ given
+    }
+
     TEST_CASE("slices of a batch cover every row once, in order, for any count of slices") {
         const auto rows = studies::plan_batch(three_cases());
         for (std::size_t n = 1; n <= 10; ++n) {

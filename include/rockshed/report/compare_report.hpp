@@ -10,6 +10,7 @@
 #include "rockshed/input/design_scenario.hpp"
 #include "rockshed/report/report_format.hpp"
 #include "rockshed/report/report_table.hpp"
+#include "rockshed/studies/batch.hpp"
 
 #include <optional>
 #include <string>
@@ -58,6 +59,10 @@ struct CompareReport {
     std::optional<double> block_mass;   ///< M [kg] of a natural block (posture envelope)
     std::optional<double> rock_density; ///< ρ_r [kg/m³] (posture envelope)
     std::vector<PostureRow> postures;   ///< posture envelope: one row per posture
+    /// Vσ from a regression: the model at the ends of its prediction interval, beside the
+    /// central values (studies::wave_speed_ends; none otherwise)
+    std::optional<studies::WaveSpeedEnds> wave_speed_ends;
+    studies::WaveSpeedEnd wave_speed_central; ///< the model's own F_f, S, F_t at the case's Vσ
     std::vector<std::string> warnings; ///< the case's input warnings (implausible values, weak fit)
     /// The model's run and slab-load warnings (shown as the rows' notes; --strict reads them).
     std::vector<std::string> run_warnings;
@@ -75,8 +80,11 @@ report::Table postures_table(const std::vector<PostureRow>& postures, double blo
 /// `slab`: the load on the slab of the case (report::slab_load), listed as the method
 /// "model-slab" beside the formulas' forces on the block; without it that row says what
 /// it needs.
+/// `ends`: the model at the ends of a regression's Vσ interval (studies::wave_speed_ends),
+/// listed beside the central values.
 CompareReport build_compare_report(const input::Case& c, const core::ImpactResult& model,
-                                   const std::optional<core::TransmissionResult>& slab = {});
+                                   const std::optional<core::TransmissionResult>& slab = {},
+                                   const std::optional<studies::WaveSpeedEnds>& ends = {});
 /// The comparison when the model refused the case (a core::ComputationError, e.g. an
 /// unstable paper scheme): its row has no numbers, the status "refused" and `why`.
 CompareReport build_compare_report_model_refused(const input::Case& c, const std::string& why);

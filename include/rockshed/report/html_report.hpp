@@ -33,6 +33,8 @@ struct HtmlReportInputs {
     /// optional: the load on the slab (report::slab_load), a section after the first wave
     const std::optional<core::TransmissionResult>* slab = nullptr;
     const CompareReport* compare = nullptr; ///< optional: design formulas side by side
+    /// Vσ from a regression: the model at the ends of its interval (studies::wave_speed_ends)
+    std::optional<studies::WaveSpeedEnds> wave_speed_ends;
     std::vector<HtmlFigure> figures;
     std::vector<HtmlSection> sections; ///< after the design formulas, in order
     std::string version;

@@ -8,6 +8,7 @@
 #include "rockshed/input/case.hpp"
 #include "rockshed/report/report_format.hpp"
 #include "rockshed/report/report_table.hpp"
+#include "rockshed/studies/batch.hpp"
 
 #include <optional>
 #include <string>
@@ -45,6 +46,11 @@ std::optional<core::TransmissionResult> slab_load(const input::Case& c, const co
 /// cushion.thickness)" (none: the model has no T) or "invalid (the block reaches the slab)".
 std::string slab_load_status(const std::optional<core::TransmissionResult>& slab);
 
+/// The regime of a load on the slab, as every report words it: "within the calibrated
+/// range", "extrapolated (outside the calibrated range)", "invalid (the block reaches the
+/// slab)" or "not computed (needs: cushion.thickness)".
+std::string slab_load_regime(const std::optional<core::TransmissionResult>& slab);
+
 /// The results of the load on the slab, one field per quantity: peak_transmitted_force_N,
 /// time_to_peak_transmitted_s, transmitted_to_impact_ratio, load_spread_half_width_m
 /// (90 % of F_t), load_spread_half_width_50_m, slab_axis_pressure_Pa, second_wave_time_s,
@@ -54,13 +60,28 @@ std::string slab_load_status(const std::optional<core::TransmissionResult>& slab
 report::Record slab_results(const std::optional<core::TransmissionResult>& slab,
                             core::Dimension dim);
 
-/// The report of `rockshed impact`: the first wave, and the load on the slab when given.
+/// The central values of a run (F_f, S, F_t when the load on the slab is a result) in the
+/// form of an end of Vσ's interval, to stand beside them.
+studies::WaveSpeedEnd central_values(const core::ImpactModel& m, const core::ImpactSummary& s,
+                                     const std::optional<core::TransmissionResult>& slab);
+
+/// F_f, F_t and S at the low end of Vσ's 95 % prediction interval, at the central Vσ and at
+/// the high end (JSON `wave_speed_prediction_interval`: end, wave_speed_m_s, peak_force_N,
+/// peak_transmitted_force_N, max_penetration_m). Maps studies::wave_speed_ends.
+report::Table wave_speed_interval_table(core::Dimension dim, const studies::WaveSpeedEnd& central,
+                                        const studies::WaveSpeedEnds& ends);
+
+/// The report of `rockshed impact`: the first wave, and the load on the slab when given;
+/// with `ends` (studies::wave_speed_ends of a regression's Vσ) the results at both ends of
+/// Vσ's prediction interval beside the central ones.
 report::Document impact_document(const input::Case& c, const core::ImpactResult& r,
                                  const std::string& version,
-                                 const std::optional<core::TransmissionResult>& slab = {});
+                                 const std::optional<core::TransmissionResult>& slab = {},
+                                 const std::optional<studies::WaveSpeedEnds>& ends = {});
 std::string impact_report(const input::Case& c, const core::ImpactResult& r, ReportFormat format,
                           const std::string& version,
-                          const std::optional<core::TransmissionResult>& slab = {});
+                          const std::optional<core::TransmissionResult>& slab = {},
+                          const std::optional<studies::WaveSpeedEnds>& ends = {});
 
 /// Waveform CSV in SI: t_s, penetration_m, velocity_m_s, stress_Pa, contact_area_m2,
 /// projected_area_m2, contact_angle_deg, force_N (the paper's first wave). With the load

@@ -15,12 +15,35 @@
 
 namespace rockshed::report {
 
+/// How the reports show a study parameter: its display unit ("t" for the mass, "deg" for
+/// the apex angle) and the conversion from SI (nullptr: SI as it is).
+struct StudyDisplay {
+    std::string unit;
+    report::Conversion to_display = nullptr;
+    double shown(double si) const { return to_display ? to_display(si) : si; }
+};
+StudyDisplay study_display(core::StudyParameter p);
+
 /// The batch table: a row per case or sweep point; a failed row says why in every
 /// format and shows no number.
 report::Document batch_document(const std::vector<studies::BatchRow>& rows,
                                 const std::string& version);
 std::string batch_report(const std::vector<studies::BatchRow>& rows, ReportFormat format,
                          const std::string& version);
+
+/// The batch document of a case's sweep as `rockshed report` shows it: for a reader, a
+/// column with one value on every row ("case", "dim", "first wave complete", …) is said
+/// once in a record "Common to every row" before the table and left out of it, so that
+/// the table keeps the columns that vary (text, Markdown and HTML only).
+report::Document sweep_section_document(const std::vector<studies::BatchRow>& rows,
+                                        const std::string& version);
+
+/// `batch --pivot`: a two-parameter sweep of one case as one table, a row per value of the
+/// first parameter (in its display unit) and, for F_f and F_t, a column per value of the
+/// second (keys "peak_force_N_height_20", "peak_transmitted_force_N_height_20"). Throws
+/// std::invalid_argument unless every row is a point of one case's two-parameter sweep.
+report::Document batch_pivot_document(const std::vector<studies::BatchRow>& rows,
+                                      const std::string& version);
 
 /// The Monte Carlo report: inputs, settings, and for peak force, penetration and
 /// first-wave duration the mean, std, quantiles with their sampling error. Throws

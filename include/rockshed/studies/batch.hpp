@@ -12,9 +12,31 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rockshed::studies {
+
+/// The model's results at one value of Vσ (an end of its prediction interval).
+struct WaveSpeedEnd {
+    double wave_speed = 0.0;  ///< Vσ [m/s]
+    double peak_force = 0.0;  ///< F_f, the first wave's peak [N | N/m]
+    double penetration = 0.0; ///< S at the end of the first wave [m]
+    /// F_t on the slab [N | N/m]; absent without T, or where the block reaches the slab
+    std::optional<double> transmitted_force;
+};
+
+/// The results at both ends of a regression's 95 % prediction interval of Vσ.
+struct WaveSpeedEnds {
+    WaveSpeedEnd low, high;
+};
+
+/// The model (and the load on the slab when the model gives T) at Vσ = `low` and at
+/// `high`, the rest of `model` kept. None when `low` is not above v0: the model's stress
+/// wave cannot run ahead of the block there (docs/studies.md).
+std::optional<WaveSpeedEnds> wave_speed_ends(const core::ImpactModel& model,
+                                             const core::SolverSettings& solver, double low,
+                                             double high);
 
 /// One swept input: its values in case units (as a case file writes them; the cone's
 /// apex angle in degrees). core::study_parameter_entry converts them to SI.
@@ -37,8 +59,13 @@ struct BatchCase {
     core::ImpactModel model;  ///< block, impact and cushion in SI
     core::BlockSizing sizing; ///< how the block's size follows a swept mass
     core::SolverSettings solver;
+    /// Vσ's 95 % prediction interval [m/s] (low, high), when Vσ comes from a regression:
+    /// each row that does not sweep Vσ is also run at both ends.
+    std::optional<std::pair<double, double>> wave_speed_interval;
     std::optional<double> fall_height; ///< [impact] height [m], if the case gives it
     core::DesignInputs codes;          ///< [codes], for the design formulas of each row
+    /// ρ_max [kg/m³] of `[cushion] max_dry_density`, if given: each row's Dc = ρ/ρ_max.
+    std::optional<double> max_dry_density;
     std::optional<Sweep> sweep;
     /// Warnings about the case's inputs (implausible values, a weak Vσ regression): every
     /// row of the case carries them before its run's warnings.
@@ -64,6 +91,11 @@ struct BatchRow {
     /// The peak force of each design formula (core::design_formula_table(), in its order)
     /// on the row's block; absent where a formula lacks an input or the row failed [N].
     std::vector<std::optional<double>> formula_forces;
+    /// The row's results at the ends of Vσ's prediction interval (a regression's Vσ that
+    /// the row does not sweep, with its low end above the row's v0).
+    std::optional<WaveSpeedEnds> wave_speed_ends;
+    /// Dc = ρ/ρ_max [%] of the row's density, when the case gives ρ_max and the row ran.
+    std::optional<double> degree_of_compaction;
     bool ok() const { return error.empty() && summary.has_value(); }
     /// Whether the row's case was read (a row of an unreadable case has no model).
     bool readable() const { return source && source->readable(); }
