@@ -12,6 +12,7 @@
 #include "rockshed/report/report.hpp"
 #include "rockshed/report/study_report.hpp"
 #include "rockshed/studies/batch.hpp"
+#include "rockshed/studies/sample_distribution.hpp"
 
 #include <fmt/format.h>
 
@@ -25,6 +26,8 @@ namespace {
 
 /// The most sweep points a page shows (a table row and a curve point each).
 constexpr std::size_t max_report_sweep_points = 10000;
+/// The most Monte Carlo samples kept for the figure of their distribution.
+constexpr std::size_t max_report_kept_samples = 2000000;
 
 struct ReportOptions {
     std::string case_file;
@@ -74,8 +77,19 @@ void add_studies(input::Study& study, const ReportOptions& opt, report::HtmlRepo
     if (study.uncertainty) {
         auto& mc = *study.uncertainty;
         mc.settings.jobs = opt.jobs;
+        // The figure needs the samples (about 100 bytes each): kept up to this many.
+        mc.settings.keep_samples = mc.settings.samples <= max_report_kept_samples;
         const core::MonteCarloResult r = core::run_monte_carlo(study.base.model, study.base.shape,
                                                                mc.solver, mc.inputs, mc.settings);
+        if (mc.settings.keep_samples)
+            in.figures.push_back(
+                {fmt::format("The case's [uncertainty]: histogram and exceedance curve P(force ≥ "
+                             "x) of the peak force on the block F_f{} over {} samples.",
+                             r.peak_transmitted_force ? " and of the force on the slab F_t" : "",
+                             r.samples),
+                 figure_svg(report::uncertainty_figure(studies::monte_carlo_distributions(r),
+                                                       study.base.model.block.dimension),
+                            opt)});
         in.sections.push_back({"Monte Carlo ([uncertainty])",
                                report::uncertainty_document(study, r, ROCKSHED_VERSION)});
     }

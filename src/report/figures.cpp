@@ -287,4 +287,70 @@ plot::Figure batch_figure(const std::vector<studies::BatchRow>& rows) {
     return f;
 }
 
+namespace {
+
+// A histogram as a stepped line of the share of the samples per bin [%], forces in kN.
+plot::Series histogram_series(std::string label, const studies::OutputDistribution& d) {
+    plot::Series s{std::move(label), {}, {}, plot::Series::Style::Line};
+    const studies::Histogram& h = d.histogram;
+    const double n = static_cast<double>(d.samples);
+    s.x.push_back(units::to_kN(h.low));
+    s.y.push_back(0.0);
+    for (std::size_t k = 0; k < h.counts.size(); ++k) {
+        const double share = 100.0 * static_cast<double>(h.counts[k]) / n;
+        const double kd = static_cast<double>(k);
+        for (const double edge : {h.low + h.width * kd, h.low + h.width * (kd + 1.0)}) {
+            s.x.push_back(units::to_kN(edge));
+            s.y.push_back(share);
+        }
+    }
+    s.x.push_back(s.x.back());
+    s.y.push_back(0.0);
+    return s;
+}
+
+plot::Series exceedance_series(std::string label, const studies::OutputDistribution& d) {
+    plot::Series s{std::move(label), {}, {}, plot::Series::Style::Line};
+    for (std::size_t i = 0; i < d.exceedance.value.size(); ++i) {
+        s.x.push_back(units::to_kN(d.exceedance.value[i]));
+        s.y.push_back(d.exceedance.probability[i]);
+    }
+    return s;
+}
+
+} // namespace
+
+plot::Figure uncertainty_figure(const studies::MonteCarloDistributions& d, core::Dimension dim) {
+    const std::string fu = force_unit(dim);
+    plot::Panel hist{fmt::format("distribution of the peak forces over {} samples",
+                                 d.peak_force.samples),
+                     "force [" + fu + "]",
+                     "share of the samples per bin [%]",
+                     {histogram_series("F_f on the block", d.peak_force)},
+                     {},
+                     false,
+                     false};
+    plot::Panel exceed{"exceedance: the probability that the force is at least x",
+                       "force x [" + fu + "]",
+                       "P(force ≥ x)",
+                       {exceedance_series("F_f on the block", d.peak_force)},
+                       {},
+                       false,
+                       true,
+                       false};
+    if (d.transmitted_force) {
+        const std::string label =
+            d.transmitted_force->above_all > 0
+                ? fmt::format("F_t on the slab ({} samples reach the slab: above every F_t)",
+                              d.transmitted_force->above_all)
+                : "F_t on the slab";
+        hist.series.push_back(histogram_series("F_t on the slab", *d.transmitted_force));
+        exceed.series.push_back(exceedance_series(label, *d.transmitted_force));
+    }
+    plot::Figure f;
+    f.title = "Monte Carlo";
+    f.panels = {hist, exceed};
+    return f;
+}
+
 } // namespace rockshed::report

@@ -12,6 +12,7 @@ add_library(rockshed_studies STATIC
   speed_error.cpp
   ensemble.cpp
   slab_study.cpp
+  sample_distribution.cpp
 )
 add_library(rockshed::studies ALIAS rockshed_studies)
 target_include_directories(rockshed_studies

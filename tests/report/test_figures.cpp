@@ -123,4 +123,33 @@ TEST_SUITE("report/figures") {
         CHECK(pen.series[1].y[0] == doctest::Approx(0.9));
     }
 
+    TEST_CASE("Monte Carlo: histogram shares summing to 100 %, exceedance on a log axis") {
+        core::MonteCarloResult r;
+        for (int i = 1; i <= 40; ++i) {
+            core::SampleOutput o;
+            o.peak_force = 1.0e5 * i;
+            o.thickness = 0.9;
+            if (i <= 30)
+                o.peak_transmitted_force = 2.0e5 * i; // 10 samples reach the slab
+            r.outputs.push_back(o);
+        }
+        const plot::Figure f = report::uncertainty_figure(studies::monte_carlo_distributions(r, 8),
+                                                          core::Dimension::Axisymmetric3D);
+        REQUIRE(f.panels.size() == 2);
+        const plot::Panel& hist = f.panels[0];
+        REQUIRE(hist.series.size() == 2);
+        CHECK(hist.x_label == "force [kN]");
+        // Each bin is two points of its share: the shares of F_f's bins sum to 100 %.
+        double total = 0.0;
+        for (std::size_t k = 1; k + 1 < hist.series[0].y.size(); k += 2)
+            total += hist.series[0].y[k];
+        CHECK(total == doctest::Approx(100.0));
+        CHECK(hist.series[0].x.front() == doctest::Approx(100.0)); // 1e5 N in kN
+        const plot::Panel& exceed = f.panels[1];
+        CHECK(exceed.log_y);
+        CHECK(exceed.series[1].label ==
+              "F_t on the slab (10 samples reach the slab: above every F_t)");
+        CHECK(exceed.series[1].y.back() == doctest::Approx(11.0 / 40.0));
+    }
+
 } // TEST_SUITE

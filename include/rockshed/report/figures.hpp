@@ -11,6 +11,7 @@
 #include "rockshed/report/compare_report.hpp"
 #include "rockshed/studies/batch.hpp"
 #include "rockshed/studies/check.hpp"
+#include "rockshed/studies/sample_distribution.hpp"
 
 namespace rockshed::report {
 
@@ -32,5 +33,10 @@ plot::Figure check_figure(const input::DemRunCase& c, const studies::CheckResult
 /// varied input; one curve per value of the second) or, without a sweep, the peak force
 /// of each case as bars. Failed rows are left out. Throws if no row ran.
 plot::Figure batch_figure(const std::vector<studies::BatchRow>& rows);
+
+/// `rockshed report` of a case's [uncertainty]: the histogram of F_f (and F_t) as the share
+/// of the samples per bin [%], and their exceedance curves P(X ≥ x) on a log axis, forces
+/// in kN (kN/m in 2D) on one axis.
+plot::Figure uncertainty_figure(const studies::MonteCarloDistributions& d, core::Dimension dim);
 
 } // namespace rockshed::report
