@@ -184,7 +184,8 @@ CompareReport build_report(const input::Case& c, const core::ImpactResult* model
         "The design formulas give the maximum impact force on the block, not the force on the slab "
         "(measured slab/block ratios are about 1 to 2); the transmitted-force model gives the load "
         "on the slab (column \"gives\"). ASTRA's static-equivalent slab force is not available "
-        "(its rules were not at hand).");
+        "(its rules were not at hand; what would be needed: docs/wave-speed-and-design-formulas.md, "
+        "\"What the sources at hand do not give\").");
     if (is_2d(c))
         r.notes.push_back(
             "This case is 2D: the model's force is per metre of depth, the formulas' forces act on "
