@@ -251,7 +251,8 @@ report::Document case_report_document(const HtmlReportInputs& in) {
         doc.add(section(fmt::format("section{}", i + 1), in.sections[i].heading,
                         in.sections[i].document.body));
     doc.add(section("assumptions", "Assumptions and limits",
-                    {part_of(impact, "notes"), report::notes_list(assumptions(c), show::human)}));
+                    {uncaptioned(part_of(impact, "notes")),
+                     uncaptioned(report::notes_list(assumptions(c), show::human))}));
     return doc;
 }
 

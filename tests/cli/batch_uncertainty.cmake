@@ -161,3 +161,29 @@ add_test(NAME "cli: bench -f csv: a refused paper scheme has the status refused"
          COMMAND rockshed bench ${BAD}/unstable_paper.toml --no-dem --repeats 1 -q -f csv)
 set_tests_properties("cli: bench -f csv: a refused paper scheme has the status refused" PROPERTIES
   PASS_REGULAR_EXPRESSION "unstable_paper,model,paper scheme dt 0.05 ms \\(the paper's\\),,,,,,refused,")
+
+# batch --pivot: a two-parameter sweep as one table of F_f and F_t; one axis is refused.
+add_test(NAME "cli: batch --pivot gives F_f and F_t over both inputs of a grid"
+         COMMAND rockshed batch ${EXAMPLES}/sweep_type2_mass_height.toml --pivot -f csv -j 2)
+set_tests_properties("cli: batch --pivot gives F_f and F_t over both inputs of a grid" PROPERTIES
+  PASS_REGULAR_EXPRESSION "^mass_kg,peak_force_N_height_10,peak_force_N_height_20,peak_force_N_height_30,peak_force_N_height_40,peak_force_N_height_50,peak_transmitted_force_N_height_10,[^\n]*\n1000,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+\n2000,[^\n]*\n4000,[^\n]*\n$")
+rockshed_expect_failure("cli: batch --pivot of a one-parameter sweep is refused, nothing written"
+  "--pivot: needs one case with a two-parameter sweep"
+  COMMAND $<TARGET_FILE:rockshed> batch ${EXAMPLES}/sweep_standard_weight_cap_radius.toml --pivot
+          -o ${CMAKE_CURRENT_BINARY_DIR}/pivot_one_axis.txt
+  FILES ${CMAKE_CURRENT_BINARY_DIR}/pivot_one_axis.txt)
+# batch CSV: the design outputs of the load on the slab, its regime, Dc, and F_f / F_t at
+# the ends of the regression's Vσ interval (the boulder's Dc = 88.9 %).
+add_test(NAME "cli: batch CSV carries the slab load's spread, pressure, Π, regime, Dc and Vσ's interval ends"
+         COMMAND rockshed batch ${EXAMPLES}/boulder_5t_sand_dry_density.toml -f csv)
+set_tests_properties("cli: batch CSV carries the slab load's spread, pressure, Π, regime, Dc and Vσ's interval ends" PROPERTIES
+  PASS_REGULAR_EXPRESSION "load_spread_half_width_50_m,load_spread_half_width_m,slab_axis_pressure_Pa,pulse_ratio,peak_force_at_wave_speed_low_N,peak_force_at_wave_speed_high_N,peak_transmitted_force_at_wave_speed_low_N,peak_transmitted_force_at_wave_speed_high_N,slab_load_regime,degree_of_compaction_percent,.*\n1,[^\n]*,ok,0\\.84[0-9]*,1\\.54[0-9]*,255[0-9.]+,1\\.82[0-9]*,321[0-9.]+,523[0-9.]+,602[0-9.]+,1009[0-9.]+,extrapolated \\(outside the calibrated range\\),88\\.8[0-9]*,")
+# report -f text|markdown: the same sections as the page, the design values first.
+add_test(NAME "cli: report -f markdown has the page's sections, the design values first"
+         COMMAND rockshed report ${EXAMPLES}/boulder_5t_sand_dry_density.toml -f markdown -o -)
+set_tests_properties("cli: report -f markdown has the page's sections, the design values first" PROPERTIES
+  PASS_REGULAR_EXPRESSION "^# Impact force on the block: [^\n]*\n.*\n## Design values\n.*### Regime and validity.*### Warnings.*\n## Inputs\n.*\n## Results \\(first wave\\)\n.*\n## Results \\(load on the slab\\)\n.*\n## Results at the ends of Vσ's 95 % prediction interval.*\n## Figures\n.*\n## Design formulas side by side\n.*\n## Assumptions and limits\n")
+rockshed_expect_failure("cli: report -f csv is refused (the results' CSV: impact, compare, batch)"
+  "--format: csv not in \\{html,text,markdown\\}"
+  COMMAND $<TARGET_FILE:rockshed> report ${EXAMPLES}/paper_5_2_type2.toml -f csv -o ${CMAKE_CURRENT_BINARY_DIR}/report.csv
+  RC 2 FILES ${CMAKE_CURRENT_BINARY_DIR}/report.csv)
