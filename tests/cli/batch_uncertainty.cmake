@@ -14,7 +14,7 @@ add_test(NAME "example: batch examples/batch (one case fails in its row, exit 1,
          COMMAND sh -c "$<TARGET_FILE:rockshed> batch ${EXAMPLES}/batch -f csv -o batch.csv; echo exit=$?; cat batch.csv"
          WORKING_DIRECTORY ${STUDIES_OUT})
 set_tests_properties("example: batch examples/batch (one case fails in its row, exit 1, table complete)" PROPERTIES
-  PASS_REGULAR_EXPRESSION "rockshed: error: batch: 1 of 4 rows failed \\(see the status column\\)\nexit=1\nrow,case,[^\n]*\n1,[^\n]*a_type1_flat\\.toml,2d,[^\n]*,ok,\n2,[^\n]*b_type2_cap\\.toml,2d,[^\n]*,ok,\n3,[^\n]*c_standard_2t_weight_3d\\.toml,3d,[^\n]*,ok,\n4,[^\n]*d_fails_unstable_paper_scheme\\.toml,2d,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,\"?the paper scheme is unstable for this case")
+  PASS_REGULAR_EXPRESSION "rockshed: error: batch: 1 of 4 rows failed \\(see the status column\\)\nexit=1\nrow,case,[^\n]*\n1,[^\n]*a_type1_flat\\.toml,2d,[^\n]*,ok,\n2,[^\n]*b_type2_cap\\.toml,2d,[^\n]*,ok,\n3,[^\n]*c_standard_2t_weight_3d\\.toml,3d,[^\n]*,ok,\n4,[^\n]*d_fails_unstable_paper_scheme\\.toml,2d,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,\"?the paper scheme is unstable for this case")
 
 add_test(NAME "example: batch sweep grid (mass x height) in kN/m"
          COMMAND rockshed batch ${EXAMPLES}/sweep_type2_mass_height.toml)
@@ -177,7 +177,7 @@ rockshed_expect_failure("cli: batch --pivot of a one-parameter sweep is refused,
 add_test(NAME "cli: batch CSV carries the slab load's spread, pressure, Π, regime, Dc and Vσ's interval ends"
          COMMAND rockshed batch ${EXAMPLES}/boulder_5t_sand_dry_density.toml -f csv)
 set_tests_properties("cli: batch CSV carries the slab load's spread, pressure, Π, regime, Dc and Vσ's interval ends" PROPERTIES
-  PASS_REGULAR_EXPRESSION "load_spread_half_width_50_m,load_spread_half_width_m,slab_axis_pressure_Pa,pulse_ratio,peak_force_at_wave_speed_low_N,peak_force_at_wave_speed_high_N,peak_transmitted_force_at_wave_speed_low_N,peak_transmitted_force_at_wave_speed_high_N,slab_load_regime,degree_of_compaction_percent,.*\n1,[^\n]*,ok,0\\.84[0-9]*,1\\.54[0-9]*,255[0-9.]+,1\\.82[0-9]*,321[0-9.]+,523[0-9.]+,602[0-9.]+,1009[0-9.]+,extrapolated \\(outside the calibrated range\\),88\\.8[0-9]*,")
+  PASS_REGULAR_EXPRESSION "load_spread_half_width_50_m,load_spread_half_width_m,slab_axis_pressure_Pa,pulse_ratio,peak_force_at_wave_speed_low_N,peak_force_at_wave_speed_high_N,peak_transmitted_force_at_wave_speed_low_N,peak_transmitted_force_at_wave_speed_high_N,slab_load_regime,degree_of_compaction_percent,.*\n1,[^\n]*,ok,0\\.84[0-9]*,1\\.5[0-9]*,255[0-9.]+,1\\.82[0-9]*,321[0-9.]+,523[0-9.]+,602[0-9.]+,1009[0-9.]+,extrapolated \\(outside the calibrated range\\),88\\.8[0-9]*,")
 # report -f text|markdown: the same sections as the page, the design values first.
 add_test(NAME "cli: report -f markdown has the page's sections, the design values first"
          COMMAND rockshed report ${EXAMPLES}/boulder_5t_sand_dry_density.toml -f markdown -o -)

@@ -22,7 +22,7 @@ std::vector<double> one_to_hundred() {
 
 TEST_SUITE("studies/sample_distribution") {
 
-    TEST_CASE("1 to 100 in 10 bins: 10 values each; P(X ≥ x) from 1 down to 1/n") {
+    TEST_CASE("1 to 100 in 10 bins: 10 values each, P(X ≥ x) from 1 down to 1/n") {
         const auto d = studies::output_distribution(one_to_hundred(), 0, 10, 50);
         CHECK(d.samples == 100);
         CHECK(d.histogram.low == 1.0);
@@ -49,7 +49,7 @@ TEST_SUITE("studies/sample_distribution") {
         CHECK(d.exceedance.probability.front() == 1.0);
     }
 
-    TEST_CASE("equal values: one bin; no value or too few points refused") {
+    TEST_CASE("equal values: one bin, and no value or too few points refused") {
         const auto d = studies::output_distribution({2.0, 2.0, 2.0}, 0, 10, 10);
         CHECK(d.histogram.width == 0.0);
         CHECK(d.histogram.counts == std::vector<std::size_t>{3});
