@@ -141,7 +141,9 @@ if(CHROMIUM_EXECUTABLE)
   # section; the transmitted-force model's equation and source filled in.
   rockshed_report_test(boulder_5t_sand_dry_density 2 "<h2>Design values</h2>.*F_f at the low end of Vσ.s 95 % interval.*<h2>Inputs</h2>.*<h2>Results at the ends of Vσ.s 95 % prediction interval.*F_t = 2 a .K ∗ N_d.*docs/model.md .The transmitted force.")
   rockshed_report_test(compare_natural_block_envelope 2 "<h2>Block postures: a natural block of M = 10 t.*flat face.*governing posture")
-  rockshed_report_test(uncertainty_standard_2t_weight 1 "<h2>Monte Carlo ..uncertainty..</h2>.*99 % quantile .95 % interval.*penetration S &gt; T .the block reaches the slab.")
+  # Three figures: the impact, the design formulas' bars, the Monte Carlo's histogram and
+  # exceedance curve (F_f and F_t on one axis).
+  rockshed_report_test(uncertainty_standard_2t_weight 3 "histogram and exceedance curve P.force ≥ x. of the peak force on the block F_f and of the force on the slab F_t.*<h2>Monte Carlo ..uncertainty..</h2>.*99 % quantile .95 % interval.*penetration S &gt; T .the block reaches the slab.")
 else()
   message(STATUS "chromium not found: the browser test of `rockshed report` is not registered")
 endif()
