@@ -127,15 +127,35 @@ void draw_series_panel(const Panel& p) {
     plwidth(1.0);
 }
 
+// Characters of a UTF-8 label (its bytes that do not continue a character).
+double label_chars(const std::string& s) {
+    return static_cast<double>(std::count_if(s.begin(), s.end(), [](char c) {
+        return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+    }));
+}
+
 void draw_bar_panel(const Panel& p) {
+    constexpr double vp_left = 0.06, vp_right = 0.97;
     Range rx;
     rx.add(0.0);
     for (const auto& b : p.bars)
         rx.add(b.value);
-    rx.hi += 0.45 * (rx.hi - rx.lo); // room for the labels right of the bars
+    // Room for each label right of its bar: its width estimated from the character height
+    // (a character is taken as 0.8 of it wide, more than the sans-serif fonts' mean), so
+    // that no label runs past the frame, and at least 45 % of the longest bar.
+    PLFLT def_ht = 0.0, ht = 0.0, sx0 = 0.0, sx1 = 0.0, sy0 = 0.0, sy1 = 0.0;
+    plgchr(&def_ht, &ht);           // [mm]
+    plgspa(&sx0, &sx1, &sy0, &sy1); // the subpage [mm]
+    const double frame_mm = (vp_right - vp_left) * (sx1 - sx0);
+    double range = 1.45 * (rx.hi - rx.lo);
+    for (const auto& b : p.bars) {
+        const double share = std::min(0.9, 0.01 + 0.8 * ht * label_chars(b.label) / frame_mm);
+        range = std::max(range, (std::max(b.value, 0.0) - rx.lo) / (1.0 - share));
+    }
+    rx.hi = rx.lo + range;
     pad(rx, true);
     const double n = static_cast<double>(p.bars.size());
-    plvpor(0.06, 0.97, 0.16, 0.88);
+    plvpor(vp_left, vp_right, 0.16, 0.88);
     plwind(rx.lo, rx.hi, 0.0, n);
     plcol0(static_cast<PLINT>(palette_size - 1));
     plwidth(0.5);
