@@ -90,8 +90,13 @@ void add_studies(input::Study& study, const ReportOptions& opt, report::HtmlRepo
                  figure_svg(report::uncertainty_figure(studies::monte_carlo_distributions(r),
                                                        study.base.model.block.dimension),
                             opt)});
-        in.sections.push_back({"Monte Carlo ([uncertainty])",
-                               report::uncertainty_document(study, r, ROCKSHED_VERSION)});
+        report::Document section = report::uncertainty_document(study, r, ROCKSHED_VERSION);
+        if (!mc.settings.keep_samples)
+            section.add(report::Paragraph{fmt::format(
+                "no histogram or exceedance curve: the page keeps at most {} samples for them "
+                "(run uncertainty --samples FILE.csv for every sample)",
+                max_report_kept_samples)});
+        in.sections.push_back({"Monte Carlo ([uncertainty])", std::move(section)});
     }
 }
 
