@@ -5,10 +5,12 @@
 #include "rockshed/report/dem_run_report.hpp"
 #include "rockshed/report/number_format.hpp"
 #include "rockshed/report/report.hpp"
+#include "rockshed/report/study_report.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
@@ -200,17 +202,19 @@ plot::Figure batch_figure(const std::vector<studies::BatchRow>& rows) {
         f.panel_height_px = std::max(220, 80 + 40 * static_cast<int>(bars.bars.size()));
         return f;
     }
-    const auto& first = core::study_parameter_entry(ok.front()->varied.front().parameter);
-    const std::string x_label = fmt::format("{} [{}]", first.name, first.case_unit);
+    const core::StudyParameter p1 = ok.front()->varied.front().parameter;
+    const StudyDisplay first = study_display(p1); // the units the case's reader writes: t, m
+    const std::string x_label =
+        fmt::format("{} [{}]", core::study_parameter_entry(p1).name, first.unit);
     // One curve per value of the second input (or one curve without it).
     std::vector<std::pair<std::string, std::vector<const BatchRow*>>> curves;
     for (const BatchRow* r : ok) {
         std::string key;
         if (r->varied.size() > 1) {
             const auto& e = core::study_parameter_entry(r->varied[1].parameter);
+            const StudyDisplay second = study_display(r->varied[1].parameter);
             key = fmt::format("{} = {} {}", e.keyword,
-                              format_significant(r->varied[1].value / e.si_per_case_unit),
-                              e.case_unit);
+                              format_significant(second.shown(r->varied[1].value)), second.unit);
         }
         auto it = std::find_if(curves.begin(), curves.end(),
                                [&](const auto& c) { return c.first == key; });
@@ -220,29 +224,24 @@ plot::Figure batch_figure(const std::vector<studies::BatchRow>& rows) {
             it->second.push_back(r);
     }
     const std::string fu = force_unit(ok.front()->dimension());
-    plot::Panel force{
-        "peak impact force", x_label, "peak force [" + fu + "]", {}, {}, false, false, true};
-    plot::Panel pen{"penetration at the end of the first wave",
-                    x_label,
-                    "penetration [m]",
-                    {},
-                    {},
-                    false,
-                    false,
-                    true};
-    plot::Panel dur{"first-wave duration", x_label, "duration [ms]", {}, {}, false, false, true};
-    plot::Panel slab{"peak force transmitted to the slab F_t (where the model applies)",
-                     x_label,
-                     "F_t [" + fu + "]",
-                     {},
-                     {},
-                     false,
-                     false,
-                     true};
+    auto panel = [&](std::string title, std::string y_label) {
+        return plot::Panel{std::move(title), x_label, std::move(y_label), {}, {}, false, false,
+                           true};
+    };
+    plot::Panel force = panel("peak impact force F_f", "F_f [" + fu + "]");
+    plot::Panel pen = panel("penetration at the end of the first wave", "penetration S [m]");
+    plot::Panel dur = panel("first-wave duration", "duration [ms]");
+    plot::Panel slab = panel("peak force transmitted to the slab F_t (where the model applies)",
+                             "F_t [" + fu + "]");
+    // Points outside what a model covers, marked on their own panel.
+    plot::Series extrapolated{"F_t extrapolated (outside the calibrated range)", {}, {},
+                              plot::Series::Style::Points};
+    plot::Series reaches{"the block reaches the slab (S ≥ T, no F_t)", {}, {},
+                         plot::Series::Style::Points};
     for (const auto& [label, members] : curves) {
         plot::Series a{label, {}, {}, plot::Series::Style::Line}, b = a, c = a, d = a;
         for (const BatchRow* r : members) {
-            const double x = r->varied.front().value / first.si_per_case_unit;
+            const double x = first.shown(r->varied.front().value);
             a.x.push_back(x);
             a.y.push_back(units::to_kN(r->summary->peak_force));
             b.x.push_back(x);
@@ -252,6 +251,13 @@ plot::Figure batch_figure(const std::vector<studies::BatchRow>& rows) {
             if (r->slab && r->slab->valid) {
                 d.x.push_back(x);
                 d.y.push_back(units::to_kN(r->slab->peak_transmitted_force));
+                if (r->slab->extrapolated) {
+                    extrapolated.x.push_back(x);
+                    extrapolated.y.push_back(d.y.back());
+                }
+            } else if (r->slab) {
+                reaches.x.push_back(x);
+                reaches.y.push_back(b.y.back());
             }
         }
         if (!d.x.empty())
@@ -260,9 +266,90 @@ plot::Figure batch_figure(const std::vector<studies::BatchRow>& rows) {
         pen.series.push_back(b);
         dur.series.push_back(c);
     }
+    if (!extrapolated.x.empty())
+        slab.series.push_back(extrapolated);
+    if (!reaches.x.empty())
+        pen.series.push_back(reaches);
     f.panels = {force, pen, dur};
     if (!slab.series.empty())
         f.panels.push_back(slab);
+    // A quantity that does not vary over the sweep says so in its panel's title.
+    for (plot::Panel& p : f.panels) {
+        double lo = p.series.front().y.front(), hi = lo;
+        for (const auto& s : p.series)
+            for (const double y : s.y) {
+                lo = std::min(lo, y);
+                hi = std::max(hi, y);
+            }
+        if (hi - lo <= 1e-9 * std::max(std::abs(hi), std::abs(lo)))
+            p.title += " — constant over the sweep";
+    }
+    return f;
+}
+
+namespace {
+
+// A histogram as a stepped line of the share of the samples per bin [%], forces in kN.
+plot::Series histogram_series(std::string label, const studies::OutputDistribution& d) {
+    plot::Series s{std::move(label), {}, {}, plot::Series::Style::Line};
+    const studies::Histogram& h = d.histogram;
+    const double n = static_cast<double>(d.samples);
+    s.x.push_back(units::to_kN(h.low));
+    s.y.push_back(0.0);
+    for (std::size_t k = 0; k < h.counts.size(); ++k) {
+        const double share = 100.0 * static_cast<double>(h.counts[k]) / n;
+        const double kd = static_cast<double>(k);
+        for (const double edge : {h.low + h.width * kd, h.low + h.width * (kd + 1.0)}) {
+            s.x.push_back(units::to_kN(edge));
+            s.y.push_back(share);
+        }
+    }
+    s.x.push_back(s.x.back());
+    s.y.push_back(0.0);
+    return s;
+}
+
+plot::Series exceedance_series(std::string label, const studies::OutputDistribution& d) {
+    plot::Series s{std::move(label), {}, {}, plot::Series::Style::Line};
+    for (std::size_t i = 0; i < d.exceedance.value.size(); ++i) {
+        s.x.push_back(units::to_kN(d.exceedance.value[i]));
+        s.y.push_back(d.exceedance.probability[i]);
+    }
+    return s;
+}
+
+} // namespace
+
+plot::Figure uncertainty_figure(const studies::MonteCarloDistributions& d, core::Dimension dim) {
+    const std::string fu = force_unit(dim);
+    plot::Panel hist{fmt::format("distribution of the peak forces over {} samples",
+                                 d.peak_force.samples),
+                     "force [" + fu + "]",
+                     "share of the samples per bin [%]",
+                     {histogram_series("F_f on the block", d.peak_force)},
+                     {},
+                     false,
+                     false};
+    plot::Panel exceed{"exceedance: the probability that the force is at least x",
+                       "force x [" + fu + "]",
+                       "P(force ≥ x)",
+                       {exceedance_series("F_f on the block", d.peak_force)},
+                       {},
+                       false,
+                       true,
+                       false};
+    if (d.transmitted_force) {
+        const std::string label =
+            d.transmitted_force->above_all > 0
+                ? fmt::format("F_t on the slab ({} samples reach the slab: above every F_t)",
+                              d.transmitted_force->above_all)
+                : "F_t on the slab";
+        hist.series.push_back(histogram_series("F_t on the slab", *d.transmitted_force));
+        exceed.series.push_back(exceedance_series(label, *d.transmitted_force));
+    }
+    plot::Figure f;
+    f.title = "Monte Carlo";
+    f.panels = {hist, exceed};
     return f;
 }
 
