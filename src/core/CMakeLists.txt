@@ -9,6 +9,7 @@ add_library(rockshed_core STATIC
   impact_model.cpp
   adaptive_integrator.cpp
   transmitted_force.cpp
+  finite_cushion.cpp
   wave_speed_regression.cpp
   design_formulas.cpp
   design_scenario.cpp

@@ -1,0 +1,134 @@
+#pragma once
+// The finite-cushion model: the block's force, its penetration and the load on the slab
+// when the cushion has a base (docs/model.md, "The finite cushion"). The seed paper's
+// first wave (core::simulate_impact, Sect. 5.1) has no base; this model adds, on the same
+// block and cushion,
+//   - the wave reflected from the rigid slab (the coupled column of transmitted_force.hpp:
+//     F_w = Z v + 2 N_u, Z = ρ Vσ A'(S)), over a column that shortens as the block
+//     penetrates: travel time τ(S) = (T − S)/(k_c Vσ);
+//   - the stiffness of the layer left under the block, E_L = c_s ρ Vσ² (the constrained
+//     modulus of the 1D wave relation σ = ρ Vσ v, Vσ² = E/ρ): the layer reaction
+//     R_s = E_L P(S), P(S) = ∫₀^S A'(s)/(T − s) ds (stiffness E_L A'/(T − S));
+//   - the block reaching the slab: when the layer under the block is compacted to
+//     h_c = ζ T, a bounding force for the remaining momentum decelerated over h_c.
+// The block:  M dv/dt = M g − F_f,  F_f = Z v + 2 N_u + R_s  (F_f ≥ 0, no tension);
+// the slab:   F_t = 2 a (K ∗ N_d) + K ∗ R_s,  N_d = Z v + N_u  (over the static load).
+// T → ∞ gives the paper's first wave (R_s → 0, the return never arrives); a long pulse on
+// a thin cushion tends to the block on the layer's spring, F_t → F_f (quasi-static).
+#include "rockshed/core/impact_model.hpp"
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace rockshed::core {
+
+/// Which physics set the peak of the block force (docs/model.md, the regime table).
+enum class CushionRegime {
+    FirstWave,   ///< the peak is the paper's first wave: before the reflected wave returns
+    Reflected,   ///< the peak is raised by the wave reflected from the slab
+    QuasiStatic, ///< the layer's reaction R_s carries most of the peak (long pulse)
+    ReachesSlab, ///< the block compacts the layer to h_c: a bounding force, not a prediction
+};
+
+struct CushionRegimeEntry {
+    CushionRegime kind;
+    std::string_view keyword; ///< first_wave | reflected | quasi_static | reaches_slab
+    std::string_view meaning;
+};
+/// The one table of the regimes (keyword, meaning).
+const std::vector<CushionRegimeEntry>& cushion_regime_table();
+const CushionRegimeEntry& cushion_regime_entry(CushionRegime kind);
+
+/// The model's constants (calibrated per dimension, docs/model.md). Dimensionless unless
+/// a unit is given.
+struct FiniteCushionConstants {
+    double travel_speed_ratio = 1.0;    ///< k_c: mean speed of the wave's body over Vσ [-], > 0
+    double dispersion = 0.25;           ///< κ: sd of the travel time over its mean [-], (0, 0.5)
+    double damping_length = 30.0;       ///< λ: amplitude a = e^{−T/λ} per crossing [m], > 0
+    double spread_angle = 0.5;          ///< β: the load spreads with sd z tan β [rad], (0, π/2)
+    double layer_stiffness_ratio = 0.5; ///< c_s: layer modulus E_L over ρ Vσ² [-], ≥ 0
+    double compacted_fraction = 0.1;    ///< ζ: the layer is compacted at h_c = ζ T [-], (0, 1)
+    void validate() const;              ///< ParameterError naming the constant
+};
+
+/// The calibrated constants for a dimension (2D: docs/slab/scenes.csv; 3D: the 3D study).
+FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim);
+
+/// The calibrated range: outside it a result is computed and warned, never refused.
+struct FiniteCushionValidity {
+    double max_pulse_ratio = 0.0;     ///< Π = t_pulse / (2T/Vσ) [-]
+    double min_pulse_duration = 0.0;  ///< t_pulse of the first wave [s]
+    double min_size_ratio = 0.0;      ///< D/T [-]
+    double max_size_ratio = 0.0;      ///< D/T [-]
+};
+FiniteCushionValidity finite_cushion_validity(Dimension dim);
+
+/// How to integrate (fixed step, second order).
+struct FiniteCushionSettings {
+    double steps_per_travel = 20.0; ///< N: dt ≤ τ(0)/N and the block's and layer's times/N [-]
+    long max_steps = 2'000'000;     ///< a longer run is refused before it starts [-]
+    bool keep_waveform = false;     ///< store the samples (else stop once results settle)
+};
+
+/// One case: the block and cushion (with T > 0), the constants and the settings.
+struct FiniteCushionDefinition {
+    ImpactModel model;                 ///< block, M [kg | kg/m], v0 [m/s], ρ [kg/m³], Vσ [m/s], T [m]
+    FiniteCushionConstants constants;  ///< see above (units per field)
+    FiniteCushionSettings settings;    ///< see above (units per field)
+};
+
+/// One instant. 2D values per metre of depth.
+struct FiniteCushionSample {
+    double time = 0.0;              ///< t [s] from first contact
+    double block_force = 0.0;       ///< F_f [N | N/m]
+    double layer_reaction = 0.0;    ///< R_s, part of F_f [N | N/m]
+    double transmitted_force = 0.0; ///< F_t over the static load [N | N/m]
+    double penetration = 0.0;       ///< S [m]
+    double velocity = 0.0;          ///< v [m/s], downward positive
+};
+
+struct FiniteCushionResult {
+    CushionRegime regime = CushionRegime::FirstWave;
+    double peak_block_force = 0.0;         ///< max F_f [N | N/m] (reaches_slab: the bound)
+    double time_to_peak_block_force = 0.0; ///< [s]
+    double penetration = 0.0;              ///< deepest S [m] (reaches_slab: T)
+    double peak_transmitted_force = 0.0;   ///< max F_t over static [N | N/m] (reaches_slab: bound)
+    double time_to_peak_transmitted = 0.0; ///< [s]
+    double transmitted_to_block_ratio = 0.0; ///< F_t / F_f of this model [-]
+    double radius_50 = 0.0;     ///< 3D radius (2D half-width) holding 50 % of F_t [m]
+    double radius_90 = 0.0;     ///< the same for 90 % [m]
+    double axis_pressure = 0.0; ///< slab pressure under the impact point [Pa] (2D: N/m per m)
+    double layer_reaction_at_peak = 0.0; ///< R_s at the peak of F_f [N | N/m]
+    bool second_wave_found = false;      ///< else the two below are 0
+    double second_wave_time = 0.0;       ///< [s]
+    double second_wave_peak_force = 0.0; ///< [N | N/m]
+    double pulse_ratio = 0.0;            ///< Π of the first wave [-]
+    double size_ratio = 0.0;             ///< D/T [-]
+    double travel_time = 0.0;            ///< τ(0) = T/(k_c Vσ) [s]
+    double compacted_thickness = 0.0;    ///< h_c = ζ T [m]
+    double entry_velocity = 0.0;         ///< reaches_slab: v when T − S = h_c [m/s], else 0
+    double entry_force = 0.0;            ///< reaches_slab: F_f then [N | N/m], else 0
+    bool within_validated_range = true;  ///< false: extrapolated (the warnings say why)
+    long steps = 0;                      ///< steps taken [-]
+    std::vector<std::string> warnings;
+    std::vector<FiniteCushionSample> waveform; ///< when settings.keep_waveform
+};
+
+/// Runs the model. `first_wave` is simulate_impact's summary of the same model (for Π and
+/// the run length). ParameterError on T ≤ 0 or bad constants; never NaN or inf.
+FiniteCushionResult simulate_finite_cushion(const FiniteCushionDefinition& definition,
+                                            const ImpactSummary& first_wave);
+
+/// The same with the calibrated constants of the model's dimension.
+FiniteCushionResult finite_cushion(const ImpactModel& model, const ImpactSummary& first_wave,
+                                   const FiniteCushionSettings& settings = {});
+
+/// The bounding force of the reaches_slab regime [N | N/m]: the block entering the
+/// compacted layer h_c [m] at velocity v [m/s] under the force F0 [N], decelerated to rest
+/// by a force rising linearly from F0 over h_c without the F0 work counted:
+/// F_b = F0 + M v²/h_c + 2 M g.
+double reaches_slab_bound(double mass, double velocity, double entry_force, double compacted,
+                          double g);
+
+} // namespace rockshed::core

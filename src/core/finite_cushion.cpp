@@ -1,0 +1,377 @@
+#include "rockshed/core/finite_cushion.hpp"
+
+#include "impact_equations.hpp"
+#include "rockshed/core/error.hpp"
+#include "rockshed/core/transmitted_force.hpp"
+#include "wave_column.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rockshed::core {
+
+using model_detail::num;
+using units::pi;
+
+const std::vector<CushionRegimeEntry>& cushion_regime_table() {
+    static const std::vector<CushionRegimeEntry> table = {
+        {CushionRegime::FirstWave, "first_wave",
+         "the peak is the paper's first wave (the returning wave and the layer add < 10 %)"},
+        {CushionRegime::Reflected, "reflected",
+         "the wave reflected from the slab raises the peak by 10 % or more"},
+        {CushionRegime::QuasiStatic, "quasi_static",
+         "the layer's reaction carries half the peak or more (a long pulse on the layer)"},
+        {CushionRegime::ReachesSlab, "reaches_slab",
+         "the block compacts the layer under it to h_c: a bounding force, not a prediction"},
+    };
+    return table;
+}
+
+const CushionRegimeEntry& cushion_regime_entry(CushionRegime kind) {
+    for (const CushionRegimeEntry& e : cushion_regime_table())
+        if (e.kind == kind)
+            return e;
+    throw ComputationError("unknown cushion regime");
+}
+
+namespace {
+
+void check_constant(const char* key, double v, double lo, double hi, bool lo_closed) {
+    if (!((lo_closed ? v >= lo : v > lo) && v < hi))
+        throw ParameterError(key, std::string("finite-cushion constant ") + key + " = " + num(v) +
+                                      " must be in " + (lo_closed ? "[" : "(") + num(lo) + ", " +
+                                      num(hi) + ")");
+}
+
+} // namespace
+
+void FiniteCushionConstants::validate() const {
+    check_constant("travel_speed_ratio", travel_speed_ratio, 0.0, 100.0, false);
+    check_constant("dispersion", dispersion, 0.0, 0.5, false);
+    check_constant("damping_length", damping_length, 0.0, 1e6, false);
+    check_constant("spread_angle", spread_angle, 0.0, 0.5 * pi, false);
+    check_constant("layer_stiffness_ratio", layer_stiffness_ratio, 0.0, 1e3, true);
+    check_constant("compacted_fraction", compacted_fraction, 0.0, 1.0, false);
+}
+
+FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
+    FiniteCushionConstants c; // bench/slab_model_fit --finite (docs/model.md, "The finite cushion")
+    c.travel_speed_ratio = 1.112;
+    c.dispersion = 0.275;
+    c.damping_length = 33.09;
+    c.spread_angle = std::atan(0.548);
+    c.layer_stiffness_ratio = 0.5;
+    c.compacted_fraction = 0.1;
+    (void)dim;
+    return c;
+}
+
+FiniteCushionValidity finite_cushion_validity(Dimension dim) {
+    FiniteCushionValidity v; // the calibrated scenes' ranges (docs/model.md)
+    v.max_pulse_ratio = 5.0;
+    v.min_pulse_duration = 5e-3;
+    v.min_size_ratio = 0.5;
+    v.max_size_ratio = 4.0;
+    (void)dim;
+    return v;
+}
+
+double reaches_slab_bound(double mass, double velocity, double entry_force, double compacted,
+                          double g) {
+    // ½ (F_b − F0) h_c = ½ M v² + M g h_c, the F0 h_c work left out (so an upper bound of a
+    // linear rise from F0): F_b = F0 + M v²/h_c + 2 M g.
+    return entry_force + mass * velocity * velocity / compacted + 2.0 * mass * g;
+}
+
+namespace {
+
+using wave_detail::KernelShape;
+using wave_detail::relaxation_weight;
+using wave_detail::TravelKernel;
+
+/// The step and the run's length (docs/model.md): dt ≤ τ(0)/N, ≤ 15 θ/N, ≤ τ_b/20 and
+/// ≤ π/(N ω_c), ω_c the layer's angular frequency at its stiffest (T − S = h_c).
+struct FiniteStep {
+    double dt = 0.0;
+    std::size_t steps = 0;
+    double second_wave_end = 0.0;
+};
+
+FiniteStep finite_step(const FiniteCushionDefinition& d, const ImpactSummary& fw, double tau0,
+                       const KernelShape& kernel) {
+    const ImpactModel& m = d.model;
+    const FiniteCushionConstants& k = d.constants;
+    const double N = d.settings.steps_per_travel;
+    const double a_max = m.block.profile.max_projected_area(m.block.dimension);
+    const double E = k.layer_stiffness_ratio * m.density * m.wave_speed * m.wave_speed;
+    const double hc = k.compacted_fraction * m.thickness;
+    const double omega_c = std::sqrt(E * a_max / (hc * m.mass));
+    const double tau_b = m.mass / (m.density * m.wave_speed * a_max);
+    FiniteStep st;
+    st.dt = std::min({tau0 / N, 15.0 * kernel.lag_time / N, 0.05 * tau_b});
+    if (omega_c > 0.0)
+        st.dt = std::min(st.dt, pi / (N * omega_c));
+    // Long enough for the first wave, two round trips after it, and the layer's
+    // quarter period (3 √(M/k0) > π/2 √(M/k0)).
+    const double k0 = E * a_max / m.thickness;
+    double t_end = fw.first_wave_duration + 4.0 * tau0;
+    if (k0 > 0.0)
+        t_end = std::max(t_end, 3.0 * std::sqrt(m.mass / k0));
+    const double steps_needed = std::ceil(t_end / st.dt);
+    if (!(steps_needed <= static_cast<double>(d.settings.max_steps)))
+        throw ComputationError("the finite-cushion run would take " + num(steps_needed) +
+                               " steps (bound " + std::to_string(d.settings.max_steps) + ")");
+    st.steps = static_cast<std::size_t>(steps_needed);
+    st.second_wave_end = fw.time_to_peak + 4.0 * tau0;
+    return st;
+}
+
+/// The block on the shortening wave column and the layer's reaction.
+class FiniteColumn {
+  public:
+    struct Forces {
+        double block = 0.0, layer = 0.0, wave_part = 0.0, returning = 0.0, transmitted = 0.0;
+    };
+
+    FiniteColumn(const FiniteCushionDefinition& d, const KernelShape& kernel, double tau0,
+                 double dt, std::size_t steps)
+        : profile_(d.model.block.profile), dim_(d.model.block.dimension),
+          c_(d.model.density * d.model.wave_speed), // Z = ρ Vσ A' (Sect. 5.1)
+          E_(d.constants.layer_stiffness_ratio * d.model.density * d.model.wave_speed *
+             d.model.wave_speed), // E_L = c_s ρ Vσ²
+          T_(d.model.thickness), g_(d.model.gravity_acceleration()),
+          inverse_mass_(1.0 / d.model.mass),
+          amplitude_(std::exp(-d.model.thickness / d.constants.damping_length)),
+          tan_beta_(std::tan(d.constants.spread_angle)), dt_(dt),
+          speed_(d.constants.travel_speed_ratio * d.model.wave_speed),
+          lag_total_(tau0 - kernel.delay), down_(kernel.delay, kernel.lag_time, dt, steps + 1),
+          static_(kernel.delay, kernel.lag_time, dt, steps + 1),
+          up_(kernel.delay, kernel.lag_time, dt, steps + 1), v_(d.model.impact_velocity) {}
+
+    Forces step_forces(std::size_t n) {
+        const double step = static_cast<double>(n);
+        const Contact here = contact_at(S_);
+        const double delay = delay_steps(S_);
+        Forces f;
+        const double Ft_wave = 2.0 * amplitude_ * down_.delayed_by(step, delay);
+        f.transmitted = Ft_wave + static_.delayed_by(step, delay);
+        f.returning = returning(step, delay, S_, here.radius);
+        f.layer = E_ * P_;
+        f.wave_part = std::max(0.0, here.impedance * v_ + 2.0 * f.returning);
+        f.block = std::max(0.0, f.wave_part + f.layer);
+        down_.push(std::max(0.0, f.wave_part - f.returning));
+        static_.push(f.layer);
+        up_.push(0.5 * Ft_wave);
+        return f;
+    }
+
+    /// M dv/dt = M g − Z v − 2 N_u − R_s over the step, exact for Z, N_u, R_s held at the
+    /// step's midpoint (second order); S by the trapezoidal rule, P likewise.
+    void advance_block(std::size_t n, double block_force) {
+        const double v_old = v_, S_old = S_;
+        const double S_mid = S_ + 0.5 * v_ * dt_;
+        const Contact mid = contact_at(S_mid);
+        if (block_force > 0.0) {
+            const double Nu = returning(static_cast<double>(n) + 0.5, delay_steps(S_mid), S_mid,
+                                        mid.radius);
+            const double Rs = E_ * (P_ + strain_rate(S_) * 0.5 * v_ * dt_);
+            const double x = mid.impedance * dt_ * inverse_mass_;
+            const double q = relaxation_weight(x);
+            v_ = v_ * (1.0 - x * q) + (g_ - (2.0 * Nu + Rs) * inverse_mass_) * dt_ * q;
+        } else {
+            v_ += g_ * dt_;
+        }
+        S_ += 0.5 * (v_old + v_) * dt_;
+        P_ += 0.5 * (strain_rate(S_old) + strain_rate(S_)) * (S_ - S_old);
+        P_ = std::max(P_, 0.0);
+    }
+
+    double penetration() const { return S_; }
+    double velocity() const { return v_; }
+    double layer_reaction() const { return E_ * P_; }
+    /// A'(S) [m² | m]
+    double projected_area(double S) const { return contact_at(S).impedance / c_; }
+
+  private:
+    struct Contact {
+        double impedance; // Z = ρ Vσ A'
+        double radius;    // footprint half-width (3D: radius) [m]
+    };
+    Contact contact_at(double depth) const {
+        if (depth <= 0.0)
+            return {0.0, 0.0};
+        const double b = profile_.radius_on_segment(depth, profile_.segment_index(depth));
+        return Contact{c_ * (dim_ == Dimension::Plane2D ? 2.0 * b : pi * b * b), b};
+    }
+    /// dP/dS = A'(S)/(T − S): the layer's strain per unit penetration over the footprint.
+    double strain_rate(double depth) const {
+        return projected_area(depth) / std::max(T_ - depth, 1e-12 * T_);
+    }
+    /// The delay line's delay for the column under the block, T − S thick: τ(S) = (T−S)/(k_c
+    /// Vσ) less the lags' fixed mean, never negative [steps].
+    double delay_steps(double depth) const {
+        return std::max(0.0, std::max(T_ - depth, 0.0) / speed_ - lag_total_) / dt_;
+    }
+    double returning(double step, double delay, double depth, double radius) const {
+        const double raw = amplitude_ * up_.delayed_by(step, delay);
+        if (!(raw > 0.0))
+            return 0.0;
+        const double s = 2.0 * std::max(T_ - depth, 0.0) * tan_beta_; // down and back
+        return returning_share(radius, s, dim_) * raw;
+    }
+
+    const BlockProfile& profile_;
+    Dimension dim_;
+    double c_, E_, T_, g_, inverse_mass_, amplitude_, tan_beta_, dt_, speed_, lag_total_;
+    TravelKernel down_, static_, up_;
+    double S_ = 0.0, v_, P_ = 0.0;
+};
+
+void check_inputs(const FiniteCushionDefinition& d, const ImpactSummary& fw) {
+    d.constants.validate();
+    d.model.validate();
+    if (!(d.model.thickness > 0.0 && std::isfinite(d.model.thickness)))
+        throw ParameterError("thickness", "the finite-cushion model needs the cushion thickness "
+                                          "T (cushion.thickness), a number > 0 m; got " +
+                                              num(d.model.thickness));
+    if (!(d.settings.steps_per_travel >= 10.0))
+        throw ParameterError("steps_per_travel", "steps_per_travel must be >= 10");
+    if (!(fw.peak_force > 0.0 && std::isfinite(fw.impulse)))
+        throw ParameterError("mass", "the finite-cushion model needs a first wave with a peak > 0");
+}
+
+/// The regime from the peak's parts (docs/model.md, the regime table).
+CushionRegime classify(double peak, double layer, double wave_part, double first_wave_part) {
+    if (layer >= 0.5 * peak)
+        return CushionRegime::QuasiStatic;
+    if (peak - first_wave_part < 0.1 * peak && wave_part >= 0.0)
+        return CushionRegime::FirstWave;
+    return CushionRegime::Reflected;
+}
+
+void add_validity(FiniteCushionResult& r, const FiniteCushionDefinition& d,
+                  const ImpactSummary& fw) {
+    const FiniteCushionValidity v = finite_cushion_validity(d.model.block.dimension);
+    const auto warn = [&](const std::string& w) {
+        r.within_validated_range = false;
+        r.warnings.push_back("finite cushion extrapolated: " + w);
+    };
+    if (r.regime == CushionRegime::ReachesSlab)
+        warn("the block compacts the layer under it to h_c = " + num(r.compacted_thickness) +
+             " m (reaches_slab): the force is a bound from the remaining momentum, " +
+             num(r.entry_velocity) + " m/s, decelerated over h_c");
+    if (r.pulse_ratio > v.max_pulse_ratio)
+        warn("the pulse ratio Pi = " + num(r.pulse_ratio) + " is above " + num(v.max_pulse_ratio));
+    if (fw.impulse / fw.peak_force < v.min_pulse_duration)
+        warn("the pulse t_pulse = " + num(units::to_ms(fw.impulse / fw.peak_force)) +
+             " ms is shorter than " + num(units::to_ms(v.min_pulse_duration)) + " ms");
+    if (r.size_ratio < v.min_size_ratio || r.size_ratio > v.max_size_ratio)
+        warn("D/T = " + num(r.size_ratio) + " is outside [" + num(v.min_size_ratio) + ", " +
+             num(v.max_size_ratio) + "]");
+}
+
+} // namespace
+
+FiniteCushionResult simulate_finite_cushion(const FiniteCushionDefinition& d,
+                                            const ImpactSummary& fw) {
+    check_inputs(d, fw);
+    const ImpactModel& m = d.model;
+    const FiniteCushionConstants& k = d.constants;
+    const Dimension dim = m.block.dimension;
+    const double T = m.thickness;
+    FiniteCushionResult r;
+    r.travel_time = T / (k.travel_speed_ratio * m.wave_speed);
+    r.pulse_ratio = fw.impulse / fw.peak_force / (2.0 * T / m.wave_speed);
+    const double a_max = m.block.profile.max_projected_area(dim);
+    const double width = dim == Dimension::Plane2D ? a_max : 2.0 * std::sqrt(a_max / pi);
+    r.size_ratio = width / T;
+    r.compacted_thickness = k.compacted_fraction * T;
+    const KernelShape kernel = wave_detail::kernel_shape(r.travel_time, k.dispersion);
+    const FiniteStep st = finite_step(d, fw, r.travel_time, kernel);
+    FiniteColumn column(d, kernel, r.travel_time, st.dt, st.steps);
+    const double c = m.density * m.wave_speed;
+    std::vector<double> times, forces;
+    times.reserve(st.steps + 1), forces.reserve(st.steps + 1);
+    double peak_wave = 0.0, peak_first = 0.0, S_at_Ft = 0.0;
+    bool deepest_passed = false, reached = false;
+    double t_entry = 0.0;
+    for (std::size_t n = 0; n <= st.steps; ++n) {
+        const double t = static_cast<double>(n) * st.dt;
+        const double S = column.penetration(), v = column.velocity();
+        const FiniteColumn::Forces f = column.step_forces(n);
+        r.steps = static_cast<long>(n) + 1;
+        if (d.settings.keep_waveform)
+            r.waveform.push_back({t, f.block, f.layer, f.transmitted, S, v});
+        if (t <= st.second_wave_end)
+            times.push_back(t), forces.push_back(f.block);
+        if (f.block > r.peak_block_force) {
+            r.peak_block_force = f.block, r.time_to_peak_block_force = t;
+            r.layer_reaction_at_peak = f.layer, peak_wave = f.wave_part;
+            peak_first = c * column.projected_area(S) * v;
+        }
+        if (f.transmitted > r.peak_transmitted_force)
+            r.peak_transmitted_force = f.transmitted, r.time_to_peak_transmitted = t,
+            S_at_Ft = S;
+        r.penetration = std::max(r.penetration, S);
+        deepest_passed = deepest_passed || v < 0.0;
+        if (!d.settings.keep_waveform && deepest_passed && t > st.second_wave_end &&
+            f.block < 0.5 * r.peak_block_force && f.transmitted < 0.5 * r.peak_transmitted_force &&
+            t > r.time_to_peak_transmitted + 2.0 * r.travel_time)
+            break; // nothing reported can change (tests: as the full run)
+        const double v_before = column.velocity(), S_before = column.penetration();
+        column.advance_block(n, f.block);
+        if (!std::isfinite(column.velocity()) || !std::isfinite(column.penetration()))
+            throw ComputationError("the finite-cushion run became non-finite at t = " +
+                                   num(units::to_ms(t)) + " ms");
+        const double S_lim = T - r.compacted_thickness;
+        if (column.penetration() >= S_lim) {
+            // The block compacts the layer to h_c within this step: enter at the crossing.
+            const double S_new = column.penetration();
+            const double frac = S_new > S_before ? (S_lim - S_before) / (S_new - S_before) : 1.0;
+            r.entry_velocity = std::max(0.0, v_before + frac * (column.velocity() - v_before));
+            r.entry_force = f.block;
+            t_entry = t + frac * st.dt;
+            reached = true;
+            break;
+        }
+    }
+    if (reached) {
+        const double Fb = reaches_slab_bound(m.mass, r.entry_velocity, r.entry_force,
+                                             r.compacted_thickness, m.gravity_acceleration());
+        r.regime = CushionRegime::ReachesSlab;
+        r.peak_block_force = std::max(r.peak_block_force, Fb);
+        r.peak_transmitted_force = std::max(r.peak_transmitted_force, Fb);
+        r.time_to_peak_block_force = r.time_to_peak_transmitted = t_entry;
+        r.penetration = T;
+        S_at_Ft = T;
+    } else {
+        r.regime = classify(r.peak_block_force, r.layer_reaction_at_peak, peak_wave, peak_first);
+        const SecondWave second = find_second_wave(times, forces);
+        r.second_wave_found = second.found;
+        if (second.found)
+            r.second_wave_time = second.time, r.second_wave_peak_force = second.peak_force;
+    }
+    r.transmitted_to_block_ratio = r.peak_transmitted_force / r.peak_block_force;
+    const double A_at = std::max(column.projected_area(std::min(S_at_Ft, T)), 0.0);
+    const double b = dim == Dimension::Plane2D ? 0.5 * A_at : std::sqrt(A_at / pi);
+    const double spread_depth = reached ? r.compacted_thickness : T - std::min(S_at_Ft, T);
+    const double sd = std::max(spread_depth, 0.0) * std::tan(k.spread_angle);
+    if (b > 0.0 || sd > 0.0) {
+        const LoadSpread sp = load_spread(b, sd, r.peak_transmitted_force, dim);
+        r.radius_50 = sp.half_width_50, r.radius_90 = sp.half_width_90;
+        r.axis_pressure = sp.axis_pressure;
+    }
+    add_validity(r, d, fw);
+    return r;
+}
+
+FiniteCushionResult finite_cushion(const ImpactModel& model, const ImpactSummary& first_wave,
+                                   const FiniteCushionSettings& settings) {
+    FiniteCushionDefinition d;
+    d.model = model;
+    d.constants = calibrated_finite_cushion_constants(model.block.dimension);
+    d.settings = settings;
+    return simulate_finite_cushion(d, first_wave);
+}
+
+} // namespace rockshed::core

@@ -1,0 +1,95 @@
+#pragma once
+// The wave column's parts shared by the transmitted-force model (transmitted_force.cpp)
+// and the finite-cushion model (finite_cushion.cpp): the travel kernel (a delay line and
+// a chain of first-order lags) and the block's exact relaxation weight. Private to
+// rockshed::core (docs/model.md, "The transmitted force").
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+namespace rockshed::core::wave_detail {
+
+constexpr int lag_stages = 4; // the travel kernel's lag: an Erlang distribution of 4 stages
+
+/// A first-order lag chain and a delay line on a fixed step: the travel kernel K.
+/// Second order in the step: each stage is integrated exactly for an input linear between
+/// its samples (first-order hold), and the delay line interpolates linearly.
+class TravelKernel {
+  public:
+    TravelKernel(double delay, double lag_time, double dt, std::size_t capacity)
+        : decay_(std::exp(-dt / lag_time)),
+          // −expm1(−x)/x, x = dt/θ: the hold's weight (θ/dt)(1 − e^{−dt/θ})
+          hold_(-std::expm1(-dt / lag_time) * lag_time / dt), delay_steps_(delay / dt) {
+        history_.reserve(capacity);
+    }
+    /// Feed the input at step n (time n dt); the output at step n joins the history.
+    void push(double input) {
+        if (history_.empty()) { // at rest before the first sample (t < 0: no input)
+            last_input_[0] = input;
+            history_.push_back(0.0);
+            return;
+        }
+        // y' = (u − y)/θ with u linear from u_prev to u over the step, exactly:
+        // y_n = e y_{n−1} + (1 − h) u_n + (h − e) u_{n−1}, e = e^{−dt/θ}, h = (θ/dt)(1 − e).
+        for (int k = 0; k < lag_stages; ++k) {
+            const double y =
+                decay_ * stage_[k] + (1.0 - hold_) * input + (hold_ - decay_) * last_input_[k];
+            last_input_[k] = input;
+            stage_[k] = y;
+            input = y;
+        }
+        history_.push_back(input);
+    }
+    /// The kernel's output at step position n (fractional), i.e. the lag's output
+    /// delay/dt steps earlier, linear between samples; 0 before the input began.
+    double delayed(double n) const { return delayed_by(n, delay_steps_); }
+    /// The same for a delay of `delay_steps` steps (a column that shortens).
+    double delayed_by(double n, double delay_steps) const {
+        const double pos = n - delay_steps;
+        if (pos < 0.0 || history_.empty())
+            return 0.0;
+        const std::size_t k = static_cast<std::size_t>(pos);
+        if (k + 1 >= history_.size())
+            return history_.back(); // a delay shorter than a step (κ near 1/2)
+        const double f = pos - static_cast<double>(k);
+        return (1.0 - f) * history_[k] + f * history_[k + 1];
+    }
+
+  private:
+    double decay_;
+    double hold_;
+    double delay_steps_;
+    std::array<double, lag_stages> stage_{};
+    std::array<double, lag_stages> last_input_{};
+    std::vector<double> history_;
+};
+
+/// q(x) = (1 − e^{−x})/x: for x ≤ 0.1 (the step keeps x = Z dt/M ≤ dt/τ_b ≤ 1/20) its
+/// Taylor series Σ (−x)^k/(k+1)! to k = 8, truncated below 3e-16 relative; else exactly.
+inline double relaxation_weight(double x) {
+    if (!(x <= 0.1))
+        return -std::expm1(-x) / x;
+    double q = 1.0 / 362880.0; // 1/9!
+    for (const double inverse_factorial : {1.0 / 40320.0, 1.0 / 5040.0, 1.0 / 720.0, 1.0 / 120.0,
+                                           1.0 / 24.0, 1.0 / 6.0, 1.0 / 2.0, 1.0})
+        q = inverse_factorial - x * q; // Horner in −x
+    return q;
+}
+
+/// The travel kernel's shape: a delay d and `lag_stages` first-order lags θ (an Erlang
+/// distribution) with mean d + n θ = τ and standard deviation √n θ = κ τ (docs/model.md).
+struct KernelShape {
+    double lag_time = 0.0; ///< θ [s]
+    double delay = 0.0;    ///< d [s]
+};
+
+inline KernelShape kernel_shape(double travel_time, double dispersion) {
+    const double n = static_cast<double>(lag_stages);
+    KernelShape s;
+    s.lag_time = dispersion * travel_time / std::sqrt(n);
+    s.delay = travel_time - n * s.lag_time;
+    return s;
+}
+
+} // namespace rockshed::core::wave_detail
