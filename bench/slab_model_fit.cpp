@@ -15,15 +15,15 @@
 #include "rockshed/files/output_file.hpp"
 #include "rockshed/studies/slab_study.hpp"
 
+#include "fit_tools.hpp"
+
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -45,52 +45,19 @@ struct DemFigures {
 };
 
 std::map<std::string, DemFigures> read_scenes_csv(const std::string& path) {
-    std::ifstream in(path);
-    if (!in)
-        throw std::runtime_error(path + ": cannot be read");
-    const auto split = [](const std::string& line) {
-        std::vector<std::string> cells;
-        std::stringstream ss(line);
-        std::string cell;
-        while (std::getline(ss, cell, ','))
-            cells.push_back(cell);
-        if (!line.empty() && line.back() == ',')
-            cells.emplace_back();
-        return cells;
-    };
-    std::string line;
-    std::getline(in, line);
-    const std::vector<std::string> header = split(line);
-    const auto column = [&](const std::string& key) {
-        const auto it = std::find(header.begin(), header.end(), key);
-        if (it == header.end())
-            throw std::runtime_error(path + ": no column " + key);
-        return static_cast<std::size_t>(it - header.begin());
-    };
-    const std::size_t id = column("id"), ft = column("dem_peak_transmitted_dynamic_N"),
-                      tft = column("dem_time_to_peak_transmitted_s"),
-                      sw = column("second_wave_found"), swt = column("second_wave_time_s"),
-                      swp = column("second_wave_peak_N"),
-                      a50 = column("load_spread_half_width_50_m"),
-                      a90 = column("load_spread_half_width_90_m"), conv = column("converged");
     std::map<std::string, DemFigures> out;
-    int row = 1;
-    while (std::getline(in, line)) {
-        ++row;
-        const std::vector<std::string> c = split(line);
-        if (c.size() != header.size())
-            throw std::runtime_error(fmt::format("{}:{}: {} cells, the header has {}", path, row,
-                                                 c.size(), header.size()));
+    for (const bench::CsvRow& c : bench::read_csv_rows(path)) {
+        const auto num = [&](const char* key) { return bench::csv_number(c, key, path); };
         DemFigures d;
-        d.peak_transmitted = std::stod(c[ft]);
-        d.time_transmitted = std::stod(c[tft]);
-        d.second_wave = c[sw] == "1";
+        d.peak_transmitted = num("dem_peak_transmitted_dynamic_N");
+        d.time_transmitted = num("dem_time_to_peak_transmitted_s");
+        d.second_wave = c.at("second_wave_found") == "1";
         if (d.second_wave)
-            d.second_wave_time = std::stod(c[swt]), d.second_wave_peak = std::stod(c[swp]);
-        d.half_width_50 = std::stod(c[a50]);
-        d.half_width_90 = std::stod(c[a90]);
-        d.converged = c[conv] == "1";
-        out[c[id]] = d;
+            d.second_wave_time = num("second_wave_time_s"), d.second_wave_peak = num("second_wave_peak_N");
+        d.half_width_50 = num("load_spread_half_width_50_m");
+        d.half_width_90 = num("load_spread_half_width_90_m");
+        d.converged = c.at("converged") == "1";
+        out[c.at("id")] = d;
     }
     return out;
 }
@@ -159,8 +126,7 @@ double objective(const std::vector<FitScene>& scenes, const core::TransmissionCo
     return (n ? sum / n : 0.0) + worst + 0.25 * (nsw ? sw / nsw : 0.0);
 }
 
-/// Nelder–Mead on (k_c, κ, λ) in log coordinates (Nelder & Mead 1965, standard
-/// coefficients 1, 2, 0.5, 0.5).
+/// Nelder–Mead on (k_c, κ, λ) in log coordinates (bench/fit_tools.hpp).
 core::TransmissionConstants fit(const std::vector<FitScene>& scenes,
                                 core::TransmissionConstants start) {
     using P = std::array<double, 3>;
@@ -171,61 +137,10 @@ core::TransmissionConstants fit(const std::vector<FitScene>& scenes,
         k.damping_length = std::exp(p[2]);
         return k;
     };
-    const auto f = [&](const P& p) { return objective(scenes, make(p)); };
-    std::array<P, 4> x;
-    x[0] = {std::log(start.travel_speed_ratio), std::log(start.dispersion),
-            std::log(start.damping_length)};
-    for (int i = 1; i < 4; ++i) {
-        x[i] = x[0];
-        x[i][i - 1] += 0.2;
-    }
-    std::array<double, 4> fx;
-    for (int i = 0; i < 4; ++i)
-        fx[i] = f(x[i]);
-    for (int iter = 0; iter < 300; ++iter) {
-        std::array<int, 4> order = {0, 1, 2, 3};
-        std::sort(order.begin(), order.end(), [&](int a, int b) { return fx[a] < fx[b]; });
-        std::array<P, 4> xs;
-        std::array<double, 4> fs;
-        for (int i = 0; i < 4; ++i)
-            xs[i] = x[order[i]], fs[i] = fx[order[i]];
-        x = xs, fx = fs;
-        if (fx[3] - fx[0] < 1e-9)
-            break;
-        P centre{};
-        for (int i = 0; i < 3; ++i)
-            for (int d = 0; d < 3; ++d)
-                centre[d] += x[i][d] / 3.0;
-        const auto along = [&](double t) {
-            P p;
-            for (int d = 0; d < 3; ++d)
-                p[d] = centre[d] + t * (x[3][d] - centre[d]);
-            return p;
-        };
-        const P r = along(-1.0);
-        const double fr = f(r);
-        if (fr < fx[0]) {
-            const P e = along(-2.0);
-            const double fe = f(e);
-            x[3] = fe < fr ? e : r, fx[3] = std::min(fe, fr);
-        } else if (fr < fx[2]) {
-            x[3] = r, fx[3] = fr;
-        } else {
-            const P ct = along(0.5);
-            const double fc = f(ct);
-            if (fc < fx[3]) {
-                x[3] = ct, fx[3] = fc;
-            } else {
-                for (int i = 1; i < 4; ++i) {
-                    for (int d = 0; d < 3; ++d)
-                        x[i][d] = x[0][d] + 0.5 * (x[i][d] - x[0][d]);
-                    fx[i] = f(x[i]);
-                }
-            }
-        }
-    }
-    const int best = static_cast<int>(std::min_element(fx.begin(), fx.end()) - fx.begin());
-    return make(x[best]);
+    const P x0 = {std::log(start.travel_speed_ratio), std::log(start.dispersion),
+                  std::log(start.damping_length)};
+    return make(bench::nelder_mead<3>([&](const P& p) { return objective(scenes, make(p)); }, x0,
+                                      0.2, 300, 1e-9));
 }
 
 /// tan β from the DEM's 90 % half-widths (median of the scenes' tan β that match each).

@@ -50,18 +50,24 @@ void FiniteCushionConstants::validate() const {
     check_constant("dispersion", dispersion, 0.0, 0.5, false);
     check_constant("damping_length", damping_length, 0.0, 1e6, false);
     check_constant("spread_angle", spread_angle, 0.0, 0.5 * pi, false);
+    check_constant("return_spread_angle", return_spread_angle, 0.0, 0.5 * pi, false);
     check_constant("layer_stiffness_ratio", layer_stiffness_ratio, 0.0, 1e3, true);
     check_constant("compacted_fraction", compacted_fraction, 0.0, 1.0, false);
+    check_constant("layer_lag", layer_lag, 0.0, 100.0, true);
 }
 
 FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
-    FiniteCushionConstants c; // bench/slab_model_fit --finite (docs/model.md, "The finite cushion")
-    c.travel_speed_ratio = 1.112;
-    c.dispersion = 0.275;
-    c.damping_length = 33.09;
-    c.spread_angle = std::atan(0.548);
-    c.layer_stiffness_ratio = 0.5;
-    c.compacted_fraction = 0.1;
+    // bench/finite_cushion_fit --fit on docs/slab/scenes.csv (docs/model.md, "The finite
+    // cushion"). 3D: the 2D constants until the 3D study calibrates its own.
+    FiniteCushionConstants c;
+    c.travel_speed_ratio = 0.81771;           // k_c
+    c.dispersion = 0.23504;                   // κ
+    c.damping_length = 122.4;                 // λ [m]
+    c.spread_angle = std::atan(0.63974);       // β (median of the scenes' 90 % half-widths)
+    c.return_spread_angle = std::atan(0.53054); // β_r
+    c.layer_stiffness_ratio = 0.14979;        // c_s
+    c.compacted_fraction = 0.1;               // ζ: a choice (no DEM scene reaches the slab)
+    c.layer_lag = 0.0;                        // ℓ: none (one round trip fitted worse)
     (void)dim;
     return c;
 }
@@ -89,12 +95,13 @@ using wave_detail::KernelShape;
 using wave_detail::relaxation_weight;
 using wave_detail::TravelKernel;
 
-/// The step and the run's length (docs/model.md): dt ≤ τ(0)/N, ≤ 15 θ/N, ≤ τ_b/20 and
+/// The step and the run's length (docs/model.md): dt ≤ τ(0)/N, ≤ 15 θ/N, ≤ τ_b/N and
 /// ≤ π/(N ω_c), ω_c the layer's angular frequency at its stiffest (T − S = h_c).
 struct FiniteStep {
     double dt = 0.0;
     std::size_t steps = 0;
     double second_wave_end = 0.0;
+    bool truncated = false; ///< the run is cut at max_steps
 };
 
 FiniteStep finite_step(const FiniteCushionDefinition& d, const ImpactSummary& fw, double tau0,
@@ -108,7 +115,7 @@ FiniteStep finite_step(const FiniteCushionDefinition& d, const ImpactSummary& fw
     const double omega_c = std::sqrt(E * a_max / (hc * m.mass));
     const double tau_b = m.mass / (m.density * m.wave_speed * a_max);
     FiniteStep st;
-    st.dt = std::min({tau0 / N, 15.0 * kernel.lag_time / N, 0.05 * tau_b});
+    st.dt = std::min({tau0 / N, 15.0 * kernel.lag_time / N, tau_b / N});
     if (omega_c > 0.0)
         st.dt = std::min(st.dt, pi / (N * omega_c));
     // Long enough for the first wave, two round trips after it, and the layer's
@@ -118,10 +125,11 @@ FiniteStep finite_step(const FiniteCushionDefinition& d, const ImpactSummary& fw
     if (k0 > 0.0)
         t_end = std::max(t_end, 3.0 * std::sqrt(m.mass / k0));
     const double steps_needed = std::ceil(t_end / st.dt);
-    if (!(steps_needed <= static_cast<double>(d.settings.max_steps)))
-        throw ComputationError("the finite-cushion run would take " + num(steps_needed) +
-                               " steps (bound " + std::to_string(d.settings.max_steps) + ")");
-    st.steps = static_cast<std::size_t>(steps_needed);
+    // A run longer than the bound is cut there and says so (the block is then still moving
+    // after max_steps steps: a case far outside the calibrated range).
+    st.truncated = !(steps_needed <= static_cast<double>(d.settings.max_steps));
+    st.steps = st.truncated ? static_cast<std::size_t>(d.settings.max_steps)
+                            : static_cast<std::size_t>(steps_needed);
     st.second_wave_end = fw.time_to_peak + 4.0 * tau0;
     return st;
 }
@@ -142,7 +150,8 @@ class FiniteColumn {
           T_(d.model.thickness), g_(d.model.gravity_acceleration()),
           inverse_mass_(1.0 / d.model.mass),
           amplitude_(std::exp(-d.model.thickness / d.constants.damping_length)),
-          tan_beta_(std::tan(d.constants.spread_angle)), dt_(dt),
+          tan_beta_(std::tan(d.constants.return_spread_angle)),
+          lag_round_trips_(d.constants.layer_lag), dt_(dt),
           speed_(d.constants.travel_speed_ratio * d.model.wave_speed),
           lag_total_(tau0 - kernel.delay), down_(kernel.delay, kernel.lag_time, dt, steps + 1),
           static_(kernel.delay, kernel.lag_time, dt, steps + 1),
@@ -156,7 +165,7 @@ class FiniteColumn {
         const double Ft_wave = 2.0 * amplitude_ * down_.delayed_by(step, delay);
         f.transmitted = Ft_wave + static_.delayed_by(step, delay);
         f.returning = returning(step, delay, S_, here.radius);
-        f.layer = E_ * P_;
+        f.layer = R_;
         f.wave_part = std::max(0.0, here.impedance * v_ + 2.0 * f.returning);
         f.block = std::max(0.0, f.wave_part + f.layer);
         down_.push(std::max(0.0, f.wave_part - f.returning));
@@ -167,28 +176,42 @@ class FiniteColumn {
 
     /// M dv/dt = M g − Z v − 2 N_u − R_s over the step, exact for Z, N_u, R_s held at the
     /// step's midpoint (second order); S by the trapezoidal rule, P likewise.
-    void advance_block(std::size_t n, double block_force) {
+    void advance_block(std::size_t n) {
         const double v_old = v_, S_old = S_;
         const double S_mid = S_ + 0.5 * v_ * dt_;
         const Contact mid = contact_at(S_mid);
-        if (block_force > 0.0) {
-            const double Nu = returning(static_cast<double>(n) + 0.5, delay_steps(S_mid), S_mid,
-                                        mid.radius);
-            const double Rs = E_ * (P_ + strain_rate(S_) * 0.5 * v_ * dt_);
-            const double x = mid.impedance * dt_ * inverse_mass_;
+        // The layer's reaction relaxes to E_L P with the lag 2τ(S) ℓ (held at the midpoint).
+        const double layer_target = E_ * (P_ + strain_rate(S_) * 0.5 * v_ * dt_);
+        const double lag = lag_round_trips_ * 2.0 * std::max(T_ - S_mid, 0.0) / speed_;
+        const double half_decay = lag > 0.0 ? std::exp(-0.5 * dt_ / lag) : 0.0;
+        // Z over the step: c ΔVd/ΔS on the predicted path S → S + v dt (Vd in closed
+        // form), exact for the √S growth of a cap's contact at first touch.
+        const double S_pred = S_ + v_ * dt_;
+        const double Z_step = v_ > 0.0 && S_pred > S_
+                                  ? c_ * (displaced(S_pred) - Vd_) / (S_pred - S_)
+                                  : mid.impedance;
+        const double Nu =
+            returning(static_cast<double>(n) + 0.5, delay_steps(S_mid), S_mid, mid.radius);
+        const double Rs = layer_target + (R_ - layer_target) * half_decay;
+        if (Z_step * v_ + 2.0 * Nu + Rs > 0.0) { // in contact, pushing (no tension)
+            const double x = Z_step * dt_ * inverse_mass_;
             const double q = relaxation_weight(x);
             v_ = v_ * (1.0 - x * q) + (g_ - (2.0 * Nu + Rs) * inverse_mass_) * dt_ * q;
         } else {
             v_ += g_ * dt_;
         }
         S_ += 0.5 * (v_old + v_) * dt_;
-        P_ += 0.5 * (strain_rate(S_old) + strain_rate(S_)) * (S_ - S_old);
+        // dP = dVd/(T − S) at the step's middle depth: exact in A', second order in 1/(T − S).
+        const double Vd_new = displaced(S_);
+        P_ += (Vd_new - Vd_) / std::max(T_ - 0.5 * (S_old + S_), 1e-12 * T_);
         P_ = std::max(P_, 0.0);
+        Vd_ = Vd_new;
+        // Without a lag R_s = E_L P at the step's end; else the lag over the whole step.
+        R_ = lag > 0.0 ? layer_target + (R_ - layer_target) * half_decay * half_decay : E_ * P_;
     }
 
     double penetration() const { return S_; }
     double velocity() const { return v_; }
-    double layer_reaction() const { return E_ * P_; }
     /// A'(S) [m² | m]
     double projected_area(double S) const { return contact_at(S).impedance / c_; }
 
@@ -198,10 +221,14 @@ class FiniteColumn {
         double radius;    // footprint half-width (3D: radius) [m]
     };
     Contact contact_at(double depth) const {
-        if (depth <= 0.0)
+        if (depth < 0.0) // above the surface; at S = 0 a flat face is wetted (the right limit)
             return {0.0, 0.0};
         const double b = profile_.radius_on_segment(depth, profile_.segment_index(depth));
         return Contact{c_ * (dim_ == Dimension::Plane2D ? 2.0 * b : pi * b * b), b};
+    }
+    /// Vd(S) = ∫₀^S A' ds [m³ | m²], 0 above the surface.
+    double displaced(double depth) const {
+        return depth > 0.0 ? profile_.at(depth, dim_).displaced_volume : 0.0;
     }
     /// dP/dS = A'(S)/(T − S): the layer's strain per unit penetration over the footprint.
     double strain_rate(double depth) const {
@@ -222,9 +249,10 @@ class FiniteColumn {
 
     const BlockProfile& profile_;
     Dimension dim_;
-    double c_, E_, T_, g_, inverse_mass_, amplitude_, tan_beta_, dt_, speed_, lag_total_;
+    double c_, E_, T_, g_, inverse_mass_, amplitude_, tan_beta_, lag_round_trips_, dt_, speed_,
+        lag_total_;
     TravelKernel down_, static_, up_;
-    double S_ = 0.0, v_, P_ = 0.0;
+    double S_ = 0.0, v_, P_ = 0.0, R_ = 0.0, Vd_ = 0.0;
 };
 
 void check_inputs(const FiniteCushionDefinition& d, const ImpactSummary& fw) {
@@ -293,7 +321,7 @@ FiniteCushionResult simulate_finite_cushion(const FiniteCushionDefinition& d,
     std::vector<double> times, forces;
     times.reserve(st.steps + 1), forces.reserve(st.steps + 1);
     double peak_wave = 0.0, peak_first = 0.0, S_at_Ft = 0.0;
-    bool deepest_passed = false, reached = false;
+    bool deepest_passed = false, reached = false, settled = false;
     double t_entry = 0.0;
     for (std::size_t n = 0; n <= st.steps; ++n) {
         const double t = static_cast<double>(n) * st.dt;
@@ -316,10 +344,12 @@ FiniteCushionResult simulate_finite_cushion(const FiniteCushionDefinition& d,
         deepest_passed = deepest_passed || v < 0.0;
         if (!d.settings.keep_waveform && deepest_passed && t > st.second_wave_end &&
             f.block < 0.5 * r.peak_block_force && f.transmitted < 0.5 * r.peak_transmitted_force &&
-            t > r.time_to_peak_transmitted + 2.0 * r.travel_time)
+            t > r.time_to_peak_transmitted + 2.0 * r.travel_time) {
+            settled = true;
             break; // nothing reported can change (tests: as the full run)
+        }
         const double v_before = column.velocity(), S_before = column.penetration();
-        column.advance_block(n, f.block);
+        column.advance_block(n);
         if (!std::isfinite(column.velocity()) || !std::isfinite(column.penetration()))
             throw ComputationError("the finite-cushion run became non-finite at t = " +
                                    num(units::to_ms(t)) + " ms");
@@ -350,6 +380,13 @@ FiniteCushionResult simulate_finite_cushion(const FiniteCushionDefinition& d,
         r.second_wave_found = second.found;
         if (second.found)
             r.second_wave_time = second.time, r.second_wave_peak_force = second.peak_force;
+    }
+    if (st.truncated && !reached && !settled) {
+        r.within_validated_range = false;
+        r.warnings.push_back("finite cushion: the run was cut at its bound of " +
+                             std::to_string(d.settings.max_steps) + " steps (t = " +
+                             num(units::to_ms(st.dt * static_cast<double>(st.steps))) +
+                             " ms) with the block still moving; the peaks are those up to then");
     }
     r.transmitted_to_block_ratio = r.peak_transmitted_force / r.peak_block_force;
     const double A_at = std::max(column.projected_area(std::min(S_at_Ft, T)), 0.0);

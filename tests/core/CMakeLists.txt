@@ -14,4 +14,5 @@ rockshed_add_test_suite(test_core
     test_hash.cpp
     test_statistics.cpp
     test_transmitted_force.cpp
+    test_finite_cushion.cpp
   LIBS rockshed::core)

@@ -47,8 +47,10 @@ struct FiniteCushionConstants {
     double dispersion = 0.25;           ///< κ: sd of the travel time over its mean [-], (0, 0.5)
     double damping_length = 30.0;       ///< λ: amplitude a = e^{−T/λ} per crossing [m], > 0
     double spread_angle = 0.5;          ///< β: the load spreads with sd z tan β [rad], (0, π/2)
+    double return_spread_angle = 0.5; ///< β_r: the returning wave's spread, φ [rad], (0, π/2)
     double layer_stiffness_ratio = 0.5; ///< c_s: layer modulus E_L over ρ Vσ² [-], ≥ 0
     double compacted_fraction = 0.1;    ///< ζ: the layer is compacted at h_c = ζ T [-], (0, 1)
+    double layer_lag = 0.0; ///< ℓ: R_s lags E_L P by ℓ round trips 2τ(S) [-], ≥ 0 (0: none)
     void validate() const;              ///< ParameterError naming the constant
 };
 

@@ -1,0 +1,354 @@
+// The finite-cushion model (core/finite_cushion.hpp) against the DEM thickness studies:
+// the 2D embedded-DEM study (docs/slab/scenes.csv) and the 3D LAMMPS study
+// (docs/slab3d/scenes.csv). Calibrates each dimension's constants and writes the
+// validation tables of docs/model.md ("The finite cushion").
+//
+//   finite_cushion_fit [--scenes2d CSV] [--scenes3d CSV] [--fit] [--out FILE.md]
+//
+// The model's peaks are read like the DEM's (seed paper Sect. 2.3): means over 0.5 ms
+// intervals, a centred 1 ms moving average, the largest of those samples.
+#include "rockshed/core/finite_cushion.hpp"
+#include "rockshed/core/statistics.hpp"
+#include "rockshed/core/transmitted_force.hpp"
+#include "rockshed/core/units.hpp"
+#include "rockshed/files/output_file.hpp"
+#include "rockshed/studies/slab_study.hpp"
+
+#include "fit_tools.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+using namespace rockshed;
+
+namespace {
+
+using Row = bench::CsvRow;
+
+double number(const Row& r, const std::string& key, const std::string& path) {
+    return bench::csv_number(r, key, path);
+}
+
+/// The DEM's read-outs of one scene (SI).
+struct Dem {
+    double block_force = 0.0;  ///< peak F_f [N | N/m]
+    double transmitted = 0.0;  ///< peak F_t over static [N | N/m]
+    double penetration = 0.0;  ///< deepest S [m]
+    bool second_wave = false;
+    double second_wave_time = 0.0; ///< [s]
+    double radius_90 = 0.0;        ///< [m]
+    bool converged = true;
+};
+
+struct Scene {
+    std::string id;
+    core::ImpactModel model;
+    core::ImpactSummary first_wave;
+    Dem dem;
+};
+
+Dem dem_of(const Row& r, const std::string& path, bool three_d) {
+    Dem d;
+    d.block_force = number(r, "dem_peak_impact_N", path);
+    d.transmitted = number(r, "dem_peak_transmitted_dynamic_N", path);
+    d.penetration = number(r, "dem_max_penetration_m", path);
+    d.second_wave = r.count("second_wave_found") && r.at("second_wave_found") == "1";
+    if (d.second_wave)
+        d.second_wave_time = number(r, "second_wave_time_s", path);
+    d.radius_90 = number(r, three_d ? "slab_pressure_radius_90_m" : "load_spread_half_width_90_m",
+                         path);
+    d.converged = !r.count("converged") || r.at("converged") != "0";
+    return d;
+}
+
+std::vector<Scene> scenes_2d(const std::string& path) {
+    std::map<std::string, Row> by_id;
+    for (Row& r : bench::read_csv_rows(path))
+        by_id[r.at("id")] = std::move(r);
+    const studies::SlabStudySettings settings;
+    std::vector<Scene> out;
+    for (const studies::SlabScene& sc : studies::slab_study_scenes()) {
+        const auto it = by_id.find(sc.id);
+        if (it == by_id.end())
+            throw std::runtime_error(path + ": no row for scene " + sc.id);
+        const studies::SceneCase c = studies::slab_scene_case(sc, settings);
+        Scene s;
+        s.id = sc.id;
+        s.model = studies::model_on_dem_scene(c, settings.density);
+        s.first_wave = core::simulate_impact(s.model, c.solver).summary;
+        s.dem = dem_of(it->second, path, false);
+        out.push_back(std::move(s));
+    }
+    return out;
+}
+
+/// 3D rows: the block from shape, D_m (cap: R = 0.8 D, h = 0.175 D, as the 2D study),
+/// M_kg, v0_m_s, T_m, the cushion's density_kg_m3 and wave_speed_m_s.
+std::vector<Scene> scenes_3d(const std::string& path) {
+    std::vector<Scene> out;
+    for (const Row& r : bench::read_csv_rows(path)) {
+        if (r.count("dem_peak_impact_N") && r.at("dem_peak_impact_N").empty())
+            continue; // a scene not run yet
+        core::ShapeParameters p;
+        p.diameter = number(r, "D_m", path);
+        if (r.at("shape") == "cap") {
+            p.kind = core::ShapeKind::Cap;
+            p.cap_radius = r.count("cap_radius_m") ? number(r, "cap_radius_m", path) : 0.8 * p.diameter;
+            p.cap_height =
+                r.count("cap_height_m") ? number(r, "cap_height_m", path) : 0.175 * p.diameter;
+        }
+        Scene s;
+        s.id = r.at("id");
+        s.model.block = {core::make_profile(p), core::Dimension::Axisymmetric3D};
+        s.model.mass = number(r, "M_kg", path);
+        s.model.impact_velocity = number(r, "v0_m_s", path);
+        s.model.density = number(r, "density_kg_m3", path);
+        s.model.wave_speed = number(r, "wave_speed_m_s", path);
+        s.model.thickness = number(r, "T_m", path);
+        s.first_wave = core::simulate_impact(s.model, {}).summary;
+        s.dem = dem_of(r, path, true);
+        out.push_back(std::move(s));
+    }
+    return out;
+}
+
+/// The DEM's read-out of a sampled force: means over 0.5 ms intervals from t = 0, the
+/// centred 1 ms moving average (two interval means), its largest value and the samples.
+struct Readout {
+    double peak = 0.0;
+    std::vector<double> time, value;
+};
+
+Readout dem_readout(const std::vector<core::FiniteCushionSample>& w,
+                    double core::FiniteCushionSample::*field) {
+    constexpr double interval = 5e-4;
+    Readout r;
+    if (w.size() < 2)
+        return r;
+    std::vector<double> means;
+    double acc = 0.0, edge = interval;
+    for (std::size_t i = 1; i < w.size(); ++i) {
+        double t0 = w[i - 1].time, f0 = w[i - 1].*field;
+        const double t1 = w[i].time, f1 = w[i].*field;
+        while (t1 >= edge) { // the trapezoid up to the interval's edge
+            const double fe = f0 + (f1 - f0) * (edge - t0) / (t1 - t0);
+            acc += 0.5 * (f0 + fe) * (edge - t0);
+            means.push_back(acc / interval);
+            acc = 0.0, t0 = edge, f0 = fe, edge += interval;
+        }
+        acc += 0.5 * (f0 + f1) * (t1 - t0);
+    }
+    for (std::size_t j = 0; j < means.size(); ++j) {
+        const double avg = j + 1 < means.size() ? 0.5 * (means[j] + means[j + 1]) : means[j];
+        r.time.push_back(interval * static_cast<double>(j + 1));
+        r.value.push_back(avg);
+        r.peak = std::max(r.peak, avg);
+    }
+    return r;
+}
+
+struct Evaluation {
+    core::FiniteCushionResult model;
+    double block_force = 0.0, transmitted = 0.0; ///< read like the DEM's [N | N/m]
+    bool second_wave = false;
+    double second_wave_time = 0.0;
+    bool in_range = false;
+    double e_block = 0.0, e_transmitted = 0.0, e_penetration = 0.0; ///< relative [-]
+};
+
+Evaluation evaluate(const Scene& s, const core::FiniteCushionConstants& k) {
+    core::FiniteCushionDefinition d;
+    d.model = s.model;
+    d.constants = k;
+    d.settings.keep_waveform = true;
+    Evaluation e;
+    e.model = core::simulate_finite_cushion(d, s.first_wave);
+    const Readout ff = dem_readout(e.model.waveform, &core::FiniteCushionSample::block_force);
+    const Readout ft = dem_readout(e.model.waveform, &core::FiniteCushionSample::transmitted_force);
+    const bool bound = e.model.regime == core::CushionRegime::ReachesSlab;
+    e.block_force = bound ? e.model.peak_block_force : ff.peak;
+    e.transmitted = bound ? e.model.peak_transmitted_force : ft.peak;
+    const core::SecondWave sw = core::find_second_wave(ff.time, ff.value);
+    e.second_wave = sw.found, e.second_wave_time = sw.time;
+    e.in_range = s.dem.converged && e.model.within_validated_range;
+    e.e_block = e.block_force / s.dem.block_force - 1.0;
+    e.e_transmitted = e.transmitted / s.dem.transmitted - 1.0;
+    e.e_penetration = e.model.penetration / s.dem.penetration - 1.0;
+    return e;
+}
+
+/// The objective on the scenes in range: for F_t and F_f each, the mean squared relative
+/// error plus the largest squared one.
+double objective(const std::vector<Scene>& scenes, const core::FiniteCushionConstants& k) {
+    double sum_t = 0.0, max_t = 0.0, sum_f = 0.0, max_f = 0.0, sum_w = 0.0;
+    int n = 0, nw = 0;
+    for (const Scene& s : scenes) {
+        const Evaluation e = evaluate(s, k);
+        if (!e.in_range)
+            continue;
+        ++n;
+        sum_t += e.e_transmitted * e.e_transmitted, sum_f += e.e_block * e.e_block;
+        max_t = std::max(max_t, e.e_transmitted * e.e_transmitted);
+        max_f = std::max(max_f, e.e_block * e.e_block);
+        // The second wave: its time where both show one, a miss or a false one as a 30 % error.
+        const double ew = s.dem.second_wave && e.second_wave
+                              ? e.second_wave_time / s.dem.second_wave_time - 1.0
+                              : (s.dem.second_wave != e.second_wave ? 0.3 : 0.0);
+        sum_w += ew * ew, ++nw;
+    }
+    return n ? sum_t / n + max_t + sum_f / n + max_f + sum_w / nw : 0.0;
+}
+
+/// Nelder–Mead (bench/fit_tools.hpp) on (k_c, κ, λ, c_s) in log coordinates.
+core::FiniteCushionConstants fit(const std::vector<Scene>& scenes,
+                                 core::FiniteCushionConstants start) {
+    using P = std::array<double, 5>;
+    const auto make = [&](const P& p) {
+        core::FiniteCushionConstants k = start;
+        k.travel_speed_ratio = std::exp(p[0]);
+        k.dispersion = std::min(0.49, std::exp(p[1]));
+        k.damping_length = std::min(1e5, std::exp(p[2]));
+        k.layer_stiffness_ratio = std::exp(p[3]);
+        k.return_spread_angle = std::atan(std::exp(p[4]));
+        return k;
+    };
+    const P x0 = {std::log(start.travel_speed_ratio), std::log(start.dispersion),
+                  std::log(start.damping_length), std::log(start.layer_stiffness_ratio),
+                  std::log(std::tan(start.return_spread_angle))};
+    return make(bench::nelder_mead<5>([&](const P& p) { return objective(scenes, make(p)); }, x0,
+                                      0.25, 400, 1e-7));
+}
+
+/// tan β: the median over the scenes of the value that gives the DEM's 90 % radius.
+double fit_spread(const std::vector<Scene>& scenes, const core::FiniteCushionConstants& k) {
+    std::vector<double> per_scene;
+    for (const Scene& s : scenes) {
+        const Evaluation e = evaluate(s, k);
+        if (e.model.regime == core::CushionRegime::ReachesSlab)
+            continue;
+        double lo = 0.01, hi = 3.0;
+        for (int i = 0; i < 50; ++i) {
+            core::FiniteCushionConstants kk = k;
+            kk.spread_angle = std::atan(0.5 * (lo + hi));
+            (evaluate(s, kk).model.radius_90 < s.dem.radius_90 ? lo : hi) = 0.5 * (lo + hi);
+        }
+        per_scene.push_back(0.5 * (lo + hi));
+    }
+    return per_scene.empty() ? std::tan(k.spread_angle) : core::median(per_scene);
+}
+
+std::string pct(double x) {
+    return fmt::format("{:+.1f}", 100.0 * x);
+}
+
+std::string report(const std::vector<Scene>& scenes, const core::FiniteCushionConstants& k,
+                   const std::string& unit, double to_unit) {
+    std::string out = fmt::format(
+        "Constants: k_c = {:.3f}, kappa = {:.3f}, lambda = {:.2f} m, tan beta = {:.3f}, c_s = "
+        "{:.3f}, zeta = {:.3f}, layer lag = {:.2f} round trips, tan beta_r = {:.3f}.\n\n",
+        k.travel_speed_ratio, k.dispersion, k.damping_length, std::tan(k.spread_angle),
+        k.layer_stiffness_ratio, k.compacted_fraction, k.layer_lag,
+        std::tan(k.return_spread_angle));
+    out += fmt::format("| scene | Π | in range | regime | DEM F_f [{0}] | model F_f [{0}] | err [%] | "
+                       "DEM F_t [{0}] | model F_t [{0}] | err [%] | F_t/F_f DEM | F_t/F_f model | "
+                       "DEM S [m] | model S [m] | DEM 2nd wave | model 2nd wave | DEM r90 [m] | "
+                       "model r90 [m] |\n",
+                       unit);
+    out += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    std::vector<double> ef, et;
+    double wf = 0.0, wt = 0.0;
+    std::string wf_id, wt_id;
+    int sw_both = 0, sw_dem = 0, sw_model = 0;
+    for (const Scene& s : scenes) {
+        const Evaluation e = evaluate(s, k);
+        const auto msw = [](bool f, double t) {
+            return f ? fmt::format("{:.1f} ms", units::to_ms(t)) : std::string("–");
+        };
+        out += fmt::format("| {} | {:.2f} | {} | {} | {:.0f} | {:.0f} | {} | {:.0f} | {:.0f} | {} | "
+                           "{:.2f} | {:.2f} | {:.3f} | {:.3f} | {} | {} | {:.2f} | {:.2f} |\n",
+                           s.id, e.model.pulse_ratio, e.in_range ? "yes" : "no",
+                           core::cushion_regime_entry(e.model.regime).keyword,
+                           s.dem.block_force * to_unit, e.block_force * to_unit, pct(e.e_block),
+                           s.dem.transmitted * to_unit, e.transmitted * to_unit,
+                           pct(e.e_transmitted), s.dem.transmitted / s.dem.block_force,
+                           e.transmitted / e.block_force, s.dem.penetration, e.model.penetration,
+                           msw(s.dem.second_wave, s.dem.second_wave_time),
+                           msw(e.second_wave, e.second_wave_time), s.dem.radius_90,
+                           e.model.radius_90);
+        if (!e.in_range)
+            continue;
+        ef.push_back(std::abs(e.e_block)), et.push_back(std::abs(e.e_transmitted));
+        if (std::abs(e.e_block) > wf)
+            wf = std::abs(e.e_block), wf_id = s.id;
+        if (std::abs(e.e_transmitted) > wt)
+            wt = std::abs(e.e_transmitted), wt_id = s.id;
+        sw_dem += s.dem.second_wave, sw_model += e.second_wave,
+            sw_both += s.dem.second_wave && e.second_wave;
+    }
+    out += fmt::format(
+        "\nIn range: {} scenes. F_t: median |e| = {:.1f} %, largest {:.1f} % ({}). F_f: median "
+        "|e| = {:.1f} %, largest {:.1f} % ({}). Second wave: DEM {}, model {}, both {}.\n",
+        et.size(), et.empty() ? 0.0 : 100.0 * core::median(et), 100.0 * wt, wt_id,
+        ef.empty() ? 0.0 : 100.0 * core::median(ef), 100.0 * wf, wf_id, sw_dem, sw_model, sw_both);
+    return out;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"The finite-cushion model against the 2D and 3D DEM thickness studies"};
+    std::string path2d = std::string(ROCKSHED_SOURCE_DIR) + "/docs/slab/scenes.csv";
+    std::string path3d, out_md;
+    bool do_fit = false;
+    double cs2 = -1.0, lag = -1.0;
+    app.add_option("--scenes2d", path2d, "the 2D study's scenes.csv")->check(CLI::ExistingFile);
+    app.add_option("--scenes3d", path3d, "the 3D study's scenes.csv")->check(CLI::ExistingFile);
+    app.add_option("--out", out_md, "write the tables (Markdown) to this file");
+    app.add_flag("--fit", do_fit, "calibrate each dimension's constants");
+    app.add_option("--cs", cs2, "override c_s (2D and 3D) for a look");
+    app.add_option("--lag", lag, "override the layer's lag in round trips");
+    CLI11_PARSE(app, argc, argv);
+    try {
+        std::string md;
+        const auto one = [&](const std::vector<Scene>& scenes, core::Dimension dim,
+                             const std::string& title, const std::string& unit, double to_unit) {
+            core::FiniteCushionConstants k = core::calibrated_finite_cushion_constants(dim);
+            if (cs2 >= 0.0)
+                k.layer_stiffness_ratio = cs2;
+            if (lag >= 0.0)
+                k.layer_lag = lag;
+            if (do_fit) {
+                k = fit(scenes, k);
+                k.spread_angle = std::atan(fit_spread(scenes, k));
+                fmt::print("{}: fit objective {:.5f}; k_c {:.5g} kappa {:.5g} lambda {:.5g} c_s {:.5g} "
+                           "tan beta {:.5g} tan beta_r {:.5g}\n",
+                           title, objective(scenes, k), k.travel_speed_ratio, k.dispersion,
+                           k.damping_length, k.layer_stiffness_ratio, std::tan(k.spread_angle),
+                           std::tan(k.return_spread_angle));
+            }
+            md += "## " + title + "\n\n" + report(scenes, k, unit, to_unit) + "\n";
+        };
+        one(scenes_2d(path2d), core::Dimension::Plane2D, "2D (docs/slab/scenes.csv)", "kN/m", 1e-3);
+        if (!path3d.empty())
+            one(scenes_3d(path3d), core::Dimension::Axisymmetric3D, "3D (" + path3d + ")", "kN",
+                1e-3);
+        fmt::print("{}", md);
+        if (!out_md.empty()) {
+            files::OutputSet outputs;
+            outputs.add(out_md, "<!-- generated by bench/finite_cushion_fit.cpp -->\n" + md);
+            outputs.commit();
+        }
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "finite_cushion_fit: error: {}\n", e.what());
+        return 1;
+    }
+    return 0;
+}

@@ -1,0 +1,260 @@
+#include "rockshed/core/finite_cushion.hpp"
+
+#include "model_fixtures.hpp"
+#include "rockshed/core/error.hpp"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <string>
+#include <vector>
+
+using namespace rockshed;
+using doctest::Approx;
+
+namespace {
+
+core::ImpactSummary first_wave(const core::ImpactModel& m) {
+    return core::simulate_impact(m, test::adaptive()).summary;
+}
+
+core::FiniteCushionResult run(const core::ImpactModel& m, core::FiniteCushionConstants k,
+                              double steps_per_travel = 20.0, bool waveform = false) {
+    core::FiniteCushionDefinition d;
+    d.model = m;
+    d.constants = k;
+    d.settings.steps_per_travel = steps_per_travel;
+    d.settings.keep_waveform = waveform;
+    return core::simulate_finite_cushion(d, first_wave(m));
+}
+
+core::FiniteCushionConstants calibrated2d() {
+    return core::calibrated_finite_cushion_constants(core::Dimension::Plane2D);
+}
+
+core::ImpactModel cap_scene(double T) {
+    core::ImpactModel m = test::paper_scene(core::BlockProfile::capped_cylinder(1.0, 0.8, 0.175));
+    m.thickness = T;
+    return m;
+}
+
+/// ∫₀^x −ln(1 − u) du = (1 − x) ln(1 − x) + x: the work of the log layer per E_L A' T.
+double layer_work(double x) {
+    return (1.0 - x) * std::log1p(-x) + x;
+}
+
+} // namespace
+
+TEST_SUITE("core/finite_cushion") {
+    TEST_CASE("the regime table: four keywords, each found by its kind") {
+        std::set<std::string> keys;
+        for (const core::CushionRegimeEntry& e : core::cushion_regime_table()) {
+            keys.insert(std::string(e.keyword));
+            CHECK(core::cushion_regime_entry(e.kind).keyword == e.keyword);
+            CHECK(!e.meaning.empty());
+        }
+        CHECK(keys == std::set<std::string>{"first_wave", "reflected", "quasi_static",
+                                            "reaches_slab"});
+    }
+
+    TEST_CASE("T → ∞: the paper's first wave (the layer and the returning wave vanish as 1/T)") {
+        core::ImpactModel m = cap_scene(1.0);
+        const double reference = first_wave(m).peak_force;
+        double last = 1.0;
+        for (const double T : {1e1, 1e2, 1e3}) {
+            m.thickness = T;
+            const core::FiniteCushionResult r = run(m, calibrated2d(), 80.0);
+            const double dev = std::abs(r.peak_block_force / reference - 1.0);
+            CAPTURE(T);
+            CHECK(dev < last);
+            last = dev;
+            CHECK(r.regime == core::CushionRegime::FirstWave);
+        }
+        CHECK(last < 2e-4);
+    }
+
+    TEST_CASE("a flat face: the peak at first contact is ρ Vσ D v0, whatever T") {
+        for (const double T : {0.3, 0.9, 3.0}) {
+            core::ImpactModel m = test::paper_scene(core::BlockProfile::flat(1.0), false);
+            m.thickness = T;
+            const core::FiniteCushionResult r = run(m, calibrated2d());
+            CHECK(r.peak_block_force >= 2145.0 * 98.3 * 1.0 * 28.0 * (1.0 - 1e-12));
+        }
+    }
+
+    TEST_CASE("a long pulse on a thin cushion: the block on the layer's spring, F_t → F_f") {
+        // No gravity; the energy ½ M v0² kept at 2e5 J per metre while M grows, so the
+        // damping ratio of the column (a dashpot of about Z (1 + r)/(1 − r) against the
+        // layer's spring, r = φ a) falls as 1/√M and the peak tends to the undamped closed
+        // form: ½ M v0² = E_L A' T w(x), F = E_L A' (−ln(1 − x)), x = S_max/T.
+        const core::FiniteCushionConstants k = calibrated2d();
+        const double T = 0.5, A = 1.0;
+        const double E = k.layer_stiffness_ratio * 2145.0 * 98.3 * 98.3;
+        double last_error = 1.0;
+        for (const double M : {1e6, 1e7, 1e8}) {
+            core::ImpactModel m = test::paper_scene(core::BlockProfile::flat(1.0), false);
+            m.mass = M;
+            m.impact_velocity = std::sqrt(2.0 * 2e5 / M);
+            m.thickness = T;
+            double lo = 0.0, hi = 1.0 - 1e-12; // layer_work(x) = energy / (E A T)
+            for (int i = 0; i < 200; ++i)
+                (layer_work(0.5 * (lo + hi)) < 2e5 / (E * A * T) ? lo : hi) = 0.5 * (lo + hi);
+            const double x = 0.5 * (lo + hi);
+            const double closed = -E * A * std::log1p(-x);
+            const core::FiniteCushionResult r = run(m, k);
+            CAPTURE(M);
+            CHECK(r.regime == core::CushionRegime::QuasiStatic);
+            const double error = std::abs(r.peak_block_force / closed - 1.0);
+            CHECK(error < last_error);
+            last_error = error;
+            CHECK(r.transmitted_to_block_ratio == Approx(1.0).epsilon(0.1));
+        }
+        CHECK(last_error < 0.04);
+    }
+
+    TEST_CASE("reaches_slab exactly when the block compacts the layer to h_c, with the bound") {
+        const core::FiniteCushionConstants k = calibrated2d();
+        core::FiniteCushionConstants thinner = k; // h_c halved: the run goes on past ζ T
+        thinner.compacted_fraction = 0.5 * k.compacted_fraction;
+        int reached = 0, not_reached = 0;
+        for (const double T : {0.02, 0.05, 0.1, 0.2, 0.3, 0.5, 0.9}) {
+            core::ImpactModel m = cap_scene(T);
+            m.mass = 8000.0;
+            const core::FiniteCushionResult r = run(m, k);
+            const core::FiniteCushionResult deeper = run(m, thinner);
+            CAPTURE(T);
+            const double S_lim = T * (1.0 - k.compacted_fraction);
+            CHECK(std::isfinite(r.peak_block_force));
+            CHECK(std::isfinite(r.peak_transmitted_force));
+            if (r.regime == core::CushionRegime::ReachesSlab) {
+                ++reached;
+                CHECK(deeper.penetration >= S_lim); // the run with a thinner h_c went past
+                CHECK(r.penetration == T);
+                CHECK(r.entry_velocity <= m.impact_velocity + 9.81 * r.time_to_peak_block_force);
+                const double bound = core::reaches_slab_bound(
+                    m.mass, r.entry_velocity, r.entry_force, r.compacted_thickness, m.g);
+                CHECK(r.peak_block_force >= bound);
+                CHECK(r.peak_transmitted_force == Approx(r.peak_block_force));
+                CHECK(!r.within_validated_range);
+                // the closed form at its largest: entry at v0 + g t, entry force ≤ the bound
+                CHECK(bound <= r.entry_force + m.mass * std::pow(28.0 + 9.81 * 1.0, 2) /
+                                                   r.compacted_thickness +
+                                   2.0 * m.mass * m.g);
+            } else {
+                ++not_reached;
+                CHECK(r.penetration < S_lim);
+            }
+        }
+        CHECK(reached > 0);
+        CHECK(not_reached > 0);
+    }
+
+    TEST_CASE("reaches_slab_bound: F0 + M v²/h_c + 2 M g") {
+        CHECK(core::reaches_slab_bound(1000.0, 10.0, 5e5, 0.05, 9.81) ==
+              Approx(5e5 + 1000.0 * 100.0 / 0.05 + 2.0 * 1000.0 * 9.81));
+    }
+
+    TEST_CASE("a heavy slow block: F_f and F_t fall and S grows as the cushion thickens") {
+        double F_prev = 1e300, Ft_prev = 1e300, S_prev = 0.0;
+        for (const double T : {0.5, 0.7, 0.9, 1.2, 1.5, 2.0, 3.0}) {
+            core::ImpactModel m = cap_scene(T);
+            m.mass = 4000.0;
+            m.impact_velocity = 5.0;
+            const core::FiniteCushionResult r = run(m, calibrated2d());
+            CAPTURE(T);
+            CHECK(r.peak_block_force < F_prev);
+            CHECK(r.peak_transmitted_force < Ft_prev);
+            CHECK(r.penetration > S_prev);
+            F_prev = r.peak_block_force, Ft_prev = r.peak_transmitted_force,
+            S_prev = r.penetration;
+        }
+    }
+
+    TEST_CASE("second order in the step: peak F_t and F_f converge at order near 2") {
+        for (const bool cap : {false, true}) {
+            core::ImpactModel m =
+                cap ? cap_scene(0.7)
+                    : test::paper_scene(core::BlockProfile::flat(1.0, 0.025));
+            m.thickness = 0.7;
+            const core::FiniteCushionResult ref = run(m, calibrated2d(), 1280.0);
+            std::vector<double> e;
+            for (const double N : {40.0, 80.0, 160.0})
+                e.push_back(std::abs(run(m, calibrated2d(), N).peak_transmitted_force /
+                                         ref.peak_transmitted_force -
+                                     1.0));
+            CAPTURE(cap);
+            CAPTURE(e[0]);
+            CAPTURE(e[1]);
+            CAPTURE(e[2]);
+            CHECK(e[2] < e[1]);
+            CHECK(e[1] < e[0]);
+            CHECK(std::log2(e[0] / e[2]) / 2.0 > 1.7);
+            CHECK(e[0] < 5e-3); // N = 40
+        }
+    }
+
+    TEST_CASE("without the waveform: the same results as the full run") {
+        for (const double T : {0.5, 0.9, 1.5})
+            for (const double M : {500.0, 2000.0, 8000.0}) {
+                core::ImpactModel m = cap_scene(T);
+                m.mass = M;
+                const core::FiniteCushionResult a = run(m, calibrated2d(), 20.0, false);
+                const core::FiniteCushionResult b = run(m, calibrated2d(), 20.0, true);
+                CAPTURE(T);
+                CAPTURE(M);
+                CHECK(a.peak_block_force == b.peak_block_force);
+                CHECK(a.peak_transmitted_force == b.peak_transmitted_force);
+                CHECK(a.penetration == b.penetration);
+                CHECK(a.second_wave_found == b.second_wave_found);
+                CHECK(a.second_wave_time == b.second_wave_time);
+                CHECK(a.regime == b.regime);
+            }
+    }
+
+    TEST_CASE("hard cases: tiny T, a huge mass, T barely above S: finite and reported") {
+        struct Hard {
+            double T, mass, v0;
+        };
+        for (const Hard h : {Hard{1e-4, 2000.0, 28.0}, Hard{0.9, 1e9, 28.0},
+                             Hard{0.9, 1e9, 0.01}, Hard{0.33, 2000.0, 28.0},
+                             Hard{0.9, 1.0, 28.0}, Hard{50.0, 2000.0, 28.0}})
+            for (const core::Dimension dim :
+                 {core::Dimension::Plane2D, core::Dimension::Axisymmetric3D}) {
+                core::ImpactModel m = cap_scene(h.T);
+                m.block.dimension = dim;
+                m.mass = h.mass;
+                m.impact_velocity = h.v0;
+                CAPTURE(h.T);
+                CAPTURE(h.mass);
+                CAPTURE(h.v0);
+                const core::FiniteCushionResult r =
+                    core::finite_cushion(m, first_wave(m), core::FiniteCushionSettings{});
+                for (const double x : {r.peak_block_force, r.peak_transmitted_force,
+                                       r.penetration, r.radius_50, r.radius_90, r.axis_pressure,
+                                       r.transmitted_to_block_ratio})
+                    CHECK(std::isfinite(x));
+                CHECK(r.peak_block_force > 0.0);
+                if (!r.within_validated_range)
+                    CHECK(!r.warnings.empty());
+            }
+    }
+
+    TEST_CASE("bad input: T <= 0 and constants out of range are refused naming the key") {
+        core::ImpactModel m = cap_scene(0.9);
+        const core::ImpactSummary fw = first_wave(m);
+        m.thickness = 0.0;
+        core::FiniteCushionDefinition d;
+        d.model = m;
+        CHECK_THROWS_AS(core::simulate_finite_cushion(d, fw), ParameterError);
+        d.model.thickness = 0.9;
+        d.constants.compacted_fraction = 1.0;
+        CHECK_THROWS_WITH_AS(core::simulate_finite_cushion(d, fw),
+                             doctest::Contains("compacted_fraction"), ParameterError);
+        d.constants = calibrated2d();
+        d.constants.layer_stiffness_ratio = -0.1;
+        CHECK_THROWS_WITH_AS(core::simulate_finite_cushion(d, fw),
+                             doctest::Contains("layer_stiffness_ratio"), ParameterError);
+    }
+}
