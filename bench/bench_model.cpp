@@ -4,6 +4,7 @@
 // adaptive integrator at rtol = 1e-13.
 //
 //   bench_model [--repeat N] [--out FILE.md] EXAMPLE.toml...
+#include "rockshed/core/finite_cushion.hpp"
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/core/statistics.hpp"
 #include "rockshed/core/transmitted_force.hpp"
@@ -56,6 +57,54 @@ std::string machine() {
 
 double rel(double a, double b) {
     return b == 0.0 ? std::abs(a) : std::abs(a - b) / std::abs(b);
+}
+
+/// The finite cushion (core/finite_cushion): µs of a whole case (first wave, summary only,
+/// then the finite-cushion run without its waveform, F_t included), and the error of its
+/// peaks at the program's step (N = 20) against N = 640.
+std::string finite_cushion_section(const std::vector<std::string>& cases, int repeat) {
+    std::string md = "\n## The finite cushion: a whole case\n\n";
+    md += fmt::format("Median of {} runs of `simulate_impact` (adaptive rtol 1e-10, summary only) "
+                      "followed by `finite_cushion` (no waveform, the calibrated constants, "
+                      "steps_per_travel = 20); errors of the peaks F_f and F_t against "
+                      "steps_per_travel = 640.\n\n",
+                      repeat);
+    md += "| case | regime | first wave µs | finite cushion µs | total µs | steps | F_f err | F_t "
+          "err |\n|---|---|---:|---:|---:|---:|---:|---:|\n";
+    for (const auto& path : cases) {
+        const input::Case c = input::read_case_file(path);
+        if (!(c.model.thickness > 0.0))
+            continue;
+        const std::string name = std::filesystem::path(path).stem().string();
+        core::SolverSettings summary_only;
+        summary_only.keep_waveform = false;
+        std::vector<double> us_first, us_finite, total;
+        core::ImpactSummary s;
+        core::FiniteCushionResult f;
+        try {
+            for (int r = 0; r < repeat; ++r) {
+                const auto t0 = std::chrono::steady_clock::now();
+                s = core::simulate_impact(c.model, summary_only).summary;
+                const auto t1 = std::chrono::steady_clock::now();
+                f = core::finite_cushion(c.model, s);
+                const auto t2 = std::chrono::steady_clock::now();
+                us_first.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+                us_finite.push_back(std::chrono::duration<double, std::micro>(t2 - t1).count());
+                total.push_back(us_first.back() + us_finite.back());
+            }
+            core::FiniteCushionSettings fine;
+            fine.steps_per_travel = 640.0;
+            const core::FiniteCushionResult ref = core::finite_cushion(c.model, s, fine);
+            md += fmt::format("| {} | {} | {:.1f} | {:.1f} | {:.1f} | {} | {:.1e} | {:.1e} |\n", name,
+                              core::cushion_regime_entry(f.regime).keyword, core::median(us_first),
+                              core::median(us_finite), core::median(total), f.steps,
+                              rel(f.peak_block_force, ref.peak_block_force),
+                              rel(f.peak_transmitted_force, ref.peak_transmitted_force));
+        } catch (const std::exception& e) {
+            md += fmt::format("| {} | refused: {} | | | | | | |\n", name, e.what());
+        }
+    }
+    return md;
 }
 
 } // namespace
@@ -168,6 +217,7 @@ int main(int argc, char** argv) {
             md += fmt::format("| {} | refused: {} | | | | | | |\n", name, e.what());
         }
     }
+    md += finite_cushion_section(cases, repeat);
     fmt::print("{}", md);
     if (!out_file.empty())
         files::write_file_atomically(out_file, md);

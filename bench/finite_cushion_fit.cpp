@@ -301,18 +301,47 @@ std::string report(const std::vector<Scene>& scenes, const core::FiniteCushionCo
     return out;
 }
 
+/// The 3D form on the full-scale drop-weight set-ups (coarse evidence,
+/// ../shared/reference/slab-load-observations.md): 2, 3 and 5 t weights with a spherical-cap
+/// base (assumed R = 0.8 D, h = 0.175 D), on sand (assumed ρ = 1600 kg/m³, Vσ = 100 m/s)
+/// 0.3–0.9 m thick on a rigid base; the same set-ups as slab_model_fit --plausibility-3d.
+std::string plausibility_3d(const core::FiniteCushionConstants& k) {
+    std::string out = "| weight [t] | D [m] | H [m] | T [m] | regime | first wave F_f [kN] | F_f "
+                      "[kN] | F_t [kN] | F_t/F_f | S [m] | Π |\n"
+                      "|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const bench::FullScaleWeight& w : bench::full_scale_weights())
+        for (double H : {10.0, 20.0, 30.0})
+            for (double T : {0.3, 0.5, 0.7, 0.9}) {
+                core::FiniteCushionDefinition d;
+                d.model = bench::full_scale_model(w, H, T);
+                d.constants = k;
+                const core::ImpactSummary fw = core::simulate_impact(d.model, {}).summary;
+                const core::FiniteCushionResult r = core::simulate_finite_cushion(d, fw);
+                out += fmt::format("| {:.0f} | {:.2f} | {:.0f} | {:.1f} | {} | {:.0f} | {:.0f} | "
+                                   "{:.0f} | {:.2f} | {:.3f} | {:.2f} |\n",
+                                   units::to_t(w.mass), w.diameter, H, T,
+                                   core::cushion_regime_entry(r.regime).keyword,
+                                   units::to_kN(fw.peak_force), units::to_kN(r.peak_block_force),
+                                   units::to_kN(r.peak_transmitted_force),
+                                   r.transmitted_to_block_ratio, r.penetration, r.pulse_ratio);
+            }
+    return out;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"The finite-cushion model against the 2D and 3D DEM thickness studies"};
     std::string path2d = std::string(ROCKSHED_SOURCE_DIR) + "/docs/slab/scenes.csv";
     std::string path3d, out_md;
-    bool do_fit = false;
+    bool do_fit = false, plausibility = false;
     double cs2 = -1.0, lag = -1.0;
     app.add_option("--scenes2d", path2d, "the 2D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--scenes3d", path3d, "the 3D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--out", out_md, "write the tables (Markdown) to this file");
     app.add_flag("--fit", do_fit, "calibrate each dimension's constants");
+    app.add_flag("--plausibility-3d", plausibility,
+                 "the 3D constants on the full-scale drop-weight tests' set-ups");
     app.add_option("--cs", cs2, "override c_s (2D and 3D) for a look");
     app.add_option("--lag", lag, "override the layer's lag in round trips");
     CLI11_PARSE(app, argc, argv);
@@ -340,6 +369,10 @@ int main(int argc, char** argv) {
         if (!path3d.empty())
             one(scenes_3d(path3d), core::Dimension::Axisymmetric3D, "3D (" + path3d + ")", "kN",
                 1e-3);
+        if (plausibility)
+            md += "## 3D on the full-scale drop weights\n\n" +
+                  plausibility_3d(core::calibrated_finite_cushion_constants(
+                      core::Dimension::Axisymmetric3D));
         fmt::print("{}", md);
         if (!out_md.empty()) {
             files::OutputSet outputs;

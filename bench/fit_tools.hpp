@@ -1,9 +1,12 @@
 #pragma once
 // What the calibration programs (slab_model_fit, finite_cushion_fit) share: a CSV table
 // read into rows keyed by column, and the Nelder–Mead simplex search.
+#include "rockshed/core/impact_model.hpp"
+
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <fstream>
 #include <map>
@@ -125,6 +128,34 @@ std::array<double, D> nelder_mead(F f, const std::array<double, D>& x0, double s
         }
     }
     return x[static_cast<std::size_t>(std::min_element(fx.begin(), fx.end()) - fx.begin())];
+}
+
+/// The full-scale drop-weight set-ups (coarse evidence,
+/// ../shared/reference/slab-load-observations.md): a weight of mass M [kg] and diameter D
+/// [m] with a spherical-cap base (assumed R = 0.8 D, h = 0.175 D, the paper's type 2
+/// scaled), dropped from H [m] on sand (assumed ρ = 1600 kg/m³, Vσ = 100 m/s) T [m] thick.
+struct FullScaleWeight {
+    double mass = 0.0;     ///< [kg]
+    double diameter = 0.0; ///< [m]
+};
+inline const std::vector<FullScaleWeight>& full_scale_weights() {
+    static const std::vector<FullScaleWeight> w = {{2000.0, 1.0}, {3000.0, 1.0}, {5000.0, 1.25}};
+    return w;
+}
+inline core::ImpactModel full_scale_model(const FullScaleWeight& w, double H, double T) {
+    core::ShapeParameters p;
+    p.kind = core::ShapeKind::Cap;
+    p.diameter = w.diameter;
+    p.cap_radius = 0.8 * w.diameter;
+    p.cap_height = 0.175 * w.diameter;
+    core::ImpactModel m;
+    m.block = {core::make_profile(p), core::Dimension::Axisymmetric3D};
+    m.mass = w.mass;
+    m.impact_velocity = std::sqrt(2.0 * m.g * H);
+    m.density = 1600.0;
+    m.wave_speed = 100.0;
+    m.thickness = T;
+    return m;
 }
 
 } // namespace rockshed::bench

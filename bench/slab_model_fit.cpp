@@ -221,24 +221,10 @@ std::string plausibility_3d() {
     std::string out = "| weight [t] | D [m] | H [m] | T [m] | F_f [kN] | F_t [kN] | F_t/F_f | "
                       "Π | a90 [m] | valid |\n|---|---|---|---|---|---|---|---|---|---|\n";
     const core::TransmissionConstants k = core::calibrated_transmission_constants();
-    struct Weight {
-        double mass, diameter;
-    };
-    for (const Weight w : {Weight{2000.0, 1.0}, Weight{3000.0, 1.0}, Weight{5000.0, 1.25}})
+    for (const bench::FullScaleWeight& w : bench::full_scale_weights())
         for (double H : {10.0, 20.0, 30.0})
             for (double T : {0.5, 0.7, 0.9}) {
-                core::ShapeParameters p;
-                p.kind = core::ShapeKind::Cap;
-                p.diameter = w.diameter;
-                p.cap_radius = 0.8 * w.diameter;
-                p.cap_height = 0.175 * w.diameter;
-                core::ImpactModel m;
-                m.block = {core::make_profile(p), core::Dimension::Axisymmetric3D};
-                m.mass = w.mass;
-                m.impact_velocity = std::sqrt(2.0 * m.g * H);
-                m.density = 1600.0;
-                m.wave_speed = 100.0;
-                m.thickness = T;
+                const core::ImpactModel m = bench::full_scale_model(w, H, T);
                 const core::ImpactSummary fw = core::simulate_impact(m, {}).summary;
                 core::TransmissionSettings settings;
                 settings.keep_waveform = false;

@@ -78,7 +78,7 @@ FiniteCushionValidity finite_cushion_validity(Dimension dim) {
     v.min_pulse_duration = 5e-3;
     v.min_size_ratio = 0.5;
     v.max_size_ratio = 4.0;
-    (void)dim;
+    v.calibrated = dim == Dimension::Plane2D; // 3D: the 2D constants until its own study
     return v;
 }
 
@@ -268,12 +268,17 @@ void check_inputs(const FiniteCushionDefinition& d, const ImpactSummary& fw) {
         throw ParameterError("mass", "the finite-cushion model needs a first wave with a peak > 0");
 }
 
-/// The regime from the peak's parts (docs/model.md, the regime table).
-CushionRegime classify(double peak, double layer, double wave_part, double first_wave_part) {
-    if (layer >= 0.5 * peak)
-        return CushionRegime::QuasiStatic;
-    if (peak - first_wave_part < 0.1 * peak && wave_part >= 0.0)
+/// The regime from the peak's parts and time (docs/model.md, the regime table): the first
+/// wave when the returning wave and the layer add less than 10 % to it; quasi-static when
+/// the layer carries half of it or more, or when the peak comes after two round trips
+/// 4 τ(S) (the load has crossed the layer four times: it is the reverberated, quasi-static
+/// response); else the reflected wave's.
+CushionRegime classify(double peak, double layer, double first_wave_part, double t_peak,
+                       double two_round_trips) {
+    if (peak - first_wave_part < 0.1 * peak)
         return CushionRegime::FirstWave;
+    if (layer >= 0.5 * peak || t_peak >= two_round_trips)
+        return CushionRegime::QuasiStatic;
     return CushionRegime::Reflected;
 }
 
@@ -284,6 +289,8 @@ void add_validity(FiniteCushionResult& r, const FiniteCushionDefinition& d,
         r.within_validated_range = false;
         r.warnings.push_back("finite cushion extrapolated: " + w);
     };
+    if (!v.calibrated)
+        warn("3D: the constants are the 2D calibration's, not yet checked against a 3D DEM");
     if (r.regime == CushionRegime::ReachesSlab)
         warn("the block compacts the layer under it to h_c = " + num(r.compacted_thickness) +
              " m (reaches_slab): the force is a bound from the remaining momentum, " +
@@ -296,6 +303,123 @@ void add_validity(FiniteCushionResult& r, const FiniteCushionDefinition& d,
     if (r.size_ratio < v.min_size_ratio || r.size_ratio > v.max_size_ratio)
         warn("D/T = " + num(r.size_ratio) + " is outside [" + num(v.min_size_ratio) + ", " +
              num(v.max_size_ratio) + "]");
+}
+
+} // namespace
+
+namespace {
+
+/// What the run keeps between steps: the peaks, the block force for the second wave, and
+/// how the run ended.
+struct RunTrack {
+    std::vector<double> times, forces; ///< F_f up to the second wave's window end
+    double peak_first = 0.0, S_at_peak = 0.0, S_at_Ft = 0.0;
+    bool deepest_passed = false, reached = false, settled = false;
+    double t_entry = 0.0;
+};
+
+/// The peaks and the waveform at one step.
+void record(FiniteCushionResult& r, RunTrack& k, const FiniteColumn::Forces& f, double t,
+            double S, double v, double first_part, const FiniteStep& st, bool keep) {
+    if (keep)
+        r.waveform.push_back({t, f.block, f.layer, f.transmitted, S, v});
+    if (t <= st.second_wave_end)
+        k.times.push_back(t), k.forces.push_back(f.block);
+    if (f.block > r.peak_block_force) {
+        r.peak_block_force = f.block, r.time_to_peak_block_force = t;
+        r.layer_reaction_at_peak = f.layer, k.peak_first = first_part, k.S_at_peak = S;
+    }
+    if (f.transmitted > r.peak_transmitted_force)
+        r.peak_transmitted_force = f.transmitted, r.time_to_peak_transmitted = t, k.S_at_Ft = S;
+    r.penetration = std::max(r.penetration, S);
+    k.deepest_passed = k.deepest_passed || v < 0.0;
+}
+
+/// The stop rule of a run without its waveform: the block has turned (its deepest point,
+/// the penetration, is known), the second wave's window is past, both forces are below
+/// half their peaks, and two travel times have passed since the peak of F_t.
+bool settled_now(const FiniteCushionResult& r, const RunTrack& k, const FiniteColumn::Forces& f,
+                 double t, const FiniteStep& st) {
+    return k.deepest_passed && t > st.second_wave_end && f.block < 0.5 * r.peak_block_force &&
+           f.transmitted < 0.5 * r.peak_transmitted_force &&
+           t > r.time_to_peak_transmitted + 2.0 * r.travel_time;
+}
+
+/// The integration: the block on the column until it settles, reaches h_c or the run ends.
+void integrate(FiniteCushionResult& r, RunTrack& k, FiniteColumn& column,
+               const FiniteCushionDefinition& d, const FiniteStep& st) {
+    const double c = d.model.density * d.model.wave_speed;
+    const double S_lim = d.model.thickness - r.compacted_thickness;
+    for (std::size_t n = 0; n <= st.steps; ++n) {
+        const double t = static_cast<double>(n) * st.dt;
+        const double S = column.penetration(), v = column.velocity();
+        const FiniteColumn::Forces f = column.step_forces(n);
+        r.steps = static_cast<long>(n) + 1;
+        record(r, k, f, t, S, v, c * column.projected_area(S) * v, st, d.settings.keep_waveform);
+        if (!d.settings.keep_waveform && settled_now(r, k, f, t, st)) {
+            k.settled = true;
+            return; // nothing reported can change (tests: as the full run)
+        }
+        column.advance_block(n);
+        if (!std::isfinite(column.velocity()) || !std::isfinite(column.penetration()))
+            throw ComputationError("the finite-cushion run became non-finite at t = " +
+                                   num(units::to_ms(t)) + " ms");
+        const double S_new = column.penetration();
+        if (S_new >= S_lim) {
+            // The block compacts the layer to h_c within this step: enter at the crossing.
+            const double frac = S_new > S ? (S_lim - S) / (S_new - S) : 1.0;
+            r.entry_velocity = std::max(0.0, v + frac * (column.velocity() - v));
+            r.entry_force = f.block;
+            k.t_entry = t + frac * st.dt;
+            k.reached = true;
+            return;
+        }
+    }
+}
+
+/// The regime, the bound or the second wave, and the load's spread, after the run.
+void finish(FiniteCushionResult& r, const RunTrack& k, const FiniteColumn& column,
+            const FiniteCushionDefinition& d, const FiniteStep& st) {
+    const ImpactModel& m = d.model;
+    const double T = m.thickness;
+    double S_at_Ft = k.S_at_Ft;
+    if (k.reached) {
+        const double Fb = reaches_slab_bound(m.mass, r.entry_velocity, r.entry_force,
+                                             r.compacted_thickness, m.gravity_acceleration());
+        r.regime = CushionRegime::ReachesSlab;
+        r.peak_block_force = std::max(r.peak_block_force, Fb);
+        r.peak_transmitted_force = std::max(r.peak_transmitted_force, Fb);
+        r.time_to_peak_block_force = r.time_to_peak_transmitted = k.t_entry;
+        r.penetration = T;
+        S_at_Ft = T;
+    } else {
+        const double tau_at_peak =
+            std::max(T - k.S_at_peak, 0.0) / (d.constants.travel_speed_ratio * m.wave_speed);
+        r.regime = classify(r.peak_block_force, r.layer_reaction_at_peak, k.peak_first,
+                            r.time_to_peak_block_force, 4.0 * tau_at_peak);
+        const SecondWave second = find_second_wave(k.times, k.forces);
+        r.second_wave_found = second.found;
+        if (second.found)
+            r.second_wave_time = second.time, r.second_wave_peak_force = second.peak_force;
+    }
+    if (st.truncated && !k.reached && !k.settled) {
+        r.within_validated_range = false;
+        r.warnings.push_back("finite cushion: the run was cut at its bound of " +
+                             std::to_string(d.settings.max_steps) + " steps (t = " +
+                             num(units::to_ms(st.dt * static_cast<double>(st.steps))) +
+                             " ms) with the block still moving; the peaks are those up to then");
+    }
+    r.transmitted_to_block_ratio = r.peak_transmitted_force / r.peak_block_force;
+    const Dimension dim = m.block.dimension;
+    const double A_at = std::max(column.projected_area(std::min(S_at_Ft, T)), 0.0);
+    const double b = dim == Dimension::Plane2D ? 0.5 * A_at : std::sqrt(A_at / pi);
+    const double spread_depth = k.reached ? r.compacted_thickness : T - std::min(S_at_Ft, T);
+    const double sd = std::max(spread_depth, 0.0) * std::tan(d.constants.spread_angle);
+    if (b > 0.0 || sd > 0.0) {
+        const LoadSpread sp = load_spread(b, sd, r.peak_transmitted_force, dim);
+        r.radius_50 = sp.half_width_50, r.radius_90 = sp.half_width_90;
+        r.axis_pressure = sp.axis_pressure;
+    }
 }
 
 } // namespace
@@ -317,87 +441,11 @@ FiniteCushionResult simulate_finite_cushion(const FiniteCushionDefinition& d,
     const KernelShape kernel = wave_detail::kernel_shape(r.travel_time, k.dispersion);
     const FiniteStep st = finite_step(d, fw, r.travel_time, kernel);
     FiniteColumn column(d, kernel, r.travel_time, st.dt, st.steps);
-    const double c = m.density * m.wave_speed;
-    std::vector<double> times, forces;
-    times.reserve(st.steps + 1), forces.reserve(st.steps + 1);
-    double peak_wave = 0.0, peak_first = 0.0, S_at_Ft = 0.0;
-    bool deepest_passed = false, reached = false, settled = false;
-    double t_entry = 0.0;
-    for (std::size_t n = 0; n <= st.steps; ++n) {
-        const double t = static_cast<double>(n) * st.dt;
-        const double S = column.penetration(), v = column.velocity();
-        const FiniteColumn::Forces f = column.step_forces(n);
-        r.steps = static_cast<long>(n) + 1;
-        if (d.settings.keep_waveform)
-            r.waveform.push_back({t, f.block, f.layer, f.transmitted, S, v});
-        if (t <= st.second_wave_end)
-            times.push_back(t), forces.push_back(f.block);
-        if (f.block > r.peak_block_force) {
-            r.peak_block_force = f.block, r.time_to_peak_block_force = t;
-            r.layer_reaction_at_peak = f.layer, peak_wave = f.wave_part;
-            peak_first = c * column.projected_area(S) * v;
-        }
-        if (f.transmitted > r.peak_transmitted_force)
-            r.peak_transmitted_force = f.transmitted, r.time_to_peak_transmitted = t,
-            S_at_Ft = S;
-        r.penetration = std::max(r.penetration, S);
-        deepest_passed = deepest_passed || v < 0.0;
-        if (!d.settings.keep_waveform && deepest_passed && t > st.second_wave_end &&
-            f.block < 0.5 * r.peak_block_force && f.transmitted < 0.5 * r.peak_transmitted_force &&
-            t > r.time_to_peak_transmitted + 2.0 * r.travel_time) {
-            settled = true;
-            break; // nothing reported can change (tests: as the full run)
-        }
-        const double v_before = column.velocity(), S_before = column.penetration();
-        column.advance_block(n);
-        if (!std::isfinite(column.velocity()) || !std::isfinite(column.penetration()))
-            throw ComputationError("the finite-cushion run became non-finite at t = " +
-                                   num(units::to_ms(t)) + " ms");
-        const double S_lim = T - r.compacted_thickness;
-        if (column.penetration() >= S_lim) {
-            // The block compacts the layer to h_c within this step: enter at the crossing.
-            const double S_new = column.penetration();
-            const double frac = S_new > S_before ? (S_lim - S_before) / (S_new - S_before) : 1.0;
-            r.entry_velocity = std::max(0.0, v_before + frac * (column.velocity() - v_before));
-            r.entry_force = f.block;
-            t_entry = t + frac * st.dt;
-            reached = true;
-            break;
-        }
-    }
-    if (reached) {
-        const double Fb = reaches_slab_bound(m.mass, r.entry_velocity, r.entry_force,
-                                             r.compacted_thickness, m.gravity_acceleration());
-        r.regime = CushionRegime::ReachesSlab;
-        r.peak_block_force = std::max(r.peak_block_force, Fb);
-        r.peak_transmitted_force = std::max(r.peak_transmitted_force, Fb);
-        r.time_to_peak_block_force = r.time_to_peak_transmitted = t_entry;
-        r.penetration = T;
-        S_at_Ft = T;
-    } else {
-        r.regime = classify(r.peak_block_force, r.layer_reaction_at_peak, peak_wave, peak_first);
-        const SecondWave second = find_second_wave(times, forces);
-        r.second_wave_found = second.found;
-        if (second.found)
-            r.second_wave_time = second.time, r.second_wave_peak_force = second.peak_force;
-    }
-    if (st.truncated && !reached && !settled) {
-        r.within_validated_range = false;
-        r.warnings.push_back("finite cushion: the run was cut at its bound of " +
-                             std::to_string(d.settings.max_steps) + " steps (t = " +
-                             num(units::to_ms(st.dt * static_cast<double>(st.steps))) +
-                             " ms) with the block still moving; the peaks are those up to then");
-    }
-    r.transmitted_to_block_ratio = r.peak_transmitted_force / r.peak_block_force;
-    const double A_at = std::max(column.projected_area(std::min(S_at_Ft, T)), 0.0);
-    const double b = dim == Dimension::Plane2D ? 0.5 * A_at : std::sqrt(A_at / pi);
-    const double spread_depth = reached ? r.compacted_thickness : T - std::min(S_at_Ft, T);
-    const double sd = std::max(spread_depth, 0.0) * std::tan(k.spread_angle);
-    if (b > 0.0 || sd > 0.0) {
-        const LoadSpread sp = load_spread(b, sd, r.peak_transmitted_force, dim);
-        r.radius_50 = sp.half_width_50, r.radius_90 = sp.half_width_90;
-        r.axis_pressure = sp.axis_pressure;
-    }
+    RunTrack track;
+    if (d.settings.keep_waveform)
+        r.waveform.reserve(st.steps + 1);
+    integrate(r, track, column, d, st);
+    finish(r, track, column, d, st);
     add_validity(r, d, fw);
     return r;
 }

@@ -196,21 +196,36 @@ TEST_SUITE("core/finite_cushion") {
     }
 
     TEST_CASE("without the waveform: the same results as the full run") {
-        for (const double T : {0.5, 0.9, 1.5})
-            for (const double M : {500.0, 2000.0, 8000.0}) {
-                core::ImpactModel m = cap_scene(T);
-                m.mass = M;
-                const core::FiniteCushionResult a = run(m, calibrated2d(), 20.0, false);
-                const core::FiniteCushionResult b = run(m, calibrated2d(), 20.0, true);
-                CAPTURE(T);
-                CAPTURE(M);
-                CHECK(a.peak_block_force == b.peak_block_force);
-                CHECK(a.peak_transmitted_force == b.peak_transmitted_force);
-                CHECK(a.penetration == b.penetration);
-                CHECK(a.second_wave_found == b.second_wave_found);
-                CHECK(a.second_wave_time == b.second_wave_time);
-                CHECK(a.regime == b.regime);
-            }
+        // 72 scenes: flat and capped, 2D and 3D, light to heavy, slow and fast, thin to thick.
+        for (const core::Dimension dim :
+             {core::Dimension::Plane2D, core::Dimension::Axisymmetric3D})
+            for (const bool cap : {false, true})
+                for (const double M : {300.0, 2000.0, 8000.0})
+                    for (const double v0 : {5.0, 28.0})
+                        for (const double T : {0.5, 0.9, 1.5}) {
+                            core::ImpactModel m =
+                                cap ? cap_scene(T)
+                                    : test::paper_scene(core::BlockProfile::flat(1.0, 0.025));
+                            m.block.dimension = dim;
+                            m.thickness = T;
+                            m.mass = M;
+                            m.impact_velocity = v0;
+                            const core::FiniteCushionResult a = run(m, calibrated2d(), 20.0, false);
+                            const core::FiniteCushionResult b = run(m, calibrated2d(), 20.0, true);
+                            CAPTURE(static_cast<int>(dim));
+                            CAPTURE(cap);
+                            CAPTURE(T);
+                            CAPTURE(M);
+                            CAPTURE(v0);
+                            CHECK(a.steps <= b.steps);
+                            CHECK(a.peak_block_force == b.peak_block_force);
+                            CHECK(a.peak_transmitted_force == b.peak_transmitted_force);
+                            CHECK(a.time_to_peak_transmitted == b.time_to_peak_transmitted);
+                            CHECK(a.penetration == b.penetration);
+                            CHECK(a.second_wave_found == b.second_wave_found);
+                            CHECK(a.second_wave_time == b.second_wave_time);
+                            CHECK(a.regime == b.regime);
+                        }
     }
 
     TEST_CASE("hard cases: tiny T, a huge mass, T barely above S: finite and reported") {

@@ -63,6 +63,7 @@ struct FiniteCushionValidity {
     double min_pulse_duration = 0.0;  ///< t_pulse of the first wave [s]
     double min_size_ratio = 0.0;      ///< D/T [-]
     double max_size_ratio = 0.0;      ///< D/T [-]
+    bool calibrated = false; ///< the dimension's constants come from its own DEM study
 };
 FiniteCushionValidity finite_cushion_validity(Dimension dim);
 
