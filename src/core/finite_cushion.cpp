@@ -316,6 +316,7 @@ struct RunTrack {
     double peak_first = 0.0, S_at_peak = 0.0, S_at_Ft = 0.0;
     bool deepest_passed = false, reached = false, settled = false;
     double t_entry = 0.0;
+    bool peak_only = false; ///< no second wave's samples
 };
 
 /// The peaks and the waveform at one step.
@@ -323,7 +324,7 @@ void record(FiniteCushionResult& r, RunTrack& k, const FiniteColumn::Forces& f, 
             double S, double v, double first_part, const FiniteStep& st, bool keep) {
     if (keep)
         r.waveform.push_back({t, f.block, f.layer, f.transmitted, S, v});
-    if (t <= st.second_wave_end)
+    if (t <= st.second_wave_end && !k.peak_only)
         k.times.push_back(t), k.forces.push_back(f.block);
     if (f.block > r.peak_block_force) {
         r.peak_block_force = f.block, r.time_to_peak_block_force = t;
@@ -339,8 +340,9 @@ void record(FiniteCushionResult& r, RunTrack& k, const FiniteColumn::Forces& f, 
 /// the penetration, is known), the second wave's window is past, both forces are below
 /// half their peaks, and two travel times have passed since the peak of F_t.
 bool settled_now(const FiniteCushionResult& r, const RunTrack& k, const FiniteColumn::Forces& f,
-                 double t, const FiniteStep& st) {
-    return k.deepest_passed && t > st.second_wave_end && f.block < 0.5 * r.peak_block_force &&
+                 double t, const FiniteStep& st, bool peak_only) {
+    return k.deepest_passed && (peak_only || t > st.second_wave_end) &&
+           f.block < 0.5 * r.peak_block_force &&
            f.transmitted < 0.5 * r.peak_transmitted_force &&
            t > r.time_to_peak_transmitted + 2.0 * r.travel_time;
 }
@@ -356,7 +358,7 @@ void integrate(FiniteCushionResult& r, RunTrack& k, FiniteColumn& column,
         const FiniteColumn::Forces f = column.step_forces(n);
         r.steps = static_cast<long>(n) + 1;
         record(r, k, f, t, S, v, c * column.projected_area(S) * v, st, d.settings.keep_waveform);
-        if (!d.settings.keep_waveform && settled_now(r, k, f, t, st)) {
+        if (!d.settings.keep_waveform && settled_now(r, k, f, t, st, d.settings.peak_only)) {
             k.settled = true;
             return; // nothing reported can change (tests: as the full run)
         }
@@ -397,7 +399,7 @@ void finish(FiniteCushionResult& r, const RunTrack& k, const FiniteColumn& colum
             std::max(T - k.S_at_peak, 0.0) / (d.constants.travel_speed_ratio * m.wave_speed);
         r.regime = classify(r.peak_block_force, r.layer_reaction_at_peak, k.peak_first,
                             r.time_to_peak_block_force, 4.0 * tau_at_peak);
-        const SecondWave second = find_second_wave(k.times, k.forces);
+        const SecondWave second = k.peak_only ? SecondWave{} : find_second_wave(k.times, k.forces);
         r.second_wave_found = second.found;
         if (second.found)
             r.second_wave_time = second.time, r.second_wave_peak_force = second.peak_force;
@@ -415,7 +417,7 @@ void finish(FiniteCushionResult& r, const RunTrack& k, const FiniteColumn& colum
     const double b = dim == Dimension::Plane2D ? 0.5 * A_at : std::sqrt(A_at / pi);
     const double spread_depth = k.reached ? r.compacted_thickness : T - std::min(S_at_Ft, T);
     const double sd = std::max(spread_depth, 0.0) * std::tan(d.constants.spread_angle);
-    if (b > 0.0 || sd > 0.0) {
+    if ((b > 0.0 || sd > 0.0) && !d.settings.peak_only) {
         const LoadSpread sp = load_spread(b, sd, r.peak_transmitted_force, dim);
         r.radius_50 = sp.half_width_50, r.radius_90 = sp.half_width_90;
         r.axis_pressure = sp.axis_pressure;
@@ -442,6 +444,7 @@ FiniteCushionResult simulate_finite_cushion(const FiniteCushionDefinition& d,
     const FiniteStep st = finite_step(d, fw, r.travel_time, kernel);
     FiniteColumn column(d, kernel, r.travel_time, st.dt, st.steps);
     RunTrack track;
+    track.peak_only = d.settings.peak_only;
     if (d.settings.keep_waveform)
         r.waveform.reserve(st.steps + 1);
     integrate(r, track, column, d, st);

@@ -560,6 +560,17 @@ void check_uncertain_inputs(const ShapeParameters& shape, const UncertaintyModel
     }
 }
 
+/// The finite cushion of one sample, peaks only (docs/model.md, "The finite cushion").
+FiniteCushionOutput finite_cushion_output(const ImpactModel& model, const ImpactSummary& first_wave,
+                                          const MonteCarloSettings& settings) {
+    FiniteCushionSettings fs;
+    fs.peak_only = true;
+    fs.steps_per_travel = settings.finite_cushion_steps_per_travel;
+    const FiniteCushionResult f = finite_cushion(model, first_wave, fs);
+    return {f.peak_block_force, f.penetration, f.peak_transmitted_force, f.regime,
+            f.within_validated_range};
+}
+
 /// One sample's outputs and what happened on the way.
 struct SampleRun {
     SampleOutput output;
@@ -747,6 +758,8 @@ SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
     ImpactModel model;
     ImpactSummary r;
     std::optional<TransmissionResult> slab;
+    ImpactModel finite_model; // the sample's (governing) block for the finite cushion
+    std::optional<FiniteCushionOutput> finite;
     TransmissionSettings ts;
     ts.keep_waveform = false;
     ts.peak_only = true; // the statistics need the peak only
@@ -761,11 +774,16 @@ SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
                 evaluate_envelope(model, inputs.sizing.rock_density, summary_only, ts);
             r = env.governing_posture().first_wave;
             slab = env.governing_posture().slab;
+            finite_model = model;
+            finite_model.block.profile = make_profile(env.governing_posture().shape);
         } else {
             r = simulate_impact(model, summary_only).summary;
             if (settings.transmitted_force)
                 slab = slab_load(model, r, ts);
+            finite_model = model;
         }
+        if (settings.finite_cushion && finite_model.thickness > 0.0)
+            finite = finite_cushion_output(finite_model, r, settings);
     } catch (const ParameterError& e) {
         throw ParameterError(e.key(), "Monte Carlo sample " + std::to_string(i) + " (" +
                                           describe(values) + "): " + e.what());
@@ -780,6 +798,7 @@ SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
         else
             run.reaches_slab = true;
     }
+    o.finite_cushion = finite;
     o.peak_force = r.peak_force;
     o.penetration = r.penetration_at_end;
     o.first_wave_duration = r.first_wave_duration;
@@ -792,6 +811,37 @@ SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
         for (std::size_t k = 0; k < inputs.inputs.size(); ++k)
             o.inputs.push_back(values[k].value);
     return run;
+}
+
+/// The finite cushion's statistics and fingerprint over the samples that ran it.
+void collect_finite_cushion(MonteCarloResult& res, const std::vector<SampleRun>& runs,
+                            const MonteCarloSettings& settings) {
+    std::vector<double> ff, pen, ft;
+    FiniteCushionStatistics st;
+    st.regime_counts.assign(cushion_regime_table().size(), 0);
+    Fnv1a h;
+    for (const SampleRun& run : runs) {
+        if (!run.output.finite_cushion)
+            continue;
+        const FiniteCushionOutput& f = *run.output.finite_cushion;
+        ff.push_back(f.peak_block_force), pen.push_back(f.penetration),
+            ft.push_back(f.peak_transmitted_force);
+        h.add(f.peak_block_force), h.add(f.penetration), h.add(f.peak_transmitted_force);
+        ++st.regime_counts[static_cast<std::size_t>(f.regime)];
+        st.outside_validated_range += !f.within_validated_range;
+    }
+    res.finite_cushion_fingerprint = h.value();
+    if (ff.size() < 2)
+        return;
+    const std::size_t n = ff.size();
+    st.p_reaches_slab = wilson_interval(
+        st.regime_counts[static_cast<std::size_t>(CushionRegime::ReachesSlab)], n,
+        settings.confidence);
+    st.peak_block_force = summarize(std::move(ff), settings.probabilities, settings.confidence);
+    st.penetration = summarize(std::move(pen), settings.probabilities, settings.confidence);
+    st.peak_transmitted_force =
+        summarize(std::move(ft), settings.probabilities, settings.confidence);
+    res.finite_cushion = std::move(st);
 }
 
 /// The counts, the fingerprint (in index order) and the statistics of the samples.
@@ -856,6 +906,7 @@ MonteCarloResult collect(std::vector<SampleRun> runs, const UncertaintyModel& in
         res.peak_transmitted_force =
             summarize_with_exceedances(std::move(transmitted), res.samples_reaching_slab,
                                        settings.probabilities, settings.confidence);
+    collect_finite_cushion(res, runs, settings);
     if (settings.keep_samples) {
         res.outputs.reserve(n);
         for (SampleRun& r : runs)

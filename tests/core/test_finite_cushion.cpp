@@ -21,12 +21,14 @@ core::ImpactSummary first_wave(const core::ImpactModel& m) {
 }
 
 core::FiniteCushionResult run(const core::ImpactModel& m, core::FiniteCushionConstants k,
-                              double steps_per_travel = 20.0, bool waveform = false) {
+                              double steps_per_travel = 20.0, bool waveform = false,
+                              bool peak_only = false) {
     core::FiniteCushionDefinition d;
     d.model = m;
     d.constants = k;
     d.settings.steps_per_travel = steps_per_travel;
     d.settings.keep_waveform = waveform;
+    d.settings.peak_only = peak_only;
     return core::simulate_finite_cushion(d, first_wave(m));
 }
 
@@ -50,7 +52,9 @@ double layer_work(double x) {
 TEST_SUITE("core/finite_cushion") {
     TEST_CASE("the regime table: four keywords, each found by its kind") {
         std::set<std::string> keys;
+        std::size_t i = 0; // in the enum's order (the Monte Carlo's regime counts index it)
         for (const core::CushionRegimeEntry& e : core::cushion_regime_table()) {
+            CHECK(static_cast<std::size_t>(e.kind) == i++);
             keys.insert(std::string(e.keyword));
             CHECK(core::cushion_regime_entry(e.kind).keyword == e.keyword);
             CHECK(!e.meaning.empty());
@@ -195,7 +199,7 @@ TEST_SUITE("core/finite_cushion") {
         }
     }
 
-    TEST_CASE("without the waveform: the same results as the full run") {
+    TEST_CASE("without the waveform, and peak only: the same results as the full run") {
         // 72 scenes: flat and capped, 2D and 3D, light to heavy, slow and fast, thin to thick.
         for (const core::Dimension dim :
              {core::Dimension::Plane2D, core::Dimension::Axisymmetric3D})
@@ -225,6 +229,13 @@ TEST_SUITE("core/finite_cushion") {
                             CHECK(a.second_wave_found == b.second_wave_found);
                             CHECK(a.second_wave_time == b.second_wave_time);
                             CHECK(a.regime == b.regime);
+                            const core::FiniteCushionResult c =
+                                run(m, calibrated2d(), 20.0, false, true);
+                            CHECK(c.steps <= a.steps);
+                            CHECK(c.peak_block_force == b.peak_block_force);
+                            CHECK(c.peak_transmitted_force == b.peak_transmitted_force);
+                            CHECK(c.penetration == b.penetration);
+                            CHECK(c.regime == b.regime);
                         }
     }
 

@@ -355,6 +355,79 @@ TEST_SUITE("uncertainty") {
             run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s).peak_transmitted_force);
     }
 
+    TEST_CASE("Monte Carlo of the finite cushion: each sample is its own run, for any threads") {
+        ImpactModel m = flat_without_gravity();
+        m.gravity = true;
+        m.thickness = 0.7;
+        UncertaintyModel u;
+        u.inputs.push_back({StudyParameter::Velocity, Distribution::normal(20.0, 4.0)});
+        u.inputs.push_back({StudyParameter::Mass, Distribution::normal(3000.0, 1500.0)});
+        MonteCarloSettings s;
+        s.samples = 600;
+        s.seed = 11;
+        s.keep_samples = true;
+        s.jobs = 1;
+        const auto r = run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s);
+        REQUIRE(r.finite_cushion.has_value());
+        const FiniteCushionStatistics& f = *r.finite_cushion;
+        CHECK(f.peak_block_force.count == s.samples);
+        std::size_t counted = 0;
+        for (const std::size_t c : f.regime_counts)
+            counted += c;
+        CHECK(counted == s.samples);
+        // Every sample's numbers are those of the single run on its drawn inputs.
+        FiniteCushionSettings fs;
+        fs.peak_only = true;
+        fs.steps_per_travel = s.finite_cushion_steps_per_travel;
+        SolverSettings summary_only;
+        summary_only.keep_waveform = false;
+        bool same = true;
+        for (std::size_t i = 0; i < 60; ++i) {
+            const SampleOutput& o = r.outputs[i];
+            REQUIRE(o.finite_cushion.has_value());
+            ImpactModel mi = m;
+            mi.impact_velocity = o.inputs[0];
+            mi.mass = o.inputs[1];
+            const FiniteCushionResult single =
+                finite_cushion(mi, simulate_impact(mi, summary_only).summary, fs);
+            same = same && single.peak_block_force == o.finite_cushion->peak_block_force &&
+                   single.peak_transmitted_force == o.finite_cushion->peak_transmitted_force &&
+                   single.penetration == o.finite_cushion->penetration &&
+                   single.regime == o.finite_cushion->regime;
+        }
+        CHECK(same);
+        s.jobs = 2;
+        const auto two = run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s);
+        CHECK(two.finite_cushion_fingerprint == r.finite_cushion_fingerprint);
+        CHECK(two.fingerprint == r.fingerprint);
+        // Off, or without T: no finite-cushion statistics, and the other results unchanged.
+        s.finite_cushion = false;
+        const auto off = run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s);
+        CHECK_FALSE(off.finite_cushion.has_value());
+        CHECK(off.fingerprint == r.fingerprint);
+        m.thickness = 0.0;
+        s.finite_cushion = true;
+        CHECK_FALSE(run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s).finite_cushion);
+    }
+
+    TEST_CASE("Monte Carlo of the finite cushion: a thin cushion is reaches_slab, with bounds") {
+        ImpactModel m = flat_without_gravity();
+        m.thickness = 0.05; // the first wave's penetration is about 0.26 m
+        UncertaintyModel u;
+        u.inputs.push_back({StudyParameter::Velocity, Distribution::normal(28.0, 1.5)});
+        MonteCarloSettings s;
+        s.samples = 500;
+        const auto r = run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s);
+        REQUIRE(r.finite_cushion.has_value());
+        const std::size_t reach =
+            r.finite_cushion->regime_counts[static_cast<std::size_t>(CushionRegime::ReachesSlab)];
+        CHECK(reach == r.finite_cushion->p_reaches_slab.count);
+        CHECK(r.finite_cushion->p_reaches_slab.samples == s.samples);
+        CHECK(r.finite_cushion->outside_validated_range >= reach);
+        CHECK(std::isfinite(r.finite_cushion->peak_transmitted_force.max));
+        CHECK(r.finite_cushion->peak_transmitted_force.min > 0.0);
+    }
+
     TEST_CASE(
         "Monte Carlo of the force on the slab: samples whose block reaches the slab have none") {
         ImpactModel m = flat_without_gravity();

@@ -72,6 +72,9 @@ struct FiniteCushionSettings {
     double steps_per_travel = 20.0; ///< N: dt ≤ τ(0)/N and the block's and layer's times/N [-]
     long max_steps = 2'000'000;     ///< a longer run is refused before it starts [-]
     bool keep_waveform = false;     ///< store the samples (else stop once results settle)
+    /// Only the peaks, the penetration and the regime (Monte Carlo): no second wave and no
+    /// load spread, and the run does not wait for the second wave's window.
+    bool peak_only = false;
 };
 
 /// One case: the block and cushion (with T > 0), the constants and the settings.

@@ -9,6 +9,7 @@
 // therefore bit-identical for any number of threads. The normal deviates come from
 // our own inverse cdf (Wichura's AS241), not from <random>, whose distributions
 // differ between standard libraries.
+#include "rockshed/core/finite_cushion.hpp"
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/core/normal_distribution.hpp"
 #include "rockshed/core/postures.hpp"
@@ -179,6 +180,10 @@ struct MonteCarloSettings {
     /// 95 scenes of tests/core (bench/results/model.md); the single run uses 20.
     bool transmitted_force = true;
     double transmission_steps_per_travel = 15.0;
+    /// The finite-cushion model of every sample when the case gives T (core/finite_cushion,
+    /// peaks only), with `finite_cushion_steps_per_travel` steps per travel time.
+    bool finite_cushion = true;
+    double finite_cushion_steps_per_travel = 15.0;
 };
 
 /// A p-quantile with a distribution-free confidence interval from order statistics:
@@ -240,6 +245,15 @@ SampleStatistics summarize_with_exceedances(std::vector<double> values, std::siz
                                             double confidence = 0.95);
 
 /// The outputs of one sample, SI, with the inputs it ran on (kept for an export).
+/// One sample's finite-cushion results (core/finite_cushion.hpp).
+struct FiniteCushionOutput {
+    double peak_block_force = 0.0;       ///< F_f [N | N/m] (reaches_slab: the bound)
+    double penetration = 0.0;            ///< deepest S [m] (reaches_slab: T)
+    double peak_transmitted_force = 0.0; ///< F_t over static [N | N/m] (reaches_slab: the bound)
+    CushionRegime regime = CushionRegime::FirstWave;
+    bool within_validated_range = true;
+};
+
 struct SampleOutput {
     double peak_force = 0.0;          ///< [N | N/m]
     double penetration = 0.0;         ///< at the end of the first wave [m]
@@ -255,6 +269,20 @@ struct SampleOutput {
     bool first_wave_complete = true;
     bool warned = false;       ///< the run carried a model warning
     bool extrapolated = false; ///< x outside the regression's data
+    /// The finite cushion of the sample (the governing posture's), when it ran (T > 0).
+    std::optional<FiniteCushionOutput> finite_cushion;
+};
+
+/// The finite cushion over the samples that ran it (every number, bounds included: the
+/// regime counts say how many are reaches_slab bounds).
+struct FiniteCushionStatistics {
+    SampleStatistics peak_block_force;       ///< F_f [N | N/m]
+    SampleStatistics penetration;            ///< [m]
+    SampleStatistics peak_transmitted_force; ///< F_t [N | N/m]
+    /// Samples per regime, in cushion_regime_table() order.
+    std::vector<std::size_t> regime_counts;
+    ProbabilityEstimate p_reaches_slab;      ///< P(regime reaches_slab), Wilson interval
+    std::size_t outside_validated_range = 0; ///< samples the model warned extrapolated
 };
 
 struct MonteCarloResult {
@@ -282,6 +310,11 @@ struct MonteCarloResult {
     std::optional<ProbabilityEstimate> p_penetration_over_half_thickness;
     std::optional<ProbabilityEstimate> p_penetration_over_thickness;
     std::uint64_t fingerprint = 0;     ///< FNV-1a of every sample's outputs, in index order
+    /// The finite cushion's statistics, when at least 2 samples ran it, and the FNV-1a of
+    /// its outputs in index order (apart from `fingerprint`, which is that of the first
+    /// wave and the transmitted force as before).
+    std::optional<FiniteCushionStatistics> finite_cushion;
+    std::uint64_t finite_cushion_fingerprint = 0;
     std::vector<SampleOutput> outputs; ///< every sample, if keep_samples
 };
 
