@@ -1,0 +1,465 @@
+#include "rockshed/core/finite_cushion.hpp"
+
+#include "impact_equations.hpp"
+#include "rockshed/core/error.hpp"
+#include "rockshed/core/transmitted_force.hpp"
+#include "wave_column.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rockshed::core {
+
+using model_detail::num;
+using units::pi;
+
+const std::vector<CushionRegimeEntry>& cushion_regime_table() {
+    static const std::vector<CushionRegimeEntry> table = {
+        {CushionRegime::FirstWave, "first_wave",
+         "the peak is the paper's first wave (the returning wave and the layer add < 10 %)"},
+        {CushionRegime::Reflected, "reflected",
+         "the wave reflected from the slab raises the peak by 10 % or more"},
+        {CushionRegime::QuasiStatic, "quasi_static",
+         "the layer's reaction carries half the peak or more (a long pulse on the layer)"},
+        {CushionRegime::ReachesSlab, "reaches_slab",
+         "the block compacts the layer under it to h_c: a bounding force, not a prediction"},
+    };
+    return table;
+}
+
+const CushionRegimeEntry& cushion_regime_entry(CushionRegime kind) {
+    for (const CushionRegimeEntry& e : cushion_regime_table())
+        if (e.kind == kind)
+            return e;
+    throw ComputationError("unknown cushion regime");
+}
+
+namespace {
+
+void check_constant(const char* key, double v, double lo, double hi, bool lo_closed) {
+    if (!((lo_closed ? v >= lo : v > lo) && v < hi))
+        throw ParameterError(key, std::string("finite-cushion constant ") + key + " = " + num(v) +
+                                      " must be in " + (lo_closed ? "[" : "(") + num(lo) + ", " +
+                                      num(hi) + ")");
+}
+
+} // namespace
+
+void FiniteCushionConstants::validate() const {
+    check_constant("travel_speed_ratio", travel_speed_ratio, 0.0, 100.0, false);
+    check_constant("dispersion", dispersion, 0.0, 0.5, false);
+    check_constant("damping_length", damping_length, 0.0, 1e6, false);
+    check_constant("spread_angle", spread_angle, 0.0, 0.5 * pi, false);
+    check_constant("return_spread_angle", return_spread_angle, 0.0, 0.5 * pi, false);
+    check_constant("layer_stiffness_ratio", layer_stiffness_ratio, 0.0, 1e3, true);
+    check_constant("compacted_fraction", compacted_fraction, 0.0, 1.0, false);
+    check_constant("layer_lag", layer_lag, 0.0, 100.0, true);
+}
+
+FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
+    // bench/finite_cushion_fit --fit on docs/slab/scenes.csv (docs/model.md, "The finite
+    // cushion"). 3D: the 2D constants until the 3D study calibrates its own.
+    FiniteCushionConstants c;
+    c.travel_speed_ratio = 0.81771;           // k_c
+    c.dispersion = 0.23504;                   // κ
+    c.damping_length = 122.4;                 // λ [m]
+    c.spread_angle = std::atan(0.63974);       // β (median of the scenes' 90 % half-widths)
+    c.return_spread_angle = std::atan(0.53054); // β_r
+    c.layer_stiffness_ratio = 0.14979;        // c_s
+    c.compacted_fraction = 0.1;               // ζ: a choice (no DEM scene reaches the slab)
+    c.layer_lag = 0.0;                        // ℓ: none (one round trip fitted worse)
+    (void)dim;
+    return c;
+}
+
+FiniteCushionValidity finite_cushion_validity(Dimension dim) {
+    FiniteCushionValidity v; // the calibrated scenes' ranges (docs/model.md)
+    v.max_pulse_ratio = 5.0;
+    v.min_pulse_duration = 5e-3;
+    v.min_size_ratio = 0.5;
+    v.max_size_ratio = 4.0;
+    v.calibrated = dim == Dimension::Plane2D; // 3D: the 2D constants until its own study
+    return v;
+}
+
+double reaches_slab_bound(double mass, double velocity, double entry_force, double compacted,
+                          double g) {
+    // ½ (F_b − F0) h_c = ½ M v² + M g h_c, the F0 h_c work left out (so an upper bound of a
+    // linear rise from F0): F_b = F0 + M v²/h_c + 2 M g.
+    return entry_force + mass * velocity * velocity / compacted + 2.0 * mass * g;
+}
+
+namespace {
+
+using wave_detail::KernelShape;
+using wave_detail::relaxation_weight;
+using wave_detail::TravelKernel;
+
+/// The step and the run's length (docs/model.md): dt ≤ τ(0)/N, ≤ 15 θ/N, ≤ τ_b/N and
+/// ≤ π/(N ω_c), ω_c the layer's angular frequency at its stiffest (T − S = h_c).
+struct FiniteStep {
+    double dt = 0.0;
+    std::size_t steps = 0;
+    double second_wave_end = 0.0;
+    bool truncated = false; ///< the run is cut at max_steps
+};
+
+FiniteStep finite_step(const FiniteCushionDefinition& d, const ImpactSummary& fw, double tau0,
+                       const KernelShape& kernel) {
+    const ImpactModel& m = d.model;
+    const FiniteCushionConstants& k = d.constants;
+    const double N = d.settings.steps_per_travel;
+    const double a_max = m.block.profile.max_projected_area(m.block.dimension);
+    const double E = k.layer_stiffness_ratio * m.density * m.wave_speed * m.wave_speed;
+    const double hc = k.compacted_fraction * m.thickness;
+    const double omega_c = std::sqrt(E * a_max / (hc * m.mass));
+    const double tau_b = m.mass / (m.density * m.wave_speed * a_max);
+    FiniteStep st;
+    st.dt = std::min({tau0 / N, 15.0 * kernel.lag_time / N, tau_b / N});
+    if (omega_c > 0.0)
+        st.dt = std::min(st.dt, pi / (N * omega_c));
+    // Long enough for the first wave, two round trips after it, and the layer's
+    // quarter period (3 √(M/k0) > π/2 √(M/k0)).
+    const double k0 = E * a_max / m.thickness;
+    double t_end = fw.first_wave_duration + 4.0 * tau0;
+    if (k0 > 0.0)
+        t_end = std::max(t_end, 3.0 * std::sqrt(m.mass / k0));
+    const double steps_needed = std::ceil(t_end / st.dt);
+    // A run longer than the bound is cut there and says so (the block is then still moving
+    // after max_steps steps: a case far outside the calibrated range).
+    st.truncated = !(steps_needed <= static_cast<double>(d.settings.max_steps));
+    st.steps = st.truncated ? static_cast<std::size_t>(d.settings.max_steps)
+                            : static_cast<std::size_t>(steps_needed);
+    st.second_wave_end = fw.time_to_peak + 4.0 * tau0;
+    return st;
+}
+
+/// The block on the shortening wave column and the layer's reaction.
+class FiniteColumn {
+  public:
+    struct Forces {
+        double block = 0.0, layer = 0.0, wave_part = 0.0, returning = 0.0, transmitted = 0.0;
+    };
+
+    FiniteColumn(const FiniteCushionDefinition& d, const KernelShape& kernel, double tau0,
+                 double dt, std::size_t steps)
+        : profile_(d.model.block.profile), dim_(d.model.block.dimension),
+          c_(d.model.density * d.model.wave_speed), // Z = ρ Vσ A' (Sect. 5.1)
+          E_(d.constants.layer_stiffness_ratio * d.model.density * d.model.wave_speed *
+             d.model.wave_speed), // E_L = c_s ρ Vσ²
+          T_(d.model.thickness), g_(d.model.gravity_acceleration()),
+          inverse_mass_(1.0 / d.model.mass),
+          amplitude_(std::exp(-d.model.thickness / d.constants.damping_length)),
+          tan_beta_(std::tan(d.constants.return_spread_angle)),
+          lag_round_trips_(d.constants.layer_lag), dt_(dt),
+          speed_(d.constants.travel_speed_ratio * d.model.wave_speed),
+          lag_total_(tau0 - kernel.delay), down_(kernel.delay, kernel.lag_time, dt, steps + 1),
+          static_(kernel.delay, kernel.lag_time, dt, steps + 1),
+          up_(kernel.delay, kernel.lag_time, dt, steps + 1), v_(d.model.impact_velocity) {}
+
+    Forces step_forces(std::size_t n) {
+        const double step = static_cast<double>(n);
+        const Contact here = contact_at(S_);
+        const double delay = delay_steps(S_);
+        Forces f;
+        const double Ft_wave = 2.0 * amplitude_ * down_.delayed_by(step, delay);
+        f.transmitted = Ft_wave + static_.delayed_by(step, delay);
+        f.returning = returning(step, delay, S_, here.radius);
+        f.layer = R_;
+        f.wave_part = std::max(0.0, here.impedance * v_ + 2.0 * f.returning);
+        f.block = std::max(0.0, f.wave_part + f.layer);
+        down_.push(std::max(0.0, f.wave_part - f.returning));
+        static_.push(f.layer);
+        up_.push(0.5 * Ft_wave);
+        return f;
+    }
+
+    /// M dv/dt = M g − Z v − 2 N_u − R_s over the step, exact for Z, N_u, R_s held at the
+    /// step's midpoint (second order); S by the trapezoidal rule, P likewise.
+    void advance_block(std::size_t n) {
+        const double v_old = v_, S_old = S_;
+        const double S_mid = S_ + 0.5 * v_ * dt_;
+        const Contact mid = contact_at(S_mid);
+        // The layer's reaction relaxes to E_L P with the lag 2τ(S) ℓ (held at the midpoint).
+        const double layer_target = E_ * (P_ + strain_rate(S_) * 0.5 * v_ * dt_);
+        const double lag = lag_round_trips_ * 2.0 * std::max(T_ - S_mid, 0.0) / speed_;
+        const double half_decay = lag > 0.0 ? std::exp(-0.5 * dt_ / lag) : 0.0;
+        // Z over the step: c ΔVd/ΔS on the predicted path S → S + v dt (Vd in closed
+        // form), exact for the √S growth of a cap's contact at first touch.
+        const double S_pred = S_ + v_ * dt_;
+        const double Z_step = v_ > 0.0 && S_pred > S_
+                                  ? c_ * (displaced(S_pred) - Vd_) / (S_pred - S_)
+                                  : mid.impedance;
+        const double Nu =
+            returning(static_cast<double>(n) + 0.5, delay_steps(S_mid), S_mid, mid.radius);
+        const double Rs = layer_target + (R_ - layer_target) * half_decay;
+        if (Z_step * v_ + 2.0 * Nu + Rs > 0.0) { // in contact, pushing (no tension)
+            const double x = Z_step * dt_ * inverse_mass_;
+            const double q = relaxation_weight(x);
+            v_ = v_ * (1.0 - x * q) + (g_ - (2.0 * Nu + Rs) * inverse_mass_) * dt_ * q;
+        } else {
+            v_ += g_ * dt_;
+        }
+        S_ += 0.5 * (v_old + v_) * dt_;
+        // dP = dVd/(T − S) at the step's middle depth: exact in A', second order in 1/(T − S).
+        const double Vd_new = displaced(S_);
+        P_ += (Vd_new - Vd_) / std::max(T_ - 0.5 * (S_old + S_), 1e-12 * T_);
+        P_ = std::max(P_, 0.0);
+        Vd_ = Vd_new;
+        // Without a lag R_s = E_L P at the step's end; else the lag over the whole step.
+        R_ = lag > 0.0 ? layer_target + (R_ - layer_target) * half_decay * half_decay : E_ * P_;
+    }
+
+    double penetration() const { return S_; }
+    double velocity() const { return v_; }
+    /// A'(S) [m² | m]
+    double projected_area(double S) const { return contact_at(S).impedance / c_; }
+
+  private:
+    struct Contact {
+        double impedance; // Z = ρ Vσ A'
+        double radius;    // footprint half-width (3D: radius) [m]
+    };
+    Contact contact_at(double depth) const {
+        if (depth < 0.0) // above the surface; at S = 0 a flat face is wetted (the right limit)
+            return {0.0, 0.0};
+        const double b = profile_.radius_on_segment(depth, profile_.segment_index(depth));
+        return Contact{c_ * (dim_ == Dimension::Plane2D ? 2.0 * b : pi * b * b), b};
+    }
+    /// Vd(S) = ∫₀^S A' ds [m³ | m²], 0 above the surface.
+    double displaced(double depth) const {
+        return depth > 0.0 ? profile_.at(depth, dim_).displaced_volume : 0.0;
+    }
+    /// dP/dS = A'(S)/(T − S): the layer's strain per unit penetration over the footprint.
+    double strain_rate(double depth) const {
+        return projected_area(depth) / std::max(T_ - depth, 1e-12 * T_);
+    }
+    /// The delay line's delay for the column under the block, T − S thick: τ(S) = (T−S)/(k_c
+    /// Vσ) less the lags' fixed mean, never negative [steps].
+    double delay_steps(double depth) const {
+        return std::max(0.0, std::max(T_ - depth, 0.0) / speed_ - lag_total_) / dt_;
+    }
+    double returning(double step, double delay, double depth, double radius) const {
+        const double raw = amplitude_ * up_.delayed_by(step, delay);
+        if (!(raw > 0.0))
+            return 0.0;
+        const double s = 2.0 * std::max(T_ - depth, 0.0) * tan_beta_; // down and back
+        return returning_share(radius, s, dim_) * raw;
+    }
+
+    const BlockProfile& profile_;
+    Dimension dim_;
+    double c_, E_, T_, g_, inverse_mass_, amplitude_, tan_beta_, lag_round_trips_, dt_, speed_,
+        lag_total_;
+    TravelKernel down_, static_, up_;
+    double S_ = 0.0, v_, P_ = 0.0, R_ = 0.0, Vd_ = 0.0;
+};
+
+void check_inputs(const FiniteCushionDefinition& d, const ImpactSummary& fw) {
+    d.constants.validate();
+    d.model.validate();
+    if (!(d.model.thickness > 0.0 && std::isfinite(d.model.thickness)))
+        throw ParameterError("thickness", "the finite-cushion model needs the cushion thickness "
+                                          "T (cushion.thickness), a number > 0 m; got " +
+                                              num(d.model.thickness));
+    if (!(d.settings.steps_per_travel >= 10.0))
+        throw ParameterError("steps_per_travel", "steps_per_travel must be >= 10");
+    if (!(fw.peak_force > 0.0 && std::isfinite(fw.impulse)))
+        throw ParameterError("mass", "the finite-cushion model needs a first wave with a peak > 0");
+}
+
+/// The regime from the peak's parts and time (docs/model.md, the regime table): the first
+/// wave when the returning wave and the layer add less than 10 % to it; quasi-static when
+/// the layer carries half of it or more, or when the peak comes after two round trips
+/// 4 τ(S) (the load has crossed the layer four times: it is the reverberated, quasi-static
+/// response); else the reflected wave's.
+CushionRegime classify(double peak, double layer, double first_wave_part, double t_peak,
+                       double two_round_trips) {
+    if (peak - first_wave_part < 0.1 * peak)
+        return CushionRegime::FirstWave;
+    if (layer >= 0.5 * peak || t_peak >= two_round_trips)
+        return CushionRegime::QuasiStatic;
+    return CushionRegime::Reflected;
+}
+
+void add_validity(FiniteCushionResult& r, const FiniteCushionDefinition& d,
+                  const ImpactSummary& fw) {
+    const FiniteCushionValidity v = finite_cushion_validity(d.model.block.dimension);
+    const auto warn = [&](const std::string& w) {
+        r.within_validated_range = false;
+        r.warnings.push_back("finite cushion extrapolated: " + w);
+    };
+    if (!v.calibrated)
+        warn("3D: the constants are the 2D calibration's, not yet checked against a 3D DEM");
+    if (r.regime == CushionRegime::ReachesSlab)
+        warn("the block compacts the layer under it to h_c = " + num(r.compacted_thickness) +
+             " m (reaches_slab): the force is a bound from the remaining momentum, " +
+             num(r.entry_velocity) + " m/s, decelerated over h_c");
+    if (r.pulse_ratio > v.max_pulse_ratio)
+        warn("the pulse ratio Pi = " + num(r.pulse_ratio) + " is above " + num(v.max_pulse_ratio));
+    if (fw.impulse / fw.peak_force < v.min_pulse_duration)
+        warn("the pulse t_pulse = " + num(units::to_ms(fw.impulse / fw.peak_force)) +
+             " ms is shorter than " + num(units::to_ms(v.min_pulse_duration)) + " ms");
+    if (r.size_ratio < v.min_size_ratio || r.size_ratio > v.max_size_ratio)
+        warn("D/T = " + num(r.size_ratio) + " is outside [" + num(v.min_size_ratio) + ", " +
+             num(v.max_size_ratio) + "]");
+}
+
+} // namespace
+
+namespace {
+
+/// What the run keeps between steps: the peaks, the block force for the second wave, and
+/// how the run ended.
+struct RunTrack {
+    std::vector<double> times, forces; ///< F_f up to the second wave's window end
+    double peak_first = 0.0, S_at_peak = 0.0, S_at_Ft = 0.0;
+    bool deepest_passed = false, reached = false, settled = false;
+    double t_entry = 0.0;
+    bool peak_only = false; ///< no second wave's samples
+};
+
+/// The peaks and the waveform at one step.
+void record(FiniteCushionResult& r, RunTrack& k, const FiniteColumn::Forces& f, double t,
+            double S, double v, double first_part, const FiniteStep& st, bool keep) {
+    if (keep)
+        r.waveform.push_back({t, f.block, f.layer, f.transmitted, S, v});
+    if (t <= st.second_wave_end && !k.peak_only)
+        k.times.push_back(t), k.forces.push_back(f.block);
+    if (f.block > r.peak_block_force) {
+        r.peak_block_force = f.block, r.time_to_peak_block_force = t;
+        r.layer_reaction_at_peak = f.layer, k.peak_first = first_part, k.S_at_peak = S;
+    }
+    if (f.transmitted > r.peak_transmitted_force)
+        r.peak_transmitted_force = f.transmitted, r.time_to_peak_transmitted = t, k.S_at_Ft = S;
+    r.penetration = std::max(r.penetration, S);
+    k.deepest_passed = k.deepest_passed || v < 0.0;
+}
+
+/// The stop rule of a run without its waveform: the block has turned (its deepest point,
+/// the penetration, is known), the second wave's window is past, both forces are below
+/// half their peaks, and two travel times have passed since the peak of F_t.
+bool settled_now(const FiniteCushionResult& r, const RunTrack& k, const FiniteColumn::Forces& f,
+                 double t, const FiniteStep& st, bool peak_only) {
+    return k.deepest_passed && (peak_only || t > st.second_wave_end) &&
+           f.block < 0.5 * r.peak_block_force &&
+           f.transmitted < 0.5 * r.peak_transmitted_force &&
+           t > r.time_to_peak_transmitted + 2.0 * r.travel_time;
+}
+
+/// The integration: the block on the column until it settles, reaches h_c or the run ends.
+void integrate(FiniteCushionResult& r, RunTrack& k, FiniteColumn& column,
+               const FiniteCushionDefinition& d, const FiniteStep& st) {
+    const double c = d.model.density * d.model.wave_speed;
+    const double S_lim = d.model.thickness - r.compacted_thickness;
+    for (std::size_t n = 0; n <= st.steps; ++n) {
+        const double t = static_cast<double>(n) * st.dt;
+        const double S = column.penetration(), v = column.velocity();
+        const FiniteColumn::Forces f = column.step_forces(n);
+        r.steps = static_cast<long>(n) + 1;
+        record(r, k, f, t, S, v, c * column.projected_area(S) * v, st, d.settings.keep_waveform);
+        if (!d.settings.keep_waveform && settled_now(r, k, f, t, st, d.settings.peak_only)) {
+            k.settled = true;
+            return; // nothing reported can change (tests: as the full run)
+        }
+        column.advance_block(n);
+        if (!std::isfinite(column.velocity()) || !std::isfinite(column.penetration()))
+            throw ComputationError("the finite-cushion run became non-finite at t = " +
+                                   num(units::to_ms(t)) + " ms");
+        const double S_new = column.penetration();
+        if (S_new >= S_lim) {
+            // The block compacts the layer to h_c within this step: enter at the crossing.
+            const double frac = S_new > S ? (S_lim - S) / (S_new - S) : 1.0;
+            r.entry_velocity = std::max(0.0, v + frac * (column.velocity() - v));
+            r.entry_force = f.block;
+            k.t_entry = t + frac * st.dt;
+            k.reached = true;
+            return;
+        }
+    }
+}
+
+/// The regime, the bound or the second wave, and the load's spread, after the run.
+void finish(FiniteCushionResult& r, const RunTrack& k, const FiniteColumn& column,
+            const FiniteCushionDefinition& d, const FiniteStep& st) {
+    const ImpactModel& m = d.model;
+    const double T = m.thickness;
+    double S_at_Ft = k.S_at_Ft;
+    if (k.reached) {
+        const double Fb = reaches_slab_bound(m.mass, r.entry_velocity, r.entry_force,
+                                             r.compacted_thickness, m.gravity_acceleration());
+        r.regime = CushionRegime::ReachesSlab;
+        r.peak_block_force = std::max(r.peak_block_force, Fb);
+        r.peak_transmitted_force = std::max(r.peak_transmitted_force, Fb);
+        r.time_to_peak_block_force = r.time_to_peak_transmitted = k.t_entry;
+        r.penetration = T;
+        S_at_Ft = T;
+    } else {
+        const double tau_at_peak =
+            std::max(T - k.S_at_peak, 0.0) / (d.constants.travel_speed_ratio * m.wave_speed);
+        r.regime = classify(r.peak_block_force, r.layer_reaction_at_peak, k.peak_first,
+                            r.time_to_peak_block_force, 4.0 * tau_at_peak);
+        const SecondWave second = k.peak_only ? SecondWave{} : find_second_wave(k.times, k.forces);
+        r.second_wave_found = second.found;
+        if (second.found)
+            r.second_wave_time = second.time, r.second_wave_peak_force = second.peak_force;
+    }
+    if (st.truncated && !k.reached && !k.settled) {
+        r.within_validated_range = false;
+        r.warnings.push_back("finite cushion: the run was cut at its bound of " +
+                             std::to_string(d.settings.max_steps) + " steps (t = " +
+                             num(units::to_ms(st.dt * static_cast<double>(st.steps))) +
+                             " ms) with the block still moving; the peaks are those up to then");
+    }
+    r.transmitted_to_block_ratio = r.peak_transmitted_force / r.peak_block_force;
+    const Dimension dim = m.block.dimension;
+    const double A_at = std::max(column.projected_area(std::min(S_at_Ft, T)), 0.0);
+    const double b = dim == Dimension::Plane2D ? 0.5 * A_at : std::sqrt(A_at / pi);
+    const double spread_depth = k.reached ? r.compacted_thickness : T - std::min(S_at_Ft, T);
+    const double sd = std::max(spread_depth, 0.0) * std::tan(d.constants.spread_angle);
+    if ((b > 0.0 || sd > 0.0) && !d.settings.peak_only) {
+        const LoadSpread sp = load_spread(b, sd, r.peak_transmitted_force, dim);
+        r.radius_50 = sp.half_width_50, r.radius_90 = sp.half_width_90;
+        r.axis_pressure = sp.axis_pressure;
+    }
+}
+
+} // namespace
+
+FiniteCushionResult simulate_finite_cushion(const FiniteCushionDefinition& d,
+                                            const ImpactSummary& fw) {
+    check_inputs(d, fw);
+    const ImpactModel& m = d.model;
+    const FiniteCushionConstants& k = d.constants;
+    const Dimension dim = m.block.dimension;
+    const double T = m.thickness;
+    FiniteCushionResult r;
+    r.travel_time = T / (k.travel_speed_ratio * m.wave_speed);
+    r.pulse_ratio = fw.impulse / fw.peak_force / (2.0 * T / m.wave_speed);
+    const double a_max = m.block.profile.max_projected_area(dim);
+    const double width = dim == Dimension::Plane2D ? a_max : 2.0 * std::sqrt(a_max / pi);
+    r.size_ratio = width / T;
+    r.compacted_thickness = k.compacted_fraction * T;
+    const KernelShape kernel = wave_detail::kernel_shape(r.travel_time, k.dispersion);
+    const FiniteStep st = finite_step(d, fw, r.travel_time, kernel);
+    FiniteColumn column(d, kernel, r.travel_time, st.dt, st.steps);
+    RunTrack track;
+    track.peak_only = d.settings.peak_only;
+    if (d.settings.keep_waveform)
+        r.waveform.reserve(st.steps + 1);
+    integrate(r, track, column, d, st);
+    finish(r, track, column, d, st);
+    add_validity(r, d, fw);
+    return r;
+}
+
+FiniteCushionResult finite_cushion(const ImpactModel& model, const ImpactSummary& first_wave,
+                                   const FiniteCushionSettings& settings) {
+    FiniteCushionDefinition d;
+    d.model = model;
+    d.constants = calibrated_finite_cushion_constants(model.block.dimension);
+    d.settings = settings;
+    return simulate_finite_cushion(d, first_wave);
+}
+
+} // namespace rockshed::core
