@@ -10,6 +10,7 @@ add_library(rockshed_core STATIC
   adaptive_integrator.cpp
   transmitted_force.cpp
   finite_cushion.cpp
+  slab_pressure.cpp
   wave_speed_regression.cpp
   design_formulas.cpp
   design_scenario.cpp
