@@ -2,8 +2,10 @@
 #include "commands.hpp"
 
 #include "rockshed/core/impact_model.hpp"
+#include "rockshed/core/slab_pressure.hpp"
 #include "rockshed/input/case.hpp"
 #include "rockshed/report/figures.hpp"
+#include "rockshed/report/finite_cushion_report.hpp"
 #include "rockshed/report/report.hpp"
 
 namespace rockshed::cli {
@@ -13,15 +15,32 @@ namespace {
 struct ImpactOptions {
     std::string case_file;
     report::ReportFormat format = report::ReportFormat::Text;
-    std::string waveform_file; ///< waveform CSV (SI), optional
-    std::string output_file;   ///< report file instead of stdout, optional
-    std::string plot_file;     ///< figure (.svg, .png, .pdf), optional
+    std::string waveform_file;      ///< waveform CSV (SI), optional
+    std::string output_file;        ///< report file instead of stdout, optional
+    std::string plot_file;          ///< figure (.svg, .png, .pdf), optional
+    std::string slab_pressure_file; ///< p(r, t) of the finite cushion as CSV (SI), optional
 };
+
+// The finite cushion's p(r, t) every 0.5 ms (the DEM's sampling, seed paper Sect. 2.3)
+// on 41 radii (core::slab_pressure_radii).
+std::string slab_pressure(const input::Case& c, const core::FiniteCushionResult& fc) {
+    const core::FiniteCushionConstants k =
+        core::calibrated_finite_cushion_constants(c.model.block.dimension);
+    const core::SlabPressureHistory h =
+        core::slab_pressure_history(c.model, k, fc, core::slab_pressure_radii(c.model, k), 5.0e-4);
+    return report::slab_pressure_csv(c, h, fc);
+}
 
 void run_impact(const ImpactOptions& opt) {
     const input::Case c = input::read_case_file(opt.case_file);
     const core::ImpactResult result = core::simulate_impact(c.model, c.solver);
     const std::optional<core::TransmissionResult> slab = report::slab_load(c, result);
+    const bool pressure = !opt.slab_pressure_file.empty();
+    const std::optional<core::FiniteCushionResult> finite =
+        report::finite_cushion(c, result.summary, pressure);
+    if (pressure && !finite)
+        throw std::invalid_argument("--slab-pressure: the finite cushion needs the cushion "
+                                    "thickness T ([cushion] thickness)");
     // Everything is rendered before anything is written, and the report, the waveform
     // and the figure are committed together or none.
     files::OutputSet outputs;
@@ -29,8 +48,10 @@ void run_impact(const ImpactOptions& opt) {
         outputs.add(opt.waveform_file, report::waveform_csv(result, slab), "--waveform");
     if (!opt.plot_file.empty())
         add_figure(outputs, report::impact_figure(c, result, slab), opt.plot_file);
+    if (pressure)
+        outputs.add(opt.slab_pressure_file, slab_pressure(c, *finite), "--slab-pressure");
     outputs.add(opt.output_file,
-                report::impact_report(c, result, opt.format, ROCKSHED_VERSION, slab));
+                report::impact_report(c, result, opt.format, ROCKSHED_VERSION, slab, finite));
     outputs.commit();
 }
 
@@ -52,6 +73,10 @@ void setup_impact(CLI::App& app) {
         ->check(output_path());
     sub->add_option("-p,--plot", opt->plot_file,
                     "draw force, penetration and velocity against time (.svg, .png, .pdf)")
+        ->check(output_path());
+    sub->add_option("--slab-pressure", opt->slab_pressure_file,
+                    "write the pressure on the slab p(r, t) of the finite cushion as CSV (SI: "
+                    "t_s, r_m (2D: x_m), p_Pa) to this file, for a slab model")
         ->check(output_path());
     sub->callback([opt] { run_impact(*opt); });
 }

@@ -6,6 +6,7 @@
 #include "rockshed/input/study.hpp"
 #include "rockshed/report/compare_report.hpp"
 #include "rockshed/report/figures.hpp"
+#include "rockshed/report/finite_cushion_report.hpp"
 #include "rockshed/report/html_report.hpp"
 #include "rockshed/report/report.hpp"
 #include "rockshed/report/study_report.hpp"
@@ -78,6 +79,9 @@ void run_report(const ReportOptions& opt) {
     in.case_data = &c;
     in.result = &result;
     in.slab = &slab;
+    const std::optional<core::FiniteCushionResult> finite =
+        report::finite_cushion(c, result.summary);
+    in.finite = &finite;
     in.compare = &cmp;
     in.version = ROCKSHED_VERSION;
     in.date = today();

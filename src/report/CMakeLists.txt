@@ -6,6 +6,7 @@ add_library(rockshed_report STATIC
   report_format.cpp
   report_table.cpp
   report.cpp
+  finite_cushion_report.cpp
   compare_report.cpp
   wave_speed_report.cpp
   dem_pack_report.cpp

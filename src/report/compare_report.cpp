@@ -3,6 +3,7 @@
 #include "rockshed/core/postures.hpp"
 #include "rockshed/core/units.hpp"
 #include "rockshed/input/design_scenario.hpp"
+#include "rockshed/report/finite_cushion_report.hpp"
 #include "rockshed/report/report.hpp"
 
 #include <fmt/format.h>
@@ -54,6 +55,55 @@ std::vector<PostureRow> posture_rows(const input::Case& c) {
 namespace {
 
 /// The comparison with the model's row from its result, or refused (`model` null).
+// The finite cushion (docs/model.md): its block force, the design's F_f, and its load on
+// the slab, two methods beside the paper's first wave and the transmitted-force model.
+void add_finite_cushion_rows(CompareReport& r, const input::Case& c,
+                             const core::ImpactResult* model,
+                             const std::vector<core::DesignQuantity>& inputs) {
+    const std::optional<core::FiniteCushionResult> fc =
+        model ? finite_cushion(c, model->summary) : std::nullopt;
+    const bool bound = fc && fc->regime == core::CushionRegime::ReachesSlab;
+    const std::string regime =
+        fc ? fmt::format("regime {}{}", core::cushion_regime_entry(fc->regime).keyword,
+                         bound ? " (a bound: the block reaches the slab)" : "")
+           : "";
+    for (const core::LoadTarget gives : {core::LoadTarget::Block, core::LoadTarget::Slab}) {
+        const bool block = gives == core::LoadTarget::Block;
+        CompareRow f;
+        f.keyword = block ? "model-finite" : "model-finite-slab";
+        f.method = block ? "finite-cushion model (block force)"
+                         : "finite-cushion model (load on the slab)";
+        f.gives = gives;
+        f.confidence = "analytical model"; // its calibration: the notes and docs/model.md
+        f.equation = "F_f = Z v + 2 N_u + R_s, Z = ρ Vσ A'(S), R_s = c_s ρ Vσ² ∫ A'/(T − s) ds";
+        f.source = "docs/model.md, \"The finite cushion\" (seed paper Sect. 5.1 extended)";
+        f.inputs = inputs;
+        f.evaluated = fc.has_value();
+        if (!model)
+            f.needs.push_back("the model's first wave (the model refused the case)");
+        else if (!fc)
+            f.needs.push_back("T ([cushion] thickness)");
+        if (fc) {
+            const double force = block ? fc->peak_block_force : fc->peak_transmitted_force;
+            if (is_2d(c))
+                f.peak_force_per_m = force;
+            else
+                f.peak_force = force;
+            if (block)
+                f.penetration = fc->penetration;
+            f.notes.push_back(regime);
+            if (!block)
+                f.notes.push_back(
+                    fmt::format("F_t / F_f = {} (both of this model)",
+                                format_number(fc->transmitted_to_block_ratio, 2, "ratio")));
+            f.notes.insert(f.notes.end(), fc->warnings.begin(), fc->warnings.end());
+        }
+        r.rows.push_back(std::move(f));
+    }
+    if (fc)
+        r.run_warnings.insert(r.run_warnings.end(), fc->warnings.begin(), fc->warnings.end());
+}
+
 CompareReport build_report(const input::Case& c, const core::ImpactResult* model,
                            const std::string& refusal,
                            const std::optional<core::TransmissionResult>& slab) {
@@ -143,6 +193,7 @@ CompareReport build_report(const input::Case& c, const core::ImpactResult* model
         r.run_warnings.insert(r.run_warnings.end(), slab->warnings.begin(), slab->warnings.end());
     }
     r.rows.push_back(t);
+    add_finite_cushion_rows(r, c, model, m.inputs);
 
     for (const core::FormulaOutcome& o :
          core::evaluate_design_formulas(design_scenario(c), c.codes)) {

@@ -113,7 +113,10 @@ plot::Figure compare_figure(const CompareReport& report) {
             bars.bars.push_back(
                 {row.method + " [" + row.confidence + "]", units::to_kN(*row.peak_force)});
         else
-            slab.bars.push_back({"F_t, transmitted-force model", units::to_kN(*row.peak_force)});
+            slab.bars.push_back({row.keyword == "model-finite-slab"
+                                     ? "F_t, finite cushion"
+                                     : "F_t, transmitted-force model",
+                                 units::to_kN(*row.peak_force)});
     }
     plot::Figure f;
     f.title = report.title;

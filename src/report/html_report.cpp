@@ -1,5 +1,6 @@
 #include "rockshed/report/html_report.hpp"
 
+#include "rockshed/report/finite_cushion_report.hpp"
 #include "rockshed/report/report.hpp"
 
 #include <fmt/format.h>
@@ -347,7 +348,9 @@ std::string html_report(const HtmlReportInputs& in) {
     const core::Dimension dim = c.model.block.dimension;
     const std::optional<core::TransmissionResult> no_slab;
     const std::optional<core::TransmissionResult>& slab = in.slab ? *in.slab : no_slab;
-    const report::Document doc = impact_document(c, *in.result, in.version, slab);
+    const std::optional<core::FiniteCushionResult> no_finite;
+    const std::optional<core::FiniteCushionResult>& finite = in.finite ? *in.finite : no_finite;
+    const report::Document doc = impact_document(c, *in.result, in.version, slab, finite);
     report::check_finite(doc);
     const std::string title = c.title.empty() ? c.file : c.title;
     std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
@@ -366,6 +369,10 @@ std::string html_report(const HtmlReportInputs& in) {
     // The load on the slab (docs/model.md): what the slab is designed for.
     h += "<h2>Results (load on the slab)</h2>\n" +
          html_part(part_of(doc, "Results (load on the slab: transmitted force, docs/model.md)"));
+    // The finite cushion (docs/model.md): the design block force and its load on the slab.
+    if (finite)
+        h += "<h2>Results (finite cushion: the block feels the slab)</h2>\n" +
+             html_part(part_of(doc, finite_cushion_results(finite, dim).caption));
     std::optional<report::Document> cmp;
     if (in.compare) {
         cmp = compare_document(*in.compare);

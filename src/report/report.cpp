@@ -3,6 +3,7 @@
 
 #include "rockshed/core/units.hpp"
 #include "rockshed/report/compare_report.hpp"
+#include "rockshed/report/finite_cushion_report.hpp"
 
 #include <fmt/format.h>
 
@@ -339,7 +340,8 @@ report::Table prediction_interval_table(const input::Case& c, const core::Impact
 
 report::Document impact_document(const input::Case& c, const core::ImpactResult& r,
                                  const std::string& version,
-                                 const std::optional<core::TransmissionResult>& slab) {
+                                 const std::optional<core::TransmissionResult>& slab,
+                                 const std::optional<core::FiniteCushionResult>& finite) {
     const auto& s = r.summary;
     const Dimension dim = c.model.block.dimension;
     report::Document doc;
@@ -362,6 +364,8 @@ report::Document impact_document(const input::Case& c, const core::ImpactResult&
     doc.add(std::move(inputs));
     doc.add(impact_results(s, dim));
     doc.add(slab_results(slab, dim));
+    if (finite)
+        doc.add(finite_cushion_results(finite, dim));
     if (c.envelope)
         doc.add(postures_table(posture_rows(c), c.model.mass, *c.rock_density));
     std::vector<std::string> warnings = case_and_run_warnings(c, s), notes = s.notes;
@@ -376,6 +380,8 @@ report::Document impact_document(const input::Case& c, const core::ImpactResult&
             format_number(s.impact_velocity, 1, "impact velocity")));
     if (slab)
         warnings.insert(warnings.end(), slab->warnings.begin(), slab->warnings.end());
+    if (finite)
+        warnings.insert(warnings.end(), finite->warnings.begin(), finite->warnings.end());
     report::Record tail{"", {}, show::machine};
     tail.add(text_column("", "steps"), Cell::integer(static_cast<long long>(s.steps)))
         .add(text_column("", "rejected_steps", show::json),
@@ -399,8 +405,9 @@ report::Document impact_document(const input::Case& c, const core::ImpactResult&
 
 std::string impact_report(const input::Case& c, const core::ImpactResult& r, ReportFormat format,
                           const std::string& version,
-                          const std::optional<core::TransmissionResult>& slab) {
-    return report::render(impact_document(c, r, version, slab), format);
+                          const std::optional<core::TransmissionResult>& slab,
+                          const std::optional<core::FiniteCushionResult>& finite) {
+    return report::render(impact_document(c, r, version, slab, finite), format);
 }
 
 std::string waveform_csv(const core::ImpactResult& r,

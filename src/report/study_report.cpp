@@ -4,6 +4,7 @@
 #include "rockshed/core/units.hpp"
 #include "rockshed/input/study.hpp"
 #include "rockshed/report/compare_report.hpp"
+#include "rockshed/report/finite_cushion_report.hpp"
 #include "rockshed/report/report.hpp"
 
 #include <fmt/format.h>
@@ -45,6 +46,14 @@ constexpr ShortColumn batch_slab_columns[] = {
     {"peak_transmitted_force_N", "F_t"},
     {"transmitted_to_impact_ratio", "F_t/F_f"},
     {"slab_load_status", "slab load"},
+};
+// The same for the finite cushion (keys of finite_cushion_results).
+constexpr ShortColumn batch_finite_columns[] = {
+    {"cushion_regime", "regime"},
+    {"peak_force_finite_cushion_N", "F_f finite"},
+    {"penetration_finite_cushion_m", "S finite"},
+    {"peak_transmitted_force_finite_cushion_N", "F_t finite"},
+    {"slab_pressure_radius_90_m", "r90 finite"},
 };
 
 std::size_t failures(const std::vector<BatchRow>& rows) {
@@ -209,8 +218,8 @@ std::string joined(const std::vector<std::string>& items) {
 // take their values from.
 struct BatchLayout {
     report::Table table;
-    report::Record layout, slab_layout; // the impact's and the slab load's fields
-    std::vector<std::size_t> short_fields, short_slab_fields;
+    report::Record layout, slab_layout, finite_layout; // impact's, slab load's, finite cushion's
+    std::vector<std::size_t> short_fields, short_slab_fields, short_finite_fields;
     std::vector<std::vector<std::optional<double>>> forces; // per row, per design formula
     bool envelope = false;
 };
@@ -255,12 +264,15 @@ BatchLayout batch_layout(const std::vector<BatchRow>& rows) {
     }
     const report::Record& slab_layout = out.slab_layout =
         slab_results(std::nullopt, core::Dimension::Plane2D);
-    for (const report::Field& f : slab_layout.fields) {
-        report::Column c = f.column;
-        c.show = show::json;
-        c.null_if_absent = false; // as the first wave's: a value not computed is left out
-        col(c);
-    }
+    const report::Record& finite_layout = out.finite_layout =
+        finite_cushion_results(std::nullopt, core::Dimension::Plane2D);
+    for (const report::Record* part : {&slab_layout, &finite_layout})
+        for (const report::Field& f : part->fields) {
+            report::Column c = f.column;
+            c.show = show::json;
+            c.null_if_absent = false; // as the first wave's: a value not computed is left out
+            col(c);
+        }
     col(text_column("first wave complete", "first_wave_complete", show::json));
     col(text_column("warnings", "warnings", show::json));
     std::vector<std::size_t>& short_fields = out.short_fields;
@@ -275,17 +287,25 @@ BatchLayout batch_layout(const std::vector<BatchRow>& rows) {
         c.show = show::human | show::csv;
         col(c);
     }
-    for (const auto& s : batch_slab_columns) {
-        const auto it = std::find_if(slab_layout.fields.begin(), slab_layout.fields.end(),
-                                     [&](const report::Field& f) { return f.column.key == s.key; });
-        short_slab_fields.push_back(static_cast<std::size_t>(it - slab_layout.fields.begin()));
-        report::Column c = it->column;
-        c.label = s.label;
-        if (c.key == "peak_transmitted_force_N")
-            c.unit = column_unit(rows, short_fields.front()); // the unit of the peak force
-        c.show = show::human | show::csv;
-        col(c);
-    }
+    // The short columns of the slab load and the finite cushion; forces in the unit of
+    // the peak force.
+    auto short_columns = [&](const report::Record& part, const auto& columns,
+                             std::vector<std::size_t>& indices) {
+        for (const ShortColumn& s : columns) {
+            const auto it =
+                std::find_if(part.fields.begin(), part.fields.end(),
+                             [&](const report::Field& f) { return f.column.key == s.key; });
+            indices.push_back(static_cast<std::size_t>(it - part.fields.begin()));
+            report::Column c = it->column;
+            c.label = s.label;
+            if (c.unit == "kN/m")
+                c.unit = column_unit(rows, short_fields.front());
+            c.show = show::human | show::csv;
+            col(c);
+        }
+    };
+    short_columns(slab_layout, batch_slab_columns, short_slab_fields);
+    short_columns(finite_layout, batch_finite_columns, out.short_finite_fields);
     // The formulas' forces act on a 3D block (a 2D row has them only with [codes] block_mass).
     auto& forces = out.forces;
     for (const auto& r : rows)
@@ -341,9 +361,14 @@ void add_batch_result_cells(std::vector<Cell>& cells, const BatchRow& r, const B
     const report::Record slab = slab_results(r.slab, r.dimension());
     for (const report::Field& f : slab.fields)
         cells.push_back(f.value);
+    const report::Record finite = finite_cushion_results(r.finite, r.dimension());
+    for (const report::Field& f : finite.fields)
+        cells.push_back(f.value);
     std::vector<std::string> warnings = r.summary->warnings;
     if (r.slab)
         warnings.insert(warnings.end(), r.slab->warnings.begin(), r.slab->warnings.end());
+    if (r.finite)
+        warnings.insert(warnings.end(), r.finite->warnings.begin(), r.finite->warnings.end());
     const Cell complete = Cell::flag(r.summary->first_wave_complete);
     cells.push_back(complete);
     cells.push_back(Cell::nested(report::List{"", "", warnings, show::json, true}));
@@ -351,6 +376,8 @@ void add_batch_result_cells(std::vector<Cell>& cells, const BatchRow& r, const B
         cells.push_back(values.fields[k].value);
     for (const std::size_t k : l.short_slab_fields)
         cells.push_back(slab.fields[k].value);
+    for (const std::size_t k : l.short_finite_fields)
+        cells.push_back(finite.fields[k].value);
     for (const auto& f : forces)
         cells.push_back(Cell::number(f));
     if (l.envelope)
@@ -397,6 +424,15 @@ std::vector<Quantity> quantities(const core::MonteCarloResult& r, core::Dimensio
     if (r.peak_transmitted_force) // the load on the slab, over the samples that have one
         q.push_back({"peak_transmitted_force_N", "force on the slab F_t",
                      &*r.peak_transmitted_force, u::to_kN, force_unit(dim), 1});
+    if (r.finite_cushion) { // every sample, the reaches_slab bounds included
+        const core::FiniteCushionStatistics& f = *r.finite_cushion;
+        q.push_back({"peak_force_finite_cushion_N", "F_f, finite cushion", &f.peak_block_force,
+                     u::to_kN, force_unit(dim), 1});
+        q.push_back(
+            {"penetration_finite_cushion_m", "S, finite cushion", &f.penetration, nullptr, "m", 4});
+        q.push_back({"peak_transmitted_force_finite_cushion_N", "F_t, finite cushion",
+                     &f.peak_transmitted_force, u::to_kN, force_unit(dim), 1});
+    }
     return q;
 }
 
@@ -404,21 +440,24 @@ std::vector<Quantity> quantities(const core::MonteCarloResult& r, core::Dimensio
 struct Event {
     const char* key;
     const char* label;
-    const std::optional<core::ProbabilityEstimate>* estimate;
+    std::optional<core::ProbabilityEstimate> estimate;
 };
 
 std::vector<Event> events(const core::MonteCarloResult& r) {
     std::vector<Event> all{
         {"p_penetration_over_half_thickness", "penetration S > T/2",
-         &r.p_penetration_over_half_thickness},
+         r.p_penetration_over_half_thickness},
         {"p_penetration_over_thickness", "penetration S > T (the block reaches the slab)",
-         &r.p_penetration_over_thickness},
+         r.p_penetration_over_thickness},
         {"p_reach_slab", "the block reaches the slab in the slab-load run (no bounded F_t)",
-         &r.p_reach_slab},
+         r.p_reach_slab},
+        {"p_reaches_slab_finite_cushion",
+         "the block reaches the slab in the finite cushion (its F_f, F_t: the bound)",
+         r.finite_cushion ? std::optional(r.finite_cushion->p_reaches_slab) : std::nullopt},
     };
     std::vector<Event> given;
     for (const auto& e : all)
-        if (e.estimate->has_value())
+        if (e.estimate.has_value())
             given.push_back(e);
     return given;
 }
@@ -594,7 +633,7 @@ report::Table statistics_csv(const core::MonteCarloResult& r, core::Dimension di
         t.add_row(std::move(cells));
     }
     for (const auto& e : events(r)) {
-        const core::ProbabilityEstimate& p = **e.estimate;
+        const core::ProbabilityEstimate& p = *e.estimate;
         const double nd = static_cast<double>(p.samples);
         std::vector<Cell> cells{Cell::text(e.key), Cell::integer(static_cast<long long>(p.samples)),
                                 Cell::number(p.value),
@@ -625,7 +664,7 @@ report::Table probabilities_table(const core::MonteCarloResult& r, double confid
                     {},
                     show::human | show::json};
     for (const auto& e : events(r)) {
-        const core::ProbabilityEstimate& p = **e.estimate;
+        const core::ProbabilityEstimate& p = *e.estimate;
         t.add_row({Cell::text(e.label), Cell::text(e.key),
                    Cell::integer(static_cast<long long>(p.count)), Cell::number(p.value),
                    Cell::number(p.low), Cell::number(p.high)});
@@ -805,6 +844,31 @@ std::string batch_report(const std::vector<studies::BatchRow>& rows, ReportForma
     return report::render(batch_document(rows, version), format);
 }
 
+// The finite cushion's regimes over the samples (cushion_regime_table() order) and how
+// many are outside its validated range.
+report::Table finite_cushion_regimes(const core::FiniteCushionStatistics& f, std::size_t samples) {
+    report::Table t{"finite_cushion_regimes",
+                    "Finite cushion: the regime of the samples (docs/model.md)",
+                    {text_column("regime", "regime"), text_column("samples", "samples"),
+                     quantity("share", "%", "share", 2, [](double x) { return 100.0 * x; })},
+                    {},
+                    {},
+                    show::human | show::json}; // CSV: the one statistics table
+    const auto& table = core::cushion_regime_table();
+    for (std::size_t k = 0; k < table.size() && k < f.regime_counts.size(); ++k)
+        t.add_row({Cell::text(std::string(table[k].keyword)),
+                   Cell::integer(static_cast<long long>(f.regime_counts[k])),
+                   Cell::number(samples ? static_cast<double>(f.regime_counts[k]) /
+                                              static_cast<double>(samples)
+                                        : 0.0)});
+    t.add_row({Cell::text("outside the validated range"),
+               Cell::integer(static_cast<long long>(f.outside_validated_range)),
+               Cell::number(samples ? static_cast<double>(f.outside_validated_range) /
+                                          static_cast<double>(samples)
+                                    : 0.0)});
+    return t;
+}
+
 report::Document uncertainty_document(const input::Study& study, const core::MonteCarloResult& r,
                                       const std::string& version) {
     if (!study.uncertainty)
@@ -838,6 +902,8 @@ report::Document uncertainty_document(const input::Study& study, const core::Mon
     doc.add(statistics_table(r, dim, s.settings.confidence));
     doc.add(statistics_csv(r, dim));
     doc.add(probabilities_table(r, s.settings.confidence));
+    if (r.finite_cushion)
+        doc.add(finite_cushion_regimes(*r.finite_cushion, r.samples));
     doc.add(sample_counts(r, s.inputs.density_limit.has_value()));
     doc.add(report::warnings_list(uncertainty_warnings(r, dim, s.settings.confidence)));
     if (r.rejected_draws)

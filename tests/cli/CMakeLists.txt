@@ -103,6 +103,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/dem_runs.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/dem_lammps.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/batch_uncertainty.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/numbers.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/finite_cushion.cmake)
 
 add_test(NAME "cli: impact --plot writes an SVG figure"
          COMMAND sh -c "rm -f wave.svg && $<TARGET_FILE:rockshed> impact ${EXAMPLES}/paper_5_2_type2.toml --plot wave.svg >/dev/null && grep -c '<svg' wave.svg"

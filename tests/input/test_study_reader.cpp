@@ -445,9 +445,9 @@ floor = -1.0
         CHECK(csv.find("inf") == std::string::npos);
         CHECK(csv.rfind("row,case,dimension,sweep_1_parameter,sweep_1_value,sweep_1_unit,", 0) ==
               0);
-        CHECK(
-            csv.find("\n5," + ex + "no_such_case.toml,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,") !=
-            std::string::npos);
+        CHECK(csv.find("\n5," + ex +
+                       "no_such_case.toml,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,") !=
+              std::string::npos);
         const std::string json = report::batch_report(rows, report::ReportFormat::Json, "test");
         CHECK(json.find("\"rows_failed\": 2") != std::string::npos);
     }

@@ -63,13 +63,20 @@ TEST_SUITE("report/compare_report") {
 
     TEST_CASE("3D case: the formulas reproduce the reference's check values") {
         const CompareReport r = report_of(check_case());
-        CHECK(r.rows.size() == 7); // the model, its load on the slab, the five formulas
+        // the model, its load on the slab, the finite cushion's two, the five formulas
+        CHECK(r.rows.size() == 9);
         CHECK(r.rows.front().keyword == "model");
         CHECK(r.rows[1].keyword == "model-slab");
         CHECK(r.rows[1].gives == core::LoadTarget::Slab);
         CHECK_FALSE(r.rows[1].evaluated); // no slab load given: it says what it needs
         CHECK(r.rows[1].needs == std::vector<std::string>{"T ([cushion] thickness)"});
-        for (std::size_t i = 2; i < r.rows.size(); ++i)
+        CHECK(r.rows[2].keyword == "model-finite");
+        CHECK(r.rows[2].gives == core::LoadTarget::Block);
+        CHECK(r.rows[3].keyword == "model-finite-slab");
+        CHECK(r.rows[3].gives == core::LoadTarget::Slab);
+        for (std::size_t i : {2, 3}) // the case gives T: the finite cushion runs on it
+            CHECK(r.rows[i].evaluated == (check_case().model.thickness > 0.0));
+        for (std::size_t i = 4; i < r.rows.size(); ++i)
             CHECK(r.rows[i].gives == core::LoadTarget::Block); // the reference: block forces
         CHECK(std::fabs(units::to_kN(*row(r, "labiouse-1996").peak_force) - 938.0) <= 0.5);
         CHECK(std::fabs(units::to_kN(*row(r, "astra-2008").peak_force) - 699.0) <= 0.5);
@@ -84,6 +91,19 @@ TEST_SUITE("report/compare_report") {
         CHECK(*row(r, "model").peak_force ==
               core::simulate_impact(c.model, c.solver).summary.peak_force);
         CHECK_FALSE(row(r, "model").peak_force_per_m);
+    }
+
+    TEST_CASE("with T: the finite cushion's block force and load on the slab are the model's") {
+        Case c = check_case();
+        c.model.thickness = 0.9;
+        const core::ImpactResult first = core::simulate_impact(c.model, c.solver);
+        const CompareReport r = build_compare_report(c, first);
+        const core::FiniteCushionResult f = core::finite_cushion(c.model, first.summary);
+        REQUIRE(row(r, "model-finite").evaluated);
+        CHECK(*row(r, "model-finite").peak_force == f.peak_block_force);
+        CHECK(*row(r, "model-finite").penetration == f.penetration);
+        CHECK(*row(r, "model-finite-slab").peak_force == f.peak_transmitted_force);
+        CHECK(row(r, "model-finite").notes.front().rfind("regime ", 0) == 0);
     }
 
     TEST_CASE("the Japanese check value: 2 t, 10 m, λ = 1000 kN/m², α = 1 by default") {

@@ -172,7 +172,10 @@ TEST_SUITE("report/study_report") {
                 "peak_force_N,time_to_peak_s,penetration_at_peak_m,max_"
                 "penetration_m,"
                 "first_wave_duration_s,impulse_Ns,impact_velocity_m_s,peak_transmitted_force_N,"
-                "transmitted_to_impact_ratio,slab_load_status,japan-manual_peak_force_N,"
+                "transmitted_to_impact_ratio,slab_load_status,cushion_regime,peak_force_finite_"
+                "cushion_N,"
+                "penetration_finite_cushion_m,peak_transmitted_force_finite_cushion_N,"
+                "slab_pressure_radius_90_m,japan-manual_peak_force_N,"
                 "labiouse-1996_peak_force_N,astra-2008_peak_force_N,hertz_peak_force_N,"
                 "chinese-tunnel_peak_force_N,first_wave_complete,warnings,"
                 "status,error\n",
@@ -182,12 +185,13 @@ TEST_SUITE("report/study_report") {
                   "\n1,cases/c1.toml,2d,,,,,,,2000,,2145,98.3,0.9,1,0,,,,3707120.94,0.0045338,"));
         CHECK(has(csv, "\n2,cases/c2.toml,2d,mass,1500,kg,height,20,m,1500,20,2145,98.3,0.9,1,0,,,,"
                        "3000000,"));
-        CHECK(has(csv,
-                  "\n3,cases/c3.toml,2d,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,the paper scheme is "
-                  "unstable for this case\n"));
+        CHECK(has(
+            csv,
+            "\n3,cases/c3.toml,2d,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,the paper scheme is "
+            "unstable for this case\n"));
         // A 2D case without [codes] block_mass: no formula runs.
         // The fixture's rows carry no load on the slab: the row says what it needs.
-        CHECK(has(csv, ",28,,,not run (needs: cushion.thickness),,,,,,true,,ok,\n"));
+        CHECK(has(csv, ",28,,,not run (needs: cushion.thickness),,,,,,,,,,,true,,ok,\n"));
     }
 
     TEST_CASE("batch text: the inputs that vary, the formulas that ran, the warnings as text") {
@@ -233,6 +237,7 @@ TEST_SUITE("report/study_report") {
                         "for this case\"\n    }"));
         CHECK(has(json, "\"time_constant_s\": 0.0094853,\n"));
         CHECK(has(json, "\"slab_load_status\": \"not run (needs: cushion.thickness)\",\n      "
+                        "\"finite_cushion_status\": \"not run (needs: cushion.thickness)\",\n      "
                         "\"first_wave_complete\": true,\n      \"warnings\": []"));
     }
 
@@ -245,7 +250,8 @@ TEST_SUITE("report/study_report") {
         unreadable.source = std::make_shared<const studies::BatchCase>(missing);
         unreadable.error = missing.read_error;
         const std::string csv = report::batch_report({unreadable}, ReportFormat::Csv, "9.9");
-        CHECK(has(csv, "\n1,missing.toml,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,cannot open\n"));
+        CHECK(has(csv,
+                  "\n1,missing.toml,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,cannot open\n"));
         CHECK_FALSE(
             has(report::batch_report({unreadable}, ReportFormat::Json, "9.9"), "\"dimension\""));
     }

@@ -4,6 +4,7 @@
 // date). Prints to PDF from a browser (print stylesheet, A4). Every reported number
 // carries its SI value in data-key / data-si attributes, so a test can check the page
 // against the JSON report.
+#include "rockshed/core/finite_cushion.hpp"
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/input/case.hpp"
 #include "rockshed/report/compare_report.hpp"
@@ -32,6 +33,8 @@ struct HtmlReportInputs {
     const core::ImpactResult* result = nullptr;
     /// optional: the load on the slab (report::slab_load), a section after the first wave
     const std::optional<core::TransmissionResult>* slab = nullptr;
+    /// optional: the finite cushion (report::finite_cushion), a section after the slab load
+    const std::optional<core::FiniteCushionResult>* finite = nullptr;
     const CompareReport* compare = nullptr; ///< optional: design formulas side by side
     std::vector<HtmlFigure> figures;
     std::vector<HtmlSection> sections; ///< after the design formulas, in order

@@ -3,6 +3,7 @@
 // results of the first wave, warnings and notes, as one report document
 // (io/report_table.hpp). Text and Markdown in kN, ms, m, kN·s; CSV and JSON in SI with
 // unit-suffixed keys.
+#include "rockshed/core/finite_cushion.hpp"
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/core/transmitted_force.hpp"
 #include "rockshed/input/case.hpp"
@@ -54,13 +55,16 @@ std::string slab_load_status(const std::optional<core::TransmissionResult>& slab
 report::Record slab_results(const std::optional<core::TransmissionResult>& slab,
                             core::Dimension dim);
 
-/// The report of `rockshed impact`: the first wave, and the load on the slab when given.
+/// The report of `rockshed impact`: the paper's first wave, and when given the load on the
+/// slab and the finite cushion (finite_cushion_report.hpp).
 report::Document impact_document(const input::Case& c, const core::ImpactResult& r,
                                  const std::string& version,
-                                 const std::optional<core::TransmissionResult>& slab = {});
+                                 const std::optional<core::TransmissionResult>& slab = {},
+                                 const std::optional<core::FiniteCushionResult>& finite = {});
 std::string impact_report(const input::Case& c, const core::ImpactResult& r, ReportFormat format,
                           const std::string& version,
-                          const std::optional<core::TransmissionResult>& slab = {});
+                          const std::optional<core::TransmissionResult>& slab = {},
+                          const std::optional<core::FiniteCushionResult>& finite = {});
 
 /// Waveform CSV in SI: t_s, penetration_m, velocity_m_s, stress_Pa, contact_area_m2,
 /// projected_area_m2, contact_angle_deg, force_N (the paper's first wave). With the load

@@ -3,6 +3,7 @@
 // in parallel on the analytical model. Rows keep their order; a row that fails carries
 // its error and the others still run; the results do not depend on the thread count.
 #include "rockshed/core/design_formulas.hpp"
+#include "rockshed/core/finite_cushion.hpp"
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/core/postures.hpp"
 #include "rockshed/core/study_parameters.hpp"
@@ -61,6 +62,8 @@ struct BatchRow {
     std::optional<core::ImpactSummary> summary; ///< the result, if it ran
     /// The load on the slab (no waveform), when the row's case gives T > 0.
     std::optional<core::TransmissionResult> slab;
+    /// The finite cushion (no waveform; the governing posture's block), when T > 0.
+    std::optional<core::FiniteCushionResult> finite;
     /// The peak force of each design formula (core::design_formula_table(), in its order)
     /// on the row's block; absent where a formula lacks an input or the row failed [N].
     std::vector<std::optional<double>> formula_forces;
