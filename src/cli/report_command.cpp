@@ -8,6 +8,7 @@
 #include "rockshed/report/case_report.hpp"
 #include "rockshed/report/compare_report.hpp"
 #include "rockshed/report/figures.hpp"
+#include "rockshed/report/finite_cushion_report.hpp"
 #include "rockshed/report/html_report.hpp"
 #include "rockshed/report/report.hpp"
 #include "rockshed/report/study_report.hpp"
@@ -112,6 +113,9 @@ void run_report(const ReportOptions& opt) {
     in.case_data = &c;
     in.result = &result;
     in.slab = &slab;
+    const std::optional<core::FiniteCushionResult> finite =
+        report::finite_cushion(c, result.summary);
+    in.finite = &finite;
     in.compare = &cmp;
     in.wave_speed_ends = ends;
     in.version = ROCKSHED_VERSION;

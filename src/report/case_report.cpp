@@ -3,6 +3,7 @@
 #include "rockshed/report/case_report.hpp"
 
 #include "rockshed/core/units.hpp"
+#include "rockshed/report/finite_cushion_report.hpp"
 #include "rockshed/report/report.hpp"
 
 #include <fmt/format.h>
@@ -141,7 +142,8 @@ std::vector<std::string> assumptions(const input::Case& c) {
 report::Object design_values(const input::Case& c, const core::ImpactResult& r,
                              const std::optional<core::TransmissionResult>& slab,
                              const CompareReport* compare,
-                             const std::optional<studies::WaveSpeedEnds>& ends) {
+                             const std::optional<studies::WaveSpeedEnds>& ends,
+                             const std::optional<core::FiniteCushionResult>& finite) {
     const core::ImpactSummary& s = r.summary;
     const std::string fu = force_unit(c.model.block.dimension);
     report::Record values{"", {}, show::human};
@@ -153,6 +155,17 @@ report::Object design_values(const input::Case& c, const core::ImpactResult& r,
     values.add(ft, has_ft ? Cell::number(slab->peak_transmitted_force) : Cell());
     values.add(quantity("penetration at the end of the first wave S", "m", "max_penetration_m", 4),
                Cell::number(s.penetration_at_end));
+    if (finite) { // the finite cushion: the block feels the slab (docs/model.md)
+        values.add(quantity("design block force F_f (finite cushion)", fu,
+                            "peak_force_finite_cushion_N", 1, u::to_kN),
+                   Cell::number(finite->peak_block_force));
+        values.add(quantity("force on the slab F_t (finite cushion)", fu,
+                            "peak_transmitted_force_finite_cushion_N", 1, u::to_kN),
+                   Cell::number(finite->peak_transmitted_force));
+        values.add(quantity("deepest penetration S (finite cushion)", "m",
+                            "penetration_finite_cushion_m", 4),
+                   Cell::number(finite->penetration));
+    }
     if (ends) // beside the central values: what the regression leaves open
         for (const auto& [name, key, low, high] :
              {std::tuple{"F_f", "peak_force", Cell::number(ends->low.peak_force),
@@ -185,10 +198,19 @@ report::Object design_values(const input::Case& c, const core::ImpactResult& r,
          {std::pair{"F_f", first_wave_regime(c, s)}, std::pair{"F_t", slab_regime(c, slab)},
           std::pair{"S", penetration_regime(c, s)}})
         regimes.add_row({Cell::text(name), Cell::text(rv.first), Cell::text(rv.second)});
+    if (finite)
+        regimes.add_row(
+            {Cell::text("F_f, F_t, S (finite cushion)"),
+             Cell::text(std::string(core::cushion_regime_entry(finite->regime).meaning)),
+             Cell::text(finite->within_validated_range
+                            ? "inside the finite cushion's validated range (docs/model.md)"
+                            : "extrapolated: see the warnings")});
 
     std::vector<std::string> warnings = case_and_run_warnings(c, s);
     if (slab)
         warnings.insert(warnings.end(), slab->warnings.begin(), slab->warnings.end());
+    if (finite)
+        warnings.insert(warnings.end(), finite->warnings.begin(), finite->warnings.end());
     if (compare)
         for (std::string& w : penetration_warnings(*compare))
             warnings.push_back(std::move(w));
@@ -203,8 +225,10 @@ report::Document case_report_document(const HtmlReportInputs& in) {
     const input::Case& c = *in.case_data;
     const std::optional<core::TransmissionResult> no_slab;
     const std::optional<core::TransmissionResult>& slab = in.slab ? *in.slab : no_slab;
+    const std::optional<core::FiniteCushionResult> no_finite;
+    const std::optional<core::FiniteCushionResult>& finite = in.finite ? *in.finite : no_finite;
     const report::Document impact =
-        impact_document(c, *in.result, in.version, slab, in.wave_speed_ends);
+        impact_document(c, *in.result, in.version, slab, in.wave_speed_ends, finite);
     std::optional<report::Document> cmp;
     if (in.compare)
         cmp = compare_document(*in.compare);
@@ -216,7 +240,7 @@ report::Document case_report_document(const HtmlReportInputs& in) {
                             "(Sect. 5.1): σ = ρ·Vσ·v, F = σ·A′(S)",
                             in.version, in.date, c.file,
                             dimension_phrase(c.model.block.dimension))};
-    doc.add(design_values(c, *in.result, slab, in.compare, in.wave_speed_ends));
+    doc.add(design_values(c, *in.result, slab, in.compare, in.wave_speed_ends, finite));
     doc.add(section("inputs", "Inputs",
                     std::get<report::Object>(part_of(impact, "inputs").part).parts));
     doc.add(section("results", "Results (first wave)",
@@ -226,6 +250,11 @@ report::Document case_report_document(const HtmlReportInputs& in) {
     doc.add(section("slab", "Results (load on the slab)",
                     {uncaptioned(part_of(
                         impact, "Results (load on the slab: transmitted force, docs/model.md)"))}));
+    if (finite)
+        doc.add(section("finite", "Results (finite cushion: the block feels the slab)",
+                        {uncaptioned(part_of(
+                            impact, finite_cushion_results(finite, c.model.block.dimension)
+                                        .caption))}));
     if (const report::Node* ends = find_part(impact, "wave_speed_prediction_interval"))
         doc.add(section("interval",
                         std::get<report::Table>(ends->part).caption,

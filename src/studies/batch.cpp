@@ -140,6 +140,11 @@ void run_batch(std::vector<BatchRow>& rows, unsigned jobs) {
             }
             if (row.source->max_dry_density) // Dc = ρ/ρ_max in % (the case reader's definition)
                 row.degree_of_compaction = 100.0 * m.density / *row.source->max_dry_density;
+            if (m.thickness > 0.0) { // the finite cushion on the block the row ran
+                core::ImpactModel fm = m;
+                fm.block.profile = core::make_profile(shape);
+                row.finite = core::finite_cushion(fm, *row.summary);
+            }
             // The design formulas on the block the row ran (the height only names v0's origin).
             core::ShapeParameters formula_shape = shape;
             const core::ImpactModel fm =

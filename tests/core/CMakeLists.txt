@@ -14,4 +14,6 @@ rockshed_add_test_suite(test_core
     test_hash.cpp
     test_statistics.cpp
     test_transmitted_force.cpp
+    test_finite_cushion.cpp
+    test_slab_pressure.cpp
   LIBS rockshed::core)

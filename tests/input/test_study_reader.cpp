@@ -447,7 +447,7 @@ floor = -1.0
               0);
         CHECK(
             csv.find("\n5," + ex +
-                     "no_such_case.toml,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,") !=
+                     "no_such_case.toml,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,") !=
             std::string::npos);
         const std::string json = report::batch_report(rows, report::ReportFormat::Json, "test");
         CHECK(json.find("\"rows_failed\": 2") != std::string::npos);

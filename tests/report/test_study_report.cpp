@@ -176,7 +176,9 @@ TEST_SUITE("report/study_report") {
                 "load_spread_half_width_m,slab_axis_pressure_Pa,pulse_ratio,peak_force_at_wave_speed_low_N,"
                 "peak_force_at_wave_speed_high_N,peak_transmitted_force_at_wave_speed_low_N,"
                 "peak_transmitted_force_at_wave_speed_high_N,slab_load_regime,"
-                "degree_of_compaction_percent,japan-manual_peak_force_N,"
+                "degree_of_compaction_percent,cushion_regime,peak_force_finite_cushion_N,"
+                "penetration_finite_cushion_m,peak_transmitted_force_finite_cushion_N,"
+                "slab_pressure_radius_90_m,japan-manual_peak_force_N,"
                 "labiouse-1996_peak_force_N,astra-2008_peak_force_N,hertz_peak_force_N,"
                 "chinese-tunnel_peak_force_N,first_wave_complete,warnings,"
                 "status,error\n",
@@ -187,13 +189,13 @@ TEST_SUITE("report/study_report") {
         CHECK(has(csv, "\n2,cases/c2.toml,2d,mass,1500,kg,height,20,m,1500,20,2145,98.3,0.9,1,0,,,,"
                        "3000000,"));
         CHECK(has(csv,
-                  "\n3,cases/c3.toml,2d,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,the paper "
+                  "\n3,cases/c3.toml,2d,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,the paper "
                   "scheme is "
                   "unstable for this case\n"));
         // A 2D case without [codes] block_mass: no formula runs.
         // The fixture's rows carry no load on the slab: the row says what it needs.
         CHECK(has(csv, ",28,,,not run (needs: cushion.thickness),,,,,,,,,not computed (needs: "
-                       "cushion.thickness),,,,,,,true,,ok,\n"));
+                       "cushion.thickness),,,,,,,,,,,,true,,ok,\n"));
     }
 
     TEST_CASE("batch CSV: the design outputs of the load on the slab, its regime and Dc") {
@@ -313,6 +315,7 @@ TEST_SUITE("report/study_report") {
                         "for this case\"\n    }"));
         CHECK(has(json, "\"time_constant_s\": 0.0094853,\n"));
         CHECK(has(json, "\"slab_load_status\": \"not run (needs: cushion.thickness)\",\n      "
+                        "\"finite_cushion_status\": \"not run (needs: cushion.thickness)\",\n      "
                         "\"first_wave_complete\": true,\n      \"warnings\": []"));
     }
 
@@ -325,7 +328,7 @@ TEST_SUITE("report/study_report") {
         unreadable.source = std::make_shared<const studies::BatchCase>(missing);
         unreadable.error = missing.read_error;
         const std::string csv = report::batch_report({unreadable}, ReportFormat::Csv, "9.9");
-        CHECK(has(csv, "\n1,missing.toml,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,cannot "
+        CHECK(has(csv, "\n1,missing.toml,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,cannot "
                        "open\n"));
         CHECK_FALSE(
             has(report::batch_report({unreadable}, ReportFormat::Json, "9.9"), "\"dimension\""));

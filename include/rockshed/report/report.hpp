@@ -3,6 +3,7 @@
 // results of the first wave, warnings and notes, as one report document
 // (io/report_table.hpp). Text and Markdown in kN, ms, m, kN·s; CSV and JSON in SI with
 // unit-suffixed keys.
+#include "rockshed/core/finite_cushion.hpp"
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/core/transmitted_force.hpp"
 #include "rockshed/input/case.hpp"
@@ -71,17 +72,20 @@ studies::WaveSpeedEnd central_values(const core::ImpactModel& m, const core::Imp
 report::Table wave_speed_interval_table(core::Dimension dim, const studies::WaveSpeedEnd& central,
                                         const studies::WaveSpeedEnds& ends);
 
-/// The report of `rockshed impact`: the first wave, and the load on the slab when given;
-/// with `ends` (studies::wave_speed_ends of a regression's Vσ) the results at both ends of
-/// Vσ's prediction interval beside the central ones.
+/// The report of `rockshed impact`: the paper's first wave, and the load on the slab when
+/// given; with `ends` (studies::wave_speed_ends of a regression's Vσ) the results at both
+/// ends of Vσ's prediction interval beside the central ones; with `finite` the finite
+/// cushion (finite_cushion_report.hpp).
 report::Document impact_document(const input::Case& c, const core::ImpactResult& r,
                                  const std::string& version,
                                  const std::optional<core::TransmissionResult>& slab = {},
-                                 const std::optional<studies::WaveSpeedEnds>& ends = {});
+                                 const std::optional<studies::WaveSpeedEnds>& ends = {},
+                                 const std::optional<core::FiniteCushionResult>& finite = {});
 std::string impact_report(const input::Case& c, const core::ImpactResult& r, ReportFormat format,
                           const std::string& version,
                           const std::optional<core::TransmissionResult>& slab = {},
-                          const std::optional<studies::WaveSpeedEnds>& ends = {});
+                          const std::optional<studies::WaveSpeedEnds>& ends = {},
+                          const std::optional<core::FiniteCushionResult>& finite = {});
 
 /// Waveform CSV in SI: t_s, penetration_m, velocity_m_s, stress_Pa, contact_area_m2,
 /// projected_area_m2, contact_angle_deg, force_N (the paper's first wave). With the load
