@@ -1050,6 +1050,7 @@ report::Document batch_pivot_document(const std::vector<studies::BatchRow>& rows
     doc.add(head);
     doc.add(std::move(t));
     return doc;
+}
 
 // The finite cushion's regimes over the samples (cushion_regime_table() order) and how
 // many are outside its validated range.
