@@ -28,6 +28,7 @@ void run_bench(const BenchOptions& opt) {
         plot::format_of(opt.plot_file);
     const input::SpeedErrorScenes in =
         input::read_speed_error_scenes(opt.cases, !opt.no_dem, opt.cache_dir);
+    files::check_outputs({{opt.output, "-o"}, {opt.plot_file, "--plot"}}); // before the cache
     studies::SpeedErrorSettings settings;
     settings.dem = !opt.no_dem;
     settings.finest_dem = !opt.no_fine_dem;

@@ -58,6 +58,7 @@ void run_check(const CheckOptions& opt) {
         others.push_back(input::read_dem_run_case_file(path));
         print_case_notes(others.back(), opt.quiet);
     }
+    files::check_outputs({{opt.output, "-o"}, {opt.plot_file, "--plot"}}); // before the cache
     dem::ProgressCallback pack;
     studies::StudyProgress progress;
     if (!opt.quiet) {

@@ -83,6 +83,7 @@ std::string format_pack(const files::CachedPacking& c, const input::DemCase& dc,
 void run_pack(const PackOptions& opt) {
     const auto t0 = std::chrono::steady_clock::now();
     const input::DemCase dc = input::read_dem_case_file(opt.case_file);
+    files::check_outputs({{opt.output, "-o"}, {opt.save, "--save"}}); // before the cache
     const files::CachedPacking c = files::load_or_generate_packing(
         dc.packing, input::packing_cache_dir(dc, opt.cache_dir, opt.no_cache),
         progress_printer(opt.quiet));
@@ -153,6 +154,7 @@ void run_bench(const BenchOptions& opt) {
         s.packing = dc.packing;
         s.world = dc.world;
     }
+    files::check_outputs({{opt.output, "-o"}});
     s.steps = opt.steps;
     const dem::BenchmarkResult r = dem::run_cushion_benchmark(s, progress_printer(opt.quiet));
     warn_packing(r.packing, s.packing, s.world.overlap_warning_ratio);

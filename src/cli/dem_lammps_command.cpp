@@ -32,7 +32,10 @@ namespace {
 // The case file copied into the folder, so that `dem import DIR` reads the same case.
 constexpr const char* case_copy = "case.toml";
 
-std::string read_text(const std::string& path) {
+// A file of the command's input (the case file, a file of a run folder), registered so
+// that no output replaces it.
+std::string read_text(const std::string& path, const std::string& role) {
+    files::register_input(path, role);
     std::ifstream in(path, std::ios::binary);
     if (!in)
         throw std::runtime_error(path + ": cannot read");
@@ -125,11 +128,12 @@ void export_scene3d(const DemExportOptions& opt) {
             "--end-ms, --settle-ms and --mass-classes are for 2D cases: a "
             "3D case sets impact_duration and settle_time in [dem.scene3d]");
     const input::Dem3dCase c = input::read_dem3d_case_file(opt.case_file);
+    files::check_outputs({{opt.out_dir, "--out"}, {opt.out_dir + "/" + case_copy, "--out"}});
     files::OutputSet outputs;
     outputs.add_folder(opt.out_dir);
     for (const lammps::RunFile& f : lammps::run_folder(c.scene))
         outputs.add(opt.out_dir + "/" + f.name, f.text);
-    outputs.add(opt.out_dir + "/" + case_copy, read_text(opt.case_file));
+    outputs.add(opt.out_dir + "/" + case_copy, read_text(opt.case_file, "the case file"));
     outputs.commit();
     if (!opt.quiet)
         print_scene3d(c, "exported to " + opt.out_dir + " (run: sh run.sh, then dem import)");
@@ -139,6 +143,8 @@ void run_dem_export(const DemExportOptions& opt) {
     if (case_is_3d(opt.case_file))
         return export_scene3d(opt);
     const input::DemRunCase c = input::read_dem_run_case_file(opt.case_file);
+    // Before the packing cache is written: the folder's case copy may be the case itself.
+    files::check_outputs({{opt.out_dir, "--out"}, {opt.out_dir + "/" + case_copy, "--out"}});
     const files::CachedPacking pk = input::dem_run_packing(c, opt.cache_dir, opt.no_cache);
     lammps::ExportSettings es;
     es.end_time = opt.end_ms / units::ms_per_s;
@@ -150,7 +156,7 @@ void run_dem_export(const DemExportOptions& opt) {
     outputs.add_folder(opt.out_dir);
     for (const lammps::RunFile& f : run.files)
         outputs.add(opt.out_dir + "/" + f.name, f.text);
-    outputs.add(opt.out_dir + "/" + case_copy, read_text(opt.case_file));
+    outputs.add(opt.out_dir + "/" + case_copy, read_text(opt.case_file, "the case file"));
     outputs.commit();
     if (!opt.quiet)
         fmt::print(stderr,
@@ -172,7 +178,7 @@ lammps::RunOutputs read_folder(const std::string& dir) {
     out.folder = dir;
     for (const auto& entry : std::filesystem::directory_iterator(dir))
         if (entry.is_regular_file())
-            out.files[entry.path().filename().string()] = read_text(entry.path().string());
+            out.files[entry.path().filename().string()] = read_text(entry.path().string(), "a file of the run folder");
     return out;
 }
 
@@ -188,14 +194,15 @@ void run_dem_import(const DemImportOptions& opt) {
         out.folder = opt.dir;
         for (const char* name : scene3d_outputs)
             if (std::filesystem::is_regular_file(opt.dir + "/" + name))
-                out.files[name] = read_text(opt.dir + "/" + name);
+                out.files[name] = read_text(opt.dir + "/" + name, "a file of the run folder");
         emit(scene3d_report(c, out, opt.format), opt.output);
         return;
     }
     const input::DemRunCase c = input::read_dem_run_case_file(case_path);
     const std::string packing_path = opt.dir + "/" + lammps::packing_file;
     files::CachedPacking pk;
-    pk.packing = dem::packing_from_text(read_text(packing_path), packing_path);
+    pk.packing =
+        dem::packing_from_text(read_text(packing_path, "a file of the run folder"), packing_path);
     pk.path = packing_path;
     const dem::DemRunResult r =
         lammps::import_run(read_folder(opt.dir), c.scene, c.envelope, pk.packing, c.dem.world);
@@ -209,6 +216,9 @@ void run_dem3d_impact(const Dem3dImpactOptions& opt) {
         throw std::invalid_argument("the embedded DEM is 2D (per metre of depth): a 3D case "
                                     "(dimension = \"3d\") runs with --engine lammps");
     const input::Dem3dCase c = input::read_dem3d_case_file(opt.case_file);
+    files::check_outputs({{opt.output, "-o"},
+                          {opt.out_dir, "--out"},
+                          {opt.out_dir.empty() ? "" : opt.out_dir + "/" + case_copy, "--out"}});
     if (!opt.quiet)
         print_scene3d(c, "pour, settle and impact in LAMMPS");
     const auto wall0 = std::chrono::steady_clock::now();
@@ -234,7 +244,7 @@ void run_dem3d_impact(const Dem3dImpactOptions& opt) {
         outputs.add_folder(opt.out_dir);
         for (const auto& [name, text] : out.files)
             outputs.add(opt.out_dir + "/" + name, text);
-        outputs.add(opt.out_dir + "/" + case_copy, read_text(opt.case_file));
+        outputs.add(opt.out_dir + "/" + case_copy, read_text(opt.case_file, "the case file"));
     }
     outputs.add(opt.output, report);
     outputs.commit();
@@ -308,7 +318,8 @@ void setup_dem_lammps(CLI::App& app) {
                   "of `dem impact`");
     imp->add_option("dir", iopt->dir, "the run folder")->required()->check(CLI::ExistingDirectory);
     add_format_option(*imp, iopt->format);
-    imp->add_option("-o,--output", iopt->output, "write the report to this file instead of stdout");
+    imp->add_option("-o,--output", iopt->output, "write the report to this file instead of stdout")
+        ->check(output_path());
     imp->callback([iopt] { run_dem_import(*iopt); });
 }
 

@@ -314,14 +314,62 @@ struct Input {
     ino_t inode = 0;
 };
 
-struct Inputs {
-    std::mutex mutex; // readers may run on several threads (the packings of a study)
-    std::vector<Input> list;
+/// An output a command named in its pre-flight, by its path made absolute (it may not
+/// exist yet).
+struct Checked {
+    std::string path;
+    std::string role;
+    fs::path same;
 };
 
-Inputs& inputs() {
-    static Inputs registry;
-    return registry;
+struct Registry {
+    std::mutex mutex; // readers may run on several threads (the packings of a study)
+    std::vector<Input> inputs;
+    std::vector<Checked> outputs;
+};
+
+Registry& registry() {
+    static Registry r;
+    return r;
+}
+
+/// The one spelling of a path: absolute, links and `..` resolved as far as it exists.
+fs::path same_path(const std::string& path) {
+    std::error_code ec;
+    fs::path same = fs::weakly_canonical(fs::absolute(path), ec);
+    return ec ? fs::absolute(path).lexically_normal() : same;
+}
+
+/// A stream, a device or a pipe: written in place, never replaced, so two outputs may
+/// name it (a folder, a link or a file that does not exist is not).
+bool written_in_place(const std::string& path) {
+    struct stat st {};
+    return own_stream(path) || (::lstat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) &&
+                                !S_ISDIR(st.st_mode) && !S_ISLNK(st.st_mode));
+}
+
+// The same file by device and inode (links followed, any spelling): an output that
+// exists and is an input is refused before anything is written; so is an output at the
+// path another role named in the command's pre-flight. The registry's lock is held.
+void refuse_collisions(const Registry& r, const std::vector<NamedOutput>& outputs) {
+    for (const NamedOutput& o : outputs) {
+        if (o.path.empty() || o.path == standard_output)
+            continue;
+        struct stat st {};
+        if (::stat(o.path.c_str(), &st) == 0) // a new file is no input
+            for (const Input& i : r.inputs)
+                if (i.device == st.st_dev && i.inode == st.st_ino)
+                    throw OutputIsInput(fmt::format("output {} '{}' is {} '{}'; nothing written",
+                                                    o.role, o.path, i.role, i.path));
+        if (r.outputs.empty() || written_in_place(o.path))
+            continue;
+        const fs::path same = same_path(o.path);
+        for (const Checked& c : r.outputs)
+            if (c.role != o.role && c.same == same)
+                throw OutputIsInput(fmt::format("output {} '{}' is output {} '{}' of this "
+                                                "command; nothing written",
+                                                o.role, o.path, c.role, c.path));
+    }
 }
 
 } // namespace
@@ -330,18 +378,34 @@ void register_input(const std::string& path, std::string role) {
     struct stat st {};
     if (path.empty() || ::stat(path.c_str(), &st) != 0) // links followed: the file itself
         return;
-    Inputs& in = inputs();
-    const std::lock_guard<std::mutex> lock(in.mutex);
-    for (const Input& i : in.list)
+    Registry& r = registry();
+    const std::lock_guard<std::mutex> lock(r.mutex);
+    for (const Input& i : r.inputs)
         if (i.device == st.st_dev && i.inode == st.st_ino)
             return;
-    in.list.push_back({path, std::move(role), st.st_dev, st.st_ino});
+    r.inputs.push_back({path, std::move(role), st.st_dev, st.st_ino});
 }
 
 void clear_registered_inputs() {
-    Inputs& in = inputs();
-    const std::lock_guard<std::mutex> lock(in.mutex);
-    in.list.clear();
+    Registry& r = registry();
+    const std::lock_guard<std::mutex> lock(r.mutex);
+    r.inputs.clear();
+    r.outputs.clear();
+}
+
+void check_outputs(const std::vector<NamedOutput>& outputs) {
+    Registry& r = registry();
+    const std::lock_guard<std::mutex> lock(r.mutex);
+    refuse_collisions(r, outputs);
+    std::set<fs::path> targets; // one file per output, as commit() requires
+    for (const NamedOutput& o : outputs) {
+        if (o.path.empty() || o.path == standard_output || written_in_place(o.path))
+            continue;
+        const fs::path same = same_path(o.path);
+        if (!targets.insert(same).second)
+            fail(o.path, "it is named for two outputs of this command (each needs its own file)");
+        r.outputs.push_back({o.path, o.role, same});
+    }
 }
 
 void OutputSet::add(std::string path, std::string content, std::string role) {
@@ -352,27 +416,16 @@ void OutputSet::add_folder(std::string path, std::string role) {
     folders_.push_back({std::move(path), {}, std::move(role)});
 }
 
-// The same file by device and inode (links followed, any spelling): an output that
-// exists and is an input is refused before anything is written.
-void OutputSet::refuse_inputs() const {
-    Inputs& in = inputs();
-    const std::lock_guard<std::mutex> lock(in.mutex);
-    if (in.list.empty())
-        return;
-    for (const std::vector<Staged>* staged : {&folders_, &files_})
-        for (const Staged& s : *staged) {
-            struct stat st {};
-            if (s.path.empty() || s.path == standard_output || ::stat(s.path.c_str(), &st) != 0)
-                continue; // standard output, or a new file: not an input
-            for (const Input& i : in.list)
-                if (i.device == st.st_dev && i.inode == st.st_ino)
-                    throw OutputIsInput(fmt::format("output {} '{}' is {} '{}'; nothing written",
-                                                    s.role, s.path, i.role, i.path));
-        }
-}
-
 void OutputSet::commit() {
-    refuse_inputs();
+    {
+        std::vector<NamedOutput> all;
+        for (const std::vector<Staged>* staged : {&folders_, &files_})
+            for (const Staged& s : *staged)
+                all.push_back({s.path, s.role});
+        Registry& r = registry();
+        const std::lock_guard<std::mutex> lock(r.mutex);
+        refuse_collisions(r, all);
+    }
     const SignalGuard signals; // declared first: it outlives the commit's clean-up
     Commit c;
     for (const Staged& folder : folders_)
@@ -384,11 +437,7 @@ void OutputSet::commit() {
             in_place.push_back(&s);
             continue;
         }
-        std::error_code ec;
-        fs::path same = fs::weakly_canonical(fs::absolute(s.path), ec);
-        if (ec)
-            same = fs::absolute(s.path).lexically_normal();
-        if (!targets.insert(same).second)
+        if (!targets.insert(same_path(s.path)).second)
             fail(s.path, "it is named for two outputs of this command (each needs its own file)");
         c.files.push_back({s.path, write_temporary(s.path, s.content, s.path), {}, false});
     }

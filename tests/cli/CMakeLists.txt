@@ -286,6 +286,46 @@ rockshed_expect_failure("cli: uncertainty --samples naming the case file is refu
   COMMAND $<TARGET_FILE:rockshed> uncertainty ${_collide}/unc.csv -n 1000 --samples ${_collide}/unc.csv
   UNCHANGED ${_collide}/unc.csv RC 2)
 
+# Before anything is written, the packing cache included: a DEM command whose output is
+# an input is refused before its first DEM work, and leaves no cache entry (the cache
+# folders are new; the refusal comes before the packing, so these take well under a second).
+configure_file(${EXAMPLES}/dem_small_box.toml ${_collide}/dem_box.toml COPYONLY)
+configure_file(${BAD}/dem_small.toml ${_collide}/dem_run.toml COPYONLY)
+configure_file(${BAD}/dem_small.toml ${_collide}/run/case.toml COPYONLY)
+file(COPY ${PROJECT_SOURCE_DIR}/tests/data/lammps3d/ DESTINATION ${_collide}/import3d)
+file(REMOVE_RECURSE ${_collide}/cache_pack ${_collide}/cache_impact ${_collide}/cache_calibrate
+     ${_collide}/cache_check ${_collide}/cache_export)
+rockshed_expect_failure("cli: dem pack -o naming the case file writes no packing cache"
+  "^rockshed: error: output -o '[^']*collide/dem_box\\.toml' is the case file '[^']*collide/dem_box\\.toml'; nothing written"
+  COMMAND $<TARGET_FILE:rockshed> dem pack ${_collide}/dem_box.toml -q --cache-dir ${_collide}/cache_pack
+          -o ${_collide}/dem_box.toml
+  FILES ${_collide}/cache_pack UNCHANGED ${_collide}/dem_box.toml RC 2)
+rockshed_expect_failure("cli: dem impact --base-profile naming the case file writes no packing cache"
+  "^rockshed: error: output --base-profile '[^']*collide/dem_run\\.toml' is the case file"
+  COMMAND $<TARGET_FILE:rockshed> dem impact ${_collide}/dem_run.toml -q --cache-dir ${_collide}/cache_impact
+          --base-profile ${_collide}/dem_run.toml
+  FILES ${_collide}/cache_impact UNCHANGED ${_collide}/dem_run.toml RC 2)
+rockshed_expect_failure("cli: dem calibrate --emit-toml naming the case file writes no packing cache"
+  "^rockshed: error: output --emit-toml '[^']*collide/dem_run\\.toml' is the case file"
+  COMMAND $<TARGET_FILE:rockshed> dem calibrate ${_collide}/dem_run.toml -q --cache-dir ${_collide}/cache_calibrate
+          --emit-toml ${_collide}/dem_run.toml
+  FILES ${_collide}/cache_calibrate UNCHANGED ${_collide}/dem_run.toml RC 2)
+rockshed_expect_failure("cli: check -o naming the case file writes no packing cache"
+  "^rockshed: error: output -o '[^']*collide/sub/\\.\\./dem_run\\.toml' is the case file"
+  COMMAND $<TARGET_FILE:rockshed> check ${_collide}/dem_run.toml -q --cache-dir ${_collide}/cache_check
+          -o ${_collide}/sub/../dem_run.toml
+  FILES ${_collide}/cache_check UNCHANGED ${_collide}/dem_run.toml RC 2)
+rockshed_expect_failure("cli: dem export into the case's own folder as case.toml writes no packing cache"
+  "^rockshed: error: output --out '[^']*collide/run/case\\.toml' is the case file '[^']*collide/run/case\\.toml'; nothing written"
+  COMMAND $<TARGET_FILE:rockshed> dem export ${_collide}/run/case.toml -q --cache-dir ${_collide}/cache_export
+          --out ${_collide}/run
+  FILES ${_collide}/cache_export UNCHANGED ${_collide}/run/case.toml RC 2)
+# dem import reads the run folder's files: a report over one of them is refused.
+rockshed_expect_failure("cli: dem import -o naming a file of the run folder is refused"
+  "^rockshed: error: output -o '[^']*collide/import3d/samples\\.txt' is a file of the run folder"
+  COMMAND $<TARGET_FILE:rockshed> dem import ${_collide}/import3d -o ${_collide}/import3d/samples.txt
+  UNCHANGED ${_collide}/import3d/samples.txt RC 2)
+
 # batch DIR leaves nothing out silently: every entry it does not run is a failed row with
 # its reason, exit status 1, and the title counts the inputs found, run and failed.
 add_test(NAME "cli: batch DIR lists every skipped entry as a failed row with its reason"

@@ -249,6 +249,48 @@ TEST_SUITE("files/output_file") {
         CHECK(slurp(input) == "replaced\n");
     }
 
+    TEST_CASE("check_outputs refuses before any write, and a later write at a checked path") {
+        const fs::path d = fresh("preflight");
+        fs::create_directories(d / "sub");
+        const std::string input = (d / "case.toml").string();
+        std::ofstream(input) << "[block]\n";
+        rockshed::files::register_input(input, "the case file");
+        const std::string spelled = (d / "sub" / ".." / "case.toml").string();
+        std::string message;
+        try {
+            rockshed::files::check_outputs({{"", "--save"}, {"-", "-o"}, {spelled, "-o"}});
+        } catch (const rockshed::files::OutputIsInput& e) {
+            message = e.what();
+        }
+        CHECK(message ==
+              "output -o '" + spelled + "' is the case file '" + input + "'; nothing written");
+        // Two outputs at one file are refused in the pre-flight as in the commit.
+        const std::string report = (d / "report.txt").string();
+        CHECK_THROWS_WITH_AS(
+            rockshed::files::check_outputs({{report, "-o"}, {(d / "." / "report.txt").string(),
+                                                             "--save"}}),
+            ("cannot write " + (d / "." / "report.txt").string() +
+             ": it is named for two outputs of this command (each needs its own file)")
+                .c_str(),
+            std::runtime_error);
+        // A checked output that does not exist yet: a write on the way under another role
+        // (the packing cache) at its path is refused before it writes, the output itself
+        // is written.
+        rockshed::files::clear_registered_inputs();
+        rockshed::files::check_outputs({{report, "-o"}, {"/dev/null", "--save"}});
+        CHECK_THROWS_WITH_AS(write_file_atomically((d / "sub" / ".." / "report.txt").string(),
+                                                   "packing\n", "packing cache"),
+                             ("output packing cache '" + (d / "sub" / ".." / "report.txt").string() +
+                              "' is output -o '" + report + "' of this command; nothing written")
+                                 .c_str(),
+                             rockshed::files::OutputIsInput);
+        CHECK(names_in(d) == std::vector<std::string>{"case.toml", "sub"});
+        write_file_atomically("/dev/null", "in place\n", "packing cache"); // a device: no file
+        write_file_atomically(report, "report\n");
+        CHECK(slurp(report) == "report\n");
+        rockshed::files::clear_registered_inputs();
+    }
+
     TEST_CASE("a signal during a commit removes the hidden temporaries, then ends the process") {
         for (const int sig : {SIGTERM, SIGINT}) {
             CAPTURE(sig);

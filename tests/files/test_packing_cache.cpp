@@ -3,6 +3,7 @@
 #include "rockshed/files/packing_cache.hpp"
 
 #include "rockshed/core/error.hpp"
+#include "rockshed/files/output_file.hpp"
 
 #include "temp_dir.hpp"
 
@@ -100,6 +101,11 @@ TEST_SUITE("files/packing_cache") {
         CHECK(dem::packing_to_text(second.packing) == dem::packing_to_text(first.packing));
         // Another seed is another entry.
         CHECK(files::packing_cache_path(d.string(), tiny_box(6)) != first.path);
+        // The entry read is an input of this process: it may not be replaced...
+        CHECK_THROWS_AS(files::save_packing(first.packing, first.path), files::OutputIsInput);
+        // ...until the inputs are forgotten (one process is one command; a later test's
+        // file may get the removed entry's inode).
+        files::clear_registered_inputs();
         fs::remove_all(d);
     }
 

@@ -14,7 +14,9 @@
 // An output never replaces an input: every file the command reads is registered
 // (register_input, by the reader that opens it), and a commit whose output or folder is
 // one of them — the same file by device and inode, whatever the spelling or the links on
-// the way — writes nothing and throws OutputIsInput naming both roles.
+// the way — writes nothing and throws OutputIsInput naming both roles. A command that
+// writes on the way (a DEM command's packing cache) names its outputs first
+// (check_outputs), so that the check runs before its first write of any kind.
 #include <cstddef>
 #include <stdexcept>
 #include <string>
@@ -37,8 +39,23 @@ class OutputIsInput : public std::runtime_error {
 /// output of any later commit may be that file. A path that does not exist is ignored;
 /// the first role of a file is kept. One process runs one command.
 void register_input(const std::string& path, std::string role);
-/// Forgets every registered input (tests that run many commands in one process).
+/// Forgets every registered input and checked output (tests that run many commands in one
+/// process).
 void clear_registered_inputs();
+
+/// An output a command will write, named before its content exists.
+struct NamedOutput {
+    std::string path; ///< "" (the option not given) and "-" (standard output) are skipped
+    std::string role; ///< the option, for messages ("-o", "--out")
+};
+
+/// The pre-flight of a command's outputs, called once the inputs are read and before the
+/// command writes anything (the packing cache included): an output that is a registered
+/// input throws OutputIsInput, one file named for two outputs std::runtime_error, as the
+/// commit would. The outputs are kept for the process: a later commit of an output under
+/// another role (the packing cache at the path of -o) throws OutputIsInput too, before it
+/// writes.
+void check_outputs(const std::vector<NamedOutput>& outputs);
 
 /// The outputs of one command, staged in memory and committed together or none. On a
 /// failure of any of them, commit() removes every temporary, every file it had already
@@ -67,7 +84,6 @@ class OutputSet {
     };
     std::vector<Staged> files_;
     std::vector<Staged> folders_; ///< no content
-    void refuse_inputs() const;
 };
 
 /// Writes `content` to `path` as a set of one (see OutputSet). Throws
