@@ -3,6 +3,7 @@
 // setup_x(app) adds the subcommand, its options and a callback that runs it.
 // Callbacks throw on failure; main() turns that into one line on stderr and exit 1.
 #include "number_option.hpp"
+#include "rockshed/files/file_name.hpp"
 #include "rockshed/files/output_file.hpp"
 #include "rockshed/plot/figure.hpp"
 #include "rockshed/report/report_format.hpp"
@@ -55,20 +56,13 @@ inline CLI::Validator output_path() {
         "PATH");
 }
 
-/// `line` with every control character but its final newline written as \xNN: a file
-/// name or a message that holds a newline, an escape sequence or a NUL stays one line of
-/// text on the terminal.
+/// `line` with every control character but its final newline written as \xNN
+/// (files::printable): a file name or a message that holds a newline, an escape sequence
+/// or a NUL stays one line of text on the terminal.
 inline std::string escape_controls(const std::string& line) {
-    std::string out;
-    for (std::size_t i = 0; i < line.size(); ++i) {
-        const auto c = static_cast<unsigned char>(line[i]);
-        const bool final_newline = c == '\n' && i + 1 == line.size();
-        if ((c < 0x20 || c == 0x7f) && !final_newline)
-            out += fmt::format("\\x{:02x}", static_cast<unsigned>(c));
-        else
-            out += line[i];
-    }
-    return out;
+    const bool final_newline = !line.empty() && line.back() == '\n';
+    return files::printable(std::string_view(line).substr(0, line.size() - (final_newline ? 1 : 0))) +
+           (final_newline ? "\n" : "");
 }
 
 /// One line on standard error (an error, a warning, progress), its control characters

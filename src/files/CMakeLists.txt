@@ -1,6 +1,7 @@
 # rockshed::files — the one writer of output files (whole or not at all, an output set
 # committed together) and the packing cache. Used by input and report.
 add_library(rockshed_files STATIC
+  file_name.cpp
   output_file.cpp
   packing_cache.cpp
 )

@@ -1,6 +1,8 @@
 // One parse of a case file, checked against the schema, and the parts read from it.
 #include "rockshed/input/case_file.hpp"
 
+#include "rockshed/files/file_name.hpp"
+
 #include "rockshed/input/case_schema.hpp"
 #include "rockshed/input/plausibility.hpp"
 
@@ -61,7 +63,7 @@ Study CaseFile::study() const {
 
 CaseFile read_case_parts(const CaseDocument& doc, CaseParts parts) {
     CaseFile f;
-    f.file = doc.file();
+    f.file = files::printable(doc.file()); // as reports show it
     f.title = read_case_title(doc);
     if (parts.model || parts.dem_run || parts.sweep || parts.uncertainty)
         f.model = read_case(doc);

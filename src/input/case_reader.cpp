@@ -4,6 +4,7 @@
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/postures.hpp"
 #include "rockshed/core/units.hpp"
+#include "rockshed/files/file_name.hpp"
 #include "rockshed/input/case_file.hpp"
 #include "rockshed/input/cushion_sources.hpp"
 #include "rockshed/input/plausibility.hpp"
@@ -160,7 +161,7 @@ std::string read_case_title(const CaseDocument& doc) {
 
 Case read_case(const CaseDocument& doc) {
     Case c;
-    c.file = doc.file();
+    c.file = files::printable(doc.file()); // as reports show it
     c.title = read_case_title(doc);
     c.given_with_units = doc.given_with_units(CasePart::Model);
     TableReader root = doc.root();

@@ -4,6 +4,7 @@
 #include "rockshed/input/case_table.hpp"
 
 #include "rockshed/core/units.hpp"
+#include "rockshed/files/file_name.hpp"
 #include "rockshed/files/output_file.hpp"
 #include "rockshed/input/case_file.hpp"
 #include "rockshed/input/data_table.hpp"
@@ -261,7 +262,7 @@ std::vector<studies::BatchCase> read_case_table(const std::string& template_path
             cases.push_back(batch_case_of(read_study_string(row_text, read_as), name));
         } catch (const InputError& e) {
             studies::BatchCase failed;
-            failed.name = name;
+            failed.name = files::printable(name);
             failed.read_error = e.what();
             cases.push_back(std::move(failed));
         }

@@ -1,6 +1,7 @@
 #include "rockshed/input/data_table.hpp"
 
 #include "rockshed/core/error.hpp"
+#include "rockshed/files/file_name.hpp"
 #include "rockshed/files/output_file.hpp"
 
 #include <fmt/format.h>
@@ -232,7 +233,7 @@ WaveSpeedPoints select_points(const DataTable& table, const std::string& materia
     const std::size_t y = table.column(std::string(wave_speed_column));
     const bool has_specimen = table.has_column(std::string(specimen_column));
     WaveSpeedPoints pts;
-    pts.file = table.file();
+    pts.file = files::printable(table.file()); // as reports show it
     pts.predictor = predictor;
     for (std::size_t r = 0; r < table.size(); ++r) {
         if (lower(table.text(r, mat)) != lower(material))

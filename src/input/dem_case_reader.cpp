@@ -6,6 +6,7 @@
 
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/units.hpp"
+#include "rockshed/files/file_name.hpp"
 #include "rockshed/dem/scene.hpp"
 #include "rockshed/input/case.hpp"
 #include "rockshed/input/case_file.hpp"
@@ -112,7 +113,7 @@ bool allowed_cache_dir(const std::string& dir, const std::string& case_folder) {
 
 DemCase read_cushion(const CaseDocument& doc, const Case* model) {
     DemCase c;
-    c.file = doc.file();
+    c.file = files::printable(doc.file()); // as reports show it
     c.title = read_case_title(doc);
     TableReader root = doc.root();
     TableReader dem = root.table("dem");

@@ -2,6 +2,8 @@
 // sweep; a file that cannot be read becomes a case carrying the error.
 #include "rockshed/input/study.hpp"
 
+#include "rockshed/files/file_name.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -20,8 +22,8 @@ studies::BatchCase read_batch_case(const std::string& file) {
         return batch_case_of(read_study_file(file), file);
     } catch (const std::exception& e) {
         studies::BatchCase c;
-        c.name = file;
-        c.read_error = e.what();
+        c.name = files::printable(file);
+        c.read_error = files::printable(e.what());
         return c;
     }
 }
@@ -53,7 +55,7 @@ std::string skip_reason(const fs::directory_entry& entry) {
 
 studies::BatchCase batch_case_of(const Study& study, const std::string& name) {
     studies::BatchCase c;
-    c.name = name;
+    c.name = files::printable(name); // as reports show it
     c.title = study.base.title;
     c.shape = study.base.shape;
     c.model = study.base.model;
@@ -92,8 +94,8 @@ std::vector<studies::BatchCase> read_batch_cases(const std::vector<std::string>&
                 continue;
             }
             studies::BatchCase skipped;
-            skipped.name = path;
-            skipped.read_error = path + ": skipped: " + reason;
+            skipped.name = files::printable(path);
+            skipped.read_error = skipped.name + ": skipped: " + reason;
             cases.push_back(std::move(skipped));
         }
     }

@@ -1,6 +1,8 @@
 // `rockshed dem pack`: a packing and its case mapped to a report document.
 #include "rockshed/report/dem_pack_report.hpp"
 
+#include "rockshed/files/file_name.hpp"
+
 #include <fmt/format.h>
 
 namespace rockshed::report {
@@ -54,13 +56,13 @@ report::Document dem_pack_document(const files::CachedPacking& c, const input::D
                             format_number(r.interior.void_ratio, 4, "void_ratio_interior"),
                             format_number(r.box.void_ratio, 4, "void_ratio_box"),
                             format_significant(p.target_void_ratio)),
-                "cache: " + (c.path.empty() ? std::string("off") : c.path)};
+                "cache: " + (c.path.empty() ? std::string("off") : files::printable(c.path))};
     doc.csv_fields = report::CsvFields::KeyValueRows;
     report::Record box{"Cushion", {}, show::all};
     box.add(text_column("case", "case", show::machine), Cell::text(dc.file))
         .add(text_column("cache key", "key", show::machine), Cell::text(dem::packing_key(p)))
         .add(text_column("from the cache", "from_cache", show::machine), Cell::flag(c.from_cache))
-        .add(text_column("cache file", "cache_file", show::machine), Cell::text(c.path))
+        .add(text_column("cache file", "cache_file", show::machine), Cell::text(files::printable(c.path)))
         .add(significant("width W", "m", "width_m", 6), Cell::number(p.width))
         .add(significant("thickness T", "m", "thickness_m", 6), Cell::number(p.thickness))
         .add(text_column("discs (boundary included)", "discs"), count(r.discs))

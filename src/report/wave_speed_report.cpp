@@ -1,5 +1,7 @@
 #include "rockshed/report/wave_speed_report.hpp"
 
+#include "rockshed/files/file_name.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -174,7 +176,7 @@ std::string format_wave_speed_fit(const WaveSpeedFitReport& report, ReportFormat
 
 PredictorTable build_predictor_table(const input::DataTable& table) {
     PredictorTable out;
-    out.file = table.file();
+    out.file = files::printable(table.file());
     const std::size_t mat = table.column(std::string(input::material_column));
     const std::size_t dr = table.column(std::string(column_name(input::DensityPredictor::Dr)));
     const std::size_t dc = table.column(std::string(column_name(input::DensityPredictor::Dc)));

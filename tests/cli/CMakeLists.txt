@@ -353,6 +353,15 @@ add_test(NAME "cli: control characters in a message are escaped, the error stays
 set_tests_properties("cli: control characters in a message are escaped, the error stays one line" PROPERTIES
   PASS_REGULAR_EXPRESSION "^1\nrockshed: error: [^\n]*no\\\\x1b\\[31m\\\\x0asuch\\.toml")
 
+# A control character in a case file's name reaches no report raw, in every format.
+foreach(fmt text markdown csv json html batch)
+  add_test(NAME "cli: a case file name with control characters is escaped in the ${fmt} report"
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/paths_in_reports.sh $<TARGET_FILE:rockshed>
+                   ${EXAMPLES} ${CMAKE_CURRENT_BINARY_DIR}/paths_in_reports ${fmt})
+  set_tests_properties("cli: a case file name with control characters is escaped in the ${fmt} report"
+                       PROPERTIES SKIP_RETURN_CODE 77 PASS_REGULAR_EXPRESSION "^held")
+endforeach()
+
 # An empty output name is refused (it meant standard output for -o, no file for -w).
 add_test(NAME "cli: an empty output file name is refused, nothing printed"
   COMMAND sh -c "$<TARGET_FILE:rockshed> impact ${EXAMPLES}/paper_5_2_type1.toml -o ''; echo exit=$?; $<TARGET_FILE:rockshed> impact ${EXAMPLES}/paper_5_2_type1.toml -w '' -o /dev/null; echo exit=$?")
