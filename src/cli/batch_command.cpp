@@ -85,10 +85,17 @@ void run_batch_command(const BatchOptions& opt) {
     const auto failed = static_cast<std::size_t>(std::count_if(
         rows.begin(), rows.end(), [](const studies::BatchRow& r) { return !r.ok(); }));
     // The table is complete (failed rows carry their error); the exit status says that
-    // some rows failed.
-    if (failed > 0)
-        throw std::runtime_error(fmt::format("batch: {} of {} row{} failed (see the status column)",
-                                             failed, rows.size(), rows.size() == 1 ? "" : "s"));
+    // some rows failed, and the line names the first failure (its file, line and key).
+    const auto first = std::find_if(rows.begin(), rows.end(),
+                                    [](const studies::BatchRow& r) { return !r.ok(); });
+    if (failed == 0)
+        return;
+    const std::string name = first->source ? first->source->name : "";
+    const std::string why = first->error.empty() ? "no result" : first->error;
+    const std::string where = name.empty() || why.rfind(name, 0) == 0 ? "" : " (" + name + ")";
+    throw std::runtime_error(
+        fmt::format("batch: {} of {} row{} failed (see the status column); row {}{}: {}", failed,
+                    rows.size(), rows.size() == 1 ? "" : "s", first->index, where, why));
 }
 
 void run_uncertainty_command(const UncertaintyOptions& opt) {

@@ -3,6 +3,7 @@
 
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/input/case.hpp"
+#include "rockshed/input/study.hpp"
 #include "rockshed/report/figures.hpp"
 #include "rockshed/report/report.hpp"
 
@@ -19,7 +20,9 @@ struct ImpactOptions {
 };
 
 void run_impact(const ImpactOptions& opt) {
-    const input::Case c = input::read_case_file(opt.case_file);
+    // The [sweep] and [uncertainty] of the case are read too (and refused when wrong),
+    // though impact runs the base case only: a typo there is not left for batch to find.
+    const input::Case c = input::read_study_file(opt.case_file).base;
     const core::ImpactResult result = core::simulate_impact(c.model, c.solver);
     const std::optional<core::TransmissionResult> slab = report::slab_load(c, result);
     // Everything is rendered before anything is written, and the report, the waveform

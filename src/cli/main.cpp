@@ -2,6 +2,7 @@
 #include "commands.hpp"
 
 #include "rockshed/files/output_file.hpp"
+#include "rockshed/input/toml_reader.hpp"
 #include "rockshed/report/report_table.hpp"
 
 #include <fmt/core.h>
@@ -54,6 +55,38 @@ void open_standard_streams() {
         }
 }
 
+/// The arguments no option took, in plain words: an unknown option with the option it
+/// is likely a typo of, or an argument the command does not take (CLI11 says only "The
+/// following arguments were not expected").
+std::string extras_message(const CLI::App& app, const CLI::ExtrasError& e) {
+    const CLI::App* sub = &app;
+    std::string command = "rockshed";
+    for (auto subs = sub->get_subcommands(); !subs.empty(); subs = sub->get_subcommands()) {
+        sub = subs.front();
+        command += " " + sub->get_name();
+    }
+    const std::vector<std::string> extras = app.remaining(true);
+    std::vector<std::string> known;
+    for (const CLI::Option* o : sub->get_options()) {
+        for (const std::string& l : o->get_lnames())
+            known.push_back("--" + l);
+        for (const std::string& s : o->get_snames())
+            known.push_back("-" + s);
+    }
+    for (const std::string& x : extras) {
+        if (x.size() < 2 || x[0] != '-')
+            continue;
+        const std::string name = x.substr(0, x.find('='));
+        const auto near = input::near_miss(name, known);
+        return fmt::format("{}: unknown option {}{} (`{} --help` lists its options)", command,
+                           name, near ? fmt::format("; did you mean {}?", *near) : "", command);
+    }
+    if (!extras.empty())
+        return fmt::format("{}: unexpected argument '{}' (`{} --help` lists what it takes)",
+                           command, extras.front(), command);
+    return e.what();
+}
+
 } // namespace
 
 } // namespace rockshed::cli
@@ -101,6 +134,9 @@ int main(int argc, char** argv) {
         print_stderr("rockshed: error: out of memory (an input asks for more than this "
                      "machine has; see \"What happens on bad input\" in README.md)\n");
         return 1;
+    } catch (const CLI::ExtrasError& e) {
+        print_stderr("rockshed: error: {}\n", rockshed::cli::extras_message(app, e));
+        return 2;
     } catch (const CLI::ParseError& e) {
         // One line on stderr, like every other failure (see `rockshed --help`).
         print_stderr("rockshed: error: {} (see --help)\n", e.what());

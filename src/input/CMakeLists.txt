@@ -3,6 +3,7 @@
 # used here only.
 add_library(rockshed_input STATIC
   toml_reader.cpp
+  toml_syntax.cpp
   case_schema.cpp
   case_schema_check.cpp
   case_file.cpp

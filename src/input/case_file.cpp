@@ -12,6 +12,10 @@
 namespace rockshed::input {
 
 CaseDocument::CaseDocument(TomlDocument toml) : toml_(std::move(toml)) {
+    if (toml_.root().empty())
+        throw InputError(toml_.file(), 0, "file",
+                         "the file is empty (or holds only comments): a case file holds at least "
+                         "[block], [impact] and [cushion] (examples/paper_5_2_type1.toml)");
     case_schema().check(toml_.root(), toml_.file());
 }
 

@@ -110,12 +110,16 @@ DataTable DataTable::parse(std::string_view text, const std::string& name) {
                                          "column name repeated in the header");
             }
             t.columns_ = std::move(cells);
+            t.header_line_ = line_no;
             continue;
         }
         if (cells.size() != t.columns_.size())
             throw InputError(name, line_no, "row",
-                             fmt::format("{} cells, the header has {} columns", cells.size(),
-                                         t.columns_.size()));
+                             fmt::format("{} {}, the header (line {}) has {} columns ({}): give "
+                                         "every column a cell (an empty one for none)",
+                                         cells.size(), cells.size() == 1 ? "cell" : "cells",
+                                         t.header_line_, t.columns_.size(),
+                                         fmt::join(t.columns_, ", ")));
         if (t.rows_.size() >= max_data_rows)
             throw InputError(
                 name, line_no, "rows",
@@ -156,9 +160,30 @@ bool DataTable::has_column(const std::string& name) const {
 
 std::size_t DataTable::column(const std::string& name) const {
     const auto it = std::find(columns_.begin(), columns_.end(), name);
-    if (it == columns_.end())
-        throw error(
-            fmt::format("no column \"{}\"; the columns are {}", name, list_quoted(columns_)));
+    if (it == columns_.end()) {
+        // A column named without its unit suffix ("Dr" for "Dr_percent") or misspelt.
+        std::string hint;
+        for (const std::string& c : columns_)
+            if (name.rfind(c + "_", 0) == 0)
+                hint = fmt::format("; rename the column \"{}\" to \"{}\": the unit is part of "
+                                   "the name",
+                                   c, name);
+        // A near miss that is itself a column of the data (Dr_percent for Dc_percent) is
+        // another measure, not a typo.
+        const std::vector<std::string_view> standard{
+            material_column, specimen_column, wave_speed_column, modified_wave_speed_column,
+            column_name(DensityPredictor::Dr), column_name(DensityPredictor::Dc)};
+        std::vector<std::string> typos;
+        for (const std::string& c : columns_)
+            if (std::find(standard.begin(), standard.end(), c) == standard.end())
+                typos.push_back(c);
+        if (hint.empty())
+            if (auto near = near_miss(name, typos))
+                hint = fmt::format("; rename the column \"{}\" to \"{}\"", *near, name);
+        throw InputError(file_, header_line_, "header",
+                         fmt::format("no column \"{}\"{} (the columns are {})", name, hint,
+                                     list_quoted(columns_)));
+    }
     return static_cast<std::size_t>(it - columns_.begin());
 }
 

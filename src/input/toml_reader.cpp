@@ -1,7 +1,9 @@
 #include "rockshed/input/toml_reader.hpp"
 
 #include "rockshed/files/output_file.hpp"
+#include "rockshed/files/file_name.hpp"
 #include "rockshed/input/case_schema.hpp"
+#include "toml_syntax.hpp"
 
 #include <fmt/format.h>
 
@@ -9,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -16,7 +19,9 @@ namespace rockshed::input {
 
 namespace {
 
-std::string location(const std::string& file, int line) {
+std::string location(const std::string& file, int line, int column = 0) {
+    if (line > 0 && column > 0)
+        return fmt::format("{}:{}:{}", file, line, column);
     return line > 0 ? fmt::format("{}:{}", file, line) : file;
 }
 
@@ -28,9 +33,9 @@ std::string qualified(const std::string& path, const std::string& key) {
     return fmt::format("[{}] {}", path, key);
 }
 
-std::string compose(const std::string& file, int line, const std::string& key,
+std::string compose(const std::string& file, int line, int column, const std::string& key,
                     const std::string& what) {
-    return fmt::format("{}: {}: {}", location(file, line), key, what);
+    return fmt::format("{}: {}: {}", location(file, line, column), key, what);
 }
 
 // Levenshtein distance, for "did you mean" on unknown keys.
@@ -81,8 +86,13 @@ std::optional<std::string> near_miss(const std::string& name,
 }
 
 InputError::InputError(std::string file, int line, std::string key, const std::string& what)
-    : std::runtime_error(compose(file, line, key, what)), file_(std::move(file)), line_(line),
-      key_(std::move(key)) {}
+    : InputError(std::move(file), line, 0, std::move(key), what) {}
+
+InputError::InputError(std::string file, int line, int column, std::string key,
+                       const std::string& what)
+    // A file name or a key may hold control characters: the message is one line of text.
+    : std::runtime_error(files::printable(compose(file, line, column, key, what))),
+      file_(std::move(file)), line_(line), column_(column), key_(std::move(key)) {}
 
 bool Range::contains(double x) const {
     const bool above = lo_inclusive ? x >= lo : x > lo;
@@ -124,11 +134,15 @@ TomlDocument TomlDocument::from_file(const std::string& path) {
                                      "file (README \"What happens on bad input\")",
                                      bytes, max_case_file_bytes));
     files::register_input(path, "the case file"); // never replaced by an output
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (!in)
+        throw InputError(path, 0, "file", "cannot read the case file");
     try {
-        doc.root_ = toml::parse_file(path);
+        doc.root_ = toml::parse(text.str(), path);
     } catch (const toml::parse_error& e) {
-        const auto line = static_cast<int>(e.source().begin.line);
-        throw InputError(path, line, "syntax", std::string(e.description()));
+        throw syntax_error(text.str(), path, e);
     }
     return doc;
 }
@@ -139,8 +153,7 @@ TomlDocument TomlDocument::from_string(std::string_view text, const std::string&
     try {
         doc.root_ = toml::parse(text, name);
     } catch (const toml::parse_error& e) {
-        const auto line = static_cast<int>(e.source().begin.line);
-        throw InputError(name, line, "syntax", std::string(e.description()));
+        throw syntax_error(text, name, e);
     }
     return doc;
 }
@@ -219,18 +232,38 @@ const toml::node& TableReader::required(const std::string& key) {
                 continue;
             strangers.push_back(name);
         }
-        const std::string what = schema_ && schema_->table(path_.empty() ? key : path_ + "." + key)
-                                     ? fmt::format("missing (required table [{}])",
-                                                   path_.empty() ? key : path_ + "." + key)
-                                     : std::string("missing (required key)");
+        const std::string child = path_.empty() ? key : path_ + "." + key;
+        const bool is_table = schema_ && schema_->table(child);
+        const std::string name = is_table ? "[" + child + "]" : qualified(path_, key);
         if (auto near = near_miss(key, strangers))
-            throw InputError(
-                file_, line_of(*near), qualified(path_, key),
-                fmt::format("{}; \"{}\" here: did you mean \"{}\"?", what, *near, key));
-        throw InputError(file_, static_cast<int>(table_->source().begin.line),
-                         qualified(path_, key), what);
+            throw InputError(file_, line_of(*near), name,
+                             fmt::format("missing (required {}); \"{}\" here: did you mean \"{}\"?",
+                                         is_table ? "table" : "key", *near, key));
+        // A table the file lacks has no line; a key, the line of its table.
+        throw InputError(file_, is_table ? 0 : static_cast<int>(table_->source().begin.line), name,
+                         missing_text(key, is_table));
     }
     return *node;
+}
+
+// What a missing key or table is, and how to give it (from the schema).
+std::string TableReader::missing_text(const std::string& key, bool is_table) const {
+    if (is_table)
+        return "missing (required table): this command needs it; docs/case-keys.md lists its keys";
+    const KeySpec* k = spec_ ? spec_->key(key) : nullptr;
+    if (!k)
+        return "missing (required key)";
+    std::string value = "a value";
+    if (k->type == ValueType::Number || k->type == ValueType::NumberOrTable)
+        value = k->unit().empty() ? "a number" : fmt::format("a number in {}", k->unit());
+    else if (k->type == ValueType::Integer)
+        value = "a whole number";
+    else if (k->type == ValueType::String)
+        value = "a \"text\"";
+    else if (k->type == ValueType::Choice)
+        value = fmt::format("\"{}\"", fmt::join(k->choices, "\" or \""));
+    return fmt::format("missing (required key): add {} = {}{} (the {})", key, value,
+                       path_.empty() ? "" : " to [" + path_ + "]", k->doc);
 }
 
 std::optional<double> TableReader::number_or_quantity(const std::string& key,
@@ -283,7 +316,7 @@ double TableReader::checked_number(const std::string& key, const toml::node& nod
     }
     const double x = *value;
     if (!std::isfinite(x))
-        throw error(key, fmt::format("must be finite (got {})", x));
+        throw error(key, fmt::format("must be finite and {} (got {})", range.describe(unit), x));
     if (!range.contains(x) || std::fpclassify(x) == FP_SUBNORMAL)
         throw error(key, fmt::format("must be {} (got {}{})", range.describe(unit), shown(x),
                                      subnormal_note(x)));

@@ -332,7 +332,7 @@ add_test(NAME "cli: batch DIR lists every skipped entry as a failed row with its
   COMMAND sh -c "rm -rf skips && mkdir -p skips/sub && cp ${EXAMPLES}/paper_5_2_type1.toml skips/a.toml && echo x > skips/b_notes.txt && ln -s missing.toml skips/c_dangling.toml && mkfifo skips/d_pipe.toml && $<TARGET_FILE:rockshed> batch skips -f csv -o skips.csv; echo exit=$?; $<TARGET_FILE:rockshed> batch skips 2>/dev/null | head -1; cat skips.csv"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties("cli: batch DIR lists every skipped entry as a failed row with its reason" PROPERTIES
-  PASS_REGULAR_EXPRESSION "rockshed: error: batch: 4 of 5 rows failed \\(see the status column\\)\nexit=1\nrockshed batch: 5 inputs found, 1 run, 4 failed; 5 rows, 4 failed[^\n]*\n.*\n1,skips/a\\.toml,2d,[^\n]*,ok,\n2,skips/b_notes\\.txt,[^\n]*,error,skips/b_notes\\.txt: skipped: not a case file \\(\\*\\.toml\\)\n3,skips/c_dangling\\.toml,[^\n]*,error,skips/c_dangling\\.toml: skipped: a dangling symbolic link\n4,skips/d_pipe\\.toml,[^\n]*,error,\"?skips/d_pipe\\.toml: skipped: not a regular file \\(a FIFO\\)\"?\n5,skips/sub,[^\n]*,error,\"?skips/sub: skipped: a folder \\(batch does not search sub-folders\\)")
+  PASS_REGULAR_EXPRESSION "rockshed: error: batch: 4 of 5 rows failed \\(see the status column\\); row 2: skips/b_notes\\.txt: skipped: not a case file \\(\\*\\.toml\\)\nexit=1\nrockshed batch: 5 inputs found, 1 run, 4 failed; 5 rows, 4 failed[^\n]*\n.*\n1,skips/a\\.toml,2d,[^\n]*,ok,\n2,skips/b_notes\\.txt,[^\n]*,error,skips/b_notes\\.txt: skipped: not a case file \\(\\*\\.toml\\)\n3,skips/c_dangling\\.toml,[^\n]*,error,skips/c_dangling\\.toml: skipped: a dangling symbolic link\n4,skips/d_pipe\\.toml,[^\n]*,error,\"?skips/d_pipe\\.toml: skipped: not a regular file \\(a FIFO\\)\"?\n5,skips/sub,[^\n]*,error,\"?skips/sub: skipped: a folder \\(batch does not search sub-folders\\)")
 
 # A closed or full stderr never aborts: the error line is lost, the exit status tells.
 if(EXISTS /dev/full)
@@ -352,6 +352,23 @@ add_test(NAME "cli: control characters in a message are escaped, the error stays
   COMMAND sh -c "$<TARGET_FILE:rockshed> impact \"$(printf 'no\\033[31m\\nsuch.toml')\" 2>&1 | wc -l; $<TARGET_FILE:rockshed> impact \"$(printf 'no\\033[31m\\nsuch.toml')\" 2>&1")
 set_tests_properties("cli: control characters in a message are escaped, the error stays one line" PROPERTIES
   PASS_REGULAR_EXPRESSION "^1\nrockshed: error: [^\n]*no\\\\x1b\\[31m\\\\x0asuch\\.toml")
+
+# Every row of bad_input_messages.md: a hostile input, run through the binary, and the
+# words its one-line message must hold (file, line, key and the fix). A row's cells may
+# hold ';' (a CMake list separator): only the pieces that start a row are used.
+set(_bad_table ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_messages.md)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_bad_table})
+file(STRINGS ${_bad_table} _bad_rows REGEX "^\\| [0-9][0-9] \\|")
+foreach(_row IN LISTS _bad_rows)
+  if(_row MATCHES "^\\| ([0-9][0-9]) \\| ([^|]*) \\| ([^ |]*) \\|")
+    set(_id ${CMAKE_MATCH_1})
+    add_test(NAME "cli: bad input ${_id} (${CMAKE_MATCH_2}, ${CMAKE_MATCH_3}) gives its message"
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_messages.sh $<TARGET_FILE:rockshed>
+                     ${_bad_table} ${EXAMPLES} ${CMAKE_CURRENT_BINARY_DIR}/bad_inputs ${_id})
+    set_tests_properties("cli: bad input ${_id} (${CMAKE_MATCH_2}, ${CMAKE_MATCH_3}) gives its message"
+                         PROPERTIES PASS_REGULAR_EXPRESSION "^held")
+  endif()
+endforeach()
 
 # A control character in a case file's name reaches no report raw, in every format.
 foreach(fmt text markdown csv json html batch)

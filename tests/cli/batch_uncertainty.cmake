@@ -14,7 +14,7 @@ add_test(NAME "example: batch examples/batch (one case fails in its row, exit 1,
          COMMAND sh -c "$<TARGET_FILE:rockshed> batch ${EXAMPLES}/batch -f csv -o batch.csv; echo exit=$?; cat batch.csv"
          WORKING_DIRECTORY ${STUDIES_OUT})
 set_tests_properties("example: batch examples/batch (one case fails in its row, exit 1, table complete)" PROPERTIES
-  PASS_REGULAR_EXPRESSION "rockshed: error: batch: 1 of 4 rows failed \\(see the status column\\)\nexit=1\nrow,case,[^\n]*\n1,[^\n]*a_type1_flat\\.toml,2d,[^\n]*,ok,\n2,[^\n]*b_type2_cap\\.toml,2d,[^\n]*,ok,\n3,[^\n]*c_standard_2t_weight_3d\\.toml,3d,[^\n]*,ok,\n4,[^\n]*d_fails_unstable_paper_scheme\\.toml,2d,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,\"?the paper scheme is unstable for this case")
+  PASS_REGULAR_EXPRESSION "rockshed: error: batch: 1 of 4 rows failed \\(see the status column\\); row 4 \\([^\n]*d_fails_unstable_paper_scheme\\.toml\\): the paper scheme is unstable[^\n]*\nexit=1\nrow,case,[^\n]*\n1,[^\n]*a_type1_flat\\.toml,2d,[^\n]*,ok,\n2,[^\n]*b_type2_cap\\.toml,2d,[^\n]*,ok,\n3,[^\n]*c_standard_2t_weight_3d\\.toml,3d,[^\n]*,ok,\n4,[^\n]*d_fails_unstable_paper_scheme\\.toml,2d,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,\"?the paper scheme is unstable for this case")
 
 add_test(NAME "example: batch sweep grid (mass x height) in kN/m"
          COMMAND rockshed batch ${EXAMPLES}/sweep_type2_mass_height.toml)

@@ -3,6 +3,7 @@
 rockshed_add_test_suite(test_input
   SOURCES
     test_toml_reader.cpp
+    test_toml_syntax.cpp
     test_case_schema.cpp
     test_case_schema_check.cpp
     test_case_file.cpp

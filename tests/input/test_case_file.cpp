@@ -104,7 +104,8 @@ TEST_SUITE("input/case_file") {
         CHECK_FALSE(f.sweep);
         CHECK_FALSE(f.uncertainty);
         CHECK_THROWS_WITH_AS(input::read_case_parts(doc, {.dem_cushion = true}),
-                             doctest::Contains("m.toml:1: dem: missing (required table [dem])"),
+                             doctest::Contains("m.toml: [dem]: missing (required table): this "
+                                               "command needs it; docs/case-keys.md lists its keys"),
                              input::InputError);
         CHECK_THROWS_AS(input::CaseFile{}.study(), std::logic_error);
     }

@@ -154,7 +154,9 @@ TEST_SUITE("input/case_reader") {
 
     TEST_CASE("missing key, wrong type, out of range, non-finite") {
         CHECK_THROWS_WITH_AS(read_case_string("[block]\ndimension = \"2d\"\n" + rest, "c.toml"),
-                             "c.toml:1: [block] mass: missing (required key)", InputError);
+                             "c.toml:1: [block] mass: missing (required key): add mass = a number "
+                             "in kg to [block] (the block mass (2D: per metre of depth))",
+                             InputError);
         CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = true\n"), "c.toml"),
                              "c.toml:2: [block] mass: expected a number in kg, or a string with "
                              "its unit (kg, t, g), got a boolean",
@@ -162,7 +164,7 @@ TEST_SUITE("input/case_reader") {
         CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = -5.0\n"), "c.toml"),
                              "c.toml:2: [block] mass: must be > 0 kg (got -5)", InputError);
         CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = nan\n"), "c.toml"),
-                             "c.toml:2: [block] mass: must be finite (got nan)", InputError);
+                             "c.toml:2: [block] mass: must be finite and > 0 kg (got nan)", InputError);
         CHECK_THROWS_WITH_AS(
             read_case_string(with(block_cap, "[impact]\nheight = inf\n"), "c.toml"),
             doctest::Contains("[impact] height: must be finite"), InputError);
@@ -228,7 +230,9 @@ points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
 
     TEST_CASE("syntax errors and missing files") {
         CHECK_THROWS_WITH_AS(read_case_string("[block\nmass = 1\n", "c.toml"),
-                             doctest::Contains("c.toml:1: syntax"), InputError);
+                             doctest::Contains("c.toml:1:7: [block]: the table header has no "
+                                               "closing ']'"),
+                             InputError);
         CHECK_THROWS_WITH_AS(read_case_file("/nonexistent/case.toml"),
                              doctest::Contains("no such case file"), InputError);
     }

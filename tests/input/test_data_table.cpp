@@ -51,6 +51,23 @@ TEST_SUITE("input/data_table") {
         CHECK(bom.text(0, 0) == "sand");
     }
 
+    TEST_CASE("a missing column names the header line and the column to rename") {
+        // The column named without its unit suffix, below a comment: the header's line.
+        const DataTable units = DataTable::parse("# Table 2\nmaterial,Dr,Vs\nsand,50,120\n", "u.csv");
+        CHECK_THROWS_WITH_AS(units.column("Dr_percent"),
+                             "u.csv:2: header: no column \"Dr_percent\"; rename the column \"Dr\" "
+                             "to \"Dr_percent\": the unit is part of the name (the columns are "
+                             "\"material\", \"Dr\", \"Vs\")",
+                             InputError);
+        // A misspelt column: its near miss.
+        const DataTable typo = DataTable::parse("material,Dr_precent\nsand,50\n", "t.csv");
+        CHECK_THROWS_WITH_AS(typo.column("Dr_percent"),
+                             "t.csv:1: header: no column \"Dr_percent\"; rename the column "
+                             "\"Dr_precent\" to \"Dr_percent\" (the columns are \"material\", "
+                             "\"Dr_precent\")",
+                             InputError);
+    }
+
     TEST_CASE("bad data: file, line and column in every message") {
         const DataTable t = DataTable::parse(
             "material,Dr_percent,wave_speed_m_s\nsand,abc,100\nsand,,100\nsand,1e999,3\n",
@@ -66,7 +83,9 @@ TEST_SUITE("input/data_table") {
                              "bad.csv:2: column Dr_percent: expected a number, got \"abc\"",
                              InputError);
         CHECK_THROWS_WITH_AS(DataTable::parse("a,b\n1,2,3\n", "n.csv"),
-                             "n.csv:2: row: 3 cells, the header has 2 columns", InputError);
+                             "n.csv:2: row: 3 cells, the header (line 1) has 2 columns (a, b): "
+                             "give every column a cell (an empty one for none)",
+                             InputError);
         CHECK_THROWS_WITH_AS(DataTable::parse("a,\"b\n", "u.csv"),
                              "u.csv:1: row: unterminated quoted cell", InputError);
         CHECK_THROWS_WITH_AS(DataTable::parse("a,a\n1,2\n", "r.csv"),
@@ -81,9 +100,8 @@ TEST_SUITE("input/data_table") {
         CHECK_THROWS_WITH_AS(DataTable::read("/nonexistent/x.csv"),
                              "/nonexistent/x.csv: file: cannot open the data file", InputError);
         CHECK_THROWS_WITH_AS(t.column("Dc_percent"),
-                             "bad.csv: data: no column \"Dc_percent\"; the columns are "
-                             "\"material\", \"Dr_percent\", "
-                             "\"wave_speed_m_s\"",
+                             "bad.csv:1: header: no column \"Dc_percent\" (the columns are "
+                             "\"material\", \"Dr_percent\", \"wave_speed_m_s\")",
                              InputError);
     }
 

@@ -74,7 +74,8 @@ deposition_friction_angle = 0.0
         CHECK_THROWS_WITH_AS(read_dem_case_string("[dem]\n[dem.contact]\nkn = 1e7\n", "c.toml"),
                              doctest::Contains("c.toml:3: [dem.contact] kn"), InputError);
         CHECK_THROWS_WITH_AS(read_dem_case_string("[case]\n", "c.toml"),
-                             doctest::Contains("c.toml:1: dem: missing"), InputError);
+                             doctest::Contains("c.toml: [dem]: missing (required table)"),
+                             InputError);
         CHECK_THROWS_WITH_AS(
             read_dem_case_string("[dem]\n[dem.contact]\nno_tension = \"some\"\n", "c.toml"),
             doctest::Contains("c.toml:3: [dem.contact] no_tension: unknown value"), InputError);

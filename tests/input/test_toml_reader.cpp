@@ -95,9 +95,9 @@ TEST_SUITE("input/toml_reader") {
         CHECK(c.string("ok") == "Schüttung 1 – Fall A"); // UTF-8 is text, not control
     }
 
-    TEST_CASE("syntax errors name the file and the line") {
+    TEST_CASE("syntax errors name the file, the line, the column and the key") {
         CHECK_THROWS_WITH_AS(TomlDocument::from_string("a = 1\nb = = 2\n", "case.toml"),
-                             doctest::Contains("case.toml:2: syntax"), InputError);
+                             doctest::Contains("case.toml:2:5: b: not a value"), InputError);
     }
 
     TEST_CASE("a FIFO or a device as a case file is refused, not read (it would block)") {

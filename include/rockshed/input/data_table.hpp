@@ -47,6 +47,7 @@ class DataTable {
     std::vector<std::string> columns_;
     std::vector<std::vector<std::string>> rows_;
     std::vector<int> lines_;
+    int header_line_ = 0; ///< the header's line in the file
 };
 
 /// The density measure a wave-speed regression uses as predictor.

@@ -20,17 +20,21 @@
 
 namespace rockshed::input {
 
-/// Bad input: the message already reads "FILE:LINE: [table] key: what is wrong".
+/// Bad input: the message already reads "FILE:LINE: [table] key: what is wrong"
+/// ("FILE:LINE:COLUMN: ..." where the column is known, a syntax error).
 class InputError : public std::runtime_error {
   public:
     InputError(std::string file, int line, std::string key, const std::string& what);
+    InputError(std::string file, int line, int column, std::string key, const std::string& what);
     const std::string& file() const { return file_; }
     int line() const { return line_; }
+    int column() const { return column_; }
     const std::string& key() const { return key_; }
 
   private:
     std::string file_;
     int line_;
+    int column_ = 0;
     std::string key_;
 };
 
@@ -142,6 +146,7 @@ class TableReader {
 
   private:
     const toml::node& required(const std::string& key);
+    std::string missing_text(const std::string& key, bool is_table) const;
     void mark_read(const std::string& key);
     const KeySpec& spec_of(const std::string& key) const;
     std::string describe_type(const toml::node& node) const;
