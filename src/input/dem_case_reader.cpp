@@ -76,6 +76,16 @@ void check_time_step(TableReader& t, const std::string& key, double dt, const de
                                   dt, limit, p.d_min));
 }
 
+// The packing's two stages end by their time caps: bounded in steps.
+void bound_packing_steps(const TableReader& dem, const std::optional<TableReader>& packing,
+                         const dem::PackingParams& p) {
+    const TableReader& steps = packing && packing->has("time_step") ? *packing : dem;
+    require_dem_stage_steps(packing, "max_deposition_time", p.max_deposition_time, steps,
+                            "time_step", p.time_step);
+    require_dem_stage_steps(packing, "max_settle_time", p.max_settle_time, steps, "time_step",
+                            p.time_step);
+}
+
 // The size of the cushion a run on the case's block needs, where [dem.packing] does
 // not give it: W from the block's width D (dem::default_cushion_width), T from
 // [cushion] thickness (when the case gives one).
@@ -157,12 +167,29 @@ DemCase read_cushion(const CaseDocument& doc, const Case* model) {
     check_time_step(dem, "time_step", c.world.time_step, c.packing, c.world);
     if (packing)
         check_time_step(*packing, "time_step", c.packing.time_step, c.packing, c.world);
+    bound_packing_steps(dem, packing, c.packing);
     dem.finish();
     c.warnings = doc.plausibility_warnings(CasePart::DemCushion);
     return c;
 }
 
 } // namespace
+
+void require_dem_stage_steps(const std::optional<TableReader>& time_table,
+                             const std::string& time_key, double time,
+                             const TableReader& step_table, const std::string& step_key,
+                             double time_step) {
+    const double steps = time / time_step;
+    if (steps <= max_dem_stage_steps)
+        return;
+    const std::string what = fmt::format(
+        "{:g} s at a time step of {:g} s is {:.3g} steps, more than the bound of {:g} for one "
+        "stage of the DEM (README \"What happens on bad input\"): shorten {} or lengthen {}",
+        time, time_step, steps, max_dem_stage_steps, time_key, step_key);
+    if (time_table && time_table->has(time_key))
+        throw time_table->error(time_key, what);
+    throw step_table.error(step_key, what);
+}
 
 DemCase read_dem_case(const CaseDocument& doc) {
     if (doc.has_table("block"))

@@ -77,6 +77,20 @@ TEST_SUITE("input/dem_run_case_reader") {
         CHECK(c.dem.packing.thickness == 0.2); // from [cushion] thickness
     }
 
+    TEST_CASE("a run or a resettling of more than 10 million steps is refused at its key") {
+        // 250 s at the default 2e-5 s: 1.25e7 steps (the default cap 0.2 s is 1e4).
+        CHECK(error_of(model + scene + "max_duration = 250.0\n") ==
+              "r.toml:21: [dem.scene] max_duration: 250 s at a time step of 2e-05 s is 1.25e+07 "
+              "steps, more than the bound of 1e+07 for one stage of the DEM (README \"What "
+              "happens on bad input\"): shorten max_duration or lengthen time_step");
+        CHECK(error_of(model + scene + "duration = 300.0\n").find(
+                  "r.toml:21: [dem.scene] duration: 300 s at a time step of 2e-05 s is 1.5e+07") ==
+              0);
+        CHECK(error_of(model + scene + "[dem.calibration]\nresettle_time = 250.0\n")
+                  .find("r.toml:22: [dem.calibration] resettle_time: 250 s") == 0);
+        CHECK(error_of(model + scene + "max_duration = 199.0\n") == "no error"); // below 1e7
+    }
+
     TEST_CASE("the model's plausibility warnings reach the run's warnings, first") {
         std::string light = model;
         light.replace(light.find("mass = 150.0"), 12, "mass = 1.5");

@@ -9,6 +9,7 @@
 #include "rockshed/dem/packing.hpp"
 #include "rockshed/dem/world.hpp"
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -32,6 +33,21 @@ struct DemCase {
 
 struct Case;        // io/case.hpp
 class CaseDocument; // io/case_file.hpp
+class TableReader;  // io/toml_reader.hpp
+
+/// The most steps one stage of the DEM may take (a packing's deposition or settling, a
+/// calibration's resettling, a run): 10 million, 100 to 1000 times the paper's (5 s of
+/// packing at 5e-5 s, 0.2 s of run at 2e-5 s). Every loop of the DEM's time ends by its
+/// stage's time, so this bounds them all.
+inline constexpr double max_dem_stage_steps = 1.0e7;
+
+/// Refuses a stage of `time` [s] at `time_step` [s] of more than max_dem_stage_steps:
+/// an InputError at `time_key` of `time_table` if that table gives it, else at
+/// `step_key` of `step_table` (the time step made a default time too long).
+void require_dem_stage_steps(const std::optional<TableReader>& time_table,
+                             const std::string& time_key, double time,
+                             const TableReader& step_table, const std::string& step_key,
+                             double time_step);
 
 /// Reads and validates the DEM cushion tables of a parsed case file (other tables, a
 /// [dem.scene] for instance, are other parts' and left to their readers). When the file
