@@ -132,8 +132,8 @@ void export_scene3d(const DemExportOptions& opt) {
     files::OutputSet outputs;
     outputs.add_folder(opt.out_dir);
     for (const lammps::RunFile& f : lammps::run_folder(c.scene))
-        outputs.add(opt.out_dir + "/" + f.name, f.text);
-    outputs.add(opt.out_dir + "/" + case_copy, read_text(opt.case_file, "the case file"));
+        outputs.add(opt.out_dir + "/" + f.name, f.text, "--out");
+    outputs.add(opt.out_dir + "/" + case_copy, read_text(opt.case_file, "the case file"), "--out");
     outputs.commit();
     if (!opt.quiet)
         print_scene3d(c, "exported to " + opt.out_dir + " (run: sh run.sh, then dem import)");
@@ -155,8 +155,8 @@ void run_dem_export(const DemExportOptions& opt) {
     files::OutputSet outputs;
     outputs.add_folder(opt.out_dir);
     for (const lammps::RunFile& f : run.files)
-        outputs.add(opt.out_dir + "/" + f.name, f.text);
-    outputs.add(opt.out_dir + "/" + case_copy, read_text(opt.case_file, "the case file"));
+        outputs.add(opt.out_dir + "/" + f.name, f.text, "--out");
+    outputs.add(opt.out_dir + "/" + case_copy, read_text(opt.case_file, "the case file"), "--out");
     outputs.commit();
     if (!opt.quiet)
         fmt::print(stderr,
@@ -243,8 +243,8 @@ void run_dem3d_impact(const Dem3dImpactOptions& opt) {
     if (!opt.out_dir.empty()) {
         outputs.add_folder(opt.out_dir);
         for (const auto& [name, text] : out.files)
-            outputs.add(opt.out_dir + "/" + name, text);
-        outputs.add(opt.out_dir + "/" + case_copy, read_text(opt.case_file, "the case file"));
+            outputs.add(opt.out_dir + "/" + name, text, "--out");
+        outputs.add(opt.out_dir + "/" + case_copy, read_text(opt.case_file, "the case file"), "--out");
     }
     outputs.add(opt.output, report);
     outputs.commit();
