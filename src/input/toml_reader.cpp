@@ -374,7 +374,8 @@ std::string TableReader::string(const std::string& key) {
     const toml::node& node = required(key);
     auto s = node.value_exact<std::string>();
     if (!s)
-        throw error(key, fmt::format("expected a string, got {}", describe_type(node)));
+        throw error(key, fmt::format("expected a text in double quotes ({} = \"...\"), got {}",
+                                     key, describe_type(node)));
     // Text reaches reports and messages: one line of printable characters, no NUL.
     for (const char ch : *s) {
         const auto c = static_cast<unsigned char>(ch);
@@ -395,13 +396,15 @@ std::optional<std::string> TableReader::optional_string(const std::string& key) 
 }
 
 std::string TableReader::one_of(const std::string& key, const std::vector<std::string>& allowed) {
+    std::string list;
+    for (const auto& a : allowed)
+        list += (list.empty() ? "\"" : ", \"") + a + "\"";
+    if (const toml::node& node = required(key); !node.is_string())
+        throw error(key, fmt::format("expected one of {} (in double quotes), got {}", list,
+                                     describe_type(node)));
     std::string s = string(key);
-    if (std::find(allowed.begin(), allowed.end(), s) == allowed.end()) {
-        std::string list;
-        for (const auto& a : allowed)
-            list += (list.empty() ? "\"" : ", \"") + a + "\"";
+    if (std::find(allowed.begin(), allowed.end(), s) == allowed.end())
         throw error(key, fmt::format("unknown value \"{}\"; expected one of {}", s, list));
-    }
     return s;
 }
 
