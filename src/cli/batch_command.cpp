@@ -86,8 +86,8 @@ void run_batch_command(const BatchOptions& opt) {
         rows.begin(), rows.end(), [](const studies::BatchRow& r) { return !r.ok(); }));
     // The table is complete (failed rows carry their error); the exit status says that
     // some rows failed, and the line names the first failure (its file, line and key).
-    const auto first = std::find_if(rows.begin(), rows.end(),
-                                    [](const studies::BatchRow& r) { return !r.ok(); });
+    const auto first =
+        std::find_if(rows.begin(), rows.end(), [](const studies::BatchRow& r) { return !r.ok(); });
     if (failed == 0)
         return;
     const std::string name = first->source ? first->source->name : "";

@@ -61,7 +61,8 @@ inline CLI::Validator output_path() {
 /// or a NUL stays one line of text on the terminal.
 inline std::string escape_controls(const std::string& line) {
     const bool final_newline = !line.empty() && line.back() == '\n';
-    return files::printable(std::string_view(line).substr(0, line.size() - (final_newline ? 1 : 0))) +
+    return files::printable(
+               std::string_view(line).substr(0, line.size() - (final_newline ? 1 : 0))) +
            (final_newline ? "\n" : "");
 }
 

@@ -178,7 +178,8 @@ lammps::RunOutputs read_folder(const std::string& dir) {
     out.folder = dir;
     for (const auto& entry : std::filesystem::directory_iterator(dir))
         if (entry.is_regular_file())
-            out.files[entry.path().filename().string()] = read_text(entry.path().string(), "a file of the run folder");
+            out.files[entry.path().filename().string()] =
+                read_text(entry.path().string(), "a file of the run folder");
     return out;
 }
 
@@ -244,7 +245,8 @@ void run_dem3d_impact(const Dem3dImpactOptions& opt) {
         outputs.add_folder(opt.out_dir);
         for (const auto& [name, text] : out.files)
             outputs.add(opt.out_dir + "/" + name, text, "--out");
-        outputs.add(opt.out_dir + "/" + case_copy, read_text(opt.case_file, "the case file"), "--out");
+        outputs.add(opt.out_dir + "/" + case_copy, read_text(opt.case_file, "the case file"),
+                    "--out");
     }
     outputs.add(opt.output, report);
     outputs.commit();

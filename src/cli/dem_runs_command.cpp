@@ -112,7 +112,8 @@ void run_dem_impact(const DemImpactOptions& opt) {
     if (opt.snapshot_ms > 0.0)
         c.scene.snapshot_interval = opt.snapshot_ms / units::ms_per_s;
     print_choices(c, opt.quiet);
-    files::check_outputs({{opt.output, "-o"}, {opt.out_dir, "--out"},
+    files::check_outputs({{opt.output, "-o"},
+                          {opt.out_dir, "--out"},
                           {opt.base_profile, "--base-profile"}}); // before the cache
     const files::CachedPacking pk =
         input::dem_run_packing(c, opt.cache_dir, opt.no_cache, pack_progress(opt.quiet));

@@ -78,8 +78,8 @@ std::string extras_message(const CLI::App& app, const CLI::ExtrasError& e) {
             continue;
         const std::string name = x.substr(0, x.find('='));
         const auto near = input::near_miss(name, known);
-        return fmt::format("{}: unknown option {}{} (`{} --help` lists its options)", command,
-                           name, near ? fmt::format("; did you mean {}?", *near) : "", command);
+        return fmt::format("{}: unknown option {}{} (`{} --help` lists its options)", command, name,
+                           near ? fmt::format("; did you mean {}?", *near) : "", command);
     }
     if (!extras.empty())
         return fmt::format("{}: unexpected argument '{}' (`{} --help` lists what it takes)",

@@ -170,9 +170,12 @@ std::size_t DataTable::column(const std::string& name) const {
                                    c, name);
         // A near miss that is itself a column of the data (Dr_percent for Dc_percent) is
         // another measure, not a typo.
-        const std::vector<std::string_view> standard{
-            material_column, specimen_column, wave_speed_column, modified_wave_speed_column,
-            column_name(DensityPredictor::Dr), column_name(DensityPredictor::Dc)};
+        const std::vector<std::string_view> standard{material_column,
+                                                     specimen_column,
+                                                     wave_speed_column,
+                                                     modified_wave_speed_column,
+                                                     column_name(DensityPredictor::Dr),
+                                                     column_name(DensityPredictor::Dc)};
         std::vector<std::string> typos;
         for (const std::string& c : columns_)
             if (std::find(standard.begin(), standard.end(), c) == standard.end())

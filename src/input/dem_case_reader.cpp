@@ -6,8 +6,8 @@
 
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/units.hpp"
-#include "rockshed/files/file_name.hpp"
 #include "rockshed/dem/scene.hpp"
+#include "rockshed/files/file_name.hpp"
 #include "rockshed/input/case.hpp"
 #include "rockshed/input/case_file.hpp"
 #include "rockshed/input/toml_reader.hpp"

@@ -149,12 +149,11 @@ DemRunCase read_dem_run_case(const CaseDocument& doc, Case model, DemCase cushio
     if (calibration)
         read_calibration(*calibration, c.calibration);
     // The run ends by max_duration (or duration), the resettling by its time: bounded.
-    require_dem_stage_steps(scene, "duration", s.duration, dem, "time_step",
-                            c.dem.world.time_step);
+    require_dem_stage_steps(scene, "duration", s.duration, dem, "time_step", c.dem.world.time_step);
     require_dem_stage_steps(scene, "max_duration", s.max_duration, dem, "time_step",
                             c.dem.world.time_step);
-    require_dem_stage_steps(calibration, "resettle_time", c.calibration.search.resettle_time,
-                            dem, "time_step", c.dem.world.time_step);
+    require_dem_stage_steps(calibration, "resettle_time", c.calibration.search.resettle_time, dem,
+                            "time_step", c.dem.world.time_step);
 
     const double D = 2.0 * s.block.profile.max_radius();
     const double r = 0.5 * s.block.surface_disc_diameter;

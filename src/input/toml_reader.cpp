@@ -1,7 +1,7 @@
 #include "rockshed/input/toml_reader.hpp"
 
-#include "rockshed/files/output_file.hpp"
 #include "rockshed/files/file_name.hpp"
+#include "rockshed/files/output_file.hpp"
 #include "rockshed/input/case_schema.hpp"
 #include "toml_syntax.hpp"
 
@@ -374,8 +374,8 @@ std::string TableReader::string(const std::string& key) {
     const toml::node& node = required(key);
     auto s = node.value_exact<std::string>();
     if (!s)
-        throw error(key, fmt::format("expected a text in double quotes ({} = \"...\"), got {}",
-                                     key, describe_type(node)));
+        throw error(key, fmt::format("expected a text in double quotes ({} = \"...\"), got {}", key,
+                                     describe_type(node)));
     // Text reaches reports and messages: one line of printable characters, no NUL.
     for (const char ch : *s) {
         const auto c = static_cast<unsigned char>(ch);

@@ -10,7 +10,6 @@
 namespace rockshed::input {
 
 /// The InputError of a parse error of `text` (the file `file`).
-InputError syntax_error(std::string_view text, const std::string& file,
-                        const toml::parse_error& e);
+InputError syntax_error(std::string_view text, const std::string& file, const toml::parse_error& e);
 
 } // namespace rockshed::input

@@ -62,7 +62,8 @@ report::Document dem_pack_document(const files::CachedPacking& c, const input::D
     box.add(text_column("case", "case", show::machine), Cell::text(dc.file))
         .add(text_column("cache key", "key", show::machine), Cell::text(dem::packing_key(p)))
         .add(text_column("from the cache", "from_cache", show::machine), Cell::flag(c.from_cache))
-        .add(text_column("cache file", "cache_file", show::machine), Cell::text(files::printable(c.path)))
+        .add(text_column("cache file", "cache_file", show::machine),
+             Cell::text(files::printable(c.path)))
         .add(significant("width W", "m", "width_m", 6), Cell::number(p.width))
         .add(significant("thickness T", "m", "thickness_m", 6), Cell::number(p.thickness))
         .add(text_column("discs (boundary included)", "discs"), count(r.discs))

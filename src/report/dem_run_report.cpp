@@ -83,8 +83,10 @@ std::vector<std::string> scene_lines(const input::DemRunCase& c, const dem::Scen
         "e = {}, rho = {} kg/m3 (interior window); packing {}",
         g(p.width), g(p.thickness), s.clumps, s.sand_discs,
         format_number(s.void_ratio, 3, "void ratio"), format_number(s.density, 0, "density"),
-        pk.from_cache ? "from the cache " + files::printable(pk.path)
-                      : "generated" + (pk.path.empty() ? "" : " and cached in " + files::printable(pk.path))));
+        pk.from_cache
+            ? "from the cache " + files::printable(pk.path)
+            : "generated" +
+                  (pk.path.empty() ? "" : " and cached in " + files::printable(pk.path))));
     l.push_back(fmt::format(
         "block of discs: D = {} m, height {} m, {} surface + {} interior discs, edge rounding "
         "{} m, M = {} kg/m, I = {} kg m2 (solid shape {})",

@@ -267,8 +267,8 @@ TEST_SUITE("files/output_file") {
         // Two outputs at one file are refused in the pre-flight as in the commit.
         const std::string report = (d / "report.txt").string();
         CHECK_THROWS_WITH_AS(
-            rockshed::files::check_outputs({{report, "-o"}, {(d / "." / "report.txt").string(),
-                                                             "--save"}}),
+            rockshed::files::check_outputs(
+                {{report, "-o"}, {(d / "." / "report.txt").string(), "--save"}}),
             ("cannot write " + (d / "." / "report.txt").string() +
              ": it is named for two outputs of this command (each needs its own file)")
                 .c_str(),
@@ -280,8 +280,9 @@ TEST_SUITE("files/output_file") {
         rockshed::files::check_outputs({{report, "-o"}, {"/dev/null", "--save"}});
         CHECK_THROWS_WITH_AS(write_file_atomically((d / "sub" / ".." / "report.txt").string(),
                                                    "packing\n", "packing cache"),
-                             ("output packing cache '" + (d / "sub" / ".." / "report.txt").string() +
-                              "' is output -o '" + report + "' of this command; nothing written")
+                             ("output packing cache '" +
+                              (d / "sub" / ".." / "report.txt").string() + "' is output -o '" +
+                              report + "' of this command; nothing written")
                                  .c_str(),
                              rockshed::files::OutputIsInput);
         CHECK(names_in(d) == std::vector<std::string>{"case.toml", "sub"});

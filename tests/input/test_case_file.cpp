@@ -103,10 +103,11 @@ TEST_SUITE("input/case_file") {
         const input::CaseFile f = input::read_case_parts(doc, {.sweep = true, .uncertainty = true});
         CHECK_FALSE(f.sweep);
         CHECK_FALSE(f.uncertainty);
-        CHECK_THROWS_WITH_AS(input::read_case_parts(doc, {.dem_cushion = true}),
-                             doctest::Contains("m.toml: [dem]: missing (required table): this "
-                                               "command needs it; docs/case-keys.md lists its keys"),
-                             input::InputError);
+        CHECK_THROWS_WITH_AS(
+            input::read_case_parts(doc, {.dem_cushion = true}),
+            doctest::Contains("m.toml: [dem]: missing (required table): this "
+                              "command needs it; docs/case-keys.md lists its keys"),
+            input::InputError);
         CHECK_THROWS_AS(input::CaseFile{}.study(), std::logic_error);
     }
 

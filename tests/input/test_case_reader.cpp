@@ -164,7 +164,8 @@ TEST_SUITE("input/case_reader") {
         CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = -5.0\n"), "c.toml"),
                              "c.toml:2: [block] mass: must be > 0 kg (got -5)", InputError);
         CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = nan\n"), "c.toml"),
-                             "c.toml:2: [block] mass: must be finite and > 0 kg (got nan)", InputError);
+                             "c.toml:2: [block] mass: must be finite and > 0 kg (got nan)",
+                             InputError);
         CHECK_THROWS_WITH_AS(
             read_case_string(with(block_cap, "[impact]\nheight = inf\n"), "c.toml"),
             doctest::Contains("[impact] height: must be finite"), InputError);

@@ -53,7 +53,8 @@ TEST_SUITE("input/data_table") {
 
     TEST_CASE("a missing column names the header line and the column to rename") {
         // The column named without its unit suffix, below a comment: the header's line.
-        const DataTable units = DataTable::parse("# Table 2\nmaterial,Dr,Vs\nsand,50,120\n", "u.csv");
+        const DataTable units =
+            DataTable::parse("# Table 2\nmaterial,Dr,Vs\nsand,50,120\n", "u.csv");
         CHECK_THROWS_WITH_AS(units.column("Dr_percent"),
                              "u.csv:2: header: no column \"Dr_percent\"; rename the column \"Dr\" "
                              "to \"Dr_percent\": the unit is part of the name (the columns are "

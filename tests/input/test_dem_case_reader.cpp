@@ -44,13 +44,14 @@ TEST_SUITE("input/dem_case_reader") {
               "1.2e+07 steps, more than the bound of 1e+07 for one stage of the DEM (README "
               "\"What happens on bad input\"): shorten max_deposition_time or lengthen "
               "time_step");
-        CHECK(error_of("[dem]\n[dem.packing]\nmax_settle_time = 501.0\n").find(
-                  "c.toml:3: [dem.packing] max_settle_time: 501 s at a time step of 5e-05 s is "
-                  "1e+07 steps") == 0);
+        CHECK(
+            error_of("[dem]\n[dem.packing]\nmax_settle_time = 501.0\n")
+                .find("c.toml:3: [dem.packing] max_settle_time: 501 s at a time step of 5e-05 s is "
+                      "1e+07 steps") == 0);
         // A tiny time step makes the default 4 s too long: the time step is named.
-        CHECK(error_of("[dem]\ntime_step = 1e-7\n[dem.packing]\ntime_step = 1e-7\n").find(
-                  "c.toml:4: [dem.packing] time_step: 4 s at a time step of 1e-07 s is 4e+07 "
-                  "steps") == 0);
+        CHECK(error_of("[dem]\ntime_step = 1e-7\n[dem.packing]\ntime_step = 1e-7\n")
+                  .find("c.toml:4: [dem.packing] time_step: 4 s at a time step of 1e-07 s is 4e+07 "
+                        "steps") == 0);
         // Below the bound: accepted (499 s at 5e-5 s is 9.98e6 steps).
         CHECK(error_of("[dem]\n[dem.packing]\nmax_settle_time = 499.0\n") == "no error");
     }

@@ -83,9 +83,9 @@ TEST_SUITE("input/dem_run_case_reader") {
               "r.toml:21: [dem.scene] max_duration: 250 s at a time step of 2e-05 s is 1.25e+07 "
               "steps, more than the bound of 1e+07 for one stage of the DEM (README \"What "
               "happens on bad input\"): shorten max_duration or lengthen time_step");
-        CHECK(error_of(model + scene + "duration = 300.0\n").find(
-                  "r.toml:21: [dem.scene] duration: 300 s at a time step of 2e-05 s is 1.5e+07") ==
-              0);
+        CHECK(error_of(model + scene + "duration = 300.0\n")
+                  .find("r.toml:21: [dem.scene] duration: 300 s at a time step of 2e-05 s is "
+                        "1.5e+07") == 0);
         CHECK(error_of(model + scene + "[dem.calibration]\nresettle_time = 250.0\n")
                   .find("r.toml:22: [dem.calibration] resettle_time: 250 s") == 0);
         CHECK(error_of(model + scene + "max_duration = 199.0\n") == "no error"); // below 1e7

@@ -43,12 +43,13 @@ TEST_SUITE("input/toml_syntax") {
         CHECK(error_of("[block]\nmass = 2000.0 kg\n")
                   .find("[block] mass: something follows the value on its line: a unit goes "
                         "inside the quotes with the number (mass = \"2 t\")") != std::string::npos);
+        CHECK(error_of("[block]\nshape = \"flat\n").find("s.toml:2:") == 0);
         CHECK(error_of("[block]\nshape = \"flat\n")
-                  .find("s.toml:2:") == 0);
-        CHECK(error_of("[block]\nshape = \"flat\n").find("[block] shape: the string has no closing "
-                                                          "quote on its line") != std::string::npos);
-        CHECK(error_of("[block]\nmass = 1e400\n").find("[block] mass: the number is out of range") !=
-              std::string::npos);
+                  .find("[block] shape: the string has no closing "
+                        "quote on its line") != std::string::npos);
+        CHECK(
+            error_of("[block]\nmass = 1e400\n").find("[block] mass: the number is out of range") !=
+            std::string::npos);
         CHECK(error_of("[block]\nwave speed = 98.3\n")
                   .find("[block] wave speed: after the key comes '=' (key = value); a key is one "
                         "word: write wave_speed") != std::string::npos);
@@ -57,9 +58,11 @@ TEST_SUITE("input/toml_syntax") {
     }
 
     TEST_CASE("a header without its bracket, a binary file") {
-        CHECK(error_of("[block]\nmass = 1.0\n[impact\nheight = 2\n").find(
-                  "s.toml:3:8: [impact]: the table header has no closing ']'") == 0);
-        CHECK(error_of(std::string("\x7f" "ELF\x02\x01\x01\0\0\xff\xfe\n", 12))
+        CHECK(error_of("[block]\nmass = 1.0\n[impact\nheight = 2\n")
+                  .find("s.toml:3:8: [impact]: the table header has no closing ']'") == 0);
+        CHECK(error_of(std::string("\x7f"
+                                   "ELF\x02\x01\x01\0\0\xff\xfe\n",
+                                   12))
                   .find("the file is not UTF-8 text") != std::string::npos);
     }
 
