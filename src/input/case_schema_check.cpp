@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <optional>
+#include <stdexcept>
 
 namespace rockshed::input {
 
@@ -92,10 +93,18 @@ class Checker {
         for (const auto& k : spec.keys)
             known.push_back(k.key);
         std::string hint;
-        if (auto near = near_miss(key, known)) {
+        // A key with a unit in its name (height_cm) is its key, however far the spelling.
+        std::optional<std::string> near;
+        for (const auto& k : spec.keys)
+            if (!near && !unit_in_name(spec, key, k.key).empty())
+                near = k.key;
+        if (!near)
+            near = near_miss(key, known);
+        if (near) {
             hint = fmt::format("; did you mean \"{}\"?", *near);
             if (spec.has_required_key(*near) && !table.contains(*near))
                 hint += fmt::format(" (\"{}\" is required and missing)", *near);
+            hint += unit_in_name(spec, key, *near);
         } else {
             std::vector<std::string> homes;
             for (const auto& t : schema_.tables())
@@ -108,6 +117,21 @@ class Checker {
             return fmt::format("unknown key{} (the top level holds tables only: {})", hint,
                                tables_under(spec.path));
         return fmt::format("unknown key{} (known keys here: {})", hint, fmt::join(known, ", "));
+    }
+
+    // A unit written into the key's name (mass_t): the unit goes into the value.
+    static std::string unit_in_name(const TableSpec& spec, const std::string& key,
+                                    const std::string& near) {
+        const KeySpec* k = spec.key(near);
+        if (!k || key.rfind(near + "_", 0) != 0)
+            return "";
+        const std::string unit = key.substr(near.size() + 1);
+        try {
+            (void)parse_quantity("1 " + unit, k->quantity);
+        } catch (const std::invalid_argument&) {
+            return "";
+        }
+        return fmt::format("; a unit goes into the value: {} = \"2 {}\"", near, unit);
     }
 
     std::string unknown_table(const std::string& path, const std::string& name) const {

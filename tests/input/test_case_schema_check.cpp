@@ -32,6 +32,27 @@ TEST_SUITE("input/case_schema_check") {
                             "[uncertainty.mass]\n[uncertainty.wave_speed.predictor]\n"));
     }
 
+    TEST_CASE("a unit written into a key's name: the unit goes into the value") {
+        CHECK_THROWS_WITH_AS(
+            check("[block]\nmass = 1\nmass_t = 2\n"),
+            doctest::Contains("c.toml:3: [block] mass_t: unknown key; did you mean "
+                              "\"mass\"?; a unit goes into the value: mass = "
+                              "\"2 t\""),
+            InputError);
+        CHECK_THROWS_WITH_AS(check("[impact]\nheight_cm = 2\n"),
+                             doctest::Contains("a unit goes into the value: height = \"2 cm\""),
+                             InputError);
+        // A suffix that is no unit of the key's quantity: no such hint.
+        std::string other = "no error";
+        try {
+            check("[block]\nmass = 1\nmass_x = 2\n");
+        } catch (const InputError& e) {
+            other = e.what();
+        }
+        CHECK(other.find("c.toml:3: [block] mass_x: unknown key") == 0);
+        CHECK(other.find("a unit goes into the value") == std::string::npos);
+    }
+
     TEST_CASE("the check names the first unknown name by line, with a hint") {
         CHECK_THROWS_WITH_AS(
             check("[dem]\nseed = 1\n[dem.packing]\nwidht = 2.0\n[dem.scen]\n"),
