@@ -294,7 +294,7 @@ configure_file(${BAD}/dem_small.toml ${_collide}/dem_run.toml COPYONLY)
 configure_file(${BAD}/dem_small.toml ${_collide}/run/case.toml COPYONLY)
 file(COPY ${PROJECT_SOURCE_DIR}/tests/data/lammps3d/ DESTINATION ${_collide}/import3d)
 file(REMOVE_RECURSE ${_collide}/cache_pack ${_collide}/cache_impact ${_collide}/cache_calibrate
-     ${_collide}/cache_check ${_collide}/cache_export)
+     ${_collide}/cache_check ${_collide}/cache_export ${_collide}/cache_bench)
 rockshed_expect_failure("cli: dem pack -o naming the case file writes no packing cache"
   "^rockshed: error: output -o '[^']*collide/dem_box\\.toml' is the case file '[^']*collide/dem_box\\.toml'; nothing written"
   COMMAND $<TARGET_FILE:rockshed> dem pack ${_collide}/dem_box.toml -q --cache-dir ${_collide}/cache_pack
@@ -320,6 +320,11 @@ rockshed_expect_failure("cli: dem export into the case's own folder as case.toml
   COMMAND $<TARGET_FILE:rockshed> dem export ${_collide}/run/case.toml -q --cache-dir ${_collide}/cache_export
           --out ${_collide}/run
   FILES ${_collide}/cache_export UNCHANGED ${_collide}/run/case.toml RC 2)
+rockshed_expect_failure("cli: bench -o naming the case file writes no packing cache"
+  "^rockshed: error: output -o '[^']*collide/dem_run\\.toml' is the case file"
+  COMMAND $<TARGET_FILE:rockshed> bench ${_collide}/dem_run.toml --cache-dir ${_collide}/cache_bench
+          -o ${_collide}/dem_run.toml
+  FILES ${_collide}/cache_bench UNCHANGED ${_collide}/dem_run.toml RC 2)
 # dem import reads the run folder's files: a report over one of them is refused.
 rockshed_expect_failure("cli: dem import -o naming a file of the run folder is refused"
   "^rockshed: error: output -o '[^']*collide/import3d/samples\\.txt' is a file of the run folder"
@@ -354,13 +359,19 @@ set_tests_properties("cli: control characters in a message are escaped, the erro
   PASS_REGULAR_EXPRESSION "^1\nrockshed: error: [^\n]*no\\\\x1b\\[31m\\\\x0asuch\\.toml")
 
 # Every row of bad_input_messages.md: a hostile input, run through the binary, and the
-# words its one-line message must hold (file, line, key and the fix). A row's cells may
-# hold ';' (a CMake list separator): only the pieces that start a row are used.
+# words its one-line message must hold (file, line, key and the fix). Only the first
+# three cells of a row are read here: the others hold ';' and unbalanced '[', which a
+# CMake list would split or join.
 set(_bad_table ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_messages.md)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_bad_table})
-file(STRINGS ${_bad_table} _bad_rows REGEX "^\\| [0-9][0-9] \\|")
+file(READ ${_bad_table} _bad_text)
+string(REGEX MATCHALL "\n\\| [0-9][0-9] \\| [^|\n]* \\| [^ |\n]* \\|" _bad_rows "${_bad_text}")
+list(LENGTH _bad_rows _bad_count)
+if(_bad_count LESS 57)
+  message(FATAL_ERROR "bad_input_messages.md: ${_bad_count} rows read, expected at least 57")
+endif()
 foreach(_row IN LISTS _bad_rows)
-  if(_row MATCHES "^\\| ([0-9][0-9]) \\| ([^|]*) \\| ([^ |]*) \\|")
+  if(_row MATCHES "^\n\\| ([0-9][0-9]) \\| ([^|]*) \\| ([^ |]*) \\|")
     set(_id ${CMAKE_MATCH_1})
     add_test(NAME "cli: bad input ${_id} (${CMAKE_MATCH_2}, ${CMAKE_MATCH_3}) gives its message"
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_messages.sh $<TARGET_FILE:rockshed>
