@@ -21,9 +21,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace rockshed::cli {
 
@@ -172,14 +174,16 @@ struct DemImportOptions {
     std::string output;
 };
 
-// The folder's regular files by name.
-lammps::RunOutputs read_folder(const std::string& dir) {
+// The files of a run folder that the import reads, those of them that are there, each an
+// input of the command. The folder's other files are not read: a report written there
+// before (dem import DIR -o DIR/report.txt, again), LAMMPS's dumps, settled.restart (GB
+// for a large 3D scene).
+lammps::RunOutputs read_folder(const std::string& dir, const std::vector<const char*>& names) {
     lammps::RunOutputs out;
     out.folder = dir;
-    for (const auto& entry : std::filesystem::directory_iterator(dir))
-        if (entry.is_regular_file())
-            out.files[entry.path().filename().string()] =
-                read_text(entry.path().string(), "a file of the run folder");
+    for (const char* name : names)
+        if (std::filesystem::is_regular_file(dir + "/" + name))
+            out.files[name] = read_text(dir + "/" + name, "a file of the run folder");
     return out;
 }
 
@@ -190,12 +194,9 @@ void run_dem_import(const DemImportOptions& opt) {
                                  ": missing: not a run folder of `rockshed dem export`");
     if (case_is_3d(case_path)) {
         const input::Dem3dCase c = input::read_dem3d_case_file(case_path);
-        // Only the five outputs: the folder also holds settled.restart (GB for a large scene).
-        lammps::RunOutputs out;
-        out.folder = opt.dir;
-        for (const char* name : scene3d_outputs)
-            if (std::filesystem::is_regular_file(opt.dir + "/" + name))
-                out.files[name] = read_text(opt.dir + "/" + name, "a file of the run folder");
+        const lammps::RunOutputs out =
+            read_folder(opt.dir, std::vector<const char*>(std::begin(scene3d_outputs),
+                                                          std::end(scene3d_outputs)));
         emit(scene3d_report(c, out, opt.format), opt.output);
         return;
     }
@@ -205,8 +206,10 @@ void run_dem_import(const DemImportOptions& opt) {
     pk.packing =
         dem::packing_from_text(read_text(packing_path, "a file of the run folder"), packing_path);
     pk.path = packing_path;
-    const dem::DemRunResult r =
-        lammps::import_run(read_folder(opt.dir), c.scene, c.envelope, pk.packing, c.dem.world);
+    const dem::DemRunResult r = lammps::import_run(
+        read_folder(opt.dir, {lammps::manifest_file, lammps::steps_output, lammps::bins_output,
+                              lammps::done_output, lammps::log_output}),
+        c.scene, c.envelope, pk.packing, c.dem.world);
     emit(report::dem_run_report(c, r, pk, opt.format, ROCKSHED_VERSION), opt.output);
 }
 

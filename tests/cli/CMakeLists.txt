@@ -330,6 +330,13 @@ rockshed_expect_failure("cli: dem import -o naming a file of the run folder is r
   "^rockshed: error: output -o '[^']*collide/import3d/samples\\.txt' is a file of the run folder"
   COMMAND $<TARGET_FILE:rockshed> dem import ${_collide}/import3d -o ${_collide}/import3d/samples.txt
   UNCHANGED ${_collide}/import3d/samples.txt RC 2)
+# Only the files the import reads are its inputs: a report written into the folder before
+# is replaced by the next import.
+add_test(NAME "cli: dem import -o into the run folder twice: the first report is no input"
+  COMMAND sh -c "rm -f report.txt && $<TARGET_FILE:rockshed> dem import . -f json -o report.txt && $<TARGET_FILE:rockshed> dem import . -o report.txt && head -1 report.txt"
+  WORKING_DIRECTORY ${_collide}/import3d)
+set_tests_properties("cli: dem import -o into the run folder twice: the first report is no input"
+  PROPERTIES PASS_REGULAR_EXPRESSION "^[^{]")
 
 # batch DIR leaves nothing out silently: every entry it does not run is a failed row with
 # its reason, exit status 1, and the title counts the inputs found, run and failed.
