@@ -58,12 +58,12 @@ CachedPacking load_or_generate_packing(const dem::PackingParams& params,
         }
     }
     out.packing = dem::generate_packing(params, progress);
-    std::error_code ec;
-    std::filesystem::create_directories(cache_dir, ec);
-    if (ec)
-        throw ComputationError("cannot create the packing cache directory " + cache_dir + ": " +
-                               ec.message());
-    save_packing(out.packing, out.path);
+    // The folder and the entry in one set: an entry refused (at the path of another output
+    // of the command) leaves no folder either.
+    OutputSet entry;
+    entry.add_folder(cache_dir, "packing cache");
+    entry.add(out.path, dem::packing_to_text(out.packing), "packing cache");
+    entry.commit();
     return out;
 }
 

@@ -325,6 +325,13 @@ rockshed_expect_failure("cli: bench -o naming the case file writes no packing ca
   COMMAND $<TARGET_FILE:rockshed> bench ${_collide}/dem_run.toml --cache-dir ${_collide}/cache_bench
           -o ${_collide}/dem_run.toml
   FILES ${_collide}/cache_bench UNCHANGED ${_collide}/dem_run.toml RC 2)
+# The packing cache is an output too: at the path of -o it is refused before it (or its
+# folder) is written.
+add_test(NAME "cli: dem pack -o at the packing cache's own path writes neither"
+  COMMAND sh -c "rm -rf cache_at_o && key=$($<TARGET_FILE:rockshed> dem pack ${_collide}/dem_box.toml --no-cache -q -f json | sed -n 's/.*\"key\": \"\\([0-9a-f]*\\)\".*/\\1/p') && $<TARGET_FILE:rockshed> dem pack ${_collide}/dem_box.toml -q --cache-dir cache_at_o -o cache_at_o/dem-packing-$key.txt; echo exit=$?; ls cache_at_o"
+  WORKING_DIRECTORY ${_collide})
+set_tests_properties("cli: dem pack -o at the packing cache's own path writes neither" PROPERTIES
+  PASS_REGULAR_EXPRESSION "^rockshed: error: output packing cache 'cache_at_o/dem-packing-[0-9a-f]+\\.txt' is output -o 'cache_at_o/dem-packing-[0-9a-f]+\\.txt' of this command. nothing written\nexit=2\nls: cannot access 'cache_at_o'")
 # dem import reads the run folder's files: a report over one of them is refused.
 rockshed_expect_failure("cli: dem import -o naming a file of the run folder is refused"
   "^rockshed: error: output -o '[^']*collide/import3d/samples\\.txt' is a file of the run folder"
