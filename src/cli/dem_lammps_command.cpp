@@ -22,9 +22,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace rockshed::cli {
 
@@ -33,7 +35,10 @@ namespace {
 // The case file copied into the folder, so that `dem import DIR` reads the same case.
 constexpr const char* case_copy = "case.toml";
 
-std::string read_text(const std::string& path) {
+// A file of the command's input (the case file, a file of a run folder), registered so
+// that no output replaces it.
+std::string read_text(const std::string& path, const std::string& role) {
+    files::register_input(path, role);
     std::ifstream in(path, std::ios::binary);
     if (!in)
         throw std::runtime_error(path + ": cannot read");
@@ -122,11 +127,12 @@ void export_scene3d(const DemExportOptions& opt) {
             "--end-ms, --settle-ms and --mass-classes are for 2D cases: a "
             "3D case sets impact_duration and settle_time in [dem.scene3d]");
     const input::Dem3dCase c = input::read_dem3d_case_file(opt.case_file);
+    files::check_outputs({{opt.out_dir, "--out"}, {opt.out_dir + "/" + case_copy, "--out"}});
     files::OutputSet outputs;
     outputs.add_folder(opt.out_dir);
     for (const lammps::RunFile& f : lammps::run_folder(c.scene))
-        outputs.add(opt.out_dir + "/" + f.name, f.text);
-    outputs.add(opt.out_dir + "/" + case_copy, read_text(opt.case_file));
+        outputs.add(opt.out_dir + "/" + f.name, f.text, "--out");
+    outputs.add(opt.out_dir + "/" + case_copy, read_text(opt.case_file, "the case file"), "--out");
     outputs.commit();
     if (!opt.quiet)
         print_scene3d(c, "exported to " + opt.out_dir + " (run: sh run.sh, then dem import)");
@@ -136,6 +142,8 @@ void run_dem_export(const DemExportOptions& opt) {
     if (case_is_3d(opt.case_file))
         return export_scene3d(opt);
     const input::DemRunCase c = input::read_dem_run_case_file(opt.case_file);
+    // Before the packing cache is written: the folder's case copy may be the case itself.
+    files::check_outputs({{opt.out_dir, "--out"}, {opt.out_dir + "/" + case_copy, "--out"}});
     const files::CachedPacking pk = input::dem_run_packing(c, opt.cache_dir, opt.no_cache);
     lammps::ExportSettings es;
     es.end_time = opt.end_ms / units::ms_per_s;
@@ -146,8 +154,8 @@ void run_dem_export(const DemExportOptions& opt) {
     files::OutputSet outputs;
     outputs.add_folder(opt.out_dir);
     for (const lammps::RunFile& f : run.files)
-        outputs.add(opt.out_dir + "/" + f.name, f.text);
-    outputs.add(opt.out_dir + "/" + case_copy, read_text(opt.case_file));
+        outputs.add(opt.out_dir + "/" + f.name, f.text, "--out");
+    outputs.add(opt.out_dir + "/" + case_copy, read_text(opt.case_file, "the case file"), "--out");
     outputs.commit();
     if (!opt.quiet)
         fmt::print(stderr,
@@ -163,13 +171,16 @@ struct DemImportOptions {
     std::string output;
 };
 
-// The folder's regular files by name.
-lammps::RunOutputs read_folder(const std::string& dir) {
+// The files of a run folder that the import reads, those of them that are there, each an
+// input of the command. The folder's other files are not read: a report written there
+// before (dem import DIR -o DIR/report.txt, again), LAMMPS's dumps, settled.restart (GB
+// for a large 3D scene).
+lammps::RunOutputs read_folder(const std::string& dir, const std::vector<const char*>& names) {
     lammps::RunOutputs out;
     out.folder = dir;
-    for (const auto& entry : std::filesystem::directory_iterator(dir))
-        if (entry.is_regular_file())
-            out.files[entry.path().filename().string()] = read_text(entry.path().string());
+    for (const char* name : names)
+        if (std::filesystem::is_regular_file(dir + "/" + name))
+            out.files[name] = read_text(dir + "/" + name, "a file of the run folder");
     return out;
 }
 
@@ -180,22 +191,22 @@ void run_dem_import(const DemImportOptions& opt) {
                                  ": missing: not a run folder of `rockshed dem export`");
     if (case_is_3d(case_path)) {
         const input::Dem3dCase c = input::read_dem3d_case_file(case_path);
-        // Only the five outputs: the folder also holds settled.restart (GB for a large scene).
-        lammps::RunOutputs out;
-        out.folder = opt.dir;
-        for (const char* name : scene3d_outputs)
-            if (std::filesystem::is_regular_file(opt.dir + "/" + name))
-                out.files[name] = read_text(opt.dir + "/" + name);
+        const lammps::RunOutputs out =
+            read_folder(opt.dir, std::vector<const char*>(std::begin(scene3d_outputs),
+                                                          std::end(scene3d_outputs)));
         emit(scene3d_report(c, out, opt.format), opt.output);
         return;
     }
     const input::DemRunCase c = input::read_dem_run_case_file(case_path);
     const std::string packing_path = opt.dir + "/" + lammps::packing_file;
     files::CachedPacking pk;
-    pk.packing = dem::packing_from_text(read_text(packing_path), packing_path);
+    pk.packing =
+        dem::packing_from_text(read_text(packing_path, "a file of the run folder"), packing_path);
     pk.path = packing_path;
-    const dem::DemRunResult r =
-        lammps::import_run(read_folder(opt.dir), c.scene, c.envelope, pk.packing, c.dem.world);
+    const dem::DemRunResult r = lammps::import_run(
+        read_folder(opt.dir, {lammps::manifest_file, lammps::steps_output, lammps::bins_output,
+                              lammps::done_output, lammps::log_output}),
+        c.scene, c.envelope, pk.packing, c.dem.world);
     emit(report::dem_run_report(c, r, pk, opt.format, ROCKSHED_VERSION), opt.output);
 }
 
@@ -215,11 +226,18 @@ void commit_3d_run(const lammps::RunOutputs& out, const std::string& out_dir,
     if (!out_dir.empty()) {
         outputs.add_folder(out_dir);
         for (const auto& [name, text] : out.files)
-            outputs.add(out_dir + "/" + name, text);
-        outputs.add(out_dir + "/" + case_copy, read_text(case_file));
+            outputs.add(out_dir + "/" + name, text, "--out");
+        outputs.add(out_dir + "/" + case_copy, read_text(case_file, "the case file"), "--out");
     }
     outputs.add(output, report);
     outputs.commit();
+}
+
+// Before LAMMPS runs: no output of a 3D run may replace an input (files::check_outputs).
+void check_3d_outputs(const std::string& output, const std::string& out_dir) {
+    files::check_outputs({{output, "-o"},
+                          {out_dir, "--out"},
+                          {out_dir.empty() ? "" : out_dir + "/" + case_copy, "--out"}});
 }
 
 } // namespace
@@ -232,6 +250,7 @@ bool case_is_3d(const std::string& path) {
 
 void run_dem3d_pack(const Dem3dPackOptions& opt) {
     const input::Dem3dCase c = input::read_dem3d_case_file(opt.case_file);
+    check_3d_outputs(opt.output, opt.out_dir);
     if (!opt.quiet)
         print_scene3d(c, "pour and settle in LAMMPS");
     const auto wall0 = std::chrono::steady_clock::now();
@@ -263,6 +282,7 @@ void run_dem3d_impact(const Dem3dImpactOptions& opt) {
         throw std::invalid_argument("the embedded DEM is 2D (per metre of depth): a 3D case "
                                     "(dimension = \"3d\") runs with --engine lammps");
     const input::Dem3dCase c = input::read_dem3d_case_file(opt.case_file);
+    check_3d_outputs(opt.output, opt.out_dir);
     if (!opt.quiet)
         print_scene3d(c, "pour, settle and impact in LAMMPS");
     const auto wall0 = std::chrono::steady_clock::now();
@@ -349,7 +369,8 @@ void setup_dem_lammps(CLI::App& app) {
                   "of `dem impact`");
     imp->add_option("dir", iopt->dir, "the run folder")->required()->check(CLI::ExistingDirectory);
     add_format_option(*imp, iopt->format);
-    imp->add_option("-o,--output", iopt->output, "write the report to this file instead of stdout");
+    imp->add_option("-o,--output", iopt->output, "write the report to this file instead of stdout")
+        ->check(output_path());
     imp->callback([iopt] { run_dem_import(*iopt); });
 }
 

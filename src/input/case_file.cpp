@@ -1,6 +1,8 @@
 // One parse of a case file, checked against the schema, and the parts read from it.
 #include "rockshed/input/case_file.hpp"
 
+#include "rockshed/files/file_name.hpp"
+
 #include "rockshed/input/case_schema.hpp"
 #include "rockshed/input/plausibility.hpp"
 
@@ -10,6 +12,10 @@
 namespace rockshed::input {
 
 CaseDocument::CaseDocument(TomlDocument toml) : toml_(std::move(toml)) {
+    if (toml_.root().empty())
+        throw InputError(toml_.file(), 0, "file",
+                         "the file is empty (or holds only comments): a case file holds at least "
+                         "[block], [impact] and [cushion] (examples/paper_5_2_type1.toml)");
     case_schema().check(toml_.root(), toml_.file());
 }
 
@@ -61,7 +67,7 @@ Study CaseFile::study() const {
 
 CaseFile read_case_parts(const CaseDocument& doc, CaseParts parts) {
     CaseFile f;
-    f.file = doc.file();
+    f.file = files::printable(doc.file()); // as reports show it
     f.title = read_case_title(doc);
     if (parts.model || parts.dem_run || parts.sweep || parts.uncertainty)
         f.model = read_case(doc);

@@ -292,13 +292,72 @@ rockshed_expect_failure("cli: uncertainty --samples naming the case file is refu
   COMMAND $<TARGET_FILE:rockshed> uncertainty ${_collide}/unc.csv -n 1000 --samples ${_collide}/unc.csv
   UNCHANGED ${_collide}/unc.csv RC 2)
 
+# Before anything is written, the packing cache included: a DEM command whose output is
+# an input is refused before its first DEM work, and leaves no cache entry (the cache
+# folders are new; the refusal comes before the packing, so these take well under a second).
+configure_file(${EXAMPLES}/dem_small_box.toml ${_collide}/dem_box.toml COPYONLY)
+configure_file(${BAD}/dem_small.toml ${_collide}/dem_run.toml COPYONLY)
+configure_file(${BAD}/dem_small.toml ${_collide}/run/case.toml COPYONLY)
+file(COPY ${PROJECT_SOURCE_DIR}/tests/data/lammps3d/ DESTINATION ${_collide}/import3d)
+file(REMOVE_RECURSE ${_collide}/cache_pack ${_collide}/cache_impact ${_collide}/cache_calibrate
+     ${_collide}/cache_check ${_collide}/cache_export ${_collide}/cache_bench)
+rockshed_expect_failure("cli: dem pack -o naming the case file writes no packing cache"
+  "^rockshed: error: output -o '[^']*collide/dem_box\\.toml' is the case file '[^']*collide/dem_box\\.toml'; nothing written"
+  COMMAND $<TARGET_FILE:rockshed> dem pack ${_collide}/dem_box.toml -q --cache-dir ${_collide}/cache_pack
+          -o ${_collide}/dem_box.toml
+  FILES ${_collide}/cache_pack UNCHANGED ${_collide}/dem_box.toml RC 2)
+rockshed_expect_failure("cli: dem impact --base-profile naming the case file writes no packing cache"
+  "^rockshed: error: output --base-profile '[^']*collide/dem_run\\.toml' is the case file"
+  COMMAND $<TARGET_FILE:rockshed> dem impact ${_collide}/dem_run.toml -q --cache-dir ${_collide}/cache_impact
+          --base-profile ${_collide}/dem_run.toml
+  FILES ${_collide}/cache_impact UNCHANGED ${_collide}/dem_run.toml RC 2)
+rockshed_expect_failure("cli: dem calibrate --emit-toml naming the case file writes no packing cache"
+  "^rockshed: error: output --emit-toml '[^']*collide/dem_run\\.toml' is the case file"
+  COMMAND $<TARGET_FILE:rockshed> dem calibrate ${_collide}/dem_run.toml -q --cache-dir ${_collide}/cache_calibrate
+          --emit-toml ${_collide}/dem_run.toml
+  FILES ${_collide}/cache_calibrate UNCHANGED ${_collide}/dem_run.toml RC 2)
+rockshed_expect_failure("cli: check -o naming the case file writes no packing cache"
+  "^rockshed: error: output -o '[^']*collide/sub/\\.\\./dem_run\\.toml' is the case file"
+  COMMAND $<TARGET_FILE:rockshed> check ${_collide}/dem_run.toml -q --cache-dir ${_collide}/cache_check
+          -o ${_collide}/sub/../dem_run.toml
+  FILES ${_collide}/cache_check UNCHANGED ${_collide}/dem_run.toml RC 2)
+rockshed_expect_failure("cli: dem export into the case's own folder as case.toml writes no packing cache"
+  "^rockshed: error: output --out '[^']*collide/run/case\\.toml' is the case file '[^']*collide/run/case\\.toml'; nothing written"
+  COMMAND $<TARGET_FILE:rockshed> dem export ${_collide}/run/case.toml -q --cache-dir ${_collide}/cache_export
+          --out ${_collide}/run
+  FILES ${_collide}/cache_export UNCHANGED ${_collide}/run/case.toml RC 2)
+rockshed_expect_failure("cli: bench -o naming the case file writes no packing cache"
+  "^rockshed: error: output -o '[^']*collide/dem_run\\.toml' is the case file"
+  COMMAND $<TARGET_FILE:rockshed> bench ${_collide}/dem_run.toml --cache-dir ${_collide}/cache_bench
+          -o ${_collide}/dem_run.toml
+  FILES ${_collide}/cache_bench UNCHANGED ${_collide}/dem_run.toml RC 2)
+# The packing cache is an output too: at the path of -o it is refused before it (or its
+# folder) is written.
+add_test(NAME "cli: dem pack -o at the packing cache's own path writes neither"
+  COMMAND sh -c "rm -rf cache_at_o && key=$($<TARGET_FILE:rockshed> dem pack ${_collide}/dem_box.toml --no-cache -q -f json | sed -n 's/.*\"key\": \"\\([0-9a-f]*\\)\".*/\\1/p') && $<TARGET_FILE:rockshed> dem pack ${_collide}/dem_box.toml -q --cache-dir cache_at_o -o cache_at_o/dem-packing-$key.txt; echo exit=$?; ls cache_at_o"
+  WORKING_DIRECTORY ${_collide})
+set_tests_properties("cli: dem pack -o at the packing cache's own path writes neither" PROPERTIES
+  PASS_REGULAR_EXPRESSION "^rockshed: error: output packing cache 'cache_at_o/dem-packing-[0-9a-f]+\\.txt' is output -o 'cache_at_o/dem-packing-[0-9a-f]+\\.txt' of this command. nothing written\nexit=2\nls: cannot access 'cache_at_o'")
+# dem import reads the run folder's files: a report over one of them is refused.
+rockshed_expect_failure("cli: dem import -o naming a file of the run folder is refused"
+  "^rockshed: error: output -o '[^']*collide/import3d/samples\\.txt' is a file of the run folder"
+  COMMAND $<TARGET_FILE:rockshed> dem import ${_collide}/import3d -o ${_collide}/import3d/samples.txt
+  UNCHANGED ${_collide}/import3d/samples.txt RC 2)
+# Only the files the import reads are its inputs: a report written into the folder before
+# is replaced by the next import.
+add_test(NAME "cli: dem import -o into the run folder twice: the first report is no input"
+  COMMAND sh -c "rm -f report.txt && $<TARGET_FILE:rockshed> dem import . -f json -o report.txt && $<TARGET_FILE:rockshed> dem import . -o report.txt && head -1 report.txt"
+  WORKING_DIRECTORY ${_collide}/import3d)
+set_tests_properties("cli: dem import -o into the run folder twice: the first report is no input"
+  PROPERTIES PASS_REGULAR_EXPRESSION "^[^{]")
+
 # batch DIR leaves nothing out silently: every entry it does not run is a failed row with
 # its reason, exit status 1, and the title counts the inputs found, run and failed.
 add_test(NAME "cli: batch DIR lists every skipped entry as a failed row with its reason"
   COMMAND sh -c "rm -rf skips && mkdir -p skips/sub && cp ${EXAMPLES}/paper_5_2_type1.toml skips/a.toml && echo x > skips/b_notes.txt && ln -s missing.toml skips/c_dangling.toml && mkfifo skips/d_pipe.toml && $<TARGET_FILE:rockshed> batch skips -f csv -o skips.csv; echo exit=$?; $<TARGET_FILE:rockshed> batch skips 2>/dev/null | head -1; cat skips.csv"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties("cli: batch DIR lists every skipped entry as a failed row with its reason" PROPERTIES
-  PASS_REGULAR_EXPRESSION "rockshed: error: batch: 4 of 5 rows failed \\(see the status column\\)\nexit=1\nrockshed batch: 5 inputs found, 1 run, 4 failed; 5 rows, 4 failed[^\n]*\n.*\n1,skips/a\\.toml,2d,[^\n]*,ok,\n2,skips/b_notes\\.txt,[^\n]*,error,skips/b_notes\\.txt: skipped: not a case file \\(\\*\\.toml\\)\n3,skips/c_dangling\\.toml,[^\n]*,error,skips/c_dangling\\.toml: skipped: a dangling symbolic link\n4,skips/d_pipe\\.toml,[^\n]*,error,\"?skips/d_pipe\\.toml: skipped: not a regular file \\(a FIFO\\)\"?\n5,skips/sub,[^\n]*,error,\"?skips/sub: skipped: a folder \\(batch does not search sub-folders\\)")
+  PASS_REGULAR_EXPRESSION "rockshed: error: batch: 4 of 5 rows failed \\(see the status column\\); row 2: skips/b_notes\\.txt: skipped: not a case file \\(\\*\\.toml\\)\nexit=1\nrockshed batch: 5 inputs found, 1 run, 4 failed; 5 rows, 4 failed[^\n]*\n.*\n1,skips/a\\.toml,2d,[^\n]*,ok,\n2,skips/b_notes\\.txt,[^\n]*,error,skips/b_notes\\.txt: skipped: not a case file \\(\\*\\.toml\\)\n3,skips/c_dangling\\.toml,[^\n]*,error,skips/c_dangling\\.toml: skipped: a dangling symbolic link\n4,skips/d_pipe\\.toml,[^\n]*,error,\"?skips/d_pipe\\.toml: skipped: not a regular file \\(a FIFO\\)\"?\n5,skips/sub,[^\n]*,error,\"?skips/sub: skipped: a folder \\(batch does not search sub-folders\\)")
 
 # A closed or full stderr never aborts: the error line is lost, the exit status tells.
 if(EXISTS /dev/full)
@@ -318,6 +377,38 @@ add_test(NAME "cli: control characters in a message are escaped, the error stays
   COMMAND sh -c "$<TARGET_FILE:rockshed> impact \"$(printf 'no\\033[31m\\nsuch.toml')\" 2>&1 | wc -l; $<TARGET_FILE:rockshed> impact \"$(printf 'no\\033[31m\\nsuch.toml')\" 2>&1")
 set_tests_properties("cli: control characters in a message are escaped, the error stays one line" PROPERTIES
   PASS_REGULAR_EXPRESSION "^1\nrockshed: error: [^\n]*no\\\\x1b\\[31m\\\\x0asuch\\.toml")
+
+# Every row of bad_input_messages.md: a hostile input, run through the binary, and the
+# words its one-line message must hold (file, line, key and the fix). Only the first
+# three cells of a row are read here: the others hold ';' and unbalanced '[', which a
+# CMake list would split or join.
+set(_bad_table ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_messages.md)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_bad_table})
+file(READ ${_bad_table} _bad_text)
+string(REGEX MATCHALL "\n\\| [0-9][0-9] \\| [^|\n]* \\| [^ |\n]* \\|" _bad_rows "${_bad_text}")
+list(LENGTH _bad_rows _bad_count)
+if(_bad_count LESS 57)
+  message(FATAL_ERROR "bad_input_messages.md: ${_bad_count} rows read, expected at least 57")
+endif()
+foreach(_row IN LISTS _bad_rows)
+  if(_row MATCHES "^\n\\| ([0-9][0-9]) \\| ([^|]*) \\| ([^ |]*) \\|")
+    set(_id ${CMAKE_MATCH_1})
+    add_test(NAME "cli: bad input ${_id} (${CMAKE_MATCH_2}, ${CMAKE_MATCH_3}) gives its message"
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_messages.sh $<TARGET_FILE:rockshed>
+                     ${_bad_table} ${EXAMPLES} ${CMAKE_CURRENT_BINARY_DIR}/bad_inputs ${_id})
+    set_tests_properties("cli: bad input ${_id} (${CMAKE_MATCH_2}, ${CMAKE_MATCH_3}) gives its message"
+                         PROPERTIES PASS_REGULAR_EXPRESSION "^held")
+  endif()
+endforeach()
+
+# A control character in a case file's name reaches no report raw, in every format.
+foreach(fmt text markdown csv json html batch)
+  add_test(NAME "cli: a case file name with control characters is escaped in the ${fmt} report"
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/paths_in_reports.sh $<TARGET_FILE:rockshed>
+                   ${EXAMPLES} ${CMAKE_CURRENT_BINARY_DIR}/paths_in_reports ${fmt})
+  set_tests_properties("cli: a case file name with control characters is escaped in the ${fmt} report"
+                       PROPERTIES SKIP_RETURN_CODE 77 PASS_REGULAR_EXPRESSION "^held")
+endforeach()
 
 # An empty output name is refused (it meant standard output for -o, no file for -w).
 add_test(NAME "cli: an empty output file name is refused, nothing printed"
