@@ -29,3 +29,5 @@ rockshed_add_benchmark(slab_study LIBS rockshed::report rockshed::plot CLI11::CL
 rockshed_add_benchmark(slab_model_fit LIBS rockshed::studies rockshed::report CLI11::CLI11)
 # The 3D LAMMPS scenes (docs/lammps-3d.md): run folders out, read-outs in.
 rockshed_add_benchmark(lammps3d_scene LIBS rockshed::lammps rockshed::report CLI11::CLI11)
+# The 3D thickness study with LAMMPS (docs/slab3d/README.md, docs/slab3d/).
+rockshed_add_benchmark(slab3d_study LIBS rockshed::lammps rockshed::studies rockshed::report rockshed::plot CLI11::CLI11)

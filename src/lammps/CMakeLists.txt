@@ -12,6 +12,8 @@ add_library(rockshed_lammps STATIC
   scene3d.cpp
   scene3d_scripts.cpp
   scene3d_output.cpp
+  # the 3D thickness study's scenes, cushions and read-outs (docs/slab3d/README.md)
+  slab3d_study.cpp
 )
 add_library(rockshed::lammps ALIAS rockshed_lammps)
 target_include_directories(rockshed_lammps

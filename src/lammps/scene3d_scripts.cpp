@@ -260,10 +260,16 @@ std::string impact_script(const Scene3dDefinition& def) {
         dv.time_step, standard_gravity, -3.0 * static_cast<double>(b.spheres.size()));
     s += probes(def, dv, b);
     s += fmt::format(
-        "thermo_style    custom step time atoms ke v_Ff v_Ft v_zlow v_vdown\nthermo          {}\n"
+        "thermo_style    custom step time atoms ke v_Ff v_Ft v_zlow v_vdown\nthermo          {}\n",
+        10 * dv.steps_per_sample);
+    if (def.ignore_lost_grains) // thermo_modify manual page: lost ignore drops them
+        s += "thermo_modify   lost ignore\n";
+    s += fmt::format(
         "run             {}\n"
         "print           \"rockshed-lammps3d-complete {}\" file complete.txt screen no\n",
-        10 * dv.steps_per_sample, dv.impact_steps, dv.impact_steps);
+        dv.impact_steps, dv.impact_steps);
+    if (def.ignore_lost_grains)
+        s += "print           \"sand_spheres_end $(count(sand))\" file impact_end.txt screen no\n";
     return s;
 }
 

@@ -4,5 +4,5 @@
 # message when `lmp` is absent.
 rockshed_add_test_suite(test_lammps
   SOURCES test_export.cpp test_script.cpp test_import.cpp test_run.cpp
-    test_scene3d.cpp
+    test_scene3d.cpp test_slab3d_study.cpp
   LIBS rockshed::lammps)

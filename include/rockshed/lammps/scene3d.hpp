@@ -68,6 +68,11 @@ struct Scene3dDefinition {
     double deposition_time = 1.5;  ///< pouring with μ_dep [s], >= the fall of the pour's top
     double settle_time = 0.5;      ///< settling with μ after the trim [s]
     double impact_duration = 0.08; ///< the impact run [s] from the block's release
+    /// Grains that leave the box in the impact (a heavy block pressing them through the
+    /// base's spheres, with the soft contacts) are dropped and counted in
+    /// impact_end.txt (`sand_spheres_end N`) instead of stopping LAMMPS (the default,
+    /// `thermo_modify lost error`).
+    bool ignore_lost_grains = false;
     Scene3dBlock block;
     // --- the probes ---
     double output_interval = 5.0e-4; ///< sampling [s] (seed paper Sect. 2.3: 0.5 ms)

@@ -1,0 +1,271 @@
+// The 3D thickness study (src/lammps/slab3d_study.cpp): the scene table's coverage, the
+// cushions shared between scenes, the model's Π against its closed form, the CSV row's
+// keys, and one tiny cushion with two blocks run by LAMMPS (skipped without `lmp`).
+#include "rockshed/core/units.hpp"
+#include "rockshed/lammps/slab3d_study.hpp"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <set>
+#include <string>
+
+using namespace rockshed;
+using namespace rockshed::lammps;
+
+namespace {
+
+bool lmp_on_path() {
+    return std::system("command -v lmp > /dev/null 2>&1") == 0;
+}
+
+bool ends_with(const std::string& s, const std::string& tail) {
+    return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+} // namespace
+
+TEST_SUITE("lammps/slab3d_study") {
+
+    TEST_CASE("slab3d: the table covers Π 0.2–5, the thicknesses, shapes and the full-scale "
+              "set-ups") {
+        const Slab3dStudySettings st;
+        const std::vector<Slab3dScene> scenes = slab3d_study_scenes();
+        std::set<std::string> ids;
+        double pi_min = 1e9, pi_max = 0.0;
+        std::set<double> flat_T, cap_T;
+        for (const Slab3dScene& s : scenes) {
+            CHECK(ids.insert(s.id).second); // unique ids
+            const Slab3dModelReadout m = slab3d_model_readout(s, st);
+            pi_min = std::min(pi_min, m.pulse_ratio);
+            pi_max = std::max(pi_max, m.pulse_ratio);
+            (s.shape == Slab3dShape::Flat ? flat_T : cap_T).insert(s.thickness);
+            // The ranges: D 1.0–1.5 m, 2–10 t, v0 10–25 m/s.
+            CHECK(s.diameter >= 1.0);
+            CHECK(s.diameter <= 1.5);
+            CHECK(s.mass >= 2000.0);
+            CHECK(s.mass <= 10000.0);
+            CHECK(s.velocity >= 10.0 - 1e-9);
+            CHECK(s.velocity <= 25.0 + 1e-9);
+            if (s.drop_height > 0.0) // v0 = √(2 g H)
+                CHECK(s.velocity ==
+                      doctest::Approx(std::sqrt(2.0 * units::standard_gravity * s.drop_height)));
+        }
+        CHECK(pi_min <= 0.25);
+        CHECK(pi_max >= 5.0);
+        const std::set<double> all_T = {0.5, 0.7, 0.9, 1.2, 1.5};
+        CHECK(flat_T == all_T);
+        CHECK(cap_T == all_T);
+        // The full-scale set-ups: 2 and 3 t on 0.9 m, 5 t on 0.7 m and thinner.
+        const auto has = [&](double M, double T) {
+            return std::any_of(scenes.begin(), scenes.end(), [&](const Slab3dScene& s) {
+                return s.mass == M && s.thickness == T && s.drop_height > 0.0;
+            });
+        };
+        CHECK(has(2000.0, 0.9));
+        CHECK(has(3000.0, 0.9));
+        CHECK(has(5000.0, 0.7));
+        CHECK(has(5000.0, 0.5));
+        // At least 3 seeds of the central case, on 3 different cushions.
+        const Slab3dScene c = slab3d_central_scene();
+        std::set<std::string> central_packings;
+        for (const Slab3dScene& s : scenes)
+            if (same_but_seed(s, c))
+                central_packings.insert(slab3d_packing_key(s).label());
+        CHECK(central_packings.size() >= 3);
+    }
+
+    TEST_CASE("slab3d: every scene runs on its cushion's pour, and its block fits that box") {
+        const Slab3dStudySettings st;
+        const std::vector<Slab3dScene> scenes = slab3d_study_scenes();
+        const std::vector<Slab3dPackingKey> keys = slab3d_packings(scenes);
+        std::set<std::string> pours;
+        for (const Slab3dPackingKey& k : keys)
+            CHECK(pours.insert(pour_script(slab3d_cushion_definition(k, st))).second);
+        CHECK(pours.size() == keys.size()); // distinct cushions have distinct pours
+        for (const Slab3dScene& s : scenes) {
+            CAPTURE(s.id);
+            const Scene3dDefinition d = slab3d_definition(s, st);
+            const Scene3dDefinition cushion = slab3d_cushion_definition(slab3d_packing_key(s), st);
+            // The scene's definition is its cushion's but for the block and the impact run:
+            // with those put back, it writes the cushion's pour (so the impact script reads
+            // the restart of exactly the cushion it was made for).
+            Scene3dDefinition e = d;
+            e.block = cushion.block;
+            e.impact_duration = cushion.impact_duration;
+            e.ignore_lost_grains = cushion.ignore_lost_grains;
+            CHECK(pour_script(e) == pour_script(cushion));
+            CHECK(derive(d).time_step == derive(cushion).time_step);
+            CHECK(d.ignore_lost_grains);
+            // The block is created inside the restart's box (the cushion's box top).
+            CHECK(derive(d).box_top <= derive(cushion).box_top + 1e-12);
+            CHECK(d.cushion_width == doctest::Approx(std::ceil(30.0 * s.diameter - 1e-9) / 10.0));
+            CHECK(s.diameter / d.d_max == doctest::Approx(st.size_ratio));
+            // The run: the model's peak and two round trips, unless capped.
+            const Slab3dModelReadout m = slab3d_model_readout(s, st);
+            CHECK(d.impact_duration <= st.max_run_duration + 1e-12);
+            CHECK((d.impact_duration >= m.time_to_peak + 2.0 * m.round_trip_time ||
+                   d.impact_duration == doctest::Approx(st.max_run_duration)));
+            CHECK_NOTHROW(impact_script(d));
+        }
+    }
+
+    TEST_CASE("slab3d: the model's Π of a flat block without gravity is M / (2 ρ A T)") {
+        // τ = M / (ρ Vσ A) and F = ρ Vσ v0 A e^(−t/τ): t_pulse = I / F_max = τ, Π = τ / (2T/Vσ).
+        Slab3dStudySettings st;
+        Slab3dScene s;
+        s.shape = Slab3dShape::Flat;
+        s.diameter = 1.0;
+        s.mass = 2000.0;
+        s.velocity = 20.0;
+        s.thickness = 0.9;
+        core::ImpactModel m = slab3d_model(s, st);
+        m.gravity = false;
+        CHECK(m.block.dimension == core::Dimension::Axisymmetric3D);
+        core::SolverSettings solver;
+        const core::ImpactSummary r = core::simulate_impact(m, solver).summary;
+        const double A = units::pi * 0.25; // πD²/4
+        const double pi_closed = s.mass / (2.0 * st.model_density * A * s.thickness);
+        const double pi_model =
+            r.impulse / r.peak_force / (2.0 * s.thickness / st.model_wave_speed);
+        // The edge rounding (0.025 m) delays the full contact by a few per cent of τ.
+        CHECK(pi_model == doctest::Approx(pi_closed).epsilon(0.05));
+    }
+
+    TEST_CASE("slab3d: the CSV row's keys are unique, SI with units, and the 2D study's") {
+        Slab3dSceneResult r;
+        r.scene = slab3d_central_scene();
+        r.d_max = r.scene.diameter / r.settings.size_ratio;
+        const auto row = slab3d_scene_row(r);
+        std::set<std::string> keys;
+        const std::set<std::string> unitless = {"id",
+                                                "group",
+                                                "shape",
+                                                "seed",
+                                                "packing",
+                                                "D_over_dmax",
+                                                "D_over_T",
+                                                "damping_ratio",
+                                                "friction",
+                                                "grains",
+                                                "void_ratio",
+                                                "model_penetration_over_T",
+                                                "pulse_ratio",
+                                                "force_ratio",
+                                                "second_wave_found",
+                                                "transmitted_over_model_impact",
+                                                "reached_base",
+                                                "dem_max_penetration_over_T",
+                                                "grains_lost"};
+        const std::vector<std::string> units = {"_m",   "_s",   "_N",   "_Pa",   "_kg",
+                                                "_m_s", "_N_m", "_N_s", "_kg_m3"};
+        for (const auto& [key, value] : row) {
+            CAPTURE(key);
+            CHECK(keys.insert(key).second);
+            const bool has_unit =
+                std::any_of(units.begin(), units.end(),
+                            [&](const std::string& u) { return ends_with(key, u); });
+            CHECK((has_unit || unitless.count(key) == 1));
+        }
+        // The keys the 2D study's docs/slab/scenes.csv has for the same quantities, and
+        // the 3D ones the finite-cushion model needs.
+        for (const char* k : {"id",
+                              "group",
+                              "shape",
+                              "D_m",
+                              "M_kg",
+                              "v0_m_s",
+                              "T_m",
+                              "W_m",
+                              "seed",
+                              "D_over_dmax",
+                              "D_over_T",
+                              "model_peak_impact_N",
+                              "model_pulse_duration_s",
+                              "round_trip_time_s",
+                              "pulse_ratio",
+                              "model_penetration_m",
+                              "dem_peak_impact_N",
+                              "dem_time_to_peak_s",
+                              "dem_first_wave_end_s",
+                              "dem_peak_transmitted_dynamic_N",
+                              "dem_peak_transmitted_N",
+                              "dem_static_transmitted_N",
+                              "dem_time_to_peak_transmitted_s",
+                              "force_ratio",
+                              "second_wave_found",
+                              "second_wave_time_s",
+                              "second_wave_peak_N",
+                              "dem_max_penetration_m",
+                              "slab_pressure_radius_50_m",
+                              "slab_pressure_radius_90_m",
+                              "peak_slab_pressure_Pa",
+                              "reached_base",
+                              "void_ratio",
+                              "density_kg_m3",
+                              "wave_speed_m_s",
+                              "cap_radius_m",
+                              "cap_height_m",
+                              "normal_stiffness_N_m"}) {
+            CAPTURE(k);
+            CHECK(keys.count(k) == 1);
+        }
+    }
+
+    TEST_CASE("slab3d: a tiny cushion poured once and hit by two blocks with LAMMPS") {
+        if (!lmp_on_path()) {
+            MESSAGE("skipped: `lmp` (LAMMPS with GRANULAR and RIGID) is not on PATH");
+            return;
+        }
+        Slab3dStudySettings st;
+        st.size_ratio = 5.0;
+        const std::vector<Slab3dScene> scenes = slab3d_tiny_scenes();
+        REQUIRE(slab3d_packings(scenes).size() == 1);
+        const Scene3dDefinition cushion = slab3d_cushion_definition(slab3d_packings(scenes)[0], st);
+        const RunOutputs pour = run_slab3d_pour(cushion, {});
+        REQUIRE(pour.files.count("settled.restart") == 1);
+        REQUIRE(pour.files.count("settle_report.txt") == 1);
+        std::vector<Slab3dSceneResult> results;
+        for (const Slab3dScene& s : scenes) {
+            const Scene3dDefinition d = slab3d_definition(s, st);
+            const RunOutputs out = run_slab3d_impact(d, pour.files.at("settled.restart"),
+                                                     pour.files.at("settle_report.txt"), {});
+            CHECK(out.files.count("settled.restart") == 0); // not read back
+            results.push_back(
+                slab3d_read_scene(s, st, parse_slab3d_impact(out, d), slab3d_grains_at_end(out)));
+        }
+        assign_packing_wave_speeds(results);
+        for (const Slab3dSceneResult& r : results) {
+            CAPTURE(r.scene.id);
+            // Both blocks ran on the same cushion: the same settled state and static force.
+            CHECK(r.settle.sand_spheres == results[0].settle.sand_spheres);
+            CHECK(r.dem.static_base_force == results[0].dem.static_base_force);
+            // The base carries the cushion's weight (periodic sides) within 2 %.
+            CHECK(r.dem.static_base_force ==
+                  doctest::Approx(r.settle.sand_mass * units::standard_gravity).epsilon(0.02));
+            CHECK(r.dem.peak_block_force > 10.0 * r.scene.mass * units::standard_gravity);
+            CHECK(r.dem.peak_base_force_over_static > 0.0);
+            CHECK(r.first_wave_end > r.dem.time_to_peak_block);
+            REQUIRE(r.dem.load_spread_found);
+            CHECK(r.dem.load_spread_radius_50 < r.dem.load_spread_radius_90);
+            CHECK(r.force_ratio ==
+                  doctest::Approx(r.dem.peak_base_force_over_static / r.dem.peak_block_force));
+            // The block stayed clear of the base, so the peaks before the base are the peaks.
+            CHECK_FALSE(r.reached_base);
+            CHECK(r.grains_lost == 0);
+            CHECK(r.peak_impact_before_base == doctest::Approx(r.dem.peak_block_force));
+            // Waveform points 1 ms apart from the contact.
+            REQUIRE(r.waveform.size() > 10);
+            for (std::size_t i = 1; i < r.waveform.size(); ++i)
+                CHECK(r.waveform[i].time - r.waveform[i - 1].time ==
+                      doctest::Approx(1e-3).epsilon(0.01));
+            // The cushion's Vσ is the mean of its two scenes' arrival speeds.
+            CHECK(r.packing_wave_speed ==
+                  doctest::Approx(0.5 * (results[0].dem.arrival_wave_speed +
+                                         results[1].dem.arrival_wave_speed)));
+        }
+    }
+
+} // TEST_SUITE
