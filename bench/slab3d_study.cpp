@@ -60,12 +60,7 @@ struct Options {
 };
 
 std::string read_text(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    if (!in)
-        throw std::runtime_error(p.string() + ": cannot be read");
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
+    return bench::read_text(p.string());
 }
 
 double since(std::chrono::steady_clock::time_point t0) {
@@ -524,21 +519,6 @@ std::string timing_md(const Study& st, double total) {
     return md;
 }
 
-// --- the document's generated sections -----------------------------------------------------
-
-std::string replace_section(std::string doc, const std::string& path, const std::string& name,
-                            const std::string& content) {
-    const std::string begin = "<!-- generated: " + name + " -->\n";
-    const std::string end = "<!-- end generated: " + name + " -->";
-    const std::size_t b = doc.find(begin);
-    const std::size_t e = b == std::string::npos ? b : doc.find(end, b);
-    if (e == std::string::npos)
-        throw std::runtime_error(path + ": no section \"" + begin.substr(0, begin.size() - 1) +
-                                 " … " + end + "\" to replace");
-    doc.replace(b + begin.size(), e - b - begin.size(), content);
-    return doc;
-}
-
 // --- plan ---------------------------------------------------------------------------------
 
 void print_plan(const Study& st) {
@@ -636,10 +616,10 @@ int run(const Options& opt) {
                              [](const auto& r) { return r.scene.thickness; })));
     if (!opt.doc.empty()) {
         std::string doc = read_text(opt.doc);
-        doc = replace_section(std::move(doc), opt.doc, "status", status);
-        doc = replace_section(std::move(doc), opt.doc, "scenes", scene_md);
-        doc = replace_section(std::move(doc), opt.doc, "seeds", seed_md);
-        doc = replace_section(std::move(doc), opt.doc, "packings", packing_md);
+        doc = bench::replace_section(std::move(doc), opt.doc, "status", status);
+        doc = bench::replace_section(std::move(doc), opt.doc, "scenes", scene_md);
+        doc = bench::replace_section(std::move(doc), opt.doc, "seeds", seed_md);
+        doc = bench::replace_section(std::move(doc), opt.doc, "packings", packing_md);
         out.add(opt.doc, doc);
     }
     out.add(opt.out + "/timing.md", timing_md(st, since(st.start)));

@@ -13,6 +13,7 @@
 // NAME -->") by the same tables. --plan prints the scene table with the model's Π and
 // runs no DEM.
 #include "rockshed/studies/slab_study.hpp"
+#include "bench_common.hpp"
 #include "rockshed/core/transmitted_force.hpp"
 #include "rockshed/core/units.hpp"
 #include "rockshed/files/output_file.hpp"
@@ -445,30 +446,6 @@ plot::Figure spread_against_thickness(const studies::SlabStudyResult& study) {
     return one_panel("How wide the slab load spreads", p);
 }
 
-// --- the generated sections of the document ------------------------------------------------
-
-std::string replace_section(std::string doc, const std::string& path, const std::string& name,
-                            const std::string& content) {
-    const std::string begin = "<!-- generated: " + name + " -->\n";
-    const std::string end = "<!-- end generated: " + name + " -->";
-    const std::size_t b = doc.find(begin);
-    const std::size_t e = b == std::string::npos ? b : doc.find(end, b);
-    if (e == std::string::npos)
-        throw std::runtime_error(path + ": no section \"" + begin.substr(0, begin.size() - 1) +
-                                 " … " + end + "\" to replace");
-    doc.replace(b + begin.size(), e - b - begin.size(), content);
-    return doc;
-}
-
-std::string read_text(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw std::runtime_error(path + ": cannot be read");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
 // --- the run ----------------------------------------------------------------------------------
 
 struct Options {
@@ -597,10 +574,10 @@ int run(const Options& opt) {
                 svg(times_against_thickness(study, settings.wave_speed)));
     outputs.add(opt.out + "/spread_vs_thickness.svg", svg(spread_against_thickness(study)));
     if (!opt.doc.empty()) {
-        std::string doc = read_text(opt.doc);
-        doc = replace_section(std::move(doc), opt.doc, "scenes", scene_md);
-        doc = replace_section(std::move(doc), opt.doc, "seeds", seed_md);
-        doc = replace_section(std::move(doc), opt.doc, "packings", packing_md);
+        std::string doc = bench::read_text(opt.doc);
+        doc = bench::replace_section(std::move(doc), opt.doc, "scenes", scene_md);
+        doc = bench::replace_section(std::move(doc), opt.doc, "seeds", seed_md);
+        doc = bench::replace_section(std::move(doc), opt.doc, "packings", packing_md);
         outputs.add(opt.doc, doc);
     }
     outputs.add(opt.out + "/timing.md", timing_md(study, opt, timing, timing.since_start()));

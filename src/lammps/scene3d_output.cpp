@@ -215,21 +215,6 @@ Scene3dRun parse_run_output(const RunOutputTexts& t, const Scene3dDefinition& de
 
 namespace {
 
-/// The paper's moving average (Sect. 2.3): the mean of the 2h + 1 interval means around
-/// each sample, truncated at the ends (as dem::centred_moving_average).
-std::vector<double> moving_average(const std::vector<double>& x, int h) {
-    std::vector<double> out(x.size(), 0.0);
-    const long n = static_cast<long>(x.size());
-    for (long i = 0; i < n; ++i) {
-        const long lo = std::max(0L, i - h), hi = std::min(n - 1, i + h);
-        double sum = 0.0;
-        for (long j = lo; j <= hi; ++j)
-            sum += x[static_cast<std::size_t>(j)];
-        out[static_cast<std::size_t>(i)] = sum / static_cast<double>(hi - lo + 1);
-    }
-    return out;
-}
-
 /// Largest value and the time of its sample.
 std::pair<double, double> peak(const std::vector<double>& v, const std::vector<Scene3dSample>& s) {
     const auto it = std::max_element(v.begin(), v.end());
@@ -307,6 +292,21 @@ void read_second_wave_and_rebound(const Scene3dRun& run, const std::vector<doubl
 
 } // namespace
 
+/// The paper's moving average (Sect. 2.3): the mean of the 2h + 1 interval means around
+/// each sample, truncated at the ends (as dem::centred_moving_average).
+std::vector<double> scene3d_moving_average(const std::vector<double>& x, int h) {
+    std::vector<double> out(x.size(), 0.0);
+    const long n = static_cast<long>(x.size());
+    for (long i = 0; i < n; ++i) {
+        const long lo = std::max(0L, i - h), hi = std::min(n - 1, i + h);
+        double sum = 0.0;
+        for (long j = lo; j <= hi; ++j)
+            sum += x[static_cast<std::size_t>(j)];
+        out[static_cast<std::size_t>(i)] = sum / static_cast<double>(hi - lo + 1);
+    }
+    return out;
+}
+
 Scene3dReadout read_run(const Scene3dRun& run, const Scene3dDefinition& def) {
     if (run.samples.empty() || run.steps.empty())
         throw ComputationError("a 3D run without samples or steps");
@@ -329,9 +329,9 @@ Scene3dReadout read_run(const Scene3dRun& run, const Scene3dDefinition& def) {
         ft.push_back(s.base_force);
         lowest = std::min(lowest, s.block_bottom);
     }
-    const std::vector<double> ff_avg = moving_average(ff, h);
+    const std::vector<double> ff_avg = scene3d_moving_average(ff, h);
     const auto [pf, tf] = peak(ff_avg, run.samples);
-    const std::vector<double> ft_avg = moving_average(ft, h);
+    const std::vector<double> ft_avg = scene3d_moving_average(ft, h);
     const auto [pt, tt] = peak(ft_avg, run.samples);
     r.peak_block_force = pf;
     r.time_to_peak_block = tf - r.contact_time;

@@ -204,8 +204,8 @@ std::vector<dem::DemSample> dem_samples(const Scene3dRun& run, const Scene3dRead
         ff.push_back(s.block_force);
         ft.push_back(s.base_force);
     }
-    const std::vector<double> ff_avg = dem::centred_moving_average(ff, h);
-    const std::vector<double> ft_avg = dem::centred_moving_average(ft, h);
+    const std::vector<double> ff_avg = scene3d_moving_average(ff, h); // as read_run
+    const std::vector<double> ft_avg = scene3d_moving_average(ft, h);
     std::vector<dem::DemSample> out(run.samples.size());
     for (std::size_t i = 0; i < out.size(); ++i) {
         const Scene3dSample& s = run.samples[i];
@@ -311,15 +311,29 @@ Slab3dSceneResult slab3d_read_scene(const Slab3dScene& scene, const Slab3dStudyS
 }
 
 void assign_packing_wave_speeds(std::vector<Slab3dSceneResult>& results) {
+    // A front speed counts if it lies within [c/2, 3 c] of the chain speed c behind k_n: a
+    // half-rise read on a block force that keeps rising to the base strike gives none or
+    // a spurious one.
+    const auto valid = [](const Slab3dSceneResult& r) {
+        const double c = r.settings.chain_wave_speed;
+        return r.front_wave_speed >= 0.5 * c && r.front_wave_speed <= 3.0 * c;
+    };
     std::map<std::string, std::pair<double, int>> sum;
+    double all = 0.0;
+    int n_all = 0;
     for (const Slab3dSceneResult& r : results)
-        if (r.dem.arrival_found && r.dem.arrival_wave_speed > 0.0) {
-            sum[r.packing].first += r.dem.arrival_wave_speed;
+        if (valid(r)) {
+            sum[r.packing].first += r.front_wave_speed;
             ++sum[r.packing].second;
+            all += r.front_wave_speed;
+            ++n_all;
         }
     for (Slab3dSceneResult& r : results) {
         const auto it = sum.find(r.packing);
-        r.packing_wave_speed = it == sum.end() ? 0.0 : it->second.first / it->second.second;
+        r.packing_wave_speed_scenes = it == sum.end() ? 0 : it->second.second;
+        r.packing_wave_speed = it != sum.end() ? it->second.first / it->second.second
+                               : n_all > 0     ? all / n_all // the study's mean
+                                               : 0.0;
     }
 }
 
@@ -381,6 +395,7 @@ std::vector<std::pair<std::string, std::string>> slab3d_scene_row(const Slab3dSc
         {"void_ratio", si(r.settle.window_void_ratio)},
         {"settle_max_speed_m_s", si(r.settle.max_speed)},
         {"wave_speed_m_s", si(r.packing_wave_speed)},
+        {"wave_speed_scenes", std::to_string(r.packing_wave_speed_scenes)},
         {"model_density_kg_m3", si(settings.model_density)},
         {"model_wave_speed_m_s", si(settings.model_wave_speed)},
         {"model_peak_impact_N", si(m.peak_force)},

@@ -158,7 +158,8 @@ TEST_SUITE("lammps/slab3d_study") {
                                                 "transmitted_over_model_impact",
                                                 "reached_base",
                                                 "dem_max_penetration_over_T",
-                                                "grains_lost"};
+                                                "grains_lost",
+                                                "wave_speed_scenes"};
         const std::vector<std::string> units = {"_m",   "_s",   "_N",   "_Pa",   "_kg",
                                                 "_m_s", "_N_m", "_N_s", "_kg_m3"};
         for (const auto& [key, value] : row) {
@@ -261,10 +262,15 @@ TEST_SUITE("lammps/slab3d_study") {
             for (std::size_t i = 1; i < r.waveform.size(); ++i)
                 CHECK(r.waveform[i].time - r.waveform[i - 1].time ==
                       doctest::Approx(1e-3).epsilon(0.01));
-            // The cushion's Vσ is the mean of its two scenes' arrival speeds.
-            CHECK(r.packing_wave_speed ==
-                  doctest::Approx(0.5 * (results[0].dem.arrival_wave_speed +
-                                         results[1].dem.arrival_wave_speed)));
+            // The cushion's Vσ is the mean of its two scenes' main-front speeds, each T over
+            // the time between the half-rises of F_f and of F_t.
+            // Both are near the chain speed c behind k_n (measured: 38 and 40 m/s, c = 33).
+            CHECK(r.front_wave_speed >= 0.5 * st.chain_wave_speed);
+            CHECK(r.front_wave_speed <= 3.0 * st.chain_wave_speed);
+            CHECK(r.front_wave_speed == doctest::Approx(r.scene.thickness / r.front_travel_time));
+            CHECK(r.packing_wave_speed_scenes == 2);
+            CHECK(r.packing_wave_speed == doctest::Approx(0.5 * (results[0].front_wave_speed +
+                                                                 results[1].front_wave_speed)));
         }
     }
 

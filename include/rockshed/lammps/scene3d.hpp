@@ -240,4 +240,8 @@ struct Scene3dReadout {
 };
 Scene3dReadout read_run(const Scene3dRun& run, const Scene3dDefinition& def);
 
+/// The moving average of read_run (seed paper Sect. 2.3): the mean of the 2h + 1 interval
+/// means around each sample, truncated at the ends.
+std::vector<double> scene3d_moving_average(const std::vector<double>& x, int h);
+
 } // namespace rockshed::lammps

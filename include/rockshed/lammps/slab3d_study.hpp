@@ -69,9 +69,10 @@ struct Slab3dStudySettings {
     /// ρ of the model [kg/m³]: the dry density of the 3D cushions, e ≈ 0.53 with ρ_s = 2650
     /// kg/m³ (bench/results/lammps3d.md: e = 0.52–0.55); the CSV gives each packing's own.
     double model_density = 1730.0;
-    /// Vσ of the model [m/s]: the arrival speed T/t_p of the 3D cushion at c = 33 m/s
-    /// (docs/lammps-3d.md "Stiffness": about 100 m/s); the CSV gives each packing's own.
-    double model_wave_speed = 100.0;
+    /// Vσ of the model [m/s]: the speed of the main front through these cushions, 31–37
+    /// m/s in the study's first run (docs/slab3d/README.md; the arrival T/t_p of the 1 kN
+    /// precursor is about three times that); the CSV gives each packing's own.
+    double model_wave_speed = 35.0;
     double cap_radius_ratio = 0.8;       ///< R / D of the cap [-] (2D study: R = 0.8 D)
     double cap_height_ratio = 0.175;     ///< h / D of the cap [-] (2D study: h = 0.175 D)
     double block_sphere_diameter = 0.05; ///< d_b [m]: flat edge rounded by 0.025 m (2D)
@@ -165,9 +166,10 @@ struct Slab3dSceneResult {
     /// T over it [m/s] (0 if not positive).
     double front_travel_time = 0.0;
     double front_wave_speed = 0.0;
-    double force_ratio = 0.0;        ///< F_t over static / F_f (DEM peaks) [-]
-    double ratio_to_model = 0.0;     ///< F_t over static / the model's F_f [-]
-    double packing_wave_speed = 0.0; ///< the cushion's Vσ (assign_packing_wave_speeds) [m/s]
+    double force_ratio = 0.0;          ///< F_t over static / F_f (DEM peaks) [-]
+    double ratio_to_model = 0.0;       ///< F_t over static / the model's F_f [-]
+    double packing_wave_speed = 0.0;   ///< the cushion's Vσ (assign_packing_wave_speeds) [m/s]
+    int packing_wave_speed_scenes = 0; ///< scenes behind it; 0: the study's mean
     /// Grains pressed out of the box through the base (dropped, Scene3dDefinition::
     /// ignore_lost_grains): the base force after the first loss misses their part.
     std::size_t grains_lost = 0;
@@ -179,8 +181,10 @@ struct Slab3dSceneResult {
 Slab3dSceneResult slab3d_read_scene(const Slab3dScene& scene, const Slab3dStudySettings& settings,
                                     const Scene3dRun& run, std::size_t grains_at_end);
 
-/// Each cushion's Vσ: the mean over its scenes of the arrival speed T/t_p (seed paper
-/// Sect. 2.4, the rule docs/lammps-3d.md sets k_n by); written into packing_wave_speed.
+/// Each cushion's Vσ: the mean over its scenes of the main front's speed
+/// (front_wave_speed, those within [c/2, 3 c] of the chain speed; the arrival T/t_p of
+/// the 1 kN precursor is about three times faster, as in 2D); a cushion without one gets
+/// the mean over all cushions (packing_wave_speed_scenes = 0).
 void assign_packing_wave_speeds(std::vector<Slab3dSceneResult>& results);
 
 /// One row of scenes.csv: {key, value} with SI keys carrying their unit suffix (the 2D
