@@ -408,7 +408,7 @@ std::string seed_table_md(const std::vector<Slab3dSceneResult>& results,
 std::string packings_md(const Study& st, const std::vector<Slab3dSceneResult>& results) {
     std::string md = "| cushion | D [m] | T [m] | seed | W [m] | d_max [m] | grains | e (interior) "
                      "| ρ_d (interior) [kg/m³] | static base force [kN] | fastest grain [m/s] | "
-                     "Vσ = mean T/t_p [m/s] | pour wall [s] |\n"
+                     "Vσ, main front [m/s] (scenes) | pour wall [s] |\n"
                      "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const CushionOutcome& c : st.cushion_outcomes) {
         const auto it = std::find_if(results.begin(), results.end(),
@@ -417,10 +417,11 @@ std::string packings_md(const Study& st, const std::vector<Slab3dSceneResult>& r
             continue;
         const lammps::SettleReport& s = it->settle;
         md += fmt::format("| {} | {:.2f} | {:.1f} | {} | {:.1f} | {:.4f} | {} | {:.3f} | {:.0f} | "
-                          "{:.1f} | {:.3f} | {:.0f} | {:.0f} |\n",
+                          "{:.1f} | {:.3f} | {:.0f} ({}) | {:.0f} |\n",
                           c.key.label(), c.key.diameter, c.key.thickness, c.key.seed, it->width,
                           it->d_max, s.sand_spheres, s.window_void_ratio, s.window_dry_density,
-                          u::to_kN(s.base_force), s.max_speed, it->packing_wave_speed, c.run->wall);
+                          u::to_kN(s.base_force), s.max_speed, it->packing_wave_speed,
+                          it->packing_wave_speed_scenes, c.run->wall);
     }
     return md;
 }
