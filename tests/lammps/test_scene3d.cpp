@@ -317,6 +317,26 @@ TEST_SUITE("lammps") {
         CHECK(as_double(line_words(s, "variable        zlow")[3].substr(13)) == b.centroid_height);
     }
 
+    TEST_CASE("scene3d: lost grains stop the impact unless ignore_lost_grains, then counted") {
+        Scene3dDefinition d;
+        const std::string strict = lammps::impact_script(d);
+        CHECK(count_lines(strict, "thermo_modify   lost ignore") == 0);
+        CHECK(strict.find("impact_end.txt") == std::string::npos);
+        d.ignore_lost_grains = true;
+        const std::string s = lammps::impact_script(d);
+        CHECK(count_lines(s, "thermo_modify   lost ignore") == 1);
+        // Set before the run, the count printed after it (after complete.txt).
+        CHECK(s.find("thermo_modify   lost ignore") <
+              s.rfind("\nrun             ")); // the impact run
+        const std::size_t count = s.find("print           \"sand_spheres_end $(count(sand))\"");
+        REQUIRE(count != std::string::npos);
+        CHECK(count > s.find("rockshed-lammps3d-complete"));
+        // Nothing else changes: the pour is the same.
+        Scene3dDefinition e = d;
+        e.ignore_lost_grains = false;
+        CHECK(lammps::pour_script(d) == lammps::pour_script(e));
+    }
+
     TEST_CASE("scene3d: the block's spheres touch the profile from inside at every height") {
         struct Shape {
             const char* name;
