@@ -68,6 +68,11 @@ struct Scene3dDefinition {
     double deposition_time = 1.5;  ///< pouring with μ_dep [s], >= the fall of the pour's top
     double settle_time = 0.5;      ///< settling with μ after the trim [s]
     double impact_duration = 0.08; ///< the impact run [s] from the block's release
+    /// Grains that leave the box in the impact (a heavy block pressing them through the
+    /// base's spheres, with the soft contacts) are dropped and counted in
+    /// impact_end.txt (`sand_spheres_end N`) instead of stopping LAMMPS (the default,
+    /// `thermo_modify lost error`).
+    bool ignore_lost_grains = false;
     Scene3dBlock block;
     // --- the probes ---
     double output_interval = 5.0e-4; ///< sampling [s] (seed paper Sect. 2.3: 0.5 ms)
@@ -237,5 +242,9 @@ struct Scene3dReadout {
     double rebound_velocity = 0.0;
 };
 Scene3dReadout read_run(const Scene3dRun& run, const Scene3dDefinition& def);
+
+/// The moving average of read_run (seed paper Sect. 2.3): the mean of the 2h + 1 interval
+/// means around each sample, truncated at the ends.
+std::vector<double> scene3d_moving_average(const std::vector<double>& x, int h);
 
 } // namespace rockshed::lammps
