@@ -64,11 +64,11 @@ constexpr std::pair<const char*, const char*> interval_columns[] = {
 };
 // The same for the finite cushion (keys of finite_cushion_results).
 constexpr ShortColumn batch_finite_columns[] = {
-    {"cushion_regime", "regime"},
+    {"cushion_regime", "regime", show::csv},
     {"peak_force_finite_cushion_N", "F_f finite"},
-    {"penetration_finite_cushion_m", "S finite"},
+    {"penetration_finite_cushion_m", "S finite", show::csv}, // a reader's table stays narrow
     {"peak_transmitted_force_finite_cushion_N", "F_t finite"},
-    {"slab_pressure_radius_90_m", "r90 finite"},
+    {"slab_pressure_radius_90_m", "r90 finite", show::csv},
 };
 
 std::size_t failures(const std::vector<BatchRow>& rows) {
@@ -950,8 +950,11 @@ report::Document sweep_section_document(const std::vector<studies::BatchRow>& ro
     report::Document doc = batch_document(rows, version);
     for (auto it = doc.body.begin(); it != doc.body.end(); ++it)
         if (auto* t = std::get_if<report::Table>(&it->part); t && t->key == "rows") {
-            for (report::Column& c : t->columns) // the varied inputs have their own columns
-                if (c.label == "varied")
+            // The varied inputs have their own columns; the first wave's time and penetration
+            // at its peak leave the page's table to the design values (CSV and JSON keep them).
+            for (report::Column& c : t->columns)
+                if (c.label == "varied" || c.key == "time_to_peak_s" ||
+                    c.key == "penetration_at_peak_m")
                     c.show &= ~show::human;
             report::Record common = common_columns(*t);
             if (std::all_of(t->rows.begin(), t->rows.end(),
