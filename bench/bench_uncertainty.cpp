@@ -65,9 +65,9 @@ int main(int argc, char** argv) {
         "`run_monte_carlo`: sampling, model, statistics; CPU time summed over its threads). Load "
         "average when started: {}.\n\n",
         machine(), samples, repeat, load_average());
-    md += "| case | rtol | threads | wall s per run | samples/s (wall) | CPU µs per sample | "
-          "fingerprint |\n"
-          "|---|---:|---:|---:|---:|---:|---|\n";
+    md += "| case | slab model | rtol | threads | wall s per run | samples/s (wall) | CPU µs per "
+          "sample | fingerprint |\n"
+          "|---|---|---:|---:|---:|---:|---:|---|\n";
     bool consistent = true;
     for (const auto& file : cases) {
         const rockshed::input::Study study = rockshed::input::read_study_file(file);
@@ -75,7 +75,18 @@ int main(int argc, char** argv) {
             fmt::print(stderr, "{}: no [uncertainty] table\n", file);
             return 1;
         }
+        // The slab models a sample runs: the transmitted-force model (as before), the finite
+        // cushion (its F_t), both.
+        struct SlabModels {
+            const char* name;
+            bool transmitted, finite;
+        };
+        for (const SlabModels slab : {SlabModels{"transmitted", true, false},
+                                      SlabModels{"finite cushion", false, true},
+                                      SlabModels{"both", true, true}})
         for (const double rtol : {1e-6, 1e-10}) {
+            if (rtol == 1e-10 && slab.finite && !slab.transmitted)
+                continue; // the Monte Carlo's rtol is 1e-6; 1e-10 shown for the others
             std::uint64_t reference = 0;
             for (const unsigned jobs : {1u, all}) {
                 if (jobs == all && all == 1)
@@ -83,6 +94,8 @@ int main(int argc, char** argv) {
                 auto settings = study.uncertainty->settings;
                 settings.samples = samples;
                 settings.jobs = jobs;
+                settings.transmitted_force = slab.transmitted;
+                settings.finite_cushion = slab.finite;
                 auto solver = study.uncertainty->solver;
                 solver.rtol = rtol;
                 std::vector<double> times, cpu;
@@ -97,18 +110,19 @@ int main(int argc, char** argv) {
                         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
                             .count());
                     cpu.push_back(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
-                    fp = res.fingerprint;
+                    fp = res.fingerprint ^ res.finite_cushion_fingerprint;
                 }
                 if (jobs == 1)
                     reference = fp;
                 consistent = consistent && fp == reference;
                 const double t = rockshed::core::median(times);
                 const double rate = static_cast<double>(samples) / t;
-                md += fmt::format(
-                    "| {} | {:g} | {} | {:.2f} | {:.0f} | {:.2f} | {:016x} |\n", file, rtol, jobs,
-                    t, rate, 1e6 * rockshed::core::median(cpu) / static_cast<double>(samples), fp);
-                fmt::print(stderr, "{} rtol {:g} threads {}: {:.2f} s, {:.0f} samples/s\n", file,
-                           rtol, jobs, t, rate);
+                md += fmt::format("| {} | {} | {:g} | {} | {:.2f} | {:.0f} | {:.2f} | {:016x} |\n",
+                                  file, slab.name, rtol, jobs, t, rate,
+                                  1e6 * rockshed::core::median(cpu) / static_cast<double>(samples),
+                                  fp);
+                fmt::print(stderr, "{} {} rtol {:g} threads {}: {:.2f} s, {:.0f} samples/s\n",
+                           file, slab.name, rtol, jobs, t, rate);
             }
         }
     }

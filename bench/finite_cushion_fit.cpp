@@ -46,6 +46,7 @@ struct Dem {
     double second_wave_time = 0.0; ///< [s]
     double radius_90 = 0.0;        ///< [m]
     bool converged = true;
+    bool reached_base = false; ///< 3D: the block reached the base (its F_f, F_t: the strike)
 };
 
 struct Scene {
@@ -90,20 +91,52 @@ std::vector<Scene> scenes_2d(const std::string& path) {
     return out;
 }
 
-/// 3D rows: the block from shape, D_m (cap: R = 0.8 D, h = 0.175 D, as the 2D study),
-/// M_kg, v0_m_s, T_m, the cushion's density_kg_m3 and wave_speed_m_s.
+/// The 3D study's cushion density and Vσ for the model. The density is each cushion's
+/// (`density_kg_m3`). Vσ by the loading definition (docs/model.md, "The stress-wave
+/// velocity"): the Vσ that gives the DEM's force on a flat block at first contact,
+/// F = ρ Vσ v0 A', measured on each cushion's flat block of the 2 t thickness sweep (peak
+/// within 5 ms of contact); a cushion without such a block takes the mean of the others.
+/// The arrival speed T/t_p of the CSV (`wave_speed_m_s`) is not used: the DEM's first-wave
+/// force is 0.4 times ρ (T/t_p) v0 A' on these soft cushions, and one cushion's arrival
+/// read-out is not a speed (88 km/s).
+std::map<std::string, double> loading_wave_speeds(const std::vector<Row>& rows,
+                                                  const std::string& path) {
+    std::map<std::string, double> per_packing;
+    double sum = 0.0;
+    int n = 0;
+    for (const Row& r : rows) {
+        if (r.at("shape") != "flat" || number(r, "dem_time_to_peak_s", path) > 5e-3)
+            continue;
+        const double D = number(r, "D_m", path);
+        const double vs = number(r, "dem_peak_impact_N", path) /
+                          (number(r, "density_kg_m3", path) * number(r, "v0_m_s", path) *
+                           units::pi * D * D / 4.0);
+        per_packing[r.at("packing")] = vs, sum += vs, ++n;
+    }
+    if (n == 0)
+        throw std::runtime_error(path + ": no flat block at first contact to measure Vσ on");
+    for (const Row& r : rows)
+        per_packing.emplace(r.at("packing"), sum / n);
+    return per_packing;
+}
+
+/// 3D rows: the block from shape, D_m, cap_radius_m, cap_height_m (the flat block's edge
+/// rounded by edge_radius_m), M_kg, v0_m_s, T_m; the cushion as above.
 std::vector<Scene> scenes_3d(const std::string& path) {
+    const std::vector<Row> rows = bench::read_csv_rows(path);
+    const std::map<std::string, double> speed = loading_wave_speeds(rows, path);
     std::vector<Scene> out;
-    for (const Row& r : bench::read_csv_rows(path)) {
-        if (r.count("dem_peak_impact_N") && r.at("dem_peak_impact_N").empty())
+    for (const Row& r : rows) {
+        if (r.at("dem_peak_impact_N").empty())
             continue; // a scene not run yet
         core::ShapeParameters p;
         p.diameter = number(r, "D_m", path);
         if (r.at("shape") == "cap") {
             p.kind = core::ShapeKind::Cap;
-            p.cap_radius = r.count("cap_radius_m") ? number(r, "cap_radius_m", path) : 0.8 * p.diameter;
-            p.cap_height =
-                r.count("cap_height_m") ? number(r, "cap_height_m", path) : 0.175 * p.diameter;
+            p.cap_radius = number(r, "cap_radius_m", path);
+            p.cap_height = number(r, "cap_height_m", path);
+        } else {
+            p.edge_radius = number(r, "edge_radius_m", path);
         }
         Scene s;
         s.id = r.at("id");
@@ -111,10 +144,11 @@ std::vector<Scene> scenes_3d(const std::string& path) {
         s.model.mass = number(r, "M_kg", path);
         s.model.impact_velocity = number(r, "v0_m_s", path);
         s.model.density = number(r, "density_kg_m3", path);
-        s.model.wave_speed = number(r, "wave_speed_m_s", path);
+        s.model.wave_speed = speed.at(r.at("packing"));
         s.model.thickness = number(r, "T_m", path);
         s.first_wave = core::simulate_impact(s.model, {}).summary;
         s.dem = dem_of(r, path, true);
+        s.dem.reached_base = r.at("reached_base") == "1";
         out.push_back(std::move(s));
     }
     return out;
@@ -178,7 +212,13 @@ Evaluation evaluate(const Scene& s, const core::FiniteCushionConstants& k) {
     e.transmitted = bound ? e.model.peak_transmitted_force : ft.peak;
     const core::SecondWave sw = core::find_second_wave(ff.time, ff.value);
     e.second_wave = sw.found, e.second_wave_time = sw.time;
-    e.in_range = s.dem.converged && e.model.within_validated_range;
+    // In range: the calibrated ranges (not the 3D flag, which this program sets), the DEM
+    // converged, and neither the DEM's nor the model's block at the base (a bound).
+    const core::FiniteCushionValidity v = core::finite_cushion_validity(s.model.block.dimension);
+    e.in_range = s.dem.converged && !s.dem.reached_base && !bound &&
+                 e.model.pulse_ratio <= v.max_pulse_ratio &&
+                 s.first_wave.impulse / s.first_wave.peak_force >= v.min_pulse_duration &&
+                 e.model.size_ratio >= v.min_size_ratio && e.model.size_ratio <= v.max_size_ratio;
     e.e_block = e.block_force / s.dem.block_force - 1.0;
     e.e_transmitted = e.transmitted / s.dem.transmitted - 1.0;
     e.e_penetration = e.model.penetration / s.dem.penetration - 1.0;
@@ -225,6 +265,20 @@ core::FiniteCushionConstants fit(const std::vector<Scene>& scenes,
                   std::log(std::tan(start.return_spread_angle))};
     return make(bench::nelder_mead<5>([&](const P& p) { return objective(scenes, make(p)); }, x0,
                                       0.25, 400, 1e-7));
+}
+
+/// The 3D calibration: only the layer's modulus c_s (Nelder–Mead on log c_s), the other
+/// constants the 2D ones (docs/model.md: what differs in 3D and why).
+core::FiniteCushionConstants fit_layer_only(const std::vector<Scene>& scenes,
+                                            core::FiniteCushionConstants start) {
+    using P = std::array<double, 1>;
+    const auto make = [&](const P& p) {
+        core::FiniteCushionConstants k = start;
+        k.layer_stiffness_ratio = std::exp(p[0]);
+        return k;
+    };
+    return make(bench::nelder_mead<1>([&](const P& p) { return objective(scenes, make(p)); },
+                                      P{std::log(start.layer_stiffness_ratio)}, 0.5, 200, 1e-9));
 }
 
 /// tan β: the median over the scenes of the value that gives the DEM's 90 % radius.
@@ -334,12 +388,13 @@ int main(int argc, char** argv) {
     CLI::App app{"The finite-cushion model against the 2D and 3D DEM thickness studies"};
     std::string path2d = std::string(ROCKSHED_SOURCE_DIR) + "/docs/slab/scenes.csv";
     std::string path3d, out_md;
-    bool do_fit = false, plausibility = false;
+    bool do_fit = false, plausibility = false, fit3d_all = false;
     double cs2 = -1.0, lag = -1.0;
     app.add_option("--scenes2d", path2d, "the 2D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--scenes3d", path3d, "the 3D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--out", out_md, "write the tables (Markdown) to this file");
     app.add_flag("--fit", do_fit, "calibrate each dimension's constants");
+    app.add_flag("--fit3d-all", fit3d_all, "3D: fit every constant, not only c_s (a look)");
     app.add_flag("--plausibility-3d", plausibility,
                  "the 3D constants on the full-scale drop-weight tests' set-ups");
     app.add_option("--cs", cs2, "override c_s (2D and 3D) for a look");
@@ -355,7 +410,8 @@ int main(int argc, char** argv) {
             if (lag >= 0.0)
                 k.layer_lag = lag;
             if (do_fit) {
-                k = fit(scenes, k);
+                const bool layer_only = dim == core::Dimension::Axisymmetric3D && !fit3d_all;
+                k = layer_only ? fit_layer_only(scenes, k) : fit(scenes, k);
                 k.spread_angle = std::atan(fit_spread(scenes, k));
                 fmt::print("{}: fit objective {:.5f}; k_c {:.5g} kappa {:.5g} lambda {:.5g} c_s {:.5g} "
                            "tan beta {:.5g} tan beta_r {:.5g}\n",

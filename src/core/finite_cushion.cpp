@@ -57,18 +57,22 @@ void FiniteCushionConstants::validate() const {
 }
 
 FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
-    // bench/finite_cushion_fit --fit on docs/slab/scenes.csv (docs/model.md, "The finite
-    // cushion"). 3D: the 2D constants until the 3D study calibrates its own.
+    // bench/finite_cushion_fit --fit (docs/model.md, "The finite cushion"): 2D on
+    // docs/slab/scenes.csv; 3D on data/slab3d/scenes.csv, where only c_s and β differ.
     FiniteCushionConstants c;
-    c.travel_speed_ratio = 0.81771;           // k_c
-    c.dispersion = 0.23504;                   // κ
-    c.damping_length = 122.4;                 // λ [m]
-    c.spread_angle = std::atan(0.63974);       // β (median of the scenes' 90 % half-widths)
-    c.return_spread_angle = std::atan(0.53054); // β_r
-    c.layer_stiffness_ratio = 0.14979;        // c_s
-    c.compacted_fraction = 0.1;               // ζ: a choice (no DEM scene reaches the slab)
-    c.layer_lag = 0.0;                        // ℓ: none (one round trip fitted worse)
-    (void)dim;
+    c.travel_speed_ratio = 0.81771;              // k_c
+    c.dispersion = 0.23504;                      // κ
+    c.damping_length = 122.4;                    // λ [m]
+    c.return_spread_angle = std::atan(0.53054);  // β_r
+    c.compacted_fraction = 0.1;                  // ζ: a choice (no DEM scene calibrates it)
+    c.layer_lag = 0.0;                           // ℓ: none (one round trip fitted worse)
+    if (dim == Dimension::Plane2D) {
+        c.spread_angle = std::atan(0.63974);     // β (median of the scenes' 90 % half-widths)
+        c.layer_stiffness_ratio = 0.14979;       // c_s
+    } else {
+        c.spread_angle = std::atan(1.0991);      // β (median of the scenes' 90 % radii)
+        c.layer_stiffness_ratio = 0.0;           // c_s: the fit goes to 0 (grains escape sideways)
+    }
     return c;
 }
 
@@ -78,7 +82,8 @@ FiniteCushionValidity finite_cushion_validity(Dimension dim) {
     v.min_pulse_duration = 5e-3;
     v.min_size_ratio = 0.5;
     v.max_size_ratio = 4.0;
-    v.calibrated = dim == Dimension::Plane2D; // 3D: the 2D constants until its own study
+    (void)dim; // the same ranges in 2D and 3D (docs/model.md)
+    v.calibrated = true;
     return v;
 }
 
@@ -102,6 +107,7 @@ struct FiniteStep {
     std::size_t steps = 0;
     double second_wave_end = 0.0;
     bool truncated = false; ///< the run is cut at max_steps
+    double creep_end = 0.0; ///< a block still moving down may end the run from then [s]
 };
 
 FiniteStep finite_step(const FiniteCushionDefinition& d, const ImpactSummary& fw, double tau0,
@@ -118,12 +124,17 @@ FiniteStep finite_step(const FiniteCushionDefinition& d, const ImpactSummary& fw
     st.dt = std::min({tau0 / N, 15.0 * kernel.lag_time / N, tau_b / N});
     if (omega_c > 0.0)
         st.dt = std::min(st.dt, pi / (N * omega_c));
-    // Long enough for the first wave, two round trips after it, and the layer's
-    // quarter period (3 √(M/k0) > π/2 √(M/k0)).
+    // Long enough for the first wave and two round trips after it; and, where the layer can
+    // carry a peak (its quasi-static peak v0 √(k0 M) at least half the first wave's), for
+    // its quarter period too (3 √(M/k0) > π/2 √(M/k0)). Otherwise a block still creeping
+    // then (as the paper's first wave does) ends there: nothing later can reach the peaks.
     const double k0 = E * a_max / m.thickness;
     double t_end = fw.first_wave_duration + 4.0 * tau0;
-    if (k0 > 0.0)
+    st.creep_end = t_end;
+    if (k0 > 0.0 && m.impact_velocity * std::sqrt(k0 * m.mass) >= 0.5 * fw.peak_force) {
         t_end = std::max(t_end, 3.0 * std::sqrt(m.mass / k0));
+        st.creep_end = HUGE_VAL;
+    }
     const double steps_needed = std::ceil(t_end / st.dt);
     // A run longer than the bound is cut there and says so (the block is then still moving
     // after max_steps steps: a case far outside the calibrated range).
@@ -184,12 +195,11 @@ class FiniteColumn {
         const double layer_target = E_ * (P_ + strain_rate(S_) * 0.5 * v_ * dt_);
         const double lag = lag_round_trips_ * 2.0 * std::max(T_ - S_mid, 0.0) / speed_;
         const double half_decay = lag > 0.0 ? std::exp(-0.5 * dt_ / lag) : 0.0;
-        // Z over the step: c ΔVd/ΔS on the predicted path S → S + v dt (Vd in closed
-        // form), exact for the √S growth of a cap's contact at first touch.
+        // Z over the step: c ΔVd/ΔS on the predicted path S → S + v dt, ΔVd by Simpson's
+        // rule on A' (A' from the contact radius, no trigonometry).
         const double S_pred = S_ + v_ * dt_;
-        const double Z_step = v_ > 0.0 && S_pred > S_
-                                  ? c_ * (displaced(S_pred) - Vd_) / (S_pred - S_)
-                                  : mid.impedance;
+        const double Z_step =
+            v_ > 0.0 ? c_ * mean_area(S_, S_pred, mid.impedance / c_) : mid.impedance;
         const double Nu =
             returning(static_cast<double>(n) + 0.5, delay_steps(S_mid), S_mid, mid.radius);
         const double Rs = layer_target + (R_ - layer_target) * half_decay;
@@ -201,11 +211,11 @@ class FiniteColumn {
             v_ += g_ * dt_;
         }
         S_ += 0.5 * (v_old + v_) * dt_;
-        // dP = dVd/(T − S) at the step's middle depth: exact in A', second order in 1/(T − S).
-        const double Vd_new = displaced(S_);
-        P_ += (Vd_new - Vd_) / std::max(T_ - 0.5 * (S_old + S_), 1e-12 * T_);
+        // dP = dVd/(T − S) at the step's middle depth, dVd by Simpson's rule on A'.
+        const double S_half = 0.5 * (S_old + S_);
+        P_ += mean_area(S_old, S_, projected_area(S_half)) * (S_ - S_old) /
+              std::max(T_ - S_half, 1e-12 * T_);
         P_ = std::max(P_, 0.0);
-        Vd_ = Vd_new;
         // Without a lag R_s = E_L P at the step's end; else the lag over the whole step.
         R_ = lag > 0.0 ? layer_target + (R_ - layer_target) * half_decay * half_decay : E_ * P_;
     }
@@ -226,9 +236,9 @@ class FiniteColumn {
         const double b = profile_.radius_on_segment(depth, profile_.segment_index(depth));
         return Contact{c_ * (dim_ == Dimension::Plane2D ? 2.0 * b : pi * b * b), b};
     }
-    /// Vd(S) = ∫₀^S A' ds [m³ | m²], 0 above the surface.
-    double displaced(double depth) const {
-        return depth > 0.0 ? profile_.at(depth, dim_).displaced_volume : 0.0;
+    /// The mean of A' over [a, b] by Simpson's rule, A'((a + b)/2) given [m² | m].
+    double mean_area(double a, double b, double area_mid) const {
+        return (projected_area(a) + 4.0 * area_mid + projected_area(b)) / 6.0;
     }
     /// dP/dS = A'(S)/(T − S): the layer's strain per unit penetration over the footprint.
     double strain_rate(double depth) const {
@@ -252,7 +262,7 @@ class FiniteColumn {
     double c_, E_, T_, g_, inverse_mass_, amplitude_, tan_beta_, lag_round_trips_, dt_, speed_,
         lag_total_;
     TravelKernel down_, static_, up_;
-    double S_ = 0.0, v_, P_ = 0.0, R_ = 0.0, Vd_ = 0.0;
+    double S_ = 0.0, v_, P_ = 0.0, R_ = 0.0;
 };
 
 void check_inputs(const FiniteCushionDefinition& d, const ImpactSummary& fw) {
@@ -290,7 +300,7 @@ void add_validity(FiniteCushionResult& r, const FiniteCushionDefinition& d,
         r.warnings.push_back("finite cushion extrapolated: " + w);
     };
     if (!v.calibrated)
-        warn("3D: the constants are the 2D calibration's, not yet checked against a 3D DEM");
+        warn("the constants of this dimension are not calibrated on its own DEM study");
     if (r.regime == CushionRegime::ReachesSlab)
         warn("the block compacts the layer under it to h_c = " + num(r.compacted_thickness) +
              " m (reaches_slab): the force is a bound from the remaining momentum, " +
@@ -337,11 +347,12 @@ void record(FiniteCushionResult& r, RunTrack& k, const FiniteColumn::Forces& f, 
 }
 
 /// The stop rule of a run without its waveform: the block has turned (its deepest point,
-/// the penetration, is known), the second wave's window is past, both forces are below
+/// the penetration, is known) or creeps past the creep end (finite_step), the second
+/// wave's window is past, both forces are below
 /// half their peaks, and two travel times have passed since the peak of F_t.
 bool settled_now(const FiniteCushionResult& r, const RunTrack& k, const FiniteColumn::Forces& f,
                  double t, const FiniteStep& st, bool peak_only) {
-    return k.deepest_passed && (peak_only || t > st.second_wave_end) &&
+    return (k.deepest_passed || t >= st.creep_end) && (peak_only || t > st.second_wave_end) &&
            f.block < 0.5 * r.peak_block_force &&
            f.transmitted < 0.5 * r.peak_transmitted_force &&
            t > r.time_to_peak_transmitted + 2.0 * r.travel_time;
