@@ -106,6 +106,11 @@ void run_batch(std::vector<BatchRow>& rows, unsigned jobs) {
                 row.slab = core::slab_load(m, *row.summary, settings);
             }
             row.shape = shape;
+            if (m.thickness > 0.0) { // the finite cushion on the block the row ran
+                core::ImpactModel block = m;
+                block.block.profile = core::make_profile(shape);
+                row.finite_cushion = core::finite_cushion(block, *row.summary);
+            }
             // The design formulas on the block the row ran (the height only names v0's origin).
             core::ShapeParameters formula_shape = shape;
             const core::ImpactModel fm =

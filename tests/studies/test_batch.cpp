@@ -120,6 +120,30 @@ TEST_SUITE("studies/batch") {
         CHECK(serial[2].summary->peak_force < serial[7].summary->peak_force);
     }
 
+    TEST_CASE("run: a row with T carries the finite cushion of its block, a row without none") {
+        studies::BatchCase thick = cap_case("thick.toml");
+        thick.model.thickness = 0.9;
+        thick.sweep = studies::Sweep{{{StudyParameter::Velocity, {10.0, 28.0}}}};
+        auto rows = studies::plan_batch({thick, cap_case("no_thickness.toml")});
+        studies::run_batch(rows, 2);
+        REQUIRE(rows.size() == 3);
+        for (std::size_t i = 0; i < 2; ++i) {
+            REQUIRE(rows[i].ok());
+            REQUIRE(rows[i].finite_cushion.has_value());
+            core::ImpactModel m = thick.model;
+            m.impact_velocity = rows[i].varied[0].value;
+            const auto alone =
+                core::finite_cushion(m, core::simulate_impact(m, core::SolverSettings{}).summary);
+            CHECK(rows[i].finite_cushion->peak_block_force == alone.peak_block_force);
+            CHECK(rows[i].finite_cushion->peak_transmitted_force == alone.peak_transmitted_force);
+            CHECK(rows[i].finite_cushion->penetration == alone.penetration);
+            CHECK(rows[i].finite_cushion->regime == alone.regime);
+        }
+        CHECK(rows[0].finite_cushion->peak_block_force < rows[1].finite_cushion->peak_block_force);
+        REQUIRE(rows[2].ok());
+        CHECK_FALSE(rows[2].finite_cushion.has_value());
+    }
+
     TEST_CASE(
         "run: a point that cannot be built fails in its row, naming the key, the others run") {
         studies::BatchCase c = cap_case("caps.toml");

@@ -6,6 +6,7 @@
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/core/postures.hpp"
 #include "rockshed/core/study_parameters.hpp"
+#include "rockshed/core/finite_cushion.hpp"
 #include "rockshed/core/transmitted_force.hpp"
 
 #include <cstddef>
@@ -61,6 +62,9 @@ struct BatchRow {
     std::optional<core::ImpactSummary> summary; ///< the result, if it ran
     /// The load on the slab (no waveform), when the row's case gives T > 0.
     std::optional<core::TransmissionResult> slab;
+    /// The finite cushion (no waveform: F_f, S, F_t, r50/r90, regime, validity) on the
+    /// row's block, when the row's case gives T > 0 (docs/model.md, "The finite cushion").
+    std::optional<core::FiniteCushionResult> finite_cushion;
     /// The peak force of each design formula (core::design_formula_table(), in its order)
     /// on the row's block; absent where a formula lacks an input or the row failed [N].
     std::vector<std::optional<double>> formula_forces;
