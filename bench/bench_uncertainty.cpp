@@ -39,7 +39,7 @@ std::string load_average() {
 int main(int argc, char** argv) {
     std::size_t samples = 1000000;
     int repeat = 3;
-    std::string out_file;
+    std::string out_file, only_slab;
     std::vector<std::string> cases;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -49,13 +49,16 @@ int main(int argc, char** argv) {
             repeat = std::stoi(argv[++i]);
         else if (a == "--out" && i + 1 < argc)
             out_file = argv[++i];
+        else if (a == "--slab" && i + 1 < argc)
+            only_slab = argv[++i]; // one of the slab models' names below
         else
             cases.push_back(a);
     }
     if (cases.empty() || repeat < 1) {
         fmt::print(
             stderr,
-            "usage: bench_uncertainty [--samples N] [--repeat R] [--out FILE.md] CASE.toml...\n");
+            "usage: bench_uncertainty [--samples N] [--repeat R] [--slab transmitted|'finite "
+            "cushion'|both] [--out FILE.md] CASE.toml...\n");
         return 2;
     }
     const unsigned all = rockshed::core::default_jobs();
@@ -85,7 +88,8 @@ int main(int argc, char** argv) {
                                       SlabModels{"finite cushion", false, true},
                                       SlabModels{"both", true, true}})
         for (const double rtol : {1e-6, 1e-10}) {
-            if (rtol == 1e-10 && slab.finite && !slab.transmitted)
+            if ((rtol == 1e-10 && slab.finite && !slab.transmitted) ||
+                (!only_slab.empty() && only_slab != slab.name))
                 continue; // the Monte Carlo's rtol is 1e-6; 1e-10 shown for the others
             std::uint64_t reference = 0;
             for (const unsigned jobs : {1u, all}) {

@@ -25,9 +25,9 @@ namespace rockshed::core {
 
 /// Which physics set the peak of the block force (docs/model.md, the regime table).
 enum class CushionRegime {
-    FirstWave,   ///< the peak is the paper's first wave: before the reflected wave returns
+    FirstWave,   ///< the peak is the paper's first wave (the return and the layer add < 10 %)
     Reflected,   ///< the peak is raised by the wave reflected from the slab
-    QuasiStatic, ///< the layer's reaction R_s carries most of the peak (long pulse)
+    QuasiStatic, ///< R_s carries half the peak, or the peak comes after two round trips
     ReachesSlab, ///< the block compacts the layer to h_c: a bounding force, not a prediction
 };
 
@@ -54,7 +54,8 @@ struct FiniteCushionConstants {
     void validate() const;              ///< ParameterError naming the constant
 };
 
-/// The calibrated constants for a dimension (2D: docs/slab/scenes.csv; 3D: the 3D study).
+/// The calibrated constants for a dimension (2D: docs/slab/scenes.csv; 3D:
+/// data/slab3d/scenes.csv, where only c_s and β differ).
 FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim);
 
 /// The calibrated range: outside it a result is computed and warned, never refused.
