@@ -242,10 +242,13 @@ TEST_SUITE("core/finite_cushion") {
     TEST_CASE("hard cases: tiny T, a huge mass, T barely above S: finite and reported") {
         struct Hard {
             double T, mass, v0;
+            bool outside; ///< outside the validated range (else: inside, a number to trust)
         };
-        for (const Hard h : {Hard{1e-4, 2000.0, 28.0}, Hard{0.9, 1e9, 28.0},
-                             Hard{0.9, 1e9, 0.01}, Hard{0.33, 2000.0, 28.0},
-                             Hard{0.9, 1.0, 28.0}, Hard{50.0, 2000.0, 28.0}})
+        // T = 0.33 m is barely above the first wave's final S (0.32 m): the layer stops the
+        // block before the slab and the case is inside the calibrated ranges.
+        for (const Hard h : {Hard{1e-4, 2000.0, 28.0, true}, Hard{0.9, 1e9, 28.0, true},
+                             Hard{0.9, 1e9, 0.01, true}, Hard{0.33, 2000.0, 28.0, false},
+                             Hard{0.9, 1.0, 28.0, true}, Hard{50.0, 2000.0, 28.0, true}})
             for (const core::Dimension dim :
                  {core::Dimension::Plane2D, core::Dimension::Axisymmetric3D}) {
                 core::ImpactModel m = cap_scene(h.T);
@@ -262,8 +265,12 @@ TEST_SUITE("core/finite_cushion") {
                                        r.transmitted_to_block_ratio})
                     CHECK(std::isfinite(x));
                 CHECK(r.peak_block_force > 0.0);
-                if (!r.within_validated_range)
-                    CHECK(!r.warnings.empty());
+                // Outside the validated range (the bound, t_pulse < 5 ms, D/T, Π), and saying
+                // why; the case barely thicker than S stays off the slab, in range.
+                CHECK(r.within_validated_range == !h.outside);
+                CHECK(r.warnings.empty() == !h.outside);
+                if (!h.outside)
+                    CHECK(r.penetration < h.T * (1.0 - r.compacted_thickness / h.T));
             }
     }
 
