@@ -95,10 +95,10 @@ std::string finite_cushion_section(const std::vector<std::string>& cases, int re
             core::FiniteCushionSettings fine;
             fine.steps_per_travel = 640.0;
             const core::FiniteCushionResult ref = core::finite_cushion(c.model, s, fine);
-            md += fmt::format("| {} | {} | {:.1f} | {:.1f} | {:.1f} | {} | {:.1e} | {:.1e} |\n", name,
-                              core::cushion_regime_entry(f.regime).keyword, core::median(us_first),
-                              core::median(us_finite), core::median(total), f.steps,
-                              rel(f.peak_block_force, ref.peak_block_force),
+            md += fmt::format("| {} | {} | {:.1f} | {:.1f} | {:.1f} | {} | {:.1e} | {:.1e} |\n",
+                              name, core::cushion_regime_entry(f.regime).keyword,
+                              core::median(us_first), core::median(us_finite), core::median(total),
+                              f.steps, rel(f.peak_block_force, ref.peak_block_force),
                               rel(f.peak_transmitted_force, ref.peak_transmitted_force));
         } catch (const std::exception& e) {
             md += fmt::format("| {} | refused: {} | | | | | | |\n", name, e.what());

@@ -84,51 +84,52 @@ int main(int argc, char** argv) {
             const char* name;
             bool transmitted, finite;
         };
-        for (const SlabModels slab : {SlabModels{"transmitted", true, false},
-                                      SlabModels{"finite cushion", false, true},
-                                      SlabModels{"both", true, true}})
-        for (const double rtol : {1e-6, 1e-10}) {
-            if ((rtol == 1e-10 && slab.finite && !slab.transmitted) ||
-                (!only_slab.empty() && only_slab != slab.name))
-                continue; // the Monte Carlo's rtol is 1e-6; 1e-10 shown for the others
-            std::uint64_t reference = 0;
-            for (const unsigned jobs : {1u, all}) {
-                if (jobs == all && all == 1)
-                    continue;
-                auto settings = study.uncertainty->settings;
-                settings.samples = samples;
-                settings.jobs = jobs;
-                settings.transmitted_force = slab.transmitted;
-                settings.finite_cushion = slab.finite;
-                auto solver = study.uncertainty->solver;
-                solver.rtol = rtol;
-                std::vector<double> times, cpu;
-                std::uint64_t fp = 0;
-                for (int r = 0; r < repeat; ++r) {
-                    const std::clock_t c0 = std::clock(); // CPU time of all threads of the process
-                    const auto t0 = std::chrono::steady_clock::now();
-                    const auto res =
-                        rockshed::core::run_monte_carlo(study.base.model, study.base.shape, solver,
-                                                        study.uncertainty->inputs, settings);
-                    times.push_back(
-                        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
-                            .count());
-                    cpu.push_back(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
-                    fp = res.fingerprint ^ res.finite_cushion_fingerprint;
+        for (const SlabModels slab :
+             {SlabModels{"transmitted", true, false}, SlabModels{"finite cushion", false, true},
+              SlabModels{"both", true, true}})
+            for (const double rtol : {1e-6, 1e-10}) {
+                if ((rtol == 1e-10 && slab.finite && !slab.transmitted) ||
+                    (!only_slab.empty() && only_slab != slab.name))
+                    continue; // the Monte Carlo's rtol is 1e-6; 1e-10 shown for the others
+                std::uint64_t reference = 0;
+                for (const unsigned jobs : {1u, all}) {
+                    if (jobs == all && all == 1)
+                        continue;
+                    auto settings = study.uncertainty->settings;
+                    settings.samples = samples;
+                    settings.jobs = jobs;
+                    settings.transmitted_force = slab.transmitted;
+                    settings.finite_cushion = slab.finite;
+                    auto solver = study.uncertainty->solver;
+                    solver.rtol = rtol;
+                    std::vector<double> times, cpu;
+                    std::uint64_t fp = 0;
+                    for (int r = 0; r < repeat; ++r) {
+                        const std::clock_t c0 =
+                            std::clock(); // CPU time of all threads of the process
+                        const auto t0 = std::chrono::steady_clock::now();
+                        const auto res = rockshed::core::run_monte_carlo(
+                            study.base.model, study.base.shape, solver, study.uncertainty->inputs,
+                            settings);
+                        times.push_back(
+                            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
+                                .count());
+                        cpu.push_back(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
+                        fp = res.fingerprint ^ res.finite_cushion_fingerprint;
+                    }
+                    if (jobs == 1)
+                        reference = fp;
+                    consistent = consistent && fp == reference;
+                    const double t = rockshed::core::median(times);
+                    const double rate = static_cast<double>(samples) / t;
+                    md += fmt::format(
+                        "| {} | {} | {:g} | {} | {:.2f} | {:.0f} | {:.2f} | {:016x} |\n", file,
+                        slab.name, rtol, jobs, t, rate,
+                        1e6 * rockshed::core::median(cpu) / static_cast<double>(samples), fp);
+                    fmt::print(stderr, "{} {} rtol {:g} threads {}: {:.2f} s, {:.0f} samples/s\n",
+                               file, slab.name, rtol, jobs, t, rate);
                 }
-                if (jobs == 1)
-                    reference = fp;
-                consistent = consistent && fp == reference;
-                const double t = rockshed::core::median(times);
-                const double rate = static_cast<double>(samples) / t;
-                md += fmt::format("| {} | {} | {:g} | {} | {:.2f} | {:.0f} | {:.2f} | {:016x} |\n",
-                                  file, slab.name, rtol, jobs, t, rate,
-                                  1e6 * rockshed::core::median(cpu) / static_cast<double>(samples),
-                                  fp);
-                fmt::print(stderr, "{} {} rtol {:g} threads {}: {:.2f} s, {:.0f} samples/s\n",
-                           file, slab.name, rtol, jobs, t, rate);
             }
-        }
     }
     md +=
         fmt::format("\nFingerprints equal across thread counts: {}.\n", consistent ? "yes" : "NO");

@@ -39,9 +39,9 @@ double number(const Row& r, const std::string& key, const std::string& path) {
 
 /// The DEM's read-outs of one scene (SI).
 struct Dem {
-    double block_force = 0.0;  ///< peak F_f [N | N/m]
-    double transmitted = 0.0;  ///< peak F_t over static [N | N/m]
-    double penetration = 0.0;  ///< deepest S [m]
+    double block_force = 0.0; ///< peak F_f [N | N/m]
+    double transmitted = 0.0; ///< peak F_t over static [N | N/m]
+    double penetration = 0.0; ///< deepest S [m]
     bool second_wave = false;
     double second_wave_time = 0.0; ///< [s]
     double radius_90 = 0.0;        ///< [m]
@@ -64,8 +64,8 @@ Dem dem_of(const Row& r, const std::string& path, bool three_d) {
     d.second_wave = r.count("second_wave_found") && r.at("second_wave_found") == "1";
     if (d.second_wave)
         d.second_wave_time = number(r, "second_wave_time_s", path);
-    d.radius_90 = number(r, three_d ? "slab_pressure_radius_90_m" : "load_spread_half_width_90_m",
-                         path);
+    d.radius_90 =
+        number(r, three_d ? "slab_pressure_radius_90_m" : "load_spread_half_width_90_m", path);
     d.converged = !r.count("converged") || r.at("converged") != "0";
     return d;
 }
@@ -311,11 +311,12 @@ std::string report(const std::vector<Scene>& scenes, const core::FiniteCushionCo
         k.travel_speed_ratio, k.dispersion, k.damping_length, std::tan(k.spread_angle),
         k.layer_stiffness_ratio, k.compacted_fraction, k.layer_lag,
         std::tan(k.return_spread_angle));
-    out += fmt::format("| scene | Π | in range | regime | DEM F_f [{0}] | model F_f [{0}] | err [%] | "
-                       "DEM F_t [{0}] | model F_t [{0}] | err [%] | F_t/F_f DEM | F_t/F_f model | "
-                       "DEM S [m] | model S [m] | DEM 2nd wave | model 2nd wave | DEM r90 [m] | "
-                       "model r90 [m] |\n",
-                       unit);
+    out +=
+        fmt::format("| scene | Π | in range | regime | DEM F_f [{0}] | model F_f [{0}] | err [%] | "
+                    "DEM F_t [{0}] | model F_t [{0}] | err [%] | F_t/F_f DEM | F_t/F_f model | "
+                    "DEM S [m] | model S [m] | DEM 2nd wave | model 2nd wave | DEM r90 [m] | "
+                    "model r90 [m] |\n",
+                    unit);
     out += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     std::vector<double> ef, et;
     double wf = 0.0, wt = 0.0;
@@ -326,17 +327,16 @@ std::string report(const std::vector<Scene>& scenes, const core::FiniteCushionCo
         const auto msw = [](bool f, double t) {
             return f ? fmt::format("{:.1f} ms", units::to_ms(t)) : std::string("–");
         };
-        out += fmt::format("| {} | {:.2f} | {} | {} | {:.0f} | {:.0f} | {} | {:.0f} | {:.0f} | {} | "
-                           "{:.2f} | {:.2f} | {:.3f} | {:.3f} | {} | {} | {:.2f} | {:.2f} |\n",
-                           s.id, e.model.pulse_ratio, e.in_range ? "yes" : "no",
-                           core::cushion_regime_entry(e.model.regime).keyword,
-                           s.dem.block_force * to_unit, e.block_force * to_unit, pct(e.e_block),
-                           s.dem.transmitted * to_unit, e.transmitted * to_unit,
-                           pct(e.e_transmitted), s.dem.transmitted / s.dem.block_force,
-                           e.transmitted / e.block_force, s.dem.penetration, e.model.penetration,
-                           msw(s.dem.second_wave, s.dem.second_wave_time),
-                           msw(e.second_wave, e.second_wave_time), s.dem.radius_90,
-                           e.model.radius_90);
+        out += fmt::format(
+            "| {} | {:.2f} | {} | {} | {:.0f} | {:.0f} | {} | {:.0f} | {:.0f} | {} | "
+            "{:.2f} | {:.2f} | {:.3f} | {:.3f} | {} | {} | {:.2f} | {:.2f} |\n",
+            s.id, e.model.pulse_ratio, e.in_range ? "yes" : "no",
+            core::cushion_regime_entry(e.model.regime).keyword, s.dem.block_force * to_unit,
+            e.block_force * to_unit, pct(e.e_block), s.dem.transmitted * to_unit,
+            e.transmitted * to_unit, pct(e.e_transmitted), s.dem.transmitted / s.dem.block_force,
+            e.transmitted / e.block_force, s.dem.penetration, e.model.penetration,
+            msw(s.dem.second_wave, s.dem.second_wave_time), msw(e.second_wave, e.second_wave_time),
+            s.dem.radius_90, e.model.radius_90);
         if (!e.in_range)
             continue;
         ef.push_back(std::abs(e.e_block)), et.push_back(std::abs(e.e_transmitted));
@@ -413,11 +413,12 @@ int main(int argc, char** argv) {
                 const bool layer_only = dim == core::Dimension::Axisymmetric3D && !fit3d_all;
                 k = layer_only ? fit_layer_only(scenes, k) : fit(scenes, k);
                 k.spread_angle = std::atan(fit_spread(scenes, k));
-                fmt::print("{}: fit objective {:.5f}; k_c {:.5g} kappa {:.5g} lambda {:.5g} c_s {:.5g} "
-                           "tan beta {:.5g} tan beta_r {:.5g}\n",
-                           title, objective(scenes, k), k.travel_speed_ratio, k.dispersion,
-                           k.damping_length, k.layer_stiffness_ratio, std::tan(k.spread_angle),
-                           std::tan(k.return_spread_angle));
+                fmt::print(
+                    "{}: fit objective {:.5f}; k_c {:.5g} kappa {:.5g} lambda {:.5g} c_s {:.5g} "
+                    "tan beta {:.5g} tan beta_r {:.5g}\n",
+                    title, objective(scenes, k), k.travel_speed_ratio, k.dispersion,
+                    k.damping_length, k.layer_stiffness_ratio, std::tan(k.spread_angle),
+                    std::tan(k.return_spread_angle));
             }
             md += "## " + title + "\n\n" + report(scenes, k, unit, to_unit) + "\n";
         };
@@ -427,8 +428,8 @@ int main(int argc, char** argv) {
                 1e-3);
         if (plausibility)
             md += "## 3D on the full-scale drop weights\n\n" +
-                  plausibility_3d(core::calibrated_finite_cushion_constants(
-                      core::Dimension::Axisymmetric3D));
+                  plausibility_3d(
+                      core::calibrated_finite_cushion_constants(core::Dimension::Axisymmetric3D));
         fmt::print("{}", md);
         if (!out_md.empty()) {
             files::OutputSet outputs;

@@ -6,8 +6,8 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -62,8 +62,8 @@ inline double csv_number(const CsvRow& r, const std::string& key, const std::str
     const auto it = r.find(key);
     if (it == r.end() || it->second.empty()) {
         const auto id = r.find("id");
-        throw std::runtime_error(path + ": row " + (id == r.end() ? "?" : id->second) +
-                                 " has no " + key);
+        throw std::runtime_error(path + ": row " + (id == r.end() ? "?" : id->second) + " has no " +
+                                 key);
     }
     return std::stod(it->second);
 }
@@ -72,8 +72,8 @@ inline double csv_number(const CsvRow& r, const std::string& key, const std::str
 /// simplex x0 + step e_i, until the spread of the simplex's values is below `tolerance`
 /// or after `iterations`. Returns the best point.
 template <std::size_t D, typename F>
-std::array<double, D> nelder_mead(F f, const std::array<double, D>& x0, double step,
-                                  int iterations, double tolerance) {
+std::array<double, D> nelder_mead(F f, const std::array<double, D>& x0, double step, int iterations,
+                                  double tolerance) {
     using P = std::array<double, D>;
     std::array<P, D + 1> x;
     std::array<double, D + 1> fx;

@@ -53,7 +53,8 @@ std::map<std::string, DemFigures> read_scenes_csv(const std::string& path) {
         d.time_transmitted = num("dem_time_to_peak_transmitted_s");
         d.second_wave = c.at("second_wave_found") == "1";
         if (d.second_wave)
-            d.second_wave_time = num("second_wave_time_s"), d.second_wave_peak = num("second_wave_peak_N");
+            d.second_wave_time = num("second_wave_time_s"),
+            d.second_wave_peak = num("second_wave_peak_N");
         d.half_width_50 = num("load_spread_half_width_50_m");
         d.half_width_90 = num("load_spread_half_width_90_m");
         d.converged = c.at("converged") == "1";

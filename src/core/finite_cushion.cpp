@@ -60,18 +60,18 @@ FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
     // bench/finite_cushion_fit --fit (docs/model.md, "The finite cushion"): 2D on
     // docs/slab/scenes.csv; 3D on data/slab3d/scenes.csv, where only c_s and β differ.
     FiniteCushionConstants c;
-    c.travel_speed_ratio = 0.81771;              // k_c
-    c.dispersion = 0.23504;                      // κ
-    c.damping_length = 122.4;                    // λ [m]
-    c.return_spread_angle = std::atan(0.53054);  // β_r
-    c.compacted_fraction = 0.1;                  // ζ: a choice (no DEM scene calibrates it)
-    c.layer_lag = 0.0;                           // ℓ: none (one round trip fitted worse)
+    c.travel_speed_ratio = 0.81771;             // k_c
+    c.dispersion = 0.23504;                     // κ
+    c.damping_length = 122.4;                   // λ [m]
+    c.return_spread_angle = std::atan(0.53054); // β_r
+    c.compacted_fraction = 0.1;                 // ζ: a choice (no DEM scene calibrates it)
+    c.layer_lag = 0.0;                          // ℓ: none (one round trip fitted worse)
     if (dim == Dimension::Plane2D) {
-        c.spread_angle = std::atan(0.63974);     // β (median of the scenes' 90 % half-widths)
-        c.layer_stiffness_ratio = 0.14979;       // c_s
+        c.spread_angle = std::atan(0.63974); // β (median of the scenes' 90 % half-widths)
+        c.layer_stiffness_ratio = 0.14979;   // c_s
     } else {
-        c.spread_angle = std::atan(1.0991);      // β (median of the scenes' 90 % radii)
-        c.layer_stiffness_ratio = 0.0;           // c_s: the fit goes to 0 (grains escape sideways)
+        c.spread_angle = std::atan(1.0991); // β (median of the scenes' 90 % radii)
+        c.layer_stiffness_ratio = 0.0;      // c_s: the fit goes to 0 (grains escape sideways)
     }
     return c;
 }
@@ -330,8 +330,8 @@ struct RunTrack {
 };
 
 /// The peaks and the waveform at one step.
-void record(FiniteCushionResult& r, RunTrack& k, const FiniteColumn::Forces& f, double t,
-            double S, double v, double first_part, const FiniteStep& st, bool keep) {
+void record(FiniteCushionResult& r, RunTrack& k, const FiniteColumn::Forces& f, double t, double S,
+            double v, double first_part, const FiniteStep& st, bool keep) {
     if (keep)
         r.waveform.push_back({t, f.block, f.layer, f.transmitted, S, v});
     if (t <= st.second_wave_end && !k.peak_only)
@@ -353,8 +353,7 @@ void record(FiniteCushionResult& r, RunTrack& k, const FiniteColumn::Forces& f, 
 bool settled_now(const FiniteCushionResult& r, const RunTrack& k, const FiniteColumn::Forces& f,
                  double t, const FiniteStep& st, bool peak_only) {
     return (k.deepest_passed || t >= st.creep_end) && (peak_only || t > st.second_wave_end) &&
-           f.block < 0.5 * r.peak_block_force &&
-           f.transmitted < 0.5 * r.peak_transmitted_force &&
+           f.block < 0.5 * r.peak_block_force && f.transmitted < 0.5 * r.peak_transmitted_force &&
            t > r.time_to_peak_transmitted + 2.0 * r.travel_time;
 }
 
@@ -375,8 +374,8 @@ void integrate(FiniteCushionResult& r, RunTrack& k, FiniteColumn& column,
         }
         column.advance_block(n);
         if (!std::isfinite(column.velocity()) || !std::isfinite(column.penetration()))
-            throw ComputationError("the finite-cushion run became non-finite at t = " +
-                                   num(units::to_ms(t)) + " ms");
+            throw ComputationError(
+                "the finite-cushion run became non-finite at t = " + num(units::to_ms(t)) + " ms");
         const double S_new = column.penetration();
         if (S_new >= S_lim) {
             // The block compacts the layer to h_c within this step: enter at the crossing.

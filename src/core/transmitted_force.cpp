@@ -1,9 +1,9 @@
 #include "rockshed/core/transmitted_force.hpp"
 
 #include "impact_equations.hpp"
-#include "wave_column.hpp"
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/normal_distribution.hpp"
+#include "wave_column.hpp"
 
 #include <algorithm>
 #include <array>
@@ -12,8 +12,8 @@
 namespace rockshed::core {
 
 using model_detail::num;
-using wave_detail::KernelShape;
 using wave_detail::kernel_shape;
+using wave_detail::KernelShape;
 using wave_detail::relaxation_weight;
 using wave_detail::TravelKernel;
 

@@ -834,9 +834,9 @@ void collect_finite_cushion(MonteCarloResult& res, const std::vector<SampleRun>&
     if (ff.size() < 2)
         return;
     const std::size_t n = ff.size();
-    st.p_reaches_slab = wilson_interval(
-        st.regime_counts[static_cast<std::size_t>(CushionRegime::ReachesSlab)], n,
-        settings.confidence);
+    st.p_reaches_slab =
+        wilson_interval(st.regime_counts[static_cast<std::size_t>(CushionRegime::ReachesSlab)], n,
+                        settings.confidence);
     st.peak_block_force = summarize(std::move(ff), settings.probabilities, settings.confidence);
     st.penetration = summarize(std::move(pen), settings.probabilities, settings.confidence);
     st.peak_transmitted_force =

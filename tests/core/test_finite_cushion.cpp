@@ -59,8 +59,8 @@ TEST_SUITE("core/finite_cushion") {
             CHECK(core::cushion_regime_entry(e.kind).keyword == e.keyword);
             CHECK(!e.meaning.empty());
         }
-        CHECK(keys == std::set<std::string>{"first_wave", "reflected", "quasi_static",
-                                            "reaches_slab"});
+        CHECK(keys ==
+              std::set<std::string>{"first_wave", "reflected", "quasi_static", "reaches_slab"});
     }
 
     TEST_CASE("T → ∞: the paper's first wave (the layer and the returning wave vanish as 1/T)") {
@@ -143,8 +143,8 @@ TEST_SUITE("core/finite_cushion") {
                 CHECK(r.peak_transmitted_force == Approx(r.peak_block_force));
                 CHECK(!r.within_validated_range);
                 // the closed form at its largest: entry at v0 + g t, entry force ≤ the bound
-                CHECK(bound <= r.entry_force + m.mass * std::pow(28.0 + 9.81 * 1.0, 2) /
-                                                   r.compacted_thickness +
+                CHECK(bound <= r.entry_force +
+                                   m.mass * std::pow(28.0 + 9.81 * 1.0, 2) / r.compacted_thickness +
                                    2.0 * m.mass * m.g);
             } else {
                 ++not_reached;
@@ -171,16 +171,14 @@ TEST_SUITE("core/finite_cushion") {
             CHECK(r.peak_block_force < F_prev);
             CHECK(r.peak_transmitted_force < Ft_prev);
             CHECK(r.penetration > S_prev);
-            F_prev = r.peak_block_force, Ft_prev = r.peak_transmitted_force,
-            S_prev = r.penetration;
+            F_prev = r.peak_block_force, Ft_prev = r.peak_transmitted_force, S_prev = r.penetration;
         }
     }
 
     TEST_CASE("second order in the step: peak F_t and F_f converge at order near 2") {
         for (const bool cap : {false, true}) {
             core::ImpactModel m =
-                cap ? cap_scene(0.7)
-                    : test::paper_scene(core::BlockProfile::flat(1.0, 0.025));
+                cap ? cap_scene(0.7) : test::paper_scene(core::BlockProfile::flat(1.0, 0.025));
             m.thickness = 0.7;
             const core::FiniteCushionResult ref = run(m, calibrated2d(), 1280.0);
             std::vector<double> e;
@@ -260,9 +258,9 @@ TEST_SUITE("core/finite_cushion") {
                 CAPTURE(h.v0);
                 const core::FiniteCushionResult r =
                     core::finite_cushion(m, first_wave(m), core::FiniteCushionSettings{});
-                for (const double x : {r.peak_block_force, r.peak_transmitted_force,
-                                       r.penetration, r.radius_50, r.radius_90, r.axis_pressure,
-                                       r.transmitted_to_block_ratio})
+                for (const double x :
+                     {r.peak_block_force, r.peak_transmitted_force, r.penetration, r.radius_50,
+                      r.radius_90, r.axis_pressure, r.transmitted_to_block_ratio})
                     CHECK(std::isfinite(x));
                 CHECK(r.peak_block_force > 0.0);
                 // Outside the validated range (the bound, t_pulse < 5 ms, D/T, Π), and saying

@@ -47,11 +47,11 @@ struct FiniteCushionConstants {
     double dispersion = 0.25;           ///< κ: sd of the travel time over its mean [-], (0, 0.5)
     double damping_length = 30.0;       ///< λ: amplitude a = e^{−T/λ} per crossing [m], > 0
     double spread_angle = 0.5;          ///< β: the load spreads with sd z tan β [rad], (0, π/2)
-    double return_spread_angle = 0.5; ///< β_r: the returning wave's spread, φ [rad], (0, π/2)
+    double return_spread_angle = 0.5;   ///< β_r: the returning wave's spread, φ [rad], (0, π/2)
     double layer_stiffness_ratio = 0.5; ///< c_s: layer modulus E_L over ρ Vσ² [-], ≥ 0
     double compacted_fraction = 0.1;    ///< ζ: the layer is compacted at h_c = ζ T [-], (0, 1)
     double layer_lag = 0.0; ///< ℓ: R_s lags E_L P by ℓ round trips 2τ(S) [-], ≥ 0 (0: none)
-    void validate() const;              ///< ParameterError naming the constant
+    void validate() const;  ///< ParameterError naming the constant
 };
 
 /// The calibrated constants for a dimension (2D: docs/slab/scenes.csv; 3D:
@@ -60,11 +60,11 @@ FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim);
 
 /// The calibrated range: outside it a result is computed and warned, never refused.
 struct FiniteCushionValidity {
-    double max_pulse_ratio = 0.0;     ///< Π = t_pulse / (2T/Vσ) [-]
-    double min_pulse_duration = 0.0;  ///< t_pulse of the first wave [s]
-    double min_size_ratio = 0.0;      ///< D/T [-]
-    double max_size_ratio = 0.0;      ///< D/T [-]
-    bool calibrated = false; ///< the dimension's constants come from its own DEM study
+    double max_pulse_ratio = 0.0;    ///< Π = t_pulse / (2T/Vσ) [-]
+    double min_pulse_duration = 0.0; ///< t_pulse of the first wave [s]
+    double min_size_ratio = 0.0;     ///< D/T [-]
+    double max_size_ratio = 0.0;     ///< D/T [-]
+    bool calibrated = false;         ///< the dimension's constants come from its own DEM study
 };
 FiniteCushionValidity finite_cushion_validity(Dimension dim);
 
@@ -80,9 +80,9 @@ struct FiniteCushionSettings {
 
 /// One case: the block and cushion (with T > 0), the constants and the settings.
 struct FiniteCushionDefinition {
-    ImpactModel model;                 ///< block, M [kg | kg/m], v0 [m/s], ρ [kg/m³], Vσ [m/s], T [m]
-    FiniteCushionConstants constants;  ///< see above (units per field)
-    FiniteCushionSettings settings;    ///< see above (units per field)
+    ImpactModel model; ///< block, M [kg | kg/m], v0 [m/s], ρ [kg/m³], Vσ [m/s], T [m]
+    FiniteCushionConstants constants; ///< see above (units per field)
+    FiniteCushionSettings settings;   ///< see above (units per field)
 };
 
 /// One instant. 2D values per metre of depth.
@@ -103,8 +103,8 @@ struct FiniteCushionResult {
     double peak_transmitted_force = 0.0;   ///< max F_t over static [N | N/m] (reaches_slab: bound)
     double time_to_peak_transmitted = 0.0; ///< [s]
     double transmitted_to_block_ratio = 0.0; ///< F_t / F_f of this model [-]
-    double radius_50 = 0.0;     ///< 3D radius (2D half-width) holding 50 % of F_t [m]
-    double radius_90 = 0.0;     ///< the same for 90 % [m]
+    double radius_50 = 0.0;                  ///< 3D radius (2D half-width) holding 50 % of F_t [m]
+    double radius_90 = 0.0;                  ///< the same for 90 % [m]
     double axis_pressure = 0.0; ///< slab pressure under the impact point [Pa] (2D: N/m per m)
     double layer_reaction_at_peak = 0.0; ///< R_s at the peak of F_f [N | N/m]
     bool second_wave_found = false;      ///< else the two below are 0

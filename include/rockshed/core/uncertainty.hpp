@@ -309,7 +309,7 @@ struct MonteCarloResult {
     /// sample's cushion thickness (absent when the case gives no thickness).
     std::optional<ProbabilityEstimate> p_penetration_over_half_thickness;
     std::optional<ProbabilityEstimate> p_penetration_over_thickness;
-    std::uint64_t fingerprint = 0;     ///< FNV-1a of every sample's outputs, in index order
+    std::uint64_t fingerprint = 0; ///< FNV-1a of every sample's outputs, in index order
     /// The finite cushion's statistics, when at least 2 samples ran it, and the FNV-1a of
     /// its outputs in index order (apart from `fingerprint`, which is that of the first
     /// wave and the transmitted force as before).
