@@ -39,7 +39,7 @@ std::string load_average() {
 int main(int argc, char** argv) {
     std::size_t samples = 1000000;
     int repeat = 3;
-    std::string out_file;
+    std::string out_file, only_slab;
     std::vector<std::string> cases;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -49,13 +49,16 @@ int main(int argc, char** argv) {
             repeat = std::stoi(argv[++i]);
         else if (a == "--out" && i + 1 < argc)
             out_file = argv[++i];
+        else if (a == "--slab" && i + 1 < argc)
+            only_slab = argv[++i]; // one of the slab models' names below
         else
             cases.push_back(a);
     }
     if (cases.empty() || repeat < 1) {
         fmt::print(
             stderr,
-            "usage: bench_uncertainty [--samples N] [--repeat R] [--out FILE.md] CASE.toml...\n");
+            "usage: bench_uncertainty [--samples N] [--repeat R] [--slab transmitted|'finite "
+            "cushion'|both] [--out FILE.md] CASE.toml...\n");
         return 2;
     }
     const unsigned all = rockshed::core::default_jobs();
@@ -65,9 +68,9 @@ int main(int argc, char** argv) {
         "`run_monte_carlo`: sampling, model, statistics; CPU time summed over its threads). Load "
         "average when started: {}.\n\n",
         machine(), samples, repeat, load_average());
-    md += "| case | rtol | threads | wall s per run | samples/s (wall) | CPU µs per sample | "
-          "fingerprint |\n"
-          "|---|---:|---:|---:|---:|---:|---|\n";
+    md += "| case | slab model | rtol | threads | wall s per run | samples/s (wall) | CPU µs per "
+          "sample | fingerprint |\n"
+          "|---|---|---:|---:|---:|---:|---:|---|\n";
     bool consistent = true;
     for (const auto& file : cases) {
         const rockshed::input::Study study = rockshed::input::read_study_file(file);
@@ -75,42 +78,58 @@ int main(int argc, char** argv) {
             fmt::print(stderr, "{}: no [uncertainty] table\n", file);
             return 1;
         }
-        for (const double rtol : {1e-6, 1e-10}) {
-            std::uint64_t reference = 0;
-            for (const unsigned jobs : {1u, all}) {
-                if (jobs == all && all == 1)
-                    continue;
-                auto settings = study.uncertainty->settings;
-                settings.samples = samples;
-                settings.jobs = jobs;
-                auto solver = study.uncertainty->solver;
-                solver.rtol = rtol;
-                std::vector<double> times, cpu;
-                std::uint64_t fp = 0;
-                for (int r = 0; r < repeat; ++r) {
-                    const std::clock_t c0 = std::clock(); // CPU time of all threads of the process
-                    const auto t0 = std::chrono::steady_clock::now();
-                    const auto res =
-                        rockshed::core::run_monte_carlo(study.base.model, study.base.shape, solver,
-                                                        study.uncertainty->inputs, settings);
-                    times.push_back(
-                        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
-                            .count());
-                    cpu.push_back(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
-                    fp = res.fingerprint;
+        // The slab models a sample runs: the transmitted-force model (as before), the finite
+        // cushion (its F_t), both.
+        struct SlabModels {
+            const char* name;
+            bool transmitted, finite;
+        };
+        for (const SlabModels slab :
+             {SlabModels{"transmitted", true, false}, SlabModels{"finite cushion", false, true},
+              SlabModels{"both", true, true}})
+            for (const double rtol : {1e-6, 1e-10}) {
+                if ((rtol == 1e-10 && slab.finite && !slab.transmitted) ||
+                    (!only_slab.empty() && only_slab != slab.name))
+                    continue; // the Monte Carlo's rtol is 1e-6; 1e-10 shown for the others
+                std::uint64_t reference = 0;
+                for (const unsigned jobs : {1u, all}) {
+                    if (jobs == all && all == 1)
+                        continue;
+                    auto settings = study.uncertainty->settings;
+                    settings.samples = samples;
+                    settings.jobs = jobs;
+                    settings.transmitted_force = slab.transmitted;
+                    settings.finite_cushion = slab.finite;
+                    auto solver = study.uncertainty->solver;
+                    solver.rtol = rtol;
+                    std::vector<double> times, cpu;
+                    std::uint64_t fp = 0;
+                    for (int r = 0; r < repeat; ++r) {
+                        const std::clock_t c0 =
+                            std::clock(); // CPU time of all threads of the process
+                        const auto t0 = std::chrono::steady_clock::now();
+                        const auto res = rockshed::core::run_monte_carlo(
+                            study.base.model, study.base.shape, solver, study.uncertainty->inputs,
+                            settings);
+                        times.push_back(
+                            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
+                                .count());
+                        cpu.push_back(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
+                        fp = res.fingerprint ^ res.finite_cushion_fingerprint;
+                    }
+                    if (jobs == 1)
+                        reference = fp;
+                    consistent = consistent && fp == reference;
+                    const double t = rockshed::core::median(times);
+                    const double rate = static_cast<double>(samples) / t;
+                    md += fmt::format(
+                        "| {} | {} | {:g} | {} | {:.2f} | {:.0f} | {:.2f} | {:016x} |\n", file,
+                        slab.name, rtol, jobs, t, rate,
+                        1e6 * rockshed::core::median(cpu) / static_cast<double>(samples), fp);
+                    fmt::print(stderr, "{} {} rtol {:g} threads {}: {:.2f} s, {:.0f} samples/s\n",
+                               file, slab.name, rtol, jobs, t, rate);
                 }
-                if (jobs == 1)
-                    reference = fp;
-                consistent = consistent && fp == reference;
-                const double t = rockshed::core::median(times);
-                const double rate = static_cast<double>(samples) / t;
-                md += fmt::format(
-                    "| {} | {:g} | {} | {:.2f} | {:.0f} | {:.2f} | {:016x} |\n", file, rtol, jobs,
-                    t, rate, 1e6 * rockshed::core::median(cpu) / static_cast<double>(samples), fp);
-                fmt::print(stderr, "{} rtol {:g} threads {}: {:.2f} s, {:.0f} samples/s\n", file,
-                           rtol, jobs, t, rate);
             }
-        }
     }
     md +=
         fmt::format("\nFingerprints equal across thread counts: {}.\n", consistent ? "yes" : "NO");

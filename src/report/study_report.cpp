@@ -405,14 +405,14 @@ void add_batch_result_cells(std::vector<Cell>& cells, const BatchRow& r, const B
     const report::Record slab = slab_results(r.slab, r.dimension());
     for (const report::Field& f : slab.fields)
         cells.push_back(f.value);
-    const report::Record finite = finite_cushion_results(r.finite, r.dimension());
+    const report::Record finite = finite_cushion_results(r.finite_cushion, r.dimension());
     for (const report::Field& f : finite.fields)
         cells.push_back(f.value);
     std::vector<std::string> warnings = r.summary->warnings;
     if (r.slab)
         warnings.insert(warnings.end(), r.slab->warnings.begin(), r.slab->warnings.end());
-    if (r.finite)
-        warnings.insert(warnings.end(), r.finite->warnings.begin(), r.finite->warnings.end());
+    if (r.finite_cushion)
+        warnings.insert(warnings.end(), r.finite_cushion->warnings.begin(), r.finite_cushion->warnings.end());
     const Cell complete = Cell::flag(r.summary->first_wave_complete);
     cells.push_back(complete);
     cells.push_back(Cell::nested(report::List{"", "", warnings, show::json, true}));

@@ -143,7 +143,7 @@ void run_batch(std::vector<BatchRow>& rows, unsigned jobs) {
             if (m.thickness > 0.0) { // the finite cushion on the block the row ran
                 core::ImpactModel fm = m;
                 fm.block.profile = core::make_profile(shape);
-                row.finite = core::finite_cushion(fm, *row.summary);
+                row.finite_cushion = core::finite_cushion(fm, *row.summary);
             }
             // The design formulas on the block the row ran (the height only names v0's origin).
             core::ShapeParameters formula_shape = shape;

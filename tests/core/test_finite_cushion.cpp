@@ -59,8 +59,8 @@ TEST_SUITE("core/finite_cushion") {
             CHECK(core::cushion_regime_entry(e.kind).keyword == e.keyword);
             CHECK(!e.meaning.empty());
         }
-        CHECK(keys == std::set<std::string>{"first_wave", "reflected", "quasi_static",
-                                            "reaches_slab"});
+        CHECK(keys ==
+              std::set<std::string>{"first_wave", "reflected", "quasi_static", "reaches_slab"});
     }
 
     TEST_CASE("T → ∞: the paper's first wave (the layer and the returning wave vanish as 1/T)") {
@@ -143,8 +143,8 @@ TEST_SUITE("core/finite_cushion") {
                 CHECK(r.peak_transmitted_force == Approx(r.peak_block_force));
                 CHECK(!r.within_validated_range);
                 // the closed form at its largest: entry at v0 + g t, entry force ≤ the bound
-                CHECK(bound <= r.entry_force + m.mass * std::pow(28.0 + 9.81 * 1.0, 2) /
-                                                   r.compacted_thickness +
+                CHECK(bound <= r.entry_force +
+                                   m.mass * std::pow(28.0 + 9.81 * 1.0, 2) / r.compacted_thickness +
                                    2.0 * m.mass * m.g);
             } else {
                 ++not_reached;
@@ -171,16 +171,14 @@ TEST_SUITE("core/finite_cushion") {
             CHECK(r.peak_block_force < F_prev);
             CHECK(r.peak_transmitted_force < Ft_prev);
             CHECK(r.penetration > S_prev);
-            F_prev = r.peak_block_force, Ft_prev = r.peak_transmitted_force,
-            S_prev = r.penetration;
+            F_prev = r.peak_block_force, Ft_prev = r.peak_transmitted_force, S_prev = r.penetration;
         }
     }
 
     TEST_CASE("second order in the step: peak F_t and F_f converge at order near 2") {
         for (const bool cap : {false, true}) {
             core::ImpactModel m =
-                cap ? cap_scene(0.7)
-                    : test::paper_scene(core::BlockProfile::flat(1.0, 0.025));
+                cap ? cap_scene(0.7) : test::paper_scene(core::BlockProfile::flat(1.0, 0.025));
             m.thickness = 0.7;
             const core::FiniteCushionResult ref = run(m, calibrated2d(), 1280.0);
             std::vector<double> e;
@@ -242,10 +240,13 @@ TEST_SUITE("core/finite_cushion") {
     TEST_CASE("hard cases: tiny T, a huge mass, T barely above S: finite and reported") {
         struct Hard {
             double T, mass, v0;
+            bool outside; ///< outside the validated range (else: inside, a number to trust)
         };
-        for (const Hard h : {Hard{1e-4, 2000.0, 28.0}, Hard{0.9, 1e9, 28.0},
-                             Hard{0.9, 1e9, 0.01}, Hard{0.33, 2000.0, 28.0},
-                             Hard{0.9, 1.0, 28.0}, Hard{50.0, 2000.0, 28.0}})
+        // T = 0.33 m is barely above the first wave's final S (0.32 m): the layer stops the
+        // block before the slab and the case is inside the calibrated ranges.
+        for (const Hard h : {Hard{1e-4, 2000.0, 28.0, true}, Hard{0.9, 1e9, 28.0, true},
+                             Hard{0.9, 1e9, 0.01, true}, Hard{0.33, 2000.0, 28.0, false},
+                             Hard{0.9, 1.0, 28.0, true}, Hard{50.0, 2000.0, 28.0, true}})
             for (const core::Dimension dim :
                  {core::Dimension::Plane2D, core::Dimension::Axisymmetric3D}) {
                 core::ImpactModel m = cap_scene(h.T);
@@ -257,13 +258,17 @@ TEST_SUITE("core/finite_cushion") {
                 CAPTURE(h.v0);
                 const core::FiniteCushionResult r =
                     core::finite_cushion(m, first_wave(m), core::FiniteCushionSettings{});
-                for (const double x : {r.peak_block_force, r.peak_transmitted_force,
-                                       r.penetration, r.radius_50, r.radius_90, r.axis_pressure,
-                                       r.transmitted_to_block_ratio})
+                for (const double x :
+                     {r.peak_block_force, r.peak_transmitted_force, r.penetration, r.radius_50,
+                      r.radius_90, r.axis_pressure, r.transmitted_to_block_ratio})
                     CHECK(std::isfinite(x));
                 CHECK(r.peak_block_force > 0.0);
-                if (!r.within_validated_range)
-                    CHECK(!r.warnings.empty());
+                // Outside the validated range (the bound, t_pulse < 5 ms, D/T, Π), and saying
+                // why; the case barely thicker than S stays off the slab, in range.
+                CHECK(r.within_validated_range == !h.outside);
+                CHECK(r.warnings.empty() == !h.outside);
+                if (!h.outside)
+                    CHECK(r.penetration < h.T * (1.0 - r.compacted_thickness / h.T));
             }
     }
 
