@@ -270,10 +270,10 @@ void run_dem3d_pack(const Dem3dPackOptions& opt) {
         lammps::parse_settle_report({std::string("LAMMPS run/") + settle_name, it->second});
     const double runtime =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    const std::string report = report::render(
-        report::dem3d_pack_document(c, settle, runtime, dem::PackingParams{}.rest_speed,
-                                    ROCKSHED_VERSION),
-        opt.format);
+    const std::string report =
+        report::render(report::dem3d_pack_document(
+                           c, settle, runtime, dem::PackingParams{}.rest_speed, ROCKSHED_VERSION),
+                       opt.format);
     commit_3d_run(out, opt.out_dir, opt.case_file, opt.output, report);
 }
 

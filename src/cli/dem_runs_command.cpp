@@ -194,9 +194,8 @@ void run_dem_calibrate(const DemCalibrateOptions& opt) {
         progress = [](const std::string& s) { print_stderr("rockshed dem calibrate: {}\n", s); };
     }
     const studies::CalibrationResult r = studies::run_calibration(
-        scene,
-        input::packing_source(c, opt.cache_dir, opt.no_cache, pack_progress(opt.quiet)), opt.jobs,
-        progress, cb);
+        scene, input::packing_source(c, opt.cache_dir, opt.no_cache, pack_progress(opt.quiet)),
+        opt.jobs, progress, cb);
     files::OutputSet outputs;
     if (!opt.emit_toml.empty())
         outputs.add(opt.emit_toml, report::calibration_toml(c, r, ROCKSHED_VERSION), "--emit-toml");

@@ -58,8 +58,8 @@ std::pair<std::string, std::string> slab_regime(const input::Case& c,
     std::string validity = fmt::format(
         "Π = {} (calibrated {}–{}), D/T = {} (calibrated {}–{}); within its range the model "
         "reproduces the 2D DEM's F_t within 11.3 % (docs/slab-load.md)",
-        n3(t->pulse_ratio), n3(v.min_pulse_ratio), n3(v.max_pulse_ratio),
-        n3(t->size_ratio), n3(v.min_size_ratio), n3(v.max_size_ratio));
+        n3(t->pulse_ratio), n3(v.min_pulse_ratio), n3(v.max_pulse_ratio), n3(t->size_ratio),
+        n3(v.min_size_ratio), n3(v.max_size_ratio));
     if (!plane(c))
         validity += "; 3D: the axisymmetric form of the 2D calibration, a plausibility estimate";
     return {slab_load_regime(t), validity};
@@ -149,8 +149,8 @@ report::Object design_values(const input::Case& c, const core::ImpactResult& r,
     report::Record values{"", {}, show::human};
     values.add(quantity("peak impact force on the block F_f", fu, "peak_force_N", 1, u::to_kN),
                Cell::number(s.peak_force));
-    report::Column ft = quantity("peak force on the slab F_t", fu, "peak_transmitted_force_N", 1,
-                                 u::to_kN);
+    report::Column ft =
+        quantity("peak force on the slab F_t", fu, "peak_transmitted_force_N", 1, u::to_kN);
     const bool has_ft = slab && slab->valid;
     values.add(ft, has_ft ? Cell::number(slab->peak_transmitted_force) : Cell());
     values.add(quantity("penetration at the end of the first wave S", "m", "max_penetration_m", 4),
@@ -170,15 +170,13 @@ report::Object design_values(const input::Case& c, const core::ImpactResult& r,
         for (const auto& [name, key, low, high] :
              {std::tuple{"F_f", "peak_force", Cell::number(ends->low.peak_force),
                          Cell::number(ends->high.peak_force)},
-              std::tuple{"F_t", "peak_transmitted_force",
-                         Cell::number(ends->low.transmitted_force),
+              std::tuple{"F_t", "peak_transmitted_force", Cell::number(ends->low.transmitted_force),
                          Cell::number(ends->high.transmitted_force)}})
             for (const auto& [end, value] : {std::pair{"low", low}, std::pair{"high", high}})
-                values.add(quantity(fmt::format("{} at the {} end of Vσ's 95 % interval", name,
-                                                end),
-                                    fu, fmt::format("{}_at_wave_speed_{}_N", key, end), 1,
-                                    u::to_kN),
-                           value);
+                values.add(
+                    quantity(fmt::format("{} at the {} end of Vσ's 95 % interval", name, end), fu,
+                             fmt::format("{}_at_wave_speed_{}_N", key, end), 1, u::to_kN),
+                    value);
     if (c.model.thickness > 0.0)
         values.add(quantity("cushion thickness T", "m", "thickness_m", 3),
                    Cell::number(c.model.thickness));
@@ -187,13 +185,13 @@ report::Object design_values(const input::Case& c, const core::ImpactResult& r,
                    Cell::text(std::string(
                        core::posture_entry(c.envelope->governing_posture().posture).name)));
 
-    report::Table regimes{"regimes",
-                          "Regime and validity",
-                          {text_column("value", ""), text_column("regime", ""),
-                           text_column("validity", "")},
-                          {},
-                          {},
-                          show::human};
+    report::Table regimes{
+        "regimes",
+        "Regime and validity",
+        {text_column("value", ""), text_column("regime", ""), text_column("validity", "")},
+        {},
+        {},
+        show::human};
     for (const auto& [name, rv] :
          {std::pair{"F_f", first_wave_regime(c, s)}, std::pair{"F_t", slab_regime(c, slab)},
           std::pair{"S", penetration_regime(c, s)}})
@@ -243,26 +241,25 @@ report::Document case_report_document(const HtmlReportInputs& in) {
     doc.add(design_values(c, *in.result, slab, in.compare, in.wave_speed_ends, finite));
     doc.add(section("inputs", "Inputs",
                     std::get<report::Object>(part_of(impact, "inputs").part).parts));
-    doc.add(section("results", "Results (first wave)",
-                    {uncaptioned(part_of(impact, "Results (first wave)")),
-                     report::Paragraph{fmt::format("integration steps: {}",
-                                                   in.result->summary.steps)}}));
+    doc.add(section(
+        "results", "Results (first wave)",
+        {uncaptioned(part_of(impact, "Results (first wave)")),
+         report::Paragraph{fmt::format("integration steps: {}", in.result->summary.steps)}}));
     doc.add(section("slab", "Results (load on the slab)",
                     {uncaptioned(part_of(
                         impact, "Results (load on the slab: transmitted force, docs/model.md)"))}));
     if (finite)
-        doc.add(section("finite", "Results (finite cushion: the block feels the slab)",
-                        {uncaptioned(part_of(
-                            impact, finite_cushion_results(finite, c.model.block.dimension)
-                                        .caption))}));
+        doc.add(section(
+            "finite", "Results (finite cushion: the block feels the slab)",
+            {uncaptioned(part_of(
+                impact, finite_cushion_results(finite, c.model.block.dimension).caption))}));
     if (const report::Node* ends = find_part(impact, "wave_speed_prediction_interval"))
-        doc.add(section("interval",
-                        std::get<report::Table>(ends->part).caption,
-                        {uncaptioned(*ends)}));
+        doc.add(
+            section("interval", std::get<report::Table>(ends->part).caption, {uncaptioned(*ends)}));
     if (cmp && !in.compare->postures.empty())
-        doc.add(section("posture", std::get<report::Table>(part_of(*cmp, "postures").part).caption,
-                        {uncaptioned(part_of(*cmp, "postures")),
-                         part_of(*cmp, "Range over the postures")}));
+        doc.add(section(
+            "posture", std::get<report::Table>(part_of(*cmp, "postures").part).caption,
+            {uncaptioned(part_of(*cmp, "postures")), part_of(*cmp, "Range over the postures")}));
     if (!in.figures.empty()) {
         std::vector<std::string> captions;
         for (std::size_t i = 0; i < in.figures.size(); ++i)

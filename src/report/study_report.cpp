@@ -338,9 +338,8 @@ BatchLayout batch_layout(const std::vector<BatchRow>& rows) {
     // The finite cushion's short columns (keys of finite_cushion_results), forces in the
     // unit of the peak force.
     for (const ShortColumn& s : batch_finite_columns) {
-        const auto it =
-            std::find_if(finite_layout.fields.begin(), finite_layout.fields.end(),
-                         [&](const report::Field& f) { return f.column.key == s.key; });
+        const auto it = std::find_if(finite_layout.fields.begin(), finite_layout.fields.end(),
+                                     [&](const report::Field& f) { return f.column.key == s.key; });
         out.short_finite_fields.push_back(
             static_cast<std::size_t>(it - finite_layout.fields.begin()));
         report::Column c = it->column;
@@ -412,7 +411,8 @@ void add_batch_result_cells(std::vector<Cell>& cells, const BatchRow& r, const B
     if (r.slab)
         warnings.insert(warnings.end(), r.slab->warnings.begin(), r.slab->warnings.end());
     if (r.finite_cushion)
-        warnings.insert(warnings.end(), r.finite_cushion->warnings.begin(), r.finite_cushion->warnings.end());
+        warnings.insert(warnings.end(), r.finite_cushion->warnings.begin(),
+                        r.finite_cushion->warnings.end());
     const Cell complete = Cell::flag(r.summary->first_wave_complete);
     cells.push_back(complete);
     cells.push_back(Cell::nested(report::List{"", "", warnings, show::json, true}));
@@ -928,11 +928,10 @@ report::Record common_columns(report::Table& t) {
         if (!(c.show & show::human) || c.key == "row")
             continue;
         const Cell& first = t.rows.front().cells[k];
-        const bool constant =
-            first.kind() != Cell::Kind::Absent &&
-            std::all_of(t.rows.begin(), t.rows.end(), [&](const report::Row& r) {
-                return r.status.ok() && same_cell(r.cells[k], first);
-            });
+        const bool constant = first.kind() != Cell::Kind::Absent &&
+                              std::all_of(t.rows.begin(), t.rows.end(), [&](const report::Row& r) {
+                                  return r.status.ok() && same_cell(r.cells[k], first);
+                              });
         if (!constant)
             continue;
         report::Column shown = c;
@@ -1013,18 +1012,17 @@ report::Document batch_pivot_document(const std::vector<studies::BatchRow>& rows
     const auto& e2 = core::study_parameter_entry(p2);
     const std::vector<double> a = axis_values(rows, 0), b = axis_values(rows, 1);
     const std::string fu = force_unit(rows.front().dimension());
-    report::Table t{"pivot",
-                    fmt::format("Peak forces over {} (rows) and {} (columns)", e1.keyword,
-                                e2.keyword),
-                    {quantity(std::string(e1.keyword), d1.unit, input::study_parameter_si_key(p1),
-                              3, d1.to_display)}};
+    report::Table t{
+        "pivot",
+        fmt::format("Peak forces over {} (rows) and {} (columns)", e1.keyword, e2.keyword),
+        {quantity(std::string(e1.keyword), d1.unit, input::study_parameter_si_key(p1), 3,
+                  d1.to_display)}};
     for (const auto& q : pivot_quantities)
         for (const double v : b) {
             const std::string shown = format_significant(d2.shown(v));
-            report::Column c = quantity(fmt::format("{} at {} = {} {}", q.label, e2.keyword, shown,
-                                                    d2.unit),
-                                        fu, fmt::format("{}_{}_{}", q.key, e2.keyword, shown), 1,
-                                        u::to_kN);
+            report::Column c =
+                quantity(fmt::format("{} at {} = {} {}", q.label, e2.keyword, shown, d2.unit), fu,
+                         fmt::format("{}_{}_{}", q.key, e2.keyword, shown), 1, u::to_kN);
             c.null_if_absent = true;
             t.columns.push_back(std::move(c));
         }

@@ -77,15 +77,15 @@ TEST_SUITE("report/finite_cushion_report") {
         core::FiniteCushionResult f = hand_result();
         f.warnings = {"finite cushion: outside the validated range (a test)"};
         f.within_validated_range = false;
-        const std::string text = report::impact_report(c, test::model_result(),
-                                                       report::ReportFormat::Text, "9.9", {}, {}, f);
+        const std::string text = report::impact_report(
+            c, test::model_result(), report::ReportFormat::Text, "9.9", {}, {}, f);
         CHECK(has(text, "Results (finite cushion"));
         CHECK(has(text, "4250.0 kN/m"));
         CHECK(has(text, "reflected"));
         CHECK(has(text, "finite cushion: outside the validated range (a test)"));
         CHECK(has(text, "extrapolated (see the warnings)"));
-        const std::string json = report::impact_report(c, test::model_result(),
-                                                       report::ReportFormat::Json, "9.9", {}, {}, f);
+        const std::string json = report::impact_report(
+            c, test::model_result(), report::ReportFormat::Json, "9.9", {}, {}, f);
         CHECK(has(json, "\"peak_force_finite_cushion_N\": 4250000"));
         CHECK(has(json, "\"cushion_regime\": \"reflected\""));
         CHECK(has(json, "\"slab_pressure_radius_50_m\": 0.375"));

@@ -25,9 +25,9 @@ report::Object design_values(const input::Case& c, const core::ImpactResult& r,
 
 /// The report of `rockshed report` as one document whose body is its sections in order,
 /// each a report::Object with a key and a caption (keys: design, inputs, results, slab,
-/// finite (with HtmlReportInputs::finite), interval, posture, figures, formulas, section1 … sectionN, assumptions). The figures'
-/// section lists their captions (their drawings are in the HTML page only). Throws
-/// std::logic_error without a case and a result.
+/// finite (with HtmlReportInputs::finite), interval, posture, figures, formulas, section1 …
+/// sectionN, assumptions). The figures' section lists their captions (their drawings are in the
+/// HTML page only). Throws std::logic_error without a case and a result.
 report::Document case_report_document(const HtmlReportInputs& in);
 
 } // namespace rockshed::report

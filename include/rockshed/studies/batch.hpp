@@ -7,7 +7,6 @@
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/core/postures.hpp"
 #include "rockshed/core/study_parameters.hpp"
-#include "rockshed/core/finite_cushion.hpp"
 #include "rockshed/core/transmitted_force.hpp"
 
 #include <cstddef>
