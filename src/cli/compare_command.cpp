@@ -7,6 +7,7 @@
 #include "rockshed/input/case.hpp"
 #include "rockshed/report/compare_report.hpp"
 #include "rockshed/report/figures.hpp"
+#include "rockshed/report/finite_cushion_report.hpp"
 #include "rockshed/report/report.hpp"
 
 #include <memory>
@@ -32,7 +33,8 @@ void run_compare(const CompareOptions& opt) {
     try {
         const core::ImpactResult result = core::simulate_impact(c.model, c.solver);
         report = report::build_compare_report(c, result, report::slab_load(c, result, false),
-                                              case_wave_speed_ends(c));
+                                              case_wave_speed_ends(c),
+                                              report::finite_cushion(c, result.summary));
     } catch (const ComputationError& e) {
         report = report::build_compare_report_model_refused(c, e.what());
     }

@@ -107,14 +107,14 @@ void run_report(const ReportOptions& opt) {
     const core::ImpactResult result = core::simulate_impact(c.model, c.solver);
     const std::optional<core::TransmissionResult> slab = report::slab_load(c, result);
     const std::optional<studies::WaveSpeedEnds> ends = case_wave_speed_ends(c);
+    const std::optional<core::FiniteCushionResult> finite =
+        report::finite_cushion(c, result.summary);
     const report::CompareReport cmp =
-        report::build_compare_report(c, result, report::slab_load(c, result, false), ends);
+        report::build_compare_report(c, result, report::slab_load(c, result, false), ends, finite);
     report::HtmlReportInputs in;
     in.case_data = &c;
     in.result = &result;
     in.slab = &slab;
-    const std::optional<core::FiniteCushionResult> finite =
-        report::finite_cushion(c, result.summary);
     in.finite = &finite;
     in.compare = &cmp;
     in.wave_speed_ends = ends;
@@ -135,10 +135,10 @@ void run_report(const ReportOptions& opt) {
              figure_svg(bars, opt)});
     add_studies(study, opt, in);
     files::OutputSet outputs;
-    outputs.add(opt.output_file,
-                html(opt) ? report::html_report(in)
-                          : report::render(report::case_report_document(in),
-                                           report::parse_report_format(opt.format)));
+    outputs.add(opt.output_file, html(opt)
+                                     ? report::html_report(in)
+                                     : report::render(report::case_report_document(in),
+                                                      report::parse_report_format(opt.format)));
     outputs.commit();
 }
 

@@ -54,14 +54,12 @@ std::vector<PostureRow> posture_rows(const input::Case& c) {
 
 namespace {
 
-/// The comparison with the model's row from its result, or refused (`model` null).
 // The finite cushion (docs/model.md): its block force, the design's F_f, and its load on
 // the slab, two methods beside the paper's first wave and the transmitted-force model.
 void add_finite_cushion_rows(CompareReport& r, const input::Case& c,
                              const core::ImpactResult* model,
+                             const std::optional<core::FiniteCushionResult>& fc,
                              const std::vector<core::DesignQuantity>& inputs) {
-    const std::optional<core::FiniteCushionResult> fc =
-        model ? finite_cushion(c, model->summary) : std::nullopt;
     const bool bound = fc && fc->regime == core::CushionRegime::ReachesSlab;
     const std::string regime =
         fc ? fmt::format("regime {}{}", core::cushion_regime_entry(fc->regime).keyword,
@@ -104,9 +102,11 @@ void add_finite_cushion_rows(CompareReport& r, const input::Case& c,
         r.run_warnings.insert(r.run_warnings.end(), fc->warnings.begin(), fc->warnings.end());
 }
 
+/// The comparison with the model's row from its result, or refused (`model` null).
 CompareReport build_report(const input::Case& c, const core::ImpactResult* model,
                            const std::string& refusal,
-                           const std::optional<core::TransmissionResult>& slab) {
+                           const std::optional<core::TransmissionResult>& slab,
+                           const std::optional<core::FiniteCushionResult>& finite) {
     CompareReport r;
     r.case_file = c.file;
     r.title = c.title;
@@ -199,7 +199,7 @@ CompareReport build_report(const input::Case& c, const core::ImpactResult* model
         r.run_warnings.insert(r.run_warnings.end(), slab->warnings.begin(), slab->warnings.end());
     }
     r.rows.push_back(t);
-    add_finite_cushion_rows(r, c, model, m.inputs);
+    add_finite_cushion_rows(r, c, model, finite, m.inputs);
 
     for (const core::FormulaOutcome& o :
          core::evaluate_design_formulas(design_scenario(c), c.codes)) {
@@ -235,7 +235,8 @@ CompareReport build_report(const input::Case& c, const core::ImpactResult* model
         "The design formulas give the maximum impact force on the block, not the force on the slab "
         "(measured slab/block ratios are about 1 to 2); the transmitted-force model gives the load "
         "on the slab (column \"gives\"). ASTRA's static-equivalent slab force is not available "
-        "(its rules were not at hand; what would be needed: docs/wave-speed-and-design-formulas.md, "
+        "(its rules were not at hand; what would be needed: "
+        "docs/wave-speed-and-design-formulas.md, "
         "\"What the sources at hand do not give\").");
     if (is_2d(c))
         r.notes.push_back(
@@ -254,15 +255,16 @@ CompareReport build_report(const input::Case& c, const core::ImpactResult* model
 
 CompareReport build_compare_report(const input::Case& c, const core::ImpactResult& model,
                                    const std::optional<core::TransmissionResult>& slab,
-                                   const std::optional<studies::WaveSpeedEnds>& ends) {
-    CompareReport r = build_report(c, &model, "", slab);
+                                   const std::optional<studies::WaveSpeedEnds>& ends,
+                                   const std::optional<core::FiniteCushionResult>& finite) {
+    CompareReport r = build_report(c, &model, "", slab, finite);
     r.wave_speed_ends = ends;
     r.wave_speed_central = central_values(c.model, model.summary, slab);
     return r;
 }
 
 CompareReport build_compare_report_model_refused(const input::Case& c, const std::string& why) {
-    return build_report(c, nullptr, why, std::nullopt);
+    return build_report(c, nullptr, why, std::nullopt, std::nullopt);
 }
 
 namespace {

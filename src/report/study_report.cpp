@@ -313,17 +313,24 @@ BatchLayout batch_layout(const std::vector<BatchRow>& rows) {
         c.show = s.show;
         col(c);
     }
-    for (const auto& s : batch_slab_columns) {
-        const auto it = std::find_if(slab_layout.fields.begin(), slab_layout.fields.end(),
-                                     [&](const report::Field& f) { return f.column.key == s.key; });
-        short_slab_fields.push_back(static_cast<std::size_t>(it - slab_layout.fields.begin()));
-        report::Column c = it->column;
-        c.label = s.label;
-        if (c.key == "peak_transmitted_force_N")
-            c.unit = column_unit(rows, short_fields.front()); // the unit of the peak force
-        c.show = s.show;
-        col(c);
-    }
+    // The short columns of a part (the slab load, the finite cushion): its fields by key,
+    // relabelled; a force in the unit of the peak force (the layouts are built in 2D).
+    auto short_columns = [&](const report::Record& part, const auto& columns,
+                             std::vector<std::size_t>& indices) {
+        for (const ShortColumn& s : columns) {
+            const auto it =
+                std::find_if(part.fields.begin(), part.fields.end(),
+                             [&](const report::Field& f) { return f.column.key == s.key; });
+            indices.push_back(static_cast<std::size_t>(it - part.fields.begin()));
+            report::Column c = it->column;
+            c.label = s.label;
+            if (c.unit == force_unit(core::Dimension::Plane2D))
+                c.unit = column_unit(rows, short_fields.front());
+            c.show = s.show;
+            col(c);
+        }
+    };
+    short_columns(slab_layout, batch_slab_columns, short_slab_fields);
     // Vσ from a regression: F_f and F_t at the ends of its interval, beside the central ones.
     const bool ends = std::any_of(rows.begin(), rows.end(), [](const BatchRow& r) {
         return r.ok() && r.wave_speed_ends.has_value();
@@ -335,20 +342,7 @@ BatchLayout batch_layout(const std::vector<BatchRow>& rows) {
     }
     col(text_column("slab regime", "slab_load_regime", show::machine));
     col(quantity("Dc", "%", "degree_of_compaction_percent", 1, nullptr, show::machine));
-    // The finite cushion's short columns (keys of finite_cushion_results), forces in the
-    // unit of the peak force.
-    for (const ShortColumn& s : batch_finite_columns) {
-        const auto it = std::find_if(finite_layout.fields.begin(), finite_layout.fields.end(),
-                                     [&](const report::Field& f) { return f.column.key == s.key; });
-        out.short_finite_fields.push_back(
-            static_cast<std::size_t>(it - finite_layout.fields.begin()));
-        report::Column c = it->column;
-        c.label = s.label;
-        if (c.unit == "kN/m")
-            c.unit = column_unit(rows, short_fields.front());
-        c.show = s.show;
-        col(c);
-    }
+    short_columns(finite_layout, batch_finite_columns, out.short_finite_fields);
     // The formulas' forces act on a 3D block (a 2D row has them only with [codes] block_mass).
     auto& forces = out.forces;
     for (const auto& r : rows)
@@ -1059,22 +1053,20 @@ report::Table finite_cushion_regimes(const core::FiniteCushionStatistics& f, std
     report::Table t{"finite_cushion_regimes",
                     "Finite cushion: the regime of the samples (docs/model.md)",
                     {text_column("regime", "regime"), text_column("samples", "samples"),
-                     quantity("share", "%", "share", 2, [](double x) { return 100.0 * x; })},
+                     quantity("share", "%", "share", 2, report::percent)},
                     {},
                     {},
                     show::human | show::json}; // CSV: the one statistics table
+    // One row: a name, its samples and their share of all samples.
+    auto add = [&](std::string name, std::size_t count) {
+        t.add_row({Cell::text(std::move(name)), Cell::integer(static_cast<long long>(count)),
+                   Cell::number(samples ? static_cast<double>(count) / static_cast<double>(samples)
+                                        : 0.0)});
+    };
     const auto& table = core::cushion_regime_table();
     for (std::size_t k = 0; k < table.size() && k < f.regime_counts.size(); ++k)
-        t.add_row({Cell::text(std::string(table[k].keyword)),
-                   Cell::integer(static_cast<long long>(f.regime_counts[k])),
-                   Cell::number(samples ? static_cast<double>(f.regime_counts[k]) /
-                                              static_cast<double>(samples)
-                                        : 0.0)});
-    t.add_row({Cell::text("outside the validated range"),
-               Cell::integer(static_cast<long long>(f.outside_validated_range)),
-               Cell::number(samples ? static_cast<double>(f.outside_validated_range) /
-                                          static_cast<double>(samples)
-                                    : 0.0)});
+        add(std::string(table[k].keyword), f.regime_counts[k]);
+    add("outside the validated range", f.outside_validated_range);
     return t;
 }
 

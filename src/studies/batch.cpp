@@ -129,22 +129,18 @@ void run_batch(std::vector<BatchRow>& rows, unsigned jobs) {
                 row.slab = core::slab_load(m, *row.summary, settings);
             }
             row.shape = shape;
+            core::ImpactModel ran = m; // the block the row ran (the governing posture's)
+            ran.block.profile = core::make_profile(shape);
             const bool swept_vs =
                 std::any_of(row.varied.begin(), row.varied.end(), [](const auto& pv) {
                     return pv.parameter == core::StudyParameter::WaveSpeed;
                 });
-            if (const auto& vs = row.source->wave_speed_interval; vs && !swept_vs) {
-                core::ImpactModel at_ends = m; // the block the row ran (the governing posture's)
-                at_ends.block.profile = core::make_profile(shape);
-                row.wave_speed_ends = wave_speed_ends(at_ends, solver, vs->first, vs->second);
-            }
+            if (const auto& vs = row.source->wave_speed_interval; vs && !swept_vs)
+                row.wave_speed_ends = wave_speed_ends(ran, solver, vs->first, vs->second);
             if (row.source->max_dry_density) // Dc = ρ/ρ_max in % (the case reader's definition)
                 row.degree_of_compaction = 100.0 * m.density / *row.source->max_dry_density;
-            if (m.thickness > 0.0) { // the finite cushion on the block the row ran
-                core::ImpactModel fm = m;
-                fm.block.profile = core::make_profile(shape);
-                row.finite_cushion = core::finite_cushion(fm, *row.summary);
-            }
+            if (m.thickness > 0.0) // the finite cushion on the block the row ran
+                row.finite_cushion = core::finite_cushion(ran, *row.summary);
             // The design formulas on the block the row ran (the height only names v0's origin).
             core::ShapeParameters formula_shape = shape;
             const core::ImpactModel fm =

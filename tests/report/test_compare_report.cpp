@@ -5,6 +5,7 @@
 #include "report_fixtures.hpp"
 #include "rockshed/core/units.hpp"
 #include "rockshed/input/case.hpp"
+#include "rockshed/report/finite_cushion_report.hpp"
 #include "rockshed/report/report.hpp"
 
 #include <fmt/format.h>
@@ -53,8 +54,11 @@ const CompareRow& row(const CompareReport& r, const std::string& keyword) {
     throw std::logic_error("no row " + keyword);
 }
 
+// As `rockshed compare` builds it: the model, and the finite cushion when T is given.
 CompareReport report_of(const Case& c) {
-    return build_compare_report(c, core::simulate_impact(c.model, c.solver));
+    const core::ImpactResult first = core::simulate_impact(c.model, c.solver);
+    return build_compare_report(c, first, {}, {},
+                                rockshed::report::finite_cushion(c, first.summary));
 }
 
 } // namespace
@@ -97,7 +101,7 @@ TEST_SUITE("report/compare_report") {
         Case c = check_case();
         c.model.thickness = 0.9;
         const core::ImpactResult first = core::simulate_impact(c.model, c.solver);
-        const CompareReport r = build_compare_report(c, first);
+        const CompareReport r = report_of(c);
         const core::FiniteCushionResult f = core::finite_cushion(c.model, first.summary);
         REQUIRE(row(r, "model-finite").evaluated);
         CHECK(*row(r, "model-finite").peak_force == f.peak_block_force);

@@ -5,6 +5,7 @@
 // metre of depth and is reported as such, never converted to or ranked against the
 // forces on a 3D block that the design formulas give.
 #include "rockshed/core/design_formulas.hpp"
+#include "rockshed/core/finite_cushion.hpp"
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/input/case.hpp"
 #include "rockshed/input/design_scenario.hpp"
@@ -82,9 +83,12 @@ report::Table postures_table(const std::vector<PostureRow>& postures, double blo
 /// it needs.
 /// `ends`: the model at the ends of a regression's Vσ interval (studies::wave_speed_ends),
 /// listed beside the central values.
+/// `finite`: the finite cushion of the case (report::finite_cushion), listed as the methods
+/// "model-finite" (block) and "model-finite-slab" (slab); without it they say what they need.
 CompareReport build_compare_report(const input::Case& c, const core::ImpactResult& model,
                                    const std::optional<core::TransmissionResult>& slab = {},
-                                   const std::optional<studies::WaveSpeedEnds>& ends = {});
+                                   const std::optional<studies::WaveSpeedEnds>& ends = {},
+                                   const std::optional<core::FiniteCushionResult>& finite = {});
 /// The comparison when the model refused the case (a core::ComputationError, e.g. an
 /// unstable paper scheme): its row has no numbers, the status "refused" and `why`.
 CompareReport build_compare_report_model_refused(const input::Case& c, const std::string& why);
