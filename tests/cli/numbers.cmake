@@ -33,11 +33,21 @@ rockshed_number_refused("check seeds 101" "--seeds: 101 is out of range: a whole
   check ${_num_dem} --seeds 101)
 
 # Sizes (README "What happens on bad input"): an input that drives a size past its bound
-# is refused before anything is allocated, with the bound and the key, in well under a
-# second (TIMEOUT 2 s even on a loaded machine).
+# is refused before anything is allocated, with the bound and the key. "Before anything is
+# allocated" is checked by memory, not by time: the command runs with its address space
+# capped at 1 GB (prlimit, util-linux), so a program that allocated the waveform or the discs
+# first would die of bad_alloc instead of printing the bound. Sanitizer builds reserve
+# terabytes of shadow memory, so there the cap is left out and only the message is checked.
+# The TIMEOUT guards against a hang only; speed is measured by bench/, not by tests.
+find_program(ROCKSHED_PRLIMIT prlimit)
+set(_size_cap "")
+if(ROCKSHED_PRLIMIT AND NOT ROCKSHED_SANITIZE)
+  set(_size_cap ${ROCKSHED_PRLIMIT} --as=1000000000 --)
+endif()
 function(rockshed_size_refused name regex)
-  rockshed_expect_failure("cli: size bound ${name}" "${regex}" COMMAND $<TARGET_FILE:rockshed> ${ARGN})
-  set_tests_properties("cli: size bound ${name}" PROPERTIES TIMEOUT 2)
+  rockshed_expect_failure("cli: size bound ${name}" "${regex}"
+    COMMAND ${_size_cap} $<TARGET_FILE:rockshed> ${ARGN})
+  set_tests_properties("cli: size bound ${name}" PROPERTIES TIMEOUT 30)
 endfunction()
 rockshed_size_refused("waveform samples from output_interval"
   "the waveform would have 5\\.0[0-9]*e\\+07 samples \\(output_interval = 1e-09 s over .* ms\\), more than the bound of 2e\\+06"
