@@ -388,7 +388,9 @@ class HumanWriter {
         for (std::size_t k = 0; k < t.columns.size() && title.empty(); ++k)
             if (visible(t.columns[k].show) && r.cells[k].kind() == Cell::Kind::Text)
                 title = r.cells[k].text();
-        const Place sub{at.level + 1, at.indent + 1};
+        // One heading level below the table's own (a table without a caption has none, so
+        // its details take the level its heading would have had: no level is skipped).
+        const Place sub{t.caption.empty() ? at.level : at.level + 1, at.indent + 1};
         std::string out;
         for (const std::size_t k : nested) {
             if (r.cells[k].kind() != Cell::Kind::Nested)

@@ -230,6 +230,37 @@ TEST_SUITE("report/report_table") {
         CHECK_THROWS_AS(render(doc, ReportFormat::Csv), std::logic_error);
     }
 
+    TEST_CASE("Markdown headings never skip a level, also under a table without a caption") {
+        // A section holding a table without a caption whose rows carry nested parts (the
+        // report's design formulas): the rows' headings are one level below the section's.
+        Table inputs{"", "", {text_column("symbol", "symbol"), quantity("value", "m", "value", 2)}};
+        inputs.add_row({Cell::text("D"), Cell::number(1.5)});
+        Table bare{"", "", {text_column("method", "method"), text_column("inputs", "inputs")}};
+        bare.add_row({Cell::text("model"), Cell::nested(inputs)});
+        Table captioned{"methods", "Methods",
+                        {text_column("method", "method"), text_column("inputs", "inputs")}};
+        captioned.add_row({Cell::text("formula"), Cell::nested(inputs)});
+        Document doc;
+        doc.title = "t";
+        doc.add(Object{"formulas", "Design formulas", {Node{bare}}, show::human});
+        doc.add(Object{"more", "More", {Node{captioned}}, show::human});
+        const std::string md = render(doc, ReportFormat::Markdown);
+        CHECK(has(md, "## Design formulas\n\n| method |\n|---|\n| model |\n\n### model: inputs\n"));
+        CHECK(has(md, "## More\n\n### Methods\n"));
+        CHECK(has(md, "#### formula: inputs\n"));
+        std::size_t previous = 1, at = 0;
+        while ((at = md.find('#', at)) != std::string::npos) {
+            if (at > 0 && md[at - 1] != '\n') {
+                ++at;
+                continue;
+            }
+            const std::size_t level = md.find_first_not_of('#', at) - at;
+            CHECK_MESSAGE(level <= previous + 1, md.substr(at, md.find('\n', at) - at));
+            previous = level;
+            at += level;
+        }
+    }
+
     TEST_CASE("an empty list is not printed for a reader, JSON still has the key") {
         Document doc;
         doc.title = "t";
