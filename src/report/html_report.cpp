@@ -14,13 +14,17 @@ namespace rockshed::report {
 
 namespace {
 
+/// From this many columns a table is set in the smaller type of `table.wide`.
+constexpr std::size_t wide_table_columns = 10;
+
 constexpr const char* style = R"css(
   body { font-family: "DejaVu Sans", Arial, sans-serif; font-size: 10.5pt; color: #111; margin: 2em auto; max-width: 60em; }
   h1 { font-size: 16pt; margin-bottom: 0.2em; }
   h2 { font-size: 12.5pt; border-bottom: 1px solid #999; margin-top: 1.6em; }
   table { border-collapse: collapse; margin: 0.6em 0; font-size: 8.5pt; }
-  th, td { border: 1px solid #bbb; padding: 0.2em 0.35em; vertical-align: top; }
+  th, td { border: 1px solid #bbb; padding: 0.2em 0.25em; vertical-align: top; }
   th { background: #eee; text-align: left; }
+  table.wide { font-size: 7.5pt; }
   td { overflow-wrap: anywhere; }
   td.num { overflow-wrap: normal; text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
   .meta { color: #444; }
@@ -238,14 +242,20 @@ std::string html_table(const report::Table& t, const std::string& id_key,
     for (std::size_t k = 0; k < t.columns.size(); ++k) {
         if (!for_reader(t.columns[k].show))
             continue;
+        // A column with no value in any row is left out, as in the text and Markdown
+        // views (an empty text, e.g. a warnings column of a sweep without warnings, too).
         const bool any = std::any_of(t.rows.begin(), t.rows.end(), [&](const report::Row& r) {
-            return r.cells.at(k).kind() != Cell::Kind::Absent &&
-                   r.cells[k].kind() != Cell::Kind::Nested;
+            const Cell& cell = r.cells.at(k);
+            return cell.kind() != Cell::Kind::Absent && cell.kind() != Cell::Kind::Nested &&
+                   !(cell.kind() == Cell::Kind::Text && cell.text().empty());
         });
         if (any)
             cols.push_back(k);
     }
-    std::string h = "<table>\n<tr>";
+    // A table of many columns (a sweep's) is set smaller, so that it fits the width of an
+    // A4 page (180 mm between the 15 mm margins, 680 px; the browser test checks it).
+    const std::size_t shown = cols.size() + (t.status ? 1 : 0);
+    std::string h = shown >= wide_table_columns ? "<table class=\"wide\">\n<tr>" : "<table>\n<tr>";
     for (const std::size_t k : cols)
         h += "<th>" + header_of(t.columns[k]) + "</th>";
     if (t.status)

@@ -1,7 +1,7 @@
 # Browser test of `rockshed report`: the page renders in headless Chromium, its
 # self-check passes with no console errors (finite numbers, unique element ids, every
 # text of every figure drawn inside its own clip path and inside its figure's box, every
-# table within the page's width, no heading over nothing), every figure has labels (not
+# table within the page's width at A4 print width, no heading over nothing), every figure has labels (not
 # only numbers) and all its texts drawn, the page holds EXPECT (a regex, optional), it
 # prints to PDF, and every number on the page (data-key / data-si) equals the same key
 # of `rockshed impact --format json`.
@@ -20,7 +20,10 @@ if(NOT rc EQUAL 0)
 endif()
 set(flags --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking
           --disable-component-update --disable-sync --enable-logging=stderr --v=0)
-execute_process(COMMAND "${CHROMIUM}" ${flags} --user-data-dir=${WORK}/profile-dom --dump-dom "file://${html}"
+# The page is laid out 680 px wide: the width of an A4 page between its 15 mm margins
+# (180 mm at 96 px per inch), the narrowest the report is read at (printed); less the
+# scroll bar, the check's page is 665 px wide.
+execute_process(COMMAND "${CHROMIUM}" ${flags} --window-size=680,1100 --user-data-dir=${WORK}/profile-dom --dump-dom "file://${html}"
                 OUTPUT_VARIABLE dom ERROR_VARIABLE log RESULT_VARIABLE rc TIMEOUT 120)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "chromium failed (${rc}): ${log}")
