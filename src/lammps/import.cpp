@@ -10,9 +10,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <map>
+#include <sstream>
 #include <string_view>
 #include <vector>
 
@@ -132,30 +135,34 @@ std::vector<std::vector<double>> read_bins(const RunOutputs& out, long long step
     return rows;
 }
 
-// The manifest's values by key; the ones the folder must agree with the inputs on.
-void check_manifest(const RunOutputs& out, const dem::Packing& packing,
+// The manifest's lines as key -> value ("key value"; the first line is the version).
+std::map<std::string, std::string> manifest_values(const std::string& text) {
+    std::map<std::string, std::string> v;
+    std::istringstream in(text);
+    std::string line;
+    std::getline(in, line); // rockshed-lammps-run N
+    while (std::getline(in, line)) {
+        const std::size_t sp = line.find(' ');
+        if (sp != std::string::npos)
+            v.emplace(line.substr(0, sp), line.substr(sp + 1));
+    }
+    return v;
+}
+
+// The folder's manifest against the one the inputs export (default settings; the keys
+// the export's settings decide are not compared).
+void check_manifest(const RunOutputs& out, const dem::SceneParams& p,
+                    const core::BlockProfile& envelope, const dem::Packing& packing,
                     const dem::WorldSettings& ws) {
     const std::string name = out.folder + "/" + manifest_file;
     const std::string& text = file(out, manifest_file);
-    const auto value = [&](const std::string& key) {
-        const std::size_t at = text.find("\n" + key + " ");
-        if (at == std::string::npos)
-            throw ComputationError(name + ": no '" + key + "' line");
-        const std::size_t from = at + key.size() + 2;
-        return text.substr(from, text.find('\n', from) - from);
-    };
     if (text.rfind("rockshed-lammps-run 1\n", 0) != 0)
         throw ComputationError(name + ":1: not a rockshed LAMMPS run manifest of version 1");
-    if (value("packing_key") != dem::packing_key(packing.params))
-        throw ComputationError(name + ": packing_key " + value("packing_key") +
-                               " is not the case's packing (" + dem::packing_key(packing.params) +
-                               "): the folder was exported from another case");
-    if (value("time_step") != fmt::format("{}", ws.time_step))
-        throw ComputationError(name + ": time_step " + value("time_step") +
-                               " s is not the case's (" + fmt::format("{}", ws.time_step) +
-                               " s): the folder was exported from another case");
+    const ExportedRun expected = export_run(p, envelope, packing, ws);
+    for (const RunFile& f : expected.files)
+        if (f.name == manifest_file)
+            check_run_manifest(out, f.text, {"steps", "end_time", "settle_steps"});
 }
-
 // The embedded probe's rule (dem/scene_run.cpp, SceneProbe) over LAMMPS's steps: the
 // first step with a contact force on the block starts the sample grid (t = 0 at the step
 // before), each sample is the trapezoid mean over output_interval of the step forces and
@@ -267,6 +274,39 @@ long long manifest_steps(const RunOutputs& out) {
 
 } // namespace
 
+std::vector<std::string> manifest_differences(const std::string& folder_manifest,
+                                              const std::string& case_manifest,
+                                              const std::vector<std::string>& ignore) {
+    const std::map<std::string, std::string> a = manifest_values(folder_manifest);
+    std::map<std::string, std::string> b = manifest_values(case_manifest);
+    for (const auto& [key, value] : a)
+        b.emplace(key, "none"); // keys of the folder only
+    std::vector<std::string> out;
+    for (const auto& [key, value] : b) {
+        if (std::find(ignore.begin(), ignore.end(), key) != ignore.end())
+            continue;
+        const auto it = a.find(key);
+        const std::string mine = it == a.end() ? "none" : it->second;
+        if (mine != value)
+            out.push_back(fmt::format("{} {} (the case: {})", key, mine, value));
+    }
+    return out;
+}
+
+void check_run_manifest(const RunOutputs& out, const std::string& case_manifest,
+                        const std::vector<std::string>& ignore) {
+    const std::vector<std::string> d =
+        manifest_differences(file(out, manifest_file), case_manifest, ignore);
+    if (d.empty())
+        return;
+    std::string list;
+    for (const std::string& x : d)
+        list += (list.empty() ? "" : "; ") + x;
+    throw ComputationError(out.folder + "/" + manifest_file +
+                           ": the folder was exported from another case or scene: " + list +
+                           " (export it again from this case)");
+}
+
 std::string lammps_error_line(const std::string& text) {
     std::size_t at = text.rfind("ERROR", 0) == 0 ? 0 : text.find("\nERROR");
     if (at == std::string::npos)
@@ -280,7 +320,7 @@ dem::DemRunResult import_run(const RunOutputs& out, const dem::SceneParams& p,
                              const core::BlockProfile& envelope, const dem::Packing& packing,
                              const dem::WorldSettings& ws) {
     const dem::SceneSetup setup = dem::setup_scene(p, envelope, packing, ws);
-    check_manifest(out, packing, ws);
+    check_manifest(out, p, envelope, packing, ws);
     if (file(out, done_output).find("rockshed: run complete") == std::string::npos)
         throw ComputationError(out.folder + "/" + done_output +
                                ": LAMMPS did not complete the run");

@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -168,6 +169,19 @@ std::vector<std::string> lammps_command(const std::string& lammps, int ranks, bo
 
 RunOutputs run_lammps(const ExportedRun& run, const RunOptions& opt) {
     return run_lammps_stages(run.files, {{input_script, log_output}}, opt);
+}
+
+dem::DemRunResult run_scene_with_lammps(const dem::SceneParams& params,
+                                        const core::BlockProfile& envelope,
+                                        const dem::Packing& packing,
+                                        const dem::WorldSettings& world,
+                                        const RunOptions& options) {
+    const auto wall0 = std::chrono::steady_clock::now();
+    const ExportedRun run = export_run(params, envelope, packing, world);
+    dem::DemRunResult r = import_run(run_lammps(run, options), params, envelope, packing, world);
+    r.summary.runtime_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    return r;
 }
 
 RunOutputs run_lammps_stages(const std::vector<RunFile>& files,

@@ -206,6 +206,19 @@ std::string manifest_text(const ScriptInputs& in, const dem::Packing& packing,
                      in.setup->contact_level);
     t += fmt::format("base_bins {}\nbase_bin_width {}\nfloor {}\n", in.setup->base_bins,
                      in.setup->base_bin_width, in.floor);
+    // The scene (import.hpp: manifest_differences names any that differ from a case's).
+    const dem::SceneParams& p = *in.params;
+    const dem::ContactMaterial& m = in.world->material;
+    t += fmt::format("mode {}\nvelocity {}\noutput_interval {}\naverage_window {}\n",
+                     p.mode == dem::LoadingMode::FreeFall ? "free_fall" : "constant_velocity",
+                     p.velocity, p.output_interval, p.average_window);
+    t += fmt::format("block_width {}\nblock_atoms {}\ncushion_width {}\ncushion_thickness {}\n",
+                     in.setup->info.block_width, info.block_atoms, in.setup->info.cushion_width,
+                     in.setup->info.cushion_thickness);
+    t += fmt::format("normal_stiffness {}\nshear_stiffness {}\nnormal_damping_ratio {}\n"
+                     "shear_damping_ratio {}\nfriction {}\n",
+                     m.normal_stiffness, m.shear_stiffness, m.normal_damping_ratio,
+                     m.shear_damping_ratio, m.friction_coefficient);
     return t;
 }
 

@@ -177,6 +177,28 @@ TEST_SUITE("lammps") {
                              ComputationError);
     }
 
+    TEST_CASE("import: a folder of another scene is refused, naming every key that differs") {
+        // Exported at 4 m/s; the case now says 5 m/s and another k_n: both named, with the
+        // folder's value and the case's.
+        dem::SceneParams other = test::lammps_scene();
+        other.velocity = 5.0;
+        dem::WorldSettings ws;
+        ws.material.normal_stiffness *= 2.0;
+        CHECK_THROWS_WITH_AS(
+            lammps::import_run(hand_made(), other, test::small_envelope(), test::small_cushion(),
+                               ws),
+            doctest::Contains("lammps_run/rockshed.run: the folder was exported from another case "
+                              "or scene: normal_stiffness 20000000 (the case: 40000000); "
+                              "velocity 4 (the case: 5)"),
+            ComputationError);
+        // manifest_differences itself: a key one side lacks is "none"; ignored keys are not
+        // compared.
+        const std::vector<std::string> d = lammps::manifest_differences(
+            "rockshed-lammps-run 1\na 1\nb 2\nsteps 10\n", "rockshed-lammps-run 1\na 1\nc 3\nsteps 20\n",
+            {"steps"});
+        CHECK(d == std::vector<std::string>{"b 2 (the case: none)", "c none (the case: 3)"});
+    }
+
     TEST_CASE("lammps_error_line: LAMMPS's first ERROR line") {
         CHECK(
             lammps::lammps_error_line("a\nERROR: Lost atoms: original 10 current 9 (src/x.cpp:1)\n"

@@ -12,6 +12,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 namespace rockshed::lammps {
 
@@ -38,6 +39,18 @@ dem::DemRunResult import_run(const RunOutputs& outputs, const dem::SceneParams& 
                              const core::BlockProfile& envelope, const dem::Packing& packing,
                              const dem::WorldSettings& world);
 
+/// The keys of two run manifests (rockshed.run: "key value" lines) whose values differ,
+/// each as "key V (the case: W)" with "none" for a key one of them lacks; the keys in
+/// `ignore` are not compared. The manifest holds the packing's key, Δt, the mode, v0,
+/// the sampling, the block's width and atoms, the cushion, the contact law.
+std::vector<std::string> manifest_differences(const std::string& folder_manifest,
+                                              const std::string& case_manifest,
+                                              const std::vector<std::string>& ignore = {});
+/// Throws ComputationError naming the folder's manifest and every differing key
+/// (manifest_differences) if the folder was not exported from the scene whose manifest
+/// is `case_manifest`.
+void check_run_manifest(const RunOutputs& outputs, const std::string& case_manifest,
+                        const std::vector<std::string>& ignore = {});
 /// LAMMPS's first "ERROR..." line of a log or screen text, "" if none.
 std::string lammps_error_line(const std::string& text);
 

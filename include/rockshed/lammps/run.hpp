@@ -54,6 +54,15 @@ std::vector<std::string> lammps_command(const std::string& lammps, int ranks, bo
 /// folder is removed in every case.
 RunOutputs run_lammps(const ExportedRun& run, const RunOptions& options = {});
 
+/// The scene run by LAMMPS as dem::run_scene runs it with the embedded DEM: exported
+/// (export_run, default settings), run (run_lammps) and read back (import_run); the
+/// result's runtime is the wall clock of the three.
+dem::DemRunResult run_scene_with_lammps(const dem::SceneParams& params,
+                                        const core::BlockProfile& envelope,
+                                        const dem::Packing& packing,
+                                        const dem::WorldSettings& world,
+                                        const RunOptions& options = {});
+
 /// One LAMMPS run of an input script, with its log file.
 struct LammpsStage {
     std::string script; ///< e.g. "pour.in"
