@@ -20,6 +20,7 @@
 #include "rockshed/files/packing_cache.hpp"
 #include "rockshed/input/dem_case.hpp"
 #include "rockshed/input/speed_error_scenes.hpp"
+#include "rockshed/lammps/run.hpp"
 #include "rockshed/plot/figure.hpp"
 
 #include <CLI/CLI.hpp>
@@ -456,7 +457,20 @@ struct Options {
     bool quick = false;
     bool plan = false;
     std::vector<std::string> only; ///< scene ids; empty = all
+    std::string engine = "embedded"; ///< the DEM engine of the runs: embedded | lammps
 };
+
+// The engine of every scene: empty (the embedded DEM), or LAMMPS on one rank per run
+// (docs/dem.md "LAMMPS engine": the same scene exported, run and read back).
+studies::SlabEngines slab_engines(const Options& opt) {
+    if (opt.engine != "lammps")
+        return {};
+    return [](const studies::SlabScene&) {
+        return [](const studies::SceneCase& c, const dem::Packing& packing) {
+            return lammps::run_scene_with_lammps(c.scene, c.envelope, packing, c.world);
+        };
+    };
+}
 
 // The scenes of the table, or those named by --only (in the table's order).
 std::vector<studies::SlabScene> chosen_scenes(const Options& opt) {
@@ -516,6 +530,7 @@ std::string timing_md(const studies::SlabStudyResult& study, const Options& opt,
     md += fmt::format("- machine: {}\n- flags: {}\n- threads (-j): {}\n",
                       input::machine_description(), ROCKSHED_BENCH_FLAGS,
                       opt.jobs == 0 ? std::string("all cores") : std::to_string(opt.jobs));
+    md += fmt::format("- DEM engine (--engine): {}\n", opt.engine);
     md += fmt::format("- packings: {} from the cache, {} generated; all there after {:.1f} s\n",
                       timing.from_cache.load(), timing.generated.load(), timing.first_run);
     md += fmt::format("- {} DEM runs: {:.1f} s of run time in all (sum over threads); the "
@@ -555,7 +570,8 @@ int run(const Options& opt) {
         scenes, settings, packings, opt.jobs, progress,
         [&settings](const studies::SceneCase& c, const studies::SlabSceneResult&) {
             return transmitted_force_model_columns(c, settings.density);
-        });
+        },
+        slab_engines(opt));
 
     const std::string scene_md = scene_table_md(study), seed_md = seed_table_md(study),
                       packing_md = packings_md(timing.packings);
@@ -606,6 +622,10 @@ int main(int argc, char** argv) {
     app.add_flag("--plan", opt.plan, "print the scene table with the model's Π, run no DEM");
     app.add_option("--only", opt.only, "run only these scenes (ids of --plan, comma-separated)")
         ->delimiter(',');
+    app.add_option("--engine", opt.engine,
+                   "the DEM engine of the runs: embedded (default) | lammps (LAMMPS from "
+                   "$ROCKSHED_LAMMPS or PATH, one rank per run, the runs on -j threads)")
+        ->check(CLI::IsMember({"embedded", "lammps"}));
     CLI11_PARSE(app, argc, argv);
     try {
         return run(opt);

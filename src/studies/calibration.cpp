@@ -187,6 +187,19 @@ std::vector<SceneEnsemble> run_free_fall_ensembles(const std::vector<SceneCase>&
     return out;
 }
 
+std::vector<SceneCase> loading_cases(const SceneCase& c, std::uint64_t seed, double arrival) {
+    const dem::CalibrationScenes sc = calibration_scenes(c);
+    std::vector<SceneCase> out;
+    for (const double v : sc.velocities) {
+        SceneCase l = with_packing_seed(c, seed);
+        l.scene = dem::loading_scene(sc.loading, v, c.packing.thickness,
+                                     arrival > 0.0 ? arrival : sc.wave_speed_guess);
+        l.envelope = sc.loading_envelope;
+        out.push_back(std::move(l));
+    }
+    return out;
+}
+
 CalibrationResult run_calibration(const SceneCase& c, const PackingSource& packings, unsigned jobs,
                                   const StudyProgress& progress,
                                   const dem::CalibrationCallbacks& search_callbacks) {
@@ -202,15 +215,10 @@ CalibrationResult run_calibration(const SceneCase& c, const PackingSource& packi
     std::vector<SceneCase> loading;
     std::vector<std::string> labels;
     for (std::size_t k = 0; k < n; ++k) {
-        const double arrival = ff.runs[k].summary.wave_speed_arrival;
-        for (const double v : sc.velocities) {
-            SceneCase l = with_packing_seed(c, r.seeds[k]);
-            l.scene = dem::loading_scene(sc.loading, v, c.packing.thickness,
-                                         arrival > 0.0 ? arrival : sc.wave_speed_guess);
-            l.envelope = sc.loading_envelope;
-            loading.push_back(std::move(l));
+        for (SceneCase& l : loading_cases(c, r.seeds[k], ff.runs[k].summary.wave_speed_arrival)) {
             labels.push_back("seed " + std::to_string(r.seeds[k]) + ", constant velocity " +
-                             velocity_text(v) + " m/s");
+                             velocity_text(l.scene.velocity) + " m/s");
+            loading.push_back(std::move(l));
         }
     }
     const std::vector<dem::DemRunResult> lr =

@@ -233,7 +233,7 @@ void check_column_keys(const std::vector<SlabColumn>& first, const std::vector<S
 SlabStudyResult run_slab_study(const std::vector<SlabScene>& scenes,
                                const SlabStudySettings& settings, const PackingSource& packings,
                                unsigned jobs, const EnsembleProgress& progress,
-                               const SlabColumns& columns) {
+                               const SlabColumns& columns, const SlabEngines& engines) {
     SlabStudyResult out;
     std::vector<SceneCase> cases;
     for (const SlabScene& s : scenes) {
@@ -249,6 +249,8 @@ SlabStudyResult run_slab_study(const std::vector<SlabScene>& scenes,
         r.run_duration = slab_run_duration(r.model, settings);
         c.scene.duration = r.run_duration;
         c.scene.max_duration = std::max(c.scene.max_duration, r.run_duration);
+        if (engines)
+            c.engine = engines(s);
         cases.push_back(std::move(c));
         out.scenes.push_back(std::move(r));
     }

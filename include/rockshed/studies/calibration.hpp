@@ -93,4 +93,9 @@ std::vector<SceneEnsemble> run_free_fall_ensembles(const std::vector<SceneCase>&
 /// The free-fall scene of a case (the case's block at its scene's velocity).
 SceneCase free_fall_case(const SceneCase& c);
 
+/// The loading runs of one packing seed in run_calibration: the flat punch of
+/// calibration_scenes(c) at each of its velocities, each run sized by that seed's free-fall
+/// arrival speed T/t_p [m/s] (sc.wave_speed_guess if it is not > 0). In velocity order.
+std::vector<SceneCase> loading_cases(const SceneCase& c, std::uint64_t seed, double arrival);
+
 } // namespace rockshed::studies

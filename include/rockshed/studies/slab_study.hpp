@@ -172,11 +172,17 @@ struct SlabStudyResult {
     SlabSeedScatter seeds;
 };
 
+/// The engine of a scene's DEM run (SceneCase::engine), by scene; empty, or an empty
+/// engine: the embedded DEM. The program's `--engine lammps` gives LAMMPS's.
+using SlabEngines = std::function<std::function<dem::DemRunResult(
+    const SceneCase&, const dem::Packing&)>(const SlabScene&)>;
+
 /// Runs the study: the model of every scene, then the DEM scenes on `jobs` threads
-/// (run_scenes), then `columns` per scene. Identical for any `jobs`.
+/// (run_scenes, each by its engine from `engines`), then `columns` per scene. Identical for
+/// any `jobs`.
 SlabStudyResult run_slab_study(const std::vector<SlabScene>& scenes,
                                const SlabStudySettings& settings, const PackingSource& packings,
                                unsigned jobs, const EnsembleProgress& progress = {},
-                               const SlabColumns& columns = {});
+                               const SlabColumns& columns = {}, const SlabEngines& engines = {});
 
 } // namespace rockshed::studies
