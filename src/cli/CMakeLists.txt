@@ -8,6 +8,7 @@ add_executable(rockshed
   compare_command.cpp
   dem_runs_command.cpp
   dem_lammps_command.cpp
+  lammps_runs.cpp
   check_command.cpp
   batch_command.cpp
   report_command.cpp

@@ -3,6 +3,7 @@
 // packing seeds, and the recommended Vσ of CASE predicting the DEM of other scenes.
 #include "commands.hpp"
 #include "dem_lammps_command.hpp"
+#include "lammps_runs.hpp"
 
 #include "rockshed/core/units.hpp"
 #include "rockshed/files/output_file.hpp"
@@ -34,6 +35,7 @@ struct CheckOptions {
     unsigned jobs = 0;                ///< threads; 0 = all cores
     std::vector<std::string> against; ///< cases predicted by the recommended Vσ
     std::string engine = embedded_engine; ///< the DEM engine: embedded | lammps
+    std::string runs; ///< LAMMPS runs folder (lammps_runs.hpp); "" = run here
 };
 
 void print_case_notes(const input::DemRunCase& c, bool quiet) {
@@ -43,6 +45,14 @@ void print_case_notes(const input::DemRunCase& c, bool quiet) {
         print_stderr("rockshed check: {}\n", s);
     for (const std::string& w : c.warnings)
         print_stderr("rockshed: warning: {}: {}\n", c.model.file, w);
+}
+
+// The options that change the check's runs, as the command line gives them again.
+std::string check_flags(const CheckOptions& opt) {
+    std::string f = opt.seeds > 0 ? fmt::format(" --seeds {}", opt.seeds) : "";
+    for (const std::string& a : opt.against)
+        f += " --against " + a;
+    return f;
 }
 
 void run_check(const CheckOptions& opt) {
@@ -71,16 +81,27 @@ void run_check(const CheckOptions& opt) {
     const studies::PackingSource packings =
         input::packing_source(c, opt.cache_dir, opt.no_cache, pack);
     studies::SceneCase scene = input::scene_case(c);
-    if (opt.engine == lammps_engine) {
+    std::vector<studies::SceneCase> scenes;
+    for (const input::DemRunCase& o : others)
+        scenes.push_back(input::scene_case(o));
+    if (!opt.runs.empty()) {
+        const LammpsRuns runs(opt.runs, fmt::format("rockshed check {} --runs {}{}", opt.case_file,
+                                                    opt.runs, check_flags(opt)));
+        if (!calibration_runs_ready(runs, scene, c.calibration.seeds, scenes, packings, opt.quiet))
+            return; // runs exported, to be run elsewhere; no report yet
+        scene.engine = runs.engine();
+        for (std::size_t k = 0; k < scenes.size(); ++k)
+            scenes[k].engine = runs.engine(against_prefix(k));
+    } else if (opt.engine == lammps_engine) {
         scene.engine = lammps_scene_engine();
-        scene.engine_name = lammps_engine;
+        for (studies::SceneCase& s : scenes)
+            s.engine = lammps_scene_engine();
     }
+    if (scene.engine)
+        scene.engine_name = lammps_engine;
     const studies::CheckResult r = studies::run_check(scene, packings, opt.jobs, progress);
     std::vector<report::NamedPrediction> predicted;
     if (!others.empty()) {
-        std::vector<studies::SceneCase> scenes;
-        for (const input::DemRunCase& o : others)
-            scenes.push_back(input::scene_case(o));
         std::vector<studies::Prediction> p =
             studies::predict_scenes(scenes, r.calibration.recommendation().wave_speed.mean,
                                     c.calibration.seeds, packings, opt.jobs, progress);
@@ -127,6 +148,10 @@ void setup_check(CLI::App& app) {
     sub->add_option("--engine", opt->engine,
                     "the DEM engine of the case's runs: embedded (default) | lammps")
         ->check(CLI::IsMember({embedded_engine, lammps_engine}));
+    sub->add_option("--runs", opt->runs,
+                    "LAMMPS runs folder: import the runs finished there, export the missing "
+                    "ones into it to be run elsewhere (implies --engine lammps; docs/dem.md "
+                    "\"Runs elsewhere\")");
     sub->callback([opt] { run_check(*opt); });
 }
 

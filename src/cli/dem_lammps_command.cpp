@@ -30,11 +30,6 @@
 
 namespace rockshed::cli {
 
-namespace {
-
-// The case file copied into the folder, so that `dem import DIR` reads the same case.
-constexpr const char* case_copy = "case.toml";
-
 // A file of the command's input (the case file, a file of a run folder), registered so
 // that no output replaces it.
 std::string read_text(const std::string& path, const std::string& role) {
@@ -46,6 +41,24 @@ std::string read_text(const std::string& path, const std::string& role) {
     s << in.rdbuf();
     return s.str();
 }
+
+// The files of a run folder that the import reads, those of them that are there, each an
+// input of the command. The folder's other files are not read: a report written there
+// before (dem import DIR -o DIR/report.txt, again), LAMMPS's dumps, settled.restart (GB
+// for a large 3D scene).
+lammps::RunOutputs read_run_folder(const std::string& dir, const std::vector<const char*>& names) {
+    lammps::RunOutputs out;
+    out.folder = dir;
+    for (const char* name : names)
+        if (std::filesystem::is_regular_file(dir + "/" + name))
+            out.files[name] = read_text(dir + "/" + name, "a file of the run folder");
+    return out;
+}
+
+namespace {
+
+// The case file copied into the folder, so that `dem import DIR` reads the same case.
+constexpr const char* case_copy = "case.toml";
 
 struct DemExportOptions {
     std::string case_file;
@@ -79,7 +92,12 @@ lammps::RunOutputTexts scene3d_texts(const lammps::RunOutputs& out) {
                                             "run.sh` in the folder, docs/lammps-3d.md)");
         t.push_back({path, it->second});
     }
-    return {t[0], t[1], t[2], t[3], t[4]};
+    lammps::RunOutputTexts texts{t[0], t[1], t[2], t[3], t[4], {}};
+    // guards.txt: written by the impact since the 3D physics guards; a folder of an older
+    // rockshed has none (its report says that the guards were not applied).
+    if (const auto it = out.files.find(lammps::scene3d_guards_file); it != out.files.end())
+        texts.guards = {out.folder + "/" + lammps::scene3d_guards_file, it->second};
+    return texts;
 }
 
 std::string scene3d_report(const input::Dem3dCase& c, const lammps::RunOutputs& out,
@@ -171,19 +189,6 @@ struct DemImportOptions {
     std::string output;
 };
 
-// The files of a run folder that the import reads, those of them that are there, each an
-// input of the command. The folder's other files are not read: a report written there
-// before (dem import DIR -o DIR/report.txt, again), LAMMPS's dumps, settled.restart (GB
-// for a large 3D scene).
-lammps::RunOutputs read_folder(const std::string& dir, const std::vector<const char*>& names) {
-    lammps::RunOutputs out;
-    out.folder = dir;
-    for (const char* name : names)
-        if (std::filesystem::is_regular_file(dir + "/" + name))
-            out.files[name] = read_text(dir + "/" + name, "a file of the run folder");
-    return out;
-}
-
 void run_dem_import(const DemImportOptions& opt) {
     const std::string case_path = opt.dir + "/" + case_copy;
     if (!std::filesystem::is_regular_file(case_path))
@@ -191,9 +196,9 @@ void run_dem_import(const DemImportOptions& opt) {
                                  ": missing: not a run folder of `rockshed dem export`");
     if (case_is_3d(case_path)) {
         const input::Dem3dCase c = input::read_dem3d_case_file(case_path);
-        const lammps::RunOutputs out =
-            read_folder(opt.dir, std::vector<const char*>(std::begin(scene3d_outputs),
-                                                          std::end(scene3d_outputs)));
+        std::vector<const char*> names(std::begin(scene3d_outputs), std::end(scene3d_outputs));
+        names.push_back(lammps::scene3d_guards_file);
+        const lammps::RunOutputs out = read_run_folder(opt.dir, names);
         emit(scene3d_report(c, out, opt.format), opt.output);
         return;
     }
@@ -204,7 +209,7 @@ void run_dem_import(const DemImportOptions& opt) {
         dem::packing_from_text(read_text(packing_path, "a file of the run folder"), packing_path);
     pk.path = packing_path;
     const dem::DemRunResult r = lammps::import_run(
-        read_folder(opt.dir, {lammps::manifest_file, lammps::steps_output, lammps::bins_output,
+        read_run_folder(opt.dir, {lammps::manifest_file, lammps::steps_output, lammps::bins_output,
                               lammps::done_output, lammps::log_output}),
         c.scene, c.envelope, pk.packing, c.dem.world);
     emit(report::dem_run_report(c, r, pk, opt.format, ROCKSHED_VERSION), opt.output);
@@ -304,8 +309,7 @@ void run_dem3d_impact(const Dem3dImpactOptions& opt) {
 std::function<dem::DemRunResult(const studies::SceneCase&, const dem::Packing&)>
 lammps_scene_engine() {
     return [](const studies::SceneCase& c, const dem::Packing& packing) {
-        const lammps::ExportedRun run = lammps::export_run(c.scene, c.envelope, packing, c.world);
-        return lammps::import_run(lammps::run_lammps(run), c.scene, c.envelope, packing, c.world);
+        return lammps::run_scene_with_lammps(c.scene, c.envelope, packing, c.world);
     };
 }
 
@@ -317,8 +321,6 @@ dem::DemRunResult run_scene_on_engine(const std::string& engine, int jobs,
     if (cb.snapshot && c.scene.snapshot_interval > 0.0)
         throw std::invalid_argument("VTK snapshots (--snapshot-ms, [dem.scene] "
                                     "snapshot_interval) need --engine embedded");
-    const auto wall0 = std::chrono::steady_clock::now();
-    const lammps::ExportedRun run = lammps::export_run(c.scene, c.envelope, packing, c.dem.world);
     lammps::RunOptions ro;
     ro.ranks = std::max(1, jobs);
     if (!quiet)
@@ -329,11 +331,7 @@ dem::DemRunResult run_scene_on_engine(const std::string& engine, int jobs,
                        units::to_ms(t.time), t.penetration, -t.velocity,
                        units::to_kN(t.impact_force));
         };
-    dem::DemRunResult r =
-        lammps::import_run(lammps::run_lammps(run, ro), c.scene, c.envelope, packing, c.dem.world);
-    r.summary.runtime_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    return r;
+    return lammps::run_scene_with_lammps(c.scene, c.envelope, packing, c.dem.world, ro);
 }
 
 void setup_dem_lammps(CLI::App& app) {

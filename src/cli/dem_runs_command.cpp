@@ -2,6 +2,7 @@
 // the stress-wave velocity (seed paper Sects. 2–4).
 #include "commands.hpp"
 #include "dem_lammps_command.hpp"
+#include "lammps_runs.hpp"
 
 #include "rockshed/core/units.hpp"
 #include "rockshed/dem/calibration.hpp"
@@ -52,6 +53,7 @@ struct DemCalibrateOptions {
     std::string emit_toml;  ///< the [cushion] wave_speed line to this file
     bool quiet = false;
     std::string engine = embedded_engine; ///< embedded | lammps
+    std::string runs; ///< LAMMPS runs folder (lammps_runs.hpp); "" = run here
 };
 
 dem::ProgressCallback pack_progress(bool quiet) {
@@ -176,14 +178,24 @@ void run_dem_calibrate(const DemCalibrateOptions& opt) {
     print_choices(c, opt.quiet);
     files::check_outputs({{opt.output, "-o"}, {opt.emit_toml, "--emit-toml"}}); // before the cache
     studies::SceneCase scene = input::scene_case(c);
-    if (opt.engine == lammps_engine) {
+    const studies::PackingSource packings =
+        input::packing_source(c, opt.cache_dir, opt.no_cache, pack_progress(opt.quiet));
+    if (opt.engine == lammps_engine || !opt.runs.empty()) {
         // The k_n search repacks and reruns the scene many times with the embedded DEM.
         if (c.calibration.target_wave_speed)
             throw std::invalid_argument(
                 "--target-wave-speed (or [dem.calibration] target_wave_speed) searches k_n with "
                 "the embedded engine: calibrate with LAMMPS without a target");
-        scene.engine = lammps_scene_engine();
         scene.engine_name = lammps_engine;
+        scene.engine = lammps_scene_engine();
+    }
+    if (!opt.runs.empty()) {
+        const LammpsRuns runs(
+            opt.runs, fmt::format("rockshed dem calibrate {} --runs {}{}", opt.case_file, opt.runs,
+                                  opt.seeds > 0 ? fmt::format(" --seeds {}", opt.seeds) : ""));
+        if (!calibration_runs_ready(runs, scene, c.calibration.seeds, {}, packings, opt.quiet))
+            return; // runs exported, to be run elsewhere; no report yet
+        scene.engine = runs.engine();
     }
     dem::CalibrationCallbacks cb;
     studies::StudyProgress progress;
@@ -193,9 +205,8 @@ void run_dem_calibrate(const DemCalibrateOptions& opt) {
         };
         progress = [](const std::string& s) { print_stderr("rockshed dem calibrate: {}\n", s); };
     }
-    const studies::CalibrationResult r = studies::run_calibration(
-        scene, input::packing_source(c, opt.cache_dir, opt.no_cache, pack_progress(opt.quiet)),
-        opt.jobs, progress, cb);
+    const studies::CalibrationResult r =
+        studies::run_calibration(scene, packings, opt.jobs, progress, cb);
     files::OutputSet outputs;
     if (!opt.emit_toml.empty())
         outputs.add(opt.emit_toml, report::calibration_toml(c, r, ROCKSHED_VERSION), "--emit-toml");
@@ -286,6 +297,10 @@ void setup_dem_runs(CLI::App& app) {
                         "the DEM engine of the runs: embedded (default) | lammps (one rank per "
                         "run, the runs on -j threads)")
             ->check(CLI::IsMember({embedded_engine, lammps_engine}));
+        sub->add_option("--runs", opt->runs,
+                        "LAMMPS runs folder: import the runs finished there, export the missing "
+                        "ones into it to be run elsewhere (implies --engine lammps; docs/dem.md "
+                        "\"Runs elsewhere\")");
         sub->callback([opt] { run_dem_calibrate(*opt); });
     }
 }

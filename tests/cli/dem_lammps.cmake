@@ -122,3 +122,30 @@ add_test(NAME "cli: dem calibrate --engine lammps with a target Vsigma is refuse
          COMMAND rockshed dem calibrate ${DEMC}/dem_small.toml --engine lammps --target-wave-speed 90 -q --cache-dir ${DEM_CACHE})
 set_tests_properties("cli: dem calibrate --engine lammps with a target Vsigma is refused" PROPERTIES
   PASS_REGULAR_EXPRESSION "searches k_n with the embedded engine" RESOURCE_LOCK dem_runs_cache)
+
+# Runs elsewhere (docs/dem.md "Runs elsewhere"): check --runs DIR exports the free falls
+# (phase 1), refuses a folder of another case naming what differs, and, with `lmp`, runs
+# both phases through run_all.sh to the report.
+add_test(NAME "cli: check --runs exports the free falls first and writes no report"
+         COMMAND sh -c "rm -rf ${LMP_OUT}/runs1 ${LMP_OUT}/runs1.txt && $<TARGET_FILE:rockshed> check ${DEMC}/dem_small.toml -q --seeds 1 --runs ${LMP_OUT}/runs1 --cache-dir ${DEM_CACHE} -o ${LMP_OUT}/runs1.txt 2>&1 && ls ${LMP_OUT}/runs1 | tr '\\n' ' ' && ls ${LMP_OUT}/runs1/free_fall_seed5 | tr '\\n' ' ' && test ! -e ${LMP_OUT}/runs1.txt && echo no-report")
+set_tests_properties("cli: check --runs exports the free falls first and writes no report" PROPERTIES
+  PASS_REGULAR_EXPRESSION "runs1: 1 of 1 LAMMPS runs to run \\(1 exported now, phase 1 of 2, the free falls\\).*\nREADME\\.md free_fall_seed5 run_all\\.sh README\\.md block\\.rockshed bodies\\.rockshed data\\.rockshed in\\.rockshed packing\\.rockshed rockshed\\.run run\\.sh no-report\n$"
+  RESOURCE_LOCK dem_runs_cache)
+
+add_test(NAME "cli: check --runs refuses a folder exported from another case, naming the key"
+         COMMAND sh -c "rm -rf ${LMP_OUT}/runs2 && sed 's/^mass = 150.0/mass = 200.0/' ${DEMC}/dem_small.toml > ${LMP_OUT}/dem_small_heavier.toml && $<TARGET_FILE:rockshed> check ${DEMC}/dem_small.toml -q --seeds 1 --runs ${LMP_OUT}/runs2 --cache-dir ${DEM_CACHE} 2>/dev/null && ! $<TARGET_FILE:rockshed> check ${LMP_OUT}/dem_small_heavier.toml -q --seeds 1 --runs ${LMP_OUT}/runs2 --cache-dir ${DEM_CACHE}")
+set_tests_properties("cli: check --runs refuses a folder exported from another case, naming the key" PROPERTIES
+  PASS_REGULAR_EXPRESSION "runs2/free_fall_seed5/rockshed\\.run: the folder was exported from another case or scene: block_mass 150[.0-9]* \\(the case: (200|199\\.9)[.0-9]*\\)"
+  RESOURCE_LOCK dem_runs_cache)
+
+add_test(NAME "cli: dem calibrate --runs exports its free falls, and refuses a target"
+         COMMAND sh -c "rm -rf ${LMP_OUT}/runs3 && $<TARGET_FILE:rockshed> dem calibrate ${DEMC}/dem_small.toml -q --seeds 2 --runs ${LMP_OUT}/runs3 --cache-dir ${DEM_CACHE} 2>&1 && ls ${LMP_OUT}/runs3 | tr '\\n' ' ' && ! $<TARGET_FILE:rockshed> dem calibrate ${DEMC}/dem_small.toml -q --runs ${LMP_OUT}/runs3 --target-wave-speed 100 --cache-dir ${DEM_CACHE}")
+set_tests_properties("cli: dem calibrate --runs exports its free falls, and refuses a target" PROPERTIES
+  PASS_REGULAR_EXPRESSION "2 of 2 LAMMPS runs to run \\(2 exported now, phase 1 of 2, the free falls\\).*README\\.md free_fall_seed5 free_fall_seed6 run_all\\.sh .*searches k_n with the embedded engine"
+  RESOURCE_LOCK dem_runs_cache)
+
+add_test(NAME "cli: check --runs after run_all.sh: phase 2, then the report from the imported runs"
+         COMMAND sh -c "command -v lmp >/dev/null || exit 77; D=${LMP_OUT}/runs4; rm -rf $D && R=\"$<TARGET_FILE:rockshed> check ${DEMC}/dem_small.toml -q --seeds 1 --runs $D --cache-dir ${DEM_CACHE}\" && $R 2>/dev/null && sh $D/run_all.sh >/dev/null && $R 2>&1 && sh $D/run_all.sh >/dev/null && $R -f markdown")
+set_tests_properties("cli: check --runs after run_all.sh: phase 2, then the report from the imported runs" PROPERTIES
+  PASS_REGULAR_EXPRESSION "2 of 2 LAMMPS runs to run \\(2 exported now, phase 2 of 2, the constant-velocity loading runs.*recommended Vsigma for the model \\| [0-9.]+ \\| m/s.*DEM engine \\(--engine\\) \\| lammps \\|"
+  SKIP_RETURN_CODE 77 RESOURCE_LOCK dem_runs_cache)
