@@ -261,6 +261,9 @@ void read_second_wave_and_spread(DemRunSummary& sum, const DemRunResult& res, do
         read_first_wave(res.samples, sum.peak_impact_force, sum.time_to_peak);
     const SecondWaveReadout second = read_second_wave(res.samples, first, sum.peak_impact_force);
     sum.first_wave_end = first.end;
+    const FirstWavePeak first_peak = read_first_wave_peak(res.samples, sum.peak_impact_force);
+    sum.first_wave_peak_force = first_peak.peak_force;
+    sum.first_wave_time_to_peak = first_peak.time_to_peak;
     sum.second_wave_found = second.found;
     sum.second_wave_time = second.time;
     sum.second_wave_peak_force = second.peak_force;

@@ -234,6 +234,25 @@ FirstWaveReadout read_first_wave(const std::vector<DemSample>& samples, double p
     return r;
 }
 
+FirstWavePeak read_first_wave_peak(const std::vector<DemSample>& samples, double peak_force) {
+    FirstWavePeak r;
+    double low = 0.0, low_t = 0.0; // the lowest value since the running peak
+    const double rise = second_wave_rise * peak_force;
+    for (const DemSample& s : samples) {
+        const double v = s.impact_force_avg;
+        if (r.peak_force - low > rise && v - low > rise) {
+            r.later_wave = true;
+            r.trough_time = low_t;
+            return r;
+        }
+        if (v > r.peak_force)
+            r.peak_force = low = v, r.time_to_peak = low_t = s.time;
+        else if (v < low)
+            low = v, low_t = s.time;
+    }
+    return r;
+}
+
 SecondWaveReadout read_second_wave(const std::vector<DemSample>& samples,
                                    const FirstWaveReadout& first_wave, double peak_force) {
     SecondWaveReadout r;

@@ -277,6 +277,37 @@ TEST_SUITE("dem/scene_samples") {
         CHECK(read_first_wave({}, 1e4, 0.005).end == 0.0);
     }
 
+    TEST_CASE("first-wave peak: apart from a later, larger wave; the overall peak otherwise") {
+        // 6 kN/m at 5 ms, down to 3 at 8 ms, then up to 10 at 14 ms (the strike on the base):
+        // the overall peak is 10 at 14 ms. 3 is 3 below the running peak 6 and the rise past
+        // 3 + 1 (10 % of 10) comes at 8.86 ms, so the first wave's peak is 6 at 5 ms.
+        const std::vector<DemSample> s = impact_series(
+            0.02, {{0.0, 0.0}, {0.005, 6e3}, {0.008, 3e3}, {0.014, 1e4}, {0.018, 0.0}, {1, 0.0}});
+        const PeakReadout peaks = read_peaks(s);
+        REQUIRE(peaks.peak_impact_force == Approx(1e4));
+        REQUIRE(peaks.time_to_peak == Approx(0.014));
+        const FirstWavePeak first = read_first_wave_peak(s, peaks.peak_impact_force);
+        CHECK(first.later_wave);
+        CHECK(first.peak_force == Approx(6e3));
+        CHECK(first.time_to_peak == Approx(0.005));
+        CHECK(first.trough_time == Approx(0.008));
+        // The paper's case: one wave, then a smaller reflected one: the overall peak.
+        const std::vector<DemSample> one = impact_series(
+            0.02, {{0.0, 0.0}, {0.005, 1e4}, {0.008, 2e3}, {0.012, 6e3}, {0.016, 0.0}, {1, 0.0}});
+        const FirstWavePeak p = read_first_wave_peak(one, 1e4);
+        CHECK(p.peak_force == Approx(1e4));
+        CHECK(p.time_to_peak == Approx(0.005));
+        // A dip of less than 10 % of the peak (6 to 5.5 and on up to 10) is noise, not a
+        // second wave: the first wave is the whole rise.
+        const std::vector<DemSample> dip = impact_series(
+            0.02, {{0.0, 0.0}, {0.005, 6e3}, {0.007, 5.5e3}, {0.014, 1e4}, {0.018, 0.0}, {1, 0.0}});
+        const FirstWavePeak d = read_first_wave_peak(dip, 1e4);
+        CHECK_FALSE(d.later_wave);
+        CHECK(d.peak_force == Approx(1e4));
+        CHECK(d.time_to_peak == Approx(0.014));
+        CHECK(read_first_wave_peak({}, 1e4).peak_force == 0.0);
+    }
+
     TEST_CASE("nearest sample to a time") {
         const std::vector<DemSample> s = series(0.005, [](DemSample&, double) {});
         CHECK(nearest_sample(s, 0.0022) == 3); // 2.0 ms

@@ -190,6 +190,23 @@ struct SecondWaveReadout {
 SecondWaveReadout read_second_wave(const std::vector<DemSample>& samples,
                                    const FirstWaveReadout& first_wave, double peak_force);
 
+/// The peak of the first wave on the block, apart from the overall peak (read_peaks):
+/// a later wave (the one reflected from the base, the block's strike through the
+/// compacted layer onto the base) can be the larger. Scanning the moving average from the
+/// contact, the first wave ends at the first trough that lies 10 % of the overall peak
+/// below the largest value before it and is followed by a rise of 10 % of the overall
+/// peak (read_first_wave's rise, measured from the running peak instead of the overall
+/// one); its peak is the largest value before that trough. Without such a trough it is the
+/// overall peak.
+struct FirstWavePeak {
+    bool later_wave = false;   ///< a trough and a later rise were found
+    double peak_force = 0.0;   ///< [N/m] (3D: N)
+    double time_to_peak = 0.0; ///< [s] from the first contact
+    double trough_time = 0.0;  ///< [s], 0 without a later wave
+};
+/// `peak_force`: the overall peak of the moving average (read_peaks).
+FirstWavePeak read_first_wave_peak(const std::vector<DemSample>& samples, double peak_force);
+
 // --- the base force along x ---------------------------------------------------------
 
 /// The downward force on the base binned along x, beside the samples: each body with
