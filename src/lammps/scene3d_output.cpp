@@ -130,6 +130,8 @@ SettleReport parse_settle(const OutputText& file) {
         const std::string_view key = lines[i].fields[0];
         if (key == "sand_spheres")
             spheres = number(file, lines[i], 1, "sand_spheres");
+        else if (key == "kinetic_energy_J") // optional: older folders lack it
+            s.kinetic_energy = number(file, lines[i], 1, "kinetic_energy_J");
         else if (auto k = keys.find(key); k != keys.end()) {
             *k->second = number(file, lines[i], 1, k->first.data());
             keys.erase(k);
@@ -167,13 +169,92 @@ void check_complete(const OutputText& file, long long steps) {
                          steps));
 }
 
+/// guards.txt: every sample's smallest contact distance and energy, checked against the
+/// limits as they come (the first line past one is the error).
+void parse_guards(const OutputText& file, const Scene3dDefinition& def,
+                  const Scene3dGuardLimits& lim, Scene3dRun& run) {
+    const double d = smallest_sphere_diameter(def);
+    const double closest = (1.0 - lim.overlap_diameter_ratio) * d;
+    const std::vector<Line> lines = data_lines(file);
+    if (lines.empty())
+        fail(file, 1, "no guard lines: the impact run was cut off");
+    run.min_contact_distance = 1e300;
+    for (const Line& l : lines) {
+        require_fields(file, l, 4);
+        const long long step = step_of(file, l);
+        const double dist = number(file, l, 2, "min_contact_distance_m");
+        const double e = number(file, l, 3, "energy_J");
+        if (&l == &lines.front())
+            run.start_energy = e;
+        run.max_energy = std::max(run.max_energy, e);
+        run.min_contact_distance = std::min(run.min_contact_distance, dist);
+        if (dist < closest)
+            fail(file, l.number,
+                 fmt::format("step {}: two spheres in contact have their centres {:.4g} m apart, "
+                             "below (1 - {}) x the smallest diameter {:.4g} m: an overlap past "
+                             "{:.0f} % of a diameter, which the linear contact does not model "
+                             "(raise k_n: wave_speed, or lower v0); no result",
+                             step, dist, lim.overlap_diameter_ratio, d,
+                             100.0 * lim.overlap_diameter_ratio));
+        if (e > lim.energy_growth * run.start_energy && run.start_energy > 0.0)
+            fail(file, l.number,
+                 fmt::format("step {}: the energy of the moving bodies grew from {:.6g} to {:.6g} "
+                             "J, past {} x its start: the run is unstable (time step, stiffness); "
+                             "no result",
+                             step, run.start_energy, e, lim.energy_growth));
+    }
+    run.guards_measured = true;
+}
+
+/// The block through the base: its lowest point escape_diameters d_max below the base
+/// spheres' centres.
+void check_escape(const OutputText& file, const Scene3dDefinition& def,
+                  const Scene3dGuardLimits& lim, double z_low, std::size_t line) {
+    const double floor = -0.5 * derive(def).base_spacing - lim.escape_diameters * def.d_max;
+    if (z_low < floor)
+        fail(file, line,
+             fmt::format("the block's lowest point is at z = {:.4g} m, below the base (its "
+                         "spheres' centres less {} d_max = {:.4g} m): the block left the box "
+                         "through the base; no result",
+                         z_low, lim.escape_diameters, floor));
+}
+
 } // namespace
+
+double settle_energy_ratio(const SettleReport& s, const Scene3dDefinition& def) {
+    const double potential = s.sand_mass * units::standard_gravity * 0.5 * def.thickness;
+    return s.kinetic_energy < 0.0 || potential <= 0.0 ? -1.0 : s.kinetic_energy / potential;
+}
+
+std::vector<std::string> settle_warnings(const SettleReport& s, const Scene3dDefinition& def) {
+    std::vector<std::string> w;
+    const double ratio = settle_energy_ratio(s, def);
+    if (ratio > settle_rest_energy_ratio)
+        w.push_back(fmt::format(
+            "the cushion is not at rest after settle_time = {} s: its grains' kinetic energy is "
+            "{:.3g} J, {:.3g} of their potential energy m g T/2 (at rest: below {:.0e}); a "
+            "longer settle_time settles it",
+            def.settle_time, s.kinetic_energy, ratio, settle_rest_energy_ratio));
+    if (std::abs(s.window_void_ratio - def.target_void_ratio) > void_ratio_tolerance_3d)
+        w.push_back(fmt::format(
+            "the settled void ratio e = {:.3f} (interior window) is {:.3f} from the target {} "
+            "(tolerance {}): the pour sets the grains poured, not e; a looser cushion needs a "
+            "higher deposition_friction (docs/lammps-3d.md \"Rest and density\")",
+            s.window_void_ratio, s.window_void_ratio - def.target_void_ratio,
+            def.target_void_ratio, void_ratio_tolerance_3d));
+    return w;
+}
+
+double smallest_sphere_diameter(const Scene3dDefinition& def) {
+    return std::min({def.d_min, derive(def).base_spacing, def.block.sphere_diameter});
+}
 
 SettleReport parse_settle_report(const OutputText& file) {
     return parse_settle(file);
 }
 
-Scene3dRun parse_run_output(const RunOutputTexts& t, const Scene3dDefinition& def) {
+Scene3dRun parse_run_output(const RunOutputTexts& t, const Scene3dDefinition& def,
+                            const Scene3dGuardLimits& limits) {
     const Scene3dDerived dv = derive(def);
     check_complete(t.complete, dv.impact_steps);
     Scene3dRun run;
@@ -196,6 +277,7 @@ Scene3dRun parse_run_output(const RunOutputTexts& t, const Scene3dDefinition& de
         s.wall_force = number(t.samples, l, 4, "F_walls_N");
         s.block_bottom = number(t.samples, l, 5, "z_low_m");
         s.block_velocity = number(t.samples, l, 6, "v_down_m_s");
+        check_escape(t.samples, def, limits, s.block_bottom, l.number);
         const auto block = rings.find(step);
         if (block == rings.end())
             fail(t.rings, 1,
@@ -212,6 +294,8 @@ Scene3dRun parse_run_output(const RunOutputTexts& t, const Scene3dDefinition& de
         fail(t.samples, data_lines(t.samples).empty() ? 1 : data_lines(t.samples).back().number,
              fmt::format("{} samples, the run has {}: it was cut off", run.samples.size(),
                          dv.samples));
+    if (!t.guards.name.empty())
+        parse_guards(t.guards, def, limits, run);
     return run;
 }
 
@@ -286,6 +370,9 @@ void read_second_wave_and_rebound(const Scene3dRun& run, const std::vector<doubl
     r.second_wave_found = second.found;
     r.second_wave_time = second.time;
     r.second_wave_peak_force = second.peak_force;
+    const dem::FirstWavePeak first_peak = dem::read_first_wave_peak(s, r.peak_block_force);
+    r.first_wave_peak_block_force = first_peak.peak_force;
+    r.first_wave_time_to_peak = first_peak.time_to_peak;
     std::size_t deepest = 0;
     for (std::size_t i = 0; i < run.samples.size(); ++i)
         if (run.samples[i].block_bottom < run.samples[deepest].block_bottom)

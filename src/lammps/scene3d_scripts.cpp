@@ -124,14 +124,15 @@ std::string settle_report(const Scene3dDefinition& def) {
         "compute         vmax sand reduce max v_speed\ncompute         zmax sand reduce max "
         "v_ztop\n"
         "compute         mwin sand reduce sum v_mwin\ncompute         fbase base reduce sum fz\n"
+        "compute         kesand sand ke\n"
         "compute         fwall walls reduce sum fz\n",
         margin, x0, x1, z0, z1);
-    s += "thermo_style    custom step time atoms ke c_vmax c_zmax c_fbase c_fwall c_mwin\n";
+    s += "thermo_style    custom step time atoms ke c_vmax c_zmax c_fbase c_fwall c_mwin c_kesand\n";
     s += fmt::format("run             {}\n", derive(def).settle_steps);
     const char* rows[] = {"rockshed-lammps3d-settle 1",       "sand_spheres $(count(sand))",
                           "sand_mass_kg $(mass(sand):%.17g)", "base_force_N $(-c_fbase:%.17g)",
                           "wall_force_N $(-c_fwall:%.17g)",   "max_speed_m_s $(c_vmax:%.17g)",
-                          "surface_height_m $(c_zmax:%.17g)"};
+                          "surface_height_m $(c_zmax:%.17g)", "kinetic_energy_J $(c_kesand:%.17g)"};
     for (const char* r : rows)
         s += fmt::format("print           \"{}\" {} settle_report.txt screen no\n", r,
                          r == rows[0] ? "file" : "append");
@@ -201,6 +202,12 @@ std::string block_atoms(const Scene3dDefinition& def, const BlockSpheres& b, con
     return s;
 }
 
+/// The energy guard's floor [m]: the base spheres' centres less 2 d_max (2D: the lowest
+/// fixed body less 2 largest diameters, dem::PhysicsGuard).
+double guard_floor(const Scene3dDefinition& def) {
+    return -0.5 * derive(def).base_spacing - 2.0 * def.d_max;
+}
+
 std::string probes(const Scene3dDefinition& def, const Scene3dDerived& dv, const BlockSpheres& b) {
     const int n = dv.steps_per_sample;
     const double xc = 0.5 * def.cushion_width;
@@ -233,6 +240,20 @@ std::string probes(const Scene3dDefinition& def, const Scene3dDerived& dv, const
         "fix             rings all ave/time 1 {5} {5} c_ringF c_ringN mode vector file rings.txt "
         "format \" %.10g\"\n",
         def.rings, dv.ring_width, 4.0 * dv.box_top, xc, dv.ring_outer_radius, n);
+    // compute pair/local manual page: `cutoff radius` keeps the pairs closer than the sum
+    // of their radii (those in contact); reduce min of none gives 1e20.
+    s += fmt::format(
+        "# the physics guards (docs/lammps-3d.md \"Physics guards\"): the smallest centre\n"
+        "# distance of two spheres in contact, and the kinetic energy of the moving bodies plus\n"
+        "# their potential energy above z = {0} m (the base's centres less 2 d_max)\n"
+        "compute         pdist all pair/local dist cutoff radius\n"
+        "compute         dmin all reduce min c_pdist\n"
+        "variable        epot atom mass*{1}*(z-({0}))\n"
+        "compute         epot mobile reduce sum v_epot\ncompute         ekin mobile ke\n"
+        "variable        dmin equal c_dmin\nvariable        energy equal c_ekin+c_epot\n"
+        "fix             guards all print {2} \"${{st}} ${{t}} ${{dmin}} ${{energy}}\" file "
+        "{3} screen no title \"# step time_s min_contact_distance_m energy_J\"\n",
+        guard_floor(def), standard_gravity, n, scene3d_guards_file);
     return s;
 }
 

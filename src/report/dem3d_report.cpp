@@ -36,6 +36,11 @@ report::Record results(const input::Dem3dCase& c, const lammps::Scene3dReadout& 
              Cell::number(r.peak_block_force))
         .add(ms("time to peak (from first contact)", "time_to_peak_s"),
              Cell::number(r.time_to_peak_block))
+        .add(kN("first-wave peak of F_f (before a later, larger wave; else the peak)",
+                "first_wave_peak_impact_force_N"),
+             Cell::number(r.first_wave_peak_block_force))
+        .add(ms("time to the first-wave peak", "first_wave_time_to_peak_s"),
+             Cell::number(r.first_wave_time_to_peak))
         .add(kN("peak transmitted force F_t (static included)", "peak_transmitted_force_N"),
              Cell::number(r.peak_base_force))
         .add(kN("peak transmitted force over static", "peak_transmitted_dynamic_N"),
@@ -99,7 +104,8 @@ report::Record pressure_fields(const lammps::Scene3dReadout& r) {
     return q;
 }
 
-report::Record settled(const lammps::SettleReport& s, std::string title) {
+report::Record settled(const lammps::SettleReport& s, const lammps::Scene3dDefinition& def,
+                       std::string title) {
     report::Record q{std::move(title), {}, show::all};
     q.add(text_column("grains", "sand_spheres"),
           Cell::integer(static_cast<long long>(s.sand_spheres)))
@@ -112,7 +118,41 @@ report::Record settled(const lammps::SettleReport& s, std::string title) {
         .add(quantity("void ratio (interior window)", "", "void_ratio", 3),
              Cell::number(s.window_void_ratio))
         .add(quantity("fastest grain after settling", "m/s", "settled_max_speed_m_s", 4),
-             Cell::number(s.max_speed));
+             Cell::number(s.max_speed))
+        .add(quantity("target void ratio of the pour (warning past +/- " +
+                          format_significant(lammps::void_ratio_tolerance_3d) + ")",
+                      "", "target_void_ratio", 3),
+             Cell::number(def.target_void_ratio));
+    const double ratio = lammps::settle_energy_ratio(s, def);
+    q.add(maybe(quantity("grains' kinetic energy after settling", "J", "settled_kinetic_energy_J",
+                         4)),
+          ratio < 0.0 ? Cell() : Cell::number(s.kinetic_energy))
+        .add(maybe(quantity("kinetic / potential energy m g T/2 after settling (at rest below " +
+                                fmt::format("{:.0e}", lammps::settle_rest_energy_ratio) + ")",
+                            "", "settled_energy_ratio", 8)),
+             ratio < 0.0 ? Cell() : Cell::number(ratio));
+    return q;
+}
+
+// The physics guards' measures (guards.txt), whose limits the run passed.
+report::Record guards(const input::Dem3dCase& c, const lammps::Scene3dRun& run) {
+    const lammps::Scene3dGuardLimits lim;
+    const double d = lammps::smallest_sphere_diameter(c.scene);
+    report::Record q{"Physics guards (guards.txt; docs/lammps-3d.md \"Physics guards\")", {},
+                     show::all};
+    q.add(quantity("smallest centre distance of two spheres in contact", "m",
+                   "min_contact_distance_m", 4),
+          Cell::number(run.min_contact_distance))
+        .add(quantity("largest overlap / smaller diameter, at least (limit " +
+                          format_significant(lim.overlap_diameter_ratio) + ")",
+                      "", "overlap_diameter_ratio_min", 3),
+             Cell::number(std::max(0.0, 1.0 - run.min_contact_distance / d)))
+        .add(quantity("energy of the moving bodies at the release", "J", "start_energy_J", 0),
+             Cell::number(run.start_energy))
+        .add(quantity("largest energy / at the release (limit " +
+                          format_significant(lim.energy_growth) + ")",
+                      "", "energy_growth", 4),
+             Cell::number(run.start_energy > 0.0 ? run.max_energy / run.start_energy : 0.0));
     return q;
 }
 
@@ -146,7 +186,9 @@ report::Document dem3d_run_document(const input::Dem3dCase& c, const lammps::Sce
         doc.add(pressure_table(r));
         doc.add(pressure_fields(r));
     }
-    doc.add(settled(run.settle, "Settled cushion (settle_report.txt)"));
+    doc.add(settled(run.settle, c.scene, "Settled cushion (settle_report.txt)"));
+    if (run.guards_measured)
+        doc.add(guards(c, run));
     std::vector<std::string> notes{
         "forces are whole forces in kN (3D), not per metre; peaks from the 1 ms moving average "
         "of the interval means (seed paper Sect. 2.3)",
@@ -156,21 +198,26 @@ report::Document dem3d_run_document(const input::Dem3dCase& c, const lammps::Sce
     if (!r.load_spread_found)
         notes.push_back("no spread: the contact lies in the first sample, or F_t over static "
                         "is not positive at its peak");
-    add_lists(doc, scene_lines(c), c.warnings, std::move(notes));
+    if (!run.guards_measured)
+        notes.push_back("no guards.txt (a folder of an older rockshed): the overlap and energy "
+                        "guards were not applied; the escape guard was");
+    std::vector<std::string> warnings = c.warnings;
+    for (std::string& w : lammps::settle_warnings(run.settle, c.scene))
+        warnings.push_back(std::move(w));
+    add_lists(doc, scene_lines(c), warnings, std::move(notes));
     return doc;
 }
 
 report::Document dem3d_pack_document(const input::Dem3dCase& c, const lammps::SettleReport& s,
                                      double runtime_s, double rest_speed,
                                      const std::string& version) {
-    report::Record q = settled(s, "Cushion (LAMMPS pour and settle, settle_report.txt)");
-    q.add(quantity("target void ratio of the pour (sets the grains poured)", "",
-                   "target_void_ratio", 3),
-          Cell::number(c.scene.target_void_ratio))
-        .add(quantity("LAMMPS wall time", "s", "runtime_s", 1), Cell::number(runtime_s));
+    report::Record q = settled(s, c.scene, "Cushion (LAMMPS pour and settle, settle_report.txt)");
+    q.add(quantity("LAMMPS wall time", "s", "runtime_s", 1), Cell::number(runtime_s));
     report::Document doc = frame("3D DEM cushion: pour and settle (LAMMPS)", version, q);
     std::vector<std::string> warnings = c.warnings;
-    if (s.max_speed > rest_speed)
+    for (std::string& w : lammps::settle_warnings(s, c.scene))
+        warnings.push_back(std::move(w));
+    if (s.max_speed > rest_speed && lammps::settle_energy_ratio(s, c.scene) < 0.0)
         warnings.push_back(fmt::format(
             "the cushion is not at rest: its fastest grain moves at {} m/s after settle_time = "
             "{} s (rest: below {} m/s, the 2D packing's rest_speed; the 3D settling is a fixed "

@@ -74,8 +74,11 @@ lammps::RunOutputTexts load_outputs(const std::filesystem::path& dir) {
     const auto f = [&](const char* name) {
         return lammps::OutputText{name, read_text(dir / name)};
     };
-    return {f("samples.txt"), f("rings.txt"), f("forces_step.txt"), f("complete.txt"),
-            f("settle_report.txt")};
+    lammps::RunOutputTexts t{f("samples.txt"),  f("rings.txt"),         f("forces_step.txt"),
+                             f("complete.txt"), f("settle_report.txt"), {}};
+    if (std::filesystem::exists(dir / lammps::scene3d_guards_file))
+        t.guards = f(lammps::scene3d_guards_file);
+    return t;
 }
 
 const std::filesystem::path data_dir =
@@ -498,6 +501,38 @@ TEST_SUITE("lammps") {
         // rebound nor a second wave.
         CHECK(r.rebound_velocity == 0.0);
         CHECK_FALSE(r.second_wave_found);
+        // One wave: its peak is the overall one.
+        CHECK(r.first_wave_peak_block_force == r.peak_block_force);
+        CHECK(r.first_wave_time_to_peak == r.time_to_peak_block);
+        // The guards (guards.txt): the run stayed within them, their measures kept.
+        CHECK(run.guards_measured);
+        CHECK(run.min_contact_distance == 0.028);
+        CHECK(run.start_energy == 4e5);
+        CHECK(run.max_energy == 4e5);
+        // The settle report without kinetic_energy_J (an older folder): not measured, and
+        // e = 0.606 within 0.05 of the target 0.65: no warning.
+        CHECK(run.settle.kinetic_energy < 0.0);
+        CHECK(lammps::settle_energy_ratio(run.settle, d) < 0.0);
+        CHECK(lammps::settle_warnings(run.settle, d).empty());
+    }
+
+    TEST_CASE("scene3d: the settled cushion's rest and density warnings") {
+        const Scene3dDefinition d = parser_definition(); // T = 0.9 m, target e = 0.65
+        lammps::SettleReport s;
+        s.sand_mass = 1000.0;
+        s.window_void_ratio = 0.62;
+        // m g T/2 = 1000 × 9.80665 × 0.45 = 4413 J: at rest below 1e-5 of it, 0.0441 J.
+        s.kinetic_energy = 0.04;
+        CHECK(lammps::settle_energy_ratio(s, d) == doctest::Approx(0.04 / 4412.9925));
+        CHECK(lammps::settle_warnings(s, d).empty());
+        s.kinetic_energy = 0.05;
+        REQUIRE(lammps::settle_warnings(s, d).size() == 1);
+        CHECK(lammps::settle_warnings(s, d)[0].find("not at rest") != std::string::npos);
+        s.kinetic_energy = 0.0;
+        s.window_void_ratio = 0.53; // the pour's usual e: 0.12 from the target
+        REQUIRE(lammps::settle_warnings(s, d).size() == 1);
+        CHECK(lammps::settle_warnings(s, d)[0].find("e = 0.530 (interior window) is -0.120 from "
+                                                    "the target 0.65") != std::string::npos);
     }
 
     TEST_CASE("scene3d: read_run finds the second wave and the rebound") {
@@ -527,6 +562,19 @@ TEST_SUITE("lammps") {
         CHECK(r.second_wave_peak_force == doctest::Approx(140e3 / 3.0));
         // The deepest sample is the fifth (0.91 m): the largest upward speed after it, 3 m/s.
         CHECK(r.rebound_velocity == doctest::Approx(3.0));
+        CHECK(r.first_wave_peak_block_force == doctest::Approx(220e3 / 3.0));
+        // A later, larger wave (the strike on the base): F_f 0, 60, 60, 10, 10, 100, 100,
+        // 0 kN, averages 30, 40, 43.3, 26.7, 40, 70, 66.7, 50 kN. The overall peak is 70 kN
+        // at 3 ms; 26.7 is 16.7 below the running peak 43.3 and 40 rises 13.3 (> 7) above
+        // it, so the first wave's peak is 43.3 kN at 1.5 ms.
+        const double late[] = {0, 60, 60, 10, 10, 100, 100, 0};
+        for (int k = 0; k < 8; ++k)
+            run.samples[static_cast<std::size_t>(k)].block_force = 1e3 * late[k];
+        const lammps::Scene3dReadout l = lammps::read_run(run, d);
+        CHECK(l.peak_block_force == doctest::Approx(70e3));
+        CHECK(l.time_to_peak_block == doctest::Approx(3e-3 - 6e-4));
+        CHECK(l.first_wave_peak_block_force == doctest::Approx(130e3 / 3.0));
+        CHECK(l.first_wave_time_to_peak == doctest::Approx(1.5e-3 - 6e-4));
     }
 
     TEST_CASE("scene3d: incomplete or broken output is an error naming file and line") {
@@ -559,6 +607,29 @@ TEST_SUITE("lammps") {
         t = good;
         t.settle.text.replace(t.settle.text.find("end"), 3, "");
         expect_error(t, "settle_report.txt:9: no 'end' line");
+        // The physics guards: an overlap past 75 % of the smallest diameter (1/24 m: centres
+        // closer than 0.0104 m), the energy past twice its start, the block through the base
+        // (its lowest point below -d_b/2 - 2 d_max = -0.1875 m).
+        t = good;
+        t.guards.text.replace(t.guards.text.find(" 0.03 "), 6, " 0.01 ");
+        expect_error(t, "guards.txt:5: step 30: two spheres in contact have their centres 0.01 m "
+                        "apart, below (1 - 0.75) x the smallest diameter 0.04167 m");
+        t = good;
+        t.guards.text.replace(t.guards.text.find(" 397000"), 7, " 800001");
+        expect_error(t, "guards.txt:5: step 30: the energy of the moving bodies grew from 400000 "
+                        "to 800001 J, past 2 x its start");
+        t = good;
+        t.samples.text.replace(t.samples.text.find(" 0.92 16"), 8, " -0.19 16");
+        expect_error(t, "samples.txt:5: the block's lowest point is at z = -0.19 m, below the base");
+        // Within the limits, just: centres 0.0105 m apart, the energy at twice its start.
+        t = good;
+        t.guards.text.replace(t.guards.text.find(" 0.03 "), 6, " 0.0105 ");
+        t.guards.text.replace(t.guards.text.find(" 397000"), 7, " 800000");
+        CHECK_NOTHROW((void)lammps::parse_run_output(t, d));
+        // A folder without guards.txt (an older rockshed): not applied, said so.
+        t = good;
+        t.guards = {};
+        CHECK_FALSE(lammps::parse_run_output(t, d).guards_measured);
     }
 
     TEST_CASE("scene3d: a tiny cushion poured, settled and hit by LAMMPS") {
@@ -617,6 +688,16 @@ TEST_SUITE("lammps") {
         CHECK(r.final_velocity < 0.5 * 20.0);
         CHECK(r.max_penetration > 0.0);
         CHECK(r.peak_base_force > r.static_base_force);
+        // The guards were measured by the run (guards.txt) and it stayed within them; the
+        // settle report has the grains' kinetic energy.
+        CHECK(run.guards_measured);
+        CHECK(run.min_contact_distance > 0.25 * lammps::smallest_sphere_diameter(d));
+        CHECK(run.max_energy <= 2.0 * run.start_energy);
+        CHECK(run.settle.kinetic_energy >= 0.0);
+        MESSAGE("tiny cushion: e = ", run.settle.window_void_ratio, ", kinetic / (m g T/2) = ",
+                lammps::settle_energy_ratio(run.settle, d), ", smallest contact distance ",
+                run.min_contact_distance, " m of d_min ", d.d_min, " m, energy growth ",
+                run.max_energy / run.start_energy);
     }
 
 } // TEST_SUITE

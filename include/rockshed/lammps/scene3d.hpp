@@ -165,6 +165,28 @@ struct RunOutputTexts {
     OutputText steps;    ///< forces_step.txt
     OutputText complete; ///< complete.txt
     OutputText settle;   ///< settle_report.txt
+    /// guards.txt (scene3d_guards_file); an empty name: a folder of a rockshed without it,
+    /// whose overlap and energy guards are then not applied (Scene3dRun::guards_measured).
+    OutputText guards;
+};
+
+/// The impact's guard output: every sample, "step time_s min_contact_distance_m energy_J".
+inline constexpr const char* scene3d_guards_file = "guards.txt";
+
+/// The physics guards of a 3D run (docs/lammps-3d.md "Physics guards"), as the 2D ones
+/// (dem::GuardLimits): a run past one is an error, never a result.
+struct Scene3dGuardLimits {
+    /// Centres of two spheres in contact closer than (1 − this) × the smallest sphere
+    /// diameter of the scene (grains, base, block): their overlap is then more than this
+    /// fraction of the smaller one's diameter [-] (a lower bound: the pair's own smaller
+    /// diameter is at least the smallest). 2D: past 2 smaller radii (δ = d).
+    double overlap_diameter_ratio = 0.75;
+    /// The moving bodies' kinetic energy plus their potential energy above the floor past
+    /// this many times its value at the release [-] (2D: max_energy_growth = 2).
+    double energy_growth = 2.0;
+    /// The block's lowest point this many d_max below the base's sphere centres: it left
+    /// the box through the base [-] (2D: box_margin_diameters = 2).
+    double escape_diameters = 2.0;
 };
 
 /// One sample every output interval (forces: means over the interval ending at `time`).
@@ -193,26 +215,57 @@ struct SettleReport {
     double surface_height = 0.0;     ///< highest grain top [m]
     double window_dry_density = 0.0; ///< [kg/m³]
     double window_void_ratio = 0.0;  ///< [-]
+    /// The grains' kinetic energy at the end of settling [J] (translational, LAMMPS
+    /// `compute ke`); < 0: not in the report (a folder of an older rockshed).
+    double kinetic_energy = -1.0;
 };
+
+/// A settled 3D cushion is at rest when its grains' kinetic energy is below this fraction
+/// of their potential energy above the base, m g T / 2 [-] (docs/lammps-3d.md "Rest and
+/// density"); the settling is a fixed time (settle_time), and this checks that it sufficed.
+inline constexpr double settle_rest_energy_ratio = 1.0e-5;
+/// The settled interior void ratio may differ from target_void_ratio by this much [-]
+/// before the report warns (docs/lammps-3d.md "Rest and density").
+inline constexpr double void_ratio_tolerance_3d = 0.05;
+/// The settled cushion's kinetic energy / (m g T / 2) [-]; < 0 when not measured.
+double settle_energy_ratio(const SettleReport& s, const Scene3dDefinition& def);
+/// The warnings on a settled cushion: not at rest (settle_rest_energy_ratio), or its void
+/// ratio further than void_ratio_tolerance_3d from the target.
+std::vector<std::string> settle_warnings(const SettleReport& s, const Scene3dDefinition& def);
 struct Scene3dRun {
     std::vector<Scene3dSample> samples;
     std::vector<StepForce> steps;
     std::vector<std::size_t> ring_spheres; ///< base spheres per ring (from the first block)
     SettleReport settle;
+    /// From guards.txt: false for a folder without it (the guards on overlap and energy
+    /// were then not applied).
+    bool guards_measured = false;
+    double min_contact_distance = 0.0; ///< smallest centre distance of a contact [m]
+    double start_energy = 0.0;         ///< kinetic + potential at the release [J]
+    double max_energy = 0.0;           ///< largest of the run [J]
 };
 /// Parses settle_report.txt alone (what pour.in leaves: `dem pack --engine lammps`);
 /// throws ComputationError naming file and line as parse_run_output does.
 SettleReport parse_settle_report(const OutputText& file);
-/// Parses the five files; throws ComputationError naming file and line on a
-/// malformed line, a non-finite number, a missing sample or ring, or a run that did not
-/// complete (no or a wrong complete.txt).
-Scene3dRun parse_run_output(const RunOutputTexts& texts, const Scene3dDefinition& def);
+/// Parses the files; throws ComputationError naming file and line on a malformed line, a
+/// non-finite number, a missing sample or ring, a run that did not complete (no or a wrong
+/// complete.txt), and a run past one of the physics guards (`limits`): the block through
+/// the base, and with guards.txt an overlap or a growth of the energy.
+Scene3dRun parse_run_output(const RunOutputTexts& texts, const Scene3dDefinition& def,
+                            const Scene3dGuardLimits& limits = {});
+
+/// The smallest sphere diameter of the scene [m]: grains, base (and wall) spheres, block.
+double smallest_sphere_diameter(const Scene3dDefinition& def);
 
 /// The read-outs of a 3D run (seed paper Sects. 2.3–2.4).
 struct Scene3dReadout {
     double contact_time = 0.0;       ///< first step with F_f > 1e-6 M g [s] from release
     double peak_block_force = 0.0;   ///< F_f peak of the 1 ms moving average [N]
     double time_to_peak_block = 0.0; ///< from the contact [s]
+    /// The first wave's own peak (dem::read_first_wave_peak on the moving average): below
+    /// peak_block_force when a later wave (the strike on the base) is the larger.
+    double first_wave_peak_block_force = 0.0; ///< [N]
+    double first_wave_time_to_peak = 0.0;     ///< from the contact [s]
     double static_base_force = 0.0;  ///< F_t at the first step [N]
     double peak_base_force = 0.0;    ///< F_t peak of the 1 ms moving average [N]
     double time_to_peak_base = 0.0;  ///< from the contact [s]
