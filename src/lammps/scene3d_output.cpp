@@ -173,29 +173,36 @@ void check_complete(const OutputText& file, long long steps) {
 /// limits as they come (the first line past one is the error).
 void parse_guards(const OutputText& file, const Scene3dDefinition& def,
                   const Scene3dGuardLimits& lim, Scene3dRun& run) {
-    const double d = smallest_sphere_diameter(def);
-    const double closest = (1.0 - lim.overlap_diameter_ratio) * d;
     const std::vector<Line> lines = data_lines(file);
     if (lines.empty())
         fail(file, 1, "no guard lines: the impact run was cut off");
-    run.min_contact_distance = 1e300;
+    run.min_contact_distance = run.min_grain_distance = 1e300;
+    // Two spheres in contact (any, or two grains) closer than (1 − ratio) × the smallest
+    // diameter they can have.
+    const auto check_overlap = [&](const Line& l, long long step, double dist, double d,
+                                   const char* which) {
+        if (dist < (1.0 - lim.overlap_diameter_ratio) * d)
+            fail(file, l.number,
+                 fmt::format("step {}: two {} in contact have their centres {:.4g} m apart, "
+                             "below (1 - {}) x the smallest diameter {:.4g} m: an overlap past "
+                             "{:.0f} % of a diameter, which the linear contact does not model "
+                             "(raise k_n: wave_speed, or lower v0); no result",
+                             step, which, dist, lim.overlap_diameter_ratio, d,
+                             100.0 * lim.overlap_diameter_ratio));
+    };
     for (const Line& l : lines) {
-        require_fields(file, l, 4);
+        require_fields(file, l, 5);
         const long long step = step_of(file, l);
         const double dist = number(file, l, 2, "min_contact_distance_m");
-        const double e = number(file, l, 3, "energy_J");
+        const double grains = number(file, l, 3, "min_grain_distance_m");
+        const double e = number(file, l, 4, "energy_J");
         if (&l == &lines.front())
             run.start_energy = e;
         run.max_energy = std::max(run.max_energy, e);
         run.min_contact_distance = std::min(run.min_contact_distance, dist);
-        if (dist < closest)
-            fail(file, l.number,
-                 fmt::format("step {}: two spheres in contact have their centres {:.4g} m apart, "
-                             "below (1 - {}) x the smallest diameter {:.4g} m: an overlap past "
-                             "{:.0f} % of a diameter, which the linear contact does not model "
-                             "(raise k_n: wave_speed, or lower v0); no result",
-                             step, dist, lim.overlap_diameter_ratio, d,
-                             100.0 * lim.overlap_diameter_ratio));
+        run.min_grain_distance = std::min(run.min_grain_distance, grains);
+        check_overlap(l, step, dist, smallest_sphere_diameter(def), "spheres");
+        check_overlap(l, step, grains, def.d_min, "grains");
         if (e > lim.energy_growth * run.start_energy && run.start_energy > 0.0)
             fail(file, l.number,
                  fmt::format("step {}: the energy of the moving bodies grew from {:.6g} to {:.6g} "

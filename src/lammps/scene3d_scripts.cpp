@@ -244,15 +244,20 @@ std::string probes(const Scene3dDefinition& def, const Scene3dDerived& dv, const
     // of their radii (those in contact); reduce min of none gives 1e20.
     s += fmt::format(
         "# the physics guards (docs/lammps-3d.md \"Physics guards\"): the smallest centre\n"
-        "# distance of two spheres in contact, and the kinetic energy of the moving bodies plus\n"
-        "# their potential energy above z = {0} m (the base's centres less 2 d_max)\n"
+        "# distance of two spheres in contact (all, and two grains), and the kinetic energy of\n"
+        "# the moving bodies plus their potential energy above z = {0} m (the base's centres\n"
+        "# less 2 d_max)\n"
         "compute         pdist all pair/local dist cutoff radius\n"
         "compute         dmin all reduce min c_pdist\n"
+        "compute         gdist sand pair/local dist cutoff radius\n"
+        "compute         gmin sand reduce min c_gdist\n"
         "variable        epot atom mass*{1}*(z-({0}))\n"
         "compute         epot mobile reduce sum v_epot\ncompute         ekin mobile ke\n"
-        "variable        dmin equal c_dmin\nvariable        energy equal c_ekin+c_epot\n"
-        "fix             guards all print {2} \"${{st}} ${{t}} ${{dmin}} ${{energy}}\" file "
-        "{3} screen no title \"# step time_s min_contact_distance_m energy_J\"\n",
+        "variable        dmin equal c_dmin\nvariable        gmin equal c_gmin\n"
+        "variable        energy equal c_ekin+c_epot\n"
+        "fix             guards all print {2} \"${{st}} ${{t}} ${{dmin}} ${{gmin}} ${{energy}}\" "
+        "file {3} screen no title \"# step time_s min_contact_distance_m "
+        "min_grain_distance_m energy_J\"\n",
         guard_floor(def), standard_gravity, n, scene3d_guards_file);
     return s;
 }

@@ -143,10 +143,16 @@ report::Record guards(const input::Dem3dCase& c, const lammps::Scene3dRun& run) 
     q.add(quantity("smallest centre distance of two spheres in contact", "m",
                    "min_contact_distance_m", 4),
           Cell::number(run.min_contact_distance))
+        .add(maybe(quantity("smallest centre distance of two grains in contact", "m",
+                            "min_grain_distance_m", 4)),
+             run.min_grain_distance < 1e19 ? Cell::number(run.min_grain_distance) : Cell())
         .add(quantity("largest overlap / smaller diameter, at least (limit " +
                           format_significant(lim.overlap_diameter_ratio) + ")",
                       "", "overlap_diameter_ratio_min", 3),
-             Cell::number(std::max(0.0, 1.0 - run.min_contact_distance / d)))
+             Cell::number(std::max(
+                 {0.0, 1.0 - run.min_contact_distance / d,
+                  run.min_grain_distance < 1e19 ? 1.0 - run.min_grain_distance / c.scene.d_min
+                                                : 0.0})))
         .add(quantity("energy of the moving bodies at the release", "J", "start_energy_J", 0),
              Cell::number(run.start_energy))
         .add(quantity("largest energy / at the release (limit " +

@@ -507,6 +507,7 @@ TEST_SUITE("lammps") {
         // The guards (guards.txt): the run stayed within them, their measures kept.
         CHECK(run.guards_measured);
         CHECK(run.min_contact_distance == 0.028);
+        CHECK(run.min_grain_distance == 0.038);
         CHECK(run.start_energy == 4e5);
         CHECK(run.max_energy == 4e5);
         // The settle report without kinetic_energy_J (an older folder): not measured, and
@@ -615,6 +616,10 @@ TEST_SUITE("lammps") {
         expect_error(t, "guards.txt:5: step 30: two spheres in contact have their centres 0.01 m "
                         "apart, below (1 - 0.75) x the smallest diameter 0.04167 m");
         t = good;
+        t.guards.text.replace(t.guards.text.find(" 0.039 "), 7, " 0.0104 ");
+        expect_error(t, "guards.txt:5: step 30: two grains in contact have their centres 0.0104 m "
+                        "apart, below (1 - 0.75) x the smallest diameter 0.04167 m");
+        t = good;
         t.guards.text.replace(t.guards.text.find(" 397000"), 7, " 800001");
         expect_error(t, "guards.txt:5: step 30: the energy of the moving bodies grew from 400000 "
                         "to 800001 J, past 2 x its start");
@@ -692,11 +697,13 @@ TEST_SUITE("lammps") {
         // settle report has the grains' kinetic energy.
         CHECK(run.guards_measured);
         CHECK(run.min_contact_distance > 0.25 * lammps::smallest_sphere_diameter(d));
+        CHECK(run.min_grain_distance > 0.25 * d.d_min);
         CHECK(run.max_energy <= 2.0 * run.start_energy);
         CHECK(run.settle.kinetic_energy >= 0.0);
         MESSAGE("tiny cushion: e = ", run.settle.window_void_ratio, ", kinetic / (m g T/2) = ",
                 lammps::settle_energy_ratio(run.settle, d), ", smallest contact distance ",
-                run.min_contact_distance, " m of d_min ", d.d_min, " m, energy growth ",
+                run.min_contact_distance, " m, of two grains ", run.min_grain_distance,
+                " m (d_min ", d.d_min, " m), energy growth ",
                 run.max_energy / run.start_energy);
     }
 

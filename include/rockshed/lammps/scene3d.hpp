@@ -167,19 +167,20 @@ struct RunOutputTexts {
     OutputText settle;   ///< settle_report.txt
     /// guards.txt (scene3d_guards_file); an empty name: a folder of a rockshed without it,
     /// whose overlap and energy guards are then not applied (Scene3dRun::guards_measured).
-    OutputText guards;
+    OutputText guards = {};
 };
 
-/// The impact's guard output: every sample, "step time_s min_contact_distance_m energy_J".
+/// The impact's guard output: every sample, "step time_s min_contact_distance_m
+/// min_grain_distance_m energy_J".
 inline constexpr const char* scene3d_guards_file = "guards.txt";
 
 /// The physics guards of a 3D run (docs/lammps-3d.md "Physics guards"), as the 2D ones
 /// (dem::GuardLimits): a run past one is an error, never a result.
 struct Scene3dGuardLimits {
     /// Centres of two spheres in contact closer than (1 − this) × the smallest sphere
-    /// diameter of the scene (grains, base, block): their overlap is then more than this
-    /// fraction of the smaller one's diameter [-] (a lower bound: the pair's own smaller
-    /// diameter is at least the smallest). 2D: past 2 smaller radii (δ = d).
+    /// diameter they can have (any two: grains, base, block; two grains: d_min): their
+    /// overlap is then more than this fraction of the smaller one's diameter [-] (a lower
+    /// bound: the pair's own smaller diameter is at least that). 2D: past 2 smaller radii.
     double overlap_diameter_ratio = 0.75;
     /// The moving bodies' kinetic energy plus their potential energy above the floor past
     /// this many times its value at the release [-] (2D: max_energy_growth = 2).
@@ -241,6 +242,7 @@ struct Scene3dRun {
     /// were then not applied).
     bool guards_measured = false;
     double min_contact_distance = 0.0; ///< smallest centre distance of a contact [m]
+    double min_grain_distance = 0.0;   ///< the same of two grains [m] (1e20: none)
     double start_energy = 0.0;         ///< kinetic + potential at the release [J]
     double max_energy = 0.0;           ///< largest of the run [J]
 };
