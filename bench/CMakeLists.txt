@@ -24,7 +24,7 @@ rockshed_add_benchmark(bench_speed_error LIBS rockshed::report rockshed::plot)
 # The DEM validation runs of docs/validation.md (its tables and figures).
 rockshed_add_benchmark(validation_runs LIBS rockshed::report rockshed::plot)
 # The thickness study of the load on the slab (docs/slab-load.md, docs/slab/).
-rockshed_add_benchmark(slab_study LIBS rockshed::report rockshed::plot rockshed::lammps CLI11::CLI11)
+rockshed_add_benchmark(slab_study LIBS rockshed::report rockshed::plot rockshed::lammps rockshed::lammps_runs CLI11::CLI11)
 # The transmitted-force model against that study: calibration and validation table.
 rockshed_add_benchmark(slab_model_fit LIBS rockshed::studies rockshed::report CLI11::CLI11)
 # The 3D LAMMPS scenes (docs/lammps-3d.md): run folders out, read-outs in.

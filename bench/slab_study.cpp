@@ -20,6 +20,7 @@
 #include "rockshed/files/packing_cache.hpp"
 #include "rockshed/input/dem_case.hpp"
 #include "rockshed/input/speed_error_scenes.hpp"
+#include "lammps_runs.hpp"
 #include "rockshed/lammps/run.hpp"
 #include "rockshed/plot/figure.hpp"
 
@@ -458,11 +459,17 @@ struct Options {
     bool plan = false;
     std::vector<std::string> only; ///< scene ids; empty = all
     std::string engine = "embedded"; ///< the DEM engine of the runs: embedded | lammps
+    std::string runs; ///< LAMMPS runs folder (src/cli/lammps_runs.hpp); "" = run here
 };
 
-// The engine of every scene: empty (the embedded DEM), or LAMMPS on one rank per run
-// (docs/dem.md "LAMMPS engine": the same scene exported, run and read back).
+// The engine of every scene: empty (the embedded DEM), LAMMPS on one rank per run
+// (docs/dem.md "LAMMPS engine": the same scene exported, run and read back), or the
+// scene's folder DIR/<id> of a runs folder.
 studies::SlabEngines slab_engines(const Options& opt) {
+    if (!opt.runs.empty()) {
+        const cli::LammpsRuns runs(opt.runs, "bench/slab_study --runs " + opt.runs);
+        return [runs](const studies::SlabScene& s) { return runs.engine_named(s.id); };
+    }
     if (opt.engine != "lammps")
         return {};
     return [](const studies::SlabScene&) {
@@ -470,6 +477,22 @@ studies::SlabEngines slab_engines(const Options& opt) {
             return lammps::run_scene_with_lammps(c.scene, c.envelope, packing, c.world);
         };
     };
+}
+
+// --runs: exports the scenes not yet in the folder; true once every one has finished.
+bool slab_runs_ready(const Options& opt, const std::vector<studies::SlabScene>& scenes,
+                     const studies::SlabStudySettings& settings,
+                     const studies::PackingSource& packings) {
+    if (opt.runs.empty())
+        return true;
+    std::string flags = opt.quick ? " --quick" : "";
+    for (const std::string& id : opt.only)
+        flags += " --only " + id;
+    const cli::LammpsRuns runs(opt.runs, "bench/slab_study --runs " + opt.runs + flags);
+    std::vector<cli::PlannedRun> planned;
+    for (const studies::SlabScene& s : scenes)
+        planned.push_back({s.id, studies::slab_run_case(s, settings)});
+    return runs.export_missing(planned, packings, "the slab study's scenes", false) == 0;
 }
 
 // The scenes of the table, or those named by --only (in the table's order).
@@ -566,6 +589,8 @@ int run(const Options& opt) {
         fmt::print(stderr, "slab_study: {:6.1f} s [{}/{}] {}: {}\n", timing.since_start(), i + 1,
                    scenes.size(), scenes[i].id, stage);
     };
+    if (!slab_runs_ready(opt, scenes, settings, packings))
+        return 0; // exported, to be run elsewhere; no results yet
     const studies::SlabStudyResult study = studies::run_slab_study(
         scenes, settings, packings, opt.jobs, progress,
         [&settings](const studies::SceneCase& c, const studies::SlabSceneResult&) {
@@ -626,7 +651,13 @@ int main(int argc, char** argv) {
                    "the DEM engine of the runs: embedded (default) | lammps (LAMMPS from "
                    "$ROCKSHED_LAMMPS or PATH, one rank per run, the runs on -j threads)")
         ->check(CLI::IsMember({"embedded", "lammps"}));
+    app.add_option("--runs", opt.runs,
+                   "LAMMPS runs folder: import the scenes finished there (DIR/<id>), export the "
+                   "missing ones into it to be run elsewhere (implies --engine lammps; "
+                   "docs/dem.md \"Runs elsewhere\")");
     CLI11_PARSE(app, argc, argv);
+    if (!opt.runs.empty())
+        opt.engine = "lammps";
     try {
         return run(opt);
     } catch (const std::exception& e) {

@@ -30,31 +30,6 @@
 
 namespace rockshed::cli {
 
-// A file of the command's input (the case file, a file of a run folder), registered so
-// that no output replaces it.
-std::string read_text(const std::string& path, const std::string& role) {
-    files::register_input(path, role);
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw std::runtime_error(path + ": cannot read");
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-// The files of a run folder that the import reads, those of them that are there, each an
-// input of the command. The folder's other files are not read: a report written there
-// before (dem import DIR -o DIR/report.txt, again), LAMMPS's dumps, settled.restart (GB
-// for a large 3D scene).
-lammps::RunOutputs read_run_folder(const std::string& dir, const std::vector<const char*>& names) {
-    lammps::RunOutputs out;
-    out.folder = dir;
-    for (const char* name : names)
-        if (std::filesystem::is_regular_file(dir + "/" + name))
-            out.files[name] = read_text(dir + "/" + name, "a file of the run folder");
-    return out;
-}
-
 namespace {
 
 // The case file copied into the folder, so that `dem import DIR` reads the same case.

@@ -2,6 +2,7 @@
 // The engines of `rockshed dem impact`: the embedded DEM or LAMMPS (dem_lammps_command.cpp).
 #include "rockshed/dem/scene.hpp"
 #include "rockshed/input/dem_run.hpp"
+#include "lammps_runs.hpp"
 #include "rockshed/lammps/import.hpp"
 #include "rockshed/report/report_format.hpp"
 #include "rockshed/studies/scene_case.hpp"
@@ -16,13 +17,6 @@ namespace rockshed::cli {
 /// The --engine keywords of `dem impact` and `dem export`.
 inline constexpr const char* embedded_engine = "embedded";
 inline constexpr const char* lammps_engine = "lammps";
-
-/// The text of a file the command reads (the case file, a file of a run folder),
-/// registered as an input (files::register_input) under `role`.
-std::string read_text(const std::string& path, const std::string& role);
-
-/// The files `names` of a run folder that are there, each read as an input.
-lammps::RunOutputs read_run_folder(const std::string& dir, const std::vector<const char*>& names);
 
 /// Runs the case's scene on the packing with the engine (`jobs`: LAMMPS's MPI ranks).
 dem::DemRunResult run_scene_on_engine(const std::string& engine, int jobs,

@@ -1,7 +1,5 @@
 // The LAMMPS runs of a workflow in a folder run elsewhere (lammps_runs.hpp).
 #include "lammps_runs.hpp"
-#include "commands.hpp"
-#include "dem_lammps_command.hpp"
 
 #include "rockshed/core/error.hpp"
 #include "rockshed/files/output_file.hpp"
@@ -12,10 +10,38 @@
 
 #include <fmt/format.h>
 
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace rockshed::cli {
+
+// A file of the command's input (the case file, a file of a run folder), registered so
+// that no output replaces it.
+std::string read_text(const std::string& path, const std::string& role) {
+    files::register_input(path, role);
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw std::runtime_error(path + ": cannot read");
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// The files of a run folder that the import reads, those of them that are there, each an
+// input of the command. The folder's other files are not read: a report written there
+// before (dem import DIR -o DIR/report.txt, again), LAMMPS's dumps, settled.restart (GB
+// for a large 3D scene).
+lammps::RunOutputs read_run_folder(const std::string& dir, const std::vector<const char*>& names) {
+    lammps::RunOutputs out;
+    out.folder = dir;
+    for (const char* name : names)
+        if (std::filesystem::is_regular_file(dir + "/" + name))
+            out.files[name] = read_text(dir + "/" + name, "a file of the run folder");
+    return out;
+}
 
 namespace {
 
@@ -81,6 +107,20 @@ lammps::ExportedRun export_scene(const studies::SceneCase& c, const dem::Packing
     return lammps::export_run(c.scene, c.envelope, packing, c.world);
 }
 
+// DIR/name read back after checking that it was exported from the scene `c`.
+dem::DemRunResult import_folder(const std::string& dir, const std::string& name,
+                                const std::string& command, const studies::SceneCase& c,
+                                const dem::Packing& packing) {
+    const std::string folder = dir + "/" + name;
+    if (!finished(folder))
+        throw std::runtime_error(folder + ": the run has not finished (no \"run complete\" in " +
+                                 lammps::done_output + "); run it (sh " + dir +
+                                 "/run_all.sh) and `" + command + "` again");
+    const lammps::RunOutputs out = read_run_folder(folder, run_outputs);
+    lammps::check_run_manifest(out, expected_manifest(export_scene(c, packing)));
+    return lammps::import_run(out, c.scene, c.envelope, packing, c.world);
+}
+
 } // namespace
 
 std::string scene_run_name(const studies::SceneCase& c, const std::string& prefix) {
@@ -96,14 +136,15 @@ SceneEngine LammpsRuns::engine(const std::string& prefix) const {
     const std::string dir = dir_;
     const std::string command = command_;
     return [dir, prefix, command](const studies::SceneCase& c, const dem::Packing& packing) {
-        const std::string folder = dir + "/" + scene_run_name(c, prefix);
-        if (!finished(folder))
-            throw std::runtime_error(folder + ": the run has not finished (no \"run complete\" in " +
-                                     lammps::done_output + "); run it (sh " + dir +
-                                     "/run_all.sh) and `" + command + "` again");
-        const lammps::RunOutputs out = read_run_folder(folder, run_outputs);
-        lammps::check_run_manifest(out, expected_manifest(export_scene(c, packing)));
-        return lammps::import_run(out, c.scene, c.envelope, packing, c.world);
+        return import_folder(dir, scene_run_name(c, prefix), command, c, packing);
+    };
+}
+
+SceneEngine LammpsRuns::engine_named(const std::string& name) const {
+    const std::string dir = dir_;
+    const std::string command = command_;
+    return [dir, name, command](const studies::SceneCase& c, const dem::Packing& packing) {
+        return import_folder(dir, name, command, c, packing);
     };
 }
 
@@ -139,7 +180,7 @@ std::size_t LammpsRuns::export_missing(const std::vector<PlannedRun>& runs,
     }
     (void)quiet; // what is left to run is the command's answer, printed even with -q
     if (to_run > 0)
-        print_stderr("rockshed: {}: {} of {} LAMMPS runs to run ({} exported now, {}): run them "
+        fmt::print(stderr, "rockshed: {}: {} of {} LAMMPS runs to run ({} exported now, {}): run them "
                      "(sh {}/run_all.sh, or on a cluster: {}/README.md), then `{}` again\n",
                      dir_, to_run, runs.size(), exported, phase, dir_, dir_, command_);
     return to_run;

@@ -1,12 +1,15 @@
 #pragma once
-// The LAMMPS runs of a workflow (check, dem calibrate) in a folder the user runs elsewhere
-// (docs/dem.md "Runs elsewhere"): DIR/<run>/ is the `dem export` folder of one of the
+// The LAMMPS runs of a workflow (check, dem calibrate, bench/slab_study) in a folder the
+// user runs elsewhere
+// (docs/dem.md "Runs elsewhere"); library rockshed::lammps_runs, shared by the CLI and the
+// slab study program: DIR/<run>/ is the `dem export` folder of one of the
 // workflow's scenes. What has finished there is imported; what is missing is exported
 // there, to be run (sh DIR/run_all.sh, or each folder's run.sh on a cluster) and copied
 // back. The loading runs are sized by the free falls' arrival speeds, so they are
 // exported in a second phase, from the first phase's imported results.
 #include "rockshed/dem/packing.hpp"
 #include "rockshed/dem/scene.hpp"
+#include "rockshed/lammps/import.hpp"
 #include "rockshed/studies/scene_case.hpp"
 
 #include <functional>
@@ -14,6 +17,14 @@
 #include <vector>
 
 namespace rockshed::cli {
+
+/// The text of a file the command reads (the case file, a file of a run folder),
+/// registered as an input (files::register_input) under `role`.
+std::string read_text(const std::string& path, const std::string& role);
+
+/// The files `names` of a run folder that are there, each read as an input. The folder's
+/// other files are not read (a report written there, LAMMPS's dumps, settled.restart).
+lammps::RunOutputs read_run_folder(const std::string& dir, const std::vector<const char*>& names);
 
 using SceneEngine =
     std::function<dem::DemRunResult(const studies::SceneCase&, const dem::Packing&)>;
@@ -40,6 +51,9 @@ class LammpsRuns {
     /// lammps::check_run_manifest). A folder that is missing or not finished is an error
     /// naming it.
     SceneEngine engine(const std::string& prefix = "") const;
+    /// The same for a workflow whose scenes have names of their own (the slab study's
+    /// ids): every scene through DIR/`name`.
+    SceneEngine engine_named(const std::string& name) const;
 
     /// The runs of `runs` that have not finished in the folder: those not there yet are
     /// exported into it (with run_all.sh and README.md; all or nothing); those there are

@@ -230,6 +230,14 @@ void check_column_keys(const std::vector<SlabColumn>& first, const std::vector<S
 
 } // namespace
 
+SceneCase slab_run_case(const SlabScene& scene, const SlabStudySettings& settings) {
+    SceneCase c = slab_scene_case(scene, settings);
+    const double duration = slab_run_duration(slab_model_readout(c, settings), settings);
+    c.scene.duration = duration;
+    c.scene.max_duration = std::max(c.scene.max_duration, duration);
+    return c;
+}
+
 SlabStudyResult run_slab_study(const std::vector<SlabScene>& scenes,
                                const SlabStudySettings& settings, const PackingSource& packings,
                                unsigned jobs, const EnsembleProgress& progress,
@@ -237,7 +245,7 @@ SlabStudyResult run_slab_study(const std::vector<SlabScene>& scenes,
     SlabStudyResult out;
     std::vector<SceneCase> cases;
     for (const SlabScene& s : scenes) {
-        SceneCase c = slab_scene_case(s, settings);
+        SceneCase c = slab_run_case(s, settings);
         SlabSceneResult r;
         r.scene = s;
         r.width = c.packing.width;
@@ -246,9 +254,7 @@ SlabStudyResult run_slab_study(const std::vector<SlabScene>& scenes,
         r.thickness_ratio = s.diameter / s.thickness;
         r.model = slab_model_readout(c, settings);
         r.penetration_ratio = r.model.penetration / s.thickness;
-        r.run_duration = slab_run_duration(r.model, settings);
-        c.scene.duration = r.run_duration;
-        c.scene.max_duration = std::max(c.scene.max_duration, r.run_duration);
+        r.run_duration = c.scene.duration;
         if (engines)
             c.engine = engines(s);
         cases.push_back(std::move(c));

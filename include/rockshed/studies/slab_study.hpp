@@ -152,6 +152,10 @@ SlabModelReadout slab_model_readout(const SceneCase& c, const SlabStudySettings&
 /// max_run_duration [s].
 double slab_run_duration(const SlabModelReadout& model, const SlabStudySettings& settings);
 
+/// The DEM scene as run_slab_study runs it: slab_scene_case with the run's duration
+/// (slab_run_duration of the model's first wave).
+SceneCase slab_run_case(const SlabScene& scene, const SlabStudySettings& settings);
+
 /// The samples nearest to interval, 2 × interval, … (each sample at most once).
 std::vector<SlabWaveformPoint> waveform_every(const std::vector<dem::DemSample>& samples,
                                               double interval);
