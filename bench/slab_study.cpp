@@ -492,7 +492,7 @@ bool slab_runs_ready(const Options& opt, const std::vector<studies::SlabScene>& 
     std::vector<cli::PlannedRun> planned;
     for (const studies::SlabScene& s : scenes)
         planned.push_back({s.id, studies::slab_run_case(s, settings)});
-    return runs.export_missing(planned, packings, "the slab study's scenes", false) == 0;
+    return runs.export_missing(planned, packings, "the slab study's scenes") == 0;
 }
 
 // The scenes of the table, or those named by --only (in the table's order).

@@ -87,7 +87,7 @@ void run_check(const CheckOptions& opt) {
     if (!opt.runs.empty()) {
         const LammpsRuns runs(opt.runs, fmt::format("rockshed check {} --runs {}{}", opt.case_file,
                                                     opt.runs, check_flags(opt)));
-        if (!calibration_runs_ready(runs, scene, c.calibration.seeds, scenes, packings, opt.quiet))
+        if (!calibration_runs_ready(runs, scene, c.calibration.seeds, scenes, packings))
             return; // runs exported, to be run elsewhere; no report yet
         scene.engine = runs.engine();
         for (std::size_t k = 0; k < scenes.size(); ++k)

@@ -193,7 +193,7 @@ void run_dem_calibrate(const DemCalibrateOptions& opt) {
         const LammpsRuns runs(
             opt.runs, fmt::format("rockshed dem calibrate {} --runs {}{}", opt.case_file, opt.runs,
                                   opt.seeds > 0 ? fmt::format(" --seeds {}", opt.seeds) : ""));
-        if (!calibration_runs_ready(runs, scene, c.calibration.seeds, {}, packings, opt.quiet))
+        if (!calibration_runs_ready(runs, scene, c.calibration.seeds, {}, packings))
             return; // runs exported, to be run elsewhere; no report yet
         scene.engine = runs.engine();
     }

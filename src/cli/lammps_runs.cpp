@@ -150,7 +150,7 @@ SceneEngine LammpsRuns::engine_named(const std::string& name) const {
 
 std::size_t LammpsRuns::export_missing(const std::vector<PlannedRun>& runs,
                                        const studies::PackingSource& packings,
-                                       const std::string& phase, bool quiet) const {
+                                       const std::string& phase) const {
     files::OutputSet outputs;
     std::size_t to_run = 0, exported = 0;
     for (const PlannedRun& r : runs) {
@@ -178,8 +178,7 @@ std::size_t LammpsRuns::export_missing(const std::vector<PlannedRun>& runs,
         outputs.add(dir_ + "/README.md", readme(command_, phase), "--runs");
         outputs.commit();
     }
-    (void)quiet; // what is left to run is the command's answer, printed even with -q
-    if (to_run > 0)
+    if (to_run > 0) // the command's answer: printed even with -q
         fmt::print(stderr, "rockshed: {}: {} of {} LAMMPS runs to run ({} exported now, {}): run them "
                      "(sh {}/run_all.sh, or on a cluster: {}/README.md), then `{}` again\n",
                      dir_, to_run, runs.size(), exported, phase, dir_, dir_, command_);
@@ -190,7 +189,7 @@ std::string against_prefix(std::size_t k) { return fmt::format("against{}_", k +
 
 bool calibration_runs_ready(const LammpsRuns& runs, const studies::SceneCase& scene,
                             std::size_t seeds, const std::vector<studies::SceneCase>& against,
-                            const studies::PackingSource& packings, bool quiet) {
+                            const studies::PackingSource& packings) {
     std::vector<PlannedRun> falls;
     const std::vector<std::uint64_t> mine = studies::packing_seeds(scene.packing.seed, seeds);
     for (const std::uint64_t seed : mine) {
@@ -203,7 +202,7 @@ bool calibration_runs_ready(const LammpsRuns& runs, const studies::SceneCase& sc
                 studies::with_packing_seed(studies::free_fall_case(against[k]), seed);
             falls.push_back({scene_run_name(f, against_prefix(k)), std::move(f)});
         }
-    if (runs.export_missing(falls, packings, "phase 1 of 2, the free falls", quiet) > 0)
+    if (runs.export_missing(falls, packings, "phase 1 of 2, the free falls") > 0)
         return false;
     std::vector<PlannedRun> loading;
     const SceneEngine import = runs.engine();
@@ -217,8 +216,7 @@ bool calibration_runs_ready(const LammpsRuns& runs, const studies::SceneCase& sc
     }
     return runs.export_missing(loading, packings,
                                "phase 2 of 2, the constant-velocity loading runs sized by the "
-                               "free falls' arrival speeds",
-                               quiet) == 0;
+                               "free falls' arrival speeds") == 0;
 }
 
 } // namespace rockshed::cli

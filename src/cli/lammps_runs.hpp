@@ -60,8 +60,8 @@ class LammpsRuns {
     /// checked against their scene (an error names what differs). Returns how many are
     /// still to run (0: every run of the phase has finished).
     std::size_t export_missing(const std::vector<PlannedRun>& runs,
-                               const studies::PackingSource& packings, const std::string& phase,
-                               bool quiet) const;
+                               const studies::PackingSource& packings,
+                               const std::string& phase) const;
 
   private:
     std::string dir_;
@@ -75,7 +75,7 @@ class LammpsRuns {
 /// run of both phases has finished (the workflow may then run with runs.engine()).
 bool calibration_runs_ready(const LammpsRuns& runs, const studies::SceneCase& scene,
                             std::size_t seeds, const std::vector<studies::SceneCase>& against,
-                            const studies::PackingSource& packings, bool quiet);
+                            const studies::PackingSource& packings);
 
 /// The prefix of the k-th (from 0) cross-validation case's folders.
 std::string against_prefix(std::size_t k);

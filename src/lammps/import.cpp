@@ -300,10 +300,14 @@ void check_run_manifest(const RunOutputs& out, const std::string& case_manifest,
     if (d.empty())
         return;
     std::string list;
-    for (const std::string& x : d)
+    bool older = false; // keys the folder lacks: written before the manifest had them
+    for (const std::string& x : d) {
         list += (list.empty() ? "" : "; ") + x;
+        older = older || x.find(" none (the case: ") != std::string::npos;
+    }
     throw ComputationError(out.folder + "/" + manifest_file +
                            ": the folder was exported from another case or scene: " + list +
+                           (older ? " (keys it lacks: an export of an older rockshed)" : "") +
                            " (export it again from this case)");
 }
 

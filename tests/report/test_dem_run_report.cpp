@@ -266,6 +266,13 @@ TEST_SUITE("report/dem_run_report") {
               "\"choices\": [", "cushion width W = 5 m from [dem.packing] (5.00 D)"})
             CHECK_MESSAGE(has(json, part), part);
         CHECK(json.find("\"steps\"") < json.find("\"mode\""));
+        // The first wave's own peak, after the overall peak's time (new keys; the old ones
+        // keep their place).
+        CHECK(json.find("\"time_to_peak_s\"") < json.find("\"first_wave_peak_impact_force_N\""));
+        CHECK(json.find("\"first_wave_peak_impact_force_N\"") <
+              json.find("\"first_wave_time_to_peak_s\""));
+        CHECK(json.find("\"first_wave_time_to_peak_s\"") <
+              json.find("\"peak_transmitted_force_N\""));
         const std::string csv = impact_text(test::dem_case(), ReportFormat::Csv);
         CHECK(csv.rfind("key,value\nvelocity_m_s,28\npeak_impact_force_N,3387697.5\n", 0) == 0);
         CHECK(has(impact_text(test::dem_case(), ReportFormat::Text), " 3387.7 kN/m\n"));
