@@ -277,7 +277,7 @@ TEST_SUITE("dem/scene_samples") {
         CHECK(read_first_wave({}, 1e4, 0.005).end == 0.0);
     }
 
-    TEST_CASE("first-wave peak: apart from a later, larger wave; the overall peak otherwise") {
+    TEST_CASE("first-wave peak: apart from a later, larger wave, else the overall peak") {
         // 6 kN/m at 5 ms, down to 3 at 8 ms, then up to 10 at 14 ms (the strike on the base):
         // the overall peak is 10 at 14 ms. 3 is 3 below the running peak 6 and the rise past
         // 3 + 1 (10 % of 10) comes at 8.86 ms, so the first wave's peak is 6 at 5 ms.
