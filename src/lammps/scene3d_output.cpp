@@ -245,8 +245,8 @@ std::vector<std::string> settle_warnings(const SettleReport& s, const Scene3dDef
     if (std::abs(s.window_void_ratio - def.target_void_ratio) > void_ratio_tolerance_3d)
         w.push_back(fmt::format(
             "the settled void ratio e = {:.3f} (interior window) is {:.3f} from the target {} "
-            "(tolerance {}): the pour sets the grains poured, not e; a looser cushion needs a "
-            "higher deposition_friction (docs/lammps-3d.md \"Rest and density\")",
+            "(tolerance {}): the pour sets the grains poured, not e, and the deposition friction "
+            "moves e by some 0.06 at most (docs/lammps-3d.md \"Rest and density\")",
             s.window_void_ratio, s.window_void_ratio - def.target_void_ratio,
             def.target_void_ratio, void_ratio_tolerance_3d));
     return w;
