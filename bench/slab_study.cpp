@@ -20,6 +20,8 @@
 #include "rockshed/files/packing_cache.hpp"
 #include "rockshed/input/dem_case.hpp"
 #include "rockshed/input/speed_error_scenes.hpp"
+#include "lammps_runs.hpp"
+#include "rockshed/lammps/run.hpp"
 #include "rockshed/plot/figure.hpp"
 
 #include <CLI/CLI.hpp>
@@ -456,7 +458,42 @@ struct Options {
     bool quick = false;
     bool plan = false;
     std::vector<std::string> only; ///< scene ids; empty = all
+    std::string engine = "embedded"; ///< the DEM engine of the runs: embedded | lammps
+    std::string runs; ///< LAMMPS runs folder (src/cli/lammps_runs.hpp); "" = run here
 };
+
+// The engine of every scene: empty (the embedded DEM), LAMMPS on one rank per run
+// (docs/dem.md "LAMMPS engine": the same scene exported, run and read back), or the
+// scene's folder DIR/<id> of a runs folder.
+studies::SlabEngines slab_engines(const Options& opt) {
+    if (!opt.runs.empty()) {
+        const cli::LammpsRuns runs(opt.runs, "bench/slab_study --runs " + opt.runs);
+        return [runs](const studies::SlabScene& s) { return runs.engine_named(s.id); };
+    }
+    if (opt.engine != "lammps")
+        return {};
+    return [](const studies::SlabScene&) {
+        return [](const studies::SceneCase& c, const dem::Packing& packing) {
+            return lammps::run_scene_with_lammps(c.scene, c.envelope, packing, c.world);
+        };
+    };
+}
+
+// --runs: exports the scenes not yet in the folder; true once every one has finished.
+bool slab_runs_ready(const Options& opt, const std::vector<studies::SlabScene>& scenes,
+                     const studies::SlabStudySettings& settings,
+                     const studies::PackingSource& packings) {
+    if (opt.runs.empty())
+        return true;
+    std::string flags = opt.quick ? " --quick" : "";
+    for (const std::string& id : opt.only)
+        flags += " --only " + id;
+    const cli::LammpsRuns runs(opt.runs, "bench/slab_study --runs " + opt.runs + flags);
+    std::vector<cli::PlannedRun> planned;
+    for (const studies::SlabScene& s : scenes)
+        planned.push_back({s.id, studies::slab_run_case(s, settings)});
+    return runs.export_missing(planned, packings, "the slab study's scenes") == 0;
+}
 
 // The scenes of the table, or those named by --only (in the table's order).
 std::vector<studies::SlabScene> chosen_scenes(const Options& opt) {
@@ -516,6 +553,7 @@ std::string timing_md(const studies::SlabStudyResult& study, const Options& opt,
     md += fmt::format("- machine: {}\n- flags: {}\n- threads (-j): {}\n",
                       input::machine_description(), ROCKSHED_BENCH_FLAGS,
                       opt.jobs == 0 ? std::string("all cores") : std::to_string(opt.jobs));
+    md += fmt::format("- DEM engine (--engine): {}\n", opt.engine);
     md += fmt::format("- packings: {} from the cache, {} generated; all there after {:.1f} s\n",
                       timing.from_cache.load(), timing.generated.load(), timing.first_run);
     md += fmt::format("- {} DEM runs: {:.1f} s of run time in all (sum over threads); the "
@@ -551,11 +589,14 @@ int run(const Options& opt) {
         fmt::print(stderr, "slab_study: {:6.1f} s [{}/{}] {}: {}\n", timing.since_start(), i + 1,
                    scenes.size(), scenes[i].id, stage);
     };
+    if (!slab_runs_ready(opt, scenes, settings, packings))
+        return 0; // exported, to be run elsewhere; no results yet
     const studies::SlabStudyResult study = studies::run_slab_study(
         scenes, settings, packings, opt.jobs, progress,
         [&settings](const studies::SceneCase& c, const studies::SlabSceneResult&) {
             return transmitted_force_model_columns(c, settings.density);
-        });
+        },
+        slab_engines(opt));
 
     const std::string scene_md = scene_table_md(study), seed_md = seed_table_md(study),
                       packing_md = packings_md(timing.packings);
@@ -606,7 +647,17 @@ int main(int argc, char** argv) {
     app.add_flag("--plan", opt.plan, "print the scene table with the model's Π, run no DEM");
     app.add_option("--only", opt.only, "run only these scenes (ids of --plan, comma-separated)")
         ->delimiter(',');
+    app.add_option("--engine", opt.engine,
+                   "the DEM engine of the runs: embedded (default) | lammps (LAMMPS from "
+                   "$ROCKSHED_LAMMPS or PATH, one rank per run, the runs on -j threads)")
+        ->check(CLI::IsMember({"embedded", "lammps"}));
+    app.add_option("--runs", opt.runs,
+                   "LAMMPS runs folder: import the scenes finished there (DIR/<id>), export the "
+                   "missing ones into it to be run elsewhere (implies --engine lammps; "
+                   "docs/dem.md \"Runs elsewhere\")");
     CLI11_PARSE(app, argc, argv);
+    if (!opt.runs.empty())
+        opt.engine = "lammps";
     try {
         return run(opt);
     } catch (const std::exception& e) {

@@ -2,12 +2,15 @@
 // The engines of `rockshed dem impact`: the embedded DEM or LAMMPS (dem_lammps_command.cpp).
 #include "rockshed/dem/scene.hpp"
 #include "rockshed/input/dem_run.hpp"
+#include "lammps_runs.hpp"
+#include "rockshed/lammps/import.hpp"
 #include "rockshed/report/report_format.hpp"
 #include "rockshed/studies/scene_case.hpp"
 
 #include <functional>
 
 #include <string>
+#include <vector>
 
 namespace rockshed::cli {
 

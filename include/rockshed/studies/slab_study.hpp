@@ -152,6 +152,10 @@ SlabModelReadout slab_model_readout(const SceneCase& c, const SlabStudySettings&
 /// max_run_duration [s].
 double slab_run_duration(const SlabModelReadout& model, const SlabStudySettings& settings);
 
+/// The DEM scene as run_slab_study runs it: slab_scene_case with the run's duration
+/// (slab_run_duration of the model's first wave).
+SceneCase slab_run_case(const SlabScene& scene, const SlabStudySettings& settings);
+
 /// The samples nearest to interval, 2 × interval, … (each sample at most once).
 std::vector<SlabWaveformPoint> waveform_every(const std::vector<dem::DemSample>& samples,
                                               double interval);
@@ -172,11 +176,17 @@ struct SlabStudyResult {
     SlabSeedScatter seeds;
 };
 
+/// The engine of a scene's DEM run (SceneCase::engine), by scene; empty, or an empty
+/// engine: the embedded DEM. The program's `--engine lammps` gives LAMMPS's.
+using SlabEngines = std::function<std::function<dem::DemRunResult(
+    const SceneCase&, const dem::Packing&)>(const SlabScene&)>;
+
 /// Runs the study: the model of every scene, then the DEM scenes on `jobs` threads
-/// (run_scenes), then `columns` per scene. Identical for any `jobs`.
+/// (run_scenes, each by its engine from `engines`), then `columns` per scene. Identical for
+/// any `jobs`.
 SlabStudyResult run_slab_study(const std::vector<SlabScene>& scenes,
                                const SlabStudySettings& settings, const PackingSource& packings,
                                unsigned jobs, const EnsembleProgress& progress = {},
-                               const SlabColumns& columns = {});
+                               const SlabColumns& columns = {}, const SlabEngines& engines = {});
 
 } // namespace rockshed::studies
