@@ -55,6 +55,7 @@ struct Options {
     std::string doc;
     bool plan = false, tiny = false, cached_only = false;
     double size_ratio = 0.0; ///< D / d_max; 0 = the study's
+    double pour_wave_speed = -1.0; ///< c of the pour [m/s]; < 0 = the study's
     std::string scripts;     ///< write each scene's pour.in and impact.in under this folder
     std::vector<std::string> only;
 };
@@ -77,6 +78,7 @@ struct CachedRun {
     fs::path dir;
     double wall = 0.0; ///< LAMMPS wall clock of the run when it was made [s]
     bool ran_now = false;
+    std::string scripts; ///< a cushion's: the scripts that made it (the impacts' cache key)
 };
 
 /// The files of `out` named in `names`, plus the script and the wall time, as one set.
@@ -97,6 +99,8 @@ void store(const fs::path& dir, const lammps::RunOutputs& out,
 }
 
 const std::vector<std::string> cushion_files = {"settled.restart", "settle_report.txt", "pour.log"};
+const std::vector<std::string> resettle_files = {"settled.restart", "settle_report.txt",
+                                                 "resettle.log"};
 const std::vector<std::string> impact_files = {
     "samples.txt",       "rings.txt",  "forces_step.txt", "complete.txt",
     "settle_report.txt", "impact.log", "impact_end.txt"};
@@ -104,7 +108,7 @@ const std::vector<std::string> impact_files = {
 std::optional<CachedRun> cached(const fs::path& dir) {
     if (!fs::exists(dir / "wall_s.txt"))
         return std::nullopt;
-    return CachedRun{dir, std::stod(read_text(dir / "wall_s.txt")), false};
+    return CachedRun{dir, std::stod(read_text(dir / "wall_s.txt")), false, {}};
 }
 
 // --- running ------------------------------------------------------------------------------
@@ -117,7 +121,9 @@ struct SceneOutcome {
 };
 struct CushionOutcome {
     lammps::Slab3dPackingKey key;
-    std::optional<CachedRun> run;
+    std::optional<CachedRun> run;      ///< the cushion the impacts start from
+    std::optional<CachedRun> poured;   ///< its pour, where it was re-settled after
+    lammps::SettleReport poured_settle; ///< the pour's settle report (re-settled cushions)
     std::string lammps_version;
     std::string error;
 };
@@ -144,11 +150,13 @@ struct Study {
     }
 
     CachedRun pour(const lammps::Slab3dPackingKey& key) {
-        const lammps::Scene3dDefinition d = lammps::slab3d_cushion_definition(key, settings);
+        const lammps::Scene3dDefinition d = lammps::slab3d_pour_definition(key, settings);
         const std::string script = lammps::pour_script(d);
         const fs::path dir = cache / "cushions" / (key.label() + "-" + hash_text(script));
-        if (auto c = cached(dir))
+        if (auto c = cached(dir)) {
+            c->scripts = script;
             return *c;
+        }
         if (opt.cached_only)
             throw std::runtime_error("cushion " + key.label() + " is not in the cache");
         say(fmt::format("pour {} ({} grains poured)", key.label(),
@@ -158,15 +166,40 @@ struct Study {
         const double wall = since(t0);
         store(dir, out, cushion_files, "pour.in", script, wall);
         say(fmt::format("poured {} in {:.1f} s", key.label(), wall));
-        return {dir, wall, true};
+        return {dir, wall, true, script};
+    }
+
+    /// The poured cushion re-settled at the study's stiffness (slab3d_resettles).
+    CachedRun resettle(const lammps::Slab3dPackingKey& key, const CachedRun& poured) {
+        lammps::Scene3dDefinition d = lammps::slab3d_cushion_definition(key, settings);
+        d.settle_time = settings.resettle_time;
+        const lammps::ResettleRamp ramp = lammps::slab3d_resettle_ramp(settings);
+        const std::string script = lammps::resettle_script(d, ramp);
+        const fs::path dir = cache / "cushions" /
+                             (key.label() + "-resettled-" + hash_text(poured.scripts + script));
+        if (auto c = cached(dir)) {
+            c->scripts = poured.scripts + script;
+            return *c;
+        }
+        if (opt.cached_only)
+            throw std::runtime_error("cushion " + key.label() + " is not re-settled in the cache");
+        say(fmt::format("re-settle {} ({:.2f} s at k_n {:.3g} N/m)", key.label(), d.settle_time,
+                        lammps::derive(d).normal_stiffness));
+        const auto t0 = std::chrono::steady_clock::now();
+        const lammps::RunOutputs out = lammps::run_slab3d_resettle(
+            d, ramp, read_text(poured.dir / "settled.restart"), run_options());
+        const double wall = since(t0);
+        store(dir, out, resettle_files, "resettle.in", script, wall);
+        say(fmt::format("re-settled {} in {:.1f} s", key.label(), wall));
+        return {dir, wall, true, poured.scripts + script};
     }
 
     void impact(std::size_t i, const CachedRun& cushion) {
         const Slab3dScene& s = scenes[i];
         const lammps::Scene3dDefinition d = lammps::slab3d_definition(s, settings);
         const std::string script = lammps::impact_script(d);
-        const std::string pour_in = read_text(cushion.dir / "pour.in");
-        const fs::path dir = cache / "impacts" / (s.id + "-" + hash_text(script + pour_in));
+        const fs::path dir =
+            cache / "impacts" / (s.id + "-" + hash_text(script + cushion.scripts));
         std::optional<CachedRun> run = cached(dir);
         if (!run) {
             if (opt.cached_only)
@@ -178,7 +211,7 @@ struct Study {
                 read_text(cushion.dir / "settle_report.txt"), run_options());
             const double wall = since(t0);
             store(dir, out, impact_files, "impact.in", script, wall);
-            run = CachedRun{dir, wall, true};
+            run = CachedRun{dir, wall, true, {}};
         }
         lammps::RunOutputs texts;
         texts.folder = dir.string();
@@ -204,6 +237,12 @@ struct Study {
             co.run = pour(co.key);
             const std::string log = read_text(co.run->dir / "pour.log");
             co.lammps_version = log.substr(0, log.find('\n'));
+            if (lammps::slab3d_resettles(settings)) {
+                co.poured = co.run;
+                co.poured_settle = lammps::parse_settle_report(
+                    {"settle_report.txt", read_text(co.poured->dir / "settle_report.txt")});
+                co.run = resettle(co.key, *co.poured);
+            }
         } catch (const std::exception& e) {
             co.error = e.what();
             say("cushion " + co.key.label() + ": " + co.error);
@@ -227,15 +266,19 @@ struct Study {
     void run_all() {
         outcomes.assign(scenes.size(), {});
         for (const auto& k : cushions)
-            cushion_outcomes.push_back({k, std::nullopt, {}, {}});
+            cushion_outcomes.push_back({k, std::nullopt, std::nullopt, {}, {}, {}});
         // The costliest cushions first (grains poured × steps, its impacts' steps): the
         // workers end at about the same time.
         std::vector<std::pair<double, std::size_t>> order;
         for (std::size_t c = 0; c < cushions.size(); ++c) {
             const auto dv =
                 lammps::derive(lammps::slab3d_cushion_definition(cushions[c], settings));
+            const double resettle_steps =
+                (settings.resettle_ramp_time + settings.resettle_time) / dv.time_step;
             double cost = static_cast<double>(dv.grains_poured) *
-                          static_cast<double>(dv.deposition_steps + dv.settle_steps);
+                          (lammps::slab3d_resettles(settings)
+                               ? resettle_steps // the soft pour is usually in the cache
+                               : static_cast<double>(dv.deposition_steps + dv.settle_steps));
             for (const Slab3dScene& s : scenes)
                 if (lammps::slab3d_packing_key(s) == cushions[c])
                     cost += 1.5 * static_cast<double>(dv.grains_poured) *
@@ -571,6 +614,8 @@ int run(const Options& opt) {
         st.settings.size_ratio = 5.0;
     if (opt.size_ratio > 0.0)
         st.settings.size_ratio = opt.size_ratio;
+    if (opt.pour_wave_speed >= 0.0) // 0 or the chain speed: poured at the impact's stiffness
+        st.settings.pour_wave_speed = opt.pour_wave_speed;
     st.cushions = lammps::slab3d_packings(st.scenes);
     if (opt.plan) {
         print_plan(st);
@@ -652,6 +697,10 @@ int main(int argc, char** argv) {
     app.add_flag("--tiny", opt.tiny, "two tiny scenes (D = 0.5 m, T = 0.4 m, D/d_max 5)");
     app.add_option("--size-ratio", opt.size_ratio, "D / d_max instead of the study's")
         ->check(CLI::PositiveNumber);
+    app.add_option("--pour-wave-speed", opt.pour_wave_speed,
+                   "c of the pour [m/s] (then re-settled at the impact's); 0: pour at the "
+                   "impact's stiffness")
+        ->check(CLI::NonNegativeNumber);
     app.add_option("--only", opt.only, "run only these scenes (ids of --plan, comma-separated)")
         ->delimiter(',');
     CLI11_PARSE(app, argc, argv);

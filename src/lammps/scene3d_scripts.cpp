@@ -176,6 +176,45 @@ std::string pour_script(const Scene3dDefinition& def) {
     return s;
 }
 
+std::string resettle_script(const Scene3dDefinition& def, const ResettleRamp& ramp) {
+    const Scene3dDerived dv = derive(def);
+    std::string s = header(def, dv, "re-settle at this stiffness") +
+                    "processors      * * 1\nread_restart    soft.restart\nreset_timestep  0\n"
+                    "comm_modify     vel yes\n";
+    // The restart keeps the groups, the pair style and the contact histories; each
+    // pair_coeff below changes k_n, k_s and the dashpots of every contact (the overlaps
+    // stay, so a sudden 9-fold k_n throws the cushion up: the ramp is geometric in c).
+    s += pair_coeff(def, dv, def.friction) + neighbours(def, dv, false);
+    const long long stage_steps =
+        std::max<long long>(1, std::llround(ramp.time / ramp.stages / dv.time_step));
+    s += fmt::format("timestep        {}\nfix             grav sand gravity {} vector 0 0 -1\n"
+                     "fix             move sand nve/sphere\nthermo_style    custom step time "
+                     "atoms ke\nthermo          {}\n"
+                     "# the ramp: c from {} to {} m/s in {} stages of {} steps, with a drag\n"
+                     "# -gamma v on every grain, gamma = mean grain mass / {} s (fix viscous\n"
+                     "# manual page): the cushion's bounce mode is barely damped by its contacts\n"
+                     "fix             damp sand viscous {}\n",
+                     dv.time_step, standard_gravity, stage_steps, ramp.from_wave_speed,
+                     def.wave_speed, ramp.stages, stage_steps, ramp.damping_time,
+                     2.0 * dv.reference_mass / ramp.damping_time);
+    for (int i = 1; i < ramp.stages; ++i) {
+        Scene3dDefinition d = def;
+        d.wave_speed = ramp.from_wave_speed * std::pow(def.wave_speed / ramp.from_wave_speed,
+                                                       static_cast<double>(i) / ramp.stages);
+        s += pair_coeff(d, derive(d), def.friction) + fmt::format("run             {}\n", stage_steps);
+    }
+    s += pair_coeff(def, dv, def.friction) +
+         fmt::format("run             {}\n# held at the new stiffness, damped ({} s)\n"
+                     "run             {}\nunfix           damp\n",
+                     stage_steps, ramp.hold_time,
+                     std::max<long long>(1, std::llround(ramp.hold_time / dv.time_step)));
+    s += fmt::format("# settling at the new stiffness with the production friction, undamped "
+                     "({} s)\n",
+                     def.settle_time);
+    s += settle_report(def) + "write_restart   settled.restart\n";
+    return s;
+}
+
 namespace {
 
 std::string block_atoms(const Scene3dDefinition& def, const BlockSpheres& b, const Types& t) {

@@ -180,6 +180,17 @@ Scene3dDefinition slab3d_cushion_definition(const Slab3dPackingKey& key,
     return d;
 }
 
+Scene3dDefinition slab3d_pour_definition(const Slab3dPackingKey& key,
+                                         const Slab3dStudySettings& s) {
+    Slab3dStudySettings soft = s;
+    soft.chain_wave_speed = slab3d_resettles(s) ? s.pour_wave_speed : s.chain_wave_speed;
+    return slab3d_cushion_definition(key, soft);
+}
+
+bool slab3d_resettles(const Slab3dStudySettings& s) {
+    return s.pour_wave_speed > 0.0 && s.pour_wave_speed != s.chain_wave_speed;
+}
+
 Scene3dDefinition slab3d_definition(const Slab3dScene& scene, const Slab3dStudySettings& s) {
     Scene3dDefinition d = slab3d_cushion_definition(slab3d_packing_key(scene), s);
     d.block.profile = slab3d_profile(scene.shape, scene.diameter, s);
@@ -448,6 +459,24 @@ RunOutputs run_slab3d_pour(const Scene3dDefinition& cushion, const RunOptions& o
     cushion.validate();
     return run_lammps_stages({{"pour.in", pour_script(cushion)}}, {{"pour.in", "pour.log"}},
                              options);
+}
+
+ResettleRamp slab3d_resettle_ramp(const Slab3dStudySettings& s) {
+    ResettleRamp r;
+    r.from_wave_speed = s.pour_wave_speed;
+    r.stages = s.resettle_ramp_stages;
+    r.time = s.resettle_ramp_time;
+    return r;
+}
+
+RunOutputs run_slab3d_resettle(const Scene3dDefinition& cushion, const ResettleRamp& ramp,
+                               const std::string& restart, const RunOptions& options) {
+    cushion.validate();
+    RunOptions o = options;
+    o.skip_suffix = "soft.restart"; // the input, not read back
+    return run_lammps_stages({{"resettle.in", resettle_script(cushion, ramp)},
+                              {"soft.restart", restart}},
+                             {{"resettle.in", "resettle.log"}}, o);
 }
 
 RunOutputs run_slab3d_impact(const Scene3dDefinition& def, const std::string& restart,

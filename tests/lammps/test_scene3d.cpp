@@ -256,6 +256,56 @@ TEST_SUITE("lammps") {
               needed + static_cast<double>(dv.grain_columns * dv.grain_columns));
     }
 
+    TEST_CASE("scene3d: the re-settle script ramps c geometrically to the definition's") {
+        Scene3dDefinition d;
+        d.wave_speed = 100.0;
+        d.settle_time = 0.1;
+        lammps::ResettleRamp ramp;
+        ramp.from_wave_speed = 25.0; // a ratio of 4: stage i has c = 25 · 4^(i/N)
+        ramp.stages = 4;
+        ramp.time = 0.02;
+        ramp.hold_time = 0.01;
+        const lammps::Scene3dDerived dv = lammps::derive(d);
+        const std::string s = lammps::resettle_script(d, ramp);
+        CHECK(line_words(s, "read_restart ")[1] == "soft.restart");
+        CHECK(line_words(s, "write_restart ")[1] == "settled.restart");
+        CHECK(as_double(line_words(s, "timestep ")[1]) == dv.time_step);
+        // The first pair_coeff sets the final stiffness before any step (no step is run
+        // before the ramp's first stage sets its own), then one per stage, the last = d's.
+        REQUIRE(count_lines(s, "pair_coeff ") == ramp.stages + 1);
+        for (int i = 1; i <= ramp.stages; ++i) {
+            Scene3dDefinition e = d;
+            e.wave_speed = 25.0 * std::pow(4.0, i / 4.0);
+            const lammps::Scene3dDerived de = lammps::derive(e);
+            const auto w = line_words(s, "pair_coeff ", i);
+            REQUIRE(w.size() == 16);
+            CAPTURE(i);
+            // k_n ∝ c² (stiffness_for_wave_speed): the ratio to the final is 4^(2(i−N)/N).
+            CHECK(as_double(w[4]) == doctest::Approx(de.normal_stiffness).epsilon(1e-14));
+            CHECK(as_double(w[4]) ==
+                  doctest::Approx(dv.normal_stiffness * std::pow(4.0, 2.0 * (i - 4) / 4.0)));
+            CHECK(as_double(w[5]) == doctest::Approx(de.normal_damping).epsilon(1e-14));
+            CHECK(as_double(w[10]) == d.friction);
+        }
+        // The drag during ramp and hold: γ = mean grain mass (2 m_ref) / damping_time.
+        const auto drag = line_words(s, "fix             damp ");
+        REQUIRE(drag.size() == 5);
+        CHECK(as_double(drag[4]) ==
+              doctest::Approx(2.0 * dv.reference_mass / ramp.damping_time).epsilon(1e-14));
+        // Runs: 4 stages of 0.005 s, the hold, the drag removed, then the settle of d.
+        std::vector<long long> runs;
+        for (int i = 0; i < count_lines(s, "run "); ++i)
+            runs.push_back(std::stoll(line_words(s, "run ", i)[1]));
+        REQUIRE(runs.size() == 6);
+        for (int i = 0; i < 4; ++i)
+            CHECK(runs[i] == std::llround(0.005 / dv.time_step));
+        CHECK(runs[4] == std::llround(0.01 / dv.time_step));
+        CHECK(runs[5] == dv.settle_steps);
+        CHECK(s.find("unfix           damp") < s.find("run             " +
+                                                       std::to_string(dv.settle_steps)));
+        CHECK(count_lines(s, "print ") == 10); // the settle report, as the pour's
+    }
+
     TEST_CASE("scene3d: fixed-sphere walls close the box on four sides up to T + d_max") {
         Scene3dDefinition d;
         d.sides = lammps::SideBoundary::FixedSpheres;

@@ -146,6 +146,24 @@ double ring_area_in_square(double r_in, double r_out, double side);
 
 std::string pour_script(const Scene3dDefinition& def);   ///< pour.in
 std::string impact_script(const Scene3dDefinition& def); ///< impact.in
+/// The stiffness ramp of resettle_script.
+struct ResettleRamp {
+    double from_wave_speed = 33.0; ///< c of the poured cushion [m/s]
+    int stages = 20;               ///< steps of c, geometric from from_wave_speed [-]
+    double time = 0.2;             ///< the whole ramp [s]
+    double hold_time = 0.1;        ///< then held at the new c, still damped [s]
+    /// The drag of ramp and hold, -γ v on each grain, γ = mean grain mass / this [s]:
+    /// the cushion's bounce mode (±16 % of its weight on the base, 80 ms) is barely damped
+    /// by the contacts' dashpots.
+    double damping_time = 0.02;
+};
+/// resettle.in: reads a cushion settled at another stiffness (soft.restart), raises its
+/// contacts' c geometrically to this definition's over the ramp (its time step all along;
+/// a sudden 9-fold k_n throws the cushion up) with a drag on the grains, holds it, then
+/// settles it undamped for def.settle_time with μ (the same settle report) and writes
+/// settled.restart (docs/slab3d/README.md "The stiffer
+/// cushion": a pour at a soft k_n costs a third of the steps).
+std::string resettle_script(const Scene3dDefinition& def, const ResettleRamp& ramp);
 std::string run_readme(const Scene3dDefinition& def);    ///< README.txt
 std::string run_shell(const Scene3dDefinition& def);     ///< run.sh
 

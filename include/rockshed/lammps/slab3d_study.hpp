@@ -65,14 +65,22 @@ struct Slab3dStudySettings {
     double size_ratio = 10.0;       ///< D / d_max [-] (chosen for the wall time: README)
     double grain_ratio = 0.5;       ///< d_min / d_max [-] (docs/lammps-3d.md default)
     double width_ratio = 3.0;       ///< W / D [-], rounded up to 0.1 m (default_cushion_width_3d)
-    double chain_wave_speed = 33.0; ///< c of k_n = π ρ_s d50 c² / 6 [m/s] (docs/lammps-3d.md)
+    /// c of k_n = π ρ_s d50 c² / 6 [m/s] (docs/lammps-3d.md) in the impact: 100 m/s, the
+    /// stiffer cushion (docs/slab3d/README.md "The stiffer cushion"; the first study's 33)
+    double chain_wave_speed = 100.0;
+    /// c of the pour [m/s]; where it differs from chain_wave_speed the cushion is poured
+    /// at it and re-settled at chain_wave_speed for resettle_time (a third of the steps)
+    double pour_wave_speed = 33.0;
+    double resettle_ramp_time = 0.2; ///< the ramp from pour_wave_speed (ResettleRamp) [s]
+    int resettle_ramp_stages = 20;   ///< its steps of c [-]
+    double resettle_time = 0.1;      ///< then the settling at chain_wave_speed [s]
     /// ρ of the model [kg/m³]: the dry density of the 3D cushions, e ≈ 0.53 with ρ_s = 2650
     /// kg/m³ (bench/results/lammps3d.md: e = 0.52–0.55); the CSV gives each packing's own.
     double model_density = 1730.0;
-    /// Vσ of the model [m/s]: the speed of the main front through these cushions, 31–37
-    /// m/s in the study's first run (docs/slab3d/README.md; the arrival T/t_p of the 1 kN
-    /// precursor is about three times that); the CSV gives each packing's own.
-    double model_wave_speed = 35.0;
+    /// Vσ of the model [m/s]: the speed of the main front through these cushions, 1.06 c
+    /// (33–37 m/s at c = 33 m/s on the D = 1 m cushions of the first study; all time scales
+    /// go with √(m/k), docs/slab3d/README.md); the CSV gives each packing's own.
+    double model_wave_speed = 105.0;
     double cap_radius_ratio = 0.8;       ///< R / D of the cap [-] (2D study: R = 0.8 D)
     double cap_height_ratio = 0.175;     ///< h / D of the cap [-] (2D study: h = 0.175 D)
     double block_sphere_diameter = 0.05; ///< d_b [m]: flat edge rounded by 0.025 m (2D)
@@ -137,6 +145,11 @@ std::vector<Slab3dPackingKey> slab3d_packings(const std::vector<Slab3dScene>& sc
 /// depend on it).
 Scene3dDefinition slab3d_cushion_definition(const Slab3dPackingKey& key,
                                             const Slab3dStudySettings& settings);
+/// The pour of that cushion: slab3d_cushion_definition at pour_wave_speed.
+Scene3dDefinition slab3d_pour_definition(const Slab3dPackingKey& key,
+                                         const Slab3dStudySettings& settings);
+/// Whether the cushion is poured at another stiffness and re-settled (resettle_script).
+bool slab3d_resettles(const Slab3dStudySettings& settings);
 /// A scene's definition: its cushion's, with the scene's block and impact run.
 Scene3dDefinition slab3d_definition(const Slab3dScene& scene, const Slab3dStudySettings& settings);
 
@@ -199,6 +212,13 @@ bool same_but_seed(const Slab3dScene& a, const Slab3dScene& b);
 /// Pours and settles a cushion: the outputs hold settled.restart, settle_report.txt and
 /// pour.log.
 RunOutputs run_slab3d_pour(const Scene3dDefinition& cushion, const RunOptions& options);
+/// Re-settles a poured cushion (its settled.restart) at `cushion`'s stiffness for
+/// cushion.settle_time (resettle_script): the outputs hold settled.restart,
+/// settle_report.txt and resettle.log.
+RunOutputs run_slab3d_resettle(const Scene3dDefinition& cushion, const ResettleRamp& ramp,
+                               const std::string& restart, const RunOptions& options);
+/// The ramp of the study's re-settling (from pour_wave_speed).
+ResettleRamp slab3d_resettle_ramp(const Slab3dStudySettings& settings);
 /// The impact of `def` from a cushion's restart file and settle report (run_slab3d_pour's).
 RunOutputs run_slab3d_impact(const Scene3dDefinition& def, const std::string& restart,
                              const std::string& settle_report, const RunOptions& options);
