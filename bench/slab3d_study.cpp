@@ -183,7 +183,9 @@ struct Study {
         }
         if (opt.cached_only)
             throw std::runtime_error("cushion " + key.label() + " is not re-settled in the cache");
-        say(fmt::format("re-settle {} ({:.2f} s at k_n {:.3g} N/m)", key.label(), d.settle_time,
+        say(fmt::format("re-settle {} (ramp {:.2f} s, hold {:.2f} s, settle {:.2f} s at k_n {:.3g} "
+                        "N/m)",
+                        key.label(), ramp.time, ramp.hold_time, d.settle_time,
                         lammps::derive(d).normal_stiffness));
         const auto t0 = std::chrono::steady_clock::now();
         const lammps::RunOutputs out = lammps::run_slab3d_resettle(
@@ -194,8 +196,9 @@ struct Study {
         return {dir, wall, true, poured.scripts + script};
     }
 
-    void impact(std::size_t i, const CachedRun& cushion) {
-        const Slab3dScene& s = scenes[i];
+    /// One run of scene `s` (from the cache or LAMMPS) and its read-outs.
+    std::pair<Slab3dSceneResult, CachedRun> impact_run(const Slab3dScene& s,
+                                                       const CachedRun& cushion) {
         const lammps::Scene3dDefinition d = lammps::slab3d_definition(s, settings);
         const std::string script = lammps::impact_script(d);
         const fs::path dir =
@@ -218,17 +221,41 @@ struct Study {
         for (const std::string& n : impact_files)
             texts.files[n] = read_text(dir / n);
         const lammps::Scene3dRun parsed = lammps::parse_slab3d_impact(texts, d);
-        outcomes[i].result =
-            lammps::slab3d_read_scene(s, settings, parsed, lammps::slab3d_grains_at_end(texts));
-        outcomes[i].impact_wall = run->wall;
-        outcomes[i].impact_ran_now = run->ran_now;
+        return {lammps::slab3d_read_scene(s, settings, parsed, lammps::slab3d_grains_at_end(texts)),
+                *run};
+    }
+
+    /// The scene's run; a block still sinking at the end (faster than 5 % of v0 downward)
+    /// is run again twice as long, up to max_extended_duration. The wall time counts all.
+    void impact(std::size_t i, const CachedRun& cushion) {
+        Slab3dScene s = scenes[i];
+        double wall = 0.0;
+        bool ran_now = false;
+        for (;;) {
+            auto [r, run] = impact_run(s, cushion);
+            wall += run.wall;
+            ran_now = ran_now || run.ran_now;
+            const double longer = 2.0 * r.run_duration;
+            if (r.dem.final_velocity <= 0.05 * s.velocity ||
+                longer > settings.max_extended_duration + 1e-9) {
+                outcomes[i].result = std::move(r);
+                break;
+            }
+            say(fmt::format("{}: the block still sinks at {:.2f} m/s after {:.0f} ms: run again "
+                            "for {:.0f} ms",
+                            s.id, r.dem.final_velocity, u::to_ms(r.run_duration),
+                            u::to_ms(longer)));
+            s.run_duration = longer;
+        }
+        outcomes[i].impact_wall = wall;
+        outcomes[i].impact_ran_now = ran_now;
         const Slab3dSceneResult& r = *outcomes[i].result;
         say(fmt::format("{}: F_f {:.0f} kN, F_t over static {:.0f} kN, ratio {:.2f}, S_max {:.2f} "
                         "m{}{}",
                         s.id, u::to_kN(r.dem.peak_block_force),
                         u::to_kN(r.dem.peak_base_force_over_static), r.force_ratio,
                         r.dem.max_penetration, r.reached_base ? ", reaches the base" : "",
-                        run->ran_now ? fmt::format(" ({:.1f} s)", run->wall) : " (cached)"));
+                        ran_now ? fmt::format(" ({:.1f} s)", wall) : " (cached)"));
     }
 
     void cushion_task(std::size_t c) {
@@ -449,22 +476,30 @@ std::string seed_table_md(const std::vector<Slab3dSceneResult>& results,
 }
 
 std::string packings_md(const Study& st, const std::vector<Slab3dSceneResult>& results) {
+    // A re-settled cushion (slab3d_resettles) also shows its pour's state: the re-settling
+    // must leave it at rest (base force = weight) and of about the same density.
     std::string md = "| cushion | D [m] | T [m] | seed | W [m] | d_max [m] | grains | e (interior) "
-                     "| ρ_d (interior) [kg/m³] | static base force [kN] | fastest grain [m/s] | "
-                     "Vσ, main front [m/s] (scenes) | pour wall [s] |\n"
-                     "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+                     "| ρ_d (interior) [kg/m³] | ρ_d poured [kg/m³] | static base force [kN] | "
+                     "base force / weight [-] | fastest grain [m/s] | fastest poured [m/s] | "
+                     "Vσ, main front [m/s] (scenes) | pour wall [s] | re-settle wall [s] |\n"
+                     "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const CushionOutcome& c : st.cushion_outcomes) {
         const auto it = std::find_if(results.begin(), results.end(),
                                      [&](const auto& r) { return r.packing == c.key.label(); });
         if (it == results.end() || !c.run)
             continue;
         const lammps::SettleReport& s = it->settle;
-        md += fmt::format("| {} | {:.2f} | {:.1f} | {} | {:.1f} | {:.4f} | {} | {:.3f} | {:.0f} | "
-                          "{:.1f} | {:.3f} | {:.0f} ({}) | {:.0f} |\n",
-                          c.key.label(), c.key.diameter, c.key.thickness, c.key.seed, it->width,
-                          it->d_max, s.sand_spheres, s.window_void_ratio, s.window_dry_density,
-                          u::to_kN(s.base_force), s.max_speed, it->packing_wave_speed,
-                          it->packing_wave_speed_scenes, c.run->wall);
+        const bool re = c.poured.has_value();
+        md += fmt::format(
+            "| {} | {:.2f} | {:.1f} | {} | {:.1f} | {:.4f} | {} | {:.3f} | {:.0f} | {} | {:.1f} | "
+            "{:.4f} | {:.3f} | {} | {:.0f} ({}) | {:.0f} | {} |\n",
+            c.key.label(), c.key.diameter, c.key.thickness, c.key.seed, it->width, it->d_max,
+            s.sand_spheres, s.window_void_ratio, s.window_dry_density,
+            re ? fmt::format("{:.0f}", c.poured_settle.window_dry_density) : "–",
+            u::to_kN(s.base_force), s.base_force / (s.sand_mass * u::standard_gravity),
+            s.max_speed, re ? fmt::format("{:.3f}", c.poured_settle.max_speed) : "–",
+            it->packing_wave_speed, it->packing_wave_speed_scenes,
+            re ? c.poured->wall : c.run->wall, re ? fmt::format("{:.0f}", c.run->wall) : "–");
     }
     return md;
 }
@@ -526,11 +561,17 @@ plot::Figure ratio_figure(const std::vector<Slab3dSceneResult>& results, const c
 
 std::string timing_md(const Study& st, double total) {
     double pours = 0.0, impacts = 0.0, pours_now = 0.0, impacts_now = 0.0;
+    double resettles = 0.0, resettles_now = 0.0;
     std::string version;
     for (const CushionOutcome& c : st.cushion_outcomes)
         if (c.run) {
-            pours += c.run->wall;
-            pours_now += c.run->ran_now ? c.run->wall : 0.0;
+            const CachedRun& pour = c.poured ? *c.poured : *c.run;
+            pours += pour.wall;
+            pours_now += pour.ran_now ? pour.wall : 0.0;
+            if (c.poured) {
+                resettles += c.run->wall;
+                resettles_now += c.run->ran_now ? c.run->wall : 0.0;
+            }
             version = c.lammps_version;
         }
     for (const SceneOutcome& o : st.outcomes)
@@ -544,16 +585,19 @@ std::string timing_md(const Study& st, double total) {
     md += fmt::format("- LAMMPS: {} (Debian 12 package lammps 20220106)\n", version);
     md += fmt::format("- LAMMPS runs at once (-j): {}; MPI ranks per run: {}\n", st.opt.jobs,
                       st.opt.ranks);
+    const double all = pours + resettles + impacts;
     md += fmt::format("- LAMMPS wall time, summed over the runs as they were made: pours {:.0f} s, "
-                      "impacts {:.0f} s, total {:.0f} s ({:.1f} min)\n",
-                      pours, impacts, pours + impacts, (pours + impacts) / 60.0);
-    md += fmt::format("- this invocation: {:.0f} s of pours and {:.0f} s of impacts run now (the "
-                      "rest from the cache), {:.0f} s wall clock in all\n\n",
-                      pours_now, impacts_now, total);
-    md += "| cushion | pour wall [s] |\n|---|---|\n";
+                      "re-settlings {:.0f} s, impacts {:.0f} s, total {:.0f} s ({:.1f} min)\n",
+                      pours, resettles, impacts, all, all / 60.0);
+    md += fmt::format("- this invocation: {:.0f} s of pours, {:.0f} s of re-settlings and {:.0f} s "
+                      "of impacts run now (the rest from the cache), {:.0f} s wall clock in all\n\n",
+                      pours_now, resettles_now, impacts_now, total);
+    md += "| cushion | pour wall [s] | re-settle wall [s] |\n|---|---|---|\n";
     for (const CushionOutcome& c : st.cushion_outcomes)
         if (c.run)
-            md += fmt::format("| {} | {:.1f} |\n", c.key.label(), c.run->wall);
+            md += fmt::format("| {} | {:.1f} | {} |\n", c.key.label(),
+                              c.poured ? c.poured->wall : c.run->wall,
+                              c.poured ? fmt::format("{:.1f}", c.run->wall) : "–");
     md += "\n| scene | impact run [ms] | impact wall [s] |\n|---|---|---|\n";
     for (std::size_t i = 0; i < st.scenes.size(); ++i)
         if (st.outcomes[i].result)

@@ -196,7 +196,9 @@ Scene3dDefinition slab3d_definition(const Slab3dScene& scene, const Slab3dStudyS
     d.block.profile = slab3d_profile(scene.shape, scene.diameter, s);
     d.block.mass = scene.mass;
     d.block.velocity = scene.velocity;
-    d.impact_duration = slab3d_run_duration(slab3d_model_readout(scene, s), s);
+    d.impact_duration = scene.run_duration > 0.0
+                            ? scene.run_duration
+                            : slab3d_run_duration(slab3d_model_readout(scene, s), s);
     // A heavy block on a thin cushion presses grains through the base (soft contacts):
     // counted, not fatal (docs/slab3d/README.md "Blocks that reach the base").
     d.ignore_lost_grains = true;

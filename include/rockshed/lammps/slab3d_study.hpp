@@ -58,6 +58,10 @@ struct Slab3dScene {
     double drop_height = 0.0; ///< H [m] of a full-scale set-up (v0 = √(2 g H)); 0 = none
     double thickness = 0.9;   ///< T [m]
     std::uint32_t seed = 1;   ///< packing seed
+    /// The impact run from the release [s]; 0 = slab3d_run_duration's. Set by the study
+    /// program where a block is still sinking at the end (Slab3dStudySettings::
+    /// max_extended_duration), never in the table.
+    double run_duration = 0.0;
 };
 
 /// The cushion and run settings every scene shares (docs/slab3d/README.md "Scene table").
@@ -92,6 +96,9 @@ struct Slab3dStudySettings {
     double run_pulse_durations = 1.0;    ///< and pulse durations [-]
     double run_margin = 0.005;           ///< added for the gap and the read-out's average [s]
     double max_run_duration = 0.15;      ///< cap of an impact run [s]
+    /// A block still sinking at the end of its run is run again twice as long, up to this
+    /// [s] (the model's pulse is shorter than the DEM's for the slow heavy blocks)
+    double max_extended_duration = 0.6;
     double waveform_interval = 1.0e-3;   ///< of the written waveforms [s]
 };
 
