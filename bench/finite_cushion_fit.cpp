@@ -94,11 +94,10 @@ std::vector<Scene> scenes_2d(const std::string& path) {
 /// The 3D study's cushion density and Vσ for the model. The density is each cushion's
 /// (`density_kg_m3`). Vσ by the loading definition (docs/model.md, "The stress-wave
 /// velocity"): the Vσ that gives the DEM's force on a flat block at first contact,
-/// F = ρ Vσ v0 A', measured on each cushion's flat block of the 2 t thickness sweep (peak
-/// within 5 ms of contact); a cushion without such a block takes the mean of the others.
-/// The arrival speed T/t_p of the CSV (`wave_speed_m_s`) is not used: the DEM's first-wave
-/// force is 0.4 times ρ (T/t_p) v0 A' on these soft cushions, and one cushion's arrival
-/// read-out is not a speed (88 km/s).
+/// F = ρ Vσ v0 A', measured on each cushion's flat block (peak within 5 ms of contact;
+/// 62–75 m/s on the c = 100 m/s cushions); a cushion without such a block takes the mean
+/// of the others. The CSV's main-front speed (`wave_speed_m_s`, 70–110 m/s) is not the
+/// loading Vσ: its ratio to it is what k_c fits (docs/model.md, 3D calibration).
 std::map<std::string, double> loading_wave_speeds(const std::vector<Row>& rows,
                                                   const std::string& path) {
     std::map<std::string, double> per_packing;
@@ -267,8 +266,9 @@ core::FiniteCushionConstants fit(const std::vector<Scene>& scenes,
                                       0.25, 400, 1e-7));
 }
 
-/// The 3D calibration: only the layer's modulus c_s (Nelder–Mead on log c_s), the other
-/// constants the 2D ones (docs/model.md: what differs in 3D and why).
+/// A look at a 3D calibration of the layer's modulus c_s alone (Nelder–Mead on log c_s),
+/// the other constants the start's (--fit3d-layer-only; the first, soft-cushion study's
+/// calibration, docs/model.md).
 core::FiniteCushionConstants fit_layer_only(const std::vector<Scene>& scenes,
                                             core::FiniteCushionConstants start) {
     using P = std::array<double, 1>;
@@ -388,13 +388,14 @@ int main(int argc, char** argv) {
     CLI::App app{"The finite-cushion model against the 2D and 3D DEM thickness studies"};
     std::string path2d = std::string(ROCKSHED_SOURCE_DIR) + "/docs/slab/scenes.csv";
     std::string path3d, out_md;
-    bool do_fit = false, plausibility = false, fit3d_all = false;
+    bool do_fit = false, plausibility = false, fit3d_layer_only = false;
     double cs2 = -1.0, lag = -1.0;
     app.add_option("--scenes2d", path2d, "the 2D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--scenes3d", path3d, "the 3D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--out", out_md, "write the tables (Markdown) to this file");
     app.add_flag("--fit", do_fit, "calibrate each dimension's constants");
-    app.add_flag("--fit3d-all", fit3d_all, "3D: fit every constant, not only c_s (a look)");
+    app.add_flag("--fit3d-layer-only", fit3d_layer_only,
+                 "3D: fit only c_s, the other constants as they are (a look)");
     app.add_flag("--plausibility-3d", plausibility,
                  "the 3D constants on the full-scale drop-weight tests' set-ups");
     app.add_option("--cs", cs2, "override c_s (2D and 3D) for a look");
@@ -410,7 +411,8 @@ int main(int argc, char** argv) {
             if (lag >= 0.0)
                 k.layer_lag = lag;
             if (do_fit) {
-                const bool layer_only = dim == core::Dimension::Axisymmetric3D && !fit3d_all;
+                const bool layer_only =
+                    dim == core::Dimension::Axisymmetric3D && fit3d_layer_only;
                 k = layer_only ? fit_layer_only(scenes, k) : fit(scenes, k);
                 k.spread_angle = std::atan(fit_spread(scenes, k));
                 fmt::print(

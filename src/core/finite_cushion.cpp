@@ -58,20 +58,25 @@ void FiniteCushionConstants::validate() const {
 
 FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
     // bench/finite_cushion_fit --fit (docs/model.md, "The finite cushion"): 2D on
-    // docs/slab/scenes.csv; 3D on data/slab3d/scenes.csv, where only c_s and β differ.
+    // docs/slab/scenes.csv; 3D on data/slab3d/scenes.csv (the stiffer cushion, c = 100 m/s),
+    // every constant but ζ and ℓ fitted there (docs/model.md: why they differ from 2D).
     FiniteCushionConstants c;
-    c.travel_speed_ratio = 0.81771;             // k_c
-    c.dispersion = 0.23504;                     // κ
-    c.damping_length = 122.4;                   // λ [m]
-    c.return_spread_angle = std::atan(0.53054); // β_r
-    c.compacted_fraction = 0.1;                 // ζ: a choice (no DEM scene calibrates it)
-    c.layer_lag = 0.0;                          // ℓ: none (one round trip fitted worse)
+    c.compacted_fraction = 0.1; // ζ: a choice (no DEM scene calibrates it)
+    c.layer_lag = 0.0;          // ℓ: none (one round trip fitted worse)
     if (dim == Dimension::Plane2D) {
-        c.spread_angle = std::atan(0.63974); // β (median of the scenes' 90 % half-widths)
-        c.layer_stiffness_ratio = 0.14979;   // c_s
+        c.travel_speed_ratio = 0.81771;             // k_c
+        c.dispersion = 0.23504;                     // κ
+        c.damping_length = 122.4;                   // λ [m]
+        c.return_spread_angle = std::atan(0.53054); // β_r
+        c.spread_angle = std::atan(0.63974);        // β (median of the scenes' 90 % half-widths)
+        c.layer_stiffness_ratio = 0.14979;          // c_s
     } else {
-        c.spread_angle = std::atan(1.0991); // β (median of the scenes' 90 % radii)
-        c.layer_stiffness_ratio = 0.0;      // c_s: the fit goes to 0 (grains escape sideways)
+        c.travel_speed_ratio = 1.0728;              // k_c: the front over the loading Vσ
+        c.dispersion = 0.11879;                     // κ
+        c.damping_length = 157.04;                  // λ [m]
+        c.return_spread_angle = std::atan(0.80122); // β_r
+        c.spread_angle = std::atan(1.0302);         // β (median of the scenes' 90 % radii)
+        c.layer_stiffness_ratio = 0.09996;          // c_s
     }
     return c;
 }
