@@ -224,10 +224,34 @@ TEST_SUITE("lammps/slab3d_study") {
         st.size_ratio = 5.0;
         const std::vector<Slab3dScene> scenes = slab3d_tiny_scenes();
         REQUIRE(slab3d_packings(scenes).size() == 1);
-        const Scene3dDefinition cushion = slab3d_cushion_definition(slab3d_packings(scenes)[0], st);
-        const RunOutputs pour = run_slab3d_pour(cushion, {});
+        const Slab3dPackingKey key = slab3d_packings(scenes)[0];
+        // Poured at the soft pour_wave_speed, re-settled at chain_wave_speed (the study's way).
+        REQUIRE(slab3d_resettles(st));
+        const Scene3dDefinition soft = slab3d_pour_definition(key, st);
+        CHECK(soft.wave_speed == st.pour_wave_speed);
+        const RunOutputs poured = run_slab3d_pour(soft, {});
+        REQUIRE(poured.files.count("settled.restart") == 1);
+        Scene3dDefinition cushion = slab3d_cushion_definition(key, st);
+        CHECK(cushion.wave_speed == st.chain_wave_speed);
+        cushion.settle_time = st.resettle_time;
+        const RunOutputs pour = run_slab3d_resettle(cushion, slab3d_resettle_ramp(st),
+                                                    poured.files.at("settled.restart"), {});
         REQUIRE(pour.files.count("settled.restart") == 1);
         REQUIRE(pour.files.count("settle_report.txt") == 1);
+        CHECK(pour.files.count("soft.restart") == 0); // the input, not read back
+        {
+            const SettleReport a = parse_settle_report({"a", poured.files.at("settle_report.txt")});
+            const SettleReport b = parse_settle_report({"b", pour.files.at("settle_report.txt")});
+            // The same grains, at rest on the base (its force the weight within 2 %), of
+            // nearly the same density: the stiffer contacts give back their extra overlap
+            // (the study's cushions: 0.9–2.7 % less dense), nothing is thrown up.
+            CHECK(b.sand_spheres == a.sand_spheres);
+            CHECK(b.base_force ==
+                  doctest::Approx(b.sand_mass * units::standard_gravity).epsilon(0.02));
+            CHECK(b.window_dry_density < a.window_dry_density);
+            CHECK(b.window_dry_density > 0.96 * a.window_dry_density);
+            CHECK(b.surface_height < a.surface_height + 0.5 * cushion.d_max);
+        }
         std::vector<Slab3dSceneResult> results;
         for (const Slab3dScene& s : scenes) {
             const Scene3dDefinition d = slab3d_definition(s, st);
@@ -264,7 +288,7 @@ TEST_SUITE("lammps/slab3d_study") {
                       doctest::Approx(1e-3).epsilon(0.01));
             // The cushion's Vσ is the mean of its two scenes' main-front speeds, each T over
             // the time between the half-rises of F_f and of F_t.
-            // Both are near the chain speed c behind k_n (measured: 38 and 40 m/s, c = 33).
+            // Both are near the chain speed c behind k_n (measured at c = 33: 38 and 40 m/s).
             CHECK(r.front_wave_speed >= 0.5 * st.chain_wave_speed);
             CHECK(r.front_wave_speed <= 3.0 * st.chain_wave_speed);
             CHECK(r.front_wave_speed == doctest::Approx(r.scene.thickness / r.front_travel_time));
