@@ -55,7 +55,7 @@ struct FiniteCushionConstants {
 };
 
 /// The calibrated constants for a dimension (2D: docs/slab/scenes.csv; 3D:
-/// data/slab3d/scenes.csv, where only c_s and β differ).
+/// data/slab3d/scenes.csv, the stiffer-cushion study, every constant but ζ and ℓ refitted).
 FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim);
 
 /// The calibrated range: outside it a result is computed and warned, never refused.
