@@ -109,7 +109,30 @@ TEST_SUITE("lammps/slab3d_study") {
             CHECK((d.impact_duration >= m.time_to_peak + 2.0 * m.round_trip_time ||
                    d.impact_duration == doctest::Approx(st.max_run_duration)));
             CHECK_NOTHROW(impact_script(d));
+            CHECK(s.run_duration == 0.0); // the table never sets a run length
+            // A run length set on the scene (the program's extension of a block still
+            // sinking) is the impact's, and changes nothing else of the definition.
+            Slab3dScene longer = s;
+            longer.run_duration = 2.0 * d.impact_duration;
+            Scene3dDefinition f = slab3d_definition(longer, st);
+            CHECK(f.impact_duration == 2.0 * d.impact_duration);
+            f.impact_duration = d.impact_duration;
+            CHECK(impact_script(f) == impact_script(d));
         }
+        // The pour of the stiffer study: the cushion at pour_wave_speed, the rest the same.
+        REQUIRE(slab3d_resettles(st));
+        for (const Slab3dPackingKey& k : keys) {
+            Scene3dDefinition soft = slab3d_pour_definition(k, st);
+            CHECK(soft.wave_speed == st.pour_wave_speed);
+            soft.wave_speed = st.chain_wave_speed;
+            CHECK(pour_script(soft) == pour_script(slab3d_cushion_definition(k, st)));
+        }
+        Slab3dStudySettings same = st;
+        same.pour_wave_speed = same.chain_wave_speed;
+        CHECK_FALSE(slab3d_resettles(same));
+        same.pour_wave_speed = 0.0;
+        CHECK_FALSE(slab3d_resettles(same));
+        CHECK(slab3d_pour_definition(keys[0], same).wave_speed == same.chain_wave_speed);
     }
 
     TEST_CASE("slab3d: the model's Π of a flat block without gravity is M / (2 ρ A T)") {
