@@ -55,6 +55,7 @@ struct Options {
     std::string doc;
     bool plan = false, tiny = false, cached_only = false;
     double size_ratio = 0.0; ///< D / d_max; 0 = the study's
+    double pour_wave_speed = -1.0; ///< c of the pour [m/s]; < 0 = the study's
     std::string scripts;     ///< write each scene's pour.in and impact.in under this folder
     std::vector<std::string> only;
 };
@@ -77,6 +78,7 @@ struct CachedRun {
     fs::path dir;
     double wall = 0.0; ///< LAMMPS wall clock of the run when it was made [s]
     bool ran_now = false;
+    std::string scripts; ///< a cushion's: the scripts that made it (the impacts' cache key)
 };
 
 /// The files of `out` named in `names`, plus the script and the wall time, as one set.
@@ -97,6 +99,8 @@ void store(const fs::path& dir, const lammps::RunOutputs& out,
 }
 
 const std::vector<std::string> cushion_files = {"settled.restart", "settle_report.txt", "pour.log"};
+const std::vector<std::string> resettle_files = {"settled.restart", "settle_report.txt",
+                                                 "resettle.log"};
 const std::vector<std::string> impact_files = {
     "samples.txt",       "rings.txt",  "forces_step.txt", "complete.txt",
     "settle_report.txt", "impact.log", "impact_end.txt"};
@@ -104,7 +108,7 @@ const std::vector<std::string> impact_files = {
 std::optional<CachedRun> cached(const fs::path& dir) {
     if (!fs::exists(dir / "wall_s.txt"))
         return std::nullopt;
-    return CachedRun{dir, std::stod(read_text(dir / "wall_s.txt")), false};
+    return CachedRun{dir, std::stod(read_text(dir / "wall_s.txt")), false, {}};
 }
 
 // --- running ------------------------------------------------------------------------------
@@ -117,7 +121,9 @@ struct SceneOutcome {
 };
 struct CushionOutcome {
     lammps::Slab3dPackingKey key;
-    std::optional<CachedRun> run;
+    std::optional<CachedRun> run;      ///< the cushion the impacts start from
+    std::optional<CachedRun> poured;   ///< its pour, where it was re-settled after
+    lammps::SettleReport poured_settle; ///< the pour's settle report (re-settled cushions)
     std::string lammps_version;
     std::string error;
 };
@@ -144,11 +150,13 @@ struct Study {
     }
 
     CachedRun pour(const lammps::Slab3dPackingKey& key) {
-        const lammps::Scene3dDefinition d = lammps::slab3d_cushion_definition(key, settings);
+        const lammps::Scene3dDefinition d = lammps::slab3d_pour_definition(key, settings);
         const std::string script = lammps::pour_script(d);
         const fs::path dir = cache / "cushions" / (key.label() + "-" + hash_text(script));
-        if (auto c = cached(dir))
+        if (auto c = cached(dir)) {
+            c->scripts = script;
             return *c;
+        }
         if (opt.cached_only)
             throw std::runtime_error("cushion " + key.label() + " is not in the cache");
         say(fmt::format("pour {} ({} grains poured)", key.label(),
@@ -158,15 +166,43 @@ struct Study {
         const double wall = since(t0);
         store(dir, out, cushion_files, "pour.in", script, wall);
         say(fmt::format("poured {} in {:.1f} s", key.label(), wall));
-        return {dir, wall, true};
+        return {dir, wall, true, script};
     }
 
-    void impact(std::size_t i, const CachedRun& cushion) {
-        const Slab3dScene& s = scenes[i];
+    /// The poured cushion re-settled at the study's stiffness (slab3d_resettles).
+    CachedRun resettle(const lammps::Slab3dPackingKey& key, const CachedRun& poured) {
+        lammps::Scene3dDefinition d = lammps::slab3d_cushion_definition(key, settings);
+        d.settle_time = settings.resettle_time;
+        const lammps::ResettleRamp ramp = lammps::slab3d_resettle_ramp(settings);
+        const std::string script = lammps::resettle_script(d, ramp);
+        const fs::path dir = cache / "cushions" /
+                             (key.label() + "-resettled-" + hash_text(poured.scripts + script));
+        if (auto c = cached(dir)) {
+            c->scripts = poured.scripts + script;
+            return *c;
+        }
+        if (opt.cached_only)
+            throw std::runtime_error("cushion " + key.label() + " is not re-settled in the cache");
+        say(fmt::format("re-settle {} (ramp {:.2f} s, hold {:.2f} s, settle {:.2f} s at k_n {:.3g} "
+                        "N/m)",
+                        key.label(), ramp.time, ramp.hold_time, d.settle_time,
+                        lammps::derive(d).normal_stiffness));
+        const auto t0 = std::chrono::steady_clock::now();
+        const lammps::RunOutputs out = lammps::run_slab3d_resettle(
+            d, ramp, read_text(poured.dir / "settled.restart"), run_options());
+        const double wall = since(t0);
+        store(dir, out, resettle_files, "resettle.in", script, wall);
+        say(fmt::format("re-settled {} in {:.1f} s", key.label(), wall));
+        return {dir, wall, true, poured.scripts + script};
+    }
+
+    /// One run of scene `s` (from the cache or LAMMPS) and its read-outs.
+    std::pair<Slab3dSceneResult, CachedRun> impact_run(const Slab3dScene& s,
+                                                       const CachedRun& cushion) {
         const lammps::Scene3dDefinition d = lammps::slab3d_definition(s, settings);
         const std::string script = lammps::impact_script(d);
-        const std::string pour_in = read_text(cushion.dir / "pour.in");
-        const fs::path dir = cache / "impacts" / (s.id + "-" + hash_text(script + pour_in));
+        const fs::path dir =
+            cache / "impacts" / (s.id + "-" + hash_text(script + cushion.scripts));
         std::optional<CachedRun> run = cached(dir);
         if (!run) {
             if (opt.cached_only)
@@ -178,24 +214,48 @@ struct Study {
                 read_text(cushion.dir / "settle_report.txt"), run_options());
             const double wall = since(t0);
             store(dir, out, impact_files, "impact.in", script, wall);
-            run = CachedRun{dir, wall, true};
+            run = CachedRun{dir, wall, true, {}};
         }
         lammps::RunOutputs texts;
         texts.folder = dir.string();
         for (const std::string& n : impact_files)
             texts.files[n] = read_text(dir / n);
         const lammps::Scene3dRun parsed = lammps::parse_slab3d_impact(texts, d);
-        outcomes[i].result =
-            lammps::slab3d_read_scene(s, settings, parsed, lammps::slab3d_grains_at_end(texts));
-        outcomes[i].impact_wall = run->wall;
-        outcomes[i].impact_ran_now = run->ran_now;
+        return {lammps::slab3d_read_scene(s, settings, parsed, lammps::slab3d_grains_at_end(texts)),
+                *run};
+    }
+
+    /// The scene's run; a block still sinking at the end (faster than 5 % of v0 downward)
+    /// is run again twice as long, up to max_extended_duration. The wall time counts all.
+    void impact(std::size_t i, const CachedRun& cushion) {
+        Slab3dScene s = scenes[i];
+        double wall = 0.0;
+        bool ran_now = false;
+        for (;;) {
+            auto [r, run] = impact_run(s, cushion);
+            wall += run.wall;
+            ran_now = ran_now || run.ran_now;
+            const double longer = 2.0 * r.run_duration;
+            if (r.dem.final_velocity <= 0.05 * s.velocity ||
+                longer > settings.max_extended_duration + 1e-9) {
+                outcomes[i].result = std::move(r);
+                break;
+            }
+            say(fmt::format("{}: the block still sinks at {:.2f} m/s after {:.0f} ms: run again "
+                            "for {:.0f} ms",
+                            s.id, r.dem.final_velocity, u::to_ms(r.run_duration),
+                            u::to_ms(longer)));
+            s.run_duration = longer;
+        }
+        outcomes[i].impact_wall = wall;
+        outcomes[i].impact_ran_now = ran_now;
         const Slab3dSceneResult& r = *outcomes[i].result;
         say(fmt::format("{}: F_f {:.0f} kN, F_t over static {:.0f} kN, ratio {:.2f}, S_max {:.2f} "
                         "m{}{}",
                         s.id, u::to_kN(r.dem.peak_block_force),
                         u::to_kN(r.dem.peak_base_force_over_static), r.force_ratio,
                         r.dem.max_penetration, r.reached_base ? ", reaches the base" : "",
-                        run->ran_now ? fmt::format(" ({:.1f} s)", run->wall) : " (cached)"));
+                        ran_now ? fmt::format(" ({:.1f} s)", wall) : " (cached)"));
     }
 
     void cushion_task(std::size_t c) {
@@ -204,6 +264,12 @@ struct Study {
             co.run = pour(co.key);
             const std::string log = read_text(co.run->dir / "pour.log");
             co.lammps_version = log.substr(0, log.find('\n'));
+            if (lammps::slab3d_resettles(settings)) {
+                co.poured = co.run;
+                co.poured_settle = lammps::parse_settle_report(
+                    {"settle_report.txt", read_text(co.poured->dir / "settle_report.txt")});
+                co.run = resettle(co.key, *co.poured);
+            }
         } catch (const std::exception& e) {
             co.error = e.what();
             say("cushion " + co.key.label() + ": " + co.error);
@@ -227,15 +293,19 @@ struct Study {
     void run_all() {
         outcomes.assign(scenes.size(), {});
         for (const auto& k : cushions)
-            cushion_outcomes.push_back({k, std::nullopt, {}, {}});
+            cushion_outcomes.push_back({k, std::nullopt, std::nullopt, {}, {}, {}});
         // The costliest cushions first (grains poured × steps, its impacts' steps): the
         // workers end at about the same time.
         std::vector<std::pair<double, std::size_t>> order;
         for (std::size_t c = 0; c < cushions.size(); ++c) {
             const auto dv =
                 lammps::derive(lammps::slab3d_cushion_definition(cushions[c], settings));
+            const double resettle_steps =
+                (settings.resettle_ramp_time + settings.resettle_time) / dv.time_step;
             double cost = static_cast<double>(dv.grains_poured) *
-                          static_cast<double>(dv.deposition_steps + dv.settle_steps);
+                          (lammps::slab3d_resettles(settings)
+                               ? resettle_steps // the soft pour is usually in the cache
+                               : static_cast<double>(dv.deposition_steps + dv.settle_steps));
             for (const Slab3dScene& s : scenes)
                 if (lammps::slab3d_packing_key(s) == cushions[c])
                     cost += 1.5 * static_cast<double>(dv.grains_poured) *
@@ -406,22 +476,30 @@ std::string seed_table_md(const std::vector<Slab3dSceneResult>& results,
 }
 
 std::string packings_md(const Study& st, const std::vector<Slab3dSceneResult>& results) {
+    // A re-settled cushion (slab3d_resettles) also shows its pour's state: the re-settling
+    // must leave it at rest (base force = weight) and of about the same density.
     std::string md = "| cushion | D [m] | T [m] | seed | W [m] | d_max [m] | grains | e (interior) "
-                     "| ρ_d (interior) [kg/m³] | static base force [kN] | fastest grain [m/s] | "
-                     "Vσ, main front [m/s] (scenes) | pour wall [s] |\n"
-                     "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+                     "| ρ_d (interior) [kg/m³] | ρ_d poured [kg/m³] | static base force [kN] | "
+                     "base force / weight [-] | fastest grain [m/s] | fastest poured [m/s] | "
+                     "Vσ, main front [m/s] (scenes) | pour wall [s] | re-settle wall [s] |\n"
+                     "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const CushionOutcome& c : st.cushion_outcomes) {
         const auto it = std::find_if(results.begin(), results.end(),
                                      [&](const auto& r) { return r.packing == c.key.label(); });
         if (it == results.end() || !c.run)
             continue;
         const lammps::SettleReport& s = it->settle;
-        md += fmt::format("| {} | {:.2f} | {:.1f} | {} | {:.1f} | {:.4f} | {} | {:.3f} | {:.0f} | "
-                          "{:.1f} | {:.3f} | {:.0f} ({}) | {:.0f} |\n",
-                          c.key.label(), c.key.diameter, c.key.thickness, c.key.seed, it->width,
-                          it->d_max, s.sand_spheres, s.window_void_ratio, s.window_dry_density,
-                          u::to_kN(s.base_force), s.max_speed, it->packing_wave_speed,
-                          it->packing_wave_speed_scenes, c.run->wall);
+        const bool re = c.poured.has_value();
+        md += fmt::format(
+            "| {} | {:.2f} | {:.1f} | {} | {:.1f} | {:.4f} | {} | {:.3f} | {:.0f} | {} | {:.1f} | "
+            "{:.4f} | {:.3f} | {} | {:.0f} ({}) | {:.0f} | {} |\n",
+            c.key.label(), c.key.diameter, c.key.thickness, c.key.seed, it->width, it->d_max,
+            s.sand_spheres, s.window_void_ratio, s.window_dry_density,
+            re ? fmt::format("{:.0f}", c.poured_settle.window_dry_density) : "–",
+            u::to_kN(s.base_force), s.base_force / (s.sand_mass * u::standard_gravity),
+            s.max_speed, re ? fmt::format("{:.3f}", c.poured_settle.max_speed) : "–",
+            it->packing_wave_speed, it->packing_wave_speed_scenes,
+            re ? c.poured->wall : c.run->wall, re ? fmt::format("{:.0f}", c.run->wall) : "–");
     }
     return md;
 }
@@ -483,11 +561,17 @@ plot::Figure ratio_figure(const std::vector<Slab3dSceneResult>& results, const c
 
 std::string timing_md(const Study& st, double total) {
     double pours = 0.0, impacts = 0.0, pours_now = 0.0, impacts_now = 0.0;
+    double resettles = 0.0, resettles_now = 0.0;
     std::string version;
     for (const CushionOutcome& c : st.cushion_outcomes)
         if (c.run) {
-            pours += c.run->wall;
-            pours_now += c.run->ran_now ? c.run->wall : 0.0;
+            const CachedRun& pour = c.poured ? *c.poured : *c.run;
+            pours += pour.wall;
+            pours_now += pour.ran_now ? pour.wall : 0.0;
+            if (c.poured) {
+                resettles += c.run->wall;
+                resettles_now += c.run->ran_now ? c.run->wall : 0.0;
+            }
             version = c.lammps_version;
         }
     for (const SceneOutcome& o : st.outcomes)
@@ -501,16 +585,19 @@ std::string timing_md(const Study& st, double total) {
     md += fmt::format("- LAMMPS: {} (Debian 12 package lammps 20220106)\n", version);
     md += fmt::format("- LAMMPS runs at once (-j): {}; MPI ranks per run: {}\n", st.opt.jobs,
                       st.opt.ranks);
+    const double all = pours + resettles + impacts;
     md += fmt::format("- LAMMPS wall time, summed over the runs as they were made: pours {:.0f} s, "
-                      "impacts {:.0f} s, total {:.0f} s ({:.1f} min)\n",
-                      pours, impacts, pours + impacts, (pours + impacts) / 60.0);
-    md += fmt::format("- this invocation: {:.0f} s of pours and {:.0f} s of impacts run now (the "
-                      "rest from the cache), {:.0f} s wall clock in all\n\n",
-                      pours_now, impacts_now, total);
-    md += "| cushion | pour wall [s] |\n|---|---|\n";
+                      "re-settlings {:.0f} s, impacts {:.0f} s, total {:.0f} s ({:.1f} min)\n",
+                      pours, resettles, impacts, all, all / 60.0);
+    md += fmt::format("- this invocation: {:.0f} s of pours, {:.0f} s of re-settlings and {:.0f} s "
+                      "of impacts run now (the rest from the cache), {:.0f} s wall clock in all\n\n",
+                      pours_now, resettles_now, impacts_now, total);
+    md += "| cushion | pour wall [s] | re-settle wall [s] |\n|---|---|---|\n";
     for (const CushionOutcome& c : st.cushion_outcomes)
         if (c.run)
-            md += fmt::format("| {} | {:.1f} |\n", c.key.label(), c.run->wall);
+            md += fmt::format("| {} | {:.1f} | {} |\n", c.key.label(),
+                              c.poured ? c.poured->wall : c.run->wall,
+                              c.poured ? fmt::format("{:.1f}", c.run->wall) : "–");
     md += "\n| scene | impact run [ms] | impact wall [s] |\n|---|---|---|\n";
     for (std::size_t i = 0; i < st.scenes.size(); ++i)
         if (st.outcomes[i].result)
@@ -571,6 +658,8 @@ int run(const Options& opt) {
         st.settings.size_ratio = 5.0;
     if (opt.size_ratio > 0.0)
         st.settings.size_ratio = opt.size_ratio;
+    if (opt.pour_wave_speed >= 0.0) // 0 or the chain speed: poured at the impact's stiffness
+        st.settings.pour_wave_speed = opt.pour_wave_speed;
     st.cushions = lammps::slab3d_packings(st.scenes);
     if (opt.plan) {
         print_plan(st);
@@ -652,6 +741,10 @@ int main(int argc, char** argv) {
     app.add_flag("--tiny", opt.tiny, "two tiny scenes (D = 0.5 m, T = 0.4 m, D/d_max 5)");
     app.add_option("--size-ratio", opt.size_ratio, "D / d_max instead of the study's")
         ->check(CLI::PositiveNumber);
+    app.add_option("--pour-wave-speed", opt.pour_wave_speed,
+                   "c of the pour [m/s] (then re-settled at the impact's); 0: pour at the "
+                   "impact's stiffness")
+        ->check(CLI::NonNegativeNumber);
     app.add_option("--only", opt.only, "run only these scenes (ids of --plan, comma-separated)")
         ->delimiter(',');
     CLI11_PARSE(app, argc, argv);
