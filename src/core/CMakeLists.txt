@@ -16,6 +16,11 @@ add_library(rockshed_core STATIC
   design_scenario.cpp
   # parameter studies over the model
   study_parameters.cpp
+  uncertainty_random.cpp
+  uncertainty_distributions.cpp
+  uncertainty_correlation.cpp
+  uncertainty_draws.cpp
+  uncertainty_statistics.cpp
   uncertainty.cpp
   statistics.cpp
 )

@@ -9,6 +9,11 @@ rockshed_add_test_suite(test_core
     test_wave_speed_regression.cpp
     test_design_formulas.cpp
     test_study_parameters.cpp
+    test_uncertainty_random.cpp
+    test_uncertainty_distributions.cpp
+    test_uncertainty_correlation.cpp
+    test_uncertainty_draws.cpp
+    test_uncertainty_statistics.cpp
     test_uncertainty.cpp
     test_parallel.cpp
     test_hash.cpp
