@@ -3,7 +3,8 @@
 // of the peak force, time to peak, first-wave duration and impulse against the
 // adaptive integrator at rtol = 1e-13.
 //
-//   bench_model [--repeat N] [--out FILE.md] EXAMPLE.toml...
+//   bench_model [--repeat N] [--out FILE.md] [--finite-cushion-only] [--doublings K]
+//               EXAMPLE.toml...
 #include "rockshed/core/finite_cushion.hpp"
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/core/statistics.hpp"
@@ -59,18 +60,37 @@ double rel(double a, double b) {
     return b == 0.0 ? std::abs(a) : std::abs(a - b) / std::abs(b);
 }
 
+/// The largest relative error of F_f, F_t and S of `f` against `ref`.
+double worst_error(const core::FiniteCushionResult& f, const core::FiniteCushionResult& ref) {
+    return std::max({rel(f.peak_block_force, ref.peak_block_force),
+                     rel(f.peak_transmitted_force, ref.peak_transmitted_force),
+                     rel(f.penetration, ref.penetration)});
+}
+
 /// The finite cushion (core/finite_cushion): µs of a whole case (first wave, summary only,
 /// then the finite-cushion run without its waveform, F_t included), and the error of its
-/// peaks at the program's step (N = 20) against N = 640.
-std::string finite_cushion_section(const std::vector<std::string>& cases, int repeat) {
+/// peaks and penetration at the program's step (N = 20, the step doubled after the pulse)
+/// against N = 640 at a fixed step; the same for the Monte Carlo's run (peaks only, its N).
+std::string finite_cushion_section(const std::vector<std::string>& cases, int repeat,
+                                   int doublings) {
+    core::FiniteCushionSettings program, fine, monte_carlo;
+    program.tail_step_doublings = monte_carlo.tail_step_doublings = doublings;
+    fine.steps_per_travel = 640.0;
+    fine.tail_step_doublings = 0;
+    monte_carlo.peak_only = true;
+    monte_carlo.steps_per_travel = core::MonteCarloSettings{}.finite_cushion_steps_per_travel;
     std::string md = "\n## The finite cushion: a whole case\n\n";
-    md += fmt::format("Median of {} runs of `simulate_impact` (adaptive rtol 1e-10, summary only) "
-                      "followed by `finite_cushion` (no waveform, the calibrated constants, "
-                      "steps_per_travel = 20); errors of the peaks F_f and F_t against "
-                      "steps_per_travel = 640.\n\n",
-                      repeat);
+    md += fmt::format(
+        "Median of {} runs of `simulate_impact` (adaptive rtol 1e-10, summary only) followed by "
+        "`finite_cushion` (no waveform, the calibrated constants, steps_per_travel = {}, the step "
+        "doubled up to {} times after the pulse); errors of F_f, F_t and S against "
+        "steps_per_travel = {} at a fixed step; the last two columns the Monte Carlo's run "
+        "(peaks only, steps_per_travel = {}): its steps and its largest error of the three.\n\n",
+        repeat, program.steps_per_travel, program.tail_step_doublings, fine.steps_per_travel,
+        monte_carlo.steps_per_travel);
     md += "| case | regime | first wave µs | finite cushion µs | total µs | steps | F_f err | F_t "
-          "err |\n|---|---|---:|---:|---:|---:|---:|---:|\n";
+          "err | S err | MC steps | MC worst err |\n"
+          "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& path : cases) {
         const input::Case c = input::read_case_file(path);
         if (!(c.model.thickness > 0.0))
@@ -86,22 +106,24 @@ std::string finite_cushion_section(const std::vector<std::string>& cases, int re
                 const auto t0 = std::chrono::steady_clock::now();
                 s = core::simulate_impact(c.model, summary_only).summary;
                 const auto t1 = std::chrono::steady_clock::now();
-                f = core::finite_cushion(c.model, s);
+                f = core::finite_cushion(c.model, s, program);
                 const auto t2 = std::chrono::steady_clock::now();
                 us_first.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
                 us_finite.push_back(std::chrono::duration<double, std::micro>(t2 - t1).count());
                 total.push_back(us_first.back() + us_finite.back());
             }
-            core::FiniteCushionSettings fine;
-            fine.steps_per_travel = 640.0;
             const core::FiniteCushionResult ref = core::finite_cushion(c.model, s, fine);
-            md += fmt::format("| {} | {} | {:.1f} | {:.1f} | {:.1f} | {} | {:.1e} | {:.1e} |\n",
-                              name, core::cushion_regime_entry(f.regime).keyword,
-                              core::median(us_first), core::median(us_finite), core::median(total),
-                              f.steps, rel(f.peak_block_force, ref.peak_block_force),
-                              rel(f.peak_transmitted_force, ref.peak_transmitted_force));
+            const core::FiniteCushionResult mc = core::finite_cushion(c.model, s, monte_carlo);
+            md += fmt::format(
+                "| {} | {} | {:.1f} | {:.1f} | {:.1f} | {} | {:.1e} | {:.1e} | {:.1e} | {} | "
+                "{:.1e} |\n",
+                name, core::cushion_regime_entry(f.regime).keyword, core::median(us_first),
+                core::median(us_finite), core::median(total), f.steps,
+                rel(f.peak_block_force, ref.peak_block_force),
+                rel(f.peak_transmitted_force, ref.peak_transmitted_force),
+                rel(f.penetration, ref.penetration), mc.steps, worst_error(mc, ref));
         } catch (const std::exception& e) {
-            md += fmt::format("| {} | refused: {} | | | | | | |\n", name, e.what());
+            md += fmt::format("| {} | refused: {} | | | | | | | | | |\n", name, e.what());
         }
     }
     return md;
@@ -111,6 +133,8 @@ std::string finite_cushion_section(const std::vector<std::string>& cases, int re
 
 int main(int argc, char** argv) {
     int repeat = 201;
+    bool finite_only = false;
+    int doublings = core::FiniteCushionSettings{}.tail_step_doublings;
     std::string out_file;
     std::vector<std::string> cases;
     for (int i = 1; i < argc; ++i) {
@@ -119,12 +143,26 @@ int main(int argc, char** argv) {
             repeat = std::stoi(argv[++i]);
         else if (a == "--out" && i + 1 < argc)
             out_file = argv[++i];
+        else if (a == "--finite-cushion-only")
+            finite_only = true;
+        else if (a == "--doublings" && i + 1 < argc)
+            doublings = std::stoi(argv[++i]); // the finite cushion's tail_step_doublings
         else
             cases.push_back(a);
     }
     if (cases.empty()) {
-        fmt::print(stderr, "usage: bench_model [--repeat N] [--out FILE.md] EXAMPLE.toml...\n");
+        fmt::print(stderr, "usage: bench_model [--repeat N] [--out FILE.md] "
+                           "[--finite-cushion-only] [--doublings K] EXAMPLE.toml...\n");
         return 2;
+    }
+    if (finite_only) { // the whole-case table alone
+        const std::string md =
+            fmt::format("# The finite cushion: a whole case\n\nMachine: {}.\n", machine()) +
+            finite_cushion_section(cases, repeat, doublings);
+        fmt::print("{}", md);
+        if (!out_file.empty())
+            files::write_file_atomically(out_file, md);
+        return 0;
     }
     std::string md = "# Analytical model: speed against error\n\n";
     md +=
@@ -217,7 +255,7 @@ int main(int argc, char** argv) {
             md += fmt::format("| {} | refused: {} | | | | | | |\n", name, e.what());
         }
     }
-    md += finite_cushion_section(cases, repeat);
+    md += finite_cushion_section(cases, repeat, doublings);
     fmt::print("{}", md);
     if (!out_file.empty())
         files::write_file_atomically(out_file, md);

@@ -108,6 +108,7 @@ struct FiniteStep {
     double second_wave_end = 0.0;
     bool truncated = false; ///< the run is cut at max_steps
     double creep_end = 0.0; ///< a block still moving down may end the run from then [s]
+    double t_end = 0.0;     ///< the run's end [s] (its last sample lies up to a step past it)
 };
 
 FiniteStep finite_step(const FiniteCushionDefinition& d, const ImpactSummary& fw, double tau0,
@@ -142,6 +143,7 @@ FiniteStep finite_step(const FiniteCushionDefinition& d, const ImpactSummary& fw
     st.steps = st.truncated ? static_cast<std::size_t>(d.settings.max_steps)
                             : static_cast<std::size_t>(steps_needed);
     st.second_wave_end = fw.time_to_peak + 4.0 * tau0;
+    st.t_end = t_end;
     return st;
 }
 
@@ -150,6 +152,7 @@ class FiniteColumn {
   public:
     struct Forces {
         double block = 0.0, layer = 0.0, wave_part = 0.0, returning = 0.0, transmitted = 0.0;
+        double transmitted_wave = 0.0; ///< F_t's part from the wave (without K ∗ R_s)
     };
 
     FiniteColumn(const FiniteCushionDefinition& d, const KernelShape& kernel, double tau0,
@@ -168,20 +171,30 @@ class FiniteColumn {
           static_(kernel.delay, kernel.lag_time, dt, steps + 1),
           up_(kernel.delay, kernel.lag_time, dt, steps + 1), v_(d.model.impact_velocity) {}
 
-    Forces step_forces(std::size_t n) {
+    /// The forces at step n (time n dt) from the block's state and the kernels' history.
+    Forces forces_at(std::size_t n) const {
         const double step = static_cast<double>(n);
-        const Contact here = contact_at(S_);
+        const Contact here = here_;
         const double delay = delay_steps(S_);
         Forces f;
-        const double Ft_wave = 2.0 * amplitude_ * down_.delayed_by(step, delay);
-        f.transmitted = Ft_wave + static_.delayed_by(step, delay);
+        f.transmitted_wave = 2.0 * amplitude_ * down_.delayed_by(step, delay);
+        // Without a layer (c_s = 0) R_s and its kernel stay 0: neither is computed.
+        f.transmitted =
+            layer_ ? f.transmitted_wave + static_.delayed_by(step, delay) : f.transmitted_wave;
         f.returning = returning(step, delay, S_, here.radius);
         f.layer = R_;
         f.wave_part = std::max(0.0, here.impedance * v_ + 2.0 * f.returning);
         f.block = std::max(0.0, f.wave_part + f.layer);
+        return f;
+    }
+
+    /// The forces at step n, fed into the kernels.
+    Forces step_forces(std::size_t n) {
+        const Forces f = forces_at(n);
         down_.push(std::max(0.0, f.wave_part - f.returning));
-        static_.push(f.layer);
-        up_.push(0.5 * Ft_wave);
+        if (layer_)
+            static_.push(f.layer);
+        up_.push(0.5 * f.transmitted_wave);
         return f;
     }
 
@@ -191,18 +204,17 @@ class FiniteColumn {
         const double v_old = v_, S_old = S_;
         const double S_mid = S_ + 0.5 * v_ * dt_;
         const Contact mid = contact_at(S_mid);
-        // The layer's reaction relaxes to E_L P with the lag 2τ(S) ℓ (held at the midpoint).
-        const double layer_target = E_ * (P_ + strain_rate(S_) * 0.5 * v_ * dt_);
-        const double lag = lag_round_trips_ * 2.0 * std::max(T_ - S_mid, 0.0) / speed_;
-        const double half_decay = lag > 0.0 ? std::exp(-0.5 * dt_ / lag) : 0.0;
+        const double A_old = here_.impedance / c_; // A'(S) at the step's start
+        const LayerStep layer = layer_ ? layer_step(A_old, S_mid) : LayerStep{};
         // Z over the step: c ΔVd/ΔS on the predicted path S → S + v dt, ΔVd by Simpson's
         // rule on A' (A' from the contact radius, no trigonometry).
         const double S_pred = S_ + v_ * dt_;
         const double Z_step =
-            v_ > 0.0 ? c_ * mean_area(S_, S_pred, mid.impedance / c_) : mid.impedance;
+            v_ > 0.0 ? c_ * simpson_mean(A_old, mid.impedance / c_, projected_area(S_pred))
+                     : mid.impedance;
         const double Nu =
             returning(static_cast<double>(n) + 0.5, delay_steps(S_mid), S_mid, mid.radius);
-        const double Rs = layer_target + (R_ - layer_target) * half_decay;
+        const double Rs = layer.target + (R_ - layer.target) * layer.half_decay;
         if (Z_step * v_ + 2.0 * Nu + Rs > 0.0) { // in contact, pushing (no tension)
             const double x = Z_step * dt_ * inverse_mass_;
             const double q = relaxation_weight(x);
@@ -211,38 +223,74 @@ class FiniteColumn {
             v_ += g_ * dt_;
         }
         S_ += 0.5 * (v_old + v_) * dt_;
-        // dP = dVd/(T − S) at the step's middle depth, dVd by Simpson's rule on A'.
-        const double S_half = 0.5 * (S_old + S_);
-        P_ += mean_area(S_old, S_, projected_area(S_half)) * (S_ - S_old) /
-              std::max(T_ - S_half, 1e-12 * T_);
-        P_ = std::max(P_, 0.0);
-        // Without a lag R_s = E_L P at the step's end; else the lag over the whole step.
-        R_ = lag > 0.0 ? layer_target + (R_ - layer_target) * half_decay * half_decay : E_ * P_;
+        here_ = contact_at(S_);
+        if (layer_)
+            advance_layer(layer, A_old, S_old);
     }
 
     double penetration() const { return S_; }
     double velocity() const { return v_; }
     /// A'(S) [m² | m]
     double projected_area(double S) const { return contact_at(S).impedance / c_; }
+    /// A' at the block's present penetration [m² | m]
+    double projected_area_here() const { return here_.impedance / c_; }
+    double step() const { return dt_; } ///< [s]
+    /// Doubles the step from now on (the kernels keep every other sample: the step index
+    /// n, even, becomes n/2).
+    void double_step() {
+        down_.double_step(), static_.double_step(), up_.double_step();
+        dt_ *= 2.0;
+    }
 
   private:
     struct Contact {
         double impedance; // Z = ρ Vσ A'
         double radius;    // footprint half-width (3D: radius) [m]
     };
+    /// The layer over one step: R_s relaxes to `target` = E_L P with the lag 2τ(S) ℓ (held
+    /// at the midpoint), e^{−dt/(2 lag)} per half step (0 without a lag).
+    struct LayerStep {
+        double target = 0.0, lag = 0.0, half_decay = 0.0;
+    };
+    LayerStep layer_step(double A_old, double S_mid) const {
+        LayerStep l;
+        l.target = E_ * (P_ + A_old / std::max(T_ - S_, 1e-12 * T_) * 0.5 * v_ *
+                                  dt_); // dP/dS = A'/(T − S)
+        l.lag = lag_round_trips_ * 2.0 * std::max(T_ - S_mid, 0.0) / speed_;
+        l.half_decay = l.lag > 0.0 ? std::exp(-0.5 * dt_ / l.lag) : 0.0;
+        return l;
+    }
+    /// P and R_s to the step's end (S advanced from S_old): dP = dVd/(T − S) at the step's
+    /// middle depth, dVd by Simpson's rule on A'; without a lag R_s = E_L P at the step's
+    /// end, else the lag over the whole step.
+    void advance_layer(const LayerStep& l, double A_old, double S_old) {
+        const double S_half = 0.5 * (S_old + S_);
+        P_ += simpson_mean(A_old, projected_area(S_half), here_.impedance / c_) * (S_ - S_old) /
+              std::max(T_ - S_half, 1e-12 * T_);
+        P_ = std::max(P_, 0.0);
+        R_ = l.lag > 0.0 ? l.target + (R_ - l.target) * l.half_decay * l.half_decay : E_ * P_;
+    }
     Contact contact_at(double depth) const {
         if (depth < 0.0) // above the surface; at S = 0 a flat face is wetted (the right limit)
             return {0.0, 0.0};
-        const double b = profile_.radius_on_segment(depth, profile_.segment_index(depth));
+        const double b = profile_.radius_on_segment(depth, segment_holding(depth));
         return Contact{c_ * (dim_ == Dimension::Plane2D ? 2.0 * b : pi * b * b), b};
     }
-    /// The mean of A' over [a, b] by Simpson's rule, A'((a + b)/2) given [m² | m].
-    double mean_area(double a, double b, double area_mid) const {
-        return (projected_area(a) + 4.0 * area_mid + projected_area(b)) / 6.0;
+    /// BlockProfile::segment_index (the last segment whose foot is at or above `depth`),
+    /// searched from the segment found before: the block moves little in a step.
+    std::size_t segment_holding(double depth) const {
+        const std::vector<ProfileSegment>& segs = profile_.segments();
+        std::size_t i = segment_;
+        while (i > 0 && depth < segs[i].z_lo)
+            --i;
+        while (i + 1 < segs.size() && depth >= segs[i + 1].z_lo)
+            ++i;
+        segment_ = i;
+        return i;
     }
-    /// dP/dS = A'(S)/(T − S): the layer's strain per unit penetration over the footprint.
-    double strain_rate(double depth) const {
-        return projected_area(depth) / std::max(T_ - depth, 1e-12 * T_);
+    /// The mean of A' over [a, b] by Simpson's rule from A'(a), A'((a + b)/2), A'(b) [m² | m].
+    static double simpson_mean(double area_a, double area_mid, double area_b) {
+        return (area_a + 4.0 * area_mid + area_b) / 6.0;
     }
     /// The delay line's delay for the column under the block, T − S thick: τ(S) = (T−S)/(k_c
     /// Vσ) less the lags' fixed mean, never negative [steps].
@@ -261,8 +309,11 @@ class FiniteColumn {
     Dimension dim_;
     double c_, E_, T_, g_, inverse_mass_, amplitude_, tan_beta_, lag_round_trips_, dt_, speed_,
         lag_total_;
+    bool layer_ = E_ > 0.0;           ///< the layer reacts (c_s > 0): else R_s = 0 throughout
+    mutable std::size_t segment_ = 0; ///< the profile segment of the last contact_at
     TravelKernel down_, static_, up_;
     double S_ = 0.0, v_, P_ = 0.0, R_ = 0.0;
+    Contact here_ = contact_at(0.0); ///< the contact at S_ (kept with S_)
 };
 
 void check_inputs(const FiniteCushionDefinition& d, const ImpactSummary& fw) {
@@ -326,7 +377,8 @@ struct RunTrack {
     double peak_first = 0.0, S_at_peak = 0.0, S_at_Ft = 0.0;
     bool deepest_passed = false, reached = false, settled = false;
     double t_entry = 0.0;
-    bool peak_only = false; ///< no second wave's samples
+    bool peak_only = false;                                        ///< no second wave's samples
+    double t_prev = 0.0, S_prev = 0.0, t_last = 0.0, S_last = 0.0; ///< the last two samples
 };
 
 /// The peaks and the waveform at one step.
@@ -344,35 +396,74 @@ void record(FiniteCushionResult& r, RunTrack& k, const FiniteColumn::Forces& f, 
         r.peak_transmitted_force = f.transmitted, r.time_to_peak_transmitted = t, k.S_at_Ft = S;
     r.penetration = std::max(r.penetration, S);
     k.deepest_passed = k.deepest_passed || v < 0.0;
+    k.t_prev = k.t_last, k.S_prev = k.S_last, k.t_last = t, k.S_last = S;
 }
 
-/// The stop rule of a run without its waveform: the block has turned (its deepest point,
-/// the penetration, is known) or creeps past the creep end (finite_step), the second
-/// wave's window is past, both forces are below
-/// half their peaks, and two travel times have passed since the peak of F_t.
-bool settled_now(const FiniteCushionResult& r, const RunTrack& k, const FiniteColumn::Forces& f,
-                 double t, const FiniteStep& st, bool peak_only) {
-    return (k.deepest_passed || t >= st.creep_end) && (peak_only || t > st.second_wave_end) &&
-           f.block < 0.5 * r.peak_block_force && f.transmitted < 0.5 * r.peak_transmitted_force &&
+/// A block still moving down when the run's clock ends (t_end, or the creep end): its S at
+/// that time, linear between the last two samples (the last one lies up to a step past it,
+/// more once the step has doubled: holding it would add the creep over that overshoot).
+double penetration_at_end(const FiniteCushionResult& r, const RunTrack& k, const FiniteStep& st) {
+    const double end = std::min(st.t_end, st.creep_end);
+    if (k.deepest_passed || !(k.t_prev < end && end < k.t_last) || r.penetration != k.S_last)
+        return r.penetration;
+    const double f = (end - k.t_prev) / (k.t_last - k.t_prev);
+    return std::max(k.S_prev, k.S_prev + f * (k.S_last - k.S_prev));
+}
+
+/// Past the pulse: the second wave's window is past (unless only the peaks are asked for),
+/// both forces are below half their peaks, and two travel times have passed since the peak
+/// of F_t.
+bool past_pulse(const FiniteCushionResult& r, const FiniteColumn::Forces& f, double t,
+                const FiniteStep& st, bool peak_only) {
+    return (peak_only || t > st.second_wave_end) && f.block < 0.5 * r.peak_block_force &&
+           f.transmitted < 0.5 * r.peak_transmitted_force &&
            t > r.time_to_peak_transmitted + 2.0 * r.travel_time;
 }
+
+/// The step rule after the pulse (docs/model.md): once past the pulse the step doubles, at
+/// most `tail_step_doublings` times, on an even step index (the kernels keep every other
+/// sample). What is left to follow is the block creeping or settling and the slow tails of
+/// the waves; the step error this adds is measured in bench/results/finite_cushion.md.
+struct StepClock {
+    std::size_t n = 0;      ///< the column's step index (halved at each doubling)
+    std::size_t fine = 0;   ///< the same time in steps of the first step
+    std::size_t stride = 1; ///< first steps per step now
+    int doublings = 0;
+
+    void maybe_double(FiniteColumn& column, bool past, int max_doublings) {
+        if (past && doublings < max_doublings && n % 2 == 0) {
+            column.double_step();
+            n /= 2, stride *= 2, ++doublings;
+        }
+    }
+};
 
 /// The integration: the block on the column until it settles, reaches h_c or the run ends.
 void integrate(FiniteCushionResult& r, RunTrack& k, FiniteColumn& column,
                const FiniteCushionDefinition& d, const FiniteStep& st) {
     const double c = d.model.density * d.model.wave_speed;
     const double S_lim = d.model.thickness - r.compacted_thickness;
-    for (std::size_t n = 0; n <= st.steps; ++n) {
-        const double t = static_cast<double>(n) * st.dt;
+    const bool peak_only = d.settings.peak_only;
+    for (StepClock clock;; ++clock.n, clock.fine += clock.stride) {
+        const double t = static_cast<double>(clock.fine) * st.dt;
         const double S = column.penetration(), v = column.velocity();
-        const FiniteColumn::Forces f = column.step_forces(n);
-        r.steps = static_cast<long>(n) + 1;
-        record(r, k, f, t, S, v, c * column.projected_area(S) * v, st, d.settings.keep_waveform);
-        if (!d.settings.keep_waveform && settled_now(r, k, f, t, st, d.settings.peak_only)) {
+        const FiniteColumn::Forces f = column.step_forces(clock.n);
+        ++r.steps;
+        record(r, k, f, t, S, v, c * column.projected_area_here() * v, st,
+               d.settings.keep_waveform);
+        const bool past = past_pulse(r, f, t, st, peak_only);
+        // The stop rule of a run without its waveform: past the pulse, and the block has
+        // turned (its deepest point, the penetration, is known) or creeps past the creep end.
+        if (!d.settings.keep_waveform && past && (k.deepest_passed || t >= st.creep_end)) {
             k.settled = true;
             return; // nothing reported can change (tests: as the full run)
         }
-        column.advance_block(n);
+        // The doubling waits for the second wave's window in every mode (the peak-only run
+        // and the run with its waveform then take the same steps: the same results).
+        clock.maybe_double(column, peak_only ? past_pulse(r, f, t, st, false) : past,
+                           d.settings.tail_step_doublings);
+        const double dt = column.step();
+        column.advance_block(clock.n);
         if (!std::isfinite(column.velocity()) || !std::isfinite(column.penetration()))
             throw ComputationError(
                 "the finite-cushion run became non-finite at t = " + num(units::to_ms(t)) + " ms");
@@ -381,11 +472,14 @@ void integrate(FiniteCushionResult& r, RunTrack& k, FiniteColumn& column,
             // The block compacts the layer to h_c within this step: enter at the crossing.
             const double frac = S_new > S ? (S_lim - S) / (S_new - S) : 1.0;
             r.entry_velocity = std::max(0.0, v + frac * (column.velocity() - v));
-            r.entry_force = f.block;
-            k.t_entry = t + frac * st.dt;
+            // F_f at the crossing, linear over the step (second order, as the velocity).
+            r.entry_force = f.block + frac * (column.forces_at(clock.n + 1).block - f.block);
+            k.t_entry = t + frac * dt;
             k.reached = true;
             return;
         }
+        if (clock.fine >= st.steps)
+            return; // the run's end (finite_step)
     }
 }
 
@@ -409,6 +503,7 @@ void finish(FiniteCushionResult& r, const RunTrack& k, const FiniteColumn& colum
             std::max(T - k.S_at_peak, 0.0) / (d.constants.travel_speed_ratio * m.wave_speed);
         r.regime = classify(r.peak_block_force, r.layer_reaction_at_peak, k.peak_first,
                             r.time_to_peak_block_force, 4.0 * tau_at_peak);
+        r.penetration = penetration_at_end(r, k, st);
         const SecondWave second = k.peak_only ? SecondWave{} : find_second_wave(k.times, k.forces);
         r.second_wave_found = second.found;
         if (second.found)

@@ -3,6 +3,7 @@
 // and the finite-cushion model (finite_cushion.cpp): the travel kernel (a delay line and
 // a chain of first-order lags) and the block's exact relaxation weight. Private to
 // rockshed::core (docs/model.md, "The transmitted force").
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -18,10 +19,19 @@ constexpr int lag_stages = 4; // the travel kernel's lag: an Erlang distribution
 class TravelKernel {
   public:
     TravelKernel(double delay, double lag_time, double dt, std::size_t capacity)
-        : decay_(std::exp(-dt / lag_time)),
-          // −expm1(−x)/x, x = dt/θ: the hold's weight (θ/dt)(1 − e^{−dt/θ})
-          hold_(-std::expm1(-dt / lag_time) * lag_time / dt), delay_steps_(delay / dt) {
+        : delay_(delay), lag_time_(lag_time) {
+        set_step(dt);
         history_.reserve(capacity);
+    }
+    /// Doubles the step from the latest sample on (a run whose inputs have become slow):
+    /// keeps the samples n, n − 2, …, 0 of the history (n, the latest index, even) as the
+    /// new history, the lag stages as they are (their state at the latest sample).
+    void double_step() {
+        std::size_t j = 0;
+        for (std::size_t i = 0; i < history_.size(); i += 2)
+            history_[j++] = history_[i];
+        history_.resize(j);
+        set_step(2.0 * dt_);
     }
     /// Feed the input at step n (time n dt); the output at step n joins the history.
     void push(double input) {
@@ -50,16 +60,34 @@ class TravelKernel {
         if (pos < 0.0 || history_.empty())
             return 0.0;
         const std::size_t k = static_cast<std::size_t>(pos);
-        if (k + 1 >= history_.size())
-            return history_.back(); // a delay shorter than a step (κ near 1/2)
+        if (k + 1 >= history_.size()) {
+            // A delay shorter than a step (a column shortened to less than the lags' mean,
+            // or κ near 1/2): the step's own sample is not known yet, so the last two are
+            // extrapolated (second order; holding the last one would delay the wave by a
+            // step, first order), never below 0 (the kernels carry forces ≥ 0).
+            const std::size_t last = history_.size() - 1;
+            if (last == 0)
+                return history_.back();
+            const double f = pos - static_cast<double>(last);
+            return std::max(0.0, history_[last] + f * (history_[last] - history_[last - 1]));
+        }
         const double f = pos - static_cast<double>(k);
         return (1.0 - f) * history_[k] + f * history_[k + 1];
     }
 
   private:
-    double decay_;
-    double hold_;
-    double delay_steps_;
+    void set_step(double dt) {
+        dt_ = dt;
+        decay_ = std::exp(-dt / lag_time_);
+        // −expm1(−x)/x, x = dt/θ: the hold's weight (θ/dt)(1 − e^{−dt/θ})
+        hold_ = -std::expm1(-dt / lag_time_) * lag_time_ / dt;
+        delay_steps_ = delay_ / dt;
+    }
+    double delay_, lag_time_;
+    double dt_ = 0.0;
+    double decay_ = 0.0;
+    double hold_ = 0.0;
+    double delay_steps_ = 0.0;
     std::array<double, lag_stages> stage_{};
     std::array<double, lag_stages> last_input_{};
     std::vector<double> history_;

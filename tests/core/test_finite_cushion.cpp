@@ -237,6 +237,61 @@ TEST_SUITE("core/finite_cushion") {
                         }
     }
 
+    TEST_CASE("the step doubled after the pulse: within the stated step error on hard cases") {
+        // Against a fixed step 32 times finer (N = 640, no doubling): the whole case's step
+        // (N = 20, doubled after the pulse) within the errors stated for it
+        // (bench/results/finite_cushion.md: 1.2e-2 on F_f, 4.1e-3 on F_t, 1e-3 on S), the
+        // Monte Carlo's run (N = 15, peaks only) within its 2.3 %; and the doubling's own
+        // change against the same N at a fixed step below 1e-3 of F_f, F_t and S.
+        struct Hard {
+            std::string what;
+            core::Dimension dim;
+            double mass, v0, T;
+        };
+        const core::Dimension d2 = core::Dimension::Plane2D, d3 = core::Dimension::Axisymmetric3D;
+        for (const Hard& h :
+             {Hard{"creeping heavy block", d3, 8000.0, 5.0, 1.5},
+              Hard{"creeping heavy block", d3, 2000.0, 6.3, 0.9},
+              Hard{"thin cushion", d2, 2000.0, 20.0, 0.5},
+              Hard{"thin cushion", d3, 2000.0, 20.0, 0.5},
+              Hard{"reaches_slab", d2, 8000.0, 28.0, 0.3},
+              Hard{"reaches_slab", d3, 8000.0, 28.0, 0.3}, Hard{"long pulse", d2, 8000.0, 6.0, 0.5},
+              Hard{"long pulse", d3, 8000.0, 6.0, 0.5}}) {
+            core::ImpactModel m = cap_scene(h.T);
+            m.block.dimension = h.dim;
+            m.mass = h.mass;
+            m.impact_velocity = h.v0;
+            const core::ImpactSummary fw = first_wave(m);
+            core::FiniteCushionSettings fine, fixed, monte_carlo;
+            fine.steps_per_travel = 640.0;
+            fine.tail_step_doublings = fixed.tail_step_doublings = 0;
+            monte_carlo.steps_per_travel = 15.0;
+            monte_carlo.peak_only = true;
+            const core::FiniteCushionResult ref = core::finite_cushion(m, fw, fine);
+            const core::FiniteCushionResult r = core::finite_cushion(m, fw, {});
+            const core::FiniteCushionResult same_n = core::finite_cushion(m, fw, fixed);
+            const core::FiniteCushionResult mc = core::finite_cushion(m, fw, monte_carlo);
+            const auto err = [](double a, double b) { return std::abs(a / b - 1.0); };
+            CAPTURE(h.what);
+            CAPTURE(static_cast<int>(h.dim));
+            CAPTURE(r.steps);
+            CAPTURE(same_n.steps);
+            CHECK(r.regime == ref.regime);
+            CHECK(r.steps <= same_n.steps);
+            CHECK(err(r.peak_block_force, ref.peak_block_force) <= 1.2e-2);
+            CHECK(err(r.peak_transmitted_force, ref.peak_transmitted_force) <= 4.1e-3);
+            CHECK(err(r.penetration, ref.penetration) <= 1e-3);
+            for (const double e : {err(r.peak_block_force, same_n.peak_block_force),
+                                   err(r.peak_transmitted_force, same_n.peak_transmitted_force),
+                                   err(r.penetration, same_n.penetration)})
+                CHECK(e <= 1e-3);
+            for (const double e : {err(mc.peak_block_force, ref.peak_block_force),
+                                   err(mc.peak_transmitted_force, ref.peak_transmitted_force),
+                                   err(mc.penetration, ref.penetration)})
+                CHECK(e <= 2.3e-2);
+        }
+    }
+
     TEST_CASE("hard cases: tiny T, a huge mass, T barely above S: finite and reported") {
         struct Hard {
             double T, mass, v0;

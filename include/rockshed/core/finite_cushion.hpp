@@ -73,6 +73,10 @@ struct FiniteCushionSettings {
     double steps_per_travel = 20.0; ///< N: dt ≤ τ(0)/N and the block's and layer's times/N [-]
     long max_steps = 2'000'000;     ///< a longer run is refused before it starts [-]
     bool keep_waveform = false;     ///< store the samples (else stop once results settle)
+    /// Past the pulse (F_t's peak 2τ(0) behind, F_f and F_t below half their peaks, the
+    /// second wave's window past) the step doubles, at most this many times, for the block
+    /// creeping or settling (0: τ(0)/N to the end) [-]
+    int tail_step_doublings = 3;
     /// Only the peaks, the penetration and the regime (Monte Carlo): no second wave and no
     /// load spread, and the run does not wait for the second wave's window.
     bool peak_only = false;
