@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
         fmt::print(stderr, "bench_dem_impact: DEM run {}: {:.3f} s\n", k + 1,
                    last.summary.runtime_s);
     }
-    core::ImpactModel m = c.model.model;
+    core::ImpactModel m = c.model.impact_model;
     m.block.profile = c.envelope;
     for (const auto& [name, solver] :
          {std::pair{"adaptive DP5(4)", c.model.solver},

@@ -73,7 +73,7 @@ std::string finite_cushion_section(const std::vector<std::string>& cases, int re
           "err |\n|---|---|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& path : cases) {
         const input::Case c = input::read_case_file(path);
-        if (!(c.model.thickness > 0.0))
+        if (!(c.impact_model.thickness > 0.0))
             continue;
         const std::string name = std::filesystem::path(path).stem().string();
         core::SolverSettings summary_only;
@@ -84,9 +84,9 @@ std::string finite_cushion_section(const std::vector<std::string>& cases, int re
         try {
             for (int r = 0; r < repeat; ++r) {
                 const auto t0 = std::chrono::steady_clock::now();
-                s = core::simulate_impact(c.model, summary_only).summary;
+                s = core::simulate_impact(c.impact_model, summary_only).summary;
                 const auto t1 = std::chrono::steady_clock::now();
-                f = core::finite_cushion(c.model, s);
+                f = core::finite_cushion(c.impact_model, s);
                 const auto t2 = std::chrono::steady_clock::now();
                 us_first.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
                 us_finite.push_back(std::chrono::duration<double, std::micro>(t2 - t1).count());
@@ -94,7 +94,7 @@ std::string finite_cushion_section(const std::vector<std::string>& cases, int re
             }
             core::FiniteCushionSettings fine;
             fine.steps_per_travel = 640.0;
-            const core::FiniteCushionResult ref = core::finite_cushion(c.model, s, fine);
+            const core::FiniteCushionResult ref = core::finite_cushion(c.impact_model, s, fine);
             md += fmt::format("| {} | {} | {:.1f} | {:.1f} | {:.1f} | {} | {:.1e} | {:.1e} |\n",
                               name, core::cushion_regime_entry(f.regime).keyword,
                               core::median(us_first), core::median(us_finite), core::median(total),
@@ -139,7 +139,7 @@ int main(int argc, char** argv) {
         const input::Case c = input::read_case_file(path);
         core::SolverSettings ref_settings;
         ref_settings.rtol = 1e-13;
-        const auto ref = core::simulate_impact(c.model, ref_settings).summary;
+        const auto ref = core::simulate_impact(c.impact_model, ref_settings).summary;
         const std::string name = std::filesystem::path(path).stem().string();
         for (const auto& m : methods()) {
             core::ImpactSummary s;
@@ -147,7 +147,7 @@ int main(int argc, char** argv) {
             try {
                 for (int r = 0; r < repeat; ++r) {
                     const auto t0 = std::chrono::steady_clock::now();
-                    auto result = core::simulate_impact(c.model, m.settings);
+                    auto result = core::simulate_impact(c.impact_model, m.settings);
                     const auto t1 = std::chrono::steady_clock::now();
                     us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
                     s = std::move(result.summary);
@@ -179,7 +179,7 @@ int main(int argc, char** argv) {
     md += "|---|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& path : cases) {
         const input::Case c = input::read_case_file(path);
-        if (!(c.model.thickness > 0.0))
+        if (!(c.impact_model.thickness > 0.0))
             continue;
         const std::string name = std::filesystem::path(path).stem().string();
         const core::TransmissionConstants k = core::calibrated_transmission_constants();
@@ -195,15 +195,15 @@ int main(int argc, char** argv) {
         try {
             for (int r = 0; r < repeat; ++r) {
                 const auto t0 = std::chrono::steady_clock::now();
-                s = core::simulate_impact(c.model, summary_only).summary;
+                s = core::simulate_impact(c.impact_model, summary_only).summary;
                 const auto t1 = std::chrono::steady_clock::now();
-                t = core::simulate_transmission(c.model, s, k, program);
+                t = core::simulate_transmission(c.impact_model, s, k, program);
                 const auto t2 = std::chrono::steady_clock::now();
                 us_first.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
                 us_slab.push_back(std::chrono::duration<double, std::micro>(t2 - t1).count());
             }
-            const auto ref = core::simulate_transmission(c.model, s, k, fine);
-            const auto rough = core::simulate_transmission(c.model, s, k, coarse);
+            const auto ref = core::simulate_transmission(c.impact_model, s, k, fine);
+            const auto rough = core::simulate_transmission(c.impact_model, s, k, coarse);
             std::vector<double> total(us_first.size());
             for (std::size_t i = 0; i < total.size(); ++i)
                 total[i] = us_first[i] + us_slab[i];

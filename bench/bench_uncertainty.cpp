@@ -109,8 +109,8 @@ int main(int argc, char** argv) {
                             std::clock(); // CPU time of all threads of the process
                         const auto t0 = std::chrono::steady_clock::now();
                         const auto res = rockshed::core::run_monte_carlo(
-                            study.base.model, study.base.shape, solver, study.uncertainty->inputs,
-                            settings);
+                            study.base.impact_model, study.base.shape, solver,
+                            study.uncertainty->inputs, settings);
                         times.push_back(
                             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
                                 .count());

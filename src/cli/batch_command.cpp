@@ -114,8 +114,8 @@ void run_uncertainty_command(const UncertaintyOptions& opt) {
         mc.settings.seed = static_cast<std::uint64_t>(opt.seed);
     mc.settings.jobs = opt.jobs;
     mc.settings.keep_samples = !opt.samples_file.empty();
-    const core::MonteCarloResult result = core::run_monte_carlo(study.base.model, study.base.shape,
-                                                                mc.solver, mc.inputs, mc.settings);
+    const core::MonteCarloResult result = core::run_monte_carlo(
+        study.base.impact_model, study.base.shape, mc.solver, mc.inputs, mc.settings);
     files::OutputSet outputs;
     if (!opt.samples_file.empty())
         outputs.add(opt.samples_file, report::uncertainty_samples_csv(study, result), "--samples");

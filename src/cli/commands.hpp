@@ -38,7 +38,7 @@ void setup_bench(CLI::App& app);      // bench_command.cpp
 inline std::optional<studies::WaveSpeedEnds> case_wave_speed_ends(const input::Case& c) {
     if (c.wave_speed.kind != "regression")
         return std::nullopt;
-    return studies::wave_speed_ends(c.model, c.solver, c.wave_speed.prediction_low,
+    return studies::wave_speed_ends(c.impact_model, c.solver, c.wave_speed.prediction_low,
                                     c.wave_speed.prediction_high);
 }
 

@@ -31,7 +31,7 @@ void run_compare(const CompareOptions& opt) {
     // "refused" beside the formulas, not the end of the comparison.
     report::CompareReport report;
     try {
-        const core::ImpactResult result = core::simulate_impact(c.model, c.solver);
+        const core::ImpactResult result = core::simulate_impact(c.impact_model, c.solver);
         report = report::build_compare_report(c, result, report::slab_load(c, result, false),
                                               case_wave_speed_ends(c),
                                               report::finite_cushion(c, result.summary));

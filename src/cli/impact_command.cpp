@@ -26,9 +26,9 @@ struct ImpactOptions {
 // on 41 radii (core::slab_pressure_radii).
 std::string slab_pressure(const input::Case& c, const core::FiniteCushionResult& fc) {
     const core::FiniteCushionConstants k =
-        core::calibrated_finite_cushion_constants(c.model.block.dimension);
-    const core::SlabPressureHistory h =
-        core::slab_pressure_history(c.model, k, fc, core::slab_pressure_radii(c.model, k), 5.0e-4);
+        core::calibrated_finite_cushion_constants(c.impact_model.block.dimension);
+    const core::SlabPressureHistory h = core::slab_pressure_history(
+        c.impact_model, k, fc, core::slab_pressure_radii(c.impact_model, k), 5.0e-4);
     return report::slab_pressure_csv(c, h, fc);
 }
 
@@ -36,7 +36,7 @@ void run_impact(const ImpactOptions& opt) {
     // The [sweep] and [uncertainty] of the case are read too (and refused when wrong),
     // though impact runs the base case only: a typo there is not left for batch to find.
     const input::Case c = input::read_study_file(opt.case_file).base;
-    const core::ImpactResult result = core::simulate_impact(c.model, c.solver);
+    const core::ImpactResult result = core::simulate_impact(c.impact_model, c.solver);
     const std::optional<core::TransmissionResult> slab = report::slab_load(c, result);
     const bool pressure = !opt.slab_pressure_file.empty();
     const std::optional<core::FiniteCushionResult> finite =

@@ -80,8 +80,8 @@ void add_studies(input::Study& study, const ReportOptions& opt, report::HtmlRepo
         mc.settings.jobs = opt.jobs;
         // The figure needs the samples (about 100 bytes each): kept up to this many.
         mc.settings.keep_samples = mc.settings.samples <= max_report_kept_samples;
-        const core::MonteCarloResult r = core::run_monte_carlo(study.base.model, study.base.shape,
-                                                               mc.solver, mc.inputs, mc.settings);
+        const core::MonteCarloResult r = core::run_monte_carlo(
+            study.base.impact_model, study.base.shape, mc.solver, mc.inputs, mc.settings);
         if (mc.settings.keep_samples)
             in.figures.push_back(
                 {fmt::format("The case's [uncertainty]: histogram and exceedance curve P(force ≥ "
@@ -89,7 +89,7 @@ void add_studies(input::Study& study, const ReportOptions& opt, report::HtmlRepo
                              r.peak_transmitted_force ? " and of the force on the slab F_t" : "",
                              r.samples),
                  figure_svg(report::uncertainty_figure(studies::monte_carlo_distributions(r),
-                                                       study.base.model.block.dimension),
+                                                       study.base.impact_model.block.dimension),
                             opt)});
         report::Document section = report::uncertainty_document(study, r, ROCKSHED_VERSION);
         if (!mc.settings.keep_samples)
@@ -104,7 +104,7 @@ void add_studies(input::Study& study, const ReportOptions& opt, report::HtmlRepo
 void run_report(const ReportOptions& opt) {
     input::Study study = input::read_study_file(opt.case_file);
     const input::Case& c = study.base;
-    const core::ImpactResult result = core::simulate_impact(c.model, c.solver);
+    const core::ImpactResult result = core::simulate_impact(c.impact_model, c.solver);
     const std::optional<core::TransmissionResult> slab = report::slab_load(c, result);
     const std::optional<studies::WaveSpeedEnds> ends = case_wave_speed_ends(c);
     const std::optional<core::FiniteCushionResult> finite =

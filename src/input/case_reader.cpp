@@ -74,24 +74,24 @@ void read_impact(TableReader& impact, Case& c) {
     if (has_height) {
         c.fall_height = impact.number("height");
         // Free fall without air resistance: v0 = sqrt(2 g H).
-        c.model.impact_velocity = std::sqrt(2.0 * units::standard_gravity * *c.fall_height);
+        c.impact_model.impact_velocity = std::sqrt(2.0 * units::standard_gravity * *c.fall_height);
     } else {
-        c.model.impact_velocity = impact.number("velocity");
+        c.impact_model.impact_velocity = impact.number("velocity");
     }
     impact.finish();
 }
 
 void read_cushion(TableReader& cushion, const std::string& case_dir, Case& c) {
-    c.model.density = cushion.number("density");
-    c.model.thickness = cushion.number("thickness");
+    c.impact_model.density = cushion.number("density");
+    c.impact_model.thickness = cushion.number("thickness");
     c.material = cushion.optional_one_of("material").value_or("other");
-    c.density_measures = read_density_measures(cushion, c.model.density);
+    c.density_measures = read_density_measures(cushion, c.impact_model.density);
     const DensityMeasures& dm = c.density_measures;
     if (dm.degree_of_compaction && *dm.degree_of_compaction > 100.0)
         c.warnings.push_back(fmt::format(
             "[cushion] density {:g} kg/m³ is above max_dry_density {:g} kg/m³ (Dc = {:.1f} %): "
             "denser than the Proctor maximum; check both densities",
-            c.model.density, *dm.max_dry_density, *dm.degree_of_compaction));
+            c.impact_model.density, *dm.max_dry_density, *dm.degree_of_compaction));
     if (dm.relative_density && (*dm.relative_density < 0.0 || *dm.relative_density > 100.0))
         c.warnings.push_back(fmt::format(
             "[cushion] Dr = {:.1f} % from the void ratios is outside [0, 100] % (e = {:.3f}): "
@@ -106,15 +106,16 @@ void read_cushion(TableReader& cushion, const std::string& case_dir, Case& c) {
         c.wave_speed.kind = "given";
         c.wave_speed.value = cushion.number("wave_speed");
     }
-    c.model.wave_speed = c.wave_speed.value;
+    c.impact_model.wave_speed = c.wave_speed.value;
     if (auto cal = cushion.optional_table("dem_calibration")) {
         if (c.wave_speed.kind != "given")
             throw cal->error("", "applies to a given [cushion] wave_speed (a number), not to a "
                                  "regression");
         const CalibratedCase here{
-            c.model.density,
-            c.shape.diameter > 0.0 ? c.shape.diameter : 2.0 * c.model.block.profile.max_radius(),
-            c.model.thickness, c.model.block.dimension == core::Dimension::Plane2D};
+            c.impact_model.density,
+            c.shape.diameter > 0.0 ? c.shape.diameter
+                                   : 2.0 * c.impact_model.block.profile.max_radius(),
+            c.impact_model.thickness, c.impact_model.block.dimension == core::Dimension::Plane2D};
         for (std::string& w : dem_calibration_mismatches(*cal, here))
             c.warnings.push_back(std::move(w));
     }
@@ -136,7 +137,7 @@ void read_solver(std::optional<TableReader> solver, Case& c) {
     s.output_interval = solver->number_or("output_interval", s.output_interval);
     if (solver->optional_one_of("end_criterion").value_or("force") == "velocity")
         s.end_criterion = core::EndCriterion::Velocity;
-    c.model.gravity = solver->boolean_or("gravity", true);
+    c.impact_model.gravity = solver->boolean_or("gravity", true);
     if (s.integrator == core::Integrator::Paper && solver->has("rtol"))
         throw solver->error("rtol", "applies to integrator = \"adaptive\" only");
     if (s.integrator == core::Integrator::Adaptive && solver->has("dt"))
@@ -166,15 +167,15 @@ Case read_case(const CaseDocument& doc) {
     c.given_with_units = doc.given_with_units(CasePart::Model);
     TableReader root = doc.root();
     TableReader block = root.table("block");
-    c.model.mass = block.number("mass");
-    c.model.block.dimension = read_dimension(block);
+    c.impact_model.mass = block.number("mass");
+    c.impact_model.block.dimension = read_dimension(block);
     if (block.optional_one_of("posture").value_or("given") == "envelope") {
         // A natural block of unknown shape: the sphere of its volume until the cushion is
         // read, then the governing posture (below).
         if (block.has("shape"))
             throw block.error("shape", "posture = \"envelope\" derives the block's shapes from "
                                        "its mass and rock_density: remove shape and its keys");
-        if (c.model.block.dimension != core::Dimension::Axisymmetric3D)
+        if (c.impact_model.block.dimension != core::Dimension::Axisymmetric3D)
             throw block.error("posture", "\"envelope\" is for a 3D block (dimension = \"3d\"): a "
                                          "2D block has no corner");
         if (block.has("size_from_mass"))
@@ -183,7 +184,7 @@ Case read_case(const CaseDocument& doc) {
         c.rock_density = block.number("rock_density");
         c.sizing = {core::BlockSizing::Rule::Envelope, *c.rock_density};
         c.shape = in_table(block, [&] {
-            return core::posture_shape(core::Posture::Sphere, c.model.mass, *c.rock_density);
+            return core::posture_shape(core::Posture::Sphere, c.impact_model.mass, *c.rock_density);
         });
     } else if (block.boolean_or("size_from_mass", false)) {
         if (block.has("diameter"))
@@ -198,8 +199,8 @@ Case read_case(const CaseDocument& doc) {
         c.rock_density = block.number("rock_density");
         c.sizing = {core::BlockSizing::Rule::FromMass, *c.rock_density};
         c.shape = in_table(block, [&] {
-            return core::shape_from_mass(c.shape, c.model.mass, *c.rock_density,
-                                         c.model.block.dimension);
+            return core::shape_from_mass(c.shape, c.impact_model.mass, *c.rock_density,
+                                         c.impact_model.block.dimension);
         });
     } else {
         if (block.has("rock_density"))
@@ -207,7 +208,7 @@ Case read_case(const CaseDocument& doc) {
                               "applies to posture = \"envelope\" or size_from_mass = true only");
         c.shape = read_shape(block);
     }
-    c.model.block.profile = in_table(block, [&] { return core::make_profile(c.shape); });
+    c.impact_model.block.profile = in_table(block, [&] { return core::make_profile(c.shape); });
     block.finish();
 
     TableReader impact = root.table("impact");
@@ -221,26 +222,26 @@ Case read_case(const CaseDocument& doc) {
     // Cross-checks of the whole model, pointed at the key's own table.
     KeyOrigins origins(cushion);
     origins.given_in(block).given_in(impact).taken_from("velocity", impact);
-    in_tables(origins, [&] { c.model.validate(); });
+    in_tables(origins, [&] { c.impact_model.validate(); });
     if (c.sizing.rule == core::BlockSizing::Rule::Envelope) {
         // Every posture on this cushion; every command runs the governing one
         // (docs/model.md, "Block postures").
         // A posture the model refuses (a run past its step bound) is this key's error:
         // reading a case ends in an InputError naming file, line and key, never another.
         try {
-            c.envelope = core::evaluate_envelope(c.model, *c.rock_density, c.solver);
+            c.envelope = core::evaluate_envelope(c.impact_model, *c.rock_density, c.solver);
         } catch (const ComputationError& e) {
             throw block.error("posture", fmt::format("\"envelope\" runs every posture on this "
                                                      "cushion, and one cannot run: {}",
                                                      e.what()));
         }
         c.shape = c.envelope->governing_posture().shape;
-        c.model.block.profile = core::make_profile(c.shape);
+        c.impact_model.block.profile = core::make_profile(c.shape);
     }
     // After the reads, which checked every value: the plausible ones pass silently.
     std::vector<std::string> implausible = doc.plausibility_warnings(CasePart::Model);
-    if (std::string w =
-            velocity_above_wave_speed_warning(c.model.impact_velocity, c.model.wave_speed);
+    if (std::string w = velocity_above_wave_speed_warning(c.impact_model.impact_velocity,
+                                                          c.impact_model.wave_speed);
         !w.empty())
         implausible.push_back(std::move(w));
     c.warnings.insert(c.warnings.begin(), implausible.begin(), implausible.end());

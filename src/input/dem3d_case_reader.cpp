@@ -144,7 +144,7 @@ void validate_in_case(const lammps::Scene3dDefinition& d, TableReader& root,
 } // namespace
 
 bool is_3d_case(const Case& c) {
-    return c.model.block.dimension == core::Dimension::Axisymmetric3D;
+    return c.impact_model.block.dimension == core::Dimension::Axisymmetric3D;
 }
 
 Dem3dCase read_dem3d_case(const CaseDocument& doc, Case model) {
@@ -154,7 +154,7 @@ Dem3dCase read_dem3d_case(const CaseDocument& doc, Case model) {
     if (!is_3d_case(c.model))
         throw root.table("block").error(
             "dimension", "the 3D LAMMPS scene needs a block of revolution: dimension = \"3d\"");
-    const core::ImpactModel& m = c.model.model;
+    const core::ImpactModel& m = c.model.impact_model;
     if (!(m.thickness > 0.0))
         throw root.table("cushion").error("thickness",
                                           "the 3D scene needs the cushion thickness T");

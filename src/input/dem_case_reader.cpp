@@ -91,11 +91,12 @@ void bound_packing_steps(const TableReader& dem, const std::optional<TableReader
 // [cushion] thickness (when the case gives one).
 void size_cushion(DemCase& c, const Case& model, const std::optional<TableReader>& packing) {
     if (!(packing && packing->has("width"))) {
-        c.packing.width = dem::default_cushion_width(2.0 * model.model.block.profile.max_radius());
+        c.packing.width =
+            dem::default_cushion_width(2.0 * model.impact_model.block.profile.max_radius());
         c.width_derived = true;
     }
-    if (!(packing && packing->has("thickness")) && model.model.thickness > 0.0) {
-        c.packing.thickness = model.model.thickness;
+    if (!(packing && packing->has("thickness")) && model.impact_model.thickness > 0.0) {
+        c.packing.thickness = model.impact_model.thickness;
         c.thickness_from_cushion = true;
     }
 }

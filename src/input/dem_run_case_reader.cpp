@@ -134,15 +134,15 @@ DemRunCase read_dem_run_case(const CaseDocument& doc, Case model, DemCase cushio
     c.dem = std::move(cushion);
     TableReader root = doc.root();
     TableReader block = root.table("block");
-    if (c.model.model.block.dimension != core::Dimension::Plane2D)
+    if (c.model.impact_model.block.dimension != core::Dimension::Plane2D)
         throw block.error("dimension",
                           "the embedded DEM is 2D (per metre of depth): dimension must be \"2d\"");
     TableReader dem = root.table("dem");
     std::optional<TableReader> scene = dem.optional_table("scene");
     dem::SceneParams& s = c.scene;
-    s.block.profile = c.model.model.block.profile;
-    s.block.mass = c.model.model.mass;
-    s.velocity = c.model.model.impact_velocity;
+    s.block.profile = c.model.impact_model.block.profile;
+    s.block.mass = c.model.impact_model.mass;
+    s.velocity = c.model.impact_model.impact_velocity;
     if (scene)
         read_scene(*scene, s);
     std::optional<TableReader> calibration = dem.optional_table("calibration");
@@ -214,7 +214,7 @@ files::CachedPacking dem_run_packing(const DemRunCase& c, const std::string& cac
 
 studies::SceneCase scene_case(const DemRunCase& c) {
     studies::SceneCase s;
-    s.model = c.model.model;
+    s.model = c.model.impact_model;
     s.solver = c.model.solver;
     s.scene = c.scene;
     s.envelope = c.envelope;

@@ -10,7 +10,7 @@ std::string velocity_origin(const Case& c) {
 }
 
 core::DesignScenario design_scenario(const Case& c) {
-    return core::design_scenario(c.model, c.shape, c.codes, velocity_origin(c));
+    return core::design_scenario(c.impact_model, c.shape, c.codes, velocity_origin(c));
 }
 
 } // namespace rockshed::input

@@ -30,10 +30,11 @@ SpeedErrorScenes read_speed_error_scenes(const std::vector<std::string>& case_fi
         const Case c = read_case(doc);
         studies::SpeedErrorScene s;
         s.name = std::filesystem::path(path).stem().string();
-        s.model = c.model;
+        s.model = c.impact_model;
         s.formulas = design_scenario(c);
         s.codes = c.codes;
-        if (dem && c.model.block.dimension == core::Dimension::Plane2D && doc.has_table("dem")) {
+        if (dem && c.impact_model.block.dimension == core::Dimension::Plane2D &&
+            doc.has_table("dem")) {
             const DemRunCase run = read_dem_run_case(doc, c, read_dem_case(doc, c));
             s.dem = scene_case(run);
             s.packings = packing_source(run, cache_dir, false, {}, record);

@@ -58,7 +58,7 @@ studies::BatchCase batch_case_of(const Study& study, const std::string& name) {
     c.name = files::printable(name); // as reports show it
     c.title = study.base.title;
     c.shape = study.base.shape;
-    c.model = study.base.model;
+    c.model = study.base.impact_model;
     c.sizing = study.base.sizing;
     c.solver = study.base.solver;
     c.fall_height = study.base.fall_height;

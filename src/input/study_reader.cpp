@@ -318,7 +318,7 @@ UncertaintyStudy read_inputs(TableReader& u, const Case& c) {
 } // namespace
 
 std::optional<double> case_value(const Case& c, StudyParameter p) {
-    const auto& m = c.model;
+    const auto& m = c.impact_model;
     const auto& s = c.shape;
     switch (p) {
     case StudyParameter::Mass:

@@ -312,7 +312,7 @@ std::string calibration_toml(const input::DemRunCase& c, const CalibrationResult
     const DefinitionScore& best = r.recommendation();
     const input::Case& m = c.model;
     const double d =
-        m.shape.diameter > 0.0 ? m.shape.diameter : 2.0 * m.model.block.profile.max_radius();
+        m.shape.diameter > 0.0 ? m.shape.diameter : 2.0 * m.impact_model.block.profile.max_radius();
     // What the calibration ran: a field case that differs from it is warned (the reader).
     return fmt::format("[cushion]\nwave_speed = {}  # m/s, DEM calibration ({} definition, seeds "
                        "{}, 95 % interval {}–{} m/s), rockshed {}, {}\n\n"
@@ -322,10 +322,10 @@ std::string calibration_toml(const input::DemRunCase& c, const CalibrationResult
                        v1(best.wave_speed.mean), dem::definition_keyword(best.definition),
                        seed_range(r.seeds), v1(best.wave_speed.interval_low),
                        v1(best.wave_speed.interval_high), version, m.file,
-                       format_exact(m.model.density, "calibration density"),
+                       format_exact(m.impact_model.density, "calibration density"),
                        format_exact(d, "calibration diameter"),
-                       format_exact(m.model.thickness, "calibration thickness"),
-                       m.model.block.dimension == core::Dimension::Plane2D ? "2d" : "3d");
+                       format_exact(m.impact_model.thickness, "calibration thickness"),
+                       m.impact_model.block.dimension == core::Dimension::Plane2D ? "2d" : "3d");
 }
 
 // --- check ----------------------------------------------------------------------------

@@ -22,7 +22,7 @@ using report::quantity;
 using report::text_column;
 
 bool plane(const input::Case& c) {
-    return c.model.block.dimension == core::Dimension::Plane2D;
+    return c.impact_model.block.dimension == core::Dimension::Plane2D;
 }
 
 std::string n3(double x) {
@@ -35,7 +35,7 @@ std::pair<std::string, std::string> first_wave_regime(const input::Case& c,
     std::string validity = fmt::format(
         "seed paper Sect. 5.1 model with Vσ = {} m/s ({}): first (main) wave only, no static "
         "bearing, no wave reflected from the base",
-        format_number(c.model.wave_speed, 1, "Vσ"), c.wave_speed.kind);
+        format_number(c.impact_model.wave_speed, 1, "Vσ"), c.wave_speed.kind);
     if (c.wave_speed.kind == "regression")
         validity += fmt::format("; Vσ from a regression, known to its 95 % prediction interval "
                                 "[{}, {}] m/s: see the results at its ends",
@@ -68,7 +68,7 @@ std::pair<std::string, std::string> slab_regime(const input::Case& c,
 // S: how deep into the cushion the block goes.
 std::pair<std::string, std::string> penetration_regime(const input::Case& c,
                                                        const core::ImpactSummary& s) {
-    const double T = c.model.thickness;
+    const double T = c.impact_model.thickness;
     if (!(T > 0.0))
         return {"depth not checked", "the case gives no cushion thickness T"};
     const double ratio = s.penetration_at_end / T;
@@ -145,7 +145,7 @@ report::Object design_values(const input::Case& c, const core::ImpactResult& r,
                              const std::optional<studies::WaveSpeedEnds>& ends,
                              const std::optional<core::FiniteCushionResult>& finite) {
     const core::ImpactSummary& s = r.summary;
-    const std::string fu = force_unit(c.model.block.dimension);
+    const std::string fu = force_unit(c.impact_model.block.dimension);
     report::Record values{"", {}, show::human};
     values.add(quantity("peak impact force on the block F_f", fu, "peak_force_N", 1, u::to_kN),
                Cell::number(s.peak_force));
@@ -177,9 +177,9 @@ report::Object design_values(const input::Case& c, const core::ImpactResult& r,
                     quantity(fmt::format("{} at the {} end of Vσ's 95 % interval", name, end), fu,
                              fmt::format("{}_at_wave_speed_{}_N", key, end), 1, u::to_kN),
                     value);
-    if (c.model.thickness > 0.0)
+    if (c.impact_model.thickness > 0.0)
         values.add(quantity("cushion thickness T", "m", "thickness_m", 3),
-                   Cell::number(c.model.thickness));
+                   Cell::number(c.impact_model.thickness));
     if (c.envelope)
         values.add(text_column("governing posture (the largest F_t of the postures)", ""),
                    Cell::text(std::string(
@@ -237,7 +237,7 @@ report::Document case_report_document(const HtmlReportInputs& in) {
     doc.meta = {fmt::format("rockshed {} · {} · case file {} · {} · model of the seed paper "
                             "(Sect. 5.1): σ = ρ·Vσ·v, F = σ·A′(S)",
                             in.version, in.date, c.file,
-                            dimension_phrase(c.model.block.dimension))};
+                            dimension_phrase(c.impact_model.block.dimension))};
     doc.add(design_values(c, *in.result, slab, in.compare, in.wave_speed_ends, finite));
     doc.add(section("inputs", "Inputs",
                     std::get<report::Object>(part_of(impact, "inputs").part).parts));
@@ -252,7 +252,7 @@ report::Document case_report_document(const HtmlReportInputs& in) {
         doc.add(section(
             "finite", "Results (finite cushion: the block feels the slab)",
             {uncaptioned(part_of(
-                impact, finite_cushion_results(finite, c.model.block.dimension).caption))}));
+                impact, finite_cushion_results(finite, c.impact_model.block.dimension).caption))}));
     if (const report::Node* ends = find_part(impact, "wave_speed_prediction_interval"))
         doc.add(
             section("interval", std::get<report::Table>(ends->part).caption, {uncaptioned(*ends)}));

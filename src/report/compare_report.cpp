@@ -16,7 +16,7 @@ namespace rockshed::report {
 namespace {
 
 bool is_2d(const input::Case& c) {
-    return c.model.block.dimension == core::Dimension::Plane2D;
+    return c.impact_model.block.dimension == core::Dimension::Plane2D;
 }
 
 // "hemisphere: D = 1.533 m" — the equivalent shape for a reader.
@@ -110,7 +110,7 @@ CompareReport build_report(const input::Case& c, const core::ImpactResult* model
     CompareReport r;
     r.case_file = c.file;
     r.title = c.title;
-    r.dimension = c.model.block.dimension;
+    r.dimension = c.impact_model.block.dimension;
     r.warnings = c.warnings;
 
     CompareRow m;
@@ -129,10 +129,10 @@ CompareReport build_report(const input::Case& c, const core::ImpactResult* model
     if (model != nullptr)
         m.penetration = model->summary.penetration_at_end;
     m.inputs = {
-        {"m", c.model.mass, is_2d(c) ? "kg/m" : "kg", "[block] mass"},
-        {"v", c.model.impact_velocity, "m/s", input::velocity_origin(c)},
-        {"ρ", c.model.density, "kg/m³", "[cushion] density"},
-        {"Vσ", c.model.wave_speed, "m/s",
+        {"m", c.impact_model.mass, is_2d(c) ? "kg/m" : "kg", "[block] mass"},
+        {"v", c.impact_model.impact_velocity, "m/s", input::velocity_origin(c)},
+        {"ρ", c.impact_model.density, "kg/m³", "[cushion] density"},
+        {"Vσ", c.impact_model.wave_speed, "m/s",
          c.wave_speed.kind == "regression"
              ? fmt::format(
                    "regression on {} = {} % of {} in {}; 95 % prediction interval [{}, {}] m/s{}",
@@ -148,7 +148,7 @@ CompareReport build_report(const input::Case& c, const core::ImpactResult* model
                    format_number(c.wave_speed.prediction_high, 1, "prediction high"),
                    c.wave_speed.extrapolated ? ", EXTRAPOLATED beyond the data range" : "")
              : "[cushion] wave_speed"},
-        {"T", c.model.thickness, "m", "[cushion] thickness"}};
+        {"T", c.impact_model.thickness, "m", "[cushion] thickness"}};
     m.notes.push_back("first (main) wave only: no static bearing, no wave reflected from the base");
     m.notes.push_back("penetration: at the end of the first wave");
     if (c.envelope)
@@ -224,10 +224,10 @@ CompareReport build_report(const input::Case& c, const core::ImpactResult* model
         r.rows.push_back(row);
     }
 
-    if (c.model.thickness > 0.0)
-        r.thickness = c.model.thickness;
+    if (c.impact_model.thickness > 0.0)
+        r.thickness = c.impact_model.thickness;
     if (c.rock_density) {
-        r.block_mass = c.model.mass;
+        r.block_mass = c.impact_model.mass;
         r.rock_density = c.rock_density;
         r.postures = posture_rows(c);
     }
@@ -259,7 +259,7 @@ CompareReport build_compare_report(const input::Case& c, const core::ImpactResul
                                    const std::optional<core::FiniteCushionResult>& finite) {
     CompareReport r = build_report(c, &model, "", slab, finite);
     r.wave_speed_ends = ends;
-    r.wave_speed_central = central_values(c.model, model.summary, slab);
+    r.wave_speed_central = central_values(c.impact_model, model.summary, slab);
     return r;
 }
 

@@ -30,7 +30,7 @@ plot::Figure impact_figure(const input::Case& c, const core::ImpactResult& r,
         vel.x.push_back(t);
         vel.y.push_back(w.velocity);
     }
-    const std::string fu = force_unit(c.model.block.dimension);
+    const std::string fu = force_unit(c.impact_model.block.dimension);
     const std::string title = c.title.empty() ? c.file : c.title;
     plot::Figure f;
     f.title = title;
@@ -68,7 +68,7 @@ plot::Figure impact_figure(const input::Case& c, const core::ImpactResult& r,
     f.panels.push_back(
         {"block velocity", "time t [ms]", "velocity v [m/s]", {vel}, {}, false, false});
     if (slab && slab->valid) {
-        const core::Dimension dim = c.model.block.dimension;
+        const core::Dimension dim = c.impact_model.block.dimension;
         const bool plane = dim == core::Dimension::Plane2D;
         plot::Series p{"at the peak of F_t", {}, {}, plot::Series::Style::Line};
         const double reach = slab->spread.footprint_half_width + 3.0 * slab->spread.spread_sd;

@@ -22,11 +22,11 @@ bool plane(core::Dimension d) {
 
 std::optional<core::FiniteCushionResult>
 finite_cushion(const input::Case& c, const core::ImpactSummary& first_wave, bool keep_waveform) {
-    if (!(c.model.thickness > 0.0))
+    if (!(c.impact_model.thickness > 0.0))
         return std::nullopt;
     core::FiniteCushionSettings s;
     s.keep_waveform = keep_waveform;
-    return core::finite_cushion(c.model, first_wave, s);
+    return core::finite_cushion(c.impact_model, first_wave, s);
 }
 
 std::string finite_cushion_status(const std::optional<core::FiniteCushionResult>& fc) {
@@ -94,7 +94,7 @@ report::Record finite_cushion_results(const std::optional<core::FiniteCushionRes
 
 std::string slab_pressure_csv(const input::Case& c, const core::SlabPressureHistory& h,
                               const core::FiniteCushionResult& fc) {
-    const bool two_d = plane(c.model.block.dimension);
+    const bool two_d = plane(c.impact_model.block.dimension);
     std::string out = fmt::format(
         "# rockshed slab pressure p({}, t): case {}\n"
         "# finite cushion (docs/model.md), regime {}; SI: t from the first contact [s], {} "

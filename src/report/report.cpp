@@ -55,7 +55,7 @@ std::string describe_shape(const core::ShapeParameters& p) {
 std::string describe_wave_speed(const input::Case& c) {
     const auto& w = c.wave_speed;
     std::string vs =
-        fmt::format("Vσ = {} m/s ({})", format_number(c.model.wave_speed, 1, "Vσ"), w.kind);
+        fmt::format("Vσ = {} m/s ({})", format_number(c.impact_model.wave_speed, 1, "Vσ"), w.kind);
     if (w.kind == "regression")
         vs += fmt::format(" — {} regression on {} = {} %, 95 % prediction [{}, {}] m/s, data {}{}",
                           w.material, w.predictor, format_number(w.predictor_value, 1, "predictor"),
@@ -95,7 +95,7 @@ std::string describe_solver(const input::Case& c) {
         solver += fmt::format(", dt = {} ms", format_significant(u::to_ms(s.dt)));
     else
         solver += fmt::format(", rtol = {}", format_significant(s.rtol));
-    const std::string gravity = c.model.gravity ? "on" : "off";
+    const std::string gravity = c.impact_model.gravity ? "on" : "off";
     const std::string percent = format_significant(100.0 * s.end_fraction);
     solver +=
         s.end_criterion == core::EndCriterion::Velocity
@@ -108,7 +108,7 @@ std::string describe_solver(const input::Case& c) {
 
 // The inputs in SI, as JSON carries them.
 report::Record input_fields(const input::Case& c) {
-    const auto& m = c.model;
+    const auto& m = c.impact_model;
     const auto& w = c.wave_speed;
     report::Record r{"", {}, show::json};
     auto num = [&](const char* key, double v) { r.add(quantity("", "", key, 3), Cell::number(v)); };
@@ -160,7 +160,7 @@ report::Record input_fields(const input::Case& c) {
 } // namespace
 
 std::vector<InputRow> input_rows(const input::Case& c) {
-    const auto& m = c.model;
+    const auto& m = c.impact_model;
     std::vector<InputRow> rows;
     rows.push_back({"block", fmt::format("{}; M = {} t{}{}", describe_shape(c.shape),
                                          format_number(u::to_t(m.mass), 3, "mass"),
@@ -253,7 +253,7 @@ std::optional<core::TransmissionResult> slab_load(const input::Case& c, const co
                                                   bool keep_waveform) {
     core::TransmissionSettings settings;
     settings.keep_waveform = keep_waveform;
-    return core::slab_load(c.model, r.summary, settings);
+    return core::slab_load(c.impact_model, r.summary, settings);
 }
 
 std::string slab_load_status(const std::optional<core::TransmissionResult>& slab) {
@@ -340,7 +340,7 @@ report::Document impact_document(const input::Case& c, const core::ImpactResult&
                                  const std::optional<studies::WaveSpeedEnds>& ends,
                                  const std::optional<core::FiniteCushionResult>& finite) {
     const auto& s = r.summary;
-    const Dimension dim = c.model.block.dimension;
+    const Dimension dim = c.impact_model.block.dimension;
     report::Document doc;
     doc.title = "Impact force on the block (seed paper Sect. 5.1 model)";
     doc.meta = {"rockshed " + version, "case: " + c.file + (c.title.empty() ? "" : " — " + c.title),
@@ -364,11 +364,11 @@ report::Document impact_document(const input::Case& c, const core::ImpactResult&
     if (finite)
         doc.add(finite_cushion_results(finite, dim));
     if (c.envelope)
-        doc.add(postures_table(posture_rows(c), c.model.mass, *c.rock_density));
+        doc.add(postures_table(posture_rows(c), c.impact_model.mass, *c.rock_density));
     std::vector<std::string> warnings = case_and_run_warnings(c, s), notes = s.notes;
     // The model's wave runs ahead of the block only while Vσ > v0 (docs/studies.md).
     if (c.wave_speed.kind == "regression" && ends)
-        doc.add(wave_speed_interval_table(dim, central_values(c.model, s, slab), *ends));
+        doc.add(wave_speed_interval_table(dim, central_values(c.impact_model, s, slab), *ends));
     else if (c.wave_speed.kind == "regression" && !(c.wave_speed.prediction_low > s.impact_velocity))
         notes.push_back(fmt::format(
             "no results at the ends of Vσ's prediction interval: its low end {} m/s is not above "

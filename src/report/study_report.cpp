@@ -1076,7 +1076,7 @@ report::Document uncertainty_document(const input::Study& study, const core::Mon
         throw std::invalid_argument(study.base.file + ": the case has no [uncertainty] table");
     const auto& s = *study.uncertainty;
     const input::Case& c = study.base;
-    const core::Dimension dim = c.model.block.dimension;
+    const core::Dimension dim = c.impact_model.block.dimension;
     report::Document doc;
     doc.title = "Monte Carlo of the impact force (seed paper Sect. 5.1 model)";
     doc.meta = {"rockshed " + version, "case: " + c.file + (c.title.empty() ? "" : " — " + c.title),

@@ -52,11 +52,11 @@ TEST_SUITE("input/case_file") {
     TEST_CASE("one parse serves every command's parts") {
         const CaseDocument doc = CaseDocument::from_string(every_part, "all.toml");
         // impact, compare, report: the model.
-        const input::CaseFile model = input::read_case_parts(doc, {.model = true});
-        REQUIRE(model.model);
-        CHECK_FALSE(model.dem_cushion);
-        CHECK_FALSE(model.sweep);
-        CHECK(model.model->model.mass == 150.0);
+        const input::CaseFile for_model = input::read_case_parts(doc, {.model = true});
+        REQUIRE(for_model.model);
+        CHECK_FALSE(for_model.dem_cushion);
+        CHECK_FALSE(for_model.sweep);
+        CHECK(for_model.model->impact_model.mass == 150.0);
         // dem pack: the DEM cushion only, sized for the block as the runs size it.
         const input::CaseFile pack = input::read_case_parts(doc, {.dem_cushion = true});
         CHECK_FALSE(pack.model);
@@ -80,7 +80,7 @@ TEST_SUITE("input/case_file") {
         CHECK(studies.sweep->size() == 2);
         CHECK(studies.uncertainty->settings.samples == 1000);
         const input::Study s = studies.study();
-        CHECK(s.base.model.mass == 150.0);
+        CHECK(s.base.impact_model.mass == 150.0);
         CHECK(s.sweep->axes[0].values == std::vector<double>{100.0, 200.0});
         // Everything at once, and the title with every part.
         const input::CaseFile all = input::read_case_parts(doc, input::parts_present(doc));

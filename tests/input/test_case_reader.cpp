@@ -58,12 +58,12 @@ TEST_SUITE("input/case_reader") {
 
     TEST_CASE("a valid case reads into SI structs") {
         const Case c = read_case_string(with(block_cap), "c.toml");
-        CHECK(c.model.mass == 2000.0);
-        CHECK(c.model.impact_velocity ==
+        CHECK(c.impact_model.mass == 2000.0);
+        CHECK(c.impact_model.impact_velocity ==
               Approx(std::sqrt(2 * rockshed::units::standard_gravity * 40.0)));
         CHECK(c.fall_height.value() == 40.0);
-        CHECK(c.model.block.profile.kinks().size() == 1);
-        CHECK(c.model.gravity);
+        CHECK(c.impact_model.block.profile.kinks().size() == 1);
+        CHECK(c.impact_model.gravity);
         CHECK(c.solver.integrator == rockshed::core::Integrator::Adaptive);
         CHECK(c.wave_speed.kind == "given");
     }
@@ -75,7 +75,7 @@ TEST_SUITE("input/case_reader") {
             "c.toml");
         CHECK(c.solver.integrator == rockshed::core::Integrator::Paper);
         CHECK(c.solver.dt == 1e-5);
-        CHECK_FALSE(c.model.gravity);
+        CHECK_FALSE(c.impact_model.gravity);
         CHECK_THROWS_WITH_AS(
             read_case_string(with(block_cap, rest + "\n[solver]\ndt = 1e-5\n"), "c.toml"),
             doctest::Contains("c.toml:19: [solver] dt: applies to integrator = \"paper\" only"),
@@ -143,7 +143,7 @@ TEST_SUITE("input/case_reader") {
             with(block_cap, rest + "[dem]\nseed = 3\n[dem.scene]\nmode = \"free_fall\"\n"
                                    "[sweep]\nparameter = \"mass\"\nvalues = [1.0]\n"),
             "c.toml");
-        CHECK(c.model.mass == 2000.0);
+        CHECK(c.impact_model.mass == 2000.0);
         // ...but their names are checked all the same.
         CHECK_THROWS_WITH_AS(
             read_case_string(with(block_cap, rest + "[dem.scene]\nmod = \"free_fall\"\n"),
@@ -269,7 +269,7 @@ points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
         CHECK(c.shape.diameter ==
               Approx(2.0 * std::cbrt(10000.0 / 2700.0) / std::sqrt(rockshed::units::pi))
                   .epsilon(1e-14));
-        CHECK(c.model.block.profile.max_radius() == Approx(0.5 * c.shape.diameter));
+        CHECK(c.impact_model.block.profile.max_radius() == Approx(0.5 * c.shape.diameter));
         CHECK(c.sizing.rule == rockshed::core::BlockSizing::Rule::Envelope);
         CHECK_FALSE(read_case_string(with(block_cap), "c.toml").rock_density.has_value());
         auto error_of = [](const std::string& text) { return read_error(text, "n.toml"); };
@@ -391,12 +391,12 @@ lame_constant = 1e6
 friction_angle = 35
 )",
                                          "si.toml");
-        CHECK(c.model.mass == Approx(si.model.mass));
+        CHECK(c.impact_model.mass == Approx(si.impact_model.mass));
         CHECK(c.shape.diameter == Approx(si.shape.diameter));
-        CHECK(c.model.impact_velocity == Approx(si.model.impact_velocity));
-        CHECK(c.model.density == Approx(si.model.density));
-        CHECK(c.model.wave_speed == Approx(si.model.wave_speed));
-        CHECK(c.model.thickness == Approx(si.model.thickness));
+        CHECK(c.impact_model.impact_velocity == Approx(si.impact_model.impact_velocity));
+        CHECK(c.impact_model.density == Approx(si.impact_model.density));
+        CHECK(c.impact_model.wave_speed == Approx(si.impact_model.wave_speed));
+        CHECK(c.impact_model.thickness == Approx(si.impact_model.thickness));
         CHECK(c.codes.lame_constant.value() == Approx(*si.codes.lame_constant));
         CHECK(c.codes.friction_angle.value() == Approx(*si.codes.friction_angle));
         // The echo: as given, in file order, in the key's unit.
@@ -436,7 +436,7 @@ friction_angle = 35
               "[block] mass 5 kg is unusually small for a rockfall block (did you mean \"5 t\"?)");
         CHECK(c.warnings[1].find("(did you mean \"1.6 t/m3\"?)") != std::string::npos);
         CHECK(c.warnings[2].find("(did you mean \"1000 kN/m2\"?)") != std::string::npos);
-        CHECK(c.model.mass == 5.0); // used as given
+        CHECK(c.impact_model.mass == 5.0); // used as given
     }
 
     TEST_CASE("a misspelt required key: did you mean, at the misspelling's line") {

@@ -72,7 +72,7 @@ TEST_SUITE("input/dem_run_case_reader") {
         CHECK(c.calibration.velocities == std::vector<double>{1.0, 2.0});
         CHECK(*c.calibration.target_wave_speed == 120.0);
         CHECK(c.calibration.definition == dem::WaveSpeedDefinition::Loading);
-        CHECK(c.model.model.impact_velocity == 4.0);
+        CHECK(c.model.impact_model.impact_velocity == 4.0);
         CHECK(c.dem.packing.width == 1.0);
         CHECK(c.dem.packing.thickness == 0.2); // from [cushion] thickness
     }

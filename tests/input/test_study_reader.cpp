@@ -85,7 +85,7 @@ TEST_SUITE("input/study_reader") {
         const input::Study s = study("");
         CHECK_FALSE(s.sweep);
         CHECK_FALSE(s.uncertainty);
-        CHECK(s.base.model.mass == 2000.0);
+        CHECK(s.base.impact_model.mass == 2000.0);
     }
 
     TEST_CASE("sweep: a list, a linear and a log range, and a grid") {
@@ -491,8 +491,8 @@ floor = -1.0
         auto s = study("[uncertainty]\nsamples = 1000\nseed = 3\n[uncertainty.mass]\ndistribution "
                        "= \"normal\"\nstd = 100\n");
         const auto& u = *s.uncertainty;
-        const auto r =
-            core::run_monte_carlo(s.base.model, s.base.shape, u.solver, u.inputs, u.settings);
+        const auto r = core::run_monte_carlo(s.base.impact_model, s.base.shape, u.solver, u.inputs,
+                                             u.settings);
         for (auto f : {report::ReportFormat::Text, report::ReportFormat::Markdown,
                        report::ReportFormat::Csv, report::ReportFormat::Json}) {
             const std::string out = report::uncertainty_report(s, r, f, "test");

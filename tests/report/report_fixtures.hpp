@@ -77,12 +77,12 @@ inline input::Case flat_case(core::Dimension dim = core::Dimension::Plane2D) {
     c.title = "Flat block";
     c.shape.kind = core::ShapeKind::Flat;
     c.shape.diameter = 1.0;
-    c.model.block = {core::make_profile(c.shape), dim};
-    c.model.mass = 2000.0;
-    c.model.impact_velocity = 28.0;
-    c.model.density = 2145.0;
-    c.model.wave_speed = 98.3;
-    c.model.thickness = 0.9;
+    c.impact_model.block = {core::make_profile(c.shape), dim};
+    c.impact_model.mass = 2000.0;
+    c.impact_model.impact_velocity = 28.0;
+    c.impact_model.density = 2145.0;
+    c.impact_model.wave_speed = 98.3;
+    c.impact_model.thickness = 0.9;
     c.material = "sand";
     c.wave_speed.value = 98.3;
     return c;
@@ -95,7 +95,7 @@ inline std::shared_ptr<const studies::BatchCase> batch_case(std::string name, co
     b.name = std::move(name);
     b.title = c.title;
     b.shape = c.shape;
-    b.model = c.model;
+    b.model = c.impact_model;
     b.solver = c.solver;
     return std::make_shared<const studies::BatchCase>(std::move(b));
 }

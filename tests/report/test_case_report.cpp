@@ -33,8 +33,8 @@ struct Page {
 // The flat case run through the model and the load on the slab (T = 0.9 m).
 Page run_flat(double thickness = 0.9) {
     Page p{test::flat_case(), {}, {}};
-    p.c.model.thickness = thickness;
-    p.r = core::simulate_impact(p.c.model, p.c.solver);
+    p.c.impact_model.thickness = thickness;
+    p.r = core::simulate_impact(p.c.impact_model, p.c.solver);
     p.slab = report::slab_load(p.c, p.r);
     return p;
 }

@@ -34,13 +34,13 @@ using test::has;
 Case check_case(double mass = 1000.0) {
     Case c = test::flat_case(core::Dimension::Axisymmetric3D);
     c.shape.diameter = 0.9;
-    c.model.block.profile = core::make_profile(c.shape);
-    c.model.mass = mass;
+    c.impact_model.block.profile = core::make_profile(c.shape);
+    c.impact_model.mass = mass;
     c.fall_height = 10.0;
-    c.model.impact_velocity = std::sqrt(2.0 * units::standard_gravity * 10.0);
-    c.model.density = 1600.0;
-    c.model.wave_speed = 150.0;
-    c.model.thickness = 1.0;
+    c.impact_model.impact_velocity = std::sqrt(2.0 * units::standard_gravity * 10.0);
+    c.impact_model.density = 1600.0;
+    c.impact_model.wave_speed = 150.0;
+    c.impact_model.thickness = 1.0;
     c.codes.lame_constant = 1.0e6;
     c.codes.plate_load_modulus = 1.0e7;
     c.codes.friction_angle = units::deg_to_rad(35.0);
@@ -56,7 +56,7 @@ const CompareRow& row(const CompareReport& r, const std::string& keyword) {
 
 // As `rockshed compare` builds it: the model, and the finite cushion when T is given.
 CompareReport report_of(const Case& c) {
-    const core::ImpactResult first = core::simulate_impact(c.model, c.solver);
+    const core::ImpactResult first = core::simulate_impact(c.impact_model, c.solver);
     return build_compare_report(c, first, {}, {},
                                 rockshed::report::finite_cushion(c, first.summary));
 }
@@ -79,7 +79,7 @@ TEST_SUITE("report/compare_report") {
         CHECK(r.rows[3].keyword == "model-finite-slab");
         CHECK(r.rows[3].gives == core::LoadTarget::Slab);
         for (std::size_t i : {2, 3}) // the case gives T: the finite cushion runs on it
-            CHECK(r.rows[i].evaluated == (check_case().model.thickness > 0.0));
+            CHECK(r.rows[i].evaluated == (check_case().impact_model.thickness > 0.0));
         for (std::size_t i = 4; i < r.rows.size(); ++i)
             CHECK(r.rows[i].gives == core::LoadTarget::Block); // the reference: block forces
         CHECK(std::fabs(units::to_kN(*row(r, "labiouse-1996").peak_force) - 938.0) <= 0.5);
@@ -93,16 +93,16 @@ TEST_SUITE("report/compare_report") {
         // The model's row is the model's result, in N on the 3D block.
         const Case c = check_case();
         CHECK(*row(r, "model").peak_force ==
-              core::simulate_impact(c.model, c.solver).summary.peak_force);
+              core::simulate_impact(c.impact_model, c.solver).summary.peak_force);
         CHECK_FALSE(row(r, "model").peak_force_per_m);
     }
 
     TEST_CASE("with T: the finite cushion's block force and load on the slab are the model's") {
         Case c = check_case();
-        c.model.thickness = 0.9;
-        const core::ImpactResult first = core::simulate_impact(c.model, c.solver);
+        c.impact_model.thickness = 0.9;
+        const core::ImpactResult first = core::simulate_impact(c.impact_model, c.solver);
         const CompareReport r = report_of(c);
-        const core::FiniteCushionResult f = core::finite_cushion(c.model, first.summary);
+        const core::FiniteCushionResult f = core::finite_cushion(c.impact_model, first.summary);
         REQUIRE(row(r, "model-finite").evaluated);
         CHECK(*row(r, "model-finite").peak_force == f.peak_block_force);
         CHECK(*row(r, "model-finite").penetration == f.penetration);
@@ -243,7 +243,7 @@ TEST_SUITE("report/compare_report") {
         c.wave_speed.predictor_value = 89.1;
         c.wave_speed.prediction_low = 94.9;
         c.wave_speed.prediction_high = 215.0;
-        c.model.wave_speed = 155.0;
+        c.impact_model.wave_speed = 155.0;
         const CompareReport r = report_of(c);
         std::string origin;
         for (const auto& q : row(r, "model").inputs)
@@ -296,13 +296,13 @@ wave_speed = 350.0
 
     TEST_CASE("compare: the postures of a natural block, the governing force and the range") {
         const Case c = natural_block(0.5);
-        const auto model = rockshed::core::simulate_impact(c.model, c.solver);
+        const auto model = rockshed::core::simulate_impact(c.impact_model, c.solver);
         const CompareReport r = build_compare_report(c, model);
         REQUIRE(r.postures.size() == 3);
         // Each posture is the model on its equivalent shape, with its load on the slab.
         CHECK(r.postures[0].keyword == "sphere");
         for (const auto& p : r.postures) {
-            rockshed::core::ImpactModel m = c.model;
+            rockshed::core::ImpactModel m = c.impact_model;
             m.block.profile = rockshed::core::make_profile(p.parameters);
             const auto first = rockshed::core::simulate_impact(m, c.solver);
             CHECK(p.peak_force == first.summary.peak_force);
@@ -342,7 +342,7 @@ wave_speed = 350.0
 
     TEST_CASE("compare: on a thicker cushion the flat face governs by its load on the slab") {
         const Case c = natural_block(1.0);
-        const auto model = rockshed::core::simulate_impact(c.model, c.solver);
+        const auto model = rockshed::core::simulate_impact(c.impact_model, c.solver);
         const auto slab = rockshed::report::slab_load(c, model, false);
         const CompareReport r = build_compare_report(c, model, slab);
         double largest = 0.0;

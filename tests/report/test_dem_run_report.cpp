@@ -341,11 +341,12 @@ TEST_SUITE("report/dem_run_report") {
                   fmt::format("\n\n[cushion.dem_calibration]  # the calibration's cushion and "
                               "block\ndensity = {}  # kg/m³\ndiameter = {}  # m\nthickness = {}  "
                               "# m\ndimension = \"{}\"\n",
-                              report::format_exact(c.model.model.density, ""),
+                              report::format_exact(c.model.impact_model.density, ""),
                               report::format_exact(c.model.shape.diameter, ""),
-                              report::format_exact(c.model.model.thickness, ""),
-                              c.model.model.block.dimension == core::Dimension::Plane2D ? "2d"
-                                                                                        : "3d"));
+                              report::format_exact(c.model.impact_model.thickness, ""),
+                              c.model.impact_model.block.dimension == core::Dimension::Plane2D
+                                  ? "2d"
+                                  : "3d"));
         studies::CalibrationResult with_search = calibration();
         dem::StiffnessSearch& search = with_search.search.emplace();
         search.target = 98.3;

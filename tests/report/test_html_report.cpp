@@ -47,7 +47,7 @@ TEST_SUITE("report/html_report") {
 
     TEST_CASE("the load on the slab: its section, each number with its SI value and key") {
         const input::Case c = test::flat_case();
-        const core::ImpactResult r = core::simulate_impact(c.model, c.solver);
+        const core::ImpactResult r = core::simulate_impact(c.impact_model, c.solver);
         const std::optional<core::TransmissionResult> slab = report::slab_load(c, r);
         REQUIRE(slab.has_value());
         report::HtmlReportInputs in;

@@ -47,21 +47,23 @@ TEST_SUITE("report/report") {
     TEST_CASE("Vσ from a regression: F_f and F_t at both ends of its prediction interval") {
         // A flat base without gravity: F_f = ρ Vσ v0 A at the first contact, linear in Vσ.
         input::Case c = test::flat_case();
-        c.model.gravity = false;
-        c.model.thickness = 0.9;
+        c.impact_model.gravity = false;
+        c.impact_model.thickness = 0.9;
         c.wave_speed.kind = "regression";
         c.wave_speed.prediction_low = 60.0;
         c.wave_speed.prediction_high = 140.0;
-        const core::ImpactResult r = core::simulate_impact(c.model, c.solver);
+        const core::ImpactResult r = core::simulate_impact(c.impact_model, c.solver);
         const auto slab = report::slab_load(c, r);
-        const auto ends = studies::wave_speed_ends(c.model, c.solver, 60.0, 140.0);
+        const auto ends = studies::wave_speed_ends(c.impact_model, c.solver, 60.0, 140.0);
         REQUIRE(ends.has_value());
         const std::string text =
             report::impact_report(c, r, report::ReportFormat::Text, "9.9", slab, ends);
         REQUIRE(has(text, "Results at the ends of Vσ's 95 % prediction interval"));
-        const double a = c.model.block.profile.max_projected_area(c.model.block.dimension);
+        const double a =
+            c.impact_model.block.profile.max_projected_area(c.impact_model.block.dimension);
         for (const double vs : {60.0, 140.0}) {
-            const double ff = c.model.density * vs * c.model.impact_velocity * a; // [N | N/m]
+            const double ff =
+                c.impact_model.density * vs * c.impact_model.impact_velocity * a; // [N | N/m]
             CHECK(has(text, fmt::format(" {:.1f} ", ff / 1000.0)));
         }
         const std::string json =
@@ -84,7 +86,7 @@ TEST_SUITE("report/report") {
         CHECK(has(page, "data-key=\"interval-high_peak_force_N\" data-si=\"" +
                             report::format_exact(ends->high.peak_force, "F_f") + "\""));
         // A low end at or below v0 has no result: a note says why.
-        c.wave_speed.prediction_low = 0.5 * c.model.impact_velocity;
+        c.wave_speed.prediction_low = 0.5 * c.impact_model.impact_velocity;
         CHECK(has(report::impact_report(c, r, report::ReportFormat::Text, "9.9", slab),
                   "no results at the ends of Vσ's prediction interval"));
     }
@@ -93,7 +95,7 @@ TEST_SUITE("report/report") {
         input::Case c = test::flat_case();
         c.given_with_units = {{"[block] mass", "2 t", 2000.0, "kg"}};
         c.density_measures.max_dry_density = 2400.0;
-        c.density_measures.degree_of_compaction = 100.0 * c.model.density / 2400.0;
+        c.density_measures.degree_of_compaction = 100.0 * c.impact_model.density / 2400.0;
         c.warnings = {"[codes] lame_constant 1000 Pa is unusually small"};
         const std::string json = impact_text(c, test::model_result(), report::ReportFormat::Json);
         CHECK(has(json, "\"degree_of_compaction_percent\": 89.375"));
@@ -113,7 +115,7 @@ TEST_SUITE("report/report") {
         const std::string csv = impact_text(c, test::model_result(), report::ReportFormat::Csv);
         CHECK_FALSE(has(csv, "2 t")); // CSV: one row of SI fields, the warnings counted
         // A density slip is echoed as given, not rounded to "2 kg/m³".
-        c.model.density = 1.6;
+        c.impact_model.density = 1.6;
         CHECK(
             has(impact_text(c, test::model_result(), report::ReportFormat::Text), "ρ = 1.6 kg/m³"));
     }
@@ -220,7 +222,7 @@ TEST_SUITE("report/report") {
 
     TEST_CASE("the load on the slab: every key in JSON and CSV, finite, the same as the core's") {
         const input::Case c = test::flat_case();
-        const core::ImpactResult r = core::simulate_impact(c.model, c.solver);
+        const core::ImpactResult r = core::simulate_impact(c.impact_model, c.solver);
         const std::optional<core::TransmissionResult> slab = report::slab_load(c, r);
         REQUIRE(slab.has_value());
         REQUIRE(slab->valid);
@@ -248,15 +250,15 @@ TEST_SUITE("report/report") {
 
     TEST_CASE("the load on the slab needs T and is not a result when the block reaches the slab") {
         input::Case c = test::flat_case();
-        c.model.thickness = 0.0;
-        core::ImpactResult r = core::simulate_impact(c.model, c.solver);
+        c.impact_model.thickness = 0.0;
+        core::ImpactResult r = core::simulate_impact(c.impact_model, c.solver);
         CHECK_FALSE(report::slab_load(c, r).has_value());
         std::string json =
             report::impact_report(c, r, report::ReportFormat::Json, "9.9", std::nullopt);
         CHECK(has(json, "\"peak_transmitted_force_N\": null"));
         CHECK(has(json, "not run (needs: cushion.thickness)"));
-        c.model.thickness = 0.05; // thinner than the first wave's penetration
-        r = core::simulate_impact(c.model, c.solver);
+        c.impact_model.thickness = 0.05; // thinner than the first wave's penetration
+        r = core::simulate_impact(c.impact_model, c.solver);
         const auto slab = report::slab_load(c, r);
         REQUIRE(slab.has_value());
         CHECK_FALSE(slab->valid);
@@ -271,7 +273,7 @@ TEST_SUITE("report/report") {
     TEST_CASE(
         "waveform CSV with the load on the slab: two columns more, rows after the first wave") {
         const input::Case c = test::flat_case();
-        const core::ImpactResult r = core::simulate_impact(c.model, c.solver);
+        const core::ImpactResult r = core::simulate_impact(c.impact_model, c.solver);
         const auto slab = report::slab_load(c, r);
         REQUIRE(slab.has_value());
         const auto lines = split(report::waveform_csv(r, slab), '\n');

@@ -56,9 +56,9 @@ struct Case {
     /// How the block's size follows a varied mass (sweeps, tables, Monte Carlo).
     core::BlockSizing sizing;
     /// posture = "envelope": every posture on the case's cushion and the governing one,
-    /// whose shape is `shape` and `model.block.profile` (every command runs it).
+    /// whose shape is `shape` and `impact_model.block.profile` (every command runs it).
     std::optional<core::PostureEnvelope> envelope;
-    core::ImpactModel model;           ///< block, impact and cushion in SI
+    core::ImpactModel impact_model;    ///< block, impact and cushion in SI
     std::string material;              ///< [cushion] material: "sand" | "gravel" | "other"
     std::optional<double> fall_height; ///< [impact] height [m], if given instead of velocity
     WaveSpeedSource wave_speed;        ///< provenance of Vσ
