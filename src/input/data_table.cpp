@@ -3,6 +3,7 @@
 #include "rockshed/core/error.hpp"
 #include "rockshed/files/file_name.hpp"
 #include "rockshed/files/output_file.hpp"
+#include "rockshed/input/toml_reader.hpp"
 
 #include <fmt/format.h>
 

@@ -6,7 +6,7 @@
 #include "rockshed/core/postures.hpp"
 #include "rockshed/core/study_parameters.hpp"
 #include "rockshed/core/wave_speed_regression.hpp"
-#include "rockshed/input/case_schema.hpp"
+#include "rockshed/input/given_quantity.hpp"
 
 #include <optional>
 #include <string>

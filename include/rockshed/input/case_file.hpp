@@ -15,6 +15,7 @@
 //
 // [case] goes with every part. Errors are InputErrors: "FILE:LINE: [table] key: what".
 #include "rockshed/input/case.hpp"
+#include "rockshed/input/case_schema.hpp"
 #include "rockshed/input/dem_case.hpp"
 #include "rockshed/input/dem_run.hpp"
 #include "rockshed/input/study.hpp"

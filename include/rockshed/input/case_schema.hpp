@@ -8,6 +8,7 @@
 //   - the readers take the unit and the range of a number from it (TableReader);
 //   - docs/case-keys.md is generated from it (`markdown()`; a test keeps them equal).
 #include "rockshed/core/study_parameters.hpp"
+#include "rockshed/input/given_quantity.hpp"
 #include "rockshed/input/toml_reader.hpp"
 
 #include <optional>
@@ -119,14 +120,6 @@ struct TableSpec {
 
     const KeySpec* key(std::string_view name) const; ///< nullptr if the table has no such key
     bool has_required_key(std::string_view name) const;
-};
-
-/// A number the case file gave as a string with its unit ("5 t"), echoed by the reports.
-struct GivenQuantity {
-    std::string key;    ///< "[block] mass"
-    std::string text;   ///< as written: "5 t"
-    double value = 0.0; ///< in the key's case unit (SI; angles in degrees): 5000
-    std::string unit;   ///< that unit: "kg"
 };
 
 class CaseSchema {

@@ -4,7 +4,7 @@
 // starting with '#' are skipped. Every problem is an InputError naming the file, the
 // line of the row and the column.
 #include "rockshed/core/wave_speed_regression.hpp"
-#include "rockshed/input/toml_reader.hpp"
+#include "rockshed/input/input_error.hpp"
 
 #include <optional>
 #include <string>
