@@ -1,7 +1,7 @@
 // rockshed batch CASE... | DIR: one table with a row per case (and per point of a
 // case's [sweep]), the cases run in parallel. rockshed uncertainty CASE: the Monte
 // Carlo of the case's [uncertainty] table. Both are registered here (setup_batch), as
-// they share the study readers of io/study.hpp.
+// they share the study readers of input/study.hpp.
 #include "commands.hpp"
 
 #include "rockshed/input/case_table.hpp"

@@ -43,7 +43,7 @@ inline std::optional<studies::WaveSpeedEnds> case_wave_speed_ends(const input::C
 }
 
 /// The -f,--format option of every subcommand that writes a report, from the table of
-/// formats (io/report_format.hpp); the default is text.
+/// formats (report/report_format.hpp); the default is text.
 inline CLI::Option* add_format_option(CLI::App& sub, report::ReportFormat& format) {
     std::string help = "report format:";
     for (const auto& e : report::report_format_table())
@@ -88,7 +88,7 @@ template <class... Args> void print_stderr(fmt::format_string<Args...> format, A
 }
 
 /// Prints `content` to stdout, or writes it atomically to `path` if not empty: a set of
-/// one output (io/output_file.hpp).
+/// one output (files/output_file.hpp).
 void emit(const std::string& content, const std::string& path);
 
 /// Stages the figure in the format `path` names (.svg, .png, .pdf) in `outputs`.

@@ -1,4 +1,4 @@
-// One case per row of a table applied to a template case file (io/case_table.hpp):
+// One case per row of a table applied to a template case file (input/case_table.hpp):
 // the row's cells are put in place of the template's values, in its text, so that every
 // message of the case reader names the template's own lines.
 #include "rockshed/input/case_table.hpp"

@@ -1,4 +1,4 @@
-// The renderer of report documents (io/report_table.hpp): one walk of the document per
+// The renderer of report documents (report/report_table.hpp): one walk of the document per
 // format. Text and Markdown show display units and only the parts a reader needs;
 // CSV and JSON carry SI under the columns' keys.
 #include "rockshed/report/report_table.hpp"

@@ -70,7 +70,7 @@ struct Case {
     std::vector<std::string> warnings;
 };
 
-class CaseDocument; // io/case_file.hpp
+class CaseDocument; // input/case_file.hpp
 
 /// The model part of a parsed case file. Throws InputError naming file, line and key.
 Case read_case(const CaseDocument& doc);

@@ -1,6 +1,6 @@
 #pragma once
 // A case file is parsed once into a CaseDocument, which checks every table and key name
-// against the case schema (io/case_schema.hpp): unknown tables and keys are errors
+// against the case schema (input/case_schema.hpp): unknown tables and keys are errors
 // whichever command reads the file. The readers of the parts compose on that document;
 // a command asks for the parts it needs and gets them in one CaseFile:
 //
@@ -44,7 +44,7 @@ class CaseDocument {
     bool has_table(std::string_view path) const;
     /// The numbers of one part's tables given as strings with a unit, in file order.
     std::vector<GivenQuantity> given_with_units(CasePart part) const;
-    /// The warnings of the plausibility rules (io/plausibility.hpp) on one part's tables.
+    /// The warnings of the plausibility rules (input/plausibility.hpp) on one part's tables.
     std::vector<std::string> plausibility_warnings(CasePart part) const;
 
   private:

@@ -2,7 +2,7 @@
 // `rockshed batch TEMPLATE.toml --table cases.csv`: one case per row of a spreadsheet
 // table applied to a template case file.
 //
-// The table is CSV (io/data_table.hpp: a header row, "quoted" cells, '#' comments).
+// The table is CSV (input/data_table.hpp: a header row, "quoted" cells, '#' comments).
 // Each column names a case key by its dotted path, `block.mass`, `impact.height`,
 // `cushion.wave_speed.value`, optionally with a unit in brackets: `block.mass [t]`.
 // A row's cell replaces the template's value of that key; an empty cell keeps it. The

@@ -27,13 +27,13 @@ struct DemCase {
     bool width_derived = false;
     /// T taken from [cushion] thickness, not given in [dem.packing].
     bool thickness_from_cushion = false;
-    /// Implausible values of the DEM tables (io/plausibility.hpp).
+    /// Implausible values of the DEM tables (input/plausibility.hpp).
     std::vector<std::string> warnings;
 };
 
-struct Case;        // io/case.hpp
-class CaseDocument; // io/case_file.hpp
-class TableReader;  // io/toml_reader.hpp
+struct Case;        // input/case.hpp
+class CaseDocument; // input/case_file.hpp
+class TableReader;  // input/toml_reader.hpp
 
 /// The most steps one stage of the DEM may take (a packing's deposition or settling, a
 /// calibration's resettling, a run): 10 million, 100 to 1000 times the paper's (5 s of

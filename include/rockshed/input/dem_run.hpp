@@ -1,7 +1,7 @@
 #pragma once
 // DEM impact and loading runs from a case file: the analytical case ([block],
 // [impact], [cushion]), the DEM cushion ([dem], [dem.particles], [dem.contact],
-// [dem.packing]; io/dem_case.hpp) and the run itself: [dem.scene] (how the block of
+// [dem.packing]; input/dem_case.hpp) and the run itself: [dem.scene] (how the block of
 // discs is built and moves, how long the run lasts, what is sampled) and
 // [dem.calibration] (the loading velocities and the Vσ search). docs/case-keys.md lists
 // every key with its unit and range. Errors: "FILE:LINE: [table] key: what".
@@ -33,7 +33,7 @@ struct DemRunCase {
     std::vector<std::string> warnings;
 };
 
-class CaseDocument; // io/case_file.hpp
+class CaseDocument; // input/case_file.hpp
 
 /// The DEM run part of a parsed case file, on the model and the DEM cushion read from
 /// the same document (read_case, and read_dem_case on that model, which sizes the

@@ -47,7 +47,7 @@ struct Study {
     std::optional<UncertaintyStudy> uncertainty;
 };
 
-class CaseDocument; // io/case_file.hpp
+class CaseDocument; // input/case_file.hpp
 
 /// [sweep] of a parsed case file on its model part; nullopt if the file has none.
 /// Throws InputError naming file, line and key.

@@ -2,7 +2,7 @@
 // One place that reads TOML values: every value is fetched through a TableReader, which
 // knows the file and the line of each key, records which keys were read, and turns
 // every problem into an InputError that names file, line and key. A reader built on the
-// case schema (io/case_schema.hpp) takes the unit, range and choices of each key from
+// case schema (input/case_schema.hpp) takes the unit, range and choices of each key from
 // it; without a schema they are given with each call and `finish()` makes the keys that
 // were never read (typos) errors, with a suggestion when a read key is close.
 #include "rockshed/core/error.hpp"
@@ -53,7 +53,7 @@ class TableReader {
     // Reads whose unit, range and choices come from the schema (a key the schema does not
     // list for this table is a programming error: std::logic_error). Integers are accepted
     // where a float is asked, and so is a string with a unit of the key's quantity
-    // ("5 t", io/case_schema.hpp quantity_table()), converted to the key's unit; a unit of
+    // ("5 t", input/case_schema.hpp quantity_table()), converted to the key's unit; a unit of
     // another quantity, non-finite values and values outside the range are errors that
     // state the units accepted or the valid range.
     double number(const std::string& key);

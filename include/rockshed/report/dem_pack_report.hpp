@@ -1,5 +1,5 @@
 #pragma once
-// The report of `rockshed dem pack` as a report document (io/report_table.hpp): the
+// The report of `rockshed dem pack` as a report document (report/report_table.hpp): the
 // packed cushion's size, void ratio and 2D dry density, how it was packed, and the
 // time steps. Text and Markdown for a reader; CSV and JSON in SI.
 #include "rockshed/dem/packing.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Reports of the DEM runs as report documents (io/report_table.hpp): `dem impact`,
+// Reports of the DEM runs as report documents (report/report_table.hpp): `dem impact`,
 // `dem calibrate`, `check`. Text and Markdown in kN/m and ms, CSV and JSON in SI with
 // unit-suffixed keys. Labels name the case's own settings (moving-average window,
 // output interval, arrival threshold).

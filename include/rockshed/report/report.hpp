@@ -1,7 +1,7 @@
 #pragma once
 // The report of the analytical model (`rockshed impact`): the case's inputs, the
 // results of the first wave, warnings and notes, as one report document
-// (io/report_table.hpp). Text and Markdown in kN, ms, m, kN·s; CSV and JSON in SI with
+// (report/report_table.hpp). Text and Markdown in kN, ms, m, kN·s; CSV and JSON in SI with
 // unit-suffixed keys.
 #include "rockshed/core/finite_cushion.hpp"
 #include "rockshed/core/impact_model.hpp"

@@ -1,7 +1,7 @@
 #pragma once
 // The report formats, in one table: the CLI's -f,--format option and its validator,
 // the help text, the file extension of a report written into a folder, and every
-// function that takes a format keyword read it (see io/report_table.hpp for the
+// function that takes a format keyword read it (see report/report_table.hpp for the
 // renderer).
 #include <span>
 #include <string>

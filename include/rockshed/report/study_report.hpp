@@ -1,5 +1,5 @@
 #pragma once
-// Reports of the parameter studies as report documents (io/report_table.hpp): the
+// Reports of the parameter studies as report documents (report/report_table.hpp): the
 // batch table (a row per case or sweep point, each with its status) and the Monte
 // Carlo summary. Text and Markdown in kN, ms; CSV and JSON in SI with unit-suffixed
 // keys.
