@@ -15,8 +15,52 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 
 namespace rockshed::input {
+
+const std::vector<ChoiceKeyword<WaveSpeedKind>>& wave_speed_kind_table() {
+    static const std::vector<ChoiceKeyword<WaveSpeedKind>> table = {
+        {WaveSpeedKind::Given, "given"}, {WaveSpeedKind::Regression, "regression"}};
+    return table;
+}
+
+const std::vector<ChoiceKeyword<PredictorOrigin>>& predictor_origin_table() {
+    static const std::vector<ChoiceKeyword<PredictorOrigin>> table = {
+        {PredictorOrigin::Given, "given"},
+        {PredictorOrigin::MaxDryDensity, "max_dry_density"},
+        {PredictorOrigin::VoidRatios, "void_ratios"}};
+    return table;
+}
+
+const std::vector<ChoiceKeyword<CushionMaterial>>& cushion_material_table() {
+    static const std::vector<ChoiceKeyword<CushionMaterial>> table = {
+        {CushionMaterial::Sand, "sand"},
+        {CushionMaterial::Gravel, "gravel"},
+        {CushionMaterial::Other, "other"}};
+    return table;
+}
+
+namespace {
+
+template <class E> std::string_view keyword_in(const std::vector<ChoiceKeyword<E>>& table, E v) {
+    for (const auto& e : table)
+        if (e.value == v)
+            return e.keyword;
+    throw std::logic_error("a choice without its keyword");
+}
+
+} // namespace
+
+std::string_view keyword(WaveSpeedKind k) {
+    return keyword_in(wave_speed_kind_table(), k);
+}
+std::string_view keyword(PredictorOrigin o) {
+    return keyword_in(predictor_origin_table(), o);
+}
+std::string_view keyword(CushionMaterial m) {
+    return keyword_in(cushion_material_table(), m);
+}
 
 namespace {
 
@@ -84,7 +128,11 @@ void read_impact(TableReader& impact, Case& c) {
 void read_cushion(TableReader& cushion, const std::string& case_dir, Case& c) {
     c.impact_model.density = cushion.number("density");
     c.impact_model.thickness = cushion.number("thickness");
-    c.material = cushion.optional_one_of("material").value_or("other");
+    // The schema's choices are the table's keywords: the keyword read is in the table.
+    const std::string material = cushion.optional_one_of("material").value_or("other");
+    for (const auto& e : cushion_material_table())
+        if (e.keyword == material)
+            c.material = e.value;
     c.density_measures = read_density_measures(cushion, c.impact_model.density);
     const DensityMeasures& dm = c.density_measures;
     if (dm.degree_of_compaction && *dm.degree_of_compaction > 100.0)
@@ -103,12 +151,12 @@ void read_cushion(TableReader& cushion, const std::string& case_dir, Case& c) {
         TableReader fit = cushion.table("wave_speed");
         c.wave_speed = read_wave_speed_regression(fit, case_dir, c.density_measures, c.warnings);
     } else {
-        c.wave_speed.kind = "given";
+        c.wave_speed.kind = WaveSpeedKind::Given;
         c.wave_speed.value = cushion.number("wave_speed");
     }
     c.impact_model.wave_speed = c.wave_speed.value;
     if (auto cal = cushion.optional_table("dem_calibration")) {
-        if (c.wave_speed.kind != "given")
+        if (c.wave_speed.kind != WaveSpeedKind::Given)
             throw cal->error("", "applies to a given [cushion] wave_speed (a number), not to a "
                                  "regression");
         const CalibratedCase here{

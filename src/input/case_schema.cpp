@@ -9,6 +9,7 @@
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/core/study_parameters.hpp"
 #include "rockshed/core/units.hpp"
+#include "rockshed/input/case.hpp"
 #include "rockshed/input/data_table.hpp"
 #include "rockshed/input/plausibility.hpp"
 
@@ -201,7 +202,7 @@ std::vector<TableSpec> impact_and_cushion_tables() {
              study_key(StudyParameter::WaveSpeed,
                        "stress-wave velocity Vσ, or a regression table [cushion.wave_speed]",
                        Need::Required, ValueType::NumberOrTable),
-             choice("material", {"sand", "gravel", "other"}, "cushion material"),
+             choice("material", keywords(cushion_material_table()), "cushion material"),
              number("max_dry_density", Quantity::Density, positive,
                     "maximum dry density ρ_max of the Proctor test: Dc = ρ/ρ_max for "
                     "[cushion.wave_speed] without a value"),

@@ -190,15 +190,15 @@ WaveSpeedSource read_wave_speed_regression(TableReader& table, const std::string
     if (!(p.value > 0.0))
         throw table.error("value", fmt::format("the fitted Vσ at {} = {} % is {:.1f} m/s, not > 0",
                                                predictor_key, value, p.value));
-
     WaveSpeedSource src;
-    src.kind = "regression";
+    src.kind = WaveSpeedKind::Regression;
     src.value = p.value;
     src.data_file = points.file;
     src.material = points.material;
     src.predictor = predictor_key;
     src.predictor_value = value;
-    src.predictor_origin = given ? "given" : dc ? "max_dry_density" : "void_ratios";
+    using Origin = PredictorOrigin;
+    src.predictor_origin = given ? Origin::Given : dc ? Origin::MaxDryDensity : Origin::VoidRatios;
     src.prediction_low = p.low;
     src.prediction_high = p.high;
     src.extrapolated = p.extrapolated;

@@ -158,7 +158,7 @@ std::optional<core::DensityMeasure> density_measure(const Case& c) {
     const DensityMeasures& dm = c.density_measures;
     core::DensityMeasure m;
     if (dm.max_dry_density &&
-        (c.wave_speed.kind != "regression" || c.wave_speed.predictor == "Dc")) {
+        (c.wave_speed.kind != WaveSpeedKind::Regression || c.wave_speed.predictor == "Dc")) {
         m.kind = core::DensityMeasure::Kind::Dc;
         m.max_dry_density = *dm.max_dry_density;
         return m;
@@ -215,7 +215,7 @@ core::InputCorrelation read_correlation(TableReader& t, const core::UncertaintyM
 // Vσ from the case's own regression ([cushion] wave_speed = { data, material, predictor, value }).
 core::WaveSpeedRegressionInput read_regression(TableReader& t, const Case& c,
                                                UncertainInputDescription& d, bool u_has_density) {
-    if (c.wave_speed.kind != "regression")
+    if (c.wave_speed.kind != WaveSpeedKind::Regression)
         throw t.error("distribution",
                       "\"regression\" needs [cushion] wave_speed given as a regression table "
                       "(data, material, predictor, value)");
@@ -240,7 +240,8 @@ core::WaveSpeedRegressionInput read_regression(TableReader& t, const Case& c,
         if (reg.from_density && u_has_density)
             throw x->error("", fmt::format("{} follows the uncertain [uncertainty.density] here "
                                            "({} from [cushion] density): give one of them",
-                                           c.wave_speed.predictor, c.wave_speed.predictor_origin));
+                                           c.wave_speed.predictor,
+                                           keyword(c.wave_speed.predictor_origin)));
         UncertainInputDescription xd;
         reg.predictor_distribution = read_distribution(*x, 1.0, c.wave_speed.predictor_value, xd);
         predictor_text = fmt::format("{} ~ {}", c.wave_speed.predictor, xd.distribution);

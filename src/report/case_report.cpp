@@ -35,8 +35,8 @@ std::pair<std::string, std::string> first_wave_regime(const input::Case& c,
     std::string validity = fmt::format(
         "seed paper Sect. 5.1 model with Vσ = {} m/s ({}): first (main) wave only, no static "
         "bearing, no wave reflected from the base",
-        format_number(c.impact_model.wave_speed, 1, "Vσ"), c.wave_speed.kind);
-    if (c.wave_speed.kind == "regression")
+        format_number(c.impact_model.wave_speed, 1, "Vσ"), input::keyword(c.wave_speed.kind));
+    if (c.wave_speed.kind == input::WaveSpeedKind::Regression)
         validity += fmt::format("; Vσ from a regression, known to its 95 % prediction interval "
                                 "[{}, {}] m/s: see the results at its ends",
                                 format_number(c.wave_speed.prediction_low, 1, "low"),

@@ -133,14 +133,14 @@ CompareReport build_report(const input::Case& c, const core::ImpactResult* model
         {"v", c.impact_model.impact_velocity, "m/s", input::velocity_origin(c)},
         {"ρ", c.impact_model.density, "kg/m³", "[cushion] density"},
         {"Vσ", c.impact_model.wave_speed, "m/s",
-         c.wave_speed.kind == "regression"
+         c.wave_speed.kind == input::WaveSpeedKind::Regression
              ? fmt::format(
                    "regression on {} = {} % of {} in {}; 95 % prediction interval [{}, {}] m/s{}",
                    c.wave_speed.predictor,
-                   c.wave_speed.predictor_origin == "given"
+                   c.wave_speed.predictor_origin == input::PredictorOrigin::Given
                        ? format_exact(c.wave_speed.predictor_value, "predictor")
                        : format_number(c.wave_speed.predictor_value, 1, "predictor") +
-                             (c.wave_speed.predictor_origin == "max_dry_density"
+                             (c.wave_speed.predictor_origin == input::PredictorOrigin::MaxDryDensity
                                   ? " (ρ/ρ_max)"
                                   : " (from the void ratios)"),
                    c.wave_speed.material, c.wave_speed.data_file,

@@ -55,8 +55,9 @@ std::string describe_shape(const core::ShapeParameters& p) {
 std::string describe_wave_speed(const input::Case& c) {
     const auto& w = c.wave_speed;
     std::string vs =
-        fmt::format("Vσ = {} m/s ({})", format_number(c.impact_model.wave_speed, 1, "Vσ"), w.kind);
-    if (w.kind == "regression")
+        fmt::format("Vσ = {} m/s ({})", format_number(c.impact_model.wave_speed, 1, "Vσ"),
+                    input::keyword(w.kind));
+    if (w.kind == input::WaveSpeedKind::Regression)
         vs += fmt::format(" — {} regression on {} = {} %, 95 % prediction [{}, {}] m/s, data {}{}",
                           w.material, w.predictor, format_number(w.predictor_value, 1, "predictor"),
                           format_number(w.prediction_low, 1, "prediction low"),
@@ -132,19 +133,19 @@ report::Record input_fields(const input::Case& c) {
     if (dm.relative_density)
         num("relative_density_percent", *dm.relative_density);
     num("wave_speed_m_s", m.wave_speed);
-    text("wave_speed_source", w.kind);
-    if (w.kind == "regression") {
+    text("wave_speed_source", std::string(input::keyword(w.kind)));
+    if (w.kind == input::WaveSpeedKind::Regression) {
         text("wave_speed_data", w.data_file);
         text("wave_speed_material", w.material);
         text("wave_speed_predictor", w.predictor);
         num("wave_speed_predictor_value_percent", w.predictor_value);
-        text("wave_speed_predictor_origin", w.predictor_origin);
+        text("wave_speed_predictor_origin", std::string(input::keyword(w.predictor_origin)));
         num("wave_speed_prediction_low_m_s", w.prediction_low);
         num("wave_speed_prediction_high_m_s", w.prediction_high);
         flag("wave_speed_extrapolated", w.extrapolated);
     }
     num("thickness_m", m.thickness);
-    text("material", c.material);
+    text("material", std::string(input::keyword(c.material)));
     flag("gravity", m.gravity);
     text("integrator", std::string(core::integrator_entry(c.solver.integrator).keyword));
     if (c.solver.integrator == core::Integrator::Paper)
@@ -172,10 +173,11 @@ std::vector<InputRow> input_rows(const input::Case& c) {
                                                           v0, m3(*c.fall_height))
                                             : fmt::format("v0 = {} m/s", v0)});
     rows.push_back(
-        {"cushion", fmt::format("ρ = {} kg/m³{}, {}, T = {} m, material {}",
-                                format_number(m.density, Precision::significant(6), "density"),
-                                describe_density_measures(c.density_measures),
-                                describe_wave_speed(c), m3(m.thickness), c.material)});
+        {"cushion",
+         fmt::format("ρ = {} kg/m³{}, {}, T = {} m, material {}",
+                     format_number(m.density, Precision::significant(6), "density"),
+                     describe_density_measures(c.density_measures), describe_wave_speed(c),
+                     m3(m.thickness), input::keyword(c.material))});
     rows.push_back({"solver", describe_solver(c)});
     return rows;
 }
@@ -367,9 +369,10 @@ report::Document impact_document(const input::Case& c, const core::ImpactResult&
         doc.add(postures_table(posture_rows(c), c.impact_model.mass, *c.rock_density));
     std::vector<std::string> warnings = case_and_run_warnings(c, s), notes = s.notes;
     // The model's wave runs ahead of the block only while Vσ > v0 (docs/studies.md).
-    if (c.wave_speed.kind == "regression" && ends)
+    if (c.wave_speed.kind == input::WaveSpeedKind::Regression && ends)
         doc.add(wave_speed_interval_table(dim, central_values(c.impact_model, s, slab), *ends));
-    else if (c.wave_speed.kind == "regression" && !(c.wave_speed.prediction_low > s.impact_velocity))
+    else if (c.wave_speed.kind == input::WaveSpeedKind::Regression &&
+             !(c.wave_speed.prediction_low > s.impact_velocity))
         notes.push_back(fmt::format(
             "no results at the ends of Vσ's prediction interval: its low end {} m/s is not above "
             "v0 = {} m/s, where the model's stress wave cannot run ahead of the block",

@@ -16,6 +16,7 @@ using rockshed::input::Case;
 using rockshed::input::InputError;
 using rockshed::input::read_case_file;
 using rockshed::input::read_case_string;
+using rockshed::input::WaveSpeedKind;
 
 namespace {
 
@@ -65,7 +66,25 @@ TEST_SUITE("input/case_reader") {
         CHECK(c.impact_model.block.profile.kinks().size() == 1);
         CHECK(c.impact_model.gravity);
         CHECK(c.solver.integrator == rockshed::core::Integrator::Adaptive);
-        CHECK(c.wave_speed.kind == "given");
+        CHECK(c.wave_speed.kind == WaveSpeedKind::Given);
+        CHECK(c.material == rockshed::input::CushionMaterial::Sand);
+    }
+
+    TEST_CASE("the cushion's material: every keyword of its table reads as its choice") {
+        namespace in = rockshed::input;
+        std::string without = rest;
+        without.replace(without.find("material = \"sand\"\n"), 18, "");
+        CHECK(read_case_string(with(block_cap, without)).material == in::CushionMaterial::Other);
+        for (const auto& e : in::cushion_material_table()) {
+            const Case c = read_case_string(
+                with(block_cap, without + "material = \"" + std::string(e.keyword) + "\"\n"));
+            CHECK(c.material == e.value);
+            CHECK(in::keyword(c.material) == e.keyword);
+        }
+        CHECK(read_error(with(block_cap, without + "material = \"clay\"\n"), "c.toml")
+                  .find("material") != std::string::npos);
+        CHECK(in::keyword(WaveSpeedKind::Regression) == "regression");
+        CHECK(in::keyword(in::PredictorOrigin::VoidRatios) == "void_ratios");
     }
 
     TEST_CASE("solver keys") {

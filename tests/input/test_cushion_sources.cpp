@@ -54,7 +54,7 @@ TEST_SUITE("input/cushion_sources") {
         const core::LinearFit fit =
             core::fit_line({89.1, 85.8, 95.8, 88.2, 94.9, 88.2}, {180, 106, 214, 129, 237, 150});
         const core::LinePrediction p = core::predict(fit, 89.1, false);
-        CHECK(s.kind == "regression");
+        CHECK(s.kind == WaveSpeedKind::Regression);
         CHECK(s.value == doctest::Approx(p.value));
         CHECK(s.prediction_low == doctest::Approx(p.low));
         CHECK(s.prediction_high == doctest::Approx(p.high));
@@ -81,7 +81,7 @@ TEST_SUITE("input/cushion_sources") {
         const core::LinearFit fit =
             core::fit_line({89.1, 85.8, 95.8, 88.2, 94.9, 88.2}, {180, 106, 214, 129, 237, 150});
         CHECK(s.predictor_value == doctest::Approx(dc));
-        CHECK(s.predictor_origin == "max_dry_density");
+        CHECK(s.predictor_origin == PredictorOrigin::MaxDryDensity);
         CHECK(s.value == doctest::Approx(core::predict(fit, dc, false).value));
         CHECK(warnings.empty()); // sand: R² = 0.88 on 6 points
         // A value that says the same is accepted; one that contradicts the densities is not.
@@ -89,7 +89,7 @@ TEST_SUITE("input/cushion_sources") {
                          "\"data/seed_paper_table2.csv\", material = \"sand\", predictor = "
                          "\"Dc\", value = 88.9 }\n",
                          nullptr, 1600.0)
-                  .predictor_origin == "given");
+                  .predictor_origin == PredictorOrigin::Given);
         CHECK_THROWS_WITH_AS(
             regression("[cushion]\nmax_dry_density = 1800\nwave_speed = { data = "
                        "\"data/seed_paper_table2.csv\", material = \"sand\", predictor = "
@@ -124,7 +124,7 @@ TEST_SUITE("input/cushion_sources") {
                       "predictor = \"Dr\" }\n",
             &warnings, 1600.0);
         CHECK(s.predictor_value == doctest::Approx(*m.relative_density));
-        CHECK(s.predictor_origin == "void_ratios");
+        CHECK(s.predictor_origin == PredictorOrigin::VoidRatios);
         // Incomplete or inconsistent inputs are errors at their key.
         CHECK_THROWS_WITH_AS(regression("[cushion]\nmin_void_ratio = 0.5\nwave_speed = 100\n"),
                              doctest::Contains("[cushion] max_void_ratio: missing: min_void_ratio, "

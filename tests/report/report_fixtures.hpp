@@ -83,7 +83,7 @@ inline input::Case flat_case(core::Dimension dim = core::Dimension::Plane2D) {
     c.impact_model.density = 2145.0;
     c.impact_model.wave_speed = 98.3;
     c.impact_model.thickness = 0.9;
-    c.material = "sand";
+    c.material = input::CushionMaterial::Sand;
     c.wave_speed.value = 98.3;
     return c;
 }

@@ -235,7 +235,7 @@ TEST_SUITE("report/compare_report") {
     TEST_CASE("a wave speed from the regression is shown with its origin and interval") {
         input::Case c = check_case();
         c.wave_speed = input::WaveSpeedSource{};
-        c.wave_speed.kind = "regression";
+        c.wave_speed.kind = input::WaveSpeedKind::Regression;
         c.wave_speed.value = 155.0;
         c.wave_speed.data_file = "data/seed_paper_table2.csv";
         c.wave_speed.material = "Sand";

@@ -49,7 +49,7 @@ TEST_SUITE("report/report") {
         input::Case c = test::flat_case();
         c.impact_model.gravity = false;
         c.impact_model.thickness = 0.9;
-        c.wave_speed.kind = "regression";
+        c.wave_speed.kind = input::WaveSpeedKind::Regression;
         c.wave_speed.prediction_low = 60.0;
         c.wave_speed.prediction_high = 140.0;
         const core::ImpactResult r = core::simulate_impact(c.impact_model, c.solver);

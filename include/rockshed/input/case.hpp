@@ -16,13 +16,40 @@
 namespace rockshed::input {
 
 /// Where the cushion's stress-wave velocity came from (given, or a regression on the
+/// How the cushion's stress-wave velocity Vσ is known.
+enum class WaveSpeedKind {
+    Given,      ///< [cushion] wave_speed = a number
+    Regression, ///< [cushion.wave_speed]: a line fitted to a data file, at the cushion's density
+};
+/// Where a regression's predictor (Dc or Dr) came from.
+enum class PredictorOrigin {
+    Given,         ///< [cushion.wave_speed] value
+    MaxDryDensity, ///< Dc = ρ/ρ_max from [cushion] max_dry_density
+    VoidRatios,    ///< Dr from [cushion] grain_density, min_void_ratio, max_void_ratio
+};
+/// [cushion] material.
+enum class CushionMaterial { Sand, Gravel, Other };
+
+/// A choice with the keyword that stands for it in case files and reports.
+template <class E> struct ChoiceKeyword {
+    E value;
+    std::string_view keyword;
+};
+/// The keyword tables of the choices above (one table each; reports print the keywords).
+const std::vector<ChoiceKeyword<WaveSpeedKind>>& wave_speed_kind_table();
+const std::vector<ChoiceKeyword<PredictorOrigin>>& predictor_origin_table();
+const std::vector<ChoiceKeyword<CushionMaterial>>& cushion_material_table();
+std::string_view keyword(WaveSpeedKind k);   ///< "given" | "regression"
+std::string_view keyword(PredictorOrigin o); ///< "given" | "max_dry_density" | "void_ratios"
+std::string_view keyword(CushionMaterial m); ///< "sand" | "gravel" | "other"
+
 /// cushion's density, docs/wave-speed-and-design-formulas.md).
 struct WaveSpeedSource {
-    std::string kind = "given"; ///< "given" | "regression"
-    double value = 0.0;         ///< Vσ used by the model [m/s]
+    WaveSpeedKind kind = WaveSpeedKind::Given;
+    double value = 0.0; ///< Vσ used by the model [m/s]
     // Regression only:
     std::string data_file;            ///< data file the line was fitted to
-    std::string material;             ///< "sand" | "gravel"
+    std::string material;             ///< the data file's material of the rows fitted ("Sand")
     std::string predictor;            ///< "Dr" | "Dc"
     double predictor_value = 0.0;     ///< [%]
     double prediction_low = 0.0;      ///< 95 % prediction interval [m/s]
@@ -30,9 +57,8 @@ struct WaveSpeedSource {
     bool extrapolated = false;        ///< query outside the data range (allowed by the case)
     bool allow_extrapolation = false; ///< the case allows the line outside its data range
     core::LinearFit fit;              ///< the fitted line (Vσ in m/s against the predictor in %)
-    /// Where the predictor came from: "given" ([cushion.wave_speed] value), or derived
-    /// from the cushion's densities: "max_dry_density" (Dc), "void_ratios" (Dr).
-    std::string predictor_origin = "given";
+    /// Where the predictor came from: given, or derived from the cushion's densities.
+    PredictorOrigin predictor_origin = PredictorOrigin::Given;
 };
 
 /// The cushion's density measures derived from what was measured ([cushion]
@@ -58,8 +84,8 @@ struct Case {
     /// posture = "envelope": every posture on the case's cushion and the governing one,
     /// whose shape is `shape` and `impact_model.block.profile` (every command runs it).
     std::optional<core::PostureEnvelope> envelope;
-    core::ImpactModel impact_model;    ///< block, impact and cushion in SI
-    std::string material;              ///< [cushion] material: "sand" | "gravel" | "other"
+    core::ImpactModel impact_model;                    ///< block, impact and cushion in SI
+    CushionMaterial material = CushionMaterial::Other; ///< [cushion] material
     std::optional<double> fall_height; ///< [impact] height [m], if given instead of velocity
     WaveSpeedSource wave_speed;        ///< provenance of Vσ
     core::SolverSettings solver;       ///< [solver]
