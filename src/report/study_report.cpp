@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 
 namespace rockshed::report {
@@ -54,13 +55,20 @@ constexpr ShortColumn batch_slab_columns[] = {
     {"pulse_ratio", "Π", show::csv},
 };
 
-// The results at the ends of Vσ's prediction interval (studies::wave_speed_ends), in this
-// order in the cells.
-constexpr std::pair<const char*, const char*> interval_columns[] = {
-    {"F_f at Vσ low", "peak_force_at_wave_speed_low_N"},
-    {"F_f at Vσ high", "peak_force_at_wave_speed_high_N"},
-    {"F_t at Vσ low", "peak_transmitted_force_at_wave_speed_low_N"},
-    {"F_t at Vσ high", "peak_transmitted_force_at_wave_speed_high_N"},
+// The results at the ends of Vσ's prediction interval (studies::wave_speed_ends).
+struct IntervalColumn {
+    const char* label;
+    const char* key;
+    studies::WaveSpeedEnd studies::WaveSpeedEnds::*end; ///< the low or the high end
+    bool transmitted;                                   ///< F_t (else F_f)
+};
+constexpr IntervalColumn interval_columns[] = {
+    {"F_f at Vσ low", "peak_force_at_wave_speed_low_N", &studies::WaveSpeedEnds::low, false},
+    {"F_f at Vσ high", "peak_force_at_wave_speed_high_N", &studies::WaveSpeedEnds::high, false},
+    {"F_t at Vσ low", "peak_transmitted_force_at_wave_speed_low_N", &studies::WaveSpeedEnds::low,
+     true},
+    {"F_t at Vσ high", "peak_transmitted_force_at_wave_speed_high_N", &studies::WaveSpeedEnds::high,
+     true},
 };
 // The same for the finite cushion (keys of finite_cushion_results).
 constexpr ShortColumn batch_finite_columns[] = {
@@ -240,212 +248,243 @@ std::string joined(const std::vector<std::string>& items) {
     return out;
 }
 
-// The batch table's layout: its columns, and where the short columns of the text and CSV
-// take their values from.
-struct BatchLayout {
-    report::Table table;
-    report::Record layout, slab_layout, finite_layout; // impact's, slab load's, finite cushion's
-    std::vector<std::size_t> short_fields, short_slab_fields, short_finite_fields;
-    std::vector<std::vector<std::optional<double>>> forces; // per row, per design formula
-    bool envelope = false;
+// A row that ran, with its results as the report's records (the first wave's, the slab
+// load's, the finite cushion's), its warnings and its formula forces, computed once for
+// all its cells.
+struct RanRow {
+    const BatchRow& row;
+    report::Record values, slab, finite;
+    std::vector<std::string> warnings;
+    std::vector<std::optional<double>> forces; ///< per design formula of the table
 };
 
-// JSON: every result of impact_results after the status; text and CSV: the short
-// columns, then whether the first wave ended and the warnings, then the status. Every
-// format: the inputs that vary between rows and the design formulas' peak forces.
-BatchLayout batch_layout(const std::vector<BatchRow>& rows) {
-    BatchLayout out;
-    const report::Record& layout = out.layout =
-        impact_results(core::ImpactSummary{}, core::Dimension::Plane2D);
-    report::Table& t = out.table = report::Table{
-        "rows",
-        "",
-        {},
-        {},
-        report::StatusColumn{"status", "status", "error", layout.fields[0].column.key}};
-    auto col = [&](report::Column c) { t.columns.push_back(std::move(c)); };
-    col(text_column("#", "row"));
-    col(text_column("case", "case"));
-    col(text_column("title", "title", show::json));
-    col(text_column("varied", "", show::human));
-    col(text_column("dim", "dimension"));
-    col(text_column("per metre of depth", "per_metre_depth", show::json));
-    for (int k = 1; k <= 2; ++k)
-        for (const char* f : {"parameter", "value", "unit"}) {
-            report::Column c = text_column("", fmt::format("sweep_{}_{}", k, f), show::csv);
-            col(c);
+RanRow ran_row(const BatchRow& r) {
+    RanRow out{r,
+               impact_results(*r.summary, r.dimension()),
+               slab_results(r.slab, r.dimension()),
+               finite_cushion_results(r.finite_cushion, r.dimension()),
+               r.summary->warnings,
+               formula_forces(r)};
+    if (r.slab)
+        out.warnings.insert(out.warnings.end(), r.slab->warnings.begin(), r.slab->warnings.end());
+    if (r.finite_cushion)
+        out.warnings.insert(out.warnings.end(), r.finite_cushion->warnings.begin(),
+                            r.finite_cushion->warnings.end());
+    return out;
+}
+
+// A column of the batch table, defined once with its value: `input` for every row (the
+// case, the point, the inputs), or `result` for a row that ran. A failed row is never
+// asked for a result: it has no value there by construction.
+struct BatchColumn {
+    report::Column column;
+    std::function<Cell(const BatchRow&)> input;
+    std::function<Cell(const RanRow&)> result;
+};
+using BatchColumns = std::vector<BatchColumn>;
+
+void add_input(BatchColumns& cols, report::Column c, std::function<Cell(const BatchRow&)> v) {
+    cols.push_back({std::move(c), std::move(v), nullptr});
+}
+void add_result(BatchColumns& cols, report::Column c, std::function<Cell(const RanRow&)> v) {
+    cols.push_back({std::move(c), nullptr, std::move(v)});
+}
+
+// The index of the field `key` in a record (the layouts of impact_results, slab_results
+// and finite_cushion_results, whose fields a row's records repeat in the same order).
+std::size_t field_index(const report::Record& layout, std::string_view key) {
+    const auto it = std::find_if(layout.fields.begin(), layout.fields.end(),
+                                 [&](const report::Field& f) { return f.column.key == key; });
+    return static_cast<std::size_t>(it - layout.fields.begin());
+}
+
+// The case, the point of the sweep and every input (CSV and JSON: the same columns for
+// every slice of a batch; for a reader, the inputs that vary).
+void add_input_columns(BatchColumns& cols, const std::vector<BatchRow>& rows) {
+    add_input(cols, text_column("#", "row"),
+              [](const BatchRow& r) { return Cell::integer(static_cast<long long>(r.index)); });
+    add_input(cols, text_column("case", "case"), [](const BatchRow& r) {
+        return Cell::text(r.source ? r.source->name : std::string());
+    });
+    add_input(cols, text_column("title", "title", show::json), [](const BatchRow& r) {
+        return r.readable() ? Cell::text(r.source->title) : Cell();
+    });
+    add_input(cols, text_column("varied", "", show::human),
+              [](const BatchRow& r) { return Cell::text(input::describe_point(r.varied)); });
+    add_input(cols, text_column("dim", "dimension"), [](const BatchRow& r) {
+        return r.readable() ? Cell::text(dimension_keyword(r.dimension())) : Cell();
+    });
+    add_input(cols, text_column("per metre of depth", "per_metre_depth", show::json),
+              [](const BatchRow& r) {
+                  return r.readable() ? Cell::flag(r.dimension() == core::Dimension::Plane2D)
+                                      : Cell();
+              });
+    for (std::size_t k = 0; k < 2; ++k)
+        for (const int part : {0, 1, 2}) {
+            constexpr const char* names[] = {"parameter", "value", "unit"};
+            add_input(cols,
+                      text_column("", fmt::format("sweep_{}_{}", k + 1, names[part]), show::csv),
+                      [k, part](const BatchRow& r) {
+                          if (k >= r.varied.size())
+                              return Cell();
+                          const auto& e = core::study_parameter_entry(r.varied[k].parameter);
+                          return part == 0   ? Cell::text(std::string(e.keyword))
+                                 : part == 1 ? Cell::number(r.varied[k].value / e.si_per_case_unit)
+                                             : Cell::text(std::string(e.case_unit));
+                      });
         }
-    col(text_column("sweep", "sweep", show::json));
-    // Every input in CSV and JSON (the same columns for every slice of a batch); for a
-    // reader, those that vary.
+    add_input(cols, text_column("sweep", "sweep", show::json),
+              [](const BatchRow& r) { return Cell::nested(sweep_table(r)); });
     for (const auto& in : batch_inputs) {
         const auto& e = core::study_parameter_entry(in.parameter);
-        col(quantity(std::string(e.keyword), in.unit, input::study_parameter_si_key(in.parameter),
-                     in.decimals, in.to_display, varies(rows, in) ? show::all : show::machine));
+        add_input(cols,
+                  quantity(std::string(e.keyword), in.unit,
+                           input::study_parameter_si_key(in.parameter), in.decimals, in.to_display,
+                           varies(rows, in) ? show::all : show::machine),
+                  [p = in.parameter](const BatchRow& r) { return Cell::number(row_input(r, p)); });
     }
-    for (const report::Field& f : layout.fields) {
-        report::Column c = f.column;
+}
+
+// JSON: every result of impact_results, slab_results and finite_cushion_results, whether
+// the first wave ended and the warnings.
+void add_json_result_columns(BatchColumns& cols) {
+    const report::Record layout = impact_results(core::ImpactSummary{}, core::Dimension::Plane2D);
+    for (std::size_t i = 0; i < layout.fields.size(); ++i) {
+        report::Column c = layout.fields[i].column;
         c.show = show::json;
-        col(c);
+        add_result(cols, c, [i](const RanRow& r) { return r.values.fields[i].value; });
     }
-    const report::Record& slab_layout = out.slab_layout =
-        slab_results(std::nullopt, core::Dimension::Plane2D);
-    const report::Record& finite_layout = out.finite_layout =
-        finite_cushion_results(std::nullopt, core::Dimension::Plane2D);
-    for (const report::Record* part : {&slab_layout, &finite_layout})
-        for (const report::Field& f : part->fields) {
-            report::Column c = f.column;
+    const report::Record slab = slab_results(std::nullopt, core::Dimension::Plane2D);
+    const report::Record finite = finite_cushion_results(std::nullopt, core::Dimension::Plane2D);
+    for (const bool of_slab : {true, false}) {
+        const report::Record& part = of_slab ? slab : finite;
+        for (std::size_t i = 0; i < part.fields.size(); ++i) {
+            report::Column c = part.fields[i].column;
             c.show = show::json;
             c.null_if_absent = false; // as the first wave's: a value not computed is left out
-            col(c);
+            add_result(cols, c, [i, of_slab](const RanRow& r) {
+                return (of_slab ? r.slab : r.finite).fields[i].value;
+            });
         }
-    col(text_column("first wave complete", "first_wave_complete", show::json));
-    col(text_column("warnings", "warnings", show::json));
-    std::vector<std::size_t>& short_fields = out.short_fields;
-    std::vector<std::size_t>& short_slab_fields = out.short_slab_fields;
-    for (const auto& s : batch_columns) {
-        const auto it = std::find_if(layout.fields.begin(), layout.fields.end(),
-                                     [&](const report::Field& f) { return f.column.key == s.key; });
-        short_fields.push_back(static_cast<std::size_t>(it - layout.fields.begin()));
-        report::Column c = it->column;
-        c.label = s.label;
-        c.unit = column_unit(rows, short_fields.back());
-        c.show = s.show;
-        col(c);
     }
-    // The short columns of a part (the slab load, the finite cushion): its fields by key,
-    // relabelled; a force in the unit of the peak force (the layouts are built in 2D).
-    auto short_columns = [&](const report::Record& part, const auto& columns,
-                             std::vector<std::size_t>& indices) {
+    add_result(cols, text_column("first wave complete", "first_wave_complete", show::json),
+               [](const RanRow& r) { return Cell::flag(r.row.summary->first_wave_complete); });
+    add_result(cols, text_column("warnings", "warnings", show::json), [](const RanRow& r) {
+        return Cell::nested(report::List{"", "", r.warnings, show::json, true});
+    });
+}
+
+// Text and CSV: the short columns of the first wave, the slab load, Vσ's interval and the
+// finite cushion, relabelled; a force in the unit of the peak force over the rows (the
+// layouts are built in 2D).
+void add_short_result_columns(BatchColumns& cols, const std::vector<BatchRow>& rows) {
+    const report::Record layout = impact_results(core::ImpactSummary{}, core::Dimension::Plane2D);
+    const std::string force_unit_2d = force_unit(core::Dimension::Plane2D);
+    const std::string rows_force_unit = column_unit(rows, field_index(layout, "peak_force_N"));
+    for (const ShortColumn& s : batch_columns) {
+        const std::size_t k = field_index(layout, s.key);
+        report::Column c = layout.fields[k].column;
+        c.label = s.label;
+        c.unit = column_unit(rows, k);
+        c.show = s.show;
+        add_result(cols, c, [k](const RanRow& r) { return r.values.fields[k].value; });
+    }
+    auto short_columns = [&](const report::Record& part, const auto& columns, bool of_slab) {
         for (const ShortColumn& s : columns) {
-            const auto it =
-                std::find_if(part.fields.begin(), part.fields.end(),
-                             [&](const report::Field& f) { return f.column.key == s.key; });
-            indices.push_back(static_cast<std::size_t>(it - part.fields.begin()));
-            report::Column c = it->column;
+            const std::size_t k = field_index(part, s.key);
+            report::Column c = part.fields[k].column;
             c.label = s.label;
-            if (c.unit == force_unit(core::Dimension::Plane2D))
-                c.unit = column_unit(rows, short_fields.front());
+            if (c.unit == force_unit_2d)
+                c.unit = rows_force_unit;
             c.show = s.show;
-            col(c);
+            add_result(cols, c, [k, of_slab](const RanRow& r) {
+                return (of_slab ? r.slab : r.finite).fields[k].value;
+            });
         }
     };
-    short_columns(slab_layout, batch_slab_columns, short_slab_fields);
+    short_columns(slab_results(std::nullopt, core::Dimension::Plane2D), batch_slab_columns, true);
     // Vσ from a regression: F_f and F_t at the ends of its interval, beside the central ones.
     const bool ends = std::any_of(rows.begin(), rows.end(), [](const BatchRow& r) {
         return r.ok() && r.wave_speed_ends.has_value();
     });
-    for (const auto& [label, key] : interval_columns) {
-        report::Column c = quantity(label, column_unit(rows, short_fields.front()), key, 1,
-                                    u::to_kN, ends ? show::all : show::machine);
-        col(c);
-    }
-    col(text_column("slab regime", "slab_load_regime", show::machine));
-    col(quantity("Dc", "%", "degree_of_compaction_percent", 1, nullptr, show::machine));
-    short_columns(finite_layout, batch_finite_columns, out.short_finite_fields);
-    // The formulas' forces act on a 3D block (a 2D row has them only with [codes] block_mass).
-    auto& forces = out.forces;
-    for (const auto& r : rows)
-        forces.push_back(formula_forces(r));
+    for (const IntervalColumn& i : interval_columns)
+        add_result(cols,
+                   quantity(i.label, rows_force_unit, i.key, 1, u::to_kN,
+                            ends ? show::all : show::machine),
+                   [&i](const RanRow& r) {
+                       const auto& e = r.row.wave_speed_ends;
+                       if (!e)
+                           return Cell();
+                       const studies::WaveSpeedEnd& end = (*e).*(i.end);
+                       return i.transmitted ? Cell::number(end.transmitted_force)
+                                            : Cell::number(end.peak_force);
+                   });
+    add_result(cols, text_column("slab regime", "slab_load_regime", show::machine),
+               [](const RanRow& r) { return Cell::text(slab_load_regime(r.row.slab)); });
+    add_result(cols, quantity("Dc", "%", "degree_of_compaction_percent", 1, nullptr, show::machine),
+               [](const RanRow& r) { return Cell::number(r.row.degree_of_compaction); });
+    short_columns(finite_cushion_results(std::nullopt, core::Dimension::Plane2D),
+                  batch_finite_columns, false);
+}
+
+// The design formulas' forces (on a 3D block: a 2D row has them only with [codes]
+// block_mass), the governing posture of a posture envelope, whether the first wave ended
+// and the warnings.
+void add_last_result_columns(BatchColumns& cols, const std::vector<BatchRow>& rows) {
     const auto& formulas = core::design_formula_table();
     for (std::size_t k = 0; k < formulas.size(); ++k) {
-        const bool any = std::any_of(forces.begin(), forces.end(),
-                                     [&](const auto& f) { return f[k].has_value(); });
-        col(quantity(std::string(formulas[k].keyword), "kN",
-                     std::string(formulas[k].keyword) + "_peak_force_N", 1, u::to_kN,
-                     any ? show::all : show::machine));
+        const bool any = std::any_of(rows.begin(), rows.end(), [&](const BatchRow& r) {
+            return formula_forces(r)[k].has_value();
+        });
+        add_result(cols,
+                   quantity(std::string(formulas[k].keyword), "kN",
+                            std::string(formulas[k].keyword) + "_peak_force_N", 1, u::to_kN,
+                            any ? show::all : show::machine),
+                   [k](const RanRow& r) { return Cell::number(r.forces[k]); });
     }
-    const bool envelope = out.envelope = std::any_of(
-        rows.begin(), rows.end(), [](const BatchRow& r) { return r.posture.has_value(); });
-    if (envelope) // only then: the other batches keep their columns
-        col(text_column("governing posture", "posture"));
-    col(text_column("first wave complete", "first_wave_complete", show::human | show::csv));
-    col(text_column("warnings", "warnings", show::human | show::csv));
-
-    return out;
+    if (std::any_of(rows.begin(), rows.end(),
+                    [](const BatchRow& r) { return r.posture.has_value(); }))
+        add_result(cols, text_column("governing posture", "posture"), [](const RanRow& r) {
+            return r.row.posture ? Cell::text(std::string(core::posture_entry(*r.row.posture).name))
+                                 : Cell();
+        }); // only then: the other batches keep their columns
+    add_result(cols,
+               text_column("first wave complete", "first_wave_complete", show::human | show::csv),
+               [](const RanRow& r) { return Cell::flag(r.row.summary->first_wave_complete); });
+    add_result(cols, text_column("warnings", "warnings", show::human | show::csv),
+               [](const RanRow& r) { return Cell::text(joined(r.warnings)); });
 }
 
-// The cells of a row's inputs: the case, the point, every input (a failed row too).
-std::vector<Cell> batch_input_cells(const BatchRow& r) {
-    std::vector<Cell> cells{Cell::integer(static_cast<long long>(r.index)),
-                            Cell::text(r.source ? r.source->name : std::string())};
-    cells.push_back(r.readable() ? Cell::text(r.source->title) : Cell());
-    cells.push_back(Cell::text(input::describe_point(r.varied)));
-    cells.push_back(r.readable() ? Cell::text(dimension_keyword(r.dimension())) : Cell());
-    cells.push_back(r.readable() ? Cell::flag(r.dimension() == core::Dimension::Plane2D) : Cell());
-    for (std::size_t k = 0; k < 2; ++k) {
-        if (k < r.varied.size()) {
-            const auto& e = core::study_parameter_entry(r.varied[k].parameter);
-            cells.push_back(Cell::text(std::string(e.keyword)));
-            cells.push_back(Cell::number(r.varied[k].value / e.si_per_case_unit));
-            cells.push_back(Cell::text(std::string(e.case_unit)));
-        } else {
-            cells.insert(cells.end(), 3, Cell());
-        }
-    }
-    cells.push_back(Cell::nested(sweep_table(r)));
-    for (const auto& in : batch_inputs)
-        cells.push_back(Cell::number(row_input(r, in.parameter)));
-    return cells;
-}
-
-// The cells of a row's results, after its inputs (a row that ran).
-void add_batch_result_cells(std::vector<Cell>& cells, const BatchRow& r, const BatchLayout& l,
-                            const std::vector<std::optional<double>>& forces) {
-    const report::Record values = impact_results(*r.summary, r.dimension());
-    for (const report::Field& f : values.fields)
-        cells.push_back(f.value);
-    const report::Record slab = slab_results(r.slab, r.dimension());
-    for (const report::Field& f : slab.fields)
-        cells.push_back(f.value);
-    const report::Record finite = finite_cushion_results(r.finite_cushion, r.dimension());
-    for (const report::Field& f : finite.fields)
-        cells.push_back(f.value);
-    std::vector<std::string> warnings = r.summary->warnings;
-    if (r.slab)
-        warnings.insert(warnings.end(), r.slab->warnings.begin(), r.slab->warnings.end());
-    if (r.finite_cushion)
-        warnings.insert(warnings.end(), r.finite_cushion->warnings.begin(),
-                        r.finite_cushion->warnings.end());
-    const Cell complete = Cell::flag(r.summary->first_wave_complete);
-    cells.push_back(complete);
-    cells.push_back(Cell::nested(report::List{"", "", warnings, show::json, true}));
-    for (const std::size_t k : l.short_fields)
-        cells.push_back(values.fields[k].value);
-    for (const std::size_t k : l.short_slab_fields)
-        cells.push_back(slab.fields[k].value);
-    const auto& e = r.wave_speed_ends;
-    cells.push_back(e ? Cell::number(e->low.peak_force) : Cell());
-    cells.push_back(e ? Cell::number(e->high.peak_force) : Cell());
-    cells.push_back(e ? Cell::number(e->low.transmitted_force) : Cell());
-    cells.push_back(e ? Cell::number(e->high.transmitted_force) : Cell());
-    cells.push_back(Cell::text(slab_load_regime(r.slab)));
-    cells.push_back(Cell::number(r.degree_of_compaction));
-    for (const std::size_t k : l.short_finite_fields)
-        cells.push_back(finite.fields[k].value);
-    for (const auto& f : forces)
-        cells.push_back(Cell::number(f));
-    if (l.envelope)
-        cells.push_back(r.posture ? Cell::text(std::string(core::posture_entry(*r.posture).name))
-                                  : Cell());
-    cells.push_back(complete);
-    cells.push_back(Cell::text(joined(warnings)));
-}
-
+// JSON: every result after the status; text and CSV: the short columns, then whether the
+// first wave ended and the warnings, then the status. Every format: the inputs that vary
+// between rows and the design formulas' peak forces.
 report::Table batch_table(const std::vector<BatchRow>& rows) {
-    BatchLayout l = batch_layout(rows);
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-        const BatchRow& r = rows[i];
-        std::vector<Cell> cells = batch_input_cells(r);
-        if (!r.ok()) { // no value in any result column
-            cells.resize(l.table.columns.size());
-            l.table.add_row(std::move(cells), {report::Outcome::Failed, r.error});
+    BatchColumns cols;
+    add_input_columns(cols, rows);
+    add_json_result_columns(cols);
+    add_short_result_columns(cols, rows);
+    add_last_result_columns(cols, rows);
+    const std::string first_result =
+        impact_results(core::ImpactSummary{}, core::Dimension::Plane2D).fields[0].column.key;
+    report::Table t{
+        "rows", "", {}, {}, report::StatusColumn{"status", "status", "error", first_result}};
+    for (const BatchColumn& c : cols)
+        t.columns.push_back(c.column);
+    for (const BatchRow& r : rows) {
+        std::vector<Cell> cells;
+        cells.reserve(cols.size());
+        if (!r.ok()) {
+            for (const BatchColumn& c : cols)
+                cells.push_back(c.input ? c.input(r) : Cell());
+            t.add_row(std::move(cells), {report::Outcome::Failed, r.error});
             continue;
         }
-        add_batch_result_cells(cells, r, l, l.forces[i]);
-        l.table.add_row(std::move(cells));
+        const RanRow ran = ran_row(r);
+        for (const BatchColumn& c : cols)
+            cells.push_back(c.input ? c.input(r) : c.result(ran));
+        t.add_row(std::move(cells));
     }
-    return std::move(l.table);
+    return t;
 }
 
 // ---------------------------------------------------------------- Monte Carlo
