@@ -174,44 +174,33 @@ plot::Figure check_figure(const input::DemRunCase& c, const studies::CheckResult
     return fig;
 }
 
-plot::Figure batch_figure(const std::vector<studies::BatchRow>& rows) {
-    using studies::BatchRow;
-    std::vector<const BatchRow*> ok;
-    for (const auto& r : rows)
-        if (r.ok())
-            ok.push_back(&r);
-    if (ok.empty())
-        throw std::runtime_error("--plot: no row of the batch ran");
+namespace {
+
+// A batch whose rows are not one sweep: a bar per row.
+plot::Figure batch_bars_figure(const std::vector<const studies::BatchRow*>& ok) {
     plot::Figure f;
     f.title = "batch";
-    const bool swept = std::all_of(ok.begin(), ok.end(), [&](const BatchRow* r) {
-        return !r->varied.empty() &&
-               r->varied.front().parameter == ok.front()->varied.front().parameter;
-    });
-    if (!swept) {
-        plot::Panel bars{"peak impact force of each case (2D cases per metre)",
-                         "peak force [kN or kN/m]",
-                         "",
-                         {},
-                         {},
-                         false,
-                         false};
-        for (const BatchRow* r : ok)
-            bars.bars.push_back(
-                {fmt::format("{}: {}", r->index,
-                             std::filesystem::path(r->source->name).stem().string()),
-                 units::to_kN(r->summary->peak_force)});
-        f.panels.push_back(bars);
-        f.panel_height_px = std::max(220, 80 + 40 * static_cast<int>(bars.bars.size()));
-        return f;
-    }
-    const core::StudyParameter p1 = ok.front()->varied.front().parameter;
-    const StudyDisplay first = study_display(p1); // the units the case's reader writes: t, m
-    const std::string x_label =
-        fmt::format("{} [{}]", core::study_parameter_entry(p1).name, first.unit);
-    // One curve per value of the second input (or one curve without it).
-    std::vector<std::pair<std::string, std::vector<const BatchRow*>>> curves;
-    for (const BatchRow* r : ok) {
+    plot::Panel bars{"peak impact force of each case (2D cases per metre)",
+                     "peak force [kN or kN/m]",
+                     "",
+                     {},
+                     {},
+                     false,
+                     false};
+    for (const studies::BatchRow* r : ok)
+        bars.bars.push_back({fmt::format("{}: {}", r->index,
+                                         std::filesystem::path(r->source->name).stem().string()),
+                             units::to_kN(r->summary->peak_force)});
+    f.panels.push_back(bars);
+    f.panel_height_px = std::max(220, 80 + 40 * static_cast<int>(bars.bars.size()));
+    return f;
+}
+
+// The rows of a sweep as curves: one per value of the second input (or one without it).
+std::vector<std::pair<std::string, std::vector<const studies::BatchRow*>>>
+batch_curves(const std::vector<const studies::BatchRow*>& ok) {
+    std::vector<std::pair<std::string, std::vector<const studies::BatchRow*>>> curves;
+    for (const studies::BatchRow* r : ok) {
         std::string key;
         if (r->varied.size() > 1) {
             const auto& e = core::study_parameter_entry(r->varied[1].parameter);
@@ -227,6 +216,45 @@ plot::Figure batch_figure(const std::vector<studies::BatchRow>& rows) {
             it->second.push_back(r);
     }
     const std::string fu = force_unit(ok.front()->dimension());
+    return curves;
+}
+
+// A quantity that does not vary over the sweep says so in its panel's title.
+void mark_constant_panels(plot::Figure& f) {
+    for (plot::Panel& p : f.panels) {
+        double lo = p.series.front().y.front(), hi = lo;
+        for (const auto& s : p.series)
+            for (const double y : s.y) {
+                lo = std::min(lo, y);
+                hi = std::max(hi, y);
+            }
+        if (hi - lo <= 1e-9 * std::max(std::abs(hi), std::abs(lo)))
+            p.title += " — constant over the sweep";
+    }
+}
+
+} // namespace
+
+plot::Figure batch_figure(const std::vector<studies::BatchRow>& rows) {
+    using studies::BatchRow;
+    std::vector<const BatchRow*> ok;
+    for (const auto& r : rows)
+        if (r.ok())
+            ok.push_back(&r);
+    if (ok.empty())
+        throw std::runtime_error("--plot: no row of the batch ran");
+    const bool swept = std::all_of(ok.begin(), ok.end(), [&](const BatchRow* r) {
+        return !r->varied.empty() &&
+               r->varied.front().parameter == ok.front()->varied.front().parameter;
+    });
+    if (!swept)
+        return batch_bars_figure(ok);
+    plot::Figure f;
+    f.title = "batch";
+    const core::StudyParameter p1 = ok.front()->varied.front().parameter;
+    const StudyDisplay first = study_display(p1); // the units the case's reader writes: t, m
+    const std::string x_label =
+        fmt::format("{} [{}]", core::study_parameter_entry(p1).name, first.unit);
     auto panel = [&](std::string title, std::string y_label) {
         return plot::Panel{std::move(title), x_label, std::move(y_label), {}, {}, false, false,
                            true};
@@ -241,7 +269,7 @@ plot::Figure batch_figure(const std::vector<studies::BatchRow>& rows) {
                               plot::Series::Style::Points};
     plot::Series reaches{"the block reaches the slab (S ≥ T, no F_t)", {}, {},
                          plot::Series::Style::Points};
-    for (const auto& [label, members] : curves) {
+    for (const auto& [label, members] : batch_curves(ok)) {
         plot::Series a{label, {}, {}, plot::Series::Style::Line}, b = a, c = a, d = a;
         for (const BatchRow* r : members) {
             const double x = first.shown(r->varied.front().value);
@@ -276,17 +304,7 @@ plot::Figure batch_figure(const std::vector<studies::BatchRow>& rows) {
     f.panels = {force, pen, dur};
     if (!slab.series.empty())
         f.panels.push_back(slab);
-    // A quantity that does not vary over the sweep says so in its panel's title.
-    for (plot::Panel& p : f.panels) {
-        double lo = p.series.front().y.front(), hi = lo;
-        for (const auto& s : p.series)
-            for (const double y : s.y) {
-                lo = std::min(lo, y);
-                hi = std::max(hi, y);
-            }
-        if (hi - lo <= 1e-9 * std::max(std::abs(hi), std::abs(lo)))
-            p.title += " — constant over the sweep";
-    }
+    mark_constant_panels(f);
     return f;
 }
 
