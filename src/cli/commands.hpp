@@ -36,10 +36,10 @@ void setup_bench(CLI::App& app);      // bench_command.cpp
 /// A case whose Vσ comes from a regression: the model at both ends of its 95 % prediction
 /// interval (studies::wave_speed_ends), for impact, compare and report; none otherwise.
 inline std::optional<studies::WaveSpeedEnds> case_wave_speed_ends(const input::Case& c) {
-    if (c.wave_speed.kind != input::WaveSpeedKind::Regression)
+    const auto interval = input::wave_speed_interval(c);
+    if (!interval)
         return std::nullopt;
-    return studies::wave_speed_ends(c.impact_model, c.solver, c.wave_speed.prediction_low,
-                                    c.wave_speed.prediction_high);
+    return studies::wave_speed_ends(c.impact_model, c.solver, interval->first, interval->second);
 }
 
 /// The -f,--format option of every subcommand that writes a report, from the table of

@@ -2,13 +2,14 @@
 // side.
 #include "commands.hpp"
 
-#include "rockshed/core/error.hpp"
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/input/case.hpp"
+#include "rockshed/input/design_scenario.hpp"
 #include "rockshed/report/compare_report.hpp"
 #include "rockshed/report/figures.hpp"
 #include "rockshed/report/finite_cushion_report.hpp"
 #include "rockshed/report/report.hpp"
+#include "rockshed/studies/comparison.hpp"
 
 #include <memory>
 #include <stdexcept>
@@ -29,15 +30,9 @@ void run_compare(const CompareOptions& opt) {
     const input::Case c = input::read_case_file(opt.case_file);
     // A model that refuses the case (an unstable paper scheme) is a row with the status
     // "refused" beside the formulas, not the end of the comparison.
-    report::CompareReport report;
-    try {
-        const core::ImpactResult result = core::simulate_impact(c.impact_model, c.solver);
-        report = report::build_compare_report(c, result, report::slab_load(c, result, false),
-                                              case_wave_speed_ends(c),
-                                              report::finite_cushion(c, result.summary));
-    } catch (const ComputationError& e) {
-        report = report::build_compare_report_model_refused(c, e.what());
-    }
+    const report::CompareReport report = report::build_compare_report(
+        c, studies::run_comparison(c.impact_model, c.solver, input::design_scenario(c), c.codes,
+                                   input::wave_speed_interval(c)));
     // The whole report is formatted (and checked finite) before anything is written.
     const std::string text = report::format_compare_report(report, opt.format);
     files::OutputSet outputs;

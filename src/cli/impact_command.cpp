@@ -8,6 +8,7 @@
 #include "rockshed/report/figures.hpp"
 #include "rockshed/report/finite_cushion_report.hpp"
 #include "rockshed/report/report.hpp"
+#include "rockshed/studies/comparison.hpp"
 
 namespace rockshed::cli {
 
@@ -37,10 +38,11 @@ void run_impact(const ImpactOptions& opt) {
     // though impact runs the base case only: a typo there is not left for batch to find.
     const input::Case c = input::read_study_file(opt.case_file).base;
     const core::ImpactResult result = core::simulate_impact(c.impact_model, c.solver);
-    const std::optional<core::TransmissionResult> slab = report::slab_load(c, result);
+    const std::optional<core::TransmissionResult> slab =
+        core::slab_load(c.impact_model, result.summary);
     const bool pressure = !opt.slab_pressure_file.empty();
     const std::optional<core::FiniteCushionResult> finite =
-        report::finite_cushion(c, result.summary, pressure);
+        studies::finite_cushion_of(c.impact_model, result.summary, pressure);
     if (pressure && !finite)
         throw std::invalid_argument("--slab-pressure: the finite cushion needs the cushion "
                                     "thickness T ([cushion] thickness)");

@@ -4,6 +4,7 @@
 
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/input/case.hpp"
+#include "rockshed/input/design_scenario.hpp"
 #include "rockshed/input/study.hpp"
 #include "rockshed/report/case_report.hpp"
 #include "rockshed/report/compare_report.hpp"
@@ -13,6 +14,7 @@
 #include "rockshed/report/report.hpp"
 #include "rockshed/report/study_report.hpp"
 #include "rockshed/studies/batch.hpp"
+#include "rockshed/studies/comparison.hpp"
 #include "rockshed/studies/sample_distribution.hpp"
 
 #include <fmt/format.h>
@@ -105,12 +107,17 @@ void run_report(const ReportOptions& opt) {
     input::Study study = input::read_study_file(opt.case_file);
     const input::Case& c = study.base;
     const core::ImpactResult result = core::simulate_impact(c.impact_model, c.solver);
-    const std::optional<core::TransmissionResult> slab = report::slab_load(c, result);
+    const std::optional<core::TransmissionResult> slab =
+        core::slab_load(c.impact_model, result.summary);
     const std::optional<studies::WaveSpeedEnds> ends = case_wave_speed_ends(c);
     const std::optional<core::FiniteCushionResult> finite =
-        report::finite_cushion(c, result.summary);
-    const report::CompareReport cmp =
-        report::build_compare_report(c, result, report::slab_load(c, result, false), ends, finite);
+        studies::finite_cushion_of(c.impact_model, result.summary);
+    core::TransmissionSettings summary_only; // the comparison shows the peaks
+    summary_only.keep_waveform = false;
+    const report::CompareReport cmp = report::build_compare_report(
+        c, studies::compare_methods(result,
+                                    core::slab_load(c.impact_model, result.summary, summary_only),
+                                    finite, ends, input::design_scenario(c), c.codes));
     report::HtmlReportInputs in;
     in.case_data = &c;
     in.result = &result;

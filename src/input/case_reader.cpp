@@ -198,6 +198,12 @@ void read_solver(std::optional<TableReader> solver, Case& c) {
 
 } // namespace
 
+std::optional<std::pair<double, double>> wave_speed_interval(const Case& c) {
+    if (c.wave_speed.kind != WaveSpeedKind::Regression)
+        return std::nullopt;
+    return std::pair{c.wave_speed.prediction_low, c.wave_speed.prediction_high};
+}
+
 std::string read_case_title(const CaseDocument& doc) {
     TableReader root = doc.root();
     auto meta = root.optional_table("case");

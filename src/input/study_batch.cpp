@@ -64,9 +64,7 @@ studies::BatchCase batch_case_of(const Study& study, const std::string& name) {
     c.fall_height = study.base.fall_height;
     c.codes = study.base.codes;
     c.max_dry_density = study.base.density_measures.max_dry_density;
-    if (study.base.wave_speed.kind == WaveSpeedKind::Regression)
-        c.wave_speed_interval = {study.base.wave_speed.prediction_low,
-                                 study.base.wave_speed.prediction_high};
+    c.wave_speed_interval = wave_speed_interval(study.base);
     c.sweep = study.sweep;
     c.input_warnings = study.base.warnings;
     return c;

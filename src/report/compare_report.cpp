@@ -102,23 +102,41 @@ void add_finite_cushion_rows(CompareReport& r, const input::Case& c,
         r.run_warnings.insert(r.run_warnings.end(), fc->warnings.begin(), fc->warnings.end());
 }
 
-/// The comparison with the model's row from its result, or refused (`model` null).
-CompareReport build_report(const input::Case& c, const core::ImpactResult* model,
-                           const std::string& refusal,
-                           const std::optional<core::TransmissionResult>& slab,
-                           const std::optional<core::FiniteCushionResult>& finite) {
-    CompareReport r;
-    r.case_file = c.file;
-    r.title = c.title;
-    r.dimension = c.impact_model.block.dimension;
-    r.warnings = c.warnings;
+// The inputs of the model's rows: the case's values with where each came from.
+std::vector<core::DesignQuantity> model_inputs(const input::Case& c) {
+    const input::WaveSpeedSource& w = c.wave_speed;
+    const std::string regression =
+        w.kind != input::WaveSpeedKind::Regression
+            ? ""
+            : fmt::format(
+                  "regression on {} = {} % of {} in {}; 95 % prediction interval [{}, {}] m/s{}",
+                  w.predictor,
+                  w.predictor_origin == input::PredictorOrigin::Given
+                      ? format_exact(w.predictor_value, "predictor")
+                      : format_number(w.predictor_value, 1, "predictor") +
+                            (w.predictor_origin == input::PredictorOrigin::MaxDryDensity
+                                 ? " (ρ/ρ_max)"
+                                 : " (from the void ratios)"),
+                  w.material, w.data_file, format_number(w.prediction_low, 1, "prediction low"),
+                  format_number(w.prediction_high, 1, "prediction high"),
+                  w.extrapolated ? ", EXTRAPOLATED beyond the data range" : "");
+    return {{"m", c.impact_model.mass, is_2d(c) ? "kg/m" : "kg", "[block] mass"},
+            {"v", c.impact_model.impact_velocity, "m/s", input::velocity_origin(c)},
+            {"ρ", c.impact_model.density, "kg/m³", "[cushion] density"},
+            {"Vσ", c.impact_model.wave_speed, "m/s",
+             regression.empty() ? "[cushion] wave_speed" : regression},
+            {"T", c.impact_model.thickness, "m", "[cushion] thickness"}};
+}
 
+// The seed paper's model: its first wave, or why it refused the case.
+CompareRow model_row(CompareReport& r, const input::Case& c, const studies::Comparison& methods) {
+    const core::ImpactResult* model = methods.model ? &*methods.model : nullptr;
     CompareRow m;
     m.keyword = "model";
     m.method = is_2d(c) ? "seed paper model (2D, per metre of depth)"
                         : "seed paper model (3D axisymmetric)";
     m.evaluated = model != nullptr;
-    m.refused = refusal;
+    m.refused = methods.refusal;
     m.confidence = "analytical model";
     m.equation = "σ = ρ Vσ v, F = σ A'(S), M dv/dt = M g − F, dS/dt = v (SI)";
     m.source = "seed paper Sect. 5.1 (Fig. 10)";
@@ -128,27 +146,7 @@ CompareReport build_report(const input::Case& c, const core::ImpactResult* model
         m.peak_force = model->summary.peak_force;
     if (model != nullptr)
         m.penetration = model->summary.penetration_at_end;
-    m.inputs = {
-        {"m", c.impact_model.mass, is_2d(c) ? "kg/m" : "kg", "[block] mass"},
-        {"v", c.impact_model.impact_velocity, "m/s", input::velocity_origin(c)},
-        {"ρ", c.impact_model.density, "kg/m³", "[cushion] density"},
-        {"Vσ", c.impact_model.wave_speed, "m/s",
-         c.wave_speed.kind == input::WaveSpeedKind::Regression
-             ? fmt::format(
-                   "regression on {} = {} % of {} in {}; 95 % prediction interval [{}, {}] m/s{}",
-                   c.wave_speed.predictor,
-                   c.wave_speed.predictor_origin == input::PredictorOrigin::Given
-                       ? format_exact(c.wave_speed.predictor_value, "predictor")
-                       : format_number(c.wave_speed.predictor_value, 1, "predictor") +
-                             (c.wave_speed.predictor_origin == input::PredictorOrigin::MaxDryDensity
-                                  ? " (ρ/ρ_max)"
-                                  : " (from the void ratios)"),
-                   c.wave_speed.material, c.wave_speed.data_file,
-                   format_number(c.wave_speed.prediction_low, 1, "prediction low"),
-                   format_number(c.wave_speed.prediction_high, 1, "prediction high"),
-                   c.wave_speed.extrapolated ? ", EXTRAPOLATED beyond the data range" : "")
-             : "[cushion] wave_speed"},
-        {"T", c.impact_model.thickness, "m", "[cushion] thickness"}};
+    m.inputs = model_inputs(c);
     m.notes.push_back("first (main) wave only: no static bearing, no wave reflected from the base");
     m.notes.push_back("penetration: at the end of the first wave");
     if (c.envelope)
@@ -163,9 +161,13 @@ CompareReport build_report(const input::Case& c, const core::ImpactResult* model
             m.notes.push_back(w);
             r.run_warnings.push_back(w);
         }
-    r.rows.push_back(m);
+    return m;
+}
 
-    // The load on the slab: the model's transmitted force (docs/model.md).
+// The load on the slab: the model's transmitted force (docs/model.md).
+CompareRow slab_row(CompareReport& r, const input::Case& c, const studies::Comparison& methods,
+                    const std::vector<core::DesignQuantity>& inputs) {
+    const std::optional<core::TransmissionResult>& slab = methods.slab;
     CompareRow t;
     t.keyword = "model-slab";
     t.method = "transmitted-force model (load on the slab)";
@@ -177,9 +179,9 @@ CompareReport build_report(const input::Case& c, const core::ImpactResult* model
                  "φ the returning share (spread with depth, sd z tan β) (SI)";
     t.source = "docs/model.md \"The transmitted force\"; calibrated on the 2D DEM thickness "
                "study, docs/slab-load.md";
-    t.inputs = m.inputs;
-    t.evaluated = model != nullptr && slab && slab->valid;
-    if (model == nullptr)
+    t.inputs = inputs;
+    t.evaluated = methods.model && slab && slab->valid;
+    if (!methods.model)
         t.needs.push_back("the model's first wave (the model refused the case)");
     else if (!slab)
         t.needs.push_back("T ([cushion] thickness)");
@@ -198,32 +200,47 @@ CompareReport build_report(const input::Case& c, const core::ImpactResult* model
         t.notes.insert(t.notes.end(), slab->warnings.begin(), slab->warnings.end());
         r.run_warnings.insert(r.run_warnings.end(), slab->warnings.begin(), slab->warnings.end());
     }
-    r.rows.push_back(t);
-    add_finite_cushion_rows(r, c, model, finite, m.inputs);
+    return t;
+}
 
-    for (const core::FormulaOutcome& o :
-         core::evaluate_design_formulas(design_scenario(c), c.codes)) {
-        const auto& entry = core::design_formula_entry(o.kind);
-        CompareRow row;
-        row.keyword = std::string(entry.keyword);
-        row.method = std::string(entry.name);
-        row.evaluated = o.evaluated;
-        if (o.evaluated)
-            row.peak_force = o.peak_force;
-        if (o.evaluated)
-            row.penetration = o.penetration;
-        row.confidence = std::string(core::confidence_label(o.confidence));
-        row.gives = entry.gives;
-        row.equation = std::string(entry.formula);
-        row.source = std::string(entry.source);
-        row.inputs = o.inputs;
-        row.needs = o.needs;
-        row.notes = o.notes;
-        if (o.penetration)
-            row.notes.push_back("penetration: the method's maximum penetration of the block");
-        r.rows.push_back(row);
-    }
+// A design formula of the table, as core::evaluate_design_formulas gave it.
+CompareRow formula_row(const core::FormulaOutcome& o) {
+    const auto& entry = core::design_formula_entry(o.kind);
+    CompareRow row;
+    row.keyword = std::string(entry.keyword);
+    row.method = std::string(entry.name);
+    row.evaluated = o.evaluated;
+    if (o.evaluated)
+        row.peak_force = o.peak_force;
+    if (o.evaluated)
+        row.penetration = o.penetration;
+    row.confidence = std::string(core::confidence_label(o.confidence));
+    row.gives = entry.gives;
+    row.equation = std::string(entry.formula);
+    row.source = std::string(entry.source);
+    row.inputs = o.inputs;
+    row.needs = o.needs;
+    row.notes = o.notes;
+    if (o.penetration)
+        row.notes.push_back("penetration: the method's maximum penetration of the block");
+    return row;
+}
 
+} // namespace
+
+CompareReport build_compare_report(const input::Case& c, const studies::Comparison& methods) {
+    CompareReport r;
+    r.case_file = c.file;
+    r.title = c.title;
+    r.dimension = c.impact_model.block.dimension;
+    r.warnings = c.warnings;
+    r.rows.push_back(model_row(r, c, methods));
+    const std::vector<core::DesignQuantity> inputs = r.rows.front().inputs; // the model's rows'
+    r.rows.push_back(slab_row(r, c, methods, inputs));
+    add_finite_cushion_rows(r, c, methods.model ? &*methods.model : nullptr, methods.finite,
+                            inputs);
+    for (const core::FormulaOutcome& o : methods.formulas)
+        r.rows.push_back(formula_row(o));
     if (c.impact_model.thickness > 0.0)
         r.thickness = c.impact_model.thickness;
     if (c.rock_density) {
@@ -248,23 +265,11 @@ CompareReport build_report(const input::Case& c, const core::ImpactResult* model
             for (const auto& g : c.given_with_units)
                 if (q.origin == g.key || q.origin.rfind(g.key + ",", 0) == 0)
                     q.origin += fmt::format(" (given \"{}\")", g.text);
+    if (methods.model) {
+        r.wave_speed_ends = methods.wave_speed_ends;
+        r.wave_speed_central = central_values(c.impact_model, methods.model->summary, methods.slab);
+    }
     return r;
-}
-
-} // namespace
-
-CompareReport build_compare_report(const input::Case& c, const core::ImpactResult& model,
-                                   const std::optional<core::TransmissionResult>& slab,
-                                   const std::optional<studies::WaveSpeedEnds>& ends,
-                                   const std::optional<core::FiniteCushionResult>& finite) {
-    CompareReport r = build_report(c, &model, "", slab, finite);
-    r.wave_speed_ends = ends;
-    r.wave_speed_central = central_values(c.impact_model, model.summary, slab);
-    return r;
-}
-
-CompareReport build_compare_report_model_refused(const input::Case& c, const std::string& why) {
-    return build_report(c, nullptr, why, std::nullopt, std::nullopt);
 }
 
 namespace {
@@ -352,18 +357,19 @@ report::Table methods_table(const CompareReport& r) {
         else if (!row.evaluated)
             status = {report::Outcome::NotRun,
                       fmt::format("needs: {}", fmt::join(row.needs, ", "))};
-        t.add_row(
-            {Cell::text(row.method), Cell::text(std::string(core::load_target_label(row.gives))),
-             Cell::text(row.keyword), Cell::flag(row.evaluated), Cell::number(row.peak_force),
-             Cell::number(row.peak_force_per_m), Cell::number(row.penetration),
-             Cell::text(row.confidence), Cell::text(fmt::format("{}", fmt::join(row.needs, "; "))),
-             Cell::text(fmt::format("{}", fmt::join(inputs, "; "))),
-             Cell::nested(inputs_table(row)),
-             Cell::nested(report::List{"", "", row.needs, show::json}),
-             Cell::nested(report::List{"", "", row.notes, show::all}),
-             Cell::text(fmt::format("{}", fmt::join(row.notes, "; "))),
-             Cell::text(case_warnings_text)},
-            status);
+        t.add_row({Cell::text(row.method),
+                   Cell::text(std::string(core::load_target_label(row.gives))),
+                   Cell::text(row.keyword), Cell::flag(row.evaluated), Cell::number(row.peak_force),
+                   Cell::number(row.peak_force_per_m), Cell::number(row.penetration),
+                   Cell::text(row.confidence),
+                   Cell::text(fmt::format("{}", fmt::join(row.needs, "; "))),
+                   Cell::text(fmt::format("{}", fmt::join(inputs, "; "))),
+                   Cell::nested(inputs_table(row)),
+                   Cell::nested(report::List{"", "", row.needs, show::json}),
+                   Cell::nested(report::List{"", "", row.notes, show::all}),
+                   Cell::text(fmt::format("{}", fmt::join(row.notes, "; "))),
+                   Cell::text(case_warnings_text)},
+                  status);
     }
     return t;
 }

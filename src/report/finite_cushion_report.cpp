@@ -20,15 +20,6 @@ bool plane(core::Dimension d) {
 
 } // namespace
 
-std::optional<core::FiniteCushionResult>
-finite_cushion(const input::Case& c, const core::ImpactSummary& first_wave, bool keep_waveform) {
-    if (!(c.impact_model.thickness > 0.0))
-        return std::nullopt;
-    core::FiniteCushionSettings s;
-    s.keep_waveform = keep_waveform;
-    return core::finite_cushion(c.impact_model, first_wave, s);
-}
-
 std::string finite_cushion_status(const std::optional<core::FiniteCushionResult>& fc) {
     if (!fc)
         return "not run (needs: cushion.thickness)";

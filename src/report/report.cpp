@@ -251,13 +251,6 @@ report::Record impact_results(const core::ImpactSummary& s, Dimension dim) {
     return r;
 }
 
-std::optional<core::TransmissionResult> slab_load(const input::Case& c, const core::ImpactResult& r,
-                                                  bool keep_waveform) {
-    core::TransmissionSettings settings;
-    settings.keep_waveform = keep_waveform;
-    return core::slab_load(c.impact_model, r.summary, settings);
-}
-
 std::string slab_load_status(const std::optional<core::TransmissionResult>& slab) {
     return !slab          ? "not run (needs: cushion.thickness)"
            : !slab->valid ? "invalid (the block reaches the slab)"

@@ -13,6 +13,7 @@ add_library(rockshed_studies STATIC
   ensemble.cpp
   slab_study.cpp
   sample_distribution.cpp
+  comparison.cpp
 )
 add_library(rockshed::studies ALIAS rockshed_studies)
 target_include_directories(rockshed_studies

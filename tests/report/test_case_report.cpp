@@ -3,6 +3,8 @@
 #include "rockshed/report/case_report.hpp"
 
 #include "report_fixtures.hpp"
+#include "rockshed/input/design_scenario.hpp"
+#include "rockshed/report/compare_report.hpp"
 #include "rockshed/report/report.hpp"
 
 #include <doctest/doctest.h>
@@ -35,7 +37,7 @@ Page run_flat(double thickness = 0.9) {
     Page p{test::flat_case(), {}, {}};
     p.c.impact_model.thickness = thickness;
     p.r = core::simulate_impact(p.c.impact_model, p.c.solver);
-    p.slab = report::slab_load(p.c, p.r);
+    p.slab = core::slab_load(p.c.impact_model, p.r.summary);
     return p;
 }
 
@@ -120,7 +122,9 @@ TEST_SUITE("report/case_report") {
     TEST_CASE("HTML, text and Markdown carry the same sections in the same order") {
         const Page p = run_flat();
         report::HtmlReportInputs in = p.in();
-        const report::CompareReport cmp = report::build_compare_report(p.c, p.r, p.slab);
+        const report::CompareReport cmp = report::build_compare_report(
+            p.c, studies::compare_methods(p.r, p.slab, std::nullopt, std::nullopt,
+                                          input::design_scenario(p.c), p.c.codes));
         in.compare = &cmp;
         in.figures.push_back({"Force against time.", "<svg></svg>"});
         const report::Document doc = report::case_report_document(in);

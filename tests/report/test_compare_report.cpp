@@ -5,6 +5,7 @@
 #include "report_fixtures.hpp"
 #include "rockshed/core/units.hpp"
 #include "rockshed/input/case.hpp"
+#include "rockshed/input/design_scenario.hpp"
 #include "rockshed/report/finite_cushion_report.hpp"
 #include "rockshed/report/report.hpp"
 
@@ -54,11 +55,21 @@ const CompareRow& row(const CompareReport& r, const std::string& keyword) {
     throw std::logic_error("no row " + keyword);
 }
 
-// As `rockshed compare` builds it: the model, and the finite cushion when T is given.
+// The methods of a case around a model already run (studies::compare_methods): the
+// formulas on the case's scenario.
+rockshed::studies::Comparison methods(const Case& c, const core::ImpactResult& model,
+                                      const std::optional<core::TransmissionResult>& slab = {},
+                                      const std::optional<core::FiniteCushionResult>& finite = {}) {
+    return rockshed::studies::compare_methods(model, slab, finite, {}, design_scenario(c), c.codes);
+}
+
+// The model, and the finite cushion when T is given (no load on the slab: its row says
+// what it needs).
 CompareReport report_of(const Case& c) {
     const core::ImpactResult first = core::simulate_impact(c.impact_model, c.solver);
-    return build_compare_report(c, first, {}, {},
-                                rockshed::report::finite_cushion(c, first.summary));
+    return build_compare_report(
+        c,
+        methods(c, first, {}, rockshed::studies::finite_cushion_of(c.impact_model, first.summary)));
 }
 
 } // namespace
@@ -297,7 +308,7 @@ wave_speed = 350.0
     TEST_CASE("compare: the postures of a natural block, the governing force and the range") {
         const Case c = natural_block(0.5);
         const auto model = rockshed::core::simulate_impact(c.impact_model, c.solver);
-        const CompareReport r = build_compare_report(c, model);
+        const CompareReport r = build_compare_report(c, methods(c, model));
         REQUIRE(r.postures.size() == 3);
         // Each posture is the model on its equivalent shape, with its load on the slab.
         CHECK(r.postures[0].keyword == "sphere");
@@ -343,8 +354,8 @@ wave_speed = 350.0
     TEST_CASE("compare: on a thicker cushion the flat face governs by its load on the slab") {
         const Case c = natural_block(1.0);
         const auto model = rockshed::core::simulate_impact(c.impact_model, c.solver);
-        const auto slab = rockshed::report::slab_load(c, model, false);
-        const CompareReport r = build_compare_report(c, model, slab);
+        const auto slab = rockshed::core::slab_load(c.impact_model, model.summary);
+        const CompareReport r = build_compare_report(c, methods(c, model, slab));
         double largest = 0.0;
         for (const auto& p : r.postures) {
             REQUIRE(p.transmitted_force.has_value());
@@ -357,8 +368,12 @@ wave_speed = 350.0
     }
 
     TEST_CASE("a model that refused the case has the status refused in every format, no number") {
-        const CompareReport r =
-            build_compare_report_model_refused(check_case(), "the paper scheme is unstable");
+        Case c = check_case();
+        c.solver.integrator = core::Integrator::Paper;
+        c.solver.dt = 2.0 * core::paper_scheme_step_limit(c.impact_model);
+        const CompareReport r = build_compare_report(
+            c, rockshed::studies::run_comparison(c.impact_model, c.solver, design_scenario(c),
+                                                 c.codes, std::nullopt));
         const CompareRow& m = row(r, "model");
         CHECK_FALSE(m.evaluated);
         CHECK_FALSE(m.peak_force.has_value());

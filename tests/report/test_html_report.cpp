@@ -48,7 +48,8 @@ TEST_SUITE("report/html_report") {
     TEST_CASE("the load on the slab: its section, each number with its SI value and key") {
         const input::Case c = test::flat_case();
         const core::ImpactResult r = core::simulate_impact(c.impact_model, c.solver);
-        const std::optional<core::TransmissionResult> slab = report::slab_load(c, r);
+        const std::optional<core::TransmissionResult> slab =
+            core::slab_load(c.impact_model, r.summary);
         REQUIRE(slab.has_value());
         report::HtmlReportInputs in;
         in.case_data = &c;

@@ -5,6 +5,8 @@
 
 #include "report_fixtures.hpp"
 #include "rockshed/input/data_table.hpp"
+#include "rockshed/input/design_scenario.hpp"
+#include "rockshed/report/compare_report.hpp"
 
 #include <doctest/doctest.h>
 
@@ -53,7 +55,7 @@ TEST_SUITE("report/report") {
         c.wave_speed.prediction_low = 60.0;
         c.wave_speed.prediction_high = 140.0;
         const core::ImpactResult r = core::simulate_impact(c.impact_model, c.solver);
-        const auto slab = report::slab_load(c, r);
+        const auto slab = core::slab_load(c.impact_model, r.summary);
         const auto ends = studies::wave_speed_ends(c.impact_model, c.solver, 60.0, 140.0);
         REQUIRE(ends.has_value());
         const std::string text =
@@ -70,7 +72,9 @@ TEST_SUITE("report/report") {
             report::impact_report(c, r, report::ReportFormat::Json, "9.9", slab, ends);
         CHECK(has(json, "\"wave_speed_prediction_interval\": ["));
         // compare and the HTML report show the same table beside the central values.
-        const report::CompareReport cmp = report::build_compare_report(c, r, slab, ends);
+        const report::CompareReport cmp = report::build_compare_report(
+            c, studies::compare_methods(r, slab, std::nullopt, ends, input::design_scenario(c),
+                                        c.codes));
         CHECK(has(report::format_compare_report(cmp, report::ReportFormat::Text),
                   "Results at the ends of Vσ's 95 % prediction interval"));
         report::HtmlReportInputs in;
@@ -223,7 +227,8 @@ TEST_SUITE("report/report") {
     TEST_CASE("the load on the slab: every key in JSON and CSV, finite, the same as the core's") {
         const input::Case c = test::flat_case();
         const core::ImpactResult r = core::simulate_impact(c.impact_model, c.solver);
-        const std::optional<core::TransmissionResult> slab = report::slab_load(c, r);
+        const std::optional<core::TransmissionResult> slab =
+            core::slab_load(c.impact_model, r.summary);
         REQUIRE(slab.has_value());
         REQUIRE(slab->valid);
         const std::string json =
@@ -252,14 +257,14 @@ TEST_SUITE("report/report") {
         input::Case c = test::flat_case();
         c.impact_model.thickness = 0.0;
         core::ImpactResult r = core::simulate_impact(c.impact_model, c.solver);
-        CHECK_FALSE(report::slab_load(c, r).has_value());
+        CHECK_FALSE(core::slab_load(c.impact_model, r.summary).has_value());
         std::string json =
             report::impact_report(c, r, report::ReportFormat::Json, "9.9", std::nullopt);
         CHECK(has(json, "\"peak_transmitted_force_N\": null"));
         CHECK(has(json, "not run (needs: cushion.thickness)"));
         c.impact_model.thickness = 0.05; // thinner than the first wave's penetration
         r = core::simulate_impact(c.impact_model, c.solver);
-        const auto slab = report::slab_load(c, r);
+        const auto slab = core::slab_load(c.impact_model, r.summary);
         REQUIRE(slab.has_value());
         CHECK_FALSE(slab->valid);
         json = report::impact_report(c, r, report::ReportFormat::Json, "9.9", slab);
@@ -274,7 +279,7 @@ TEST_SUITE("report/report") {
         "waveform CSV with the load on the slab: two columns more, rows after the first wave") {
         const input::Case c = test::flat_case();
         const core::ImpactResult r = core::simulate_impact(c.impact_model, c.solver);
-        const auto slab = report::slab_load(c, r);
+        const auto slab = core::slab_load(c.impact_model, r.summary);
         REQUIRE(slab.has_value());
         const auto lines = split(report::waveform_csv(r, slab), '\n');
         CHECK(lines[0] == "t_s,penetration_m,velocity_m_s,stress_Pa,contact_area_m2,projected_area_"

@@ -11,11 +11,11 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace rockshed::input {
 
-/// Where the cushion's stress-wave velocity came from (given, or a regression on the
 /// How the cushion's stress-wave velocity Vσ is known.
 enum class WaveSpeedKind {
     Given,      ///< [cushion] wave_speed = a number
@@ -43,6 +43,7 @@ std::string_view keyword(WaveSpeedKind k);   ///< "given" | "regression"
 std::string_view keyword(PredictorOrigin o); ///< "given" | "max_dry_density" | "void_ratios"
 std::string_view keyword(CushionMaterial m); ///< "sand" | "gravel" | "other"
 
+/// Where the cushion's stress-wave velocity came from (given, or a regression on the
 /// cushion's density, docs/wave-speed-and-design-formulas.md).
 struct WaveSpeedSource {
     WaveSpeedKind kind = WaveSpeedKind::Given;
@@ -95,6 +96,9 @@ struct Case {
     /// Warnings about the inputs (implausible values, a weak Vσ regression), in every report.
     std::vector<std::string> warnings;
 };
+
+/// A regression's 95 % prediction interval of Vσ (low, high) [m/s]; none for a given Vσ.
+std::optional<std::pair<double, double>> wave_speed_interval(const Case& c);
 
 class CaseDocument; // input/case_file.hpp
 

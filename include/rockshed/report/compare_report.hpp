@@ -8,10 +8,10 @@
 #include "rockshed/core/finite_cushion.hpp"
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/input/case.hpp"
-#include "rockshed/input/design_scenario.hpp"
 #include "rockshed/report/report_format.hpp"
 #include "rockshed/report/report_table.hpp"
 #include "rockshed/studies/batch.hpp"
+#include "rockshed/studies/comparison.hpp"
 
 #include <optional>
 #include <string>
@@ -77,21 +77,12 @@ std::vector<PostureRow> posture_rows(const input::Case& c);
 report::Table postures_table(const std::vector<PostureRow>& postures, double block_mass,
                              double rock_density);
 
-/// Builds the comparison from a case and its model result.
-/// `slab`: the load on the slab of the case (report::slab_load), listed as the method
-/// "model-slab" beside the formulas' forces on the block; without it that row says what
-/// it needs.
-/// `ends`: the model at the ends of a regression's Vσ interval (studies::wave_speed_ends),
-/// listed beside the central values.
-/// `finite`: the finite cushion of the case (report::finite_cushion), listed as the methods
-/// "model-finite" (block) and "model-finite-slab" (slab); without it they say what they need.
-CompareReport build_compare_report(const input::Case& c, const core::ImpactResult& model,
-                                   const std::optional<core::TransmissionResult>& slab = {},
-                                   const std::optional<studies::WaveSpeedEnds>& ends = {},
-                                   const std::optional<core::FiniteCushionResult>& finite = {});
-/// The comparison when the model refused the case (a core::ComputationError, e.g. an
-/// unstable paper scheme): its row has no numbers, the status "refused" and `why`.
-CompareReport build_compare_report_model_refused(const input::Case& c, const std::string& why);
+/// The comparison of a case from its methods' results (studies::run_comparison, or
+/// studies::compare_methods on a model already run): the model's row (or, refused, its
+/// reason), "model-slab" (the load on the slab), "model-finite" and "model-finite-slab"
+/// (the finite cushion), each saying what it needs where it has no result, then the
+/// design formulas; the results at the ends of Vσ's interval beside the central values.
+CompareReport build_compare_report(const input::Case& c, const studies::Comparison& methods);
 
 /// The comparison as a report document. JSON: {case_file, title, dimension, methods:
 /// [{method, keyword, evaluated, peak_force_N, confidence, inputs, needs, notes}],

@@ -15,13 +15,6 @@
 
 namespace rockshed::report {
 
-/// The finite cushion of a case (core::finite_cushion with the dimension's calibrated
-/// constants): none without a cushion thickness T. With `keep_waveform` the run keeps its
-/// samples (for --slab-pressure).
-std::optional<core::FiniteCushionResult> finite_cushion(const input::Case& c,
-                                                        const core::ImpactSummary& first_wave,
-                                                        bool keep_waveform = false);
-
 /// "ok", "extrapolated (...)" or "not run (needs: cushion.thickness)".
 std::string finite_cushion_status(const std::optional<core::FiniteCushionResult>& fc);
 

@@ -31,9 +31,9 @@ struct HtmlSection {
 struct HtmlReportInputs {
     const input::Case* case_data = nullptr;
     const core::ImpactResult* result = nullptr;
-    /// optional: the load on the slab (report::slab_load), a section after the first wave
+    /// optional: the load on the slab (core::slab_load), a section after the first wave
     const std::optional<core::TransmissionResult>* slab = nullptr;
-    /// optional: the finite cushion (report::finite_cushion), a section after the slab load
+    /// optional: the finite cushion (studies::finite_cushion_of), a section after the slab load
     const std::optional<core::FiniteCushionResult>* finite = nullptr;
     const CompareReport* compare = nullptr; ///< optional: design formulas side by side
     /// Vσ from a regression: the model at the ends of its interval (studies::wave_speed_ends)

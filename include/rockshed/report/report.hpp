@@ -37,12 +37,6 @@ std::vector<std::string> case_and_run_warnings(const input::Case& c, const core:
 /// reports (the units of force and area depend on 2D/3D).
 report::Record impact_results(const core::ImpactSummary& s, core::Dimension dim);
 
-/// The load on the slab of a case (core/transmitted_force.hpp): none when the case
-/// gives no cushion thickness T (the model needs it). Computed with the program's
-/// calibrated constants.
-std::optional<core::TransmissionResult> slab_load(const input::Case& c, const core::ImpactResult& r,
-                                                  bool keep_waveform = true);
-
 /// The state of a load on the slab, as every report words it: "ok", "not run (needs:
 /// cushion.thickness)" (none: the model has no T) or "invalid (the block reaches the slab)".
 std::string slab_load_status(const std::optional<core::TransmissionResult>& slab);
