@@ -10,8 +10,31 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace rockshed::report {
+
+const std::vector<MethodConfidenceEntry>& method_confidence_table() {
+    static const std::vector<MethodConfidenceEntry> table = {
+        {MethodConfidence::Checked, core::confidence_label(core::Confidence::Checked)},
+        {MethodConfidence::SourceNotChecked,
+         core::confidence_label(core::Confidence::SourceNotChecked)},
+        {MethodConfidence::AnalyticalModel, "analytical model"},
+        {MethodConfidence::CalibratedModel, "analytical model, calibrated on the 2D DEM"}};
+    return table;
+}
+
+std::string_view method_confidence_label(MethodConfidence c) {
+    for (const auto& e : method_confidence_table())
+        if (e.confidence == c)
+            return e.label;
+    throw std::logic_error("a method confidence without its label");
+}
+
+MethodConfidence method_confidence(core::Confidence c) {
+    return c == core::Confidence::Checked ? MethodConfidence::Checked
+                                          : MethodConfidence::SourceNotChecked;
+}
 
 namespace {
 
@@ -72,7 +95,7 @@ void add_finite_cushion_rows(CompareReport& r, const input::Case& c,
         f.method = block ? "finite-cushion model (block force)"
                          : "finite-cushion model (load on the slab)";
         f.gives = gives;
-        f.confidence = "analytical model"; // its calibration: the notes and docs/model.md
+        f.confidence = MethodConfidence::AnalyticalModel; // its calibration: docs/model.md
         f.equation = "F_f = Z v + 2 N_u + R_s, Z = ρ Vσ A'(S), R_s = c_s ρ Vσ² ∫ A'/(T − s) ds";
         f.source = "docs/model.md, \"The finite cushion\" (seed paper Sect. 5.1 extended)";
         f.inputs = inputs;
@@ -137,7 +160,7 @@ CompareRow model_row(CompareReport& r, const input::Case& c, const studies::Comp
                         : "seed paper model (3D axisymmetric)";
     m.evaluated = model != nullptr;
     m.refused = methods.refusal;
-    m.confidence = "analytical model";
+    m.confidence = MethodConfidence::AnalyticalModel;
     m.equation = "σ = ρ Vσ v, F = σ A'(S), M dv/dt = M g − F, dS/dt = v (SI)";
     m.source = "seed paper Sect. 5.1 (Fig. 10)";
     if (model != nullptr && is_2d(c))
@@ -172,7 +195,7 @@ CompareRow slab_row(CompareReport& r, const input::Case& c, const studies::Compa
     t.keyword = "model-slab";
     t.method = "transmitted-force model (load on the slab)";
     t.gives = core::LoadTarget::Slab;
-    t.confidence = "analytical model, calibrated on the 2D DEM";
+    t.confidence = MethodConfidence::CalibratedModel;
     // core/transmitted_force.hpp: the block drives a wave column standing on a rigid slab.
     t.equation = "F_f = Z v + 2 N_u, N_d = F_f − N_u, F_t = 2 a (K ∗ N_d), N_u = φ(S) a (K ∗ "
                  "F_t/2); Z = ρ Vσ A'(S), K the travel kernel (mean T/(k_c Vσ)), a = exp(−T/λ), "
@@ -214,7 +237,7 @@ CompareRow formula_row(const core::FormulaOutcome& o) {
         row.peak_force = o.peak_force;
     if (o.evaluated)
         row.penetration = o.penetration;
-    row.confidence = std::string(core::confidence_label(o.confidence));
+    row.confidence = method_confidence(o.confidence);
     row.gives = entry.gives;
     row.equation = std::string(entry.formula);
     row.source = std::string(entry.source);
@@ -361,7 +384,7 @@ report::Table methods_table(const CompareReport& r) {
                    Cell::text(std::string(core::load_target_label(row.gives))),
                    Cell::text(row.keyword), Cell::flag(row.evaluated), Cell::number(row.peak_force),
                    Cell::number(row.peak_force_per_m), Cell::number(row.penetration),
-                   Cell::text(row.confidence),
+                   Cell::text(std::string(method_confidence_label(row.confidence))),
                    Cell::text(fmt::format("{}", fmt::join(row.needs, "; "))),
                    Cell::text(fmt::format("{}", fmt::join(inputs, "; "))),
                    Cell::nested(inputs_table(row)),

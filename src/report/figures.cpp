@@ -113,7 +113,8 @@ plot::Figure compare_figure(const CompareReport& report) {
             continue;
         if (row.gives == core::LoadTarget::Block)
             bars.bars.push_back(
-                {row.method + " [" + row.confidence + "]", units::to_kN(*row.peak_force)});
+                {row.method + " [" + std::string(method_confidence_label(row.confidence)) + "]",
+                 units::to_kN(*row.peak_force)});
         else
             slab.bars.push_back({row.keyword == "model-finite-slab"
                                      ? "F_t, finite cushion"
@@ -215,7 +216,6 @@ batch_curves(const std::vector<const studies::BatchRow*>& ok) {
         else
             it->second.push_back(r);
     }
-    const std::string fu = force_unit(ok.front()->dimension());
     return curves;
 }
 
@@ -255,6 +255,7 @@ plot::Figure batch_figure(const std::vector<studies::BatchRow>& rows) {
     const StudyDisplay first = study_display(p1); // the units the case's reader writes: t, m
     const std::string x_label =
         fmt::format("{} [{}]", core::study_parameter_entry(p1).name, first.unit);
+    const std::string fu = force_unit(ok.front()->dimension());
     auto panel = [&](std::string title, std::string y_label) {
         return plot::Panel{std::move(title), x_label, std::move(y_label), {}, {}, false, false,
                            true};

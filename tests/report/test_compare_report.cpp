@@ -95,8 +95,14 @@ TEST_SUITE("report/compare_report") {
             CHECK(r.rows[i].gives == core::LoadTarget::Block); // the reference: block forces
         CHECK(std::fabs(units::to_kN(*row(r, "labiouse-1996").peak_force) - 938.0) <= 0.5);
         CHECK(std::fabs(units::to_kN(*row(r, "astra-2008").peak_force) - 699.0) <= 0.5);
-        CHECK(row(r, "astra-2008").confidence == "source not checked");
-        CHECK(row(r, "labiouse-1996").confidence == "checked");
+        CHECK(row(r, "astra-2008").confidence == MethodConfidence::SourceNotChecked);
+        CHECK(row(r, "labiouse-1996").confidence == MethodConfidence::Checked);
+        CHECK(row(r, "model-slab").confidence == MethodConfidence::CalibratedModel);
+        CHECK(method_confidence_label(MethodConfidence::SourceNotChecked) ==
+              core::confidence_label(core::Confidence::SourceNotChecked));
+        const std::string csv = format_compare_report(r, ReportFormat::Csv);
+        for (const auto& e : method_confidence_table()) // every method's, in its row
+            CHECK(has(csv, std::string(e.label)));
         // Not given in [codes]: listed as needs, not run.
         CHECK_FALSE(row(r, "hertz").evaluated);
         CHECK(row(r, "hertz").needs == std::vector<std::string>{"E* ([codes] contact_modulus)"});

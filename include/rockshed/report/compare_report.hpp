@@ -15,9 +15,27 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace rockshed::report {
+
+/// How far a method's force may be trusted, as the comparison says it.
+enum class MethodConfidence {
+    Checked,          ///< a formula whose form an independent derivation confirmed
+    SourceNotChecked, ///< a formula recalled, its document not at hand
+    AnalyticalModel,  ///< the seed paper's model, the finite cushion (docs/model.md)
+    CalibratedModel,  ///< the transmitted-force model, calibrated on the 2D DEM
+};
+struct MethodConfidenceEntry {
+    MethodConfidence confidence;
+    std::string_view label; ///< as every format prints it
+};
+/// Every confidence with its label (a formula's are core::confidence_label's).
+const std::vector<MethodConfidenceEntry>& method_confidence_table();
+std::string_view method_confidence_label(MethodConfidence c);
+/// The confidence of a design formula's result.
+MethodConfidence method_confidence(core::Confidence c);
 
 struct CompareRow {
     std::string method;                     ///< human name
@@ -26,7 +44,7 @@ struct CompareRow {
     std::optional<double> peak_force;       ///< [N], on a 3D block
     std::optional<double> peak_force_per_m; ///< [N/m], 2D model only
     std::optional<double> penetration;      ///< [m], where the method gives one
-    std::string confidence; ///< "checked" | "source not checked" | "analytical model"
+    MethodConfidence confidence = MethodConfidence::AnalyticalModel;
     std::vector<core::DesignQuantity> inputs;
     std::vector<std::string> needs;
     std::vector<std::string> notes;
