@@ -381,6 +381,7 @@ wave_speed = 350.0
             c, rockshed::studies::run_comparison(c.impact_model, c.solver, design_scenario(c),
                                                  c.codes, std::nullopt));
         const CompareRow& m = row(r, "model");
+        CAPTURE(m.refused);
         CHECK_FALSE(m.evaluated);
         CHECK_FALSE(m.peak_force.has_value());
         CHECK(r.rows.size() > 1); // the formulas are still compared
@@ -390,12 +391,13 @@ wave_speed = 350.0
         const std::string line =
             csv.substr(line_start + 1, csv.find('\n', line_start + 1) - line_start - 1);
         CHECK(has(line, ",model,false,,,,analytical model,"));
-        CHECK(has(line, ",refused,the paper scheme is unstable"));
+        // core::simulate_impact's own reason (it has commas: a quoted cell).
+        CHECK(has(line, ",refused,\"the paper scheme is unstable for this case: dt = "));
         const std::string json = format_compare_report(r, ReportFormat::Json);
         CHECK(has(json, "\"status\": \"refused\""));
         CHECK(has(json, "\"peak_force_N\": null"));
         CHECK(has(format_compare_report(r, ReportFormat::Text),
-                  "refused (the paper scheme is unstable)"));
+                  "refused (the paper scheme is unstable for this case: dt = "));
         CHECK(has(format_compare_report(r, ReportFormat::Markdown), "refused"));
     }
 
