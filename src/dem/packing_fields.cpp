@@ -1,17 +1,8 @@
 #include "rockshed/dem/packing_fields.hpp"
 
-#include <cmath>
-#include <sstream>
-
 namespace rockshed::dem {
 
 namespace {
-
-std::string short_number(double x) {
-    std::ostringstream o;
-    o << x;
-    return o.str();
-}
 
 // A real field reached through a member (of PackingParams or of its material).
 #define ROCKSHED_REAL(member)                                                                      \
@@ -21,7 +12,8 @@ std::string short_number(double x) {
 std::vector<PackingField> make_table() {
     using K = PackingFieldKind;
     using T = PackingCaseTable;
-    const FieldRange positive = FieldRange::positive(), non_negative = FieldRange::non_negative();
+    const core::Range positive = core::Range::positive(),
+                      non_negative = core::Range::non_negative();
     return {
         {"width", K::Real, "m", positive, T::Packing, "width", false, "box width W",
          ROCKSHED_REAL(width)},
@@ -52,7 +44,7 @@ std::vector<PackingField> make_table() {
          false, "discs of the base and the walls", ROCKSHED_REAL(boundary_disc_diameter)},
         {"time_step", K::Real, "s", positive, T::Packing, "time_step", false,
          "time step of the packing", ROCKSHED_REAL(time_step)},
-        {"target_void_ratio", K::Real, "", FieldRange::open(0.0, 10.0), T::Packing,
+        {"target_void_ratio", K::Real, "", core::Range::open(0.0, 10.0), T::Packing,
          "target_void_ratio", false, "void ratio the deposition friction is calibrated to",
          ROCKSHED_REAL(target_void_ratio)},
         {"calibrate_deposition_friction", K::Flag, "", std::nullopt, T::Packing,
@@ -61,12 +53,12 @@ std::vector<PackingField> make_table() {
          [](PackingParams& p, double v) { p.calibrate_deposition_friction = v != 0.0; }},
         {"void_ratio_tolerance", K::Real, "", positive, T::Packing, "void_ratio_tolerance", false,
          "tolerance of that search", ROCKSHED_REAL(void_ratio_tolerance)},
-        {"max_calibration_runs", K::Count, "", FieldRange::closed(1.0, 50.0), T::Packing,
+        {"max_calibration_runs", K::Count, "", core::Range::closed(1.0, 50.0), T::Packing,
          "max_calibration_runs", false, "packings the search may make",
          [](const PackingParams& p) { return static_cast<double>(p.max_calibration_runs); },
          [](PackingParams& p, double v) { p.max_calibration_runs = static_cast<int>(v); }},
-        {"fill_factor", K::Real, "", FieldRange::closed(1.0, 3.0), T::Packing, "fill_factor", false,
-         "grains generated per grain that fits", ROCKSHED_REAL(fill_factor)},
+        {"fill_factor", K::Real, "", core::Range::closed(1.0, 3.0), T::Packing, "fill_factor",
+         false, "grains generated per grain that fits", ROCKSHED_REAL(fill_factor)},
         {"rest_speed", K::Real, "m/s", positive, T::Packing, "rest_speed", false,
          "at rest below this speed", ROCKSHED_REAL(rest_speed)},
         {"deposition_rest_speed", K::Real, "m/s", positive, T::Packing, "deposition_rest_speed",
@@ -84,14 +76,6 @@ std::vector<PackingField> make_table() {
 #undef ROCKSHED_REAL
 
 } // namespace
-
-std::string FieldRange::describe(std::string_view unit) const {
-    const std::string u = unit.empty() ? "" : " " + std::string(unit);
-    if (std::isinf(hi))
-        return (lo_inclusive ? ">= " : "> ") + short_number(lo) + u;
-    return "in " + std::string(lo_inclusive ? "[" : "(") + short_number(lo) + ", " +
-           short_number(hi) + (hi_inclusive ? "]" : ")") + u;
-}
 
 const std::vector<PackingField>& packing_field_table() {
     static const std::vector<PackingField> table = make_table();

@@ -119,10 +119,8 @@ std::vector<KeySpec> packing_keys(dem::PackingCaseTable table) {
             continue;
         const std::string key(f.case_key), doc(f.meaning);
         // The case file gives a friction coefficient as its angle φ in degrees, in [0, 90).
-        const Range range = f.case_angle ? Range{0.0, 90.0, true, false}
-                            : f.range    ? Range{f.range->lo, f.range->hi, f.range->lo_inclusive,
-                                              f.range->hi_inclusive}
-                                         : Range::any();
+        const Range range =
+            f.case_angle ? Range{0.0, 90.0, true, false} : f.range.value_or(Range::any());
         if (f.kind == dem::PackingFieldKind::Flag)
             keys.push_back(flag(key, doc));
         else if (f.kind == dem::PackingFieldKind::Count)

@@ -94,26 +94,6 @@ InputError::InputError(std::string file, int line, int column, std::string key,
     : std::runtime_error(files::printable(compose(file, line, column, key, what))),
       file_(std::move(file)), line_(line), column_(column), key_(std::move(key)) {}
 
-bool Range::contains(double x) const {
-    const bool above = lo_inclusive ? x >= lo : x > lo;
-    const bool below = hi_inclusive ? x <= hi : x < hi;
-    return above && below;
-}
-
-std::string Range::describe(const std::string& unit) const {
-    const std::string u = unit.empty() ? "" : " " + unit;
-    const bool has_lo = std::isfinite(lo);
-    const bool has_hi = std::isfinite(hi);
-    if (has_lo && has_hi)
-        return fmt::format("in {}{}, {}{}{}", lo_inclusive ? "[" : "(", format_number(lo),
-                           format_number(hi), hi_inclusive ? "]" : ")", u);
-    if (has_lo)
-        return fmt::format("{} {}{}", lo_inclusive ? ">=" : ">", format_number(lo), u);
-    if (has_hi)
-        return fmt::format("{} {}{}", hi_inclusive ? "<=" : "<", format_number(hi), u);
-    return "a finite number" + u;
-}
-
 TomlDocument TomlDocument::from_file(const std::string& path) {
     TomlDocument doc;
     doc.file_ = path;

@@ -7,6 +7,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <string>
@@ -60,13 +61,18 @@ TEST_SUITE("dem/packing_fields") {
         }
     }
 
-    TEST_CASE("ranges described as the schema writes them") {
-        CHECK(FieldRange::positive().describe("m") == "> 0 m");
-        CHECK(FieldRange::non_negative().describe("") == ">= 0");
-        CHECK(FieldRange::closed(1.0, 3.0).describe("") == "in [1, 3]");
-        CHECK(FieldRange::open(0.0, 10.0).describe("") == "in (0, 10)");
-        CHECK(FieldRange::open(0.0, 10.0).contains(5.0));
-        CHECK_FALSE(FieldRange::open(0.0, 10.0).contains(10.0));
-        CHECK(FieldRange::closed(1.0, 3.0).contains(3.0));
+    TEST_CASE("ranges (core::Range, the schema's too) described as the schema writes them") {
+        CHECK(rockshed::core::Range::positive().describe("m") == "> 0 m");
+        CHECK(rockshed::core::Range::non_negative().describe("") == ">= 0");
+        CHECK(rockshed::core::Range::closed(1.0, 3.0).describe("") == "in [1, 3]");
+        CHECK(rockshed::core::Range::open(0.0, 10.0).describe("") == "in (0, 10)");
+        // The same range the case schema holds (input::Range): an upper bound alone, none.
+        CHECK(rockshed::core::Range{-std::numeric_limits<double>::infinity(), 90.0, true, false}
+                  .describe("deg") == "< 90 deg");
+        CHECK(rockshed::core::Range::any().describe("m") == "a finite number m");
+        CHECK(rockshed::core::Range::closed(0.5, 1.0e6).describe("Pa") == "in [0.5, 1e+06] Pa");
+        CHECK(rockshed::core::Range::open(0.0, 10.0).contains(5.0));
+        CHECK_FALSE(rockshed::core::Range::open(0.0, 10.0).contains(10.0));
+        CHECK(rockshed::core::Range::closed(1.0, 3.0).contains(3.0));
     }
 }

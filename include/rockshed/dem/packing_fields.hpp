@@ -5,6 +5,7 @@
 // [dem.packing] keys, their schema and their reader (input/case_schema.cpp,
 // input/dem_case_reader.cpp) all iterate it. A new field is one row here and one member
 // of PackingParams.
+#include "rockshed/core/range.hpp"
 #include "rockshed/dem/packing.hpp"
 
 #include <limits>
@@ -24,27 +25,6 @@ enum class PackingFieldKind {
     NoTension, ///< the contact's NoTension mode, written by name
 };
 
-/// The valid values of a real or count field: [lo, hi] with open or closed ends.
-struct FieldRange {
-    double lo = -std::numeric_limits<double>::infinity();
-    double hi = std::numeric_limits<double>::infinity();
-    bool lo_inclusive = true;
-    bool hi_inclusive = true;
-    bool contains(double x) const {
-        return (lo_inclusive ? x >= lo : x > lo) && (hi_inclusive ? x <= hi : x < hi);
-    }
-    /// "> 0 m", ">= 0", "in [1, 3]", "in (0, 10)".
-    std::string describe(std::string_view unit) const;
-    static FieldRange positive() {
-        return {0.0, std::numeric_limits<double>::infinity(), false, true};
-    }
-    static FieldRange non_negative() {
-        return {0.0, std::numeric_limits<double>::infinity(), true, true};
-    }
-    static FieldRange closed(double lo, double hi) { return {lo, hi, true, true}; }
-    static FieldRange open(double lo, double hi) { return {lo, hi, false, false}; }
-};
-
 /// Where a field is given in a case file.
 enum class PackingCaseTable { None, Particles, Contact, Packing };
 
@@ -53,7 +33,7 @@ struct PackingField {
     PackingFieldKind kind = PackingFieldKind::Real;
     std::string_view unit; ///< SI unit of the value ("" = dimensionless)
     /// What validate() accepts (Real and Count fields; absent: checked elsewhere).
-    std::optional<FieldRange> range;
+    std::optional<core::Range> range;
     PackingCaseTable case_table = PackingCaseTable::None;
     /// The case file's key. Where the field is a friction coefficient μ the case file
     /// gives the angle φ in degrees (μ = tan φ, seed paper Sect. 2.4): `case_angle`.

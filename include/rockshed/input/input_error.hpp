@@ -1,8 +1,9 @@
 #pragma once
 // The error of bad input and the allowed interval of a number: what every reader and
 // data table of the input library reports in, without TOML (toml_reader.hpp reads the
-// values; the definitions are in src/input/toml_reader.cpp).
-#include <limits>
+// values; InputError is defined in src/input/toml_reader.cpp).
+#include "rockshed/core/range.hpp"
+
 #include <stdexcept>
 #include <string>
 
@@ -26,22 +27,7 @@ class InputError : public std::runtime_error {
     std::string key_;
 };
 
-/// An allowed interval for a number, with the unit used in messages.
-struct Range {
-    double lo = -std::numeric_limits<double>::infinity();
-    double hi = std::numeric_limits<double>::infinity();
-    bool lo_inclusive = true;
-    bool hi_inclusive = true;
-    bool contains(double x) const;
-    std::string describe(const std::string& unit) const; ///< e.g. "> 0 kg", "in [0, 90) deg"
-
-    static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), false, true}; }
-    static Range non_negative() {
-        return {0.0, std::numeric_limits<double>::infinity(), true, true};
-    }
-    static Range closed(double lo, double hi) { return {lo, hi, true, true}; }
-    static Range open(double lo, double hi) { return {lo, hi, false, false}; }
-    static Range any() { return {}; }
-};
+/// An allowed interval for a number (core/range.hpp, the one range of the program).
+using core::Range;
 
 } // namespace rockshed::input
