@@ -1,6 +1,24 @@
 #pragma once
 // The model part of a case file, read and validated: [case], [block], [impact],
 // [cushion], [solver], [codes]; everything in SI, plus where each value came from.
+//
+// The types that describe a case's inputs, one line each (all in rockshed::input unless
+// named otherwise; each is read from one parsed CaseDocument, input/case_file.hpp):
+//   Case              the analytical model of a case (this header): block, impact,
+//                     cushion, solver, [codes]; holds a core::ImpactModel (impact_model),
+//                     where Vσ came from (WaveSpeedSource), the density measures
+//                     (DensityMeasures), the numbers given with a unit (GivenQuantity)
+//   DemCase           the DEM cushion: packing and world settings (input/dem_case.hpp)
+//   DemRunCase        a DEM run: a Case (model), a DemCase (dem) and the scene
+//                     (input/dem_run.hpp); studies::SceneCase is the run as the studies take it
+//   Dem3dCase         the 3D scene through LAMMPS on a Case (input/dem3d_case.hpp)
+//   Study             a Case (base) with its [sweep] (studies::Sweep) and
+//                     [uncertainty] (UncertaintyStudy) (input/study.hpp);
+//                     studies::BatchCase is one case of a batch as the studies take it
+//   CaseParts         which parts a command asks for; CaseFile what was read of them
+//                     (input/case_file.hpp)
+//   SpeedErrorScenes  the scenes of speed against error (input/speed_error_scenes.hpp)
+//   InputError, Range the error of bad input and a number's range (input/input_error.hpp)
 #include "rockshed/core/design_formulas.hpp"
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/core/postures.hpp"
