@@ -36,14 +36,14 @@ void setup_bench(CLI::App& app);      // bench_command.cpp
 /// A case whose Vσ comes from a regression: the model at both ends of its 95 % prediction
 /// interval (studies::wave_speed_ends), for impact, compare and report; none otherwise.
 inline std::optional<studies::WaveSpeedEnds> case_wave_speed_ends(const input::Case& c) {
-    if (c.wave_speed.kind != "regression")
+    const auto interval = input::wave_speed_interval(c);
+    if (!interval)
         return std::nullopt;
-    return studies::wave_speed_ends(c.model, c.solver, c.wave_speed.prediction_low,
-                                    c.wave_speed.prediction_high);
+    return studies::wave_speed_ends(c.impact_model, c.solver, interval->first, interval->second);
 }
 
 /// The -f,--format option of every subcommand that writes a report, from the table of
-/// formats (io/report_format.hpp); the default is text.
+/// formats (report/report_format.hpp); the default is text.
 inline CLI::Option* add_format_option(CLI::App& sub, report::ReportFormat& format) {
     std::string help = "report format:";
     for (const auto& e : report::report_format_table())
@@ -88,7 +88,7 @@ template <class... Args> void print_stderr(fmt::format_string<Args...> format, A
 }
 
 /// Prints `content` to stdout, or writes it atomically to `path` if not empty: a set of
-/// one output (io/output_file.hpp).
+/// one output (files/output_file.hpp).
 void emit(const std::string& content, const std::string& path);
 
 /// Stages the figure in the format `path` names (.svg, .png, .pdf) in `outputs`.

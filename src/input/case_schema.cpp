@@ -9,6 +9,7 @@
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/core/study_parameters.hpp"
 #include "rockshed/core/units.hpp"
+#include "rockshed/input/case.hpp"
 #include "rockshed/input/data_table.hpp"
 #include "rockshed/input/plausibility.hpp"
 
@@ -118,10 +119,8 @@ std::vector<KeySpec> packing_keys(dem::PackingCaseTable table) {
             continue;
         const std::string key(f.case_key), doc(f.meaning);
         // The case file gives a friction coefficient as its angle φ in degrees, in [0, 90).
-        const Range range = f.case_angle ? Range{0.0, 90.0, true, false}
-                            : f.range    ? Range{f.range->lo, f.range->hi, f.range->lo_inclusive,
-                                              f.range->hi_inclusive}
-                                         : Range::any();
+        const Range range =
+            f.case_angle ? Range{0.0, 90.0, true, false} : f.range.value_or(Range::any());
         if (f.kind == dem::PackingFieldKind::Flag)
             keys.push_back(flag(key, doc));
         else if (f.kind == dem::PackingFieldKind::Count)
@@ -201,7 +200,7 @@ std::vector<TableSpec> impact_and_cushion_tables() {
              study_key(StudyParameter::WaveSpeed,
                        "stress-wave velocity Vσ, or a regression table [cushion.wave_speed]",
                        Need::Required, ValueType::NumberOrTable),
-             choice("material", {"sand", "gravel", "other"}, "cushion material"),
+             choice("material", keywords(cushion_material_table()), "cushion material"),
              number("max_dry_density", Quantity::Density, positive,
                     "maximum dry density ρ_max of the Proctor test: Dc = ρ/ρ_max for "
                     "[cushion.wave_speed] without a value"),

@@ -58,15 +58,13 @@ studies::BatchCase batch_case_of(const Study& study, const std::string& name) {
     c.name = files::printable(name); // as reports show it
     c.title = study.base.title;
     c.shape = study.base.shape;
-    c.model = study.base.model;
+    c.model = study.base.impact_model;
     c.sizing = study.base.sizing;
     c.solver = study.base.solver;
     c.fall_height = study.base.fall_height;
     c.codes = study.base.codes;
     c.max_dry_density = study.base.density_measures.max_dry_density;
-    if (study.base.wave_speed.kind == "regression")
-        c.wave_speed_interval = {study.base.wave_speed.prediction_low,
-                                 study.base.wave_speed.prediction_high};
+    c.wave_speed_interval = wave_speed_interval(study.base);
     c.sweep = study.sweep;
     c.input_warnings = study.base.warnings;
     return c;

@@ -55,8 +55,9 @@ std::string describe_shape(const core::ShapeParameters& p) {
 std::string describe_wave_speed(const input::Case& c) {
     const auto& w = c.wave_speed;
     std::string vs =
-        fmt::format("Vσ = {} m/s ({})", format_number(c.model.wave_speed, 1, "Vσ"), w.kind);
-    if (w.kind == "regression")
+        fmt::format("Vσ = {} m/s ({})", format_number(c.impact_model.wave_speed, 1, "Vσ"),
+                    input::keyword(w.kind));
+    if (w.kind == input::WaveSpeedKind::Regression)
         vs += fmt::format(" — {} regression on {} = {} %, 95 % prediction [{}, {}] m/s, data {}{}",
                           w.material, w.predictor, format_number(w.predictor_value, 1, "predictor"),
                           format_number(w.prediction_low, 1, "prediction low"),
@@ -95,7 +96,7 @@ std::string describe_solver(const input::Case& c) {
         solver += fmt::format(", dt = {} ms", format_significant(u::to_ms(s.dt)));
     else
         solver += fmt::format(", rtol = {}", format_significant(s.rtol));
-    const std::string gravity = c.model.gravity ? "on" : "off";
+    const std::string gravity = c.impact_model.gravity ? "on" : "off";
     const std::string percent = format_significant(100.0 * s.end_fraction);
     solver +=
         s.end_criterion == core::EndCriterion::Velocity
@@ -108,7 +109,7 @@ std::string describe_solver(const input::Case& c) {
 
 // The inputs in SI, as JSON carries them.
 report::Record input_fields(const input::Case& c) {
-    const auto& m = c.model;
+    const auto& m = c.impact_model;
     const auto& w = c.wave_speed;
     report::Record r{"", {}, show::json};
     auto num = [&](const char* key, double v) { r.add(quantity("", "", key, 3), Cell::number(v)); };
@@ -132,19 +133,19 @@ report::Record input_fields(const input::Case& c) {
     if (dm.relative_density)
         num("relative_density_percent", *dm.relative_density);
     num("wave_speed_m_s", m.wave_speed);
-    text("wave_speed_source", w.kind);
-    if (w.kind == "regression") {
+    text("wave_speed_source", std::string(input::keyword(w.kind)));
+    if (w.kind == input::WaveSpeedKind::Regression) {
         text("wave_speed_data", w.data_file);
         text("wave_speed_material", w.material);
         text("wave_speed_predictor", w.predictor);
         num("wave_speed_predictor_value_percent", w.predictor_value);
-        text("wave_speed_predictor_origin", w.predictor_origin);
+        text("wave_speed_predictor_origin", std::string(input::keyword(w.predictor_origin)));
         num("wave_speed_prediction_low_m_s", w.prediction_low);
         num("wave_speed_prediction_high_m_s", w.prediction_high);
         flag("wave_speed_extrapolated", w.extrapolated);
     }
     num("thickness_m", m.thickness);
-    text("material", c.material);
+    text("material", std::string(input::keyword(c.material)));
     flag("gravity", m.gravity);
     text("integrator", std::string(core::integrator_entry(c.solver.integrator).keyword));
     if (c.solver.integrator == core::Integrator::Paper)
@@ -160,7 +161,7 @@ report::Record input_fields(const input::Case& c) {
 } // namespace
 
 std::vector<InputRow> input_rows(const input::Case& c) {
-    const auto& m = c.model;
+    const auto& m = c.impact_model;
     std::vector<InputRow> rows;
     rows.push_back({"block", fmt::format("{}; M = {} t{}{}", describe_shape(c.shape),
                                          format_number(u::to_t(m.mass), 3, "mass"),
@@ -172,10 +173,11 @@ std::vector<InputRow> input_rows(const input::Case& c) {
                                                           v0, m3(*c.fall_height))
                                             : fmt::format("v0 = {} m/s", v0)});
     rows.push_back(
-        {"cushion", fmt::format("ρ = {} kg/m³{}, {}, T = {} m, material {}",
-                                format_number(m.density, Precision::significant(6), "density"),
-                                describe_density_measures(c.density_measures),
-                                describe_wave_speed(c), m3(m.thickness), c.material)});
+        {"cushion",
+         fmt::format("ρ = {} kg/m³{}, {}, T = {} m, material {}",
+                     format_number(m.density, Precision::significant(6), "density"),
+                     describe_density_measures(c.density_measures), describe_wave_speed(c),
+                     m3(m.thickness), input::keyword(c.material))});
     rows.push_back({"solver", describe_solver(c)});
     return rows;
 }
@@ -247,13 +249,6 @@ report::Record impact_results(const core::ImpactSummary& s, Dimension dim) {
     add("creep_velocity_m_s", "creep velocity M g/(ρ Vσ A'max)", s.creep_velocity, "m/s", 5);
     add("time_constant_s", "time constant M/(ρ Vσ A'max)", s.time_constant, "ms", 4, u::to_ms);
     return r;
-}
-
-std::optional<core::TransmissionResult> slab_load(const input::Case& c, const core::ImpactResult& r,
-                                                  bool keep_waveform) {
-    core::TransmissionSettings settings;
-    settings.keep_waveform = keep_waveform;
-    return core::slab_load(c.model, r.summary, settings);
 }
 
 std::string slab_load_status(const std::optional<core::TransmissionResult>& slab) {
@@ -340,7 +335,7 @@ report::Document impact_document(const input::Case& c, const core::ImpactResult&
                                  const std::optional<studies::WaveSpeedEnds>& ends,
                                  const std::optional<core::FiniteCushionResult>& finite) {
     const auto& s = r.summary;
-    const Dimension dim = c.model.block.dimension;
+    const Dimension dim = c.impact_model.block.dimension;
     report::Document doc;
     doc.title = "Impact force on the block (seed paper Sect. 5.1 model)";
     doc.meta = {"rockshed " + version, "case: " + c.file + (c.title.empty() ? "" : " — " + c.title),
@@ -364,12 +359,13 @@ report::Document impact_document(const input::Case& c, const core::ImpactResult&
     if (finite)
         doc.add(finite_cushion_results(finite, dim));
     if (c.envelope)
-        doc.add(postures_table(posture_rows(c), c.model.mass, *c.rock_density));
+        doc.add(postures_table(posture_rows(c), c.impact_model.mass, *c.rock_density));
     std::vector<std::string> warnings = case_and_run_warnings(c, s), notes = s.notes;
     // The model's wave runs ahead of the block only while Vσ > v0 (docs/studies.md).
-    if (c.wave_speed.kind == "regression" && ends)
-        doc.add(wave_speed_interval_table(dim, central_values(c.model, s, slab), *ends));
-    else if (c.wave_speed.kind == "regression" && !(c.wave_speed.prediction_low > s.impact_velocity))
+    if (c.wave_speed.kind == input::WaveSpeedKind::Regression && ends)
+        doc.add(wave_speed_interval_table(dim, central_values(c.impact_model, s, slab), *ends));
+    else if (c.wave_speed.kind == input::WaveSpeedKind::Regression &&
+             !(c.wave_speed.prediction_low > s.impact_velocity))
         notes.push_back(fmt::format(
             "no results at the ends of Vσ's prediction interval: its low end {} m/s is not above "
             "v0 = {} m/s, where the model's stress wave cannot run ahead of the block",

@@ -31,7 +31,7 @@ inline report::CompareReport compare_3d() {
                          425600.0,
                          std::nullopt,
                          0.154,
-                         "analytical model",
+                         report::MethodConfidence::AnalyticalModel,
                          {{"m", 2000.0, "kg", "[block] mass"}},
                          {},
                          {"first wave only"}},
@@ -41,7 +41,7 @@ inline report::CompareReport compare_3d() {
                          368300.0,
                          std::nullopt,
                          std::nullopt,
-                         "checked",
+                         report::MethodConfidence::Checked,
                          {{"λ", 1.0e6, "Pa", "[codes] lame_constant"}},
                          {},
                          {}},
@@ -51,7 +51,7 @@ inline report::CompareReport compare_3d() {
                          9.38e5,
                          std::nullopt,
                          std::nullopt,
-                         "checked",
+                         report::MethodConfidence::Checked,
                          {{"M_E", 1.0e7, "Pa", "[codes] plate_load_modulus"}},
                          {},
                          {}},
@@ -61,7 +61,7 @@ inline report::CompareReport compare_3d() {
                          std::nullopt,
                          std::nullopt,
                          std::nullopt,
-                         "checked",
+                         report::MethodConfidence::Checked,
                          {},
                          {"E* ([codes] contact_modulus)"},
                          {}}};
@@ -77,13 +77,13 @@ inline input::Case flat_case(core::Dimension dim = core::Dimension::Plane2D) {
     c.title = "Flat block";
     c.shape.kind = core::ShapeKind::Flat;
     c.shape.diameter = 1.0;
-    c.model.block = {core::make_profile(c.shape), dim};
-    c.model.mass = 2000.0;
-    c.model.impact_velocity = 28.0;
-    c.model.density = 2145.0;
-    c.model.wave_speed = 98.3;
-    c.model.thickness = 0.9;
-    c.material = "sand";
+    c.impact_model.block = {core::make_profile(c.shape), dim};
+    c.impact_model.mass = 2000.0;
+    c.impact_model.impact_velocity = 28.0;
+    c.impact_model.density = 2145.0;
+    c.impact_model.wave_speed = 98.3;
+    c.impact_model.thickness = 0.9;
+    c.material = input::CushionMaterial::Sand;
     c.wave_speed.value = 98.3;
     return c;
 }
@@ -95,7 +95,7 @@ inline std::shared_ptr<const studies::BatchCase> batch_case(std::string name, co
     b.name = std::move(name);
     b.title = c.title;
     b.shape = c.shape;
-    b.model = c.model;
+    b.model = c.impact_model;
     b.solver = c.solver;
     return std::make_shared<const studies::BatchCase>(std::move(b));
 }

@@ -5,6 +5,7 @@
 #include "report_fixtures.hpp"
 #include "rockshed/core/units.hpp"
 #include "rockshed/input/case.hpp"
+#include "rockshed/input/design_scenario.hpp"
 #include "rockshed/report/finite_cushion_report.hpp"
 #include "rockshed/report/report.hpp"
 
@@ -34,13 +35,13 @@ using test::has;
 Case check_case(double mass = 1000.0) {
     Case c = test::flat_case(core::Dimension::Axisymmetric3D);
     c.shape.diameter = 0.9;
-    c.model.block.profile = core::make_profile(c.shape);
-    c.model.mass = mass;
+    c.impact_model.block.profile = core::make_profile(c.shape);
+    c.impact_model.mass = mass;
     c.fall_height = 10.0;
-    c.model.impact_velocity = std::sqrt(2.0 * units::standard_gravity * 10.0);
-    c.model.density = 1600.0;
-    c.model.wave_speed = 150.0;
-    c.model.thickness = 1.0;
+    c.impact_model.impact_velocity = std::sqrt(2.0 * units::standard_gravity * 10.0);
+    c.impact_model.density = 1600.0;
+    c.impact_model.wave_speed = 150.0;
+    c.impact_model.thickness = 1.0;
     c.codes.lame_constant = 1.0e6;
     c.codes.plate_load_modulus = 1.0e7;
     c.codes.friction_angle = units::deg_to_rad(35.0);
@@ -54,11 +55,21 @@ const CompareRow& row(const CompareReport& r, const std::string& keyword) {
     throw std::logic_error("no row " + keyword);
 }
 
-// As `rockshed compare` builds it: the model, and the finite cushion when T is given.
+// The methods of a case around a model already run (studies::compare_methods): the
+// formulas on the case's scenario.
+rockshed::studies::Comparison methods(const Case& c, const core::ImpactResult& model,
+                                      const std::optional<core::TransmissionResult>& slab = {},
+                                      const std::optional<core::FiniteCushionResult>& finite = {}) {
+    return rockshed::studies::compare_methods(model, slab, finite, {}, design_scenario(c), c.codes);
+}
+
+// The model, and the finite cushion when T is given (no load on the slab: its row says
+// what it needs).
 CompareReport report_of(const Case& c) {
-    const core::ImpactResult first = core::simulate_impact(c.model, c.solver);
-    return build_compare_report(c, first, {}, {},
-                                rockshed::report::finite_cushion(c, first.summary));
+    const core::ImpactResult first = core::simulate_impact(c.impact_model, c.solver);
+    return build_compare_report(
+        c,
+        methods(c, first, {}, rockshed::studies::finite_cushion_of(c.impact_model, first.summary)));
 }
 
 } // namespace
@@ -79,13 +90,19 @@ TEST_SUITE("report/compare_report") {
         CHECK(r.rows[3].keyword == "model-finite-slab");
         CHECK(r.rows[3].gives == core::LoadTarget::Slab);
         for (std::size_t i : {2, 3}) // the case gives T: the finite cushion runs on it
-            CHECK(r.rows[i].evaluated == (check_case().model.thickness > 0.0));
+            CHECK(r.rows[i].evaluated == (check_case().impact_model.thickness > 0.0));
         for (std::size_t i = 4; i < r.rows.size(); ++i)
             CHECK(r.rows[i].gives == core::LoadTarget::Block); // the reference: block forces
         CHECK(std::fabs(units::to_kN(*row(r, "labiouse-1996").peak_force) - 938.0) <= 0.5);
         CHECK(std::fabs(units::to_kN(*row(r, "astra-2008").peak_force) - 699.0) <= 0.5);
-        CHECK(row(r, "astra-2008").confidence == "source not checked");
-        CHECK(row(r, "labiouse-1996").confidence == "checked");
+        CHECK(row(r, "astra-2008").confidence == MethodConfidence::SourceNotChecked);
+        CHECK(row(r, "labiouse-1996").confidence == MethodConfidence::Checked);
+        CHECK(row(r, "model-slab").confidence == MethodConfidence::CalibratedModel);
+        CHECK(method_confidence_label(MethodConfidence::SourceNotChecked) ==
+              core::confidence_label(core::Confidence::SourceNotChecked));
+        const std::string csv = format_compare_report(r, ReportFormat::Csv);
+        for (const auto& e : method_confidence_table()) // every method's, in its row
+            CHECK(has(csv, std::string(e.label)));
         // Not given in [codes]: listed as needs, not run.
         CHECK_FALSE(row(r, "hertz").evaluated);
         CHECK(row(r, "hertz").needs == std::vector<std::string>{"E* ([codes] contact_modulus)"});
@@ -93,16 +110,16 @@ TEST_SUITE("report/compare_report") {
         // The model's row is the model's result, in N on the 3D block.
         const Case c = check_case();
         CHECK(*row(r, "model").peak_force ==
-              core::simulate_impact(c.model, c.solver).summary.peak_force);
+              core::simulate_impact(c.impact_model, c.solver).summary.peak_force);
         CHECK_FALSE(row(r, "model").peak_force_per_m);
     }
 
     TEST_CASE("with T: the finite cushion's block force and load on the slab are the model's") {
         Case c = check_case();
-        c.model.thickness = 0.9;
-        const core::ImpactResult first = core::simulate_impact(c.model, c.solver);
+        c.impact_model.thickness = 0.9;
+        const core::ImpactResult first = core::simulate_impact(c.impact_model, c.solver);
         const CompareReport r = report_of(c);
-        const core::FiniteCushionResult f = core::finite_cushion(c.model, first.summary);
+        const core::FiniteCushionResult f = core::finite_cushion(c.impact_model, first.summary);
         REQUIRE(row(r, "model-finite").evaluated);
         CHECK(*row(r, "model-finite").peak_force == f.peak_block_force);
         CHECK(*row(r, "model-finite").penetration == f.penetration);
@@ -235,7 +252,7 @@ TEST_SUITE("report/compare_report") {
     TEST_CASE("a wave speed from the regression is shown with its origin and interval") {
         input::Case c = check_case();
         c.wave_speed = input::WaveSpeedSource{};
-        c.wave_speed.kind = "regression";
+        c.wave_speed.kind = input::WaveSpeedKind::Regression;
         c.wave_speed.value = 155.0;
         c.wave_speed.data_file = "data/seed_paper_table2.csv";
         c.wave_speed.material = "Sand";
@@ -243,7 +260,7 @@ TEST_SUITE("report/compare_report") {
         c.wave_speed.predictor_value = 89.1;
         c.wave_speed.prediction_low = 94.9;
         c.wave_speed.prediction_high = 215.0;
-        c.model.wave_speed = 155.0;
+        c.impact_model.wave_speed = 155.0;
         const CompareReport r = report_of(c);
         std::string origin;
         for (const auto& q : row(r, "model").inputs)
@@ -296,13 +313,13 @@ wave_speed = 350.0
 
     TEST_CASE("compare: the postures of a natural block, the governing force and the range") {
         const Case c = natural_block(0.5);
-        const auto model = rockshed::core::simulate_impact(c.model, c.solver);
-        const CompareReport r = build_compare_report(c, model);
+        const auto model = rockshed::core::simulate_impact(c.impact_model, c.solver);
+        const CompareReport r = build_compare_report(c, methods(c, model));
         REQUIRE(r.postures.size() == 3);
         // Each posture is the model on its equivalent shape, with its load on the slab.
         CHECK(r.postures[0].keyword == "sphere");
         for (const auto& p : r.postures) {
-            rockshed::core::ImpactModel m = c.model;
+            rockshed::core::ImpactModel m = c.impact_model;
             m.block.profile = rockshed::core::make_profile(p.parameters);
             const auto first = rockshed::core::simulate_impact(m, c.solver);
             CHECK(p.peak_force == first.summary.peak_force);
@@ -342,9 +359,9 @@ wave_speed = 350.0
 
     TEST_CASE("compare: on a thicker cushion the flat face governs by its load on the slab") {
         const Case c = natural_block(1.0);
-        const auto model = rockshed::core::simulate_impact(c.model, c.solver);
-        const auto slab = rockshed::report::slab_load(c, model, false);
-        const CompareReport r = build_compare_report(c, model, slab);
+        const auto model = rockshed::core::simulate_impact(c.impact_model, c.solver);
+        const auto slab = rockshed::core::slab_load(c.impact_model, model.summary);
+        const CompareReport r = build_compare_report(c, methods(c, model, slab));
         double largest = 0.0;
         for (const auto& p : r.postures) {
             REQUIRE(p.transmitted_force.has_value());
@@ -357,9 +374,14 @@ wave_speed = 350.0
     }
 
     TEST_CASE("a model that refused the case has the status refused in every format, no number") {
-        const CompareReport r =
-            build_compare_report_model_refused(check_case(), "the paper scheme is unstable");
+        Case c = check_case();
+        c.solver.integrator = core::Integrator::Paper;
+        c.solver.dt = 2.0 * core::paper_scheme_step_limit(c.impact_model);
+        const CompareReport r = build_compare_report(
+            c, rockshed::studies::run_comparison(c.impact_model, c.solver, design_scenario(c),
+                                                 c.codes, std::nullopt));
         const CompareRow& m = row(r, "model");
+        CAPTURE(m.refused);
         CHECK_FALSE(m.evaluated);
         CHECK_FALSE(m.peak_force.has_value());
         CHECK(r.rows.size() > 1); // the formulas are still compared
@@ -369,12 +391,13 @@ wave_speed = 350.0
         const std::string line =
             csv.substr(line_start + 1, csv.find('\n', line_start + 1) - line_start - 1);
         CHECK(has(line, ",model,false,,,,analytical model,"));
-        CHECK(has(line, ",refused,the paper scheme is unstable"));
+        // core::simulate_impact's own reason (it has commas: a quoted cell).
+        CHECK(has(line, ",refused,\"the paper scheme is unstable for this case: dt = "));
         const std::string json = format_compare_report(r, ReportFormat::Json);
         CHECK(has(json, "\"status\": \"refused\""));
         CHECK(has(json, "\"peak_force_N\": null"));
         CHECK(has(format_compare_report(r, ReportFormat::Text),
-                  "refused (the paper scheme is unstable)"));
+                  "refused (the paper scheme is unstable for this case: dt = "));
         CHECK(has(format_compare_report(r, ReportFormat::Markdown), "refused"));
     }
 

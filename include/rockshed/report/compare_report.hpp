@@ -8,16 +8,34 @@
 #include "rockshed/core/finite_cushion.hpp"
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/input/case.hpp"
-#include "rockshed/input/design_scenario.hpp"
 #include "rockshed/report/report_format.hpp"
 #include "rockshed/report/report_table.hpp"
 #include "rockshed/studies/batch.hpp"
+#include "rockshed/studies/comparison.hpp"
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace rockshed::report {
+
+/// How far a method's force may be trusted, as the comparison says it.
+enum class MethodConfidence {
+    Checked,          ///< a formula whose form an independent derivation confirmed
+    SourceNotChecked, ///< a formula recalled, its document not at hand
+    AnalyticalModel,  ///< the seed paper's model, the finite cushion (docs/model.md)
+    CalibratedModel,  ///< the transmitted-force model, calibrated on the 2D DEM
+};
+struct MethodConfidenceEntry {
+    MethodConfidence confidence;
+    std::string_view label; ///< as every format prints it
+};
+/// Every confidence with its label (a formula's are core::confidence_label's).
+const std::vector<MethodConfidenceEntry>& method_confidence_table();
+std::string_view method_confidence_label(MethodConfidence c);
+/// The confidence of a design formula's result.
+MethodConfidence method_confidence(core::Confidence c);
 
 struct CompareRow {
     std::string method;                     ///< human name
@@ -26,7 +44,7 @@ struct CompareRow {
     std::optional<double> peak_force;       ///< [N], on a 3D block
     std::optional<double> peak_force_per_m; ///< [N/m], 2D model only
     std::optional<double> penetration;      ///< [m], where the method gives one
-    std::string confidence; ///< "checked" | "source not checked" | "analytical model"
+    MethodConfidence confidence = MethodConfidence::AnalyticalModel;
     std::vector<core::DesignQuantity> inputs;
     std::vector<std::string> needs;
     std::vector<std::string> notes;
@@ -77,21 +95,12 @@ std::vector<PostureRow> posture_rows(const input::Case& c);
 report::Table postures_table(const std::vector<PostureRow>& postures, double block_mass,
                              double rock_density);
 
-/// Builds the comparison from a case and its model result.
-/// `slab`: the load on the slab of the case (report::slab_load), listed as the method
-/// "model-slab" beside the formulas' forces on the block; without it that row says what
-/// it needs.
-/// `ends`: the model at the ends of a regression's Vσ interval (studies::wave_speed_ends),
-/// listed beside the central values.
-/// `finite`: the finite cushion of the case (report::finite_cushion), listed as the methods
-/// "model-finite" (block) and "model-finite-slab" (slab); without it they say what they need.
-CompareReport build_compare_report(const input::Case& c, const core::ImpactResult& model,
-                                   const std::optional<core::TransmissionResult>& slab = {},
-                                   const std::optional<studies::WaveSpeedEnds>& ends = {},
-                                   const std::optional<core::FiniteCushionResult>& finite = {});
-/// The comparison when the model refused the case (a core::ComputationError, e.g. an
-/// unstable paper scheme): its row has no numbers, the status "refused" and `why`.
-CompareReport build_compare_report_model_refused(const input::Case& c, const std::string& why);
+/// The comparison of a case from its methods' results (studies::run_comparison, or
+/// studies::compare_methods on a model already run): the model's row (or, refused, its
+/// reason), "model-slab" (the load on the slab), "model-finite" and "model-finite-slab"
+/// (the finite cushion), each saying what it needs where it has no result, then the
+/// design formulas; the results at the ends of Vσ's interval beside the central values.
+CompareReport build_compare_report(const input::Case& c, const studies::Comparison& methods);
 
 /// The comparison as a report document. JSON: {case_file, title, dimension, methods:
 /// [{method, keyword, evaluated, peak_force_N, confidence, inputs, needs, notes}],

@@ -1,7 +1,7 @@
 #pragma once
 // The report of the analytical model (`rockshed impact`): the case's inputs, the
 // results of the first wave, warnings and notes, as one report document
-// (io/report_table.hpp). Text and Markdown in kN, ms, m, kN·s; CSV and JSON in SI with
+// (report/report_table.hpp). Text and Markdown in kN, ms, m, kN·s; CSV and JSON in SI with
 // unit-suffixed keys.
 #include "rockshed/core/finite_cushion.hpp"
 #include "rockshed/core/impact_model.hpp"
@@ -36,12 +36,6 @@ std::vector<std::string> case_and_run_warnings(const input::Case& c, const core:
 /// The results of an impact summary, one field per quantity, in the order of the
 /// reports (the units of force and area depend on 2D/3D).
 report::Record impact_results(const core::ImpactSummary& s, core::Dimension dim);
-
-/// The load on the slab of a case (core/transmitted_force.hpp): none when the case
-/// gives no cushion thickness T (the model needs it). Computed with the program's
-/// calibrated constants.
-std::optional<core::TransmissionResult> slab_load(const input::Case& c, const core::ImpactResult& r,
-                                                  bool keep_waveform = true);
 
 /// The state of a load on the slab, as every report words it: "ok", "not run (needs:
 /// cushion.thickness)" (none: the model has no T) or "invalid (the block reaches the slab)".
