@@ -306,7 +306,9 @@ TEST_SUITE("lammps") {
         CHECK(runs[5] == dv.settle_steps);
         CHECK(s.find("unfix           damp") < s.find("run             " +
                                                        std::to_string(dv.settle_steps)));
-        CHECK(count_lines(s, "print ") == 10); // the settle report, as the pour's
+        // The settle report, line for line as the pour's (the rest and density checks read it).
+        CHECK(count_lines(s, "print ") == count_lines(lammps::pour_script(d), "print "));
+        CHECK(count_lines(s, "print ") >= 10);
     }
 
     TEST_CASE("scene3d: fixed-sphere walls close the box on four sides up to T + d_max") {
