@@ -12,6 +12,7 @@
 #include "rockshed/input/case.hpp"
 #include "rockshed/input/data_table.hpp"
 #include "rockshed/input/plausibility.hpp"
+#include "rockshed/input/study.hpp"
 
 #include <fmt/format.h>
 
@@ -528,6 +529,8 @@ std::vector<TableSpec> uncertainty_tables() {
                     "confidence of the intervals"),
              number("rtol", Quantity::Dimensionless, Range::closed(1e-14, 1e-2),
                     "relative tolerance of the adaptive integrator"),
+             choice("slab_models", keywords(monte_carlo_slab_models_table()),
+                    "models of the load on the slab every sample runs (default both)"),
          }}};
     for (const auto& e : core::study_parameter_table()) {
         const bool wave_speed = e.kind == core::StudyParameter::WaveSpeed;

@@ -11,8 +11,24 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <stdexcept>
 
 namespace rockshed::input {
+
+const std::vector<ChoiceKeyword<MonteCarloSlabModels>>& monte_carlo_slab_models_table() {
+    static const std::vector<ChoiceKeyword<MonteCarloSlabModels>> table = {
+        {MonteCarloSlabModels::Both, "both"},
+        {MonteCarloSlabModels::FiniteCushion, "finite_cushion"},
+        {MonteCarloSlabModels::TransmittedForce, "transmitted_force"}};
+    return table;
+}
+
+std::string_view keyword(MonteCarloSlabModels m) {
+    for (const auto& e : monte_carlo_slab_models_table())
+        if (e.value == m)
+            return e.keyword;
+    throw std::logic_error("a slab-model choice without its keyword");
+}
 
 namespace {
 
@@ -268,6 +284,12 @@ UncertaintyStudy read_inputs(TableReader& u, const Case& c) {
     s.settings.samples = static_cast<std::size_t>(u.integer("samples"));
     s.settings.seed = static_cast<std::uint64_t>(u.integer_or("seed", 1));
     s.settings.confidence = u.number_or("confidence", 0.95);
+    const std::string slab = u.optional_one_of("slab_models").value_or("both");
+    for (const auto& e : monte_carlo_slab_models_table())
+        if (e.keyword == slab)
+            s.slab_models = e.value;
+    s.settings.transmitted_force = s.slab_models != MonteCarloSlabModels::FiniteCushion;
+    s.settings.finite_cushion = s.slab_models != MonteCarloSlabModels::TransmittedForce;
     s.solver = c.solver;
     if (c.solver.integrator == core::Integrator::Adaptive) {
         // 1e-6 gives the peak force to ~1e-6 (bench/results/model.md), far below the

@@ -557,9 +557,16 @@ std::string method_line(const input::UncertaintyStudy& s) {
             ? fmt::format("{} rtol = {}", integ.keyword, format_significant(s.solver.rtol))
             : fmt::format("{} dt = {} ms", integ.keyword,
                           format_significant(u::to_ms(s.solver.dt)));
-    return fmt::format("{} samples, seed {}, {}; quantile intervals at {} % (order statistics)",
-                       s.settings.samples, s.settings.seed, solver,
-                       percent_text(s.settings.confidence));
+    const std::string slab =
+        s.slab_models == input::MonteCarloSlabModels::Both
+            ? ""
+            : fmt::format("; the load on the slab by the {} only",
+                          s.slab_models == input::MonteCarloSlabModels::FiniteCushion
+                              ? "finite cushion"
+                              : "transmitted-force model");
+    return fmt::format(
+        "{} samples, seed {}, {}; quantile intervals at {} % (order statistics){}",
+        s.settings.samples, s.settings.seed, solver, percent_text(s.settings.confidence), slab);
 }
 
 report::Table inputs_table(const input::UncertaintyStudy& s) {
@@ -1130,6 +1137,7 @@ report::Document uncertainty_document(const input::Study& study, const core::Mon
         .add(text_column("", "samples"), Cell::integer(static_cast<long long>(r.samples)))
         .add(text_column("", "seed"), Cell::integer(static_cast<long long>(r.seed)))
         .add(quantity("", "", "confidence", 2), Cell::number(s.settings.confidence))
+        .add(text_column("", "slab_models"), Cell::text(std::string(input::keyword(s.slab_models))))
         .add(text_column("", "integrator"),
              Cell::text(std::string(core::integrator_entry(s.solver.integrator).keyword)));
     if (s.solver.integrator == core::Integrator::Adaptive)

@@ -176,6 +176,30 @@ cov = 0.1
               "normal(mean 2000, std 100) kg (mean: the case's value)");
     }
 
+    TEST_CASE("uncertainty: slab_models chooses the slab models every sample runs") {
+        const std::string mc = "[uncertainty]\nsamples = 2000\n";
+        const std::string mass = "[uncertainty.mass]\ndistribution = \"normal\"\nstd = 100.0\n";
+        const auto both = study(mc + mass);
+        REQUIRE(both.uncertainty);
+        CHECK(both.uncertainty->slab_models == input::MonteCarloSlabModels::Both);
+        CHECK(both.uncertainty->settings.transmitted_force);
+        CHECK(both.uncertainty->settings.finite_cushion);
+        const auto finite = study(mc + "slab_models = \"finite_cushion\"\n" + mass);
+        CHECK(finite.uncertainty->slab_models == input::MonteCarloSlabModels::FiniteCushion);
+        CHECK_FALSE(finite.uncertainty->settings.transmitted_force);
+        CHECK(finite.uncertainty->settings.finite_cushion);
+        const auto transmitted = study(mc + "slab_models = \"transmitted_force\"\n" + mass);
+        CHECK(transmitted.uncertainty->settings.transmitted_force);
+        CHECK_FALSE(transmitted.uncertainty->settings.finite_cushion);
+        for (const auto& e : input::monte_carlo_slab_models_table())
+            CHECK(input::keyword(e.value) == e.keyword);
+        // A typo names the file, the line, the key and the valid choices.
+        const std::string e = error_of(mc + "slab_models = \"finite\"\n" + mass);
+        CHECK(e.find("s.toml:20") != std::string::npos);
+        CHECK(e.find("slab_models") != std::string::npos);
+        CHECK(e.find("\"both\", \"finite_cushion\", \"transmitted_force\"") != std::string::npos);
+    }
+
     TEST_CASE("uncertainty: the cone's apex angle is given in degrees and sampled in radians") {
         const std::string cone = R"([block]
 mass = 2000.0
@@ -506,6 +530,23 @@ floor = -1.0
         const std::string text =
             report::uncertainty_report(s, r, report::ReportFormat::Text, "test");
         CHECK(text.find("1000 samples, seed 3, adaptive rtol = 1e-06") != std::string::npos);
+    }
+
+    TEST_CASE("the Monte Carlo report says which slab models ran") {
+        auto s = study("[uncertainty]\nsamples = 1000\nseed = 3\nslab_models = "
+                       "\"finite_cushion\"\n[uncertainty.mass]\ndistribution = \"normal\"\nstd = 100\n");
+        const auto& u = *s.uncertainty;
+        const auto r = core::run_monte_carlo(s.base.impact_model, s.base.shape, u.solver, u.inputs,
+                                             u.settings);
+        CHECK_FALSE(r.peak_transmitted_force); // the transmitted-force model did not run
+        const std::string text =
+            report::uncertainty_report(s, r, report::ReportFormat::Text, "test");
+        CHECK(text.find("(order statistics); the load on the slab by the finite cushion only") !=
+              std::string::npos);
+        const std::string json =
+            report::uncertainty_report(s, r, report::ReportFormat::Json, "test");
+        CHECK(json.find("\"slab_models\": \"finite_cushion\"") != std::string::npos);
+        CHECK(json.find("peak_force_finite_cushion_N") != std::string::npos);
     }
 
 } // TEST_SUITE

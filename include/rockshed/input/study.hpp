@@ -32,10 +32,22 @@ struct UncertainInputDescription {
     std::optional<double> stddev; ///< case units (none where it does not exist)
 };
 
+/// [uncertainty] slab_models: which models of the load on the slab every sample runs
+/// (docs/studies.md). Both by default; one alone is faster (about 30 % on the 3D weight,
+/// bench/results/uncertainty.md) where a study needs only that one.
+enum class MonteCarloSlabModels {
+    Both,             ///< "both": the transmitted-force model and the finite cushion
+    FiniteCushion,    ///< "finite_cushion": the finite cushion's F_f, S and F_t only
+    TransmittedForce, ///< "transmitted_force": the transmitted-force model's F_t only
+};
+const std::vector<ChoiceKeyword<MonteCarloSlabModels>>& monte_carlo_slab_models_table();
+std::string_view keyword(MonteCarloSlabModels m);
+
 /// [uncertainty]: everything the Monte Carlo needs.
 struct UncertaintyStudy {
     core::UncertaintyModel inputs;
-    core::MonteCarloSettings settings;
+    core::MonteCarloSettings settings; ///< its transmitted_force/finite_cushion from slab_models
+    MonteCarloSlabModels slab_models = MonteCarloSlabModels::Both;
     core::SolverSettings solver; ///< the case's solver, with the Monte Carlo's rtol
     std::vector<UncertainInputDescription> described;
 };
