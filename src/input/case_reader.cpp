@@ -41,17 +41,6 @@ const std::vector<ChoiceKeyword<CushionMaterial>>& cushion_material_table() {
     return table;
 }
 
-namespace {
-
-template <class E> std::string_view keyword_in(const std::vector<ChoiceKeyword<E>>& table, E v) {
-    for (const auto& e : table)
-        if (e.value == v)
-            return e.keyword;
-    throw std::logic_error("a choice without its keyword");
-}
-
-} // namespace
-
 std::string_view keyword(WaveSpeedKind k) {
     return keyword_in(wave_speed_kind_table(), k);
 }

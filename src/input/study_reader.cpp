@@ -11,7 +11,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <stdexcept>
 
 namespace rockshed::input {
 
@@ -24,10 +23,7 @@ const std::vector<ChoiceKeyword<MonteCarloSlabModels>>& monte_carlo_slab_models_
 }
 
 std::string_view keyword(MonteCarloSlabModels m) {
-    for (const auto& e : monte_carlo_slab_models_table())
-        if (e.value == m)
-            return e.keyword;
-    throw std::logic_error("a slab-model choice without its keyword");
+    return keyword_in(monte_carlo_slab_models_table(), m);
 }
 
 namespace {

@@ -376,7 +376,7 @@ distribution = "regression"
               "[uncertainty.thickness], "
               "[uncertainty.diameter], [uncertainty.edge_radius], [uncertainty.cap_radius], "
               "[uncertainty.cap_height], [uncertainty.apex_angle] (known keys here: samples, seed, "
-              "confidence, rtol)");
+              "confidence, rtol, slab_models)");
         CHECK(error_of("[sweep]\nparameter = \"mass\"\nvalues = [1000]\nsamples = 1000\n")
                   .find("s.toml:21: [sweep] samples: unknown key; it is a key of [uncertainty]") ==
               0);

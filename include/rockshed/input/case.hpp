@@ -27,6 +27,7 @@
 #include "rockshed/input/given_quantity.hpp"
 
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -53,6 +54,14 @@ template <class E> struct ChoiceKeyword {
     E value;
     std::string_view keyword;
 };
+/// The keyword of `v` in its table (a value missing from its table is a logic error).
+template <class E>
+std::string_view keyword_in(const std::vector<ChoiceKeyword<E>>& table, E v) {
+    for (const auto& e : table)
+        if (e.value == v)
+            return e.keyword;
+    throw std::logic_error("a choice without its keyword");
+}
 /// The keyword tables of the choices above (one table each; reports print the keywords).
 const std::vector<ChoiceKeyword<WaveSpeedKind>>& wave_speed_kind_table();
 const std::vector<ChoiceKeyword<PredictorOrigin>>& predictor_origin_table();
