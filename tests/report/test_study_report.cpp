@@ -360,8 +360,8 @@ TEST_SUITE("report/study_report") {
                         0) == 0);
         const std::string json =
             report::uncertainty_report(mc_study(), mc_result(), ReportFormat::Json, "9.9");
-        CHECK(has(json, "\"seed\": 3,\n  \"confidence\": 0.95,\n  \"integrator\": \"adaptive\",\n  "
-                        "\"rtol\": 1e-06,"));
+        CHECK(has(json, "\"seed\": 3,\n  \"confidence\": 0.95,\n  \"slab_models\": \"both\",\n  "
+                        "\"integrator\": \"adaptive\",\n  \"rtol\": 1e-06,"));
         CHECK(has(
             json,
             "\"parameter\": \"wave_speed\",\n      \"distribution\": \"regression on Dc\"\n    }"));
