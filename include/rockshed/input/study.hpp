@@ -33,7 +33,7 @@ struct UncertainInputDescription {
 };
 
 /// [uncertainty] slab_models: which models of the load on the slab every sample runs
-/// (docs/studies.md). Both by default; one alone is faster (about 30 % on the 3D weight,
+/// (docs/studies.md). Both by default; one alone is faster (the finite cushion alone: a quarter less CPU on the 3D weight,
 /// bench/results/uncertainty.md) where a study needs only that one.
 enum class MonteCarloSlabModels {
     Both,             ///< "both": the transmitted-force model and the finite cushion
