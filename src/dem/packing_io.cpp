@@ -1,5 +1,5 @@
 // The packing as text (docs/dem.md "Packing file") and the key of its parameters.
-// Bytes in, bytes out: files and the cache are the io library's (io/packing_cache).
+// Bytes in, bytes out: files and the cache are the files library's (files/packing_cache.hpp).
 #include "rockshed/dem/packing.hpp"
 #include "rockshed/dem/packing_fields.hpp"
 

@@ -46,7 +46,7 @@ Format format_of(const std::string& path);
 /// The figure as the bytes of a document in `format`. This module writes no file the
 /// user sees: PLplot draws into a private temporary folder (created exclusively, mode
 /// 0700, an unpredictable name), the document is read back and the folder removed; the
-/// caller writes the bytes (io/output_file.hpp). Throws std::runtime_error for an empty
+/// caller writes the bytes (files/output_file.hpp). Throws std::runtime_error for an empty
 /// figure, non-finite data, or a driver that wrote nothing.
 std::string render(const Figure& figure, Format format);
 
