@@ -220,6 +220,17 @@ void check_3d_outputs(const std::string& output, const std::string& out_dir) {
                           {out_dir.empty() ? "" : out_dir + "/" + case_copy, "--out"}});
 }
 
+// A 3D LAMMPS run on `jobs` ranks: thermo lines as progress unless quiet, the restart
+// files not read back (a pour's is kept only in a --out folder).
+lammps::RunOptions run_options_3d(int jobs, bool quiet) {
+    lammps::RunOptions ro;
+    ro.ranks = std::max(1, jobs);
+    ro.skip_suffix = ".restart";
+    if (!quiet)
+        ro.screen = print_thermo_3d;
+    return ro;
+}
+
 } // namespace
 
 bool case_is_3d(const std::string& path) {
@@ -234,12 +245,9 @@ void run_dem3d_pack(const Dem3dPackOptions& opt) {
     if (!opt.quiet)
         print_scene3d(c, "pour and settle in LAMMPS");
     const auto wall0 = std::chrono::steady_clock::now();
-    lammps::RunOptions ro;
-    ro.ranks = std::max(1, opt.jobs);
-    if (opt.out_dir.empty())
-        ro.skip_suffix = ".restart"; // kept only in a --out folder, for the impact
-    if (!opt.quiet)
-        ro.screen = print_thermo_3d;
+    lammps::RunOptions ro = run_options_3d(opt.jobs, opt.quiet);
+    if (!opt.out_dir.empty())
+        ro.skip_suffix.clear(); // the restart is kept in a --out folder, for the impact
     const lammps::RunOutputs out =
         lammps::run_lammps_stages(lammps::run_folder(c.scene), {scene3d_stages[0]}, ro);
     const char* settle_name = scene3d_outputs[4];
@@ -266,11 +274,7 @@ void run_dem3d_impact(const Dem3dImpactOptions& opt) {
     if (!opt.quiet)
         print_scene3d(c, "pour, settle and impact in LAMMPS");
     const auto wall0 = std::chrono::steady_clock::now();
-    lammps::RunOptions ro;
-    ro.ranks = std::max(1, opt.jobs);
-    ro.skip_suffix = ".restart";
-    if (!opt.quiet)
-        ro.screen = print_thermo_3d;
+    const lammps::RunOptions ro = run_options_3d(opt.jobs, opt.quiet);
     const std::vector<lammps::RunFile> inputs = lammps::run_folder(c.scene);
     lammps::RunOutputs out = lammps::run_lammps_stages(inputs, scene3d_stages, ro);
     out.folder = opt.out_dir.empty() ? "LAMMPS run" : opt.out_dir;

@@ -6,7 +6,6 @@
 #include "rockshed/core/impact_model.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -14,9 +13,7 @@ namespace rockshed::core::model_detail {
 
 /// A number as the messages print it (4 significant digits).
 inline std::string num(double x) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.4g", x);
-    return buf;
+    return message_number(x, 4);
 }
 
 inline std::string ms(double seconds) {

@@ -2,10 +2,10 @@
 // The Monte Carlo's parts shared by its sources (private to rockshed::core): one sample's
 // run record, the copula of the correlated inputs, the one redraw loop, and the draws of
 // a sample's inputs (uncertainty_draws.cpp, uncertainty_correlation.cpp).
+#include "rockshed/core/error.hpp"
 #include "rockshed/core/uncertainty.hpp"
 
 #include <cstdint>
-#include <cstdio>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,9 +14,7 @@ namespace rockshed::core::uncertainty_detail {
 
 /// A number in messages: six significant digits.
 inline std::string num(double x) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6g", x);
-    return buf;
+    return message_number(x, 6);
 }
 
 constexpr int max_attempts = 1000; // redraws of one input before the sample is an error

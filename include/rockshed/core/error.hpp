@@ -1,8 +1,16 @@
 #pragma once
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
 namespace rockshed {
+
+/// A number as an error message prints it, to `significant` significant digits ("%g").
+inline std::string message_number(double x, int significant) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.*g", significant, x);
+    return buf;
+}
 
 /// A physically impossible or inconsistent parameter. `key` is the name of the
 /// offending field as the case file spells it (e.g. "cap_height"), so that the I/O
