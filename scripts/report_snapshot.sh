@@ -17,6 +17,7 @@ strip() {
   sed -E -e 's/[0-9]{4}-[0-9]{2}-[0-9]{2} [0-9]{2}:[0-9]{2} UTC/DATE/' \
          -e "s#$out/#OUT/#g" \
          -e 's/"([a-z_]*runtime[a-z_]*|[a-z_]*seconds[a-z_]*)": [0-9.e+-]+/"\1": T/' \
+         -e 's/^(  runtime \(wall clock\) +|\| runtime \(wall clock\) \| |runtime_s,)[0-9.e+-]+/\1T/' \
          -e 's/(rockshed|version) [0-9]+\.[0-9]+\.[0-9]+/\1 V/g'
 }
 run() { # name, command...
@@ -43,6 +44,11 @@ for fmt in text json csv markdown; do run "batch_dir_$fmt" "$bin" batch examples
 run demimpact_small_json "$bin" dem impact examples/dem_small_box.toml -f json -q
 run demimpact_small_text "$bin" dem impact examples/dem_small_box.toml -f text -q
 run check_small "$bin" check examples/dem_small_box.toml -f text -q
+run demimpact_impact_json "$bin" dem impact examples/dem_small_impact.toml -f json -q
+run demimpact_impact_text "$bin" dem impact examples/dem_small_impact.toml -f text -q
+run demimpact_impact_markdown "$bin" dem impact examples/dem_small_impact.toml -f markdown -q
+run demimpact_impact_csv "$bin" dem impact examples/dem_small_impact.toml -f csv -q
+run check_impact_json "$bin" check examples/dem_small_impact.toml -f json -q
 run wavespeed_table "$bin" wave-speed table data/seed_paper_table2.csv --format text
 run wavespeed_fit "$bin" wave-speed fit data/seed_paper_table2.csv --material sand --predictor Dr --format json
 run list_shapes "$bin" list shapes
