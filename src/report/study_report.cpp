@@ -3,6 +3,7 @@
 
 #include "rockshed/core/units.hpp"
 #include "rockshed/input/study.hpp"
+#include "rockshed/report/column_table.hpp"
 #include "rockshed/report/compare_report.hpp"
 #include "rockshed/report/finite_cushion_report.hpp"
 #include "rockshed/report/report.hpp"
@@ -273,22 +274,16 @@ RanRow ran_row(const BatchRow& r) {
     return out;
 }
 
-// A column of the batch table, defined once with its value: `input` for every row (the
-// case, the point, the inputs), or `result` for a row that ran. A failed row is never
-// asked for a result: it has no value there by construction.
-struct BatchColumn {
-    report::Column column;
-    std::function<Cell(const BatchRow&)> input;
-    std::function<Cell(const RanRow&)> result;
+// A line of the batch table: its row and, for a row that ran, its results. The columns
+// of the inputs are over the row (every row has them); those of the results over the
+// results: a failed row has no value there by construction.
+struct BatchLine {
+    const BatchRow* row;
+    std::optional<RanRow> ran;
 };
-using BatchColumns = std::vector<BatchColumn>;
-
-void add_input(BatchColumns& cols, report::Column c, std::function<Cell(const BatchRow&)> v) {
-    cols.push_back({std::move(c), std::move(v), nullptr});
-}
-void add_result(BatchColumns& cols, report::Column c, std::function<Cell(const RanRow&)> v) {
-    cols.push_back({std::move(c), nullptr, std::move(v)});
-}
+using BatchColumns = report::ColumnTable<BatchLine>;
+using InputColumns = BatchColumns::Over<BatchRow>;
+using ResultColumns = BatchColumns::Over<RanRow>;
 
 // The index of the field `key` in a record (the layouts of impact_results, slab_results
 // and finite_cushion_results, whose fields a row's records repeat in the same order).
@@ -300,21 +295,21 @@ std::size_t field_index(const report::Record& layout, std::string_view key) {
 
 // The case, the point of the sweep and every input (CSV and JSON: the same columns for
 // every slice of a batch; for a reader, the inputs that vary).
-void add_input_columns(BatchColumns& cols, const std::vector<BatchRow>& rows) {
-    add_input(cols, text_column("#", "row"),
+void add_input_columns(InputColumns& cols, const std::vector<BatchRow>& rows) {
+    cols.add(text_column("#", "row"),
               [](const BatchRow& r) { return Cell::integer(static_cast<long long>(r.index)); });
-    add_input(cols, text_column("case", "case"), [](const BatchRow& r) {
+    cols.add(text_column("case", "case"), [](const BatchRow& r) {
         return Cell::text(r.source ? r.source->name : std::string());
     });
-    add_input(cols, text_column("title", "title", show::json), [](const BatchRow& r) {
+    cols.add(text_column("title", "title", show::json), [](const BatchRow& r) {
         return r.readable() ? Cell::text(r.source->title) : Cell();
     });
-    add_input(cols, text_column("varied", "", show::human),
+    cols.add(text_column("varied", "", show::human),
               [](const BatchRow& r) { return Cell::text(input::describe_point(r.varied)); });
-    add_input(cols, text_column("dim", "dimension"), [](const BatchRow& r) {
+    cols.add(text_column("dim", "dimension"), [](const BatchRow& r) {
         return r.readable() ? Cell::text(dimension_keyword(r.dimension())) : Cell();
     });
-    add_input(cols, text_column("per metre of depth", "per_metre_depth", show::json),
+    cols.add(text_column("per metre of depth", "per_metre_depth", show::json),
               [](const BatchRow& r) {
                   return r.readable() ? Cell::flag(r.dimension() == core::Dimension::Plane2D)
                                       : Cell();
@@ -322,8 +317,7 @@ void add_input_columns(BatchColumns& cols, const std::vector<BatchRow>& rows) {
     for (std::size_t k = 0; k < 2; ++k)
         for (const int part : {0, 1, 2}) {
             constexpr const char* names[] = {"parameter", "value", "unit"};
-            add_input(cols,
-                      text_column("", fmt::format("sweep_{}_{}", k + 1, names[part]), show::csv),
+            cols.add(text_column("", fmt::format("sweep_{}_{}", k + 1, names[part]), show::csv),
                       [k, part](const BatchRow& r) {
                           if (k >= r.varied.size())
                               return Cell();
@@ -333,12 +327,11 @@ void add_input_columns(BatchColumns& cols, const std::vector<BatchRow>& rows) {
                                              : Cell::text(std::string(e.case_unit));
                       });
         }
-    add_input(cols, text_column("sweep", "sweep", show::json),
+    cols.add(text_column("sweep", "sweep", show::json),
               [](const BatchRow& r) { return Cell::nested(sweep_table(r)); });
     for (const auto& in : batch_inputs) {
         const auto& e = core::study_parameter_entry(in.parameter);
-        add_input(cols,
-                  quantity(std::string(e.keyword), in.unit,
+        cols.add(quantity(std::string(e.keyword), in.unit,
                            input::study_parameter_si_key(in.parameter), in.decimals, in.to_display,
                            varies(rows, in) ? show::all : show::machine),
                   [p = in.parameter](const BatchRow& r) { return Cell::number(row_input(r, p)); });
@@ -347,12 +340,12 @@ void add_input_columns(BatchColumns& cols, const std::vector<BatchRow>& rows) {
 
 // JSON: every result of impact_results, slab_results and finite_cushion_results, whether
 // the first wave ended and the warnings.
-void add_json_result_columns(BatchColumns& cols) {
+void add_json_result_columns(ResultColumns& cols) {
     const report::Record layout = impact_results(core::ImpactSummary{}, core::Dimension::Plane2D);
     for (std::size_t i = 0; i < layout.fields.size(); ++i) {
         report::Column c = layout.fields[i].column;
         c.show = show::json;
-        add_result(cols, c, [i](const RanRow& r) { return r.values.fields[i].value; });
+        cols.add(c, [i](const RanRow& r) { return r.values.fields[i].value; });
     }
     const report::Record slab = slab_results(std::nullopt, core::Dimension::Plane2D);
     const report::Record finite = finite_cushion_results(std::nullopt, core::Dimension::Plane2D);
@@ -362,14 +355,14 @@ void add_json_result_columns(BatchColumns& cols) {
             report::Column c = part.fields[i].column;
             c.show = show::json;
             c.null_if_absent = false; // as the first wave's: a value not computed is left out
-            add_result(cols, c, [i, of_slab](const RanRow& r) {
+            cols.add(c, [i, of_slab](const RanRow& r) {
                 return (of_slab ? r.slab : r.finite).fields[i].value;
             });
         }
     }
-    add_result(cols, text_column("first wave complete", "first_wave_complete", show::json),
+    cols.add(text_column("first wave complete", "first_wave_complete", show::json),
                [](const RanRow& r) { return Cell::flag(r.row.summary->first_wave_complete); });
-    add_result(cols, text_column("warnings", "warnings", show::json), [](const RanRow& r) {
+    cols.add(text_column("warnings", "warnings", show::json), [](const RanRow& r) {
         return Cell::nested(report::List{"", "", r.warnings, show::json, true});
     });
 }
@@ -377,7 +370,7 @@ void add_json_result_columns(BatchColumns& cols) {
 // Text and CSV: the short columns of the first wave, the slab load, Vσ's interval and the
 // finite cushion, relabelled; a force in the unit of the peak force over the rows (the
 // layouts are built in 2D).
-void add_short_result_columns(BatchColumns& cols, const std::vector<BatchRow>& rows) {
+void add_short_result_columns(ResultColumns& cols, const std::vector<BatchRow>& rows) {
     const report::Record layout = impact_results(core::ImpactSummary{}, core::Dimension::Plane2D);
     const std::string force_unit_2d = force_unit(core::Dimension::Plane2D);
     const std::string rows_force_unit = column_unit(rows, field_index(layout, "peak_force_N"));
@@ -387,7 +380,7 @@ void add_short_result_columns(BatchColumns& cols, const std::vector<BatchRow>& r
         c.label = s.label;
         c.unit = column_unit(rows, k);
         c.show = s.show;
-        add_result(cols, c, [k](const RanRow& r) { return r.values.fields[k].value; });
+        cols.add(c, [k](const RanRow& r) { return r.values.fields[k].value; });
     }
     auto short_columns = [&](const report::Record& part, const auto& columns, bool of_slab) {
         for (const ShortColumn& s : columns) {
@@ -397,7 +390,7 @@ void add_short_result_columns(BatchColumns& cols, const std::vector<BatchRow>& r
             if (c.unit == force_unit_2d)
                 c.unit = rows_force_unit;
             c.show = s.show;
-            add_result(cols, c, [k, of_slab](const RanRow& r) {
+            cols.add(c, [k, of_slab](const RanRow& r) {
                 return (of_slab ? r.slab : r.finite).fields[k].value;
             });
         }
@@ -408,8 +401,7 @@ void add_short_result_columns(BatchColumns& cols, const std::vector<BatchRow>& r
         return r.ok() && r.wave_speed_ends.has_value();
     });
     for (const IntervalColumn& i : interval_columns)
-        add_result(cols,
-                   quantity(i.label, rows_force_unit, i.key, 1, u::to_kN,
+        cols.add(quantity(i.label, rows_force_unit, i.key, 1, u::to_kN,
                             ends ? show::all : show::machine),
                    [&i](const RanRow& r) {
                        const auto& e = r.row.wave_speed_ends;
@@ -419,9 +411,9 @@ void add_short_result_columns(BatchColumns& cols, const std::vector<BatchRow>& r
                        return i.transmitted ? Cell::number(end.transmitted_force)
                                             : Cell::number(end.peak_force);
                    });
-    add_result(cols, text_column("slab regime", "slab_load_regime", show::machine),
+    cols.add(text_column("slab regime", "slab_load_regime", show::machine),
                [](const RanRow& r) { return Cell::text(slab_load_regime(r.row.slab)); });
-    add_result(cols, quantity("Dc", "%", "degree_of_compaction_percent", 1, nullptr, show::machine),
+    cols.add(quantity("Dc", "%", "degree_of_compaction_percent", 1, nullptr, show::machine),
                [](const RanRow& r) { return Cell::number(r.row.degree_of_compaction); });
     short_columns(finite_cushion_results(std::nullopt, core::Dimension::Plane2D),
                   batch_finite_columns, false);
@@ -430,28 +422,26 @@ void add_short_result_columns(BatchColumns& cols, const std::vector<BatchRow>& r
 // The design formulas' forces (on a 3D block: a 2D row has them only with [codes]
 // block_mass), the governing posture of a posture envelope, whether the first wave ended
 // and the warnings.
-void add_last_result_columns(BatchColumns& cols, const std::vector<BatchRow>& rows) {
+void add_last_result_columns(ResultColumns& cols, const std::vector<BatchRow>& rows) {
     const auto& formulas = core::design_formula_table();
     for (std::size_t k = 0; k < formulas.size(); ++k) {
         const bool any = std::any_of(rows.begin(), rows.end(), [&](const BatchRow& r) {
             return formula_forces(r)[k].has_value();
         });
-        add_result(cols,
-                   quantity(std::string(formulas[k].keyword), "kN",
+        cols.add(quantity(std::string(formulas[k].keyword), "kN",
                             std::string(formulas[k].keyword) + "_peak_force_N", 1, u::to_kN,
                             any ? show::all : show::machine),
                    [k](const RanRow& r) { return Cell::number(r.forces[k]); });
     }
     if (std::any_of(rows.begin(), rows.end(),
                     [](const BatchRow& r) { return r.posture.has_value(); }))
-        add_result(cols, text_column("governing posture", "posture"), [](const RanRow& r) {
+        cols.add(text_column("governing posture", "posture"), [](const RanRow& r) {
             return r.row.posture ? Cell::text(std::string(core::posture_entry(*r.row.posture).name))
                                  : Cell();
         }); // only then: the other batches keep their columns
-    add_result(cols,
-               text_column("first wave complete", "first_wave_complete", show::human | show::csv),
+    cols.add(text_column("first wave complete", "first_wave_complete", show::human | show::csv),
                [](const RanRow& r) { return Cell::flag(r.row.summary->first_wave_complete); });
-    add_result(cols, text_column("warnings", "warnings", show::human | show::csv),
+    cols.add(text_column("warnings", "warnings", show::human | show::csv),
                [](const RanRow& r) { return Cell::text(joined(r.warnings)); });
 }
 
@@ -460,31 +450,28 @@ void add_last_result_columns(BatchColumns& cols, const std::vector<BatchRow>& ro
 // between rows and the design formulas' peak forces.
 report::Table batch_table(const std::vector<BatchRow>& rows) {
     BatchColumns cols;
-    add_input_columns(cols, rows);
-    add_json_result_columns(cols);
-    add_short_result_columns(cols, rows);
-    add_last_result_columns(cols, rows);
+    InputColumns inputs = cols.over<BatchRow>(&BatchLine::row);
+    ResultColumns results = cols.over<RanRow>(
+        [](const BatchLine& l) { return l.ran ? &*l.ran : nullptr; });
+    add_input_columns(inputs, rows);
+    add_json_result_columns(results);
+    add_short_result_columns(results, rows);
+    add_last_result_columns(results, rows);
+    std::vector<BatchLine> lines;
+    lines.reserve(rows.size());
+    for (const BatchRow& r : rows) {
+        lines.push_back({&r, std::nullopt});
+        if (r.ok())
+            lines.back().ran.emplace(ran_row(r));
+    }
     const std::string first_result =
         impact_results(core::ImpactSummary{}, core::Dimension::Plane2D).fields[0].column.key;
-    report::Table t{
-        "rows", "", {}, {}, report::StatusColumn{"status", "status", "error", first_result}};
-    for (const BatchColumn& c : cols)
-        t.columns.push_back(c.column);
-    for (const BatchRow& r : rows) {
-        std::vector<Cell> cells;
-        cells.reserve(cols.size());
-        if (!r.ok()) {
-            for (const BatchColumn& c : cols)
-                cells.push_back(c.input ? c.input(r) : Cell());
-            t.add_row(std::move(cells), {report::Outcome::Failed, r.error});
-            continue;
-        }
-        const RanRow ran = ran_row(r);
-        for (const BatchColumn& c : cols)
-            cells.push_back(c.input ? c.input(r) : c.result(ran));
-        t.add_row(std::move(cells));
-    }
-    return t;
+    return cols.table(
+        {"rows", "", {}, {}, report::StatusColumn{"status", "status", "error", first_result}},
+        lines, [](const BatchLine& l) {
+            return l.ran ? report::Status{}
+                         : report::Status{report::Outcome::Failed, l.row->error};
+        });
 }
 
 // ---------------------------------------------------------------- Monte Carlo

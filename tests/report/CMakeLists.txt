@@ -6,6 +6,7 @@ rockshed_add_test_suite(test_report
     test_json_writer.cpp
     test_report_format.cpp
     test_report_table.cpp
+    test_column_table.cpp
     test_report.cpp
     test_finite_cushion_report.cpp
     test_compare_report.cpp
