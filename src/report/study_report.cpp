@@ -557,197 +557,220 @@ std::string method_line(const input::UncertaintyStudy& s) {
 }
 
 report::Table inputs_table(const input::UncertaintyStudy& s) {
+    using Input = input::UncertainInputDescription;
     report::Column mean = quantity("mean", "", "mean", 0);
     mean.precision = Precision::significant(6);
     report::Column std = mean;
     std.label = std.key = "std";
-    report::Table t{
-        "inputs",
-        "Uncertain inputs (case units)",
-        {text_column("input", "parameter"), text_column("distribution", "distribution"), mean, std},
-        {},
-        {},
-        show::human | show::json};
-    for (const auto& d : s.described)
-        t.add_row({Cell::text(d.keyword), Cell::text(d.distribution), Cell::number(d.mean),
-                   Cell::number(d.stddev)});
-    return t;
+    report::ColumnTable<Input> cols;
+    cols.add(text_column("input", "parameter"), [](const Input& d) { return Cell::text(d.keyword); })
+        .add(text_column("distribution", "distribution"),
+             [](const Input& d) { return Cell::text(d.distribution); })
+        .add(mean, [](const Input& d) { return Cell::number(d.mean); })
+        .add(std, [](const Input& d) { return Cell::number(d.stddev); });
+    return cols.table({"inputs", "Uncertain inputs (case units)", {}, {}, {}, show::human | show::json},
+                      s.described);
+}
+
+// The statistics of an output in JSON and CSV, by key (one table: add a row here).
+using Statistics = core::SampleStatistics;
+constexpr std::pair<const char*, double Statistics::*> statistic_fields[] = {
+    {"mean", &Statistics::mean},
+    {"mean_standard_error", &Statistics::mean_standard_error},
+    {"std", &Statistics::stddev},
+    {"std_standard_error", &Statistics::stddev_standard_error},
+    {"min", &Statistics::min},
+    {"max", &Statistics::max},
+    {"kurtosis", &Statistics::kurtosis},
+};
+
+// A quantile's estimate and the high end of its interval: none where it ranks among the
+// samples whose block reaches the slab (above every number).
+Cell quantile_value(const core::QuantileEstimate& e) {
+    return e.exceeded ? Cell() : Cell::number(e.value);
+}
+Cell quantile_high(const core::QuantileEstimate& e) {
+    return e.high_exceeded ? Cell() : Cell::number(e.high);
 }
 
 report::Object results_object(const core::MonteCarloResult& r, core::Dimension dim) {
+    using Quantile = core::QuantileEstimate;
     report::Object results{"results", "", {}, show::json};
     for (const auto& q : quantities(r, dim)) {
         const auto& s = *q.stats;
         report::Record stats{"", {}, show::json};
-        for (const auto& [key, v] : {std::pair{"mean", s.mean},
-                                     {"mean_standard_error", s.mean_standard_error},
-                                     {"std", s.stddev},
-                                     {"std_standard_error", s.stddev_standard_error},
-                                     {"min", s.min},
-                                     {"max", s.max},
-                                     {"kurtosis", s.kurtosis}})
-            stats.add(quantity("", "", key, 3), Cell::number(v));
+        for (const auto& [key, field] : statistic_fields)
+            stats.add(quantity("", "", key, 3), Cell::number(s.*field));
         stats.add(text_column("", "heavy_tailed"), Cell::flag(s.heavy_tailed));
         // A quantile above every number (it ranks among samples whose block reaches the
         // slab) is null, with exceeded = true.
         report::Column value = quantity("", "", "value", 3),
                        high = quantity("", "", "interval_high", 3);
         value.null_if_absent = high.null_if_absent = true;
-        report::Table quantiles{
-            "quantiles",
-            "",
-            {quantity("", "", "probability", 3), value, quantity("", "", "interval_low", 3), high}};
-        const bool exceedances =
-            std::any_of(s.quantiles.begin(), s.quantiles.end(),
-                        [](const auto& e) { return e.exceeded || e.high_exceeded; });
-        if (exceedances)
-            quantiles.columns.push_back(text_column("", "exceeded"));
-        for (const auto& e : s.quantiles) {
-            std::vector<Cell> cells{
-                Cell::number(e.probability), e.exceeded ? Cell() : Cell::number(e.value),
-                Cell::number(e.low), e.high_exceeded ? Cell() : Cell::number(e.high)};
-            if (exceedances)
-                cells.push_back(Cell::flag(e.exceeded));
-            quantiles.add_row(std::move(cells));
-        }
-        results.parts.push_back(report::Object{q.key, "", {stats, quantiles}, show::json});
+        report::ColumnTable<Quantile> cols;
+        cols.add(quantity("", "", "probability", 3),
+                 [](const Quantile& e) { return Cell::number(e.probability); })
+            .add(value, quantile_value)
+            .add(quantity("", "", "interval_low", 3),
+                 [](const Quantile& e) { return Cell::number(e.low); })
+            .add(high, quantile_high);
+        if (std::any_of(s.quantiles.begin(), s.quantiles.end(),
+                        [](const auto& e) { return e.exceeded || e.high_exceeded; }))
+            cols.add(text_column("", "exceeded"),
+                     [](const Quantile& e) { return Cell::flag(e.exceeded); });
+        results.parts.push_back(report::Object{
+            q.key, "", {stats, cols.table({"quantiles", "", {}}, s.quantiles)}, show::json});
     }
     return results;
+}
+
+// A row of the reader's statistics: its label and its text for each quantity.
+struct StatisticLine {
+    std::string label;
+    std::function<std::string(const Quantity&)> text;
+};
+
+// The text of a quantile for a reader: 4 significant figures of the estimate (no exponent;
+// whole units at least), its interval to the same decimals.
+std::string quantile_text(const Quantity& q, const core::QuantileEstimate& e) {
+    auto shown = [&](double si) { return q.to_display ? q.to_display(si) : si; };
+    const double lead = e.exceeded ? shown(e.low) : shown(e.value);
+    const int decimals =
+        lead == 0.0 ? 3
+                    : std::clamp(3 - static_cast<int>(std::floor(std::log10(std::fabs(lead)))), 0, 6);
+    auto g = [&](double si) { return format_number(shown(si), decimals, q.key); };
+    const std::string reaches = "block reaches the slab";
+    if (e.exceeded)
+        return reaches + " [" + g(e.low) + ", " + reaches + "]";
+    return g(e.value) + " [" + g(e.low) + ", " + (e.high_exceeded ? reaches : g(e.high)) + "]";
 }
 
 // For a reader: a row per statistic, a column per quantity, with the sampling error.
 report::Table statistics_table(const core::MonteCarloResult& r, core::Dimension dim,
                                double confidence) {
-    const auto qs = quantities(r, dim);
-    report::Table t{"",
-                    "Results (first wave, and the force on the slab F_t when T is given)",
-                    {text_column("statistic", "")},
-                    {},
-                    {},
-                    show::human};
-    for (const auto& q : qs)
-        t.columns.push_back(text_column(fmt::format("{} [{}]", q.label, q.unit), ""));
-    auto row = [&](std::string label, auto cell) {
-        std::vector<Cell> cells{Cell::text(std::move(label))};
-        for (const auto& q : qs)
-            cells.push_back(Cell::text(cell(q)));
-        t.add_row(std::move(cells));
-    };
     // One decimal more than a single run: the statistics resolve it.
     auto f = [](const Quantity& q, double v) {
         return format_number(q.to_display ? q.to_display(v) : v, q.decimals + 1, q.key);
     };
     // A heavy-tailed output's mean and std are carried by a few samples: quantiles only.
-    const std::string heavy = "heavy-tailed: quote the quantiles";
-    row("mean ± standard error", [&](const Quantity& q) {
-        return q.stats->heavy_tailed
-                   ? heavy
-                   : f(q, q.stats->mean) + " ± " + f(q, q.stats->mean_standard_error);
-    });
-    row("std ± standard error", [&](const Quantity& q) {
-        return q.stats->heavy_tailed
-                   ? heavy
-                   : f(q, q.stats->stddev) + " ± " + f(q, q.stats->stddev_standard_error);
-    });
+    auto unless_heavy = [f](double Statistics::*value, double Statistics::*error) {
+        return [f, value, error](const Quantity& q) {
+            return q.stats->heavy_tailed ? std::string("heavy-tailed: quote the quantiles")
+                                         : f(q, q.stats->*value) + " ± " + f(q, q.stats->*error);
+        };
+    };
+    std::vector<StatisticLine> lines{
+        {"mean ± standard error", unless_heavy(&Statistics::mean, &Statistics::mean_standard_error)},
+        {"std ± standard error",
+         unless_heavy(&Statistics::stddev, &Statistics::stddev_standard_error)}};
     for (std::size_t k = 0; k < r.peak_force.quantiles.size(); ++k)
-        row(fmt::format("{} % quantile [{} % interval]",
-                        percent_text(r.peak_force.quantiles[k].probability),
-                        percent_text(confidence)),
-            [&](const Quantity& q) {
-                const auto& e = q.stats->quantiles[k];
-                // 4 significant figures of the estimate (no exponent; whole units at
-                // least), its interval to the same decimals.
-                auto show = [&](double si) { return q.to_display ? q.to_display(si) : si; };
-                const double lead = e.exceeded ? show(e.low) : show(e.value);
-                const int decimals =
-                    lead == 0.0
-                        ? 3
-                        : std::clamp(3 - static_cast<int>(std::floor(std::log10(std::fabs(lead)))),
-                                     0, 6);
-                auto g = [&](double si) { return format_number(show(si), decimals, q.key); };
-                const std::string reaches = "block reaches the slab";
-                if (e.exceeded)
-                    return reaches + " [" + g(e.low) + ", " + reaches + "]";
-                return g(e.value) + " [" + g(e.low) + ", " +
-                       (e.high_exceeded ? reaches : g(e.high)) + "]";
-            });
-    row("min", [&](const Quantity& q) { return f(q, q.stats->min); });
-    row("max", [&](const Quantity& q) { return f(q, q.stats->max); });
-    row("kurtosis m4/m2² (normal: 3)", [&](const Quantity& q) {
-        return format_significant(q.stats->kurtosis, 3) +
-               (q.stats->heavy_tailed ? " (heavy-tailed)" : "");
-    });
-    return t;
+        lines.push_back({fmt::format("{} % quantile [{} % interval]",
+                                     percent_text(r.peak_force.quantiles[k].probability),
+                                     percent_text(confidence)),
+                         [k](const Quantity& q) { return quantile_text(q, q.stats->quantiles[k]); }});
+    lines.push_back({"min", [f](const Quantity& q) { return f(q, q.stats->min); }});
+    lines.push_back({"max", [f](const Quantity& q) { return f(q, q.stats->max); }});
+    lines.push_back({"kurtosis m4/m2² (normal: 3)", [](const Quantity& q) {
+                         return format_significant(q.stats->kurtosis, 3) +
+                                (q.stats->heavy_tailed ? " (heavy-tailed)" : "");
+                     }});
+    const auto qs = quantities(r, dim);
+    report::ColumnTable<StatisticLine> cols;
+    cols.add(text_column("statistic", ""),
+             [](const StatisticLine& l) { return Cell::text(l.label); });
+    for (const auto& q : qs)
+        cols.add(text_column(fmt::format("{} [{}]", q.label, q.unit), ""),
+                 [&q](const StatisticLine& l) { return Cell::text(l.text(q)); });
+    return cols.table({"",
+                       "Results (first wave, and the force on the slab F_t when T is given)",
+                       {},
+                       {},
+                       {},
+                       show::human},
+                      lines);
 }
 
-// CSV: a row per output, then a row per probability (the mean of the event's indicator,
-// with its Wilson interval).
+// A row of the statistics' CSV: an output (its statistics) or an event (its probability,
+// as the mean of its indicator with the standard error and the Wilson interval).
+struct CsvLine {
+    std::string key;
+    std::size_t samples = 0;
+    double mean = 0.0, mean_standard_error = 0.0;
+    const Statistics* stats = nullptr;                   ///< an output's row
+    const core::ProbabilityEstimate* estimate = nullptr; ///< an event's row
+};
+
+// CSV: a row per output, then a row per probability.
 report::Table statistics_csv(const core::MonteCarloResult& r, core::Dimension dim) {
-    report::Table t{"", "", {text_column("", "quantity"), text_column("", "samples")},
-                    {}, {}, show::csv};
-    for (const char* k :
-         {"mean", "mean_standard_error", "std", "std_standard_error", "min", "max", "kurtosis"})
-        t.columns.push_back(quantity("", "", k, 3));
-    t.columns.push_back(text_column("", "heavy_tailed"));
-    for (const auto& q : r.peak_force.quantiles)
-        for (const char* suffix : {"", "_low", "_high"})
-            t.columns.push_back(quantity("", "", "q" + percent_text(q.probability) + suffix, 3));
-    for (const char* k : {"count", "wilson_low", "wilson_high"})
-        t.columns.push_back(quantity("", "", k, 3));
-    const std::size_t quantile_cells = 3 * r.peak_force.quantiles.size();
-    for (const auto& q : quantities(r, dim)) {
-        const auto& s = *q.stats;
-        std::vector<Cell> cells{Cell::text(q.key), Cell::integer(static_cast<long long>(s.count))};
-        for (double v : {s.mean, s.mean_standard_error, s.stddev, s.stddev_standard_error, s.min,
-                         s.max, s.kurtosis})
-            cells.push_back(Cell::number(v));
-        cells.push_back(Cell::flag(s.heavy_tailed));
-        for (const auto& e : s.quantiles) {
-            cells.push_back(e.exceeded ? Cell() : Cell::number(e.value));
-            cells.push_back(Cell::number(e.low));
-            cells.push_back(e.high_exceeded ? Cell() : Cell::number(e.high));
-        }
-        cells.insert(cells.end(), 3, Cell());
-        t.add_row(std::move(cells));
-    }
-    for (const auto& e : events(r)) {
+    const std::vector<Quantity> qs = quantities(r, dim);
+    const std::vector<Event> es = events(r);
+    std::vector<CsvLine> lines;
+    for (const auto& q : qs)
+        lines.push_back({q.key, q.stats->count, q.stats->mean, q.stats->mean_standard_error,
+                         q.stats, nullptr});
+    for (const auto& e : es) {
         const core::ProbabilityEstimate& p = *e.estimate;
-        const double nd = static_cast<double>(p.samples);
-        std::vector<Cell> cells{Cell::text(e.key), Cell::integer(static_cast<long long>(p.samples)),
-                                Cell::number(p.value),
-                                Cell::number(std::sqrt(p.value * (1.0 - p.value) / nd))};
-        cells.insert(cells.end(), 5, Cell());
-        cells.push_back(Cell());
-        cells.insert(cells.end(), quantile_cells, Cell());
-        cells.push_back(Cell::integer(static_cast<long long>(p.count)));
-        cells.push_back(Cell::number(p.low));
-        cells.push_back(Cell::number(p.high));
-        t.add_row(std::move(cells));
+        lines.push_back({e.key, p.samples, p.value,
+                         std::sqrt(p.value * (1.0 - p.value) / static_cast<double>(p.samples)),
+                         nullptr, &p});
     }
-    return t;
+    auto count = [](std::size_t n) { return Cell::integer(static_cast<long long>(n)); };
+    report::ColumnTable<CsvLine> cols;
+    cols.add(text_column("", "quantity"), [](const CsvLine& l) { return Cell::text(l.key); })
+        .add(text_column("", "samples"), [count](const CsvLine& l) { return count(l.samples); })
+        .add(quantity("", "", statistic_fields[0].first, 3),
+             [](const CsvLine& l) { return Cell::number(l.mean); })
+        .add(quantity("", "", statistic_fields[1].first, 3),
+             [](const CsvLine& l) { return Cell::number(l.mean_standard_error); });
+    auto stats = cols.over<Statistics>([](const CsvLine& l) { return l.stats; });
+    for (std::size_t i = 2; i < std::size(statistic_fields); ++i) // after the mean and its error
+        stats.add(quantity("", "", statistic_fields[i].first, 3),
+                  [field = statistic_fields[i].second](const Statistics& s) {
+                      return Cell::number(s.*field);
+                  });
+    stats.add(text_column("", "heavy_tailed"),
+              [](const Statistics& s) { return Cell::flag(s.heavy_tailed); });
+    for (std::size_t k = 0; k < r.peak_force.quantiles.size(); ++k) {
+        const std::string name = "q" + percent_text(r.peak_force.quantiles[k].probability);
+        stats.add(quantity("", "", name, 3),
+                  [k](const Statistics& s) { return quantile_value(s.quantiles.at(k)); })
+            .add(quantity("", "", name + "_low", 3),
+                 [k](const Statistics& s) { return Cell::number(s.quantiles.at(k).low); })
+            .add(quantity("", "", name + "_high", 3),
+                 [k](const Statistics& s) { return quantile_high(s.quantiles.at(k)); });
+    }
+    cols.over<core::ProbabilityEstimate>([](const CsvLine& l) { return l.estimate; })
+        .add(quantity("", "", "count", 3),
+             [count](const core::ProbabilityEstimate& p) { return count(p.count); })
+        .add(quantity("", "", "wilson_low", 3),
+             [](const core::ProbabilityEstimate& p) { return Cell::number(p.low); })
+        .add(quantity("", "", "wilson_high", 3),
+             [](const core::ProbabilityEstimate& p) { return Cell::number(p.high); });
+    return cols.table({"", "", {}, {}, {}, show::csv}, lines);
 }
 
 // The probabilities for a reader and for JSON: one row per event.
 report::Table probabilities_table(const core::MonteCarloResult& r, double confidence) {
-    report::Table t{"probabilities",
-                    fmt::format("Probability that the block reaches deep into the cushion "
-                                "({} % Wilson intervals)",
-                                percent_text(confidence)),
-                    {text_column("event", "event"), text_column("", "key", show::json),
-                     text_column("samples", "count"),
-                     quantity("probability", "%", "probability", 2, report::percent),
-                     quantity("low", "%", "interval_low", 2, report::percent),
-                     quantity("high", "%", "interval_high", 2, report::percent)},
-                    {},
-                    {},
-                    show::human | show::json};
-    for (const auto& e : events(r)) {
-        const core::ProbabilityEstimate& p = *e.estimate;
-        t.add_row({Cell::text(e.label), Cell::text(e.key),
-                   Cell::integer(static_cast<long long>(p.count)), Cell::number(p.value),
-                   Cell::number(p.low), Cell::number(p.high)});
-    }
-    return t;
+    report::ColumnTable<Event> cols;
+    cols.add(text_column("event", "event"), [](const Event& e) { return Cell::text(e.label); })
+        .add(text_column("", "key", show::json), [](const Event& e) { return Cell::text(e.key); })
+        .add(text_column("samples", "count"),
+             [](const Event& e) { return Cell::integer(static_cast<long long>(e.estimate->count)); })
+        .add(quantity("probability", "%", "probability", 2, report::percent),
+             [](const Event& e) { return Cell::number(e.estimate->value); })
+        .add(quantity("low", "%", "interval_low", 2, report::percent),
+             [](const Event& e) { return Cell::number(e.estimate->low); })
+        .add(quantity("high", "%", "interval_high", 2, report::percent),
+             [](const Event& e) { return Cell::number(e.estimate->high); });
+    return cols.table({"probabilities",
+                       fmt::format("Probability that the block reaches deep into the cushion "
+                                   "({} % Wilson intervals)",
+                                   percent_text(confidence)),
+                       {},
+                       {},
+                       {},
+                       show::human | show::json},
+                      events(r));
 }
 
 report::Record sample_counts(const core::MonteCarloResult& r, bool density_limit) {
@@ -1083,24 +1106,30 @@ report::Document batch_pivot_document(const std::vector<studies::BatchRow>& rows
 // The finite cushion's regimes over the samples (cushion_regime_table() order) and how
 // many are outside its validated range.
 report::Table finite_cushion_regimes(const core::FiniteCushionStatistics& f, std::size_t samples) {
-    report::Table t{"finite_cushion_regimes",
-                    "Finite cushion: the regime of the samples (docs/model.md)",
-                    {text_column("regime", "regime"), text_column("samples", "samples"),
-                     quantity("share", "%", "share", 2, report::percent)},
-                    {},
-                    {},
-                    show::human | show::json}; // CSV: the one statistics table
-    // One row: a name, its samples and their share of all samples.
-    auto add = [&](std::string name, std::size_t count) {
-        t.add_row({Cell::text(std::move(name)), Cell::integer(static_cast<long long>(count)),
-                   Cell::number(samples ? static_cast<double>(count) / static_cast<double>(samples)
-                                        : 0.0)});
+    struct Regime {
+        std::string name;
+        std::size_t count; ///< samples
     };
+    std::vector<Regime> rows;
     const auto& table = core::cushion_regime_table();
     for (std::size_t k = 0; k < table.size() && k < f.regime_counts.size(); ++k)
-        add(std::string(table[k].keyword), f.regime_counts[k]);
-    add("outside the validated range", f.outside_validated_range);
-    return t;
+        rows.push_back({std::string(table[k].keyword), f.regime_counts[k]});
+    rows.push_back({"outside the validated range", f.outside_validated_range});
+    report::ColumnTable<Regime> cols;
+    cols.add(text_column("regime", "regime"), [](const Regime& g) { return Cell::text(g.name); })
+        .add(text_column("samples", "samples"),
+             [](const Regime& g) { return Cell::integer(static_cast<long long>(g.count)); })
+        .add(quantity("share", "%", "share", 2, report::percent), [samples](const Regime& g) {
+            return Cell::number(samples ? static_cast<double>(g.count) / static_cast<double>(samples)
+                                        : 0.0);
+        });
+    return cols.table({"finite_cushion_regimes",
+                       "Finite cushion: the regime of the samples (docs/model.md)",
+                       {},
+                       {},
+                       {},
+                       show::human | show::json}, // CSV: the one statistics table
+                      rows);
 }
 
 report::Document uncertainty_document(const input::Study& study, const core::MonteCarloResult& r,
@@ -1163,30 +1192,27 @@ std::string uncertainty_samples_csv(const input::Study& study, const core::Monte
     if (r.outputs.size() != r.samples)
         throw std::invalid_argument("the Monte Carlo kept no samples (keep_samples)");
     const auto& reg = model.wave_speed_regression;
-    report::Table t{"samples", "", {text_column("", "sample")}, {}, {}, show::csv};
-    for (const auto& in : model.inputs)
-        t.columns.push_back(quantity("", "", input::study_parameter_si_key(in.parameter), 6));
+    using Sample = core::SampleOutput;
+    const Sample* first = r.outputs.data();
+    report::ColumnTable<Sample> cols;
+    cols.add(text_column("", "sample"),
+             [first](const Sample& o) { return Cell::integer(static_cast<long long>(&o - first)); });
+    for (std::size_t k = 0; k < model.inputs.size(); ++k)
+        cols.add(quantity("", "", input::study_parameter_si_key(model.inputs[k].parameter), 6),
+                 [k](const Sample& o) { return Cell::number(o.inputs.at(k)); });
     if (reg)
-        t.columns.push_back(quantity("", "", reg->predictor_name + "_percent", 6));
+        cols.add(quantity("", "", reg->predictor_name + "_percent", 6),
+                 [](const Sample& o) { return Cell::number(o.predictor); });
     for (const auto& c : sample_numbers)
-        t.columns.push_back(quantity("", "", c.key, 6));
-    t.columns.push_back(quantity("", "", "peak_transmitted_force_N", 6)); // empty: none
+        cols.add(quantity("", "", c.key, 6),
+                 [field = c.field](const Sample& o) { return Cell::number(o.*field); });
+    cols.add(quantity("", "", "peak_transmitted_force_N", 6), [](const Sample& o) {
+        return Cell::number(o.peak_transmitted_force); // none: no T, or on the slab
+    });
     for (const auto& c : sample_flags)
-        t.columns.push_back(text_column("", c.key));
-    for (std::size_t i = 0; i < r.outputs.size(); ++i) {
-        const core::SampleOutput& o = r.outputs[i];
-        std::vector<Cell> cells{Cell::integer(static_cast<long long>(i))};
-        for (const double x : o.inputs)
-            cells.push_back(Cell::number(x));
-        if (reg)
-            cells.push_back(Cell::number(o.predictor));
-        for (const auto& c : sample_numbers)
-            cells.push_back(Cell::number(o.*c.field));
-        cells.push_back(Cell::number(o.peak_transmitted_force)); // none: no T, or on the slab
-        for (const auto& c : sample_flags)
-            cells.push_back(Cell::flag(o.*c.field));
-        t.add_row(std::move(cells));
-    }
+        cols.add(text_column("", c.key),
+                 [field = c.field](const Sample& o) { return Cell::flag(o.*field); });
+    report::Table t = cols.table({"samples", "", {}, {}, {}, show::csv}, r.outputs);
     report::Document doc;
     doc.add(std::move(t));
     return report::render(doc, ReportFormat::Csv);
