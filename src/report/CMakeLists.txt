@@ -13,7 +13,8 @@ add_library(rockshed_report STATIC
   dem_run_report.cpp
   dem3d_report.cpp
   calibration_report.cpp
-  study_report.cpp
+  batch_report.cpp
+  uncertainty_report.cpp
   figures.cpp
   html_report.cpp
   case_report.cpp

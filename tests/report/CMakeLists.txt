@@ -14,7 +14,8 @@ rockshed_add_test_suite(test_report
     test_dem_pack_report.cpp
     test_dem_run_report.cpp
     test_dem3d_report.cpp
-    test_study_report.cpp
+    test_batch_report.cpp
+    test_uncertainty_report.cpp
     test_figures.cpp
     test_html_report.cpp
     test_case_report.cpp
