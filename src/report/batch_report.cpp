@@ -292,44 +292,42 @@ std::size_t field_index(const report::Record& layout, std::string_view key) {
 // every slice of a batch; for a reader, the inputs that vary).
 void add_input_columns(InputColumns& cols, const std::vector<BatchRow>& rows) {
     cols.add(text_column("#", "row"),
-              [](const BatchRow& r) { return Cell::integer(static_cast<long long>(r.index)); });
+             [](const BatchRow& r) { return Cell::integer(static_cast<long long>(r.index)); });
     cols.add(text_column("case", "case"), [](const BatchRow& r) {
         return Cell::text(r.source ? r.source->name : std::string());
     });
-    cols.add(text_column("title", "title", show::json), [](const BatchRow& r) {
-        return r.readable() ? Cell::text(r.source->title) : Cell();
-    });
+    cols.add(text_column("title", "title", show::json),
+             [](const BatchRow& r) { return r.readable() ? Cell::text(r.source->title) : Cell(); });
     cols.add(text_column("varied", "", show::human),
-              [](const BatchRow& r) { return Cell::text(input::describe_point(r.varied)); });
+             [](const BatchRow& r) { return Cell::text(input::describe_point(r.varied)); });
     cols.add(text_column("dim", "dimension"), [](const BatchRow& r) {
         return r.readable() ? Cell::text(dimension_keyword(r.dimension())) : Cell();
     });
-    cols.add(text_column("per metre of depth", "per_metre_depth", show::json),
-              [](const BatchRow& r) {
-                  return r.readable() ? Cell::flag(r.dimension() == core::Dimension::Plane2D)
-                                      : Cell();
-              });
+    cols.add(
+        text_column("per metre of depth", "per_metre_depth", show::json), [](const BatchRow& r) {
+            return r.readable() ? Cell::flag(r.dimension() == core::Dimension::Plane2D) : Cell();
+        });
     for (std::size_t k = 0; k < 2; ++k)
         for (const int part : {0, 1, 2}) {
             constexpr const char* names[] = {"parameter", "value", "unit"};
             cols.add(text_column("", fmt::format("sweep_{}_{}", k + 1, names[part]), show::csv),
-                      [k, part](const BatchRow& r) {
-                          if (k >= r.varied.size())
-                              return Cell();
-                          const auto& e = core::study_parameter_entry(r.varied[k].parameter);
-                          return part == 0   ? Cell::text(std::string(e.keyword))
-                                 : part == 1 ? Cell::number(r.varied[k].value / e.si_per_case_unit)
-                                             : Cell::text(std::string(e.case_unit));
-                      });
+                     [k, part](const BatchRow& r) {
+                         if (k >= r.varied.size())
+                             return Cell();
+                         const auto& e = core::study_parameter_entry(r.varied[k].parameter);
+                         return part == 0   ? Cell::text(std::string(e.keyword))
+                                : part == 1 ? Cell::number(r.varied[k].value / e.si_per_case_unit)
+                                            : Cell::text(std::string(e.case_unit));
+                     });
         }
     cols.add(text_column("sweep", "sweep", show::json),
-              [](const BatchRow& r) { return Cell::nested(sweep_table(r)); });
+             [](const BatchRow& r) { return Cell::nested(sweep_table(r)); });
     for (const auto& in : batch_inputs) {
         const auto& e = core::study_parameter_entry(in.parameter);
         cols.add(quantity(std::string(e.keyword), in.unit,
-                           input::study_parameter_si_key(in.parameter), in.decimals, in.to_display,
-                           varies(rows, in) ? show::all : show::machine),
-                  [p = in.parameter](const BatchRow& r) { return Cell::number(row_input(r, p)); });
+                          input::study_parameter_si_key(in.parameter), in.decimals, in.to_display,
+                          varies(rows, in) ? show::all : show::machine),
+                 [p = in.parameter](const BatchRow& r) { return Cell::number(row_input(r, p)); });
     }
 }
 
@@ -356,7 +354,7 @@ void add_json_result_columns(ResultColumns& cols) {
         }
     }
     cols.add(text_column("first wave complete", "first_wave_complete", show::json),
-               [](const RanRow& r) { return Cell::flag(r.row.summary->first_wave_complete); });
+             [](const RanRow& r) { return Cell::flag(r.row.summary->first_wave_complete); });
     cols.add(text_column("warnings", "warnings", show::json), [](const RanRow& r) {
         return Cell::nested(report::List{"", "", r.warnings, show::json, true});
     });
@@ -397,19 +395,19 @@ void add_short_result_columns(ResultColumns& cols, const std::vector<BatchRow>& 
     });
     for (const IntervalColumn& i : interval_columns)
         cols.add(quantity(i.label, rows_force_unit, i.key, 1, u::to_kN,
-                            ends ? show::all : show::machine),
-                   [&i](const RanRow& r) {
-                       const auto& e = r.row.wave_speed_ends;
-                       if (!e)
-                           return Cell();
-                       const studies::WaveSpeedEnd& end = (*e).*(i.end);
-                       return i.transmitted ? Cell::number(end.transmitted_force)
-                                            : Cell::number(end.peak_force);
-                   });
+                          ends ? show::all : show::machine),
+                 [&i](const RanRow& r) {
+                     const auto& e = r.row.wave_speed_ends;
+                     if (!e)
+                         return Cell();
+                     const studies::WaveSpeedEnd& end = (*e).*(i.end);
+                     return i.transmitted ? Cell::number(end.transmitted_force)
+                                          : Cell::number(end.peak_force);
+                 });
     cols.add(text_column("slab regime", "slab_load_regime", show::machine),
-               [](const RanRow& r) { return Cell::text(slab_load_regime(r.row.slab)); });
+             [](const RanRow& r) { return Cell::text(slab_load_regime(r.row.slab)); });
     cols.add(quantity("Dc", "%", "degree_of_compaction_percent", 1, nullptr, show::machine),
-               [](const RanRow& r) { return Cell::number(r.row.degree_of_compaction); });
+             [](const RanRow& r) { return Cell::number(r.row.degree_of_compaction); });
     short_columns(finite_cushion_results(std::nullopt, core::Dimension::Plane2D),
                   batch_finite_columns, false);
 }
@@ -424,9 +422,9 @@ void add_last_result_columns(ResultColumns& cols, const std::vector<BatchRow>& r
             return formula_forces(r)[k].has_value();
         });
         cols.add(quantity(std::string(formulas[k].keyword), "kN",
-                            std::string(formulas[k].keyword) + "_peak_force_N", 1, u::to_kN,
-                            any ? show::all : show::machine),
-                   [k](const RanRow& r) { return Cell::number(r.forces[k]); });
+                          std::string(formulas[k].keyword) + "_peak_force_N", 1, u::to_kN,
+                          any ? show::all : show::machine),
+                 [k](const RanRow& r) { return Cell::number(r.forces[k]); });
     }
     if (std::any_of(rows.begin(), rows.end(),
                     [](const BatchRow& r) { return r.posture.has_value(); }))
@@ -435,9 +433,9 @@ void add_last_result_columns(ResultColumns& cols, const std::vector<BatchRow>& r
                                  : Cell();
         }); // only then: the other batches keep their columns
     cols.add(text_column("first wave complete", "first_wave_complete", show::human | show::csv),
-               [](const RanRow& r) { return Cell::flag(r.row.summary->first_wave_complete); });
+             [](const RanRow& r) { return Cell::flag(r.row.summary->first_wave_complete); });
     cols.add(text_column("warnings", "warnings", show::human | show::csv),
-               [](const RanRow& r) { return Cell::text(joined(r.warnings)); });
+             [](const RanRow& r) { return Cell::text(joined(r.warnings)); });
 }
 
 // JSON: every result after the status; text and CSV: the short columns, then whether the
@@ -446,8 +444,8 @@ void add_last_result_columns(ResultColumns& cols, const std::vector<BatchRow>& r
 report::Table batch_table(const std::vector<BatchRow>& rows) {
     BatchColumns cols;
     InputColumns inputs = cols.over<BatchRow>(&BatchLine::row);
-    ResultColumns results = cols.over<RanRow>(
-        [](const BatchLine& l) { return l.ran ? &*l.ran : nullptr; });
+    ResultColumns results =
+        cols.over<RanRow>([](const BatchLine& l) { return l.ran ? &*l.ran : nullptr; });
     add_input_columns(inputs, rows);
     add_json_result_columns(results);
     add_short_result_columns(results, rows);
@@ -464,8 +462,7 @@ report::Table batch_table(const std::vector<BatchRow>& rows) {
     return cols.table(
         {"rows", "", {}, {}, report::StatusColumn{"status", "status", "error", first_result}},
         lines, [](const BatchLine& l) {
-            return l.ran ? report::Status{}
-                         : report::Status{report::Outcome::Failed, l.row->error};
+            return l.ran ? report::Status{} : report::Status{report::Outcome::Failed, l.row->error};
         });
 }
 

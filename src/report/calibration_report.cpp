@@ -3,11 +3,14 @@
 // cross-validation on other scenes.
 #include "dem_report_parts.hpp"
 #include "rockshed/input/dem_run.hpp"
+#include "rockshed/report/column_table.hpp"
 #include "rockshed/report/dem_run_report.hpp"
 #include "rockshed/report/report.hpp"
 
 #include <fmt/format.h>
 
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,64 +64,72 @@ void add_statistics(report::Record& r, const std::string& label, const std::stri
 }
 
 report::Table definitions_table(const CalibrationResult& r) {
-    report::Table t{
-        "definitions",
-        "Vsigma by definition over the seeds, and how the model reproduces the DEM "
-        "with each (score = mean over seeds of |peak error| + first-wave L2)",
-        {text_column("definition", "definition"),
-         quantity("Vsigma mean", "m/s", "wave_speed_m_s", 1),
-         quantity("sd", "m/s", "wave_speed_sd_m_s", 1),
-         quantity("95 % from", "m/s", "wave_speed_ci_low_m_s", 1),
-         quantity("95 % to", "m/s", "wave_speed_ci_high_m_s", 1),
-         text_column("seeds' values [m/s]", "", show::human),
-         quantity("score", "%", "score", 1, report::percent),
-         quantity("peak error vs mean DEM", "%", "peak_force_error", 1, report::percent),
-         quantity("L2 vs mean DEM", "%", "first_wave_l2_error", 1, report::percent),
-         text_column("recommended", "recommended")}};
-    for (std::size_t i = 0; i < r.definitions.size(); ++i) {
-        const DefinitionScore& d = r.definitions[i];
-        t.add_row(
-            {Cell::text(dem::definition_keyword(d.definition)), Cell::number(d.wave_speed.mean),
-             Cell::number(d.wave_speed.stddev), Cell::number(d.wave_speed.interval_low),
-             Cell::number(d.wave_speed.interval_high), Cell::text(values_text(d.wave_speed, 1)),
-             Cell::number(d.score), Cell::number(d.against_mean.peak_force_error),
-             Cell::number(d.against_mean.first_wave_l2_error), Cell::flag(i == r.recommended)});
-    }
-    return t;
+    using D = DefinitionScore;
+    report::ColumnTable<D> cols;
+    cols.text(text_column("definition", "definition"),
+              [](const D& d) { return dem::definition_keyword(d.definition); })
+        .number(quantity("Vsigma mean", "m/s", "wave_speed_m_s", 1),
+                [](const D& d) { return d.wave_speed.mean; })
+        .number(quantity("sd", "m/s", "wave_speed_sd_m_s", 1),
+                [](const D& d) { return d.wave_speed.stddev; })
+        .number(quantity("95 % from", "m/s", "wave_speed_ci_low_m_s", 1),
+                [](const D& d) { return d.wave_speed.interval_low; })
+        .number(quantity("95 % to", "m/s", "wave_speed_ci_high_m_s", 1),
+                [](const D& d) { return d.wave_speed.interval_high; })
+        .text(text_column("seeds' values [m/s]", "", show::human),
+              [](const D& d) { return values_text(d.wave_speed, 1); })
+        .number(quantity("score", "%", "score", 1, report::percent),
+                [](const D& d) { return d.score; })
+        .number(quantity("peak error vs mean DEM", "%", "peak_force_error", 1, report::percent),
+                [](const D& d) { return d.against_mean.peak_force_error; })
+        .number(quantity("L2 vs mean DEM", "%", "first_wave_l2_error", 1, report::percent),
+                [](const D& d) { return d.against_mean.first_wave_l2_error; })
+        .add(text_column("recommended", "recommended"), [&r](const D& d) {
+            return Cell::flag(static_cast<std::size_t>(&d - r.definitions.data()) == r.recommended);
+        });
+    return cols.table({"definitions",
+                       "Vsigma by definition over the seeds, and how the model reproduces the DEM "
+                       "with each (score = mean over seeds of |peak error| + first-wave L2)",
+                       {}},
+                      r.definitions);
 }
 
 report::Table seeds_table(const CalibrationResult& r) {
-    report::Table t{
-        "seeds",
-        "Each packing seed",
-        {text_column("seed", "seed"), quantity("rho", "kg/m3", "density_kg_m3", 1),
-         quantity("DEM peak", "kN/m", "free_fall_peak_impact_force_N", 1, u::to_kN),
-         quantity("t_p", "ms", "arrival_time_s", 2, u::to_ms),
-         quantity("arrival T/t_p", "m/s", "wave_speed_arrival_m_s", 1),
-         quantity("contact level/t_p", "m/s", "wave_speed_arrival_contact_level_m_s", 1),
-         quantity("loading", "m/s", "wave_speed_loading_m_s", 1),
-         text_column("runs in the fit", "loading_fit_runs"),
-         quantity("waveform", "m/s", "wave_speed_waveform_m_s", 1),
-         quantity("its L2", "%", "waveform_l2_error", 1, report::percent),
-         quantity("its peak error", "%", "waveform_peak_error", 1, report::percent),
-         quantity("L2 at -10 %", "%", "waveform_l2_below", 1, report::percent),
-         quantity("L2 at +10 %", "%", "waveform_l2_above", 1, report::percent),
-         quantity("d2L2/dlnV2", "", "waveform_curvature", 2),
-         text_column("model runs", "waveform_evaluations")}};
-    for (const studies::SeedCalibration& s : r.runs) {
-        const dem::DemRunSummary& ff = s.calibration.free_fall.summary;
-        t.add_row({Cell::integer(static_cast<long long>(s.seed)),
-                   Cell::number(s.calibration.density), Cell::number(ff.peak_impact_force),
-                   Cell::number(ff.arrival_time), Cell::number(s.calibration.wave_speed_arrival),
-                   Cell::number(ff.wave_speed_arrival_contact_level),
-                   Cell::number(s.calibration.wave_speed_loading),
-                   Cell::integer(static_cast<long long>(s.calibration.fit_runs)),
-                   Cell::number(s.waveform.wave_speed), Cell::number(s.waveform.l2_error),
-                   Cell::number(s.waveform.peak_error), Cell::number(s.waveform.l2_below),
-                   Cell::number(s.waveform.l2_above), Cell::number(s.waveform.curvature),
-                   Cell::integer(s.waveform.evaluations)});
-    }
-    return t;
+    using S = studies::SeedCalibration;
+    auto integer = [](auto n) { return Cell::integer(static_cast<long long>(n)); };
+    report::ColumnTable<S> cols;
+    cols.add(text_column("seed", "seed"), [integer](const S& s) { return integer(s.seed); })
+        .number(quantity("rho", "kg/m3", "density_kg_m3", 1),
+                [](const S& s) { return s.calibration.density; })
+        .number(quantity("DEM peak", "kN/m", "free_fall_peak_impact_force_N", 1, u::to_kN),
+                [](const S& s) { return s.calibration.free_fall.summary.peak_impact_force; })
+        .number(quantity("t_p", "ms", "arrival_time_s", 2, u::to_ms),
+                [](const S& s) { return s.calibration.free_fall.summary.arrival_time; })
+        .number(quantity("arrival T/t_p", "m/s", "wave_speed_arrival_m_s", 1),
+                [](const S& s) { return s.calibration.wave_speed_arrival; })
+        .number(quantity("contact level/t_p", "m/s", "wave_speed_arrival_contact_level_m_s", 1),
+                [](const S& s) {
+                    return s.calibration.free_fall.summary.wave_speed_arrival_contact_level;
+                })
+        .number(quantity("loading", "m/s", "wave_speed_loading_m_s", 1),
+                [](const S& s) { return s.calibration.wave_speed_loading; })
+        .add(text_column("runs in the fit", "loading_fit_runs"),
+             [integer](const S& s) { return integer(s.calibration.fit_runs); })
+        .number(quantity("waveform", "m/s", "wave_speed_waveform_m_s", 1),
+                [](const S& s) { return s.waveform.wave_speed; })
+        .number(quantity("its L2", "%", "waveform_l2_error", 1, report::percent),
+                [](const S& s) { return s.waveform.l2_error; })
+        .number(quantity("its peak error", "%", "waveform_peak_error", 1, report::percent),
+                [](const S& s) { return s.waveform.peak_error; })
+        .number(quantity("L2 at -10 %", "%", "waveform_l2_below", 1, report::percent),
+                [](const S& s) { return s.waveform.l2_below; })
+        .number(quantity("L2 at +10 %", "%", "waveform_l2_above", 1, report::percent),
+                [](const S& s) { return s.waveform.l2_above; })
+        .number(quantity("d2L2/dlnV2", "", "waveform_curvature", 2),
+                [](const S& s) { return s.waveform.curvature; })
+        .add(text_column("model runs", "waveform_evaluations"),
+             [integer](const S& s) { return integer(s.waveform.evaluations); });
+    return cols.table({"seeds", "Each packing seed", {}}, r.runs);
 }
 
 std::string shortfall_word(const dem::LoadingPoint& p) {
@@ -137,33 +148,55 @@ std::string shortfall_word(const dem::LoadingPoint& p) {
     return "";
 }
 
+// A constant-velocity run of one seed.
+struct LoadingRun {
+    std::uint64_t seed;
+    const dem::LoadingPoint* point;
+};
+
 report::Table loading_runs_table(const CalibrationResult& r) {
-    report::Table t{"loading_runs",
-                    "Constant-velocity runs (flat punch of the case's width): the window from full "
-                    "engagement to the return of the reflected wave",
-                    {text_column("seed", "seed"), quantity("v", "m/s", "velocity_m_s", 2),
-                     text_column("window", "window"), text_column("in fit", "in_fit"),
-                     quantity("sigma = F/A'", "kPa", "stress_Pa", 1, u::to_kPa),
-                     quantity("F/(rho v A')", "m/s", "wave_speed_m_s", 1),
-                     quantity("from", "ms", "window_start_s", 1, u::to_ms),
-                     quantity("to", "ms", "window_end_s", 1, u::to_ms),
-                     quantity("S from", "m", "window_S_start_m", 3),
-                     quantity("S to", "m", "window_S_end_m", 3),
-                     quantity("return 2T/c - w/2", "ms", "return_time_s", 2, u::to_ms),
-                     quantity("c = T/t_p", "m/s", "wave_speed_arrival_m_s", 1),
-                     quantity("max overlap/r", "", "max_overlap_ratio", 2),
-                     quantity("runtime", "s", "runtime_s", 2)}};
+    using P = dem::LoadingPoint;
+    std::vector<LoadingRun> runs;
     for (const studies::SeedCalibration& s : r.runs)
-        for (const dem::LoadingPoint& p : s.calibration.loading) {
-            const auto value = [&](double x) { return p.samples > 0 ? Cell::number(x) : Cell(); };
-            t.add_row({Cell::integer(static_cast<long long>(s.seed)), Cell::number(p.velocity),
-                       Cell::text(shortfall_word(p)), Cell::flag(p.in_fit), value(p.stress),
-                       value(p.wave_speed), value(p.window_start), value(p.window_end),
-                       value(p.window_start_penetration), value(p.window_end_penetration),
-                       Cell::number(p.return_time), Cell::number(p.wave_speed_arrival),
-                       Cell::number(p.max_overlap_ratio), Cell::number(p.runtime_s)});
-        }
-    return t;
+        for (const dem::LoadingPoint& p : s.calibration.loading)
+            runs.push_back({s.seed, &p});
+    report::ColumnTable<LoadingRun> cols;
+    auto point = cols.over<P>([](const LoadingRun& l) { return l.point; });
+    // The window's values: none for a run without a sample in its window.
+    auto window =
+        cols.over<P>([](const LoadingRun& l) { return l.point->samples > 0 ? l.point : nullptr; });
+    cols.add(text_column("seed", "seed"),
+             [](const LoadingRun& l) { return Cell::integer(static_cast<long long>(l.seed)); });
+    point.number(quantity("v", "m/s", "velocity_m_s", 2), [](const P& p) { return p.velocity; })
+        .add(text_column("window", "window"),
+             [](const P& p) { return Cell::text(shortfall_word(p)); })
+        .add(text_column("in fit", "in_fit"), [](const P& p) { return Cell::flag(p.in_fit); });
+    window
+        .number(quantity("sigma = F/A'", "kPa", "stress_Pa", 1, u::to_kPa),
+                [](const P& p) { return p.stress; })
+        .number(quantity("F/(rho v A')", "m/s", "wave_speed_m_s", 1),
+                [](const P& p) { return p.wave_speed; })
+        .number(quantity("from", "ms", "window_start_s", 1, u::to_ms),
+                [](const P& p) { return p.window_start; })
+        .number(quantity("to", "ms", "window_end_s", 1, u::to_ms),
+                [](const P& p) { return p.window_end; })
+        .number(quantity("S from", "m", "window_S_start_m", 3),
+                [](const P& p) { return p.window_start_penetration; })
+        .number(quantity("S to", "m", "window_S_end_m", 3),
+                [](const P& p) { return p.window_end_penetration; });
+    point
+        .number(quantity("return 2T/c - w/2", "ms", "return_time_s", 2, u::to_ms),
+                [](const P& p) { return p.return_time; })
+        .number(quantity("c = T/t_p", "m/s", "wave_speed_arrival_m_s", 1),
+                [](const P& p) { return p.wave_speed_arrival; })
+        .number(quantity("max overlap/r", "", "max_overlap_ratio", 2),
+                [](const P& p) { return p.max_overlap_ratio; })
+        .number(quantity("runtime", "s", "runtime_s", 2), [](const P& p) { return p.runtime_s; });
+    return cols.table({"loading_runs",
+                       "Constant-velocity runs (flat punch of the case's width): the window from "
+                       "full engagement to the return of the reflected wave",
+                       {}},
+                      runs);
 }
 
 report::Object stiffness_search(const dem::StiffnessSearch& s) {
@@ -179,19 +212,19 @@ report::Object stiffness_search(const dem::StiffnessSearch& s) {
         .add(text_column("converged", "converged"), Cell::flag(s.converged))
         .add(kn, Cell::number(s.normal_stiffness))
         .add(ks, Cell::number(s.shear_stiffness));
-    report::Table its{"iterations",
-                      "",
-                      {text_column("iteration", "", show::human), kn, ks,
-                       quantity("Vsigma", "m/s", "wave_speed_m_s", 1),
-                       quantity("error", "%", "relative_error", 2, report::percent),
-                       quantity("runtime", "s", "runtime_s", 1)}};
-    for (std::size_t i = 0; i < s.iterations.size(); ++i) {
-        const auto& it = s.iterations[i];
-        its.add_row({Cell::integer(static_cast<long long>(i + 1)),
-                     Cell::number(it.normal_stiffness), Cell::number(it.shear_stiffness),
-                     Cell::number(it.wave_speed), Cell::number(it.relative_error),
-                     Cell::number(it.runtime_s)});
-    }
+    using I = dem::StiffnessIteration;
+    report::ColumnTable<I> its;
+    its.add(text_column("iteration", "", show::human),
+            [first = s.iterations.data()](const I& it) {
+                return Cell::integer(static_cast<long long>(&it - first + 1));
+            })
+        .number(kn, [](const I& it) { return it.normal_stiffness; })
+        .number(ks, [](const I& it) { return it.shear_stiffness; })
+        .number(quantity("Vsigma", "m/s", "wave_speed_m_s", 1),
+                [](const I& it) { return it.wave_speed; })
+        .number(quantity("error", "%", "relative_error", 2, report::percent),
+                [](const I& it) { return it.relative_error; })
+        .number(quantity("runtime", "s", "runtime_s", 1), [](const I& it) { return it.runtime_s; });
     const std::string outcome = s.converged ? fmt::format("converged: k_n = {} N/m, k_s = {} N/m",
                                                           format_significant(s.normal_stiffness, 4),
                                                           format_significant(s.shear_stiffness, 4))
@@ -200,7 +233,7 @@ report::Object stiffness_search(const dem::StiffnessSearch& s) {
             fmt::format("k_n for the target Vsigma = {} m/s ({} definition, on the first seed's "
                         "packing; first guess Vsigma ~ sqrt(k_n))",
                         format_significant(s.target), definition),
-            {settings, its, report::Paragraph{outcome}},
+            {settings, its.table({"iterations", "", {}}, s.iterations), report::Paragraph{outcome}},
             show::all};
 }
 
@@ -229,8 +262,7 @@ report::Record calibration_results(const input::DemRunCase& c, const Calibration
             Cell::number(r.density.mean))
         .add(text_column("packing seeds", "seed_count"),
              Cell::integer(static_cast<long long>(r.seeds.size())))
-        .add(quantity("runtime of the calibration", "s", "runtime_s", 1),
-             Cell::number(r.runtime_s))
+        .add(quantity("runtime of the calibration", "s", "runtime_s", 1), Cell::number(r.runtime_s))
         .add(text_column("DEM engine (--engine)", "dem_engine"), Cell::text(r.engine_name));
     return rec;
 }
@@ -338,8 +370,14 @@ report::Column absent_null(report::Column c) {
     return c;
 }
 
-Cell if_present(bool has, double si) {
-    return has ? Cell::number(si) : Cell();
+// The run where it compared what `flag` says (else its columns have no value).
+std::function<const CheckRun*(const CheckRun&)> compared(bool CheckRun::*flag) {
+    return [flag](const CheckRun& r) { return r.*flag ? &r : nullptr; };
+}
+
+// A valid load on the slab of the run (none: its columns have no value).
+const core::TransmissionResult* valid_slab(const CheckRun& r) {
+    return r.slab && r.slab->valid ? &*r.slab : nullptr;
 }
 
 // The block force with the returning wave (the slab model's coupled run) over the first
@@ -353,47 +391,63 @@ report::Column l2_with_return() {
                                 "first_wave_l2_error_with_return", 1, report::percent));
 }
 
+// The columns with the returning wave (the run's peak error and L2 with it), over the
+// model runs of a table (`Over` a CheckRun).
+template <class Over> void add_return_columns(Over with_return) {
+    with_return
+        .number(peak_error_with_return(),
+                [](const CheckRun& m) { return m.peak_force_error_with_return; })
+        .number(l2_with_return(),
+                [](const CheckRun& m) { return m.first_wave_l2_error_with_return; });
+}
+
 report::Table models_table(const CheckResult& r) {
-    report::Table t{
-        "models",
-        "Analytical model against the mean DEM free fall",
-        {text_column("model with Vsigma", "name"), quantity("Vsigma", "m/s", "wave_speed_m_s", 1),
-         quantity("peak", "kN/m", "peak_force_N", 1, u::to_kN),
-         quantity("peak error", "%", "peak_force_error", 1, report::percent),
-         quantity("time-to-peak error", "ms", "time_to_peak_error_s", 2, u::to_ms),
-         quantity("first-wave L2 error", "%", "first_wave_l2_error", 1, report::percent),
-         peak_error_with_return(), l2_with_return(),
-         quantity("penetration error", "%", "penetration_error", 1, report::percent),
-         quantity("score over seeds", "%", "score", 1, report::percent),
-         absent_null(quantity("F_t", "kN/m", "peak_transmitted_force_N", 1, u::to_kN)),
-         absent_null(quantity("F_t peak error", "%", "transmitted_peak_error", 1, report::percent)),
-         absent_null(quantity("F_t L2 error", "%", "transmitted_l2_error", 1, report::percent)),
-         absent_null(
-             quantity("2nd wave time error", "%", "second_wave_time_error", 1, report::percent)),
-         absent_null(
-             quantity("2nd wave peak error", "%", "second_wave_peak_error", 1, report::percent)),
-         quantity("runtime", "ms", "runtime_s", 2, u::to_ms),
-         text_column("load on the slab", "slab_load_status")}};
-    for (const CheckRun& run : r.runs) {
-        Cell score;
-        for (const DefinitionScore& d : r.calibration.definitions)
-            if (d.against_mean.kind == run.kind)
-                score = Cell::number(d.score);
-        const bool slab = run.slab && run.slab->valid;
-        t.add_row({Cell::text(std::string(check_run_name(run.kind))), Cell::number(run.wave_speed),
-                   Cell::number(run.model.summary.peak_force), Cell::number(run.peak_force_error),
-                   Cell::number(run.time_to_peak_error), Cell::number(run.first_wave_l2_error),
-                   if_present(run.return_compared, run.peak_force_error_with_return),
-                   if_present(run.return_compared, run.first_wave_l2_error_with_return),
-                   Cell::number(run.penetration_error), score,
-                   if_present(slab, slab ? run.slab->peak_transmitted_force : 0.0),
-                   if_present(run.transmitted_compared, run.transmitted_peak_error),
-                   if_present(run.transmitted_compared, run.transmitted_l2_error),
-                   if_present(run.second_wave_compared, run.second_wave_time_error),
-                   if_present(run.second_wave_compared, run.second_wave_peak_error),
-                   Cell::number(run.runtime_s), Cell::text(slab_load_status(run.slab))});
-    }
-    return t;
+    using R = CheckRun;
+    report::ColumnTable<R> cols;
+    cols.text(text_column("model with Vsigma", "name"),
+              [](const R& m) { return std::string(check_run_name(m.kind)); })
+        .number(quantity("Vsigma", "m/s", "wave_speed_m_s", 1),
+                [](const R& m) { return m.wave_speed; })
+        .number(quantity("peak", "kN/m", "peak_force_N", 1, u::to_kN),
+                [](const R& m) { return m.model.summary.peak_force; })
+        .number(quantity("peak error", "%", "peak_force_error", 1, report::percent),
+                [](const R& m) { return m.peak_force_error; })
+        .number(quantity("time-to-peak error", "ms", "time_to_peak_error_s", 2, u::to_ms),
+                [](const R& m) { return m.time_to_peak_error; })
+        .number(quantity("first-wave L2 error", "%", "first_wave_l2_error", 1, report::percent),
+                [](const R& m) { return m.first_wave_l2_error; });
+    add_return_columns(cols.over<R>(compared(&R::return_compared)));
+    cols.number(quantity("penetration error", "%", "penetration_error", 1, report::percent),
+                [](const R& m) { return m.penetration_error; })
+        .number(quantity("score over seeds", "%", "score", 1, report::percent),
+                [&r](const R& m) -> std::optional<double> {
+                    for (const DefinitionScore& d : r.calibration.definitions)
+                        if (d.against_mean.kind == m.kind)
+                            return d.score;
+                    return std::nullopt;
+                });
+    cols.over<core::TransmissionResult>(valid_slab)
+        .number(absent_null(quantity("F_t", "kN/m", "peak_transmitted_force_N", 1, u::to_kN)),
+                [](const core::TransmissionResult& t) { return t.peak_transmitted_force; });
+    cols.over<R>(compared(&R::transmitted_compared))
+        .number(absent_null(
+                    quantity("F_t peak error", "%", "transmitted_peak_error", 1, report::percent)),
+                [](const R& m) { return m.transmitted_peak_error; })
+        .number(
+            absent_null(quantity("F_t L2 error", "%", "transmitted_l2_error", 1, report::percent)),
+            [](const R& m) { return m.transmitted_l2_error; });
+    cols.over<R>(compared(&R::second_wave_compared))
+        .number(absent_null(quantity("2nd wave time error", "%", "second_wave_time_error", 1,
+                                     report::percent)),
+                [](const R& m) { return m.second_wave_time_error; })
+        .number(absent_null(quantity("2nd wave peak error", "%", "second_wave_peak_error", 1,
+                                     report::percent)),
+                [](const R& m) { return m.second_wave_peak_error; });
+    cols.number(quantity("runtime", "ms", "runtime_s", 2, u::to_ms),
+                [](const R& m) { return m.runtime_s; })
+        .text(text_column("load on the slab", "slab_load_status"),
+              [](const R& m) { return slab_load_status(m.slab); });
+    return cols.table({"models", "Analytical model against the mean DEM free fall", {}}, r.runs);
 }
 
 std::string second_wave_note(const studies::Prediction& p) {
@@ -414,36 +468,40 @@ std::string second_wave_note(const studies::Prediction& p) {
 
 report::Table cross_validation_table(const CheckResult& r,
                                      const std::vector<NamedPrediction>& against) {
+    using N = NamedPrediction;
     const DefinitionScore& best = r.calibration.recommendation();
-    report::Table t{
-        "cross_validation",
-        fmt::format("Cross-validation: the model with Vsigma = {} m/s ({}, calibrated on this "
-                    "case) against each scene's DEM (mean over {} seeds)",
-                    v1(best.wave_speed.mean), dem::definition_keyword(best.definition),
-                    r.calibration.seeds.size()),
-        {text_column("scene", "scene"),
-         quantity("DEM peak mean", "kN/m", "dem_peak_impact_force_N", 1, u::to_kN),
-         quantity("sd", "kN/m", "dem_peak_impact_force_sd_N", 1, u::to_kN),
-         quantity("model peak", "kN/m", "model_peak_force_N", 1, u::to_kN),
-         quantity("peak error", "%", "peak_force_error", 1, report::percent),
-         quantity("first-wave L2", "%", "first_wave_l2_error", 1, report::percent),
-         peak_error_with_return(), l2_with_return(),
-         quantity("time-to-peak error", "ms", "time_to_peak_error_s", 2, u::to_ms),
-         quantity("DEM first-wave end", "ms", "dem_first_wave_end_s", 1, u::to_ms),
-         text_column("second wave", "second_wave"),
-         text_column("load on the slab", "slab_load_status")}};
-    for (const NamedPrediction& n : against) {
-        const studies::Prediction& p = n.prediction;
-        const CheckRun& m = p.model;
-        t.add_row({Cell::text(n.scene), Cell::number(p.dem.peak_force.mean),
-                   Cell::number(p.dem.peak_force.stddev), Cell::number(m.model.summary.peak_force),
-                   Cell::number(m.peak_force_error), Cell::number(m.first_wave_l2_error),
-                   if_present(m.return_compared, m.peak_force_error_with_return),
-                   if_present(m.return_compared, m.first_wave_l2_error_with_return),
-                   Cell::number(m.time_to_peak_error), Cell::number(p.dem.mean_first_wave_end),
-                   Cell::text(second_wave_note(p)), Cell::text(slab_load_status(m.slab))});
-    }
-    return t;
+    report::ColumnTable<N> cols;
+    cols.text(text_column("scene", "scene"), [](const N& n) { return n.scene; })
+        .number(quantity("DEM peak mean", "kN/m", "dem_peak_impact_force_N", 1, u::to_kN),
+                [](const N& n) { return n.prediction.dem.peak_force.mean; })
+        .number(quantity("sd", "kN/m", "dem_peak_impact_force_sd_N", 1, u::to_kN),
+                [](const N& n) { return n.prediction.dem.peak_force.stddev; })
+        .number(quantity("model peak", "kN/m", "model_peak_force_N", 1, u::to_kN),
+                [](const N& n) { return n.prediction.model.model.summary.peak_force; })
+        .number(quantity("peak error", "%", "peak_force_error", 1, report::percent),
+                [](const N& n) { return n.prediction.model.peak_force_error; })
+        .number(quantity("first-wave L2", "%", "first_wave_l2_error", 1, report::percent),
+                [](const N& n) { return n.prediction.model.first_wave_l2_error; });
+    add_return_columns(cols.over<CheckRun>([](const N& n) {
+        const CheckRun& m = n.prediction.model;
+        return m.return_compared ? &m : nullptr;
+    }));
+    cols.number(quantity("time-to-peak error", "ms", "time_to_peak_error_s", 2, u::to_ms),
+                [](const N& n) { return n.prediction.model.time_to_peak_error; })
+        .number(quantity("DEM first-wave end", "ms", "dem_first_wave_end_s", 1, u::to_ms),
+                [](const N& n) { return n.prediction.dem.mean_first_wave_end; })
+        .text(text_column("second wave", "second_wave"),
+              [](const N& n) { return second_wave_note(n.prediction); })
+        .text(text_column("load on the slab", "slab_load_status"),
+              [](const N& n) { return slab_load_status(n.prediction.model.slab); });
+    return cols.table(
+        {"cross_validation",
+         fmt::format("Cross-validation: the model with Vsigma = {} m/s ({}, calibrated on this "
+                     "case) against each scene's DEM (mean over {} seeds)",
+                     v1(best.wave_speed.mean), dem::definition_keyword(best.definition),
+                     r.calibration.seeds.size()),
+         {}},
+        against);
 }
 
 report::Record check_results(const input::DemRunCase& c, const CheckResult& r) {

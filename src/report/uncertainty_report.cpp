@@ -97,9 +97,9 @@ std::string method_line(const input::UncertaintyStudy& s) {
                           s.slab_models == input::MonteCarloSlabModels::FiniteCushion
                               ? "finite cushion"
                               : "transmitted-force model");
-    return fmt::format(
-        "{} samples, seed {}, {}; quantile intervals at {} % (order statistics){}",
-        s.settings.samples, s.settings.seed, solver, percent_text(s.settings.confidence), slab);
+    return fmt::format("{} samples, seed {}, {}; quantile intervals at {} % (order statistics){}",
+                       s.settings.samples, s.settings.seed, solver,
+                       percent_text(s.settings.confidence), slab);
 }
 
 report::Table inputs_table(const input::UncertaintyStudy& s) {
@@ -109,24 +109,23 @@ report::Table inputs_table(const input::UncertaintyStudy& s) {
     report::Column std = mean;
     std.label = std.key = "std";
     report::ColumnTable<Input> cols;
-    cols.add(text_column("input", "parameter"), [](const Input& d) { return Cell::text(d.keyword); })
+    cols.add(text_column("input", "parameter"),
+             [](const Input& d) { return Cell::text(d.keyword); })
         .add(text_column("distribution", "distribution"),
              [](const Input& d) { return Cell::text(d.distribution); })
         .add(mean, [](const Input& d) { return Cell::number(d.mean); })
         .add(std, [](const Input& d) { return Cell::number(d.stddev); });
-    return cols.table({"inputs", "Uncertain inputs (case units)", {}, {}, {}, show::human | show::json},
-                      s.described);
+    return cols.table(
+        {"inputs", "Uncertain inputs (case units)", {}, {}, {}, show::human | show::json},
+        s.described);
 }
 
 // The statistics of an output in JSON and CSV, by key (one table: add a row here).
 using Statistics = core::SampleStatistics;
 constexpr std::pair<const char*, double Statistics::*> statistic_fields[] = {
-    {"mean", &Statistics::mean},
-    {"mean_standard_error", &Statistics::mean_standard_error},
-    {"std", &Statistics::stddev},
-    {"std_standard_error", &Statistics::stddev_standard_error},
-    {"min", &Statistics::min},
-    {"max", &Statistics::max},
+    {"mean", &Statistics::mean},         {"mean_standard_error", &Statistics::mean_standard_error},
+    {"std", &Statistics::stddev},        {"std_standard_error", &Statistics::stddev_standard_error},
+    {"min", &Statistics::min},           {"max", &Statistics::max},
     {"kurtosis", &Statistics::kurtosis},
 };
 
@@ -182,8 +181,9 @@ std::string quantile_text(const Quantity& q, const core::QuantileEstimate& e) {
     auto shown = [&](double si) { return q.to_display ? q.to_display(si) : si; };
     const double lead = e.exceeded ? shown(e.low) : shown(e.value);
     const int decimals =
-        lead == 0.0 ? 3
-                    : std::clamp(3 - static_cast<int>(std::floor(std::log10(std::fabs(lead)))), 0, 6);
+        lead == 0.0
+            ? 3
+            : std::clamp(3 - static_cast<int>(std::floor(std::log10(std::fabs(lead)))), 0, 6);
     auto g = [&](double si) { return format_number(shown(si), decimals, q.key); };
     const std::string reaches = "block reaches the slab";
     if (e.exceeded)
@@ -206,14 +206,16 @@ report::Table statistics_table(const core::MonteCarloResult& r, core::Dimension 
         };
     };
     std::vector<StatisticLine> lines{
-        {"mean ± standard error", unless_heavy(&Statistics::mean, &Statistics::mean_standard_error)},
+        {"mean ± standard error",
+         unless_heavy(&Statistics::mean, &Statistics::mean_standard_error)},
         {"std ± standard error",
          unless_heavy(&Statistics::stddev, &Statistics::stddev_standard_error)}};
     for (std::size_t k = 0; k < r.peak_force.quantiles.size(); ++k)
-        lines.push_back({fmt::format("{} % quantile [{} % interval]",
-                                     percent_text(r.peak_force.quantiles[k].probability),
-                                     percent_text(confidence)),
-                         [k](const Quantity& q) { return quantile_text(q, q.stats->quantiles[k]); }});
+        lines.push_back(
+            {fmt::format("{} % quantile [{} % interval]",
+                         percent_text(r.peak_force.quantiles[k].probability),
+                         percent_text(confidence)),
+             [k](const Quantity& q) { return quantile_text(q, q.stats->quantiles[k]); }});
     lines.push_back({"min", [f](const Quantity& q) { return f(q, q.stats->min); }});
     lines.push_back({"max", [f](const Quantity& q) { return f(q, q.stats->max); }});
     lines.push_back({"kurtosis m4/m2² (normal: 3)", [](const Quantity& q) {
@@ -252,8 +254,8 @@ report::Table statistics_csv(const core::MonteCarloResult& r, core::Dimension di
     const std::vector<Event> es = events(r);
     std::vector<CsvLine> lines;
     for (const auto& q : qs)
-        lines.push_back({q.key, q.stats->count, q.stats->mean, q.stats->mean_standard_error,
-                         q.stats, nullptr});
+        lines.push_back(
+            {q.key, q.stats->count, q.stats->mean, q.stats->mean_standard_error, q.stats, nullptr});
     for (const auto& e : es) {
         const core::ProbabilityEstimate& p = *e.estimate;
         lines.push_back({e.key, p.samples, p.value,
@@ -278,8 +280,9 @@ report::Table statistics_csv(const core::MonteCarloResult& r, core::Dimension di
               [](const Statistics& s) { return Cell::flag(s.heavy_tailed); });
     for (std::size_t k = 0; k < r.peak_force.quantiles.size(); ++k) {
         const std::string name = "q" + percent_text(r.peak_force.quantiles[k].probability);
-        stats.add(quantity("", "", name, 3),
-                  [k](const Statistics& s) { return quantile_value(s.quantiles.at(k)); })
+        stats
+            .add(quantity("", "", name, 3),
+                 [k](const Statistics& s) { return quantile_value(s.quantiles.at(k)); })
             .add(quantity("", "", name + "_low", 3),
                  [k](const Statistics& s) { return Cell::number(s.quantiles.at(k).low); })
             .add(quantity("", "", name + "_high", 3),
@@ -300,8 +303,9 @@ report::Table probabilities_table(const core::MonteCarloResult& r, double confid
     report::ColumnTable<Event> cols;
     cols.add(text_column("event", "event"), [](const Event& e) { return Cell::text(e.label); })
         .add(text_column("", "key", show::json), [](const Event& e) { return Cell::text(e.key); })
-        .add(text_column("samples", "count"),
-             [](const Event& e) { return Cell::integer(static_cast<long long>(e.estimate->count)); })
+        .add(
+            text_column("samples", "count"),
+            [](const Event& e) { return Cell::integer(static_cast<long long>(e.estimate->count)); })
         .add(quantity("probability", "%", "probability", 2, report::percent),
              [](const Event& e) { return Cell::number(e.estimate->value); })
         .add(quantity("low", "%", "interval_low", 2, report::percent),
@@ -445,8 +449,8 @@ report::Table finite_cushion_regimes(const core::FiniteCushionStatistics& f, std
         .add(text_column("samples", "samples"),
              [](const Regime& g) { return Cell::integer(static_cast<long long>(g.count)); })
         .add(quantity("share", "%", "share", 2, report::percent), [samples](const Regime& g) {
-            return Cell::number(samples ? static_cast<double>(g.count) / static_cast<double>(samples)
-                                        : 0.0);
+            return Cell::number(
+                samples ? static_cast<double>(g.count) / static_cast<double>(samples) : 0.0);
         });
     return cols.table({"finite_cushion_regimes",
                        "Finite cushion: the regime of the samples (docs/model.md)",
@@ -520,8 +524,9 @@ std::string uncertainty_samples_csv(const input::Study& study, const core::Monte
     using Sample = core::SampleOutput;
     const Sample* first = r.outputs.data();
     report::ColumnTable<Sample> cols;
-    cols.add(text_column("", "sample"),
-             [first](const Sample& o) { return Cell::integer(static_cast<long long>(&o - first)); });
+    cols.add(text_column("", "sample"), [first](const Sample& o) {
+        return Cell::integer(static_cast<long long>(&o - first));
+    });
     for (std::size_t k = 0; k < model.inputs.size(); ++k)
         cols.add(quantity("", "", input::study_parameter_si_key(model.inputs[k].parameter), 6),
                  [k](const Sample& o) { return Cell::number(o.inputs.at(k)); });

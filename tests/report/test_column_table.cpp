@@ -73,8 +73,10 @@ TEST_SUITE("report/column_table") {
 
     TEST_CASE("a row without its results is never asked for them") {
         int calls = 0;
-        const Table t = columns(&calls, false).table(
-            {"runs", "", {}, {}, StatusColumn{"status", "status", "error", ""}}, runs, status);
+        const Table t =
+            columns(&calls, false)
+                .table({"runs", "", {}, {}, StatusColumn{"status", "status", "error", ""}}, runs,
+                       status);
         CHECK(calls == 4); // two columns of results, two runs with a result
         REQUIRE(t.rows.size() == 3);
         REQUIRE(t.columns.size() == 3);
@@ -88,8 +90,10 @@ TEST_SUITE("report/column_table") {
 
     TEST_CASE("a failed row has no value in every format") {
         int calls = 0;
-        const Document doc = document(columns(&calls, false).table(
-            {"runs", "", {}, {}, StatusColumn{"status", "status", "error", ""}}, runs, status));
+        const Document doc =
+            document(columns(&calls, false)
+                         .table({"runs", "", {}, {}, StatusColumn{"status", "status", "error", ""}},
+                                runs, status));
 
         const std::string text = render(doc, ReportFormat::Text);
         const std::size_t b_at = text.find("\n  b ");

@@ -13,19 +13,19 @@
 #include "rockshed/report/report_table.hpp"
 
 #include <functional>
+#include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
 namespace rockshed::report {
 
-template <class Row>
-class ColumnTable {
+template <class Row> class ColumnTable {
   public:
     using Value = std::function<Cell(const Row&)>;
 
     /// The columns over a part of the row (`of` gives it, or nullptr where the row has none).
-    template <class Part>
-    class Over {
+    template <class Part> class Over {
       public:
         /// Adds a column whose value is taken from the part (no value where there is none).
         Over& add(Column column, std::function<Cell(const Part&)> value) {
@@ -34,6 +34,12 @@ class ColumnTable {
                 return part ? value(*part) : Cell();
             });
             return *this;
+        }
+        /// A column of numbers in SI (an empty optional: no value) from the part.
+        Over& number(Column column, std::function<std::optional<double>(const Part&)> value) {
+            return add(std::move(column), [value = std::move(value)](const Part& p) {
+                return Cell::number(value(p));
+            });
         }
 
       private:
@@ -50,9 +56,19 @@ class ColumnTable {
         return *this;
     }
 
+    /// Adds a column of numbers in SI (an empty optional: no value).
+    ColumnTable& number(Column column, std::function<std::optional<double>(const Row&)> value) {
+        return add(std::move(column),
+                   [value = std::move(value)](const Row& r) { return Cell::number(value(r)); });
+    }
+    /// Adds a column of texts.
+    ColumnTable& text(Column column, std::function<std::string(const Row&)> value) {
+        return add(std::move(column),
+                   [value = std::move(value)](const Row& r) { return Cell::text(value(r)); });
+    }
+
     /// The columns over a part that a row may lack.
-    template <class Part>
-    Over<Part> over(std::function<const Part*(const Row&)> of) {
+    template <class Part> Over<Part> over(std::function<const Part*(const Row&)> of) {
         return Over<Part>(this, std::move(of));
     }
 
