@@ -3,6 +3,7 @@
 #include "rockshed/core/postures.hpp"
 #include "rockshed/core/units.hpp"
 #include "rockshed/input/design_scenario.hpp"
+#include "rockshed/report/column_table.hpp"
 #include "rockshed/report/finite_cushion_report.hpp"
 #include "rockshed/report/report.hpp"
 
@@ -329,119 +330,132 @@ std::string si_input(const core::DesignQuantity& q) {
 }
 
 report::Table inputs_table(const CompareRow& row) {
-    report::Table t{"",
-                    "",
-                    {text_column("symbol", "symbol"),
-                     {"value", "", "value", Precision::significant(6), nullptr, show::json, true},
-                     text_column("unit", "unit", show::json),
-                     text_column("value", "", show::human),
-                     text_column("origin", "origin")}};
-    for (const auto& q : row.inputs)
-        t.add_row({Cell::text(q.symbol), Cell::number(q.value), Cell::text(q.unit),
-                   Cell::text(display_value(q)), Cell::text(q.origin)});
-    return t;
+    using Q = core::DesignQuantity;
+    report::ColumnTable<Q> cols;
+    cols.text(text_column("symbol", "symbol"), [](const Q& q) { return q.symbol; })
+        .number({"value", "", "value", Precision::significant(6), nullptr, show::json, true},
+                [](const Q& q) { return q.value; })
+        .text(text_column("unit", "unit", show::json), [](const Q& q) { return q.unit; })
+        .text(text_column("value", "", show::human), display_value)
+        .text(text_column("origin", "origin"), [](const Q& q) { return q.origin; });
+    return cols.table({"", "", {}}, row.inputs);
+}
+
+// "a; b; c".
+std::string joined(const std::vector<std::string>& items) {
+    return fmt::format("{}", fmt::join(items, "; "));
+}
+
+// What became of a method: refused, not run (its missing inputs), or evaluated.
+report::Status method_status(const CompareRow& row) {
+    if (!row.refused.empty())
+        return {report::Outcome::Refused, row.refused};
+    if (!row.evaluated)
+        return {report::Outcome::NotRun, fmt::format("needs: {}", fmt::join(row.needs, ", "))};
+    return {};
 }
 
 report::Table methods_table(const CompareReport& r) {
+    using M = CompareRow;
     report::Column force = quantity("peak force", "kN", "peak_force_N", 1, units::to_kN);
     force.null_if_absent = true;
     report::Column penetration = quantity("penetration", "m", "penetration_m", 3);
     penetration.null_if_absent = true;
-    report::Table t{"methods",
-                    "Methods",
-                    {text_column("method", "method"), text_column("gives", "gives"),
-                     text_column("keyword", "keyword", show::machine),
-                     text_column("evaluated", "evaluated", show::machine), force,
-                     // A 2D model's force per metre has its own key: peak_force_N is on a 3D block.
-                     quantity("peak force", "kN/m", "peak_force_N_per_m", 1, units::to_kN),
-                     penetration, text_column("confidence", "confidence"),
-                     text_column("needs", "needs", show::csv),
-                     text_column("inputs", "inputs", show::csv),
-                     text_column("inputs", "inputs", show::human | show::json),
-                     text_column("needs", "needs", show::json),
-                     text_column("notes", "notes", show::all & ~show::csv),
-                     // A spreadsheet keeps what the report's lists say: the method's notes and
-                     // warnings, and the case's warnings (the same on every row).
-                     text_column("notes", "notes", show::csv),
-                     text_column("case_warnings", "case_warnings", show::csv)},
-                    {},
-                    report::StatusColumn{"status", "status", "status_reason", ""}};
     std::vector<std::string> case_warnings = r.warnings;
     for (std::string& w : penetration_warnings(r))
         case_warnings.push_back(std::move(w));
-    const std::string case_warnings_text = fmt::format("{}", fmt::join(case_warnings, "; "));
-    for (const auto& row : r.rows) {
-        std::vector<std::string> inputs;
-        for (const auto& q : row.inputs)
-            inputs.push_back(si_input(q));
-        report::Status status;
-        if (!row.refused.empty())
-            status = {report::Outcome::Refused, row.refused};
-        else if (!row.evaluated)
-            status = {report::Outcome::NotRun,
-                      fmt::format("needs: {}", fmt::join(row.needs, ", "))};
-        t.add_row({Cell::text(row.method),
-                   Cell::text(std::string(core::load_target_label(row.gives))),
-                   Cell::text(row.keyword), Cell::flag(row.evaluated), Cell::number(row.peak_force),
-                   Cell::number(row.peak_force_per_m), Cell::number(row.penetration),
-                   Cell::text(std::string(method_confidence_label(row.confidence))),
-                   Cell::text(fmt::format("{}", fmt::join(row.needs, "; "))),
-                   Cell::text(fmt::format("{}", fmt::join(inputs, "; "))),
-                   Cell::nested(inputs_table(row)),
-                   Cell::nested(report::List{"", "", row.needs, show::json}),
-                   Cell::nested(report::List{"", "", row.notes, show::all}),
-                   Cell::text(fmt::format("{}", fmt::join(row.notes, "; "))),
-                   Cell::text(case_warnings_text)},
-                  status);
-    }
-    return t;
+    report::ColumnTable<M> cols;
+    cols.text(text_column("method", "method"), [](const M& m) { return m.method; })
+        .text(text_column("gives", "gives"),
+              [](const M& m) { return std::string(core::load_target_label(m.gives)); })
+        .text(text_column("keyword", "keyword", show::machine),
+              [](const M& m) { return m.keyword; })
+        .add(text_column("evaluated", "evaluated", show::machine),
+             [](const M& m) { return Cell::flag(m.evaluated); })
+        .number(force, [](const M& m) { return m.peak_force; })
+        // A 2D model's force per metre has its own key: peak_force_N is on a 3D block.
+        .number(quantity("peak force", "kN/m", "peak_force_N_per_m", 1, units::to_kN),
+                [](const M& m) { return m.peak_force_per_m; })
+        .number(penetration, [](const M& m) { return m.penetration; })
+        .text(text_column("confidence", "confidence"),
+              [](const M& m) { return std::string(method_confidence_label(m.confidence)); })
+        .text(text_column("needs", "needs", show::csv), [](const M& m) { return joined(m.needs); })
+        .text(text_column("inputs", "inputs", show::csv),
+              [](const M& m) {
+                  std::vector<std::string> inputs;
+                  for (const auto& q : m.inputs)
+                      inputs.push_back(si_input(q));
+                  return joined(inputs);
+              })
+        .add(text_column("inputs", "inputs", show::human | show::json),
+             [](const M& m) { return Cell::nested(inputs_table(m)); })
+        .add(text_column("needs", "needs", show::json),
+             [](const M& m) {
+                 return Cell::nested(report::List{"", "", m.needs, show::json});
+             })
+        .add(text_column("notes", "notes", show::all & ~show::csv),
+             [](const M& m) {
+                 return Cell::nested(report::List{"", "", m.notes, show::all});
+             })
+        // A spreadsheet keeps what the report's lists say: the method's notes and warnings,
+        // and the case's warnings (the same on every row).
+        .text(text_column("notes", "notes", show::csv), [](const M& m) { return joined(m.notes); })
+        .text(text_column("case_warnings", "case_warnings", show::csv),
+              [w = joined(case_warnings)](const M&) { return w; });
+    return cols.table({"methods",
+                       "Methods",
+                       {},
+                       {},
+                       report::StatusColumn{"status", "status", "status_reason", ""}},
+                      r.rows, method_status);
 }
 
 // Each method's equation and source (one row per method of the methods table).
 report::Table formulas_table(const CompareReport& r) {
-    report::Table t{"formulas",
-                    "Equations and sources",
-                    {text_column("method", "method"), text_column("keyword", "keyword", show::json),
-                     text_column("equation", "equation"), text_column("source", "source")},
-                    {},
-                    {},
-                    show::human | show::json};
-    for (const auto& row : r.rows)
-        t.add_row({Cell::text(row.method), Cell::text(row.keyword), Cell::text(row.equation),
-                   Cell::text(row.source)});
-    return t;
+    using M = CompareRow;
+    report::ColumnTable<M> cols;
+    cols.text(text_column("method", "method"), [](const M& m) { return m.method; })
+        .text(text_column("keyword", "keyword", show::json), [](const M& m) { return m.keyword; })
+        .text(text_column("equation", "equation"), [](const M& m) { return m.equation; })
+        .text(text_column("source", "source"), [](const M& m) { return m.source; });
+    return cols.table({"formulas", "Equations and sources", {}, {}, {}, show::human | show::json},
+                      r.rows);
 }
 
 } // namespace
 
 report::Table postures_table(const std::vector<PostureRow>& postures, double block_mass,
                              double rock_density) {
+    using P = PostureRow;
     report::Column ft =
         quantity("load on the slab F_t", "kN", "peak_transmitted_force_N", 1, units::to_kN);
     ft.null_if_absent = true;
-    report::Table t{"postures",
-                    fmt::format("Block postures: a natural block of M = {} t, ρ_rock = {} kg/m³ "
-                                "(the model on each equivalent shape, docs/model.md)",
-                                format_significant(units::to_t(block_mass), 4),
-                                format_significant(rock_density, 4)),
-                    {text_column("posture", "posture"), text_column("equivalent shape", "shape"),
-                     text_column("", "shape_keyword", show::json),
-                     quantity("", "", "diameter_m", 4, nullptr, show::json),
-                     quantity("peak force F_f", "kN", "peak_force_N", 1, units::to_kN), ft,
-                     quantity("penetration", "m", "penetration_m", 3),
-                     text_column("reaches slab", "reaches_slab"),
-                     text_column("governing", "governing")},
-                    {},
-                    {},
-                    show::human | show::json};
-    for (const auto& p : postures)
-        t.add_row({Cell::text(p.name), Cell::text(p.shape),
-                   Cell::text(std::string(core::shape_entry(p.parameters.kind).keyword)),
-                   Cell::number(p.parameters.diameter), Cell::number(p.peak_force),
-                   p.transmitted_force ? Cell::number(*p.transmitted_force) : Cell(),
-                   Cell::number(p.penetration), Cell::flag(p.reaches_slab),
-                   Cell::flag(p.governing)});
-    return t;
+    report::ColumnTable<P> cols;
+    cols.text(text_column("posture", "posture"), [](const P& p) { return p.name; })
+        .text(text_column("equivalent shape", "shape"), [](const P& p) { return p.shape; })
+        .text(text_column("", "shape_keyword", show::json),
+              [](const P& p) { return std::string(core::shape_entry(p.parameters.kind).keyword); })
+        .number(quantity("", "", "diameter_m", 4, nullptr, show::json),
+                [](const P& p) { return p.parameters.diameter; })
+        .number(quantity("peak force F_f", "kN", "peak_force_N", 1, units::to_kN),
+                [](const P& p) { return p.peak_force; })
+        .number(ft, [](const P& p) { return p.transmitted_force; })
+        .number(quantity("penetration", "m", "penetration_m", 3),
+                [](const P& p) { return p.penetration; })
+        .add(text_column("reaches slab", "reaches_slab"),
+             [](const P& p) { return Cell::flag(p.reaches_slab); })
+        .add(text_column("governing", "governing"),
+             [](const P& p) { return Cell::flag(p.governing); });
+    return cols.table({"postures",
+                       fmt::format("Block postures: a natural block of M = {} t, ρ_rock = {} kg/m³ "
+                                   "(the model on each equivalent shape, docs/model.md)",
+                                   format_significant(units::to_t(block_mass), 4),
+                                   format_significant(rock_density, 4)),
+                       {},
+                       {},
+                       {},
+                       show::human | show::json},
+                      postures);
 }
 
 namespace {
