@@ -3,6 +3,7 @@
 
 #include "dem_report_parts.hpp"
 #include "rockshed/core/units.hpp"
+#include "rockshed/report/column_table.hpp"
 
 #include <fmt/format.h>
 
@@ -79,17 +80,25 @@ report::Record results(const input::Dem3dCase& c, const lammps::Scene3dReadout& 
 
 // p(r) over static at the peak of F_t: one row per ring.
 report::Table pressure_table(const lammps::Scene3dReadout& r) {
-    report::Table t{"slab_pressure_at_peak",
-                    "Base pressure over static at the peak of F_t, by ring about the axis",
-                    {quantity("r from", "m", "r_inner_m", 3), quantity("r to", "m", "r_outer_m", 3),
-                     quantity("force over static", "kN", "force_N", 2, u::to_kN),
-                     quantity("mean pressure p(r)", "kPa", "pressure_Pa", 2, u::to_kPa)}};
-    for (std::size_t i = 0; i < r.peak_ring_force.size(); ++i)
-        t.add_row({Cell::number(r.ring_width * static_cast<double>(i)),
-                   Cell::number(r.ring_width * static_cast<double>(i + 1)),
-                   Cell::number(r.peak_ring_force[i]), Cell::number(r.peak_ring_pressure[i])});
-    t.show = show::human | show::json;
-    return t;
+    std::vector<std::size_t> rings(r.peak_ring_force.size());
+    for (std::size_t i = 0; i < rings.size(); ++i)
+        rings[i] = i;
+    report::ColumnTable<std::size_t> cols;
+    cols.number(quantity("r from", "m", "r_inner_m", 3),
+                [&r](std::size_t i) { return r.ring_width * static_cast<double>(i); })
+        .number(quantity("r to", "m", "r_outer_m", 3),
+                [&r](std::size_t i) { return r.ring_width * static_cast<double>(i + 1); })
+        .number(quantity("force over static", "kN", "force_N", 2, u::to_kN),
+                [&r](std::size_t i) { return r.peak_ring_force[i]; })
+        .number(quantity("mean pressure p(r)", "kPa", "pressure_Pa", 2, u::to_kPa),
+                [&r](std::size_t i) { return r.peak_ring_pressure[i]; });
+    return cols.table({"slab_pressure_at_peak",
+                       "Base pressure over static at the peak of F_t, by ring about the axis",
+                       {},
+                       {},
+                       {},
+                       show::human | show::json},
+                      rings);
 }
 
 // The same rings in CSV, whose rows are the records' fields: ring k's outer radius and p.
@@ -138,8 +147,8 @@ report::Record settled(const lammps::SettleReport& s, const lammps::Scene3dDefin
 report::Record guards(const input::Dem3dCase& c, const lammps::Scene3dRun& run) {
     const lammps::Scene3dGuardLimits lim;
     const double d = lammps::smallest_sphere_diameter(c.scene);
-    report::Record q{"Physics guards (guards.txt; docs/lammps-3d.md \"Physics guards\")", {},
-                     show::all};
+    report::Record q{
+        "Physics guards (guards.txt; docs/lammps-3d.md \"Physics guards\")", {}, show::all};
     q.add(quantity("smallest centre distance of two spheres in contact", "m",
                    "min_contact_distance_m", 4),
           Cell::number(run.min_contact_distance))
@@ -149,10 +158,10 @@ report::Record guards(const input::Dem3dCase& c, const lammps::Scene3dRun& run) 
         .add(quantity("largest overlap / smaller diameter, at least (limit " +
                           format_significant(lim.overlap_diameter_ratio) + ")",
                       "", "overlap_diameter_ratio_min", 3),
-             Cell::number(std::max(
-                 {0.0, 1.0 - run.min_contact_distance / d,
-                  run.min_grain_distance < 1e19 ? 1.0 - run.min_grain_distance / c.scene.d_min
-                                                : 0.0})))
+             Cell::number(std::max({0.0, 1.0 - run.min_contact_distance / d,
+                                    run.min_grain_distance < 1e19
+                                        ? 1.0 - run.min_grain_distance / c.scene.d_min
+                                        : 0.0})))
         .add(quantity("energy of the moving bodies at the release", "J", "start_energy_J", 0),
              Cell::number(run.start_energy))
         .add(quantity("largest energy / at the release (limit " +

@@ -2,6 +2,7 @@
 #include "rockshed/report/report.hpp"
 
 #include "rockshed/core/units.hpp"
+#include "rockshed/report/column_table.hpp"
 #include "rockshed/report/compare_report.hpp"
 #include "rockshed/report/finite_cushion_report.hpp"
 
@@ -191,18 +192,15 @@ report::Table input_echo(const input::Case& c) {
 }
 
 report::Table given_with_units_table(const std::vector<input::GivenQuantity>& given) {
-    report::Table t{"given_with_units",
-                    "Given with units",
-                    {text_column("key", "key"), text_column("as given", "given"),
-                     report::Column{"value", "", "value", Precision::significant(6)},
-                     text_column("unit", "unit")},
-                    {},
-                    {},
-                    show::human | show::json};
-    for (const auto& g : given)
-        t.add_row({Cell::text(g.key), Cell::text("\"" + g.text + "\""), Cell::number(g.value),
-                   Cell::text(g.unit)});
-    return t;
+    using G = input::GivenQuantity;
+    report::ColumnTable<G> cols;
+    cols.text(text_column("key", "key"), [](const G& g) { return g.key; })
+        .text(text_column("as given", "given"), [](const G& g) { return "\"" + g.text + "\""; })
+        .number({"value", "", "value", Precision::significant(6)},
+                [](const G& g) { return g.value; })
+        .text(text_column("unit", "unit"), [](const G& g) { return g.unit; });
+    return cols.table(
+        {"given_with_units", "Given with units", {}, {}, {}, show::human | show::json}, given);
 }
 
 std::vector<std::string> case_and_run_warnings(const input::Case& c, const core::ImpactSummary& s) {
@@ -302,23 +300,31 @@ report::Record slab_results(const std::optional<core::TransmissionResult>& slab,
 
 report::Table wave_speed_interval_table(core::Dimension dim, const studies::WaveSpeedEnd& central,
                                         const studies::WaveSpeedEnds& ends) {
+    // The three ends, each with its name.
+    struct End {
+        const char* name;
+        const studies::WaveSpeedEnd* end;
+    };
     report::Column ft =
         quantity("load on the slab F_t", force_unit(dim), "peak_transmitted_force_N", 1, u::to_kN);
     ft.null_if_absent = true;
-    report::Table t{
-        "wave_speed_prediction_interval",
-        "Results at the ends of Vσ's 95 % prediction interval (the regression)",
-        {text_column("end of the interval", "end"), quantity("Vσ", "m/s", "wave_speed_m_s", 1),
-         quantity("peak impact force F_f", force_unit(dim), "peak_force_N", 1, u::to_kN), ft,
-         quantity("penetration at the end of the wave", "m", "max_penetration_m", 4)},
-        {},
-        {},
-        show::human | show::json};
-    for (const auto& [end, e] : {std::pair{"low", &ends.low}, std::pair{"central", &central},
-                                 std::pair{"high", &ends.high}})
-        t.add_row({Cell::text(end), Cell::number(e->wave_speed), Cell::number(e->peak_force),
-                   Cell::number(e->transmitted_force), Cell::number(e->penetration)});
-    return t;
+    report::ColumnTable<End> cols;
+    cols.text(text_column("end of the interval", "end"), [](const End& e) { return e.name; })
+        .number(quantity("Vσ", "m/s", "wave_speed_m_s", 1),
+                [](const End& e) { return e.end->wave_speed; })
+        .number(quantity("peak impact force F_f", force_unit(dim), "peak_force_N", 1, u::to_kN),
+                [](const End& e) { return e.end->peak_force; })
+        .number(ft, [](const End& e) { return e.end->transmitted_force; })
+        .number(quantity("penetration at the end of the wave", "m", "max_penetration_m", 4),
+                [](const End& e) { return e.end->penetration; });
+    return cols.table(
+        {"wave_speed_prediction_interval",
+         "Results at the ends of Vσ's 95 % prediction interval (the regression)",
+         {},
+         {},
+         {},
+         show::human | show::json},
+        std::vector<End>{{"low", &ends.low}, {"central", &central}, {"high", &ends.high}});
 }
 
 studies::WaveSpeedEnd central_values(const core::ImpactModel& m, const core::ImpactSummary& s,

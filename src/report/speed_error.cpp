@@ -3,6 +3,7 @@
 
 #include "rockshed/core/design_formulas.hpp"
 #include "rockshed/core/units.hpp"
+#include "rockshed/report/column_table.hpp"
 
 #include <fmt/format.h>
 
@@ -145,22 +146,29 @@ report::Document speed_error_document(const SpeedErrorReport& result, const std:
     vs_tight.null_if_absent = true;
     report::Column vs_dem = vs_tight;
     vs_dem.label = "error vs finest DEM", vs_dem.key = "error_vs_finest_dem";
-    report::Table rows{"rows",
-                       "",
-                       {text_column("scene", "scene"),
-                        text_column("family", "family", show::machine),
-                        text_column("method", "method"), runtime, peak, time_to_peak, vs_tight,
-                        vs_dem, text_column("note", "note", show::human | show::json)},
-                       {},
-                       report::StatusColumn{"status", "status", "status_reason", ""}};
-    for (const auto& r : result.table.rows) {
-        const Labels l = labels(r, result.packings_from_cache);
-        rows.add_row({Cell::text(r.scene), Cell::text(family_keyword(r)), Cell::text(l.method),
-                      Cell::number(r.runtime_s), Cell::number(r.peak_force),
-                      Cell::number(r.time_to_peak), Cell::number(r.error_vs_tight),
-                      Cell::number(r.error_vs_finest_dem), Cell::text(l.note)},
-                     status(r));
-    }
+    // A row with its labels, computed once for its cells.
+    struct Line {
+        const SpeedErrorRow* row;
+        Labels labels;
+    };
+    std::vector<Line> lines;
+    for (const auto& r : result.table.rows)
+        lines.push_back({&r, labels(r, result.packings_from_cache)});
+    report::ColumnTable<Line> cols;
+    cols.text(text_column("scene", "scene"), [](const Line& l) { return l.row->scene; })
+        .text(text_column("family", "family", show::machine),
+              [](const Line& l) { return family_keyword(*l.row); })
+        .text(text_column("method", "method"), [](const Line& l) { return l.labels.method; })
+        .number(runtime, [](const Line& l) { return l.row->runtime_s; })
+        .number(peak, [](const Line& l) { return l.row->peak_force; })
+        .number(time_to_peak, [](const Line& l) { return l.row->time_to_peak; })
+        .number(vs_tight, [](const Line& l) { return l.row->error_vs_tight; })
+        .number(vs_dem, [](const Line& l) { return l.row->error_vs_finest_dem; })
+        .text(text_column("note", "note", show::human | show::json),
+              [](const Line& l) { return l.labels.note; });
+    const report::Table rows = cols.table(
+        {"rows", "", {}, {}, report::StatusColumn{"status", "status", "status_reason", ""}}, lines,
+        [](const Line& l) { return status(*l.row); });
     doc.add(rows);
     doc.add(report::notes_list(
         {"error_vs_tight: against the adaptive integrator at rtol = " +

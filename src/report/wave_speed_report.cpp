@@ -1,6 +1,7 @@
 #include "rockshed/report/wave_speed_report.hpp"
 
 #include "rockshed/files/file_name.hpp"
+#include "rockshed/report/column_table.hpp"
 
 #include <fmt/format.h>
 
@@ -23,79 +24,81 @@ std::string speed(double x) {
     return format_number(x, 1, "wave speed");
 }
 
-// The line's parameters, as the fit report and the table of fits give them.
-std::vector<report::Column> fit_columns(report::Show range_shown) {
-    return {text_column("points", "n"),
-            quantity("intercept", "m/s", "intercept_m_s", 2),
-            quantity("slope", "m/s per %", "slope_m_s_per_percent", 4),
-            quantity("R²", "", "r2", 4),
-            quantity("residual SE", "m/s", "residual_se_m_s", 2),
-            text_column("degrees of freedom", "degrees_of_freedom", range_shown),
+// The line's parameters, as the fit report and the table of fits give them, over a
+// column table (or its part) whose rows are fits.
+template <class Columns> void add_fit_columns(Columns& cols, report::Show range_shown) {
+    using F = core::LinearFit;
+    auto integer = [](std::size_t n) { return Cell::integer(static_cast<long long>(n)); };
+    cols.add(text_column("points", "n"), [integer](const F& f) { return integer(f.n); })
+        .number(quantity("intercept", "m/s", "intercept_m_s", 2),
+                [](const F& f) { return f.intercept; })
+        .number(quantity("slope", "m/s per %", "slope_m_s_per_percent", 4),
+                [](const F& f) { return f.slope; })
+        .number(quantity("R²", "", "r2", 4), [](const F& f) { return f.r2; })
+        .number(quantity("residual SE", "m/s", "residual_se_m_s", 2),
+                [](const F& f) { return f.residual_se; })
+        .add(text_column("degrees of freedom", "degrees_of_freedom", range_shown),
+             [integer](const F& f) { return integer(f.degrees_of_freedom()); })
+        .number(
             quantity("lowest in the data", "%", "predictor_min_percent", 1, nullptr, range_shown),
-            quantity("highest in the data", "%", "predictor_max_percent", 1, nullptr, range_shown)};
+            [](const F& f) { return f.x_min; })
+        .number(
+            quantity("highest in the data", "%", "predictor_max_percent", 1, nullptr, range_shown),
+            [](const F& f) { return f.x_max; });
 }
 
-std::vector<Cell> fit_cells(const core::LinearFit& f) {
-    return {Cell::integer(static_cast<long long>(f.n)),
-            Cell::number(f.intercept),
-            Cell::number(f.slope),
-            Cell::number(f.r2),
-            Cell::number(f.residual_se),
-            Cell::integer(static_cast<long long>(f.degrees_of_freedom())),
-            Cell::number(f.x_min),
-            Cell::number(f.x_max)};
-}
+// A row of the points' table: a point of the fit (its index) or the query (--at).
+struct PointLine {
+    std::size_t index = 0;
+    const core::LinePrediction* query = nullptr;
+};
 
 report::Table points_table(const WaveSpeedFitReport& r) {
+    using L = PointLine;
+    using Q = core::LinePrediction;
     const std::string p(input::keyword(r.points.predictor));
-    report::Table t{
-        "points",
-        "Points and residuals",
-        {text_column("kind", "kind", show::csv), text_column("specimen", "specimen", show::machine),
-         text_column("specimen", "", show::human), text_column("line", "line", show::json),
-         text_column("material", "material", show::csv),
-         text_column("predictor", "predictor", show::csv), quantity(p, "%", "predictor_percent", 1),
-         quantity("Vσ measured", "m/s", "wave_speed_m_s", 1),
-         quantity("Vσ fitted", "m/s", "fitted_m_s", 1),
-         quantity("residual", "m/s", "residual_m_s", 1),
-         quantity("prediction low", "m/s", "prediction_low_m_s", 1, nullptr, show::csv),
-         quantity("prediction high", "m/s", "prediction_high_m_s", 1, nullptr, show::csv),
-         text_column("extrapolated", "extrapolated", show::csv)}};
     const auto& f = r.fit;
-    for (std::size_t i = 0; i < f.n; ++i) {
-        const std::string& specimen = r.points.specimens[i];
-        t.add_row(
-            {Cell::text("point"),
-             Cell::text(specimen),
-             Cell::text(specimen.empty() ? fmt::format("line {}", r.points.lines[i]) : specimen),
-             Cell::integer(r.points.lines[i]),
-             Cell::text(r.points.material),
-             Cell::text(p),
-             Cell::number(f.x[i]),
-             Cell::number(f.y[i]),
-             Cell::number(f.fitted[i]),
-             Cell::number(f.residuals[i]),
-             {},
-             {},
-             {}});
-    }
-    if (r.prediction) { // CSV: a last row "query" carries the prediction
-        const auto& q = *r.prediction;
-        t.add_row({Cell::text("query"),
-                   Cell::text(""),
-                   {},
-                   {},
-                   Cell::text(r.points.material),
-                   Cell::text(p),
-                   Cell::number(q.x),
-                   {},
-                   Cell::number(q.value),
-                   {},
-                   Cell::number(q.low),
-                   Cell::number(q.high),
-                   Cell::flag(q.extrapolated)},
-                  {}, show::csv);
-    }
+    const auto& points = r.points;
+    report::ColumnTable<L> cols;
+    auto point = cols.over<std::size_t>([](const L& l) { return l.query ? nullptr : &l.index; });
+    auto query = cols.over<Q>([](const L& l) { return l.query; });
+    cols.text(text_column("kind", "kind", show::csv),
+              [](const L& l) { return l.query ? "query" : "point"; })
+        .text(text_column("specimen", "specimen", show::machine),
+              [&points](const L& l) { return l.query ? "" : points.specimens[l.index]; });
+    point
+        .add(text_column("specimen", "", show::human),
+             [&points](std::size_t i) {
+                 const std::string& specimen = points.specimens[i];
+                 return Cell::text(specimen.empty() ? fmt::format("line {}", points.lines[i])
+                                                    : specimen);
+             })
+        .add(text_column("line", "line", show::json),
+             [&points](std::size_t i) { return Cell::integer(points.lines[i]); });
+    cols.text(text_column("material", "material", show::csv),
+              [&points](const L&) { return points.material; })
+        .text(text_column("predictor", "predictor", show::csv), [p](const L&) { return p; })
+        .number(quantity(p, "%", "predictor_percent", 1),
+                [&f](const L& l) { return l.query ? l.query->x : f.x[l.index]; });
+    point.number(quantity("Vσ measured", "m/s", "wave_speed_m_s", 1),
+                 [&f](std::size_t i) { return f.y[i]; });
+    cols.number(quantity("Vσ fitted", "m/s", "fitted_m_s", 1),
+                [&f](const L& l) { return l.query ? l.query->value : f.fitted[l.index]; });
+    point.number(quantity("residual", "m/s", "residual_m_s", 1),
+                 [&f](std::size_t i) { return f.residuals[i]; });
+    query
+        .number(quantity("prediction low", "m/s", "prediction_low_m_s", 1, nullptr, show::csv),
+                [](const Q& q) { return q.low; })
+        .number(quantity("prediction high", "m/s", "prediction_high_m_s", 1, nullptr, show::csv),
+                [](const Q& q) { return q.high; })
+        .add(text_column("extrapolated", "extrapolated", show::csv),
+             [](const Q& q) { return Cell::flag(q.extrapolated); });
+    std::vector<L> lines(f.n);
+    for (std::size_t i = 0; i < f.n; ++i)
+        lines[i].index = i;
+    report::Table t = cols.table({"points", "Points and residuals", {}}, lines);
+    if (r.prediction) // CSV: a last row "query" carries the prediction
+        t.add_row(cols.cells(L{0, &*r.prediction}), {}, show::csv);
     return t;
 }
 
@@ -148,11 +151,9 @@ report::Document wave_speed_fit_document(const WaveSpeedFitReport& r) {
     doc.add(report::Paragraph{fmt::format("line: Vσ = {} + {} · {}  [m/s, {} in %]",
                                           format_number(f.intercept, 2, "intercept"),
                                           format_number(f.slope, 4, "slope"), p, p)});
-    report::Record fit{"Fit", {}, show::all};
-    const auto columns = fit_columns(show::all);
-    const auto cells = fit_cells(f);
-    for (std::size_t k = 0; k < columns.size(); ++k)
-        fit.add(columns[k], cells[k]);
+    report::ColumnTable<core::LinearFit> fit_table;
+    add_fit_columns(fit_table, show::all);
+    report::Record fit = fit_table.record("Fit", f);
     fit.fields[6].column.label = p + " " + fit.fields[6].column.label;
     fit.fields[7].column.label = p + " " + fit.fields[7].column.label;
     doc.add(fit);
@@ -225,47 +226,41 @@ PredictorTable build_predictor_table(const input::DataTable& table) {
 namespace {
 
 report::Table fits_table(const PredictorTable& t) {
-    report::Table out{"fits",
-                      "Lines per material and predictor",
-                      {text_column("material", "material"), text_column("predictor", "predictor")},
-                      {},
-                      {},
-                      show::human | show::json};
-    for (const auto& c : fit_columns(show::json))
-        out.columns.push_back(c);
-    out.columns.push_back(quantity("RMS vs Vσmod", "m/s", "rms_error_vs_modified_m_s", 2));
-    out.columns.push_back(
-        quantity("max abs error vs Vσmod", "m/s", "max_abs_error_vs_modified_m_s", 2));
-    for (const auto& s : t.fits) {
-        std::vector<Cell> cells{Cell::text(s.material),
-                                Cell::text(std::string(keyword(s.predictor)))};
-        for (auto& c : fit_cells(s.fit))
-            cells.push_back(std::move(c));
-        cells.push_back(Cell::number(s.rms_error));
-        cells.push_back(Cell::number(s.max_abs_error));
-        out.add_row(std::move(cells));
-    }
-    return out;
+    using S = PredictorFitSummary;
+    report::ColumnTable<S> cols;
+    cols.text(text_column("material", "material"), [](const S& s) { return s.material; })
+        .text(text_column("predictor", "predictor"),
+              [](const S& s) { return std::string(keyword(s.predictor)); });
+    auto fit = cols.over<core::LinearFit>([](const S& s) { return &s.fit; });
+    add_fit_columns(fit, show::json);
+    cols.number(quantity("RMS vs Vσmod", "m/s", "rms_error_vs_modified_m_s", 2),
+                [](const S& s) { return s.rms_error; })
+        .number(quantity("max abs error vs Vσmod", "m/s", "max_abs_error_vs_modified_m_s", 2),
+                [](const S& s) { return s.max_abs_error; });
+    return cols.table(
+        {"fits", "Lines per material and predictor", {}, {}, {}, show::human | show::json}, t.fits);
 }
 
 report::Table tests_table(const PredictorTable& t) {
-    report::Table out{"tests",
-                      "Tests",
-                      {text_column("test", "specimen"), text_column("material", "material"),
-                       quantity("Dr", "%", "Dr_percent", 1), quantity("Dc", "%", "Dc_percent", 1),
-                       quantity("Vσ measured", "m/s", "wave_speed_m_s", 1),
-                       quantity("Vσmod paper", "m/s", "modified_wave_speed_m_s", 1),
-                       quantity("fitted by Dr", "m/s", "fitted_by_Dr_m_s", 1),
-                       quantity("fitted by Dc", "m/s", "fitted_by_Dc_m_s", 1),
-                       quantity("Dr − mod", "m/s", "", 1, nullptr, show::human),
-                       quantity("Dc − mod", "m/s", "", 1, nullptr, show::human)}};
-    for (const auto& row : t.rows)
-        out.add_row({Cell::text(row.specimen), Cell::text(row.material), Cell::number(row.dr),
-                     Cell::number(row.dc), Cell::number(row.measured), Cell::number(row.modified),
-                     Cell::number(row.fitted_dr), Cell::number(row.fitted_dc),
-                     Cell::number(row.fitted_dr - row.modified),
-                     Cell::number(row.fitted_dc - row.modified)});
-    return out;
+    using R = PredictorTableRow;
+    report::ColumnTable<R> cols;
+    cols.text(text_column("test", "specimen"), [](const R& r) { return r.specimen; })
+        .text(text_column("material", "material"), [](const R& r) { return r.material; })
+        .number(quantity("Dr", "%", "Dr_percent", 1), [](const R& r) { return r.dr; })
+        .number(quantity("Dc", "%", "Dc_percent", 1), [](const R& r) { return r.dc; })
+        .number(quantity("Vσ measured", "m/s", "wave_speed_m_s", 1),
+                [](const R& r) { return r.measured; })
+        .number(quantity("Vσmod paper", "m/s", "modified_wave_speed_m_s", 1),
+                [](const R& r) { return r.modified; })
+        .number(quantity("fitted by Dr", "m/s", "fitted_by_Dr_m_s", 1),
+                [](const R& r) { return r.fitted_dr; })
+        .number(quantity("fitted by Dc", "m/s", "fitted_by_Dc_m_s", 1),
+                [](const R& r) { return r.fitted_dc; })
+        .number(quantity("Dr − mod", "m/s", "", 1, nullptr, show::human),
+                [](const R& r) { return r.fitted_dr - r.modified; })
+        .number(quantity("Dc − mod", "m/s", "", 1, nullptr, show::human),
+                [](const R& r) { return r.fitted_dc - r.modified; });
+    return cols.table({"tests", "Tests", {}}, t.rows);
 }
 
 } // namespace

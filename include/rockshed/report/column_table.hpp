@@ -92,6 +92,14 @@ template <class Row> class ColumnTable {
         return out;
     }
 
+    /// One row as a record: a field per column, its cell beside its column.
+    Record record(std::string caption, const Row& row, Show show = show::all) const {
+        Record out{std::move(caption), {}, show};
+        for (const auto& c : columns_)
+            out.add(c.column, c.value(row));
+        return out;
+    }
+
     /// `frame` (key, caption, status column, formats: its columns are replaced) with these
     /// columns and one row per row; `status` (if given) says what became of each row.
     template <class Rows>
