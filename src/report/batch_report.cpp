@@ -648,31 +648,31 @@ report::Document batch_pivot_document(const std::vector<studies::BatchRow>& rows
     const auto& e2 = core::study_parameter_entry(p2);
     const std::vector<double> a = axis_values(rows, 0), b = axis_values(rows, 1);
     const std::string fu = force_unit(rows.front().dimension());
-    report::Table t{
-        "pivot",
-        fmt::format("Peak forces over {} (rows) and {} (columns)", e1.keyword, e2.keyword),
-        {quantity(std::string(e1.keyword), d1.unit, input::study_parameter_si_key(p1), 3,
-                  d1.to_display)}};
+    // The point at (x, y) that ran (none: its cells have no value).
+    auto point = [&rows](double x, double y) -> const BatchRow* {
+        const auto it = std::find_if(rows.begin(), rows.end(), [&](const BatchRow& r) {
+            return r.varied[0].value == x && r.varied[1].value == y;
+        });
+        return it != rows.end() && it->ok() ? &*it : nullptr;
+    };
+    report::ColumnTable<double> cols;
+    cols.number(quantity(std::string(e1.keyword), d1.unit, input::study_parameter_si_key(p1), 3,
+                         d1.to_display),
+                [](double x) { return x; });
     for (const auto& q : pivot_quantities)
-        for (const double v : b) {
-            const std::string shown = format_significant(d2.shown(v));
+        for (const double y : b) {
+            const std::string shown = format_significant(d2.shown(y));
             report::Column c =
                 quantity(fmt::format("{} at {} = {} {}", q.label, e2.keyword, shown, d2.unit), fu,
                          fmt::format("{}_{}_{}", q.key, e2.keyword, shown), 1, u::to_kN);
             c.null_if_absent = true;
-            t.columns.push_back(std::move(c));
+            cols.over<BatchRow>([point, y](double x) { return point(x, y); }).number(c, q.value);
         }
-    for (const double x : a) {
-        std::vector<Cell> cells{Cell::number(x)};
-        for (const auto& q : pivot_quantities)
-            for (const double y : b) {
-                const auto it = std::find_if(rows.begin(), rows.end(), [&](const BatchRow& r) {
-                    return r.varied[0].value == x && r.varied[1].value == y;
-                });
-                cells.push_back(it != rows.end() && it->ok() ? Cell::number(q.value(*it)) : Cell());
-            }
-        t.add_row(std::move(cells));
-    }
+    report::Table t = cols.table(
+        {"pivot",
+         fmt::format("Peak forces over {} (rows) and {} (columns)", e1.keyword, e2.keyword),
+         {}},
+        a);
     report::Document doc;
     doc.title = fmt::format("rockshed batch --pivot: {} ({} × {} points; a failed point, or an F_t "
                             "that is no result, shows no number)",
