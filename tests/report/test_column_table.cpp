@@ -163,4 +163,28 @@ TEST_SUITE("report/column_table") {
         CHECK(header[2].key == "time_s");
         CHECK(cells[2].number() == 0.004);
     }
+
+    TEST_CASE("number and text columns; an empty optional is no value; one row as a record") {
+        struct Point {
+            std::string name;
+            std::optional<double> force; ///< [N]
+        };
+        ColumnTable<Point> cols;
+        cols.text(text_column("point", "point"), [](const Point& p) { return p.name; })
+            .number(quantity("force", "kN", "force_N", 1, units::to_kN),
+                    [](const Point& p) { return p.force; });
+        const std::vector<Cell> given = cols.cells({"p1", 1500.0});
+        CHECK(given[0].text() == "p1");
+        CHECK(given[1].number() == 1500.0);
+        CHECK(cols.cells({"p2", std::nullopt})[1].kind() == Cell::Kind::Absent);
+
+        const Record rec = cols.record("Point", {"p1", 1500.0});
+        CHECK(rec.caption == "Point");
+        REQUIRE(rec.fields.size() == 2);
+        CHECK(rec.fields[1].column.key == "force_N");
+        CHECK(rec.fields[1].value.number() == 1500.0);
+        Document doc;
+        doc.add(rec);
+        CHECK(has(render(doc, ReportFormat::Text), "1.5 kN"));
+    }
 }
