@@ -401,30 +401,6 @@ std::vector<std::string> uncertainty_warnings(const core::MonteCarloResult& r, c
     return out;
 }
 
-// The columns of the samples' CSV after the drawn inputs (one table each: add a row):
-// the model's values of the sample (drawn or the case's), its outputs, its flags.
-struct SampleNumber {
-    const char* key;
-    double core::SampleOutput::*field;
-};
-constexpr SampleNumber sample_numbers[] = {
-    {"wave_speed_m_s", &core::SampleOutput::wave_speed},
-    {"impact_velocity_m_s", &core::SampleOutput::impact_velocity},
-    {"thickness_m", &core::SampleOutput::thickness},
-    {"peak_force_N", &core::SampleOutput::peak_force},
-    {"max_penetration_m", &core::SampleOutput::penetration},
-    {"first_wave_duration_s", &core::SampleOutput::first_wave_duration},
-};
-struct SampleFlag {
-    const char* key;
-    bool core::SampleOutput::*field;
-};
-constexpr SampleFlag sample_flags[] = {
-    {"first_wave_complete", &core::SampleOutput::first_wave_complete},
-    {"model_warning", &core::SampleOutput::warned},
-    {"extrapolated", &core::SampleOutput::extrapolated},
-};
-
 const char* sampling_note =
     "sampling error: ± is the standard error (s/√n for the mean; delta method with the 4th moment "
     "for the std); "
@@ -533,15 +509,23 @@ std::string uncertainty_samples_csv(const input::Study& study, const core::Monte
     if (reg)
         cols.add(quantity("", "", reg->predictor_name + "_percent", 6),
                  [](const Sample& o) { return Cell::number(o.predictor); });
-    for (const auto& c : sample_numbers)
-        cols.add(quantity("", "", c.key, 6),
-                 [field = c.field](const Sample& o) { return Cell::number(o.*field); });
-    cols.add(quantity("", "", "peak_transmitted_force_N", 6), [](const Sample& o) {
-        return Cell::number(o.peak_transmitted_force); // none: no T, or on the slab
-    });
-    for (const auto& c : sample_flags)
-        cols.add(text_column("", c.key),
-                 [field = c.field](const Sample& o) { return Cell::flag(o.*field); });
+    // The model's values of the sample (drawn or the case's), its outputs, its flags.
+    cols.number(quantity("", "", "wave_speed_m_s", 6), [](const Sample& o) { return o.wave_speed; })
+        .number(quantity("", "", "impact_velocity_m_s", 6),
+                [](const Sample& o) { return o.impact_velocity; })
+        .number(quantity("", "", "thickness_m", 6), [](const Sample& o) { return o.thickness; })
+        .number(quantity("", "", "peak_force_N", 6), [](const Sample& o) { return o.peak_force; })
+        .number(quantity("", "", "max_penetration_m", 6),
+                [](const Sample& o) { return o.penetration; })
+        .number(quantity("", "", "first_wave_duration_s", 6),
+                [](const Sample& o) { return o.first_wave_duration; })
+        .number(quantity("", "", "peak_transmitted_force_N", 6), // none: no T, or on the slab
+                [](const Sample& o) { return o.peak_transmitted_force; })
+        .add(text_column("", "first_wave_complete"),
+             [](const Sample& o) { return Cell::flag(o.first_wave_complete); })
+        .add(text_column("", "model_warning"), [](const Sample& o) { return Cell::flag(o.warned); })
+        .add(text_column("", "extrapolated"),
+             [](const Sample& o) { return Cell::flag(o.extrapolated); });
     report::Table t = cols.table({"samples", "", {}, {}, {}, show::csv}, r.outputs);
     report::Document doc;
     doc.add(std::move(t));

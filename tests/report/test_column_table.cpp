@@ -164,7 +164,7 @@ TEST_SUITE("report/column_table") {
         CHECK(cells[2].number() == 0.004);
     }
 
-    TEST_CASE("number and text columns; an empty optional is no value; one row as a record") {
+    TEST_CASE("number and text columns, an empty optional as no value, one row as a record") {
         struct Point {
             std::string name;
             std::optional<double> force; ///< [N]
