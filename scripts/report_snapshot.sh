@@ -49,6 +49,7 @@ run demimpact_impact_text "$bin" dem impact examples/dem_small_impact.toml -f te
 run demimpact_impact_markdown "$bin" dem impact examples/dem_small_impact.toml -f markdown -q
 run demimpact_impact_csv "$bin" dem impact examples/dem_small_impact.toml -f csv -q
 run check_impact_json "$bin" check examples/dem_small_impact.toml -f json -q
+for fmt in json csv; do run "calibrate_impact_$fmt" "$bin" dem calibrate examples/dem_small_impact.toml -f $fmt -q; done
 run wavespeed_table "$bin" wave-speed table data/seed_paper_table2.csv --format text
 run wavespeed_fit "$bin" wave-speed fit data/seed_paper_table2.csv --material sand --predictor Dr --format json
 run list_shapes "$bin" list shapes

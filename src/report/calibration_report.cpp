@@ -305,6 +305,13 @@ std::vector<std::string> calibration_notes(const input::DemRunCase& c, const Cal
         "|peak error| + first-wave L2, averaged over the seeds; the lowest is recommended"};
 }
 
+// A table or section that the text, Markdown and JSON show and the CSV leaves out: a CSV is
+// one table (report_table.cpp csv_document), the document's main one.
+template <class Part> Part without_csv(Part part) {
+    part.show = show::human | show::json;
+    return part;
+}
+
 } // namespace
 
 report::Document dem_calibration_document(const input::DemRunCase& c, const CalibrationResult& r,
@@ -313,11 +320,11 @@ report::Document dem_calibration_document(const input::DemRunCase& c, const Cali
         frame("DEM calibration of the stress-wave velocity", version, calibration_results(c, r));
     doc.add(report::Paragraph{recommendation_sentence(r)});
     doc.add(definitions_table(r));
-    doc.add(seeds_table(r));
+    doc.add(without_csv(seeds_table(r))); // the CSV: the definitions table
     doc.add(derived_values(c, r.runs.front().calibration.free_fall.scene));
-    doc.add(loading_runs_table(r));
+    doc.add(without_csv(loading_runs_table(r)));
     if (r.search)
-        doc.add(stiffness_search(*r.search));
+        doc.add(without_csv(stiffness_search(*r.search)));
     std::vector<std::string> warnings;
     for (const studies::SeedCalibration& s : r.runs) {
         for (const std::string& w : s.calibration.free_fall.summary.warnings)
@@ -550,7 +557,7 @@ report::Document check_document(const input::DemRunCase& c, const CheckResult& r
     report::Document doc =
         frame("Analytical model vs DEM on the same scene", version, check_results(c, r));
     doc.add(derived_values(c, r.calibration.runs.front().calibration.free_fall.scene));
-    doc.add(definitions_table(r.calibration));
+    doc.add(without_csv(definitions_table(r.calibration))); // the CSV: the models table
     doc.add(models_table(r));
     doc.add(report::Record{"",
                            {{text_column("", "best"),
@@ -559,7 +566,7 @@ report::Document check_document(const input::DemRunCase& c, const CheckResult& r
     for (const std::string& finding : check_findings(r))
         doc.add(report::Paragraph{finding});
     if (!against.empty())
-        doc.add(cross_validation_table(r, against));
+        doc.add(without_csv(cross_validation_table(r, against)));
     const std::string samples = format_significant(u::to_ms(c.scene.output_interval));
     std::vector<std::string> notes{
         fmt::format("the DEM is the mean over seeds {}: the mean of the seeds' {} on the first "

@@ -434,3 +434,12 @@ add_test(NAME "cli: a FIFO as the case file is one error line, never a hang"
 set_tests_properties("cli: a FIFO as the case file is one error line, never a hang" PROPERTIES
   TIMEOUT 20
   PASS_REGULAR_EXPRESSION "^rockshed: error: case_fifo\\.toml: file: not a regular file \\(a pipe or a device is not a case file\\)\nexit=1\n$")
+
+# A CSV report is one table: dem calibrate's is the definitions table, check's the models table
+# (the other tables are in text, Markdown and JSON).
+add_test(NAME "cli: dem calibrate and check give a CSV of their main table"
+         COMMAND sh -c "a=$($<TARGET_FILE:rockshed> dem calibrate ${EXAMPLES}/dem_small_impact.toml -q -f csv --cache-dir ${CMAKE_CURRENT_BINARY_DIR}/dem_runs_cache | head -1) && b=$($<TARGET_FILE:rockshed> check ${EXAMPLES}/dem_small_impact.toml -q -f csv --cache-dir ${CMAKE_CURRENT_BINARY_DIR}/dem_runs_cache | head -1) && echo \"$a|$b\""
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties("cli: dem calibrate and check give a CSV of their main table" PROPERTIES
+  PASS_REGULAR_EXPRESSION "^definition,wave_speed_m_s,[A-Za-z0-9_,]*recommended[|]name,wave_speed_m_s,[A-Za-z0-9_,]*slab_load_status"
+  RESOURCE_LOCK dem_runs_cache)
