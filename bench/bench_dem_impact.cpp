@@ -6,6 +6,7 @@
 //   bench_dem_impact [REPEATS=5] [CACHE_DIR]   (from the repository root)
 #include "bench_common.hpp"
 #include "rockshed/core/impact_model.hpp"
+#include "rockshed/input/case_file.hpp"
 #include "rockshed/input/dem_run.hpp"
 
 #include <fmt/format.h>
@@ -33,7 +34,8 @@ using rockshed::core::median;
 int main(int argc, char** argv) {
     const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
     const std::string cache = argc > 2 ? argv[2] : input::default_dem_cache_dir();
-    input::DemRunCase c = input::read_dem_run_case_file("examples/dem_paper_5_2_type2.toml");
+    input::DemRunCase c =
+        *input::read_case_file("examples/dem_paper_5_2_type2.toml", {.dem_run = true}).dem_run;
     c.scene.duration = 0.1; // 100 ms, the paper's analytical run length (Sect. 5.1)
     const auto tp = std::chrono::steady_clock::now();
     const files::CachedPacking pk = input::dem_run_packing(c, cache, false);

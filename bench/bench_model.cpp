@@ -12,6 +12,7 @@
 #include "rockshed/core/uncertainty.hpp"
 #include "rockshed/files/output_file.hpp"
 #include "rockshed/input/case.hpp"
+#include "rockshed/input/case_file.hpp"
 
 #include "rockshed/input/speed_error_scenes.hpp"
 
@@ -92,7 +93,7 @@ std::string finite_cushion_section(const std::vector<std::string>& cases, int re
           "err | S err | MC steps | MC worst err |\n"
           "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& path : cases) {
-        const input::Case c = input::read_case_file(path);
+        const input::Case c = *input::read_case_file(path, {.model = true}).model;
         if (!(c.impact_model.thickness > 0.0))
             continue;
         const std::string name = std::filesystem::path(path).stem().string();
@@ -174,7 +175,7 @@ int main(int argc, char** argv) {
           "err | impulse err |\n";
     md += "|---|---|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& path : cases) {
-        const input::Case c = input::read_case_file(path);
+        const input::Case c = *input::read_case_file(path, {.model = true}).model;
         core::SolverSettings ref_settings;
         ref_settings.rtol = 1e-13;
         const auto ref = core::simulate_impact(c.impact_model, ref_settings).summary;
@@ -216,7 +217,7 @@ int main(int argc, char** argv) {
           "peak err (Monte Carlo's N) |\n";
     md += "|---|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& path : cases) {
-        const input::Case c = input::read_case_file(path);
+        const input::Case c = *input::read_case_file(path, {.model = true}).model;
         if (!(c.impact_model.thickness > 0.0))
             continue;
         const std::string name = std::filesystem::path(path).stem().string();

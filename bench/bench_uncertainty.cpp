@@ -7,8 +7,8 @@
 #include "rockshed/core/statistics.hpp"
 #include "rockshed/core/uncertainty.hpp"
 #include "rockshed/files/output_file.hpp"
+#include "rockshed/input/case_file.hpp"
 #include "rockshed/input/speed_error_scenes.hpp"
-#include "rockshed/input/study.hpp"
 
 #include <fmt/format.h>
 
@@ -73,7 +73,8 @@ int main(int argc, char** argv) {
           "|---|---|---:|---:|---:|---:|---:|---|\n";
     bool consistent = true;
     for (const auto& file : cases) {
-        const rockshed::input::Study study = rockshed::input::read_study_file(file);
+        const rockshed::input::CaseFile study =
+            rockshed::input::read_case_file(file, {.sweep = true, .uncertainty = true});
         if (!study.uncertainty) {
             fmt::print(stderr, "{}: no [uncertainty] table\n", file);
             return 1;
@@ -109,7 +110,7 @@ int main(int argc, char** argv) {
                             std::clock(); // CPU time of all threads of the process
                         const auto t0 = std::chrono::steady_clock::now();
                         const auto res = rockshed::core::run_monte_carlo(
-                            study.base.impact_model, study.base.shape, solver,
+                            study.model->impact_model, study.model->shape, solver,
                             study.uncertainty->inputs, settings);
                         times.push_back(
                             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)

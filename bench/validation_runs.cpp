@@ -7,6 +7,7 @@
 #include "rockshed/core/units.hpp"
 #include "rockshed/dem/calibration.hpp"
 #include "rockshed/files/output_file.hpp"
+#include "rockshed/input/case_file.hpp"
 #include "rockshed/input/dem_run.hpp"
 #include "rockshed/plot/figure.hpp"
 #include "rockshed/report/report.hpp"
@@ -76,7 +77,7 @@ int main(int argc, char** argv) {
 
     // --- packing statistics ------------------------------------------------------
     const input::DemRunCase type2 =
-        input::read_dem_run_case_file("examples/dem_paper_5_2_type2.toml");
+        *input::read_case_file("examples/dem_paper_5_2_type2.toml", {.dem_run = true}).dem_run;
     const files::CachedPacking cp = input::dem_run_packing(type2, cache_dir, false);
     const dem::Packing& pk = cp.packing;
     const auto& rep = pk.report;
@@ -125,8 +126,10 @@ int main(int argc, char** argv) {
                        false};
         std::vector<double> v7, sm7, sf7;
         for (const char* d : {"0.5", "1.0", "1.5", "2.0"}) {
-            const input::DemRunCase c = input::read_dem_run_case_file(
-                std::string("examples/dem_paper_3_flat_D") + d + ".toml");
+            const input::DemRunCase c =
+                *input::read_case_file(std::string("examples/dem_paper_3_flat_D") + d + ".toml",
+                                       {.dem_run = true})
+                     .dem_run;
             const files::CachedPacking p = input::dem_run_packing(c, cache_dir, false);
             const dem::DemRunResult r = run(c, p.packing, c.scene);
             const auto& m = r.summary;
@@ -200,7 +203,7 @@ int main(int argc, char** argv) {
     // --- Sect. 4: type 2 at constant V0 = 2 … 19.8 m/s; free fall from H = 20 m ------
     {
         const input::DemRunCase c =
-            input::read_dem_run_case_file("examples/dem_paper_4_type2.toml");
+            *input::read_case_file("examples/dem_paper_4_type2.toml", {.dem_run = true}).dem_run;
         std::string curves = "V0_m_s,mode,penetration_m,loading_force_avg_N,velocity_m_s,t_s\n";
         plot::Panel pF{"loading force against penetration",
                        "penetration S [m]",
@@ -354,7 +357,7 @@ int main(int argc, char** argv) {
         std::vector<input::DemRunCase> cases;
         std::vector<studies::SceneCase> scenes;
         for (const std::string& f : files) {
-            cases.push_back(input::read_dem_run_case_file(f));
+            cases.push_back(*input::read_case_file(f, {.dem_run = true}).dem_run);
             scenes.push_back(input::scene_case(cases.back()));
         }
         const double vs = cal.recommendation().wave_speed.mean;

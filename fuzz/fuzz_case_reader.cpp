@@ -1,6 +1,6 @@
 // libFuzzer target: the case-file readers on arbitrary text: one parse checked against
 // the case schema, then every part (the model, its [sweep] and [uncertainty], the DEM
-// cushion and the DEM run). Bad input must end in an InputError (file, line, key);
+// cushion, the DEM run and the 3D scene). Bad input must end in an InputError (file, line, key);
 // anything else — a crash, a hang, a sanitizer report, another exception type (a key
 // a reader asks for that the schema lacks is a std::logic_error) — is a finding.
 #include "rockshed/input/case_file.hpp"
@@ -37,6 +37,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         });
         expect_clear_error([&] { (void)input::read_case_parts(doc, {.dem_cushion = true}); });
         expect_clear_error([&] { (void)input::read_case_parts(doc, {.dem_run = true}); });
+        expect_clear_error([&] { (void)input::read_case_parts(doc, {.dem3d = true}); });
     });
     return 0;
 }

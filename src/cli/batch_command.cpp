@@ -10,6 +10,7 @@
 
 #include "rockshed/core/parallel.hpp"
 #include "rockshed/core/uncertainty.hpp"
+#include "rockshed/input/case_file.hpp"
 #include "rockshed/input/study.hpp"
 #include "rockshed/report/report.hpp"
 #include "rockshed/report/study_report.hpp"
@@ -103,7 +104,8 @@ void run_batch_command(const BatchOptions& opt) {
 }
 
 void run_uncertainty_command(const UncertaintyOptions& opt) {
-    input::Study study = input::read_study_file(opt.case_file);
+    input::CaseFile study =
+        input::read_case_file(opt.case_file, {.sweep = true, .uncertainty = true});
     if (!study.uncertainty)
         throw std::runtime_error(fmt::format(
             "{}: no [uncertainty] table (docs/studies.md lists its keys)", opt.case_file));
@@ -115,7 +117,7 @@ void run_uncertainty_command(const UncertaintyOptions& opt) {
     mc.settings.jobs = opt.jobs;
     mc.settings.keep_samples = !opt.samples_file.empty();
     const core::MonteCarloResult result = core::run_monte_carlo(
-        study.base.impact_model, study.base.shape, mc.solver, mc.inputs, mc.settings);
+        study.model->impact_model, study.model->shape, mc.solver, mc.inputs, mc.settings);
     files::OutputSet outputs;
     if (!opt.samples_file.empty())
         outputs.add(opt.samples_file, report::uncertainty_samples_csv(study, result), "--samples");

@@ -7,6 +7,7 @@
 
 #include "rockshed/core/units.hpp"
 #include "rockshed/files/output_file.hpp"
+#include "rockshed/input/case_file.hpp"
 #include "rockshed/input/dem_run.hpp"
 #include "rockshed/plot/figure.hpp"
 #include "rockshed/report/dem_run_report.hpp"
@@ -58,14 +59,14 @@ std::string check_flags(const CheckOptions& opt) {
 void run_check(const CheckOptions& opt) {
     if (!opt.plot_file.empty())
         plot::format_of(opt.plot_file); // refuse a bad name before running
-    input::DemRunCase c = input::read_dem_run_case_file(opt.case_file);
+    input::DemRunCase c = *input::read_case_file(opt.case_file, {.dem_run = true}).dem_run;
     if (opt.seeds > 0)
         c.calibration.seeds = opt.seeds;
     print_case_notes(c, opt.quiet);
     // Every case is read (and refused) before any run starts.
     std::vector<input::DemRunCase> others;
     for (const std::string& path : opt.against) {
-        others.push_back(input::read_dem_run_case_file(path));
+        others.push_back(*input::read_case_file(path, {.dem_run = true}).dem_run);
         print_case_notes(others.back(), opt.quiet);
     }
     files::check_outputs({{opt.output, "-o"}, {opt.plot_file, "--plot"}}); // before the cache

@@ -4,6 +4,7 @@
 
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/input/case.hpp"
+#include "rockshed/input/case_file.hpp"
 #include "rockshed/input/design_scenario.hpp"
 #include "rockshed/report/compare_report.hpp"
 #include "rockshed/report/figures.hpp"
@@ -27,7 +28,7 @@ struct CompareOptions {
 };
 
 void run_compare(const CompareOptions& opt) {
-    const input::Case c = input::read_case_file(opt.case_file);
+    const input::Case c = *input::read_case_file(opt.case_file, {.model = true}).model;
     // A model that refuses the case (an unstable paper scheme) is a row with the status
     // "refused" beside the formulas, not the end of the comparison.
     const report::CompareReport report = report::build_compare_report(

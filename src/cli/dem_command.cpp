@@ -6,6 +6,7 @@
 #include "rockshed/dem/benchmark.hpp"
 #include "rockshed/dem/packing.hpp"
 #include "rockshed/files/packing_cache.hpp"
+#include "rockshed/input/case_file.hpp"
 #include "rockshed/input/dem_case.hpp"
 #include "rockshed/report/dem_pack_report.hpp"
 #include "rockshed/report/json_writer.hpp"
@@ -104,7 +105,8 @@ void run_pack(const PackOptions& opt) {
             "--engine lammps and --out pour a 3D cushion: the 2D LAMMPS scene runs on the "
             "embedded packing itself (dem pack without --engine, then dem impact --engine lammps)");
     const auto t0 = std::chrono::steady_clock::now();
-    const input::DemCase dc = input::read_dem_case_file(opt.case_file);
+    const input::DemCase dc =
+        *input::read_case_file(opt.case_file, {.dem_cushion = true}).dem_cushion;
     files::check_outputs({{opt.output, "-o"}, {opt.save, "--save"}}); // before the cache
     const files::CachedPacking c = files::load_or_generate_packing(
         dc.packing, input::packing_cache_dir(dc, opt.cache_dir, opt.no_cache),
@@ -172,7 +174,8 @@ std::string format_bench(const dem::BenchmarkResult& r, const dem::BenchmarkSett
 void run_bench(const BenchOptions& opt) {
     dem::BenchmarkSettings s;
     if (!opt.case_file.empty()) {
-        const input::DemCase dc = input::read_dem_case_file(opt.case_file);
+        const input::DemCase dc =
+            *input::read_case_file(opt.case_file, {.dem_cushion = true}).dem_cushion;
         s.packing = dc.packing;
         s.world = dc.world;
     }

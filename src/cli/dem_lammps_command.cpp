@@ -119,7 +119,7 @@ void export_scene3d(const DemExportOptions& opt) {
         throw std::invalid_argument(
             "--end-ms, --settle-ms and --mass-classes are for 2D cases: a "
             "3D case sets impact_duration and settle_time in [dem.scene3d]");
-    const input::Dem3dCase c = input::read_dem3d_case_file(opt.case_file);
+    const input::Dem3dCase c = *input::read_case_file(opt.case_file, {.dem3d = true}).dem3d;
     files::check_outputs({{opt.out_dir, "--out"}, {opt.out_dir + "/" + case_copy, "--out"}});
     files::OutputSet outputs;
     outputs.add_folder(opt.out_dir);
@@ -134,7 +134,7 @@ void export_scene3d(const DemExportOptions& opt) {
 void run_dem_export(const DemExportOptions& opt) {
     if (case_is_3d(opt.case_file))
         return export_scene3d(opt);
-    const input::DemRunCase c = input::read_dem_run_case_file(opt.case_file);
+    const input::DemRunCase c = *input::read_case_file(opt.case_file, {.dem_run = true}).dem_run;
     // Before the packing cache is written: the folder's case copy may be the case itself.
     files::check_outputs({{opt.out_dir, "--out"}, {opt.out_dir + "/" + case_copy, "--out"}});
     const files::CachedPacking pk = input::dem_run_packing(c, opt.cache_dir, opt.no_cache);
@@ -170,14 +170,14 @@ void run_dem_import(const DemImportOptions& opt) {
         throw std::runtime_error(case_path +
                                  ": missing: not a run folder of `rockshed dem export`");
     if (case_is_3d(case_path)) {
-        const input::Dem3dCase c = input::read_dem3d_case_file(case_path);
+        const input::Dem3dCase c = *input::read_case_file(case_path, {.dem3d = true}).dem3d;
         std::vector<const char*> names(std::begin(scene3d_outputs), std::end(scene3d_outputs));
         names.push_back(lammps::scene3d_guards_file);
         const lammps::RunOutputs out = read_run_folder(opt.dir, names);
         emit(scene3d_report(c, out, opt.format), opt.output);
         return;
     }
-    const input::DemRunCase c = input::read_dem_run_case_file(case_path);
+    const input::DemRunCase c = *input::read_case_file(case_path, {.dem_run = true}).dem_run;
     const std::string packing_path = opt.dir + "/" + lammps::packing_file;
     files::CachedPacking pk;
     pk.packing =
@@ -240,7 +240,7 @@ bool case_is_3d(const std::string& path) {
 }
 
 void run_dem3d_pack(const Dem3dPackOptions& opt) {
-    const input::Dem3dCase c = input::read_dem3d_case_file(opt.case_file);
+    const input::Dem3dCase c = *input::read_case_file(opt.case_file, {.dem3d = true}).dem3d;
     check_3d_outputs(opt.output, opt.out_dir);
     if (!opt.quiet)
         print_scene3d(c, "pour and settle in LAMMPS");
@@ -269,7 +269,7 @@ void run_dem3d_impact(const Dem3dImpactOptions& opt) {
     if (opt.engine != lammps_engine)
         throw std::invalid_argument("the embedded DEM is 2D (per metre of depth): a 3D case "
                                     "(dimension = \"3d\") runs with --engine lammps");
-    const input::Dem3dCase c = input::read_dem3d_case_file(opt.case_file);
+    const input::Dem3dCase c = *input::read_case_file(opt.case_file, {.dem3d = true}).dem3d;
     check_3d_outputs(opt.output, opt.out_dir);
     if (!opt.quiet)
         print_scene3d(c, "pour, settle and impact in LAMMPS");

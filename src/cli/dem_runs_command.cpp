@@ -7,6 +7,7 @@
 #include "rockshed/core/units.hpp"
 #include "rockshed/dem/calibration.hpp"
 #include "rockshed/files/output_file.hpp"
+#include "rockshed/input/case_file.hpp"
 #include "rockshed/input/dem3d_case.hpp"
 #include "rockshed/input/dem_run.hpp"
 #include "rockshed/report/dem_run_report.hpp"
@@ -109,9 +110,9 @@ void run_dem3d(const DemImpactOptions& opt) {
 }
 
 void run_dem_impact(const DemImpactOptions& opt) {
-    if (input::is_3d_case(input::read_case_file(opt.case_file)))
+    if (case_is_3d(opt.case_file))
         return run_dem3d(opt);
-    input::DemRunCase c = input::read_dem_run_case_file(opt.case_file);
+    input::DemRunCase c = *input::read_case_file(opt.case_file, {.dem_run = true}).dem_run;
     if (opt.snapshot_ms > 0.0)
         c.scene.snapshot_interval = opt.snapshot_ms / units::ms_per_s;
     print_choices(c, opt.quiet);
@@ -168,7 +169,7 @@ void run_dem_impact(const DemImpactOptions& opt) {
 }
 
 void run_dem_calibrate(const DemCalibrateOptions& opt) {
-    input::DemRunCase c = input::read_dem_run_case_file(opt.case_file);
+    input::DemRunCase c = *input::read_case_file(opt.case_file, {.dem_run = true}).dem_run;
     if (opt.target > 0.0)
         c.calibration.target_wave_speed = opt.target;
     if (!opt.definition.empty())

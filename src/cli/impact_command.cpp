@@ -4,7 +4,7 @@
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/core/slab_pressure.hpp"
 #include "rockshed/input/case.hpp"
-#include "rockshed/input/study.hpp"
+#include "rockshed/input/case_file.hpp"
 #include "rockshed/report/figures.hpp"
 #include "rockshed/report/finite_cushion_report.hpp"
 #include "rockshed/report/report.hpp"
@@ -36,7 +36,8 @@ std::string slab_pressure(const input::Case& c, const core::FiniteCushionResult&
 void run_impact(const ImpactOptions& opt) {
     // The [sweep] and [uncertainty] of the case are read too (and refused when wrong),
     // though impact runs the base case only: a typo there is not left for batch to find.
-    const input::Case c = input::read_study_file(opt.case_file).base;
+    const input::Case c =
+        *input::read_case_file(opt.case_file, {.sweep = true, .uncertainty = true}).model;
     const core::ImpactResult result = core::simulate_impact(c.impact_model, c.solver);
     const std::optional<core::TransmissionResult> slab =
         core::slab_load(c.impact_model, result.summary);

@@ -4,6 +4,7 @@
 
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/input/case.hpp"
+#include "rockshed/input/case_file.hpp"
 #include "rockshed/input/design_scenario.hpp"
 #include "rockshed/input/study.hpp"
 #include "rockshed/report/case_report.hpp"
@@ -59,7 +60,7 @@ std::string figure_svg(const plot::Figure& f, const ReportOptions& opt) {
 
 // The case's [sweep] (its curves and rows) and [uncertainty] (the Monte Carlo's
 // statistics), when it has them, as they would be run by `batch` and `uncertainty`.
-void add_studies(input::Study& study, const ReportOptions& opt, report::HtmlReportInputs& in) {
+void add_studies(input::CaseFile& study, const ReportOptions& opt, report::HtmlReportInputs& in) {
     if (study.sweep && study.sweep->size() > max_report_sweep_points)
         throw std::invalid_argument(fmt::format(
             "{}: the [sweep] has {} points; a report shows at most {} (run batch for more)",
@@ -83,7 +84,7 @@ void add_studies(input::Study& study, const ReportOptions& opt, report::HtmlRepo
         // The figure needs the samples (about 100 bytes each): kept up to this many.
         mc.settings.keep_samples = mc.settings.samples <= max_report_kept_samples;
         const core::MonteCarloResult r = core::run_monte_carlo(
-            study.base.impact_model, study.base.shape, mc.solver, mc.inputs, mc.settings);
+            study.model->impact_model, study.model->shape, mc.solver, mc.inputs, mc.settings);
         if (mc.settings.keep_samples)
             in.figures.push_back(
                 {fmt::format("The case's [uncertainty]: histogram and exceedance curve P(force ≥ "
@@ -91,7 +92,7 @@ void add_studies(input::Study& study, const ReportOptions& opt, report::HtmlRepo
                              r.peak_transmitted_force ? " and of the force on the slab F_t" : "",
                              r.samples),
                  figure_svg(report::uncertainty_figure(studies::monte_carlo_distributions(r),
-                                                       study.base.impact_model.block.dimension),
+                                                       study.model->impact_model.block.dimension),
                             opt)});
         report::Document section = report::uncertainty_document(study, r, ROCKSHED_VERSION);
         if (!mc.settings.keep_samples)
@@ -104,8 +105,9 @@ void add_studies(input::Study& study, const ReportOptions& opt, report::HtmlRepo
 }
 
 void run_report(const ReportOptions& opt) {
-    input::Study study = input::read_study_file(opt.case_file);
-    const input::Case& c = study.base;
+    input::CaseFile study =
+        input::read_case_file(opt.case_file, {.sweep = true, .uncertainty = true});
+    const input::Case& c = *study.model;
     const core::ImpactResult result = core::simulate_impact(c.impact_model, c.solver);
     const std::optional<core::TransmissionResult> slab =
         core::slab_load(c.impact_model, result.summary);

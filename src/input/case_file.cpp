@@ -7,7 +7,6 @@
 #include "rockshed/input/plausibility.hpp"
 
 #include <filesystem>
-#include <stdexcept>
 
 namespace rockshed::input {
 
@@ -59,22 +58,18 @@ CaseParts parts_present(const CaseDocument& doc) {
     return p;
 }
 
-Study CaseFile::study() const {
-    if (!model)
-        throw std::logic_error("CaseFile::study(): the model part was not read");
-    return Study{*model, sweep, uncertainty};
-}
-
 CaseFile read_case_parts(const CaseDocument& doc, CaseParts parts) {
     CaseFile f;
     f.file = files::printable(doc.file()); // as reports show it
     f.title = read_case_title(doc);
-    if (parts.model || parts.dem_run || parts.sweep || parts.uncertainty)
+    if (parts.model || parts.dem_run || parts.dem3d || parts.sweep || parts.uncertainty)
         f.model = read_case(doc);
     if (parts.dem_cushion || parts.dem_run)
         f.dem_cushion = f.model ? read_dem_case(doc, *f.model) : read_dem_case(doc);
     if (parts.dem_run)
         f.dem_run = read_dem_run_case(doc, *f.model, *f.dem_cushion);
+    if (parts.dem3d)
+        f.dem3d = read_dem3d_case(doc, *f.model);
     if (parts.sweep)
         f.sweep = read_sweep(doc, *f.model);
     if (parts.uncertainty)
@@ -82,11 +77,11 @@ CaseFile read_case_parts(const CaseDocument& doc, CaseParts parts) {
     return f;
 }
 
-CaseFile read_case_file_parts(const std::string& path, CaseParts parts) {
+CaseFile read_case_file(const std::string& path, CaseParts parts) {
     return read_case_parts(CaseDocument::from_file(path), parts);
 }
 
-CaseFile read_case_string_parts(std::string_view text, CaseParts parts, const std::string& name) {
+CaseFile read_case_string(std::string_view text, CaseParts parts, const std::string& name) {
     return read_case_parts(CaseDocument::from_string(text, name), parts);
 }
 

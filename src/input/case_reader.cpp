@@ -291,12 +291,4 @@ Case read_case(const CaseDocument& doc) {
     return c;
 }
 
-Case read_case_file(const std::string& path) {
-    return read_case(CaseDocument::from_file(path));
-}
-
-Case read_case_string(std::string_view text, const std::string& name) {
-    return read_case(CaseDocument::from_string(text, name));
-}
-
 } // namespace rockshed::input

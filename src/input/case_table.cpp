@@ -259,7 +259,8 @@ std::vector<studies::BatchCase> read_case_table(const std::string& template_path
         try {
             const std::string row_text =
                 apply_case_row(text, template_path, columns, cells, table_path, table.line(row));
-            cases.push_back(batch_case_of(read_study_string(row_text, read_as), name));
+            cases.push_back(batch_case_of(
+                read_case_string(row_text, {.sweep = true, .uncertainty = true}, read_as), name));
         } catch (const InputError& e) {
             studies::BatchCase failed;
             failed.name = files::printable(name);

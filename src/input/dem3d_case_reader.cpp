@@ -183,16 +183,4 @@ Dem3dCase read_dem3d_case(const CaseDocument& doc, Case model) {
     return c;
 }
 
-Dem3dCase read_dem3d_case(const CaseDocument& doc) {
-    return read_dem3d_case(doc, read_case(doc));
-}
-
-Dem3dCase read_dem3d_case_file(const std::string& path) {
-    return read_dem3d_case(CaseDocument::from_file(path));
-}
-
-Dem3dCase read_dem3d_case_string(std::string_view text, const std::string& name) {
-    return read_dem3d_case(CaseDocument::from_string(text, name));
-}
-
 } // namespace rockshed::input

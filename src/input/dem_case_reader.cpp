@@ -202,14 +202,6 @@ DemCase read_dem_case(const CaseDocument& doc, const Case& model) {
     return read_cushion(doc, &model);
 }
 
-DemCase read_dem_case_file(const std::string& path) {
-    return read_dem_case(CaseDocument::from_file(path));
-}
-
-DemCase read_dem_case_string(std::string_view text, const std::string& name) {
-    return read_dem_case(CaseDocument::from_string(text, name));
-}
-
 std::string default_dem_cache_dir() {
     if (const char* d = std::getenv("ROCKSHED_CACHE_DIR"); d && *d)
         return d;

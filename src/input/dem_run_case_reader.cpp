@@ -192,20 +192,6 @@ DemRunCase read_dem_run_case(const CaseDocument& doc, Case model, DemCase cushio
     return c;
 }
 
-DemRunCase read_dem_run_case(const CaseDocument& doc) {
-    Case model = read_case(doc);
-    DemCase cushion = read_dem_case(doc, model);
-    return read_dem_run_case(doc, std::move(model), std::move(cushion));
-}
-
-DemRunCase read_dem_run_case_file(const std::string& path) {
-    return read_dem_run_case(CaseDocument::from_file(path));
-}
-
-DemRunCase read_dem_run_case_string(std::string_view text, const std::string& name) {
-    return read_dem_run_case(CaseDocument::from_string(text, name));
-}
-
 files::CachedPacking dem_run_packing(const DemRunCase& c, const std::string& cache_dir,
                                      bool no_cache, const dem::ProgressCallback& progress) {
     return files::load_or_generate_packing(c.dem.packing,

@@ -3,6 +3,7 @@
 #include "rockshed/input/study.hpp"
 
 #include "rockshed/files/file_name.hpp"
+#include "rockshed/input/case_file.hpp"
 
 #include <fmt/format.h>
 
@@ -19,7 +20,7 @@ namespace {
 
 studies::BatchCase read_batch_case(const std::string& file) {
     try {
-        return batch_case_of(read_study_file(file), file);
+        return batch_case_of(read_case_file(file, {.sweep = true, .uncertainty = true}), file);
     } catch (const std::exception& e) {
         studies::BatchCase c;
         c.name = files::printable(file);
@@ -53,20 +54,23 @@ std::string skip_reason(const fs::directory_entry& entry) {
 
 } // namespace
 
-studies::BatchCase batch_case_of(const Study& study, const std::string& name) {
+studies::BatchCase batch_case_of(const CaseFile& study, const std::string& name) {
+    if (!study.model)
+        throw std::logic_error("batch_case_of: the model part was not read");
+    const Case& m = *study.model;
     studies::BatchCase c;
     c.name = files::printable(name); // as reports show it
-    c.title = study.base.title;
-    c.shape = study.base.shape;
-    c.model = study.base.impact_model;
-    c.sizing = study.base.sizing;
-    c.solver = study.base.solver;
-    c.fall_height = study.base.fall_height;
-    c.codes = study.base.codes;
-    c.max_dry_density = study.base.density_measures.max_dry_density;
-    c.wave_speed_interval = wave_speed_interval(study.base);
+    c.title = m.title;
+    c.shape = m.shape;
+    c.model = m.impact_model;
+    c.sizing = m.sizing;
+    c.solver = m.solver;
+    c.fall_height = m.fall_height;
+    c.codes = m.codes;
+    c.max_dry_density = m.density_measures.max_dry_density;
+    c.wave_speed_interval = wave_speed_interval(m);
     c.sweep = study.sweep;
-    c.input_warnings = study.base.warnings;
+    c.input_warnings = m.warnings;
     return c;
 }
 

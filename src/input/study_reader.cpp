@@ -382,20 +382,4 @@ std::optional<UncertaintyStudy> read_uncertainty(const CaseDocument& doc, const 
     return read_inputs(*u, c);
 }
 
-Study read_study(const CaseDocument& doc) {
-    Study s;
-    s.base = read_case(doc);
-    s.sweep = read_sweep(doc, s.base);
-    s.uncertainty = read_uncertainty(doc, s.base);
-    return s;
-}
-
-Study read_study_file(const std::string& path) {
-    return read_study(CaseDocument::from_file(path));
-}
-
-Study read_study_string(std::string_view text, const std::string& name) {
-    return read_study(CaseDocument::from_string(text, name));
-}
-
 } // namespace rockshed::input

@@ -2,6 +2,7 @@
 #include "rockshed/report/study_report.hpp"
 
 #include "rockshed/core/units.hpp"
+#include "rockshed/input/case_file.hpp"
 #include "rockshed/input/study.hpp"
 #include "rockshed/report/compare_report.hpp"
 #include "rockshed/report/finite_cushion_report.hpp"
@@ -1116,12 +1117,12 @@ report::Table finite_cushion_regimes(const core::FiniteCushionStatistics& f, std
     return t;
 }
 
-report::Document uncertainty_document(const input::Study& study, const core::MonteCarloResult& r,
+report::Document uncertainty_document(const input::CaseFile& study, const core::MonteCarloResult& r,
                                       const std::string& version) {
-    if (!study.uncertainty)
-        throw std::invalid_argument(study.base.file + ": the case has no [uncertainty] table");
+    if (!study.model || !study.uncertainty)
+        throw std::invalid_argument(study.file + ": the case has no [uncertainty] table");
     const auto& s = *study.uncertainty;
-    const input::Case& c = study.base;
+    const input::Case& c = *study.model;
     const core::Dimension dim = c.impact_model.block.dimension;
     report::Document doc;
     doc.title = "Monte Carlo of the impact force (seed paper Sect. 5.1 model)";
@@ -1164,14 +1165,14 @@ report::Document uncertainty_document(const input::Study& study, const core::Mon
     return doc;
 }
 
-std::string uncertainty_report(const input::Study& study, const core::MonteCarloResult& result,
+std::string uncertainty_report(const input::CaseFile& study, const core::MonteCarloResult& result,
                                ReportFormat format, const std::string& version) {
     return report::render(uncertainty_document(study, result, version), format);
 }
 
-std::string uncertainty_samples_csv(const input::Study& study, const core::MonteCarloResult& r) {
-    if (!study.uncertainty)
-        throw std::invalid_argument(study.base.file + ": the case has no [uncertainty] table");
+std::string uncertainty_samples_csv(const input::CaseFile& study, const core::MonteCarloResult& r) {
+    if (!study.model || !study.uncertainty)
+        throw std::invalid_argument(study.file + ": the case has no [uncertainty] table");
     const auto& model = study.uncertainty->inputs;
     if (r.outputs.size() != r.samples)
         throw std::invalid_argument("the Monte Carlo kept no samples (keep_samples)");

@@ -1,5 +1,6 @@
 // One parsed case file serves every command's parts.
 #include "rockshed/input/case_file.hpp"
+#include "rockshed/input/study.hpp"
 
 #include <fmt/format.h>
 
@@ -79,9 +80,10 @@ TEST_SUITE("input/case_file") {
         REQUIRE(studies.uncertainty);
         CHECK(studies.sweep->size() == 2);
         CHECK(studies.uncertainty->settings.samples == 1000);
-        const input::Study s = studies.study();
-        CHECK(s.base.impact_model.mass == 150.0);
-        CHECK(s.sweep->axes[0].values == std::vector<double>{100.0, 200.0});
+        REQUIRE(studies.model);
+        CHECK(studies.model->impact_model.mass == 150.0);
+        CHECK(studies.sweep->axes[0].values == std::vector<double>{100.0, 200.0});
+        CHECK_FALSE(studies.dem_run);
         // Everything at once, and the title with every part.
         const input::CaseFile all = input::read_case_parts(doc, input::parts_present(doc));
         CHECK(all.title == "every part");
@@ -108,7 +110,68 @@ TEST_SUITE("input/case_file") {
             doctest::Contains("m.toml: [dem]: missing (required table): this "
                               "command needs it; docs/case-keys.md lists its keys"),
             input::InputError);
-        CHECK_THROWS_AS(input::CaseFile{}.study(), std::logic_error);
+        CHECK_THROWS_AS(input::batch_case_of(input::CaseFile{}, "x.toml"), std::logic_error);
+    }
+
+    TEST_CASE("a part reads only its own tables: a bad value elsewhere is not its error") {
+        // Names are checked for the whole file; values only by the part that reads them.
+        auto with = [](const std::string& table, const std::string& line) {
+            std::string text = every_part;
+            text.replace(text.find(table) + table.size(), 0, line);
+            return text;
+        };
+        const std::string bad_packing = with("[dem.packing]\n", "fill_factor = 5\n");
+        CHECK(input::read_case_string(bad_packing, {.model = true}, "p.toml").model);
+        CHECK(input::read_case_string(bad_packing, {.sweep = true, .uncertainty = true}, "p.toml")
+                  .uncertainty);
+        CHECK_THROWS_WITH_AS(input::read_case_string(bad_packing, {.dem_cushion = true}, "p.toml"),
+                             doctest::Contains("p.toml:"), input::InputError);
+        CHECK_THROWS_WITH_AS(input::read_case_string(bad_packing, {.dem_cushion = true}, "p.toml"),
+                             doctest::Contains("[dem.packing] fill_factor"), input::InputError);
+        const std::string bad_scene = with("[dem.scene]\n", "gap = -1.0\n");
+        CHECK(input::read_case_string(bad_scene, {.dem_cushion = true}, "s.toml").dem_cushion);
+        CHECK_THROWS_WITH_AS(input::read_case_string(bad_scene, {.dem_run = true}, "s.toml"),
+                             doctest::Contains("[dem.scene] gap"), input::InputError);
+        const std::string bad_mc = with("[uncertainty]\n", "samples_of = 3\n");
+        CHECK_THROWS_AS(input::read_case_string(bad_mc, {.model = true}, "u.toml"),
+                        input::InputError); // an unknown key: the names, for every part
+        const std::string bad_samples = with("[uncertainty]\n", "confidence = 1.5\n");
+        const input::CaseFile m = input::read_case_string(bad_samples, {.dem_run = true}, "u.toml");
+        CHECK(m.dem_run);
+        CHECK_FALSE(m.uncertainty);
+        CHECK_THROWS_WITH_AS(input::read_case_string(bad_samples, {.uncertainty = true}, "u.toml"),
+                             doctest::Contains("[uncertainty] confidence"), input::InputError);
+    }
+
+    TEST_CASE("a missing required table names the file and the table") {
+        const std::string cushion_only =
+            "[dem]\n[dem.packing]\nwidth = 1.0\nthickness = 0.2\ninterior_margin = 0.04\n";
+        CHECK(input::read_case_string(cushion_only, {.dem_cushion = true}, "d.toml").dem_cushion);
+        for (const CaseParts parts : {CaseParts{.model = true}, CaseParts{.dem_run = true},
+                                      CaseParts{.dem3d = true}, CaseParts{.sweep = true}})
+            CHECK_THROWS_WITH_AS(input::read_case_string(cushion_only, parts, "cases/d.toml"),
+                                 "cases/d.toml: [block]: missing (required table): this command "
+                                 "needs it; docs/case-keys.md lists its keys",
+                                 input::InputError);
+        const std::string model_only = every_part.substr(0, every_part.find("[dem]"));
+        CHECK_THROWS_WITH_AS(input::read_case_string(model_only, {.dem_run = true}, "m.toml"),
+                             doctest::Contains("m.toml: [dem]: missing (required table)"),
+                             input::InputError);
+    }
+
+    TEST_CASE("the 3D scene is a part like the others, on the model it reads") {
+        std::string three_d = every_part.substr(0, every_part.find("[dem]"));
+        three_d.replace(three_d.find("dimension = \"2d\""), 16, "dimension = \"3d\"");
+        const input::CaseFile f = input::read_case_string(three_d, {.dem3d = true}, "3d.toml");
+        REQUIRE(f.model);
+        REQUIRE(f.dem3d);
+        CHECK_FALSE(f.dem_run);
+        CHECK(input::is_3d_case(*f.model));
+        CHECK(f.dem3d->scene.block.mass == f.model->impact_model.mass);
+        CHECK(f.dem3d->scene.thickness == 0.2); // [cushion] thickness
+        // A 2D case is refused at [block] dimension, with the line.
+        CHECK_THROWS_WITH_AS(input::read_case_string(every_part, {.dem3d = true}, "2d.toml"),
+                             doctest::Contains("[block] dimension"), input::InputError);
     }
 
     TEST_CASE("names are checked once for the whole file, whatever the part asked") {
@@ -117,7 +180,7 @@ TEST_SUITE("input/case_file") {
             fmt::format("t.toml:{}: [uncertainty.velocty]: unknown table; did you mean "
                         "[uncertainty.velocity]?",
                         lines(every_part) + 1);
-        CHECK_THROWS_WITH_AS(input::read_case_string_parts(typo, {.dem_cushion = true}, "t.toml"),
+        CHECK_THROWS_WITH_AS(input::read_case_string(typo, {.dem_cushion = true}, "t.toml"),
                              doctest::Contains(expected.c_str()), input::InputError);
     }
 
@@ -128,7 +191,7 @@ TEST_SUITE("input/case_file") {
         CHECK_FALSE(doc.has_table("solver"));
         CHECK_THROWS_WITH_AS(CaseDocument::from_file("/nonexistent/c.toml"),
                              "/nonexistent/c.toml: file: no such case file", input::InputError);
-        const input::CaseFile f = input::read_case_file_parts(
+        const input::CaseFile f = input::read_case_file(
             source_dir + "/examples/dem_paper_5_2_type2.toml", input::CaseParts{.dem_run = true});
         CHECK(f.dem_run->calibration.velocities.size() == 4);
     }

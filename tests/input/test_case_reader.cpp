@@ -1,6 +1,7 @@
 // Case files: every kind of bad input gives an error naming file, line and key.
 #include "rockshed/core/units.hpp"
 #include "rockshed/input/case.hpp"
+#include "rockshed/input/case_file.hpp"
 #include "rockshed/input/toml_reader.hpp"
 
 #include <doctest/doctest.h>
@@ -14,11 +15,17 @@
 using doctest::Approx;
 using rockshed::input::Case;
 using rockshed::input::InputError;
-using rockshed::input::read_case_file;
-using rockshed::input::read_case_string;
 using rockshed::input::WaveSpeedKind;
 
 namespace {
+
+// The model part of a case, as impact and compare read it.
+Case read_model(const std::string& text, const std::string& name = "<string>") {
+    return *rockshed::input::read_case_string(text, {.model = true}, name).model;
+}
+Case read_model_file(const std::string& path) {
+    return *rockshed::input::read_case_file(path, {.model = true}).model;
+}
 
 const std::string block_cap = R"([block]
 mass = 2000.0
@@ -46,7 +53,7 @@ std::string with(const std::string& block, const std::string& more = rest) {
 // The message of the error reading `text` as the case `name`, "no error" if none.
 std::string read_error(const std::string& text, const std::string& name) {
     try {
-        read_case_string(text, name);
+        read_model(text, name);
     } catch (const InputError& e) {
         return std::string(e.what());
     }
@@ -58,7 +65,7 @@ std::string read_error(const std::string& text, const std::string& name) {
 TEST_SUITE("input/case_reader") {
 
     TEST_CASE("a valid case reads into SI structs") {
-        const Case c = read_case_string(with(block_cap), "c.toml");
+        const Case c = read_model(with(block_cap), "c.toml");
         CHECK(c.impact_model.mass == 2000.0);
         CHECK(c.impact_model.impact_velocity ==
               Approx(std::sqrt(2 * rockshed::units::standard_gravity * 40.0)));
@@ -74,9 +81,9 @@ TEST_SUITE("input/case_reader") {
         namespace in = rockshed::input;
         std::string without = rest;
         without.replace(without.find("material = \"sand\"\n"), 18, "");
-        CHECK(read_case_string(with(block_cap, without)).material == in::CushionMaterial::Other);
+        CHECK(read_model(with(block_cap, without)).material == in::CushionMaterial::Other);
         for (const auto& e : in::cushion_material_table()) {
-            const Case c = read_case_string(
+            const Case c = read_model(
                 with(block_cap, without + "material = \"" + std::string(e.keyword) + "\"\n"));
             CHECK(c.material == e.value);
             CHECK(in::keyword(c.material) == e.keyword);
@@ -88,7 +95,7 @@ TEST_SUITE("input/case_reader") {
     }
 
     TEST_CASE("solver keys") {
-        const Case c = read_case_string(
+        const Case c = read_model(
             with(block_cap,
                  rest + "\n[solver]\nintegrator = \"paper\"\ndt = 1e-5\ngravity = false\n"),
             "c.toml");
@@ -96,14 +103,14 @@ TEST_SUITE("input/case_reader") {
         CHECK(c.solver.dt == 1e-5);
         CHECK_FALSE(c.impact_model.gravity);
         CHECK_THROWS_WITH_AS(
-            read_case_string(with(block_cap, rest + "\n[solver]\ndt = 1e-5\n"), "c.toml"),
+            read_model(with(block_cap, rest + "\n[solver]\ndt = 1e-5\n"), "c.toml"),
             doctest::Contains("c.toml:19: [solver] dt: applies to integrator = \"paper\" only"),
             InputError);
     }
 
     TEST_CASE("unknown key, with a suggestion and every key of the table") {
         CHECK_THROWS_WITH_AS(
-            read_case_string(with(block_cap + "diamter = 2.0\n"), "c.toml"),
+            read_model(with(block_cap + "diamter = 2.0\n"), "c.toml"),
             "c.toml:8: [block] diamter: unknown key; did you mean \"diameter\"? (known keys here: "
             "mass, dimension, shape, posture, rock_density, size_from_mass, diameter, edge_radius, "
             "cap_radius, "
@@ -111,7 +118,7 @@ TEST_SUITE("input/case_reader") {
             "points)",
             InputError);
         CHECK_THROWS_WITH_AS(
-            read_case_string(with(block_cap, "[impact]\nhieght = 40.0\n"), "c.toml"),
+            read_model(with(block_cap, "[impact]\nhieght = 40.0\n"), "c.toml"),
             "c.toml:9: [impact] hieght: unknown key; did you mean \"height\"? (known keys here: "
             "height, velocity)",
             InputError);
@@ -119,7 +126,7 @@ TEST_SUITE("input/case_reader") {
 
     TEST_CASE("a misspelt required key is an unknown key that names the missing one") {
         CHECK_THROWS_WITH_AS(
-            read_case_string("[block]\nmas = 2000.0\ndimension = \"2d\"\n" + rest, "c.toml"),
+            read_model("[block]\nmas = 2000.0\ndimension = \"2d\"\n" + rest, "c.toml"),
             doctest::Contains("c.toml:2: [block] mas: unknown key; did you mean \"mass\"? "
                               "(\"mass\" is required and missing)"),
             InputError);
@@ -127,16 +134,16 @@ TEST_SUITE("input/case_reader") {
 
     TEST_CASE("unknown table, with a suggestion") {
         CHECK_THROWS_WITH_AS(
-            read_case_string(with(block_cap, rest + "[solvr]\n"), "c.toml"),
+            read_model(with(block_cap, rest + "[solvr]\n"), "c.toml"),
             doctest::Contains("c.toml:17: [solvr]: unknown table; did you mean [solver]? (known "
                               "tables here: [case], [block],"),
             InputError);
         CHECK_THROWS_WITH_AS(
-            read_case_string(with(block_cap, rest + "[scene]\nmode = \"free_fall\"\n"), "c.toml"),
+            read_model(with(block_cap, rest + "[scene]\nmode = \"free_fall\"\n"), "c.toml"),
             doctest::Contains("c.toml:17: [scene]: unknown table; did you mean [dem.scene]?"),
             InputError);
         CHECK_THROWS_WITH_AS(
-            read_case_string(with(block_cap, rest + "[block.extra]\n"), "c.toml"),
+            read_model(with(block_cap, rest + "[block.extra]\n"), "c.toml"),
             doctest::Contains(
                 "c.toml:17: [block.extra]: unknown table ([block] has no sub-tables)"),
             InputError);
@@ -144,61 +151,58 @@ TEST_SUITE("input/case_reader") {
 
     TEST_CASE("a misplaced key names the table it belongs to") {
         CHECK_THROWS_WITH_AS(
-            read_case_string(with(block_cap, "[impact]\nheight = 40.0\nthickness = 0.9\n"),
-                             "c.toml"),
+            read_model(with(block_cap, "[impact]\nheight = 40.0\nthickness = 0.9\n"), "c.toml"),
             doctest::Contains(
                 "c.toml:10: [impact] thickness: unknown key; it is a key of [cushion], "
                 "[cushion.dem_calibration], [dem.packing] (known keys here: height, velocity)"),
             InputError);
         CHECK_THROWS_WITH_AS(
-            read_case_string("mass = 2.0\n" + with(block_cap), "c.toml"),
+            read_model("mass = 2.0\n" + with(block_cap), "c.toml"),
             doctest::Contains("c.toml:1: mass: unknown key; it is a key of [block] (the top level "
                               "holds tables only: [case], [block]"),
             InputError);
     }
 
     TEST_CASE("the tables of other parts are accepted and left to their readers") {
-        const Case c = read_case_string(
-            with(block_cap, rest + "[dem]\nseed = 3\n[dem.scene]\nmode = \"free_fall\"\n"
-                                   "[sweep]\nparameter = \"mass\"\nvalues = [1.0]\n"),
-            "c.toml");
+        const Case c =
+            read_model(with(block_cap, rest + "[dem]\nseed = 3\n[dem.scene]\nmode = \"free_fall\"\n"
+                                              "[sweep]\nparameter = \"mass\"\nvalues = [1.0]\n"),
+                       "c.toml");
         CHECK(c.impact_model.mass == 2000.0);
         // ...but their names are checked all the same.
         CHECK_THROWS_WITH_AS(
-            read_case_string(with(block_cap, rest + "[dem.scene]\nmod = \"free_fall\"\n"),
-                             "c.toml"),
+            read_model(with(block_cap, rest + "[dem.scene]\nmod = \"free_fall\"\n"), "c.toml"),
             doctest::Contains("c.toml:18: [dem.scene] mod: unknown key; did you mean \"mode\"?"),
             InputError);
     }
 
     TEST_CASE("missing key, wrong type, out of range, non-finite") {
-        CHECK_THROWS_WITH_AS(read_case_string("[block]\ndimension = \"2d\"\n" + rest, "c.toml"),
+        CHECK_THROWS_WITH_AS(read_model("[block]\ndimension = \"2d\"\n" + rest, "c.toml"),
                              "c.toml:1: [block] mass: missing (required key): add mass = a number "
                              "in kg to [block] (the block mass (2D: per metre of depth))",
                              InputError);
-        CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = true\n"), "c.toml"),
+        CHECK_THROWS_WITH_AS(read_model(with("[block]\nmass = true\n"), "c.toml"),
                              "c.toml:2: [block] mass: expected a number in kg, or a string with "
                              "its unit (kg, t, g), got a boolean",
                              InputError);
-        CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = -5.0\n"), "c.toml"),
+        CHECK_THROWS_WITH_AS(read_model(with("[block]\nmass = -5.0\n"), "c.toml"),
                              "c.toml:2: [block] mass: must be > 0 kg (got -5)", InputError);
-        CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = nan\n"), "c.toml"),
+        CHECK_THROWS_WITH_AS(read_model(with("[block]\nmass = nan\n"), "c.toml"),
                              "c.toml:2: [block] mass: must be finite and > 0 kg (got nan)",
                              InputError);
+        CHECK_THROWS_WITH_AS(read_model(with(block_cap, "[impact]\nheight = inf\n"), "c.toml"),
+                             doctest::Contains("[impact] height: must be finite"), InputError);
         CHECK_THROWS_WITH_AS(
-            read_case_string(with(block_cap, "[impact]\nheight = inf\n"), "c.toml"),
-            doctest::Contains("[impact] height: must be finite"), InputError);
-        CHECK_THROWS_WITH_AS(
-            read_case_string(with("[block]\nmass = 1.0\ndimension = \"2D\"\n"), "c.toml"),
+            read_model(with("[block]\nmass = 1.0\ndimension = \"2D\"\n"), "c.toml"),
             "c.toml:3: [block] dimension: unknown value \"2D\"; expected one of \"2d\", \"3d\"",
             InputError);
     }
 
     TEST_CASE("both height and velocity, or neither") {
         CHECK_THROWS_WITH_AS(
-            read_case_string(with(block_cap, "[impact]\nheight = 4.0\nvelocity = 9.0\n"), "c.toml"),
+            read_model(with(block_cap, "[impact]\nheight = 4.0\nvelocity = 9.0\n"), "c.toml"),
             "c.toml:10: [impact] velocity: give either height or velocity, not both", InputError);
-        CHECK_THROWS_WITH_AS(read_case_string(with(block_cap, "[impact]\n"), "c.toml"),
+        CHECK_THROWS_WITH_AS(read_model(with(block_cap, "[impact]\n"), "c.toml"),
                              doctest::Contains("[impact]: missing: give height"), InputError);
     }
 
@@ -212,7 +216,7 @@ cap_radius = 0.8
 cap_height = 0.175
 )";
         CHECK_THROWS_WITH_AS(
-            read_case_string(with(wide), "c.toml"),
+            read_model(with(wide), "c.toml"),
             doctest::Contains("c.toml:7: [block] cap_height: the cap is wider than the block"),
             InputError);
         const std::string mixed = R"([block]
@@ -223,7 +227,7 @@ diameter = 1.0
 cap_radius = 0.8
 )";
         CHECK_THROWS_WITH_AS(
-            read_case_string(with(mixed), "c.toml"),
+            read_model(with(mixed), "c.toml"),
             doctest::Contains("c.toml:6: [block] cap_radius: does not apply to shape \"flat\""),
             InputError);
         const std::string poly = R"([block]
@@ -233,7 +237,7 @@ shape = "profile"
 points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
 )";
         CHECK_THROWS_WITH_AS(
-            read_case_string(with(poly), "c.toml"),
+            read_model(with(poly), "c.toml"),
             doctest::Contains("c.toml:5: [block] points: point 3: the profile must be monotone"),
             InputError);
     }
@@ -241,19 +245,19 @@ points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
     TEST_CASE("cushion values out of range") {
         const std::string bad = "\n[impact]\nvelocity = 10.0\n\n[cushion]\ndensity = "
                                 "0.0\nwave_speed = 98.3\nthickness = 0.9\n";
-        CHECK_THROWS_WITH_AS(read_case_string(with(block_cap, bad), "c.toml"),
+        CHECK_THROWS_WITH_AS(read_model(with(block_cap, bad), "c.toml"),
                              "c.toml:13: [cushion] density: must be > 0 kg/m³ (got 0)", InputError);
         CHECK_THROWS_WITH_AS(
-            read_case_string(with(block_cap, rest + "\n[solver]\nend_fraction = 1.5\n"), "c.toml"),
+            read_model(with(block_cap, rest + "\n[solver]\nend_fraction = 1.5\n"), "c.toml"),
             "c.toml:19: [solver] end_fraction: must be in (0, 1) (got 1.5)", InputError);
     }
 
     TEST_CASE("syntax errors and missing files") {
-        CHECK_THROWS_WITH_AS(read_case_string("[block\nmass = 1\n", "c.toml"),
+        CHECK_THROWS_WITH_AS(read_model("[block\nmass = 1\n", "c.toml"),
                              doctest::Contains("c.toml:1:7: [block]: the table header has no "
                                                "closing ']'"),
                              InputError);
-        CHECK_THROWS_WITH_AS(read_case_file("/nonexistent/case.toml"),
+        CHECK_THROWS_WITH_AS(read_model_file("/nonexistent/case.toml"),
                              doctest::Contains("no such case file"), InputError);
     }
 
@@ -265,7 +269,7 @@ points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
                 name == "dem_small_box.toml")
                 continue;
             CAPTURE(name);
-            CHECK_NOTHROW(read_case_file(entry.path().string()));
+            CHECK_NOTHROW(read_model_file(entry.path().string()));
         }
     }
 
@@ -276,7 +280,7 @@ points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
         // The example's cushion: 20 m onto 1.0 m of gravel, Vσ = 350 m/s.
         const std::string gravel = "[impact]\nheight = 20.0\n[cushion]\ndensity = 1700.0\n"
                                    "wave_speed = 350.0\nthickness = 1.0\n";
-        const Case c = read_case_string(with(natural, gravel), "n.toml");
+        const Case c = read_model(with(natural, gravel), "n.toml");
         REQUIRE(c.rock_density.has_value());
         CHECK(*c.rock_density == 2700.0);
         REQUIRE(c.envelope.has_value());
@@ -290,7 +294,7 @@ points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
                   .epsilon(1e-14));
         CHECK(c.impact_model.block.profile.max_radius() == Approx(0.5 * c.shape.diameter));
         CHECK(c.sizing.rule == rockshed::core::BlockSizing::Rule::Envelope);
-        CHECK_FALSE(read_case_string(with(block_cap), "c.toml").rock_density.has_value());
+        CHECK_FALSE(read_model(with(block_cap), "c.toml").rock_density.has_value());
         auto error_of = [](const std::string& text) { return read_error(text, "n.toml"); };
         CHECK(error_of(with(natural + "shape = \"flat\"\n")) ==
               "n.toml:6: [block] shape: posture = \"envelope\" derives the block's shapes from its "
@@ -324,7 +328,7 @@ points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
     TEST_CASE("size_from_mass: D from mass and rock_density, for the shapes that have one") {
         const std::string sized = "[block]\nmass = 5000.0\ndimension = \"3d\"\nshape = "
                                   "\"hemisphere\"\nsize_from_mass = true\nrock_density = 2650.0\n";
-        const Case c = read_case_string(with(sized), "s.toml");
+        const Case c = read_model(with(sized), "s.toml");
         CHECK(c.sizing.rule == rockshed::core::BlockSizing::Rule::FromMass);
         CHECK(c.shape.diameter ==
               Approx(std::cbrt(6.0 * 5000.0 / (2650.0 * rockshed::units::pi))).epsilon(1e-14));
@@ -345,7 +349,7 @@ points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
         // with D = 1.0 m and T = 0.9 m in 2D: only the density differs, by 2145/1650 − 1.
         const std::string cal = "[cushion.dem_calibration]\ndensity = 1650.0\ndiameter = "
                                 "1.0\nthickness = 0.9\n";
-        const Case c = read_case_string(with(block_cap, rest + cal), "c.toml");
+        const Case c = read_model(with(block_cap, rest + cal), "c.toml");
         REQUIRE(c.warnings.size() == 1);
         CHECK(c.warnings[0] ==
               fmt::format("[cushion] wave_speed was calibrated by the DEM with a cushion density "
@@ -356,11 +360,11 @@ points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
         // Within 2 % of the density and 10 % of D and T, and 2D: no warning.
         const std::string near = "[cushion.dem_calibration]\ndensity = 2120.0\ndiameter = "
                                  "1.05\nthickness = 0.85\ndimension = \"2d\"\n";
-        CHECK(read_case_string(with(block_cap, rest + near), "c.toml").warnings.empty());
+        CHECK(read_model(with(block_cap, rest + near), "c.toml").warnings.empty());
         // A 3D block of D = 1.5 m: the block and the dimension differ too.
         const std::string block_3d = "[block]\nmass = 2000.0\ndimension = \"3d\"\nshape = "
                                      "\"hemisphere\"\ndiameter = 1.5\n";
-        const Case c3 = read_case_string(
+        const Case c3 = read_model(
             with(block_3d, rest + "[cushion.dem_calibration]\ndensity = 2145.0\ndiameter = 1.0\n"),
             "c.toml");
         REQUIRE(c3.warnings.size() == 2);
@@ -393,8 +397,8 @@ friction_angle = "35 deg"
 )";
 
     TEST_CASE("a string carries its unit: the case reads the same SI values as plain numbers") {
-        const Case c = read_case_string(boulder, "u.toml");
-        const Case si = read_case_string(R"([block]
+        const Case c = read_model(boulder, "u.toml");
+        const Case si = read_model(R"([block]
 mass = 5000
 dimension = "3d"
 shape = "hemisphere"
@@ -409,7 +413,7 @@ thickness = 1.2
 lame_constant = 1e6
 friction_angle = 35
 )",
-                                         "si.toml");
+                                   "si.toml");
         CHECK(c.impact_model.mass == Approx(si.impact_model.mass));
         CHECK(c.shape.diameter == Approx(si.shape.diameter));
         CHECK(c.impact_model.impact_velocity == Approx(si.impact_model.impact_velocity));
@@ -430,18 +434,17 @@ friction_angle = 35
     }
 
     TEST_CASE("a unit of another quantity is an error naming file, line, key, unit and units") {
-        CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = \"2 m\"\n"), "c.toml"),
+        CHECK_THROWS_WITH_AS(read_model(with("[block]\nmass = \"2 m\"\n"), "c.toml"),
                              "c.toml:2: [block] mass: \"2 m\": m is not a unit of mass (accepted: "
                              "kg, t, g); m is a unit of length",
                              InputError);
         CHECK_THROWS_WITH_AS(
-            read_case_string(with(block_cap, rest + "[codes]\nfriction_angle = \"35 kPa\"\n"),
-                             "c.toml"),
+            read_model(with(block_cap, rest + "[codes]\nfriction_angle = \"35 kPa\"\n"), "c.toml"),
             "c.toml:18: [codes] friction_angle: \"35 kPa\": kPa is not a unit of angle (accepted: "
             "deg, °, rad); kPa is a unit of pressure",
             InputError);
         // The range is checked on the converted value, in the key's unit.
-        CHECK_THROWS_WITH_AS(read_case_string(with("[block]\nmass = \"-2 t\"\n"), "c.toml"),
+        CHECK_THROWS_WITH_AS(read_model(with("[block]\nmass = \"-2 t\"\n"), "c.toml"),
                              "c.toml:2: [block] mass: must be > 0 kg (got -2000)", InputError);
     }
 
@@ -449,7 +452,7 @@ friction_angle = 35
         std::string slips = with(block_cap, rest);
         slips.replace(slips.find("mass = 2000.0"), 13, "mass = 5");
         slips.replace(slips.find("density = 2145.0"), 16, "density = 1.6");
-        const Case c = read_case_string(slips + "[codes]\nlame_constant = 1000\n", "c.toml");
+        const Case c = read_model(slips + "[codes]\nlame_constant = 1000\n", "c.toml");
         REQUIRE(c.warnings.size() == 3);
         CHECK(c.warnings[0] ==
               "[block] mass 5 kg is unusually small for a rockfall block (did you mean \"5 t\"?)");
@@ -461,11 +464,10 @@ friction_angle = 35
     TEST_CASE("a misspelt required key: did you mean, at the misspelling's line") {
         // [impact] is read without a schema check error here: `heigt` is unknown to the
         // schema, so the check names it first, with the known keys and the near miss.
-        CHECK_THROWS_WITH_AS(
-            read_case_string(with(block_cap, "\n[impact]\nheigt = 40.0\n"), "c.toml"),
-            "c.toml:10: [impact] heigt: unknown key; did you mean \"height\"? "
-            "(known keys here: height, velocity)",
-            InputError);
+        CHECK_THROWS_WITH_AS(read_model(with(block_cap, "\n[impact]\nheigt = 40.0\n"), "c.toml"),
+                             "c.toml:10: [impact] heigt: unknown key; did you mean \"height\"? "
+                             "(known keys here: height, velocity)",
+                             InputError);
     }
 }
 
@@ -474,21 +476,21 @@ TEST_SUITE("input/case_reader density measures") {
         const std::string head = "[block]\nmass = 2000.0\ndimension = \"3d\"\nshape = \"flat\"\n"
                                  "diameter = 1.0\n[impact]\nheight = 10.0\n[cushion]\n"
                                  "wave_speed = 150\nthickness = 1.0\n";
-        const Case dense = read_case_string(head + "density = 1900\nmax_dry_density = 1800\n");
+        const Case dense = read_model(head + "density = 1900\nmax_dry_density = 1800\n");
         REQUIRE(dense.warnings.size() == 1);
         CHECK(dense.warnings[0].find("denser than the Proctor maximum") != std::string::npos);
         CHECK(dense.density_measures.degree_of_compaction.value() ==
               Approx(100.0 * 1900.0 / 1800.0));
         // e = 2650/1900 - 1 = 0.395 < e_min = 0.5: Dr > 100 %.
-        const Case beyond = read_case_string(
+        const Case beyond = read_model(
             head +
             "density = 1900\nmin_void_ratio = 0.5\nmax_void_ratio = 0.9\ngrain_density = 2650\n");
         REQUIRE(beyond.warnings.size() == 1);
         CHECK(beyond.warnings[0].find("is outside [0, 100] %") != std::string::npos);
         CHECK(beyond.warnings[0].find("denser") != std::string::npos);
         const Case inside =
-            read_case_string(head + "density = 1600\nmax_dry_density = 1800\nmin_void_ratio = 0.5\n"
-                                    "max_void_ratio = 0.9\ngrain_density = 2650\n");
+            read_model(head + "density = 1600\nmax_dry_density = 1800\nmin_void_ratio = 0.5\n"
+                              "max_void_ratio = 0.9\ngrain_density = 2650\n");
         CHECK(inside.warnings.empty());
     }
 }

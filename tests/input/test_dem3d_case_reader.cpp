@@ -2,6 +2,7 @@
 // errors at the key's own table and line.
 #include "rockshed/input/dem3d_case.hpp"
 
+#include "rockshed/input/case_file.hpp"
 #include "rockshed/input/toml_reader.hpp"
 
 #include <doctest/doctest.h>
@@ -30,8 +31,13 @@ wave_speed = 154.0
 thickness = 0.9
 )";
 
+// The 3D scene part of a case, as dem pack and dem impact read a 3D case.
+input::Dem3dCase read_scene3d(const std::string& text) {
+    return *input::read_case_string(text, {.dem3d = true}, "c.toml").dem3d;
+}
+
 input::Dem3dCase read(const std::string& more) {
-    return input::read_dem3d_case_string(model + more, "c.toml");
+    return read_scene3d(model + more);
 }
 
 bool has(const std::string& text, const std::string& part) {
@@ -40,7 +46,7 @@ bool has(const std::string& text, const std::string& part) {
 
 std::string error_of(const std::string& text) {
     try {
-        (void)input::read_dem3d_case_string(text, "c.toml");
+        (void)read_scene3d(text);
     } catch (const input::InputError& e) {
         return e.what();
     }

@@ -1,5 +1,6 @@
 #include "rockshed/input/dem_case.hpp"
 
+#include "rockshed/input/case_file.hpp"
 #include "rockshed/input/toml_reader.hpp"
 
 #include <doctest/doctest.h>
@@ -12,11 +13,19 @@
 using doctest::Approx;
 using rockshed::input::DemCase;
 using rockshed::input::InputError;
-using rockshed::input::read_dem_case_string;
+
+namespace {
+
+// The DEM cushion part of a case, as dem pack reads it.
+DemCase read_cushion(const std::string& text, const std::string& name) {
+    return *rockshed::input::read_case_string(text, {.dem_cushion = true}, name).dem_cushion;
+}
+
+} // namespace
 
 TEST_SUITE("input/dem_case_reader") {
     TEST_CASE("an empty [dem] gives the seed paper's Table 1 and scene") {
-        const DemCase c = read_dem_case_string("[dem]\n", "c.toml");
+        const DemCase c = read_cushion("[dem]\n", "c.toml");
         CHECK(c.world.time_step == 2e-5);
         CHECK(c.packing.d_min == 0.02);
         CHECK(c.packing.d_max == 0.04);
@@ -32,7 +41,7 @@ TEST_SUITE("input/dem_case_reader") {
     TEST_CASE("a packing stage of more than 10 million steps is refused at its key") {
         auto error_of = [](const std::string& text) {
             try {
-                (void)read_dem_case_string(text, "c.toml");
+                (void)read_cushion(text, "c.toml");
             } catch (const rockshed::input::InputError& e) {
                 return std::string(e.what());
             }
@@ -57,7 +66,7 @@ TEST_SUITE("input/dem_case_reader") {
     }
 
     TEST_CASE("values are read in SI, angles in degrees") {
-        const DemCase c = read_dem_case_string(R"(
+        const DemCase c = read_cushion(R"(
 [case]
 title = "t"
 [dem]
@@ -75,7 +84,7 @@ width = 2.0
 thickness = 0.5
 deposition_friction_angle = 0.0
 )",
-                                               "c.toml");
+                                       "c.toml");
         CHECK(c.title == "t");
         CHECK(c.world.time_step == 1e-5);
         CHECK(c.packing.seed == 42);
@@ -88,30 +97,30 @@ deposition_friction_angle = 0.0
     }
 
     TEST_CASE("errors name file, line and key") {
+        CHECK_THROWS_WITH_AS(read_cushion("[dem]\n[dem.particles]\nd_min = -0.02\n", "c.toml"),
+                             "c.toml:3: [dem.particles] d_min: must be > 0 m (got -0.02)",
+                             InputError);
         CHECK_THROWS_WITH_AS(
-            read_dem_case_string("[dem]\n[dem.particles]\nd_min = -0.02\n", "c.toml"),
-            "c.toml:3: [dem.particles] d_min: must be > 0 m (got -0.02)", InputError);
-        CHECK_THROWS_WITH_AS(
-            read_dem_case_string("[dem]\n[dem.particles]\nd_min = 0.03\nd_max = 0.02\n", "c.toml"),
+            read_cushion("[dem]\n[dem.particles]\nd_min = 0.03\nd_max = 0.02\n", "c.toml"),
             "c.toml:4: [dem.particles] d_max: must be >= d_min = 0.03 m, got 0.02", InputError);
         CHECK_THROWS_WITH_AS(
-            read_dem_case_string("[dem]\n[dem.contact]\nfriction_angle = 95\n", "c.toml"),
+            read_cushion("[dem]\n[dem.contact]\nfriction_angle = 95\n", "c.toml"),
             doctest::Contains("c.toml:3: [dem.contact] friction_angle: must be in [0, 90) deg"),
             InputError);
-        CHECK_THROWS_WITH_AS(read_dem_case_string("[dem]\n[dem.contact]\nkn = 1e7\n", "c.toml"),
+        CHECK_THROWS_WITH_AS(read_cushion("[dem]\n[dem.contact]\nkn = 1e7\n", "c.toml"),
                              doctest::Contains("c.toml:3: [dem.contact] kn"), InputError);
-        CHECK_THROWS_WITH_AS(read_dem_case_string("[case]\n", "c.toml"),
+        CHECK_THROWS_WITH_AS(read_cushion("[case]\n", "c.toml"),
                              doctest::Contains("c.toml: [dem]: missing (required table)"),
                              InputError);
         CHECK_THROWS_WITH_AS(
-            read_dem_case_string("[dem]\n[dem.contact]\nno_tension = \"some\"\n", "c.toml"),
+            read_cushion("[dem]\n[dem.contact]\nno_tension = \"some\"\n", "c.toml"),
             doctest::Contains("c.toml:3: [dem.contact] no_tension: unknown value"), InputError);
     }
 
     TEST_CASE("the cushion of a whole case file is sized for its block, as the runs size it") {
         // The tables of a DEM run are another part: dem pack reads the cushion of every
         // DEM case file.
-        const DemCase c = read_dem_case_string(R"([block]
+        const DemCase c = read_cushion(R"([block]
 mass = 2000.0
 dimension = "2d"
 shape = "flat"
@@ -131,7 +140,7 @@ mode = "free_fall"
 [dem.calibration]
 velocities = [7.0, 14.0]
 )",
-                                               "c.toml");
+                                       "c.toml");
         CHECK(c.packing.seed == 7);
         CHECK(c.packing.width == 3.0);
         CHECK_FALSE(c.width_derived);
@@ -149,7 +158,8 @@ velocities = [7.0, 14.0]
                     (std::string(dir) == "/examples" && name.rfind("dem_", 0) != 0))
                     continue;
                 CAPTURE(name);
-                CHECK_NOTHROW(rockshed::input::read_dem_case_file(entry.path().string()));
+                CHECK_NOTHROW(
+                    rockshed::input::read_case_file(entry.path().string(), {.dem_cushion = true}));
                 ++read;
             }
         CHECK(read >= 14); // 10 examples, 4 cross-validation scenes
@@ -157,41 +167,40 @@ velocities = [7.0, 14.0]
 
     TEST_CASE("unknown key with a hint, unknown table, misplaced key") {
         CHECK_THROWS_WITH_AS(
-            read_dem_case_string("[dem]\n[dem.particles]\nd_mn = 0.03\n", "c.toml"),
+            read_cushion("[dem]\n[dem.particles]\nd_mn = 0.03\n", "c.toml"),
             "c.toml:3: [dem.particles] d_mn: unknown key; did you mean \"d_min\"? (known keys "
             "here: d_min, d_max, density)",
             InputError);
+        CHECK_THROWS_WITH_AS(read_cushion("[dem]\n[dem.partcles]\nd_min = 0.03\n", "c.toml"),
+                             doctest::Contains("c.toml:2: [dem.partcles]: unknown table; did you "
+                                               "mean [dem.particles]?"),
+                             InputError);
         CHECK_THROWS_WITH_AS(
-            read_dem_case_string("[dem]\n[dem.partcles]\nd_min = 0.03\n", "c.toml"),
-            doctest::Contains("c.toml:2: [dem.partcles]: unknown table; did you "
-                              "mean [dem.particles]?"),
-            InputError);
-        CHECK_THROWS_WITH_AS(
-            read_dem_case_string("[dem]\nnormal_stiffness = 1e7\n", "c.toml"),
+            read_cushion("[dem]\nnormal_stiffness = 1e7\n", "c.toml"),
             doctest::Contains("c.toml:2: [dem] normal_stiffness: unknown key; it is "
                               "a key of [dem.contact]"),
             InputError);
     }
 
     TEST_CASE("bad values state the range, on the key's line") {
-        CHECK_THROWS_WITH_AS(
-            read_dem_case_string("[dem]\n[dem.packing]\nfill_factor = 5\n", "c.toml"),
-            "c.toml:3: [dem.packing] fill_factor: must be in [1, 3] (got 5)", InputError);
-        CHECK_THROWS_WITH_AS(read_dem_case_string("[dem]\nseed = -1\n", "c.toml"),
+        CHECK_THROWS_WITH_AS(read_cushion("[dem]\n[dem.packing]\nfill_factor = 5\n", "c.toml"),
+                             "c.toml:3: [dem.packing] fill_factor: must be in [1, 3] (got 5)",
+                             InputError);
+        CHECK_THROWS_WITH_AS(read_cushion("[dem]\nseed = -1\n", "c.toml"),
                              "c.toml:2: [dem] seed: must be >= 0 (got -1)", InputError);
         CHECK_THROWS_WITH_AS(
-            read_dem_case_string("[dem]\n[dem.packing]\nmax_calibration_runs = 0\n", "c.toml"),
+            read_cushion("[dem]\n[dem.packing]\nmax_calibration_runs = 0\n", "c.toml"),
             "c.toml:3: [dem.packing] max_calibration_runs: must be in [1, 50] (got 0)", InputError);
     }
 
     TEST_CASE("a time step above the stability limit is refused with the limit") {
         CHECK_THROWS_WITH_AS(
-            read_dem_case_string("[dem]\ntime_step = 1e-3\n", "c.toml"),
+            read_cushion("[dem]\ntime_step = 1e-3\n", "c.toml"),
             doctest::Contains(
                 "c.toml:2: [dem] time_step: 0.001 s exceeds the stability limit 7.875e-05 s"),
             InputError);
         CHECK_THROWS_WITH_AS(
-            read_dem_case_string("[dem]\n[dem.packing]\ntime_step = 2e-4\n", "c.toml"),
+            read_cushion("[dem]\n[dem.packing]\ntime_step = 2e-4\n", "c.toml"),
             doctest::Contains(
                 "c.toml:3: [dem.packing] time_step: 0.0002 s exceeds the stability limit"),
             InputError);
@@ -199,33 +208,33 @@ velocities = [7.0, 14.0]
 
     TEST_CASE("a box too narrow for the clumps is refused") {
         CHECK_THROWS_WITH_AS(
-            read_dem_case_string("[dem]\n[dem.packing]\nwidth = 0.1\n", "c.toml"),
+            read_cushion("[dem]\n[dem.packing]\nwidth = 0.1\n", "c.toml"),
             doctest::Contains("c.toml:3: [dem.packing] width: must hold at least two"), InputError);
     }
 
     TEST_CASE("a relative cache_dir is taken relative to the case file") {
-        const DemCase c = read_dem_case_string("[dem]\ncache_dir = \"cache\"\n", "cases/c.toml");
+        const DemCase c = read_cushion("[dem]\ncache_dir = \"cache\"\n", "cases/c.toml");
         CHECK(c.cache_dir == "cases/cache");
     }
 
     TEST_CASE("a case's cache_dir stays in the case's folder or the user cache") {
         setenv("ROCKSHED_CACHE_DIR", "/tmp/rockshed-cache-test", 1);
-        const DemCase user = read_dem_case_string(
+        const DemCase user = read_cushion(
             "[dem]\ncache_dir = \"/tmp/rockshed-cache-test/packings\"\n", "cases/c.toml");
         CHECK(user.cache_dir == "/tmp/rockshed-cache-test/packings");
         CHECK_THROWS_WITH_AS(
-            read_dem_case_string("[dem]\ncache_dir = \"/var/cache/x\"\n", "cases/c.toml"),
+            read_cushion("[dem]\ncache_dir = \"/var/cache/x\"\n", "cases/c.toml"),
             "cases/c.toml:2: [dem] cache_dir: \"/var/cache/x\" is outside the case's folder and "
             "the user cache (/tmp/rockshed-cache-test): a case file may not make rockshed write "
             "there; give the folder with --cache-dir",
             InputError);
         CHECK_THROWS_WITH_AS(
-            read_dem_case_string("[dem]\ncache_dir = \"../../x\"\n", "cases/c.toml"),
+            read_cushion("[dem]\ncache_dir = \"../../x\"\n", "cases/c.toml"),
             doctest::Contains("[dem] cache_dir: \"cases/../../x\" is outside the case's folder"),
             InputError);
-        CHECK_THROWS_AS(read_dem_case_string("[dem]\ncache_dir = \"/tmp/rockshed-cache-test-2\"\n",
-                                             "cases/c.toml"),
-                        InputError); // a sibling with the same prefix is not inside
+        CHECK_THROWS_AS(
+            read_cushion("[dem]\ncache_dir = \"/tmp/rockshed-cache-test-2\"\n", "cases/c.toml"),
+            InputError); // a sibling with the same prefix is not inside
         unsetenv("ROCKSHED_CACHE_DIR");
     }
 
@@ -239,11 +248,11 @@ velocities = [7.0, 14.0]
 
 TEST_SUITE("input/dem_case_reader plausibility") {
     TEST_CASE("a grain density in t/m3 written as kg/m3 is warned, a unit string is read") {
-        const auto slip = rockshed::input::read_dem_case_string(
+        const auto slip = read_cushion(
             "[dem]\nseed = 1\ntime_step = \"0.5 us\"\n[dem.particles]\ndensity = 2.65\n", "d.toml");
         REQUIRE(slip.warnings.size() == 1);
         CHECK(slip.warnings[0].find("[dem.particles] density 2.65 kg/m³ is unusually small") == 0);
-        const auto units = rockshed::input::read_dem_case_string(
+        const auto units = read_cushion(
             "[dem]\nseed = 1\ntime_step = \"0.5 us\"\n[dem.particles]\ndensity = \"2.65 "
             "t/m3\"\nd_min = \"8 mm\"\nd_max = \"12 mm\"\n",
             "d.toml");

@@ -2,6 +2,7 @@
 // of the same file, the run's cushion, and DEM errors at the key's own table.
 #include "rockshed/input/dem_run.hpp"
 
+#include "rockshed/input/case_file.hpp"
 #include "rockshed/input/toml_reader.hpp"
 
 #include <doctest/doctest.h>
@@ -12,11 +13,15 @@
 namespace input = rockshed::input;
 namespace dem = rockshed::dem;
 using input::InputError;
-using input::read_dem_run_case_string;
 
 namespace {
 
 const std::string source_dir = ROCKSHED_SOURCE_DIR;
+
+// The DEM run part of a case, as dem impact, calibrate and check read it.
+input::DemRunCase read_run(const std::string& text, const std::string& name) {
+    return *input::read_case_string(text, {.dem_run = true}, name).dem_run;
+}
 
 // A 0.3 m flat block of 150 kg/m at 4 m/s on a 1.0 m x 0.2 m cushion (lines 1-16).
 const std::string model = R"([block]
@@ -44,12 +49,12 @@ cell_size = 0.05
 )";
 
 input::DemRunCase run(const std::string& more) {
-    return read_dem_run_case_string(model + scene + more, "r.toml");
+    return read_run(model + scene + more, "r.toml");
 }
 
 std::string error_of(const std::string& text) {
     try {
-        (void)input::read_dem_run_case_string(text, "r.toml");
+        (void)read_run(text, "r.toml");
     } catch (const InputError& e) {
         return e.what();
     }
@@ -94,7 +99,7 @@ TEST_SUITE("input/dem_run_case_reader") {
     TEST_CASE("the model's plausibility warnings reach the run's warnings, first") {
         std::string light = model;
         light.replace(light.find("mass = 150.0"), 12, "mass = 1.5");
-        const input::DemRunCase c = read_dem_run_case_string(light + scene, "r.toml");
+        const input::DemRunCase c = read_run(light + scene, "r.toml");
         REQUIRE_FALSE(c.warnings.empty());
         CHECK(c.warnings.front().rfind("[block] mass 1.5 kg is unusually small for a rockfall "
                                        "block",
@@ -113,7 +118,7 @@ TEST_SUITE("input/dem_run_case_reader") {
         std::string wide = model;
         wide.replace(wide.find("diameter = 0.3"), 14, "diameter = 1.6");
         wide.replace(wide.find("width = 1.0\n"), 12, "");
-        const input::DemRunCase c = read_dem_run_case_string(
+        const input::DemRunCase c = read_run(
             wide + "[dem.scene]\nsurface_disc_diameter = 0.03\ncell_size = 0.05\n", "w.toml");
         CHECK(c.dem.packing.width == doctest::Approx(6.4)); // seed paper Sect. 2.2: 4 D
     }
@@ -195,8 +200,8 @@ TEST_SUITE("input/dem_run_case_reader") {
               "dem_paper_3_flat_D2.0", "dem_paper_4_type2", "dem_paper_5_2_type1",
               "dem_paper_5_2_type2", "dem_paper_5_2_type3"}) {
             CAPTURE(name);
-            CHECK_NOTHROW(
-                input::read_dem_run_case_file(source_dir + "/examples/" + name + ".toml"));
+            CHECK_NOTHROW(input::read_case_file(source_dir + "/examples/" + name + ".toml",
+                                                {.dem_run = true}));
         }
     }
 
@@ -220,8 +225,9 @@ TEST_SUITE("input/dem_run_case_reader") {
         wide.replace(wide.find("width = 1.0\n"), 12, "");
         const std::string text =
             wide + "[dem.scene]\nsurface_disc_diameter = 0.03\ncell_size = 0.05\n";
-        const input::DemCase cushion = input::read_dem_case_string(text, "w.toml");
-        const input::DemRunCase run_case = read_dem_run_case_string(text, "w.toml");
+        const input::DemCase cushion =
+            *input::read_case_string(text, {.dem_cushion = true}, "w.toml").dem_cushion;
+        const input::DemRunCase run_case = read_run(text, "w.toml");
         CHECK(dem::packing_key(cushion.packing) == dem::packing_key(run_case.dem.packing));
         CHECK(cushion.width_derived);
         CHECK(cushion.thickness_from_cushion);

@@ -1,6 +1,7 @@
 // Reference data: every shipped case file of the seed paper's DEM scenes
 // (examples/dem_paper_*.toml), read through the case reader, has the DEM parameters of
 // the paper's Table 1 (data/seed_paper_table1.csv, see data/README.md).
+#include "rockshed/input/case_file.hpp"
 #include "rockshed/input/dem_case.hpp"
 
 #include "reference_data.hpp"
@@ -50,7 +51,8 @@ TEST_SUITE("input/paper_examples") {
         CHECK(cases.size() >= 9);
         for (const fs::path& p : cases) {
             CAPTURE(p.filename().string());
-            const rockshed::input::DemCase c = rockshed::input::read_dem_case_file(p.string());
+            const rockshed::input::DemCase c =
+                *rockshed::input::read_case_file(p.string(), {.dem_cushion = true}).dem_cushion;
             CHECK(c.packing.d_max == Approx(t.at("D_max")).epsilon(1e-12));
             CHECK(c.packing.d_min == Approx(t.at("D_min")).epsilon(1e-12));
             // diameters are uniform in [d_min, d_max] (docs/dem.md): their mean is D_50

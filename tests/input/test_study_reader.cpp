@@ -1,6 +1,7 @@
 // [sweep] and [uncertainty] readers, the batch (expansion, order, failed rows, slices)
 // and the study reports.
 #include "rockshed/core/units.hpp"
+#include "rockshed/input/case_file.hpp"
 #include "rockshed/input/study.hpp"
 #include "rockshed/input/toml_reader.hpp"
 #include "rockshed/report/study_report.hpp"
@@ -19,7 +20,6 @@ namespace core = rockshed::core;
 namespace studies = rockshed::studies;
 using doctest::Approx;
 using input::InputError;
-using input::read_study_string;
 
 namespace {
 
@@ -45,8 +45,13 @@ material = "sand"
 
 )";
 
-input::Study study(const std::string& more) {
-    return read_study_string(base + more, "s.toml");
+// The model and its [sweep] and [uncertainty], as batch, uncertainty and report read them.
+input::CaseFile read_studies(const std::string& text, const std::string& name) {
+    return input::read_case_string(text, {.sweep = true, .uncertainty = true}, name);
+}
+
+input::CaseFile study(const std::string& more) {
+    return read_studies(base + more, "s.toml");
 }
 
 std::string error_of(const std::string& more) {
@@ -82,10 +87,10 @@ wave_speed = { data = ")" +
 TEST_SUITE("input/study_reader") {
 
     TEST_CASE("a case without studies reads as before") {
-        const input::Study s = study("");
+        const input::CaseFile s = study("");
         CHECK_FALSE(s.sweep);
         CHECK_FALSE(s.uncertainty);
-        CHECK(s.base.impact_model.mass == 2000.0);
+        CHECK(s.model->impact_model.mass == 2000.0);
     }
 
     TEST_CASE("sweep: a list, a linear and a log range, and a grid") {
@@ -219,7 +224,7 @@ samples = 1000
 distribution = "normal"
 std = 5.0
 )";
-        const auto s = input::read_study_string(cone, "cone.toml");
+        const auto s = read_studies(cone, "cone.toml");
         const auto& d = s.uncertainty->inputs.inputs[0].distribution;
         CHECK(d.mean() == Approx(rockshed::units::deg_to_rad(90.0)).epsilon(1e-14));
         CHECK(d.stddev() == Approx(rockshed::units::deg_to_rad(5.0)).epsilon(1e-14));
@@ -251,7 +256,7 @@ std = 20.0
 [uncertainty.wave_speed]
 distribution = "regression"
 )";
-        const auto s = input::read_study_string(dc_case, "dc.toml");
+        const auto s = read_studies(dc_case, "dc.toml");
         const auto& u = s.uncertainty->inputs;
         REQUIRE(u.wave_speed_regression->from_density.has_value());
         CHECK(u.wave_speed_regression->from_density->at(1600.0) == Approx(100.0 * 1600.0 / 1800.0));
@@ -259,7 +264,7 @@ distribution = "regression"
         CHECK(*u.density_limit == 1800.0);
         // The predictor cannot be uncertain as well: it follows the density.
         try {
-            (void)input::read_study_string(
+            (void)read_studies(
                 dc_case +
                     "[uncertainty.wave_speed.predictor]\ndistribution = \"normal\"\nstd = 1.0\n",
                 "dc.toml");
@@ -383,7 +388,7 @@ distribution = "regression"
     }
 
     TEST_CASE("uncertainty: the wave speed from the case's regression, with an uncertain Dc") {
-        const auto s = input::read_study_string(regression_case(R"([uncertainty]
+        const auto s = read_studies(regression_case(R"([uncertainty]
 samples = 1000
 [uncertainty.wave_speed]
 distribution = "regression"
@@ -399,7 +404,7 @@ std = 1.0
         CHECK(reg.scatter == core::WaveSpeedRegressionInput::Scatter::Normal);
         CHECK(reg.predictor == 89.1);
         CHECK(reg.fit.at(89.1) ==
-              Approx(s.base.wave_speed.value).epsilon(1e-12)); // the case reader's own fit
+              Approx(s.model->wave_speed.value).epsilon(1e-12)); // the case reader's own fit
         REQUIRE(reg.predictor_distribution);
         CHECK(reg.predictor_distribution->mean() == 89.1);
         CHECK(u.inputs.inputs.empty());
@@ -409,7 +414,7 @@ std = 1.0
     }
 
     TEST_CASE("uncertainty: a floor for Vσ in m/s, with any distribution of wave_speed") {
-        const auto s = input::read_study_string(regression_case(R"([uncertainty]
+        const auto s = read_studies(regression_case(R"([uncertainty]
 samples = 1000
 [uncertainty.wave_speed]
 distribution = "regression"
@@ -417,7 +422,7 @@ floor = 80.0
 )"),
                                                 "r.toml");
         CHECK(s.uncertainty->inputs.wave_speed_floor == 80.0);
-        CHECK_THROWS_WITH_AS(input::read_study_string(regression_case(R"([uncertainty]
+        CHECK_THROWS_WITH_AS(read_studies(regression_case(R"([uncertainty]
 samples = 1000
 [uncertainty.wave_speed]
 distribution = "regression"
@@ -515,8 +520,8 @@ floor = -1.0
         auto s = study("[uncertainty]\nsamples = 1000\nseed = 3\n[uncertainty.mass]\ndistribution "
                        "= \"normal\"\nstd = 100\n");
         const auto& u = *s.uncertainty;
-        const auto r = core::run_monte_carlo(s.base.impact_model, s.base.shape, u.solver, u.inputs,
-                                             u.settings);
+        const auto r = core::run_monte_carlo(s.model->impact_model, s.model->shape, u.solver,
+                                             u.inputs, u.settings);
         for (auto f : {report::ReportFormat::Text, report::ReportFormat::Markdown,
                        report::ReportFormat::Csv, report::ReportFormat::Json}) {
             const std::string out = report::uncertainty_report(s, r, f, "test");
@@ -536,8 +541,8 @@ floor = -1.0
         auto s = study("[uncertainty]\nsamples = 1000\nseed = 3\nslab_models = "
                        "\"finite_cushion\"\n[uncertainty.mass]\ndistribution = \"normal\"\nstd = 100\n");
         const auto& u = *s.uncertainty;
-        const auto r = core::run_monte_carlo(s.base.impact_model, s.base.shape, u.solver, u.inputs,
-                                             u.settings);
+        const auto r = core::run_monte_carlo(s.model->impact_model, s.model->shape, u.solver,
+                                             u.inputs, u.settings);
         CHECK_FALSE(r.peak_transmitted_force); // the transmitted-force model did not run
         const std::string text =
             report::uncertainty_report(s, r, report::ReportFormat::Text, "test");
@@ -553,7 +558,7 @@ floor = -1.0
 
 TEST_SUITE("input/study_reader units") {
     TEST_CASE("sweep values and distribution parameters may carry units of the parameter") {
-        const input::Study s =
+        const input::CaseFile s =
             study("[sweep]\nparameter = \"mass\"\nvalues = [\"1.5 t\", 2500.0]\n"
                   "[uncertainty]\nsamples = 1000\n[uncertainty.mass]\n"
                   "distribution = \"normal\"\nmean = \"2 t\"\nstd = \"100 kg\"\n");

@@ -5,6 +5,7 @@
 #include "report_fixtures.hpp"
 #include "rockshed/core/units.hpp"
 #include "rockshed/input/case.hpp"
+#include "rockshed/input/case_file.hpp"
 #include "rockshed/input/design_scenario.hpp"
 #include "rockshed/report/finite_cushion_report.hpp"
 #include "rockshed/report/report.hpp"
@@ -295,7 +296,7 @@ TEST_SUITE("report/compare_report") {
 
     // 10 t of granite, posture envelope, 20 m onto a gravel cushion T thick [m].
     Case natural_block(double thickness) {
-        return read_case_string(fmt::format(R"([block]
+        return *read_case_string(fmt::format(R"([block]
 mass = 10000.0
 dimension = "3d"
 posture = "envelope"
@@ -307,8 +308,9 @@ density = 1700.0
 thickness = {}
 wave_speed = 350.0
 )",
-                                            thickness),
-                                "n.toml");
+                                             thickness),
+                                 {.model = true}, "n.toml")
+                    .model;
     }
 
     TEST_CASE("compare: the postures of a natural block, the governing force and the range") {

@@ -3,6 +3,7 @@
 // computed here by hand from those files.
 #include "rockshed/report/dem3d_report.hpp"
 
+#include "rockshed/input/case_file.hpp"
 #include "rockshed/input/dem3d_case.hpp"
 
 #include <doctest/doctest.h>
@@ -38,7 +39,7 @@ struct Loaded {
 };
 
 Loaded load() {
-    Loaded l{input::read_dem3d_case_file((dir / "case.toml").string()), {}, {}};
+    Loaded l{*input::read_case_file((dir / "case.toml").string(), {.dem3d = true}).dem3d, {}, {}};
     const auto f = [](const char* n) { return lammps::OutputText{n, read_text(dir / n)}; };
     l.run = lammps::parse_run_output({f("samples.txt"), f("rings.txt"), f("forces_step.txt"),
                                       f("complete.txt"), f("settle_report.txt")},

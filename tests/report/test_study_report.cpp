@@ -4,6 +4,7 @@
 
 #include "report_fixtures.hpp"
 #include "rockshed/core/units.hpp"
+#include "rockshed/input/case_file.hpp"
 #include "rockshed/input/study.hpp"
 #include "rockshed/input/toml_reader.hpp"
 
@@ -43,14 +44,18 @@ std::vector<studies::BatchRow> rows() {
     return out;
 }
 
-input::Study mc_study() {
+input::CaseFile mc_study() {
     input::UncertaintyStudy u;
     u.settings.samples = 1000;
     u.settings.seed = 3;
     u.solver.rtol = 1e-6;
     u.described = {{"mass", "normal(mean 2000, std 100) kg", 2000.0, 100.0},
                    {"wave_speed", "regression on Dc", std::nullopt, std::nullopt}};
-    return {test::flat_case(), std::nullopt, u};
+    input::CaseFile study;
+    study.model = test::flat_case();
+    study.file = study.model->file;
+    study.uncertainty = u;
+    return study;
 }
 
 core::SampleStatistics stats(double mean) {
@@ -123,8 +128,8 @@ TEST_SUITE("report/study_report") {
                                  "wave_speed = 150.0\nthickness = 0.9\n[sweep]\nparameter = "
                                  "\"mass\"\nvalues = [5000.0, 40000.0]\n";
         auto run = [](const std::string& text) {
-            auto rows = studies::plan_batch(
-                {input::batch_case_of(input::read_study_string(text, "m.toml"), "m.toml")});
+            auto rows = studies::plan_batch({input::batch_case_of(
+                input::read_case_string(text, {.sweep = true}, "m.toml"), "m.toml")});
             studies::run_batch(rows, 1);
             return rows;
         };
@@ -141,11 +146,11 @@ TEST_SUITE("report/study_report") {
         CHECK(has(text, fmt::format(" {:.3f} ", 2.0 * d5)));
         // A block sized from its mass has no diameter of its own to sweep.
         try {
-            (void)input::read_study_string(
+            (void)input::read_case_string(
                 block + "size_from_mass = true\nrock_density = 2650.0\n[impact]\nheight = 20.0\n"
                         "[cushion]\ndensity = 1600.0\nwave_speed = 150.0\nthickness = 0.9\n"
                         "[sweep]\nparameter = \"diameter\"\nvalues = [1.0, 2.0]\n",
-                "m.toml");
+                {.sweep = true}, "m.toml");
             FAIL("a diameter sweep of a sized block was read");
         } catch (const input::InputError& e) {
             CHECK(has(e.what(), "the block's size follows from its mass"));
@@ -380,7 +385,7 @@ TEST_SUITE("report/study_report") {
         for (const auto& e : report::report_format_table())
             CHECK_THROWS_AS(report::uncertainty_report(mc_study(), r, e.format, "9.9"),
                             std::runtime_error);
-        input::Study none = mc_study();
+        input::CaseFile none = mc_study();
         none.uncertainty.reset();
         CHECK_THROWS_AS(report::uncertainty_report(none, mc_result(), ReportFormat::Text, "9.9"),
                         std::invalid_argument);
@@ -459,7 +464,7 @@ TEST_SUITE("report/study_report") {
     }
 
     TEST_CASE("Monte Carlo: the samples as CSV, a row per sample with its inputs") {
-        input::Study study = mc_study();
+        input::CaseFile study = mc_study();
         study.uncertainty->inputs.inputs.push_back(
             {core::StudyParameter::Mass, core::Distribution::normal(2000.0, 100.0)});
         core::MonteCarloResult r = mc_result();

@@ -3,22 +3,26 @@
 // [cushion], [solver], [codes]; everything in SI, plus where each value came from.
 //
 // The types that describe a case's inputs, one line each (all in rockshed::input unless
-// named otherwise; each is read from one parsed CaseDocument, input/case_file.hpp):
+// named otherwise). A command reads them in one call, read_case_file(path, parts), which
+// parses the file once (CaseDocument) and returns the parts asked for in one CaseFile
+// (input/case_file.hpp):
+//   CaseFile          what was read of one case file: its name and title and the parts
+//                     below as optionals; the model with its sweep and uncertainty is what
+//                     the studies and the Monte Carlo report take (batch_case_of)
+//   CaseParts         which parts a command asks for (input/case_file.hpp)
 //   Case              the analytical model of a case (this header): block, impact,
 //                     cushion, solver, [codes]; holds a core::ImpactModel (impact_model),
 //                     where Vσ came from (WaveSpeedSource), the density measures
 //                     (DensityMeasures), the numbers given with a unit (GivenQuantity)
 //   DemCase           the DEM cushion: packing and world settings (input/dem_case.hpp)
-//   DemRunCase        a DEM run: a Case (model), a DemCase (dem) and the scene
+//   DemRunCase        a 2D DEM run: a Case (model), a DemCase (dem) and the scene
 //                     (input/dem_run.hpp); studies::SceneCase is the run as the studies take it
 //   Dem3dCase         the 3D scene through LAMMPS on a Case (input/dem3d_case.hpp)
-//   Study             a Case (base) with its [sweep] (studies::Sweep) and
-//                     [uncertainty] (UncertaintyStudy) (input/study.hpp);
-//                     studies::BatchCase is one case of a batch as the studies take it
-//   CaseParts         which parts a command asks for; CaseFile what was read of them
-//                     (input/case_file.hpp)
+//   Sweep             [sweep] (studies::Sweep); studies::BatchCase is one case of a batch
+//   UncertaintyStudy  [uncertainty]: the Monte Carlo's inputs and settings (input/study.hpp)
 //   SpeedErrorScenes  the scenes of speed against error (input/speed_error_scenes.hpp)
 //   InputError, Range the error of bad input and a number's range (input/input_error.hpp)
+//   ChoiceKeyword     a choice and its keyword, one table per choice (input/choice_keyword.hpp)
 #include "rockshed/core/design_formulas.hpp"
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/core/postures.hpp"
@@ -133,10 +137,5 @@ class CaseDocument; // input/case_file.hpp
 Case read_case(const CaseDocument& doc);
 /// [case] title, "" if none.
 std::string read_case_title(const CaseDocument& doc);
-
-/// Parses a case file and reads its model part.
-Case read_case_file(const std::string& path);
-/// The same from text (tests feed TOML inline); `name` stands for the file in messages.
-Case read_case_string(std::string_view text, const std::string& name = "<string>");
 
 } // namespace rockshed::input

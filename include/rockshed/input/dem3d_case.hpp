@@ -8,7 +8,6 @@
 #include "rockshed/lammps/scene3d.hpp"
 
 #include <string>
-#include <string_view>
 #include <vector>
 
 namespace rockshed::input {
@@ -25,11 +24,9 @@ class CaseDocument; // input/case_file.hpp
 /// Whether the case's block is 3D ([block] dimension = "3d").
 bool is_3d_case(const Case& c);
 
-/// The 3D scene of a parsed case; throws InputError naming file, line and key (a 2D case
-/// is refused at [block] dimension).
+/// The 3D scene of a parsed case on its model part; throws InputError naming file, line
+/// and key (a 2D case is refused at [block] dimension). A command reads it as the dem3d
+/// part of read_case_file (input/case_file.hpp).
 Dem3dCase read_dem3d_case(const CaseDocument& doc, Case model);
-Dem3dCase read_dem3d_case(const CaseDocument& doc);
-Dem3dCase read_dem3d_case_file(const std::string& path);
-Dem3dCase read_dem3d_case_string(std::string_view text, const std::string& name = "<string>");
 
 } // namespace rockshed::input

@@ -55,11 +55,9 @@ void require_dem_stage_steps(const std::optional<TableReader>& time_table,
 /// the width and thickness [dem.packing] omits are W = dem::default_cushion_width(D)
 /// and T = [cushion] thickness. Throws InputError naming file, line and key.
 DemCase read_dem_case(const CaseDocument& doc);
-/// The same, sized from the model part already read from the document.
+/// The same, sized from the model part already read from the document. A command reads
+/// it as the dem_cushion part of read_case_file (input/case_file.hpp).
 DemCase read_dem_case(const CaseDocument& doc, const Case& model);
-/// Parses a case file and reads its DEM cushion.
-DemCase read_dem_case_file(const std::string& path);
-DemCase read_dem_case_string(std::string_view text, const std::string& name = "<string>");
 
 /// $ROCKSHED_CACHE_DIR, else $XDG_CACHE_HOME/rockshed, else $HOME/.cache/rockshed,
 /// else "" (no cache).

@@ -37,13 +37,9 @@ class CaseDocument; // input/case_file.hpp
 
 /// The DEM run part of a parsed case file, on the model and the DEM cushion read from
 /// the same document (read_case, and read_dem_case on that model, which sizes the
-/// cushion for the block). Throws InputError naming file, line and key.
+/// cushion for the block). Throws InputError naming file, line and key. A command reads
+/// it as the dem_run part of read_case_file (input/case_file.hpp).
 DemRunCase read_dem_run_case(const CaseDocument& doc, Case model, DemCase cushion);
-/// The same, reading the model and the DEM cushion too.
-DemRunCase read_dem_run_case(const CaseDocument& doc);
-/// Parses a case file and reads the whole DEM run case.
-DemRunCase read_dem_run_case_file(const std::string& path);
-DemRunCase read_dem_run_case_string(std::string_view text, const std::string& name = "<string>");
 
 /// The definition of a keyword ("arrival", "loading", "waveform"); throws
 /// std::invalid_argument for another.

@@ -52,27 +52,15 @@ struct UncertaintyStudy {
     std::vector<UncertainInputDescription> described;
 };
 
-/// A case with its studies.
-struct Study {
-    Case base;
-    std::optional<Sweep> sweep;
-    std::optional<UncertaintyStudy> uncertainty;
-};
-
 class CaseDocument; // input/case_file.hpp
 
 /// [sweep] of a parsed case file on its model part; nullopt if the file has none.
 /// Throws InputError naming file, line and key.
 std::optional<Sweep> read_sweep(const CaseDocument& doc, const Case& c);
 /// [uncertainty] of a parsed case file on its model part; nullopt if the file has none.
+/// A command reads both as the sweep and uncertainty parts of read_case_file
+/// (input/case_file.hpp).
 std::optional<UncertaintyStudy> read_uncertainty(const CaseDocument& doc, const Case& c);
-/// The model part and both studies.
-Study read_study(const CaseDocument& doc);
-
-/// Parses a case file and reads its model and its [sweep] and [uncertainty] tables.
-Study read_study_file(const std::string& path);
-/// The same from text; `name` stands for the file in messages.
-Study read_study_string(std::string_view text, const std::string& name = "<string>");
 
 /// The value of a study parameter in the case, in case units (nullopt: the case does
 /// not give it, e.g. the height of a case that gives the velocity).
@@ -88,8 +76,11 @@ std::optional<double> case_value(const Case& c, core::StudyParameter p);
 /// that cannot be listed or holds no case file.
 std::vector<studies::BatchCase> read_batch_cases(const std::vector<std::string>& inputs);
 
-/// The batch case of a study read elsewhere (`rockshed report` runs the case's sweep).
-studies::BatchCase batch_case_of(const Study& study, const std::string& name);
+struct CaseFile; // input/case_file.hpp
+
+/// The batch case of a case file's model and sweep (read_case_file with {.sweep = true});
+/// `rockshed report` runs the case's sweep. Throws std::logic_error without the model.
+studies::BatchCase batch_case_of(const CaseFile& study, const std::string& name);
 
 /// The CSV/JSON key of a study parameter's SI value: "mass_kg", "wave_speed_m_s",
 /// "apex_angle_rad".

@@ -48,17 +48,17 @@ report::Document batch_pivot_document(const std::vector<studies::BatchRow>& rows
 /// The Monte Carlo report: inputs, settings, and for peak force, penetration and
 /// first-wave duration the mean, std, quantiles with their sampling error. Throws
 /// std::invalid_argument if the study has no [uncertainty] table.
-report::Document uncertainty_document(const input::Study& study,
+report::Document uncertainty_document(const input::CaseFile& study,
                                       const core::MonteCarloResult& result,
                                       const std::string& version);
-std::string uncertainty_report(const input::Study& study, const core::MonteCarloResult& result,
+std::string uncertainty_report(const input::CaseFile& study, const core::MonteCarloResult& result,
                                ReportFormat format, const std::string& version);
 
 /// Every sample of a Monte Carlo run with keep_samples, as CSV in SI: the sample index,
 /// the drawn inputs (keys of study_parameter_si_key), the regression's density measure,
 /// Vσ, v0 and T the sample ran with, its outputs and its flags. Throws
 /// std::invalid_argument if the result kept no samples.
-std::string uncertainty_samples_csv(const input::Study& study,
+std::string uncertainty_samples_csv(const input::CaseFile& study,
                                     const core::MonteCarloResult& result);
 
 } // namespace rockshed::report
