@@ -222,7 +222,7 @@ std::vector<TableSpec> impact_and_cushion_tables() {
                   "with the same columns), relative to the case file's folder",
                   Need::Required),
              text("material", "material of the data file's rows to fit", Need::Required),
-             choice("predictor", density_predictor_keywords(), "density measure of the fit",
+             choice("predictor", keywords(density_predictor_table()), "density measure of the fit",
                     Need::Required),
              number("value", Quantity::Percent, Range::any(),
                     "the cushion's Dr or Dc; without it, derived from [cushion] density and "

@@ -55,12 +55,12 @@ namespace {
 // What a weak fit means for the Vσ a case uses: the warning of a regression with
 // R² < 0.5 or fewer than 5 points.
 std::optional<std::string> weak_fit_warning(const WaveSpeedSource& s) {
-    const auto why = weak_fit_reason(s.fit, parse_density_predictor(s.predictor));
+    const auto why = weak_fit_reason(s.fit, s.predictor);
     if (!why)
         return std::nullopt;
     const std::string width =
         s.fit.r2 < weak_fit_r2
-            ? fmt::format("about the scatter of the data whatever {} is", s.predictor)
+            ? fmt::format("about the scatter of the data whatever {} is", keyword(s.predictor))
             : std::string("widened by the Student t factor of so few "
                           "points, and the line itself barely tested");
     return fmt::format(
@@ -69,8 +69,8 @@ std::optional<std::string> weak_fit_warning(const WaveSpeedSource& s) {
         "check the design at both ends of that interval ([sweep] of wave_speed, or "
         "[uncertainty.wave_speed] distribution = \"regression\"), or measure Vσ with a drop "
         "test on this cushion",
-        s.material, s.predictor, s.data_file, *why, s.value, s.prediction_low, s.prediction_high,
-        width);
+        s.material, keyword(s.predictor), s.data_file, *why, s.value, s.prediction_low,
+        s.prediction_high, width);
 }
 
 // The likely slip behind a density measure derived outside the line's data: a density
@@ -195,7 +195,7 @@ WaveSpeedSource read_wave_speed_regression(TableReader& table, const std::string
     src.value = p.value;
     src.data_file = points.file;
     src.material = points.material;
-    src.predictor = predictor_key;
+    src.predictor = predictor;
     src.predictor_value = value;
     using Origin = PredictorOrigin;
     src.predictor_origin = given ? Origin::Given : dc ? Origin::MaxDryDensity : Origin::VoidRatios;

@@ -211,22 +211,31 @@ InputError DataTable::error(const std::string& what) const {
     return InputError(file_, 0, "data", what);
 }
 
+const std::vector<ChoiceKeyword<DensityPredictor>>& density_predictor_table() {
+    static const std::vector<ChoiceKeyword<DensityPredictor>> table = {
+        {DensityPredictor::Dr, "Dr"}, {DensityPredictor::Dc, "Dc"}};
+    return table;
+}
+
 const std::vector<std::string>& density_predictor_keywords() {
-    static const std::vector<std::string> k{"Dr", "Dc"};
+    static const std::vector<std::string> k = [] {
+        std::vector<std::string> out;
+        for (const auto& e : density_predictor_table())
+            out.emplace_back(e.keyword);
+        return out;
+    }();
     return k;
 }
 
 DensityPredictor parse_density_predictor(const std::string& keyword) {
-    if (keyword == "Dr")
-        return DensityPredictor::Dr;
-    if (keyword == "Dc")
-        return DensityPredictor::Dc;
+    if (const auto p = choice_in(density_predictor_table(), keyword))
+        return *p;
     throw std::invalid_argument(
         fmt::format("unknown predictor \"{}\"; expected \"Dr\" or \"Dc\"", keyword));
 }
 
 std::string_view keyword(DensityPredictor p) {
-    return p == DensityPredictor::Dr ? "Dr" : "Dc";
+    return keyword_in(density_predictor_table(), p);
 }
 std::string_view column_name(DensityPredictor p) {
     return p == DensityPredictor::Dr ? "Dr_percent" : "Dc_percent";

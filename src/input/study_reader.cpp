@@ -169,8 +169,8 @@ core::Distribution read_distribution(TableReader& t, double si, std::optional<do
 std::optional<core::DensityMeasure> density_measure(const Case& c) {
     const DensityMeasures& dm = c.density_measures;
     core::DensityMeasure m;
-    if (dm.max_dry_density &&
-        (c.wave_speed.kind != WaveSpeedKind::Regression || c.wave_speed.predictor == "Dc")) {
+    if (dm.max_dry_density && (c.wave_speed.kind != WaveSpeedKind::Regression ||
+                               c.wave_speed.predictor == DensityPredictor::Dc)) {
         m.kind = core::DensityMeasure::Kind::Dc;
         m.max_dry_density = *dm.max_dry_density;
         return m;
@@ -239,24 +239,24 @@ core::WaveSpeedRegressionInput read_regression(TableReader& t, const Case& c,
     reg.predictor = c.wave_speed.predictor_value;
     reg.from_density = density_measure(c);
     reg.allow_extrapolation = c.wave_speed.allow_extrapolation;
-    reg.predictor_name = c.wave_speed.predictor;
+    reg.predictor_name = std::string(keyword(c.wave_speed.predictor));
     std::string predictor_text =
         reg.from_density && u_has_density
-            ? fmt::format("{} from each sample's density ({})", c.wave_speed.predictor,
+            ? fmt::format("{} from each sample's density ({})", keyword(c.wave_speed.predictor),
                           reg.from_density->kind == core::DensityMeasure::Kind::Dc
                               ? fmt::format("100 ρ/ρ_max, ρ_max = {:g} kg/m³",
                                             reg.from_density->max_dry_density)
                               : std::string("from the void ratios"))
-            : fmt::format("{} = {:g} %", c.wave_speed.predictor, reg.predictor);
+            : fmt::format("{} = {:g} %", keyword(c.wave_speed.predictor), reg.predictor);
     if (auto x = t.optional_table("predictor")) {
         if (reg.from_density && u_has_density)
             throw x->error("", fmt::format("{} follows the uncertain [uncertainty.density] here "
                                            "({} from [cushion] density): give one of them",
-                                           c.wave_speed.predictor,
+                                           keyword(c.wave_speed.predictor),
                                            keyword(c.wave_speed.predictor_origin)));
         UncertainInputDescription xd;
         reg.predictor_distribution = read_distribution(*x, 1.0, c.wave_speed.predictor_value, xd);
-        predictor_text = fmt::format("{} ~ {}", c.wave_speed.predictor, xd.distribution);
+        predictor_text = fmt::format("{} ~ {}", keyword(c.wave_speed.predictor), xd.distribution);
     }
     t.finish("with distribution = \"regression\"");
     // The line the case reader fitted to the case's data file.
@@ -270,7 +270,7 @@ core::WaveSpeedRegressionInput read_regression(TableReader& t, const Case& c,
                               : fmt::format("Student t scatter (ν = {}), s_pred = {:.2f} m/s",
                                             reg.fit.degrees_of_freedom(), se);
     d.distribution = fmt::format("regression Vσ = {:.2f} + {:.4f}·{} m/s ({} points, {}), {}; {}",
-                                 reg.fit.intercept, reg.fit.slope, c.wave_speed.predictor,
+                                 reg.fit.intercept, reg.fit.slope, keyword(c.wave_speed.predictor),
                                  reg.fit.n, c.wave_speed.data_file, scatter_text, predictor_text);
     return reg;
 }

@@ -133,7 +133,7 @@ std::vector<core::DesignQuantity> model_inputs(const input::Case& c) {
             ? ""
             : fmt::format(
                   "regression on {} = {} % of {} in {}; 95 % prediction interval [{}, {}] m/s{}",
-                  w.predictor,
+                  input::keyword(w.predictor),
                   w.predictor_origin == input::PredictorOrigin::Given
                       ? format_exact(w.predictor_value, "predictor")
                       : format_number(w.predictor_value, 1, "predictor") +

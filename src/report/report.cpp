@@ -59,7 +59,8 @@ std::string describe_wave_speed(const input::Case& c) {
                     input::keyword(w.kind));
     if (w.kind == input::WaveSpeedKind::Regression)
         vs += fmt::format(" — {} regression on {} = {} %, 95 % prediction [{}, {}] m/s, data {}{}",
-                          w.material, w.predictor, format_number(w.predictor_value, 1, "predictor"),
+                          w.material, input::keyword(w.predictor),
+                          format_number(w.predictor_value, 1, "predictor"),
                           format_number(w.prediction_low, 1, "prediction low"),
                           format_number(w.prediction_high, 1, "prediction high"), w.data_file,
                           w.extrapolated ? " (EXTRAPOLATED beyond the data)" : "");
@@ -137,7 +138,7 @@ report::Record input_fields(const input::Case& c) {
     if (w.kind == input::WaveSpeedKind::Regression) {
         text("wave_speed_data", w.data_file);
         text("wave_speed_material", w.material);
-        text("wave_speed_predictor", w.predictor);
+        text("wave_speed_predictor", std::string(input::keyword(w.predictor)));
         num("wave_speed_predictor_value_percent", w.predictor_value);
         text("wave_speed_predictor_origin", std::string(input::keyword(w.predictor_origin)));
         num("wave_speed_prediction_low_m_s", w.prediction_low);

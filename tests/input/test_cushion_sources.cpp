@@ -59,7 +59,7 @@ TEST_SUITE("input/cushion_sources") {
         CHECK(s.prediction_low == doctest::Approx(p.low));
         CHECK(s.prediction_high == doctest::Approx(p.high));
         CHECK(s.material == "Sand");
-        CHECK(s.predictor == "Dc");
+        CHECK(s.predictor == DensityPredictor::Dc);
         CHECK(s.predictor_value == 89.1);
         CHECK_FALSE(s.extrapolated);
         CHECK(s.data_file.find("seed_paper_table2.csv") != std::string::npos);

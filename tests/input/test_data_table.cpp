@@ -171,6 +171,16 @@ TEST_SUITE("input/data_table") {
 
     TEST_CASE("predictor keywords") {
         CHECK(parse_density_predictor("Dc") == DensityPredictor::Dc);
+        // One table: each predictor's keyword parses back to it; the CLI's list is the table's.
+        const auto& table = rockshed::input::density_predictor_table();
+        REQUIRE(table.size() == 2);
+        for (const auto& e : table) {
+            CHECK(keyword(e.value) == e.keyword);
+            CHECK(parse_density_predictor(std::string(e.keyword)) == e.value);
+        }
+        CHECK(rockshed::input::density_predictor_keywords() ==
+              std::vector<std::string>{"Dr", "Dc"});
+        CHECK(keyword(DensityPredictor::Dr) == "Dr");
         CHECK(column_name(DensityPredictor::Dr) == "Dr_percent");
         CHECK_THROWS_WITH_AS(parse_density_predictor("e"),
                              "unknown predictor \"e\"; expected \"Dr\" or \"Dc\"",

@@ -257,7 +257,7 @@ TEST_SUITE("report/compare_report") {
         c.wave_speed.value = 155.0;
         c.wave_speed.data_file = "data/seed_paper_table2.csv";
         c.wave_speed.material = "Sand";
-        c.wave_speed.predictor = "Dc";
+        c.wave_speed.predictor = input::DensityPredictor::Dc;
         c.wave_speed.predictor_value = 89.1;
         c.wave_speed.prediction_low = 94.9;
         c.wave_speed.prediction_high = 215.0;

@@ -28,6 +28,8 @@
 #include "rockshed/core/postures.hpp"
 #include "rockshed/core/study_parameters.hpp"
 #include "rockshed/core/wave_speed_regression.hpp"
+#include "rockshed/input/choice_keyword.hpp"
+#include "rockshed/input/data_table.hpp"
 #include "rockshed/input/given_quantity.hpp"
 
 #include <optional>
@@ -53,19 +55,6 @@ enum class PredictorOrigin {
 /// [cushion] material.
 enum class CushionMaterial { Sand, Gravel, Other };
 
-/// A choice with the keyword that stands for it in case files and reports.
-template <class E> struct ChoiceKeyword {
-    E value;
-    std::string_view keyword;
-};
-/// The keyword of `v` in its table (a value missing from its table is a logic error).
-template <class E>
-std::string_view keyword_in(const std::vector<ChoiceKeyword<E>>& table, E v) {
-    for (const auto& e : table)
-        if (e.value == v)
-            return e.keyword;
-    throw std::logic_error("a choice without its keyword");
-}
 /// The keyword tables of the choices above (one table each; reports print the keywords).
 const std::vector<ChoiceKeyword<WaveSpeedKind>>& wave_speed_kind_table();
 const std::vector<ChoiceKeyword<PredictorOrigin>>& predictor_origin_table();
@@ -82,7 +71,7 @@ struct WaveSpeedSource {
     // Regression only:
     std::string data_file;            ///< data file the line was fitted to
     std::string material;             ///< the data file's material of the rows fitted ("Sand")
-    std::string predictor;            ///< "Dr" | "Dc"
+    DensityPredictor predictor = DensityPredictor::Dr; ///< the fit's x (density_predictor_table)
     double predictor_value = 0.0;     ///< [%]
     double prediction_low = 0.0;      ///< 95 % prediction interval [m/s]
     double prediction_high = 0.0;     ///< [m/s]

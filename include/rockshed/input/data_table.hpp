@@ -4,6 +4,7 @@
 // starting with '#' are skipped. Every problem is an InputError naming the file, the
 // line of the row and the column.
 #include "rockshed/core/wave_speed_regression.hpp"
+#include "rockshed/input/choice_keyword.hpp"
 #include "rockshed/input/input_error.hpp"
 
 #include <optional>
@@ -52,7 +53,9 @@ class DataTable {
 
 /// The density measure a wave-speed regression uses as predictor.
 enum class DensityPredictor { Dr, Dc };
-const std::vector<std::string>& density_predictor_keywords(); ///< {"Dr", "Dc"}
+/// Its keyword table: {Dr, "Dr"}, {Dc, "Dc"} (case files, --predictor, reports).
+const std::vector<ChoiceKeyword<DensityPredictor>>& density_predictor_table();
+const std::vector<std::string>& density_predictor_keywords(); ///< {"Dr", "Dc"}, of the table
 DensityPredictor
 parse_density_predictor(const std::string& keyword); ///< throws std::invalid_argument
 std::string_view keyword(DensityPredictor p);        ///< "Dr" | "Dc"
