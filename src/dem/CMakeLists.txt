@@ -16,6 +16,7 @@ add_library(rockshed_dem STATIC
   benchmark.cpp
   # block scenes: the block of discs, the runs and their read-outs, Vσ calibration
   scene.cpp
+  scene_fields.cpp
   scene_run.cpp
   scene_samples.cpp
   scene_block.cpp

@@ -4,6 +4,7 @@
 #include "message_text.hpp"
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/units.hpp"
+#include "rockshed/dem/scene_fields.hpp"
 #include "rockshed/dem/scene_record.hpp"
 #include "scene_run.hpp"
 
@@ -26,6 +27,18 @@ void require(bool ok, const char* key, const std::string& what) {
         throw ParameterError(key, what);
 }
 
+// A number of the scene finite and in its field's range (dem/scene_fields.hpp).
+bool in_range(const SceneParams& p, const SceneField& f) {
+    const double v = f.get(p);
+    return std::isfinite(v) && f.range.contains(v);
+}
+
+// The field's error: "must be > 0 s", at its key.
+void require_in_range(const SceneParams& p, const SceneField& f) {
+    if (!in_range(p, f))
+        throw ParameterError(std::string(f.key), scene_field_requirement(f));
+}
+
 } // namespace
 
 std::vector<std::string> check_scene(const SceneParams& p, const PackingParams& pk,
@@ -34,8 +47,10 @@ std::vector<std::string> check_scene(const SceneParams& p, const PackingParams& 
     const double D = 2.0 * p.block.profile.max_radius();
     require(p.block.mass > 0.0 && std::isfinite(p.block.mass), "mass",
             "the block mass must be > 0 kg per metre, got " + num(p.block.mass));
-    require(std::isfinite(p.velocity) && p.velocity > 0.0, "velocity",
-            "the impact (or loading) velocity must be > 0 m/s, got " + num(p.velocity));
+    const SceneField& velocity = scene_field("velocity");
+    require(in_range(p, velocity), "velocity",
+            "the impact (or loading) velocity " + scene_field_requirement(velocity) + ", got " +
+                num(p.velocity));
     require(D <= pk.width - 2.0 * pk.d_max, "width",
             "the block (D = " + num(D) + " m) is wider than the box W = " + num(pk.width) +
                 " m minus two particles (" + num(pk.width - 2.0 * pk.d_max) + " m)");
@@ -49,14 +64,14 @@ std::vector<std::string> check_scene(const SceneParams& p, const PackingParams& 
     require(pk.thickness >= 3.0 * pk.d_max, "thickness",
             "the cushion T = " + num(pk.thickness) +
                 " m is thinner than 3 particles (3 d_max = " + num(3.0 * pk.d_max) + " m)");
+    require_in_range(p, scene_field("min_size_ratio"));
     require(D / pk.d_max >= p.min_size_ratio, "d_max",
             "D / d_max = " + num(D / pk.d_max) +
                 " is below min_size_ratio = " + num(p.min_size_ratio) +
                 " (seed paper Sect. 2.4: the peak force converges once D/Dmax exceeds 10-20); use "
                 "d_max <= " +
                 num(D / p.min_size_ratio) + " m or lower [dem.scene] min_size_ratio");
-    require(p.output_interval > 0.0 && std::isfinite(p.output_interval), "output_interval",
-            "must be > 0 s");
+    require_in_range(p, scene_field("output_interval"));
     const double k = p.output_interval / ws.time_step;
     require(std::abs(k - std::round(k)) < 1e-6 * k && std::round(k) >= 1.0, "output_interval",
             num(p.output_interval) + " s is not a multiple of the time step " + num(ws.time_step) +
@@ -68,12 +83,14 @@ std::vector<std::string> check_scene(const SceneParams& p, const PackingParams& 
                 " s), got " + num(p.average_window) + " s");
     require(p.cell_size > 0.0 && p.cell_size < pk.thickness, "cell_size",
             "must be in (0, T) m, got " + num(p.cell_size));
-    require(p.max_duration > 0.0, "max_duration", "must be > 0 s");
-    require(p.duration >= 0.0, "duration", "must be >= 0 s");
+    require_in_range(p, scene_field("max_duration"));
+    require_in_range(p, scene_field("duration"));
     require(p.gap >= 0.0 && p.gap < 0.5 * pk.thickness, "gap", "must be in [0, T/2) m");
-    require(p.arrival_threshold > 0.0, "arrival_threshold", "must be > 0 N/m");
+    require_in_range(p, scene_field("arrival_threshold"));
     require(p.base_bin_width > 0.0 && p.base_bin_width <= pk.width, "base_bin_width",
             "must be in (0, W] = (0, " + num(pk.width) + "] m, got " + num(p.base_bin_width));
+    for (const SceneField& f : scene_field_table()) // every other number in its range
+        require_in_range(p, f);
     if (pk.width < p.min_width_ratio * D)
         warnings.push_back("the cushion W = " + num(pk.width) + " m is narrower than " +
                            num(p.min_width_ratio) + " D = " + num(p.min_width_ratio * D) +

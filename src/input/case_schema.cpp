@@ -4,6 +4,7 @@
 #include "rockshed/input/case_schema.hpp"
 
 #include "rockshed/dem/packing_fields.hpp"
+#include "rockshed/dem/scene_fields.hpp"
 
 #include "rockshed/core/geometry.hpp"
 #include "rockshed/core/impact_model.hpp"
@@ -98,21 +99,27 @@ KeySpec shape_key(core::StudyParameter p, std::string doc, Need need) {
 
 // ---------------------------------------------------------------- the tables
 
+// The quantity of a field table's SI unit (dem/packing_fields.hpp, dem/scene_fields.hpp;
+// "N/m" is a force per metre there, not a stiffness).
+Quantity field_quantity(std::string_view unit) {
+    if (unit == "m")
+        return Quantity::Length;
+    if (unit == "s")
+        return Quantity::Time;
+    if (unit == "m/s")
+        return Quantity::Speed;
+    if (unit == "kg/m^3")
+        return Quantity::Density;
+    if (unit == "N/m")
+        return Quantity::LineForce;
+    return Quantity::Dimensionless;
+}
+
 // The keys of [dem.particles] or [dem.packing]: the packing's field table
 // (dem/packing_fields.hpp), where each field's unit and range are written once.
 std::vector<KeySpec> packing_keys(dem::PackingCaseTable table) {
     const auto quantity_of = [](const dem::PackingField& f) {
-        if (f.case_angle)
-            return Quantity::Angle;
-        if (f.unit == "m")
-            return Quantity::Length;
-        if (f.unit == "s")
-            return Quantity::Time;
-        if (f.unit == "m/s")
-            return Quantity::Speed;
-        if (f.unit == "kg/m^3")
-            return Quantity::Density;
-        return Quantity::Dimensionless;
+        return f.case_angle ? Quantity::Angle : field_quantity(f.unit);
     };
     std::vector<KeySpec> keys;
     for (const dem::PackingField& f : dem::packing_field_table()) {
@@ -129,6 +136,17 @@ std::vector<KeySpec> packing_keys(dem::PackingCaseTable table) {
         else
             keys.push_back(number(key, quantity_of(f), range, doc));
     }
+    return keys;
+}
+
+// The keys of [dem.scene]: the loading mode and the scene's field table
+// (dem/scene_fields.hpp), where each number's unit and range are written once.
+std::vector<KeySpec> scene_keys() {
+    std::vector<KeySpec> keys{
+        choice("mode", {"free_fall", "constant_velocity"}, "how the block moves")};
+    for (const dem::SceneField& f : dem::scene_field_table())
+        keys.push_back(
+            number(std::string(f.key), field_quantity(f.unit), f.range, std::string(f.meaning)));
     return keys;
 }
 
@@ -333,39 +351,10 @@ std::vector<TableSpec> dem_cushion_tables() {
 }
 
 std::vector<TableSpec> dem_run_tables() {
-    const Range positive = Range::positive(), non_negative = Range::non_negative();
+    const Range positive = Range::positive();
     return {
-        {"dem.scene",
-         CasePart::DemRun,
-         "a DEM run on the case's block (docs/validation.md)",
-         {
-             choice("mode", {"free_fall", "constant_velocity"}, "how the block moves"),
-             number("velocity", Quantity::Speed, positive, "impact or loading velocity"),
-             number("surface_disc_diameter", Quantity::Length, positive,
-                    "discs of the block's outline (round its edges)"),
-             number("surface_spacing_ratio", Quantity::Dimensionless, Range{0.0, 2.0, false, true},
-                    "spacing of the outline discs over their diameter"),
-             number("block_height", Quantity::Length, non_negative, "height of the block of discs"),
-             number("interior_spacing", Quantity::Length, non_negative,
-                    "spacing of the block's inner discs"),
-             number("min_size_ratio", Quantity::Dimensionless, positive, "least D / d_max"),
-             number("min_width_ratio", Quantity::Dimensionless, positive,
-                    "warn when W / D is smaller"),
-             number("duration", Quantity::Time, non_negative, "run length (0: automatic)"),
-             number("max_duration", Quantity::Time, positive, "cap of an automatic run length"),
-             number("end_penetration", Quantity::Length, non_negative,
-                    "constant velocity: stop at this S (0: automatic)"),
-             number("output_interval", Quantity::Time, positive, "sample interval"),
-             number("average_window", Quantity::Time, non_negative,
-                    "moving average the peaks are read from"),
-             number("cell_size", Quantity::Length, positive, "stress cells"),
-             number("observation_penetration", Quantity::Length, positive,
-                    "S at which stresses are read"),
-             number("gap", Quantity::Length, non_negative, "initial gap above the grains"),
-             number("arrival_threshold", Quantity::LineForce, positive,
-                    "base force rise that marks the wave's arrival"),
-             number("snapshot_interval", Quantity::Time, non_negative, "VTK snapshots (0: none)"),
-         }},
+        {"dem.scene", CasePart::DemRun, "a DEM run on the case's block (docs/validation.md)",
+         scene_keys()},
         {"dem.calibration",
          CasePart::DemRun,
          "the Vσ calibration (`rockshed dem calibrate`, `check`)",

@@ -4,6 +4,7 @@
 
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/units.hpp"
+#include "rockshed/dem/scene_fields.hpp"
 #include "rockshed/input/case_file.hpp"
 #include "rockshed/input/toml_reader.hpp"
 
@@ -23,26 +24,9 @@ void read_scene(TableReader& t, dem::SceneParams& s) {
     if (auto mode = t.optional_one_of("mode"))
         s.mode =
             *mode == "free_fall" ? dem::LoadingMode::FreeFall : dem::LoadingMode::ConstantVelocity;
-    if (auto v = t.optional_number("velocity"))
-        s.velocity = *v;
-    s.block.surface_disc_diameter =
-        t.number_or("surface_disc_diameter", s.block.surface_disc_diameter);
-    s.block.surface_spacing_ratio =
-        t.number_or("surface_spacing_ratio", s.block.surface_spacing_ratio);
-    s.block.block_height = t.number_or("block_height", s.block.block_height);
-    s.block.interior_spacing = t.number_or("interior_spacing", s.block.interior_spacing);
-    s.min_size_ratio = t.number_or("min_size_ratio", s.min_size_ratio);
-    s.min_width_ratio = t.number_or("min_width_ratio", s.min_width_ratio);
-    s.duration = t.number_or("duration", s.duration);
-    s.max_duration = t.number_or("max_duration", s.max_duration);
-    s.end_penetration = t.number_or("end_penetration", s.end_penetration);
-    s.output_interval = t.number_or("output_interval", s.output_interval);
-    s.average_window = t.number_or("average_window", s.average_window);
-    s.cell_size = t.number_or("cell_size", s.cell_size);
-    s.observation_penetration = t.number_or("observation_penetration", s.observation_penetration);
-    s.gap = t.number_or("gap", s.gap);
-    s.arrival_threshold = t.number_or("arrival_threshold", s.arrival_threshold);
-    s.snapshot_interval = t.number_or("snapshot_interval", s.snapshot_interval);
+    // v0 is [impact]'s unless the scene gives its own: every number defaults to the current.
+    for (const dem::SceneField& f : dem::scene_field_table())
+        f.set(s, t.number_or(std::string(f.key), f.get(s)));
     t.finish();
 }
 

@@ -8,7 +8,7 @@ rockshed_add_test_suite(test_dem
     # the cushion
     test_packing.cpp test_packing_io.cpp test_packing_fields.cpp test_benchmark.cpp test_guards.cpp
     # block scenes
-    test_scene.cpp test_scene_run.cpp test_scene_samples.cpp test_polygon.cpp
+    test_scene.cpp test_scene_fields.cpp test_scene_run.cpp test_scene_samples.cpp test_polygon.cpp
     test_probes.cpp
     test_calibration.cpp
   LIBS rockshed::dem)

@@ -3,6 +3,7 @@
 #include "rockshed/input/case_schema.hpp"
 
 #include "rockshed/core/study_parameters.hpp"
+#include "rockshed/dem/scene_fields.hpp"
 
 #include <doctest/doctest.h>
 
@@ -153,6 +154,28 @@ TEST_SUITE("input/case_schema") {
             CHECK(u->key("mean")->range.lo == e.lower);
             CHECK(u->key("low")->unit() == e.case_unit);
         }
+    }
+
+    TEST_CASE("[dem.scene]: the mode, then the scene's field table with its units and ranges") {
+        const auto& scene = *case_schema().table("dem.scene");
+        const auto& fields = rockshed::dem::scene_field_table();
+        REQUIRE(scene.keys.size() == fields.size() + 1);
+        CHECK(scene.keys[0].key == "mode");
+        CHECK(scene.keys[0].type == ValueType::Choice);
+        for (std::size_t i = 0; i < fields.size(); ++i) {
+            const auto& f = fields[i];
+            const auto& k = scene.keys[i + 1];
+            CAPTURE(f.key);
+            CHECK(k.key == f.key);
+            CHECK(k.type == ValueType::Number);
+            CHECK(k.unit() == f.unit);
+            CHECK(k.range.lo == f.range.lo);
+            CHECK(k.range.hi == f.range.hi);
+            CHECK(k.range.lo_inclusive == f.range.lo_inclusive);
+            CHECK(k.range.hi_inclusive == f.range.hi_inclusive);
+            CHECK(k.doc == f.meaning);
+        }
+        CHECK(scene.key("arrival_threshold")->quantity == Quantity::LineForce);
     }
 
     TEST_CASE("conditional keys say which shapes need them") {
