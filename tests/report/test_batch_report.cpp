@@ -4,6 +4,7 @@
 
 #include "report_fixtures.hpp"
 #include "rockshed/core/units.hpp"
+#include "rockshed/input/case_file.hpp"
 #include "rockshed/input/study.hpp"
 #include "rockshed/input/toml_reader.hpp"
 
@@ -88,8 +89,8 @@ TEST_SUITE("report/batch_report") {
                                  "wave_speed = 150.0\nthickness = 0.9\n[sweep]\nparameter = "
                                  "\"mass\"\nvalues = [5000.0, 40000.0]\n";
         auto run = [](const std::string& text) {
-            auto rows = studies::plan_batch(
-                {input::batch_case_of(input::read_study_string(text, "m.toml"), "m.toml")});
+            auto rows = studies::plan_batch({input::batch_case_of(
+                input::read_case_string(text, {.sweep = true}, "m.toml"), "m.toml")});
             studies::run_batch(rows, 1);
             return rows;
         };
@@ -106,11 +107,11 @@ TEST_SUITE("report/batch_report") {
         CHECK(has(text, fmt::format(" {:.3f} ", 2.0 * d5)));
         // A block sized from its mass has no diameter of its own to sweep.
         try {
-            (void)input::read_study_string(
+            (void)input::read_case_string(
                 block + "size_from_mass = true\nrock_density = 2650.0\n[impact]\nheight = 20.0\n"
                         "[cushion]\ndensity = 1600.0\nwave_speed = 150.0\nthickness = 0.9\n"
                         "[sweep]\nparameter = \"diameter\"\nvalues = [1.0, 2.0]\n",
-                "m.toml");
+                {.sweep = true}, "m.toml");
             FAIL("a diameter sweep of a sized block was read");
         } catch (const input::InputError& e) {
             CHECK(has(e.what(), "the block's size follows from its mass"));

@@ -4,6 +4,7 @@
 
 #include "report_fixtures.hpp"
 #include "rockshed/core/units.hpp"
+#include "rockshed/input/case_file.hpp"
 #include "rockshed/input/study.hpp"
 #include "rockshed/input/toml_reader.hpp"
 
@@ -22,14 +23,18 @@ namespace {
 
 using test::has;
 
-input::Study mc_study() {
+input::CaseFile mc_study() {
     input::UncertaintyStudy u;
     u.settings.samples = 1000;
     u.settings.seed = 3;
     u.solver.rtol = 1e-6;
     u.described = {{"mass", "normal(mean 2000, std 100) kg", 2000.0, 100.0},
                    {"wave_speed", "regression on Dc", std::nullopt, std::nullopt}};
-    return {test::flat_case(), std::nullopt, u};
+    input::CaseFile study;
+    study.model = test::flat_case();
+    study.file = study.model->file;
+    study.uncertainty = u;
+    return study;
 }
 
 core::SampleStatistics stats(double mean) {
@@ -107,7 +112,7 @@ TEST_SUITE("report/uncertainty_report") {
         for (const auto& e : report::report_format_table())
             CHECK_THROWS_AS(report::uncertainty_report(mc_study(), r, e.format, "9.9"),
                             std::runtime_error);
-        input::Study none = mc_study();
+        input::CaseFile none = mc_study();
         none.uncertainty.reset();
         CHECK_THROWS_AS(report::uncertainty_report(none, mc_result(), ReportFormat::Text, "9.9"),
                         std::invalid_argument);
@@ -186,7 +191,7 @@ TEST_SUITE("report/uncertainty_report") {
     }
 
     TEST_CASE("Monte Carlo: the samples as CSV, a row per sample with its inputs") {
-        input::Study study = mc_study();
+        input::CaseFile study = mc_study();
         study.uncertainty->inputs.inputs.push_back(
             {core::StudyParameter::Mass, core::Distribution::normal(2000.0, 100.0)});
         core::MonteCarloResult r = mc_result();

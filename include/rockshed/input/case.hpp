@@ -3,27 +3,33 @@
 // [cushion], [solver], [codes]; everything in SI, plus where each value came from.
 //
 // The types that describe a case's inputs, one line each (all in rockshed::input unless
-// named otherwise; each is read from one parsed CaseDocument, input/case_file.hpp):
+// named otherwise). A command reads them in one call, read_case_file(path, parts), which
+// parses the file once (CaseDocument) and returns the parts asked for in one CaseFile
+// (input/case_file.hpp):
+//   CaseFile          what was read of one case file: its name and title and the parts
+//                     below as optionals; the model with its sweep and uncertainty is what
+//                     the studies and the Monte Carlo report take (batch_case_of)
+//   CaseParts         which parts a command asks for (input/case_file.hpp)
 //   Case              the analytical model of a case (this header): block, impact,
 //                     cushion, solver, [codes]; holds a core::ImpactModel (impact_model),
 //                     where Vσ came from (WaveSpeedSource), the density measures
 //                     (DensityMeasures), the numbers given with a unit (GivenQuantity)
 //   DemCase           the DEM cushion: packing and world settings (input/dem_case.hpp)
-//   DemRunCase        a DEM run: a Case (model), a DemCase (dem) and the scene
+//   DemRunCase        a 2D DEM run: a Case (model), a DemCase (dem) and the scene
 //                     (input/dem_run.hpp); studies::SceneCase is the run as the studies take it
 //   Dem3dCase         the 3D scene through LAMMPS on a Case (input/dem3d_case.hpp)
-//   Study             a Case (base) with its [sweep] (studies::Sweep) and
-//                     [uncertainty] (UncertaintyStudy) (input/study.hpp);
-//                     studies::BatchCase is one case of a batch as the studies take it
-//   CaseParts         which parts a command asks for; CaseFile what was read of them
-//                     (input/case_file.hpp)
+//   Sweep             [sweep] (studies::Sweep); studies::BatchCase is one case of a batch
+//   UncertaintyStudy  [uncertainty]: the Monte Carlo's inputs and settings (input/study.hpp)
 //   SpeedErrorScenes  the scenes of speed against error (input/speed_error_scenes.hpp)
 //   InputError, Range the error of bad input and a number's range (input/input_error.hpp)
+//   ChoiceKeyword     a choice and its keyword, one table per choice (input/choice_keyword.hpp)
 #include "rockshed/core/design_formulas.hpp"
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/core/postures.hpp"
 #include "rockshed/core/study_parameters.hpp"
 #include "rockshed/core/wave_speed_regression.hpp"
+#include "rockshed/input/choice_keyword.hpp"
+#include "rockshed/input/data_table.hpp"
 #include "rockshed/input/given_quantity.hpp"
 
 #include <optional>
@@ -49,19 +55,6 @@ enum class PredictorOrigin {
 /// [cushion] material.
 enum class CushionMaterial { Sand, Gravel, Other };
 
-/// A choice with the keyword that stands for it in case files and reports.
-template <class E> struct ChoiceKeyword {
-    E value;
-    std::string_view keyword;
-};
-/// The keyword of `v` in its table (a value missing from its table is a logic error).
-template <class E>
-std::string_view keyword_in(const std::vector<ChoiceKeyword<E>>& table, E v) {
-    for (const auto& e : table)
-        if (e.value == v)
-            return e.keyword;
-    throw std::logic_error("a choice without its keyword");
-}
 /// The keyword tables of the choices above (one table each; reports print the keywords).
 const std::vector<ChoiceKeyword<WaveSpeedKind>>& wave_speed_kind_table();
 const std::vector<ChoiceKeyword<PredictorOrigin>>& predictor_origin_table();
@@ -78,7 +71,7 @@ struct WaveSpeedSource {
     // Regression only:
     std::string data_file;            ///< data file the line was fitted to
     std::string material;             ///< the data file's material of the rows fitted ("Sand")
-    std::string predictor;            ///< "Dr" | "Dc"
+    DensityPredictor predictor = DensityPredictor::Dr; ///< the fit's x (density_predictor_table)
     double predictor_value = 0.0;     ///< [%]
     double prediction_low = 0.0;      ///< 95 % prediction interval [m/s]
     double prediction_high = 0.0;     ///< [m/s]
@@ -133,10 +126,5 @@ class CaseDocument; // input/case_file.hpp
 Case read_case(const CaseDocument& doc);
 /// [case] title, "" if none.
 std::string read_case_title(const CaseDocument& doc);
-
-/// Parses a case file and reads its model part.
-Case read_case_file(const std::string& path);
-/// The same from text (tests feed TOML inline); `name` stands for the file in messages.
-Case read_case_string(std::string_view text, const std::string& name = "<string>");
 
 } // namespace rockshed::input
