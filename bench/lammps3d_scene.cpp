@@ -3,7 +3,7 @@
 //
 //   lammps3d_scene export DIR [--shape flat|cap] [--ratio D/d_max] [--width W/D]
 //                  [--thickness T] [--mass M] [--velocity v0] [--duration s] [--rings n]
-//                  [--deposition s] [--settle s] [--seed n] [--wave-speed c] [--walls] [--estimate]
+//                  [--deposition s] [--settle s] [--seed n] [--wave-speed c] [--walls] [--aimed] [--estimate]
 //   lammps3d_scene read DIR [same options]   (the definition the folder was made with)
 //
 // D = 1 m; d_min = d_max / 2. --estimate prints the sphere counts and writes nothing.
@@ -35,6 +35,7 @@ struct Options {
     unsigned seed = 1;
     bool estimate = false;
     bool walls = false; ///< fixed-sphere side walls instead of periodic sides
+    bool aimed = false; ///< the pour aimed at the target e (default: the recorded tables' pour)
 };
 
 lammps::Scene3dDefinition definition(const Options& o) {
@@ -57,6 +58,8 @@ lammps::Scene3dDefinition definition(const Options& o) {
         d.wave_speed = o.wave_speed;
     if (o.walls)
         d.sides = lammps::SideBoundary::FixedSpheres;
+    // The pour of bench/results/lammps3d.md's tables (e = 0.52–0.58) unless --aimed.
+    d.deposition = o.aimed ? lammps::Deposition::Aimed : lammps::Deposition::Free;
     d.seed = o.seed;
     return d;
 }
@@ -139,6 +142,8 @@ int main(int argc, char** argv) {
     app.add_option("--seed", o.seed);
     app.add_flag("--estimate", o.estimate, "print the counts, write nothing");
     app.add_flag("--walls", o.walls, "fixed-sphere side walls (default: periodic)");
+    app.add_flag("--aimed", o.aimed,
+                 "pour aimed at the target void ratio (default: the recorded tables' pour)");
     CLI11_PARSE(app, argc, argv);
     try {
         const lammps::Scene3dDefinition d = definition(o);

@@ -103,7 +103,11 @@ const std::vector<std::string> resettle_files = {"settled.restart", "settle_repo
                                                  "resettle.log"};
 const std::vector<std::string> impact_files = {
     "samples.txt",       "rings.txt",  "forces_step.txt", "complete.txt",
-    "settle_report.txt", "impact.log", "impact_end.txt"};
+    "settle_report.txt", "impact.log", "impact_end.txt",  "guards.txt"};
+/// Cached runs made before LAMMPS wrote it lack it (read without the guards).
+bool optional_impact_file(const std::string& name) {
+    return name == lammps::scene3d_guards_file;
+}
 
 std::optional<CachedRun> cached(const fs::path& dir) {
     if (!fs::exists(dir / "wall_s.txt"))
@@ -219,7 +223,8 @@ struct Study {
         lammps::RunOutputs texts;
         texts.folder = dir.string();
         for (const std::string& n : impact_files)
-            texts.files[n] = read_text(dir / n);
+            if (!optional_impact_file(n) || fs::exists(dir / n))
+                texts.files[n] = read_text(dir / n);
         const lammps::Scene3dRun parsed = lammps::parse_slab3d_impact(texts, d);
         return {lammps::slab3d_read_scene(s, settings, parsed, lammps::slab3d_grains_at_end(texts)),
                 *run};
@@ -396,8 +401,8 @@ std::string scene_table_md(const std::vector<Slab3dSceneResult>& results) {
         "t_pulse [ms] | Π | S/T model | DEM F_f [kN] | t(F_f) [ms] | 1st wave end [ms] | "
         "F_t over static [kN] | F_t [kN] | t(F_t) [ms] | F_t/F_f | F_t/F_f,model | "
         "2nd wave [kN] | t(2nd) [ms] | r50 [m] | r90 [m] | p_max [kPa] | T/t_p [m/s] | "
-        "S_max [m] | base reached [ms] | F_f before [kN] | F_t before [kN] |\n|";
-    for (int k = 0; k < 30; ++k)
+        "S_max [m] | base reached [ms] | F_f before [kN] | F_t before [kN] | guards |\n|";
+    for (int k = 0; k < 31; ++k)
         md += "---|";
     md += "\n";
     for (const Slab3dSceneResult& r : results) {
@@ -419,12 +424,13 @@ std::string scene_table_md(const std::vector<Slab3dSceneResult>& results) {
                           or_dash(d.second_wave_found, kn(d.second_wave_peak_force)),
                           or_dash(d.second_wave_found, ms(d.second_wave_time)));
         md += fmt::format(
-            "{} | {} | {:.0f} | {} | {:.3f} | {} | {} | {} |\n",
+            "{} | {} | {:.0f} | {} | {:.3f} | {} | {} | {} | {} |\n",
             or_dash(d.load_spread_found, fmt::format("{:.2f}", d.load_spread_radius_50)),
             or_dash(d.load_spread_found, fmt::format("{:.2f}", d.load_spread_radius_90)),
             u::to_kPa(p_max), or_dash(d.arrival_found, fmt::format("{:.0f}", d.arrival_wave_speed)),
             d.max_penetration, or_dash(r.reached_base, ms(r.base_reach_time)),
-            kn(r.peak_impact_before_base), kn(r.peak_transmitted_before_base));
+            kn(r.peak_impact_before_base), kn(r.peak_transmitted_before_base),
+            r.guards_measured ? "passed" : "guards not recorded");
     }
     return md;
 }

@@ -417,11 +417,19 @@ std::vector<TableSpec> dem_scene3d_tables() {
                      "equal-count diameter classes in [d_min, d_max]; default 5; in [1, 20]"),
              n("grain_density", Q::Density, any, "ρ_s of the grains; default 2650; in [1, 1e5]"),
              n("target_void_ratio", Q::Dimensionless, any,
-               "sets how many grains are poured (not enforced); default 0.65; in [0.2, 3]"),
+               "e the pour aims at (deposition = \"aimed\") and sets how many grains are "
+               "poured; default 0.65; in [0.2, 3], aimed: within 0.05 of the e the pour reaches"),
              n("fill_factor", Q::Dimensionless, any,
                "grains poured / grains the target needs; default 1.15; in [1, 3]"),
+             choice("deposition", {"aimed", "free"},
+                    "the pour's friction and rolling resistance from target_void_ratio (aimed), "
+                    "or deposition_friction and deposition_rolling_friction as given (free: the "
+                    "recorded 3D studies' pour); default aimed"),
              n("deposition_friction", Q::Dimensionless, any,
-               "μ while pouring; default 0.06; in [0, μ]"),
+               "μ while pouring, deposition = \"free\"; default 0.06; in [0, μ]"),
+             n("deposition_rolling_friction", Q::Dimensionless, any,
+               "rolling resistance μ_R while pouring, deposition = \"free\" (LAMMPS rolling "
+               "sds); default 0 = none; in [0, 1]"),
              n("base_sphere_diameter", Q::Length, any,
                "fixed spheres of base and walls; default 0 = d_min; 0 or in [1e-4, 2 d_min]"),
              choice("sides", {"periodic", "fixed_spheres"}, "side boundaries; default periodic"),
@@ -441,7 +449,7 @@ std::vector<TableSpec> dem_scene3d_tables() {
              n("deposition_time", Q::Time, any,
                "pouring; default 1.5; >= the free fall of the pour's top layer"),
              n("settle_time", Q::Time, any,
-               "settling with μ after the trim; default 0.5; in [1e-3, 100]"),
+               "settling with μ after the trim; default 1; in [1e-3, 100]"),
              n("impact_duration", Q::Time, any,
                "the impact run from the release; default 0.08; in [output_interval, 10]"),
              n("output_interval", Q::Time, any,

@@ -61,6 +61,8 @@ void read_grains_and_box(TableReader& t, lammps::Scene3dDefinition& d, double D,
     if (auto s = t.optional_one_of("sides"))
         d.sides =
             *s == "periodic" ? lammps::SideBoundary::Periodic : lammps::SideBoundary::FixedSpheres;
+    if (auto s = t.optional_one_of("deposition"))
+        d.deposition = *s == "aimed" ? lammps::Deposition::Aimed : lammps::Deposition::Free;
 }
 
 // The keys that set one number of the definition or of its block as they are.
@@ -71,6 +73,7 @@ constexpr std::pair<const char*, double Def::*> plain_keys[] = {
     {"target_void_ratio", &Def::target_void_ratio},
     {"fill_factor", &Def::fill_factor},
     {"deposition_friction", &Def::deposition_friction},
+    {"deposition_rolling_friction", &Def::deposition_rolling_friction},
     {"base_sphere_diameter", &Def::base_sphere_diameter},
     {"wave_speed", &Def::wave_speed},
     {"normal_stiffness", &Def::normal_stiffness},

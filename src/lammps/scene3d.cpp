@@ -88,6 +88,8 @@ void validate_contact_and_run(const Scene3dDefinition& d) {
     require(in_range(d.friction, 0.0, 2.0), "friction", d.friction, "in [0, 2]");
     require(in_range(d.deposition_friction, 0.0, d.friction), "deposition_friction",
             d.deposition_friction, fmt::format("in [0, friction = {}]", d.friction));
+    require(in_range(d.deposition_rolling_friction, 0.0, 1.0), "deposition_rolling_friction",
+            d.deposition_rolling_friction, "in [0, 1]");
     require(in_range(d.time_step, 0.0, 1.0), "time_step", d.time_step,
             "0 (automatic) or in (0, 1] s");
     require(d.time_step_safety > 0.0 && d.time_step_safety <= 1.0, "time_step_safety",
@@ -184,6 +186,42 @@ double stiffness_for_wave_speed(double wave_speed, double diameter, double densi
     return pi * density * diameter * wave_speed * wave_speed / 6.0;
 }
 
+const std::vector<DepositionPoint>& deposition_curve() {
+    // docs/lammps-3d.md "Void ratio": the settled interior e of pours with these levers
+    // (deposition = "free"), mean of seeds 1 and 2, on a box W = 0.8 m, T = 0.4 m of the
+    // default grading D / d_max = 12 (D = 0.5 m), LAMMPS 20220106.
+    static const std::vector<DepositionPoint> curve = {
+        {{0.06, 0.0}, 0.551},   {{0.2, 0.0}, 0.600},    {{0.466, 0.0}, 0.660},
+        {{0.466, 0.025}, 0.671}, {{0.466, 0.05}, 0.688}, {{0.466, 0.1}, 0.708},
+    };
+    return curve;
+}
+
+DepositionLevers aimed_deposition(double target, double friction) {
+    const std::vector<DepositionPoint>& c = deposition_curve();
+    const double lo = c.front().void_ratio, hi = c.back().void_ratio;
+    const double tol = void_ratio_tolerance_3d;
+    require(std::isfinite(target) && target >= lo - tol && target <= hi + tol,
+            "target_void_ratio", target,
+            fmt::format("within {} of the e the aimed pour reaches, {:.3f} to {:.3f} (docs/"
+                        "lammps-3d.md \"Void ratio\"): in [{:.3f}, {:.3f}]; deposition = \"free\" "
+                        "pours with deposition_friction and deposition_rolling_friction as given",
+                        tol, lo, hi, lo - tol, hi + tol));
+    DepositionLevers out = target <= lo ? c.front().levers : c.back().levers;
+    for (std::size_t i = 0; i + 1 < c.size(); ++i) {
+        const DepositionPoint &a = c[i], &b = c[i + 1];
+        if (target < a.void_ratio || target > b.void_ratio)
+            continue;
+        const double u = (target - a.void_ratio) / (b.void_ratio - a.void_ratio); // linear
+        out = {a.levers.friction + u * (b.levers.friction - a.levers.friction),
+               a.levers.rolling_friction +
+                   u * (b.levers.rolling_friction - a.levers.rolling_friction)};
+        break;
+    }
+    out.friction = std::min(out.friction, friction);
+    return out;
+}
+
 double default_cushion_width_3d(double block_diameter) {
     if (!positive(block_diameter))
         throw ParameterError("diameter",
@@ -225,6 +263,13 @@ Scene3dDerived derive(const Scene3dDefinition& def) {
         2.0 * def.damping_ratio * std::sqrt(out.normal_stiffness / out.reference_mass);
     // c_t = x_γ,t c_n; c_t = 2 h √(m_eff k_s) needs x_γ,t = √(k_s / k_n).
     out.tangential_damping_ratio = std::sqrt(def.stiffness_ratio);
+    out.deposition = def.deposition == Deposition::Aimed
+                         ? aimed_deposition(def.target_void_ratio, def.friction)
+                         : DepositionLevers{def.deposition_friction, def.deposition_rolling_friction};
+    // The pour's rolling spring and dashpot: those of the tangential contact of the
+    // reference pair, k_R = k_s and γ_R = x_γ,t η_n0 m_ref (pair_style granular, `rolling sds`).
+    out.rolling_stiffness = out.shear_stiffness;
+    out.rolling_damping = out.tangential_damping_ratio * out.normal_damping * out.reference_mass;
     derive_time_step(def, out);
     derive_geometry(def, out);
     // The top layer of the pour must have landed: free fall from the fill height.

@@ -169,6 +169,19 @@ void check_complete(const OutputText& file, long long steps) {
                          steps));
 }
 
+/// The block's axis (x, y) from the box's centre [m], against the lateral limit [m].
+void check_lateral(const OutputText& file, const Line& l, long long step,
+                   std::pair<double, double> offset, double limit, Scene3dRun& run) {
+    const double off = std::max(std::abs(offset.first), std::abs(offset.second));
+    run.max_lateral_offset = std::max(run.max_lateral_offset, off);
+    if (off > limit)
+        fail(file, l.number,
+             fmt::format("step {}: the block's axis is {:.4g} m from the box's centre in x and "
+                         "{:.4g} m in y, past the lateral limit {:.4g} m (its rim at the box's "
+                         "side): the block left the cushion sideways; no result",
+                         step, offset.first, offset.second, limit));
+}
+
 /// guards.txt: every sample's smallest contact distance and energy, checked against the
 /// limits as they come (the first line past one is the error).
 void parse_guards(const OutputText& file, const Scene3dDefinition& def,
@@ -190,8 +203,11 @@ void parse_guards(const OutputText& file, const Scene3dDefinition& def,
                              step, which, dist, lim.overlap_diameter_ratio, d,
                              100.0 * lim.overlap_diameter_ratio));
     };
+    // Five columns: a folder of an older rockshed, without the block's axis.
+    run.lateral_measured = lines.front().fields.size() == 7;
+    const double xc = 0.5 * def.cushion_width, lateral = lateral_escape_limit(def, lim);
     for (const Line& l : lines) {
-        require_fields(file, l, 5);
+        require_fields(file, l, run.lateral_measured ? 7 : 5);
         const long long step = step_of(file, l);
         const double dist = number(file, l, 2, "min_contact_distance_m");
         const double grains = number(file, l, 3, "min_grain_distance_m");
@@ -209,6 +225,10 @@ void parse_guards(const OutputText& file, const Scene3dDefinition& def,
                              "J, past {} x its start: the run is unstable (time step, stiffness); "
                              "no result",
                              step, run.start_energy, e, lim.energy_growth));
+        if (run.lateral_measured)
+            check_lateral(file, l, step,
+                          {number(file, l, 5, "block_x_m") - xc, number(file, l, 6, "block_y_m") - xc},
+                          lateral, run);
     }
     run.guards_measured = true;
 }
@@ -245,11 +265,21 @@ std::vector<std::string> settle_warnings(const SettleReport& s, const Scene3dDef
     if (std::abs(s.window_void_ratio - def.target_void_ratio) > void_ratio_tolerance_3d)
         w.push_back(fmt::format(
             "the settled void ratio e = {:.3f} (interior window) is {:.3f} from the target {} "
-            "(tolerance {}): the pour sets the grains poured, not e, and the deposition friction "
-            "moves e by some 0.06 at most (docs/lammps-3d.md \"Rest and density\")",
+            "(tolerance {}): {} (docs/lammps-3d.md \"Void ratio\")",
             s.window_void_ratio, s.window_void_ratio - def.target_void_ratio,
-            def.target_void_ratio, void_ratio_tolerance_3d));
+            def.target_void_ratio, void_ratio_tolerance_3d,
+            def.deposition == Deposition::Aimed
+                ? "the aimed pour's levers come from a curve measured on one grading (D/d_max "
+                  "12); another seed or grading can miss it"
+                : "deposition = \"free\" pours with deposition_friction and "
+                  "deposition_rolling_friction as given; \"aimed\" aims at the target"));
     return w;
+}
+
+double lateral_escape_limit(const Scene3dDefinition& def, const Scene3dGuardLimits& limits) {
+    // The rim, D/2 from the axis, reaches the side at W/2 from the centre: (W − D)/2.
+    return limits.lateral_fraction * 0.5 *
+           (def.cushion_width - 2.0 * def.block.profile.max_radius());
 }
 
 double smallest_sphere_diameter(const Scene3dDefinition& def) {

@@ -31,12 +31,18 @@ double box_margin(const Scene3dDefinition& def, const Scene3dDerived& dv) {
 /// never pulls (2D: NoTension::TotalForce, docs/dem.md "Contact law"). The cutoff is
 /// explicit, the largest sum of two radii: after read_restart LAMMPS 29 Sep 2021 takes
 /// it as 0 otherwise, and makes no ghost atoms (no periodic images).
-std::string pair_coeff(const Scene3dDefinition& def, const Scene3dDerived& dv, double mu) {
+/// With rolling_mu > 0 a rolling resistance, `rolling sds k_R γ_R μ_R` (the same page).
+std::string pair_coeff(const Scene3dDefinition& def, const Scene3dDerived& dv, double mu,
+                       double rolling_mu = 0.0) {
     const double cutoff = std::max({def.d_max, dv.base_spacing, def.block.sphere_diameter});
+    const std::string rolling =
+        rolling_mu > 0.0 ? fmt::format("rolling sds {} {} {} ", dv.rolling_stiffness,
+                                       dv.rolling_damping, rolling_mu)
+                         : std::string();
     return fmt::format("pair_coeff      * * hooke {} {} tangential linear_history {} {} {} "
-                       "damping mass_velocity limit_damping cutoff {}\n",
+                       "{}damping mass_velocity limit_damping cutoff {}\n",
                        dv.normal_stiffness, dv.normal_damping, dv.shear_stiffness,
-                       dv.tangential_damping_ratio, mu, cutoff);
+                       dv.tangential_damping_ratio, mu, rolling, cutoff);
 }
 
 std::string header(const Scene3dDefinition& def, const Scene3dDerived& dv, const char* what) {
@@ -44,11 +50,15 @@ std::string header(const Scene3dDefinition& def, const Scene3dDerived& dv, const
         "# rockshed 3D scene: {} (generated: change the definition, not this file;\n"
         "# docs/lammps-3d.md). LAMMPS 29 Sep 2021 (Debian 20220106), GRANULAR, RIGID, units si.\n"
         "# W = {} m, T = {} m, d = {} .. {} m in {} classes, rho_s = {} kg/m3, target e = {}\n"
-        "# k_n = {} N/m, k_s = {} N/m, h = {}, mu = {}, mu_dep = {}, dt = {} s (crit {} s)\n"
+        "# k_n = {} N/m, k_s = {} N/m, h = {}, mu = {}, mu_dep = {}{}, dt = {} s (crit {} s)\n"
         "# block: M = {} kg, v0 = {} m/s, sphere d_b = {} m; sides {}; seed {}\n",
         what, def.cushion_width, def.thickness, def.d_min, def.d_max, def.size_classes,
         def.grain_density, def.target_void_ratio, dv.normal_stiffness, dv.shear_stiffness,
-        def.damping_ratio, def.friction, def.deposition_friction, dv.time_step,
+        def.damping_ratio, def.friction, dv.deposition.friction,
+        dv.deposition.rolling_friction > 0.0
+            ? fmt::format(", mu_roll_dep = {}", dv.deposition.rolling_friction)
+            : std::string(),
+        dv.time_step,
         dv.critical_time_step, def.block.mass, def.block.velocity, def.block.sphere_diameter,
         def.sides == SideBoundary::Periodic ? "periodic" : "fixed-sphere walls", def.seed);
 }
@@ -151,15 +161,30 @@ std::string pour_script(const Scene3dDefinition& def) {
     const Scene3dDerived dv = derive(def);
     const Types t(def.size_classes);
     std::string s = header(def, dv, "pour and settle") + pour_setup(def, dv, t);
-    s += "pair_style      granular\n" + pair_coeff(def, dv, def.deposition_friction) +
-         neighbours(def, dv, false);
-    s +=
-        fmt::format("timestep        {}\nfix             grav sand gravity {} vector 0 0 -1\n"
-                    "fix             move sand nve/sphere\n"
-                    "thermo_style    custom step time atoms ke\nthermo          {}\n"
-                    "# deposition with the friction lowered to mu_dep ({} s)\nrun             {}\n",
-                    dv.time_step, standard_gravity, std::max<long long>(1, dv.settle_steps / 4),
-                    def.deposition_time, dv.deposition_steps);
+    const DepositionLevers& dep = dv.deposition;
+    s += "pair_style      granular\n" +
+         pair_coeff(def, dv, dep.friction, dep.rolling_friction) + neighbours(def, dv, false);
+    // Without a rolling resistance, the text of the pour before the aimed one (the recorded
+    // studies' cushions are cached by it).
+    const std::string what =
+        dep.rolling_friction > 0.0 || def.deposition == Deposition::Aimed
+            ? fmt::format("# deposition with mu_dep = {} and a rolling resistance mu_roll = {}{} "
+                          "({} s)\n",
+                          dep.friction, dep.rolling_friction,
+                          def.deposition == Deposition::Aimed
+                              ? fmt::format(", aimed at e = {} (docs/lammps-3d.md \"Void "
+                                            "ratio\")",
+                                            def.target_void_ratio)
+                              : std::string(),
+                          def.deposition_time)
+            : fmt::format("# deposition with the friction lowered to mu_dep ({} s)\n",
+                          def.deposition_time);
+    s += fmt::format("timestep        {}\nfix             grav sand gravity {} vector 0 0 -1\n"
+                     "fix             move sand nve/sphere\n"
+                     "thermo_style    custom step time atoms ke\nthermo          {}\n{}"
+                     "run             {}\n",
+                     dv.time_step, standard_gravity, std::max<long long>(1, dv.settle_steps / 4),
+                     what, dv.deposition_steps);
     s += fmt::format(
         "# the trim: grains with the centre above T go, wall spheres above T + d_max go\n"
         "region          above block INF INF INF INF {} INF units box\ngroup           above "
@@ -170,8 +195,9 @@ std::string pour_script(const Scene3dDefinition& def) {
         "wallabove\n"
         "delete_atoms    group trimw\ngroup           above delete\ngroup           trim delete\n"
         "group           wallabove delete\ngroup           trimw delete\n"
-        "# settling with the production friction ({} s)\n",
-        def.thickness, def.thickness + def.d_max, def.settle_time);
+        "# settling with the production friction{} ({} s)\n",
+        def.thickness, def.thickness + def.d_max,
+        dep.rolling_friction > 0.0 ? ", without the rolling resistance" : "", def.settle_time);
     s += pair_coeff(def, dv, def.friction) + settle_report(def);
     s += "write_restart   settled.restart\n";
     return s;
@@ -294,9 +320,11 @@ std::string probes(const Scene3dDefinition& def, const Scene3dDerived& dv, const
         "compute         epot mobile reduce sum v_epot\ncompute         ekin mobile ke\n"
         "variable        dmin equal c_dmin\nvariable        gmin equal c_gmin\n"
         "variable        energy equal c_ekin+c_epot\n"
-        "fix             guards all print {2} \"${{st}} ${{t}} ${{dmin}} ${{gmin}} ${{energy}}\" "
-        "file {3} screen no title \"# step time_s min_contact_distance_m "
-        "min_grain_distance_m energy_J\"\n",
+        "# and the block's axis in x and y (its centre of mass, unwrapped across periodic sides)\n"
+        "variable        bx equal xcm(block,x)\nvariable        by equal xcm(block,y)\n"
+        "fix             guards all print {2} \"${{st}} ${{t}} ${{dmin}} ${{gmin}} ${{energy}} "
+        "${{bx}} ${{by}}\" file {3} screen no title \"# step time_s min_contact_distance_m "
+        "min_grain_distance_m energy_J block_x_m block_y_m\"\n",
         guard_floor(def), standard_gravity, n, scene3d_guards_file);
     return s;
 }

@@ -173,6 +173,9 @@ Scene3dDefinition slab3d_cushion_definition(const Slab3dPackingKey& key,
     d.settle_time = s.settle_time;
     d.rings = s.rings;
     d.seed = key.seed;
+    // The pour the recorded study ran (docs/slab3d/README.md: e = 0.52–0.58), not the one
+    // aimed at the target: its cushions are cached by the pour script's text.
+    d.deposition = Deposition::Free;
     // The top layer of the pour must land and come to rest: its free fall and a margin.
     d.deposition_time = 100.0; // provisional (the longest allowed), for the fill height
     const double fall = std::sqrt(2.0 * derive(d).fill_height / u::standard_gravity); // t = √(2h/g)
@@ -296,6 +299,7 @@ Slab3dSceneResult slab3d_read_scene(const Slab3dScene& scene, const Slab3dStudyS
     r.run_duration = def.impact_duration;
     r.model = slab3d_model_readout(scene, settings);
     r.settle = run.settle;
+    r.guards_measured = run.guards_measured;
     r.grains_lost =
         run.settle.sand_spheres > grains_at_end ? run.settle.sand_spheres - grains_at_end : 0;
     r.dem = read_run(run, def);
@@ -509,9 +513,12 @@ Scene3dRun parse_slab3d_impact(const RunOutputs& out, const Scene3dDefinition& d
             throw ComputationError(out.folder + ": no " + name + " (the impact run wrote none)");
         return OutputText{name, it->second};
     };
-    return parse_run_output({text("samples.txt"), text("rings.txt"), text("forces_step.txt"),
-                             text("complete.txt"), text("settle_report.txt")},
-                            def);
+    RunOutputTexts texts{text("samples.txt"),  text("rings.txt"),         text("forces_step.txt"),
+                         text("complete.txt"), text("settle_report.txt"), {}};
+    // The physics guards where the run wrote them (the recorded study's runs predate them).
+    if (out.files.count(scene3d_guards_file) != 0)
+        texts.guards = text(scene3d_guards_file);
+    return parse_run_output(texts, def);
 }
 
 } // namespace rockshed::lammps

@@ -231,8 +231,12 @@ report::Document dem3d_pack_document(const input::Dem3dCase& c, const lammps::Se
             format_significant(s.max_speed, 3), format_significant(c.scene.settle_time),
             format_significant(rest_speed)));
     add_lists(doc, scene_lines(c), warnings,
-              {"the pour aims at the target void ratio only through the number of grains "
-               "poured; the settled e is what the packing has (docs/lammps-3d.md)",
+              {c.scene.deposition == lammps::Deposition::Aimed
+                   ? "the pour aims at the target void ratio through its friction and rolling "
+                     "resistance (deposition = \"aimed\", docs/lammps-3d.md \"Void ratio\"); "
+                     "the settled e is what the packing has"
+                   : "deposition = \"free\": the pour's friction and rolling resistance as "
+                     "given; the target void ratio sets only the grains poured",
                "the impact from this cushion: dem impact --engine lammps, or sh run.sh in a "
                "folder of dem export"});
     return doc;

@@ -96,6 +96,8 @@ set_tests_properties("cli: the 2D-only options are refused for a 3D case" PROPER
 
 # dem pack on a 3D case: the pour and settle in LAMMPS (pour.in only), never a silent 2D
 # packing; the 2D case has no LAMMPS pour (its LAMMPS scene runs on the embedded packing).
+# The tiny example's aimed pour reaches its target e = 0.65 within the tolerance 0.05 (e in
+# [0.60, 0.70]) and rests: no warning.
 add_test(NAME "cli: dem pack of a 3D case refuses the embedded engine"
          COMMAND rockshed dem pack ${LMP3D_CASE} -q)
 set_tests_properties("cli: dem pack of a 3D case refuses the embedded engine" PROPERTIES
@@ -108,7 +110,7 @@ set_tests_properties("cli: dem pack --engine lammps of a 2D case is refused with
 add_test(NAME "cli: dem pack --engine lammps pours the tiny 3D example and keeps its folder"
          COMMAND sh -c "command -v lmp >/dev/null || exit 77; rm -rf ${LMP_OUT}/pack3d && $<TARGET_FILE:rockshed> dem pack ${LMP3D_CASE} --engine lammps -q -f json --out ${LMP_OUT}/pack3d && ls ${LMP_OUT}/pack3d | tr '\\n' ' '")
 set_tests_properties("cli: dem pack --engine lammps pours the tiny 3D example and keeps its folder" PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"sand_spheres\": [1-9][0-9]*,.*\"dry_density_kg_m3\": [0-9.e+]+,.*\"void_ratio\": 0\\.[0-9]+,.*\"target_void_ratio\": 0\\.65,.*settle_report\\.txt settled\\.restart"
+  PASS_REGULAR_EXPRESSION "\"sand_spheres\": [1-9][0-9]*,.*\"dry_density_kg_m3\": [0-9.e+]+,.*\"void_ratio\": 0\\.(6[0-9]*|70*),.*\"target_void_ratio\": 0\\.65,.*\"warnings\": \\[\\],.*settle_report\\.txt settled\\.restart"
   SKIP_RETURN_CODE 77 TIMEOUT 600)
 
 # dem calibrate with LAMMPS: the three definitions over the seeds, each run by LAMMPS; the

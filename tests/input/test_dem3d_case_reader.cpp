@@ -68,7 +68,27 @@ TEST_SUITE("input/dem3d_case_reader") {
         CHECK(d.d_min == doctest::Approx(1.0 / 24.0));
         CHECK(d.cushion_width == doctest::Approx(3.0));
         CHECK(d.sides == lammps::SideBoundary::Periodic);
+        CHECK(d.deposition == lammps::Deposition::Aimed);
         CHECK(!c.choices.empty());
+    }
+
+    TEST_CASE("[dem.scene3d] deposition: the free pour with its two levers") {
+        const input::Dem3dCase c = read(R"([dem.scene3d]
+deposition = "free"
+deposition_friction = 0.2
+deposition_rolling_friction = 0.05
+)");
+        CHECK(c.scene.deposition == lammps::Deposition::Free);
+        CHECK(c.scene.deposition_friction == 0.2);
+        CHECK(c.scene.deposition_rolling_friction == 0.05);
+        CHECK(read("[dem.scene3d]\ndeposition = \"aimed\"\n").scene.deposition ==
+              lammps::Deposition::Aimed);
+        // An aimed target the pour cannot reach: at the key, with the reachable range.
+        const std::string e = error_of(model + "[dem.scene3d]\ntarget_void_ratio = 0.9\n");
+        CHECK_MESSAGE(has(e, "c.toml:15: [dem.scene3d] target_void_ratio"), e);
+        CHECK_MESSAGE(has(e, "the aimed pour reaches, 0.551 to 0.708"), e);
+        expect_error(model + "[dem.scene3d]\ndeposition = \"gentle\"\n",
+                     "c.toml:15: [dem.scene3d] deposition");
     }
 
     TEST_CASE("[dem.scene3d] keys reach the definition, ratios of D included") {

@@ -172,6 +172,8 @@ TEST_SUITE("lammps") {
             {[](auto& d) { d.target_void_ratio = 0.1; }, "target_void_ratio", "in [0.2, 3]"},
             {[](auto& d) { d.deposition_friction = 0.5; }, "deposition_friction",
              "in [0, friction = 0.466]"},
+            {[](auto& d) { d.deposition_rolling_friction = 1.5; }, "deposition_rolling_friction",
+             "in [0, 1]"},
             {[](auto& d) { d.damping_ratio = -1.0; }, "damping_ratio", "in [0, 5]"},
             {[](auto& d) { d.stiffness_ratio = 0.0; }, "stiffness_ratio", "in (0, 1]"},
             {[](auto& d) { d.time_step = 1.0e-3; }, "time_step",
@@ -222,7 +224,7 @@ TEST_SUITE("lammps") {
             CHECK(as_double(w[5]) == dv.normal_damping);
             CHECK(as_double(w[8]) == dv.shear_stiffness);
             CHECK(as_double(w[9]) == doctest::Approx(0.5).epsilon(1e-15)); // √(k_s/k_n)
-            CHECK(as_double(w[10]) == (pass == 0 ? d.deposition_friction : d.friction));
+            CHECK(as_double(w[10]) == (pass == 0 ? dv.deposition.friction : d.friction));
             CHECK(w[12] == "mass_velocity");
         }
         CHECK(as_double(line_words(s, "timestep ")[1]) == dv.time_step);
@@ -257,6 +259,87 @@ TEST_SUITE("lammps") {
         CHECK(static_cast<double>(dv.grains_poured) >= needed);
         CHECK(static_cast<double>(dv.grains_poured) <
               needed + static_cast<double>(dv.grain_columns * dv.grain_columns));
+    }
+
+    TEST_CASE("scene3d: the aimed pour's levers from the measured curve of e") {
+        // The curve (docs/lammps-3d.md "Void ratio"): e rises along it, μ_dep first, then μ_R.
+        const auto& c = lammps::deposition_curve();
+        REQUIRE(c.size() >= 2);
+        for (std::size_t i = 0; i + 1 < c.size(); ++i) {
+            CHECK(c[i + 1].void_ratio > c[i].void_ratio);
+            CHECK(c[i + 1].levers.friction >= c[i].levers.friction);
+            CHECK(c[i + 1].levers.rolling_friction >= c[i].levers.rolling_friction);
+        }
+        for (const lammps::DepositionPoint& p : c) { // each point gives its own levers
+            const lammps::DepositionLevers l = lammps::aimed_deposition(p.void_ratio, 0.466);
+            CHECK(l.friction == doctest::Approx(p.levers.friction).epsilon(1e-12));
+            CHECK(l.rolling_friction == doctest::Approx(p.levers.rolling_friction).epsilon(1e-12));
+        }
+        // The default target 0.65 between (0.2, 0) at e = 0.600 and (0.466, 0) at 0.660:
+        // 5/6 of the way, μ_dep = 0.2 + 5/6 × 0.266 = 0.42167, no rolling resistance.
+        const lammps::DepositionLevers d = lammps::aimed_deposition(0.65, 0.466);
+        CHECK(d.friction == doctest::Approx(0.2 + 0.266 * 5.0 / 6.0).epsilon(1e-9));
+        CHECK(d.rolling_friction == 0.0);
+        // 0.70 between μ_R 0.05 at 0.688 and 0.1 at 0.708: 0.6 of the way, μ_R = 0.08.
+        const lammps::DepositionLevers r = lammps::aimed_deposition(0.70, 0.466);
+        CHECK(r.friction == doctest::Approx(0.466));
+        CHECK(r.rolling_friction == doctest::Approx(0.08).epsilon(1e-9));
+        // Within the tolerance past an end: that end; μ_dep never above the friction.
+        CHECK(lammps::aimed_deposition(0.52, 0.466).friction == doctest::Approx(0.06));
+        CHECK(lammps::aimed_deposition(0.75, 0.466).rolling_friction == doctest::Approx(0.1));
+        CHECK(lammps::aimed_deposition(0.65, 0.3).friction == doctest::Approx(0.3));
+        // Further out: an error with the reachable range.
+        for (double e : {0.5, 0.76}) {
+            try {
+                (void)lammps::aimed_deposition(e, 0.466);
+                FAIL("no error for target ", e);
+            } catch (const ParameterError& err) {
+                CHECK(err.key() == "target_void_ratio");
+                CHECK(std::string(err.what()).find("within 0.05 of the e the aimed pour reaches, "
+                                                   "0.551 to 0.708") != std::string::npos);
+                CHECK(std::string(err.what()).find("in [0.501, 0.758]") != std::string::npos);
+            }
+        }
+        Scene3dDefinition def;
+        def.target_void_ratio = 0.9;
+        CHECK_THROWS_AS(def.validate(), ParameterError);
+        def.deposition = lammps::Deposition::Free; // the free pour takes any target
+        CHECK_NOTHROW(def.validate());
+    }
+
+    TEST_CASE("scene3d: the pour's rolling resistance, and the free pour's script") {
+        Scene3dDefinition d;
+        d.target_void_ratio = 0.70; // aimed: μ_dep = μ, μ_R = 0.08 (above)
+        const lammps::Scene3dDerived dv = lammps::derive(d);
+        const std::string s = lammps::pour_script(d);
+        // The deposition: rolling sds k_R = k_s, γ_R = x_γ,t η_n0 m_ref, μ_R; the settling
+        // without it.
+        const auto w = line_words(s, "pair_coeff ", 0);
+        REQUIRE(w.size() == 21);
+        CHECK(as_double(w[10]) == doctest::Approx(0.466));
+        CHECK(w[11] == "rolling");
+        CHECK(w[12] == "sds");
+        CHECK(as_double(w[13]) == dv.shear_stiffness);
+        CHECK(as_double(w[14]) == doctest::Approx(0.5 * dv.normal_damping * dv.reference_mass)
+                                      .epsilon(1e-12));
+        CHECK(as_double(w[15]) == doctest::Approx(0.08).epsilon(1e-9));
+        CHECK(line_words(s, "pair_coeff ", 1).size() == 16);
+        CHECK(s.find("aimed at e = 0.7") != std::string::npos);
+        // The free pour at its defaults: μ_dep = 0.06 and no rolling resistance, in the
+        // words of the pour before the aimed one.
+        d.deposition = lammps::Deposition::Free;
+        const std::string f = lammps::pour_script(d);
+        CHECK(f.find("rolling") == std::string::npos);
+        CHECK(as_double(line_words(f, "pair_coeff ", 0)[10]) == 0.06);
+        CHECK(f.find("# deposition with the friction lowered to mu_dep (1.5 s)\n") !=
+              std::string::npos);
+        // Free with a rolling resistance: as given.
+        d.deposition_rolling_friction = 0.2;
+        d.deposition_friction = 0.3;
+        const auto g = line_words(lammps::pour_script(d), "pair_coeff ", 0);
+        REQUIRE(g.size() == 21);
+        CHECK(as_double(g[10]) == 0.3);
+        CHECK(as_double(g[15]) == 0.2);
     }
 
     TEST_CASE("scene3d: the re-settle script ramps c geometrically to the definition's") {
@@ -562,6 +645,8 @@ TEST_SUITE("lammps") {
         CHECK(run.min_grain_distance == 0.038);
         CHECK(run.start_energy == 4e5);
         CHECK(run.max_energy == 4e5);
+        CHECK(run.lateral_measured);
+        CHECK(run.max_lateral_offset == doctest::Approx(0.04).epsilon(1e-12));
         // The settle report without kinetic_energy_J (an older folder): not measured, and
         // e = 0.606 within 0.05 of the target 0.65: no warning.
         CHECK(run.settle.kinetic_energy < 0.0);
@@ -683,6 +768,47 @@ TEST_SUITE("lammps") {
         t.guards.text.replace(t.guards.text.find(" 0.03 "), 6, " 0.0105 ");
         t.guards.text.replace(t.guards.text.find(" 397000"), 7, " 800000");
         CHECK_NOTHROW((void)lammps::parse_run_output(t, d));
+        // The block's axis sideways: (W − D)/2 = 1 m from the centre 1.5 m in x or y (the
+        // rim at the box's side) is the limit; 1.0 m off in y passes, 1.01 m does not.
+        CHECK(lammps::lateral_escape_limit(d, {}) == doctest::Approx(1.0).epsilon(1e-12));
+        const auto guards_with = [&](const std::string& from, const std::string& to) {
+            lammps::RunOutputTexts e = good;
+            e.guards.text.replace(e.guards.text.find(from), from.size(), to);
+            return e;
+        };
+        CHECK(lammps::parse_run_output(guards_with(" 1.47\n", " 0.5\n"), d).max_lateral_offset ==
+              doctest::Approx(1.0));
+        expect_error(guards_with(" 1.47\n", " 0.49\n"),
+                     "guards.txt:5: step 30: the block's axis is 0.02 m from the box's centre in x "
+                     "and -1.01 m in y, past the lateral limit 1 m");
+        expect_error(guards_with(" 1.52 ", " 2.52 "),
+                     "guards.txt:5: step 30: the block's axis is 1.02 m from the box's centre in x "
+                     "and -0.03 m in y, past the lateral limit 1 m");
+        // Unwrapped across a periodic side: x = 3.2 m is 1.7 m off, not 0.2 m off its image.
+        expect_error(guards_with(" 1.53 ", " 3.2 "),
+                     "guards.txt:6: step 40: the block's axis is 1.7 m from the box's centre");
+        // A guards.txt of five columns (an older rockshed): the other guards, not the lateral.
+        t = good;
+        {
+            std::istringstream in(good.guards.text);
+            std::string five;
+            for (std::string line; std::getline(in, line);) {
+                std::istringstream w(line);
+                std::vector<std::string> f;
+                for (std::string x; w >> x;)
+                    f.push_back(x);
+                if (f.front() != "#")
+                    f.resize(5);
+                for (std::size_t i = 0; i < f.size(); ++i)
+                    five += (i ? " " : "") + f[i];
+                five += "\n";
+            }
+            t.guards.text = five;
+        }
+        const lammps::Scene3dRun older = lammps::parse_run_output(t, d);
+        CHECK(older.guards_measured);
+        CHECK_FALSE(older.lateral_measured);
+        CHECK(older.min_contact_distance == 0.028);
         // A folder without guards.txt (an older rockshed): not applied, said so.
         t = good;
         t.guards = {};
@@ -700,7 +826,7 @@ TEST_SUITE("lammps") {
         d.d_min = 0.05;
         d.d_max = 0.1;
         d.deposition_time = 0.8;
-        d.settle_time = 0.5;
+        d.settle_time = 1.0;
         d.impact_duration = 0.03;
         d.block.profile = core::BlockProfile::flat(0.5);
         d.block.mass = 250.0;
@@ -723,6 +849,11 @@ TEST_SUITE("lammps") {
         const double weight = run.settle.sand_mass * rockshed::units::standard_gravity;
         CHECK(run.settle.base_force == doctest::Approx(weight).epsilon(0.02));
         CHECK(run.settle.max_speed < 0.2);
+        // The aimed pour (the default) reached the target e = 0.65 within the tolerance, and
+        // the cushion is at rest: no warning (measured: e = 0.619, seed 1).
+        CHECK(std::abs(run.settle.window_void_ratio - d.target_void_ratio) <=
+              lammps::void_ratio_tolerance_3d);
+        CHECK(lammps::settle_warnings(run.settle, d).empty());
         // The restart carried the contacts and the periodic images: the base force of every
         // step before the contact is the settled one within 0.5 % (measured: 0.1 %; without
         // the pair cutoff after read_restart it fell by 9 % before the block arrived).
@@ -751,6 +882,10 @@ TEST_SUITE("lammps") {
         CHECK(run.min_contact_distance > 0.25 * lammps::smallest_sphere_diameter(d));
         CHECK(run.min_grain_distance > 0.25 * d.d_min);
         CHECK(run.max_energy <= 2.0 * run.start_energy);
+        // The block hit the middle and stayed there: its axis tracked, within d_max of the
+        // centre (the limit is (W − D)/2 = 0.35 m).
+        CHECK(run.lateral_measured);
+        CHECK(run.max_lateral_offset < d.d_max);
         CHECK(run.settle.kinetic_energy >= 0.0);
         MESSAGE("tiny cushion: e = ", run.settle.window_void_ratio, ", kinetic / (m g T/2) = ",
                 lammps::settle_energy_ratio(run.settle, d), ", smallest contact distance ",

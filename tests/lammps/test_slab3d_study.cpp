@@ -1,6 +1,7 @@
 // The 3D thickness study (src/lammps/slab3d_study.cpp): the scene table's coverage, the
 // cushions shared between scenes, the model's Π against its closed form, the CSV row's
 // keys, and one tiny cushion with two blocks run by LAMMPS (skipped without `lmp`).
+#include "rockshed/core/hash.hpp"
 #include "rockshed/core/units.hpp"
 #include "rockshed/lammps/slab3d_study.hpp"
 
@@ -9,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <fmt/format.h>
 #include <set>
 #include <string>
 
@@ -133,6 +135,34 @@ TEST_SUITE("lammps/slab3d_study") {
         same.pour_wave_speed = 0.0;
         CHECK_FALSE(slab3d_resettles(same));
         CHECK(slab3d_pour_definition(keys[0], same).wave_speed == same.chain_wave_speed);
+    }
+
+    TEST_CASE("slab3d: the study's cushions are poured as recorded (their scripts' hashes)") {
+        // FNV-1a of each cushion's pour script as written by commit d4229e0, before the
+        // aimed pour existed (the study's cache key, bench/slab3d_study.cpp): the study's
+        // cushions pin Deposition::Free, whose script must not change.
+        const std::set<std::string> recorded = {
+            "D1.0_T0.5_s1-0c91a0e04f9953fe",
+            "D1.0_T0.7_s1-7f801acf6e82a576",
+            "D1.0_T0.9_s1-5832f9337da8220b",
+            "D1.0_T1.2_s1-5bb1dc48cda1c2f8",
+            "D1.0_T1.5_s1-e0e6e96ab51f698a",
+            "D1.25_T0.5_s1-569a527bad264e2d",
+            "D1.25_T0.7_s1-cd72cfaa69462486",
+            "D1.25_T0.9_s1-662ae7ebde7f5b51",
+            "D1.25_T0.7_s2-9ff55b136222efa3",
+            "D1.25_T0.7_s3-a56868a6d1fdcaf0",
+            "D1.5_T0.9_s1-27c1915be097fa32",
+            "D1.5_T1.5_s1-9da4f3a06846586f",
+        };
+        const Slab3dStudySettings st;
+        std::set<std::string> now;
+        for (const Slab3dPackingKey& key : slab3d_packings(slab3d_study_scenes())) {
+            const Scene3dDefinition d = slab3d_pour_definition(key, st);
+            CHECK(d.deposition == Deposition::Free);
+            now.insert(key.label() + "-" + fmt::format("{:016x}", core::fnv1a(pour_script(d))));
+        }
+        CHECK(now == recorded);
     }
 
     TEST_CASE("slab3d: the model's Π of a flat block without gravity is M / (2 ρ A T)") {

@@ -24,6 +24,17 @@ enum class SideBoundary {
     FixedSpheres ///< four walls of fixed spheres, like the 2D box's walls of fixed discs
 };
 
+/// How the cushion is poured (docs/lammps-3d.md "Void ratio").
+enum class Deposition {
+    /// The pour aims at target_void_ratio: its friction μ_dep and a rolling resistance μ_R
+    /// while pouring come from the measured curve of e against them (aimed_deposition);
+    /// both are removed for the settling and the impact.
+    Aimed,
+    /// deposition_friction and deposition_rolling_friction as given (both at their
+    /// defaults: the pour of the recorded 3D studies, e = 0.52–0.58).
+    Free
+};
+
 /// The falling block: a body of revolution about the vertical axis through the box centre.
 struct Scene3dBlock {
     core::BlockProfile profile = core::BlockProfile::flat(1.0); ///< outline (BlockProfile)
@@ -46,7 +57,12 @@ struct Scene3dDefinition {
     double grain_density = 2650.0; ///< ρ_s [kg/m³] (seed paper Table 1)
     double target_void_ratio = 0.65;   ///< e the pour aims at [-]: sets the grains poured
     double fill_factor = 1.15;         ///< grains poured / grains the target needs [-], >= 1
-    double deposition_friction = 0.06; ///< μ while pouring [-] (2D: 0.06, docs/dem.md)
+    Deposition deposition = Deposition::Aimed; ///< see Deposition
+    /// μ while pouring [-], Deposition::Free only (2D: 0.06, docs/dem.md).
+    double deposition_friction = 0.06;
+    /// μ_R of a rolling resistance while pouring (pair_style granular `rolling sds`: a
+    /// torque up to μ_R F_n R) [-], Deposition::Free only; 0: none.
+    double deposition_rolling_friction = 0.0;
     double base_sphere_diameter = 0.0; ///< fixed base and wall spheres [m]; 0 = d_min
     SideBoundary sides = SideBoundary::Periodic; ///< see docs/lammps-3d.md
     // --- the contact law (pair_style granular: hooke, linear_history, Coulomb) ---
@@ -66,7 +82,10 @@ struct Scene3dDefinition {
     /// rest (docs/lammps-3d.md "Time step").
     double time_step_safety = 0.2;
     double deposition_time = 1.5;  ///< pouring with μ_dep [s], >= the fall of the pour's top
-    double settle_time = 0.5;      ///< settling with μ after the trim [s]
+    /// Settling with μ after the trim [s]: 1 s, as the aimed pour (μ_dep up to μ) comes to
+    /// rest slower than the free one (docs/lammps-3d.md "Void ratio": 1.4e-5 of m g T/2
+    /// after 0.5 s on the default cushion, 5e-7 after 1 s).
+    double settle_time = 1.0;
     double impact_duration = 0.08; ///< the impact run [s] from the block's release
     /// Grains that leave the box in the impact (a heavy block pressing them through the
     /// base's spheres, with the soft contacts) are dropped and counted in
@@ -87,6 +106,25 @@ struct Scene3dDefinition {
 /// c = d √(k/m), m = ρ π d³/6, so k = π ρ d c² / 6 (docs/lammps-3d.md "Stiffness").
 double stiffness_for_wave_speed(double wave_speed, double diameter, double density);
 
+/// The levers of the pour: its sliding and rolling friction [-].
+struct DepositionLevers {
+    double friction = 0.0;         ///< μ_dep [-]
+    double rolling_friction = 0.0; ///< μ_R [-]
+};
+/// One measured point of the curve of the settled e against the pour's levers.
+struct DepositionPoint {
+    DepositionLevers levers;
+    double void_ratio = 0.0; ///< interior e after the settling, mean over the seeds [-]
+};
+/// The measured curve (docs/lammps-3d.md "Void ratio"), e ascending: μ_dep from 0.06 to
+/// tan 25° without rolling resistance, then μ_R at μ_dep = tan 25°.
+const std::vector<DepositionPoint>& deposition_curve();
+/// The levers that aim the pour at `target` [-]: linear between the curve's neighbouring
+/// points (μ_dep no higher than `friction`). A target within void_ratio_tolerance_3d past
+/// an end of the curve gets that end; further out: ParameterError on target_void_ratio
+/// naming the reachable range.
+DepositionLevers aimed_deposition(double target, double friction);
+
 /// The default cushion width for a block of diameter D [m]: 3 D rounded up to 0.1 m.
 double default_cushion_width_3d(double block_diameter);
 
@@ -99,6 +137,9 @@ struct Scene3dDerived {
     double lightest_mass = 0.0;            ///< the lightest grain [kg]
     double reference_mass = 0.0;           ///< m_eff of two grains of the mean mass [kg]
     double normal_damping = 0.0;           ///< η_n0 of damping mass_velocity [1/s]
+    DepositionLevers deposition;           ///< μ_dep and μ_R of the pour [-]
+    double rolling_stiffness = 0.0;        ///< k_R of the pour's rolling resistance [N/m]
+    double rolling_damping = 0.0;          ///< γ_R of it [N s/m]
     double tangential_damping_ratio = 0.0; ///< x_γ,t = η_t/η_n [-]
     double critical_time_step = 0.0;       ///< Δt_crit of the lightest pair [s]
     double time_step = 0.0;                ///< Δt used [s]
@@ -189,7 +230,8 @@ struct RunOutputTexts {
 };
 
 /// The impact's guard output: every sample, "step time_s min_contact_distance_m
-/// min_grain_distance_m energy_J".
+/// min_grain_distance_m energy_J block_x_m block_y_m" (a folder of an older rockshed: the
+/// first five, without the block's axis).
 inline constexpr const char* scene3d_guards_file = "guards.txt";
 
 /// The physics guards of a 3D run (docs/lammps-3d.md "Physics guards"), as the 2D ones
@@ -206,7 +248,15 @@ struct Scene3dGuardLimits {
     /// The block's lowest point this many d_max below the base's sphere centres: it left
     /// the box through the base [-] (2D: box_margin_diameters = 2).
     double escape_diameters = 2.0;
+    /// The block's axis further from the box's centre, in x or in y, than this fraction of
+    /// (W − D)/2, the offset at which its rim reaches the box's side (a wall of fixed
+    /// spheres, or with periodic sides the edge where the neighbouring impact's box
+    /// begins) [-]: it left the cushion sideways (2D: the box guard on x).
+    double lateral_fraction = 1.0;
 };
+
+/// The lateral guard's limit [m]: lateral_fraction × (W − D)/2.
+double lateral_escape_limit(const Scene3dDefinition& def, const Scene3dGuardLimits& limits);
 
 /// One sample every output interval (forces: means over the interval ending at `time`).
 struct Scene3dSample {
@@ -263,6 +313,11 @@ struct Scene3dRun {
     double min_grain_distance = 0.0;   ///< the same of two grains [m] (1e20: none)
     double start_energy = 0.0;         ///< kinetic + potential at the release [J]
     double max_energy = 0.0;           ///< largest of the run [J]
+    /// From guards.txt's block_x_m, block_y_m: false for a folder of an older rockshed
+    /// (five columns; the lateral guard was then not applied).
+    bool lateral_measured = false;
+    /// The largest of |x − W/2| and |y − W/2| of the block's axis over the run [m].
+    double max_lateral_offset = 0.0;
 };
 /// Parses settle_report.txt alone (what pour.in leaves: `dem pack --engine lammps`);
 /// throws ComputationError naming file and line as parse_run_output does.
@@ -270,7 +325,8 @@ SettleReport parse_settle_report(const OutputText& file);
 /// Parses the files; throws ComputationError naming file and line on a malformed line, a
 /// non-finite number, a missing sample or ring, a run that did not complete (no or a wrong
 /// complete.txt), and a run past one of the physics guards (`limits`): the block through
-/// the base, and with guards.txt an overlap or a growth of the energy.
+/// the base, and with guards.txt an overlap, a growth of the energy or the block's axis past
+/// the lateral limit (lateral_escape_limit).
 Scene3dRun parse_run_output(const RunOutputTexts& texts, const Scene3dDefinition& def,
                             const Scene3dGuardLimits& limits = {});
 

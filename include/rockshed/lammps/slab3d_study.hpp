@@ -193,6 +193,9 @@ struct Slab3dSceneResult {
     /// Grains pressed out of the box through the base (dropped, Scene3dDefinition::
     /// ignore_lost_grains): the base force after the first loss misses their part.
     std::size_t grains_lost = 0;
+    /// The run wrote guards.txt and passed its guards (Scene3dRun::guards_measured); false:
+    /// a run made before the guards existed, not checked by them.
+    bool guards_measured = false;
     std::vector<Slab3dWaveformPoint> waveform; ///< every waveform_interval from the contact
 };
 
@@ -231,7 +234,8 @@ RunOutputs run_slab3d_impact(const Scene3dDefinition& def, const std::string& re
                              const std::string& settle_report, const RunOptions& options);
 /// The grains left at the end of an impact (impact_end.txt); ComputationError without it.
 std::size_t slab3d_grains_at_end(const RunOutputs& outputs);
-/// parse_run_output on an impact's outputs (file names as the run folder's).
+/// parse_run_output on an impact's outputs (file names as the run folder's), with its
+/// guards.txt where it has one (a run past a guard is then an error).
 Scene3dRun parse_slab3d_impact(const RunOutputs& outputs, const Scene3dDefinition& def);
 
 } // namespace rockshed::lammps
