@@ -891,7 +891,8 @@ TEST_SUITE("lammps") {
                 lammps::settle_energy_ratio(run.settle, d), ", smallest contact distance ",
                 run.min_contact_distance, " m, of two grains ", run.min_grain_distance,
                 " m (d_min ", d.d_min, " m), energy growth ",
-                run.max_energy / run.start_energy);
+                run.max_energy / run.start_energy, ", block axis off the centre by at most ",
+                run.max_lateral_offset, " m");
     }
 
 } // TEST_SUITE
