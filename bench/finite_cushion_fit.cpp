@@ -246,10 +246,12 @@ double objective(const std::vector<Scene>& scenes, const core::FiniteCushionCons
     return n ? sum_t / n + max_t + sum_f / n + max_f + sum_w / nw : 0.0;
 }
 
-/// Nelder–Mead (bench/fit_tools.hpp) on (k_c, κ, λ, c_s) in log coordinates.
+/// Nelder–Mead (bench/fit_tools.hpp) on (k_c, κ, λ, c_s, tan β_r) in log coordinates, and
+/// with Extra = 1 also tan φ (the bearing's friction angle: a look, --fit-phi).
+template <std::size_t Extra>
 core::FiniteCushionConstants fit(const std::vector<Scene>& scenes,
                                  core::FiniteCushionConstants start) {
-    using P = std::array<double, 5>;
+    using P = std::array<double, 5 + Extra>;
     const auto make = [&](const P& p) {
         core::FiniteCushionConstants k = start;
         k.travel_speed_ratio = std::exp(p[0]);
@@ -257,13 +259,18 @@ core::FiniteCushionConstants fit(const std::vector<Scene>& scenes,
         k.damping_length = std::min(1e5, std::exp(p[2]));
         k.layer_stiffness_ratio = std::exp(p[3]);
         k.return_spread_angle = std::atan(std::exp(p[4]));
+        if constexpr (Extra == 1)
+            k.friction_angle = std::atan(std::exp(p[5]));
         return k;
     };
-    const P x0 = {std::log(start.travel_speed_ratio), std::log(start.dispersion),
-                  std::log(start.damping_length), std::log(start.layer_stiffness_ratio),
-                  std::log(std::tan(start.return_spread_angle))};
-    return make(bench::nelder_mead<5>([&](const P& p) { return objective(scenes, make(p)); }, x0,
-                                      0.25, 400, 1e-7));
+    P x0{};
+    x0[0] = std::log(start.travel_speed_ratio), x0[1] = std::log(start.dispersion);
+    x0[2] = std::log(start.damping_length), x0[3] = std::log(start.layer_stiffness_ratio);
+    x0[4] = std::log(std::tan(start.return_spread_angle));
+    if constexpr (Extra == 1)
+        x0[5] = std::log(std::tan(start.friction_angle));
+    return make(bench::nelder_mead<5 + Extra>(
+        [&](const P& p) { return objective(scenes, make(p)); }, x0, 0.25, 400, 1e-7));
 }
 
 /// A look at a 3D calibration of the layer's modulus c_s alone (Nelder–Mead on log c_s),
@@ -307,10 +314,11 @@ std::string report(const std::vector<Scene>& scenes, const core::FiniteCushionCo
                    const std::string& unit, double to_unit) {
     std::string out = fmt::format(
         "Constants: k_c = {:.3f}, kappa = {:.3f}, lambda = {:.2f} m, tan beta = {:.3f}, c_s = "
-        "{:.3f}, zeta = {:.3f}, layer lag = {:.2f} round trips, tan beta_r = {:.3f}.\n\n",
+        "{:.3f}, zeta = {:.3f}, layer lag = {:.2f} round trips, tan beta_r = {:.3f}, phi = "
+        "{:.1f} deg, c_b = {:.3f}, eps_m = {:.3f}.\n\n",
         k.travel_speed_ratio, k.dispersion, k.damping_length, std::tan(k.spread_angle),
-        k.layer_stiffness_ratio, k.compacted_fraction, k.layer_lag,
-        std::tan(k.return_spread_angle));
+        k.layer_stiffness_ratio, k.compacted_fraction, k.layer_lag, std::tan(k.return_spread_angle),
+        units::rad_to_deg(k.friction_angle), k.bearing_factor, k.bearing_mobilization);
     out +=
         fmt::format("| scene | Π | in range | regime | DEM F_f [{0}] | model F_f [{0}] | err [%] | "
                     "DEM F_t [{0}] | model F_t [{0}] | err [%] | F_t/F_f DEM | F_t/F_f model | "
@@ -388,8 +396,9 @@ int main(int argc, char** argv) {
     CLI::App app{"The finite-cushion model against the 2D and 3D DEM thickness studies"};
     std::string path2d = std::string(ROCKSHED_SOURCE_DIR) + "/docs/slab/scenes.csv";
     std::string path3d, out_md;
-    bool do_fit = false, plausibility = false, fit3d_layer_only = false;
-    double cs2 = -1.0, lag = -1.0;
+    bool do_fit = false, plausibility = false, fit3d_layer_only = false, fit_phi = false,
+         skip2d = false;
+    double cs2 = -1.0, lag = -1.0, phi2 = -1.0, phi3 = -1.0, cb = -1.0, eps = -1.0;
     app.add_option("--scenes2d", path2d, "the 2D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--scenes3d", path3d, "the 3D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--out", out_md, "write the tables (Markdown) to this file");
@@ -400,7 +409,17 @@ int main(int argc, char** argv) {
                  "the 3D constants on the full-scale drop-weight tests' set-ups");
     app.add_option("--cs", cs2, "override c_s (2D and 3D) for a look");
     app.add_option("--lag", lag, "override the layer's lag in round trips");
+    app.add_option("--phi2d", phi2, "override the 2D bearing's friction angle [deg] for a look");
+    app.add_option("--phi3d", phi3, "override the 3D bearing's friction angle [deg] for a look");
+    app.add_option("--cb", cb, "override the bearing factor c_b (2D and 3D; 0: off) for a look");
+    app.add_option("--eps", eps, "override the bearing's mobilization S/B (2D and 3D) for a look");
+    app.add_flag("--skip-2d", skip2d, "only the 3D study (a look; not with --out)");
+    app.add_flag("--fit-phi", fit_phi, "with --fit: fit the friction angle φ too (a look)");
     CLI11_PARSE(app, argc, argv);
+    if (skip2d && !out_md.empty()) {
+        fmt::print(stderr, "finite_cushion_fit: error: --skip-2d writes no --out file\n");
+        return 1;
+    }
     try {
         std::string md;
         const auto one = [&](const std::vector<Scene>& scenes, core::Dimension dim,
@@ -410,21 +429,32 @@ int main(int argc, char** argv) {
                 k.layer_stiffness_ratio = cs2;
             if (lag >= 0.0)
                 k.layer_lag = lag;
+            const double phi = dim == core::Dimension::Plane2D ? phi2 : phi3;
+            if (phi >= 0.0)
+                k.friction_angle = units::deg_to_rad(phi);
+            if (cb >= 0.0)
+                k.bearing_factor = cb;
+            if (eps >= 0.0)
+                k.bearing_mobilization = eps;
             if (do_fit) {
-                const bool layer_only =
-                    dim == core::Dimension::Axisymmetric3D && fit3d_layer_only;
-                k = layer_only ? fit_layer_only(scenes, k) : fit(scenes, k);
+                const bool layer_only = dim == core::Dimension::Axisymmetric3D && fit3d_layer_only;
+                k = layer_only ? fit_layer_only(scenes, k)
+                    : fit_phi  ? fit<1>(scenes, k)
+                               : fit<0>(scenes, k);
                 k.spread_angle = std::atan(fit_spread(scenes, k));
                 fmt::print(
-                    "{}: fit objective {:.5f}; k_c {:.5g} kappa {:.5g} lambda {:.5g} c_s {:.5g} "
-                    "tan beta {:.5g} tan beta_r {:.5g}\n",
+                    "{}: fit objective {:.5f}; k_c {:.6g} kappa {:.6g} lambda {:.6g} c_s {:.6g} "
+                    "tan beta {:.6g} tan beta_r {:.6g} phi {:.4g} deg\n",
                     title, objective(scenes, k), k.travel_speed_ratio, k.dispersion,
                     k.damping_length, k.layer_stiffness_ratio, std::tan(k.spread_angle),
-                    std::tan(k.return_spread_angle));
-            }
+                    std::tan(k.return_spread_angle), units::rad_to_deg(k.friction_angle));
+            } else
+                fmt::print("{}: objective {:.5f}\n", title, objective(scenes, k));
             md += "## " + title + "\n\n" + report(scenes, k, unit, to_unit) + "\n";
         };
-        one(scenes_2d(path2d), core::Dimension::Plane2D, "2D (docs/slab/scenes.csv)", "kN/m", 1e-3);
+        if (!skip2d)
+            one(scenes_2d(path2d), core::Dimension::Plane2D, "2D (docs/slab/scenes.csv)", "kN/m",
+                1e-3);
         if (!path3d.empty())
             one(scenes_3d(path3d), core::Dimension::Axisymmetric3D, "3D (" + path3d + ")", "kN",
                 1e-3);

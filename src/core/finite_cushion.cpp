@@ -16,11 +16,13 @@ using units::pi;
 const std::vector<CushionRegimeEntry>& cushion_regime_table() {
     static const std::vector<CushionRegimeEntry> table = {
         {CushionRegime::FirstWave, "first_wave",
-         "the peak is the paper's first wave (the returning wave and the layer add < 10 %)"},
+         "the peak is the paper's first wave (the returning wave, the layer and the bearing "
+         "add < 10 %)"},
         {CushionRegime::Reflected, "reflected",
          "the wave reflected from the slab raises the peak by 10 % or more"},
         {CushionRegime::QuasiStatic, "quasi_static",
-         "the layer's reaction carries half the peak or more (a long pulse on the layer)"},
+         "the layer's reaction and the sand's bearing carry half the peak or more (a long "
+         "pulse on the layer)"},
         {CushionRegime::ReachesSlab, "reaches_slab",
          "the block compacts the layer under it to h_c: a bounding force, not a prediction"},
     };
@@ -54,29 +56,42 @@ void FiniteCushionConstants::validate() const {
     check_constant("layer_stiffness_ratio", layer_stiffness_ratio, 0.0, 1e3, true);
     check_constant("compacted_fraction", compacted_fraction, 0.0, 1.0, false);
     check_constant("layer_lag", layer_lag, 0.0, 100.0, true);
+    check_constant("friction_angle", friction_angle, 0.0, 0.5 * pi, true);
+    check_constant("bearing_factor", bearing_factor, 0.0, 1e3, true);
+    check_constant("bearing_mobilization", bearing_mobilization, 0.0, 10.0, true);
 }
 
 FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
     // bench/finite_cushion_fit --fit (docs/model.md, "The finite cushion"): 2D on
     // docs/slab/scenes.csv; 3D on data/slab3d/scenes.csv (the stiffer cushion, c = 100 m/s),
-    // every constant but ζ and ℓ fitted there (docs/model.md: why they differ from 2D).
+    // every constant but ζ, ℓ, φ, c_b and ε_m fitted there (docs/model.md: why they differ
+    // from 2D), with the bearing resistance in the model.
     FiniteCushionConstants c;
     c.compacted_fraction = 0.1; // ζ: a choice (no DEM scene calibrates it)
     c.layer_lag = 0.0;          // ℓ: none (one round trip fitted worse)
+    // The bearing resistance (docs/model.md, "The bearing resistance"): the textbook
+    // capacity (c_b = 1, no multiplier), mobilized linearly up to S = 0.1 B (Vesić 1973:
+    // the settlement at the ultimate load of a loose-to-medium sand is about 5–15 % of B).
+    c.bearing_factor = 1.0;       // c_b
+    c.bearing_mobilization = 0.1; // ε_m
     if (dim == Dimension::Plane2D) {
-        c.travel_speed_ratio = 0.81771;             // k_c
-        c.dispersion = 0.23504;                     // κ
-        c.damping_length = 122.4;                   // λ [m]
-        c.return_spread_angle = std::atan(0.53054); // β_r
-        c.spread_angle = std::atan(0.63974);        // β (median of the scenes' 90 % half-widths)
-        c.layer_stiffness_ratio = 0.14979;          // c_s
+        // φ: the sand of clumps of three discs (the grains' angle 25°, Table 1), loose
+        c.friction_angle = 28.0 * pi / 180.0;        // φ [rad]
+        c.travel_speed_ratio = 0.758378;             // k_c
+        c.dispersion = 0.211363;                     // κ
+        c.damping_length = 495.563;                  // λ [m]
+        c.return_spread_angle = std::atan(0.394927); // β_r
+        c.spread_angle = std::atan(0.64524);         // β (median of the scenes' 90 % half-widths)
+        c.layer_stiffness_ratio = 0.0297401;         // c_s
     } else {
-        c.travel_speed_ratio = 1.0728;              // k_c: the front over the loading Vσ
-        c.dispersion = 0.11879;                     // κ
-        c.damping_length = 157.04;                  // λ [m]
-        c.return_spread_angle = std::atan(0.80122); // β_r
-        c.spread_angle = std::atan(1.0302);         // β (median of the scenes' 90 % radii)
-        c.layer_stiffness_ratio = 0.09996;          // c_s
+        // φ: the sand of single spheres without rolling resistance (μ = tan 25°), loose
+        c.friction_angle = 23.0 * pi / 180.0;        // φ [rad]
+        c.travel_speed_ratio = 1.10795;              // k_c: the front over the loading Vσ
+        c.dispersion = 0.150235;                     // κ
+        c.damping_length = 881.565;                  // λ [m]
+        c.return_spread_angle = std::atan(0.698874); // β_r
+        c.spread_angle = std::atan(1.02161);         // β (median of the scenes' 90 % radii)
+        c.layer_stiffness_ratio = 0.0286106;         // c_s
     }
     return c;
 }
@@ -90,6 +105,55 @@ FiniteCushionValidity finite_cushion_validity(Dimension dim) {
     (void)dim; // the same ranges in 2D and 3D (docs/model.md)
     v.calibrated = true;
     return v;
+}
+
+namespace {
+
+/// The bearing capacity's factors for one sand and dimension (docs/model.md, "The bearing
+/// resistance"), so that q_b = gamma_term B + depth_term S (1 + depth_coefficient k(S/B)).
+struct BearingFactors {
+    double gamma_term = 0.0;        ///< ½ γ N_γ s_γ [N/m³]
+    double depth_term = 0.0;        ///< γ N_q s_q [N/m³]
+    double depth_coefficient = 0.0; ///< 2 tan φ (1 − sin φ)² [-]
+
+    double mobilization = 0.0; ///< ε_m: S/B at which q_b is mobilized [-] (0: at once)
+
+    /// q_b [Pa] of a footing B [m] wide at the depth S [m].
+    double pressure(double B, double S) const {
+        if (!(B > 0.0))
+            return 0.0;
+        const double r = std::max(S, 0.0) / B;
+        const double k = r <= 1.0 ? r : std::atan(r); // Hansen (1970): S/B, atan(S/B) beyond B
+        return gamma_term * B + depth_term * std::max(S, 0.0) * (1.0 + depth_coefficient * k);
+    }
+    /// The mobilized share of q_b at S/B = r: linear up to ε_m, then all of it [-].
+    double mobilized(double B, double S) const {
+        return mobilization > 0.0 ? std::min(1.0, std::max(S, 0.0) / (mobilization * B)) : 1.0;
+    }
+};
+
+BearingFactors bearing_factors(double unit_weight, double phi, Dimension dim) {
+    const double t = std::tan(phi);
+    const double sq = std::tan(0.25 * pi + 0.5 * phi);
+    const double Nq = std::exp(pi * t) * sq * sq; // Prandtl–Reissner N_q (Vesić 1973)
+    const double Ng = 2.0 * (Nq + 1.0) * t;       // Vesić (1973): N_γ = 2 (N_q + 1) tan φ
+    // De Beer (1970) shape factors, B/L = 1 for a circle, 0 for a strip (Vesić 1975)
+    const bool circle = dim == Dimension::Axisymmetric3D;
+    const double s_q = circle ? 1.0 + t : 1.0;
+    const double s_g = circle ? 0.6 : 1.0;
+    const double one_minus_sin = 1.0 - std::sin(phi);
+    BearingFactors f;
+    f.gamma_term = 0.5 * unit_weight * Ng * s_g; // ½ γ B N_γ s_γ d_γ, d_γ = 1
+    f.depth_term = unit_weight * Nq * s_q;       // γ S N_q s_q d_q (Terzaghi 1943)
+    f.depth_coefficient = 2.0 * t * one_minus_sin * one_minus_sin; // Hansen (1970) d_q
+    return f;
+}
+
+} // namespace
+
+double bearing_pressure(double width, double depth, double unit_weight, double friction_angle,
+                        Dimension dim) {
+    return bearing_factors(unit_weight, friction_angle, dim).pressure(width, depth);
 }
 
 double reaches_slab_bound(double mass, double velocity, double entry_force, double compacted,
@@ -157,6 +221,7 @@ class FiniteColumn {
   public:
     struct Forces {
         double block = 0.0, layer = 0.0, wave_part = 0.0, returning = 0.0, transmitted = 0.0;
+        double bearing = 0.0;          ///< R_b
         double transmitted_wave = 0.0; ///< F_t's part from the wave (without K ∗ R_s)
     };
 
@@ -167,14 +232,23 @@ class FiniteColumn {
           E_(d.constants.layer_stiffness_ratio * d.model.density * d.model.wave_speed *
              d.model.wave_speed), // E_L = c_s ρ Vσ²
           T_(d.model.thickness), g_(d.model.gravity_acceleration()),
-          inverse_mass_(1.0 / d.model.mass),
+          inverse_mass_(1.0 / d.model.mass), mass_(d.model.mass),
           amplitude_(std::exp(-d.model.thickness / d.constants.damping_length)),
           tan_beta_(std::tan(d.constants.return_spread_angle)),
           lag_round_trips_(d.constants.layer_lag), dt_(dt),
           speed_(d.constants.travel_speed_ratio * d.model.wave_speed),
           lag_total_(tau0 - kernel.delay), down_(kernel.delay, kernel.lag_time, dt, steps + 1),
           static_(kernel.delay, kernel.lag_time, dt, steps + 1),
-          up_(kernel.delay, kernel.lag_time, dt, steps + 1), v_(d.model.impact_velocity) {}
+          up_(kernel.delay, kernel.lag_time, dt, steps + 1), v_(d.model.impact_velocity) {
+        const double cb = d.constants.bearing_factor;
+        bearing_on_ = cb > 0.0;
+        if (bearing_on_) { // R_b = c_b q_b A': the factors scaled by c_b once
+            bearing_ = bearing_factors(d.model.density * g_, d.constants.friction_angle, dim_);
+            bearing_.gamma_term *= cb, bearing_.depth_term *= cb;
+            bearing_.mobilization = d.constants.bearing_mobilization;
+        }
+        static_on_ = layer_ || bearing_on_;
+    }
 
     /// The forces at step n (time n dt) from the block's state and the kernels' history.
     Forces forces_at(std::size_t n) const {
@@ -185,11 +259,12 @@ class FiniteColumn {
         f.transmitted_wave = 2.0 * amplitude_ * down_.delayed_by(step, delay);
         // Without a layer (c_s = 0) R_s and its kernel stay 0: neither is computed.
         f.transmitted =
-            layer_ ? f.transmitted_wave + static_.delayed_by(step, delay) : f.transmitted_wave;
+            static_on_ ? f.transmitted_wave + static_.delayed_by(step, delay) : f.transmitted_wave;
         f.returning = returning(step, delay, S_, here.radius);
         f.layer = R_;
+        f.bearing = bearing(v_, S_, here, 2.0 * f.returning + R_);
         f.wave_part = std::max(0.0, here.impedance * v_ + 2.0 * f.returning);
-        f.block = std::max(0.0, f.wave_part + f.layer);
+        f.block = std::max(0.0, f.wave_part + f.layer + f.bearing);
         return f;
     }
 
@@ -197,14 +272,14 @@ class FiniteColumn {
     Forces step_forces(std::size_t n) {
         const Forces f = forces_at(n);
         down_.push(std::max(0.0, f.wave_part - f.returning));
-        if (layer_)
-            static_.push(f.layer);
+        if (static_on_)
+            static_.push(f.layer + f.bearing); // carried, not reflected
         up_.push(0.5 * f.transmitted_wave);
         return f;
     }
 
-    /// M dv/dt = M g − Z v − 2 N_u − R_s over the step, exact for Z, N_u, R_s held at the
-    /// step's midpoint (second order); S by the trapezoidal rule, P likewise.
+    /// M dv/dt = M g − Z v − 2 N_u − R_s − R_b over the step, exact for Z, N_u, R_s, R_b
+    /// held at the step's midpoint (second order); S by the trapezoidal rule, P likewise.
     void advance_block(std::size_t n) {
         const double v_old = v_, S_old = S_;
         const double S_mid = S_ + 0.5 * v_ * dt_;
@@ -220,10 +295,11 @@ class FiniteColumn {
         const double Nu =
             returning(static_cast<double>(n) + 0.5, delay_steps(S_mid), S_mid, mid.radius);
         const double Rs = layer.target + (R_ - layer.target) * layer.half_decay;
-        if (Z_step * v_ + 2.0 * Nu + Rs > 0.0) { // in contact, pushing (no tension)
+        const double Rb = bearing(v_, S_mid, mid, 2.0 * Nu + Rs);
+        if (Z_step * v_ + 2.0 * Nu + Rs + Rb > 0.0) { // in contact, pushing (no tension)
             const double x = Z_step * dt_ * inverse_mass_;
             const double q = relaxation_weight(x);
-            v_ = v_ * (1.0 - x * q) + (g_ - (2.0 * Nu + Rs) * inverse_mass_) * dt_ * q;
+            v_ = v_ * (1.0 - x * q) + (g_ - (2.0 * Nu + Rs + Rb) * inverse_mass_) * dt_ * q;
         } else {
             v_ += g_ * dt_;
         }
@@ -252,6 +328,18 @@ class FiniteColumn {
         double impedance; // Z = ρ Vσ A'
         double radius;    // footprint half-width (3D: radius) [m]
     };
+    /// The bearing resistance R_b at the depth S, footprint `at` (rigid-plastic): the
+    /// capacity c_b q_b(2 b, S) A'(S) while the block moves down; at rest or moving up what
+    /// holds the block against gravity and the other forces `others`, within [0, capacity]
+    /// (the sand does not pull the block down, nor push it up) [N | N/m].
+    double bearing(double v, double S, const Contact& at, double others) const {
+        if (!bearing_on_)
+            return 0.0;
+        const double B = 2.0 * at.radius;
+        const double capacity =
+            bearing_.pressure(B, S) * bearing_.mobilized(B, S) * at.impedance / c_;
+        return v > 0.0 ? capacity : std::clamp(mass_ * g_ - others, 0.0, capacity);
+    }
     /// The layer over one step: R_s relaxes to `target` = E_L P with the lag 2τ(S) ℓ (held
     /// at the midpoint), e^{−dt/(2 lag)} per half step (0 without a lag).
     struct LayerStep {
@@ -312,11 +400,14 @@ class FiniteColumn {
 
     const BlockProfile& profile_;
     Dimension dim_;
-    double c_, E_, T_, g_, inverse_mass_, amplitude_, tan_beta_, lag_round_trips_, dt_, speed_,
-        lag_total_;
+    double c_, E_, T_, g_, inverse_mass_, mass_, amplitude_, tan_beta_, lag_round_trips_, dt_,
+        speed_, lag_total_;
     bool layer_ = E_ > 0.0;           ///< the layer reacts (c_s > 0): else R_s = 0 throughout
+    bool bearing_on_ = false;         ///< the bearing resistance acts (c_b > 0)
+    BearingFactors bearing_;          ///< its factors, times c_b
     mutable std::size_t segment_ = 0; ///< the profile segment of the last contact_at
     TravelKernel down_, static_, up_;
+    bool static_on_ = false; ///< a static load is carried (R_s or R_b): K ∗ (R_s + R_b)
     double S_ = 0.0, v_, P_ = 0.0, R_ = 0.0;
     Contact here_ = contact_at(0.0); ///< the contact at S_ (kept with S_)
 };
@@ -335,15 +426,16 @@ void check_inputs(const FiniteCushionDefinition& d, const ImpactSummary& fw) {
 }
 
 /// The regime from the peak's parts and time (docs/model.md, the regime table): the first
-/// wave when the returning wave and the layer add less than 10 % to it; quasi-static when
-/// the layer carries half of it or more, or when the peak comes after two round trips
-/// 4 τ(S) (the load has crossed the layer four times: it is the reverberated, quasi-static
-/// response); else the reflected wave's.
-CushionRegime classify(double peak, double layer, double first_wave_part, double t_peak,
+/// wave when the returning wave, the layer and the bearing add less than 10 % to it;
+/// quasi-static when the static resistances (the layer's R_s and the bearing R_b) carry
+/// half of it or more, or when the peak comes after two round trips 4 τ(S) (the load has
+/// crossed the layer four times: it is the reverberated, quasi-static response); else the
+/// reflected wave's.
+CushionRegime classify(double peak, double static_part, double first_wave_part, double t_peak,
                        double two_round_trips) {
     if (peak - first_wave_part < 0.1 * peak)
         return CushionRegime::FirstWave;
-    if (layer >= 0.5 * peak || t_peak >= two_round_trips)
+    if (static_part >= 0.5 * peak || t_peak >= two_round_trips)
         return CushionRegime::QuasiStatic;
     return CushionRegime::Reflected;
 }
@@ -390,12 +482,13 @@ struct RunTrack {
 void record(FiniteCushionResult& r, RunTrack& k, const FiniteColumn::Forces& f, double t, double S,
             double v, double first_part, const FiniteStep& st, bool keep) {
     if (keep)
-        r.waveform.push_back({t, f.block, f.layer, f.transmitted, S, v});
+        r.waveform.push_back({t, f.block, f.layer, f.bearing, f.transmitted, S, v});
     if (t <= st.second_wave_end && !k.peak_only)
         k.times.push_back(t), k.forces.push_back(f.block);
     if (f.block > r.peak_block_force) {
         r.peak_block_force = f.block, r.time_to_peak_block_force = t;
-        r.layer_reaction_at_peak = f.layer, k.peak_first = first_part, k.S_at_peak = S;
+        r.layer_reaction_at_peak = f.layer, r.bearing_at_peak = f.bearing;
+        k.peak_first = first_part, k.S_at_peak = S;
     }
     if (f.transmitted > r.peak_transmitted_force)
         r.peak_transmitted_force = f.transmitted, r.time_to_peak_transmitted = t, k.S_at_Ft = S;
@@ -506,8 +599,8 @@ void finish(FiniteCushionResult& r, const RunTrack& k, const FiniteColumn& colum
     } else {
         const double tau_at_peak =
             std::max(T - k.S_at_peak, 0.0) / (d.constants.travel_speed_ratio * m.wave_speed);
-        r.regime = classify(r.peak_block_force, r.layer_reaction_at_peak, k.peak_first,
-                            r.time_to_peak_block_force, 4.0 * tau_at_peak);
+        r.regime = classify(r.peak_block_force, r.layer_reaction_at_peak + r.bearing_at_peak,
+                            k.peak_first, r.time_to_peak_block_force, 4.0 * tau_at_peak);
         r.penetration = penetration_at_end(r, k, st);
         const SecondWave second = k.peak_only ? SecondWave{} : find_second_wave(k.times, k.forces);
         r.second_wave_found = second.found;

@@ -72,6 +72,8 @@ report::Record finite_cushion_results(const std::optional<core::FiniteCushionRes
         f.axis_pressure, "kPa", 1, u::to_kPa);
     add("layer_reaction_at_peak_N", "the layer's reaction R_s at the peak of F_f", ok,
         f.layer_reaction_at_peak, fu, 1, u::to_kN);
+    add("bearing_resistance_at_peak_N", "the sand's bearing resistance R_b at the peak of F_f", ok,
+        f.bearing_at_peak, fu, 1, u::to_kN);
     add("second_wave_time_finite_cushion_s", "second wave on the block: time",
         ok && f.second_wave_found, f.second_wave_time, "ms", 3, u::to_ms);
     add("second_wave_peak_force_finite_cushion_N", "second wave on the block: peak",

@@ -2,6 +2,7 @@
 
 #include "model_fixtures.hpp"
 #include "rockshed/core/error.hpp"
+#include "rockshed/core/units.hpp"
 
 #include <doctest/doctest.h>
 
@@ -66,10 +67,12 @@ TEST_SUITE("core/finite_cushion") {
     TEST_CASE("T → ∞: the paper's first wave (the layer and the returning wave vanish as 1/T)") {
         core::ImpactModel m = cap_scene(1.0);
         const double reference = first_wave(m).peak_force;
+        core::FiniteCushionConstants k = calibrated2d();
+        k.bearing_factor = 0.0; // the bearing does not vanish with T (the next test)
         double last = 1.0;
         for (const double T : {1e1, 1e2, 1e3}) {
             m.thickness = T;
-            const core::FiniteCushionResult r = run(m, calibrated2d(), 80.0);
+            const core::FiniteCushionResult r = run(m, k, 80.0);
             const double dev = std::abs(r.peak_block_force / reference - 1.0);
             CAPTURE(T);
             CHECK(dev < last);
@@ -77,6 +80,122 @@ TEST_SUITE("core/finite_cushion") {
             CHECK(r.regime == core::CushionRegime::FirstWave);
         }
         CHECK(last < 2e-4);
+    }
+
+    TEST_CASE("bearing_pressure: Vesić's N_q, N_γ, De Beer's shape and Hansen's depth factors") {
+        // Textbook values of the factors (Vesić 1973; e.g. Das, Principles of Foundation
+        // Engineering, the table of N_q and N_γ): φ = 30°: N_q = 18.40, N_γ = 22.40;
+        // φ = 35°: N_q = 33.30, N_γ = 48.03.
+        const double g = 2000.0 * 9.81, B = 1.2, d30 = units::deg_to_rad(30.0);
+        const core::Dimension strip = core::Dimension::Plane2D;
+        const core::Dimension circle = core::Dimension::Axisymmetric3D;
+        CHECK(core::bearing_pressure(B, 0.0, g, d30, strip) ==
+              Approx(0.5 * g * B * 22.40).epsilon(5e-4));
+        CHECK(core::bearing_pressure(B, 0.0, g, units::deg_to_rad(35.0), strip) ==
+              Approx(0.5 * g * B * 48.03).epsilon(5e-4));
+        // the depth term alone: q(S) − q(0) = γ S N_q s_q d_q
+        const double t30 = std::tan(d30), dq_coef = 2.0 * t30 * std::pow(1.0 - std::sin(d30), 2);
+        const double S = 0.5 * B; // S/B = 0.5: d_q = 1 + coef 0.5
+        CHECK(core::bearing_pressure(B, S, g, d30, strip) -
+                  core::bearing_pressure(B, 0.0, g, d30, strip) ==
+              Approx(g * S * 18.40 * (1.0 + 0.5 * dq_coef)).epsilon(5e-4));
+        // beyond S = B the depth factor goes as atan(S/B) (Hansen 1970)
+        CHECK(core::bearing_pressure(B, 2.0 * B, g, d30, strip) -
+                  core::bearing_pressure(B, 0.0, g, d30, strip) ==
+              Approx(g * 2.0 * B * 18.40 * (1.0 + std::atan(2.0) * dq_coef)).epsilon(5e-4));
+        // the circle: s_γ = 0.6, s_q = 1 + tan φ (De Beer 1970)
+        CHECK(core::bearing_pressure(B, 0.0, g, d30, circle) ==
+              Approx(0.6 * core::bearing_pressure(B, 0.0, g, d30, strip)));
+        CHECK(core::bearing_pressure(B, S, g, d30, circle) -
+                  core::bearing_pressure(B, 0.0, g, d30, circle) ==
+              Approx((1.0 + t30) * (core::bearing_pressure(B, S, g, d30, strip) -
+                                    core::bearing_pressure(B, 0.0, g, d30, strip))));
+        // φ = 0: N_q = 1, N_γ = 0, no depth factor: the overburden γ S alone
+        CHECK(core::bearing_pressure(B, S, g, 0.0, strip) == Approx(g * S));
+        CHECK(core::bearing_pressure(0.0, S, g, d30, strip) == 0.0); // no footprint
+    }
+
+    TEST_CASE("the bearing: a block pressed slowly settles where the capacity holds its weight") {
+        // A flat 2D block, 1 m wide, on a deep cushion (T = 1000 m: no layer, no return),
+        // heavier than the capacity at the surface: rigid-plastic, it stops where its
+        // momentum is spent, at least as deep as S* where q_b(B, S*) B = M g (the
+        // capacity mobilized at once, ε_m = 0), the deeper the faster it came; at rest R_b
+        // is then M g, within the capacity there.
+        core::FiniteCushionConstants k = calibrated2d();
+        k.bearing_factor = 1.0;
+        k.bearing_mobilization = 0.0;
+        k.friction_angle = units::deg_to_rad(30.0);
+        k.layer_stiffness_ratio = 0.0;
+        core::ImpactModel m = test::paper_scene(core::BlockProfile::flat(1.0));
+        m.thickness = 1000.0;
+        m.impact_velocity = 5.0; // above the paper's terminal speed M g / Z (its first wave ends)
+        const double gamma = m.density * m.g;
+        const double q0 =
+            core::bearing_pressure(1.0, 0.0, gamma, k.friction_angle, m.block.dimension);
+        m.mass = 1.5 * q0 / m.g;   // the weight 1.5 times the surface capacity
+        double lo = 0.0, hi = 1.0; // the depth where the capacity equals the weight
+        for (int i = 0; i < 100; ++i)
+            (core::bearing_pressure(1.0, 0.5 * (lo + hi), gamma, k.friction_angle,
+                                    m.block.dimension) < m.mass * m.g
+                 ? lo
+                 : hi) = 0.5 * (lo + hi);
+        const double S_star = 0.5 * (lo + hi);
+        double S_prev = 1e300;
+        for (const double v0 : {5.0, 3.0, 2.0}) { // above the paper's terminal M g / Z, 1.7 m/s
+            m.impact_velocity = v0;
+            const core::FiniteCushionResult r = run(m, k, 20.0, true);
+            CAPTURE(S_star);
+            CAPTURE(v0);
+            CHECK(r.penetration >= S_star * (1.0 - 1e-3));
+            CHECK(r.penetration < S_prev);
+            S_prev = r.penetration;
+            CHECK(r.waveform.back().bearing_resistance == Approx(m.mass * m.g).epsilon(0.01));
+            CHECK(r.waveform.back().bearing_resistance <=
+                  core::bearing_pressure(1.0, r.penetration, gamma, k.friction_angle,
+                                         m.block.dimension));
+            CHECK(std::abs(r.waveform.back().velocity) < 1e-3);
+        }
+        // a block lighter than the surface capacity, arriving slowly: R_b is the capacity at
+        // contact while it moves down (the peak, at contact: Z v0 + q_b B), then its weight
+        // at rest
+        m.mass = 0.5 * q0 / m.g;
+        m.impact_velocity = 1.0;
+        const core::FiniteCushionResult light = run(m, k, 20.0, true);
+        const double Z = m.density * m.wave_speed * 1.0;
+        CHECK(light.peak_block_force == Approx(q0 + Z * m.impact_velocity).epsilon(1e-9));
+        CHECK(light.time_to_peak_block_force == 0.0);
+        CHECK(light.waveform.back().bearing_resistance == Approx(m.mass * m.g).epsilon(0.01));
+        CHECK(std::abs(light.waveform.back().velocity) < 1e-3);
+    }
+
+    TEST_CASE("the bearing: a small share of a fast light block's peak, more of a slow one") {
+        // The calibrated constants with the bearing and without: the paper's type 2 block
+        // (2D, 2 t/m at 28 m/s on 0.9 m) gains under 5 % of its peak F_f; the slow heavy
+        // cap of the 2D study (4 t/m at 5 m/s on 1.5 m) gains more, over 5 %; and R_b at
+        // the peak is no more than the capacity at the deepest S.
+        const core::FiniteCushionConstants with = calibrated2d();
+        core::FiniteCushionConstants without = with;
+        without.bearing_factor = 0.0;
+        REQUIRE(with.bearing_factor > 0.0);
+        const core::ImpactModel fast = cap_scene(0.9);
+        const double gain_fast =
+            run(fast, with).peak_block_force / run(fast, without).peak_block_force - 1.0;
+        core::ImpactModel slow = cap_scene(1.5);
+        slow.mass = 4000.0, slow.impact_velocity = 5.0;
+        const core::FiniteCushionResult rs = run(slow, with);
+        const double gain_slow = rs.peak_block_force / run(slow, without).peak_block_force - 1.0;
+        CAPTURE(gain_fast);
+        CAPTURE(gain_slow);
+        CHECK(gain_fast > 0.0);
+        CHECK(gain_fast < 0.05);
+        CHECK(gain_slow > 0.05);
+        CHECK(gain_slow > 2.0 * gain_fast);
+        CHECK(rs.bearing_at_peak > 0.0);
+        CHECK(rs.bearing_at_peak <=
+              with.bearing_factor *
+                  core::bearing_pressure(1.0, rs.penetration, slow.density * slow.g,
+                                         with.friction_angle, slow.block.dimension) *
+                  (1.0 + 1e-12));
     }
 
     TEST_CASE("a flat face: the peak at first contact is ρ Vσ D v0, whatever T") {
@@ -92,12 +211,15 @@ TEST_SUITE("core/finite_cushion") {
         // No gravity; the energy ½ M v0² kept at 2e5 J per metre while M grows, so the
         // damping ratio of the column (a dashpot of about Z (1 + r)/(1 − r) against the
         // layer's spring, r = φ a) falls as 1/√M and the peak tends to the undamped closed
-        // form: ½ M v0² = E_L A' T w(x), F = E_L A' (−ln(1 − x)), x = S_max/T.
-        const core::FiniteCushionConstants k = calibrated2d();
+        // form: ½ M v0² = E_L A' T w(x), F = E_L A' (−ln(1 − x)), x = S_max/T. A limit of
+        // the form, so c_s is set (0.15) and M goes to 1e9 kg/m, where the damping ratio is
+        // small enough for the stated 4 %; no gravity, so no bearing (q_b ∝ ρ g).
+        core::FiniteCushionConstants k = calibrated2d();
+        k.layer_stiffness_ratio = 0.15;
         const double T = 0.5, A = 1.0;
         const double E = k.layer_stiffness_ratio * 2145.0 * 98.3 * 98.3;
         double last_error = 1.0;
-        for (const double M : {1e6, 1e7, 1e8}) {
+        for (const double M : {1e6, 1e7, 1e8, 1e9}) {
             core::ImpactModel m = test::paper_scene(core::BlockProfile::flat(1.0), false);
             m.mass = M;
             m.impact_velocity = std::sqrt(2.0 * 2e5 / M);
@@ -342,5 +464,13 @@ TEST_SUITE("core/finite_cushion") {
         d.constants.layer_stiffness_ratio = -0.1;
         CHECK_THROWS_WITH_AS(core::simulate_finite_cushion(d, fw),
                              doctest::Contains("layer_stiffness_ratio"), ParameterError);
+        d.constants = calibrated2d();
+        d.constants.friction_angle = 0.5 * units::pi;
+        CHECK_THROWS_WITH_AS(core::simulate_finite_cushion(d, fw),
+                             doctest::Contains("friction_angle"), ParameterError);
+        d.constants = calibrated2d();
+        d.constants.bearing_factor = -1.0;
+        CHECK_THROWS_WITH_AS(core::simulate_finite_cushion(d, fw),
+                             doctest::Contains("bearing_factor"), ParameterError);
     }
 }

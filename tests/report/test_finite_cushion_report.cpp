@@ -32,6 +32,7 @@ core::FiniteCushionResult hand_result() {
     f.radius_90 = 0.875;
     f.axis_pressure = 5.25e6;
     f.layer_reaction_at_peak = 1.0e6;
+    f.bearing_at_peak = 0.25e6;
     f.within_validated_range = true;
     return f;
 }
@@ -58,6 +59,7 @@ TEST_SUITE("report/finite_cushion_report") {
             CHECK(keys.count(k) == 1);
         CHECK(field(r, "peak_force_finite_cushion_N")->value.number() == f.peak_block_force);
         CHECK(field(r, "penetration_finite_cushion_m")->value.number() == f.penetration);
+        CHECK(field(r, "bearing_resistance_at_peak_N")->value.number() == f.bearing_at_peak);
         CHECK(field(r, "slab_pressure_radius_90_m")->value.number() == f.radius_90);
         CHECK(field(r, "peak_transmitted_force_finite_cushion_N")->value.number() ==
               f.peak_transmitted_force);

@@ -9,12 +9,17 @@
 //   - the stiffness of the layer left under the block, E_L = c_s ρ Vσ² (the constrained
 //     modulus of the 1D wave relation σ = ρ Vσ v, Vσ² = E/ρ): the layer reaction
 //     R_s = E_L P(S), P(S) = ∫₀^S A'(s)/(T − s) ds (stiffness E_L A'/(T − S));
+//   - the bearing resistance of the sand under the footprint, rigid-plastic and
+//     independent of the rate: R_b = c_b q_b(B, S) A'(S), q_b the bearing capacity
+//     (Terzaghi's form with Vesić's N_γ, De Beer's shape and Hansen's depth factors) of a
+//     footing B = 2 b wide at the depth S, from the cushion's friction angle φ;
 //   - the block reaching the slab: when the layer under the block is compacted to
 //     h_c = ζ T, a bounding force for the remaining momentum decelerated over h_c.
-// The block:  M dv/dt = M g − F_f,  F_f = Z v + 2 N_u + R_s  (F_f ≥ 0, no tension);
-// the slab:   F_t = 2 a (K ∗ N_d) + K ∗ R_s,  N_d = Z v + N_u  (over the static load).
-// T → ∞ gives the paper's first wave (R_s → 0, the return never arrives); a long pulse on
-// a thin cushion tends to the block on the layer's spring, F_t → F_f (quasi-static).
+// The block:  M dv/dt = M g − F_f,  F_f = Z v + 2 N_u + R_s + R_b  (F_f ≥ 0, no tension);
+// the slab:   F_t = 2 a (K ∗ N_d) + K ∗ (R_s + R_b),  N_d = Z v + N_u  (over the static load).
+// T → ∞ gives the paper's first wave plus the bearing R_b (R_s → 0, the return never
+// arrives; with c_b = 0 the paper's first wave itself); a long pulse on a thin cushion
+// tends to the block on the layer's spring, F_t → F_f (quasi-static).
 #include "rockshed/core/impact_model.hpp"
 
 #include <string>
@@ -51,7 +56,13 @@ struct FiniteCushionConstants {
     double layer_stiffness_ratio = 0.5; ///< c_s: layer modulus E_L over ρ Vσ² [-], ≥ 0
     double compacted_fraction = 0.1;    ///< ζ: the layer is compacted at h_c = ζ T [-], (0, 1)
     double layer_lag = 0.0; ///< ℓ: R_s lags E_L P by ℓ round trips 2τ(S) [-], ≥ 0 (0: none)
-    void validate() const;  ///< ParameterError naming the constant
+    /// φ: the cushion's angle of internal friction, for the bearing resistance [rad], [0, π/2)
+    double friction_angle = 0.0;
+    double bearing_factor = 0.0; ///< c_b: R_b over the textbook bearing capacity [-], ≥ 0 (0: off)
+    /// ε_m: the capacity is mobilized linearly up to the penetration S = ε_m B [-], ≥ 0 (0: at
+    /// once)
+    double bearing_mobilization = 0.0;
+    void validate() const; ///< ParameterError naming the constant
 };
 
 /// The calibrated constants for a dimension (2D: docs/slab/scenes.csv; 3D:
@@ -91,12 +102,13 @@ struct FiniteCushionDefinition {
 
 /// One instant. 2D values per metre of depth.
 struct FiniteCushionSample {
-    double time = 0.0;              ///< t [s] from first contact
-    double block_force = 0.0;       ///< F_f [N | N/m]
-    double layer_reaction = 0.0;    ///< R_s, part of F_f [N | N/m]
-    double transmitted_force = 0.0; ///< F_t over the static load [N | N/m]
-    double penetration = 0.0;       ///< S [m]
-    double velocity = 0.0;          ///< v [m/s], downward positive
+    double time = 0.0;               ///< t [s] from first contact
+    double block_force = 0.0;        ///< F_f [N | N/m]
+    double layer_reaction = 0.0;     ///< R_s, part of F_f [N | N/m]
+    double bearing_resistance = 0.0; ///< R_b, part of F_f [N | N/m]
+    double transmitted_force = 0.0;  ///< F_t over the static load [N | N/m]
+    double penetration = 0.0;        ///< S [m]
+    double velocity = 0.0;           ///< v [m/s], downward positive
 };
 
 struct FiniteCushionResult {
@@ -111,6 +123,7 @@ struct FiniteCushionResult {
     double radius_90 = 0.0;                  ///< the same for 90 % [m]
     double axis_pressure = 0.0; ///< slab pressure under the impact point [Pa] (2D: N/m per m)
     double layer_reaction_at_peak = 0.0; ///< R_s at the peak of F_f [N | N/m]
+    double bearing_at_peak = 0.0;        ///< R_b at the peak of F_f [N | N/m]
     bool second_wave_found = false;      ///< else the two below are 0
     double second_wave_time = 0.0;       ///< [s]
     double second_wave_peak_force = 0.0; ///< [N | N/m]
@@ -134,6 +147,16 @@ FiniteCushionResult simulate_finite_cushion(const FiniteCushionDefinition& defin
 /// The same with the calibrated constants of the model's dimension.
 FiniteCushionResult finite_cushion(const ImpactModel& model, const ImpactSummary& first_wave,
                                    const FiniteCushionSettings& settings = {});
+
+/// The bearing capacity q_b [Pa] of the sand under a footing B [m] wide (2D: a strip; 3D: a
+/// circle of diameter B) at the depth S [m], unit weight γ = ρ g [N/m³], friction angle φ
+/// [rad] (docs/model.md, "The bearing resistance"):
+///   q_b = ½ γ B N_γ s_γ + γ S N_q s_q d_q,
+///   N_q = e^{π tan φ} tan²(π/4 + φ/2), N_γ = 2 (N_q + 1) tan φ,
+///   strip s_q = s_γ = 1; circle s_q = 1 + tan φ, s_γ = 0.6;
+///   d_q = 1 + 2 tan φ (1 − sin φ)² k, k = S/B (S ≤ B), atan(S/B) beyond.
+double bearing_pressure(double width, double depth, double unit_weight, double friction_angle,
+                        Dimension dim);
 
 /// The bounding force of the reaches_slab regime [N | N/m]: the block entering the
 /// compacted layer h_c [m] at velocity v [m/s] under the force F0 [N], decelerated to rest
