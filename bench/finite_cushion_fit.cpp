@@ -251,7 +251,7 @@ double objective(const std::vector<Scene>& scenes, const core::FiniteCushionCons
 template <std::size_t Extra>
 core::FiniteCushionConstants fit(const std::vector<Scene>& scenes,
                                  core::FiniteCushionConstants start) {
-    using P = std::array<double, 5 + Extra>;
+    using P = std::array<double, 6 + Extra>;
     const auto make = [&](const P& p) {
         core::FiniteCushionConstants k = start;
         k.travel_speed_ratio = std::exp(p[0]);
@@ -259,17 +259,19 @@ core::FiniteCushionConstants fit(const std::vector<Scene>& scenes,
         k.damping_length = std::min(1e5, std::exp(p[2]));
         k.layer_stiffness_ratio = std::exp(p[3]);
         k.return_spread_angle = std::atan(std::exp(p[4]));
+        k.flat_return_spread_angle = std::atan(std::exp(p[5]));
         if constexpr (Extra == 1)
-            k.friction_angle = std::atan(std::exp(p[5]));
+            k.friction_angle = std::atan(std::exp(p[6]));
         return k;
     };
     P x0{};
     x0[0] = std::log(start.travel_speed_ratio), x0[1] = std::log(start.dispersion);
     x0[2] = std::log(start.damping_length), x0[3] = std::log(start.layer_stiffness_ratio);
     x0[4] = std::log(std::tan(start.return_spread_angle));
+    x0[5] = std::log(std::tan(start.flat_return_spread_angle));
     if constexpr (Extra == 1)
-        x0[5] = std::log(std::tan(start.friction_angle));
-    return make(bench::nelder_mead<5 + Extra>(
+        x0[6] = std::log(std::tan(start.friction_angle));
+    return make(bench::nelder_mead<6 + Extra>(
         [&](const P& p) { return objective(scenes, make(p)); }, x0, 0.25, 400, 1e-7));
 }
 
@@ -315,10 +317,11 @@ std::string report(const std::vector<Scene>& scenes, const core::FiniteCushionCo
     std::string out = fmt::format(
         "Constants: k_c = {:.3f}, kappa = {:.3f}, lambda = {:.2f} m, tan beta = {:.3f}, c_s = "
         "{:.3f}, zeta = {:.3f}, layer lag = {:.2f} round trips, tan beta_r = {:.3f}, phi = "
-        "{:.1f} deg, c_b = {:.3f}, eps_m = {:.3f}.\n\n",
+        "{:.1f} deg, c_b = {:.3f}, eps_m = {:.3f}, tan beta_f = {:.3f}.\n\n",
         k.travel_speed_ratio, k.dispersion, k.damping_length, std::tan(k.spread_angle),
         k.layer_stiffness_ratio, k.compacted_fraction, k.layer_lag, std::tan(k.return_spread_angle),
-        units::rad_to_deg(k.friction_angle), k.bearing_factor, k.bearing_mobilization);
+        units::rad_to_deg(k.friction_angle), k.bearing_factor, k.bearing_mobilization,
+        std::tan(k.flat_return_spread_angle));
     out +=
         fmt::format("| scene | Π | in range | regime | DEM F_f [{0}] | model F_f [{0}] | err [%] | "
                     "DEM F_t [{0}] | model F_t [{0}] | err [%] | F_t/F_f DEM | F_t/F_f model | "
@@ -444,10 +447,11 @@ int main(int argc, char** argv) {
                 k.spread_angle = std::atan(fit_spread(scenes, k));
                 fmt::print(
                     "{}: fit objective {:.5f}; k_c {:.6g} kappa {:.6g} lambda {:.6g} c_s {:.6g} "
-                    "tan beta {:.6g} tan beta_r {:.6g} phi {:.4g} deg\n",
+                    "tan beta {:.6g} tan beta_r {:.6g} phi {:.4g} deg tan beta_f {:.6g}\n",
                     title, objective(scenes, k), k.travel_speed_ratio, k.dispersion,
                     k.damping_length, k.layer_stiffness_ratio, std::tan(k.spread_angle),
-                    std::tan(k.return_spread_angle), units::rad_to_deg(k.friction_angle));
+                    std::tan(k.return_spread_angle), units::rad_to_deg(k.friction_angle),
+                    std::tan(k.flat_return_spread_angle));
             } else
                 fmt::print("{}: objective {:.5f}\n", title, objective(scenes, k));
             md += "## " + title + "\n\n" + report(scenes, k, unit, to_unit) + "\n";

@@ -53,6 +53,7 @@ void FiniteCushionConstants::validate() const {
     check_constant("damping_length", damping_length, 0.0, 1e6, false);
     check_constant("spread_angle", spread_angle, 0.0, 0.5 * pi, false);
     check_constant("return_spread_angle", return_spread_angle, 0.0, 0.5 * pi, false);
+    check_constant("flat_return_spread_angle", flat_return_spread_angle, 0.0, 0.5 * pi, false);
     check_constant("layer_stiffness_ratio", layer_stiffness_ratio, 0.0, 1e3, true);
     check_constant("compacted_fraction", compacted_fraction, 0.0, 1.0, false);
     check_constant("layer_lag", layer_lag, 0.0, 100.0, true);
@@ -76,22 +77,24 @@ FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
     c.bearing_mobilization = 0.1; // ε_m
     if (dim == Dimension::Plane2D) {
         // φ: the sand of clumps of three discs (the grains' angle 25°, Table 1), loose
-        c.friction_angle = 28.0 * pi / 180.0;        // φ [rad]
-        c.travel_speed_ratio = 0.758378;             // k_c
-        c.dispersion = 0.211363;                     // κ
-        c.damping_length = 495.563;                  // λ [m]
-        c.return_spread_angle = std::atan(0.394927); // β_r
-        c.spread_angle = std::atan(0.64524);         // β (median of the scenes' 90 % half-widths)
-        c.layer_stiffness_ratio = 0.0297401;         // c_s
+        c.friction_angle = 28.0 * pi / 180.0;           // φ [rad]
+        c.travel_speed_ratio = 0.760366;                // k_c
+        c.dispersion = 0.216651;                        // κ
+        c.damping_length = 583.138;                     // λ [m]
+        c.return_spread_angle = std::atan(0.39752);     // β_r
+        c.flat_return_spread_angle = std::atan(0.2429); // β_f
+        c.spread_angle = std::atan(0.645233); // β (median of the scenes' 90 % half-widths)
+        c.layer_stiffness_ratio = 0.0297191;  // c_s
     } else {
         // φ: the sand of single spheres without rolling resistance (μ = tan 25°), loose
-        c.friction_angle = 23.0 * pi / 180.0;        // φ [rad]
-        c.travel_speed_ratio = 1.10795;              // k_c: the front over the loading Vσ
-        c.dispersion = 0.150235;                     // κ
-        c.damping_length = 881.565;                  // λ [m]
-        c.return_spread_angle = std::atan(0.698874); // β_r
-        c.spread_angle = std::atan(1.02161);         // β (median of the scenes' 90 % radii)
-        c.layer_stiffness_ratio = 0.0286106;         // c_s
+        c.friction_angle = 23.0 * pi / 180.0;             // φ [rad]
+        c.travel_speed_ratio = 1.04608;                   // k_c: the front over the loading Vσ
+        c.dispersion = 0.130846;                          // κ
+        c.damping_length = 1556.16;                       // λ [m]
+        c.return_spread_angle = std::atan(0.840258);      // β_r
+        c.flat_return_spread_angle = std::atan(0.488829); // β_f
+        c.spread_angle = std::atan(1.03816);              // β (median of the scenes' 90 % radii)
+        c.layer_stiffness_ratio = 0.0289236;              // c_s
     }
     return c;
 }
@@ -235,6 +238,7 @@ class FiniteColumn {
           inverse_mass_(1.0 / d.model.mass), mass_(d.model.mass),
           amplitude_(std::exp(-d.model.thickness / d.constants.damping_length)),
           tan_beta_(std::tan(d.constants.return_spread_angle)),
+          tan_beta_flat_(std::tan(d.constants.flat_return_spread_angle)),
           lag_round_trips_(d.constants.layer_lag), dt_(dt),
           speed_(d.constants.travel_speed_ratio * d.model.wave_speed),
           lag_total_(tau0 - kernel.delay), down_(kernel.delay, kernel.lag_time, dt, steps + 1),
@@ -394,14 +398,19 @@ class FiniteColumn {
         const double raw = amplitude_ * up_.delayed_by(step, delay);
         if (!(raw > 0.0))
             return 0.0;
-        const double s = 2.0 * std::max(T_ - depth, 0.0) * tan_beta_; // down and back
+        // The flat face's share of the footprint, f = (b_0/b)^n (n = 1 in 2D, 2 in 3D; b_0 the
+        // face's half-width at first touch, 0 for a cap): the spread onto it is β_f's.
+        const double r0 = radius > 0.0 ? std::min(1.0, flat_radius_ / radius) : 0.0;
+        const double f = dim_ == Dimension::Plane2D ? r0 : r0 * r0;
+        const double s = 2.0 * std::max(T_ - depth, 0.0) *
+                         (tan_beta_ + f * (tan_beta_flat_ - tan_beta_)); // down and back
         return returning_share(radius, s, dim_) * raw;
     }
 
     const BlockProfile& profile_;
     Dimension dim_;
-    double c_, E_, T_, g_, inverse_mass_, mass_, amplitude_, tan_beta_, lag_round_trips_, dt_,
-        speed_, lag_total_;
+    double c_, E_, T_, g_, inverse_mass_, mass_, amplitude_, tan_beta_, tan_beta_flat_,
+        lag_round_trips_, dt_, speed_, lag_total_;
     bool layer_ = E_ > 0.0;           ///< the layer reacts (c_s > 0): else R_s = 0 throughout
     bool bearing_on_ = false;         ///< the bearing resistance acts (c_b > 0)
     BearingFactors bearing_;          ///< its factors, times c_b
@@ -409,7 +418,8 @@ class FiniteColumn {
     TravelKernel down_, static_, up_;
     bool static_on_ = false; ///< a static load is carried (R_s or R_b): K ∗ (R_s + R_b)
     double S_ = 0.0, v_, P_ = 0.0, R_ = 0.0;
-    Contact here_ = contact_at(0.0); ///< the contact at S_ (kept with S_)
+    Contact here_ = contact_at(0.0);    ///< the contact at S_ (kept with S_)
+    double flat_radius_ = here_.radius; ///< the flat face's half-width (radius) at S = 0 [m]
 };
 
 void check_inputs(const FiniteCushionDefinition& d, const ImpactSummary& fw) {

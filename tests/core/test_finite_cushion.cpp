@@ -198,6 +198,26 @@ TEST_SUITE("core/finite_cushion") {
                   (1.0 + 1e-12));
     }
 
+    TEST_CASE("the flat face's returning spread β_f: weighted by the flat share of the footprint") {
+        // A cap has no flat face (b_0 = 0): β_f changes nothing. A flat block's footprint is
+        // its face: a narrower β_f brings more of the returning wave back onto it, raising
+        // F_f where the return arrives while the block still pushes (a heavy, slow block).
+        for (const core::Dimension dim :
+             {core::Dimension::Plane2D, core::Dimension::Axisymmetric3D}) {
+            core::FiniteCushionConstants narrow = calibrated2d(), wide = calibrated2d();
+            narrow.flat_return_spread_angle = std::atan(0.2);
+            wide.flat_return_spread_angle = std::atan(1.0);
+            core::ImpactModel cap = cap_scene(0.7);
+            cap.block.dimension = dim;
+            CHECK(run(cap, narrow).peak_block_force == run(cap, wide).peak_block_force);
+            core::ImpactModel flat = test::paper_scene(core::BlockProfile::flat(1.0, 0.025));
+            flat.block.dimension = dim;
+            flat.mass = 8000.0, flat.impact_velocity = 10.0, flat.thickness = 0.7;
+            CAPTURE(static_cast<int>(dim));
+            CHECK(run(flat, narrow).peak_block_force > 1.02 * run(flat, wide).peak_block_force);
+        }
+    }
+
     TEST_CASE("a flat face: the peak at first contact is ρ Vσ D v0, whatever T") {
         for (const double T : {0.3, 0.9, 3.0}) {
             core::ImpactModel m = test::paper_scene(core::BlockProfile::flat(1.0), false);
@@ -212,10 +232,12 @@ TEST_SUITE("core/finite_cushion") {
         // damping ratio of the column (a dashpot of about Z (1 + r)/(1 − r) against the
         // layer's spring, r = φ a) falls as 1/√M and the peak tends to the undamped closed
         // form: ½ M v0² = E_L A' T w(x), F = E_L A' (−ln(1 − x)), x = S_max/T. A limit of
-        // the form, so c_s is set (0.15) and M goes to 1e9 kg/m, where the damping ratio is
+        // the form, so c_s and the returning spread are set (c_s = 0.15, tan β_r = tan β_f =
+        // 0.531: r = φ a well below 1) and M goes to 1e9 kg/m, where the damping ratio is
         // small enough for the stated 4 %; no gravity, so no bearing (q_b ∝ ρ g).
         core::FiniteCushionConstants k = calibrated2d();
         k.layer_stiffness_ratio = 0.15;
+        k.return_spread_angle = k.flat_return_spread_angle = std::atan(0.531);
         const double T = 0.5, A = 1.0;
         const double E = k.layer_stiffness_ratio * 2145.0 * 98.3 * 98.3;
         double last_error = 1.0;

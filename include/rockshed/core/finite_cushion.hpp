@@ -48,11 +48,14 @@ const CushionRegimeEntry& cushion_regime_entry(CushionRegime kind);
 /// The model's constants (calibrated per dimension, docs/model.md). Dimensionless unless
 /// a unit is given.
 struct FiniteCushionConstants {
-    double travel_speed_ratio = 1.0;    ///< k_c: mean speed of the wave's body over Vσ [-], > 0
-    double dispersion = 0.25;           ///< κ: sd of the travel time over its mean [-], (0, 0.5)
-    double damping_length = 30.0;       ///< λ: amplitude a = e^{−T/λ} per crossing [m], > 0
-    double spread_angle = 0.5;          ///< β: the load spreads with sd z tan β [rad], (0, π/2)
-    double return_spread_angle = 0.5;   ///< β_r: the returning wave's spread, φ [rad], (0, π/2)
+    double travel_speed_ratio = 1.0;  ///< k_c: mean speed of the wave's body over Vσ [-], > 0
+    double dispersion = 0.25;         ///< κ: sd of the travel time over its mean [-], (0, 0.5)
+    double damping_length = 30.0;     ///< λ: amplitude a = e^{−T/λ} per crossing [m], > 0
+    double spread_angle = 0.5;        ///< β: the load spreads with sd z tan β [rad], (0, π/2)
+    double return_spread_angle = 0.5; ///< β_r: the returning wave's spread, φ [rad], (0, π/2)
+    /// β_f: the returning wave's spread onto a flat face, weighted by the flat face's share of
+    /// the footprint (a plane front comes back onto the face it left) [rad], (0, π/2)
+    double flat_return_spread_angle = 0.5;
     double layer_stiffness_ratio = 0.5; ///< c_s: layer modulus E_L over ρ Vσ² [-], ≥ 0
     double compacted_fraction = 0.1;    ///< ζ: the layer is compacted at h_c = ζ T [-], (0, 1)
     double layer_lag = 0.0; ///< ℓ: R_s lags E_L P by ℓ round trips 2τ(S) [-], ≥ 0 (0: none)
