@@ -66,7 +66,7 @@ FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
     // bench/finite_cushion_fit --fit (docs/model.md, "The finite cushion"): 2D on
     // docs/slab/scenes.csv; 3D on data/slab3d/scenes.csv (the stiffer cushion, c = 100 m/s),
     // every constant but ζ, ℓ, φ, c_b and ε_m fitted there (docs/model.md: why they differ
-    // from 2D), with the bearing resistance in the model.
+    // from 2D), with the bearing resistance and the flat face's return β_f in the model.
     FiniteCushionConstants c;
     c.compacted_fraction = 0.1; // ζ: a choice (no DEM scene calibrates it)
     c.layer_lag = 0.0;          // ℓ: none (one round trip fitted worse)
@@ -129,7 +129,8 @@ struct BearingFactors {
         const double k = r <= 1.0 ? r : std::atan(r); // Hansen (1970): S/B, atan(S/B) beyond B
         return gamma_term * B + depth_term * std::max(S, 0.0) * (1.0 + depth_coefficient * k);
     }
-    /// The mobilized share of q_b at S/B = r: linear up to ε_m, then all of it [-].
+    /// The mobilized share m of q_b at the depth S [m] under a footing B [m] wide: linear
+    /// in S/B up to ε_m, then all of it [-].
     double mobilized(double B, double S) const {
         return mobilization > 0.0 ? std::min(1.0, std::max(S, 0.0) / (mobilization * B)) : 1.0;
     }

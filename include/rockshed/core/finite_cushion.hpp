@@ -5,7 +5,8 @@
 // block and cushion,
 //   - the wave reflected from the rigid slab (the coupled column of transmitted_force.hpp:
 //     F_w = Z v + 2 N_u, Z = ρ Vσ A'(S)), over a column that shortens as the block
-//     penetrates: travel time τ(S) = (T − S)/(k_c Vσ);
+//     penetrates: travel time τ(S) = (T − S)/(k_c Vσ); the returning wave's spread onto the
+//     footprint from β_r, and from β_f over the flat face's share of it;
 //   - the stiffness of the layer left under the block, E_L = c_s ρ Vσ² (the constrained
 //     modulus of the 1D wave relation σ = ρ Vσ v, Vσ² = E/ρ): the layer reaction
 //     R_s = E_L P(S), P(S) = ∫₀^S A'(s)/(T − s) ds (stiffness E_L A'/(T − S));
