@@ -40,6 +40,8 @@ int main(int argc, char** argv) {
     std::size_t samples = 1000000;
     int repeat = 3;
     std::string out_file, only_slab;
+    double only_rtol = 0.0; // 0: both rtol values
+    unsigned only_threads = 0; // 0: 1 thread and all cores
     std::vector<std::string> cases;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -49,6 +51,10 @@ int main(int argc, char** argv) {
             repeat = std::stoi(argv[++i]);
         else if (a == "--out" && i + 1 < argc)
             out_file = argv[++i];
+        else if (a == "--rtol" && i + 1 < argc)
+            only_rtol = std::stod(argv[++i]);
+        else if (a == "--threads" && i + 1 < argc)
+            only_threads = static_cast<unsigned>(std::stoul(argv[++i]));
         else if (a == "--slab" && i + 1 < argc)
             only_slab = argv[++i]; // one of the slab models' names below
         else
@@ -58,7 +64,7 @@ int main(int argc, char** argv) {
         fmt::print(
             stderr,
             "usage: bench_uncertainty [--samples N] [--repeat R] [--slab transmitted|'finite "
-            "cushion'|both] [--out FILE.md] CASE.toml...\n");
+            "cushion'|both] [--rtol 1e-6|1e-10] [--threads 1|ALL] [--out FILE.md] CASE.toml...\n");
         return 2;
     }
     const unsigned all = rockshed::core::default_jobs();
@@ -89,11 +95,12 @@ int main(int argc, char** argv) {
               SlabModels{"both", true, true}})
             for (const double rtol : {1e-6, 1e-10}) {
                 if ((rtol == 1e-10 && slab.finite && !slab.transmitted) ||
-                    (!only_slab.empty() && only_slab != slab.name))
+                    (!only_slab.empty() && only_slab != slab.name) ||
+                    (only_rtol > 0.0 && only_rtol != rtol))
                     continue; // the Monte Carlo's rtol is 1e-6; 1e-10 shown for the others
                 std::uint64_t reference = 0;
                 for (const unsigned jobs : {1u, all}) {
-                    if (jobs == all && all == 1)
+                    if ((jobs == all && all == 1) || (only_threads > 0 && only_threads != jobs))
                         continue;
                     auto settings = study.uncertainty->settings;
                     settings.samples = samples;
@@ -117,8 +124,8 @@ int main(int argc, char** argv) {
                         cpu.push_back(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
                         fp = res.fingerprint ^ res.finite_cushion_fingerprint;
                     }
-                    if (jobs == 1)
-                        reference = fp;
+                    if (jobs == 1 || only_threads > 0)
+                        reference = fp; // one thread count asked: nothing to compare with
                     consistent = consistent && fp == reference;
                     const double t = rockshed::core::median(times);
                     const double rate = static_cast<double>(samples) / t;

@@ -22,7 +22,9 @@ struct DpStep {
     State err;
 };
 
-DpStep dormand_prince(const Equations& eq, const State& y, double h, std::size_t seg) {
+/// One step of h from y; the error estimate (and its 7th stage) only if `with_error`.
+DpStep dormand_prince(const Equations& eq, const State& y, double h, std::size_t seg,
+                      bool with_error = true) {
     static constexpr double a21 = 1.0 / 5.0;
     static constexpr double a31 = 3.0 / 40.0, a32 = 9.0 / 40.0;
     static constexpr double a41 = 44.0 / 45.0, a42 = -56.0 / 15.0, a43 = 32.0 / 9.0;
@@ -46,6 +48,8 @@ DpStep dormand_prince(const Equations& eq, const State& y, double h, std::size_t
                              seg);
     const State y5 =
         y + (h * b1) * k1 + (h * b3) * k3 + (h * b4) * k4 + (h * b5) * k5 + (h * b6) * k6;
+    if (!with_error)
+        return {y5, State{}}; // an event's trial step: the solution only
     const State k7 = eq.rate(y5, seg);
     const State err = (h * e1) * k1 + (h * e3) * k3 + (h * e4) * k4 + (h * e5) * k5 +
                       (h * e6) * k6 + (h * e7) * k7;
@@ -53,8 +57,10 @@ DpStep dormand_prince(const Equations& eq, const State& y, double h, std::size_t
 }
 
 /// Finds h in (0, h_hi] where g(step(h)) = 0, given g(0) and g(h_hi) of opposite
-/// signs (Illinois variant of regula falsi; Dahlquist & Björck, Sect. 6.2).
-template <class G> double locate(G&& g, double g_lo, double h_hi, double g_hi) {
+/// signs (Illinois variant of regula falsi; Dahlquist & Björck, Sect. 6.2), to a bracket
+/// of `tolerance` h (round-off when smaller).
+template <class G> double locate(G&& g, double g_lo, double h_hi, double g_hi, double tolerance) {
+    const double width = std::max(4.0 * std::numeric_limits<double>::epsilon(), tolerance);
     double lo = 0.0, hi = h_hi;
     int side = 0;
     for (int it = 0; it < 100; ++it) {
@@ -77,7 +83,7 @@ template <class G> double locate(G&& g, double g_lo, double h_hi, double g_hi) {
                 g_lo *= 0.5;
             side = 1;
         }
-        if (hi - lo <= 4.0 * std::numeric_limits<double>::epsilon() * hi)
+        if (hi - lo <= width * hi)
             break;
     }
     return hi; // the end of the final bracket: the event has happened at or before it
@@ -127,7 +133,7 @@ class AdaptiveRun {
         result_.summary.steps = steps_;
         result_.summary.rejected_steps = rejected_;
         finish_summary(m_, wave_, t, y, result_.summary);
-        add_physics_notes(m_, result_.summary);
+        add_physics_notes(m_, set_.notes, result_.summary);
         return std::move(result_);
     }
 
@@ -190,20 +196,22 @@ class AdaptiveRun {
             ++steps_;
             h_ = h * std::min(5.0, 0.9 * std::pow(std::max(err, 1e-300), -0.2));
             require_finite(st.y, t + h);
-            auto step_to = [&](double hh) { return dormand_prince(eq_, y, hh, seg).y; };
+            auto step_to = [&](double hh) { return dormand_prince(eq_, y, hh, seg, false).y; };
+            const double tol = set_.event_tolerance;
 
             // Event 1: the end of the segment (a kink of A').
             bool leaves = st.y.S >= z_end;
             if (leaves) {
                 h = locate([&](double hh) { return step_to(hh).S - z_end; }, y.S - z_end, h,
-                           st.y.S - z_end);
+                           st.y.S - z_end, tol);
                 st.y = step_to(h);
             }
             // Event 2: the force peak inside the step (dF/dt from + to −).
             const double dfdt1 = eq_.force_rate(st.y, seg);
             if (dfdt0 > 0.0 && dfdt1 < 0.0) {
                 const double hp = locate(
-                    [&](double hh) { return eq_.force_rate(step_to(hh), seg); }, dfdt0, h, dfdt1);
+                    [&](double hh) { return eq_.force_rate(step_to(hh), seg); }, dfdt0, h, dfdt1,
+                    tol);
                 const State yp = step_to(hp);
                 wave_.offer(t + hp, yp, eq_.force(yp, seg));
             }
@@ -222,7 +230,7 @@ class AdaptiveRun {
                                 const State yh = step_to(hh);
                                 return wave_.end_function(eq_.force(yh, seg), yh.v);
                             },
-                            g0, h, g1);
+                            g0, h, g1, tol);
                     y = step_to(he);
                     t += he;
                     record(t, y, seg);

@@ -127,6 +127,23 @@ BlockProfile::BlockProfile(std::vector<ProfileSegment> segments) : segments_(std
         }
         r_current = s.r_hi;
     }
+    // radius_on_segment's terms: the same arithmetic as radius_and_slope, hoisted.
+    radius_terms_.resize(segments_.size());
+    for (std::size_t i = 0; i < segments_.size(); ++i) {
+        const ProfileSegment& s = segments_[i];
+        RadiusTerms& k = radius_terms_[i];
+        k.z_lo = s.z_lo;
+        k.z_hi = s.z_hi;
+        k.arc = s.kind == ProfileSegment::Kind::Arc;
+        if (k.arc) {
+            k.r_lo = s.centre_r;
+            k.rho = s.arc_radius;
+            k.z_bottom = s.centre_z - s.arc_radius;
+        } else {
+            k.r_lo = s.r_lo;
+            k.slope = std::isfinite(s.z_hi) ? (s.r_hi - s.r_lo) / (s.z_hi - s.z_lo) : 0.0;
+        }
+    }
 }
 
 ContactGeometry BlockProfile::evaluate(const ProfileSegment& s, const Accumulated& base, double z,
@@ -178,13 +195,6 @@ ContactGeometry BlockProfile::evaluate(const ProfileSegment& s, const Accumulate
     return g;
 }
 
-std::size_t BlockProfile::segment_index(double penetration) const {
-    std::size_t i = 0;
-    while (i + 1 < segments_.size() && penetration >= segments_[i + 1].z_lo)
-        ++i;
-    return i;
-}
-
 ContactGeometry BlockProfile::at(double penetration, Dimension dim) const {
     if (!(penetration >= 0.0))
         return {}; // above the cushion: no contact
@@ -203,21 +213,10 @@ ContactGeometry BlockProfile::at_segment(double penetration, std::size_t index,
     return evaluate(s, base_[index], z, dim);
 }
 
-double BlockProfile::radius_on_segment(double penetration, std::size_t index) const {
-    const ProfileSegment& s = segments_[index];
-    return radius_and_slope(s, std::clamp(penetration, s.z_lo, s.z_hi)).r;
-}
-
 AreaSlope BlockProfile::projected_area_and_slope_on_segment(double penetration, std::size_t index,
                                                             Dimension dim) const {
     const ProfileSegment& s = segments_[index];
     return area_and_slope(s, std::clamp(penetration, s.z_lo, s.z_hi), dim);
-}
-
-double BlockProfile::projected_area_on_segment(double penetration, std::size_t index,
-                                               Dimension dim) const {
-    const double r = radius_on_segment(penetration, index);
-    return dim == Dimension::Plane2D ? 2.0 * r : pi * r * r;
 }
 
 std::vector<double> BlockProfile::kinks() const {

@@ -147,8 +147,8 @@ void finish_summary(const ImpactModel& m, const FirstWave& wave, double t_end, c
                     ImpactSummary& s);
 
 /// The warnings and notes of a run (incomplete wave, no wave, deep penetration, the
-/// reflected wave) that both integrators give.
-void add_physics_notes(const ImpactModel& m, ImpactSummary& s);
+/// reflected wave) that both integrators give; the notes only if `notes`.
+void add_physics_notes(const ImpactModel& m, bool notes, ImpactSummary& s);
 
 /// The adaptive integrator (adaptive_integrator.cpp), its waveform resampled to
 /// s.output_interval when that is > 0.

@@ -32,7 +32,7 @@ void finish_summary(const ImpactModel& m, const FirstWave& wave, double t_end, c
     s.time_constant = m.time_constant();
 }
 
-void add_physics_notes(const ImpactModel& m, ImpactSummary& s) {
+void add_physics_notes(const ImpactModel& m, bool notes, ImpactSummary& s) {
     if (!s.first_wave_complete)
         s.warnings.push_back("the first wave did not end within the simulated duration (" +
                              ms(s.first_wave_duration) + "); figures are up to that time");
@@ -53,15 +53,16 @@ void add_physics_notes(const ImpactModel& m, ImpactSummary& s) {
                 " m exceeds half the cushion thickness " + num(m.thickness) +
                 " m: the base of the cushion (not modelled) will stiffen the response");
         const double reflection = 2.0 * m.thickness / m.wave_speed; // down and back at Vσ
-        if (reflection < s.first_wave_duration)
+        if (notes && reflection < s.first_wave_duration)
             s.notes.push_back(
                 "the stress wave reflected from the base returns at 2T/Vσ = " + ms(reflection) +
                 ", within the first wave (" + ms(s.first_wave_duration) +
                 "); the paper's first-wave model does not include that reflected wave (seed paper "
                 "Sect. 5.2.2); the load on the slab does (core/transmitted_force, docs/model.md)");
     }
-    s.notes.push_back(
-        "first (main) wave only: no static bearing, no reflected wave (seed paper Sect. 5.2.2)");
+    if (notes)
+        s.notes.push_back("first (main) wave only: no static bearing, no reflected wave (seed "
+                          "paper Sect. 5.2.2)");
 }
 
 } // namespace model_detail
@@ -138,7 +139,7 @@ ImpactResult run_paper(const ImpactModel& m, const SolverSettings& s) {
             "the paper scheme's step dt = " + ms(dt) + " is " + num(dt / limit) +
             " of the time constant " + ms(limit) +
             ": its first-order error is of order dt/(2τ) = " + num(50.0 * dt / limit) + " %");
-    add_physics_notes(m, r.summary);
+    add_physics_notes(m, s.notes, r.summary);
     return r;
 }
 
@@ -152,6 +153,9 @@ void validate_settings(const SolverSettings& s) {
                              "must be >= 0 s (0 = default) (got " + num(s.duration) + ")");
     if (!(s.rtol >= 1e-14 && s.rtol <= 1e-2))
         throw ParameterError("rtol", "must be in [1e-14, 1e-2] (got " + num(s.rtol) + ")");
+    if (!(s.event_tolerance >= 0.0 && s.event_tolerance <= 1e-2))
+        throw ParameterError("event_tolerance",
+                             "must be in [0, 1e-2] (got " + num(s.event_tolerance) + ")");
     if (!(s.end_fraction > 0.0 && s.end_fraction < 1.0))
         throw ParameterError("end_fraction", "must be in (0, 1) (got " + num(s.end_fraction) + ")");
     if (!(s.output_interval >= 0.0) || !std::isfinite(s.output_interval))

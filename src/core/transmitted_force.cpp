@@ -420,44 +420,59 @@ bool nothing_more_to_report(const TransmissionResult& r, double Ft, double t,
 }
 
 /// Validity (docs/slab-load.md): the block must stay off the slab; outside the calibrated
-/// ranges the figures are extrapolated and say so.
+/// ranges the figures are extrapolated and say so (the text only if `text`).
 void add_validity_warnings(TransmissionResult& r, const ImpactModel& model,
-                           const ImpactSummary& first_wave) {
+                           const ImpactSummary& first_wave, bool text) {
     const double T = model.thickness;
+    const auto warn = [&](auto&& make_text) {
+        if (text)
+            r.warnings.push_back(make_text());
+    };
     if (first_wave.penetration_at_end >= T) {
         r.valid = false;
-        r.warnings.push_back("the block reaches the slab (penetration " +
-                             num(first_wave.penetration_at_end) + " m >= T = " + num(T) +
-                             " m): no transmitted force is computed for a block striking the slab");
+        warn([&] {
+            return "the block reaches the slab (penetration " + num(first_wave.penetration_at_end) +
+                   " m >= T = " + num(T) +
+                   " m): no transmitted force is computed for a block striking the slab";
+        });
     }
     const TransmissionValidity range = transmission_validity();
-    const auto extrapolated = [&](const std::string& why) {
+    const auto extrapolated = [&](auto&& why) {
         r.extrapolated = true;
-        r.warnings.push_back("transmitted force extrapolated: " + why);
+        warn([&] { return "transmitted force extrapolated: " + why(); });
     };
-    const auto outside = [&](const std::string& what, double x, double lo, double hi) {
+    const auto outside = [&](const char* what, double x, double lo, double hi) {
         if (x < lo || x > hi)
-            extrapolated(what + " = " + num(x) + " is outside the calibrated range [" + num(lo) +
-                         ", " + num(hi) + "] (docs/slab-load.md)");
+            extrapolated([&] {
+                return std::string(what) + " = " + num(x) + " is outside the calibrated range [" +
+                       num(lo) + ", " + num(hi) + "] (docs/slab-load.md)";
+            });
     };
     outside("the pulse ratio Pi = t_pulse/(2T/Vsigma)", r.pulse_ratio, range.min_pulse_ratio,
             range.max_pulse_ratio);
     outside("D/T", r.size_ratio, range.min_size_ratio, range.max_size_ratio);
     const double pulse = first_wave.impulse / first_wave.peak_force;
     if (pulse < range.min_pulse_duration)
-        extrapolated("the pulse t_pulse = " + num(units::to_ms(pulse)) + " ms is shorter than " +
-                     num(units::to_ms(range.min_pulse_duration)) +
-                     " ms, where the calibration could not be checked (docs/slab-load.md)");
+        extrapolated([&] {
+            return "the pulse t_pulse = " + num(units::to_ms(pulse)) + " ms is shorter than " +
+                   num(units::to_ms(range.min_pulse_duration)) +
+                   " ms, where the calibration could not be checked (docs/slab-load.md)";
+        });
     if (model.impact_velocity < range.min_impact_velocity)
-        extrapolated("the impact velocity " + num(model.impact_velocity) + " m/s is below " +
-                     num(range.min_impact_velocity) +
-                     " m/s, where the first-wave model misses the cushion's bearing "
-                     "(docs/slab-load.md)");
+        extrapolated([&] {
+            return "the impact velocity " + num(model.impact_velocity) + " m/s is below " +
+                   num(range.min_impact_velocity) +
+                   " m/s, where the first-wave model misses the cushion's bearing "
+                   "(docs/slab-load.md)";
+        });
     if (r.valid && first_wave.penetration_at_end > range.max_penetration_ratio * T)
-        extrapolated("the penetration exceeds " + num(range.max_penetration_ratio) + " T");
+        extrapolated(
+            [&] { return "the penetration exceeds " + num(range.max_penetration_ratio) + " T"; });
     if (model.block.dimension == Dimension::Axisymmetric3D)
-        r.warnings.push_back("3D transmitted force: the axisymmetric form of the 2D calibration, "
-                             "a plausibility estimate (docs/model.md)");
+        warn([] {
+            return std::string("3D transmitted force: the axisymmetric form of the 2D calibration, "
+                               "a plausibility estimate (docs/model.md)");
+        });
 }
 
 void check_transmission_inputs(const ImpactModel& model, const ImpactSummary& first_wave,
@@ -527,7 +542,7 @@ TransmissionResult simulate_transmission(const ImpactModel& model, const ImpactS
         if (second.found)
             r.second_wave_time = second.time, r.second_wave_peak_force = second.peak_force;
     }
-    add_validity_warnings(r, model, first_wave);
+    add_validity_warnings(r, model, first_wave, settings.warning_text);
     return r;
 }
 

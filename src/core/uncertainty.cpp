@@ -56,10 +56,12 @@ SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
     ts.keep_waveform = false;
     ts.peak_only = true; // the statistics need the peak only
     ts.steps_per_travel = settings.transmission_steps_per_travel;
+    ts.warning_text = false; // a sample reports its validity, not the text
     try {
         model = with_parameters(base, shape_i, values, inputs.sizing);
         SolverSettings summary_only = solver; // a sample is a summary
         summary_only.keep_waveform = false;
+        summary_only.notes = false; // no sample reads them
         if (inputs.sizing.rule == BlockSizing::Rule::Envelope) {
             // Every posture at the sample's mass; the sample is the governing one.
             PostureEnvelope env =

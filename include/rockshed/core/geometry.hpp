@@ -12,6 +12,10 @@
 //          edge z = S (0 on a flat base, 90° on a vertical wall; Fig. 11)
 //   Vd(S)  displaced area (2D, m² per metre) or volume (3D, m³): ∫₀^S A'(s) ds
 // All are closed form on every segment kind, so they are exact for every shape.
+#include "rockshed/core/units.hpp"
+
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -90,15 +94,33 @@ class BlockProfile {
     ContactGeometry at_segment(double penetration, std::size_t index, Dimension dim) const;
 
     /// A' only (no trigonometry): the integrator's right-hand side.
-    double projected_area_on_segment(double penetration, std::size_t index, Dimension dim) const;
+    double projected_area_on_segment(double penetration, std::size_t index, Dimension dim) const {
+        const double r = radius_on_segment(penetration, index);
+        return dim == Dimension::Plane2D ? 2.0 * r : units::pi * r * r;
+    }
     /// A' and dA'/dS only (no trigonometry), the same numbers as at_segment: dF/dt.
     AreaSlope projected_area_and_slope_on_segment(double penetration, std::size_t index,
                                                   Dimension dim) const;
-    /// The contact's radius r (2D: half-width) there, A' = 2r (2D) or πr² (3D) [m].
-    double radius_on_segment(double penetration, std::size_t index) const;
+    /// The contact's radius r (2D: half-width) there, A' = 2r (2D) or πr² (3D) [m]. Inline
+    /// (the integrators' inner loops), from terms kept per segment: the same numbers as
+    /// at_segment.
+    double radius_on_segment(double penetration, std::size_t index) const {
+        const RadiusTerms& k = radius_terms_[index];
+        const double z = std::clamp(penetration, k.z_lo, k.z_hi);
+        if (!k.arc)
+            return k.r_lo + k.slope * (z - k.z_lo); // r linear in z
+        // Arc: ρ sin φ = √(u (2ρ − u)), u the height above the circle's lowest point.
+        const double u = std::clamp(z - k.z_bottom, 0.0, k.rho);
+        return k.r_lo + std::sqrt(u * (2.0 * k.rho - u));
+    }
 
     /// Index of the segment containing S (the last one for S above the profile).
-    std::size_t segment_index(double penetration) const;
+    std::size_t segment_index(double penetration) const {
+        std::size_t i = 0;
+        while (i + 1 < segments_.size() && penetration >= segments_[i + 1].z_lo)
+            ++i;
+        return i;
+    }
     const std::vector<ProfileSegment>& segments() const { return segments_; }
     /// Depths where A' or dA'/dS is discontinuous, ascending (ends of segments).
     std::vector<double> kinks() const;
@@ -119,6 +141,15 @@ class BlockProfile {
                              Dimension dim) const;
     std::vector<ProfileSegment> segments_; // the last one is the vertical wall
     std::vector<Accumulated> base_; // accumulated A and Vd at each segment's z_lo (steps included)
+    /// What radius_on_segment needs of a segment, computed once: the line's dr/dz, the
+    /// arc's lowest point z_c − ρ, its radius ρ and centre radius (in r_lo) [m | -].
+    struct RadiusTerms {
+        bool arc = false;
+        double z_lo = 0.0, z_hi = 0.0, r_lo = 0.0; ///< [m] (arc: r_lo is the centre's r_c)
+        double slope = 0.0;                        ///< line: dr/dz [-]
+        double z_bottom = 0.0, rho = 0.0;          ///< arc: z_c − ρ, ρ [m]
+    };
+    std::vector<RadiusTerms> radius_terms_;
 };
 
 /// The block shapes a case may name: one table, read by the TOML reader and `list`.

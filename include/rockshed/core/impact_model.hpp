@@ -68,6 +68,13 @@ struct SolverSettings {
     /// same, bit for bit: tests), without a sample's geometry per step (batch, Monte
     /// Carlo). The paper scheme always keeps them.
     bool keep_waveform = true;
+    /// Write the run's notes (text only: no figure or warning depends on them). The Monte
+    /// Carlo reads none and turns them off; its warnings are kept.
+    bool notes = true;
+    /// Adaptive: the events (the force peak, the end of the first wave, a kink of A') are
+    /// located to a bracket of this fraction of the step [-]; 0 = to round-off (the
+    /// default). The Monte Carlo locates to its rtol (docs/model.md).
+    double event_tolerance = 0.0;
 };
 
 /// The most waveform samples a run may keep: 2 million. From memory and time: a sample

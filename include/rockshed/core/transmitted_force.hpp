@@ -59,6 +59,9 @@ struct TransmissionSettings {
     /// Only the peak of F_t and its time (Monte Carlo): no load spread, no second wave, and
     /// the run stops at the first of the conditions above.
     bool peak_only = false;
+    /// Write the warnings' text. Off (Monte Carlo), `valid` and `extrapolated` are set as
+    /// ever and `warnings` stays empty.
+    bool warning_text = true;
 };
 
 /// One instant of the coupled run. 2D values are per metre of depth.
