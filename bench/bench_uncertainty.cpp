@@ -1,8 +1,11 @@
 // Monte Carlo throughput: samples of the analytical model per second, for the
 // [uncertainty] examples, at the Monte Carlo's default rtol = 1e-6 and at the model's
 // default 1e-10, on 1 thread and on all cores (median of repeated runs). Also checks
-// that the fingerprint of the samples is the same for every thread count.
-//   bench_uncertainty [--samples N] [--repeat R] [--out FILE.md] CASE.toml...
+// that the fingerprint of the samples is the same for every thread count. --compare N:
+// instead, the per-sample error of the Monte Carlo's events located to rtol against
+// round-off, on N samples.
+//   bench_uncertainty [--samples N] [--repeat R] [--slab S] [--rtol X] [--threads J]
+//                     [--compare N] [--out FILE.md] CASE.toml...
 #include "rockshed/core/parallel.hpp"
 #include "rockshed/core/statistics.hpp"
 #include "rockshed/core/uncertainty.hpp"
@@ -11,9 +14,11 @@
 #include "rockshed/input/study.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <fstream>
 #include <string>
@@ -34,6 +39,82 @@ std::string load_average() {
     return one.empty() ? "unknown" : one + " " + five + " " + fifteen;
 }
 
+/// Per-sample relative differences of one output, fast against reference: max and median.
+struct OutputError {
+    const char* name;
+    std::vector<double> fast, reference;
+};
+
+std::string error_row(OutputError& e, const rockshed::core::MonteCarloSettings& settings) {
+    std::vector<double> rel;
+    double worst = 0.0;
+    for (std::size_t i = 0; i < e.fast.size(); ++i) {
+        rel.push_back(std::abs(e.fast[i] - e.reference[i]) / std::abs(e.reference[i]));
+        worst = std::max(worst, rel.back());
+    }
+    const double median = rockshed::core::median(rel);
+    const auto f = rockshed::core::summarize(e.fast, settings.probabilities, settings.confidence);
+    const auto r =
+        rockshed::core::summarize(e.reference, settings.probabilities, settings.confidence);
+    std::string quantiles;
+    for (std::size_t q = 0; q < f.quantiles.size(); ++q)
+        quantiles += fmt::format("{}{:.1e}", q ? ", " : "",
+                                 (f.quantiles[q].value - r.quantiles[q].value) /
+                                     r.quantiles[q].value);
+    // The sampling error of the mean of 1e6 samples: s / sqrt(1e6), relative to the mean.
+    return fmt::format("| {} | {} | {:.1e} | {:.1e} | {:.1e} | {} | {:.1e} |\n", e.name,
+                       rel.size(), worst, median, (f.mean - r.mean) / r.mean, quantiles,
+                       r.stddev / 1e3 / r.mean);
+}
+
+/// The Monte Carlo's faster settings against the full-accuracy ones on the same samples:
+/// events located to rtol (MonteCarloSettings::events_to_rtol) against round-off.
+std::string compare_events(const rockshed::input::Study& study, const std::string& file,
+                           std::size_t samples) {
+    auto settings = study.uncertainty->settings;
+    settings.samples = samples;
+    settings.keep_samples = true;
+    const auto run = [&](bool events_to_rtol) {
+        auto s = settings;
+        s.events_to_rtol = events_to_rtol;
+        return rockshed::core::run_monte_carlo(study.base.impact_model, study.base.shape,
+                                               study.uncertainty->solver,
+                                               study.uncertainty->inputs, s);
+    };
+    const auto fast = run(true), reference = run(false);
+    std::vector<OutputError> out{{"first-wave F_f", {}, {}}, {"first-wave S", {}, {}},
+                                 {"first-wave duration", {}, {}}, {"transmitted F_t", {}, {}},
+                                 {"finite-cushion F_f", {}, {}}, {"finite-cushion S", {}, {}},
+                                 {"finite-cushion F_t", {}, {}}};
+    for (std::size_t i = 0; i < fast.outputs.size(); ++i) {
+        const auto &a = fast.outputs[i], &b = reference.outputs[i];
+        const auto add = [&](std::size_t k, double x, double y) {
+            out[k].fast.push_back(x), out[k].reference.push_back(y);
+        };
+        add(0, a.peak_force, b.peak_force);
+        add(1, a.penetration, b.penetration);
+        add(2, a.first_wave_duration, b.first_wave_duration);
+        if (a.peak_transmitted_force && b.peak_transmitted_force)
+            add(3, *a.peak_transmitted_force, *b.peak_transmitted_force);
+        if (a.finite_cushion && b.finite_cushion) {
+            add(4, a.finite_cushion->peak_block_force, b.finite_cushion->peak_block_force);
+            add(5, a.finite_cushion->penetration, b.finite_cushion->penetration);
+            add(6, a.finite_cushion->peak_transmitted_force,
+                b.finite_cushion->peak_transmitted_force);
+        }
+    }
+    std::string md = fmt::format(
+        "\n{}: {} samples, events located to rtol = {:g} against round-off (relative "
+        "differences; the mean's sampling error is that of 1e6 samples, s/(1000 mean)).\n\n"
+        "| output | samples | max per sample | median per sample | mean | quantiles {} | "
+        "sampling error of the mean (1e6) |\n|---|---:|---:|---:|---:|---|---:|\n",
+        file, samples, study.uncertainty->solver.rtol, fmt::join(settings.probabilities, "/"));
+    for (auto& e : out)
+        if (e.fast.size() >= 2)
+            md += error_row(e, settings);
+    return md;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -42,6 +123,7 @@ int main(int argc, char** argv) {
     std::string out_file, only_slab;
     double only_rtol = 0.0; // 0: both rtol values
     unsigned only_threads = 0; // 0: 1 thread and all cores
+    std::size_t compare_samples = 0;
     std::vector<std::string> cases;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -51,6 +133,8 @@ int main(int argc, char** argv) {
             repeat = std::stoi(argv[++i]);
         else if (a == "--out" && i + 1 < argc)
             out_file = argv[++i];
+        else if (a == "--compare" && i + 1 < argc)
+            compare_samples = std::stoul(argv[++i]); // the error of the faster settings
         else if (a == "--rtol" && i + 1 < argc)
             only_rtol = std::stod(argv[++i]);
         else if (a == "--threads" && i + 1 < argc)
@@ -64,7 +148,8 @@ int main(int argc, char** argv) {
         fmt::print(
             stderr,
             "usage: bench_uncertainty [--samples N] [--repeat R] [--slab transmitted|'finite "
-            "cushion'|both] [--rtol 1e-6|1e-10] [--threads 1|ALL] [--out FILE.md] CASE.toml...\n");
+            "cushion'|both] [--rtol 1e-6|1e-10] [--threads 1|ALL] [--compare N] [--out FILE.md] "
+            "CASE.toml...\n");
         return 2;
     }
     const unsigned all = rockshed::core::default_jobs();
@@ -83,6 +168,10 @@ int main(int argc, char** argv) {
         if (!study.uncertainty) {
             fmt::print(stderr, "{}: no [uncertainty] table\n", file);
             return 1;
+        }
+        if (compare_samples > 0) {
+            fmt::print("{}", compare_events(study, file, compare_samples));
+            continue;
         }
         // The slab models a sample runs: the transmitted-force model (as before), the finite
         // cushion (its F_t), both.
@@ -138,6 +227,8 @@ int main(int argc, char** argv) {
                 }
             }
     }
+    if (compare_samples > 0)
+        return 0; // the error tables only (printed above)
     md +=
         fmt::format("\nFingerprints equal across thread counts: {}.\n", consistent ? "yes" : "NO");
     if (out_file.empty())

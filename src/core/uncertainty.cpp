@@ -39,6 +39,54 @@ std::string describe(const std::vector<ParameterValue>& values) {
     return s;
 }
 
+/// What one sample's model runs give (the governing posture's, with a sizing envelope).
+struct SampleModels {
+    ImpactModel model; ///< the sample's block and cushion
+    ImpactSummary first_wave;
+    std::optional<TransmissionResult> slab;
+    std::optional<FiniteCushionOutput> finite;
+};
+
+/// The sample's models on its drawn values (no model or profile built twice).
+SampleModels run_sample_models(const ImpactModel& base, const ShapeParameters& shape,
+                               const SolverSettings& solver, const UncertaintyModel& inputs,
+                               const MonteCarloSettings& settings,
+                               const std::vector<ParameterValue>& values) {
+    ShapeParameters shape_i = shape; // with_parameters sets the drawn shape parameters here
+    SampleModels out{with_parameters(base, shape_i, values, inputs.sizing), {}, {}, {}};
+    const ImpactModel& model = out.model;
+    TransmissionSettings ts;
+    ts.keep_waveform = false;
+    ts.peak_only = true; // the statistics need the peak only
+    ts.steps_per_travel = settings.transmission_steps_per_travel;
+    ts.warning_text = false; // a sample reports its validity, not the text
+    SolverSettings summary_only = solver; // a sample is a summary
+    summary_only.keep_waveform = false;
+    summary_only.notes = false; // no sample reads them
+    if (settings.events_to_rtol)
+        summary_only.event_tolerance = std::max(solver.event_tolerance, solver.rtol);
+    const bool finite = settings.finite_cushion && model.thickness > 0.0;
+    if (inputs.sizing.rule == BlockSizing::Rule::Envelope) {
+        // Every posture at the sample's mass; the sample is the governing one.
+        PostureEnvelope env =
+            evaluate_envelope(model, inputs.sizing.rock_density, summary_only, ts);
+        out.first_wave = env.governing_posture().first_wave;
+        out.slab = env.governing_posture().slab;
+        if (finite) { // the sample's (governing) block for the finite cushion
+            ImpactModel governing = model;
+            governing.block.profile = make_profile(env.governing_posture().shape);
+            out.finite = finite_cushion_output(governing, out.first_wave, settings);
+        }
+        return out;
+    }
+    out.first_wave = simulate_impact(model, summary_only).summary;
+    if (settings.transmitted_force)
+        out.slab = slab_load(model, out.first_wave, ts);
+    if (finite)
+        out.finite = finite_cushion_output(model, out.first_wave, settings);
+    return out;
+}
+
 /// Sample `i`: its own random stream (seed, i), its inputs (draw_sample_inputs), the model.
 SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
                      const SolverSettings& solver, const UncertaintyModel& inputs,
@@ -46,38 +94,9 @@ SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
     SampleRun run;
     SampleStream rng(settings.seed, i);
     std::vector<ParameterValue> values = draw_sample_inputs(base, inputs, copula, rng, i, run);
-    ShapeParameters shape_i = shape; // with_parameters sets the drawn shape parameters here
-    ImpactModel model;
-    ImpactSummary r;
-    std::optional<TransmissionResult> slab;
-    ImpactModel finite_model; // the sample's (governing) block for the finite cushion
-    std::optional<FiniteCushionOutput> finite;
-    TransmissionSettings ts;
-    ts.keep_waveform = false;
-    ts.peak_only = true; // the statistics need the peak only
-    ts.steps_per_travel = settings.transmission_steps_per_travel;
-    ts.warning_text = false; // a sample reports its validity, not the text
+    std::optional<SampleModels> ran;
     try {
-        model = with_parameters(base, shape_i, values, inputs.sizing);
-        SolverSettings summary_only = solver; // a sample is a summary
-        summary_only.keep_waveform = false;
-        summary_only.notes = false; // no sample reads them
-        if (inputs.sizing.rule == BlockSizing::Rule::Envelope) {
-            // Every posture at the sample's mass; the sample is the governing one.
-            PostureEnvelope env =
-                evaluate_envelope(model, inputs.sizing.rock_density, summary_only, ts);
-            r = env.governing_posture().first_wave;
-            slab = env.governing_posture().slab;
-            finite_model = model;
-            finite_model.block.profile = make_profile(env.governing_posture().shape);
-        } else {
-            r = simulate_impact(model, summary_only).summary;
-            if (settings.transmitted_force)
-                slab = slab_load(model, r, ts);
-            finite_model = model;
-        }
-        if (settings.finite_cushion && finite_model.thickness > 0.0)
-            finite = finite_cushion_output(finite_model, r, settings);
+        ran.emplace(run_sample_models(base, shape, solver, inputs, settings, values));
     } catch (const ParameterError& e) {
         throw ParameterError(e.key(), "Monte Carlo sample " + std::to_string(i) + " (" +
                                           describe(values) + "): " + e.what());
@@ -85,6 +104,9 @@ SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
         throw ComputationError("Monte Carlo sample " + std::to_string(i) + " (" + describe(values) +
                                "): " + e.what());
     }
+    const ImpactModel& model = ran->model;
+    const ImpactSummary& r = ran->first_wave;
+    const std::optional<TransmissionResult>& slab = ran->slab;
     SampleOutput& o = run.output;
     if (settings.transmitted_force && slab) {
         if (slab->valid)
@@ -92,7 +114,7 @@ SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
         else
             run.reaches_slab = true;
     }
-    o.finite_cushion = finite;
+    o.finite_cushion = ran->finite;
     o.peak_force = r.peak_force;
     o.penetration = r.penetration_at_end;
     o.first_wave_duration = r.first_wave_duration;

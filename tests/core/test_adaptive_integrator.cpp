@@ -1,5 +1,6 @@
 // The adaptive integrator of the analytical model: its tolerance, the closed form on
 // constant-area segments, the uniform resampling (seed paper Sect. 5.1; docs/model.md).
+#include "rockshed/core/error.hpp"
 #include "rockshed/core/impact_model.hpp"
 
 #include "model_fixtures.hpp"
@@ -23,6 +24,30 @@ TEST_SUITE("core/adaptive_integrator") {
         CHECK(loose.peak_force == Approx(fine.peak_force).epsilon(1e-5));
         CHECK(loose.first_wave_duration == Approx(fine.first_wave_duration).epsilon(1e-5));
         CHECK(loose.steps < fine.steps);
+    }
+
+    TEST_CASE("events located to a tolerance: within it of round-off, the notes optional") {
+        // The cap crosses its kink into the wall (a heavy block), the flat rounded edge too.
+        for (const BlockProfile& profile :
+             {BlockProfile::capped_cylinder(1.0, 0.8, 0.175), BlockProfile::flat(1.0, 0.025)}) {
+            ImpactModel m = paper_scene(profile, true);
+            m.mass = 8000.0;
+            SolverSettings exact = adaptive(1e-6), loose = adaptive(1e-6);
+            loose.event_tolerance = 1e-6;
+            loose.notes = false;
+            const ImpactSummary x = simulate_impact(m, exact).summary;
+            const ImpactSummary y = simulate_impact(m, loose).summary;
+            CHECK(y.notes.empty());
+            CHECK_FALSE(x.notes.empty());
+            CHECK(y.warnings == x.warnings);
+            CHECK(y.peak_force == Approx(x.peak_force).epsilon(1e-9));
+            CHECK(y.time_to_peak == Approx(x.time_to_peak).epsilon(1e-6));
+            CHECK(y.first_wave_duration == Approx(x.first_wave_duration).epsilon(1e-6));
+            CHECK(y.penetration_at_end == Approx(x.penetration_at_end).epsilon(1e-6));
+        }
+        SolverSettings bad = adaptive();
+        bad.event_tolerance = 0.1;
+        CHECK_THROWS_AS(validate_settings(bad), rockshed::ParameterError);
     }
 
     TEST_CASE("a vertical part of a user profile is crossed in closed form") {

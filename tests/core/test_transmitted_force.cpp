@@ -213,6 +213,24 @@ TEST_SUITE("core/transmitted_force") {
         CHECK(outside > 0);
     }
 
+    TEST_CASE("without the warnings' text: the same flags and figures, no text") {
+        const core::TransmissionConstants k = core::calibrated_transmission_constants();
+        int warned = 0;
+        for_each_grid_scene([&](const core::ImpactModel& m, const core::ImpactSummary& fw) {
+            core::TransmissionSettings quiet;
+            quiet.warning_text = false;
+            const auto a = core::simulate_transmission(m, fw, k);
+            const auto b = core::simulate_transmission(m, fw, k, quiet);
+            CHECK(b.warnings.empty());
+            CHECK(b.valid == a.valid);
+            CHECK(b.extrapolated == a.extrapolated);
+            CHECK(b.peak_transmitted_force == a.peak_transmitted_force);
+            CHECK(b.time_to_peak_transmitted == a.time_to_peak_transmitted);
+            warned += !a.warnings.empty();
+        });
+        CHECK(warned > 0); // the grid has scenes whose text is left out
+    }
+
     TEST_CASE("without the waveform, and peak only: the same results as the full run") {
         const core::TransmissionConstants k = core::calibrated_transmission_constants();
         int compared = 0, with_second_wave = 0;

@@ -184,6 +184,10 @@ struct MonteCarloSettings {
     /// peaks only), with `finite_cushion_steps_per_travel` steps per travel time.
     bool finite_cushion = true;
     double finite_cushion_steps_per_travel = 15.0;
+    /// A sample's first wave locates its events (peak, end, kinks) to a bracket of rtol
+    /// times the step, not to round-off (SolverSettings::event_tolerance); the change per
+    /// sample is measured in bench/results/uncertainty.md.
+    bool events_to_rtol = true;
 };
 
 /// A p-quantile with a distribution-free confidence interval from order statistics:
