@@ -94,10 +94,16 @@ template <int Points> class ShareTable {
     std::array<double, Points> value_{};
 };
 
-double disc_return_share(double u) {
+/// The disc's table, built on first use (out of line: the lookup below stays small enough
+/// to inline into the slab models' steps).
+[[gnu::noinline]] const ShareTable<disc_table_points>& disc_share_table() {
     static const ShareTable<disc_table_points> table(
         [](double x) { return x == 0.0 ? 0.0 : disc_return_share_quadrature(x); });
-    return table(u);
+    return table;
+}
+
+inline double disc_return_share(double u) {
+    return disc_share_table()(u);
 }
 
 /// 2D, u = b/s: strip_share_within(b, s, b) in closed form, with w = 2b/s = 2u:

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 
 namespace rockshed::core {
@@ -129,9 +130,20 @@ SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
     return run;
 }
 
+/// The statistics still to compute (each sorts its own values): run side by side at the end.
+using Summaries = std::vector<std::function<void()>>;
+
+/// Adds the task that summarizes `values` into `out`.
+void add_summary(Summaries& tasks, SampleStatistics& out, std::vector<double> values,
+                 const MonteCarloSettings& settings) {
+    tasks.emplace_back([&out, &settings, v = std::move(values)]() mutable {
+        out = summarize(std::move(v), settings.probabilities, settings.confidence);
+    });
+}
+
 /// The finite cushion's statistics and fingerprint over the samples that ran it.
 void collect_finite_cushion(MonteCarloResult& res, const std::vector<SampleRun>& runs,
-                            const MonteCarloSettings& settings) {
+                            const MonteCarloSettings& settings, Summaries& tasks) {
     std::vector<double> ff, pen, ft;
     FiniteCushionStatistics st;
     st.regime_counts.assign(cushion_regime_table().size(), 0);
@@ -153,11 +165,10 @@ void collect_finite_cushion(MonteCarloResult& res, const std::vector<SampleRun>&
     st.p_reaches_slab =
         wilson_interval(st.regime_counts[static_cast<std::size_t>(CushionRegime::ReachesSlab)], n,
                         settings.confidence);
-    st.peak_block_force = summarize(std::move(ff), settings.probabilities, settings.confidence);
-    st.penetration = summarize(std::move(pen), settings.probabilities, settings.confidence);
-    st.peak_transmitted_force =
-        summarize(std::move(ft), settings.probabilities, settings.confidence);
-    res.finite_cushion = std::move(st);
+    FiniteCushionStatistics& out = res.finite_cushion.emplace(std::move(st));
+    add_summary(tasks, out.peak_block_force, std::move(ff), settings);
+    add_summary(tasks, out.penetration, std::move(pen), settings);
+    add_summary(tasks, out.peak_transmitted_force, std::move(ft), settings);
 }
 
 /// The counts, the fingerprint (in index order) and the statistics of the samples.
@@ -211,18 +222,23 @@ MonteCarloResult collect(std::vector<SampleRun> runs, const UncertaintyModel& in
         res.p_penetration_over_half_thickness = wilson_interval(over_half, n, settings.confidence);
         res.p_penetration_over_thickness = wilson_interval(over_full, n, settings.confidence);
     }
-    res.peak_force = summarize(std::move(force), settings.probabilities, settings.confidence);
-    res.penetration = summarize(std::move(pen), settings.probabilities, settings.confidence);
-    res.first_wave_duration =
-        summarize(std::move(dur), settings.probabilities, settings.confidence);
+    Summaries tasks;
+    tasks.reserve(7); // the first wave 3, F_t, the finite cushion 3
+    add_summary(tasks, res.peak_force, std::move(force), settings);
+    add_summary(tasks, res.penetration, std::move(pen), settings);
+    add_summary(tasks, res.first_wave_duration, std::move(dur), settings);
     if (slab_run)
         res.p_reach_slab = wilson_interval(res.samples_reaching_slab, n, settings.confidence);
     // A sample whose block reaches the slab exceeds every F_t: it stays in the tail.
     if (transmitted.size() >= 2)
-        res.peak_transmitted_force =
-            summarize_with_exceedances(std::move(transmitted), res.samples_reaching_slab,
-                                       settings.probabilities, settings.confidence);
-    collect_finite_cushion(res, runs, settings);
+        tasks.emplace_back([&res, &settings, v = std::move(transmitted)]() mutable {
+            res.peak_transmitted_force =
+                summarize_with_exceedances(std::move(v), res.samples_reaching_slab,
+                                           settings.probabilities, settings.confidence);
+        });
+    collect_finite_cushion(res, runs, settings, tasks);
+    // The sorts side by side (each task writes its own statistics: the same on any jobs).
+    parallel_for(tasks.size(), settings.jobs, [&](std::size_t k) { tasks[k](); });
     if (settings.keep_samples) {
         res.outputs.reserve(n);
         for (SampleRun& r : runs)
