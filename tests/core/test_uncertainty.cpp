@@ -167,6 +167,38 @@ TEST_SUITE("core/uncertainty") {
             run_monte_carlo(m, flat_shape(), SolverSettings{}, u, s).peak_transmitted_force);
     }
 
+    TEST_CASE("a sample's events located to rtol: within 1e-7 of round-off, sample by sample") {
+        ShapeParameters cap;
+        cap.kind = ShapeKind::Cap;
+        cap.diameter = 1.0, cap.cap_radius = 0.8, cap.cap_height = 0.175;
+        ImpactModel m = flat_without_gravity();
+        m.block.profile = make_profile(cap);
+        m.gravity = true;
+        m.thickness = 0.9;
+        UncertaintyModel u;
+        u.inputs.push_back({StudyParameter::Velocity, Distribution::normal(15.0, 3.0)});
+        u.inputs.push_back({StudyParameter::Mass, Distribution::normal(3000.0, 1000.0)});
+        MonteCarloSettings s;
+        s.samples = 200;
+        s.probabilities = {0.05, 0.5, 0.95}; // 200 samples hold their 95 % intervals
+        s.keep_samples = true;
+        SolverSettings solver;
+        solver.rtol = 1e-6; // the Monte Carlo's default
+        const auto fast = run_monte_carlo(m, cap, solver, u, s);
+        s.events_to_rtol = false;
+        const auto exact = run_monte_carlo(m, cap, solver, u, s);
+        CHECK(fast.fingerprint != exact.fingerprint); // the events did move
+        for (std::size_t i = 0; i < s.samples; ++i) {
+            const SampleOutput &a = fast.outputs[i], &b = exact.outputs[i];
+            CHECK(a.peak_force == Approx(b.peak_force).epsilon(1e-7));
+            CHECK(a.penetration == Approx(b.penetration).epsilon(1e-7));
+            CHECK(a.first_wave_duration == Approx(b.first_wave_duration).epsilon(1e-7));
+            REQUIRE(a.finite_cushion.has_value());
+            CHECK(a.finite_cushion->peak_transmitted_force ==
+                  Approx(b.finite_cushion->peak_transmitted_force).epsilon(1e-7));
+        }
+    }
+
     TEST_CASE("Monte Carlo of the finite cushion: each sample is its own run, for any threads") {
         ImpactModel m = flat_without_gravity();
         m.gravity = true;
