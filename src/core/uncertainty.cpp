@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 
 namespace rockshed::core {
@@ -39,6 +40,54 @@ std::string describe(const std::vector<ParameterValue>& values) {
     return s;
 }
 
+/// What one sample's model runs give (the governing posture's, with a sizing envelope).
+struct SampleModels {
+    ImpactModel model; ///< the sample's block and cushion
+    ImpactSummary first_wave;
+    std::optional<TransmissionResult> slab;
+    std::optional<FiniteCushionOutput> finite;
+};
+
+/// The sample's models on its drawn values (no model or profile built twice).
+SampleModels run_sample_models(const ImpactModel& base, const ShapeParameters& shape,
+                               const SolverSettings& solver, const UncertaintyModel& inputs,
+                               const MonteCarloSettings& settings,
+                               const std::vector<ParameterValue>& values) {
+    ShapeParameters shape_i = shape; // with_parameters sets the drawn shape parameters here
+    SampleModels out{with_parameters(base, shape_i, values, inputs.sizing), {}, {}, {}};
+    const ImpactModel& model = out.model;
+    TransmissionSettings ts;
+    ts.keep_waveform = false;
+    ts.peak_only = true; // the statistics need the peak only
+    ts.steps_per_travel = settings.transmission_steps_per_travel;
+    ts.warning_text = false; // a sample reports its validity, not the text
+    SolverSettings summary_only = solver; // a sample is a summary
+    summary_only.keep_waveform = false;
+    summary_only.notes = false; // no sample reads them
+    if (settings.events_to_rtol)
+        summary_only.event_tolerance = std::max(solver.event_tolerance, solver.rtol);
+    const bool finite = settings.finite_cushion && model.thickness > 0.0;
+    if (inputs.sizing.rule == BlockSizing::Rule::Envelope) {
+        // Every posture at the sample's mass; the sample is the governing one.
+        PostureEnvelope env =
+            evaluate_envelope(model, inputs.sizing.rock_density, summary_only, ts);
+        out.first_wave = env.governing_posture().first_wave;
+        out.slab = env.governing_posture().slab;
+        if (finite) { // the sample's (governing) block for the finite cushion
+            ImpactModel governing = model;
+            governing.block.profile = make_profile(env.governing_posture().shape);
+            out.finite = finite_cushion_output(governing, out.first_wave, settings);
+        }
+        return out;
+    }
+    out.first_wave = simulate_impact(model, summary_only).summary;
+    if (settings.transmitted_force)
+        out.slab = slab_load(model, out.first_wave, ts);
+    if (finite)
+        out.finite = finite_cushion_output(model, out.first_wave, settings);
+    return out;
+}
+
 /// Sample `i`: its own random stream (seed, i), its inputs (draw_sample_inputs), the model.
 SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
                      const SolverSettings& solver, const UncertaintyModel& inputs,
@@ -46,36 +95,9 @@ SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
     SampleRun run;
     SampleStream rng(settings.seed, i);
     std::vector<ParameterValue> values = draw_sample_inputs(base, inputs, copula, rng, i, run);
-    ShapeParameters shape_i = shape; // with_parameters sets the drawn shape parameters here
-    ImpactModel model;
-    ImpactSummary r;
-    std::optional<TransmissionResult> slab;
-    ImpactModel finite_model; // the sample's (governing) block for the finite cushion
-    std::optional<FiniteCushionOutput> finite;
-    TransmissionSettings ts;
-    ts.keep_waveform = false;
-    ts.peak_only = true; // the statistics need the peak only
-    ts.steps_per_travel = settings.transmission_steps_per_travel;
+    std::optional<SampleModels> ran;
     try {
-        model = with_parameters(base, shape_i, values, inputs.sizing);
-        SolverSettings summary_only = solver; // a sample is a summary
-        summary_only.keep_waveform = false;
-        if (inputs.sizing.rule == BlockSizing::Rule::Envelope) {
-            // Every posture at the sample's mass; the sample is the governing one.
-            PostureEnvelope env =
-                evaluate_envelope(model, inputs.sizing.rock_density, summary_only, ts);
-            r = env.governing_posture().first_wave;
-            slab = env.governing_posture().slab;
-            finite_model = model;
-            finite_model.block.profile = make_profile(env.governing_posture().shape);
-        } else {
-            r = simulate_impact(model, summary_only).summary;
-            if (settings.transmitted_force)
-                slab = slab_load(model, r, ts);
-            finite_model = model;
-        }
-        if (settings.finite_cushion && finite_model.thickness > 0.0)
-            finite = finite_cushion_output(finite_model, r, settings);
+        ran.emplace(run_sample_models(base, shape, solver, inputs, settings, values));
     } catch (const ParameterError& e) {
         throw ParameterError(e.key(), "Monte Carlo sample " + std::to_string(i) + " (" +
                                           describe(values) + "): " + e.what());
@@ -83,6 +105,9 @@ SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
         throw ComputationError("Monte Carlo sample " + std::to_string(i) + " (" + describe(values) +
                                "): " + e.what());
     }
+    const ImpactModel& model = ran->model;
+    const ImpactSummary& r = ran->first_wave;
+    const std::optional<TransmissionResult>& slab = ran->slab;
     SampleOutput& o = run.output;
     if (settings.transmitted_force && slab) {
         if (slab->valid)
@@ -90,7 +115,7 @@ SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
         else
             run.reaches_slab = true;
     }
-    o.finite_cushion = finite;
+    o.finite_cushion = ran->finite;
     o.peak_force = r.peak_force;
     o.penetration = r.penetration_at_end;
     o.first_wave_duration = r.first_wave_duration;
@@ -105,9 +130,20 @@ SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
     return run;
 }
 
+/// The statistics still to compute (each sorts its own values): run side by side at the end.
+using Summaries = std::vector<std::function<void()>>;
+
+/// Adds the task that summarizes `values` into `out`.
+void add_summary(Summaries& tasks, SampleStatistics& out, std::vector<double> values,
+                 const MonteCarloSettings& settings) {
+    tasks.emplace_back([&out, &settings, v = std::move(values)]() mutable {
+        out = summarize(std::move(v), settings.probabilities, settings.confidence);
+    });
+}
+
 /// The finite cushion's statistics and fingerprint over the samples that ran it.
 void collect_finite_cushion(MonteCarloResult& res, const std::vector<SampleRun>& runs,
-                            const MonteCarloSettings& settings) {
+                            const MonteCarloSettings& settings, Summaries& tasks) {
     std::vector<double> ff, pen, ft;
     FiniteCushionStatistics st;
     st.regime_counts.assign(cushion_regime_table().size(), 0);
@@ -129,11 +165,10 @@ void collect_finite_cushion(MonteCarloResult& res, const std::vector<SampleRun>&
     st.p_reaches_slab =
         wilson_interval(st.regime_counts[static_cast<std::size_t>(CushionRegime::ReachesSlab)], n,
                         settings.confidence);
-    st.peak_block_force = summarize(std::move(ff), settings.probabilities, settings.confidence);
-    st.penetration = summarize(std::move(pen), settings.probabilities, settings.confidence);
-    st.peak_transmitted_force =
-        summarize(std::move(ft), settings.probabilities, settings.confidence);
-    res.finite_cushion = std::move(st);
+    FiniteCushionStatistics& out = res.finite_cushion.emplace(std::move(st));
+    add_summary(tasks, out.peak_block_force, std::move(ff), settings);
+    add_summary(tasks, out.penetration, std::move(pen), settings);
+    add_summary(tasks, out.peak_transmitted_force, std::move(ft), settings);
 }
 
 /// The counts, the fingerprint (in index order) and the statistics of the samples.
@@ -187,18 +222,23 @@ MonteCarloResult collect(std::vector<SampleRun> runs, const UncertaintyModel& in
         res.p_penetration_over_half_thickness = wilson_interval(over_half, n, settings.confidence);
         res.p_penetration_over_thickness = wilson_interval(over_full, n, settings.confidence);
     }
-    res.peak_force = summarize(std::move(force), settings.probabilities, settings.confidence);
-    res.penetration = summarize(std::move(pen), settings.probabilities, settings.confidence);
-    res.first_wave_duration =
-        summarize(std::move(dur), settings.probabilities, settings.confidence);
+    Summaries tasks;
+    tasks.reserve(7); // the first wave 3, F_t, the finite cushion 3
+    add_summary(tasks, res.peak_force, std::move(force), settings);
+    add_summary(tasks, res.penetration, std::move(pen), settings);
+    add_summary(tasks, res.first_wave_duration, std::move(dur), settings);
     if (slab_run)
         res.p_reach_slab = wilson_interval(res.samples_reaching_slab, n, settings.confidence);
     // A sample whose block reaches the slab exceeds every F_t: it stays in the tail.
     if (transmitted.size() >= 2)
-        res.peak_transmitted_force =
-            summarize_with_exceedances(std::move(transmitted), res.samples_reaching_slab,
-                                       settings.probabilities, settings.confidence);
-    collect_finite_cushion(res, runs, settings);
+        tasks.emplace_back([&res, &settings, v = std::move(transmitted)]() mutable {
+            res.peak_transmitted_force =
+                summarize_with_exceedances(std::move(v), res.samples_reaching_slab,
+                                           settings.probabilities, settings.confidence);
+        });
+    collect_finite_cushion(res, runs, settings, tasks);
+    // The sorts side by side (each task writes its own statistics: the same on any jobs).
+    parallel_for(tasks.size(), settings.jobs, [&](std::size_t k) { tasks[k](); });
     if (settings.keep_samples) {
         res.outputs.reserve(n);
         for (SampleRun& r : runs)
