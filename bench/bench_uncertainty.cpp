@@ -69,7 +69,7 @@ std::string error_row(OutputError& e, const rockshed::core::MonteCarloSettings& 
 
 /// The Monte Carlo's faster settings against the full-accuracy ones on the same samples:
 /// events located to rtol (MonteCarloSettings::events_to_rtol) against round-off.
-std::string compare_events(const rockshed::input::Study& study, const std::string& file,
+std::string compare_events(const rockshed::input::CaseFile& study, const std::string& file,
                            std::size_t samples) {
     auto settings = study.uncertainty->settings;
     settings.samples = samples;
@@ -77,7 +77,7 @@ std::string compare_events(const rockshed::input::Study& study, const std::strin
     const auto run = [&](bool events_to_rtol) {
         auto s = settings;
         s.events_to_rtol = events_to_rtol;
-        return rockshed::core::run_monte_carlo(study.base.impact_model, study.base.shape,
+        return rockshed::core::run_monte_carlo(study.model->impact_model, study.model->shape,
                                                study.uncertainty->solver,
                                                study.uncertainty->inputs, s);
     };
