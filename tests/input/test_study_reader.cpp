@@ -5,6 +5,7 @@
 #include "rockshed/input/study.hpp"
 #include "rockshed/input/toml_reader.hpp"
 #include "rockshed/report/study_report.hpp"
+#include "temp_dir.hpp"
 
 #include <doctest/doctest.h>
 
@@ -484,8 +485,7 @@ floor = -1.0
 
     TEST_CASE("batch DIR: every entry it does not run is a failed row saying why") {
         namespace fs = std::filesystem;
-        const fs::path d = fs::temp_directory_path() / "rockshed-test-batch-skips";
-        fs::remove_all(d);
+        const fs::path d = rockshed::test::unique_temp_dir("batch-skips");
         fs::create_directories(d / "e_folder");
         fs::copy_file(source_dir + "/examples/paper_5_2_type1.toml", d / "a.toml");
         std::ofstream(d / "b_notes.txt") << "not a case\n";

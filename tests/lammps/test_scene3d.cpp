@@ -4,6 +4,7 @@
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/units.hpp"
 #include "rockshed/lammps/scene3d.hpp"
+#include "temp_dir.hpp"
 
 #include <doctest/doctest.h>
 
@@ -832,10 +833,9 @@ TEST_SUITE("lammps") {
         d.block.mass = 250.0;
         d.block.velocity = 20.0;
         d.rings = 5;
-        const std::filesystem::path dir =
-            std::filesystem::temp_directory_path() / "rockshed_test_lammps3d";
-        std::filesystem::remove_all(dir);
-        std::filesystem::create_directories(dir);
+        // A folder of this process's own: two build trees testing at once shared the fixed
+        // name before, and one run read the other's half-written outputs.
+        const std::filesystem::path dir = rockshed::test::unique_temp_dir("lammps3d");
         for (const auto& f : lammps::run_folder(d))
             std::ofstream(dir / f.name) << f.text;
         const std::string cd = "cd '" + dir.string() + "' && ";
