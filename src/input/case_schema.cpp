@@ -5,6 +5,7 @@
 
 #include "rockshed/dem/packing_fields.hpp"
 #include "rockshed/dem/scene_fields.hpp"
+#include "rockshed/lammps/scene3d_fields.hpp"
 
 #include "rockshed/core/geometry.hpp"
 #include "rockshed/core/impact_model.hpp"
@@ -379,80 +380,70 @@ std::vector<TableSpec> dem_run_tables() {
     };
 }
 
-// [dem.scene3d]: the 3D scene through LAMMPS (lammps::Scene3dDefinition). The valid
-// ranges are checked in one place, Scene3dDefinition::validate(); the "valid" column says
-// only what a value must be to be read, the meaning gives the default and the range.
+// The schema's range of a 3D scene field: its own, widened to 0 where 0 means a default
+// (time_step = 0: automatic); a friction coefficient is given as its angle φ in degrees,
+// in [0, 90).
+Range scene3d_key_range(const lammps::Scene3dField& f) {
+    if (f.case_key == "friction_angle")
+        return Range{0.0, 90.0, true, false};
+    if (!f.zero_means.empty())
+        return Range{0.0, f.range.hi, true, f.range.hi_inclusive};
+    return f.range;
+}
+
+// One [dem.scene3d] key of the field table (lammps/scene3d_fields.hpp): its unit and range
+// written once there; the meaning (which says what 0 means) adds the range of the values
+// other than 0 and the bounds on other fields.
+KeySpec scene3d_key(const lammps::Scene3dField& f) {
+    std::string doc(f.meaning);
+    if (!f.zero_means.empty())
+        doc += "; otherwise " + f.range.describe(f.unit);
+    if (!f.bound.empty())
+        doc += "; " + std::string(f.bound);
+    const std::string key(f.case_key);
+    if (f.kind == lammps::Scene3dFieldKind::Flag)
+        return flag(key, doc);
+    if (f.kind == lammps::Scene3dFieldKind::Count)
+        return integer(key, scene3d_key_range(f), doc);
+    // "N/m" is the contact stiffness here (dem's tables: a force per metre).
+    const Quantity q = f.case_key == "friction_angle" ? Quantity::Angle
+                       : f.unit == "N/m"              ? Quantity::Stiffness
+                                                      : field_quantity(f.unit);
+    return number(key, q, scene3d_key_range(f), doc);
+}
+
+// [dem.scene3d]: the 3D scene through LAMMPS (lammps::Scene3dDefinition): the rows of its
+// field table that [dem.scene3d] sets, with the choices and the ratios beside them.
 std::vector<TableSpec> dem_scene3d_tables() {
-    const Range any = Range::any();
-    const auto n = [](std::string key, Quantity q, Range r, std::string doc) {
-        return number(std::move(key), q, r, std::move(doc));
+    const auto ratio = [](std::string key, std::string doc) {
+        return number(std::move(key), Quantity::Dimensionless, Range::positive(), std::move(doc));
     };
-    using Q = Quantity;
+    std::vector<KeySpec> keys;
+    for (const lammps::Scene3dField& f : lammps::scene3d_field_table()) {
+        if (f.table != lammps::Scene3dCaseTable::Scene3d)
+            continue;
+        keys.push_back(scene3d_key(f));
+        if (f.case_key == "cushion_width")
+            keys.push_back(ratio("width_ratio", "W / D instead of cushion_width"));
+        else if (f.case_key == "d_max")
+            keys.push_back(ratio("size_ratio", "D / d_max instead of d_max (default 12)"));
+        else if (f.case_key == "fill_factor")
+            keys.push_back(choice(
+                "deposition", {"aimed", "free"},
+                "the pour's friction and rolling resistance from target_void_ratio (aimed), "
+                "or deposition_friction and deposition_rolling_friction as given (free: the "
+                "recorded 3D studies' pour); default aimed"));
+        else if (f.case_key == "base_sphere_diameter")
+            keys.push_back(
+                choice("sides", {"periodic", "fixed_spheres"}, "side boundaries; default periodic"));
+    }
     return {
-        {"dem.scene3d",
-         CasePart::DemScene3d,
+        {"dem.scene3d", CasePart::DemScene3d,
          "the 3D scene run by LAMMPS on the case's block of revolution, cushion T from "
-         "[cushion] thickness (docs/lammps-3d.md); every range is checked by the scene's "
-         "definition (Scene3dDefinition::validate()) and given in the meaning",
-         {
-             n("cushion_width", Q::Length, any,
-               "W of the square box; default 3 D rounded up to 0.1 m; in [D + 4 d_max, 100]"),
-             n("width_ratio", Q::Dimensionless, any, "W / D instead of cushion_width"),
-             n("d_max", Q::Length, any, "largest grain diameter; default D / 12; in [d_min, 10]"),
-             n("size_ratio", Q::Dimensionless, any, "D / d_max instead of d_max (default 12)"),
-             n("d_min", Q::Length, any,
-               "smallest grain diameter; default d_max / 2; in (1e-4, 10]"),
-             integer("size_classes", any,
-                     "equal-count diameter classes in [d_min, d_max]; default 5; in [1, 20]"),
-             n("grain_density", Q::Density, any, "ρ_s of the grains; default 2650; in [1, 1e5]"),
-             n("target_void_ratio", Q::Dimensionless, any,
-               "e the pour aims at (deposition = \"aimed\") and sets how many grains are "
-               "poured; default 0.65; in [0.2, 3], aimed: within 0.05 of the e the pour reaches"),
-             n("fill_factor", Q::Dimensionless, any,
-               "grains poured / grains the target needs; default 1.15; in [1, 3]"),
-             choice("deposition", {"aimed", "free"},
-                    "the pour's friction and rolling resistance from target_void_ratio (aimed), "
-                    "or deposition_friction and deposition_rolling_friction as given (free: the "
-                    "recorded 3D studies' pour); default aimed"),
-             n("deposition_friction", Q::Dimensionless, any,
-               "μ while pouring, deposition = \"free\"; default 0.06; in [0, μ]"),
-             n("deposition_rolling_friction", Q::Dimensionless, any,
-               "rolling resistance μ_R while pouring, deposition = \"free\" (LAMMPS rolling "
-               "sds); default 0 = none; in [0, 1]"),
-             n("base_sphere_diameter", Q::Length, any,
-               "fixed spheres of base and walls; default 0 = d_min; 0 or in [1e-4, 2 d_min]"),
-             choice("sides", {"periodic", "fixed_spheres"}, "side boundaries; default periodic"),
-             n("wave_speed", Q::Speed, any,
-               "c of k_n = π ρ_s d50 c² / 6; default 33 (a measured T/t_p of about 100); in [1, "
-               "1e4]"),
-             n("normal_stiffness", Q::Stiffness, any,
-               "k_n instead of wave_speed; default 0 = from wave_speed; 0 or in [1, 1e12]"),
-             n("stiffness_ratio", Q::Dimensionless, any, "k_s / k_n; default 0.25; in (0, 1]"),
-             n("damping_ratio", Q::Dimensionless, any, "h; default 1; in [0, 5]"),
-             n("friction_angle", Q::Angle, any,
-               "Coulomb slider μ = tan φ; default 25 (μ = 0.466); μ in [0, 2]"),
-             n("time_step", Q::Time, any,
-               "Δt; default 0 = automatic; <= time_step_safety × Δt_crit, divides output_interval"),
-             n("time_step_safety", Q::Dimensionless, any,
-               "allowed Δt / Δt_crit; default 0.2; in (0, 1]"),
-             n("deposition_time", Q::Time, any,
-               "pouring; default 1.5; >= the free fall of the pour's top layer"),
-             n("settle_time", Q::Time, any,
-               "settling with μ after the trim; default 1; in [1e-3, 100]"),
-             n("impact_duration", Q::Time, any,
-               "the impact run from the release; default 0.08; in [output_interval, 10]"),
-             n("output_interval", Q::Time, any,
-               "sampling (means over the interval); default 5e-4; in (0, 0.1]"),
-             integer("rings", any, "radial rings of the base force; default 10; in [1, 1000]"),
-             integer("seed", any, "draws of the size classes; default 1; >= 1"),
-             n("block_sphere_diameter", Q::Length, any,
-               "d_b of the block's surface spheres; default 0.05; in (0, D/4]"),
-             n("block_spacing_ratio", Q::Dimensionless, any,
-               "centre spacing / sphere radius; default 1; in (0, 2]"),
-             n("block_height", Q::Length, any, "H of the block; default 0 = profile height + D"),
-             n("gap", Q::Length, any,
-               "block's lowest point above the grains at the release; default 0.01; in [0, 1]"),
-         }},
+         "[cushion] thickness (docs/lammps-3d.md); the ranges are the scene's field table "
+         "(lammps/scene3d_fields.hpp), which Scene3dDefinition::validate() checks, and a bound "
+         "on another key is given in the meaning",
+         keys},
     };
 }
 

@@ -5,6 +5,7 @@
 #include "rockshed/core/units.hpp"
 #include "rockshed/input/case_file.hpp"
 #include "rockshed/input/toml_reader.hpp"
+#include "rockshed/lammps/scene3d_fields.hpp"
 
 #include <fmt/format.h>
 
@@ -57,7 +58,6 @@ void read_grains_and_box(TableReader& t, lammps::Scene3dDefinition& d, double D,
     const std::optional<double> d_max = length_or_ratio(t, "d_max", "size_ratio", D);
     const std::optional<double> W = length_or_ratio(t, "cushion_width", "width_ratio", D);
     set_grains_and_box(d, D, d_max, t.optional_number("d_min"), W, choices);
-    d.size_classes = to_int(t.integer_or("size_classes", d.size_classes));
     if (auto s = t.optional_one_of("sides"))
         d.sides =
             *s == "periodic" ? lammps::SideBoundary::Periodic : lammps::SideBoundary::FixedSpheres;
@@ -65,64 +65,42 @@ void read_grains_and_box(TableReader& t, lammps::Scene3dDefinition& d, double D,
         d.deposition = *s == "aimed" ? lammps::Deposition::Aimed : lammps::Deposition::Free;
 }
 
-// The keys that set one number of the definition or of its block as they are.
-using Def = lammps::Scene3dDefinition;
-using Blk = lammps::Scene3dBlock;
-constexpr std::pair<const char*, double Def::*> plain_keys[] = {
-    {"grain_density", &Def::grain_density},
-    {"target_void_ratio", &Def::target_void_ratio},
-    {"fill_factor", &Def::fill_factor},
-    {"deposition_friction", &Def::deposition_friction},
-    {"deposition_rolling_friction", &Def::deposition_rolling_friction},
-    {"base_sphere_diameter", &Def::base_sphere_diameter},
-    {"wave_speed", &Def::wave_speed},
-    {"normal_stiffness", &Def::normal_stiffness},
-    {"stiffness_ratio", &Def::stiffness_ratio},
-    {"damping_ratio", &Def::damping_ratio},
-    {"time_step", &Def::time_step},
-    {"time_step_safety", &Def::time_step_safety},
-    {"deposition_time", &Def::deposition_time},
-    {"settle_time", &Def::settle_time},
-    {"impact_duration", &Def::impact_duration},
-    {"output_interval", &Def::output_interval},
-};
-constexpr std::pair<const char*, double Blk::*> block_keys[] = {
-    {"block_sphere_diameter", &Blk::sphere_diameter},
-    {"block_spacing_ratio", &Blk::spacing_ratio},
-    {"block_height", &Blk::height},
-    {"gap", &Blk::gap},
-};
-
+// The [dem.scene3d] keys of the field table (lammps/scene3d_fields.hpp) that set their
+// field as they are; the special ones beside them.
 void read_contact_run_probes(TableReader& t, lammps::Scene3dDefinition& d) {
-    for (const auto& [key, field] : plain_keys)
-        d.*field = t.number_or(key, d.*field);
-    for (const auto& [key, field] : block_keys)
-        d.block.*field = t.number_or(key, d.block.*field);
+    using lammps::Scene3dFieldKind;
+    for (const lammps::Scene3dField& f : lammps::scene3d_field_table()) {
+        if (f.table != lammps::Scene3dCaseTable::Scene3d || f.read != lammps::Scene3dRead::Plain)
+            continue;
+        const std::string key(f.case_key);
+        if (f.kind == Scene3dFieldKind::Flag)
+            f.set(d, t.boolean_or(key, f.get(d) != 0.0) ? 1.0 : 0.0);
+        else if (f.kind == Scene3dFieldKind::Count)
+            f.set(d, to_int(t.integer_or(key, static_cast<long long>(f.get(d)))));
+        else
+            f.set(d, t.number_or(key, f.get(d)));
+    }
     if (auto phi = t.optional_number("friction_angle")) // [deg]: μ = tan φ
         d.friction = std::tan(units::deg_to_rad(*phi));
-    d.rings = to_int(t.integer_or("rings", d.rings));
     const long long seed = t.integer_or("seed", d.seed);
     if (seed < 1 || seed > 4294967295LL)
         throw t.error("seed", fmt::format("seed = {}: must be in [1, 4294967295]", seed));
     d.seed = static_cast<std::uint32_t>(seed);
 }
 
-// validate()'s field names as case keys: (field, key, where). "" = [dem.scene3d].
-struct FieldKey {
-    const char* field;
-    const char* key;
-    const char* table;
-};
-constexpr FieldKey field_keys[] = {
-    {"block.mass", "mass", "block"},
-    {"block.velocity", "velocity", "impact"},
-    {"thickness", "thickness", "cushion"},
-    {"friction", "friction_angle", ""},
-    {"block.sphere_diameter", "block_sphere_diameter", ""},
-    {"block.spacing_ratio", "block_spacing_ratio", ""},
-    {"block.height", "block_height", ""},
-    {"block.gap", "gap", ""},
-};
+const char* table_name(lammps::Scene3dCaseTable t) {
+    switch (t) {
+    case lammps::Scene3dCaseTable::Block:
+        return "block";
+    case lammps::Scene3dCaseTable::Impact:
+        return "impact";
+    case lammps::Scene3dCaseTable::Cushion:
+        return "cushion";
+    case lammps::Scene3dCaseTable::Scene3d:
+        break;
+    }
+    return "";
+}
 
 // validate()'s error at the key's line: its table, or the one the value came from.
 void validate_in_case(const lammps::Scene3dDefinition& d, TableReader& root,
@@ -131,11 +109,12 @@ void validate_in_case(const lammps::Scene3dDefinition& d, TableReader& root,
         d.validate();
     } catch (const ParameterError& e) {
         std::string key = e.key();
-        for (const FieldKey& f : field_keys)
-            if (key == f.field) {
-                if (*f.table)
-                    throw root.table(f.table).error(f.key, e.what());
-                key = f.key;
+        for (const lammps::Scene3dField& f : lammps::scene3d_field_table())
+            if (key == f.name) {
+                if (f.table != lammps::Scene3dCaseTable::Scene3d)
+                    throw root.table(table_name(f.table)).error(std::string(f.case_key), e.what());
+                key = f.case_key;
+                break;
             }
         if (scene)
             throw scene->error(key, e.what());

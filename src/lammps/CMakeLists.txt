@@ -10,6 +10,7 @@ add_library(rockshed_lammps STATIC
   run.cpp
   # the 3D scene: definition and block, LAMMPS scripts, the run's output
   scene3d.cpp
+  scene3d_fields.cpp
   scene3d_scripts.cpp
   scene3d_output.cpp
   # the 3D thickness study's scenes, cushions and read-outs (docs/slab3d/README.md)

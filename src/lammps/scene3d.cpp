@@ -5,6 +5,7 @@
 
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/units.hpp"
+#include "rockshed/lammps/scene3d_fields.hpp"
 
 #include <fmt/format.h>
 
@@ -25,9 +26,6 @@ void require(bool ok, const char* key, double value, const std::string& range) {
         throw ParameterError(key, fmt::format("{} = {}: must be {}", key, value, range));
 }
 
-bool in_range(double x, double lo, double hi) {
-    return std::isfinite(x) && x >= lo && x <= hi;
-}
 bool positive(double x) {
     return std::isfinite(x) && x > 0.0;
 }
@@ -40,69 +38,53 @@ double sphere_volume(double d) {
 /// per sphere, docs/lammps-3d.md "Size").
 constexpr double max_grains = 2.0e7;
 
+bool is_block_field(const Scene3dField& f) {
+    return f.name.rfind("block.", 0) == 0;
+}
+
+/// The fields of the block (or all the others) in their own ranges
+/// (lammps/scene3d_fields.hpp), in the table's order.
+void validate_fields(const Scene3dDefinition& d, bool block_fields) {
+    for (const Scene3dField& f : scene3d_field_table()) {
+        if (is_block_field(f) != block_fields)
+            continue;
+        const double v = f.get(d);
+        require(scene3d_field_accepts(f, v), std::string(f.name).c_str(), v,
+                scene3d_field_requirement(f));
+    }
+}
+
+/// The block's fields, then its bounds that depend on its profile (the table's `bound`).
 void validate_block(const Scene3dBlock& b) {
+    Scene3dDefinition only_block;
+    only_block.block = b;
+    validate_fields(only_block, true);
     const double D = 2.0 * b.profile.max_radius();
-    require(positive(b.mass) && b.mass <= 1.0e7, "block.mass", b.mass, "in (0, 1e7] kg");
-    require(positive(b.velocity) && b.velocity <= 200.0, "block.velocity", b.velocity,
-            "in (0, 200] m/s");
-    require(positive(b.sphere_diameter) && b.sphere_diameter <= 0.25 * D, "block.sphere_diameter",
-            b.sphere_diameter, fmt::format("in (0, D/4 = {}] m", 0.25 * D));
-    require(b.spacing_ratio > 0.0 && b.spacing_ratio <= 2.0, "block.spacing_ratio", b.spacing_ratio,
-            "in (0, 2] (centre spacing / sphere radius)");
+    require(b.sphere_diameter <= 0.25 * D, "block.sphere_diameter", b.sphere_diameter,
+            fmt::format("in (0, D/4 = {}] m", 0.25 * D));
     const double h_min = b.profile.profile_height() + b.sphere_diameter;
-    require(b.height == 0.0 || in_range(b.height, h_min, core::max_block_extent), "block.height",
-            b.height,
+    require(b.height == 0.0 || b.height >= h_min, "block.height", b.height,
             fmt::format("0 (profile height + D) or in [{}, {}] m", h_min, core::max_block_extent));
-    require(in_range(b.gap, 0.0, 1.0), "block.gap", b.gap, "in [0, 1] m");
 }
 
-void validate_cushion(const Scene3dDefinition& d) {
-    require(in_range(d.d_min, 1.0e-4, 10.0) && d.d_min > 0.0, "d_min", d.d_min, "in (1e-4, 10] m");
-    require(in_range(d.d_max, d.d_min, 10.0), "d_max", d.d_max,
-            fmt::format("in [d_min = {}, 10] m", d.d_min));
-    require(in_range(d.thickness, 3.0 * d.d_max, 100.0), "thickness", d.thickness,
-            fmt::format("in [3 d_max = {}, 100] m", 3.0 * d.d_max));
+/// The block, every other field, then the bounds that depend on other fields.
+void validate_definition(const Scene3dDefinition& d) {
+    validate_block(d.block);
+    validate_fields(d, false);
     const double D = 2.0 * d.block.profile.max_radius();
+    require(d.d_max >= d.d_min, "d_max", d.d_max, fmt::format("in [d_min = {}, 10] m", d.d_min));
+    require(d.thickness >= 3.0 * d.d_max, "thickness", d.thickness,
+            fmt::format("in [3 d_max = {}, 100] m", 3.0 * d.d_max));
     const double w_min = D + 4.0 * d.d_max;
-    require(in_range(d.cushion_width, w_min, 100.0), "cushion_width", d.cushion_width,
+    require(d.cushion_width >= w_min, "cushion_width", d.cushion_width,
             fmt::format("in [D + 4 d_max = {}, 100] m", w_min));
-    require(d.size_classes >= 1 && d.size_classes <= 20, "size_classes", d.size_classes,
-            "an integer in [1, 20]");
-    require(in_range(d.grain_density, 1.0, 1.0e5), "grain_density", d.grain_density,
-            "in [1, 1e5] kg/m^3");
-    require(in_range(d.target_void_ratio, 0.2, 3.0), "target_void_ratio", d.target_void_ratio,
-            "in [0.2, 3] (random sphere packings: about 0.55 to 0.8)");
-    require(in_range(d.fill_factor, 1.0, 3.0), "fill_factor", d.fill_factor, "in [1, 3]");
-    require(d.base_sphere_diameter == 0.0 || in_range(d.base_sphere_diameter, 1e-4, 2.0 * d.d_min),
-            "base_sphere_diameter", d.base_sphere_diameter,
+    require(d.base_sphere_diameter <= 2.0 * d.d_min, "base_sphere_diameter",
+            d.base_sphere_diameter,
             fmt::format("0 (= d_min) or in [1e-4, 2 d_min = {}] m", 2.0 * d.d_min));
-}
-
-void validate_contact_and_run(const Scene3dDefinition& d) {
-    require(d.normal_stiffness == 0.0 || in_range(d.normal_stiffness, 1.0, 1.0e12),
-            "normal_stiffness", d.normal_stiffness, "0 (from wave_speed) or in [1, 1e12] N/m");
-    require(in_range(d.wave_speed, 1.0, 1.0e4), "wave_speed", d.wave_speed, "in [1, 1e4] m/s");
-    require(d.stiffness_ratio > 0.0 && d.stiffness_ratio <= 1.0, "stiffness_ratio",
-            d.stiffness_ratio, "in (0, 1] (k_s / k_n)");
-    require(in_range(d.damping_ratio, 0.0, 5.0), "damping_ratio", d.damping_ratio, "in [0, 5]");
-    require(in_range(d.friction, 0.0, 2.0), "friction", d.friction, "in [0, 2]");
-    require(in_range(d.deposition_friction, 0.0, d.friction), "deposition_friction",
-            d.deposition_friction, fmt::format("in [0, friction = {}]", d.friction));
-    require(in_range(d.deposition_rolling_friction, 0.0, 1.0), "deposition_rolling_friction",
-            d.deposition_rolling_friction, "in [0, 1]");
-    require(in_range(d.time_step, 0.0, 1.0), "time_step", d.time_step,
-            "0 (automatic) or in (0, 1] s");
-    require(d.time_step_safety > 0.0 && d.time_step_safety <= 1.0, "time_step_safety",
-            d.time_step_safety, "in (0, 1]");
-    require(positive(d.output_interval) && d.output_interval <= 0.1, "output_interval",
-            d.output_interval, "in (0, 0.1] s");
-    require(in_range(d.deposition_time, 1e-3, 100.0), "deposition_time", d.deposition_time,
-            "in [1e-3, 100] s");
-    require(in_range(d.settle_time, 1e-3, 100.0), "settle_time", d.settle_time, "in [1e-3, 100] s");
-    require(in_range(d.impact_duration, d.output_interval, 10.0), "impact_duration",
-            d.impact_duration, fmt::format("in [output_interval = {}, 10] s", d.output_interval));
-    require(d.rings >= 1 && d.rings <= 1000, "rings", d.rings, "an integer in [1, 1000]");
-    require(d.seed >= 1, "seed", d.seed, ">= 1");
+    require(d.deposition_friction <= d.friction, "deposition_friction", d.deposition_friction,
+            fmt::format("in [0, friction = {}]", d.friction));
+    require(d.impact_duration >= d.output_interval, "impact_duration", d.impact_duration,
+            fmt::format("in [output_interval = {}, 10] s", d.output_interval));
 }
 
 /// Lattice sites per side of width w with a spacing of at least `spacing`.
@@ -230,16 +212,12 @@ double default_cushion_width_3d(double block_diameter) {
 }
 
 void Scene3dDefinition::validate() const {
-    validate_block(block);
-    validate_cushion(*this);
-    validate_contact_and_run(*this);
+    validate_definition(*this);
     (void)derive(*this); // the time step and the size bound
 }
 
 Scene3dDerived derive(const Scene3dDefinition& def) {
-    validate_block(def.block);
-    validate_cushion(def);
-    validate_contact_and_run(def);
+    validate_definition(def);
     Scene3dDerived out;
     const int K = def.size_classes;
     for (int k = 0; k < K;

@@ -5,6 +5,8 @@
 #include "rockshed/input/case_file.hpp"
 #include "rockshed/input/toml_reader.hpp"
 
+#include "dem3d_model_case.hpp"
+
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -15,21 +17,8 @@ namespace lammps = rockshed::lammps;
 
 namespace {
 
-// A capped cylinder D = 1 m of 2000 kg at 6.26 m/s (H = 2 m) on T = 0.9 m (lines 1-13).
-const std::string model = R"([block]
-mass = 2000.0
-dimension = "3d"
-shape = "cap"
-diameter = 1.0
-cap_radius = 0.8
-cap_height = 0.175
-[impact]
-velocity = 6.26
-[cushion]
-density = 1600.0
-wave_speed = 154.0
-thickness = 0.9
-)";
+// A capped cylinder D = 1 m of 2000 kg at 6.26 m/s on T = 0.9 m (lines 1-13).
+const std::string& model = rockshed::test::dem3d_model_case;
 
 // The 3D scene part of a case, as dem pack and dem impact read a 3D case.
 input::Dem3dCase read_scene3d(const std::string& text) {
