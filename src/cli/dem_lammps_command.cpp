@@ -13,11 +13,13 @@
 #include "rockshed/lammps/import.hpp"
 #include "rockshed/lammps/run.hpp"
 #include "rockshed/lammps/scene3d.hpp"
+#include "rockshed/lammps/slab3d_study.hpp"
 #include "rockshed/report/dem3d_report.hpp"
 #include "rockshed/report/dem_run_report.hpp"
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -77,7 +79,11 @@ lammps::RunOutputTexts scene3d_texts(const lammps::RunOutputs& out) {
 
 std::string scene3d_report(const input::Dem3dCase& c, const lammps::RunOutputs& out,
                            report::ReportFormat format) {
-    const lammps::Scene3dRun run = lammps::parse_run_output(scene3d_texts(out), c.scene);
+    lammps::Scene3dRun run = lammps::parse_run_output(scene3d_texts(out), c.scene);
+    if (c.scene.ignore_lost_grains) { // impact_end.txt: the grains left (docs/lammps-3d.md)
+        const auto left = static_cast<long long>(lammps::slab3d_grains_at_end(out));
+        run.grains_lost = std::max(0LL, static_cast<long long>(run.settle.sand_spheres) - left);
+    }
     return report::dem3d_run_report(c, run, lammps::read_run(run, c.scene), format,
                                     ROCKSHED_VERSION);
 }
@@ -173,6 +179,7 @@ void run_dem_import(const DemImportOptions& opt) {
         const input::Dem3dCase c = *input::read_case_file(case_path, {.dem3d = true}).dem3d;
         std::vector<const char*> names(std::begin(scene3d_outputs), std::end(scene3d_outputs));
         names.push_back(lammps::scene3d_guards_file);
+        names.push_back("impact_end.txt"); // ignore_lost_grains only
         const lammps::RunOutputs out = read_run_folder(opt.dir, names);
         emit(scene3d_report(c, out, opt.format), opt.output);
         return;

@@ -219,6 +219,14 @@ report::Document dem3d_run_document(const input::Dem3dCase& c, const lammps::Sce
     std::vector<std::string> warnings = c.warnings;
     for (std::string& w : lammps::settle_warnings(run.settle, c.scene))
         warnings.push_back(std::move(w));
+    if (run.grains_lost > 0)
+        warnings.push_back(fmt::format(
+            "{} grains left the box in the impact and were dropped (ignore_lost_grains, "
+            "impact_end.txt): the block pressed them through the base, so F_t is not the "
+            "load of a slab under the cushion",
+            run.grains_lost));
+    else if (run.grains_lost == 0)
+        notes.push_back("ignore_lost_grains: no grain left the box (impact_end.txt)");
     add_lists(doc, scene_lines(c), warnings, std::move(notes));
     return doc;
 }

@@ -139,4 +139,17 @@ TEST_SUITE("report/dem3d_report") {
               doctest::Approx(900.0 / (3.14159265358979323846 * dr * dr)).epsilon(1e-9));
     }
 
+    TEST_CASE("grains dropped by ignore_lost_grains: a warning with their number, else a note") {
+        Loaded l = load();
+        const auto text = [&] {
+            return report::dem3d_run_report(l.c, l.run, l.r, ReportFormat::Text, "9.9");
+        };
+        CHECK_FALSE(has(text(), "left the box")); // -1: not counted
+        CHECK_FALSE(has(text(), "no grain left the box"));
+        l.run.grains_lost = 0;
+        CHECK(has(text(), "ignore_lost_grains: no grain left the box (impact_end.txt)"));
+        l.run.grains_lost = 37;
+        CHECK(has(text(), "37 grains left the box in the impact and were dropped"));
+        CHECK_FALSE(has(text(), "no grain left the box"));
+    }
 } // TEST_SUITE

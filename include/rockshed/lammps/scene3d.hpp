@@ -318,6 +318,9 @@ struct Scene3dRun {
     bool lateral_measured = false;
     /// The largest of |x − W/2| and |y − W/2| of the block's axis over the run [m].
     double max_lateral_offset = 0.0;
+    /// Grains the impact dropped (Scene3dDefinition::ignore_lost_grains): settle_report's
+    /// count less impact_end.txt's; -1: not counted (the definition stops on a lost grain).
+    long long grains_lost = -1;
 };
 /// Parses settle_report.txt alone (what pour.in leaves: `dem pack --engine lammps`);
 /// throws ComputationError naming file and line as parse_run_output does.
