@@ -91,7 +91,7 @@ TEST_SUITE("lammps/scene3d_fields") {
         CHECK(scene3d_field("friction").unit.empty()); // μ; the case gives φ in degrees
     }
 
-    TEST_CASE("the defaults lie in their ranges; validate() refuses a value outside, at its name") {
+    TEST_CASE("the defaults lie in their ranges, and validate() refuses a value outside at its name") {
         REQUIRE_NOTHROW(Scene3dDefinition{}.validate());
         for (const Scene3dField& f : scene3d_field_table()) {
             CAPTURE(f.name);
@@ -189,7 +189,7 @@ TEST_SUITE("lammps/scene3d_fields") {
         }
     }
 
-    TEST_CASE("ignore_lost_grains: a case sets it; without it the impact stops on a lost grain") {
+    TEST_CASE("ignore_lost_grains: a case sets it, without it the impact stops on a lost grain") {
         const auto read = [](const std::string& more) {
             return input::read_case_string(model + more, {.dem3d = true}, "c.toml").dem3d->scene;
         };
