@@ -114,7 +114,8 @@ std::string finite_cushion_section(const std::vector<std::string>& cases, int re
                 total.push_back(us_first.back() + us_finite.back());
             }
             const core::FiniteCushionResult ref = core::finite_cushion(c.impact_model, s, fine);
-            const core::FiniteCushionResult mc = core::finite_cushion(c.impact_model, s, monte_carlo);
+            const core::FiniteCushionResult mc =
+                core::finite_cushion(c.impact_model, s, monte_carlo);
             md += fmt::format(
                 "| {} | {} | {:.1f} | {:.1f} | {:.1f} | {} | {:.1e} | {:.1e} | {:.1e} | {} | "
                 "{:.1e} |\n",

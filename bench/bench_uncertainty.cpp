@@ -58,12 +58,12 @@ std::string error_row(OutputError& e, const rockshed::core::MonteCarloSettings& 
         rockshed::core::summarize(e.reference, settings.probabilities, settings.confidence);
     std::string quantiles;
     for (std::size_t q = 0; q < f.quantiles.size(); ++q)
-        quantiles += fmt::format("{}{:.1e}", q ? ", " : "",
-                                 (f.quantiles[q].value - r.quantiles[q].value) /
-                                     r.quantiles[q].value);
+        quantiles +=
+            fmt::format("{}{:.1e}", q ? ", " : "",
+                        (f.quantiles[q].value - r.quantiles[q].value) / r.quantiles[q].value);
     // The sampling error of the mean of 1e6 samples: s / sqrt(1e6), relative to the mean.
-    return fmt::format("| {} | {} | {:.1e} | {:.1e} | {:.1e} | {} | {:.1e} |\n", e.name,
-                       rel.size(), worst, median, (f.mean - r.mean) / r.mean, quantiles,
+    return fmt::format("| {} | {} | {:.1e} | {:.1e} | {:.1e} | {} | {:.1e} |\n", e.name, rel.size(),
+                       worst, median, (f.mean - r.mean) / r.mean, quantiles,
                        r.stddev / 1e3 / r.mean);
 }
 
@@ -78,13 +78,13 @@ std::string compare_events(const rockshed::input::CaseFile& study, const std::st
         auto s = settings;
         s.events_to_rtol = events_to_rtol;
         return rockshed::core::run_monte_carlo(study.model->impact_model, study.model->shape,
-                                               study.uncertainty->solver,
-                                               study.uncertainty->inputs, s);
+                                               study.uncertainty->solver, study.uncertainty->inputs,
+                                               s);
     };
     const auto fast = run(true), reference = run(false);
-    std::vector<OutputError> out{{"first-wave F_f", {}, {}}, {"first-wave S", {}, {}},
+    std::vector<OutputError> out{{"first-wave F_f", {}, {}},      {"first-wave S", {}, {}},
                                  {"first-wave duration", {}, {}}, {"transmitted F_t", {}, {}},
-                                 {"finite-cushion F_f", {}, {}}, {"finite-cushion S", {}, {}},
+                                 {"finite-cushion F_f", {}, {}},  {"finite-cushion S", {}, {}},
                                  {"finite-cushion F_t", {}, {}}};
     for (std::size_t i = 0; i < fast.outputs.size(); ++i) {
         const auto &a = fast.outputs[i], &b = reference.outputs[i];
@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
     std::size_t samples = 1000000;
     int repeat = 3;
     std::string out_file, only_slab;
-    double only_rtol = 0.0; // 0: both rtol values
+    double only_rtol = 0.0;    // 0: both rtol values
     unsigned only_threads = 0; // 0: 1 thread and all cores
     std::size_t compare_samples = 0;
     std::vector<std::string> cases;

@@ -3,7 +3,8 @@
 //
 //   lammps3d_scene export DIR [--shape flat|cap] [--ratio D/d_max] [--width W/D]
 //                  [--thickness T] [--mass M] [--velocity v0] [--duration s] [--rings n]
-//                  [--deposition s] [--settle s] [--seed n] [--wave-speed c] [--walls] [--aimed] [--estimate]
+//                  [--deposition s] [--settle s] [--seed n] [--wave-speed c] [--walls] [--aimed]
+//                  [--estimate]
 //   lammps3d_scene read DIR [same options]   (the definition the folder was made with)
 //
 // D = 1 m; d_min = d_max / 2. --estimate prints the sphere counts and writes nothing.

@@ -54,9 +54,9 @@ struct Options {
     std::string out = "docs/slab3d";
     std::string doc;
     bool plan = false, tiny = false, cached_only = false;
-    double size_ratio = 0.0; ///< D / d_max; 0 = the study's
+    double size_ratio = 0.0;       ///< D / d_max; 0 = the study's
     double pour_wave_speed = -1.0; ///< c of the pour [m/s]; < 0 = the study's
-    std::string scripts;     ///< write each scene's pour.in and impact.in under this folder
+    std::string scripts;           ///< write each scene's pour.in and impact.in under this folder
     std::vector<std::string> only;
 };
 
@@ -125,8 +125,8 @@ struct SceneOutcome {
 };
 struct CushionOutcome {
     lammps::Slab3dPackingKey key;
-    std::optional<CachedRun> run;      ///< the cushion the impacts start from
-    std::optional<CachedRun> poured;   ///< its pour, where it was re-settled after
+    std::optional<CachedRun> run;       ///< the cushion the impacts start from
+    std::optional<CachedRun> poured;    ///< its pour, where it was re-settled after
     lammps::SettleReport poured_settle; ///< the pour's settle report (re-settled cushions)
     std::string lammps_version;
     std::string error;
@@ -179,8 +179,8 @@ struct Study {
         d.settle_time = settings.resettle_time;
         const lammps::ResettleRamp ramp = lammps::slab3d_resettle_ramp(settings);
         const std::string script = lammps::resettle_script(d, ramp);
-        const fs::path dir = cache / "cushions" /
-                             (key.label() + "-resettled-" + hash_text(poured.scripts + script));
+        const fs::path dir =
+            cache / "cushions" / (key.label() + "-resettled-" + hash_text(poured.scripts + script));
         if (auto c = cached(dir)) {
             c->scripts = poured.scripts + script;
             return *c;
@@ -205,8 +205,7 @@ struct Study {
                                                        const CachedRun& cushion) {
         const lammps::Scene3dDefinition d = lammps::slab3d_definition(s, settings);
         const std::string script = lammps::impact_script(d);
-        const fs::path dir =
-            cache / "impacts" / (s.id + "-" + hash_text(script + cushion.scripts));
+        const fs::path dir = cache / "impacts" / (s.id + "-" + hash_text(script + cushion.scripts));
         std::optional<CachedRun> run = cached(dir);
         if (!run) {
             if (opt.cached_only)
@@ -502,10 +501,10 @@ std::string packings_md(const Study& st, const std::vector<Slab3dSceneResult>& r
             c.key.label(), c.key.diameter, c.key.thickness, c.key.seed, it->width, it->d_max,
             s.sand_spheres, s.window_void_ratio, s.window_dry_density,
             re ? fmt::format("{:.0f}", c.poured_settle.window_dry_density) : "–",
-            u::to_kN(s.base_force), s.base_force / (s.sand_mass * u::standard_gravity),
-            s.max_speed, re ? fmt::format("{:.3f}", c.poured_settle.max_speed) : "–",
-            it->packing_wave_speed, it->packing_wave_speed_scenes,
-            re ? c.poured->wall : c.run->wall, re ? fmt::format("{:.0f}", c.run->wall) : "–");
+            u::to_kN(s.base_force), s.base_force / (s.sand_mass * u::standard_gravity), s.max_speed,
+            re ? fmt::format("{:.3f}", c.poured_settle.max_speed) : "–", it->packing_wave_speed,
+            it->packing_wave_speed_scenes, re ? c.poured->wall : c.run->wall,
+            re ? fmt::format("{:.0f}", c.run->wall) : "–");
     }
     return md;
 }
@@ -595,9 +594,10 @@ std::string timing_md(const Study& st, double total) {
     md += fmt::format("- LAMMPS wall time, summed over the runs as they were made: pours {:.0f} s, "
                       "re-settlings {:.0f} s, impacts {:.0f} s, total {:.0f} s ({:.1f} min)\n",
                       pours, resettles, impacts, all, all / 60.0);
-    md += fmt::format("- this invocation: {:.0f} s of pours, {:.0f} s of re-settlings and {:.0f} s "
-                      "of impacts run now (the rest from the cache), {:.0f} s wall clock in all\n\n",
-                      pours_now, resettles_now, impacts_now, total);
+    md +=
+        fmt::format("- this invocation: {:.0f} s of pours, {:.0f} s of re-settlings and {:.0f} s "
+                    "of impacts run now (the rest from the cache), {:.0f} s wall clock in all\n\n",
+                    pours_now, resettles_now, impacts_now, total);
     md += "| cushion | pour wall [s] | re-settle wall [s] |\n|---|---|---|\n";
     for (const CushionOutcome& c : st.cushion_outcomes)
         if (c.run)

@@ -14,13 +14,13 @@
 // runs no DEM.
 #include "rockshed/studies/slab_study.hpp"
 #include "bench_common.hpp"
+#include "lammps_runs.hpp"
 #include "rockshed/core/transmitted_force.hpp"
 #include "rockshed/core/units.hpp"
 #include "rockshed/files/output_file.hpp"
 #include "rockshed/files/packing_cache.hpp"
 #include "rockshed/input/dem_case.hpp"
 #include "rockshed/input/speed_error_scenes.hpp"
-#include "lammps_runs.hpp"
 #include "rockshed/lammps/run.hpp"
 #include "rockshed/plot/figure.hpp"
 
@@ -457,7 +457,7 @@ struct Options {
     std::string doc;
     bool quick = false;
     bool plan = false;
-    std::vector<std::string> only; ///< scene ids; empty = all
+    std::vector<std::string> only;   ///< scene ids; empty = all
     std::string engine = "embedded"; ///< the DEM engine of the runs: embedded | lammps
     std::string runs; ///< LAMMPS runs folder (src/cli/lammps_runs.hpp); "" = run here
 };

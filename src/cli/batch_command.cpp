@@ -82,10 +82,10 @@ void run_batch_command(const BatchOptions& opt) {
     files::OutputSet outputs;
     if (!opt.plot_file.empty())
         add_figure(outputs, report::batch_figure(rows), opt.plot_file);
-    outputs.add(opt.output_file,
-                opt.pivot ? report::render(report::batch_pivot_document(rows, ROCKSHED_VERSION),
-                                           opt.format)
-                          : report::batch_report(rows, opt.format, ROCKSHED_VERSION));
+    outputs.add(
+        opt.output_file,
+        opt.pivot ? report::render(report::batch_pivot_document(rows, ROCKSHED_VERSION), opt.format)
+                  : report::batch_report(rows, opt.format, ROCKSHED_VERSION));
     outputs.commit();
     const auto failed = static_cast<std::size_t>(std::count_if(
         rows.begin(), rows.end(), [](const studies::BatchRow& r) { return !r.ok(); }));

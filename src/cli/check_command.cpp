@@ -36,7 +36,7 @@ struct CheckOptions {
     unsigned jobs = 0;                ///< threads; 0 = all cores
     std::vector<std::string> against; ///< cases predicted by the recommended Vσ
     std::string engine = embedded_engine; ///< the DEM engine: embedded | lammps
-    std::string runs; ///< LAMMPS runs folder (lammps_runs.hpp); "" = run here
+    std::string runs;                     ///< LAMMPS runs folder (lammps_runs.hpp); "" = run here
 };
 
 void print_case_notes(const input::DemRunCase& c, bool quiet) {

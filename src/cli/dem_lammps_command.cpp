@@ -192,7 +192,7 @@ void run_dem_import(const DemImportOptions& opt) {
     pk.path = packing_path;
     const dem::DemRunResult r = lammps::import_run(
         read_run_folder(opt.dir, {lammps::manifest_file, lammps::steps_output, lammps::bins_output,
-                              lammps::done_output, lammps::log_output}),
+                                  lammps::done_output, lammps::log_output}),
         c.scene, c.envelope, pk.packing, c.dem.world);
     emit(report::dem_run_report(c, r, pk, opt.format, ROCKSHED_VERSION), opt.output);
 }

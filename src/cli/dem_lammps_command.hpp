@@ -1,8 +1,8 @@
 #pragma once
 // The engines of `rockshed dem impact`: the embedded DEM or LAMMPS (dem_lammps_command.cpp).
+#include "lammps_runs.hpp"
 #include "rockshed/dem/scene.hpp"
 #include "rockshed/input/dem_run.hpp"
-#include "lammps_runs.hpp"
 #include "rockshed/lammps/import.hpp"
 #include "rockshed/report/report_format.hpp"
 #include "rockshed/studies/scene_case.hpp"

@@ -54,7 +54,7 @@ struct DemCalibrateOptions {
     std::string emit_toml;  ///< the [cushion] wave_speed line to this file
     bool quiet = false;
     std::string engine = embedded_engine; ///< embedded | lammps
-    std::string runs; ///< LAMMPS runs folder (lammps_runs.hpp); "" = run here
+    std::string runs;                     ///< LAMMPS runs folder (lammps_runs.hpp); "" = run here
 };
 
 dem::ProgressCallback pack_progress(bool quiet) {

@@ -56,9 +56,8 @@ void run_impact(const ImpactOptions& opt) {
         add_figure(outputs, report::impact_figure(c, result, slab), opt.plot_file);
     if (pressure)
         outputs.add(opt.slab_pressure_file, slab_pressure(c, *finite), "--slab-pressure");
-    outputs.add(opt.output_file,
-                report::impact_report(c, result, opt.format, ROCKSHED_VERSION, slab,
-                                      case_wave_speed_ends(c), finite));
+    outputs.add(opt.output_file, report::impact_report(c, result, opt.format, ROCKSHED_VERSION,
+                                                       slab, case_wave_speed_ends(c), finite));
     outputs.commit();
 }
 

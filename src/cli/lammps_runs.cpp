@@ -179,13 +179,16 @@ std::size_t LammpsRuns::export_missing(const std::vector<PlannedRun>& runs,
         outputs.commit();
     }
     if (to_run > 0) // the command's answer: printed even with -q
-        fmt::print(stderr, "rockshed: {}: {} of {} LAMMPS runs to run ({} exported now, {}): run them "
-                     "(sh {}/run_all.sh, or on a cluster: {}/README.md), then `{}` again\n",
-                     dir_, to_run, runs.size(), exported, phase, dir_, dir_, command_);
+        fmt::print(stderr,
+                   "rockshed: {}: {} of {} LAMMPS runs to run ({} exported now, {}): run them "
+                   "(sh {}/run_all.sh, or on a cluster: {}/README.md), then `{}` again\n",
+                   dir_, to_run, runs.size(), exported, phase, dir_, dir_, command_);
     return to_run;
 }
 
-std::string against_prefix(std::size_t k) { return fmt::format("against{}_", k + 1); }
+std::string against_prefix(std::size_t k) {
+    return fmt::format("against{}_", k + 1);
+}
 
 bool calibration_runs_ready(const LammpsRuns& runs, const studies::SceneCase& scene,
                             std::size_t seeds, const std::vector<studies::SceneCase>& against,

@@ -209,9 +209,9 @@ class AdaptiveRun {
             // Event 2: the force peak inside the step (dF/dt from + to −).
             const double dfdt1 = eq_.force_rate(st.y, seg);
             if (dfdt0 > 0.0 && dfdt1 < 0.0) {
-                const double hp = locate(
-                    [&](double hh) { return eq_.force_rate(step_to(hh), seg); }, dfdt0, h, dfdt1,
-                    tol);
+                const double hp =
+                    locate([&](double hh) { return eq_.force_rate(step_to(hh), seg); }, dfdt0, h,
+                           dfdt1, tol);
                 const State yp = step_to(hp);
                 wave_.offer(t + hp, yp, eq_.force(yp, seg));
             }

@@ -60,7 +60,7 @@ SampleModels run_sample_models(const ImpactModel& base, const ShapeParameters& s
     ts.keep_waveform = false;
     ts.peak_only = true; // the statistics need the peak only
     ts.steps_per_travel = settings.transmission_steps_per_travel;
-    ts.warning_text = false; // a sample reports its validity, not the text
+    ts.warning_text = false;              // a sample reports its validity, not the text
     SolverSettings summary_only = solver; // a sample is a summary
     summary_only.keep_waveform = false;
     summary_only.notes = false; // no sample reads them

@@ -428,14 +428,14 @@ std::vector<TableSpec> dem_scene3d_tables() {
         else if (f.case_key == "d_max")
             keys.push_back(ratio("size_ratio", "D / d_max instead of d_max (default 12)"));
         else if (f.case_key == "fill_factor")
-            keys.push_back(choice(
-                "deposition", {"aimed", "free"},
-                "the pour's friction and rolling resistance from target_void_ratio (aimed), "
-                "or deposition_friction and deposition_rolling_friction as given (free: the "
-                "recorded 3D studies' pour); default aimed"));
-        else if (f.case_key == "base_sphere_diameter")
             keys.push_back(
-                choice("sides", {"periodic", "fixed_spheres"}, "side boundaries; default periodic"));
+                choice("deposition", {"aimed", "free"},
+                       "the pour's friction and rolling resistance from target_void_ratio (aimed), "
+                       "or deposition_friction and deposition_rolling_friction as given (free: the "
+                       "recorded 3D studies' pour); default aimed"));
+        else if (f.case_key == "base_sphere_diameter")
+            keys.push_back(choice("sides", {"periodic", "fixed_spheres"},
+                                  "side boundaries; default periodic"));
     }
     return {
         {"dem.scene3d", CasePart::DemScene3d,

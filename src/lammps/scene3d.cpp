@@ -78,8 +78,7 @@ void validate_definition(const Scene3dDefinition& d) {
     const double w_min = D + 4.0 * d.d_max;
     require(d.cushion_width >= w_min, "cushion_width", d.cushion_width,
             fmt::format("in [D + 4 d_max = {}, 100] m", w_min));
-    require(d.base_sphere_diameter <= 2.0 * d.d_min, "base_sphere_diameter",
-            d.base_sphere_diameter,
+    require(d.base_sphere_diameter <= 2.0 * d.d_min, "base_sphere_diameter", d.base_sphere_diameter,
             fmt::format("0 (= d_min) or in [1e-4, 2 d_min = {}] m", 2.0 * d.d_min));
     require(d.deposition_friction <= d.friction, "deposition_friction", d.deposition_friction,
             fmt::format("in [0, friction = {}]", d.friction));
@@ -173,7 +172,7 @@ const std::vector<DepositionPoint>& deposition_curve() {
     // (deposition = "free"), mean of seeds 1 and 2, on a box W = 0.8 m, T = 0.4 m of the
     // default grading D / d_max = 12 (D = 0.5 m), LAMMPS 20220106.
     static const std::vector<DepositionPoint> curve = {
-        {{0.06, 0.0}, 0.551},   {{0.2, 0.0}, 0.600},    {{0.466, 0.0}, 0.660},
+        {{0.06, 0.0}, 0.551},    {{0.2, 0.0}, 0.600},    {{0.466, 0.0}, 0.660},
         {{0.466, 0.025}, 0.671}, {{0.466, 0.05}, 0.688}, {{0.466, 0.1}, 0.708},
     };
     return curve;
@@ -183,8 +182,8 @@ DepositionLevers aimed_deposition(double target, double friction) {
     const std::vector<DepositionPoint>& c = deposition_curve();
     const double lo = c.front().void_ratio, hi = c.back().void_ratio;
     const double tol = void_ratio_tolerance_3d;
-    require(std::isfinite(target) && target >= lo - tol && target <= hi + tol,
-            "target_void_ratio", target,
+    require(std::isfinite(target) && target >= lo - tol && target <= hi + tol, "target_void_ratio",
+            target,
             fmt::format("within {} of the e the aimed pour reaches, {:.3f} to {:.3f} (docs/"
                         "lammps-3d.md \"Void ratio\"): in [{:.3f}, {:.3f}]; deposition = \"free\" "
                         "pours with deposition_friction and deposition_rolling_friction as given",
@@ -241,9 +240,10 @@ Scene3dDerived derive(const Scene3dDefinition& def) {
         2.0 * def.damping_ratio * std::sqrt(out.normal_stiffness / out.reference_mass);
     // c_t = x_γ,t c_n; c_t = 2 h √(m_eff k_s) needs x_γ,t = √(k_s / k_n).
     out.tangential_damping_ratio = std::sqrt(def.stiffness_ratio);
-    out.deposition = def.deposition == Deposition::Aimed
-                         ? aimed_deposition(def.target_void_ratio, def.friction)
-                         : DepositionLevers{def.deposition_friction, def.deposition_rolling_friction};
+    out.deposition =
+        def.deposition == Deposition::Aimed
+            ? aimed_deposition(def.target_void_ratio, def.friction)
+            : DepositionLevers{def.deposition_friction, def.deposition_rolling_friction};
     // The pour's rolling spring and dashpot: those of the tangential contact of the
     // reference pair, k_R = k_s and γ_R = x_γ,t η_n0 m_ref (pair_style granular, `rolling sds`).
     out.rolling_stiffness = out.shear_stiffness;

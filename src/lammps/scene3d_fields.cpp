@@ -26,6 +26,8 @@ using R = Scene3dRead;
 std::vector<Scene3dField> cushion_rows() {
     const double inf = std::numeric_limits<double>::infinity();
     const core::Range up_to_100{0.0, 100.0, false, true};
+    // One field a row (or two), as the table reads:
+    // clang-format off
     return {
         {"cushion_width", "cushion_width", T::Scene3d, K::Real, R::Special, "m", up_to_100, "",
          ">= D + 4 d_max", "W of the square box; default 3 D rounded up to 0.1 m",
@@ -64,9 +66,12 @@ std::vector<Scene3dField> cushion_rows() {
         {"thickness", "thickness", T::Cushion, K::Real, R::Special, "m", up_to_100, "",
          ">= 3 d_max", "T of the cushion, from [cushion] thickness", ROCKSHED_S3(thickness)},
     };
+    // clang-format on
 }
 
 std::vector<Scene3dField> contact_and_run_rows() {
+    // One field a row (or two), as the table reads:
+    // clang-format off
     return {
         {"wave_speed", "wave_speed", T::Scene3d, K::Real, R::Plain, "m/s",
          core::Range::closed(1.0, 1.0e4), "", "",
@@ -113,9 +118,12 @@ std::vector<Scene3dField> contact_and_run_rows() {
          {1.0, std::numeric_limits<double>::infinity(), true, true}, "", "",
          "draws of the size classes; default 1", ROCKSHED_S3(seed)},
     };
+    // clang-format on
 }
 
 std::vector<Scene3dField> block_rows() {
+    // One field a row (or two), as the table reads:
+    // clang-format off
     return {
         {"block.mass", "mass", T::Block, K::Real, R::Special, "kg", {0.0, 1.0e7, false, true}, "",
          "", "M of the block, from [block] mass", ROCKSHED_S3(block.mass)},
@@ -136,6 +144,7 @@ std::vector<Scene3dField> block_rows() {
          "", "block's lowest point above the grains at the release; default 0.01",
          ROCKSHED_S3(block.gap)},
     };
+    // clang-format on
 }
 
 #undef ROCKSHED_S3

@@ -226,9 +226,10 @@ void parse_guards(const OutputText& file, const Scene3dDefinition& def,
                              "no result",
                              step, run.start_energy, e, lim.energy_growth));
         if (run.lateral_measured)
-            check_lateral(file, l, step,
-                          {number(file, l, 5, "block_x_m") - xc, number(file, l, 6, "block_y_m") - xc},
-                          lateral, run);
+            check_lateral(
+                file, l, step,
+                {number(file, l, 5, "block_x_m") - xc, number(file, l, 6, "block_y_m") - xc},
+                lateral, run);
     }
     run.guards_measured = true;
 }
@@ -266,8 +267,8 @@ std::vector<std::string> settle_warnings(const SettleReport& s, const Scene3dDef
         w.push_back(fmt::format(
             "the settled void ratio e = {:.3f} (interior window) is {:.3f} from the target {} "
             "(tolerance {}): {} (docs/lammps-3d.md \"Void ratio\")",
-            s.window_void_ratio, s.window_void_ratio - def.target_void_ratio,
-            def.target_void_ratio, void_ratio_tolerance_3d,
+            s.window_void_ratio, s.window_void_ratio - def.target_void_ratio, def.target_void_ratio,
+            void_ratio_tolerance_3d,
             def.deposition == Deposition::Aimed
                 ? "the aimed pour's levers come from a curve measured on one grading (D/d_max "
                   "12); another seed or grading can miss it"

@@ -35,10 +35,10 @@ double box_margin(const Scene3dDefinition& def, const Scene3dDerived& dv) {
 std::string pair_coeff(const Scene3dDefinition& def, const Scene3dDerived& dv, double mu,
                        double rolling_mu = 0.0) {
     const double cutoff = std::max({def.d_max, dv.base_spacing, def.block.sphere_diameter});
-    const std::string rolling =
-        rolling_mu > 0.0 ? fmt::format("rolling sds {} {} {} ", dv.rolling_stiffness,
-                                       dv.rolling_damping, rolling_mu)
-                         : std::string();
+    const std::string rolling = rolling_mu > 0.0
+                                    ? fmt::format("rolling sds {} {} {} ", dv.rolling_stiffness,
+                                                  dv.rolling_damping, rolling_mu)
+                                    : std::string();
     return fmt::format("pair_coeff      * * hooke {} {} tangential linear_history {} {} {} "
                        "{}damping mass_velocity limit_damping cutoff {}\n",
                        dv.normal_stiffness, dv.normal_damping, dv.shear_stiffness,
@@ -58,8 +58,8 @@ std::string header(const Scene3dDefinition& def, const Scene3dDerived& dv, const
         dv.deposition.rolling_friction > 0.0
             ? fmt::format(", mu_roll_dep = {}", dv.deposition.rolling_friction)
             : std::string(),
-        dv.time_step,
-        dv.critical_time_step, def.block.mass, def.block.velocity, def.block.sphere_diameter,
+        dv.time_step, dv.critical_time_step, def.block.mass, def.block.velocity,
+        def.block.sphere_diameter,
         def.sides == SideBoundary::Periodic ? "periodic" : "fixed-sphere walls", def.seed);
 }
 
@@ -137,7 +137,8 @@ std::string settle_report(const Scene3dDefinition& def) {
         "compute         kesand sand ke\n"
         "compute         fwall walls reduce sum fz\n",
         margin, x0, x1, z0, z1);
-    s += "thermo_style    custom step time atoms ke c_vmax c_zmax c_fbase c_fwall c_mwin c_kesand\n";
+    s +=
+        "thermo_style    custom step time atoms ke c_vmax c_zmax c_fbase c_fwall c_mwin c_kesand\n";
     s += fmt::format("run             {}\n", derive(def).settle_steps);
     const char* rows[] = {"rockshed-lammps3d-settle 1",       "sand_spheres $(count(sand))",
                           "sand_mass_kg $(mass(sand):%.17g)", "base_force_N $(-c_fbase:%.17g)",
@@ -162,8 +163,8 @@ std::string pour_script(const Scene3dDefinition& def) {
     const Types t(def.size_classes);
     std::string s = header(def, dv, "pour and settle") + pour_setup(def, dv, t);
     const DepositionLevers& dep = dv.deposition;
-    s += "pair_style      granular\n" +
-         pair_coeff(def, dv, dep.friction, dep.rolling_friction) + neighbours(def, dv, false);
+    s += "pair_style      granular\n" + pair_coeff(def, dv, dep.friction, dep.rolling_friction) +
+         neighbours(def, dv, false);
     // Without a rolling resistance, the text of the pour before the aimed one (the recorded
     // studies' cushions are cached by it).
     const std::string what =
@@ -228,7 +229,8 @@ std::string resettle_script(const Scene3dDefinition& def, const ResettleRamp& ra
         Scene3dDefinition d = def;
         d.wave_speed = ramp.from_wave_speed * std::pow(def.wave_speed / ramp.from_wave_speed,
                                                        static_cast<double>(i) / ramp.stages);
-        s += pair_coeff(d, derive(d), def.friction) + fmt::format("run             {}\n", stage_steps);
+        s += pair_coeff(d, derive(d), def.friction) +
+             fmt::format("run             {}\n", stage_steps);
     }
     s += pair_coeff(def, dv, def.friction) +
          fmt::format("run             {}\n# held at the new stiffness, damped ({} s)\n"

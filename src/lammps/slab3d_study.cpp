@@ -480,9 +480,9 @@ RunOutputs run_slab3d_resettle(const Scene3dDefinition& cushion, const ResettleR
     cushion.validate();
     RunOptions o = options;
     o.skip_suffix = "soft.restart"; // the input, not read back
-    return run_lammps_stages({{"resettle.in", resettle_script(cushion, ramp)},
-                              {"soft.restart", restart}},
-                             {{"resettle.in", "resettle.log"}}, o);
+    return run_lammps_stages(
+        {{"resettle.in", resettle_script(cushion, ramp)}, {"soft.restart", restart}},
+        {{"resettle.in", "resettle.log"}}, o);
 }
 
 RunOutputs run_slab3d_impact(const Scene3dDefinition& def, const std::string& restart,

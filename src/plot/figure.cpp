@@ -129,9 +129,8 @@ void draw_series_panel(const Panel& p) {
 
 // Characters of a UTF-8 label (its bytes that do not continue a character).
 double label_chars(const std::string& s) {
-    return static_cast<double>(std::count_if(s.begin(), s.end(), [](char c) {
-        return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
-    }));
+    return static_cast<double>(std::count_if(
+        s.begin(), s.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
 }
 
 void draw_bar_panel(const Panel& p) {

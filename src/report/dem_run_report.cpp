@@ -114,8 +114,7 @@ report::Record dem_run_results(const input::DemRunCase& c, const dem::DemRunResu
         .force("first_wave_peak_impact_force_N",
                "first-wave peak of F_f (before a later, larger wave; else the peak)",
                m.first_wave_peak_force)
-        .time("first_wave_time_to_peak_s", "time to the first-wave peak",
-              m.first_wave_time_to_peak)
+        .time("first_wave_time_to_peak_s", "time to the first-wave peak", m.first_wave_time_to_peak)
         .force("peak_transmitted_force_N", "peak transmitted force F_t (static included)",
                m.peak_transmitted_force)
         .force("peak_transmitted_dynamic_N", "peak transmitted force over static",

@@ -257,8 +257,8 @@ plot::Figure batch_figure(const std::vector<studies::BatchRow>& rows) {
         fmt::format("{} [{}]", core::study_parameter_entry(p1).name, first.unit);
     const std::string fu = force_unit(ok.front()->dimension());
     auto panel = [&](std::string title, std::string y_label) {
-        return plot::Panel{std::move(title), x_label, std::move(y_label), {}, {}, false, false,
-                           true};
+        return plot::Panel{
+            std::move(title), x_label, std::move(y_label), {}, {}, false, false, true};
     };
     plot::Panel force = panel("peak impact force F_f", "F_f [" + fu + "]");
     plot::Panel pen = panel("penetration at the end of the first wave", "penetration S [m]");
@@ -266,10 +266,10 @@ plot::Figure batch_figure(const std::vector<studies::BatchRow>& rows) {
     plot::Panel slab = panel("peak force transmitted to the slab F_t (where the model applies)",
                              "F_t [" + fu + "]");
     // Points outside what a model covers, marked on their own panel.
-    plot::Series extrapolated{"F_t extrapolated (outside the calibrated range)", {}, {},
-                              plot::Series::Style::Points};
-    plot::Series reaches{"the block reaches the slab (S ≥ T, no F_t)", {}, {},
-                         plot::Series::Style::Points};
+    plot::Series extrapolated{
+        "F_t extrapolated (outside the calibrated range)", {}, {}, plot::Series::Style::Points};
+    plot::Series reaches{
+        "the block reaches the slab (S ≥ T, no F_t)", {}, {}, plot::Series::Style::Points};
     for (const auto& [label, members] : batch_curves(ok)) {
         plot::Series a{label, {}, {}, plot::Series::Style::Line}, b = a, c = a, d = a;
         for (const BatchRow* r : members) {
@@ -344,14 +344,14 @@ plot::Series exceedance_series(std::string label, const studies::OutputDistribut
 
 plot::Figure uncertainty_figure(const studies::MonteCarloDistributions& d, core::Dimension dim) {
     const std::string fu = force_unit(dim);
-    plot::Panel hist{fmt::format("distribution of the peak forces over {} samples",
-                                 d.peak_force.samples),
-                     "force [" + fu + "]",
-                     "share of the samples per bin [%]",
-                     {histogram_series("F_f on the block", d.peak_force)},
-                     {},
-                     false,
-                     false};
+    plot::Panel hist{
+        fmt::format("distribution of the peak forces over {} samples", d.peak_force.samples),
+        "force [" + fu + "]",
+        "share of the samples per bin [%]",
+        {histogram_series("F_f on the block", d.peak_force)},
+        {},
+        false,
+        false};
     plot::Panel exceed{"exceedance: the probability that the force is at least x",
                        "force x [" + fu + "]",
                        "P(force ≥ x)",

@@ -29,10 +29,10 @@ OutputDistribution output_distribution(std::vector<double> values, std::size_t a
     const double last = static_cast<double>(above_all + 1);
     std::size_t previous = values.size();
     for (std::size_t j = 0; j < points; ++j) {
-        const double rank = n * std::pow(last / n, static_cast<double>(j) /
-                                                     (static_cast<double>(points) - 1.0));
-        const auto i = static_cast<std::size_t>(std::clamp(std::llround(n - rank), 0LL,
-                                                           static_cast<long long>(values.size()) - 1));
+        const double rank =
+            n * std::pow(last / n, static_cast<double>(j) / (static_cast<double>(points) - 1.0));
+        const auto i = static_cast<std::size_t>(
+            std::clamp(std::llround(n - rank), 0LL, static_cast<long long>(values.size()) - 1));
         if (i == previous)
             continue;
         previous = i;
@@ -42,8 +42,8 @@ OutputDistribution output_distribution(std::vector<double> values, std::size_t a
     return d;
 }
 
-MonteCarloDistributions monte_carlo_distributions(const core::MonteCarloResult& r,
-                                                  std::size_t bins, std::size_t points) {
+MonteCarloDistributions monte_carlo_distributions(const core::MonteCarloResult& r, std::size_t bins,
+                                                  std::size_t points) {
     if (r.outputs.empty())
         throw std::invalid_argument("monte_carlo_distributions: the Monte Carlo kept no samples");
     std::vector<double> ff, ft;
@@ -55,8 +55,7 @@ MonteCarloDistributions monte_carlo_distributions(const core::MonteCarloResult& 
         if (o.peak_transmitted_force)
             ft.push_back(*o.peak_transmitted_force);
     }
-    MonteCarloDistributions out{output_distribution(std::move(ff), 0, bins, points),
-                                std::nullopt};
+    MonteCarloDistributions out{output_distribution(std::move(ff), 0, bins, points), std::nullopt};
     if (with_thickness > 0 && !ft.empty()) // samples without a bounded F_t rank above all
         out.transmitted_force =
             output_distribution(std::move(ft), with_thickness - ft.size(), bins, points);

@@ -398,7 +398,7 @@ scatter = "normal"
 distribution = "normal"
 std = 1.0
 )"),
-                                                "r.toml");
+                                    "r.toml");
         const auto& u = *s.uncertainty;
         REQUIRE(u.inputs.wave_speed_regression);
         const auto& reg = *u.inputs.wave_speed_regression;
@@ -421,7 +421,7 @@ samples = 1000
 distribution = "regression"
 floor = 80.0
 )"),
-                                                "r.toml");
+                                    "r.toml");
         CHECK(s.uncertainty->inputs.wave_speed_floor == 80.0);
         CHECK_THROWS_WITH_AS(read_studies(regression_case(R"([uncertainty]
 samples = 1000
@@ -429,7 +429,7 @@ samples = 1000
 distribution = "regression"
 floor = -1.0
 )"),
-                                                      "r.toml"),
+                                          "r.toml"),
                              doctest::Contains("[uncertainty.wave_speed] floor: must be >= 0"),
                              input::InputError);
     }
@@ -538,8 +538,9 @@ floor = -1.0
     }
 
     TEST_CASE("the Monte Carlo report says which slab models ran") {
-        auto s = study("[uncertainty]\nsamples = 1000\nseed = 3\nslab_models = "
-                       "\"finite_cushion\"\n[uncertainty.mass]\ndistribution = \"normal\"\nstd = 100\n");
+        auto s =
+            study("[uncertainty]\nsamples = 1000\nseed = 3\nslab_models = "
+                  "\"finite_cushion\"\n[uncertainty.mass]\ndistribution = \"normal\"\nstd = 100\n");
         const auto& u = *s.uncertainty;
         const auto r = core::run_monte_carlo(s.model->impact_model, s.model->shape, u.solver,
                                              u.inputs, u.settings);

@@ -193,9 +193,9 @@ TEST_SUITE("lammps") {
             ComputationError);
         // manifest_differences itself: a key one side lacks is "none"; ignored keys are not
         // compared.
-        const std::vector<std::string> d = lammps::manifest_differences(
-            "rockshed-lammps-run 1\na 1\nb 2\nsteps 10\n", "rockshed-lammps-run 1\na 1\nc 3\nsteps 20\n",
-            {"steps"});
+        const std::vector<std::string> d =
+            lammps::manifest_differences("rockshed-lammps-run 1\na 1\nb 2\nsteps 10\n",
+                                         "rockshed-lammps-run 1\na 1\nc 3\nsteps 20\n", {"steps"});
         CHECK(d == std::vector<std::string>{"b 2 (the case: none)", "c none (the case: 3)"});
     }
 

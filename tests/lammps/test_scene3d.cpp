@@ -296,8 +296,9 @@ TEST_SUITE("lammps") {
                 FAIL("no error for target ", e);
             } catch (const ParameterError& err) {
                 CHECK(err.key() == "target_void_ratio");
-                CHECK(std::string(err.what()).find("within 0.05 of the e the aimed pour reaches, "
-                                                   "0.551 to 0.708") != std::string::npos);
+                CHECK(std::string(err.what())
+                          .find("within 0.05 of the e the aimed pour reaches, "
+                                "0.551 to 0.708") != std::string::npos);
                 CHECK(std::string(err.what()).find("in [0.501, 0.758]") != std::string::npos);
             }
         }
@@ -321,8 +322,8 @@ TEST_SUITE("lammps") {
         CHECK(w[11] == "rolling");
         CHECK(w[12] == "sds");
         CHECK(as_double(w[13]) == dv.shear_stiffness);
-        CHECK(as_double(w[14]) == doctest::Approx(0.5 * dv.normal_damping * dv.reference_mass)
-                                      .epsilon(1e-12));
+        CHECK(as_double(w[14]) ==
+              doctest::Approx(0.5 * dv.normal_damping * dv.reference_mass).epsilon(1e-12));
         CHECK(as_double(w[15]) == doctest::Approx(0.08).epsilon(1e-9));
         CHECK(line_words(s, "pair_coeff ", 1).size() == 16);
         CHECK(s.find("aimed at e = 0.7") != std::string::npos);
@@ -388,8 +389,8 @@ TEST_SUITE("lammps") {
             CHECK(runs[i] == std::llround(0.005 / dv.time_step));
         CHECK(runs[4] == std::llround(0.01 / dv.time_step));
         CHECK(runs[5] == dv.settle_steps);
-        CHECK(s.find("unfix           damp") < s.find("run             " +
-                                                       std::to_string(dv.settle_steps)));
+        CHECK(s.find("unfix           damp") <
+              s.find("run             " + std::to_string(dv.settle_steps)));
         // The settle report, line for line as the pour's (the rest and density checks read it).
         CHECK(count_lines(s, "print ") == count_lines(lammps::pour_script(d), "print "));
         CHECK(count_lines(s, "print ") >= 10);
@@ -763,7 +764,8 @@ TEST_SUITE("lammps") {
                         "to 800001 J, past 2 x its start");
         t = good;
         t.samples.text.replace(t.samples.text.find(" 0.92 16"), 8, " -0.19 16");
-        expect_error(t, "samples.txt:5: the block's lowest point is at z = -0.19 m, below the base");
+        expect_error(t,
+                     "samples.txt:5: the block's lowest point is at z = -0.19 m, below the base");
         // Within the limits, just: centres 0.0105 m apart, the energy at twice its start.
         t = good;
         t.guards.text.replace(t.guards.text.find(" 0.03 "), 6, " 0.0105 ");
@@ -887,10 +889,10 @@ TEST_SUITE("lammps") {
         CHECK(run.lateral_measured);
         CHECK(run.max_lateral_offset < d.d_max);
         CHECK(run.settle.kinetic_energy >= 0.0);
-        MESSAGE("tiny cushion: e = ", run.settle.window_void_ratio, ", kinetic / (m g T/2) = ",
-                lammps::settle_energy_ratio(run.settle, d), ", smallest contact distance ",
-                run.min_contact_distance, " m, of two grains ", run.min_grain_distance,
-                " m (d_min ", d.d_min, " m), energy growth ",
+        MESSAGE("tiny cushion: e = ", run.settle.window_void_ratio,
+                ", kinetic / (m g T/2) = ", lammps::settle_energy_ratio(run.settle, d),
+                ", smallest contact distance ", run.min_contact_distance, " m, of two grains ",
+                run.min_grain_distance, " m (d_min ", d.d_min, " m), energy growth ",
                 run.max_energy / run.start_energy, ", block axis off the centre by at most ",
                 run.max_lateral_offset, " m");
     }

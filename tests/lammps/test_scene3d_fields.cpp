@@ -91,7 +91,8 @@ TEST_SUITE("lammps/scene3d_fields") {
         CHECK(scene3d_field("friction").unit.empty()); // μ; the case gives φ in degrees
     }
 
-    TEST_CASE("the defaults lie in their ranges, and validate() refuses a value outside at its name") {
+    TEST_CASE(
+        "the defaults lie in their ranges, and validate() refuses a value outside at its name") {
         REQUIRE_NOTHROW(Scene3dDefinition{}.validate());
         for (const Scene3dField& f : scene3d_field_table()) {
             CAPTURE(f.name);

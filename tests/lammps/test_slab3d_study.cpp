@@ -142,18 +142,12 @@ TEST_SUITE("lammps/slab3d_study") {
         // aimed pour existed (the study's cache key, bench/slab3d_study.cpp): the study's
         // cushions pin Deposition::Free, whose script must not change.
         const std::set<std::string> recorded = {
-            "D1.0_T0.5_s1-0c91a0e04f9953fe",
-            "D1.0_T0.7_s1-7f801acf6e82a576",
-            "D1.0_T0.9_s1-5832f9337da8220b",
-            "D1.0_T1.2_s1-5bb1dc48cda1c2f8",
-            "D1.0_T1.5_s1-e0e6e96ab51f698a",
-            "D1.25_T0.5_s1-569a527bad264e2d",
-            "D1.25_T0.7_s1-cd72cfaa69462486",
-            "D1.25_T0.9_s1-662ae7ebde7f5b51",
-            "D1.25_T0.7_s2-9ff55b136222efa3",
-            "D1.25_T0.7_s3-a56868a6d1fdcaf0",
-            "D1.5_T0.9_s1-27c1915be097fa32",
-            "D1.5_T1.5_s1-9da4f3a06846586f",
+            "D1.0_T0.5_s1-0c91a0e04f9953fe",  "D1.0_T0.7_s1-7f801acf6e82a576",
+            "D1.0_T0.9_s1-5832f9337da8220b",  "D1.0_T1.2_s1-5bb1dc48cda1c2f8",
+            "D1.0_T1.5_s1-e0e6e96ab51f698a",  "D1.25_T0.5_s1-569a527bad264e2d",
+            "D1.25_T0.7_s1-cd72cfaa69462486", "D1.25_T0.9_s1-662ae7ebde7f5b51",
+            "D1.25_T0.7_s2-9ff55b136222efa3", "D1.25_T0.7_s3-a56868a6d1fdcaf0",
+            "D1.5_T0.9_s1-27c1915be097fa32",  "D1.5_T1.5_s1-9da4f3a06846586f",
         };
         const Slab3dStudySettings st;
         std::set<std::string> now;

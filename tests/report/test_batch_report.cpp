@@ -139,7 +139,8 @@ TEST_SUITE("report/batch_report") {
                 "penetration_m,"
                 "first_wave_duration_s,impulse_Ns,impact_velocity_m_s,peak_transmitted_force_N,"
                 "transmitted_to_impact_ratio,slab_load_status,load_spread_half_width_50_m,"
-                "load_spread_half_width_m,slab_axis_pressure_Pa,pulse_ratio,peak_force_at_wave_speed_low_N,"
+                "load_spread_half_width_m,slab_axis_pressure_Pa,pulse_ratio,peak_force_at_wave_"
+                "speed_low_N,"
                 "peak_force_at_wave_speed_high_N,peak_transmitted_force_at_wave_speed_low_N,"
                 "peak_transmitted_force_at_wave_speed_high_N,slab_load_regime,"
                 "degree_of_compaction_percent,cushion_regime,peak_force_finite_cushion_N,"
@@ -154,10 +155,11 @@ TEST_SUITE("report/batch_report") {
                   "\n1,cases/c1.toml,2d,,,,,,,2000,,2145,98.3,0.9,1,0,,,,3707120.94,0.0045338,"));
         CHECK(has(csv, "\n2,cases/c2.toml,2d,mass,1500,kg,height,20,m,1500,20,2145,98.3,0.9,1,0,,,,"
                        "3000000,"));
-        CHECK(has(csv,
-                  "\n3,cases/c3.toml,2d,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,the paper "
-                  "scheme is "
-                  "unstable for this case\n"));
+        CHECK(has(
+            csv,
+            "\n3,cases/c3.toml,2d,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,the paper "
+            "scheme is "
+            "unstable for this case\n"));
         // A 2D case without [codes] block_mass: no formula runs.
         // The fixture's rows carry no load on the slab: the row says what it needs.
         CHECK(has(csv, ",28,,,not run (needs: cushion.thickness),,,,,,,,,not computed (needs: "
@@ -184,8 +186,8 @@ TEST_SUITE("report/batch_report") {
         CHECK(has(csv, ",7000000,1.9,ok,0.845,1.54,2553400,1.821,,,,,within the calibrated "
                        "range,,"));
         // Vσ from a regression: F_f and F_t at both ends of its interval beside the central.
-        r[0].wave_speed_ends = studies::WaveSpeedEnds{{60.0, 3.1e6, 0.4, 5.9e6},
-                                                      {140.0, 4.4e6, 0.25, std::nullopt}};
+        r[0].wave_speed_ends =
+            studies::WaveSpeedEnds{{60.0, 3.1e6, 0.4, 5.9e6}, {140.0, 4.4e6, 0.25, std::nullopt}};
         const std::string with_ends = report::batch_report(r, ReportFormat::Csv, "9.9");
         CHECK(has(with_ends, ",1.821,3100000,4400000,5900000,,extrapolated"));
         const std::string text = report::batch_report(r, ReportFormat::Text, "9.9");
@@ -294,8 +296,9 @@ TEST_SUITE("report/batch_report") {
         unreadable.source = std::make_shared<const studies::BatchCase>(missing);
         unreadable.error = missing.read_error;
         const std::string csv = report::batch_report({unreadable}, ReportFormat::Csv, "9.9");
-        CHECK(has(csv, "\n1,missing.toml,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,cannot "
-                       "open\n"));
+        CHECK(has(csv,
+                  "\n1,missing.toml,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,,error,cannot "
+                  "open\n"));
         CHECK_FALSE(
             has(report::batch_report({unreadable}, ReportFormat::Json, "9.9"), "\"dimension\""));
     }

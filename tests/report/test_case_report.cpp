@@ -82,9 +82,9 @@ TEST_SUITE("report/case_report") {
         REQUIRE(p.slab.has_value());
         auto design = [&] { return report::design_values(p.c, p.r, p.slab); };
         CHECK(regime(design(), "F_f").first == "first wave, complete");
-        CHECK(regime(design(), "F_t").first ==
-              (p.slab->extrapolated ? "extrapolated (outside the calibrated range)"
-                                    : "within the calibrated range"));
+        CHECK(regime(design(), "F_t").first == (p.slab->extrapolated
+                                                    ? "extrapolated (outside the calibrated range)"
+                                                    : "within the calibrated range"));
         CHECK(has(regime(design(), "F_t").second, "Π = "));
         p.slab->extrapolated = !p.slab->extrapolated; // the flag alone decides
         CHECK(has(regime(design(), "F_t").first, p.slab->extrapolated ? "extrapolated" : "within"));
@@ -113,9 +113,9 @@ TEST_SUITE("report/case_report") {
             report::render(report::case_report_document(p.in()), report::ReportFormat::Text);
         const auto inputs = text.find("\nInputs\n");
         REQUIRE(inputs != std::string::npos);
-        for (const char* w : {"[block] mass 5 kg is unusually small",
-                              "penetration beyond half the cushion",
-                              "transmitted force extrapolated: test"})
+        for (const char* w :
+             {"[block] mass 5 kg is unusually small", "penetration beyond half the cushion",
+              "transmitted force extrapolated: test"})
             CHECK(text.find(std::string("! ") + w) < inputs);
     }
 

@@ -1,7 +1,7 @@
 // The report of `rockshed impact`: the same numbers in every format, in the right
 // units, from a hand-built case and result.
-#include "rockshed/report/report.hpp"
 #include "rockshed/report/html_report.hpp"
+#include "rockshed/report/report.hpp"
 
 #include "report_fixtures.hpp"
 #include "rockshed/input/data_table.hpp"

@@ -237,7 +237,8 @@ TEST_SUITE("report/report_table") {
         inputs.add_row({Cell::text("D"), Cell::number(1.5)});
         Table bare{"", "", {text_column("method", "method"), text_column("inputs", "inputs")}};
         bare.add_row({Cell::text("model"), Cell::nested(inputs)});
-        Table captioned{"methods", "Methods",
+        Table captioned{"methods",
+                        "Methods",
                         {text_column("method", "method"), text_column("inputs", "inputs")}};
         captioned.add_row({Cell::text("formula"), Cell::nested(inputs)});
         Document doc;

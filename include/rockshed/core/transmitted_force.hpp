@@ -95,7 +95,7 @@ struct TransmissionResult {
     double pulse_ratio = 0.0;                 ///< Π = (impulse / peak) / (2T/Vσ) [-]
     double size_ratio = 0.0;                  ///< D/T [-]
     long steps = 0;                           ///< steps the run took [-]
-    bool valid = true;                 ///< false: not a slab load (the block reaches the slab)
+    bool valid = true; ///< false: not a slab load (the block reaches the slab)
     /// true: outside the calibrated ranges of transmission_validity() (a warning says which)
     bool extrapolated = false;
     std::vector<std::string> warnings; ///< conditions the report must show

@@ -144,14 +144,14 @@ struct DemRunSummary {
     double loading_stress = 0.0;          ///< mean F/A' on the window [Pa]
     // The first wave's end and the second wave: the wave reflected from the base back at
     // the block (seed paper Sect. 5.2.2; read_first_wave, read_second_wave).
-    double first_wave_end = 0.0;         ///< the trough, else F_f at 1 % of the peak [s]
+    double first_wave_end = 0.0; ///< the trough, else F_f at 1 % of the peak [s]
     /// The first wave's own peak (read_first_wave_peak): below peak_impact_force when a
     /// later wave is the larger, else equal to it.
     double first_wave_peak_force = 0.0;   ///< [N/m]
     double first_wave_time_to_peak = 0.0; ///< [s] from the first contact
-    bool second_wave_found = false;      ///< else time and force are 0, not results
-    double second_wave_time = 0.0;       ///< of the second impact-force peak [s]
-    double second_wave_peak_force = 0.0; ///< moving average there [N/m]
+    bool second_wave_found = false;       ///< else time and force are 0, not results
+    double second_wave_time = 0.0;        ///< of the second impact-force peak [s]
+    double second_wave_peak_force = 0.0;  ///< moving average there [N/m]
     // The base force along x at the time of the peak transmitted force (read_load_spread).
     double impact_point_x = 0.0;             ///< the block's centre x at first contact [m]
     double base_bin_width = 0.0;             ///< Δx of the bins [m]

@@ -69,12 +69,12 @@ struct WaveSpeedSource {
     WaveSpeedKind kind = WaveSpeedKind::Given;
     double value = 0.0; ///< Vσ used by the model [m/s]
     // Regression only:
-    std::string data_file;            ///< data file the line was fitted to
-    std::string material;             ///< the data file's material of the rows fitted ("Sand")
+    std::string data_file; ///< data file the line was fitted to
+    std::string material;  ///< the data file's material of the rows fitted ("Sand")
     DensityPredictor predictor = DensityPredictor::Dr; ///< the fit's x (density_predictor_table)
-    double predictor_value = 0.0;     ///< [%]
-    double prediction_low = 0.0;      ///< 95 % prediction interval [m/s]
-    double prediction_high = 0.0;     ///< [m/s]
+    double predictor_value = 0.0;                      ///< [%]
+    double prediction_low = 0.0;                       ///< 95 % prediction interval [m/s]
+    double prediction_high = 0.0;                      ///< [m/s]
     bool extrapolated = false;        ///< query outside the data range (allowed by the case)
     bool allow_extrapolation = false; ///< the case allows the line outside its data range
     core::LinearFit fit;              ///< the fitted line (Vσ in m/s against the predictor in %)

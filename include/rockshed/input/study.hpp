@@ -33,8 +33,8 @@ struct UncertainInputDescription {
 };
 
 /// [uncertainty] slab_models: which models of the load on the slab every sample runs
-/// (docs/studies.md). Both by default; one alone is faster (the finite cushion alone: a quarter less CPU on the 3D weight,
-/// bench/results/uncertainty.md) where a study needs only that one.
+/// (docs/studies.md). Both by default; one alone is faster (the finite cushion alone: a quarter
+/// less CPU on the 3D weight, bench/results/uncertainty.md) where a study needs only that one.
 enum class MonteCarloSlabModels {
     Both,             ///< "both": the transmitted-force model and the finite cushion
     FiniteCushion,    ///< "finite_cushion": the finite cushion's F_f, S and F_t only

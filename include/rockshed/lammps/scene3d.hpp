@@ -55,15 +55,15 @@ struct Scene3dDefinition {
     double d_max = 1.0 / 12.0;     ///< largest grain diameter [m] (D/d_max = 12, docs "Grain size")
     int size_classes = 5;          ///< diameters: this many equal-count classes in [d_min, d_max]
     double grain_density = 2650.0; ///< ρ_s [kg/m³] (seed paper Table 1)
-    double target_void_ratio = 0.65;   ///< e the pour aims at [-]: sets the grains poured
-    double fill_factor = 1.15;         ///< grains poured / grains the target needs [-], >= 1
+    double target_void_ratio = 0.65; ///< e the pour aims at [-]: sets the grains poured
+    double fill_factor = 1.15;       ///< grains poured / grains the target needs [-], >= 1
     Deposition deposition = Deposition::Aimed; ///< see Deposition
     /// μ while pouring [-], Deposition::Free only (2D: 0.06, docs/dem.md).
     double deposition_friction = 0.06;
     /// μ_R of a rolling resistance while pouring (pair_style granular `rolling sds`: a
     /// torque up to μ_R F_n R) [-], Deposition::Free only; 0: none.
     double deposition_rolling_friction = 0.0;
-    double base_sphere_diameter = 0.0; ///< fixed base and wall spheres [m]; 0 = d_min
+    double base_sphere_diameter = 0.0;           ///< fixed base and wall spheres [m]; 0 = d_min
     SideBoundary sides = SideBoundary::Periodic; ///< see docs/lammps-3d.md
     // --- the contact law (pair_style granular: hooke, linear_history, Coulomb) ---
     /// k_n [N/m]; 0 = stiffness_for_wave_speed(wave_speed, d_50, ρ_s) (docs "Stiffness").
@@ -81,7 +81,7 @@ struct Scene3dDefinition {
     /// Allowed Δt / Δt_crit [-]: 0.2, not 2D's 0.5: at 0.44 a 3D cushion never comes to
     /// rest (docs/lammps-3d.md "Time step").
     double time_step_safety = 0.2;
-    double deposition_time = 1.5;  ///< pouring with μ_dep [s], >= the fall of the pour's top
+    double deposition_time = 1.5; ///< pouring with μ_dep [s], >= the fall of the pour's top
     /// Settling with μ after the trim [s]: 1 s, as the aimed pour (μ_dep up to μ) comes to
     /// rest slower than the free one (docs/lammps-3d.md "Void ratio": 1.4e-5 of m g T/2
     /// after 0.5 s on the default cushion, 5e-7 after 1 s).
@@ -205,8 +205,8 @@ struct ResettleRamp {
 /// settled.restart (docs/slab3d/README.md "The stiffer
 /// cushion": a pour at a soft k_n costs a third of the steps).
 std::string resettle_script(const Scene3dDefinition& def, const ResettleRamp& ramp);
-std::string run_readme(const Scene3dDefinition& def);    ///< README.txt
-std::string run_shell(const Scene3dDefinition& def);     ///< run.sh
+std::string run_readme(const Scene3dDefinition& def); ///< README.txt
+std::string run_shell(const Scene3dDefinition& def);  ///< run.sh
 
 /// The four files above; validates first.
 std::vector<RunFile> run_folder(const Scene3dDefinition& def);
@@ -345,9 +345,9 @@ struct Scene3dReadout {
     /// peak_block_force when a later wave (the strike on the base) is the larger.
     double first_wave_peak_block_force = 0.0; ///< [N]
     double first_wave_time_to_peak = 0.0;     ///< from the contact [s]
-    double static_base_force = 0.0;  ///< F_t at the first step [N]
-    double peak_base_force = 0.0;    ///< F_t peak of the 1 ms moving average [N]
-    double time_to_peak_base = 0.0;  ///< from the contact [s]
+    double static_base_force = 0.0;           ///< F_t at the first step [N]
+    double peak_base_force = 0.0;             ///< F_t peak of the 1 ms moving average [N]
+    double time_to_peak_base = 0.0;           ///< from the contact [s]
     bool arrival_found = false;
     double arrival_time = 0.0;       ///< t_p: contact → F_t = static + 1 kN [s]
     double arrival_wave_speed = 0.0; ///< T / t_p [m/s]

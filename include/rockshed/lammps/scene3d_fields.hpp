@@ -33,7 +33,7 @@ enum class Scene3dRead {
 };
 
 struct Scene3dField {
-    std::string_view name; ///< validate()'s name of the field ("block.mass"), its errors' key
+    std::string_view name;     ///< validate()'s name of the field ("block.mass"), its errors' key
     std::string_view case_key; ///< the case file's key
     Scene3dCaseTable table = Scene3dCaseTable::Scene3d;
     Scene3dFieldKind kind = Scene3dFieldKind::Real;

@@ -66,9 +66,9 @@ struct Slab3dScene {
 
 /// The cushion and run settings every scene shares (docs/slab3d/README.md "Scene table").
 struct Slab3dStudySettings {
-    double size_ratio = 10.0;       ///< D / d_max [-] (chosen for the wall time: README)
-    double grain_ratio = 0.5;       ///< d_min / d_max [-] (docs/lammps-3d.md default)
-    double width_ratio = 3.0;       ///< W / D [-], rounded up to 0.1 m (default_cushion_width_3d)
+    double size_ratio = 10.0; ///< D / d_max [-] (chosen for the wall time: README)
+    double grain_ratio = 0.5; ///< d_min / d_max [-] (docs/lammps-3d.md default)
+    double width_ratio = 3.0; ///< W / D [-], rounded up to 0.1 m (default_cushion_width_3d)
     /// c of k_n = π ρ_s d50 c² / 6 [m/s] (docs/lammps-3d.md) in the impact: 100 m/s, the
     /// stiffer cushion (docs/slab3d/README.md "The stiffer cushion"; the first study's 33)
     double chain_wave_speed = 100.0;
@@ -99,7 +99,7 @@ struct Slab3dStudySettings {
     /// A block still sinking at the end of its run is run again twice as long, up to this
     /// [s] (the model's pulse is shorter than the DEM's for the slow heavy blocks)
     double max_extended_duration = 0.6;
-    double waveform_interval = 1.0e-3;   ///< of the written waveforms [s]
+    double waveform_interval = 1.0e-3; ///< of the written waveforms [s]
 };
 
 /// The study's table (about 40 scenes on 12 cushions; docs/slab3d/README.md).

@@ -44,7 +44,6 @@ struct MonteCarloDistributions {
     std::optional<OutputDistribution> transmitted_force;
 };
 MonteCarloDistributions monte_carlo_distributions(const core::MonteCarloResult& r,
-                                                  std::size_t bins = 40,
-                                                  std::size_t points = 200);
+                                                  std::size_t bins = 40, std::size_t points = 200);
 
 } // namespace rockshed::studies

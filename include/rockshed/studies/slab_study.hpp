@@ -178,8 +178,9 @@ struct SlabStudyResult {
 
 /// The engine of a scene's DEM run (SceneCase::engine), by scene; empty, or an empty
 /// engine: the embedded DEM. The program's `--engine lammps` gives LAMMPS's.
-using SlabEngines = std::function<std::function<dem::DemRunResult(
-    const SceneCase&, const dem::Packing&)>(const SlabScene&)>;
+using SlabEngines =
+    std::function<std::function<dem::DemRunResult(const SceneCase&, const dem::Packing&)>(
+        const SlabScene&)>;
 
 /// Runs the study: the model of every scene, then the DEM scenes on `jobs` threads
 /// (run_scenes, each by its engine from `engines`), then `columns` per scene. Identical for
