@@ -23,6 +23,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -49,11 +50,22 @@ struct Dem {
     bool reached_base = false; ///< 3D: the block reached the base (its F_f, F_t: the strike)
 };
 
+/// A flat block whose DEM force peaks at first contact: what its cushion's loading Vσ is
+/// measured on (3D, below). SI.
+struct FlatMeasure {
+    std::string packing;
+    double force = 0.0, density = 0.0, velocity = 0.0, area = 0.0, mass = 0.0, diameter = 0.0;
+};
+
 struct Scene {
     std::string id;
     core::ImpactModel model;
     core::ImpactSummary first_wave;
     Dem dem;
+    std::string packing; ///< 3D: the cushion (its loading Vσ)
+    /// 3D: the study's flat blocks at first contact, to measure Vσ on (null in 2D: the paper's)
+    std::shared_ptr<const std::vector<FlatMeasure>> flats;
+    double front_rise_ratio = 0.0; ///< the ε_r the model's Vσ was measured with [-]
 };
 
 Dem dem_of(const Row& r, const std::string& path, bool three_d) {
@@ -98,32 +110,74 @@ std::vector<Scene> scenes_2d(const std::string& path) {
 /// 62–75 m/s on the c = 100 m/s cushions); a cushion without such a block takes the mean
 /// of the others. The CSV's main-front speed (`wave_speed_m_s`, 70–110 m/s) is not the
 /// loading Vσ: its ratio to it is what k_c fits (docs/model.md, 3D calibration).
-std::map<std::string, double> loading_wave_speeds(const std::vector<Row>& rows,
-                                                  const std::string& path) {
-    std::map<std::string, double> per_packing;
-    double sum = 0.0;
-    int n = 0;
+std::vector<FlatMeasure> flat_measures(const std::vector<Row>& rows, const std::string& path) {
+    std::vector<FlatMeasure> out;
     for (const Row& r : rows) {
-        if (r.at("shape") != "flat" || number(r, "dem_time_to_peak_s", path) > 5e-3)
+        if (r.at("shape") != "flat" || r.at("dem_peak_impact_N").empty() ||
+            number(r, "dem_time_to_peak_s", path) > 5e-3)
             continue;
         const double D = number(r, "D_m", path);
-        const double vs = number(r, "dem_peak_impact_N", path) /
-                          (number(r, "density_kg_m3", path) * number(r, "v0_m_s", path) *
-                           units::pi * D * D / 4.0);
-        per_packing[r.at("packing")] = vs, sum += vs, ++n;
+        out.push_back({r.at("packing"), number(r, "dem_peak_impact_N", path),
+                       number(r, "density_kg_m3", path), number(r, "v0_m_s", path),
+                       units::pi * D * D / 4.0, number(r, "M_kg", path), D});
     }
-    if (n == 0)
+    if (out.empty())
         throw std::runtime_error(path + ": no flat block at first contact to measure Vσ on");
-    for (const Row& r : rows)
-        per_packing.emplace(r.at("packing"), sum / n);
-    return per_packing;
+    return out;
+}
+
+/// The loading Vσ of one flat block: F = ρ Vσ v0 A R(β), R the flat face's first-contact peak
+/// ratio with the front's relaxation over δ = ε_r D (core::front_rise_peak_ratio; R = 1 without
+/// it), β = δ ρ Vσ A/(M v0) depends on Vσ: a fixed point (R falls slowly with β) [m/s].
+double loading_wave_speed(const FlatMeasure& f, double rise_ratio) {
+    const double plain = f.force / (f.density * f.velocity * f.area);
+    double vs = plain;
+    for (int i = 0; i < 100; ++i) {
+        const double beta = rise_ratio * f.diameter * f.density * vs * f.area / (f.mass * f.velocity);
+        const double next = plain / core::front_rise_peak_ratio(beta);
+        if (std::abs(next - vs) < 1e-12 * vs)
+            return next;
+        vs = next;
+    }
+    return vs;
+}
+
+/// Per cushion (packing) the loading Vσ measured on its flat block; a cushion without one
+/// takes the mean of the others.
+double packing_wave_speed(const std::vector<FlatMeasure>& flats, const std::string& packing,
+                          double rise_ratio) {
+    double sum = 0.0;
+    for (const FlatMeasure& f : flats) {
+        const double vs = loading_wave_speed(f, rise_ratio);
+        if (f.packing == packing)
+            return vs;
+        sum += vs;
+    }
+    return sum / static_cast<double>(flats.size());
+}
+
+/// The scenes with the loading Vσ (and the first wave) for the constants' ε_r: 3D scenes are
+/// re-measured when ε_r differs from theirs (`store` holds the copies), 2D scenes as they are.
+const std::vector<Scene>& with_loading_speeds(const std::vector<Scene>& scenes,
+                                              const core::FiniteCushionConstants& k,
+                                              std::vector<Scene>& store) {
+    if (scenes.empty() || !scenes.front().flats ||
+        scenes.front().front_rise_ratio == k.front_rise_ratio)
+        return scenes;
+    store = scenes;
+    for (Scene& s : store) {
+        s.model.wave_speed = packing_wave_speed(*s.flats, s.packing, k.front_rise_ratio);
+        s.first_wave = core::simulate_impact(s.model, {}).summary;
+        s.front_rise_ratio = k.front_rise_ratio;
+    }
+    return store;
 }
 
 /// 3D rows: the block from shape, D_m, cap_radius_m, cap_height_m (the flat block's edge
 /// rounded by edge_radius_m), M_kg, v0_m_s, T_m; the cushion as above.
 std::vector<Scene> scenes_3d(const std::string& path) {
     const std::vector<Row> rows = bench::read_csv_rows(path);
-    const std::map<std::string, double> speed = loading_wave_speeds(rows, path);
+    const auto flats = std::make_shared<const std::vector<FlatMeasure>>(flat_measures(rows, path));
     std::vector<Scene> out;
     for (const Row& r : rows) {
         if (r.at("dem_peak_impact_N").empty())
@@ -143,7 +197,9 @@ std::vector<Scene> scenes_3d(const std::string& path) {
         s.model.mass = number(r, "M_kg", path);
         s.model.impact_velocity = number(r, "v0_m_s", path);
         s.model.density = number(r, "density_kg_m3", path);
-        s.model.wave_speed = speed.at(r.at("packing"));
+        s.packing = r.at("packing");
+        s.flats = flats;
+        s.model.wave_speed = packing_wave_speed(*flats, s.packing, 0.0);
         s.model.thickness = number(r, "T_m", path);
         s.first_wave = core::simulate_impact(s.model, {}).summary;
         s.dem = dem_of(r, path, true);
@@ -229,7 +285,8 @@ Evaluation evaluate(const Scene& s, const core::FiniteCushionConstants& k) {
 double objective(const std::vector<Scene>& scenes, const core::FiniteCushionConstants& k) {
     double sum_t = 0.0, max_t = 0.0, sum_f = 0.0, max_f = 0.0, sum_w = 0.0;
     int n = 0, nw = 0;
-    for (const Scene& s : scenes) {
+    std::vector<Scene> store;
+    for (const Scene& s : with_loading_speeds(scenes, k, store)) {
         const Evaluation e = evaluate(s, k);
         if (!e.in_range)
             continue;
@@ -246,12 +303,14 @@ double objective(const std::vector<Scene>& scenes, const core::FiniteCushionCons
     return n ? sum_t / n + max_t + sum_f / n + max_f + sum_w / nw : 0.0;
 }
 
-/// Nelder–Mead (bench/fit_tools.hpp) on (k_c, κ, λ, c_s, tan β_r) in log coordinates, and
-/// with Extra = 1 also tan φ (the bearing's friction angle: a look, --fit-phi).
+/// Nelder–Mead (bench/fit_tools.hpp) on (k_c, κ, λ, c_s, tan β_r, tan β_f) in log
+/// coordinates, the front's depth ratio ε_r too (log) when the start has one (> 0), and with
+/// Extra = 1 also tan φ (the bearing's friction angle: a look, --fit-phi).
 template <std::size_t Extra>
 core::FiniteCushionConstants fit(const std::vector<Scene>& scenes,
                                  core::FiniteCushionConstants start) {
-    using P = std::array<double, 6 + Extra>;
+    using P = std::array<double, 7 + Extra>;
+    const bool rise = start.front_rise_ratio > 0.0;
     const auto make = [&](const P& p) {
         core::FiniteCushionConstants k = start;
         k.travel_speed_ratio = std::exp(p[0]);
@@ -260,8 +319,10 @@ core::FiniteCushionConstants fit(const std::vector<Scene>& scenes,
         k.layer_stiffness_ratio = std::exp(p[3]);
         k.return_spread_angle = std::atan(std::exp(p[4]));
         k.flat_return_spread_angle = std::atan(std::exp(p[5]));
+        if (rise)
+            k.front_rise_ratio = std::min(0.5, std::exp(p[6]));
         if constexpr (Extra == 1)
-            k.friction_angle = std::atan(std::exp(p[6]));
+            k.friction_angle = std::atan(std::exp(p[7]));
         return k;
     };
     P x0{};
@@ -269,9 +330,10 @@ core::FiniteCushionConstants fit(const std::vector<Scene>& scenes,
     x0[2] = std::log(start.damping_length), x0[3] = std::log(start.layer_stiffness_ratio);
     x0[4] = std::log(std::tan(start.return_spread_angle));
     x0[5] = std::log(std::tan(start.flat_return_spread_angle));
+    x0[6] = rise ? std::log(start.front_rise_ratio) : 0.0;
     if constexpr (Extra == 1)
-        x0[6] = std::log(std::tan(start.friction_angle));
-    return make(bench::nelder_mead<6 + Extra>(
+        x0[7] = std::log(std::tan(start.friction_angle));
+    return make(bench::nelder_mead<7 + Extra>(
         [&](const P& p) { return objective(scenes, make(p)); }, x0, 0.25, 400, 1e-7));
 }
 
@@ -293,7 +355,8 @@ core::FiniteCushionConstants fit_layer_only(const std::vector<Scene>& scenes,
 /// tan β: the median over the scenes of the value that gives the DEM's 90 % radius.
 double fit_spread(const std::vector<Scene>& scenes, const core::FiniteCushionConstants& k) {
     std::vector<double> per_scene;
-    for (const Scene& s : scenes) {
+    std::vector<Scene> store;
+    for (const Scene& s : with_loading_speeds(scenes, k, store)) {
         const Evaluation e = evaluate(s, k);
         if (e.model.regime == core::CushionRegime::ReachesSlab)
             continue;
@@ -317,11 +380,11 @@ std::string report(const std::vector<Scene>& scenes, const core::FiniteCushionCo
     std::string out = fmt::format(
         "Constants: k_c = {:.3f}, kappa = {:.3f}, lambda = {:.2f} m, tan beta = {:.3f}, c_s = "
         "{:.3f}, zeta = {:.3f}, layer lag = {:.2f} round trips, tan beta_r = {:.3f}, phi = "
-        "{:.1f} deg, c_b = {:.3f}, eps_m = {:.3f}, tan beta_f = {:.3f}.\n\n",
+        "{:.1f} deg, c_b = {:.3f}, eps_m = {:.3f}, tan beta_f = {:.3f}, eps_r = {:.4f}.\n\n",
         k.travel_speed_ratio, k.dispersion, k.damping_length, std::tan(k.spread_angle),
         k.layer_stiffness_ratio, k.compacted_fraction, k.layer_lag, std::tan(k.return_spread_angle),
         units::rad_to_deg(k.friction_angle), k.bearing_factor, k.bearing_mobilization,
-        std::tan(k.flat_return_spread_angle));
+        std::tan(k.flat_return_spread_angle), k.front_rise_ratio);
     out +=
         fmt::format("| scene | Π | in range | regime | DEM F_f [{0}] | model F_f [{0}] | err [%] | "
                     "DEM F_t [{0}] | model F_t [{0}] | err [%] | F_t/F_f DEM | F_t/F_f model | "
@@ -333,7 +396,8 @@ std::string report(const std::vector<Scene>& scenes, const core::FiniteCushionCo
     double wf = 0.0, wt = 0.0;
     std::string wf_id, wt_id;
     int sw_both = 0, sw_dem = 0, sw_model = 0;
-    for (const Scene& s : scenes) {
+    std::vector<Scene> store;
+    for (const Scene& s : with_loading_speeds(scenes, k, store)) {
         const Evaluation e = evaluate(s, k);
         const auto msw = [](bool f, double t) {
             return f ? fmt::format("{:.1f} ms", units::to_ms(t)) : std::string("–");
@@ -402,6 +466,7 @@ int main(int argc, char** argv) {
     bool do_fit = false, plausibility = false, fit3d_layer_only = false, fit_phi = false,
          skip2d = false;
     double cs2 = -1.0, lag = -1.0, phi2 = -1.0, phi3 = -1.0, cb = -1.0, eps = -1.0;
+    double rise2 = -1.0, rise3 = -1.0;
     app.add_option("--scenes2d", path2d, "the 2D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--scenes3d", path3d, "the 3D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--out", out_md, "write the tables (Markdown) to this file");
@@ -416,6 +481,8 @@ int main(int argc, char** argv) {
     app.add_option("--phi3d", phi3, "override the 3D bearing's friction angle [deg] for a look");
     app.add_option("--cb", cb, "override the bearing factor c_b (2D and 3D; 0: off) for a look");
     app.add_option("--eps", eps, "override the bearing's mobilization S/B (2D and 3D) for a look");
+    app.add_option("--rise2d", rise2, "override the 2D front's depth ratio ε_r (0: off) for a look");
+    app.add_option("--rise3d", rise3, "override the 3D front's depth ratio ε_r (0: off) for a look");
     app.add_flag("--skip-2d", skip2d, "only the 3D study (a look; not with --out)");
     app.add_flag("--fit-phi", fit_phi, "with --fit: fit the friction angle φ too (a look)");
     CLI11_PARSE(app, argc, argv);
@@ -439,6 +506,9 @@ int main(int argc, char** argv) {
                 k.bearing_factor = cb;
             if (eps >= 0.0)
                 k.bearing_mobilization = eps;
+            const double rise = dim == core::Dimension::Plane2D ? rise2 : rise3;
+            if (rise >= 0.0)
+                k.front_rise_ratio = rise;
             if (do_fit) {
                 const bool layer_only = dim == core::Dimension::Axisymmetric3D && fit3d_layer_only;
                 k = layer_only ? fit_layer_only(scenes, k)
@@ -447,11 +517,11 @@ int main(int argc, char** argv) {
                 k.spread_angle = std::atan(fit_spread(scenes, k));
                 fmt::print(
                     "{}: fit objective {:.5f}; k_c {:.6g} kappa {:.6g} lambda {:.6g} c_s {:.6g} "
-                    "tan beta {:.6g} tan beta_r {:.6g} phi {:.4g} deg tan beta_f {:.6g}\n",
+                    "tan beta {:.6g} tan beta_r {:.6g} phi {:.4g} deg tan beta_f {:.6g} eps_r {:.6g}\n",
                     title, objective(scenes, k), k.travel_speed_ratio, k.dispersion,
                     k.damping_length, k.layer_stiffness_ratio, std::tan(k.spread_angle),
                     std::tan(k.return_spread_angle), units::rad_to_deg(k.friction_angle),
-                    std::tan(k.flat_return_spread_angle));
+                    std::tan(k.flat_return_spread_angle), k.front_rise_ratio);
             } else
                 fmt::print("{}: objective {:.5f}\n", title, objective(scenes, k));
             md += "## " + title + "\n\n" + report(scenes, k, unit, to_unit) + "\n";

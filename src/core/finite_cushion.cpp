@@ -60,13 +60,16 @@ void FiniteCushionConstants::validate() const {
     check_constant("friction_angle", friction_angle, 0.0, 0.5 * pi, true);
     check_constant("bearing_factor", bearing_factor, 0.0, 1e3, true);
     check_constant("bearing_mobilization", bearing_mobilization, 0.0, 10.0, true);
+    check_constant("front_rise_ratio", front_rise_ratio, 0.0, 1.0, true);
 }
 
 FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
     // bench/finite_cushion_fit --fit (docs/model.md, "The finite cushion"): 2D on
     // docs/slab/scenes.csv; 3D on data/slab3d/scenes.csv (the stiffer cushion, c = 100 m/s),
     // every constant but ζ, ℓ, φ, c_b and ε_m fitted there (docs/model.md: why they differ
-    // from 2D), with the bearing resistance and the flat face's return β_f in the model.
+    // from 2D), with the bearing resistance and the flat face's return β_f in the model; the
+    // front's depth ε_r fitted in 2D with the others, 0 in 3D (there the loading Vσ is measured
+    // on each cushion's flat block, which absorbs it: the fit gains nothing from it).
     FiniteCushionConstants c;
     c.compacted_fraction = 0.1; // ζ: a choice (no DEM scene calibrates it)
     c.layer_lag = 0.0;          // ℓ: none (one round trip fitted worse)
@@ -77,14 +80,15 @@ FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
     c.bearing_mobilization = 0.1; // ε_m
     if (dim == Dimension::Plane2D) {
         // φ: the sand of clumps of three discs (the grains' angle 25°, Table 1), loose
-        c.friction_angle = 28.0 * pi / 180.0;           // φ [rad]
-        c.travel_speed_ratio = 0.760366;                // k_c
-        c.dispersion = 0.216651;                        // κ
-        c.damping_length = 583.138;                     // λ [m]
-        c.return_spread_angle = std::atan(0.39752);     // β_r
-        c.flat_return_spread_angle = std::atan(0.2429); // β_f
-        c.spread_angle = std::atan(0.645233); // β (median of the scenes' 90 % half-widths)
-        c.layer_stiffness_ratio = 0.0297191;  // c_s
+        c.friction_angle = 28.0 * pi / 180.0;             // φ [rad]
+        c.travel_speed_ratio = 0.754208;                  // k_c
+        c.dispersion = 0.224393;                          // κ
+        c.damping_length = 1203.2;                       // λ [m]
+        c.return_spread_angle = std::atan(0.349862);      // β_r
+        c.flat_return_spread_angle = std::atan(0.264028); // β_f
+        c.spread_angle = std::atan(0.652604); // β (median of the scenes' 90 % half-widths)
+        c.layer_stiffness_ratio = 0.0275781;  // c_s
+        c.front_rise_ratio = 0.0128356;       // ε_r: the front forms over δ = ε_r D
     } else {
         // φ: the sand of single spheres without rolling resistance (μ = tan 25°), loose
         c.friction_angle = 23.0 * pi / 180.0;             // φ [rad]
@@ -160,6 +164,25 @@ double bearing_pressure(double width, double depth, double unit_weight, double f
     return bearing_factors(unit_weight, friction_angle, dim).pressure(width, depth);
 }
 
+double front_area(const BlockProfile& profile, Dimension dim, double penetration, double depth) {
+    if (!(penetration > 0.0))
+        return 0.0;
+    // A_e = (Vd(S) − Vd(S − δ))/δ: each element's push ramps up linearly over δ past its touch
+    const double trail = penetration - depth;
+    const double behind = trail > 0.0 ? profile.at(trail, dim).displaced_volume : 0.0;
+    return (profile.at(penetration, dim).displaced_volume - behind) / depth;
+}
+
+double front_rise_peak_ratio(double beta) {
+    if (!(beta > 0.0))
+        return 1.0;
+    // F/(ρ Vσ v0 A) = (S/δ)(1 − β (S/δ)²/2) up to S = δ, then ρ Vσ A v falling: the peak at
+    // S = δ when its slope 1 − (3/2) β (S/δ)² is still ≥ 0 there (β ≤ 2/3), else inside.
+    if (beta <= 2.0 / 3.0)
+        return 1.0 - 0.5 * beta;
+    return 2.0 / 3.0 * std::sqrt(2.0 / (3.0 * beta));
+}
+
 double reaches_slab_bound(double mass, double velocity, double entry_force, double compacted,
                           double g) {
     // ½ (F_b − F0) h_c = ½ M v² + M g h_c, the F0 h_c work left out (so an upper bound of a
@@ -220,6 +243,14 @@ FiniteStep finite_step(const FiniteCushionDefinition& d, const ImpactSummary& fw
     return st;
 }
 
+/// The profile's kinks with the surface S = 0 first [m].
+std::vector<double> profile_kinks(const BlockProfile& profile) {
+    std::vector<double> z{0.0};
+    for (const double k : profile.kinks())
+        z.push_back(k);
+    return z;
+}
+
 /// The block on the shortening wave column and the layer's reaction.
 class FiniteColumn {
   public:
@@ -253,6 +284,16 @@ class FiniteColumn {
             bearing_.mobilization = d.constants.bearing_mobilization;
         }
         static_on_ = layer_ || bearing_on_;
+        // δ = ε_r D: the front's depth, from the block's width (2D: A'max; 3D: its diameter)
+        const double a_max = profile_.max_projected_area(dim_);
+        rise_depth_ = d.constants.front_rise_ratio *
+                      (dim_ == Dimension::Plane2D ? a_max : 2.0 * std::sqrt(a_max / pi));
+        rise_on_ = rise_depth_ > 0.0;
+        if (rise_on_) // A_e's kinks: δ below each step of A' (the flat face at S = 0 among them)
+            for (const double z : profile_kinks(profile_))
+                if (contact_at(z).impedance - (z > 0.0 ? contact_at(z - 1e-9 * T_).impedance : 0.0) >
+                    1e-9 * c_ * a_max)
+                    front_kinks_.push_back(z + rise_depth_);
     }
 
     /// The forces at step n (time n dt) from the block's state and the kernels' history.
@@ -268,7 +309,8 @@ class FiniteColumn {
         f.returning = returning(step, delay, S_, here.radius);
         f.layer = R_;
         f.bearing = bearing(v_, S_, here, 2.0 * f.returning + R_);
-        f.wave_part = std::max(0.0, here.impedance * v_ + 2.0 * f.returning);
+        const double Z = rise_on_ ? c_ * front_ : here.impedance;
+        f.wave_part = std::max(0.0, Z * v_ + 2.0 * f.returning);
         f.block = std::max(0.0, f.wave_part + f.layer + f.bearing);
         return f;
     }
@@ -295,8 +337,9 @@ class FiniteColumn {
         // rule on A' (A' from the contact radius, no trigonometry).
         const double S_pred = S_ + v_ * dt_;
         const double Z_step =
-            v_ > 0.0 ? c_ * simpson_mean(A_old, mid.impedance / c_, projected_area(S_pred))
-                     : mid.impedance;
+            rise_on_ ? front_impedance(S_mid, S_pred) // Z = ρ Vσ A_e, the front over δ
+            : v_ > 0.0 ? c_ * simpson_mean(A_old, mid.impedance / c_, projected_area(S_pred))
+                       : mid.impedance;
         const double Nu =
             returning(static_cast<double>(n) + 0.5, delay_steps(S_mid), S_mid, mid.radius);
         const double Rs = layer.target + (R_ - layer.target) * layer.half_decay;
@@ -310,6 +353,8 @@ class FiniteColumn {
         }
         S_ += 0.5 * (v_old + v_) * dt_;
         here_ = contact_at(S_);
+        if (rise_on_)
+            front_ = front(S_);
         if (layer_)
             advance_layer(layer, A_old, S_old);
     }
@@ -318,8 +363,18 @@ class FiniteColumn {
     double velocity() const { return v_; }
     /// A'(S) [m² | m]
     double projected_area(double S) const { return contact_at(S).impedance / c_; }
-    /// A' at the block's present penetration [m² | m]
-    double projected_area_here() const { return here_.impedance / c_; }
+    /// The first kink of A_e (a step of A' a depth δ above) in (S0, S1], or a negative value
+    /// when there is none or the front is off [m].
+    double front_kink_between(double S0, double S1) const {
+        for (const double z : front_kinks_)
+            if (z > S0 && z <= S1)
+                return z;
+        return -1.0;
+    }
+    /// ρ Vσ A_e at the depth S [kg/s | kg/(s m)] (the front on).
+    double front_impedance_at(double S) const { return c_ * front(S); }
+    /// The contact's impedance now: ρ Vσ A' (ρ Vσ A_e with the front over δ) [kg/s | kg/(s m)]
+    double impedance_here() const { return c_ * (rise_on_ ? front_ : here_.impedance / c_); }
     double step() const { return dt_; } ///< [s]
     /// Doubles the step from now on (the kernels keep every other sample: the step index
     /// n, even, becomes n/2).
@@ -344,6 +399,21 @@ class FiniteColumn {
         const double capacity =
             bearing_.pressure(B, S) * bearing_.mobilized(B, S) * at.impedance / c_;
         return v > 0.0 ? capacity : std::clamp(mass_ * g_ - others, 0.0, capacity);
+    }
+    /// A_e at the depth S [m² | m] (front_area; the profile's closed-form Vd).
+    double front(double S) const { return front_area(profile_, dim_, S, rise_depth_); }
+    /// Z over the step with the front: ρ Vσ times Simpson's rule on A_e over the predicted
+    /// path S → S + v dt (at rest or moving up, A_e at the middle).
+    double front_impedance(double S_mid, double S_pred) const {
+        if (!(v_ > 0.0))
+            return c_ * front(S_mid);
+        const double Sk = front_kink_between(S_, S_pred);
+        if (!(Sk > 0.0 && Sk < S_pred))
+            return c_ * simpson_mean(front_, front(S_mid), front(S_pred));
+        // Simpson's rule on each side of A_e's kink (A_e smooth on each)
+        const double a_k = front(Sk), w = (Sk - S_) / (S_pred - S_);
+        return c_ * (w * simpson_mean(front_, front(0.5 * (S_ + Sk)), a_k) +
+                     (1.0 - w) * simpson_mean(a_k, front(0.5 * (Sk + S_pred)), front(S_pred)));
     }
     /// The layer over one step: R_s relaxes to `target` = E_L P with the lag 2τ(S) ℓ (held
     /// at the midpoint), e^{−dt/(2 lag)} per half step (0 without a lag).
@@ -418,6 +488,10 @@ class FiniteColumn {
     mutable std::size_t segment_ = 0; ///< the profile segment of the last contact_at
     TravelKernel down_, static_, up_;
     bool static_on_ = false; ///< a static load is carried (R_s or R_b): K ∗ (R_s + R_b)
+    double rise_depth_ = 0.0;  ///< δ = ε_r D, the front's depth [m]
+    bool rise_on_ = false;     ///< the front forms over δ (ε_r > 0): else A_e = A'
+    double front_ = 0.0;       ///< A_e at S_ (0 at first touch) [m² | m]
+    std::vector<double> front_kinks_; ///< depths where A_e's slope drops (a step of A' + δ) [m]
     double S_ = 0.0, v_, P_ = 0.0, R_ = 0.0;
     Contact here_ = contact_at(0.0);    ///< the contact at S_ (kept with S_)
     double flat_radius_ = here_.radius; ///< the flat face's half-width (radius) at S = 0 [m]
@@ -547,10 +621,35 @@ struct StepClock {
     }
 };
 
+/// A peak of F_f at a kink of A_e inside the step just taken (the flat face's front formed,
+/// S = δ): F_f there from the step's ends, linear, with its wave part Z v replaced by ρ Vσ A_e v
+/// at the kink (v linear): the peak found to second order, not at the next sample.
+void front_kink_peak(FiniteCushionResult& r, RunTrack& k, const FiniteColumn& column,
+                     const FiniteColumn::Forces& f0, double S0, double v0, std::size_t n, double t,
+                     double dt) {
+    const double S1 = column.penetration();
+    const double Sk = column.front_kink_between(S0, S1);
+    if (!(Sk > 0.0))
+        return;
+    const double frac = (Sk - S0) / (S1 - S0);
+    const double wave_first0 = column.front_impedance_at(S0) * v0;
+    const FiniteColumn::Forces f1 = column.forces_at(n + 1);
+    const double v1 = column.velocity(), vk = v0 + frac * (v1 - v0);
+    const double first1 = column.impedance_here() * v1;
+    const double first_k = column.front_impedance_at(Sk) * vk;
+    const double lerp_first = wave_first0 + frac * (first1 - wave_first0);
+    const double Fk = f0.block + frac * (f1.block - f0.block) + first_k - lerp_first;
+    if (Fk > r.peak_block_force) {
+        r.peak_block_force = Fk, r.time_to_peak_block_force = t + frac * dt;
+        r.layer_reaction_at_peak = f0.layer + frac * (f1.layer - f0.layer);
+        r.bearing_at_peak = f0.bearing + frac * (f1.bearing - f0.bearing);
+        k.peak_first = first_k, k.S_at_peak = Sk;
+    }
+}
+
 /// The integration: the block on the column until it settles, reaches h_c or the run ends.
 void integrate(FiniteCushionResult& r, RunTrack& k, FiniteColumn& column,
                const FiniteCushionDefinition& d, const FiniteStep& st) {
-    const double c = d.model.density * d.model.wave_speed;
     const double S_lim = d.model.thickness - r.compacted_thickness;
     const bool peak_only = d.settings.peak_only;
     for (StepClock clock;; ++clock.n, clock.fine += clock.stride) {
@@ -558,7 +657,7 @@ void integrate(FiniteCushionResult& r, RunTrack& k, FiniteColumn& column,
         const double S = column.penetration(), v = column.velocity();
         const FiniteColumn::Forces f = column.step_forces(clock.n);
         ++r.steps;
-        record(r, k, f, t, S, v, c * column.projected_area_here() * v, st,
+        record(r, k, f, t, S, v, column.impedance_here() * v, st,
                d.settings.keep_waveform);
         const bool past = past_pulse(r, f, t, st, peak_only);
         // The stop rule of a run without its waveform: past the pulse, and the block has
@@ -573,6 +672,7 @@ void integrate(FiniteCushionResult& r, RunTrack& k, FiniteColumn& column,
                            d.settings.tail_step_doublings);
         const double dt = column.step();
         column.advance_block(clock.n);
+        front_kink_peak(r, k, column, f, S, v, clock.n, t, dt);
         if (!std::isfinite(column.velocity()) || !std::isfinite(column.penetration()))
             throw ComputationError(
                 "the finite-cushion run became non-finite at t = " + num(units::to_ms(t)) + " ms");

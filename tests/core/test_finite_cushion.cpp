@@ -68,7 +68,8 @@ TEST_SUITE("core/finite_cushion") {
         core::ImpactModel m = cap_scene(1.0);
         const double reference = first_wave(m).peak_force;
         core::FiniteCushionConstants k = calibrated2d();
-        k.bearing_factor = 0.0; // the bearing does not vanish with T (the next test)
+        k.bearing_factor = 0.0;   // the bearing does not vanish with T (the next test)
+        k.front_rise_ratio = 0.0; // nor the front's depth (its own limit below)
         double last = 1.0;
         for (const double T : {1e1, 1e2, 1e3}) {
             m.thickness = T;
@@ -124,6 +125,7 @@ TEST_SUITE("core/finite_cushion") {
         core::FiniteCushionConstants k = calibrated2d();
         k.bearing_factor = 1.0;
         k.bearing_mobilization = 0.0;
+        k.front_rise_ratio = 0.0; // the whole face pushes at contact (Z v0 + q_b B below)
         k.friction_angle = units::deg_to_rad(30.0);
         k.layer_stiffness_ratio = 0.0;
         core::ImpactModel m = test::paper_scene(core::BlockProfile::flat(1.0));
@@ -219,11 +221,103 @@ TEST_SUITE("core/finite_cushion") {
     }
 
     TEST_CASE("a flat face: the peak at first contact is ρ Vσ D v0, whatever T") {
+        core::FiniteCushionConstants k = calibrated2d();
+        k.front_rise_ratio = 0.0; // the paper's contact: the whole face at once
         for (const double T : {0.3, 0.9, 3.0}) {
             core::ImpactModel m = test::paper_scene(core::BlockProfile::flat(1.0), false);
             m.thickness = T;
-            const core::FiniteCushionResult r = run(m, calibrated2d());
+            const core::FiniteCushionResult r = run(m, k);
             CHECK(r.peak_block_force >= 2145.0 * 98.3 * 1.0 * 28.0 * (1.0 - 1e-12));
+        }
+    }
+
+    TEST_CASE("front_area: the mean of A' over the last δ, exact through Vd") {
+        const double delta = 0.05;
+        // a flat face (2D, 1 m): A' = 1 from S = 0, so A_e = min(1, S/δ)
+        const core::BlockProfile flat = core::BlockProfile::flat(1.0);
+        for (const double S : {0.0, 0.01, 0.03, 0.05, 0.2})
+            CHECK(core::front_area(flat, core::Dimension::Plane2D, S, delta) ==
+                  Approx(std::min(1.0, S / delta)).epsilon(1e-12));
+        CHECK(core::front_area(flat, core::Dimension::Plane2D, -0.01, delta) == 0.0);
+        // a 3D sphere cap of radius R: A' = π (2 R z − z²), ∫ over [S − δ, S] in closed form
+        const double R = 0.8;
+        const core::BlockProfile cap = core::BlockProfile::capped_cylinder(1.0, R, 0.175);
+        const auto primitive = [R](double z) { return units::pi * (R * z * z - z * z * z / 3.0); };
+        for (const double S : {0.02, 0.1, 0.15}) {
+            const double lo = std::max(0.0, S - delta);
+            CAPTURE(S);
+            CHECK(core::front_area(cap, core::Dimension::Axisymmetric3D, S, delta) ==
+                  Approx((primitive(S) - primitive(lo)) / delta).epsilon(1e-10));
+        }
+        // δ → 0: A' itself (the paper's contact)
+        const double S = 0.1;
+        const double footprint = units::pi * (2.0 * R * S - S * S);
+        CHECK(core::front_area(cap, core::Dimension::Axisymmetric3D, S, 1e-7) ==
+              Approx(footprint).epsilon(1e-6));
+    }
+
+    TEST_CASE("front_rise_peak_ratio: 1 − β/2 up to β = 2/3, continuous, (2/3)√(2/(3β)) beyond") {
+        CHECK(core::front_rise_peak_ratio(0.0) == 1.0);
+        CHECK(core::front_rise_peak_ratio(0.2) == Approx(0.9).epsilon(1e-14));
+        CHECK(core::front_rise_peak_ratio(2.0 / 3.0) == Approx(2.0 / 3.0).epsilon(1e-14));
+        CHECK(core::front_rise_peak_ratio(2.0 / 3.0 + 1e-9) == Approx(2.0 / 3.0).epsilon(1e-8));
+        CHECK(core::front_rise_peak_ratio(6.0) == Approx(2.0 / 3.0 * std::sqrt(1.0 / 9.0)));
+        // the largest of (S/δ)(1 − β (S/δ)²/2) over S ≤ δ, by a scan
+        for (const double beta : {0.1, 0.5, 1.0, 3.0}) {
+            double best = 0.0;
+            for (int i = 0; i <= 100000; ++i) {
+                const double x = i / 100000.0;
+                best = std::max(best, x * (1.0 - 0.5 * beta * x * x));
+            }
+            CAPTURE(beta);
+            CHECK(core::front_rise_peak_ratio(beta) == Approx(best).epsilon(1e-8));
+        }
+    }
+
+    TEST_CASE("the front over δ: a flat face's first-contact peak is the closed form") {
+        // A flat 2D block on a deep cushion (T = 1000 m: no return, no layer), no gravity and
+        // no bearing: the peak of F_f is ρ Vσ D v0 R(β), β = δ/(v0 τ_b), δ = ε_r D.
+        core::FiniteCushionConstants k = calibrated2d();
+        k.bearing_factor = 0.0;
+        k.layer_stiffness_ratio = 0.0;
+        for (const double mass : {2000.0, 300.0, 60.0}) { // β 0.01, 0.06, 0.3
+            core::ImpactModel m = test::paper_scene(core::BlockProfile::flat(1.0), false);
+            m.thickness = 1000.0;
+            m.mass = mass;
+            const double Z = m.density * m.wave_speed * 1.0;
+            for (const double eps : {0.0128, 0.05}) {
+                k.front_rise_ratio = eps;
+                const double beta = eps * 1.0 / (m.impact_velocity * m.mass / Z);
+                const core::FiniteCushionResult r = run(m, k, 20.0);
+                CAPTURE(mass);
+                CAPTURE(eps);
+                CHECK(r.peak_block_force ==
+                      Approx(Z * m.impact_velocity * core::front_rise_peak_ratio(beta))
+                          .epsilon(2e-3));
+                CHECK(r.peak_block_force < Z * m.impact_velocity);
+            }
+        }
+        // ε_r → 0: F_f tends to the run without the front (a flat face and a cap, on 0.9 m).
+        // F_t and S do not on the flat face at a fixed step: a front thinner than a step makes
+        // the kernels' first sample 0 instead of ρ Vσ A v0 (about 2 % of F_t at N = 20; the
+        // cap's contact starts at 0 either way).
+
+        for (const bool cap : {false, true}) {
+            const core::ImpactModel m =
+                cap ? cap_scene(0.9) : test::paper_scene(core::BlockProfile::flat(1.0, 0.025));
+            core::FiniteCushionConstants off = calibrated2d();
+            off.front_rise_ratio = 0.0;
+            core::FiniteCushionConstants tiny = off;
+            tiny.front_rise_ratio = 1e-6;
+            core::ImpactModel mm = m;
+            mm.thickness = 0.9;
+            const core::FiniteCushionResult a = run(mm, off), b = run(mm, tiny);
+            CAPTURE(cap);
+            CHECK(b.peak_block_force == Approx(a.peak_block_force).epsilon(1e-4));
+            if (cap) {
+                CHECK(b.peak_transmitted_force == Approx(a.peak_transmitted_force).epsilon(1e-4));
+                CHECK(b.penetration == Approx(a.penetration).epsilon(1e-4));
+            }
         }
     }
 
@@ -324,10 +418,12 @@ TEST_SUITE("core/finite_cushion") {
             core::ImpactModel m =
                 cap ? cap_scene(0.7) : test::paper_scene(core::BlockProfile::flat(1.0, 0.025));
             m.thickness = 0.7;
-            const core::FiniteCushionResult ref = run(m, calibrated2d(), 1280.0);
+            core::FiniteCushionConstants k = calibrated2d();
+            k.front_rise_ratio = 0.0; // with the front: the next test
+            const core::FiniteCushionResult ref = run(m, k, 1280.0);
             std::vector<double> e;
             for (const double N : {40.0, 80.0, 160.0})
-                e.push_back(std::abs(run(m, calibrated2d(), N).peak_transmitted_force /
+                e.push_back(std::abs(run(m, k, N).peak_transmitted_force /
                                          ref.peak_transmitted_force -
                                      1.0));
             CAPTURE(cap);
@@ -338,6 +434,36 @@ TEST_SUITE("core/finite_cushion") {
             CHECK(e[1] < e[0]);
             CHECK(std::log2(e[0] / e[2]) / 2.0 > 1.7);
             CHECK(e[0] < 5e-3); // N = 40
+        }
+    }
+
+    TEST_CASE("with the front over δ: F_f and F_t converge in the step, F_t at order above 1.5") {
+        // The calibrated 2D front (δ = 1.3 cm on a 1 m face): the kink of A_e at S = δ, where
+        // the front has formed behind the face's first touch, is located within the step for
+        // F_f; the kernels sample N_d at the steps, so F_t's measured order is about 1.6 on the
+        // flat face (docs/model.md), near 2 on the cap.
+        for (const bool cap : {false, true}) {
+            core::ImpactModel m =
+                cap ? cap_scene(0.7) : test::paper_scene(core::BlockProfile::flat(1.0, 0.025));
+            m.thickness = 0.7;
+            const core::FiniteCushionConstants k = calibrated2d();
+            REQUIRE(k.front_rise_ratio > 0.0);
+            const core::FiniteCushionResult ref = run(m, k, 1280.0);
+            std::vector<double> e, ef;
+            for (const double N : {40.0, 80.0, 160.0}) {
+                const core::FiniteCushionResult r = run(m, k, N);
+                e.push_back(std::abs(r.peak_transmitted_force / ref.peak_transmitted_force - 1.0));
+                ef.push_back(std::abs(r.peak_block_force / ref.peak_block_force - 1.0));
+            }
+            CAPTURE(cap);
+            CAPTURE(e[0]);
+            CAPTURE(e[2]);
+            CHECK(e[2] < e[1]);
+            CHECK(e[1] < e[0]);
+            CHECK(std::log2(e[0] / e[2]) / 2.0 > 1.5);
+            CHECK(e[0] < 5e-3);  // N = 40
+            CHECK(ef[0] < 5e-3); // F_f at N = 40
+            CHECK(ef[2] < ef[0]);
         }
     }
 

@@ -66,6 +66,10 @@ struct FiniteCushionConstants {
     /// ε_m: the capacity is mobilized linearly up to the penetration S = ε_m B [-], ≥ 0 (0: at
     /// once)
     double bearing_mobilization = 0.0;
+    /// ε_r: the contact's front forms over the penetration δ = ε_r D (D the block's width):
+    /// the impedance Z = ρ Vσ A_e sees the mean A_e of A' over the last δ (front_area) [-],
+    /// [0, 1) (0: off, A_e = A', the paper's contact)
+    double front_rise_ratio = 0.0;
     void validate() const; ///< ParameterError naming the constant
 };
 
@@ -161,6 +165,20 @@ FiniteCushionResult finite_cushion(const ImpactModel& model, const ImpactSummary
 ///   d_q = 1 + 2 tan φ (1 − sin φ)² k, k = S/B (S ≤ B), atan(S/B) beyond.
 double bearing_pressure(double width, double depth, double unit_weight, double friction_angle,
                         Dimension dim);
+
+/// The contact with its front formed over the depth δ (docs/model.md, "The contact front
+/// forms over a depth"): each element of the face pushes with ρ Vσ v once the face has moved δ
+/// past the depth where it touched, in proportion before that, so that the impedance sees
+///   A_e(S) = (Vd(S) − Vd(max(S − δ, 0)))/δ,
+/// the mean of A' over the last δ of penetration (Vd = ∫₀^S A' dS, closed form) [m² | m].
+/// δ [m] > 0; S < 0 gives 0.
+double front_area(const BlockProfile& profile, Dimension dim, double penetration, double depth);
+
+/// The flat face's first-contact peak with that front, over ρ Vσ v0 A (no gravity), β =
+/// δ/(v0 τ_b), τ_b = M/(ρ Vσ A): M v dv/dS = −ρ Vσ A (S/δ) v up to S = δ gives
+/// v = v0 (1 − β (S/δ)²/2), so the peak is 1 − β/2 at S = δ for β ≤ 2/3, else (2/3) √(2/(3β))
+/// inside the ramp [-]; 1 at β = 0.
+double front_rise_peak_ratio(double beta);
 
 /// The bounding force of the reaches_slab regime [N | N/m]: the block entering the
 /// compacted layer h_c [m] at velocity v [m/s] under the force F0 [N], decelerated to rest
