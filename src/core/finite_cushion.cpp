@@ -81,14 +81,14 @@ FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
     if (dim == Dimension::Plane2D) {
         // φ: the sand of clumps of three discs (the grains' angle 25°, Table 1), loose
         c.friction_angle = 28.0 * pi / 180.0;             // φ [rad]
-        c.travel_speed_ratio = 0.754208;                  // k_c
-        c.dispersion = 0.224393;                          // κ
-        c.damping_length = 1203.2;                       // λ [m]
-        c.return_spread_angle = std::atan(0.349862);      // β_r
-        c.flat_return_spread_angle = std::atan(0.264028); // β_f
-        c.spread_angle = std::atan(0.652604); // β (median of the scenes' 90 % half-widths)
-        c.layer_stiffness_ratio = 0.0275781;  // c_s
-        c.front_rise_ratio = 0.0128356;       // ε_r: the front forms over δ = ε_r D
+        c.travel_speed_ratio = 0.75104;                   // k_c
+        c.dispersion = 0.21921;                           // κ
+        c.damping_length = 1805.61;                       // λ [m]
+        c.return_spread_angle = std::atan(0.363415);      // β_r
+        c.flat_return_spread_angle = std::atan(0.268495); // β_f
+        c.spread_angle = std::atan(0.652667); // β (median of the scenes' 90 % half-widths)
+        c.layer_stiffness_ratio = 0.0254636;  // c_s
+        c.front_rise_ratio = 0.0126301;       // ε_r: the front forms over δ = ε_r D
     } else {
         // φ: the sand of single spheres without rolling resistance (μ = tan 25°), loose
         c.friction_angle = 23.0 * pi / 180.0;             // φ [rad]
@@ -169,8 +169,8 @@ double front_area(const BlockProfile& profile, Dimension dim, double penetration
         return 0.0;
     // A_e = (Vd(S) − Vd(S − δ))/δ: each element's push ramps up linearly over δ past its touch
     const double trail = penetration - depth;
-    const double behind = trail > 0.0 ? profile.at(trail, dim).displaced_volume : 0.0;
-    return (profile.at(penetration, dim).displaced_volume - behind) / depth;
+    const double behind = trail > 0.0 ? profile.displaced_volume(trail, dim) : 0.0;
+    return (profile.displaced_volume(penetration, dim) - behind) / depth;
 }
 
 double front_rise_peak_ratio(double beta) {
@@ -292,8 +292,13 @@ class FiniteColumn {
         if (rise_on_) // A_e's kinks: δ below each step of A' (the flat face at S = 0 among them)
             for (const double z : profile_kinks(profile_))
                 if (contact_at(z).impedance - (z > 0.0 ? contact_at(z - 1e-9 * T_).impedance : 0.0) >
-                    1e-9 * c_ * a_max)
+                    1e-9 * c_ * a_max) {
+                    if (z > 0.0)
+                        front_kinks_.push_back(z); // the step itself (A_e's slope jumps up)
                     front_kinks_.push_back(z + rise_depth_);
+                }
+        std::sort(front_kinks_.begin(), front_kinks_.end());
+
     }
 
     /// The forces at step n (time n dt) from the block's state and the kernels' history.
@@ -354,7 +359,7 @@ class FiniteColumn {
         S_ += 0.5 * (v_old + v_) * dt_;
         here_ = contact_at(S_);
         if (rise_on_)
-            front_ = front(S_);
+            advance_front(S_old);
         if (layer_)
             advance_layer(layer, A_old, S_old);
     }
@@ -363,7 +368,7 @@ class FiniteColumn {
     double velocity() const { return v_; }
     /// A'(S) [m² | m]
     double projected_area(double S) const { return contact_at(S).impedance / c_; }
-    /// The first kink of A_e (a step of A' a depth δ above) in (S0, S1], or a negative value
+    /// The first kink of A_e (a step of A', or one a depth δ above) in (S0, S1], or a negative value
     /// when there is none or the front is off [m].
     double front_kink_between(double S0, double S1) const {
         for (const double z : front_kinks_)
@@ -400,17 +405,36 @@ class FiniteColumn {
             bearing_.pressure(B, S) * bearing_.mobilized(B, S) * at.impedance / c_;
         return v > 0.0 ? capacity : std::clamp(mass_ * g_ - others, 0.0, capacity);
     }
-    /// A_e at the depth S [m² | m] (front_area; the profile's closed-form Vd).
+    /// A_e at the depth S [m² | m] (front_area: the profile's closed-form Vd, exact).
     double front(double S) const { return front_area(profile_, dim_, S, rise_depth_); }
-    /// Z over the step with the front: ρ Vσ times Simpson's rule on A_e over the predicted
-    /// path S → S + v dt (at rest or moving up, A_e at the middle).
+    /// dA_e/dS = (A'(S) − A'(S − δ))/δ at the depth S where the footprint is `area` [m | -].
+    double front_slope(double S, double area) const {
+        return (area - (S > rise_depth_ ? projected_area(S - rise_depth_) : 0.0)) / rise_depth_;
+    }
+    /// A_e to the step's end: from A_e at the predicted end S_pred (front_area, exact, kept by
+    /// front_impedance) and its slope, A_e(S) ≈ A_e(S_pred) + (S − S_pred) dA_e/dS (S − S_pred
+    /// is O(dt²)); front_area itself where no prediction was kept or a kink lies between.
+    void advance_front(double S_old) {
+        const double lo = std::min(S_, predicted_S_), hi = std::max(S_, predicted_S_);
+        if (predicted_from_ == S_old && front_kink_between(lo, hi) < 0.0)
+            front_ = predicted_front_ + (S_ - predicted_S_) * front_slope(S_, here_.impedance / c_);
+        else
+            front_ = front(S_);
+        predicted_from_ = -1.0;
+    }
+    /// Z over the step with the front: ρ Vσ times Simpson's rule on A_e over the predicted path
+    /// S → S_pred, A_e exact at its ends and middle (front_area); at rest or moving up A_e at
+    /// the middle.
     double front_impedance(double S_mid, double S_pred) const {
         if (!(v_ > 0.0))
             return c_ * front(S_mid);
         const double Sk = front_kink_between(S_, S_pred);
-        if (!(Sk > 0.0 && Sk < S_pred))
-            return c_ * simpson_mean(front_, front(S_mid), front(S_pred));
-        // Simpson's rule on each side of A_e's kink (A_e smooth on each)
+        if (!(Sk > 0.0 && Sk < S_pred)) {
+            const double e1 = front(S_pred);
+            predicted_from_ = S_, predicted_S_ = S_pred, predicted_front_ = e1;
+            return c_ * simpson_mean(front_, front(S_mid), e1);
+        }
+        // Simpson's rule on each side of A_e's kink (A_e smooth on each), A_e exact
         const double a_k = front(Sk), w = (Sk - S_) / (S_pred - S_);
         return c_ * (w * simpson_mean(front_, front(0.5 * (S_ + Sk)), a_k) +
                      (1.0 - w) * simpson_mean(a_k, front(0.5 * (Sk + S_pred)), front(S_pred)));
@@ -491,7 +515,9 @@ class FiniteColumn {
     double rise_depth_ = 0.0;  ///< δ = ε_r D, the front's depth [m]
     bool rise_on_ = false;     ///< the front forms over δ (ε_r > 0): else A_e = A'
     double front_ = 0.0;       ///< A_e at S_ (0 at first touch) [m² | m]
-    std::vector<double> front_kinks_; ///< depths where A_e's slope drops (a step of A' + δ) [m]
+    std::vector<double> front_kinks_; ///< A_e's kinks: each step of A' and δ below it [m]
+    /// A_e at the predicted end of the step (front_impedance), for advance_front [m | m² | m]
+    mutable double predicted_from_ = -1.0, predicted_S_ = 0.0, predicted_front_ = 0.0;
     double S_ = 0.0, v_, P_ = 0.0, R_ = 0.0;
     Contact here_ = contact_at(0.0);    ///< the contact at S_ (kept with S_)
     double flat_radius_ = here_.radius; ///< the flat face's half-width (radius) at S = 0 [m]

@@ -195,6 +195,37 @@ ContactGeometry BlockProfile::evaluate(const ProfileSegment& s, const Accumulate
     return g;
 }
 
+double BlockProfile::displaced_volume(double penetration, Dimension dim) const {
+    if (!(penetration >= 0.0))
+        return 0.0;
+    const std::size_t i = segment_index(penetration);
+    const ProfileSegment& s = segments_[i];
+    const bool plane = dim == Dimension::Plane2D;
+    const double base = plane ? base_[i].displaced_2d : base_[i].displaced_3d;
+    const double z = std::max(penetration, s.z_lo);
+    if (s.kind == ProfileSegment::Kind::Line) { // as evaluate(): ∫ 2r dz, the frustum
+        const double t = z - s.z_lo;
+        const double m = std::isfinite(s.z_hi) ? (s.r_hi - s.r_lo) / (s.z_hi - s.z_lo) : 0.0;
+        const double r = s.r_lo + m * t;
+        return base + (plane ? (s.r_lo + r) * t
+                             : pi * t * (s.r_lo * s.r_lo + s.r_lo * r + r * r) / 3.0);
+    }
+    // Arc, as evaluate(): the point at φ, the segment's start at φ_lo from its height (no
+    // trigonometry but φ itself)
+    const double rho = s.arc_radius, rc = s.centre_r;
+    const ArcPoint p = arc_point(s, z);
+    const double u_lo = std::clamp(s.z_lo - (s.centre_z - rho), 0.0, rho); // φ_lo's height
+    const ArcPoint lo{std::sqrt(u_lo * (2.0 * rho - u_lo)) / rho, (rho - u_lo) / rho, s.phi_lo};
+    const double dcos = lo.cos_phi - p.cos_phi;
+    const double dhalf = 0.5 * (p.phi - lo.phi) -
+                         0.5 * (p.sin_phi * p.cos_phi - lo.sin_phi * lo.cos_phi); // ∫ sin² φ dφ
+    if (plane)
+        return base + 2.0 * rho * (rc * dcos + rho * dhalf);
+    const double cube = (-p.cos_phi + p.cos_phi * p.cos_phi * p.cos_phi / 3.0) -
+                        (-lo.cos_phi + lo.cos_phi * lo.cos_phi * lo.cos_phi / 3.0); // ∫ sin³ φ dφ
+    return base + pi * rho * (rc * rc * dcos + 2.0 * rc * rho * dhalf + rho * rho * cube);
+}
+
 ContactGeometry BlockProfile::at(double penetration, Dimension dim) const {
     if (!(penetration >= 0.0))
         return {}; // above the cushion: no contact

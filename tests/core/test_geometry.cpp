@@ -74,6 +74,21 @@ TEST_SUITE("core/geometry") {
         CHECK(p.kinks()[0] == Approx(h));
     }
 
+    TEST_CASE("displaced_volume: at()'s Vd on every segment kind, 2D and 3D") {
+        const std::vector<BlockProfile> shapes = {
+            BlockProfile::flat(1.0, 0.025), BlockProfile::capped_cylinder(1.0, 0.8, 0.175),
+            BlockProfile::capped_cylinder(1.25, 0.8, 0.175), BlockProfile::hemisphere(1.0),
+            BlockProfile::cone(1.0, 1.2)};
+        for (const BlockProfile& p : shapes)
+            for (const Dimension dim : {P2, P3})
+                for (const double S : {0.0, 0.001, 0.0125, 0.025, 0.1, 0.175, 0.3, 0.6, 1.5}) {
+                    CAPTURE(S);
+                    CHECK(p.displaced_volume(S, dim) ==
+                          Approx(p.at(S, dim).displaced_volume).epsilon(1e-13));
+                }
+        CHECK(BlockProfile::flat(1.0).displaced_volume(-0.1, P2) == 0.0);
+    }
+
     TEST_CASE("hemisphere is the cap with R = h = D/2") {
         const BlockProfile p = BlockProfile::hemisphere(1.0);
         const auto g3 = p.at(0.5, P3);

@@ -128,6 +128,9 @@ class BlockProfile {
     double max_radius() const { return segments_.back().r_hi; }
     /// Height of the profile's last point (above it the block is a vertical wall).
     double profile_height() const;
+    /// Vd(S) = ∫₀^S A' dS only [m³ (3D) or m² (2D)]: at(S, dim).displaced_volume, without the
+    /// contact area and angle (one inverse tangent on an arc, none on a line).
+    double displaced_volume(double penetration, Dimension dim) const;
     /// A', A at full engagement (on the wall).
     double max_projected_area(Dimension dim) const;
 
