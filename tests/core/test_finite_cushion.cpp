@@ -414,57 +414,41 @@ TEST_SUITE("core/finite_cushion") {
     }
 
     TEST_CASE("second order in the step: peak F_t and F_f converge at order near 2") {
-        for (const bool cap : {false, true}) {
-            core::ImpactModel m =
-                cap ? cap_scene(0.7) : test::paper_scene(core::BlockProfile::flat(1.0, 0.025));
-            m.thickness = 0.7;
-            core::FiniteCushionConstants k = calibrated2d();
-            k.front_rise_ratio = 0.0; // with the front: the next test
-            const core::FiniteCushionResult ref = run(m, k, 1280.0);
-            std::vector<double> e;
-            for (const double N : {40.0, 80.0, 160.0})
-                e.push_back(std::abs(run(m, k, N).peak_transmitted_force /
-                                         ref.peak_transmitted_force -
-                                     1.0));
-            CAPTURE(cap);
-            CAPTURE(e[0]);
-            CAPTURE(e[1]);
-            CAPTURE(e[2]);
-            CHECK(e[2] < e[1]);
-            CHECK(e[1] < e[0]);
-            CHECK(std::log2(e[0] / e[2]) / 2.0 > 1.7);
-            CHECK(e[0] < 5e-3); // N = 40
-        }
-    }
-
-    TEST_CASE("with the front over δ: F_f and F_t converge in the step, F_t at order above 1.5") {
-        // The calibrated 2D front (δ = 1.3 cm on a 1 m face): the kink of A_e at S = δ, where
-        // the front has formed behind the face's first touch, is located within the step for
-        // F_f; the kernels sample N_d at the steps, so F_t's measured order is about 1.6 on the
-        // flat face (docs/model.md), near 2 on the cap.
-        for (const bool cap : {false, true}) {
-            core::ImpactModel m =
-                cap ? cap_scene(0.7) : test::paper_scene(core::BlockProfile::flat(1.0, 0.025));
-            m.thickness = 0.7;
-            const core::FiniteCushionConstants k = calibrated2d();
-            REQUIRE(k.front_rise_ratio > 0.0);
-            const core::FiniteCushionResult ref = run(m, k, 1280.0);
-            std::vector<double> e, ef;
-            for (const double N : {40.0, 80.0, 160.0}) {
-                const core::FiniteCushionResult r = run(m, k, N);
-                e.push_back(std::abs(r.peak_transmitted_force / ref.peak_transmitted_force - 1.0));
-                ef.push_back(std::abs(r.peak_block_force / ref.peak_block_force - 1.0));
+        // Without the contact front (ε_r = 0): F_t at order above 1.7. With the calibrated 2D
+        // front (δ = 1.3 cm on a 1 m face) the kink of A_e at S = δ is located within the step
+        // for F_f, but the kernels sample N_d at the steps: F_t's measured order is about 1.65
+        // on the flat face (docs/model.md), near 2 on the cap; F_f converges too.
+        for (const bool front : {false, true})
+            for (const bool cap : {false, true}) {
+                core::ImpactModel m =
+                    cap ? cap_scene(0.7) : test::paper_scene(core::BlockProfile::flat(1.0, 0.025));
+                m.thickness = 0.7;
+                core::FiniteCushionConstants k = calibrated2d();
+                REQUIRE(k.front_rise_ratio > 0.0);
+                if (!front)
+                    k.front_rise_ratio = 0.0;
+                const core::FiniteCushionResult ref = run(m, k, 1280.0);
+                std::vector<double> e, ef;
+                for (const double N : {40.0, 80.0, 160.0}) {
+                    const core::FiniteCushionResult r = run(m, k, N);
+                    e.push_back(
+                        std::abs(r.peak_transmitted_force / ref.peak_transmitted_force - 1.0));
+                    ef.push_back(std::abs(r.peak_block_force / ref.peak_block_force - 1.0));
+                }
+                CAPTURE(front);
+                CAPTURE(cap);
+                CAPTURE(e[0]);
+                CAPTURE(e[1]);
+                CAPTURE(e[2]);
+                CHECK(e[2] < e[1]);
+                CHECK(e[1] < e[0]);
+                CHECK(std::log2(e[0] / e[2]) / 2.0 > (front ? 1.5 : 1.7));
+                CHECK(e[0] < 5e-3); // N = 40
+                if (front) {
+                    CHECK(ef[0] < 5e-3); // F_f at N = 40
+                    CHECK(ef[2] < ef[0]);
+                }
             }
-            CAPTURE(cap);
-            CAPTURE(e[0]);
-            CAPTURE(e[2]);
-            CHECK(e[2] < e[1]);
-            CHECK(e[1] < e[0]);
-            CHECK(std::log2(e[0] / e[2]) / 2.0 > 1.5);
-            CHECK(e[0] < 5e-3);  // N = 40
-            CHECK(ef[0] < 5e-3); // F_f at N = 40
-            CHECK(ef[2] < ef[0]);
-        }
     }
 
     TEST_CASE("without the waveform, and peak only: the same results as the full run") {
