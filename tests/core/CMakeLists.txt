@@ -20,5 +20,6 @@ rockshed_add_test_suite(test_core
     test_statistics.cpp
     test_transmitted_force.cpp
     test_finite_cushion.cpp
+    test_finite_cushion_strike.cpp
     test_slab_pressure.cpp
   LIBS rockshed::core)
