@@ -1,6 +1,6 @@
 #!/bin/sh
 # The reaches_slab bound against the 3D DEM (README.md, "The bound against the DEM"): the
-# four bound_*.toml scenes of this folder, run by LAMMPS, imported, and their results
+# five bound_*.toml scenes of this folder, run by LAMMPS, imported, and their results
 # written to dem_results.csv (read by tests/core/test_finite_cushion_strike.cpp) and to
 # <scene>.dem.json.
 #
@@ -49,13 +49,13 @@ run_cushion() {
 }
 
 run_cushion bound_10t_cap_v16_T0.35 bound_10t_flat_v22_T0.35 bound_8t_cap_v18_T0.35
-run_cushion bound_10t_cap_v20_T0.5
+run_cushion bound_10t_cap_v20_T0.5 bound_10t_cap_v19_T0.5
 
 python3 - "$here" "$commit" "$work/times.txt" <<'EOF'
 import json, re, sys, tomllib
 here, commit, times = sys.argv[1:4]
 scenes = ["bound_10t_cap_v16_T0.35", "bound_10t_flat_v22_T0.35", "bound_8t_cap_v18_T0.35",
-          "bound_10t_cap_v20_T0.5"]
+          "bound_10t_cap_v20_T0.5", "bound_10t_cap_v19_T0.5"]
 def lost(dem):  # the report's warning "N grains left the box in the impact ..."
     for w in dem.get("warnings", []):
         m = re.match(r"(\d+) grains? left the box", w)
