@@ -51,7 +51,7 @@ core::FiniteCushionResult model_of(const core::ImpactModel& m) {
 TEST_SUITE("core/finite_cushion") {
     TEST_CASE("reaches_slab: the bound is at least the 3D DEM's F_f and F_t on the strike scenes") {
         const std::vector<test::ReferenceRow> rows = test::read_reference(strike_results);
-        REQUIRE(rows.size() >= 2);
+        REQUIRE(rows.size() == 5);
         int entry_force_short = 0; // scenes where F_0 alone would not bound the DEM
         for (const test::ReferenceRow& row : rows) {
             CAPTURE(row.where());
@@ -61,9 +61,13 @@ TEST_SUITE("core/finite_cushion") {
             const double Ft_dem = row.number("dem_peak_transmitted_over_static_N");
             // the scenes were chosen so: the model labels them reaches_slab
             REQUIRE(r.regime == core::CushionRegime::ReachesSlab);
-            CHECK(r.peak_block_force == r.peak_transmitted_force);
-            CHECK(r.peak_block_force >= Ff_dem);
-            CHECK(r.peak_transmitted_force >= Ft_dem);
+            // F_b from the run's entry into h_c (docs/model.md, reaches_slab_bound)
+            const double F_b = core::reaches_slab_bound(m.mass, r.entry_velocity, r.entry_force,
+                                                        r.compacted_thickness, m.g);
+            CHECK(r.peak_block_force >= F_b); // the reported peaks are at least the bound
+            CHECK(r.peak_transmitted_force >= F_b);
+            CHECK(F_b >= Ff_dem);
+            CHECK(F_b >= Ft_dem);
             if (r.entry_force < std::max(Ff_dem, Ft_dem))
                 ++entry_force_short;
         }
