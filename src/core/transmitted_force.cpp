@@ -40,7 +40,7 @@ double strip_share_within(double b, double s, double R) {
 /// (the Rice distribution of the landing radius). Tabulated once by Gauss–Legendre
 /// quadrature on u in [0, 12]; above, the edge loss 2/(√(2π) u) (the strip's too).
 constexpr int disc_table_points = 97;
-constexpr double disc_table_max = 12.0;
+constexpr double disc_table_max = wave_detail::ReturnShare::table_max;
 
 double disc_return_share_quadrature(double u) {
     // 24-point Gauss–Legendre on [0, 1] in each of r/b and ρ/b (s = 1, b = u).
@@ -89,21 +89,17 @@ template <int Points> class ShareTable {
         const double f = pos - k;
         return (1.0 - f) * value_[k] + f * value_[k + 1];
     }
+    const double* values() const { return value_.data(); }
 
   private:
     std::array<double, Points> value_{};
 };
 
-/// The disc's table, built on first use (out of line: the lookup below stays small enough
-/// to inline into the slab models' steps).
-[[gnu::noinline]] const ShareTable<disc_table_points>& disc_share_table() {
+/// The disc's table, built on first use.
+const ShareTable<disc_table_points>& disc_share_table() {
     static const ShareTable<disc_table_points> table(
         [](double x) { return x == 0.0 ? 0.0 : disc_return_share_quadrature(x); });
     return table;
-}
-
-inline double disc_return_share(double u) {
-    return disc_share_table()(u);
 }
 
 /// 2D, u = b/s: strip_share_within(b, s, b) in closed form, with w = 2b/s = 2u:
@@ -119,17 +115,11 @@ double strip_return_share_exact(double u) {
                       0.0, 1.0);
 }
 
-double strip_return_share(double u) {
-    constexpr int points = 8193;
-    static const ShareTable<points> table(strip_return_share_exact);
-    if (u >= disc_table_max)
-        return strip_return_share_exact(u);
-    return table(u);
-}
+constexpr int strip_table_points = 8193;
 
-/// φ as a function of u = b/s ≥ 0 (the coupled run's per-step form, without the checks).
-double returning_share_of(double u, Dimension dim) {
-    return dim == Dimension::Plane2D ? strip_return_share(u) : disc_return_share(u);
+const ShareTable<strip_table_points>& strip_share_table() {
+    static const ShareTable<strip_table_points> table(strip_return_share_exact);
+    return table;
 }
 
 /// The footprint's half-width (3D: radius) from the projected area A'.
@@ -145,6 +135,21 @@ void check_range(const char* key, double v, double lo, double hi, const char* wh
 }
 
 } // namespace
+
+namespace wave_detail {
+
+ReturnShare::ReturnShare(Dimension dim) : strip_(dim == Dimension::Plane2D) {
+    const int points = strip_ ? strip_table_points : disc_table_points;
+    values_ = strip_ ? strip_share_table().values() : disc_share_table().values();
+    scale_ = (points - 1) / disc_table_max;
+    last_interval_ = points - 2;
+}
+
+double ReturnShare::strip_share_beyond(double u) {
+    return strip_return_share_exact(u);
+}
+
+} // namespace wave_detail
 
 void TransmissionConstants::validate() const {
     check_range("travel_speed_ratio", travel_speed_ratio, 0.0, 100.0, "k_c");
@@ -179,7 +184,7 @@ double returning_share(double b, double s, Dimension dim) {
         return 0.0;
     if (s <= 0.0)
         return 1.0;
-    return returning_share_of(b / s, dim);
+    return wave_detail::ReturnShare(dim).of(b / s);
 }
 
 LoadSpread load_spread(double b, double s, double force, Dimension dim) {
@@ -403,13 +408,14 @@ class CoupledColumn {
     /// (returning_share(b, 2 T tan β, dim)) needed only once a returning wave is there.
     double returning(double step, double radius) const {
         const double Nu_raw = amplitude_ * up_.delayed(step);
-        return Nu_raw > 0.0 ? returning_share_of(radius * inverse_return_sd_, dim_) * Nu_raw : 0.0;
+        return Nu_raw > 0.0 ? share_.of(radius * inverse_return_sd_) * Nu_raw : 0.0;
     }
 
     const BlockProfile& profile_;
     Dimension dim_;
     double c_, g_, inverse_mass_, amplitude_, inverse_return_sd_, dt_;
     TravelKernel down_, up_;
+    wave_detail::ReturnShare share_{dim_}; ///< φ's table
     double S_ = 0.0, v_;
 };
 

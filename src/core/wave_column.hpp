@@ -3,6 +3,9 @@
 // and the finite-cushion model (finite_cushion.cpp): the travel kernel (a delay line and
 // a chain of first-order lags) and the block's exact relaxation weight. Private to
 // rockshed::core (docs/model.md, "The transmitted force").
+#include "rockshed/core/geometry.hpp"
+#include "rockshed/core/units.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -36,16 +39,19 @@ class TravelKernel {
     /// Feed the input at step n (time n dt); the output at step n joins the history.
     void push(double input) {
         if (history_.empty()) { // at rest before the first sample (t < 0: no input)
-            last_input_[0] = input;
+            last_input_ = input;
             history_.push_back(0.0);
             return;
         }
         // y' = (u − y)/θ with u linear from u_prev to u over the step, exactly:
         // y_n = e y_{n−1} + (1 − h) u_n + (h − e) u_{n−1}, e = e^{−dt/θ}, h = (θ/dt)(1 − e).
+        // Stage k's previous input u_{n−1} is stage k − 1's previous output y_{n−1} (its
+        // state before this step), so only the first stage's is kept.
+        double previous = last_input_;
+        last_input_ = input;
         for (int k = 0; k < lag_stages; ++k) {
-            const double y =
-                decay_ * stage_[k] + (1.0 - hold_) * input + (hold_ - decay_) * last_input_[k];
-            last_input_[k] = input;
+            const double y = decay_ * stage_[k] + new_weight_ * input + old_weight_ * previous;
+            previous = stage_[k];
             stage_[k] = y;
             input = y;
         }
@@ -80,16 +86,19 @@ class TravelKernel {
         dt_ = dt;
         decay_ = std::exp(-dt / lag_time_);
         // −expm1(−x)/x, x = dt/θ: the hold's weight (θ/dt)(1 − e^{−dt/θ})
-        hold_ = -std::expm1(-dt / lag_time_) * lag_time_ / dt;
+        const double hold = -std::expm1(-dt / lag_time_) * lag_time_ / dt;
+        new_weight_ = 1.0 - hold;
+        old_weight_ = hold - decay_;
         delay_steps_ = delay_ / dt;
     }
     double delay_, lag_time_;
     double dt_ = 0.0;
-    double decay_ = 0.0;
-    double hold_ = 0.0;
+    double decay_ = 0.0;      ///< e = e^{−dt/θ} [-]
+    double new_weight_ = 0.0; ///< 1 − h, the weight of u_n [-]
+    double old_weight_ = 0.0; ///< h − e, the weight of u_{n−1} [-]
     double delay_steps_ = 0.0;
     std::array<double, lag_stages> stage_{};
-    std::array<double, lag_stages> last_input_{};
+    double last_input_ = 0.0; ///< the first stage's previous input u_{n−1}
     std::vector<double> history_;
 };
 
@@ -104,6 +113,45 @@ inline double relaxation_weight(double x) {
         q = inverse_factorial - x * q; // Horner in −x
     return q;
 }
+
+/// The returning wave's share φ(b, s) of core::returning_share, looked up inline (the
+/// slab models' steps): the table of φ(u = b/s) of the dimension (transmitted_force.cpp
+/// builds it once), linear between its points; beyond its last point the edge loss
+/// (3D, 2/(√(2π) u)) or the closed form (2D). The same numbers as returning_share.
+class ReturnShare {
+  public:
+    explicit ReturnShare(Dimension dim); // transmitted_force.cpp: finds the table
+    /// φ for the footprint's half-width (3D: radius) b [m] and the spread's sd s [m] [-].
+    double operator()(double b, double s) const {
+        if (b <= 0.0)
+            return 0.0;
+        if (s <= 0.0)
+            return 1.0;
+        return of(b / s);
+    }
+    /// φ(u), u = b/s ≥ 0 [-].
+    double of(double u) const {
+        if (u >= table_max)
+            return beyond_table(u);
+        const double pos = u * scale_;
+        const int k = std::min(static_cast<int>(pos), last_interval_);
+        const double f = pos - k;
+        return (1.0 - f) * values_[k] + f * values_[k + 1];
+    }
+    static constexpr double table_max = 12.0; ///< the tables' last u [-]
+
+  private:
+    double beyond_table(double u) const {
+        if (strip_)
+            return strip_share_beyond(u);
+        return std::max(0.0, 1.0 - 2.0 / (std::sqrt(2.0 * units::pi) * u));
+    }
+    static double strip_share_beyond(double u); // the 2D closed form (transmitted_force.cpp)
+    const double* values_ = nullptr;
+    double scale_ = 0.0;    ///< (points − 1)/table_max [-]
+    int last_interval_ = 0; ///< points − 2
+    bool strip_ = false;    ///< 2D (the strip's closed form beyond the table)
+};
 
 /// The travel kernel's shape: a delay d and `lag_stages` first-order lags θ (an Erlang
 /// distribution) with mean d + n θ = τ and standard deviation √n θ = κ τ (docs/model.md).
