@@ -405,7 +405,7 @@ class FiniteColumn {
         const double f = dim_ == Dimension::Plane2D ? r0 : r0 * r0;
         const double s = 2.0 * std::max(T_ - depth, 0.0) *
                          (tan_beta_ + f * (tan_beta_flat_ - tan_beta_)); // down and back
-        return returning_share(radius, s, dim_) * raw;
+        return share_(radius, s) * raw;
     }
 
     const BlockProfile& profile_;
@@ -417,6 +417,7 @@ class FiniteColumn {
     BearingFactors bearing_;          ///< its factors, times c_b
     mutable std::size_t segment_ = 0; ///< the profile segment of the last contact_at
     TravelKernel down_, static_, up_;
+    wave_detail::ReturnShare share_{dim_}; ///< returning_share's table, looked up inline
     bool static_on_ = false; ///< a static load is carried (R_s or R_b): K ∗ (R_s + R_b)
     double S_ = 0.0, v_, P_ = 0.0, R_ = 0.0;
     Contact here_ = contact_at(0.0);    ///< the contact at S_ (kept with S_)
