@@ -362,10 +362,12 @@ class CoupledColumn {
 
     /// The forces at step n, fed into both kernels.
     Forces step_forces(std::size_t n) {
-        const double step = static_cast<double>(n);
+        const double step = wave_detail::step_position(n);
         const Contact here = contact_at(S_);
-        const double Ft = 2.0 * amplitude_ * down_.delayed(step); // rigid slab: stress doubled
-        const double Nu = returning(step, here.radius);
+        // Both kernels have the same shape and are fed in lockstep: one look-up for both.
+        const TravelKernel::Tap now = down_.tap(step, down_.delay_steps());
+        const double Ft = 2.0 * amplitude_ * down_.at(now); // rigid slab: stress doubled
+        const double Nu = returning(up_.at(now), here.radius);
         const double Ff = std::max(0.0, here.impedance * v_ + 2.0 * Nu); // no tension at the block
         const double Nd = std::max(0.0, Ff - Nu);
         down_.push(Nd);
@@ -379,7 +381,8 @@ class CoupledColumn {
         const double v_old = v_;
         const Contact mid = contact_at(S_ + 0.5 * v_ * dt_);
         if (block_force > 0.0 && mid.impedance > 0.0) {
-            const double Nu_mid = returning(static_cast<double>(n) + 0.5, mid.radius);
+            const double Nu_mid =
+                returning(up_.delayed(wave_detail::step_position(n) + 0.5), mid.radius);
             // v relaxes to (M g − 2 N_u)/Z: v' = v e^{−x} + (g − 2 N_u/M) dt q, x = Z dt/M,
             // q = (1 − e^{−x})/x, e^{−x} = 1 − x q.
             const double x = mid.impedance * dt_ * inverse_mass_;
@@ -404,10 +407,10 @@ class CoupledColumn {
         const double b = profile_.radius_on_segment(depth, profile_.segment_index(depth));
         return Contact{c_ * (dim_ == Dimension::Plane2D ? 2.0 * b : pi * b * b), b};
     }
-    /// N_u: the returning wave on the footprint at step position `step`, the share φ
-    /// (returning_share(b, 2 T tan β, dim)) needed only once a returning wave is there.
-    double returning(double step, double radius) const {
-        const double Nu_raw = amplitude_ * up_.delayed(step);
+    /// N_u: the returning wave on the footprint from the up kernel's output `up`, the share
+    /// φ (returning_share(b, 2 T tan β, dim)) needed only once a returning wave is there.
+    double returning(double up, double radius) const {
+        const double Nu_raw = amplitude_ * up;
         return Nu_raw > 0.0 ? share_.of(radius * inverse_return_sd_) * Nu_raw : 0.0;
     }
 
@@ -527,7 +530,7 @@ TransmissionResult simulate_transmission(const ImpactModel& model, const ImpactS
     if (settings.keep_waveform)
         r.waveform.reserve(st.steps + 1);
     for (std::size_t n = 0; n <= st.steps; ++n) {
-        const double t = static_cast<double>(n) * st.dt;
+        const double t = wave_detail::step_position(n) * st.dt;
         const double S = column.penetration(), v = column.velocity();
         const CoupledColumn::Forces f = column.step_forces(n);
         r.steps = static_cast<long>(n) + 1;

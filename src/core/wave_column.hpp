@@ -59,29 +59,54 @@ class TravelKernel {
     }
     /// The kernel's output at step position n (fractional), i.e. the lag's output
     /// delay/dt steps earlier, linear between samples; 0 before the input began.
-    double delayed(double n) const { return delayed_by(n, delay_steps_); }
+    double delayed(double n) const { return at(tap(n, delay_steps_)); }
+    /// The kernel's own delay d/dt [steps].
+    double delay_steps() const { return delay_steps_; }
     /// The same for a delay of `delay_steps` steps (a column that shortens).
-    double delayed_by(double n, double delay_steps) const {
-        const double pos = n - delay_steps;
-        if (pos < 0.0 || history_.empty())
-            return 0.0;
-        const std::size_t k = static_cast<std::size_t>(pos);
-        if (k + 1 >= history_.size()) {
-            // A delay shorter than a step (a column shortened to less than the lags' mean,
-            // or κ near 1/2): the step's own sample is not known yet, so the last two are
-            // extrapolated (second order; holding the last one would delay the wave by a
-            // step, first order), never below 0 (the kernels carry forces ≥ 0).
-            const std::size_t last = history_.size() - 1;
-            if (last == 0)
-                return history_.back();
-            const double f = pos - static_cast<double>(last);
-            return std::max(0.0, history_[last] + f * (history_[last] - history_[last - 1]));
-        }
-        const double f = pos - static_cast<double>(k);
-        return (1.0 - f) * history_[k] + f * history_[k + 1];
+    double delayed_by(double n, double delay_steps) const { return at(tap(n, delay_steps)); }
+
+    /// Where a look-up at step position n, `delay_steps` back, falls in the history: the
+    /// same for every kernel fed in lockstep (histories of one length), so such kernels
+    /// share one (`at`).
+    struct Tap {
+        double pos = 0.0;     ///< the position in the history [steps]
+        std::ptrdiff_t k = 0; ///< the sample at or before it
+        double f = 0.0;       ///< its fraction of a step past sample k [-]
+        bool inside = false;  ///< between two samples
+        bool zero = true;     ///< before the input began
+    };
+    Tap tap(double n, double delay_steps) const {
+        Tap t;
+        t.pos = n - delay_steps;
+        if (t.pos < 0.0 || history_.empty())
+            return t;
+        // Signed indices: one instruction to and from double (the same values as unsigned
+        // ones: a run has at most max_steps samples, far below 2^53).
+        t.zero = false;
+        t.k = static_cast<std::ptrdiff_t>(t.pos);
+        t.inside = t.k + 1 < static_cast<std::ptrdiff_t>(history_.size());
+        t.f = t.pos - static_cast<double>(t.k);
+        return t;
+    }
+    /// The output at a tap of this kernel's (or of one fed in lockstep with it).
+    double at(const Tap& t) const {
+        if (t.inside)
+            return (1.0 - t.f) * history_[t.k] + t.f * history_[t.k + 1];
+        return t.zero ? 0.0 : past_last(t.pos);
     }
 
   private:
+    /// A delay shorter than a step (a column shortened to less than the lags' mean, or κ
+    /// near 1/2): the step's own sample is not known yet, so the last two are extrapolated
+    /// (second order; holding the last one would delay the wave by a step, first order),
+    /// never below 0 (the kernels carry forces ≥ 0). Out of line: rare.
+    [[gnu::noinline]] double past_last(double pos) const {
+        const std::size_t last = history_.size() - 1;
+        if (last == 0)
+            return history_.back();
+        const double f = pos - static_cast<double>(last);
+        return std::max(0.0, history_[last] + f * (history_[last] - history_[last - 1]));
+    }
     void set_step(double dt) {
         dt_ = dt;
         decay_ = std::exp(-dt / lag_time_);
@@ -152,6 +177,12 @@ class ReturnShare {
     int last_interval_ = 0; ///< points − 2
     bool strip_ = false;    ///< 2D (the strip's closed form beyond the table)
 };
+
+/// A step index as a double: through a signed integer, one instruction (the same value as
+/// from the unsigned index: a run has at most max_steps steps, far below 2^53).
+inline double step_position(std::size_t n) {
+    return static_cast<double>(static_cast<std::ptrdiff_t>(n));
+}
 
 /// The travel kernel's shape: a delay d and `lag_stages` first-order lags θ (an Erlang
 /// distribution) with mean d + n θ = τ and standard deviation √n θ = κ τ (docs/model.md).
