@@ -256,16 +256,15 @@ class FiniteColumn {
     }
 
     /// The forces at step n (time n dt) from the block's state and the kernels' history.
-    Forces forces_at(std::size_t n) const {
-        const double step = static_cast<double>(n);
+    [[gnu::always_inline]] Forces forces_at(std::size_t n) const { // inline: in the steps
         const Contact here = here_;
-        const double delay = delay_steps(S_);
+        // The three kernels are fed in lockstep: one look-up for all three.
+        const TravelKernel::Tap now = down_.tap(wave_detail::step_position(n), delay_steps(S_));
         Forces f;
-        f.transmitted_wave = 2.0 * amplitude_ * down_.delayed_by(step, delay);
+        f.transmitted_wave = 2.0 * amplitude_ * down_.at(now);
         // Without a layer (c_s = 0) R_s and its kernel stay 0: neither is computed.
-        f.transmitted =
-            static_on_ ? f.transmitted_wave + static_.delayed_by(step, delay) : f.transmitted_wave;
-        f.returning = returning(step, delay, S_, here.radius);
+        f.transmitted = static_on_ ? f.transmitted_wave + static_.at(now) : f.transmitted_wave;
+        f.returning = returning(up_.at(now), S_, here.radius);
         f.layer = R_;
         f.bearing = bearing(v_, S_, here, 2.0 * f.returning + R_);
         f.wave_part = std::max(0.0, here.impedance * v_ + 2.0 * f.returning);
@@ -298,7 +297,8 @@ class FiniteColumn {
             v_ > 0.0 ? c_ * simpson_mean(A_old, mid.impedance / c_, projected_area(S_pred))
                      : mid.impedance;
         const double Nu =
-            returning(static_cast<double>(n) + 0.5, delay_steps(S_mid), S_mid, mid.radius);
+            returning(up_.delayed_by(wave_detail::step_position(n) + 0.5, delay_steps(S_mid)),
+                      S_mid, mid.radius);
         const double Rs = layer.target + (R_ - layer.target) * layer.half_decay;
         const double Rb = bearing(v_, S_mid, mid, 2.0 * Nu + Rs);
         if (Z_step * v_ + 2.0 * Nu + Rs + Rb > 0.0) { // in contact, pushing (no tension)
@@ -395,8 +395,9 @@ class FiniteColumn {
     double delay_steps(double depth) const {
         return std::max(0.0, std::max(T_ - depth, 0.0) / speed_ - lag_total_) / dt_;
     }
-    double returning(double step, double delay, double depth, double radius) const {
-        const double raw = amplitude_ * up_.delayed_by(step, delay);
+    /// N_u from the up kernel's output `up` at the depth, footprint half-width `radius`.
+    double returning(double up, double depth, double radius) const {
+        const double raw = amplitude_ * up;
         if (!(raw > 0.0))
             return 0.0;
         // The flat face's share of the footprint, f = (b_0/b)^n (n = 1 in 2D, 2 in 3D; b_0 the
@@ -555,7 +556,7 @@ void integrate(FiniteCushionResult& r, RunTrack& k, FiniteColumn& column,
     const double S_lim = d.model.thickness - r.compacted_thickness;
     const bool peak_only = d.settings.peak_only;
     for (StepClock clock;; ++clock.n, clock.fine += clock.stride) {
-        const double t = static_cast<double>(clock.fine) * st.dt;
+        const double t = wave_detail::step_position(clock.fine) * st.dt;
         const double S = column.penetration(), v = column.velocity();
         const FiniteColumn::Forces f = column.step_forces(clock.n);
         ++r.steps;
