@@ -20,11 +20,14 @@ namespace {
 struct DpStep {
     State y;
     State err;
+    State k7; ///< the rate at y (the 7th stage, with the error only): the next step's k1
 };
 
-/// One step of h from y; the error estimate (and its 7th stage) only if `with_error`.
-DpStep dormand_prince(const Equations& eq, const State& y, double h, std::size_t seg,
-                      bool with_error = true) {
+/// One step of h from y, k1 the rate at y (eq.rate(y, seg): the previous step's k7, or the
+/// same for every trial step of an event); the error estimate (and its 7th stage) only if
+/// `with_error`.
+DpStep dormand_prince(const Equations& eq, const State& y, const State& k1, double h,
+                      std::size_t seg, bool with_error = true) {
     static constexpr double a21 = 1.0 / 5.0;
     static constexpr double a31 = 3.0 / 40.0, a32 = 9.0 / 40.0;
     static constexpr double a41 = 44.0 / 45.0, a42 = -56.0 / 15.0, a43 = 32.0 / 9.0;
@@ -37,7 +40,6 @@ DpStep dormand_prince(const Equations& eq, const State& y, double h, std::size_t
     // e = b(5th) − b(4th)
     static constexpr double e1 = 71.0 / 57600.0, e3 = -71.0 / 16695.0, e4 = 71.0 / 1920.0,
                             e5 = -17253.0 / 339200.0, e6 = 22.0 / 525.0, e7 = -1.0 / 40.0;
-    const State k1 = eq.rate(y, seg);
     const State k2 = eq.rate(y + (h * a21) * k1, seg);
     const State k3 = eq.rate(y + (h * a31) * k1 + (h * a32) * k2, seg);
     const State k4 = eq.rate(y + (h * a41) * k1 + (h * a42) * k2 + (h * a43) * k3, seg);
@@ -49,11 +51,11 @@ DpStep dormand_prince(const Equations& eq, const State& y, double h, std::size_t
     const State y5 =
         y + (h * b1) * k1 + (h * b3) * k3 + (h * b4) * k4 + (h * b5) * k5 + (h * b6) * k6;
     if (!with_error)
-        return {y5, State{}}; // an event's trial step: the solution only
+        return {y5, State{}, State{}}; // an event's trial step: the solution only
     const State k7 = eq.rate(y5, seg);
     const State err = (h * e1) * k1 + (h * e3) * k3 + (h * e4) * k4 + (h * e5) * k5 +
                       (h * e6) * k6 + (h * e7) * k7;
-    return {y5, err};
+    return {y5, err, k7};
 }
 
 /// Finds h in (0, h_hi] where g(step(h)) = 0, given g(0) and g(h_hi) of opposite
@@ -176,11 +178,12 @@ class AdaptiveRun {
                 h_ = 1e-3 * tau;
         }
         double dfdt0 = eq_.force_rate(y, seg);
+        State k1 = eq_.rate(y, seg); // the rate at y: then each accepted step's k7 (FSAL)
         for (;;) {
             if (t >= t_max_)
                 return false;
             double h = std::min(h_, t_max_ - t);
-            DpStep st = dormand_prince(eq_, y, h, seg);
+            DpStep st = dormand_prince(eq_, y, k1, h, seg);
             const double err = error_norm(y, st);
             if (!(err <= 1.0)) {
                 ++rejected_;
@@ -196,7 +199,7 @@ class AdaptiveRun {
             ++steps_;
             h_ = h * std::min(5.0, 0.9 * std::pow(std::max(err, 1e-300), -0.2));
             require_finite(st.y, t + h);
-            auto step_to = [&](double hh) { return dormand_prince(eq_, y, hh, seg, false).y; };
+            auto step_to = [&](double hh) { return dormand_prince(eq_, y, k1, hh, seg, false).y; };
             const double tol = set_.event_tolerance;
 
             // Event 1: the end of the segment (a kink of A').
@@ -245,6 +248,7 @@ class AdaptiveRun {
             }
             record(t, y, seg);
             dfdt0 = dfdt1;
+            k1 = st.k7; // eq_.rate(y, seg): y is the step's solution
         }
     }
 
