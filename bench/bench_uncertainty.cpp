@@ -3,9 +3,11 @@
 // default 1e-10, on 1 thread and on all cores (median of repeated runs). Also checks
 // that the fingerprint of the samples is the same for every thread count. --compare N:
 // instead, the per-sample error of the Monte Carlo's events located to rtol against
-// round-off, on N samples.
+// round-off, on N samples. --compare N --dump FILE: this build's N samples into FILE;
+// --compare N --against FILE: this build's N samples against those of FILE (written by
+// another build: a change that is not bit-identical, measured against the old way).
 //   bench_uncertainty [--samples N] [--repeat R] [--slab S] [--rtol X] [--threads J]
-//                     [--compare N] [--out FILE.md] CASE.toml...
+//                     [--compare N [--dump FILE] [--against FILE]] [--out FILE.md] CASE.toml...
 #include "rockshed/core/parallel.hpp"
 #include "rockshed/core/statistics.hpp"
 #include "rockshed/core/uncertainty.hpp"
@@ -17,10 +19,13 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <ctime>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -67,52 +72,93 @@ std::string error_row(OutputError& e, const rockshed::core::MonteCarloSettings& 
                        r.stddev / 1e3 / r.mean);
 }
 
-/// The Monte Carlo's faster settings against the full-accuracy ones on the same samples:
-/// events located to rtol (MonteCarloSettings::events_to_rtol) against round-off.
-std::string compare_events(const rockshed::input::CaseFile& study, const std::string& file,
-                           std::size_t samples) {
-    auto settings = study.uncertainty->settings;
-    settings.samples = samples;
-    settings.keep_samples = true;
-    const auto run = [&](bool events_to_rtol) {
-        auto s = settings;
-        s.events_to_rtol = events_to_rtol;
-        return rockshed::core::run_monte_carlo(study.model->impact_model, study.model->shape,
-                                               study.uncertainty->solver, study.uncertainty->inputs,
-                                               s);
-    };
-    const auto fast = run(true), reference = run(false);
-    std::vector<OutputError> out{{"first-wave F_f", {}, {}},      {"first-wave S", {}, {}},
-                                 {"first-wave duration", {}, {}}, {"transmitted F_t", {}, {}},
-                                 {"finite-cushion F_f", {}, {}},  {"finite-cushion S", {}, {}},
-                                 {"finite-cushion F_t", {}, {}}};
-    for (std::size_t i = 0; i < fast.outputs.size(); ++i) {
-        const auto &a = fast.outputs[i], &b = reference.outputs[i];
-        const auto add = [&](std::size_t k, double x, double y) {
-            out[k].fast.push_back(x), out[k].reference.push_back(y);
-        };
-        add(0, a.peak_force, b.peak_force);
-        add(1, a.penetration, b.penetration);
-        add(2, a.first_wave_duration, b.first_wave_duration);
-        if (a.peak_transmitted_force && b.peak_transmitted_force)
-            add(3, *a.peak_transmitted_force, *b.peak_transmitted_force);
-        if (a.finite_cushion && b.finite_cushion) {
-            add(4, a.finite_cushion->peak_block_force, b.finite_cushion->peak_block_force);
-            add(5, a.finite_cushion->penetration, b.finite_cushion->penetration);
-            add(6, a.finite_cushion->peak_transmitted_force,
-                b.finite_cushion->peak_transmitted_force);
-        }
+/// The outputs the comparisons look at, per sample (NaN where a sample has none).
+constexpr std::size_t compared_outputs = 7;
+constexpr std::array<const char*, compared_outputs> compared_names = {
+    "first-wave F_f",     "first-wave S",     "first-wave duration", "transmitted F_t",
+    "finite-cushion F_f", "finite-cushion S", "finite-cushion F_t"};
+using SampleValues = std::vector<std::array<double, compared_outputs>>;
+
+SampleValues sample_values(const rockshed::core::MonteCarloResult& res) {
+    SampleValues out;
+    const double none = std::numeric_limits<double>::quiet_NaN();
+    for (const auto& o : res.outputs) {
+        const auto& fc = o.finite_cushion;
+        out.push_back({o.peak_force, o.penetration, o.first_wave_duration,
+                       o.peak_transmitted_force.value_or(none), fc ? fc->peak_block_force : none,
+                       fc ? fc->penetration : none, fc ? fc->peak_transmitted_force : none});
     }
+    return out;
+}
+
+/// The table of per-sample differences, `fast` against `reference` (the same samples).
+std::string error_table(const std::string& title, const SampleValues& fast,
+                        const SampleValues& reference,
+                        const rockshed::core::MonteCarloSettings& settings) {
+    std::vector<OutputError> out;
+    for (const char* name : compared_names)
+        out.push_back({name, {}, {}});
+    for (std::size_t i = 0; i < std::min(fast.size(), reference.size()); ++i)
+        for (std::size_t k = 0; k < compared_outputs; ++k)
+            if (!std::isnan(fast[i][k]) && !std::isnan(reference[i][k]))
+                out[k].fast.push_back(fast[i][k]), out[k].reference.push_back(reference[i][k]);
     std::string md = fmt::format(
-        "\n{}: {} samples, events located to rtol = {:g} against round-off (relative "
-        "differences; the mean's sampling error is that of 1e6 samples, s/(1000 mean)).\n\n"
-        "| output | samples | max per sample | median per sample | mean | quantiles {} | "
-        "sampling error of the mean (1e6) |\n|---|---:|---:|---:|---:|---|---:|\n",
-        file, samples, study.uncertainty->solver.rtol, fmt::join(settings.probabilities, "/"));
+        "\n{} (relative differences; the mean's sampling error is that of 1e6 samples, "
+        "s/(1000 mean)).\n\n| output | samples | max per sample | median per sample | mean | "
+        "quantiles {} | sampling error of the mean (1e6) |\n|---|---:|---:|---:|---:|---|---:|\n",
+        title, fmt::join(settings.probabilities, "/"));
     for (auto& e : out)
         if (e.fast.size() >= 2)
             md += error_row(e, settings);
     return md;
+}
+
+/// The case's Monte Carlo on `samples` samples, every sample kept.
+rockshed::core::MonteCarloResult run_kept(const rockshed::input::CaseFile& study,
+                                          std::size_t samples, bool events_to_rtol) {
+    auto s = study.uncertainty->settings;
+    s.samples = samples;
+    s.keep_samples = true;
+    s.events_to_rtol = events_to_rtol;
+    return rockshed::core::run_monte_carlo(study.model->impact_model, study.model->shape,
+                                           study.uncertainty->solver, study.uncertainty->inputs, s);
+}
+
+/// The Monte Carlo's faster settings against the full-accuracy ones on the same samples:
+/// events located to rtol (MonteCarloSettings::events_to_rtol) against round-off.
+std::string compare_events(const rockshed::input::CaseFile& study, const std::string& file,
+                           std::size_t samples) {
+    const auto fast = run_kept(study, samples, true), reference = run_kept(study, samples, false);
+    return error_table(fmt::format("{}: {} samples, events located to rtol = {:g} against "
+                                   "round-off",
+                                   file, samples, study.uncertainty->solver.rtol),
+                       sample_values(fast), sample_values(reference), study.uncertainty->settings);
+}
+
+/// Another build's samples against this one's: `--dump FILE` writes this build's (hex
+/// floats, one sample a line), `--against FILE` compares this build with such a file.
+void dump_samples(const SampleValues& values, const std::string& file) {
+    std::string text;
+    for (const auto& row : values) {
+        for (std::size_t k = 0; k < compared_outputs; ++k)
+            text += fmt::format("{}{:a}", k ? " " : "", row[k]);
+        text += "\n";
+    }
+    rockshed::files::write_file_atomically(file, text);
+}
+
+SampleValues read_samples(const std::string& file) {
+    std::ifstream in(file);
+    SampleValues out;
+    std::string word;
+    std::array<double, compared_outputs> row{};
+    std::size_t k = 0;
+    while (in >> word) {
+        row[k] = std::strtod(word.c_str(), nullptr); // hex floats and nan, exactly
+        if (++k == compared_outputs)
+            out.push_back(row), k = 0;
+    }
+    return out;
 }
 
 } // namespace
@@ -124,6 +170,7 @@ int main(int argc, char** argv) {
     double only_rtol = 0.0;    // 0: both rtol values
     unsigned only_threads = 0; // 0: 1 thread and all cores
     std::size_t compare_samples = 0;
+    std::string dump_file, against_file; // another build's samples: --dump, --against
     std::vector<std::string> cases;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -135,6 +182,10 @@ int main(int argc, char** argv) {
             out_file = argv[++i];
         else if (a == "--compare" && i + 1 < argc)
             compare_samples = std::stoul(argv[++i]); // the error of the faster settings
+        else if (a == "--dump" && i + 1 < argc)
+            dump_file = argv[++i];
+        else if (a == "--against" && i + 1 < argc)
+            against_file = argv[++i];
         else if (a == "--rtol" && i + 1 < argc)
             only_rtol = std::stod(argv[++i]);
         else if (a == "--threads" && i + 1 < argc)
@@ -148,7 +199,8 @@ int main(int argc, char** argv) {
         fmt::print(
             stderr,
             "usage: bench_uncertainty [--samples N] [--repeat R] [--slab transmitted|'finite "
-            "cushion'|both] [--rtol 1e-6|1e-10] [--threads 1|ALL] [--compare N] [--out FILE.md] "
+            "cushion'|both] [--rtol 1e-6|1e-10] [--threads 1|ALL] [--compare N [--dump FILE] "
+            "[--against FILE]] [--out FILE.md] "
             "CASE.toml...\n");
         return 2;
     }
@@ -169,6 +221,17 @@ int main(int argc, char** argv) {
         if (!study.uncertainty) {
             fmt::print(stderr, "{}: no [uncertainty] table\n", file);
             return 1;
+        }
+        if (compare_samples > 0 && (!dump_file.empty() || !against_file.empty())) {
+            const SampleValues mine = sample_values(run_kept(study, compare_samples, true));
+            if (!dump_file.empty())
+                dump_samples(mine, dump_file);
+            if (!against_file.empty())
+                fmt::print("{}", error_table(fmt::format("{}: {} samples, this build against {}",
+                                                         file, compare_samples, against_file),
+                                             mine, read_samples(against_file),
+                                             study.uncertainty->settings));
+            continue;
         }
         if (compare_samples > 0) {
             fmt::print("{}", compare_events(study, file, compare_samples));
