@@ -129,14 +129,17 @@ class TravelKernel {
 
 /// q(x) = (1 − e^{−x})/x: for x ≤ 0.1 (the step keeps x = Z dt/M ≤ dt/τ_b ≤ 1/20) its
 /// Taylor series Σ (−x)^k/(k+1)! to k = 8, truncated below 3e-16 relative; else exactly.
+/// The series by Estrin's scheme (pairs, then powers x², x⁴): 4 dependent multiply-adds
+/// where Horner's takes 8 (q is on the step's critical path); within 4e-16 of the closed
+/// form (tests/core/test_wave_column.cpp).
 inline double relaxation_weight(double x) {
     if (!(x <= 0.1))
         return -std::expm1(-x) / x;
-    double q = 1.0 / 362880.0; // 1/9!
-    for (const double inverse_factorial : {1.0 / 40320.0, 1.0 / 5040.0, 1.0 / 720.0, 1.0 / 120.0,
-                                           1.0 / 24.0, 1.0 / 6.0, 1.0 / 2.0, 1.0})
-        q = inverse_factorial - x * q; // Horner in −x
-    return q;
+    const double x2 = x * x, x4 = x2 * x2;
+    const double p01 = 1.0 - x * (1.0 / 2.0), p23 = 1.0 / 6.0 - x * (1.0 / 24.0);
+    const double p45 = 1.0 / 120.0 - x * (1.0 / 720.0), p67 = 1.0 / 5040.0 - x * (1.0 / 40320.0);
+    const double p03 = p01 + x2 * p23, p47 = p45 + x2 * p67;
+    return p03 + x4 * (p47 + x4 * (1.0 / 362880.0));
 }
 
 /// The returning wave's share φ(b, s) of core::returning_share, looked up inline (the

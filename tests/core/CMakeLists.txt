@@ -19,6 +19,7 @@ rockshed_add_test_suite(test_core
     test_hash.cpp
     test_statistics.cpp
     test_transmitted_force.cpp
+    test_wave_column.cpp
     test_finite_cushion.cpp
     test_slab_pressure.cpp
   LIBS rockshed::core)
