@@ -18,13 +18,17 @@ namespace {
 
 using namespace uncertainty_detail;
 
-/// The finite cushion of one sample, peaks only (docs/model.md, "The finite cushion").
-FiniteCushionOutput finite_cushion_output(const ImpactModel& model, const ImpactSummary& first_wave,
+/// The finite cushion of one sample, peaks only (docs/model.md, "The finite cushion"), as
+/// core::finite_cushion runs it: `d` holds the sample's model (not copied again); its
+/// calibrated constants and the settings are set here.
+FiniteCushionOutput finite_cushion_output(FiniteCushionDefinition& d,
+                                          const ImpactSummary& first_wave,
                                           const MonteCarloSettings& settings) {
-    FiniteCushionSettings fs;
-    fs.peak_only = true;
-    fs.steps_per_travel = settings.finite_cushion_steps_per_travel;
-    const FiniteCushionResult f = finite_cushion(model, first_wave, fs);
+    d.constants = calibrated_finite_cushion_constants(d.model.block.dimension);
+    d.settings = FiniteCushionSettings{};
+    d.settings.peak_only = true;
+    d.settings.steps_per_travel = settings.finite_cushion_steps_per_travel;
+    const FiniteCushionResult f = simulate_finite_cushion(d, first_wave);
     return {f.peak_block_force, f.penetration, f.peak_transmitted_force, f.regime,
             f.within_validated_range};
 }
@@ -42,7 +46,7 @@ std::string describe(const std::vector<ParameterValue>& values) {
 
 /// What one sample's model runs give (the governing posture's, with a sizing envelope).
 struct SampleModels {
-    ImpactModel model; ///< the sample's block and cushion
+    FiniteCushionDefinition sample; ///< the sample's block and cushion (`model`)
     ImpactSummary first_wave;
     std::optional<TransmissionResult> slab;
     std::optional<FiniteCushionOutput> finite;
@@ -54,8 +58,9 @@ SampleModels run_sample_models(const ImpactModel& base, const ShapeParameters& s
                                const MonteCarloSettings& settings,
                                const std::vector<ParameterValue>& values) {
     ShapeParameters shape_i = shape; // with_parameters sets the drawn shape parameters here
-    SampleModels out{with_parameters(base, shape_i, values, inputs.sizing), {}, {}, {}};
-    const ImpactModel& model = out.model;
+    SampleModels out;
+    out.sample.model = with_parameters(base, shape_i, values, inputs.sizing);
+    const ImpactModel& model = out.sample.model;
     TransmissionSettings ts;
     ts.keep_waveform = false;
     ts.peak_only = true; // the statistics need the peak only
@@ -74,8 +79,9 @@ SampleModels run_sample_models(const ImpactModel& base, const ShapeParameters& s
         out.first_wave = env.governing_posture().first_wave;
         out.slab = env.governing_posture().slab;
         if (finite) { // the sample's (governing) block for the finite cushion
-            ImpactModel governing = model;
-            governing.block.profile = make_profile(env.governing_posture().shape);
+            FiniteCushionDefinition governing;
+            governing.model = model;
+            governing.model.block.profile = make_profile(env.governing_posture().shape);
             out.finite = finite_cushion_output(governing, out.first_wave, settings);
         }
         return out;
@@ -84,7 +90,7 @@ SampleModels run_sample_models(const ImpactModel& base, const ShapeParameters& s
     if (settings.transmitted_force)
         out.slab = slab_load(model, out.first_wave, ts);
     if (finite)
-        out.finite = finite_cushion_output(model, out.first_wave, settings);
+        out.finite = finite_cushion_output(out.sample, out.first_wave, settings);
     return out;
 }
 
@@ -105,7 +111,7 @@ SampleRun run_sample(const ImpactModel& base, const ShapeParameters& shape,
         throw ComputationError("Monte Carlo sample " + std::to_string(i) + " (" + describe(values) +
                                "): " + e.what());
     }
-    const ImpactModel& model = ran->model;
+    const ImpactModel& model = ran->sample.model;
     const ImpactSummary& r = ran->first_wave;
     const std::optional<TransmissionResult>& slab = ran->slab;
     SampleOutput& o = run.output;
