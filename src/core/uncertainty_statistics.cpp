@@ -5,8 +5,12 @@
 #include "uncertainty_sampling.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rockshed::core {
@@ -69,6 +73,45 @@ Ranks binomial_ranks(std::size_t n, double p, double confidence) {
     if (u == 0 || u > n)
         throw ParameterError("samples", what);
     return {l, u};
+}
+
+// Finite values ascending, as std::sort orders them (the same sequence: for finite doubles
+// the ascending order is unique but for the sign of a zero). A Monte Carlo's 1e6 values by
+// an LSD radix sort on their bits, byte by byte, skipping the bytes all values share (linear
+// in the count, where std::sort's n log n was some 2 % of a 1e6-sample run); fewer (below
+// 2^15) by std::sort.
+void sort_values(std::vector<double>& v) {
+    constexpr std::size_t radix_from = 1u << 15;
+    if (v.size() < radix_from) {
+        std::sort(v.begin(), v.end());
+        return;
+    }
+    // The key: the bits of x with the sign bit flipped for x >= 0 and all bits flipped for
+    // x < 0 ascend as x does.
+    std::vector<std::uint64_t> key(v.size()), spare(v.size());
+    std::array<std::array<std::size_t, 256>, 8> count{};
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        std::uint64_t b = 0;
+        std::memcpy(&b, &v[i], sizeof b);
+        key[i] = b >> 63 ? ~b : b | (std::uint64_t{1} << 63);
+        for (int d = 0; d < 8; ++d)
+            ++count[d][(key[i] >> (8 * d)) & 0xff];
+    }
+    for (int d = 0; d < 8; ++d) {
+        std::array<std::size_t, 256>& c = count[d];
+        if (*std::max_element(c.begin(), c.end()) == v.size())
+            continue; // every value has this byte: the pass would not move any
+        std::size_t start = 0;
+        for (std::size_t& n : c)
+            start += std::exchange(n, start); // the bucket's first place
+        for (const std::uint64_t k : key)
+            spare[c[(k >> (8 * d)) & 0xff]++] = k;
+        key.swap(spare);
+    }
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        const std::uint64_t b = key[i] >> 63 ? key[i] & ~(std::uint64_t{1} << 63) : ~key[i];
+        std::memcpy(&v[i], &b, sizeof b);
+    }
 }
 
 // Before sorting (a NaN breaks the order).
@@ -168,7 +211,7 @@ SampleStatistics summarize_with_exceedances(std::vector<double> values, std::siz
                                             const std::vector<double>& probabilities,
                                             double confidence) {
     require_finite(values);
-    std::sort(values.begin(), values.end());
+    sort_values(values);
     SampleStatistics s = moments(values, confidence);
     add_quantiles(s, values, exceeding, probabilities, confidence);
     return s;
@@ -177,7 +220,7 @@ SampleStatistics summarize_with_exceedances(std::vector<double> values, std::siz
 SampleStatistics summarize(std::vector<double> v, const std::vector<double>& probabilities,
                            double confidence) {
     require_finite(v);
-    std::sort(v.begin(), v.end());
+    sort_values(v);
     SampleStatistics s = moments(v, confidence);
     add_quantiles(s, v, 0, probabilities, confidence);
     return s;

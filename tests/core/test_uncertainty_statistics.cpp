@@ -139,4 +139,31 @@ TEST_SUITE("core/uncertainty_statistics") {
         // Dropping the 20 (the statistics before) put the 85 % quantile inside the values.
         CHECK(summarize(v, {0.85}).quantiles[0].value == Approx(68.15));
     }
+    TEST_CASE("a large sample (the radix sort) gives the order statistics of std::sort") {
+        // 50000 values (above the radix sort's threshold): mixed signs, repeats, a wide
+        // range of exponents; the quantiles' interpolation (definition 7) on std::sort's order.
+        std::vector<double> v;
+        for (int i = 0; i < 50000; ++i) {
+            const double x = std::sin(1.0 + 0.37 * i) * std::exp(0.001 * (i % 9000));
+            v.push_back(i % 7 == 0 ? std::round(x) : x);
+        }
+        std::vector<double> sorted = v;
+        std::sort(sorted.begin(), sorted.end());
+        const std::vector<double> ps = {0.05, 0.5, 0.99};
+        const SampleStatistics s = summarize(v, ps, 0.95);
+        CHECK(s.min == sorted.front());
+        CHECK(s.max == sorted.back());
+        for (std::size_t k = 0; k < ps.size(); ++k) {
+            const double h = (static_cast<double>(sorted.size()) - 1.0) * ps[k];
+            const auto i = static_cast<std::size_t>(std::floor(h));
+            const double f = h - static_cast<double>(i);
+            CHECK(s.quantiles[k].value == sorted[i] + f * (sorted[i + 1] - sorted[i]));
+        }
+        // The mean against a sum in long double (the values cancel: a plain double sum would
+        // lose digits the compensated one keeps).
+        long double sum = 0.0L;
+        for (const double x : sorted)
+            sum += x;
+        CHECK(s.mean == Approx(static_cast<double>(sum / 50000.0L)).epsilon(1e-12));
+    }
 } // TEST_SUITE
