@@ -72,22 +72,15 @@ double disc_return_share_quadrature(double u) {
     return std::clamp(2.0 / (u * u) * phi, 0.0, 1.0);
 }
 
-/// A share tabulated once on u in [0, table_max] (linear interpolation), with the disc's
-/// edge loss 2/(√(2π) u) beyond (its perimeter 2πb times s/√(2π) over its area πb²).
-/// Built on first use as a function-local static (thread-safe, no lock afterwards).
+/// A share tabulated once on u in [0, table_max], `Points` points; looked up (linear
+/// interpolation, and beyond the table the disc's edge loss 2/(√(2π) u): its perimeter 2πb
+/// times s/√(2π) over its area πb²) by wave_detail::ReturnShare. Built on first use as a
+/// function-local static (thread-safe, no lock afterwards).
 template <int Points> class ShareTable {
   public:
     template <typename F> explicit ShareTable(F exact) {
         for (int k = 0; k < Points; ++k)
             value_[k] = exact(disc_table_max * k / (Points - 1));
-    }
-    double operator()(double u) const {
-        if (u >= disc_table_max)
-            return std::max(0.0, 1.0 - 2.0 / (std::sqrt(2.0 * pi) * u));
-        const double pos = u * ((Points - 1) / disc_table_max);
-        const int k = std::min(static_cast<int>(pos), Points - 2);
-        const double f = pos - k;
-        return (1.0 - f) * value_[k] + f * value_[k + 1];
     }
     const double* values() const { return value_.data(); }
 

@@ -1,8 +1,9 @@
 #pragma once
 // The wave column's parts shared by the transmitted-force model (transmitted_force.cpp)
 // and the finite-cushion model (finite_cushion.cpp): the travel kernel (a delay line and
-// a chain of first-order lags) and the block's exact relaxation weight. Private to
-// rockshed::core (docs/model.md, "The transmitted force").
+// a chain of first-order lags), the block's exact relaxation weight and the returning
+// wave's share φ looked up inline. Private to rockshed::core (docs/model.md, "The
+// transmitted force").
 #include "rockshed/core/geometry.hpp"
 #include "rockshed/core/units.hpp"
 
