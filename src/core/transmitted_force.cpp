@@ -40,7 +40,7 @@ double strip_share_within(double b, double s, double R) {
 /// (the Rice distribution of the landing radius). Tabulated once by Gauss–Legendre
 /// quadrature on u in [0, 12]; above, the edge loss 2/(√(2π) u) (the strip's too).
 constexpr int disc_table_points = 97;
-constexpr double disc_table_max = 12.0;
+constexpr double disc_table_max = wave_detail::ReturnShare::table_max;
 
 double disc_return_share_quadrature(double u) {
     // 24-point Gauss–Legendre on [0, 1] in each of r/b and ρ/b (s = 1, b = u).
@@ -72,38 +72,27 @@ double disc_return_share_quadrature(double u) {
     return std::clamp(2.0 / (u * u) * phi, 0.0, 1.0);
 }
 
-/// A share tabulated once on u in [0, table_max] (linear interpolation), with the disc's
-/// edge loss 2/(√(2π) u) beyond (its perimeter 2πb times s/√(2π) over its area πb²).
-/// Built on first use as a function-local static (thread-safe, no lock afterwards).
+/// A share tabulated once on u in [0, table_max], `Points` points; looked up (linear
+/// interpolation, and beyond the table the disc's edge loss 2/(√(2π) u): its perimeter 2πb
+/// times s/√(2π) over its area πb²) by wave_detail::ReturnShare. Built on first use as a
+/// function-local static (thread-safe, no lock afterwards).
 template <int Points> class ShareTable {
   public:
     template <typename F> explicit ShareTable(F exact) {
         for (int k = 0; k < Points; ++k)
             value_[k] = exact(disc_table_max * k / (Points - 1));
     }
-    double operator()(double u) const {
-        if (u >= disc_table_max)
-            return std::max(0.0, 1.0 - 2.0 / (std::sqrt(2.0 * pi) * u));
-        const double pos = u * ((Points - 1) / disc_table_max);
-        const int k = std::min(static_cast<int>(pos), Points - 2);
-        const double f = pos - k;
-        return (1.0 - f) * value_[k] + f * value_[k + 1];
-    }
+    const double* values() const { return value_.data(); }
 
   private:
     std::array<double, Points> value_{};
 };
 
-/// The disc's table, built on first use (out of line: the lookup below stays small enough
-/// to inline into the slab models' steps).
-[[gnu::noinline]] const ShareTable<disc_table_points>& disc_share_table() {
+/// The disc's table, built on first use.
+const ShareTable<disc_table_points>& disc_share_table() {
     static const ShareTable<disc_table_points> table(
         [](double x) { return x == 0.0 ? 0.0 : disc_return_share_quadrature(x); });
     return table;
-}
-
-inline double disc_return_share(double u) {
-    return disc_share_table()(u);
 }
 
 /// 2D, u = b/s: strip_share_within(b, s, b) in closed form, with w = 2b/s = 2u:
@@ -119,17 +108,11 @@ double strip_return_share_exact(double u) {
                       0.0, 1.0);
 }
 
-double strip_return_share(double u) {
-    constexpr int points = 8193;
-    static const ShareTable<points> table(strip_return_share_exact);
-    if (u >= disc_table_max)
-        return strip_return_share_exact(u);
-    return table(u);
-}
+constexpr int strip_table_points = 8193;
 
-/// φ as a function of u = b/s ≥ 0 (the coupled run's per-step form, without the checks).
-double returning_share_of(double u, Dimension dim) {
-    return dim == Dimension::Plane2D ? strip_return_share(u) : disc_return_share(u);
+const ShareTable<strip_table_points>& strip_share_table() {
+    static const ShareTable<strip_table_points> table(strip_return_share_exact);
+    return table;
 }
 
 /// The footprint's half-width (3D: radius) from the projected area A'.
@@ -145,6 +128,21 @@ void check_range(const char* key, double v, double lo, double hi, const char* wh
 }
 
 } // namespace
+
+namespace wave_detail {
+
+ReturnShare::ReturnShare(Dimension dim) : strip_(dim == Dimension::Plane2D) {
+    const int points = strip_ ? strip_table_points : disc_table_points;
+    values_ = strip_ ? strip_share_table().values() : disc_share_table().values();
+    scale_ = (points - 1) / disc_table_max;
+    last_interval_ = points - 2;
+}
+
+double ReturnShare::strip_share_beyond(double u) {
+    return strip_return_share_exact(u);
+}
+
+} // namespace wave_detail
 
 void TransmissionConstants::validate() const {
     check_range("travel_speed_ratio", travel_speed_ratio, 0.0, 100.0, "k_c");
@@ -179,7 +177,7 @@ double returning_share(double b, double s, Dimension dim) {
         return 0.0;
     if (s <= 0.0)
         return 1.0;
-    return returning_share_of(b / s, dim);
+    return wave_detail::ReturnShare(dim).of(b / s);
 }
 
 LoadSpread load_spread(double b, double s, double force, Dimension dim) {
@@ -357,10 +355,12 @@ class CoupledColumn {
 
     /// The forces at step n, fed into both kernels.
     Forces step_forces(std::size_t n) {
-        const double step = static_cast<double>(n);
+        const double step = wave_detail::step_position(n);
         const Contact here = contact_at(S_);
-        const double Ft = 2.0 * amplitude_ * down_.delayed(step); // rigid slab: stress doubled
-        const double Nu = returning(step, here.radius);
+        // Both kernels have the same shape and are fed in lockstep: one look-up for both.
+        const TravelKernel::Tap now = down_.tap(step, down_.delay_steps());
+        const double Ft = 2.0 * amplitude_ * down_.at(now); // rigid slab: stress doubled
+        const double Nu = returning(up_.at(now), here.radius);
         const double Ff = std::max(0.0, here.impedance * v_ + 2.0 * Nu); // no tension at the block
         const double Nd = std::max(0.0, Ff - Nu);
         down_.push(Nd);
@@ -374,7 +374,8 @@ class CoupledColumn {
         const double v_old = v_;
         const Contact mid = contact_at(S_ + 0.5 * v_ * dt_);
         if (block_force > 0.0 && mid.impedance > 0.0) {
-            const double Nu_mid = returning(static_cast<double>(n) + 0.5, mid.radius);
+            const double Nu_mid =
+                returning(up_.delayed(wave_detail::step_position(n) + 0.5), mid.radius);
             // v relaxes to (M g − 2 N_u)/Z: v' = v e^{−x} + (g − 2 N_u/M) dt q, x = Z dt/M,
             // q = (1 − e^{−x})/x, e^{−x} = 1 − x q.
             const double x = mid.impedance * dt_ * inverse_mass_;
@@ -399,17 +400,18 @@ class CoupledColumn {
         const double b = profile_.radius_on_segment(depth, profile_.segment_index(depth));
         return Contact{c_ * (dim_ == Dimension::Plane2D ? 2.0 * b : pi * b * b), b};
     }
-    /// N_u: the returning wave on the footprint at step position `step`, the share φ
-    /// (returning_share(b, 2 T tan β, dim)) needed only once a returning wave is there.
-    double returning(double step, double radius) const {
-        const double Nu_raw = amplitude_ * up_.delayed(step);
-        return Nu_raw > 0.0 ? returning_share_of(radius * inverse_return_sd_, dim_) * Nu_raw : 0.0;
+    /// N_u: the returning wave on the footprint from the up kernel's output `up`, the share
+    /// φ (returning_share(b, 2 T tan β, dim)) needed only once a returning wave is there.
+    double returning(double up, double radius) const {
+        const double Nu_raw = amplitude_ * up;
+        return Nu_raw > 0.0 ? share_.of(radius * inverse_return_sd_) * Nu_raw : 0.0;
     }
 
     const BlockProfile& profile_;
     Dimension dim_;
     double c_, g_, inverse_mass_, amplitude_, inverse_return_sd_, dt_;
     TravelKernel down_, up_;
+    wave_detail::ReturnShare share_{dim_}; ///< φ's table
     double S_ = 0.0, v_;
 };
 
@@ -521,7 +523,7 @@ TransmissionResult simulate_transmission(const ImpactModel& model, const ImpactS
     if (settings.keep_waveform)
         r.waveform.reserve(st.steps + 1);
     for (std::size_t n = 0; n <= st.steps; ++n) {
-        const double t = static_cast<double>(n) * st.dt;
+        const double t = wave_detail::step_position(n) * st.dt;
         const double S = column.penetration(), v = column.velocity();
         const CoupledColumn::Forces f = column.step_forces(n);
         r.steps = static_cast<long>(n) + 1;
