@@ -246,12 +246,13 @@ double objective(const std::vector<Scene>& scenes, const core::FiniteCushionCons
     return n ? sum_t / n + max_t + sum_f / n + max_f + sum_w / nw : 0.0;
 }
 
-/// Nelder–Mead (bench/fit_tools.hpp) on (k_c, κ, λ, c_s, tan β_r) in log coordinates, and
-/// with Extra = 1 also tan φ (the bearing's friction angle: a look, --fit-phi).
-template <std::size_t Extra>
+/// Nelder–Mead (bench/fit_tools.hpp) on (k_c, κ, λ, c_s, tan β_r, tan β_f) in log
+/// coordinates; with Eta = 1 also η (the footprint's spread of path lengths, when the start
+/// has one); with Phi = 1 also tan φ (the bearing's friction angle: a look, --fit-phi).
+template <std::size_t Eta, std::size_t Phi>
 core::FiniteCushionConstants fit(const std::vector<Scene>& scenes,
                                  core::FiniteCushionConstants start) {
-    using P = std::array<double, 6 + Extra>;
+    using P = std::array<double, 6 + Eta + Phi>;
     const auto make = [&](const P& p) {
         core::FiniteCushionConstants k = start;
         k.travel_speed_ratio = std::exp(p[0]);
@@ -260,8 +261,10 @@ core::FiniteCushionConstants fit(const std::vector<Scene>& scenes,
         k.layer_stiffness_ratio = std::exp(p[3]);
         k.return_spread_angle = std::atan(std::exp(p[4]));
         k.flat_return_spread_angle = std::atan(std::exp(p[5]));
-        if constexpr (Extra == 1)
-            k.friction_angle = std::atan(std::exp(p[6]));
+        if constexpr (Eta == 1)
+            k.footprint_spread = std::min(99.0, std::exp(p[6]));
+        if constexpr (Phi == 1)
+            k.friction_angle = std::atan(std::exp(p[6 + Eta]));
         return k;
     };
     P x0{};
@@ -269,10 +272,20 @@ core::FiniteCushionConstants fit(const std::vector<Scene>& scenes,
     x0[2] = std::log(start.damping_length), x0[3] = std::log(start.layer_stiffness_ratio);
     x0[4] = std::log(std::tan(start.return_spread_angle));
     x0[5] = std::log(std::tan(start.flat_return_spread_angle));
-    if constexpr (Extra == 1)
-        x0[6] = std::log(std::tan(start.friction_angle));
-    return make(bench::nelder_mead<6 + Extra>(
+    if constexpr (Eta == 1)
+        x0[6] = std::log(start.footprint_spread);
+    if constexpr (Phi == 1)
+        x0[6 + Eta] = std::log(std::tan(start.friction_angle));
+    return make(bench::nelder_mead<6 + Eta + Phi>(
         [&](const P& p) { return objective(scenes, make(p)); }, x0, 0.25, 400, 1e-7));
+}
+
+/// The fit with η in it when the start has a footprint spread (η > 0), else without.
+core::FiniteCushionConstants fit_all(const std::vector<Scene>& scenes,
+                                     const core::FiniteCushionConstants& start, bool with_phi) {
+    if (start.footprint_spread > 0.0)
+        return with_phi ? fit<1, 1>(scenes, start) : fit<1, 0>(scenes, start);
+    return with_phi ? fit<0, 1>(scenes, start) : fit<0, 0>(scenes, start);
 }
 
 /// A look at a 3D calibration of the layer's modulus c_s alone (Nelder–Mead on log c_s),
@@ -308,6 +321,24 @@ double fit_spread(const std::vector<Scene>& scenes, const core::FiniteCushionCon
     return per_scene.empty() ? std::tan(k.spread_angle) : core::median(per_scene);
 }
 
+/// The model's read-out waveforms of one scene, every 1 ms (a look: --dump ID).
+std::string dump_scene(const std::vector<Scene>& scenes, const core::FiniteCushionConstants& k,
+                       const std::string& id) {
+    std::string out;
+    for (const Scene& s : scenes) {
+        if (s.id != id)
+            continue;
+        const Evaluation e = evaluate(s, k);
+        const Readout ff = dem_readout(e.model.waveform, &core::FiniteCushionSample::block_force);
+        const Readout ft =
+            dem_readout(e.model.waveform, &core::FiniteCushionSample::transmitted_force);
+        for (std::size_t i = 1; i < ff.time.size() && i < ft.time.size(); i += 2)
+            out += fmt::format("{} {:.1f} ms F_f {:.0f} kN F_t {:.0f} kN\n", id,
+                               units::to_ms(ff.time[i]), ff.value[i] * 1e-3, ft.value[i] * 1e-3);
+    }
+    return out;
+}
+
 std::string pct(double x) {
     return fmt::format("{:+.1f}", 100.0 * x);
 }
@@ -317,11 +348,11 @@ std::string report(const std::vector<Scene>& scenes, const core::FiniteCushionCo
     std::string out = fmt::format(
         "Constants: k_c = {:.3f}, kappa = {:.3f}, lambda = {:.2f} m, tan beta = {:.3f}, c_s = "
         "{:.3f}, zeta = {:.3f}, layer lag = {:.2f} round trips, tan beta_r = {:.3f}, phi = "
-        "{:.1f} deg, c_b = {:.3f}, eps_m = {:.3f}, tan beta_f = {:.3f}.\n\n",
+        "{:.1f} deg, c_b = {:.3f}, eps_m = {:.3f}, tan beta_f = {:.3f}, eta = {:.3f}.\n\n",
         k.travel_speed_ratio, k.dispersion, k.damping_length, std::tan(k.spread_angle),
         k.layer_stiffness_ratio, k.compacted_fraction, k.layer_lag, std::tan(k.return_spread_angle),
         units::rad_to_deg(k.friction_angle), k.bearing_factor, k.bearing_mobilization,
-        std::tan(k.flat_return_spread_angle));
+        std::tan(k.flat_return_spread_angle), k.footprint_spread);
     out +=
         fmt::format("| scene | Π | in range | regime | DEM F_f [{0}] | model F_f [{0}] | err [%] | "
                     "DEM F_t [{0}] | model F_t [{0}] | err [%] | F_t/F_f DEM | F_t/F_f model | "
@@ -398,12 +429,15 @@ std::string plausibility_3d(const core::FiniteCushionConstants& k) {
 int main(int argc, char** argv) {
     CLI::App app{"The finite-cushion model against the 2D and 3D DEM thickness studies"};
     std::string path2d = std::string(ROCKSHED_SOURCE_DIR) + "/docs/slab/scenes.csv";
-    std::string path3d, out_md;
+    std::string path3d, out_md, dump_id;
     bool do_fit = false, plausibility = false, fit3d_layer_only = false, fit_phi = false,
          skip2d = false;
-    double cs2 = -1.0, lag = -1.0, phi2 = -1.0, phi3 = -1.0, cb = -1.0, eps = -1.0;
+    double cs2 = -1.0, kappa = -1.0, eta2 = -1.0, eta3 = -1.0, lag = -1.0, phi2 = -1.0, phi3 = -1.0,
+           cb = -1.0, eps = -1.0;
     app.add_option("--scenes2d", path2d, "the 2D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--scenes3d", path3d, "the 3D study's scenes.csv")->check(CLI::ExistingFile);
+    app.add_option("--dump", dump_id,
+                   "print the model's read-out waveforms of this scene (a look)");
     app.add_option("--out", out_md, "write the tables (Markdown) to this file");
     app.add_flag("--fit", do_fit, "calibrate each dimension's constants");
     app.add_flag("--fit3d-layer-only", fit3d_layer_only,
@@ -411,6 +445,11 @@ int main(int argc, char** argv) {
     app.add_flag("--plausibility-3d", plausibility,
                  "the 3D constants on the full-scale drop-weight tests' set-ups");
     app.add_option("--cs", cs2, "override c_s (2D and 3D) for a look");
+    app.add_option("--kappa", kappa, "override the dispersion κ (2D and 3D) for a look");
+    app.add_option("--eta2d", eta2,
+                   "override the 2D footprint spread η (0: off; > 0: fitted with --fit)");
+    app.add_option("--eta3d", eta3,
+                   "override the 3D footprint spread η (0: off; > 0: fitted with --fit)");
     app.add_option("--lag", lag, "override the layer's lag in round trips");
     app.add_option("--phi2d", phi2, "override the 2D bearing's friction angle [deg] for a look");
     app.add_option("--phi3d", phi3, "override the 3D bearing's friction angle [deg] for a look");
@@ -430,8 +469,13 @@ int main(int argc, char** argv) {
             core::FiniteCushionConstants k = core::calibrated_finite_cushion_constants(dim);
             if (cs2 >= 0.0)
                 k.layer_stiffness_ratio = cs2;
+            if (kappa >= 0.0)
+                k.dispersion = kappa;
             if (lag >= 0.0)
                 k.layer_lag = lag;
+            const double eta = dim == core::Dimension::Plane2D ? eta2 : eta3;
+            if (eta >= 0.0)
+                k.footprint_spread = eta;
             const double phi = dim == core::Dimension::Plane2D ? phi2 : phi3;
             if (phi >= 0.0)
                 k.friction_angle = units::deg_to_rad(phi);
@@ -441,19 +485,20 @@ int main(int argc, char** argv) {
                 k.bearing_mobilization = eps;
             if (do_fit) {
                 const bool layer_only = dim == core::Dimension::Axisymmetric3D && fit3d_layer_only;
-                k = layer_only ? fit_layer_only(scenes, k)
-                    : fit_phi  ? fit<1>(scenes, k)
-                               : fit<0>(scenes, k);
+                k = layer_only ? fit_layer_only(scenes, k) : fit_all(scenes, k, fit_phi);
                 k.spread_angle = std::atan(fit_spread(scenes, k));
                 fmt::print(
                     "{}: fit objective {:.5f}; k_c {:.6g} kappa {:.6g} lambda {:.6g} c_s {:.6g} "
-                    "tan beta {:.6g} tan beta_r {:.6g} phi {:.4g} deg tan beta_f {:.6g}\n",
+                    "tan beta {:.6g} tan beta_r {:.6g} phi {:.4g} deg tan beta_f {:.6g} eta "
+                    "{:.6g}\n",
                     title, objective(scenes, k), k.travel_speed_ratio, k.dispersion,
                     k.damping_length, k.layer_stiffness_ratio, std::tan(k.spread_angle),
                     std::tan(k.return_spread_angle), units::rad_to_deg(k.friction_angle),
-                    std::tan(k.flat_return_spread_angle));
+                    std::tan(k.flat_return_spread_angle), k.footprint_spread);
             } else
                 fmt::print("{}: objective {:.5f}\n", title, objective(scenes, k));
+            if (!dump_id.empty())
+                fmt::print("{}", dump_scene(scenes, k, dump_id));
             md += "## " + title + "\n\n" + report(scenes, k, unit, to_unit) + "\n";
         };
         if (!skip2d)

@@ -60,6 +60,7 @@ void FiniteCushionConstants::validate() const {
     check_constant("friction_angle", friction_angle, 0.0, 0.5 * pi, true);
     check_constant("bearing_factor", bearing_factor, 0.0, 1e3, true);
     check_constant("bearing_mobilization", bearing_mobilization, 0.0, 10.0, true);
+    check_constant("footprint_spread", footprint_spread, 0.0, 100.0, true);
 }
 
 FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
@@ -158,6 +159,39 @@ BearingFactors bearing_factors(double unit_weight, double phi, Dimension dim) {
 double bearing_pressure(double width, double depth, double unit_weight, double friction_angle,
                         Dimension dim) {
     return bearing_factors(unit_weight, friction_angle, dim).pressure(width, depth);
+}
+
+double footprint_path_spread(double half_width, double column, Dimension dim) {
+    if (!(half_width > 0.0))
+        return 0.0;
+    if (!(column > 0.0))
+        return HUGE_VAL; // no column left: every path is infinitely longer than h
+    const double a = half_width / column;
+    if (dim == Dimension::Axisymmetric3D) {
+        // r² uniform on [0, b²]: Var √(1 + u) for u uniform on [0, q], in a form without
+        // cancellation: q² (s² + 4 s + 1) / (18 (s + 1)⁴), s = √(1 + q)
+        const double q = a * a, s = std::sqrt(1.0 + q);
+        return q * std::sqrt(s * s + 4.0 * s + 1.0) / (std::sqrt(18.0) * (s + 1.0) * (s + 1.0));
+    }
+    // r uniform on [0, b]: E f = (a √(1 + a²) + asinh a)/(2a), E f² = 1 + a²/3; below
+    // a = 0.1 the series a⁴/45 − a⁶/105 + 8 a⁸/1575 (the difference loses its digits there)
+    const double a2 = a * a;
+    if (a < 0.1)
+        return std::sqrt(a2 * a2 * (1.0 / 45.0 - a2 / 105.0 + 8.0 * a2 * a2 / 1575.0));
+    const double mean = (a * std::sqrt(1.0 + a2) + std::asinh(a)) / (2.0 * a);
+    return std::sqrt(std::max(0.0, 1.0 + a2 / 3.0 - mean * mean));
+}
+
+double footprint_dispersion(double kappa, double eta, double half_width, double column,
+                            double thickness, Dimension dim) {
+    if (!(eta > 0.0))
+        return kappa; // off: the kernel's κ alone
+    // The footprint's spread as a time, g τ(S) = g h/(k_c Vσ), over τ(0) = T/(k_c Vσ)
+    const double geometric =
+        eta * footprint_path_spread(half_width, column, dim) * std::max(column, 0.0) / thickness;
+    if (!std::isfinite(geometric))
+        return 0.5;
+    return std::min(0.5, std::hypot(kappa, geometric));
 }
 
 double reaches_slab_bound(double mass, double velocity, double entry_force, double compacted,
@@ -654,7 +688,13 @@ FiniteCushionResult simulate_finite_cushion(const FiniteCushionDefinition& d,
     const double width = dim == Dimension::Plane2D ? a_max : 2.0 * std::sqrt(a_max / pi);
     r.size_ratio = width / T;
     r.compacted_thickness = k.compacted_fraction * T;
-    const KernelShape kernel = wave_detail::kernel_shape(r.travel_time, k.dispersion);
+    // The kernel's dispersion with the footprint's spread of path lengths (off at η = 0),
+    // from the footprint and the column under it at the first wave's peak
+    const double A_p = fw.projected_area_at_peak;
+    const double b_p = dim == Dimension::Plane2D ? 0.5 * A_p : std::sqrt(std::max(A_p, 0.0) / pi);
+    r.travel_dispersion = footprint_dispersion(k.dispersion, k.footprint_spread, b_p,
+                                               T - fw.penetration_at_peak, T, dim);
+    const KernelShape kernel = wave_detail::kernel_shape(r.travel_time, r.travel_dispersion);
     const FiniteStep st = finite_step(d, fw, r.travel_time, kernel);
     FiniteColumn column(d, kernel, r.travel_time, st.dt, st.steps);
     RunTrack track;

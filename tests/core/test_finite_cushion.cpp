@@ -218,6 +218,74 @@ TEST_SUITE("core/finite_cushion") {
         }
     }
 
+    TEST_CASE("footprint_path_spread: the closed forms, their small-footprint limits, none") {
+        const core::Dimension strip = core::Dimension::Plane2D;
+        const core::Dimension disc = core::Dimension::Axisymmetric3D;
+        // a = b/h = 1. 3D: u = (r/h)² uniform on [0, 1], E √(1+u) = (2/3)(2^{3/2} − 1),
+        // E (1+u) = 3/2. 2D: x uniform on [0, 1], E √(1+x²) = (√2 + asinh 1)/2, E (1+x²) = 4/3.
+        const double m3 = 2.0 / 3.0 * (std::pow(2.0, 1.5) - 1.0);
+        CHECK(core::footprint_path_spread(0.7, 0.7, disc) ==
+              Approx(std::sqrt(1.5 - m3 * m3)).epsilon(1e-12));
+        const double m2 = 0.5 * (std::sqrt(2.0) + std::asinh(1.0));
+        CHECK(core::footprint_path_spread(0.7, 0.7, strip) ==
+              Approx(std::sqrt(4.0 / 3.0 - m2 * m2)).epsilon(1e-12));
+        // Small footprints: √(h² + r²)/h − 1 ≈ (r/h)²/2, whose sd over the disc is a²/√48 and
+        // over the strip a²/√45 (relative error O(a²)); continuous across the strip's switch
+        // from the closed form to the series at a = 0.1.
+        for (const double a : {1e-4, 1e-3, 1e-2}) {
+            CHECK(core::footprint_path_spread(a, 1.0, disc) ==
+                  Approx(a * a / std::sqrt(48.0)).epsilon(a));
+            CHECK(core::footprint_path_spread(a, 1.0, strip) ==
+                  Approx(a * a / std::sqrt(45.0)).epsilon(a));
+        }
+        CHECK(core::footprint_path_spread(0.1 * (1.0 - 1e-9), 1.0, strip) ==
+              Approx(core::footprint_path_spread(0.1, 1.0, strip)).epsilon(1e-7));
+        // It grows with b/h; no footprint, no spread; no column left, no finite spread.
+        CHECK(core::footprint_path_spread(0.75, 0.6, disc) >
+              core::footprint_path_spread(0.5, 0.6, disc));
+        CHECK(core::footprint_path_spread(0.0, 0.9, disc) == 0.0);
+        CHECK_FALSE(std::isfinite(core::footprint_path_spread(0.5, 0.0, strip)));
+    }
+
+    TEST_CASE("footprint_dispersion: κ itself when off, κ and the spread in quadrature, ≤ 1/2") {
+        const core::Dimension disc = core::Dimension::Axisymmetric3D;
+        CHECK(core::footprint_dispersion(0.131, 0.0, 0.75, 0.8, 0.9, disc) == 0.131);
+        const double g = core::footprint_path_spread(0.75, 0.8, disc);
+        CHECK(core::footprint_dispersion(0.131, 2.0, 0.75, 0.8, 0.9, disc) ==
+              Approx(std::sqrt(0.131 * 0.131 + std::pow(2.0 * g * 0.8 / 0.9, 2))).epsilon(1e-14));
+        CHECK(core::footprint_dispersion(0.131, 50.0, 0.75, 0.8, 0.9, disc) == 0.5);
+        CHECK(core::footprint_dispersion(0.131, 1.0, 0.75, 0.0, 0.9, disc) == 0.5);
+    }
+
+    TEST_CASE("the footprint's spread: off changes nothing; a short wide pulse's F_t falls") {
+        // A light wide flat block, fast (a short pulse; 3D, D = 1.5 m, 2 t, 25 m/s on 0.9 m):
+        // with η > 0 its F_t falls (the kernel is wider for a spike). A narrow heavy slow
+        // block on a thick cushion (a long pulse, b/h = 1/3) hardly sees it (within 1 %).
+        core::FiniteCushionConstants k =
+            core::calibrated_finite_cushion_constants(core::Dimension::Axisymmetric3D);
+        core::ImpactModel wide = test::paper_scene(core::BlockProfile::flat(1.5, 0.025));
+        wide.block.dimension = core::Dimension::Axisymmetric3D;
+        wide.density = 1700.0, wide.wave_speed = 65.0, wide.impact_velocity = 25.0;
+        core::ImpactModel narrow = wide;
+        narrow.block.profile = core::BlockProfile::flat(1.0, 0.025);
+        narrow.mass = 10000.0, narrow.impact_velocity = 10.0, narrow.thickness = 1.5;
+        core::FiniteCushionConstants on = k;
+        k.footprint_spread = 0.0;
+        on.footprint_spread = 2.0;
+        const core::FiniteCushionResult w0 = run(wide, k), w1 = run(wide, on);
+        const core::FiniteCushionResult d0 =
+            run(wide, core::calibrated_finite_cushion_constants(core::Dimension::Axisymmetric3D));
+        CHECK(w0.travel_dispersion == k.dispersion);
+        CHECK(w0.peak_transmitted_force == d0.peak_transmitted_force);
+        CHECK(w0.peak_block_force == d0.peak_block_force);
+        CHECK(w0.steps == d0.steps);
+        CHECK(w1.travel_dispersion > 1.2 * k.dispersion);
+        CHECK(w1.peak_transmitted_force < 0.95 * w0.peak_transmitted_force);
+        const core::FiniteCushionResult n0 = run(narrow, k), n1 = run(narrow, on);
+        CHECK(n1.peak_transmitted_force == Approx(n0.peak_transmitted_force).epsilon(0.01));
+        CHECK(n1.peak_block_force == Approx(n0.peak_block_force).epsilon(0.01));
+    }
+
     TEST_CASE("a flat face: the peak at first contact is ρ Vσ D v0, whatever T") {
         for (const double T : {0.3, 0.9, 3.0}) {
             core::ImpactModel m = test::paper_scene(core::BlockProfile::flat(1.0), false);
@@ -494,5 +562,9 @@ TEST_SUITE("core/finite_cushion") {
         d.constants.bearing_factor = -1.0;
         CHECK_THROWS_WITH_AS(core::simulate_finite_cushion(d, fw),
                              doctest::Contains("bearing_factor"), ParameterError);
+        d.constants = calibrated2d();
+        d.constants.footprint_spread = -0.5;
+        CHECK_THROWS_WITH_AS(core::simulate_finite_cushion(d, fw),
+                             doctest::Contains("footprint_spread"), ParameterError);
     }
 }

@@ -66,6 +66,9 @@ struct FiniteCushionConstants {
     /// ε_m: the capacity is mobilized linearly up to the penetration S = ε_m B [-], ≥ 0 (0: at
     /// once)
     double bearing_mobilization = 0.0;
+    /// η: the footprint's spread of path lengths added to the travel time's dispersion,
+    /// κ_eff² = κ² + (η g (T − S_p)/T)², g = footprint_path_spread [-], ≥ 0 (0: off, κ alone)
+    double footprint_spread = 0.0;
     void validate() const; ///< ParameterError naming the constant
 };
 
@@ -134,6 +137,7 @@ struct FiniteCushionResult {
     double pulse_ratio = 0.0;            ///< Π of the first wave [-]
     double size_ratio = 0.0;             ///< D/T [-]
     double travel_time = 0.0;            ///< τ(0) = T/(k_c Vσ) [s]
+    double travel_dispersion = 0.0;      ///< κ_eff: the kernel's sd over τ(0) [-]
     double compacted_thickness = 0.0;    ///< h_c = ζ T [m]
     double entry_velocity = 0.0;         ///< reaches_slab: v when T − S = h_c [m/s], else 0
     double entry_force = 0.0;            ///< reaches_slab: F_f then [N | N/m], else 0
@@ -161,6 +165,20 @@ FiniteCushionResult finite_cushion(const ImpactModel& model, const ImpactSummary
 ///   d_q = 1 + 2 tan φ (1 − sin φ)² k, k = S/B (S ≤ B), atan(S/B) beyond.
 double bearing_pressure(double width, double depth, double unit_weight, double friction_angle,
                         Dimension dim);
+
+/// The spread of the path lengths from a footprint of half-width (3D: radius) b [m] to the
+/// slab point under its centre, h [m] below (docs/model.md, "The footprint's spread of path
+/// lengths"): the standard deviation of √(h² + r²)/h over the footprint, r uniform across
+/// the strip (2D) or over the disc's area (3D) [-]. With a = b/h:
+///   3D: g = q √(s² + 4 s + 1) / (√18 (s + 1)²), q = a², s = √(1 + q)   (→ a²/√48)
+///   2D: g² = 1 + a²/3 − [(a √(1 + a²) + asinh a)/(2a)]²                  (→ a²/√45)
+double footprint_path_spread(double half_width, double column, Dimension dim);
+
+/// The travel kernel's dispersion with the footprint's spread added to κ in quadrature, as
+/// times: κ_eff = √(κ² + (η g(b, h) h/T)²), at most 1/2 (the kernel without a pure delay)
+/// [-]; κ itself when η = 0 (bit for bit).
+double footprint_dispersion(double kappa, double eta, double half_width, double column,
+                            double thickness, Dimension dim);
 
 /// The bounding force of the reaches_slab regime [N | N/m]: the block entering the
 /// compacted layer h_c [m] at velocity v [m/s] under the force F0 [N], decelerated to rest
