@@ -76,6 +76,9 @@ FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
     // the settlement at the ultimate load of a loose-to-medium sand is about 5–15 % of B).
     c.bearing_factor = 1.0;       // c_b
     c.bearing_mobilization = 0.1; // ε_m
+    // η: the footprint's spread of path lengths, off in both (docs/model.md, "The footprint's
+    // spread of path lengths": the refits did not fix the short wide pulses it was meant for)
+    c.footprint_spread = 0.0;
     if (dim == Dimension::Plane2D) {
         // φ: the sand of clumps of three discs (the grains' angle 25°, Table 1), loose
         c.friction_angle = 28.0 * pi / 180.0;           // φ [rad]
