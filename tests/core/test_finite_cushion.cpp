@@ -257,7 +257,7 @@ TEST_SUITE("core/finite_cushion") {
         CHECK(core::footprint_dispersion(0.131, 1.0, 0.75, 0.0, 0.9, disc) == 0.5);
     }
 
-    TEST_CASE("the footprint's spread: off changes nothing; a short wide pulse's F_t falls") {
+    TEST_CASE("the footprint's spread: off changes nothing, a short wide pulse's F_t falls") {
         // A light wide flat block, fast (a short pulse; 3D, D = 1.5 m, 2 t, 25 m/s on 0.9 m):
         // with η > 0 its F_t falls (the kernel is wider for a spike). A narrow heavy slow
         // block on a thick cushion (a long pulse, b/h = 1/3) hardly sees it (within 1 %).
