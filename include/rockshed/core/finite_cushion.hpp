@@ -70,6 +70,9 @@ struct FiniteCushionConstants {
     /// the impedance Z = ρ Vσ A_e sees the mean A_e of A' over the last δ (front_area) [-],
     /// [0, 1) (0: off, A_e = A', the paper's contact)
     double front_rise_ratio = 0.0;
+    /// η: the footprint's spread of path lengths added to the travel time's dispersion,
+    /// κ_eff² = κ² + (η g (T − S_p)/T)², g = footprint_path_spread [-], ≥ 0 (0: off, κ alone)
+    double footprint_spread = 0.0;
     void validate() const; ///< ParameterError naming the constant
 };
 
@@ -138,6 +141,7 @@ struct FiniteCushionResult {
     double pulse_ratio = 0.0;            ///< Π of the first wave [-]
     double size_ratio = 0.0;             ///< D/T [-]
     double travel_time = 0.0;            ///< τ(0) = T/(k_c Vσ) [s]
+    double travel_dispersion = 0.0;      ///< κ_eff: the kernel's sd over τ(0) [-]
     double compacted_thickness = 0.0;    ///< h_c = ζ T [m]
     double entry_velocity = 0.0;         ///< reaches_slab: v when T − S = h_c [m/s], else 0
     double entry_force = 0.0;            ///< reaches_slab: F_f then [N | N/m], else 0
@@ -179,6 +183,20 @@ double front_area(const BlockProfile& profile, Dimension dim, double penetration
 /// v = v0 (1 − β (S/δ)²/2), so the peak is 1 − β/2 at S = δ for β ≤ 2/3, else (2/3) √(2/(3β))
 /// inside the ramp [-]; 1 at β = 0.
 double front_rise_peak_ratio(double beta);
+
+/// The spread of the path lengths from a footprint of half-width (3D: radius) b [m] to the
+/// slab point under its centre, h [m] below (docs/model.md, "The footprint's spread of path
+/// lengths"): the standard deviation of √(h² + r²)/h over the footprint, r uniform across
+/// the strip (2D) or over the disc's area (3D) [-]. With a = b/h:
+///   3D: g = q √(s² + 4 s + 1) / (√18 (s + 1)²), q = a², s = √(1 + q)   (→ a²/√48)
+///   2D: g² = 1 + a²/3 − [(a √(1 + a²) + asinh a)/(2a)]²                  (→ a²/√45)
+double footprint_path_spread(double half_width, double column, Dimension dim);
+
+/// The travel kernel's dispersion with the footprint's spread added to κ in quadrature, as
+/// times: κ_eff = √(κ² + (η g(b, h) h/T)²), at most 1/2 (the kernel without a pure delay)
+/// [-]; κ itself when η = 0 (bit for bit).
+double footprint_dispersion(double kappa, double eta, double half_width, double column,
+                            double thickness, Dimension dim);
 
 /// The bounding force of the reaches_slab regime [N | N/m]: the block entering the
 /// compacted layer h_c [m] at velocity v [m/s] under the force F0 [N], decelerated to rest
