@@ -85,10 +85,29 @@ ShapeParameters shape_from_mass(ShapeParameters shape, double mass, double rock_
     return shape;
 }
 
+std::string_view posture_rule_name(PostureRule rule) {
+    switch (rule) {
+    case PostureRule::FiniteCushion:
+        return "the largest F_t of the finite cushion";
+    case PostureRule::TransmittedForce:
+        return "the largest F_t of the transmitted-force model";
+    case PostureRule::FirstWave:
+        break;
+    }
+    return "the largest first-wave F_f";
+}
+
 namespace {
 
 // a governs before b (evaluate_envelope's rule).
-bool governs_before(const PostureOutcome& a, const PostureOutcome& b) {
+bool governs_before(const PostureOutcome& a, const PostureOutcome& b, PostureRule rule) {
+    if (rule == PostureRule::FiniteCushion) {
+        const bool ra = a.finite->regime == CushionRegime::ReachesSlab;
+        const bool rb = b.finite->regime == CushionRegime::ReachesSlab;
+        if (ra != rb)
+            return ra;
+        return a.finite->peak_transmitted_force > b.finite->peak_transmitted_force;
+    }
     if (a.reaches_slab() != b.reaches_slab())
         return a.reaches_slab();
     const bool loads = a.slab && b.slab && !a.reaches_slab();
@@ -100,11 +119,18 @@ bool governs_before(const PostureOutcome& a, const PostureOutcome& b) {
 } // namespace
 
 PostureEnvelope evaluate_envelope(const ImpactModel& model, double rock_density,
-                                  const SolverSettings& solver, TransmissionSettings settings) {
+                                  const SolverSettings& solver, TransmissionSettings settings,
+                                  std::optional<FiniteCushionSettings> finite) {
     SolverSettings summary_only = solver;
     summary_only.keep_waveform = false; // the same summary, bit for bit
     settings.keep_waveform = false;
+    const bool run_finite = finite && model.thickness > 0.0;
+    if (run_finite)
+        finite->keep_waveform = false;
     PostureEnvelope env;
+    env.rule = run_finite              ? PostureRule::FiniteCushion
+               : model.thickness > 0.0 ? PostureRule::TransmittedForce
+                                       : PostureRule::FirstWave;
     for (const auto& e : posture_table()) {
         PostureOutcome o;
         o.posture = e.kind;
@@ -113,10 +139,12 @@ PostureEnvelope evaluate_envelope(const ImpactModel& model, double rock_density,
         m.block.profile = make_profile(o.shape);
         o.first_wave = simulate_impact(m, summary_only).summary;
         o.slab = slab_load(m, o.first_wave, settings);
+        if (run_finite)
+            o.finite = finite_cushion(m, o.first_wave, *finite);
         env.postures.push_back(std::move(o));
     }
     for (std::size_t i = 1; i < env.postures.size(); ++i)
-        if (governs_before(env.postures[i], env.postures[env.governing]))
+        if (governs_before(env.postures[i], env.postures[env.governing], env.rule))
             env.governing = i;
     return env;
 }

@@ -18,15 +18,24 @@ namespace {
 
 using namespace uncertainty_detail;
 
-/// The finite cushion of one sample, peaks only (docs/model.md, "The finite cushion").
-FiniteCushionOutput finite_cushion_output(const ImpactModel& model, const ImpactSummary& first_wave,
-                                          const MonteCarloSettings& settings) {
+/// A sample's finite cushion settings: peaks only (docs/model.md, "The finite cushion").
+FiniteCushionSettings sample_finite_settings(const MonteCarloSettings& settings) {
     FiniteCushionSettings fs;
     fs.peak_only = true;
     fs.steps_per_travel = settings.finite_cushion_steps_per_travel;
-    const FiniteCushionResult f = finite_cushion(model, first_wave, fs);
+    return fs;
+}
+
+FiniteCushionOutput finite_cushion_output(const FiniteCushionResult& f) {
     return {f.peak_block_force, f.penetration, f.peak_transmitted_force, f.regime,
             f.within_validated_range};
+}
+
+/// The finite cushion of one sample, peaks only.
+FiniteCushionOutput finite_cushion_output(const ImpactModel& model, const ImpactSummary& first_wave,
+                                          const MonteCarloSettings& settings) {
+    return finite_cushion_output(
+        finite_cushion(model, first_wave, sample_finite_settings(settings)));
 }
 
 /// "mass = 2000 kg, height = 40 m": the drawn values in the case file's units.
@@ -69,15 +78,16 @@ SampleModels run_sample_models(const ImpactModel& base, const ShapeParameters& s
     const bool finite = settings.finite_cushion && model.thickness > 0.0;
     if (inputs.sizing.rule == BlockSizing::Rule::Envelope) {
         // Every posture at the sample's mass; the sample is the governing one.
+        // With the finite cushion, chosen by its F_t (the sample's finite cushion).
+        std::optional<FiniteCushionSettings> fs;
+        if (finite)
+            fs = sample_finite_settings(settings);
         PostureEnvelope env =
-            evaluate_envelope(model, inputs.sizing.rock_density, summary_only, ts);
+            evaluate_envelope(model, inputs.sizing.rock_density, summary_only, ts, fs);
         out.first_wave = env.governing_posture().first_wave;
         out.slab = env.governing_posture().slab;
-        if (finite) { // the sample's (governing) block for the finite cushion
-            ImpactModel governing = model;
-            governing.block.profile = make_profile(env.governing_posture().shape);
-            out.finite = finite_cushion_output(governing, out.first_wave, settings);
-        }
+        if (finite)
+            out.finite = finite_cushion_output(*env.governing_posture().finite);
         return out;
     }
     out.first_wave = simulate_impact(model, summary_only).summary;

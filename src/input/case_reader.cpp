@@ -272,7 +272,9 @@ Case read_case(const CaseDocument& doc) {
         // A posture the model refuses (a run past its step bound) is this key's error:
         // reading a case ends in an InputError naming file, line and key, never another.
         try {
-            c.envelope = core::evaluate_envelope(c.impact_model, *c.rock_density, c.solver);
+            // With T the finite cushion runs (its F_t is the design's slab load): it chooses.
+            c.envelope = core::evaluate_envelope(c.impact_model, *c.rock_density, c.solver, {},
+                                                 core::FiniteCushionSettings{});
         } catch (const ComputationError& e) {
             throw block.error("posture", fmt::format("\"envelope\" runs every posture on this "
                                                      "cushion, and one cannot run: {}",

@@ -493,7 +493,8 @@ std::vector<std::string> sizing_notes(const std::vector<BatchRow>& rows) {
                       "ρ_rock = {} kg/m³)",
                       r.source->name, format_significant(r.source->sizing.rock_density, 4))
                 : fmt::format("{}: every posture is re-derived from each mass and the row is the "
-                              "governing one (posture envelope, ρ_rock = {} kg/m³)",
+                              "governing one (posture envelope, ρ_rock = {} kg/m³; with T, by "
+                              "the largest F_t of the finite cushion)",
                               r.source->name,
                               format_significant(r.source->sizing.rock_density, 4)));
     }

@@ -181,7 +181,9 @@ report::Object design_values(const input::Case& c, const core::ImpactResult& r,
         values.add(quantity("cushion thickness T", "m", "thickness_m", 3),
                    Cell::number(c.impact_model.thickness));
     if (c.envelope)
-        values.add(text_column("governing posture (the largest F_t of the postures)", ""),
+        values.add(text_column(fmt::format("governing posture (by {})",
+                                           core::posture_rule_name(c.envelope->rule)),
+                               ""),
                    Cell::text(std::string(
                        core::posture_entry(c.envelope->governing_posture().posture).name)));
 

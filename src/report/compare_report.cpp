@@ -70,6 +70,10 @@ std::vector<PostureRow> posture_rows(const input::Case& c) {
         row.reaches_slab = o.reaches_slab();
         if (o.slab && o.slab->valid)
             row.transmitted_force = o.slab->peak_transmitted_force;
+        if (o.finite) {
+            row.finite_transmitted_force = o.finite->peak_transmitted_force;
+            row.finite_regime = std::string(core::cushion_regime_entry(o.finite->regime).keyword);
+        }
         row.governing = i == c.envelope->governing;
         rows.push_back(std::move(row));
     }
@@ -175,7 +179,9 @@ CompareRow model_row(CompareReport& r, const input::Case& c, const studies::Comp
     m.notes.push_back("penetration: at the end of the first wave");
     if (c.envelope)
         m.notes.push_back(
-            fmt::format("posture envelope: the governing posture, {} ({}); every posture below",
+            fmt::format("posture envelope: the governing posture (by {}), {} ({}); every "
+                        "posture below",
+                        core::posture_rule_name(c.envelope->rule),
                         core::posture_entry(c.envelope->governing_posture().posture).name,
                         describe_posture_shape(c.shape)));
     if (model != nullptr && !model->summary.first_wave_complete)
@@ -270,7 +276,10 @@ CompareReport build_compare_report(const input::Case& c, const studies::Comparis
     if (c.rock_density) {
         r.block_mass = c.impact_model.mass;
         r.rock_density = c.rock_density;
+    }
+    if (c.envelope) { // not size_from_mass, which has a rock density and no postures
         r.postures = posture_rows(c);
+        r.posture_rule = std::string(core::posture_rule_name(c.envelope->rule));
     }
     r.notes.push_back(
         "The design formulas give the maximum impact force on the block, not the force on the slab "
@@ -443,8 +452,17 @@ report::Table postures_table(const std::vector<PostureRow>& postures, double blo
         .number(quantity("penetration", "m", "penetration_m", 3),
                 [](const P& p) { return p.penetration; })
         .add(text_column("reaches slab", "reaches_slab"),
-             [](const P& p) { return Cell::flag(p.reaches_slab); })
-        .add(text_column("governing", "governing"),
+             [](const P& p) { return Cell::flag(p.reaches_slab); });
+    if (std::any_of(postures.begin(), postures.end(),
+                    [](const P& p) { return p.finite_transmitted_force.has_value(); })) {
+        report::Column fft = quantity("finite cushion F_t", "kN",
+                                      "peak_transmitted_force_finite_cushion_N", 1, units::to_kN);
+        fft.null_if_absent = true;
+        cols.number(fft, [](const P& p) { return p.finite_transmitted_force; })
+            .text(text_column("finite cushion regime", "regime_finite_cushion"),
+                  [](const P& p) { return p.finite_regime; });
+    }
+    cols.add(text_column("governing", "governing"),
              [](const P& p) { return Cell::flag(p.governing); });
     return cols.table({"postures",
                        fmt::format("Block postures: a natural block of M = {} t, ρ_rock = {} kg/m³ "
@@ -468,15 +486,20 @@ report::Record posture_range(const CompareReport& r) {
         });
     const auto gov = std::find_if(r.postures.begin(), r.postures.end(),
                                   [](const auto& p) { return p.governing; });
-    report::Column ft = quantity("governing load on the slab F_t", "kN",
+    report::Column ft = quantity("governing load on the slab F_t, transmitted-force model", "kN",
                                  "governing_transmitted_force_N", 1, units::to_kN);
     ft.null_if_absent = true;
     report::Record rec{"Range over the postures", {}, show::human | show::json};
-    rec.add(text_column("governing posture (largest F_t)", "governing_posture"),
-            Cell::text(gov->name))
-        .add(ft, gov->transmitted_force ? Cell::number(*gov->transmitted_force) : Cell())
-        .add(quantity("governing peak force F_f", "kN", "governing_peak_force_N", 1, units::to_kN),
-             Cell::number(gov->peak_force))
+    rec.add(text_column("governing posture", "governing_posture"), Cell::text(gov->name))
+        .add(text_column("governing posture chosen by", "governing_posture_rule"),
+             Cell::text(r.posture_rule))
+        .add(ft, gov->transmitted_force ? Cell::number(*gov->transmitted_force) : Cell());
+    if (gov->finite_transmitted_force)
+        rec.add(quantity("governing load on the slab F_t, finite cushion", "kN",
+                         "governing_transmitted_force_finite_cushion_N", 1, units::to_kN),
+                Cell::number(*gov->finite_transmitted_force));
+    rec.add(quantity("governing peak force F_f", "kN", "governing_peak_force_N", 1, units::to_kN),
+            Cell::number(gov->peak_force))
         .add(quantity("largest peak force F_f", "kN", "largest_peak_force_N", 1, units::to_kN),
              Cell::number(hi->peak_force))
         .add(quantity("smallest peak force F_f", "kN", "smallest_peak_force_N", 1, units::to_kN),

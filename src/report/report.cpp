@@ -82,13 +82,15 @@ std::string describe_density_measures(const input::DensityMeasures& dm) {
     return parts.empty() ? "" : fmt::format(" ({})", fmt::join(parts, "; "));
 }
 
-// ", posture envelope (ρ_rock = 2700 kg/m³): governing posture flat face", or "".
+// ", posture envelope (ρ_rock = 2700 kg/m³): governing posture flat face (by the largest
+// F_t of the finite cushion)", or "".
 std::string describe_envelope(const input::Case& c) {
     if (!c.envelope)
         return "";
-    return fmt::format(", posture envelope (ρ_rock = {} kg/m³): governing posture {}",
+    return fmt::format(", posture envelope (ρ_rock = {} kg/m³): governing posture {} (by {})",
                        format_significant(*c.rock_density, 4),
-                       core::posture_entry(c.envelope->governing_posture().posture).name);
+                       core::posture_entry(c.envelope->governing_posture().posture).name,
+                       core::posture_rule_name(c.envelope->rule));
 }
 
 std::string describe_solver(const input::Case& c) {

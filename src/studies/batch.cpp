@@ -117,13 +117,15 @@ void run_batch(std::vector<BatchRow>& rows, unsigned jobs) {
             settings.keep_waveform = false;
             if (sizing.rule == core::BlockSizing::Rule::Envelope) {
                 // Every posture at the row's mass; the row is the governing one's.
-                const core::PostureEnvelope env =
-                    core::evaluate_envelope(m, sizing.rock_density, solver, settings);
+                // With T, chosen by the finite cushion's F_t (the row's finite cushion).
+                const core::PostureEnvelope env = core::evaluate_envelope(
+                    m, sizing.rock_density, solver, settings, core::FiniteCushionSettings{});
                 const core::PostureOutcome& g = env.governing_posture();
                 shape = g.shape;
                 row.posture = g.posture;
                 row.summary = g.first_wave;
                 row.slab = g.slab;
+                row.finite_cushion = g.finite;
             } else {
                 row.summary = core::simulate_impact(m, solver).summary;
                 row.slab = core::slab_load(m, *row.summary, settings);
@@ -139,7 +141,7 @@ void run_batch(std::vector<BatchRow>& rows, unsigned jobs) {
                 row.wave_speed_ends = wave_speed_ends(ran, solver, vs->first, vs->second);
             if (row.source->max_dry_density) // Dc = ρ/ρ_max in % (the case reader's definition)
                 row.degree_of_compaction = 100.0 * m.density / *row.source->max_dry_density;
-            if (m.thickness > 0.0) // the finite cushion on the block the row ran
+            if (m.thickness > 0.0 && !row.finite_cushion) // on the block the row ran
                 row.finite_cushion = core::finite_cushion(ran, *row.summary);
             // The design formulas on the block the row ran (the height only names v0's origin).
             core::ShapeParameters formula_shape = shape;

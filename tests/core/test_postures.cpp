@@ -124,6 +124,51 @@ TEST_SUITE("postures") {
         CHECK(env.governing_posture().reaches_slab());
     }
 
+    TEST_CASE("with the finite cushion run, its F_t chooses the governing posture") {
+        // 20 m onto 0.5 m: the transmitted-force model has the corner through the cushion (it
+        // governs by that model), the finite cushion stops it in the layer (quasi_static) and
+        // loads the slab most under the flat face.
+        ImpactModel m = natural_block_model(10000.0, true);
+        m.thickness = 0.5;
+        const PostureEnvelope old_rule = evaluate_envelope(m, 2700.0, SolverSettings{});
+        CHECK(old_rule.rule == PostureRule::TransmittedForce);
+        CHECK(old_rule.governing_posture().posture == Posture::Corner);
+        CHECK_FALSE(old_rule.governing_posture().finite.has_value());
+        const PostureEnvelope env =
+            evaluate_envelope(m, 2700.0, SolverSettings{}, {}, FiniteCushionSettings{});
+        CHECK(env.rule == PostureRule::FiniteCushion);
+        // Each posture's finite cushion is the model run on its own; the rule written out:
+        // reaches_slab before any other, then the largest F_t.
+        std::size_t expected = 0;
+        for (std::size_t i = 0; i < posture_table().size(); ++i) {
+            ImpactModel mi = m;
+            mi.block.profile = make_profile(posture_shape(posture_table()[i].kind, m.mass, 2700.0));
+            const ImpactResult r = simulate_impact(mi, SolverSettings{});
+            const FiniteCushionResult f = finite_cushion(mi, r.summary);
+            REQUIRE(env.postures[i].finite.has_value());
+            CHECK(env.postures[i].finite->peak_transmitted_force == f.peak_transmitted_force);
+            CHECK(env.postures[i].finite->regime == f.regime);
+            const FiniteCushionResult& best = *env.postures[expected].finite;
+            const bool reaches = f.regime == CushionRegime::ReachesSlab;
+            const bool best_reaches = best.regime == CushionRegime::ReachesSlab;
+            if ((reaches && !best_reaches) ||
+                (reaches == best_reaches && f.peak_transmitted_force > best.peak_transmitted_force))
+                expected = i;
+        }
+        CHECK(env.governing == expected);
+        CHECK(env.postures[2].reaches_slab()); // the transmitted-force model's view unchanged
+        CHECK(env.postures[2].finite->regime != CushionRegime::ReachesSlab);
+        CHECK(env.governing_posture().posture == Posture::FlatFace);
+        CHECK(posture_rule_name(env.rule) == "the largest F_t of the finite cushion");
+        // Without T the finite cushion cannot run: the first wave's F_f chooses.
+        m.thickness = 0.0;
+        const PostureEnvelope no_t =
+            evaluate_envelope(m, 2700.0, SolverSettings{}, {}, FiniteCushionSettings{});
+        CHECK(no_t.rule == PostureRule::FirstWave);
+        CHECK_FALSE(no_t.postures[0].finite.has_value());
+        CHECK(no_t.governing_posture().posture == Posture::FlatFace); // the largest F_f
+    }
+
     TEST_CASE("size from mass: the sphere and the cube of the block's volume, 3D and 2D") {
         ShapeParameters h;
         h.kind = ShapeKind::Hemisphere;

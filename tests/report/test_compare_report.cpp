@@ -318,7 +318,8 @@ wave_speed = 350.0
         const auto model = rockshed::core::simulate_impact(c.impact_model, c.solver);
         const CompareReport r = build_compare_report(c, methods(c, model));
         REQUIRE(r.postures.size() == 3);
-        // Each posture is the model on its equivalent shape, with its load on the slab.
+        // Each posture is the model on its equivalent shape, with its load on the slab by the
+        // transmitted-force model and by the finite cushion.
         CHECK(r.postures[0].keyword == "sphere");
         for (const auto& p : r.postures) {
             rockshed::core::ImpactModel m = c.impact_model;
@@ -329,34 +330,52 @@ wave_speed = 350.0
             CHECK(p.reaches_slab == !t->valid);
             if (t->valid)
                 CHECK(*p.transmitted_force == t->peak_transmitted_force);
+            const auto f = rockshed::core::finite_cushion(m, first.summary);
+            REQUIRE(p.finite_transmitted_force.has_value());
+            CHECK(*p.finite_transmitted_force == f.peak_transmitted_force);
+            CHECK(p.finite_regime == rockshed::core::cushion_regime_entry(f.regime).keyword);
         }
         // A flat face engages its whole area at once: the largest F_f; a corner the smallest,
-        // but it goes deeper than T = 0.5 m: the block reaches the slab, and that governs.
+        // and by the first wave it goes deeper than T = 0.5 m (the transmitted-force model has
+        // the block on the slab). The finite cushion, whose F_t the design takes, stops the
+        // corner in the layer and loads the slab most under the flat face: that governs.
         CHECK(r.postures[1].peak_force > r.postures[0].peak_force);
         CHECK(r.postures[2].peak_force < r.postures[0].peak_force);
         CHECK(r.postures[2].penetration > 0.5);
         CHECK(r.postures[2].reaches_slab);
         CHECK_FALSE(r.postures[2].transmitted_force.has_value());
-        CHECK(r.postures[2].governing);
-        CHECK_FALSE(r.postures[1].governing);
+        CHECK(r.postures[2].finite_regime == "quasi_static");
+        CHECK(*r.postures[1].finite_transmitted_force > *r.postures[0].finite_transmitted_force);
+        CHECK(*r.postures[1].finite_transmitted_force > *r.postures[2].finite_transmitted_force);
+        CHECK(r.postures[1].governing);
+        CHECK_FALSE(r.postures[2].governing);
+        CHECK(r.posture_rule == "the largest F_t of the finite cushion");
         // The model's row is the governing posture's, the case's own shape.
-        CHECK(model.summary.peak_force == r.postures[2].peak_force);
+        CHECK(model.summary.peak_force == r.postures[1].peak_force);
         const std::string text = format_compare_report(r, ReportFormat::Text);
         CHECK(has(text, "Block postures: a natural block of M = 10 t, ρ_rock = 2700 kg/m³"));
         CHECK(has(text, "cone: D = 1.990 m, apex angle 84.57°"));
-        const auto gov_at = text.find("governing posture (largest F_t)");
-        REQUIRE(gov_at != std::string::npos);
-        const std::string gov_line = text.substr(gov_at, text.find('\n', gov_at) - gov_at);
-        CHECK(gov_line.substr(gov_line.find_last_of(' ') + 1) == "corner");
-        const auto ratio_at = text.find("ratio largest / smallest F_f");
-        REQUIRE(ratio_at != std::string::npos);
-        const std::string ratio_line = text.substr(ratio_at, text.find('\n', ratio_at) - ratio_at);
+        const auto line_of = [&](const std::string& label) {
+            const auto at = text.find(label);
+            REQUIRE(at != std::string::npos);
+            const std::string line = text.substr(at, text.find('\n', at) - at);
+            return line.substr(line.find("  ") + 2);
+        };
+        CHECK(line_of("governing posture  ").find("flat face") != std::string::npos);
+        CHECK(
+            line_of("governing posture chosen by").find("the largest F_t of the finite cushion") !=
+            std::string::npos);
+        const std::string ratio_line = line_of("ratio largest / smallest F_f");
         CHECK(ratio_line.substr(ratio_line.find_last_of(' ') + 1) ==
               fmt::format("{:.2f}", r.postures[1].peak_force / r.postures[2].peak_force));
         CHECK(has(text, "! seed paper model, posture corner: penetration"));
+        CHECK(has(text, "posture envelope: the governing posture (by the largest F_t of the "
+                        "finite cushion), flat face"));
         const std::string json = format_compare_report(r, ReportFormat::Json);
         CHECK(has(json, "\"postures\": ["));
-        CHECK(has(json, "\"governing_posture\": \"corner\""));
+        CHECK(has(json, "\"governing_posture\": \"flat face\""));
+        CHECK(has(json, "\"governing_posture_rule\": \"the largest F_t of the finite cushion\""));
+        CHECK(has(json, "\"governing_transmitted_force_finite_cushion_N\": "));
     }
 
     TEST_CASE("compare: on a thicker cushion the flat face governs by its load on the slab") {

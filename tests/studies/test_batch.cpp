@@ -310,19 +310,22 @@ TEST_SUITE("studies/batch") {
             REQUIRE(r.posture.has_value());
             const double mass = r.varied[0].value;
             CHECK(r.shape->diameter == core::posture_shape(*r.posture, mass, 2700.0).diameter);
-            // No posture of this mass, run on its own, loads the slab more than the row.
+            // No posture of this mass, run on its own, loads the slab more than the row, by the
+            // finite cushion (T is given: its F_t chooses, docs/model.md "Block postures").
+            REQUIRE(r.finite_cushion.has_value());
+            const bool row_reaches = r.finite_cushion->regime == core::CushionRegime::ReachesSlab;
             for (const auto& e : core::posture_table()) {
                 core::ImpactModel m = rows[0].source->model;
                 m.mass = mass;
                 m.block.profile = core::make_profile(core::posture_shape(e.kind, mass, 2700.0));
                 const auto first = core::simulate_impact(m, core::SolverSettings{});
-                const auto t = core::slab_load(m, first.summary);
-                REQUIRE(t.has_value());
-                REQUIRE(r.slab.has_value());
-                if (!t->valid) // a block through the cushion governs
-                    CHECK_FALSE(r.slab->valid);
-                else if (r.slab->valid)
-                    CHECK(t->peak_transmitted_force <= r.slab->peak_transmitted_force);
+                const auto f = core::finite_cushion(m, first.summary);
+                if (e.kind == *r.posture) // the row's finite cushion is its posture's
+                    CHECK(f.peak_transmitted_force == r.finite_cushion->peak_transmitted_force);
+                if (f.regime == core::CushionRegime::ReachesSlab) // a block on the slab governs
+                    CHECK(row_reaches);
+                else if (!row_reaches)
+                    CHECK(f.peak_transmitted_force <= r.finite_cushion->peak_transmitted_force);
             }
         }
     }

@@ -12,6 +12,7 @@
 //              disc of the cube's largest diagonal section, the hexagon of area (3√3/4) a².
 //
 // Axisymmetric (3D) only: a 2D block has no corner. Pure; bad inputs throw ParameterError.
+#include "rockshed/core/finite_cushion.hpp"
 #include "rockshed/core/geometry.hpp"
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/core/transmitted_force.hpp"
@@ -61,30 +62,50 @@ ShapeParameters shape_from_mass(ShapeParameters shape, double mass, double rock_
                                 Dimension dim);
 
 /// One posture of a natural block on the case's cushion: the first wave on its
-/// equivalent shape and the load on the slab.
+/// equivalent shape, the load on the slab and the finite cushion.
 struct PostureOutcome {
     Posture posture = Posture::Sphere;
     ShapeParameters shape;                  ///< the equivalent shape (posture_shape)
     ImpactSummary first_wave;               ///< F_f [N] and the rest of the first wave
     std::optional<TransmissionResult> slab; ///< F_t [N], when the model gives T > 0
+    /// The finite cushion on this posture (F_t [N], regime), when T > 0 and the envelope
+    /// was asked to run it.
+    std::optional<FiniteCushionResult> finite;
     /// The block reaches the slab: no F_t is a result (TransmissionResult::valid false).
     bool reaches_slab() const { return slab && !slab->valid; }
 };
 
+/// What chose the governing posture: the model whose load on the slab the design takes
+/// (docs/model.md, "Block postures").
+enum class PostureRule {
+    FiniteCushion,    ///< T given and the finite cushion run: its largest F_t
+    TransmittedForce, ///< T given, no finite cushion: the transmitted-force model's largest F_t
+    FirstWave,        ///< no T: the largest first-wave peak F_f
+};
+
+/// "the largest F_t of the finite cushion" and the like: the rule as a report names it.
+std::string_view posture_rule_name(PostureRule rule);
+
 /// Every posture of posture_table(), in its order, and the one that governs.
 struct PostureEnvelope {
     std::vector<PostureOutcome> postures;
-    std::size_t governing = 0; ///< index into postures
+    std::size_t governing = 0;                 ///< index into postures
+    PostureRule rule = PostureRule::FirstWave; ///< what chose `governing`
     const PostureOutcome& governing_posture() const { return postures.at(governing); }
 };
 
 /// The postures of a block of `model.mass` [kg] and `rock_density` [kg/m³] on the cushion
 /// of `model` (its block profile is replaced by each posture's), each run with `solver`
-/// (summary only) and the load on the slab with `settings` (summary only). The governing
-/// posture is the design's: the largest load on the slab F_t; a posture whose block
-/// reaches the slab governs before any that stays off it (its load is not bounded by the
-/// model); without T, the largest first-wave peak F_f. Ties: the first in the table.
+/// (summary only) and the load on the slab with `settings` (summary only); with `finite`
+/// and T > 0, the finite cushion too (with those settings, the waveform not kept). The
+/// governing posture is the design's, by the model whose load on the slab the design
+/// takes (`rule`): with the finite cushion run, its largest F_t, a posture in its
+/// reaches_slab regime before any other (its F_t is a bound, not a prediction); else with
+/// T, the transmitted-force model's largest F_t, a posture whose block reaches the slab
+/// before any that stays off it (its load is not bounded by that model); without T, the
+/// largest first-wave peak F_f. Ties: the first in the table.
 PostureEnvelope evaluate_envelope(const ImpactModel& model, double rock_density,
-                                  const SolverSettings& solver, TransmissionSettings settings = {});
+                                  const SolverSettings& solver, TransmissionSettings settings = {},
+                                  std::optional<FiniteCushionSettings> finite = std::nullopt);
 
 } // namespace rockshed::core

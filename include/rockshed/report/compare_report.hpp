@@ -66,7 +66,10 @@ struct PostureRow {
     double penetration = 0.0;                ///< [m] at the end of the first wave
     std::optional<double> transmitted_force; ///< F_t [N] on the slab (absent: none is a result)
     bool reaches_slab = false;               ///< the block reaches the slab: no F_t
-    bool governing = false;                  ///< the design's posture (core::evaluate_envelope)
+    /// F_t [N] of the finite cushion on this posture (T given; reaches_slab: its bound)
+    std::optional<double> finite_transmitted_force;
+    std::string finite_regime; ///< its regime keyword, "" without it
+    bool governing = false;    ///< the design's posture (core::evaluate_envelope)
 };
 
 struct CompareReport {
@@ -78,6 +81,8 @@ struct CompareReport {
     std::optional<double> block_mass;   ///< M [kg] of a natural block (posture envelope)
     std::optional<double> rock_density; ///< ρ_r [kg/m³] (posture envelope)
     std::vector<PostureRow> postures;   ///< posture envelope: one row per posture
+    /// posture envelope: what chose the governing posture (core::posture_rule_name)
+    std::string posture_rule;
     /// Vσ from a regression: the model at the ends of its prediction interval, beside the
     /// central values (studies::wave_speed_ends; none otherwise)
     std::optional<studies::WaveSpeedEnds> wave_speed_ends;
