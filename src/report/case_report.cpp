@@ -216,7 +216,16 @@ report::Object design_values(const input::Case& c, const core::ImpactResult& r,
             warnings.push_back(std::move(w));
     report::List warned = report::warnings_list(std::move(warnings), show::human);
     warned.caption = "Warnings";
-    return section("design", "Design values", {values, regimes, warned});
+    std::vector<report::Node> parts{values, regimes, warned};
+    // The two slab models disagreeing on the block reaching the slab: which one to use.
+    if (std::string n = slab_models_note(slab, finite, s.penetration_at_end,
+                                         c.impact_model.thickness, c.impact_model.block.dimension);
+        !n.empty()) {
+        report::List which = report::notes_list({std::move(n)}, show::human);
+        which.caption = "Which model to use";
+        parts.push_back(std::move(which));
+    }
+    return section("design", "Design values", std::move(parts));
 }
 
 report::Document case_report_document(const HtmlReportInputs& in) {

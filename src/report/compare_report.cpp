@@ -281,6 +281,12 @@ CompareReport build_compare_report(const input::Case& c, const studies::Comparis
         r.postures = posture_rows(c);
         r.posture_rule = std::string(core::posture_rule_name(c.envelope->rule));
     }
+    if (methods.model)
+        if (std::string n = slab_models_note(
+                methods.slab, methods.finite, methods.model->summary.penetration_at_end,
+                c.impact_model.thickness, c.impact_model.block.dimension);
+            !n.empty())
+            r.notes.push_back(std::move(n));
     r.notes.push_back(
         "The design formulas give the maximum impact force on the block, not the force on the slab "
         "(measured slab/block ratios are about 1 to 2); the transmitted-force model gives the load "

@@ -30,6 +30,42 @@ std::string cushion_regime_keyword(const std::optional<core::FiniteCushionResult
     return fc ? std::string(core::cushion_regime_entry(fc->regime).keyword) : std::string();
 }
 
+std::string slab_models_note(const std::optional<core::TransmissionResult>& slab,
+                             const std::optional<core::FiniteCushionResult>& fc,
+                             double first_wave_penetration, double thickness, core::Dimension dim) {
+    if (!slab || !fc)
+        return "";
+    const bool finite_reaches = fc->regime == core::CushionRegime::ReachesSlab;
+    if (slab->valid != finite_reaches)
+        return ""; // they agree: both on the slab, or both off it
+    const std::string fu = force_unit(dim);
+    const auto kn = [&](double f, const char* what) {
+        return format_number(u::to_kN(f), 1, what) + " " + fu;
+    };
+    const std::string design = fmt::format(
+        "The design figures are the finite cushion's, F_f = {} and F_t = {}{}",
+        kn(fc->peak_block_force, "finite F_f"), kn(fc->peak_transmitted_force, "finite F_t"),
+        fc->within_validated_range ? "" : " (extrapolated: see its warnings)");
+    if (!slab->valid)
+        return fmt::format(
+            "the two models of the load on the slab disagree: the transmitted-force model gives "
+            "no F_t, its first wave (which knows no base) going {} m deep, past T = {} m; the "
+            "finite cushion, whose layer under the block stiffens as it thins, stops the block "
+            "at S = {} m ({}). {}: it is the model that knows the slab (docs/model.md, \"The "
+            "finite cushion\")",
+            format_number(first_wave_penetration, 3, "penetration"),
+            format_number(thickness, 3, "thickness"), format_number(fc->penetration, 3, "S"),
+            cushion_regime_keyword(fc), design);
+    return fmt::format(
+        "the two models of the load on the slab disagree: the transmitted-force model gives F_t = "
+        "{} with the block off the slab, the finite cushion has the block compact the layer under "
+        "it to h_c = {} m (reaches_slab). {}, a bound and not a prediction: the model that knows "
+        "the layer's compaction has the block on the slab, the other cannot see it "
+        "(docs/model.md, \"The finite cushion\"); a thicker cushion keeps it off",
+        kn(slab->peak_transmitted_force, "F_t"), format_number(fc->compacted_thickness, 3, "h_c"),
+        design);
+}
+
 report::Record finite_cushion_results(const std::optional<core::FiniteCushionResult>& fc,
                                       core::Dimension dim) {
     const std::string fu = force_unit(dim);

@@ -393,6 +393,10 @@ report::Document impact_document(const input::Case& c, const core::ImpactResult&
         .add(text_column("", "warnings", show::csv),
              Cell::text(fmt::format("{}", fmt::join(warnings, "; "))));
     doc.add(tail);
+    if (std::string n =
+            slab_models_note(slab, finite, s.penetration_at_end, c.impact_model.thickness, dim);
+        !n.empty())
+        notes.insert(notes.begin(), std::move(n)); // the first a reader sees
     if (slab) {
         if (slab->valid && !slab->second_wave_found)
             notes.push_back("second wave on the block: none rises by 10 % of the peak after the "

@@ -4,11 +4,20 @@
 #include "rockshed/report/finite_cushion_report.hpp"
 
 #include "report_fixtures.hpp"
+#include "rockshed/input/case_file.hpp"
 #include "rockshed/input/data_table.hpp"
+#include "rockshed/input/design_scenario.hpp"
+#include "rockshed/report/case_report.hpp"
+#include "rockshed/report/compare_report.hpp"
+#include "rockshed/report/html_report.hpp"
 #include "rockshed/report/report.hpp"
+#include "rockshed/studies/comparison.hpp"
 
 #include <doctest/doctest.h>
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <set>
 #include <sstream>
 #include <string>
@@ -106,6 +115,84 @@ TEST_SUITE("report/finite_cushion_report") {
         CHECK(has(text, "a bound: the block reaches the slab"));
         CHECK(has(text, "radius holding 90 % of F_t"));
         CHECK(has(text, "reaches_slab"));
+    }
+
+    TEST_CASE("the two slab models disagreeing on the block reaching the slab: a note names "
+              "the design figures") {
+        core::TransmissionResult on_slab; // the transmitted-force model: the block on the slab
+        on_slab.valid = false;
+        core::FiniteCushionResult stopped = hand_result(); // the finite cushion stops it
+        stopped.regime = core::CushionRegime::QuasiStatic;
+        stopped.within_validated_range = false;
+        const std::string a = report::slab_models_note(on_slab, stopped, 1.9208, 0.5,
+                                                       core::Dimension::Axisymmetric3D);
+        CHECK(has(a, "the two models of the load on the slab disagree"));
+        CHECK(has(a, "the transmitted-force model gives no F_t, its first wave (which knows no "
+                     "base) going 1.921 m deep, past T = 0.500 m"));
+        CHECK(has(a, "stops the block at S = 0.287 m (quasi_static)"));
+        CHECK(has(a, "The design figures are the finite cushion's, F_f = 4250.0 kN and F_t = "
+                     "6500.0 kN (extrapolated: see its warnings)"));
+        // The other way: the transmitted-force model keeps the block off, the finite cushion
+        // compacts the layer: its bound is the design's, said to be a bound.
+        core::TransmissionResult off_slab;
+        off_slab.valid = true;
+        off_slab.peak_transmitted_force = 3.0e6;
+        core::FiniteCushionResult bound = hand_result();
+        bound.regime = core::CushionRegime::ReachesSlab;
+        bound.compacted_thickness = 0.05;
+        const std::string b =
+            report::slab_models_note(off_slab, bound, 0.3, 0.5, core::Dimension::Plane2D);
+        CHECK(has(b, "gives F_t = 3000.0 kN/m with the block off the slab"));
+        CHECK(has(b, "h_c = 0.050 m (reaches_slab)"));
+        CHECK(has(b, "F_f = 4250.0 kN/m and F_t = 6500.0 kN/m, a bound and not a prediction"));
+        CHECK_FALSE(has(b, "extrapolated"));
+        // Agreeing, or one model not run: no note.
+        CHECK(report::slab_models_note(off_slab, stopped, 0.3, 0.5, core::Dimension::Plane2D)
+                  .empty());
+        CHECK(report::slab_models_note(on_slab, bound, 0.3, 0.5, core::Dimension::Plane2D).empty());
+        CHECK(report::slab_models_note(std::nullopt, stopped, 0.3, 0.5, core::Dimension::Plane2D)
+                  .empty());
+        CHECK(report::slab_models_note(on_slab, std::nullopt, 0.3, 0.5, core::Dimension::Plane2D)
+                  .empty());
+    }
+
+    TEST_CASE("the 10 t flat strike scene: impact, compare and report say which model to use") {
+        // docs/slab3d/strike/strike_10t_flat.toml: the transmitted-force model has the block
+        // on the slab (invalid), the finite cushion a quasi_static number.
+        const input::Case c = *input::read_case_file(std::string(ROCKSHED_SOURCE_DIR) +
+                                                         "/docs/slab3d/strike/strike_10t_flat.toml",
+                                                     {.model = true})
+                                   .model;
+        const core::ImpactResult r = core::simulate_impact(c.impact_model, c.solver);
+        const auto slab = core::slab_load(c.impact_model, r.summary);
+        const auto finite = core::finite_cushion(c.impact_model, r.summary);
+        REQUIRE(slab.has_value());
+        REQUIRE_FALSE(slab->valid);
+        REQUIRE(finite.regime == core::CushionRegime::QuasiStatic);
+        const std::string expected = report::slab_models_note(
+            slab, finite, r.summary.penetration_at_end, 0.5, core::Dimension::Axisymmetric3D);
+        CHECK(has(expected,
+                  fmt::format("F_f = {:.1f} kN and F_t = {:.1f} kN", finite.peak_block_force / 1e3,
+                              finite.peak_transmitted_force / 1e3)));
+        const std::string text = report::impact_report(c, r, report::ReportFormat::Text, "9.9",
+                                                       slab, std::nullopt, finite);
+        CHECK(has(text, "Notes\n  - " + expected));
+        const report::CompareReport cmp = report::build_compare_report(
+            c, studies::compare_methods(r, slab, finite, std::nullopt, input::design_scenario(c),
+                                        c.codes));
+        CHECK(std::find(cmp.notes.begin(), cmp.notes.end(), expected) != cmp.notes.end());
+        report::HtmlReportInputs in;
+        in.case_data = &c;
+        in.result = &r;
+        const std::optional<core::TransmissionResult> s = slab;
+        const std::optional<core::FiniteCushionResult> f = finite;
+        in.slab = &s;
+        in.finite = &f;
+        in.compare = &cmp;
+        in.version = "9.9";
+        const std::string page =
+            report::render(report::case_report_document(in), report::ReportFormat::Text);
+        CHECK(has(page, "Which model to use\n  - " + expected));
     }
 
     TEST_CASE("slab-pressure CSV: a header, one line per time and radius, SI") {

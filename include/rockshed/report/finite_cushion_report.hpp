@@ -6,6 +6,7 @@
 // And the slab's p(r, t) as CSV for a slab model (`--slab-pressure FILE`).
 #include "rockshed/core/finite_cushion.hpp"
 #include "rockshed/core/slab_pressure.hpp"
+#include "rockshed/core/transmitted_force.hpp"
 #include "rockshed/input/case.hpp"
 #include "rockshed/report/report_table.hpp"
 
@@ -29,6 +30,15 @@ std::string cushion_regime_keyword(const std::optional<core::FiniteCushionResult
 /// finite_cushion_validated and finite_cushion_status. No number where it does not run.
 report::Record finite_cushion_results(const std::optional<core::FiniteCushionResult>& fc,
                                       core::Dimension dim);
+
+/// Where the two models of the load on the slab disagree on whether the block reaches the
+/// slab (the transmitted-force model's `valid` against the finite cushion's reaches_slab
+/// regime), the note that names the design figures (the finite cushion's) and why; "" where
+/// they agree or one of them did not run. `first_wave_penetration` [m] is the first wave's
+/// penetration at its end, `thickness` T [m].
+std::string slab_models_note(const std::optional<core::TransmissionResult>& slab,
+                             const std::optional<core::FiniteCushionResult>& fc,
+                             double first_wave_penetration, double thickness, core::Dimension dim);
 
 /// p(r, t) as CSV in SI, one line per time and radius: t_s, r_m (2D: x_m from the impact
 /// point), p_Pa, transmitted_force_N (2D: N/m) and bound (1 on the reaches_slab bound's
