@@ -510,11 +510,14 @@ std::string uncertainty_samples_csv(const input::CaseFile& study, const core::Mo
     if (reg)
         cols.add(quantity("", "", reg->predictor_name + "_percent", 6),
                  [](const Sample& o) { return Cell::number(o.predictor); });
-    // The model's values of the sample (drawn or the case's), its outputs, its flags.
-    cols.number(quantity("", "", "wave_speed_m_s", 6), [](const Sample& o) { return o.wave_speed; })
-        .number(quantity("", "", "impact_velocity_m_s", 6),
+    // The model's values of the sample (drawn or the case's), named apart from the drawn
+    // inputs' columns (a drawn Vσ or T is an input column of its own), its outputs, its flags.
+    cols.number(quantity("", "", "model_wave_speed_m_s", 6),
+                [](const Sample& o) { return o.wave_speed; })
+        .number(quantity("", "", "model_impact_velocity_m_s", 6),
                 [](const Sample& o) { return o.impact_velocity; })
-        .number(quantity("", "", "thickness_m", 6), [](const Sample& o) { return o.thickness; })
+        .number(quantity("", "", "model_thickness_m", 6),
+                [](const Sample& o) { return o.thickness; })
         .number(quantity("", "", "peak_force_N", 6), [](const Sample& o) { return o.peak_force; })
         .number(quantity("", "", "max_penetration_m", 6),
                 [](const Sample& o) { return o.penetration; })

@@ -123,7 +123,7 @@ add_test(NAME "cli: uncertainty --samples exports every sample's inputs and outp
          COMMAND sh -c "rm -f s1.csv s2.csv; $<TARGET_FILE:rockshed> uncertainty ${EXAMPLES}/uncertainty_standard_2t_weight.toml -n 2000 -j 1 --samples s1.csv -o r1.json -f json && $<TARGET_FILE:rockshed> uncertainty ${EXAMPLES}/uncertainty_standard_2t_weight.toml -n 2000 -j 2 --samples s2.csv > /dev/null && cmp s1.csv s2.csv && echo identical && wc -l < s1.csv && head -2 s1.csv"
          WORKING_DIRECTORY ${STUDIES_OUT})
 set_tests_properties("cli: uncertainty --samples exports every sample's inputs and outputs" PROPERTIES
-  PASS_REGULAR_EXPRESSION "^identical\n2001\nsample,height_m,density_kg_m3,Dc_percent,wave_speed_m_s,impact_velocity_m_s,thickness_m,peak_force_N,max_penetration_m,first_wave_duration_s,peak_transmitted_force_N,first_wave_complete,model_warning,extrapolated\n0,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,0\\.9,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,true,(true|false),(true|false)\n$")
+  PASS_REGULAR_EXPRESSION "^identical\n2001\nsample,height_m,density_kg_m3,Dc_percent,model_wave_speed_m_s,model_impact_velocity_m_s,model_thickness_m,peak_force_N,max_penetration_m,first_wave_duration_s,peak_transmitted_force_N,first_wave_complete,model_warning,extrapolated\n0,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,0\\.9,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,true,(true|false),(true|false)\n$")
 rockshed_expect_failure("cli: uncertainty --samples needs a .csv name"
   "--samples takes a \\.csv file name"
   COMMAND $<TARGET_FILE:rockshed> uncertainty ${EXAMPLES}/uncertainty_standard_2t_weight.toml --samples 20000

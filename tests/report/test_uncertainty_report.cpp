@@ -12,9 +12,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 using namespace rockshed;
 using report::ReportFormat;
@@ -208,13 +210,49 @@ TEST_SUITE("report/uncertainty_report") {
         r.outputs[1].warned = true;
         r.outputs[1].peak_transmitted_force = 6.0e6; // the first has none (e.g. on the slab)
         const std::string csv = report::uncertainty_samples_csv(study, r);
-        CHECK(csv == "sample,mass_kg,wave_speed_m_s,impact_velocity_m_s,thickness_m,peak_force_N,"
+        CHECK(csv == "sample,mass_kg,model_wave_speed_m_s,model_impact_velocity_m_s,"
+                     "model_thickness_m,peak_force_N,"
                      "max_penetration_m,first_wave_duration_s,peak_transmitted_force_N,"
                      "first_wave_complete,model_warning,extrapolated\n"
                      "0,1990.5,98.3,28,0.9,3500000,0.3,0.05,,true,false,false\n"
                      "1,1990.5,98.3,28,0.9,3500000,0.3,0.05,6000000,true,true,false\n");
         r.outputs.clear();
         CHECK_THROWS_AS(report::uncertainty_samples_csv(study, r), std::invalid_argument);
+    }
+
+    TEST_CASE("Monte Carlo samples CSV: a drawn Vσ and T and the values the model ran with are "
+              "columns of their own names") {
+        input::CaseFile study = mc_study();
+        auto& in = study.uncertainty->inputs.inputs;
+        in.push_back({core::StudyParameter::WaveSpeed, core::Distribution::normal(100.0, 5.0)});
+        in.push_back({core::StudyParameter::Thickness, core::Distribution::normal(0.9, 0.05)});
+        core::MonteCarloResult r = mc_result();
+        r.samples = 1;
+        core::SampleOutput o;
+        o.inputs = {97.0, 0.93}; // the drawn Vσ and T
+        o.wave_speed = 97.0;     // what the model ran with
+        o.impact_velocity = 28.0;
+        o.thickness = 0.93;
+        r.outputs = {o};
+        const std::string csv = report::uncertainty_samples_csv(study, r);
+        const std::string header = csv.substr(0, csv.find('\n'));
+        std::vector<std::string> names;
+        for (std::size_t at = 0; at <= header.size();) {
+            const std::size_t comma = std::min(header.find(',', at), header.size());
+            names.push_back(header.substr(at, comma - at));
+            at = comma + 1;
+        }
+        std::vector<std::string> sorted = names;
+        std::sort(sorted.begin(), sorted.end());
+        CHECK(std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end()); // none twice
+        const auto col = [&](const std::string& n) {
+            return std::find(names.begin(), names.end(), n) - names.begin();
+        };
+        CHECK(col("wave_speed_m_s") == 1); // the drawn inputs first, under their keys
+        CHECK(col("thickness_m") == 2);
+        CHECK(col("model_wave_speed_m_s") == 3);
+        CHECK(col("model_impact_velocity_m_s") == 4);
+        CHECK(col("model_thickness_m") == 5);
     }
 
 } // TEST_SUITE

@@ -56,7 +56,8 @@ std::string uncertainty_report(const input::CaseFile& study, const core::MonteCa
 
 /// Every sample of a Monte Carlo run with keep_samples, as CSV in SI: the sample index,
 /// the drawn inputs (keys of study_parameter_si_key), the regression's density measure,
-/// Vσ, v0 and T the sample ran with, its outputs and its flags. Throws
+/// then model_wave_speed_m_s, model_impact_velocity_m_s and model_thickness_m (Vσ, v0 and
+/// T the sample's model ran with), its outputs and its flags. Throws
 /// std::invalid_argument if the result kept no samples.
 std::string uncertainty_samples_csv(const input::CaseFile& study,
                                     const core::MonteCarloResult& result);
