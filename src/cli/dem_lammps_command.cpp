@@ -168,6 +168,7 @@ struct DemImportOptions {
     std::string dir;
     report::ReportFormat format = report::ReportFormat::Text;
     std::string output;
+    bool quiet = false; ///< no account of the case on stderr
 };
 
 void run_dem_import(const DemImportOptions& opt) {
@@ -182,6 +183,8 @@ void run_dem_import(const DemImportOptions& opt) {
         names.push_back("impact_end.txt"); // ignore_lost_grains only
         const lammps::RunOutputs out = read_run_folder(opt.dir, names);
         emit(scene3d_report(c, out, opt.format), opt.output);
+        if (!opt.quiet) // as dem impact says it (the run's own progress is long past)
+            print_scene3d(c, "imported from " + files::printable(opt.dir));
         return;
     }
     const input::DemRunCase c = *input::read_case_file(case_path, {.dem_run = true}).dem_run;
@@ -195,6 +198,7 @@ void run_dem_import(const DemImportOptions& opt) {
                                   lammps::done_output, lammps::log_output}),
         c.scene, c.envelope, pk.packing, c.dem.world);
     emit(report::dem_run_report(c, r, pk, opt.format, ROCKSHED_VERSION), opt.output);
+    print_choices(c, opt.quiet); // once the report is written, as for the 3D folder
 }
 
 // A 3D run's thermo lines as progress.
@@ -355,6 +359,7 @@ void setup_dem_lammps(CLI::App& app) {
     add_format_option(*imp, iopt->format);
     imp->add_option("-o,--output", iopt->output, "write the report to this file instead of stdout")
         ->check(output_path());
+    imp->add_flag("-q,--quiet", iopt->quiet, "no account of the case on stderr");
     imp->callback([iopt] { run_dem_import(*iopt); });
 }
 

@@ -18,6 +18,10 @@ namespace rockshed::cli {
 inline constexpr const char* embedded_engine = "embedded";
 inline constexpr const char* lammps_engine = "lammps";
 
+/// The case's choices and warnings on stderr unless `quiet` (dem impact, dem import of a
+/// 2D case; dem_runs_command.cpp).
+void print_choices(const input::DemRunCase& c, bool quiet);
+
 /// Runs the case's scene on the packing with the engine (`jobs`: LAMMPS's MPI ranks).
 dem::DemRunResult run_scene_on_engine(const std::string& engine, int jobs,
                                       const input::DemRunCase& c, const dem::Packing& packing,

@@ -24,6 +24,15 @@
 
 namespace rockshed::cli {
 
+void print_choices(const input::DemRunCase& c, bool quiet) {
+    if (quiet)
+        return;
+    for (const std::string& s : c.choices)
+        print_stderr("rockshed dem: {}\n", s);
+    for (const std::string& w : c.warnings)
+        print_stderr("rockshed: warning: {}\n", w);
+}
+
 namespace {
 
 struct DemImpactOptions {
@@ -64,15 +73,6 @@ dem::ProgressCallback pack_progress(bool quiet) {
         print_stderr("rockshed dem: packing {:7} t = {:5.2f} s  fastest clump {:7.3f} m/s\n",
                      p.phase, p.time, p.max_speed);
     };
-}
-
-void print_choices(const input::DemRunCase& c, bool quiet) {
-    if (quiet)
-        return;
-    for (const std::string& s : c.choices)
-        print_stderr("rockshed dem: {}\n", s);
-    for (const std::string& w : c.warnings)
-        print_stderr("rockshed: warning: {}\n", w);
 }
 
 // The longest time an option may name [ms]: 1000 s, past any DEM run's length.

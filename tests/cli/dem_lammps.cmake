@@ -67,6 +67,17 @@ add_test(NAME "cli: dem import of the hand-made 3D output gives the 3D JSON keys
 set_tests_properties("cli: dem import of the hand-made 3D output gives the 3D JSON keys" PROPERTIES
   PASS_REGULAR_EXPRESSION "\"peak_impact_force_N\": 160000,.*\"peak_transmitted_dynamic_N\": 1800,.*\"slab_pressure_radius_50_m\": 0\\.7071[0-9]*,.*\"slab_pressure_radius_90_m\": 1\\.7677[0-9]*,.*\"slab_pressure_at_peak\": \\[")
 
+# -q / --quiet as dem impact's: nothing on stderr; without it, the case as dem impact says it.
+add_test(NAME "cli: dem import -q says nothing on stderr, without -q the 3D scene"
+         COMMAND sh -c "$<TARGET_FILE:rockshed> dem import ${PROJECT_SOURCE_DIR}/tests/data/lammps3d -q -f json 2>&1 >/dev/null | wc -c && $<TARGET_FILE:rockshed> dem import ${PROJECT_SOURCE_DIR}/tests/data/lammps3d --quiet -f json 2>&1 >/dev/null | wc -c && $<TARGET_FILE:rockshed> dem import ${PROJECT_SOURCE_DIR}/tests/data/lammps3d -f json 2>&1 >/dev/null")
+set_tests_properties("cli: dem import -q says nothing on stderr, without -q the 3D scene" PROPERTIES
+  PASS_REGULAR_EXPRESSION "^0\n0\nrockshed dem \\(lammps 3D\\): imported from [^\n]*tests/data/lammps3d: [0-9]+ grains poured")
+add_test(NAME "cli: dem import -q of a 2D folder LAMMPS has not run names the missing file"
+         COMMAND sh -c "rm -rf ${LMP_OUT}/unrunq && $<TARGET_FILE:rockshed> dem export ${DEMC}/dem_small.toml -q --out ${LMP_OUT}/unrunq --end-ms 30 --cache-dir ${DEM_CACHE} && $<TARGET_FILE:rockshed> dem import -q ${LMP_OUT}/unrunq")
+set_tests_properties("cli: dem import -q of a 2D folder LAMMPS has not run names the missing file" PROPERTIES
+  PASS_REGULAR_EXPRESSION "unrunq/done\\.txt: missing: the run folder is incomplete"
+  RESOURCE_LOCK dem_runs_cache)
+
 foreach(fmt text markdown csv)
   add_test(NAME "cli: dem import of the hand-made 3D output as ${fmt}"
            COMMAND rockshed dem import ${PROJECT_SOURCE_DIR}/tests/data/lammps3d -f ${fmt})
