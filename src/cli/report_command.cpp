@@ -30,8 +30,6 @@ namespace {
 
 /// The most sweep points a page shows (a table row and a curve point each).
 constexpr std::size_t max_report_sweep_points = 10000;
-/// The most Monte Carlo samples kept for the figure of their distribution.
-constexpr std::size_t max_report_kept_samples = 2000000;
 
 struct ReportOptions {
     std::string case_file;
@@ -81,8 +79,8 @@ void add_studies(input::CaseFile& study, const ReportOptions& opt, report::HtmlR
     if (study.uncertainty) {
         auto& mc = *study.uncertainty;
         mc.settings.jobs = opt.jobs;
-        // The figure needs the samples (about 100 bytes each): kept up to this many.
-        mc.settings.keep_samples = mc.settings.samples <= max_report_kept_samples;
+        // The figure needs the samples (about 100 bytes each): kept up to a bound.
+        mc.settings.keep_samples = report::report_keeps_samples(mc.settings.samples);
         const core::MonteCarloResult r = core::run_monte_carlo(
             study.model->impact_model, study.model->shape, mc.solver, mc.inputs, mc.settings);
         if (mc.settings.keep_samples)
@@ -95,11 +93,8 @@ void add_studies(input::CaseFile& study, const ReportOptions& opt, report::HtmlR
                                                        study.model->impact_model.block.dimension),
                             opt)});
         report::Document section = report::uncertainty_document(study, r, ROCKSHED_VERSION);
-        if (!mc.settings.keep_samples)
-            section.add(report::Paragraph{fmt::format(
-                "no histogram or exceedance curve: the page keeps at most {} samples for them "
-                "(run uncertainty --samples FILE.csv for every sample)",
-                max_report_kept_samples)});
+        if (std::string note = report::report_samples_note(mc.settings.samples); !note.empty())
+            section.add(report::Paragraph{std::move(note)});
         in.sections.push_back({"Monte Carlo ([uncertainty])", std::move(section)});
     }
 }

@@ -491,6 +491,19 @@ std::string uncertainty_report(const input::CaseFile& study, const core::MonteCa
     return report::render(uncertainty_document(study, result, version), format);
 }
 
+bool report_keeps_samples(std::size_t samples) {
+    return samples <= max_report_kept_samples;
+}
+
+std::string report_samples_note(std::size_t samples) {
+    if (report_keeps_samples(samples))
+        return "";
+    return fmt::format("no histogram or exceedance curve: the page keeps at most {} samples for "
+                       "them, the case has {} (run uncertainty --samples FILE.csv for every "
+                       "sample)",
+                       max_report_kept_samples, samples);
+}
+
 std::string uncertainty_samples_csv(const input::CaseFile& study, const core::MonteCarloResult& r) {
     if (!study.model || !study.uncertainty)
         throw std::invalid_argument(study.file + ": the case has no [uncertainty] table");

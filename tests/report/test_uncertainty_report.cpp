@@ -255,4 +255,17 @@ TEST_SUITE("report/uncertainty_report") {
         CHECK(col("model_thickness_m") == 5);
     }
 
+    TEST_CASE("a report of more than 2e6 Monte Carlo samples says why it has no figure") {
+        // The bound itself keeps them (the figure is drawn), one more does not.
+        CHECK(report::max_report_kept_samples == 2000000);
+        CHECK(report::report_keeps_samples(2000000));
+        CHECK(report::report_samples_note(2000000).empty());
+        CHECK_FALSE(report::report_keeps_samples(2000001));
+        CHECK(report::report_samples_note(2000001) ==
+              "no histogram or exceedance curve: the page keeps at most 2000000 samples for "
+              "them, the case has 2000001 (run uncertainty --samples FILE.csv for every sample)");
+        CHECK(report::report_samples_note(10000000).find("the case has 10000000") !=
+              std::string::npos);
+    }
+
 } // TEST_SUITE

@@ -10,6 +10,7 @@
 
 #include "rockshed/input/study.hpp"
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,14 @@ report::Document uncertainty_document(const input::CaseFile& study,
                                       const std::string& version);
 std::string uncertainty_report(const input::CaseFile& study, const core::MonteCarloResult& result,
                                ReportFormat format, const std::string& version);
+
+/// The most Monte Carlo samples `rockshed report` keeps for the figure of their
+/// distribution (a kept sample is about 100 bytes) [-].
+inline constexpr std::size_t max_report_kept_samples = 2'000'000;
+/// Whether the report keeps `samples` for the figure: samples <= max_report_kept_samples.
+bool report_keeps_samples(std::size_t samples);
+/// Why a report of `samples` has no histogram or exceedance curve ("" when it keeps them).
+std::string report_samples_note(std::size_t samples);
 
 /// Every sample of a Monte Carlo run with keep_samples, as CSV in SI: the sample index,
 /// the drawn inputs (keys of study_parameter_si_key), the regression's density measure,
