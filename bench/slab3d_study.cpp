@@ -9,14 +9,17 @@
 //
 // -j N runs N cushions (each: its pour, then its impacts) at once, each LAMMPS run on
 // --ranks R MPI ranks. The cache (CACHE/lammps3d/): each cushion's restart and settle
-// report under its label and the hash of its pour script, each impact's outputs under the
-// scene's id and the hash of its scripts; a run found there is not repeated, so the study
+// report under its label and its key, each impact's outputs under the scene's id and its
+// key; the key is the hash of what determines the run, its scripts' lammps::
+// slab3d_cache_text (no comments, no read-outs), chained from the pour through the
+// re-settle to the impact, so that a report gaining a line finds the recorded runs again
+// (those made before the key, named by the hash of their scripts' whole texts, are found by
+// the texts stored beside them); a run found there is not repeated, so the study
 // runs again from one command and --cached-only writes the outputs of what has finished
 // (a partial study, labelled so in tables.md) while another run goes on. All output files
 // of one run are written together or none (files::OutputSet), the cache entries likewise.
 #include "rockshed/lammps/slab3d_study.hpp"
 #include "bench_common.hpp"
-#include "rockshed/core/hash.hpp"
 #include "rockshed/core/units.hpp"
 #include "rockshed/files/output_file.hpp"
 #include "rockshed/input/dem_case.hpp"
@@ -70,16 +73,18 @@ double since(std::chrono::steady_clock::time_point t0) {
 
 // --- the cache of cushions and impacts ----------------------------------------------------
 
-std::string hash_text(const std::string& text) {
-    return fmt::format("{:016x}", core::fnv1a(text));
-}
-
 struct CachedRun {
     fs::path dir;
     double wall = 0.0; ///< LAMMPS wall clock of the run when it was made [s]
     bool ran_now = false;
-    std::string scripts; ///< a cushion's: the scripts that made it (the impacts' cache key)
+    std::string scripts; ///< the scripts that made it, as stored (a cache made before the key)
+    std::string key;     ///< its key: the chain of its scripts' cache texts
 };
+
+/// A stage's key: the key of the run it starts from and its script's cache text.
+std::string stage_key(const std::string& parent_key, const std::string& script) {
+    return lammps::slab3d_cache_hash(parent_key + lammps::slab3d_cache_text(script));
+}
 
 /// The files of `out` named in `names`, plus the script and the wall time, as one set.
 void store(const fs::path& dir, const lammps::RunOutputs& out,
@@ -112,7 +117,46 @@ bool optional_impact_file(const std::string& name) {
 std::optional<CachedRun> cached(const fs::path& dir) {
     if (!fs::exists(dir / "wall_s.txt"))
         return std::nullopt;
-    return CachedRun{dir, std::stod(read_text(dir / "wall_s.txt")), false, {}};
+    return CachedRun{dir, std::stod(read_text(dir / "wall_s.txt")), false, {}, {}};
+}
+
+/// How a cache made before the key named a stage: the hash of the scripts' whole texts
+/// (the run before it stored in `before`, its own, the run before it in `after`).
+struct StoredName {
+    std::string before, after;
+};
+
+/// The run of `script` (key `key`) in `parent`: under `prefix-key`, else under a name of a
+/// cache made before the key, `prefix-` and the hash of the stored texts, whose stored
+/// `script_name` has the same cache text.
+std::optional<CachedRun> find_cached(const fs::path& parent, const std::string& prefix,
+                                     const std::string& script_name, const std::string& script,
+                                     const std::string& key, const StoredName& old) {
+    if (auto c = cached(parent / (prefix + "-" + key))) {
+        c->scripts = old.before + script + old.after;
+        c->key = key;
+        return c;
+    }
+    if (!fs::is_directory(parent))
+        return std::nullopt;
+    const std::string text = lammps::slab3d_cache_text(script);
+    for (const auto& e : fs::directory_iterator(parent)) {
+        const std::string name = e.path().filename().string();
+        if (name.size() != prefix.size() + 17 || name.rfind(prefix + "-", 0) != 0 ||
+            !fs::exists(e.path() / script_name))
+            continue;
+        const std::string stored = read_text(e.path() / script_name);
+        if (lammps::slab3d_cache_text(stored) != text ||
+            name.substr(prefix.size() + 1) !=
+                lammps::slab3d_cache_hash(old.before + stored + old.after))
+            continue;
+        if (auto c = cached(e.path())) {
+            c->scripts = old.before + stored + old.after;
+            c->key = key;
+            return c;
+        }
+    }
+    return std::nullopt;
 }
 
 // --- running ------------------------------------------------------------------------------
@@ -156,11 +200,10 @@ struct Study {
     CachedRun pour(const lammps::Slab3dPackingKey& key) {
         const lammps::Scene3dDefinition d = lammps::slab3d_pour_definition(key, settings);
         const std::string script = lammps::pour_script(d);
-        const fs::path dir = cache / "cushions" / (key.label() + "-" + hash_text(script));
-        if (auto c = cached(dir)) {
-            c->scripts = script;
+        const std::string k = stage_key("", script);
+        const fs::path dir = cache / "cushions" / (key.label() + "-" + k);
+        if (auto c = find_cached(cache / "cushions", key.label(), "pour.in", script, k, {}))
             return *c;
-        }
         if (opt.cached_only)
             throw std::runtime_error("cushion " + key.label() + " is not in the cache");
         say(fmt::format("pour {} ({} grains poured)", key.label(),
@@ -170,7 +213,7 @@ struct Study {
         const double wall = since(t0);
         store(dir, out, cushion_files, "pour.in", script, wall);
         say(fmt::format("poured {} in {:.1f} s", key.label(), wall));
-        return {dir, wall, true, script};
+        return {dir, wall, true, script, k};
     }
 
     /// The poured cushion re-settled at the study's stiffness (slab3d_resettles).
@@ -179,12 +222,12 @@ struct Study {
         d.settle_time = settings.resettle_time;
         const lammps::ResettleRamp ramp = lammps::slab3d_resettle_ramp(settings);
         const std::string script = lammps::resettle_script(d, ramp);
-        const fs::path dir =
-            cache / "cushions" / (key.label() + "-resettled-" + hash_text(poured.scripts + script));
-        if (auto c = cached(dir)) {
-            c->scripts = poured.scripts + script;
+        const std::string k = stage_key(poured.key, script);
+        const std::string prefix = key.label() + "-resettled";
+        const fs::path dir = cache / "cushions" / (prefix + "-" + k);
+        if (auto c = find_cached(cache / "cushions", prefix, "resettle.in", script, k,
+                                 {poured.scripts, ""}))
             return *c;
-        }
         if (opt.cached_only)
             throw std::runtime_error("cushion " + key.label() + " is not re-settled in the cache");
         say(fmt::format("re-settle {} (ramp {:.2f} s, hold {:.2f} s, settle {:.2f} s at k_n {:.3g} "
@@ -197,7 +240,7 @@ struct Study {
         const double wall = since(t0);
         store(dir, out, resettle_files, "resettle.in", script, wall);
         say(fmt::format("re-settled {} in {:.1f} s", key.label(), wall));
-        return {dir, wall, true, poured.scripts + script};
+        return {dir, wall, true, poured.scripts + script, k};
     }
 
     /// One run of scene `s` (from the cache or LAMMPS) and its read-outs.
@@ -205,8 +248,10 @@ struct Study {
                                                        const CachedRun& cushion) {
         const lammps::Scene3dDefinition d = lammps::slab3d_definition(s, settings);
         const std::string script = lammps::impact_script(d);
-        const fs::path dir = cache / "impacts" / (s.id + "-" + hash_text(script + cushion.scripts));
-        std::optional<CachedRun> run = cached(dir);
+        const std::string k = stage_key(cushion.key, script);
+        const fs::path dir = cache / "impacts" / (s.id + "-" + k);
+        std::optional<CachedRun> run =
+            find_cached(cache / "impacts", s.id, "impact.in", script, k, {"", cushion.scripts});
         if (!run) {
             if (opt.cached_only)
                 throw std::runtime_error("not in the cache");
@@ -217,13 +262,13 @@ struct Study {
                 read_text(cushion.dir / "settle_report.txt"), run_options());
             const double wall = since(t0);
             store(dir, out, impact_files, "impact.in", script, wall);
-            run = CachedRun{dir, wall, true, {}};
+            run = CachedRun{dir, wall, true, {}, k};
         }
-        lammps::RunOutputs texts;
-        texts.folder = dir.string();
+        lammps::RunOutputs texts; // from where it was found or stored
+        texts.folder = run->dir.string();
         for (const std::string& n : impact_files)
-            if (!optional_impact_file(n) || fs::exists(dir / n))
-                texts.files[n] = read_text(dir / n);
+            if (!optional_impact_file(n) || fs::exists(run->dir / n))
+                texts.files[n] = read_text(run->dir / n);
         const lammps::Scene3dRun parsed = lammps::parse_slab3d_impact(texts, d);
         return {lammps::slab3d_read_scene(s, settings, parsed, lammps::slab3d_grains_at_end(texts)),
                 *run};

@@ -4,15 +4,18 @@
 #include "rockshed/lammps/slab3d_study.hpp"
 
 #include "rockshed/core/error.hpp"
+#include "rockshed/core/hash.hpp"
 #include "rockshed/core/units.hpp"
 #include "rockshed/dem/scene_samples.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <sstream>
 
 namespace rockshed::lammps {
 
@@ -141,6 +144,87 @@ double slab3d_run_duration(const Slab3dModelReadout& model, const Slab3dStudySet
                      s.run_pulse_durations * model.pulse_duration + s.run_margin;
     const double dt = Scene3dDefinition{}.output_interval;
     return std::min(std::ceil(t / dt - 1e-9) * dt, s.max_run_duration);
+}
+
+namespace {
+
+// The words of a line, white space folded.
+std::vector<std::string> words_of(const std::string& line) {
+    std::vector<std::string> w;
+    std::size_t i = 0;
+    while (i < line.size()) {
+        const std::size_t b = line.find_first_not_of(" \t\r", i);
+        if (b == std::string::npos)
+            break;
+        const std::size_t e = std::min(line.find_first_of(" \t\r", b), line.size());
+        w.push_back(line.substr(b, e - b));
+        i = e;
+    }
+    return w;
+}
+
+bool is_name_char(char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
+}
+
+// Whether `text` names the compute or variable `name` as a whole word (c_NAME, v_NAME,
+// ${NAME}, or NAME inside $(...); the word test is enough for the scripts' names).
+bool uses_name(const std::string& text, const std::string& name) {
+    for (std::size_t at = text.find(name); at != std::string::npos; at = text.find(name, at + 1)) {
+        const std::size_t end = at + name.size();
+        if ((at == 0 || !is_name_char(text[at - 1]) ||
+             (at >= 2 && (text[at - 1] == '_') && (text[at - 2] == 'c' || text[at - 2] == 'v') &&
+              (at == 2 || !is_name_char(text[at - 3])))) &&
+            (end == text.size() || !is_name_char(text[end])))
+            return true;
+    }
+    return false;
+}
+
+} // namespace
+
+std::string slab3d_cache_text(const std::string& script) {
+    struct Line {
+        std::string text;    ///< the words joined by one space
+        std::string defines; ///< a compute's or variable's name, else ""
+        bool kept = false;
+    };
+    std::vector<Line> lines;
+    std::istringstream in(script);
+    for (std::string raw; std::getline(in, raw);) {
+        const std::vector<std::string> w = words_of(raw);
+        if (w.empty() || w[0][0] == '#')
+            continue; // blank lines and comments
+        const bool output_fix = w[0] == "fix" && w.size() > 3 &&
+                                (w[3] == "print" || w[3] == "ave/time"); // write, never push
+        if (w[0] == "print" || w[0] == "thermo" || w[0] == "thermo_style" || output_fix)
+            continue; // read-outs
+        Line l;
+        for (const std::string& word : w)
+            l.text += (l.text.empty() ? "" : " ") + word;
+        const bool named = (w[0] == "compute" || w[0] == "variable") && w.size() > 1;
+        l.defines = named ? w[1] : std::string();
+        l.kept = !named;
+        lines.push_back(std::move(l));
+    }
+    // A compute or variable is kept once a kept line uses it, until nothing changes.
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (Line& l : lines)
+            if (!l.kept && std::any_of(lines.begin(), lines.end(), [&](const Line& k) {
+                    return k.kept && uses_name(k.text, l.defines);
+                }))
+                changed = l.kept = true;
+    }
+    std::string out;
+    for (const Line& l : lines)
+        if (l.kept)
+            out += l.text + "\n";
+    return out;
+}
+
+std::string slab3d_cache_hash(const std::string& text) {
+    return fmt::format("{:016x}", core::fnv1a(text));
 }
 
 std::string Slab3dPackingKey::label() const {

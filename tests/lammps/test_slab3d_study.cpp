@@ -1,6 +1,7 @@
 // The 3D thickness study (src/lammps/slab3d_study.cpp): the scene table's coverage, the
 // cushions shared between scenes, the model's Π against its closed form, the CSV row's
-// keys, and one tiny cushion with two blocks run by LAMMPS (skipped without `lmp`).
+// keys, the cache key's stability (the recorded runs of tests/data/slab3d_cache found
+// again), and one tiny cushion with two blocks run by LAMMPS (skipped without `lmp`).
 #include "rockshed/core/hash.hpp"
 #include "rockshed/core/units.hpp"
 #include "rockshed/lammps/slab3d_study.hpp"
@@ -11,7 +12,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <fmt/format.h>
+#include <fstream>
 #include <set>
+#include <sstream>
 #include <string>
 
 using namespace rockshed;
@@ -21,6 +24,10 @@ namespace {
 
 bool lmp_on_path() {
     return std::system("command -v lmp > /dev/null 2>&1") == 0;
+}
+
+bool has(const std::string& s, const std::string& part) {
+    return s.find(part) != std::string::npos;
 }
 
 bool ends_with(const std::string& s, const std::string& tail) {
@@ -157,6 +164,79 @@ TEST_SUITE("lammps/slab3d_study") {
             now.insert(key.label() + "-" + fmt::format("{:016x}", core::fnv1a(pour_script(d))));
         }
         CHECK(now == recorded);
+    }
+
+    std::string recorded_text(const char* name) {
+        std::ifstream in(std::string(ROCKSHED_SOURCE_DIR) + "/tests/data/slab3d_cache/" + name);
+        REQUIRE(in.good());
+        std::stringstream ss;
+        ss << in.rdbuf();
+        return ss.str();
+    }
+
+    TEST_CASE("slab3d cache key: the recorded pour, re-settle and impact are found again") {
+        // tests/data/slab3d_cache: the pour and re-settle of cushion D1.0_T0.9_s1 as the
+        // stiffer study ran them (cached 2026-12-23 as D1.0_T0.9_s1-10c9aa5ed601b9ea and
+        // D1.0_T0.9_s1-resettled-2a0219069308b2ae, named by the FNV-1a of their whole texts),
+        // before settle_report.txt gained kinetic_energy_J.
+        const std::string pour = recorded_text("pour.in"), resettle = recorded_text("resettle.in");
+        CHECK(slab3d_cache_hash(pour) == "10c9aa5ed601b9ea");
+        CHECK(slab3d_cache_hash(pour + resettle) == "2a0219069308b2ae");
+        const Slab3dStudySettings st;
+        const Slab3dPackingKey key{1.0, 0.9, 1};
+        const std::string pour_now = pour_script(slab3d_pour_definition(key, st));
+        Scene3dDefinition re = slab3d_cushion_definition(key, st);
+        re.settle_time = st.resettle_time;
+        const std::string resettle_now = resettle_script(re, slab3d_resettle_ramp(st));
+        // The scripts' texts moved on (the report's new line), what makes the run did not.
+        CHECK(pour_now != pour);
+        CHECK(has(pour_now, "kinetic_energy_J"));
+        CHECK_FALSE(has(pour, "kinetic_energy_J"));
+        CHECK(resettle_now != resettle);
+        CHECK(slab3d_cache_text(pour_now) == slab3d_cache_text(pour));
+        CHECK(slab3d_cache_text(resettle_now) == slab3d_cache_text(resettle));
+        // The impact of cap_D1.0_M2t_H10_T0.9_s1 on it, recorded before the guards (its
+        // stored impact.in, 643 076 bytes, is not in the repository): the key of its cache
+        // text, 684442b1290fe638, is the key of today's script, which writes guards.txt.
+        for (const Slab3dScene& s : slab3d_study_scenes())
+            if (s.id == "cap_D1.0_M2t_H10_T0.9_s1") {
+                const std::string impact = impact_script(slab3d_definition(s, st));
+                CHECK(has(impact, scene3d_guards_file));
+                CHECK(slab3d_cache_hash(slab3d_cache_text(impact)) == "684442b1290fe638");
+            }
+    }
+
+    TEST_CASE("slab3d cache key: read-outs and comments leave it, what drives the run changes it") {
+        const std::string base = "# a comment\nunits           si\n"
+                                 "compute         fzbase base reduce sum fz\n"
+                                 "variable        Ft equal -c_fzbase\n"
+                                 "compute         rad sand property/atom radius\n"
+                                 "variable        lift equal 0.5\n"
+                                 "displace_atoms  block move 0 0 v_lift units box\n"
+                                 "timestep        1e-05\nrun             100\n";
+        const std::string text = slab3d_cache_text(base);
+        // Kept: the commands and the variable a command uses; not the unused read-outs.
+        CHECK(text == "units si\nvariable lift equal 0.5\ndisplace_atoms block move 0 0 v_lift "
+                      "units box\ntimestep 1e-05\nrun 100\n");
+        for (const std::string& same :
+             {base + "print           \"end\" append settle_report.txt screen no\n",
+              base + "thermo_style    custom step time c_fzbase\nthermo          10\n",
+              base + "fix             fmean all ave/time 1 10 10 v_Ft\n",
+              base + "fix             guards all print 10 \"${Ft}\" file guards.txt\n",
+              base + "compute         kesand sand ke\n\n# more\n",
+              "units si\n" + base.substr(base.find("compute"))}) {
+            CAPTURE(same);
+            CHECK(slab3d_cache_text(same) == text);
+        }
+        std::string step = base, lift = base, used = base;
+        step.replace(step.find("1e-05"), 5, "2e-05");
+        lift.replace(lift.find("0.5"), 3, "0.6");
+        used += "fix             push block addforce 0 0 v_Ft\n"; // the read-out drives now
+        CHECK(slab3d_cache_text(step) != text);
+        CHECK(slab3d_cache_text(lift) != text);
+        CHECK(has(slab3d_cache_text(used), "compute fzbase base reduce sum fz\n"
+                                           "variable Ft equal -c_fzbase\n"));
+        CHECK(slab3d_cache_hash(text).size() == 16);
     }
 
     TEST_CASE("slab3d: the model's Π of a flat block without gravity is M / (2 ρ A T)") {

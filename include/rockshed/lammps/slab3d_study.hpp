@@ -160,6 +160,20 @@ bool slab3d_resettles(const Slab3dStudySettings& settings);
 /// A scene's definition: its cushion's, with the scene's block and impact run.
 Scene3dDefinition slab3d_definition(const Slab3dScene& scene, const Slab3dStudySettings& settings);
 
+/// The text of a LAMMPS script that determines its run, the study's cache key
+/// (bench/slab3d_study.cpp): the script without its comments, blank lines and read-outs,
+/// so that a report gaining a line (settle_report.txt's kinetic energy, the impact's
+/// guards.txt) leaves the key of a recorded run as it was. A read-out is a `print`,
+/// `thermo` or `thermo_style` line, an output fix (`fix ID GROUP print` or `ave/time`:
+/// they write, they push no atom), and a `compute` or `variable` that no kept line uses
+/// (by c_NAME, v_NAME, ${NAME} or $(...NAME...)), those used by kept ones kept in turn.
+/// The kept lines keep their order and text, white space folded. An output's format is
+/// not in the key: the stored outputs are parsed, and the parsers refuse a line of
+/// another field count.
+std::string slab3d_cache_text(const std::string& script);
+/// The 16 hex digits of FNV-1a of `text`: the cache's folder suffix.
+std::string slab3d_cache_hash(const std::string& text);
+
 /// One scene's result (SI).
 struct Slab3dSceneResult {
     Slab3dScene scene;
