@@ -1,5 +1,7 @@
 #include "rockshed/dem/packing_fields.hpp"
 
+#include "rockshed/core/table_row.hpp"
+
 namespace rockshed::dem {
 
 namespace {
@@ -83,10 +85,7 @@ const std::vector<PackingField>& packing_field_table() {
 }
 
 const PackingField* find_packing_field(std::string_view name) {
-    for (const auto& f : packing_field_table())
-        if (f.name == name)
-            return &f;
-    return nullptr;
+    return core::find_row(packing_field_table(), &PackingField::name, name);
 }
 
 } // namespace rockshed::dem

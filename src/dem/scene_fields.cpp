@@ -1,5 +1,7 @@
 #include "rockshed/dem/scene_fields.hpp"
 
+#include "rockshed/core/table_row.hpp"
+
 #include <stdexcept>
 #include <string>
 
@@ -57,9 +59,8 @@ const std::vector<SceneField>& scene_field_table() {
 }
 
 const SceneField& scene_field(std::string_view key) {
-    for (const SceneField& f : scene_field_table())
-        if (f.key == key)
-            return f;
+    if (const SceneField* f = core::find_row(scene_field_table(), &SceneField::key, key))
+        return *f;
     throw std::logic_error("no scene field \"" + std::string(key) + "\"");
 }
 

@@ -1,6 +1,7 @@
 #include "rockshed/lammps/scene3d_fields.hpp"
 
 #include "rockshed/core/geometry.hpp"
+#include "rockshed/core/table_row.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -165,9 +166,8 @@ const std::vector<Scene3dField>& scene3d_field_table() {
 }
 
 const Scene3dField& scene3d_field(std::string_view name) {
-    for (const Scene3dField& f : scene3d_field_table())
-        if (f.name == name)
-            return f;
+    if (const Scene3dField* f = core::find_row(scene3d_field_table(), &Scene3dField::name, name))
+        return *f;
     throw std::logic_error("no 3D scene field \"" + std::string(name) + "\"");
 }
 

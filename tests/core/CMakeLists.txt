@@ -17,6 +17,7 @@ rockshed_add_test_suite(test_core
     test_uncertainty.cpp
     test_parallel.cpp
     test_hash.cpp
+    test_table_row.cpp
     test_statistics.cpp
     test_transmitted_force.cpp
     test_finite_cushion.cpp
