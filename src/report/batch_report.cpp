@@ -254,6 +254,14 @@ struct RanRow {
     std::vector<std::optional<double>> forces; ///< per design formula of the table
 };
 
+// The row's cushion thickness T [m]: its sweep point's, else its case's.
+double row_thickness(const BatchRow& r) {
+    for (const core::ParameterValue& pv : r.varied)
+        if (pv.parameter == core::StudyParameter::Thickness)
+            return pv.value;
+    return r.source->model.thickness;
+}
+
 RanRow ran_row(const BatchRow& r) {
     RanRow out{r,
                impact_results(*r.summary, r.dimension()),
@@ -266,6 +274,11 @@ RanRow ran_row(const BatchRow& r) {
     if (r.finite_cushion)
         out.warnings.insert(out.warnings.end(), r.finite_cushion->warnings.begin(),
                             r.finite_cushion->warnings.end());
+    // The two slab models disagreeing on the block reaching the slab: which one to use.
+    if (std::string n = slab_models_note(r.slab, r.finite_cushion, r.summary->penetration_at_end,
+                                         row_thickness(r), r.dimension());
+        !n.empty())
+        out.warnings.push_back(std::move(n));
     return out;
 }
 

@@ -7,6 +7,7 @@
 #include "rockshed/input/case_file.hpp"
 #include "rockshed/input/study.hpp"
 #include "rockshed/input/toml_reader.hpp"
+#include "rockshed/report/finite_cushion_report.hpp"
 
 #include <doctest/doctest.h>
 
@@ -269,6 +270,34 @@ TEST_SUITE("report/batch_report") {
         CHECK(has(csv, report::format_exact(japan, "japan-manual_peak_force_N") +
                            ",,,,,true,"
                            "penetration beyond the cushion; another,ok,\n"));
+    }
+
+    TEST_CASE("batch: a row whose two slab models disagree says which one to use") {
+        studies::BatchRow row = ok_row(1, core::Dimension::Axisymmetric3D, 3.0e6);
+        row.varied = {{core::StudyParameter::Thickness, 0.4}}; // the row's T, not the case's
+        core::TransmissionResult on_slab;
+        on_slab.valid = false; // the transmitted-force model: the block on the slab
+        row.slab = on_slab;
+        core::FiniteCushionResult stopped; // the finite cushion stops it in the layer
+        stopped.regime = core::CushionRegime::QuasiStatic;
+        stopped.peak_block_force = 5.0e6;
+        stopped.peak_transmitted_force = 5.5e6;
+        stopped.penetration = 0.3;
+        row.finite_cushion = stopped;
+        const std::string note =
+            report::slab_models_note(row.slab, row.finite_cushion, row.summary->penetration_at_end,
+                                     0.4, core::Dimension::Axisymmetric3D);
+        REQUIRE_FALSE(note.empty());
+        CHECK(has(note, "past T = 0.400 m"));
+        std::string quoted; // the CSV cell doubles its quotes
+        for (const char ch : note)
+            quoted += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+        const std::string csv = report::batch_report({row}, ReportFormat::Csv, "9.9");
+        CHECK(has(csv, quoted));
+        // Agreeing models: no such note.
+        row.finite_cushion->regime = core::CushionRegime::ReachesSlab;
+        CHECK_FALSE(has(report::batch_report({row}, ReportFormat::Csv, "9.9"),
+                        "the two models of the load on the slab disagree"));
     }
 
     TEST_CASE("batch JSON: every result after the status, a failed row carries its error") {
