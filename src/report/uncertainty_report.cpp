@@ -491,6 +491,19 @@ std::string uncertainty_report(const input::CaseFile& study, const core::MonteCa
     return report::render(uncertainty_document(study, result, version), format);
 }
 
+bool report_keeps_samples(std::size_t samples) {
+    return samples <= max_report_kept_samples;
+}
+
+std::string report_samples_note(std::size_t samples) {
+    if (report_keeps_samples(samples))
+        return "";
+    return fmt::format("no histogram or exceedance curve: the page keeps at most {} samples for "
+                       "them, the case has {} (run uncertainty --samples FILE.csv for every "
+                       "sample)",
+                       max_report_kept_samples, samples);
+}
+
 std::string uncertainty_samples_csv(const input::CaseFile& study, const core::MonteCarloResult& r) {
     if (!study.model || !study.uncertainty)
         throw std::invalid_argument(study.file + ": the case has no [uncertainty] table");
@@ -510,11 +523,14 @@ std::string uncertainty_samples_csv(const input::CaseFile& study, const core::Mo
     if (reg)
         cols.add(quantity("", "", reg->predictor_name + "_percent", 6),
                  [](const Sample& o) { return Cell::number(o.predictor); });
-    // The model's values of the sample (drawn or the case's), its outputs, its flags.
-    cols.number(quantity("", "", "wave_speed_m_s", 6), [](const Sample& o) { return o.wave_speed; })
-        .number(quantity("", "", "impact_velocity_m_s", 6),
+    // The model's values of the sample (drawn or the case's), named apart from the drawn
+    // inputs' columns (a drawn Vσ or T is an input column of its own), its outputs, its flags.
+    cols.number(quantity("", "", "model_wave_speed_m_s", 6),
+                [](const Sample& o) { return o.wave_speed; })
+        .number(quantity("", "", "model_impact_velocity_m_s", 6),
                 [](const Sample& o) { return o.impact_velocity; })
-        .number(quantity("", "", "thickness_m", 6), [](const Sample& o) { return o.thickness; })
+        .number(quantity("", "", "model_thickness_m", 6),
+                [](const Sample& o) { return o.thickness; })
         .number(quantity("", "", "peak_force_N", 6), [](const Sample& o) { return o.peak_force; })
         .number(quantity("", "", "max_penetration_m", 6),
                 [](const Sample& o) { return o.penetration; })
