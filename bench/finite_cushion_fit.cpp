@@ -133,7 +133,8 @@ double loading_wave_speed(const FlatMeasure& f, double rise_ratio) {
     const double plain = f.force / (f.density * f.velocity * f.area);
     double vs = plain;
     for (int i = 0; i < 100; ++i) {
-        const double beta = rise_ratio * f.diameter * f.density * vs * f.area / (f.mass * f.velocity);
+        const double beta =
+            rise_ratio * f.diameter * f.density * vs * f.area / (f.mass * f.velocity);
         const double next = plain / core::front_rise_peak_ratio(beta);
         if (std::abs(next - vs) < 1e-12 * vs)
             return next;
@@ -521,8 +522,10 @@ int main(int argc, char** argv) {
     app.add_option("--phi3d", phi3, "override the 3D bearing's friction angle [deg] for a look");
     app.add_option("--cb", cb, "override the bearing factor c_b (2D and 3D; 0: off) for a look");
     app.add_option("--eps", eps, "override the bearing's mobilization S/B (2D and 3D) for a look");
-    app.add_option("--rise2d", rise2, "override the 2D front's depth ratio ε_r (0: off) for a look");
-    app.add_option("--rise3d", rise3, "override the 3D front's depth ratio ε_r (0: off) for a look");
+    app.add_option("--rise2d", rise2,
+                   "override the 2D front's depth ratio ε_r (0: off) for a look");
+    app.add_option("--rise3d", rise3,
+                   "override the 3D front's depth ratio ε_r (0: off) for a look");
     app.add_flag("--skip-2d", skip2d, "only the 3D study (a look; not with --out)");
     app.add_flag("--fit-phi", fit_phi, "with --fit: fit the friction angle φ too (a look)");
     CLI11_PARSE(app, argc, argv);

@@ -328,14 +328,14 @@ class FiniteColumn {
         rise_on_ = rise_depth_ > 0.0;
         if (rise_on_) // A_e's kinks: δ below each step of A' (the flat face at S = 0 among them)
             for (const double z : profile_kinks(profile_))
-                if (contact_at(z).impedance - (z > 0.0 ? contact_at(z - 1e-9 * T_).impedance : 0.0) >
+                if (contact_at(z).impedance -
+                        (z > 0.0 ? contact_at(z - 1e-9 * T_).impedance : 0.0) >
                     1e-9 * c_ * a_max) {
                     if (z > 0.0)
                         front_kinks_.push_back(z); // the step itself (A_e's slope jumps up)
                     front_kinks_.push_back(z + rise_depth_);
                 }
         std::sort(front_kinks_.begin(), front_kinks_.end());
-
     }
 
     /// The forces at step n (time n dt) from the block's state and the kernels' history.
@@ -378,7 +378,7 @@ class FiniteColumn {
         // rule on A' (A' from the contact radius, no trigonometry).
         const double S_pred = S_ + v_ * dt_;
         const double Z_step =
-            rise_on_ ? front_impedance(S_mid, S_pred) // Z = ρ Vσ A_e, the front over δ
+            rise_on_   ? front_impedance(S_mid, S_pred) // Z = ρ Vσ A_e, the front over δ
             : v_ > 0.0 ? c_ * simpson_mean(A_old, mid.impedance / c_, projected_area(S_pred))
                        : mid.impedance;
         const double Nu =
@@ -405,8 +405,8 @@ class FiniteColumn {
     double velocity() const { return v_; }
     /// A'(S) [m² | m]
     double projected_area(double S) const { return contact_at(S).impedance / c_; }
-    /// The first kink of A_e (a step of A', or one a depth δ above) in (S0, S1], or a negative value
-    /// when there is none or the front is off [m].
+    /// The first kink of A_e (a step of A', or one a depth δ above) in (S0, S1], or a negative
+    /// value when there is none or the front is off [m].
     double front_kink_between(double S0, double S1) const {
         for (const double z : front_kinks_)
             if (z > S0 && z <= S1)
@@ -550,10 +550,10 @@ class FiniteColumn {
     mutable std::size_t segment_ = 0; ///< the profile segment of the last contact_at
     TravelKernel down_, static_, up_;
     wave_detail::ReturnShare share_{dim_}; ///< returning_share's table, looked up inline
-    bool static_on_ = false; ///< a static load is carried (R_s or R_b): K ∗ (R_s + R_b)
-    double rise_depth_ = 0.0;  ///< δ = ε_r D, the front's depth [m]
-    bool rise_on_ = false;     ///< the front forms over δ (ε_r > 0): else A_e = A'
-    double front_ = 0.0;       ///< A_e at S_ (0 at first touch) [m² | m]
+    bool static_on_ = false;          ///< a static load is carried (R_s or R_b): K ∗ (R_s + R_b)
+    double rise_depth_ = 0.0;         ///< δ = ε_r D, the front's depth [m]
+    bool rise_on_ = false;            ///< the front forms over δ (ε_r > 0): else A_e = A'
+    double front_ = 0.0;              ///< A_e at S_ (0 at first touch) [m² | m]
     std::vector<double> front_kinks_; ///< A_e's kinks: each step of A' and δ below it [m]
     /// A_e at the predicted end of the step (front_impedance), for advance_front [m | m² | m]
     mutable double predicted_from_ = -1.0, predicted_S_ = 0.0, predicted_front_ = 0.0;
@@ -722,8 +722,7 @@ void integrate(FiniteCushionResult& r, RunTrack& k, FiniteColumn& column,
         const double S = column.penetration(), v = column.velocity();
         const FiniteColumn::Forces f = column.step_forces(clock.n);
         ++r.steps;
-        record(r, k, f, t, S, v, column.impedance_here() * v, st,
-               d.settings.keep_waveform);
+        record(r, k, f, t, S, v, column.impedance_here() * v, st, d.settings.keep_waveform);
         const bool past = past_pulse(r, f, t, st, peak_only);
         // The stop rule of a run without its waveform: past the pulse, and the block has
         // turned (its deepest point, the penetration, is known) or creeps past the creep end.

@@ -207,8 +207,8 @@ double BlockProfile::displaced_volume(double penetration, Dimension dim) const {
         const double t = z - s.z_lo;
         const double m = std::isfinite(s.z_hi) ? (s.r_hi - s.r_lo) / (s.z_hi - s.z_lo) : 0.0;
         const double r = s.r_lo + m * t;
-        return base + (plane ? (s.r_lo + r) * t
-                             : pi * t * (s.r_lo * s.r_lo + s.r_lo * r + r * r) / 3.0);
+        return base +
+               (plane ? (s.r_lo + r) * t : pi * t * (s.r_lo * s.r_lo + s.r_lo * r + r * r) / 3.0);
     }
     // Arc, as evaluate(): the point at φ, the segment's start at φ_lo from its height (no
     // trigonometry but φ itself)
