@@ -179,7 +179,8 @@ std::vector<TableSpec> case_and_block_tables() {
              choice("posture", {"given", "envelope"},
                     "given: the shape as written (default); envelope: a natural block of "
                     "mass and rock_density as a sphere, a flat face and a corner, every command "
-                    "running the governing one (the largest load on the slab, docs/model.md)"),
+                    "running the governing one (the largest load on the slab F_t: the finite "
+                    "cushion's when T is given, docs/model.md)"),
              number("rock_density", Quantity::Density, Range::positive(),
                     "density ρ_r of the rock: posture envelope, or size_from_mass", cond),
              flag("size_from_mass",
