@@ -321,6 +321,7 @@ class FiniteColumn {
             bearing_.mobilization = d.constants.bearing_mobilization;
         }
         static_on_ = layer_ || bearing_on_;
+        set_delay_scale();
         // δ = ε_r D: the front's depth, from the block's width (2D: A'max; 3D: its diameter)
         const double a_max = profile_.max_projected_area(dim_);
         rise_depth_ = d.constants.front_rise_ratio *
@@ -423,6 +424,7 @@ class FiniteColumn {
     void double_step() {
         down_.double_step(), static_.double_step(), up_.double_step();
         dt_ *= 2.0;
+        set_delay_scale();
     }
 
   private:
@@ -485,7 +487,7 @@ class FiniteColumn {
         LayerStep l;
         l.target = E_ * (P_ + A_old / std::max(T_ - S_, 1e-12 * T_) * 0.5 * v_ *
                                   dt_); // dP/dS = A'/(T − S)
-        l.lag = lag_round_trips_ * 2.0 * std::max(T_ - S_mid, 0.0) / speed_;
+        l.lag = lag_round_trips_ * 2.0 * std::max(T_ - S_mid, 0.0) * inverse_speed_;
         l.half_decay = l.lag > 0.0 ? std::exp(-0.5 * dt_ / l.lag) : 0.0;
         return l;
     }
@@ -519,12 +521,17 @@ class FiniteColumn {
     }
     /// The mean of A' over [a, b] by Simpson's rule from A'(a), A'((a + b)/2), A'(b) [m² | m].
     static double simpson_mean(double area_a, double area_mid, double area_b) {
-        return (area_a + 4.0 * area_mid + area_b) / 6.0;
+        return (area_a + 4.0 * area_mid + area_b) * (1.0 / 6.0);
     }
     /// The delay line's delay for the column under the block, T − S thick: τ(S) = (T−S)/(k_c
     /// Vσ) less the lags' fixed mean, never negative [steps].
     double delay_steps(double depth) const {
-        return std::max(0.0, std::max(T_ - depth, 0.0) / speed_ - lag_total_) / dt_;
+        return std::max(0.0, std::max(T_ - depth, 0.0) * delay_scale_ - lag_steps_);
+    }
+    /// delay_steps's factors for the step dt_: 1/(k_c Vσ dt) [1/m] and the lags' mean in steps
+    void set_delay_scale() {
+        delay_scale_ = 1.0 / (speed_ * dt_);
+        lag_steps_ = lag_total_ / dt_;
     }
     /// N_u from the up kernel's output `up` at the depth, footprint half-width `radius`.
     double returning(double up, double depth, double radius) const {
@@ -544,6 +551,8 @@ class FiniteColumn {
     Dimension dim_;
     double c_, E_, T_, g_, inverse_mass_, mass_, amplitude_, tan_beta_, tan_beta_flat_,
         lag_round_trips_, dt_, speed_, lag_total_;
+    double inverse_speed_ = 1.0 / speed_; ///< 1/(k_c Vσ) [s/m]
+    double delay_scale_ = 0.0, lag_steps_ = 0.0; ///< set_delay_scale's, for the step dt_
     bool layer_ = E_ > 0.0;           ///< the layer reacts (c_s > 0): else R_s = 0 throughout
     bool bearing_on_ = false;         ///< the bearing resistance acts (c_b > 0)
     BearingFactors bearing_;          ///< its factors, times c_b
