@@ -329,9 +329,8 @@ class FiniteColumn {
         rise_on_ = rise_depth_ > 0.0;
         if (rise_on_) // A_e's kinks: δ below each step of A' (the flat face at S = 0 among them)
             for (const double z : profile_kinks(profile_))
-                if (contact_at(z).impedance -
-                        (z > 0.0 ? contact_at(z - 1e-9 * T_).impedance : 0.0) >
-                    1e-9 * c_ * a_max) {
+                if (contact_at(z).area - (z > 0.0 ? contact_at(z - 1e-9 * T_).area : 0.0) >
+                    1e-9 * a_max) {
                     if (z > 0.0)
                         front_kinks_.push_back(z); // the step itself (A_e's slope jumps up)
                     front_kinks_.push_back(z + rise_depth_);
@@ -351,7 +350,7 @@ class FiniteColumn {
         f.returning = returning(up_.at(now), S_, here.radius);
         f.layer = R_;
         f.bearing = bearing(v_, S_, here, 2.0 * f.returning + R_);
-        const double Z = rise_on_ ? c_ * front_ : here.impedance;
+        const double Z = c_ * (rise_on_ ? front_ : here.area);
         f.wave_part = std::max(0.0, Z * v_ + 2.0 * f.returning);
         f.block = std::max(0.0, f.wave_part + f.layer + f.bearing);
         return f;
@@ -373,15 +372,15 @@ class FiniteColumn {
         const double v_old = v_, S_old = S_;
         const double S_mid = S_ + 0.5 * v_ * dt_;
         const Contact mid = contact_at(S_mid);
-        const double A_old = here_.impedance / c_; // A'(S) at the step's start
+        const double A_old = here_.area; // A'(S) at the step's start
         const LayerStep layer = layer_ ? layer_step(A_old, S_mid) : LayerStep{};
         // Z over the step: c ΔVd/ΔS on the predicted path S → S + v dt, ΔVd by Simpson's
         // rule on A' (A' from the contact radius, no trigonometry).
         const double S_pred = S_ + v_ * dt_;
         const double Z_step =
             rise_on_   ? front_impedance(S_mid, S_pred) // Z = ρ Vσ A_e, the front over δ
-            : v_ > 0.0 ? c_ * simpson_mean(A_old, mid.impedance / c_, projected_area(S_pred))
-                       : mid.impedance;
+            : v_ > 0.0 ? c_ * simpson_mean(A_old, mid.area, projected_area(S_pred))
+                       : c_ * mid.area;
         const double Nu =
             returning(up_.delayed_by(wave_detail::step_position(n) + 0.5, delay_steps(S_mid)),
                       S_mid, mid.radius);
@@ -405,7 +404,7 @@ class FiniteColumn {
     double penetration() const { return S_; }
     double velocity() const { return v_; }
     /// A'(S) [m² | m]
-    double projected_area(double S) const { return contact_at(S).impedance / c_; }
+    double projected_area(double S) const { return contact_at(S).area; }
     /// The first kink of A_e (a step of A', or one a depth δ above) in (S0, S1], or a negative
     /// value when there is none or the front is off [m].
     double front_kink_between(double S0, double S1) const {
@@ -417,7 +416,7 @@ class FiniteColumn {
     /// ρ Vσ A_e at the depth S [kg/s | kg/(s m)] (the front on).
     double front_impedance_at(double S) const { return c_ * front(S); }
     /// The contact's impedance now: ρ Vσ A' (ρ Vσ A_e with the front over δ) [kg/s | kg/(s m)]
-    double impedance_here() const { return c_ * (rise_on_ ? front_ : here_.impedance / c_); }
+    double impedance_here() const { return c_ * (rise_on_ ? front_ : here_.area); }
     double step() const { return dt_; } ///< [s]
     /// Doubles the step from now on (the kernels keep every other sample: the step index
     /// n, even, becomes n/2).
@@ -429,7 +428,7 @@ class FiniteColumn {
 
   private:
     struct Contact {
-        double impedance; // Z = ρ Vσ A'
+        double area;      // A' (Z = ρ Vσ A') [m² | m]
         double radius;    // footprint half-width (3D: radius) [m]
     };
     /// The bearing resistance R_b at the depth S, footprint `at` (rigid-plastic): the
@@ -441,7 +440,7 @@ class FiniteColumn {
             return 0.0;
         const double B = 2.0 * at.radius;
         const double capacity =
-            bearing_.pressure(B, S) * bearing_.mobilized(B, S) * at.impedance / c_;
+            bearing_.pressure(B, S) * bearing_.mobilized(B, S) * at.area;
         return v > 0.0 ? capacity : std::clamp(mass_ * g_ - others, 0.0, capacity);
     }
     /// A_e at the depth S [m² | m] (front_area: the profile's closed-form Vd, exact).
@@ -456,7 +455,7 @@ class FiniteColumn {
     void advance_front(double S_old) {
         const double lo = std::min(S_, predicted_S_), hi = std::max(S_, predicted_S_);
         if (predicted_from_ == S_old && front_kink_between(lo, hi) < 0.0)
-            front_ = predicted_front_ + (S_ - predicted_S_) * front_slope(S_, here_.impedance / c_);
+            front_ = predicted_front_ + (S_ - predicted_S_) * front_slope(S_, here_.area);
         else
             front_ = front(S_);
         predicted_from_ = -1.0;
@@ -496,7 +495,7 @@ class FiniteColumn {
     /// end, else the lag over the whole step.
     void advance_layer(const LayerStep& l, double A_old, double S_old) {
         const double S_half = 0.5 * (S_old + S_);
-        P_ += simpson_mean(A_old, projected_area(S_half), here_.impedance / c_) * (S_ - S_old) /
+        P_ += simpson_mean(A_old, projected_area(S_half), here_.area) * (S_ - S_old) /
               std::max(T_ - S_half, 1e-12 * T_);
         P_ = std::max(P_, 0.0);
         R_ = l.lag > 0.0 ? l.target + (R_ - l.target) * l.half_decay * l.half_decay : E_ * P_;
@@ -505,7 +504,7 @@ class FiniteColumn {
         if (depth < 0.0) // above the surface; at S = 0 a flat face is wetted (the right limit)
             return {0.0, 0.0};
         const double b = profile_.radius_on_segment(depth, segment_holding(depth));
-        return Contact{c_ * (dim_ == Dimension::Plane2D ? 2.0 * b : pi * b * b), b};
+        return Contact{dim_ == Dimension::Plane2D ? 2.0 * b : pi * b * b, b};
     }
     /// BlockProfile::segment_index (the last segment whose foot is at or above `depth`),
     /// searched from the segment found before: the block moves little in a step.
