@@ -428,8 +428,8 @@ class FiniteColumn {
 
   private:
     struct Contact {
-        double area;      // A' (Z = ρ Vσ A') [m² | m]
-        double radius;    // footprint half-width (3D: radius) [m]
+        double area;   // A' (Z = ρ Vσ A') [m² | m]
+        double radius; // footprint half-width (3D: radius) [m]
     };
     /// The bearing resistance R_b at the depth S, footprint `at` (rigid-plastic): the
     /// capacity c_b q_b(2 b, S) A'(S) while the block moves down; at rest or moving up what
@@ -439,8 +439,7 @@ class FiniteColumn {
         if (!bearing_on_)
             return 0.0;
         const double B = 2.0 * at.radius;
-        const double capacity =
-            bearing_.pressure(B, S) * bearing_.mobilized(B, S) * at.area;
+        const double capacity = bearing_.pressure(B, S) * bearing_.mobilized(B, S) * at.area;
         return v > 0.0 ? capacity : std::clamp(mass_ * g_ - others, 0.0, capacity);
     }
     /// A_e at the depth S [m² | m] (front_area: the profile's closed-form Vd, exact).
@@ -550,7 +549,7 @@ class FiniteColumn {
     Dimension dim_;
     double c_, E_, T_, g_, inverse_mass_, mass_, amplitude_, tan_beta_, tan_beta_flat_,
         lag_round_trips_, dt_, speed_, lag_total_;
-    double inverse_speed_ = 1.0 / speed_; ///< 1/(k_c Vσ) [s/m]
+    double inverse_speed_ = 1.0 / speed_;        ///< 1/(k_c Vσ) [s/m]
     double delay_scale_ = 0.0, lag_steps_ = 0.0; ///< set_delay_scale's, for the step dt_
     bool layer_ = E_ > 0.0;           ///< the layer reacts (c_s > 0): else R_s = 0 throughout
     bool bearing_on_ = false;         ///< the bearing resistance acts (c_b > 0)
