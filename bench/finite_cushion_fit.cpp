@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -304,51 +305,60 @@ double objective(const std::vector<Scene>& scenes, const core::FiniteCushionCons
     return n ? sum_t / n + max_t + sum_f / n + max_f + sum_w / nw : 0.0;
 }
 
-/// Nelder–Mead (bench/fit_tools.hpp) on (k_c, κ, λ, c_s, tan β_r, tan β_f) in log
-/// coordinates, the front's depth ratio ε_r too (log) when the start has one (> 0); with
-/// Eta = 1 also η (the footprint's spread of path lengths, when the start has one); with
-/// Phi = 1 also tan φ (the bearing's friction angle: a look, --fit-phi).
-template <std::size_t Eta, std::size_t Phi>
-core::FiniteCushionConstants fit(const std::vector<Scene>& scenes,
-                                 core::FiniteCushionConstants start) {
-    using P = std::array<double, 7 + Eta + Phi>;
-    const bool rise = start.front_rise_ratio > 0.0;
-    const auto make = [&](const P& p) {
+/// When a constant is among the fitted coordinates.
+enum class Freed {
+    Always,    ///< in every fit
+    WhenOn,    ///< when the start has the term on (> 0): a term off stays off, bit for bit
+    OnRequest, ///< when asked for (a look: --fit-phi)
+};
+
+/// One fitted coordinate: a constant, searched in log coordinates (an angle: log tan), its
+/// value capped above (an angle: below π/2 by construction).
+struct FitCoordinate {
+    const char* name;                               ///< as --fit prints it
+    double core::FiniteCushionConstants::*constant; ///< the member it sets
+    bool angle;                                     ///< fitted as log tan, else log
+    double cap;                                     ///< the largest value taken (not for angles)
+    Freed freed;
+};
+
+/// The fit's coordinates, in the order of the simplex's axes (one table: a new term's constant
+/// is one row here).
+using K = core::FiniteCushionConstants;
+constexpr double kNoCap = std::numeric_limits<double>::infinity();
+const FitCoordinate kFitCoordinates[] = {
+    {"k_c", &K::travel_speed_ratio, false, kNoCap, Freed::Always},
+    {"kappa", &K::dispersion, false, 0.49, Freed::Always},
+    {"lambda", &K::damping_length, false, 1e5, Freed::Always},
+    {"c_s", &K::layer_stiffness_ratio, false, kNoCap, Freed::Always},
+    {"tan beta_r", &K::return_spread_angle, true, 0.0, Freed::Always},
+    {"tan beta_f", &K::flat_return_spread_angle, true, 0.0, Freed::Always},
+    {"eps_r", &K::front_rise_ratio, false, 0.5, Freed::WhenOn},
+    {"eta", &K::footprint_spread, false, 99.0, Freed::WhenOn},
+    {"tan phi", &K::friction_angle, true, 0.0, Freed::OnRequest},
+};
+
+/// Nelder–Mead (bench/fit_tools.hpp) from `start` on the coordinates of kFitCoordinates that
+/// are freed: always, when the start has the term on, or (OnRequest) when `requested`.
+core::FiniteCushionConstants fit_all(const std::vector<Scene>& scenes,
+                                     const core::FiniteCushionConstants& start, bool requested) {
+    std::vector<const FitCoordinate*> free;
+    for (const FitCoordinate& c : kFitCoordinates)
+        if (c.freed == Freed::Always || (c.freed == Freed::WhenOn && start.*c.constant > 0.0) ||
+            (c.freed == Freed::OnRequest && requested))
+            free.push_back(&c);
+    const auto make = [&](const bench::Point& p) {
         core::FiniteCushionConstants k = start;
-        k.travel_speed_ratio = std::exp(p[0]);
-        k.dispersion = std::min(0.49, std::exp(p[1]));
-        k.damping_length = std::min(1e5, std::exp(p[2]));
-        k.layer_stiffness_ratio = std::exp(p[3]);
-        k.return_spread_angle = std::atan(std::exp(p[4]));
-        k.flat_return_spread_angle = std::atan(std::exp(p[5]));
-        if (rise)
-            k.front_rise_ratio = std::min(0.5, std::exp(p[6]));
-        if constexpr (Eta == 1)
-            k.footprint_spread = std::min(99.0, std::exp(p[7]));
-        if constexpr (Phi == 1)
-            k.friction_angle = std::atan(std::exp(p[7 + Eta]));
+        for (std::size_t i = 0; i < free.size(); ++i)
+            k.*free[i]->constant =
+                free[i]->angle ? std::atan(std::exp(p[i])) : std::min(free[i]->cap, std::exp(p[i]));
         return k;
     };
-    P x0{};
-    x0[0] = std::log(start.travel_speed_ratio), x0[1] = std::log(start.dispersion);
-    x0[2] = std::log(start.damping_length), x0[3] = std::log(start.layer_stiffness_ratio);
-    x0[4] = std::log(std::tan(start.return_spread_angle));
-    x0[5] = std::log(std::tan(start.flat_return_spread_angle));
-    x0[6] = rise ? std::log(start.front_rise_ratio) : 0.0;
-    if constexpr (Eta == 1)
-        x0[7] = std::log(start.footprint_spread);
-    if constexpr (Phi == 1)
-        x0[7 + Eta] = std::log(std::tan(start.friction_angle));
-    return make(bench::nelder_mead<7 + Eta + Phi>(
-        [&](const P& p) { return objective(scenes, make(p)); }, x0, 0.25, 400, 1e-7));
-}
-
-/// The fit with η in it when the start has a footprint spread (η > 0), else without.
-core::FiniteCushionConstants fit_all(const std::vector<Scene>& scenes,
-                                     const core::FiniteCushionConstants& start, bool with_phi) {
-    if (start.footprint_spread > 0.0)
-        return with_phi ? fit<1, 1>(scenes, start) : fit<1, 0>(scenes, start);
-    return with_phi ? fit<0, 1>(scenes, start) : fit<0, 0>(scenes, start);
+    bench::Point x0;
+    for (const FitCoordinate* c : free)
+        x0.push_back(std::log(c->angle ? std::tan(start.*c->constant) : start.*c->constant));
+    return make(bench::nelder_mead(
+        [&](const bench::Point& p) { return objective(scenes, make(p)); }, x0, 0.25, 400, 1e-7));
 }
 
 /// A look at a 3D calibration of the layer's modulus c_s alone (Nelder–Mead on log c_s),
@@ -356,14 +366,14 @@ core::FiniteCushionConstants fit_all(const std::vector<Scene>& scenes,
 /// calibration, docs/model.md).
 core::FiniteCushionConstants fit_layer_only(const std::vector<Scene>& scenes,
                                             core::FiniteCushionConstants start) {
-    using P = std::array<double, 1>;
+    using P = bench::Point;
     const auto make = [&](const P& p) {
         core::FiniteCushionConstants k = start;
         k.layer_stiffness_ratio = std::exp(p[0]);
         return k;
     };
-    return make(bench::nelder_mead<1>([&](const P& p) { return objective(scenes, make(p)); },
-                                      P{std::log(start.layer_stiffness_ratio)}, 0.5, 200, 1e-9));
+    return make(bench::nelder_mead([&](const P& p) { return objective(scenes, make(p)); },
+                                   P{std::log(start.layer_stiffness_ratio)}, 0.5, 200, 1e-9));
 }
 
 /// tan β: the median over the scenes of the value that gives the DEM's 90 % radius.
@@ -561,14 +571,11 @@ int main(int argc, char** argv) {
                 const bool layer_only = dim == core::Dimension::Axisymmetric3D && fit3d_layer_only;
                 k = layer_only ? fit_layer_only(scenes, k) : fit_all(scenes, k, fit_phi);
                 k.spread_angle = std::atan(fit_spread(scenes, k));
-                fmt::print(
-                    "{}: fit objective {:.5f}; k_c {:.6g} kappa {:.6g} lambda {:.6g} c_s {:.6g} "
-                    "tan beta {:.6g} tan beta_r {:.6g} phi {:.4g} deg tan beta_f {:.6g} eps_r "
-                    "{:.6g} eta {:.6g}\n",
-                    title, objective(scenes, k), k.travel_speed_ratio, k.dispersion,
-                    k.damping_length, k.layer_stiffness_ratio, std::tan(k.spread_angle),
-                    std::tan(k.return_spread_angle), units::rad_to_deg(k.friction_angle),
-                    std::tan(k.flat_return_spread_angle), k.front_rise_ratio, k.footprint_spread);
+                std::string values = fmt::format("tan beta {:.6g}", std::tan(k.spread_angle));
+                for (const FitCoordinate& c : kFitCoordinates)
+                    values += fmt::format(" {} {:.6g}", c.name,
+                                          c.angle ? std::tan(k.*c.constant) : k.*c.constant);
+                fmt::print("{}: fit objective {:.5f}; {}\n", title, objective(scenes, k), values);
             } else
                 fmt::print("{}: objective {:.5f}\n", title, objective(scenes, k));
             if (!dump_id.empty())

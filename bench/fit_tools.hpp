@@ -68,23 +68,26 @@ inline double csv_number(const CsvRow& r, const std::string& key, const std::str
     return std::stod(it->second);
 }
 
+/// A point of a search: the fitted coordinates.
+using Point = std::vector<double>;
+
 /// Nelder–Mead (Nelder & Mead 1965; coefficients 1, 2, 0.5, 0.5) from x0, the initial
 /// simplex x0 + step e_i, until the spread of the simplex's values is below `tolerance`
-/// or after `iterations`. Returns the best point.
-template <std::size_t D, typename F>
-std::array<double, D> nelder_mead(F f, const std::array<double, D>& x0, double step, int iterations,
-                                  double tolerance) {
-    using P = std::array<double, D>;
-    std::array<P, D + 1> x;
-    std::array<double, D + 1> fx;
+/// or after `iterations`. Returns the best point (x0 itself when it has no coordinate).
+template <typename F>
+Point nelder_mead(F f, const Point& x0, double step, int iterations, double tolerance) {
+    const std::size_t D = x0.size();
+    if (D == 0)
+        return x0;
+    std::vector<Point> x(D + 1, x0);
+    std::vector<double> fx(D + 1);
     for (std::size_t i = 0; i <= D; ++i) {
-        x[i] = x0;
         if (i > 0)
             x[i][i - 1] += step;
         fx[i] = f(x[i]);
     }
+    std::vector<std::size_t> order(D + 1);
     for (int iter = 0; iter < iterations; ++iter) {
-        std::array<std::size_t, D + 1> order;
         for (std::size_t i = 0; i <= D; ++i)
             order[i] = i;
         std::sort(order.begin(), order.end(),
@@ -95,26 +98,26 @@ std::array<double, D> nelder_mead(F f, const std::array<double, D>& x0, double s
             x[i] = xs[order[i]], fx[i] = fs[order[i]];
         if (fx[D] - fx[0] < tolerance)
             break;
-        P centre{};
+        Point centre(D, 0.0);
         for (std::size_t i = 0; i < D; ++i)
             for (std::size_t j = 0; j < D; ++j)
                 centre[j] += x[i][j] / static_cast<double>(D);
         const auto along = [&](double t) {
-            P p;
+            Point p(D);
             for (std::size_t j = 0; j < D; ++j)
                 p[j] = centre[j] + t * (x[D][j] - centre[j]);
             return p;
         };
-        const P r = along(-1.0);
+        const Point r = along(-1.0);
         const double fr = f(r);
         if (fr < fx[0]) {
-            const P e = along(-2.0);
+            const Point e = along(-2.0);
             const double fe = f(e);
             x[D] = fe < fr ? e : r, fx[D] = std::min(fe, fr);
         } else if (fr < fx[D - 1]) {
             x[D] = r, fx[D] = fr;
         } else {
-            const P c = along(0.5);
+            const Point c = along(0.5);
             const double fc = f(c);
             if (fc < fx[D]) {
                 x[D] = c, fx[D] = fc;

@@ -130,7 +130,7 @@ double objective(const std::vector<FitScene>& scenes, const core::TransmissionCo
 /// Nelder–Mead on (k_c, κ, λ) in log coordinates (bench/fit_tools.hpp).
 core::TransmissionConstants fit(const std::vector<FitScene>& scenes,
                                 core::TransmissionConstants start) {
-    using P = std::array<double, 3>;
+    using P = bench::Point;
     const auto make = [&](const P& p) {
         core::TransmissionConstants k = start;
         k.travel_speed_ratio = std::exp(p[0]);
@@ -140,8 +140,8 @@ core::TransmissionConstants fit(const std::vector<FitScene>& scenes,
     };
     const P x0 = {std::log(start.travel_speed_ratio), std::log(start.dispersion),
                   std::log(start.damping_length)};
-    return make(bench::nelder_mead<3>([&](const P& p) { return objective(scenes, make(p)); }, x0,
-                                      0.2, 300, 1e-9));
+    return make(bench::nelder_mead([&](const P& p) { return objective(scenes, make(p)); }, x0, 0.2,
+                                   300, 1e-9));
 }
 
 /// tan β from the DEM's 90 % half-widths (median of the scenes' tan β that match each).
