@@ -1,62 +1,18 @@
 // The analytical model's adaptive integrator: Dormand–Prince 5(4) with event location,
 // exact on the segments of constant projected area (seed paper Sect. 5.1 equations,
 // impact_equations.hpp).
+#include "dormand_prince.hpp"
 #include "impact_equations.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace rockshed::core::model_detail {
 
 namespace {
-
-// ---------------------------------------------------------------------------------
-// Dormand–Prince 5(4) (Dormand & Prince 1980, J. Comp. Appl. Math. 6:19–26; tableau
-// as in Hairer, Nørsett & Wanner, Solving ODEs I, Table II.5.2). The 5th-order
-// solution is propagated; the embedded 4th-order one gives the error estimate.
-// ---------------------------------------------------------------------------------
-struct DpStep {
-    State y;
-    State err;
-    State k7; ///< the rate at y (the 7th stage, with the error only): the next step's k1
-};
-
-/// One step of h from y, k1 the rate at y (eq.rate(y, seg): the previous step's k7, or the
-/// same for every trial step of an event); the error estimate (and its 7th stage) only if
-/// `with_error`.
-DpStep dormand_prince(const Equations& eq, const State& y, const State& k1, double h,
-                      std::size_t seg, bool with_error = true) {
-    static constexpr double a21 = 1.0 / 5.0;
-    static constexpr double a31 = 3.0 / 40.0, a32 = 9.0 / 40.0;
-    static constexpr double a41 = 44.0 / 45.0, a42 = -56.0 / 15.0, a43 = 32.0 / 9.0;
-    static constexpr double a51 = 19372.0 / 6561.0, a52 = -25360.0 / 2187.0, a53 = 64448.0 / 6561.0,
-                            a54 = -212.0 / 729.0;
-    static constexpr double a61 = 9017.0 / 3168.0, a62 = -355.0 / 33.0, a63 = 46732.0 / 5247.0,
-                            a64 = 49.0 / 176.0, a65 = -5103.0 / 18656.0;
-    static constexpr double b1 = 35.0 / 384.0, b3 = 500.0 / 1113.0, b4 = 125.0 / 192.0,
-                            b5 = -2187.0 / 6784.0, b6 = 11.0 / 84.0;
-    // e = b(5th) − b(4th)
-    static constexpr double e1 = 71.0 / 57600.0, e3 = -71.0 / 16695.0, e4 = 71.0 / 1920.0,
-                            e5 = -17253.0 / 339200.0, e6 = 22.0 / 525.0, e7 = -1.0 / 40.0;
-    const State k2 = eq.rate(y + (h * a21) * k1, seg);
-    const State k3 = eq.rate(y + (h * a31) * k1 + (h * a32) * k2, seg);
-    const State k4 = eq.rate(y + (h * a41) * k1 + (h * a42) * k2 + (h * a43) * k3, seg);
-    const State k5 =
-        eq.rate(y + (h * a51) * k1 + (h * a52) * k2 + (h * a53) * k3 + (h * a54) * k4, seg);
-    const State k6 = eq.rate(y + (h * a61) * k1 + (h * a62) * k2 + (h * a63) * k3 + (h * a64) * k4 +
-                                 (h * a65) * k5,
-                             seg);
-    const State y5 =
-        y + (h * b1) * k1 + (h * b3) * k3 + (h * b4) * k4 + (h * b5) * k5 + (h * b6) * k6;
-    if (!with_error)
-        return {y5, State{}, State{}}; // an event's trial step: the solution only
-    const State k7 = eq.rate(y5, seg);
-    const State err = (h * e1) * k1 + (h * e3) * k3 + (h * e4) * k4 + (h * e5) * k5 +
-                      (h * e6) * k6 + (h * e7) * k7;
-    return {y5, err, k7};
-}
 
 /// Finds h in (0, h_hi] where g(step(h)) = 0, given g(0) and g(h_hi) of opposite
 /// signs (Illinois variant of regula falsi; Dahlquist & Björck, Sect. 6.2), to a bracket
@@ -89,6 +45,36 @@ template <class G> double locate(G&& g, double g_lo, double h_hi, double g_hi, d
             break;
     }
     return hi; // the end of the final bracket: the event has happened at or before it
+}
+
+/// As locate, for a cheap g (the dense output): the Illinois iteration to a bracket of
+/// `tolerance` h, then the secant through the final bracket's (unweighted) ends, which
+/// gives the root to about the bracket's square.
+template <class G>
+double secant_root(G&& g, double g_lo, double h_hi, double g_hi, double tolerance) {
+    double lo = 0.0, hi = h_hi;
+    double w_lo = g_lo, w_hi = g_hi; // the Illinois' weighted ends
+    int side = 0;
+    for (int it = 0; it < 100 && hi - lo > tolerance * hi; ++it) {
+        double h = (lo * w_hi - hi * w_lo) / (w_hi - w_lo);
+        if (!(h > lo && h < hi))
+            h = 0.5 * (lo + hi);
+        const double gh = g(h);
+        if (gh == 0.0)
+            return h;
+        if ((gh > 0.0) == (g_lo > 0.0)) {
+            lo = h, g_lo = gh, w_lo = gh;
+            if (side == -1)
+                w_hi *= 0.5;
+            side = -1;
+        } else {
+            hi = h, g_hi = gh, w_hi = gh;
+            if (side == 1)
+                w_lo *= 0.5;
+            side = 1;
+        }
+    }
+    return std::clamp(lo - g_lo * (hi - lo) / (g_hi - g_lo), lo, hi);
 }
 
 // ---------------------------------------------------------------------------------
@@ -166,6 +152,76 @@ class AdaptiveRun {
         return std::max({eS, ev, eJ});
     }
 
+    /// An accepted step, for its events: from y with the rate k1, its stages and its h.
+    struct EventStep {
+        const State& y;
+        const State& k1;
+        const DpStep& st;
+        double h;
+        std::size_t seg;
+        const Equations* eq;
+        /// A trial step of hh from y (the solution only).
+        State step_to(double hh) const { return dormand_prince<false>(*eq, y, k1, hh, seg); }
+    };
+    /// An event inside a step: its h from the step's start and the state there.
+    struct Event {
+        double h;
+        State y;
+    };
+
+    /// Where g(state) = 0 in (0, h_hi] (h_hi at most the step's h), given g at the step's
+    /// start g_lo and at h_hi g_hi of opposite signs, and the state there (a trial step to
+    /// it). With event_tolerance 0, by regula falsi on trial steps to round-off; with a
+    /// tolerance, on the step's dense output, then corrected on trial steps (dense_event).
+    template <class G>
+    Event locate_event(G&& g, const EventStep& ev, double g_lo, double h_hi, double g_hi) const {
+        const double tol = set_.event_tolerance;
+        if (tol > 0.0)
+            if (const std::optional<Event> e = dense_event(g, ev, g_lo, h_hi, tol))
+                return *e;
+        const double h =
+            locate([&](double hh) { return g(ev.step_to(hh)); }, g_lo, h_hi, g_hi, tol);
+        return {h, ev.step_to(h)};
+    }
+
+    /// The event to `tol` of the step: the root of g on the step's dense output (regula
+    /// falsi on the polynomial to a bracket of 1e-4 h, then a secant), then Newton corrections on
+    /// trial steps with g's slope along the dense output until a correction is within tol h, that
+    /// last one applied to the trial step's state to first order; usually one trial step in all,
+    /// where the regula falsi on trial steps takes about seven. None when the dense output
+    /// does not bracket the root or the corrections do not settle in four trial steps (then
+    /// regula falsi on trial steps).
+    template <class G>
+    std::optional<Event> dense_event(G&& g, const EventStep& ev, double g_lo, double h_hi,
+                                     double tol) const {
+        const DenseOutput dense(ev.y, ev.k1, ev.st, ev.h);
+        const auto g_dense = [&](double hh) { return g(dense.at(hh)); };
+        const double g_end = g_dense(h_hi);
+        if (g_end == 0.0 || (g_end > 0.0) == (g_lo > 0.0))
+            return std::nullopt;
+        double h = secant_root(g_dense, g_lo, h_hi, g_end, 1e-4);
+        // dg/dh there: a central difference on the polynomial over ±1e-6 of the step (its
+        // truncation below 1e-10 of the slope, its round-off about as small)
+        const double a = std::max(0.0, h - 1e-6 * h_hi), b = std::min(h_hi, h + 1e-6 * h_hi);
+        const double slope = (g_dense(b) - g_dense(a)) / (b - a);
+        if (!(std::abs(slope) > 0.0) || !std::isfinite(slope))
+            return std::nullopt;
+        for (int it = 0; it < 4; ++it) {
+            const State yh = ev.step_to(h);
+            const double correction = g(yh) / slope; // Newton: h − g(h)/g'(h)
+            const double h_new = h - correction;
+            if (!(h_new > 0.0 && h_new <= h_hi))
+                return std::nullopt;
+            // A small correction δ: the state moved along the rate, y(h − δ) = y(h) − δ y'(h)
+            // + O(δ²). Taken for δ ≤ tol h (a larger one, 0.1 √tol h, measured: up to 4e-8
+            // of S from round-off, the δ² term; bench/results/uncertainty.md).
+            if (std::abs(correction) <= tol * h_hi)
+                return Event{h_new, yh + (-correction) * ev.eq->rate(yh, ev.seg)};
+            h = h_new;
+        }
+        return std::nullopt;
+    }
+
     // One segment with Dormand–Prince. Returns true when the first wave ended.
     bool rk_segment(double& t, State& y, std::size_t seg) {
         const ProfileSegment& s = profile_.segments()[seg];
@@ -199,49 +255,47 @@ class AdaptiveRun {
             ++steps_;
             h_ = h * std::min(5.0, 0.9 * std::pow(std::max(err, 1e-300), -0.2));
             require_finite(st.y, t + h);
-            auto step_to = [&](double hh) { return dormand_prince(eq_, y, k1, hh, seg, false).y; };
-            const double tol = set_.event_tolerance;
+            const EventStep ev{y, k1, st, h, seg, &eq_};
+            State y1 = st.y; // the state at the step's end (the kink's, once located)
 
             // Event 1: the end of the segment (a kink of A').
-            bool leaves = st.y.S >= z_end;
+            bool leaves = y1.S >= z_end;
             if (leaves) {
-                h = locate([&](double hh) { return step_to(hh).S - z_end; }, y.S - z_end, h,
-                           st.y.S - z_end, tol);
-                st.y = step_to(h);
+                const Event kink = locate_event([&](const State& x) { return x.S - z_end; }, ev,
+                                                y.S - z_end, h, y1.S - z_end);
+                h = kink.h;
+                y1 = kink.y;
             }
             // Event 2: the force peak inside the step (dF/dt from + to −).
-            const double dfdt1 = eq_.force_rate(st.y, seg);
+            const double dfdt1 = eq_.force_rate(y1, seg);
             if (dfdt0 > 0.0 && dfdt1 < 0.0) {
-                const double hp =
-                    locate([&](double hh) { return eq_.force_rate(step_to(hh), seg); }, dfdt0, h,
-                           dfdt1, tol);
-                const State yp = step_to(hp);
-                wave_.offer(t + hp, yp, eq_.force(yp, seg));
+                const Event peak = locate_event(
+                    [&](const State& x) { return eq_.force_rate(x, seg); }, ev, dfdt0, h, dfdt1);
+                wave_.offer(t + peak.h, peak.y, eq_.force(peak.y, seg));
             }
-            const double f1 = eq_.force(st.y, seg);
-            wave_.offer(t + h, st.y, f1);
+            const double f1 = eq_.force(y1, seg);
+            wave_.offer(t + h, y1, f1);
             // Event 3: the end of the first wave (or, without an impact wave, the
             // force reaching (1 − f) of the weight: the block has settled into creep).
             if (wave_.no_wave || (wave_.has_peak() && t + h > wave_.peak_time)) {
                 const double g0 = wave_.end_function(eq_.force(y, seg), y.v);
-                const double g1 = wave_.end_function(f1, st.y.v);
+                const double g1 = wave_.end_function(f1, y1.v);
                 if (g1 <= 0.0) {
-                    double he = h;
+                    Event end{h, ev.step_to(h)};
                     if (g0 > 0.0)
-                        he = locate(
-                            [&](double hh) {
-                                const State yh = step_to(hh);
-                                return wave_.end_function(eq_.force(yh, seg), yh.v);
+                        end = locate_event(
+                            [&](const State& x) {
+                                return wave_.end_function(eq_.force(x, seg), x.v);
                             },
-                            g0, h, g1, tol);
-                    y = step_to(he);
-                    t += he;
+                            ev, g0, h, g1);
+                    y = end.y;
+                    t += end.h;
                     record(t, y, seg);
                     return true;
                 }
             }
             t += h;
-            y = st.y;
+            y = y1;
             if (leaves) {
                 y.S = z_end;
                 return false; // the caller records the kink

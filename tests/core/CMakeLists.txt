@@ -6,6 +6,7 @@ rockshed_add_test_suite(test_core
     test_postures.cpp
     test_impact_model.cpp
     test_adaptive_integrator.cpp
+    test_dormand_prince.cpp
     test_wave_speed_regression.cpp
     test_design_formulas.cpp
     test_study_parameters.cpp

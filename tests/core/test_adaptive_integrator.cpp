@@ -8,6 +8,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
 using namespace rockshed::core;
@@ -109,6 +110,47 @@ TEST_SUITE("core/adaptive_integrator") {
                         ++compared;
                     }
         CHECK(compared == 32);
+    }
+
+    TEST_CASE("events on the dense output to a tolerance: within 1e-9 of round-off") {
+        // Every event: kinks (the cap, the rounded edge, the polyline), peaks inside a step
+        // and on a kink, the end by force and by velocity, and no impact wave (a slow block);
+        // 2D and 3D, with gravity (the Monte Carlo's rtol 1e-6 and event tolerance 1e-6).
+        const std::vector<BlockProfile> profiles = {
+            BlockProfile::capped_cylinder(1.0, 0.8, 0.175), BlockProfile::flat(1.0, 0.025),
+            BlockProfile::polyline({{0.2, 0.0}, {0.2, 0.05}, {0.5, 0.1}}),
+            BlockProfile::hemisphere(1.0)};
+        int compared = 0;
+        for (const BlockProfile& profile : profiles)
+            for (const Dimension dim : {Dimension::Plane2D, Dimension::Axisymmetric3D})
+                for (const double mass : {2000.0, 8000.0})
+                    for (const double v0 : {28.0, 1e-3})
+                        for (const EndCriterion end :
+                             {EndCriterion::Force, EndCriterion::Velocity}) {
+                            ImpactModel m = paper_scene(profile, true);
+                            m.block.dimension = dim;
+                            m.mass = mass;
+                            m.impact_velocity = v0;
+                            SolverSettings exact = adaptive(1e-6), dense = adaptive(1e-6);
+                            exact.end_criterion = dense.end_criterion = end;
+                            dense.event_tolerance = 1e-6;
+                            const ImpactSummary x = simulate_impact(m, exact).summary;
+                            const ImpactSummary y = simulate_impact(m, dense).summary;
+                            CAPTURE(compared);
+                            CHECK(y.first_wave_complete == x.first_wave_complete);
+                            CHECK(y.warnings == x.warnings);
+                            for (const auto& [a, b] :
+                                 {std::pair{y.peak_force, x.peak_force},
+                                  {y.time_to_peak, x.time_to_peak},
+                                  {y.penetration_at_peak, x.penetration_at_peak},
+                                  {y.first_wave_duration, x.first_wave_duration},
+                                  {y.impulse, x.impulse},
+                                  {y.penetration_at_end, x.penetration_at_end},
+                                  {y.velocity_at_end, x.velocity_at_end}})
+                                CHECK(std::abs(a - b) <= 1e-9 * std::abs(b));
+                            ++compared;
+                        }
+        CHECK(compared == 64);
     }
 
 } // TEST_SUITE

@@ -72,8 +72,11 @@ struct SolverSettings {
     /// Carlo reads none and turns them off; its warnings are kept.
     bool notes = true;
     /// Adaptive: the events (the force peak, the end of the first wave, a kink of A') are
-    /// located to a bracket of this fraction of the step [-]; 0 = to round-off (the
-    /// default). The Monte Carlo locates to its rtol (docs/model.md).
+    /// located to this fraction of the step [-]: on the step's dense output, then Newton
+    /// corrections on trial steps until one is within it (a bracket of it by regula falsi
+    /// where the dense output does not bracket the event); 0 = by regula falsi on trial
+    /// steps to round-off (the default). The Monte Carlo locates to its rtol
+    /// (docs/model.md).
     double event_tolerance = 0.0;
 };
 

@@ -184,9 +184,10 @@ struct MonteCarloSettings {
     /// peaks only), with `finite_cushion_steps_per_travel` steps per travel time.
     bool finite_cushion = true;
     double finite_cushion_steps_per_travel = 15.0;
-    /// A sample's first wave locates its events (peak, end, kinks) to a bracket of rtol
-    /// times the step, not to round-off (SolverSettings::event_tolerance); the change per
-    /// sample is measured in bench/results/uncertainty.md.
+    /// A sample's first wave locates its events (peak, end, kinks) to rtol times the step
+    /// on the step's dense output, not by regula falsi to round-off
+    /// (SolverSettings::event_tolerance); the change per sample is measured in
+    /// bench/results/uncertainty.md.
     bool events_to_rtol = true;
 };
 
