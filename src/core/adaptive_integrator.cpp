@@ -14,67 +14,64 @@ namespace rockshed::core::model_detail {
 
 namespace {
 
-/// Finds h in (0, h_hi] where g(step(h)) = 0, given g(0) and g(h_hi) of opposite
-/// signs (Illinois variant of regula falsi; Dahlquist & Björck, Sect. 6.2), to a bracket
-/// of `tolerance` h (round-off when smaller).
-template <class G> double locate(G&& g, double g_lo, double h_hi, double g_hi, double tolerance) {
-    const double width = std::max(4.0 * std::numeric_limits<double>::epsilon(), tolerance);
-    double lo = 0.0, hi = h_hi;
+/// The final bracket [lo, hi] of a root of g, with g's (unweighted) values at its ends, or
+/// the root itself where g was 0 exactly.
+struct Bracket {
+    double lo = 0.0, hi = 0.0;     ///< [s]
+    double g_lo = 0.0, g_hi = 0.0; ///< g there
+    bool exact = false;            ///< g(hi) = 0: hi is the root
+};
+
+/// Brackets h in (0, h_hi] where g(h) = 0, given g(0) and g(h_hi) of opposite signs
+/// (Illinois variant of regula falsi; Dahlquist & Björck, Sect. 6.2), to a bracket of
+/// `width` h.
+template <class G> Bracket illinois(G&& g, double g_lo, double h_hi, double g_hi, double width) {
+    Bracket b{0.0, h_hi, g_lo, g_hi};
+    double w_lo = g_lo, w_hi = g_hi; // the ends' values, one halved where it is kept twice
     int side = 0;
     for (int it = 0; it < 100; ++it) {
-        double h = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
-        if (!(h > lo && h < hi))
-            h = 0.5 * (lo + hi);
+        double h = (b.lo * w_hi - b.hi * w_lo) / (w_hi - w_lo);
+        if (!(h > b.lo && h < b.hi))
+            h = 0.5 * (b.lo + b.hi);
         const double gh = g(h);
-        if (gh == 0.0)
-            return h;
-        if ((gh > 0.0) == (g_lo > 0.0)) {
-            lo = h;
-            g_lo = gh;
-            if (side == -1)
-                g_hi *= 0.5;
-            side = -1;
-        } else {
-            hi = h;
-            g_hi = gh;
-            if (side == 1)
-                g_lo *= 0.5;
-            side = 1;
+        if (gh == 0.0) {
+            b.hi = h, b.g_hi = 0.0, b.exact = true;
+            return b;
         }
-        if (hi - lo <= width * hi)
-            break;
-    }
-    return hi; // the end of the final bracket: the event has happened at or before it
-}
-
-/// As locate, for a cheap g (the dense output): the Illinois iteration to a bracket of
-/// `tolerance` h, then the secant through the final bracket's (unweighted) ends, which
-/// gives the root to about the bracket's square.
-template <class G>
-double secant_root(G&& g, double g_lo, double h_hi, double g_hi, double tolerance) {
-    double lo = 0.0, hi = h_hi;
-    double w_lo = g_lo, w_hi = g_hi; // the Illinois' weighted ends
-    int side = 0;
-    for (int it = 0; it < 100 && hi - lo > tolerance * hi; ++it) {
-        double h = (lo * w_hi - hi * w_lo) / (w_hi - w_lo);
-        if (!(h > lo && h < hi))
-            h = 0.5 * (lo + hi);
-        const double gh = g(h);
-        if (gh == 0.0)
-            return h;
-        if ((gh > 0.0) == (g_lo > 0.0)) {
-            lo = h, g_lo = gh, w_lo = gh;
+        if ((gh > 0.0) == (w_lo > 0.0)) {
+            b.lo = h, b.g_lo = w_lo = gh;
             if (side == -1)
                 w_hi *= 0.5;
             side = -1;
         } else {
-            hi = h, g_hi = gh, w_hi = gh;
+            b.hi = h, b.g_hi = w_hi = gh;
             if (side == 1)
                 w_lo *= 0.5;
             side = 1;
         }
+        if (b.hi - b.lo <= width * b.hi)
+            break;
     }
-    return std::clamp(lo - g_lo * (hi - lo) / (g_hi - g_lo), lo, hi);
+    return b;
+}
+
+/// Finds h in (0, h_hi] where g(step(h)) = 0, given g(0) and g(h_hi) of opposite
+/// signs, to a bracket of `tolerance` h (round-off when smaller): the end of the final
+/// bracket (the event has happened at or before it).
+template <class G> double locate(G&& g, double g_lo, double h_hi, double g_hi, double tolerance) {
+    const double width = std::max(4.0 * std::numeric_limits<double>::epsilon(), tolerance);
+    return illinois(g, g_lo, h_hi, g_hi, width).hi;
+}
+
+/// As locate, for a cheap g (the dense output): to a bracket of `tolerance` h, then the
+/// secant through the final bracket's (unweighted) ends, which gives the root to about
+/// the bracket's square.
+template <class G>
+double secant_root(G&& g, double g_lo, double h_hi, double g_hi, double tolerance) {
+    const Bracket b = illinois(g, g_lo, h_hi, g_hi, tolerance);
+    if (b.exact)
+        return b.hi;
+    return std::clamp(b.lo - b.g_lo * (b.hi - b.lo) / (b.g_hi - b.g_lo), b.lo, b.hi);
 }
 
 // ---------------------------------------------------------------------------------
