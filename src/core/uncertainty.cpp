@@ -67,8 +67,12 @@ SampleModels run_sample_models(const ImpactModel& base, const ShapeParameters& s
                                const MonteCarloSettings& settings,
                                const std::vector<ParameterValue>& values) {
     ShapeParameters shape_i = shape; // with_parameters sets the drawn shape parameters here
-    SampleModels out;
-    out.sample.model = with_parameters(base, shape_i, values, inputs.sizing);
+    // The sample's model built in place (no default model and its flat profile first).
+    SampleModels out{
+        FiniteCushionDefinition{with_parameters(base, shape_i, values, inputs.sizing), {}, {}},
+        {},
+        std::nullopt,
+        std::nullopt};
     const ImpactModel& model = out.sample.model;
     TransmissionSettings ts;
     ts.keep_waveform = false;
