@@ -118,6 +118,45 @@ bool governs_before(const PostureOutcome& a, const PostureOutcome& b, PostureRul
 
 } // namespace
 
+namespace {
+
+// A posture's model that refuses it (a ParameterError or a ComputationError, kept as its
+// kind): "posture corner (cone, D = 2.07 m): the transmitted-force model: <why>".
+struct Refusal {
+    bool parameter = false; ///< a ParameterError (else a ComputationError)
+    std::string key;        ///< its key, for a ParameterError
+    std::string what;
+};
+
+template <class Run>
+void run_stage(const PostureOutcome& o, const char* model, std::optional<Refusal>& refused,
+               Run&& run) {
+    const std::string where = "posture " + std::string(posture_entry(o.posture).keyword) + " (" +
+                              std::string(shape_entry(o.shape.kind).keyword) + ", D = " +
+                              message_number(o.shape.diameter, 4) + " m): " + model + ": ";
+    try {
+        run();
+    } catch (const ParameterError& e) {
+        refused = Refusal{true, e.key(), where + e.what()};
+    } catch (const ComputationError& e) {
+        refused = Refusal{false, {}, where + e.what()};
+    }
+}
+
+// Every posture's refusal in one error, of the first refusal's kind: the envelope names
+// the governing posture only when every posture has its numbers (docs/model.md, "Block
+// postures").
+[[noreturn]] void refuse(const std::vector<Refusal>& refusals) {
+    std::string what;
+    for (const Refusal& r : refusals)
+        what += (what.empty() ? "" : "; ") + r.what;
+    if (refusals.front().parameter)
+        throw ParameterError(refusals.front().key, what);
+    throw ComputationError(what);
+}
+
+} // namespace
+
 PostureEnvelope evaluate_envelope(const ImpactModel& model, double rock_density,
                                   const SolverSettings& solver, TransmissionSettings settings,
                                   std::optional<FiniteCushionSettings> finite) {
@@ -131,18 +170,28 @@ PostureEnvelope evaluate_envelope(const ImpactModel& model, double rock_density,
     env.rule = run_finite              ? PostureRule::FiniteCushion
                : model.thickness > 0.0 ? PostureRule::TransmittedForce
                                        : PostureRule::FirstWave;
+    std::vector<Refusal> refusals; // every posture is run, and every refusal named
     for (const auto& e : posture_table()) {
         PostureOutcome o;
         o.posture = e.kind;
         o.shape = posture_shape(e.kind, model.mass, rock_density);
         ImpactModel m = model;
         m.block.profile = make_profile(o.shape);
-        o.first_wave = simulate_impact(m, summary_only).summary;
-        o.slab = slab_load(m, o.first_wave, settings);
-        if (run_finite)
-            o.finite = finite_cushion(m, o.first_wave, *finite);
+        std::optional<Refusal> refused;
+        run_stage(o, "the first wave", refused,
+                  [&] { o.first_wave = simulate_impact(m, summary_only).summary; });
+        if (!refused)
+            run_stage(o, "the transmitted-force model", refused,
+                      [&] { o.slab = slab_load(m, o.first_wave, settings); });
+        if (!refused && run_finite)
+            run_stage(o, "the finite cushion", refused,
+                      [&] { o.finite = finite_cushion(m, o.first_wave, *finite); });
+        if (refused)
+            refusals.push_back(std::move(*refused));
         env.postures.push_back(std::move(o));
     }
+    if (!refusals.empty())
+        refuse(refusals);
     for (std::size_t i = 1; i < env.postures.size(); ++i)
         if (governs_before(env.postures[i], env.postures[env.governing], env.rule))
             env.governing = i;

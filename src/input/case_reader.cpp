@@ -269,16 +269,25 @@ Case read_case(const CaseDocument& doc) {
     if (c.sizing.rule == core::BlockSizing::Rule::Envelope) {
         // Every posture on this cushion; every command runs the governing one
         // (docs/model.md, "Block postures").
-        // A posture the model refuses (a run past its step bound) is this key's error:
-        // reading a case ends in an InputError naming file, line and key, never another.
+        // A posture the model refuses (a run past its step bound, a first wave without a
+        // peak) is this key's error: the governing posture can be named only when every
+        // posture has its numbers, and reading a case ends in an InputError naming file,
+        // line and key, never another.
+        const auto refused = [&](const std::exception& e) {
+            return block.error("posture",
+                               fmt::format("\"envelope\" runs every posture on this cushion and "
+                                           "names the governing one only when each has its "
+                                           "numbers: {}",
+                                           e.what()));
+        };
         try {
             // With T the finite cushion runs (its F_t is the design's slab load): it chooses.
             c.envelope = core::evaluate_envelope(c.impact_model, *c.rock_density, c.solver, {},
                                                  core::FiniteCushionSettings{});
         } catch (const ComputationError& e) {
-            throw block.error("posture", fmt::format("\"envelope\" runs every posture on this "
-                                                     "cushion, and one cannot run: {}",
-                                                     e.what()));
+            throw refused(e);
+        } catch (const ParameterError& e) {
+            throw refused(e);
         }
         c.shape = c.envelope->governing_posture().shape;
         c.impact_model.block.profile = core::make_profile(c.shape);

@@ -169,6 +169,52 @@ TEST_SUITE("postures") {
         CHECK(no_t.governing_posture().posture == Posture::FlatFace); // the largest F_f
     }
 
+    TEST_CASE("envelope: a refused posture fails the envelope, naming it, its model and why") {
+        // 10 t at 3 m/s onto 1 mm: the sphere and the flat face have their numbers, the
+        // corner's transmitted-force run would pass its step bound. The governing posture
+        // cannot be named without the corner's numbers: the envelope throws, naming it.
+        ImpactModel m = natural_block_model(10000.0, true);
+        m.impact_velocity = 3.0;
+        m.thickness = 0.001;
+        ImpactModel alone = m;
+        for (const Posture p : {Posture::Sphere, Posture::FlatFace}) {
+            alone.block.profile = make_profile(posture_shape(p, m.mass, 2700.0));
+            CHECK_NOTHROW(slab_load(alone, simulate_impact(alone, SolverSettings{}).summary));
+        }
+        std::string what;
+        try {
+            (void)evaluate_envelope(m, 2700.0, SolverSettings{}, {}, FiniteCushionSettings{});
+        } catch (const rockshed::ComputationError& e) {
+            what = e.what();
+        }
+        const double D = posture_shape(Posture::Corner, m.mass, 2700.0).diameter;
+        CHECK(what.find("posture corner (cone, D = " + rockshed::message_number(D, 4) +
+                        " m): the transmitted-force model: the transmitted-force run would take") ==
+              0);
+        CHECK(what.find("posture sphere") == std::string::npos);
+        CHECK(what.find("flat-face") == std::string::npos);
+        // Every posture refused (no impact: v0 = 0 without gravity, no first-wave peak):
+        // each is named, in the table's order, and the kind and key are kept.
+        m = natural_block_model(10000.0, false);
+        m.impact_velocity = 0.0;
+        try {
+            (void)evaluate_envelope(m, 2700.0, SolverSettings{});
+            FAIL("the envelope without an impact was not refused");
+        } catch (const rockshed::ParameterError& e) {
+            CHECK(e.key() == "mass");
+            const std::string all = e.what();
+            const auto sphere = all.find("posture sphere (hemisphere, D = ");
+            const auto flat = all.find("; posture flat-face (flat, D = ");
+            const auto corner = all.find("; posture corner (cone, D = ");
+            CHECK(sphere == 0);
+            CHECK(flat != std::string::npos);
+            CHECK(corner > flat);
+            CHECK(corner != std::string::npos);
+            CHECK(all.find("the transmitted-force model: the transmitted force needs a first "
+                           "wave with a peak > 0") != std::string::npos);
+        }
+    }
+
     TEST_CASE("size from mass: the sphere and the cube of the block's volume, 3D and 2D") {
         ShapeParameters h;
         h.kind = ShapeKind::Hemisphere;

@@ -323,6 +323,28 @@ points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
         const std::string message = read_error(text, "n.toml");
         CHECK(message.find("n.toml:4: [block] posture: \"envelope\" runs every posture") == 0);
         CHECK(message.find("transmitted-force run would take") != std::string::npos);
+        // One posture refused, the others run (10 t at 3 m/s onto 1 mm): the envelope
+        // names the governing posture only with every posture's numbers, so the case
+        // fails, naming the corner and its model.
+        const std::string one = read_error(
+            "[block]\nmass = 10000.0\ndimension = \"3d\"\nposture = \"envelope\"\n"
+            "rock_density = 2700.0\n[impact]\nvelocity = 3.0\n[cushion]\ndensity = 1700.0\n"
+            "thickness = 0.001\nwave_speed = 350.0\n",
+            "n.toml");
+        CHECK(one.find("n.toml:4: [block] posture: \"envelope\" runs every posture on this "
+                       "cushion and names the governing one only when each has its numbers: "
+                       "posture corner (cone, D = ") == 0);
+        CHECK(one.find("the transmitted-force model") != std::string::npos);
+        CHECK(one.find("posture sphere") == std::string::npos);
+        // A posture refused with a ParameterError (no first-wave peak: v0 = 0 without
+        // gravity) is the posture key's InputError too, not the core's error.
+        const std::string none = read_error(
+            "[block]\nmass = 10000.0\ndimension = \"3d\"\nposture = \"envelope\"\n"
+            "rock_density = 2700.0\n[impact]\nvelocity = 0.0\n[cushion]\ndensity = 1700.0\n"
+            "thickness = 1.0\nwave_speed = 350.0\n[solver]\ngravity = false\n",
+            "n.toml");
+        CHECK(none.find("n.toml:4: [block] posture: \"envelope\" runs every posture") == 0);
+        CHECK(none.find("posture sphere (hemisphere") != std::string::npos);
     }
 
     TEST_CASE("size_from_mass: D from mass and rock_density, for the shapes that have one") {
