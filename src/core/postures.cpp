@@ -132,8 +132,9 @@ template <class Run>
 void run_stage(const PostureOutcome& o, const char* model, std::optional<Refusal>& refused,
                Run&& run) {
     const std::string where = "posture " + std::string(posture_entry(o.posture).keyword) + " (" +
-                              std::string(shape_entry(o.shape.kind).keyword) + ", D = " +
-                              message_number(o.shape.diameter, 4) + " m): " + model + ": ";
+                              std::string(shape_entry(o.shape.kind).keyword) +
+                              ", D = " + message_number(o.shape.diameter, 4) + " m): " + model +
+                              ": ";
     try {
         run();
     } catch (const ParameterError& e) {

@@ -9,6 +9,7 @@
 
 #include "rockshed/core/geometry.hpp"
 #include "rockshed/core/impact_model.hpp"
+#include "rockshed/core/postures.hpp"
 #include "rockshed/core/study_parameters.hpp"
 #include "rockshed/core/units.hpp"
 #include "rockshed/input/case.hpp"
@@ -151,6 +152,23 @@ std::vector<KeySpec> scene_keys() {
     return keys;
 }
 
+// [block] posture: the rules that choose the governing posture, named as the reports name
+// them (core::posture_rule_name; docs/model.md, "Block postures").
+std::string posture_doc() {
+    using core::PostureRule;
+    return fmt::format(
+        "given: the shape as written (default); envelope: a natural block of mass and "
+        "rock_density as a sphere, a flat face and a corner, every command running the "
+        "governing one, chosen with T by {} (a posture in its reaches_slab regime before any "
+        "other), with T and "
+        "the finite cushion off (a Monte Carlo's) by {}, without T by {}; reports name the "
+        "rule (JSON governing_posture_rule); a posture a model refuses fails the case "
+        "(docs/model.md)",
+        core::posture_rule_name(PostureRule::FiniteCushion),
+        core::posture_rule_name(PostureRule::TransmittedForce),
+        core::posture_rule_name(PostureRule::FirstWave));
+}
+
 // [case] and [block]: the block and its shape.
 std::vector<TableSpec> case_and_block_tables() {
     using core::StudyParameter;
@@ -176,11 +194,7 @@ std::vector<TableSpec> case_and_block_tables() {
                     "shape of the lower surface (`rockshed list shapes`); required unless "
                     "posture = \"envelope\"",
                     cond),
-             choice("posture", {"given", "envelope"},
-                    "given: the shape as written (default); envelope: a natural block of "
-                    "mass and rock_density as a sphere, a flat face and a corner, every command "
-                    "running the governing one (the largest load on the slab F_t: the finite "
-                    "cushion's when T is given, docs/model.md)"),
+             choice("posture", {"given", "envelope"}, posture_doc()),
              number("rock_density", Quantity::Density, Range::positive(),
                     "density ρ_r of the rock: posture envelope, or size_from_mass", cond),
              flag("size_from_mass",

@@ -2,6 +2,7 @@
 // docs/case-keys.md is generated from it.
 #include "rockshed/input/case_schema.hpp"
 
+#include "rockshed/core/postures.hpp"
 #include "rockshed/core/study_parameters.hpp"
 #include "rockshed/dem/scene_fields.hpp"
 
@@ -185,6 +186,21 @@ TEST_SUITE("input/case_schema") {
               std::string::npos);
         CHECK(block.has_required_key("mass"));
         CHECK_FALSE(block.has_required_key("diameter"));
+    }
+
+    TEST_CASE("[block] posture: its text names the rules that choose the governing posture") {
+        // With T the finite cushion's F_t chooses (the JSON's governing_posture_rule names
+        // it); the text says so in the reports' words, and names the other two rules.
+        const std::string doc = case_schema().table("block")->key("posture")->doc;
+        using rockshed::core::PostureRule;
+        for (const auto rule :
+             {PostureRule::FiniteCushion, PostureRule::TransmittedForce, PostureRule::FirstWave}) {
+            const std::string name(rockshed::core::posture_rule_name(rule));
+            CAPTURE(name);
+            CHECK(doc.find(name) != std::string::npos);
+        }
+        CHECK(doc.find("with T by the largest F_t of the finite cushion") != std::string::npos);
+        CHECK(doc.find("governing_posture_rule") != std::string::npos);
     }
 
     TEST_CASE("docs/case-keys.md is the schema's reference") {
