@@ -8,6 +8,7 @@ add_library(rockshed_input STATIC
   case_schema_check.cpp
   case_file.cpp
   case_reader.cpp
+  settings_fields.cpp
   cushion_sources.cpp
   design_scenario.cpp
   plausibility.cpp

@@ -8,6 +8,7 @@
 #include "rockshed/input/case_file.hpp"
 #include "rockshed/input/cushion_sources.hpp"
 #include "rockshed/input/plausibility.hpp"
+#include "rockshed/input/settings_fields.hpp"
 #include "rockshed/input/toml_reader.hpp"
 
 #include <fmt/format.h>
@@ -167,11 +168,7 @@ void read_solver(std::optional<TableReader> solver, Case& c) {
     for (const auto& e : core::integrator_table())
         if (e.keyword == integrator)
             s.integrator = e.kind;
-    s.dt = solver->number_or("dt", s.dt);
-    s.duration = solver->number_or("duration", s.duration);
-    s.rtol = solver->number_or("rtol", s.rtol);
-    s.end_fraction = solver->number_or("end_fraction", s.end_fraction);
-    s.output_interval = solver->number_or("output_interval", s.output_interval);
+    read_fields(*solver, s); // the numbers: input/settings_fields.hpp
     if (solver->optional_one_of("end_criterion").value_or("force") == "velocity")
         s.end_criterion = core::EndCriterion::Velocity;
     c.impact_model.gravity = solver->boolean_or("gravity", true);

@@ -15,6 +15,7 @@
 #include "rockshed/input/case.hpp"
 #include "rockshed/input/data_table.hpp"
 #include "rockshed/input/plausibility.hpp"
+#include "rockshed/input/settings_fields.hpp"
 #include "rockshed/input/study.hpp"
 
 #include <fmt/format.h>
@@ -282,28 +283,37 @@ std::vector<TableSpec> impact_and_cushion_tables() {
     };
 }
 
+// A number of a settings field table (input/settings_fields.hpp): its quantity, range and
+// meaning written once there, the default the struct's own in-class default.
+template <class S> KeySpec settings_key(const SettingsField<S>& f) {
+    const std::string key(f.key);
+    const double fallback = f.get(S{});
+    if (f.quantity == Quantity::Count)
+        return integer(key, f.range, fmt::format("{}; default {:g}", f.meaning, fallback));
+    const std::string_view unit = unit_of(f.quantity);
+    return number(
+        key, f.quantity, f.range,
+        fmt::format("{}; default {:g}{}{}", f.meaning, fallback, unit.empty() ? "" : " ", unit));
+}
+
+// [solver]: the integrator, the numbers of its field table, the end criterion and gravity.
+std::vector<KeySpec> solver_keys() {
+    std::vector<KeySpec> keys{choice("integrator", keywords(core::integrator_table()),
+                                     "adaptive (default) or the paper's fixed-step scheme")};
+    for (const SolverField& f : solver_field_table())
+        keys.push_back(settings_key(f));
+    keys.push_back(
+        choice("end_criterion", {"force", "velocity"}, "what ends the first wave (default force)"));
+    keys.push_back(flag("gravity", "include M g (default true)"));
+    return keys;
+}
+
 // [solver] and [codes]: the integrator and the design formulas' inputs.
 std::vector<TableSpec> solver_and_codes_tables() {
     using core::StudyParameter;
-    const Range positive = Range::positive(), non_negative = Range::non_negative();
+    const Range positive = Range::positive();
     return {
-        {"solver",
-         CasePart::Model,
-         "time integration of the model",
-         {
-             choice("integrator", keywords(core::integrator_table()),
-                    "adaptive (default) or the paper's fixed-step scheme"),
-             number("dt", Quantity::Time, positive, "step of integrator = \"paper\""),
-             number("duration", Quantity::Time, non_negative, "simulated time (0: default)"),
-             number("rtol", Quantity::Dimensionless, Range::closed(1e-14, 1e-2),
-                    "relative tolerance of integrator = \"adaptive\""),
-             number("end_fraction", Quantity::Dimensionless, Range::open(0.0, 1.0),
-                    "the first wave ends when F falls below this fraction of the peak"),
-             number("output_interval", Quantity::Time, non_negative,
-                    "waveform spacing (0: the integrator's steps)"),
-             choice("end_criterion", {"force", "velocity"}, "what ends the first wave"),
-             flag("gravity", "include M g"),
-         }},
+        {"solver", CasePart::Model, "time integration of the model", solver_keys()},
         {"codes",
          CasePart::Model,
          "inputs of the design formulas (`rockshed compare`)",
@@ -368,7 +378,7 @@ std::vector<TableSpec> dem_cushion_tables() {
 
 std::vector<TableSpec> dem_run_tables() {
     const Range positive = Range::positive();
-    return {
+    std::vector<TableSpec> tables{
         {"dem.scene", CasePart::DemRun, "a DEM run on the case's block (docs/validation.md)",
          scene_keys()},
         {"dem.calibration",
@@ -384,15 +394,13 @@ std::vector<TableSpec> dem_run_tables() {
               "loading velocities (default: 1/4 to 1 of v0)"},
              number("target_wave_speed", Quantity::Speed, positive, "search k_n for this Vσ"),
              choice("definition", {"arrival", "loading", "waveform"},
-                    "Vσ definition of the search"),
-             integer("seeds", Range::closed(1, 100),
-                     "packing seeds of the calibration and the check, from [dem] seed (default 3)"),
-             number("tolerance", Quantity::Dimensionless, Range::open(0.0, 1.0),
-                    "relative tolerance of the search"),
-             integer("max_iterations", Range::closed(1, 50), "runs the search may make"),
-             number("resettle_time", Quantity::Time, positive, "settling after a stiffness change"),
+                    "Vσ definition of the search (default arrival)"),
          }},
     };
+    TableSpec& calibration = tables.back();
+    for (const CalibrationField& f : calibration_field_table())
+        calibration.keys.push_back(settings_key(f));
+    return tables;
 }
 
 // The schema's range of a 3D scene field: its own, widened to 0 where 0 means a default

@@ -6,6 +6,7 @@
 #include "rockshed/core/units.hpp"
 #include "rockshed/dem/scene_fields.hpp"
 #include "rockshed/input/case_file.hpp"
+#include "rockshed/input/settings_fields.hpp"
 #include "rockshed/input/toml_reader.hpp"
 
 #include <fmt/format.h>
@@ -38,11 +39,7 @@ void read_calibration(TableReader& t, DemCalibrationSettings& c) {
     c.target_wave_speed = t.optional_number("target_wave_speed");
     if (auto d = t.optional_one_of("definition"))
         c.definition = wave_speed_definition(*d);
-    c.seeds = static_cast<std::size_t>(t.integer_or("seeds", static_cast<long long>(c.seeds)));
-    c.search.tolerance = t.number_or("tolerance", c.search.tolerance);
-    c.search.max_iterations =
-        static_cast<int>(t.integer_or("max_iterations", c.search.max_iterations));
-    c.search.resettle_time = t.number_or("resettle_time", c.search.resettle_time);
+    read_fields(t, c); // the numbers: input/settings_fields.hpp
     t.finish();
 }
 

@@ -8,6 +8,7 @@ rockshed_add_test_suite(test_input
     test_case_schema_check.cpp
     test_case_file.cpp
     test_case_reader.cpp
+    test_settings_fields.cpp
     test_cushion_sources.cpp
     test_plausibility.cpp
     test_dem_case_reader.cpp
