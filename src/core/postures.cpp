@@ -177,10 +177,12 @@ PostureEnvelope evaluate_envelope(const ImpactModel& model, double rock_density,
         o.posture = e.kind;
         o.shape = posture_shape(e.kind, model.mass, rock_density);
         ImpactModel m = model;
-        m.block.profile = make_profile(o.shape);
         std::optional<Refusal> refused;
-        run_stage(o, "the first wave", refused,
-                  [&] { o.first_wave = simulate_impact(m, summary_only).summary; });
+        run_stage(o, "its equivalent shape", refused,
+                  [&] { m.block.profile = make_profile(o.shape); });
+        if (!refused)
+            run_stage(o, "the first wave", refused,
+                      [&] { o.first_wave = simulate_impact(m, summary_only).summary; });
         if (!refused)
             run_stage(o, "the transmitted-force model", refused,
                       [&] { o.slab = slab_load(m, o.first_wave, settings); });

@@ -248,7 +248,20 @@ Case read_case(const CaseDocument& doc) {
                               "applies to posture = \"envelope\" or size_from_mass = true only");
         c.shape = read_shape(block);
     }
-    c.impact_model.block.profile = in_table(block, [&] { return core::make_profile(c.shape); });
+    c.impact_model.block.profile = in_table(block, [&] {
+        try {
+            return core::make_profile(c.shape);
+        } catch (const ParameterError& e) {
+            // A derived diameter (posture envelope, size_from_mass) is rock_density's error:
+            // the case has no diameter key to point at.
+            if (!c.rock_density || e.key() != "diameter")
+                throw;
+            throw ParameterError("rock_density",
+                                 fmt::format("the block's diameter D = {:.4g} m derived from mass "
+                                             "and rock_density {}",
+                                             c.shape.diameter, e.what()));
+        }
+    });
     block.finish();
 
     TableReader impact = root.table("impact");

@@ -347,6 +347,35 @@ points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
         CHECK(none.find("posture sphere (hemisphere") != std::string::npos);
     }
 
+    TEST_CASE("a diameter derived from mass and rock_density past the size bound is "
+              "rock_density's error") {
+        // 10 t of a rock of 1e-300 kg/m³: D ~ 2.7e101 m, past the 200 m bound; the case has
+        // no diameter key, so the error points at rock_density (line 5), for the envelope
+        // and for size_from_mass alike.
+        const std::string cushion = "[impact]\nheight = 20.0\n[cushion]\ndensity = 1700.0\n"
+                                    "thickness = 1.0\nwave_speed = 350.0\n";
+        for (const std::string rule :
+             {"posture = \"envelope\"\n", "size_from_mass = true\nshape = \"hemisphere\"\n"}) {
+            const std::string text = "[block]\nmass = 10000.0\ndimension = \"3d\"\n" + rule;
+            CAPTURE(rule);
+            const std::string message =
+                read_error(text + "rock_density = 1e-300\n" + cushion, "d.toml");
+            const int line = rule.find("envelope") != std::string::npos ? 5 : 6;
+            CHECK(message.find("d.toml:" + std::to_string(line) +
+                               ": [block] rock_density: the block's diameter D = 2.673e+101 m "
+                               "derived from mass and rock_density must be <= 200 m") == 0);
+        }
+        // The corner alone past it (a = 158 m): the envelope's refusal names that posture.
+        const std::string corner = read_error("[block]\nmass = 1.065e10\ndimension = \"3d\"\n"
+                                              "posture = \"envelope\"\nrock_density = 2700.0\n" +
+                                                  cushion,
+                                              "d.toml");
+        CHECK(corner.find("d.toml:4: [block] posture: \"envelope\" runs every posture") == 0);
+        CHECK(corner.find("posture corner (cone, D = 203.2 m): its equivalent shape: must be <= "
+                          "200 m") != std::string::npos);
+        CHECK(corner.find("posture sphere") == std::string::npos);
+    }
+
     TEST_CASE("size_from_mass: D from mass and rock_density, for the shapes that have one") {
         const std::string sized = "[block]\nmass = 5000.0\ndimension = \"3d\"\nshape = "
                                   "\"hemisphere\"\nsize_from_mass = true\nrock_density = 2650.0\n";

@@ -105,7 +105,8 @@ struct PostureEnvelope {
 /// before any that stays off it (its load is not bounded by that model); without T, the
 /// largest first-wave peak F_f. Ties: the first in the table. The worst posture is named
 /// only when every posture has its numbers: every posture is run, and if a model refuses
-/// any (its first wave, its load on the slab or its finite cushion) the envelope throws
+/// any (its equivalent shape past the size bound, its first wave, its load on the slab or
+/// its finite cushion) the envelope throws
 /// one error naming each refused posture, its model and why ("posture corner (cone, D =
 /// 2.07 m): the transmitted-force model: ..."), of the first refusal's kind
 /// (ParameterError with its key, or ComputationError); none is dropped.
