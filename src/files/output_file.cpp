@@ -34,6 +34,21 @@ namespace fs = std::filesystem;
     fail(path, std::strerror(err));
 }
 
+/// "cannot write PATH: why" as "cannot write PATH (ROLE): why" for the first output of
+/// `outputs` it names: the message says which option named the file. Other messages (the
+/// standard output's, which no option names) are kept.
+template <class Outputs>
+std::runtime_error with_role(const std::runtime_error& e, const Outputs& outputs) {
+    const std::string what = e.what();
+    for (const auto& o : outputs) {
+        const std::string prefix = "cannot write " + o.path + ": ";
+        if (!o.role.empty() && what.compare(0, prefix.size(), prefix) == 0)
+            return std::runtime_error("cannot write " + o.path + " (" + o.role +
+                                      "): " + what.substr(prefix.size()));
+    }
+    return e;
+}
+
 /// The file descriptor a path names when it is one of the process's own streams:
 /// "-" and "" (standard output), /dev/stdout, /dev/stderr, /dev/fd/N, /proc/self/fd/N.
 /// These are links the kernel keeps, never planted ones.
@@ -403,7 +418,11 @@ void check_outputs(const std::vector<NamedOutput>& outputs) {
             continue;
         const fs::path same = same_path(o.path);
         if (!targets.insert(same).second)
-            fail(o.path, "it is named for two outputs of this command (each needs its own file)");
+            throw with_role(
+                std::runtime_error("cannot write " + o.path +
+                                   ": it is named for two outputs of this command (each needs "
+                                   "its own file)"),
+                std::vector<NamedOutput>{o});
         r.outputs.push_back({o.path, o.role, same});
     }
 }
@@ -417,6 +436,19 @@ void OutputSet::add_folder(std::string path, std::string role) {
 }
 
 void OutputSet::commit() {
+    try {
+        commit_staged();
+    } catch (const OutputIsInput&) {
+        throw;
+    } catch (const std::runtime_error& e) {
+        // Every temporary and placed file is undone by now (commit_staged's Commit).
+        std::vector<Staged> all = folders_;
+        all.insert(all.end(), files_.begin(), files_.end());
+        throw with_role(e, all);
+    }
+}
+
+void OutputSet::commit_staged() {
     {
         std::vector<NamedOutput> all;
         for (const std::vector<Staged>* staged : {&folders_, &files_})

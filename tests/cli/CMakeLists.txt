@@ -70,19 +70,19 @@ if(EXISTS /dev/full)
   set(_set_out ${CMAKE_CURRENT_BINARY_DIR}/output_sets)
   file(MAKE_DIRECTORY ${_set_out})
   rockshed_expect_failure("cli: impact -w -p -o: a failing report leaves no waveform or figure"
-    "cannot write /dev/full: No space left on device"
+    "cannot write /dev/full \\(-o\\): No space left on device"
     COMMAND $<TARGET_FILE:rockshed> impact ${EXAMPLES}/paper_5_2_type1.toml -w ${_set_out}/wf.csv
             -p ${_set_out}/wf.svg -o /dev/full
     FILES ${_set_out}/wf.csv ${_set_out}/wf.svg)
   rockshed_expect_failure("cli: dem pack --save: a failing report leaves no packing file"
-    "cannot write /dev/full: No space left on device"
+    "cannot write /dev/full \\(-o\\): No space left on device"
     COMMAND $<TARGET_FILE:rockshed> dem pack ${EXAMPLES}/dem_small_box.toml -q
             --cache-dir ${CMAKE_CURRENT_BINARY_DIR}/dem_runs_cache --save ${_set_out}/packing.txt -o /dev/full
     FILES ${_set_out}/packing.txt)
   set_tests_properties("cli: dem pack --save: a failing report leaves no packing file" PROPERTIES
     RESOURCE_LOCK dem_runs_cache)
   rockshed_expect_failure("cli: dem impact --out: a failing report leaves no folder"
-    "cannot write /dev/full: No space left on device"
+    "cannot write /dev/full \\(-o\\): No space left on device"
     COMMAND $<TARGET_FILE:rockshed> dem impact ${CMAKE_CURRENT_SOURCE_DIR}/cases/dem_small.toml -q
             --cache-dir ${CMAKE_CURRENT_BINARY_DIR}/dem_runs_cache --out ${_set_out}/out_small -o /dev/full
     FILES ${_set_out}/out_small)

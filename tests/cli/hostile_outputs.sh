@@ -42,7 +42,7 @@ case $CASE in
 symlink-report)
     # A link planted at the report's path: refused, the link and what it names untouched.
     ln -s "$D/victim" "$D/report.txt"
-    expect_one_error "report\.txt: it is a symbolic link" "$BIN" impact "$IMPACT" -o "$D/report.txt"
+    expect_one_error "report\.txt \\(-o\\): it is a symbolic link" "$BIN" impact "$IMPACT" -o "$D/report.txt"
     [ -e "$D/victim" ] && fail "the link was followed: $D/victim was written"
     [ -L "$D/report.txt" ] || fail "the link was replaced"
     no_leftovers "$D"
@@ -51,7 +51,7 @@ symlink-waveform)
     # A link at one output of several: none of them is written.
     echo "keep" >"$D/victim"
     ln -s "$D/victim" "$D/wf.csv"
-    expect_one_error "wf\.csv: it is a symbolic link" \
+    expect_one_error "wf\.csv \\(--waveform\\): it is a symbolic link" \
         "$BIN" impact "$IMPACT" -w "$D/wf.csv" -p "$D/wf.svg" -o "$D/report.txt"
     [ "$(cat "$D/victim")" = keep ] || fail "the link's target was changed"
     [ -e "$D/wf.svg" ] && fail "the figure was written although the set failed"
@@ -61,7 +61,7 @@ symlink-waveform)
 symlink-save)
     echo "keep" >"$D/victim"
     ln -s "$D/victim" "$D/packing.txt"
-    expect_one_error "packing\.txt: it is a symbolic link" \
+    expect_one_error "packing\.txt \\(--save\\): it is a symbolic link" \
         "$BIN" dem pack "$DEM" -q --save "$D/packing.txt" -o "$D/report.txt"
     [ "$(cat "$D/victim")" = keep ] || fail "the link's target was changed"
     [ -e "$D/report.txt" ] && fail "the report was written although the set failed"
@@ -97,7 +97,7 @@ full-stdout)
 full-report-with-files)
     # The report fails (full disk): the waveform and the figure are not left.
     [ -w /dev/full ] || exit 77
-    expect_one_error "cannot write /dev/full: No space left on device" \
+    expect_one_error "cannot write /dev/full \\(-o\\): No space left on device" \
         "$BIN" impact "$IMPACT" -w "$D/wf.csv" -p "$D/wf.svg" -o /dev/full
     [ -e "$D/wf.csv" ] && fail "the waveform was left"
     [ -e "$D/wf.svg" ] && fail "the figure was left"
@@ -113,7 +113,7 @@ read-only-folder)
     else
         exit 77
     fi
-    expect_one_error "cannot write $RO/report\.txt: (Permission denied|Read-only file system)" \
+    expect_one_error "cannot write $RO/report\.txt \\(-o\\): (Permission denied|Read-only file system)" \
         "$BIN" impact "$IMPACT" -w "$D/wf.csv" -o "$RO/report.txt"
     [ -e "$D/wf.csv" ] && fail "the waveform was left although the report failed"
     if [ "$RO" = "$D/ro" ]; then

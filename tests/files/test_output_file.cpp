@@ -86,7 +86,7 @@ TEST_SUITE("files/output_file") {
         fs::create_symlink(d / "victim.txt", d / "link.txt");
         fs::create_symlink(d / "not-there.txt", d / "dangling.txt");
         CHECK_THROWS_WITH_AS(write_file_atomically((d / "link.txt").string(), "planted\n"),
-                             doctest::Contains("link.txt: it is a symbolic link"),
+                             doctest::Contains("link.txt (-o): it is a symbolic link"),
                              std::runtime_error);
         CHECK_THROWS_WITH_AS(write_file_atomically((d / "dangling.txt").string(), "planted\n"),
                              doctest::Contains("symbolic link"), std::runtime_error);
@@ -102,7 +102,7 @@ TEST_SUITE("files/output_file") {
         if (fs::is_character_file("/dev/full")) {
             CHECK_THROWS_WITH_AS(
                 write_file_atomically("/dev/full", "x"),
-                doctest::Contains("cannot write /dev/full: No space left on device"),
+                doctest::Contains("cannot write /dev/full (-o): No space left on device"),
                 std::runtime_error);
             CHECK(fs::is_character_file("/dev/full"));
         }
@@ -134,13 +134,37 @@ TEST_SUITE("files/output_file") {
         CHECK(set.size() == 0);
     }
 
+    TEST_CASE("a failing output's message names the option that named it") {
+        // A folder that does not exist under the second of three outputs: the message says
+        // which option gave that path, and nothing of the set is left.
+        const fs::path d = fresh("role");
+        const std::string missing = (d / "no-such-folder" / "p.csv").string();
+        OutputSet set;
+        set.add((d / "r.txt").string(), "report\n", "-o");
+        set.add(missing, "t_s,r_m,p_Pa\n", "--slab-pressure");
+        set.add((d / "w.csv").string(), "waveform\n", "--waveform");
+        CHECK_THROWS_WITH_AS(
+            set.commit(),
+            ("cannot write " + missing + " (--slab-pressure): No such file or directory").c_str(),
+            std::runtime_error);
+        CHECK(names_in(d).empty());
+        // The pre-flight names the role too.
+        CHECK_THROWS_WITH_AS(
+            rockshed::files::check_outputs(
+                {{(d / "a.csv").string(), "-o"}, {(d / "a.csv").string(), "--samples"}}),
+            doctest::Contains("a.csv (--samples): it is named for two outputs"),
+            std::runtime_error);
+        rockshed::files::clear_registered_inputs();
+    }
+
     TEST_CASE("one file named for two outputs is refused, nothing written") {
         const fs::path d = fresh("twice");
         OutputSet set;
         set.add((d / "a.csv").string(), "waveform\n");
         set.add((d / "b.txt").string(), "other\n");
         set.add((d / "." / "a.csv").string(), "report\n"); // the same file, spelt another way
-        CHECK_THROWS_WITH_AS(set.commit(), doctest::Contains("a.csv: it is named for two outputs"),
+        CHECK_THROWS_WITH_AS(set.commit(),
+                             doctest::Contains("a.csv (-o): it is named for two outputs"),
                              std::runtime_error);
         CHECK(names_in(d).empty());
         OutputSet devices; // a device twice is written in place twice: allowed
@@ -170,7 +194,7 @@ TEST_SUITE("files/output_file") {
             set.add((d / "out" / "waveform.csv").string(), "t_s\n");
             set.add((d / "old.txt").string(), "new\n");
             set.add((d / "link.txt").string(), "report\n");
-            CHECK_THROWS_WITH_AS(set.commit(), doctest::Contains("link.txt: it is a symbolic link"),
+            CHECK_THROWS_WITH_AS(set.commit(), doctest::Contains("link.txt (-o): it is a symbolic link"),
                                  std::runtime_error);
             fs::remove(d / "link.txt");
         }
@@ -202,7 +226,8 @@ TEST_SUITE("files/output_file") {
             }
         }
         fs::permissions(d, fs::perms::owner_all);
-        CHECK(message == "cannot write " + (d / "report.txt").string() + ": Permission denied");
+        CHECK(message ==
+              "cannot write " + (d / "report.txt").string() + " (-o): Permission denied");
         CHECK(names_in(d).empty());
     }
 
@@ -270,7 +295,7 @@ TEST_SUITE("files/output_file") {
             rockshed::files::check_outputs(
                 {{report, "-o"}, {(d / "." / "report.txt").string(), "--save"}}),
             ("cannot write " + (d / "." / "report.txt").string() +
-             ": it is named for two outputs of this command (each needs its own file)")
+             " (--save): it is named for two outputs of this command (each needs its own file)")
                 .c_str(),
             std::runtime_error);
         // A checked output that does not exist yet: a write on the way under another role

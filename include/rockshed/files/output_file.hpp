@@ -71,12 +71,14 @@ class OutputSet {
     /// Writes every staged output: temporaries of the regular files first, then the
     /// streams and devices in place, then the renames. Empties the set on success.
     /// Before anything is written, every output and folder is compared with the
-    /// registered inputs (OutputIsInput).
+    /// registered inputs (OutputIsInput). A failure's message names the output's role:
+    /// "cannot write PATH (--waveform): why".
     void commit();
 
     std::size_t size() const { return files_.size(); }
 
   private:
+    void commit_staged(); ///< commit()'s work; its messages get their roles in commit()
     struct Staged {
         std::string path;
         std::string content;
