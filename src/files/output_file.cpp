@@ -460,8 +460,14 @@ void OutputSet::commit_staged() {
     }
     const SignalGuard signals; // declared first: it outlives the commit's clean-up
     Commit c;
-    for (const Staged& folder : folders_)
-        c.create_folder(folder.path);
+    for (const Staged& folder : folders_) {
+        try {
+            c.create_folder(folder.path);
+        } catch (const std::runtime_error& e) { // it names the part it could not make
+            throw std::runtime_error(std::string(e.what()) + " (" + folder.role + " " +
+                                     folder.path + ")");
+        }
+    }
     std::vector<const Staged*> in_place;
     std::set<fs::path> targets; // one file per output: the second would replace the first
     for (const Staged& s : files_) {

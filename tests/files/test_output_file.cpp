@@ -148,6 +148,17 @@ TEST_SUITE("files/output_file") {
             ("cannot write " + missing + " (--slab-pressure): No such file or directory").c_str(),
             std::runtime_error);
         CHECK(names_in(d).empty());
+        // A folder that cannot be made (a file has its name) names the option and its path.
+        { std::ofstream(d / "taken") << "a file\n"; }
+        OutputSet folder;
+        folder.add_folder((d / "taken" / "runs").string(), "--out");
+        CHECK_THROWS_WITH_AS(folder.commit(),
+                             ("cannot create the folder " + (d / "taken").string() +
+                              ": a file of that name exists (--out " +
+                              (d / "taken" / "runs").string() + ")")
+                                 .c_str(),
+                             std::runtime_error);
+        fs::remove(d / "taken");
         // The pre-flight names the role too.
         CHECK_THROWS_WITH_AS(
             rockshed::files::check_outputs(
@@ -194,7 +205,8 @@ TEST_SUITE("files/output_file") {
             set.add((d / "out" / "waveform.csv").string(), "t_s\n");
             set.add((d / "old.txt").string(), "new\n");
             set.add((d / "link.txt").string(), "report\n");
-            CHECK_THROWS_WITH_AS(set.commit(), doctest::Contains("link.txt (-o): it is a symbolic link"),
+            CHECK_THROWS_WITH_AS(set.commit(),
+                                 doctest::Contains("link.txt (-o): it is a symbolic link"),
                                  std::runtime_error);
             fs::remove(d / "link.txt");
         }
