@@ -13,7 +13,7 @@ set_tests_properties("cli: dem export writes the LAMMPS run folder" PROPERTIES
 add_test(NAME "cli: dem export over a file writes nothing"
          COMMAND sh -c "mkdir -p ${LMP_OUT} && rm -rf ${LMP_OUT}/blocked && echo x > ${LMP_OUT}/blocked && ! $<TARGET_FILE:rockshed> dem export ${DEMC}/dem_small.toml -q --out ${LMP_OUT}/blocked --cache-dir ${DEM_CACHE} && cat ${LMP_OUT}/blocked")
 set_tests_properties("cli: dem export over a file writes nothing" PROPERTIES
-  PASS_REGULAR_EXPRESSION "blocked: a file of that name exists\nx\n$" RESOURCE_LOCK dem_runs_cache)
+  PASS_REGULAR_EXPRESSION "blocked: a file of that name exists \\(--out [^)]*/blocked\\)\nx\n$" RESOURCE_LOCK dem_runs_cache)
 
 add_test(NAME "cli: dem import of a folder LAMMPS has not run names the missing file"
          COMMAND sh -c "rm -rf ${LMP_OUT}/unrun && $<TARGET_FILE:rockshed> dem export ${DEMC}/dem_small.toml -q --out ${LMP_OUT}/unrun --end-ms 30 --cache-dir ${DEM_CACHE} && $<TARGET_FILE:rockshed> dem import ${LMP_OUT}/unrun")
@@ -55,7 +55,7 @@ set_tests_properties("cli: dem export of a 3D case writes the 3D run folder" PRO
 add_test(NAME "cli: dem export of a 3D case over a file writes nothing"
          COMMAND sh -c "mkdir -p ${LMP_OUT} && rm -rf ${LMP_OUT}/blocked3d && echo x > ${LMP_OUT}/blocked3d && ! $<TARGET_FILE:rockshed> dem export ${LMP3D_CASE} -q --out ${LMP_OUT}/blocked3d && cat ${LMP_OUT}/blocked3d")
 set_tests_properties("cli: dem export of a 3D case over a file writes nothing" PROPERTIES
-  PASS_REGULAR_EXPRESSION "blocked3d: a file of that name exists\nx\n$")
+  PASS_REGULAR_EXPRESSION "blocked3d: a file of that name exists \\(--out [^)]*/blocked3d\\)\nx\n$")
 
 add_test(NAME "cli: dem import of an unrun 3D folder names the missing file"
          COMMAND sh -c "rm -rf ${LMP_OUT}/unrun3d && $<TARGET_FILE:rockshed> dem export ${LMP3D_CASE} -q --out ${LMP_OUT}/unrun3d && $<TARGET_FILE:rockshed> dem import ${LMP_OUT}/unrun3d")
