@@ -8,6 +8,7 @@
 #include "rockshed/input/case_file.hpp"
 #include "rockshed/input/cushion_sources.hpp"
 #include "rockshed/input/plausibility.hpp"
+#include "rockshed/input/settings_fields.hpp"
 #include "rockshed/input/toml_reader.hpp"
 
 #include <fmt/format.h>
@@ -167,11 +168,7 @@ void read_solver(std::optional<TableReader> solver, Case& c) {
     for (const auto& e : core::integrator_table())
         if (e.keyword == integrator)
             s.integrator = e.kind;
-    s.dt = solver->number_or("dt", s.dt);
-    s.duration = solver->number_or("duration", s.duration);
-    s.rtol = solver->number_or("rtol", s.rtol);
-    s.end_fraction = solver->number_or("end_fraction", s.end_fraction);
-    s.output_interval = solver->number_or("output_interval", s.output_interval);
+    read_fields(*solver, s); // the numbers: input/settings_fields.hpp
     if (solver->optional_one_of("end_criterion").value_or("force") == "velocity")
         s.end_criterion = core::EndCriterion::Velocity;
     c.impact_model.gravity = solver->boolean_or("gravity", true);
@@ -251,7 +248,20 @@ Case read_case(const CaseDocument& doc) {
                               "applies to posture = \"envelope\" or size_from_mass = true only");
         c.shape = read_shape(block);
     }
-    c.impact_model.block.profile = in_table(block, [&] { return core::make_profile(c.shape); });
+    c.impact_model.block.profile = in_table(block, [&] {
+        try {
+            return core::make_profile(c.shape);
+        } catch (const ParameterError& e) {
+            // A derived diameter (posture envelope, size_from_mass) is rock_density's error:
+            // the case has no diameter key to point at.
+            if (!c.rock_density || e.key() != "diameter")
+                throw;
+            throw ParameterError("rock_density",
+                                 fmt::format("the block's diameter D = {:.4g} m derived from mass "
+                                             "and rock_density {}",
+                                             c.shape.diameter, e.what()));
+        }
+    });
     block.finish();
 
     TableReader impact = root.table("impact");
@@ -269,16 +279,25 @@ Case read_case(const CaseDocument& doc) {
     if (c.sizing.rule == core::BlockSizing::Rule::Envelope) {
         // Every posture on this cushion; every command runs the governing one
         // (docs/model.md, "Block postures").
-        // A posture the model refuses (a run past its step bound) is this key's error:
-        // reading a case ends in an InputError naming file, line and key, never another.
+        // A posture the model refuses (a run past its step bound, a first wave without a
+        // peak) is this key's error: the governing posture can be named only when every
+        // posture has its numbers, and reading a case ends in an InputError naming file,
+        // line and key, never another.
+        const auto refused = [&](const std::exception& e) {
+            return block.error("posture",
+                               fmt::format("\"envelope\" runs every posture on this cushion and "
+                                           "names the governing one only when each has its "
+                                           "numbers: {}",
+                                           e.what()));
+        };
         try {
             // With T the finite cushion runs (its F_t is the design's slab load): it chooses.
             c.envelope = core::evaluate_envelope(c.impact_model, *c.rock_density, c.solver, {},
                                                  core::FiniteCushionSettings{});
         } catch (const ComputationError& e) {
-            throw block.error("posture", fmt::format("\"envelope\" runs every posture on this "
-                                                     "cushion, and one cannot run: {}",
-                                                     e.what()));
+            throw refused(e);
+        } catch (const ParameterError& e) {
+            throw refused(e);
         }
         c.shape = c.envelope->governing_posture().shape;
         c.impact_model.block.profile = core::make_profile(c.shape);
