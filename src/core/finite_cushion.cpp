@@ -62,6 +62,7 @@ void FiniteCushionConstants::validate() const {
     check_constant("bearing_mobilization", bearing_mobilization, 0.0, 10.0, true);
     check_constant("front_rise_ratio", front_rise_ratio, 0.0, 1.0, true);
     check_constant("footprint_spread", footprint_spread, 0.0, 100.0, true);
+    check_constant("subsonic_edge_exponent", subsonic_edge_exponent, 0.0, 10.0, true);
 }
 
 FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
@@ -185,6 +186,12 @@ double front_rise_peak_ratio(double beta) {
     if (beta <= 2.0 / 3.0)
         return 1.0 - 0.5 * beta;
     return 2.0 / 3.0 * std::sqrt(2.0 / (3.0 * beta));
+}
+
+double subsonic_edge_factor(double edge_mach, double exponent) {
+    if (!(exponent > 0.0) || edge_mach >= 1.0)
+        return 1.0; // off, or the acoustic stage: the edge outruns the wave (ρ Vσ v)
+    return edge_mach > 0.0 ? std::pow(edge_mach, exponent) : 0.0;
 }
 
 double footprint_path_spread(double half_width, double column, Dimension dim) {
@@ -321,6 +328,11 @@ class FiniteColumn {
             bearing_.mobilization = d.constants.bearing_mobilization;
         }
         static_on_ = layer_ || bearing_on_;
+        // n: the contact's elements wetted behind a subsonic edge push with M_e^n of ρ Vσ v
+        edge_exponent_ = d.constants.subsonic_edge_exponent;
+        edge_on_ = edge_exponent_ > 0.0;
+        inverse_wave_speed_ = 1.0 / d.model.wave_speed;
+        edge_area_ = here_.area; // a flat face is wetted at once: all of it pushes
         set_delay_scale();
         // δ = ε_r D: the front's depth, from the block's width (2D: A'max; 3D: its diameter)
         const double a_max = profile_.max_projected_area(dim_);
@@ -350,7 +362,7 @@ class FiniteColumn {
         f.returning = returning(up_.at(now), S_, here.radius);
         f.layer = R_;
         f.bearing = bearing(v_, S_, here, 2.0 * f.returning + R_);
-        const double Z = c_ * (rise_on_ ? front_ : here.area);
+        const double Z = c_ * (rise_on_ ? front_ * edge_ratio_ : edge_on_ ? edge_area_ : here.area);
         f.wave_part = std::max(0.0, Z * v_ + 2.0 * f.returning);
         f.block = std::max(0.0, f.wave_part + f.layer + f.bearing);
         return f;
@@ -372,13 +384,14 @@ class FiniteColumn {
         const double v_old = v_, S_old = S_;
         const double S_mid = S_ + 0.5 * v_ * dt_;
         const Contact mid = contact_at(S_mid);
-        const double A_old = here_.area; // A'(S) at the step's start
+        const double A_old = here_.area, b_old = here_.radius; // A'(S), b at the step's start
         const LayerStep layer = layer_ ? layer_step(A_old, S_mid) : LayerStep{};
         // Z over the step: c ΔVd/ΔS on the predicted path S → S + v dt, ΔVd by Simpson's
         // rule on A' (A' from the contact radius, no trigonometry).
         const double S_pred = S_ + v_ * dt_;
         const double Z_step =
-            rise_on_   ? front_impedance(S_mid, S_pred) // Z = ρ Vσ A_e, the front over δ
+            rise_on_   ? front_impedance(S_mid, S_pred) * edge_ratio_ // ρ Vσ A_e, front over δ
+            : edge_on_ ? edge_impedance(A_old, mid.area, S_pred)      // ρ Vσ A_n, the edge's
             : v_ > 0.0 ? c_ * simpson_mean(A_old, mid.area, projected_area(S_pred))
                        : c_ * mid.area;
         const double Nu =
@@ -395,6 +408,8 @@ class FiniteColumn {
         }
         S_ += 0.5 * (v_old + v_) * dt_;
         here_ = contact_at(S_);
+        if (edge_on_)
+            advance_edge(A_old, b_old, S_old, 0.5 * (v_old + v_));
         if (rise_on_)
             advance_front(S_old);
         if (layer_)
@@ -414,9 +429,12 @@ class FiniteColumn {
         return -1.0;
     }
     /// ρ Vσ A_e at the depth S [kg/s | kg/(s m)] (the front on).
-    double front_impedance_at(double S) const { return c_ * front(S); }
-    /// The contact's impedance now: ρ Vσ A' (ρ Vσ A_e with the front over δ) [kg/s | kg/(s m)]
-    double impedance_here() const { return c_ * (rise_on_ ? front_ : here_.area); }
+    double front_impedance_at(double S) const { return c_ * front(S) * edge_ratio_; }
+    /// The contact's impedance now: ρ Vσ A' (ρ Vσ A_e with the front over δ, ρ Vσ A_n with the
+    /// subsonic edge's share) [kg/s | kg/(s m)]
+    double impedance_here() const {
+        return c_ * (rise_on_ ? front_ * edge_ratio_ : edge_on_ ? edge_area_ : here_.area);
+    }
     double step() const { return dt_; } ///< [s]
     /// Doubles the step from now on (the kernels keep every other sample: the step index
     /// n, even, becomes n/2).
@@ -441,6 +459,35 @@ class FiniteColumn {
         const double B = 2.0 * at.radius;
         const double capacity = bearing_.pressure(B, S) * bearing_.mobilized(B, S) * at.area;
         return v > 0.0 ? capacity : std::clamp(mass_ * g_ - others, 0.0, capacity);
+    }
+    /// The share subsonic_edge_factor of the elements wetted between S0 and S1 > S0 (the edge
+    /// from b0 to b1) at the block's velocity v: M_e = v (b1 − b0)/(S1 − S0)/Vσ [-].
+    double edge_factor(double S0, double b0, double S1, double b1, double v) const {
+        if (!(S1 > S0))
+            return 1.0;
+        return subsonic_edge_factor(v * (b1 - b0) / (S1 - S0) * inverse_wave_speed_,
+                                    edge_exponent_);
+    }
+    /// Z over the step with the subsonic edge's share: ρ Vσ (A_n + f (mean A' − A'(S))) on the
+    /// predicted path S → S_pred, mean A' by Simpson's rule, f of the elements wetted on it;
+    /// at rest or moving up ρ Vσ A_n/A' times A' at the middle.
+    double edge_impedance(double A_old, double A_mid, double S_pred) const {
+        if (!(v_ > 0.0))
+            return c_ * edge_ratio_ * A_mid;
+        const Contact end = contact_at(S_pred);
+        const double f = edge_factor(S_, here_.radius, S_pred, end.radius, v_);
+        return c_ * (edge_area_ + f * (simpson_mean(A_old, A_mid, end.area) - A_old));
+    }
+    /// A_n to the step's end: the elements wetted over the step (A' grew from A_old) with the
+    /// share of the edge's speed over it at the velocity v; a receding contact keeps its
+    /// mix (A_n/A' held).
+    void advance_edge(double A_old, double b_old, double S_old, double v) {
+        const double dA = here_.area - A_old;
+        if (S_ > S_old && dA > 0.0)
+            edge_area_ += edge_factor(S_old, b_old, S_, here_.radius, v) * dA;
+        else if (dA < 0.0)
+            edge_area_ = edge_ratio_ * here_.area;
+        edge_ratio_ = here_.area > 0.0 ? edge_area_ / here_.area : 1.0;
     }
     /// A_e at the depth S [m² | m] (front_area: the profile's closed-form Vd, exact).
     double front(double S) const { return front_area(profile_, dim_, S, rise_depth_); }
@@ -561,6 +608,11 @@ class FiniteColumn {
     double rise_depth_ = 0.0;         ///< δ = ε_r D, the front's depth [m]
     bool rise_on_ = false;            ///< the front forms over δ (ε_r > 0): else A_e = A'
     double front_ = 0.0;              ///< A_e at S_ (0 at first touch) [m² | m]
+    bool edge_on_ = false;            ///< the subsonic edge's share acts (n > 0): else A_n = A'
+    double edge_exponent_ = 0.0;      ///< n [-]
+    double inverse_wave_speed_ = 0.0; ///< 1/Vσ [s/m]
+    double edge_area_ = 0.0;          ///< A_n = ∫ f dA', the pushing share of A' at S_ [m² | m]
+    double edge_ratio_ = 1.0;         ///< A_n/A' at S_ (1 when off: the front's A_e as it is)
     std::vector<double> front_kinks_; ///< A_e's kinks: each step of A' and δ below it [m]
     /// A_e at the predicted end of the step (front_impedance), for advance_front [m | m² | m]
     mutable double predicted_from_ = -1.0, predicted_S_ = 0.0, predicted_front_ = 0.0;

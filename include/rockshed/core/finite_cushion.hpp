@@ -73,6 +73,11 @@ struct FiniteCushionConstants {
     /// η: the footprint's spread of path lengths added to the travel time's dispersion,
     /// κ_eff² = κ² + (η g (T − S_p)/T)², g = footprint_path_spread [-], ≥ 0 (0: off, κ alone)
     double footprint_spread = 0.0;
+    /// n: an element of the contact wetted while the contact's edge spreads slower than Vσ
+    /// pushes with the share M_e^n of ρ Vσ v, M_e = v (db/dS)/Vσ the edge's speed over Vσ at
+    /// its wetting (subsonic_edge_factor; the element keeps it) [-], [0, 10) (0: off, the
+    /// paper's contact; a flat face, wetted at once, is never reduced)
+    double subsonic_edge_exponent = 0.0;
     void validate() const; ///< ParameterError naming the constant
 };
 
@@ -183,6 +188,14 @@ double front_area(const BlockProfile& profile, Dimension dim, double penetration
 /// v = v0 (1 − β (S/δ)²/2), so the peak is 1 − β/2 at S = δ for β ≤ 2/3, else (2/3) √(2/(3β))
 /// inside the ramp [-]; 1 at β = 0.
 double front_rise_peak_ratio(double beta);
+
+/// The share of ρ Vσ v with which an element of the contact pushes when the contact's edge
+/// swept over it at M_e = v (db/dS)/Vσ (docs/model.md, "The first contact's impedance in 3D:
+/// the contact's edge"): 1 while the edge spreads at Vσ or faster (the acoustic stage of a
+/// blunt body's impact, Korobkin & Pukhnachov 1988: the medium ahead of the edge is not yet
+/// disturbed), M_e^n below (the sand ahead of a slower edge escapes sideways; n calibrated)
+/// [-]; 1 at n = 0; 0 for M_e ≤ 0 with n > 0.
+double subsonic_edge_factor(double edge_mach, double exponent);
 
 /// The spread of the path lengths from a footprint of half-width (3D: radius) b [m] to the
 /// slab point under its centre, h [m] below (docs/model.md, "The footprint's spread of path
