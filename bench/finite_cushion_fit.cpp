@@ -306,16 +306,18 @@ double objective(const std::vector<Scene>& scenes, const core::FiniteCushionCons
 
 /// Nelder–Mead (bench/fit_tools.hpp) on (k_c, κ, λ, c_s, tan β_r, tan β_f) in log
 /// coordinates, the front's depth ratio ε_r too (log) when the start has one (> 0), and the
-/// subsonic edge's exponent n (log) when the start has one (> 0); with
+/// subsonic edge's exponent n (log) when the start has one (> 0), the slab's reflection
+/// excess ε_w (log) likewise; with
 /// Eta = 1 also η (the footprint's spread of path lengths, when the start has one); with
 /// Phi = 1 also tan φ (the bearing's friction angle: a look, --fit-phi).
 template <std::size_t Eta, std::size_t Phi>
 core::FiniteCushionConstants fit(const std::vector<Scene>& scenes,
                                  core::FiniteCushionConstants start, bool hold_edge) {
-    constexpr std::size_t NP = 8 + Eta + Phi;
+    constexpr std::size_t NP = 9 + Eta + Phi;
     using P = std::array<double, NP>;
     const bool rise = start.front_rise_ratio > 0.0;
     const bool edge = start.subsonic_edge_exponent > 0.0 && !hold_edge;
+    const bool wall = start.wall_reflection_excess > 0.0;
     const auto make = [&](const P& p) {
         core::FiniteCushionConstants k = start;
         k.travel_speed_ratio = std::exp(p[0]);
@@ -328,10 +330,12 @@ core::FiniteCushionConstants fit(const std::vector<Scene>& scenes,
             k.front_rise_ratio = std::min(0.5, std::exp(p[6]));
         if (edge)
             k.subsonic_edge_exponent = std::min(9.0, std::exp(p[7]));
+        if (wall)
+            k.wall_reflection_excess = std::min(0.99, std::exp(p[8]));
         if constexpr (Eta == 1)
-            k.footprint_spread = std::min(99.0, std::exp(p[8]));
+            k.footprint_spread = std::min(99.0, std::exp(p[9]));
         if constexpr (Phi == 1)
-            k.friction_angle = std::atan(std::exp(p[8 + Eta]));
+            k.friction_angle = std::atan(std::exp(p[9 + Eta]));
         return k;
     };
     P x0{};
@@ -341,10 +345,11 @@ core::FiniteCushionConstants fit(const std::vector<Scene>& scenes,
     x0[5] = std::log(std::tan(start.flat_return_spread_angle));
     x0[6] = rise ? std::log(start.front_rise_ratio) : 0.0;
     x0[7] = edge ? std::log(start.subsonic_edge_exponent) : 0.0;
+    x0[8] = wall ? std::log(start.wall_reflection_excess) : 0.0;
     if constexpr (Eta == 1)
-        x0[8] = std::log(start.footprint_spread);
+        x0[9] = std::log(start.footprint_spread);
     if constexpr (Phi == 1)
-        x0[8 + Eta] = std::log(std::tan(start.friction_angle));
+        x0[9 + Eta] = std::log(std::tan(start.friction_angle));
     return make(bench::nelder_mead<NP>(
         [&](const P& p) { return objective(scenes, make(p)); }, x0, 0.25, 400, 1e-7));
 }
@@ -422,12 +427,12 @@ std::string report(const std::vector<Scene>& scenes, const core::FiniteCushionCo
         "Constants: k_c = {:.3f}, kappa = {:.3f}, lambda = {:.2f} m, tan beta = {:.3f}, c_s = "
         "{:.3f}, zeta = {:.3f}, layer lag = {:.2f} round trips, tan beta_r = {:.3f}, phi = "
         "{:.1f} deg, c_b = {:.3f}, eps_m = {:.3f}, tan beta_f = {:.3f}, eps_r = {:.4f}, eta = "
-        "{:.3f}, n_edge = {:.3f}.\n\n",
+        "{:.3f}, n_edge = {:.3f}, eps_w = {:.3f}.\n\n",
         k.travel_speed_ratio, k.dispersion, k.damping_length, std::tan(k.spread_angle),
         k.layer_stiffness_ratio, k.compacted_fraction, k.layer_lag, std::tan(k.return_spread_angle),
         units::rad_to_deg(k.friction_angle), k.bearing_factor, k.bearing_mobilization,
         std::tan(k.flat_return_spread_angle), k.front_rise_ratio, k.footprint_spread,
-        k.subsonic_edge_exponent);
+        k.subsonic_edge_exponent, k.wall_reflection_excess);
     out +=
         fmt::format("| scene | Π | in range | regime | DEM F_f [{0}] | model F_f [{0}] | err [%] | "
                     "DEM F_t [{0}] | model F_t [{0}] | err [%] | F_t/F_f DEM | F_t/F_f model | "
@@ -510,7 +515,7 @@ int main(int argc, char** argv) {
          skip2d = false, hold_edge = false;
     double cs2 = -1.0, kappa = -1.0, eta2 = -1.0, eta3 = -1.0, lag = -1.0, phi2 = -1.0, phi3 = -1.0,
            cb = -1.0, eps = -1.0;
-    double rise2 = -1.0, rise3 = -1.0, edge2 = -1.0, edge3 = -1.0;
+    double rise2 = -1.0, rise3 = -1.0, edge2 = -1.0, edge3 = -1.0, wall2 = -1.0, wall3 = -1.0;
     app.add_option("--scenes2d", path2d, "the 2D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--scenes3d", path3d, "the 3D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--dump", dump_id,
@@ -540,6 +545,10 @@ int main(int argc, char** argv) {
                    "override the 2D subsonic edge's exponent n (0: off; > 0: fitted with --fit)");
     app.add_option("--edge3d", edge3,
                    "override the 3D subsonic edge's exponent n (0: off; > 0: fitted with --fit)");
+    app.add_option("--wall2d", wall2,
+                   "override the 2D slab's reflection excess ε_w (0: off; > 0: fitted with --fit)");
+    app.add_option("--wall3d", wall3,
+                   "override the 3D slab's reflection excess ε_w (0: off; > 0: fitted with --fit)");
     app.add_flag("--hold-edge", hold_edge,
                  "with --fit: keep the subsonic edge's n as given (measured on the waveforms)");
     app.add_flag("--skip-2d", skip2d, "only the 3D study (a look; not with --out)");
@@ -576,6 +585,9 @@ int main(int argc, char** argv) {
             const double edge = dim == core::Dimension::Plane2D ? edge2 : edge3;
             if (edge >= 0.0)
                 k.subsonic_edge_exponent = edge;
+            const double wall = dim == core::Dimension::Plane2D ? wall2 : wall3;
+            if (wall >= 0.0)
+                k.wall_reflection_excess = wall;
             if (do_fit) {
                 const bool layer_only = dim == core::Dimension::Axisymmetric3D && fit3d_layer_only;
                 k = layer_only ? fit_layer_only(scenes, k) : fit_all(scenes, k, fit_phi, hold_edge);
@@ -583,12 +595,12 @@ int main(int argc, char** argv) {
                 fmt::print(
                     "{}: fit objective {:.5f}; k_c {:.6g} kappa {:.6g} lambda {:.6g} c_s {:.6g} "
                     "tan beta {:.6g} tan beta_r {:.6g} phi {:.4g} deg tan beta_f {:.6g} eps_r "
-                    "{:.6g} eta {:.6g} n_edge {:.6g}\n",
+                    "{:.6g} eta {:.6g} n_edge {:.6g} eps_w {:.6g}\n",
                     title, objective(scenes, k), k.travel_speed_ratio, k.dispersion,
                     k.damping_length, k.layer_stiffness_ratio, std::tan(k.spread_angle),
                     std::tan(k.return_spread_angle), units::rad_to_deg(k.friction_angle),
                     std::tan(k.flat_return_spread_angle), k.front_rise_ratio, k.footprint_spread,
-                    k.subsonic_edge_exponent);
+                    k.subsonic_edge_exponent, k.wall_reflection_excess);
             } else
                 fmt::print("{}: objective {:.5f}\n", title, objective(scenes, k));
             if (!dump_id.empty())

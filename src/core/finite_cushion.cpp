@@ -63,6 +63,7 @@ void FiniteCushionConstants::validate() const {
     check_constant("front_rise_ratio", front_rise_ratio, 0.0, 1.0, true);
     check_constant("footprint_spread", footprint_spread, 0.0, 100.0, true);
     check_constant("subsonic_edge_exponent", subsonic_edge_exponent, 0.0, 10.0, true);
+    check_constant("wall_reflection_excess", wall_reflection_excess, 0.0, 1.0, true);
 }
 
 FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
@@ -315,7 +316,8 @@ class FiniteColumn {
           amplitude_(std::exp(-d.model.thickness / d.constants.damping_length)),
           tan_beta_(std::tan(d.constants.return_spread_angle)),
           tan_beta_flat_(std::tan(d.constants.flat_return_spread_angle)),
-          lag_round_trips_(d.constants.layer_lag), dt_(dt),
+          lag_round_trips_(d.constants.layer_lag), wall_gain_(1.0 + d.constants.wall_reflection_excess),
+          dt_(dt),
           speed_(d.constants.travel_speed_ratio * d.model.wave_speed),
           lag_total_(tau0 - kernel.delay), down_(kernel.delay, kernel.lag_time, dt, steps + 1),
           static_(kernel.delay, kernel.lag_time, dt, steps + 1),
@@ -357,8 +359,10 @@ class FiniteColumn {
         const TravelKernel::Tap now = down_.tap(wave_detail::step_position(n), delay_steps(S_));
         Forces f;
         f.transmitted_wave = 2.0 * amplitude_ * down_.at(now);
+        // The slab's load of the wave, (1 + ε_w) times the doubling (exactly it when ε_w = 0)
+        const double wall = f.transmitted_wave * wall_gain_;
         // Without a layer (c_s = 0) R_s and its kernel stay 0: neither is computed.
-        f.transmitted = static_on_ ? f.transmitted_wave + static_.at(now) : f.transmitted_wave;
+        f.transmitted = static_on_ ? wall + static_.at(now) : wall;
         f.returning = returning(up_.at(now), S_, here.radius);
         f.layer = R_;
         f.bearing = bearing(v_, S_, here, 2.0 * f.returning + R_);
@@ -595,7 +599,9 @@ class FiniteColumn {
     const BlockProfile& profile_;
     Dimension dim_;
     double c_, E_, T_, g_, inverse_mass_, mass_, amplitude_, tan_beta_, tan_beta_flat_,
-        lag_round_trips_, dt_, speed_, lag_total_;
+        lag_round_trips_;
+    double wall_gain_; ///< 1 + ε_w: the slab's load of the wave over the doubling [-]
+    double dt_, speed_, lag_total_;
     double inverse_speed_ = 1.0 / speed_;        ///< 1/(k_c Vσ) [s/m]
     double delay_scale_ = 0.0, lag_steps_ = 0.0; ///< set_delay_scale's, for the step dt_
     bool layer_ = E_ > 0.0;           ///< the layer reacts (c_s > 0): else R_s = 0 throughout

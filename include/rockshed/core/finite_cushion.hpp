@@ -78,6 +78,10 @@ struct FiniteCushionConstants {
     /// its wetting (subsonic_edge_factor; the element keeps it) [-], [0, 10) (0: off, the
     /// paper's contact; a flat face, wetted at once, is never reduced)
     double subsonic_edge_exponent = 0.0;
+    /// ε_w: the slab's reflection raises the wave's load by 1 + ε_w over the elastic doubling,
+    /// F_t's wave part 2 (1 + ε_w) a (K ∗ N_d) (a compacting sand stiffens as the reflection
+    /// stops it; the wave coming back is left as it was) [-], [0, 1) (0: off, the doubling)
+    double wall_reflection_excess = 0.0;
     void validate() const; ///< ParameterError naming the constant
 };
 
