@@ -339,6 +339,8 @@ class FiniteColumn {
         edge_on_ = edge_exponent_ > 0.0;
         inverse_wave_speed_ = 1.0 / d.model.wave_speed;
         edge_area_ = here_.area; // a flat face is wetted at once: all of it pushes
+        if (edge_on_)
+            edge_kinks_ = profile_kinks(profile_);
         set_delay_scale();
         // δ = ε_r D: the front's depth, from the block's width (2D: A'max; 3D: its diameter)
         const double a_max = profile_.max_projected_area(dim_);
@@ -392,7 +394,8 @@ class FiniteColumn {
         const double v_old = v_, S_old = S_;
         const double S_mid = S_ + 0.5 * v_ * dt_;
         const Contact mid = contact_at(S_mid);
-        const double A_old = here_.area, b_old = here_.radius; // A'(S), b at the step's start
+        const Contact old = here_;       // the footprint at the step's start
+        const double A_old = old.area; // A'(S) at the step's start
         const LayerStep layer = layer_ ? layer_step(A_old, S_mid) : LayerStep{};
         // Z over the step: c ΔVd/ΔS on the predicted path S → S + v dt, ΔVd by Simpson's
         // rule on A' (A' from the contact radius, no trigonometry).
@@ -416,8 +419,10 @@ class FiniteColumn {
         }
         S_ += 0.5 * (v_old + v_) * dt_;
         here_ = contact_at(S_);
-        if (edge_on_)
-            advance_edge(A_old, b_old, S_old, 0.5 * (v_old + v_));
+        if (edge_on_) {
+            advance_edge(old, S_old, 0.5 * (v_old + v_));
+            edge_acceleration_ = (v_ - v_old) / dt_;
+        }
         if (rise_on_)
             advance_front(S_old);
         if (layer_)
@@ -468,32 +473,52 @@ class FiniteColumn {
         const double capacity = bearing_.pressure(B, S) * bearing_.mobilized(B, S) * at.area;
         return v > 0.0 ? capacity : std::clamp(mass_ * g_ - others, 0.0, capacity);
     }
-    /// The share subsonic_edge_factor of the elements wetted between S0 and S1 > S0 (the edge
-    /// from b0 to b1) at the block's velocity v: M_e = v (b1 − b0)/(S1 − S0)/Vσ [-].
-    double edge_factor(double S0, double b0, double S1, double b1, double v) const {
-        if (!(S1 > S0))
-            return 1.0;
-        return subsonic_edge_factor(v * (b1 - b0) / (S1 - S0) * inverse_wave_speed_,
-                                    edge_exponent_);
+    /// The pushing share ∫ f dA' of the contact wetted from S0 (footprint `from`) to S1 > S0
+    /// (footprint `to`) at the block's velocity v, f = subsonic_edge_factor of the edge's
+    /// speed M_e = v (Δb/ΔS)/Vσ on each piece between the profile's kinks; a step of A' at a
+    /// kink is wetted at once (f = 1) [m² | m].
+    double edge_growth(double S0, Contact from, double S1, Contact to, double v) const {
+        double sum = 0.0;
+        const auto piece = [&](double z0, const Contact& c0, double z1, const Contact& c1) {
+            if (c1.area > c0.area && z1 > z0)
+                sum += subsonic_edge_factor(v * (c1.radius - c0.radius) / (z1 - z0) *
+                                                inverse_wave_speed_,
+                                            edge_exponent_) *
+                       (c1.area - c0.area);
+        };
+        for (const double z : edge_kinks_) {
+            if (!(z > S0 && z < S1))
+                continue;
+            const Contact left = contact_at(std::nextafter(z, 0.0)), at = contact_at(z);
+            piece(S0, from, z, left);
+            sum += std::max(0.0, at.area - left.area); // the step of A' at the kink
+            S0 = z, from = at;
+        }
+        piece(S0, from, S1, to);
+        return sum;
     }
-    /// Z over the step with the subsonic edge's share: ρ Vσ (A_n + f (mean A' − A'(S))) on the
-    /// predicted path S → S_pred, mean A' by Simpson's rule, f of the elements wetted on it;
-    /// at rest or moving up ρ Vσ A_n/A' times A' at the middle.
+    /// Z over the step with the subsonic edge's share: ρ Vσ (A_n + f̄ (mean A' − A'(S))) on the
+    /// predicted path S → S_pred, mean A' by Simpson's rule, f̄ the mean share of the elements
+    /// wetted on it; at rest or moving up ρ Vσ A_n/A' times A' at the middle.
     double edge_impedance(double A_old, double A_mid, double S_pred) const {
         if (!(v_ > 0.0))
             return c_ * edge_ratio_ * A_mid;
         const Contact end = contact_at(S_pred);
-        const double f = edge_factor(S_, here_.radius, S_pred, end.radius, v_);
-        return c_ * (edge_area_ + f * (simpson_mean(A_old, A_mid, end.area) - A_old));
+        const double grown = end.area - A_old;
+        if (!(grown > 0.0))
+            return c_ * edge_area_;
+        // the elements wetted on the step at its middle velocity, from the last step's
+        // acceleration (second order; f ∝ v^n changes fast for a slow block)
+        const double v_mid = std::max(0.0, v_ + 0.5 * edge_acceleration_ * dt_);
+        const double share = edge_growth(S_, here_, S_pred, end, v_mid) / grown;
+        return c_ * (edge_area_ + share * (simpson_mean(A_old, A_mid, end.area) - A_old));
     }
-    /// A_n to the step's end: the elements wetted over the step (A' grew from A_old) with the
-    /// share of the edge's speed over it at the velocity v; a receding contact keeps its
-    /// mix (A_n/A' held).
-    void advance_edge(double A_old, double b_old, double S_old, double v) {
-        const double dA = here_.area - A_old;
-        if (S_ > S_old && dA > 0.0)
-            edge_area_ += edge_factor(S_old, b_old, S_, here_.radius, v) * dA;
-        else if (dA < 0.0)
+    /// A_n to the step's end (S advanced from S_old, the footprint from `old`): the elements
+    /// wetted over the step at the velocity v; a receding contact keeps its mix (A_n/A' held).
+    void advance_edge(const Contact& old, double S_old, double v) {
+        if (S_ > S_old && here_.area > old.area)
+            edge_area_ += edge_growth(S_old, old, S_, here_, v);
+        else if (here_.area < old.area)
             edge_area_ = edge_ratio_ * here_.area;
         edge_ratio_ = here_.area > 0.0 ? edge_area_ / here_.area : 1.0;
     }
@@ -623,6 +648,8 @@ class FiniteColumn {
     double inverse_wave_speed_ = 0.0; ///< 1/Vσ [s/m]
     double edge_area_ = 0.0;          ///< A_n = ∫ f dA', the pushing share of A' at S_ [m² | m]
     double edge_ratio_ = 1.0;         ///< A_n/A' at S_ (1 when off: the front's A_e as it is)
+    double edge_acceleration_ = 0.0;  ///< dv/dt over the last step, for A_n's next [m/s²]
+    std::vector<double> edge_kinks_;  ///< the profile's kinks (A_n's pieces) [m]
     std::vector<double> front_kinks_; ///< A_e's kinks: each step of A' and δ below it [m]
     /// A_e at the predicted end of the step (front_impedance), for advance_front [m | m² | m]
     mutable double predicted_from_ = -1.0, predicted_S_ = 0.0, predicted_front_ = 0.0;

@@ -263,8 +263,10 @@ TEST_SUITE("core/finite_cushion") {
         // A light wide flat block, fast (a short pulse; 3D, D = 1.5 m, 2 t, 25 m/s on 0.9 m):
         // with η > 0 its F_t falls (the kernel is wider for a spike). A narrow heavy slow
         // block on a thick cushion (a long pulse, b/h = 1/3) hardly sees it (within 1 %).
-        core::FiniteCushionConstants k =
+        core::FiniteCushionConstants base =
             core::calibrated_finite_cushion_constants(core::Dimension::Axisymmetric3D);
+        base.dispersion = 0.131; // a narrow kernel (the 3D κ before the subsonic edge's refit)
+        core::FiniteCushionConstants k = base;
         core::ImpactModel wide = test::paper_scene(core::BlockProfile::flat(1.5, 0.025));
         wide.block.dimension = core::Dimension::Axisymmetric3D;
         wide.density = 1700.0, wide.wave_speed = 65.0, wide.impact_velocity = 25.0;
@@ -275,8 +277,7 @@ TEST_SUITE("core/finite_cushion") {
         k.footprint_spread = 0.0;
         on.footprint_spread = 2.0;
         const core::FiniteCushionResult w0 = run(wide, k), w1 = run(wide, on);
-        const core::FiniteCushionResult d0 =
-            run(wide, core::calibrated_finite_cushion_constants(core::Dimension::Axisymmetric3D));
+        const core::FiniteCushionResult d0 = run(wide, base); // η as calibrated: 0
         CHECK(w0.travel_dispersion == k.dispersion);
         CHECK(w0.peak_transmitted_force == d0.peak_transmitted_force);
         CHECK(w0.peak_block_force == d0.peak_block_force);
@@ -286,6 +287,83 @@ TEST_SUITE("core/finite_cushion") {
         const core::FiniteCushionResult n0 = run(narrow, k), n1 = run(narrow, on);
         CHECK(n1.peak_transmitted_force == Approx(n0.peak_transmitted_force).epsilon(0.01));
         CHECK(n1.peak_block_force == Approx(n0.peak_block_force).epsilon(0.01));
+    }
+
+    TEST_CASE("the subsonic edge's share: 1 at n = 0 and for an edge at Vσ or faster, M^n below") {
+        CHECK(core::subsonic_edge_factor(0.2, 0.0) == 1.0);
+        CHECK(core::subsonic_edge_factor(0.0, 0.0) == 1.0);
+        CHECK(core::subsonic_edge_factor(1.0, 0.25) == 1.0);
+        CHECK(core::subsonic_edge_factor(7.5, 3.0) == 1.0);
+        CHECK(core::subsonic_edge_factor(0.0, 0.25) == 0.0);
+        CHECK(core::subsonic_edge_factor(-1.0, 0.25) == 0.0);
+        CHECK(core::subsonic_edge_factor(0.0625, 0.25) == Approx(0.5).epsilon(1e-15));
+        CHECK(core::subsonic_edge_factor(0.25, 0.5) == Approx(0.5).epsilon(1e-15));
+        // continuous at the sonic edge, and falling as the edge slows
+        CHECK(core::subsonic_edge_factor(1.0 - 1e-12, 0.25) == Approx(1.0).epsilon(1e-12));
+        CHECK(core::subsonic_edge_factor(0.2, 0.25) < core::subsonic_edge_factor(0.4, 0.25));
+    }
+
+    TEST_CASE("the subsonic edge's share: a flat face is unchanged, a cone pushes with f ρ Vσ v A'") {
+        // 3D, deep (the return never arrives), no layer, bearing, front or gravity.
+        core::FiniteCushionConstants k;
+        k.layer_stiffness_ratio = 0.0, k.bearing_factor = 0.0, k.damping_length = 1e5;
+        core::FiniteCushionConstants on = k;
+        on.subsonic_edge_exponent = 2.0;
+        // A flat face without a rounded edge is wetted at once: not one element is reduced.
+        core::ImpactModel flat = test::paper_scene(core::BlockProfile::flat(1.0), false);
+        flat.block.dimension = core::Dimension::Axisymmetric3D;
+        flat.thickness = 0.9;
+        const core::FiniteCushionResult f0 = run(flat, k), f1 = run(flat, on);
+        CHECK(f1.peak_block_force == f0.peak_block_force);
+        CHECK(f1.peak_transmitted_force == f0.peak_transmitted_force);
+        CHECK(f1.penetration == f0.penetration);
+        CHECK(f1.steps == f0.steps);
+        // A heavy cone (v ≈ v0 throughout its growth): the edge spreads at b' = tan(α/2), every
+        // element at M_e = v tan(α/2)/Vσ, so F_f = M_e^n ρ Vσ v A'(S) exactly.
+        const double apex = 2.0 * std::atan(1.5); // tan(α/2) = 1.5: M_e = 28 · 1.5/98.3 = 0.43
+        core::ImpactModel cone = test::paper_scene(core::BlockProfile::cone(1.0, apex), false);
+        cone.block.dimension = core::Dimension::Axisymmetric3D;
+        cone.mass = 1e9, cone.thickness = 5.0; // the return after 0.1 s, the cone wet by 12 ms
+        on.subsonic_edge_exponent = 0.25;
+        const core::FiniteCushionResult c1 = run(cone, on, 2000.0, true);
+        const double height = 0.5 / 1.5;
+        int checked = 0;
+        for (const core::FiniteCushionSample& s : c1.waveform) {
+            if (!(s.penetration > 0.05 * height && s.penetration < 0.95 * height))
+                continue;
+            const double b = 1.5 * s.penetration, area = units::pi * b * b;
+            const double f = std::pow(s.velocity * 1.5 / 98.3, 0.25);
+            CAPTURE(s.penetration);
+            CHECK(s.block_force == Approx(f * 2145.0 * 98.3 * s.velocity * area).epsilon(1e-6));
+            ++checked;
+        }
+        CHECK(checked > 10);
+        // A cone flat enough that its edge outruns the wave (M_e > 1): the paper's contact.
+        const double blunt = 2.0 * std::atan(5.0); // M_e = 28 · 5/98.3 = 1.42
+        cone.block.profile = core::BlockProfile::cone(1.0, blunt);
+        const core::FiniteCushionResult b0 = run(cone, k, 2000.0), b1 = run(cone, on, 2000.0);
+        CHECK(b1.peak_block_force == Approx(b0.peak_block_force).epsilon(1e-12));
+    }
+
+    TEST_CASE("the slab's reflection excess: F_t's wave part times 1 + ε_w, F_f as it was") {
+        // No static load carried (c_s = c_b = 0): F_t is the wave's alone, every sample scaled.
+        core::FiniteCushionConstants k =
+            core::calibrated_finite_cushion_constants(core::Dimension::Axisymmetric3D);
+        k.layer_stiffness_ratio = 0.0, k.bearing_factor = 0.0, k.wall_reflection_excess = 0.0;
+        core::FiniteCushionConstants on = k;
+        on.wall_reflection_excess = 0.25;
+        core::ImpactModel m = cap_scene(0.9);
+        m.block.dimension = core::Dimension::Axisymmetric3D;
+        m.density = 1700.0, m.wave_speed = 73.0, m.impact_velocity = 19.8;
+        const core::FiniteCushionResult r0 = run(m, k, 20.0, true), r1 = run(m, on, 20.0, true);
+        CHECK(r1.peak_block_force == r0.peak_block_force);
+        CHECK(r1.penetration == r0.penetration);
+        CHECK(r1.peak_transmitted_force ==
+              Approx(1.25 * r0.peak_transmitted_force).epsilon(1e-12));
+        REQUIRE(r1.waveform.size() == r0.waveform.size());
+        for (std::size_t i = 0; i < r0.waveform.size(); i += 97)
+            CHECK(r1.waveform[i].transmitted_force ==
+                  Approx(1.25 * r0.waveform[i].transmitted_force).epsilon(1e-12).scale(1.0));
     }
 
     TEST_CASE("a flat face: the peak at first contact is ρ Vσ D v0, whatever T") {
@@ -562,7 +640,8 @@ TEST_SUITE("core/finite_cushion") {
     TEST_CASE("the step doubled after the pulse: within the stated step error on hard cases") {
         // Against a fixed step 32 times finer (N = 640, no doubling): the whole case's step
         // (N = 20, doubled after the pulse) within the errors stated for it
-        // (bench/results/finite_cushion.md: 1.2e-2 on F_f, 4.1e-3 on F_t, 1e-3 on S), the
+        // (bench/results/finite_cushion.md: 1.2e-2 on F_f, 4.1e-3 on F_t, 2e-3 on S: 1.95e-3 on
+        // the creeping 8 t cap in 3D since the subsonic edge's share, second order above N = 40), the
         // Monte Carlo's run (N = 15, peaks only) within its 2.3 %; and the doubling's own
         // change against the same N at a fixed step below 1e-3 of F_f, F_t and S.
         struct Hard {
@@ -602,7 +681,7 @@ TEST_SUITE("core/finite_cushion") {
             CHECK(r.steps <= same_n.steps);
             CHECK(err(r.peak_block_force, ref.peak_block_force) <= 1.2e-2);
             CHECK(err(r.peak_transmitted_force, ref.peak_transmitted_force) <= 4.1e-3);
-            CHECK(err(r.penetration, ref.penetration) <= 1e-3);
+            CHECK(err(r.penetration, ref.penetration) <= 2e-3);
             for (const double e : {err(r.peak_block_force, same_n.peak_block_force),
                                    err(r.peak_transmitted_force, same_n.peak_transmitted_force),
                                    err(r.penetration, same_n.penetration)})
@@ -676,5 +755,13 @@ TEST_SUITE("core/finite_cushion") {
         d.constants.footprint_spread = -0.5;
         CHECK_THROWS_WITH_AS(core::simulate_finite_cushion(d, fw),
                              doctest::Contains("footprint_spread"), ParameterError);
+        d.constants = calibrated2d();
+        d.constants.subsonic_edge_exponent = -0.25;
+        CHECK_THROWS_WITH_AS(core::simulate_finite_cushion(d, fw),
+                             doctest::Contains("subsonic_edge_exponent"), ParameterError);
+        d.constants = calibrated2d();
+        d.constants.wall_reflection_excess = 1.0;
+        CHECK_THROWS_WITH_AS(core::simulate_finite_cushion(d, fw),
+                             doctest::Contains("wall_reflection_excess"), ParameterError);
     }
 }
