@@ -354,6 +354,17 @@ core::FiniteCushionConstants fit(const std::vector<Scene>& scenes,
         [&](const P& p) { return objective(scenes, make(p)); }, x0, 0.25, 400, 1e-7));
 }
 
+/// The 3D set fitted with the subsonic edge's share and the slab's reflection excess
+/// (docs/model.md, "The first contact's impedance in 3D": --edge3d 0.25 --wall3d 0.1 --fit
+/// --hold-edge, refitted from the result; objective 0.0763), not yet the calibrated one.
+core::FiniteCushionConstants edge_set_3d(core::FiniteCushionConstants k) {
+    k.travel_speed_ratio = 0.85709, k.dispersion = 0.341051, k.damping_length = 1698.57;
+    k.layer_stiffness_ratio = 0.037088, k.spread_angle = std::atan(1.20747);
+    k.return_spread_angle = std::atan(0.595091), k.flat_return_spread_angle = std::atan(0.185309);
+    k.subsonic_edge_exponent = 0.25, k.wall_reflection_excess = 0.249222;
+    return k;
+}
+
 /// The fit with η in it when the start has a footprint spread (η > 0), else without; the
 /// subsonic edge's n in it when the start has one, unless held (--hold-edge).
 core::FiniteCushionConstants fit_all(const std::vector<Scene>& scenes,
@@ -512,7 +523,7 @@ int main(int argc, char** argv) {
     std::string path2d = std::string(ROCKSHED_SOURCE_DIR) + "/docs/slab/scenes.csv";
     std::string path3d, out_md, dump_id;
     bool do_fit = false, plausibility = false, fit3d_layer_only = false, fit_phi = false,
-         skip2d = false, hold_edge = false;
+         skip2d = false, hold_edge = false, edge_set = false;
     double cs2 = -1.0, kappa = -1.0, eta2 = -1.0, eta3 = -1.0, lag = -1.0, phi2 = -1.0, phi3 = -1.0,
            cb = -1.0, eps = -1.0;
     double rise2 = -1.0, rise3 = -1.0, edge2 = -1.0, edge3 = -1.0, wall2 = -1.0, wall3 = -1.0;
@@ -549,6 +560,8 @@ int main(int argc, char** argv) {
                    "override the 2D slab's reflection excess ε_w (0: off; > 0: fitted with --fit)");
     app.add_option("--wall3d", wall3,
                    "override the 3D slab's reflection excess ε_w (0: off; > 0: fitted with --fit)");
+    app.add_flag("--edge-set-3d", edge_set,
+                 "3D: start from the set fitted with the subsonic edge and ε_w (docs/model.md)");
     app.add_flag("--hold-edge", hold_edge,
                  "with --fit: keep the subsonic edge's n as given (measured on the waveforms)");
     app.add_flag("--skip-2d", skip2d, "only the 3D study (a look; not with --out)");
@@ -563,6 +576,8 @@ int main(int argc, char** argv) {
         const auto one = [&](const std::vector<Scene>& scenes, core::Dimension dim,
                              const std::string& title, const std::string& unit, double to_unit) {
             core::FiniteCushionConstants k = core::calibrated_finite_cushion_constants(dim);
+            if (edge_set && dim == core::Dimension::Axisymmetric3D)
+                k = edge_set_3d(k);
             if (cs2 >= 0.0)
                 k.layer_stiffness_ratio = cs2;
             if (kappa >= 0.0)

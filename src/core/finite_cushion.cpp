@@ -98,17 +98,17 @@ FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
     } else {
         // φ: the sand of single spheres without rolling resistance (μ = tan 25°), loose
         c.friction_angle = 23.0 * pi / 180.0;             // φ [rad]
-        c.travel_speed_ratio = 0.85709;                   // k_c: the front over the loading Vσ
-        c.dispersion = 0.341051;                          // κ
-        c.damping_length = 1698.57;                       // λ [m]
-        c.return_spread_angle = std::atan(0.595091);      // β_r
-        c.flat_return_spread_angle = std::atan(0.185309); // β_f
-        c.spread_angle = std::atan(1.20747);              // β (median of the scenes' 90 % radii)
-        c.layer_stiffness_ratio = 0.037088;               // c_s
-        // n: the subsonic edge's share, measured on the DEM's caps while their contact grows
-        // (scripts/first_wave_3d.py, docs/model.md "The first contact's impedance in 3D")
-        c.subsonic_edge_exponent = 0.25;
-        c.wall_reflection_excess = 0.249222; // ε_w: the slab's reflection over the doubling
+        c.travel_speed_ratio = 1.04608;                   // k_c: the front over the loading Vσ
+        c.dispersion = 0.130846;                          // κ
+        c.damping_length = 1556.16;                       // λ [m]
+        c.return_spread_angle = std::atan(0.840258);      // β_r
+        c.flat_return_spread_angle = std::atan(0.488829); // β_f
+        c.spread_angle = std::atan(1.03816);              // β (median of the scenes' 90 % radii)
+        c.layer_stiffness_ratio = 0.0289236;              // c_s
+        // The subsonic edge's share n and the slab's reflection excess ε_w stay off here: their
+        // fitted set (docs/model.md, "The first contact's impedance in 3D";
+        // finite_cushion_fit --edge-set-3d) changes the outcome of cases outside the 3D study
+        // (a natural block's corner, the 10 t flat strike scene), which waits for the merged refit.
     }
     return c;
 }

@@ -640,8 +640,7 @@ TEST_SUITE("core/finite_cushion") {
     TEST_CASE("the step doubled after the pulse: within the stated step error on hard cases") {
         // Against a fixed step 32 times finer (N = 640, no doubling): the whole case's step
         // (N = 20, doubled after the pulse) within the errors stated for it
-        // (bench/results/finite_cushion.md: 1.2e-2 on F_f, 4.1e-3 on F_t, 2e-3 on S: 1.95e-3 on
-        // the creeping 8 t cap in 3D since the subsonic edge's share, second order above N = 40), the
+        // (bench/results/finite_cushion.md: 1.2e-2 on F_f, 4.1e-3 on F_t, 1e-3 on S), the
         // Monte Carlo's run (N = 15, peaks only) within its 2.3 %; and the doubling's own
         // change against the same N at a fixed step below 1e-3 of F_f, F_t and S.
         struct Hard {
@@ -681,7 +680,7 @@ TEST_SUITE("core/finite_cushion") {
             CHECK(r.steps <= same_n.steps);
             CHECK(err(r.peak_block_force, ref.peak_block_force) <= 1.2e-2);
             CHECK(err(r.peak_transmitted_force, ref.peak_transmitted_force) <= 4.1e-3);
-            CHECK(err(r.penetration, ref.penetration) <= 2e-3);
+            CHECK(err(r.penetration, ref.penetration) <= 1e-3);
             for (const double e : {err(r.peak_block_force, same_n.peak_block_force),
                                    err(r.peak_transmitted_force, same_n.peak_transmitted_force),
                                    err(r.penetration, same_n.penetration)})
