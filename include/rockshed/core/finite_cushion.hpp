@@ -18,9 +18,8 @@
 //     h_c = ζ T, a bounding force for the remaining momentum decelerated over h_c.
 // The block:  M dv/dt = M g − F_f,  F_f = Z v + 2 N_u + R_s + R_b  (F_f ≥ 0, no tension);
 // the slab:   F_t = 2 (1 + ε_w) a (K ∗ N_d) + K ∗ (R_s + R_b),  N_d = Z v + N_u  (over the
-// static load; ε_w the slab's reflection excess). With n > 0 the impedance sees the share A_n of
-// the footprint wetted behind an edge faster than Vσ (subsonic_edge_factor); both are off in the
-// calibrated constants (docs/model.md, "The first contact's impedance in 3D").
+// static load; ε_w the slab's reflection excess). n > 0: Z sees the share A_n of the footprint
+// wetted behind an edge faster than Vσ (subsonic_edge_factor); both off in the calibrated set.
 // T → ∞ gives the paper's first wave plus the bearing R_b (R_s → 0, the return never
 // arrives; with c_b = 0 the paper's first wave itself); a long pulse on a thin cushion
 // tends to the block on the layer's spring, F_t → F_f (quasi-static).
