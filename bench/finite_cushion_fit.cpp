@@ -25,6 +25,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -309,13 +310,13 @@ double objective(const std::vector<Scene>& scenes, const core::FiniteCushionCons
 enum class Freed {
     Always,    ///< in every fit
     WhenOn,    ///< when the start has the term on (> 0): a term off stays off, bit for bit
-    OnRequest, ///< when asked for (a look: --fit-phi)
+    OnRequest, ///< when asked for (a look: --free NAME, --fit-phi)
 };
 
 /// One fitted coordinate: a constant, searched in log coordinates (an angle: log tan), its
 /// value capped above (an angle: below π/2 by construction).
 struct FitCoordinate {
-    const char* name;                               ///< as --fit prints it
+    const char* name;                               ///< as --fit prints it (angles: tan name)
     double core::FiniteCushionConstants::*constant; ///< the member it sets
     bool angle;                                     ///< fitted as log tan, else log
     double cap;                                     ///< the largest value taken (not for angles)
@@ -331,21 +332,27 @@ const FitCoordinate kFitCoordinates[] = {
     {"kappa", &K::dispersion, false, 0.49, Freed::Always},
     {"lambda", &K::damping_length, false, 1e5, Freed::Always},
     {"c_s", &K::layer_stiffness_ratio, false, kNoCap, Freed::Always},
-    {"tan beta_r", &K::return_spread_angle, true, 0.0, Freed::Always},
-    {"tan beta_f", &K::flat_return_spread_angle, true, 0.0, Freed::Always},
+    {"beta_r", &K::return_spread_angle, true, 0.0, Freed::Always},
+    {"beta_f", &K::flat_return_spread_angle, true, 0.0, Freed::Always},
     {"eps_r", &K::front_rise_ratio, false, 0.5, Freed::WhenOn},
+    {"n_edge", &K::subsonic_edge_exponent, false, 9.0, Freed::WhenOn},
+    {"eps_w", &K::wall_reflection_excess, false, 0.99, Freed::WhenOn},
     {"eta", &K::footprint_spread, false, 99.0, Freed::WhenOn},
-    {"tan phi", &K::friction_angle, true, 0.0, Freed::OnRequest},
+    {"phi", &K::friction_angle, true, 0.0, Freed::OnRequest},
 };
 
 /// Nelder–Mead (bench/fit_tools.hpp) from `start` on the coordinates of kFitCoordinates that
-/// are freed: always, when the start has the term on, or (OnRequest) when `requested`.
+/// are freed (always, when the start has the term on, or, OnRequest, when named in
+/// `requested`) and not named in `held` (kept at the start's value).
 core::FiniteCushionConstants fit_all(const std::vector<Scene>& scenes,
-                                     const core::FiniteCushionConstants& start, bool requested) {
+                                     const core::FiniteCushionConstants& start,
+                                     const std::set<std::string>& requested,
+                                     const std::set<std::string>& held) {
     std::vector<const FitCoordinate*> free;
     for (const FitCoordinate& c : kFitCoordinates)
-        if (c.freed == Freed::Always || (c.freed == Freed::WhenOn && start.*c.constant > 0.0) ||
-            (c.freed == Freed::OnRequest && requested))
+        if (!held.count(c.name) &&
+            (c.freed == Freed::Always || (c.freed == Freed::WhenOn && start.*c.constant > 0.0) ||
+             (c.freed == Freed::OnRequest && requested.count(c.name))))
             free.push_back(&c);
     const auto make = [&](const bench::Point& p) {
         core::FiniteCushionConstants k = start;
@@ -423,11 +430,12 @@ std::string report(const std::vector<Scene>& scenes, const core::FiniteCushionCo
         "Constants: k_c = {:.3f}, kappa = {:.3f}, lambda = {:.2f} m, tan beta = {:.3f}, c_s = "
         "{:.3f}, zeta = {:.3f}, layer lag = {:.2f} round trips, tan beta_r = {:.3f}, phi = "
         "{:.1f} deg, c_b = {:.3f}, eps_m = {:.3f}, tan beta_f = {:.3f}, eps_r = {:.4f}, eta = "
-        "{:.3f}.\n\n",
+        "{:.3f}, n_edge = {:.3f}, eps_w = {:.3f}.\n\n",
         k.travel_speed_ratio, k.dispersion, k.damping_length, std::tan(k.spread_angle),
         k.layer_stiffness_ratio, k.compacted_fraction, k.layer_lag, std::tan(k.return_spread_angle),
         units::rad_to_deg(k.friction_angle), k.bearing_factor, k.bearing_mobilization,
-        std::tan(k.flat_return_spread_angle), k.front_rise_ratio, k.footprint_spread);
+        std::tan(k.flat_return_spread_angle), k.front_rise_ratio, k.footprint_spread,
+        k.subsonic_edge_exponent, k.wall_reflection_excess);
     out +=
         fmt::format("| scene | Π | in range | regime | DEM F_f [{0}] | model F_f [{0}] | err [%] | "
                     "DEM F_t [{0}] | model F_t [{0}] | err [%] | F_t/F_f DEM | F_t/F_f model | "
@@ -507,10 +515,10 @@ int main(int argc, char** argv) {
     std::string path2d = std::string(ROCKSHED_SOURCE_DIR) + "/docs/slab/scenes.csv";
     std::string path3d, out_md, dump_id;
     bool do_fit = false, plausibility = false, fit3d_layer_only = false, fit_phi = false,
-         skip2d = false;
+         skip2d = false, hold_edge = false;
     double cs2 = -1.0, kappa = -1.0, eta2 = -1.0, eta3 = -1.0, lag = -1.0, phi2 = -1.0, phi3 = -1.0,
            cb = -1.0, eps = -1.0;
-    double rise2 = -1.0, rise3 = -1.0;
+    double rise2 = -1.0, rise3 = -1.0, edge2 = -1.0, edge3 = -1.0, wall2 = -1.0, wall3 = -1.0;
     app.add_option("--scenes2d", path2d, "the 2D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--scenes3d", path3d, "the 3D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--dump", dump_id,
@@ -536,9 +544,41 @@ int main(int argc, char** argv) {
                    "override the 2D front's depth ratio ε_r (0: off) for a look");
     app.add_option("--rise3d", rise3,
                    "override the 3D front's depth ratio ε_r (0: off) for a look");
+    app.add_option("--edge2d", edge2,
+                   "override the 2D subsonic edge's exponent n (0: off; > 0: fitted with --fit)");
+    app.add_option("--edge3d", edge3,
+                   "override the 3D subsonic edge's exponent n (0: off; > 0: fitted with --fit)");
+    app.add_option("--wall2d", wall2,
+                   "override the 2D slab's reflection excess ε_w (0: off; > 0: fitted with --fit)");
+    app.add_option("--wall3d", wall3,
+                   "override the 3D slab's reflection excess ε_w (0: off; > 0: fitted with --fit)");
+    app.add_flag("--hold-edge", hold_edge,
+                 "with --fit: keep the subsonic edge's n as given (measured on the waveforms)");
     app.add_flag("--skip-2d", skip2d, "only the 3D study (a look; not with --out)");
     app.add_flag("--fit-phi", fit_phi, "with --fit: fit the friction angle φ too (a look)");
+    std::vector<std::string> names, free_names, hold_names, only_names;
+    for (const FitCoordinate& c : kFitCoordinates)
+        names.emplace_back(c.name);
+    app.add_option("--free", free_names,
+                   "with --fit: fit these constants too (names as --fit prints them)")
+        ->check(CLI::IsMember(names));
+    app.add_option("--hold", hold_names, "with --fit: keep these constants as they are")
+        ->check(CLI::IsMember(names));
+    app.add_option("--only", only_names, "with --fit: fit only these constants (a look)")
+        ->check(CLI::IsMember(names));
     CLI11_PARSE(app, argc, argv);
+    std::set<std::string> requested(free_names.begin(), free_names.end()),
+        held(hold_names.begin(), hold_names.end());
+    if (fit_phi)
+        requested.insert("phi");
+    if (hold_edge)
+        held.insert("n_edge");
+    if (!only_names.empty()) {
+        requested.insert(only_names.begin(), only_names.end());
+        for (const std::string& n : names)
+            if (!requested.count(n))
+                held.insert(n);
+    }
     if (skip2d && !out_md.empty()) {
         fmt::print(stderr, "finite_cushion_fit: error: --skip-2d writes no --out file\n");
         return 1;
@@ -567,13 +607,19 @@ int main(int argc, char** argv) {
             const double rise = dim == core::Dimension::Plane2D ? rise2 : rise3;
             if (rise >= 0.0)
                 k.front_rise_ratio = rise;
+            const double edge = dim == core::Dimension::Plane2D ? edge2 : edge3;
+            if (edge >= 0.0)
+                k.subsonic_edge_exponent = edge;
+            const double wall = dim == core::Dimension::Plane2D ? wall2 : wall3;
+            if (wall >= 0.0)
+                k.wall_reflection_excess = wall;
             if (do_fit) {
                 const bool layer_only = dim == core::Dimension::Axisymmetric3D && fit3d_layer_only;
-                k = layer_only ? fit_layer_only(scenes, k) : fit_all(scenes, k, fit_phi);
+                k = layer_only ? fit_layer_only(scenes, k) : fit_all(scenes, k, requested, held);
                 k.spread_angle = std::atan(fit_spread(scenes, k));
                 std::string values = fmt::format("tan beta {:.6g}", std::tan(k.spread_angle));
                 for (const FitCoordinate& c : kFitCoordinates)
-                    values += fmt::format(" {} {:.6g}", c.name,
+                    values += fmt::format(" {}{} {:.6g}", c.angle ? "tan " : "", c.name,
                                           c.angle ? std::tan(k.*c.constant) : k.*c.constant);
                 fmt::print("{}: fit objective {:.5f}; {}\n", title, objective(scenes, k), values);
             } else

@@ -62,6 +62,8 @@ void FiniteCushionConstants::validate() const {
     check_constant("bearing_mobilization", bearing_mobilization, 0.0, 10.0, true);
     check_constant("front_rise_ratio", front_rise_ratio, 0.0, 1.0, true);
     check_constant("footprint_spread", footprint_spread, 0.0, 100.0, true);
+    check_constant("subsonic_edge_exponent", subsonic_edge_exponent, 0.0, 10.0, true);
+    check_constant("wall_reflection_excess", wall_reflection_excess, 0.0, 1.0, true);
 }
 
 FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
@@ -103,6 +105,10 @@ FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
         c.flat_return_spread_angle = std::atan(0.488829); // β_f
         c.spread_angle = std::atan(1.03816);              // β (median of the scenes' 90 % radii)
         c.layer_stiffness_ratio = 0.0289236;              // c_s
+        // The subsonic edge's share n and the slab's reflection excess ε_w stay off here: their
+        // fitted set (docs/model.md, "The first contact's impedance in 3D";
+        // finite_cushion_fit --edge-set-3d) changes the outcome of cases outside the 3D study
+        // (a natural block's corner, the 10 t flat strike scene), which waits for the merged refit.
     }
     return c;
 }
@@ -185,6 +191,12 @@ double front_rise_peak_ratio(double beta) {
     if (beta <= 2.0 / 3.0)
         return 1.0 - 0.5 * beta;
     return 2.0 / 3.0 * std::sqrt(2.0 / (3.0 * beta));
+}
+
+double subsonic_edge_factor(double edge_mach, double exponent) {
+    if (!(exponent > 0.0) || edge_mach >= 1.0)
+        return 1.0; // off, or the acoustic stage: the edge outruns the wave (ρ Vσ v)
+    return edge_mach > 0.0 ? std::pow(edge_mach, exponent) : 0.0;
 }
 
 double footprint_path_spread(double half_width, double column, Dimension dim) {
@@ -308,7 +320,8 @@ class FiniteColumn {
           amplitude_(std::exp(-d.model.thickness / d.constants.damping_length)),
           tan_beta_(std::tan(d.constants.return_spread_angle)),
           tan_beta_flat_(std::tan(d.constants.flat_return_spread_angle)),
-          lag_round_trips_(d.constants.layer_lag), dt_(dt),
+          lag_round_trips_(d.constants.layer_lag), wall_gain_(1.0 + d.constants.wall_reflection_excess),
+          dt_(dt),
           speed_(d.constants.travel_speed_ratio * d.model.wave_speed),
           lag_total_(tau0 - kernel.delay), down_(kernel.delay, kernel.lag_time, dt, steps + 1),
           static_(kernel.delay, kernel.lag_time, dt, steps + 1),
@@ -321,6 +334,13 @@ class FiniteColumn {
             bearing_.mobilization = d.constants.bearing_mobilization;
         }
         static_on_ = layer_ || bearing_on_;
+        // n: the contact's elements wetted behind a subsonic edge push with M_e^n of ρ Vσ v
+        edge_exponent_ = d.constants.subsonic_edge_exponent;
+        edge_on_ = edge_exponent_ > 0.0;
+        inverse_wave_speed_ = 1.0 / d.model.wave_speed;
+        edge_area_ = here_.area; // a flat face is wetted at once: all of it pushes
+        if (edge_on_)
+            edge_kinks_ = profile_kinks(profile_);
         set_delay_scale();
         // δ = ε_r D: the front's depth, from the block's width (2D: A'max; 3D: its diameter)
         const double a_max = profile_.max_projected_area(dim_);
@@ -345,12 +365,14 @@ class FiniteColumn {
         const TravelKernel::Tap now = down_.tap(wave_detail::step_position(n), delay_steps(S_));
         Forces f;
         f.transmitted_wave = 2.0 * amplitude_ * down_.at(now);
+        // The slab's load of the wave, (1 + ε_w) times the doubling (exactly it when ε_w = 0)
+        const double wall = f.transmitted_wave * wall_gain_;
         // Without a layer (c_s = 0) R_s and its kernel stay 0: neither is computed.
-        f.transmitted = static_on_ ? f.transmitted_wave + static_.at(now) : f.transmitted_wave;
+        f.transmitted = static_on_ ? wall + static_.at(now) : wall;
         f.returning = returning(up_.at(now), S_, here.radius);
         f.layer = R_;
         f.bearing = bearing(v_, S_, here, 2.0 * f.returning + R_);
-        const double Z = c_ * (rise_on_ ? front_ : here.area);
+        const double Z = c_ * (rise_on_ ? front_ * edge_ratio_ : edge_on_ ? edge_area_ : here.area);
         f.wave_part = std::max(0.0, Z * v_ + 2.0 * f.returning);
         f.block = std::max(0.0, f.wave_part + f.layer + f.bearing);
         return f;
@@ -372,13 +394,15 @@ class FiniteColumn {
         const double v_old = v_, S_old = S_;
         const double S_mid = S_ + 0.5 * v_ * dt_;
         const Contact mid = contact_at(S_mid);
-        const double A_old = here_.area; // A'(S) at the step's start
+        const Contact old = here_;       // the footprint at the step's start
+        const double A_old = old.area; // A'(S) at the step's start
         const LayerStep layer = layer_ ? layer_step(A_old, S_mid) : LayerStep{};
         // Z over the step: c ΔVd/ΔS on the predicted path S → S + v dt, ΔVd by Simpson's
         // rule on A' (A' from the contact radius, no trigonometry).
         const double S_pred = S_ + v_ * dt_;
         const double Z_step =
-            rise_on_   ? front_impedance(S_mid, S_pred) // Z = ρ Vσ A_e, the front over δ
+            rise_on_   ? front_impedance(S_mid, S_pred) * edge_ratio_ // ρ Vσ A_e, front over δ
+            : edge_on_ ? edge_impedance(A_old, mid.area, S_pred)      // ρ Vσ A_n, the edge's
             : v_ > 0.0 ? c_ * simpson_mean(A_old, mid.area, projected_area(S_pred))
                        : c_ * mid.area;
         const double Nu =
@@ -395,6 +419,10 @@ class FiniteColumn {
         }
         S_ += 0.5 * (v_old + v_) * dt_;
         here_ = contact_at(S_);
+        if (edge_on_) {
+            advance_edge(old, S_old, 0.5 * (v_old + v_));
+            edge_acceleration_ = (v_ - v_old) / dt_;
+        }
         if (rise_on_)
             advance_front(S_old);
         if (layer_)
@@ -414,9 +442,12 @@ class FiniteColumn {
         return -1.0;
     }
     /// ρ Vσ A_e at the depth S [kg/s | kg/(s m)] (the front on).
-    double front_impedance_at(double S) const { return c_ * front(S); }
-    /// The contact's impedance now: ρ Vσ A' (ρ Vσ A_e with the front over δ) [kg/s | kg/(s m)]
-    double impedance_here() const { return c_ * (rise_on_ ? front_ : here_.area); }
+    double front_impedance_at(double S) const { return c_ * front(S) * edge_ratio_; }
+    /// The contact's impedance now: ρ Vσ A' (ρ Vσ A_e with the front over δ, ρ Vσ A_n with the
+    /// subsonic edge's share) [kg/s | kg/(s m)]
+    double impedance_here() const {
+        return c_ * (rise_on_ ? front_ * edge_ratio_ : edge_on_ ? edge_area_ : here_.area);
+    }
     double step() const { return dt_; } ///< [s]
     /// Doubles the step from now on (the kernels keep every other sample: the step index
     /// n, even, becomes n/2).
@@ -441,6 +472,55 @@ class FiniteColumn {
         const double B = 2.0 * at.radius;
         const double capacity = bearing_.pressure(B, S) * bearing_.mobilized(B, S) * at.area;
         return v > 0.0 ? capacity : std::clamp(mass_ * g_ - others, 0.0, capacity);
+    }
+    /// The pushing share ∫ f dA' of the contact wetted from S0 (footprint `from`) to S1 > S0
+    /// (footprint `to`) at the block's velocity v, f = subsonic_edge_factor of the edge's
+    /// speed M_e = v (Δb/ΔS)/Vσ on each piece between the profile's kinks; a step of A' at a
+    /// kink is wetted at once (f = 1) [m² | m].
+    double edge_growth(double S0, Contact from, double S1, Contact to, double v) const {
+        double sum = 0.0;
+        const auto piece = [&](double z0, const Contact& c0, double z1, const Contact& c1) {
+            if (c1.area > c0.area && z1 > z0)
+                sum += subsonic_edge_factor(v * (c1.radius - c0.radius) / (z1 - z0) *
+                                                inverse_wave_speed_,
+                                            edge_exponent_) *
+                       (c1.area - c0.area);
+        };
+        for (const double z : edge_kinks_) {
+            if (!(z > S0 && z < S1))
+                continue;
+            const Contact left = contact_at(std::nextafter(z, 0.0)), at = contact_at(z);
+            piece(S0, from, z, left);
+            sum += std::max(0.0, at.area - left.area); // the step of A' at the kink
+            S0 = z, from = at;
+        }
+        piece(S0, from, S1, to);
+        return sum;
+    }
+    /// Z over the step with the subsonic edge's share: ρ Vσ (A_n + f̄ (mean A' − A'(S))) on the
+    /// predicted path S → S_pred, mean A' by Simpson's rule, f̄ the mean share of the elements
+    /// wetted on it; at rest or moving up ρ Vσ A_n/A' times A' at the middle.
+    double edge_impedance(double A_old, double A_mid, double S_pred) const {
+        if (!(v_ > 0.0))
+            return c_ * edge_ratio_ * A_mid;
+        const Contact end = contact_at(S_pred);
+        const double grown = end.area - A_old;
+        if (!(grown > 0.0))
+            return c_ * edge_area_;
+        // the elements wetted on the step at its middle velocity, from the last step's
+        // acceleration (second order; f ∝ v^n changes fast for a slow block)
+        const double v_mid = std::max(0.0, v_ + 0.5 * edge_acceleration_ * dt_);
+        const double share = edge_growth(S_, here_, S_pred, end, v_mid) / grown;
+        return c_ * (edge_area_ + share * (simpson_mean(A_old, A_mid, end.area) - A_old));
+    }
+    /// A_n to the step's end (S advanced from S_old, the footprint from `old`): the elements
+    /// wetted over the step at the velocity v; a receding contact keeps its mix (A_n/A' held).
+    void advance_edge(const Contact& old, double S_old, double v) {
+        if (S_ > S_old && here_.area > old.area)
+            edge_area_ += edge_growth(S_old, old, S_, here_, v);
+        else if (here_.area < old.area)
+            edge_area_ = edge_ratio_ * here_.area;
+        edge_ratio_ = here_.area > 0.0 ? edge_area_ / here_.area : 1.0;
     }
     /// A_e at the depth S [m² | m] (front_area: the profile's closed-form Vd, exact).
     double front(double S) const { return front_area(profile_, dim_, S, rise_depth_); }
@@ -548,7 +628,9 @@ class FiniteColumn {
     const BlockProfile& profile_;
     Dimension dim_;
     double c_, E_, T_, g_, inverse_mass_, mass_, amplitude_, tan_beta_, tan_beta_flat_,
-        lag_round_trips_, dt_, speed_, lag_total_;
+        lag_round_trips_;
+    double wall_gain_; ///< 1 + ε_w: the slab's load of the wave over the doubling [-]
+    double dt_, speed_, lag_total_;
     double inverse_speed_ = 1.0 / speed_;        ///< 1/(k_c Vσ) [s/m]
     double delay_scale_ = 0.0, lag_steps_ = 0.0; ///< set_delay_scale's, for the step dt_
     bool layer_ = E_ > 0.0;           ///< the layer reacts (c_s > 0): else R_s = 0 throughout
@@ -561,6 +643,13 @@ class FiniteColumn {
     double rise_depth_ = 0.0;         ///< δ = ε_r D, the front's depth [m]
     bool rise_on_ = false;            ///< the front forms over δ (ε_r > 0): else A_e = A'
     double front_ = 0.0;              ///< A_e at S_ (0 at first touch) [m² | m]
+    bool edge_on_ = false;            ///< the subsonic edge's share acts (n > 0): else A_n = A'
+    double edge_exponent_ = 0.0;      ///< n [-]
+    double inverse_wave_speed_ = 0.0; ///< 1/Vσ [s/m]
+    double edge_area_ = 0.0;          ///< A_n = ∫ f dA', the pushing share of A' at S_ [m² | m]
+    double edge_ratio_ = 1.0;         ///< A_n/A' at S_ (1 when off: the front's A_e as it is)
+    double edge_acceleration_ = 0.0;  ///< dv/dt over the last step, for A_n's next [m/s²]
+    std::vector<double> edge_kinks_;  ///< the profile's kinks (A_n's pieces) [m]
     std::vector<double> front_kinks_; ///< A_e's kinks: each step of A' and δ below it [m]
     /// A_e at the predicted end of the step (front_impedance), for advance_front [m | m² | m]
     mutable double predicted_from_ = -1.0, predicted_S_ = 0.0, predicted_front_ = 0.0;
