@@ -396,9 +396,19 @@ std::string dump_scene(const std::vector<Scene>& scenes, const core::FiniteCushi
         const Readout ff = dem_readout(e.model.waveform, &core::FiniteCushionSample::block_force);
         const Readout ft =
             dem_readout(e.model.waveform, &core::FiniteCushionSample::transmitted_force);
-        for (std::size_t i = 1; i < ff.time.size() && i < ft.time.size(); i += 2)
-            out += fmt::format("{} {:.1f} ms F_f {:.0f} kN F_t {:.0f} kN\n", id,
-                               units::to_ms(ff.time[i]), ff.value[i] * 1e-3, ft.value[i] * 1e-3);
+        // With the block's state and the static parts at that instant (the sample at or just
+        // before it): S [m], v [m/s], R_s and R_b [kN] (scripts/heavy_resistance.py reads them).
+        std::size_t j = 0;
+        const std::vector<core::FiniteCushionSample>& w = e.model.waveform;
+        for (std::size_t i = 1; i < ff.time.size() && i < ft.time.size(); i += 2) {
+            while (j + 1 < w.size() && w[j + 1].time <= ff.time[i])
+                ++j;
+            out += fmt::format("{} {:.1f} ms F_f {:.0f} kN F_t {:.0f} kN S {:.4f} m v {:.3f} m/s "
+                               "R_s {:.1f} kN R_b {:.1f} kN\n",
+                               id, units::to_ms(ff.time[i]), ff.value[i] * 1e-3,
+                               ft.value[i] * 1e-3, w[j].penetration, w[j].velocity,
+                               w[j].layer_reaction * 1e-3, w[j].bearing_resistance * 1e-3);
+        }
     }
     return out;
 }
