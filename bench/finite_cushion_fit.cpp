@@ -308,10 +308,10 @@ double objective(const std::vector<Scene>& scenes, const core::FiniteCushionCons
 /// coordinates, the front's depth ratio ε_r too (log) when the start has one (> 0); with
 /// Eta = 1 also η (the footprint's spread of path lengths, when the start has one); with
 /// Phi = 1 also tan φ (the bearing's friction angle: a look, --fit-phi).
-template <std::size_t Eta, std::size_t Phi>
+template <std::size_t Eta, std::size_t Phi, std::size_t Flight>
 core::FiniteCushionConstants fit(const std::vector<Scene>& scenes,
                                  core::FiniteCushionConstants start) {
-    using P = std::array<double, 7 + Eta + Phi>;
+    using P = std::array<double, 7 + Eta + Phi + 2 * Flight>;
     const bool rise = start.front_rise_ratio > 0.0;
     const auto make = [&](const P& p) {
         core::FiniteCushionConstants k = start;
@@ -327,6 +327,10 @@ core::FiniteCushionConstants fit(const std::vector<Scene>& scenes,
             k.footprint_spread = std::min(99.0, std::exp(p[7]));
         if constexpr (Phi == 1)
             k.friction_angle = std::atan(std::exp(p[7 + Eta]));
+        if constexpr (Flight == 1) { // the cushion's flight: n_a and n_f (log)
+            k.flight_delay = std::min(99.0, std::exp(p[7 + Eta + Phi]));
+            k.flight_round_trips = std::min(99.0, std::exp(p[8 + Eta + Phi]));
+        }
         return k;
     };
     P x0{};
@@ -339,16 +343,25 @@ core::FiniteCushionConstants fit(const std::vector<Scene>& scenes,
         x0[7] = std::log(start.footprint_spread);
     if constexpr (Phi == 1)
         x0[7 + Eta] = std::log(std::tan(start.friction_angle));
-    return make(bench::nelder_mead<7 + Eta + Phi>(
+    if constexpr (Flight == 1) {
+        x0[7 + Eta + Phi] = std::log(start.flight_delay);
+        x0[8 + Eta + Phi] = std::log(start.flight_round_trips);
+    }
+    return make(bench::nelder_mead<7 + Eta + Phi + 2 * Flight>(
         [&](const P& p) { return objective(scenes, make(p)); }, x0, 0.25, 400, 1e-7));
 }
 
 /// The fit with η in it when the start has a footprint spread (η > 0), else without.
 core::FiniteCushionConstants fit_all(const std::vector<Scene>& scenes,
-                                     const core::FiniteCushionConstants& start, bool with_phi) {
+                                     const core::FiniteCushionConstants& start, bool with_phi,
+                                     bool with_flight) {
+    // The flight's n_a and n_f only on request (--fit-flight, a look): the objective does not
+    // see S, which is what they set; fitted they buy F_f with the landing (docs/model.md).
+    if (with_flight && start.flight_delay > 0.0 && start.flight_round_trips > 0.0)
+        return with_phi ? fit<0, 1, 1>(scenes, start) : fit<0, 0, 1>(scenes, start);
     if (start.footprint_spread > 0.0)
-        return with_phi ? fit<1, 1>(scenes, start) : fit<1, 0>(scenes, start);
-    return with_phi ? fit<0, 1>(scenes, start) : fit<0, 0>(scenes, start);
+        return with_phi ? fit<1, 1, 0>(scenes, start) : fit<1, 0, 0>(scenes, start);
+    return with_phi ? fit<0, 1, 0>(scenes, start) : fit<0, 0, 0>(scenes, start);
 }
 
 /// A look at a 3D calibration of the layer's modulus c_s alone (Nelder–Mead on log c_s),
@@ -405,9 +418,9 @@ std::string dump_scene(const std::vector<Scene>& scenes, const core::FiniteCushi
                 ++j;
             out += fmt::format("{} {:.1f} ms F_f {:.0f} kN F_t {:.0f} kN S {:.4f} m v {:.3f} m/s "
                                "R_s {:.1f} kN R_b {:.1f} kN\n",
-                               id, units::to_ms(ff.time[i]), ff.value[i] * 1e-3,
-                               ft.value[i] * 1e-3, w[j].penetration, w[j].velocity,
-                               w[j].layer_reaction * 1e-3, w[j].bearing_resistance * 1e-3);
+                               id, units::to_ms(ff.time[i]), ff.value[i] * 1e-3, ft.value[i] * 1e-3,
+                               w[j].penetration, w[j].velocity, w[j].layer_reaction * 1e-3,
+                               w[j].bearing_resistance * 1e-3);
         }
     }
     return out;
@@ -423,11 +436,12 @@ std::string report(const std::vector<Scene>& scenes, const core::FiniteCushionCo
         "Constants: k_c = {:.3f}, kappa = {:.3f}, lambda = {:.2f} m, tan beta = {:.3f}, c_s = "
         "{:.3f}, zeta = {:.3f}, layer lag = {:.2f} round trips, tan beta_r = {:.3f}, phi = "
         "{:.1f} deg, c_b = {:.3f}, eps_m = {:.3f}, tan beta_f = {:.3f}, eps_r = {:.4f}, eta = "
-        "{:.3f}.\n\n",
+        "{:.3f}, flight n_a = {:.2f}, n_f = {:.2f} round trips.\n\n",
         k.travel_speed_ratio, k.dispersion, k.damping_length, std::tan(k.spread_angle),
         k.layer_stiffness_ratio, k.compacted_fraction, k.layer_lag, std::tan(k.return_spread_angle),
         units::rad_to_deg(k.friction_angle), k.bearing_factor, k.bearing_mobilization,
-        std::tan(k.flat_return_spread_angle), k.front_rise_ratio, k.footprint_spread);
+        std::tan(k.flat_return_spread_angle), k.front_rise_ratio, k.footprint_spread,
+        k.flight_delay, k.flight_round_trips);
     out +=
         fmt::format("| scene | Π | in range | regime | DEM F_f [{0}] | model F_f [{0}] | err [%] | "
                     "DEM F_t [{0}] | model F_t [{0}] | err [%] | F_t/F_f DEM | F_t/F_f model | "
@@ -507,10 +521,10 @@ int main(int argc, char** argv) {
     std::string path2d = std::string(ROCKSHED_SOURCE_DIR) + "/docs/slab/scenes.csv";
     std::string path3d, out_md, dump_id;
     bool do_fit = false, plausibility = false, fit3d_layer_only = false, fit_phi = false,
-         skip2d = false;
+         skip2d = false, fit_flight = false;
     double cs2 = -1.0, kappa = -1.0, eta2 = -1.0, eta3 = -1.0, lag = -1.0, phi2 = -1.0, phi3 = -1.0,
            cb = -1.0, eps = -1.0;
-    double rise2 = -1.0, rise3 = -1.0;
+    double rise2 = -1.0, rise3 = -1.0, delay3 = -1.0, trips3 = -1.0;
     app.add_option("--scenes2d", path2d, "the 2D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--scenes3d", path3d, "the 3D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--dump", dump_id,
@@ -536,7 +550,14 @@ int main(int argc, char** argv) {
                    "override the 2D front's depth ratio ε_r (0: off) for a look");
     app.add_option("--rise3d", rise3,
                    "override the 3D front's depth ratio ε_r (0: off) for a look");
+    app.add_option("--flight-delay3d", delay3,
+                   "override the 3D cushion flight's delay n_a in round trips (0: off; --fit fits "
+                   "it when on)");
+    app.add_option("--flight-trips3d", trips3,
+                   "override the 3D cushion flight's length n_f in round trips (0: off)");
     app.add_flag("--skip-2d", skip2d, "only the 3D study (a look; not with --out)");
+    app.add_flag("--fit-flight", fit_flight,
+                 "with --fit: fit the cushion flight's n_a and n_f too, when on (a look)");
     app.add_flag("--fit-phi", fit_phi, "with --fit: fit the friction angle φ too (a look)");
     CLI11_PARSE(app, argc, argv);
     if (skip2d && !out_md.empty()) {
@@ -567,18 +588,24 @@ int main(int argc, char** argv) {
             const double rise = dim == core::Dimension::Plane2D ? rise2 : rise3;
             if (rise >= 0.0)
                 k.front_rise_ratio = rise;
+            if (dim == core::Dimension::Axisymmetric3D && delay3 >= 0.0)
+                k.flight_delay = delay3;
+            if (dim == core::Dimension::Axisymmetric3D && trips3 >= 0.0)
+                k.flight_round_trips = trips3;
             if (do_fit) {
                 const bool layer_only = dim == core::Dimension::Axisymmetric3D && fit3d_layer_only;
-                k = layer_only ? fit_layer_only(scenes, k) : fit_all(scenes, k, fit_phi);
+                k = layer_only ? fit_layer_only(scenes, k)
+                               : fit_all(scenes, k, fit_phi, fit_flight);
                 k.spread_angle = std::atan(fit_spread(scenes, k));
                 fmt::print(
                     "{}: fit objective {:.5f}; k_c {:.6g} kappa {:.6g} lambda {:.6g} c_s {:.6g} "
                     "tan beta {:.6g} tan beta_r {:.6g} phi {:.4g} deg tan beta_f {:.6g} eps_r "
-                    "{:.6g} eta {:.6g}\n",
+                    "{:.6g} eta {:.6g} n_a {:.6g} n_f {:.6g}\n",
                     title, objective(scenes, k), k.travel_speed_ratio, k.dispersion,
                     k.damping_length, k.layer_stiffness_ratio, std::tan(k.spread_angle),
                     std::tan(k.return_spread_angle), units::rad_to_deg(k.friction_angle),
-                    std::tan(k.flat_return_spread_angle), k.front_rise_ratio, k.footprint_spread);
+                    std::tan(k.flat_return_spread_angle), k.front_rise_ratio, k.footprint_spread,
+                    k.flight_delay, k.flight_round_trips);
             } else
                 fmt::print("{}: objective {:.5f}\n", title, objective(scenes, k));
             if (!dump_id.empty())

@@ -62,6 +62,8 @@ void FiniteCushionConstants::validate() const {
     check_constant("bearing_mobilization", bearing_mobilization, 0.0, 10.0, true);
     check_constant("front_rise_ratio", front_rise_ratio, 0.0, 1.0, true);
     check_constant("footprint_spread", footprint_spread, 0.0, 100.0, true);
+    check_constant("flight_delay", flight_delay, 0.0, 100.0, true);
+    check_constant("flight_round_trips", flight_round_trips, 0.0, 100.0, true);
 }
 
 FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
@@ -103,6 +105,12 @@ FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
         c.flat_return_spread_angle = std::atan(0.488829); // β_f
         c.spread_angle = std::atan(1.03816);              // β (median of the scenes' 90 % radii)
         c.layer_stiffness_ratio = 0.0289236;              // c_s
+        // The cushion's flight (docs/model.md, "Heavy slow blocks: the cushion's flight"), read
+        // from the DEM's waveforms of the 10 t blocks (scripts/heavy_resistance.py): the base
+        // force back to static 2.0–2.9 round trips after its peak, the cushion airborne for
+        // 3.8–4.0 round trips; not fitted (the objective does not see S, which they set)
+        c.flight_delay = 2.0;       // n_a [round trips]
+        c.flight_round_trips = 4.0; // n_f [round trips]
     }
     return c;
 }
@@ -218,6 +226,15 @@ double footprint_dispersion(double kappa, double eta, double half_width, double 
     if (!std::isfinite(geometric))
         return 0.5;
     return std::min(0.5, std::hypot(kappa, geometric));
+}
+
+bool cushion_takes_off(double time, double wave_peak_time, double delay, double velocity) {
+    // The layer has unloaded (its wave n_a round trips past its peak on the slab) under a block
+    // still moving down: the cushion's elastic rebound has lifted it off the slab (the 3D DEM's
+    // base force falls to a few per cent of the cushion's weight), and an airborne layer without
+    // confinement carries nothing (a granular medium's strength needs its confining stress:
+    // the bearing capacity's γ terms, Terzaghi 1943, vanish with the effective stress).
+    return delay > 0.0 && wave_peak_time >= 0.0 && velocity > 0.0 && time >= wave_peak_time + delay;
 }
 
 double reaches_slab_bound(double mass, double velocity, double entry_force, double compacted,
@@ -345,6 +362,10 @@ class FiniteColumn {
         const TravelKernel::Tap now = down_.tap(wave_detail::step_position(n), delay_steps(S_));
         Forces f;
         f.transmitted_wave = 2.0 * amplitude_ * down_.at(now);
+        if (airborne_) [[unlikely]] { // the cushion in flight: no contact force on the block
+            f.transmitted = static_on_ ? f.transmitted_wave + static_.at(now) : f.transmitted_wave;
+            return f;
+        }
         // Without a layer (c_s = 0) R_s and its kernel stay 0: neither is computed.
         f.transmitted = static_on_ ? f.transmitted_wave + static_.at(now) : f.transmitted_wave;
         f.returning = returning(up_.at(now), S_, here.radius);
@@ -386,7 +407,8 @@ class FiniteColumn {
                       S_mid, mid.radius);
         const double Rs = layer.target + (R_ - layer.target) * layer.half_decay;
         const double Rb = bearing(v_, S_mid, mid, 2.0 * Nu + Rs);
-        if (Z_step * v_ + 2.0 * Nu + Rs + Rb > 0.0) { // in contact, pushing (no tension)
+        // in contact, pushing (no tension); the cushion in flight pushes nothing
+        if (!airborne_ && Z_step * v_ + 2.0 * Nu + Rs + Rb > 0.0) {
             const double x = Z_step * dt_ * inverse_mass_;
             const double q = relaxation_weight(x);
             v_ = v_ * (1.0 - x * q) + (g_ - (2.0 * Nu + Rs + Rb) * inverse_mass_) * dt_ * q;
@@ -403,6 +425,16 @@ class FiniteColumn {
 
     double penetration() const { return S_; }
     double velocity() const { return v_; }
+    /// The cushion takes off: in flight the block feels no force.
+    void take_off() { airborne_ = true; }
+    /// The cushion lands under the block at its depth now, loosened by its flight: the layer's
+    /// strain integral starts anew there (P = R_s = 0) and the bearing mobilizes again over
+    /// ε_m B from there (the same settlement a footing needs, Vesić 1973); Z v acts at once.
+    void land() {
+        airborne_ = false;
+        P_ = 0.0, R_ = 0.0;
+        mobilized_from_ = S_;
+    }
     /// A'(S) [m² | m]
     double projected_area(double S) const { return contact_at(S).area; }
     /// The first kink of A_e (a step of A', or one a depth δ above) in (S0, S1], or a negative
@@ -439,7 +471,8 @@ class FiniteColumn {
         if (!bearing_on_)
             return 0.0;
         const double B = 2.0 * at.radius;
-        const double capacity = bearing_.pressure(B, S) * bearing_.mobilized(B, S) * at.area;
+        const double capacity =
+            bearing_.pressure(B, S) * bearing_.mobilized(B, S - mobilized_from_) * at.area;
         return v > 0.0 ? capacity : std::clamp(mass_ * g_ - others, 0.0, capacity);
     }
     /// A_e at the depth S [m² | m] (front_area: the profile's closed-form Vd, exact).
@@ -565,6 +598,8 @@ class FiniteColumn {
     /// A_e at the predicted end of the step (front_impedance), for advance_front [m | m² | m]
     mutable double predicted_from_ = -1.0, predicted_S_ = 0.0, predicted_front_ = 0.0;
     double S_ = 0.0, v_, P_ = 0.0, R_ = 0.0;
+    bool airborne_ = false;       ///< the cushion in flight (cushion_takes_off): no contact force
+    double mobilized_from_ = 0.0; ///< the bearing mobilizes from this depth (a landing's) [m]
     Contact here_ = contact_at(0.0);    ///< the contact at S_ (kept with S_)
     double flat_radius_ = here_.radius; ///< the flat face's half-width (radius) at S = 0 [m]
 };
@@ -633,7 +668,52 @@ struct RunTrack {
     double t_entry = 0.0;
     bool peak_only = false;                                        ///< no second wave's samples
     double t_prev = 0.0, S_prev = 0.0, t_last = 0.0, S_last = 0.0; ///< the last two samples
+    /// The cushion's flight: the peak of F_t's wave part so far and its time (−1: none yet),
+    /// whether the flight was decided (n_a round trips past that peak, or the block has turned
+    /// before: no flight), whether the cushion flew, is airborne and until when
+    /// [N | N/m, s, -, -, -, s]
+    double wave_peak = 0.0, wave_peak_time = -1.0;
+    bool decided = false, flown = false, airborne = false;
+    double flight_end = 0.0;
+
+    /// The pulse (and the flight, when on) is over: the step may double, the run may stop
+    /// once the block has turned (after a landing, turned again).
+    bool flight_settled(bool flight_on) const {
+        return !flight_on || (decided && !airborne && (!flown || deepest_passed));
+    }
 };
+
+/// The cushion's flight at one step: decided once, `delay` [s] after the peak of F_t's wave
+/// part (cushion_takes_off: the block still moving down then), for `duration` [s]; a block
+/// that has turned before (its deepest point passed) does not fly.
+void update_flight(RunTrack& k, FiniteColumn& column, const FiniteColumn::Forces& f, double t,
+                   double v, double delay, double duration, double dt) {
+    // Take-off and landing at the step nearest their times (t + dt/2 past them): the flight's
+    // length is then right on average, its error O(dt) either way, not always too long
+    t += 0.5 * dt;
+    if (k.airborne) {
+        if (t >= k.flight_end) { // landed: the block sinks again until it turns
+            k.airborne = false, k.deepest_passed = false;
+            column.land();
+        }
+        return;
+    }
+    if (k.decided)
+        return;
+    if (k.deepest_passed) {
+        k.decided = true; // the block has turned: no flight
+        return;
+    }
+    if (f.transmitted_wave > k.wave_peak)
+        k.wave_peak = f.transmitted_wave, k.wave_peak_time = t;
+    if (k.wave_peak_time >= 0.0 && t >= k.wave_peak_time + delay) {
+        k.decided = true;
+        if (cushion_takes_off(t, k.wave_peak_time, delay, v)) {
+            k.flown = k.airborne = true, k.flight_end = t - 0.5 * dt + duration;
+            column.take_off();
+        }
+    }
+}
 
 /// The peaks and the waveform at one step.
 void record(FiniteCushionResult& r, RunTrack& k, const FiniteColumn::Forces& f, double t, double S,
@@ -724,13 +804,21 @@ void integrate(FiniteCushionResult& r, RunTrack& k, FiniteColumn& column,
                const FiniteCushionDefinition& d, const FiniteStep& st) {
     const double S_lim = d.model.thickness - r.compacted_thickness;
     const bool peak_only = d.settings.peak_only;
+    const double delay = d.constants.flight_delay * 2.0 * r.travel_time;        // n_a 2τ(0)
+    const double flight = d.constants.flight_round_trips * 2.0 * r.travel_time; // n_f 2τ(0)
+    const bool flight_on = delay > 0.0 && flight > 0.0; // off: no flight, the step untouched
     for (StepClock clock;; ++clock.n, clock.fine += clock.stride) {
         const double t = wave_detail::step_position(clock.fine) * st.dt;
         const double S = column.penetration(), v = column.velocity();
         const FiniteColumn::Forces f = column.step_forces(clock.n);
         ++r.steps;
         record(r, k, f, t, S, v, column.impedance_here() * v, st, d.settings.keep_waveform);
-        const bool past = past_pulse(r, f, t, st, peak_only);
+        if (flight_on)
+            update_flight(k, column, f, t, v, delay, flight, column.step());
+        // With the flight on, the pulse is not past until the flight is decided and over (the
+        // step doubles only then: the landing is a new contact)
+        const bool settled_flight = k.flight_settled(flight_on);
+        const bool past = past_pulse(r, f, t, st, peak_only) && settled_flight;
         // The stop rule of a run without its waveform: past the pulse, and the block has
         // turned (its deepest point, the penetration, is known) or creeps past the creep end.
         if (!d.settings.keep_waveform && past && (k.deepest_passed || t >= st.creep_end)) {
@@ -739,7 +827,8 @@ void integrate(FiniteCushionResult& r, RunTrack& k, FiniteColumn& column,
         }
         // The doubling waits for the second wave's window in every mode (the peak-only run
         // and the run with its waveform then take the same steps: the same results).
-        clock.maybe_double(column, peak_only ? past_pulse(r, f, t, st, false) : past,
+        clock.maybe_double(column,
+                           peak_only ? past_pulse(r, f, t, st, false) && settled_flight : past,
                            d.settings.tail_step_doublings);
         const double dt = column.step();
         column.advance_block(clock.n);

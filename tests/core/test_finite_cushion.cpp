@@ -271,6 +271,7 @@ TEST_SUITE("core/finite_cushion") {
         core::ImpactModel narrow = wide;
         narrow.block.profile = core::BlockProfile::flat(1.0, 0.025);
         narrow.mass = 10000.0, narrow.impact_velocity = 10.0, narrow.thickness = 1.5;
+        k.flight_delay = 0.0; // the cushion's flight off: the narrow block's landing aside
         core::FiniteCushionConstants on = k;
         k.footprint_spread = 0.0;
         on.footprint_spread = 2.0;
@@ -286,6 +287,90 @@ TEST_SUITE("core/finite_cushion") {
         const core::FiniteCushionResult n0 = run(narrow, k), n1 = run(narrow, on);
         CHECK(n1.peak_transmitted_force == Approx(n0.peak_transmitted_force).epsilon(0.01));
         CHECK(n1.peak_block_force == Approx(n0.peak_block_force).epsilon(0.01));
+    }
+
+    TEST_CASE("cushion_takes_off: n_a round trips past the wave's peak, the block moving down") {
+        CHECK_FALSE(core::cushion_takes_off(1.0, 0.1, 0.0, 2.0));    // off: no delay
+        CHECK_FALSE(core::cushion_takes_off(1.0, -1.0, 0.05, 2.0));  // no wave has arrived
+        CHECK_FALSE(core::cushion_takes_off(0.14, 0.1, 0.05, 2.0));  // before the delay
+        CHECK(core::cushion_takes_off(0.16, 0.1, 0.05, 2.0));        // past it
+        CHECK_FALSE(core::cushion_takes_off(0.16, 0.1, 0.05, 0.0));  // the block at rest
+        CHECK_FALSE(core::cushion_takes_off(0.16, 0.1, 0.05, -1.0)); // or moving up
+    }
+
+    TEST_CASE("the cushion's flight: off changes nothing; a light block has turned before it") {
+        const core::FiniteCushionConstants k =
+            core::calibrated_finite_cushion_constants(core::Dimension::Axisymmetric3D);
+        core::ImpactModel heavy = test::paper_scene(core::BlockProfile::flat(1.0, 0.025));
+        heavy.block.dimension = core::Dimension::Axisymmetric3D;
+        heavy.density = 1700.0, heavy.wave_speed = 70.0;
+        heavy.mass = 10000.0, heavy.impact_velocity = 10.0, heavy.thickness = 1.5;
+        core::FiniteCushionConstants off = k, no_delay = k, no_length = k;
+        off.flight_delay = off.flight_round_trips = 0.0;
+        no_delay.flight_delay = 0.0;
+        no_length.flight_round_trips = 0.0;
+        const core::FiniteCushionResult a = run(heavy, off), b = run(heavy, no_delay),
+                                        c = run(heavy, no_length);
+        for (const core::FiniteCushionResult* r : {&b, &c}) { // either zero: off, bit for bit
+            CHECK(r->peak_block_force == a.peak_block_force);
+            CHECK(r->peak_transmitted_force == a.peak_transmitted_force);
+            CHECK(r->penetration == a.penetration);
+            CHECK(r->steps == a.steps);
+        }
+        // A 2 t block from 20 m on 0.9 m has turned (v < 0) two round trips past the peak of
+        // its wave on the slab: the flight never starts, the results are the flight-off ones.
+        core::ImpactModel light = heavy;
+        light.mass = 2000.0, light.impact_velocity = 19.8, light.thickness = 0.9;
+        const core::FiniteCushionResult l0 = run(light, off), l1 = run(light, k);
+        CHECK(l1.peak_block_force == l0.peak_block_force);
+        CHECK(l1.peak_transmitted_force == l0.peak_transmitted_force);
+        CHECK(l1.penetration == l0.penetration);
+        CHECK(l1.steps == l0.steps);
+    }
+
+    TEST_CASE("the cushion's flight: the heavy slow block falls free for n_f round trips") {
+        // The 3D DEM's 10 t flat block at 10 m/s on 1.5 m (docs/model.md): with the flight it
+        // sinks deeper, falling at g with no force for n_f 2τ(0); on landing the layer's
+        // reaction starts anew (R_s from 0) and the bearing mobilizes again.
+        const core::FiniteCushionConstants k =
+            core::calibrated_finite_cushion_constants(core::Dimension::Axisymmetric3D);
+        REQUIRE(k.flight_delay > 0.0);
+        REQUIRE(k.flight_round_trips > 0.0);
+        core::FiniteCushionConstants off = k;
+        off.flight_delay = 0.0;
+        core::ImpactModel m = test::paper_scene(core::BlockProfile::flat(1.0, 0.025));
+        m.block.dimension = core::Dimension::Axisymmetric3D;
+        m.density = 1700.0, m.wave_speed = 70.0;
+        m.mass = 10000.0, m.impact_velocity = 10.0, m.thickness = 1.5;
+        const core::FiniteCushionResult r0 = run(m, off), r = run(m, k, 20.0, true);
+        CHECK(r.penetration > 1.3 * r0.penetration);
+        // The free fall: the samples with no force while the block moves down after contact
+        const std::vector<core::FiniteCushionSample>& w = r.waveform;
+        std::size_t first = 0, last = 0;
+        for (std::size_t i = 1; i < w.size(); ++i)
+            if (w[i].block_force == 0.0 && w[i].velocity > 0.0) {
+                first = first ? first : i;
+                last = i;
+            }
+        REQUIRE(first > 0);
+        const double g = m.gravity_acceleration();
+        for (std::size_t i = first; i < last; ++i) { // dv = g dt, the block alone (exact)
+            CHECK(w[i].block_force == 0.0);
+            CHECK(w[i + 1].velocity - w[i].velocity ==
+                  Approx(g * (w[i + 1].time - w[i].time)).epsilon(1e-9));
+        }
+        const double flight = k.flight_round_trips * 2.0 * r.travel_time;
+        const double dt = w[first].time - w[first - 1].time;
+        CHECK(w[last].time - w[first].time == Approx(flight).epsilon(3.0 * dt / flight));
+        CHECK(w[first - 1].layer_reaction > 50e3); // the layer held the block before
+        CHECK(w[last + 1].layer_reaction < 0.1 * w[first - 1].layer_reaction); // anew after
+        CHECK(w[first].time > r.time_to_peak_transmitted); // past the wave's peak on the slab
+        // Without the waveform and peak only: the same results (the run waits for the landing)
+        const core::FiniteCushionResult a = run(m, k), p = run(m, k, 20.0, false, true);
+        CHECK(a.penetration == r.penetration);
+        CHECK(a.peak_block_force == r.peak_block_force);
+        CHECK(p.penetration == r.penetration);
+        CHECK(p.peak_transmitted_force == r.peak_transmitted_force);
     }
 
     TEST_CASE("a flat face: the peak at first contact is ρ Vσ D v0, whatever T") {
@@ -602,7 +687,18 @@ TEST_SUITE("core/finite_cushion") {
             CHECK(r.steps <= same_n.steps);
             CHECK(err(r.peak_block_force, ref.peak_block_force) <= 1.2e-2);
             CHECK(err(r.peak_transmitted_force, ref.peak_transmitted_force) <= 4.1e-3);
-            CHECK(err(r.penetration, ref.penetration) <= 1e-3);
+            // A case where the cushion flies (3D heavy slow block): the take-off and landing
+            // fall on the step, first order in it (bench/results/finite_cushion.md: 1.3e-3 on
+            // S at N = 20 on the 8 t cap, N = 40–80 within 2e-5 of N = 20, N = 160–640 the
+            // take-off one step later)
+            core::FiniteCushionDefinition no_flight;
+            no_flight.model = m;
+            no_flight.constants = core::calibrated_finite_cushion_constants(h.dim);
+            no_flight.constants.flight_delay = 0.0;
+            const bool flies =
+                core::simulate_finite_cushion(no_flight, fw).penetration != r.penetration;
+            CAPTURE(flies);
+            CHECK(err(r.penetration, ref.penetration) <= (flies ? 1.4e-3 : 1e-3));
             for (const double e : {err(r.peak_block_force, same_n.peak_block_force),
                                    err(r.peak_transmitted_force, same_n.peak_transmitted_force),
                                    err(r.penetration, same_n.penetration)})
@@ -676,5 +772,13 @@ TEST_SUITE("core/finite_cushion") {
         d.constants.footprint_spread = -0.5;
         CHECK_THROWS_WITH_AS(core::simulate_finite_cushion(d, fw),
                              doctest::Contains("footprint_spread"), ParameterError);
+        d.constants = calibrated2d();
+        d.constants.flight_delay = -1.0;
+        CHECK_THROWS_WITH_AS(core::simulate_finite_cushion(d, fw),
+                             doctest::Contains("flight_delay"), ParameterError);
+        d.constants = calibrated2d();
+        d.constants.flight_round_trips = -1.0;
+        CHECK_THROWS_WITH_AS(core::simulate_finite_cushion(d, fw),
+                             doctest::Contains("flight_round_trips"), ParameterError);
     }
 }

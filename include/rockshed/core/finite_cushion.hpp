@@ -73,6 +73,12 @@ struct FiniteCushionConstants {
     /// η: the footprint's spread of path lengths added to the travel time's dispersion,
     /// κ_eff² = κ² + (η g (T − S_p)/T)², g = footprint_path_spread [-], ≥ 0 (0: off, κ alone)
     double footprint_spread = 0.0;
+    /// n_a: the cushion's flight. The layer has unloaded n_a round trips 2τ(0) = 2T/(k_c Vσ)
+    /// after the peak of F_t's wave part; a block still moving down then finds the cushion
+    /// airborne (the 3D DEM's base force falls to nothing) and falls free [-], ≥ 0 (0: off)
+    double flight_delay = 0.0;
+    /// n_f: the flight lasts n_f round trips 2τ(0) [-], ≥ 0 (0: off, no flight)
+    double flight_round_trips = 0.0;
     void validate() const; ///< ParameterError naming the constant
 };
 
@@ -197,6 +203,12 @@ double footprint_path_spread(double half_width, double column, Dimension dim);
 /// [-]; κ itself when η = 0 (bit for bit).
 double footprint_dispersion(double kappa, double eta, double half_width, double column,
                             double thickness, Dimension dim);
+
+/// The cushion's flight (docs/model.md, "Heavy slow blocks: the cushion's flight"): true when
+/// the layer has unloaded, t [s] at least `delay` [s] (n_a 2τ(0)) past the peak of F_t's
+/// wave part at `wave_peak_time` [s], while the block still moves down (v [m/s] > 0); never
+/// with delay ≤ 0 or before that wave has arrived (wave_peak_time < 0).
+bool cushion_takes_off(double time, double wave_peak_time, double delay, double velocity);
 
 /// The bounding force of the reaches_slab regime [N | N/m]: the block entering the
 /// compacted layer h_c [m] at velocity v [m/s] under the force F0 [N], decelerated to rest
