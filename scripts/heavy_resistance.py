@@ -14,6 +14,7 @@ waveform (docs/slab3d/waveforms.csv: F_f, F_t over static, S, v per ~1 ms):
   R_s + R_b at the same times (its --dump), on the committed constants.
 
     scripts/heavy_resistance.py [--model build/release/bench/finite_cushion_fit] [ID ...]
+    scripts/heavy_resistance.py --turned
 
 Prints plain text (docs/model.md, "Heavy slow blocks", quotes its figures). SI inside; kN, ms
 at the print only.
@@ -87,6 +88,23 @@ def analyse(scene, wave, model, every):
             if m is not None and abs(m[0] - t) < 2e-3:
                 line += f" | {m[1]:6.3f} {m[2]:5.2f} {m[3] / 1e3:7.0f} {m[4] / 1e3:6.0f}"
             print(line)
+    # The cushion's flight by the base force: from F_t (over static) back to 0 after its peak,
+    # to F_t above 0 again (the cushion airborne: the base carries less than its weight)
+    ip = max(range(len(wave)), key=lambda k: wave[k][2])
+    up = next((k for k in range(ip, len(wave)) if wave[k][2] <= 0.0), None)
+    if up is not None:
+        down = next((k for k in range(up, len(wave)) if wave[k][2] > 0.0), None)
+        t_up, v_up = wave[up][0], wave[up][4]
+        line = (f"  base force back to static at {t_up * 1e3:.0f} ms, "
+                f"{(t_up - wave[ip][0]) / trip:.1f} round trips after its peak "
+                f"({wave[ip][0] * 1e3:.0f} ms); block v {v_up:.2f} m/s")
+        if down is not None:
+            seg = wave[up:down]
+            mean_ff = sum(r[1] for r in seg) / len(seg)
+            line += (f"; above static again at {wave[down][0] * 1e3:.0f} ms "
+                     f"({(wave[down][0] - t_up) / trip:.1f} round trips), mean F_f between "
+                     f"{mean_ff / (M * G):.2f} M g, S {wave[up][3]:.3f} -> {wave[down][3]:.3f} m")
+        print(line)
     deepest = max(wave, key=lambda r: r[3])
     if phase_fall:
         fall_start, fall_end = phase_fall[0], phase_fall[-1]
@@ -101,14 +119,31 @@ def analyse(scene, wave, model, every):
           + (f"; model's deepest {max(r[1] for r in model):.3f} m" if model else ""))
 
 
+def turned(scenes, waves):
+    """Every scene: the block's velocity when the base force is back to static after its peak
+    (the layer unloaded): only a block still moving down then can find the cushion airborne."""
+    for i, wave in waves.items():
+        ip = max(range(len(wave)), key=lambda k: wave[k][2])
+        up = next((k for k in range(ip, len(wave)) if wave[k][2] <= 0.0), None)
+        if up is None:
+            print(f"  {i:30s} base force not back to static in the run")
+        else:
+            print(f"  {i:30s} at {wave[up][0] * 1e3:6.1f} ms: v {wave[up][4]:+5.2f} m/s")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("ids", nargs="*", help="scene ids (default: M >= 5 t at 10 m/s)")
     ap.add_argument("--model", help="bench/finite_cushion_fit binary: add the model's samples")
     ap.add_argument("--every", type=int, default=8, help="print every n-th DEM sample")
+    ap.add_argument("--turned", action="store_true",
+                    help="every scene: the block's v when the base force is back to static")
     args = ap.parse_args()
     scenes = read_scenes(os.path.join(ROOT, "data/slab3d/scenes.csv"))
     waves = read_waveforms(os.path.join(ROOT, "docs/slab3d/waveforms.csv"))
+    if args.turned:
+        turned(scenes, waves)
+        return
     ids = args.ids or [i for i, s in scenes.items()
                        if float(s["M_kg"]) >= 5000 and abs(float(s["v0_m_s"]) - 10.0) < 0.01]
     for i in ids:

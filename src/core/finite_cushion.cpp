@@ -64,6 +64,7 @@ void FiniteCushionConstants::validate() const {
     check_constant("footprint_spread", footprint_spread, 0.0, 100.0, true);
     check_constant("flight_delay", flight_delay, 0.0, 100.0, true);
     check_constant("flight_round_trips", flight_round_trips, 0.0, 100.0, true);
+    check_constant("flight_speed_ratio", flight_speed_ratio, 0.0, 1.0, true);
 }
 
 FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
@@ -111,6 +112,7 @@ FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
         // 3.8–4.0 round trips; not fitted (the objective does not see S, which they set)
         c.flight_delay = 2.0;       // n_a [round trips]
         c.flight_round_trips = 4.0; // n_f [round trips]
+        c.flight_speed_ratio = 0.1; // ν: the flying blocks at 0.14–0.36 v0, the others turned
     }
     return c;
 }
@@ -228,13 +230,15 @@ double footprint_dispersion(double kappa, double eta, double half_width, double 
     return std::min(0.5, std::hypot(kappa, geometric));
 }
 
-bool cushion_takes_off(double time, double wave_peak_time, double delay, double velocity) {
+bool cushion_takes_off(double time, double wave_peak_time, double delay, double velocity,
+                       double min_velocity) {
     // The layer has unloaded (its wave n_a round trips past its peak on the slab) under a block
     // still moving down: the cushion's elastic rebound has lifted it off the slab (the 3D DEM's
     // base force falls to a few per cent of the cushion's weight), and an airborne layer without
     // confinement carries nothing (a granular medium's strength needs its confining stress:
     // the bearing capacity's γ terms, Terzaghi 1943, vanish with the effective stress).
-    return delay > 0.0 && wave_peak_time >= 0.0 && velocity > 0.0 && time >= wave_peak_time + delay;
+    return delay > 0.0 && wave_peak_time >= 0.0 && velocity > 0.0 && velocity > min_velocity &&
+           time >= wave_peak_time + delay;
 }
 
 double reaches_slab_bound(double mass, double velocity, double entry_force, double compacted,
@@ -683,11 +687,18 @@ struct RunTrack {
     }
 };
 
+/// The flight's times [s] and the slowest block that flies [m/s].
+struct FlightTimes {
+    double delay = 0.0, duration = 0.0, min_velocity = 0.0;
+};
+
 /// The cushion's flight at one step: decided once, `delay` [s] after the peak of F_t's wave
 /// part (cushion_takes_off: the block still moving down then), for `duration` [s]; a block
-/// that has turned before (its deepest point passed) does not fly.
+/// that has turned before (its deepest point passed), or slowed below ν v0 once the wave is
+/// on the slab, does not fly.
 void update_flight(RunTrack& k, FiniteColumn& column, const FiniteColumn::Forces& f, double t,
-                   double v, double delay, double duration, double dt) {
+                   double v, const FlightTimes& times, double dt) {
+    const double delay = times.delay, duration = times.duration;
     // Take-off and landing at the step nearest their times (t + dt/2 past them): the flight's
     // length is then right on average, its error O(dt) either way, not always too long
     t += 0.5 * dt;
@@ -700,15 +711,17 @@ void update_flight(RunTrack& k, FiniteColumn& column, const FiniteColumn::Forces
     }
     if (k.decided)
         return;
-    if (k.deepest_passed) {
-        k.decided = true; // the block has turned: no flight
+    if (k.deepest_passed || (k.wave_peak_time >= 0.0 && !(v > times.min_velocity))) {
+        k.decided = true; // the block has turned, or slowed below ν v0 in the layer: no flight
         return;
     }
     if (f.transmitted_wave > k.wave_peak)
         k.wave_peak = f.transmitted_wave, k.wave_peak_time = t;
     if (k.wave_peak_time >= 0.0 && t >= k.wave_peak_time + delay) {
         k.decided = true;
-        if (cushion_takes_off(t, k.wave_peak_time, delay, v)) {
+        // still carried by its momentum, faster than ν v0 (a slower block creeps in the
+        // layer, held by the bearing: it does not fly)
+        if (cushion_takes_off(t, k.wave_peak_time, delay, v, times.min_velocity)) {
             k.flown = k.airborne = true, k.flight_end = t - 0.5 * dt + duration;
             column.take_off();
         }
@@ -804,9 +817,12 @@ void integrate(FiniteCushionResult& r, RunTrack& k, FiniteColumn& column,
                const FiniteCushionDefinition& d, const FiniteStep& st) {
     const double S_lim = d.model.thickness - r.compacted_thickness;
     const bool peak_only = d.settings.peak_only;
-    const double delay = d.constants.flight_delay * 2.0 * r.travel_time;        // n_a 2τ(0)
-    const double flight = d.constants.flight_round_trips * 2.0 * r.travel_time; // n_f 2τ(0)
-    const bool flight_on = delay > 0.0 && flight > 0.0; // off: no flight, the step untouched
+    FlightTimes flight;
+    const double round_trip = 2.0 * r.travel_time;                                  // 2τ(0)
+    flight.delay = d.constants.flight_delay * round_trip;                           // n_a 2τ(0)
+    flight.duration = d.constants.flight_round_trips * round_trip;                  // n_f 2τ(0)
+    flight.min_velocity = d.constants.flight_speed_ratio * d.model.impact_velocity; // ν v0
+    const bool flight_on = flight.delay > 0.0 && flight.duration > 0.0; // off: no flight
     for (StepClock clock;; ++clock.n, clock.fine += clock.stride) {
         const double t = wave_detail::step_position(clock.fine) * st.dt;
         const double S = column.penetration(), v = column.velocity();
@@ -814,7 +830,7 @@ void integrate(FiniteCushionResult& r, RunTrack& k, FiniteColumn& column,
         ++r.steps;
         record(r, k, f, t, S, v, column.impedance_here() * v, st, d.settings.keep_waveform);
         if (flight_on)
-            update_flight(k, column, f, t, v, delay, flight, column.step());
+            update_flight(k, column, f, t, v, flight, column.step());
         // With the flight on, the pulse is not past until the flight is decided and over (the
         // step doubles only then: the landing is a new contact)
         const bool settled_flight = k.flight_settled(flight_on);

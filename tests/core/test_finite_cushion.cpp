@@ -290,12 +290,13 @@ TEST_SUITE("core/finite_cushion") {
     }
 
     TEST_CASE("cushion_takes_off: n_a round trips past the wave's peak, the block moving down") {
-        CHECK_FALSE(core::cushion_takes_off(1.0, 0.1, 0.0, 2.0));    // off: no delay
-        CHECK_FALSE(core::cushion_takes_off(1.0, -1.0, 0.05, 2.0));  // no wave has arrived
-        CHECK_FALSE(core::cushion_takes_off(0.14, 0.1, 0.05, 2.0));  // before the delay
-        CHECK(core::cushion_takes_off(0.16, 0.1, 0.05, 2.0));        // past it
-        CHECK_FALSE(core::cushion_takes_off(0.16, 0.1, 0.05, 0.0));  // the block at rest
-        CHECK_FALSE(core::cushion_takes_off(0.16, 0.1, 0.05, -1.0)); // or moving up
+        CHECK_FALSE(core::cushion_takes_off(1.0, 0.1, 0.0, 2.0, 0.4));    // off: no delay
+        CHECK_FALSE(core::cushion_takes_off(1.0, -1.0, 0.05, 2.0, 0.4));  // no wave arrived
+        CHECK_FALSE(core::cushion_takes_off(0.14, 0.1, 0.05, 2.0, 0.4));  // before the delay
+        CHECK(core::cushion_takes_off(0.16, 0.1, 0.05, 2.0, 0.4));        // past it
+        CHECK_FALSE(core::cushion_takes_off(0.16, 0.1, 0.05, 0.3, 0.4));  // creeping: slower
+        CHECK_FALSE(core::cushion_takes_off(0.16, 0.1, 0.05, 0.0, 0.0));  // the block at rest
+        CHECK_FALSE(core::cushion_takes_off(0.16, 0.1, 0.05, -1.0, 0.0)); // or moving up
     }
 
     TEST_CASE("the cushion's flight: off changes nothing; a light block has turned before it") {
@@ -321,6 +322,14 @@ TEST_SUITE("core/finite_cushion") {
         // its wave on the slab: the flight never starts, the results are the flight-off ones.
         core::ImpactModel light = heavy;
         light.mass = 2000.0, light.impact_velocity = 19.8, light.thickness = 0.9;
+        // And a slow light block still creeping then (the standard 2 t weight from 2 m on 0.9 m,
+        // v 0.02 v0 at the decision): below ν v0, it does not fly either.
+        core::ImpactModel creep = light;
+        creep.block.profile = core::BlockProfile::capped_cylinder(1.0, 0.8, 0.175);
+        creep.density = 1600.0, creep.wave_speed = 154.0, creep.impact_velocity = 6.264;
+        const core::FiniteCushionResult c0 = run(creep, off), c1 = run(creep, k);
+        CHECK(c1.penetration == c0.penetration);
+        CHECK(c1.steps == c0.steps);
         const core::FiniteCushionResult l0 = run(light, off), l1 = run(light, k);
         CHECK(l1.peak_block_force == l0.peak_block_force);
         CHECK(l1.peak_transmitted_force == l0.peak_transmitted_force);
@@ -780,5 +789,9 @@ TEST_SUITE("core/finite_cushion") {
         d.constants.flight_round_trips = -1.0;
         CHECK_THROWS_WITH_AS(core::simulate_finite_cushion(d, fw),
                              doctest::Contains("flight_round_trips"), ParameterError);
+        d.constants = calibrated2d();
+        d.constants.flight_speed_ratio = 1.0;
+        CHECK_THROWS_WITH_AS(core::simulate_finite_cushion(d, fw),
+                             doctest::Contains("flight_speed_ratio"), ParameterError);
     }
 }

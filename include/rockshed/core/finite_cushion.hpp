@@ -79,6 +79,9 @@ struct FiniteCushionConstants {
     double flight_delay = 0.0;
     /// n_f: the flight lasts n_f round trips 2τ(0) [-], ≥ 0 (0: off, no flight)
     double flight_round_trips = 0.0;
+    /// ν: only a block still faster than ν v0 then flies (carried by its momentum; a slower
+    /// one creeps in the layer, held by the bearing) [-], [0, 1)
+    double flight_speed_ratio = 0.1;
     void validate() const; ///< ParameterError naming the constant
 };
 
@@ -206,9 +209,11 @@ double footprint_dispersion(double kappa, double eta, double half_width, double 
 
 /// The cushion's flight (docs/model.md, "Heavy slow blocks: the cushion's flight"): true when
 /// the layer has unloaded, t [s] at least `delay` [s] (n_a 2τ(0)) past the peak of F_t's
-/// wave part at `wave_peak_time` [s], while the block still moves down (v [m/s] > 0); never
-/// with delay ≤ 0 or before that wave has arrived (wave_peak_time < 0).
-bool cushion_takes_off(double time, double wave_peak_time, double delay, double velocity);
+/// wave part at `wave_peak_time` [s], while the block still moves down faster than
+/// `min_velocity` [m/s] (the run: ν v0) and > 0;
+/// never with delay ≤ 0 or before that wave has arrived (wave_peak_time < 0).
+bool cushion_takes_off(double time, double wave_peak_time, double delay, double velocity,
+                       double min_velocity);
 
 /// The bounding force of the reaches_slab regime [N | N/m]: the block entering the
 /// compacted layer h_c [m] at velocity v [m/s] under the force F0 [N], decelerated to rest
