@@ -299,7 +299,8 @@ TEST_SUITE("core/finite_cushion") {
         CHECK_FALSE(core::cushion_takes_off(0.16, 0.1, 0.05, -1.0, 0.0)); // or moving up
     }
 
-    TEST_CASE("the cushion's flight: off changes nothing; a light block has turned before it") {
+    TEST_CASE(
+        "the cushion's flight: off changes nothing, nor for a block that has turned or creeps") {
         const core::FiniteCushionConstants k =
             core::calibrated_finite_cushion_constants(core::Dimension::Axisymmetric3D);
         core::ImpactModel heavy = test::paper_scene(core::BlockProfile::flat(1.0, 0.025));
