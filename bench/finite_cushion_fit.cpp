@@ -338,12 +338,14 @@ const FitCoordinate kFitCoordinates[] = {
     {"n_edge", &K::subsonic_edge_exponent, false, 9.0, Freed::WhenOn},
     {"eps_w", &K::wall_reflection_excess, false, 0.99, Freed::WhenOn},
     {"eta", &K::footprint_spread, false, 99.0, Freed::WhenOn},
+    {"n_a", &K::flight_delay, false, 99.0, Freed::OnRequest},
+    {"n_f", &K::flight_round_trips, false, 99.0, Freed::OnRequest},
     {"phi", &K::friction_angle, true, 0.0, Freed::OnRequest},
 };
 
 /// Nelder–Mead (bench/fit_tools.hpp) from `start` on the coordinates of kFitCoordinates that
-/// are freed (always, when the start has the term on, or, OnRequest, when named in
-/// `requested`) and not named in `held` (kept at the start's value).
+/// are freed (always, or when the start has the term on: WhenOn then, OnRequest when named
+/// in `requested`) and not named in `held` (kept at the start's value).
 core::FiniteCushionConstants fit_all(const std::vector<Scene>& scenes,
                                      const core::FiniteCushionConstants& start,
                                      const std::set<std::string>& requested,
@@ -351,8 +353,9 @@ core::FiniteCushionConstants fit_all(const std::vector<Scene>& scenes,
     std::vector<const FitCoordinate*> free;
     for (const FitCoordinate& c : kFitCoordinates)
         if (!held.count(c.name) &&
-            (c.freed == Freed::Always || (c.freed == Freed::WhenOn && start.*c.constant > 0.0) ||
-             (c.freed == Freed::OnRequest && requested.count(c.name))))
+            (c.freed == Freed::Always ||
+             (start.*c.constant > 0.0 &&
+              (c.freed == Freed::WhenOn || requested.count(c.name)))))
             free.push_back(&c);
     const auto make = [&](const bench::Point& p) {
         core::FiniteCushionConstants k = start;
@@ -413,9 +416,19 @@ std::string dump_scene(const std::vector<Scene>& scenes, const core::FiniteCushi
         const Readout ff = dem_readout(e.model.waveform, &core::FiniteCushionSample::block_force);
         const Readout ft =
             dem_readout(e.model.waveform, &core::FiniteCushionSample::transmitted_force);
-        for (std::size_t i = 1; i < ff.time.size() && i < ft.time.size(); i += 2)
-            out += fmt::format("{} {:.1f} ms F_f {:.0f} kN F_t {:.0f} kN\n", id,
-                               units::to_ms(ff.time[i]), ff.value[i] * 1e-3, ft.value[i] * 1e-3);
+        // With the block's state and the static parts at that instant (the sample at or just
+        // before it): S [m], v [m/s], R_s and R_b [kN] (scripts/heavy_resistance.py reads them).
+        std::size_t j = 0;
+        const std::vector<core::FiniteCushionSample>& w = e.model.waveform;
+        for (std::size_t i = 1; i < ff.time.size() && i < ft.time.size(); i += 2) {
+            while (j + 1 < w.size() && w[j + 1].time <= ff.time[i])
+                ++j;
+            out += fmt::format("{} {:.1f} ms F_f {:.0f} kN F_t {:.0f} kN S {:.4f} m v {:.3f} m/s "
+                               "R_s {:.1f} kN R_b {:.1f} kN\n",
+                               id, units::to_ms(ff.time[i]), ff.value[i] * 1e-3, ft.value[i] * 1e-3,
+                               w[j].penetration, w[j].velocity, w[j].layer_reaction * 1e-3,
+                               w[j].bearing_resistance * 1e-3);
+        }
     }
     return out;
 }
@@ -430,12 +443,12 @@ std::string report(const std::vector<Scene>& scenes, const core::FiniteCushionCo
         "Constants: k_c = {:.3f}, kappa = {:.3f}, lambda = {:.2f} m, tan beta = {:.3f}, c_s = "
         "{:.3f}, zeta = {:.3f}, layer lag = {:.2f} round trips, tan beta_r = {:.3f}, phi = "
         "{:.1f} deg, c_b = {:.3f}, eps_m = {:.3f}, tan beta_f = {:.3f}, eps_r = {:.4f}, eta = "
-        "{:.3f}, n_edge = {:.3f}, eps_w = {:.3f}.\n\n",
+        "{:.3f}, n_edge = {:.3f}, eps_w = {:.3f}, flight n_a = {:.2f}, n_f = {:.2f} round trips.\n\n",
         k.travel_speed_ratio, k.dispersion, k.damping_length, std::tan(k.spread_angle),
         k.layer_stiffness_ratio, k.compacted_fraction, k.layer_lag, std::tan(k.return_spread_angle),
         units::rad_to_deg(k.friction_angle), k.bearing_factor, k.bearing_mobilization,
         std::tan(k.flat_return_spread_angle), k.front_rise_ratio, k.footprint_spread,
-        k.subsonic_edge_exponent, k.wall_reflection_excess);
+        k.subsonic_edge_exponent, k.wall_reflection_excess, k.flight_delay, k.flight_round_trips);
     out +=
         fmt::format("| scene | Π | in range | regime | DEM F_f [{0}] | model F_f [{0}] | err [%] | "
                     "DEM F_t [{0}] | model F_t [{0}] | err [%] | F_t/F_f DEM | F_t/F_f model | "
@@ -515,10 +528,11 @@ int main(int argc, char** argv) {
     std::string path2d = std::string(ROCKSHED_SOURCE_DIR) + "/docs/slab/scenes.csv";
     std::string path3d, out_md, dump_id;
     bool do_fit = false, plausibility = false, fit3d_layer_only = false, fit_phi = false,
-         skip2d = false, hold_edge = false;
+         skip2d = false, hold_edge = false, fit_flight = false;
     double cs2 = -1.0, kappa = -1.0, eta2 = -1.0, eta3 = -1.0, lag = -1.0, phi2 = -1.0, phi3 = -1.0,
            cb = -1.0, eps = -1.0;
     double rise2 = -1.0, rise3 = -1.0, edge2 = -1.0, edge3 = -1.0, wall2 = -1.0, wall3 = -1.0;
+    double delay3 = -1.0, trips3 = -1.0;
     app.add_option("--scenes2d", path2d, "the 2D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--scenes3d", path3d, "the 3D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--dump", dump_id,
@@ -554,7 +568,14 @@ int main(int argc, char** argv) {
                    "override the 3D slab's reflection excess ε_w (0: off; > 0: fitted with --fit)");
     app.add_flag("--hold-edge", hold_edge,
                  "with --fit: keep the subsonic edge's n as given (measured on the waveforms)");
+    app.add_option("--flight-delay3d", delay3,
+                   "override the 3D cushion flight's delay n_a in round trips (0: off; --fit fits "
+                   "it when on)");
+    app.add_option("--flight-trips3d", trips3,
+                   "override the 3D cushion flight's length n_f in round trips (0: off)");
     app.add_flag("--skip-2d", skip2d, "only the 3D study (a look; not with --out)");
+    app.add_flag("--fit-flight", fit_flight,
+                 "with --fit: fit the cushion flight's n_a and n_f too, when on (a look)");
     app.add_flag("--fit-phi", fit_phi, "with --fit: fit the friction angle φ too (a look)");
     std::vector<std::string> names, free_names, hold_names, only_names;
     for (const FitCoordinate& c : kFitCoordinates)
@@ -573,6 +594,8 @@ int main(int argc, char** argv) {
         requested.insert("phi");
     if (hold_edge)
         held.insert("n_edge");
+    if (fit_flight)
+        requested.insert({"n_a", "n_f"});
     if (!only_names.empty()) {
         requested.insert(only_names.begin(), only_names.end());
         for (const std::string& n : names)
@@ -613,6 +636,10 @@ int main(int argc, char** argv) {
             const double wall = dim == core::Dimension::Plane2D ? wall2 : wall3;
             if (wall >= 0.0)
                 k.wall_reflection_excess = wall;
+            if (dim == core::Dimension::Axisymmetric3D && delay3 >= 0.0)
+                k.flight_delay = delay3;
+            if (dim == core::Dimension::Axisymmetric3D && trips3 >= 0.0)
+                k.flight_round_trips = trips3;
             if (do_fit) {
                 const bool layer_only = dim == core::Dimension::Axisymmetric3D && fit3d_layer_only;
                 k = layer_only ? fit_layer_only(scenes, k) : fit_all(scenes, k, requested, held);
