@@ -305,14 +305,16 @@ double objective(const std::vector<Scene>& scenes, const core::FiniteCushionCons
 }
 
 /// Nelder–Mead (bench/fit_tools.hpp) on (k_c, κ, λ, c_s, tan β_r, tan β_f) in log
-/// coordinates, the front's depth ratio ε_r too (log) when the start has one (> 0); with
+/// coordinates, the front's depth ratio ε_r too (log) when the start has one (> 0), the
+/// path's shortening χ too (logit) when the start has one below 1 (χ = 1: off); with
 /// Eta = 1 also η (the footprint's spread of path lengths, when the start has one); with
 /// Phi = 1 also tan φ (the bearing's friction angle: a look, --fit-phi).
 template <std::size_t Eta, std::size_t Phi>
 core::FiniteCushionConstants fit(const std::vector<Scene>& scenes,
                                  core::FiniteCushionConstants start) {
-    using P = std::array<double, 7 + Eta + Phi>;
+    using P = std::array<double, 8 + Eta + Phi>;
     const bool rise = start.front_rise_ratio > 0.0;
+    const bool chi = start.path_shortening < 1.0;
     const auto make = [&](const P& p) {
         core::FiniteCushionConstants k = start;
         k.travel_speed_ratio = std::exp(p[0]);
@@ -323,10 +325,12 @@ core::FiniteCushionConstants fit(const std::vector<Scene>& scenes,
         k.flat_return_spread_angle = std::atan(std::exp(p[5]));
         if (rise)
             k.front_rise_ratio = std::min(0.5, std::exp(p[6]));
+        if (chi) // χ in (0, 1): the logistic of p[7]
+            k.path_shortening = std::max(1e-6, 1.0 / (1.0 + std::exp(-p[7])));
         if constexpr (Eta == 1)
-            k.footprint_spread = std::min(99.0, std::exp(p[7]));
+            k.footprint_spread = std::min(99.0, std::exp(p[8]));
         if constexpr (Phi == 1)
-            k.friction_angle = std::atan(std::exp(p[7 + Eta]));
+            k.friction_angle = std::atan(std::exp(p[8 + Eta]));
         return k;
     };
     P x0{};
@@ -335,11 +339,12 @@ core::FiniteCushionConstants fit(const std::vector<Scene>& scenes,
     x0[4] = std::log(std::tan(start.return_spread_angle));
     x0[5] = std::log(std::tan(start.flat_return_spread_angle));
     x0[6] = rise ? std::log(start.front_rise_ratio) : 0.0;
+    x0[7] = chi ? std::log(start.path_shortening / (1.0 - start.path_shortening)) : 0.0;
     if constexpr (Eta == 1)
-        x0[7] = std::log(start.footprint_spread);
+        x0[8] = std::log(start.footprint_spread);
     if constexpr (Phi == 1)
-        x0[7 + Eta] = std::log(std::tan(start.friction_angle));
-    return make(bench::nelder_mead<7 + Eta + Phi>(
+        x0[8 + Eta] = std::log(std::tan(start.friction_angle));
+    return make(bench::nelder_mead<8 + Eta + Phi>(
         [&](const P& p) { return objective(scenes, make(p)); }, x0, 0.25, 400, 1e-7));
 }
 
@@ -413,11 +418,12 @@ std::string report(const std::vector<Scene>& scenes, const core::FiniteCushionCo
         "Constants: k_c = {:.3f}, kappa = {:.3f}, lambda = {:.2f} m, tan beta = {:.3f}, c_s = "
         "{:.3f}, zeta = {:.3f}, layer lag = {:.2f} round trips, tan beta_r = {:.3f}, phi = "
         "{:.1f} deg, c_b = {:.3f}, eps_m = {:.3f}, tan beta_f = {:.3f}, eps_r = {:.4f}, eta = "
-        "{:.3f}.\n\n",
+        "{:.3f}, chi = {:.3f}.\n\n",
         k.travel_speed_ratio, k.dispersion, k.damping_length, std::tan(k.spread_angle),
         k.layer_stiffness_ratio, k.compacted_fraction, k.layer_lag, std::tan(k.return_spread_angle),
         units::rad_to_deg(k.friction_angle), k.bearing_factor, k.bearing_mobilization,
-        std::tan(k.flat_return_spread_angle), k.front_rise_ratio, k.footprint_spread);
+        std::tan(k.flat_return_spread_angle), k.front_rise_ratio, k.footprint_spread,
+        k.path_shortening);
     out +=
         fmt::format("| scene | Π | in range | regime | DEM F_f [{0}] | model F_f [{0}] | err [%] | "
                     "DEM F_t [{0}] | model F_t [{0}] | err [%] | F_t/F_f DEM | F_t/F_f model | "
@@ -500,7 +506,7 @@ int main(int argc, char** argv) {
          skip2d = false;
     double cs2 = -1.0, kappa = -1.0, eta2 = -1.0, eta3 = -1.0, lag = -1.0, phi2 = -1.0, phi3 = -1.0,
            cb = -1.0, eps = -1.0;
-    double rise2 = -1.0, rise3 = -1.0;
+    double rise2 = -1.0, rise3 = -1.0, chi2 = -1.0, chi3 = -1.0;
     app.add_option("--scenes2d", path2d, "the 2D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--scenes3d", path3d, "the 3D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--dump", dump_id,
@@ -522,10 +528,14 @@ int main(int argc, char** argv) {
     app.add_option("--phi3d", phi3, "override the 3D bearing's friction angle [deg] for a look");
     app.add_option("--cb", cb, "override the bearing factor c_b (2D and 3D; 0: off) for a look");
     app.add_option("--eps", eps, "override the bearing's mobilization S/B (2D and 3D) for a look");
-    app.add_option("--rise2d", rise2,
-                   "override the 2D front's depth ratio ε_r (0: off) for a look");
-    app.add_option("--rise3d", rise3,
-                   "override the 3D front's depth ratio ε_r (0: off) for a look");
+    // One override per dimension: --NAME2d and --NAME3d
+    const auto per_dimension = [&app](const std::string& name, const std::string& what,
+                                      double& two_d, double& three_d) {
+        app.add_option("--" + name + "2d", two_d, "override the 2D " + what);
+        app.add_option("--" + name + "3d", three_d, "override the 3D " + what);
+    };
+    per_dimension("rise", "front's depth ratio ε_r (0: off) for a look", rise2, rise3);
+    per_dimension("chi", "path's shortening χ (1: off; < 1: fitted with --fit)", chi2, chi3);
     app.add_flag("--skip-2d", skip2d, "only the 3D study (a look; not with --out)");
     app.add_flag("--fit-phi", fit_phi, "with --fit: fit the friction angle φ too (a look)");
     CLI11_PARSE(app, argc, argv);
@@ -557,6 +567,9 @@ int main(int argc, char** argv) {
             const double rise = dim == core::Dimension::Plane2D ? rise2 : rise3;
             if (rise >= 0.0)
                 k.front_rise_ratio = rise;
+            const double chi = dim == core::Dimension::Plane2D ? chi2 : chi3;
+            if (chi >= 0.0)
+                k.path_shortening = chi;
             if (do_fit) {
                 const bool layer_only = dim == core::Dimension::Axisymmetric3D && fit3d_layer_only;
                 k = layer_only ? fit_layer_only(scenes, k) : fit_all(scenes, k, fit_phi);
@@ -564,11 +577,12 @@ int main(int argc, char** argv) {
                 fmt::print(
                     "{}: fit objective {:.5f}; k_c {:.6g} kappa {:.6g} lambda {:.6g} c_s {:.6g} "
                     "tan beta {:.6g} tan beta_r {:.6g} phi {:.4g} deg tan beta_f {:.6g} eps_r "
-                    "{:.6g} eta {:.6g}\n",
+                    "{:.6g} eta {:.6g} chi {:.6g}\n",
                     title, objective(scenes, k), k.travel_speed_ratio, k.dispersion,
                     k.damping_length, k.layer_stiffness_ratio, std::tan(k.spread_angle),
                     std::tan(k.return_spread_angle), units::rad_to_deg(k.friction_angle),
-                    std::tan(k.flat_return_spread_angle), k.front_rise_ratio, k.footprint_spread);
+                    std::tan(k.flat_return_spread_angle), k.front_rise_ratio, k.footprint_spread,
+                    k.path_shortening);
             } else
                 fmt::print("{}: objective {:.5f}\n", title, objective(scenes, k));
             if (!dump_id.empty())

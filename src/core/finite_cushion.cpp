@@ -62,6 +62,9 @@ void FiniteCushionConstants::validate() const {
     check_constant("bearing_mobilization", bearing_mobilization, 0.0, 10.0, true);
     check_constant("front_rise_ratio", front_rise_ratio, 0.0, 1.0, true);
     check_constant("footprint_spread", footprint_spread, 0.0, 100.0, true);
+    if (!(path_shortening > 0.0 && path_shortening <= 1.0))
+        throw ParameterError("path_shortening", "finite-cushion constant path_shortening = " +
+                                                    num(path_shortening) + " must be in (0, 1]");
 }
 
 FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
@@ -220,6 +223,13 @@ double footprint_dispersion(double kappa, double eta, double half_width, double 
     return std::min(0.5, std::hypot(kappa, geometric));
 }
 
+double travel_column(double thickness, double penetration, double path_shortening) {
+    // The column crossed: T less the share χ of S that the block's descent takes off the path
+    // (χ = 1: the geometric column T − S; χ < 1: the compacted sand carried down with the
+    // face is crossed too, as in a 1D column where the wave crosses the same mass, T, at any S)
+    return std::max(thickness - path_shortening * penetration, 0.0);
+}
+
 double reaches_slab_bound(double mass, double velocity, double entry_force, double compacted,
                           double g) {
     // ½ (F_b − F0) h_c = ½ M v² + M g h_c, the F0 h_c work left out (so an upper bound of a
@@ -310,7 +320,8 @@ class FiniteColumn {
           tan_beta_flat_(std::tan(d.constants.flat_return_spread_angle)),
           lag_round_trips_(d.constants.layer_lag), dt_(dt),
           speed_(d.constants.travel_speed_ratio * d.model.wave_speed),
-          lag_total_(tau0 - kernel.delay), down_(kernel.delay, kernel.lag_time, dt, steps + 1),
+          lag_total_(tau0 - kernel.delay), shortening_(d.constants.path_shortening),
+          column_top_(T_ / shortening_), down_(kernel.delay, kernel.lag_time, dt, steps + 1),
           static_(kernel.delay, kernel.lag_time, dt, steps + 1),
           up_(kernel.delay, kernel.lag_time, dt, steps + 1), v_(d.model.impact_velocity) {
         const double cb = d.constants.bearing_factor;
@@ -521,14 +532,16 @@ class FiniteColumn {
     static double simpson_mean(double area_a, double area_mid, double area_b) {
         return (area_a + 4.0 * area_mid + area_b) * (1.0 / 6.0);
     }
-    /// The delay line's delay for the column under the block, T − S thick: τ(S) = (T−S)/(k_c
-    /// Vσ) less the lags' fixed mean, never negative [steps].
+    /// The delay line's delay for the column under the block, travel_column(T, S, χ) =
+    /// T − χ S thick: τ(S) = (T − χ S)/(k_c Vσ) less the lags' fixed mean, never negative
+    /// [steps]. χ is folded into the factors, (T/χ − S) χ/(k_c Vσ dt): at χ = 1 the
+    /// operations of T − S (bit for bit), and no product more per step.
     double delay_steps(double depth) const {
-        return std::max(0.0, std::max(T_ - depth, 0.0) * delay_scale_ - lag_steps_);
+        return std::max(0.0, std::max(column_top_ - depth, 0.0) * delay_scale_ - lag_steps_);
     }
-    /// delay_steps's factors for the step dt_: 1/(k_c Vσ dt) [1/m] and the lags' mean in steps
+    /// delay_steps's factors for the step dt_: χ/(k_c Vσ dt) [1/m] and the lags' mean in steps
     void set_delay_scale() {
-        delay_scale_ = 1.0 / (speed_ * dt_);
+        delay_scale_ = shortening_ / (speed_ * dt_);
         lag_steps_ = lag_total_ / dt_;
     }
     /// N_u from the up kernel's output `up` at the depth, footprint half-width `radius`.
@@ -550,6 +563,8 @@ class FiniteColumn {
     double c_, E_, T_, g_, inverse_mass_, mass_, amplitude_, tan_beta_, tan_beta_flat_,
         lag_round_trips_, dt_, speed_, lag_total_;
     double inverse_speed_ = 1.0 / speed_;        ///< 1/(k_c Vσ) [s/m]
+    double shortening_;  ///< χ, the share of S off the waves' path [-]
+    double column_top_;  ///< T/χ: delay_steps's column (T/χ − S) χ [m]
     double delay_scale_ = 0.0, lag_steps_ = 0.0; ///< set_delay_scale's, for the step dt_
     bool layer_ = E_ > 0.0;           ///< the layer reacts (c_s > 0): else R_s = 0 throughout
     bool bearing_on_ = false;         ///< the bearing resistance acts (c_b > 0)
@@ -779,8 +794,8 @@ void finish(FiniteCushionResult& r, const RunTrack& k, const FiniteColumn& colum
         r.penetration = T;
         S_at_Ft = T;
     } else {
-        const double tau_at_peak =
-            std::max(T - k.S_at_peak, 0.0) / (d.constants.travel_speed_ratio * m.wave_speed);
+        const double tau_at_peak = travel_column(T, k.S_at_peak, d.constants.path_shortening) /
+                                   (d.constants.travel_speed_ratio * m.wave_speed);
         r.regime = classify(r.peak_block_force, r.layer_reaction_at_peak + r.bearing_at_peak,
                             k.peak_first, r.time_to_peak_block_force, 4.0 * tau_at_peak);
         r.penetration = penetration_at_end(r, k, st);

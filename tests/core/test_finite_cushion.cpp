@@ -288,6 +288,57 @@ TEST_SUITE("core/finite_cushion") {
         CHECK(n1.peak_block_force == Approx(n0.peak_block_force).epsilon(0.01));
     }
 
+    TEST_CASE("travel_column: T − χ S, the geometric column T − S at χ = 1, never below 0") {
+        CHECK(core::travel_column(0.9, 0.25, 1.0) == 0.9 - 0.25);
+        CHECK(core::travel_column(0.9, 0.25, 0.3) == Approx(0.9 - 0.075).epsilon(1e-15));
+        CHECK(core::travel_column(0.9, 0.0, 0.3) == 0.9);
+        CHECK(core::travel_column(0.9, 1.2, 1.0) == 0.0);
+    }
+
+    TEST_CASE("the path's shortening χ: off changes nothing; F_t starts when T − χ S is crossed") {
+        // A flat 3D block like the DEM's (2 t, D = 1 m, 19.8 m/s on 0.9 m). χ = 1 is the
+        // default: the run is the calibrated one to the last digit. With χ < 1 the kernels'
+        // pure delay is τ(S) − 2 κ τ(0), τ(S) = (T − χ S)/(k_c Vσ): F_t is exactly 0 until
+        // t = τ(S(t)) − 2 κ τ(0), so its first non-zero sample lies within two steps of that
+        // time on the run's own S(t); and the second wave comes later than with χ = 1.
+        core::FiniteCushionConstants k =
+            core::calibrated_finite_cushion_constants(core::Dimension::Axisymmetric3D);
+        core::ImpactModel m = test::paper_scene(core::BlockProfile::flat(1.0, 0.025));
+        m.block.dimension = core::Dimension::Axisymmetric3D;
+        m.density = 1700.0, m.wave_speed = 73.0, m.mass = 2000.0, m.impact_velocity = 19.8;
+        m.thickness = 0.9;
+        core::FiniteCushionConstants off = k;
+        off.path_shortening = 1.0;
+        const core::FiniteCushionResult r0 = run(m, k, 20.0, true), r1 = run(m, off, 20.0, true);
+        CHECK(r1.peak_block_force == r0.peak_block_force);
+        CHECK(r1.peak_transmitted_force == r0.peak_transmitted_force);
+        CHECK(r1.second_wave_time == r0.second_wave_time);
+        CHECK(r1.steps == r0.steps);
+        const double speed = k.travel_speed_ratio * m.wave_speed, tau0 = m.thickness / speed;
+        for (const double chi : {1.0, 0.3}) {
+            core::FiniteCushionConstants kc = k;
+            kc.path_shortening = chi;
+            const core::FiniteCushionResult r = run(m, kc, 20.0, true);
+            const auto first = std::find_if(r.waveform.begin(), r.waveform.end(),
+                                            [](const auto& s) { return s.transmitted_force > 0.0; });
+            REQUIRE(first != r.waveform.end());
+            REQUIRE(first != r.waveform.begin());
+            const double dt = first->time - (first - 1)->time;
+            const double expected =
+                core::travel_column(m.thickness, first->penetration, chi) / speed -
+                2.0 * k.dispersion * tau0;
+            CAPTURE(chi);
+            CHECK(std::abs(first->time - expected) <= 2.0 * dt);
+        }
+        core::FiniteCushionConstants late = k;
+        late.path_shortening = 0.3;
+        const core::FiniteCushionResult r3 = run(m, late, 20.0, true);
+        REQUIRE(r0.second_wave_found);
+        REQUIRE(r3.second_wave_found);
+        // the return's path is longer by 2 (1 − χ) S: at S ≈ 0.2 m, some 3 ms
+        CHECK(r3.second_wave_time > r0.second_wave_time + 1e-3);
+    }
+
     TEST_CASE("a flat face: the peak at first contact is ρ Vσ D v0, whatever T") {
         core::FiniteCushionConstants k = calibrated2d();
         k.front_rise_ratio = 0.0; // the paper's contact: the whole face at once
@@ -676,5 +727,11 @@ TEST_SUITE("core/finite_cushion") {
         d.constants.footprint_spread = -0.5;
         CHECK_THROWS_WITH_AS(core::simulate_finite_cushion(d, fw),
                              doctest::Contains("footprint_spread"), ParameterError);
+        for (const double chi : {0.0, 1.5}) {
+            d.constants = calibrated2d();
+            d.constants.path_shortening = chi;
+            CHECK_THROWS_WITH_AS(core::simulate_finite_cushion(d, fw),
+                                 doctest::Contains("path_shortening"), ParameterError);
+        }
     }
 }

@@ -73,6 +73,11 @@ struct FiniteCushionConstants {
     /// η: the footprint's spread of path lengths added to the travel time's dispersion,
     /// κ_eff² = κ² + (η g (T − S_p)/T)², g = footprint_path_spread [-], ≥ 0 (0: off, κ alone)
     double footprint_spread = 0.0;
+    /// χ: the share of the penetration S that shortens the waves' path through the column,
+    /// τ(S) = (T − χ S)/(k_c Vσ) (travel_column); 0 < χ < 1: the sand under the footprint is
+    /// compacted and carried down, not all pushed aside, so more than T − S of it is crossed
+    /// [-], (0, 1] (1: off, the column T − S)
+    double path_shortening = 1.0;
     void validate() const; ///< ParameterError naming the constant
 };
 
@@ -204,5 +209,10 @@ double footprint_dispersion(double kappa, double eta, double half_width, double 
 /// F_b = F0 + M v²/h_c + 2 M g.
 double reaches_slab_bound(double mass, double velocity, double entry_force, double compacted,
                           double g);
+
+/// The column the waves cross under a block at the penetration S [m] in a cushion T [m]
+/// thick (docs/model.md, "The returning wave's path"): T − χ S, never below 0 [m]; T − S at
+/// χ = 1 (bit for bit).
+double travel_column(double thickness, double penetration, double path_shortening);
 
 } // namespace rockshed::core
