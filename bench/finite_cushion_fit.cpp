@@ -306,15 +306,17 @@ double objective(const std::vector<Scene>& scenes, const core::FiniteCushionCons
 
 /// Nelder–Mead (bench/fit_tools.hpp) on (k_c, κ, λ, c_s, tan β_r, tan β_f) in log
 /// coordinates, the front's depth ratio ε_r too (log) when the start has one (> 0), the
-/// path's shortening χ too (logit) when the start has one below 1 (χ = 1: off); with
+/// path's shortening χ too (logit) when the start has one below 1 (χ = 1: off), the return's
+/// unspread share ψ too (logit) when the start has one above 0; with
 /// Eta = 1 also η (the footprint's spread of path lengths, when the start has one); with
 /// Phi = 1 also tan φ (the bearing's friction angle: a look, --fit-phi).
 template <std::size_t Eta, std::size_t Phi>
 core::FiniteCushionConstants fit(const std::vector<Scene>& scenes,
                                  core::FiniteCushionConstants start) {
-    using P = std::array<double, 8 + Eta + Phi>;
+    using P = std::array<double, 9 + Eta + Phi>;
     const bool rise = start.front_rise_ratio > 0.0;
     const bool chi = start.path_shortening < 1.0;
+    const bool psi = start.return_column_share > 0.0;
     const auto make = [&](const P& p) {
         core::FiniteCushionConstants k = start;
         k.travel_speed_ratio = std::exp(p[0]);
@@ -327,10 +329,12 @@ core::FiniteCushionConstants fit(const std::vector<Scene>& scenes,
             k.front_rise_ratio = std::min(0.5, std::exp(p[6]));
         if (chi) // χ in (0, 1): the logistic of p[7]
             k.path_shortening = std::max(1e-6, 1.0 / (1.0 + std::exp(-p[7])));
+        if (psi) // ψ in (0, 1): the logistic of p[8]
+            k.return_column_share = 1.0 / (1.0 + std::exp(-p[8]));
         if constexpr (Eta == 1)
-            k.footprint_spread = std::min(99.0, std::exp(p[8]));
+            k.footprint_spread = std::min(99.0, std::exp(p[9]));
         if constexpr (Phi == 1)
-            k.friction_angle = std::atan(std::exp(p[8 + Eta]));
+            k.friction_angle = std::atan(std::exp(p[9 + Eta]));
         return k;
     };
     P x0{};
@@ -339,12 +343,14 @@ core::FiniteCushionConstants fit(const std::vector<Scene>& scenes,
     x0[4] = std::log(std::tan(start.return_spread_angle));
     x0[5] = std::log(std::tan(start.flat_return_spread_angle));
     x0[6] = rise ? std::log(start.front_rise_ratio) : 0.0;
-    x0[7] = chi ? std::log(start.path_shortening / (1.0 - start.path_shortening)) : 0.0;
+    const auto logit = [](double x) { return std::log(x / (1.0 - x)); };
+    x0[7] = chi ? logit(start.path_shortening) : 0.0;
+    x0[8] = psi ? logit(start.return_column_share) : 0.0;
     if constexpr (Eta == 1)
-        x0[8] = std::log(start.footprint_spread);
+        x0[9] = std::log(start.footprint_spread);
     if constexpr (Phi == 1)
-        x0[8 + Eta] = std::log(std::tan(start.friction_angle));
-    return make(bench::nelder_mead<8 + Eta + Phi>(
+        x0[9 + Eta] = std::log(std::tan(start.friction_angle));
+    return make(bench::nelder_mead<9 + Eta + Phi>(
         [&](const P& p) { return objective(scenes, make(p)); }, x0, 0.25, 400, 1e-7));
 }
 
@@ -369,6 +375,26 @@ core::FiniteCushionConstants fit_layer_only(const std::vector<Scene>& scenes,
     };
     return make(bench::nelder_mead<1>([&](const P& p) { return objective(scenes, make(p)); },
                                       P{std::log(start.layer_stiffness_ratio)}, 0.5, 200, 1e-9));
+}
+
+/// The returning wave's two constants alone, the path's shortening χ and the unspread share ψ
+/// (Nelder–Mead, logit coordinates), the others the start's (--fit-return-only; docs/model.md,
+/// "The returning wave's path and amplitude").
+core::FiniteCushionConstants fit_return_only(const std::vector<Scene>& scenes,
+                                             core::FiniteCushionConstants start) {
+    using P = std::array<double, 2>;
+    const auto logistic = [](double x) { return 1.0 / (1.0 + std::exp(-x)); };
+    const auto logit = [](double x) { return std::log(x / (1.0 - x)); };
+    const auto make = [&](const P& p) {
+        core::FiniteCushionConstants k = start;
+        k.path_shortening = std::max(1e-6, logistic(p[0]));
+        k.return_column_share = logistic(p[1]);
+        return k;
+    };
+    const P x0{logit(std::min(start.path_shortening, 0.99)),
+               logit(std::max(start.return_column_share, 0.01))};
+    return make(bench::nelder_mead<2>([&](const P& p) { return objective(scenes, make(p)); }, x0,
+                                      0.5, 200, 1e-9));
 }
 
 /// tan β: the median over the scenes of the value that gives the DEM's 90 % radius.
@@ -418,12 +444,12 @@ std::string report(const std::vector<Scene>& scenes, const core::FiniteCushionCo
         "Constants: k_c = {:.3f}, kappa = {:.3f}, lambda = {:.2f} m, tan beta = {:.3f}, c_s = "
         "{:.3f}, zeta = {:.3f}, layer lag = {:.2f} round trips, tan beta_r = {:.3f}, phi = "
         "{:.1f} deg, c_b = {:.3f}, eps_m = {:.3f}, tan beta_f = {:.3f}, eps_r = {:.4f}, eta = "
-        "{:.3f}, chi = {:.3f}.\n\n",
+        "{:.3f}, chi = {:.3f}, psi = {:.3f}.\n\n",
         k.travel_speed_ratio, k.dispersion, k.damping_length, std::tan(k.spread_angle),
         k.layer_stiffness_ratio, k.compacted_fraction, k.layer_lag, std::tan(k.return_spread_angle),
         units::rad_to_deg(k.friction_angle), k.bearing_factor, k.bearing_mobilization,
         std::tan(k.flat_return_spread_angle), k.front_rise_ratio, k.footprint_spread,
-        k.path_shortening);
+        k.path_shortening, k.return_column_share);
     out +=
         fmt::format("| scene | Π | in range | regime | DEM F_f [{0}] | model F_f [{0}] | err [%] | "
                     "DEM F_t [{0}] | model F_t [{0}] | err [%] | F_t/F_f DEM | F_t/F_f model | "
@@ -503,10 +529,10 @@ int main(int argc, char** argv) {
     std::string path2d = std::string(ROCKSHED_SOURCE_DIR) + "/docs/slab/scenes.csv";
     std::string path3d, out_md, dump_id;
     bool do_fit = false, plausibility = false, fit3d_layer_only = false, fit_phi = false,
-         skip2d = false;
+         skip2d = false, fit_return = false;
     double cs2 = -1.0, kappa = -1.0, eta2 = -1.0, eta3 = -1.0, lag = -1.0, phi2 = -1.0, phi3 = -1.0,
            cb = -1.0, eps = -1.0;
-    double rise2 = -1.0, rise3 = -1.0, chi2 = -1.0, chi3 = -1.0;
+    double rise2 = -1.0, rise3 = -1.0, chi2 = -1.0, chi3 = -1.0, psi2 = -1.0, psi3 = -1.0;
     app.add_option("--scenes2d", path2d, "the 2D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--scenes3d", path3d, "the 3D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--dump", dump_id,
@@ -536,7 +562,10 @@ int main(int argc, char** argv) {
     };
     per_dimension("rise", "front's depth ratio ε_r (0: off) for a look", rise2, rise3);
     per_dimension("chi", "path's shortening χ (1: off; < 1: fitted with --fit)", chi2, chi3);
+    per_dimension("psi", "return's unspread share ψ (0: off; > 0: fitted with --fit)", psi2, psi3);
     app.add_flag("--skip-2d", skip2d, "only the 3D study (a look; not with --out)");
+    app.add_flag("--fit-return-only", fit_return,
+                 "with --fit: fit only χ and ψ (the returning wave), the others as they are");
     app.add_flag("--fit-phi", fit_phi, "with --fit: fit the friction angle φ too (a look)");
     CLI11_PARSE(app, argc, argv);
     if (skip2d && !out_md.empty()) {
@@ -570,19 +599,25 @@ int main(int argc, char** argv) {
             const double chi = dim == core::Dimension::Plane2D ? chi2 : chi3;
             if (chi >= 0.0)
                 k.path_shortening = chi;
+            const double psi = dim == core::Dimension::Plane2D ? psi2 : psi3;
+            if (psi >= 0.0)
+                k.return_column_share = psi;
             if (do_fit) {
                 const bool layer_only = dim == core::Dimension::Axisymmetric3D && fit3d_layer_only;
-                k = layer_only ? fit_layer_only(scenes, k) : fit_all(scenes, k, fit_phi);
-                k.spread_angle = std::atan(fit_spread(scenes, k));
+                k = layer_only   ? fit_layer_only(scenes, k)
+                    : fit_return ? fit_return_only(scenes, k)
+                                 : fit_all(scenes, k, fit_phi);
+                if (!fit_return)
+                    k.spread_angle = std::atan(fit_spread(scenes, k));
                 fmt::print(
                     "{}: fit objective {:.5f}; k_c {:.6g} kappa {:.6g} lambda {:.6g} c_s {:.6g} "
                     "tan beta {:.6g} tan beta_r {:.6g} phi {:.4g} deg tan beta_f {:.6g} eps_r "
-                    "{:.6g} eta {:.6g} chi {:.6g}\n",
+                    "{:.6g} eta {:.6g} chi {:.6g} psi {:.6g}\n",
                     title, objective(scenes, k), k.travel_speed_ratio, k.dispersion,
                     k.damping_length, k.layer_stiffness_ratio, std::tan(k.spread_angle),
                     std::tan(k.return_spread_angle), units::rad_to_deg(k.friction_angle),
                     std::tan(k.flat_return_spread_angle), k.front_rise_ratio, k.footprint_spread,
-                    k.path_shortening);
+                    k.path_shortening, k.return_column_share);
             } else
                 fmt::print("{}: objective {:.5f}\n", title, objective(scenes, k));
             if (!dump_id.empty())

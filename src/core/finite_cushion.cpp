@@ -62,6 +62,10 @@ void FiniteCushionConstants::validate() const {
     check_constant("bearing_mobilization", bearing_mobilization, 0.0, 10.0, true);
     check_constant("front_rise_ratio", front_rise_ratio, 0.0, 1.0, true);
     check_constant("footprint_spread", footprint_spread, 0.0, 100.0, true);
+    if (!(return_column_share >= 0.0 && return_column_share <= 1.0))
+        throw ParameterError("return_column_share", "finite-cushion constant return_column_share = " +
+                                                        num(return_column_share) +
+                                                        " must be in [0, 1]");
     if (!(path_shortening > 0.0 && path_shortening <= 1.0))
         throw ParameterError("path_shortening", "finite-cushion constant path_shortening = " +
                                                     num(path_shortening) + " must be in (0, 1]");
@@ -106,6 +110,10 @@ FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
         c.flat_return_spread_angle = std::atan(0.488829); // β_f
         c.spread_angle = std::atan(1.03816);              // β (median of the scenes' 90 % radii)
         c.layer_stiffness_ratio = 0.0289236;              // c_s
+        // The returning wave (docs/model.md, "The returning wave's path and amplitude"):
+        // fitted alone, the other constants held (finite_cushion_fit --fit --fit-return-only)
+        c.path_shortening = 0.581403;     // χ: the share of S off the waves' path
+        c.return_column_share = 0.385853; // ψ: the flat face's unspread share of the return
     }
     return c;
 }
@@ -230,6 +238,12 @@ double travel_column(double thickness, double penetration, double path_shortenin
     return std::max(thickness - path_shortening * penetration, 0.0);
 }
 
+double returning_share_with_column(double spread_share, double column_share) {
+    // The share that comes back along the column under the face is not spread on the way:
+    // the spread share φ never falls below it (ψ = 0: φ ≥ 0 itself, exact)
+    return std::max(spread_share, column_share);
+}
+
 double reaches_slab_bound(double mass, double velocity, double entry_force, double compacted,
                           double g) {
     // ½ (F_b − F0) h_c = ½ M v² + M g h_c, the F0 h_c work left out (so an upper bound of a
@@ -321,7 +335,8 @@ class FiniteColumn {
           lag_round_trips_(d.constants.layer_lag), dt_(dt),
           speed_(d.constants.travel_speed_ratio * d.model.wave_speed),
           lag_total_(tau0 - kernel.delay), shortening_(d.constants.path_shortening),
-          column_top_(T_ / shortening_), down_(kernel.delay, kernel.lag_time, dt, steps + 1),
+          column_top_(T_ / shortening_), column_share_(d.constants.return_column_share),
+          down_(kernel.delay, kernel.lag_time, dt, steps + 1),
           static_(kernel.delay, kernel.lag_time, dt, steps + 1),
           up_(kernel.delay, kernel.lag_time, dt, steps + 1), v_(d.model.impact_velocity) {
         const double cb = d.constants.bearing_factor;
@@ -555,7 +570,7 @@ class FiniteColumn {
         const double f = dim_ == Dimension::Plane2D ? r0 : r0 * r0;
         const double s = 2.0 * std::max(T_ - depth, 0.0) *
                          (tan_beta_ + f * (tan_beta_flat_ - tan_beta_)); // down and back
-        return share_(radius, s) * raw;
+        return returning_share_with_column(share_(radius, s), column_share_ * f) * raw;
     }
 
     const BlockProfile& profile_;
@@ -565,6 +580,7 @@ class FiniteColumn {
     double inverse_speed_ = 1.0 / speed_;        ///< 1/(k_c Vσ) [s/m]
     double shortening_;  ///< χ, the share of S off the waves' path [-]
     double column_top_;  ///< T/χ: delay_steps's column (T/χ − S) χ [m]
+    double column_share_; ///< ψ, the return's unspread share [-]
     double delay_scale_ = 0.0, lag_steps_ = 0.0; ///< set_delay_scale's, for the step dt_
     bool layer_ = E_ > 0.0;           ///< the layer reacts (c_s > 0): else R_s = 0 throughout
     bool bearing_on_ = false;         ///< the bearing resistance acts (c_b > 0)

@@ -43,6 +43,16 @@ core::ImpactModel cap_scene(double T) {
     return m;
 }
 
+/// A flat 3D block like the 3D DEM study's 2 t one (D = 1 m, 19.8 m/s; its cushion's ρ and
+/// loading Vσ) on T [m].
+core::ImpactModel dem_flat_3d(double T) {
+    core::ImpactModel m = test::paper_scene(core::BlockProfile::flat(1.0, 0.025));
+    m.block.dimension = core::Dimension::Axisymmetric3D;
+    m.density = 1700.0, m.wave_speed = 73.0, m.mass = 2000.0, m.impact_velocity = 19.8;
+    m.thickness = T;
+    return m;
+}
+
 /// ∫₀^x −ln(1 − u) du = (1 − x) ln(1 − x) + x: the work of the log layer per E_L A' T.
 double layer_work(double x) {
     return (1.0 - x) * std::log1p(-x) + x;
@@ -295,25 +305,19 @@ TEST_SUITE("core/finite_cushion") {
         CHECK(core::travel_column(0.9, 1.2, 1.0) == 0.0);
     }
 
-    TEST_CASE("the path's shortening χ: off changes nothing; F_t starts when T − χ S is crossed") {
-        // A flat 3D block like the DEM's (2 t, D = 1 m, 19.8 m/s on 0.9 m). χ = 1 is the
-        // default: the run is the calibrated one to the last digit. With χ < 1 the kernels'
-        // pure delay is τ(S) − 2 κ τ(0), τ(S) = (T − χ S)/(k_c Vσ): F_t is exactly 0 until
+    TEST_CASE("the path's shortening χ: F_t starts when T − χ S is crossed, the return later") {
+        // A flat 3D block like the DEM's (2 t, D = 1 m, 19.8 m/s on 0.9 m), without the
+        // return's floor ψ. The defaults are off (χ = 1, ψ = 0). The kernels' pure delay is
+        // τ(S) − 2 κ τ(0), τ(S) = (T − χ S)/(k_c Vσ): F_t is exactly 0 until
         // t = τ(S(t)) − 2 κ τ(0), so its first non-zero sample lies within two steps of that
-        // time on the run's own S(t); and the second wave comes later than with χ = 1.
+        // time on the run's own S(t); and the second wave comes later with χ = 0.3 than at 1.
+        CHECK(core::FiniteCushionConstants{}.path_shortening == 1.0);
+        CHECK(core::FiniteCushionConstants{}.return_column_share == 0.0);
         core::FiniteCushionConstants k =
             core::calibrated_finite_cushion_constants(core::Dimension::Axisymmetric3D);
-        core::ImpactModel m = test::paper_scene(core::BlockProfile::flat(1.0, 0.025));
-        m.block.dimension = core::Dimension::Axisymmetric3D;
-        m.density = 1700.0, m.wave_speed = 73.0, m.mass = 2000.0, m.impact_velocity = 19.8;
-        m.thickness = 0.9;
-        core::FiniteCushionConstants off = k;
-        off.path_shortening = 1.0;
-        const core::FiniteCushionResult r0 = run(m, k, 20.0, true), r1 = run(m, off, 20.0, true);
-        CHECK(r1.peak_block_force == r0.peak_block_force);
-        CHECK(r1.peak_transmitted_force == r0.peak_transmitted_force);
-        CHECK(r1.second_wave_time == r0.second_wave_time);
-        CHECK(r1.steps == r0.steps);
+        k.path_shortening = 1.0, k.return_column_share = 0.0;
+        const core::ImpactModel m = dem_flat_3d(0.9);
+        const core::FiniteCushionResult r0 = run(m, k, 20.0, true);
         const double speed = k.travel_speed_ratio * m.wave_speed, tau0 = m.thickness / speed;
         for (const double chi : {1.0, 0.3}) {
             core::FiniteCushionConstants kc = k;
@@ -337,6 +341,43 @@ TEST_SUITE("core/finite_cushion") {
         REQUIRE(r3.second_wave_found);
         // the return's path is longer by 2 (1 − χ) S: at S ≈ 0.2 m, some 3 ms
         CHECK(r3.second_wave_time > r0.second_wave_time + 1e-3);
+    }
+
+    TEST_CASE("returning_share_with_column: the spread share with the unspread one as a floor") {
+        CHECK(core::returning_share_with_column(0.23, 0.0) == 0.23);
+        CHECK(core::returning_share_with_column(0.0, 0.0) == 0.0);
+        CHECK(core::returning_share_with_column(0.05, 0.386) == 0.386);
+        CHECK(core::returning_share_with_column(0.5, 0.386) == 0.5);
+        CHECK(core::returning_share_with_column(0.05, 1.0) == 1.0); // the 1D column
+    }
+
+    TEST_CASE("the return's floor ψ: a cap unchanged, a flat block's second wave on 1.5 m") {
+        // ψ acts through the flat face's share f of the footprint: a cap (f = 0) is unchanged
+        // to the last digit. The flat 2 t block of the 3D study on 1.5 m: its return, spread
+        // over 2 (T − S) tan β_f ≈ 1.2 m against a 0.5 m radius, lifts F_f by under 1 % of
+        // its peak without ψ (no second wave, the rule asks 10 %); with the calibrated floor
+        // the DEM's second wave (at 43.1 ms on the DEM's cushion) is found, after the first
+        // round trip 2 (T − χ S)/(k_c Vσ) past the first peak and before two.
+        core::FiniteCushionConstants k =
+            core::calibrated_finite_cushion_constants(core::Dimension::Axisymmetric3D);
+        REQUIRE(k.return_column_share > 0.0);
+        core::FiniteCushionConstants off = k;
+        off.return_column_share = 0.0;
+        core::ImpactModel cap = cap_scene(1.5);
+        cap.block.dimension = core::Dimension::Axisymmetric3D;
+        const core::FiniteCushionResult c0 = run(cap, off), c1 = run(cap, k);
+        CHECK(c1.peak_block_force == c0.peak_block_force);
+        CHECK(c1.peak_transmitted_force == c0.peak_transmitted_force);
+        CHECK(c1.penetration == c0.penetration);
+        const core::ImpactModel flat = dem_flat_3d(1.5);
+        const core::FiniteCushionResult f0 = run(flat, off, 20.0, true), f1 = run(flat, k, 20.0, true);
+        CHECK_FALSE(f0.second_wave_found);
+        REQUIRE(f1.second_wave_found);
+        const double trip = 2.0 * core::travel_column(1.5, f1.penetration, k.path_shortening) /
+                            (k.travel_speed_ratio * flat.wave_speed);
+        CHECK(f1.second_wave_time > f1.time_to_peak_block_force + trip);
+        CHECK(f1.second_wave_time < f1.time_to_peak_block_force + 2.0 * trip);
+        CHECK(f1.second_wave_peak_force < f1.peak_block_force);
     }
 
     TEST_CASE("a flat face: the peak at first contact is ρ Vσ D v0, whatever T") {
@@ -732,6 +773,10 @@ TEST_SUITE("core/finite_cushion") {
             d.constants.path_shortening = chi;
             CHECK_THROWS_WITH_AS(core::simulate_finite_cushion(d, fw),
                                  doctest::Contains("path_shortening"), ParameterError);
+            d.constants = calibrated2d();
+            d.constants.return_column_share = chi > 1.0 ? chi : chi - 0.5; // 1.5, −0.5
+            CHECK_THROWS_WITH_AS(core::simulate_finite_cushion(d, fw),
+                                 doctest::Contains("return_column_share"), ParameterError);
         }
     }
 }

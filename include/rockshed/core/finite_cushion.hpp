@@ -78,6 +78,10 @@ struct FiniteCushionConstants {
     /// compacted and carried down, not all pushed aside, so more than T − S of it is crossed
     /// [-], (0, 1] (1: off, the column T − S)
     double path_shortening = 1.0;
+    /// ψ: the share of the returning wave that comes back onto a flat face unspread (the sand
+    /// column under the face), a floor to the spread share: φ_eff = max(φ_r, ψ f), f the flat
+    /// face's share of the footprint (returning_share_with_column) [-], [0, 1] (0: off, φ_r)
+    double return_column_share = 0.0;
     void validate() const; ///< ParameterError naming the constant
 };
 
@@ -211,8 +215,14 @@ double reaches_slab_bound(double mass, double velocity, double entry_force, doub
                           double g);
 
 /// The column the waves cross under a block at the penetration S [m] in a cushion T [m]
-/// thick (docs/model.md, "The returning wave's path"): T − χ S, never below 0 [m]; T − S at
+/// thick (docs/model.md, "The returning wave's path and amplitude"): T − χ S, never below 0 [m]; T − S at
 /// χ = 1 (bit for bit).
 double travel_column(double thickness, double penetration, double path_shortening);
+
+/// The share of the returning wave that meets the footprint (docs/model.md, "The returning
+/// wave's path and amplitude"): max(φ, ψ), φ the spread share (returning_share's) and ψ the
+/// share that comes back unspread (the model passes ψ f) [-]; φ itself at ψ = 0 (bit for
+/// bit), 1 at ψ = 1 (the 1D column: the whole reflected wave back on the face).
+double returning_share_with_column(double spread_share, double column_share);
 
 } // namespace rockshed::core
