@@ -570,7 +570,9 @@ class FiniteColumn {
         const double f = dim_ == Dimension::Plane2D ? r0 : r0 * r0;
         const double s = 2.0 * std::max(T_ - depth, 0.0) *
                          (tan_beta_ + f * (tan_beta_flat_ - tan_beta_)); // down and back
-        return returning_share_with_column(share_(radius, s), column_share_ * f) * raw;
+        const double phi = share_(radius, s);
+        // the floor only where it can act (ψ > 0 and a flat face): nothing more otherwise
+        return (floor_on_ ? returning_share_with_column(phi, column_share_ * f) : phi) * raw;
     }
 
     const BlockProfile& profile_;
@@ -598,6 +600,7 @@ class FiniteColumn {
     double S_ = 0.0, v_, P_ = 0.0, R_ = 0.0;
     Contact here_ = contact_at(0.0);    ///< the contact at S_ (kept with S_)
     double flat_radius_ = here_.radius; ///< the flat face's half-width (radius) at S = 0 [m]
+    bool floor_on_ = column_share_ > 0.0 && flat_radius_ > 0.0; ///< ψ acts (a flat face)
 };
 
 void check_inputs(const FiniteCushionDefinition& d, const ImpactSummary& fw) {
