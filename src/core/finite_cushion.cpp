@@ -63,9 +63,9 @@ void FiniteCushionConstants::validate() const {
     check_constant("front_rise_ratio", front_rise_ratio, 0.0, 1.0, true);
     check_constant("footprint_spread", footprint_spread, 0.0, 100.0, true);
     if (!(return_column_share >= 0.0 && return_column_share <= 1.0))
-        throw ParameterError("return_column_share", "finite-cushion constant return_column_share = " +
-                                                        num(return_column_share) +
-                                                        " must be in [0, 1]");
+        throw ParameterError("return_column_share",
+                             "finite-cushion constant return_column_share = " +
+                                 num(return_column_share) + " must be in [0, 1]");
     if (!(path_shortening > 0.0 && path_shortening <= 1.0))
         throw ParameterError("path_shortening", "finite-cushion constant path_shortening = " +
                                                     num(path_shortening) + " must be in (0, 1]");
@@ -580,9 +580,9 @@ class FiniteColumn {
     double c_, E_, T_, g_, inverse_mass_, mass_, amplitude_, tan_beta_, tan_beta_flat_,
         lag_round_trips_, dt_, speed_, lag_total_;
     double inverse_speed_ = 1.0 / speed_;        ///< 1/(k_c Vσ) [s/m]
-    double shortening_;  ///< χ, the share of S off the waves' path [-]
-    double column_top_;  ///< T/χ: delay_steps's column (T/χ − S) χ [m]
-    double column_share_; ///< ψ, the return's unspread share [-]
+    double shortening_;                          ///< χ, the share of S off the waves' path [-]
+    double column_top_;                          ///< T/χ: delay_steps's column (T/χ − S) χ [m]
+    double column_share_;                        ///< ψ, the return's unspread share [-]
     double delay_scale_ = 0.0, lag_steps_ = 0.0; ///< set_delay_scale's, for the step dt_
     bool layer_ = E_ > 0.0;           ///< the layer reacts (c_s > 0): else R_s = 0 throughout
     bool bearing_on_ = false;         ///< the bearing resistance acts (c_b > 0)

@@ -323,8 +323,9 @@ TEST_SUITE("core/finite_cushion") {
             core::FiniteCushionConstants kc = k;
             kc.path_shortening = chi;
             const core::FiniteCushionResult r = run(m, kc, 20.0, true);
-            const auto first = std::find_if(r.waveform.begin(), r.waveform.end(),
-                                            [](const auto& s) { return s.transmitted_force > 0.0; });
+            const auto first =
+                std::find_if(r.waveform.begin(), r.waveform.end(),
+                             [](const auto& s) { return s.transmitted_force > 0.0; });
             REQUIRE(first != r.waveform.end());
             REQUIRE(first != r.waveform.begin());
             const double dt = first->time - (first - 1)->time;
@@ -370,7 +371,8 @@ TEST_SUITE("core/finite_cushion") {
         CHECK(c1.peak_transmitted_force == c0.peak_transmitted_force);
         CHECK(c1.penetration == c0.penetration);
         const core::ImpactModel flat = dem_flat_3d(1.5);
-        const core::FiniteCushionResult f0 = run(flat, off, 20.0, true), f1 = run(flat, k, 20.0, true);
+        const core::FiniteCushionResult f0 = run(flat, off, 20.0, true),
+                                        f1 = run(flat, k, 20.0, true);
         CHECK_FALSE(f0.second_wave_found);
         REQUIRE(f1.second_wave_found);
         const double trip = 2.0 * core::travel_column(1.5, f1.penetration, k.path_shortening) /

@@ -215,8 +215,8 @@ double reaches_slab_bound(double mass, double velocity, double entry_force, doub
                           double g);
 
 /// The column the waves cross under a block at the penetration S [m] in a cushion T [m]
-/// thick (docs/model.md, "The returning wave's path and amplitude"): T − χ S, never below 0 [m]; T − S at
-/// χ = 1 (bit for bit).
+/// thick (docs/model.md, "The returning wave's path and amplitude"): T − χ S, never below
+/// 0 [m]; T − S at χ = 1 (bit for bit).
 double travel_column(double thickness, double penetration, double path_shortening);
 
 /// The share of the returning wave that meets the footprint (docs/model.md, "The returning
