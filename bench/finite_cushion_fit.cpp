@@ -377,8 +377,9 @@ core::FiniteCushionConstants fit_layer_only(const std::vector<Scene>& scenes,
                                       P{std::log(start.layer_stiffness_ratio)}, 0.5, 200, 1e-9));
 }
 
-/// The returning wave's two constants alone, the path's shortening χ and the unspread share ψ
-/// (Nelder–Mead, logit coordinates), the others the start's (--fit-return-only; docs/model.md,
+/// The returning wave's two constants alone, the path's shortening χ (when the start has it
+/// below 1) and the unspread share ψ (Nelder–Mead, logit coordinates), the others the start's
+/// (--fit-return-only; docs/model.md,
 /// "The returning wave's path and amplitude").
 core::FiniteCushionConstants fit_return_only(const std::vector<Scene>& scenes,
                                              core::FiniteCushionConstants start) {
@@ -387,7 +388,8 @@ core::FiniteCushionConstants fit_return_only(const std::vector<Scene>& scenes,
     const auto logit = [](double x) { return std::log(x / (1.0 - x)); };
     const auto make = [&](const P& p) {
         core::FiniteCushionConstants k = start;
-        k.path_shortening = std::max(1e-6, logistic(p[0]));
+        // χ stays off (1) when the start has it off: then ψ alone is fitted
+        k.path_shortening = start.path_shortening < 1.0 ? std::max(1e-6, logistic(p[0])) : 1.0;
         k.return_column_share = logistic(p[1]);
         return k;
     };

@@ -110,10 +110,10 @@ FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
         c.flat_return_spread_angle = std::atan(0.488829); // β_f
         c.spread_angle = std::atan(1.03816);              // β (median of the scenes' 90 % radii)
         c.layer_stiffness_ratio = 0.0289236;              // c_s
-        // The returning wave (docs/model.md, "The returning wave's path and amplitude"):
-        // fitted alone, the other constants held (finite_cushion_fit --fit --fit-return-only)
-        c.path_shortening = 0.581403;     // χ: the share of S off the waves' path
-        c.return_column_share = 0.385853; // ψ: the flat face's unspread share of the return
+        // The returning wave's χ and ψ stay off (docs/model.md, "The returning wave's path and
+        // amplitude": the fitted χ = 0.581, ψ = 0.386 take thin-cushion strikes to the bound)
+        c.path_shortening = 1.0;     // χ: off
+        c.return_column_share = 0.0; // ψ: off
     }
     return c;
 }
