@@ -313,13 +313,20 @@ enum class Freed {
     OnRequest, ///< when asked for (a look: --free NAME, --fit-phi)
 };
 
-/// One fitted coordinate: a constant, searched in log coordinates (an angle: log tan), its
-/// value capped above (an angle: below π/2 by construction).
+/// How a constant is searched: its coordinate p and the value it sets.
+enum class Axis {
+    Log,    ///< p = ln x, x > 0 (capped above)
+    LogTan, ///< an angle in (0, π/2): p = ln tan x
+    Logit,  ///< a share in (0, 1): p = ln(x/(1 − x)), x = 1/(1 + e^{−p}) (floored at 1e-6)
+};
+
+/// One fitted coordinate: a constant, its axis, its cap and the value that turns its term off.
 struct FitCoordinate {
     const char* name;                               ///< as --fit prints it (angles: tan name)
     double core::FiniteCushionConstants::*constant; ///< the member it sets
-    bool angle;                                     ///< fitted as log tan, else log
-    double cap;                                     ///< the largest value taken (not for angles)
+    Axis axis;
+    double cap; ///< the largest value taken (Log only)
+    double off; ///< the value at which its term is off (WhenOn, OnRequest: freed if not it)
     Freed freed;
 };
 
@@ -328,19 +335,21 @@ struct FitCoordinate {
 using K = core::FiniteCushionConstants;
 constexpr double kNoCap = std::numeric_limits<double>::infinity();
 const FitCoordinate kFitCoordinates[] = {
-    {"k_c", &K::travel_speed_ratio, false, kNoCap, Freed::Always},
-    {"kappa", &K::dispersion, false, 0.49, Freed::Always},
-    {"lambda", &K::damping_length, false, 1e5, Freed::Always},
-    {"c_s", &K::layer_stiffness_ratio, false, kNoCap, Freed::Always},
-    {"beta_r", &K::return_spread_angle, true, 0.0, Freed::Always},
-    {"beta_f", &K::flat_return_spread_angle, true, 0.0, Freed::Always},
-    {"eps_r", &K::front_rise_ratio, false, 0.5, Freed::WhenOn},
-    {"n_edge", &K::subsonic_edge_exponent, false, 9.0, Freed::WhenOn},
-    {"eps_w", &K::wall_reflection_excess, false, 0.99, Freed::WhenOn},
-    {"eta", &K::footprint_spread, false, 99.0, Freed::WhenOn},
-    {"n_a", &K::flight_delay, false, 99.0, Freed::OnRequest},
-    {"n_f", &K::flight_round_trips, false, 99.0, Freed::OnRequest},
-    {"phi", &K::friction_angle, true, 0.0, Freed::OnRequest},
+    {"k_c", &K::travel_speed_ratio, Axis::Log, kNoCap, 0.0, Freed::Always},
+    {"kappa", &K::dispersion, Axis::Log, 0.49, 0.0, Freed::Always},
+    {"lambda", &K::damping_length, Axis::Log, 1e5, 0.0, Freed::Always},
+    {"c_s", &K::layer_stiffness_ratio, Axis::Log, kNoCap, 0.0, Freed::Always},
+    {"beta_r", &K::return_spread_angle, Axis::LogTan, 0.0, 0.0, Freed::Always},
+    {"beta_f", &K::flat_return_spread_angle, Axis::LogTan, 0.0, 0.0, Freed::Always},
+    {"eps_r", &K::front_rise_ratio, Axis::Log, 0.5, 0.0, Freed::WhenOn},
+    {"n_edge", &K::subsonic_edge_exponent, Axis::Log, 9.0, 0.0, Freed::WhenOn},
+    {"eps_w", &K::wall_reflection_excess, Axis::Log, 0.99, 0.0, Freed::WhenOn},
+    {"chi", &K::path_shortening, Axis::Logit, 0.0, 1.0, Freed::WhenOn},
+    {"psi", &K::return_column_share, Axis::Logit, 0.0, 0.0, Freed::WhenOn},
+    {"eta", &K::footprint_spread, Axis::Log, 99.0, 0.0, Freed::WhenOn},
+    {"n_a", &K::flight_delay, Axis::Log, 99.0, 0.0, Freed::OnRequest},
+    {"n_f", &K::flight_round_trips, Axis::Log, 99.0, 0.0, Freed::OnRequest},
+    {"phi", &K::friction_angle, Axis::LogTan, 0.0, 0.0, Freed::OnRequest},
 };
 
 /// Nelder–Mead (bench/fit_tools.hpp) from `start` on the coordinates of kFitCoordinates that
@@ -354,19 +363,38 @@ core::FiniteCushionConstants fit_all(const std::vector<Scene>& scenes,
     for (const FitCoordinate& c : kFitCoordinates)
         if (!held.count(c.name) &&
             (c.freed == Freed::Always ||
-             (start.*c.constant > 0.0 &&
-              (c.freed == Freed::WhenOn || requested.count(c.name)))))
+             (start.*c.constant != c.off && (c.freed == Freed::WhenOn || requested.count(c.name)))))
             free.push_back(&c);
+    const auto value = [](const FitCoordinate& c, double p) {
+        switch (c.axis) {
+        case Axis::LogTan:
+            return std::atan(std::exp(p));
+        case Axis::Logit:
+            return std::max(1e-6, 1.0 / (1.0 + std::exp(-p)));
+        default:
+            return std::min(c.cap, std::exp(p));
+        }
+    };
+    const auto coordinate = [](const FitCoordinate& c, double x) {
+        switch (c.axis) {
+        case Axis::LogTan:
+            return std::log(std::tan(x));
+        case Axis::Logit:
+            x = std::clamp(x, 0.01, 0.99);
+            return std::log(x / (1.0 - x));
+        default:
+            return std::log(x);
+        }
+    };
     const auto make = [&](const bench::Point& p) {
         core::FiniteCushionConstants k = start;
         for (std::size_t i = 0; i < free.size(); ++i)
-            k.*free[i]->constant =
-                free[i]->angle ? std::atan(std::exp(p[i])) : std::min(free[i]->cap, std::exp(p[i]));
+            k.*free[i]->constant = value(*free[i], p[i]);
         return k;
     };
     bench::Point x0;
     for (const FitCoordinate* c : free)
-        x0.push_back(std::log(c->angle ? std::tan(start.*c->constant) : start.*c->constant));
+        x0.push_back(coordinate(*c, start.*c->constant));
     return make(bench::nelder_mead(
         [&](const bench::Point& p) { return objective(scenes, make(p)); }, x0, 0.25, 400, 1e-7));
 }
@@ -443,12 +471,14 @@ std::string report(const std::vector<Scene>& scenes, const core::FiniteCushionCo
         "Constants: k_c = {:.3f}, kappa = {:.3f}, lambda = {:.2f} m, tan beta = {:.3f}, c_s = "
         "{:.3f}, zeta = {:.3f}, layer lag = {:.2f} round trips, tan beta_r = {:.3f}, phi = "
         "{:.1f} deg, c_b = {:.3f}, eps_m = {:.3f}, tan beta_f = {:.3f}, eps_r = {:.4f}, eta = "
-        "{:.3f}, n_edge = {:.3f}, eps_w = {:.3f}, flight n_a = {:.2f}, n_f = {:.2f} round trips.\n\n",
+        "{:.3f}, n_edge = {:.3f}, eps_w = {:.3f}, flight n_a = {:.2f}, n_f = {:.2f} round "
+        "trips, chi = {:.3f}, psi = {:.3f}.\n\n",
         k.travel_speed_ratio, k.dispersion, k.damping_length, std::tan(k.spread_angle),
         k.layer_stiffness_ratio, k.compacted_fraction, k.layer_lag, std::tan(k.return_spread_angle),
         units::rad_to_deg(k.friction_angle), k.bearing_factor, k.bearing_mobilization,
         std::tan(k.flat_return_spread_angle), k.front_rise_ratio, k.footprint_spread,
-        k.subsonic_edge_exponent, k.wall_reflection_excess, k.flight_delay, k.flight_round_trips);
+        k.subsonic_edge_exponent, k.wall_reflection_excess, k.flight_delay, k.flight_round_trips,
+        k.path_shortening, k.return_column_share);
     out +=
         fmt::format("| scene | Π | in range | regime | DEM F_f [{0}] | model F_f [{0}] | err [%] | "
                     "DEM F_t [{0}] | model F_t [{0}] | err [%] | F_t/F_f DEM | F_t/F_f model | "
@@ -528,11 +558,11 @@ int main(int argc, char** argv) {
     std::string path2d = std::string(ROCKSHED_SOURCE_DIR) + "/docs/slab/scenes.csv";
     std::string path3d, out_md, dump_id;
     bool do_fit = false, plausibility = false, fit3d_layer_only = false, fit_phi = false,
-         skip2d = false, hold_edge = false, fit_flight = false;
+         skip2d = false, hold_edge = false, fit_flight = false, fit_return = false;
     double cs2 = -1.0, kappa = -1.0, eta2 = -1.0, eta3 = -1.0, lag = -1.0, phi2 = -1.0, phi3 = -1.0,
            cb = -1.0, eps = -1.0;
     double rise2 = -1.0, rise3 = -1.0, edge2 = -1.0, edge3 = -1.0, wall2 = -1.0, wall3 = -1.0;
-    double delay3 = -1.0, trips3 = -1.0;
+    double chi2 = -1.0, chi3 = -1.0, psi2 = -1.0, psi3 = -1.0, delay3 = -1.0, trips3 = -1.0;
     app.add_option("--scenes2d", path2d, "the 2D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--scenes3d", path3d, "the 3D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--dump", dump_id,
@@ -554,18 +584,19 @@ int main(int argc, char** argv) {
     app.add_option("--phi3d", phi3, "override the 3D bearing's friction angle [deg] for a look");
     app.add_option("--cb", cb, "override the bearing factor c_b (2D and 3D; 0: off) for a look");
     app.add_option("--eps", eps, "override the bearing's mobilization S/B (2D and 3D) for a look");
-    app.add_option("--rise2d", rise2,
-                   "override the 2D front's depth ratio ε_r (0: off) for a look");
-    app.add_option("--rise3d", rise3,
-                   "override the 3D front's depth ratio ε_r (0: off) for a look");
-    app.add_option("--edge2d", edge2,
-                   "override the 2D subsonic edge's exponent n (0: off; > 0: fitted with --fit)");
-    app.add_option("--edge3d", edge3,
-                   "override the 3D subsonic edge's exponent n (0: off; > 0: fitted with --fit)");
-    app.add_option("--wall2d", wall2,
-                   "override the 2D slab's reflection excess ε_w (0: off; > 0: fitted with --fit)");
-    app.add_option("--wall3d", wall3,
-                   "override the 3D slab's reflection excess ε_w (0: off; > 0: fitted with --fit)");
+    // One override per dimension: --NAME2d and --NAME3d
+    const auto per_dimension = [&app](const std::string& name, const std::string& what,
+                                      double& two_d, double& three_d) {
+        app.add_option("--" + name + "2d", two_d, "override the 2D " + what);
+        app.add_option("--" + name + "3d", three_d, "override the 3D " + what);
+    };
+    per_dimension("rise", "front's depth ratio ε_r (0: off) for a look", rise2, rise3);
+    per_dimension("edge", "subsonic edge's exponent n (0: off; > 0: fitted with --fit)", edge2,
+                  edge3);
+    per_dimension("wall", "slab's reflection excess ε_w (0: off; > 0: fitted with --fit)", wall2,
+                  wall3);
+    per_dimension("chi", "path's shortening χ (1: off; < 1: fitted with --fit)", chi2, chi3);
+    per_dimension("psi", "return's unspread share ψ (0: off; > 0: fitted with --fit)", psi2, psi3);
     app.add_flag("--hold-edge", hold_edge,
                  "with --fit: keep the subsonic edge's n as given (measured on the waveforms)");
     app.add_option("--flight-delay3d", delay3,
@@ -576,6 +607,8 @@ int main(int argc, char** argv) {
     app.add_flag("--skip-2d", skip2d, "only the 3D study (a look; not with --out)");
     app.add_flag("--fit-flight", fit_flight,
                  "with --fit: fit the cushion flight's n_a and n_f too, when on (a look)");
+    app.add_flag("--fit-return-only", fit_return,
+                 "with --fit: fit only χ and ψ (the returning wave), the others as they are");
     app.add_flag("--fit-phi", fit_phi, "with --fit: fit the friction angle φ too (a look)");
     std::vector<std::string> names, free_names, hold_names, only_names;
     for (const FitCoordinate& c : kFitCoordinates)
@@ -596,6 +629,8 @@ int main(int argc, char** argv) {
         held.insert("n_edge");
     if (fit_flight)
         requested.insert({"n_a", "n_f"});
+    if (fit_return)
+        only_names.insert(only_names.end(), {"chi", "psi"});
     if (!only_names.empty()) {
         requested.insert(only_names.begin(), only_names.end());
         for (const std::string& n : names)
@@ -640,14 +675,22 @@ int main(int argc, char** argv) {
                 k.flight_delay = delay3;
             if (dim == core::Dimension::Axisymmetric3D && trips3 >= 0.0)
                 k.flight_round_trips = trips3;
+            const double chi = dim == core::Dimension::Plane2D ? chi2 : chi3;
+            if (chi >= 0.0)
+                k.path_shortening = chi;
+            const double psi = dim == core::Dimension::Plane2D ? psi2 : psi3;
+            if (psi >= 0.0)
+                k.return_column_share = psi;
             if (do_fit) {
                 const bool layer_only = dim == core::Dimension::Axisymmetric3D && fit3d_layer_only;
                 k = layer_only ? fit_layer_only(scenes, k) : fit_all(scenes, k, requested, held);
-                k.spread_angle = std::atan(fit_spread(scenes, k));
+                if (only_names.empty()) // β from the radii, unless only named constants move
+                    k.spread_angle = std::atan(fit_spread(scenes, k));
                 std::string values = fmt::format("tan beta {:.6g}", std::tan(k.spread_angle));
                 for (const FitCoordinate& c : kFitCoordinates)
-                    values += fmt::format(" {}{} {:.6g}", c.angle ? "tan " : "", c.name,
-                                          c.angle ? std::tan(k.*c.constant) : k.*c.constant);
+                    values += c.axis == Axis::LogTan
+                                  ? fmt::format(" tan {} {:.6g}", c.name, std::tan(k.*c.constant))
+                                  : fmt::format(" {} {:.6g}", c.name, k.*c.constant);
                 fmt::print("{}: fit objective {:.5f}; {}\n", title, objective(scenes, k), values);
             } else
                 fmt::print("{}: objective {:.5f}\n", title, objective(scenes, k));

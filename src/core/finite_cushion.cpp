@@ -67,6 +67,13 @@ void FiniteCushionConstants::validate() const {
     check_constant("flight_delay", flight_delay, 0.0, 100.0, true);
     check_constant("flight_round_trips", flight_round_trips, 0.0, 100.0, true);
     check_constant("flight_speed_ratio", flight_speed_ratio, 0.0, 1.0, true);
+    if (!(return_column_share >= 0.0 && return_column_share <= 1.0))
+        throw ParameterError("return_column_share",
+                             "finite-cushion constant return_column_share = " +
+                                 num(return_column_share) + " must be in [0, 1]");
+    if (!(path_shortening > 0.0 && path_shortening <= 1.0))
+        throw ParameterError("path_shortening", "finite-cushion constant path_shortening = " +
+                                                    num(path_shortening) + " must be in (0, 1]");
 }
 
 FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
@@ -100,21 +107,24 @@ FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
         c.front_rise_ratio = 0.0126301;       // ε_r: the front forms over δ = ε_r D
     } else {
         // φ: the sand of single spheres without rolling resistance (μ = tan 25°), loose
-        c.friction_angle = 23.0 * pi / 180.0;             // φ [rad]
-        c.travel_speed_ratio = 1.04608;                   // k_c: the front over the loading Vσ
-        c.dispersion = 0.130846;                          // κ
-        c.damping_length = 1556.16;                       // λ [m]
-        c.return_spread_angle = std::atan(0.840258);      // β_r
-        c.flat_return_spread_angle = std::atan(0.488829); // β_f
-        c.spread_angle = std::atan(1.03816);              // β (median of the scenes' 90 % radii)
-        c.layer_stiffness_ratio = 0.0289236;              // c_s
-        // The cushion's flight (docs/model.md, "Heavy slow blocks: the cushion's flight"), read
-        // from the DEM's waveforms of the 10 t blocks (scripts/heavy_resistance.py): the base
-        // force back to static 2.0–2.9 round trips after its peak, the cushion airborne for
-        // 3.8–4.0 round trips; not fitted (the objective does not see S, which they set)
-        c.flight_delay = 2.0;       // n_a [round trips]
-        c.flight_round_trips = 4.0; // n_f [round trips]
-        c.flight_speed_ratio = 0.1; // ν: the flying blocks at 0.14–0.36 v0, the others turned
+        c.friction_angle = 23.0 * pi / 180.0; // φ [rad]
+        // One fit of every 3D constant below with the terms of the first contact, the slab's
+        // reflection and the return (finite_cushion_fit --fit --chi3d 1 from the branches'
+        // values: docs/model.md, "Calibration and validation: 3D"); χ stays off (a constant χ
+        // keeps the return slow under a deep block), the cushion's flight off (it acts on no
+        // scene of the study with these constants)
+        c.travel_speed_ratio = 0.82676;                   // k_c: the front over the loading Vσ
+        c.dispersion = 0.298444;                          // κ
+        c.damping_length = 828.601;                       // λ [m]
+        c.return_spread_angle = std::atan(0.544132);      // β_r
+        c.flat_return_spread_angle = std::atan(0.313868); // β_f
+        c.spread_angle = std::atan(1.19636);              // β (median of the scenes' 90 % radii)
+        c.layer_stiffness_ratio = 0.0275229;              // c_s
+        // n: the subsonic edge's share (0.25 measured on the DEM's caps while their contact
+        // grows, scripts/first_wave_3d.py; docs/model.md "The first contact's impedance in 3D")
+        c.subsonic_edge_exponent = 0.276484;
+        c.wall_reflection_excess = 0.238417; // ε_w: the slab's reflection over the doubling
+        c.return_column_share = 0.586204;    // ψ: the flat face's unspread share of the return
     }
     return c;
 }
@@ -249,6 +259,19 @@ bool cushion_takes_off(double time, double wave_peak_time, double delay, double 
            time >= wave_peak_time + delay;
 }
 
+double travel_column(double thickness, double penetration, double path_shortening) {
+    // The column crossed: T less the share χ of S that the block's descent takes off the path
+    // (χ = 1: the geometric column T − S; χ < 1: the compacted sand carried down with the
+    // face is crossed too, as in a 1D column where the wave crosses the same mass, T, at any S)
+    return std::max(thickness - path_shortening * penetration, 0.0);
+}
+
+double returning_share_with_column(double spread_share, double column_share) {
+    // The share that comes back along the column under the face is not spread on the way:
+    // the spread share φ never falls below it (ψ = 0: φ ≥ 0 itself, exact)
+    return std::max(spread_share, column_share);
+}
+
 double reaches_slab_bound(double mass, double velocity, double entry_force, double compacted,
                           double g) {
     // ½ (F_b − F0) h_c = ½ M v² + M g h_c, the F0 h_c work left out (so an upper bound of a
@@ -337,10 +360,12 @@ class FiniteColumn {
           amplitude_(std::exp(-d.model.thickness / d.constants.damping_length)),
           tan_beta_(std::tan(d.constants.return_spread_angle)),
           tan_beta_flat_(std::tan(d.constants.flat_return_spread_angle)),
-          lag_round_trips_(d.constants.layer_lag), wall_gain_(1.0 + d.constants.wall_reflection_excess),
-          dt_(dt),
+          lag_round_trips_(d.constants.layer_lag),
+          wall_gain_(1.0 + d.constants.wall_reflection_excess), dt_(dt),
           speed_(d.constants.travel_speed_ratio * d.model.wave_speed),
-          lag_total_(tau0 - kernel.delay), down_(kernel.delay, kernel.lag_time, dt, steps + 1),
+          lag_total_(tau0 - kernel.delay), shortening_(d.constants.path_shortening),
+          column_top_(T_ / shortening_), column_share_(d.constants.return_column_share),
+          down_(kernel.delay, kernel.lag_time, dt, steps + 1),
           static_(kernel.delay, kernel.lag_time, dt, steps + 1),
           up_(kernel.delay, kernel.lag_time, dt, steps + 1), v_(d.model.impact_velocity) {
         const double cb = d.constants.bearing_factor;
@@ -415,7 +440,7 @@ class FiniteColumn {
         const double v_old = v_, S_old = S_;
         const double S_mid = S_ + 0.5 * v_ * dt_;
         const Contact mid = contact_at(S_mid);
-        const Contact old = here_;       // the footprint at the step's start
+        const Contact old = here_;     // the footprint at the step's start
         const double A_old = old.area; // A'(S) at the step's start
         const LayerStep layer = layer_ ? layer_step(A_old, S_mid) : LayerStep{};
         // Z over the step: c ΔVd/ΔS on the predicted path S → S + v dt, ΔVd by Simpson's
@@ -634,14 +659,16 @@ class FiniteColumn {
     static double simpson_mean(double area_a, double area_mid, double area_b) {
         return (area_a + 4.0 * area_mid + area_b) * (1.0 / 6.0);
     }
-    /// The delay line's delay for the column under the block, T − S thick: τ(S) = (T−S)/(k_c
-    /// Vσ) less the lags' fixed mean, never negative [steps].
+    /// The delay line's delay for the column under the block, travel_column(T, S, χ) =
+    /// T − χ S thick: τ(S) = (T − χ S)/(k_c Vσ) less the lags' fixed mean, never negative
+    /// [steps]. χ is folded into the factors, (T/χ − S) χ/(k_c Vσ dt): at χ = 1 the
+    /// operations of T − S (bit for bit), and no product more per step.
     double delay_steps(double depth) const {
-        return std::max(0.0, std::max(T_ - depth, 0.0) * delay_scale_ - lag_steps_);
+        return std::max(0.0, std::max(column_top_ - depth, 0.0) * delay_scale_ - lag_steps_);
     }
-    /// delay_steps's factors for the step dt_: 1/(k_c Vσ dt) [1/m] and the lags' mean in steps
+    /// delay_steps's factors for the step dt_: χ/(k_c Vσ dt) [1/m] and the lags' mean in steps
     void set_delay_scale() {
-        delay_scale_ = 1.0 / (speed_ * dt_);
+        delay_scale_ = shortening_ / (speed_ * dt_);
         lag_steps_ = lag_total_ / dt_;
     }
     /// N_u from the up kernel's output `up` at the depth, footprint half-width `radius`.
@@ -655,7 +682,9 @@ class FiniteColumn {
         const double f = dim_ == Dimension::Plane2D ? r0 : r0 * r0;
         const double s = 2.0 * std::max(T_ - depth, 0.0) *
                          (tan_beta_ + f * (tan_beta_flat_ - tan_beta_)); // down and back
-        return share_(radius, s) * raw;
+        const double phi = share_(radius, s);
+        // the floor only where it can act (ψ > 0 and a flat face): nothing more otherwise
+        return (floor_on_ ? returning_share_with_column(phi, column_share_ * f) : phi) * raw;
     }
 
     const BlockProfile& profile_;
@@ -665,6 +694,9 @@ class FiniteColumn {
     double wall_gain_; ///< 1 + ε_w: the slab's load of the wave over the doubling [-]
     double dt_, speed_, lag_total_;
     double inverse_speed_ = 1.0 / speed_;        ///< 1/(k_c Vσ) [s/m]
+    double shortening_;                          ///< χ, the share of S off the waves' path [-]
+    double column_top_;                          ///< T/χ: delay_steps's column (T/χ − S) χ [m]
+    double column_share_;                        ///< ψ, the return's unspread share [-]
     double delay_scale_ = 0.0, lag_steps_ = 0.0; ///< set_delay_scale's, for the step dt_
     bool layer_ = E_ > 0.0;           ///< the layer reacts (c_s > 0): else R_s = 0 throughout
     bool bearing_on_ = false;         ///< the bearing resistance acts (c_b > 0)
@@ -691,6 +723,7 @@ class FiniteColumn {
     double mobilized_from_ = 0.0; ///< the bearing mobilizes from this depth (a landing's) [m]
     Contact here_ = contact_at(0.0);    ///< the contact at S_ (kept with S_)
     double flat_radius_ = here_.radius; ///< the flat face's half-width (radius) at S = 0 [m]
+    bool floor_on_ = column_share_ > 0.0 && flat_radius_ > 0.0; ///< ψ acts (a flat face)
 };
 
 void check_inputs(const FiniteCushionDefinition& d, const ImpactSummary& fw) {
@@ -969,8 +1002,8 @@ void finish(FiniteCushionResult& r, const RunTrack& k, const FiniteColumn& colum
         r.penetration = T;
         S_at_Ft = T;
     } else {
-        const double tau_at_peak =
-            std::max(T - k.S_at_peak, 0.0) / (d.constants.travel_speed_ratio * m.wave_speed);
+        const double tau_at_peak = travel_column(T, k.S_at_peak, d.constants.path_shortening) /
+                                   (d.constants.travel_speed_ratio * m.wave_speed);
         r.regime = classify(r.peak_block_force, r.layer_reaction_at_peak + r.bearing_at_peak,
                             k.peak_first, r.time_to_peak_block_force, 4.0 * tau_at_peak);
         r.penetration = penetration_at_end(r, k, st);

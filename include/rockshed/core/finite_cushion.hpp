@@ -93,6 +93,15 @@ struct FiniteCushionConstants {
     /// ν: only a block still faster than ν v0 then flies (carried by its momentum; a slower
     /// one creeps in the layer, held by the bearing) [-], [0, 1)
     double flight_speed_ratio = 0.1;
+    /// χ: the share of the penetration S that shortens the waves' path through the column,
+    /// τ(S) = (T − χ S)/(k_c Vσ) (travel_column); 0 < χ < 1: the sand under the footprint is
+    /// compacted and carried down, not all pushed aside, so more than T − S of it is crossed
+    /// [-], (0, 1] (1: off, the column T − S)
+    double path_shortening = 1.0;
+    /// ψ: the share of the returning wave that comes back onto a flat face unspread (the sand
+    /// column under the face), a floor to the spread share: φ_eff = max(φ_r, ψ f), f the flat
+    /// face's share of the footprint (returning_share_with_column) [-], [0, 1] (0: off, φ_r)
+    double return_column_share = 0.0;
     void validate() const; ///< ParameterError naming the constant
 };
 
@@ -240,5 +249,16 @@ bool cushion_takes_off(double time, double wave_peak_time, double delay, double 
 /// F_b = F0 + M v²/h_c + 2 M g.
 double reaches_slab_bound(double mass, double velocity, double entry_force, double compacted,
                           double g);
+
+/// The column the waves cross under a block at the penetration S [m] in a cushion T [m]
+/// thick (docs/model.md, "The returning wave's path and amplitude"): T − χ S, never below
+/// 0 [m]; T − S at χ = 1 (bit for bit).
+double travel_column(double thickness, double penetration, double path_shortening);
+
+/// The share of the returning wave that meets the footprint (docs/model.md, "The returning
+/// wave's path and amplitude"): max(φ, ψ), φ the spread share (returning_share's) and ψ the
+/// share that comes back unspread (the model passes ψ f) [-]; φ itself at ψ = 0 (bit for
+/// bit), 1 at ψ = 1 (the 1D column: the whole reflected wave back on the face).
+double returning_share_with_column(double spread_share, double column_share);
 
 } // namespace rockshed::core
