@@ -28,6 +28,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 using namespace rockshed;
@@ -637,6 +638,23 @@ int main(int argc, char** argv) {
             if (!requested.count(n))
                 held.insert(n);
     }
+    // The overrides (a value < 0: not given), each onto its constant in 2D and in 3D
+    const double none = -1.0;
+    const std::tuple<double K::*, const double*, const double*> overrides[] = {
+        {&K::layer_stiffness_ratio, &cs2, &cs2},
+        {&K::dispersion, &kappa, &kappa},
+        {&K::layer_lag, &lag, &lag},
+        {&K::bearing_factor, &cb, &cb},
+        {&K::bearing_mobilization, &eps, &eps},
+        {&K::footprint_spread, &eta2, &eta3},
+        {&K::front_rise_ratio, &rise2, &rise3},
+        {&K::subsonic_edge_exponent, &edge2, &edge3},
+        {&K::wall_reflection_excess, &wall2, &wall3},
+        {&K::path_shortening, &chi2, &chi3},
+        {&K::return_column_share, &psi2, &psi3},
+        {&K::flight_delay, &none, &delay3},
+        {&K::flight_round_trips, &none, &trips3},
+    };
     if (skip2d && !out_md.empty()) {
         fmt::print(stderr, "finite_cushion_fit: error: --skip-2d writes no --out file\n");
         return 1;
@@ -646,41 +664,12 @@ int main(int argc, char** argv) {
         const auto one = [&](const std::vector<Scene>& scenes, core::Dimension dim,
                              const std::string& title, const std::string& unit, double to_unit) {
             core::FiniteCushionConstants k = core::calibrated_finite_cushion_constants(dim);
-            if (cs2 >= 0.0)
-                k.layer_stiffness_ratio = cs2;
-            if (kappa >= 0.0)
-                k.dispersion = kappa;
-            if (lag >= 0.0)
-                k.layer_lag = lag;
-            const double eta = dim == core::Dimension::Plane2D ? eta2 : eta3;
-            if (eta >= 0.0)
-                k.footprint_spread = eta;
-            const double phi = dim == core::Dimension::Plane2D ? phi2 : phi3;
-            if (phi >= 0.0)
+            const bool plane = dim == core::Dimension::Plane2D;
+            for (const auto& [constant, two_d, three_d] : overrides)
+                if (const double v = plane ? *two_d : *three_d; v >= 0.0)
+                    k.*constant = v;
+            if (const double phi = plane ? phi2 : phi3; phi >= 0.0)
                 k.friction_angle = units::deg_to_rad(phi);
-            if (cb >= 0.0)
-                k.bearing_factor = cb;
-            if (eps >= 0.0)
-                k.bearing_mobilization = eps;
-            const double rise = dim == core::Dimension::Plane2D ? rise2 : rise3;
-            if (rise >= 0.0)
-                k.front_rise_ratio = rise;
-            const double edge = dim == core::Dimension::Plane2D ? edge2 : edge3;
-            if (edge >= 0.0)
-                k.subsonic_edge_exponent = edge;
-            const double wall = dim == core::Dimension::Plane2D ? wall2 : wall3;
-            if (wall >= 0.0)
-                k.wall_reflection_excess = wall;
-            if (dim == core::Dimension::Axisymmetric3D && delay3 >= 0.0)
-                k.flight_delay = delay3;
-            if (dim == core::Dimension::Axisymmetric3D && trips3 >= 0.0)
-                k.flight_round_trips = trips3;
-            const double chi = dim == core::Dimension::Plane2D ? chi2 : chi3;
-            if (chi >= 0.0)
-                k.path_shortening = chi;
-            const double psi = dim == core::Dimension::Plane2D ? psi2 : psi3;
-            if (psi >= 0.0)
-                k.return_column_share = psi;
             if (do_fit) {
                 const bool layer_only = dim == core::Dimension::Axisymmetric3D && fit3d_layer_only;
                 k = layer_only ? fit_layer_only(scenes, k) : fit_all(scenes, k, requested, held);
