@@ -45,6 +45,19 @@ core::ImpactModel cap_scene(double T) {
 
 /// A flat 3D block like the 3D DEM study's 2 t one (D = 1 m, 19.8 m/s; its cushion's ρ and
 /// loading Vσ) on T [m].
+/// The 3D constants before the subsonic edge, the slab's reflection excess and the return's
+/// floor (main at a74f207): the ones the cushion's flight was read with (docs/model.md,
+/// "Heavy slow blocks: the cushion's flight").
+core::FiniteCushionConstants pre_merge_3d() {
+    core::FiniteCushionConstants k =
+        core::calibrated_finite_cushion_constants(core::Dimension::Axisymmetric3D);
+    k.travel_speed_ratio = 1.04608, k.dispersion = 0.130846, k.damping_length = 1556.16;
+    k.return_spread_angle = std::atan(0.840258), k.flat_return_spread_angle = std::atan(0.488829);
+    k.spread_angle = std::atan(1.03816), k.layer_stiffness_ratio = 0.0289236;
+    k.subsonic_edge_exponent = 0.0, k.wall_reflection_excess = 0.0, k.return_column_share = 0.0;
+    return k;
+}
+
 core::ImpactModel dem_flat_3d(double T) {
     core::ImpactModel m = test::paper_scene(core::BlockProfile::flat(1.0, 0.025));
     m.block.dimension = core::Dimension::Axisymmetric3D;
@@ -430,10 +443,13 @@ TEST_SUITE("core/finite_cushion") {
         // The 3D DEM's 10 t flat block at 10 m/s on 1.5 m (docs/model.md): with the flight it
         // sinks deeper, falling at g with no force for n_f 2τ(0); on landing the layer's
         // reaction starts anew (R_s from 0) and the bearing mobilizes again.
-        const core::FiniteCushionConstants k =
-            core::calibrated_finite_cushion_constants(core::Dimension::Axisymmetric3D);
-        REQUIRE(k.flight_delay > 0.0);
-        REQUIRE(k.flight_round_trips > 0.0);
+        // The flight is off in the calibrated constants (with the return's floor ψ the study's
+        // 10 t blocks turn before the take-off, docs/model.md): here on, at the values read
+        // from the DEM's waveforms, with the 3D constants they were read with.
+        CHECK(core::calibrated_finite_cushion_constants(core::Dimension::Axisymmetric3D)
+                  .flight_delay == 0.0);
+        core::FiniteCushionConstants k = pre_merge_3d();
+        k.flight_delay = 2.0, k.flight_round_trips = 4.0;
         core::FiniteCushionConstants off = k;
         off.flight_delay = 0.0;
         core::ImpactModel m = test::paper_scene(core::BlockProfile::flat(1.0, 0.025));
@@ -529,12 +545,13 @@ TEST_SUITE("core/finite_cushion") {
         // ψ acts through the flat face's share f of the footprint: a cap (f = 0) is unchanged
         // to the last digit. The flat 2 t block of the 3D study on 1.5 m: its return, spread
         // over 2 (T − S) tan β_f ≈ 1.2 m against a 0.5 m radius, lifts F_f by under 1 % of
-        // its peak without ψ (no second wave, the rule asks 10 %); with the fitted χ and floor
+        // its peak without ψ (no second wave, the rule asks 10 %); with the calibrated floor
         // the DEM's second wave (at 43.1 ms on the DEM's cushion) is found, after the first
-        // round trip 2 (T − χ S)/(k_c Vσ) past the first peak and before two.
-        core::FiniteCushionConstants k =
+        // round trip 2 (T − χ S)/(k_c Vσ) past the first peak (less the kernels' spread) and
+        // before two.
+        const core::FiniteCushionConstants k =
             core::calibrated_finite_cushion_constants(core::Dimension::Axisymmetric3D);
-        k.path_shortening = 0.581403, k.return_column_share = 0.385853; // the fit's (docs)
+        REQUIRE(k.return_column_share > 0.0);
         core::FiniteCushionConstants off = k;
         off.return_column_share = 0.0;
         core::ImpactModel cap = cap_scene(1.5);
@@ -548,9 +565,12 @@ TEST_SUITE("core/finite_cushion") {
                                         f1 = run(flat, k, 20.0, true);
         CHECK_FALSE(f0.second_wave_found);
         REQUIRE(f1.second_wave_found);
-        const double trip = 2.0 * core::travel_column(1.5, f1.penetration, k.path_shortening) /
-                            (k.travel_speed_ratio * flat.wave_speed);
-        CHECK(f1.second_wave_time > f1.time_to_peak_block_force + trip);
+        const double speed = k.travel_speed_ratio * flat.wave_speed;
+        const double trip =
+            2.0 * core::travel_column(1.5, f1.penetration, k.path_shortening) / speed;
+        // the earliest return: each way the kernel's pure delay τ(S) − 2 κ τ(0)
+        CHECK(f1.second_wave_time >
+              f1.time_to_peak_block_force + trip - 4.0 * k.dispersion * 1.5 / speed);
         CHECK(f1.second_wave_time < f1.time_to_peak_block_force + 2.0 * trip);
         CHECK(f1.second_wave_peak_force < f1.peak_block_force);
     }
@@ -829,7 +849,8 @@ TEST_SUITE("core/finite_cushion") {
     TEST_CASE("the step doubled after the pulse: within the stated step error on hard cases") {
         // Against a fixed step 32 times finer (N = 640, no doubling): the whole case's step
         // (N = 20, doubled after the pulse) within the errors stated for it
-        // (bench/results/finite_cushion.md: 1.2e-2 on F_f, 4.1e-3 on F_t, 1e-3 on S), the
+        // (bench/results/finite_cushion.md: 1.2e-2 on F_f, 4.1e-3 on F_t, 1e-3 on S; 2.5e-3
+        // with the subsonic edge's share in 3D), the
         // Monte Carlo's run (N = 15, peaks only) within its 2.3 %; and the doubling's own
         // change against the same N at a fixed step below 1e-3 of F_f, F_t and S.
         struct Hard {
@@ -869,18 +890,20 @@ TEST_SUITE("core/finite_cushion") {
             CHECK(r.steps <= same_n.steps);
             CHECK(err(r.peak_block_force, ref.peak_block_force) <= 1.2e-2);
             CHECK(err(r.peak_transmitted_force, ref.peak_transmitted_force) <= 4.1e-3);
-            // A case where the cushion flies (3D heavy slow block): the take-off and landing
-            // fall on the step, first order in it (bench/results/finite_cushion.md: 1.3e-3 on
-            // S at N = 20 on the 8 t cap, N = 40–80 within 2e-5 of N = 20, N = 160–640 the
-            // take-off one step later)
-            core::FiniteCushionDefinition no_flight;
-            no_flight.model = m;
-            no_flight.constants = core::calibrated_finite_cushion_constants(h.dim);
-            no_flight.constants.flight_delay = 0.0;
-            const bool flies =
-                core::simulate_finite_cushion(no_flight, fw).penetration != r.penetration;
-            CAPTURE(flies);
-            CHECK(err(r.penetration, ref.penetration) <= (flies ? 1.4e-3 : 1e-3));
+            // In 3D the subsonic edge's share M_e^n of a rounded face changes fast for a slow
+            // block: S's step error at N = 20 is larger there (bench/results/finite_cushion.md:
+            // 2.3e-3 on the creeping 8 t cap) and second order in the step, so N = 40 brings it
+            // to at most a third of N = 20's.
+            const bool edge =
+                core::calibrated_finite_cushion_constants(h.dim).subsonic_edge_exponent > 0.0;
+            const double e_s = err(r.penetration, ref.penetration);
+            CHECK(e_s <= (edge ? 2.5e-3 : 1e-3));
+            if (edge && e_s > 1e-3) {
+                core::FiniteCushionSettings n40;
+                n40.steps_per_travel = 40.0;
+                CHECK(err(core::finite_cushion(m, fw, n40).penetration, ref.penetration) <=
+                      e_s / 3.0);
+            }
             for (const double e : {err(r.peak_block_force, same_n.peak_block_force),
                                    err(r.peak_transmitted_force, same_n.peak_transmitted_force),
                                    err(r.penetration, same_n.penetration)})

@@ -125,11 +125,12 @@ TEST_SUITE("postures") {
     }
 
     TEST_CASE("with the finite cushion run, its F_t chooses the governing posture") {
-        // 20 m onto 0.5 m: the transmitted-force model has the corner through the cushion (it
+        // 20 m onto 0.7 m: the transmitted-force model has the corner through the cushion (it
         // governs by that model), the finite cushion stops it in the layer (quasi_static) and
-        // loads the slab most under the flat face.
+        // loads the slab most under the flat face. (On 0.5 m the finite cushion's corner, its
+        // cone slowed by the subsonic edge's share, reaches the slab too.)
         ImpactModel m = natural_block_model(10000.0, true);
-        m.thickness = 0.5;
+        m.thickness = 0.7;
         const PostureEnvelope old_rule = evaluate_envelope(m, 2700.0, SolverSettings{});
         CHECK(old_rule.rule == PostureRule::TransmittedForce);
         CHECK(old_rule.governing_posture().posture == Posture::Corner);

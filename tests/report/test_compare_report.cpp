@@ -314,7 +314,7 @@ wave_speed = 350.0
     }
 
     TEST_CASE("compare: the postures of a natural block, the governing force and the range") {
-        const Case c = natural_block(0.5);
+        const Case c = natural_block(0.7);
         const auto model = rockshed::core::simulate_impact(c.impact_model, c.solver);
         const CompareReport r = build_compare_report(c, methods(c, model));
         REQUIRE(r.postures.size() == 3);
@@ -336,12 +336,13 @@ wave_speed = 350.0
             CHECK(p.finite_regime == rockshed::core::cushion_regime_entry(f.regime).keyword);
         }
         // A flat face engages its whole area at once: the largest F_f; a corner the smallest,
-        // and by the first wave it goes deeper than T = 0.5 m (the transmitted-force model has
+        // and by the first wave it goes deeper than T = 0.7 m (the transmitted-force model has
         // the block on the slab). The finite cushion, whose F_t the design takes, stops the
-        // corner in the layer and loads the slab most under the flat face: that governs.
+        // corner in the layer and loads the slab most under the flat face: that governs. (On
+        // 0.5 m its corner, a cone slowed by the subsonic edge's share, reaches the slab too.)
         CHECK(r.postures[1].peak_force > r.postures[0].peak_force);
         CHECK(r.postures[2].peak_force < r.postures[0].peak_force);
-        CHECK(r.postures[2].penetration > 0.5);
+        CHECK(r.postures[2].penetration > 0.7);
         CHECK(r.postures[2].reaches_slab);
         CHECK_FALSE(r.postures[2].transmitted_force.has_value());
         CHECK(r.postures[2].finite_regime == "quasi_static");
