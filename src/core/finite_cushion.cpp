@@ -109,22 +109,23 @@ FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
         // φ: the sand of single spheres without rolling resistance (μ = tan 25°), loose
         c.friction_angle = 23.0 * pi / 180.0; // φ [rad]
         // One fit of every 3D constant below with the terms of the first contact, the slab's
-        // reflection and the return (finite_cushion_fit --fit --chi3d 1 from the branches'
-        // values: docs/model.md, "Calibration and validation: 3D"); χ stays off (a constant χ
-        // keeps the return slow under a deep block), the cushion's flight off (it acts on no
-        // scene of the study with these constants)
-        c.travel_speed_ratio = 0.82676;                   // k_c: the front over the loading Vσ
-        c.dispersion = 0.298444;                          // κ
-        c.damping_length = 828.601;                       // λ [m]
-        c.return_spread_angle = std::atan(0.544132);      // β_r
-        c.flat_return_spread_angle = std::atan(0.313868); // β_f
-        c.spread_angle = std::atan(1.19636);              // β (median of the scenes' 90 % radii)
-        c.layer_stiffness_ratio = 0.0275229;              // c_s
-        // n: the subsonic edge's share (0.25 measured on the DEM's caps while their contact
-        // grows, scripts/first_wave_3d.py; docs/model.md "The first contact's impedance in 3D")
-        c.subsonic_edge_exponent = 0.276484;
-        c.wall_reflection_excess = 0.238417; // ε_w: the slab's reflection over the doubling
-        c.return_column_share = 0.586204;    // ψ: the flat face's unspread share of the return
+        // reflection and the return, n held at its measured 1/4 (finite_cushion_fit --fit
+        // --hold-edge: docs/model.md, "Calibration and validation: 3D"); χ stays off (a
+        // constant χ keeps the return slow under a deep block), the cushion's flight off (it
+        // acts on no scene of the study with these constants)
+        c.travel_speed_ratio = 0.830251;                // k_c: the front over the loading Vσ
+        c.dispersion = 0.283438;                        // κ
+        c.damping_length = 1458.43;                     // λ [m]
+        c.return_spread_angle = std::atan(0.555149);    // β_r
+        c.flat_return_spread_angle = std::atan(0.3821); // β_f
+        c.spread_angle = std::atan(1.18734);            // β (median of the scenes' 90 % radii)
+        c.layer_stiffness_ratio = 0.0186361;            // c_s
+        // n: the subsonic edge's share, measured on the DEM's caps while their contact grows
+        // (scripts/first_wave_3d.py; docs/model.md "The first contact's impedance in 3D"); free
+        // in the fit it goes to 0.276 for the same counts
+        c.subsonic_edge_exponent = 0.25;
+        c.wall_reflection_excess = 0.208678; // ε_w: the slab's reflection over the doubling
+        c.return_column_share = 0.589758;    // ψ: the flat face's unspread share of the return
     }
     return c;
 }
@@ -212,7 +213,11 @@ double front_rise_peak_ratio(double beta) {
 double subsonic_edge_factor(double edge_mach, double exponent) {
     if (!(exponent > 0.0) || edge_mach >= 1.0)
         return 1.0; // off, or the acoustic stage: the edge outruns the wave (ρ Vσ v)
-    return edge_mach > 0.0 ? std::pow(edge_mach, exponent) : 0.0;
+    if (!(edge_mach > 0.0))
+        return 0.0;
+    // M^n; the calibrated n = 1/4 as two square roots (within an ulp of pow, a fifth of its
+    // time: the Monte Carlo pays it twice a step while a rounded contact grows)
+    return exponent == 0.25 ? std::sqrt(std::sqrt(edge_mach)) : std::pow(edge_mach, exponent);
 }
 
 double footprint_path_spread(double half_width, double column, Dimension dim) {

@@ -495,16 +495,17 @@ TEST_SUITE("core/finite_cushion") {
     }
 
     TEST_CASE("the path's shortening χ: F_t starts when T − χ S is crossed, the return later") {
-        // A flat 3D block like the DEM's (2 t, D = 1 m, 19.8 m/s on 0.9 m), without the
-        // return's floor ψ. The defaults are off (χ = 1, ψ = 0). The kernels' pure delay is
-        // τ(S) − 2 κ τ(0), τ(S) = (T − χ S)/(k_c Vσ): F_t is exactly 0 until
-        // t = τ(S(t)) − 2 κ τ(0), so its first non-zero sample lies within two steps of that
-        // time on the run's own S(t); and the second wave comes later with χ = 0.3 than at 1.
+        // A flat 3D block like the DEM's (2 t, D = 1 m, 19.8 m/s on 0.9 m), with the
+        // calibrated return's floor ψ (without it no second wave here). The defaults are off (χ =
+        // 1, ψ = 0). The kernels' pure delay is τ(S) − 2 κ τ(0), τ(S) = (T − χ S)/(k_c Vσ): F_t is
+        // exactly 0 until t = τ(S(t)) − 2 κ τ(0), so its first non-zero sample lies within two
+        // steps of that time on the run's own S(t); and the second wave comes later with χ = 0.3
+        // than at 1.
         CHECK(core::FiniteCushionConstants{}.path_shortening == 1.0);
         CHECK(core::FiniteCushionConstants{}.return_column_share == 0.0);
         core::FiniteCushionConstants k =
             core::calibrated_finite_cushion_constants(core::Dimension::Axisymmetric3D);
-        k.path_shortening = 1.0, k.return_column_share = 0.0;
+        k.path_shortening = 1.0;
         const core::ImpactModel m = dem_flat_3d(0.9);
         const core::FiniteCushionResult r0 = run(m, k, 20.0, true);
         const double speed = k.travel_speed_ratio * m.wave_speed, tau0 = m.thickness / speed;
