@@ -38,11 +38,12 @@ const CushionRegimeEntry& cushion_regime_entry(CushionRegime kind) {
 
 namespace {
 
-void check_constant(const char* key, double v, double lo, double hi, bool lo_closed) {
-    if (!((lo_closed ? v >= lo : v > lo) && v < hi))
+void check_constant(const char* key, double v, double lo, double hi, bool lo_closed,
+                    bool hi_closed = false) {
+    if (!((lo_closed ? v >= lo : v > lo) && (hi_closed ? v <= hi : v < hi)))
         throw ParameterError(key, std::string("finite-cushion constant ") + key + " = " + num(v) +
                                       " must be in " + (lo_closed ? "[" : "(") + num(lo) + ", " +
-                                      num(hi) + ")");
+                                      num(hi) + (hi_closed ? "]" : ")"));
 }
 
 } // namespace
@@ -67,13 +68,8 @@ void FiniteCushionConstants::validate() const {
     check_constant("flight_delay", flight_delay, 0.0, 100.0, true);
     check_constant("flight_round_trips", flight_round_trips, 0.0, 100.0, true);
     check_constant("flight_speed_ratio", flight_speed_ratio, 0.0, 1.0, true);
-    if (!(return_column_share >= 0.0 && return_column_share <= 1.0))
-        throw ParameterError("return_column_share",
-                             "finite-cushion constant return_column_share = " +
-                                 num(return_column_share) + " must be in [0, 1]");
-    if (!(path_shortening > 0.0 && path_shortening <= 1.0))
-        throw ParameterError("path_shortening", "finite-cushion constant path_shortening = " +
-                                                    num(path_shortening) + " must be in (0, 1]");
+    check_constant("return_column_share", return_column_share, 0.0, 1.0, true, true);
+    check_constant("path_shortening", path_shortening, 0.0, 1.0, false, true);
 }
 
 FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
