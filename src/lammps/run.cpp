@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -80,8 +81,18 @@ std::string read(const fs::path& path) {
 // returns the exit status and the whole output.
 int run_process(const std::vector<std::string>& argv, const std::string& dir,
                 const std::function<void(const std::string&)>& line, std::string& output) {
+    // Everything the child needs is made before the fork: between fork and exec the child
+    // of a process with other threads may only make async-signal-safe calls (POSIX fork();
+    // an allocation there can wait forever on a lock another thread held at the fork, as
+    // ASan's allocator did with `-j 2`). The pipe is close-on-exec, so a LAMMPS started by
+    // another thread at the same time does not hold its write end open (dup2 onto 1 and 2
+    // clears the flag for this child's own copies).
+    std::vector<char*> args;
+    for (const std::string& a : argv)
+        args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
     int fds[2];
-    if (::pipe(fds) != 0)
+    if (::pipe2(fds, O_CLOEXEC) != 0)
         throw ComputationError("cannot create a pipe for LAMMPS");
     const pid_t pid = ::fork();
     if (pid < 0)
@@ -93,10 +104,6 @@ int run_process(const std::vector<std::string>& argv, const std::string& dir,
         ::close(fds[1]);
         if (::chdir(dir.c_str()) != 0)
             ::_exit(126);
-        std::vector<char*> args;
-        for (const std::string& a : argv)
-            args.push_back(const_cast<char*>(a.c_str()));
-        args.push_back(nullptr);
         ::execvp(args[0], args.data());
         ::_exit(127);
     }
