@@ -60,6 +60,13 @@ struct FlatMeasure {
     double force = 0.0, density = 0.0, velocity = 0.0, area = 0.0, mass = 0.0, diameter = 0.0;
 };
 
+/// The default w_S: (0.15/0.1)², so that a scene at S's tolerance, 0.1 T, adds to the objective's
+/// S mean what a scene at the forces' ±15 % adds to each force's mean; S has no largest-square
+/// term (the forces keep theirs), so it matters without dominating them. ΔS/T rather than
+/// ln(S_model/S_DEM): the reaches_slab decision is on S/T, and a shallow block's relative error
+/// (a few cm) would weigh as much as a deep block's.
+constexpr double kPenetrationWeight = 2.25;
+
 struct Scene {
     std::string id;
     core::ImpactModel model;
@@ -69,6 +76,8 @@ struct Scene {
     /// 3D: the study's flat blocks at first contact, to measure Vσ on (null in 2D: the paper's)
     std::shared_ptr<const std::vector<FlatMeasure>> flats;
     double front_rise_ratio = 0.0; ///< the ε_r the model's Vσ was measured with [-]
+    /// w_S: the weight of S's error in the objective, w_S (ΔS/T)² (objective) [-]
+    double penetration_weight = kPenetrationWeight;
 };
 
 Dem dem_of(const Row& r, const std::string& path, bool three_d) {
@@ -255,6 +264,7 @@ struct Evaluation {
     double second_wave_time = 0.0;
     bool in_range = false;
     double e_block = 0.0, e_transmitted = 0.0, e_penetration = 0.0; ///< relative [-]
+    double s_over_t = 0.0;                                          ///< (S_model − S_DEM)/T [-]
 };
 
 Evaluation evaluate(const Scene& s, const core::FiniteCushionConstants& k) {
@@ -272,22 +282,32 @@ Evaluation evaluate(const Scene& s, const core::FiniteCushionConstants& k) {
     const core::SecondWave sw = core::find_second_wave(ff.time, ff.value);
     e.second_wave = sw.found, e.second_wave_time = sw.time;
     // In range: the calibrated ranges (not the 3D flag, which this program sets), the DEM
-    // converged, and neither the DEM's nor the model's block at the base (a bound).
+    // converged and its block not at the base. A model that puts the block on the slab there
+    // (reaches_slab, a bound) stays in range with its bound and S = T: a miss, counted (else a
+    // fit could lower its objective by driving a scene onto the slab).
     const core::FiniteCushionValidity v = core::finite_cushion_validity(s.model.block.dimension);
-    e.in_range = s.dem.converged && !s.dem.reached_base && !bound &&
+    e.in_range = s.dem.converged && !s.dem.reached_base &&
                  e.model.pulse_ratio <= v.max_pulse_ratio &&
                  s.first_wave.impulse / s.first_wave.peak_force >= v.min_pulse_duration &&
                  e.model.size_ratio >= v.min_size_ratio && e.model.size_ratio <= v.max_size_ratio;
     e.e_block = e.block_force / s.dem.block_force - 1.0;
     e.e_transmitted = e.transmitted / s.dem.transmitted - 1.0;
     e.e_penetration = e.model.penetration / s.dem.penetration - 1.0;
+    e.s_over_t = (e.model.penetration - s.dem.penetration) / s.model.thickness;
     return e;
 }
 
+/// S within the validation's tolerance: ±15 % of the DEM's, or ±0.1 T (a shallow penetration's
+/// relative error says little about the block's distance from the slab).
+bool penetration_within(const Evaluation& e) {
+    return std::abs(e.e_penetration) <= 0.15 || std::abs(e.s_over_t) <= 0.1;
+}
+
 /// The objective on the scenes in range: for F_t and F_f each, the mean squared relative
-/// error plus the largest squared one.
+/// error plus the largest squared one; the second wave's mean squared time error; and S's
+/// mean w_S (ΔS/T)² (Scene::penetration_weight; 0: the objective without S).
 double objective(const std::vector<Scene>& scenes, const core::FiniteCushionConstants& k) {
-    double sum_t = 0.0, max_t = 0.0, sum_f = 0.0, max_f = 0.0, sum_w = 0.0;
+    double sum_t = 0.0, max_t = 0.0, sum_f = 0.0, max_f = 0.0, sum_w = 0.0, sum_s = 0.0;
     int n = 0, nw = 0;
     std::vector<Scene> store;
     for (const Scene& s : with_loading_speeds(scenes, k, store)) {
@@ -303,8 +323,9 @@ double objective(const std::vector<Scene>& scenes, const core::FiniteCushionCons
                               ? e.second_wave_time / s.dem.second_wave_time - 1.0
                               : (s.dem.second_wave != e.second_wave ? 0.3 : 0.0);
         sum_w += ew * ew, ++nw;
+        sum_s += s.penetration_weight * e.s_over_t * e.s_over_t;
     }
-    return n ? sum_t / n + max_t + sum_f / n + max_f + sum_w / nw : 0.0;
+    return n ? sum_t / n + max_t + sum_f / n + max_f + sum_w / nw + sum_s / n : 0.0;
 }
 
 /// When a constant is among the fitted coordinates.
@@ -487,10 +508,10 @@ std::string report(const std::vector<Scene>& scenes, const core::FiniteCushionCo
                     "model r90 [m] |\n",
                     unit);
     out += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-    std::vector<double> ef, et;
-    double wf = 0.0, wt = 0.0;
-    std::string wf_id, wt_id;
-    int sw_both = 0, sw_dem = 0, sw_model = 0;
+    std::vector<double> ef, et, es;
+    double wf = 0.0, wt = 0.0, ws = 0.0;
+    std::string wf_id, wt_id, ws_id;
+    int sw_both = 0, sw_dem = 0, sw_model = 0, nf = 0, nt = 0, ns = 0;
     std::vector<Scene> store;
     for (const Scene& s : with_loading_speeds(scenes, k, store)) {
         const Evaluation e = evaluate(s, k);
@@ -514,6 +535,11 @@ std::string report(const std::vector<Scene>& scenes, const core::FiniteCushionCo
             wf = std::abs(e.e_block), wf_id = s.id;
         if (std::abs(e.e_transmitted) > wt)
             wt = std::abs(e.e_transmitted), wt_id = s.id;
+        es.push_back(std::abs(e.e_penetration));
+        if (std::abs(e.e_penetration) > std::abs(ws))
+            ws = e.e_penetration, ws_id = s.id;
+        nf += std::abs(e.e_block) <= 0.15, nt += std::abs(e.e_transmitted) <= 0.15;
+        ns += penetration_within(e);
         sw_dem += s.dem.second_wave, sw_model += e.second_wave,
             sw_both += s.dem.second_wave && e.second_wave;
     }
@@ -522,6 +548,11 @@ std::string report(const std::vector<Scene>& scenes, const core::FiniteCushionCo
         "|e| = {:.1f} %, largest {:.1f} % ({}). Second wave: DEM {}, model {}, both {}.\n",
         et.size(), et.empty() ? 0.0 : 100.0 * core::median(et), 100.0 * wt, wt_id,
         ef.empty() ? 0.0 : 100.0 * core::median(ef), 100.0 * wf, wf_id, sw_dem, sw_model, sw_both);
+    out +=
+        fmt::format("Within ±15 %: F_t {} of {}, F_f {} of {}. S (against the DEM's deepest): "
+                    "within ±15 % or ±0.1 T {} of {}, median |e| = {:.1f} %, largest {} % ({}).\n",
+                    nt, et.size(), nf, ef.size(), ns, es.size(),
+                    es.empty() ? 0.0 : 100.0 * core::median(es), pct(ws), ws_id);
     return out;
 }
 
@@ -564,6 +595,7 @@ int main(int argc, char** argv) {
            cb = -1.0, eps = -1.0;
     double rise2 = -1.0, rise3 = -1.0, edge2 = -1.0, edge3 = -1.0, wall2 = -1.0, wall3 = -1.0;
     double chi2 = -1.0, chi3 = -1.0, psi2 = -1.0, psi3 = -1.0, delay3 = -1.0, trips3 = -1.0;
+    double s_weight2 = kPenetrationWeight, s_weight3 = kPenetrationWeight;
     app.add_option("--scenes2d", path2d, "the 2D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--scenes3d", path3d, "the 3D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--dump", dump_id,
@@ -605,6 +637,8 @@ int main(int argc, char** argv) {
                    "it when on)");
     app.add_option("--flight-trips3d", trips3,
                    "override the 3D cushion flight's length n_f in round trips (0: off)");
+    per_dimension("s-weight", "weight w_S of S's error (ΔS/T)² in the objective (0: none)",
+                  s_weight2, s_weight3);
     app.add_flag("--skip-2d", skip2d, "only the 3D study (a look; not with --out)");
     app.add_flag("--fit-flight", fit_flight,
                  "with --fit: fit the cushion flight's n_a and n_f too, when on (a look)");
@@ -661,8 +695,10 @@ int main(int argc, char** argv) {
     }
     try {
         std::string md;
-        const auto one = [&](const std::vector<Scene>& scenes, core::Dimension dim,
+        const auto one = [&](std::vector<Scene> scenes, core::Dimension dim,
                              const std::string& title, const std::string& unit, double to_unit) {
+            for (Scene& s : scenes)
+                s.penetration_weight = dim == core::Dimension::Plane2D ? s_weight2 : s_weight3;
             core::FiniteCushionConstants k = core::calibrated_finite_cushion_constants(dim);
             const bool plane = dim == core::Dimension::Plane2D;
             for (const auto& [constant, two_d, three_d] : overrides)
