@@ -15,6 +15,13 @@ waveform (docs/slab3d/waveforms.csv: F_f, F_t over static, S, v per ~1 ms):
 
     scripts/heavy_resistance.py [--model build/release/bench/finite_cushion_fit] [ID ...]
     scripts/heavy_resistance.py --turned
+    scripts/heavy_resistance.py --bounce [--model build/release/bench/finite_cushion_fit]
+
+--bounce: every scene's cushion momentum p_c = integral of (F_f - F_t) dt (Newton's second law on
+the cushion between the block and the slab, F_t over the static load so the weights cancel; down
+positive), its upward extreme (the cushion's bounce: F_t back down to F_f) in M v0, its time and
+the block's v / v0 then; with --model the same from the model's F_f and F_t, and the model's
+block's turn (docs/model.md, "Heavy slow blocks: the cushion's bounce").
 
 Prints plain text (docs/model.md, "Heavy slow blocks", quotes its figures). SI inside; kN, ms
 at the print only.
@@ -43,6 +50,46 @@ def read_waveforms(path):
                  float(r["transmitted_dynamic_avg_N"]), float(r["penetration_m"]),
                  float(r["velocity_m_s"])))
     return out
+
+
+def model_forces(binary, scene_id):
+    """The model's samples of one scene: (t [s], F_f [N], F_t [N], v [m/s])."""
+    cmd = [binary, "--skip-2d", "--scenes3d", os.path.join(ROOT, "data/slab3d/scenes.csv"),
+           "--dump", scene_id]
+    text = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+    rows = []
+    for line in text.splitlines():
+        p = line.split()
+        if len(p) >= 20 and p[0] == scene_id and p[2] == "ms":
+            rows.append((float(p[1]) * 1e-3, float(p[4]) * 1e3, float(p[7]) * 1e3, float(p[13])))
+    return rows
+
+
+def cushion_bounce(samples):
+    """p_c = integral of (F_f - F_t) dt over (t, F_f, F_t, v) samples: its most upward value
+    [N s], its time [s] and v [m/s] then; and the block's first turn (v <= 0) [s] (None)."""
+    pc, t_prev, low = 0.0, 0.0, (0.0, 0.0, 0.0)
+    for t, ff, ft, v in samples:
+        pc += (ff - ft) * (t - t_prev)
+        t_prev = t
+        if pc < low[0]:
+            low = (pc, t, v)
+    turn = next((t for t, _, _, v in samples if v <= 0.0), None)
+    return low, turn
+
+
+def bounce(scenes, waves, binary):
+    print("  scene                          DEM: p_c min/(M v0)  at [ms]  v/v0 | "
+          "model: p_c min/(M v0)  at [ms]  v/v0  turn [ms]")
+    for i, wave in waves.items():
+        M, v0 = float(scenes[i]["M_kg"]), float(scenes[i]["v0_m_s"])
+        (pc, t, v), _ = cushion_bounce([(r[0], r[1], r[2], r[4]) for r in wave])
+        line = f"  {i:30s} {pc / (M * v0):+8.3f} {t * 1e3:12.1f} {v / v0:+6.2f}"
+        if binary:
+            (mpc, mt, mv), turn = cushion_bounce(model_forces(binary, i))
+            line += (f" | {mpc / (M * v0):+8.3f} {mt * 1e3:12.1f} {mv / v0:+6.2f} "
+                     f"{turn * 1e3 if turn is not None else float('nan'):8.1f}")
+        print(line)
 
 
 def model_dump(binary, scene_id):
@@ -138,11 +185,16 @@ def main():
     ap.add_argument("--every", type=int, default=8, help="print every n-th DEM sample")
     ap.add_argument("--turned", action="store_true",
                     help="every scene: the block's v when the base force is back to static")
+    ap.add_argument("--bounce", action="store_true",
+                    help="every scene: the cushion's momentum at its bounce (and the model's)")
     args = ap.parse_args()
     scenes = read_scenes(os.path.join(ROOT, "data/slab3d/scenes.csv"))
     waves = read_waveforms(os.path.join(ROOT, "docs/slab3d/waveforms.csv"))
     if args.turned:
         turned(scenes, waves)
+        return
+    if args.bounce:
+        bounce(scenes, waves, args.model)
         return
     ids = args.ids or [i for i, s in scenes.items()
                        if float(s["M_kg"]) >= 5000 and abs(float(s["v0_m_s"]) - 10.0) < 0.01]
