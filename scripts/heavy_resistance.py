@@ -52,17 +52,19 @@ def read_waveforms(path):
     return out
 
 
-def model_forces(binary, scene_id):
-    """The model's samples of one scene: (t [s], F_f [N], F_t [N], v [m/s])."""
+def dump_fields(binary, scene_id):
+    """The fields of each line of the model's --dump of one scene (finite_cushion_fit)."""
     cmd = [binary, "--skip-2d", "--scenes3d", os.path.join(ROOT, "data/slab3d/scenes.csv"),
            "--dump", scene_id]
     text = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
-    rows = []
-    for line in text.splitlines():
-        p = line.split()
-        if len(p) >= 20 and p[0] == scene_id and p[2] == "ms":
-            rows.append((float(p[1]) * 1e-3, float(p[4]) * 1e3, float(p[7]) * 1e3, float(p[13])))
-    return rows
+    return [p for p in (line.split() for line in text.splitlines())
+            if len(p) >= 20 and p[0] == scene_id and p[2] == "ms"]
+
+
+def model_forces(binary, scene_id):
+    """The model's samples of one scene: (t [s], F_f [N], F_t [N], v [m/s])."""
+    return [(float(p[1]) * 1e-3, float(p[4]) * 1e3, float(p[7]) * 1e3, float(p[13]))
+            for p in dump_fields(binary, scene_id)]
 
 
 def cushion_bounce(samples):
@@ -94,17 +96,9 @@ def bounce(scenes, waves, binary):
 
 def model_dump(binary, scene_id):
     """The model's samples of one scene: t [s] -> (S [m], v [m/s], R_s + R_b [N], F_f [N])."""
-    cmd = [binary, "--skip-2d", "--scenes3d", os.path.join(ROOT, "data/slab3d/scenes.csv"),
-           "--dump", scene_id]
-    text = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
-    rows = []
-    for line in text.splitlines():
-        p = line.split()
-        if len(p) >= 20 and p[0] == scene_id and p[2] == "ms":
-            t = float(p[1]) * 1e-3
-            rows.append((t, float(p[10]), float(p[13]), (float(p[16]) + float(p[19])) * 1e3,
-                         float(p[4]) * 1e3))
-    return rows
+    return [(float(p[1]) * 1e-3, float(p[10]), float(p[13]),
+             (float(p[16]) + float(p[19])) * 1e3, float(p[4]) * 1e3)
+            for p in dump_fields(binary, scene_id)]
 
 
 def nearest(rows, t):
