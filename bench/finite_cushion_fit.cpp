@@ -347,7 +347,9 @@ const FitCoordinate kFitCoordinates[] = {
     {"eps_w", &K::wall_reflection_excess, Axis::Log, 0.99, 0.0, Freed::WhenOn},
     {"chi", &K::path_shortening, Axis::Logit, 0.0, 1.0, Freed::WhenOn},
     {"psi", &K::return_column_share, Axis::Logit, 0.0, 0.0, Freed::WhenOn},
+    {"psi_c", &K::cap_return_column_share, Axis::Logit, 0.0, 0.0, Freed::WhenOn},
     {"eta", &K::footprint_spread, Axis::Log, 99.0, 0.0, Freed::WhenOn},
+    {"p_kappa", &K::dispersion_thickness_exponent, Axis::Log, 0.99, 0.0, Freed::WhenOn},
     {"n_a", &K::flight_delay, Axis::Log, 99.0, 0.0, Freed::OnRequest},
     {"n_f", &K::flight_round_trips, Axis::Log, 99.0, 0.0, Freed::OnRequest},
     {"phi", &K::friction_angle, Axis::LogTan, 0.0, 0.0, Freed::OnRequest},
@@ -473,13 +475,14 @@ std::string report(const std::vector<Scene>& scenes, const core::FiniteCushionCo
         "{:.3f}, zeta = {:.3f}, layer lag = {:.2f} round trips, tan beta_r = {:.3f}, phi = "
         "{:.1f} deg, c_b = {:.3f}, eps_m = {:.3f}, tan beta_f = {:.3f}, eps_r = {:.4f}, eta = "
         "{:.3f}, n_edge = {:.3f}, eps_w = {:.3f}, flight n_a = {:.2f}, n_f = {:.2f} round "
-        "trips, chi = {:.3f}, psi = {:.3f}.\n\n",
+        "trips, chi = {:.3f}, psi = {:.3f}, psi_c = {:.3f}, p_kappa = {:.3f}.\n\n",
         k.travel_speed_ratio, k.dispersion, k.damping_length, std::tan(k.spread_angle),
         k.layer_stiffness_ratio, k.compacted_fraction, k.layer_lag, std::tan(k.return_spread_angle),
         units::rad_to_deg(k.friction_angle), k.bearing_factor, k.bearing_mobilization,
         std::tan(k.flat_return_spread_angle), k.front_rise_ratio, k.footprint_spread,
         k.subsonic_edge_exponent, k.wall_reflection_excess, k.flight_delay, k.flight_round_trips,
-        k.path_shortening, k.return_column_share);
+        k.path_shortening, k.return_column_share, k.cap_return_column_share,
+        k.dispersion_thickness_exponent);
     out +=
         fmt::format("| scene | Π | in range | regime | DEM F_f [{0}] | model F_f [{0}] | err [%] | "
                     "DEM F_t [{0}] | model F_t [{0}] | err [%] | F_t/F_f DEM | F_t/F_f model | "
@@ -564,6 +567,7 @@ int main(int argc, char** argv) {
            cb = -1.0, eps = -1.0;
     double rise2 = -1.0, rise3 = -1.0, edge2 = -1.0, edge3 = -1.0, wall2 = -1.0, wall3 = -1.0;
     double chi2 = -1.0, chi3 = -1.0, psi2 = -1.0, psi3 = -1.0, delay3 = -1.0, trips3 = -1.0;
+    double kpow2 = -1.0, kpow3 = -1.0, capfloor2 = -1.0, capfloor3 = -1.0;
     app.add_option("--scenes2d", path2d, "the 2D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--scenes3d", path3d, "the 3D study's scenes.csv")->check(CLI::ExistingFile);
     app.add_option("--dump", dump_id,
@@ -598,6 +602,12 @@ int main(int argc, char** argv) {
                   wall3);
     per_dimension("chi", "path's shortening χ (1: off; < 1: fitted with --fit)", chi2, chi3);
     per_dimension("psi", "return's unspread share ψ (0: off; > 0: fitted with --fit)", psi2, psi3);
+    per_dimension(
+        "kappa-power",
+        "travel spread's thickness exponent p, κ (L/T)^p (0: off; > 0: fitted with --fit)", kpow2,
+        kpow3);
+    per_dimension("psi-cap", "return's unspread share ψ_c onto a cap (0: off; > 0: fitted)",
+                  capfloor2, capfloor3);
     app.add_flag("--hold-edge", hold_edge,
                  "with --fit: keep the subsonic edge's n as given (measured on the waveforms)");
     app.add_option("--flight-delay3d", delay3,
@@ -652,6 +662,8 @@ int main(int argc, char** argv) {
         {&K::wall_reflection_excess, &wall2, &wall3},
         {&K::path_shortening, &chi2, &chi3},
         {&K::return_column_share, &psi2, &psi3},
+        {&K::dispersion_thickness_exponent, &kpow2, &kpow3},
+        {&K::cap_return_column_share, &capfloor2, &capfloor3},
         {&K::flight_delay, &none, &delay3},
         {&K::flight_round_trips, &none, &trips3},
     };
@@ -675,11 +687,11 @@ int main(int argc, char** argv) {
                 k = layer_only ? fit_layer_only(scenes, k) : fit_all(scenes, k, requested, held);
                 if (only_names.empty()) // β from the radii, unless only named constants move
                     k.spread_angle = std::atan(fit_spread(scenes, k));
-                std::string values = fmt::format("tan beta {:.6g}", std::tan(k.spread_angle));
+                std::string values = fmt::format("tan beta {:.9g}", std::tan(k.spread_angle));
                 for (const FitCoordinate& c : kFitCoordinates)
                     values += c.axis == Axis::LogTan
-                                  ? fmt::format(" tan {} {:.6g}", c.name, std::tan(k.*c.constant))
-                                  : fmt::format(" {} {:.6g}", c.name, k.*c.constant);
+                                  ? fmt::format(" tan {} {:.9g}", c.name, std::tan(k.*c.constant))
+                                  : fmt::format(" {} {:.9g}", c.name, k.*c.constant);
                 fmt::print("{}: fit objective {:.5f}; {}\n", title, objective(scenes, k), values);
             } else
                 fmt::print("{}: objective {:.5f}\n", title, objective(scenes, k));

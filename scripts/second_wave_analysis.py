@@ -72,7 +72,7 @@ def model_waveforms(fit, extra, ids):
         t, ff, ft = [], [], []
         for line in out.splitlines():
             p = line.split()
-            if len(p) == 9 and p[0] == i and p[2] == "ms":
+            if len(p) >= 9 and p[0] == i and p[2] == "ms":
                 t.append(float(p[1])), ff.append(float(p[4])), ft.append(float(p[7]))
         w[i] = (t, ff, ft)
     return w

@@ -63,6 +63,7 @@ void FiniteCushionConstants::validate() const {
     check_constant("bearing_mobilization", bearing_mobilization, 0.0, 10.0, true);
     check_constant("front_rise_ratio", front_rise_ratio, 0.0, 1.0, true);
     check_constant("footprint_spread", footprint_spread, 0.0, 100.0, true);
+    check_constant("dispersion_thickness_exponent", dispersion_thickness_exponent, 0.0, 1.0, true);
     check_constant("subsonic_edge_exponent", subsonic_edge_exponent, 0.0, 10.0, true);
     check_constant("wall_reflection_excess", wall_reflection_excess, 0.0, 1.0, true);
     check_constant("flight_delay", flight_delay, 0.0, 100.0, true);
@@ -70,6 +71,7 @@ void FiniteCushionConstants::validate() const {
     check_constant("flight_speed_ratio", flight_speed_ratio, 0.0, 1.0, true);
     check_constant("return_column_share", return_column_share, 0.0, 1.0, true, true);
     check_constant("path_shortening", path_shortening, 0.0, 1.0, false, true);
+    check_constant("cap_return_column_share", cap_return_column_share, 0.0, 1.0, true, true);
 }
 
 FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
@@ -109,19 +111,24 @@ FiniteCushionConstants calibrated_finite_cushion_constants(Dimension dim) {
         // --hold-edge: docs/model.md, "Calibration and validation: 3D"); χ stays off (a
         // constant χ keeps the return slow under a deep block), the cushion's flight off (it
         // acts on no scene of the study with these constants)
-        c.travel_speed_ratio = 0.830251;                // k_c: the front over the loading Vσ
-        c.dispersion = 0.283438;                        // κ
-        c.damping_length = 1458.43;                     // λ [m]
-        c.return_spread_angle = std::atan(0.555149);    // β_r
-        c.flat_return_spread_angle = std::atan(0.3821); // β_f
-        c.spread_angle = std::atan(1.18734);            // β (median of the scenes' 90 % radii)
-        c.layer_stiffness_ratio = 0.0186361;            // c_s
+        c.travel_speed_ratio = 0.908788423;                 // k_c: the front over the loading Vσ
+        c.dispersion = 0.291775028;                         // κ: on a column as thick as D is wide
+        c.damping_length = 2485.64243;                      // λ [m]
+        c.return_spread_angle = std::atan(0.473281264);     // β_r
+        c.flat_return_spread_angle = std::atan(0.25667725); // β_f
+        c.spread_angle = std::atan(1.20293056);             // β (median of the scenes' 90 % radii)
+        c.layer_stiffness_ratio = 0.0291880302;             // c_s
         // n: the subsonic edge's share, measured on the DEM's caps while their contact grows
         // (scripts/first_wave_3d.py; docs/model.md "The first contact's impedance in 3D"); free
         // in the fit it goes to 0.276 for the same counts
         c.subsonic_edge_exponent = 0.25;
-        c.wall_reflection_excess = 0.208678; // ε_w: the slab's reflection over the doubling
-        c.return_column_share = 0.589758;    // ψ: the flat face's unspread share of the return
+        c.wall_reflection_excess = 0.260040571; // ε_w: the slab's reflection over the doubling
+        c.return_column_share = 0.511414618;    // ψ: the flat face's unspread share of the return
+        // p: the travel time's spread grows as T^(1 − p), κ (D/T)^p; ψ_c: the return's floor
+        // on the footprint that is not flat (a cap's); both fitted with the others (docs/model.md,
+        // "The travel time's spread grows slower than the travel", "The return onto a cap")
+        c.dispersion_thickness_exponent = 0.890036957;
+        c.cap_return_column_share = 0.321667867;
     }
     return c;
 }
@@ -249,6 +256,14 @@ double footprint_dispersion(double kappa, double eta, double half_width, double 
     return std::min(0.5, std::hypot(kappa, geometric));
 }
 
+double thickness_dispersion(double kappa, double exponent, double thickness, double reference) {
+    if (!(exponent > 0.0))
+        return kappa; // off: the spread ∝ τ on every column
+    // sd τ(0) κ (L/T)^p ∝ T^(1 − p): p = 1/2 the central limit, a variance ∝ the layers crossed
+    const double k = kappa * std::pow(reference / thickness, exponent);
+    return std::isfinite(k) ? std::min(0.5, k) : 0.5;
+}
+
 bool cushion_takes_off(double time, double wave_peak_time, double delay, double velocity,
                        double min_velocity) {
     // The layer has unloaded (its wave n_a round trips past its peak on the slab) under a block
@@ -366,6 +381,7 @@ class FiniteColumn {
           speed_(d.constants.travel_speed_ratio * d.model.wave_speed),
           lag_total_(tau0 - kernel.delay), shortening_(d.constants.path_shortening),
           column_top_(T_ / shortening_), column_share_(d.constants.return_column_share),
+          cap_share_(d.constants.cap_return_column_share),
           down_(kernel.delay, kernel.lag_time, dt, steps + 1),
           static_(kernel.delay, kernel.lag_time, dt, steps + 1),
           up_(kernel.delay, kernel.lag_time, dt, steps + 1), v_(d.model.impact_velocity) {
@@ -684,8 +700,13 @@ class FiniteColumn {
         const double s = 2.0 * std::max(T_ - depth, 0.0) *
                          (tan_beta_ + f * (tan_beta_flat_ - tan_beta_)); // down and back
         const double phi = share_(radius, s);
-        // the floor only where it can act (ψ > 0 and a flat face): nothing more otherwise
-        return (floor_on_ ? returning_share_with_column(phi, column_share_ * f) : phi) * raw;
+        // the floor only where it can act (ψ > 0 and a flat face, or ψ_c > 0): nothing more
+        // otherwise; ψ_c's share of the footprint's rest only when on (ψ f itself when off)
+        if (!floor_on_)
+            return phi * raw;
+        const double floor =
+            cap_floor_on_ ? column_share_ * f + cap_share_ * (1.0 - f) : column_share_ * f;
+        return returning_share_with_column(phi, floor) * raw;
     }
 
     const BlockProfile& profile_;
@@ -698,6 +719,7 @@ class FiniteColumn {
     double shortening_;                          ///< χ, the share of S off the waves' path [-]
     double column_top_;                          ///< T/χ: delay_steps's column (T/χ − S) χ [m]
     double column_share_;                        ///< ψ, the return's unspread share [-]
+    double cap_share_;                           ///< ψ_c, the same on the footprint's rest [-]
     double delay_scale_ = 0.0, lag_steps_ = 0.0; ///< set_delay_scale's, for the step dt_
     bool layer_ = E_ > 0.0;           ///< the layer reacts (c_s > 0): else R_s = 0 throughout
     bool bearing_on_ = false;         ///< the bearing resistance acts (c_b > 0)
@@ -722,9 +744,11 @@ class FiniteColumn {
     double S_ = 0.0, v_, P_ = 0.0, R_ = 0.0;
     bool airborne_ = false;       ///< the cushion in flight (cushion_takes_off): no contact force
     double mobilized_from_ = 0.0; ///< the bearing mobilizes from this depth (a landing's) [m]
-    Contact here_ = contact_at(0.0);    ///< the contact at S_ (kept with S_)
-    double flat_radius_ = here_.radius; ///< the flat face's half-width (radius) at S = 0 [m]
-    bool floor_on_ = column_share_ > 0.0 && flat_radius_ > 0.0; ///< ψ acts (a flat face)
+    Contact here_ = contact_at(0.0);       ///< the contact at S_ (kept with S_)
+    double flat_radius_ = here_.radius;    ///< the flat face's half-width (radius) at S = 0 [m]
+    bool cap_floor_on_ = cap_share_ > 0.0; ///< ψ_c acts (on the footprint not flat)
+    /// the floor acts: ψ on a flat face, or ψ_c
+    bool floor_on_ = (column_share_ > 0.0 && flat_radius_ > 0.0) || cap_floor_on_;
 };
 
 void check_inputs(const FiniteCushionDefinition& d, const ImpactSummary& fw) {
@@ -1053,8 +1077,11 @@ FiniteCushionResult simulate_finite_cushion(const FiniteCushionDefinition& d,
     // from the footprint and the column under it at the first wave's peak
     const double A_p = fw.projected_area_at_peak;
     const double b_p = dim == Dimension::Plane2D ? 0.5 * A_p : std::sqrt(std::max(A_p, 0.0) / pi);
-    r.travel_dispersion = footprint_dispersion(k.dispersion, k.footprint_spread, b_p,
-                                               T - fw.penetration_at_peak, T, dim);
+    // The spread's growth with the column, κ (D/T)^p (off at p = 0), then the footprint's
+    const double kappa_T =
+        thickness_dispersion(k.dispersion, k.dispersion_thickness_exponent, T, width);
+    r.travel_dispersion =
+        footprint_dispersion(kappa_T, k.footprint_spread, b_p, T - fw.penetration_at_peak, T, dim);
     const KernelShape kernel = wave_detail::kernel_shape(r.travel_time, r.travel_dispersion);
     const FiniteStep st = finite_step(d, fw, r.travel_time, kernel);
     FiniteColumn column(d, kernel, r.travel_time, st.dt, st.steps);

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace rockshed;
@@ -56,6 +57,17 @@ core::FiniteCushionConstants pre_merge_3d() {
     k.spread_angle = std::atan(1.03816), k.layer_stiffness_ratio = 0.0289236;
     k.subsonic_edge_exponent = 0.0, k.wall_reflection_excess = 0.0, k.return_column_share = 0.0;
     return k;
+}
+
+/// The calibrated 3D constants (the term of `constant` on) and the same with that term off
+/// (its constant at 0).
+std::pair<core::FiniteCushionConstants, core::FiniteCushionConstants>
+calibrated3d_and_off(double core::FiniteCushionConstants::*constant) {
+    const core::FiniteCushionConstants k =
+        core::calibrated_finite_cushion_constants(core::Dimension::Axisymmetric3D);
+    core::FiniteCushionConstants off = k;
+    off.*constant = 0.0;
+    return {k, off};
 }
 
 core::ImpactModel dem_flat_3d(double T) {
@@ -289,6 +301,7 @@ TEST_SUITE("core/finite_cushion") {
         core::FiniteCushionConstants base =
             core::calibrated_finite_cushion_constants(core::Dimension::Axisymmetric3D);
         base.dispersion = 0.131; // a narrow kernel (the 3D κ before the subsonic edge's refit)
+        base.dispersion_thickness_exponent = 0.0; // on every T (κ's growth with T off)
         core::FiniteCushionConstants k = base;
         core::ImpactModel wide = test::paper_scene(core::BlockProfile::flat(1.5, 0.025));
         wide.block.dimension = core::Dimension::Axisymmetric3D;
@@ -555,9 +568,12 @@ TEST_SUITE("core/finite_cushion") {
         REQUIRE(k.return_column_share > 0.0);
         core::FiniteCushionConstants off = k;
         off.return_column_share = 0.0;
+        off.cap_return_column_share = 0.0; // ψ's own floor (the cap's, ψ_c, tested below)
         core::ImpactModel cap = cap_scene(1.5);
         cap.block.dimension = core::Dimension::Axisymmetric3D;
-        const core::FiniteCushionResult c0 = run(cap, off), c1 = run(cap, k);
+        core::FiniteCushionConstants psi_only = k;
+        psi_only.cap_return_column_share = 0.0;
+        const core::FiniteCushionResult c0 = run(cap, off), c1 = run(cap, psi_only);
         CHECK(c1.peak_block_force == c0.peak_block_force);
         CHECK(c1.peak_transmitted_force == c0.peak_transmitted_force);
         CHECK(c1.penetration == c0.penetration);
@@ -574,6 +590,80 @@ TEST_SUITE("core/finite_cushion") {
               f1.time_to_peak_block_force + trip - 4.0 * k.dispersion * 1.5 / speed);
         CHECK(f1.second_wave_time < f1.time_to_peak_block_force + 2.0 * trip);
         CHECK(f1.second_wave_peak_force < f1.peak_block_force);
+    }
+
+    TEST_CASE("thickness_dispersion: κ when off, κ (L/T)^p, its time ∝ T^(1 − p), at most 1/2") {
+        CHECK(core::thickness_dispersion(0.29, 0.0, 1.5, 1.0) == 0.29);
+        CHECK(core::thickness_dispersion(0.29, 0.0, 0.01, 1.0) == 0.29); // off: not even capped
+        CHECK(core::thickness_dispersion(0.29, 0.7, 1.0, 1.0) == 0.29);  // T = L: κ itself
+        CHECK(core::thickness_dispersion(0.29, 0.5, 1.5, 1.0) ==
+              Approx(0.29 / std::sqrt(1.5)).epsilon(1e-15));
+        // the spread in time, κ_eff T (τ ∝ T), grows as T^(1 − p): at p = 1/2 as √T
+        const double p = 0.5, t1 = 0.6, t2 = 2.4;
+        CHECK(core::thickness_dispersion(0.2, p, t2, 1.0) * t2 /
+                  (core::thickness_dispersion(0.2, p, t1, 1.0) * t1) ==
+              Approx(2.0).epsilon(1e-14));
+        CHECK(core::thickness_dispersion(0.29, 0.5, 0.1, 1.0) == 0.5); // the kernel's bound
+        CHECK(core::thickness_dispersion(0.29, 0.5, 0.0, 1.0) == 0.5); // no column: the bound
+    }
+
+    TEST_CASE("the spread's growth with T: off or T = D changes nothing; thick narrower, F_t up") {
+        // p acts through κ_eff = κ (D/T)^p only: p = 0 and a column as thick as the block is
+        // wide (T = D, (D/T)^p = 1) give the run without it to the last digit; on a thicker
+        // column the kernel is narrower (a sharper pulse on the slab: F_t higher, F_f of the
+        // first contact the same), on a thinner one wider.
+        const auto [k, off] =
+            calibrated3d_and_off(&core::FiniteCushionConstants::dispersion_thickness_exponent);
+        REQUIRE(k.dispersion_thickness_exponent > 0.0);
+        const core::FiniteCushionResult e0 = run(dem_flat_3d(1.0), off),
+                                        e1 = run(dem_flat_3d(1.0), k);
+        CHECK(e1.travel_dispersion == off.dispersion);
+        CHECK(e1.peak_transmitted_force == e0.peak_transmitted_force);
+        CHECK(e1.peak_block_force == e0.peak_block_force);
+        CHECK(e1.steps == e0.steps);
+        const core::FiniteCushionResult t0 = run(dem_flat_3d(1.5), off),
+                                        t1 = run(dem_flat_3d(1.5), k);
+        CHECK(t0.travel_dispersion == off.dispersion);
+        CHECK(t1.travel_dispersion ==
+              Approx(k.dispersion * std::pow(1.0 / 1.5, k.dispersion_thickness_exponent))
+                  .epsilon(1e-14));
+        CHECK(t1.peak_transmitted_force > 1.03 * t0.peak_transmitted_force);
+        CHECK(t1.peak_block_force == Approx(t0.peak_block_force).epsilon(1e-3));
+        const core::FiniteCushionResult n1 = run(dem_flat_3d(0.7), k);
+        CHECK(n1.travel_dispersion > k.dispersion);
+        CHECK(n1.travel_dispersion <= 0.5);
+    }
+
+    TEST_CASE("the return's floor onto a cap ψ_c: off bit for bit, nothing before the return") {
+        // ψ_c floors the returning share on the footprint's part that is not flat: ψ_c = 0 is
+        // the run without it to the last digit; on, F_f is the same sample for sample until the
+        // reflected wave is back at the block (no return, nothing to floor), and larger after
+        // it on a thick cushion, where the spread share φ_r onto a cap is below the floor.
+        const auto [k, off] =
+            calibrated3d_and_off(&core::FiniteCushionConstants::cap_return_column_share);
+        REQUIRE(k.cap_return_column_share > 0.0);
+        core::ImpactModel cap = dem_flat_3d(1.5);
+        cap.block.profile = core::BlockProfile::capped_cylinder(1.0, 0.8, 0.175);
+        const core::FiniteCushionResult c0 = run(cap, off, 20.0, true),
+                                        c1 = run(cap, k, 20.0, true);
+        REQUIRE(c1.waveform.size() > 10);
+        REQUIRE(c0.waveform.size() > 10);
+        // the earliest return: each way the kernel's pure delay τ(S) − 2 κ_eff τ(0), S deepest
+        const double speed = k.travel_speed_ratio * cap.wave_speed;
+        const double earliest =
+            2.0 * ((1.5 - c1.penetration) - 2.0 * c1.travel_dispersion * 1.5) / speed;
+        REQUIRE(earliest > 0.0);
+        double before = 0.0, after = 0.0;
+        for (std::size_t i = 0; i < std::min(c0.waveform.size(), c1.waveform.size()); ++i) {
+            const double diff = c1.waveform[i].block_force - c0.waveform[i].block_force;
+            if (c1.waveform[i].time < earliest)
+                before = std::max(before, std::abs(diff));
+            else
+                after = std::max(after, diff);
+        }
+        CHECK(before == 0.0);
+        CHECK(after > 0.05 * c0.peak_block_force);
+        CHECK(c1.peak_block_force == c0.peak_block_force); // the cap's peak: its first contact
     }
 
     TEST_CASE("a flat face: the peak at first contact is ρ Vσ D v0, whatever T") {
@@ -887,7 +977,15 @@ TEST_SUITE("core/finite_cushion") {
             CAPTURE(static_cast<int>(h.dim));
             CAPTURE(r.steps);
             CAPTURE(same_n.steps);
-            CHECK(r.regime == ref.regime);
+            // The regime is a threshold on the peak: where the peak lies on a threshold it may
+            // flip with the step. The creeping 8 t cap's peak (the 3D constants with κ's growth
+            // with T) is within 0.5 % of two round trips 4τ(S) (56.25 ms at N = 20 against
+            // 56.55 ms; 56.70 against 56.49 ms at N = 640): Reflected at N = 20, quasi_static
+            // from N = 40 on. So: the reference's regime at N = 20, or else at N = 40.
+            core::FiniteCushionSettings n40;
+            n40.steps_per_travel = 40.0;
+            CHECK(
+                (r.regime == ref.regime || core::finite_cushion(m, fw, n40).regime == ref.regime));
             CHECK(r.steps <= same_n.steps);
             CHECK(err(r.peak_block_force, ref.peak_block_force) <= 1.2e-2);
             CHECK(err(r.peak_transmitted_force, ref.peak_transmitted_force) <= 4.1e-3);
@@ -900,8 +998,6 @@ TEST_SUITE("core/finite_cushion") {
             const double e_s = err(r.penetration, ref.penetration);
             CHECK(e_s <= (edge ? 2.5e-3 : 1e-3));
             if (edge && e_s > 1e-3) {
-                core::FiniteCushionSettings n40;
-                n40.steps_per_travel = 40.0;
                 CHECK(err(core::finite_cushion(m, fw, n40).penetration, ref.penetration) <=
                       e_s / 3.0);
             }
@@ -998,6 +1094,17 @@ TEST_SUITE("core/finite_cushion") {
         d.constants.flight_speed_ratio = 1.0;
         CHECK_THROWS_WITH_AS(core::simulate_finite_cushion(d, fw),
                              doctest::Contains("flight_speed_ratio"), ParameterError);
+        d.constants = calibrated2d();
+        d.constants.dispersion_thickness_exponent = 1.0; // [0, 1): the spread would not grow
+        CHECK_THROWS_WITH_AS(
+            core::simulate_finite_cushion(d, fw),
+            doctest::Contains("dispersion_thickness_exponent = 1 must be in [0, 1)"),
+            ParameterError);
+        d.constants = calibrated2d();
+        d.constants.cap_return_column_share = 1.5;
+        CHECK_THROWS_WITH_AS(core::simulate_finite_cushion(d, fw),
+                             doctest::Contains("cap_return_column_share = 1.5 must be in [0, 1]"),
+                             ParameterError);
         for (const double chi : {0.0, 1.5}) {
             d.constants = calibrated2d();
             d.constants.path_shortening = chi;

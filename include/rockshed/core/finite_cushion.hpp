@@ -75,6 +75,10 @@ struct FiniteCushionConstants {
     /// η: the footprint's spread of path lengths added to the travel time's dispersion,
     /// κ_eff² = κ² + (η g (T − S_p)/T)², g = footprint_path_spread [-], ≥ 0 (0: off, κ alone)
     double footprint_spread = 0.0;
+    /// p: the travel time's spread grows as T^(1 − p), not as T: κ_eff = κ (D/T)^p, κ the spread
+    /// on a column as thick as the block is wide, D (thickness_dispersion; p = 1/2: independent
+    /// grain-scale delays summed, their variance ∝ T) [-], [0, 1) (0: off, κ on every T)
+    double dispersion_thickness_exponent = 0.0;
     /// n: an element of the contact wetted while the contact's edge spreads slower than Vσ
     /// pushes with the share M_e^n of ρ Vσ v, M_e = v (db/dS)/Vσ the edge's speed over Vσ at
     /// its wetting (subsonic_edge_factor; the element keeps it) [-], [0, 10) (0: off, the
@@ -102,6 +106,10 @@ struct FiniteCushionConstants {
     /// column under the face), a floor to the spread share: φ_eff = max(φ_r, ψ f), f the flat
     /// face's share of the footprint (returning_share_with_column) [-], [0, 1] (0: off, φ_r)
     double return_column_share = 0.0;
+    /// ψ_c: the same floor on the rest of the footprint (a cap's, the part not flat):
+    /// φ_eff = max(φ_r, ψ f + ψ_c (1 − f)) (the sand plug under an immersed cap carries its
+    /// share back along the column too) [-], [0, 1] (0: off, the floor on the flat face alone)
+    double cap_return_column_share = 0.0;
     void validate() const; ///< ParameterError naming the constant
 };
 
@@ -234,6 +242,13 @@ double footprint_path_spread(double half_width, double column, Dimension dim);
 /// [-]; κ itself when η = 0 (bit for bit).
 double footprint_dispersion(double kappa, double eta, double half_width, double column,
                             double thickness, Dimension dim);
+
+/// The travel time's spread over its mean on a column T [m] thick when the spread's variance
+/// grows as T^(2 − 2p) rather than as T² (docs/model.md, "The travel time's spread grows
+/// slower than the travel"): κ_eff = κ (L/T)^p, κ that of a column L [m] thick, at most 1/2
+/// (the kernel without a pure delay) [-]; κ itself when p = 0 (bit for bit). p = 1/2 is the
+/// central limit of a sum of independent delays (the variance ∝ the number crossed ∝ T).
+double thickness_dispersion(double kappa, double exponent, double thickness, double reference);
 
 /// The cushion's flight (docs/model.md, "Heavy slow blocks: the cushion's flight"): true when
 /// the layer has unloaded, t [s] at least `delay` [s] (n_a 2τ(0)) past the peak of F_t's
