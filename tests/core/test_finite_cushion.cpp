@@ -607,7 +607,7 @@ TEST_SUITE("core/finite_cushion") {
         CHECK(core::thickness_dispersion(0.29, 0.5, 0.0, 1.0) == 0.5); // no column: the bound
     }
 
-    TEST_CASE("the spread's growth with T: off or T = D changes nothing; thick narrower, F_t up") {
+    TEST_CASE("the spread's growth with T: off or T = D changes nothing, thick narrower, F_t up") {
         // p acts through κ_eff = κ (D/T)^p only: p = 0 and a column as thick as the block is
         // wide (T = D, (D/T)^p = 1) give the run without it to the last digit; on a thicker
         // column the kernel is narrower (a sharper pulse on the slab: F_t higher, F_f of the

@@ -157,15 +157,15 @@ TEST_SUITE("report/finite_cushion_report") {
     }
 
     TEST_CASE("the 10 t flat strike scene: impact, compare and report say which model to use") {
-        // docs/slab3d/strike/strike_10t_flat.toml on 0.7 m in place of its 0.5 m: the
+        // docs/slab3d/strike/strike_10t_flat.toml on 0.9 m in place of its 0.5 m: the
         // transmitted-force model has the block on the slab (invalid), the finite cushion a
-        // quasi_static number. (On 0.5 m both have it on the slab, the finite cushion as its
-        // reaches_slab bound: no disagreement to explain.)
+        // quasi_static number. (On 0.5 m, and since κ's growth with T on 0.7 m too, both have
+        // it on the slab, the finite cushion as its reaches_slab bound: no disagreement.)
         input::Case c = *input::read_case_file(std::string(ROCKSHED_SOURCE_DIR) +
                                                    "/docs/slab3d/strike/strike_10t_flat.toml",
                                                {.model = true})
                              .model;
-        c.impact_model.thickness = 0.7;
+        c.impact_model.thickness = 0.9;
         const core::ImpactResult r = core::simulate_impact(c.impact_model, c.solver);
         const auto slab = core::slab_load(c.impact_model, r.summary);
         const auto finite = core::finite_cushion(c.impact_model, r.summary);
@@ -173,7 +173,7 @@ TEST_SUITE("report/finite_cushion_report") {
         REQUIRE_FALSE(slab->valid);
         REQUIRE(finite.regime == core::CushionRegime::QuasiStatic);
         const std::string expected = report::slab_models_note(
-            slab, finite, r.summary.penetration_at_end, 0.7, core::Dimension::Axisymmetric3D);
+            slab, finite, r.summary.penetration_at_end, 0.9, core::Dimension::Axisymmetric3D);
         CHECK(has(expected,
                   fmt::format("F_f = {:.1f} kN and F_t = {:.1f} kN", finite.peak_block_force / 1e3,
                               finite.peak_transmitted_force / 1e3)));
