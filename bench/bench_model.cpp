@@ -80,6 +80,7 @@ std::string finite_cushion_section(const std::vector<std::string>& cases, int re
     fine.tail_step_doublings = 0;
     monte_carlo.peak_only = true;
     monte_carlo.steps_per_travel = core::MonteCarloSettings{}.finite_cushion_steps_per_travel;
+    monte_carlo.edge_share_per_step = core::MonteCarloSettings{}.edge_share_per_step;
     std::string md = "\n## The finite cushion: a whole case\n\n";
     md += fmt::format(
         "Median of {} runs of `simulate_impact` (adaptive rtol 1e-10, summary only) followed by "

@@ -333,14 +333,6 @@ FiniteStep finite_step(const FiniteCushionDefinition& d, const ImpactSummary& fw
     return st;
 }
 
-/// The profile's kinks with the surface S = 0 first [m].
-std::vector<double> profile_kinks(const BlockProfile& profile) {
-    std::vector<double> z{0.0};
-    for (const double k : profile.kinks())
-        z.push_back(k);
-    return z;
-}
-
 /// The block on the shortening wave column and the layer's reaction.
 class FiniteColumn {
   public:
@@ -380,10 +372,9 @@ class FiniteColumn {
         // n: the contact's elements wetted behind a subsonic edge push with M_e^n of ρ Vσ v
         edge_exponent_ = d.constants.subsonic_edge_exponent;
         edge_on_ = edge_exponent_ > 0.0;
+        share_per_step_ = d.settings.edge_share_per_step;
         inverse_wave_speed_ = 1.0 / d.model.wave_speed;
         edge_area_ = here_.area; // a flat face is wetted at once: all of it pushes
-        if (edge_on_)
-            edge_kinks_ = profile_kinks(profile_);
         set_delay_scale();
         // δ = ε_r D: the front's depth, from the block's width (2D: A'max; 3D: its diameter)
         const double a_max = profile_.max_projected_area(dim_);
@@ -391,8 +382,9 @@ class FiniteColumn {
                       (dim_ == Dimension::Plane2D ? a_max : 2.0 * std::sqrt(a_max / pi));
         rise_on_ = rise_depth_ > 0.0;
         if (rise_on_) // A_e's kinks: δ below each step of A' (the flat face at S = 0 among them)
-            for (const double z : profile_kinks(profile_))
-                if (contact_at(z).area - (z > 0.0 ? contact_at(z - 1e-9 * T_).area : 0.0) >
+            for (std::size_t i = 0; i < profile_.segments().size(); ++i)
+                if (const double z = profile_kink(i);
+                    contact_at(z).area - (z > 0.0 ? contact_at(z - 1e-9 * T_).area : 0.0) >
                     1e-9 * a_max) {
                     if (z > 0.0)
                         front_kinks_.push_back(z); // the step itself (A_e's slope jumps up)
@@ -469,7 +461,7 @@ class FiniteColumn {
         here_ = contact_at(S_);
         if (edge_on_) {
             advance_edge(old, S_old, 0.5 * (v_old + v_));
-            edge_acceleration_ = (v_ - v_old) / dt_;
+            edge_half_dv_ = 0.5 * (v_ - v_old);
         }
         if (rise_on_)
             advance_front(S_old);
@@ -512,6 +504,7 @@ class FiniteColumn {
     void double_step() {
         down_.double_step(), static_.double_step(), up_.double_step();
         dt_ *= 2.0;
+        edge_half_dv_ *= 2.0; // ½ a dt at the doubled step
         set_delay_scale();
     }
 
@@ -532,6 +525,16 @@ class FiniteColumn {
             bearing_.pressure(B, S) * bearing_.mobilized(B, S - mobilized_from_) * at.area;
         return v > 0.0 ? capacity : std::clamp(mass_ * g_ - others, 0.0, capacity);
     }
+    /// The profile's kinks (A_n's pieces, A_e's steps): the surface S = 0, then each segment's
+    /// foot after the first, read in place (no list built per run) [m].
+    double profile_kink(std::size_t i) const { return i == 0 ? 0.0 : profile_.segments()[i].z_lo; }
+    /// Whether a kink of the profile lies in (S0, S1).
+    bool edge_kink_between(double S0, double S1) const {
+        for (std::size_t i = 0; i < profile_.segments().size(); ++i)
+            if (profile_kink(i) > S0 && profile_kink(i) < S1)
+                return true;
+        return false;
+    }
     /// The pushing share ∫ f dA' of the contact wetted from S0 (footprint `from`) to S1 > S0
     /// (footprint `to`) at the block's velocity v, f = subsonic_edge_factor of the edge's
     /// speed M_e = v (Δb/ΔS)/Vσ on each piece between the profile's kinks; a step of A' at a
@@ -545,7 +548,8 @@ class FiniteColumn {
                                             edge_exponent_) *
                        (c1.area - c0.area);
         };
-        for (const double z : edge_kinks_) {
+        for (std::size_t i = 0; i < profile_.segments().size(); ++i) {
+            const double z = profile_kink(i);
             if (!(z > S0 && z < S1))
                 continue;
             const Contact left = contact_at(std::nextafter(z, 0.0)), at = contact_at(z);
@@ -556,30 +560,57 @@ class FiniteColumn {
         piece(S0, from, S1, to);
         return sum;
     }
+    /// The mean share f̄ = ∫ f dA'/ΔA' of the elements wetted on one piece (no kink between)
+    /// from the half-width b0 at S0 to b1 at S1 > S0 at the velocity v: f of M_e = v (Δb/ΔS)/Vσ,
+    /// the piece's one edge speed (edge_growth's, divided by ΔA' already) [-].
+    double piece_share(double S0, double b0, double S1, double b1, double v) const {
+        // v/(Vσ ΔS) first: its division needs neither b1 (a square root on an arc) nor f
+        return subsonic_edge_factor((b1 - b0) * (v * inverse_wave_speed_ / (S1 - S0)),
+                                    edge_exponent_);
+    }
+    /// A_n/A' at S_ [-] (1 where nothing is wetted yet).
+    double edge_ratio() const { return here_.area > 0.0 ? edge_area_ / here_.area : 1.0; }
     /// Z over the step with the subsonic edge's share: ρ Vσ (A_n + f̄ (mean A' − A'(S))) on the
     /// predicted path S → S_pred, mean A' by Simpson's rule, f̄ the mean share of the elements
-    /// wetted on it; at rest or moving up ρ Vσ A_n/A' times A' at the middle.
+    /// wetted on it; at rest or moving up ρ Vσ A_n/A' times A' at the middle. With one share a
+    /// step (FiniteCushionSettings::edge_share_per_step) and no kink on the path, f̄ is kept
+    /// for A_n's growth over the step (advance_edge).
     double edge_impedance(double A_old, double A_mid, double S_pred) const {
+        kept_share_ = -1.0;
         if (!(v_ > 0.0))
-            return c_ * edge_ratio_ * A_mid;
+            return c_ * edge_ratio() * A_mid;
         const Contact end = contact_at(S_pred);
         const double grown = end.area - A_old;
         if (!(grown > 0.0))
             return c_ * edge_area_;
         // the elements wetted on the step at its middle velocity, from the last step's
-        // acceleration (second order; f ∝ v^n changes fast for a slow block)
-        const double v_mid = std::max(0.0, v_ + 0.5 * edge_acceleration_ * dt_);
-        const double share = edge_growth(S_, here_, S_pred, end, v_mid) / grown;
+        // velocity change (second order; f ∝ v^n changes fast for a slow block)
+        const double v_mid = std::max(0.0, v_ + edge_half_dv_);
+        double share;
+        if (edge_kink_between(S_, S_pred)) {
+            share = edge_growth(S_, here_, S_pred, end, v_mid) / grown;
+        } else {
+            share = piece_share(S_, here_.radius, S_pred, end.radius, v_mid);
+            if (share_per_step_)
+                kept_share_ = share;
+        }
         return c_ * (edge_area_ + share * (simpson_mean(A_old, A_mid, end.area) - A_old));
     }
     /// A_n to the step's end (S advanced from S_old, the footprint from `old`): the elements
-    /// wetted over the step at the velocity v; a receding contact keeps its mix (A_n/A' held).
+    /// wetted over the step, with the predictor's share f̄ where it was kept and no kink lies on
+    /// the step (the share at S − S_pred = O(dt²) off the path and v_mid's O(dt²): A_n within
+    /// O(dt³) a step, second order), else edge_growth at the velocity v; a receding contact
+    /// keeps its mix (A_n/A' held).
     void advance_edge(const Contact& old, double S_old, double v) {
         if (S_ > S_old && here_.area > old.area)
-            edge_area_ += edge_growth(S_old, old, S_, here_, v);
+            edge_area_ += kept_share_ >= 0.0 && !edge_kink_between(S_old, S_)
+                              ? kept_share_ * (here_.area - old.area)
+                              : edge_growth(S_old, old, S_, here_, v);
         else if (here_.area < old.area)
-            edge_area_ = edge_ratio_ * here_.area;
-        edge_ratio_ = here_.area > 0.0 ? edge_area_ / here_.area : 1.0;
+            edge_area_ = (old.area > 0.0 ? edge_area_ / old.area : 1.0) * here_.area;
+        kept_share_ = -1.0;
+        if (rise_on_) // the front's A_e takes A_n/A' every step
+            edge_ratio_ = edge_ratio();
     }
     /// A_e at the depth S [m² | m] (front_area: the profile's closed-form Vd, exact).
     double front(double S) const { return front_area(profile_, dim_, S, rise_depth_); }
@@ -713,10 +744,11 @@ class FiniteColumn {
     double edge_exponent_ = 0.0;      ///< n [-]
     double inverse_wave_speed_ = 0.0; ///< 1/Vσ [s/m]
     double edge_area_ = 0.0;          ///< A_n = ∫ f dA', the pushing share of A' at S_ [m² | m]
-    double edge_ratio_ = 1.0;         ///< A_n/A' at S_ (1 when off: the front's A_e as it is)
-    double edge_acceleration_ = 0.0;  ///< dv/dt over the last step, for A_n's next [m/s²]
-    std::vector<double> edge_kinks_;  ///< the profile's kinks (A_n's pieces) [m]
-    std::vector<double> front_kinks_; ///< A_e's kinks: each step of A' and δ below it [m]
+    double edge_ratio_ = 1.0;         ///< A_n/A' at S_ with the front on (1 when off: A_e as it is)
+    double edge_half_dv_ = 0.0;       ///< ½ dv/dt dt: the last step's ½ Δv at the step now [m/s]
+    bool share_per_step_ = false;     ///< f̄ kept from the predictor for A_n (one share a step)
+    mutable double kept_share_ = -1.0; ///< edge_impedance's f̄ for advance_edge (< 0: none) [-]
+    std::vector<double> front_kinks_;  ///< A_e's kinks: each step of A' and δ below it [m]
     /// A_e at the predicted end of the step (front_impedance), for advance_front [m | m² | m]
     mutable double predicted_from_ = -1.0, predicted_S_ = 0.0, predicted_front_ = 0.0;
     double S_ = 0.0, v_, P_ = 0.0, R_ = 0.0;

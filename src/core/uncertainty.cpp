@@ -23,6 +23,7 @@ FiniteCushionSettings sample_finite_settings(const MonteCarloSettings& settings)
     FiniteCushionSettings fs;
     fs.peak_only = true;
     fs.steps_per_travel = settings.finite_cushion_steps_per_travel;
+    fs.edge_share_per_step = settings.edge_share_per_step;
     return fs;
 }
 

@@ -370,6 +370,70 @@ TEST_SUITE("core/finite_cushion") {
         CHECK(b1.peak_block_force == Approx(b0.peak_block_force).epsilon(1e-12));
     }
 
+    TEST_CASE("one edge share a step: none without the edge, O(dt²) on the 3D caps") {
+        const core::FiniteCushionConstants k3 =
+            core::calibrated_finite_cushion_constants(core::Dimension::Axisymmetric3D);
+        REQUIRE(k3.subsonic_edge_exponent > 0.0);
+        const auto with = [](const core::ImpactModel& m, const core::FiniteCushionConstants& k,
+                             double N, bool per_step) {
+            core::FiniteCushionDefinition d;
+            d.model = m, d.constants = k;
+            d.settings.steps_per_travel = N;
+            d.settings.edge_share_per_step = per_step;
+            return core::simulate_finite_cushion(d, first_wave(m));
+        };
+        const auto same = [](const core::FiniteCushionResult& a,
+                             const core::FiniteCushionResult& b) {
+            CHECK(a.peak_block_force == b.peak_block_force);
+            CHECK(a.peak_transmitted_force == b.peak_transmitted_force);
+            CHECK(a.penetration == b.penetration);
+            CHECK(a.steps == b.steps);
+        };
+        // Off in 2D (n = 0) and on a flat face without a rounded edge: nothing is kept.
+        core::ImpactModel flat = test::paper_scene(core::BlockProfile::flat(1.0));
+        flat.block.dimension = core::Dimension::Axisymmetric3D;
+        flat.thickness = 0.9;
+        same(with(flat, k3, 20.0, true), with(flat, k3, 20.0, false));
+        same(with(cap_scene(0.9), calibrated2d(), 20.0, true),
+             with(cap_scene(0.9), calibrated2d(), 20.0, false));
+        // The 3D caps (the study's 2 t and 8 t, slow to fast): against the step's own share the
+        // change is second order in the step (N doubled: a quarter, within a margin for the
+        // step's other terms), and far below the step error itself at the Monte Carlo's N.
+        for (const double M : {2000.0, 8000.0})
+            for (const double v0 : {6.3, 19.8})
+                for (const double T : {0.9, 1.5}) {
+                    core::ImpactModel m = cap_scene(T);
+                    m.block.dimension = core::Dimension::Axisymmetric3D;
+                    m.mass = M, m.impact_velocity = v0;
+                    const core::FiniteCushionResult ref = with(m, k3, 640.0, false);
+                    double previous = 0.0;
+                    for (const double N : {15.0, 30.0, 60.0}) {
+                        const core::FiniteCushionResult a = with(m, k3, N, true),
+                                                        b = with(m, k3, N, false);
+                        const auto rel = [](double x, double y) { return std::abs(x / y - 1.0); };
+                        const double change =
+                            std::max({rel(a.peak_block_force, b.peak_block_force),
+                                      rel(a.peak_transmitted_force, b.peak_transmitted_force),
+                                      rel(a.penetration, b.penetration)});
+                        const double step_error =
+                            std::max({rel(b.peak_block_force, ref.peak_block_force),
+                                      rel(b.peak_transmitted_force, ref.peak_transmitted_force),
+                                      rel(b.penetration, ref.penetration)});
+                        CAPTURE(M);
+                        CAPTURE(v0);
+                        CAPTURE(T);
+                        CAPTURE(N);
+                        CAPTURE(change);
+                        CAPTURE(step_error);
+                        if (N > 15.0)
+                            CHECK(change <= previous / 3.0); // measured 3.5–4.5
+                        else // at most 4.4 % of the step error measured (1.7e-4 on 7.6e-3)
+                            CHECK(change <= 0.1 * step_error);
+                        previous = change;
+                    }
+                }
+    }
+
     TEST_CASE("the slab's reflection excess: F_t's wave part times 1 + ε_w, F_f as it was") {
         // No static load carried (c_s = c_b = 0): F_t is the wave's alone, every sample scaled.
         core::FiniteCushionConstants k =
@@ -878,6 +942,7 @@ TEST_SUITE("core/finite_cushion") {
             fine.tail_step_doublings = fixed.tail_step_doublings = 0;
             monte_carlo.steps_per_travel = 15.0;
             monte_carlo.peak_only = true;
+            monte_carlo.edge_share_per_step = true; // as the Monte Carlo runs it
             const core::FiniteCushionResult ref = core::finite_cushion(m, fw, fine);
             const core::FiniteCushionResult r = core::finite_cushion(m, fw, {});
             const core::FiniteCushionResult same_n = core::finite_cushion(m, fw, fixed);

@@ -131,6 +131,11 @@ struct FiniteCushionSettings {
     /// Only the peaks, the penetration and the regime (Monte Carlo): no second wave and no
     /// load spread, and the run does not wait for the second wave's window.
     bool peak_only = false;
+    /// With the subsonic edge's share (n > 0): the share f̄ of the elements wetted on a step
+    /// taken once, on the predicted path, for both Z over the step and A_n's growth (the Monte
+    /// Carlo: half the edge's work a step, a change of O(dt²) in the results measured in
+    /// bench/results/uncertainty.md); false: A_n's growth from the step's own path [-].
+    bool edge_share_per_step = false;
 };
 
 /// One case: the block and cushion (with T > 0), the constants and the settings.

@@ -189,6 +189,10 @@ struct MonteCarloSettings {
     /// (SolverSettings::event_tolerance); the change per sample is measured in
     /// bench/results/uncertainty.md.
     bool events_to_rtol = true;
+    /// A sample's finite cushion takes the subsonic edge's share once a step
+    /// (FiniteCushionSettings::edge_share_per_step; the change per sample is measured in
+    /// bench/results/uncertainty.md).
+    bool edge_share_per_step = true;
 };
 
 /// A p-quantile with a distribution-free confidence interval from order statistics:
