@@ -709,8 +709,10 @@ class FiniteColumn {
         if (!(raw > 0.0))
             return 0.0;
         // The flat face's share of the footprint, f = (b_0/b)^n (n = 1 in 2D, 2 in 3D; b_0 the
-        // face's half-width at first touch, 0 for a cap): the spread onto it is β_f's.
-        const double r0 = radius > 0.0 ? std::min(1.0, flat_radius_ / radius) : 0.0;
+        // face's half-width at first touch; 0 for a cap, then no division): the spread onto it
+        // is β_f's.
+        const double r0 =
+            radius > 0.0 && flat_radius_ > 0.0 ? std::min(1.0, flat_radius_ / radius) : 0.0;
         const double f = dim_ == Dimension::Plane2D ? r0 : r0 * r0;
         const double s = 2.0 * std::max(T_ - depth, 0.0) *
                          (tan_beta_ + f * (tan_beta_flat_ - tan_beta_)); // down and back
