@@ -6,7 +6,10 @@
 // round-off, on N samples. --compare N --dump FILE: this build's N samples into FILE;
 // --compare N --against FILE: this build's N samples against those of FILE (written by
 // another build: a change that is not bit-identical, measured against the old way).
+// --edge-share-per-step 0|1: the finite cushion's subsonic edge's share once a step or twice
+// (MonteCarloSettings::edge_share_per_step; default: the Monte Carlo's, once).
 //   bench_uncertainty [--samples N] [--repeat R] [--slab S] [--rtol X] [--threads J]
+//                     [--edge-share-per-step 0|1]
 //                     [--compare N [--dump FILE] [--against FILE]] [--out FILE.md] CASE.toml...
 #include "rockshed/core/parallel.hpp"
 #include "rockshed/core/statistics.hpp"
@@ -113,10 +116,21 @@ std::string error_table(const std::string& title, const SampleValues& fast,
     return md;
 }
 
+/// --edge-share-per-step: 0 or 1, −1 when not given (the Monte Carlo's default).
+int edge_share_per_step = -1;
+
+/// The case's Monte Carlo settings with --edge-share-per-step applied.
+rockshed::core::MonteCarloSettings bench_settings(const rockshed::input::CaseFile& study) {
+    auto s = study.uncertainty->settings;
+    if (edge_share_per_step >= 0)
+        s.edge_share_per_step = edge_share_per_step == 1;
+    return s;
+}
+
 /// The case's Monte Carlo on `samples` samples, every sample kept.
 rockshed::core::MonteCarloResult run_kept(const rockshed::input::CaseFile& study,
                                           std::size_t samples, bool events_to_rtol) {
-    auto s = study.uncertainty->settings;
+    auto s = bench_settings(study);
     s.samples = samples;
     s.keep_samples = true;
     s.events_to_rtol = events_to_rtol;
@@ -190,6 +204,8 @@ int main(int argc, char** argv) {
             only_rtol = std::stod(argv[++i]);
         else if (a == "--threads" && i + 1 < argc)
             only_threads = static_cast<unsigned>(std::stoul(argv[++i]));
+        else if (a == "--edge-share-per-step" && i + 1 < argc)
+            edge_share_per_step = std::stoi(argv[++i]) != 0 ? 1 : 0;
         else if (a == "--slab" && i + 1 < argc)
             only_slab = argv[++i]; // one of the slab models' names below
         else
@@ -199,7 +215,8 @@ int main(int argc, char** argv) {
         fmt::print(
             stderr,
             "usage: bench_uncertainty [--samples N] [--repeat R] [--slab transmitted|'finite "
-            "cushion'|both] [--rtol 1e-6|1e-10] [--threads 1|ALL] [--compare N [--dump FILE] "
+            "cushion'|both] [--rtol 1e-6|1e-10] [--threads 1|ALL] [--edge-share-per-step 0|1] "
+            "[--compare N [--dump FILE] "
             "[--against FILE]] [--out FILE.md] "
             "CASE.toml...\n");
         return 2;
@@ -255,7 +272,7 @@ int main(int argc, char** argv) {
                 for (const unsigned jobs : {1u, all}) {
                     if ((jobs == all && all == 1) || (only_threads > 0 && only_threads != jobs))
                         continue;
-                    auto settings = study.uncertainty->settings;
+                    auto settings = bench_settings(study);
                     settings.samples = samples;
                     settings.jobs = jobs;
                     settings.transmitted_force = slab.transmitted;
