@@ -139,7 +139,10 @@ FiniteCushionValidity finite_cushion_validity(Dimension dim) {
     v.min_pulse_duration = 5e-3;
     v.min_size_ratio = 0.5;
     v.max_size_ratio = 4.0;
-    (void)dim; // the same ranges in 2D and 3D (docs/model.md)
+    // μ: the heaviest block whose S each study confirms (docs/model.md, "Validity"): 2D the
+    // study's largest, sect3_D0.5 (6.94; its S on the safe side); 3D the 5 t flat block on
+    // 0.5 m (3.76, to 3.8), the 10 t blocks (7.45–7.49) sinking 1.5–2.6 times deeper
+    v.max_mass_ratio = dim == Dimension::Plane2D ? 6.94 : 3.8;
     v.calibrated = true;
     return v;
 }
@@ -834,6 +837,12 @@ void add_validity(FiniteCushionResult& r, const FiniteCushionDefinition& d,
     if (r.size_ratio < v.min_size_ratio || r.size_ratio > v.max_size_ratio)
         warn("D/T = " + num(r.size_ratio) + " is outside [" + num(v.min_size_ratio) + ", " +
              num(v.max_size_ratio) + "]");
+    if (r.mass_ratio > v.max_mass_ratio)
+        warn("the block's mass per footprint M/(rho A' D) = " + num(r.mass_ratio) + " is above " +
+             num(v.max_mass_ratio) +
+             ", the heaviest whose penetration S the DEM study confirms: S may be too short "
+             "(the 3D DEM's 10 t blocks at 10 m/s, 7.5, sank 1.5-2.6 times deeper), so a block "
+             "shown clear of the slab may reach it");
 }
 
 } // namespace
@@ -1106,6 +1115,7 @@ FiniteCushionResult simulate_finite_cushion(const FiniteCushionDefinition& d,
     const double a_max = m.block.profile.max_projected_area(dim);
     const double width = dim == Dimension::Plane2D ? a_max : 2.0 * std::sqrt(a_max / pi);
     r.size_ratio = width / T;
+    r.mass_ratio = m.mass / (m.density * a_max * width); // μ = M/(ρ A'max D) (docs/model.md)
     r.compacted_thickness = k.compacted_fraction * T;
     // The kernel's dispersion with the footprint's spread of path lengths (off at η = 0),
     // from the footprint and the column under it at the first wave's peak

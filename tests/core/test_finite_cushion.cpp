@@ -1112,6 +1112,32 @@ TEST_SUITE("core/finite_cushion") {
             }
     }
 
+    TEST_CASE("the block's mass per footprint: above the DEM-confirmed μ, S is flagged") {
+        // μ = M/(ρ A'max D) from its definition; the 3D study's 10 t flat block at 10 m/s on
+        // 1.5 m (μ 7.45, data/slab3d/scenes.csv: DEM S 1.332 m) is flagged, its 5 t block on
+        // 0.5 m (μ 3.76, the heaviest whose S the study confirms) and the 2 t block are not.
+        const auto run = [](double mass, double v0, double T) {
+            core::ImpactModel m = dem_flat_3d(T);
+            m.mass = mass, m.impact_velocity = v0;
+            return core::finite_cushion(m, first_wave(m), core::FiniteCushionSettings{});
+        };
+        const auto flagged = [](const core::FiniteCushionResult& r) {
+            return std::any_of(r.warnings.begin(), r.warnings.end(), [](const std::string& w) {
+                return w.find("mass per footprint") != std::string::npos;
+            });
+        };
+        const double footprint = units::pi * 0.25; // A'max of the D = 1 m flat block [m²]
+        const core::FiniteCushionResult heavy = run(10000.0, 10.0, 1.5);
+        CHECK(heavy.mass_ratio == doctest::Approx(10000.0 / (1700.0 * footprint * 1.0)));
+        CHECK(flagged(heavy));
+        CHECK_FALSE(heavy.within_validated_range);
+        const core::FiniteCushionResult confirmed = run(5000.0, 10.0, 0.5);
+        CHECK(confirmed.mass_ratio <
+              core::finite_cushion_validity(core::Dimension::Axisymmetric3D).max_mass_ratio);
+        CHECK_FALSE(flagged(confirmed));
+        CHECK_FALSE(flagged(run(2000.0, 19.8, 0.9)));
+    }
+
     TEST_CASE("bad input: T <= 0 and constants out of range are refused naming the key") {
         core::ImpactModel m = cap_scene(0.9);
         const core::ImpactSummary fw = first_wave(m);

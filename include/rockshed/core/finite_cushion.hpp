@@ -123,7 +123,10 @@ struct FiniteCushionValidity {
     double min_pulse_duration = 0.0; ///< t_pulse of the first wave [s]
     double min_size_ratio = 0.0;     ///< D/T [-]
     double max_size_ratio = 0.0;     ///< D/T [-]
-    bool calibrated = false;         ///< the dimension's constants come from its own DEM study
+    /// μ = M/(ρ A'max D): the heaviest block per footprint whose S the dimension's DEM study
+    /// confirms (above it S is not validated: the 3D DEM's heavier blocks sank deeper) [-]
+    double max_mass_ratio = 0.0;
+    bool calibrated = false; ///< the dimension's constants come from its own DEM study
 };
 FiniteCushionValidity finite_cushion_validity(Dimension dim);
 
@@ -182,13 +185,14 @@ struct FiniteCushionResult {
     double second_wave_peak_force = 0.0; ///< [N | N/m]
     double pulse_ratio = 0.0;            ///< Π of the first wave [-]
     double size_ratio = 0.0;             ///< D/T [-]
-    double travel_time = 0.0;            ///< τ(0) = T/(k_c Vσ) [s]
-    double travel_dispersion = 0.0;      ///< κ_eff: the kernel's sd over τ(0) [-]
-    double compacted_thickness = 0.0;    ///< h_c = ζ T [m]
-    double entry_velocity = 0.0;         ///< reaches_slab: v when T − S = h_c [m/s], else 0
-    double entry_force = 0.0;            ///< reaches_slab: F_f then [N | N/m], else 0
-    bool within_validated_range = true;  ///< false: extrapolated (the warnings say why)
-    long steps = 0;                      ///< steps taken [-]
+    double mass_ratio = 0.0;            ///< μ = M/(ρ A'max D), the block's mass per footprint [-]
+    double travel_time = 0.0;           ///< τ(0) = T/(k_c Vσ) [s]
+    double travel_dispersion = 0.0;     ///< κ_eff: the kernel's sd over τ(0) [-]
+    double compacted_thickness = 0.0;   ///< h_c = ζ T [m]
+    double entry_velocity = 0.0;        ///< reaches_slab: v when T − S = h_c [m/s], else 0
+    double entry_force = 0.0;           ///< reaches_slab: F_f then [N | N/m], else 0
+    bool within_validated_range = true; ///< false: extrapolated (the warnings say why)
+    long steps = 0;                     ///< steps taken [-]
     std::vector<std::string> warnings;
     std::vector<FiniteCushionSample> waveform; ///< when settings.keep_waveform
 };
