@@ -160,7 +160,7 @@ void read_cushion(TableReader& cushion, const std::string& case_dir, Case& c) {
     cushion.finish();
 }
 
-void read_solver(std::optional<TableReader> solver, Case& c) {
+void read_solver(std::optional<TableReader>& solver, Case& c) {
     core::SolverSettings& s = c.solver;
     if (!solver)
         return;
@@ -180,6 +180,23 @@ void read_solver(std::optional<TableReader> solver, Case& c) {
                             "chooses its steps; use output_interval for the waveform spacing)");
     in_table(*solver, [&] { core::validate_settings(s); });
     solver->finish();
+}
+
+// v0 = 0 without gravity: no velocity and no weight, nothing would move the block and no
+// model has a force to give (core returns an empty run). An error at the key that gave
+// v0, naming the gravity setting's line too.
+void check_block_moves(const TableReader& impact, const std::optional<TableReader>& solver,
+                       const Case& c) {
+    if (c.impact_model.impact_velocity != 0.0 || c.impact_model.gravity)
+        return;
+    const bool height = c.fall_height.has_value();
+    throw impact.error(
+        height ? "height" : "velocity",
+        fmt::format("{} with [solver] gravity = false (line {}): nothing would move the block (no "
+                    "impact velocity and no weight), so there is no impact to compute; give {} > "
+                    "0{}, or remove gravity = false",
+                    height ? "H = 0 m gives v0 = 0 m/s" : "v0 = 0 m/s", solver->line_of("gravity"),
+                    height ? "height" : "velocity", height ? " m" : " m/s"));
 }
 
 } // namespace
@@ -268,7 +285,9 @@ Case read_case(const CaseDocument& doc) {
     read_impact(impact, c);
     TableReader cushion = root.table("cushion");
     read_cushion(cushion, doc.directory(), c);
-    read_solver(root.optional_table("solver"), c);
+    std::optional<TableReader> solver = root.optional_table("solver");
+    read_solver(solver, c);
+    check_block_moves(impact, solver, c);
     if (auto codes = root.optional_table("codes"))
         c.codes = read_design_inputs(*codes);
 

@@ -304,7 +304,8 @@ std::vector<KeySpec> solver_keys() {
         keys.push_back(settings_key(f));
     keys.push_back(
         choice("end_criterion", {"force", "velocity"}, "what ends the first wave (default force)"));
-    keys.push_back(flag("gravity", "include M g (default true)"));
+    keys.push_back(flag("gravity", "include M g (default true; false with v0 = 0 is an error: "
+                                   "nothing would move the block)"));
     return keys;
 }
 

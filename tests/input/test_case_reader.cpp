@@ -206,6 +206,28 @@ TEST_SUITE("input/case_reader") {
                              doctest::Contains("[impact]: missing: give height"), InputError);
     }
 
+    TEST_CASE("v0 = 0 without gravity: nothing moves the block, an error at v0's key naming "
+              "the gravity line") {
+        const std::string still = "\n[cushion]\ndensity = 2145.0\nwave_speed = 98.3\n"
+                                  "thickness = 0.9\n[solver]\ngravity = false\n";
+        // block_cap is 7 lines: [impact] on line 8, its key on 9, a blank line, gravity on 16.
+        CHECK(read_error(with(block_cap, "[impact]\nvelocity = 0.0\n" + still), "c.toml") ==
+              "c.toml:9: [impact] velocity: v0 = 0 m/s with [solver] gravity = false (line 16): "
+              "nothing would move the block (no impact velocity and no weight), so there is no "
+              "impact to compute; give velocity > 0 m/s, or remove gravity = false");
+        CHECK(read_error(with(block_cap, "[impact]\nheight = \"0 m\"\n" + still), "c.toml") ==
+              "c.toml:9: [impact] height: H = 0 m gives v0 = 0 m/s with [solver] gravity = false "
+              "(line 16): nothing would move the block (no impact velocity and no weight), so "
+              "there is no impact to compute; give height > 0 m, or remove gravity = false");
+        // Either alone moves the block: v0 = 0 under gravity, or v0 > 0 without it.
+        const std::string cushion = "\n[cushion]\ndensity = 2145.0\nwave_speed = 98.3\n"
+                                    "thickness = 0.9\n";
+        CHECK(read_model(with(block_cap, "[impact]\nvelocity = 0.0\n" + cushion))
+                  .impact_model.impact_velocity == 0.0);
+        CHECK_FALSE(
+            read_model(with(block_cap, "[impact]\nvelocity = 1.0\n" + still)).impact_model.gravity);
+    }
+
     TEST_CASE("inconsistent geometry points at the key") {
         const std::string wide = R"([block]
 mass = 2000.0
@@ -336,15 +358,17 @@ points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
                        "posture corner (cone, D = ") == 0);
         CHECK(one.find("the transmitted-force model") != std::string::npos);
         CHECK(one.find("posture sphere") == std::string::npos);
-        // A posture refused with a ParameterError (no first-wave peak: v0 = 0 without
-        // gravity) is the posture key's InputError too, not the core's error.
+        // No impact at all (v0 = 0 without gravity, every posture without a first-wave
+        // peak) is refused before the postures run: the velocity key's error, which names
+        // the gravity line, not each posture's refusal.
         const std::string none = read_error(
             "[block]\nmass = 10000.0\ndimension = \"3d\"\nposture = \"envelope\"\n"
             "rock_density = 2700.0\n[impact]\nvelocity = 0.0\n[cushion]\ndensity = 1700.0\n"
             "thickness = 1.0\nwave_speed = 350.0\n[solver]\ngravity = false\n",
             "n.toml");
-        CHECK(none.find("n.toml:4: [block] posture: \"envelope\" runs every posture") == 0);
-        CHECK(none.find("posture sphere (hemisphere") != std::string::npos);
+        CHECK(none.find("n.toml:7: [impact] velocity: v0 = 0 m/s with [solver] gravity = false "
+                        "(line 13): nothing would move the block") == 0);
+        CHECK(none.find("posture") == std::string::npos);
     }
 
     TEST_CASE("a diameter derived from mass and rock_density past the size bound is "
