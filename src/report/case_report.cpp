@@ -211,6 +211,8 @@ report::Object design_values(const input::Case& c, const core::ImpactResult& r,
         warnings.insert(warnings.end(), slab->warnings.begin(), slab->warnings.end());
     if (finite)
         warnings.insert(warnings.end(), finite->warnings.begin(), finite->warnings.end());
+    for (std::string& w : posture_warnings(c))
+        warnings.push_back(std::move(w));
     if (compare)
         for (std::string& w : penetration_warnings(*compare))
             warnings.push_back(std::move(w));

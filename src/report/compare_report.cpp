@@ -264,6 +264,8 @@ CompareReport build_compare_report(const input::Case& c, const studies::Comparis
     r.title = c.title;
     r.dimension = c.impact_model.block.dimension;
     r.warnings = c.warnings;
+    for (std::string& w : posture_warnings(c)) // the postures that do not govern
+        r.warnings.push_back(std::move(w));
     r.rows.push_back(model_row(r, c, methods));
     const std::vector<core::DesignQuantity> inputs = r.rows.front().inputs; // the model's rows'
     r.rows.push_back(slab_row(r, c, methods, inputs));

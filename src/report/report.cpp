@@ -5,6 +5,7 @@
 #include "rockshed/report/column_table.hpp"
 #include "rockshed/report/compare_report.hpp"
 #include "rockshed/report/finite_cushion_report.hpp"
+#include "rockshed/studies/posture_warnings.hpp"
 
 #include <fmt/format.h>
 
@@ -212,6 +213,10 @@ std::vector<std::string> case_and_run_warnings(const input::Case& c, const core:
     return w;
 }
 
+std::vector<std::string> posture_warnings(const input::Case& c) {
+    return c.envelope ? studies::other_posture_warnings(*c.envelope) : std::vector<std::string>{};
+}
+
 std::string dimension_phrase(Dimension dim) {
     return plane(dim) ? "2D plane strain, per metre of depth" : "3D axisymmetric";
 }
@@ -384,6 +389,8 @@ report::Document impact_document(const input::Case& c, const core::ImpactResult&
         warnings.insert(warnings.end(), slab->warnings.begin(), slab->warnings.end());
     if (finite)
         warnings.insert(warnings.end(), finite->warnings.begin(), finite->warnings.end());
+    for (std::string& w : posture_warnings(c))
+        warnings.push_back(std::move(w));
     report::Record tail{"", {}, show::machine};
     tail.add(text_column("", "steps"), Cell::integer(static_cast<long long>(s.steps)))
         .add(text_column("", "rejected_steps", show::json),

@@ -14,6 +14,7 @@ add_library(rockshed_studies STATIC
   slab_study.cpp
   sample_distribution.cpp
   comparison.cpp
+  posture_warnings.cpp
 )
 add_library(rockshed::studies ALIAS rockshed_studies)
 target_include_directories(rockshed_studies

@@ -5,6 +5,7 @@
 
 #include "rockshed/core/error.hpp"
 #include "rockshed/core/parallel.hpp"
+#include "rockshed/studies/posture_warnings.hpp"
 
 #include <algorithm>
 #include <iterator>
@@ -126,6 +127,8 @@ void run_batch(std::vector<BatchRow>& rows, unsigned jobs) {
                 row.summary = g.first_wave;
                 row.slab = g.slab;
                 row.finite_cushion = g.finite;
+                for (std::string& w : other_posture_warnings(env)) // labelled by posture
+                    row.summary->warnings.push_back(std::move(w));
             } else {
                 row.summary = core::simulate_impact(m, solver).summary;
                 row.slab = core::slab_load(m, *row.summary, settings);

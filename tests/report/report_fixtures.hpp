@@ -5,6 +5,7 @@
 #include "rockshed/core/geometry.hpp"
 #include "rockshed/core/impact_model.hpp"
 #include "rockshed/input/case.hpp"
+#include "rockshed/input/case_file.hpp"
 #include "rockshed/input/dem_run.hpp"
 #include "rockshed/report/compare_report.hpp"
 #include "rockshed/studies/batch.hpp"
@@ -18,6 +19,22 @@ namespace rockshed::test {
 inline bool has(const std::string& text, const std::string& part) {
     return text.find(part) != std::string::npos;
 }
+
+/// A natural block of V = 1 m³ (2700 kg of granite), posture envelope, 20 m/s onto 2.5 m of
+/// gravel: the flat face governs; the sphere's D/T = (6/π)^(1/3)/2.5 = 0.4963 is below
+/// the validated 0.5, so its two slab models warn (test_posture_warnings.cpp).
+inline input::Case envelope_case_warned() {
+    return *input::read_case_string("[block]\nmass = 2700.0\ndimension = \"3d\"\nposture = "
+                                    "\"envelope\"\nrock_density = 2700.0\n[impact]\nvelocity = "
+                                    "20.0\n[cushion]\ndensity = 1700.0\nthickness = 2.5\n"
+                                    "wave_speed = 350.0\n",
+                                    {.model = true}, "n.toml")
+                .model;
+}
+/// The non-governing sphere's finite-cushion warning of envelope_case_warned(), as labelled.
+inline const std::string sphere_finite_warning =
+    "posture sphere (hemisphere, D = 1.241 m), not governing, the finite cushion: finite cushion "
+    "extrapolated: D/T = 0.4963 is outside [0.5, 4]";
 
 /// A comparison on a 3D block: the model, two formulas that ran, one that needs an input.
 inline report::CompareReport compare_3d() {

@@ -119,6 +119,19 @@ TEST_SUITE("report/case_report") {
             CHECK(text.find(std::string("! ") + w) < inputs);
     }
 
+    TEST_CASE("a posture envelope: the postures that do not govern warn in the first section") {
+        Page p{test::envelope_case_warned(), {}, {}};
+        p.r = core::simulate_impact(p.c.impact_model, p.c.solver);
+        p.slab = core::slab_load(p.c.impact_model, p.r.summary);
+        for (const auto format : {report::ReportFormat::Text, report::ReportFormat::Markdown}) {
+            const std::string text = report::render(report::case_report_document(p.in()), format);
+            const auto inputs = text.find("Inputs\n");
+            REQUIRE(inputs != std::string::npos);
+            CHECK(text.find(test::sphere_finite_warning) < inputs);
+        }
+        CHECK(has(report::html_report(p.in()), "not governing, the finite cushion"));
+    }
+
     TEST_CASE("HTML, text and Markdown carry the same sections in the same order") {
         const Page p = run_flat();
         report::HtmlReportInputs in = p.in();

@@ -379,6 +379,21 @@ wave_speed = 350.0
         CHECK(has(json, "\"governing_transmitted_force_finite_cushion_N\": "));
     }
 
+    TEST_CASE("compare: the warnings of the postures that do not govern reach every format") {
+        const Case c = rockshed::test::envelope_case_warned();
+        const auto model = rockshed::core::simulate_impact(c.impact_model, c.solver);
+        const auto slab = rockshed::core::slab_load(c.impact_model, model.summary);
+        const CompareReport r = build_compare_report(
+            c, methods(c, model, slab,
+                       rockshed::studies::finite_cushion_of(c.impact_model, model.summary)));
+        const std::string& w = rockshed::test::sphere_finite_warning;
+        CHECK(std::find(r.warnings.begin(), r.warnings.end(), w) != r.warnings.end());
+        CHECK(has(format_compare_report(r, ReportFormat::Text), "! " + w + "\n"));
+        CHECK(has(format_compare_report(r, ReportFormat::Markdown), w));
+        CHECK(has(format_compare_report(r, ReportFormat::Json), "\"" + w + "\""));
+        CHECK(has(format_compare_report(r, ReportFormat::Csv), w));
+    }
+
     TEST_CASE("compare: on a thicker cushion the flat face governs by its load on the slab") {
         const Case c = natural_block(1.0);
         const auto model = rockshed::core::simulate_impact(c.impact_model, c.solver);

@@ -205,6 +205,27 @@ TEST_SUITE("report/report") {
               "penetration beyond the cushion; a second one, with a comma and \"quotes\"");
     }
 
+    TEST_CASE("a posture envelope: the warnings of the postures that do not govern reach every "
+              "format, labelled by posture") {
+        const input::Case c = test::envelope_case_warned();
+        REQUIRE(c.envelope->governing_posture().posture == core::Posture::FlatFace);
+        const core::ImpactResult r = core::simulate_impact(c.impact_model, c.solver);
+        const auto slab = core::slab_load(c.impact_model, r.summary);
+        const auto finite = core::finite_cushion(c.impact_model, r.summary);
+        const auto text = [&](report::ReportFormat f) {
+            return report::impact_report(c, r, f, "9.9", slab, std::nullopt, finite);
+        };
+        const std::string& w = test::sphere_finite_warning;
+        CHECK(has(text(report::ReportFormat::Text), "  ! " + w + "\n"));
+        CHECK(has(text(report::ReportFormat::Markdown), w));
+        CHECK(has(text(report::ReportFormat::Json), "    \"" + w + "\""));
+        const auto csv_row = csv_fields(split(text(report::ReportFormat::Csv), '\n')[1]);
+        CHECK(has(csv_row.back(), w));
+        // The governing posture's own warnings stay the run's, unlabelled.
+        CHECK(
+            has(text(report::ReportFormat::Text), "  ! finite cushion extrapolated: D/T = 0.4514"));
+    }
+
     TEST_CASE("a non-finite result is refused in every format, naming its key") {
         core::ImpactResult r = test::model_result();
         r.summary.peak_force = std::numeric_limits<double>::quiet_NaN();

@@ -3,5 +3,5 @@
 rockshed_add_test_suite(test_studies
   SOURCES test_scene_case.cpp test_model_vs_dem.cpp test_check.cpp test_calibration.cpp
           test_batch.cpp test_speed_error.cpp test_ensemble.cpp test_slab_study.cpp
-          test_sample_distribution.cpp test_comparison.cpp
+          test_sample_distribution.cpp test_comparison.cpp test_posture_warnings.cpp
   LIBS rockshed::studies)

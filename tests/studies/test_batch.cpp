@@ -9,6 +9,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -328,5 +329,27 @@ TEST_SUITE("studies/batch") {
                     CHECK(f.peak_transmitted_force <= r.finite_cushion->peak_transmitted_force);
             }
         }
+    }
+
+    TEST_CASE("a posture envelope's row carries the warnings of the postures that do not govern") {
+        // 2700 kg (V = 1 m³) onto T = 2.5 m: the flat face governs, the sphere's D/T =
+        // (6/π)^(1/3)/2.5 = 0.4963 is below the validated 0.5 (test_posture_warnings.cpp);
+        // the same mass at 5.4 t (D × 2^(1/3)) is inside it.
+        studies::BatchCase c = natural_case({core::BlockSizing::Rule::Envelope, 2700.0});
+        c.model.thickness = 2.5;
+        c.sweep = studies::Sweep{{{StudyParameter::Mass, {2700.0, 5400.0}}}};
+        auto rows = studies::plan_batch({c});
+        studies::run_batch(rows, 1);
+        REQUIRE(rows.size() == 2);
+        REQUIRE(rows[0].ok());
+        REQUIRE(rows[1].ok());
+        CHECK(*rows[0].posture == core::Posture::FlatFace);
+        const auto& w = rows[0].summary->warnings;
+        CHECK(std::find(w.begin(), w.end(),
+                        "posture sphere (hemisphere, D = 1.241 m), not governing, the finite "
+                        "cushion: finite cushion extrapolated: D/T = 0.4963 is outside [0.5, 4]") !=
+              w.end());
+        for (const std::string& x : rows[1].summary->warnings)
+            CHECK(x.find("posture sphere") == std::string::npos);
     }
 }

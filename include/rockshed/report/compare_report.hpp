@@ -87,7 +87,9 @@ struct CompareReport {
     /// central values (studies::wave_speed_ends; none otherwise)
     std::optional<studies::WaveSpeedEnds> wave_speed_ends;
     studies::WaveSpeedEnd wave_speed_central; ///< the model's own F_f, S, F_t at the case's Vσ
-    std::vector<std::string> warnings; ///< the case's input warnings (implausible values, weak fit)
+    /// The case's input warnings (implausible values, weak fit), then those of the postures
+    /// that do not govern (posture_warnings).
+    std::vector<std::string> warnings;
     /// The model's run and slab-load warnings (shown as the rows' notes; --strict reads them).
     std::vector<std::string> run_warnings;
     std::vector<std::string> notes;

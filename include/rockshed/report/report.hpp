@@ -32,6 +32,10 @@ report::Table input_echo(const input::Case& c);
 report::Table given_with_units_table(const std::vector<input::GivenQuantity>& given);
 /// The case's input warnings, then the run's: what every report of the run shows.
 std::vector<std::string> case_and_run_warnings(const input::Case& c, const core::ImpactSummary& s);
+/// A posture envelope's warnings of the postures that do not govern, labelled by posture
+/// (studies::other_posture_warnings): every report lists them after the governing posture's
+/// run. None without an envelope.
+std::vector<std::string> posture_warnings(const input::Case& c);
 
 /// The results of an impact summary, one field per quantity, in the order of the
 /// reports (the units of force and area depend on 2D/3D).
