@@ -196,8 +196,14 @@ std::vector<TableSpec> case_and_block_tables() {
                     "posture = \"envelope\"",
                     cond),
              choice("posture", {"given", "envelope"}, posture_doc()),
-             number("rock_density", Quantity::Density, Range::positive(),
-                    "density ρ_r of the rock: posture envelope, or size_from_mass", cond),
+             // At most the densest natural solids, osmium and iridium, about 22.6 t/m³ (CRC
+             // Handbook of Chemistry and Physics, the elements' densities: Os 22.59, Ir 22.56
+             // g/cm³): a denser block is no rock; within it, a value outside rock's range
+             // is a warning (plausibility.cpp).
+             number("rock_density", Quantity::Density, {0.0, 22600.0, false, true},
+                    "density ρ_r of the rock: posture envelope, or size_from_mass (above 22600 "
+                    "kg/m³, the densest natural solid, an error)",
+                    cond),
              flag("size_from_mass",
                   "the block's diameter from mass and rock_density, re-derived wherever a study "
                   "varies the mass (shapes hemisphere and flat: the sphere or the cube of the "

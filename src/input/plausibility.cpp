@@ -43,8 +43,18 @@ std::string likely_slip(const PlausibilityRule& r, double x, bool small) {
                                g(x * 1e3 / units::standard_gravity));
         return "";
     }
-    if (key == "rock_density")
-        return small && x < 10.0 ? fmt::format(" (did you mean \"{} t/m3\"?)", g(x)) : "";
+    if (key == "rock_density") {
+        if (!small)
+            return fmt::format(" (an ore or a metal? rock, sandstone to peridotite, is {} to {} "
+                               "kg/m³)",
+                               g(r.low), g(r.high));
+        if (x < 10.0)
+            return fmt::format(" (did you mean \"{} t/m3\"?)", g(x));
+        if (x < 40.0) // 26.5 kN/m³ of granite: ρ = γ/g
+            return fmt::format(" (a unit weight in kN/m³? {} kN/m³ is a density of {} kg/m³)", g(x),
+                               g(x * 1e3 / units::standard_gravity));
+        return "";
+    }
     if (key == "lame_constant" || key == "plate_load_modulus" || key == "contact_modulus")
         return small ? fmt::format(" (did you mean \"{} kN/m2\"?)", g(x)) : "";
     if (key == "unit_weight")
@@ -88,8 +98,11 @@ const std::vector<PlausibilityRule>& plausibility_rules() {
         {"codes", "unit_weight", 1000.0, inf, "for the unit weight of a cushion"},
         {"codes", "block_mass", 100.0, 1.0e6, "for a rockfall block"},
         {"dem.particles", "density", 1000.0, inf, "for the density of grains"},
-        // Rock is 2000 to 3500 kg/m³ (sandstone to basalt); 2.7 is t/m³ given as kg/m³.
-        {"block", "rock_density", 2000.0, 3500.0, "for the density of rock"},
+        // Rock is 2200 (sandstone) to 3400 kg/m³ (peridotite), granite 2600-2700, basalt
+        // 2800-3000 (A. Alden, "Densities of common rock types", geology.about.com, table
+        // of specific gravities; coal, 1100-1400, is no rockfall block); the low end less a
+        // margin for porous rock. 2.7 is t/m³ given as kg/m³, 26.5 a unit weight in kN/m³.
+        {"block", "rock_density", 2000.0, 3400.0, "for the density of rock"},
     };
     return rules;
 }

@@ -332,6 +332,19 @@ points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
         CHECK(
             error_of(with("[block]\nmass = 10000.0\ndimension = \"3d\"\nposture = \"envelope\"\n"))
                 .find("[block] rock_density: missing") != std::string::npos);
+        // Denser than any natural solid (osmium, iridium: 22.6 t/m³) is no rock: an error with
+        // the valid range, not a warning; 0 and NaN too.
+        const std::string envelope = "[block]\nmass = 10000.0\ndimension = \"3d\"\nposture = "
+                                     "\"envelope\"\nrock_density = ";
+        CHECK(error_of(with(envelope + "1e5\n")) ==
+              "n.toml:5: [block] rock_density: must be in (0, 22600] kg/m³ (got 100000)");
+        CHECK(error_of(with(envelope + "\"27 t/m3\"\n")) ==
+              "n.toml:5: [block] rock_density: must be in (0, 22600] kg/m³ (got 27000)");
+        CHECK(error_of(with(envelope + "0.0\n")) ==
+              "n.toml:5: [block] rock_density: must be in (0, 22600] kg/m³ (got 0)");
+        CHECK(error_of(with(envelope + "nan\n")) ==
+              "n.toml:5: [block] rock_density: must be finite and in (0, 22600] kg/m³ (got nan)");
+        CHECK(error_of(with(envelope + "22600.0\n")).find("rock_density") == std::string::npos);
     }
 
     TEST_CASE("posture envelope: a posture the model refuses is the posture key's InputError") {

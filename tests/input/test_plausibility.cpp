@@ -59,6 +59,19 @@ TEST_SUITE("input/plausibility") {
               "[block] rock_density 2.7 kg/m³ is unusually small for the density of rock (did "
               "you mean \"2.7 t/m3\"?)");
         CHECK(plausibility_warning(rule("block", "rock_density"), 2650.0).empty());
+        // The rock types' range: sandstone's 2200 kg/m³ less a margin for porous rock, up to
+        // peridotite's 3400 kg/m³ (plausibility.cpp, the table it cites).
+        CHECK(plausibility_warning(rule("block", "rock_density"), 2000.0).empty());
+        CHECK(plausibility_warning(rule("block", "rock_density"), 3400.0).empty());
+        CHECK(plausibility_warning(rule("block", "rock_density"), 1999.0) ==
+              "[block] rock_density 1999 kg/m³ is unusually small for the density of rock");
+        CHECK(plausibility_warning(rule("block", "rock_density"), 3450.0) ==
+              "[block] rock_density 3450 kg/m³ is unusually large for the density of rock (an ore "
+              "or a metal? rock, sandstone to peridotite, is 2000 to 3400 kg/m³)");
+        // A unit weight in kN/m³ for a density: 26.5 kN/m³ is 2702 kg/m³.
+        CHECK(plausibility_warning(rule("block", "rock_density"), 26.5) ==
+              "[block] rock_density 26.5 kg/m³ is unusually small for the density of rock (a unit "
+              "weight in kN/m³? 26.5 kN/m³ is a density of 2702 kg/m³)");
         CHECK(plausibility_warning(rule("impact", "height"), 4000.0) ==
               "[impact] height 4000 m is unusually large for a rockfall's fall height (did "
               "you mean \"4000 cm\"? a free fall of 4000 m hits at 280.1 m/s)");
