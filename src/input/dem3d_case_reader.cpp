@@ -63,6 +63,13 @@ void read_grains_and_box(TableReader& t, lammps::Scene3dDefinition& d, double D,
             *s == "periodic" ? lammps::SideBoundary::Periodic : lammps::SideBoundary::FixedSpheres;
     if (auto s = t.optional_one_of("deposition"))
         d.deposition = *s == "aimed" ? lammps::Deposition::Aimed : lammps::Deposition::Free;
+    // The free pour's levers: the aimed pour would leave them unused.
+    if (d.deposition == lammps::Deposition::Aimed)
+        for (const char* key : {"deposition_friction", "deposition_rolling_friction"})
+            if (t.has(key))
+                throw t.error(key, "applies to deposition = \"free\" only (the aimed pour, the "
+                                   "default, sets the pour's friction and rolling resistance from "
+                                   "target_void_ratio)");
 }
 
 // The [dem.scene3d] keys of the field table (lammps/scene3d_fields.hpp) that set their

@@ -84,6 +84,16 @@ deposition_rolling_friction = 0.05
         CHECK_MESSAGE(has(e, "the aimed pour reaches, 0.551 to 0.708"), e);
         expect_error(model + "[dem.scene3d]\ndeposition = \"gentle\"\n",
                      "c.toml:15: [dem.scene3d] deposition");
+        // A free pour's lever beside the aimed pour (the default), which sets its own: an
+        // error at the lever, not a value silently unused.
+        CHECK(error_of(model + "[dem.scene3d]\ndeposition_friction = 0.1\n") ==
+              "c.toml:15: [dem.scene3d] deposition_friction: applies to deposition = \"free\" "
+              "only (the aimed pour, the default, sets the pour's friction and rolling resistance "
+              "from target_void_ratio)");
+        expect_error(
+            model + "[dem.scene3d]\ndeposition = \"aimed\"\ndeposition_rolling_friction = 0.1\n",
+            "c.toml:16: [dem.scene3d] deposition_rolling_friction: applies to deposition "
+            "= \"free\" only");
     }
 
     TEST_CASE("[dem.scene3d] keys reach the definition, ratios of D included") {
