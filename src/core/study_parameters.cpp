@@ -35,7 +35,7 @@ const std::vector<StudyParameterEntry>& study_parameter_table() {
         {StudyParameter::WaveSpeed, "wave_speed", "cushion", "stress-wave velocity Vσ", "m/s", 1.0,
          0.0, false, inf, false},
         {StudyParameter::Thickness, "thickness", "cushion", "cushion thickness T", "m", 1.0, 0.0,
-         false, inf, false},
+         false, 100.0, true}, // a rock shed's cushion is metres: 100 m is no cushion on a roof
         {StudyParameter::Diameter, "diameter", "block", "block diameter (2D: width) D", "m", 1.0,
          0.0, false, inf, false},
         {StudyParameter::EdgeRadius, "edge_radius", "block", "edge rounding radius", "m", 1.0, 0.0,

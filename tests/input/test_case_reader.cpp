@@ -264,6 +264,20 @@ points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
             InputError);
     }
 
+    TEST_CASE("a cushion thicker than 100 m is no cushion: an error with the range, not a run "
+              "refused without its key") {
+        // 1e6 m used to reach the transmitted-force model, which refused it ("would take
+        // 4.8e7 steps") naming no file, line or key.
+        const std::string cushion = "\n[cushion]\ndensity = 2145.0\nwave_speed = 98.3\n";
+        CHECK(read_error(with(block_cap, rest.substr(0, rest.find("\n[cushion]")) + cushion +
+                                             "thickness = 1e6\n"),
+                         "c.toml") ==
+              "c.toml:15: [cushion] thickness: must be in (0, 100] m (got 1e+06)");
+        CHECK(read_model(with(block_cap, rest.substr(0, rest.find("\n[cushion]")) + cushion +
+                                             "thickness = 100.0\n"))
+                  .impact_model.thickness == 100.0);
+    }
+
     TEST_CASE("cushion values out of range") {
         const std::string bad = "\n[impact]\nvelocity = 10.0\n\n[cushion]\ndensity = "
                                 "0.0\nwave_speed = 98.3\nthickness = 0.9\n";
@@ -348,16 +362,17 @@ points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
     }
 
     TEST_CASE("posture envelope: a posture the model refuses is the posture key's InputError") {
-        // A cushion of 1e308 m (found by the fuzzer): every posture's transmitted-force run
-        // would take infinitely many steps, which core refuses with a ComputationError;
-        // reading the case must end in an InputError naming file, line and key instead.
+        // A cushion of 1e308 m (found by the fuzzer) used to reach every posture's
+        // transmitted-force run, which core refuses with a ComputationError (infinitely many
+        // steps); past the cushion's 100 m bound it is now the thickness key's range error,
+        // before any posture runs. A ComputationError of a posture is the posture key's
+        // InputError: the corner below.
         const std::string text = "[block]\nmass = 20266.0\ndimension = \"3d\"\nposture = "
                                  "\"envelope\"\nrock_density = 9000.0\n[impact]\nheight = "
                                  "20.0\n[cushion]\ndensity = 1700.0\nthickness = 1e308\n"
                                  "wave_speed = 175.1\n";
-        const std::string message = read_error(text, "n.toml");
-        CHECK(message.find("n.toml:4: [block] posture: \"envelope\" runs every posture") == 0);
-        CHECK(message.find("transmitted-force run would take") != std::string::npos);
+        CHECK(read_error(text, "n.toml") ==
+              "n.toml:10: [cushion] thickness: must be in (0, 100] m (got 1e+308)");
         // One posture refused, the others run (10 t at 3 m/s onto 1 mm): the envelope
         // names the governing posture only with every posture's numbers, so the case
         // fails, naming the corner and its model.
