@@ -119,6 +119,18 @@ bool thermo_text(const std::string& line) {
     return n >= 4;
 }
 
+// A finished run's outputs in the folder would be read by `dem import` as the new scene's:
+// the export refuses such a folder before it writes anything.
+void refuse_run_outputs(const std::string& folder, const std::vector<std::string>& names) {
+    for (const std::string& name : names)
+        if (std::filesystem::exists(folder + "/" + name))
+            throw std::invalid_argument(fmt::format(
+                "--out {}: holds {}, an output of a LAMMPS run: `dem import` would read that "
+                "run's outputs as this scene's; export into a new or empty folder, or remove "
+                "the old run's outputs first",
+                folder, name));
+}
+
 void export_scene3d(const DemExportOptions& opt) {
     if (opt.end_ms != 0.0 || opt.settle_ms != DemExportOptions{}.settle_ms ||
         opt.mass_classes != DemExportOptions{}.mass_classes)
@@ -127,6 +139,11 @@ void export_scene3d(const DemExportOptions& opt) {
             "3D case sets impact_duration and settle_time in [dem.scene3d]");
     const input::Dem3dCase c = *input::read_case_file(opt.case_file, {.dem3d = true}).dem3d;
     files::check_outputs({{opt.out_dir, "--out"}, {opt.out_dir + "/" + case_copy, "--out"}});
+    std::vector<std::string> outputs_3d(std::begin(scene3d_outputs), std::end(scene3d_outputs));
+    outputs_3d.push_back(lammps::scene3d_guards_file);
+    for (const auto& stage : scene3d_stages)
+        outputs_3d.push_back(stage.log);
+    refuse_run_outputs(opt.out_dir, outputs_3d);
     files::OutputSet outputs;
     outputs.add_folder(opt.out_dir);
     for (const lammps::RunFile& f : lammps::run_folder(c.scene))
@@ -143,6 +160,8 @@ void run_dem_export(const DemExportOptions& opt) {
     const input::DemRunCase c = *input::read_case_file(opt.case_file, {.dem_run = true}).dem_run;
     // Before the packing cache is written: the folder's case copy may be the case itself.
     files::check_outputs({{opt.out_dir, "--out"}, {opt.out_dir + "/" + case_copy, "--out"}});
+    refuse_run_outputs(opt.out_dir, {lammps::steps_output, lammps::bins_output, lammps::done_output,
+                                     lammps::log_output});
     const files::CachedPacking pk = input::dem_run_packing(c, opt.cache_dir, opt.no_cache);
     lammps::ExportSettings es;
     es.end_time = opt.end_ms / units::ms_per_s;

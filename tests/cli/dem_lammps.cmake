@@ -15,6 +15,18 @@ add_test(NAME "cli: dem export over a file writes nothing"
 set_tests_properties("cli: dem export over a file writes nothing" PROPERTIES
   PASS_REGULAR_EXPRESSION "blocked: a file of that name exists \\(--out [^)]*/blocked\\)\nx\n$" RESOURCE_LOCK dem_runs_cache)
 
+# A folder that holds a finished run's outputs is refused, untouched: `dem import` would read
+# the old run's outputs as the new scene's. 3D (no packing) and 2D.
+add_test(NAME "cli: dem export refuses a folder holding a run's outputs (3D)"
+         COMMAND sh -c "rm -rf ${LMP_OUT}/ran3d && mkdir -p ${LMP_OUT}/ran3d && echo old > ${LMP_OUT}/ran3d/complete.txt && ! $<TARGET_FILE:rockshed> dem export ${EXAMPLES}/dem3d_tiny_flat.toml -q --out ${LMP_OUT}/ran3d && ls ${LMP_OUT}/ran3d")
+set_tests_properties("cli: dem export refuses a folder holding a run's outputs (3D)" PROPERTIES
+  PASS_REGULAR_EXPRESSION "ran3d: holds complete\\.txt, an output of a LAMMPS run: `dem import` would read that run's outputs as this scene's.*\ncomplete\\.txt\n$")
+add_test(NAME "cli: dem export refuses a folder holding a run's outputs (2D)"
+         COMMAND sh -c "rm -rf ${LMP_OUT}/ran2d && mkdir -p ${LMP_OUT}/ran2d && echo old > ${LMP_OUT}/ran2d/steps.txt && ! $<TARGET_FILE:rockshed> dem export ${DEMC}/dem_small.toml -q --out ${LMP_OUT}/ran2d --cache-dir ${DEM_CACHE} && ls ${LMP_OUT}/ran2d")
+set_tests_properties("cli: dem export refuses a folder holding a run's outputs (2D)" PROPERTIES
+  PASS_REGULAR_EXPRESSION "ran2d: holds steps\\.txt, an output of a LAMMPS run.*\nsteps\\.txt\n$"
+  RESOURCE_LOCK dem_runs_cache)
+
 add_test(NAME "cli: dem import of a folder LAMMPS has not run names the missing file"
          COMMAND sh -c "rm -rf ${LMP_OUT}/unrun && $<TARGET_FILE:rockshed> dem export ${DEMC}/dem_small.toml -q --out ${LMP_OUT}/unrun --end-ms 30 --cache-dir ${DEM_CACHE} && $<TARGET_FILE:rockshed> dem import ${LMP_OUT}/unrun")
 set_tests_properties("cli: dem import of a folder LAMMPS has not run names the missing file" PROPERTIES
