@@ -11,6 +11,7 @@
 #include "rockshed/core/parallel.hpp"
 #include "rockshed/core/uncertainty.hpp"
 #include "rockshed/input/case_file.hpp"
+#include "rockshed/input/input_error.hpp"
 #include "rockshed/input/study.hpp"
 #include "rockshed/report/report.hpp"
 #include "rockshed/report/study_report.hpp"
@@ -23,6 +24,7 @@
 #include <filesystem>
 #include <limits>
 #include <stdexcept>
+#include <string_view>
 
 namespace rockshed::cli {
 
@@ -103,6 +105,27 @@ void run_batch_command(const BatchOptions& opt) {
                     rows.size(), rows.size() == 1 ? "" : "s", first->index, where, why));
 }
 
+} // namespace
+
+core::MonteCarloResult run_case_monte_carlo(const input::Case& model,
+                                            const input::UncertaintyStudy& mc) {
+    // A sample the model refuses (a block of 1e303 kg from a cov of 1e300) is the study's
+    // error: its draws come from the [uncertainty] tables.
+    try {
+        return core::run_monte_carlo(model.impact_model, model.shape, mc.solver, mc.inputs,
+                                     mc.settings);
+    } catch (const std::exception& e) { // ParameterError, ComputationError
+        if (std::string_view(e.what()).rfind("Monte Carlo sample ", 0) != 0)
+            throw;
+        throw input::InputError(mc.file, mc.line, "[uncertainty]",
+                                std::string("the model refuses a sample the distributions drew "
+                                            "(their spread: std, cov, low, high): ") +
+                                    e.what());
+    }
+}
+
+namespace {
+
 void run_uncertainty_command(const UncertaintyOptions& opt) {
     input::CaseFile study =
         input::read_case_file(opt.case_file, {.sweep = true, .uncertainty = true});
@@ -116,8 +139,7 @@ void run_uncertainty_command(const UncertaintyOptions& opt) {
         mc.settings.seed = static_cast<std::uint64_t>(opt.seed);
     mc.settings.jobs = opt.jobs;
     mc.settings.keep_samples = !opt.samples_file.empty();
-    const core::MonteCarloResult result = core::run_monte_carlo(
-        study.model->impact_model, study.model->shape, mc.solver, mc.inputs, mc.settings);
+    const core::MonteCarloResult result = run_case_monte_carlo(*study.model, mc);
     files::OutputSet outputs;
     if (!opt.samples_file.empty())
         outputs.add(opt.samples_file, report::uncertainty_samples_csv(study, result), "--samples");

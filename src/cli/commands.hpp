@@ -3,9 +3,11 @@
 // setup_x(app) adds the subcommand, its options and a callback that runs it.
 // Callbacks throw on failure; main() turns that into one line on stderr and exit 1.
 #include "number_option.hpp"
+#include "rockshed/core/uncertainty.hpp"
 #include "rockshed/files/file_name.hpp"
 #include "rockshed/files/output_file.hpp"
 #include "rockshed/input/case.hpp"
+#include "rockshed/input/study.hpp"
 #include "rockshed/plot/figure.hpp"
 #include "rockshed/report/report_format.hpp"
 #include "rockshed/studies/batch.hpp"
@@ -32,6 +34,12 @@ void setup_check(CLI::App& app);      // check_command.cpp
 void setup_batch(CLI::App& app);      // batch_command.cpp: `batch`, `uncertainty`
 void setup_report(CLI::App& app);     // report_command.cpp
 void setup_bench(CLI::App& app);      // bench_command.cpp
+
+/// The Monte Carlo of a case's [uncertainty] (uncertainty and report; batch_command.cpp): a
+/// sample the model refuses is an InputError at the [uncertainty] table, whose
+/// distributions drew it.
+core::MonteCarloResult run_case_monte_carlo(const input::Case& model,
+                                            const input::UncertaintyStudy& mc);
 
 /// A case whose Vσ comes from a regression: the model at both ends of its 95 % prediction
 /// interval (studies::wave_speed_ends), for impact, compare and report; none otherwise.

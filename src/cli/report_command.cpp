@@ -81,8 +81,7 @@ void add_studies(input::CaseFile& study, const ReportOptions& opt, report::HtmlR
         mc.settings.jobs = opt.jobs;
         // The figure needs the samples (about 100 bytes each): kept up to a bound.
         mc.settings.keep_samples = report::report_keeps_samples(mc.settings.samples);
-        const core::MonteCarloResult r = core::run_monte_carlo(
-            study.model->impact_model, study.model->shape, mc.solver, mc.inputs, mc.settings);
+        const core::MonteCarloResult r = run_case_monte_carlo(*study.model, mc);
         if (mc.settings.keep_samples)
             in.figures.push_back(
                 {fmt::format("The case's [uncertainty]: histogram and exceedance curve P(force ≥ "

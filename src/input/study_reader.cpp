@@ -277,6 +277,8 @@ core::WaveSpeedRegressionInput read_regression(TableReader& t, const Case& c,
 
 UncertaintyStudy read_inputs(TableReader& u, const Case& c) {
     UncertaintyStudy s;
+    s.file = u.file();
+    s.line = u.line_of("");
     s.settings.samples = static_cast<std::size_t>(u.integer("samples"));
     s.settings.seed = static_cast<std::uint64_t>(u.integer_or("seed", 1));
     s.settings.confidence = u.number_or("confidence", 0.95);

@@ -50,6 +50,10 @@ struct UncertaintyStudy {
     MonteCarloSlabModels slab_models = MonteCarloSlabModels::Both;
     core::SolverSettings solver; ///< the case's solver, with the Monte Carlo's rtol
     std::vector<UncertainInputDescription> described;
+    /// Where the study is given: the case file (as messages name it) and the line of its
+    /// [uncertainty] table, at which a sample the model refuses is an InputError.
+    std::string file;
+    int line = 0;
 };
 
 class CaseDocument; // input/case_file.hpp
