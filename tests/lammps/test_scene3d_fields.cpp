@@ -182,8 +182,12 @@ TEST_SUITE("lammps/scene3d_fields") {
                     v = 2.0e7;
                 text = fmt::format("{}", v);
             }
-            const std::string toml =
-                model + "[dem.scene3d]\n" + std::string(f.case_key) + " = " + text + "\n";
+            // The free pour's levers apply beside deposition = "free" only.
+            const bool free_pour =
+                f.case_key == "deposition_friction" || f.case_key == "deposition_rolling_friction";
+            const std::string toml = model + "[dem.scene3d]\n" +
+                                     (free_pour ? "deposition = \"free\"\n" : "") +
+                                     std::string(f.case_key) + " = " + text + "\n";
             const input::Dem3dCase c =
                 *input::read_case_string(toml, {.dem3d = true}, "c.toml").dem3d;
             CHECK(f.get(c.scene) == v);

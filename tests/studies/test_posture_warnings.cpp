@@ -30,7 +30,7 @@ core::PostureEnvelope block_on(double thickness) {
 } // namespace
 
 TEST_SUITE("studies/posture_warnings") {
-    TEST_CASE("every warning of the postures that do not govern, labelled; none of the "
+    TEST_CASE("every warning of the postures that do not govern, labelled, and none of the "
               "governing posture's") {
         // T = 2.5 m: the flat face governs; the sphere's D/T = (6/π)^(1/3)/2.5 = 0.4963 is
         // below the validated 0.5 (both slab models warn), the corner's pulse ratio is
