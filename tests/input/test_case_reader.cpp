@@ -206,6 +206,28 @@ TEST_SUITE("input/case_reader") {
                              doctest::Contains("[impact]: missing: give height"), InputError);
     }
 
+    TEST_CASE("v0 = 0 without gravity: nothing moves the block, an error at v0's key naming "
+              "the gravity line") {
+        const std::string still = "\n[cushion]\ndensity = 2145.0\nwave_speed = 98.3\n"
+                                  "thickness = 0.9\n[solver]\ngravity = false\n";
+        // block_cap is 7 lines: [impact] on line 8, its key on 9, a blank line, gravity on 16.
+        CHECK(read_error(with(block_cap, "[impact]\nvelocity = 0.0\n" + still), "c.toml") ==
+              "c.toml:9: [impact] velocity: v0 = 0 m/s with [solver] gravity = false (line 16): "
+              "nothing would move the block (no impact velocity and no weight), so there is no "
+              "impact to compute; give velocity > 0 m/s, or remove gravity = false");
+        CHECK(read_error(with(block_cap, "[impact]\nheight = \"0 m\"\n" + still), "c.toml") ==
+              "c.toml:9: [impact] height: H = 0 m gives v0 = 0 m/s with [solver] gravity = false "
+              "(line 16): nothing would move the block (no impact velocity and no weight), so "
+              "there is no impact to compute; give height > 0 m, or remove gravity = false");
+        // Either alone moves the block: v0 = 0 under gravity, or v0 > 0 without it.
+        const std::string cushion = "\n[cushion]\ndensity = 2145.0\nwave_speed = 98.3\n"
+                                    "thickness = 0.9\n";
+        CHECK(read_model(with(block_cap, "[impact]\nvelocity = 0.0\n" + cushion))
+                  .impact_model.impact_velocity == 0.0);
+        CHECK_FALSE(
+            read_model(with(block_cap, "[impact]\nvelocity = 1.0\n" + still)).impact_model.gravity);
+    }
+
     TEST_CASE("inconsistent geometry points at the key") {
         const std::string wide = R"([block]
 mass = 2000.0
@@ -240,6 +262,20 @@ points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
             read_model(with(poly), "c.toml"),
             doctest::Contains("c.toml:5: [block] points: point 3: the profile must be monotone"),
             InputError);
+    }
+
+    TEST_CASE("a cushion thicker than 100 m is no cushion: an error with the range, not a run "
+              "refused without its key") {
+        // 1e6 m used to reach the transmitted-force model, which refused it ("would take
+        // 4.8e7 steps") naming no file, line or key.
+        const std::string cushion = "\n[cushion]\ndensity = 2145.0\nwave_speed = 98.3\n";
+        CHECK(read_error(with(block_cap, rest.substr(0, rest.find("\n[cushion]")) + cushion +
+                                             "thickness = 1e6\n"),
+                         "c.toml") ==
+              "c.toml:15: [cushion] thickness: must be in (0, 100] m (got 1e+06)");
+        CHECK(read_model(with(block_cap, rest.substr(0, rest.find("\n[cushion]")) + cushion +
+                                             "thickness = 100.0\n"))
+                  .impact_model.thickness == 100.0);
     }
 
     TEST_CASE("cushion values out of range") {
@@ -310,19 +346,33 @@ points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
         CHECK(
             error_of(with("[block]\nmass = 10000.0\ndimension = \"3d\"\nposture = \"envelope\"\n"))
                 .find("[block] rock_density: missing") != std::string::npos);
+        // Denser than any natural solid (osmium, iridium: 22.6 t/m³) is no rock: an error with
+        // the valid range, not a warning; 0 and NaN too.
+        const std::string envelope = "[block]\nmass = 10000.0\ndimension = \"3d\"\nposture = "
+                                     "\"envelope\"\nrock_density = ";
+        CHECK(error_of(with(envelope + "1e5\n")) ==
+              "n.toml:5: [block] rock_density: must be in (0, 22600] kg/m³ (got 100000)");
+        CHECK(error_of(with(envelope + "\"27 t/m3\"\n")) ==
+              "n.toml:5: [block] rock_density: must be in (0, 22600] kg/m³ (got 27000)");
+        CHECK(error_of(with(envelope + "0.0\n")) ==
+              "n.toml:5: [block] rock_density: must be in (0, 22600] kg/m³ (got 0)");
+        CHECK(error_of(with(envelope + "nan\n")) ==
+              "n.toml:5: [block] rock_density: must be finite and in (0, 22600] kg/m³ (got nan)");
+        CHECK(error_of(with(envelope + "22600.0\n")).find("rock_density") == std::string::npos);
     }
 
     TEST_CASE("posture envelope: a posture the model refuses is the posture key's InputError") {
-        // A cushion of 1e308 m (found by the fuzzer): every posture's transmitted-force run
-        // would take infinitely many steps, which core refuses with a ComputationError;
-        // reading the case must end in an InputError naming file, line and key instead.
+        // A cushion of 1e308 m (found by the fuzzer) used to reach every posture's
+        // transmitted-force run, which core refuses with a ComputationError (infinitely many
+        // steps); past the cushion's 100 m bound it is now the thickness key's range error,
+        // before any posture runs. A ComputationError of a posture is the posture key's
+        // InputError: the corner below.
         const std::string text = "[block]\nmass = 20266.0\ndimension = \"3d\"\nposture = "
                                  "\"envelope\"\nrock_density = 9000.0\n[impact]\nheight = "
                                  "20.0\n[cushion]\ndensity = 1700.0\nthickness = 1e308\n"
                                  "wave_speed = 175.1\n";
-        const std::string message = read_error(text, "n.toml");
-        CHECK(message.find("n.toml:4: [block] posture: \"envelope\" runs every posture") == 0);
-        CHECK(message.find("transmitted-force run would take") != std::string::npos);
+        CHECK(read_error(text, "n.toml") ==
+              "n.toml:10: [cushion] thickness: must be in (0, 100] m (got 1e+308)");
         // One posture refused, the others run (10 t at 3 m/s onto 1 mm): the envelope
         // names the governing posture only with every posture's numbers, so the case
         // fails, naming the corner and its model.
@@ -336,15 +386,17 @@ points = [[0.0, 0.0], [0.3, 0.1], [0.2, 0.2]]
                        "posture corner (cone, D = ") == 0);
         CHECK(one.find("the transmitted-force model") != std::string::npos);
         CHECK(one.find("posture sphere") == std::string::npos);
-        // A posture refused with a ParameterError (no first-wave peak: v0 = 0 without
-        // gravity) is the posture key's InputError too, not the core's error.
+        // No impact at all (v0 = 0 without gravity, every posture without a first-wave
+        // peak) is refused before the postures run: the velocity key's error, which names
+        // the gravity line, not each posture's refusal.
         const std::string none = read_error(
             "[block]\nmass = 10000.0\ndimension = \"3d\"\nposture = \"envelope\"\n"
             "rock_density = 2700.0\n[impact]\nvelocity = 0.0\n[cushion]\ndensity = 1700.0\n"
             "thickness = 1.0\nwave_speed = 350.0\n[solver]\ngravity = false\n",
             "n.toml");
-        CHECK(none.find("n.toml:4: [block] posture: \"envelope\" runs every posture") == 0);
-        CHECK(none.find("posture sphere (hemisphere") != std::string::npos);
+        CHECK(none.find("n.toml:7: [impact] velocity: v0 = 0 m/s with [solver] gravity = false "
+                        "(line 13): nothing would move the block") == 0);
+        CHECK(none.find("posture") == std::string::npos);
     }
 
     TEST_CASE("a diameter derived from mass and rock_density past the size bound is "
