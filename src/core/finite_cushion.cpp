@@ -737,12 +737,10 @@ class FiniteColumn {
                          (tan_beta_ + f * (tan_beta_flat_ - tan_beta_)); // down and back
         const double phi = share_(radius, s);
         // the floor only where it can act (ψ > 0 and a flat face, or ψ_c > 0): nothing more
-        // otherwise; ψ_c's share of the footprint's rest only when on (ψ f itself when off)
+        // otherwise; ψ f + ψ_c (1 − f) is ψ f itself, bit for bit, when ψ_c = 0
         if (!floor_on_)
             return phi * raw;
-        const double floor =
-            cap_floor_on_ ? column_share_ * f + cap_share_ * (1.0 - f) : column_share_ * f;
-        return returning_share_with_column(phi, floor) * raw;
+        return returning_share_with_column(phi, column_share_ * f + cap_share_ * (1.0 - f)) * raw;
     }
 
     const BlockProfile& profile_;
@@ -781,11 +779,10 @@ class FiniteColumn {
     double S_ = 0.0, v_, P_ = 0.0, R_ = 0.0;
     bool airborne_ = false;       ///< the cushion in flight (cushion_takes_off): no contact force
     double mobilized_from_ = 0.0; ///< the bearing mobilizes from this depth (a landing's) [m]
-    Contact here_ = contact_at(0.0);       ///< the contact at S_ (kept with S_)
-    double flat_radius_ = here_.radius;    ///< the flat face's half-width (radius) at S = 0 [m]
-    bool cap_floor_on_ = cap_share_ > 0.0; ///< ψ_c acts (on the footprint not flat)
-    /// the floor acts: ψ on a flat face, or ψ_c
-    bool floor_on_ = (column_share_ > 0.0 && flat_radius_ > 0.0) || cap_floor_on_;
+    Contact here_ = contact_at(0.0);    ///< the contact at S_ (kept with S_)
+    double flat_radius_ = here_.radius; ///< the flat face's half-width (radius) at S = 0 [m]
+    /// the floor acts: ψ on a flat face, or ψ_c (on the footprint not flat)
+    bool floor_on_ = (column_share_ > 0.0 && flat_radius_ > 0.0) || cap_share_ > 0.0;
 };
 
 void check_inputs(const FiniteCushionDefinition& d, const ImpactSummary& fw) {

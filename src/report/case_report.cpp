@@ -206,13 +206,7 @@ report::Object design_values(const input::Case& c, const core::ImpactResult& r,
                             ? "inside the finite cushion's validated range (docs/model.md)"
                             : "extrapolated: see the warnings")});
 
-    std::vector<std::string> warnings = case_and_run_warnings(c, s);
-    if (slab)
-        warnings.insert(warnings.end(), slab->warnings.begin(), slab->warnings.end());
-    if (finite)
-        warnings.insert(warnings.end(), finite->warnings.begin(), finite->warnings.end());
-    for (std::string& w : posture_warnings(c))
-        warnings.push_back(std::move(w));
+    std::vector<std::string> warnings = case_and_run_warnings(c, s, slab, finite);
     if (compare)
         for (std::string& w : penetration_warnings(*compare))
             warnings.push_back(std::move(w));

@@ -207,9 +207,18 @@ report::Table given_with_units_table(const std::vector<input::GivenQuantity>& gi
         {"given_with_units", "Given with units", {}, {}, {}, show::human | show::json}, given);
 }
 
-std::vector<std::string> case_and_run_warnings(const input::Case& c, const core::ImpactSummary& s) {
+std::vector<std::string>
+case_and_run_warnings(const input::Case& c, const core::ImpactSummary& s,
+                      const std::optional<core::TransmissionResult>& slab,
+                      const std::optional<core::FiniteCushionResult>& finite) {
     std::vector<std::string> w = c.warnings;
     w.insert(w.end(), s.warnings.begin(), s.warnings.end());
+    if (slab)
+        w.insert(w.end(), slab->warnings.begin(), slab->warnings.end());
+    if (finite)
+        w.insert(w.end(), finite->warnings.begin(), finite->warnings.end());
+    for (std::string& p : posture_warnings(c))
+        w.push_back(std::move(p));
     return w;
 }
 
@@ -374,7 +383,7 @@ report::Document impact_document(const input::Case& c, const core::ImpactResult&
         doc.add(finite_cushion_results(finite, dim));
     if (c.envelope)
         doc.add(postures_table(posture_rows(c), c.impact_model.mass, *c.rock_density));
-    std::vector<std::string> warnings = case_and_run_warnings(c, s), notes = s.notes;
+    std::vector<std::string> warnings = case_and_run_warnings(c, s, slab, finite), notes = s.notes;
     // The model's wave runs ahead of the block only while Vσ > v0 (docs/studies.md).
     if (c.wave_speed.kind == input::WaveSpeedKind::Regression && ends)
         doc.add(wave_speed_interval_table(dim, central_values(c.impact_model, s, slab), *ends));
@@ -385,12 +394,6 @@ report::Document impact_document(const input::Case& c, const core::ImpactResult&
             "v0 = {} m/s, where the model's stress wave cannot run ahead of the block",
             format_number(c.wave_speed.prediction_low, 1, "prediction low"),
             format_number(s.impact_velocity, 1, "impact velocity")));
-    if (slab)
-        warnings.insert(warnings.end(), slab->warnings.begin(), slab->warnings.end());
-    if (finite)
-        warnings.insert(warnings.end(), finite->warnings.begin(), finite->warnings.end());
-    for (std::string& w : posture_warnings(c))
-        warnings.push_back(std::move(w));
     report::Record tail{"", {}, show::machine};
     tail.add(text_column("", "steps"), Cell::integer(static_cast<long long>(s.steps)))
         .add(text_column("", "rejected_steps", show::json),

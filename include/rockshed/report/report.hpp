@@ -30,8 +30,12 @@ report::Table input_echo(const input::Case& c);
 /// The numbers the case gave with a unit: key, as given, value and unit of the key (SI;
 /// angles in degrees). Text, Markdown and JSON (`inputs.given_with_units`).
 report::Table given_with_units_table(const std::vector<input::GivenQuantity>& given);
-/// The case's input warnings, then the run's: what every report of the run shows.
-std::vector<std::string> case_and_run_warnings(const input::Case& c, const core::ImpactSummary& s);
+/// The case's input warnings, then the run's: the first wave's, the two slab models' (where
+/// run) and the non-governing postures' (posture_warnings): what every report of the run shows.
+std::vector<std::string>
+case_and_run_warnings(const input::Case& c, const core::ImpactSummary& s,
+                      const std::optional<core::TransmissionResult>& slab,
+                      const std::optional<core::FiniteCushionResult>& finite);
 /// A posture envelope's warnings of the postures that do not govern, labelled by posture
 /// (studies::other_posture_warnings): every report lists them after the governing posture's
 /// run. None without an envelope.
